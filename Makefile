@@ -1,0 +1,44 @@
+# hydro-impedance: `make demo` and `make test` create .venv, install, and run.
+# torch is installed first, pinned to the CPU wheel (2.13.0), so that the project's
+# own range requirement never pulls a multi-GB CUDA build.
+
+PYTHON ?= python3
+VENV   := .venv
+PY     := $(VENV)/bin/python
+STAMP  := $(VENV)/.installed-stamp
+TORCH  := torch==2.13.0
+
+.PHONY: all venv test test-slow demo bench lint clean
+
+all: test
+
+$(STAMP): pyproject.toml
+	test -x $(PY) || $(PYTHON) -m venv $(VENV)
+	$(PY) -m pip install --quiet --upgrade pip
+	$(PY) -m pip install --quiet $(TORCH)
+	$(PY) -m pip install --quiet -e ".[dev]"
+	touch $(STAMP)
+
+venv: $(STAMP)
+
+## Default test run (< 10 min on 2 cores); slow tests are marked and excluded.
+test: $(STAMP)
+	$(PY) -m pytest
+
+## The slow tests only.
+test-slow: $(STAMP)
+	$(PY) -m pytest -m slow
+
+## The main job: paper scenarios, traces as PNG plots under results/demo.
+demo: $(STAMP)
+	$(PY) -m hydro_env.demo --out results/demo
+
+## Speed benchmark of the simulator core.
+bench: $(STAMP)
+	$(PY) -m hydro_env.bench_sim
+
+lint: $(STAMP)
+	$(PY) -m ruff check .
+
+clean:
+	rm -rf $(VENV) results build *.egg-info

@@ -1,0 +1,1 @@
+"""Learned impedance schedulers (stable-baselines3 agents) for hydro-impedance."""

@@ -1,0 +1,346 @@
+"""Parameter sets of the simulator: frozen dataclasses built from YAML.
+
+Each dataclass field carries its unit and provenance in a comment, and its
+physical range in ``metadata`` (``gt``/``ge``/``le``/``choices``). The default
+values live in the YAML files of ``configs/`` (one file per dataclass), so that
+there is one source of truth. :func:`build` rejects unknown keys and
+out-of-range values with a ``ValueError`` that names the field.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import re
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, TypeVar
+
+import yaml
+
+T = TypeVar("T")
+
+
+class _Loader(yaml.SafeLoader):
+    """Safe YAML loader that also reads ``1e6``-style floats (YAML 1.2), which
+    PyYAML's YAML 1.1 resolver would otherwise return as strings."""
+
+
+_Loader.add_implicit_resolver(
+    "tag:yaml.org,2002:float",
+    re.compile(r"""^(?:[-+]?(?:[0-9][0-9_]*)\.[0-9_]*(?:[eE][-+]?[0-9]+)?
+    |[-+]?(?:[0-9][0-9_]*)(?:[eE][-+]?[0-9]+)
+    |\.[0-9_]+(?:[eE][-+]?[0-9]+)?
+    |[-+]?\.(?:inf|Inf|INF)
+    |\.(?:nan|NaN|NAN))$""", re.X),
+    list("-+0123456789."),
+)
+
+
+def read_yaml(path: str | Path) -> Any:
+    """Read a YAML file with :class:`_Loader` (floats such as ``21.0e6`` parse as floats)."""
+    with Path(path).open() as fh:
+        return yaml.load(fh, Loader=_Loader)  # noqa: S506 - _Loader is a SafeLoader
+
+
+def config_dir() -> Path:
+    """Return the folder holding the shipped YAML configs.
+
+    In a source checkout this is the top-level ``configs/``; in an installed
+    (non-editable) package it is ``hydro_env/configs`` (see ``pyproject.toml``).
+    """
+    here = Path(__file__).resolve().parent
+    for candidate in (here / "configs", here.parent / "configs"):
+        if (candidate / "actuator.yaml").is_file():
+            return candidate
+    raise FileNotFoundError(f"cannot find the hydro_env configs next to {here}")
+
+
+def _pos(**kw: Any) -> Any:
+    return field(metadata={"gt": 0.0, **kw})
+
+
+def _nonneg(**kw: Any) -> Any:
+    return field(metadata={"ge": 0.0, **kw})
+
+
+@dataclass(frozen=True)
+class ActuatorParams:
+    """Plant parameters (SPEC §2). Defaults: ``configs/actuator.yaml``."""
+
+    m: float = _pos()  # kg, lumped moving mass; Table 3
+    A1: float = _pos()  # m^2, drive cap-side area (80 mm bore); Table 3
+    A2: float = _pos()  # m^2, drive annulus area (80/50 mm); Table 3
+    eta: float = _pos()  # s/m, tanh sharpness of the Coulomb friction; Table 3
+    g: float = _nonneg()  # m/s^2, gravity (acts along +x1); Table 3
+    Ps: float = _pos()  # Pa, supply pressure; Table 3
+    Pt: float = _nonneg()  # Pa, tank pressure; Table 3
+    Ct: float = _nonneg()  # m^3/(s*Pa), internal leakage; Table 3
+    kqx: float = _pos()  # m^3/(s*V*sqrt(Pa)), drive valve gain; Table 3 corrected (3.5635e-8, SPEC §2)
+    kqxL: float = _pos()  # m^3/(s*V*sqrt(Pa)), load valve gain; same valve type (paper §6)
+    A_L: float = _pos()  # m^2, load-cylinder working area (70 mm bore); paper §6
+    PL_max: float = _pos()  # Pa, load-chamber relief pressure; Table 5 (dF_Lmax / A_L)
+    beta_e: float = _pos()  # Pa, effective bulk modulus; assumed
+    stroke: float = _pos()  # m, stroke L; assumed
+    s0: float = _nonneg()  # m, start position from the retracted end (x1 = 0 there); assumed
+    V_d: float = _pos()  # m^3, dead volume per chamber; assumed
+    b1: float = _nonneg()  # N*s/m, viscous damping; assumed
+    b3: float = _nonneg()  # N, Coulomb friction amplitude; assumed
+    dp_lin: float = _pos()  # Pa, half-width of the linear band of the orifice root; SPEC §2
+    u_max: float = _pos()  # V, servo-valve saturation; SPEC §2
+    valve_dynamics: bool = field(metadata={"type": bool})  # -, 2nd-order spool model on/off; SPEC §2
+    valve_freq: float = _pos()  # Hz, spool natural frequency (option); SPEC §2
+    valve_damping: float = _pos()  # -, spool damping ratio (option); SPEC §2
+
+    def __post_init__(self) -> None:
+        _validate(self)
+        if self.s0 >= self.stroke:
+            raise ValueError(f"ActuatorParams.s0 = {self.s0} must be below stroke = {self.stroke}")
+        if self.A2 >= self.A1:
+            raise ValueError(f"ActuatorParams.A2 = {self.A2} must be below A1 = {self.A1}")
+        if self.Pt >= self.Ps:
+            raise ValueError(f"ActuatorParams.Pt = {self.Pt} must be below Ps = {self.Ps}")
+
+    # Derived quantities (SPEC §2 table "not in the paper").
+    @property
+    def V01(self) -> float:
+        """Cap-side volume at x1 = 0, m^3: A1*s0 + V_d."""
+        return self.A1 * self.s0 + self.V_d
+
+    @property
+    def V02(self) -> float:
+        """Rod-side volume at x1 = 0, m^3: A2*(L - s0) + V_d."""
+        return self.A2 * (self.stroke - self.s0) + self.V_d
+
+    @property
+    def VL0(self) -> float:
+        """Load-chamber volume at x1 = 0, m^3: A_L*(L - s0) + V_d."""
+        return self.A_L * (self.stroke - self.s0) + self.V_d
+
+    @property
+    def x_min(self) -> float:
+        """Retracted end stop, m."""
+        return -self.s0
+
+    @property
+    def x_max(self) -> float:
+        """Extended end stop, m."""
+        return self.stroke - self.s0
+
+    def b2(self, u_load: float) -> float:
+        """Steady-state load coefficient b2 = A_L^3/(kqxL*u_l)^2, N*s^2/m^2 (SPEC §2)."""
+        if u_load == 0.0:
+            raise ValueError("b2 is unbounded for a closed load valve (u_load = 0)")
+        return self.A_L**3 / (self.kqxL * u_load) ** 2
+
+    def replace(self, **overrides: Any) -> ActuatorParams:
+        """Return a copy with ``overrides`` applied (validated, unknown keys rejected)."""
+        return build(ActuatorParams, {**dataclasses.asdict(self), **overrides}, "override")
+
+    @staticmethod
+    def default() -> ActuatorParams:
+        """The SPEC defaults, read from ``configs/actuator.yaml``."""
+        return load(ActuatorParams, config_dir() / "actuator.yaml")
+
+
+@dataclass(frozen=True)
+class SensorParams:
+    """Sensor and signal-conditioning parameters (SPEC §3). Defaults: ``configs/sensors.yaml``."""
+
+    noise: bool = field(metadata={"type": bool})  # -, False gives ideal sensors
+    pos_resolution: float = _nonneg()  # m, position quantization step; assumed
+    pos_noise_std: float = _nonneg()  # m, position white noise; assumed
+    pressure_offset: float = _nonneg()  # Pa, per-episode uniform offset bound; paper §6 "accuracy"
+    pressure_noise_std: float = _nonneg()  # Pa, pressure white noise; assumed (SPEC §3)
+    velocity_cutoff: float = _pos()  # Hz, Butterworth cut-off of the velocity differentiator; ours
+    pressure_cutoff: float = _pos()  # Hz, low-pass of P1, P2 used by EDOBC; ours
+    force_cutoff: float = _pos()  # Hz, low-pass of the measured load force; ours
+    force_rate_cutoff: float = _pos()  # Hz, low-pass of the load-force derivative; ours
+
+    def __post_init__(self) -> None:
+        _validate(self)
+
+    def replace(self, **overrides: Any) -> SensorParams:
+        """Return a validated copy with ``overrides`` applied."""
+        return build(SensorParams, {**dataclasses.asdict(self), **overrides}, "override")
+
+    @staticmethod
+    def default() -> SensorParams:
+        """Defaults from ``configs/sensors.yaml``."""
+        return load(SensorParams, config_dir() / "sensors.yaml")
+
+
+@dataclass(frozen=True)
+class SimParams:
+    """Numerical settings. Defaults: ``configs/simulation.yaml``."""
+
+    dt_control: float = _pos()  # s, control period (1 kHz, paper §6)
+    n_substeps: int = field(metadata={"type": int, "ge": 1})  # -, RK4 substeps per control tick
+
+    def __post_init__(self) -> None:
+        _validate(self)
+
+    @property
+    def dt_sub(self) -> float:
+        """Plant integration step, s."""
+        return self.dt_control / self.n_substeps
+
+    @staticmethod
+    def default() -> SimParams:
+        """Defaults from ``configs/simulation.yaml``."""
+        return load(SimParams, config_dir() / "simulation.yaml")
+
+
+@dataclass(frozen=True)
+class EdobcParams:
+    """EDOBC gains and initial estimates (SPEC §4). Defaults: ``configs/edobc.yaml``.
+
+    The paper's Table 4 (the gains) is missing; these are ours, tuned as
+    documented in ``configs/edobc.yaml``.
+    """
+
+    load_model: str = field(metadata={"choices": ("measured", "b2")})  # -, load term in feedforward
+    lam: float = _pos()  # 1/s, integral weight of the sliding variable s (Eq. 35)
+    c1: float = _pos()  # 1/s, velocity-loop gain (Eq. 37)
+    c2: float = _pos()  # 1/s, pressure-loop gain (Eq. 49)
+    k2: float = _pos()  # -, Lyapunov weight of s (Eq. 39)
+    k3: float = _pos()  # Pa^2*s^2/m^2... weight of z3 (Eq. 53); enters Eq. 49 as k3/k2*A1/m*s
+    w1: float = _pos()  # N*s/m, observer injection gain (Eq. 27)
+    k11: float = _nonneg()  # adaptation gain of b1_hat (Eq. 29)
+    k12: float = _nonneg()  # adaptation gain of b2_hat (Eq. 30)
+    k13: float = _nonneg()  # adaptation gain of b3_hat (Eq. 31)
+    k14: float = _nonneg()  # adaptation gain of d_hat (Eq. 32)
+    alpha_dot_cutoff: float = _pos()  # Hz, low-pass of the filtered difference giving alpha3_dot
+    b1_hat0: float = _nonneg()  # N*s/m, initial b1 estimate (identification at 0.02 m/s)
+    b3_hat0: float = _nonneg()  # N, initial b3 estimate (identification at 0.02 m/s)
+    d_hat0: float = field(metadata={})  # N, initial disturbance estimate
+    b1_bounds: tuple[float, float] = field(metadata={"interval": True})  # N*s/m, projection set
+    b2_bounds: tuple[float, float] = field(metadata={"interval": True})  # N*s^2/m^2, projection set
+    b3_bounds: tuple[float, float] = field(metadata={"interval": True})  # N, projection set
+    d_bounds: tuple[float, float] = field(metadata={"interval": True})  # N, projection set
+    integral_limit: float = _pos()  # m, anti-windup bound of the integral of the velocity error
+    dp_min: float = _pos()  # Pa, floor of the valve pressure drops inside f3 (avoids 1/0)
+
+    def __post_init__(self) -> None:
+        _validate(self)
+
+    def replace(self, **overrides: Any) -> EdobcParams:
+        """Return a validated copy with ``overrides`` applied."""
+        return build(EdobcParams, {**dataclasses.asdict(self), **overrides}, "override")
+
+    @staticmethod
+    def default() -> EdobcParams:
+        """Defaults from ``configs/edobc.yaml``."""
+        return load(EdobcParams, config_dir() / "edobc.yaml")
+
+
+@dataclass(frozen=True)
+class ImpedanceParams:
+    """Impedance rule and scheduler scaling (SPEC §5, §6; Table 5). Defaults: ``configs/impedance.yaml``."""
+
+    delta_frac: float = _pos()  # -, band half-width as a fraction of F_Ld (paper: 10%)
+    m_c_min: float = _pos()  # N*s^2/m, Table 5
+    m_c_max: float = _pos()  # N*s^2/m, Table 5
+    b_c_min: float = _pos()  # N*s/m, Table 5
+    b_c_max: float = _pos()  # N*s/m, Table 5
+    m_c_default: float = _pos()  # N*s^2/m, constant schedule used when none is given
+    b_c_default: float = _pos()  # N*s/m, constant schedule used when none is given
+    v_min: float = _nonneg()  # m/s, V_c scaling, Table 5
+    v_max: float = _pos()  # m/s, V_c scaling, Table 5
+    dFdt_min: float = _nonneg()  # N/s, |dF_c/dt| scaling, Table 5
+    dFdt_max: float = _pos()  # N/s, |dF_c/dt| scaling, Table 5
+    dF_Lmax: float = _pos()  # N, dF_c scaling, Table 5
+
+    def __post_init__(self) -> None:
+        _validate(self)
+        for lo, hi in (("m_c_min", "m_c_max"), ("b_c_min", "b_c_max"), ("v_min", "v_max"),
+                       ("dFdt_min", "dFdt_max")):
+            if getattr(self, lo) >= getattr(self, hi):
+                raise ValueError(f"ImpedanceParams.{lo} must be below ImpedanceParams.{hi}")
+
+    def replace(self, **overrides: Any) -> ImpedanceParams:
+        """Return a validated copy with ``overrides`` applied."""
+        return build(ImpedanceParams, {**dataclasses.asdict(self), **overrides}, "override")
+
+    @staticmethod
+    def default() -> ImpedanceParams:
+        """Defaults from ``configs/impedance.yaml``."""
+        return load(ImpedanceParams, config_dir() / "impedance.yaml")
+
+
+# --------------------------------------------------------------------------- validation
+
+
+def _validate(obj: Any) -> None:
+    name = type(obj).__name__
+    for f in dataclasses.fields(obj):
+        value = getattr(obj, f.name)
+        meta = f.metadata
+        where = f"{name}.{f.name}"
+        if meta.get("type") is bool:
+            if not isinstance(value, bool):
+                raise ValueError(f"{where} must be true or false, got {value!r}")
+            continue
+        if meta.get("type") is int:
+            if isinstance(value, bool) or not isinstance(value, int):
+                raise ValueError(f"{where} must be an integer, got {value!r}")
+        if "choices" in meta:
+            if value not in meta["choices"]:
+                raise ValueError(f"{where} must be one of {meta['choices']}, got {value!r}")
+            continue
+        if meta.get("interval"):
+            if (not isinstance(value, (tuple, list)) or len(value) != 2
+                    or not all(_is_real(v) for v in value) or not value[0] < value[1]):
+                raise ValueError(f"{where} must be an interval [low, high] with low < high, "
+                                 f"got {value!r}")
+            object.__setattr__(obj, f.name, (float(value[0]), float(value[1])))
+            continue
+        if not _is_real(value):
+            raise ValueError(f"{where} must be a finite number, got {value!r}")
+        if "gt" in meta and not value > meta["gt"]:
+            raise ValueError(f"{where} must be > {meta['gt']}, got {value!r}")
+        if "ge" in meta and not value >= meta["ge"]:
+            raise ValueError(f"{where} must be >= {meta['ge']}, got {value!r}")
+        if meta.get("type") is not int:
+            object.__setattr__(obj, f.name, float(value))
+
+
+def _is_real(value: Any) -> bool:
+    return (isinstance(value, (int, float)) and not isinstance(value, bool)
+            and math.isfinite(value))
+
+
+def build(cls: type[T], values: Mapping[str, Any], source: str = "config") -> T:
+    """Build dataclass ``cls`` from ``values``.
+
+    Raises:
+        ValueError: on an unknown key, a missing key, or an out-of-range value;
+            the message names the field and the ``source``.
+    """
+    if not isinstance(values, Mapping):
+        raise ValueError(f"{source}: expected a mapping for {cls.__name__}, got {type(values).__name__}")
+    names = {f.name for f in dataclasses.fields(cls)}  # type: ignore[arg-type]
+    unknown = sorted(set(values) - names)
+    if unknown:
+        raise ValueError(f"{source}: unknown {cls.__name__} field(s) {unknown}; "
+                         f"valid fields are {sorted(names)}")
+    missing = sorted(names - set(values))
+    if missing:
+        raise ValueError(f"{source}: missing {cls.__name__} field(s) {missing}")
+    return cls(**values)
+
+
+def load(cls: type[T], path: str | Path, overrides: Mapping[str, Any] | None = None) -> T:
+    """Read ``cls`` from a YAML file, then apply ``overrides`` (both validated)."""
+    path = Path(path)
+    values = read_yaml(path) or {}
+    if not isinstance(values, Mapping):
+        raise ValueError(f"{path}: expected a mapping at the top level")
+    obj = build(cls, values, str(path))
+    if overrides:
+        unknown = sorted(set(overrides) - set(values))
+        if unknown:
+            raise ValueError(f"unknown {cls.__name__} field(s) {unknown} in overrides")
+        obj = build(cls, {**values, **overrides}, "overrides")
+    return obj

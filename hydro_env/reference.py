@@ -1,0 +1,107 @@
+"""Reference closed loop: plain Python, one readable tick at a time.
+
+This is the specification the compiled kernel is tested against
+(``tests/test_kernel.py``). Per control tick, in order:
+
+1. the sensors sample the true plant state (:class:`hydro_env.sensors.Sensors`);
+2. the impedance rule bends the velocity command (:mod:`hydro_env.impedance`);
+3. EDOBC computes the valve command (:class:`hydro_env.edobc.Edobc`);
+4. the tick is recorded (true plant values at its start);
+5. the plant advances by ``n_substeps`` RK4 steps with the inputs held
+   (:func:`hydro_env.plant.rk4_step`).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ._layout import (
+    FLAG_NONPHYSICAL,
+    FLAG_OK,
+    FLAG_STOP,
+    N_TR,
+    TR_EBAR,
+    TR_FL,
+    TR_FLD,
+    TR_FLM,
+    TR_FRATE,
+    TR_P1,
+    TR_P2,
+    TR_PL,
+    TR_T,
+    TR_U,
+    TR_UL,
+    TR_V,
+    TR_VADJ,
+    TR_VCMD,
+    TR_VM,
+    TR_X,
+)
+from .core import Episode, Schedule, check_schedule_value, signals_of
+from .edobc import Edobc
+from .impedance import nominal_load_force, soft_deadband, zoh_step
+from .plant import equilibrium, load_force, rk4_step
+from .sensors import Sensors
+
+
+def run_reference(ep: Episode, schedule: Schedule, impedance: bool = True,
+                  n_ticks: int | None = None) -> tuple[np.ndarray, int]:
+    """Run ``ep`` (or its first ``n_ticks``) with the reference code; return (trace, flag)."""
+    n = ep.n_ticks if n_ticks is None else n_ticks
+    dt = ep.sim.dt_control
+    h = dt / ep.sim.n_substeps
+    sc = ep.scenario
+    x = equilibrium(ep.plant)
+    sensors = Sensors(ep.sensors, ep.model.A_L, dt, ep.offsets)
+    controller = Edobc(ep.gains, ep.model, ep.b2_nominal, dt)
+    ebar = 0.0
+    trace = np.zeros((n, N_TR))
+    flag = FLAG_OK
+    prev = np.zeros(N_TR)
+    for k in range(n):
+        t = k * dt
+        if callable(schedule):
+            m_c, b_c = check_schedule_value(*schedule(t, signals_of(prev)))
+        else:
+            m_c, b_c = check_schedule_value(*schedule)
+        y = sensors.measure(x, ep.noise[k])
+        v_cmd, a_cmd, _ = sc.velocity.evaluate(t)
+        u_load = sc.load.evaluate(t)[0]
+        d = sc.disturbance.profile().evaluate(t)[0]
+        F_Ld = nominal_load_force(v_cmd, ep.b2_nominal)
+        ebar_dot = 0.0
+        if impedance:
+            e_F = soft_deadband(y.F_L - F_Ld, ep.impedance.delta_frac * F_Ld)
+            ebar_new = zoh_step(ebar, e_F, m_c, b_c, dt)
+            ebar_dot = (ebar_new - ebar) / dt
+            ebar = ebar_new
+        v_adj = v_cmd - ebar
+        u = controller.step(y, v_adj, a_cmd - ebar_dot)
+
+        row = trace[k]
+        row[TR_T] = t
+        row[TR_VCMD] = v_cmd
+        row[TR_VADJ] = v_adj
+        row[TR_V] = x[1]
+        row[TR_FL] = load_force(x[4], ep.plant)
+        row[TR_FLD] = F_Ld
+        row[TR_U] = u
+        row[TR_X] = x[0]
+        row[TR_P1] = x[2]
+        row[TR_P2] = x[3]
+        row[TR_PL] = x[4]
+        row[TR_FLM] = y.F_L
+        row[TR_FRATE] = y.F_L_rate
+        row[TR_VM] = y.x2
+        row[TR_EBAR] = ebar
+        row[TR_UL] = u_load
+        prev = row
+        for _ in range(ep.sim.n_substeps):
+            x, stop = rk4_step(x, u, u_load, d, h, ep.plant)
+            if stop:
+                flag = FLAG_STOP
+        if not all(math.isfinite(v) for v in x):
+            return trace[: k + 1], FLAG_NONPHYSICAL
+    return trace, flag

@@ -1,0 +1,64 @@
+"""The compiled kernel against the plain-Python reference (issue #2: 1e-9 relative, 1 s)."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from hydro_env._layout import TRACE_NAMES
+from hydro_env.core import make_episode, run_fast
+from hydro_env.params import EdobcParams
+from hydro_env.reference import run_reference
+
+
+def assert_traces_agree(fast: np.ndarray, ref: np.ndarray, rtol: float = 1e-9) -> None:
+    assert fast.shape == ref.shape
+    for i, name in enumerate(TRACE_NAMES):
+        scale = max(np.max(np.abs(ref[:, i])), 1e-30)
+        err = np.max(np.abs(fast[:, i] - ref[:, i])) / scale
+        assert err <= rtol, f"{name}: relative difference {err:.3g}"
+
+
+def varying_schedule(t: float, signals: dict[str, float]) -> tuple[float, float]:
+    """(m_c, b_c) that changes at every tick and depends on the measured force."""
+    return 100.0 + 900.0 * (0.5 + 0.5 * np.sin(40.0 * t)), 8e5 + 10.0 * abs(
+        signals["load_force_measured"])
+
+
+@pytest.mark.parametrize("scenario", ["paper_fig11", "paper_fig7"])
+def test_fast_matches_reference_1s_noise_impedance(scenario: str) -> None:
+    ep = make_episode(scenario, sensor_noise=True, seed=3)
+    fast, flag_f = run_fast(ep, (300.0, 1.0e6), impedance=True)
+    ref, flag_r = run_reference(ep, (300.0, 1.0e6), impedance=True, n_ticks=1000)
+    assert flag_f == flag_r == 0
+    assert_traces_agree(fast[:1000], ref)
+
+
+def test_fast_matches_reference_with_tick_varying_schedule() -> None:
+    # a load step inside the first second, so that the impedance rule is active
+    from hydro_env import parse_scenario
+
+    sc = parse_scenario({"name": "step", "duration": 1.0,
+                         "velocity": {"kind": "constant", "value": 0.03},
+                         "load": {"steps": [[0.0, -1.0], [0.4, -0.6]], "ramp": 0.05}})
+    ep = make_episode(sc, sensor_noise=True, seed=5)
+    fast, _ = run_fast(ep, varying_schedule, impedance=True)
+    ref, _ = run_reference(ep, varying_schedule, impedance=True)
+    assert np.max(np.abs(ref[:, TRACE_NAMES.index("velocity_adjustment")])) > 1e-4
+    assert_traces_agree(fast, ref)
+
+
+def test_fast_matches_reference_b2_model_and_valve_dynamics() -> None:
+    gains = EdobcParams.default().replace(load_model="b2", k12=1e10)
+    ep = make_episode("paper_fig13", sensor_noise=True, seed=1, gains=gains,
+                      plant={"valve_dynamics": True})
+    fast, _ = run_fast(ep, (550.0, 2.4e6), impedance=True)
+    ref, _ = run_reference(ep, (550.0, 2.4e6), impedance=True, n_ticks=1000)
+    assert_traces_agree(fast[:1000], ref)
+
+
+def test_fast_matches_reference_ideal_sensors_no_impedance() -> None:
+    ep = make_episode("paper_fig12", sensor_noise=False)
+    fast, _ = run_fast(ep, (550.0, 2.4e6), impedance=False)
+    ref, _ = run_reference(ep, (550.0, 2.4e6), impedance=False, n_ticks=1000)
+    assert_traces_agree(fast[:1000], ref)

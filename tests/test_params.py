@@ -1,0 +1,100 @@
+"""Parameter sets: SPEC defaults, unknown keys, non-physical values."""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+
+from hydro_env import ActuatorParams, EdobcParams, ImpedanceParams, SensorParams, SimParams
+from hydro_env.params import build, load
+
+# SPEC §2 tables, typed in independently of configs/actuator.yaml.
+SPEC_ACTUATOR = {
+    "m": 175.0, "A1": 5.0265e-3, "A2": 3.0631e-3, "eta": 100.0, "g": 9.8, "Ps": 21e6, "Pt": 0.0,
+    "Ct": 0.0, "kqx": 3.5635e-8, "kqxL": 3.5635e-8, "A_L": 3.8485e-3, "PL_max": 20e6,
+    "beta_e": 7e8, "stroke": 1.0, "s0": 0.1, "V_d": 1.5e-4, "b1": 3000.0, "b3": 400.0,
+    "dp_lin": 1e5, "u_max": 10.0, "valve_dynamics": False,
+}
+
+
+def test_actuator_defaults_are_the_spec_values() -> None:
+    p = ActuatorParams.default()
+    for name, value in SPEC_ACTUATOR.items():
+        assert getattr(p, name) == value, name
+    assert p.V01 == pytest.approx(p.A1 * 0.1 + 1.5e-4)
+    assert p.V02 == pytest.approx(p.A2 * 0.9 + 1.5e-4)
+    assert p.VL0 == pytest.approx(p.A_L * 0.9 + 1.5e-4)
+    assert (p.x_min, p.x_max) == (-0.1, pytest.approx(0.9))
+
+
+def test_spec_provenance_checks() -> None:
+    p = ActuatorParams.default()
+    # kqx from the valve data sheet: 40 L/min at 35 bar per land, 10 V
+    assert p.kqx == pytest.approx(40e-3 / 60 / (10 * math.sqrt(35e5)), rel=1e-4)
+    assert p.A_L == pytest.approx(math.pi / 4 * 0.07**2, rel=1e-4)
+    assert p.A_L * p.PL_max == pytest.approx(76970, rel=1e-4)  # Table 5 dF_Lmax
+
+
+def test_impedance_defaults_are_table5() -> None:
+    imp = ImpedanceParams.default()
+    assert (imp.m_c_min, imp.m_c_max, imp.b_c_min, imp.b_c_max) == (100, 1000, 8e5, 4e6)
+    assert (imp.v_min, imp.v_max, imp.dFdt_max, imp.dF_Lmax) == (0.0, 0.05, 1e5, 76970)
+    assert imp.delta_frac == 0.1
+
+
+def test_other_defaults_load() -> None:
+    assert SimParams.default().dt_control == 1e-3
+    assert SensorParams.default().noise is True
+    assert SensorParams.default().pressure_offset == 2e5
+    assert SensorParams.default().pressure_noise_std == 2e4
+    assert EdobcParams.default().load_model == "measured"
+
+
+@pytest.mark.parametrize(("field", "value"), [("m", -175.0), ("A1", 0.0), ("A_L", 0.0),
+                                               ("beta_e", -1.0), ("kqx", math.nan),
+                                               ("b1", -1.0), ("stroke", math.inf)])
+def test_non_physical_override_names_the_field(field: str, value: float) -> None:
+    with pytest.raises(ValueError, match=rf"ActuatorParams\.{field}\b"):
+        ActuatorParams.default().replace(**{field: value})
+
+
+def test_unknown_override_names_the_key() -> None:
+    with pytest.raises(ValueError, match="masss"):
+        ActuatorParams.default().replace(masss=1.0)
+
+
+def test_wrong_type_is_rejected() -> None:
+    with pytest.raises(ValueError, match="valve_dynamics"):
+        ActuatorParams.default().replace(valve_dynamics="yes")
+    with pytest.raises(ValueError, match="m "):
+        ActuatorParams.default().replace(m="heavy")
+    with pytest.raises(ValueError, match="load_model"):
+        EdobcParams.default().replace(load_model="guess")
+
+
+def test_cross_field_constraints() -> None:
+    with pytest.raises(ValueError, match="A2"):
+        ActuatorParams.default().replace(A2=6e-3)
+    with pytest.raises(ValueError, match="s0"):
+        ActuatorParams.default().replace(s0=2.0)
+    with pytest.raises(ValueError, match="m_c_min"):
+        ImpedanceParams.default().replace(m_c_min=2000.0)
+
+
+def test_yaml_unknown_key_names_file_and_key(tmp_path) -> None:  # noqa: ANN001
+    src = tmp_path / "bad.yaml"
+    src.write_text("dt_control: 1.0e-3\nn_substeps: 10\nsubsteps: 3\n")
+    with pytest.raises(ValueError, match=r"bad\.yaml.*substeps"):
+        load(SimParams, src)
+
+
+def test_yaml_missing_key() -> None:
+    with pytest.raises(ValueError, match="n_substeps"):
+        build(SimParams, {"dt_control": 1e-3})
+
+
+def test_params_are_frozen() -> None:
+    p = ActuatorParams.default()
+    with pytest.raises(AttributeError):
+        p.m = 1.0  # type: ignore[misc]
