@@ -113,7 +113,7 @@ def action_of(m_c: float, b_c: float, imp: ImpedanceParams) -> tuple[float, floa
 
 
 def run_scenario(scenario: str | Path | Scenario, schedule: Schedule | None = None,
-                 impedance: bool = True, sensor_noise: bool = True, seed: int | None = 0,
+                 impedance: bool = True, sensor_noise: bool | None = True, seed: int | None = 0,
                  plant: Mapping[str, Any] | None = None) -> ScenarioResult:
     """Run one scenario closed loop (EDOBC + impedance rule) on the compiled kernel.
 
@@ -124,7 +124,8 @@ def run_scenario(scenario: str | Path | Scenario, schedule: Schedule | None = No
             of ``traces``); ``None`` uses the constant default of
             ``configs/impedance.yaml`` (m_c = 550 N*s^2/m, b_c = 2.4e6 N*s/m, i.e. M = B = 0.5).
         impedance: False runs plain EDOBC (the command is never bent).
-        sensor_noise: False gives ideal sensors.
+        sensor_noise: False gives ideal sensors; None uses the scenario's
+            ``sensors.noise`` (itself defaulting to noise on).
         seed: seed of the sensor offsets and noise.
         plant: ``ActuatorParams`` overrides of the true plant (the controller keeps
             its nominal model).

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import pytest
 
@@ -17,6 +19,14 @@ def assert_traces_agree(fast: np.ndarray, ref: np.ndarray, rtol: float = 1e-9) -
         scale = max(np.max(np.abs(ref[:, i])), 1e-30)
         err = np.max(np.abs(fast[:, i] - ref[:, i])) / scale
         assert err <= rtol, f"{name}: relative difference {err:.3g}"
+
+
+def test_fast_tanh_equals_tanh() -> None:
+    from hydro_env._kernel import fast_tanh
+
+    ys = np.concatenate([np.linspace(-40, 40, 200001), [-800.0, -1e-300, 0.0, 1e-300, 800.0]])
+    err = max(abs(fast_tanh(float(y)) - math.tanh(y)) for y in ys)
+    assert err <= 2 * np.finfo(float).eps  # 2 ulp of 1.0
 
 
 def varying_schedule(t: float, signals: dict[str, float]) -> tuple[float, float]:

@@ -31,7 +31,7 @@ def test_spec_sanity_value() -> None:
 
 @pytest.mark.parametrize(("u", "u_l"), [(1.0, -1.0), (2.0, -2.2), (0.5, -0.8)])
 def test_open_loop_settles_to_orifice_balance(u: float, u_l: float) -> None:
-    res = simulate_open_loop(np.full(3000, u), u_l)
+    res = simulate_open_loop(np.full(8000, u), u_l)  # 8 s: the load chamber settles slowly
     v_end = res["v"][-1]
     v_star = spec_balance_root(u, u_l)
     assert abs(v_end - v_star) <= 0.005 * v_star

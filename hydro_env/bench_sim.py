@@ -1,0 +1,85 @@
+"""Speed benchmark of the simulator core: ``python -m hydro_env.bench_sim``.
+
+Prints the closed-loop real-time factor of one actuator (1 kHz control, 10 RK4
+substeps per tick, sensors with noise, EDOBC and the impedance rule all inside
+the compiled call) and the cost of one plant substep. Each figure is the best
+of ``--repeat`` timed runs after a warm-up run (which also triggers compilation).
+"""
+
+from __future__ import annotations
+
+import argparse
+import platform
+import time
+
+import numpy as np
+
+from . import _kernel
+from .core import make_episode, pack_episode, pack_plant
+from .params import ActuatorParams, SimParams
+from .plant import equilibrium
+from .scenario import parse_scenario
+
+#: 10 s at constant speed with two load steps (as the paper's Figs. 11-14).
+BENCH_SCENARIO = {"name": "bench_10s", "duration": 10.0,
+                  "velocity": {"kind": "constant", "value": 0.03},
+                  "load": {"steps": [[0.0, -1.5], [3.3, -1.0], [6.6, -1.5]], "ramp": 0.05}}
+
+
+def time_closed_loop(repeat: int) -> tuple[float, float]:
+    """Best wall time of one 10 s closed-loop episode, and the simulated duration."""
+    ep = make_episode(parse_scenario(BENCH_SCENARIO), sensor_noise=True, seed=0)
+    n = ep.n_ticks
+    n_sub = ep.sim.n_substeps
+    trace = np.zeros((n, 16))
+    best = np.inf
+    for _ in range(repeat + 1):  # the first run warms up (and compiles)
+        st = pack_episode(ep)
+        t0 = time.perf_counter()
+        _kernel.closed_loop(st.x, st.c, st.p, st.mp, st.gp, st.vel, st.load, st.dist, st.offsets,
+                            ep.noise, n, n_sub, 550.0, 2.4e6, True, trace)
+        best = min(best, time.perf_counter() - t0)
+    return best, ep.scenario.duration
+
+
+def time_substep(repeat: int, n_samples: int = 20_000) -> float:
+    """Best wall time of one RK4 plant substep, s."""
+    p = ActuatorParams.default()
+    pp = pack_plant(p)
+    n_sub = SimParams.default().n_substeps
+    h = SimParams.default().dt_sub
+    u = np.full(n_samples, 1.0)
+    ul = np.full(n_samples, -1.0)
+    out = np.zeros((n_samples + 1, 7))
+    best = np.inf
+    for _ in range(repeat + 1):
+        x = equilibrium(p)
+        t0 = time.perf_counter()
+        _kernel.open_loop(x, u, ul, h, n_sub, pp, out)
+        best = min(best, time.perf_counter() - t0)
+    return best / (n_samples * n_sub)
+
+
+def main() -> None:
+    """Run the benchmark and print its table."""
+    parser = argparse.ArgumentParser(description="Speed benchmark of the hydro-impedance core.")
+    parser.add_argument("--repeat", type=int, default=5, help="timed runs (best is reported)")
+    args = parser.parse_args()
+    if args.repeat < 1:
+        parser.error("--repeat must be >= 1")
+    t0 = time.perf_counter()
+    wall, sim_t = time_closed_loop(args.repeat)
+    ns = 1e9 * time_substep(args.repeat)
+    total = time.perf_counter() - t0
+    sim = SimParams.default()
+    print(f"machine: {platform.processor() or platform.machine()}, python {platform.python_version()}")
+    print(f"{'quantity':<52}{'value':>14}")
+    print(f"{'closed loop, 10 s episode: wall time':<52}{1e3 * wall:>11.2f} ms")
+    print(f"{'closed loop: real-time factor':<52}{sim_t / wall:>12.0f} x")
+    print(f"{'closed loop: per control tick':<52}{1e6 * wall / (sim_t / sim.dt_control):>11.3f} us")
+    print(f"{'plant RK4 substep (h = %.0e s)' % sim.dt_sub:<52}{ns:>11.1f} ns")
+    print(f"(best of {args.repeat} after warm-up; whole benchmark incl. compilation {total:.1f} s)")
+
+
+if __name__ == "__main__":
+    main()
