@@ -6,7 +6,8 @@ pressure_offset: 2.0e5   # Pa   half-width of the per-episode uniform offset; th
                          #      read as a static error bound (SPEC §3)
 pressure_noise_std: 2.0e4  # Pa white noise, assumed (about 0.05% of the 40 MPa HM20-1X400 range)
 # Signal conditioning (ours; the paper differentiates the position signal and says no more).
-velocity_cutoff: 75.0    # Hz   2nd-order Butterworth low-pass after the backward difference of position
-pressure_cutoff: 80.0    # Hz   1st-order low-pass on the drive-chamber pressures used by EDOBC
-force_cutoff: 45.0        # Hz   1st-order low-pass on the measured load force
+# Cut-offs chosen together with the EDOBC gains (configs/edobc.yaml, hydro_env.tune_edobc).
+velocity_cutoff: 340.0   # Hz   2nd-order Butterworth low-pass after the backward difference of position
+pressure_cutoff: 90.0    # Hz   1st-order low-pass on the drive-chamber pressures used by EDOBC
+force_cutoff: 19.0       # Hz   1st-order low-pass on the measured load force
 force_rate_cutoff: 10.0  # Hz   1st-order low-pass on the difference of the measured load force (|dF_L/dt|)

@@ -77,7 +77,8 @@ def main() -> None:
     print(f"{'closed loop, 10 s episode: wall time':<52}{1e3 * wall:>11.2f} ms")
     print(f"{'closed loop: real-time factor':<52}{sim_t / wall:>12.0f} x")
     print(f"{'closed loop: per control tick':<52}{1e6 * wall / (sim_t / sim.dt_control):>11.3f} us")
-    print(f"{'plant RK4 substep (h = %.0e s)' % sim.dt_sub:<52}{ns:>11.1f} ns")
+    label = f"plant RK4 substep (h = {sim.dt_sub:.0e} s)"
+    print(f"{label:<52}{ns:>11.1f} ns")
     print(f"(best of {args.repeat} after warm-up; whole benchmark incl. compilation {total:.1f} s)")
 
 

@@ -167,3 +167,15 @@ def test_identification_reproduces_initial_estimates() -> None:
     assert out["b3_hat0"] == pytest.approx(g.b3_hat0, rel=0.01)
     # and the identification is right about the nominal plant
     assert out["b1_hat0"] == pytest.approx(ActuatorParams.default().b1, rel=0.01)
+
+
+def test_tracking_with_the_optional_spool_model() -> None:
+    """The 80 Hz / 0.7 spool model (off by default) does not destabilize the loop."""
+    ideal = run_scenario("paper_fig7", impedance=False, sensor_noise=False,
+                         plant={"valve_dynamics": True})
+    noisy = run_scenario("paper_fig7", impedance=False, sensor_noise=True, seed=0,
+                         plant={"valve_dynamics": True})
+    r_i, r_n = after(ideal, "velocity_rmse_mm_s"), after(noisy, "velocity_rmse_mm_s")
+    print(f"paper_fig7 with spool dynamics: ideal {r_i:.3f} mm/s, noisy {r_n:.3f} mm/s")
+    assert r_i <= 0.2
+    assert r_n <= 1.5

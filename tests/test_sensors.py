@@ -9,9 +9,9 @@ import pytest
 
 from hydro_env import SensorParams
 from hydro_env.core import make_episode
-from hydro_env.plant import equilibrium
 from hydro_env.params import ActuatorParams
-from hydro_env.sensors import Sensors, lowpass_coef
+from hydro_env.plant import equilibrium
+from hydro_env.sensors import Sensors, butter2_coefs, lowpass_coef
 
 P = ActuatorParams.default()
 DT = 1e-3
@@ -64,7 +64,21 @@ def test_differentiated_velocity_of_a_ramp() -> None:
     noisy, _, _ = run_sensors(SensorParams.default(), 5000, ramp=0.025)
     vn = np.array([m.x2 for m in noisy[1000:]])
     assert vn.mean() == pytest.approx(0.025, rel=1e-3)
-    assert 1e-5 < vn.std() < 5e-4  # filtered quantization + noise: well below 1 mm/s
+    # quantization of a noisy position is white with variance sigma^2 + res^2/12; the
+    # velocity noise is that through the difference (1 - z^-1)/dt and the Butterworth
+    s = SensorParams.default()
+    sigma_e = math.sqrt(s.pos_noise_std**2 + s.pos_resolution**2 / 12)
+    b0, b1, b2, a1, a2 = butter2_coefs(s.velocity_cutoff, DT)
+    impulse = np.zeros(400)
+    impulse[0] = 1.0
+    h = np.zeros_like(impulse)
+    for k in range(impulse.size):
+        h[k] = (b0 * impulse[k] + (b1 * impulse[k - 1] if k >= 1 else 0.0)
+                + (b2 * impulse[k - 2] if k >= 2 else 0.0)
+                - (a1 * h[k - 1] if k >= 1 else 0.0) - (a2 * h[k - 2] if k >= 2 else 0.0))
+    h_diff = np.convolve(h, [1.0, -1.0])[: h.size] / DT
+    expected = sigma_e * math.sqrt(np.sum(h_diff**2))
+    assert vn.std() == pytest.approx(expected, rel=0.05)
 
 
 def test_ideal_sensors_are_exact() -> None:

@@ -1,0 +1,79 @@
+"""Paper-style figures of closed-loop traces (matplotlib, Agg backend)."""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+from matplotlib.figure import Figure  # noqa: E402
+
+
+def trace_figure(runs: Mapping[str, Mapping[str, np.ndarray]], title: str,
+                 delta_frac: float = 0.1) -> Figure:
+    """Five stacked panels, runs overlaid: load command, velocities, error, force with band, valve.
+
+    Args:
+        runs: label -> traces (the keys of ``run_scenario(...).traces``).
+        title: figure title.
+        delta_frac: half-width of the allowed force band as a fraction of F_Ld.
+    """
+    fig, axes = plt.subplots(5, 1, figsize=(8.0, 10.0), sharex=True, constrained_layout=True)
+    first = next(iter(runs.values()))
+    t = first["t"]
+    axes[0].plot(t, first["load_command"], color="k")
+    axes[0].set_ylabel("(a) load cmd\nu_l [V]")
+    axes[1].plot(t, 1e3 * first["velocity_command"], color="k", ls="--", lw=1.2,
+                 label="command")
+    band_drawn = False
+    for label, tr in runs.items():
+        line, = axes[1].plot(t, 1e3 * tr["velocity"], lw=0.8, label=f"{label}: velocity")
+        if not np.array_equal(tr["velocity_adjusted"], tr["velocity_command"]):
+            axes[1].plot(t, 1e3 * tr["velocity_adjusted"], lw=1.2, ls=":", color=line.get_color(),
+                         label=f"{label}: adjusted command")
+        axes[2].plot(t, 1e3 * (tr["velocity_command"] - tr["velocity"]), lw=0.8,
+                     color=line.get_color(), label=label)
+        axes[3].plot(t, 1e-3 * tr["load_force"], lw=0.8, color=line.get_color(), label=label)
+        axes[4].plot(t, tr["valve"], lw=0.6, color=line.get_color(), label=label)
+        if not band_drawn:
+            fd = 1e-3 * tr["load_force_nominal"]
+            axes[3].fill_between(t, fd * (1 - delta_frac), fd * (1 + delta_frac), color="0.85",
+                                 label="allowed band F_Ld ± δ")
+            axes[3].plot(t, fd, color="0.4", lw=0.8, ls="--", label="F_Ld")
+            band_drawn = True
+    axes[1].set_ylabel("(b) velocity\n[mm/s]")
+    axes[2].set_ylabel("(c) error ẋd − x2\n[mm/s]")
+    axes[3].set_ylabel("(d) load force\n[kN]")
+    axes[4].set_ylabel("(e) valve u [V]")
+    axes[4].set_xlabel("time [s]")
+    for ax in axes:
+        ax.grid(True, lw=0.3)
+    for ax in axes[1:]:
+        ax.legend(fontsize=7, loc="best")
+    fig.suptitle(title)
+    return fig
+
+
+def save_trace_figure(path: str | Path, runs: Mapping[str, Mapping[str, np.ndarray]],
+                      title: str, delta_frac: float = 0.1) -> Path:
+    """Write :func:`trace_figure` to a PNG; returns the path."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig = trace_figure(runs, title, delta_frac)
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path
+
+
+def format_table(rows: Sequence[Mapping[str, object]], columns: Sequence[str]) -> str:
+    """A Markdown table of ``rows`` (floats with 4 significant digits)."""
+    def fmt(v: object) -> str:
+        return f"{v:.4g}" if isinstance(v, float) else str(v)
+
+    lines = ["| " + " | ".join(columns) + " |", "|" + "---|" * len(columns)]
+    lines += ["| " + " | ".join(fmt(r[c]) for c in columns) + " |" for r in rows]
+    return "\n".join(lines)
