@@ -1,7 +1,7 @@
 """Speed benchmark of the simulator core: ``python -m hydro_env.bench_sim``.
 
-Prints the closed-loop real-time factor of one actuator (1 kHz control, 10 RK4
-substeps per tick, sensors with noise, EDOBC and the impedance rule all inside
+Prints the closed-loop real-time factor of one actuator (1 kHz control, RK4
+substeps as configured (4 per tick by default), sensors with noise, EDOBC and the impedance rule all inside
 the compiled call) and the cost of one plant substep. Each figure is the best
 of ``--repeat`` timed runs after a warm-up run (which also triggers compilation).
 """
@@ -30,7 +30,7 @@ def time_closed_loop(repeat: int) -> tuple[float, float]:
     """Best wall time of one 10 s closed-loop episode, and the simulated duration."""
     ep = make_episode(parse_scenario(BENCH_SCENARIO), sensor_noise=True, seed=0)
     n = ep.n_ticks
-    n_sub = ep.sim.n_substeps
+    n_sub = ep.n_substeps
     trace = np.zeros((n, 16))
     best = np.inf
     for _ in range(repeat + 1):  # the first run warms up (and compiles)
@@ -46,8 +46,9 @@ def time_substep(repeat: int, n_samples: int = 20_000) -> float:
     """Best wall time of one RK4 plant substep, s."""
     p = ActuatorParams.default()
     pp = pack_plant(p)
-    n_sub = SimParams.default().n_substeps
-    h = SimParams.default().dt_sub
+    sim = SimParams.default()
+    n_sub = sim.substeps_for(p)
+    h = sim.dt_control / n_sub
     u = np.full(n_samples, 1.0)
     ul = np.full(n_samples, -1.0)
     out = np.zeros((n_samples + 1, 7))
@@ -77,7 +78,8 @@ def main() -> None:
     print(f"{'closed loop, 10 s episode: wall time':<52}{1e3 * wall:>11.2f} ms")
     print(f"{'closed loop: real-time factor':<52}{sim_t / wall:>12.0f} x")
     print(f"{'closed loop: per control tick':<52}{1e6 * wall / (sim_t / sim.dt_control):>11.3f} us")
-    label = f"plant RK4 substep (h = {sim.dt_sub:.0e} s)"
+    n_sub = sim.substeps_for(ActuatorParams.default())
+    label = f"plant RK4 substep (h = {sim.dt_control / n_sub:.2e} s, {n_sub} per tick)"
     print(f"{label:<52}{ns:>11.1f} ns")
     print(f"(best of {args.repeat} after warm-up; whole benchmark incl. compilation {total:.1f} s)")
 

@@ -119,6 +119,7 @@ class Episode:
     b2_nominal: float  # N*s^2/m^2, b2 of the nominal load command (controller model)
     offsets: np.ndarray  # (3,) Pa, pressure-sensor offsets of P1, P2, PL
     noise: np.ndarray  # (n_ticks, 4) standard normals: position, P1, P2, PL
+    n_substeps: int  # RK4 substeps per control tick for this plant (SimParams.substeps_for)
 
     @property
     def n_ticks(self) -> int:
@@ -165,7 +166,8 @@ def make_episode(
         noise = np.zeros((n, N_NOISE))
     return Episode(scenario=sc, plant=true_plant, model=model, gains=gains or EdobcParams.default(),
                    sensors=sensors, impedance=impedance or ImpedanceParams.default(), sim=sim,
-                   b2_nominal=model.b2(sc.load_nominal), offsets=offsets, noise=noise)
+                   b2_nominal=model.b2(sc.load_nominal), offsets=offsets, noise=noise,
+                   n_substeps=sim.substeps_for(true_plant))
 
 
 # --------------------------------------------------------------------------- packing
@@ -270,7 +272,7 @@ def run_fast(ep: Episode, schedule: Schedule, impedance: bool = True) -> tuple[n
     st = pack_episode(ep)
     n = ep.n_ticks
     trace = np.zeros((n, N_TR))
-    n_sub = ep.sim.n_substeps
+    n_sub = ep.n_substeps
     if callable(schedule):
         flag = 0
         prev = np.zeros(N_TR)

@@ -176,15 +176,24 @@ class SimParams:
     """Numerical settings. Defaults: ``configs/simulation.yaml``."""
 
     dt_control: float = _pos()  # s, control period (1 kHz, paper §6)
-    n_substeps: int = field(metadata={"type": int, "ge": 1})  # -, RK4 substeps per control tick
+    n_substeps: int | str = field(metadata={"type": "substeps"})  # -, RK4 substeps per tick, or "auto"
+    stability_margin: float = field(metadata={"ge": 1.0})  # -, RK4 stability limit / (h*|lambda_max|)
 
     def __post_init__(self) -> None:
         _validate(self)
 
-    @property
-    def dt_sub(self) -> float:
-        """Plant integration step, s."""
-        return self.dt_control / self.n_substeps
+    #: RK4's stability limit on the negative real axis, h*|lambda| < 2.785.
+    RK4_LIMIT = 2.785
+
+    def substeps_for(self, plant: ActuatorParams) -> int:
+        """Substeps per control tick for ``plant``: the configured integer, or the fewest that
+        keep h*|lambda_max| <= 2.785/stability_margin ("auto")."""
+        if self.n_substeps != "auto":
+            return int(self.n_substeps)
+        from .plant import stiffest_rate
+
+        lam = stiffest_rate(plant)
+        return max(1, math.ceil(self.dt_control * lam * self.stability_margin / self.RK4_LIMIT - 1e-12))
 
     @staticmethod
     def default() -> SimParams:
@@ -281,6 +290,10 @@ def _validate(obj: Any) -> None:
         if meta.get("type") is bool:
             if not isinstance(value, bool):
                 raise ValueError(f"{where} must be true or false, got {value!r}")
+            continue
+        if meta.get("type") == "substeps":
+            if value != "auto" and (isinstance(value, bool) or not isinstance(value, int) or value < 1):
+                raise ValueError(f"{where} must be 'auto' or an integer >= 1, got {value!r}")
             continue
         if meta.get("type") is int:
             if isinstance(value, bool) or not isinstance(value, int):

@@ -151,6 +151,22 @@ def rk4_step(x: np.ndarray, u: float, u_load: float, d: float, h: float,
     return x_new, at_stop
 
 
+def stiffest_rate(p: ActuatorParams) -> float:
+    """Upper estimate of the plant's largest eigenvalue modulus, 1/s.
+
+    The stiffest mode is a chamber's pressure self-decay through the laminar band
+    of an orifice at full opening in the smallest volume (the dead volume, at a
+    stroke end): beta_e/V_d * (k*u_max/sqrt(dp_lin) + 2*Ct). The spool (when on),
+    the Coulomb-friction slope and viscous damping are far slower but included.
+    ``tests/test_plant.py`` checks the bound against sampled Jacobian spectra.
+    """
+    orifice = max(p.kqx, p.kqxL) * p.u_max / math.sqrt(p.dp_lin)
+    chamber = p.beta_e / p.V_d * (orifice + 2.0 * p.Ct)
+    friction = (p.b1 + p.b3 * p.eta) / p.m
+    spool = 2.0 * math.pi * p.valve_freq if p.valve_dynamics else 0.0
+    return max(chamber, friction, spool)
+
+
 def equilibrium(p: ActuatorParams) -> np.ndarray:
     """Static equilibrium at x1 = 0, x2 = 0, PL = Pt (SPEC §2).
 

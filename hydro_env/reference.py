@@ -7,7 +7,7 @@ This is the specification the compiled kernel is tested against
 2. the impedance rule bends the velocity command (:mod:`hydro_env.impedance`);
 3. EDOBC computes the valve command (:class:`hydro_env.edobc.Edobc`);
 4. the tick is recorded (true plant values at its start);
-5. the plant advances by ``n_substeps`` RK4 steps with the inputs held
+5. the plant advances by ``ep.n_substeps`` RK4 steps with the inputs held
    (:func:`hydro_env.plant.rk4_step`).
 """
 
@@ -51,7 +51,7 @@ def run_reference(ep: Episode, schedule: Schedule, impedance: bool = True,
     """Run ``ep`` (or its first ``n_ticks``) with the reference code; return (trace, flag)."""
     n = ep.n_ticks if n_ticks is None else n_ticks
     dt = ep.sim.dt_control
-    h = dt / ep.sim.n_substeps
+    h = dt / ep.n_substeps
     sc = ep.scenario
     x = equilibrium(ep.plant)
     sensors = Sensors(ep.sensors, ep.model.A_L, dt, ep.offsets)
@@ -98,7 +98,7 @@ def run_reference(ep: Episode, schedule: Schedule, impedance: bool = True,
         row[TR_EBAR] = ebar
         row[TR_UL] = u_load
         prev = row
-        for _ in range(ep.sim.n_substeps):
+        for _ in range(ep.n_substeps):
             x, stop = rk4_step(x, u, u_load, d, h, ep.plant)
             if stop:
                 flag = FLAG_STOP

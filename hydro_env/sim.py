@@ -33,8 +33,8 @@ def simulate_open_loop(u_valve: Any, u_load: Any, dt: float = 1e-3,
         u_load: load-valve commands, V (negative; a scalar is broadcast).
         dt: hold time of each input sample, s.
         params: plant parameters, or a dict of overrides of the defaults.
-        max_substep: largest RK4 step, s (default: the configured control period
-            divided by its substeps, 1e-4 s).
+        max_substep: largest RK4 step, s (default: the step the closed loop uses for
+            this plant, ``SimParams.substeps_for``; 2.5e-4 s for the defaults).
 
     Returns:
         numpy arrays ``t`` (s), ``x`` (m), ``v`` (m/s), ``p1``, ``p2`` (Pa) and
@@ -55,7 +55,10 @@ def simulate_open_loop(u_valve: Any, u_load: Any, dt: float = 1e-3,
         raise ValueError("u_valve and u_load must be finite")
     if not (math.isfinite(dt) and dt > 0.0):
         raise ValueError(f"dt must be a positive number of seconds, got {dt}")
-    h_max = max_substep if max_substep is not None else SimParams.default().dt_sub
+    if max_substep is None:
+        sim = SimParams.default()
+        max_substep = sim.dt_control / sim.substeps_for(p)
+    h_max = max_substep
     n_sub = max(1, int(math.ceil(dt / h_max - 1e-9)))
     out = np.zeros((u.size + 1, N_STATE))
     _kernel.open_loop(equilibrium(p), u, ul, dt / n_sub, n_sub, pack_plant(p), out)

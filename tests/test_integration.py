@@ -12,6 +12,12 @@ P = ActuatorParams.default()
 DT = 1e-3
 
 
+def default_h() -> float:
+    """The RK4 step the closed loop uses for the default plant."""
+    sim = SimParams.default()
+    return sim.dt_control / sim.substeps_for(P)
+
+
 def step_inputs() -> tuple[np.ndarray, np.ndarray]:
     """2 s of valve and load steps (sample i held for 1 ms)."""
     t = DT * np.arange(2000)
@@ -44,7 +50,7 @@ def convergence_runs() -> dict[str, np.ndarray]:
     u, u_l = step_inputs()
     ref = radau_reference(u, u_l)
     runs = {"radau": ref}
-    for h in (4e-4, 2e-4, SimParams.default().dt_sub, 5e-5):
+    for h in sorted({4e-4, 2e-4, 1e-4, 5e-5, default_h()}, reverse=True):
         res = simulate_open_loop(u, u_l, dt=DT, max_substep=h)
         runs[f"{h:g}"] = np.column_stack([res["x"], res["v"], res["p1"], res["p2"],
                                           res["p_load"]])
@@ -55,10 +61,10 @@ def test_default_step_matches_radau(convergence_runs: dict[str, np.ndarray]) -> 
     ref = convergence_runs["radau"]
     # the run must stay clear of the clamps and end stops, which Radau does not model
     assert np.all(ref[:, 2:4] > P.Pt) and np.all(ref[:, 2:4] < P.Ps)
-    run = convergence_runs[f"{SimParams.default().dt_sub:g}"]
+    run = convergence_runs[f"{default_h():g}"]
     err_x = np.max(np.abs(run[:, 0] - ref[:, 0]))
     err_p = np.max(np.abs(run[:, 2:5] - ref[:, 2:5]))
-    print(f"h = {SimParams.default().dt_sub:g} s: max |x - x_radau| = {err_x:.3g} m, "
+    print(f"h = {default_h():g} s: max |x - x_radau| = {err_x:.3g} m, "
           f"max |p - p_radau| = {err_p:.3g} Pa")
     assert err_x < 1e-6
     assert err_p < 10e3
@@ -67,8 +73,8 @@ def test_default_step_matches_radau(convergence_runs: dict[str, np.ndarray]) -> 
 def test_error_shrinks_with_the_step(convergence_runs: dict[str, np.ndarray]) -> None:
     """The RK4 error falls as h shrinks (convergence, not a lucky match)."""
     ref = convergence_runs["radau"]
-    errs = [np.max(np.abs(convergence_runs[f"{h:g}"][:, 2:5] - ref[:, 2:5]))
-            for h in (4e-4, 2e-4, 1e-4, 5e-5)]
+    steps = (4e-4, 2e-4, 1e-4, 5e-5)
+    errs = [np.max(np.abs(convergence_runs[f"{h:g}"][:, 2:5] - ref[:, 2:5])) for h in steps]
     print("pressure errors for h = 4e-4, 2e-4, 1e-4, 5e-5:", [f"{e:.3g}" for e in errs])
     assert errs[0] > errs[1] > errs[2] > errs[3]
 

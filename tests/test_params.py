@@ -84,7 +84,7 @@ def test_cross_field_constraints() -> None:
 
 def test_yaml_unknown_key_names_file_and_key(tmp_path) -> None:  # noqa: ANN001
     src = tmp_path / "bad.yaml"
-    src.write_text("dt_control: 1.0e-3\nn_substeps: 10\nsubsteps: 3\n")
+    src.write_text("dt_control: 1.0e-3\nn_substeps: 10\nstability_margin: 2.0\nsubsteps: 3\n")
     with pytest.raises(ValueError, match=r"bad\.yaml.*substeps"):
         load(SimParams, src)
 
@@ -98,3 +98,14 @@ def test_params_are_frozen() -> None:
     p = ActuatorParams.default()
     with pytest.raises(AttributeError):
         p.m = 1.0  # type: ignore[misc]
+
+
+def test_substeps_auto_or_integer() -> None:
+    sim = SimParams.default()
+    assert sim.n_substeps == "auto"
+    assert sim.substeps_for(ActuatorParams.default()) == 4  # 5.26e3 1/s, margin 2 -> h = 2.5e-4
+    fixed = build(SimParams, {"dt_control": 1e-3, "n_substeps": 10, "stability_margin": 2.0})
+    assert fixed.substeps_for(ActuatorParams.default()) == 10
+    for bad in (0, -3, 2.5, "fast", True):
+        with pytest.raises(ValueError, match="n_substeps"):
+            build(SimParams, {"dt_control": 1e-3, "n_substeps": bad, "stability_margin": 2.0})

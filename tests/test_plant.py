@@ -128,6 +128,26 @@ def max_eigenvalue_modulus(n_samples: int = 4000, seed: int = 0) -> float:
 def test_rk4_substep_has_stability_margin() -> None:
     """RK4 is stable for h*|lambda| < 2.785 on the negative real axis; demand a margin of 2."""
     lam = max_eigenvalue_modulus()
-    h = SimParams.default().dt_sub
-    print(f"max |lambda| = {lam:.4g} 1/s, h = {h:.3g} s, h*|lambda| = {h * lam:.3f}")
+    bound = plant.stiffest_rate(P)
+    sim = SimParams.default()
+    h = sim.dt_control / sim.substeps_for(P)
+    print(f"sampled max |lambda| = {lam:.4g} 1/s, analytic bound {bound:.4g} 1/s, h = {h:.3g} s, "
+          f"h*|lambda| = {h * lam:.3f}")
+    assert lam <= bound  # the analytic bound that picks the step is an upper bound
+    assert bound < 1.02 * lam  # ... and a tight one
     assert h * lam < 2.785 / 2
+
+
+@pytest.mark.parametrize("overrides", [{"beta_e": 2.0e9}, {"V_d": 2.0e-5}, {"dp_lin": 1.0e4}])
+def test_auto_substeps_follow_the_stiffness(overrides: dict[str, float]) -> None:
+    """A stiffer plant gets more substeps, and stays stable under bang-bang commands."""
+    p = P.replace(**overrides)
+    sim = SimParams.default()
+    n = sim.substeps_for(p)
+    assert n > sim.substeps_for(P)
+    assert sim.dt_control / n * plant.stiffest_rate(p) <= 2.785 / sim.stability_margin + 1e-12
+    u = np.random.default_rng(3).choice([-10.0, 10.0], size=5000)
+    res = simulate_open_loop(u, -2.0, params=p)
+    assert np.all(np.isfinite(res["p1"])) and np.all(res["p1"] <= p.Ps)
+    # the pressures do not chatter between the limits (a symptom of an unstable step)
+    assert np.mean(np.abs(np.diff(res["p1"])) > 0.5 * p.Ps) < 0.01
