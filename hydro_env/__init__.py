@@ -5,6 +5,9 @@ actuator with an extended disturbance observer" (FITEE 2019): plant, sensors,
 EDOBC inner loop and impedance rule. See README.md and ../shared/SPEC.md.
 """
 
+from gymnasium.envs.registration import register as _register  # noqa: E402
+
+from .env import OBS_NAMES, HydroImpedanceEnv, HydroImpedanceVectorEnv  # noqa: E402
 from .metrics import METRIC_NAMES, RewardWeights, episode_metrics
 from .params import (
     ActuatorParams,
@@ -14,13 +17,33 @@ from .params import (
     SimParams,
     config_dir,
 )
+from .randomize import ScenarioDistribution, load_scenario_source  # noqa: E402
 from .scenario import Scenario, builtin_scenarios, load_scenario, parse_scenario
 from .sim import ScenarioResult, action_of, run_scenario, simulate_open_loop
 
+_register(
+    id="HydroImpedance-v0",
+    entry_point="hydro_env.env:HydroImpedanceEnv",
+    vector_entry_point="hydro_env.env:HydroImpedanceVectorEnv",
+    # None on purpose: episodes end with their scenario (floor(duration/agent_dt) steps),
+    # so the environment truncates itself; a fixed TimeLimit would cut other scenarios.
+    max_episode_steps=None,
+)
+
 __all__ = [
+    "OBS_NAMES", "HydroImpedanceEnv", "HydroImpedanceVectorEnv", "ScenarioDistribution",
+    "load_scenario_source",
     "METRIC_NAMES", "ActuatorParams", "EdobcParams", "ImpedanceParams", "RewardWeights",
     "Scenario", "ScenarioResult", "SensorParams", "SimParams", "action_of", "builtin_scenarios",
     "config_dir", "episode_metrics", "load_scenario", "parse_scenario", "run_scenario",
     "simulate_open_loop",
 ]
 __version__ = "0.1.0"
+
+
+def __getattr__(name: str):  # noqa: ANN202 - lazy, so that `import hydro_env` does not load torch
+    if name in ("make_sb3_vec_env", "HydroImpedanceSB3VecEnv"):
+        from . import sb3_vec
+
+        return getattr(sb3_vec, name)
+    raise AttributeError(f"module 'hydro_env' has no attribute {name!r}")

@@ -14,6 +14,31 @@ import numba as nb
 import numpy as np
 
 from ._layout import (
+    A_EADJ2,
+    A_EV2,
+    A_N,
+    A_NOUT,
+    A_REWARD,
+    A_STEPS,
+    A_U2,
+    A_VIOL2,
+    A_VIOLMAX,
+    B_ACC,
+    B_APREV,
+    B_C,
+    B_DIST,
+    B_E,
+    B_GP,
+    B_IMP,
+    B_LOAD,
+    B_MP,
+    B_NSUB,
+    B_OBS,
+    B_OFF,
+    B_P,
+    B_RES,
+    B_VEL,
+    B_X,
     C_ADOT,
     C_APREV,
     C_B1H,
@@ -35,6 +60,25 @@ from ._layout import (
     C_YPREV,
     C_Z1,
     C_Z2,
+    E_AMAX,
+    E_BCMAX,
+    E_BCMIN,
+    E_DELTAFRAC,
+    E_DFLMAX,
+    E_DFLOOR,
+    E_DFMAX,
+    E_DFMIN,
+    E_DURATION,
+    E_MCMAX,
+    E_MCMIN,
+    E_PENALTY,
+    E_UMAX,
+    E_VMAX,
+    E_VMIN,
+    E_VREF,
+    E_WA,
+    E_WF,
+    E_WV,
     FLAG_NONPHYSICAL,
     FLAG_OK,
     FLAG_STOP,
@@ -53,6 +97,7 @@ from ._layout import (
     G_DLO,
     G_DPMIN,
     G_DT,
+    G_FLDMAX,
     G_ILIM,
     G_K2,
     G_K3,
@@ -64,6 +109,19 @@ from ._layout import (
     G_LOADMODEL,
     G_W1,
     N_X,
+    O_ACC,
+    O_APREV0,
+    O_APREV1,
+    O_BAND,
+    O_DFC,
+    O_DFDT,
+    O_EADJ,
+    O_EBAR,
+    O_EV,
+    O_FLD,
+    O_TIME,
+    O_VALVE,
+    O_VC,
     P_A1,
     P_A2,
     P_AL,
@@ -89,6 +147,19 @@ from ._layout import (
     P_XMAX,
     P_XMIN,
     P_ZETA,
+    R_ACTION,
+    R_COST,
+    R_FL,
+    R_FLAG,
+    R_FLD,
+    R_FORCE,
+    R_REWARD,
+    R_TICKS,
+    R_U,
+    R_V,
+    R_VADJ,
+    R_VCMD,
+    R_VEL,
     S_A1,
     S_A2,
     S_AF,
@@ -101,6 +172,7 @@ from ._layout import (
     S_POSSTD,
     S_PSTD,
     S_RES,
+    TR_ACMD,
     TR_EBAR,
     TR_FL,
     TR_FLD,
@@ -357,7 +429,7 @@ def closed_loop(x, c, p, mp, gp, vel, load, dist, offsets, noise, n_ticks, n_sub
         v_cmd, a_cmd, _ = profile_eval(vel, t)
         u_load, _, _ = profile_eval(load, t)
         d, _, _ = profile_eval(dist, t)
-        F_Ld = gp[G_B2NOM] * v_cmd * v_cmd if v_cmd > 0.0 else 0.0
+        F_Ld = min(gp[G_B2NOM] * v_cmd * v_cmd, gp[G_FLDMAX]) if v_cmd > 0.0 else 0.0
         delta = gp[G_DELTA] * F_Ld
         ebar = c[C_EBAR]
         ebar_dot = 0.0
@@ -444,6 +516,7 @@ def closed_loop(x, c, p, mp, gp, vel, load, dist, offsets, noise, n_ticks, n_sub
         row[TR_VM] = x2m
         row[TR_EBAR] = ebar
         row[TR_UL] = u_load
+        row[TR_ACMD] = a_cmd
         if rk4_substeps(x, u, u_load, d, h, n_sub, p):
             flag = FLAG_STOP
         c[C_TICK] += 1.0
@@ -460,3 +533,146 @@ def closed_loop_batch(X, C, P, MP, GP, VEL, LOAD, DIST, OFF, NOISE, n_ticks, n_s
     for k in nb.prange(X.shape[0]):
         FLAGS[k] = closed_loop(X[k], C[k], P[k], MP[k], GP[k], VEL[k], LOAD[k], DIST[k], OFF[k],
                                NOISE[k], n_ticks, n_sub, MC[k], BC[k], IMP[k], TRACE[k])
+
+
+# =============================================================================== environment
+
+
+@_jit
+def _clip(v: float, lo: float, hi: float) -> float:
+    return min(max(v, lo), hi)
+
+
+@_jit
+def fill_obs(row, a_prev, t_frac, e, obs):  # noqa: ANN001, ANN201
+    """Observation from one trace row (the last tick of a step); see HydroImpedanceEnv."""
+    v_cmd = row[TR_VCMD]
+    F_Lm = row[TR_FLM]
+    F_Ld = row[TR_FLD]
+    d_f = F_Lm - F_Ld
+    delta = max(e[E_DELTAFRAC] * abs(F_Ld), e[E_DFLOOR])
+    v_ref = e[E_VREF]
+    # the fuzzy scheduler's inputs, exactly as SPEC §6 (Eqs. 22-24), clipped to their universes
+    obs[O_VC] = _clip((v_cmd - e[E_VMIN]) / (e[E_VMAX] - e[E_VMIN]), 0.0, 1.0)
+    obs[O_DFC] = _clip(d_f / e[E_DFLMAX], -1.0, 1.0)
+    obs[O_DFDT] = _clip((abs(row[TR_FRATE]) - e[E_DFMIN]) / (e[E_DFMAX] - e[E_DFMIN]), 0.0, 1.0)
+    obs[O_EV] = _clip((v_cmd - row[TR_VM]) / v_ref, -10.0, 10.0)
+    obs[O_EADJ] = _clip((row[TR_VADJ] - row[TR_VM]) / v_ref, -10.0, 10.0)
+    obs[O_BAND] = _clip(d_f / delta, -10.0, 10.0)
+    obs[O_EBAR] = _clip(row[TR_EBAR] / v_ref, -10.0, 10.0)
+    obs[O_FLD] = _clip(F_Ld / e[E_DFLMAX], 0.0, 1.0)
+    obs[O_VALVE] = _clip(row[TR_U] / e[E_UMAX], -1.0, 1.0)
+    obs[O_APREV0] = a_prev[0]
+    obs[O_APREV1] = a_prev[1]
+    obs[O_TIME] = _clip(t_frac, 0.0, 1.0)
+    obs[O_ACC] = _clip(row[TR_ACMD] / e[E_AMAX], -1.0, 1.0)
+
+
+@_jit
+def score_ticks(trace, n, e, acc):  # noqa: ANN001, ANN201
+    """Score ``n`` trace rows: return the sums of (e_v/v_ref)^2 and (viol/delta)^2.
+
+    Mirror of :func:`hydro_env.metrics.cost_terms`; also adds the rows to the SPEC §9
+    accumulators ``acc``.
+    """
+    v_ref = e[E_VREF]
+    s_v = 0.0
+    s_f = 0.0
+    for i in range(n):
+        row = trace[i]
+        e_v = row[TR_VCMD] - row[TR_V]
+        F_Ld = row[TR_FLD]
+        dev = abs(row[TR_FL] - F_Ld)
+        delta = e[E_DELTAFRAC] * abs(F_Ld)
+        viol = max(0.0, dev - delta)
+        delta_n = max(delta, e[E_DFLOOR])
+        s_v += (e_v / v_ref) ** 2
+        s_f += (viol / delta_n) ** 2
+        acc[A_EV2] += e_v * e_v
+        acc[A_EADJ2] += (row[TR_VADJ] - row[TR_V]) ** 2
+        acc[A_VIOL2] += viol * viol
+        acc[A_VIOLMAX] = max(acc[A_VIOLMAX], viol)
+        if dev > delta:
+            acc[A_NOUT] += 1.0
+        acc[A_U2] += row[TR_U] * row[TR_U]
+    acc[A_N] += n
+    return s_v, s_f
+
+
+@_jit
+def env_step(x, c, p, mp, gp, vel, load, dist, offsets, noise, n_ticks, n_sub, action, a_prev,
+             impedance, e, acc, trace, obs, res):  # noqa: ANN001, ANN201
+    """One environment step: map the action, run ``n_ticks`` ticks, score them, observe.
+
+    The action (already checked finite) is clipped to [-1, 1]^2 and mapped by Eqs. 25-26.
+    Writes the observation to ``obs``, the step's results to ``res`` (layout ``R_*``)
+    and adds the ticks to the episode accumulators ``acc`` (layout ``A_*``).
+    """
+    a0 = _clip(action[0], -1.0, 1.0)
+    a1 = _clip(action[1], -1.0, 1.0)
+    m_c = e[E_MCMIN] + 0.5 * (a0 + 1.0) * (e[E_MCMAX] - e[E_MCMIN])
+    b_c = e[E_BCMIN] + 0.5 * (a1 + 1.0) * (e[E_BCMAX] - e[E_BCMIN])
+    da2 = (a0 - a_prev[0]) ** 2 + (a1 - a_prev[1]) ** 2
+    a_prev[0] = a0
+    a_prev[1] = a1
+    tick0 = c[C_TICK]
+    flag = closed_loop(x, c, p, mp, gp, vel, load, dist, offsets, noise, n_ticks, n_sub, m_c, b_c,
+                       impedance, trace)
+    done = int(c[C_TICK] - tick0)
+    if flag == FLAG_NONPHYSICAL:
+        done = max(done, 1)
+    s_v, s_f = score_ticks(trace, done, e, acc)
+    r_v = -e[E_WV] * s_v / done
+    r_f = -e[E_WF] * s_f / done
+    r_a = -e[E_WA] * da2
+    reward = r_v + r_f + r_a
+    if flag != FLAG_OK:
+        reward -= e[E_PENALTY]
+    acc[A_REWARD] += reward
+    acc[A_STEPS] += 1.0
+    res[R_REWARD] = reward
+    res[R_VEL] = r_v
+    res[R_FORCE] = r_f
+    res[R_ACTION] = r_a
+    res[R_COST] = s_f / done
+    res[R_FLAG] = flag
+    res[R_TICKS] = done
+    last = trace[done - 1]
+    res[R_VCMD] = last[TR_VCMD]
+    res[R_VADJ] = last[TR_VADJ]
+    res[R_V] = last[TR_V]
+    res[R_FL] = last[TR_FL]
+    res[R_FLD] = last[TR_FLD]
+    res[R_U] = last[TR_U]
+    fill_obs(last, a_prev, c[C_TICK] * gp[G_DT] / e[E_DURATION], e, obs)
+
+
+@_jit
+def env_step_block(s, noise, j, n_ticks, a0, a1, trace):  # noqa: ANN001, ANN201
+    """:func:`env_step` on one environment's contiguous block ``s`` (layout ``B_*``).
+
+    ``noise`` is the environment's noise chunk; rows ``j .. j + n_ticks - 1`` are used.
+    """
+    action = np.empty(2)
+    action[0] = a0
+    action[1] = a1
+    env_step(s[B_X:B_C], s[B_C:B_P], s[B_P:B_MP], s[B_MP:B_GP], s[B_GP:B_VEL], s[B_VEL:B_LOAD],
+             s[B_LOAD:B_DIST], s[B_DIST:B_OFF], s[B_OFF:B_APREV], noise[j:j + n_ticks], n_ticks,
+             int(s[B_NSUB]), action, s[B_APREV:B_E], s[B_IMP] > 0.5, s[B_E:B_ACC], s[B_ACC:B_RES],
+             trace, s[B_OBS:B_NSUB], s[B_RES:B_OBS])
+
+
+@nb.njit(cache=True, parallel=True)
+def env_step_blocks(S, NOISE, NIDX, n_ticks, ACT, TRACE, ACTIVE):  # noqa: ANN001, ANN201
+    """:func:`env_step_block` for every active environment of a batch, in parallel."""
+    for k in nb.prange(S.shape[0]):
+        if ACTIVE[k]:
+            env_step_block(S[k], NOISE[k], NIDX[k], n_ticks, ACT[k, 0], ACT[k, 1], TRACE[k])
+
+
+@_jit
+def env_step_blocks_serial(S, NOISE, NIDX, n_ticks, ACT, TRACE, ACTIVE):  # noqa: ANN001, ANN201
+    """:func:`env_step_blocks` in one thread (small batches)."""
+    for k in range(S.shape[0]):
+        if ACTIVE[k]:
+            env_step_block(S[k], NOISE[k], NIDX[k], n_ticks, ACT[k, 0], ACT[k, 1], TRACE[k])

@@ -15,6 +15,7 @@ import time
 import numpy as np
 
 from . import _kernel
+from ._layout import N_TR
 from .core import make_episode, pack_episode, pack_plant
 from .params import ActuatorParams, SimParams
 from .plant import equilibrium
@@ -31,7 +32,7 @@ def time_closed_loop(repeat: int) -> tuple[float, float]:
     ep = make_episode(parse_scenario(BENCH_SCENARIO), sensor_noise=True, seed=0)
     n = ep.n_ticks
     n_sub = ep.n_substeps
-    trace = np.zeros((n, 16))
+    trace = np.zeros((n, N_TR))
     best = np.inf
     for _ in range(repeat + 1):  # the first run warms up (and compiles)
         st = pack_episode(ep)

@@ -43,6 +43,7 @@ from ._layout import (
     G_DLO,
     G_DPMIN,
     G_DT,
+    G_FLDMAX,
     G_ILIM,
     G_K2,
     G_K3,
@@ -188,7 +189,7 @@ def pack_plant(p: ActuatorParams) -> np.ndarray:
 
 
 def pack_gains(g: EdobcParams, s: SensorParams, imp: ImpedanceParams, dt: float,
-               b2_nominal: float) -> np.ndarray:
+               b2_nominal: float, f_ld_max: float) -> np.ndarray:
     """Flat array of gains, sensor and impedance settings (layout ``G_*``, ``S_*``)."""
     a = np.zeros(N_GAINS)
     b0, b1, b2, a1, a2 = butter2_coefs(s.velocity_cutoff, dt)
@@ -204,7 +205,7 @@ def pack_gains(g: EdobcParams, s: SensorParams, imp: ImpedanceParams, dt: float,
         (S_PSTD, s.pressure_noise_std), (S_B0, b0), (S_B1, b1), (S_B2, b2), (S_A1, a1),
         (S_A2, a2), (S_AP, lowpass_coef(s.pressure_cutoff, dt)),
         (S_AF, lowpass_coef(s.force_cutoff, dt)), (S_AR, lowpass_coef(s.force_rate_cutoff, dt)),
-        (G_B1H0, g.b1_hat0), (G_B3H0, g.b3_hat0), (G_DH0, g.d_hat0),
+        (G_B1H0, g.b1_hat0), (G_B3H0, g.b3_hat0), (G_DH0, g.d_hat0), (G_FLDMAX, f_ld_max),
     ):
         a[idx] = value
     return a
@@ -241,7 +242,8 @@ def pack_episode(ep: Episode) -> FastState:
     return FastState(
         x=equilibrium(ep.plant), c=initial_controller_state(ep.gains, ep.b2_nominal),
         p=pack_plant(ep.plant), mp=pack_plant(ep.model),
-        gp=pack_gains(ep.gains, ep.sensors, ep.impedance, ep.sim.dt_control, ep.b2_nominal),
+        gp=pack_gains(ep.gains, ep.sensors, ep.impedance, ep.sim.dt_control, ep.b2_nominal,
+                      ep.model.A_L * ep.model.PL_max),
         vel=ep.scenario.velocity.pack(), load=ep.scenario.load.pack(),
         dist=ep.scenario.disturbance.profile().pack(), offsets=np.array(ep.offsets, dtype=float),
     )

@@ -12,9 +12,17 @@ from __future__ import annotations
 import math
 
 
-def nominal_load_force(velocity_command: float, b2_nominal: float) -> float:
-    """F_Ld = b2(u_l,nominal)*s_g(v)*v^2, N: the load at the commanded velocity (SPEC §5)."""
-    return b2_nominal * velocity_command * velocity_command if velocity_command > 0.0 else 0.0
+def nominal_load_force(velocity_command: float, b2_nominal: float,
+                       f_max: float = math.inf) -> float:
+    """F_Ld = min(b2(u_l,nominal)*v^2, f_max) for v > 0, else 0, N (SPEC §5).
+
+    The load the load cylinder gives at the commanded velocity with the nominal
+    load command, "measured in advance": its steady state b2*v^2, capped at the
+    relief force f_max = A_L*PL_max that the chamber can actually hold.
+    """
+    if velocity_command <= 0.0:
+        return 0.0
+    return min(b2_nominal * velocity_command * velocity_command, f_max)
 
 
 def soft_deadband(error: float, delta: float) -> float:

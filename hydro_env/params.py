@@ -10,6 +10,7 @@ out-of-range values with a ``ValueError`` that names the field.
 from __future__ import annotations
 
 import dataclasses
+import functools
 import math
 import re
 from collections.abc import Mapping
@@ -136,9 +137,10 @@ class ActuatorParams:
 
     def replace(self, **overrides: Any) -> ActuatorParams:
         """Return a copy with ``overrides`` applied (validated, unknown keys rejected)."""
-        return build(ActuatorParams, {**dataclasses.asdict(self), **overrides}, "override")
+        return _replace(self, overrides)
 
     @staticmethod
+    @functools.cache
     def default() -> ActuatorParams:
         """The SPEC defaults, read from ``configs/actuator.yaml``."""
         return load(ActuatorParams, config_dir() / "actuator.yaml")
@@ -163,9 +165,10 @@ class SensorParams:
 
     def replace(self, **overrides: Any) -> SensorParams:
         """Return a validated copy with ``overrides`` applied."""
-        return build(SensorParams, {**dataclasses.asdict(self), **overrides}, "override")
+        return _replace(self, overrides)
 
     @staticmethod
+    @functools.cache
     def default() -> SensorParams:
         """Defaults from ``configs/sensors.yaml``."""
         return load(SensorParams, config_dir() / "sensors.yaml")
@@ -196,6 +199,7 @@ class SimParams:
         return max(1, math.ceil(self.dt_control * lam * self.stability_margin / self.RK4_LIMIT - 1e-12))
 
     @staticmethod
+    @functools.cache
     def default() -> SimParams:
         """Defaults from ``configs/simulation.yaml``."""
         return load(SimParams, config_dir() / "simulation.yaml")
@@ -236,9 +240,10 @@ class EdobcParams:
 
     def replace(self, **overrides: Any) -> EdobcParams:
         """Return a validated copy with ``overrides`` applied."""
-        return build(EdobcParams, {**dataclasses.asdict(self), **overrides}, "override")
+        return _replace(self, overrides)
 
     @staticmethod
+    @functools.cache
     def default() -> EdobcParams:
         """Defaults from ``configs/edobc.yaml``."""
         return load(EdobcParams, config_dir() / "edobc.yaml")
@@ -270,9 +275,10 @@ class ImpedanceParams:
 
     def replace(self, **overrides: Any) -> ImpedanceParams:
         """Return a validated copy with ``overrides`` applied."""
-        return build(ImpedanceParams, {**dataclasses.asdict(self), **overrides}, "override")
+        return _replace(self, overrides)
 
     @staticmethod
+    @functools.cache
     def default() -> ImpedanceParams:
         """Defaults from ``configs/impedance.yaml``."""
         return load(ImpedanceParams, config_dir() / "impedance.yaml")
@@ -322,6 +328,16 @@ def _validate(obj: Any) -> None:
 def _is_real(value: Any) -> bool:
     return (isinstance(value, (int, float)) and not isinstance(value, bool)
             and math.isfinite(value))
+
+
+def _replace(obj: T, overrides: Mapping[str, Any]) -> T:
+    """``dataclasses.replace`` that names unknown fields in a ``ValueError`` (validated)."""
+    names = {f.name for f in dataclasses.fields(obj)}  # type: ignore[arg-type]
+    unknown = sorted(set(overrides) - names)
+    if unknown:
+        raise ValueError(f"override: unknown {type(obj).__name__} field(s) {unknown}; "
+                         f"valid fields are {sorted(names)}")
+    return dataclasses.replace(obj, **overrides)  # type: ignore[type-var]
 
 
 def build(cls: type[T], values: Mapping[str, Any], source: str = "config") -> T:

@@ -22,6 +22,7 @@ from ._layout import (
     FLAG_OK,
     FLAG_STOP,
     N_TR,
+    TR_ACMD,
     TR_EBAR,
     TR_FL,
     TR_FLD,
@@ -70,7 +71,7 @@ def run_reference(ep: Episode, schedule: Schedule, impedance: bool = True,
         v_cmd, a_cmd, _ = sc.velocity.evaluate(t)
         u_load = sc.load.evaluate(t)[0]
         d = sc.disturbance.profile().evaluate(t)[0]
-        F_Ld = nominal_load_force(v_cmd, ep.b2_nominal)
+        F_Ld = nominal_load_force(v_cmd, ep.b2_nominal, ep.model.A_L * ep.model.PL_max)
         ebar_dot = 0.0
         if impedance:
             e_F = soft_deadband(y.F_L - F_Ld, ep.impedance.delta_frac * F_Ld)
@@ -97,6 +98,7 @@ def run_reference(ep: Episode, schedule: Schedule, impedance: bool = True,
         row[TR_VM] = y.x2
         row[TR_EBAR] = ebar
         row[TR_UL] = u_load
+        row[TR_ACMD] = a_cmd
         prev = row
         for _ in range(ep.n_substeps):
             x, stop = rk4_step(x, u, u_load, d, h, ep.plant)

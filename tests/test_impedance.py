@@ -97,3 +97,14 @@ def test_bad_schedule_values_raise(bad: tuple[float, float]) -> None:
 def test_bad_schedule_shape_raises() -> None:
     with pytest.raises(ValueError, match="schedule"):
         run_scenario("paper_fig11", schedule=(1.0, 2.0, 3.0))  # type: ignore[arg-type]
+
+
+def test_nominal_force_is_capped_at_the_relief() -> None:
+    """F_Ld cannot exceed what the load chamber holds, A_L*PL_max = 76970 N."""
+    from hydro_env import ActuatorParams
+
+    p = ActuatorParams.default()
+    f_max = p.A_L * p.PL_max
+    b2 = p.b2(-0.5)  # 1.8e8: b2*v^2 at 0.05 m/s would be 449 kN
+    assert nominal_load_force(0.05, b2, f_max) == f_max
+    assert nominal_load_force(0.01, b2, f_max) == pytest.approx(b2 * 1e-4)

@@ -1,0 +1,97 @@
+"""Environment throughput: ``python -m hydro_env.bench_env``.
+
+Measures, in one run and on the same machine:
+
+- steps/s of ``gym.make("HydroImpedance-v0")`` (with gym.make's wrappers) and of
+  ``gym.make("Pendulum-v1")``, both driven by the same kind of precomputed random
+  actions, resetting when an episode ends;
+- aggregate env-steps/s of the native vector env (``gym.make_vec(...,
+  vectorization_mode="vector_entry_point")``) for N = 1, 16, 64 and 256.
+
+Each figure is the best of ``--repeat`` timed runs after a warm-up (which also
+triggers numba's compilation).
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import platform
+import time
+
+import gymnasium as gym
+import numpy as np
+
+import hydro_env  # noqa: F401  (registers HydroImpedance-v0)
+
+
+def single_env_rate(env_id: str, steps: int, repeat: int, **kwargs: object) -> float:
+    """Best steps/s of one env over ``steps`` random actions."""
+    env = gym.make(env_id, **kwargs)
+    rng = np.random.default_rng(0)
+    low, high = env.action_space.low, env.action_space.high
+    actions = rng.uniform(low, high, size=(steps, *env.action_space.shape)).astype(np.float32)
+    best = 0.0
+    for r in range(repeat + 1):
+        env.reset(seed=r)
+        t0 = time.perf_counter()
+        for a in actions:
+            _, _, terminated, truncated, _ = env.step(a)
+            if terminated or truncated:
+                env.reset()
+        rate = steps / (time.perf_counter() - t0)
+        if r > 0:
+            best = max(best, rate)
+    env.close()
+    return best
+
+
+def vector_env_rate(num_envs: int, steps: int, repeat: int) -> float:
+    """Best aggregate env-steps/s of the native vector env."""
+    venv = gym.make_vec("HydroImpedance-v0", num_envs=num_envs,
+                        vectorization_mode="vector_entry_point")
+    rng = np.random.default_rng(0)
+    actions = rng.uniform(-1, 1, size=(steps, num_envs, 2)).astype(np.float32)
+    best = 0.0
+    for r in range(repeat + 1):
+        venv.reset(seed=r)
+        t0 = time.perf_counter()
+        for a in actions:
+            venv.step(a)
+        rate = steps * num_envs / (time.perf_counter() - t0)
+        if r > 0:
+            best = max(best, rate)
+    venv.close()
+    return best
+
+
+def main(argv: list[str] | None = None) -> None:
+    """Run the benchmark and print its table."""
+    parser = argparse.ArgumentParser(description="Throughput of HydroImpedance-v0.")
+    parser.add_argument("--steps", type=int, default=20_000, help="steps of the single-env runs")
+    parser.add_argument("--vector-steps", type=int, default=2_000,
+                        help="steps of each vector-env run")
+    parser.add_argument("--sizes", default="1,16,64,256", help="vector-env sizes")
+    parser.add_argument("--repeat", type=int, default=3, help="timed runs (best is reported)")
+    args = parser.parse_args(argv)
+    if args.steps < 1 or args.vector_steps < 1 or args.repeat < 1:
+        parser.error("--steps, --vector-steps and --repeat must be >= 1")
+    sizes = [int(s) for s in args.sizes.split(",") if s]
+    hydro = single_env_rate("HydroImpedance-v0", args.steps, args.repeat)
+    pendulum = single_env_rate("Pendulum-v1", args.steps, args.repeat)
+    print(f"machine: {platform.machine()}, {os.cpu_count()} cores, python "
+          f"{platform.python_version()}, gymnasium {gym.__version__}")
+    print("| environment | steps/s | vs Pendulum-v1 |")
+    print("|---|---|---|")
+    print(f"| gym.make('Pendulum-v1') | {pendulum:,.0f} | 1.00x |")
+    print(f"| gym.make('HydroImpedance-v0') | {hydro:,.0f} | {hydro / pendulum:.2f}x |")
+    for n in sizes:
+        rate = vector_env_rate(n, max(args.vector_steps // max(n // 16, 1), 200), args.repeat)
+        print(f"| make_vec('HydroImpedance-v0', num_envs={n}) | {rate:,.0f} | "
+              f"{rate / pendulum:.2f}x |")
+    print("(one HydroImpedance-v0 step = 10 control ticks of 1 ms, each with 4 RK4 plant "
+          "substeps, sensors, EDOBC and the impedance rule)")
+
+
+if __name__ == "__main__":
+    main()

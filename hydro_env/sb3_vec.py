@@ -1,0 +1,142 @@
+"""A stable-baselines3 ``VecEnv`` on the batched core: ``make_sb3_vec_env(n_envs, ...)``."""
+
+from __future__ import annotations
+
+import inspect
+from collections.abc import Iterable, Sequence
+from typing import Any
+
+import gymnasium as gym
+import numpy as np
+from gymnasium.utils import seeding
+from stable_baselines3.common.vec_env.base_vec_env import VecEnv, VecEnvIndices, VecEnvStepReturn
+
+from ._layout import R_REWARD
+from .batch import BatchCore
+from .env import HydroImpedanceEnv, action_space, observation_space
+from .metrics import RewardWeights
+
+
+class HydroImpedanceSB3VecEnv(VecEnv):
+    """``n_envs`` actuators in one compiled call, with SB3's ``VecEnv`` semantics.
+
+    Episodes reset in the same step that ends them: the returned observation is
+    the new episode's, the final one is in ``infos[i]["terminal_observation"]``,
+    ``infos[i]["TimeLimit.truncated"]`` marks time-limit ends, and
+    ``infos[i]["metrics"]`` holds the SPEC §9 metrics of the ended episode.
+    ``seed(s)`` seeds environment i with s + i at the next ``reset()``, exactly as
+    a single :class:`~hydro_env.env.HydroImpedanceEnv` reset with that seed.
+
+    Takes the keyword arguments of :class:`~hydro_env.env.HydroImpedanceEnv`
+    (without ``render_mode``).
+    """
+
+    def __init__(self, n_envs: int = 1, **env_kwargs: Any) -> None:
+        weights = RewardWeights(w_v=env_kwargs.pop("w_v", 1.0), w_F=env_kwargs.pop("w_F", 1.0),
+                                w_a=env_kwargs.pop("w_a", 0.01))
+        if env_kwargs.get("render_mode") is not None:
+            raise ValueError("HydroImpedanceSB3VecEnv does not render; use HydroImpedanceEnv")
+        env_kwargs.pop("render_mode", None)
+        self.core = BatchCore(n_envs, weights=weights, **env_kwargs)
+        self.render_mode = None
+        super().__init__(self.core.num_envs, observation_space(), action_space())
+        self._actions = np.zeros((self.num_envs, 2))
+        self._all = np.ones(self.num_envs, dtype=bool)
+        self._started = False
+
+    # ------------------------------------------------------------------ VecEnv API
+
+    def reset(self) -> np.ndarray:
+        for i in range(self.num_envs):
+            rng, _ = seeding.np_random(self._seeds[i])
+            self.core.reset_env(i, rng)
+        self._reset_seeds()
+        self._reset_options()
+        self._started = True
+        return self.core.OBS.astype(np.float32)
+
+    def step_async(self, actions: np.ndarray) -> None:
+        self._actions = self.core.check_actions(actions)
+
+    def step_wait(self) -> VecEnvStepReturn:
+        if not self._started:
+            raise RuntimeError("call reset() before step()")
+        core = self.core
+        core.step(self._actions, self._all)
+        obs = core.OBS.astype(np.float32)
+        rewards = core.RES[:, R_REWARD].astype(np.float32)
+        terminated = core.terminated()
+        truncated = core.truncated()
+        dones = terminated | truncated
+        infos: list[dict[str, Any]] = []
+        res = core.RES.tolist()
+        for i in range(self.num_envs):
+            info: dict[str, Any] = core.step_info(i, res[i])
+            if dones[i]:
+                info["terminal_observation"] = obs[i].copy()
+                info["TimeLimit.truncated"] = bool(truncated[i])
+                info["metrics"] = core.metrics(i)
+                obs[i] = core.reset_env(i, core.rngs[i])
+            infos.append(info)
+        return obs, rewards, dones, infos
+
+    def close(self) -> None:
+        return None
+
+    def get_attr(self, attr_name: str, indices: VecEnvIndices = None) -> list[Any]:
+        if attr_name == "render_mode":
+            return [None for _ in self._get_indices(indices)]
+        if attr_name in ("observation_space", "action_space"):
+            return [getattr(self, attr_name) for _ in self._get_indices(indices)]
+        if attr_name == "scenario":
+            return [self.core.scenarios[i] for i in self._get_indices(indices)]
+        if hasattr(self.core, attr_name):
+            return [getattr(self.core, attr_name) for _ in self._get_indices(indices)]
+        raise AttributeError(f"HydroImpedanceSB3VecEnv has no attribute {attr_name!r}")
+
+    def set_attr(self, attr_name: str, value: Any, indices: VecEnvIndices = None) -> None:
+        raise AttributeError(f"cannot set {attr_name!r}: the batched core is configured at "
+                             "construction; make a new HydroImpedanceSB3VecEnv instead")
+
+    def env_method(self, method_name: str, *method_args: Any, indices: VecEnvIndices = None,
+                   **method_kwargs: Any) -> list[Any]:
+        raise AttributeError(f"HydroImpedanceSB3VecEnv has no per-env method {method_name!r}")
+
+    def env_is_wrapped(self, wrapper_class: type[gym.Wrapper],
+                       indices: VecEnvIndices = None) -> list[bool]:
+        return [False for _ in self._get_indices(indices)]
+
+    def get_images(self) -> Sequence[np.ndarray | None]:
+        return [None for _ in range(self.num_envs)]
+
+    def _get_indices(self, indices: VecEnvIndices) -> Iterable[int]:
+        if indices is None:
+            return range(self.num_envs)
+        if isinstance(indices, int):
+            return [indices]
+        return indices
+
+
+def make_sb3_vec_env(n_envs: int = 1, seed: int | None = None, **env_kwargs: Any
+                     ) -> HydroImpedanceSB3VecEnv:
+    """An SB3 ``VecEnv`` of ``n_envs`` actuators on the batched compiled core.
+
+    Args:
+        n_envs: number of environments.
+        seed: if given, environment i is seeded with seed + i at the first reset.
+        **env_kwargs: arguments of :class:`~hydro_env.env.HydroImpedanceEnv`
+            (``scenario``, ``impedance``, ``sensor_noise``, ``agent_dt``, weights ...).
+
+    Example:
+        >>> from stable_baselines3 import PPO
+        >>> venv = make_sb3_vec_env(16, seed=0)
+        >>> model = PPO("MlpPolicy", venv).learn(10_000)  # doctest: +SKIP
+    """
+    allowed = set(inspect.signature(HydroImpedanceEnv.__init__).parameters) - {"self"}
+    unknown = set(env_kwargs) - allowed
+    if unknown:
+        raise TypeError(f"make_sb3_vec_env() got unexpected keyword argument(s) {sorted(unknown)}")
+    venv = HydroImpedanceSB3VecEnv(n_envs, **env_kwargs)
+    if seed is not None:
+        venv.seed(seed)
+    return venv

@@ -1,0 +1,306 @@
+"""HydroImpedance-v0: registration, checkers, determinism, observation, reward, episode end."""
+
+from __future__ import annotations
+
+import math
+import pickle
+import subprocess
+import sys
+import warnings
+
+import gymnasium as gym
+import numpy as np
+import pytest
+from gymnasium.utils.env_checker import check_env
+from stable_baselines3.common.env_checker import check_env as sb3_check_env
+
+import hydro_env
+from hydro_env import HydroImpedanceEnv, builtin_scenarios, parse_scenario, run_scenario
+from hydro_env._kernel import score_ticks
+from hydro_env._layout import (
+    E_DELTAFRAC,
+    E_DFLOOR,
+    E_VREF,
+    N_A,
+    N_E,
+    N_TR,
+    TR_FL,
+    TR_FLD,
+    TR_U,
+    TR_V,
+    TR_VADJ,
+    TR_VCMD,
+)
+from hydro_env.metrics import RewardWeights, cost_terms
+
+SCENARIOS = builtin_scenarios()
+
+
+def rollout(env: gym.Env, seed: int, n: int, actions: np.ndarray | None = None) -> list:
+    obs, _ = env.reset(seed=seed)
+    out = [obs]
+    rng = np.random.default_rng(123)
+    for k in range(n):
+        a = actions[k] if actions is not None else rng.uniform(-1, 1, 2).astype(np.float32)
+        obs, r, term, trunc, info = env.step(a)
+        out.append((obs, r, term, trunc, info))
+        if term or trunc:
+            break
+    return out
+
+
+def test_registered() -> None:
+    spec = gym.spec("HydroImpedance-v0")
+    assert spec.entry_point == "hydro_env.env:HydroImpedanceEnv"
+    assert spec.vector_entry_point == "hydro_env.env:HydroImpedanceVectorEnv"
+    env = gym.make("HydroImpedance-v0")
+    assert isinstance(env.unwrapped, HydroImpedanceEnv)
+
+
+def test_make_with_module_prefix_without_import() -> None:
+    code = ("import gymnasium as gym; env = gym.make('hydro_env:HydroImpedance-v0'); "
+            "o, _ = env.reset(seed=0); print(o.shape)")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         timeout=300, check=True)
+    assert out.stdout.strip() == "(13,)"
+
+
+@pytest.mark.parametrize("scenario", ["default", *SCENARIOS])
+def test_checkers_record_no_warnings(scenario: str) -> None:
+    kwargs = {} if scenario == "default" else {"scenario": scenario}
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        env = gym.make("HydroImpedance-v0", **kwargs)  # with the PassiveEnvChecker
+        env.reset(seed=0)
+        env.step(env.action_space.sample())
+        check_env(env.unwrapped)
+        sb3_check_env(HydroImpedanceEnv(**kwargs), warn=True)
+        check_env(gym.make("HydroImpedance-v0", render_mode="rgb_array", **kwargs).unwrapped)
+    assert [str(w.message) for w in caught] == []
+
+
+def test_spaces() -> None:
+    env = HydroImpedanceEnv()
+    assert env.action_space == gym.spaces.Box(-1, 1, (2,), np.float32)
+    assert env.observation_space.shape == (13,) and env.observation_space.dtype == np.float32
+    assert len(hydro_env.OBS_NAMES) == 13
+    assert env.metadata["render_modes"] == ["human", "rgb_array"] and env.metadata["render_fps"] > 0
+
+
+def test_determinism() -> None:
+    a = rollout(gym.make("HydroImpedance-v0"), 7, 300)
+    b = rollout(gym.make("HydroImpedance-v0"), 7, 300)
+    c = rollout(gym.make("HydroImpedance-v0"), 8, 300)
+    assert np.array_equal(a[0], b[0])
+    for x, y in zip(a[1:], b[1:], strict=True):
+        assert np.array_equal(x[0], y[0]) and x[1] == y[1] and x[4] == y[4]
+    assert not np.array_equal(np.array([s[0] for s in a[1:]]), np.array([s[0] for s in c[1:]]))
+
+
+def test_randomness_only_from_np_random() -> None:
+    """Replacing np_random by an equally seeded generator reproduces the episode."""
+    env = HydroImpedanceEnv()
+    first = rollout(env, 3, 50)
+    env2 = HydroImpedanceEnv()
+    env2.reset(seed=99)
+    env2.np_random = np.random.Generator(np.random.PCG64(3))  # same stream as seed=3
+    obs = env2.core.reset_env(0, env2.np_random)
+    env2._needs_reset = False
+    env2._steps, env2._max_steps = 0, int(env2.core.max_steps[0])
+    assert np.array_equal(obs.astype(np.float32), first[0])
+
+
+def test_observation_holds_the_fuzzy_inputs() -> None:
+    """obs[0:3] are SPEC §6's V_c, dF_c, |dF_c/dt|, computed here from the step's traces."""
+    env = HydroImpedanceEnv(scenario="paper_fig11")
+    env.reset(seed=0)
+    rng = np.random.default_rng(0)
+    seen_dfc = []
+    for _ in range(900):
+        obs, *_ = env.step(rng.uniform(-1, 1, 2))
+        tr = env.last_step_traces()
+        v_c = np.clip((tr["velocity_command"][-1] - 0.0) / (0.05 - 0.0), 0, 1)
+        dF = tr["load_force_measured"][-1] - tr["load_force_nominal"][-1]
+        dfc = np.clip(dF / 76970.0, -1, 1)
+        rate = np.clip(abs(tr["load_force_rate_measured"][-1]) / 1e5, 0, 1)
+        assert obs[0] == pytest.approx(v_c, abs=1e-6)
+        assert obs[1] == pytest.approx(dfc, abs=1e-6)
+        assert obs[2] == pytest.approx(rate, abs=1e-6)
+        seen_dfc.append(obs[1])
+    assert max(seen_dfc) > 0.05  # the load step of Fig. 11 really shows up
+
+
+def test_reward_on_a_hand_made_trace() -> None:
+    """score_ticks (inside the compiled step) against the formula, written out by hand."""
+    trace = np.zeros((3, N_TR))
+    trace[:, TR_VCMD] = 0.02
+    trace[:, TR_V] = [0.02, 0.018, 0.023]
+    trace[:, TR_VADJ] = [0.02, 0.019, 0.02]
+    trace[:, TR_FLD] = 10_000.0
+    trace[:, TR_FL] = [10_500.0, 12_000.0, 8_000.0]
+    trace[:, TR_U] = [1.0, 2.0, -1.0]
+    e = np.zeros(N_E)
+    e[E_VREF], e[E_DELTAFRAC], e[E_DFLOOR] = 0.002, 0.1, 100.0
+    acc = np.zeros(N_A)
+    s_v, s_f = score_ticks(trace, 3, e, acc)
+    # e_v = 0, 0.002, -0.003 -> (e_v/v_ref)^2 = 0, 1, 2.25
+    assert s_v == pytest.approx(3.25)
+    # |F - Fd| = 500, 2000, 2000; delta = 1000 -> viol = 0, 1000, 1000 -> (viol/delta)^2 = 0, 1, 1
+    assert s_f == pytest.approx(2.0)
+    w = RewardWeights()
+    terms = cost_terms({"velocity_command": trace[:, TR_VCMD], "velocity": trace[:, TR_V],
+                        "load_force": trace[:, TR_FL], "load_force_nominal": trace[:, TR_FLD]},
+                       0.1, 0.002, w)
+    assert terms["velocity"].sum() == pytest.approx(s_v)
+    assert terms["force"].sum() == pytest.approx(s_f)
+
+
+def test_reward_and_info_match_the_formula() -> None:
+    env = HydroImpedanceEnv(scenario="paper_fig12", w_v=0.7, w_F=1.3, w_a=0.05)
+    env.reset(seed=1)
+    v_ref = max(0.1 * 0.02, 1e-3)
+    prev = np.zeros(2)
+    rng = np.random.default_rng(1)
+    for _ in range(700):
+        a = rng.uniform(-1.5, 1.5, 2)
+        _, r, _, _, info = env.step(a)
+        tr = env.last_step_traces()
+        e_v = tr["velocity_command"] - tr["velocity"]
+        fd = tr["load_force_nominal"]
+        viol = np.maximum(0, np.abs(tr["load_force"] - fd) - 0.1 * fd)
+        ratio = viol / np.maximum(0.1 * fd, 100.0)
+        clipped = np.clip(a, -1, 1)
+        r_v = -0.7 * np.mean((e_v / v_ref) ** 2)
+        r_f = -1.3 * np.mean(ratio**2)
+        r_a = -0.05 * np.sum((clipped - prev) ** 2)
+        prev = clipped
+        assert info["reward_velocity"] == pytest.approx(r_v, rel=1e-9, abs=1e-12)
+        assert info["reward_force"] == pytest.approx(r_f, rel=1e-9, abs=1e-12)
+        assert info["reward_action"] == pytest.approx(r_a, rel=1e-9, abs=1e-15)
+        assert r == pytest.approx(r_v + r_f + r_a, rel=1e-9)
+        assert info["cost"] == pytest.approx(np.mean(ratio**2), rel=1e-9, abs=1e-12)
+        for key in ("velocity_command", "velocity_adjusted", "velocity", "load_force",
+                    "load_force_nominal", "valve"):
+            assert info[key] == tr[key if key != "valve" else "valve"][-1]
+
+
+def test_episode_metrics_equal_run_scenario() -> None:
+    """Constant action 0 = the default schedule (550, 2.4e6): ideal sensors give the same run."""
+    env = gym.make("HydroImpedance-v0", scenario="paper_fig11", sensor_noise=False)
+    env.reset(seed=0)
+    steps = 0
+    while True:
+        *_, term, trunc, info = env.step(np.zeros(2, dtype=np.float32))
+        steps += 1
+        if term or trunc:
+            break
+    assert trunc and not term and steps == 1500
+    ref = run_scenario("paper_fig11", schedule=(550.0, 2.4e6), sensor_noise=False).metrics
+    for name, value in ref.items():
+        assert info["metrics"][name] == pytest.approx(value, rel=1e-9, abs=1e-12), name
+
+
+def test_out_of_box_actions_are_clipped() -> None:
+    a = rollout(HydroImpedanceEnv(scenario="paper_fig11"), 0, 40, np.tile([5.0, -3.0], (40, 1)))
+    b = rollout(HydroImpedanceEnv(scenario="paper_fig11"), 0, 40, np.tile([1.0, -1.0], (40, 1)))
+    for x, y in zip(a[1:], b[1:], strict=True):
+        assert np.array_equal(x[0], y[0]) and x[1] == y[1]
+
+
+@pytest.mark.parametrize("bad", [[np.nan, 0.0], [0.0, np.inf], [-np.inf, 1.0]])
+def test_non_finite_action_raises(bad: list[float]) -> None:
+    env = gym.make("HydroImpedance-v0")
+    env.reset(seed=0)
+    with pytest.raises(ValueError, match="NaN or inf"):
+        env.step(np.array(bad, dtype=np.float32))
+
+
+def test_bad_arguments_name_themselves(tmp_path) -> None:  # noqa: ANN001
+    with pytest.raises(TypeError, match="agent_period"):
+        gym.make("HydroImpedance-v0", agent_period=0.01)
+    with pytest.raises(ValueError, match="multiple"):
+        gym.make("HydroImpedance-v0", agent_dt=0.0015)
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("name: x\nduration: 2.0\nvelocity: {kind: constant, value: 0.02}\n"
+                   "load: {value: -1.0}\nloadd: 3\n")
+    with pytest.raises(ValueError, match="loadd"):
+        gym.make("HydroImpedance-v0", scenario=str(bad))
+    with pytest.raises(ValueError, match="render_mode"):
+        HydroImpedanceEnv(render_mode="ascii")
+    with pytest.raises(ValueError, match="shape"):
+        env = HydroImpedanceEnv()
+        env.reset(seed=0)
+        env.step(np.zeros(3))
+
+
+def test_step_before_reset_raises() -> None:
+    with pytest.raises(RuntimeError, match="reset"):
+        HydroImpedanceEnv().step(np.zeros(2))
+
+
+def test_truncation_at_the_scenario_end() -> None:
+    env = gym.make("HydroImpedance-v0", agent_dt=0.05)
+    env.reset(seed=0)
+    assert env.unwrapped.max_episode_steps == 200  # 10 s / 50 ms
+    for k in range(200):
+        _, _, term, trunc, info = env.step(env.action_space.sample())
+        assert not term
+        assert trunc == (k == 199)
+        assert ("metrics" in info) == (k == 199)
+    assert set(info["metrics"]) == set(hydro_env.METRIC_NAMES)
+
+
+def test_termination_at_the_stroke_end() -> None:
+    """A fast command drives the piston into its end stop: terminated, with the penalty."""
+    sc = parse_scenario({"name": "runaway", "duration": 6.0,
+                         "velocity": {"kind": "constant", "value": 0.3},
+                         "load": {"value": -4.0}})
+    env = HydroImpedanceEnv(scenario=sc, termination_penalty=50.0)
+    env.reset(seed=0)
+    for step in range(600):  # noqa: B007 - inspected after the loop
+        _, r, term, trunc, info = env.step(np.zeros(2))
+        if term:
+            break
+    assert term and not trunc
+    assert step < 599  # before the time limit
+    assert r <= -50.0
+    assert info["reward_velocity"] + info["reward_force"] + info["reward_action"] - 50.0 == \
+        pytest.approx(r)
+    assert env.last_step_traces()["position"][-1] > 0.89
+    assert "metrics" in info
+    with pytest.raises(RuntimeError, match="reset"):
+        env.step(np.zeros(2))
+
+
+def test_impedance_off_ignores_the_action() -> None:
+    a = rollout(HydroImpedanceEnv(scenario="paper_fig11", impedance=False), 0, 50,
+                np.tile([1.0, 1.0], (50, 1)))
+    b = rollout(HydroImpedanceEnv(scenario="paper_fig11", impedance=False), 0, 50,
+                np.tile([-1.0, -1.0], (50, 1)))
+    for x, y in zip(a[1:], b[1:], strict=True):
+        assert x[4]["velocity"] == y[4]["velocity"]
+
+
+def test_render_rgb_array() -> None:
+    env = gym.make("HydroImpedance-v0", scenario="paper_fig11", render_mode="rgb_array")
+    env.reset(seed=0)
+    for _ in range(50):
+        env.step(env.action_space.sample())
+    img = env.render()
+    assert img.ndim == 3 and img.shape[2] == 3 and img.dtype == np.uint8
+    assert img.shape[0] > 400 and img.std() > 10  # a real picture, not a blank
+    tr = env.unwrapped.traces()
+    assert tr["t"].size == 500 and math.isclose(tr["t"][-1], 0.499)
+
+
+def test_pickle_roundtrip_continues_identically() -> None:
+    env = HydroImpedanceEnv(scenario="train")
+    env.reset(seed=4)
+    for _ in range(30):
+        env.step(np.array([0.3, -0.2]))
+    clone = pickle.loads(pickle.dumps(env))
+    for _ in range(120):  # past a noise-chunk refill
+        a = np.array([-0.1, 0.5])
+        o1, r1, *_ = env.step(a)
+        o2, r2, *_ = clone.step(a)
+        assert np.array_equal(o1, o2) and r1 == r2

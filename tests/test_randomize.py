@@ -1,0 +1,70 @@
+"""The randomized `train` distribution (issue #3)."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from hydro_env import ScenarioDistribution, load_scenario_source
+from hydro_env.randomize import parse_distribution
+from hydro_env.scenario import Scenario
+
+
+def draws(n: int = 300, seed: int = 0) -> list[Scenario]:
+    dist = load_scenario_source("train")
+    assert isinstance(dist, ScenarioDistribution)
+    rng = np.random.default_rng(seed)
+    return [dist.sample(rng) for _ in range(n)]
+
+
+def test_train_distribution_ranges() -> None:
+    scs = draws()
+    kinds = {"constant": 0, "steps": 0, "sine": 0}
+    n_load_steps = set()
+    for sc in scs:
+        assert sc.duration == 10.0
+        t = np.linspace(0, sc.duration, 1001)
+        v = np.array([sc.velocity.evaluate(ti)[0] for ti in t])
+        assert np.all(v >= 0.01 - 1e-12) and np.all(v <= 0.05 + 1e-12)
+        if sc.velocity.kind == "steps":
+            kinds["steps"] += 1
+            assert 2 <= len(sc.velocity.steps) <= 4
+        elif sc.velocity.amplitude == 0.0:
+            kinds["constant"] += 1
+        else:
+            kinds["sine"] += 1
+        u = [val for _, val in sc.load.steps]
+        assert all(-4.0 <= x <= -0.5 for x in u)
+        assert sc.load_nominal == u[0]
+        n_load_steps.add(len(u) - 1)
+        times = [tt for tt, _ in sc.load.steps]
+        assert times == sorted(times) and all(b - a >= 0.05 for a, b in zip(times[:-1], times[1:], strict=True))
+        for name in ("m", "beta_e", "b1", "b3"):
+            base = {"m": 175.0, "beta_e": 7e8, "b1": 3000.0, "b3": 400.0}[name]
+            assert 0.8 * base <= sc.plant[name] <= 1.2 * base
+        d = sc.disturbance
+        assert abs(d.bias) <= 1000.0 and 0.0 <= d.amplitude <= 2000.0
+    assert all(count > 50 for count in kinds.values()), kinds
+    assert n_load_steps == {0, 1, 2, 3}
+    with_dist = sum(sc.disturbance.amplitude > 0 or sc.disturbance.bias != 0 for sc in scs)
+    assert 100 < with_dist < 200  # probability 0.5
+
+
+def test_sampling_is_reproducible() -> None:
+    a, b, c = draws(20, 5), draws(20, 5), draws(20, 6)
+    assert a == b
+    assert a != c
+
+
+@pytest.mark.parametrize(("patch", "message"), [
+    ({"velocity": {"kinds": ["constant", "ramp"]}}, "kinds"),
+    ({"velocity": {"rang": [0.0, 0.1]}}, "rang"),
+    ({"load": {"range": [-4.0, 1.0]}}, r"load\.range"),
+    ({"plant": {"mass": 0.2}}, "mass"),
+    ({"plant": {"m": 1.5}}, r"plant\.m"),
+    ({"disturbance": {"probability": 2.0}}, "probability"),
+    ({"load": {"steps": [0, 40]}}, r"load\.steps"),
+])
+def test_bad_distributions_name_the_key(patch: dict, message: str) -> None:
+    with pytest.raises(ValueError, match=message):
+        parse_distribution({"name": "x", "duration": 10.0, "randomize": patch})

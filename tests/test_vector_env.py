@@ -1,0 +1,153 @@
+"""Native vector env and SB3 VecEnv on the batched core: equivalence, autoreset, pickling."""
+
+from __future__ import annotations
+
+import gymnasium as gym
+import numpy as np
+import pytest
+from gymnasium.vector import AutoresetMode
+from stable_baselines3.common.vec_env import SubprocVecEnv
+
+import hydro_env
+from hydro_env import HydroImpedanceEnv, HydroImpedanceVectorEnv, make_sb3_vec_env
+
+N = 4
+
+
+def actions(steps: int, n: int = N, seed: int = 0) -> np.ndarray:
+    return np.random.default_rng(seed).uniform(-1.2, 1.2, (steps, n, 2)).astype(np.float32)
+
+
+def single_env_runs(seed: int, acts: np.ndarray, next_step_reset: bool, **kwargs: object) -> list:
+    """Per env: (obs, reward, terminated, truncated) per step, with the given autoreset style."""
+    runs = []
+    for i in range(acts.shape[1]):
+        env = gym.make("HydroImpedance-v0", **kwargs)
+        obs, _ = env.reset(seed=seed + i)
+        rows = [(obs, 0.0, False, False)]
+        pending = False
+        for a in acts[:, i]:
+            if pending and next_step_reset:
+                obs, _ = env.reset()
+                rows.append((obs, 0.0, False, False))
+                pending = False
+                continue
+            obs, r, term, trunc, _ = env.step(a)
+            if (term or trunc) and not next_step_reset:
+                obs, _ = env.reset()
+            rows.append((obs, r, term, trunc))
+            pending = term or trunc
+        runs.append(rows)
+    return runs
+
+
+def test_make_vec_uses_the_native_vector_env() -> None:
+    venv = gym.make_vec("HydroImpedance-v0", num_envs=N, vectorization_mode="vector_entry_point")
+    assert isinstance(venv.unwrapped, HydroImpedanceVectorEnv)
+    assert venv.metadata["autoreset_mode"] is AutoresetMode.NEXT_STEP
+    assert venv.observation_space.shape == (N, 13) and venv.action_space.shape == (N, 2)
+
+
+@pytest.mark.parametrize("kwargs", [{}, {"scenario": "paper_fig7", "agent_dt": 0.02}])
+def test_vector_env_equals_single_envs(kwargs: dict) -> None:
+    """N envs seeded s give what N single envs seeded s + i give, across autoresets."""
+    acts = actions(1200)  # the train episodes end at step 1000: includes an autoreset
+    venv = gym.make_vec("HydroImpedance-v0", num_envs=N, vectorization_mode="vector_entry_point",
+                        **kwargs)
+    obs, _ = venv.reset(seed=21)
+    vec = [(obs, np.zeros(N), np.zeros(N, bool), np.zeros(N, bool))]
+    ended = 0
+    for a in acts:
+        obs, r, term, trunc, info = venv.step(a)
+        vec.append((obs, r, term, trunc))
+        ended += int(np.sum(term | trunc))
+        if np.any(term | trunc):
+            assert np.all(info["_metrics"] == (term | trunc))
+    assert ended >= N or kwargs  # the default scenario's episodes ended inside the window
+    single = single_env_runs(21, acts, next_step_reset=True, **kwargs)
+    for i in range(N):
+        for k, (o, r, te, tr) in enumerate(single[i]):
+            assert np.array_equal(vec[k][0][i], o), (i, k)
+            assert vec[k][1][i] == r and vec[k][2][i] == te and vec[k][3][i] == tr, (i, k)
+
+
+def test_vector_env_list_of_seeds_and_bad_actions() -> None:
+    venv = HydroImpedanceVectorEnv(num_envs=2, scenario="paper_fig11")
+    obs, _ = venv.reset(seed=[5, 9])
+    single = HydroImpedanceEnv(scenario="paper_fig11").reset(seed=9)[0]
+    assert np.array_equal(obs[1], single)
+    with pytest.raises(ValueError, match="NaN or inf"):
+        venv.step(np.array([[0.0, 0.0], [np.nan, 0.0]]))
+    with pytest.raises(ValueError, match="shape"):
+        venv.step(np.zeros((3, 2)))
+
+
+def test_sb3_vec_env_equals_single_envs() -> None:
+    acts = actions(1100, n=3, seed=2)
+    venv = make_sb3_vec_env(3, seed=40)
+    obs = venv.reset()
+    vec = [obs]
+    infos_done = []
+    for a in acts:
+        obs, r, done, infos = venv.step(a)
+        vec.append((obs, r, done))
+        for i in np.flatnonzero(done):
+            infos_done.append(infos[i])
+    single = single_env_runs(40, acts, next_step_reset=False)
+    for i in range(3):
+        assert np.array_equal(vec[0][i], single[i][0][0])
+        for k in range(1, len(acts) + 1):
+            o, r, te, tr = single[i][k]
+            assert np.array_equal(vec[k][0][i], o), (i, k)
+            assert vec[k][1][i] == np.float32(r) and vec[k][2][i] == (te or tr)
+    assert len(infos_done) == 3
+    for info in infos_done:
+        assert info["TimeLimit.truncated"] is True
+        assert info["terminal_observation"].shape == (13,)
+        assert set(info["metrics"]) == set(hydro_env.METRIC_NAMES)
+
+
+def test_sb3_vec_env_rejects_unknown_kwargs() -> None:
+    with pytest.raises(TypeError, match="agent_period"):
+        make_sb3_vec_env(2, agent_period=0.01)
+
+
+def _make_env() -> gym.Env:
+    return gym.make("HydroImpedance-v0", scenario="paper_fig13")
+
+
+def test_subproc_vec_env() -> None:
+    """The env pickles into SB3's worker processes and runs as in the main process."""
+    venv = SubprocVecEnv([_make_env, _make_env], start_method="spawn")
+    try:
+        venv.seed(3)
+        obs = venv.reset()
+        acts = actions(30, n=2, seed=4)
+        for a in acts:
+            obs, r, done, infos = venv.step(a)
+    finally:
+        venv.close()
+    local = [HydroImpedanceEnv(scenario="paper_fig13") for _ in range(2)]
+    for i, env in enumerate(local):
+        env.reset(seed=3 + i)
+        for a in acts[:, i]:
+            o, *_ = env.step(a)
+        assert np.array_equal(obs[i], o)
+
+
+def test_async_vector_env() -> None:
+    venv = gym.make_vec("HydroImpedance-v0", num_envs=2, vectorization_mode="async",
+                        scenario="paper_fig13", vector_kwargs={"context": "spawn"})
+    try:
+        venv.reset(seed=8)
+        acts = actions(30, n=2, seed=5)
+        for a in acts:
+            obs, *_ = venv.step(a)
+    finally:
+        venv.close()
+    ref = gym.make_vec("HydroImpedance-v0", num_envs=2, vectorization_mode="vector_entry_point",
+                       scenario="paper_fig13")
+    ref.reset(seed=8)
+    for a in acts:
+        ref_obs, *_ = ref.step(a)
+    assert np.array_equal(obs, ref_obs)
