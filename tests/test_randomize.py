@@ -38,7 +38,8 @@ def test_train_distribution_ranges() -> None:
         assert sc.load_nominal == u[0]
         n_load_steps.add(len(u) - 1)
         times = [tt for tt, _ in sc.load.steps]
-        assert times == sorted(times) and all(b - a >= 0.05 for a, b in zip(times[:-1], times[1:], strict=True))
+        gaps = np.diff(times)
+        assert np.all(gaps >= 0.05)
         for name in ("m", "beta_e", "b1", "b3"):
             base = {"m": 175.0, "beta_e": 7e8, "b1": 3000.0, "b3": 400.0}[name]
             assert 0.8 * base <= sc.plant[name] <= 1.2 * base
