@@ -33,9 +33,10 @@ test-slow: $(STAMP)
 demo: $(STAMP)
 	$(PY) -m hydro_env.demo --out results/demo
 
-## Speed benchmark of the simulator core.
+## Speed benchmarks: the simulator core, then the environments against Pendulum-v1.
 bench: $(STAMP)
 	$(PY) -m hydro_env.bench_sim
+	$(PY) -m hydro_env.bench_env
 
 lint: $(STAMP)
 	$(PY) -m ruff check .

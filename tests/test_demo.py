@@ -6,7 +6,7 @@ from pathlib import Path
 
 import pytest
 
-from hydro_env import bench_sim, demo
+from hydro_env import bench_env, bench_sim, demo
 
 
 def test_demo_writes_figures(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
@@ -28,3 +28,9 @@ def test_bench_sim_prints_its_figures(capsys: pytest.CaptureFixture[str],
     bench_sim.main()
     out = capsys.readouterr().out
     assert "real-time factor" in out and "substep" in out
+
+
+def test_bench_env_prints_its_table(capsys: pytest.CaptureFixture[str]) -> None:
+    bench_env.main(["--steps", "300", "--vector-steps", "200", "--sizes", "1,16", "--repeat", "1"])
+    out = capsys.readouterr().out
+    assert "Pendulum-v1" in out and "num_envs=16" in out and "steps/s" in out
