@@ -13,6 +13,7 @@ import math
 import numba as nb
 import numpy as np
 
+from . import _fuzzy
 from ._layout import (
     A_EADJ2,
     A_EV2,
@@ -28,6 +29,7 @@ from ._layout import (
     B_C,
     B_DIST,
     B_E,
+    B_FZ,
     B_GP,
     B_IMP,
     B_LOAD,
@@ -37,6 +39,7 @@ from ._layout import (
     B_OFF,
     B_P,
     B_RES,
+    B_USEFZ,
     B_VEL,
     B_X,
     C_ADOT,
@@ -108,6 +111,7 @@ from ._layout import (
     G_LAM,
     G_LOADMODEL,
     G_W1,
+    N_BLOCK,
     N_X,
     O_ACC,
     O_APREV0,
@@ -357,7 +361,7 @@ def open_loop(x, u_valve, u_load, h, n_sub, p, out):  # noqa: ANN001, ANN201
 
 @_jit
 def closed_loop(x, c, p, mp, gp, vel, load, dist, offsets, noise, n_ticks, n_sub, m_c, b_c,
-                impedance, trace):  # noqa: ANN001, ANN201
+                impedance, trace, fz, use_fuzzy):  # noqa: ANN001, ANN201
     """Advance one actuator by ``n_ticks`` control ticks (mirror of the reference loop).
 
     Args:
@@ -372,6 +376,9 @@ def closed_loop(x, c, p, mp, gp, vel, load, dist, offsets, noise, n_ticks, n_sub
         m_c, b_c: impedance parameters held over the call.
         impedance: False gives plain EDOBC.
         trace: output, one row of N_TR channels per tick.
+        fz, use_fuzzy: a packed fuzzy scheduler (:mod:`hydro_env._fuzzy`); when
+            ``use_fuzzy``, it sets (m_c, b_c) at every tick from that tick's
+            measurements, and the m_c, b_c arguments are ignored.
 
     Returns:
         FLAG_OK, FLAG_STOP (an end stop was touched) or FLAG_NONPHYSICAL.
@@ -385,6 +392,7 @@ def closed_loop(x, c, p, mp, gp, vel, load, dist, offsets, noise, n_ticks, n_sub
     m = mp[P_M]
     alpha = A2 / A1
     AL = mp[P_AL]
+    scratch = np.zeros(16)
     for i in range(n_ticks):
         t = c[C_TICK] * dt
         # ---- sensors (mirror of hydro_env.sensors.Sensors.measure)
@@ -433,6 +441,8 @@ def closed_loop(x, c, p, mp, gp, vel, load, dist, offsets, noise, n_ticks, n_sub
         delta = gp[G_DELTA] * F_Ld
         ebar = c[C_EBAR]
         ebar_dot = 0.0
+        if use_fuzzy:
+            m_c, b_c = _fuzzy.decide(fz, v_cmd, F_Lm - F_Ld, c[C_FRATE], scratch)
         if impedance:
             err = F_Lm - F_Ld
             e_F = err - min(max(err, -delta), delta)
@@ -601,7 +611,7 @@ def score_ticks(trace, n, e, acc):  # noqa: ANN001, ANN201
 
 @_jit
 def env_step(x, c, p, mp, gp, vel, load, dist, offsets, noise, n_ticks, n_sub, action, a_prev,
-             impedance, e, acc, trace, obs, res):  # noqa: ANN001, ANN201
+             impedance, e, acc, trace, obs, res, fz, use_fuzzy):  # noqa: ANN001, ANN201
     """One environment step: map the action, run ``n_ticks`` ticks, score them, observe.
 
     The action (already checked finite) is clipped to [-1, 1]^2 and mapped by Eqs. 25-26.
@@ -617,7 +627,7 @@ def env_step(x, c, p, mp, gp, vel, load, dist, offsets, noise, n_ticks, n_sub, a
     a_prev[1] = a1
     tick0 = c[C_TICK]
     flag = closed_loop(x, c, p, mp, gp, vel, load, dist, offsets, noise, n_ticks, n_sub, m_c, b_c,
-                       impedance, trace)
+                       impedance, trace, fz, use_fuzzy)
     done = int(c[C_TICK] - tick0)
     if flag == FLAG_NONPHYSICAL:
         done = max(done, 1)
@@ -659,7 +669,7 @@ def env_step_block(s, noise, j, n_ticks, a0, a1, trace):  # noqa: ANN001, ANN201
     env_step(s[B_X:B_C], s[B_C:B_P], s[B_P:B_MP], s[B_MP:B_GP], s[B_GP:B_VEL], s[B_VEL:B_LOAD],
              s[B_LOAD:B_DIST], s[B_DIST:B_OFF], s[B_OFF:B_APREV], noise[j:j + n_ticks], n_ticks,
              int(s[B_NSUB]), action, s[B_APREV:B_E], s[B_IMP] > 0.5, s[B_E:B_ACC], s[B_ACC:B_RES],
-             trace, s[B_OBS:B_NSUB], s[B_RES:B_OBS])
+             trace, s[B_OBS:B_NSUB], s[B_RES:B_OBS], s[B_FZ:N_BLOCK], s[B_USEFZ] > 0.5)
 
 
 @nb.njit(cache=True, parallel=True)

@@ -72,7 +72,10 @@ B_RES = B_ACC + N_A
 B_OBS = B_RES + N_R
 B_NSUB = B_OBS + 13  # N_OBS
 B_IMP = B_NSUB + 1
-N_BLOCK = B_IMP + 1
+B_USEFZ = B_IMP + 1  # 1.0: the packed fuzzy scheduler below runs at every tick (action ignored)
+B_FZ = B_USEFZ + 1
+FZ_LEN = 20 + 2 * 16 * 16  # hydro_env._fuzzy layout, up to 16 sets per variable
+N_BLOCK = B_FZ + FZ_LEN
 
 # --- observation entries (see HydroImpedanceEnv's docstring) ----------------------------
 (O_VC, O_DFC, O_DFDT, O_EV, O_EADJ, O_BAND, O_EBAR, O_FLD, O_VALVE, O_APREV0, O_APREV1,

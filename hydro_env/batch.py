@@ -36,6 +36,7 @@ from ._layout import (
     B_C,
     B_DIST,
     B_E,
+    B_FZ,
     B_GP,
     B_IMP,
     B_LOAD,
@@ -45,6 +46,7 @@ from ._layout import (
     B_OFF,
     B_P,
     B_RES,
+    B_USEFZ,
     B_VEL,
     B_X,
     E_AMAX,
@@ -85,7 +87,7 @@ from ._layout import (
     TR_VADJ,
     TR_VCMD,
 )
-from .core import initial_controller_state, pack_gains, pack_plant
+from .core import in_loop_schedule, initial_controller_state, pack_gains, pack_plant
 from .metrics import RewardWeights, reference_velocity
 from .params import ActuatorParams, EdobcParams, ImpedanceParams, SensorParams, SimParams
 from .plant import equilibrium
@@ -117,12 +119,16 @@ class BatchCore:
         weights: reward weights.
         termination_penalty: subtracted from the reward of a terminating step.
         impedance_params: action ranges and fuzzy scaling (default ``configs/impedance.yaml``).
+        inner_scheduler: an in-loop scheduler (an object with ``pack()``, e.g.
+            ``baselines.FuzzyScheduler()``) that sets (m_c, b_c) at every 1 ms tick inside
+            the compiled loop; the action is then ignored.
     """
 
     def __init__(self, num_envs: int, scenario: str | Path | Scenario | ScenarioDistribution = "train",
                  impedance: bool = True, sensor_noise: bool | None = True, agent_dt: float = 0.01,
                  weights: RewardWeights | None = None, termination_penalty: float = 100.0,
-                 impedance_params: ImpedanceParams | None = None) -> None:
+                 impedance_params: ImpedanceParams | None = None,
+                 inner_scheduler: object | None = None) -> None:
         if isinstance(num_envs, bool) or not isinstance(num_envs, (int, np.integer)) or num_envs < 1:
             raise ValueError(f"num_envs must be a positive integer, got {num_envs!r}")
         self.sim = SimParams.default()
@@ -156,6 +162,14 @@ class BatchCore:
         self._make_views()
         self.MP[:] = pack_plant(self.model)
         self.S[:, B_IMP] = float(self.impedance)
+        self.inner_scheduler = inner_scheduler
+        if inner_scheduler is not None:
+            fz = in_loop_schedule(inner_scheduler)
+            if fz is None:
+                raise ValueError("inner_scheduler must have a pack() method (e.g. "
+                                 "baselines.FuzzyScheduler())")
+            self.S[:, B_FZ:B_FZ + fz.size] = fz
+            self.S[:, B_USEFZ] = 1.0
         self.noisy = np.zeros(n, dtype=bool)
         self.steps = np.zeros(n, dtype=np.int64)
         self.max_steps = np.zeros(n, dtype=np.int64)

@@ -38,7 +38,7 @@ def time_closed_loop(repeat: int) -> tuple[float, float]:
         st = pack_episode(ep)
         t0 = time.perf_counter()
         _kernel.closed_loop(st.x, st.c, st.p, st.mp, st.gp, st.vel, st.load, st.dist, st.offsets,
-                            ep.noise, n, n_sub, 550.0, 2.4e6, True, trace)
+                            ep.noise, n, n_sub, 550.0, 2.4e6, True, trace, np.zeros(1), False)
         best = min(best, time.perf_counter() - t0)
     return best, ep.scenario.duration
 

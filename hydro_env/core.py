@@ -25,6 +25,7 @@ from ._layout import (
     C_B2H,
     C_B3H,
     C_DH,
+    FZ_LEN,
     G_AAD,
     G_B1H0,
     G_B1HI,
@@ -264,14 +265,39 @@ def signals_of(row: np.ndarray) -> dict[str, float]:
     return {name: float(row[i]) for i, name in enumerate(TRACE_NAMES)}
 
 
+def in_loop_schedule(schedule: object) -> np.ndarray | None:
+    """The packed scheduler of an in-loop schedule (an object with ``pack()``), else None."""
+    pack = getattr(schedule, "pack", None)
+    if pack is None or isinstance(schedule, tuple):
+        return None
+    fz = np.asarray(pack(), dtype=float)
+    if fz.ndim != 1 or fz.size > FZ_LEN:
+        raise ValueError("an in-loop schedule's pack() must return the flat layout of "
+                         "hydro_env._fuzzy")
+    return fz
+
+
+#: Placeholder scheduler array for kernel calls without an in-loop scheduler.
+_NO_FZ = np.zeros(1)
+
+
 def run_fast(ep: Episode, schedule: Schedule, impedance: bool = True) -> tuple[np.ndarray, int]:
     """Run the episode through the compiled kernel; return (trace, flag).
 
-    A constant schedule runs all ticks in one compiled call; a callable schedule
-    is asked before every tick with the previous tick's signals (the initial row
-    before the first) and then advances the kernel by one tick.
+    A constant schedule runs all ticks in one compiled call; so does an in-loop
+    scheduler (an object with ``pack()``, such as ``baselines.FuzzyScheduler``), which
+    decides at every tick inside the kernel. A callable schedule is asked before
+    every tick with the previous tick's signals (the initial row before the first)
+    and then advances the kernel by one tick.
     """
     st = pack_episode(ep)
+    fz = in_loop_schedule(schedule)
+    if fz is not None:
+        trace = np.zeros((ep.n_ticks, N_TR))
+        flag = _kernel.closed_loop(st.x, st.c, st.p, st.mp, st.gp, st.vel, st.load, st.dist,
+                                   st.offsets, ep.noise, ep.n_ticks, ep.n_substeps, 1.0, 1.0,
+                                   impedance, trace, fz, True)
+        return trace, int(flag)
     n = ep.n_ticks
     trace = np.zeros((n, N_TR))
     n_sub = ep.n_substeps
@@ -282,7 +308,7 @@ def run_fast(ep: Episode, schedule: Schedule, impedance: bool = True) -> tuple[n
             m_c, b_c = check_schedule_value(*schedule(k * ep.sim.dt_control, signals_of(prev)))
             f = _kernel.closed_loop(st.x, st.c, st.p, st.mp, st.gp, st.vel, st.load, st.dist,
                                     st.offsets, ep.noise[k:k + 1], 1, n_sub, m_c, b_c,
-                                    impedance, trace[k:k + 1])
+                                    impedance, trace[k:k + 1], _NO_FZ, False)
             flag = max(flag, f)
             prev = trace[k]
             if f == 2:
@@ -290,5 +316,6 @@ def run_fast(ep: Episode, schedule: Schedule, impedance: bool = True) -> tuple[n
         return trace, flag
     m_c, b_c = check_schedule_value(*schedule)
     flag = _kernel.closed_loop(st.x, st.c, st.p, st.mp, st.gp, st.vel, st.load, st.dist,
-                               st.offsets, ep.noise, n, n_sub, m_c, b_c, impedance, trace)
+                               st.offsets, ep.noise, n, n_sub, m_c, b_c, impedance, trace, _NO_FZ,
+                               False)
     return trace, int(flag)

@@ -140,6 +140,9 @@ class HydroImpedanceEnv(gym.Env[np.ndarray, np.ndarray]):
     - ``agent_dt``: scheduler period in s, a whole multiple of 1 ms (default 10 ticks).
     - ``w_v``, ``w_F``, ``w_a``: reward weights; ``termination_penalty``.
     - ``impedance_params``: an ``ImpedanceParams`` with other Table 5 ranges.
+    - ``inner_scheduler``: an in-loop scheduler such as ``baselines.FuzzyScheduler()``
+      that sets (m_c, b_c) at every 1 ms tick inside the compiled loop (the paper's
+      1 kHz fuzzy impedance); the action is then ignored.
     - ``render_mode``: ``"rgb_array"`` returns a paper-style figure of the episode so
       far (velocities, load force with its band, valve); ``"human"`` shows it.
 
@@ -157,6 +160,7 @@ class HydroImpedanceEnv(gym.Env[np.ndarray, np.ndarray]):
                  w_v: float = 1.0, w_F: float = 1.0, w_a: float = 0.01,
                  termination_penalty: float = 100.0,
                  impedance_params: ImpedanceParams | None = None,
+                 inner_scheduler: object | None = None,
                  render_mode: str | None = None) -> None:
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
             raise ValueError(f"render_mode must be one of {self.metadata['render_modes']} or None, "
@@ -165,7 +169,7 @@ class HydroImpedanceEnv(gym.Env[np.ndarray, np.ndarray]):
         self.core = BatchCore(1, scenario, impedance=impedance, sensor_noise=sensor_noise,
                               agent_dt=agent_dt, weights=RewardWeights(w_v=w_v, w_F=w_F, w_a=w_a),
                               termination_penalty=termination_penalty,
-                              impedance_params=impedance_params)
+                              impedance_params=impedance_params, inner_scheduler=inner_scheduler)
         self.observation_space = observation_space()
         self.action_space = action_space()
         self._action = np.zeros(2)
@@ -298,13 +302,14 @@ class HydroImpedanceVectorEnv(VectorEnv):
                  w_v: float = 1.0, w_F: float = 1.0, w_a: float = 0.01,
                  termination_penalty: float = 100.0,
                  impedance_params: ImpedanceParams | None = None,
+                 inner_scheduler: object | None = None,
                  render_mode: str | None = None) -> None:
         if render_mode is not None:
             raise ValueError("the native vector env does not render; use HydroImpedanceEnv")
         self.core = BatchCore(num_envs, scenario, impedance=impedance, sensor_noise=sensor_noise,
                               agent_dt=agent_dt, weights=RewardWeights(w_v=w_v, w_F=w_F, w_a=w_a),
                               termination_penalty=termination_penalty,
-                              impedance_params=impedance_params)
+                              impedance_params=impedance_params, inner_scheduler=inner_scheduler)
         self.num_envs = self.core.num_envs
         self.render_mode = None
         self.single_observation_space = observation_space()

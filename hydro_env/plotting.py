@@ -14,15 +14,19 @@ from matplotlib.figure import Figure  # noqa: E402
 
 
 def trace_figure(runs: Mapping[str, Mapping[str, np.ndarray]], title: str,
-                 delta_frac: float = 0.1) -> Figure:
-    """Five stacked panels, runs overlaid: load command, velocities, error, force with band, valve.
+                 delta_frac: float = 0.1, valve: bool = True) -> Figure:
+    """Stacked panels, runs overlaid, laid out like the paper's Figs. 11-14: (a) load
+    command, (b) velocity command, adjusted command and velocity, (c) velocity
+    tracking error, (d) load force with its band, and (e) the valve command.
 
     Args:
         runs: label -> traces (the keys of ``run_scenario(...).traces``).
         title: figure title.
         delta_frac: half-width of the allowed force band as a fraction of F_Ld.
+        valve: False drops panel (e), as in the paper.
     """
-    fig, axes = plt.subplots(5, 1, figsize=(8.0, 10.0), sharex=True, constrained_layout=True)
+    n = 5 if valve else 4
+    fig, axes = plt.subplots(n, 1, figsize=(8.0, 2.0 * n), sharex=True, constrained_layout=True)
     first = next(iter(runs.values()))
     t = first["t"]
     axes[0].plot(t, first["load_command"], color="k")
@@ -38,7 +42,8 @@ def trace_figure(runs: Mapping[str, Mapping[str, np.ndarray]], title: str,
         axes[2].plot(t, 1e3 * (tr["velocity_command"] - tr["velocity"]), lw=0.8,
                      color=line.get_color(), label=label)
         axes[3].plot(t, 1e-3 * tr["load_force"], lw=0.8, color=line.get_color(), label=label)
-        axes[4].plot(t, tr["valve"], lw=0.6, color=line.get_color(), label=label)
+        if valve:
+            axes[4].plot(t, tr["valve"], lw=0.6, color=line.get_color(), label=label)
         if not band_drawn:
             fd = 1e-3 * tr["load_force_nominal"]
             axes[3].fill_between(t, fd * (1 - delta_frac), fd * (1 + delta_frac), color="0.85",
@@ -48,8 +53,9 @@ def trace_figure(runs: Mapping[str, Mapping[str, np.ndarray]], title: str,
     axes[1].set_ylabel("(b) velocity\n[mm/s]")
     axes[2].set_ylabel("(c) error ẋd − x2\n[mm/s]")
     axes[3].set_ylabel("(d) load force\n[kN]")
-    axes[4].set_ylabel("(e) valve u [V]")
-    axes[4].set_xlabel("time [s]")
+    if valve:
+        axes[4].set_ylabel("(e) valve u [V]")
+    axes[-1].set_xlabel("time [s]")
     for ax in axes:
         ax.grid(True, lw=0.3)
     for ax in axes[1:]:
@@ -59,11 +65,11 @@ def trace_figure(runs: Mapping[str, Mapping[str, np.ndarray]], title: str,
 
 
 def save_trace_figure(path: str | Path, runs: Mapping[str, Mapping[str, np.ndarray]],
-                      title: str, delta_frac: float = 0.1) -> Path:
+                      title: str, delta_frac: float = 0.1, valve: bool = True) -> Path:
     """Write :func:`trace_figure` to a PNG; returns the path."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    fig = trace_figure(runs, title, delta_frac)
+    fig = trace_figure(runs, title, delta_frac, valve)
     fig.savefig(path, dpi=110)
     plt.close(fig)
     return path

@@ -17,6 +17,7 @@ import math
 
 import numpy as np
 
+from ._fuzzy import decide as fuzzy_decide
 from ._layout import (
     FLAG_NONPHYSICAL,
     FLAG_OK,
@@ -40,7 +41,7 @@ from ._layout import (
     TR_VM,
     TR_X,
 )
-from .core import Episode, Schedule, check_schedule_value, signals_of
+from .core import Episode, Schedule, check_schedule_value, in_loop_schedule, signals_of
 from .edobc import Edobc
 from .impedance import nominal_load_force, soft_deadband, zoh_step
 from .plant import equilibrium, load_force, rk4_step
@@ -61,9 +62,13 @@ def run_reference(ep: Episode, schedule: Schedule, impedance: bool = True,
     trace = np.zeros((n, N_TR))
     flag = FLAG_OK
     prev = np.zeros(N_TR)
+    fz = in_loop_schedule(schedule)
+    scratch = np.zeros(16)
     for k in range(n):
         t = k * dt
-        if callable(schedule):
+        if fz is not None:
+            m_c, b_c = 1.0, 1.0  # decided below, from this tick's measurements
+        elif callable(schedule):
             m_c, b_c = check_schedule_value(*schedule(t, signals_of(prev)))
         else:
             m_c, b_c = check_schedule_value(*schedule)
@@ -73,6 +78,8 @@ def run_reference(ep: Episode, schedule: Schedule, impedance: bool = True,
         d = sc.disturbance.profile().evaluate(t)[0]
         F_Ld = nominal_load_force(v_cmd, ep.b2_nominal, ep.model.A_L * ep.model.PL_max)
         ebar_dot = 0.0
+        if fz is not None:
+            m_c, b_c = fuzzy_decide(fz, v_cmd, y.F_L - F_Ld, y.F_L_rate, scratch)
         if impedance:
             e_F = soft_deadband(y.F_L - F_Ld, ep.impedance.delta_frac * F_Ld)
             ebar_new = zoh_step(ebar, e_F, m_c, b_c, dt)

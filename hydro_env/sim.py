@@ -98,13 +98,13 @@ class ScenarioResult:
 def _schedule_or_default(schedule: Schedule | None, imp: ImpedanceParams) -> Schedule:
     if schedule is None:
         return (imp.m_c_default, imp.b_c_default)
-    if callable(schedule):
+    if callable(schedule) or hasattr(schedule, "pack"):
         return schedule
     try:
         m_c, b_c = schedule  # type: ignore[misc]
     except (TypeError, ValueError):
-        raise ValueError("schedule must be None, a pair (m_c, b_c), or a callable "
-                         "(t, signals) -> (m_c, b_c)") from None
+        raise ValueError("schedule must be None, a pair (m_c, b_c), a callable "
+                         "(t, signals) -> (m_c, b_c), or an in-loop scheduler with pack()") from None
     return (float(m_c), float(b_c))
 
 
@@ -124,7 +124,9 @@ def run_scenario(scenario: str | Path | Scenario, schedule: Schedule | None = No
         scenario: built-in name (see :func:`hydro_env.builtin_scenarios`) or YAML path.
         schedule: constant ``(m_c, b_c)``; or a callable ``(t, signals) -> (m_c, b_c)``
             asked before every 1 ms tick with the previous tick's signals (the keys
-            of ``traces``); ``None`` uses the constant default of
+            of ``traces``); or an in-loop scheduler (an object with ``pack()``, e.g.
+            ``baselines.FuzzyScheduler()``) that decides at every tick, from that
+            tick's measurements, inside the compiled loop; ``None`` uses the constant default of
             ``configs/impedance.yaml`` (m_c = 550 N*s^2/m, b_c = 2.4e6 N*s/m, i.e. M = B = 0.5).
         impedance: False runs plain EDOBC (the command is never bent).
         sensor_noise: False gives ideal sensors; None uses the scenario's

@@ -72,3 +72,12 @@ def test_fast_matches_reference_ideal_sensors_no_impedance() -> None:
     fast, _ = run_fast(ep, (550.0, 2.4e6), impedance=False)
     ref, _ = run_reference(ep, (550.0, 2.4e6), impedance=False, n_ticks=1000)
     assert_traces_agree(fast[:1000], ref)
+
+
+def test_fast_matches_reference_with_the_in_loop_fuzzy_scheduler() -> None:
+    from baselines import FuzzyScheduler
+
+    ep = make_episode("paper_fig11", sensor_noise=True, seed=2)
+    fast, _ = run_fast(ep, FuzzyScheduler(), impedance=True)
+    ref, _ = run_reference(ep, FuzzyScheduler(), impedance=True, n_ticks=1000)
+    assert_traces_agree(fast[:1000], ref)

@@ -1,0 +1,92 @@
+"""Speed of the fuzzy scheduler: ``python -m baselines.bench_fuzzy``.
+
+Prints, side by side: one scikit-fuzzy control-API evaluation (the reference),
+one ``FuzzyScheduler.predict`` on a single observation from Python, the batched
+``infer`` per input, and one decision inside the compiled loop (a compiled loop of
+decisions, and the extra cost per tick of a 10 s closed loop with the fuzzy
+scheduler at 1 kHz over the same loop with a constant schedule).
+"""
+
+from __future__ import annotations
+
+import argparse
+import time
+
+import numba as nb
+import numpy as np
+
+from hydro_env import _fuzzy, _kernel
+from hydro_env._layout import N_TR
+from hydro_env.bench_sim import BENCH_SCENARIO
+from hydro_env.core import make_episode, pack_episode
+from hydro_env.scenario import parse_scenario
+
+from .fuzzy import FuzzyScheduler
+
+
+@nb.njit(cache=True)
+def _decide_loop(fz, inputs, out):  # noqa: ANN001, ANN202
+    s = np.zeros(16)
+    acc = 0.0
+    for i in range(inputs.shape[0]):
+        m_c, b_c = _fuzzy.decide(fz, inputs[i, 0], inputs[i, 1], inputs[i, 2], s)
+        acc += m_c + b_c
+    out[0] = acc
+
+
+def _best(f, repeat: int) -> float:  # noqa: ANN001
+    f()
+    best = np.inf
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        f()
+        best = min(best, time.perf_counter() - t0)
+    return best
+
+
+def main(argv: list[str] | None = None) -> None:
+    """Run the benchmark and print its table."""
+    parser = argparse.ArgumentParser(description="Speed of the fuzzy scheduler.")
+    parser.add_argument("--repeat", type=int, default=5)
+    args = parser.parse_args(argv)
+    fs = FuzzyScheduler()
+    rng = np.random.default_rng(0)
+    pts = rng.uniform([0, -1, 0], [1, 1, 1], (200, 3))
+    sim = fs.reference_system()
+    n_ref = 20
+    t_ref = _best(lambda: [fs.reference_infer(sim, *p) for p in pts[:n_ref]], 1) / n_ref
+    obs = np.zeros(13, dtype=np.float32)
+    obs[:3] = (0.4, 0.2, 0.1)
+    n_pred = 20_000
+    t_pred = _best(lambda: [fs.predict(obs) for _ in range(n_pred)], args.repeat) / n_pred
+    big = rng.uniform([0, -1, 0], [1, 1, 1], (100_000, 3))
+    t_batch = _best(lambda: fs.infer(big[:, 0], big[:, 1], big[:, 2]), args.repeat) / len(big)
+    phys = np.column_stack([big[:, 0] * 0.05, big[:, 1] * 76970.0, big[:, 2] * 1e5])
+    out = np.zeros(1)
+    fz = fs.pack()
+    t_loop = _best(lambda: _decide_loop(fz, phys, out), args.repeat) / len(phys)
+    ep = make_episode(parse_scenario(BENCH_SCENARIO), seed=0)
+    trace = np.zeros((ep.n_ticks, N_TR))
+
+    def closed(use_fuzzy: bool) -> None:
+        st = pack_episode(ep)
+        _kernel.closed_loop(st.x, st.c, st.p, st.mp, st.gp, st.vel, st.load, st.dist, st.offsets,
+                            ep.noise, ep.n_ticks, ep.n_substeps, 550.0, 2.4e6, True, trace, fz,
+                            use_fuzzy)
+
+    t_const = _best(lambda: closed(False), args.repeat)
+    t_fuzzy = _best(lambda: closed(True), args.repeat)
+    per_tick = (t_fuzzy - t_const) / ep.n_ticks
+    print("| operation | time |")
+    print("|---|---|")
+    print(f"| scikit-fuzzy control API, one evaluation (reference) | {1e3 * t_ref:.2f} ms |")
+    print(f"| FuzzyScheduler.predict, one observation, from Python | {1e6 * t_pred:.2f} us |")
+    print(f"| FuzzyScheduler.infer, batch of 1e5, per input | {1e9 * t_batch:.0f} ns |")
+    print(f"| one decision in a compiled loop (decide) | {1e9 * t_loop:.0f} ns |")
+    print(f"| extra cost per tick of the 1 kHz fuzzy in the closed loop | {1e9 * per_tick:.0f} ns |")
+    print(f"(closed loop 10 s: constant schedule {1e3 * t_const:.2f} ms, fuzzy at 1 kHz "
+          f"{1e3 * t_fuzzy:.2f} ms; speed-up of predict over scikit-fuzzy {t_ref / t_pred:,.0f}x)")
+
+
+if __name__ == "__main__":
+    main()

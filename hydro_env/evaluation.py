@@ -1,0 +1,62 @@
+"""One evaluation loop for every scheduler: baselines and SB3 models alike.
+
+A *policy* is anything with SB3's ``predict(observation, state, episode_start,
+deterministic) -> (action, state)`` working on a batch of observations: an SB3
+model, ``baselines.FuzzyScheduler``, ``baselines.FixedImpedance``...
+:func:`episode_metrics_batch` runs one episode per seed, all seeds side by side
+in the native vector env, and returns each episode's SPEC §9 metrics.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any, Protocol
+
+import numpy as np
+
+from .env import HydroImpedanceVectorEnv
+from .randomize import ScenarioDistribution
+from .scenario import Scenario
+
+
+class Policy(Protocol):
+    """SB3's policy shape."""
+
+    def predict(self, observation: np.ndarray, state: Any = None, episode_start: Any = None,
+                deterministic: bool = True) -> tuple[np.ndarray, Any]: ...
+
+
+def episode_metrics_batch(policy: Policy | None,
+                          scenario: str | Path | Scenario | ScenarioDistribution,
+                          seeds: Sequence[int], **env_kwargs: Any) -> list[dict[str, float]]:
+    """SPEC §9 metrics of one episode per seed (environment i is reset with ``seeds[i]``).
+
+    Args:
+        policy: the scheduler; None sends zero actions (for ``impedance=False`` or an
+            ``inner_scheduler``, where the action is ignored).
+        scenario: scenario name, path or object.
+        seeds: one episode per seed, exactly as a single env reset with that seed.
+        **env_kwargs: further arguments of ``HydroImpedanceEnv``.
+    """
+    if len(seeds) == 0:
+        raise ValueError("no seeds given")
+    venv = HydroImpedanceVectorEnv(num_envs=len(seeds), scenario=scenario, **env_kwargs)
+    obs, _ = venv.reset(seed=[int(s) for s in seeds])
+    n = len(seeds)
+    results: list[dict[str, float] | None] = [None] * n
+    state = None
+    starts = np.ones(n, dtype=bool)
+    zeros = np.zeros((n, 2), dtype=np.float32)
+    while any(r is None for r in results):
+        if policy is None:
+            actions = zeros
+        else:
+            actions, state = policy.predict(obs, state=state, episode_start=starts,
+                                            deterministic=True)
+        obs, _, term, trunc, infos = venv.step(np.asarray(actions, dtype=np.float32))
+        starts = term | trunc
+        for i in np.flatnonzero(starts):
+            if results[i] is None:
+                results[i] = {k: float(v[i]) for k, v in infos["metrics"].items()}
+    return results  # type: ignore[return-value]
