@@ -1,1 +1,18 @@
-"""Learned impedance schedulers (stable-baselines3 agents) for hydro-impedance."""
+"""Learned impedance schedulers (stable-baselines3) for hydro-impedance.
+
+- ``hydro-train`` / ``python -m agents.train``: training, resume, sweeps (:mod:`agents.train`).
+- :func:`load_scheduler`: a trained model as a policy with the baselines' ``predict`` shape.
+- :func:`validation_metrics`: the fixed validation set (Figs. 11-14 + 200 ``train`` draws).
+"""
+
+from .scheduler import (
+    VALIDATION_PAPER,
+    VALIDATION_TRAIN_SEEDS,
+    LearnedScheduler,
+    ResidualVecEnv,
+    load_scheduler,
+    validation_metrics,
+)
+
+__all__ = ["VALIDATION_PAPER", "VALIDATION_TRAIN_SEEDS", "LearnedScheduler", "ResidualVecEnv",
+           "load_scheduler", "validation_metrics"]

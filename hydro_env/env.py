@@ -79,7 +79,7 @@ class HydroImpedanceEnv(gym.Env[np.ndarray, np.ndarray]):
     | 2 | abs_dF_c_dt | fuzzy input (Eq. 23): filtered rate of measured F_L | abs(rate)/1e5 N/s | [0, 1] |
     | 3 | velocity_error | xd_dot - x2_measured (original command) | / v_ref | [-10, 10] |
     | 4 | adjusted_error | xs_dot - x2_measured (adjusted command) | / v_ref | [-10, 10] |
-    | 5 | band_ratio | measured F_L - F_Ld in band half-widths | / max(delta, 100 N) | [-10, 10] |
+    | 5 | band_ratio | measured F_L - F_Ld in band half-widths | / max(delta, 770 N) | [-10, 10] |
     | 6 | adjustment | the impedance adjustment ebar = xd_dot - xs_dot | / v_ref | [-10, 10] |
     | 7 | nominal_force | F_Ld | / dF_Lmax | [0, 1] |
     | 8 | valve | valve command u | / 10 V | [-1, 1] |
@@ -97,7 +97,8 @@ class HydroImpedanceEnv(gym.Env[np.ndarray, np.ndarray]):
     ``reward = -mean over the step's ticks of cost_t`` with
     ``cost_t = w_v*(e_v/v_ref)^2 + w_F*(viol/delta)^2 + w_a*|a - a_prev|^2``, where
     e_v = xd_dot - x2 (true velocity against the *original* command),
-    viol = max(0, |F_L - F_Ld| - delta) (true load force), and delta floored at 100 N
+    viol = max(0, |F_L - F_Ld| - delta) (true load force), and delta floored at 770 N
+    (the load-force sensor's static error bound, A_L*2e5 Pa)
     in the ratio. Defaults w_v = w_F = 1, w_a = 0.01. A terminating step also
     subtracts ``termination_penalty`` (default 100). ``info`` carries the terms
     ``reward_velocity``, ``reward_force``, ``reward_action``, the safety cost

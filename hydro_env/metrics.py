@@ -8,8 +8,9 @@ The per-tick cost is the environment's reward with the sign flipped::
 with e_v = xd_dot - x2 (against the operator's original command),
 viol = max(0, |F_L - F_Ld| - delta), v_ref = max(0.1*|nominal command|, v_ref_floor),
 and da the change of the scheduler's action in [-1, 1]^2 since the previous
-decision. ``delta`` in the denominator is floored at ``delta_floor`` so that the
-cost stays finite when F_Ld = 0.
+decision. ``delta`` in the denominator is floored at ``delta_floor`` = 770 N, the
+load-force sensor's static error bound (A_L * 2e5 Pa): the cost stays finite when
+F_Ld = 0, and a band narrower than what the sensor can resolve does not dominate it.
 """
 
 from __future__ import annotations
@@ -32,7 +33,9 @@ class RewardWeights:
     w_a: float = field(default=0.01, metadata={"ge": 0.0})  # -, action-change weight
     v_ref_frac: float = field(default=0.1, metadata={"gt": 0.0})  # -, v_ref = frac*|nominal cmd|
     v_ref_floor: float = field(default=1e-3, metadata={"gt": 0.0})  # m/s, floor of v_ref
-    delta_floor: float = field(default=100.0, metadata={"gt": 0.0})  # N, floor of delta in viol/delta
+    # N, floor of delta in viol/delta: the load-force sensor's static error bound,
+    # A_L * 2e5 Pa = 770 N (SPEC §3). A narrower band cannot be enforced on measurements.
+    delta_floor: float = field(default=770.0, metadata={"gt": 0.0})
 
     def __post_init__(self) -> None:
         from .params import _validate

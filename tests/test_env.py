@@ -168,7 +168,7 @@ def test_reward_and_info_match_the_formula() -> None:
         e_v = tr["velocity_command"] - tr["velocity"]
         fd = tr["load_force_nominal"]
         viol = np.maximum(0, np.abs(tr["load_force"] - fd) - 0.1 * fd)
-        ratio = viol / np.maximum(0.1 * fd, 100.0)
+        ratio = viol / np.maximum(0.1 * fd, 770.0)  # delta floored at the sensor accuracy
         clipped = np.clip(a, -1, 1)
         r_v = -0.7 * np.mean((e_v / v_ref) ** 2)
         r_f = -1.3 * np.mean(ratio**2)

@@ -74,8 +74,8 @@ def test_metrics_on_a_hand_made_trace() -> None:
     assert m["force_violation_peak_kN"] == pytest.approx(0.1)
     assert m["time_out_of_band_frac"] == 0.5
     assert m["valve_rms_V"] == pytest.approx(np.sqrt(6 / 4))
-    # cost = mean(w_v (e_v/v_ref)^2 + w_F (viol/delta)^2), delta = max(100, floor 100)
-    expected = np.mean([0, 0.25, 0.25, 0]) + np.mean([0, 1, 1, 0])
+    # cost = mean(w_v (e_v/v_ref)^2 + w_F (viol/delta_n)^2), delta_n = max(delta, 770 N floor)
+    expected = np.mean([0, 0.25, 0.25, 0]) + np.mean([0, 1, 1, 0]) * (100 / 770) ** 2
     assert m["cost"] == pytest.approx(expected)
     w = RewardWeights(w_v=2.0, w_F=0.0)
     assert episode_metrics(traces, 0.1, 0.002, w)["cost"] == pytest.approx(2 * 0.125)

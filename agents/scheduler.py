@@ -1,0 +1,161 @@
+"""Learned schedulers: the validation set, residual mode, and ``load_scheduler``.
+
+A trained scheduler is an SB3 model ``<name>.zip`` plus a sidecar ``<name>.yaml``
+that records how it was made (command, config, seed, steps, wall time), whether
+it is residual (its action is added to the fuzzy scheduler's), and the
+``VecNormalize`` observation statistics it was trained with. ``load_scheduler``
+returns a policy with the baselines' ``predict`` shape that applies both.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import yaml
+from stable_baselines3.common.vec_env import VecEnv, VecEnvWrapper
+
+from baselines import FuzzyScheduler
+from hydro_env.evaluation import episode_metrics_batch
+from hydro_env.params import read_yaml
+
+#: The fixed validation set: the paper's Figs. 11-14 (noise seed 0) and 1000 draws of
+#: ``train`` (seeds 5000-5999, disjoint from best_fixed's 1000-1049). 1000 draws, because the
+#: per-episode cost is heavy-tailed: fewer would leave wide confidence intervals.
+VALIDATION_PAPER = ("paper_fig11", "paper_fig12", "paper_fig13", "paper_fig14")
+VALIDATION_TRAIN_SEEDS = tuple(range(5000, 6000))
+
+ALGOS = ("ppo", "sac", "td3", "tqc")
+
+
+def validation_metrics(policy: Any, train_seeds: Sequence[int] = VALIDATION_TRAIN_SEEDS,
+                       paper: Sequence[str] = VALIDATION_PAPER,
+                       **env_kwargs: Any) -> list[dict[str, float]]:
+    """SPEC §9 metrics of ``policy`` on every validation episode (paper ones first)."""
+    out: list[dict[str, float]] = []
+    for name in paper:
+        out += episode_metrics_batch(policy, name, [0], **env_kwargs)
+    if len(train_seeds):
+        out += episode_metrics_batch(policy, "train", list(train_seeds), **env_kwargs)
+    return out
+
+
+class ResidualVecEnv(VecEnvWrapper):
+    """The policy's action is added to the fuzzy scheduler's, then clipped to [-1, 1].
+
+    Wraps the raw (unnormalized) environment, so the fuzzy scheduler sees the true
+    observation; ``VecNormalize`` goes outside it.
+    """
+
+    def __init__(self, venv: VecEnv, fuzzy: FuzzyScheduler | None = None) -> None:
+        super().__init__(venv)
+        self.fuzzy = fuzzy or FuzzyScheduler()
+        self._obs: np.ndarray | None = None
+
+    def reset(self) -> np.ndarray:
+        self._obs = self.venv.reset()
+        return self._obs
+
+    def step_async(self, actions: np.ndarray) -> None:
+        base, _ = self.fuzzy.predict(self._obs)
+        self.venv.step_async(np.clip(np.asarray(actions) + base, -1.0, 1.0))
+
+    def step_wait(self) -> Any:
+        obs, rewards, dones, infos = self.venv.step_wait()
+        self._obs = obs
+        return obs, rewards, dones, infos
+
+
+@dataclass
+class LearnedScheduler:
+    """An SB3 model as a scheduler: normalization and residual mode applied in ``predict``."""
+
+    model: Any
+    obs_mean: np.ndarray | None = None
+    obs_var: np.ndarray | None = None
+    clip_obs: float = 10.0
+    epsilon: float = 1e-8
+    residual: bool = False
+    meta: dict[str, Any] | None = None
+
+    def __post_init__(self) -> None:
+        self._fuzzy = FuzzyScheduler() if self.residual else None
+
+    def normalize(self, obs: np.ndarray) -> np.ndarray:
+        """The observation as the network saw it in training."""
+        if self.obs_mean is None:
+            return obs
+        z = (obs - self.obs_mean) / np.sqrt(self.obs_var + self.epsilon)
+        return np.clip(z, -self.clip_obs, self.clip_obs).astype(np.float32)
+
+    def predict(self, observation: np.ndarray, state: Any = None, episode_start: Any = None,
+                deterministic: bool = True) -> tuple[np.ndarray, Any]:
+        """SB3-style ``predict`` on one observation (13,) or a batch (n, 13)."""
+        obs = np.asarray(observation, dtype=np.float32)
+        action, state = self.model.predict(self.normalize(obs), state=state,
+                                           episode_start=episode_start,
+                                           deterministic=deterministic)
+        if self._fuzzy is not None:
+            base, _ = self._fuzzy.predict(obs)
+            action = np.clip(action + base, -1.0, 1.0)
+        return np.asarray(action, dtype=np.float32), state
+
+
+def sidecar_path(model_path: str | Path) -> Path:
+    """``runs/x/model.zip`` -> ``runs/x/model.yaml``."""
+    p = Path(model_path)
+    return p.with_suffix(".yaml") if p.suffix == ".zip" else p.with_name(p.name + ".yaml")
+
+
+def write_sidecar(model_path: str | Path, meta: dict[str, Any], vecnorm: Any | None) -> Path:
+    """Write the sidecar next to a saved model (normalization statistics included)."""
+    data = dict(meta)
+    if vecnorm is not None and getattr(vecnorm, "norm_obs", False):
+        data["normalization"] = {"obs_mean": vecnorm.obs_rms.mean.astype(float).tolist(),
+                                 "obs_var": vecnorm.obs_rms.var.astype(float).tolist(),
+                                 "clip_obs": float(vecnorm.clip_obs),
+                                 "epsilon": float(vecnorm.epsilon)}
+    path = sidecar_path(model_path)
+    tmp = path.with_suffix(".yaml.tmp")
+    tmp.write_text(yaml.safe_dump(data, sort_keys=False))
+    tmp.replace(path)
+    return path
+
+
+def load_scheduler(path: str | Path, device: str = "cpu") -> LearnedScheduler:
+    """Load a trained scheduler (``.zip`` with its ``.yaml`` sidecar) as a policy."""
+    path = Path(path)
+    if not path.is_file():
+        raise FileNotFoundError(f"no model at {path}")
+    side = sidecar_path(path)
+    meta = read_yaml(side) if side.is_file() else {}
+    algo = str(meta.get("algo", "ppo")).lower()
+    model_cls = algorithm_class(algo)
+    model = model_cls.load(str(path), device=device)
+    norm = meta.get("normalization")
+    kwargs: dict[str, Any] = {"residual": bool(meta.get("residual", False)), "meta": meta}
+    if norm:
+        kwargs.update(obs_mean=np.asarray(norm["obs_mean"], dtype=np.float64),
+                      obs_var=np.asarray(norm["obs_var"], dtype=np.float64),
+                      clip_obs=float(norm["clip_obs"]), epsilon=float(norm["epsilon"]))
+    return LearnedScheduler(model, **kwargs)
+
+
+def algorithm_class(algo: str) -> Any:
+    """The SB3 (or sb3-contrib) class of ``algo``."""
+    algo = algo.lower()
+    if algo == "tqc":
+        try:
+            from sb3_contrib import TQC
+        except ImportError as exc:
+            raise ValueError("--algo tqc needs sb3-contrib: pip install sb3-contrib") from exc
+        return TQC
+    import stable_baselines3 as sb3
+
+    classes = {"ppo": sb3.PPO, "sac": sb3.SAC, "td3": sb3.TD3}
+    if algo not in classes:
+        raise ValueError(f"unknown algorithm {algo!r}; choose one of {list(ALGOS)}")
+    return classes[algo]
