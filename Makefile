@@ -8,7 +8,7 @@ PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed-stamp
 TORCH  := torch==2.13.0
 
-.PHONY: all venv test test-slow demo bench lint clean
+.PHONY: all venv test test-slow demo bench train lint clean
 
 all: test
 
@@ -37,6 +37,14 @@ demo: $(STAMP)
 bench: $(STAMP)
 	$(PY) -m hydro_env.bench_sim
 	$(PY) -m hydro_env.bench_env
+
+## Reproduce the shipped scheduler models/ppo_scheduler.zip (about 15-20 min on 2 cores).
+train: $(STAMP)
+	$(PY) -m agents.train --algo ppo --config configs/agents/ppo.yaml --seed 0 --n-envs 32 \
+		--timesteps 4000000 --out runs/ppo_shipped --overwrite
+	mkdir -p models
+	cp runs/ppo_shipped/model.zip models/ppo_scheduler.zip
+	cp runs/ppo_shipped/model.yaml models/ppo_scheduler.yaml
 
 lint: $(STAMP)
 	$(PY) -m ruff check .

@@ -107,6 +107,10 @@ INFO_COLUMNS = {"reward_velocity": R_VEL, "reward_force": R_FORCE, "reward_actio
                 "velocity": R_V, "load_force": R_FL, "load_force_nominal": R_FLD, "valve": R_U}
 
 
+_INFO_KEYS = tuple(INFO_COLUMNS)
+_INFO_COLS = list(INFO_COLUMNS.values())
+
+
 class BatchCore:
     """N closed-loop actuators in lockstep.
 
@@ -335,6 +339,11 @@ class BatchCore:
         if res is None:
             res = self.RES[i].tolist()
         return {key: res[col] for key, col in INFO_COLUMNS.items()}
+
+    def step_infos(self) -> list[dict[str, float]]:
+        """:meth:`step_info` of every slot (one list of dicts, as SB3 wants it)."""
+        rows = self.RES[:, _INFO_COLS].tolist()
+        return [dict(zip(_INFO_KEYS, row, strict=True)) for row in rows]
 
     def metrics(self, i: int) -> dict[str, float]:
         """SPEC §9 metrics of slot ``i``'s episode so far."""

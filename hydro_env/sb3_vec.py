@@ -68,16 +68,13 @@ class HydroImpedanceSB3VecEnv(VecEnv):
         terminated = core.terminated()
         truncated = core.truncated()
         dones = terminated | truncated
-        infos: list[dict[str, Any]] = []
-        res = core.RES.tolist()
-        for i in range(self.num_envs):
-            info: dict[str, Any] = core.step_info(i, res[i])
-            if dones[i]:
-                info["terminal_observation"] = obs[i].copy()
-                info["TimeLimit.truncated"] = bool(truncated[i])
-                info["metrics"] = core.metrics(i)
-                obs[i] = core.reset_env(i, core.rngs[i])
-            infos.append(info)
+        infos = core.step_infos()
+        for i in np.flatnonzero(dones):
+            info = infos[i]
+            info["terminal_observation"] = obs[i].copy()
+            info["TimeLimit.truncated"] = bool(truncated[i])
+            info["metrics"] = core.metrics(i)
+            obs[i] = core.reset_env(i, core.rngs[i])
         return obs, rewards, dones, infos
 
     def close(self) -> None:

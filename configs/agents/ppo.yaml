@@ -3,7 +3,7 @@
 # env_kwargs, eval_freq) and any keyword of stable_baselines3.PPO.
 policy: MlpPolicy
 n_envs: 32
-n_timesteps: 3_000_000
+n_timesteps: 4_000_000
 normalize: {norm_obs: true, norm_reward: true, clip_reward: 10.0}
 policy_kwargs: {net_arch: [64, 64]}
 n_steps: 128          # per env: 4096 samples per update
@@ -14,4 +14,4 @@ gae_lambda: 0.95
 learning_rate: 3.0e-4
 clip_range: 0.2
 ent_coef: 0.0
-eval_freq: 200_000    # env steps between validation runs
+eval_freq: 500_000    # env steps between validation runs
