@@ -29,9 +29,14 @@ test: $(STAMP)
 test-slow: $(STAMP)
 	$(PY) -m pytest -m slow
 
-## The main job: paper scenarios, traces as PNG plots under results/demo.
+## The main job: hydro-bench of fuzzy, EDOBC, best_fixed and the shipped agent on the
+## paper suite and the validation suite; tables printed, files under results/demo/.
+BENCH_POLICIES := fuzzy,edobc,best_fixed,models/ppo_scheduler.zip
 demo: $(STAMP)
-	$(PY) -m hydro_env.demo --out results/demo
+	$(PY) -m agents.hydro_bench --policies $(BENCH_POLICIES) --suite paper --jobs 2 \
+		--out results/demo/paper --overwrite
+	$(PY) -m agents.hydro_bench --policies $(BENCH_POLICIES) --suite validation --jobs 2 \
+		--out results/demo/validation --overwrite
 
 ## Speed benchmarks: the simulator core, then the environments against Pendulum-v1.
 bench: $(STAMP)

@@ -1,0 +1,127 @@
+"""hydro-bench: end to end on a tiny suite, statistics, bad input (issue #6)."""
+
+from __future__ import annotations
+
+import csv
+from pathlib import Path
+
+import gymnasium as gym
+import numpy as np
+import pytest
+import yaml
+
+from agents import hydro_bench
+from agents.hydro_bench import build_policy, main, parse_policies
+from hydro_env.metrics import METRIC_NAMES
+from hydro_env.stats import bootstrap_ci
+
+
+@pytest.fixture()
+def tiny_suite(tmp_path: Path) -> Path:
+    folder = tmp_path / "suite"
+    folder.mkdir()
+    for name, v, steps in (("tiny_a", 0.02, [[0.0, -1.0], [1.0, -0.7]]),
+                           ("tiny_b", 0.04, [[0.0, -2.0]])):
+        (folder / f"{name}.yaml").write_text(yaml.safe_dump({
+            "name": name, "duration": 2.0, "velocity": {"kind": "constant", "value": v},
+            "load": {"steps": steps, "ramp": 0.05}}))
+    return folder
+
+
+def direct_rollout(spec_text: str, scenario: Path, seed: int) -> dict[str, float]:
+    policy, kwargs = build_policy(parse_policies(spec_text)[0])
+    env = gym.make("HydroImpedance-v0", scenario=str(scenario), **kwargs)
+    obs, _ = env.reset(seed=seed)
+    while True:
+        a = np.zeros(2, np.float32) if policy is None else policy.predict(obs)[0]
+        obs, _, term, trunc, info = env.step(a)
+        if term or trunc:
+            return info["metrics"]
+
+
+def test_end_to_end(tiny_suite: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    out = tmp_path / "out"
+    code = main(["--policies", "fuzzy,fixed:300,1.5e6,edobc", "--suite", str(tiny_suite),
+                 "--seeds", "2", "--jobs", "2", "--out", str(out)])
+    assert code == 0
+    printed = capsys.readouterr().out
+    assert "| fuzzy |" in printed and "**" in printed
+    with (out / "metrics.csv").open() as fh:
+        reader = csv.DictReader(fh)
+        assert reader.fieldnames == ["policy", "scenario", "seed", *METRIC_NAMES]
+        rows = list(reader)
+    assert len(rows) == 3 * 2 * 2
+    specs = {"fuzzy": "fuzzy", "fixed:300,1.5e+06": "fixed:300,1.5e6", "edobc": "edobc"}
+    for row in rows:
+        ref = direct_rollout(specs[row["policy"]], tiny_suite / f"{row['scenario']}.yaml",
+                             int(row["seed"]))
+        for m in METRIC_NAMES:
+            assert float(row[m]) == pytest.approx(ref[m], rel=1e-9, abs=1e-12), (row["policy"], m)
+    summary = list(csv.DictReader((out / "summary.csv").open()))
+    assert [r["policy"] for r in summary] == ["fuzzy", "fixed:300,1.5e+06", "edobc"]
+    assert "cost_ci_low" in summary[0]
+    report = (out / "report.md").read_text()
+    assert "95 % bootstrap CI" in report
+    for png in ("traces_tiny_a.png", "traces_tiny_b.png", "pareto.png"):
+        assert (out / png).stat().st_size > 10_000
+
+
+def test_bootstrap_ci_coverage() -> None:
+    """On samples of a known distribution the 95 % interval covers the mean ~95 % of the time."""
+    rng = np.random.default_rng(11)
+    trials, hits = 400, 0
+    for k in range(trials):
+        x = rng.exponential(2.0, size=60)  # skewed, like episode costs; true mean 2
+        _, lo, hi = bootstrap_ci(x, n_resamples=2000, seed=k)
+        hits += lo <= 2.0 <= hi
+    coverage = hits / trials
+    print(f"coverage {coverage:.3f}")
+    assert 0.90 <= coverage <= 0.98
+    m, lo, hi = bootstrap_ci([1.0, 2.0, 3.0, 4.0])
+    assert m == 2.5 and lo < m < hi
+    with pytest.raises(ValueError):
+        bootstrap_ci([])
+
+
+@pytest.mark.parametrize(("args", "needle"), [
+    (["--policies", "fuzzy,magic"], "magic"),
+    (["--policies", "nothere.zip"], "nothere.zip"),
+    (["--policies", "fixed:50,1e6"], "fixed:50"),
+    (["--suite", "paper_fig99"], "paper_fig99"),
+    (["--suite", "missing.yaml"], "missing.yaml"),
+])
+def test_bad_input_exits_2(tmp_path: Path, capsys: pytest.CaptureFixture[str], args: list[str],
+                           needle: str) -> None:
+    assert main([*args, "--out", str(tmp_path / "o"), "--no-figures"]) == 2
+    err = capsys.readouterr().err.strip()
+    assert needle in err and err.startswith("hydro-bench:") and "\n" not in err
+
+
+def test_existing_output_needs_overwrite(tiny_suite: Path, tmp_path: Path,
+                                         capsys: pytest.CaptureFixture[str]) -> None:
+    out = tmp_path / "exists"
+    out.mkdir()
+    args = ["--policies", "edobc", "--suite", str(tiny_suite / "tiny_b.yaml"), "--out", str(out),
+            "--no-figures"]
+    assert main(args) == 2
+    assert "--overwrite" in capsys.readouterr().err
+    assert main([*args, "--overwrite"]) == 0
+
+
+def test_interrupt_leaves_no_half_written_file(tiny_suite: Path, tmp_path: Path,
+                                               monkeypatch: pytest.MonkeyPatch) -> None:
+    calls = {"n": 0}
+    original = hydro_bench.run_job
+
+    def flaky(job):  # noqa: ANN001, ANN202
+        calls["n"] += 1
+        if calls["n"] == 2:
+            raise KeyboardInterrupt
+        return original(job)
+
+    monkeypatch.setattr(hydro_bench, "run_job", flaky)
+    out = tmp_path / "out"
+    code = main(["--policies", "edobc,fuzzy", "--suite", str(tiny_suite), "--out", str(out),
+                 "--no-figures"])
+    assert code == 130
+    assert not (out / "metrics.csv").exists() and not list(out.glob("*.csv"))
