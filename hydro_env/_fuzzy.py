@@ -102,38 +102,27 @@ def infer(fz, vc, dfc, dfdtc, s):  # noqa: ANN001, ANN201
     iv, tv = _locate(vc, fz[5], fz[6], n_vc)
     idf, tdf = _locate(dfc, fz[7], fz[8], n_dfc)
     idt, tdt = _locate(dfdtc, fz[9], fz[10], n_dt)
-    mv0 = 1.0 - tv
-    mv1 = tv
-    # M from (|dF_c/dt|, V_c)
-    for k in range(n_m):
-        s[k] = 0.0
-    base = FZ_TABLES
-    for a in range(2):
-        mr = 1.0 - tdt if a == 0 else tdt
-        if mr <= 0.0:
-            continue
-        for b in range(2):
-            mc = mv0 if b == 0 else mv1
-            if mc <= 0.0:
-                continue
-            lab = int(fz[base + (idt + a) * n_vc + iv + b])
-            s[lab] = max(s[lab], min(mr, mc))
+    _fire(fz, FZ_TABLES, n_vc, idt, tdt, iv, tv, n_m, s)  # M from (|dF_c/dt|, V_c)
     m_out = centroid(s, n_m)
-    # B from (dF_c, V_c)
-    for k in range(n_b):
+    _fire(fz, FZ_TABLES + n_dt * n_vc, n_vc, idf, tdf, iv, tv, n_b, s)  # B from (dF_c, V_c)
+    return m_out, centroid(s, n_b)
+
+
+@_jit
+def _fire(fz, base, n_cols, ir, tr, ic, tc, n_out, s):  # noqa: ANN001, ANN202
+    """Output-set strengths s[label] = max over fired rules of min(mu_row, mu_col)."""
+    for k in range(n_out):
         s[k] = 0.0
-    base = FZ_TABLES + n_dt * n_vc
     for a in range(2):
-        mr = 1.0 - tdf if a == 0 else tdf
+        mr = 1.0 - tr if a == 0 else tr
         if mr <= 0.0:
             continue
         for b in range(2):
-            mc = mv0 if b == 0 else mv1
+            mc = 1.0 - tc if b == 0 else tc
             if mc <= 0.0:
                 continue
-            lab = int(fz[base + (idf + a) * n_vc + iv + b])
+            lab = int(fz[base + (ir + a) * n_cols + ic + b])
             s[lab] = max(s[lab], min(mr, mc))
-    return m_out, centroid(s, n_b)
 
 
 @_jit
