@@ -160,9 +160,13 @@ def _scenario_label(name: str) -> str:
     return Path(name).stem
 
 
+def single_threaded_worker() -> None:
+    """Worker initializer: one numba thread per process (the processes share the cores)."""
+    os.environ["NUMBA_NUM_THREADS"] = "1"
+
+
 def run_job(job: tuple[PolicySpec, str, list[int], float]) -> list[dict[str, Any]]:
     """One policy on one scenario, all its seeds side by side; one row per seed."""
-    os.environ.setdefault("NUMBA_NUM_THREADS", "1")
     from hydro_env.evaluation import episode_metrics_batch
 
     spec, scenario, seeds, agent_dt = job
@@ -344,7 +348,8 @@ def run(policies: str, suite: str, seeds: int = 1, rate: int = 100, jobs: int = 
             rows += run_job(job)
             bar.update()
     else:
-        with ProcessPoolExecutor(max_workers=jobs, mp_context=mp.get_context("spawn")) as pool:
+        with ProcessPoolExecutor(max_workers=jobs, mp_context=mp.get_context("spawn"),
+                                 initializer=single_threaded_worker) as pool:
             for result in pool.map(run_job, job_list):
                 rows += result
                 bar.update()

@@ -243,7 +243,6 @@ def _vecnormalize_of(checkpoint: Path) -> Path | None:
 
 
 def _sweep_job(job: dict[str, Any]) -> dict[str, Any]:
-    os.environ.setdefault("NUMBA_NUM_THREADS", "1")
     meta = train(**job, progress_bar=False, verbose=False)
     return {"seed": job["seed"], "out": str(job["out"]), **meta["validation_result"],
             "steps_per_s": meta["steps_per_s"], "wall_time_s": meta["wall_time_s"]}
@@ -260,7 +259,10 @@ def sweep(algo: str, seeds: Sequence[int], out: str | Path, jobs: int = 2, backe
         import multiprocessing as mp
         from concurrent.futures import ProcessPoolExecutor
 
-        with ProcessPoolExecutor(max_workers=jobs, mp_context=mp.get_context("spawn")) as pool:
+        from .hydro_bench import single_threaded_worker
+
+        with ProcessPoolExecutor(max_workers=jobs, mp_context=mp.get_context("spawn"),
+                                 initializer=single_threaded_worker) as pool:
             rows = list(pool.map(_sweep_job, job_list))
     elif backend == "ray":
         try:
@@ -269,7 +271,8 @@ def sweep(algo: str, seeds: Sequence[int], out: str | Path, jobs: int = 2, backe
             raise ValueError("--backend ray needs Ray: pip install 'hydro-impedance[ray]'") from exc
         started = not ray.is_initialized()
         if started:
-            ray.init(num_cpus=jobs, include_dashboard=False, log_to_driver=False)
+            ray.init(num_cpus=jobs, include_dashboard=False, log_to_driver=False,
+                     runtime_env={"env_vars": {"NUMBA_NUM_THREADS": "1"}})
         try:
             remote = ray.remote(num_cpus=1)(_sweep_job)
             rows = ray.get([remote.remote(j) for j in job_list])
