@@ -103,8 +103,10 @@ from .plant import equilibrium
 from .scenario import Scenario, load_scenario
 from .sensors import N_NOISE, N_OFFSETS, butter2_coefs, lowpass_coef
 
-#: A schedule: constant (m_c, b_c), or a callable (t, signals) -> (m_c, b_c).
-Schedule = tuple[float, float] | Callable[[float, Mapping[str, float]], tuple[float, float]]
+#: A schedule: constant (m_c, b_c), a callable (t, signals) -> (m_c, b_c), or an in-loop
+#: scheduler (any object with ``pack()`` returning the layout of :mod:`hydro_env._fuzzy`).
+Schedule = (tuple[float, float] | Callable[[float, Mapping[str, float]], tuple[float, float]]
+            | Any)
 
 
 @dataclass(frozen=True)
