@@ -1,11 +1,11 @@
 algo: ppo
-command: hydro-train --algo ppo --timesteps 4000000 --n-envs 32 --seed 0 --out runs/ppo_main
-  --eval-freq 500000 --no-progress
-config_file: /work/main/configs/agents/ppo.yaml
+command: hydro-train --algo ppo --config configs/agents/ppo.yaml --seed 0 --n-envs
+  32 --timesteps 4000000 --out runs/ppo_shipped --overwrite
+config_file: configs/agents/ppo.yaml
 config:
   policy: MlpPolicy
   n_envs: 32
-  n_timesteps: 3000000
+  n_timesteps: 4000000
   normalize:
     norm_obs: true
     norm_reward: true
@@ -22,7 +22,7 @@ config:
   learning_rate: 0.0003
   clip_range: 0.2
   ent_coef: 0.0
-  eval_freq: 200000
+  eval_freq: 500000
 scenario: train
 seed: 0
 n_envs: 32
@@ -35,17 +35,15 @@ validation:
   - paper_fig12
   - paper_fig13
   - paper_fig14
-  train_seeds:
-  - 5000
-  - 5999
+  train_seeds: 5000..5999
 fuzzy_validation:
   cost: 62.644076730744324
   velocity_rmse_mm_s: 4.41921618221741
   force_violation_rms_kN: 7.622584800792709
 steps: 4001792
 steps_this_run: 4001792
-wall_time_s: 432.4
-steps_per_s: 9254.2
+wall_time_s: 344.7
+steps_per_s: 11610.7
 validation_result:
   cost: 26.314425150099176
   velocity_rmse_mm_s: 4.27898113170304
