@@ -173,7 +173,6 @@ class HydroImpedanceEnv(gym.Env[np.ndarray, np.ndarray]):
                               impedance_params=impedance_params, inner_scheduler=inner_scheduler)
         self.observation_space = observation_space()
         self.action_space = action_space()
-        self._action = np.zeros(2)
         self._history: list[np.ndarray] = []
         self._figure: Any = None
         self._needs_reset = True
@@ -266,7 +265,8 @@ class HydroImpedanceEnv(gym.Env[np.ndarray, np.ndarray]):
             img = np.asarray(fig.canvas.buffer_rgba())[..., :3].copy()
             plt.close(fig)
             return img
-        plt.close(self._figure) if self._figure is not None else None
+        if self._figure is not None:
+            plt.close(self._figure)
         self._figure = fig
         plt.show(block=False)
         plt.pause(0.001)

@@ -178,7 +178,8 @@ def load_scenario(scenario: str | Path | Scenario) -> Scenario:
     data, source = load_scenario_dict(scenario)
     if "randomize" in data:
         raise ValueError(f"{source}: this is a randomized scenario; sample it with "
-                         "hydro_env.scenario_sampler (the environment does this)")
+                         "hydro_env.load_scenario_source(...).sample(rng) (the environment "
+                         "does this)")
     return parse_scenario(data, source)
 
 
