@@ -2,35 +2,36 @@
 
 from __future__ import annotations
 
-import math
 from typing import Any
 
 import numpy as np
 
+from hydro_env.action import ActionMap
 from hydro_env.params import ImpedanceParams
-from hydro_env.sim import action_of
 
 
 class FixedImpedance:
     """A constant (m_c, b_c), as a policy with SB3's ``predict`` shape.
 
     Args:
-        m_c: impedance mass, N*s^2/m, within the Table 5 range [100, 1000].
-        b_c: impedance damping, N*s/m, within the Table 5 range [8e5, 4e6].
-        impedance: the ranges that map actions to (m_c, b_c) (``configs/impedance.yaml``).
+        m_c: impedance mass, N*s^2/m, within the action range.
+        b_c: impedance damping, N*s/m, within the action range.
+        impedance: the ranges of ``configs/impedance.yaml``.
+        action_range: the environment's action range (``"wide"``, the default of
+            ``HydroImpedance-v1``, ``"paper"`` for Table 5, or an ``ActionMap``).
 
     Raises:
         ValueError: for a value outside the range, which no action could represent.
     """
 
-    def __init__(self, m_c: float, b_c: float, impedance: ImpedanceParams | None = None) -> None:
-        imp = impedance or ImpedanceParams.default()
-        for name, value, lo, hi in (("m_c", m_c, imp.m_c_min, imp.m_c_max),
-                                    ("b_c", b_c, imp.b_c_min, imp.b_c_max)):
-            if not (isinstance(value, (int, float)) and math.isfinite(value) and lo <= value <= hi):
-                raise ValueError(f"{name} = {value!r} is outside the action range [{lo:g}, {hi:g}]")
+    def __init__(self, m_c: float, b_c: float, impedance: ImpedanceParams | None = None,
+                 action_range: str | ActionMap = "wide") -> None:
+        for name, value in (("m_c", m_c), ("b_c", b_c)):
+            if isinstance(value, bool) or not isinstance(value, (int, float, np.floating)):
+                raise ValueError(f"{name} must be a number, got {value!r}")
+        self.action_map = ActionMap.named(action_range, impedance)
         self.m_c, self.b_c = float(m_c), float(b_c)
-        self.action = np.array(action_of(self.m_c, self.b_c, imp), dtype=np.float32)
+        self.action = self.action_map.to_action(self.m_c, self.b_c).astype(np.float32)
 
     def __repr__(self) -> str:
         return f"FixedImpedance(m_c={self.m_c:g}, b_c={self.b_c:g})"

@@ -17,6 +17,7 @@ from typing import Any
 import numpy as np
 
 from hydro_env import _fuzzy
+from hydro_env.action import ActionMap
 from hydro_env.params import ImpedanceParams, config_dir, read_yaml
 
 _INPUTS = ("V_c", "dF_c", "abs_dF_c_dt")
@@ -106,15 +107,22 @@ class FuzzyScheduler:
         config: a fuzzy file path, a :class:`FuzzyConfig`, or None for ``configs/fuzzy.yaml``.
         impedance: the Table 5 ranges and input scaling (``configs/impedance.yaml``).
 
+        action_range: the environment's action range (``"wide"``, the default of
+            ``HydroImpedance-v1``, ``"paper"`` or an ``ActionMap``).
+
     ``predict`` reads the three fuzzy inputs from observation entries 0-2 of
-    ``HydroImpedance-v0`` (already scaled as SPEC §6 defines them) and returns the
-    action ``2*(M, B) - 1``.
+    ``HydroImpedance-v1`` (already scaled as Eqs. 22-24 define them) and returns the
+    action that gives the table's (m_c, b_c) in ``action_range``: ``2*(M, B) - 1`` in
+    the paper's range, its log-scaled image in the wide one. The (m_c, b_c) are
+    the same in every range.
     """
 
     def __init__(self, config: str | Path | FuzzyConfig | None = None,
-                 impedance: ImpedanceParams | None = None) -> None:
+                 impedance: ImpedanceParams | None = None,
+                 action_range: str | ActionMap = "wide") -> None:
         self.config = config if isinstance(config, FuzzyConfig) else load_fuzzy_config(config)
         self.impedance = impedance or ImpedanceParams.default()
+        self.action_map = ActionMap.named(action_range, self.impedance)
         self._packed = self.pack()
         self._scratch = np.zeros(16)
 
@@ -155,11 +163,21 @@ class FuzzyScheduler:
                 raise ValueError(f"expected a HydroImpedance observation, got shape {obs.shape}")
             M, B = _fuzzy.infer(self._packed, float(obs[0]), float(obs[1]), float(obs[2]),
                                 self._scratch)
-            return np.array([2.0 * M - 1.0, 2.0 * B - 1.0], dtype=np.float32), state
+            return self._actions(np.array([M]), np.array([B]))[0], state
         if obs.ndim != 2 or obs.shape[1] < 3:
             raise ValueError(f"expected observations of shape (n, 13), got {obs.shape}")
         M, B = self.infer(obs[:, 0], obs[:, 1], obs[:, 2])
-        return np.stack([2.0 * M - 1.0, 2.0 * B - 1.0], axis=1).astype(np.float32), state
+        return self._actions(M, B), state
+
+    def impedance_of(self, M: np.ndarray, B: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(m_c, b_c) of the defuzzified (M, B) in [0, 1] (Eqs. 25-26, Table 5)."""
+        imp = self.impedance
+        return (imp.m_c_min + M * (imp.m_c_max - imp.m_c_min),
+                imp.b_c_min + B * (imp.b_c_max - imp.b_c_min))
+
+    def _actions(self, M: np.ndarray, B: np.ndarray) -> np.ndarray:
+        """The actions that give the table's (m_c, b_c) in this scheduler's action range."""
+        return self.action_map.actions_of(*self.impedance_of(M, B))
 
     # ------------------------------------------------------------------ reference
 

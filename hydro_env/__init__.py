@@ -2,11 +2,12 @@
 
 The closed loop of Li et al., "Fuzzy impedance control of an electro-hydraulic
 actuator with an extended disturbance observer" (FITEE 2019): plant, sensors,
-EDOBC inner loop and impedance rule. See README.md and ../shared/SPEC.md.
+EDOBC inner loop and impedance rule. See README.md and docs/.
 """
 
 from gymnasium.envs.registration import register as _register  # noqa: E402
 
+from .action import ACTION_RANGES, ActionMap
 from .env import OBS_NAMES, HydroImpedanceEnv, HydroImpedanceVectorEnv  # noqa: E402
 from .metrics import METRIC_NAMES, RewardWeights, episode_metrics
 from .params import (
@@ -19,10 +20,10 @@ from .params import (
 )
 from .randomize import ScenarioDistribution, load_scenario_source  # noqa: E402
 from .scenario import Scenario, builtin_scenarios, load_scenario, parse_scenario
-from .sim import ScenarioResult, action_of, run_scenario, simulate_open_loop
+from .sim import ScenarioResult, run_scenario, simulate_open_loop
 
 _register(
-    id="HydroImpedance-v0",
+    id="HydroImpedance-v1",
     entry_point="hydro_env.env:HydroImpedanceEnv",
     vector_entry_point="hydro_env.env:HydroImpedanceVectorEnv",
     # None on purpose: episodes end with their scenario (floor(duration/agent_dt) steps),
@@ -31,10 +32,11 @@ _register(
 )
 
 __all__ = [
-    "OBS_NAMES", "HydroImpedanceEnv", "HydroImpedanceVectorEnv", "ScenarioDistribution",
+    "ACTION_RANGES", "ActionMap", "OBS_NAMES", "HydroImpedanceEnv", "HydroImpedanceVectorEnv",
+    "ScenarioDistribution",
     "load_scenario_source",
     "METRIC_NAMES", "ActuatorParams", "EdobcParams", "ImpedanceParams", "RewardWeights",
-    "Scenario", "ScenarioResult", "SensorParams", "SimParams", "action_of", "builtin_scenarios",
+    "Scenario", "ScenarioResult", "SensorParams", "SimParams", "builtin_scenarios",
     "config_dir", "episode_metrics", "load_scenario", "parse_scenario", "run_scenario",
     "simulate_open_loop",
 ]

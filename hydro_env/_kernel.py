@@ -58,6 +58,7 @@ from ._layout import (
     C_STARTED,
     C_TICK,
     C_U,
+    C_V0,
     C_VM,
     C_X2P,
     C_YPREV,
@@ -72,9 +73,11 @@ from ._layout import (
     E_DFMAX,
     E_DFMIN,
     E_DURATION,
+    E_LOGACT,
     E_MCMAX,
     E_MCMIN,
     E_PENALTY,
+    E_SAT,
     E_UMAX,
     E_VMAX,
     E_VMIN,
@@ -411,7 +414,7 @@ def closed_loop(x, c, p, mp, gp, vel, load, dist, offsets, noise, n_ticks, n_sub
         Fm = AL * PLm
         if c[C_STARTED] < 0.5:
             c[C_STARTED] = 1.0
-            c[C_YPREV] = y
+            c[C_YPREV] = y - c[C_V0] * dt
             c[C_P1F] = P1m
             c[C_P2F] = P2m
             c[C_FF] = Fm
@@ -554,6 +557,15 @@ def _clip(v: float, lo: float, hi: float) -> float:
 
 
 @_jit
+def scale_action(a, lo, hi, log):  # noqa: ANN001, ANN201
+    """Mirror of :func:`hydro_env.action._scale`: a in [-1, 1] to [lo, hi] (log or linear)."""
+    frac = 0.5 * (a + 1.0)
+    if log:
+        return lo * math.exp(frac * math.log(hi / lo))
+    return lo + frac * (hi - lo)
+
+
+@_jit
 def fill_obs(row, a_prev, t_frac, e, obs):  # noqa: ANN001, ANN201
     """Observation from one trace row (the last tick of a step); see HydroImpedanceEnv."""
     v_cmd = row[TR_VCMD]
@@ -579,12 +591,22 @@ def fill_obs(row, a_prev, t_frac, e, obs):  # noqa: ANN001, ANN201
 
 
 @_jit
-def score_ticks(trace, n, e, acc):  # noqa: ANN001, ANN201
-    """Score ``n`` trace rows: return the sums of (e_v/v_ref)^2 and (viol/delta)^2.
+def saturate(z2, bound):  # noqa: ANN001, ANN201
+    """Mirror of :func:`hydro_env.metrics.saturate`: z^2/(1 + z^2/K), or z^2 when K = 0."""
+    if bound > 0.0:
+        return z2 / (1.0 + z2 / bound)
+    return z2
 
-    Mirror of :func:`hydro_env.metrics.cost_terms`; also adds the rows to the SPEC §9
+
+@_jit
+def score_ticks(trace, n, e, acc):  # noqa: ANN001, ANN201
+    """Score ``n`` trace rows: return the sums of the velocity and force cost terms.
+
+    Each term is rho((e_v/v_ref)^2) and rho((viol/delta)^2) with rho = :func:`saturate`.
+    Mirror of :func:`hydro_env.metrics.cost_terms`; also adds the rows to the metric
     accumulators ``acc``.
     """
+    bound = e[E_SAT]
     v_ref = e[E_VREF]
     s_v = 0.0
     s_f = 0.0
@@ -596,8 +618,8 @@ def score_ticks(trace, n, e, acc):  # noqa: ANN001, ANN201
         delta = e[E_DELTAFRAC] * abs(F_Ld)
         viol = max(0.0, dev - delta)
         delta_n = max(delta, e[E_DFLOOR])
-        s_v += (e_v / v_ref) ** 2
-        s_f += (viol / delta_n) ** 2
+        s_v += saturate((e_v / v_ref) ** 2, bound)
+        s_f += saturate((viol / delta_n) ** 2, bound)
         acc[A_EV2] += e_v * e_v
         acc[A_EADJ2] += (row[TR_VADJ] - row[TR_V]) ** 2
         acc[A_VIOL2] += viol * viol
@@ -614,14 +636,16 @@ def env_step(x, c, p, mp, gp, vel, load, dist, offsets, noise, n_ticks, n_sub, a
              impedance, e, acc, trace, obs, res, fz, use_fuzzy):  # noqa: ANN001, ANN201
     """One environment step: map the action, run ``n_ticks`` ticks, score them, observe.
 
-    The action (already checked finite) is clipped to [-1, 1]^2 and mapped by Eqs. 25-26.
+    The action (already checked finite) is clipped to [-1, 1]^2 and mapped to (m_c, b_c)
+    by :func:`scale_action` (``hydro_env.action.ActionMap.to_impedance``).
     Writes the observation to ``obs``, the step's results to ``res`` (layout ``R_*``)
     and adds the ticks to the episode accumulators ``acc`` (layout ``A_*``).
     """
     a0 = _clip(action[0], -1.0, 1.0)
     a1 = _clip(action[1], -1.0, 1.0)
-    m_c = e[E_MCMIN] + 0.5 * (a0 + 1.0) * (e[E_MCMAX] - e[E_MCMIN])
-    b_c = e[E_BCMIN] + 0.5 * (a1 + 1.0) * (e[E_BCMAX] - e[E_BCMIN])
+    log = e[E_LOGACT] > 0.5
+    m_c = scale_action(a0, e[E_MCMIN], e[E_MCMAX], log)
+    b_c = scale_action(a1, e[E_BCMIN], e[E_BCMAX], log)
     da2 = (a0 - a_prev[0]) ** 2 + (a1 - a_prev[1]) ** 2
     a_prev[0] = a0
     a_prev[1] = a1

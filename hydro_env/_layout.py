@@ -26,9 +26,10 @@ N_X = 7
 N_GAINS = 41
 
 # --- controller + sensor state -------------------------------------------------------
+# C_V0: the velocity of a steady start (the first backward difference assumes it)
 (C_TICK, C_STARTED, C_YPREV, C_Z1, C_Z2, C_P1F, C_P2F, C_FF, C_FPREV, C_FRATE,
- C_X2P, C_B1H, C_B2H, C_B3H, C_DH, C_INT, C_APREV, C_ADOT, C_EBAR, C_VM, C_U) = range(21)
-N_C = 21
+ C_X2P, C_B1H, C_B2H, C_B3H, C_DH, C_INT, C_APREV, C_ADOT, C_EBAR, C_VM, C_U, C_V0) = range(22)
+N_C = 22
 
 # --- trace channels, one row per control tick -----------------------------------------
 (TR_T, TR_VCMD, TR_VADJ, TR_V, TR_FL, TR_FLD, TR_U, TR_X, TR_P1, TR_P2, TR_PL,
@@ -40,9 +41,12 @@ TRACE_NAMES = ("t", "velocity_command", "velocity_adjusted", "velocity", "load_f
                "velocity_adjustment", "load_command", "acceleration_command")
 
 # --- environment settings (one array per environment) -----------------------------
+# E_MCMIN ... E_BCMAX: the action range, log-scaled where E_LOGACT is 1 (hydro_env.action);
+# E_SAT: the bound K of each saturated cost term (0: the unbounded quadratic)
 (E_WV, E_WF, E_WA, E_VREF, E_DFLOOR, E_DELTAFRAC, E_VMIN, E_VMAX, E_DFMIN, E_DFMAX, E_DFLMAX,
- E_MCMIN, E_MCMAX, E_BCMIN, E_BCMAX, E_UMAX, E_DURATION, E_PENALTY, E_AMAX) = range(19)
-N_E = 19
+ E_MCMIN, E_MCMAX, E_BCMIN, E_BCMAX, E_UMAX, E_DURATION, E_PENALTY, E_AMAX, E_LOGACT,
+ E_SAT) = range(21)
+N_E = 21
 
 # --- per-episode accumulators of the SPEC §9 metrics ----------------------------------
 (A_N, A_EV2, A_EADJ2, A_VIOL2, A_VIOLMAX, A_NOUT, A_U2, A_REWARD, A_STEPS) = range(9)

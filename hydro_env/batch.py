@@ -58,9 +58,11 @@ from ._layout import (
     E_DFMAX,
     E_DFMIN,
     E_DURATION,
+    E_LOGACT,
     E_MCMAX,
     E_MCMIN,
     E_PENALTY,
+    E_SAT,
     E_UMAX,
     E_VMAX,
     E_VMIN,
@@ -84,13 +86,16 @@ from ._layout import (
     TR_ACMD,
     TR_FLD,
     TR_FLM,
+    TR_U,
     TR_VADJ,
     TR_VCMD,
+    TR_VM,
 )
-from .core import in_loop_schedule, initial_controller_state, pack_gains, pack_plant
+from .action import ActionMap
+from .core import in_loop_schedule, initial_controller_state, pack_gains, pack_plant, start_state
+from .impedance import nominal_load_force
 from .metrics import RewardWeights, reference_velocity
 from .params import ActuatorParams, EdobcParams, ImpedanceParams, SensorParams, SimParams
-from .plant import equilibrium
 from .randomize import ScenarioDistribution, load_scenario_source, sample_scenario
 from .scenario import Scenario
 from .sensors import N_NOISE, N_OFFSETS
@@ -126,13 +131,16 @@ class BatchCore:
         inner_scheduler: an in-loop scheduler (an object with ``pack()``, e.g.
             ``baselines.FuzzyScheduler()``) that sets (m_c, b_c) at every 1 ms tick inside
             the compiled loop; the action is then ignored.
+        action_range: ``"wide"`` (log-scaled, the default), ``"paper"`` (Table 5, linear)
+            or an :class:`~hydro_env.action.ActionMap`.
     """
 
     def __init__(self, num_envs: int, scenario: str | Path | Scenario | ScenarioDistribution = "train",
                  impedance: bool = True, sensor_noise: bool | None = True, agent_dt: float = 0.01,
                  weights: RewardWeights | None = None, termination_penalty: float = 100.0,
                  impedance_params: ImpedanceParams | None = None,
-                 inner_scheduler: object | None = None) -> None:
+                 inner_scheduler: object | None = None,
+                 action_range: str | ActionMap = "wide") -> None:
         if isinstance(num_envs, bool) or not isinstance(num_envs, (int, np.integer)) or num_envs < 1:
             raise ValueError(f"num_envs must be a positive integer, got {num_envs!r}")
         self.sim = SimParams.default()
@@ -154,6 +162,7 @@ class BatchCore:
         self.weights = weights or RewardWeights()
         self.penalty = float(termination_penalty)
         self.imp = impedance_params or ImpedanceParams.default()
+        self.action_map = ActionMap.named(action_range, self.imp)
         self.model = ActuatorParams.default()
         self.gains = EdobcParams.default()
         self.sensors_base = SensorParams.default()
@@ -229,8 +238,9 @@ class BatchCore:
         self.rngs[i] = rng
         self.scenarios[i] = sc
         self.noisy[i] = sensors.noise
-        self.X[i] = equilibrium(plant)
-        self.C[i] = initial_controller_state(self.gains, b2_nom)
+        x0, v0 = start_state(sc, plant)
+        self.X[i] = x0
+        self.C[i] = initial_controller_state(self.gains, b2_nom, v0, sensors, self.sim.dt_control)
         self.P[i] = pack_plant(plant)
         self.GP[i] = pack_gains(self.gains, sensors, self.imp, self.sim.dt_control, b2_nom, f_max)
         self.VEL[i] = sc.velocity.pack()
@@ -258,21 +268,27 @@ class BatchCore:
         e[E_VMIN], e[E_VMAX] = imp.v_min, imp.v_max
         e[E_DFMIN], e[E_DFMAX] = imp.dFdt_min, imp.dFdt_max
         e[E_DFLMAX] = imp.dF_Lmax
-        e[E_MCMIN], e[E_MCMAX] = imp.m_c_min, imp.m_c_max
-        e[E_BCMIN], e[E_BCMAX] = imp.b_c_min, imp.b_c_max
+        am = self.action_map
+        e[E_MCMIN], e[E_MCMAX] = am.m_c
+        e[E_BCMIN], e[E_BCMAX] = am.b_c
+        e[E_LOGACT] = float(am.log)
+        e[E_SAT] = self.weights.saturation
         e[E_UMAX] = self.model.u_max
         e[E_DURATION] = self.max_steps[i] * self.agent_dt
         e[E_PENALTY] = self.penalty
         e[E_AMAX] = imp.v_max  # acceleration commands are scaled by v_max per second
         # the observation before the first tick: the sensors have seen nothing yet, so the
-        # force reads its offset only and the velocity estimate is zero
+        # force reads the start's chamber pressure plus the offset, and the velocity
+        # estimate is the start's velocity (0 at rest)
         row = np.zeros(N_TR)
         v_cmd, a_cmd, _ = sc.velocity.evaluate(0.0)
         row[TR_VCMD] = v_cmd
         row[TR_VADJ] = v_cmd
         row[TR_ACMD] = a_cmd
-        row[TR_FLD] = min(b2_nom * v_cmd * v_cmd, f_max) if v_cmd > 0.0 else 0.0
-        row[TR_FLM] = self.model.A_L * (plant.Pt + self.OFF[i, 2])
+        row[TR_VM] = v0
+        row[TR_U] = x0[5]  # the valve command that holds a steady start (0 at rest)
+        row[TR_FLD] = nominal_load_force(v_cmd, b2_nom, f_max)
+        row[TR_FLM] = self.model.A_L * (x0[4] + self.OFF[i, 2])
         _kernel.fill_obs(row, self.APREV[i], 0.0, e, self.OBS[i])
         return self.OBS[i]
 

@@ -2,7 +2,7 @@
 
 Measures, in one run and on the same machine:
 
-- steps/s of ``gym.make("HydroImpedance-v0")`` (with gym.make's wrappers) and of
+- steps/s of ``gym.make("HydroImpedance-v1")`` (with gym.make's wrappers) and of
   ``gym.make("Pendulum-v1")``, both driven by the same kind of precomputed random
   actions, resetting when an episode ends;
 - aggregate env-steps/s of the native vector env (``gym.make_vec(...,
@@ -22,7 +22,7 @@ import time
 import gymnasium as gym
 import numpy as np
 
-import hydro_env  # noqa: F401  (registers HydroImpedance-v0)
+import hydro_env  # noqa: F401  (registers HydroImpedance-v1)
 
 
 def single_env_rate(env_id: str, steps: int, repeat: int, **kwargs: object) -> float:
@@ -48,7 +48,7 @@ def single_env_rate(env_id: str, steps: int, repeat: int, **kwargs: object) -> f
 
 def vector_env_rate(num_envs: int, steps: int, repeat: int) -> float:
     """Best aggregate env-steps/s of the native vector env."""
-    venv = gym.make_vec("HydroImpedance-v0", num_envs=num_envs,
+    venv = gym.make_vec("HydroImpedance-v1", num_envs=num_envs,
                         vectorization_mode="vector_entry_point")
     rng = np.random.default_rng(0)
     actions = rng.uniform(-1, 1, size=(steps, num_envs, 2)).astype(np.float32)
@@ -67,7 +67,7 @@ def vector_env_rate(num_envs: int, steps: int, repeat: int) -> float:
 
 def main(argv: list[str] | None = None) -> None:
     """Run the benchmark and print its table."""
-    parser = argparse.ArgumentParser(description="Throughput of HydroImpedance-v0.")
+    parser = argparse.ArgumentParser(description="Throughput of HydroImpedance-v1.")
     parser.add_argument("--steps", type=int, default=20_000, help="steps of the single-env runs")
     parser.add_argument("--vector-steps", type=int, default=2_000,
                         help="steps of each vector-env run")
@@ -77,19 +77,19 @@ def main(argv: list[str] | None = None) -> None:
     if args.steps < 1 or args.vector_steps < 1 or args.repeat < 1:
         parser.error("--steps, --vector-steps and --repeat must be >= 1")
     sizes = [int(s) for s in args.sizes.split(",") if s]
-    hydro = single_env_rate("HydroImpedance-v0", args.steps, args.repeat)
+    hydro = single_env_rate("HydroImpedance-v1", args.steps, args.repeat)
     pendulum = single_env_rate("Pendulum-v1", args.steps, args.repeat)
     print(f"machine: {platform.machine()}, {os.cpu_count()} cores, python "
           f"{platform.python_version()}, gymnasium {gym.__version__}")
     print("| environment | steps/s | vs Pendulum-v1 |")
     print("|---|---|---|")
     print(f"| gym.make('Pendulum-v1') | {pendulum:,.0f} | 1.00x |")
-    print(f"| gym.make('HydroImpedance-v0') | {hydro:,.0f} | {hydro / pendulum:.2f}x |")
+    print(f"| gym.make('HydroImpedance-v1') | {hydro:,.0f} | {hydro / pendulum:.2f}x |")
     for n in sizes:
         rate = vector_env_rate(n, max(args.vector_steps // max(n // 16, 1), 200), args.repeat)
-        print(f"| make_vec('HydroImpedance-v0', num_envs={n}) | {rate:,.0f} | "
+        print(f"| make_vec('HydroImpedance-v1', num_envs={n}) | {rate:,.0f} | "
               f"{rate / pendulum:.2f}x |")
-    print("(one HydroImpedance-v0 step = 10 control ticks of 1 ms, each with 4 RK4 plant "
+    print("(one HydroImpedance-v1 step = 10 control ticks of 1 ms, each with 4 RK4 plant "
           "substeps, sensors, EDOBC and the impedance rule)")
 
 

@@ -25,6 +25,10 @@ from ._layout import (
     C_B2H,
     C_B3H,
     C_DH,
+    C_V0,
+    C_X2P,
+    C_Z1,
+    C_Z2,
     FZ_LEN,
     G_AAD,
     G_B1H0,
@@ -99,9 +103,9 @@ from ._layout import (
     TRACE_NAMES,
 )
 from .params import ActuatorParams, EdobcParams, ImpedanceParams, SensorParams, SimParams
-from .plant import equilibrium
+from .plant import equilibrium, steady_state
 from .scenario import Scenario, load_scenario
-from .sensors import N_NOISE, N_OFFSETS, butter2_coefs, lowpass_coef
+from .sensors import N_NOISE, N_OFFSETS, butter2_coefs, butter2_settled, lowpass_coef
 
 #: A schedule: constant (m_c, b_c), a callable (t, signals) -> (m_c, b_c), or an in-loop
 #: scheduler (any object with ``pack()`` returning the layout of :mod:`hydro_env._fuzzy`).
@@ -124,6 +128,8 @@ class Episode:
     offsets: np.ndarray  # (3,) Pa, pressure-sensor offsets of P1, P2, PL
     noise: np.ndarray  # (n_ticks, 4) standard normals: position, P1, P2, PL
     n_substeps: int  # RK4 substeps per control tick for this plant (SimParams.substeps_for)
+    x0: np.ndarray  # (7,) initial plant state (start_state: steady motion or rest)
+    v0: float  # m/s, velocity of the start (0 at rest)
 
     @property
     def n_ticks(self) -> int:
@@ -168,10 +174,31 @@ def make_episode(
     else:
         offsets = np.zeros(N_OFFSETS)
         noise = np.zeros((n, N_NOISE))
+    x0, v0 = start_state(sc, true_plant)
     return Episode(scenario=sc, plant=true_plant, model=model, gains=gains or EdobcParams.default(),
                    sensors=sensors, impedance=impedance or ImpedanceParams.default(), sim=sim,
                    b2_nominal=model.b2(sc.load_nominal), offsets=offsets, noise=noise,
-                   n_substeps=sim.substeps_for(true_plant))
+                   n_substeps=sim.substeps_for(true_plant), x0=x0, v0=v0)
+
+
+def start_state(sc: Scenario, plant: ActuatorParams) -> tuple[np.ndarray, float]:
+    """The initial plant state of a scenario and its velocity: ``(x0, v0)``.
+
+    ``start: steady`` (the default) starts in the steady motion of the command at
+    t = 0 under the load command at t = 0 and the disturbance at t = 0
+    (:func:`hydro_env.plant.steady_state`): no start-up transient. ``start: rest``
+    starts in static equilibrium at rest (:func:`hydro_env.plant.equilibrium`).
+    """
+    if sc.start == "rest":
+        return equilibrium(plant), 0.0
+    v0 = sc.velocity.evaluate(0.0)[0]
+    u_load0 = sc.load.evaluate(0.0)[0]
+    d0 = sc.disturbance.profile().evaluate(0.0)[0]
+    try:
+        x0, _ = steady_state(plant, v0, u_load0, d0)
+    except ValueError as exc:
+        raise ValueError(f"scenario {sc.name}: {exc}; use `start: rest`") from None
+    return x0, float(v0)
 
 
 # --------------------------------------------------------------------------- packing
@@ -214,9 +241,20 @@ def pack_gains(g: EdobcParams, s: SensorParams, imp: ImpedanceParams, dt: float,
     return a
 
 
-def initial_controller_state(g: EdobcParams, b2_nominal: float) -> np.ndarray:
-    """Controller + sensor state at the start of an episode (layout ``C_*``)."""
+def initial_controller_state(g: EdobcParams, b2_nominal: float, v0: float = 0.0,
+                             sensors: SensorParams | None = None, dt: float = 1e-3) -> np.ndarray:
+    """Controller + sensor state at the start of an episode (layout ``C_*``).
+
+    ``v0`` is the velocity of a steady start: the velocity filter (of ``sensors``,
+    sampled every ``dt``) starts settled there, and so does the observer, exactly as
+    :class:`hydro_env.sensors.Sensors` and :class:`hydro_env.edobc.Edobc` with ``v0``.
+    """
     c = np.zeros(N_C)
+    if v0 != 0.0:
+        s = sensors or SensorParams.default()
+        c[C_Z1], c[C_Z2] = butter2_settled(butter2_coefs(s.velocity_cutoff, dt), v0)
+        c[C_X2P] = v0
+        c[C_V0] = v0
     c[C_B1H] = g.b1_hat0
     c[C_B2H] = min(max(b2_nominal, g.b2_bounds[0]), g.b2_bounds[1])
     c[C_B3H] = g.b3_hat0
@@ -243,7 +281,8 @@ class FastState:
 def pack_episode(ep: Episode) -> FastState:
     """Pack an episode for :func:`hydro_env._kernel.closed_loop`."""
     return FastState(
-        x=equilibrium(ep.plant), c=initial_controller_state(ep.gains, ep.b2_nominal),
+        x=ep.x0.copy(), c=initial_controller_state(ep.gains, ep.b2_nominal, ep.v0, ep.sensors,
+                                                   ep.sim.dt_control),
         p=pack_plant(ep.plant), mp=pack_plant(ep.model),
         gp=pack_gains(ep.gains, ep.sensors, ep.impedance, ep.sim.dt_control, ep.b2_nominal,
                       ep.model.A_L * ep.model.PL_max),

@@ -34,16 +34,17 @@ class Edobc:
         model: the controller's nominal plant model (not the randomized plant).
         b2_nominal: b2 of the nominal load command, the initial b2_hat.
         dt: control period, s.
+        v0: velocity of a steady start, m/s (0 at rest); the observer starts there.
     """
 
     def __init__(self, gains: EdobcParams, model: ActuatorParams, b2_nominal: float,
-                 dt: float) -> None:
+                 dt: float, v0: float = 0.0) -> None:
         self.g = gains
         self.p = model
         self.dt = dt
         self.alpha = model.A2 / model.A1
         self.a_ad = lowpass_coef(gains.alpha_dot_cutoff, dt)
-        self.x2p_hat = 0.0  # observer state, m/s
+        self.x2p_hat = float(v0)  # observer state, m/s (v0: the velocity of a steady start)
         self.b1_hat = gains.b1_hat0
         self.b2_hat = min(max(b2_nominal, gains.b2_bounds[0]), gains.b2_bounds[1])
         self.b3_hat = gains.b3_hat0

@@ -1,4 +1,4 @@
-"""The Gymnasium environment ``HydroImpedance-v0`` and its native vector version."""
+"""The Gymnasium environment ``HydroImpedance-v1`` and its native vector version."""
 
 from __future__ import annotations
 
@@ -14,8 +14,9 @@ from gymnasium.vector import AutoresetMode, VectorEnv
 from gymnasium.vector.utils import batch_space
 
 from ._layout import N_OBS, R_FLAG, R_REWARD, R_TICKS, TRACE_NAMES
+from .action import ActionMap
 from .batch import INFO_COLUMNS, BatchCore
-from .metrics import METRIC_NAMES, RewardWeights
+from .metrics import METRIC_NAMES, reward_weights
 from .params import ImpedanceParams
 from .randomize import ScenarioDistribution
 from .scenario import Scenario
@@ -55,16 +56,27 @@ class HydroImpedanceEnv(gym.Env[np.ndarray, np.ndarray]):
 
     ## Action Space
 
-    ``Box(-1, 1, (2,), float32)``, held for the whole step:
+    ``Box(-1, 1, (2,), float32)``, held for the whole step. With the default
+    ``action_range="wide"`` both entries are log-scaled over ``configs/impedance.yaml``'s
+    ``wide_*`` bounds:
 
     | index | action | maps to | range |
     |---|---|---|---|
-    | 0 | M scaled, a0 = 2M - 1 | m_c = m_c_min + M*(m_c_max - m_c_min) (Eq. 25) | 100 ... 1000 N*s^2/m |
-    | 1 | B scaled, a1 = 2B - 1 | b_c = b_c_min + B*(b_c_max - b_c_min) (Eq. 26) | 8e5 ... 4e6 N*s/m |
+    | 0 | a0 | m_c = m_lo*(m_hi/m_lo)^((a0 + 1)/2) | 1 ... 1e5 N*s^2/m |
+    | 1 | a1 | b_c = b_lo*(b_hi/b_lo)^((a1 + 1)/2) | 1e2 ... 1e8 N*s/m |
 
-    The ranges are the paper's Table 5 (``configs/impedance.yaml``, or the
-    ``impedance_params`` argument). An action outside the box is **clipped** to it;
-    a NaN or infinite action raises ``ValueError``. With ``impedance=False`` the
+    The range holds every per-scenario best constant of the built-in scenarios and
+    of the ``train`` draws, and reaches deep into the region where the impedance
+    loop **oscillates** (the paper's "acute oscillation"): at m_c = 1000, any
+    b_c below about 2e4 N*s/m makes the loop ring on every load-step figure, with
+    velocity errors of 70-150 mm/s. Learning where that boundary lies is part of
+    the task. The states stay bounded there: the valve saturates, the pressures
+    stay in [Pt, Ps], and a piston driven into an end stop ends the episode
+    (``terminated``). ``action_range="paper"`` gives the paper's Table 5 box, linear
+    as Eqs. 25-26 (m_c in 100 ... 1000, b_c in 8e5 ... 4e6).
+    ``hydro_env.ActionMap.named(name).to_impedance(a)`` and ``.to_action(m_c, b_c)``
+    are the map and its inverse. An action outside the box is **clipped** to it; a
+    NaN or infinite action raises ``ValueError``. With ``impedance=False`` the
     action is ignored (plain EDOBC).
 
     ## Observation Space
@@ -88,33 +100,41 @@ class HydroImpedanceEnv(gym.Env[np.ndarray, np.ndarray]):
     | 12 | acceleration_command | xd_ddot | / (0.05 m/s per s) | [-1, 1] |
 
     v_ref = max(10 % of the scenario's nominal velocity command, 1 mm/s). Entries
-    0-2 are exactly the fuzzy scheduler's inputs of SPEC §6, so the paper's
+    0-2 are exactly the fuzzy scheduler's inputs (Eqs. 22-24), so the paper's
     scheduler is a function of the observation (``baselines``). ``OBS_NAMES`` lists
     the names in index order.
 
     ## Rewards
 
     ``reward = -mean over the step's ticks of cost_t`` with
-    ``cost_t = w_v*(e_v/v_ref)^2 + w_F*(viol/delta)^2 + w_a*|a - a_prev|^2``, where
-    e_v = xd_dot - x2 (true velocity against the *original* command),
-    viol = max(0, |F_L - F_Ld| - delta) (true load force), and delta floored at 770 N
-    (the load-force sensor's static error bound, A_L*2e5 Pa)
-    in the ratio. Defaults w_v = w_F = 1, w_a = 0.01. A terminating step also
-    subtracts ``termination_penalty`` (default 100). ``info`` carries the terms
+    ``cost_t = w_v*rho((e_v/v_ref)^2) + w_F*rho((viol/delta)^2) + w_a*|a - a_prev|^2``,
+    where e_v = xd_dot - x2 (true velocity against the *original* command),
+    viol = max(0, |F_L - F_Ld| - delta) (true load force), delta floored at 770 N
+    (the load-force sensor's static error bound, A_L*2e5 Pa) in the ratio, and
+    ``rho(q) = q/(1 + q/25)``: quadratic near the band, saturating at 25 far from
+    it. So **every step's reward lies in [-50.08, 0]** with the default weights
+    (w_v = w_F = 1, w_a = 0.01; in general ``-(w_v + w_F)*25 - 8*w_a``), and a
+    terminating step also subtracts ``termination_penalty`` (default 100).
+    ``reward="quadratic"`` gives the unbounded rho(q) = q. ``info`` carries the terms
     ``reward_velocity``, ``reward_force``, ``reward_action``, the safety cost
-    ``cost`` = mean (viol/delta)^2 over the step (unweighted, for constrained RL),
-    and the raw signals at the step's last tick: ``velocity_command``,
+    ``cost`` = mean rho((viol/delta)^2) over the step (unweighted, for constrained
+    RL), and the raw signals at the step's last tick: ``velocity_command``,
     ``velocity_adjusted``, ``velocity``, ``load_force``, ``load_force_nominal``
     (N, m/s) and ``valve`` (V). On the last step of an episode, ``info["metrics"]``
-    holds the SPEC §9 metrics of the whole episode (their ``cost`` is the
-    episode's negated mean reward).
+    holds the episode metrics (their ``cost`` is the episode's negated mean reward).
 
     ## Starting State
 
-    Static equilibrium at x1 = 0 (0.1 m from the retracted end), at rest, load chamber
-    at tank pressure. ``reset`` draws a scenario (for randomized ones such as
-    ``train``), the pressure-sensor offsets and the sensor noise from
-    ``self.np_random``; ``reset(seed=...)`` makes the episode reproducible.
+    By default (scenario key ``start: steady``, every built-in scenario and
+    ``train``) the actuator starts **in steady motion**: the velocity command at
+    t = 0 under the load command at t = 0, with both chamber pressures, the load
+    chamber and the valve command from the orifice balance
+    (``hydro_env.plant.steady_state``), the velocity filter and the observer settled
+    there, and ebar = 0. There is no start-up transient. A scenario with
+    ``start: rest`` starts in static equilibrium at x1 = 0 (0.1 m from the retracted
+    end), at rest, load chamber at tank pressure. ``reset`` draws a scenario (for
+    randomized ones such as ``train``), the pressure-sensor offsets and the sensor
+    noise from ``self.np_random``; ``reset(seed=...)`` makes the episode reproducible.
 
     ## Episode End
 
@@ -128,9 +148,9 @@ class HydroImpedanceEnv(gym.Env[np.ndarray, np.ndarray]):
     ## Arguments
 
     ```python
-    gym.make("HydroImpedance-v0", scenario="train", impedance=True, sensor_noise=True,
+    gym.make("HydroImpedance-v1", scenario="train", impedance=True, sensor_noise=True,
              agent_dt=0.01, w_v=1.0, w_F=1.0, w_a=0.01, termination_penalty=100.0,
-             render_mode=None)
+             action_range="wide", reward="bounded", render_mode=None)
     ```
 
     - ``scenario``: a built-in name (``hydro_env.builtin_scenarios()``: ``train``,
@@ -144,6 +164,9 @@ class HydroImpedanceEnv(gym.Env[np.ndarray, np.ndarray]):
     - ``inner_scheduler``: an in-loop scheduler such as ``baselines.FuzzyScheduler()``
       that sets (m_c, b_c) at every 1 ms tick inside the compiled loop (the paper's
       1 kHz fuzzy impedance); the action is then ignored.
+    - ``action_range``: ``"wide"`` (log-scaled, default), ``"paper"`` (Table 5) or a
+      ``hydro_env.ActionMap``.
+    - ``reward``: ``"bounded"`` (default) or ``"quadratic"`` (the unbounded penalty).
     - ``render_mode``: ``"rgb_array"`` returns a paper-style figure of the episode so
       far (velocities, load force with its band, valve); ``"human"`` shows it.
 
@@ -151,7 +174,18 @@ class HydroImpedanceEnv(gym.Env[np.ndarray, np.ndarray]):
 
     ## Version History
 
-    - v0: initial version.
+    - v1: episodes start in steady motion (``start: steady``); the default action
+      range is wide and log-scaled (``action_range="wide"``); the per-tick cost
+      terms saturate (``reward="bounded"``). The old behaviour is
+      ``action_range="paper"``, ``reward="quadratic"`` and scenarios with
+      ``start: rest``.
+    - v0: initial version (Table 5 action box, start at rest, quadratic cost).
+      Removed: no published result depends on it, and its start-up transient
+      weighed on every metric. ``gym.make("HydroImpedance-v0")`` now fails with
+      Gymnasium's "deprecated environment" error.
+
+    The version is bumped whenever a change alters what an episode returns for the
+    same seed and arguments (dynamics, defaults, reward, observation, action map).
     """
 
     metadata = {"render_modes": ["human", "rgb_array"], "render_fps": 10}
@@ -162,15 +196,17 @@ class HydroImpedanceEnv(gym.Env[np.ndarray, np.ndarray]):
                  termination_penalty: float = 100.0,
                  impedance_params: ImpedanceParams | None = None,
                  inner_scheduler: object | None = None,
+                 action_range: str | ActionMap = "wide", reward: str = "bounded",
                  render_mode: str | None = None) -> None:
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
             raise ValueError(f"render_mode must be one of {self.metadata['render_modes']} or None, "
                              f"got {render_mode!r}")
         self.render_mode = render_mode
         self.core = BatchCore(1, scenario, impedance=impedance, sensor_noise=sensor_noise,
-                              agent_dt=agent_dt, weights=RewardWeights(w_v=w_v, w_F=w_F, w_a=w_a),
+                              agent_dt=agent_dt, weights=reward_weights(w_v, w_F, w_a, reward),
                               termination_penalty=termination_penalty,
-                              impedance_params=impedance_params, inner_scheduler=inner_scheduler)
+                              impedance_params=impedance_params, inner_scheduler=inner_scheduler,
+                              action_range=action_range)
         self.observation_space = observation_space()
         self.action_space = action_space()
         self._history: list[np.ndarray] = []
@@ -283,7 +319,7 @@ class HydroImpedanceEnv(gym.Env[np.ndarray, np.ndarray]):
 class HydroImpedanceVectorEnv(VectorEnv):
     """``num_envs`` actuators advanced by one compiled, parallel call per step.
 
-    Created by ``gym.make_vec("HydroImpedance-v0", num_envs=N,
+    Created by ``gym.make_vec("HydroImpedance-v1", num_envs=N,
     vectorization_mode="vector_entry_point", **env_kwargs)``. Takes the arguments
     of :class:`HydroImpedanceEnv` (without ``render_mode``). Environment i seeded
     with ``reset(seed=s)`` behaves exactly as a single ``HydroImpedanceEnv`` reset
@@ -292,7 +328,7 @@ class HydroImpedanceVectorEnv(VectorEnv):
     Autoreset is ``AutoresetMode.NEXT_STEP``: the step after an episode ended resets
     that environment (its action is ignored, its reward is 0). ``infos`` holds
     arrays of the single env's ``info`` entries; ``infos["metrics"]`` (masked by
-    ``infos["_metrics"]``) the SPEC §9 metrics of the episodes that just ended.
+    ``infos["_metrics"]``) the metrics of the episodes that just ended.
     """
 
     metadata = {"render_modes": [], "autoreset_mode": AutoresetMode.NEXT_STEP}
@@ -304,13 +340,15 @@ class HydroImpedanceVectorEnv(VectorEnv):
                  termination_penalty: float = 100.0,
                  impedance_params: ImpedanceParams | None = None,
                  inner_scheduler: object | None = None,
+                 action_range: str | ActionMap = "wide", reward: str = "bounded",
                  render_mode: str | None = None) -> None:
         if render_mode is not None:
             raise ValueError("the native vector env does not render; use HydroImpedanceEnv")
         self.core = BatchCore(num_envs, scenario, impedance=impedance, sensor_noise=sensor_noise,
-                              agent_dt=agent_dt, weights=RewardWeights(w_v=w_v, w_F=w_F, w_a=w_a),
+                              agent_dt=agent_dt, weights=reward_weights(w_v, w_F, w_a, reward),
                               termination_penalty=termination_penalty,
-                              impedance_params=impedance_params, inner_scheduler=inner_scheduler)
+                              impedance_params=impedance_params, inner_scheduler=inner_scheduler,
+                              action_range=action_range)
         self.num_envs = self.core.num_envs
         self.render_mode = None
         self.single_observation_space = observation_space()

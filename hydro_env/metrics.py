@@ -1,9 +1,15 @@
-"""Episode metrics (SPEC §9) and the per-tick cost that defines "better".
+"""Episode metrics and the per-tick cost that defines "better".
 
 All metrics are computed at the 1 kHz control rate from the true plant traces.
 The per-tick cost is the environment's reward with the sign flipped::
 
-    cost_t = w_v*(e_v/v_ref)^2 + w_F*(viol/delta)^2 + w_a*|da|^2
+    cost_t = w_v*rho((e_v/v_ref)^2) + w_F*rho((viol/delta)^2) + w_a*|da|^2
+    rho(q) = q/(1 + q/K)          (bounded, the default; K = term_bound = 25)
+    rho(q) = q                    (bounded=False: the unbounded quadratic)
+
+rho is quadratic near the band (rho(1) = 0.96) and saturates at K far from it,
+so the per-tick cost is at most ``(w_v + w_F)*K + 8*w_a`` (|da|^2 <= 8), 50.08 with
+the defaults: no handful of episodes decides an average.
 
 with e_v = xd_dot - x2 (against the operator's original command),
 viol = max(0, |F_L - F_Ld| - delta), v_ref = max(0.1*|nominal command|, v_ref_floor),
@@ -26,7 +32,7 @@ METRIC_NAMES = ("velocity_rmse_mm_s", "velocity_rmse_adjusted_mm_s", "force_viol
 
 @dataclass(frozen=True)
 class RewardWeights:
-    """Weights of the per-tick cost (issue #3 defaults)."""
+    """Weights and shape of the per-tick cost (see the module docstring)."""
 
     w_v: float = field(default=1.0, metadata={"ge": 0.0})  # -, velocity-error weight
     w_F: float = field(default=1.0, metadata={"ge": 0.0})  # -, band-violation weight
@@ -36,6 +42,20 @@ class RewardWeights:
     # N, floor of delta in viol/delta: the load-force sensor's static error bound,
     # A_L * 2e5 Pa = 770 N (SPEC §3). A narrower band cannot be enforced on measurements.
     delta_floor: float = field(default=770.0, metadata={"gt": 0.0})
+    # -, saturate each cost term at term_bound (rho above); False: the unbounded quadratic
+    bounded: bool = field(default=True, metadata={"type": bool})
+    term_bound: float = field(default=25.0, metadata={"gt": 0.0})  # -, K of rho (ours)
+
+    @property
+    def saturation(self) -> float:
+        """K of :func:`saturate`, 0 for the unbounded quadratic."""
+        return self.term_bound if self.bounded else 0.0
+
+    def tick_cost_bound(self) -> float:
+        """Upper bound of the per-tick cost (inf when unbounded)."""
+        if not self.bounded:
+            return float("inf")
+        return (self.w_v + self.w_F) * self.term_bound + 8.0 * self.w_a
 
     def __post_init__(self) -> None:
         from .params import _validate
@@ -43,10 +63,29 @@ class RewardWeights:
         _validate(self)
 
 
+#: The ``reward`` argument of the environment: bounded (saturated) or quadratic cost terms.
+REWARD_FORMS = ("bounded", "quadratic")
+
+
+def reward_weights(w_v: float = 1.0, w_F: float = 1.0, w_a: float = 0.01,
+                   reward: str = "bounded") -> RewardWeights:
+    """The :class:`RewardWeights` of the environment's ``w_*`` and ``reward`` arguments."""
+    if reward not in REWARD_FORMS:
+        raise ValueError(f"reward must be one of {list(REWARD_FORMS)}, got {reward!r}")
+    return RewardWeights(w_v=w_v, w_F=w_F, w_a=w_a, bounded=reward == "bounded")
+
+
 def band_excess(force: np.ndarray, force_nominal: np.ndarray, delta_frac: float) -> np.ndarray:
     """viol = max(0, |F_L - F_Ld| - delta), N, with delta = delta_frac*F_Ld."""
     delta = delta_frac * np.abs(force_nominal)
     return np.maximum(0.0, np.abs(force - force_nominal) - delta)
+
+
+def saturate(q: np.ndarray | float, bound: float) -> np.ndarray | float:
+    """rho(q) = q/(1 + q/K) for K = ``bound`` > 0, q itself for K = 0 (see the module doc)."""
+    if bound > 0.0:
+        return q / (1.0 + q / bound)
+    return q
 
 
 def cost_terms(traces: Mapping[str, np.ndarray], delta_frac: float, v_ref: float,
@@ -56,8 +95,8 @@ def cost_terms(traces: Mapping[str, np.ndarray], delta_frac: float, v_ref: float
     e_v = traces["velocity_command"] - traces["velocity"]
     viol = band_excess(traces["load_force"], traces["load_force_nominal"], delta_frac)
     delta = np.maximum(delta_frac * np.abs(traces["load_force_nominal"]), weights.delta_floor)
-    c_v = weights.w_v * (e_v / v_ref) ** 2
-    c_f = weights.w_F * (viol / delta) ** 2
+    c_v = weights.w_v * saturate((e_v / v_ref) ** 2, weights.saturation)
+    c_f = weights.w_F * saturate((viol / delta) ** 2, weights.saturation)
     c_a = weights.w_a * np.broadcast_to(np.asarray(action_change_sq, dtype=float), c_v.shape)
     return {"velocity": c_v, "force": c_f, "action": c_a, "total": c_v + c_f + c_a}
 

@@ -265,11 +265,19 @@ class ImpedanceParams:
     dFdt_min: float = _nonneg()  # N/s, |dF_c/dt| scaling, Table 5
     dFdt_max: float = _pos()  # N/s, |dF_c/dt| scaling, Table 5
     dF_Lmax: float = _pos()  # N, dF_c scaling, Table 5
+    # the environment's default ("wide") action range, log-scaled in both: ours, chosen so
+    # that it holds every per-scenario constant optimum and the oscillation boundary
+    # (docs/model.md, "Action range")
+    wide_m_c_min: float = _pos()  # N*s^2/m
+    wide_m_c_max: float = _pos()  # N*s^2/m
+    wide_b_c_min: float = _pos()  # N*s/m
+    wide_b_c_max: float = _pos()  # N*s/m
 
     def __post_init__(self) -> None:
         _validate(self)
         for lo, hi in (("m_c_min", "m_c_max"), ("b_c_min", "b_c_max"), ("v_min", "v_max"),
-                       ("dFdt_min", "dFdt_max")):
+                       ("dFdt_min", "dFdt_max"), ("wide_m_c_min", "wide_m_c_max"),
+                       ("wide_b_c_min", "wide_b_c_max")):
             if getattr(self, lo) >= getattr(self, hi):
                 raise ValueError(f"ImpedanceParams.{lo} must be below ImpedanceParams.{hi}")
 

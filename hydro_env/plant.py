@@ -190,6 +190,70 @@ def equilibrium(p: ActuatorParams) -> np.ndarray:
     return x
 
 
+def sroot_inverse(q: float, dp_lin: float) -> float:
+    """The pressure drop whose :func:`sroot` is ``q``, Pa (the exact inverse)."""
+    if abs(q) * math.sqrt(dp_lin) >= dp_lin:
+        return math.copysign(q * q, q)
+    return q * math.sqrt(dp_lin)
+
+
+def steady_state(p: ActuatorParams, v: float, u_load: float, d: float = 0.0
+                 ) -> tuple[np.ndarray, float]:
+    """The plant in steady motion at velocity ``v`` under load command ``u_load``.
+
+    Returns ``(x, u)``: the state at x1 = 0 and the constant valve command that
+    holds it. Every derivative of :func:`rhs` is zero there (with d(t) = ``d``):
+
+    - load chamber: A_L*v = kqxL*|u_l|*sroot(PL - Pt), capped by the relief valve
+      at PL_max; at v <= 0 the chamber refills at tank pressure (PL = Pt);
+    - drive valve: A1*v = Q1 and A2*v = Q2 (Eq. 14) fix P1 and P2 for each u;
+    - Eq. 1: A1*P1 - A2*P2 - b1*v - F_L + m*g - b3*tanh(eta*v) - d = 0 fixes u,
+      found by bisection (the net force rises monotonically with u for v > 0 and
+      falls for v < 0).
+
+    ``v = 0`` gives :func:`equilibrium`. Raises ``ValueError`` where no steady
+    state exists with pressures in [Pt, Ps] and |u| <= u_max.
+    """
+    if v == 0.0:
+        return equilibrium(p), 0.0
+    PL = p.Pt
+    if v > 0.0:
+        PL = min(p.Pt + sroot_inverse(p.A_L * v / (p.kqxL * abs(u_load)), p.dp_lin), p.PL_max)
+    lin = p.dp_lin
+
+    def pressures(u: float) -> tuple[float, float]:
+        if u > 0.0:  # supply -> cap side, rod side -> tank
+            return (p.Ps - sroot_inverse(p.A1 * v / (p.kqx * u), lin),
+                    p.Pt + sroot_inverse(p.A2 * v / (p.kqx * u), lin))
+        return (p.Pt + sroot_inverse(p.A1 * v / (p.kqx * u), lin),  # cap side -> tank
+                p.Ps - sroot_inverse(p.A2 * v / (p.kqx * u), lin))  # supply -> rod side
+
+    def net_force(u: float) -> float:
+        P1, P2 = pressures(u)
+        return (p.A1 * P1 - p.A2 * P2 - p.b1 * v - load_force(PL, p) + p.m * p.g
+                - p.b3 * math.tanh(p.eta * v) - d)
+
+    sign = 1.0 if v > 0.0 else -1.0
+    lo, hi = 0.0, sign * p.u_max  # net_force(lo+) has the opposite sign of net_force(hi)
+    if sign * net_force(hi) < 0.0:
+        raise ValueError(f"no steady state at v = {v} m/s under u_l = {u_load} V: the valve "
+                         f"cannot pass the flow against this load (|u| <= {p.u_max} V)")
+    for _ in range(200):
+        mid = 0.5 * (lo + hi)
+        if sign * net_force(mid) < 0.0:
+            lo = mid
+        else:
+            hi = mid
+    u = hi
+    P1, P2 = pressures(u)
+    if not (p.Pt <= P1 <= p.Ps and p.Pt <= P2 <= p.Ps):
+        raise ValueError(f"no steady state at v = {v} m/s under u_l = {u_load} V with pressures "
+                         f"in [Pt, Ps] (P1 = {P1:.4g} Pa, P2 = {P2:.4g} Pa)")
+    x = np.zeros(N_STATE)
+    x[1], x[2], x[3], x[4], x[5] = v, P1, P2, PL, u  # spool at rest at u (valve dynamics)
+    return x, u
+
+
 def steady_velocity(u: float, u_load: float, p: ActuatorParams) -> float:
     """Analytic steady-state velocity for constant u > 0 and u_l (SPEC §2 sanity check).
 

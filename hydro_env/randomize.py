@@ -38,9 +38,10 @@ from .scenario import (
     _num,
     load_scenario_dict,
     parse_scenario,
+    parse_start,
 )
 
-_TOP = {"name", "duration", "description", "sensors", "randomize"}
+_TOP = {"name", "duration", "description", "sensors", "randomize", "start"}
 _RAND = {"velocity", "load", "plant", "disturbance"}
 _VEL = {"kinds", "range", "steps", "ramp", "period"}
 _LOAD = {"range", "steps", "ramp"}
@@ -90,6 +91,7 @@ class ScenarioDistribution:
     disturbance_period: tuple[float, float]
     sensors: Mapping[str, Any]
     source: str = "<dict>"
+    start: str = "steady"  # the drawn scenarios' start (see Scenario.start)
 
     def sample(self, rng: np.random.Generator) -> Scenario:
         """Draw one scenario; every random number comes from ``rng``."""
@@ -129,7 +131,7 @@ class ScenarioDistribution:
                                       phase=float(rng.uniform(0.0, 2.0 * math.pi)))
         return Scenario(name=self.name, duration=d, velocity=velocity, load=load,
                         load_nominal=float(loads[0]), plant=plant, sensors=dict(self.sensors),
-                        disturbance=disturbance, source=self.source)
+                        disturbance=disturbance, source=self.source, start=self.start)
 
     def _step_times(self, rng: np.random.Generator, n: int, ramp: float) -> list[float]:
         """n step times, one uniform in each of n equal slots of [EDGE, duration - EDGE - ramp]."""
@@ -189,7 +191,7 @@ def parse_distribution(data: Mapping[str, Any], source: str = "<dict>") -> Scena
                                         dist.get("amplitude", [0.0, 0.0]), 0.0, 5e4),
         disturbance_period=_interval(f"{w}.disturbance.period",
                                      dist.get("period", [1.0, 10.0]), 0.01, 1e4),
-        sensors=dict(sensors), source=source,
+        sensors=dict(sensors), source=source, start=parse_start(source, data),
     )
     if out.load_range[1] >= 0.0:
         raise ValueError(f"{w}.load.range: load commands must be negative volts")

@@ -44,7 +44,7 @@ from ._layout import (
 from .core import Episode, Schedule, check_schedule_value, in_loop_schedule, signals_of
 from .edobc import Edobc
 from .impedance import nominal_load_force, soft_deadband, zoh_step
-from .plant import equilibrium, load_force, rk4_step
+from .plant import load_force, rk4_step
 from .sensors import Sensors
 
 
@@ -55,9 +55,9 @@ def run_reference(ep: Episode, schedule: Schedule, impedance: bool = True,
     dt = ep.sim.dt_control
     h = dt / ep.n_substeps
     sc = ep.scenario
-    x = equilibrium(ep.plant)
-    sensors = Sensors(ep.sensors, ep.model.A_L, dt, ep.offsets)
-    controller = Edobc(ep.gains, ep.model, ep.b2_nominal, dt)
+    x = ep.x0.copy()
+    sensors = Sensors(ep.sensors, ep.model.A_L, dt, ep.offsets, v0=ep.v0)
+    controller = Edobc(ep.gains, ep.model, ep.b2_nominal, dt, v0=ep.v0)
     ebar = 0.0
     trace = np.zeros((n, N_TR))
     flag = FLAG_OK

@@ -14,7 +14,7 @@ from stable_baselines3.common.vec_env.base_vec_env import VecEnv, VecEnvIndices,
 from ._layout import R_REWARD
 from .batch import BatchCore
 from .env import HydroImpedanceEnv, action_space, observation_space
-from .metrics import RewardWeights
+from .metrics import reward_weights
 
 
 class HydroImpedanceSB3VecEnv(VecEnv):
@@ -32,8 +32,8 @@ class HydroImpedanceSB3VecEnv(VecEnv):
     """
 
     def __init__(self, n_envs: int = 1, **env_kwargs: Any) -> None:
-        weights = RewardWeights(w_v=env_kwargs.pop("w_v", 1.0), w_F=env_kwargs.pop("w_F", 1.0),
-                                w_a=env_kwargs.pop("w_a", 0.01))
+        weights = reward_weights(env_kwargs.pop("w_v", 1.0), env_kwargs.pop("w_F", 1.0),
+                                 env_kwargs.pop("w_a", 0.01), env_kwargs.pop("reward", "bounded"))
         if env_kwargs.get("render_mode") is not None:
             raise ValueError("HydroImpedanceSB3VecEnv does not render; use HydroImpedanceEnv")
         env_kwargs.pop("render_mode", None)

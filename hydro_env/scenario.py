@@ -115,6 +115,9 @@ class Scenario:
     sensors: Mapping[str, Any] = field(default_factory=dict)  # SensorParams overrides
     disturbance: Disturbance = Disturbance()
     source: str = "<dict>"
+    #: "steady": start in the steady motion of the initial command under the nominal load
+    #: (:func:`hydro_env.plant.steady_state`); "rest": static equilibrium at rest.
+    start: str = "steady"
 
     @property
     def velocity_nominal(self) -> float:
@@ -134,7 +137,17 @@ class Scenario:
 # --------------------------------------------------------------------------- parsing
 
 _TOP_KEYS = {"name", "duration", "velocity", "load", "plant", "sensors", "disturbance",
-             "description"}
+             "description", "start"}
+#: Values of a scenario's ``start`` key (default ``steady``).
+START_MODES = ("steady", "rest")
+
+
+def parse_start(where: str, data: Mapping[str, Any]) -> str:
+    """The validated ``start`` key of a scenario mapping (default ``steady``)."""
+    start = data.get("start", "steady")
+    if start not in START_MODES:
+        raise ValueError(f"{where}: start must be one of {list(START_MODES)}, got {start!r}")
+    return str(start)
 _VEL_KEYS = {"constant": {"kind", "value"},
              "sine": {"kind", "offset", "amplitude", "omega", "phase"},
              "steps": {"kind", "steps", "ramp"}}
@@ -303,4 +316,4 @@ def parse_scenario(data: Mapping[str, Any], source: str = "<dict>") -> Scenario:
     )
     return Scenario(name=name, duration=duration, velocity=velocity, load=load_profile,
                     load_nominal=nominal, plant=dict(plant), sensors=dict(sensors),
-                    disturbance=disturbance, source=source)
+                    disturbance=disturbance, source=source, start=parse_start(source, data))

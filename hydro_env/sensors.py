@@ -40,6 +40,17 @@ def butter2_coefs(cutoff_hz: float, dt: float) -> tuple[float, float, float, flo
     return b0, 2.0 * b0, b0, 2.0 * (k * k - 1.0) * norm, (1.0 - math.sqrt(2.0) * k + k * k) * norm
 
 
+def butter2_settled(coefs: tuple[float, float, float, float, float], value: float
+                    ) -> tuple[float, float]:
+    """States (z1, z2) of the direct-form-II-transposed filter settled at a constant ``value``.
+
+    With input and output both ``value``: z2 = (b2 - a2)*value, z1 = (b1 - a1)*value + z2.
+    """
+    _, b1, b2, a1, a2 = coefs
+    z2 = (b2 - a2) * value
+    return (b1 - a1) * value + z2, z2
+
+
 @dataclass
 class Measurement:
     """Conditioned signals handed to the controller and the scheduler."""
@@ -55,8 +66,14 @@ class Measurement:
 class Sensors:
     """Stateful sensor chain (reference implementation)."""
 
-    def __init__(self, params: SensorParams, A_L: float, dt: float, offsets: np.ndarray) -> None:
-        """``offsets``: the per-episode offsets of the P1, P2, PL sensors, Pa (used with noise)."""
+    def __init__(self, params: SensorParams, A_L: float, dt: float, offsets: np.ndarray,
+                 v0: float = 0.0) -> None:
+        """``offsets``: the per-episode offsets of the P1, P2, PL sensors, Pa (used with noise).
+
+        ``v0``: the velocity of a steady start, m/s. The velocity filter starts settled
+        at it (its DC gain is 1), and the first backward difference assumes that the
+        piston moved ``v0*dt`` in the tick before the first sample.
+        """
         self.p = params
         self.A_L = A_L
         self.dt = dt
@@ -66,9 +83,9 @@ class Sensors:
         self.a_f = lowpass_coef(params.force_cutoff, dt)
         self.a_r = lowpass_coef(params.force_rate_cutoff, dt)
         self.started = False
+        self.v0 = float(v0)
         self.y_prev = 0.0
-        self.z1 = 0.0
-        self.z2 = 0.0
+        self.z1, self.z2 = butter2_settled(self.butter, self.v0)
         self.P1 = 0.0
         self.P2 = 0.0
         self.F = 0.0
@@ -90,7 +107,7 @@ class Sensors:
         F = self.A_L * PL
         if not self.started:  # start every filter at rest on its first sample
             self.started = True
-            self.y_prev, self.P1, self.P2, self.F, self.F_prev = y, P1, P2, F, F
+            self.y_prev, self.P1, self.P2, self.F, self.F_prev = y - self.v0 * self.dt, P1, P2, F, F
         # velocity: backward difference, then Butterworth (direct form II transposed)
         raw = (y - self.y_prev) / self.dt
         self.y_prev = y

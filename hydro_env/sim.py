@@ -12,6 +12,7 @@ import numpy as np
 
 from . import _kernel
 from ._layout import FLAG_NONPHYSICAL, FLAG_STOP, TRACE_NAMES
+from .action import ActionMap
 from .core import Episode, Schedule, make_episode, pack_plant, run_fast
 from .metrics import RewardWeights, episode_metrics, reference_velocity
 from .params import ActuatorParams, ImpedanceParams, SimParams
@@ -108,16 +109,10 @@ def _schedule_or_default(schedule: Schedule | None, imp: ImpedanceParams) -> Sch
     return (float(m_c), float(b_c))
 
 
-def action_of(m_c: float, b_c: float, imp: ImpedanceParams) -> tuple[float, float]:
-    """Inverse of Eqs. 25-26 and of the env's action map: (m_c, b_c) -> a in [-1, 1]^2."""
-    M = (m_c - imp.m_c_min) / (imp.m_c_max - imp.m_c_min)
-    B = (b_c - imp.b_c_min) / (imp.b_c_max - imp.b_c_min)
-    return 2.0 * M - 1.0, 2.0 * B - 1.0
-
-
 def run_scenario(scenario: str | Path | Scenario, schedule: Schedule | None = None,
                  impedance: bool = True, sensor_noise: bool | None = True, seed: int | None = 0,
-                 plant: Mapping[str, Any] | None = None) -> ScenarioResult:
+                 plant: Mapping[str, Any] | None = None,
+                 action_range: str | ActionMap = "wide") -> ScenarioResult:
     """Run one scenario closed loop (EDOBC + impedance rule) on the compiled kernel.
 
     Args:
@@ -134,6 +129,8 @@ def run_scenario(scenario: str | Path | Scenario, schedule: Schedule | None = No
         seed: seed of the sensor offsets and noise.
         plant: ``ActuatorParams`` overrides of the true plant (the controller keeps
             its nominal model).
+        action_range: the action range in which a callable schedule's decisions are
+            scored for the cost's action-change term, as the env would (``"wide"``).
 
     Raises:
         ValueError: on an unknown scenario, a bad override, or a non-positive
@@ -158,7 +155,8 @@ def run_scenario(scenario: str | Path | Scenario, schedule: Schedule | None = No
     v_ref = reference_velocity(ep.scenario.velocity_nominal, RewardWeights())
     da2: np.ndarray | float = 0.0
     if decisions:
-        a = np.array([action_of(m_c, b_c, imp) for m_c, b_c in decisions[: trace.shape[0]]])
+        amap = ActionMap.named(action_range, imp)
+        a = np.array([amap.to_action(m_c, b_c) for m_c, b_c in decisions[: trace.shape[0]]])
         da2 = np.concatenate([[0.0], np.sum(np.diff(a, axis=0) ** 2, axis=1)])
     metrics = episode_metrics(traces, imp.delta_frac, v_ref, action_change_sq=da2)
     return ScenarioResult(traces=traces, metrics=metrics, hit_end_stop=flag == FLAG_STOP,

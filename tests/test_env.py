@@ -1,4 +1,4 @@
-"""HydroImpedance-v0: registration, checkers, determinism, observation, reward, episode end."""
+"""HydroImpedance-v1: registration, checkers, determinism, observation, reward, episode end."""
 
 from __future__ import annotations
 
@@ -20,6 +20,7 @@ from hydro_env._kernel import score_ticks
 from hydro_env._layout import (
     E_DELTAFRAC,
     E_DFLOOR,
+    E_SAT,
     E_VREF,
     N_A,
     N_E,
@@ -50,15 +51,15 @@ def rollout(env: gym.Env, seed: int, n: int, actions: np.ndarray | None = None) 
 
 
 def test_registered() -> None:
-    spec = gym.spec("HydroImpedance-v0")
+    spec = gym.spec("HydroImpedance-v1")
     assert spec.entry_point == "hydro_env.env:HydroImpedanceEnv"
     assert spec.vector_entry_point == "hydro_env.env:HydroImpedanceVectorEnv"
-    env = gym.make("HydroImpedance-v0")
+    env = gym.make("HydroImpedance-v1")
     assert isinstance(env.unwrapped, HydroImpedanceEnv)
 
 
 def test_make_with_module_prefix_without_import() -> None:
-    code = ("import gymnasium as gym; env = gym.make('hydro_env:HydroImpedance-v0'); "
+    code = ("import gymnasium as gym; env = gym.make('hydro_env:HydroImpedance-v1'); "
             "o, _ = env.reset(seed=0); print(o.shape)")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                          timeout=300, check=True)
@@ -70,12 +71,12 @@ def test_checkers_record_no_warnings(scenario: str) -> None:
     kwargs = {} if scenario == "default" else {"scenario": scenario}
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
-        env = gym.make("HydroImpedance-v0", **kwargs)  # with the PassiveEnvChecker
+        env = gym.make("HydroImpedance-v1", **kwargs)  # with the PassiveEnvChecker
         env.reset(seed=0)
         env.step(env.action_space.sample())
         check_env(env.unwrapped)
         sb3_check_env(HydroImpedanceEnv(**kwargs), warn=True)
-        check_env(gym.make("HydroImpedance-v0", render_mode="rgb_array", **kwargs).unwrapped)
+        check_env(gym.make("HydroImpedance-v1", render_mode="rgb_array", **kwargs).unwrapped)
     assert [str(w.message) for w in caught] == []
 
 
@@ -88,9 +89,9 @@ def test_spaces() -> None:
 
 
 def test_determinism() -> None:
-    a = rollout(gym.make("HydroImpedance-v0"), 7, 300)
-    b = rollout(gym.make("HydroImpedance-v0"), 7, 300)
-    c = rollout(gym.make("HydroImpedance-v0"), 8, 300)
+    a = rollout(gym.make("HydroImpedance-v1"), 7, 300)
+    b = rollout(gym.make("HydroImpedance-v1"), 7, 300)
+    c = rollout(gym.make("HydroImpedance-v1"), 8, 300)
     assert np.array_equal(a[0], b[0])
     for x, y in zip(a[1:], b[1:], strict=True):
         assert np.array_equal(x[0], y[0]) and x[1] == y[1] and x[4] == y[4]
@@ -142,17 +143,29 @@ def test_reward_on_a_hand_made_trace() -> None:
     e = np.zeros(N_E)
     e[E_VREF], e[E_DELTAFRAC], e[E_DFLOOR] = 0.002, 0.1, 100.0
     acc = np.zeros(N_A)
-    s_v, s_f = score_ticks(trace, 3, e, acc)
+    s_v, s_f = score_ticks(trace, 3, e, acc)  # E_SAT = 0: the unbounded quadratic
     # e_v = 0, 0.002, -0.003 -> (e_v/v_ref)^2 = 0, 1, 2.25
     assert s_v == pytest.approx(3.25)
     # |F - Fd| = 500, 2000, 2000; delta = 1000 -> viol = 0, 1000, 1000 -> (viol/delta)^2 = 0, 1, 1
     assert s_f == pytest.approx(2.0)
-    w = RewardWeights()
-    terms = cost_terms({"velocity_command": trace[:, TR_VCMD], "velocity": trace[:, TR_V],
-                        "load_force": trace[:, TR_FL], "load_force_nominal": trace[:, TR_FLD]},
-                       0.1, 0.002, w)
+    signals = {"velocity_command": trace[:, TR_VCMD], "velocity": trace[:, TR_V],
+               "load_force": trace[:, TR_FL], "load_force_nominal": trace[:, TR_FLD]}
+    terms = cost_terms(signals, 0.1, 0.002, RewardWeights(bounded=False, delta_floor=100.0))
     assert terms["velocity"].sum() == pytest.approx(s_v)
     assert terms["force"].sum() == pytest.approx(s_f)
+    # bounded: rho(q) = q/(1 + q/K) of each term, K = 25
+    e[E_SAT] = 25.0
+    b_v, b_f = score_ticks(trace, 3, e, np.zeros(N_A))
+    assert b_v == pytest.approx(1 / (1 + 1 / 25) + 2.25 / (1 + 2.25 / 25))
+    assert b_f == pytest.approx(2 / (1 + 1 / 25))
+    terms = cost_terms(signals, 0.1, 0.002, RewardWeights(delta_floor=100.0))
+    assert terms["velocity"].sum() == pytest.approx(b_v)
+    assert terms["force"].sum() == pytest.approx(b_f)
+
+
+def rho(q: np.ndarray) -> np.ndarray:
+    """The bounded cost's saturation, rho(q) = q/(1 + q/25) (hydro_env.metrics)."""
+    return q / (1.0 + q / 25.0)
 
 
 def test_reward_and_info_match_the_formula() -> None:
@@ -170,23 +183,24 @@ def test_reward_and_info_match_the_formula() -> None:
         viol = np.maximum(0, np.abs(tr["load_force"] - fd) - 0.1 * fd)
         ratio = viol / np.maximum(0.1 * fd, 770.0)  # delta floored at the sensor accuracy
         clipped = np.clip(a, -1, 1)
-        r_v = -0.7 * np.mean((e_v / v_ref) ** 2)
-        r_f = -1.3 * np.mean(ratio**2)
+        r_v = -0.7 * np.mean(rho((e_v / v_ref) ** 2))
+        r_f = -1.3 * np.mean(rho(ratio**2))
         r_a = -0.05 * np.sum((clipped - prev) ** 2)
         prev = clipped
         assert info["reward_velocity"] == pytest.approx(r_v, rel=1e-9, abs=1e-12)
         assert info["reward_force"] == pytest.approx(r_f, rel=1e-9, abs=1e-12)
         assert info["reward_action"] == pytest.approx(r_a, rel=1e-9, abs=1e-15)
         assert r == pytest.approx(r_v + r_f + r_a, rel=1e-9)
-        assert info["cost"] == pytest.approx(np.mean(ratio**2), rel=1e-9, abs=1e-12)
+        assert info["cost"] == pytest.approx(np.mean(rho(ratio**2)), rel=1e-9, abs=1e-12)
         for key in ("velocity_command", "velocity_adjusted", "velocity", "load_force",
                     "load_force_nominal", "valve"):
             assert info[key] == tr[key if key != "valve" else "valve"][-1]
 
 
 def test_episode_metrics_equal_run_scenario() -> None:
-    """Constant action 0 = the default schedule (550, 2.4e6): ideal sensors give the same run."""
-    env = gym.make("HydroImpedance-v0", scenario="paper_fig11", sensor_noise=False)
+    """Action 0 in the paper's range = the default schedule (550, 2.4e6): the same run."""
+    env = gym.make("HydroImpedance-v1", scenario="paper_fig11", sensor_noise=False,
+                   action_range="paper")
     env.reset(seed=0)
     steps = 0
     while True:
@@ -209,7 +223,7 @@ def test_out_of_box_actions_are_clipped() -> None:
 
 @pytest.mark.parametrize("bad", [[np.nan, 0.0], [0.0, np.inf], [-np.inf, 1.0]])
 def test_non_finite_action_raises(bad: list[float]) -> None:
-    env = gym.make("HydroImpedance-v0")
+    env = gym.make("HydroImpedance-v1")
     env.reset(seed=0)
     with pytest.raises(ValueError, match="NaN or inf"):
         env.step(np.array(bad, dtype=np.float32))
@@ -217,14 +231,14 @@ def test_non_finite_action_raises(bad: list[float]) -> None:
 
 def test_bad_arguments_name_themselves(tmp_path) -> None:  # noqa: ANN001
     with pytest.raises(TypeError, match="agent_period"):
-        gym.make("HydroImpedance-v0", agent_period=0.01)
+        gym.make("HydroImpedance-v1", agent_period=0.01)
     with pytest.raises(ValueError, match="multiple"):
-        gym.make("HydroImpedance-v0", agent_dt=0.0015)
+        gym.make("HydroImpedance-v1", agent_dt=0.0015)
     bad = tmp_path / "bad.yaml"
     bad.write_text("name: x\nduration: 2.0\nvelocity: {kind: constant, value: 0.02}\n"
                    "load: {value: -1.0}\nloadd: 3\n")
     with pytest.raises(ValueError, match="loadd"):
-        gym.make("HydroImpedance-v0", scenario=str(bad))
+        gym.make("HydroImpedance-v1", scenario=str(bad))
     with pytest.raises(ValueError, match="render_mode"):
         HydroImpedanceEnv(render_mode="ascii")
     with pytest.raises(ValueError, match="shape"):
@@ -239,7 +253,7 @@ def test_step_before_reset_raises() -> None:
 
 
 def test_truncation_at_the_scenario_end() -> None:
-    env = gym.make("HydroImpedance-v0", agent_dt=0.05)
+    env = gym.make("HydroImpedance-v1", agent_dt=0.05)
     env.reset(seed=0)
     assert env.unwrapped.max_episode_steps == 200  # 10 s / 50 ms
     for k in range(200):
@@ -252,9 +266,11 @@ def test_truncation_at_the_scenario_end() -> None:
 
 def test_termination_at_the_stroke_end() -> None:
     """A fast command drives the piston into its end stop: terminated, with the penalty."""
-    sc = parse_scenario({"name": "runaway", "duration": 6.0,
-                         "velocity": {"kind": "constant", "value": 0.3},
-                         "load": {"value": -4.0}})
+    cfg = {"name": "runaway", "duration": 6.0, "velocity": {"kind": "constant", "value": 0.3},
+           "load": {"value": -4.0}}
+    with pytest.raises(ValueError, match="no steady state at v = 0.3 m/s.*start: rest"):
+        HydroImpedanceEnv(scenario=parse_scenario(cfg)).reset(seed=0)  # the valve cannot
+    sc = parse_scenario({**cfg, "start": "rest"})
     env = HydroImpedanceEnv(scenario=sc, termination_penalty=50.0)
     env.reset(seed=0)
     for step in range(600):  # noqa: B007 - inspected after the loop
@@ -282,7 +298,7 @@ def test_impedance_off_ignores_the_action() -> None:
 
 
 def test_render_rgb_array() -> None:
-    env = gym.make("HydroImpedance-v0", scenario="paper_fig11", render_mode="rgb_array")
+    env = gym.make("HydroImpedance-v1", scenario="paper_fig11", render_mode="rgb_array")
     env.reset(seed=0)
     for _ in range(50):
         env.step(env.action_space.sample())

@@ -10,7 +10,7 @@ import pytest
 import yaml
 
 from baselines import FuzzyScheduler, load_fuzzy_config
-from hydro_env import HydroImpedanceEnv
+from hydro_env import ActionMap, HydroImpedanceEnv
 from hydro_env._fuzzy import centroid
 from hydro_env.params import config_dir
 
@@ -84,7 +84,14 @@ def test_predict_shapes(fuzzy: FuzzyScheduler) -> None:
     a, state = fuzzy.predict(obs)
     M, B = fuzzy.infer(0.4, 0.2, 0.1)
     assert a.shape == (2,) and a.dtype == np.float32 and state is None
-    assert a == pytest.approx([2 * M - 1, 2 * B - 1], abs=1e-6)
+    # the action gives the table's (m_c, b_c) (Eqs. 25-26) in the env's wide range ...
+    imp = fuzzy.impedance
+    m_c = imp.m_c_min + float(M) * (imp.m_c_max - imp.m_c_min)
+    b_c = imp.b_c_min + float(B) * (imp.b_c_max - imp.b_c_min)
+    assert ActionMap.named("wide").to_impedance(a) == pytest.approx((m_c, b_c), rel=1e-6)
+    # ... and is 2*(M, B) - 1 in the paper's range
+    paper = FuzzyScheduler(action_range="paper").predict(obs)[0]
+    assert paper == pytest.approx([2 * M - 1, 2 * B - 1], abs=1e-6)
     batch = np.tile(obs, (5, 1))
     ab, _ = fuzzy.predict(batch, episode_start=np.ones(5, bool), deterministic=True)
     assert ab.shape == (5, 2) and np.allclose(ab, a)

@@ -20,7 +20,7 @@ assert not str(hydro_env.config_dir()).startswith(repo), hydro_env.config_dir()
 names = hydro_env.builtin_scenarios()
 assert {"train", "paper_fig7", "paper_fig11", "paper_fig12", "paper_fig13", "paper_fig14"} <= set(names)
 for name in names:
-    env = gym.make("HydroImpedance-v0", scenario=name)
+    env = gym.make("HydroImpedance-v1", scenario=name)
     env.reset(seed=0)
     env.step(env.action_space.sample())
 print("ok", len(names), hydro_env.config_dir())

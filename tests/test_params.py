@@ -41,6 +41,9 @@ def test_impedance_defaults_are_table5() -> None:
     assert (imp.m_c_min, imp.m_c_max, imp.b_c_min, imp.b_c_max) == (100, 1000, 8e5, 4e6)
     assert (imp.v_min, imp.v_max, imp.dFdt_max, imp.dF_Lmax) == (0.0, 0.05, 1e5, 76970)
     assert imp.delta_frac == 0.1
+    # the env's wide range (ours) holds the Table 5 box
+    assert imp.wide_m_c_min <= imp.m_c_min < imp.m_c_max <= imp.wide_m_c_max
+    assert imp.wide_b_c_min <= imp.b_c_min < imp.b_c_max <= imp.wide_b_c_max
 
 
 def test_other_defaults_load() -> None:

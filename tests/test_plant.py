@@ -151,3 +151,38 @@ def test_auto_substeps_follow_the_stiffness(overrides: dict[str, float]) -> None
     assert np.all(np.isfinite(res["p1"])) and np.all(res["p1"] <= p.Ps)
     # the pressures do not chatter between the limits (a symptom of an unstable step)
     assert np.mean(np.abs(np.diff(res["p1"])) > 0.5 * p.Ps) < 0.01
+
+
+@pytest.mark.parametrize(("v", "u_l", "d"), [(0.02, -1.0, 0.0), (0.04, -3.5, 500.0),
+                                              (0.05, -0.5, 0.0), (-0.02, -1.0, 0.0),
+                                              (0.01, -4.0, -800.0)])
+def test_steady_state_is_a_fixed_point(v: float, u_l: float, d: float) -> None:
+    """Every derivative of the model is zero in the steady motion (all five states)."""
+    x, u = plant.steady_state(P, v, u_l, d)
+    dx = plant.rhs(x, u, u_l, d, P)
+    assert x[1] == v and dx[0] == v
+    assert abs(dx[1]) < 1e-9  # m/s^2
+    assert np.all(np.abs(dx[2:5]) < 1e-3)  # Pa/s, against pressures of 1e5 .. 2e7 Pa
+    assert P.Pt <= x[2] <= P.Ps and P.Pt <= x[3] <= P.Ps and P.Pt <= x[4] <= P.PL_max
+    assert np.sign(u) == np.sign(v)
+    if v > 0 and x[4] < P.PL_max:  # the load valve passes exactly the displaced flow
+        assert plant.load_flow(u_l, x[4], P) == pytest.approx(P.A_L * v, rel=1e-12)
+        if x[4] - P.Pt >= P.dp_lin:  # turbulent: F_L = b2*v^2 (outside the laminar band)
+            assert P.A_L * x[4] == pytest.approx(P.b2(u_l) * v * v, rel=1e-9)
+    if v < 0:
+        assert x[4] == P.Pt  # the chamber refills from tank while retracting
+
+
+def test_steady_state_against_the_orifice_balance() -> None:
+    """With u from steady_state, the steady velocity of the orifice balance is v again."""
+    for v, u_l in ((0.02, -1.0), (0.03, -2.0)):
+        _, u = plant.steady_state(P, v, u_l)
+        assert plant.steady_velocity(u, u_l, P) == pytest.approx(v, rel=1e-6)
+
+
+def test_steady_state_relief_and_refusal() -> None:
+    x, _ = plant.steady_state(P, 0.05, -0.5)  # b2*v^2 far above what the relief valve holds
+    assert x[4] == P.PL_max
+    with pytest.raises(ValueError, match="no steady state"):
+        plant.steady_state(P.replace(Ps=2e6), 0.05, -0.5)  # 2 MPa supply cannot push 77 kN
+    assert np.array_equal(plant.steady_state(P, 0.0, -1.0)[0], plant.equilibrium(P))

@@ -74,8 +74,47 @@ def test_metrics_on_a_hand_made_trace() -> None:
     assert m["force_violation_peak_kN"] == pytest.approx(0.1)
     assert m["time_out_of_band_frac"] == 0.5
     assert m["valve_rms_V"] == pytest.approx(np.sqrt(6 / 4))
-    # cost = mean(w_v (e_v/v_ref)^2 + w_F (viol/delta_n)^2), delta_n = max(delta, 770 N floor)
-    expected = np.mean([0, 0.25, 0.25, 0]) + np.mean([0, 1, 1, 0]) * (100 / 770) ** 2
+    # cost = mean(w_v rho((e_v/v_ref)^2) + w_F rho((viol/delta_n)^2)), rho(q) = q/(1 + q/25),
+    # delta_n = max(delta, 770 N floor)
+    def rho(q: float) -> float:
+        return q / (1 + q / 25)
+
+    qf = (100 / 770) ** 2
+    expected = np.mean([0, rho(0.25), rho(0.25), 0]) + np.mean([0, rho(qf), rho(qf), 0])
     assert m["cost"] == pytest.approx(expected)
     w = RewardWeights(w_v=2.0, w_F=0.0)
-    assert episode_metrics(traces, 0.1, 0.002, w)["cost"] == pytest.approx(2 * 0.125)
+    assert episode_metrics(traces, 0.1, 0.002, w)["cost"] == pytest.approx(2 * rho(0.25) / 2)
+    quad = RewardWeights(bounded=False)
+    assert episode_metrics(traces, 0.1, 0.002, quad)["cost"] == pytest.approx(0.125 + 0.5 * qf)
+
+
+def test_steady_start_has_no_transient() -> None:
+    """Ideal sensors, constant command, no load step: within 0.1 mm/s and 1 % from t = 0."""
+    from hydro_env import config_dir, load_scenario, parse_scenario
+    from hydro_env.params import read_yaml
+
+    for v, u_l in ((0.02, -1.0), (0.04, -2.2), (0.03, -3.5)):
+        sc = parse_scenario({"name": "steady", "duration": 2.0,
+                             "velocity": {"kind": "constant", "value": v},
+                             "load": {"value": u_l}})
+        assert sc.start == "steady"
+        res = run_scenario(sc, sensor_noise=False)
+        tr = res.traces
+        dv = np.max(np.abs(tr["velocity"] - v))
+        dF = np.max(np.abs(tr["load_force"] / tr["load_force_nominal"] - 1.0))
+        print(f"v = {v} m/s, u_l = {u_l} V: max |x2 - v| = {1e3 * dv:.2e} mm/s, "
+              f"max |F_L/F_Ld - 1| = {100 * dF:.2e} %")
+        assert dv < 1e-4 and dF < 0.01
+        assert np.max(np.abs(tr["velocity_adjustment"])) == 0.0  # the band is never left
+    # the same scenario from rest has the start-up transient the steady start removes
+    rest = run_scenario(parse_scenario({"name": "rest", "duration": 2.0, "start": "rest",
+                                        "velocity": {"kind": "constant", "value": 0.02},
+                                        "load": {"value": -1.0}}), sensor_noise=False)
+    assert np.max(np.abs(rest.traces["velocity"] - 0.02)) > 1e-3
+    for name in ("paper_fig7", "paper_fig11", "train"):
+        data = read_yaml(config_dir() / "scenarios" / f"{name}.yaml")
+        assert data.get("start", "steady") == "steady"
+    assert load_scenario("paper_fig11").start == "steady"
+    with pytest.raises(ValueError, match="start must be one of"):
+        parse_scenario({"name": "x", "duration": 1.0, "start": "moving",
+                        "velocity": {"kind": "constant", "value": 0.02}, "load": {"value": -1.0}})
