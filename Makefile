@@ -29,14 +29,15 @@ test: $(STAMP)
 test-slow: $(STAMP)
 	$(PY) -m pytest -m slow
 
-## The main job: hydro-bench of fuzzy, EDOBC, best_fixed and the shipped agent on the
-## paper suite and the validation suite; tables printed, files under results/demo/.
-BENCH_POLICIES := fuzzy,edobc,best_fixed,models/ppo_scheduler.zip
+## The main job: hydro-bench of the whole ladder (EDOBC, fuzzy, best_fixed_paper, best_fixed,
+## switching, the shipped agent, oracle_const) on the paper suite and on the test suite;
+## tables printed, files under results/demo/.
+BENCH_POLICIES := edobc,fuzzy,best_fixed_paper,best_fixed,switching,models/ppo_scheduler.zip,oracle_const
 demo: $(STAMP)
 	$(PY) -m agents.hydro_bench --policies $(BENCH_POLICIES) --suite paper --jobs 2 \
 		--out results/demo/paper --overwrite
-	$(PY) -m agents.hydro_bench --policies $(BENCH_POLICIES) --suite validation --jobs 2 \
-		--out results/demo/validation --overwrite
+	$(PY) -m agents.hydro_bench --policies $(BENCH_POLICIES) --suite test --jobs 2 \
+		--out results/demo/test --overwrite
 
 ## Speed benchmarks: the simulator core, then the environments against Pendulum-v1.
 bench: $(STAMP)

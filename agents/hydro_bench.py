@@ -1,24 +1,30 @@
 """``hydro-bench``: compare impedance schedulers with statistics and pictures.
 
-    hydro-bench --policies fuzzy,edobc,best_fixed,models/ppo_scheduler.zip \\
-        --suite validation --seeds 1 --jobs 2 --out results/bench
+    hydro-bench --policies edobc,fuzzy,best_fixed_paper,best_fixed,switching,\
+models/ppo_scheduler.zip,oracle_const --suite test --jobs 2 --out results/bench
 
-Policies (``--policies``, comma list): ``fuzzy`` (the paper's table), ``edobc``
-(plain EDOBC, impedance off), ``best_fixed`` (``configs/best_fixed.yaml``),
-``fixed:<m_c>,<b_c>``, or a path to an SB3 model ``.zip`` (with its sidecar).
+Policies (``--policies``, comma list): ``edobc`` (plain EDOBC, impedance off),
+``fuzzy`` (the paper's table), ``best_fixed`` (the best constant over the wide
+range, ``configs/best_fixed.yaml``), ``best_fixed_paper`` (the best constant in
+the paper's Table 5 box), ``switching`` (``configs/switching.yaml``),
+``fixed:<m_c>,<b_c>``, ``oracle_const`` (the best constant per episode in
+hindsight: a reference row, not a policy), or a path to an SB3 model ``.zip``
+(with its sidecar). Every run also evaluates ``fuzzy`` and ``oracle_const``, the 0
+and 100 of the normalized score, and lists them.
 
-Suites (``--suite``): ``paper`` (Figs. 7 and 11-14), ``validation`` (Figs. 11-14
-and ``--train-draws`` seeded draws of ``train``, seeds 5000 on), a directory of
-scenario YAMLs, or one YAML. Each fixed scenario runs with noise seeds
-0 .. ``--seeds`` - 1; each train draw is one episode.
+Suites (``--suite``): ``paper``, ``validation`` and ``test`` of
+:mod:`hydro_env.protocol`, a directory of scenario YAMLs, or one YAML (each file
+runs with noise seeds 0 .. ``--seeds`` - 1). ``validation`` is for tuning and
+model selection; report on ``test``.
 
 Writes, atomically (a temporary file renamed into place, so an interrupted run
 leaves no half-written file): ``metrics.csv`` (one row per policy x scenario x
-seed, the SPEC §9 metrics), ``summary.csv`` and ``report.md`` (per-policy means
-with 95 % bootstrap CIs, the best of each column in bold), ``traces_<scenario>.png``
-(paper-style panels, all policies overlaid, seed 0) and ``pareto.png``
-(velocity RMSE against force violation, each policy with CI whiskers, and the
-8 x 8 constant-impedance grid as a front, on the same episodes).
+seed, the episode metrics), ``summary.csv`` and ``report.md`` (per-policy means
+and IQMs with 95 % bootstrap CIs, the normalized score, per-scenario mean costs;
+the best of each column in bold), ``traces_<scenario>.png`` (paper-style panels,
+all policies overlaid, first seed) and ``pareto.png`` (velocity RMSE against force
+violation, each policy with CI whiskers, and a log grid of constant impedances as
+a front, on the same episodes).
 """
 
 from __future__ import annotations
@@ -42,9 +48,11 @@ from tqdm import tqdm
 from hydro_env.metrics import METRIC_NAMES
 from hydro_env.scenario import builtin_scenarios
 
-PAPER = ("paper_fig7", "paper_fig11", "paper_fig12", "paper_fig13", "paper_fig14")
-VALIDATION_FIGS = ("paper_fig11", "paper_fig12", "paper_fig13", "paper_fig14")
 PARETO_EPISODES = 50  # episodes of the suite used for the Pareto plot and its grid front
+#: Named policies (besides fixed:<m_c>,<b_c> and model paths), in ladder order.
+NAMED = ("edobc", "fuzzy", "best_fixed_paper", "best_fixed", "switching", "oracle_const")
+#: The score's references, evaluated in every run.
+REFERENCES = ("fuzzy", "oracle_const")
 
 
 class BenchError(Exception):
@@ -67,7 +75,7 @@ def parse_policies(text: str) -> list[PolicySpec]:
     i = 0
     while i < len(tokens):
         tok = tokens[i]
-        if tok in ("fuzzy", "edobc", "best_fixed"):
+        if tok in NAMED:
             specs.append(PolicySpec(tok, tok))
         elif tok.startswith("fixed:"):
             if i + 1 >= len(tokens):
@@ -90,11 +98,14 @@ def parse_policies(text: str) -> list[PolicySpec]:
                 raise BenchError(f"policy {tok!r}: model file not found")
             specs.append(PolicySpec(Path(tok).stem, "model", str(Path(tok).resolve())))
         else:
-            raise BenchError(f"unknown policy {tok!r} (fuzzy, edobc, best_fixed, "
+            raise BenchError(f"unknown policy {tok!r} ({', '.join(NAMED)}, "
                              "fixed:<m_c>,<b_c>, or a path to a .zip model)")
         i += 1
     if not specs:
         raise BenchError("no policies given")
+    for ref in REFERENCES:  # the normalized score needs both
+        if ref not in [sp.name for sp in specs]:
+            specs.append(PolicySpec(ref, ref))
     names = [s.name for s in specs]
     if len(set(names)) != len(names):
         raise BenchError(f"duplicate policies in {names}")
@@ -109,10 +120,14 @@ def build_policy(spec: PolicySpec) -> tuple[Any, dict[str, Any]]:
         from baselines import FuzzyScheduler
 
         return FuzzyScheduler(), {}
-    if spec.kind == "best_fixed":
+    if spec.kind in ("best_fixed", "best_fixed_paper"):
         from baselines import load_best_fixed
 
-        return load_best_fixed(), {}
+        return load_best_fixed(name=spec.kind), {}
+    if spec.kind == "switching":
+        from baselines import load_switching
+
+        return load_switching(), {}
     if spec.kind == "fixed":
         from baselines import FixedImpedance
 
@@ -122,14 +137,14 @@ def build_policy(spec: PolicySpec) -> tuple[Any, dict[str, Any]]:
     return load_scheduler(spec.arg), {}
 
 
-def parse_suite(suite: str, seeds: int, train_draws: int) -> list[tuple[str, list[int]]]:
+def parse_suite(suite: str, seeds: int) -> list[tuple[str, list[int]]]:
     """(scenario, seeds) pairs of a suite; unknown names and missing paths raise BenchError."""
+    from hydro_env.protocol import SUITES
+    from hydro_env.protocol import suite as named_suite
+
     noise_seeds = list(range(seeds))
-    if suite == "paper":
-        return [(name, noise_seeds) for name in PAPER]
-    if suite == "validation":
-        return [(name, noise_seeds) for name in VALIDATION_FIGS] + \
-            [("train", list(range(5000, 5000 + train_draws)))]
+    if suite in SUITES:
+        return named_suite(suite)
     path = Path(suite)
     if path.is_dir():
         files = sorted(path.glob("*.yaml")) + sorted(path.glob("*.yml"))
@@ -142,7 +157,7 @@ def parse_suite(suite: str, seeds: int, train_draws: int) -> list[tuple[str, lis
         return [(str(path), noise_seeds)]
     if suite in builtin_scenarios():
         return [(suite, noise_seeds)]
-    raise BenchError(f"unknown suite {suite!r} (paper, validation, a directory of YAMLs, or a "
+    raise BenchError(f"unknown suite {suite!r} ({', '.join(SUITES)}, a directory of YAMLs, or a "
                      "YAML file)")
 
 
@@ -165,12 +180,28 @@ def single_threaded_worker() -> None:
     os.environ["NUMBA_NUM_THREADS"] = "1"
 
 
+def policy_for(spec: PolicySpec, scenario: str, seeds: list[int]) -> tuple[Any, dict[str, Any]]:
+    """:func:`build_policy`, and for ``oracle_const`` the table of each seed's own constant."""
+    if spec.kind != "oracle_const":
+        return build_policy(spec)
+    from baselines.grid import TablePolicy
+    from hydro_env.action import ActionMap
+
+    amap = ActionMap.named("wide")
+    best = [spec.arg[(_scenario_label(scenario), s)] for s in seeds]
+    return TablePolicy(np.array([amap.to_action(b["m_c"], b["b_c"]) for b in best])), {}
+
+
 def run_job(job: tuple[PolicySpec, str, list[int], float]) -> list[dict[str, Any]]:
-    """One policy on one scenario, all its seeds side by side; one row per seed."""
+    """One policy on one scenario, all its seeds side by side; one row per seed.
+
+    ``oracle_const`` replays each episode's own best constant (``spec.arg`` maps
+    (scenario, seed) to it), so its rows carry every metric of that constant.
+    """
     from hydro_env.evaluation import episode_metrics_batch
 
     spec, scenario, seeds, agent_dt = job
-    policy, kwargs = build_policy(spec)
+    policy, kwargs = policy_for(spec, scenario, seeds)
     metrics = episode_metrics_batch(policy, scenario, seeds, agent_dt=agent_dt, **kwargs)
     return [{"policy": spec.name, "scenario": _scenario_label(scenario), "seed": s, **m}
             for s, m in zip(seeds, metrics, strict=True)]
@@ -192,9 +223,16 @@ def _csv(rows: list[dict[str, Any]], cols: list[str]) -> str:
 
 
 def summarize(rows: list[dict[str, Any]], policies: list[str]) -> list[dict[str, Any]]:
-    """Per-policy means with 95 % bootstrap CIs of every metric."""
+    """Per-policy means with 95 % bootstrap CIs of every metric, the IQM of the cost and
+    the normalized score (0 = fuzzy, 100 = oracle_const, paired over episodes)."""
+    from hydro_env.protocol import bootstrap_iqm, normalized_score
     from hydro_env.stats import bootstrap_ci
 
+    def costs(p: str) -> np.ndarray:
+        mine = sorted((r for r in rows if r["policy"] == p), key=lambda r: (r["scenario"], r["seed"]))
+        return np.array([r["cost"] for r in mine])
+
+    fuzzy, oracle = costs("fuzzy"), costs("oracle_const")
     out = []
     for p in policies:
         mine = [r for r in rows if r["policy"] == p]
@@ -202,23 +240,52 @@ def summarize(rows: list[dict[str, Any]], policies: list[str]) -> list[dict[str,
         for m in METRIC_NAMES:
             mean, lo, hi = bootstrap_ci([r[m] for r in mine])
             row[m], row[f"{m}_ci_low"], row[f"{m}_ci_high"] = mean, lo, hi
+        row["cost_iqm"], row["cost_iqm_ci_low"], row["cost_iqm_ci_high"] = bootstrap_iqm(
+            [r["cost"] for r in mine])
+        score = (normalized_score(costs(p), fuzzy, oracle)
+                 if fuzzy.size == oracle.size == len(mine) > 0 else (np.nan,) * 3)
+        row["score"], row["score_ci_low"], row["score_ci_high"] = score
         out.append(row)
     return out
 
 
-def report_markdown(summary: list[dict[str, Any]], title: str) -> str:
-    """Markdown table of the summary; the best (lowest) mean of each column in bold."""
-    lines = [f"# {title}", "", "Mean [95 % bootstrap CI] over all episodes; lower is better; "
-             "the best of each column in **bold**.", "",
-             "| policy | episodes | " + " | ".join(METRIC_NAMES) + " |",
-             "|---|---|" + "---|" * len(METRIC_NAMES)]
-    best = {m: min(r[m] for r in summary) for m in METRIC_NAMES}
+#: Columns of the summary table, in order (each with its 95 % CI).
+SUMMARY_COLUMNS = ("score", "cost", "cost_iqm", *[m for m in METRIC_NAMES if m != "cost"])
+
+
+def per_scenario(rows: list[dict[str, Any]], policies: list[str]
+                 ) -> tuple[list[str], dict[str, dict[str, float]]]:
+    """Mean cost of each policy on each scenario label: (labels, {policy: {label: cost}})."""
+    labels = list(dict.fromkeys(r["scenario"] for r in rows))
+    table = {p: {lab: float(np.mean([r["cost"] for r in rows if r["policy"] == p
+                                     and r["scenario"] == lab])) for lab in labels}
+             for p in policies}
+    return labels, table
+
+
+def report_markdown(summary: list[dict[str, Any]], title: str,
+                    rows: list[dict[str, Any]] | None = None) -> str:
+    """Markdown tables of the summary (and per-scenario costs); the best of each column in bold."""
+    lines = [f"# {title}", "", "Mean (or IQM) [95 % bootstrap CI] over all episodes; lower is "
+             "better except the score (0 = fuzzy, 100 = oracle_const, higher is better); the "
+             "best deployable policy of each column in **bold**.", "",
+             "| policy | episodes | " + " | ".join(SUMMARY_COLUMNS) + " |",
+             "|---|---|" + "---|" * len(SUMMARY_COLUMNS)]
+    deployable = [r for r in summary if r["policy"] != "oracle_const"] or summary
+    best = {m: (max if m == "score" else min)(r[m] for r in deployable) for m in SUMMARY_COLUMNS}
     for r in summary:
         cells = []
-        for m in METRIC_NAMES:
+        for m in SUMMARY_COLUMNS:
             cell = f"{r[m]:.4g} [{r[f'{m}_ci_low']:.4g}, {r[f'{m}_ci_high']:.4g}]"
-            cells.append(f"**{cell}**" if r[m] == best[m] else cell)
+            cells.append(f"**{cell}**" if r[m] == best[m] and r in deployable else cell)
         lines.append(f"| {r['policy']} | {r['episodes']} | " + " | ".join(cells) + " |")
+    if rows:
+        policies = [r["policy"] for r in summary]
+        labels, table = per_scenario(rows, policies)
+        lines += ["", "Mean cost per scenario:", "",
+                  "| policy | " + " | ".join(labels) + " |", "|---|" + "---|" * len(labels)]
+        for p in policies:
+            lines.append(f"| {p} | " + " | ".join(f"{table[p][lab]:.4g}" for lab in labels) + " |")
     return "\n".join(lines) + "\n"
 
 
@@ -228,15 +295,15 @@ def _trace_figures(specs: list[PolicySpec], entries: list[tuple[str, list[int]]]
     from hydro_env.plotting import save_trace_figure
 
     paths = []
-    for scenario, _ in entries:
+    for scenario, seeds in entries:
         if scenario == "train":
             continue  # a distribution: no single trace to show
         runs = {}
         for spec in specs:
-            policy, kwargs = build_policy(spec)
+            policy, kwargs = policy_for(spec, scenario, seeds[:1])
             env = HydroImpedanceEnv(scenario=scenario, render_mode="rgb_array", agent_dt=agent_dt,
                                     **kwargs)
-            obs, _ = env.reset(seed=0)
+            obs, _ = env.reset(seed=seeds[0])
             while True:
                 a = np.zeros(2, np.float32) if policy is None else policy.predict(obs)[0]
                 obs, _, term, trunc, _ = env.step(a)
@@ -245,16 +312,16 @@ def _trace_figures(specs: list[PolicySpec], entries: list[tuple[str, list[int]]]
             runs[spec.name] = env.traces()
         label = _scenario_label(scenario)
         paths.append(save_trace_figure(out / f"traces_{label}.png", runs,
-                                       f"{label}: all policies (seed 0)", valve=True))
+                                       f"{label}: all policies (seed {seeds[0]})", valve=True))
     return paths
 
 
 def _pareto(rows: list[dict[str, Any]], specs: list[PolicySpec],
             entries: list[tuple[str, list[int]]], out: Path, agent_dt: float) -> Path:
     """Velocity RMSE vs force violation on the suite's first PARETO_EPISODES episodes."""
-    from baselines import FixedImpedance
+    from baselines.grid import TablePolicy, constant_actions, wide_pairs
+    from hydro_env.action import ActionMap
     from hydro_env.evaluation import episode_metrics_batch
-    from hydro_env.params import ImpedanceParams
     from hydro_env.plotting import plt
     from hydro_env.stats import bootstrap_ci
 
@@ -264,9 +331,9 @@ def _pareto(rows: list[dict[str, Any]], specs: list[PolicySpec],
             if len(chosen) < PARETO_EPISODES:
                 chosen.append((_scenario_label(scenario), s))
     keep = set(chosen)
-    imp = ImpedanceParams.default()
-    grid = [(m, b) for m in np.linspace(imp.m_c_min, imp.m_c_max, 8)
-            for b in np.linspace(imp.b_c_min, imp.b_c_max, 8)]
+    amap = ActionMap.named("wide")
+    grid = wide_pairs(amap, 6, 13)  # decades of m_c by half-decades of b_c
+    grid_actions = constant_actions(grid, amap)
     front_v = np.zeros(len(grid))
     front_f = np.zeros(len(grid))
     count = 0
@@ -275,8 +342,8 @@ def _pareto(rows: list[dict[str, Any]], specs: list[PolicySpec],
         use = [s for s in seeds if (label, s) in keep]
         if not use:
             continue
-        for s in use:  # all 64 grid points side by side, one env per point
-            policy = _GridPolicy([FixedImpedance(m, b).action for m, b in grid])
+        for s in use:  # all grid points side by side, one env per point
+            policy = TablePolicy(grid_actions)
             ms = episode_metrics_batch(policy, scenario, [s] * len(grid), agent_dt=agent_dt)
             front_v += [m["velocity_rmse_mm_s"] for m in ms]
             front_f += [m["force_violation_rms_kN"] for m in ms]
@@ -284,7 +351,7 @@ def _pareto(rows: list[dict[str, Any]], specs: list[PolicySpec],
     front_v /= count
     front_f /= count
     fig, ax = plt.subplots(figsize=(7.0, 5.0), constrained_layout=True)
-    ax.scatter(front_v, front_f, s=12, color="0.6", label="constant (m_c, b_c), 8 x 8 grid")
+    ax.scatter(front_v, front_f, s=12, color="0.6", label="constant (m_c, b_c), 6 x 13 log grid")
     order = np.argsort(front_v)
     pareto_v, pareto_f, best = [], [], np.inf
     for i in order:
@@ -310,19 +377,26 @@ def _pareto(rows: list[dict[str, Any]], specs: list[PolicySpec],
     return path
 
 
-class _GridPolicy:
-    """Environment i gets constant action i (the grid front in one vector run)."""
+def _with_oracle(specs: list[PolicySpec], suite: str, entries: list[tuple[str, list[int]]],
+                 rate: int, progress: bool) -> list[PolicySpec]:
+    """Attach the per-episode best constants to the ``oracle_const`` spec.
 
-    def __init__(self, actions: list[np.ndarray]) -> None:
-        self.actions = np.array(actions, dtype=np.float32)
+    The named suites' tables are stored (``baselines.oracle``); anything else is
+    computed here, over the same grid, with a progress bar.
+    """
+    from baselines.oracle import load_oracle, oracle_costs
 
-    def predict(self, observation: np.ndarray, state: Any = None, episode_start: Any = None,
-                deterministic: bool = True) -> tuple[np.ndarray, Any]:
-        return self.actions, state
+    table = load_oracle(suite) if rate == 100 else None
+    needed = {(_scenario_label(sc), s) for sc, seeds in entries for s in seeds}
+    if table is None or not needed <= set(table):
+        rows = oracle_costs(entries, progress=progress, agent_dt=1.0 / rate)
+        table = {(r["scenario"], r["seed"]): r for r in rows}
+    return [PolicySpec(sp.name, sp.kind, table) if sp.kind == "oracle_const" else sp
+            for sp in specs]
 
 
 def run(policies: str, suite: str, seeds: int = 1, rate: int = 100, jobs: int = 1,
-        out: str | Path = "results/bench", overwrite: bool = False, train_draws: int = 1000,
+        out: str | Path = "results/bench", overwrite: bool = False,
         figures: bool = True, progress: bool = True) -> list[dict[str, Any]]:
     """Run the benchmark; returns the summary rows. Raises BenchError on bad input."""
     if seeds < 1:
@@ -332,13 +406,17 @@ def run(policies: str, suite: str, seeds: int = 1, rate: int = 100, jobs: int = 
     if rate not in (100, 1000):
         raise BenchError(f"--rate must be 100 or 1000, got {rate}")
     specs = parse_policies(policies)
-    entries = parse_suite(suite, seeds, train_draws)
+    entries = parse_suite(suite, seeds)
     _check_scenarios(entries)
+    labels = [_scenario_label(sc) for sc, _ in entries]
+    if len(set(labels)) != len(labels):
+        raise BenchError(f"suite {suite!r}: two scenarios share a name in {labels}")
     out = Path(out)
     if out.exists() and not overwrite:
         raise BenchError(f"output directory {out} exists; pass --overwrite to replace its files")
     out.mkdir(parents=True, exist_ok=True)
     agent_dt = 1.0 / rate
+    specs = _with_oracle(specs, suite, entries, rate, progress)
     job_list = [(spec, scenario, s, agent_dt) for spec in specs for scenario, s in entries]
     rows: list[dict[str, Any]] = []
     t0 = time.perf_counter()
@@ -357,13 +435,13 @@ def run(policies: str, suite: str, seeds: int = 1, rate: int = 100, jobs: int = 
     cols = ["policy", "scenario", "seed", *METRIC_NAMES]
     _atomic_write(out / "metrics.csv", _csv(rows, cols))
     summary = summarize(rows, [s.name for s in specs])
-    scols = ["policy", "episodes"] + [c for m in METRIC_NAMES
+    scols = ["policy", "episodes"] + [c for m in SUMMARY_COLUMNS
                                       for c in (m, f"{m}_ci_low", f"{m}_ci_high")]
     _atomic_write(out / "summary.csv", _csv(summary, scols))
     title = (f"hydro-bench: suite {suite}, {len(rows) // len(specs)} episodes per policy, "
              f"{rate} Hz, {time.strftime('%Y-%m-%d')}, {platform.machine()} "
              f"{os.cpu_count()} cores")
-    text = report_markdown(summary, title)
+    text = report_markdown(summary, title, rows)
     if figures:
         pics = _trace_figures(specs, entries, out, agent_dt)
         pics.append(_pareto(rows, specs, entries, out, agent_dt))
@@ -376,13 +454,12 @@ def run(policies: str, suite: str, seeds: int = 1, rate: int = 100, jobs: int = 
 def main(argv: list[str] | None = None) -> int:
     """Entry point of ``hydro-bench``."""
     p = argparse.ArgumentParser(prog="hydro-bench", description="Compare impedance schedulers.")
-    p.add_argument("--policies", default="fuzzy,edobc,best_fixed",
-                   help="comma list: fuzzy, edobc, best_fixed, fixed:<m_c>,<b_c>, or a .zip model")
+    p.add_argument("--policies", default=",".join(NAMED),
+                   help=f"comma list: {', '.join(NAMED)}, fixed:<m_c>,<b_c>, or a .zip model")
     p.add_argument("--suite", default="paper",
-                   help="paper, validation, a directory of scenario YAMLs, or one YAML")
-    p.add_argument("--seeds", type=int, default=1, help="noise seeds per fixed scenario")
-    p.add_argument("--train-draws", type=int, default=1000,
-                   help="train draws in the validation suite (seeds 5000 on)")
+                   help="paper, validation, test, a directory of scenario YAMLs, or one YAML")
+    p.add_argument("--seeds", type=int, default=1,
+                   help="noise seeds per scenario file (named suites fix their own seeds)")
     p.add_argument("--rate", type=int, default=100, choices=(100, 1000),
                    help="scheduler rate, Hz (the env's agent_dt = 1/rate)")
     p.add_argument("--jobs", type=int, default=1, help="parallel worker processes")
@@ -392,7 +469,7 @@ def main(argv: list[str] | None = None) -> int:
     a = p.parse_args(argv)
     try:
         summary = run(a.policies, a.suite, a.seeds, a.rate, a.jobs, a.out, a.overwrite,
-                      a.train_draws, not a.no_figures)
+                      not a.no_figures)
     except BenchError as exc:
         print(f"hydro-bench: {exc}", file=sys.stderr)
         return 2

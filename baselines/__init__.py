@@ -1,11 +1,16 @@
 """Baseline impedance schedulers for hydro-impedance.
 
-- :class:`FuzzyScheduler`: the paper's Mamdani fuzzy table (SPEC §6), exact and fast.
+- :class:`FuzzyScheduler`: the paper's Mamdani fuzzy table, exact and fast.
   As a policy (``predict``) it decides every agent step; passed as
   ``inner_scheduler=`` to the env (or as ``schedule=`` to ``run_scenario``) it runs
   at every 1 ms tick inside the compiled loop, as in the paper (FICEDOB).
 - :class:`FixedImpedance`: a constant (m_c, b_c).
-- :func:`load_best_fixed`: the grid-searched best constant (``configs/best_fixed.yaml``).
+- :func:`load_best_fixed`: the grid-searched best constant over the wide range
+  (``configs/best_fixed.yaml``) or the paper's box (``name="best_fixed_paper"``).
+- :class:`SwitchingImpedance` and :func:`load_switching`: one damping under
+  overload, another otherwise (``configs/switching.yaml``).
+- :func:`oracle_costs`: the best constant per episode in hindsight
+  (``oracle_const``), the ceiling of every constant policy (not deployable).
 - Plain EDOBC is the environment with ``impedance=False`` (the action is ignored).
 
 Every policy has SB3's ``predict(observation, state, episode_start, deterministic)``
@@ -15,5 +20,8 @@ shape, so ``hydro_env.evaluation.episode_metrics_batch`` serves them all.
 from .best_fixed import load_best_fixed
 from .fixed import FixedImpedance
 from .fuzzy import FuzzyScheduler, load_fuzzy_config
+from .oracle import load_oracle, oracle_costs
+from .switching import SwitchingImpedance, load_switching
 
-__all__ = ["FixedImpedance", "FuzzyScheduler", "load_best_fixed", "load_fuzzy_config"]
+__all__ = ["FixedImpedance", "FuzzyScheduler", "SwitchingImpedance", "load_best_fixed",
+           "load_fuzzy_config", "load_oracle", "load_switching", "oracle_costs"]

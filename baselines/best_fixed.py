@@ -1,16 +1,21 @@
-"""``best_fixed``: the best constant (m_c, b_c) on the ``train`` distribution.
+"""``best_fixed``: the best constant (m_c, b_c) on ``train`` draws, by grid search.
 
-Grid search over the Table 5 ranges (``--grid`` points per axis, evenly spaced,
-ends included), minimizing the mean episode ``cost`` over ``--seeds`` seeded draws
-of the ``train`` scenario (seeds ``--seed0 ... --seed0 + n - 1``, sensor noise on).
-The same seeds give the same result: the grid is evaluated with fixed seeds and
-ties are broken by grid order.
+Two searches ship, both over the ``train`` draws of the tuning seeds
+(``hydro_env.protocol.TUNING_SEEDS``, sensor noise on), minimizing the mean
+episode ``cost``:
 
-    python -m baselines.best_fixed --grid 8 --seeds 20 --out configs/best_fixed.yaml
+- ``best_fixed`` (``configs/best_fixed.yaml``): a log grid over the wide action
+  range (``--range wide``, ``--grid-m`` by ``--grid-b`` points, ends included);
+- ``best_fixed_paper`` (``configs/best_fixed_paper.yaml``): an even grid over the
+  paper's Table 5 box (``--range paper``).
 
-writes the winner, its cost, the whole grid (cost, velocity RMSE and force
-violation per point: the Pareto front of ``hydro-bench``) and the command.
-``baselines.load_best_fixed()`` returns the winner as a ``FixedImpedance``.
+    python -m baselines.best_fixed --range wide --grid-m 11 --grid-b 25 --seeds 200
+    python -m baselines.best_fixed --range paper --grid-m 8 --grid-b 8 --seeds 200
+
+Each file records the winner, its cost, every grid point's mean metrics (the
+Pareto front of ``hydro-bench``) and the command. The same seeds give the same
+result; ties are broken by grid order. ``load_best_fixed()`` returns the winner as
+a :class:`~baselines.fixed.FixedImpedance`.
 """
 
 from __future__ import annotations
@@ -18,77 +23,106 @@ from __future__ import annotations
 import argparse
 import sys
 import time
+from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 import yaml
-from tqdm import tqdm
 
-from hydro_env.evaluation import episode_metrics_batch
-from hydro_env.params import ImpedanceParams, config_dir, read_yaml
+from hydro_env.action import ActionMap
+from hydro_env.params import config_dir, read_yaml
+from hydro_env.protocol import TUNING_SEEDS
 
 from .fixed import FixedImpedance
+from .grid import constant_actions, grid_metrics, wide_pairs
 
-DEFAULT_PATH = "best_fixed.yaml"
+#: Stored searches: file name of each named constant baseline.
+FILES = {"best_fixed": "best_fixed.yaml", "best_fixed_paper": "best_fixed_paper.yaml"}
 
 
-def grid_search(grid: int = 8, seeds: int = 20, seed0: int = 1000, scenario: str = "train",
+def grid_pairs(action_range: str, n_m: int, n_b: int) -> list[tuple[float, float]]:
+    """The search grid: log-spaced over the wide range, evenly spaced over Table 5."""
+    amap = ActionMap.named(action_range)
+    if amap.log:
+        return wide_pairs(amap, n_m, n_b)
+    return [(float(m), float(b)) for m in np.linspace(*amap.m_c, n_m)
+            for b in np.linspace(*amap.b_c, n_b)]
+
+
+def grid_search(action_range: str = "wide", n_m: int = 11, n_b: int = 25,
+                seeds: Sequence[int] = TUNING_SEEDS, scenario: str = "train",
                 progress: bool = True) -> dict[str, Any]:
     """Evaluate the grid; returns the winner and every grid point's mean metrics."""
-    if grid < 2 or seeds < 1:
-        raise ValueError("need grid >= 2 and seeds >= 1")
-    imp = ImpedanceParams.default()
-    m_values = np.linspace(imp.m_c_min, imp.m_c_max, grid)
-    b_values = np.linspace(imp.b_c_min, imp.b_c_max, grid)
-    seed_list = list(range(seed0, seed0 + seeds))
+    if n_m < 2 or n_b < 2 or len(seeds) < 1:
+        raise ValueError("need at least 2 points per axis and 1 seed")
+    pairs = grid_pairs(action_range, n_m, n_b)
+    # evaluated in the env's default (wide) action range, which holds both grids
+    res = grid_metrics(scenario, list(seeds), constant_actions(pairs, ActionMap.named("wide")),
+                       progress=progress, desc=f"best_fixed ({action_range})")
     points = []
-    pairs = [(m, b) for m in m_values for b in b_values]
-    for m_c, b_c in tqdm(pairs, desc="best_fixed grid", unit="point", disable=not progress):
-        metrics = episode_metrics_batch(FixedImpedance(m_c, b_c), scenario, seed_list)
-        mean = {k: float(np.mean([m[k] for m in metrics])) for k in metrics[0]}
-        points.append({"m_c": float(m_c), "b_c": float(b_c), **mean})
+    for j, (m_c, b_c) in enumerate(pairs):
+        points.append({"m_c": m_c, "b_c": b_c,
+                       **{k: float(v[:, j].mean()) for k, v in res.items()}})
     best = min(points, key=lambda p: p["cost"])  # first minimum in grid order
     return {"m_c": best["m_c"], "b_c": best["b_c"], "cost": best["cost"],
-            "scenario": scenario, "grid": grid, "seeds": seed_list, "points": points}
+            "action_range": action_range, "scenario": scenario, "grid": [n_m, n_b],
+            "seeds": f"{min(seeds)}..{max(seeds)}", "points": points}
 
 
-def load_best_fixed(path: str | Path | None = None) -> FixedImpedance:
-    """The grid-search winner stored in ``configs/best_fixed.yaml`` as a policy."""
-    path = Path(path) if path is not None else config_dir() / DEFAULT_PATH
+def load_best_fixed(path: str | Path | None = None, name: str = "best_fixed",
+                    action_range: str | ActionMap = "wide") -> FixedImpedance:
+    """A stored grid-search winner as a policy in the env's ``action_range``.
+
+    Args:
+        path: a YAML written by this module (default: the shipped file of ``name``).
+        name: ``best_fixed`` (wide search) or ``best_fixed_paper`` (Table 5 box).
+        action_range: the action range of the environment the policy acts in.
+    """
+    if path is None:
+        if name not in FILES:
+            raise ValueError(f"unknown constant baseline {name!r}; choose one of {list(FILES)}")
+        path = config_dir() / FILES[name]
+    path = Path(path)
     if not path.is_file():
         raise FileNotFoundError(f"{path} not found; run `python -m baselines.best_fixed`")
     data = read_yaml(path)
-    return FixedImpedance(float(data["m_c"]), float(data["b_c"]))
+    return FixedImpedance(float(data["m_c"]), float(data["b_c"]), action_range=action_range)
 
 
 def main(argv: list[str] | None = None) -> int:
     """Command line: run the grid search and write the YAML."""
     parser = argparse.ArgumentParser(description="Grid search of the best constant impedance.")
-    parser.add_argument("--grid", type=int, default=8, help="points per axis (>= 2)")
-    parser.add_argument("--seeds", type=int, default=20, help="train episodes per grid point")
-    parser.add_argument("--seed0", type=int, default=1000, help="first seed")
-    parser.add_argument("--out", type=Path, default=Path("configs") / DEFAULT_PATH)
+    parser.add_argument("--range", dest="action_range", choices=("wide", "paper"), default="wide",
+                        help="wide: log grid over the wide action range; paper: Table 5 box")
+    parser.add_argument("--grid-m", type=int, default=11, help="points along m_c (>= 2)")
+    parser.add_argument("--grid-b", type=int, default=25, help="points along b_c (>= 2)")
+    parser.add_argument("--seeds", type=int, default=len(TUNING_SEEDS),
+                        help=f"train draws (the first N tuning seeds, at most {len(TUNING_SEEDS)})")
+    parser.add_argument("--out", type=Path, default=None,
+                        help="output YAML (default configs/best_fixed.yaml or best_fixed_paper.yaml)")
     args = parser.parse_args(argv)
-    if args.grid < 2 or args.seeds < 1:
-        parser.error("--grid must be >= 2 and --seeds >= 1")
+    if args.grid_m < 2 or args.grid_b < 2 or not 1 <= args.seeds <= len(TUNING_SEEDS):
+        parser.error(f"--grid-m and --grid-b must be >= 2, --seeds in 1..{len(TUNING_SEEDS)}")
+    name = "best_fixed" if args.action_range == "wide" else "best_fixed_paper"
+    out = args.out or Path("configs") / FILES[name]
+    seeds = TUNING_SEEDS[: args.seeds]
     t0 = time.perf_counter()
-    result = grid_search(args.grid, args.seeds, args.seed0)
+    result = grid_search(args.action_range, args.grid_m, args.grid_b, seeds)
     wall = time.perf_counter() - t0
-    command = (f"python -m baselines.best_fixed --grid {args.grid} --seeds {args.seeds} "
-               f"--seed0 {args.seed0} --out {args.out}")
-    header = ("# best_fixed: the best constant (m_c, b_c) on the train scenario (issue #4).\n"
+    command = (f"python -m baselines.best_fixed --range {args.action_range} --grid-m {args.grid_m} "
+               f"--grid-b {args.grid_b} --seeds {args.seeds} --out {out}")
+    header = (f"# {name}: the best constant (m_c, b_c) on the train scenario.\n"
               f"# Produced by: {command}\n"
-              f"# Grid {args.grid} x {args.grid} over the Table 5 ranges, mean episode cost over "
-              f"seeds {args.seed0}..{args.seed0 + args.seeds - 1}, sensor noise on "
-              f"({wall:.0f} s wall).\n")
-    body = {"command": command, **result}
-    args.out.parent.mkdir(parents=True, exist_ok=True)
-    tmp = args.out.with_suffix(".yaml.tmp")
-    tmp.write_text(header + yaml.safe_dump(body, sort_keys=False))
-    tmp.replace(args.out)
-    print(f"best_fixed: m_c = {result['m_c']:g} N*s^2/m, b_c = {result['b_c']:g} N*s/m, "
-          f"mean cost {result['cost']:.4g} ({wall:.1f} s); wrote {args.out}")
+              f"# Grid {args.grid_m} x {args.grid_b} over the {args.action_range} range, mean "
+              f"episode cost over train seeds {seeds[0]}..{seeds[-1]}, sensor noise on, "
+              f"HydroImpedance-v1 defaults ({wall:.0f} s wall).\n")
+    out.parent.mkdir(parents=True, exist_ok=True)
+    tmp = out.with_suffix(".yaml.tmp")
+    tmp.write_text(header + yaml.safe_dump({"command": command, **result}, sort_keys=False))
+    tmp.replace(out)
+    print(f"{name}: m_c = {result['m_c']:g} N*s^2/m, b_c = {result['b_c']:g} N*s/m, "
+          f"mean cost {result['cost']:.4g} ({wall:.1f} s); wrote {out}")
     return 0
 
 

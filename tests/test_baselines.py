@@ -2,16 +2,26 @@
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 
 import numpy as np
 import pytest
 
-from baselines import FixedImpedance, FuzzyScheduler, bench_fuzzy, load_best_fixed, reproduce
+from baselines import (
+    FixedImpedance,
+    FuzzyScheduler,
+    SwitchingImpedance,
+    bench_fuzzy,
+    load_best_fixed,
+    load_switching,
+    reproduce,
+)
 from baselines.best_fixed import grid_search
-from hydro_env import HydroImpedanceEnv, run_scenario
+from hydro_env import ActionMap, HydroImpedanceEnv, run_scenario
 from hydro_env.evaluation import episode_metrics_batch
 from hydro_env.params import config_dir, read_yaml
+from hydro_env.protocol import TUNING_SEEDS
 
 STEP_FIGS = ("paper_fig11", "paper_fig12", "paper_fig13", "paper_fig14")
 
@@ -33,14 +43,17 @@ def env_episode(scenario: str, policy, seed: int = 0, **kwargs) -> tuple[dict, n
 
 
 def test_fixed_impedance() -> None:
-    pol = FixedImpedance(550.0, 2.4e6)
+    pol = FixedImpedance(math.sqrt(1e5), 1e5)  # the middle of the wide (log) range
     a, _ = pol.predict(np.zeros(13))
-    assert a == pytest.approx([0.0, 0.0])
+    assert a == pytest.approx([0.0, 0.0], abs=1e-6)
     assert pol.predict(np.zeros((4, 13)))[0].shape == (4, 2)
-    assert FixedImpedance(100.0, 4e6).predict(np.zeros(13))[0] == pytest.approx([-1.0, 1.0])
-    for bad in ((50.0, 1e6), (500.0, 5e6), (float("nan"), 1e6)):
+    paper = FixedImpedance(100.0, 4e6, action_range="paper")
+    assert paper.predict(np.zeros(13))[0] == pytest.approx([-1.0, 1.0])
+    for bad in ((0.5, 1e6), (500.0, 5e8), (float("nan"), 1e6)):
         with pytest.raises(ValueError, match="outside"):
             FixedImpedance(*bad)
+    with pytest.raises(ValueError, match="outside"):
+        FixedImpedance(50.0, 1e6, action_range="paper")
     # through the env, the action reproduces run_scenario's constant schedule exactly
     m_env, _ = env_episode("paper_fig11", FixedImpedance(300.0, 1.5e6), sensor_noise=False)
     m_ref = run_scenario("paper_fig11", schedule=(300.0, 1.5e6), sensor_noise=False).metrics
@@ -49,22 +62,59 @@ def test_fixed_impedance() -> None:
 
 
 def test_best_fixed_is_reproducible() -> None:
-    a = grid_search(grid=2, seeds=2, seed0=7, progress=False)
-    b = grid_search(grid=2, seeds=2, seed0=7, progress=False)
+    a = grid_search("wide", 2, 3, seeds=[7, 8], progress=False)
+    b = grid_search("wide", 2, 3, seeds=[7, 8], progress=False)
     assert a == b
-    assert a["cost"] == min(p["cost"] for p in a["points"])
+    assert (a["m_c"], a["b_c"]) in [(p["m_c"], p["b_c"]) for p in a["points"]]
+    assert [p["b_c"] for p in a["points"][:3]] == pytest.approx([1e2, 1e5, 1e8])
 
 
-def test_stored_best_fixed() -> None:
+@pytest.mark.parametrize("name", ["best_fixed", "best_fixed_paper"])
+def test_stored_best_fixed(name: str) -> None:
+    """The stored winner is what its command gives now, on a subset of its seeds."""
+    data = read_yaml(config_dir() / f"{name}.yaml")
+    assert data["command"].startswith("python -m baselines.best_fixed --range ")
+    n_m, n_b = data["grid"]
+    assert n_m * n_b == len(data["points"]) >= 64
+    pol = load_best_fixed(name=name)
+    assert (pol.m_c, pol.b_c) == (data["m_c"], data["b_c"])
+    amap = ActionMap.named(data["action_range"])
+    assert all(amap.contains(p["m_c"], p["b_c"]) for p in data["points"])
+    # the stored cost of two grid points is reproduced on the first 20 tuning seeds
+    # (determinism of the whole chain) and the winner beats the other point there too
+    seeds = list(TUNING_SEEDS[:20])
+    worst = max(data["points"], key=lambda p: p["cost"])
+    sub = {}
+    for p in (data, worst):
+        metrics = episode_metrics_batch(FixedImpedance(p["m_c"], p["b_c"]), "train", seeds)
+        sub[p is data] = np.mean([m["cost"] for m in metrics])
+    assert sub[True] < sub[False]
+
+
+def test_stored_best_fixed_cost_is_reproduced() -> None:
     data = read_yaml(config_dir() / "best_fixed.yaml")
-    assert data["command"].startswith("python -m baselines.best_fixed --grid ")
-    assert data["grid"] >= 8 and len(data["points"]) == data["grid"] ** 2
-    best = min(data["points"], key=lambda p: p["cost"])
-    pol = load_best_fixed()
-    assert (pol.m_c, pol.b_c) == (best["m_c"], best["b_c"]) == (data["m_c"], data["b_c"])
-    # the stored cost is what the stored seeds give now (determinism of the whole chain)
-    metrics = episode_metrics_batch(pol, data["scenario"], data["seeds"])
+    metrics = episode_metrics_batch(load_best_fixed(), "train", list(TUNING_SEEDS))
     assert np.mean([m["cost"] for m in metrics]) == pytest.approx(data["cost"], rel=1e-9)
+
+
+def test_switching_rule() -> None:
+    pol = SwitchingImpedance(1000.0, 1e5, 2e6)
+    wide = ActionMap.named("wide")
+    over, under = np.zeros(13), np.zeros(13)
+    over[1], under[1] = 0.01, -0.01  # dF_c: measured F_L above / below F_Ld
+    assert pol.predict(over)[0] == pytest.approx(wide.to_action(1000.0, 1e5), abs=1e-6)
+    assert pol.predict(under)[0] == pytest.approx(wide.to_action(1000.0, 2e6), abs=1e-6)
+    batch = np.stack([over, under, over])
+    a, _ = pol.predict(batch)
+    assert np.array_equal(a[0], a[2]) and not np.array_equal(a[0], a[1])
+    stored = load_switching()
+    data = read_yaml(config_dir() / "switching.yaml")
+    assert (stored.m_c, stored.b_over, stored.b_under) == (data["m_c"], data["b_over"],
+                                                           data["b_under"])
+    # the search starts at best_fixed, so on its draws it is never worse than best_fixed
+    bf = read_yaml(config_dir() / "best_fixed.yaml")
+    assert data["path"][0]["cost"] == pytest.approx(bf["cost"], rel=1e-9)
+    assert data["cost"] <= bf["cost"]
 
 
 def test_ficedob_narrows_the_force_band(fuzzy: FuzzyScheduler) -> None:

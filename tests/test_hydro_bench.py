@@ -1,4 +1,4 @@
-"""hydro-bench: end to end on a tiny suite, statistics, bad input (issue #6)."""
+"""hydro-bench: end to end on a tiny suite, statistics, the score, bad input."""
 
 from __future__ import annotations
 
@@ -30,7 +30,7 @@ def tiny_suite(tmp_path: Path) -> Path:
 
 def direct_rollout(spec_text: str, scenario: Path, seed: int) -> dict[str, float]:
     policy, kwargs = build_policy(parse_policies(spec_text)[0])
-    env = gym.make("HydroImpedance-v0", scenario=str(scenario), **kwargs)
+    env = gym.make("HydroImpedance-v1", scenario=str(scenario), **kwargs)
     obs, _ = env.reset(seed=seed)
     while True:
         a = np.zeros(2, np.float32) if policy is None else policy.predict(obs)[0]
@@ -50,16 +50,28 @@ def test_end_to_end(tiny_suite: Path, tmp_path: Path, capsys: pytest.CaptureFixt
         reader = csv.DictReader(fh)
         assert reader.fieldnames == ["policy", "scenario", "seed", *METRIC_NAMES]
         rows = list(reader)
-    assert len(rows) == 3 * 2 * 2
+    assert len(rows) == 4 * 2 * 2  # oracle_const joins every run: the 100 of the score
     specs = {"fuzzy": "fuzzy", "fixed:300,1.5e+06": "fixed:300,1.5e6", "edobc": "edobc"}
     for row in rows:
+        if row["policy"] == "oracle_const":
+            continue
         ref = direct_rollout(specs[row["policy"]], tiny_suite / f"{row['scenario']}.yaml",
                              int(row["seed"]))
         for m in METRIC_NAMES:
             assert float(row[m]) == pytest.approx(ref[m], rel=1e-9, abs=1e-12), (row["policy"], m)
+    # the oracle is the cheapest constant of its grid on each episode: no constant beats it
+    oracle = {(r["scenario"], r["seed"]): float(r["cost"]) for r in rows
+              if r["policy"] == "oracle_const"}
+    for r in rows:
+        if r["policy"] == "fixed:300,1.5e+06":
+            assert oracle[(r["scenario"], r["seed"])] <= float(r["cost"])
     summary = list(csv.DictReader((out / "summary.csv").open()))
-    assert [r["policy"] for r in summary] == ["fuzzy", "fixed:300,1.5e+06", "edobc"]
-    assert "cost_ci_low" in summary[0]
+    assert [r["policy"] for r in summary] == ["fuzzy", "fixed:300,1.5e+06", "edobc",
+                                              "oracle_const"]
+    score = {r["policy"]: float(r["score"]) for r in summary}
+    assert score["fuzzy"] == pytest.approx(0.0, abs=1e-9)
+    assert score["oracle_const"] == pytest.approx(100.0)
+    assert "cost_ci_low" in summary[0] and "cost_iqm" in summary[0]
     report = (out / "report.md").read_text()
     assert "95 % bootstrap CI" in report
     for png in ("traces_tiny_a.png", "traces_tiny_b.png", "pareto.png"):
@@ -86,7 +98,7 @@ def test_bootstrap_ci_coverage() -> None:
 @pytest.mark.parametrize(("args", "needle"), [
     (["--policies", "fuzzy,magic"], "magic"),
     (["--policies", "nothere.zip"], "nothere.zip"),
-    (["--policies", "fixed:50,1e6"], "fixed:50"),
+    (["--policies", "fixed:0.5,1e6"], "fixed:0.5"),
     (["--suite", "paper_fig99"], "paper_fig99"),
     (["--suite", "missing.yaml"], "missing.yaml"),
 ])

@@ -1,0 +1,89 @@
+"""The evidence behind the wide action range: where the best constants and the oscillations lie.
+
+    python -m baselines.action_range --train-draws 100
+
+Runs a log grid of constant impedances that is one decade *wider* than the wide
+action range on every side, on each built-in load-step scenario (noise seed 0) and
+on ``--train-draws`` draws of ``train`` (tuning seeds). It prints
+
+- for each scenario (and for the train draws), the best constant and whether it
+  lies inside the wide range;
+- the oscillation boundary: for each m_c, the largest b_c at which the loop
+  oscillates on some built-in scenario (velocity RMSE above ``--osc-mm-s``,
+  against a few mm/s where it is calm).
+
+The wide range must hold every best constant and reach below the boundary.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+
+import numpy as np
+
+from hydro_env.action import ActionMap
+from hydro_env.protocol import PAPER_FIGS, TUNING_SEEDS
+
+from .grid import constant_actions, grid_metrics, log_grid
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Command line: print the table."""
+    p = argparse.ArgumentParser(description="Best constants and oscillation boundary.")
+    p.add_argument("--train-draws", type=int, default=100, help="train draws (tuning seeds)")
+    p.add_argument("--osc-mm-s", type=float, default=50.0,
+                   help="velocity RMSE above which the loop counts as oscillating, mm/s")
+    a = p.parse_args(argv)
+    if not 1 <= a.train_draws <= len(TUNING_SEEDS):
+        p.error(f"--train-draws must be in 1..{len(TUNING_SEEDS)}")
+    wide = ActionMap.named("wide")
+    probe = ActionMap("log", (wide.m_c[0] / 10, wide.m_c[1] * 10), (wide.b_c[0] / 10, wide.b_c[1] * 10))
+    ms = log_grid(*probe.m_c, 8)  # decades
+    bs = log_grid(*probe.b_c, 17)  # half-decades
+    pairs = [(float(m), float(b)) for m in ms for b in bs]
+    actions = constant_actions(pairs, probe)
+    t0 = time.perf_counter()
+    print(f"grid: m_c {ms[0]:g} .. {ms[-1]:g} (decades), b_c {bs[0]:g} .. {bs[-1]:g} "
+          f"(half-decades); wide range m_c {wide.m_c}, b_c {wide.b_c}\n")
+    print("| scenario | best m_c | best b_c | its cost | inside wide |")
+    print("|---|---|---|---|---|")
+    boundary = np.zeros((len(ms), len(bs)), dtype=bool)
+    inside_all = True
+    for name in PAPER_FIGS:
+        r = grid_metrics(name, [0], actions, action_range=probe)
+        cost = r["cost"][0]
+        j = int(np.argmin(cost))
+        inside = wide.contains(*pairs[j])
+        inside_all &= inside
+        print(f"| {name} | {pairs[j][0]:g} | {pairs[j][1]:.3g} | {cost[j]:.3f} | {inside} |")
+        boundary |= (r["velocity_rmse_mm_s"][0] > a.osc_mm_s).reshape(len(ms), len(bs))
+    r = grid_metrics("train", list(TUNING_SEEDS[: a.train_draws]), actions, action_range=probe)
+    best = np.argmin(r["cost"], axis=1)
+    inside = [wide.contains(*pairs[j]) for j in best]
+    inside_all &= all(inside)
+    j = int(np.argmin(r["cost"].mean(axis=0)))
+    print(f"| train ({a.train_draws} draws), per draw | | | | {sum(inside)} of {len(inside)} |")
+    print(f"| train, mean over draws | {pairs[j][0]:g} | {pairs[j][1]:.3g} | "
+          f"{r['cost'].mean(axis=0)[j]:.3f} | {wide.contains(*pairs[j])} |")
+    print(f"\noscillation boundary (velocity RMSE > {a.osc_mm_s:g} mm/s on a paper figure):\n")
+    print("| m_c | largest oscillating b_c | inside wide |")
+    print("|---|---|---|")
+    reaches = False
+    for i, m in enumerate(ms):
+        osc = np.flatnonzero(boundary[i])
+        if osc.size:
+            b = bs[osc.max()]
+            ok = wide.contains(m, b)
+            reaches |= ok
+            print(f"| {m:g} | {b:.3g} | {ok} |")
+        else:
+            print(f"| {m:g} | none on the grid | |")
+    print(f"\nevery best constant inside the wide range: {inside_all}; the wide range reaches "
+          f"oscillating constants: {reaches} ({time.perf_counter() - t0:.0f} s)")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,186 @@
+"""``switching``: a two-constant impedance, one damping under overload and one otherwise.
+
+The rule reads the sign of the measured load-force error (observation entry
+``dF_c``, Eq. 24)::
+
+    b_c = b_over   while F_L > F_Ld   (overload: yield quickly)
+    b_c = b_under  otherwise          (underload: hold the command)
+    m_c = m_c      throughout
+
+Its three constants are grid-tuned on ``train`` draws of the tuning seeds
+(``hydro_env.protocol.TUNING_SEEDS``) and stored in ``configs/switching.yaml``:
+
+    python -m baselines.switching --seeds 200
+
+The search is a coordinate search from the stored ``best_fixed`` constant (so it
+never does worse than it on the tuning draws): each of b_over, b_under and m_c in
+turn takes its best value on a log grid, the others held, for up to ``--sweeps``
+rounds. ``load_switching()`` returns the winner as a policy.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import yaml
+
+from hydro_env.action import ActionMap
+from hydro_env.env import OBS_NAMES
+from hydro_env.params import ImpedanceParams, config_dir, read_yaml
+from hydro_env.protocol import TUNING_SEEDS
+
+from .grid import grid_metrics, log_grid
+
+DEFAULT_PATH = "switching.yaml"
+_DFC = OBS_NAMES.index("dF_c")
+
+
+class SwitchingImpedance:
+    """The two-constant rule as a policy with SB3's ``predict`` shape.
+
+    Args:
+        m_c: impedance mass, N*s^2/m.
+        b_over: damping while the measured load force is above F_Ld, N*s/m.
+        b_under: damping otherwise, N*s/m.
+        impedance: the ranges of ``configs/impedance.yaml``.
+        action_range: the environment's action range (``"wide"`` by default).
+
+    Raises:
+        ValueError: for a value outside the action range.
+    """
+
+    def __init__(self, m_c: float, b_over: float, b_under: float,
+                 impedance: ImpedanceParams | None = None,
+                 action_range: str | ActionMap = "wide") -> None:
+        amap = ActionMap.named(action_range, impedance)
+        self.m_c, self.b_over, self.b_under = float(m_c), float(b_over), float(b_under)
+        self.table = np.stack([amap.to_action(self.m_c, self.b_over),
+                               amap.to_action(self.m_c, self.b_under)]).astype(np.float32)
+
+    def __repr__(self) -> str:
+        return (f"SwitchingImpedance(m_c={self.m_c:g}, b_over={self.b_over:g}, "
+                f"b_under={self.b_under:g})")
+
+    def predict(self, observation: np.ndarray, state: Any = None, episode_start: Any = None,
+                deterministic: bool = True) -> tuple[np.ndarray, Any]:
+        """The over- or underload action, for one observation (13,) or a batch (n, 13)."""
+        obs = np.asarray(observation)
+        if obs.ndim == 1:
+            return self.table[0 if obs[_DFC] > 0.0 else 1].copy(), state
+        return self.table[np.where(obs[:, _DFC] > 0.0, 0, 1)], state
+
+
+class _SwitchingTable:
+    """Environment i plays switching row i: [a_over (2), a_under (2)] (grid tuning)."""
+
+    def __init__(self, rows: np.ndarray) -> None:
+        self.over = np.asarray(rows[:, :2], dtype=np.float32)
+        self.under = np.asarray(rows[:, 2:], dtype=np.float32)
+
+    def predict(self, observation: np.ndarray, state: Any = None, episode_start: Any = None,
+                deterministic: bool = True) -> tuple[np.ndarray, Any]:
+        over = (np.asarray(observation)[:, _DFC] > 0.0)[:, None]
+        return np.where(over, self.over, self.under), state
+
+
+def _evaluate(triples: list[tuple[float, float, float]], seeds: list[int], amap: ActionMap,
+              progress: bool, desc: str) -> np.ndarray:
+    """Mean cost of each (m_c, b_over, b_under) triple over ``seeds``."""
+    rows = np.array([np.concatenate([amap.to_action(m, bo), amap.to_action(m, bu)])
+                     for m, bo, bu in triples])
+    res = grid_metrics("train", seeds, rows, policy_of=_SwitchingTable, progress=progress,
+                       desc=desc)
+    return res["cost"].mean(axis=0)
+
+
+def tune(masses: list[float], n_b: int = 13, seeds: int = 200, sweeps: int = 3,
+         start: tuple[float, float, float] | None = None, progress: bool = True) -> dict[str, Any]:
+    """Coordinate search over (m_c, b_over, b_under) on the first ``seeds`` tuning draws.
+
+    Starts from ``start`` (default: the stored ``best_fixed`` constant, so the result is
+    never worse than it on these draws) and, ``sweeps`` times, replaces each coordinate
+    in turn by its best value on the grid (``masses``; ``n_b`` log points over the wide
+    b_c range), the other two held. Stops early when a sweep changes nothing.
+    """
+    amap = ActionMap.named("wide")
+    bs = [float(b) for b in log_grid(*amap.b_c, n_b)]
+    if start is None:
+        from .best_fixed import load_best_fixed
+
+        bf = load_best_fixed()
+        start = (bf.m_c, bf.b_c, bf.b_c)
+    seed_list = list(TUNING_SEEDS[:seeds])
+    best = tuple(float(v) for v in start)
+    history = []
+    best_cost = float(_evaluate([best], seed_list, amap, False, "start")[0])  # type: ignore[list-item]
+    history.append({"m_c": best[0], "b_over": best[1], "b_under": best[2], "cost": best_cost})
+    for sweep in range(sweeps):
+        changed = False
+        for axis, values in ((1, bs), (2, bs), (0, masses)):
+            cands = [tuple(v if k == axis else best[k] for k in range(3)) for v in values]
+            costs = _evaluate(cands, seed_list, amap, progress,  # type: ignore[arg-type]
+                              f"switching sweep {sweep + 1}, {('m_c', 'b_over', 'b_under')[axis]}")
+            k = int(np.argmin(costs))
+            if costs[k] < best_cost:
+                best, best_cost, changed = cands[k], float(costs[k]), True
+                history.append({"m_c": best[0], "b_over": best[1], "b_under": best[2],
+                                "cost": best_cost})
+        if not changed:
+            break
+    return {"m_c": best[0], "b_over": best[1], "b_under": best[2], "cost": best_cost,
+            "seeds": f"{seed_list[0]}..{seed_list[-1]}", "path": history}
+
+
+def load_switching(path: str | Path | None = None,
+                   action_range: str | ActionMap = "wide") -> SwitchingImpedance:
+    """The tuned rule stored in ``configs/switching.yaml`` as a policy."""
+    path = Path(path) if path is not None else config_dir() / DEFAULT_PATH
+    if not path.is_file():
+        raise FileNotFoundError(f"{path} not found; run `python -m baselines.switching`")
+    d = read_yaml(path)
+    return SwitchingImpedance(float(d["m_c"]), float(d["b_over"]), float(d["b_under"]),
+                              action_range=action_range)
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Command line: tune the rule and write the YAML."""
+    p = argparse.ArgumentParser(description="Grid-tune the two-constant switching impedance.")
+    p.add_argument("--masses", default="1,3,10,30,100,300,1000,3000,10000",
+                   help="comma list of m_c values, N*s^2/m")
+    p.add_argument("--grid-b", type=int, default=13, help="log points along b_c (>= 2)")
+    p.add_argument("--seeds", type=int, default=len(TUNING_SEEDS), help="train draws")
+    p.add_argument("--sweeps", type=int, default=3, help="coordinate sweeps at most")
+    p.add_argument("--out", type=Path, default=Path("configs") / DEFAULT_PATH)
+    a = p.parse_args(argv)
+    try:
+        masses = [float(m) for m in a.masses.split(",") if m.strip()]
+    except ValueError:
+        p.error(f"--masses: expected numbers, got {a.masses!r}")
+    n = len(TUNING_SEEDS)
+    if not masses or a.grid_b < 2 or not 1 <= a.seeds <= n or a.sweeps < 1:
+        p.error(f"need masses, --grid-b >= 2, --seeds in 1..{n} and --sweeps >= 1")
+    t0 = time.perf_counter()
+    result = tune(masses, a.grid_b, a.seeds, a.sweeps)
+    wall = time.perf_counter() - t0
+    command = (f"python -m baselines.switching --masses {a.masses} --grid-b {a.grid_b} "
+               f"--seeds {a.seeds} --sweeps {a.sweeps} --out {a.out}")
+    header = ("# switching: b_c = b_over while F_L > F_Ld, b_under otherwise, m_c constant.\n"
+              f"# Produced by: {command}\n"
+              f"# Tuned on train draws only, HydroImpedance-v1 defaults ({wall:.0f} s wall).\n")
+    a.out.parent.mkdir(parents=True, exist_ok=True)
+    tmp = a.out.with_suffix(".yaml.tmp")
+    tmp.write_text(header + yaml.safe_dump({"command": command, **result}, sort_keys=False))
+    tmp.replace(a.out)
+    print(f"switching: m_c = {result['m_c']:g}, b_over = {result['b_over']:g}, "
+          f"b_under = {result['b_under']:g}, mean cost {result['cost']:.4g} ({wall:.0f} s); "
+          f"wrote {a.out}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,112 @@
+"""The benchmark protocol: the fixed suites, the normalized score and robust averages.
+
+Suites are lists of ``(scenario, seeds)`` entries; each seed is one episode, exactly
+as a single environment reset with that seed (for ``train``, the seed also draws
+the scenario).
+
+- ``paper``: the paper's Figs. 7 and 11-14, noise seed 0.
+- ``validation``: Figs. 11-14 (noise seed 0) and 500 draws of ``train`` (seeds
+  5000-5499). Tuning and model selection use it, and nothing else.
+- ``test``: Figs. 7 and 11-14 at noise seeds 100-103, and 500 draws of ``train``
+  (seeds 10000-10499). Disjoint from every seed used for training (the trainers'
+  vector envs are seeded below 1000), tuning (``best_fixed`` and ``switching``:
+  seeds 1000-1199) and selection (``validation``). Report results on it.
+
+The **normalized score** of a policy on a suite is
+``100 * (C_fuzzy - C) / (C_fuzzy - C_oracle)`` with C the mean episode cost over
+the suite: 0 is the paper's fuzzy scheduler, 100 the best constant impedance
+chosen per episode in hindsight (``oracle_const``), and above 100 beats every
+constant impedance. Its confidence interval is a paired bootstrap over episodes.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import numpy as np
+
+#: Paper figures with a load sequence (the impedance experiments, Figs. 11-14).
+PAPER_LOAD_FIGS = ("paper_fig11", "paper_fig12", "paper_fig13", "paper_fig14")
+#: All the paper's figures (Fig. 7 is the EDOBC tracking experiment).
+PAPER_FIGS = ("paper_fig7", *PAPER_LOAD_FIGS)
+#: Seeds of the train draws used to tune baselines (best_fixed, switching).
+TUNING_SEEDS = tuple(range(1000, 1200))
+#: Seeds of the train draws in the validation suite.
+VALIDATION_SEEDS = tuple(range(5000, 5500))
+#: Seeds of the train draws in the test suite.
+TEST_SEEDS = tuple(range(10000, 10500))
+#: Noise seeds of the paper figures in the test suite.
+TEST_NOISE_SEEDS = (100, 101, 102, 103)
+
+Suite = list[tuple[str, list[int]]]
+
+
+def suite(name: str) -> Suite:
+    """The entries of a named suite: ``paper``, ``validation`` or ``test``."""
+    if name == "paper":
+        return [(fig, [0]) for fig in PAPER_FIGS]
+    if name == "validation":
+        return [(fig, [0]) for fig in PAPER_LOAD_FIGS] + [("train", list(VALIDATION_SEEDS))]
+    if name == "test":
+        return [(fig, list(TEST_NOISE_SEEDS)) for fig in PAPER_FIGS] + [("train", list(TEST_SEEDS))]
+    raise ValueError(f"unknown suite {name!r}; named suites are {list(SUITES)}")
+
+
+#: The named suites.
+SUITES = ("paper", "validation", "test")
+
+
+def iqm(x: np.ndarray | Sequence[float]) -> float:
+    """Interquartile mean: the mean of the middle 50 % (Agarwal et al., 2021)."""
+    a = np.sort(np.asarray(x, dtype=float).ravel())
+    if a.size == 0:
+        raise ValueError("no samples")
+    lo, hi = int(np.floor(0.25 * a.size)), int(np.ceil(0.75 * a.size))
+    return float(a[lo:max(hi, lo + 1)].mean())
+
+
+def bootstrap_iqm(x: np.ndarray | Sequence[float], n_resamples: int = 2000, seed: int = 0,
+                  confidence: float = 0.95) -> tuple[float, float, float]:
+    """IQM and its percentile-bootstrap confidence interval: ``(iqm, low, high)``."""
+    a = np.asarray(x, dtype=float).ravel()
+    if a.size < 2:
+        v = iqm(a)
+        return v, v, v
+    rng = np.random.default_rng(seed)
+    idx = rng.integers(0, a.size, size=(n_resamples, a.size))
+    s = np.sort(a[idx], axis=1)
+    lo, hi = int(np.floor(0.25 * a.size)), int(np.ceil(0.75 * a.size))
+    vals = s[:, lo:max(hi, lo + 1)].mean(axis=1)
+    alpha = (1.0 - confidence) / 2.0
+    q = np.quantile(vals, [alpha, 1.0 - alpha])
+    return iqm(a), float(q[0]), float(q[1])
+
+
+def normalized_score(cost: np.ndarray, fuzzy: np.ndarray, oracle: np.ndarray,
+                     n_resamples: int = 10_000, seed: int = 0,
+                     confidence: float = 0.95) -> tuple[float, float, float]:
+    """The normalized score of per-episode costs and its paired bootstrap CI.
+
+    Args:
+        cost, fuzzy, oracle: per-episode costs of the policy, the fuzzy scheduler and
+            ``oracle_const`` on the same episodes, in the same order.
+
+    Returns:
+        ``(score, low, high)``; 0 = fuzzy, 100 = oracle_const.
+    """
+    c, f, o = (np.asarray(v, dtype=float).ravel() for v in (cost, fuzzy, oracle))
+    if not (c.size == f.size == o.size) or c.size == 0:
+        raise ValueError("cost, fuzzy and oracle need the same, non-zero number of episodes")
+
+    def score(cm: np.ndarray, fm: np.ndarray, om: np.ndarray) -> np.ndarray:
+        return 100.0 * (fm - cm) / (fm - om)
+
+    point = float(score(c.mean(), f.mean(), o.mean()))
+    if c.size == 1:
+        return point, point, point
+    rng = np.random.default_rng(seed)
+    idx = rng.integers(0, c.size, size=(n_resamples, c.size))
+    vals = score(c[idx].mean(axis=1), f[idx].mean(axis=1), o[idx].mean(axis=1))
+    alpha = (1.0 - confidence) / 2.0
+    q = np.quantile(vals, [alpha, 1.0 - alpha])
+    return point, float(q[0]), float(q[1])
