@@ -2,7 +2,7 @@
 
 - ``hydro-train`` / ``python -m agents.train``: training, resume, sweeps (:mod:`agents.train`).
 - :func:`load_scheduler`: a trained model as a policy with the baselines' ``predict`` shape.
-- :func:`validation_metrics`: the fixed validation set (Figs. 11-14 + 200 ``train`` draws).
+- :func:`validation_metrics`: the fixed validation set (Figs. 11-14 + 500 ``train`` draws).
 """
 
 from .scheduler import (

@@ -1,7 +1,7 @@
 """Training throughput: ``python -m agents.bench_train``.
 
 Trains PPO with the settings of ``configs/agents/ppo.yaml`` for ``--timesteps``
-steps on HydroImpedance-v0 (the batched SB3 VecEnv) and on ``Pendulum-v1``
+steps on HydroImpedance-v1 (the batched SB3 VecEnv) and on ``Pendulum-v1``
 (SB3's ``make_vec_env``, the same number of envs, the same settings), on the same
 machine, and prints steps/s and the share of wall time spent inside the
 environment's ``step`` (measured by a timing wrapper).
@@ -76,7 +76,7 @@ def main(argv: list[str] | None = None) -> None:
     print(f"PPO with {path} ({n} envs), {args.timesteps} steps, torch threads 1")
     print("| environment | steps/s | share of wall time in env.step |")
     print("|---|---|---|")
-    print(f"| HydroImpedance-v0 (batched SB3 VecEnv) | {hydro[0]:,.0f} | {100 * hydro[1]:.1f} % |")
+    print(f"| HydroImpedance-v1 (batched SB3 VecEnv) | {hydro[0]:,.0f} | {100 * hydro[1]:.1f} % |")
     print(f"| Pendulum-v1 (make_vec_env) | {pend[0]:,.0f} | {100 * pend[1]:.1f} % |")
 
 

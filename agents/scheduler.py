@@ -21,12 +21,13 @@ from stable_baselines3.common.vec_env import VecEnv, VecEnvWrapper
 from baselines import FuzzyScheduler
 from hydro_env.evaluation import episode_metrics_batch
 from hydro_env.params import read_yaml
+from hydro_env.protocol import PAPER_LOAD_FIGS, VALIDATION_SEEDS
 
-#: The fixed validation set: the paper's Figs. 11-14 (noise seed 0) and 1000 draws of
-#: ``train`` (seeds 5000-5999, disjoint from best_fixed's 1000-1049). 1000 draws, because the
-#: per-episode cost is heavy-tailed: fewer would leave wide confidence intervals.
-VALIDATION_PAPER = ("paper_fig11", "paper_fig12", "paper_fig13", "paper_fig14")
-VALIDATION_TRAIN_SEEDS = tuple(range(5000, 6000))
+#: The fixed validation set (``hydro_env.protocol``'s ``validation`` suite): the paper's
+#: Figs. 11-14 (noise seed 0) and 500 draws of ``train`` (seeds 5000-5499), disjoint from the
+#: tuning seeds of the baselines and from the ``test`` suite.
+VALIDATION_PAPER = PAPER_LOAD_FIGS
+VALIDATION_TRAIN_SEEDS = VALIDATION_SEEDS
 
 ALGOS = ("ppo", "sac", "td3", "tqc")
 

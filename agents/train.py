@@ -11,7 +11,7 @@ Also ``python -m agents.train``. Writes ``OUT/model.zip`` and its sidecar
 ``OUT/model.yaml`` (command, config, seed, steps, wall time, normalization),
 ``OUT/best_model.zip`` (best validation cost), ``OUT/checkpoints/``,
 TensorBoard logs in ``OUT/tb/``, and on Ctrl-C ``OUT/interrupted.zip``.
-The periodic validation (``eval_freq`` steps) runs the paper's Figs. 11-14 and 200
+The periodic validation (``eval_freq`` steps) runs the paper's Figs. 11-14 and 500
 seeded draws of ``train`` and logs the fuzzy baseline's score beside the agent's.
 """
 
@@ -55,6 +55,23 @@ def load_agent_config(algo: str, path: str | Path | None = None) -> tuple[dict[s
     if not isinstance(cfg, dict):
         raise ValueError(f"{p}: an agent config must be a mapping")
     return cfg, str(p)
+
+
+def schedule_of(key: str, value: Any, where: str = "config") -> Any:
+    """A number as it is; ``lin_<x>`` (rl-zoo3's notation) as x decaying linearly to 0."""
+    if isinstance(value, str) and value.startswith("lin_"):
+        try:
+            start = float(value[4:])
+        except ValueError:
+            raise ValueError(f"{where}: {key}: expected lin_<number>, got {value!r}") from None
+
+        def linear(progress_remaining: float) -> float:
+            return progress_remaining * start
+
+        return linear
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        raise ValueError(f"{where}: {key} must be a number or lin_<number>, got {value!r}")
+    return float(value)
 
 
 def _summary(metrics: list[dict[str, float]]) -> dict[str, float]:
@@ -120,6 +137,9 @@ def train(algo: str = "ppo", config: str | Path | None = None, scenario: str = "
     policy_kwargs = cfg.get("policy_kwargs") or {}
     if isinstance(policy_kwargs, str):
         policy_kwargs = json.loads(policy_kwargs)
+    for key in ("learning_rate", "clip_range"):
+        if key in hyper:
+            hyper[key] = schedule_of(key, hyper[key], cfg_path)
     if "action_noise" in cfg:
         noise = cfg["action_noise"]
         hyper["action_noise"] = NormalActionNoise(np.zeros(2), float(noise["sigma"]) * np.ones(2))
@@ -255,7 +275,11 @@ def sweep(algo: str, seeds: Sequence[int], out: str | Path, jobs: int = 2, backe
     out.mkdir(parents=True, exist_ok=True)
     job_list = [{"algo": algo, "seed": int(s), "out": out / f"seed{s}", **train_kwargs}
                 for s in seeds]
-    if backend == "local":
+    if backend == "local" and jobs == 1:
+        # in this process, one after the other: each training gets every core (numba's
+        # threads), which on a small machine beats sharing the cores between trainings
+        rows = [_sweep_job(j) for j in job_list]
+    elif backend == "local":
         import multiprocessing as mp
         from concurrent.futures import ProcessPoolExecutor
 

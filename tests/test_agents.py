@@ -133,3 +133,27 @@ def test_sweep_local_pool(tmp_path: Path) -> None:
 def test_sweep_ray(tmp_path: Path) -> None:
     pytest.importorskip("ray")
     _tiny_sweep(tmp_path, "ray")
+
+
+def test_sweep_in_process_equals_pool(tmp_path: Path) -> None:
+    """--jobs 1 trains in this process, one seed after the other: the same models as a pool."""
+    kw = {"config": str(tiny_config(tmp_path, "ppo")), "timesteps": 192,
+          "validation_train_seeds": (5000,), "validation_paper": ()}
+    one = sweep("ppo", [3], tmp_path / "one", jobs=1, **kw)
+    pool = sweep("ppo", [3], tmp_path / "pool", jobs=2, **kw)
+    assert one[0]["cost"] == pool[0]["cost"]
+    a = load_scheduler(tmp_path / "one" / "seed3" / "model.zip")
+    b = load_scheduler(tmp_path / "pool" / "seed3" / "model.zip")
+    obs = np.linspace(-1, 1, 13).astype(np.float32)
+    assert np.array_equal(a.predict(obs)[0], b.predict(obs)[0])
+
+
+def test_linear_schedules() -> None:
+    from agents.train import schedule_of
+
+    f = schedule_of("learning_rate", "lin_3e-4")
+    assert f(1.0) == pytest.approx(3e-4) and f(0.5) == pytest.approx(1.5e-4) and f(0.0) == 0.0
+    assert schedule_of("clip_range", 0.2) == 0.2
+    for bad in ("lin_x", "fast", True):
+        with pytest.raises(ValueError, match="learning_rate"):
+            schedule_of("learning_rate", bad)

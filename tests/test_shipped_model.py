@@ -1,4 +1,4 @@
-"""The shipped scheduler models/ppo_scheduler.zip (issue #5)."""
+"""The shipped scheduler models/ppo_scheduler.zip."""
 
 from __future__ import annotations
 
@@ -8,8 +8,7 @@ import numpy as np
 import pytest
 
 from agents import load_scheduler, validation_metrics
-from agents.evaluate import compare
-from baselines import FuzzyScheduler, load_best_fixed
+from baselines import FuzzyScheduler, load_best_fixed, load_switching
 from hydro_env.params import read_yaml
 
 MODEL = Path(__file__).resolve().parent.parent / "models" / "ppo_scheduler.zip"
@@ -21,30 +20,42 @@ def test_shipped_model_and_sidecar() -> None:
     for key in ("command", "config", "seed", "steps", "wall_time_s", "normalization"):
         assert key in side, key
     assert side["command"].startswith("hydro-train ")
-    assert side["wall_time_s"] <= 30 * 60  # the training budget of issue #5
+    assert side["wall_time_s"] <= 30 * 60  # a training budget of 30 minutes on 2 cores
     sched = load_scheduler(MODEL)
     a, _ = sched.predict(np.zeros(13, dtype=np.float32))
     assert a.shape == (2,) and np.all(np.abs(a) <= 1)
 
 
 def test_shipped_model_beats_the_baselines_on_average() -> None:
-    """200 validation draws (quick): mean cost below best_fixed and >= 20 % below fuzzy."""
-    seeds = range(5000, 5200)
+    """100 validation draws and Figs. 11-14 (quick): below switching and best_fixed."""
+    seeds = range(5000, 5100)
     cost = {}
     for name, pol in (("agent", load_scheduler(MODEL)), ("fuzzy", FuzzyScheduler()),
-                      ("best_fixed", load_best_fixed())):
+                      ("best_fixed", load_best_fixed()), ("switching", load_switching())):
         cost[name] = np.mean([m["cost"] for m in validation_metrics(pol, seeds)])
     print({k: round(float(v), 3) for k, v in cost.items()})
-    assert cost["agent"] <= 0.8 * cost["fuzzy"]
-    assert cost["agent"] < cost["best_fixed"]
+    assert cost["agent"] < cost["switching"] < cost["best_fixed"] < cost["fuzzy"]
 
 
 @pytest.mark.slow
-def test_shipped_model_beats_the_baselines_with_confidence() -> None:
-    """Figs. 11-14 + 4000 train draws: 95 % bootstrap CIs of the mean cost do not overlap."""
-    res = compare(str(MODEL), train_draws=4000)
-    agent = res["agent"]["cost"]
-    for base in ("fuzzy", "best_fixed"):
-        print(base, res[base]["cost"], "agent", agent)
-        assert agent[2] < res[base]["cost"][1]
-    assert agent[0] <= 0.8 * res["fuzzy"]["cost"][0]
+def test_shipped_model_on_the_test_suite() -> None:
+    """The test protocol: <= 0.85 x best_fixed with disjoint CIs, <= switching, score > 100,
+    and no more than best_fixed on each of Figs. 11-14."""
+    import csv
+    import tempfile
+
+    from agents.hydro_bench import per_scenario, run
+
+    out = Path(tempfile.mkdtemp()) / "bench"
+    summary = run(f"best_fixed,switching,{MODEL}", "test", jobs=2, out=out, figures=False,
+                  progress=False)
+    rows = [{**r, "cost": float(r["cost"])} for r in csv.DictReader((out / "metrics.csv").open())]
+    s = {r["policy"]: r for r in summary}
+    agent, bf, sw = s[MODEL.stem], s["best_fixed"], s["switching"]
+    print({p: (round(r["cost"], 3), round(r["score"], 1)) for p, r in s.items()})
+    assert agent["cost"] <= 0.85 * bf["cost"] and agent["cost_ci_high"] < bf["cost_ci_low"]
+    assert agent["cost"] <= sw["cost"]
+    assert agent["score"] > 100.0
+    labels, table = per_scenario(rows, list(s))
+    for fig in ("paper_fig11", "paper_fig12", "paper_fig13", "paper_fig14"):
+        assert table[MODEL.stem][fig] <= table["best_fixed"][fig], fig

@@ -1,4 +1,4 @@
-# SAC hyperparameters for HydroImpedance-v0 (rl-zoo3 style). SAC is sample-efficient but
+# SAC hyperparameters for HydroImpedance-v1 (rl-zoo3 style). SAC is sample-efficient but
 # makes one gradient step per env step: far slower in wall time than PPO here.
 policy: MlpPolicy
 n_envs: 8
