@@ -44,13 +44,15 @@ bench: $(STAMP)
 	$(PY) -m hydro_env.bench_sim
 	$(PY) -m hydro_env.bench_env
 
-## Reproduce the shipped scheduler models/ppo_scheduler.zip (about 15-20 min on 2 cores).
+## Reproduce the shipped scheduler models/ppo_scheduler.zip: PPO seed $(SHIP_SEED), the checkpoint
+## with the best validation cost (about 6 min on 2 cores).
+SHIP_SEED := 2
 train: $(STAMP)
-	$(PY) -m agents.train --algo ppo --config configs/agents/ppo.yaml --seed 0 --n-envs 32 \
-		--timesteps 4000000 --out runs/ppo_shipped --overwrite
+	$(PY) -m agents.train --algo ppo --config configs/agents/ppo.yaml --seed $(SHIP_SEED) \
+		--n-envs 32 --timesteps 4000000 --out runs/ppo_shipped --overwrite --no-progress
 	mkdir -p models
-	cp runs/ppo_shipped/model.zip models/ppo_scheduler.zip
-	cp runs/ppo_shipped/model.yaml models/ppo_scheduler.yaml
+	cp runs/ppo_shipped/best_model.zip models/ppo_scheduler.zip
+	cp runs/ppo_shipped/best_model.yaml models/ppo_scheduler.yaml
 
 lint: $(STAMP)
 	$(PY) -m ruff check .

@@ -366,7 +366,8 @@ def _pareto(rows: list[dict[str, Any]], specs: list[PolicySpec],
         f = bootstrap_ci([r["force_violation_rms_kN"] for r in mine])
         ax.errorbar(v[0], f[0], xerr=[[v[0] - v[1]], [v[2] - v[0]]],
                     yerr=[[f[0] - f[1]], [f[2] - f[0]]], fmt="o", capsize=3, label=spec.name)
-    ax.set_xlabel("velocity_rmse_mm_s")
+    ax.set_xscale("log")  # oscillating constants lie decades to the right of the rest
+    ax.set_xlabel("velocity_rmse_mm_s (log scale)")
     ax.set_ylabel("force_violation_rms_kN")
     ax.set_title(f"Pareto plot on the suite's first {len(chosen)} episodes (95 % CI whiskers)")
     ax.grid(True, lw=0.3)

@@ -184,6 +184,7 @@ def train(algo: str = "ppo", config: str | Path | None = None, scenario: str = "
         "fuzzy_validation": fuzzy_val,
     }
     best = {"cost": np.inf}
+    clock = {"t0": time.perf_counter()}
 
     class Validation(BaseCallback):
         def __init__(self) -> None:
@@ -200,8 +201,12 @@ def train(algo: str = "ppo", config: str | Path | None = None, scenario: str = "
                 if res["cost"] < best["cost"]:
                     best.update(res)
                     model.save(str(out / "best_model.zip"))
-                    write_sidecar(out / "best_model.zip", {**meta, "steps": self.num_timesteps,
-                                                           "validation_result": res},
+                    wall_so_far = time.perf_counter() - clock["t0"]
+                    write_sidecar(out / "best_model.zip",
+                                  {**meta, "steps": self.num_timesteps, "validation_result": res,
+                                   "wall_time_s": round(wall_so_far, 1),
+                                   "selected_on": "the validation suite (lowest mean cost of "
+                                                  "the periodic validation runs)"},
                                   venv if isinstance(venv, VecNormalize) else None)
                 if verbose:
                     print(f"[{self.num_timesteps:>9d} steps] validation cost {res['cost']:.3f} "
@@ -214,7 +219,7 @@ def train(algo: str = "ppo", config: str | Path | None = None, scenario: str = "
                            save_vecnormalize=isinstance(venv, VecNormalize)),
         Validation(),
     ])
-    t0 = time.perf_counter()
+    t0 = clock["t0"] = time.perf_counter()
     start_steps = model.num_timesteps
     interrupted = False
     try:

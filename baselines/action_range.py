@@ -7,7 +7,8 @@ action range on every side, on each built-in load-step scenario (noise seed 0) a
 on ``--train-draws`` draws of ``train`` (tuning seeds). It prints
 
 - for each scenario (and for the train draws), the best constant and whether it
-  lies inside the wide range;
+  lies inside the wide range, and for draws whose best lies outside, how much more
+  the best constant inside costs;
 - the oscillation boundary: for each m_c, the largest b_c at which the loop
   oscillates on some built-in scenario (velocity RMSE above ``--osc-mm-s``,
   against a few mm/s where it is calm).
@@ -64,9 +65,15 @@ def main(argv: list[str] | None = None) -> int:
     inside = [wide.contains(*pairs[j]) for j in best]
     inside_all &= all(inside)
     j = int(np.argmin(r["cost"].mean(axis=0)))
+    in_wide = np.array([wide.contains(*pr) for pr in pairs])
+    gaps = [r["cost"][i, in_wide].min() / r["cost"][i, best[i]] - 1.0
+            for i in range(len(best)) if not inside[i]]
     print(f"| train ({a.train_draws} draws), per draw | | | | {sum(inside)} of {len(inside)} |")
     print(f"| train, mean over draws | {pairs[j][0]:g} | {pairs[j][1]:.3g} | "
           f"{r['cost'].mean(axis=0)[j]:.3f} | {wide.contains(*pairs[j])} |")
+    if gaps:
+        print(f"\ndraws whose best lies outside: the best constant inside the wide range costs at "
+              f"most {100 * max(gaps):.3g} % more (median {100 * float(np.median(gaps)):.3g} %)")
     print(f"\noscillation boundary (velocity RMSE > {a.osc_mm_s:g} mm/s on a paper figure):\n")
     print("| m_c | largest oscillating b_c | inside wide |")
     print("|---|---|---|")

@@ -28,14 +28,13 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-import yaml
 
 from hydro_env.action import ActionMap
 from hydro_env.params import config_dir, read_yaml
 from hydro_env.protocol import TUNING_SEEDS
 
 from .fixed import FixedImpedance
-from .grid import constant_actions, grid_metrics, wide_pairs
+from .grid import constant_actions, grid_metrics, wide_pairs, write_yaml
 
 #: Stored searches: file name of each named constant baseline.
 FILES = {"best_fixed": "best_fixed.yaml", "best_fixed_paper": "best_fixed_paper.yaml"}
@@ -117,10 +116,7 @@ def main(argv: list[str] | None = None) -> int:
               f"# Grid {args.grid_m} x {args.grid_b} over the {args.action_range} range, mean "
               f"episode cost over train seeds {seeds[0]}..{seeds[-1]}, sensor noise on, "
               f"HydroImpedance-v1 defaults ({wall:.0f} s wall).\n")
-    out.parent.mkdir(parents=True, exist_ok=True)
-    tmp = out.with_suffix(".yaml.tmp")
-    tmp.write_text(header + yaml.safe_dump({"command": command, **result}, sort_keys=False))
-    tmp.replace(out)
+    write_yaml(out, header, {"command": command, **result})
     print(f"{name}: m_c = {result['m_c']:g} N*s^2/m, b_c = {result['b_c']:g} N*s/m, "
           f"mean cost {result['cost']:.4g} ({wall:.1f} s); wrote {out}")
     return 0

@@ -10,12 +10,12 @@ a ``fixed`` policy on the same episode.
 
 from __future__ import annotations
 
-import math
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
 import numpy as np
+import yaml
 from tqdm import tqdm
 
 from hydro_env.action import ActionMap
@@ -88,5 +88,9 @@ def wide_pairs(action_map: ActionMap, n_m: int, n_b: int) -> list[tuple[float, f
     return [(float(m), float(b)) for m in ms for b in bs]
 
 
-def _finite(x: float) -> float:
-    return float(x) if math.isfinite(x) else float("nan")
+def write_yaml(out: Path, header: str, body: dict[str, Any]) -> None:
+    """Write a stored baseline (``header`` comment lines, then ``body``) atomically."""
+    out.parent.mkdir(parents=True, exist_ok=True)
+    tmp = out.with_suffix(".yaml.tmp")
+    tmp.write_text(header + yaml.safe_dump(body, sort_keys=False, width=200))
+    tmp.replace(out)

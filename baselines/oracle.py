@@ -25,13 +25,12 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-import yaml
 
 from hydro_env.action import ActionMap
 from hydro_env.params import config_dir, read_yaml
 from hydro_env.protocol import SUITES, Suite, suite
 
-from .grid import constant_actions, grid_metrics, wide_pairs
+from .grid import constant_actions, grid_metrics, wide_pairs, write_yaml
 
 #: The oracle's grid: half-decades of m_c by quarter-decades of b_c over the wide range.
 GRID_M, GRID_B = 11, 25
@@ -94,10 +93,7 @@ def main(argv: list[str] | None = None) -> int:
               f"# Produced by: {command} ({wall:.0f} s wall). Not a policy: the 100 of the score.\n")
     body = {"command": command, "suite": a.suite, "grid": [GRID_M, GRID_B], "env": ENV,
             "mean_cost": float(np.mean([r["cost"] for r in rows])), "episodes": rows}
-    out.parent.mkdir(parents=True, exist_ok=True)
-    tmp = out.with_suffix(".yaml.tmp")
-    tmp.write_text(header + yaml.safe_dump(body, sort_keys=False, width=200))
-    tmp.replace(out)
+    write_yaml(out, header, body)
     print(f"oracle_const on {a.suite}: mean cost {body['mean_cost']:.4g} over {len(rows)} episodes "
           f"({wall:.0f} s); wrote {out}")
     return 0

@@ -27,14 +27,13 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-import yaml
 
 from hydro_env.action import ActionMap
 from hydro_env.env import OBS_NAMES
 from hydro_env.params import ImpedanceParams, config_dir, read_yaml
 from hydro_env.protocol import TUNING_SEEDS
 
-from .grid import grid_metrics, log_grid
+from .grid import grid_metrics, log_grid, write_yaml
 
 DEFAULT_PATH = "switching.yaml"
 _DFC = OBS_NAMES.index("dF_c")
@@ -172,10 +171,7 @@ def main(argv: list[str] | None = None) -> int:
     header = ("# switching: b_c = b_over while F_L > F_Ld, b_under otherwise, m_c constant.\n"
               f"# Produced by: {command}\n"
               f"# Tuned on train draws only, HydroImpedance-v1 defaults ({wall:.0f} s wall).\n")
-    a.out.parent.mkdir(parents=True, exist_ok=True)
-    tmp = a.out.with_suffix(".yaml.tmp")
-    tmp.write_text(header + yaml.safe_dump({"command": command, **result}, sort_keys=False))
-    tmp.replace(a.out)
+    write_yaml(a.out, header, {"command": command, **result})
     print(f"switching: m_c = {result['m_c']:g}, b_over = {result['b_over']:g}, "
           f"b_under = {result['b_under']:g}, mean cost {result['cost']:.4g} ({wall:.0f} s); "
           f"wrote {a.out}")

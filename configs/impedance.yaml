@@ -13,10 +13,10 @@ dFdt_min: 0.0         # N/s      Table 5
 dFdt_max: 1.0e5       # N/s      Table 5
 dF_Lmax: 76970.0      # N        Table 5 (= A_L * 20 MPa)
 # The environment's default action range ("wide", log-scaled in m_c and b_c; ours). It holds
-# every per-scenario best constant of the built-in scenarios and of the train draws, with
-# margin, and reaches below the damping at which the loop oscillates (b_c ~ 2e4 N*s/m):
-# docs/model.md, "Action range", gives the measurement. Table 5's box above stays the
-# fuzzy scheduler's output range and the env's action_range="paper".
+# the best constant of every paper figure and, within 0.3 % of cost, of every train draw, and
+# reaches below the damping at which the loop oscillates (b_c ~ 1e4 N*s/m at m_c = 1000):
+# docs/benchmark.md, "The action range", gives the measurement. Table 5's box above stays
+# the fuzzy scheduler's output range and the env's action_range="paper".
 wide_m_c_min: 1.0     # N*s^2/m
 wide_m_c_max: 1.0e5   # N*s^2/m
 wide_b_c_min: 1.0e2   # N*s/m

@@ -267,7 +267,7 @@ class ImpedanceParams:
     dF_Lmax: float = _pos()  # N, dF_c scaling, Table 5
     # the environment's default ("wide") action range, log-scaled in both: ours, chosen so
     # that it holds every per-scenario constant optimum and the oscillation boundary
-    # (docs/model.md, "Action range")
+    # (docs/benchmark.md, "The action range")
     wide_m_c_min: float = _pos()  # N*s^2/m
     wide_m_c_max: float = _pos()  # N*s^2/m
     wide_b_c_min: float = _pos()  # N*s/m

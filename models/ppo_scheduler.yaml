@@ -1,6 +1,6 @@
 algo: ppo
-command: hydro-train --algo ppo --config configs/agents/ppo.yaml --seed 0 --n-envs
-  32 --timesteps 4000000 --out runs/ppo_shipped --overwrite
+command: hydro-train --algo ppo --config configs/agents/ppo.yaml --seed 2 --n-envs
+  32 --timesteps 4000000 --out runs/ppo_shipped --overwrite --no-progress
 config_file: configs/agents/ppo.yaml
 config:
   policy: MlpPolicy
@@ -12,19 +12,19 @@ config:
     clip_reward: 10.0
   policy_kwargs:
     net_arch:
-    - 64
-    - 64
+    - 128
+    - 128
   n_steps: 128
   batch_size: 1024
   n_epochs: 10
-  gamma: 0.98
+  gamma: 0.99
   gae_lambda: 0.95
   learning_rate: 0.0003
   clip_range: 0.2
   ent_coef: 0.0
   eval_freq: 500000
 scenario: train
-seed: 0
+seed: 2
 n_envs: 32
 residual: false
 env_kwargs: {}
@@ -35,53 +35,46 @@ validation:
   - paper_fig12
   - paper_fig13
   - paper_fig14
-  train_seeds: 5000..5999
+  train_seeds: 5000..5499
 fuzzy_validation:
-  cost: 62.644076730744324
-  velocity_rmse_mm_s: 4.41921618221741
-  force_violation_rms_kN: 7.622584800792709
-steps: 4001792
-steps_this_run: 4001792
-wall_time_s: 344.7
-steps_per_s: 11610.7
+  cost: 6.657511487200548
+  velocity_rmse_mm_s: 3.638395065613458
+  force_violation_rms_kN: 7.009604194918781
+steps: 1500000
 validation_result:
-  cost: 26.314425150099176
-  velocity_rmse_mm_s: 4.27898113170304
-  force_violation_rms_kN: 6.862840451017835
-interrupted: false
-best_fixed_validation:
-  cost: 32.62732748741807
-  velocity_rmse_mm_s: 6.873478601467949
-  force_violation_rms_kN: 5.212348559043387
-torch: 2.13.0+cpu
+  cost: 4.405364386593679
+  velocity_rmse_mm_s: 6.0794155154550165
+  force_violation_rms_kN: 5.082758468725277
+wall_time_s: 163.4
+selected_on: the validation suite (lowest mean cost of the periodic validation runs)
 normalization:
   obs_mean:
-  - 0.6019961187650009
-  - -0.03888543968112609
-  - 0.047117720789849805
-  - 0.19612447044470968
-  - -0.001399696727641018
-  - 0.012760038464918294
-  - 0.19489526885375347
-  - 0.229429294627257
-  - 0.11275592302679732
-  - 0.1855728274468106
-  - -0.16536215571374174
-  - 0.4992850936898598
-  - -0.00030738278187830156
+  - 0.6002821421894917
+  - -0.022953650105128825
+  - 0.1451777742016479
+  - 0.2705705130624897
+  - 0.11351287628206107
+  - -0.6959018016611005
+  - 0.09382082184138056
+  - 0.22442807006266943
+  - 0.12015895522523275
+  - 0.2568842020112593
+  - 0.537697737909888
+  - 0.4970539346595831
+  - -0.00013851745799979887
   obs_var:
-  - 0.055190647221527354
-  - 0.03195354277969614
-  - 0.01666409622954287
-  - 3.7797815724341652
-  - 0.5102165600105217
-  - 18.284959410855645
-  - 3.387311550072676
-  - 0.08325711127264854
-  - 0.003526363208924391
-  - 0.7707023507801933
-  - 0.7120563209578998
-  - 0.08339667208097545
-  - 0.010573406379284025
+  - 0.05472380532273269
+  - 0.006815715997813061
+  - 0.07981468988239826
+  - 13.991797281911312
+  - 13.198911209419233
+  - 7.7365816856343175
+  - 6.162449387919715
+  - 0.07731943785193796
+  - 0.04346732933942186
+  - 0.5313230147577604
+  - 0.4373372647672902
+  - 0.08305697404331644
+  - 0.010363847812054731
   clip_obs: 10.0
   epsilon: 1.0e-08

@@ -151,8 +151,9 @@ def test_reward_tails_over_1000_train_draws() -> None:
         live = ~done
         lowest, highest = min(lowest, r[live].min()), max(highest, r[live].max())
         ended = live & (term | trunc)
-        cost[ended] = infos["metrics"]["cost"][ended]
-        done |= ended
+        if ended.any():
+            cost[ended] = infos["metrics"]["cost"][ended]
+            done |= ended
     bound = RewardWeights().tick_cost_bound()
     worst = np.sort(cost)[::-1]
     share = worst[: n // 100].sum() / worst.sum()

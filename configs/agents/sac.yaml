@@ -1,15 +1,16 @@
 # SAC hyperparameters for HydroImpedance-v1 (rl-zoo3 style). SAC is sample-efficient but
-# makes one gradient step per env step: far slower in wall time than PPO here.
+# makes one gradient step per 8 env steps here: slower in wall time than PPO per sample.
+# gamma and the network follow configs/agents/ppo.yaml; not tuned further.
 policy: MlpPolicy
 n_envs: 8
 n_timesteps: 200_000
 normalize: {norm_obs: true, norm_reward: true, clip_reward: 10.0}
-policy_kwargs: {net_arch: [64, 64]}
+policy_kwargs: {net_arch: [128, 128]}
 learning_rate: 3.0e-4
 buffer_size: 200_000
 batch_size: 256
 learning_starts: 5_000
-gamma: 0.98
+gamma: 0.99
 tau: 0.01
 train_freq: 8
 gradient_steps: 8
