@@ -2,7 +2,7 @@
 # The paper's Table 4 (controller gains) is missing: every gain below is ours.
 # How they were chosen: `python -m hydro_env.tune_edobc` (see its docstring and README.md,
 # "EDOBC gains"): a two-stage random search that minimizes the worst normalized tracking
-# requirement of issue #2 on paper_fig7 and paper_fig11-14 with sensor noise, the 16 plant
+# tracking requirement on paper_fig7 and paper_fig11-14 with sensor noise, the 16 plant
 # corners and the optional spool model; together with the filter cut-offs in sensors.yaml.
 load_model: measured  # -        "measured": measured F_L in the observer and feedforward (default,
                       #          on evidence: SPEC §4 and tests/test_edobc.py); "b2": the paper's

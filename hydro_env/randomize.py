@@ -1,4 +1,4 @@
-"""Randomized scenario distributions (the built-in ``train`` scenario, issue #3).
+"""Randomized scenario distributions (the built-in ``train`` scenario).
 
 A randomized scenario file has the keys of a plain scenario (``name``,
 ``duration``, optional ``sensors``, ``description``) and a ``randomize`` block

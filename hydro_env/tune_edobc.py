@@ -2,8 +2,8 @@
 
 The paper's Table 4 (the gains) is missing, so the gains in ``configs/edobc.yaml``
 and the filter cut-offs in ``configs/sensors.yaml`` are ours. They come from a
-random search in log space that minimizes the worst normalized requirement of
-issue #2 (with impedance off, 2 s start-up transient excluded):
+random search in log space that minimizes the worst normalized tracking
+requirement below (with impedance off, 2 s start-up transient excluded):
 
     J = max(RMSE_fig7,ideal / 0.2, RMSE_fig7,noisy / 1.5, RMSE_fig11..14,noisy / 1.0,
             RMSE_fig7,ideal with the 80 Hz spool model on / 1.0,

@@ -1,4 +1,4 @@
-"""EDOBC inner loop: tracking, robustness, load steps, load-model variants (issue #2)."""
+"""EDOBC inner loop: tracking, robustness, load steps, load-model variants."""
 
 from __future__ import annotations
 

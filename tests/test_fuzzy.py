@@ -1,4 +1,4 @@
-"""The fuzzy scheduler: fast path against scikit-fuzzy, tables, policy shape (issue #4)."""
+"""The fuzzy scheduler: fast path against scikit-fuzzy, tables, policy shape."""
 
 from __future__ import annotations
 

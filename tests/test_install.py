@@ -1,4 +1,4 @@
-"""A non-editable install, used from outside the repository, ships the configs (issue #3)."""
+"""A non-editable install, used from outside the repository, ships the configs."""
 
 from __future__ import annotations
 

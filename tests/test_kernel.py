@@ -1,4 +1,4 @@
-"""The compiled kernel against the plain-Python reference (issue #2: 1e-9 relative, 1 s)."""
+"""The compiled kernel against the plain-Python reference (1e-9 relative over 1 s)."""
 
 from __future__ import annotations
 

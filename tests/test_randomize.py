@@ -1,4 +1,4 @@
-"""The randomized `train` distribution (issue #3)."""
+"""The randomized `train` distribution."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""Public API: simulate_open_loop, run_scenario, metrics, determinism (issue #2)."""
+"""Public API: simulate_open_loop, run_scenario, metrics, determinism."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-# Built-in randomized training distribution (issue #3). Every episode draws one scenario
+# Built-in randomized training distribution. Every episode draws one scenario
 # from it with the environment's seeded generator (env.np_random), in this order:
 #   velocity kind, its parameters; number of load steps, their times and values;
 #   plant factors; disturbance.
