@@ -156,7 +156,8 @@ def run_scenario(scenario: str | Path | Scenario, schedule: Schedule | None = No
     da2: np.ndarray | float = 0.0
     if decisions:
         amap = ActionMap.named(action_range, imp)
-        a = np.array([amap.to_action(m_c, b_c) for m_c, b_c in decisions[: trace.shape[0]]])
+        m_c, b_c = np.array(decisions[: trace.shape[0]], dtype=float).T
+        a = amap.actions_of(m_c, b_c).astype(float)  # clipped to [-1, 1]^2, as the env clips
         da2 = np.concatenate([[0.0], np.sum(np.diff(a, axis=0) ** 2, axis=1)])
     metrics = episode_metrics(traces, imp.delta_frac, v_ref, action_change_sq=da2)
     return ScenarioResult(traces=traces, metrics=metrics, hit_end_stop=flag == FLAG_STOP,

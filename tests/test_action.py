@@ -162,3 +162,13 @@ def test_reward_tails_over_1000_train_draws() -> None:
           f"mean {cost.mean():.3f}, max {cost.max():.3f}")
     assert -bound - 100.0 <= lowest and highest <= 0.0
     assert share < 0.20
+
+
+def test_callable_schedule_outside_the_range_is_scored_as_the_env_clips() -> None:
+    """run_scenario scores a callable's decisions in the action range, clipped as the env does."""
+    inside = run_scenario("paper_fig11", schedule=lambda t, s: (300.0, 1e5), sensor_noise=False)
+    const = run_scenario("paper_fig11", schedule=(300.0, 1e5), sensor_noise=False)
+    assert inside.metrics["cost"] == pytest.approx(const.metrics["cost"], rel=1e-12)
+    res = run_scenario("paper_fig11", schedule=lambda t, s: (0.5 if t < 1.0 else 300.0, 1e5),
+                       sensor_noise=False)  # m_c = 0.5 lies below the wide range's 1
+    assert math.isfinite(res.metrics["cost"])
