@@ -46,6 +46,7 @@ import numpy as np
 from tqdm import tqdm
 
 from hydro_env.metrics import METRIC_NAMES
+from hydro_env.protocol import scenario_label
 from hydro_env.scenario import builtin_scenarios
 
 PARETO_EPISODES = 50  # episodes of the suite used for the Pareto plot and its grid front
@@ -171,10 +172,6 @@ def _check_scenarios(entries: list[tuple[str, list[int]]]) -> None:
             raise BenchError(f"scenario {name!r}: {exc}") from None
 
 
-def _scenario_label(name: str) -> str:
-    return Path(name).stem
-
-
 def single_threaded_worker() -> None:
     """Worker initializer: one numba thread per process (the processes share the cores)."""
     os.environ["NUMBA_NUM_THREADS"] = "1"
@@ -188,7 +185,7 @@ def policy_for(spec: PolicySpec, scenario: str, seeds: list[int]) -> tuple[Any, 
     from hydro_env.action import ActionMap
 
     amap = ActionMap.named("wide")
-    best = [spec.arg[(_scenario_label(scenario), s)] for s in seeds]
+    best = [spec.arg[(scenario_label(scenario), s)] for s in seeds]
     return TablePolicy(np.array([amap.to_action(b["m_c"], b["b_c"]) for b in best])), {}
 
 
@@ -203,7 +200,7 @@ def run_job(job: tuple[PolicySpec, str, list[int], float]) -> list[dict[str, Any
     spec, scenario, seeds, agent_dt = job
     policy, kwargs = policy_for(spec, scenario, seeds)
     metrics = episode_metrics_batch(policy, scenario, seeds, agent_dt=agent_dt, **kwargs)
-    return [{"policy": spec.name, "scenario": _scenario_label(scenario), "seed": s, **m}
+    return [{"policy": spec.name, "scenario": scenario_label(scenario), "seed": s, **m}
             for s, m in zip(seeds, metrics, strict=True)]
 
 
@@ -310,7 +307,7 @@ def _trace_figures(specs: list[PolicySpec], entries: list[tuple[str, list[int]]]
                 if term or trunc:
                     break
             runs[spec.name] = env.traces()
-        label = _scenario_label(scenario)
+        label = scenario_label(scenario)
         paths.append(save_trace_figure(out / f"traces_{label}.png", runs,
                                        f"{label}: all policies (seed {seeds[0]})", valve=True))
     return paths
@@ -329,7 +326,7 @@ def _pareto(rows: list[dict[str, Any]], specs: list[PolicySpec],
     for scenario, seeds in entries:
         for s in seeds:
             if len(chosen) < PARETO_EPISODES:
-                chosen.append((_scenario_label(scenario), s))
+                chosen.append((scenario_label(scenario), s))
     keep = set(chosen)
     amap = ActionMap.named("wide")
     grid = wide_pairs(amap, 6, 13)  # decades of m_c by half-decades of b_c
@@ -338,7 +335,7 @@ def _pareto(rows: list[dict[str, Any]], specs: list[PolicySpec],
     front_f = np.zeros(len(grid))
     count = 0
     for scenario, seeds in entries:
-        label = _scenario_label(scenario)
+        label = scenario_label(scenario)
         use = [s for s in seeds if (label, s) in keep]
         if not use:
             continue
@@ -388,7 +385,7 @@ def _with_oracle(specs: list[PolicySpec], suite: str, entries: list[tuple[str, l
     from baselines.oracle import load_oracle, oracle_costs
 
     table = load_oracle(suite) if rate == 100 else None
-    needed = {(_scenario_label(sc), s) for sc, seeds in entries for s in seeds}
+    needed = {(scenario_label(sc), s) for sc, seeds in entries for s in seeds}
     if table is None or not needed <= set(table):
         rows = oracle_costs(entries, progress=progress, agent_dt=1.0 / rate)
         table = {(r["scenario"], r["seed"]): r for r in rows}
@@ -409,7 +406,7 @@ def run(policies: str, suite: str, seeds: int = 1, rate: int = 100, jobs: int = 
     specs = parse_policies(policies)
     entries = parse_suite(suite, seeds)
     _check_scenarios(entries)
-    labels = [_scenario_label(sc) for sc, _ in entries]
+    labels = [scenario_label(sc) for sc, _ in entries]
     if len(set(labels)) != len(labels):
         raise BenchError(f"suite {suite!r}: two scenarios share a name in {labels}")
     out = Path(out)

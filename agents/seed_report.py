@@ -21,7 +21,7 @@ from pathlib import Path
 
 import numpy as np
 
-from hydro_env.protocol import bootstrap_iqm, normalized_score
+from hydro_env.protocol import bootstrap_iqm, score
 from hydro_env.stats import bootstrap_ci
 
 
@@ -59,8 +59,8 @@ def main(argv: list[str] | None = None) -> int:
             print(f"seed_report: no policy starts with {prefix!r}", file=sys.stderr)
             return 2
         per_seed = np.array([costs[q].mean() for q in members])
-        scores = np.array([normalized_score(costs[q], costs["fuzzy"], costs["oracle_const"],
-                                            n_resamples=1)[0] for q in members])
+        scores = np.array([score(costs[q].mean(), costs["fuzzy"].mean(),
+                                 costs["oracle_const"].mean()) for q in members])
         m = bootstrap_ci(per_seed)
         iq = bootstrap_iqm(per_seed)
         sm = bootstrap_ci(scores)

@@ -28,7 +28,7 @@ import numpy as np
 
 from hydro_env.action import ActionMap
 from hydro_env.params import config_dir, read_yaml
-from hydro_env.protocol import SUITES, Suite, suite
+from hydro_env.protocol import SUITES, Suite, scenario_label, suite
 
 from .grid import constant_actions, grid_metrics, wide_pairs, write_yaml
 
@@ -36,11 +36,6 @@ from .grid import constant_actions, grid_metrics, wide_pairs, write_yaml
 GRID_M, GRID_B = 11, 25
 #: The environment settings the stored tables hold for (the HydroImpedance-v1 defaults).
 ENV = {"agent_dt": 0.01, "action_range": "wide", "reward": "bounded", "sensor_noise": True}
-
-
-def label(scenario: str) -> str:
-    """The scenario's label in result tables (a path's stem)."""
-    return Path(scenario).stem
 
 
 def oracle_costs(entries: Suite, n_m: int = GRID_M, n_b: int = GRID_B, progress: bool = True,
@@ -52,10 +47,10 @@ def oracle_costs(entries: Suite, n_m: int = GRID_M, n_b: int = GRID_B, progress:
     rows = []
     for scenario, seeds in entries:
         cost = grid_metrics(scenario, seeds, actions, progress=progress,
-                            desc=f"oracle_const {label(scenario)}", agent_dt=agent_dt)["cost"]
+                            desc=f"oracle_const {scenario_label(scenario)}", agent_dt=agent_dt)["cost"]
         for i, s in enumerate(seeds):
             j = int(np.argmin(cost[i]))
-            rows.append({"scenario": label(scenario), "seed": int(s), "m_c": pairs[j][0],
+            rows.append({"scenario": scenario_label(scenario), "seed": int(s), "m_c": pairs[j][0],
                          "b_c": pairs[j][1], "cost": float(cost[i, j])})
     return rows
 

@@ -77,23 +77,24 @@ class ActionMap:
 
     def to_action(self, m_c: float, b_c: float) -> np.ndarray:
         """The action that gives (m_c, b_c); ``ValueError`` outside the range."""
-        out = np.zeros(2)
-        for i, (name, value, (lo, hi)) in enumerate((("m_c", m_c, self.m_c), ("b_c", b_c, self.b_c))):
+        for name, value, (lo, hi) in (("m_c", m_c, self.m_c), ("b_c", b_c, self.b_c)):
             value = float(value)
             if not (math.isfinite(value) and lo * (1 - 1e-12) <= value <= hi * (1 + 1e-12)):
                 raise ValueError(f"{name} = {value:g} is outside the action range "
                                  f"[{lo:g}, {hi:g}] ({self.kind})")
-            frac = math.log(value / lo) / math.log(hi / lo) if self.log else (value - lo) / (hi - lo)
-            out[i] = min(max(2.0 * frac - 1.0, -1.0), 1.0)
-        return out
+        return self._fractions(np.array([float(m_c)]), np.array([float(b_c)]))[0]
 
     def actions_of(self, m_c: np.ndarray, b_c: np.ndarray) -> np.ndarray:
-        """Vectorized :meth:`to_action` for arrays inside the range: shape (n, 2), float32."""
+        """Vectorized :meth:`to_action`, clipped to [-1, 1]^2 without checks: shape (n, 2), float32."""
+        return self._fractions(np.asarray(m_c, float), np.asarray(b_c, float)).astype(np.float32)
+
+    def _fractions(self, m_c: np.ndarray, b_c: np.ndarray) -> np.ndarray:
+        """The inverse map, float64, clipped to [-1, 1]: shape (n, 2)."""
         cols = []
-        for value, (lo, hi) in ((np.asarray(m_c, float), self.m_c), (np.asarray(b_c, float), self.b_c)):
+        for value, (lo, hi) in ((m_c, self.m_c), (b_c, self.b_c)):
             frac = np.log(value / lo) / math.log(hi / lo) if self.log else (value - lo) / (hi - lo)
             cols.append(np.clip(2.0 * frac - 1.0, -1.0, 1.0))
-        return np.stack(cols, axis=-1).astype(np.float32)
+        return np.stack(cols, axis=-1)
 
     def contains(self, m_c: float, b_c: float) -> bool:
         """True if (m_c, b_c) lies in the range."""

@@ -22,6 +22,7 @@ constant impedance. Its confidence interval is a paired bootstrap over episodes.
 from __future__ import annotations
 
 from collections.abc import Sequence
+from pathlib import Path
 
 import numpy as np
 
@@ -56,13 +57,23 @@ def suite(name: str) -> Suite:
 SUITES = ("paper", "validation", "test")
 
 
+def scenario_label(scenario: str) -> str:
+    """A scenario's name in result tables: a built-in name, or a path's stem."""
+    return Path(scenario).stem
+
+
+def _middle_half(n: int) -> slice:
+    """The indices of the middle 50 % of n sorted samples (at least one)."""
+    lo, hi = int(np.floor(0.25 * n)), int(np.ceil(0.75 * n))
+    return slice(lo, max(hi, lo + 1))
+
+
 def iqm(x: np.ndarray | Sequence[float]) -> float:
     """Interquartile mean: the mean of the middle 50 % (Agarwal et al., 2021)."""
     a = np.sort(np.asarray(x, dtype=float).ravel())
     if a.size == 0:
         raise ValueError("no samples")
-    lo, hi = int(np.floor(0.25 * a.size)), int(np.ceil(0.75 * a.size))
-    return float(a[lo:max(hi, lo + 1)].mean())
+    return float(a[_middle_half(a.size)].mean())
 
 
 def bootstrap_iqm(x: np.ndarray | Sequence[float], n_resamples: int = 2000, seed: int = 0,
@@ -74,12 +85,16 @@ def bootstrap_iqm(x: np.ndarray | Sequence[float], n_resamples: int = 2000, seed
         return v, v, v
     rng = np.random.default_rng(seed)
     idx = rng.integers(0, a.size, size=(n_resamples, a.size))
-    s = np.sort(a[idx], axis=1)
-    lo, hi = int(np.floor(0.25 * a.size)), int(np.ceil(0.75 * a.size))
-    vals = s[:, lo:max(hi, lo + 1)].mean(axis=1)
+    vals = np.sort(a[idx], axis=1)[:, _middle_half(a.size)].mean(axis=1)
     alpha = (1.0 - confidence) / 2.0
     q = np.quantile(vals, [alpha, 1.0 - alpha])
     return iqm(a), float(q[0]), float(q[1])
+
+
+def score(cost: float | np.ndarray, fuzzy: float | np.ndarray,
+          oracle: float | np.ndarray) -> float | np.ndarray:
+    """The normalized score of mean costs: 100*(fuzzy - cost)/(fuzzy - oracle)."""
+    return 100.0 * (fuzzy - cost) / (fuzzy - oracle)
 
 
 def normalized_score(cost: np.ndarray, fuzzy: np.ndarray, oracle: np.ndarray,
@@ -97,9 +112,6 @@ def normalized_score(cost: np.ndarray, fuzzy: np.ndarray, oracle: np.ndarray,
     c, f, o = (np.asarray(v, dtype=float).ravel() for v in (cost, fuzzy, oracle))
     if not (c.size == f.size == o.size) or c.size == 0:
         raise ValueError("cost, fuzzy and oracle need the same, non-zero number of episodes")
-
-    def score(cm: np.ndarray, fm: np.ndarray, om: np.ndarray) -> np.ndarray:
-        return 100.0 * (fm - cm) / (fm - om)
 
     point = float(score(c.mean(), f.mean(), o.mean()))
     if c.size == 1:
