@@ -35,7 +35,7 @@ ALGOS = ("ppo", "sac", "td3", "tqc")
 def validation_metrics(policy: Any, train_seeds: Sequence[int] = VALIDATION_TRAIN_SEEDS,
                        paper: Sequence[str] = VALIDATION_PAPER,
                        **env_kwargs: Any) -> list[dict[str, float]]:
-    """SPEC §9 metrics of ``policy`` on every validation episode (paper ones first)."""
+    """Episode metrics of ``policy`` on every validation episode (paper ones first)."""
     out: list[dict[str, float]] = []
     for name in paper:
         out += episode_metrics_batch(policy, name, [0], **env_kwargs)

@@ -1,4 +1,4 @@
-"""The paper's Mamdani fuzzy impedance scheduler (SPEC §6), exact and fast.
+"""The paper's Mamdani fuzzy impedance scheduler (paper §3, Tables 1, 2 and 5), exact and fast.
 
 ``FuzzyScheduler`` reads its rule tables and sets from ``configs/fuzzy.yaml`` (or
 another file). Its fast path (:mod:`hydro_env._fuzzy`, compiled, exact
@@ -143,7 +143,7 @@ class FuzzyScheduler:
     def infer(self, vc: Any, dfc: Any, dfdtc: Any) -> tuple[np.ndarray, np.ndarray]:
         """Raw inference on scaled inputs (arrays broadcast): returns (M, B) in [0, 1].
 
-        Inputs outside their universes are clipped to them (SPEC §6). NaN raises.
+        Inputs outside their universes are clipped to them (paper §3, Tables 1, 2 and 5). NaN raises.
         """
         a, b, c = np.broadcast_arrays(np.asarray(vc, float), np.asarray(dfc, float),
                                       np.asarray(dfdtc, float))

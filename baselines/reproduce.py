@@ -9,7 +9,7 @@ in the paper), sensor noise on, and writes
   (d) load force with its band, EDOBC and FICEDOB overlaid;
 - ``table6.md``: in the spirit of the paper's Table 6, per scenario and phase the
   velocity command, the stable adjusted velocity command and the stable load force
-  (means over the last second of each phase), and the SPEC §9 metrics;
+  (means over the last second of each phase), and the episode metrics;
 
 and prints the table.
 """
@@ -91,7 +91,7 @@ def main(argv: list[str] | None = None) -> int:
     cols = list(stable[0].keys())
     text = ("# Paper reproduction (Table 6 style)\n\nStable values: means over the last second "
             "of each load phase, sensor noise on, seed "
-            f"{args.seed}.\n\n{format_table(stable, cols)}\n\n## SPEC §9 metrics\n\n"
+            f"{args.seed}.\n\n{format_table(stable, cols)}\n\n## Episode metrics\n\n"
             f"{format_table(metrics, ['scenario', 'controller', *METRIC_NAMES])}\n")
     (args.out / "table6.md").write_text(text)
     print(text)

@@ -1,11 +1,11 @@
-# EDOBC inner loop (SPEC §4, paper Eqs. 27-49). Fields of hydro_env.EdobcParams.
+# EDOBC inner loop (paper Eqs. 27-49). Fields of hydro_env.EdobcParams.
 # The paper's Table 4 (controller gains) is missing: every gain below is ours.
 # How they were chosen: `python -m hydro_env.tune_edobc` (see its docstring and README.md,
 # "EDOBC gains"): a two-stage random search that minimizes the worst normalized tracking
 # tracking requirement on paper_fig7 and paper_fig11-14 with sensor noise, the 16 plant
 # corners and the optional spool model; together with the filter cut-offs in sensors.yaml.
 load_model: measured  # -        "measured": measured F_L in the observer and feedforward (default,
-                      #          on evidence: SPEC §4 and tests/test_edobc.py); "b2": the paper's
+                      #          on evidence: paper §4 and tests/test_edobc.py); "b2": the paper's
                       #          b2_hat*s_g(x2)*x2^2 model
 lam: 3.0              # 1/s      integral weight of s = x2_tilde + lam*int(x2_tilde) (Eq. 35)
 c1: 210.0             # 1/s      velocity-loop gain (Eq. 37)

@@ -1,8 +1,8 @@
-# The paper's Mamdani fuzzy impedance scheduler (SPEC §6; paper §3, Tables 1, 2, 5, Eqs. 22-26).
+# The paper's Mamdani fuzzy impedance scheduler (paper §3, Tables 1, 2, 5, Eqs. 22-26).
 # Edit freely: baselines.FuzzyScheduler reads this file (or another one by path).
 # Inference: Mamdani, min for AND, max aggregation, centroid defuzzification.
 # Membership functions: the paper's figures are missing; evenly spaced triangles over each
-# universe, the end sets as shoulders (SPEC §6).
+# universe, the end sets as shoulders (paper §3, Tables 1, 2 and 5).
 inputs:
   V_c:          {universe: [0.0, 1.0],  sets: [LS, CS, S, M, B, CB, LB]}   # velocity command, Eq. 22
   dF_c:         {universe: [-1.0, 1.0], sets: [NB, NM, NS, ZO, PS, PM, PB]} # load-force discrepancy, Eq. 24
@@ -23,7 +23,7 @@ rules:
       B:  [B,  B,  M,  S,  S,  CS, CS]
       CB: [B,  M,  S,  S,  CS, CS, LS]
       LB: [M,  S,  S,  CS, CS, LS, LS]
-  # Table 2 was lost in the paper's text extraction: RECONSTRUCTED (SPEC §6) from the text
+  # Table 2 was lost in the paper's text extraction: RECONSTRUCTED (paper §3, Tables 1, 2 and 5) from the text
   # ("B was chosen smaller when the discrepancy of load force or velocity command became
   # larger"): label index = 7 - round(4*i/6) - |index(dF_c) - 3|, i = index(V_c).
   # Rows: dF_c; columns: V_c.

@@ -1,4 +1,4 @@
-# Impedance rule (SPEC §5) and the fuzzy scheduler's scaling (SPEC §6, paper Table 5).
+# Impedance rule (paper Eq. 21) and the fuzzy scheduler's scaling (paper Table 5).
 # Fields of hydro_env.ImpedanceParams.
 delta_frac: 0.1       # -        allowed band half-width delta = 0.1*F_Ld (paper §6: impedance active beyond 10%)
 m_c_min: 100.0        # N*s^2/m  Table 5

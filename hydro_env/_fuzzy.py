@@ -1,4 +1,4 @@
-"""Exact, compiled Mamdani inference for the paper's fuzzy impedance scheduler (SPEC §6).
+"""Exact, compiled Mamdani inference for the paper's fuzzy impedance scheduler (paper §3, Tables 1, 2 and 5).
 
 Inputs and outputs use evenly spaced triangular sets over their universes (the
 end sets are shoulders, which inside the universe coincide with triangles).
@@ -127,7 +127,7 @@ def _fire(fz, base, n_cols, ir, tr, ic, tc, n_out, s):  # noqa: ANN001, ANN202
 
 @_jit
 def scaled_inputs(fz, v_cmd, d_force, force_rate):  # noqa: ANN001, ANN201
-    """SPEC §6's scaled inputs (Eqs. 22-24), clipped to their universes."""
+    """the scaled inputs (Eqs. 22-24), clipped to their universes."""
     vc = min(max((v_cmd - fz[11]) / (fz[12] - fz[11]), 0.0), 1.0)
     dfc = min(max(d_force / fz[15], -1.0), 1.0)
     dfdtc = min(max((abs(force_rate) - fz[13]) / (fz[14] - fz[13]), 0.0), 1.0)

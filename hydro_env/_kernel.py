@@ -574,7 +574,7 @@ def fill_obs(row, a_prev, t_frac, e, obs):  # noqa: ANN001, ANN201
     d_f = F_Lm - F_Ld
     delta = max(e[E_DELTAFRAC] * abs(F_Ld), e[E_DFLOOR])
     v_ref = e[E_VREF]
-    # the fuzzy scheduler's inputs, exactly as SPEC §6 (Eqs. 22-24), clipped to their universes
+    # the fuzzy scheduler's inputs, exactly as Eqs. 22-24, clipped to their universes
     obs[O_VC] = _clip((v_cmd - e[E_VMIN]) / (e[E_VMAX] - e[E_VMIN]), 0.0, 1.0)
     obs[O_DFC] = _clip(d_f / e[E_DFLMAX], -1.0, 1.0)
     obs[O_DFDT] = _clip((abs(row[TR_FRATE]) - e[E_DFMIN]) / (e[E_DFMAX] - e[E_DFMIN]), 0.0, 1.0)

@@ -48,7 +48,7 @@ TRACE_NAMES = ("t", "velocity_command", "velocity_adjusted", "velocity", "load_f
  E_SAT) = range(21)
 N_E = 21
 
-# --- per-episode accumulators of the SPEC §9 metrics ----------------------------------
+# --- per-episode accumulators of the episode metrics ----------------------------------
 (A_N, A_EV2, A_EADJ2, A_VIOL2, A_VIOLMAX, A_NOUT, A_U2, A_REWARD, A_STEPS) = range(9)
 N_A = 9
 

@@ -362,7 +362,7 @@ class BatchCore:
         return [dict(zip(_INFO_KEYS, row, strict=True)) for row in rows]
 
     def metrics(self, i: int) -> dict[str, float]:
-        """SPEC §9 metrics of slot ``i``'s episode so far."""
+        """Episode metrics of slot ``i``'s episode so far."""
         acc = self.ACC[i].tolist()
         n = max(acc[A_N], 1.0)
         return {

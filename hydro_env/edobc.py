@@ -1,4 +1,4 @@
-"""Reference EDOBC: extended disturbance observer + backstepping (paper §4, SPEC §4).
+"""Reference EDOBC: extended disturbance observer + backstepping (paper §4, Eqs. 27-49).
 
 Plain, readable and slow; the compiled kernel mirrors it and is tested against
 it. Notation follows the paper: x3bar = P1 - alpha*P2 with alpha = A2/A1,

@@ -4,7 +4,7 @@ A *policy* is anything with SB3's ``predict(observation, state, episode_start,
 deterministic) -> (action, state)`` working on a batch of observations: an SB3
 model, ``baselines.FuzzyScheduler``, ``baselines.FixedImpedance``...
 :func:`episode_metrics_batch` runs one episode per seed, all seeds side by side
-in the native vector env, and returns each episode's SPEC §9 metrics.
+in the native vector env, and returns each episode's metrics.
 """
 
 from __future__ import annotations
@@ -30,7 +30,7 @@ class Policy(Protocol):
 def episode_metrics_batch(policy: Policy | None,
                           scenario: str | Path | Scenario | ScenarioDistribution,
                           seeds: Sequence[int], **env_kwargs: Any) -> list[dict[str, float]]:
-    """SPEC §9 metrics of one episode per seed (environment i is reset with ``seeds[i]``).
+    """Episode metrics of one episode per seed (environment i is reset with ``seeds[i]``).
 
     Args:
         policy: the scheduler; None sends zero actions (for ``impedance=False`` or an

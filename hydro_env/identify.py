@@ -9,7 +9,7 @@ measured force balance
     A1*P1 - A2*P2 + m*g - F_L - m*x2_dot = b1*x2 + b3*tanh(eta*x2)
 
 gives b1_hat0 and b3_hat0 (ideal sensors; d_hat0 = 0). b2_hat0 is the nominal
-load b2(u_l,nominal) (SPEC §4). The result is stored in ``configs/edobc.yaml``;
+load b2(u_l,nominal) (paper §4). The result is stored in ``configs/edobc.yaml``;
 ``tests/test_edobc.py`` checks that this command reproduces it.
 
 Run ``python -m hydro_env.identify``.

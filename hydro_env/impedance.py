@@ -1,4 +1,4 @@
-"""Impedance rule m_c*ebar' + b_c*ebar = e_F (paper Eq. 21, SPEC §5), reference code.
+"""Impedance rule m_c*ebar' + b_c*ebar = e_F (paper Eq. 21), reference code.
 
 ebar is the velocity adjustment: the adjusted command is xs_dot = xd_dot - ebar.
 e_F passes a continuous soft deadband of half-width delta = delta_frac*F_Ld, so
@@ -14,7 +14,7 @@ import math
 
 def nominal_load_force(velocity_command: float, b2_nominal: float,
                        f_max: float = math.inf) -> float:
-    """F_Ld = min(b2(u_l,nominal)*v^2, f_max) for v > 0, else 0, N (SPEC §5).
+    """F_Ld = min(b2(u_l,nominal)*v^2, f_max) for v > 0, else 0, N (paper Eq. 21).
 
     The load the load cylinder gives at the commanded velocity with the nominal
     load command, "measured in advance": its steady state b2*v^2, capped at the

@@ -40,7 +40,7 @@ class RewardWeights:
     v_ref_frac: float = field(default=0.1, metadata={"gt": 0.0})  # -, v_ref = frac*|nominal cmd|
     v_ref_floor: float = field(default=1e-3, metadata={"gt": 0.0})  # m/s, floor of v_ref
     # N, floor of delta in viol/delta: the load-force sensor's static error bound,
-    # A_L * 2e5 Pa = 770 N (SPEC §3). A narrower band cannot be enforced on measurements.
+    # A_L * 2e5 Pa = 770 N (README "Parameters"). A narrower band cannot be enforced on measurements.
     delta_floor: float = field(default=770.0, metadata={"gt": 0.0})
     # -, saturate each cost term at term_bound (rho above); False: the unbounded quadratic
     bounded: bool = field(default=True, metadata={"type": bool})
@@ -110,7 +110,7 @@ def episode_metrics(traces: Mapping[str, np.ndarray], delta_frac: float, v_ref: 
                     weights: RewardWeights | None = None,
                     action_change_sq: np.ndarray | float = 0.0,
                     t_start: float = 0.0) -> dict[str, float]:
-    """SPEC §9 metrics over the ticks with ``t >= t_start`` (default: the whole episode)."""
+    """Episode metrics over the ticks with ``t >= t_start`` (default: the whole episode)."""
     weights = weights or RewardWeights()
     keep = traces["t"] >= t_start - 1e-12
     tr = {k: np.asarray(v)[keep] for k, v in traces.items() if np.ndim(v) == 1}

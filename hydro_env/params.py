@@ -68,7 +68,7 @@ def _nonneg(**kw: Any) -> Any:
 
 @dataclass(frozen=True)
 class ActuatorParams:
-    """Plant parameters (SPEC §2). Defaults: ``configs/actuator.yaml``."""
+    """Plant parameters (README "The model"). Defaults: ``configs/actuator.yaml``."""
 
     m: float = _pos()  # kg, lumped moving mass; Table 3
     A1: float = _pos()  # m^2, drive cap-side area (80 mm bore); Table 3
@@ -78,7 +78,7 @@ class ActuatorParams:
     Ps: float = _pos()  # Pa, supply pressure; Table 3
     Pt: float = _nonneg()  # Pa, tank pressure; Table 3
     Ct: float = _nonneg()  # m^3/(s*Pa), internal leakage; Table 3
-    kqx: float = _pos()  # m^3/(s*V*sqrt(Pa)), drive valve gain; Table 3 corrected (3.5635e-8, SPEC §2)
+    kqx: float = _pos()  # m^3/(s*V*sqrt(Pa)), drive valve gain; Table 3 corrected (README "The model")
     kqxL: float = _pos()  # m^3/(s*V*sqrt(Pa)), load valve gain; same valve type (paper §6)
     A_L: float = _pos()  # m^2, load-cylinder working area (70 mm bore); paper §6
     PL_max: float = _pos()  # Pa, load-chamber relief pressure; Table 5 (dF_Lmax / A_L)
@@ -88,11 +88,11 @@ class ActuatorParams:
     V_d: float = _pos()  # m^3, dead volume per chamber; assumed
     b1: float = _nonneg()  # N*s/m, viscous damping; assumed
     b3: float = _nonneg()  # N, Coulomb friction amplitude; assumed
-    dp_lin: float = _pos()  # Pa, half-width of the linear band of the orifice root; SPEC §2
-    u_max: float = _pos()  # V, servo-valve saturation; SPEC §2
-    valve_dynamics: bool = field(metadata={"type": bool})  # -, 2nd-order spool model on/off; SPEC §2
-    valve_freq: float = _pos()  # Hz, spool natural frequency (option); SPEC §2
-    valve_damping: float = _pos()  # -, spool damping ratio (option); SPEC §2
+    dp_lin: float = _pos()  # Pa, half-width of the linear band of the orifice root; README "The model"
+    u_max: float = _pos()  # V, servo-valve saturation; README "The model"
+    valve_dynamics: bool = field(metadata={"type": bool})  # -, 2nd-order spool on/off; README "The model"
+    valve_freq: float = _pos()  # Hz, spool natural frequency (option); README "The model"
+    valve_damping: float = _pos()  # -, spool damping ratio (option); README "The model"
 
     def __post_init__(self) -> None:
         _validate(self)
@@ -103,7 +103,7 @@ class ActuatorParams:
         if self.Pt >= self.Ps:
             raise ValueError(f"ActuatorParams.Pt = {self.Pt} must be below Ps = {self.Ps}")
 
-    # Derived quantities (SPEC §2 table "not in the paper").
+    # Derived quantities (assumed values, README "Parameters").
     @property
     def V01(self) -> float:
         """Cap-side volume at x1 = 0, m^3: A1*s0 + V_d."""
@@ -130,7 +130,7 @@ class ActuatorParams:
         return self.stroke - self.s0
 
     def b2(self, u_load: float) -> float:
-        """Steady-state load coefficient b2 = A_L^3/(kqxL*u_l)^2, N*s^2/m^2 (SPEC §2)."""
+        """Steady-state load coefficient b2 = A_L^3/(kqxL*u_l)^2, N*s^2/m^2 (README "The model")."""
         if u_load == 0.0:
             raise ValueError("b2 is unbounded for a closed load valve (u_load = 0)")
         return self.A_L**3 / (self.kqxL * u_load) ** 2
@@ -142,19 +142,19 @@ class ActuatorParams:
     @staticmethod
     @functools.cache
     def default() -> ActuatorParams:
-        """The SPEC defaults, read from ``configs/actuator.yaml``."""
+        """The documented defaults, read from ``configs/actuator.yaml``."""
         return load(ActuatorParams, config_dir() / "actuator.yaml")
 
 
 @dataclass(frozen=True)
 class SensorParams:
-    """Sensor and signal-conditioning parameters (SPEC §3). Defaults: ``configs/sensors.yaml``."""
+    """Sensor and signal-conditioning parameters (README "Parameters"). Defaults: ``configs/sensors.yaml``."""
 
     noise: bool = field(metadata={"type": bool})  # -, False gives ideal sensors
     pos_resolution: float = _nonneg()  # m, position quantization step; assumed
     pos_noise_std: float = _nonneg()  # m, position white noise; assumed
     pressure_offset: float = _nonneg()  # Pa, per-episode uniform offset bound; paper §6 "accuracy"
-    pressure_noise_std: float = _nonneg()  # Pa, pressure white noise; assumed (SPEC §3)
+    pressure_noise_std: float = _nonneg()  # Pa, pressure white noise; assumed (README "Parameters")
     velocity_cutoff: float = _pos()  # Hz, Butterworth cut-off of the velocity differentiator; ours
     pressure_cutoff: float = _pos()  # Hz, low-pass of P1, P2 used by EDOBC; ours
     force_cutoff: float = _pos()  # Hz, low-pass of the measured load force; ours
@@ -207,7 +207,7 @@ class SimParams:
 
 @dataclass(frozen=True)
 class EdobcParams:
-    """EDOBC gains and initial estimates (SPEC §4). Defaults: ``configs/edobc.yaml``.
+    """EDOBC gains and initial estimates (paper §4). Defaults: ``configs/edobc.yaml``.
 
     The paper's Table 4 (the gains) is missing; these are ours, tuned as
     documented in ``configs/edobc.yaml``.
@@ -251,7 +251,7 @@ class EdobcParams:
 
 @dataclass(frozen=True)
 class ImpedanceParams:
-    """Impedance rule and scheduler scaling (SPEC §5, §6; Table 5). Defaults: ``configs/impedance.yaml``."""
+    """Impedance rule and scheduler scaling (Eqs. 21-26, Table 5). Defaults: ``configs/impedance.yaml``."""
 
     delta_frac: float = _pos()  # -, band half-width as a fraction of F_Ld (paper: 10%)
     m_c_min: float = _pos()  # N*s^2/m, Table 5

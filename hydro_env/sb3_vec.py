@@ -23,7 +23,7 @@ class HydroImpedanceSB3VecEnv(VecEnv):
     Episodes reset in the same step that ends them: the returned observation is
     the new episode's, the final one is in ``infos[i]["terminal_observation"]``,
     ``infos[i]["TimeLimit.truncated"]`` marks time-limit ends, and
-    ``infos[i]["metrics"]`` holds the SPEC §9 metrics of the ended episode.
+    ``infos[i]["metrics"]`` holds the episode metrics of the ended episode.
     ``seed(s)`` seeds environment i with s + i at the next ``reset()``, exactly as
     a single :class:`~hydro_env.env.HydroImpedanceEnv` reset with that seed.
 

@@ -1,4 +1,4 @@
-"""Scenario files (SPEC §8): command profiles, load schedules, plant overrides.
+"""Scenario files (README "Scenarios"): command profiles, load schedules, plant overrides.
 
 A scenario is a YAML file; the built-in ones live in ``configs/scenarios/``.
 :func:`load_scenario` accepts a built-in name or a path. Unknown keys and
@@ -104,7 +104,7 @@ class Disturbance:
 
 @dataclass(frozen=True)
 class Scenario:
-    """One deterministic experiment (SPEC §8)."""
+    """One deterministic experiment (README "Scenarios")."""
 
     name: str
     duration: float  # s
@@ -235,7 +235,7 @@ def _steps(where: str, raw: Any, lo: float, hi: float, ramp: float,
 
 
 def parse_scenario(data: Mapping[str, Any], source: str = "<dict>") -> Scenario:
-    """Validate a scenario mapping (SPEC §8) and build a :class:`Scenario`."""
+    """Validate a scenario mapping (README "Scenarios") and build a :class:`Scenario`."""
     _check_keys(source, data, _TOP_KEYS)
     for key in ("name", "duration", "velocity", "load"):
         if key not in data:

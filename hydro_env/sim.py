@@ -19,7 +19,7 @@ from .params import ActuatorParams, ImpedanceParams, SimParams
 from .plant import N_STATE, equilibrium
 from .scenario import Scenario
 
-#: Keys of ``run_scenario(...).traces`` that are true plant values (SPEC §9 inputs).
+#: Keys of ``run_scenario(...).traces`` that are true plant values (the inputs of the episode metrics).
 TRACE_KEYS = ("t", "velocity_command", "velocity_adjusted", "velocity", "load_force",
               "load_force_nominal", "valve")
 
@@ -75,7 +75,7 @@ class ScenarioResult:
         traces: 1 kHz arrays; the keys of :data:`TRACE_KEYS` are true plant values,
             measured signals are under ``*_measured`` keys, plus ``position``,
             ``p1``, ``p2``, ``p_load``, ``velocity_adjustment`` and ``load_command``.
-        metrics: SPEC §9 metrics of the whole episode.
+        metrics: the metrics of the whole episode.
         hit_end_stop: True if the piston touched an end stop.
         episode: the :class:`~hydro_env.core.Episode` that was run.
     """
@@ -86,7 +86,7 @@ class ScenarioResult:
     episode: Episode
 
     def metrics_after(self, t_start: float) -> dict[str, float]:
-        """SPEC §9 metrics over ``t >= t_start`` (e.g. after the start-up transient)."""
+        """Episode metrics over ``t >= t_start`` (e.g. after the start-up transient)."""
         ep = self.episode
         return episode_metrics(self.traces, ep.impedance.delta_frac, self.v_ref, t_start=t_start)
 
