@@ -174,7 +174,10 @@ def _check_scenarios(entries: list[tuple[str, list[int]]]) -> None:
 
 def single_threaded_worker() -> None:
     """Worker initializer: one numba thread per process (the processes share the cores)."""
+    import numba
+
     os.environ["NUMBA_NUM_THREADS"] = "1"
+    numba.set_num_threads(1)  # numba is imported already: the variable alone comes too late
 
 
 def policy_for(spec: PolicySpec, scenario: str, seeds: list[int]) -> tuple[Any, dict[str, Any]]:
