@@ -4,6 +4,9 @@
   As a policy (``predict``) it decides every agent step; passed as
   ``inner_scheduler=`` to the env (or as ``schedule=`` to ``run_scenario``) it runs
   at every 1 ms tick inside the compiled loop, as in the paper (FICEDOB).
+- :func:`load_fuzzy`: that class with a shipped table, the paper's or a learned one
+  (``fuzzy_tuned``: CMA-ES on the closed-loop cost; ``fuzzy_distilled``: the
+  shipped agent fitted as a table), made by ``hydro-fuzzy`` (:mod:`baselines.fuzzy_learn`).
 - :class:`FixedImpedance`: a constant (m_c, b_c).
 - :func:`load_best_fixed`: the grid-searched best constant over the wide range
   (``configs/best_fixed.yaml``) or the paper's box (``name="best_fixed_paper"``).
@@ -19,9 +22,9 @@ shape, so ``hydro_env.evaluation.episode_metrics_batch`` serves them all.
 
 from .best_fixed import load_best_fixed
 from .fixed import FixedImpedance
-from .fuzzy import FuzzyScheduler, load_fuzzy_config
+from .fuzzy import FuzzyScheduler, load_fuzzy, load_fuzzy_config
 from .oracle import load_oracle, oracle_costs
 from .switching import SwitchingImpedance, load_switching
 
 __all__ = ["FixedImpedance", "FuzzyScheduler", "SwitchingImpedance", "load_best_fixed",
-           "load_fuzzy_config", "load_oracle", "load_switching", "oracle_costs"]
+           "load_fuzzy", "load_fuzzy_config", "load_oracle", "load_switching", "oracle_costs"]

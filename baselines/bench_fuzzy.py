@@ -16,17 +16,17 @@ import numba as nb
 import numpy as np
 
 from hydro_env import _fuzzy, _kernel
-from hydro_env._layout import N_TR
+from hydro_env._layout import N_TR, TR_FLD, TR_FLM, TR_FRATE, TR_VCMD
 from hydro_env.bench_sim import BENCH_SCENARIO
 from hydro_env.core import make_episode, pack_episode
 from hydro_env.scenario import parse_scenario
 
-from .fuzzy import FuzzyScheduler
+from .fuzzy import TABLES, FuzzyScheduler, load_fuzzy
 
 
 @nb.njit(cache=True)
 def _decide_loop(fz, inputs, out):  # noqa: ANN001, ANN202
-    s = np.zeros(16)
+    s = np.zeros(_fuzzy.SCRATCH_LEN)
     acc = 0.0
     for i in range(inputs.shape[0]):
         m_c, b_c = _fuzzy.decide(fz, inputs[i, 0], inputs[i, 1], inputs[i, 2], s)
@@ -48,8 +48,11 @@ def main(argv: list[str] | None = None) -> None:
     """Run the benchmark and print its table."""
     parser = argparse.ArgumentParser(description="Speed of the fuzzy scheduler.")
     parser.add_argument("--repeat", type=int, default=5)
+    parser.add_argument("--table", default="fuzzy",
+                        help="fuzzy (the paper's), fuzzy_tuned, fuzzy_distilled or a YAML path")
     args = parser.parse_args(argv)
-    fs = FuzzyScheduler()
+    fs = load_fuzzy(args.table) if args.table in TABLES else FuzzyScheduler(args.table)
+    print(f"table: {fs.config.source}")
     rng = np.random.default_rng(0)
     pts = rng.uniform([0, -1, 0], [1, 1, 1], (200, 3))
     sim = fs.reference_system()
@@ -77,12 +80,18 @@ def main(argv: list[str] | None = None) -> None:
     t_const = _best(lambda: closed(False), args.repeat)
     t_fuzzy = _best(lambda: closed(True), args.repeat)
     per_tick = (t_fuzzy - t_const) / ep.n_ticks
+    # the closed loop's own inputs (measured, as the 1 kHz scheduler saw them), decided again
+    seen = np.column_stack([trace[:, TR_VCMD], trace[:, TR_FLM] - trace[:, TR_FLD],
+                            trace[:, TR_FRATE]])
+    t_seen = _best(lambda: _decide_loop(fz, seen, out), args.repeat) / len(seen)
     print("| operation | time |")
     print("|---|---|")
     print(f"| scikit-fuzzy control API, one evaluation (reference) | {1e3 * t_ref:.2f} ms |")
     print(f"| FuzzyScheduler.predict, one observation, from Python | {1e6 * t_pred:.2f} us |")
     print(f"| FuzzyScheduler.infer, batch of 1e5, per input | {1e9 * t_batch:.0f} ns |")
     print(f"| one decision in a compiled loop (decide) | {1e9 * t_loop:.0f} ns |")
+    print(f"| one decision on the closed loop's own inputs ({BENCH_SCENARIO['name']}) | "
+          f"{1e9 * t_seen:.0f} ns |")
     print(f"| extra cost per tick of the 1 kHz fuzzy in the closed loop | {1e9 * per_tick:.0f} ns |")
     print(f"(closed loop 10 s: constant schedule {1e3 * t_const:.2f} ms, fuzzy at 1 kHz "
           f"{1e3 * t_fuzzy:.2f} ms; speed-up of predict over scikit-fuzzy {t_ref / t_pred:,.0f}x)")

@@ -395,7 +395,7 @@ def closed_loop(x, c, p, mp, gp, vel, load, dist, offsets, noise, n_ticks, n_sub
     m = mp[P_M]
     alpha = A2 / A1
     AL = mp[P_AL]
-    scratch = np.zeros(16 if use_fuzzy else 1)  # the fuzzy scheduler's work space
+    scratch = np.zeros(_fuzzy.SCRATCH_LEN if use_fuzzy else 1)  # the fuzzy scheduler's work space
     for i in range(n_ticks):
         t = c[C_TICK] * dt
         # ---- sensors (mirror of hydro_env.sensors.Sensors.measure)

@@ -7,6 +7,8 @@ indices. The reference implementation does not use them.
 
 from __future__ import annotations
 
+from ._fuzzy import FZ_LEN  # the packed fuzzy scheduler's layout has one owner
+
 # --- plant parameters (ActuatorParams, plus derived volumes) -----------------------
 (P_M, P_A1, P_A2, P_ETA, P_G, P_PS, P_PT, P_CT, P_KQX, P_KQXL, P_AL, P_PLMAX, P_BETA,
  P_V01, P_V02, P_VL0, P_XMIN, P_XMAX, P_B1, P_B3, P_DPLIN, P_UMAX, P_VALVE, P_WV,
@@ -77,8 +79,7 @@ B_OBS = B_RES + N_R
 B_NSUB = B_OBS + 13  # N_OBS
 B_IMP = B_NSUB + 1
 B_USEFZ = B_IMP + 1  # 1.0: the packed fuzzy scheduler below runs at every tick (action ignored)
-B_FZ = B_USEFZ + 1
-FZ_LEN = 20 + 2 * 16 * 16  # hydro_env._fuzzy layout, up to 16 sets per variable
+B_FZ = B_USEFZ + 1  # the packed fuzzy scheduler, FZ_LEN slots (hydro_env._fuzzy)
 N_BLOCK = B_FZ + FZ_LEN
 
 # --- observation entries (see HydroImpedanceEnv's docstring) ----------------------------

@@ -90,11 +90,12 @@ class ActionMap:
 
     def _fractions(self, m_c: np.ndarray, b_c: np.ndarray) -> np.ndarray:
         """The inverse map, float64, clipped to [-1, 1]: shape (n, 2)."""
-        cols = []
-        for value, (lo, hi) in ((m_c, self.m_c), (b_c, self.b_c)):
+        out = np.empty(np.broadcast_shapes(m_c.shape, b_c.shape) + (2,))
+        for k, (value, (lo, hi)) in enumerate(((m_c, self.m_c), (b_c, self.b_c))):
             frac = np.log(value / lo) / math.log(hi / lo) if self.log else (value - lo) / (hi - lo)
-            cols.append(np.clip(2.0 * frac - 1.0, -1.0, 1.0))
-        return np.stack(cols, axis=-1)
+            # np.minimum/np.maximum: np.clip costs microseconds on the one-row calls of predict
+            out[..., k] = np.minimum(np.maximum(2.0 * frac - 1.0, -1.0), 1.0)
+        return out
 
     def contains(self, m_c: float, b_c: float) -> bool:
         """True if (m_c, b_c) lies in the range."""

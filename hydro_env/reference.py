@@ -17,6 +17,7 @@ import math
 
 import numpy as np
 
+from ._fuzzy import SCRATCH_LEN
 from ._fuzzy import decide as fuzzy_decide
 from ._layout import (
     FLAG_NONPHYSICAL,
@@ -63,7 +64,7 @@ def run_reference(ep: Episode, schedule: Schedule, impedance: bool = True,
     flag = FLAG_OK
     prev = np.zeros(N_TR)
     fz = in_loop_schedule(schedule)
-    scratch = np.zeros(16)
+    scratch = np.zeros(SCRATCH_LEN)
     for k in range(n):
         t = k * dt
         if fz is not None:

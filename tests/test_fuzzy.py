@@ -45,15 +45,30 @@ def test_fast_path_matches_scikit_fuzzy(fuzzy: FuzzyScheduler) -> None:
 
 def test_centroid_is_exact() -> None:
     """A single fully active set: the centroid of a triangle (or a shoulder) is known."""
-    s = np.zeros(16)
+    from hydro_env._fuzzy import SCRATCH_LEN
+
+    even = np.linspace(0.0, 1.0, 7)
+    s = np.zeros(SCRATCH_LEN)
     s[3] = 1.0  # the middle of 7 sets: symmetric triangle around 0.5
-    assert centroid(s, 7) == pytest.approx(0.5, abs=1e-15)
+    assert centroid(s, even, 0, 7) == pytest.approx(0.5, abs=1e-15)
     s[:] = 0.0
     s[0] = 1.0  # left shoulder inside [0, 1]: triangle 0 .. 1/6, centroid 1/18
-    assert centroid(s, 7) == pytest.approx(1 / 18, rel=1e-12)
+    assert centroid(s, even, 0, 7) == pytest.approx(1 / 18, rel=1e-12)
     s[:] = 0.0
     s[2] = 0.5  # clipped triangle around 1/3: still symmetric
-    assert centroid(s, 7) == pytest.approx(1 / 3, rel=1e-12)
+    assert centroid(s, even, 0, 7) == pytest.approx(1 / 3, rel=1e-12)
+    # moved peaks: the triangle (0.1, 0.25, 0.7) has its centroid at the mean of its corners
+    moved = np.array([0.0, 0.1, 0.25, 0.7, 1.0])
+    s[:] = 0.0
+    s[2] = 1.0
+    assert centroid(s, moved, 0, 5) == pytest.approx((0.1 + 0.25 + 0.7) / 3, rel=1e-12)
+    s[2] = 0.5  # clipped at 1/2: a trapezoid, centroid by hand
+    xs = np.array([0.1, 0.175, 0.475, 0.7])  # corners of the trapezoid, heights 0, .5, .5, 0
+    area = 0.5 * 0.5 * ((xs[3] - xs[0]) + (xs[2] - xs[1]))
+    moment = (0.5 * 0.5 * 0.075 * (xs[0] + 2 * (xs[1] - xs[0]) / 3)
+              + 0.5 * 0.3 * (xs[1] + xs[2]) / 2
+              + 0.5 * 0.5 * 0.225 * (xs[2] + (xs[3] - xs[2]) / 3))
+    assert centroid(s, moved, 0, 5) == pytest.approx(moment / area, rel=1e-12)
 
 
 def test_table2_is_the_spec_reconstruction() -> None:
@@ -123,6 +138,17 @@ def test_edited_tables_are_used(tmp_path: Path) -> None:
     (lambda d: d["rules"]["B"]["table"]["ZO"].__setitem__(0, "XL"), "XL"),
     (lambda d: d.__setitem__("rulez", {}), "rulez"),
     (lambda d: d["inputs"].__setitem__("speed", {}), "speed"),
+    (lambda d: d["inputs"]["V_c"].__setitem__("peaks", [0, 0.5, 0.4, 0.6, 0.7, 0.8, 1]),
+     "peaks must increase"),
+    (lambda d: d["inputs"]["dF_c"].__setitem__("peaks", [-0.9, -0.5, -0.2, 0, 0.2, 0.5, 1]),
+     "low end"),
+    (lambda d: d.__setitem__("scaling", {"dF_Lmax": 5e3}), "missing"),
+    (lambda d: d.__setitem__("scaling", {"v_cmd": [0, 0.05], "force_rate": [0, 1e5],
+                                         "dF_Lmax": 5e3, "m_c": [0, 1e5], "b_c": [1e2, 1e8],
+                                         "output_map": "log"}), "scaling.m_c"),
+    (lambda d: d.__setitem__("scaling", {"v_cmd": [0, 0.05], "force_rate": [0, 1e5],
+                                         "dF_Lmax": 5e3, "m_c": [1, 1e5], "b_c": [1e2, 1e8],
+                                         "output_map": "cubic"}), "output_map"),
 ])
 def test_bad_fuzzy_files_name_the_problem(tmp_path: Path, edit, message: str) -> None:  # noqa: ANN001
     data = yaml.safe_load((config_dir() / "fuzzy.yaml").read_text())
@@ -131,3 +157,81 @@ def test_bad_fuzzy_files_name_the_problem(tmp_path: Path, edit, message: str) ->
     path.write_text(yaml.safe_dump(data))
     with pytest.raises(ValueError, match=message):
         load_fuzzy_config(path)
+
+
+# --------------------------------------------------------------------------- any table
+
+
+@pytest.fixture(scope="module")
+def learned_like() -> FuzzyScheduler:
+    """A table with every learnable part moved: peaks, per-rule output sets, scaling, log map."""
+    from baselines.fuzzy_learn import TableCoder
+    from hydro_env.params import ImpedanceParams
+
+    coder = TableCoder(ImpedanceParams.default())
+    x = np.random.default_rng(7).uniform(0.0, 1.0, coder.size)
+    return FuzzyScheduler(coder.decode(x))
+
+
+def test_any_table_matches_scikit_fuzzy(learned_like: FuzzyScheduler) -> None:
+    """Moved peaks and 61 output sets: the exact centroid against scikit-fuzzy, <= 1e-3."""
+    cfg = learned_like.config
+    assert len(cfg.sets["B"]) == 61 and "dF_c" in cfg.peaks
+    rng = np.random.default_rng(3)
+    pts = list(rng.uniform([0, -1, 0], [1, 1, 1], (60, 3)))
+    for name, j in (("V_c", 0), ("dF_c", 1), ("abs_dF_c_dt", 2)):  # on every moved peak
+        lo, hi = cfg.universes[name]
+        for f in cfg.peaks[name]:
+            p = rng.uniform([0, -1, 0], [1, 1, 1])
+            p[j] = lo + f * (hi - lo)
+            pts.append(p)
+    sim = learned_like.reference_system()
+    worst = 0.0
+    for p in pts:
+        m_ref, b_ref = FuzzyScheduler.reference_infer(sim, *p)
+        m, b = learned_like.infer(*p)
+        worst = max(worst, abs(float(m) - m_ref), abs(float(b) - b_ref))
+    print(f"{len(pts)} inputs: max |dM|, |dB| = {worst:.3g}")
+    assert worst <= 1e-3
+
+
+def test_table_yaml_round_trip(learned_like: FuzzyScheduler, tmp_path: Path) -> None:
+    from baselines.fuzzy import write_fuzzy_config
+
+    path = write_fuzzy_config(learned_like.config, tmp_path / "t.yaml", "a header\nline two")
+    assert path.read_text().startswith("# a header\n# line two\n")
+    again = FuzzyScheduler(path)
+    assert np.array_equal(again.pack(), learned_like.pack())
+
+
+def test_rescaled_predict_is_the_compiled_decision(learned_like: FuzzyScheduler) -> None:
+    """predict (obs in Table 5's scaling, rescaled) == the in-loop decide on physical signals."""
+    from hydro_env import _fuzzy
+
+    imp = learned_like.impedance
+    rng = np.random.default_rng(11)
+    v = rng.uniform(imp.v_min, imp.v_max, 200)
+    d_force = rng.uniform(-20e3, 20e3, 200)
+    rate = rng.uniform(0.0, imp.dFdt_max, 200)
+    obs = np.zeros((200, 13))
+    obs[:, 0] = (v - imp.v_min) / (imp.v_max - imp.v_min)
+    obs[:, 1] = d_force / imp.dF_Lmax
+    obs[:, 2] = (rate - imp.dFdt_min) / (imp.dFdt_max - imp.dFdt_min)
+    a, _ = learned_like.predict(obs)
+    got = np.array([learned_like.action_map.to_impedance(row) for row in a])
+    fz, s = learned_like.pack(), np.zeros(_fuzzy.SCRATCH_LEN)
+    want = np.array([_fuzzy.decide(fz, v[i], d_force[i], rate[i], s) for i in range(200)])
+    # actions are float32 (2^-24 relative), and 6 decades of b_c span the action's [-1, 1]
+    assert np.allclose(got, want, rtol=2e-6, atol=0.0)
+    # and the rescaling matters: the table's own dF_Lmax is not Table 5's
+    assert learned_like.scaling.dF_Lmax != pytest.approx(imp.dF_Lmax)
+
+
+def test_paper_table_needs_no_rescaling(fuzzy: FuzzyScheduler) -> None:
+    obs = np.random.default_rng(0).uniform(0, 1, (20, 13))
+    assert all(np.array_equal(a, obs[:, j]) for j, a in enumerate(fuzzy.table_inputs(obs)))
+
+
+def test_output_ranges_must_fit_the_action_range(learned_like: FuzzyScheduler) -> None:
+    with pytest.raises(ValueError, match="leaves the action range"):
+        FuzzyScheduler(learned_like.config, action_range="paper")

@@ -81,3 +81,17 @@ def test_fast_matches_reference_with_the_in_loop_fuzzy_scheduler() -> None:
     fast, _ = run_fast(ep, FuzzyScheduler(), impedance=True)
     ref, _ = run_reference(ep, FuzzyScheduler(), impedance=True, n_ticks=1000)
     assert_traces_agree(fast[:1000], ref)
+
+
+def test_fast_matches_reference_with_a_learned_table_in_the_loop() -> None:
+    """Moved peaks, per-rule output sets, its own scaling and the log map, at 1 kHz."""
+    from baselines import FuzzyScheduler
+    from baselines.fuzzy_learn import TableCoder
+    from hydro_env.params import ImpedanceParams
+
+    coder = TableCoder(ImpedanceParams.default())
+    table = FuzzyScheduler(coder.decode(np.random.default_rng(5).uniform(0, 1, coder.size)))
+    ep = make_episode("paper_fig13", sensor_noise=True, seed=3)
+    fast, _ = run_fast(ep, table, impedance=True)
+    ref, _ = run_reference(ep, table, impedance=True, n_ticks=1000)
+    assert_traces_agree(fast[:1000], ref)

@@ -1,0 +1,263 @@
+"""``hydro-fuzzy``: learn Mamdani tables and show what they learned.
+
+    hydro-fuzzy tune                          # CMA-ES -> configs/fuzzy_tuned.yaml
+    hydro-fuzzy tune --resume                 # continue from the checkpoint
+    hydro-fuzzy distill                       # the shipped agent -> configs/fuzzy_distilled.yaml
+    hydro-fuzzy show                          # rule tables in the paper's form + heat maps
+
+``tune`` fits on ``train`` draws of the tuning seeds and selects on ``validation``;
+``test`` is never touched (``docs/benchmark.md``). Bad arguments exit with code 2
+and one line.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+from collections.abc import Sequence
+from pathlib import Path
+
+import numpy as np
+
+from .fuzzy import TABLES, FuzzyConfig, FuzzyScheduler, load_fuzzy_config, table_path, write_fuzzy_config
+
+# --------------------------------------------------------------------------- show
+
+
+def _label_or_value(cfg: FuzzyConfig, out: str, k: int, scheduler: FuzzyScheduler) -> str:
+    """A consequent: the paper's label where the table keeps the paper's sets, else its value."""
+    lab = cfg.sets[out][k]
+    if not lab[1:].isdigit():
+        return lab
+    p = cfg.peaks_of(out)[k]
+    m, b = scheduler.impedance_of(np.array(p), np.array(p))
+    return f"{float(m if out == 'M' else b):.3g}"
+
+
+def rule_tables(cfg: FuzzyConfig, title: str) -> str:
+    """Both rule tables in the paper's Table 1 / Table 2 layout (Markdown)."""
+    sch = FuzzyScheduler(cfg)
+    lines = [f"### {title}", ""]
+    for out, rows, table, unit in (("M", "abs_dF_c_dt", cfg.table_M, "m_c, N*s^2/m"),
+                                   ("B", "dF_c", cfg.table_B, "b_c, N*s/m")):
+        cols = cfg.sets["V_c"]
+        lines.append(f"{out} ({unit}) from ({rows}, V_c); rows {rows}, columns V_c:")
+        lines.append("")
+        lines.append("| " + " | ".join([f"{rows} \\ V_c", *cols]) + " |")
+        lines.append("|" + "---|" * (len(cols) + 1))
+        for r, lab in enumerate(cfg.sets[rows]):
+            cells = [_label_or_value(cfg, out, int(k), sch) for k in table[r]]
+            lines.append("| " + " | ".join([lab, *cells]) + " |")
+        lines.append("")
+    sc = sch.scaling
+    lines.append(f"Scaling: V_c over [{sc.v_cmd[0]:g}, {sc.v_cmd[1]:g}] m/s, |dF_c/dt| over "
+                 f"[{sc.force_rate[0]:g}, {sc.force_rate[1]:.4g}] N/s, dF_Lmax = "
+                 f"{sc.dF_Lmax:.4g} N; m_c in [{sc.m_c[0]:.3g}, {sc.m_c[1]:.3g}], b_c in "
+                 f"[{sc.b_c[0]:.3g}, {sc.b_c[1]:.3g}], {sc.output_map} output map.")
+    for name in ("V_c", "dF_c", "abs_dF_c_dt"):
+        if name in cfg.peaks:
+            lo, hi = cfg.universes[name]
+            pk = ", ".join(f"{lo + f * (hi - lo):.3g}" for f in cfg.peaks[name])
+            lines.append(f"{name} set peaks: {pk}.")
+    return "\n".join(lines) + "\n"
+
+
+def heatmap_figure(tables: dict[str, FuzzyConfig], path: str | Path,
+                   rate_levels: Sequence[float] = (0.0, 0.2, 0.6), n: int = 121) -> Path:
+    """log10 m_c at a few |dF_c/dt| levels and log10 b_c, over (V_c, dF_c), a row per table.
+
+    The grid is in the paper's scaled inputs (Table 5's constants), so the tables are
+    compared on the same signals: V_c on the x axis, dF_c = (F_L - F_Ld)/76970 N on y.
+    M's rules read (|dF_c/dt|, V_c) and B's (dF_c, V_c), as in the paper's Tables 1 and
+    2, so m_c changes with the level and b_c does not: one b_c panel per table.
+    """
+    from hydro_env.plotting import plt
+
+    v = np.linspace(0.0, 1.0, n)
+    f = np.linspace(-0.25, 0.25, n)
+    V, F = np.meshgrid(v, f)
+    cols = len(rate_levels) + 1
+    fig, axes = plt.subplots(len(tables), cols, figsize=(3.2 * cols, 2.8 * len(tables)),
+                             constrained_layout=True, squeeze=False)
+    for row, (name, cfg) in enumerate(tables.items()):
+        sch = FuzzyScheduler(cfg)
+        for j, level in enumerate((*rate_levels, None)):
+            obs = np.zeros((V.size, 3), dtype=np.float32)
+            obs[:, 0], obs[:, 1], obs[:, 2] = V.ravel(), F.ravel(), level or 0.0
+            m_c, b_c = sch.impedance_of(*sch.infer(*sch.table_inputs(obs)))
+            ax = axes[row, j]
+            if level is None:
+                im = ax.pcolormesh(V, F, np.log10(b_c).reshape(V.shape), vmin=2, vmax=8,
+                                   cmap="viridis", shading="auto")
+                ax.set_title(f"{name}: log10 b_c (N*s/m)", fontsize=8)
+            else:
+                im = ax.pcolormesh(V, F, np.log10(m_c).reshape(V.shape), vmin=0, vmax=5,
+                                   cmap="magma", shading="auto")
+                ax.set_title(f"{name}: log10 m_c, |dF_c/dt| = {level:g}", fontsize=8)
+            ax.set_xlabel("V_c")
+            if j == 0:
+                ax.set_ylabel("dF_c")
+            if j == 0 or level is None:
+                fig.colorbar(im, ax=ax, fraction=0.05)
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path
+
+
+# --------------------------------------------------------------------------- CLI
+
+
+class CliError(Exception):
+    """A bad argument: one line, exit code 2."""
+
+
+def _header(kind: str, command: str, seconds: float, extra: Sequence[str]) -> str:
+    return "\n".join([f"{kind} Mamdani table (baselines.fuzzy_learn), same format as fuzzy.yaml",
+                      "plus peaks and a scaling block.",
+                      f"Produced by: {command} ({seconds:.0f} s wall)", *extra])
+
+
+def _tune(a: argparse.Namespace, command: str) -> int:
+    from .fuzzy_learn import tune
+
+    ckpt = Path(a.checkpoint)
+    if a.resume and not ckpt.is_file():
+        raise CliError(f"--resume: no checkpoint at {ckpt}")
+    if not a.resume and ckpt.exists() and not a.overwrite:
+        raise CliError(f"{ckpt} exists: pass --resume to continue it or --overwrite to restart")
+    for name, value, lo in (("--generations", a.generations, 1), ("--popsize", a.popsize, 4),
+                            ("--jobs", a.jobs, 1), ("--select-every", a.select_every, 1)):
+        if value < lo:
+            raise CliError(f"{name} must be >= {lo}, got {value}")
+    if not 0 < a.sigma0 <= 0.5:
+        raise CliError(f"--sigma0 must be in (0, 0.5], got {a.sigma0}")
+    if a.backend == "ray":
+        try:
+            import ray  # noqa: F401
+        except ImportError:
+            raise CliError("--backend ray needs Ray: pip install 'hydro-impedance[ray]'") from None
+    ckpt.parent.mkdir(parents=True, exist_ok=True)
+    t0 = time.time()
+    cfg, state = tune(ckpt, generations=a.generations, popsize=a.popsize, sigma0=a.sigma0,
+                      seed=a.seed, train_draws=a.train_draws, jobs=a.jobs, backend=a.backend,
+                      select_every=a.select_every, resume=a.resume, progress=not a.no_progress)
+    seconds = time.time() - t0
+    last = state.history[-1] if state.history else {}
+    extra = [f"seed {a.seed}, {state.generation} generations x {a.popsize}, "
+             f"{a.train_draws} train draws per evaluation;",
+             f"validation cost of the selected table: {state.best_validation:.4f}; "
+             f"last generation's best train cost: {last.get('best', float('nan')):.4f}"]
+    write_fuzzy_config(cfg, a.out, _header("Tuned", command, seconds, extra))
+    print(f"wrote {a.out}: validation cost {state.best_validation:.4f} ({seconds:.0f} s)")
+    return 0
+
+
+def _distill(a: argparse.Namespace, command: str) -> int:
+    from agents.scheduler import load_scheduler
+
+    from .fuzzy_learn import distill
+
+    model = Path(a.model)
+    if not model.is_file():
+        raise CliError(f"--model: no model at {model}")
+    for name, value in (("--rounds", a.rounds), ("--iterations", a.iterations),
+                        ("--draws", a.draws)):
+        if value < 1:
+            raise CliError(f"{name} must be >= 1, got {value}")
+    teacher = load_scheduler(model)
+    t0 = time.time()
+    cfg, hist = distill(teacher, rounds=a.rounds, draws=a.draws, iterations=a.iterations,
+                        seed=a.seed, progress=not a.no_progress)
+    seconds = time.time() - t0
+    extra = [f"teacher {model.name}, seed {a.seed}, {a.rounds} DAgger rounds x {a.iterations} "
+             f"CMA-ES generations on {a.draws} train draws;"]
+    extra += [f"round {h['round']}: {h['states']} states, imitation loss {h['loss']:.4f}, "
+              f"validation cost {h['validation']:.4f}" for h in hist]
+    write_fuzzy_config(cfg, a.out, _header("Distilled", command, seconds, extra))
+    print(f"wrote {a.out} ({seconds:.0f} s)")
+    return 0
+
+
+def _show(a: argparse.Namespace) -> int:
+    tables: dict[str, FuzzyConfig] = {}
+    for name in [t.strip() for t in a.tables.split(",") if t.strip()]:
+        path = table_path(name) if name in TABLES else Path(name)
+        if not path.is_file():
+            raise CliError(f"table {name!r}: no file at {path}")
+        try:
+            tables[name if name in TABLES else path.stem] = load_fuzzy_config(path)
+        except ValueError as exc:
+            raise CliError(str(exc)) from None
+    if not tables:
+        raise CliError("no tables given")
+    text = "\n".join(rule_tables(cfg, name) for name, cfg in tables.items())
+    print(text)
+    if a.markdown:
+        Path(a.markdown).write_text(
+            "# Rule tables\n\nWritten by `hydro-fuzzy show --markdown`: each table in the paper's "
+            "Table 1 / Table 2 layout, in the paper's labels where the consequents are the "
+            "paper's sets and in values (m_c in N*s^2/m, b_c in N*s/m) otherwise.\n\n" + text)
+    if a.figure:
+        print(f"wrote {heatmap_figure(tables, a.figure)}")
+    return 0
+
+
+def _parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="hydro-fuzzy", description="Learned Mamdani tables.")
+    sub = p.add_subparsers(dest="cmd", required=True)
+    t = sub.add_parser("tune", help="CMA-ES on the closed-loop cost (train draws)")
+    t.add_argument("--out", default=str(table_path("fuzzy_tuned")))
+    t.add_argument("--checkpoint", default="runs/fuzzy_tune/state.pkl",
+                   help="written after every generation; --resume continues it")
+    t.add_argument("--generations", type=int, default=100)
+    t.add_argument("--popsize", type=int, default=16)
+    t.add_argument("--sigma0", type=float, default=0.15)
+    t.add_argument("--seed", type=int, default=0)
+    t.add_argument("--train-draws", type=int, default=64)
+    t.add_argument("--jobs", type=int, default=2, help="parallel evaluations")
+    t.add_argument("--backend", choices=("local", "ray"), default="local")
+    t.add_argument("--select-every", type=int, default=5,
+                   help="generations between validation runs of the search's mean")
+    t.add_argument("--resume", action="store_true")
+    t.add_argument("--overwrite", action="store_true", help="restart over an old checkpoint")
+    t.add_argument("--no-progress", action="store_true")
+    d = sub.add_parser("distill", help="fit a table to a learned scheduler (DAgger)")
+    d.add_argument("--model", default="models/ppo_scheduler.zip")
+    d.add_argument("--out", default=str(table_path("fuzzy_distilled")))
+    d.add_argument("--rounds", type=int, default=3)
+    d.add_argument("--iterations", type=int, default=60)
+    d.add_argument("--draws", type=int, default=64)
+    d.add_argument("--seed", type=int, default=0)
+    d.add_argument("--no-progress", action="store_true")
+    s = sub.add_parser("show", help="print the rule tables and draw heat maps")
+    s.add_argument("--tables", default="fuzzy,fuzzy_tuned,fuzzy_distilled",
+                   help="comma list: fuzzy, fuzzy_tuned, fuzzy_distilled or YAML paths")
+    s.add_argument("--figure", default="results/fuzzy_tables.png")
+    s.add_argument("--markdown", help="also write the tables to this file")
+    return p
+
+
+def main(argv: list[str] | None = None) -> int:
+    argv = list(sys.argv[1:] if argv is None else argv)
+    a = _parser().parse_args(argv)
+    command = "hydro-fuzzy " + " ".join(argv)
+    try:
+        if a.cmd == "tune":
+            return _tune(a, command)
+        if a.cmd == "distill":
+            return _distill(a, command)
+        return _show(a)
+    except (CliError, ValueError) as exc:
+        print(f"hydro-fuzzy: error: {exc}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("hydro-fuzzy: interrupted; the checkpoint holds the last full generation",
+              file=sys.stderr)
+        return 130
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

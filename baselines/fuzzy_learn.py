@@ -1,0 +1,514 @@
+"""Learned Mamdani tables: ``fuzzy_tuned`` (CMA-ES on closed-loop cost) and ``fuzzy_distilled``.
+
+Both keep the paper's scheduler as it is (paper §3): the same three inputs
+(Eqs. 22-24), 7 x 7 rule tables M(|dF_c/dt|, V_c) and B(dF_c, V_c), min/max
+Mamdani inference and centroid defuzzification, so the result is a fuzzy YAML
+that :class:`~baselines.FuzzyScheduler` runs in Python and in the compiled
+1 kHz loop. What is learned:
+
+- the rule consequents, as positions on a fine scale: M and B each have
+  ``N_OUT_LEVELS`` = 61 evenly spaced sets (1/60 of the output range apart, a
+  tenth of a decade of b_c in the wide range), and every rule picks the set
+  nearest to its continuous position. Evenly spaced sets keep each interior set
+  symmetric, so a rule firing alone gives exactly its set's value;
+- the input set breakpoints (peaks), free but ordered;
+- the input scalings dF_Lmax and |dF/dt|_max (Eqs. 23-24), and the output ranges
+  of m_c and b_c inside the wide action range, with a logarithmic output map.
+
+A table is a point ``x`` of the unit cube (:class:`TableCoder`); CMA-ES (the
+``cma`` package) searches that cube. ``tune`` minimizes the mean closed-loop
+cost on ``train`` draws of the baselines' tuning seeds and selects, among the
+search's mean points seen every few generations, the best one on the
+``validation`` suite; ``test`` is never touched. ``distill`` fits a table to a
+learned scheduler's actions on the states it visits (plus, DAgger-style, the
+states the table itself visits), without any closed-loop cost in the fit.
+"""
+
+from __future__ import annotations
+
+import functools
+import os
+import pickle
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from hydro_env.action import ActionMap
+from hydro_env.params import ImpedanceParams
+from hydro_env.protocol import PAPER_LOAD_FIGS, TUNING_SEEDS, VALIDATION_SEEDS
+
+from .fuzzy import FuzzyConfig, FuzzyScaling, FuzzyScheduler, load_fuzzy_config
+
+#: Input sets per variable and rules per table, as in the paper's Tables 1 and 2.
+N_SETS = 7
+N_RULES = N_SETS * N_SETS
+#: log10 bounds of the learned input scalings (N and N/s); |dF/dt|_max stays within the
+#: observation's own clip (Table 5's 1e5 N/s), so that a table reads it unclipped.
+LOG_DF_LMAX = (2.5, 5.0)
+LOG_DFDT_MAX = (3.0, 5.0)
+#: Evenly spaced output sets of M and B (the rules' consequents are chosen among them).
+N_OUT_LEVELS = 61
+#: The smallest output range a table may shrink to, decades.
+MIN_DECADES = 0.1
+#: Gaps between neighbouring input peaks, as a share of the universe before normalization.
+MIN_GAP = 0.05
+
+
+@functools.lru_cache(maxsize=1)
+def _paper_config() -> FuzzyConfig:
+    """The paper's table: the set labels and universes every learned table keeps."""
+    return load_fuzzy_config()
+
+
+@dataclass(frozen=True)
+class TableCoder:
+    """A learnable 7 x 7 Mamdani table as a point of the unit cube, and back.
+
+    Coordinates (all in [0, 1]):
+
+    | slice | meaning |
+    |---|---|
+    | 0:49 | M consequents (rows abs_dF_c_dt, columns V_c): the nearest of N_OUT_LEVELS sets |
+    | 49:98 | B consequents (rows dF_c, columns V_c): the same for B |
+    | 98:116 | six peak gaps per input (V_c, dF_c, abs_dF_c_dt), MIN_GAP + x each |
+    | 116 | log10 dF_Lmax in LOG_DF_LMAX |
+    | 117 | log10 abs(dF/dt)_max in LOG_DFDT_MAX |
+    | 118:122 | trims of the m_c and b_c ranges (low, high): up to half the decades off each end |
+
+    The V_c scaling stays the paper's (Table 5).
+    """
+
+    impedance: ImpedanceParams
+
+    @property
+    def size(self) -> int:
+        """Number of coordinates."""
+        return 2 * N_RULES + 3 * (N_SETS - 1) + 2 + 4
+
+    def wide(self) -> tuple[tuple[float, float], tuple[float, float]]:
+        """The wide action range (m_c, b_c) that output ranges must stay in."""
+        amap = ActionMap.named("wide", self.impedance)
+        return amap.m_c, amap.b_c
+
+    def decode(self, x: Sequence[float], source: str = "fuzzy_learn") -> FuzzyConfig:
+        """The table of point ``x`` (clipped to the unit cube)."""
+        x = np.clip(np.asarray(x, dtype=float), 0.0, 1.0)
+        if x.shape != (self.size,):
+            raise ValueError(f"expected {self.size} coordinates, got shape {x.shape}")
+        paper = _paper_config()
+        imp = self.impedance
+        i = 2 * N_RULES
+        peaks: dict[str, tuple[float, ...]] = {}
+        for name in ("V_c", "dF_c", "abs_dF_c_dt"):
+            gaps = MIN_GAP + x[i:i + N_SETS - 1]
+            p = np.concatenate([[0.0], np.cumsum(gaps) / gaps.sum()])
+            p[-1] = 1.0
+            peaks[name] = tuple(float(v) for v in p)
+            i += N_SETS - 1
+        df_lmax = 10 ** (LOG_DF_LMAX[0] + x[i] * (LOG_DF_LMAX[1] - LOG_DF_LMAX[0]))
+        dfdt_max = 10 ** (LOG_DFDT_MAX[0] + x[i + 1] * (LOG_DFDT_MAX[1] - LOG_DFDT_MAX[0]))
+        ranges = []
+        for (lo, hi), (t_lo, t_hi) in zip(self.wide(), (x[i + 2:i + 4], x[i + 4:i + 6]), strict=True):
+            d_lo, d_hi = np.log10(lo), np.log10(hi)
+            half = 0.5 * (d_hi - d_lo - MIN_DECADES)
+            ranges.append((float(10 ** (d_lo + t_lo * half)), float(10 ** (d_hi - t_hi * half))))
+        scaling = FuzzyScaling((imp.v_min, imp.v_max), (imp.dFdt_min, float(dfdt_max)),
+                               float(df_lmax), ranges[0], ranges[1], "log")
+        sets = {k: tuple(v) for k, v in paper.sets.items()}
+        tables = {}
+        for k, out in enumerate(("M", "B")):
+            sets[out] = tuple(f"{out}{j:02d}" for j in range(N_OUT_LEVELS))
+            pos = x[k * N_RULES:(k + 1) * N_RULES]
+            idx = np.rint(pos * (N_OUT_LEVELS - 1)).astype(np.int64)
+            tables[out] = idx.reshape(N_SETS, N_SETS)
+        return FuzzyConfig(sets=sets, universes=dict(paper.universes), table_M=tables["M"],
+                           table_B=tables["B"], reference_points=1201, source=source,
+                           peaks=peaks, scaling=scaling)
+
+    def encode_impedances(self, m_c: np.ndarray, b_c: np.ndarray, df_lmax: float,
+                          dfdt_max: float | None = None) -> np.ndarray:
+        """A point whose tables give these (7 x 7) m_c and b_c consequents, evenly spaced
+        input peaks and the full wide output ranges; the start of a search."""
+        (m_lo, m_hi), (b_lo, b_hi) = self.wide()
+        x = np.zeros(self.size)
+        x[:N_RULES] = (np.log10(np.ravel(m_c)) - np.log10(m_lo)) / np.log10(m_hi / m_lo)
+        x[N_RULES:2 * N_RULES] = (np.log10(np.ravel(b_c)) - np.log10(b_lo)) / np.log10(b_hi / b_lo)
+        i = 2 * N_RULES
+        x[i:i + 3 * (N_SETS - 1)] = 0.5  # equal gaps
+        i += 3 * (N_SETS - 1)
+        x[i] = (np.log10(df_lmax) - LOG_DF_LMAX[0]) / (LOG_DF_LMAX[1] - LOG_DF_LMAX[0])
+        rate = dfdt_max if dfdt_max is not None else self.impedance.dFdt_max
+        x[i + 1] = (np.log10(rate) - LOG_DFDT_MAX[0]) / (LOG_DFDT_MAX[1] - LOG_DFDT_MAX[0])
+        x[i + 2:i + 6] = 0.0
+        return np.clip(x, 0.0, 1.0)
+
+
+def switching_start(coder: TableCoder, m_c: float, b_over: float, b_under: float,
+                    df_lmax: float = 5e3) -> np.ndarray:
+    """The two-constant overload/underload rule as a table: the default start of ``tune``.
+
+    B rows NB-NS (F_L < F_Ld) take ``b_under``, PS-PB take ``b_over``, ZO their
+    geometric mean; M is ``m_c`` everywhere.
+    """
+    rows = np.array([b_under] * 3 + [np.sqrt(b_over * b_under)] + [b_over] * 3)
+    b = np.repeat(rows[:, None], N_SETS, axis=1)
+    return coder.encode_impedances(np.full((N_SETS, N_SETS), m_c), b, df_lmax)
+
+
+# --------------------------------------------------------------------------- evaluation
+
+
+def table_cost(x: np.ndarray, seeds: Sequence[int], impedance: ImpedanceParams | None = None,
+               paper: Sequence[str] = ()) -> float:
+    """Mean closed-loop cost of the table at ``x`` over ``train`` draws and paper scenarios."""
+    from hydro_env.evaluation import episode_metrics_batch
+
+    coder = TableCoder(impedance or ImpedanceParams.default())
+    policy = FuzzyScheduler(coder.decode(x), impedance=coder.impedance)
+    costs = []
+    for name in paper:
+        costs += [m["cost"] for m in episode_metrics_batch(policy, name, [0])]
+    if len(seeds):
+        costs += [m["cost"] for m in episode_metrics_batch(policy, "train", list(seeds))]
+    return float(np.mean(costs))
+
+
+def validation_cost(x: np.ndarray, seeds: Sequence[int] = VALIDATION_SEEDS,
+                    paper: Sequence[str] = PAPER_LOAD_FIGS) -> float:
+    """Cost of the table at ``x`` on the ``validation`` suite (model selection only)."""
+    return table_cost(x, seeds, paper=paper)
+
+
+def _single_threaded() -> None:
+    """Worker initializer: one numba thread per process (the processes share the cores)."""
+    import numba
+
+    os.environ["NUMBA_NUM_THREADS"] = "1"
+    numba.set_num_threads(1)  # numba is imported already: the variable alone comes too late
+
+
+def _train_cost(args: tuple[np.ndarray, tuple[int, ...]]) -> float:
+    return table_cost(args[0], args[1])
+
+
+class Evaluator:
+    """Evaluates many points in parallel: a process pool (default) or Ray."""
+
+    def __init__(self, jobs: int = 2, backend: str = "local") -> None:
+        if jobs < 1:
+            raise ValueError(f"jobs must be >= 1, got {jobs}")
+        self.jobs, self.backend = jobs, backend
+        self._pool: Any = None
+        self._ray: Any = None
+        if backend == "ray":
+            try:
+                import ray
+            except ImportError as exc:
+                raise ValueError("--backend ray needs Ray: pip install 'hydro-impedance[ray]'"
+                                 ) from exc
+            self._ray = ray
+        elif backend != "local":
+            raise ValueError(f"unknown backend {backend!r}; choose local or ray")
+
+    def __enter__(self) -> Evaluator:
+        if self._ray is not None:
+            ray = self._ray
+            self._started = not ray.is_initialized()
+            if self._started:
+                ray.init(num_cpus=self.jobs, include_dashboard=False, log_to_driver=False,
+                         runtime_env={"env_vars": {"NUMBA_NUM_THREADS": "1"}})
+            self._remote = ray.remote(num_cpus=1)(_train_cost)
+        elif self.jobs > 1:
+            import multiprocessing as mp
+            from concurrent.futures import ProcessPoolExecutor
+
+            self._pool = ProcessPoolExecutor(max_workers=self.jobs,
+                                             mp_context=mp.get_context("spawn"),
+                                             initializer=_single_threaded)
+        return self
+
+    def __exit__(self, *exc: Any) -> None:
+        if self._pool is not None:
+            self._pool.shutdown(cancel_futures=True)
+        if self._ray is not None and self._started:
+            self._ray.shutdown()
+
+    def map(self, points: Sequence[np.ndarray], seeds: Sequence[int]) -> list[float]:
+        """Train cost of every point, in order."""
+        jobs = [(np.asarray(p), tuple(int(s) for s in seeds)) for p in points]
+        if self._ray is not None:
+            return [float(v) for v in self._ray.get([self._remote.remote(j) for j in jobs])]
+        if self._pool is not None:
+            return list(self._pool.map(_train_cost, jobs))
+        return [_train_cost(j) for j in jobs]
+
+
+# --------------------------------------------------------------------------- tune
+
+
+@dataclass
+class TuneState:
+    """Everything a resumed search needs: CMA-ES, numpy's RNG, history and the best point."""
+
+    es: Any
+    rng_state: Any
+    generation: int
+    history: list[dict[str, float]]
+    best_x: np.ndarray
+    best_validation: float
+
+
+def _save(state: TuneState, path: Path) -> None:
+    tmp = path.with_name(path.name + ".tmp")
+    with tmp.open("wb") as fh:
+        pickle.dump(state, fh)
+    tmp.replace(path)
+
+
+def tune(out: str | Path, generations: int = 60, popsize: int = 16, sigma0: float = 0.15,
+         seed: int = 0, train_draws: int = 96, jobs: int = 2, backend: str = "local",
+         select_every: int = 5, resume: bool = False, progress: bool = True,
+         x0: np.ndarray | None = None,
+         validation: tuple[Sequence[int], Sequence[str]] = (VALIDATION_SEEDS, PAPER_LOAD_FIGS),
+         log: Callable[[str], None] = print) -> tuple[FuzzyConfig, TuneState]:
+    """CMA-ES over :class:`TableCoder` points; returns the selected table and the final state.
+
+    Args:
+        out: checkpoint file (``.pkl``), written after every generation.
+        generations: CMA-ES generations (each ``popsize`` closed-loop evaluations).
+        popsize: candidates per generation.
+        sigma0: initial step size, in unit-cube coordinates.
+        seed: CMA-ES seed; the same seed gives the same table.
+        train_draws: ``train`` draws per evaluation, the first of the tuning seeds.
+        jobs: parallel evaluations.
+        backend: ``local`` (a process pool) or ``ray``.
+        select_every: generations between validation runs of the search's mean point
+            and of its best evaluated point; the best of these on validation is kept.
+        resume: continue from ``out`` instead of starting afresh.
+        progress: show a progress bar.
+        x0: start point; default the switching baseline as a table
+            (``configs/switching.yaml``).
+        validation: the selection episodes, (train seeds, paper scenarios); the
+            ``validation`` suite unless a test shrinks it.
+    """
+    import cma
+
+    from .switching import load_switching
+
+    out = Path(out)
+    seeds = list(TUNING_SEEDS)[:train_draws]
+    if train_draws < 1 or train_draws > len(TUNING_SEEDS):
+        raise ValueError(f"train_draws must be 1-{len(TUNING_SEEDS)}, got {train_draws}")
+    coder = TableCoder(ImpedanceParams.default())
+    if resume:
+        with out.open("rb") as fh:
+            state: TuneState = pickle.load(fh)  # noqa: S301 - our own checkpoint
+        np.random.set_state(state.rng_state)  # noqa: NPY002 - cma samples from numpy's global RNG
+        log(f"resumed {out} at generation {state.generation}")
+    else:
+        if x0 is None:
+            sw = load_switching()
+            x0 = switching_start(coder, sw.m_c, sw.b_over, sw.b_under)
+        opts = {"seed": seed + 1, "popsize": popsize, "bounds": [0.0, 1.0], "verbose": -9,
+                "CMA_diagonal": False}
+        np.random.seed(seed + 1)  # noqa: NPY002 - cma samples from numpy's global RNG
+        es = cma.CMAEvolutionStrategy(np.asarray(x0, dtype=float), sigma0, opts)
+        v0 = validation_cost(es.mean, *validation)
+        state = TuneState(es, np.random.get_state(), 0, [], np.array(es.mean), v0)  # noqa: NPY002
+        log(f"start: validation cost {v0:.4f}")
+    bar = None
+    if progress:
+        from tqdm import tqdm
+
+        bar = tqdm(total=generations, initial=state.generation, desc="CMA-ES", unit="gen")
+    with Evaluator(jobs, backend) as ev:
+        while state.generation < generations:
+            t0 = time.time()
+            es = state.es
+            points = es.ask()
+            costs = ev.map(points, seeds)
+            es.tell(points, costs)
+            state.generation += 1
+            row = {"generation": state.generation, "best": float(np.min(costs)),
+                   "median": float(np.median(costs)), "sigma": float(es.sigma),
+                   "seconds": time.time() - t0}
+            if state.generation % select_every == 0 or state.generation == generations:
+                # candidates: the search's mean and its best evaluated point so far
+                for x in (np.array(es.mean), np.array(es.result.xbest)):
+                    v = validation_cost(x, *validation)
+                    row["validation"] = min(v, row.get("validation", np.inf))
+                    if v < state.best_validation:
+                        state.best_validation, state.best_x = v, x
+            state.history.append(row)
+            state.rng_state = np.random.get_state()  # noqa: NPY002
+            _save(state, out)
+            if bar is not None:
+                bar.set_postfix(best=f"{row['best']:.3f}", val=f"{state.best_validation:.3f}")
+                bar.update(1)
+    if bar is not None:
+        bar.close()
+    return coder.decode(state.best_x, source=str(out)), state
+
+
+# --------------------------------------------------------------------------- distill
+
+
+def collect_states(policy: Any, seeds: Sequence[int], stride: int = 5) -> np.ndarray:
+    """Observations that ``policy`` visits on ``train`` draws (every ``stride``-th step)."""
+    from hydro_env.env import HydroImpedanceVectorEnv
+
+    venv = HydroImpedanceVectorEnv(num_envs=len(seeds), scenario="train")
+    obs, _ = venv.reset(seed=[int(s) for s in seeds])
+    done = np.zeros(len(seeds), dtype=bool)
+    out, step = [], 0
+    while not done.all():
+        if step % stride == 0:
+            out.append(obs[~done].copy())
+        actions, _ = policy.predict(obs, deterministic=True)
+        obs, _, term, trunc, _ = venv.step(np.asarray(actions, dtype=np.float32))
+        done |= term | trunc
+        step += 1
+    return np.concatenate(out)
+
+
+def imitation_loss(x: np.ndarray, obs: np.ndarray, target: np.ndarray, coder: TableCoder) -> float:
+    """Mean squared action difference of the table at ``x`` against ``target`` (wide range)."""
+    table = FuzzyScheduler(coder.decode(x), impedance=coder.impedance)
+    act, _ = table.predict(obs)
+    return float(np.mean((act - target) ** 2))
+
+
+def _memberships(u: np.ndarray, peaks: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Index i of the lower active set and weight t (mu_i = 1 - t, mu_i+1 = t) per point."""
+    n = peaks.size
+    i = np.clip(np.searchsorted(peaks, u, side="right") - 1, 0, n - 2)
+    t = np.clip((u - peaks[i]) / (peaks[i + 1] - peaks[i]), 0.0, 1.0)
+    return i, t
+
+
+def _rule_weights(rows: tuple[np.ndarray, np.ndarray], cols: tuple[np.ndarray, np.ndarray]
+                  ) -> np.ndarray:
+    """(n, 49) normalized weights of the rules, each the area of its clipped output set.
+
+    A narrow symmetric output set clipped at height h has area proportional to
+    h*(2 - h); with the fired sets apart, the centroid is the area-weighted mean
+    of their peaks, which makes the consequents a linear least-squares problem.
+    """
+    (ir, tr), (ic, tc) = rows, cols
+    w = np.zeros((ir.size, N_RULES))
+    idx = np.arange(ir.size)
+    for a, mr in ((0, 1.0 - tr), (1, tr)):
+        for b, mc in ((0, 1.0 - tc), (1, tc)):
+            h = np.minimum(mr, mc)
+            w[idx, (ir + a) * N_SETS + ic + b] = h * (2.0 - h)  # four distinct rules per row
+    return w / np.maximum(w.sum(axis=1, keepdims=True), 1e-12)
+
+
+def fit_consequents(x: np.ndarray, obs: np.ndarray, target: np.ndarray, coder: TableCoder,
+                    ridge: float = 1e-3) -> np.ndarray:
+    """``x`` with its 2 x 49 consequents set by least squares to ``target``, clipped to [0, 1].
+
+    With the full wide output ranges (no trims) and the log map, an action a of
+    the wide range is the output fraction (a + 1)/2, so the fit is in action
+    units. A small ridge toward ``x``'s own consequents fixes rules the states
+    never fire. Solved by the normal equations (49 x 49).
+    """
+    x = np.array(x, dtype=float)
+    x[2 * N_RULES + 3 * (N_SETS - 1) + 2:] = 0.0  # full output ranges
+    cfg = coder.decode(x)
+    table = FuzzyScheduler(cfg, impedance=coder.impedance)
+    vc, dfc, dfdtc = table.table_inputs(obs)
+    lo = {k: cfg.universes[k] for k in ("V_c", "dF_c", "abs_dF_c_dt")}
+
+    def frac(v: np.ndarray, name: str) -> np.ndarray:
+        return (np.asarray(v, dtype=float) - lo[name][0]) / (lo[name][1] - lo[name][0])
+
+    col = _memberships(frac(vc, "V_c"), cfg.peaks_of("V_c"))
+    for k, (name, val) in enumerate((("abs_dF_c_dt", dfdtc), ("dF_c", dfc))):
+        w = _rule_weights(_memberships(frac(val, name), cfg.peaks_of(name)), col)
+        y = (np.asarray(target[:, k], dtype=float) + 1.0) / 2.0
+        c0 = x[k * N_RULES:(k + 1) * N_RULES]
+        lam = ridge * obs.shape[0] / N_RULES
+        sol = np.linalg.solve(w.T @ w + lam * np.eye(N_RULES), w.T @ y + lam * c0)
+        x[k * N_RULES:(k + 1) * N_RULES] = np.clip(sol, 0.0, 1.0)
+    return x
+
+
+def distill(teacher: Any, rounds: int = 3, draws: int = 64,
+            iterations: int = 60, popsize: int = 12, sigma0: float = 0.2, seed: int = 0,
+            stride: int = 5, x0: np.ndarray | None = None, progress: bool = True,
+            validation: tuple[Sequence[int], Sequence[str]] = (VALIDATION_SEEDS, PAPER_LOAD_FIGS),
+            log: Callable[[str], None] = print) -> tuple[FuzzyConfig, list[dict[str, float]]]:
+    """Fit a table to ``teacher``'s actions, with DAgger aggregation over ``rounds``.
+
+    The fit is nested: CMA-ES searches the input peaks and scalings, and for each
+    candidate the 98 consequents follow by bounded least squares
+    (:func:`fit_consequents`); the candidate's loss is then the exact Mamdani
+    table's mean squared action difference (:func:`imitation_loss`). Round 0 fits
+    the teacher's own visited states; every later round adds the states the
+    current table visits, labelled by the teacher, and refits from the last fit.
+    Each round keeps the better of its start and its best candidate, so the fit
+    never gets worse on the states it has. Closed-loop cost enters only the report
+    (``validation``), not the fit.
+    """
+    import cma
+
+    from .switching import load_switching
+
+    coder = TableCoder(ImpedanceParams.default())
+    seeds = list(TUNING_SEEDS)[:draws]
+    obs = collect_states(teacher, seeds, stride)
+    target = teacher.predict(obs, deterministic=True)[0]
+    if x0 is None:
+        sw = load_switching()
+        x0 = switching_start(coder, sw.m_c, sw.b_over, sw.b_under)
+    part = slice(2 * N_RULES, 2 * N_RULES + 3 * (N_SETS - 1) + 2)  # peaks and scalings
+    x = np.asarray(x0, dtype=float)
+    history = []
+    bar = None
+    if progress:
+        from tqdm import tqdm
+
+        bar = tqdm(total=rounds * iterations, desc="distill", unit="gen")
+    for r in range(rounds):
+        if r > 0:
+            table = FuzzyScheduler(coder.decode(x), impedance=coder.impedance)
+            new = collect_states(table, seeds, stride)
+            obs = np.concatenate([obs, new])
+            target = np.concatenate([target, teacher.predict(new, deterministic=True)[0]])
+
+        def fitted(z: np.ndarray, base: np.ndarray = x, o: np.ndarray = obs,
+                   t: np.ndarray = target) -> np.ndarray:
+            full = base.copy()
+            full[part] = z
+            return fit_consequents(full, o, t, coder)
+
+        best_x = x
+        best_loss = imitation_loss(x, obs, target, coder)
+        np.random.seed(seed + 1 + r)  # noqa: NPY002 - cma samples from numpy's global RNG
+        es = cma.CMAEvolutionStrategy(x[part], sigma0 if r == 0 else sigma0 / 2,
+                                      {"seed": seed + 1 + r, "popsize": popsize,
+                                       "bounds": [0.0, 1.0], "verbose": -9})
+        for _ in range(iterations):
+            pts = es.ask()
+            full = [fitted(np.asarray(p)) for p in pts]
+            losses = [imitation_loss(f, obs, target, coder) for f in full]
+            es.tell(pts, losses)
+            j = int(np.argmin(losses))
+            if losses[j] < best_loss:
+                best_loss, best_x = losses[j], full[j]
+            if bar is not None:
+                bar.update(1)
+        x = best_x
+        v = validation_cost(x, *validation)
+        history.append({"round": r, "states": int(obs.shape[0]), "loss": best_loss,
+                        "validation": v})
+        log(f"round {r}: {obs.shape[0]} states, imitation loss {best_loss:.4f}, "
+            f"validation cost {v:.4f}")
+    if bar is not None:
+        bar.close()
+    return coder.decode(x, source="distill"), history

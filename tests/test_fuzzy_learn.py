@@ -1,0 +1,142 @@
+"""Learned Mamdani tables: the coder, CMA-ES tuning (seeded, resumable), distillation, CLI."""
+
+from __future__ import annotations
+
+import importlib.util
+import pickle
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from baselines import FixedImpedance, FuzzyScheduler, load_switching
+from baselines.fuzzy_cli import main as fuzzy_main
+from baselines.fuzzy_learn import (
+    N_SETS,
+    TableCoder,
+    collect_states,
+    distill,
+    fit_consequents,
+    imitation_loss,
+    switching_start,
+    tune,
+)
+from hydro_env.action import ActionMap
+from hydro_env.params import ImpedanceParams
+from hydro_env.protocol import TUNING_SEEDS
+
+#: A tiny selection set for smoke runs: two train draws, no paper figure.
+TINY_VALIDATION = ((5000, 5001), ())
+
+
+@pytest.fixture(scope="module")
+def coder() -> TableCoder:
+    return TableCoder(ImpedanceParams.default())
+
+
+def test_switching_start_is_the_switching_rule(coder: TableCoder) -> None:
+    """Far from the band the table gives the switching baseline's constants."""
+    sw = load_switching()
+    table = FuzzyScheduler(coder.decode(switching_start(coder, sw.m_c, sw.b_over, sw.b_under)))
+    imp = table.impedance
+    amap = ActionMap.named("wide")
+    obs = np.zeros((2, 13), dtype=np.float32)
+    obs[:, 0] = 0.5
+    obs[:, 1] = [20e3 / imp.dF_Lmax, -20e3 / imp.dF_Lmax]  # 20 kN over, 20 kN under
+    (m0, b0), (m1, b1) = (amap.to_impedance(a) for a in table.predict(obs)[0])
+    # m_c to the nearest of the 61 output sets (1/12 decade apart), b_c on a set exactly
+    assert m0 == pytest.approx(m1, rel=1e-9)
+    assert abs(np.log10(m0 / sw.m_c)) <= 5 / 120 + 1e-9
+    assert b0 == pytest.approx(sw.b_over, rel=1e-3)
+    assert b1 == pytest.approx(sw.b_under, rel=1e-3)
+
+
+def test_decode_keeps_the_paper_structure(coder: TableCoder) -> None:
+    cfg = coder.decode(np.random.default_rng(1).uniform(0, 1, coder.size))
+    assert cfg.table_M.shape == cfg.table_B.shape == (N_SETS, N_SETS)
+    assert cfg.sets["V_c"] == ("LS", "CS", "S", "M", "B", "CB", "LB")
+    for name in ("V_c", "dF_c", "abs_dF_c_dt", "M", "B"):
+        p = cfg.peaks_of(name)
+        assert p[0] == 0.0 and p[-1] == 1.0 and np.all(np.diff(p) > 0)
+    (m_lo, m_hi), (b_lo, b_hi) = coder.wide()
+    sc = cfg.scaling
+    assert m_lo <= sc.m_c[0] < sc.m_c[1] <= m_hi and b_lo <= sc.b_c[0] < sc.b_c[1] <= b_hi
+    with pytest.raises(ValueError, match="coordinates"):
+        coder.decode(np.zeros(3))
+
+
+def test_tune_is_seeded_and_resumes_to_the_same_table(tmp_path: Path) -> None:
+    kw = dict(popsize=4, train_draws=2, jobs=1, select_every=1, progress=False,
+              validation=TINY_VALIDATION, log=lambda _: None)
+    a, sa = tune(tmp_path / "a.pkl", generations=2, seed=3, **kw)
+    b, sb = tune(tmp_path / "b.pkl", generations=1, seed=3, **kw)
+    b, sb = tune(tmp_path / "b.pkl", generations=2, seed=3, resume=True, **kw)
+    assert sa.generation == sb.generation == 2
+    assert np.array_equal(sa.best_x, sb.best_x)
+    assert [h["best"] for h in sa.history] == [h["best"] for h in sb.history]
+    assert np.array_equal(FuzzyScheduler(a).pack(), FuzzyScheduler(b).pack())
+    # selection keeps the best validated point: never worse than the start
+    with (tmp_path / "a.pkl").open("rb") as fh:
+        state = pickle.load(fh)
+    assert state.best_validation <= min(h.get("validation", np.inf) for h in state.history)
+
+
+def test_distill_fits_a_constant_teacher(coder: TableCoder) -> None:
+    """A constant teacher is a table: on the states it visits, the fit gives its action
+    to within the 61-level rounding of the consequents (1/60 of an action unit)."""
+    teacher = FixedImpedance(300.0, 2e5)
+    sw = load_switching()
+    x0 = switching_start(coder, sw.m_c, sw.b_over, sw.b_under)
+    cfg, hist = distill(teacher, rounds=2, draws=2, iterations=4, popsize=6, stride=20, x0=x0,
+                        progress=False, validation=TINY_VALIDATION, log=lambda _: None)
+    assert [h["round"] for h in hist] == [0, 1]
+    assert hist[1]["states"] > hist[0]["states"]  # DAgger added the table's own states
+    obs = collect_states(teacher, TUNING_SEEDS[:2], stride=20)
+    want = teacher.predict(obs)[0]
+    got = FuzzyScheduler(cfg).predict(obs)[0]
+    assert np.max(np.abs(got - want)) <= 1 / 60 + 1e-6
+    assert imitation_loss(x0, obs, want, coder) > 0.05  # the start was far from it
+
+
+def test_fit_consequents_recovers_a_table(coder: TableCoder) -> None:
+    """Least squares on a known table's own actions: the refit acts like it."""
+    rng = np.random.default_rng(4)
+    x_true = rng.uniform(0.2, 0.8, coder.size)
+    x_true[2 * N_SETS * N_SETS + 3 * (N_SETS - 1) + 2:] = 0.0  # full output ranges
+    obs = rng.uniform(0, 1, (4000, 13)).astype(np.float32)
+    obs[:, 1] = rng.uniform(-1, 1, 4000)
+    target = FuzzyScheduler(coder.decode(x_true)).predict(obs)[0]
+    start = x_true.copy()
+    start[:2 * N_SETS * N_SETS] = 0.5
+    refit = fit_consequents(start, obs, target, coder)
+    assert imitation_loss(refit, obs, target, coder) < 0.05 * imitation_loss(start, obs, target,
+                                                                             coder)
+
+
+def test_cli_refuses_bad_arguments(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    ck = tmp_path / "s.pkl"
+    assert fuzzy_main(["tune", "--checkpoint", str(ck), "--resume"]) == 2
+    assert "no checkpoint" in capsys.readouterr().err
+    ck.write_bytes(b"x")
+    assert fuzzy_main(["tune", "--checkpoint", str(ck)]) == 2
+    assert "--overwrite" in capsys.readouterr().err
+    assert fuzzy_main(["tune", "--checkpoint", str(tmp_path / "n.pkl"), "--popsize", "1"]) == 2
+    assert "--popsize" in capsys.readouterr().err
+    assert fuzzy_main(["distill", "--model", str(tmp_path / "none.zip")]) == 2
+    assert "no model" in capsys.readouterr().err
+    assert fuzzy_main(["show", "--tables", str(tmp_path / "none.yaml")]) == 2
+    if importlib.util.find_spec("ray") is None:
+        assert fuzzy_main(["tune", "--checkpoint", str(tmp_path / "r.pkl"),
+                           "--backend", "ray"]) == 2
+        assert "needs Ray" in capsys.readouterr().err
+
+
+def test_show_prints_the_tables_and_draws_the_heat_maps(tmp_path: Path,
+                                                         capsys: pytest.CaptureFixture[str]) -> None:
+    fig = tmp_path / "maps.png"
+    assert fuzzy_main(["show", "--tables", "fuzzy", "--figure", str(fig)]) == 0
+    out = capsys.readouterr().out
+    assert "| abs_dF_c_dt \\ V_c | LS | CS | S | M | B | CB | LB |" in out
+    assert "| ZO | LB | CB | CB | B | SB | SB | SS |" in out  # the paper's Table 2 row
+    assert fig.stat().st_size > 10_000
+
