@@ -8,7 +8,7 @@ PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed-stamp
 TORCH  := torch==2.13.0
 
-.PHONY: all venv test test-slow demo bench train lint clean
+.PHONY: all venv test test-slow demo bench train tables lint clean
 
 all: test
 
@@ -30,14 +30,17 @@ test-slow: $(STAMP)
 	$(PY) -m pytest -m slow
 
 ## The main job: hydro-bench of the whole ladder (EDOBC, fuzzy, best_fixed_paper, best_fixed,
-## switching, the shipped agent, oracle_const) on the paper suite and on the test suite;
-## tables printed, files under results/demo/.
-BENCH_POLICIES := edobc,fuzzy,best_fixed_paper,best_fixed,switching,models/ppo_scheduler.zip,oracle_const
+## switching, the two learned tables, the shipped agent, oracle_const) on the paper suite and
+## on the test suite; tables printed, files under results/demo/; then the learned tables in
+## the paper's form with their heat maps.
+BENCH_POLICIES := edobc,fuzzy,best_fixed_paper,best_fixed,switching,fuzzy_tuned,fuzzy_distilled,models/ppo_scheduler.zip,oracle_const
 demo: $(STAMP)
 	$(PY) -m agents.hydro_bench --policies $(BENCH_POLICIES) --suite paper --jobs 2 \
 		--out results/demo/paper --overwrite
 	$(PY) -m agents.hydro_bench --policies $(BENCH_POLICIES) --suite test --jobs 2 \
 		--out results/demo/test --overwrite
+	$(PY) -m baselines.fuzzy_cli show --figure results/demo/fuzzy_tables.png \
+		--markdown results/demo/fuzzy_tables.md > /dev/null
 
 ## Speed benchmarks: the simulator core, then the environments against Pendulum-v1.
 bench: $(STAMP)
@@ -53,6 +56,12 @@ train: $(STAMP)
 	mkdir -p models
 	cp runs/ppo_shipped/best_model.zip models/ppo_scheduler.zip
 	cp runs/ppo_shipped/best_model.yaml models/ppo_scheduler.yaml
+
+## Reproduce the learned tables: CMA-ES on the closed-loop cost (configs/fuzzy_tuned.yaml),
+## then the shipped agent distilled into a table (configs/fuzzy_distilled.yaml).
+tables: $(STAMP)
+	$(PY) -m baselines.fuzzy_cli tune --overwrite --no-progress
+	$(PY) -m baselines.fuzzy_cli distill --no-progress
 
 lint: $(STAMP)
 	$(PY) -m ruff check .

@@ -51,7 +51,8 @@ from hydro_env.scenario import builtin_scenarios
 
 PARETO_EPISODES = 50  # episodes of the suite used for the Pareto plot and its grid front
 #: Named policies (besides fixed:<m_c>,<b_c> and model paths), in ladder order.
-NAMED = ("edobc", "fuzzy", "best_fixed_paper", "best_fixed", "switching", "oracle_const")
+NAMED = ("edobc", "fuzzy", "best_fixed_paper", "best_fixed", "switching", "fuzzy_tuned",
+         "fuzzy_distilled", "oracle_const")
 #: The score's references, evaluated in every run.
 REFERENCES = ("fuzzy", "oracle_const")
 
@@ -129,6 +130,10 @@ def build_policy(spec: PolicySpec) -> tuple[Any, dict[str, Any]]:
         from baselines import load_switching
 
         return load_switching(), {}
+    if spec.kind in ("fuzzy_tuned", "fuzzy_distilled"):
+        from baselines import load_fuzzy
+
+        return load_fuzzy(spec.kind), {}
     if spec.kind == "fixed":
         from baselines import FixedImpedance
 

@@ -140,3 +140,45 @@ def test_show_prints_the_tables_and_draws_the_heat_maps(tmp_path: Path,
     assert "| ZO | LB | CB | CB | B | SB | SB | SS |" in out  # the paper's Table 2 row
     assert fig.stat().st_size > 10_000
 
+
+# --------------------------------------------------------------------------- shipped tables
+
+
+@pytest.mark.parametrize("name", ["fuzzy_tuned", "fuzzy_distilled"])
+def test_shipped_tables_load_and_are_on_the_ladder(name: str) -> None:
+    from agents.hydro_bench import build_policy, parse_policies
+    from baselines import load_fuzzy
+    from baselines.fuzzy import table_path
+
+    head = table_path(name).read_text().splitlines()[:4]
+    assert any(line.startswith("# Produced by: hydro-fuzzy ") for line in head)
+    table = load_fuzzy(name)
+    assert table.scaling.output_map == "log" and table.config.table_B.shape == (7, 7)
+    policy, kwargs = build_policy(parse_policies(name)[0])
+    assert isinstance(policy, FuzzyScheduler) and kwargs == {}
+    obs = np.random.default_rng(0).uniform(0, 1, (50, 13)).astype(np.float32)
+    assert np.array_equal(policy.predict(obs)[0], table.predict(obs)[0])
+
+
+def _ladder_on_test() -> tuple[dict, float]:
+    import tempfile
+
+    from agents.hydro_bench import run
+
+    model = Path(__file__).resolve().parent.parent / "models" / "ppo_scheduler.zip"
+    out = Path(tempfile.mkdtemp()) / "bench"
+    summary = run(f"best_fixed,fuzzy_tuned,fuzzy_distilled,{model}", "test", jobs=2, out=out,
+                  figures=False, progress=False)
+    s = {r["policy"]: r for r in summary}
+    print({p: (round(r["cost"], 3), round(r["score"], 1)) for p, r in s.items()})
+    return s, s[model.stem]["cost"]
+
+
+@pytest.mark.slow
+def test_learned_tables_on_the_test_suite() -> None:
+    """fuzzy_tuned <= 0.85 x best_fixed with disjoint CIs; fuzzy_distilled keeps >= 80 % of
+    the shipped agent's cost reduction over best_fixed."""
+    s, agent = _ladder_on_test()
+    bf, tuned, dist = s["best_fixed"], s["fuzzy_tuned"], s["fuzzy_distilled"]
+    assert tuned["cost"] <= 0.85 * bf["cost"] and tuned["cost_ci_high"] < bf["cost_ci_low"]
+    assert bf["cost"] - dist["cost"] >= 0.8 * (bf["cost"] - agent)
