@@ -73,6 +73,18 @@ def _f(t: float, sa: float, sb: float) -> float:
 
 
 @_jit
+def _sort_slots(s, start, m):  # noqa: ANN001, ANN202
+    """Insertion sort of s[start:start + m] in place (m <= 8: no allocation)."""
+    for a in range(start + 1, start + m):
+        v = s[a]
+        b = a - 1
+        while b >= start and s[b] > v:
+            s[b + 1] = s[b]
+            b -= 1
+        s[b + 1] = v
+
+
+@_jit
 def _interval(sa, sb, c0, w, s):  # noqa: ANN001, ANN202
     """Exact (area, moment) of max(min(sa, 1 - t), min(sb, t)) on [c0, c0 + w], t the local
     coordinate: piecewise linear with its kinks among seven known points (sorted in
@@ -89,13 +101,7 @@ def _interval(sa, sb, c0, w, s):  # noqa: ANN001, ANN202
     k0 = _S_KINKS
     s[k0], s[k0 + 1], s[k0 + 2], s[k0 + 3] = 0.0, 1.0, 1.0 - sa, sb
     s[k0 + 4], s[k0 + 5], s[k0 + 6] = 0.5, sa, 1.0 - sb
-    for a in range(1, 7):  # insertion sort of the 7 candidate kinks
-        v = s[k0 + a]
-        b = a - 1
-        while b >= 0 and s[k0 + b] > v:
-            s[k0 + b + 1] = s[k0 + b]
-            b -= 1
-        s[k0 + b + 1] = v
+    _sort_slots(s, k0, 7)  # the 7 candidate kinks, ascending
     area = 0.0
     moment = 0.0
     ta = 0.0
@@ -148,13 +154,7 @@ def _fired_centroid(s, fz, base, n, k):  # noqa: ANN001, ANN202
                 if not seen:
                     s[_S_INTERVALS + m] = j
                     m += 1
-    for a in range(1, m):  # ascending intervals: the same summation order as centroid
-        v = s[_S_INTERVALS + a]
-        b = a - 1
-        while b >= 0 and s[_S_INTERVALS + b] > v:
-            s[_S_INTERVALS + b + 1] = s[_S_INTERVALS + b]
-            b -= 1
-        s[_S_INTERVALS + b + 1] = v
+    _sort_slots(s, _S_INTERVALS, m)  # ascending intervals: the summation order of centroid
     area = 0.0
     moment = 0.0
     for q in range(m):

@@ -20,6 +20,18 @@ def fuzzy() -> FuzzyScheduler:
     return FuzzyScheduler()
 
 
+def worst_reference_gap(table: FuzzyScheduler, pts: list) -> float:
+    """Largest |dM|, |dB| of the fast path against scikit-fuzzy over ``pts`` (printed)."""
+    sim = table.reference_system()
+    worst = 0.0
+    for p in pts:
+        m_ref, b_ref = FuzzyScheduler.reference_infer(sim, *p)
+        m, b = table.infer(*p)
+        worst = max(worst, abs(float(m) - m_ref), abs(float(b) - b_ref))
+    print(f"{len(pts)} inputs: max |dM|, |dB| = {worst:.3g}")
+    return worst
+
+
 def test_fast_path_matches_scikit_fuzzy(fuzzy: FuzzyScheduler) -> None:
     """>= 500 inputs: random, on the universes' edges, corners and set peaks; |dM|, |dB| <= 1e-3."""
     rng = np.random.default_rng(2024)
@@ -33,14 +45,7 @@ def test_fast_path_matches_scikit_fuzzy(fuzzy: FuzzyScheduler) -> None:
     pts += [(a / 6, b / 3 - 1, c / 6) for a in range(7) for b in range(7) for c in (0, 3, 6)]
     pts += list(rng.uniform([-0.5, -2, -0.5], [1.5, 2, 1.5], (20, 3)))  # outside: clipped
     assert len(pts) >= 500
-    sim = fuzzy.reference_system()
-    worst = 0.0
-    for p in pts:
-        m_ref, b_ref = FuzzyScheduler.reference_infer(sim, *p)
-        m, b = fuzzy.infer(*p)
-        worst = max(worst, abs(float(m) - m_ref), abs(float(b) - b_ref))
-    print(f"{len(pts)} inputs: max |dM|, |dB| = {worst:.3g}")
-    assert worst <= 1e-3
+    assert worst_reference_gap(fuzzy, pts) <= 1e-3
 
 
 def test_centroid_is_exact() -> None:
@@ -185,14 +190,7 @@ def test_any_table_matches_scikit_fuzzy(learned_like: FuzzyScheduler) -> None:
             p = rng.uniform([0, -1, 0], [1, 1, 1])
             p[j] = lo + f * (hi - lo)
             pts.append(p)
-    sim = learned_like.reference_system()
-    worst = 0.0
-    for p in pts:
-        m_ref, b_ref = FuzzyScheduler.reference_infer(sim, *p)
-        m, b = learned_like.infer(*p)
-        worst = max(worst, abs(float(m) - m_ref), abs(float(b) - b_ref))
-    print(f"{len(pts)} inputs: max |dM|, |dB| = {worst:.3g}")
-    assert worst <= 1e-3
+    assert worst_reference_gap(learned_like, pts) <= 1e-3
 
 
 def test_table_yaml_round_trip(learned_like: FuzzyScheduler, tmp_path: Path) -> None:
