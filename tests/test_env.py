@@ -112,7 +112,7 @@ def test_randomness_only_from_np_random() -> None:
 
 
 def test_observation_holds_the_fuzzy_inputs() -> None:
-    """obs[0:3] are SPEC §6's V_c, dF_c, |dF_c/dt|, computed here from the step's traces."""
+    """obs[0:3] are the fuzzy inputs V_c, dF_c, |dF_c/dt| (Eqs. 22-24), from the step's traces."""
     env = HydroImpedanceEnv(scenario="paper_fig11")
     env.reset(seed=0)
     rng = np.random.default_rng(0)

@@ -1,4 +1,4 @@
-"""Impedance rule (SPEC §5): exact ZOH integration, soft deadband, closed-loop behaviour."""
+"""Impedance rule (paper Eq. 21): exact ZOH integration, soft deadband, closed-loop behaviour."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""The integration step, justified: convergence to Radau and bang-bang stability (SPEC §2)."""
+"""The integration step, justified: convergence to Radau and bang-bang stability (README "Numerics")."""
 
 from __future__ import annotations
 

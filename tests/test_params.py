@@ -1,4 +1,4 @@
-"""Parameter sets: SPEC defaults, unknown keys, non-physical values."""
+"""Parameter sets: the documented defaults, unknown keys, non-physical values."""
 
 from __future__ import annotations
 
@@ -9,8 +9,8 @@ import pytest
 from hydro_env import ActuatorParams, EdobcParams, ImpedanceParams, SensorParams, SimParams
 from hydro_env.params import build, load
 
-# SPEC §2 tables, typed in independently of configs/actuator.yaml.
-SPEC_ACTUATOR = {
+# The README's parameter table ("The model"), typed in independently of configs/actuator.yaml.
+DOC_ACTUATOR = {
     "m": 175.0, "A1": 5.0265e-3, "A2": 3.0631e-3, "eta": 100.0, "g": 9.8, "Ps": 21e6, "Pt": 0.0,
     "Ct": 0.0, "kqx": 3.5635e-8, "kqxL": 3.5635e-8, "A_L": 3.8485e-3, "PL_max": 20e6,
     "beta_e": 7e8, "stroke": 1.0, "s0": 0.1, "V_d": 1.5e-4, "b1": 3000.0, "b3": 400.0,
@@ -20,7 +20,7 @@ SPEC_ACTUATOR = {
 
 def test_actuator_defaults_are_the_spec_values() -> None:
     p = ActuatorParams.default()
-    for name, value in SPEC_ACTUATOR.items():
+    for name, value in DOC_ACTUATOR.items():
         assert getattr(p, name) == value, name
     assert p.V01 == pytest.approx(p.A1 * 0.1 + 1.5e-4)
     assert p.V02 == pytest.approx(p.A2 * 0.9 + 1.5e-4)

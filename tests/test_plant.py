@@ -1,4 +1,4 @@
-"""Plant physics against analytic results (SPEC §2)."""
+"""Plant physics against analytic results (README "The model")."""
 
 from __future__ import annotations
 
@@ -13,7 +13,7 @@ P = ActuatorParams.default()
 
 
 def spec_balance_root(u: float, u_l: float, p: ActuatorParams = P) -> float:
-    """Root of the SPEC §2 orifice balance, solved here independently with numpy."""
+    """Root of the orifice balance (README "The model"), solved here independently with numpy."""
     b2 = p.A_L**3 / (p.kqx * u_l) ** 2
     kq2 = (p.kqx * u) ** 2
     v = np.linspace(1e-5, 1.0, 2_000_001)
@@ -40,7 +40,7 @@ def test_open_loop_settles_to_orifice_balance(u: float, u_l: float) -> None:
     b2 = P.A_L**3 / (P.kqxL * u_l) ** 2
     assert res["force"][-1] == pytest.approx(b2 * v_end**2, rel=0.01)
     if u == 1.0:
-        assert res["force"][-1] == pytest.approx(28.6e3, rel=0.01)  # SPEC §2 sanity value
+        assert res["force"][-1] == pytest.approx(28.6e3, rel=0.01)  # the README's sanity value
 
 
 def test_equilibrium_is_static() -> None:

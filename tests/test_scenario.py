@@ -1,4 +1,4 @@
-"""Scenario files (SPEC §7, §8): built-ins, validation, profiles."""
+"""Scenario files (README "Scenarios"): built-ins, validation, profiles."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""Sensor models (SPEC §3): noise levels, offsets, quantization, differentiation, ideal switch."""
+"""Sensor models (README "The model"): noise levels, offsets, quantization, differentiation, ideal switch."""
 
 from __future__ import annotations
 
