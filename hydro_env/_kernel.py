@@ -257,7 +257,7 @@ def rhs(x1, x2, P1, P2, PL, xv, vv, u, u_load, d, p):  # noqa: ANN001, ANN201
     A1 = p[P_A1]
     A2 = p[P_A2]
     AL = p[P_AL]
-    F_L = AL * PL
+    F_L = AL * (PL - Pt)  # plant.load_force: the load piston's other side at tank
     V1 = p[P_V01] + A1 * x1
     V2 = p[P_V02] - A2 * x1
     VL = p[P_VL0] - AL * x1
@@ -411,7 +411,7 @@ def closed_loop(x, c, p, mp, gp, vel, load, dist, offsets, noise, n_ticks, n_sub
             P1m = x[2]
             P2m = x[3]
             PLm = x[4]
-        Fm = AL * PLm
+        Fm = AL * (PLm - mp[P_PT])
         if c[C_STARTED] < 0.5:
             c[C_STARTED] = 1.0
             c[C_YPREV] = y - c[C_V0] * dt
@@ -517,7 +517,7 @@ def closed_loop(x, c, p, mp, gp, vel, load, dist, offsets, noise, n_ticks, n_sub
         row[TR_VCMD] = v_cmd
         row[TR_VADJ] = v_adj
         row[TR_V] = x[1]
-        row[TR_FL] = p[P_AL] * x[4]
+        row[TR_FL] = p[P_AL] * (x[4] - p[P_PT])
         row[TR_FLD] = F_Ld
         row[TR_U] = u
         row[TR_X] = x[0]

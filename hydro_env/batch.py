@@ -96,6 +96,7 @@ from .core import in_loop_schedule, initial_controller_state, pack_gains, pack_p
 from .impedance import nominal_load_force
 from .metrics import RewardWeights, reference_velocity
 from .params import ActuatorParams, EdobcParams, ImpedanceParams, SensorParams, SimParams
+from .plant import relief_force
 from .randomize import ScenarioDistribution, load_scenario_source, sample_scenario
 from .scenario import Scenario
 from .sensors import N_NOISE, N_OFFSETS
@@ -234,7 +235,7 @@ class BatchCore:
             noise_on = bool(sc.sensors.get("noise", self.sensors_base.noise))
         sensors = self.sensors_base.replace(noise=bool(noise_on))
         b2_nom = self.model.b2(sc.load_nominal)
-        f_max = self.model.A_L * self.model.PL_max
+        f_max = relief_force(self.model)
         self.rngs[i] = rng
         self.scenarios[i] = sc
         self.noisy[i] = sensors.noise

@@ -103,7 +103,7 @@ from ._layout import (
     TRACE_NAMES,
 )
 from .params import ActuatorParams, EdobcParams, ImpedanceParams, SensorParams, SimParams
-from .plant import equilibrium, steady_state
+from .plant import equilibrium, relief_force, steady_state
 from .scenario import Scenario, load_scenario
 from .sensors import N_NOISE, N_OFFSETS, butter2_coefs, butter2_settled, lowpass_coef
 
@@ -285,7 +285,7 @@ def pack_episode(ep: Episode) -> FastState:
                                                    ep.sim.dt_control),
         p=pack_plant(ep.plant), mp=pack_plant(ep.model),
         gp=pack_gains(ep.gains, ep.sensors, ep.impedance, ep.sim.dt_control, ep.b2_nominal,
-                      ep.model.A_L * ep.model.PL_max),
+                      relief_force(ep.model)),
         vel=ep.scenario.velocity.pack(), load=ep.scenario.load.pack(),
         dist=ep.scenario.disturbance.profile().pack(), offsets=np.array(ep.offsets, dtype=float),
     )

@@ -18,7 +18,7 @@ def nominal_load_force(velocity_command: float, b2_nominal: float,
 
     The load the load cylinder gives at the commanded velocity with the nominal
     load command, "measured in advance": its steady state b2*v^2, capped at the
-    relief force f_max = A_L*PL_max that the chamber can actually hold.
+    relief force f_max = A_L*(PL_max - Pt) that the chamber can actually hold.
     """
     if velocity_command <= 0.0:
         return 0.0

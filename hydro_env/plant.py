@@ -62,8 +62,14 @@ def load_flow(u_load: float, PL: float, p: ActuatorParams) -> float:
 
 
 def load_force(PL: float, p: ActuatorParams) -> float:
-    """Load force on the drive, N: F_L = A_L*PL (rod side vented to tank)."""
-    return p.A_L * PL
+    """Load force on the drive, N: F_L = A_L*(PL - Pt), the load piston's other side vented
+    to tank. At PL = Pt (a drained chamber, the static start) there is no load force."""
+    return p.A_L * (PL - p.Pt)
+
+
+def relief_force(p: ActuatorParams) -> float:
+    """The largest load force the chamber can give, N: A_L*(PL_max - Pt) at the relief valve."""
+    return p.A_L * (p.PL_max - p.Pt)
 
 
 def rhs(x: np.ndarray, u: float, u_load: float, d: float, p: ActuatorParams) -> np.ndarray:

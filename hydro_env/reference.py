@@ -45,7 +45,7 @@ from ._layout import (
 from .core import Episode, Schedule, check_schedule_value, in_loop_schedule, signals_of
 from .edobc import Edobc
 from .impedance import nominal_load_force, soft_deadband, zoh_step
-from .plant import load_force, rk4_step
+from .plant import load_force, relief_force, rk4_step
 from .sensors import Sensors
 
 
@@ -57,7 +57,7 @@ def run_reference(ep: Episode, schedule: Schedule, impedance: bool = True,
     h = dt / ep.n_substeps
     sc = ep.scenario
     x = ep.x0.copy()
-    sensors = Sensors(ep.sensors, ep.model.A_L, dt, ep.offsets, v0=ep.v0)
+    sensors = Sensors(ep.sensors, ep.model.A_L, dt, ep.offsets, v0=ep.v0, Pt=ep.model.Pt)
     controller = Edobc(ep.gains, ep.model, ep.b2_nominal, dt, v0=ep.v0)
     ebar = 0.0
     trace = np.zeros((n, N_TR))
@@ -77,7 +77,7 @@ def run_reference(ep: Episode, schedule: Schedule, impedance: bool = True,
         v_cmd, a_cmd, _ = sc.velocity.evaluate(t)
         u_load = sc.load.evaluate(t)[0]
         d = sc.disturbance.profile().evaluate(t)[0]
-        F_Ld = nominal_load_force(v_cmd, ep.b2_nominal, ep.model.A_L * ep.model.PL_max)
+        F_Ld = nominal_load_force(v_cmd, ep.b2_nominal, relief_force(ep.model))
         ebar_dot = 0.0
         if fz is not None:
             m_c, b_c = fuzzy_decide(fz, v_cmd, y.F_L - F_Ld, y.F_L_rate, scratch)

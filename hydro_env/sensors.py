@@ -5,7 +5,7 @@
   Butterworth low-pass (the paper differentiates the position signal).
 - Pressures P1, P2, PL: a per-episode constant offset (uniform within ±offset)
   plus white noise; P1, P2 then pass a 1st-order low-pass.
-- Load force: A_L * measured PL, 1st-order low-pass; its rate is the filtered
+- Load force: A_L*(measured PL - Pt), 1st-order low-pass; its rate is the filtered
   backward difference of that force (the fuzzy input |dF_c/dt|).
 
 Random numbers are passed in (``noise`` per tick, ``offsets`` per episode), so
@@ -67,8 +67,11 @@ class Sensors:
     """Stateful sensor chain (reference implementation)."""
 
     def __init__(self, params: SensorParams, A_L: float, dt: float, offsets: np.ndarray,
-                 v0: float = 0.0) -> None:
+                 v0: float = 0.0, Pt: float = 0.0) -> None:
         """``offsets``: the per-episode offsets of the P1, P2, PL sensors, Pa (used with noise).
+
+        ``A_L``, ``Pt``: the load force is A_L*(PL - Pt), the load piston's other side at
+        tank pressure (``hydro_env.plant.load_force``).
 
         ``v0``: the velocity of a steady start, m/s. The velocity filter starts settled
         at it (its DC gain is 1), and the first backward difference assumes that the
@@ -76,6 +79,7 @@ class Sensors:
         """
         self.p = params
         self.A_L = A_L
+        self.Pt = float(Pt)
         self.dt = dt
         self.offsets = np.asarray(offsets, dtype=float)
         self.butter = butter2_coefs(params.velocity_cutoff, dt)
@@ -104,7 +108,7 @@ class Sensors:
             PL = x[4] + self.offsets[2] + p.pressure_noise_std * noise[3]
         else:
             y, P1, P2, PL = x[0], x[2], x[3], x[4]
-        F = self.A_L * PL
+        F = self.A_L * (PL - self.Pt)
         if not self.started:  # start every filter at rest on its first sample
             self.started = True
             self.y_prev, self.P1, self.P2, self.F, self.F_prev = y - self.v0 * self.dt, P1, P2, F, F

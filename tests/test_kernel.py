@@ -83,6 +83,15 @@ def test_fast_matches_reference_with_the_in_loop_fuzzy_scheduler() -> None:
     assert_traces_agree(fast[:1000], ref)
 
 
+def test_fast_matches_reference_with_tank_pressure() -> None:
+    """Pt != 0 in the true plant (the controller's model keeps Pt = 0): the load force,
+    its measurement and the flows agree between kernel and reference."""
+    ep = make_episode("paper_fig12", sensor_noise=True, seed=4, plant={"Pt": 2e5})
+    fast, _ = run_fast(ep, (550.0, 2.4e6), impedance=True)
+    ref, _ = run_reference(ep, (550.0, 2.4e6), impedance=True, n_ticks=1000)
+    assert_traces_agree(fast[:1000], ref)
+
+
 def test_fast_matches_reference_with_a_learned_table_in_the_loop() -> None:
     """Moved peaks, per-rule output sets, its own scaling and the log map, at 1 kHz."""
     from baselines import FuzzyScheduler

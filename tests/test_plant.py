@@ -186,3 +186,18 @@ def test_steady_state_relief_and_refusal() -> None:
     with pytest.raises(ValueError, match="no steady state"):
         plant.steady_state(P.replace(Ps=2e6), 0.05, -0.5)  # 2 MPa supply cannot push 77 kN
     assert np.array_equal(plant.steady_state(P, 0.0, -1.0)[0], plant.equilibrium(P))
+
+
+def test_tank_pressure_loads_nothing_at_rest_and_keeps_every_start_steady() -> None:
+    """Pt != 0: the load force is A_L*(PL - Pt), so the static start (PL = Pt) has no load
+    force and every derivative is zero there; steady-motion starts stay put as well."""
+    p = ActuatorParams.default().replace(Pt=1e5)
+    x = plant.equilibrium(p)
+    assert plant.load_force(x[4], p) == 0.0
+    dx = plant.rhs(x, 0.0, -1.0, 0.0, p)
+    assert abs(dx[1]) <= 1e-9, dx  # was -2.2 m/s^2 with F_L = A_L*PL
+    for v, u_l in ((0.02, -1.0), (0.04, -2.2), (-0.02, -1.0)):
+        xs, u = plant.steady_state(p, v, u_l)
+        dx = plant.rhs(xs, u, u_l, 0.0, p)
+        assert abs(dx[1]) <= 1e-6 and abs(dx[2]) + abs(dx[3]) + abs(dx[4]) <= 1.0, (v, dx)
+    assert plant.relief_force(p) == pytest.approx(p.A_L * (p.PL_max - 1e5))
