@@ -539,15 +539,6 @@ def closed_loop(x, c, p, mp, gp, vel, load, dist, offsets, noise, n_ticks, n_sub
     return flag
 
 
-@nb.njit(cache=True, parallel=True)
-def closed_loop_batch(X, C, P, MP, GP, VEL, LOAD, DIST, OFF, NOISE, n_ticks, n_sub, MC, BC,
-                      IMP, TRACE, FLAGS):  # noqa: ANN001, ANN201
-    """:func:`closed_loop` for every row of the batched arrays, in parallel over actuators."""
-    for k in nb.prange(X.shape[0]):
-        FLAGS[k] = closed_loop(X[k], C[k], P[k], MP[k], GP[k], VEL[k], LOAD[k], DIST[k], OFF[k],
-                               NOISE[k], n_ticks, n_sub, MC[k], BC[k], IMP[k], TRACE[k])
-
-
 # =============================================================================== environment
 
 

@@ -99,16 +99,28 @@ def test_determinism() -> None:
 
 
 def test_randomness_only_from_np_random() -> None:
-    """Replacing np_random by an equally seeded generator reproduces the episode."""
+    """The episode is a function of the seed alone: the global numpy and Python RNGs do not
+    reach it, and an equally seeded np_random reproduces its whole course."""
+    import random
+
     env = HydroImpedanceEnv()
-    first = rollout(env, 3, 50)
+    np.random.seed(1)  # noqa: NPY002 - the legacy global RNG must not matter
+    random.seed(1)
+    first = rollout(env, 3, 60)
+    np.random.seed(2)  # noqa: NPY002
+    random.seed(2)
+    again = rollout(HydroImpedanceEnv(), 3, 60)
+    assert np.array_equal(first[0], again[0])
+    for (o1, r1, *_), (o2, r2, *_) in zip(first[1:], again[1:], strict=True):
+        assert np.array_equal(o1, o2) and r1 == r2
+    # the scenario draw and the noise come from env.np_random: the same stream, the same start
     env2 = HydroImpedanceEnv()
     env2.reset(seed=99)
     env2.np_random = np.random.Generator(np.random.PCG64(3))  # same stream as seed=3
     obs = env2.core.reset_env(0, env2.np_random)
-    env2._needs_reset = False
-    env2._steps, env2._max_steps = 0, int(env2.core.max_steps[0])
     assert np.array_equal(obs.astype(np.float32), first[0])
+    other = rollout(HydroImpedanceEnv(), 4, 60)
+    assert not all(np.array_equal(a[0], b[0]) for a, b in zip(first[1:], other[1:], strict=False))
 
 
 def test_observation_holds_the_fuzzy_inputs() -> None:

@@ -120,12 +120,26 @@ def test_predict_shapes(fuzzy: FuzzyScheduler) -> None:
 
 
 def test_predict_in_the_env_is_a_function_of_the_observation(fuzzy: FuzzyScheduler) -> None:
+    """Along an episode, each action is the table's (m_c, b_c) at that observation's entries
+    0-2, whatever came before: replayed shuffled and as one batch, the actions are equal."""
     env = HydroImpedanceEnv(scenario="paper_fig11")
     obs, _ = env.reset(seed=0)
-    for _ in range(50):
+    seen, acts = [], []
+    for _ in range(200):
         a, _ = fuzzy.predict(obs)
+        seen.append(obs)
+        acts.append(a)
         obs, *_ = env.step(a)
-        assert np.all(np.abs(a) <= 1.0)
+    seen_arr, acts_arr = np.array(seen), np.array(acts)
+    assert len({tuple(a) for a in acts_arr.round(6)}) > 5  # the episode moves the table
+    order = np.random.default_rng(1).permutation(len(seen))
+    replay = np.array([fuzzy.predict(seen_arr[i])[0] for i in order])
+    assert np.array_equal(replay, acts_arr[order])
+    assert np.allclose(fuzzy.predict(seen_arr)[0], acts_arr, rtol=0, atol=1e-6)
+    M, B = fuzzy.infer(seen_arr[:, 0], seen_arr[:, 1], seen_arr[:, 2])
+    m_c, b_c = fuzzy.impedance_of(M, B)
+    got = np.array([ActionMap.named("wide").to_impedance(a) for a in acts_arr])
+    assert np.allclose(got[:, 0], m_c, rtol=2e-6) and np.allclose(got[:, 1], b_c, rtol=2e-6)
 
 
 def test_edited_tables_are_used(tmp_path: Path) -> None:
