@@ -50,8 +50,13 @@ from .sensors import Sensors
 
 
 def run_reference(ep: Episode, schedule: Schedule, impedance: bool = True,
-                  n_ticks: int | None = None) -> tuple[np.ndarray, int]:
-    """Run ``ep`` (or its first ``n_ticks``) with the reference code; return (trace, flag)."""
+                  n_ticks: int | None = None, controller_out: list | None = None
+                  ) -> tuple[np.ndarray, int]:
+    """Run ``ep`` (or its first ``n_ticks``) with the reference code; return (trace, flag).
+
+    ``controller_out``: a list that receives the :class:`Edobc` object, whose estimator
+    states the tests compare with the kernel's controller block.
+    """
     n = ep.n_ticks if n_ticks is None else n_ticks
     dt = ep.sim.dt_control
     h = dt / ep.n_substeps
@@ -59,6 +64,8 @@ def run_reference(ep: Episode, schedule: Schedule, impedance: bool = True,
     x = ep.x0.copy()
     sensors = Sensors(ep.sensors, ep.model.A_L, dt, ep.offsets, v0=ep.v0, Pt=ep.model.Pt)
     controller = Edobc(ep.gains, ep.model, ep.b2_nominal, dt, v0=ep.v0)
+    if controller_out is not None:
+        controller_out.append(controller)
     ebar = 0.0
     trace = np.zeros((n, N_TR))
     flag = FLAG_OK

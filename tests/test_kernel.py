@@ -104,3 +104,46 @@ def test_fast_matches_reference_with_a_learned_table_in_the_loop() -> None:
     fast, _ = run_fast(ep, table, impedance=True)
     ref, _ = run_reference(ep, table, impedance=True, n_ticks=1000)
     assert_traces_agree(fast[:1000], ref)
+
+
+def test_fast_matches_reference_with_disturbance_and_a_perturbed_true_plant() -> None:
+    """d(t) != 0 and a true plant that differs from the controller's model, drawn at random:
+    traces agree, and so do the controller's estimator states at the end."""
+    from hydro_env import parse_scenario
+    from hydro_env.core import pack_episode
+    from hydro_env.params import ActuatorParams
+
+    rng = np.random.default_rng(17)
+    base = ActuatorParams.default()
+    plant = {k: float(getattr(base, k) * rng.uniform(0.8, 1.2)) for k in ("m", "beta_e", "b1",
+                                                                           "b3")}
+    sc = parse_scenario({"name": "dist", "duration": 1.0,
+                         "velocity": {"kind": "constant", "value": 0.03},
+                         "load": {"steps": [[0.0, -1.2], [0.5, -0.8]], "ramp": 0.05},
+                         "disturbance": {"bias": 600.0, "amplitude": 1500.0, "omega": 9.0,
+                                         "phase": 0.3}})
+    ep = make_episode(sc, sensor_noise=True, seed=8, plant=plant)
+    assert ep.plant.m != ep.model.m
+    fast, flag_f = run_fast(ep, (300.0, 1.0e6), impedance=True)
+    ref, flag_r = run_reference(ep, (300.0, 1.0e6), impedance=True)
+    assert flag_f == flag_r == 0
+    assert_traces_agree(fast, ref)
+    # the estimator states at the end: the kernel's controller block against the Edobc object
+    from hydro_env import _kernel
+    from hydro_env import _layout as L
+
+    st = pack_episode(ep)
+    trace = np.zeros((ep.n_ticks, L.N_TR))
+    _kernel.closed_loop(st.x, st.c, st.p, st.mp, st.gp, st.vel, st.load, st.dist, st.offsets,
+                        ep.noise, ep.n_ticks, ep.n_substeps, 300.0, 1.0e6, True, trace,
+                        np.zeros(1), False)
+    assert np.array_equal(trace, fast)
+    box: list = []
+    run_reference(ep, (300.0, 1.0e6), impedance=True, controller_out=box)
+    ctl = box[0]
+    for slot, name in ((L.C_X2P, "x2p_hat"), (L.C_B1H, "b1_hat"), (L.C_B2H, "b2_hat"),
+                       (L.C_B3H, "b3_hat"), (L.C_DH, "d_hat"), (L.C_INT, "integral"),
+                       (L.C_ADOT, "alpha3_dot")):
+        want = getattr(ctl, name)
+        assert st.c[slot] == pytest.approx(want, rel=1e-9, abs=1e-12 * max(1.0, abs(want))), name
+    assert ctl.d_hat != ep.gains.d_hat0  # the observer moved under d(t)

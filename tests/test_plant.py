@@ -180,6 +180,24 @@ def test_steady_state_against_the_orifice_balance() -> None:
         assert plant.steady_velocity(u, u_l, P) == pytest.approx(v, rel=1e-6)
 
 
+@pytest.mark.parametrize("v", [-0.01, -0.03])
+def test_retracting_steady_state_against_the_orifice_balance(v: float) -> None:
+    """u < 0: supply -> rod side, cap side -> tank, chamber at tank pressure (no load force).
+    The valve command solving the turbulent orifice balance, found here on a fine grid
+    independently of plant.steady_state, is the one steady_state returns."""
+    x, u = plant.steady_state(P, v, -1.0)
+    us = np.linspace(-P.u_max, -1e-3, 2_000_001)
+    P1 = P.Pt + (P.A1 * v / (P.kqx * us)) ** 2  # A1*|v| = kqx*|u|*sqrt(P1 - Pt)
+    P2 = P.Ps - (P.A2 * v / (P.kqx * us)) ** 2  # A2*|v| = kqx*|u|*sqrt(Ps - P2)
+    f = P.A1 * P1 - P.A2 * P2 - P.b1 * v + P.m * P.g - P.b3 * np.tanh(P.eta * v)
+    i = int(np.argmax(np.sign(f) != np.sign(f[0])))
+    u_star = float(us[i - 1] - f[i - 1] * (us[i] - us[i - 1]) / (f[i] - f[i - 1]))
+    assert u < 0 and u == pytest.approx(u_star, rel=1e-5)
+    assert x[2] == pytest.approx(P.Pt + (P.A1 * v / (P.kqx * u)) ** 2, rel=1e-9)
+    assert x[3] == pytest.approx(P.Ps - (P.A2 * v / (P.kqx * u)) ** 2, rel=1e-9)
+    assert x[2] - P.Pt >= P.dp_lin and P.Ps - x[3] >= P.dp_lin  # turbulent, as assumed here
+
+
 def test_steady_state_relief_and_refusal() -> None:
     x, _ = plant.steady_state(P, 0.05, -0.5)  # b2*v^2 far above what the relief valve holds
     assert x[4] == P.PL_max
