@@ -144,12 +144,13 @@ def test_ficedob_command_is_smooth(fuzzy: FuzzyScheduler) -> None:
 
 @pytest.mark.parametrize("name", STEP_FIGS)
 def test_rate_consistency(fuzzy: FuzzyScheduler, name: str) -> None:
-    """The fuzzy scheduler at 100 Hz (env policy) and at 1 kHz (in the loop): metrics within 10 %."""
+    """The fuzzy scheduler at 100 Hz (env policy) and at 1 kHz (in the loop): every metric
+    within 0.1 % (0.087 % measured, on velocity_rmse_adjusted_mm_s of Fig. 11-14)."""
     m100, _ = env_episode(name, fuzzy)
     m1k, _ = env_episode(name, fuzzy, inner_scheduler=fuzzy)
     for key, v100 in m100.items():
         print(f"{name} {key}: 100 Hz {v100:.5g}, 1 kHz {m1k[key]:.5g}")
-        assert v100 == pytest.approx(m1k[key], rel=0.10), key
+        assert v100 == pytest.approx(m1k[key], rel=1e-3, abs=1e-12), key
 
 
 def test_reproduce_command(tmp_path: Path) -> None:
