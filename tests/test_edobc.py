@@ -180,3 +180,47 @@ def test_tracking_with_the_optional_spool_model() -> None:
     print(f"paper_fig7 with spool dynamics: ideal {r_i:.3f} mm/s, noisy {r_n:.3f} mm/s")
     assert r_i <= 0.2
     assert r_n <= 1.5
+
+
+def test_one_step_against_the_paper_laws_by_hand() -> None:
+    """One controller step at chosen signals, against Eqs. 27, 37 and 49 worked out here
+    term by term (the first step: no alpha3 rate yet; the u_b >= 0 branch of f3)."""
+    from hydro_env.edobc import Edobc
+    from hydro_env.params import ActuatorParams
+    from hydro_env.sensors import Measurement
+
+    p, g, dt = ActuatorParams.default(), EdobcParams.default(), 1e-3
+    ctl = Edobc(g, p, 1.5e7, dt, v0=0.018)  # observer 2 mm/s off: its injection term acts
+    b1, b3, d, x2p = ctl.b1_hat, ctl.b3_hat, ctl.d_hat, ctl.x2p_hat
+    x1, x2, F_L, xs_dot, xs_ddot = 0.1, 0.02, 10.0e3, 0.021, 0.001
+    alpha = p.A2 / p.A1
+    x2_tilde = x2 - xs_dot                      # velocity error
+    s = x2_tilde + g.lam * 0.0                  # Eq. 35, integral still 0
+    th = math.tanh(p.eta * x2)
+    # Eq. 37: alpha3 = (b1 x2 + F_L - m g + b3 tanh + d + m (xs'' - lam x2~ - c1 s)) / A1
+    alpha3 = (b1 * x2 + F_L - p.m * p.g + b3 * th + d
+              + p.m * (xs_ddot - g.lam * x2_tilde - g.c1 * s)) / p.A1
+    P2 = 4.0e6
+    P1 = alpha3 + alpha * P2 - 2.0e4             # x3bar 20 kPa below alpha3: z3 < 0
+    u = ctl.step(Measurement(x1=x1, x2=x2, P1=P1, P2=P2, F_L=F_L, F_L_rate=0.0),
+                 xs_dot, xs_ddot)
+    z3 = (P1 - alpha * P2) - alpha3             # x3bar - alpha3
+    h1 = p.beta_e / (p.V01 + p.A1 * x1)         # Eq. 11
+    h2 = p.beta_e / (p.V02 - p.A2 * x1)         # Eq. 12
+    f1 = h1 * p.A1 + alpha * h2 * p.A2          # Eq. 18
+    f2 = h1 + alpha * h2                        # Eq. 19
+    u_b = f1 * x2 + f2 * p.Ct * (P1 - P2) + 0.0 - g.c2 * z3 - g.k3 / g.k2 * p.A1 / p.m * s
+    assert u_b >= 0.0
+    f3 = h1 * math.sqrt(p.Ps - P1) + alpha * h2 * math.sqrt(P2 - p.Pt)  # Eq. 20
+    u_hand = u_b / (p.kqx * f3)                  # Eq. 49
+    assert 0.0 < u_hand < p.u_max               # unsaturated, so Eq. 49 itself is checked
+    assert u == pytest.approx(u_hand, rel=1e-12)
+    # Eq. 27: m x2p' = A1 x3bar - b1 x2 - F_L + m g - b3 tanh - d + w1 (x2 - x2p)
+    x2p_dot = (p.A1 * (P1 - alpha * P2) - b1 * x2 - F_L + p.m * p.g - b3 * th - d
+               + g.w1 * (x2 - x2p)) / p.m
+    assert ctl.x2p_hat == pytest.approx(x2p + dt * x2p_dot, rel=1e-12)
+    assert abs(g.w1 * (x2 - x2p)) > 1e-3 * abs(p.m * x2p_dot)
+    e_a = (x2 - x2p) + s / g.k2                 # the adaptation error (Eqs. 29-32, 41-44)
+    d_new = min(max(d - dt * g.k14 / p.m * e_a, g.d_bounds[0]), g.d_bounds[1])
+    assert ctl.d_hat == pytest.approx(d_new, rel=1e-12, abs=1e-12)
+    assert ctl.integral == pytest.approx(dt * x2_tilde, rel=1e-12)
