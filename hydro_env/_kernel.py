@@ -57,9 +57,7 @@ from ._layout import (
     C_P2F,
     C_STARTED,
     C_TICK,
-    C_U,
     C_V0,
-    C_VM,
     C_X2P,
     C_YPREV,
     C_Z1,
@@ -508,8 +506,6 @@ def closed_loop(x, c, p, mp, gp, vel, load, dist, offsets, noise, n_ticks, n_sub
         saturated = (u_free > u_max and x2_tilde < 0.0) or (u_free < -u_max and x2_tilde > 0.0)
         if not saturated:
             c[C_INT] = min(max(c[C_INT] + dt * x2_tilde, -gp[G_ILIM]), gp[G_ILIM])
-        c[C_VM] = x2m
-        c[C_U] = u
 
         # ---- record the tick (true plant values at t) and advance the plant
         row = trace[i]

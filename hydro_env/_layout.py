@@ -24,14 +24,14 @@ N_X = 7
  G_B1LO, G_B1HI, G_B2LO, G_B2HI, G_B3LO, G_B3HI, G_DLO, G_DHI, G_ILIM, G_DPMIN,
  G_B2NOM, G_DELTA, G_DT,
  S_NOISE, S_RES, S_POSSTD, S_PSTD, S_B0, S_B1, S_B2, S_A1, S_A2, S_AP, S_AF, S_AR,
- G_B1H0, G_B3H0, G_DH0, G_FLDMAX) = range(41)
-N_GAINS = 41
+ G_FLDMAX) = range(38)
+N_GAINS = 38
 
 # --- controller + sensor state -------------------------------------------------------
 # C_V0: the velocity of a steady start (the first backward difference assumes it)
 (C_TICK, C_STARTED, C_YPREV, C_Z1, C_Z2, C_P1F, C_P2F, C_FF, C_FPREV, C_FRATE,
- C_X2P, C_B1H, C_B2H, C_B3H, C_DH, C_INT, C_APREV, C_ADOT, C_EBAR, C_VM, C_U, C_V0) = range(22)
-N_C = 22
+ C_X2P, C_B1H, C_B2H, C_B3H, C_DH, C_INT, C_APREV, C_ADOT, C_EBAR, C_V0) = range(20)
+N_C = 20
 
 # --- trace channels, one row per control tick -----------------------------------------
 (TR_T, TR_VCMD, TR_VADJ, TR_V, TR_FL, TR_FLD, TR_U, TR_X, TR_P1, TR_P2, TR_PL,

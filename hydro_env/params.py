@@ -309,9 +309,6 @@ def _validate(obj: Any) -> None:
             if value != "auto" and (isinstance(value, bool) or not isinstance(value, int) or value < 1):
                 raise ValueError(f"{where} must be 'auto' or an integer >= 1, got {value!r}")
             continue
-        if meta.get("type") is int:
-            if isinstance(value, bool) or not isinstance(value, int):
-                raise ValueError(f"{where} must be an integer, got {value!r}")
         if "choices" in meta:
             if value not in meta["choices"]:
                 raise ValueError(f"{where} must be one of {meta['choices']}, got {value!r}")
@@ -368,16 +365,10 @@ def build(cls: type[T], values: Mapping[str, Any], source: str = "config") -> T:
     return cls(**values)
 
 
-def load(cls: type[T], path: str | Path, overrides: Mapping[str, Any] | None = None) -> T:
-    """Read ``cls`` from a YAML file, then apply ``overrides`` (both validated)."""
+def load(cls: type[T], path: str | Path) -> T:
+    """Read ``cls`` from a YAML file (validated; ``replace`` applies overrides)."""
     path = Path(path)
     values = read_yaml(path) or {}
     if not isinstance(values, Mapping):
         raise ValueError(f"{path}: expected a mapping at the top level")
-    obj = build(cls, values, str(path))
-    if overrides:
-        unknown = sorted(set(overrides) - set(values))
-        if unknown:
-            raise ValueError(f"unknown {cls.__name__} field(s) {unknown} in overrides")
-        obj = build(cls, {**values, **overrides}, "overrides")
-    return obj
+    return build(cls, values, str(path))
