@@ -214,12 +214,22 @@ def _fire(fz, base, n_cols, ir, tr, ic, tc, s):  # noqa: ANN001, ANN202
 
 
 @_jit
-def scaled_inputs(fz, v_cmd, d_force, force_rate):  # noqa: ANN001, ANN201
-    """The scaled inputs (Eqs. 22-24), clipped to the unit ranges of the paper."""
-    vc = min(max((v_cmd - fz[11]) / (fz[12] - fz[11]), 0.0), 1.0)
-    dfc = min(max(d_force / fz[15], -1.0), 1.0)
-    dfdtc = min(max((abs(force_rate) - fz[13]) / (fz[14] - fz[13]), 0.0), 1.0)
+def fuzzy_inputs(v_cmd, d_force, force_rate, v_min, v_max, r_min, r_max, f_max):  # noqa: ANN001, ANN201
+    """V_c, dF_c and |dF_c/dt| (Eqs. 22-24) from physical signals, clipped to their universes.
+
+    The one definition: the observation's entries 0-2 (``_kernel.fill_obs``, with Table 5's
+    constants) and every table's own inputs (:func:`scaled_inputs`) use it.
+    """
+    vc = min(max((v_cmd - v_min) / (v_max - v_min), 0.0), 1.0)
+    dfc = min(max(d_force / f_max, -1.0), 1.0)
+    dfdtc = min(max((abs(force_rate) - r_min) / (r_max - r_min), 0.0), 1.0)
     return vc, dfc, dfdtc
+
+
+@_jit
+def scaled_inputs(fz, v_cmd, d_force, force_rate):  # noqa: ANN001, ANN201
+    """The table's scaled inputs (Eqs. 22-24) with its packed scaling (slots 11-15)."""
+    return fuzzy_inputs(v_cmd, d_force, force_rate, fz[11], fz[12], fz[13], fz[14], fz[15])
 
 
 @_jit

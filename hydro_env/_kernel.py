@@ -561,10 +561,9 @@ def fill_obs(row, a_prev, t_frac, e, obs):  # noqa: ANN001, ANN201
     d_f = F_Lm - F_Ld
     delta = max(e[E_DELTAFRAC] * abs(F_Ld), e[E_DFLOOR])
     v_ref = e[E_VREF]
-    # the fuzzy scheduler's inputs, exactly as Eqs. 22-24, clipped to their universes
-    obs[O_VC] = _clip((v_cmd - e[E_VMIN]) / (e[E_VMAX] - e[E_VMIN]), 0.0, 1.0)
-    obs[O_DFC] = _clip(d_f / e[E_DFLMAX], -1.0, 1.0)
-    obs[O_DFDT] = _clip((abs(row[TR_FRATE]) - e[E_DFMIN]) / (e[E_DFMAX] - e[E_DFMIN]), 0.0, 1.0)
+    # the fuzzy scheduler's inputs (Eqs. 22-24) with Table 5's constants
+    obs[O_VC], obs[O_DFC], obs[O_DFDT] = _fuzzy.fuzzy_inputs(
+        v_cmd, d_f, row[TR_FRATE], e[E_VMIN], e[E_VMAX], e[E_DFMIN], e[E_DFMAX], e[E_DFLMAX])
     obs[O_EV] = _clip((v_cmd - row[TR_VM]) / v_ref, -10.0, 10.0)
     obs[O_EADJ] = _clip((row[TR_VADJ] - row[TR_VM]) / v_ref, -10.0, 10.0)
     obs[O_BAND] = _clip(d_f / delta, -10.0, 10.0)
