@@ -40,7 +40,7 @@ class RewardWeights:
     v_ref_frac: float = field(default=0.1, metadata={"gt": 0.0})  # -, v_ref = frac*|nominal cmd|
     v_ref_floor: float = field(default=1e-3, metadata={"gt": 0.0})  # m/s, floor of v_ref
     # N, floor of delta in viol/delta: the load-force sensor's static error bound,
-    # A_L * 2e5 Pa = 770 N (README "Parameters"). A narrower band cannot be enforced on measurements.
+    # A_L * 2e5 Pa = 770 N (docs/model.md "Parameters"). A narrower band cannot be enforced on measurements.
     delta_floor: float = field(default=770.0, metadata={"gt": 0.0})
     # -, saturate each cost term at term_bound (rho above); False: the unbounded quadratic
     bounded: bool = field(default=True, metadata={"type": bool})

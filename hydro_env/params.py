@@ -68,7 +68,7 @@ def _nonneg(**kw: Any) -> Any:
 
 @dataclass(frozen=True)
 class ActuatorParams:
-    """Plant parameters (README "The model"). Defaults: ``configs/actuator.yaml``."""
+    """Plant parameters (docs/model.md). Defaults: ``configs/actuator.yaml``."""
 
     m: float = _pos()  # kg, lumped moving mass; Table 3
     A1: float = _pos()  # m^2, drive cap-side area (80 mm bore); Table 3
@@ -78,7 +78,7 @@ class ActuatorParams:
     Ps: float = _pos()  # Pa, supply pressure; Table 3
     Pt: float = _nonneg()  # Pa, tank pressure; Table 3
     Ct: float = _nonneg()  # m^3/(s*Pa), internal leakage; Table 3
-    kqx: float = _pos()  # m^3/(s*V*sqrt(Pa)), drive valve gain; Table 3 corrected (README "The model")
+    kqx: float = _pos()  # m^3/(s*V*sqrt(Pa)), drive valve gain; Table 3 corrected (docs/model.md)
     kqxL: float = _pos()  # m^3/(s*V*sqrt(Pa)), load valve gain; same valve type (paper §6)
     A_L: float = _pos()  # m^2, load-cylinder working area (70 mm bore); paper §6
     PL_max: float = _pos()  # Pa, load-chamber relief pressure; Table 5 (dF_Lmax / A_L)
@@ -88,11 +88,11 @@ class ActuatorParams:
     V_d: float = _pos()  # m^3, dead volume per chamber; assumed
     b1: float = _nonneg()  # N*s/m, viscous damping; assumed
     b3: float = _nonneg()  # N, Coulomb friction amplitude; assumed
-    dp_lin: float = _pos()  # Pa, half-width of the linear band of the orifice root; README "The model"
-    u_max: float = _pos()  # V, servo-valve saturation; README "The model"
-    valve_dynamics: bool = field(metadata={"type": bool})  # -, 2nd-order spool on/off; README "The model"
-    valve_freq: float = _pos()  # Hz, spool natural frequency (option); README "The model"
-    valve_damping: float = _pos()  # -, spool damping ratio (option); README "The model"
+    dp_lin: float = _pos()  # Pa, half-width of the linear band of the orifice root; docs/model.md
+    u_max: float = _pos()  # V, servo-valve saturation; docs/model.md
+    valve_dynamics: bool = field(metadata={"type": bool})  # -, 2nd-order spool on/off; docs/model.md
+    valve_freq: float = _pos()  # Hz, spool natural frequency (option); docs/model.md
+    valve_damping: float = _pos()  # -, spool damping ratio (option); docs/model.md
 
     def __post_init__(self) -> None:
         _validate(self)
@@ -103,7 +103,7 @@ class ActuatorParams:
         if self.Pt >= self.Ps:
             raise ValueError(f"ActuatorParams.Pt = {self.Pt} must be below Ps = {self.Ps}")
 
-    # Derived quantities (assumed values, README "Parameters").
+    # Derived quantities (assumed values, docs/model.md "Parameters").
     @property
     def V01(self) -> float:
         """Cap-side volume at x1 = 0, m^3: A1*s0 + V_d."""
@@ -130,7 +130,7 @@ class ActuatorParams:
         return self.stroke - self.s0
 
     def b2(self, u_load: float) -> float:
-        """Steady-state load coefficient b2 = A_L^3/(kqxL*u_l)^2, N*s^2/m^2 (README "The model")."""
+        """Steady-state load coefficient b2 = A_L^3/(kqxL*u_l)^2, N*s^2/m^2 (docs/model.md)."""
         if u_load == 0.0:
             raise ValueError("b2 is unbounded for a closed load valve (u_load = 0)")
         return self.A_L**3 / (self.kqxL * u_load) ** 2
@@ -148,13 +148,16 @@ class ActuatorParams:
 
 @dataclass(frozen=True)
 class SensorParams:
-    """Sensor and signal-conditioning parameters (README "Parameters"). Defaults: ``configs/sensors.yaml``."""
+    """Sensor and signal-conditioning parameters (docs/model.md "Parameters").
+
+    Defaults: ``configs/sensors.yaml``.
+    """
 
     noise: bool = field(metadata={"type": bool})  # -, False gives ideal sensors
     pos_resolution: float = _nonneg()  # m, position quantization step; assumed
     pos_noise_std: float = _nonneg()  # m, position white noise; assumed
     pressure_offset: float = _nonneg()  # Pa, per-episode uniform offset bound; paper §6 "accuracy"
-    pressure_noise_std: float = _nonneg()  # Pa, pressure white noise; assumed (README "Parameters")
+    pressure_noise_std: float = _nonneg()  # Pa, pressure white noise; assumed (docs/model.md "Parameters")
     velocity_cutoff: float = _pos()  # Hz, Butterworth cut-off of the velocity differentiator; ours
     pressure_cutoff: float = _pos()  # Hz, low-pass of P1, P2 used by EDOBC; ours
     force_cutoff: float = _pos()  # Hz, low-pass of the measured load force; ours

@@ -1,4 +1,4 @@
-"""Reference plant model: pure functions, readable, slow (README "The model").
+"""Reference plant model: pure functions, readable, slow (docs/model.md).
 
 This is the plain-Python reference that the compiled kernel in
 :mod:`hydro_env._kernel` is tested against. The model is written as
@@ -33,7 +33,7 @@ def sroot(dp: float, dp_lin: float) -> float:
 
     ``sign(dp)*sqrt(|dp|)`` outside the laminar band ``|dp| < dp_lin`` and the
     linear ``dp/sqrt(dp_lin)`` inside it: continuous, finite slope at 0, and
-    negative (reverse flow) for ``dp < 0`` (README "The model").
+    negative (reverse flow) for ``dp < 0`` (docs/model.md).
     """
     if dp >= dp_lin:
         return math.sqrt(dp)
@@ -45,7 +45,7 @@ def sroot(dp: float, dp_lin: float) -> float:
 def valve_flows(xv: float, P1: float, P2: float, p: ActuatorParams) -> tuple[float, float]:
     """Drive-valve flows (Q1 into the cap side, Q2 out of the rod side), m^3/s.
 
-    Eq. 14 is the correct form (the text of Eq. 5 is garbled, README "The model").
+    Eq. 14 is the correct form (the text of Eq. 5 is garbled, docs/model.md).
     """
     if xv >= 0.0:
         q1 = p.kqx * xv * sroot(p.Ps - P1, p.dp_lin)  # supply -> cap side
@@ -100,7 +100,7 @@ def rhs(x: np.ndarray, u: float, u_load: float, d: float, p: ActuatorParams) -> 
              - p.b3 * math.tanh(p.eta * x2) - d) / p.m  # Eq. 1: Newton
     dx[2] = p.beta_e / V1 * (q1 - p.A1 * x2 - leak)  # Eq. 2: cap-side continuity
     dx[3] = p.beta_e / V2 * (-q2 + p.A2 * x2 + leak)  # Eq. 3: rod-side continuity
-    dx[4] = p.beta_e / VL * (p.A_L * x2 - qL)  # load chamber, compressed as x1 grows (README "The model")
+    dx[4] = p.beta_e / VL * (p.A_L * x2 - qL)  # load chamber, compressed as x1 grows (docs/model.md)
     if p.valve_dynamics:
         wv = 2.0 * math.pi * p.valve_freq
         dx[5] = vv  # spool position
@@ -174,7 +174,7 @@ def stiffest_rate(p: ActuatorParams) -> float:
 
 
 def equilibrium(p: ActuatorParams) -> np.ndarray:
-    """Static equilibrium at x1 = 0, x2 = 0, PL = Pt (README "The model").
+    """Static equilibrium at x1 = 0, x2 = 0, PL = Pt (docs/model.md).
 
     Net force zero gives one equation for two pressures. We take the pair that
     a slowly extending drive holds, i.e. the limit u -> 0+ of the steady state:
@@ -261,7 +261,7 @@ def steady_state(p: ActuatorParams, v: float, u_load: float, d: float = 0.0
 
 
 def steady_velocity(u: float, u_load: float, p: ActuatorParams) -> float:
-    """Analytic steady-state velocity for constant u > 0 and u_l (README "The model" sanity check).
+    """Analytic steady-state velocity for constant u > 0 and u_l (docs/model.md sanity check).
 
     Solves A1*Ps - A1^3 v^2/(kqx u)^2 - A2*Pt - A2^3 v^2/(kqx u)^2 - b1 v - b2 v^2
     + m g - b3 tanh(eta v) = 0 by bisection (the left side falls monotonically in v).

@@ -1,4 +1,4 @@
-"""Reference sensor and signal-conditioning model (README "Parameters"), sampled at 1 kHz.
+"""Reference sensor and signal-conditioning model (docs/model.md "Parameters"), sampled at 1 kHz.
 
 - Position: white noise, then quantization to the resolution.
 - Velocity: backward difference of the measured position, then a 2nd-order

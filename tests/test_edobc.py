@@ -98,8 +98,8 @@ def fig7_rmse(gains: EdobcParams, noise: bool) -> float:
 
 
 def test_load_model_variants() -> None:
-    """The paper's b2 feedforward versus the measured load force (README "Departures from
-    the paper").
+    """The paper's b2 feedforward versus the measured load force (docs/model.md, "Departures
+    from the paper").
 
     The measured force (our default) must track markedly better than the paper's
     b2_hat*s_g(x2)*x2^2 model, with or without b2 adaptation.

@@ -1,4 +1,4 @@
-"""The integration step, justified: convergence to Radau and bang-bang stability (README "Numerics")."""
+"""The integration step, justified: convergence to Radau, bang-bang stability (docs/model.md "Numerics")."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""Plant physics against analytic results (README "The model")."""
+"""Plant physics against analytic results (docs/model.md)."""
 
 from __future__ import annotations
 
@@ -13,7 +13,7 @@ P = ActuatorParams.default()
 
 
 def spec_balance_root(u: float, u_l: float, p: ActuatorParams = P) -> float:
-    """Root of the orifice balance (README "The model"), solved here independently with numpy."""
+    """Root of the orifice balance (docs/model.md), solved here independently with numpy."""
     b2 = p.A_L**3 / (p.kqx * u_l) ** 2
     kq2 = (p.kqx * u) ** 2
     v = np.linspace(1e-5, 1.0, 2_000_001)

@@ -1,4 +1,4 @@
-"""Sensor models (README "The model"): noise levels, offsets, quantization, differentiation, ideal switch."""
+"""Sensor models (docs/model.md): noise levels, offsets, quantization, differentiation, ideal switch."""
 
 from __future__ import annotations
 
