@@ -45,6 +45,7 @@ from typing import Any
 import numpy as np
 from tqdm import tqdm
 
+from hydro_env.evaluation import single_threaded_worker
 from hydro_env.metrics import METRIC_NAMES
 from hydro_env.protocol import scenario_label
 from hydro_env.scenario import builtin_scenarios
@@ -175,14 +176,6 @@ def _check_scenarios(entries: list[tuple[str, list[int]]]) -> None:
             load_scenario_source(name)
         except (ValueError, FileNotFoundError) as exc:
             raise BenchError(f"scenario {name!r}: {exc}") from None
-
-
-def single_threaded_worker() -> None:
-    """Worker initializer: one numba thread per process (the processes share the cores)."""
-    import numba
-
-    os.environ["NUMBA_NUM_THREADS"] = "1"
-    numba.set_num_threads(1)  # numba is imported already: the variable alone comes too late
 
 
 def policy_for(spec: PolicySpec, scenario: str, seeds: list[int]) -> tuple[Any, dict[str, Any]]:

@@ -288,7 +288,7 @@ def sweep(algo: str, seeds: Sequence[int], out: str | Path, jobs: int = 2, backe
         import multiprocessing as mp
         from concurrent.futures import ProcessPoolExecutor
 
-        from .hydro_bench import single_threaded_worker
+        from hydro_env.evaluation import single_threaded_worker
 
         with ProcessPoolExecutor(max_workers=jobs, mp_context=mp.get_context("spawn"),
                                  initializer=single_threaded_worker) as pool:

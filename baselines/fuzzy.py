@@ -318,6 +318,15 @@ class FuzzyScheduler:
                        obs[:, 1].astype(float), obs[:, 2].astype(float), out)
         return out[0], out[1], out[2]
 
+    def locate(self, name: str, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Active sets of input ``name`` at the table's scaled inputs ``x``: the lower set's
+        index i and the weight t (mu_i = 1 - t, mu_i+1 = t), as the compiled inference has them."""
+        x = np.asarray(x, dtype=float).ravel()
+        i = np.empty(x.size, dtype=np.int64)
+        t = np.empty(x.size)
+        _locate_many(self._packed, _INPUTS.index(name), x, i, t)
+        return i, t
+
     def predict(self, observation: np.ndarray, state: Any = None, episode_start: Any = None,
                 deterministic: bool = True) -> tuple[np.ndarray, Any]:
         """SB3-style ``predict`` on one observation (13,) or a batch (n, 13)."""
@@ -438,6 +447,14 @@ def _rescaled(o, fz, vc, dfc, dfdtc):  # noqa: ANN001, ANN202
 def _rescaled_many(o, fz, vc, dfc, dfdtc, out):  # noqa: ANN001, ANN202
     for i in range(vc.shape[0]):
         out[0, i], out[1, i], out[2, i] = _rescaled(o, fz, vc[i], dfc[i], dfdtc[i])
+
+
+@_nb.njit(cache=True)
+def _locate_many(fz, var, x, i_out, t_out):  # noqa: ANN001, ANN202
+    base = _fuzzy.FZ_PEAK_OFFSETS[var]
+    for k in range(x.shape[0]):
+        i_out[k], t_out[k] = _fuzzy._locate(fz, base, x[k], fz[5 + 2 * var], fz[6 + 2 * var],
+                                            int(fz[var]))
 
 
 @_nb.njit(cache=True)

@@ -27,7 +27,6 @@ states the table itself visits), without any closed-loop cost in the fit.
 from __future__ import annotations
 
 import functools
-import os
 import pickle
 import time
 from collections.abc import Callable, Sequence
@@ -56,6 +55,10 @@ N_OUT_LEVELS = 61
 MIN_DECADES = 0.1
 #: Gaps between neighbouring input peaks, as a share of the universe before normalization.
 MIN_GAP = 0.05
+#: TableCoder coordinates of the input partition (peak gaps and the two scalings) and of
+#: the output-range trims.
+PARTITION = slice(2 * N_RULES, 2 * N_RULES + 3 * (N_SETS - 1) + 2)
+TRIMS = slice(PARTITION.stop, PARTITION.stop + 4)
 
 
 @functools.lru_cache(maxsize=1)
@@ -183,14 +186,6 @@ def validation_cost(x: np.ndarray, seeds: Sequence[int] = VALIDATION_SEEDS,
     return table_cost(x, seeds, paper=paper)
 
 
-def _single_threaded() -> None:
-    """Worker initializer: one numba thread per process (the processes share the cores)."""
-    import numba
-
-    os.environ["NUMBA_NUM_THREADS"] = "1"
-    numba.set_num_threads(1)  # numba is imported already: the variable alone comes too late
-
-
 def _train_cost(args: tuple[np.ndarray, tuple[int, ...]]) -> float:
     return table_cost(args[0], args[1])
 
@@ -226,9 +221,11 @@ class Evaluator:
             import multiprocessing as mp
             from concurrent.futures import ProcessPoolExecutor
 
+            from hydro_env.evaluation import single_threaded_worker
+
             self._pool = ProcessPoolExecutor(max_workers=self.jobs,
                                              mp_context=mp.get_context("spawn"),
-                                             initializer=_single_threaded)
+                                             initializer=single_threaded_worker)
         return self
 
     def __exit__(self, *exc: Any) -> None:
@@ -299,10 +296,10 @@ def tune(out: str | Path, generations: int = 60, popsize: int = 16, sigma0: floa
 
     from .switching import load_switching
 
-    out = Path(out)
-    seeds = list(TUNING_SEEDS)[:train_draws]
     if train_draws < 1 or train_draws > len(TUNING_SEEDS):
         raise ValueError(f"train_draws must be 1-{len(TUNING_SEEDS)}, got {train_draws}")
+    out = Path(out)
+    seeds = list(TUNING_SEEDS)[:train_draws]
     coder = TableCoder(ImpedanceParams.default())
     if resume:
         with out.open("rb") as fh:
@@ -382,14 +379,6 @@ def imitation_loss(x: np.ndarray, obs: np.ndarray, target: np.ndarray, coder: Ta
     return float(np.mean((act - target) ** 2))
 
 
-def _memberships(u: np.ndarray, peaks: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Index i of the lower active set and weight t (mu_i = 1 - t, mu_i+1 = t) per point."""
-    n = peaks.size
-    i = np.clip(np.searchsorted(peaks, u, side="right") - 1, 0, n - 2)
-    t = np.clip((u - peaks[i]) / (peaks[i + 1] - peaks[i]), 0.0, 1.0)
-    return i, t
-
-
 def _rule_weights(rows: tuple[np.ndarray, np.ndarray], cols: tuple[np.ndarray, np.ndarray]
                   ) -> np.ndarray:
     """(n, 49) normalized weights of the rules, each the area of its clipped output set.
@@ -418,18 +407,12 @@ def fit_consequents(x: np.ndarray, obs: np.ndarray, target: np.ndarray, coder: T
     never fire. Solved by the normal equations (49 x 49).
     """
     x = np.array(x, dtype=float)
-    x[2 * N_RULES + 3 * (N_SETS - 1) + 2:] = 0.0  # full output ranges
-    cfg = coder.decode(x)
-    table = FuzzyScheduler(cfg, impedance=coder.impedance)
+    x[TRIMS] = 0.0  # full output ranges
+    table = FuzzyScheduler(coder.decode(x), impedance=coder.impedance)
     vc, dfc, dfdtc = table.table_inputs(obs)
-    lo = {k: cfg.universes[k] for k in ("V_c", "dF_c", "abs_dF_c_dt")}
-
-    def frac(v: np.ndarray, name: str) -> np.ndarray:
-        return (np.asarray(v, dtype=float) - lo[name][0]) / (lo[name][1] - lo[name][0])
-
-    col = _memberships(frac(vc, "V_c"), cfg.peaks_of("V_c"))
+    col = table.locate("V_c", vc)
     for k, (name, val) in enumerate((("abs_dF_c_dt", dfdtc), ("dF_c", dfc))):
-        w = _rule_weights(_memberships(frac(val, name), cfg.peaks_of(name)), col)
+        w = _rule_weights(table.locate(name, val), col)
         y = (np.asarray(target[:, k], dtype=float) + 1.0) / 2.0
         c0 = x[k * N_RULES:(k + 1) * N_RULES]
         lam = ridge * obs.shape[0] / N_RULES
@@ -446,7 +429,7 @@ def distill(teacher: Any, rounds: int = 3, draws: int = 64,
     """Fit a table to ``teacher``'s actions, with DAgger aggregation over ``rounds``.
 
     The fit is nested: CMA-ES searches the input peaks and scalings, and for each
-    candidate the 98 consequents follow by bounded least squares
+    candidate the 98 consequents follow by least squares, clipped to their range
     (:func:`fit_consequents`); the candidate's loss is then the exact Mamdani
     table's mean squared action difference (:func:`imitation_loss`). Round 0 fits
     the teacher's own visited states; every later round adds the states the
@@ -466,7 +449,6 @@ def distill(teacher: Any, rounds: int = 3, draws: int = 64,
     if x0 is None:
         sw = load_switching()
         x0 = switching_start(coder, sw.m_c, sw.b_over, sw.b_under)
-    part = slice(2 * N_RULES, 2 * N_RULES + 3 * (N_SETS - 1) + 2)  # peaks and scalings
     x = np.asarray(x0, dtype=float)
     history = []
     bar = None
@@ -484,13 +466,13 @@ def distill(teacher: Any, rounds: int = 3, draws: int = 64,
         def fitted(z: np.ndarray, base: np.ndarray = x, o: np.ndarray = obs,
                    t: np.ndarray = target) -> np.ndarray:
             full = base.copy()
-            full[part] = z
+            full[PARTITION] = z
             return fit_consequents(full, o, t, coder)
 
         best_x = x
         best_loss = imitation_loss(x, obs, target, coder)
         np.random.seed(seed + 1 + r)  # noqa: NPY002 - cma samples from numpy's global RNG
-        es = cma.CMAEvolutionStrategy(x[part], sigma0 if r == 0 else sigma0 / 2,
+        es = cma.CMAEvolutionStrategy(x[PARTITION], sigma0 if r == 0 else sigma0 / 2,
                                       {"seed": seed + 1 + r, "popsize": popsize,
                                        "bounds": [0.0, 1.0], "verbose": -9})
         for _ in range(iterations):

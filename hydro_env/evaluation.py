@@ -9,6 +9,7 @@ in the native vector env, and returns each episode's metrics.
 
 from __future__ import annotations
 
+import os
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Any, Protocol
@@ -25,6 +26,14 @@ class Policy(Protocol):
 
     def predict(self, observation: np.ndarray, state: Any = None, episode_start: Any = None,
                 deterministic: bool = True) -> tuple[np.ndarray, Any]: ...
+
+
+def single_threaded_worker() -> None:
+    """Process-pool initializer: one numba thread per worker (the workers share the cores)."""
+    import numba
+
+    os.environ["NUMBA_NUM_THREADS"] = "1"
+    numba.set_num_threads(1)  # numba is imported already: the variable alone comes too late
 
 
 def episode_metrics_batch(policy: Policy | None,
