@@ -16,7 +16,7 @@ import numba as nb
 import numpy as np
 
 from hydro_env import _fuzzy, _kernel
-from hydro_env._layout import N_TR, TR_FLD, TR_FLM, TR_FRATE, TR_VCMD
+from hydro_env._layout import N_TR, TR
 from hydro_env.bench_sim import BENCH_SCENARIO
 from hydro_env.core import make_episode, pack_episode
 from hydro_env.scenario import parse_scenario
@@ -72,17 +72,16 @@ def main(argv: list[str] | None = None) -> None:
     trace = np.zeros((ep.n_ticks, N_TR))
 
     def closed(use_fuzzy: bool) -> None:
-        st = pack_episode(ep)
-        _kernel.closed_loop(st.x, st.c, st.p, st.mp, st.gp, st.vel, st.load, st.dist, st.offsets,
-                            ep.noise, ep.n_ticks, ep.n_substeps, 550.0, 2.4e6, True, trace, fz,
-                            use_fuzzy)
+        block = pack_episode(ep, impedance=True, fz=fz if use_fuzzy else None)
+        _kernel.closed_loop(block, ep.noise, ep.n_ticks, 550.0, 2.4e6, trace)
 
     t_const = _best(lambda: closed(False), args.repeat)
     t_fuzzy = _best(lambda: closed(True), args.repeat)
     per_tick = (t_fuzzy - t_const) / ep.n_ticks
     # the closed loop's own inputs (measured, as the 1 kHz scheduler saw them), decided again
-    seen = np.column_stack([trace[:, TR_VCMD], trace[:, TR_FLM] - trace[:, TR_FLD],
-                            trace[:, TR_FRATE]])
+    seen = np.column_stack([trace[:, TR.velocity_command],
+                            trace[:, TR.load_force_measured] - trace[:, TR.load_force_nominal],
+                            trace[:, TR.load_force_rate_measured]])
     t_seen = _best(lambda: _decide_loop(fz, seen, out), args.repeat) / len(seen)
     print("| operation | time |")
     print("|---|---|")

@@ -1,91 +1,197 @@
-"""Index layout of the flat float64 arrays shared by the packers and the compiled kernel.
+"""Named layouts of the flat float64 arrays shared by the packers and the compiled kernel.
 
-The compiled kernel (:mod:`hydro_env._kernel`) cannot take dataclasses, so every
-parameter set is packed into a flat array by :mod:`hydro_env.core`; these are the
-indices. The reference implementation does not use them.
+numba cannot take dataclasses, so every parameter set travels to the kernel as a
+flat float64 array. Each array has a :class:`Layout`: an ordered tuple of names,
+from which the indices are generated. The kernel reads ``p[P.A1]``, ``x[X.x2]``
+or ``g[G.lam]``, where ``P``, ``X``, ``G`` ... are the ``ix`` namedtuples below
+(numba folds them to constants).
+
+The parameter layouts are generated from the dataclasses of :mod:`hydro_env.params`
+(:func:`flatten`): a new field of ``ActuatorParams``, ``EdobcParams`` or
+``SensorParams`` gets a slot, is packed and can be read in the kernel as
+``p[P.<name>]`` without touching this file. Intervals ``(lo, hi)`` give two slots
+``<name>_lo`` and ``<name>_hi``, a choice gives the index of its value, a bool 0 or 1.
+Quantities the kernel needs but no field holds (derived volumes, filter coefficients,
+per-episode settings) are listed once here, as ``*_DERIVED``.
+
+One environment is one contiguous block (:data:`BLOCK`), so that a compiled step
+takes a handful of arrays; ``BLOCK.views`` gives its parts as named numpy views.
+The reference implementation (:mod:`hydro_env.reference`) uses none of this beyond
+the trace channels.
 """
 
 from __future__ import annotations
 
+import dataclasses
+import hashlib
+from collections import namedtuple
+from collections.abc import Mapping, Sequence
+from typing import Any
+
+import numpy as np
+
 from ._fuzzy import FZ_LEN  # the packed fuzzy scheduler's layout has one owner
+from .params import ActuatorParams, EdobcParams, SensorParams
+from .scenario import PROFILE_LEN
+from .sensors import N_OFFSETS
 
-# --- plant parameters (ActuatorParams, plus derived volumes) -----------------------
-(P_M, P_A1, P_A2, P_ETA, P_G, P_PS, P_PT, P_CT, P_KQX, P_KQXL, P_AL, P_PLMAX, P_BETA,
- P_V01, P_V02, P_VL0, P_XMIN, P_XMAX, P_B1, P_B3, P_DPLIN, P_UMAX, P_VALVE, P_WV,
- P_ZETA) = range(25)
-N_PLANT = 25
 
-# --- plant state ---------------------------------------------------------------------
-X1, X2, XP1, XP2, XPL, XV, VV = range(7)
-N_X = 7
+class Layout:
+    """An ordered set of named slots of a flat float64 array.
 
-# --- controller gains, sensors and impedance (one array per environment) -------------
-(G_LOADMODEL, G_LAM, G_C1, G_C2, G_K2, G_K3, G_W1, G_K11, G_K12, G_K13, G_K14, G_AAD,
- G_B1LO, G_B1HI, G_B2LO, G_B2HI, G_B3LO, G_B3HI, G_DLO, G_DHI, G_ILIM, G_DPMIN,
- G_B2NOM, G_DELTA, G_DT,
- S_NOISE, S_RES, S_POSSTD, S_PSTD, S_B0, S_B1, S_B2, S_A1, S_A2, S_AP, S_AF, S_AR,
- G_FLDMAX) = range(38)
-N_GAINS = 38
+    Args:
+        typename: name of the generated index namedtuple.
+        names: the slot names, in array order.
+    """
 
-# --- controller + sensor state -------------------------------------------------------
-# C_V0: the velocity of a steady start (the first backward difference assumes it)
-(C_TICK, C_STARTED, C_YPREV, C_Z1, C_Z2, C_P1F, C_P2F, C_FF, C_FPREV, C_FRATE,
- C_X2P, C_B1H, C_B2H, C_B3H, C_DH, C_INT, C_APREV, C_ADOT, C_EBAR, C_V0) = range(20)
-N_C = 20
+    def __init__(self, typename: str, names: Sequence[str]) -> None:
+        self.typename = typename
+        self.names = tuple(names)
+        if len(set(self.names)) != len(self.names):
+            raise ValueError(f"{typename}: duplicate slot names in {self.names}")
+        #: the indices, one field per slot (``ix.A1`` is the index of ``A1``)
+        self.ix: Any = namedtuple(typename, self.names)(*range(len(self.names)))
+        self.size = len(self.names)
 
-# --- trace channels, one row per control tick -----------------------------------------
-(TR_T, TR_VCMD, TR_VADJ, TR_V, TR_FL, TR_FLD, TR_U, TR_X, TR_P1, TR_P2, TR_PL,
- TR_FLM, TR_FRATE, TR_VM, TR_EBAR, TR_UL, TR_ACMD) = range(17)
-N_TR = 17
-TRACE_NAMES = ("t", "velocity_command", "velocity_adjusted", "velocity", "load_force",
-               "load_force_nominal", "valve", "position", "p1", "p2", "p_load",
-               "load_force_measured", "load_force_rate_measured", "velocity_measured",
-               "velocity_adjustment", "load_command", "acceleration_command")
+    def pack(self, values: Mapping[str, float]) -> np.ndarray:
+        """A new array holding ``values`` (exactly one value per slot, else ``ValueError``)."""
+        missing = [n for n in self.names if n not in values]
+        unknown = sorted(set(values) - set(self.names))
+        if missing or unknown:
+            raise ValueError(f"{self.typename} layout: missing slots {missing}, unknown {unknown}")
+        return np.array([float(values[n]) for n in self.names], dtype=np.float64)
 
-# --- environment settings (one array per environment) -----------------------------
-# E_MCMIN ... E_BCMAX: the action range, log-scaled where E_LOGACT is 1 (hydro_env.action);
-# E_SAT: the bound K of each saturated cost term (0: the unbounded quadratic)
-(E_WV, E_WF, E_WA, E_VREF, E_DFLOOR, E_DELTAFRAC, E_VMIN, E_VMAX, E_DFMIN, E_DFMAX, E_DFLMAX,
- E_MCMIN, E_MCMAX, E_BCMIN, E_BCMAX, E_UMAX, E_DURATION, E_PENALTY, E_AMAX, E_LOGACT,
- E_SAT) = range(21)
-N_E = 21
+    def unpack(self, a: np.ndarray) -> dict[str, float]:
+        """The slots of ``a`` by name."""
+        return {n: float(a[i]) for i, n in enumerate(self.names)}
 
-# --- per-episode accumulators of the episode metrics ----------------------------------
-(A_N, A_EV2, A_EADJ2, A_VIOL2, A_VIOLMAX, A_NOUT, A_U2, A_REWARD, A_STEPS) = range(9)
-N_A = 9
 
-# --- per-step results ------------------------------------------------------------------
-# the last six are the raw signals of the step's last tick, reported in ``info``
-(R_REWARD, R_VEL, R_FORCE, R_ACTION, R_COST, R_FLAG, R_TICKS, R_VCMD, R_VADJ, R_V, R_FL, R_FLD,
- R_U) = range(13)
-N_R = 13
+# --------------------------------------------------------------------------- dataclasses
 
-# --- one contiguous block per environment (fewer arguments for the compiled step) --------
-# offsets of the parts of the block; the BatchCore exposes each part as a numpy view
-B_X = 0
-B_C = B_X + N_X
-B_P = B_C + N_C
-B_MP = B_P + N_PLANT
-B_GP = B_MP + N_PLANT
-B_VEL = B_GP + N_GAINS
-B_LOAD = B_VEL + 39  # PROFILE_LEN (hydro_env.scenario) = 7 + 2*16
-B_DIST = B_LOAD + 39
-B_OFF = B_DIST + 39
-B_APREV = B_OFF + 3
-B_E = B_APREV + 2
-B_ACC = B_E + N_E
-B_RES = B_ACC + N_A
-B_OBS = B_RES + N_R
-B_NSUB = B_OBS + 13  # N_OBS
-B_IMP = B_NSUB + 1
-B_USEFZ = B_IMP + 1  # 1.0: the packed fuzzy scheduler below runs at every tick (action ignored)
-B_FZ = B_USEFZ + 1  # the packed fuzzy scheduler, FZ_LEN slots (hydro_env._fuzzy)
-N_BLOCK = B_FZ + FZ_LEN
 
-# --- observation entries (see HydroImpedanceEnv's docstring) ----------------------------
-(O_VC, O_DFC, O_DFDT, O_EV, O_EADJ, O_BAND, O_EBAR, O_FLD, O_VALVE, O_APREV0, O_APREV1,
- O_TIME, O_ACC) = range(13)
-N_OBS = 13
+def field_slots(cls: type) -> list[str]:
+    """Slot names of a parameter dataclass (see the module docstring for the rules)."""
+    names: list[str] = []
+    for f in dataclasses.fields(cls):
+        if f.metadata.get("interval"):
+            names += [f"{f.name}_lo", f"{f.name}_hi"]
+        else:
+            names.append(f.name)
+    return names
+
+
+def flatten(obj: Any) -> dict[str, float]:
+    """The slots of a parameter dataclass instance as floats (:func:`field_slots` order)."""
+    out: dict[str, float] = {}
+    for f in dataclasses.fields(obj):
+        value = getattr(obj, f.name)
+        if f.metadata.get("interval"):
+            out[f"{f.name}_lo"], out[f"{f.name}_hi"] = float(value[0]), float(value[1])
+        elif "choices" in f.metadata:
+            out[f.name] = float(f.metadata["choices"].index(value))
+        else:
+            out[f.name] = float(value)
+    return out
+
+
+#: plant slots that no ActuatorParams field holds (filled by ``core.pack_plant``)
+PLANT_DERIVED = ("V01", "V02", "VL0", "x_min", "x_max", "wv")
+#: EDOBC slots beyond EdobcParams: the alpha3_dot low-pass pole, the control period,
+#: b2 of the nominal load command, the band fraction and the cap of F_Ld
+GAINS_DERIVED = ("a_alpha_dot", "dt", "b2_nominal", "delta_frac", "f_ld_max")
+#: sensor slots beyond SensorParams: Butterworth coefficients and low-pass poles
+SENSORS_DERIVED = ("vb0", "vb1", "vb2", "va1", "va2", "a_p", "a_f", "a_r")
+
+PLANT = Layout("Plant", field_slots(ActuatorParams) + list(PLANT_DERIVED))
+GAINS = Layout("Gains", field_slots(EdobcParams) + list(GAINS_DERIVED))
+SENSORS = Layout("Sensors", field_slots(SensorParams) + list(SENSORS_DERIVED))
+
+# --------------------------------------------------------------------------- states
+
+#: plant state: position, velocity, chamber pressures, spool position and velocity
+STATE = Layout("State", ("x1", "x2", "P1", "P2", "PL", "xv", "vv"))
+#: controller + sensor state (``v0``: the velocity of a steady start, which the first
+#: backward difference assumes)
+CONTROLLER = Layout("Controller", (
+    "tick", "started", "y_prev", "z1", "z2", "P1f", "P2f", "F_f", "F_prev", "F_rate",
+    "x2p_hat", "b1_hat", "b2_hat", "b3_hat", "d_hat", "integral", "alpha3_prev", "alpha3_dot",
+    "ebar", "v0"))
+
+#: trace channels, one row per control tick (the names of :data:`TRACE_NAMES`)
+TRACE = Layout("Trace", (
+    "t", "velocity_command", "velocity_adjusted", "velocity", "load_force",
+    "load_force_nominal", "valve", "position", "p1", "p2", "p_load", "load_force_measured",
+    "load_force_rate_measured", "velocity_measured", "velocity_adjustment", "load_command",
+    "acceleration_command"))
+TRACE_NAMES = TRACE.names
+
+# --------------------------------------------------------------------------- environment
+
+#: environment settings: reward weights and scales, the fuzzy inputs' scaling (Table 5),
+#: the action range (log-scaled where ``log_action`` is 1, hydro_env.action), the bound
+#: of each saturated cost term (``saturation``; 0: the unbounded quadratic)
+ENV = Layout("Env", (
+    "w_v", "w_F", "w_a", "v_ref", "delta_floor", "delta_frac", "v_min", "v_max", "dFdt_min",
+    "dFdt_max", "dF_Lmax", "m_c_min", "m_c_max", "b_c_min", "b_c_max", "u_max", "duration",
+    "penalty", "a_max", "log_action", "saturation"))
+#: per-episode accumulators of the episode metrics
+ACCUM = Layout("Accum", ("n", "ev2", "eadj2", "viol2", "viol_max", "n_out", "u2", "reward",
+                         "steps"))
+#: per-step results; the last six are the raw signals of the step's last tick (``info``)
+RESULT = Layout("Result", (
+    "reward", "reward_velocity", "reward_force", "reward_action", "cost", "flag", "ticks",
+    "velocity_command", "velocity_adjusted", "velocity", "load_force", "load_force_nominal",
+    "valve"))
+#: observation entries (see HydroImpedanceEnv's docstring)
+OBS = Layout("Obs", ("v_c", "dF_c", "dF_dt", "e_v", "e_adj", "band", "ebar", "F_Ld", "valve",
+                     "a_prev0", "a_prev1", "time", "a_cmd"))
+
+
+class Block:
+    """The parts of one environment's contiguous block, in order, with their sizes."""
+
+    def __init__(self, parts: Sequence[tuple[str, int]]) -> None:
+        names = [n for n, _ in parts]
+        starts = np.cumsum([0] + [size for _, size in parts])
+        #: offset of each part (``start.p`` is where the true plant begins)
+        self.start: Any = namedtuple("BlockStart", names)(*(int(v) for v in starts[:-1]))
+        #: end of each part (exclusive)
+        self.stop: Any = namedtuple("BlockStop", names)(*(int(v) for v in starts[1:]))
+        self.size = int(starts[-1])
+        self.names = tuple(names)
+
+    def views(self, S: np.ndarray) -> Any:
+        """Named numpy views of every part along the last axis of ``S``."""
+        View = namedtuple("BlockViews", self.names)  # noqa: PYI024
+        return View(*(S[..., a:b] for a, b in zip(self.start, self.stop, strict=True)))
+
+
+BLOCK = Block((
+    ("x", STATE.size), ("c", CONTROLLER.size),
+    ("p", PLANT.size),  # the true plant
+    ("mp", PLANT.size),  # the controller's nominal model
+    ("g", GAINS.size), ("s", SENSORS.size),
+    ("vel", PROFILE_LEN), ("load", PROFILE_LEN), ("dist", PROFILE_LEN),  # xd_dot, u_l, d
+    ("off", N_OFFSETS),  # pressure-sensor offsets of P1, P2, PL
+    ("a_prev", 2), ("e", ENV.size), ("acc", ACCUM.size), ("res", RESULT.size), ("obs", OBS.size),
+    ("n_sub", 1),  # RK4 substeps per tick
+    ("impedance", 1),  # 0: plain EDOBC
+    ("use_fz", 1),  # 1: the packed fuzzy scheduler below sets (m_c, b_c) at every tick
+    ("fz", FZ_LEN),  # the packed fuzzy scheduler (hydro_env._fuzzy)
+))
+
+# the index namedtuples the kernel reads
+P, G, S, X, C, TR, E, A, R, O = (PLANT.ix, GAINS.ix, SENSORS.ix, STATE.ix, CONTROLLER.ix,
+                                 TRACE.ix, ENV.ix, ACCUM.ix, RESULT.ix, OBS.ix)
+B0, B1 = BLOCK.start, BLOCK.stop
+N_X, N_TR, N_OBS, N_BLOCK = STATE.size, TRACE.size, OBS.size, BLOCK.size
+
+#: a digest of every layout: the compiled kernel's cache is keyed on it (numba keys its
+#: cache on the kernel's source only, and these indices are compiled in as constants)
+SIGNATURE = hashlib.sha256(repr([
+    (lay.typename, lay.names) for lay in (PLANT, GAINS, SENSORS, STATE, CONTROLLER, TRACE, ENV,
+                                          ACCUM, RESULT, OBS)] + [tuple(BLOCK.start), BLOCK.size]
+).encode()).hexdigest()[:16]
 
 # --- kernel status flags ---------------------------------------------------------------
 FLAG_OK = 0

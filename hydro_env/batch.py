@@ -21,80 +21,11 @@ from pathlib import Path
 import numpy as np
 
 from . import _kernel
-from ._layout import (
-    A_EADJ2,
-    A_EV2,
-    A_N,
-    A_NOUT,
-    A_REWARD,
-    A_STEPS,
-    A_U2,
-    A_VIOL2,
-    A_VIOLMAX,
-    B_ACC,
-    B_APREV,
-    B_C,
-    B_DIST,
-    B_E,
-    B_FZ,
-    B_GP,
-    B_IMP,
-    B_LOAD,
-    B_MP,
-    B_NSUB,
-    B_OBS,
-    B_OFF,
-    B_P,
-    B_RES,
-    B_USEFZ,
-    B_VEL,
-    B_X,
-    E_AMAX,
-    E_BCMAX,
-    E_BCMIN,
-    E_DELTAFRAC,
-    E_DFLMAX,
-    E_DFLOOR,
-    E_DFMAX,
-    E_DFMIN,
-    E_DURATION,
-    E_LOGACT,
-    E_MCMAX,
-    E_MCMIN,
-    E_PENALTY,
-    E_SAT,
-    E_UMAX,
-    E_VMAX,
-    E_VMIN,
-    E_VREF,
-    E_WA,
-    E_WF,
-    E_WV,
-    N_BLOCK,
-    N_TR,
-    R_ACTION,
-    R_COST,
-    R_FL,
-    R_FLAG,
-    R_FLD,
-    R_FORCE,
-    R_U,
-    R_V,
-    R_VADJ,
-    R_VCMD,
-    R_VEL,
-    TR_ACMD,
-    TR_FLD,
-    TR_FLM,
-    TR_U,
-    TR_VADJ,
-    TR_VCMD,
-    TR_VM,
-)
+from ._layout import ACCUM, BLOCK, ENV, N_BLOCK, N_TR, TR, R
 from .action import ActionMap
-from .core import in_loop_schedule, initial_controller_state, pack_gains, pack_plant, start_state
+from .core import in_loop_schedule, pack_loop, pack_plant, set_in_loop, start_state
 from .impedance import nominal_load_force
-from .metrics import RewardWeights, reference_velocity
+from .metrics import RewardWeights, metrics_from_sums, reference_velocity
 from .params import ActuatorParams, EdobcParams, ImpedanceParams, SensorParams, SimParams
 from .plant import relief_force
 from .randomize import ScenarioDistribution, load_scenario_source, sample_scenario
@@ -108,9 +39,9 @@ NOISE_CHUNK = 1000
 
 #: The entries of a step's ``info`` and their columns in the per-step results (``R_*``):
 #: reward components, the safety cost, and the raw signals at the step's last tick.
-INFO_COLUMNS = {"reward_velocity": R_VEL, "reward_force": R_FORCE, "reward_action": R_ACTION,
-                "cost": R_COST, "velocity_command": R_VCMD, "velocity_adjusted": R_VADJ,
-                "velocity": R_V, "load_force": R_FL, "load_force_nominal": R_FLD, "valve": R_U}
+INFO_COLUMNS = {key: getattr(R, key) for key in (
+    "reward_velocity", "reward_force", "reward_action", "cost", "velocity_command",
+    "velocity_adjusted", "velocity", "load_force", "load_force_nominal", "valve")}
 
 
 _INFO_KEYS = tuple(INFO_COLUMNS)
@@ -175,15 +106,14 @@ class BatchCore:
         self.TRACE = np.zeros((n, self.n_ticks, N_TR))
         self._make_views()
         self.MP[:] = pack_plant(self.model)
-        self.S[:, B_IMP] = float(self.impedance)
         self.inner_scheduler = inner_scheduler
+        fz = None
         if inner_scheduler is not None:
             fz = in_loop_schedule(inner_scheduler)
             if fz is None:
                 raise ValueError("inner_scheduler must have a pack() method (e.g. "
                                  "baselines.FuzzyScheduler())")
-            self.S[:, B_FZ:B_FZ + fz.size] = fz
-            self.S[:, B_USEFZ] = 1.0
+        set_in_loop(self.S, self.impedance, fz)
         self.noisy = np.zeros(n, dtype=bool)
         self.steps = np.zeros(n, dtype=np.int64)
         self.max_steps = np.zeros(n, dtype=np.int64)
@@ -193,28 +123,19 @@ class BatchCore:
 
     def _make_views(self) -> None:
         """The named parts of the per-environment blocks, as numpy views into ``S``."""
-        self.X = self.S[:, B_X:B_C]
-        self.C = self.S[:, B_C:B_P]
-        self.P = self.S[:, B_P:B_MP]
-        self.MP = self.S[:, B_MP:B_GP]
-        self.GP = self.S[:, B_GP:B_VEL]
-        self.VEL = self.S[:, B_VEL:B_LOAD]
-        self.LOAD = self.S[:, B_LOAD:B_DIST]
-        self.DIST = self.S[:, B_DIST:B_OFF]
-        self.OFF = self.S[:, B_OFF:B_APREV]
-        self.APREV = self.S[:, B_APREV:B_E]
-        self.E = self.S[:, B_E:B_ACC]
-        self.ACC = self.S[:, B_ACC:B_RES]
-        self.RES = self.S[:, B_RES:B_OBS]
-        self.OBS = self.S[:, B_OBS:B_NSUB]
+        self.parts = BLOCK.views(self.S)
+        self.X, self.C, self.P, self.MP = self.parts.x, self.parts.c, self.parts.p, self.parts.mp
+        self.OFF, self.APREV, self.E = self.parts.off, self.parts.a_prev, self.parts.e
+        self.ACC, self.RES, self.OBS = self.parts.acc, self.parts.res, self.parts.obs
         # views of slot 0 for the single environment's fast path
         self._s0, self._noise0, self._trace0 = self.S[0], self.NOISE[0], self.TRACE[0]
 
+    _VIEWS = ("parts", "X", "C", "P", "MP", "OFF", "APREV", "E", "ACC", "RES", "OBS", "_s0",
+              "_noise0", "_trace0")
+
     def __getstate__(self) -> dict[str, object]:
         # views are not pickled as views; rebuild them on load
-        skip = {"X", "C", "P", "MP", "GP", "VEL", "LOAD", "DIST", "OFF", "APREV", "E", "ACC", "RES",
-                "OBS", "_s0", "_noise0", "_trace0"}
-        return {k: v for k, v in self.__dict__.items() if k not in skip}
+        return {k: v for k, v in self.__dict__.items() if k not in self._VIEWS}
 
     def __setstate__(self, state: dict[str, object]) -> None:
         self.__dict__.update(state)
@@ -240,58 +161,50 @@ class BatchCore:
         self.scenarios[i] = sc
         self.noisy[i] = sensors.noise
         x0, v0 = start_state(sc, plant)
-        self.X[i] = x0
-        self.C[i] = initial_controller_state(self.gains, b2_nom, v0, sensors, self.sim.dt_control)
-        self.P[i] = pack_plant(plant)
-        self.GP[i] = pack_gains(self.gains, sensors, self.imp, self.sim.dt_control, b2_nom, f_max)
-        self.VEL[i] = sc.velocity.pack()
-        self.LOAD[i] = sc.load.pack()
-        self.DIST[i] = sc.disturbance.profile().pack()
-        self.S[i, B_NSUB] = self.sim.substeps_for(plant)
         if sensors.noise:
-            self.OFF[i] = sensors.pressure_offset * rng.uniform(-1.0, 1.0, N_OFFSETS)
+            offsets = sensors.pressure_offset * rng.uniform(-1.0, 1.0, N_OFFSETS)
             self.NOISE[i] = rng.standard_normal(self.NOISE[i].shape)
         else:
-            self.OFF[i] = 0.0
+            offsets = np.zeros(N_OFFSETS)
             self.NOISE[i] = 0.0
+        pack_loop(self.S[i], scenario=sc, plant=plant, model=self.model, gains=self.gains,
+                  sensors=sensors, impedance=self.imp, sim=self.sim, x0=x0, v0=v0,
+                  offsets=offsets)
         self.NIDX[i] = 0
         self.APREV[i] = 0.0
         self.ACC[i] = 0.0
         self.RES[i] = 0.0
         self.steps[i] = 0
         self.max_steps[i] = self.max_episode_steps(sc)
-        e = self.E[i]
-        imp = self.imp
-        e[E_WV], e[E_WF], e[E_WA] = self.weights.w_v, self.weights.w_F, self.weights.w_a
-        e[E_VREF] = reference_velocity(sc.velocity_nominal, self.weights)
-        e[E_DFLOOR] = self.weights.delta_floor
-        e[E_DELTAFRAC] = imp.delta_frac
-        e[E_VMIN], e[E_VMAX] = imp.v_min, imp.v_max
-        e[E_DFMIN], e[E_DFMAX] = imp.dFdt_min, imp.dFdt_max
-        e[E_DFLMAX] = imp.dF_Lmax
-        am = self.action_map
-        e[E_MCMIN], e[E_MCMAX] = am.m_c
-        e[E_BCMIN], e[E_BCMAX] = am.b_c
-        e[E_LOGACT] = float(am.log)
-        e[E_SAT] = self.weights.saturation
-        e[E_UMAX] = self.model.u_max
-        e[E_DURATION] = self.max_steps[i] * self.agent_dt
-        e[E_PENALTY] = self.penalty
-        e[E_AMAX] = imp.v_max  # acceleration commands are scaled by v_max per second
+        self.E[i] = self.env_settings(sc, self.max_steps[i] * self.agent_dt)
         # the observation before the first tick: the sensors have seen nothing yet, so the
         # force reads the start's chamber pressure plus the offset, and the velocity
         # estimate is the start's velocity (0 at rest)
         row = np.zeros(N_TR)
         v_cmd, a_cmd, _ = sc.velocity.evaluate(0.0)
-        row[TR_VCMD] = v_cmd
-        row[TR_VADJ] = v_cmd
-        row[TR_ACMD] = a_cmd
-        row[TR_VM] = v0
-        row[TR_U] = x0[5]  # the valve command that holds a steady start (0 at rest)
-        row[TR_FLD] = nominal_load_force(v_cmd, b2_nom, f_max)
-        row[TR_FLM] = self.model.A_L * (x0[4] + self.OFF[i, 2])
-        _kernel.fill_obs(row, self.APREV[i], 0.0, e, self.OBS[i])
+        row[TR.velocity_command] = v_cmd
+        row[TR.velocity_adjusted] = v_cmd
+        row[TR.acceleration_command] = a_cmd
+        row[TR.velocity_measured] = v0
+        row[TR.valve] = x0[5]  # the valve command that holds a steady start (0 at rest)
+        row[TR.load_force_nominal] = nominal_load_force(v_cmd, b2_nom, f_max)
+        row[TR.load_force_measured] = self.model.A_L * (x0[4] + self.OFF[i, 2] - self.model.Pt)
+        _kernel.fill_obs(row, self.APREV[i], 0.0, self.E[i], self.OBS[i])
         return self.OBS[i]
+
+    def env_settings(self, sc: Scenario, duration: float) -> np.ndarray:
+        """The environment-settings part of a block (``_layout.ENV``) for scenario ``sc``."""
+        imp, am, w = self.imp, self.action_map, self.weights
+        return ENV.pack({
+            "w_v": w.w_v, "w_F": w.w_F, "w_a": w.w_a,
+            "v_ref": reference_velocity(sc.velocity_nominal, w), "delta_floor": w.delta_floor,
+            "delta_frac": imp.delta_frac, "v_min": imp.v_min, "v_max": imp.v_max,
+            "dFdt_min": imp.dFdt_min, "dFdt_max": imp.dFdt_max, "dF_Lmax": imp.dF_Lmax,
+            "m_c_min": am.m_c[0], "m_c_max": am.m_c[1], "b_c_min": am.b_c[0],
+            "b_c_max": am.b_c[1], "log_action": float(am.log), "saturation": w.saturation,
+            "u_max": self.model.u_max, "duration": duration, "penalty": self.penalty,
+            "a_max": imp.v_max,  # acceleration commands are scaled by v_max per second
+        })
 
     # ------------------------------------------------------------------ stepping
 
@@ -334,13 +247,13 @@ class BatchCore:
             if self.noisy[0]:
                 self._noise0[:] = self.rngs[0].standard_normal(self._noise0.shape)
             j = 0
-        _kernel.env_step_block(self._s0, self._noise0, j, self.n_ticks, a0, a1, self._trace0)
+        _kernel.env_step(self._s0, self._noise0, j, self.n_ticks, a0, a1, self._trace0)
         self.NIDX[0] = j + self.n_ticks
         self.steps[0] += 1
 
     def terminated(self) -> np.ndarray:
         """True where the last step reached an end stop or a non-physical state."""
-        return self.RES[:, R_FLAG] != 0
+        return self.RES[:, R.flag] != 0
 
     def truncated(self) -> np.ndarray:
         """True where the last step reached the scenario's time limit (and did not terminate)."""
@@ -364,16 +277,7 @@ class BatchCore:
 
     def metrics(self, i: int) -> dict[str, float]:
         """Episode metrics of slot ``i``'s episode so far."""
-        acc = self.ACC[i].tolist()
-        n = max(acc[A_N], 1.0)
-        return {
-            "velocity_rmse_mm_s": 1e3 * math.sqrt(acc[A_EV2] / n),
-            "velocity_rmse_adjusted_mm_s": 1e3 * math.sqrt(acc[A_EADJ2] / n),
-            "force_violation_rms_kN": 1e-3 * math.sqrt(acc[A_VIOL2] / n),
-            "force_violation_peak_kN": 1e-3 * acc[A_VIOLMAX],
-            "time_out_of_band_frac": acc[A_NOUT] / n,
-            "valve_rms_V": math.sqrt(acc[A_U2] / n),
-            "cost": -acc[A_REWARD] / max(acc[A_STEPS], 1.0),
-        }
+        acc = ACCUM.unpack(self.ACC[i])
+        return metrics_from_sums(acc, -acc["reward"] / max(acc["steps"], 1.0))
 
 

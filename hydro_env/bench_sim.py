@@ -31,14 +31,12 @@ def time_closed_loop(repeat: int) -> tuple[float, float]:
     """Best wall time of one 10 s closed-loop episode, and the simulated duration."""
     ep = make_episode(parse_scenario(BENCH_SCENARIO), sensor_noise=True, seed=0)
     n = ep.n_ticks
-    n_sub = ep.n_substeps
     trace = np.zeros((n, N_TR))
     best = np.inf
     for _ in range(repeat + 1):  # the first run warms up (and compiles)
-        st = pack_episode(ep)
+        block = pack_episode(ep)
         t0 = time.perf_counter()
-        _kernel.closed_loop(st.x, st.c, st.p, st.mp, st.gp, st.vel, st.load, st.dist, st.offsets,
-                            ep.noise, n, n_sub, 550.0, 2.4e6, True, trace, np.zeros(1), False)
+        _kernel.closed_loop(block, ep.noise, n, 550.0, 2.4e6, trace)
         best = min(best, time.perf_counter() - t0)
     return best, ep.scenario.duration
 

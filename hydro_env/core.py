@@ -20,84 +20,16 @@ import numpy as np
 
 from . import _kernel
 from ._layout import (
-    C_APREV,
-    C_B1H,
-    C_B2H,
-    C_B3H,
-    C_DH,
-    C_V0,
-    C_X2P,
-    C_Z1,
-    C_Z2,
+    BLOCK,
+    CONTROLLER,
     FZ_LEN,
-    G_AAD,
-    G_B1HI,
-    G_B1LO,
-    G_B2HI,
-    G_B2LO,
-    G_B2NOM,
-    G_B3HI,
-    G_B3LO,
-    G_C1,
-    G_C2,
-    G_DELTA,
-    G_DHI,
-    G_DLO,
-    G_DPMIN,
-    G_DT,
-    G_FLDMAX,
-    G_ILIM,
-    G_K2,
-    G_K3,
-    G_K11,
-    G_K12,
-    G_K13,
-    G_K14,
-    G_LAM,
-    G_LOADMODEL,
-    G_W1,
-    N_C,
-    N_GAINS,
-    N_PLANT,
+    GAINS,
+    N_BLOCK,
     N_TR,
-    P_A1,
-    P_A2,
-    P_AL,
-    P_B1,
-    P_B3,
-    P_BETA,
-    P_CT,
-    P_DPLIN,
-    P_ETA,
-    P_G,
-    P_KQX,
-    P_KQXL,
-    P_M,
-    P_PLMAX,
-    P_PS,
-    P_PT,
-    P_UMAX,
-    P_V01,
-    P_V02,
-    P_VALVE,
-    P_VL0,
-    P_WV,
-    P_XMAX,
-    P_XMIN,
-    P_ZETA,
-    S_A1,
-    S_A2,
-    S_AF,
-    S_AP,
-    S_AR,
-    S_B0,
-    S_B1,
-    S_B2,
-    S_NOISE,
-    S_POSSTD,
-    S_PSTD,
-    S_RES,
+    PLANT,
+    SENSORS,
     TRACE_NAMES,
+    flatten,
 )
 from .params import ActuatorParams, EdobcParams, ImpedanceParams, SensorParams, SimParams
 from .plant import equilibrium, relief_force, steady_state
@@ -202,90 +134,98 @@ def start_state(sc: Scenario, plant: ActuatorParams) -> tuple[np.ndarray, float]
 
 
 def pack_plant(p: ActuatorParams) -> np.ndarray:
-    """Flat array of plant parameters (layout ``P_*``)."""
-    a = np.zeros(N_PLANT)
-    for idx, value in ((P_M, p.m), (P_A1, p.A1), (P_A2, p.A2), (P_ETA, p.eta), (P_G, p.g),
-                       (P_PS, p.Ps), (P_PT, p.Pt), (P_CT, p.Ct), (P_KQX, p.kqx),
-                       (P_KQXL, p.kqxL), (P_AL, p.A_L), (P_PLMAX, p.PL_max), (P_BETA, p.beta_e),
-                       (P_V01, p.V01), (P_V02, p.V02), (P_VL0, p.VL0), (P_XMIN, p.x_min),
-                       (P_XMAX, p.x_max), (P_B1, p.b1), (P_B3, p.b3), (P_DPLIN, p.dp_lin),
-                       (P_UMAX, p.u_max), (P_VALVE, float(p.valve_dynamics)),
-                       (P_WV, 2.0 * math.pi * p.valve_freq), (P_ZETA, p.valve_damping)):
-        a[idx] = value
-    return a
+    """Flat array of plant parameters (layout ``_layout.PLANT``: every field, then derived)."""
+    return PLANT.pack({**flatten(p), "V01": p.V01, "V02": p.V02, "VL0": p.VL0,
+                       "x_min": p.x_min, "x_max": p.x_max, "wv": 2.0 * math.pi * p.valve_freq})
 
 
-def pack_gains(g: EdobcParams, s: SensorParams, imp: ImpedanceParams, dt: float,
-               b2_nominal: float, f_ld_max: float) -> np.ndarray:
-    """Flat array of gains, sensor and impedance settings (layout ``G_*``, ``S_*``)."""
-    a = np.zeros(N_GAINS)
+def pack_gains(g: EdobcParams, dt: float, b2_nominal: float, delta_frac: float,
+               f_ld_max: float) -> np.ndarray:
+    """Flat array of EDOBC gains and the loop's per-episode constants (``_layout.GAINS``)."""
+    return GAINS.pack({**flatten(g), "a_alpha_dot": lowpass_coef(g.alpha_dot_cutoff, dt),
+                       "dt": dt, "b2_nominal": b2_nominal, "delta_frac": delta_frac,
+                       "f_ld_max": f_ld_max})
+
+
+def pack_sensors(s: SensorParams, dt: float) -> np.ndarray:
+    """Flat array of sensor settings and filter coefficients (``_layout.SENSORS``)."""
     b0, b1, b2, a1, a2 = butter2_coefs(s.velocity_cutoff, dt)
-    for idx, value in (
-        (G_LOADMODEL, 0.0 if g.load_model == "measured" else 1.0), (G_LAM, g.lam), (G_C1, g.c1),
-        (G_C2, g.c2), (G_K2, g.k2), (G_K3, g.k3), (G_W1, g.w1), (G_K11, g.k11), (G_K12, g.k12),
-        (G_K13, g.k13), (G_K14, g.k14), (G_AAD, lowpass_coef(g.alpha_dot_cutoff, dt)),
-        (G_B1LO, g.b1_bounds[0]), (G_B1HI, g.b1_bounds[1]), (G_B2LO, g.b2_bounds[0]),
-        (G_B2HI, g.b2_bounds[1]), (G_B3LO, g.b3_bounds[0]), (G_B3HI, g.b3_bounds[1]),
-        (G_DLO, g.d_bounds[0]), (G_DHI, g.d_bounds[1]), (G_ILIM, g.integral_limit),
-        (G_DPMIN, g.dp_min), (G_B2NOM, b2_nominal), (G_DELTA, imp.delta_frac), (G_DT, dt),
-        (S_NOISE, float(s.noise)), (S_RES, s.pos_resolution), (S_POSSTD, s.pos_noise_std),
-        (S_PSTD, s.pressure_noise_std), (S_B0, b0), (S_B1, b1), (S_B2, b2), (S_A1, a1),
-        (S_A2, a2), (S_AP, lowpass_coef(s.pressure_cutoff, dt)),
-        (S_AF, lowpass_coef(s.force_cutoff, dt)), (S_AR, lowpass_coef(s.force_rate_cutoff, dt)),
-        (G_FLDMAX, f_ld_max),
-    ):
-        a[idx] = value
-    return a
+    return SENSORS.pack({**flatten(s), "vb0": b0, "vb1": b1, "vb2": b2, "va1": a1, "va2": a2,
+                         "a_p": lowpass_coef(s.pressure_cutoff, dt),
+                         "a_f": lowpass_coef(s.force_cutoff, dt),
+                         "a_r": lowpass_coef(s.force_rate_cutoff, dt)})
 
 
 def initial_controller_state(g: EdobcParams, b2_nominal: float, v0: float = 0.0,
                              sensors: SensorParams | None = None, dt: float = 1e-3) -> np.ndarray:
-    """Controller + sensor state at the start of an episode (layout ``C_*``).
+    """Controller + sensor state at the start of an episode (``_layout.CONTROLLER``).
 
     ``v0`` is the velocity of a steady start: the velocity filter (of ``sensors``,
     sampled every ``dt``) starts settled there, and so does the observer, exactly as
     :class:`hydro_env.sensors.Sensors` and :class:`hydro_env.edobc.Edobc` with ``v0``.
     """
-    c = np.zeros(N_C)
+    values = dict.fromkeys(CONTROLLER.names, 0.0)
     if v0 != 0.0:
         s = sensors or SensorParams.default()
-        c[C_Z1], c[C_Z2] = butter2_settled(butter2_coefs(s.velocity_cutoff, dt), v0)
-        c[C_X2P] = v0
-        c[C_V0] = v0
-    c[C_B1H] = g.b1_hat0
-    c[C_B2H] = min(max(b2_nominal, g.b2_bounds[0]), g.b2_bounds[1])
-    c[C_B3H] = g.b3_hat0
-    c[C_DH] = g.d_hat0
-    c[C_APREV] = math.nan  # "no previous alpha3 yet"
-    return c
+        values["z1"], values["z2"] = butter2_settled(butter2_coefs(s.velocity_cutoff, dt), v0)
+        values["x2p_hat"] = values["v0"] = v0
+    values["b1_hat"] = g.b1_hat0
+    values["b2_hat"] = min(max(b2_nominal, g.b2_bounds[0]), g.b2_bounds[1])
+    values["b3_hat"] = g.b3_hat0
+    values["d_hat"] = g.d_hat0
+    values["alpha3_prev"] = math.nan  # "no previous alpha3 yet"
+    return CONTROLLER.pack(values)
 
 
-@dataclass
-class FastState:
-    """Packed arrays of one episode for the compiled kernel."""
+def pack_loop(block: np.ndarray, *, scenario: Scenario, plant: ActuatorParams,
+              model: ActuatorParams, gains: EdobcParams, sensors: SensorParams,
+              impedance: ImpedanceParams, sim: SimParams, x0: np.ndarray, v0: float,
+              offsets: np.ndarray) -> None:
+    """Write one closed loop's parameters and initial states into an environment block.
 
-    x: np.ndarray
-    c: np.ndarray
-    p: np.ndarray
-    mp: np.ndarray
-    gp: np.ndarray
-    vel: np.ndarray
-    load: np.ndarray
-    dist: np.ndarray
-    offsets: np.ndarray
+    The one packer of the compiled loop, used by :func:`pack_episode` and by the batched
+    environment core. The environment settings, accumulators and the in-loop scheduler
+    parts of the block are left alone.
+    """
+    v = BLOCK.views(block)
+    dt = sim.dt_control
+    b2_nominal = model.b2(scenario.load_nominal)
+    v.x[:] = x0
+    v.c[:] = initial_controller_state(gains, b2_nominal, v0, sensors, dt)
+    v.p[:] = pack_plant(plant)
+    v.mp[:] = pack_plant(model)
+    v.g[:] = pack_gains(gains, dt, b2_nominal, impedance.delta_frac, relief_force(model))
+    v.s[:] = pack_sensors(sensors, dt)
+    v.vel[:] = scenario.velocity.pack()
+    v.load[:] = scenario.load.pack()
+    v.dist[:] = scenario.disturbance.profile().pack()
+    v.off[:] = offsets
+    v.n_sub[:] = sim.substeps_for(plant)
 
 
-def pack_episode(ep: Episode) -> FastState:
-    """Pack an episode for :func:`hydro_env._kernel.closed_loop`."""
-    return FastState(
-        x=ep.x0.copy(), c=initial_controller_state(ep.gains, ep.b2_nominal, ep.v0, ep.sensors,
-                                                   ep.sim.dt_control),
-        p=pack_plant(ep.plant), mp=pack_plant(ep.model),
-        gp=pack_gains(ep.gains, ep.sensors, ep.impedance, ep.sim.dt_control, ep.b2_nominal,
-                      relief_force(ep.model)),
-        vel=ep.scenario.velocity.pack(), load=ep.scenario.load.pack(),
-        dist=ep.scenario.disturbance.profile().pack(), offsets=np.array(ep.offsets, dtype=float),
-    )
+def pack_episode(ep: Episode, impedance: bool = True, fz: np.ndarray | None = None
+                 ) -> np.ndarray:
+    """An episode as one block for :func:`hydro_env._kernel.closed_loop`.
+
+    ``fz``: a packed in-loop scheduler (:func:`in_loop_schedule`), which then decides
+    (m_c, b_c) at every tick.
+    """
+    block = np.zeros(N_BLOCK)
+    pack_loop(block, scenario=ep.scenario, plant=ep.plant, model=ep.model, gains=ep.gains,
+              sensors=ep.sensors, impedance=ep.impedance, sim=ep.sim, x0=ep.x0, v0=ep.v0,
+              offsets=ep.offsets)
+    set_in_loop(block, impedance, fz)
+    return block
+
+
+def set_in_loop(block: np.ndarray, impedance: bool, fz: np.ndarray | None) -> None:
+    """Set a block's impedance switch and its in-loop scheduler (None: the action decides)."""
+    v = BLOCK.views(block)
+    v.impedance[...] = float(impedance)
+    v.use_fz[...] = 0.0 if fz is None else 1.0
+    v.fz[...] = 0.0
+    if fz is not None:
+        v.fz[..., :fz.size] = fz
 
 
 def check_schedule_value(m_c: float, b_c: float) -> tuple[float, float]:
@@ -315,10 +255,6 @@ def in_loop_schedule(schedule: object) -> np.ndarray | None:
     return fz
 
 
-#: Placeholder scheduler array for kernel calls without an in-loop scheduler.
-_NO_FZ = np.zeros(1)
-
-
 def run_fast(ep: Episode, schedule: Schedule, impedance: bool = True) -> tuple[np.ndarray, int]:
     """Run the episode through the compiled kernel; return (trace, flag).
 
@@ -328,32 +264,22 @@ def run_fast(ep: Episode, schedule: Schedule, impedance: bool = True) -> tuple[n
     every tick with the previous tick's signals (the initial row before the first)
     and then advances the kernel by one tick.
     """
-    st = pack_episode(ep)
     fz = in_loop_schedule(schedule)
-    if fz is not None:
-        trace = np.zeros((ep.n_ticks, N_TR))
-        flag = _kernel.closed_loop(st.x, st.c, st.p, st.mp, st.gp, st.vel, st.load, st.dist,
-                                   st.offsets, ep.noise, ep.n_ticks, ep.n_substeps, 1.0, 1.0,
-                                   impedance, trace, fz, True)
-        return trace, int(flag)
+    block = pack_episode(ep, impedance, fz)
     n = ep.n_ticks
     trace = np.zeros((n, N_TR))
-    n_sub = ep.n_substeps
+    if fz is not None:
+        return trace, int(_kernel.closed_loop(block, ep.noise, n, 1.0, 1.0, trace))
     if callable(schedule):
         flag = 0
         prev = np.zeros(N_TR)
         for k in range(n):
             m_c, b_c = check_schedule_value(*schedule(k * ep.sim.dt_control, signals_of(prev)))
-            f = _kernel.closed_loop(st.x, st.c, st.p, st.mp, st.gp, st.vel, st.load, st.dist,
-                                    st.offsets, ep.noise[k:k + 1], 1, n_sub, m_c, b_c,
-                                    impedance, trace[k:k + 1], _NO_FZ, False)
+            f = _kernel.closed_loop(block, ep.noise[k:k + 1], 1, m_c, b_c, trace[k:k + 1])
             flag = max(flag, f)
             prev = trace[k]
             if f == 2:
                 break
         return trace, flag
     m_c, b_c = check_schedule_value(*schedule)
-    flag = _kernel.closed_loop(st.x, st.c, st.p, st.mp, st.gp, st.vel, st.load, st.dist,
-                               st.offsets, ep.noise, n, n_sub, m_c, b_c, impedance, trace, _NO_FZ,
-                               False)
-    return trace, int(flag)
+    return trace, int(_kernel.closed_loop(block, ep.noise, n, m_c, b_c, trace))

@@ -13,7 +13,7 @@ from gymnasium.utils import seeding
 from gymnasium.vector import AutoresetMode, VectorEnv
 from gymnasium.vector.utils import batch_space
 
-from ._layout import N_OBS, R_FLAG, R_REWARD, R_TICKS, TRACE_NAMES
+from ._layout import N_OBS, TRACE_NAMES, R
 from .action import ActionMap
 from .batch import INFO_COLUMNS, BatchCore
 from .metrics import METRIC_NAMES, reward_weights
@@ -256,7 +256,7 @@ class HydroImpedanceEnv(gym.Env[np.ndarray, np.ndarray]):
         core = self.core
         core.step_one(a0, a1)
         res = core.RES[0].tolist()
-        terminated = res[R_FLAG] != 0.0
+        terminated = res[R.flag] != 0.0
         self._steps += 1
         truncated = not terminated and self._steps >= self._max_steps
         info = core.step_info(0, res)
@@ -264,14 +264,14 @@ class HydroImpedanceEnv(gym.Env[np.ndarray, np.ndarray]):
             info["metrics"] = core.metrics(0)
             self._needs_reset = True
         if self.render_mode is not None:
-            self._history.append(core.TRACE[0, : int(res[R_TICKS])].copy())
+            self._history.append(core.TRACE[0, : int(res[R.ticks])].copy())
             if self.render_mode == "human":
                 self.render()
-        return core.OBS[0].astype(np.float32), res[R_REWARD], terminated, truncated, info
+        return core.OBS[0].astype(np.float32), res[R.reward], terminated, truncated, info
 
     def last_step_traces(self) -> dict[str, np.ndarray]:
         """The 1 kHz traces of the last step's ticks (true and measured signals)."""
-        rows = self.core.TRACE[0, : int(self.core.RES[0, R_TICKS])]
+        rows = self.core.TRACE[0, : int(self.core.RES[0, R.ticks])]
         return {name: rows[:, i].copy() for i, name in enumerate(TRACE_NAMES)}
 
     # ------------------------------------------------------------------ rendering
@@ -390,7 +390,7 @@ class HydroImpedanceVectorEnv(VectorEnv):
             core.reset_env(i, core.rngs[i])
         if active.any():
             core.step(a, active)
-        rewards = np.where(active, core.RES[:, R_REWARD], 0.0)
+        rewards = np.where(active, core.RES[:, R.reward], 0.0)
         terminated = active & core.terminated()
         truncated = active & core.truncated()
         done = terminated | truncated

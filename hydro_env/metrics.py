@@ -21,6 +21,7 @@ F_Ld = 0, and a band narrower than what the sensor can resolve does not dominate
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 
@@ -124,12 +125,28 @@ def episode_metrics(traces: Mapping[str, np.ndarray], delta_frac: float, v_ref: 
     delta = delta_frac * np.abs(tr["load_force_nominal"])
     viol = np.maximum(0.0, dev - delta)
     cost = cost_terms(tr, delta_frac, v_ref, weights, action_change_sq)["total"]
+    sums = {"n": float(e_v.size), "ev2": float(np.sum(e_v**2)), "eadj2": float(np.sum(e_adj**2)),
+            "viol2": float(np.sum(viol**2)), "viol_max": float(np.max(viol)),
+            "n_out": float(np.sum(dev > delta)), "u2": float(np.sum(tr["valve"] ** 2))}
+    return metrics_from_sums(sums, float(np.mean(cost)))
+
+
+def metrics_from_sums(sums: Mapping[str, float], cost: float) -> dict[str, float]:
+    """The episode metrics from per-tick sums: the one definition of the metrics.
+
+    ``sums`` holds ``n`` (ticks), ``ev2``, ``eadj2`` and ``viol2`` (sums of the squared
+    velocity error, adjusted-velocity error and band violation), ``viol_max``, ``n_out``
+    (ticks out of the band) and ``u2`` (sum of the squared valve command); the compiled
+    kernel accumulates the same sums (``hydro_env._kernel.score_ticks``). ``cost`` is
+    the mean per-tick cost.
+    """
+    n = max(sums["n"], 1.0)
     return {
-        "velocity_rmse_mm_s": 1e3 * float(np.sqrt(np.mean(e_v**2))),
-        "velocity_rmse_adjusted_mm_s": 1e3 * float(np.sqrt(np.mean(e_adj**2))),
-        "force_violation_rms_kN": 1e-3 * float(np.sqrt(np.mean(viol**2))),
-        "force_violation_peak_kN": 1e-3 * float(np.max(viol)),
-        "time_out_of_band_frac": float(np.mean(dev > delta)),
-        "valve_rms_V": float(np.sqrt(np.mean(tr["valve"] ** 2))),
-        "cost": float(np.mean(cost)),
+        "velocity_rmse_mm_s": 1e3 * math.sqrt(sums["ev2"] / n),
+        "velocity_rmse_adjusted_mm_s": 1e3 * math.sqrt(sums["eadj2"] / n),
+        "force_violation_rms_kN": 1e-3 * math.sqrt(sums["viol2"] / n),
+        "force_violation_peak_kN": 1e-3 * sums["viol_max"],
+        "time_out_of_band_frac": sums["n_out"] / n,
+        "valve_rms_V": math.sqrt(sums["u2"] / n),
+        "cost": cost,
     }

@@ -19,29 +19,7 @@ import numpy as np
 
 from ._fuzzy import SCRATCH_LEN
 from ._fuzzy import decide as fuzzy_decide
-from ._layout import (
-    FLAG_NONPHYSICAL,
-    FLAG_OK,
-    FLAG_STOP,
-    N_TR,
-    TR_ACMD,
-    TR_EBAR,
-    TR_FL,
-    TR_FLD,
-    TR_FLM,
-    TR_FRATE,
-    TR_P1,
-    TR_P2,
-    TR_PL,
-    TR_T,
-    TR_U,
-    TR_UL,
-    TR_V,
-    TR_VADJ,
-    TR_VCMD,
-    TR_VM,
-    TR_X,
-)
+from ._layout import FLAG_NONPHYSICAL, FLAG_OK, FLAG_STOP, N_TR, TR
 from .core import Episode, Schedule, check_schedule_value, in_loop_schedule, signals_of
 from .edobc import Edobc
 from .impedance import nominal_load_force, soft_deadband, zoh_step
@@ -97,23 +75,23 @@ def run_reference(ep: Episode, schedule: Schedule, impedance: bool = True,
         u = controller.step(y, v_adj, a_cmd - ebar_dot)
 
         row = trace[k]
-        row[TR_T] = t
-        row[TR_VCMD] = v_cmd
-        row[TR_VADJ] = v_adj
-        row[TR_V] = x[1]
-        row[TR_FL] = load_force(x[4], ep.plant)
-        row[TR_FLD] = F_Ld
-        row[TR_U] = u
-        row[TR_X] = x[0]
-        row[TR_P1] = x[2]
-        row[TR_P2] = x[3]
-        row[TR_PL] = x[4]
-        row[TR_FLM] = y.F_L
-        row[TR_FRATE] = y.F_L_rate
-        row[TR_VM] = y.x2
-        row[TR_EBAR] = ebar
-        row[TR_UL] = u_load
-        row[TR_ACMD] = a_cmd
+        row[TR.t] = t
+        row[TR.velocity_command] = v_cmd
+        row[TR.velocity_adjusted] = v_adj
+        row[TR.velocity] = x[1]
+        row[TR.load_force] = load_force(x[4], ep.plant)
+        row[TR.load_force_nominal] = F_Ld
+        row[TR.valve] = u
+        row[TR.position] = x[0]
+        row[TR.p1] = x[2]
+        row[TR.p2] = x[3]
+        row[TR.p_load] = x[4]
+        row[TR.load_force_measured] = y.F_L
+        row[TR.load_force_rate_measured] = y.F_L_rate
+        row[TR.velocity_measured] = y.x2
+        row[TR.velocity_adjustment] = ebar
+        row[TR.load_command] = u_load
+        row[TR.acceleration_command] = a_cmd
         prev = row
         for _ in range(ep.n_substeps):
             x, stop = rk4_step(x, u, u_load, d, h, ep.plant)

@@ -11,7 +11,7 @@ import numpy as np
 from gymnasium.utils import seeding
 from stable_baselines3.common.vec_env.base_vec_env import VecEnv, VecEnvIndices, VecEnvStepReturn
 
-from ._layout import R_REWARD
+from ._layout import R
 from .batch import BatchCore
 from .env import HydroImpedanceEnv, action_space, observation_space
 from .metrics import reward_weights
@@ -64,7 +64,7 @@ class HydroImpedanceSB3VecEnv(VecEnv):
         core = self.core
         core.step(self._actions, self._all)
         obs = core.OBS.astype(np.float32)
-        rewards = core.RES[:, R_REWARD].astype(np.float32)
+        rewards = core.RES[:, R.reward].astype(np.float32)
         terminated = core.terminated()
         truncated = core.truncated()
         dones = terminated | truncated

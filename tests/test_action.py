@@ -10,7 +10,7 @@ import pytest
 
 from baselines import FixedImpedance, FuzzyScheduler
 from hydro_env import ActionMap, HydroImpedanceEnv, ImpedanceParams, run_scenario
-from hydro_env._layout import E_VREF
+from hydro_env._layout import E
 from hydro_env.evaluation import episode_metrics_batch
 from hydro_env.metrics import RewardWeights
 
@@ -122,7 +122,7 @@ def test_quadratic_reward_is_the_unbounded_form() -> None:
     env.reset(seed=0)
     a = FixedImpedance(1000.0, 1e4).action
     worst = 0.0
-    v_ref = env.core.E[0, E_VREF]
+    v_ref = env.core.E[0, E.v_ref]
     while True:
         _, r, term, trunc, info = env.step(a)
         tr = env.last_step_traces()

@@ -17,21 +17,7 @@ from stable_baselines3.common.env_checker import check_env as sb3_check_env
 import hydro_env
 from hydro_env import HydroImpedanceEnv, builtin_scenarios, parse_scenario, run_scenario
 from hydro_env._kernel import score_ticks
-from hydro_env._layout import (
-    E_DELTAFRAC,
-    E_DFLOOR,
-    E_SAT,
-    E_VREF,
-    N_A,
-    N_E,
-    N_TR,
-    TR_FL,
-    TR_FLD,
-    TR_U,
-    TR_V,
-    TR_VADJ,
-    TR_VCMD,
-)
+from hydro_env._layout import ACCUM, ENV, N_TR, TR, E
 from hydro_env.metrics import RewardWeights, cost_terms
 
 SCENARIOS = builtin_scenarios()
@@ -146,28 +132,28 @@ def test_observation_holds_the_fuzzy_inputs() -> None:
 def test_reward_on_a_hand_made_trace() -> None:
     """score_ticks (inside the compiled step) against the formula, written out by hand."""
     trace = np.zeros((3, N_TR))
-    trace[:, TR_VCMD] = 0.02
-    trace[:, TR_V] = [0.02, 0.018, 0.023]
-    trace[:, TR_VADJ] = [0.02, 0.019, 0.02]
-    trace[:, TR_FLD] = 10_000.0
-    trace[:, TR_FL] = [10_500.0, 12_000.0, 8_000.0]
-    trace[:, TR_U] = [1.0, 2.0, -1.0]
-    e = np.zeros(N_E)
-    e[E_VREF], e[E_DELTAFRAC], e[E_DFLOOR] = 0.002, 0.1, 100.0
-    acc = np.zeros(N_A)
-    s_v, s_f = score_ticks(trace, 3, e, acc)  # E_SAT = 0: the unbounded quadratic
+    trace[:, TR.velocity_command] = 0.02
+    trace[:, TR.velocity] = [0.02, 0.018, 0.023]
+    trace[:, TR.velocity_adjusted] = [0.02, 0.019, 0.02]
+    trace[:, TR.load_force_nominal] = 10_000.0
+    trace[:, TR.load_force] = [10_500.0, 12_000.0, 8_000.0]
+    trace[:, TR.valve] = [1.0, 2.0, -1.0]
+    e = np.zeros(ENV.size)
+    e[E.v_ref], e[E.delta_frac], e[E.delta_floor] = 0.002, 0.1, 100.0
+    acc = np.zeros(ACCUM.size)
+    s_v, s_f = score_ticks(trace, 3, e, acc)  # saturation = 0: the unbounded quadratic
     # e_v = 0, 0.002, -0.003 -> (e_v/v_ref)^2 = 0, 1, 2.25
     assert s_v == pytest.approx(3.25)
     # |F - Fd| = 500, 2000, 2000; delta = 1000 -> viol = 0, 1000, 1000 -> (viol/delta)^2 = 0, 1, 1
     assert s_f == pytest.approx(2.0)
-    signals = {"velocity_command": trace[:, TR_VCMD], "velocity": trace[:, TR_V],
-               "load_force": trace[:, TR_FL], "load_force_nominal": trace[:, TR_FLD]}
+    signals = {"velocity_command": trace[:, TR.velocity_command], "velocity": trace[:, TR.velocity],
+               "load_force": trace[:, TR.load_force], "load_force_nominal": trace[:, TR.load_force_nominal]}
     terms = cost_terms(signals, 0.1, 0.002, RewardWeights(bounded=False, delta_floor=100.0))
     assert terms["velocity"].sum() == pytest.approx(s_v)
     assert terms["force"].sum() == pytest.approx(s_f)
     # bounded: rho(q) = q/(1 + q/K) of each term, K = 25
-    e[E_SAT] = 25.0
-    b_v, b_f = score_ticks(trace, 3, e, np.zeros(N_A))
+    e[E.saturation] = 25.0
+    b_v, b_f = score_ticks(trace, 3, e, np.zeros(ACCUM.size))
     assert b_v == pytest.approx(1 / (1 + 1 / 25) + 2.25 / (1 + 2.25 / 25))
     assert b_f == pytest.approx(2 / (1 + 1 / 25))
     terms = cost_terms(signals, 0.1, 0.002, RewardWeights(delta_floor=100.0))

@@ -132,18 +132,15 @@ def test_fast_matches_reference_with_disturbance_and_a_perturbed_true_plant() ->
     from hydro_env import _kernel
     from hydro_env import _layout as L
 
-    st = pack_episode(ep)
+    block = pack_episode(ep)
     trace = np.zeros((ep.n_ticks, L.N_TR))
-    _kernel.closed_loop(st.x, st.c, st.p, st.mp, st.gp, st.vel, st.load, st.dist, st.offsets,
-                        ep.noise, ep.n_ticks, ep.n_substeps, 300.0, 1.0e6, True, trace,
-                        np.zeros(1), False)
+    _kernel.closed_loop(block, ep.noise, ep.n_ticks, 300.0, 1.0e6, trace)
     assert np.array_equal(trace, fast)
+    c = L.CONTROLLER.unpack(block[L.B0.c:L.B1.c])
     box: list = []
     run_reference(ep, (300.0, 1.0e6), impedance=True, controller_out=box)
     ctl = box[0]
-    for slot, name in ((L.C_X2P, "x2p_hat"), (L.C_B1H, "b1_hat"), (L.C_B2H, "b2_hat"),
-                       (L.C_B3H, "b3_hat"), (L.C_DH, "d_hat"), (L.C_INT, "integral"),
-                       (L.C_ADOT, "alpha3_dot")):
+    for name in ("x2p_hat", "b1_hat", "b2_hat", "b3_hat", "d_hat", "integral", "alpha3_dot"):
         want = getattr(ctl, name)
-        assert st.c[slot] == pytest.approx(want, rel=1e-9, abs=1e-12 * max(1.0, abs(want))), name
+        assert c[name] == pytest.approx(want, rel=1e-9, abs=1e-12 * max(1.0, abs(want))), name
     assert ctl.d_hat != ep.gains.d_hat0  # the observer moved under d(t)
