@@ -5,14 +5,6 @@
 - :func:`validation_metrics`: the fixed validation set (Figs. 11-14 + 500 ``train`` draws).
 """
 
-from .scheduler import (
-    VALIDATION_PAPER,
-    VALIDATION_TRAIN_SEEDS,
-    LearnedScheduler,
-    ResidualVecEnv,
-    load_scheduler,
-    validation_metrics,
-)
+from .scheduler import LearnedScheduler, ResidualVecEnv, load_scheduler, validation_metrics
 
-__all__ = ["VALIDATION_PAPER", "VALIDATION_TRAIN_SEEDS", "LearnedScheduler", "ResidualVecEnv",
-           "load_scheduler", "validation_metrics"]
+__all__ = ["LearnedScheduler", "ResidualVecEnv", "load_scheduler", "validation_metrics"]

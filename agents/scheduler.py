@@ -19,29 +19,19 @@ import yaml
 from stable_baselines3.common.vec_env import VecEnv, VecEnvWrapper
 
 from baselines import FuzzyScheduler
-from hydro_env.evaluation import episode_metrics_batch
+from hydro_env.evaluation import suite_metrics
 from hydro_env.params import read_yaml
-from hydro_env.protocol import PAPER_LOAD_FIGS, VALIDATION_SEEDS
-
-#: The fixed validation set (``hydro_env.protocol``'s ``validation`` suite): the paper's
-#: Figs. 11-14 (noise seed 0) and 500 draws of ``train`` (seeds 5000-5499), disjoint from the
-#: tuning seeds of the baselines and from the ``test`` suite.
-VALIDATION_PAPER = PAPER_LOAD_FIGS
-VALIDATION_TRAIN_SEEDS = VALIDATION_SEEDS
+from hydro_env.protocol import PAPER_LOAD_FIGS, VALIDATION_SEEDS, validation_suite
 
 ALGOS = ("ppo", "sac", "td3", "tqc")
 
 
-def validation_metrics(policy: Any, train_seeds: Sequence[int] = VALIDATION_TRAIN_SEEDS,
-                       paper: Sequence[str] = VALIDATION_PAPER,
+def validation_metrics(policy: Any, train_seeds: Sequence[int] = VALIDATION_SEEDS,
+                       paper: Sequence[str] = PAPER_LOAD_FIGS,
                        **env_kwargs: Any) -> list[dict[str, float]]:
-    """Episode metrics of ``policy`` on every validation episode (paper ones first)."""
-    out: list[dict[str, float]] = []
-    for name in paper:
-        out += episode_metrics_batch(policy, name, [0], **env_kwargs)
-    if len(train_seeds):
-        out += episode_metrics_batch(policy, "train", list(train_seeds), **env_kwargs)
-    return out
+    """Episode metrics of ``policy`` on every episode of the ``validation`` suite
+    (``hydro_env.protocol.validation_suite``; paper figures first)."""
+    return suite_metrics(policy, validation_suite(train_seeds, paper), **env_kwargs)
 
 
 class ResidualVecEnv(VecEnvWrapper):

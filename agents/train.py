@@ -30,11 +30,10 @@ from typing import Any
 import numpy as np
 
 from hydro_env.params import config_dir, read_yaml
+from hydro_env.protocol import PAPER_LOAD_FIGS, VALIDATION_SEEDS
 
 from .scheduler import (
     ALGOS,
-    VALIDATION_PAPER,
-    VALIDATION_TRAIN_SEEDS,
     LearnedScheduler,
     algorithm_class,
     validation_metrics,
@@ -106,12 +105,12 @@ def train(algo: str = "ppo", config: str | Path | None = None, scenario: str = "
           out: str | Path = "runs/run", residual: bool = False, resume: str | Path | None = None,
           overwrite: bool = False, progress_bar: bool = True, eval_freq: int | None = None,
           command: str | None = None, verbose: bool = True,
-          validation_train_seeds: Sequence[int] = VALIDATION_TRAIN_SEEDS,
-          validation_paper: Sequence[str] = VALIDATION_PAPER) -> dict[str, Any]:
+          validation_train_seeds: Sequence[int] = VALIDATION_SEEDS,
+          validation_paper: Sequence[str] = PAPER_LOAD_FIGS) -> dict[str, Any]:
     """Train one scheduler; returns the sidecar metadata (with the final validation).
 
     ``validation_train_seeds`` and ``validation_paper`` shrink the validation set
-    (for smoke tests); the defaults are the fixed set of :mod:`agents.scheduler`.
+    (for smoke tests); the defaults are the ``validation`` suite of :mod:`hydro_env.protocol`.
     """
     import torch
     from stable_baselines3.common.callbacks import BaseCallback, CallbackList, CheckpointCallback

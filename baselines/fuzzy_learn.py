@@ -38,7 +38,7 @@ import numpy as np
 
 from hydro_env.action import ActionMap
 from hydro_env.params import ImpedanceParams
-from hydro_env.protocol import PAPER_LOAD_FIGS, TUNING_SEEDS, VALIDATION_SEEDS
+from hydro_env.protocol import PAPER_LOAD_FIGS, TUNING_SEEDS, VALIDATION_SEEDS, validation_suite
 
 from .fuzzy import FuzzyConfig, FuzzyScaling, FuzzyScheduler, load_fuzzy_config
 
@@ -168,16 +168,11 @@ def switching_start(coder: TableCoder, m_c: float, b_over: float, b_under: float
 def table_cost(x: np.ndarray, seeds: Sequence[int], impedance: ImpedanceParams | None = None,
                paper: Sequence[str] = ()) -> float:
     """Mean closed-loop cost of the table at ``x`` over ``train`` draws and paper scenarios."""
-    from hydro_env.evaluation import episode_metrics_batch
+    from hydro_env.evaluation import suite_metrics
 
     coder = TableCoder(impedance or ImpedanceParams.default())
     policy = FuzzyScheduler(coder.decode(x), impedance=coder.impedance)
-    costs = []
-    for name in paper:
-        costs += [m["cost"] for m in episode_metrics_batch(policy, name, [0])]
-    if len(seeds):
-        costs += [m["cost"] for m in episode_metrics_batch(policy, "train", list(seeds))]
-    return float(np.mean(costs))
+    return float(np.mean([m["cost"] for m in suite_metrics(policy, validation_suite(seeds, paper))]))
 
 
 def validation_cost(x: np.ndarray, seeds: Sequence[int] = VALIDATION_SEEDS,

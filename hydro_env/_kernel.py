@@ -581,7 +581,10 @@ def env_step(s, noise, j, n_ticks, a0, a1, trace):  # noqa: ANN001, ANN201
     acc = s[B0.acc:B1.acc]
     s_v, s_f = score_ticks(trace, done, e, acc)
     last = trace[done - 1]
-    _report(s[B0.res:B1.res], e, acc, last, (s_v, s_f, da2), flag, done)
+    res = s[B0.res:B1.res]
+    _report(res, e, acc, last, (s_v, s_f, da2), flag, done)
+    # the one definition of truncation: the episode's time is up and it did not terminate
+    res[R.truncated] = 1.0 if flag == FLAG_OK and c[C.tick] >= e[E.max_ticks] else 0.0
     fill_obs(last, a_prev, c[C.tick] * s[B0.g + G.dt] / e[E.duration], e, s[B0.obs:B1.obs])
 
 

@@ -129,17 +129,20 @@ TRACE_NAMES = TRACE.names
 
 #: environment settings: reward weights and scales, the fuzzy inputs' scaling (Table 5),
 #: the action range (log-scaled where ``log_action`` is 1, hydro_env.action), the bound
-#: of each saturated cost term (``saturation``; 0: the unbounded quadratic)
+#: of each saturated cost term (``saturation``; 0: the unbounded quadratic), and the
+#: episode's length (``duration``, s, and the same in control ticks, ``max_ticks``)
 ENV = Layout("Env", (
     "w_v", "w_F", "w_a", "v_ref", "delta_floor", "delta_frac", "v_min", "v_max", "dFdt_min",
     "dFdt_max", "dF_Lmax", "m_c_min", "m_c_max", "b_c_min", "b_c_max", "u_max", "duration",
-    "penalty", "a_max", "log_action", "saturation"))
+    "max_ticks", "penalty", "a_max", "log_action", "saturation"))
 #: per-episode accumulators of the episode metrics
 ACCUM = Layout("Accum", ("n", "ev2", "eadj2", "viol2", "viol_max", "n_out", "u2", "reward",
                          "steps"))
-#: per-step results; the last six are the raw signals of the step's last tick (``info``)
+#: per-step results; ``flag`` != 0 terminates, ``truncated`` is 1 when the episode's time is
+#: up and it did not terminate; the last six are the raw signals of the step's last tick
 RESULT = Layout("Result", (
-    "reward", "reward_velocity", "reward_force", "reward_action", "cost", "flag", "ticks",
+    "reward", "reward_velocity", "reward_force", "reward_action", "cost", "flag", "truncated",
+    "ticks",
     "velocity_command", "velocity_adjusted", "velocity", "load_force", "load_force_nominal",
     "valve"))
 #: observation entries (see HydroImpedanceEnv's docstring)

@@ -176,7 +176,7 @@ class BatchCore:
         self.RES[i] = 0.0
         self.steps[i] = 0
         self.max_steps[i] = self.max_episode_steps(sc)
-        self.E[i] = self.env_settings(sc, self.max_steps[i] * self.agent_dt)
+        self.E[i] = self.env_settings(sc, int(self.max_steps[i]))
         # the observation before the first tick: the sensors have seen nothing yet, so the
         # force reads the start's chamber pressure plus the offset, and the velocity
         # estimate is the start's velocity (0 at rest)
@@ -192,8 +192,8 @@ class BatchCore:
         _kernel.fill_obs(row, self.APREV[i], 0.0, self.E[i], self.OBS[i])
         return self.OBS[i]
 
-    def env_settings(self, sc: Scenario, duration: float) -> np.ndarray:
-        """The environment-settings part of a block (``_layout.ENV``) for scenario ``sc``."""
+    def env_settings(self, sc: Scenario, steps: int) -> np.ndarray:
+        """The environment-settings part of a block (``_layout.ENV``): ``sc`` over ``steps``."""
         imp, am, w = self.imp, self.action_map, self.weights
         return ENV.pack({
             "w_v": w.w_v, "w_F": w.w_F, "w_a": w.w_a,
@@ -202,7 +202,8 @@ class BatchCore:
             "dFdt_min": imp.dFdt_min, "dFdt_max": imp.dFdt_max, "dF_Lmax": imp.dF_Lmax,
             "m_c_min": am.m_c[0], "m_c_max": am.m_c[1], "b_c_min": am.b_c[0],
             "b_c_max": am.b_c[1], "log_action": float(am.log), "saturation": w.saturation,
-            "u_max": self.model.u_max, "duration": duration, "penalty": self.penalty,
+            "u_max": self.model.u_max, "duration": steps * self.agent_dt,
+            "max_ticks": steps * self.n_ticks, "penalty": self.penalty,
             "a_max": imp.v_max,  # acceleration commands are scaled by v_max per second
         })
 
@@ -257,7 +258,7 @@ class BatchCore:
 
     def truncated(self) -> np.ndarray:
         """True where the last step reached the scenario's time limit (and did not terminate)."""
-        return (self.steps >= self.max_steps) & ~self.terminated()
+        return self.RES[:, R.truncated] != 0
 
     # ------------------------------------------------------------------ reporting
 

@@ -235,7 +235,6 @@ class HydroImpedanceEnv(gym.Env[np.ndarray, np.ndarray]):
             raise ValueError(f"reset options are not supported, got {sorted(options)}")
         obs = self.core.reset_env(0, self.np_random).astype(np.float32)
         self._needs_reset = False
-        self._steps, self._max_steps = 0, int(self.core.max_steps[0])
         self._history = []
         if self.render_mode == "human":
             self.render()
@@ -257,8 +256,7 @@ class HydroImpedanceEnv(gym.Env[np.ndarray, np.ndarray]):
         core.step_one(a0, a1)
         res = core.RES[0].tolist()
         terminated = res[R.flag] != 0.0
-        self._steps += 1
-        truncated = not terminated and self._steps >= self._max_steps
+        truncated = res[R.truncated] != 0.0
         info = core.step_info(0, res)
         if terminated or truncated:
             info["metrics"] = core.metrics(0)

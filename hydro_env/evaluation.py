@@ -69,3 +69,12 @@ def episode_metrics_batch(policy: Policy | None,
             if results[i] is None:
                 results[i] = {k: float(v[i]) for k, v in infos["metrics"].items()}
     return results  # type: ignore[return-value]
+
+
+def suite_metrics(policy: Policy | None, entries: Sequence[tuple[str, Sequence[int]]],
+                  **env_kwargs: Any) -> list[dict[str, float]]:
+    """Episode metrics over the entries of a suite (``hydro_env.protocol``), in order."""
+    out: list[dict[str, float]] = []
+    for scenario, seeds in entries:
+        out += episode_metrics_batch(policy, scenario, seeds, **env_kwargs)
+    return out

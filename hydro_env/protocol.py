@@ -42,12 +42,21 @@ TEST_NOISE_SEEDS = (100, 101, 102, 103)
 Suite = list[tuple[str, list[int]]]
 
 
+def validation_suite(train_seeds: Sequence[int] = VALIDATION_SEEDS,
+                     paper: Sequence[str] = PAPER_LOAD_FIGS) -> Suite:
+    """The ``validation`` suite; other arguments give a smaller one of its shape (smoke tests)."""
+    entries: Suite = [(fig, [0]) for fig in paper]
+    if len(train_seeds):
+        entries.append(("train", [int(s) for s in train_seeds]))
+    return entries
+
+
 def suite(name: str) -> Suite:
     """The entries of a named suite: ``paper``, ``validation`` or ``test``."""
     if name == "paper":
         return [(fig, [0]) for fig in PAPER_FIGS]
     if name == "validation":
-        return [(fig, [0]) for fig in PAPER_LOAD_FIGS] + [("train", list(VALIDATION_SEEDS))]
+        return validation_suite()
     if name == "test":
         return [(fig, list(TEST_NOISE_SEEDS)) for fig in PAPER_FIGS] + [("train", list(TEST_SEEDS))]
     raise ValueError(f"unknown suite {name!r}; named suites are {list(SUITES)}")

@@ -82,7 +82,7 @@ def test_a_new_plant_parameter_reaches_the_kernel(tmp_path: Path) -> None:
         from hydro_env import _layout as L
         from hydro_env.core import make_episode, pack_episode, run_fast
         from hydro_env.reference import run_reference
-        assert hydro_env.__file__.startswith(%r), hydro_env.__file__
+        assert hydro_env.__file__.startswith(ROOT), hydro_env.__file__
         assert L.P.k_test == 0 and L.P.m == 1
         ep = make_episode("paper_fig11", sensor_noise=True, seed=3)
         block = pack_episode(ep)
@@ -92,7 +92,7 @@ def test_a_new_plant_parameter_reaches_the_kernel(tmp_path: Path) -> None:
         scale = np.maximum(np.max(np.abs(ref), axis=0), 1e-30)
         print("maxrel", float(np.max(np.abs(fast[:300] - ref) / scale)))
         print("signature", L.SIGNATURE)
-    """ % str(tmp_path))
+    """).replace("ROOT", repr(str(tmp_path)))
     env = {**os.environ, "PYTHONPATH": str(tmp_path)}
     out = subprocess.run([sys.executable, "-c", script], env=env, capture_output=True, text=True,
                          timeout=600, cwd=tmp_path)
