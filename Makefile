@@ -35,17 +35,17 @@ test-slow: $(STAMP)
 ## the paper's form with their heat maps.
 BENCH_POLICIES := edobc,fuzzy,best_fixed_paper,best_fixed,switching,fuzzy_tuned,fuzzy_distilled,models/ppo_scheduler.zip,oracle_const
 demo: $(STAMP)
-	$(PY) -m agents.hydro_bench --policies $(BENCH_POLICIES) --suite paper --jobs 2 \
+	$(PY) -m hydro_tools.hydro_bench --policies $(BENCH_POLICIES) --suite paper --jobs 2 \
 		--out results/demo/paper --overwrite
-	$(PY) -m agents.hydro_bench --policies $(BENCH_POLICIES) --suite test --jobs 2 \
+	$(PY) -m hydro_tools.hydro_bench --policies $(BENCH_POLICIES) --suite test --jobs 2 \
 		--out results/demo/test --overwrite
 	$(PY) -m baselines.fuzzy_cli show --figure results/demo/fuzzy_tables.png \
 		--markdown results/demo/fuzzy_tables.md > /dev/null
 
 ## Speed benchmarks: the simulator core, then the environments against Pendulum-v1.
 bench: $(STAMP)
-	$(PY) -m hydro_env.bench_sim
-	$(PY) -m hydro_env.bench_env
+	$(PY) -m hydro_tools.bench_sim
+	$(PY) -m hydro_tools.bench_env
 
 ## Reproduce the shipped scheduler models/ppo_scheduler.zip: PPO seed $(SHIP_SEED), the checkpoint
 ## with the best validation cost (about 6 min on 2 cores).

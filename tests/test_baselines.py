@@ -12,7 +12,6 @@ from baselines import (
     FixedImpedance,
     FuzzyScheduler,
     SwitchingImpedance,
-    bench_fuzzy,
     load_best_fixed,
     load_switching,
     reproduce,
@@ -160,8 +159,3 @@ def test_reproduce_command(tmp_path: Path) -> None:
     table = (tmp_path / "table6.md").read_text()
     assert "| fig11 | 2 | -0.7 |" in table and "FICEDOB F_L [kN]" in table
 
-
-def test_bench_fuzzy_prints(capsys: pytest.CaptureFixture[str]) -> None:
-    bench_fuzzy.main(["--repeat", "1"])
-    out = capsys.readouterr().out
-    assert "scikit-fuzzy" in out and "compiled loop" in out

@@ -1,10 +1,10 @@
-"""The benchmark commands print their tables."""
+"""The speed benchmarks (``hydro_tools.bench_*``) print their tables."""
 
 from __future__ import annotations
 
 import pytest
 
-from hydro_env import bench_env, bench_sim
+from hydro_tools import bench_env, bench_fuzzy, bench_sim
 
 
 def test_bench_sim_prints_its_figures(capsys: pytest.CaptureFixture[str],
@@ -19,3 +19,9 @@ def test_bench_env_prints_its_table(capsys: pytest.CaptureFixture[str]) -> None:
     bench_env.main(["--steps", "300", "--vector-steps", "200", "--sizes", "1,16", "--repeat", "1"])
     out = capsys.readouterr().out
     assert "Pendulum-v1" in out and "num_envs=16" in out and "steps/s" in out
+
+
+def test_bench_fuzzy_prints(capsys: pytest.CaptureFixture[str]) -> None:
+    bench_fuzzy.main(["--repeat", "1"])
+    out = capsys.readouterr().out
+    assert "scikit-fuzzy" in out and "compiled loop" in out

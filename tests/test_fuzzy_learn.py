@@ -146,9 +146,9 @@ def test_show_prints_the_tables_and_draws_the_heat_maps(tmp_path: Path,
 
 @pytest.mark.parametrize("name", ["fuzzy_tuned", "fuzzy_distilled"])
 def test_shipped_tables_load_and_are_on_the_ladder(name: str) -> None:
-    from agents.hydro_bench import build_policy, parse_policies
     from baselines import load_fuzzy
     from baselines.fuzzy import table_path
+    from hydro_tools.hydro_bench import build_policy, parse_policies
 
     head = table_path(name).read_text().splitlines()[:4]
     assert any(line.startswith("# Produced by: hydro-fuzzy ") for line in head)
@@ -163,7 +163,7 @@ def test_shipped_tables_load_and_are_on_the_ladder(name: str) -> None:
 def _ladder_on_test() -> tuple[dict, float]:
     import tempfile
 
-    from agents.hydro_bench import run
+    from hydro_tools.hydro_bench import run
 
     model = Path(__file__).resolve().parent.parent / "models" / "ppo_scheduler.zip"
     out = Path(tempfile.mkdtemp()) / "bench"

@@ -10,10 +10,10 @@ import numpy as np
 import pytest
 import yaml
 
-from agents import hydro_bench
-from agents.hydro_bench import build_policy, main, parse_policies
 from hydro_env.metrics import METRIC_NAMES
 from hydro_env.stats import bootstrap_ci
+from hydro_tools import hydro_bench
+from hydro_tools.hydro_bench import build_policy, main, parse_policies
 
 
 @pytest.fixture()

@@ -42,7 +42,7 @@ def _test_suite_run() -> tuple[dict, dict]:
     import csv
     import tempfile
 
-    from agents.hydro_bench import per_scenario, run
+    from hydro_tools.hydro_bench import per_scenario, run
 
     out = Path(tempfile.mkdtemp()) / "bench"
     summary = run(f"best_fixed,switching,{MODEL}", "test", jobs=2, out=out, figures=False,

@@ -1,4 +1,4 @@
-"""Speed benchmark of the simulator core: ``python -m hydro_env.bench_sim``.
+"""Speed benchmark of the simulator core: ``python -m hydro_tools.bench_sim``.
 
 Prints the closed-loop real-time factor of one actuator (1 kHz control, RK4
 substeps as configured (4 per tick by default), sensors with noise, EDOBC and the impedance rule all inside
@@ -14,12 +14,12 @@ import time
 
 import numpy as np
 
-from . import _kernel
-from ._layout import N_TR
-from .core import make_episode, pack_episode, pack_plant
-from .params import ActuatorParams, SimParams
-from .plant import equilibrium
-from .scenario import parse_scenario
+from hydro_env import _kernel
+from hydro_env._layout import N_TR
+from hydro_env.core import make_episode, pack_episode, pack_plant
+from hydro_env.params import ActuatorParams, SimParams
+from hydro_env.plant import equilibrium
+from hydro_env.scenario import parse_scenario
 
 #: 10 s at constant speed with two load steps (as the paper's Figs. 11-14).
 BENCH_SCENARIO = {"name": "bench_10s", "duration": 10.0,

@@ -12,7 +12,7 @@ gives b1_hat0 and b3_hat0 (ideal sensors; d_hat0 = 0). b2_hat0 is the nominal
 load b2(u_l,nominal) (paper §4). The result is stored in ``configs/edobc.yaml``;
 ``tests/test_edobc.py`` checks that this command reproduces it.
 
-Run ``python -m hydro_env.identify``.
+Run ``python -m hydro_tools.identify``.
 """
 
 from __future__ import annotations
@@ -21,8 +21,8 @@ import argparse
 
 import numpy as np
 
-from .params import ActuatorParams
-from .sim import simulate_open_loop
+from hydro_env.params import ActuatorParams
+from hydro_env.sim import simulate_open_loop
 
 
 def identify_friction(params: ActuatorParams | None = None, u_load: float = -1.0,
@@ -31,7 +31,7 @@ def identify_friction(params: ActuatorParams | None = None, u_load: float = -1.0
     """Quasi-static friction identification; returns ``b1_hat0``, ``b3_hat0`` and the fit RMS."""
     p = params or ActuatorParams.default()
     # valve commands that give v_low and v_high at steady state (orifice balance)
-    from .plant import steady_velocity
+    from hydro_env.plant import steady_velocity
 
     def u_for(v: float) -> float:
         lo, hi = 1e-3, p.u_max

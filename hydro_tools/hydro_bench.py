@@ -139,7 +139,7 @@ def build_policy(spec: PolicySpec) -> tuple[Any, dict[str, Any]]:
         from baselines import FixedImpedance
 
         return FixedImpedance(*spec.arg), {}
-    from .scheduler import load_scheduler
+    from agents.scheduler import load_scheduler
 
     return load_scheduler(spec.arg), {}
 

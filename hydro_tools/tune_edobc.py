@@ -1,4 +1,4 @@
-"""How the EDOBC gains were chosen: ``python -m hydro_env.tune_edobc``.
+"""How the EDOBC gains were chosen: ``python -m hydro_tools.tune_edobc``.
 
 The paper's Table 4 (the gains) is missing, so the gains in ``configs/edobc.yaml``
 and the filter cut-offs in ``configs/sensors.yaml`` are ours. They come from a
@@ -28,8 +28,8 @@ from typing import Any
 
 import numpy as np
 
-from .core import make_episode, run_fast
-from .params import ActuatorParams, EdobcParams, SensorParams
+from hydro_env.core import make_episode, run_fast
+from hydro_env.params import ActuatorParams, EdobcParams, SensorParams
 
 #: Search box (log-uniform) of stage 1.
 SPACE = {"c1": (10, 150), "c2": (30, 400), "lam": (2, 60), "pressure_cutoff": (20, 400),
