@@ -21,8 +21,10 @@ $(STAMP): pyproject.toml
 
 venv: $(STAMP)
 
-## Default test run (< 10 min on 2 cores); slow tests are marked and excluded.
+## Default test run (< 10 min on 2 cores): the type check of hydro_env, then the tests;
+## slow tests are marked and excluded.
 test: $(STAMP)
+	$(PY) -m mypy
 	$(PY) -m pytest
 
 ## The slow tests only.

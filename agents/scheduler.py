@@ -21,12 +21,13 @@ from stable_baselines3.common.vec_env import VecEnv, VecEnvWrapper
 from baselines import FuzzyScheduler
 from hydro_env.evaluation import suite_metrics
 from hydro_env.params import read_yaml
+from hydro_env.policy import Policy
 from hydro_env.protocol import PAPER_LOAD_FIGS, VALIDATION_SEEDS, validation_suite
 
 ALGOS = ("ppo", "sac", "td3", "tqc")
 
 
-def validation_metrics(policy: Any, train_seeds: Sequence[int] = VALIDATION_SEEDS,
+def validation_metrics(policy: Policy | None, train_seeds: Sequence[int] = VALIDATION_SEEDS,
                        paper: Sequence[str] = PAPER_LOAD_FIGS,
                        **env_kwargs: Any) -> list[dict[str, float]]:
     """Episode metrics of ``policy`` on every episode of the ``validation`` suite

@@ -30,6 +30,7 @@ from typing import Any
 import numpy as np
 
 from hydro_env.params import config_dir, read_yaml
+from hydro_env.policy import Policy
 from hydro_env.protocol import PAPER_LOAD_FIGS, VALIDATION_SEEDS
 
 from .scheduler import (
@@ -168,7 +169,7 @@ def train(algo: str = "ppo", config: str | Path | None = None, scenario: str = "
                                 clip_obs=10.0 if vn is None else vn.clip_obs,
                                 epsilon=1e-8 if vn is None else vn.epsilon, residual=residual)
 
-    def validate(policy: Any) -> list[dict[str, float]]:
+    def validate(policy: Policy) -> list[dict[str, float]]:
         return validation_metrics(policy, validation_train_seeds, validation_paper)
 
     fuzzy_val = _summary(validate(FuzzyScheduler()))

@@ -38,6 +38,7 @@ import numpy as np
 
 from hydro_env.action import ActionMap
 from hydro_env.params import ImpedanceParams
+from hydro_env.policy import Policy
 from hydro_env.protocol import PAPER_LOAD_FIGS, TUNING_SEEDS, VALIDATION_SEEDS, validation_suite
 
 from .fuzzy import FuzzyConfig, FuzzyScaling, FuzzyScheduler, load_fuzzy_config
@@ -349,7 +350,7 @@ def tune(out: str | Path, generations: int = 60, popsize: int = 16, sigma0: floa
 # --------------------------------------------------------------------------- distill
 
 
-def collect_states(policy: Any, seeds: Sequence[int], stride: int = 5) -> np.ndarray:
+def collect_states(policy: Policy, seeds: Sequence[int], stride: int = 5) -> np.ndarray:
     """Observations that ``policy`` visits on ``train`` draws (every ``stride``-th step)."""
     from hydro_env.env import HydroImpedanceVectorEnv
 

@@ -18,6 +18,7 @@ from .params import (
     SimParams,
     config_dir,
 )
+from .policy import InLoopScheduler, Policy
 from .randomize import ScenarioDistribution, load_scenario_source  # noqa: E402
 from .scenario import Scenario, builtin_scenarios, load_scenario, parse_scenario
 from .sim import ScenarioResult, run_scenario, simulate_open_loop
@@ -33,6 +34,7 @@ _register(
 
 __all__ = [
     "ACTION_RANGES", "ActionMap", "OBS_NAMES", "HydroImpedanceEnv", "HydroImpedanceVectorEnv",
+    "InLoopScheduler", "Policy",
     "ScenarioDistribution",
     "load_scenario_source",
     "METRIC_NAMES", "ActuatorParams", "EdobcParams", "ImpedanceParams", "RewardWeights",

@@ -616,7 +616,7 @@ def _key_cache_on_layout() -> None:
     for obj in list(globals().values()):
         cache = getattr(obj, "_cache", None)
         index_key = getattr(cache, "_index_key", None)
-        if index_key is None:
+        if cache is None or index_key is None:
             continue
 
         def keyed(sig, codegen, _orig=index_key):  # noqa: ANN001, ANN202

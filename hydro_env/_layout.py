@@ -36,6 +36,11 @@ from .scenario import PROFILE_LEN
 from .sensors import N_OFFSETS
 
 
+def _named(typename: str, names: Sequence[str], values: Any) -> Any:
+    """A namedtuple instance of ``values`` with fields ``names`` (numba folds it to constants)."""
+    return namedtuple(typename, names)._make(values)  # type: ignore[attr-defined]
+
+
 class Layout:
     """An ordered set of named slots of a flat float64 array.
 
@@ -50,7 +55,7 @@ class Layout:
         if len(set(self.names)) != len(self.names):
             raise ValueError(f"{typename}: duplicate slot names in {self.names}")
         #: the indices, one field per slot (``ix.A1`` is the index of ``A1``)
-        self.ix: Any = namedtuple(typename, self.names)(*range(len(self.names)))
+        self.ix: Any = _named(typename, self.names, range(len(self.names)))
         self.size = len(self.names)
 
     def pack(self, values: Mapping[str, float]) -> np.ndarray:
@@ -157,16 +162,16 @@ class Block:
         names = [n for n, _ in parts]
         starts = np.cumsum([0] + [size for _, size in parts])
         #: offset of each part (``start.p`` is where the true plant begins)
-        self.start: Any = namedtuple("BlockStart", names)(*(int(v) for v in starts[:-1]))
+        self.start: Any = _named("BlockStart", names, (int(v) for v in starts[:-1]))
         #: end of each part (exclusive)
-        self.stop: Any = namedtuple("BlockStop", names)(*(int(v) for v in starts[1:]))
+        self.stop: Any = _named("BlockStop", names, (int(v) for v in starts[1:]))
         self.size = int(starts[-1])
         self.names = tuple(names)
 
     def views(self, S: np.ndarray) -> Any:
         """Named numpy views of every part along the last axis of ``S``."""
-        View = namedtuple("BlockViews", self.names)  # noqa: PYI024
-        return View(*(S[..., a:b] for a, b in zip(self.start, self.stop, strict=True)))
+        return _named("BlockViews", self.names,
+                      (S[..., a:b] for a, b in zip(self.start, self.stop, strict=True)))
 
 
 BLOCK = Block((

@@ -17,6 +17,7 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -28,6 +29,7 @@ from .impedance import nominal_load_force
 from .metrics import RewardWeights, metrics_from_sums, reference_velocity
 from .params import ActuatorParams, EdobcParams, ImpedanceParams, SensorParams, SimParams
 from .plant import relief_force
+from .policy import InLoopScheduler
 from .randomize import ScenarioDistribution, load_scenario_source, sample_scenario
 from .scenario import Scenario
 from .sensors import N_NOISE, N_OFFSETS
@@ -71,7 +73,7 @@ class BatchCore:
                  impedance: bool = True, sensor_noise: bool | None = True, agent_dt: float = 0.01,
                  weights: RewardWeights | None = None, termination_penalty: float = 100.0,
                  impedance_params: ImpedanceParams | None = None,
-                 inner_scheduler: object | None = None,
+                 inner_scheduler: InLoopScheduler | None = None,
                  action_range: str | ActionMap = "wide") -> None:
         if isinstance(num_envs, bool) or not isinstance(num_envs, (int, np.integer)) or num_envs < 1:
             raise ValueError(f"num_envs must be a positive integer, got {num_envs!r}")
@@ -209,6 +211,13 @@ class BatchCore:
 
     # ------------------------------------------------------------------ stepping
 
+    def rng(self, i: int) -> np.random.Generator:
+        """The random generator of slot ``i`` (set by its first :meth:`reset_env`)."""
+        rng = self.rngs[i]
+        if rng is None:
+            raise RuntimeError(f"environment {i} was never reset")
+        return rng
+
     def check_actions(self, actions: np.ndarray, rows: Sequence[int] | np.ndarray | None = None
                       ) -> np.ndarray:
         """Actions as a float64 (N, 2) array; NaN or inf raises ``ValueError``."""
@@ -229,7 +238,7 @@ class BatchCore:
             return
         for i in np.flatnonzero(exhausted):
             if self.noisy[i]:  # ideal sensors read zeros: only the index wraps
-                self.NOISE[i] = self.rngs[i].standard_normal(self.NOISE[i].shape)
+                self.NOISE[i] = self.rng(int(i)).standard_normal(self.NOISE[i].shape)
             self.NIDX[i] = 0
 
     def step(self, actions: np.ndarray, active: np.ndarray) -> None:
@@ -246,7 +255,7 @@ class BatchCore:
         j = int(self.NIDX[0])
         if j + self.n_ticks > self._noise0.shape[0]:
             if self.noisy[0]:
-                self._noise0[:] = self.rngs[0].standard_normal(self._noise0.shape)
+                self._noise0[:] = self.rng(0).standard_normal(self._noise0.shape)
             j = 0
         _kernel.env_step(self._s0, self._noise0, j, self.n_ticks, a0, a1, self._trace0)
         self.NIDX[0] = j + self.n_ticks
@@ -262,7 +271,7 @@ class BatchCore:
 
     # ------------------------------------------------------------------ reporting
 
-    def step_info(self, i: int, res: list[float] | None = None) -> dict[str, float]:
+    def step_info(self, i: int, res: list[float] | None = None) -> dict[str, Any]:
         """``info`` of slot ``i``'s last step: reward components, cost, raw signals.
 
         ``res`` is ``self.RES[i].tolist()`` when the caller already has it.
@@ -271,7 +280,7 @@ class BatchCore:
             res = self.RES[i].tolist()
         return {key: res[col] for key, col in INFO_COLUMNS.items()}
 
-    def step_infos(self) -> list[dict[str, float]]:
+    def step_infos(self) -> list[dict[str, Any]]:
         """:meth:`step_info` of every slot (one list of dicts, as SB3 wants it)."""
         rows = self.RES[:, _INFO_COLS].tolist()
         return [dict(zip(_INFO_KEYS, row, strict=True)) for row in rows]

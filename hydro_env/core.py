@@ -33,13 +33,14 @@ from ._layout import (
 )
 from .params import ActuatorParams, EdobcParams, ImpedanceParams, SensorParams, SimParams
 from .plant import equilibrium, relief_force, steady_state
+from .policy import InLoopScheduler
 from .scenario import Scenario, load_scenario
 from .sensors import N_NOISE, N_OFFSETS, butter2_coefs, butter2_settled, lowpass_coef
 
 #: A schedule: constant (m_c, b_c), a callable (t, signals) -> (m_c, b_c), or an in-loop
-#: scheduler (any object with ``pack()`` returning the layout of :mod:`hydro_env._fuzzy`).
+#: scheduler (:class:`hydro_env.policy.InLoopScheduler`).
 Schedule = (tuple[float, float] | Callable[[float, Mapping[str, float]], tuple[float, float]]
-            | Any)
+            | InLoopScheduler)
 
 
 @dataclass(frozen=True)
@@ -238,6 +239,14 @@ def check_schedule_value(m_c: float, b_c: float) -> tuple[float, float]:
     return m_c, b_c
 
 
+def constant_schedule(schedule: object) -> tuple[float, float]:
+    """A constant schedule's validated (m_c, b_c); anything but a pair raises ``TypeError``."""
+    if not isinstance(schedule, (tuple, list)) or len(schedule) != 2:
+        raise TypeError("a schedule is an (m_c, b_c) pair, a callable (t, signals) -> (m_c, b_c) "
+                        f"or an in-loop scheduler with pack(); got {schedule!r}")
+    return check_schedule_value(*schedule)
+
+
 def signals_of(row: np.ndarray) -> dict[str, float]:
     """A trace row as the ``signals`` mapping handed to schedule callables."""
     return {name: float(row[i]) for i, name in enumerate(TRACE_NAMES)}
@@ -281,5 +290,5 @@ def run_fast(ep: Episode, schedule: Schedule, impedance: bool = True) -> tuple[n
             if f == 2:
                 break
         return trace, flag
-    m_c, b_c = check_schedule_value(*schedule)
+    m_c, b_c = constant_schedule(schedule)
     return trace, int(_kernel.closed_loop(block, ep.noise, n, m_c, b_c, trace))

@@ -18,6 +18,7 @@ from .action import ActionMap
 from .batch import INFO_COLUMNS, BatchCore
 from .metrics import METRIC_NAMES, reward_weights
 from .params import ImpedanceParams
+from .policy import InLoopScheduler
 from .randomize import ScenarioDistribution
 from .scenario import Scenario
 
@@ -195,7 +196,7 @@ class HydroImpedanceEnv(gym.Env[np.ndarray, np.ndarray]):
                  w_v: float = 1.0, w_F: float = 1.0, w_a: float = 0.01,
                  termination_penalty: float = 100.0,
                  impedance_params: ImpedanceParams | None = None,
-                 inner_scheduler: object | None = None,
+                 inner_scheduler: InLoopScheduler | None = None,
                  action_range: str | ActionMap = "wide", reward: str = "bounded",
                  render_mode: str | None = None) -> None:
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
@@ -296,7 +297,7 @@ class HydroImpedanceEnv(gym.Env[np.ndarray, np.ndarray]):
         fig = trace_figure({"agent": tr}, title, self.core.imp.delta_frac)
         if self.render_mode == "rgb_array":
             fig.canvas.draw()
-            img = np.asarray(fig.canvas.buffer_rgba())[..., :3].copy()
+            img = np.asarray(fig.canvas.buffer_rgba())[..., :3].copy()  # type: ignore[attr-defined]
             plt.close(fig)
             return img
         if self._figure is not None:
@@ -337,7 +338,7 @@ class HydroImpedanceVectorEnv(VectorEnv):
                  w_v: float = 1.0, w_F: float = 1.0, w_a: float = 0.01,
                  termination_penalty: float = 100.0,
                  impedance_params: ImpedanceParams | None = None,
-                 inner_scheduler: object | None = None,
+                 inner_scheduler: InLoopScheduler | None = None,
                  action_range: str | ActionMap = "wide", reward: str = "bounded",
                  render_mode: str | None = None) -> None:
         if render_mode is not None:
@@ -385,7 +386,7 @@ class HydroImpedanceVectorEnv(VectorEnv):
         active = ~self._autoreset
         a = core.check_actions(actions, active)
         for i in np.flatnonzero(self._autoreset):
-            core.reset_env(i, core.rngs[i])
+            core.reset_env(int(i), core.rng(int(i)))
         if active.any():
             core.step(a, active)
         rewards = np.where(active, core.RES[:, R.reward], 0.0)
@@ -408,7 +409,7 @@ class HydroImpedanceVectorEnv(VectorEnv):
         if done.any():
             metrics = {name: np.zeros(self.num_envs) for name in METRIC_NAMES}
             for i in np.flatnonzero(done):
-                for name, value in core.metrics(i).items():
+                for name, value in core.metrics(int(i)).items():
                     metrics[name][i] = value
             infos["metrics"] = metrics
             infos["_metrics"] = done.copy()

@@ -12,20 +12,16 @@ from __future__ import annotations
 import os
 from collections.abc import Sequence
 from pathlib import Path
-from typing import Any, Protocol
+from typing import Any
 
 import numpy as np
 
 from .env import HydroImpedanceVectorEnv
+from .policy import Policy
 from .randomize import ScenarioDistribution
 from .scenario import Scenario
 
-
-class Policy(Protocol):
-    """SB3's policy shape."""
-
-    def predict(self, observation: np.ndarray, state: Any = None, episode_start: Any = None,
-                deterministic: bool = True) -> tuple[np.ndarray, Any]: ...
+__all__ = ["Policy", "episode_metrics_batch", "single_threaded_worker", "suite_metrics"]
 
 
 def single_threaded_worker() -> None:

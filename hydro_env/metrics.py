@@ -98,8 +98,9 @@ def cost_terms(traces: Mapping[str, np.ndarray], delta_frac: float, v_ref: float
     delta = np.maximum(delta_frac * np.abs(traces["load_force_nominal"]), weights.delta_floor)
     c_v = weights.w_v * saturate((e_v / v_ref) ** 2, weights.saturation)
     c_f = weights.w_F * saturate((viol / delta) ** 2, weights.saturation)
-    c_a = weights.w_a * np.broadcast_to(np.asarray(action_change_sq, dtype=float), c_v.shape)
-    return {"velocity": c_v, "force": c_f, "action": c_a, "total": c_v + c_f + c_a}
+    c_a = weights.w_a * np.broadcast_to(np.asarray(action_change_sq, dtype=float), np.shape(c_v))
+    return {"velocity": np.asarray(c_v), "force": np.asarray(c_f), "action": c_a,
+            "total": np.asarray(c_v + c_f + c_a)}
 
 
 def reference_velocity(nominal_command: float, weights: RewardWeights) -> float:

@@ -66,6 +66,11 @@ def _nonneg(**kw: Any) -> Any:
     return field(metadata={"ge": 0.0, **kw})
 
 
+def _meta(**kw: Any) -> Any:
+    """A field with only ``metadata`` (every field's value comes from the YAML)."""
+    return field(metadata=kw)
+
+
 @dataclass(frozen=True)
 class ActuatorParams:
     """Plant parameters (docs/model.md). Defaults: ``configs/actuator.yaml``."""
@@ -90,7 +95,7 @@ class ActuatorParams:
     b3: float = _nonneg()  # N, Coulomb friction amplitude; assumed
     dp_lin: float = _pos()  # Pa, half-width of the linear band of the orifice root; docs/model.md
     u_max: float = _pos()  # V, servo-valve saturation; docs/model.md
-    valve_dynamics: bool = field(metadata={"type": bool})  # -, 2nd-order spool on/off; docs/model.md
+    valve_dynamics: bool = _meta(type=bool)  # -, 2nd-order spool on/off; docs/model.md
     valve_freq: float = _pos()  # Hz, spool natural frequency (option); docs/model.md
     valve_damping: float = _pos()  # -, spool damping ratio (option); docs/model.md
 
@@ -153,7 +158,7 @@ class SensorParams:
     Defaults: ``configs/sensors.yaml``.
     """
 
-    noise: bool = field(metadata={"type": bool})  # -, False gives ideal sensors
+    noise: bool = _meta(type=bool)  # -, False gives ideal sensors
     pos_resolution: float = _nonneg()  # m, position quantization step; assumed
     pos_noise_std: float = _nonneg()  # m, position white noise; assumed
     pressure_offset: float = _nonneg()  # Pa, per-episode uniform offset bound; paper §6 "accuracy"
@@ -182,8 +187,8 @@ class SimParams:
     """Numerical settings. Defaults: ``configs/simulation.yaml``."""
 
     dt_control: float = _pos()  # s, control period (1 kHz, paper §6)
-    n_substeps: int | str = field(metadata={"type": "substeps"})  # -, RK4 substeps per tick, or "auto"
-    stability_margin: float = field(metadata={"ge": 1.0})  # -, RK4 stability limit / (h*|lambda_max|)
+    n_substeps: int | str = _meta(type="substeps")  # -, RK4 substeps per tick, or "auto"
+    stability_margin: float = _meta(ge=1.0)  # -, RK4 stability limit / (h*|lambda_max|)
 
     def __post_init__(self) -> None:
         _validate(self)
@@ -216,7 +221,7 @@ class EdobcParams:
     documented in ``configs/edobc.yaml``.
     """
 
-    load_model: str = field(metadata={"choices": ("measured", "b2")})  # -, load term in feedforward
+    load_model: str = _meta(choices=("measured", "b2"))  # -, load term in feedforward
     lam: float = _pos()  # 1/s, integral weight of the sliding variable s (Eq. 35)
     c1: float = _pos()  # 1/s, velocity-loop gain (Eq. 37)
     c2: float = _pos()  # 1/s, pressure-loop gain (Eq. 49)
@@ -230,11 +235,11 @@ class EdobcParams:
     alpha_dot_cutoff: float = _pos()  # Hz, low-pass of the filtered difference giving alpha3_dot
     b1_hat0: float = _nonneg()  # N*s/m, initial b1 estimate (identification at 0.02 m/s)
     b3_hat0: float = _nonneg()  # N, initial b3 estimate (identification at 0.02 m/s)
-    d_hat0: float = field(metadata={})  # N, initial disturbance estimate
-    b1_bounds: tuple[float, float] = field(metadata={"interval": True})  # N*s/m, projection set
-    b2_bounds: tuple[float, float] = field(metadata={"interval": True})  # N*s^2/m^2, projection set
-    b3_bounds: tuple[float, float] = field(metadata={"interval": True})  # N, projection set
-    d_bounds: tuple[float, float] = field(metadata={"interval": True})  # N, projection set
+    d_hat0: float = _meta()  # N, initial disturbance estimate
+    b1_bounds: tuple[float, float] = _meta(interval=True)  # N*s/m, projection set
+    b2_bounds: tuple[float, float] = _meta(interval=True)  # N*s^2/m^2, projection set
+    b3_bounds: tuple[float, float] = _meta(interval=True)  # N, projection set
+    d_bounds: tuple[float, float] = _meta(interval=True)  # N, projection set
     integral_limit: float = _pos()  # m, anti-windup bound of the integral of the velocity error
     dp_min: float = _pos()  # Pa, floor of the valve pressure drops inside f3 (avoids 1/0)
 

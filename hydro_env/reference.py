@@ -20,7 +20,14 @@ import numpy as np
 from ._fuzzy import SCRATCH_LEN
 from ._fuzzy import decide as fuzzy_decide
 from ._layout import FLAG_NONPHYSICAL, FLAG_OK, FLAG_STOP, N_TR, TR
-from .core import Episode, Schedule, check_schedule_value, in_loop_schedule, signals_of
+from .core import (
+    Episode,
+    Schedule,
+    check_schedule_value,
+    constant_schedule,
+    in_loop_schedule,
+    signals_of,
+)
 from .edobc import Edobc
 from .impedance import nominal_load_force, soft_deadband, zoh_step
 from .plant import load_force, relief_force, rk4_step
@@ -57,7 +64,7 @@ def run_reference(ep: Episode, schedule: Schedule, impedance: bool = True,
         elif callable(schedule):
             m_c, b_c = check_schedule_value(*schedule(t, signals_of(prev)))
         else:
-            m_c, b_c = check_schedule_value(*schedule)
+            m_c, b_c = constant_schedule(schedule)
         y = sensors.measure(x, ep.noise[k])
         v_cmd, a_cmd, _ = sc.velocity.evaluate(t)
         u_load = sc.load.evaluate(t)[0]

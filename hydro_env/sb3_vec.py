@@ -73,8 +73,8 @@ class HydroImpedanceSB3VecEnv(VecEnv):
             info = infos[i]
             info["terminal_observation"] = obs[i].copy()
             info["TimeLimit.truncated"] = bool(truncated[i])
-            info["metrics"] = core.metrics(i)
-            obs[i] = core.reset_env(i, core.rngs[i])
+            info["metrics"] = core.metrics(int(i))
+            obs[i] = core.reset_env(int(i), core.rng(int(i)))
         return obs, rewards, dones, infos
 
     def close(self) -> None:

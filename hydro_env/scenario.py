@@ -279,7 +279,8 @@ def parse_scenario(data: Mapping[str, Any], source: str = "<dict>") -> Scenario:
         raise ValueError(f"{source}: load takes either 'value' or 'steps', not both")
     ramp = _num(f"{source}: load.ramp", load.get("ramp", 0.05), 0.0, 10.0, lo_open=True)
     if "value" in load:
-        steps = ((0.0, _num(f"{source}: load.value", load["value"], llo, lhi, )),)
+        steps: tuple[tuple[float, float], ...] = (
+            (0.0, _num(f"{source}: load.value", load["value"], llo, lhi)),)
     elif "steps" in load:
         steps = _steps(f"{source}: load.steps", load["steps"], llo, lhi, ramp, duration)
     else:

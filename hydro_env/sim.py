@@ -102,7 +102,7 @@ def _schedule_or_default(schedule: Schedule | None, imp: ImpedanceParams) -> Sch
     if callable(schedule) or hasattr(schedule, "pack"):
         return schedule
     try:
-        m_c, b_c = schedule  # type: ignore[misc]
+        m_c, b_c = schedule
     except (TypeError, ValueError):
         raise ValueError("schedule must be None, a pair (m_c, b_c), a callable "
                          "(t, signals) -> (m_c, b_c), or an in-loop scheduler with pack()") from None

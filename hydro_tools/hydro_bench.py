@@ -47,6 +47,7 @@ from tqdm import tqdm
 
 from hydro_env.evaluation import single_threaded_worker
 from hydro_env.metrics import METRIC_NAMES
+from hydro_env.policy import Policy
 from hydro_env.protocol import scenario_label
 from hydro_env.scenario import builtin_scenarios
 
@@ -115,7 +116,7 @@ def parse_policies(text: str) -> list[PolicySpec]:
     return specs
 
 
-def build_policy(spec: PolicySpec) -> tuple[Any, dict[str, Any]]:
+def build_policy(spec: PolicySpec) -> tuple[Policy | None, dict[str, Any]]:
     """The policy object and the env arguments it needs."""
     if spec.kind == "edobc":
         return None, {"impedance": False}
@@ -178,7 +179,8 @@ def _check_scenarios(entries: list[tuple[str, list[int]]]) -> None:
             raise BenchError(f"scenario {name!r}: {exc}") from None
 
 
-def policy_for(spec: PolicySpec, scenario: str, seeds: list[int]) -> tuple[Any, dict[str, Any]]:
+def policy_for(spec: PolicySpec, scenario: str, seeds: list[int]
+               ) -> tuple[Policy | None, dict[str, Any]]:
     """:func:`build_policy`, and for ``oracle_const`` the table of each seed's own constant."""
     if spec.kind != "oracle_const":
         return build_policy(spec)

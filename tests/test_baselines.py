@@ -159,3 +159,12 @@ def test_reproduce_command(tmp_path: Path) -> None:
     table = (tmp_path / "table6.md").read_text()
     assert "| fig11 | 2 | -0.7 |" in table and "FICEDOB F_L [kN]" in table
 
+
+
+def test_every_baseline_has_the_policy_interface() -> None:
+    from hydro_env import InLoopScheduler, Policy
+
+    for pol in (FuzzyScheduler(), FixedImpedance(500.0, 1e6), load_best_fixed(), load_switching()):
+        assert isinstance(pol, Policy), type(pol).__name__
+    assert isinstance(FuzzyScheduler(), InLoopScheduler)  # it also runs inside the 1 kHz loop
+    assert not isinstance(FixedImpedance(500.0, 1e6), InLoopScheduler)

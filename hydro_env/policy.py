@@ -1,0 +1,37 @@
+"""The two interfaces a scheduler can implement.
+
+- :class:`Policy`: stable-baselines3's ``predict`` shape, on a batch of observations.
+  SB3 models, ``agents.LearnedScheduler`` and every ``baselines`` class have it, so one
+  evaluation loop (:func:`hydro_env.evaluation.episode_metrics_batch`) serves them all.
+- :class:`InLoopScheduler`: an object whose ``pack()`` returns a packed fuzzy table
+  (the layout of :mod:`hydro_env._fuzzy`), which the compiled loop evaluates at every
+  1 ms tick (``inner_scheduler=`` of the environments, or a schedule of
+  :func:`hydro_env.run_scenario`). ``baselines.FuzzyScheduler`` has both.
+
+Both are ``runtime_checkable``: ``isinstance(x, Policy)`` tests for the method.
+"""
+
+from __future__ import annotations
+
+from typing import Any, Protocol, runtime_checkable
+
+import numpy as np
+
+
+@runtime_checkable
+class Policy(Protocol):
+    """SB3's policy shape: actions in [-1, 1]^2 for a batch of observations."""
+
+    def predict(self, observation: np.ndarray, state: Any = None, episode_start: Any = None,
+                deterministic: bool = True) -> tuple[np.ndarray, Any]:
+        """Return ``(actions, state)`` for ``observation`` of shape (n, 13) or (13,)."""
+        ...
+
+
+@runtime_checkable
+class InLoopScheduler(Protocol):
+    """A scheduler the compiled loop runs at every control tick."""
+
+    def pack(self) -> np.ndarray:
+        """The packed table, a flat float64 array (layout of :mod:`hydro_env._fuzzy`)."""
+        ...
