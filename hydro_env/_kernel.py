@@ -423,7 +423,7 @@ def closed_loop(s, noise, n_ticks, m_c, b_c, trace):  # noqa: ANN001, ANN201
     dt = g[G.dt]
     n_sub = int(s[B0.n_sub])
     h = dt / n_sub
-    scratch = np.zeros(_fuzzy.SCRATCH_LEN if use_fz else 1)  # the fuzzy scheduler's work space
+    scratch = s[B0.scratch:B1.scratch]  # the fuzzy scheduler's work space
     flag = FLAG_OK
     for i in range(n_ticks):
         t = c[C.tick] * dt

@@ -30,7 +30,7 @@ from typing import Any
 
 import numpy as np
 
-from ._fuzzy import FZ_LEN  # the packed fuzzy scheduler's layout has one owner
+from ._fuzzy import FZ_LEN, SCRATCH_LEN  # the packed fuzzy scheduler's layout has one owner
 from .params import ActuatorParams, EdobcParams, SensorParams
 from .scenario import PROFILE_LEN
 from .sensors import N_OFFSETS
@@ -144,12 +144,15 @@ ENV = Layout("Env", (
 ACCUM = Layout("Accum", ("n", "ev2", "eadj2", "viol2", "viol_max", "n_out", "u2", "reward",
                          "steps"))
 #: per-step results; ``flag`` != 0 terminates, ``truncated`` is 1 when the episode's time is
-#: up and it did not terminate; the last six are the raw signals of the step's last tick
+#: up and it did not terminate. From ``reward_velocity`` on, the slots are the step's ``info``
+#: in order (:data:`INFO_START`): the reward terms, the safety cost, and the raw signals of
+#: the step's last tick
 RESULT = Layout("Result", (
-    "reward", "reward_velocity", "reward_force", "reward_action", "cost", "flag", "truncated",
-    "ticks",
+    "reward", "flag", "truncated", "ticks", "reward_velocity", "reward_force", "reward_action",
+    "cost",
     "velocity_command", "velocity_adjusted", "velocity", "load_force", "load_force_nominal",
     "valve"))
+INFO_START = RESULT.names.index("reward_velocity")
 #: observation entries (see HydroImpedanceEnv's docstring)
 OBS = Layout("Obs", ("v_c", "dF_c", "dF_dt", "e_v", "e_adj", "band", "ebar", "F_Ld", "valve",
                      "a_prev0", "a_prev1", "time", "a_cmd"))
@@ -167,11 +170,12 @@ class Block:
         self.stop: Any = _named("BlockStop", names, (int(v) for v in starts[1:]))
         self.size = int(starts[-1])
         self.names = tuple(names)
+        self._views_type = namedtuple("BlockViews", self.names)  # type: ignore[misc]
+        self._bounds = tuple(zip(self.start, self.stop, strict=True))
 
     def views(self, S: np.ndarray) -> Any:
         """Named numpy views of every part along the last axis of ``S``."""
-        return _named("BlockViews", self.names,
-                      (S[..., a:b] for a, b in zip(self.start, self.stop, strict=True)))
+        return self._views_type._make(S[..., a:b] for a, b in self._bounds)  # type: ignore[attr-defined]
 
 
 BLOCK = Block((
@@ -186,6 +190,7 @@ BLOCK = Block((
     ("impedance", 1),  # 0: plain EDOBC
     ("use_fz", 1),  # 1: the packed fuzzy scheduler below sets (m_c, b_c) at every tick
     ("fz", FZ_LEN),  # the packed fuzzy scheduler (hydro_env._fuzzy)
+    ("scratch", SCRATCH_LEN),  # its work space
 ))
 
 # the index namedtuples the kernel reads

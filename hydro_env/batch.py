@@ -22,7 +22,7 @@ from typing import Any
 import numpy as np
 
 from . import _kernel
-from ._layout import ACCUM, BLOCK, ENV, N_BLOCK, N_TR, TR, R
+from ._layout import ACCUM, BLOCK, ENV, INFO_START, N_BLOCK, N_TR, RESULT, TR, R
 from .action import ActionMap
 from .core import in_loop_schedule, pack_loop, pack_plant, set_in_loop, start_state
 from .impedance import nominal_load_force
@@ -34,20 +34,19 @@ from .randomize import ScenarioDistribution, load_scenario_source, sample_scenar
 from .scenario import Scenario
 from .sensors import N_NOISE, N_OFFSETS
 
+_env_step = _kernel.env_step
+
 #: Batches at least this large step in parallel threads; smaller ones serially.
 PARALLEL_MIN = 8
 #: Ticks of sensor noise drawn at a time per environment.
 NOISE_CHUNK = 1000
 
-#: The entries of a step's ``info`` and their columns in the per-step results (``R_*``):
-#: reward components, the safety cost, and the raw signals at the step's last tick.
-INFO_COLUMNS = {key: getattr(R, key) for key in (
-    "reward_velocity", "reward_force", "reward_action", "cost", "velocity_command",
-    "velocity_adjusted", "velocity", "load_force", "load_force_nominal", "valve")}
+#: The entries of a step's ``info`` and their columns in the per-step results (layout
+#: ``_layout.RESULT``, from ``INFO_START`` on): reward components, the safety cost, and the
+#: raw signals at the step's last tick.
+INFO_COLUMNS = {key: INFO_START + k for k, key in enumerate(RESULT.names[INFO_START:])}
 
-
-_INFO_KEYS = tuple(INFO_COLUMNS)
-_INFO_COLS = list(INFO_COLUMNS.values())
+INFO_KEYS = tuple(INFO_COLUMNS)
 
 
 class BatchCore:
@@ -105,6 +104,7 @@ class BatchCore:
         self.S = np.zeros((n, N_BLOCK))
         self.NOISE = np.zeros((n, max(NOISE_CHUNK, self.n_ticks), N_NOISE))
         self.NIDX = np.zeros(n, dtype=np.int64)
+        self._j0 = 0  # slot 0's noise index on the single-env path (step_one)
         self.TRACE = np.zeros((n, self.n_ticks, N_TR))
         self._make_views()
         self.MP[:] = pack_plant(self.model)
@@ -117,7 +117,6 @@ class BatchCore:
                                  "baselines.FuzzyScheduler())")
         set_in_loop(self.S, self.impedance, fz)
         self.noisy = np.zeros(n, dtype=bool)
-        self.steps = np.zeros(n, dtype=np.int64)
         self.max_steps = np.zeros(n, dtype=np.int64)
         self.scenarios: list[Scenario | None] = [None] * n
         self.rngs: list[np.random.Generator | None] = [None] * n
@@ -131,9 +130,10 @@ class BatchCore:
         self.ACC, self.RES, self.OBS = self.parts.acc, self.parts.res, self.parts.obs
         # views of slot 0 for the single environment's fast path
         self._s0, self._noise0, self._trace0 = self.S[0], self.NOISE[0], self.TRACE[0]
+        self._obs0, self._res0, self._noise_len = self.OBS[0], self.RES[0], self.NOISE.shape[1]
 
     _VIEWS = ("parts", "X", "C", "P", "MP", "OFF", "APREV", "E", "ACC", "RES", "OBS", "_s0",
-              "_noise0", "_trace0")
+              "_noise0", "_trace0", "_obs0", "_res0", "_noise_len")
 
     def __getstate__(self) -> dict[str, object]:
         # views are not pickled as views; rebuild them on load
@@ -176,7 +176,8 @@ class BatchCore:
         self.APREV[i] = 0.0
         self.ACC[i] = 0.0
         self.RES[i] = 0.0
-        self.steps[i] = 0
+        if i == 0:
+            self._j0 = 0
         self.max_steps[i] = self.max_episode_steps(sc)
         self.E[i] = self.env_settings(sc, int(self.max_steps[i]))
         # the observation before the first tick: the sensors have seen nothing yet, so the
@@ -248,18 +249,23 @@ class BatchCore:
         step = _kernel.env_step_blocks if self.num_envs >= PARALLEL_MIN else _kernel.env_step_blocks_serial
         step(self.S, self.NOISE, self.NIDX, self.n_ticks, actions, self.TRACE, active)
         self.NIDX[active] += self.n_ticks
-        self.steps[active] += 1
 
-    def step_one(self, a0: float, a1: float) -> None:
-        """:meth:`step` for slot 0 alone, without the parallel dispatch (single env)."""
-        j = int(self.NIDX[0])
-        if j + self.n_ticks > self._noise0.shape[0]:
+    def step_one(self, a0: float, a1: float) -> list[float]:
+        """:meth:`step` for slot 0 alone, without the parallel dispatch (single env).
+
+        Returns slot 0's step results (``RES[0]``, layout ``_layout.RESULT``) as a list.
+        Slot 0's noise index lives in the Python int ``_j0`` on this path (``NIDX`` is the
+        vector path's), which saves numpy scalar traffic on every step.
+        """
+        j = self._j0
+        n = self.n_ticks
+        if j + n > self._noise_len:
             if self.noisy[0]:
                 self._noise0[:] = self.rng(0).standard_normal(self._noise0.shape)
             j = 0
-        _kernel.env_step(self._s0, self._noise0, j, self.n_ticks, a0, a1, self._trace0)
-        self.NIDX[0] = j + self.n_ticks
-        self.steps[0] += 1
+        _env_step(self._s0, self._noise0, j, n, a0, a1, self._trace0)
+        self._j0 = j + n
+        return self._res0.tolist()
 
     def terminated(self) -> np.ndarray:
         """True where the last step reached an end stop or a non-physical state."""
@@ -278,12 +284,12 @@ class BatchCore:
         """
         if res is None:
             res = self.RES[i].tolist()
-        return {key: res[col] for key, col in INFO_COLUMNS.items()}
+        return dict(zip(INFO_KEYS, res[INFO_START:], strict=True))
 
     def step_infos(self) -> list[dict[str, Any]]:
         """:meth:`step_info` of every slot (one list of dicts, as SB3 wants it)."""
-        rows = self.RES[:, _INFO_COLS].tolist()
-        return [dict(zip(_INFO_KEYS, row, strict=True)) for row in rows]
+        rows = self.RES[:, INFO_START:].tolist()
+        return [dict(zip(INFO_KEYS, row, strict=True)) for row in rows]
 
     def metrics(self, i: int) -> dict[str, float]:
         """Episode metrics of slot ``i``'s episode so far."""

@@ -13,7 +13,7 @@ from gymnasium.utils import seeding
 from gymnasium.vector import AutoresetMode, VectorEnv
 from gymnasium.vector.utils import batch_space
 
-from ._layout import N_OBS, TRACE_NAMES, R
+from ._layout import N_OBS, TRACE_NAMES, C, R
 from .action import ActionMap
 from .batch import INFO_COLUMNS, BatchCore
 from .metrics import METRIC_NAMES, reward_weights
@@ -21,6 +21,8 @@ from .params import ImpedanceParams
 from .policy import InLoopScheduler
 from .randomize import ScenarioDistribution
 from .scenario import Scenario
+
+_FLAG, _TRUNCATED = R.flag, R.truncated  # plain ints on the hot path
 
 #: Observation names, in index order (see the table in HydroImpedanceEnv's docstring).
 OBS_NAMES = ("V_c", "dF_c", "abs_dF_c_dt", "velocity_error", "adjusted_error", "band_ratio",
@@ -254,10 +256,9 @@ class HydroImpedanceEnv(gym.Env[np.ndarray, np.ndarray]):
         if not (math.isfinite(a0) and math.isfinite(a1)):
             raise ValueError(f"action contains NaN or inf: {[a0, a1]}")
         core = self.core
-        core.step_one(a0, a1)
-        res = core.RES[0].tolist()
-        terminated = res[R.flag] != 0.0
-        truncated = res[R.truncated] != 0.0
+        res = core.step_one(a0, a1)
+        terminated = res[_FLAG] != 0.0
+        truncated = res[_TRUNCATED] != 0.0
         info = core.step_info(0, res)
         if terminated or truncated:
             info["metrics"] = core.metrics(0)
@@ -266,7 +267,7 @@ class HydroImpedanceEnv(gym.Env[np.ndarray, np.ndarray]):
             self._history.append(core.TRACE[0, : int(res[R.ticks])].copy())
             if self.render_mode == "human":
                 self.render()
-        return core.OBS[0].astype(np.float32), res[R.reward], terminated, truncated, info
+        return core._obs0.astype(np.float32), res[R.reward], terminated, truncated, info
 
     def last_step_traces(self) -> dict[str, np.ndarray]:
         """The 1 kHz traces of the last step's ticks (true and measured signals)."""
@@ -290,7 +291,7 @@ class HydroImpedanceEnv(gym.Env[np.ndarray, np.ndarray]):
         from .plotting import plt, trace_figure
 
         sc = self.scenario
-        title = f"{sc.name if sc else ''}: t = {self.core.steps[0] * self.agent_dt:.2f} s"
+        title = f"{sc.name if sc else ''}: t = {self.core.C[0, C.tick] * self.core.sim.dt_control:.2f} s"
         tr = self.traces()
         if tr["t"].size == 0:  # nothing simulated yet: draw the initial point
             tr = {k: np.zeros(1) for k in TRACE_NAMES}

@@ -246,6 +246,8 @@ def steady_state(p: ActuatorParams, v: float, u_load: float, d: float = 0.0
                          f"cannot pass the flow against this load (|u| <= {p.u_max} V)")
     for _ in range(200):
         mid = 0.5 * (lo + hi)
+        if mid == lo or mid == hi:  # lo and hi are adjacent floats: converged
+            break
         if sign * net_force(mid) < 0.0:
             lo = mid
         else:

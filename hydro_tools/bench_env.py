@@ -25,24 +25,35 @@ import numpy as np
 import hydro_env  # noqa: F401  (registers HydroImpedance-v1)
 
 
-def single_env_rate(env_id: str, steps: int, repeat: int, **kwargs: object) -> float:
-    """Best steps/s of one env over ``steps`` random actions."""
-    env = gym.make(env_id, **kwargs)
+def _single_env_run(env: gym.Env, actions: np.ndarray, seed: int) -> float:
+    """Steps/s of one pass over ``actions``, resetting where an episode ends."""
+    env.reset(seed=seed)
+    t0 = time.perf_counter()
+    for a in actions:
+        _, _, terminated, truncated, _ = env.step(a)
+        if terminated or truncated:
+            env.reset()
+    return len(actions) / (time.perf_counter() - t0)
+
+
+def single_env_rates(env_ids: list[str], steps: int, repeat: int) -> list[float]:
+    """Best steps/s of each env over ``steps`` random actions.
+
+    The envs take turns, one timed pass each per round, so that a slow spell of the
+    machine weighs on all of them alike; the first round warms up (and compiles).
+    """
+    envs = [gym.make(env_id) for env_id in env_ids]
     rng = np.random.default_rng(0)
-    low, high = env.action_space.low, env.action_space.high
-    actions = rng.uniform(low, high, size=(steps, *env.action_space.shape)).astype(np.float32)
-    best = 0.0
+    actions = [rng.uniform(e.action_space.low, e.action_space.high,
+                           size=(steps, *e.action_space.shape)).astype(np.float32) for e in envs]
+    best = [0.0] * len(envs)
     for r in range(repeat + 1):
-        env.reset(seed=r)
-        t0 = time.perf_counter()
-        for a in actions:
-            _, _, terminated, truncated, _ = env.step(a)
-            if terminated or truncated:
-                env.reset()
-        rate = steps / (time.perf_counter() - t0)
-        if r > 0:
-            best = max(best, rate)
-    env.close()
+        for k, env in enumerate(envs):
+            rate = _single_env_run(env, actions[k], r)
+            if r > 0:
+                best[k] = max(best[k], rate)
+    for env in envs:
+        env.close()
     return best
 
 
@@ -77,8 +88,8 @@ def main(argv: list[str] | None = None) -> None:
     if args.steps < 1 or args.vector_steps < 1 or args.repeat < 1:
         parser.error("--steps, --vector-steps and --repeat must be >= 1")
     sizes = [int(s) for s in args.sizes.split(",") if s]
-    hydro = single_env_rate("HydroImpedance-v1", args.steps, args.repeat)
-    pendulum = single_env_rate("Pendulum-v1", args.steps, args.repeat)
+    hydro, pendulum = single_env_rates(["HydroImpedance-v1", "Pendulum-v1"], args.steps,
+                                       args.repeat)
     print(f"machine: {platform.machine()}, {os.cpu_count()} cores, python "
           f"{platform.python_version()}, gymnasium {gym.__version__}")
     print("| environment | steps/s | vs Pendulum-v1 |")
