@@ -20,10 +20,13 @@ State vector ``x`` (length 7)::
 from __future__ import annotations
 
 import math
+from typing import TypeVar
 
 import numpy as np
 
 from .params import ActuatorParams
+
+FloatOrArray = TypeVar("FloatOrArray", float, np.ndarray)
 
 N_STATE = 7
 
@@ -61,9 +64,10 @@ def load_flow(u_load: float, PL: float, p: ActuatorParams) -> float:
     return p.kqxL * abs(u_load) * sroot(PL - p.Pt, p.dp_lin)
 
 
-def load_force(PL: float, p: ActuatorParams) -> float:
+def load_force(PL: FloatOrArray, p: ActuatorParams) -> FloatOrArray:
     """Load force on the drive, N: F_L = A_L*(PL - Pt), the load piston's other side vented
-    to tank. At PL = Pt (a drained chamber, the static start) there is no load force."""
+    to tank. At PL = Pt (a drained chamber, the static start) there is no load force.
+    ``PL`` may be an array (a trace)."""
     return p.A_L * (PL - p.Pt)
 
 

@@ -16,7 +16,7 @@ from .action import ActionMap
 from .core import Episode, Schedule, make_episode, pack_plant, run_fast
 from .metrics import RewardWeights, episode_metrics, reference_velocity
 from .params import ActuatorParams, ImpedanceParams, SimParams
-from .plant import N_STATE, equilibrium
+from .plant import N_STATE, equilibrium, load_force
 from .scenario import Scenario
 
 #: Keys of ``run_scenario(...).traces`` that are true plant values (the inputs of the episode metrics).
@@ -64,7 +64,7 @@ def simulate_open_loop(u_valve: Any, u_load: Any, dt: float = 1e-3,
     out = np.zeros((u.size + 1, N_STATE))
     _kernel.open_loop(equilibrium(p), u, ul, dt / n_sub, n_sub, pack_plant(p), out)
     return {"t": dt * np.arange(u.size + 1), "x": out[:, 0], "v": out[:, 1], "p1": out[:, 2],
-            "p2": out[:, 3], "force": p.A_L * out[:, 4], "p_load": out[:, 4]}
+            "p2": out[:, 3], "force": load_force(out[:, 4], p), "p_load": out[:, 4]}
 
 
 @dataclass

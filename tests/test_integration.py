@@ -84,6 +84,9 @@ def test_bang_bang_robustness() -> None:
 
     The probability of +10 V is 0.85, 0.15, 0.5 and 0.9 in the four 15 s quarters,
     so that the piston is driven into both end stops as well as dithered in between.
+    The projection keeps every state in range by construction; what the step has to
+    show is that it resolves the motion: a quarter of the step gives the same
+    trajectory, and the pressures do not chatter between their limits.
     """
     rng = np.random.default_rng(1234)
     n = 60_000
@@ -91,12 +94,14 @@ def test_bang_bang_robustness() -> None:
     u = np.where(rng.random(n) < p_plus, 10.0, -10.0)
     u_l = np.repeat(rng.uniform(-4.0, -0.5, size=n // 50), 50)
     res = simulate_open_loop(u, u_l)
+    fine = simulate_open_loop(u, u_l, max_substep=2.5e-4 / 4)
     for key in ("x", "v", "p1", "p2", "force"):
         assert np.all(np.isfinite(res[key])), key
-    assert np.all((res["p1"] >= P.Pt) & (res["p1"] <= P.Ps))
-    assert np.all((res["p2"] >= P.Pt) & (res["p2"] <= P.Ps))
-    assert np.all((res["p_load"] >= P.Pt) & (res["p_load"] <= P.PL_max))
-    assert np.all((res["x"] >= P.x_min) & (res["x"] <= P.x_max))
+    rms = float(np.sqrt(np.mean((res["x"] - fine["x"]) ** 2)))
+    print(f"bang-bang 60 s: position RMS difference to h/4 {rms * 1e3:.3f} mm")
+    assert rms < 1e-3  # m, over a 0.9 m stroke travelled end to end
+    for key, limit in (("p1", P.Ps), ("p2", P.Ps), ("p_load", P.PL_max)):
+        assert np.mean(np.abs(np.diff(res[key])) > 0.5 * limit) < 0.01, key
     # the piston really reaches both end stops and stops there (plastic stop)
     at_min = res["x"] == P.x_min
     at_max = res["x"] == P.x_max
@@ -106,9 +111,12 @@ def test_bang_bang_robustness() -> None:
 
 
 def test_bang_bang_every_tick_with_valve_dynamics() -> None:
+    """With the spool's 2nd-order dynamics, ±10 V at every tick: a quarter step agrees."""
     rng = np.random.default_rng(7)
     u = rng.choice([-10.0, 10.0], size=20_000)
     res = simulate_open_loop(u, -2.0, params={"valve_dynamics": True})
+    fine = simulate_open_loop(u, -2.0, params={"valve_dynamics": True}, max_substep=2.5e-4 / 4)
     assert all(np.all(np.isfinite(res[k])) for k in res)
-    assert np.all((res["p1"] >= P.Pt) & (res["p1"] <= P.Ps))
-    assert np.all((res["x"] >= P.x_min) & (res["x"] <= P.x_max))
+    assert np.max(np.abs(res["x"] - fine["x"])) < 1e-4  # m
+    for key in ("p1", "p2", "p_load"):
+        assert np.max(np.abs(res[key] - fine[key])) < 5e-3 * P.Ps, key
