@@ -1,7 +1,7 @@
 # EDOBC inner loop (paper Eqs. 27-49). Fields of hydro_env.EdobcParams.
 # The paper's Table 4 (controller gains) is missing: every gain below is ours.
-# How they were chosen: `python -m hydro_tools.tune_edobc` (see its docstring and README.md,
-# "EDOBC gains"): a two-stage random search that minimizes the worst normalized tracking
+# How they were chosen: `python -m hydro_tools.tune_edobc` (see its docstring and docs/model.md,
+# "EDOBC gains and how they were chosen"): a two-stage random search that minimizes the worst normalized tracking
 # tracking requirement on paper_fig7 and paper_fig11-14 with sensor noise, the 16 plant
 # corners and the optional spool model; together with the filter cut-offs in sensors.yaml.
 load_model: measured  # -        "measured": measured F_L in the observer and feedforward (default,

@@ -6,7 +6,7 @@
 # Optional keys (used by the learned tables, configs/fuzzy_tuned.yaml): a variable's
 # `peaks` (its sets' peaks, increasing, first and last at the universe's ends) and a
 # top-level `scaling` block (v_cmd, force_rate, dF_Lmax, m_c, b_c, output_map) replacing
-# Table 5's scalings and the linear map of Eqs. 25-26; see the README.
+# Table 5's scalings and the linear map of Eqs. 25-26; see docs/tools.md (hydro-fuzzy).
 inputs:
   V_c:          {universe: [0.0, 1.0],  sets: [LS, CS, S, M, B, CB, LB]}   # velocity command, Eq. 22
   dF_c:         {universe: [-1.0, 1.0], sets: [NB, NM, NS, ZO, PS, PM, PB]} # load-force discrepancy, Eq. 24

@@ -2,7 +2,7 @@
 
 The closed loop of Li et al., "Fuzzy impedance control of an electro-hydraulic
 actuator with an extended disturbance observer" (FITEE 2019): plant, sensors,
-EDOBC inner loop and impedance rule. See README.md and docs/.
+EDOBC inner loop and impedance rule. See README.md and docs/ (docs/env.md for the environment).
 """
 
 from gymnasium.envs.registration import register as _register  # noqa: E402

@@ -1,4 +1,4 @@
-"""Scenario files (README "Scenarios"): command profiles, load schedules, plant overrides.
+"""Scenario files (docs/env.md "Scenarios"): command profiles, load schedules, plant overrides.
 
 A scenario is a YAML file; the built-in ones live in ``configs/scenarios/``.
 :func:`load_scenario` accepts a built-in name or a path. Unknown keys and
@@ -104,7 +104,7 @@ class Disturbance:
 
 @dataclass(frozen=True)
 class Scenario:
-    """One deterministic experiment (README "Scenarios")."""
+    """One deterministic experiment (docs/env.md "Scenarios")."""
 
     name: str
     duration: float  # s
@@ -235,7 +235,7 @@ def _steps(where: str, raw: Any, lo: float, hi: float, ramp: float,
 
 
 def parse_scenario(data: Mapping[str, Any], source: str = "<dict>") -> Scenario:
-    """Validate a scenario mapping (README "Scenarios") and build a :class:`Scenario`."""
+    """Validate a scenario mapping (docs/env.md "Scenarios") and build a :class:`Scenario`."""
     _check_keys(source, data, _TOP_KEYS)
     for key in ("name", "duration", "velocity", "load"):
         if key not in data:

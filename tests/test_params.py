@@ -9,7 +9,7 @@ import pytest
 from hydro_env import ActuatorParams, EdobcParams, ImpedanceParams, SensorParams, SimParams
 from hydro_env.params import build, load
 
-# The README's parameter table ("The model"), typed in independently of configs/actuator.yaml.
+# docs/model.md's parameter table ("Parameters"), typed in independently of configs/actuator.yaml.
 DOC_ACTUATOR = {
     "m": 175.0, "A1": 5.0265e-3, "A2": 3.0631e-3, "eta": 100.0, "g": 9.8, "Ps": 21e6, "Pt": 0.0,
     "Ct": 0.0, "kqx": 3.5635e-8, "kqxL": 3.5635e-8, "A_L": 3.8485e-3, "PL_max": 20e6,

@@ -40,7 +40,7 @@ def test_open_loop_settles_to_orifice_balance(u: float, u_l: float) -> None:
     b2 = P.A_L**3 / (P.kqxL * u_l) ** 2
     assert res["force"][-1] == pytest.approx(b2 * v_end**2, rel=0.01)
     if u == 1.0:
-        assert res["force"][-1] == pytest.approx(28.6e3, rel=0.01)  # the README's sanity value
+        assert res["force"][-1] == pytest.approx(28.6e3, rel=0.01)  # docs/env.md's sanity value
 
 
 def test_equilibrium_is_static() -> None:

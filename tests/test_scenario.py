@@ -1,4 +1,4 @@
-"""Scenario files (README "Scenarios"): built-ins, validation, profiles."""
+"""Scenario files (docs/env.md "Scenarios"): built-ins, validation, profiles."""
 
 from __future__ import annotations
 

@@ -1,5 +1,5 @@
 # Paper Fig. 14: 0.04 m/s, load -3.5 -> -2.2 -> -3.5 V (paper §6). Step times are not given in the paper:
-# steps at 1/3 and 2/3 of the episode, 50 ms ramps (paper §6; README "Scenarios"). Nominal = first value.
+# steps at 1/3 and 2/3 of the episode, 50 ms ramps (paper §6; docs/env.md "Scenarios"). Nominal = first value.
 name: paper_fig14
 duration: 15.0
 velocity:
