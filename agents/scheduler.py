@@ -117,18 +117,132 @@ def write_sidecar(model_path: str | Path, meta: dict[str, Any], vecnorm: Any | N
     return path
 
 
-def load_scheduler(path: str | Path, device: str = "cpu") -> LearnedScheduler:
-    """Load a trained scheduler (``.zip`` with its ``.yaml`` sidecar) as a policy."""
+#: The pickled entries an SB3 zip of this project holds, each with its safe replacement
+#: (None: SB3 rebuilds it, or it is only needed while training).
+_SAFE_ENTRIES = ("policy_class", "observation_space", "action_space", "_last_obs",
+                 "_last_episode_starts", "_last_original_obs", "ep_info_buffer",
+                 "ep_success_buffer", "rollout_buffer_class", "replay_buffer_class",
+                 "clip_range", "lr_schedule", "train_freq", "target_policy_noise",
+                 "target_noise_clip", "action_noise")
+
+
+def pickled_entries(path: str | Path) -> dict[str, str]:
+    """The entries of an SB3 zip's ``data`` that would be unpickled on load, and their types.
+
+    Reads the zip's JSON only; nothing in the file is executed.
+    """
+    import json
+    import zipfile
+
+    try:
+        with zipfile.ZipFile(path) as z:
+            data = json.loads(z.read("data"))
+    except (zipfile.BadZipFile, KeyError, ValueError, OSError) as exc:
+        raise ValueError(f"{path}: not an SB3 model file ({exc})") from None
+    if not isinstance(data, dict):
+        raise ValueError(f"{path}: not an SB3 model file")
+    return {k: str(v.get(":type:", "?")) for k, v in data.items()
+            if isinstance(v, dict) and ":serialized:" in v}
+
+
+def load_model(path: str | Path, algo: str, device: str = "cpu", trust: bool = False,
+               **load_kwargs: Any) -> Any:
+    """An SB3 model from ``path`` without running code from the file (unless ``trust``).
+
+    SB3 unpickles some entries of a saved model with cloudpickle, which can execute
+    anything a file's author planted. Here every such entry is replaced through SB3's
+    ``custom_objects`` by a value built from this project's own definitions (the
+    algorithm's MLP policy class, the environment's spaces, constant schedules), so
+    nothing is unpickled; the weights load with ``torch.load(weights_only=True)`` (SB3's
+    own). A file with any other pickled entry is refused with ``ValueError``; ``trust``
+    loads it the plain SB3 way.
+    """
+    from stable_baselines3.common.utils import ConstantSchedule
+
+    from hydro_env.env import action_space, observation_space
+
+    model_cls = algorithm_class(algo)
+    if trust:
+        return model_cls.load(str(path), device=device, **load_kwargs)
+    entries = pickled_entries(path)
+    unknown = sorted(set(entries) - set(_SAFE_ENTRIES))
+    if unknown:
+        raise ValueError(f"{path}: holds pickled entries this project never writes ({unknown}); "
+                         "loading them could run code from the file. Pass --trust-model "
+                         "(trust=True) only for a file you trust")
+    safe: dict[str, Any] = dict.fromkeys(entries)
+    safe.update({"policy_class": model_cls.policy_aliases["MlpPolicy"],
+                 "observation_space": observation_space(), "action_space": action_space(),
+                 "clip_range": ConstantSchedule(0.2), "lr_schedule": ConstantSchedule(3e-4)})
+    for key in ("train_freq", "target_policy_noise", "target_noise_clip"):
+        safe.pop(key, None)  # plain values for SAC/TD3 unless pickled; SB3 defaults then
+    safe = {k: v for k, v in safe.items() if k in entries}
+    return model_cls.load(str(path), device=device, custom_objects=safe, **load_kwargs)
+
+
+def save_vecnormalize(vecnorm: Any, path: str | Path) -> Path:
+    """VecNormalize's statistics and settings as JSON (plain data, unlike SB3's pickle)."""
+    import json
+
+    def rms(r: Any) -> dict[str, Any]:
+        return {"mean": np.asarray(r.mean, dtype=float).tolist(),
+                "var": np.asarray(r.var, dtype=float).tolist(), "count": float(r.count)}
+
+    state = {"norm_obs": bool(vecnorm.norm_obs), "norm_reward": bool(vecnorm.norm_reward),
+             "clip_obs": float(vecnorm.clip_obs), "clip_reward": float(vecnorm.clip_reward),
+             "gamma": float(vecnorm.gamma), "epsilon": float(vecnorm.epsilon),
+             "obs_rms": rms(vecnorm.obs_rms), "ret_rms": rms(vecnorm.ret_rms)}
+    path = Path(path)
+    tmp = path.with_name(path.name + ".tmp")
+    tmp.write_text(json.dumps(state))
+    tmp.replace(path)
+    return path
+
+
+def load_vecnormalize(path: str | Path, venv: Any) -> Any:
+    """A VecNormalize around ``venv`` with the statistics of :func:`save_vecnormalize`."""
+    import json
+
+    from stable_baselines3.common.vec_env import VecNormalize
+
+    try:
+        state = json.loads(Path(path).read_text())
+        vn = VecNormalize(venv, norm_obs=state["norm_obs"], norm_reward=state["norm_reward"],
+                          clip_obs=state["clip_obs"], clip_reward=state["clip_reward"],
+                          gamma=state["gamma"], epsilon=state["epsilon"])
+        for name in ("obs_rms", "ret_rms"):
+            r, saved = getattr(vn, name), state[name]
+            r.mean = np.asarray(saved["mean"], dtype=np.float64).reshape(np.shape(r.mean))
+            r.var = np.asarray(saved["var"], dtype=np.float64).reshape(np.shape(r.var))
+            r.count = float(saved["count"])
+    except (OSError, ValueError, KeyError, TypeError) as exc:
+        raise ValueError(f"{path}: not a normalization file of hydro-train ({exc})") from None
+    return vn
+
+
+def load_scheduler(path: str | Path, device: str = "cpu", trust: bool = False
+                   ) -> LearnedScheduler:
+    """Load a trained scheduler (``.zip`` with its ``.yaml`` sidecar) as a policy.
+
+    Nothing in the file is executed (:func:`load_model`) unless ``trust``.
+    """
     path = Path(path)
     if not path.is_file():
         raise FileNotFoundError(f"no model at {path}")
     side = sidecar_path(path)
-    meta = read_yaml(side) if side.is_file() else {}
+    if not side.is_file():  # without it the model would run without its normalization
+        raise FileNotFoundError(f"{path}: its sidecar {side.name} is missing; hydro-train writes "
+                                "one beside every model (normalization statistics, residual mode)")
+    meta = read_yaml(side)
+    if not isinstance(meta, dict):
+        raise ValueError(f"{side}: expected a mapping")
     algo = str(meta.get("algo", "ppo")).lower()
-    model_cls = algorithm_class(algo)
-    model = model_cls.load(str(path), device=device)
+    model = load_model(path, algo, device=device, trust=trust)
     norm = meta.get("normalization")
-    kwargs: dict[str, Any] = {"residual": bool(meta.get("residual", False)), "meta": meta}
+    residual = meta.get("residual", False)
+    if not isinstance(residual, bool):
+        raise ValueError(f"{side}: residual must be true or false, got {residual!r}")
+    kwargs: dict[str, Any] = {"residual": residual, "meta": meta}
     if norm:
         kwargs.update(obs_mean=np.asarray(norm["obs_mean"], dtype=np.float64),
                       obs_var=np.asarray(norm["obs_var"], dtype=np.float64),

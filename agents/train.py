@@ -21,6 +21,7 @@ import argparse
 import json
 import os
 import shlex
+import shutil
 import sys
 import time
 from collections.abc import Sequence
@@ -29,6 +30,7 @@ from typing import Any
 
 import numpy as np
 
+from hydro_env.outdir import OutputError
 from hydro_env.params import config_dir, read_yaml
 from hydro_env.policy import Policy
 from hydro_env.protocol import PAPER_LOAD_FIGS, VALIDATION_SEEDS
@@ -82,56 +84,234 @@ def _summary(metrics: list[dict[str, float]]) -> dict[str, float]:
 def make_training_env(n_envs: int, seed: int, scenario: str, residual: bool,
                       env_kwargs: dict[str, Any], normalize: dict[str, Any] | bool | None,
                       vecnorm_path: Path | None = None) -> Any:
-    """The SB3 training VecEnv: batched core [+ residual] + VecMonitor [+ VecNormalize]."""
+    """The SB3 training VecEnv: batched core [+ residual] + VecMonitor [+ VecNormalize].
+
+    ``vecnorm_path``: a normalization file of :func:`agents.scheduler.save_vecnormalize`
+    (JSON) to continue from.
+    """
     from stable_baselines3.common.vec_env import VecMonitor, VecNormalize
 
     from hydro_env.sb3_vec import make_sb3_vec_env
 
-    from .scheduler import ResidualVecEnv
+    from .scheduler import ResidualVecEnv, load_vecnormalize
 
     venv: Any = make_sb3_vec_env(n_envs, seed=seed, scenario=scenario, **env_kwargs)
     if residual:
         venv = ResidualVecEnv(venv)
     venv = VecMonitor(venv)
-    if vecnorm_path is not None and vecnorm_path.is_file():
-        venv = VecNormalize.load(str(vecnorm_path), venv)
+    if vecnorm_path is not None:
+        venv = load_vecnormalize(vecnorm_path, venv)
         venv.training = True
     elif normalize:
         venv = VecNormalize(venv, **(normalize if isinstance(normalize, dict) else {}))
     return venv
 
 
+def _signature_keys(fn: Any, drop: tuple[str, ...] = ("self",)) -> set[str]:
+    import inspect
+
+    return {n for n in inspect.signature(fn).parameters if n not in drop}
+
+
+def check_config(algo: str, cfg: dict[str, Any], where: str) -> None:
+    """Every key and value of an agent config, before anything is built (``ValueError``)."""
+    from stable_baselines3.common.vec_env import VecNormalize
+
+    from hydro_env.env import HydroImpedanceEnv
+
+    env_kwargs = cfg.get("env_kwargs") or {}
+    if not isinstance(env_kwargs, dict):
+        raise ValueError(f"{where}: env_kwargs must be a mapping")
+    bad = sorted(set(env_kwargs) - _signature_keys(HydroImpedanceEnv.__init__,
+                                                   ("self", "render_mode")))
+    if bad:
+        raise ValueError(f"{where}: env_kwargs: unknown HydroImpedanceEnv argument(s) {bad}")
+    norm = cfg.get("normalize")
+    if norm is not None and not isinstance(norm, (bool, dict)):
+        raise ValueError(f"{where}: normalize must be true, false or a mapping, got {norm!r}")
+    if isinstance(norm, dict):
+        bad = sorted(set(norm) - _signature_keys(VecNormalize.__init__, ("self", "venv")))
+        if bad:
+            raise ValueError(f"{where}: normalize: unknown VecNormalize argument(s) {bad}")
+    if "action_noise" in cfg:
+        noise = cfg["action_noise"]
+        sigma = noise.get("sigma") if isinstance(noise, dict) else None
+        if (not isinstance(noise, dict) or set(noise) != {"sigma"} or isinstance(sigma, bool)
+                or not isinstance(sigma, (int, float)) or not sigma > 0):
+            raise ValueError(f"{where}: action_noise must be {{sigma: <positive number>}}, "
+                             f"got {noise!r}")
+    hyper = {k: v for k, v in cfg.items() if k not in OWN_KEYS}
+    bad = sorted(set(hyper) - _signature_keys(algorithm_class(algo).__init__,
+                                              ("self", "policy", "env")))
+    if bad:
+        raise ValueError(f"{where}: unknown {algo.upper()} hyperparameter(s) {bad}")
+    for key in ("learning_rate", "clip_range"):
+        if key in hyper:
+            schedule_of(key, hyper[key], where)
+    for key in ("n_envs", "n_timesteps", "eval_freq"):
+        v = cfg.get(key)
+        if v is not None and (isinstance(v, bool) or not isinstance(v, int) or v < 1):
+            raise ValueError(f"{where}: {key} must be a whole number >= 1, got {v!r}")
+
+
+#: The module of each algorithm's policy class, as recorded in an SB3 zip's JSON.
+_POLICY_MODULES = {"ppo": "stable_baselines3.common.policies", "sac": "stable_baselines3.sac.policies",
+                   "td3": "stable_baselines3.td3.policies", "tqc": "sb3_contrib.tqc.policies"}
+
+
+def zip_algorithm(path: Path) -> str | None:
+    """The algorithm an SB3 zip was saved by, read from its JSON (nothing is unpickled)."""
+    import json
+    import zipfile
+
+    try:
+        with zipfile.ZipFile(path) as z:
+            module = json.loads(z.read("data")).get("policy_class", {}).get("__module__")
+    except (zipfile.BadZipFile, KeyError, ValueError, OSError, AttributeError) as exc:
+        raise ValueError(f"--resume {path}: not an SB3 model file ({exc})") from None
+    return next((a for a, m in _POLICY_MODULES.items() if m == module), None)
+
+
+def run_dir_of(checkpoint: Path) -> Path:
+    """The run folder a model or checkpoint belongs to (``OUT/checkpoints/x.zip`` -> ``OUT``)."""
+    parent = checkpoint.resolve().parent
+    return parent.parent if parent.name == "checkpoints" else parent
+
+
+def _vecnormalize_of(checkpoint: Path, trust: bool = False) -> Path | None:
+    """The normalization statistics saved next to a checkpoint, if any (JSON).
+
+    A pickled ``.pkl`` of SB3's own format is refused unless ``trust`` (it would be
+    unpickled); it is then converted to JSON beside it.
+    """
+    name = checkpoint.stem  # rl_model_800000_steps
+    stems = [checkpoint.with_suffix("")]
+    if name.startswith("rl_model_") and name.endswith("_steps"):
+        stems.append(checkpoint.with_name(f"rl_model_vecnormalize_{name[9:-6]}_steps"))
+    for stem in stems:
+        js = stem.with_name(stem.name + ".vecnormalize.json") if stem == stems[0] else \
+            stem.with_suffix(".json")
+        if js.is_file():
+            return js
+    for stem in stems:
+        pkl = stem.with_name(stem.name + ".vecnormalize.pkl") if stem == stems[0] else \
+            stem.with_suffix(".pkl")
+        if pkl.is_file():
+            if not trust:
+                raise ValueError(f"--resume: the normalization statistics {pkl} are a pickle, "
+                                 "which could run code; pass --trust-model for a file you trust")
+            from stable_baselines3.common.vec_env import VecNormalize
+
+            from .scheduler import save_vecnormalize
+
+            with open(pkl, "rb") as fh:
+                import pickle
+
+                vn = pickle.load(fh)  # noqa: S301 - trusted by the caller
+            if not isinstance(vn, VecNormalize):
+                raise ValueError(f"{pkl}: not VecNormalize statistics")
+            return save_vecnormalize(vn, pkl.with_suffix(".json"))
+    return None
+
+
+def _save_pair(model: Any, target: Path, meta: dict[str, Any], vn: Any | None) -> None:
+    """A model, its sidecar and its normalization file, written as one (SIGINT held off)."""
+    import signal
+
+    from .scheduler import save_vecnormalize
+
+    blocked = hasattr(signal, "pthread_sigmask")
+    if blocked:
+        signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
+    try:
+        tmp = target.with_name(f".{target.name}.tmp.zip")
+        model.save(str(tmp))
+        if vn is not None:
+            save_vecnormalize(vn, target.with_suffix(".vecnormalize.json"))
+        write_sidecar(target, meta, vn)
+        tmp.replace(target)
+    finally:
+        if blocked:
+            signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT})
+
+
 def train(algo: str = "ppo", config: str | Path | None = None, scenario: str = "train",
           timesteps: int | None = None, seed: int = 0, n_envs: int | None = None,
-          out: str | Path = "runs/run", residual: bool = False, resume: str | Path | None = None,
-          overwrite: bool = False, progress_bar: bool = True, eval_freq: int | None = None,
-          command: str | None = None, verbose: bool = True,
+          out: str | Path | None = None, residual: bool = False,
+          resume: str | Path | None = None, overwrite: bool = False, progress_bar: bool = True,
+          eval_freq: int | None = None, command: str | None = None, verbose: bool = True,
           validation_train_seeds: Sequence[int] = VALIDATION_SEEDS,
-          validation_paper: Sequence[str] = PAPER_LOAD_FIGS) -> dict[str, Any]:
+          validation_paper: Sequence[str] = PAPER_LOAD_FIGS,
+          trust_model: bool = False) -> dict[str, Any]:
     """Train one scheduler; returns the sidecar metadata (with the final validation).
 
-    ``validation_train_seeds`` and ``validation_paper`` shrink the validation set
-    (for smoke tests); the defaults are the ``validation`` suite of :mod:`hydro_env.protocol`.
+    ``out`` defaults to ``runs/<algo>_s<seed>``, or with ``resume`` to the run being
+    resumed. Everything is checked before anything is built; the run is written into a
+    private folder and swapped into place at the end (:mod:`hydro_env.outdir`), also on
+    Ctrl-C (with ``interrupted.zip``). ``validation_train_seeds`` and ``validation_paper``
+    shrink the validation set (for smoke tests); the defaults are the ``validation`` suite
+    of :mod:`hydro_env.protocol`. ``trust_model`` lets ``resume`` unpickle what it needs.
     """
+    from hydro_env.outdir import OutputFolder
+
+    if algo not in ALGOS:
+        raise ValueError(f"unknown algorithm {algo!r}; choose one of {list(ALGOS)}")
+    cfg, cfg_path = load_agent_config(algo, config)
+    check_config(algo, cfg, cfg_path)
+    resume = Path(resume) if resume else None
+    same_run = False
+    if resume is not None:
+        if not resume.is_file():
+            raise FileNotFoundError(f"--resume {resume}: no such file")
+        saved_by = zip_algorithm(resume)
+        if saved_by is not None and saved_by != algo:
+            raise ValueError(f"--resume {resume} was trained with {saved_by}, not --algo {algo}")
+        out = out if out is not None else run_dir_of(resume)
+        same_run = Path(out).resolve() == run_dir_of(resume)
+    out = Path(out if out is not None else f"runs/{algo}_s{seed}")
+    if eval_freq is not None and eval_freq < 1:
+        raise ValueError(f"--eval-freq must be >= 1, got {eval_freq}")
+    for name, value in (("--n-envs", n_envs), ("--timesteps", timesteps)):
+        if value is not None and value < 1:
+            raise ValueError(f"{name} must be >= 1, got {value}")
+    vecnorm_path = _vecnormalize_of(resume, trust_model) if resume is not None else None
+    folder = OutputFolder(out, overwrite or same_run)
+    with folder as work:
+        if same_run and out.is_dir():
+            shutil.copytree(out, work, dirs_exist_ok=True)
+        try:
+            meta = _train_into(work, folder, algo, cfg, cfg_path, scenario, timesteps, seed,
+                               n_envs, residual, resume, eval_freq, command, verbose,
+                               progress_bar, validation_train_seeds, validation_paper,
+                               vecnorm_path, trust_model)
+        except KeyboardInterrupt:
+            if not folder.committed:
+                folder.commit()  # the run so far, with interrupted.zip
+            raise
+        if not folder.committed:
+            folder.commit()
+    return meta
+
+
+def _train_into(work: Path, folder: Any, algo: str, cfg: dict[str, Any], cfg_path: str,
+                scenario: str, timesteps: int | None, seed: int, n_envs: int | None,
+                residual: bool, resume: Path | None, eval_freq: int | None,
+                command: str | None, verbose: bool, progress_bar: bool,
+                validation_train_seeds: Sequence[int], validation_paper: Sequence[str],
+                vecnorm_path: Path | None, trust_model: bool) -> dict[str, Any]:
+    """The training itself, writing into the work folder ``work``."""
     import torch
-    from stable_baselines3.common.callbacks import BaseCallback, CallbackList, CheckpointCallback
+    from stable_baselines3.common.callbacks import BaseCallback, CallbackList
     from stable_baselines3.common.noise import NormalActionNoise
     from stable_baselines3.common.vec_env import VecNormalize
 
     from baselines import FuzzyScheduler, load_best_fixed
 
-    if algo not in ALGOS:
-        raise ValueError(f"unknown algorithm {algo!r}; choose one of {list(ALGOS)}")
-    cfg, cfg_path = load_agent_config(algo, config)
-    out = Path(out)
-    if out.exists() and any(out.iterdir()) and not (overwrite or resume):
-        raise FileExistsError(f"{out} exists; pass --overwrite or --resume")
-    out.mkdir(parents=True, exist_ok=True)
+    from .scheduler import load_model, save_vecnormalize
+
     n_envs = int(n_envs if n_envs is not None else cfg.get("n_envs", 16))
     timesteps = int(timesteps if timesteps is not None else cfg.get("n_timesteps", 1_000_000))
     eval_freq = int(eval_freq if eval_freq is not None else cfg.get("eval_freq", 200_000))
-    if n_envs < 1 or timesteps < 1:
-        raise ValueError("n_envs and timesteps must be >= 1")
     env_kwargs = dict(cfg.get("env_kwargs") or {})
     hyper = {k: v for k, v in cfg.items() if k not in OWN_KEYS}
     policy_kwargs = cfg.get("policy_kwargs") or {}
@@ -141,29 +321,25 @@ def train(algo: str = "ppo", config: str | Path | None = None, scenario: str = "
         if key in hyper:
             hyper[key] = schedule_of(key, hyper[key], cfg_path)
     if "action_noise" in cfg:
-        noise = cfg["action_noise"]
-        hyper["action_noise"] = NormalActionNoise(np.zeros(2), float(noise["sigma"]) * np.ones(2))
+        sigma = float(cfg["action_noise"]["sigma"])
+        hyper["action_noise"] = NormalActionNoise(np.zeros(2), sigma * np.ones(2))
     torch.set_num_threads(max(1, int(os.environ.get("HYDRO_TORCH_THREADS", "1"))))
     model_cls = algorithm_class(algo)
-    resume = Path(resume) if resume else None
-    vecnorm_path = None
-    if resume is not None:
-        vecnorm_path = _vecnormalize_of(resume)
     venv = make_training_env(n_envs, seed, scenario, residual, env_kwargs, cfg.get("normalize"),
                              vecnorm_path)
     if resume is not None:
-        model = model_cls.load(str(resume), env=venv, device="cpu",
-                               tensorboard_log=str(out / "tb"))
+        model = load_model(resume, algo, device="cpu", trust=trust_model, env=venv,
+                           tensorboard_log=str(work / "tb"))
     else:
         try:
             model = model_cls(cfg.get("policy", "MlpPolicy"), venv, seed=seed, verbose=0,
-                              device="cpu", tensorboard_log=str(out / "tb"),
+                              device="cpu", tensorboard_log=str(work / "tb"),
                               policy_kwargs=policy_kwargs, **hyper)
         except TypeError as exc:
             raise ValueError(f"{cfg_path}: {exc}") from None
+    vn = venv if isinstance(venv, VecNormalize) else None
 
     def as_scheduler() -> LearnedScheduler:
-        vn = venv if isinstance(venv, VecNormalize) else None
         return LearnedScheduler(model, obs_mean=None if vn is None else vn.obs_rms.mean.copy(),
                                 obs_var=None if vn is None else vn.obs_rms.var.copy(),
                                 clip_obs=10.0 if vn is None else vn.clip_obs,
@@ -176,7 +352,8 @@ def train(algo: str = "ppo", config: str | Path | None = None, scenario: str = "
     meta: dict[str, Any] = {
         "algo": algo, "command": command or "agents.train.train(...)", "config_file": cfg_path,
         "config": cfg, "scenario": scenario, "seed": seed, "n_envs": n_envs,
-        "residual": residual, "env_kwargs": env_kwargs, "resumed_from": str(resume) if resume else None,
+        "residual": residual, "env_kwargs": env_kwargs,
+        "resumed_from": str(resume) if resume else None,
         "validation": {"paper": list(validation_paper),
                        "train_seeds": [int(s) for s in validation_train_seeds]
                        if len(validation_train_seeds) <= 20 else
@@ -187,81 +364,69 @@ def train(algo: str = "ppo", config: str | Path | None = None, scenario: str = "
     clock = {"t0": time.perf_counter()}
 
     class Validation(BaseCallback):
+        """Validation every ``eval_freq`` steps, and checkpoints with their statistics."""
+
         def __init__(self) -> None:
             super().__init__()
             self.next_at = eval_freq
 
         def _on_step(self) -> bool:
-            if self.num_timesteps >= self.next_at:
-                self.next_at += eval_freq
-                res = _summary(validate(as_scheduler()))
-                for k, v in res.items():
-                    self.logger.record(f"validation/{k}", v)
-                    self.logger.record(f"validation/fuzzy_{k}", fuzzy_val[k])
-                if res["cost"] < best["cost"]:
-                    best.update(res)
-                    model.save(str(out / "best_model.zip"))
-                    wall_so_far = time.perf_counter() - clock["t0"]
-                    write_sidecar(out / "best_model.zip",
-                                  {**meta, "steps": self.num_timesteps, "validation_result": res,
-                                   "wall_time_s": round(wall_so_far, 1),
-                                   "selected_on": "the validation suite (lowest mean cost of "
-                                                  "the periodic validation runs)"},
-                                  venv if isinstance(venv, VecNormalize) else None)
-                if verbose:
-                    print(f"[{self.num_timesteps:>9d} steps] validation cost {res['cost']:.3f} "
-                          f"(fuzzy {fuzzy_val['cost']:.3f})", flush=True)
+            if self.num_timesteps < self.next_at:
+                return True
+            self.next_at += eval_freq
+            ckpt = work / "checkpoints"
+            ckpt.mkdir(exist_ok=True)
+            model.save(str(ckpt / f"rl_model_{self.num_timesteps}_steps.zip"))
+            if vn is not None:
+                save_vecnormalize(vn, ckpt / f"rl_model_vecnormalize_{self.num_timesteps}_steps.json")
+            res = _summary(validate(as_scheduler()))
+            for k, v in res.items():
+                self.logger.record(f"validation/{k}", v)
+                self.logger.record(f"validation/fuzzy_{k}", fuzzy_val[k])
+            if res["cost"] < best["cost"]:
+                best.update(res)
+                wall_so_far = time.perf_counter() - clock["t0"]
+                _save_pair(model, work / "best_model.zip",
+                           {**meta, "steps": self.num_timesteps, "validation_result": res,
+                            "wall_time_s": round(wall_so_far, 1),
+                            "selected_on": "the validation suite (lowest mean cost of "
+                                           "the periodic validation runs)"}, vn)
+            if verbose:
+                print(f"[{self.num_timesteps:>9d} steps] validation cost {res['cost']:.3f} "
+                      f"(fuzzy {fuzzy_val['cost']:.3f})", flush=True)
             return True
 
-    save_freq = max(eval_freq // n_envs, 1)
-    callbacks = CallbackList([
-        CheckpointCallback(save_freq=save_freq, save_path=str(out / "checkpoints"),
-                           save_vecnormalize=isinstance(venv, VecNormalize)),
-        Validation(),
-    ])
     t0 = clock["t0"] = time.perf_counter()
     start_steps = model.num_timesteps
     interrupted = False
     try:
-        model.learn(total_timesteps=timesteps, callback=callbacks, progress_bar=progress_bar,
-                    reset_num_timesteps=resume is None, tb_log_name="run")
+        model.learn(total_timesteps=timesteps, callback=CallbackList([Validation()]),
+                    progress_bar=progress_bar, reset_num_timesteps=resume is None,
+                    tb_log_name="run")
     except KeyboardInterrupt:
         interrupted = True
     wall = time.perf_counter() - t0
     steps = model.num_timesteps - start_steps
-    vn = venv if isinstance(venv, VecNormalize) else None
-    target = out / ("interrupted.zip" if interrupted else "model.zip")
-    model.save(str(target))
-    if vn is not None:
-        vn.save(str(target.with_suffix(".vecnormalize.pkl")))
-    final = _summary(validate(as_scheduler()))
+    target = work / ("interrupted.zip" if interrupted else "model.zip")
     meta.update({"steps": int(model.num_timesteps), "steps_this_run": int(steps),
                  "wall_time_s": round(wall, 1), "steps_per_s": round(steps / max(wall, 1e-9), 1),
-                 "validation_result": final, "interrupted": interrupted,
-                 "best_fixed_validation": _summary(validate(load_best_fixed())),
-                 "torch": str(torch.__version__)})
+                 "interrupted": interrupted, "torch": str(torch.__version__)})
+    _save_pair(model, target, meta, vn)  # saved with its sidecar before anything else
+    if interrupted:
+        folder.commit()
+        venv.close()
+        raise KeyboardInterrupt
+    final = _summary(validate(as_scheduler()))
+    meta.update({"validation_result": final,
+                 "best_fixed_validation": _summary(validate(load_best_fixed()))})
     write_sidecar(target, meta, vn)
     if verbose:
-        print(f"{'interrupted, saved' if interrupted else 'saved'} {target} (+ sidecar)")
+        print(f"saved {target.name} (+ sidecar)")
         print(f"trained {steps} steps in {wall:.1f} s: {steps / max(wall, 1e-9):,.0f} steps/s")
         print(f"validation cost: agent {final['cost']:.3f}, fuzzy {fuzzy_val['cost']:.3f}, "
               f"best_fixed {meta['best_fixed_validation']['cost']:.3f}")
     venv.close()
-    if interrupted:
-        raise KeyboardInterrupt
     return meta
-
-
-def _vecnormalize_of(checkpoint: Path) -> Path | None:
-    """The VecNormalize statistics saved next to a checkpoint, if any."""
-    cands = [checkpoint.with_suffix(".vecnormalize.pkl")]
-    name = checkpoint.stem  # rl_model_800000_steps
-    if name.startswith("rl_model_") and name.endswith("_steps"):
-        cands.append(checkpoint.with_name(f"rl_model_vecnormalize_{name[9:-6]}_steps.pkl"))
-    for c in cands:
-        if c.is_file():
-            return c
-    return None
 
 
 # --------------------------------------------------------------------------- sweeps
@@ -274,11 +439,37 @@ def _sweep_job(job: dict[str, Any]) -> dict[str, Any]:
 
 
 def sweep(algo: str, seeds: Sequence[int], out: str | Path, jobs: int = 2, backend: str = "local",
-          **train_kwargs: Any) -> list[dict[str, Any]]:
-    """Train one scheduler per seed, in a local process pool or on Ray; one result table."""
-    out = Path(out)
-    out.mkdir(parents=True, exist_ok=True)
-    job_list = [{"algo": algo, "seed": int(s), "out": out / f"seed{s}", **train_kwargs}
+          overwrite: bool = False, **train_kwargs: Any) -> list[dict[str, Any]]:
+    """Train one scheduler per seed, in a local process pool or on Ray; one result table.
+
+    The sweep's folder is built aside and swapped into place at the end, like a run's
+    (:mod:`hydro_env.outdir`); an existing one needs ``overwrite``, and a seed given twice
+    is refused.
+    """
+    from hydro_env.outdir import OutputFolder
+
+    seeds = [int(s) for s in seeds]
+    if not seeds:
+        raise ValueError("sweep: no seeds given")
+    twice = sorted({s for s in seeds if seeds.count(s) > 1})
+    if twice:
+        raise ValueError(f"sweep: seed(s) {twice} given twice")
+    if jobs < 1:
+        raise ValueError(f"--jobs must be >= 1, got {jobs}")
+    if backend not in ("local", "ray"):
+        raise ValueError(f"unknown backend {backend!r}; choose local or ray")
+    cfg, cfg_path = load_agent_config(algo, train_kwargs.get("config"))
+    check_config(algo, cfg, cfg_path)
+    folder = OutputFolder(out, overwrite)
+    with folder as work:
+        rows = _sweep_into(work, algo, seeds, jobs, backend, train_kwargs)
+        folder.commit()
+    return rows
+
+
+def _sweep_into(work: Path, algo: str, seeds: list[int], jobs: int, backend: str,
+                train_kwargs: dict[str, Any]) -> list[dict[str, Any]]:
+    job_list = [{"algo": algo, "seed": s, "out": work / f"seed{s}", **train_kwargs}
                 for s in seeds]
     if backend == "local" and jobs == 1:
         # in this process, one after the other: each training gets every core (numba's
@@ -313,8 +504,10 @@ def sweep(algo: str, seeds: Sequence[int], out: str | Path, jobs: int = 2, backe
     rows.sort(key=lambda r: r["seed"])
     cols = ["seed", "cost", "velocity_rmse_mm_s", "force_violation_rms_kN", "steps_per_s",
             "wall_time_s", "out"]
+    for r in rows:  # the seed folders' final place
+        r["out"] = str(Path(r["out"]).name)
     lines = [",".join(cols)] + [",".join(str(r[c]) for c in cols) for r in rows]
-    (out / "sweep.csv").write_text("\n".join(lines) + "\n")
+    (work / "sweep.csv").write_text("\n".join(lines) + "\n")
     return rows
 
 
@@ -333,9 +526,13 @@ def _train_parser() -> argparse.ArgumentParser:
     p.add_argument("--residual", action="store_true",
                    help="add the policy's action to the fuzzy scheduler's")
     p.add_argument("--resume", help="checkpoint .zip to continue from")
-    p.add_argument("--overwrite", action="store_true", help="reuse an existing --out folder")
+    p.add_argument("--overwrite", action="store_true",
+                   help="replace an existing --out folder (as a whole, at the end)")
     p.add_argument("--eval-freq", type=int, help="env steps between validation runs")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    p.add_argument("--trust-model", action="store_true",
+                   help="let --resume unpickle what the file holds (only for files you trust: "
+                        "a pickle can run code)")
     return p
 
 
@@ -352,6 +549,7 @@ def _sweep_parser() -> argparse.ArgumentParser:
     p.add_argument("--residual", action="store_true")
     p.add_argument("--eval-freq", type=int)
     p.add_argument("--out", default="runs/sweep")
+    p.add_argument("--overwrite", action="store_true", help="replace an existing --out folder")
     return p
 
 
@@ -362,11 +560,14 @@ def main(argv: list[str] | None = None) -> int:
     try:
         if argv and argv[0] == "sweep":
             a = _sweep_parser().parse_args(argv[1:])
-            seeds = [int(s) for s in a.seeds.split(",") if s]
-            rows = sweep(a.algo, seeds, a.out, jobs=a.jobs, backend=a.backend, config=a.config,
-                         scenario=a.scenario, timesteps=a.timesteps, n_envs=a.n_envs,
-                         residual=a.residual, eval_freq=a.eval_freq, overwrite=True,
-                         command=command)
+            try:
+                seeds = [int(s) for s in a.seeds.split(",") if s.strip()]
+            except ValueError:
+                raise ValueError(f"--seeds must be a comma list of integers, got {a.seeds!r}") from None
+            rows = sweep(a.algo, seeds, a.out, jobs=a.jobs, backend=a.backend,
+                         overwrite=a.overwrite, config=a.config, scenario=a.scenario,
+                         timesteps=a.timesteps, n_envs=a.n_envs, residual=a.residual,
+                         eval_freq=a.eval_freq, command=command)
             print("| seed | validation cost | velocity_rmse_mm_s | force_violation_rms_kN | steps/s |")
             print("|---|---|---|---|---|")
             for r in rows:
@@ -377,15 +578,16 @@ def main(argv: list[str] | None = None) -> int:
                   f"(std {np.std(costs):.3f}); table in {Path(a.out) / 'sweep.csv'}")
             return 0
         a = _train_parser().parse_args(argv)
-        out = a.out or f"runs/{a.algo}_s{a.seed}"
-        train(a.algo, a.config, a.scenario, a.timesteps, a.seed, a.n_envs, out, a.residual,
-              a.resume, a.overwrite, not a.no_progress, a.eval_freq, command)
+        train(a.algo, a.config, a.scenario, a.timesteps, a.seed, a.n_envs, a.out, a.residual,
+              a.resume, a.overwrite, not a.no_progress, a.eval_freq, command,
+              trust_model=a.trust_model)
         return 0
     except KeyboardInterrupt:
-        print("hydro-train: interrupted; the model so far is saved", file=sys.stderr)
+        print("hydro-train: interrupted; the run so far is in place, with interrupted.zip",
+              file=sys.stderr)
         return 130
-    except (ValueError, FileNotFoundError, FileExistsError) as exc:
-        print(f"hydro-train: {exc}", file=sys.stderr)
+    except (ValueError, FileNotFoundError, FileExistsError, OutputError) as exc:
+        print(f"hydro-train: {str(exc).splitlines()[0]}", file=sys.stderr)
         return 2
 
 

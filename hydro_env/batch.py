@@ -90,8 +90,12 @@ class BatchCore:
         self.n_ticks = int(round(ticks))
         self.agent_dt = self.n_ticks * dt
         self.source = load_scenario_source(scenario)
+        if not isinstance(impedance, (bool, np.bool_)):
+            raise TypeError(f"impedance must be True or False, got {impedance!r}")
+        if sensor_noise is not None and not isinstance(sensor_noise, (bool, np.bool_)):
+            raise TypeError(f"sensor_noise must be True, False or None, got {sensor_noise!r}")
         self.impedance = bool(impedance)
-        self.sensor_noise = sensor_noise
+        self.sensor_noise = None if sensor_noise is None else bool(sensor_noise)
         self.weights = weights or RewardWeights()
         self.penalty = float(termination_penalty)
         self.imp = impedance_params or ImpedanceParams.default()
@@ -146,8 +150,16 @@ class BatchCore:
     # ------------------------------------------------------------------ episodes
 
     def max_episode_steps(self, scenario: Scenario) -> int:
-        """Steps of an episode of ``scenario``: floor(duration / agent_dt)."""
-        return max(1, int(math.floor(scenario.duration / self.agent_dt + 1e-9)))
+        """Steps of an episode of ``scenario``: floor(duration / agent_dt).
+
+        Raises:
+            ValueError: when ``agent_dt`` is longer than the episode.
+        """
+        steps = int(math.floor(scenario.duration / self.agent_dt + 1e-9))
+        if steps < 1:
+            raise ValueError(f"agent_dt = {self.agent_dt} s is longer than scenario "
+                             f"{scenario.name}'s duration of {scenario.duration} s")
+        return steps
 
     def reset_env(self, i: int, rng: np.random.Generator) -> np.ndarray:
         """Start a new episode in slot ``i`` drawing from ``rng``; returns its observation."""

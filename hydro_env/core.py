@@ -94,6 +94,8 @@ def make_episode(
     if "noise" in sc.sensors:
         sensors = sensors.replace(noise=sc.sensors["noise"])
     if sensor_noise is not None:
+        if not isinstance(sensor_noise, (bool, np.bool_)):
+            raise TypeError(f"sensor_noise must be True, False or None, got {sensor_noise!r}")
         sensors = sensors.replace(noise=bool(sensor_noise))
     sim = sim or SimParams.default()
     n = sc.n_ticks(sim.dt_control)

@@ -25,7 +25,18 @@ T = TypeVar("T")
 
 class _Loader(yaml.SafeLoader):
     """Safe YAML loader that also reads ``1e6``-style floats (YAML 1.2), which
-    PyYAML's YAML 1.1 resolver would otherwise return as strings."""
+    PyYAML's YAML 1.1 resolver would otherwise return as strings, and refuses a key
+    given twice in one mapping (PyYAML would keep the last silently)."""
+
+    def construct_mapping(self, node: yaml.MappingNode, deep: bool = False) -> dict[Any, Any]:
+        seen: set[Any] = set()
+        for key_node, _ in node.value:
+            key = self.construct_object(key_node, deep=deep)
+            if key in seen:
+                raise yaml.constructor.ConstructorError(
+                    None, None, f"duplicate key {key!r}", key_node.start_mark)
+            seen.add(key)
+        return super().construct_mapping(node, deep=deep)
 
 
 _Loader.add_implicit_resolver(
@@ -42,7 +53,10 @@ _Loader.add_implicit_resolver(
 def read_yaml(path: str | Path) -> Any:
     """Read a YAML file with :class:`_Loader` (floats such as ``21.0e6`` parse as floats)."""
     with Path(path).open() as fh:
-        return yaml.load(fh, Loader=_Loader)  # noqa: S506 - _Loader is a SafeLoader
+        try:
+            return yaml.load(fh, Loader=_Loader)  # noqa: S506 - _Loader is a SafeLoader
+        except yaml.YAMLError as exc:
+            raise ValueError(f"{path}: not valid YAML: {exc}") from None
 
 
 def config_dir() -> Path:
@@ -66,6 +80,11 @@ def _nonneg(**kw: Any) -> Any:
     return field(metadata={"ge": 0.0, **kw})
 
 
+def _range(lo: float, hi: float) -> Any:
+    """A field whose plausible range is [lo, hi] (both included); out of it is a ValueError."""
+    return field(metadata={"ge": lo, "le": hi})
+
+
 def _meta(**kw: Any) -> Any:
     """A field with only ``metadata`` (every field's value comes from the YAML)."""
     return field(metadata=kw)
@@ -75,29 +94,29 @@ def _meta(**kw: Any) -> Any:
 class ActuatorParams:
     """Plant parameters (docs/model.md). Defaults: ``configs/actuator.yaml``."""
 
-    m: float = _pos()  # kg, lumped moving mass; Table 3
-    A1: float = _pos()  # m^2, drive cap-side area (80 mm bore); Table 3
-    A2: float = _pos()  # m^2, drive annulus area (80/50 mm); Table 3
-    eta: float = _pos()  # s/m, tanh sharpness of the Coulomb friction; Table 3
-    g: float = _nonneg()  # m/s^2, gravity (acts along +x1); Table 3
-    Ps: float = _pos()  # Pa, supply pressure; Table 3
-    Pt: float = _nonneg()  # Pa, tank pressure; Table 3
-    Ct: float = _nonneg()  # m^3/(s*Pa), internal leakage; Table 3
-    kqx: float = _pos()  # m^3/(s*V*sqrt(Pa)), drive valve gain; Table 3 corrected (docs/model.md)
-    kqxL: float = _pos()  # m^3/(s*V*sqrt(Pa)), load valve gain; same valve type (paper §6)
-    A_L: float = _pos()  # m^2, load-cylinder working area (70 mm bore); paper §6
-    PL_max: float = _pos()  # Pa, load-chamber relief pressure; Table 5 (dF_Lmax / A_L)
-    beta_e: float = _pos()  # Pa, effective bulk modulus; assumed
-    stroke: float = _pos()  # m, stroke L; assumed
-    s0: float = _nonneg()  # m, start position from the retracted end (x1 = 0 there); assumed
-    V_d: float = _pos()  # m^3, dead volume per chamber; assumed
-    b1: float = _nonneg()  # N*s/m, viscous damping; assumed
-    b3: float = _nonneg()  # N, Coulomb friction amplitude; assumed
-    dp_lin: float = _pos()  # Pa, half-width of the linear band of the orifice root; docs/model.md
-    u_max: float = _pos()  # V, servo-valve saturation; docs/model.md
+    m: float = _range(0.1, 1e5)  # kg, lumped moving mass; Table 3
+    A1: float = _range(1e-6, 1.0)  # m^2, drive cap-side area (80 mm bore); Table 3
+    A2: float = _range(1e-6, 1.0)  # m^2, drive annulus area (80/50 mm); Table 3
+    eta: float = _range(1e-3, 1e4)  # s/m, tanh sharpness of the Coulomb friction; Table 3
+    g: float = _range(0.0, 20.0)  # m/s^2, gravity (acts along +x1); Table 3
+    Ps: float = _range(1e5, 1e8)  # Pa, supply pressure; Table 3
+    Pt: float = _range(0.0, 1e7)  # Pa, tank pressure; Table 3
+    Ct: float = _range(0.0, 1e-9)  # m^3/(s*Pa), internal leakage; Table 3
+    kqx: float = _range(1e-12, 1e-5)  # m^3/(s*V*sqrt(Pa)), drive valve gain; Table 3 corrected
+    kqxL: float = _range(1e-12, 1e-5)  # m^3/(s*V*sqrt(Pa)), load valve gain; same valve type (paper §6)
+    A_L: float = _range(1e-6, 1.0)  # m^2, load-cylinder working area (70 mm bore); paper §6
+    PL_max: float = _range(1e5, 1e8)  # Pa, load-chamber relief pressure; Table 5 (dF_Lmax / A_L)
+    beta_e: float = _range(1e7, 1e10)  # Pa, effective bulk modulus; assumed
+    stroke: float = _range(1e-3, 10.0)  # m, stroke L; assumed
+    s0: float = _range(0.0, 10.0)  # m, start position from the retracted end (x1 = 0 there); assumed
+    V_d: float = _range(1e-8, 1.0)  # m^3, dead volume per chamber; assumed
+    b1: float = _range(0.0, 1e6)  # N*s/m, viscous damping; assumed
+    b3: float = _range(0.0, 1e6)  # N, Coulomb friction amplitude; assumed
+    dp_lin: float = _range(1e2, 1e7)  # Pa, half-width of the linear band of the orifice root; docs/model.md
+    u_max: float = _range(1e-3, 100.0)  # V, servo-valve saturation; docs/model.md
     valve_dynamics: bool = _meta(type=bool)  # -, 2nd-order spool on/off; docs/model.md
-    valve_freq: float = _pos()  # Hz, spool natural frequency (option); docs/model.md
-    valve_damping: float = _pos()  # -, spool damping ratio (option); docs/model.md
+    valve_freq: float = _range(1.0, 1e4)  # Hz, spool natural frequency (option); docs/model.md
+    valve_damping: float = _range(1e-3, 10.0)  # -, spool damping ratio (option); docs/model.md
 
     def __post_init__(self) -> None:
         _validate(self)
@@ -159,14 +178,14 @@ class SensorParams:
     """
 
     noise: bool = _meta(type=bool)  # -, False gives ideal sensors
-    pos_resolution: float = _nonneg()  # m, position quantization step; assumed
-    pos_noise_std: float = _nonneg()  # m, position white noise; assumed
-    pressure_offset: float = _nonneg()  # Pa, per-episode uniform offset bound; paper §6 "accuracy"
-    pressure_noise_std: float = _nonneg()  # Pa, pressure white noise; assumed (docs/model.md "Parameters")
-    velocity_cutoff: float = _pos()  # Hz, Butterworth cut-off of the velocity differentiator; ours
-    pressure_cutoff: float = _pos()  # Hz, low-pass of P1, P2 used by EDOBC; ours
-    force_cutoff: float = _pos()  # Hz, low-pass of the measured load force; ours
-    force_rate_cutoff: float = _pos()  # Hz, low-pass of the load-force derivative; ours
+    pos_resolution: float = _range(0.0, 1e-2)  # m, position quantization step; assumed
+    pos_noise_std: float = _range(0.0, 1e-2)  # m, position white noise; assumed
+    pressure_offset: float = _range(0.0, 1e7)  # Pa, per-episode uniform offset bound; paper §6 "accuracy"
+    pressure_noise_std: float = _range(0.0, 1e7)  # Pa, pressure white noise; assumed
+    velocity_cutoff: float = _range(0.01, 450.0)  # Hz, Butterworth cut-off after the differentiator; ours
+    pressure_cutoff: float = _range(0.01, 450.0)  # Hz, low-pass of P1, P2 used by EDOBC; ours
+    force_cutoff: float = _range(0.01, 450.0)  # Hz, low-pass of the measured load force; ours
+    force_rate_cutoff: float = _range(0.01, 450.0)  # Hz, low-pass of the load-force derivative; ours
 
     def __post_init__(self) -> None:
         _validate(self)
@@ -186,25 +205,45 @@ class SensorParams:
 class SimParams:
     """Numerical settings. Defaults: ``configs/simulation.yaml``."""
 
-    dt_control: float = _pos()  # s, control period (1 kHz, paper §6)
+    dt_control: float = _range(1e-5, 0.1)  # s, control period (1 kHz, paper §6)
     n_substeps: int | str = _meta(type="substeps")  # -, RK4 substeps per tick, or "auto"
-    stability_margin: float = _meta(ge=1.0)  # -, RK4 stability limit / (h*|lambda_max|)
+    stability_margin: float = _range(1.0, 100.0)  # -, RK4 stability limit / (h*|lambda_max|)
+    # -, the most RK4 substeps per tick a plant may need; a stiffer one is refused (ours:
+    # 1000 substeps of 1 us keep a 1 s episode under about 0.15 s of wall time)
+    max_substeps: int = _meta(type=int, ge=1, le=100_000)
 
     def __post_init__(self) -> None:
         _validate(self)
+        if self.n_substeps != "auto" and int(self.n_substeps) > self.max_substeps:
+            raise ValueError(f"SimParams.n_substeps = {self.n_substeps} exceeds max_substeps = "
+                             f"{self.max_substeps}")
 
     #: RK4's stability limit on the negative real axis, h*|lambda| < 2.785.
     RK4_LIMIT = 2.785
 
     def substeps_for(self, plant: ActuatorParams) -> int:
         """Substeps per control tick for ``plant``: the configured integer, or the fewest that
-        keep h*|lambda_max| <= 2.785/stability_margin ("auto")."""
+        keep h*|lambda_max| <= 2.785/stability_margin ("auto").
+
+        Raises:
+            ValueError: when the plant needs more than ``max_substeps``.
+        """
         if self.n_substeps != "auto":
             return int(self.n_substeps)
         from .plant import stiffest_rate
 
         lam = stiffest_rate(plant)
-        return max(1, math.ceil(self.dt_control * lam * self.stability_margin / self.RK4_LIMIT - 1e-12))
+        need = self.dt_control * lam * self.stability_margin / self.RK4_LIMIT
+        if not need <= self.max_substeps:  # also catches inf and nan
+            raise ValueError(f"this plant needs {need:.3g} RK4 substeps per control tick (stiffest "
+                             f"rate {lam:.3g} 1/s); the limit is SimParams.max_substeps = "
+                             f"{self.max_substeps}. A stiff plant comes from a large beta_e, "
+                             "kqx or u_max, or a small V_d, dp_lin or m")
+        return max(1, math.ceil(need - 1e-12))
+
+    def replace(self, **overrides: Any) -> SimParams:
+        """Return a validated copy with ``overrides`` applied."""
+        return _replace(self, overrides)
 
     @staticmethod
     @functools.cache
@@ -330,8 +369,13 @@ def _validate(obj: Any) -> None:
             continue
         if not _is_real(value):
             raise ValueError(f"{where} must be a finite number, got {value!r}")
+        if meta.get("type") is int and not isinstance(value, int):
+            raise ValueError(f"{where} must be an integer, got {value!r}")
         if "gt" in meta and not value > meta["gt"]:
             raise ValueError(f"{where} must be > {meta['gt']}, got {value!r}")
+        if "ge" in meta and "le" in meta and not meta["ge"] <= value <= meta["le"]:
+            raise ValueError(f"{where} = {value!r} is outside its plausible range "
+                             f"[{meta['ge']:g}, {meta['le']:g}]")
         if "ge" in meta and not value >= meta["ge"]:
             raise ValueError(f"{where} must be >= {meta['ge']}, got {value!r}")
         if meta.get("type") is not int:

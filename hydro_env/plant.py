@@ -166,15 +166,18 @@ def stiffest_rate(p: ActuatorParams) -> float:
 
     The stiffest mode is a chamber's pressure self-decay through the laminar band
     of an orifice at full opening in the smallest volume (the dead volume, at a
-    stroke end): beta_e/V_d * (k*u_max/sqrt(dp_lin) + 2*Ct). The spool (when on),
-    the Coulomb-friction slope and viscous damping are far slower but included.
+    stroke end): beta_e/V_d * (k*u_max/sqrt(dp_lin) + 2*Ct). The oil columns'
+    oscillation (natural frequency sqrt(beta_e*(A1^2 + A2^2 + A_L^2)/(V_d*m)) at its
+    stiffest), the spool (when on), the Coulomb-friction slope and viscous damping are
+    far slower for the defaults but included: a light mass or a stiff spool can lead.
     ``tests/test_plant.py`` checks the bound against sampled Jacobian spectra.
     """
     orifice = max(p.kqx, p.kqxL) * p.u_max / math.sqrt(p.dp_lin)
     chamber = p.beta_e / p.V_d * (orifice + 2.0 * p.Ct)
     friction = (p.b1 + p.b3 * p.eta) / p.m
+    column = math.sqrt(p.beta_e * (p.A1**2 + p.A2**2 + p.A_L**2) / (p.V_d * p.m))
     spool = 2.0 * math.pi * p.valve_freq if p.valve_dynamics else 0.0
-    return max(chamber, friction, spool)
+    return max(chamber, friction, column, spool)
 
 
 def equilibrium(p: ActuatorParams) -> np.ndarray:

@@ -47,8 +47,15 @@ _VEL = {"kinds", "range", "steps", "ramp", "period"}
 _LOAD = {"range", "steps", "ramp"}
 _DIST = {"probability", "bias", "amplitude", "period"}
 _KINDS = ("constant", "steps", "sine")
-#: Plant fields that may be randomized (relative half-widths).
-RANDOMIZABLE = ("m", "beta_e", "b1", "b3", "V_d", "kqx", "kqxL", "Ps")
+#: Plant fields that may be randomized, each with the widest relative half-width allowed.
+#: At these limits every draw of the built-in ``train`` ranges (commands up to 0.05 m/s,
+#: load commands down to -0.5 V, |d(0)| up to 3 kN) has a steady state, so ``reset()``
+#: never fails: the valve still passes the flow against the relief-capped load with the
+#: supply 10 % low and the valve gain 20 % low (``tests/test_randomize.py`` checks every
+#: corner of the box and 10,000 draws).
+SPREAD_LIMITS = {"m": 0.5, "beta_e": 0.5, "b1": 0.5, "b3": 0.5, "V_d": 0.5, "kqx": 0.2,
+                 "kqxL": 0.2, "Ps": 0.1}
+RANDOMIZABLE = tuple(SPREAD_LIMITS)
 #: Margin kept free of steps at both ends of an episode, s.
 EDGE = 0.5
 
@@ -165,11 +172,14 @@ def parse_distribution(data: Mapping[str, Any], source: str = "<dict>") -> Scena
     _check_keys(f"{source}: randomize.load", load, _LOAD)
     plant = rand.get("plant", {}) or {}
     _check_keys(f"{source}: randomize.plant", plant, set(RANDOMIZABLE))
-    spread = {k: _num(f"{source}: randomize.plant.{k}", v, 0.0, 0.9) for k, v in plant.items()}
+    spread = {k: _num(f"{source}: randomize.plant.{k}", v, 0.0, SPREAD_LIMITS[k])
+              for k, v in plant.items()}
     dist = rand.get("disturbance", {}) or {}
     _check_keys(f"{source}: randomize.disturbance", dist, _DIST)
     sensors = data.get("sensors") or {}
     _check_keys(f"{source}: sensors", sensors, {"noise"})
+    if "noise" in sensors and not isinstance(sensors["noise"], bool):
+        raise ValueError(f"{source}: sensors.noise must be true or false, got {sensors['noise']!r}")
     w = f"{source}: randomize"
     out = ScenarioDistribution(
         name=str(data["name"]), duration=duration, velocity_kinds=kinds,

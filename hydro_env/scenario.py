@@ -31,6 +31,8 @@ KIND_STEPS = 1.0
 VELOCITY_RANGE = (-0.5, 0.5)
 #: Range of load-valve commands, V (negative as in the paper).
 LOAD_RANGE = (-10.0, 0.0)
+#: V, the nominal load command's upper bound (it defines F_Ld, so the valve must be open)
+NOMINAL_LOAD_MAX = -0.01
 
 
 @dataclass(frozen=True)
@@ -286,7 +288,10 @@ def parse_scenario(data: Mapping[str, Any], source: str = "<dict>") -> Scenario:
     else:
         raise ValueError(f"{source}: load needs 'value' or 'steps'")
     load_profile = Profile("steps", steps=steps, ramp=ramp)
-    nominal = _num(f"{source}: load.nominal", load.get("nominal", steps[0][1]), llo, lhi)
+    # F_Ld = b2*v^2 with b2 = A_L^3/(kqxL*u_l)^2: a nominal command near 0 V (a closed
+    # load valve) has no finite nominal load force
+    nominal = _num(f"{source}: load.nominal", load.get("nominal", steps[0][1]), llo,
+                   NOMINAL_LOAD_MAX)
     if load_profile.values()[1] >= 0.0 or nominal >= 0.0:
         raise ValueError(f"{source}: load commands must be negative volts (the paper's "
                          "convention), e.g. -1.0")

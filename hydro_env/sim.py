@@ -136,6 +136,8 @@ def run_scenario(scenario: str | Path | Scenario, schedule: Schedule | None = No
         ValueError: on an unknown scenario, a bad override, or a non-positive
             or non-finite (m_c, b_c).
     """
+    if not isinstance(impedance, (bool, np.bool_)):
+        raise TypeError(f"impedance must be True or False, got {impedance!r}")
     ep = make_episode(scenario, sensor_noise=sensor_noise, seed=seed, plant=plant)
     sched = _schedule_or_default(schedule, ep.impedance)
     imp = ep.impedance

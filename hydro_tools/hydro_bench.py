@@ -17,8 +17,9 @@ Suites (``--suite``): ``paper``, ``validation`` and ``test`` of
 runs with noise seeds 0 .. ``--seeds`` - 1). ``validation`` is for tuning and
 model selection; report on ``test``.
 
-Writes, atomically (a temporary file renamed into place, so an interrupted run
-leaves no half-written file): ``metrics.csv`` (one row per policy x scenario x
+Writes, atomically (the run builds its folder aside and swaps it into place at the
+end, so ``--out`` is always entirely the old run or entirely the new one; a lock
+refuses a second run into the same folder): ``metrics.csv`` (one row per policy x scenario x
 seed, the episode metrics), ``summary.csv`` and ``report.md`` (per-policy means
 and IQMs with 95 % bootstrap CIs, the normalized score, per-scenario mean costs;
 the best of each column in bold), ``traces_<scenario>.png`` (paper-style panels,
@@ -59,6 +60,14 @@ NAMED = ("edobc", "fuzzy", "best_fixed_paper", "best_fixed", "switching", "fuzzy
 REFERENCES = ("fuzzy", "oracle_const")
 
 
+class Interrupted(KeyboardInterrupt):
+    """Ctrl-C; ``committed`` tells whether the new results were already in place."""
+
+    def __init__(self, committed: bool) -> None:
+        super().__init__()
+        self.committed = committed
+
+
 class BenchError(Exception):
     """A bad argument: reported on one line with exit code 2."""
 
@@ -72,8 +81,11 @@ class PolicySpec:
     arg: Any = None
 
 
-def parse_policies(text: str) -> list[PolicySpec]:
-    """Parse the ``--policies`` list (``fixed:<m_c>,<b_c>`` spans two comma fields)."""
+def parse_policies(text: str, trust: bool = False) -> list[PolicySpec]:
+    """Parse the ``--policies`` list (``fixed:<m_c>,<b_c>`` spans two comma fields).
+
+    ``trust``: model files load the plain SB3 way (unpickling), see ``--trust-model``.
+    """
     tokens = [t.strip() for t in text.split(",") if t.strip()]
     specs: list[PolicySpec] = []
     i = 0
@@ -100,7 +112,8 @@ def parse_policies(text: str) -> list[PolicySpec]:
         elif tok.endswith(".zip") or Path(tok).exists():
             if not Path(tok).is_file():
                 raise BenchError(f"policy {tok!r}: model file not found")
-            specs.append(PolicySpec(Path(tok).stem, "model", str(Path(tok).resolve())))
+            specs.append(PolicySpec(Path(tok).stem, "trusted_model" if trust else "model",
+                                    str(Path(tok).resolve())))
         else:
             raise BenchError(f"unknown policy {tok!r} ({', '.join(NAMED)}, "
                              "fixed:<m_c>,<b_c>, or a path to a .zip model)")
@@ -142,7 +155,7 @@ def build_policy(spec: PolicySpec) -> tuple[Policy | None, dict[str, Any]]:
         return FixedImpedance(*spec.arg), {}
     from agents.scheduler import load_scheduler
 
-    return load_scheduler(spec.arg), {}
+    return load_scheduler(spec.arg, trust=spec.kind == "trusted_model"), {}
 
 
 def parse_suite(suite: str, seeds: int) -> list[tuple[str, list[int]]]:
@@ -158,6 +171,11 @@ def parse_suite(suite: str, seeds: int) -> list[tuple[str, list[int]]]:
         files = sorted(path.glob("*.yaml")) + sorted(path.glob("*.yml"))
         if not files:
             raise BenchError(f"suite {suite!r}: no .yaml files in that directory")
+        stems = [f.stem for f in files]
+        twins = sorted({s for s in stems if stems.count(s) > 1})
+        if twins:  # x.yaml and x.yml would be two rows of one name and one figure
+            raise BenchError(f"suite {suite!r}: scenario names must be unique; "
+                             f"{', '.join(twins)} appear as both .yaml and .yml")
         return [(str(f), noise_seeds) for f in files]
     if path.suffix in (".yaml", ".yml"):
         if not path.is_file():
@@ -205,12 +223,6 @@ def run_job(job: tuple[PolicySpec, str, list[int], float]) -> list[dict[str, Any
     metrics = episode_metrics_batch(policy, scenario, seeds, agent_dt=agent_dt, **kwargs)
     return [{"policy": spec.name, "scenario": scenario_label(scenario), "seed": s, **m}
             for s, m in zip(seeds, metrics, strict=True)]
-
-
-def _atomic_write(path: Path, text: str) -> None:
-    tmp = path.with_name(f".{path.name}.tmp")
-    tmp.write_text(text)
-    os.replace(tmp, path)
 
 
 def _csv(rows: list[dict[str, Any]], cols: list[str]) -> str:
@@ -396,59 +408,151 @@ def _with_oracle(specs: list[PolicySpec], suite: str, entries: list[tuple[str, l
             for sp in specs]
 
 
-def run(policies: str, suite: str, seeds: int = 1, rate: int = 100, jobs: int = 1,
-        out: str | Path = "results/bench", overwrite: bool = False,
-        figures: bool = True, progress: bool = True) -> list[dict[str, Any]]:
-    """Run the benchmark; returns the summary rows. Raises BenchError on bad input."""
+def _check_models(specs: list[PolicySpec]) -> None:
+    """Every model loads (with its sidecar) and has the environment's spaces."""
+    for spec in specs:
+        if spec.kind not in ("model", "trusted_model"):
+            continue
+        try:
+            policy, _ = build_policy(spec)
+        except Exception as exc:  # noqa: BLE001 - any failure to load is the same bad input
+            first = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
+            raise BenchError(f"policy {spec.arg}: cannot load it as a scheduler: {first}") from None
+        model = getattr(policy, "model", None)
+        obs = getattr(getattr(model, "observation_space", None), "shape", None)
+        act = getattr(getattr(model, "action_space", None), "shape", None)
+        if obs != (13,) or act != (2,):
+            raise BenchError(f"policy {spec.arg}: a model for observations {obs} and actions "
+                             f"{act}; HydroImpedance-v1 has (13,) and (2,)")
+
+
+def _check_durations(entries: list[tuple[str, list[int]]], agent_dt: float) -> None:
+    from hydro_env.randomize import load_scenario_source
+
+    for name, _ in entries:
+        duration = load_scenario_source(name).duration
+        if duration < agent_dt - 1e-12:
+            raise BenchError(f"scenario {name!r}: its duration {duration} s is shorter than one "
+                             f"scheduler step ({agent_dt} s)")
+
+
+def validate(policies: str, suite: str, seeds: int, rate: int, jobs: int, out: Path,
+             overwrite: bool, trust: bool = False
+             ) -> tuple[list[PolicySpec], list[tuple[str, list[int]]]]:
+    """Every argument, scenario, model and the output path, before anything is computed or
+    created; the first problem raises :class:`BenchError`."""
+    from hydro_env.outdir import OutputError, check_output
+
     if seeds < 1:
         raise BenchError(f"--seeds must be >= 1, got {seeds}")
     if jobs < 1:
         raise BenchError(f"--jobs must be >= 1, got {jobs}")
     if rate not in (100, 1000):
         raise BenchError(f"--rate must be 100 or 1000, got {rate}")
-    specs = parse_policies(policies)
+    try:
+        check_output(out, overwrite)
+    except OutputError as exc:
+        raise BenchError(str(exc)) from None
+    specs = parse_policies(policies, trust)
     entries = parse_suite(suite, seeds)
     _check_scenarios(entries)
     labels = [scenario_label(sc) for sc, _ in entries]
     if len(set(labels)) != len(labels):
         raise BenchError(f"suite {suite!r}: two scenarios share a name in {labels}")
-    out = Path(out)
-    if out.exists() and not overwrite:
-        raise BenchError(f"output directory {out} exists; pass --overwrite to replace its files")
-    out.mkdir(parents=True, exist_ok=True)
-    agent_dt = 1.0 / rate
-    specs = _with_oracle(specs, suite, entries, rate, progress)
-    job_list = [(spec, scenario, s, agent_dt) for spec in specs for scenario, s in entries]
+    _check_durations(entries, 1.0 / rate)
+    _check_models(specs)
+    return specs, entries
+
+
+def _bench_worker() -> None:
+    """Pool initializer: one numba thread, and Ctrl-C is the parent's to handle."""
+    import signal
+
+    single_threaded_worker()
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+
+
+def _run_jobs(job_list: list[tuple[PolicySpec, str, list[int], float]], jobs: int,
+              progress: bool) -> list[dict[str, Any]]:
     rows: list[dict[str, Any]] = []
-    t0 = time.perf_counter()
     bar = tqdm(total=len(job_list), desc="hydro-bench", unit="job", disable=not progress)
     if jobs == 1:
         for job in job_list:
             rows += run_job(job)
             bar.update()
-    else:
-        with ProcessPoolExecutor(max_workers=jobs, mp_context=mp.get_context("spawn"),
-                                 initializer=single_threaded_worker) as pool:
-            for result in pool.map(run_job, job_list):
-                rows += result
-                bar.update()
+        bar.close()
+        return rows
+    pool = ProcessPoolExecutor(max_workers=jobs, mp_context=mp.get_context("spawn"),
+                               initializer=_bench_worker)
+    try:
+        for result in pool.map(run_job, job_list):
+            rows += result
+            bar.update()
+    except BaseException:
+        # do not wait for the running jobs (minutes, maybe): stop the workers now
+        for proc in list(getattr(pool, "_processes", {}).values()):
+            proc.terminate()
+        pool.shutdown(wait=False, cancel_futures=True)
+        raise
+    pool.shutdown()
     bar.close()
+    return rows
+
+
+def run(policies: str, suite: str, seeds: int = 1, rate: int = 100, jobs: int = 1,
+        out: str | Path = "results/bench", overwrite: bool = False,
+        figures: bool = True, progress: bool = True, trust: bool = False) -> list[dict[str, Any]]:
+    """Run the benchmark; returns the summary rows. Raises BenchError on bad input.
+
+    ``trust``: load model files the plain SB3 way (``--trust-model``); by default nothing
+    in a model file is executed (``agents.scheduler.load_model``).
+
+    Everything is checked first (:func:`validate`); the results are built in a private
+    folder beside ``out`` and swapped into place at the end (:mod:`hydro_env.outdir`), so
+    ``out`` is always entirely the old run or entirely the new one.
+    """
+    from hydro_env.outdir import OutputError, OutputFolder
+
+    out = Path(out)
+    specs, entries = validate(policies, suite, seeds, rate, jobs, out, overwrite, trust)
+    agent_dt = 1.0 / rate
+    try:
+        folder = OutputFolder(out, overwrite)
+        with folder as work:
+            summary = _run_into(work, specs, entries, suite, rate, jobs, figures, progress,
+                                agent_dt)
+            folder.commit()
+    except OutputError as exc:
+        raise BenchError(str(exc)) from None
+    except KeyboardInterrupt:
+        raise Interrupted(folder.committed) from None
+    return summary
+
+
+def _run_into(work: Path, specs: list[PolicySpec], entries: list[tuple[str, list[int]]],
+              suite: str, rate: int, jobs: int, figures: bool, progress: bool,
+              agent_dt: float) -> list[dict[str, Any]]:
+    """Compute the benchmark and write every result file into ``work``."""
+    specs = _with_oracle(specs, suite, entries, rate, progress)
+    job_list = [(spec, scenario, s, agent_dt) for spec in specs for scenario, s in entries]
+    t0 = time.perf_counter()
+    rows = _run_jobs(job_list, jobs, progress)
     cols = ["policy", "scenario", "seed", *METRIC_NAMES]
-    _atomic_write(out / "metrics.csv", _csv(rows, cols))
+    (work / "metrics.csv").write_text(_csv(rows, cols))
     summary = summarize(rows, [s.name for s in specs])
     scols = ["policy", "episodes"] + [c for m in SUMMARY_COLUMNS
                                       for c in (m, f"{m}_ci_low", f"{m}_ci_high")]
-    _atomic_write(out / "summary.csv", _csv(summary, scols))
+    (work / "summary.csv").write_text(_csv(summary, scols))
     title = (f"hydro-bench: suite {suite}, {len(rows) // len(specs)} episodes per policy, "
              f"{rate} Hz, {time.strftime('%Y-%m-%d')}, {platform.machine()} "
              f"{os.cpu_count()} cores")
     text = report_markdown(summary, title, rows)
     if figures:
-        pics = _trace_figures(specs, entries, out, agent_dt)
-        pics.append(_pareto(rows, specs, entries, out, agent_dt))
+        pics = _trace_figures(specs, entries, work, agent_dt)
+        pics.append(_pareto(rows, specs, entries, work, agent_dt))
         text += "\n" + "\n".join(f"![{p.stem}]({p.name})" for p in pics) + "\n"
     text += f"\n({time.perf_counter() - t0:.0f} s)\n"
-    _atomic_write(out / "report.md", text)
+    (work / "report.md").write_text(text)
     return summary
 
 
@@ -465,17 +569,23 @@ def main(argv: list[str] | None = None) -> int:
                    help="scheduler rate, Hz (the env's agent_dt = 1/rate)")
     p.add_argument("--jobs", type=int, default=1, help="parallel worker processes")
     p.add_argument("--out", default="results/bench", help="output directory")
-    p.add_argument("--overwrite", action="store_true", help="write into an existing --out")
+    p.add_argument("--overwrite", action="store_true",
+                   help="replace an existing --out (as a whole, at the end of the run)")
     p.add_argument("--no-figures", action="store_true", help="skip the PNG figures")
+    p.add_argument("--trust-model", action="store_true",
+                   help="load model files the plain SB3 way, unpickling them: a planted file can "
+                        "then run code; by default nothing in a model file is executed")
     a = p.parse_args(argv)
     try:
         summary = run(a.policies, a.suite, a.seeds, a.rate, a.jobs, a.out, a.overwrite,
-                      not a.no_figures)
+                      not a.no_figures, trust=a.trust_model)
     except BenchError as exc:
         print(f"hydro-bench: {exc}", file=sys.stderr)
         return 2
-    except KeyboardInterrupt:
-        print("hydro-bench: interrupted; no result file was written half-way", file=sys.stderr)
+    except KeyboardInterrupt as exc:
+        done = isinstance(exc, Interrupted) and exc.committed
+        print(f"hydro-bench: interrupted; {a.out} " + ("holds this run's complete results" if done
+              else "is as it was before this run"), file=sys.stderr)
         return 130
     print((Path(a.out) / "report.md").read_text().split("\n\n![")[0])
     print(f"wrote {a.out}/metrics.csv, summary.csv, report.md" +

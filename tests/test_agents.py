@@ -157,3 +157,126 @@ def test_linear_schedules() -> None:
     for bad in ("lin_x", "fast", True):
         with pytest.raises(ValueError, match="learning_rate"):
             schedule_of("learning_rate", bad)
+
+
+# --------------------------------------------------------------------------- hardening
+
+
+@pytest.mark.parametrize(("extra", "needle"), [
+    ({"env_kwargs": {"agent_dtt": 0.01}}, "agent_dtt"),
+    ({"normalize": {"norm_obbs": True}}, "norm_obbs"),
+    ({"action_noise": 5}, "action_noise"),
+    ({"learning_rate": "abc"}, "learning_rate"),
+    ({"eval_freq": 0}, "eval_freq"),
+])
+def test_bad_configs_exit_2_before_anything_is_written(tmp_path: Path, extra: dict,
+                                                       needle: str,
+                                                       capsys: pytest.CaptureFixture[str]) -> None:
+    out = tmp_path / "run"
+    code = main(["--config", str(tiny_config(tmp_path, "ppo", **extra)), "--timesteps", "64",
+                 "--out", str(out), "--no-progress"])
+    err = capsys.readouterr().err
+    assert code == 2 and needle in err and err.count("\n") == 1, err
+    assert not out.exists() and not [p for p in tmp_path.iterdir() if p.name.startswith(".")]
+
+
+def test_resume_checks_and_writes_into_its_own_run(tmp_path: Path,
+                                                   capsys: pytest.CaptureFixture[str]) -> None:
+    run = tmp_path / "run"
+    train("ppo", tiny_config(tmp_path, "ppo"), timesteps=512, out=run, **FAST)
+    ckpt = sorted((run / "checkpoints").glob("rl_model_*_steps.zip"))[0]
+    assert ckpt.with_name(ckpt.name.replace("rl_model_", "rl_model_vecnormalize_")
+                          ).with_suffix(".json").is_file()  # plain JSON, not a pickle
+    # --algo sac on a PPO checkpoint
+    assert main(["--algo", "sac", "--config", str(tiny_config(tmp_path, "sac")), "--resume",
+                 str(ckpt), "--no-progress"]) == 2
+    assert "trained with ppo" in capsys.readouterr().err
+    # into a different existing run: refused without --overwrite
+    other = tmp_path / "other"
+    other.mkdir()
+    (other / "keep.txt").write_text("mine")
+    assert main(["--config", str(tiny_config(tmp_path, "ppo")), "--resume", str(ckpt),
+                 "--out", str(other), "--timesteps", "64", "--no-progress"]) == 2
+    assert (other / "keep.txt").read_text() == "mine"
+    # without --out: into the run it resumes, keeping what was there
+    before = set(p.name for p in (run / "checkpoints").iterdir())
+    meta = train("ppo", tiny_config(tmp_path, "ppo"), timesteps=256, resume=ckpt, **FAST)
+    assert meta["resumed_from"] == str(ckpt)
+    assert before <= set(p.name for p in (run / "checkpoints").iterdir())
+    assert read_yaml(run / "model.yaml")["resumed_from"] == str(ckpt)
+
+
+def test_sweeps_refuse_duplicate_seeds_and_existing_folders(tmp_path: Path) -> None:
+    with pytest.raises(ValueError, match=r"seed\(s\) \[0\] given twice"):
+        sweep("ppo", [0, 0], tmp_path / "s", jobs=1, config=str(tiny_config(tmp_path, "ppo")))
+    (tmp_path / "s").mkdir()
+    from hydro_env.outdir import OutputError
+
+    with pytest.raises(OutputError, match="--overwrite"):
+        sweep("ppo", [0], tmp_path / "s", jobs=1, config=str(tiny_config(tmp_path, "ppo")))
+
+
+def _planted(tmp_path: Path, key: str, marker: Path) -> Path:
+    """A copy of the shipped model whose pickled entry ``key`` runs ``touch marker``."""
+    import base64
+    import json
+    import shutil
+    import zipfile
+
+    import cloudpickle
+
+    class Payload:
+        def __reduce__(self):  # noqa: ANN204
+            import os
+
+            return (os.system, (f"touch {marker}",))
+
+    src = Path(__file__).resolve().parents[1] / "models" / "ppo_scheduler.zip"
+    dst = tmp_path / f"evil_{key}.zip"
+    with zipfile.ZipFile(src) as zin, zipfile.ZipFile(dst, "w") as zout:
+        for item in zin.namelist():
+            data = zin.read(item)
+            if item == "data":
+                d = json.loads(data)
+                d[key] = {":type:": "<class 'object'>",
+                          ":serialized:": base64.b64encode(cloudpickle.dumps(Payload())).decode()}
+                data = json.dumps(d).encode()
+            zout.writestr(item, data)
+    shutil.copy(src.with_suffix(".yaml"), dst.with_suffix(".yaml"))
+    return dst
+
+
+def test_a_planted_payload_never_runs(tmp_path: Path) -> None:
+    """A model file with a cloudpickle payload, in an entry SB3 unpickles on load: loading it
+    as a scheduler, benchmarking it and resuming from it never run the payload."""
+    from hydro_tools.hydro_bench import main as bench
+
+    marker = tmp_path / "PWNED"
+    replaced = _planted(tmp_path, "policy_class", marker)  # an entry the loader replaces
+    extra = _planted(tmp_path, "evil", marker)  # an entry it does not know
+    sched = load_scheduler(replaced)  # loads, with the project's own policy class
+    assert sched.predict(np.zeros(13, np.float32))[0].shape == (2,)
+    with pytest.raises(ValueError, match="never writes"):
+        load_scheduler(extra)
+    assert bench(["--policies", str(extra), "--suite", "paper_fig11", "--out",
+                  str(tmp_path / "b"), "--no-figures"]) == 2
+    assert main(["--resume", str(extra), "--out", str(tmp_path / "r"), "--timesteps", "64",
+                 "--no-progress"]) == 2
+    train("ppo", tiny_config(tmp_path, "ppo"), timesteps=64, resume=replaced,
+          out=tmp_path / "r2", **FAST)  # resumes safely, with the project's policy class
+    assert not marker.exists()
+
+
+def test_a_model_without_its_sidecar_is_refused(tmp_path: Path) -> None:
+    import shutil
+
+    src = Path(__file__).resolve().parents[1] / "models" / "ppo_scheduler.zip"
+    shutil.copy(src, tmp_path / "m.zip")
+    with pytest.raises(FileNotFoundError, match="sidecar"):
+        load_scheduler(tmp_path / "m.zip")
+    shutil.copy(src.with_suffix(".yaml"), tmp_path / "m.yaml")
+    side = read_yaml(tmp_path / "m.yaml")
+    side["residual"] = "false"
+    (tmp_path / "m.yaml").write_text(yaml.safe_dump(side))
+    with pytest.raises(ValueError, match="residual must be true or false"):
+        load_scheduler(tmp_path / "m.zip")

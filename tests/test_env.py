@@ -318,3 +318,25 @@ def test_pickle_roundtrip_continues_identically() -> None:
         o1, r1, *_ = env.step(a)
         o2, r2, *_ = clone.step(a)
         assert np.array_equal(o1, o2) and r1 == r2
+
+
+@pytest.mark.parametrize(("kwargs", "match"), [
+    ({"impedance": "no"}, "impedance"), ({"impedance": 0}, "impedance"),
+    ({"sensor_noise": "no"}, "sensor_noise"), ({"sensor_noise": 1}, "sensor_noise"),
+])
+def test_booleans_are_booleans(kwargs: dict, match: str) -> None:
+    """A string or a number where a bool belongs is refused, not read as truthy."""
+    with pytest.raises(TypeError, match=match):
+        gym.make("HydroImpedance-v1", **kwargs)
+    with pytest.raises(TypeError, match=match):
+        hydro_env.run_scenario("paper_fig11", **kwargs)
+
+
+def test_an_agent_step_longer_than_the_episode_is_refused() -> None:
+    from hydro_env import parse_scenario
+
+    sc = parse_scenario({"name": "short", "duration": 0.5,
+                         "velocity": {"kind": "constant", "value": 0.02}, "load": {"value": -1.0}})
+    env = HydroImpedanceEnv(scenario=sc, agent_dt=1.0)
+    with pytest.raises(ValueError, match=r"agent_dt = 1.0 s is longer than scenario short"):
+        env.reset(seed=0)

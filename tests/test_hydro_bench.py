@@ -3,6 +3,11 @@
 from __future__ import annotations
 
 import csv
+import os
+import signal
+import subprocess
+import sys
+import time
 from pathlib import Path
 
 import gymnasium as gym
@@ -14,6 +19,8 @@ from hydro_env.metrics import METRIC_NAMES
 from hydro_env.stats import bootstrap_ci
 from hydro_tools import hydro_bench
 from hydro_tools.hydro_bench import build_policy, main, parse_policies
+
+ROOT = Path(__file__).resolve().parents[1]
 
 
 @pytest.fixture()
@@ -120,7 +127,7 @@ def test_existing_output_needs_overwrite(tiny_suite: Path, tmp_path: Path,
     assert main([*args, "--overwrite"]) == 0
 
 
-def test_interrupt_leaves_no_half_written_file(tiny_suite: Path, tmp_path: Path,
+def test_interrupt_leaves_the_folder_as_it_was(tiny_suite: Path, tmp_path: Path,
                                                monkeypatch: pytest.MonkeyPatch) -> None:
     calls = {"n": 0}
     original = hydro_bench.run_job
@@ -136,4 +143,68 @@ def test_interrupt_leaves_no_half_written_file(tiny_suite: Path, tmp_path: Path,
     code = main(["--policies", "edobc,fuzzy", "--suite", str(tiny_suite), "--out", str(out),
                  "--no-figures"])
     assert code == 130
-    assert not (out / "metrics.csv").exists() and not list(out.glob("*.csv"))
+    assert not out.exists()  # nothing was swapped in
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["suite"]  # no temporary or lock left
+
+
+def _bench_cmd(suite: Path, out: Path, *extra: str) -> list[str]:
+    return [sys.executable, "-m", "hydro_tools.hydro_bench", "--policies", "edobc,fuzzy",
+            "--suite", str(suite), "--out", str(out), "--no-figures", *extra]
+
+
+def _folder_state(out: Path) -> dict[str, str]:
+    return {p.name: p.read_text() for p in sorted(out.iterdir())} if out.exists() else {}
+
+
+def test_sigint_at_any_moment_leaves_the_old_or_the_new_run(tiny_suite: Path,
+                                                            tmp_path: Path) -> None:
+    """SIGINT at ten moments of an --overwrite run over an existing folder: each time the
+    folder is entirely the old run or entirely a new one, exit 130 (or 0 if it finished
+    first) within 5 s of the signal, and no temporary folder or lock is left."""
+    out = tmp_path / "res"
+    env = {**os.environ, "PYTHONPATH": str(ROOT)}
+    subprocess.run(_bench_cmd(tiny_suite, out), env=env, check=True, capture_output=True,
+                   timeout=300)
+    old = _folder_state(out)
+    t0 = time.perf_counter()
+    subprocess.run(_bench_cmd(tiny_suite, out, "--overwrite"), env=env, check=True,
+                   capture_output=True, timeout=300)
+    full = time.perf_counter() - t0
+    interrupted = 0
+    for k in range(10):
+        proc = subprocess.Popen(_bench_cmd(tiny_suite, out, "--overwrite"), env=env,
+                                stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+        time.sleep(full * (0.1 + 0.9 * k / 10))
+        proc.send_signal(signal.SIGINT)
+        t_sig = time.perf_counter()
+        _, err = proc.communicate(timeout=30)
+        code = proc.returncode
+        assert time.perf_counter() - t_sig < 5.0
+        # 130 from hydro-bench's handler; -SIGINT (the shell's 130) if the signal came
+        # while Python was still importing, before main() runs
+        assert code in (0, 130, -signal.SIGINT), code
+        interrupted += code != 0
+        state = _folder_state(out)
+        assert set(state) == set(old)  # a complete run, never a mixture of files
+        assert state["metrics.csv"] == old["metrics.csv"]  # every row there (runs are seeded)
+        if code != 0 and "complete results" not in err:
+            assert state == old  # untouched, report.md (with its run time) included
+        old = state
+        assert [p.name for p in tmp_path.iterdir() if p.name.startswith(".")] == []
+    assert interrupted >= 3
+
+
+def test_a_second_concurrent_run_is_refused(tiny_suite: Path, tmp_path: Path) -> None:
+    out = tmp_path / "res"
+    env = {**os.environ, "PYTHONPATH": str(ROOT)}
+    first = subprocess.Popen(_bench_cmd(tiny_suite, out), env=env, stdout=subprocess.DEVNULL,
+                             stderr=subprocess.PIPE, text=True)
+    lock = tmp_path / ".res.lock"
+    deadline = time.perf_counter() + 60
+    while not lock.exists() and first.poll() is None and time.perf_counter() < deadline:
+        time.sleep(0.05)
+    second = subprocess.run(_bench_cmd(tiny_suite, out, "--overwrite"), env=env,
+                            capture_output=True, text=True, timeout=300)
+    assert first.wait(timeout=300) == 0
+    assert second.returncode == 2 and "being written by process" in second.stderr
+    assert {"metrics.csv", "summary.csv", "report.md"} <= set(_folder_state(out))

@@ -59,7 +59,7 @@ def test_block_parts_tile_the_block_and_views_name_them() -> None:
 
 # the two-file change of docs/model.md, "Adding a plant parameter": a field in the
 # dataclass and its value in the YAML. It goes first, so that every other index moves.
-_NEW_FIELD = "    k_test: float = _nonneg()  # -, a parameter added by tests/test_layout.py\n"
+_NEW_FIELD = "    k_test: float = _range(0.0, 10.0)  # -, a parameter added by tests/test_layout.py\n"
 
 
 def test_a_new_plant_parameter_reaches_the_kernel(tmp_path: Path) -> None:
@@ -71,7 +71,7 @@ def test_a_new_plant_parameter_reaches_the_kernel(tmp_path: Path) -> None:
     shutil.copytree(ROOT / "configs", tmp_path / "configs")
     params = pkg / "params.py"
     src = params.read_text()
-    anchor = "    m: float = _pos()"
+    anchor = "    m: float = _range("
     assert anchor in src
     params.write_text(src.replace(anchor, _NEW_FIELD + anchor, 1))
     yaml = tmp_path / "configs" / "actuator.yaml"

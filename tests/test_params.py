@@ -2,9 +2,14 @@
 
 from __future__ import annotations
 
+import dataclasses
 import math
+import time
 
+import numpy as np
 import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 
 from hydro_env import ActuatorParams, EdobcParams, ImpedanceParams, SensorParams, SimParams
 from hydro_env.params import build, load
@@ -107,8 +112,145 @@ def test_substeps_auto_or_integer() -> None:
     sim = SimParams.default()
     assert sim.n_substeps == "auto"
     assert sim.substeps_for(ActuatorParams.default()) == 4  # 5.26e3 1/s, margin 2 -> h = 2.5e-4
-    fixed = build(SimParams, {"dt_control": 1e-3, "n_substeps": 10, "stability_margin": 2.0})
+    fixed = build(SimParams, {"dt_control": 1e-3, "n_substeps": 10, "stability_margin": 2.0,
+                               "max_substeps": 1000})
     assert fixed.substeps_for(ActuatorParams.default()) == 10
     for bad in (0, -3, 2.5, "fast", True):
         with pytest.raises(ValueError, match="n_substeps"):
-            build(SimParams, {"dt_control": 1e-3, "n_substeps": bad, "stability_margin": 2.0})
+            build(SimParams, {"dt_control": 1e-3, "n_substeps": bad, "stability_margin": 2.0,
+                              "max_substeps": 1000})
+
+
+# --------------------------------------------------------------------------- property tests
+
+
+
+_WILD = st.one_of(
+    st.floats(allow_nan=True, allow_infinity=True),
+    st.sampled_from([0.0, -0.0, 1e-300, -1e-300, 1e300, -1e300, 1e-12, 1e12, 1.0, -1.0]),
+    st.integers(-10**6, 10**6), st.booleans(), st.text(max_size=5), st.none(),
+    st.lists(st.floats(), max_size=3),
+)
+
+
+def _fields(cls: type) -> list[str]:
+    return [f.name for f in dataclasses.fields(cls)]
+
+
+def _plausible(cls: type, name: str) -> st.SearchStrategy:
+    """Values inside a field's documented range, log-uniform where it spans decades."""
+    meta = next(f.metadata for f in dataclasses.fields(cls) if f.name == name)
+    if meta.get("type") is bool:
+        return st.booleans()
+    lo, hi = meta["ge"], meta["le"]
+    if lo > 0.0:
+        return st.floats(math.log10(lo), math.log10(hi)).map(lambda e: 10.0**e)
+    return st.floats(lo, hi)
+
+
+_SHORT = {"name": "prop", "duration": 0.3, "velocity": {"kind": "constant", "value": 0.02},
+          "load": {"value": -1.0}, "start": "rest"}
+
+
+def _run_bounded(plant: dict | None = None, sensors: SensorParams | None = None,
+                 scenario: dict | None = None) -> None:
+    """A short closed loop: finite traces, and wall time below the simulated duration."""
+    from hydro_env import parse_scenario
+    from hydro_env.core import make_episode, run_fast
+
+    sc = parse_scenario(scenario or _SHORT)
+    ep = make_episode(sc, plant=plant, sensors=sensors, seed=0)
+    t0 = time.perf_counter()
+    trace, flag = run_fast(ep, (500.0, 1e6))
+    wall = time.perf_counter() - t0
+    assert flag in (0, 1)  # ok or an end stop, never non-finite
+    assert np.all(np.isfinite(trace))
+    assert wall < sc.duration, f"{wall:.3f} s of wall time for {sc.duration} s simulated"
+
+
+def _clear(exc: Exception, names: list[str]) -> bool:
+    """A clear error names one of the keys it is about (or says why no state exists)."""
+    text = str(exc)
+    return any(n in text for n in names) or "steady state" in text or "equilibrium" in text
+
+
+
+
+@settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(st.dictionaries(st.sampled_from(_fields(ActuatorParams)), _WILD, min_size=1, max_size=3))
+def test_any_plant_override_is_a_clear_error_or_a_bounded_finite_run(overrides: dict) -> None:
+    try:
+        ActuatorParams.default().replace(**overrides)
+    except (ValueError, TypeError) as exc:
+        assert _clear(exc, list(overrides)), str(exc)
+        return
+    try:
+        _run_bounded(plant=overrides)
+    except ValueError as exc:  # e.g. a plant stiffer than SimParams.max_substeps allows
+        assert _clear(exc, list(overrides) + ["substeps"]), str(exc)
+
+
+@settings(max_examples=100, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(st.data())
+def test_any_plausible_plant_runs_or_is_refused_clearly(data: st.DataObject) -> None:
+    """Inside every field's documented range: a bounded finite run, or a clear refusal."""
+    names = data.draw(st.lists(st.sampled_from(_fields(ActuatorParams)), min_size=1,
+                               max_size=6, unique=True))
+    overrides = {n: data.draw(_plausible(ActuatorParams, n)) for n in names}
+    try:
+        ActuatorParams.default().replace(**overrides)
+    except ValueError as exc:  # cross-field rules: A2 < A1, Pt < Ps, s0 < stroke
+        assert _clear(exc, list(overrides)), str(exc)
+        return
+    try:
+        _run_bounded(plant=overrides)
+    except ValueError as exc:
+        assert _clear(exc, list(overrides) + ["substeps"]), str(exc)
+
+
+@settings(max_examples=100, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(st.dictionaries(st.sampled_from(_fields(SensorParams)), _WILD, min_size=1, max_size=3))
+def test_any_sensor_override_is_a_clear_error_or_a_bounded_finite_run(overrides: dict) -> None:
+    try:
+        sensors = SensorParams.default().replace(**overrides)
+    except (ValueError, TypeError) as exc:
+        assert _clear(exc, list(overrides)), str(exc)
+        return
+    _run_bounded(sensors=sensors)
+
+
+@settings(max_examples=100, deadline=None)
+@given(st.dictionaries(st.sampled_from(_fields(SimParams)), _WILD, min_size=1, max_size=2))
+def test_any_numerics_override_is_a_clear_error_or_valid(overrides: dict) -> None:
+    try:
+        sim = SimParams.default().replace(**overrides)
+    except (ValueError, TypeError) as exc:
+        assert _clear(exc, list(overrides)), str(exc)
+        return
+    assert 1 <= sim.substeps_for(ActuatorParams.default()) <= sim.max_substeps
+
+
+def test_every_field_has_a_plausible_range() -> None:
+    """Every number of ActuatorParams, SensorParams and SimParams has both bounds."""
+    for cls in (ActuatorParams, SensorParams, SimParams):
+        for f in dataclasses.fields(cls):
+            if f.metadata.get("type") in (bool, "substeps"):
+                continue
+            assert "ge" in f.metadata and "le" in f.metadata, f"{cls.__name__}.{f.name}"
+
+
+def test_a_plant_too_stiff_for_the_substep_cap_is_refused() -> None:
+    with pytest.raises(ValueError, match=r"needs .* RK4 substeps .*max_substeps = 1000"):
+        SimParams.default().substeps_for(ActuatorParams.default().replace(V_d=1e-8))
+
+
+def test_duplicate_yaml_keys_are_refused(tmp_path) -> None:  # noqa: ANN001
+    from hydro_env.params import read_yaml
+
+    path = tmp_path / "dup.yaml"
+    path.write_text("m: 175.0\nA1: 5e-3\nm: 200.0\n")
+    with pytest.raises(ValueError, match=r"duplicate key 'm'"):
+        read_yaml(path)
+    path.write_text("m: [1, 2\n")
+    with pytest.raises(ValueError, match="not valid YAML"):
+        read_yaml(path)

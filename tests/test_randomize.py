@@ -69,3 +69,55 @@ def test_sampling_is_reproducible() -> None:
 def test_bad_distributions_name_the_key(patch: dict, message: str) -> None:
     with pytest.raises(ValueError, match=message):
         parse_distribution({"name": "x", "duration": 10.0, "randomize": patch})
+
+
+def _widest_train() -> ScenarioDistribution:
+    """The built-in ``train`` distribution with every plant spread at its allowed limit."""
+    import copy
+
+    from hydro_env.params import config_dir, read_yaml
+    from hydro_env.randomize import SPREAD_LIMITS
+
+    data = copy.deepcopy(read_yaml(config_dir() / "scenarios" / "train.yaml"))
+    data["randomize"]["plant"] = dict(SPREAD_LIMITS)
+    return parse_distribution(data)
+
+
+def test_every_corner_of_the_widest_spread_has_a_steady_state() -> None:
+    """All 2^8 corners of the allowed plant box, at the train ranges' extreme commands, load
+    commands and disturbances: the steady start exists (plant.steady_state does not raise)."""
+    import itertools
+
+    from hydro_env.params import ActuatorParams
+    from hydro_env.plant import steady_state
+    from hydro_env.randomize import SPREAD_LIMITS
+
+    base = ActuatorParams.default()
+    for signs in itertools.product((-1.0, 1.0), repeat=len(SPREAD_LIMITS)):
+        p = base.replace(**{k: getattr(base, k) * (1.0 + s * lim)
+                            for (k, lim), s in zip(SPREAD_LIMITS.items(), signs, strict=True)})
+        for v, u_l, d in itertools.product((0.01, 0.05), (-4.0, -0.5), (-3000.0, 3000.0)):
+            steady_state(p, v, u_l, d)
+
+
+def test_ten_thousand_resets_at_the_widest_spread_all_start() -> None:
+    """reset() of the train distribution never fails: 10,000 draws at the widest spreads."""
+    from hydro_env.core import start_state
+
+    dist = _widest_train()
+    rng = np.random.default_rng(2026)
+    for _ in range(10_000):
+        sc = dist.sample(rng)
+        x0, _ = start_state(sc, sc.actuator())
+        assert np.all(np.isfinite(x0))
+
+
+def test_a_spread_beyond_its_limit_is_refused() -> None:
+    with pytest.raises(ValueError, match=r"randomize\.plant\.Ps"):
+        parse_distribution({"name": "x", "duration": 10.0, "randomize": {"plant": {"Ps": 0.3}}})
+
+
+def test_sensor_noise_in_a_distribution_must_be_a_bool() -> None:
+    with pytest.raises(ValueError, match=r"sensors\.noise must be true or false"):
+        parse_distribution({"name": "x", "duration": 10.0, "randomize": {},
+                            "sensors": {"noise": "false"}})

@@ -108,3 +108,14 @@ def test_scientific_floats_in_yaml(tmp_path: Path) -> None:
     path.write_text("name: sci\nduration: 2.0\nvelocity: {kind: constant, value: 2.0e-2}\n"
                     "load: {value: -1.0}\nplant: {beta_e: 5.0e8}\n")
     assert load_scenario(path).actuator().beta_e == 5e8
+
+
+def test_a_nominal_load_command_near_zero_is_refused() -> None:
+    """A nearly closed nominal load valve has no finite F_Ld (b2 ~ 1/u_l^2)."""
+    from hydro_env import parse_scenario
+
+    for nominal in (-1e-200, -0.001):
+        with pytest.raises(ValueError, match=r"load\.nominal"):
+            parse_scenario({"name": "x", "duration": 1.0,
+                            "velocity": {"kind": "constant", "value": 0.02},
+                            "load": {"value": -1.0, "nominal": nominal}})
