@@ -145,6 +145,17 @@ def pickled_entries(path: str | Path) -> dict[str, str]:
             if isinstance(v, dict) and ":serialized:" in v}
 
 
+def _recorded_shape(path: str | Path, key: str) -> tuple[int, ...] | None:
+    """The shape SB3 records in plain JSON beside a pickled space (None if absent)."""
+    import json
+    import zipfile
+
+    with zipfile.ZipFile(path) as z:
+        entry = json.loads(z.read("data")).get(key)
+    shape = entry.get("_shape") if isinstance(entry, dict) else None
+    return tuple(int(v) for v in shape) if isinstance(shape, list) else None
+
+
 def load_model(path: str | Path, algo: str, device: str = "cpu", trust: bool = False,
                **load_kwargs: Any) -> Any:
     """An SB3 model from ``path`` without running code from the file (unless ``trust``).
@@ -165,6 +176,11 @@ def load_model(path: str | Path, algo: str, device: str = "cpu", trust: bool = F
     if trust:
         return model_cls.load(str(path), device=device, **load_kwargs)
     entries = pickled_entries(path)
+    for key, want in (("observation_space", observation_space()), ("action_space", action_space())):
+        shape = _recorded_shape(path, key)
+        if shape is not None and shape != want.shape:
+            raise ValueError(f"{path}: a model for {key.split('_')[0]}s of shape {shape}; "
+                             f"HydroImpedance-v1 has {want.shape}")
     unknown = sorted(set(entries) - set(_SAFE_ENTRIES))
     if unknown:
         raise ValueError(f"{path}: holds pickled entries this project never writes ({unknown}); "

@@ -279,17 +279,13 @@ def train(algo: str = "ppo", config: str | Path | None = None, scenario: str = "
     with folder as work:
         if same_run and out.is_dir():
             shutil.copytree(out, work, dirs_exist_ok=True)
-        try:
-            meta = _train_into(work, folder, algo, cfg, cfg_path, scenario, timesteps, seed,
-                               n_envs, residual, resume, eval_freq, command, verbose,
-                               progress_bar, validation_train_seeds, validation_paper,
-                               vecnorm_path, trust_model)
-        except KeyboardInterrupt:
-            if not folder.committed:
-                folder.commit()  # the run so far, with interrupted.zip
-            raise
-        if not folder.committed:
-            folder.commit()
+        # an interrupt during training commits the run so far, with interrupted.zip
+        # (inside _train_into); one before or after leaves the old folder as it was
+        meta = _train_into(work, folder, algo, cfg, cfg_path, scenario, timesteps, seed,
+                           n_envs, residual, resume, eval_freq, command, verbose,
+                           progress_bar, validation_train_seeds, validation_paper,
+                           vecnorm_path, trust_model)
+        folder.commit()
     return meta
 
 
@@ -476,14 +472,9 @@ def _sweep_into(work: Path, algo: str, seeds: list[int], jobs: int, backend: str
         # threads), which on a small machine beats sharing the cores between trainings
         rows = [_sweep_job(j) for j in job_list]
     elif backend == "local":
-        import multiprocessing as mp
-        from concurrent.futures import ProcessPoolExecutor
+        from hydro_env.evaluation import pool_map
 
-        from hydro_env.evaluation import single_threaded_worker
-
-        with ProcessPoolExecutor(max_workers=jobs, mp_context=mp.get_context("spawn"),
-                                 initializer=single_threaded_worker) as pool:
-            rows = list(pool.map(_sweep_job, job_list))
+        rows = pool_map(_sweep_job, job_list, jobs)
     elif backend == "ray":
         try:
             import ray
@@ -583,13 +574,28 @@ def main(argv: list[str] | None = None) -> int:
               trust_model=a.trust_model)
         return 0
     except KeyboardInterrupt:
-        print("hydro-train: interrupted; the run so far is in place, with interrupted.zip",
-              file=sys.stderr)
+        print("hydro-train: interrupted (a run interrupted while training is in place, with "
+              "interrupted.zip)", file=sys.stderr)
         return 130
     except (ValueError, FileNotFoundError, FileExistsError, OutputError) as exc:
         print(f"hydro-train: {str(exc).splitlines()[0]}", file=sys.stderr)
         return 2
 
 
+def cli() -> None:
+    """Console entry point: :func:`main`, and after Ctrl-C an immediate exit.
+
+    After an interrupt every file is closed and the output folder settled; skipping the
+    interpreter's teardown (numba's and torch's thread pools take most of a second) keeps
+    Ctrl-C within a second.
+    """
+    code = main()
+    if code == 130:
+        sys.stdout.flush()
+        sys.stderr.flush()
+        os._exit(130)
+    sys.exit(code)
+
+
 if __name__ == "__main__":
-    sys.exit(main())
+    cli()

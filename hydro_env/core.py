@@ -18,7 +18,7 @@ from typing import Any
 
 import numpy as np
 
-from . import _kernel
+from . import _fuzzy, _kernel
 from ._layout import (
     BLOCK,
     CONTROLLER,
@@ -263,15 +263,17 @@ def in_loop_schedule(schedule: object) -> np.ndarray | None:
     if fz.ndim != 1 or fz.size > FZ_LEN:
         raise ValueError("an in-loop schedule's pack() must return the flat layout of "
                          "hydro_env._fuzzy")
+    _fuzzy.check_packed(fz)
     return fz
 
 
 def run_fast(ep: Episode, schedule: Schedule, impedance: bool = True) -> tuple[np.ndarray, int]:
     """Run the episode through the compiled kernel; return (trace, flag).
 
-    A constant schedule runs all ticks in one compiled call; so does an in-loop
-    scheduler (an object with ``pack()``, such as ``baselines.FuzzyScheduler``), which
-    decides at every tick inside the kernel. A callable schedule is asked before
+    A constant schedule runs in compiled calls of about 10 ms each (:data:`CHUNK_SUBSTEPS`,
+    so that Ctrl-C is handled between them); so does an in-loop scheduler (an object with
+    ``pack()``, such as ``baselines.FuzzyScheduler``), which decides at every tick inside
+    the kernel. A callable schedule is asked before
     every tick with the previous tick's signals (the initial row before the first)
     and then advances the kernel by one tick.
     """
@@ -280,7 +282,7 @@ def run_fast(ep: Episode, schedule: Schedule, impedance: bool = True) -> tuple[n
     n = ep.n_ticks
     trace = np.zeros((n, N_TR))
     if fz is not None:
-        return trace, int(_kernel.closed_loop(block, ep.noise, n, 1.0, 1.0, trace))
+        return trace, _chunked(block, ep, 1.0, 1.0, trace)
     if callable(schedule):
         flag = 0
         prev = np.zeros(N_TR)
@@ -293,4 +295,23 @@ def run_fast(ep: Episode, schedule: Schedule, impedance: bool = True) -> tuple[n
                 break
         return trace, flag
     m_c, b_c = constant_schedule(schedule)
-    return trace, int(_kernel.closed_loop(block, ep.noise, n, m_c, b_c, trace))
+    return trace, _chunked(block, ep, m_c, b_c, trace)
+
+
+#: RK4 substeps per compiled call of a long run (about 10 ms of wall time): between calls
+#: Python handles signals, so Ctrl-C stops any run within a fraction of a second.
+CHUNK_SUBSTEPS = 80_000
+
+
+def _chunked(block: np.ndarray, ep: Episode, m_c: float, b_c: float, trace: np.ndarray) -> int:
+    """:func:`hydro_env._kernel.closed_loop` over the whole episode, in interruptible chunks."""
+    n = ep.n_ticks
+    step = max(1, CHUNK_SUBSTEPS // max(ep.n_substeps, 1))
+    flag = 0
+    for k0 in range(0, n, step):
+        k1 = min(n, k0 + step)
+        f = int(_kernel.closed_loop(block, ep.noise[k0:k1], k1 - k0, m_c, b_c, trace[k0:k1]))
+        flag = max(flag, f)
+        if f == 2:
+            break
+    return flag

@@ -56,7 +56,7 @@ def read_yaml(path: str | Path) -> Any:
         try:
             return yaml.load(fh, Loader=_Loader)  # noqa: S506 - _Loader is a SafeLoader
         except yaml.YAMLError as exc:
-            raise ValueError(f"{path}: not valid YAML: {exc}") from None
+            raise ValueError(f"{path}: not valid YAML: {' '.join(str(exc).split())}") from None
 
 
 def config_dir() -> Path:

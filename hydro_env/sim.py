@@ -13,7 +13,7 @@ import numpy as np
 from . import _kernel
 from ._layout import FLAG_NONPHYSICAL, FLAG_STOP, TRACE_NAMES
 from .action import ActionMap
-from .core import Episode, Schedule, make_episode, pack_plant, run_fast
+from .core import CHUNK_SUBSTEPS, Episode, Schedule, make_episode, pack_plant, run_fast
 from .metrics import RewardWeights, episode_metrics, reference_velocity
 from .params import ActuatorParams, ImpedanceParams, SimParams
 from .plant import N_STATE, equilibrium, load_force
@@ -60,9 +60,17 @@ def simulate_open_loop(u_valve: Any, u_load: Any, dt: float = 1e-3,
         sim = SimParams.default()
         max_substep = sim.dt_control / sim.substeps_for(p)
     h_max = max_substep
+    if not (isinstance(h_max, (int, float)) and math.isfinite(h_max) and h_max > 0.0):
+        raise ValueError(f"max_substep must be a positive number of seconds, got {h_max!r}")
+    if dt / h_max > 1e6:
+        raise ValueError(f"dt/max_substep = {dt / h_max:.3g} substeps per sample; the limit is 1e6")
     n_sub = max(1, int(math.ceil(dt / h_max - 1e-9)))
     out = np.zeros((u.size + 1, N_STATE))
-    _kernel.open_loop(equilibrium(p), u, ul, dt / n_sub, n_sub, pack_plant(p), out)
+    x, pp = equilibrium(p), pack_plant(p)
+    step = max(1, CHUNK_SUBSTEPS // n_sub)  # compiled calls of about 10 ms: Ctrl-C works
+    for i0 in range(0, u.size, step):
+        i1 = min(u.size, i0 + step)
+        _kernel.open_loop(x, u[i0:i1], ul[i0:i1], dt / n_sub, n_sub, pp, out[i0:i1 + 1])
     return {"t": dt * np.arange(u.size + 1), "x": out[:, 0], "v": out[:, 1], "p1": out[:, 2],
             "p2": out[:, 3], "force": load_force(out[:, 4], p), "p_load": out[:, 4]}
 

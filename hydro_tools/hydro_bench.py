@@ -33,12 +33,10 @@ from __future__ import annotations
 import argparse
 import csv
 import io
-import multiprocessing as mp
 import os
 import platform
 import sys
 import time
-from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -46,7 +44,7 @@ from typing import Any
 import numpy as np
 from tqdm import tqdm
 
-from hydro_env.evaluation import single_threaded_worker
+from hydro_env.evaluation import pool_map
 from hydro_env.metrics import METRIC_NAMES
 from hydro_env.policy import Policy
 from hydro_env.protocol import scenario_label
@@ -464,39 +462,18 @@ def validate(policies: str, suite: str, seeds: int, rate: int, jobs: int, out: P
     return specs, entries
 
 
-def _bench_worker() -> None:
-    """Pool initializer: one numba thread, and Ctrl-C is the parent's to handle."""
-    import signal
-
-    single_threaded_worker()
-    signal.signal(signal.SIGINT, signal.SIG_IGN)
-
-
 def _run_jobs(job_list: list[tuple[PolicySpec, str, list[int], float]], jobs: int,
               progress: bool) -> list[dict[str, Any]]:
-    rows: list[dict[str, Any]] = []
     bar = tqdm(total=len(job_list), desc="hydro-bench", unit="job", disable=not progress)
     if jobs == 1:
+        results = []
         for job in job_list:
-            rows += run_job(job)
+            results.append(run_job(job))
             bar.update()
-        bar.close()
-        return rows
-    pool = ProcessPoolExecutor(max_workers=jobs, mp_context=mp.get_context("spawn"),
-                               initializer=_bench_worker)
-    try:
-        for result in pool.map(run_job, job_list):
-            rows += result
-            bar.update()
-    except BaseException:
-        # do not wait for the running jobs (minutes, maybe): stop the workers now
-        for proc in list(getattr(pool, "_processes", {}).values()):
-            proc.terminate()
-        pool.shutdown(wait=False, cancel_futures=True)
-        raise
-    pool.shutdown()
+    else:
+        results = pool_map(run_job, job_list, jobs, on_result=lambda _: bar.update())
     bar.close()
-    return rows
+    return [row for rows in results for row in rows]
 
 
 def run(policies: str, suite: str, seeds: int = 1, rate: int = 100, jobs: int = 1,
@@ -580,7 +557,7 @@ def main(argv: list[str] | None = None) -> int:
         summary = run(a.policies, a.suite, a.seeds, a.rate, a.jobs, a.out, a.overwrite,
                       not a.no_figures, trust=a.trust_model)
     except BenchError as exc:
-        print(f"hydro-bench: {exc}", file=sys.stderr)
+        print(f"hydro-bench: {' '.join(str(exc).split())}", file=sys.stderr)  # one line
         return 2
     except KeyboardInterrupt as exc:
         done = isinstance(exc, Interrupted) and exc.committed
@@ -594,5 +571,20 @@ def main(argv: list[str] | None = None) -> int:
     return 0
 
 
+def cli() -> None:
+    """Console entry point: :func:`main`, and after Ctrl-C an immediate exit.
+
+    After an interrupt every file is closed and the output folder settled; skipping the
+    interpreter's teardown (numba's and torch's thread pools take most of a second) keeps
+    Ctrl-C within a second.
+    """
+    code = main()
+    if code == 130:
+        sys.stdout.flush()
+        sys.stderr.flush()
+        os._exit(130)
+    sys.exit(code)
+
+
 if __name__ == "__main__":
-    sys.exit(main())
+    cli()

@@ -280,3 +280,54 @@ def test_a_model_without_its_sidecar_is_refused(tmp_path: Path) -> None:
     (tmp_path / "m.yaml").write_text(yaml.safe_dump(side))
     with pytest.raises(ValueError, match="residual must be true or false"):
         load_scheduler(tmp_path / "m.zip")
+
+
+def test_ctrl_c_stops_hydro_train_within_a_second(tmp_path: Path) -> None:
+    """SIGINT while hydro-train works ends it within 1 s, exit 130: before training
+    nothing is left behind; during training the run so far is in place, its model saved as
+    interrupted.zip with its sidecar and statistics. No temporary folder or lock remains."""
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    root = Path(__file__).resolve().parents[1]
+    out = tmp_path / "run"
+    proc = subprocess.Popen([sys.executable, "-m", "agents.train", "--config",
+                             str(tiny_config(tmp_path, "ppo")), "--timesteps", "100000",
+                             "--out", str(out), "--no-progress"], cwd=root,
+                            stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    time.sleep(6.0)  # imports, the environment, and into the validation
+    assert proc.poll() is None
+    proc.send_signal(signal.SIGINT)
+    t0 = time.perf_counter()
+    proc.wait(timeout=30)
+    assert time.perf_counter() - t0 < 1.0
+    assert proc.returncode in (130, -signal.SIGINT)
+    assert [p.name for p in tmp_path.iterdir() if p.name.startswith(".")] == []
+    if out.exists():
+        names = {p.name for p in out.iterdir()}
+        assert {"interrupted.zip", "interrupted.yaml", "interrupted.vecnormalize.json"} <= names
+        assert "model.zip" not in names
+        load_scheduler(out / "interrupted.zip").predict(np.zeros(13, np.float32))
+
+
+def test_a_learned_action_barely_depends_on_its_batch() -> None:
+    """The shipped scheduler on 3200 observations of its own rollouts, predicted one at a
+    time, in batches of 7 and of 64: the actions agree to float32 rounding (measured up to
+    6e-7 of the [-1, 1] range; torch picks other matrix kernels for other batch sizes)."""
+    from hydro_env import HydroImpedanceVectorEnv
+
+    pol = load_scheduler(Path(__file__).resolve().parents[1] / "models" / "ppo_scheduler.zip")
+    venv = HydroImpedanceVectorEnv(num_envs=64)
+    obs, _ = venv.reset(seed=list(range(64)))
+    seen = []
+    for _ in range(50):
+        a, _ = pol.predict(obs)
+        seen.append(obs.copy())
+        obs, *_ = venv.step(a)
+    x = np.concatenate(seen)
+    full = pol.predict(x)[0]
+    for size in (1, 7, 64):
+        parts = np.concatenate([pol.predict(x[i:i + size])[0] for i in range(0, len(x), size)])
+        assert np.max(np.abs(parts - full)) <= 2e-6, size

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import itertools
+import math
 from pathlib import Path
 
 import numpy as np
@@ -247,3 +248,29 @@ def test_paper_table_needs_no_rescaling(fuzzy: FuzzyScheduler) -> None:
 def test_output_ranges_must_fit_the_action_range(learned_like: FuzzyScheduler) -> None:
     with pytest.raises(ValueError, match="leaves the action range"):
         FuzzyScheduler(learned_like.config, action_range="paper")
+
+
+@pytest.mark.parametrize("bad", ["zeros", "nan", "counts", "peaks", "consequent"])
+def test_a_malformed_packed_scheduler_is_refused(bad: str) -> None:
+    """An in-loop scheduler whose pack() is not a well-formed table is refused up front
+    (the compiled loop trusts the layout: zeros or NaN would end every episode at once)."""
+    from hydro_env import _fuzzy
+
+    fz = FuzzyScheduler().pack().copy()
+    if bad == "zeros":
+        fz[:] = 0.0
+    elif bad == "nan":
+        fz[12] = math.nan
+    elif bad == "counts":
+        fz[0] = 99.0
+    elif bad == "peaks":
+        fz[_fuzzy.FZ_PEAKS + 1] = 0.0
+    else:
+        fz[_fuzzy.FZ_TABLES] = 12.0
+
+    class Bad:
+        def pack(self) -> np.ndarray:
+            return fz
+
+    with pytest.raises(ValueError, match="pack|packed scheduler"):
+        HydroImpedanceEnv(scenario="paper_fig11", inner_scheduler=Bad())

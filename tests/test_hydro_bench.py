@@ -208,3 +208,75 @@ def test_a_second_concurrent_run_is_refused(tiny_suite: Path, tmp_path: Path) ->
     assert first.wait(timeout=300) == 0
     assert second.returncode == 2 and "being written by process" in second.stderr
     assert {"metrics.csv", "summary.csv", "report.md"} <= set(_folder_state(out))
+
+
+def test_ctrl_c_with_two_jobs_ends_within_a_second(tiny_suite: Path, tmp_path: Path) -> None:
+    """--jobs 2: SIGINT while the workers compute ends hydro-bench within 1 s, exit 130."""
+    out = tmp_path / "res"
+    env = {**os.environ, "PYTHONPATH": str(ROOT)}
+    cmd = [sys.executable, "-m", "hydro_tools.hydro_bench", "--policies", "edobc", "--suite",
+           "test", "--jobs", "2", "--out", str(out), "--no-figures"]  # minutes of work
+    proc = subprocess.Popen(cmd, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
+                            text=True)
+    time.sleep(5.0)  # into the jobs: the test suite's oracle table is stored
+    assert proc.poll() is None
+    proc.send_signal(signal.SIGINT)
+    t0 = time.perf_counter()
+    _, err = proc.communicate(timeout=30)
+    assert time.perf_counter() - t0 < 1.0, err
+    assert proc.returncode in (130, -signal.SIGINT), err
+    assert not out.exists() and [p.name for p in tmp_path.iterdir()] == ["suite"]
+
+
+def _pendulum_model(tmp_path: Path) -> Path:
+    """A PPO model for Pendulum-v1 (another observation space), with a sidecar."""
+    from stable_baselines3 import PPO
+
+    model = PPO("MlpPolicy", "Pendulum-v1", n_steps=64, batch_size=64, n_epochs=1,
+                policy_kwargs={"net_arch": [4]}, seed=0)
+    path = tmp_path / "pendulum.zip"
+    model.save(str(path))
+    path.with_suffix(".yaml").write_text("algo: ppo\nresidual: false\n")
+    return path
+
+
+@pytest.mark.parametrize("case", ["corrupt_zip", "pendulum", "no_sidecar", "yaml_syntax",
+                                  "bad_distribution", "out_is_file", "short_scenario"])
+def test_every_bad_input_is_found_before_computing(case: str, tmp_path: Path,
+                                                   capsys: pytest.CaptureFixture[str]) -> None:
+    """Exit 2 with one line, before any simulation and without creating any folder."""
+    out = tmp_path / "out"
+    policies, suite = "edobc", "paper_fig11"
+    if case == "corrupt_zip":
+        (tmp_path / "bad.zip").write_bytes(b"not a zip at all")
+        (tmp_path / "bad.yaml").write_text("algo: ppo\n")
+        policies, needle = str(tmp_path / "bad.zip"), "bad.zip"
+    elif case == "pendulum":
+        policies, needle = str(_pendulum_model(tmp_path)), "(13,)"
+    elif case == "no_sidecar":
+        import shutil
+
+        shutil.copy(ROOT / "models" / "ppo_scheduler.zip", tmp_path / "lone.zip")
+        policies, needle = str(tmp_path / "lone.zip"), "sidecar"
+    elif case == "yaml_syntax":
+        (tmp_path / "broken.yaml").write_text("name: broken\nduration: [1, \n")
+        suite, needle = str(tmp_path / "broken.yaml"), "not valid YAML"
+    elif case == "bad_distribution":
+        (tmp_path / "dist.yaml").write_text(yaml.safe_dump(
+            {"name": "dist", "duration": 5.0, "randomize": {"plant": {"Ps": 0.5}}}))
+        suite, needle = str(tmp_path / "dist.yaml"), "randomize.plant.Ps"
+    elif case == "out_is_file":
+        out.write_text("a file")
+        needle = "not a directory"
+    else:
+        (tmp_path / "short.yaml").write_text(yaml.safe_dump(
+            {"name": "short", "duration": 0.005, "velocity": {"kind": "constant", "value": 0.02},
+             "load": {"value": -1.0}}))
+        suite, needle = str(tmp_path / "short.yaml"), "shorter than one scheduler step"
+    before = sorted(p.name for p in tmp_path.iterdir())
+    t0 = time.perf_counter()
+    code = main(["--policies", policies, "--suite", suite, "--out", str(out), "--no-figures"])
+    err = capsys.readouterr().err.strip()
+    assert code == 2 and needle in err and "\n" not in err, err
+    assert sorted(p.name for p in tmp_path.iterdir()) == before  # nothing created
+    assert time.perf_counter() - t0 < 10.0

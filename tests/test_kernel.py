@@ -144,3 +144,21 @@ def test_fast_matches_reference_with_disturbance_and_a_perturbed_true_plant() ->
         want = getattr(ctl, name)
         assert c[name] == pytest.approx(want, rel=1e-9, abs=1e-12 * max(1.0, abs(want))), name
     assert ctl.d_hat != ep.gains.d_hat0  # the observer moved under d(t)
+
+
+def test_a_run_in_chunks_equals_one_call(monkeypatch: pytest.MonkeyPatch) -> None:
+    """Long runs go through the kernel in chunks (so that Ctrl-C is handled between them);
+    the chunks continue each other exactly: the same trace, bit for bit."""
+    from hydro_env import core
+
+    ep = make_episode("paper_fig11", sensor_noise=True, seed=2)
+    whole, flag = run_fast(ep, (400.0, 1.2e6))
+    monkeypatch.setattr(core, "CHUNK_SUBSTEPS", 4 * 377)  # 377 ticks a chunk, uneven
+    chunked, flag2 = run_fast(ep, (400.0, 1.2e6))
+    assert flag == flag2 and np.array_equal(whole, chunked)
+    from hydro_env import sim
+
+    u = np.random.default_rng(0).uniform(-2, 2, 3000)
+    one = sim.simulate_open_loop(u, -1.0)
+    monkeypatch.setattr(sim, "CHUNK_SUBSTEPS", 4 * 101)
+    assert all(np.array_equal(one[k], v) for k, v in sim.simulate_open_loop(u, -1.0).items())

@@ -118,3 +118,31 @@ def test_steady_start_has_no_transient() -> None:
     with pytest.raises(ValueError, match="start must be one of"):
         parse_scenario({"name": "x", "duration": 1.0, "start": "moving",
                         "velocity": {"kind": "constant", "value": 0.02}, "load": {"value": -1.0}})
+
+
+def test_ctrl_c_stops_a_long_run_within_a_second() -> None:
+    """A half-hour episode in a subprocess: SIGINT while the compiled loop runs ends the
+    process within 1 s (the loop runs in chunks of about 10 ms)."""
+    import signal
+    import subprocess
+    import sys
+    import time
+    from pathlib import Path
+
+    code = ("import sys, hydro_env\n"
+            "sc = hydro_env.parse_scenario({'name': 'long', 'duration': 1800.0, 'velocity':"
+            " {'kind': 'constant', 'value': 0.02}, 'load': {'value': -1.0}})\n"
+            "hydro_env.run_scenario('paper_fig11')\n"  # compile (or load) first
+            "print('running', flush=True)\n"
+            "hydro_env.run_scenario(sc)\n"
+            "print('finished', flush=True)\n")
+    root = Path(__file__).resolve().parents[1]
+    proc = subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE,
+                            stderr=subprocess.DEVNULL, text=True, cwd=root)
+    assert proc.stdout is not None and proc.stdout.readline().strip() == "running"
+    time.sleep(0.3)  # the run takes about a second
+    proc.send_signal(signal.SIGINT)
+    t0 = time.perf_counter()
+    proc.wait(timeout=30)
+    assert time.perf_counter() - t0 < 1.0
+    assert "finished" not in proc.stdout.read()
