@@ -133,6 +133,10 @@ def check_config(algo: str, cfg: dict[str, Any], where: str) -> None:
         bad = sorted(set(norm) - _signature_keys(VecNormalize.__init__, ("self", "venv")))
         if bad:
             raise ValueError(f"{where}: normalize: unknown VecNormalize argument(s) {bad}")
+        for key in ("training", "norm_obs", "norm_reward"):
+            if key in norm and not isinstance(norm[key], bool):
+                raise ValueError(f"{where}: normalize.{key} must be true or false, "
+                                 f"got {norm[key]!r}")
     if "action_noise" in cfg:
         noise = cfg["action_noise"]
         sigma = noise.get("sigma") if isinstance(noise, dict) else None

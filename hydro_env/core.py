@@ -152,6 +152,10 @@ def pack_gains(g: EdobcParams, dt: float, b2_nominal: float, delta_frac: float,
 
 def pack_sensors(s: SensorParams, dt: float) -> np.ndarray:
     """Flat array of sensor settings and filter coefficients (``_layout.SENSORS``)."""
+    for name in ("velocity_cutoff", "pressure_cutoff", "force_cutoff", "force_rate_cutoff"):
+        if not getattr(s, name) < 0.5 / dt:
+            raise ValueError(f"SensorParams.{name} = {getattr(s, name)} Hz is not below the "
+                             f"{0.5 / dt:g} Hz Nyquist frequency of the {dt:g} s control period")
     b0, b1, b2, a1, a2 = butter2_coefs(s.velocity_cutoff, dt)
     return SENSORS.pack({**flatten(s), "vb0": b0, "vb1": b1, "vb2": b2, "va1": a1, "va2": a2,
                          "a_p": lowpass_coef(s.pressure_cutoff, dt),

@@ -189,6 +189,9 @@ class SensorParams:
 
     def __post_init__(self) -> None:
         _validate(self)
+        if 0.0 < self.pos_resolution < 1e-9:  # a quantum of 1e-300 m would overflow y/res
+            raise ValueError(f"SensorParams.pos_resolution = {self.pos_resolution} must be 0 (none) "
+                             "or at least 1e-9 m")
 
     def replace(self, **overrides: Any) -> SensorParams:
         """Return a validated copy with ``overrides`` applied."""

@@ -165,6 +165,7 @@ def test_linear_schedules() -> None:
 @pytest.mark.parametrize(("extra", "needle"), [
     ({"env_kwargs": {"agent_dtt": 0.01}}, "agent_dtt"),
     ({"normalize": {"norm_obbs": True}}, "norm_obbs"),
+    ({"normalize": {"norm_obs": "false"}}, "norm_obs"),
     ({"action_noise": 5}, "action_noise"),
     ({"learning_rate": "abc"}, "learning_rate"),
     ({"eval_freq": 0}, "eval_freq"),
@@ -331,3 +332,42 @@ def test_a_learned_action_barely_depends_on_its_batch() -> None:
     for size in (1, 7, 64):
         parts = np.concatenate([pol.predict(x[i:i + size])[0] for i in range(0, len(x), size)])
         assert np.max(np.abs(parts - full)) <= 2e-6, size
+
+
+def test_sigint_during_an_overwrite_training_leaves_the_old_or_the_new_run(
+        tmp_path: Path) -> None:
+    """SIGINT at six moments of an --overwrite hydro-train over an existing run: each time
+    the folder is the old run untouched, or the new run (complete, or interrupted in
+    training with interrupted.zip and its sidecar); exit 130 within 5 s; nothing left aside."""
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    root = Path(__file__).resolve().parents[1]
+    cfg = tiny_config(tmp_path, "ppo", eval_freq=10_000)
+    out = tmp_path / "run"
+    cmd = [sys.executable, "-m", "agents.train", "--config", str(cfg), "--timesteps", "512",
+           "--out", str(out), "--no-progress"]
+    t0 = time.perf_counter()
+    subprocess.run(cmd, cwd=root, check=True, capture_output=True, timeout=600)
+    full = time.perf_counter() - t0
+    (out / "marker.txt").write_text("old run")
+    for k in range(6):
+        proc = subprocess.Popen([*cmd, "--overwrite"], cwd=root, stdout=subprocess.DEVNULL,
+                                stderr=subprocess.DEVNULL)
+        time.sleep(full * (0.15 + 0.8 * k / 6))
+        proc.send_signal(signal.SIGINT)
+        t_sig = time.perf_counter()
+        proc.wait(timeout=60)
+        assert time.perf_counter() - t_sig < 5.0
+        names = {p.name for p in out.iterdir()}
+        if proc.returncode == 0 or "interrupted.zip" in names:
+            assert "marker.txt" not in names  # the new run, as a whole
+            pair = "model" if proc.returncode == 0 else "interrupted"
+            assert {f"{pair}.zip", f"{pair}.yaml", f"{pair}.vecnormalize.json"} <= names
+            (out / "marker.txt").write_text("old run")
+        else:
+            assert proc.returncode in (130, -signal.SIGINT)
+            assert (out / "marker.txt").read_text() == "old run" and "model.zip" in names
+        assert [p.name for p in tmp_path.iterdir() if p.name.startswith(".")] == []

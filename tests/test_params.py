@@ -160,6 +160,7 @@ def _run_bounded(plant: dict | None = None, sensors: SensorParams | None = None,
 
     sc = parse_scenario(scenario or _SHORT)
     ep = make_episode(sc, plant=plant, sensors=sensors, seed=0)
+    run_fast(make_episode(parse_scenario(_SHORT), seed=0), (500.0, 1e6))  # compiled, loaded
     t0 = time.perf_counter()
     trace, flag = run_fast(ep, (500.0, 1e6))
     wall = time.perf_counter() - t0
@@ -227,7 +228,12 @@ def test_any_numerics_override_is_a_clear_error_or_valid(overrides: dict) -> Non
     except (ValueError, TypeError) as exc:
         assert _clear(exc, list(overrides)), str(exc)
         return
-    assert 1 <= sim.substeps_for(ActuatorParams.default()) <= sim.max_substeps
+    try:
+        n = sim.substeps_for(ActuatorParams.default())
+    except ValueError as exc:  # a cap below what the plant needs (or a finer dt_control)
+        assert "max_substeps" in str(exc), str(exc)
+        return
+    assert 1 <= n <= sim.max_substeps
 
 
 def test_every_field_has_a_plausible_range() -> None:
@@ -254,3 +260,16 @@ def test_duplicate_yaml_keys_are_refused(tmp_path) -> None:  # noqa: ANN001
     path.write_text("m: [1, 2\n")
     with pytest.raises(ValueError, match="not valid YAML"):
         read_yaml(path)
+
+
+def test_the_documented_ranges_are_the_code_ranges() -> None:
+    """docs/model.md "Plausible ranges" lists every bounded field with the code's range."""
+    from pathlib import Path
+
+    text = (Path(__file__).resolve().parents[1] / "docs" / "model.md").read_text()
+    for cls in (ActuatorParams, SensorParams, SimParams):
+        for f in dataclasses.fields(cls):
+            m = f.metadata
+            if "ge" in m and "le" in m:
+                cell = f"`{cls.__name__}.{f.name}` | [{m['ge']:g}, {m['le']:g}]"
+                assert cell in text, cell

@@ -121,3 +121,34 @@ def test_sensor_noise_in_a_distribution_must_be_a_bool() -> None:
     with pytest.raises(ValueError, match=r"sensors\.noise must be true or false"):
         parse_distribution({"name": "x", "duration": 10.0, "randomize": {},
                             "sensors": {"noise": "false"}})
+
+
+from hypothesis import HealthCheck, given, settings  # noqa: E402
+from hypothesis import strategies as st  # noqa: E402
+
+
+@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(st.dictionaries(
+    st.sampled_from(["m", "beta_e", "b1", "b3", "V_d", "kqx", "kqxL", "Ps", "eta", "mass"]),
+    st.one_of(st.floats(0.0, 1.0), st.floats(allow_nan=True, allow_infinity=True), st.text(max_size=3),
+              st.booleans()), max_size=5), st.integers(0, 2**32 - 1))
+def test_any_train_spread_is_a_clear_error_or_always_resets(spread: dict, seed: int) -> None:
+    """Random plant spreads of the train distribution: refused naming the key, or 30 draws
+    that all start (a steady state exists) and are finite."""
+    import copy
+
+    from hydro_env.core import start_state
+    from hydro_env.params import config_dir, read_yaml
+
+    data = copy.deepcopy(read_yaml(config_dir() / "scenarios" / "train.yaml"))
+    data["randomize"]["plant"] = spread
+    try:
+        dist = parse_distribution(data)
+    except ValueError as exc:
+        assert any(k in str(exc) for k in spread), str(exc)
+        return
+    rng = np.random.default_rng(seed)
+    for _ in range(30):
+        sc = dist.sample(rng)
+        x0, _ = start_state(sc, sc.actuator())
+        assert np.all(np.isfinite(x0))

@@ -119,3 +119,75 @@ def test_a_nominal_load_command_near_zero_is_refused() -> None:
             parse_scenario({"name": "x", "duration": 1.0,
                             "velocity": {"kind": "constant", "value": 0.02},
                             "load": {"value": -1.0, "nominal": nominal}})
+
+
+# --------------------------------------------------------------------------- property tests
+
+from hypothesis import HealthCheck, given, settings  # noqa: E402
+from hypothesis import strategies as st  # noqa: E402
+
+_JUNK = st.one_of(st.none(), st.booleans(), st.text(max_size=4), st.integers(-5, 5),
+                  st.floats(allow_nan=True, allow_infinity=True), st.lists(st.integers(), max_size=2))
+_VELOCITY = st.one_of(
+    st.fixed_dictionaries({"kind": st.just("constant"), "value": st.floats(-0.6, 0.6)}),
+    st.fixed_dictionaries({"kind": st.just("sine"), "offset": st.floats(-0.1, 0.1),
+                           "amplitude": st.floats(0, 0.1), "omega": st.floats(0, 20)}),
+    st.dictionaries(st.sampled_from(["kind", "value", "ramp", "steps", "omega"]), _JUNK,
+                    max_size=3))
+_LOAD = st.one_of(
+    st.fixed_dictionaries({"value": st.floats(-11, 1)}),
+    st.fixed_dictionaries({"steps": st.lists(st.tuples(st.floats(0, 2), st.floats(-5, 0)),
+                                             min_size=1, max_size=3).map(
+        lambda s: [[0.0, s[0][1]], *[list(p) for p in s[1:]]])}),
+    st.dictionaries(st.sampled_from(["value", "steps", "nominal", "ramp"]), _JUNK, max_size=3))
+_SCENARIO = st.fixed_dictionaries(
+    {"name": st.one_of(st.just("prop"), _JUNK), "duration": st.one_of(st.floats(0, 1.5), _JUNK),
+     "velocity": _VELOCITY, "load": _LOAD},
+    optional={"plant": st.dictionaries(st.sampled_from(["m", "beta_e", "Ps", "V_d", "mass"]),
+                                       st.one_of(st.floats(1e-3, 1e12), _JUNK), max_size=2),
+              "sensors": st.dictionaries(st.sampled_from(["noise", "nois"]), _JUNK, max_size=1),
+              "start": st.one_of(st.sampled_from(["steady", "rest"]), _JUNK),
+              "disturbance": st.dictionaries(st.sampled_from(["bias", "amplitude", "omega"]),
+                                             st.one_of(st.floats(-1e5, 1e5), _JUNK), max_size=2),
+              "surprise": _JUNK})
+
+
+#: mostly valid files (the structure right, the values anywhere in or near their ranges)
+_VALIDISH = st.fixed_dictionaries(
+    {"name": st.just("prop"), "duration": st.floats(0.05, 1.5),
+     "velocity": st.one_of(
+         st.fixed_dictionaries({"kind": st.just("constant"), "value": st.floats(-0.1, 0.1)}),
+         st.fixed_dictionaries({"kind": st.just("sine"), "offset": st.floats(0.0, 0.05),
+                                "amplitude": st.floats(0, 0.05), "omega": st.floats(0, 20)})),
+     "load": st.fixed_dictionaries({"value": st.floats(-10.0, -0.01)})},
+    optional={"plant": st.dictionaries(st.sampled_from(["m", "beta_e", "Ps", "V_d", "b1"]),
+                                       st.floats(0.5, 2.0), max_size=2).map(
+        lambda d: {k: v * {"m": 175.0, "beta_e": 7e8, "Ps": 21e6, "V_d": 1.5e-4,
+                           "b1": 3000.0}[k] for k, v in d.items()}),
+              "start": st.sampled_from(["steady", "rest"]),
+              "disturbance": st.fixed_dictionaries({"bias": st.floats(-3e3, 3e3)})})
+
+
+@settings(max_examples=200, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(st.one_of(_VALIDISH, _SCENARIO))
+def test_any_scenario_mapping_is_a_clear_error_or_a_bounded_finite_run(data: dict) -> None:
+    """Random scenario files: a ValueError or TypeError that names a key of the file (or
+    says why no start exists), or an episode whose traces are finite and whose wall time
+    stays below its duration."""
+    import time
+
+    from hydro_env import parse_scenario, run_scenario
+
+    keys = set(data) | {f"{k}.{kk}" for k, v in data.items() if isinstance(v, dict) for kk in v}
+    keys |= {kk for v in data.values() if isinstance(v, dict) for kk in v}
+    try:
+        sc = parse_scenario(data, source="prop.yaml")
+        t0 = time.perf_counter()
+        res = run_scenario(sc, (500.0, 1e6))
+    except (ValueError, TypeError) as exc:
+        text = str(exc)
+        assert any(k in text for k in keys) or "steady state" in text or "substeps" in text \
+            or "equilibrium" in text, text
+        return
+    assert time.perf_counter() - t0 < max(sc.duration, 0.05) + 0.5
+    assert all(np.all(np.isfinite(v)) for v in res.traces.values())
