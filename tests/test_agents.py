@@ -336,7 +336,7 @@ def test_a_learned_action_barely_depends_on_its_batch() -> None:
 
 def test_sigint_during_an_overwrite_training_leaves_the_old_or_the_new_run(
         tmp_path: Path) -> None:
-    """SIGINT at six moments of an --overwrite hydro-train over an existing run: each time
+    """SIGINT at ten moments of an --overwrite hydro-train over an existing run: each time
     the folder is the old run untouched, or the new run (complete, or interrupted in
     training with interrupted.zip and its sidecar); exit 130 within 5 s; nothing left aside."""
     import signal
@@ -353,10 +353,10 @@ def test_sigint_during_an_overwrite_training_leaves_the_old_or_the_new_run(
     subprocess.run(cmd, cwd=root, check=True, capture_output=True, timeout=600)
     full = time.perf_counter() - t0
     (out / "marker.txt").write_text("old run")
-    for k in range(6):
+    for k in range(10):
         proc = subprocess.Popen([*cmd, "--overwrite"], cwd=root, stdout=subprocess.DEVNULL,
                                 stderr=subprocess.DEVNULL)
-        time.sleep(full * (0.15 + 0.8 * k / 6))
+        time.sleep(full * (0.1 + 0.85 * k / 10))
         proc.send_signal(signal.SIGINT)
         t_sig = time.perf_counter()
         proc.wait(timeout=60)
@@ -371,3 +371,13 @@ def test_sigint_during_an_overwrite_training_leaves_the_old_or_the_new_run(
             assert proc.returncode in (130, -signal.SIGINT)
             assert (out / "marker.txt").read_text() == "old run" and "model.zip" in names
         assert [p.name for p in tmp_path.iterdir() if p.name.startswith(".")] == []
+
+
+def test_a_second_concurrent_training_is_refused(tmp_path: Path) -> None:
+    """While a live process holds the output folder's lock, hydro-train exits 2."""
+    import os
+
+    (tmp_path / ".run.lock").write_text(str(os.getppid()))  # a live process: pytest's parent
+    code = main(["--config", str(tiny_config(tmp_path, "ppo")), "--out", str(tmp_path / "run"),
+                 "--timesteps", "64", "--no-progress"])
+    assert code == 2 and not (tmp_path / "run").exists()

@@ -340,3 +340,24 @@ def test_an_agent_step_longer_than_the_episode_is_refused() -> None:
     env = HydroImpedanceEnv(scenario=sc, agent_dt=1.0)
     with pytest.raises(ValueError, match=r"agent_dt = 1.0 s is longer than scenario short"):
         env.reset(seed=0)
+
+
+def test_ctrl_c_stops_a_stepping_env_within_a_second() -> None:
+    """A subprocess stepping the env without end: SIGINT ends it within 1 s."""
+    import signal
+    import time
+
+    code = ("import gymnasium as gym, hydro_env\n"
+            "env = gym.make('HydroImpedance-v1'); env.reset(seed=0)\n"
+            "print('running', flush=True)\n"
+            "while True:\n"
+            "    _, _, te, tr, _ = env.step(env.action_space.sample())\n"
+            "    if te or tr: env.reset()\n")
+    proc = subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE,
+                            stderr=subprocess.DEVNULL, text=True)
+    assert proc.stdout is not None and proc.stdout.readline().strip() == "running"
+    time.sleep(0.5)
+    proc.send_signal(signal.SIGINT)
+    t0 = time.perf_counter()
+    proc.wait(timeout=30)
+    assert time.perf_counter() - t0 < 1.0

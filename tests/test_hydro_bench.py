@@ -280,3 +280,17 @@ def test_every_bad_input_is_found_before_computing(case: str, tmp_path: Path,
     assert code == 2 and needle in err and "\n" not in err, err
     assert sorted(p.name for p in tmp_path.iterdir()) == before  # nothing created
     assert time.perf_counter() - t0 < 10.0
+
+
+@pytest.mark.skipif(os.geteuid() == 0, reason="root may write anywhere")
+def test_an_unwritable_output_is_found_before_computing(tmp_path: Path,
+                                                        capsys: pytest.CaptureFixture[str]) -> None:
+    locked = tmp_path / "ro"
+    locked.mkdir()
+    locked.chmod(0o500)
+    try:
+        assert main(["--policies", "edobc", "--suite", "paper_fig11", "--out",
+                     str(locked / "out"), "--no-figures"]) == 2
+        assert "not writable" in capsys.readouterr().err
+    finally:
+        locked.chmod(0o700)
