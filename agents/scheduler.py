@@ -122,8 +122,8 @@ def write_sidecar(model_path: str | Path, meta: dict[str, Any], vecnorm: Any | N
 _SAFE_ENTRIES = ("policy_class", "observation_space", "action_space", "_last_obs",
                  "_last_episode_starts", "_last_original_obs", "ep_info_buffer",
                  "ep_success_buffer", "rollout_buffer_class", "replay_buffer_class",
-                 "clip_range", "lr_schedule", "train_freq", "target_policy_noise",
-                 "target_noise_clip", "action_noise")
+                 "clip_range", "lr_schedule", "learning_rate", "train_freq",
+                 "target_policy_noise", "target_noise_clip", "action_noise")
 
 
 def pickled_entries(path: str | Path) -> dict[str, str]:
@@ -157,13 +157,15 @@ def _recorded_shape(path: str | Path, key: str) -> tuple[int, ...] | None:
 
 
 def load_model(path: str | Path, algo: str, device: str = "cpu", trust: bool = False,
-               **load_kwargs: Any) -> Any:
+               schedules: dict[str, Any] | None = None, **load_kwargs: Any) -> Any:
     """An SB3 model from ``path`` without running code from the file (unless ``trust``).
 
     SB3 unpickles some entries of a saved model with cloudpickle, which can execute
     anything a file's author planted. Here every such entry is replaced through SB3's
     ``custom_objects`` by a value built from this project's own definitions (the
-    algorithm's MLP policy class, the environment's spaces, constant schedules), so
+    algorithm's MLP policy class, the environment's spaces, constant schedules, or the
+    ``schedules`` given: the learning rate and clip range of the config a resumed
+    training continues with), so
     nothing is unpickled; the weights load with ``torch.load(weights_only=True)`` (SB3's
     own). A file with any other pickled entry is refused with ``ValueError``; ``trust``
     loads it the plain SB3 way.
@@ -189,7 +191,9 @@ def load_model(path: str | Path, algo: str, device: str = "cpu", trust: bool = F
     safe: dict[str, Any] = dict.fromkeys(entries)
     safe.update({"policy_class": model_cls.policy_aliases["MlpPolicy"],
                  "observation_space": observation_space(), "action_space": action_space(),
-                 "clip_range": ConstantSchedule(0.2), "lr_schedule": ConstantSchedule(3e-4)})
+                 "clip_range": ConstantSchedule(0.2), "lr_schedule": ConstantSchedule(3e-4),
+                 "learning_rate": 3e-4})
+    safe.update(schedules or {})
     for key in ("train_freq", "target_policy_noise", "target_noise_clip"):
         safe.pop(key, None)  # plain values for SAC/TD3 unless pickled; SB3 defaults then
     safe = {k: v for k, v in safe.items() if k in entries}

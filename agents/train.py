@@ -328,8 +328,9 @@ def _train_into(work: Path, folder: Any, algo: str, cfg: dict[str, Any], cfg_pat
     venv = make_training_env(n_envs, seed, scenario, residual, env_kwargs, cfg.get("normalize"),
                              vecnorm_path)
     if resume is not None:
-        model = load_model(resume, algo, device="cpu", trust=trust_model, env=venv,
-                           tensorboard_log=str(work / "tb"))
+        schedules = {k: hyper[k] for k in ("learning_rate", "clip_range") if k in hyper}
+        model = load_model(resume, algo, device="cpu", trust=trust_model, schedules=schedules,
+                           env=venv, tensorboard_log=str(work / "tb"))
     else:
         try:
             model = model_cls(cfg.get("policy", "MlpPolicy"), venv, seed=seed, verbose=0,
@@ -587,18 +588,10 @@ def main(argv: list[str] | None = None) -> int:
 
 
 def cli() -> None:
-    """Console entry point: :func:`main`, and after Ctrl-C an immediate exit.
+    """Console entry point: :func:`main`, exiting at once after Ctrl-C."""
+    from hydro_env.outdir import exit_with
 
-    After an interrupt every file is closed and the output folder settled; skipping the
-    interpreter's teardown (numba's and torch's thread pools take most of a second) keeps
-    Ctrl-C within a second.
-    """
-    code = main()
-    if code == 130:
-        sys.stdout.flush()
-        sys.stderr.flush()
-        os._exit(130)
-    sys.exit(code)
+    exit_with(main())
 
 
 if __name__ == "__main__":

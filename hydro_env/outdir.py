@@ -14,8 +14,10 @@ import contextlib
 import os
 import shutil
 import signal
+import sys
 from pathlib import Path
 from types import TracebackType
+from typing import NoReturn
 
 
 class OutputError(Exception):
@@ -119,3 +121,17 @@ class OutputFolder:
             with contextlib.suppress(OSError):
                 self.lock.unlink()
             self._locked = False
+
+
+def exit_with(code: int) -> NoReturn:
+    """End a command-line tool with ``code``; after Ctrl-C (130) at once.
+
+    After an interrupt every file is closed and the output folder settled; skipping the
+    interpreter's teardown (numba's and torch's thread pools take most of a second)
+    keeps Ctrl-C within a second.
+    """
+    sys.stdout.flush()
+    sys.stderr.flush()
+    if code == 130:
+        os._exit(130)
+    sys.exit(code)

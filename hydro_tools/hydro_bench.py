@@ -572,18 +572,10 @@ def main(argv: list[str] | None = None) -> int:
 
 
 def cli() -> None:
-    """Console entry point: :func:`main`, and after Ctrl-C an immediate exit.
+    """Console entry point: :func:`main`, exiting at once after Ctrl-C."""
+    from hydro_env.outdir import exit_with
 
-    After an interrupt every file is closed and the output folder settled; skipping the
-    interpreter's teardown (numba's and torch's thread pools take most of a second) keeps
-    Ctrl-C within a second.
-    """
-    code = main()
-    if code == 130:
-        sys.stdout.flush()
-        sys.stderr.flush()
-        os._exit(130)
-    sys.exit(code)
+    exit_with(main())
 
 
 if __name__ == "__main__":

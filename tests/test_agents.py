@@ -159,6 +159,20 @@ def test_linear_schedules() -> None:
             schedule_of("learning_rate", bad)
 
 
+def test_a_model_trained_with_linear_schedules_loads_and_resumes_safely(tmp_path: Path) -> None:
+    """lin_ schedules are pickled into the zip; the safe loader replaces them (by a constant
+    for inference, by the config's own schedule on resume) and unpickles nothing."""
+    from agents.scheduler import pickled_entries
+
+    cfg = tiny_config(tmp_path, "ppo", learning_rate="lin_3e-4", clip_range="lin_0.2")
+    run = tmp_path / "run"
+    train("ppo", cfg, timesteps=256, out=run, **FAST)
+    assert {"learning_rate", "clip_range"} <= set(pickled_entries(run / "model.zip"))
+    load_scheduler(run / "model.zip").predict(np.zeros(13, np.float32))
+    meta = train("ppo", cfg, timesteps=128, resume=run / "model.zip", **FAST)
+    assert meta["resumed_from"] == str(run / "model.zip")
+
+
 # --------------------------------------------------------------------------- hardening
 
 
