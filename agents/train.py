@@ -307,7 +307,7 @@ def _train_into(work: Path, folder: Any, algo: str, cfg: dict[str, Any], cfg_pat
 
     from baselines import FuzzyScheduler, load_best_fixed
 
-    from .scheduler import load_model, save_vecnormalize
+    from .scheduler import load_model
 
     n_envs = int(n_envs if n_envs is not None else cfg.get("n_envs", 16))
     timesteps = int(timesteps if timesteps is not None else cfg.get("n_timesteps", 1_000_000))
@@ -377,16 +377,16 @@ def _train_into(work: Path, folder: Any, algo: str, cfg: dict[str, Any], cfg_pat
             self.next_at += eval_freq
             ckpt = work / "checkpoints"
             ckpt.mkdir(exist_ok=True)
-            model.save(str(ckpt / f"rl_model_{self.num_timesteps}_steps.zip"))
-            if vn is not None:
-                save_vecnormalize(vn, ckpt / f"rl_model_vecnormalize_{self.num_timesteps}_steps.json")
+            wall_so_far = time.perf_counter() - clock["t0"]
+            _save_pair(model, ckpt / f"rl_model_{self.num_timesteps}_steps.zip",
+                       {**meta, "steps": self.num_timesteps, "wall_time_s": round(wall_so_far, 1),
+                        "checkpoint": True}, vn)
             res = _summary(validate(as_scheduler()))
             for k, v in res.items():
                 self.logger.record(f"validation/{k}", v)
                 self.logger.record(f"validation/fuzzy_{k}", fuzzy_val[k])
             if res["cost"] < best["cost"]:
                 best.update(res)
-                wall_so_far = time.perf_counter() - clock["t0"]
                 _save_pair(model, work / "best_model.zip",
                            {**meta, "steps": self.num_timesteps, "validation_result": res,
                             "wall_time_s": round(wall_so_far, 1),

@@ -200,8 +200,9 @@ def test_resume_checks_and_writes_into_its_own_run(tmp_path: Path,
     run = tmp_path / "run"
     train("ppo", tiny_config(tmp_path, "ppo"), timesteps=512, out=run, **FAST)
     ckpt = sorted((run / "checkpoints").glob("rl_model_*_steps.zip"))[0]
-    assert ckpt.with_name(ckpt.name.replace("rl_model_", "rl_model_vecnormalize_")
-                          ).with_suffix(".json").is_file()  # plain JSON, not a pickle
+    assert ckpt.with_suffix(".vecnormalize.json").is_file()  # plain JSON, not a pickle
+    assert ckpt.with_suffix(".yaml").is_file()  # every saved model has its sidecar
+    load_scheduler(ckpt).predict(np.zeros(13, np.float32))
     # --algo sac on a PPO checkpoint
     assert main(["--algo", "sac", "--config", str(tiny_config(tmp_path, "sac")), "--resume",
                  str(ckpt), "--no-progress"]) == 2
