@@ -72,14 +72,14 @@ def heatmap_figure(tables: dict[str, FuzzyConfig], path: str | Path,
     M's rules read (|dF_c/dt|, V_c) and B's (dF_c, V_c), as in the paper's Tables 1 and
     2, so m_c changes with the level and b_c does not: one b_c panel per table.
     """
-    from hydro_env.plotting import plt
+    from hydro_env.plotting import new_figure
 
     v = np.linspace(0.0, 1.0, n)
     f = np.linspace(-0.25, 0.25, n)
     V, F = np.meshgrid(v, f)
     cols = len(rate_levels) + 1
-    fig, axes = plt.subplots(len(tables), cols, figsize=(3.2 * cols, 2.8 * len(tables)),
-                             constrained_layout=True, squeeze=False)
+    fig, axes = new_figure((3.2 * cols, 2.8 * len(tables)), nrows=len(tables), ncols=cols,
+                           squeeze=False)
     for row, (name, cfg) in enumerate(tables.items()):
         sch = FuzzyScheduler(cfg)
         for j, level in enumerate((*rate_levels, None)):
@@ -103,7 +103,6 @@ def heatmap_figure(tables: dict[str, FuzzyConfig], path: str | Path,
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(path, dpi=110)
-    plt.close(fig)
     return path
 
 

@@ -30,6 +30,11 @@ _register(
     # None on purpose: episodes end with their scenario (floor(duration/agent_dt) steps),
     # so the environment truncates itself; a fixed TimeLimit would cut other scenarios.
     max_episode_steps=None,
+    # the documented defaults of HydroImpedanceEnv (spec.kwargs shows them; a test holds
+    # them to the signature)
+    kwargs={"scenario": "train", "impedance": True, "sensor_noise": True, "agent_dt": 0.01,
+            "w_v": 1.0, "w_F": 1.0, "w_a": 0.01, "termination_penalty": 100.0,
+            "action_range": "wide", "reward": "bounded"},
 )
 
 __all__ = [

@@ -149,7 +149,7 @@ class BatchCore:
 
     # ------------------------------------------------------------------ episodes
 
-    def max_episode_steps(self, scenario: Scenario) -> int:
+    def max_episode_steps(self, scenario: Scenario | ScenarioDistribution) -> int:
         """Steps of an episode of ``scenario``: floor(duration / agent_dt).
 
         Raises:

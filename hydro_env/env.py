@@ -13,7 +13,7 @@ from gymnasium.utils import seeding
 from gymnasium.vector import AutoresetMode, VectorEnv
 from gymnasium.vector.utils import batch_space
 
-from ._layout import N_OBS, TRACE_NAMES, C, R
+from ._layout import N_OBS, TRACE_NAMES, C, E, R
 from .action import ActionMap
 from .batch import INFO_COLUMNS, BatchCore
 from .metrics import METRIC_NAMES, reward_weights
@@ -170,8 +170,12 @@ class HydroImpedanceEnv(gym.Env[np.ndarray, np.ndarray]):
     - ``action_range``: ``"wide"`` (log-scaled, default), ``"paper"`` (Table 5) or a
       ``hydro_env.ActionMap``.
     - ``reward``: ``"bounded"`` (default) or ``"quadratic"`` (the unbounded penalty).
-    - ``render_mode``: ``"rgb_array"`` returns a paper-style figure of the episode so
-      far (velocities, load force with its band, valve); ``"human"`` shows it.
+    - ``render_mode``: ``"rgb_array"`` returns a 212 x 400 frame of the last 400 steps,
+      drawn with numpy in under 1 ms (``hydro_env.frame``: the force deviation over
+      its allowed band, the velocity error, the episode's progress); ``"human"`` shows
+      the same frame in a matplotlib window. ``metadata["render_fps"]`` is the agent
+      rate, so a recorded video plays in real time. ``traces()`` returns the 1 kHz
+      traces of the episode for a paper-style figure (``hydro_env.plotting``).
 
     Unknown keyword arguments raise ``TypeError`` naming them.
 
@@ -187,8 +191,10 @@ class HydroImpedanceEnv(gym.Env[np.ndarray, np.ndarray]):
       weighed on every metric. ``gym.make("HydroImpedance-v0")`` now fails with
       Gymnasium's "deprecated environment" error.
 
-    The version is bumped whenever a change alters what an episode returns for the
-    same seed and arguments (dynamics, defaults, reward, observation, action map).
+    The rule: the version is bumped whenever a change alters what an episode returns
+    for the same seed and arguments (dynamics, defaults, reward, observation, action
+    map, episode length). Speed, rendering, error messages and new optional arguments
+    do not bump it.
     """
 
     metadata = {"render_modes": ["human", "rgb_array"], "render_fps": 10}
@@ -212,8 +218,12 @@ class HydroImpedanceEnv(gym.Env[np.ndarray, np.ndarray]):
                               action_range=action_range)
         self.observation_space = observation_space()
         self.action_space = action_space()
+        # the agent rate: a recorded video plays in real time
+        self.metadata = {**self.metadata, "render_fps": int(round(1.0 / self.core.agent_dt))}
         self._history: list[np.ndarray] = []
+        self._strip: list[tuple[float, float]] = []
         self._figure: Any = None
+        self._image: Any = None
         self._needs_reset = True
 
     @property
@@ -228,7 +238,10 @@ class HydroImpedanceEnv(gym.Env[np.ndarray, np.ndarray]):
 
     @property
     def max_episode_steps(self) -> int:
-        """Steps of the current episode."""
+        """Steps of the current episode; before the first reset, of the scenario's duration
+        (a randomized scenario's draws all share it)."""
+        if self.core.scenarios[0] is None:
+            return self.core.max_episode_steps(self.core.source)
         return int(self.core.max_steps[0])
 
     def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None
@@ -239,6 +252,7 @@ class HydroImpedanceEnv(gym.Env[np.ndarray, np.ndarray]):
         obs = self.core.reset_env(0, self.np_random).astype(np.float32)
         self._needs_reset = False
         self._history = []
+        self._strip = []
         if self.render_mode == "human":
             self.render()
         return obs, {}
@@ -265,6 +279,7 @@ class HydroImpedanceEnv(gym.Env[np.ndarray, np.ndarray]):
             self._needs_reset = True
         if self.render_mode is not None:
             self._history.append(core.TRACE[0, : int(res[R.ticks])].copy())
+            self._strip.append(self._strip_values(res))
             if self.render_mode == "human":
                 self.render()
         return core._obs0.astype(np.float32), res[R.reward], terminated, truncated, info
@@ -283,34 +298,55 @@ class HydroImpedanceEnv(gym.Env[np.ndarray, np.ndarray]):
         rows = np.concatenate(self._history)
         return {name: rows[:, i] for i, name in enumerate(TRACE_NAMES)}
 
+    def _strip_values(self, res: list[float]) -> tuple[float, float]:
+        """(F_L - F_Ld)/delta and (xd_dot - x2)/v_ref at a step's last tick (the frame's)."""
+        core = self.core
+        f_ld = res[R.load_force_nominal]
+        delta = max(core.imp.delta_frac * abs(f_ld), core.weights.delta_floor)
+        return ((res[R.load_force] - f_ld) / delta,
+                (res[R.velocity_command] - res[R.velocity]) / core.E[0, E.v_ref])
+
+    def frame(self) -> np.ndarray:
+        """The ``rgb_array`` frame of the episode so far (:mod:`hydro_env.frame`)."""
+        from .frame import draw_frame
+
+        strip = np.asarray(self._strip, dtype=float).reshape(-1, 2)
+        steps = max(self.max_episode_steps, 1)
+        return draw_frame(strip[:, 0], strip[:, 1], len(self._strip) / steps)
+
     def render(self) -> np.ndarray | None:
         if self.render_mode is None:
             gym.logger.warn("render() called without a render_mode; pass render_mode='rgb_array' "
                             "or 'human' to gym.make")
             return None
-        from .plotting import plt, trace_figure
-
-        sc = self.scenario
-        title = f"{sc.name if sc else ''}: t = {self.core.C[0, C.tick] * self.core.sim.dt_control:.2f} s"
-        tr = self.traces()
-        if tr["t"].size == 0:  # nothing simulated yet: draw the initial point
-            tr = {k: np.zeros(1) for k in TRACE_NAMES}
-        fig = trace_figure({"agent": tr}, title, self.core.imp.delta_frac)
+        img = self.frame()
         if self.render_mode == "rgb_array":
-            fig.canvas.draw()
-            img = np.asarray(fig.canvas.buffer_rgba())[..., :3].copy()  # type: ignore[attr-defined]
-            plt.close(fig)
             return img
-        if self._figure is not None:
-            plt.close(self._figure)
-        self._figure = fig
-        plt.show(block=False)
+        import matplotlib.pyplot as plt  # only for a window, and only when asked
+
+        if self._figure is None or not plt.fignum_exists(self._figure.number):
+            self._figure = plt.figure("HydroImpedance-v1", figsize=(6.0, 3.2))
+            ax = self._figure.add_axes((0, 0, 1, 1))
+            ax.set_axis_off()
+            self._image = ax.imshow(img)
+            plt.show(block=False)
+        else:
+            self._image.set_data(img)
+        self._title()
+        self._figure.canvas.draw_idle()
         plt.pause(0.001)
         return None
 
+    def _title(self) -> None:
+        sc = self.scenario
+        t = self.core.C[0, C.tick] * self.core.sim.dt_control
+        self._figure.canvas.manager.set_window_title(
+            f"HydroImpedance-v1 {sc.name if sc else ''}: t = {t:.2f} s "
+            "(red: force deviation over its green band; blue: velocity error)")
+
     def close(self) -> None:
         if self._figure is not None:
-            from .plotting import plt
+            import matplotlib.pyplot as plt
 
             plt.close(self._figure)
             self._figure = None

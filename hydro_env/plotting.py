@@ -1,16 +1,24 @@
-"""Paper-style figures of closed-loop traces (matplotlib, Agg backend)."""
+"""Paper-style figures of closed-loop traces (matplotlib).
+
+The figures are plain :class:`matplotlib.figure.Figure` objects, not pyplot ones: they
+render and save without a GUI, and importing this module leaves the caller's
+matplotlib backend alone.
+"""
 
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
 from pathlib import Path
+from typing import Any
 
-import matplotlib
+import numpy as np
+from matplotlib.figure import Figure
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-from matplotlib.figure import Figure  # noqa: E402
+
+def new_figure(figsize: tuple[float, float], **subplots: Any) -> tuple[Figure, Any]:
+    """A constrained-layout figure outside pyplot and its axes (``Figure.subplots`` args)."""
+    fig = Figure(figsize=figsize, layout="constrained")
+    return fig, fig.subplots(**subplots)
 
 
 def trace_figure(runs: Mapping[str, Mapping[str, np.ndarray]], title: str,
@@ -26,7 +34,7 @@ def trace_figure(runs: Mapping[str, Mapping[str, np.ndarray]], title: str,
         valve: False drops panel (e), as in the paper.
     """
     n = 5 if valve else 4
-    fig, axes = plt.subplots(n, 1, figsize=(8.0, 2.0 * n), sharex=True, constrained_layout=True)
+    fig, axes = new_figure((8.0, 2.0 * n), nrows=n, ncols=1, sharex=True)
     first = next(iter(runs.values()))
     t = first["t"]
     axes[0].plot(t, first["load_command"], color="k")
@@ -71,7 +79,6 @@ def save_trace_figure(path: str | Path, runs: Mapping[str, Mapping[str, np.ndarr
     path.parent.mkdir(parents=True, exist_ok=True)
     fig = trace_figure(runs, title, delta_frac, valve)
     fig.savefig(path, dpi=110)
-    plt.close(fig)
     return path
 
 

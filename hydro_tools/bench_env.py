@@ -57,6 +57,22 @@ def single_env_rates(env_ids: list[str], steps: int, repeat: int) -> list[float]
     return best
 
 
+def render_rate(repeat: int, steps: int = 1000) -> float:
+    """Best steps/s of the single env stepping and rendering an rgb_array frame each step."""
+    env = gym.make("HydroImpedance-v1", scenario="paper_fig11", render_mode="rgb_array")
+    best = 0.0
+    for r in range(repeat + 1):
+        env.reset(seed=r)
+        t0 = time.perf_counter()
+        for _ in range(steps):
+            env.step(env.action_space.sample())
+            env.render()
+        if r > 0:
+            best = max(best, steps / (time.perf_counter() - t0))
+    env.close()
+    return best
+
+
 def vector_env_rate(num_envs: int, steps: int, repeat: int) -> float:
     """Best aggregate env-steps/s of the native vector env."""
     venv = gym.make_vec("HydroImpedance-v1", num_envs=num_envs,
@@ -100,6 +116,7 @@ def main(argv: list[str] | None = None) -> None:
         rate = vector_env_rate(n, max(args.vector_steps // max(n // 16, 1), 200), args.repeat)
         print(f"| make_vec('HydroImpedance-v1', num_envs={n}) | {rate:,.0f} | "
               f"{rate / pendulum:.2f}x |")
+    print(f"render_mode='rgb_array': {render_rate(args.repeat):,.0f} steps/s with a frame each")
     print("(one HydroImpedance-v1 step = 10 control ticks of 1 ms, each with 4 RK4 plant "
           "substeps, sensors, EDOBC and the impedance rule)")
 

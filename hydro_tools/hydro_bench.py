@@ -332,7 +332,7 @@ def _pareto(rows: list[dict[str, Any]], specs: list[PolicySpec],
     from baselines.grid import TablePolicy, constant_actions, wide_pairs
     from hydro_env.action import ActionMap
     from hydro_env.evaluation import episode_metrics_batch
-    from hydro_env.plotting import plt
+    from hydro_env.plotting import new_figure
     from hydro_env.stats import bootstrap_ci
 
     chosen: list[tuple[str, int]] = []
@@ -360,7 +360,7 @@ def _pareto(rows: list[dict[str, Any]], specs: list[PolicySpec],
             count += 1
     front_v /= count
     front_f /= count
-    fig, ax = plt.subplots(figsize=(7.0, 5.0), constrained_layout=True)
+    fig, ax = new_figure((7.0, 5.0))
     ax.scatter(front_v, front_f, s=12, color="0.6", label="constant (m_c, b_c), 6 x 13 log grid")
     order = np.argsort(front_v)
     pareto_v, pareto_f, best = [], [], np.inf
@@ -384,7 +384,6 @@ def _pareto(rows: list[dict[str, Any]], specs: list[PolicySpec],
     ax.legend(fontsize=8)
     path = out / "pareto.png"
     fig.savefig(path, dpi=100)
-    plt.close(fig)
     return path
 
 

@@ -376,15 +376,16 @@ def test_sigint_during_an_overwrite_training_leaves_the_old_or_the_new_run(
         t_sig = time.perf_counter()
         proc.wait(timeout=60)
         assert time.perf_counter() - t_sig < 5.0
+        assert proc.returncode in (0, 130, -signal.SIGINT)
         names = {p.name for p in out.iterdir()}
-        if proc.returncode == 0 or "interrupted.zip" in names:
-            assert "marker.txt" not in names  # the new run, as a whole
-            pair = "model" if proc.returncode == 0 else "interrupted"
+        if "marker.txt" in names:  # the old run, untouched
+            assert proc.returncode != 0 and "interrupted.zip" not in names
+            assert (out / "marker.txt").read_text() == "old run" and "model.zip" in names
+        else:  # the new run as a whole: finished (also if SIGINT came during the swap), or
+            # interrupted in training with its model pair
+            pair = "interrupted" if "interrupted.zip" in names else "model"
             assert {f"{pair}.zip", f"{pair}.yaml", f"{pair}.vecnormalize.json"} <= names
             (out / "marker.txt").write_text("old run")
-        else:
-            assert proc.returncode in (130, -signal.SIGINT)
-            assert (out / "marker.txt").read_text() == "old run" and "model.zip" in names
         assert [p.name for p in tmp_path.iterdir() if p.name.startswith(".")] == []
 
 

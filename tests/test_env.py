@@ -295,16 +295,53 @@ def test_impedance_off_ignores_the_action() -> None:
         assert x[4]["velocity"] == y[4]["velocity"]
 
 
-def test_render_rgb_array() -> None:
+def test_render_rgb_array_shows_the_band_and_the_errors() -> None:
+    """The frame: one column per step, the force deviation (red) over its band (green), the
+    velocity error (blue), the progress bar; the 1 kHz traces stay available."""
+    from hydro_env import frame
+
     env = gym.make("HydroImpedance-v1", scenario="paper_fig11", render_mode="rgb_array")
+    assert env.metadata["render_fps"] == 100  # the agent rate: videos play in real time
     env.reset(seed=0)
     for _ in range(50):
-        env.step(env.action_space.sample())
+        env.step(np.array([0.0, 0.5], np.float32))
     img = env.render()
-    assert img.ndim == 3 and img.shape[2] == 3 and img.dtype == np.uint8
-    assert img.shape[0] > 400 and img.std() > 10  # a real picture, not a blank
+    assert img.shape == (frame.HEIGHT + frame.BAR, frame.WIDTH, 3) and img.dtype == np.uint8
+    red = np.all(img[:frame.HEIGHT] == (200, 30, 30), axis=2)
+    assert red[:, -50:].any(axis=0).all() and not red[:, :-51].any()  # 50 steps drawn, newest right
+    strip = np.asarray(env.unwrapped._strip)
+    rows = frame._row(strip[:, 0])
+    for col, r in zip(range(frame.WIDTH - 50, frame.WIDTH), rows, strict=True):
+        assert red[r, col]  # the red line passes through each step's value
+    band = np.all(img[:frame.HEIGHT, 0] == (214, 240, 214), axis=1)
+    top, bottom = frame._row(np.array([1.0, -1.0]))
+    zero = frame._row(np.array([0.0]))[0]
+    assert band[top:zero].all() and band[zero + 1:bottom + 1].all() and not band[:top].any()
+    progress = np.all(img[frame.HEIGHT + 5] == (90, 90, 90), axis=1)
+    assert progress.sum() == round(50 / env.unwrapped.max_episode_steps * frame.WIDTH)
     tr = env.unwrapped.traces()
     assert tr["t"].size == 500 and math.isclose(tr["t"][-1], 0.499)
+
+
+def test_importing_the_package_leaves_the_matplotlib_backend_alone() -> None:
+    code = ("import matplotlib; matplotlib.use('svg')\n"
+            "import hydro_env, hydro_env.plotting, hydro_env.env, hydro_env.frame, baselines\n"
+            "print(matplotlib.get_backend())\n")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == "svg"
+
+
+def test_spec_kwargs_are_the_documented_defaults_and_length_is_known_before_reset() -> None:
+    import inspect
+
+    spec = gym.spec("HydroImpedance-v1")
+    defaults = {k: p.default for k, p in inspect.signature(HydroImpedanceEnv.__init__).parameters.items()
+                if k != "self"}
+    assert spec.kwargs and all(defaults[k] == v for k, v in spec.kwargs.items())
+    assert set(defaults) - set(spec.kwargs) <= {"impedance_params", "inner_scheduler", "render_mode"}
+    env = gym.make("HydroImpedance-v1", scenario="paper_fig11")
+    assert env.unwrapped.max_episode_steps == 1500  # 15 s at 10 ms, before any reset
+    assert gym.make("HydroImpedance-v1").unwrapped.max_episode_steps == 1000  # train: 10 s
 
 
 def test_pickle_roundtrip_continues_identically() -> None:
