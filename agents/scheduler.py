@@ -170,6 +170,7 @@ def load_model(path: str | Path, algo: str, device: str = "cpu", trust: bool = F
     own). A file with any other pickled entry is refused with ``ValueError``; ``trust``
     loads it the plain SB3 way.
     """
+    from stable_baselines3.common.type_aliases import TrainFreq, TrainFrequencyUnit
     from stable_baselines3.common.utils import ConstantSchedule
 
     from hydro_env.env import action_space, observation_space
@@ -192,10 +193,12 @@ def load_model(path: str | Path, algo: str, device: str = "cpu", trust: bool = F
     safe.update({"policy_class": model_cls.policy_aliases["MlpPolicy"],
                  "observation_space": observation_space(), "action_space": action_space(),
                  "clip_range": ConstantSchedule(0.2), "lr_schedule": ConstantSchedule(3e-4),
-                 "learning_rate": 3e-4})
-    safe.update(schedules or {})
-    for key in ("train_freq", "target_policy_noise", "target_noise_clip"):
-        safe.pop(key, None)  # plain values for SAC/TD3 unless pickled; SB3 defaults then
+                 "learning_rate": 3e-4,
+                 # SAC and TD3 pickle train_freq: every pickled entry must be replaced, or
+                 # SB3 would unpickle it
+                 "train_freq": TrainFreq(1, TrainFrequencyUnit.STEP),
+                 "target_policy_noise": 0.2, "target_noise_clip": 0.5})
+    safe.update(schedules or {})  # a resume's own config values
     safe = {k: v for k, v in safe.items() if k in entries}
     return model_cls.load(str(path), device=device, custom_objects=safe, **load_kwargs)
 

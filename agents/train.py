@@ -328,7 +328,8 @@ def _train_into(work: Path, folder: Any, algo: str, cfg: dict[str, Any], cfg_pat
     venv = make_training_env(n_envs, seed, scenario, residual, env_kwargs, cfg.get("normalize"),
                              vecnorm_path)
     if resume is not None:
-        schedules = {k: hyper[k] for k in ("learning_rate", "clip_range") if k in hyper}
+        schedules = {k: hyper[k] for k in ("learning_rate", "clip_range", "train_freq")
+                     if k in hyper}
         model = load_model(resume, algo, device="cpu", trust=trust_model, schedules=schedules,
                            env=venv, tensorboard_log=str(work / "tb"))
     else:

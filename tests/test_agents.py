@@ -272,6 +272,7 @@ def test_a_planted_payload_never_runs(tmp_path: Path) -> None:
     extra = _planted(tmp_path, "evil", marker)  # an entry it does not know
     sched = load_scheduler(replaced)  # loads, with the project's own policy class
     assert sched.predict(np.zeros(13, np.float32))[0].shape == (2,)
+    load_scheduler(_planted(tmp_path, "train_freq", marker))  # SAC's pickled entry, replaced
     with pytest.raises(ValueError, match="never writes"):
         load_scheduler(extra)
     assert bench(["--policies", str(extra), "--suite", "paper_fig11", "--out",
