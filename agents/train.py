@@ -189,17 +189,14 @@ def _vecnormalize_of(checkpoint: Path, trust: bool = False) -> Path | None:
     unpickled); it is then converted to JSON beside it.
     """
     name = checkpoint.stem  # rl_model_800000_steps
-    stems = [checkpoint.with_suffix("")]
-    if name.startswith("rl_model_") and name.endswith("_steps"):
-        stems.append(checkpoint.with_name(f"rl_model_vecnormalize_{name[9:-6]}_steps"))
-    for stem in stems:
-        js = stem.with_name(stem.name + ".vecnormalize.json") if stem == stems[0] else \
-            stem.with_suffix(".json")
-        if js.is_file():
-            return js
-    for stem in stems:
-        pkl = stem.with_name(stem.name + ".vecnormalize.pkl") if stem == stems[0] else \
-            stem.with_suffix(".pkl")
+    bases = [checkpoint.with_suffix(".vecnormalize")]  # x.zip -> x.vecnormalize.json
+    if name.startswith("rl_model_") and name.endswith("_steps"):  # SB3's checkpoint naming
+        bases.append(checkpoint.with_name(f"rl_model_vecnormalize_{name[9:-6]}_steps"))
+    for base in bases:
+        if base.with_name(base.name + ".json").is_file():
+            return base.with_name(base.name + ".json")
+    for base in bases:
+        pkl = base.with_name(base.name + ".pkl")
         if pkl.is_file():
             if not trust:
                 raise ValueError(f"--resume: the normalization statistics {pkl} are a pickle, "
@@ -214,7 +211,7 @@ def _vecnormalize_of(checkpoint: Path, trust: bool = False) -> Path | None:
                 vn = pickle.load(fh)  # noqa: S301 - trusted by the caller
             if not isinstance(vn, VecNormalize):
                 raise ValueError(f"{pkl}: not VecNormalize statistics")
-            return save_vecnormalize(vn, pkl.with_suffix(".json"))
+            return save_vecnormalize(vn, base.with_name(base.name + ".json"))
     return None
 
 
