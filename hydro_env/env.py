@@ -164,7 +164,7 @@ class HydroImpedanceEnv(gym.Env[np.ndarray, np.ndarray]):
     - ``agent_dt``: scheduler period in s, a whole multiple of 1 ms (default 10 ticks).
     - ``w_v``, ``w_F``, ``w_a``: reward weights; ``termination_penalty``.
     - ``impedance_params``: an ``ImpedanceParams`` with other Table 5 ranges.
-    - ``inner_scheduler``: an in-loop scheduler such as ``baselines.FuzzyScheduler()``
+    - ``inner_scheduler``: an in-loop scheduler such as ``hydro_env.baselines.FuzzyScheduler()``
       that sets (m_c, b_c) at every 1 ms tick inside the compiled loop (the paper's
       1 kHz fuzzy impedance); the action is then ignored.
     - ``action_range``: ``"wide"`` (log-scaled, default), ``"paper"`` (Table 5) or a
@@ -361,13 +361,27 @@ class HydroImpedanceVectorEnv(VectorEnv):
     with ``reset(seed=s)`` behaves exactly as a single ``HydroImpedanceEnv`` reset
     with seed s + i (a list of seeds sets each one).
 
-    Autoreset is ``AutoresetMode.NEXT_STEP``: the step after an episode ended resets
-    that environment (its action is ignored, its reward is 0). ``infos`` holds
-    arrays of the single env's ``info`` entries; ``infos["metrics"]`` (masked by
-    ``infos["_metrics"]``) the metrics of the episodes that just ended.
+    ``autoreset_mode`` (an ``AutoresetMode`` or its value) chooses Gymnasium's convention;
+    it is passed as an env argument, ``gym.make_vec(..., vectorization_mode=
+    "vector_entry_point", autoreset_mode=AutoresetMode.SAME_STEP)``, because
+    ``make_vec`` refuses ``vector_kwargs`` for a vector entry point:
+
+    - ``NEXT_STEP`` (default): the step after an episode ended resets that
+      environment (its action is ignored, its reward is 0). ``infos["metrics"]``
+      (masked by ``infos["_metrics"]``) holds the metrics of the episodes that just ended.
+    - ``SAME_STEP`` (what torchrl expects): an environment whose episode ends is reset
+      within the same step and returns its first observation; the last observation
+      and the step's info are in ``infos["final_obs"]`` and ``infos["final_info"]``
+      (masked by ``_final_obs`` / ``_final_info``; the metrics are
+      ``infos["final_info"]["metrics"]``), as ``SyncVectorEnv`` does.
+
+    Either way, ``infos`` holds arrays of the single env's ``info`` entries, and every
+    environment's episodes are bit for bit those of a single env.
     """
 
     metadata = {"render_modes": [], "autoreset_mode": AutoresetMode.NEXT_STEP}
+    #: the autoreset modes offered
+    AUTORESET_MODES = (AutoresetMode.NEXT_STEP, AutoresetMode.SAME_STEP)
 
     def __init__(self, num_envs: int = 1,
                  scenario: str | Path | Scenario | ScenarioDistribution = "train",
@@ -377,9 +391,19 @@ class HydroImpedanceVectorEnv(VectorEnv):
                  impedance_params: ImpedanceParams | None = None,
                  inner_scheduler: InLoopScheduler | None = None,
                  action_range: str | ActionMap = "wide", reward: str = "bounded",
-                 render_mode: str | None = None) -> None:
+                 render_mode: str | None = None,
+                 autoreset_mode: str | AutoresetMode = AutoresetMode.NEXT_STEP) -> None:
         if render_mode is not None:
             raise ValueError("the native vector env does not render; use HydroImpedanceEnv")
+        try:
+            mode = AutoresetMode(autoreset_mode)
+        except ValueError:
+            mode = None
+        if mode not in self.AUTORESET_MODES:
+            offered = ", ".join(f"{m.name} ({m.value!r})" for m in self.AUTORESET_MODES)
+            raise ValueError(f"autoreset_mode must be one of {offered}, got {autoreset_mode!r}")
+        self.autoreset_mode = mode
+        self.metadata = {**type(self).metadata, "autoreset_mode": mode}
         self.core = BatchCore(num_envs, scenario, impedance=impedance, sensor_noise=sensor_noise,
                               agent_dt=agent_dt, weights=reward_weights(w_v, w_F, w_a, reward),
                               termination_penalty=termination_penalty,
@@ -430,8 +454,21 @@ class HydroImpedanceVectorEnv(VectorEnv):
         terminated = active & core.terminated()
         truncated = active & core.truncated()
         done = terminated | truncated
-        infos = self._infos(active, done)
-        self._autoreset = done
+        if self.autoreset_mode is AutoresetMode.NEXT_STEP:
+            infos = self._infos(active, done)
+            self._autoreset = done
+            return core.OBS.astype(np.float32), rewards, terminated, truncated, infos
+        # SAME_STEP: the ended episodes' last observation and info go to final_obs and
+        # final_info, and their environments start again at once
+        infos = self._infos(active & ~done, np.zeros_like(done))
+        if done.any():
+            final_obs = np.where(done[:, None], core.OBS, 0.0).astype(np.float32)
+            infos["final_info"] = self._infos(done, done)
+            infos["_final_info"] = done.copy()
+            for i in np.flatnonzero(done):
+                core.reset_env(int(i), core.rng(int(i)))
+            infos["final_obs"] = final_obs
+            infos["_final_obs"] = done.copy()
         return core.OBS.astype(np.float32), rewards, terminated, truncated, infos
 
     def _infos(self, active: np.ndarray, done: np.ndarray) -> dict[str, Any]:

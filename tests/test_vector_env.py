@@ -71,6 +71,50 @@ def test_vector_env_equals_single_envs(kwargs: dict) -> None:
             assert vec[k][1][i] == r and vec[k][2][i] == te and vec[k][3][i] == tr, (i, k)
 
 
+def test_same_step_autoreset_equals_gymnasiums_sync_vector_env() -> None:
+    """SAME_STEP: bit for bit what SyncVectorEnv(autoreset_mode=SAME_STEP) of single envs gives."""
+    acts = actions(1100)  # the train episodes end at step 1000
+    native = gym.make_vec("HydroImpedance-v1", num_envs=N, vectorization_mode="vector_entry_point",
+                          autoreset_mode=AutoresetMode.SAME_STEP)
+    assert native.metadata["autoreset_mode"] is AutoresetMode.SAME_STEP
+    assert native.unwrapped.autoreset_mode is AutoresetMode.SAME_STEP
+    sync = gym.make_vec("HydroImpedance-v1", num_envs=N, vectorization_mode="sync",
+                        vector_kwargs={"autoreset_mode": AutoresetMode.SAME_STEP})
+    o1, _ = native.reset(seed=3)
+    o2, _ = sync.reset(seed=3)
+    assert np.array_equal(o1, o2)
+    ended = 0
+    for a in acts:
+        o1, r1, te1, tr1, i1 = native.step(a)
+        o2, r2, te2, tr2, i2 = sync.step(a)
+        assert np.array_equal(o1, o2) and np.array_equal(r1, r2)
+        assert np.array_equal(te1, te2) and np.array_equal(tr1, tr2)
+        done = te1 | tr1
+        if done.any():
+            ended += int(done.sum())
+            assert np.array_equal(i1["_final_obs"], i2["_final_obs"])
+            # (SyncVectorEnv holds them in an object array; the native env in one float32 array)
+            assert np.array_equal(i1["final_obs"][done], np.stack(i2["final_obs"][done]))
+            f1, f2 = i1["final_info"], i2["final_info"]
+            for name in ("cost", "velocity_rmse_mm_s", "force_violation_rms_kN"):
+                assert np.array_equal(f1["metrics"][name][done], f2["metrics"][name][done])
+            assert np.array_equal(f1["reward_force"][done], f2["reward_force"][done])
+            # the reset environments report no step info of their own, as in SyncVectorEnv
+            assert not np.any(i1["_reward_force"][done])
+    assert ended >= N
+    native.close()
+    sync.close()
+
+
+def test_autoreset_mode_is_checked() -> None:
+    with pytest.raises(ValueError, match="autoreset_mode must be one of NEXT_STEP"):
+        HydroImpedanceVectorEnv(num_envs=2, autoreset_mode=AutoresetMode.DISABLED)
+    with pytest.raises(ValueError, match="got 'sometimes'"):
+        HydroImpedanceVectorEnv(num_envs=2, autoreset_mode="sometimes")
+    assert HydroImpedanceVectorEnv(num_envs=2, autoreset_mode="SameStep").autoreset_mode \
+        is AutoresetMode.SAME_STEP
+
+
 def test_vector_env_list_of_seeds_and_bad_actions() -> None:
     venv = HydroImpedanceVectorEnv(num_envs=2, scenario="paper_fig11")
     obs, _ = venv.reset(seed=[5, 9])
