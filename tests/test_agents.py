@@ -8,10 +8,10 @@ import numpy as np
 import pytest
 import yaml
 
-from agents import load_scheduler
-from agents.train import main, sweep, train
-from baselines import FuzzyScheduler
 from hydro_env import HydroImpedanceEnv
+from hydro_env.agents import load_scheduler
+from hydro_env.agents.train import main, sweep, train
+from hydro_env.baselines import FuzzyScheduler
 from hydro_env.params import read_yaml
 
 TINY = {
@@ -149,7 +149,7 @@ def test_sweep_in_process_equals_pool(tmp_path: Path) -> None:
 
 
 def test_linear_schedules() -> None:
-    from agents.train import schedule_of
+    from hydro_env.agents.train import schedule_of
 
     f = schedule_of("learning_rate", "lin_3e-4")
     assert f(1.0) == pytest.approx(3e-4) and f(0.5) == pytest.approx(1.5e-4) and f(0.0) == 0.0
@@ -162,7 +162,7 @@ def test_linear_schedules() -> None:
 def test_a_model_trained_with_linear_schedules_loads_and_resumes_safely(tmp_path: Path) -> None:
     """lin_ schedules are pickled into the zip; the safe loader replaces them (by a constant
     for inference, by the config's own schedule on resume) and unpickles nothing."""
-    from agents.scheduler import pickled_entries
+    from hydro_env.agents.scheduler import pickled_entries
 
     cfg = tiny_config(tmp_path, "ppo", learning_rate="lin_3e-4", clip_range="lin_0.2")
     run = tmp_path / "run"
@@ -265,7 +265,7 @@ def _planted(tmp_path: Path, key: str, marker: Path) -> Path:
 def test_a_planted_payload_never_runs(tmp_path: Path) -> None:
     """A model file with a cloudpickle payload, in an entry SB3 unpickles on load: loading it
     as a scheduler, benchmarking it and resuming from it never run the payload."""
-    from hydro_tools.hydro_bench import main as bench
+    from hydro_env.tools.hydro_bench import main as bench
 
     marker = tmp_path / "PWNED"
     replaced = _planted(tmp_path, "policy_class", marker)  # an entry the loader replaces
@@ -310,7 +310,7 @@ def test_ctrl_c_stops_hydro_train_within_a_second(tmp_path: Path) -> None:
 
     root = Path(__file__).resolve().parents[1]
     out = tmp_path / "run"
-    proc = subprocess.Popen([sys.executable, "-m", "agents.train", "--config",
+    proc = subprocess.Popen([sys.executable, "-m", "hydro_env.agents.train", "--config",
                              str(tiny_config(tmp_path, "ppo")), "--timesteps", "100000",
                              "--out", str(out), "--no-progress"], cwd=root,
                             stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
@@ -363,7 +363,7 @@ def test_sigint_during_an_overwrite_training_leaves_the_old_or_the_new_run(
     root = Path(__file__).resolve().parents[1]
     cfg = tiny_config(tmp_path, "ppo", eval_freq=10_000)
     out = tmp_path / "run"
-    cmd = [sys.executable, "-m", "agents.train", "--config", str(cfg), "--timesteps", "512",
+    cmd = [sys.executable, "-m", "hydro_env.agents.train", "--config", str(cfg), "--timesteps", "512",
            "--out", str(out), "--no-progress"]
     t0 = time.perf_counter()
     subprocess.run(cmd, cwd=root, check=True, capture_output=True, timeout=600)
@@ -398,3 +398,12 @@ def test_a_second_concurrent_training_is_refused(tmp_path: Path) -> None:
     code = main(["--config", str(tiny_config(tmp_path, "ppo")), "--out", str(tmp_path / "run"),
                  "--timesteps", "64", "--no-progress"])
     assert code == 2 and not (tmp_path / "run").exists()
+
+
+@pytest.mark.parametrize("algo", ["ppo", "sac", "td3"])
+def test_every_shipped_agent_config_passes_its_own_check(algo: str) -> None:
+    """hydro-train's default config of each algorithm is accepted as it ships."""
+    from hydro_env.agents.train import check_config, load_agent_config
+
+    cfg, where = load_agent_config(algo)
+    check_config(algo, cfg, where)

@@ -11,5 +11,5 @@ learning_starts: 5_000
 gamma: 0.98
 train_freq: 8
 gradient_steps: 8
-action_noise: {kind: normal, sigma: 0.1}
+action_noise: {sigma: 0.1}   # Gaussian exploration noise, std in action units
 eval_freq: 50_000
