@@ -16,7 +16,7 @@ $(STAMP): pyproject.toml
 	test -x $(PY) || $(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install --quiet --upgrade pip
 	$(PY) -m pip install --quiet $(TORCH)
-	$(PY) -m pip install --quiet -e ".[dev]"
+	$(PY) -m pip install --quiet -e ".[dev,clients]"
 	touch $(STAMP)
 
 venv: $(STAMP)
@@ -34,36 +34,39 @@ test-slow: $(STAMP)
 ## The main job: hydro-bench of the whole ladder (EDOBC, fuzzy, best_fixed_paper, best_fixed,
 ## switching, the two learned tables, the shipped agent, oracle_const) on the paper suite and
 ## on the test suite; tables printed, files under results/demo/; then the learned tables in
-## the paper's form with their heat maps.
-BENCH_POLICIES := edobc,fuzzy,best_fixed_paper,best_fixed,switching,fuzzy_tuned,fuzzy_distilled,models/ppo_scheduler.zip,oracle_const
+## the paper's form with their heat maps; then an MP4 of the shipped agent on Fig. 11.
+BENCH_POLICIES := edobc,fuzzy,best_fixed_paper,best_fixed,switching,fuzzy_tuned,fuzzy_distilled,ppo,oracle_const
 demo: $(STAMP)
-	$(PY) -m hydro_tools.hydro_bench --policies $(BENCH_POLICIES) --suite paper --jobs 2 \
+	$(PY) -m hydro_env.tools.hydro_bench --policies $(BENCH_POLICIES) --suite paper --jobs 2 \
 		--out results/demo/paper --overwrite
-	$(PY) -m hydro_tools.hydro_bench --policies $(BENCH_POLICIES) --suite test --jobs 2 \
+	$(PY) -m hydro_env.tools.hydro_bench --policies $(BENCH_POLICIES) --suite test --jobs 2 \
 		--out results/demo/test --overwrite
-	$(PY) -m baselines.fuzzy_cli show --figure results/demo/fuzzy_tables.png \
+	$(PY) -m hydro_env.baselines.fuzzy_cli show --figure results/demo/fuzzy_tables.png \
 		--markdown results/demo/fuzzy_tables.md > /dev/null
+	$(PY) -m hydro_env.tools.record --policy ppo --scenario paper_fig11 \
+		--out results/demo/ppo_paper_fig11.mp4
 
 ## Speed benchmarks: the simulator core, then the environments against Pendulum-v1.
 bench: $(STAMP)
-	$(PY) -m hydro_tools.bench_sim
-	$(PY) -m hydro_tools.bench_env
+	$(PY) -m hydro_env.tools.bench_sim
+	$(PY) -m hydro_env.tools.bench_env
 
 ## Reproduce the shipped scheduler models/ppo_scheduler.zip: PPO seed $(SHIP_SEED), the checkpoint
 ## with the best validation cost (about 6 min on 2 cores).
 SHIP_SEED := 2
 train: $(STAMP)
-	$(PY) -m agents.train --algo ppo --config configs/agents/ppo.yaml --seed $(SHIP_SEED) \
+	$(PY) -m hydro_env.agents.train --algo ppo --config configs/agents/ppo.yaml --seed $(SHIP_SEED) \
 		--n-envs 32 --timesteps 4000000 --out runs/ppo_shipped --overwrite --no-progress
 	mkdir -p models
 	cp runs/ppo_shipped/best_model.zip models/ppo_scheduler.zip
 	cp runs/ppo_shipped/best_model.yaml models/ppo_scheduler.yaml
+	cp runs/ppo_shipped/best_model.vecnormalize.pkl models/ppo_scheduler.vecnormalize.pkl
 
 ## Reproduce the learned tables: CMA-ES on the closed-loop cost (configs/fuzzy_tuned.yaml),
 ## then the shipped agent distilled into a table (configs/fuzzy_distilled.yaml).
 tables: $(STAMP)
-	$(PY) -m baselines.fuzzy_cli tune --overwrite --no-progress
-	$(PY) -m baselines.fuzzy_cli distill --no-progress
+	$(PY) -m hydro_env.baselines.fuzzy_cli tune --overwrite --no-progress
+	$(PY) -m hydro_env.baselines.fuzzy_cli distill --no-progress
 
 lint: $(STAMP)
 	$(PY) -m ruff check .

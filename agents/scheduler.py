@@ -18,9 +18,9 @@ import numpy as np
 import yaml
 from stable_baselines3.common.vec_env import VecEnv, VecEnvWrapper
 
-from baselines import FuzzyScheduler
+from hydro_env.baselines import FuzzyScheduler
 from hydro_env.evaluation import suite_metrics
-from hydro_env.params import read_yaml
+from hydro_env.params import SHIPPED_MODELS, models_dir, read_yaml
 from hydro_env.policy import Policy
 from hydro_env.protocol import PAPER_LOAD_FIGS, VALIDATION_SEEDS, validation_suite
 
@@ -222,6 +222,43 @@ def save_vecnormalize(vecnorm: Any, path: str | Path) -> Path:
     return path
 
 
+def sb3_vecnormalize_path(model_path: str | Path) -> Path:
+    """``models/x.zip`` -> ``models/x.vecnormalize.pkl``: SB3's own format, next to the model."""
+    p = Path(model_path)
+    return p.with_suffix(".vecnormalize.pkl") if p.suffix == ".zip" else p.with_name(
+        p.name + ".vecnormalize.pkl")
+
+
+def write_sb3_vecnormalize(model_path: str | Path, vecnorm: Any | None = None) -> Path:
+    """Write the model's normalization in SB3's format (``VecNormalize.save``), for standard tools.
+
+    ``VecNormalize.load(path, venv)`` (and rl-zoo3) read it back. With ``vecnorm`` None
+    the statistics come from the model's sidecar (observation normalization only, in
+    evaluation mode), as for the shipped schedulers. The file is a pickle, as SB3
+    writes it: load it only from a source you trust. The sidecar stays the record.
+    """
+    from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
+
+    target = sb3_vecnormalize_path(model_path)
+    if vecnorm is None:
+        meta = read_yaml(sidecar_path(model_path))
+        norm = meta.get("normalization") if isinstance(meta, dict) else None
+        if not norm:
+            raise ValueError(f"{sidecar_path(model_path)}: records no normalization statistics")
+        import gymnasium as gym
+
+        venv = DummyVecEnv([lambda: gym.make("HydroImpedance-v1")])
+        vecnorm = VecNormalize(venv, training=False, norm_obs=True, norm_reward=False,
+                               clip_obs=float(norm["clip_obs"]), epsilon=float(norm["epsilon"]))
+        vecnorm.obs_rms.mean = np.asarray(norm["obs_mean"], dtype=np.float64)
+        vecnorm.obs_rms.var = np.asarray(norm["obs_var"], dtype=np.float64)
+        venv.close()
+    tmp = target.with_name(target.name + ".tmp")
+    vecnorm.save(str(tmp))
+    tmp.replace(target)
+    return target
+
+
 def load_vecnormalize(path: str | Path, venv: Any) -> Any:
     """A VecNormalize around ``venv`` with the statistics of :func:`save_vecnormalize`."""
     import json
@@ -271,6 +308,27 @@ def load_scheduler(path: str | Path, device: str = "cpu", trust: bool = False
                       obs_var=np.asarray(norm["obs_var"], dtype=np.float64),
                       clip_obs=float(norm["clip_obs"]), epsilon=float(norm["epsilon"]))
     return LearnedScheduler(model, **kwargs)
+
+
+#: The shipped schedulers' aliases (``hydro_env.params.SHIPPED_MODELS``).
+SHIPPED = SHIPPED_MODELS
+
+
+def shipped_model_path(name: str = "ppo") -> Path:
+    """The file of a shipped scheduler, by alias (:data:`SHIPPED`), installed or in a checkout."""
+    if name not in SHIPPED:
+        raise ValueError(f"no shipped scheduler {name!r}; the shipped ones are {sorted(SHIPPED)}")
+    return models_dir() / SHIPPED[name]
+
+
+def load_shipped(name: str = "ppo", device: str = "cpu") -> LearnedScheduler:
+    """A shipped scheduler as a policy: ``load_scheduler(shipped_model_path(name))``.
+
+    >>> from hydro_env.agents import load_shipped
+    >>> policy = load_shipped("ppo")
+    >>> action, _ = policy.predict(obs, deterministic=True)
+    """
+    return load_scheduler(shipped_model_path(name), device=device)
 
 
 def algorithm_class(algo: str) -> Any:

@@ -7,7 +7,7 @@
     hydro-train sweep --algo ppo --seeds 0,1,2 --timesteps 500000 --jobs 2 --out runs/sweep
     hydro-train sweep ... --backend ray            # the same jobs on a Ray cluster (.[ray])
 
-Also ``python -m agents.train``. Writes ``OUT/model.zip`` and its sidecar
+Also ``python -m hydro_env.agents.train``. Writes ``OUT/model.zip`` and its sidecar
 ``OUT/model.yaml`` (command, config, seed, steps, wall time, normalization),
 ``OUT/best_model.zip`` (best validation cost), ``OUT/checkpoints/``,
 TensorBoard logs in ``OUT/tb/``, and on Ctrl-C ``OUT/interrupted.zip``.
@@ -86,7 +86,7 @@ def make_training_env(n_envs: int, seed: int, scenario: str, residual: bool,
                       vecnorm_path: Path | None = None) -> Any:
     """The SB3 training VecEnv: batched core [+ residual] + VecMonitor [+ VecNormalize].
 
-    ``vecnorm_path``: a normalization file of :func:`agents.scheduler.save_vecnormalize`
+    ``vecnorm_path``: a normalization file of :func:`hydro_env.agents.scheduler.save_vecnormalize`
     (JSON) to continue from.
     """
     from stable_baselines3.common.vec_env import VecMonitor, VecNormalize
@@ -219,7 +219,7 @@ def _save_pair(model: Any, target: Path, meta: dict[str, Any], vn: Any | None) -
     """A model, its sidecar and its normalization file, written as one (SIGINT held off)."""
     import signal
 
-    from .scheduler import save_vecnormalize
+    from .scheduler import save_vecnormalize, write_sb3_vecnormalize
 
     blocked = hasattr(signal, "pthread_sigmask")
     if blocked:
@@ -229,6 +229,7 @@ def _save_pair(model: Any, target: Path, meta: dict[str, Any], vn: Any | None) -
         model.save(str(tmp))
         if vn is not None:
             save_vecnormalize(vn, target.with_suffix(".vecnormalize.json"))
+            write_sb3_vecnormalize(target, vn)  # SB3's own format, for VecNormalize.load
         write_sidecar(target, meta, vn)
         tmp.replace(target)
     finally:
@@ -302,7 +303,7 @@ def _train_into(work: Path, folder: Any, algo: str, cfg: dict[str, Any], cfg_pat
     from stable_baselines3.common.noise import NormalActionNoise
     from stable_baselines3.common.vec_env import VecNormalize
 
-    from baselines import FuzzyScheduler, load_best_fixed
+    from hydro_env.baselines import FuzzyScheduler, load_best_fixed
 
     from .scheduler import load_model
 
@@ -349,7 +350,7 @@ def _train_into(work: Path, folder: Any, algo: str, cfg: dict[str, Any], cfg_pat
 
     fuzzy_val = _summary(validate(FuzzyScheduler()))
     meta: dict[str, Any] = {
-        "algo": algo, "command": command or "agents.train.train(...)", "config_file": cfg_path,
+        "algo": algo, "command": command or "hydro_env.agents.train.train(...)", "config_file": cfg_path,
         "config": cfg, "scenario": scenario, "seed": seed, "n_envs": n_envs,
         "residual": residual, "env_kwargs": env_kwargs,
         "resumed_from": str(resume) if resume else None,

@@ -6,7 +6,7 @@
   at every 1 ms tick inside the compiled loop, as in the paper (FICEDOB).
 - :func:`load_fuzzy`: that class with a shipped table, the paper's or a learned one
   (``fuzzy_tuned``: CMA-ES on the closed-loop cost; ``fuzzy_distilled``: the
-  shipped agent fitted as a table), made by ``hydro-fuzzy`` (:mod:`baselines.fuzzy_learn`).
+  shipped agent fitted as a table), made by ``hydro-fuzzy`` (:mod:`hydro_env.baselines.fuzzy_learn`).
 - :class:`FixedImpedance`: a constant (m_c, b_c).
 - :func:`load_best_fixed`: the grid-searched best constant over the wide range
   (``configs/best_fixed.yaml``) or the paper's box (``name="best_fixed_paper"``).

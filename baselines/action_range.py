@@ -1,6 +1,6 @@
 """The evidence behind the wide action range: where the best constants and the oscillations lie.
 
-    python -m baselines.action_range --train-draws 100
+    python -m hydro_env.baselines.action_range --train-draws 100
 
 Runs a log grid of constant impedances that is one decade *wider* than the wide
 action range on every side, on each built-in load-step scenario (noise seed 0) and

@@ -9,13 +9,13 @@ episode ``cost``:
 - ``best_fixed_paper`` (``configs/best_fixed_paper.yaml``): an even grid over the
   paper's Table 5 box (``--range paper``).
 
-    python -m baselines.best_fixed --range wide --grid-m 11 --grid-b 25 --seeds 200
-    python -m baselines.best_fixed --range paper --grid-m 8 --grid-b 8 --seeds 200
+    python -m hydro_env.baselines.best_fixed --range wide --grid-m 11 --grid-b 25 --seeds 200
+    python -m hydro_env.baselines.best_fixed --range paper --grid-m 8 --grid-b 8 --seeds 200
 
 Each file records the winner, its cost, every grid point's mean metrics (the
 Pareto front of ``hydro-bench``) and the command. The same seeds give the same
 result; ties are broken by grid order. ``load_best_fixed()`` returns the winner as
-a :class:`~baselines.fixed.FixedImpedance`.
+a :class:`~hydro_env.baselines.fixed.FixedImpedance`.
 """
 
 from __future__ import annotations
@@ -84,7 +84,7 @@ def load_best_fixed(path: str | Path | None = None, name: str = "best_fixed",
         path = config_dir() / FILES[name]
     path = Path(path)
     if not path.is_file():
-        raise FileNotFoundError(f"{path} not found; run `python -m baselines.best_fixed`")
+        raise FileNotFoundError(f"{path} not found; run `python -m hydro_env.baselines.best_fixed`")
     data = read_yaml(path)
     return FixedImpedance(float(data["m_c"]), float(data["b_c"]), action_range=action_range)
 
@@ -109,7 +109,7 @@ def main(argv: list[str] | None = None) -> int:
     t0 = time.perf_counter()
     result = grid_search(args.action_range, args.grid_m, args.grid_b, seeds)
     wall = time.perf_counter() - t0
-    command = (f"python -m baselines.best_fixed --range {args.action_range} --grid-m {args.grid_m} "
+    command = (f"python -m hydro_env.baselines.best_fixed --range {args.action_range} --grid-m {args.grid_m} "
                f"--grid-b {args.grid_b} --seeds {args.seeds} --out {out}")
     header = (f"# {name}: the best constant (m_c, b_c) on the train scenario.\n"
               f"# Produced by: {command}\n"

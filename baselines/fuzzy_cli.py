@@ -114,7 +114,7 @@ class CliError(Exception):
 
 
 def _header(kind: str, command: str, seconds: float, extra: Sequence[str]) -> str:
-    return "\n".join([f"{kind} Mamdani table (baselines.fuzzy_learn), same format as fuzzy.yaml",
+    return "\n".join([f"{kind} Mamdani table (hydro_env.baselines.fuzzy_learn), same format as fuzzy.yaml",
                       "plus peaks and a scaling block.",
                       f"Produced by: {command} ({seconds:.0f} s wall)", *extra])
 
@@ -155,11 +155,12 @@ def _tune(a: argparse.Namespace, command: str) -> int:
 
 
 def _distill(a: argparse.Namespace, command: str) -> int:
-    from agents.scheduler import load_scheduler
+    from hydro_env.agents.scheduler import load_scheduler
+    from hydro_env.params import SHIPPED_MODELS, models_dir
 
     from .fuzzy_learn import distill
 
-    model = Path(a.model)
+    model = models_dir() / SHIPPED_MODELS[a.model] if a.model in SHIPPED_MODELS else Path(a.model)
     if not model.is_file():
         raise CliError(f"--model: no model at {model}")
     for name, value in (("--rounds", a.rounds), ("--iterations", a.iterations),
@@ -224,7 +225,8 @@ def _parser() -> argparse.ArgumentParser:
     t.add_argument("--overwrite", action="store_true", help="restart over an old checkpoint")
     t.add_argument("--no-progress", action="store_true")
     d = sub.add_parser("distill", help="fit a table to a learned scheduler (DAgger)")
-    d.add_argument("--model", default="models/ppo_scheduler.zip")
+    d.add_argument("--model", default="ppo",
+                   help="the teacher: a shipped scheduler's alias (ppo) or a .zip model path")
     d.add_argument("--out", default=str(table_path("fuzzy_distilled")))
     d.add_argument("--rounds", type=int, default=3)
     d.add_argument("--iterations", type=int, default=60)

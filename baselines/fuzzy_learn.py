@@ -3,7 +3,7 @@
 Both keep the paper's scheduler as it is (paper §3): the same three inputs
 (Eqs. 22-24), 7 x 7 rule tables M(|dF_c/dt|, V_c) and B(dF_c, V_c), min/max
 Mamdani inference and centroid defuzzification, so the result is a fuzzy YAML
-that :class:`~baselines.FuzzyScheduler` runs in Python and in the compiled
+that :class:`~hydro_env.baselines.FuzzyScheduler` runs in Python and in the compiled
 1 kHz loop. What is learned:
 
 - the rule consequents, as positions on a fine scale: M and B each have

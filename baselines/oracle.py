@@ -9,8 +9,8 @@ the ceiling of the constant schedulers and the 100 of the normalized score
 The named suites' tables are expensive (episodes x grid points), so they are
 stored in ``configs/oracle_const_<suite>.yaml``:
 
-    python -m baselines.oracle --suite test
-    python -m baselines.oracle --suite validation
+    python -m hydro_env.baselines.oracle --suite test
+    python -m hydro_env.baselines.oracle --suite validation
 
 Each table records the grid and the environment settings it holds for; other
 suites (or settings) are computed on demand by ``hydro-bench``.
@@ -82,7 +82,7 @@ def main(argv: list[str] | None = None) -> int:
     t0 = time.perf_counter()
     rows = oracle_costs(suite(a.suite))
     wall = time.perf_counter() - t0
-    command = f"python -m baselines.oracle --suite {a.suite} --out {out}"
+    command = f"python -m hydro_env.baselines.oracle --suite {a.suite} --out {out}"
     header = (f"# oracle_const on the {a.suite} suite: the best constant of a {GRID_M} x {GRID_B} "
               "log grid over the wide range, per episode, in hindsight.\n"
               f"# Produced by: {command} ({wall:.0f} s wall). Not a policy: the 100 of the score.\n")

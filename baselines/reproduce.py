@@ -1,4 +1,4 @@
-"""Reproduce the paper's experiments: ``python -m baselines.reproduce --out results/paper``.
+"""Reproduce the paper's experiments: ``python -m hydro_env.baselines.reproduce --out results/paper``.
 
 Runs Figs. 7 and 11-14 (``configs/scenarios/paper_fig*.yaml``) with EDOBC alone and
 with FICEDOB (the fuzzy scheduler at every 1 ms tick inside the compiled loop, as

@@ -10,7 +10,7 @@ The rule reads the sign of the measured load-force error (observation entry
 Its three constants are grid-tuned on ``train`` draws of the tuning seeds
 (``hydro_env.protocol.TUNING_SEEDS``) and stored in ``configs/switching.yaml``:
 
-    python -m baselines.switching --seeds 200
+    python -m hydro_env.baselines.switching --seeds 200
 
 The search is a coordinate search from the stored ``best_fixed`` constant (so it
 never does worse than it on the tuning draws): each of b_over, b_under and m_c in
@@ -140,7 +140,7 @@ def load_switching(path: str | Path | None = None,
     """The tuned rule stored in ``configs/switching.yaml`` as a policy."""
     path = Path(path) if path is not None else config_dir() / DEFAULT_PATH
     if not path.is_file():
-        raise FileNotFoundError(f"{path} not found; run `python -m baselines.switching`")
+        raise FileNotFoundError(f"{path} not found; run `python -m hydro_env.baselines.switching`")
     d = read_yaml(path)
     return SwitchingImpedance(float(d["m_c"]), float(d["b_over"]), float(d["b_under"]),
                               action_range=action_range)
@@ -166,7 +166,7 @@ def main(argv: list[str] | None = None) -> int:
     t0 = time.perf_counter()
     result = tune(masses, a.grid_b, a.seeds, a.sweeps)
     wall = time.perf_counter() - t0
-    command = (f"python -m baselines.switching --masses {a.masses} --grid-b {a.grid_b} "
+    command = (f"python -m hydro_env.baselines.switching --masses {a.masses} --grid-b {a.grid_b} "
                f"--seeds {a.seeds} --sweeps {a.sweeps} --out {a.out}")
     header = ("# switching: b_c = b_over while F_L > F_Ld, b_under otherwise, m_c constant.\n"
               f"# Produced by: {command}\n"

@@ -1,6 +1,6 @@
 # EDOBC inner loop (paper Eqs. 27-49). Fields of hydro_env.EdobcParams.
 # The paper's Table 4 (controller gains) is missing: every gain below is ours.
-# How they were chosen: `python -m hydro_tools.tune_edobc` (see its docstring and docs/model.md,
+# How they were chosen: `python -m hydro_env.tools.tune_edobc` (see its docstring and docs/model.md,
 # "EDOBC gains and how they were chosen"): a two-stage random search that minimizes the worst normalized tracking
 # tracking requirement on paper_fig7 and paper_fig11-14 with sensor noise, the 16 plant
 # corners and the optional spool model; together with the filter cut-offs in sensors.yaml.
@@ -18,7 +18,7 @@ k12: 0.0              # -        b2_hat adaptation (Eq. 30/42); used only with l
 k13: 1.5e5            # -        b3_hat adaptation (Eq. 31/43)
 k14: 9.0e7            # -        d_hat adaptation (Eq. 32/44)
 alpha_dot_cutoff: 70.0  # Hz     1st-order low-pass of the backward difference giving alpha3_dot
-# Initial estimates: `python -m hydro_tools.identify` (quasi-static sweep through 0.01-0.03 m/s
+# Initial estimates: `python -m hydro_env.tools.identify` (quasi-static sweep through 0.01-0.03 m/s
 # against the nominal load, ideal sensors, least squares; the paper identified at 0.02 m/s).
 # b2_hat starts from the nominal load b2(u_l,nominal) of each scenario.
 b1_hat0: 3000.1       # N*s/m    identified

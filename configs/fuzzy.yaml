@@ -1,5 +1,5 @@
 # The paper's Mamdani fuzzy impedance scheduler (paper §3, Tables 1, 2, 5, Eqs. 22-26).
-# Edit freely: baselines.FuzzyScheduler reads this file (or another one by path).
+# Edit freely: hydro_env.baselines.FuzzyScheduler reads this file (or another one by path).
 # Inference: Mamdani, min for AND, max aggregation, centroid defuzzification.
 # Membership functions: the paper's figures are missing; evenly spaced triangles over each
 # universe, the end sets as shoulders (paper §3, Tables 1, 2 and 5).

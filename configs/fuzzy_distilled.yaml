@@ -1,4 +1,4 @@
-# Distilled Mamdani table (baselines.fuzzy_learn), same format as fuzzy.yaml
+# Distilled Mamdani table (hydro_env.baselines.fuzzy_learn), same format as fuzzy.yaml
 # plus peaks and a scaling block.
 # Produced by: hydro-fuzzy distill --no-progress (107 s wall)
 # teacher ppo_scheduler.zip, seed 0, 3 DAgger rounds x 60 CMA-ES generations on 64 train draws;

@@ -1,4 +1,4 @@
-# Tuned Mamdani table (baselines.fuzzy_learn), same format as fuzzy.yaml
+# Tuned Mamdani table (hydro_env.baselines.fuzzy_learn), same format as fuzzy.yaml
 # plus peaks and a scaling block.
 # Produced by: hydro-fuzzy tune --checkpoint runs/fuzzy_tune/state.pkl --overwrite (886 s wall)
 # seed 0, 100 generations x 16, 64 train draws per evaluation;

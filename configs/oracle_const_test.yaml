@@ -1,6 +1,6 @@
 # oracle_const on the test suite: the best constant of a 11 x 25 log grid over the wide range, per episode, in hindsight.
-# Produced by: python -m baselines.oracle --suite test --out configs/oracle_const_test.yaml (983 s wall). Not a policy: the 100 of the score.
-command: python -m baselines.oracle --suite test --out configs/oracle_const_test.yaml
+# Produced by: python -m hydro_env.baselines.oracle --suite test --out configs/oracle_const_test.yaml (983 s wall). Not a policy: the 100 of the score.
+command: python -m hydro_env.baselines.oracle --suite test --out configs/oracle_const_test.yaml
 suite: test
 grid:
 - 11

@@ -6,7 +6,7 @@ pressure_offset: 2.0e5   # Pa   half-width of the per-episode uniform offset; th
                          #      read as a static error bound (docs/model.md "Parameters")
 pressure_noise_std: 2.0e4  # Pa white noise, assumed (about 0.05% of the 40 MPa HM20-1X400 range)
 # Signal conditioning (ours; the paper differentiates the position signal and says no more).
-# Cut-offs chosen together with the EDOBC gains (configs/edobc.yaml, hydro_tools.tune_edobc).
+# Cut-offs chosen together with the EDOBC gains (configs/edobc.yaml, hydro_env.tools.tune_edobc).
 velocity_cutoff: 340.0   # Hz   2nd-order Butterworth low-pass after the backward difference of position
 pressure_cutoff: 90.0    # Hz   1st-order low-pass on the drive-chamber pressures used by EDOBC
 force_cutoff: 19.0       # Hz   1st-order low-pass on the measured load force

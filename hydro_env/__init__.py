@@ -17,6 +17,7 @@ from .params import (
     SensorParams,
     SimParams,
     config_dir,
+    models_dir,
 )
 from .policy import InLoopScheduler, Policy
 from .randomize import ScenarioDistribution, load_scenario_source  # noqa: E402
@@ -44,7 +45,7 @@ __all__ = [
     "load_scenario_source",
     "METRIC_NAMES", "ActuatorParams", "EdobcParams", "ImpedanceParams", "RewardWeights",
     "Scenario", "ScenarioResult", "SensorParams", "SimParams", "builtin_scenarios",
-    "config_dir", "episode_metrics", "load_scenario", "parse_scenario", "run_scenario",
+    "config_dir", "models_dir", "episode_metrics", "load_scenario", "parse_scenario", "run_scenario",
     "simulate_open_loop",
 ]
 __version__ = "0.1.0"

@@ -14,7 +14,7 @@ with its kinks among seven known points, so the centroid integral is computed
 computation is the reference it is tested against (``tests/test_fuzzy.py``);
 this module is what runs inside the compiled loop, and it owns the packed layout.
 
-Packed layout of a scheduler (``fz``, built by ``baselines.fuzzy.FuzzyScheduler.pack``)::
+Packed layout of a scheduler (``fz``, built by ``hydro_env.baselines.fuzzy.FuzzyScheduler.pack``)::
 
     0..4      number of sets of V_c, dF_c, |dF_c/dt|, M, B
     5..10     universes (low, high) of V_c, dF_c, |dF_c/dt|

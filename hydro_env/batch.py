@@ -62,7 +62,7 @@ class BatchCore:
         termination_penalty: subtracted from the reward of a terminating step.
         impedance_params: action ranges and fuzzy scaling (default ``configs/impedance.yaml``).
         inner_scheduler: an in-loop scheduler (an object with ``pack()``, e.g.
-            ``baselines.FuzzyScheduler()``) that sets (m_c, b_c) at every 1 ms tick inside
+            ``hydro_env.baselines.FuzzyScheduler()``) that sets (m_c, b_c) at every 1 ms tick inside
             the compiled loop; the action is then ignored.
         action_range: ``"wide"`` (log-scaled, the default), ``"paper"`` (Table 5, linear)
             or an :class:`~hydro_env.action.ActionMap`.
@@ -118,7 +118,7 @@ class BatchCore:
             fz = in_loop_schedule(inner_scheduler)
             if fz is None:
                 raise ValueError("inner_scheduler must have a pack() method (e.g. "
-                                 "baselines.FuzzyScheduler())")
+                                 "hydro_env.baselines.FuzzyScheduler())")
         set_in_loop(self.S, self.impedance, fz)
         self.noisy = np.zeros(n, dtype=bool)
         self.max_steps = np.zeros(n, dtype=np.int64)

@@ -276,7 +276,7 @@ def run_fast(ep: Episode, schedule: Schedule, impedance: bool = True) -> tuple[n
 
     A constant schedule runs in compiled calls of about 10 ms each (:data:`CHUNK_SUBSTEPS`,
     so that Ctrl-C is handled between them); so does an in-loop scheduler (an object with
-    ``pack()``, such as ``baselines.FuzzyScheduler``), which decides at every tick inside
+    ``pack()``, such as ``hydro_env.baselines.FuzzyScheduler``), which decides at every tick inside
     the kernel. A callable schedule is asked before
     every tick with the previous tick's signals (the initial row before the first)
     and then advances the kernel by one tick.

@@ -2,7 +2,7 @@
 
 A *policy* is anything with SB3's ``predict(observation, state, episode_start,
 deterministic) -> (action, state)`` working on a batch of observations: an SB3
-model, ``baselines.FuzzyScheduler``, ``baselines.FixedImpedance``...
+model, ``hydro_env.baselines.FuzzyScheduler``, ``hydro_env.baselines.FixedImpedance``...
 :func:`episode_metrics_batch` runs one episode per seed, all seeds side by side
 in the native vector env, and returns each episode's metrics.
 """

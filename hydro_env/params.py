@@ -72,6 +72,25 @@ def config_dir() -> Path:
     raise FileNotFoundError(f"cannot find the hydro_env configs next to {here}")
 
 
+#: The shipped schedulers: alias -> model file in :func:`models_dir` (each with its ``.yaml``
+#: sidecar and SB3's ``_vecnormalize.pkl``), e.g. ``hydro-bench --policies ppo``.
+SHIPPED_MODELS = {"ppo": "ppo_scheduler.zip"}
+
+
+def models_dir() -> Path:
+    """Return the folder holding the shipped scheduler models and their sidecars.
+
+    In a source checkout this is the top-level ``models/``; in an installed
+    (non-editable) package it is ``hydro_env/models`` (see ``pyproject.toml``).
+    ``hydro_env.agents.shipped_model_path`` resolves a model's alias in it.
+    """
+    here = Path(__file__).resolve().parent
+    for candidate in (here / "models", here.parent / "models"):
+        if candidate.is_dir() and any(candidate.glob("*.zip")):
+            return candidate
+    raise FileNotFoundError(f"cannot find the shipped models next to {here}")
+
+
 def _pos(**kw: Any) -> Any:
     return field(metadata={"gt": 0.0, **kw})
 

@@ -1,12 +1,12 @@
 """The two interfaces a scheduler can implement.
 
 - :class:`Policy`: stable-baselines3's ``predict`` shape, on a batch of observations.
-  SB3 models, ``agents.LearnedScheduler`` and every ``baselines`` class have it, so one
+  SB3 models, ``hydro_env.agents.LearnedScheduler`` and every ``baselines`` class have it, so one
   evaluation loop (:func:`hydro_env.evaluation.episode_metrics_batch`) serves them all.
 - :class:`InLoopScheduler`: an object whose ``pack()`` returns a packed fuzzy table
   (the layout of :mod:`hydro_env._fuzzy`), which the compiled loop evaluates at every
   1 ms tick (``inner_scheduler=`` of the environments, or a schedule of
-  :func:`hydro_env.run_scenario`). ``baselines.FuzzyScheduler`` has both.
+  :func:`hydro_env.run_scenario`). ``hydro_env.baselines.FuzzyScheduler`` has both.
 
 Both are ``runtime_checkable``: ``isinstance(x, Policy)`` tests for the method.
 """

@@ -128,7 +128,7 @@ def run_scenario(scenario: str | Path | Scenario, schedule: Schedule | None = No
         schedule: constant ``(m_c, b_c)``; or a callable ``(t, signals) -> (m_c, b_c)``
             asked before every 1 ms tick with the previous tick's signals (the keys
             of ``traces``); or an in-loop scheduler (an object with ``pack()``, e.g.
-            ``baselines.FuzzyScheduler()``) that decides at every tick, from that
+            ``hydro_env.baselines.FuzzyScheduler()``) that decides at every tick, from that
             tick's measurements, inside the compiled loop; ``None`` uses the constant default of
             ``configs/impedance.yaml`` (m_c = 550 N*s^2/m, b_c = 2.4e6 N*s/m, i.e. M = B = 0.5).
         impedance: False runs plain EDOBC (the command is never bent).

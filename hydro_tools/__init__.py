@@ -1,14 +1,14 @@
 """Tools around hydro-impedance that the environment itself does not need at run time.
 
-- ``hydro-bench`` (:mod:`hydro_tools.hydro_bench`): the policy benchmark on the fixed
+- ``hydro-bench`` (:mod:`hydro_env.tools.hydro_bench`): the policy benchmark on the fixed
   suites of :mod:`hydro_env.protocol`, for baselines and learned schedulers alike;
-  :mod:`hydro_tools.seed_report` summarizes training seeds from its output.
-- Speed: :mod:`hydro_tools.bench_sim` (the compiled closed loop),
-  :mod:`hydro_tools.bench_env` (Gymnasium steps/s against Pendulum-v1),
-  :mod:`hydro_tools.bench_fuzzy` (the fuzzy scheduler),
-  :mod:`hydro_tools.bench_train` (SB3 training throughput).
-- Calibration: :mod:`hydro_tools.tune_edobc` (how the EDOBC gains were chosen) and
-  :mod:`hydro_tools.identify` (the initial friction estimates).
+  :mod:`hydro_env.tools.seed_report` summarizes training seeds from its output.
+- Speed: :mod:`hydro_env.tools.bench_sim` (the compiled closed loop),
+  :mod:`hydro_env.tools.bench_env` (Gymnasium steps/s against Pendulum-v1),
+  :mod:`hydro_env.tools.bench_fuzzy` (the fuzzy scheduler),
+  :mod:`hydro_env.tools.bench_train` (SB3 training throughput).
+- Calibration: :mod:`hydro_env.tools.tune_edobc` (how the EDOBC gains were chosen) and
+  :mod:`hydro_env.tools.identify` (the initial friction estimates).
 
 Each is a command, ``python -m hydro_tools.<name> --help``; ``docs/tools.md`` describes them.
 """

@@ -1,4 +1,4 @@
-"""Environment throughput: ``python -m hydro_tools.bench_env``.
+"""Environment throughput: ``python -m hydro_env.tools.bench_env``.
 
 Measures, in one run and on the same machine:
 

@@ -1,4 +1,4 @@
-"""Speed of the fuzzy scheduler: ``python -m hydro_tools.bench_fuzzy``.
+"""Speed of the fuzzy scheduler: ``python -m hydro_env.tools.bench_fuzzy``.
 
 Prints, side by side: one scikit-fuzzy control-API evaluation (the reference),
 one ``FuzzyScheduler.predict`` on a single observation from Python, the batched
@@ -15,12 +15,12 @@ import time
 import numba as nb
 import numpy as np
 
-from baselines.fuzzy import TABLES, FuzzyScheduler, load_fuzzy
 from hydro_env import _fuzzy, _kernel
 from hydro_env._layout import N_TR, TR
+from hydro_env.baselines.fuzzy import TABLES, FuzzyScheduler, load_fuzzy
 from hydro_env.core import make_episode, pack_episode
 from hydro_env.scenario import parse_scenario
-from hydro_tools.bench_sim import BENCH_SCENARIO
+from hydro_env.tools.bench_sim import BENCH_SCENARIO
 
 
 @nb.njit(cache=True)

@@ -1,4 +1,4 @@
-"""Speed benchmark of the simulator core: ``python -m hydro_tools.bench_sim``.
+"""Speed benchmark of the simulator core: ``python -m hydro_env.tools.bench_sim``.
 
 Prints the closed-loop real-time factor of one actuator (1 kHz control, RK4
 substeps as configured (4 per tick by default), sensors with noise, EDOBC and the impedance rule all inside

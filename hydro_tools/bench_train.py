@@ -1,4 +1,4 @@
-"""Training throughput: ``python -m hydro_tools.bench_train``.
+"""Training throughput: ``python -m hydro_env.tools.bench_train``.
 
 Trains PPO with the settings of ``configs/agents/ppo.yaml`` for ``--timesteps``
 steps on HydroImpedance-v1 (the batched SB3 VecEnv) and on ``Pendulum-v1``
@@ -18,7 +18,7 @@ from stable_baselines3 import PPO
 from stable_baselines3.common.env_util import make_vec_env
 from stable_baselines3.common.vec_env import VecEnvWrapper, VecNormalize
 
-from agents.train import OWN_KEYS, load_agent_config
+from hydro_env.agents.train import OWN_KEYS, load_agent_config
 from hydro_env.sb3_vec import make_sb3_vec_env
 
 

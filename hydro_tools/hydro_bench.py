@@ -1,14 +1,15 @@
 """``hydro-bench``: compare impedance schedulers with statistics and pictures.
 
-    hydro-bench --policies edobc,fuzzy,best_fixed_paper,best_fixed,switching,\
-models/ppo_scheduler.zip,oracle_const --suite test --jobs 2 --out results/bench
+    hydro-bench --policies edobc,fuzzy,best_fixed_paper,best_fixed,switching,ppo,oracle_const \
+        --suite test --jobs 2 --out results/bench
 
 Policies (``--policies``, comma list): ``edobc`` (plain EDOBC, impedance off),
 ``fuzzy`` (the paper's table), ``best_fixed`` (the best constant over the wide
 range, ``configs/best_fixed.yaml``), ``best_fixed_paper`` (the best constant in
 the paper's Table 5 box), ``switching`` (``configs/switching.yaml``),
 ``fixed:<m_c>,<b_c>``, ``oracle_const`` (the best constant per episode in
-hindsight: a reference row, not a policy), or a path to an SB3 model ``.zip``
+hindsight: a reference row, not a policy), ``ppo`` (the shipped scheduler, by its
+alias; ``hydro_env.params.SHIPPED_MODELS``), or a path to an SB3 model ``.zip``
 (with its sidecar). Every run also evaluates ``fuzzy`` and ``oracle_const``, the 0
 and 100 of the normalized score, and lists them.
 
@@ -46,6 +47,8 @@ from tqdm import tqdm
 
 from hydro_env.evaluation import pool_map
 from hydro_env.metrics import METRIC_NAMES
+from hydro_env.params import SHIPPED_MODELS as SHIPPED
+from hydro_env.params import models_dir
 from hydro_env.policy import Policy
 from hydro_env.protocol import scenario_label
 from hydro_env.scenario import builtin_scenarios
@@ -99,7 +102,7 @@ def parse_policies(text: str, trust: bool = False) -> list[PolicySpec]:
             except ValueError:
                 raise BenchError(f"policy {tok},{tokens[i + 1]}: expected fixed:<m_c>,<b_c> with "
                                  "numbers") from None
-            from baselines import FixedImpedance
+            from hydro_env.baselines import FixedImpedance
 
             try:
                 FixedImpedance(m_c, b_c)
@@ -107,13 +110,15 @@ def parse_policies(text: str, trust: bool = False) -> list[PolicySpec]:
                 raise BenchError(f"policy {tok},{tokens[i + 1]}: {exc}") from None
             specs.append(PolicySpec(f"fixed:{m_c:g},{b_c:g}", "fixed", (m_c, b_c)))
             i += 1
+        elif tok in SHIPPED:  # a shipped scheduler by alias
+            specs.append(PolicySpec(tok, "model", str(models_dir() / SHIPPED[tok])))
         elif tok.endswith(".zip") or Path(tok).exists():
             if not Path(tok).is_file():
                 raise BenchError(f"policy {tok!r}: model file not found")
             specs.append(PolicySpec(Path(tok).stem, "trusted_model" if trust else "model",
                                     str(Path(tok).resolve())))
         else:
-            raise BenchError(f"unknown policy {tok!r} ({', '.join(NAMED)}, "
+            raise BenchError(f"unknown policy {tok!r} ({', '.join(NAMED + tuple(SHIPPED))}, "
                              "fixed:<m_c>,<b_c>, or a path to a .zip model)")
         i += 1
     if not specs:
@@ -132,26 +137,26 @@ def build_policy(spec: PolicySpec) -> tuple[Policy | None, dict[str, Any]]:
     if spec.kind == "edobc":
         return None, {"impedance": False}
     if spec.kind == "fuzzy":
-        from baselines import FuzzyScheduler
+        from hydro_env.baselines import FuzzyScheduler
 
         return FuzzyScheduler(), {}
     if spec.kind in ("best_fixed", "best_fixed_paper"):
-        from baselines import load_best_fixed
+        from hydro_env.baselines import load_best_fixed
 
         return load_best_fixed(name=spec.kind), {}
     if spec.kind == "switching":
-        from baselines import load_switching
+        from hydro_env.baselines import load_switching
 
         return load_switching(), {}
     if spec.kind in ("fuzzy_tuned", "fuzzy_distilled"):
-        from baselines import load_fuzzy
+        from hydro_env.baselines import load_fuzzy
 
         return load_fuzzy(spec.kind), {}
     if spec.kind == "fixed":
-        from baselines import FixedImpedance
+        from hydro_env.baselines import FixedImpedance
 
         return FixedImpedance(*spec.arg), {}
-    from agents.scheduler import load_scheduler
+    from hydro_env.agents.scheduler import load_scheduler
 
     return load_scheduler(spec.arg, trust=spec.kind == "trusted_model"), {}
 
@@ -200,8 +205,8 @@ def policy_for(spec: PolicySpec, scenario: str, seeds: list[int]
     """:func:`build_policy`, and for ``oracle_const`` the table of each seed's own constant."""
     if spec.kind != "oracle_const":
         return build_policy(spec)
-    from baselines.grid import TablePolicy
     from hydro_env.action import ActionMap
+    from hydro_env.baselines.grid import TablePolicy
 
     amap = ActionMap.named("wide")
     best = [spec.arg[(scenario_label(scenario), s)] for s in seeds]
@@ -329,8 +334,8 @@ def _trace_figures(specs: list[PolicySpec], entries: list[tuple[str, list[int]]]
 def _pareto(rows: list[dict[str, Any]], specs: list[PolicySpec],
             entries: list[tuple[str, list[int]]], out: Path, agent_dt: float) -> Path:
     """Velocity RMSE vs force violation on the suite's first PARETO_EPISODES episodes."""
-    from baselines.grid import TablePolicy, constant_actions, wide_pairs
     from hydro_env.action import ActionMap
+    from hydro_env.baselines.grid import TablePolicy, constant_actions, wide_pairs
     from hydro_env.evaluation import episode_metrics_batch
     from hydro_env.plotting import new_figure
     from hydro_env.stats import bootstrap_ci
@@ -391,10 +396,10 @@ def _with_oracle(specs: list[PolicySpec], suite: str, entries: list[tuple[str, l
                  rate: int, progress: bool) -> list[PolicySpec]:
     """Attach the per-episode best constants to the ``oracle_const`` spec.
 
-    The named suites' tables are stored (``baselines.oracle``); anything else is
+    The named suites' tables are stored (``hydro_env.baselines.oracle``); anything else is
     computed here, over the same grid, with a progress bar.
     """
-    from baselines.oracle import load_oracle, oracle_costs
+    from hydro_env.baselines.oracle import load_oracle, oracle_costs
 
     table = load_oracle(suite) if rate == 100 else None
     needed = {(scenario_label(sc), s) for sc, seeds in entries for s in seeds}
@@ -481,7 +486,7 @@ def run(policies: str, suite: str, seeds: int = 1, rate: int = 100, jobs: int = 
     """Run the benchmark; returns the summary rows. Raises BenchError on bad input.
 
     ``trust``: load model files the plain SB3 way (``--trust-model``); by default nothing
-    in a model file is executed (``agents.scheduler.load_model``).
+    in a model file is executed (``hydro_env.agents.scheduler.load_model``).
 
     Everything is checked first (:func:`validate`); the results are built in a private
     folder beside ``out`` and swapped into place at the end (:mod:`hydro_env.outdir`), so
@@ -536,7 +541,8 @@ def main(argv: list[str] | None = None) -> int:
     """Entry point of ``hydro-bench``."""
     p = argparse.ArgumentParser(prog="hydro-bench", description="Compare impedance schedulers.")
     p.add_argument("--policies", default=",".join(NAMED),
-                   help=f"comma list: {', '.join(NAMED)}, fixed:<m_c>,<b_c>, or a .zip model")
+                   help=f"comma list: {', '.join(NAMED + tuple(SHIPPED))}, fixed:<m_c>,<b_c>, or a "
+                        ".zip model")
     p.add_argument("--suite", default="paper",
                    help="paper, validation, test, a directory of scenario YAMLs, or one YAML")
     p.add_argument("--seeds", type=int, default=1,

@@ -12,7 +12,7 @@ gives b1_hat0 and b3_hat0 (ideal sensors; d_hat0 = 0). b2_hat0 is the nominal
 load b2(u_l,nominal) (paper §4). The result is stored in ``configs/edobc.yaml``;
 ``tests/test_edobc.py`` checks that this command reproduces it.
 
-Run ``python -m hydro_tools.identify``.
+Run ``python -m hydro_env.tools.identify``.
 """
 
 from __future__ import annotations

@@ -1,6 +1,6 @@
 """Aggregate training seeds from a ``hydro-bench`` run, in the manner of rliable.
 
-    python -m hydro_tools.seed_report results/seeds/metrics.csv --group ppo=ppo_s --group sac=sac_s
+    python -m hydro_env.tools.seed_report results/seeds/metrics.csv --group ppo=ppo_s --group sac=sac_s
 
 Each ``--group NAME=PREFIX`` collects the policies whose names start with PREFIX
 (one per training seed). For each seed it takes the suite's mean episode cost and

@@ -1,4 +1,4 @@
-"""How the EDOBC gains were chosen: ``python -m hydro_tools.tune_edobc``.
+"""How the EDOBC gains were chosen: ``python -m hydro_env.tools.tune_edobc``.
 
 The paper's Table 4 (the gains) is missing, so the gains in ``configs/edobc.yaml``
 and the filter cut-offs in ``configs/sensors.yaml`` are ours. They come from a

@@ -8,9 +8,9 @@ import gymnasium as gym
 import numpy as np
 import pytest
 
-from baselines import FixedImpedance, FuzzyScheduler
 from hydro_env import ActionMap, HydroImpedanceEnv, ImpedanceParams, run_scenario
 from hydro_env._layout import E
+from hydro_env.baselines import FixedImpedance, FuzzyScheduler
 from hydro_env.evaluation import episode_metrics_batch
 from hydro_env.metrics import RewardWeights
 

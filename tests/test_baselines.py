@@ -8,7 +8,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from baselines import (
+from hydro_env import ActionMap, HydroImpedanceEnv, run_scenario
+from hydro_env.baselines import (
     FixedImpedance,
     FuzzyScheduler,
     SwitchingImpedance,
@@ -16,8 +17,7 @@ from baselines import (
     load_switching,
     reproduce,
 )
-from baselines.best_fixed import grid_search
-from hydro_env import ActionMap, HydroImpedanceEnv, run_scenario
+from hydro_env.baselines.best_fixed import grid_search
 from hydro_env.evaluation import episode_metrics_batch
 from hydro_env.params import config_dir, read_yaml
 from hydro_env.protocol import TUNING_SEEDS
@@ -72,7 +72,7 @@ def test_best_fixed_is_reproducible() -> None:
 def test_stored_best_fixed(name: str) -> None:
     """The stored winner is what its command gives now, on a subset of its seeds."""
     data = read_yaml(config_dir() / f"{name}.yaml")
-    assert data["command"].startswith("python -m baselines.best_fixed --range ")
+    assert data["command"].startswith("python -m hydro_env.baselines.best_fixed --range ")
     n_m, n_b = data["grid"]
     assert n_m * n_b == len(data["points"]) >= 64
     pol = load_best_fixed(name=name)

@@ -1,10 +1,10 @@
-"""The speed benchmarks (``hydro_tools.bench_*``) print their tables."""
+"""The speed benchmarks (``hydro_env.tools.bench_*``) print their tables."""
 
 from __future__ import annotations
 
 import pytest
 
-from hydro_tools import bench_env, bench_fuzzy, bench_sim
+from hydro_env.tools import bench_env, bench_fuzzy, bench_sim
 
 
 def test_bench_sim_prints_its_figures(capsys: pytest.CaptureFixture[str],

@@ -14,7 +14,7 @@ from hydro_env.edobc import Edobc
 from hydro_env.params import ActuatorParams
 from hydro_env.sensors import Measurement
 from hydro_env.sim import ScenarioResult
-from hydro_tools.identify import identify_friction
+from hydro_env.tools.identify import identify_friction
 
 TRANSIENT = 2.0  # s, excluded from the tracking figures
 
@@ -160,7 +160,7 @@ def test_alpha3_dot_is_a_filtered_difference() -> None:
 
 
 def test_identification_reproduces_initial_estimates() -> None:
-    """`python -m hydro_tools.identify` gives the b1_hat0, b3_hat0 stored in configs/edobc.yaml."""
+    """`python -m hydro_env.tools.identify` gives the b1_hat0, b3_hat0 stored in configs/edobc.yaml."""
     out = identify_friction()
     g = EdobcParams.default()
     assert out["v_min"] < 0.02 < out["v_max"]

@@ -10,9 +10,9 @@ import numpy as np
 import pytest
 import yaml
 
-from baselines import FuzzyScheduler, load_fuzzy_config
 from hydro_env import ActionMap, HydroImpedanceEnv
 from hydro_env._fuzzy import centroid
+from hydro_env.baselines import FuzzyScheduler, load_fuzzy_config
 from hydro_env.params import config_dir
 
 
@@ -185,7 +185,7 @@ def test_bad_fuzzy_files_name_the_problem(tmp_path: Path, edit, message: str) ->
 @pytest.fixture(scope="module")
 def learned_like() -> FuzzyScheduler:
     """A table with every learnable part moved: peaks, per-rule output sets, scaling, log map."""
-    from baselines.fuzzy_learn import TableCoder
+    from hydro_env.baselines.fuzzy_learn import TableCoder
     from hydro_env.params import ImpedanceParams
 
     coder = TableCoder(ImpedanceParams.default())
@@ -209,7 +209,7 @@ def test_any_table_matches_scikit_fuzzy(learned_like: FuzzyScheduler) -> None:
 
 
 def test_table_yaml_round_trip(learned_like: FuzzyScheduler, tmp_path: Path) -> None:
-    from baselines.fuzzy import write_fuzzy_config
+    from hydro_env.baselines.fuzzy import write_fuzzy_config
 
     path = write_fuzzy_config(learned_like.config, tmp_path / "t.yaml", "a header\nline two")
     assert path.read_text().startswith("# a header\n# line two\n")

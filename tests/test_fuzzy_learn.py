@@ -9,9 +9,10 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from baselines import FixedImpedance, FuzzyScheduler, load_switching
-from baselines.fuzzy_cli import main as fuzzy_main
-from baselines.fuzzy_learn import (
+from hydro_env.action import ActionMap
+from hydro_env.baselines import FixedImpedance, FuzzyScheduler, load_switching
+from hydro_env.baselines.fuzzy_cli import main as fuzzy_main
+from hydro_env.baselines.fuzzy_learn import (
     N_SETS,
     TableCoder,
     collect_states,
@@ -21,7 +22,6 @@ from baselines.fuzzy_learn import (
     switching_start,
     tune,
 )
-from hydro_env.action import ActionMap
 from hydro_env.params import ImpedanceParams
 from hydro_env.protocol import TUNING_SEEDS
 
@@ -146,9 +146,9 @@ def test_show_prints_the_tables_and_draws_the_heat_maps(tmp_path: Path,
 
 @pytest.mark.parametrize("name", ["fuzzy_tuned", "fuzzy_distilled"])
 def test_shipped_tables_load_and_are_on_the_ladder(name: str) -> None:
-    from baselines import load_fuzzy
-    from baselines.fuzzy import table_path
-    from hydro_tools.hydro_bench import build_policy, parse_policies
+    from hydro_env.baselines import load_fuzzy
+    from hydro_env.baselines.fuzzy import table_path
+    from hydro_env.tools.hydro_bench import build_policy, parse_policies
 
     head = table_path(name).read_text().splitlines()[:4]
     assert any(line.startswith("# Produced by: hydro-fuzzy ") for line in head)
@@ -163,7 +163,7 @@ def test_shipped_tables_load_and_are_on_the_ladder(name: str) -> None:
 def _ladder_on_test() -> tuple[dict, float]:
     import tempfile
 
-    from hydro_tools.hydro_bench import run
+    from hydro_env.tools.hydro_bench import run
 
     model = Path(__file__).resolve().parent.parent / "models" / "ppo_scheduler.zip"
     out = Path(tempfile.mkdtemp()) / "bench"

@@ -17,8 +17,8 @@ import yaml
 
 from hydro_env.metrics import METRIC_NAMES
 from hydro_env.stats import bootstrap_ci
-from hydro_tools import hydro_bench
-from hydro_tools.hydro_bench import build_policy, main, parse_policies
+from hydro_env.tools import hydro_bench
+from hydro_env.tools.hydro_bench import build_policy, main, parse_policies
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -148,7 +148,7 @@ def test_interrupt_leaves_the_folder_as_it_was(tiny_suite: Path, tmp_path: Path,
 
 
 def _bench_cmd(suite: Path, out: Path, *extra: str) -> list[str]:
-    return [sys.executable, "-m", "hydro_tools.hydro_bench", "--policies", "edobc,fuzzy",
+    return [sys.executable, "-m", "hydro_env.tools.hydro_bench", "--policies", "edobc,fuzzy",
             "--suite", str(suite), "--out", str(out), "--no-figures", *extra]
 
 
@@ -214,7 +214,7 @@ def test_ctrl_c_with_two_jobs_ends_within_a_second(tiny_suite: Path, tmp_path: P
     """--jobs 2: SIGINT while the workers compute ends hydro-bench within 1 s, exit 130."""
     out = tmp_path / "res"
     env = {**os.environ, "PYTHONPATH": str(ROOT)}
-    cmd = [sys.executable, "-m", "hydro_tools.hydro_bench", "--policies", "edobc", "--suite",
+    cmd = [sys.executable, "-m", "hydro_env.tools.hydro_bench", "--policies", "edobc", "--suite",
            "test", "--jobs", "2", "--out", str(out), "--no-figures"]  # minutes of work
     proc = subprocess.Popen(cmd, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
                             text=True)

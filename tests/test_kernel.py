@@ -75,7 +75,7 @@ def test_fast_matches_reference_ideal_sensors_no_impedance() -> None:
 
 
 def test_fast_matches_reference_with_the_in_loop_fuzzy_scheduler() -> None:
-    from baselines import FuzzyScheduler
+    from hydro_env.baselines import FuzzyScheduler
 
     ep = make_episode("paper_fig11", sensor_noise=True, seed=2)
     fast, _ = run_fast(ep, FuzzyScheduler(), impedance=True)
@@ -94,8 +94,8 @@ def test_fast_matches_reference_with_tank_pressure() -> None:
 
 def test_fast_matches_reference_with_a_learned_table_in_the_loop() -> None:
     """Moved peaks, per-rule output sets, its own scaling and the log map, at 1 kHz."""
-    from baselines import FuzzyScheduler
-    from baselines.fuzzy_learn import TableCoder
+    from hydro_env.baselines import FuzzyScheduler
+    from hydro_env.baselines.fuzzy_learn import TableCoder
     from hydro_env.params import ImpedanceParams
 
     coder = TableCoder(ImpedanceParams.default())

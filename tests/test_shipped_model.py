@@ -7,8 +7,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from agents import load_scheduler, validation_metrics
-from baselines import FuzzyScheduler, load_best_fixed, load_switching
+from hydro_env.agents import load_scheduler, validation_metrics
+from hydro_env.baselines import FuzzyScheduler, load_best_fixed, load_switching
 from hydro_env.params import read_yaml
 
 MODEL = Path(__file__).resolve().parent.parent / "models" / "ppo_scheduler.zip"
@@ -24,6 +24,39 @@ def test_shipped_model_and_sidecar() -> None:
     sched = load_scheduler(MODEL)
     a, _ = sched.predict(np.zeros(13, dtype=np.float32))
     assert a.shape == (2,) and np.all(np.abs(a) <= 1)
+
+
+def test_shipped_alias_and_loader_find_the_shipped_file() -> None:
+    from hydro_env.agents import load_shipped, shipped_model_path
+
+    assert shipped_model_path("ppo").resolve() == MODEL.resolve()
+    obs = np.random.default_rng(0).uniform(-1, 1, size=(64, 13)).astype(np.float32)
+    a, _ = load_shipped("ppo").predict(obs)
+    b, _ = load_scheduler(MODEL).predict(obs)
+    np.testing.assert_array_equal(a, b)
+    with pytest.raises(ValueError, match="no shipped scheduler 'sac'"):
+        shipped_model_path("sac")
+
+
+def test_sb3_vecnormalize_file_matches_the_sidecar() -> None:
+    """SB3's own ``VecNormalize.load`` on the shipped .pkl gives the scheduler's actions."""
+    import gymnasium as gym
+    from stable_baselines3 import PPO
+    from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
+
+    from hydro_env.agents.scheduler import sb3_vecnormalize_path
+
+    venv = DummyVecEnv([lambda: gym.make("HydroImpedance-v1")])
+    vn = VecNormalize.load(str(sb3_vecnormalize_path(MODEL)), venv)
+    assert not vn.training and vn.norm_obs
+    sched = load_scheduler(MODEL)
+    obs = np.random.default_rng(1).uniform(-1, 1, size=(256, 13)).astype(np.float32)
+    np.testing.assert_allclose(vn.normalize_obs(obs), sched.normalize(obs), rtol=0, atol=1e-6)
+    model = PPO.load(str(MODEL), device="cpu")  # the repository's own file: trusted
+    a, _ = model.predict(vn.normalize_obs(obs), deterministic=True)
+    b, _ = sched.predict(obs)
+    np.testing.assert_allclose(a, b, rtol=0, atol=1e-6)
+    venv.close()
 
 
 def test_shipped_model_beats_the_baselines_on_average() -> None:
@@ -42,7 +75,7 @@ def _test_suite_run() -> tuple[dict, dict]:
     import csv
     import tempfile
 
-    from hydro_tools.hydro_bench import per_scenario, run
+    from hydro_env.tools.hydro_bench import per_scenario, run
 
     out = Path(tempfile.mkdtemp()) / "bench"
     summary = run(f"best_fixed,switching,{MODEL}", "test", jobs=2, out=out, figures=False,

@@ -1,0 +1,197 @@
+"""``hydro-export``: a learned scheduler as one ONNX graph, normalization included.
+
+The graph maps a batch of raw observations ``obs`` (float32, ``(n, 13)``, as the env
+returns them) to the deterministic action ``action`` (float32, ``(n, 2)`` in
+[-1, 1]): the VecNormalize statistics of the sidecar, the policy network and the
+clip of SB3's ``predict``. Nothing else is needed on a rig's controller: feed it the
+13 observation entries of ``docs/env.md`` every 10 ms and apply
+``hydro_env.ActionMap.to_impedance`` (or its two-line formula) to the output.
+
+    hydro-export ppo --out ppo_scheduler.onnx           # the shipped scheduler, by alias
+    hydro-export runs/ppo_s0/best_model.zip --out s0.onnx --check 10000
+
+PPO (the Gaussian's mean), SAC (tanh of the mean) and TD3 (the actor) export;
+residual schedulers do not (their fuzzy part is not a network). Needs the ``export``
+extra: ``pip install "hydro-impedance[export]"`` (onnx, onnxruntime).
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import warnings
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from .scheduler import LearnedScheduler, load_scheduler, shipped_model_path
+
+OBS_DIM = 13
+ACT_DIM = 2
+
+
+def _torch_module(sched: LearnedScheduler) -> Any:
+    """The deterministic, normalized policy of ``sched`` as a plain ``torch.nn.Module``."""
+    import torch
+    from torch import nn
+
+    if sched.residual:
+        raise ValueError("a residual scheduler adds the fuzzy table's action, which is not a "
+                         "network: it cannot be exported to ONNX")
+    policy = sched.model.policy
+    algo = type(sched.model).__name__
+
+    if algo == "PPO":
+        if getattr(policy, "use_sde", False):
+            raise ValueError("PPO with gSDE: export the mean of a non-SDE policy")
+
+        def head(z: torch.Tensor) -> torch.Tensor:
+            features = policy.extract_features(z, policy.pi_features_extractor)
+            return policy.action_net(policy.mlp_extractor.forward_actor(features))
+    elif algo in ("SAC", "TQC"):
+        actor = policy.actor
+
+        def head(z: torch.Tensor) -> torch.Tensor:
+            features = actor.extract_features(z, actor.features_extractor)
+            return torch.tanh(actor.mu(actor.latent_pi(features)))
+    elif algo == "TD3":
+        actor = policy.actor
+
+        def head(z: torch.Tensor) -> torch.Tensor:
+            return actor.mu(actor.extract_features(z, actor.features_extractor))
+    else:
+        raise ValueError(f"cannot export a {algo} model (PPO, SAC, TQC or TD3)")
+
+    mean = np.zeros(OBS_DIM) if sched.obs_mean is None else sched.obs_mean
+    scale = np.ones(OBS_DIM) if sched.obs_var is None else np.sqrt(sched.obs_var + sched.epsilon)
+    clip = float(sched.clip_obs) if sched.obs_mean is not None else float("inf")
+
+    class Exported(nn.Module):
+        def __init__(self) -> None:
+            super().__init__()
+            self.register_buffer("mean", torch.as_tensor(mean, dtype=torch.float32))
+            self.register_buffer("scale", torch.as_tensor(scale, dtype=torch.float32))
+            self.clip = clip
+            self.policy = policy
+
+        def forward(self, obs: torch.Tensor) -> torch.Tensor:
+            z = (obs - self.mean) / self.scale
+            if self.clip != float("inf"):
+                z = torch.clamp(z, -self.clip, self.clip)
+            return torch.clamp(head(z), -1.0, 1.0)  # SB3's predict clips to the action space
+
+    module = Exported().eval()
+    policy.set_training_mode(False)
+    return module
+
+
+def export_onnx(model: str | Path, out: str | Path, opset: int = 17) -> Path:
+    """Write the scheduler at ``model`` (a path or a shipped alias) to ``out`` as ONNX."""
+    import torch
+
+    path = shipped_model_path(str(model)) if Path(str(model)).suffix != ".zip" else Path(model)
+    module = _torch_module(load_scheduler(path))
+    out = Path(out)
+    tmp = out.with_name(out.name + ".tmp")
+    with warnings.catch_warnings():
+        # the TorchScript exporter: it handles these small MLPs without onnxscript
+        warnings.simplefilter("ignore", DeprecationWarning)
+        torch.onnx.export(module, (torch.zeros(1, OBS_DIM),), str(tmp), dynamo=False,
+                          input_names=["obs"], output_names=["action"],
+                          dynamic_axes={"obs": {0: "batch"}, "action": {0: "batch"}},
+                          opset_version=opset)
+    tmp.replace(out)
+    return out
+
+
+def onnx_session(path: str | Path, threads: int = 1) -> Any:
+    """An onnxruntime session of an exported scheduler, on ``threads`` CPU threads."""
+    import onnxruntime as ort
+
+    opts = ort.SessionOptions()
+    opts.intra_op_num_threads = threads
+    opts.inter_op_num_threads = 1
+    return ort.InferenceSession(str(path), sess_options=opts, providers=["CPUExecutionProvider"])
+
+
+def max_action_difference(onnx_path: str | Path, model: str | Path, n: int = 10_000,
+                          seed: int = 0) -> float:
+    """max |ONNX action - SB3 scheduler action| over ``n`` observations of rollouts.
+
+    The observations are those of the scheduler itself on ``train`` episodes (so they
+    cover what it meets), mixed with uniform draws over the observation box.
+    """
+    import gymnasium as gym
+
+    sched = load_scheduler(model if Path(str(model)).suffix == ".zip"
+                           else shipped_model_path(str(model)))
+    env = gym.make("HydroImpedance-v1")
+    obs, _ = env.reset(seed=seed)
+    rows = []
+    for _ in range(n // 2):
+        rows.append(obs)
+        action, _ = sched.predict(obs)
+        obs, _, terminated, truncated, _ = env.step(action)
+        if terminated or truncated:
+            obs, _ = env.reset()
+    space = env.observation_space
+    rng = np.random.default_rng(seed)
+    rows.extend(rng.uniform(space.low, space.high, size=(n - len(rows), OBS_DIM)))
+    batch = np.asarray(rows, dtype=np.float32)
+    env.close()
+    ref, _ = sched.predict(batch)
+    got = onnx_session(onnx_path).run(["action"], {"obs": batch})[0]
+    return float(np.max(np.abs(got - ref)))
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Entry point of ``hydro-export``."""
+    p = argparse.ArgumentParser(prog="hydro-export",
+                                description="Export a learned scheduler to ONNX.")
+    p.add_argument("model", help="a shipped scheduler's alias (ppo) or a .zip model path")
+    p.add_argument("--out", required=True, help="the .onnx file to write")
+    p.add_argument("--opset", type=int, default=17)
+    p.add_argument("--check", type=int, default=0, metavar="N",
+                   help="compare with the SB3 scheduler on N observations and print the "
+                        "largest action difference")
+    p.add_argument("--overwrite", action="store_true", help="replace an existing --out")
+    a = p.parse_args(argv)
+    try:
+        if Path(a.model).suffix == ".zip":
+            if not Path(a.model).is_file():
+                raise ValueError(f"no model at {a.model}")
+        else:
+            shipped_model_path(a.model)
+        if Path(a.out).exists() and not a.overwrite:
+            raise ValueError(f"{a.out} exists (pass --overwrite to replace it)")
+        if a.check < 0:
+            raise ValueError(f"--check must be >= 0, got {a.check}")
+        for module in ("onnx", "onnxruntime") if a.check else ("onnx",):
+            __import__(module)
+    except ImportError as exc:
+        print(f"hydro-export: {exc.name} is missing: pip install 'hydro-impedance[export]'",
+              file=sys.stderr)
+        return 2
+    except (ValueError, FileNotFoundError) as exc:
+        print(f"hydro-export: {exc}", file=sys.stderr)
+        return 2
+    try:
+        out = export_onnx(a.model, a.out, a.opset)
+    except ValueError as exc:
+        print(f"hydro-export: {exc}", file=sys.stderr)
+        return 2
+    print(f"wrote {out} ({out.stat().st_size / 1024:.0f} kB)")
+    if a.check:
+        diff = max_action_difference(out, a.model, a.check)
+        print(f"max |action difference| against SB3 over {a.check} observations: {diff:.2e}")
+    return 0
+
+
+def cli() -> None:
+    """Console-script wrapper."""
+    sys.exit(main())
+
+
+if __name__ == "__main__":
+    cli()

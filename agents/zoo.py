@@ -1,0 +1,146 @@
+"""rl-zoo3 hyperparameter files, derived from the project's agent configs.
+
+``configs/agents/<algo>.yaml`` is the one source of the hyperparameters; the files
+``configs/zoo/<algo>.yml`` are rl-zoo3's format of the same values (the env id as the
+top key, rl-zoo3's keys), written by this module and held equal to it by a test::
+
+    python -m hydro_env.agents.zoo --write      # regenerate configs/zoo/*.yml
+    python -m hydro_env.agents.zoo --check      # exit 1 if a file differs
+
+    python -m rl_zoo3.train --algo ppo --env HydroImpedance-v1 --gym-packages hydro_env \\
+        -conf "$(python -m hydro_env.agents.zoo --path ppo)"
+
+A shipped scheduler can be laid out the way rl-zoo3 saves its runs, so that
+``rl_zoo3.enjoy`` replays it::
+
+    python -m hydro_env.agents.zoo --layout logs            # logs/ppo/HydroImpedance-v1_1/
+    python -m rl_zoo3.enjoy --algo ppo --env HydroImpedance-v1 --gym-packages hydro_env \\
+        -f logs --exp-id 1 --no-render -n 1000
+
+What changes on the way: ``eval_freq`` is rl-zoo3's ``--eval-freq`` flag, not a
+hyperparameter, so it is left out (rl-zoo3 evaluates on its own schedule with its own
+evaluation env, not on this project's validation suite); ``action_noise: {sigma: s}``
+becomes ``noise_type: normal`` with ``noise_std: s``. ``lin_<x>`` rates, ``normalize``,
+``policy_kwargs`` and ``env_kwargs`` are rl-zoo3's own notation already.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from hydro_env.params import config_dir
+
+#: The algorithms with a zoo file.
+ZOO_ALGOS = ("ppo", "sac", "td3")
+ENV_ID = "HydroImpedance-v1"
+
+
+def zoo_path(algo: str) -> Path:
+    """The rl-zoo3 hyperparameter file of ``algo`` (installed as package data)."""
+    if algo not in ZOO_ALGOS:
+        raise ValueError(f"no rl-zoo3 file for {algo!r}; there are {list(ZOO_ALGOS)}")
+    return config_dir() / "zoo" / f"{algo}.yml"
+
+
+def zoo_hyperparams(algo: str) -> dict[str, Any]:
+    """``{ENV_ID: hyperparameters}`` in rl-zoo3's keys, from ``configs/agents/<algo>.yaml``."""
+    from .train import check_config, load_agent_config
+
+    cfg, where = load_agent_config(algo)
+    check_config(algo, cfg, where)
+    out: dict[str, Any] = {}
+    for key, value in cfg.items():
+        if key == "eval_freq":
+            continue  # rl-zoo3's --eval-freq
+        if key == "action_noise":
+            out["noise_type"] = "normal"
+            out["noise_std"] = float(value["sigma"])
+            continue
+        out[key] = value
+    return {ENV_ID: out}
+
+
+def zoo_text(algo: str) -> str:
+    """The file :func:`zoo_path` should hold."""
+    head = (f"# rl-zoo3 hyperparameters of {ENV_ID} for {algo.upper()}, generated from\n"
+            f"# configs/agents/{algo}.yaml (the source; edit that file, then run\n"
+            "# `python -m hydro_env.agents.zoo --write`). eval_freq is rl-zoo3's --eval-freq flag.\n")
+    return head + yaml.safe_dump(zoo_hyperparams(algo), sort_keys=False)
+
+
+def zoo_layout(folder: str | Path, name: str = "ppo", exp_id: int = 1) -> Path:
+    """Lay a shipped scheduler out as an rl-zoo3 run: ``<folder>/<algo>/<ENV_ID>_<exp_id>/``.
+
+    The run holds the model as ``<ENV_ID>.zip`` and, in ``<ENV_ID>/``, SB3's
+    ``vecnormalize.pkl`` and a ``config.yml`` with the sidecar's config (normalization in
+    evaluation mode). Returns the run folder; an existing one is refused.
+    """
+    import shutil
+
+    from hydro_env.params import read_yaml
+
+    from .scheduler import sb3_vecnormalize_path, shipped_model_path, sidecar_path
+
+    model = shipped_model_path(name)
+    meta = read_yaml(sidecar_path(model))
+    algo = str(meta["algo"])
+    run = Path(folder) / algo / f"{ENV_ID}_{exp_id}"
+    if run.exists():
+        raise FileExistsError(f"{run} exists already")
+    stats = run / ENV_ID
+    stats.mkdir(parents=True)
+    shutil.copyfile(model, run / f"{ENV_ID}.zip")
+    shutil.copyfile(sb3_vecnormalize_path(model), stats / "vecnormalize.pkl")
+    config = dict(meta["config"])
+    config.pop("eval_freq", None)
+    config["normalize"] = {"norm_obs": True, "norm_reward": False}
+    (stats / "config.yml").write_text(yaml.safe_dump(config, sort_keys=True))
+    return run
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Write or check the zoo files."""
+    p = argparse.ArgumentParser(prog="python -m hydro_env.agents.zoo",
+                                description="rl-zoo3 files from configs/agents/.")
+    group = p.add_mutually_exclusive_group(required=True)
+    group.add_argument("--write", action="store_true", help="regenerate configs/zoo/*.yml")
+    group.add_argument("--check", action="store_true", help="exit 1 if a file is out of date")
+    group.add_argument("--path", metavar="ALGO", choices=ZOO_ALGOS,
+                       help="print the installed zoo file of ALGO (for rl_zoo3.train -conf)")
+    group.add_argument("--layout", metavar="DIR",
+                       help="lay the shipped scheduler (--model) out as an rl-zoo3 run in DIR")
+    p.add_argument("--model", default="ppo", help="the shipped scheduler's alias (--layout)")
+    a = p.parse_args(argv)
+    if a.path:
+        print(zoo_path(a.path))
+        return 0
+    if a.layout:
+        try:
+            print(zoo_layout(a.layout, a.model))
+        except (FileExistsError, ValueError) as exc:
+            print(f"error: {exc}", file=sys.stderr)
+            return 2
+        return 0
+    stale = []
+    for algo in ZOO_ALGOS:
+        path, text = zoo_path(algo), zoo_text(algo)
+        if a.write:
+            path.parent.mkdir(parents=True, exist_ok=True)
+            path.write_text(text)
+            print(f"wrote {path}")
+        elif not path.is_file() or path.read_text() != text:
+            stale.append(str(path))
+    if stale:
+        print("out of date (run python -m hydro_env.agents.zoo --write): " + ", ".join(stale),
+              file=sys.stderr)
+        return 1
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,24 @@
+# rl-zoo3 hyperparameters of HydroImpedance-v1 for TD3, generated from
+# configs/agents/td3.yaml (the source; edit that file, then run
+# `python -m hydro_env.agents.zoo --write`). eval_freq is rl-zoo3's --eval-freq flag.
+HydroImpedance-v1:
+  policy: MlpPolicy
+  n_envs: 8
+  n_timesteps: 200000
+  normalize:
+    norm_obs: true
+    norm_reward: true
+    clip_reward: 10.0
+  policy_kwargs:
+    net_arch:
+    - 64
+    - 64
+  learning_rate: 0.001
+  buffer_size: 200000
+  batch_size: 256
+  learning_starts: 5000
+  gamma: 0.98
+  train_freq: 8
+  gradient_steps: 8
+  noise_type: normal
+  noise_std: 0.1

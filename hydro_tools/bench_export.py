@@ -1,0 +1,68 @@
+"""Per-decision latency of an exported scheduler: ``python -m hydro_env.tools.bench_export``.
+
+Exports a scheduler (default: the shipped one) with ``hydro-export``'s code to a
+temporary file, then times one decision (one observation in, one action out) with
+onnxruntime on one CPU thread, as a rig's controller would call it every 10 ms, and,
+for comparison, the SB3 scheduler's ``predict`` (torch on one thread). Prints the
+median, the 99th percentile and the worst of ``--calls`` timed calls after a warm-up.
+Needs the ``export`` extra.
+"""
+
+from __future__ import annotations
+
+import argparse
+import platform
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+
+def _latencies(fn, obs: np.ndarray, calls: int) -> np.ndarray:  # noqa: ANN001
+    for k in range(min(calls, 500)):  # warm-up
+        fn(obs[k % len(obs)])
+    out = np.empty(calls)
+    for k in range(calls):
+        o = obs[k % len(obs)]
+        t0 = time.perf_counter()
+        fn(o)
+        out[k] = time.perf_counter() - t0
+    return out * 1e6
+
+
+def main(argv: list[str] | None = None) -> None:
+    """Run the benchmark and print its table."""
+    import onnxruntime as ort
+    import torch
+
+    from hydro_env.agents.export import export_onnx, onnx_session
+    from hydro_env.agents.scheduler import load_scheduler, shipped_model_path
+
+    p = argparse.ArgumentParser(description="Latency of an exported scheduler.")
+    p.add_argument("--model", default="ppo", help="a shipped alias or a .zip model")
+    p.add_argument("--calls", type=int, default=20_000)
+    a = p.parse_args(argv)
+    if a.calls < 1:
+        p.error("--calls must be >= 1")
+    torch.set_num_threads(1)
+    model = Path(a.model) if a.model.endswith(".zip") else shipped_model_path(a.model)
+    sched = load_scheduler(model)
+    obs = np.random.default_rng(0).uniform(-1, 1, size=(1000, 1, 13)).astype(np.float32)
+    with tempfile.TemporaryDirectory() as tmp:
+        path = export_onnx(model, Path(tmp) / "scheduler.onnx")
+        session = onnx_session(path, threads=1)
+        onnx_us = _latencies(lambda o: session.run(["action"], {"obs": o}), obs, a.calls)
+    sb3_us = _latencies(lambda o: sched.predict(o[0]), obs, a.calls)
+    print(f"machine: {platform.machine()}, python {platform.python_version()}, "
+          f"onnxruntime {ort.__version__}, torch {torch.__version__}; model {model.name}")
+    print("| one decision (1 observation -> 1 action), 1 thread | median µs | p99 µs | max µs |")
+    print("|---|---|---|---|")
+    for name, us in (("onnxruntime, exported graph", onnx_us),
+                     ("SB3 scheduler predict (torch)", sb3_us)):
+        print(f"| {name} | {np.median(us):.1f} | {np.percentile(us, 99):.1f} | {us.max():.0f} |")
+    print(f"(the agent period is 10 ms = 10000 µs; {a.calls} timed calls each)")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,152 @@
+"""Third-party clients: rl-zoo3, torchrl, ONNX export, video.
+
+Each test needs its optional extra (``pip install -e ".[clients]"``, which ``make test``
+installs) and is skipped, saying which, without it.
+"""
+
+from __future__ import annotations
+
+import os
+import re
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import gymnasium as gym
+import numpy as np
+import pytest
+
+import hydro_env  # noqa: F401
+from hydro_env.agents import load_shipped
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+def _run(args: list[str], cwd: Path, timeout: int = 600) -> str:
+    out = subprocess.run([sys.executable, *args], cwd=cwd, capture_output=True, text=True,
+                         timeout=timeout, env={**os.environ, "MPLBACKEND": "Agg"})
+    assert out.returncode == 0, (out.stdout[-2000:], out.stderr[-3000:])
+    return out.stdout
+
+
+def test_zoo_files_are_the_agent_configs_in_rl_zoo3_format() -> None:
+    """configs/zoo/*.yml are generated from configs/agents/*.yaml: one source of truth."""
+    import yaml
+
+    from hydro_env.agents.zoo import ENV_ID, ZOO_ALGOS, main, zoo_path, zoo_text
+
+    for algo in ZOO_ALGOS:
+        assert zoo_path(algo).read_text() == zoo_text(algo), f"{algo}: run --write"
+        hyper = yaml.safe_load(zoo_path(algo).read_text())
+        assert list(hyper) == [ENV_ID]  # rl-zoo3 looks the env id up as the top key
+        assert "eval_freq" not in hyper[ENV_ID]
+    assert yaml.safe_load(zoo_path("td3").read_text())[ENV_ID]["noise_type"] == "normal"
+    assert main(["--check"]) == 0
+
+
+def test_rl_zoo3_trains_and_enjoy_replays(tmp_path: Path) -> None:
+    pytest.importorskip("rl_zoo3", reason="the zoo extra: pip install -e '.[zoo]'")
+    from hydro_env.agents.zoo import zoo_path
+
+    common = ["--algo", "ppo", "--env", "HydroImpedance-v1", "--gym-packages", "hydro_env"]
+    _run(["-m", "rl_zoo3.train", *common, "-conf", str(zoo_path("ppo")), "-n", "2048",
+          "--eval-freq", "-1", "-f", "logs", "--seed", "0", "--vec-env", "dummy",
+          "--hyperparams", "n_envs:2", "n_steps:64", "batch_size:64", "n_epochs:1"], tmp_path)
+    run = tmp_path / "logs" / "ppo" / "HydroImpedance-v1_1"
+    assert (run / "HydroImpedance-v1.zip").is_file()
+    assert (run / "HydroImpedance-v1" / "vecnormalize.pkl").is_file()
+    out = _run(["-m", "rl_zoo3.enjoy", *common, "-f", "logs", "--exp-id", "1", "-n", "1000",
+                "--no-render", "--deterministic"], tmp_path)
+    assert "Episode Reward" in out and "Loading running average" in out
+
+
+def test_rl_zoo3_enjoy_replays_the_shipped_scheduler_exactly(tmp_path: Path) -> None:
+    """The zoo's replay of the shipped model earns what load_shipped earns on the same seed."""
+    pytest.importorskip("rl_zoo3", reason="the zoo extra: pip install -e '.[zoo]'")
+    _run(["-m", "hydro_env.agents.zoo", "--layout", "ship"], tmp_path)
+    out = _run(["-m", "rl_zoo3.enjoy", "--algo", "ppo", "--env", "HydroImpedance-v1",
+                "--gym-packages", "hydro_env", "-f", "ship", "--exp-id", "1", "-n", "1000",
+                "--no-render", "--deterministic", "--seed", "7"], tmp_path)
+    zoo_return = float(re.search(r"Episode Reward: (-?[\d.]+)", out).group(1))
+    env = gym.make("HydroImpedance-v1")
+    obs, _ = env.reset(seed=7)
+    policy, total = load_shipped("ppo"), 0.0
+    for _ in range(1000):
+        obs, reward, terminated, truncated, _ = env.step(policy.predict(obs)[0])
+        total += float(reward)
+        if terminated or truncated:
+            break
+    assert zoo_return == pytest.approx(total, abs=0.01)  # the zoo prints two decimals
+
+
+def test_torchrl_check_env_specs_over_the_native_vector_env() -> None:
+    pytest.importorskip("torchrl", reason="the torchrl extra: pip install -e '.[torchrl]'")
+    from gymnasium.vector import AutoresetMode
+    from torchrl.envs import GymWrapper
+    from torchrl.envs.utils import check_env_specs
+
+    n = 4
+    venv = gym.make_vec("HydroImpedance-v1", num_envs=n, vectorization_mode="vector_entry_point",
+                        autoreset_mode=AutoresetMode.SAME_STEP)
+    env = GymWrapper(venv)
+    assert tuple(env.batch_size) == (n,)
+    check_env_specs(env)
+    env.set_seed(0)
+    td = env.rollout(1100, break_when_any_done=False)  # the train episodes end at step 1000
+    assert td.batch_size == (n, 1100)
+    done = td["next", "done"].squeeze(-1).numpy()
+    assert done.any(axis=1).all()  # every env ended an episode (truncated at 1000 at the latest)
+    assert not done[:, -50:].all(axis=1).any()  # and went on stepping in its next one
+    assert np.isfinite(td["next", "reward"].numpy()).all()
+    assert np.all(np.abs(td["next", "observation"].numpy()) <= 10.0)
+    env.close()
+
+
+def test_onnx_export_equals_sb3_to_1e5_over_ten_thousand_observations(tmp_path: Path) -> None:
+    pytest.importorskip("onnxruntime", reason="the export extra: pip install -e '.[export]'")
+    pytest.importorskip("onnx", reason="the export extra: pip install -e '.[export]'")
+    from hydro_env.agents.export import main, max_action_difference
+
+    out = tmp_path / "ppo.onnx"
+    assert main(["ppo", "--out", str(out)]) == 0
+    diff = max_action_difference(out, "ppo", n=10_000)
+    print(f"max |action difference| over 10000 observations: {diff:.2e}")
+    assert diff <= 1e-5
+    assert main(["ppo", "--out", str(out)]) == 2  # exists: refused without --overwrite
+    assert main(["nope", "--out", str(tmp_path / "x.onnx")]) == 2
+    assert not (tmp_path / "x.onnx").exists()
+
+
+def test_onnx_export_refuses_a_residual_scheduler() -> None:
+    pytest.importorskip("onnx", reason="the export extra: pip install -e '.[export]'")
+    from hydro_env.agents.export import _torch_module
+
+    policy = load_shipped("ppo")
+    policy.residual = True
+    with pytest.raises(ValueError, match="residual"):
+        _torch_module(policy)
+
+
+def test_record_video_of_a_1000_step_episode(tmp_path: Path) -> None:
+    pytest.importorskip("moviepy", reason="the video extra: pip install -e '.[video]'")
+    from gymnasium.wrappers import RecordVideo
+
+    env = RecordVideo(gym.make("HydroImpedance-v1", render_mode="rgb_array"), str(tmp_path / "v"),
+                      episode_trigger=lambda _: True, disable_logger=True)
+    assert env.metadata["render_fps"] == 100  # played at the agent rate
+    policy = load_shipped("ppo")
+    t0 = time.perf_counter()
+    obs, _ = env.reset(seed=0)
+    steps = 0
+    while True:
+        obs, _, terminated, truncated, _ = env.step(policy.predict(obs)[0])
+        steps += 1
+        if terminated or truncated:
+            break
+    env.close()
+    wall = time.perf_counter() - t0
+    print(f"RecordVideo: {steps} steps in {wall:.2f} s, {(steps + 1) / wall:.0f} frames/s")
+    assert steps == 1000
+    (video,) = (tmp_path / "v").glob("*.mp4")
+    assert video.stat().st_size > 10_000
