@@ -368,12 +368,14 @@ def _train_into(work: Path, folder: Any, algo: str, cfg: dict[str, Any], cfg_pat
 
         def __init__(self) -> None:
             super().__init__()
-            self.next_at = eval_freq
+            # the next multiple of eval_freq: a resumed model starts at its own step count
+            self.next_at = (model.num_timesteps // eval_freq + 1) * eval_freq
 
         def _on_step(self) -> bool:
             if self.num_timesteps < self.next_at:
                 return True
-            self.next_at += eval_freq
+            # once per crossing, however many steps a vector step adds
+            self.next_at = (self.num_timesteps // eval_freq + 1) * eval_freq
             ckpt = work / "checkpoints"
             ckpt.mkdir(exist_ok=True)
             wall_so_far = time.perf_counter() - clock["t0"]
@@ -524,6 +526,9 @@ def _train_parser() -> argparse.ArgumentParser:
     p.add_argument("--overwrite", action="store_true",
                    help="replace an existing --out folder (as a whole, at the end)")
     p.add_argument("--eval-freq", type=int, help="env steps between validation runs")
+    p.add_argument("--validation-draws", type=int, default=len(VALIDATION_SEEDS),
+                   help="train draws of the validation suite (its first N seeds, with Figs. "
+                        f"11-14); fewer only for quick trials (default {len(VALIDATION_SEEDS)})")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     p.add_argument("--trust-model", action="store_true",
                    help="let --resume unpickle what the file holds (only for files you trust: "
@@ -573,8 +578,12 @@ def main(argv: list[str] | None = None) -> int:
                   f"(std {np.std(costs):.3f}); table in {Path(a.out) / 'sweep.csv'}")
             return 0
         a = _train_parser().parse_args(argv)
+        if not 0 <= a.validation_draws <= len(VALIDATION_SEEDS):
+            raise ValueError(f"--validation-draws must be in 0..{len(VALIDATION_SEEDS)}, "
+                             f"got {a.validation_draws}")
         train(a.algo, a.config, a.scenario, a.timesteps, a.seed, a.n_envs, a.out, a.residual,
               a.resume, a.overwrite, not a.no_progress, a.eval_freq, command,
+              validation_train_seeds=list(VALIDATION_SEEDS)[:a.validation_draws],
               trust_model=a.trust_model)
         return 0
     except KeyboardInterrupt:

@@ -85,6 +85,20 @@ def test_resume_from_checkpoint(tmp_path: Path) -> None:
     assert meta["steps"] >= steps0 + 256 and meta["resumed_from"] == str(ckpt)
 
 
+def test_a_resumed_run_validates_once_per_eval_freq(tmp_path: Path) -> None:
+    """Resuming a model far past eval_freq validates at the next multiples of eval_freq only
+    (it used to validate at every step until its counter caught up with the model's)."""
+    old = tmp_path / "old"
+    train("ppo", tiny_config(tmp_path, "ppo", eval_freq=100_000), timesteps=1024, out=old, **FAST)
+    new = tmp_path / "new"
+    meta = train("ppo", tiny_config(tmp_path, "ppo", eval_freq=256), timesteps=512, out=new,
+                 resume=old / "model.zip", **FAST)
+    steps = sorted(int(p.stem.split("_")[2]) for p in (new / "checkpoints").glob("rl_model_*.zip"))
+    assert meta["steps"] >= 1024 + 512
+    assert len(steps) == len({s // 256 for s in steps}) <= 3, steps  # one per crossing
+    assert steps[0] >= 1024 + 256 - 128, steps  # none before the first multiple past 1024
+
+
 def test_ctrl_c_saves(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     import stable_baselines3
 
@@ -363,8 +377,9 @@ def test_sigint_during_an_overwrite_training_leaves_the_old_or_the_new_run(
     root = Path(__file__).resolve().parents[1]
     cfg = tiny_config(tmp_path, "ppo", eval_freq=10_000)
     out = tmp_path / "run"
-    cmd = [sys.executable, "-m", "hydro_env.agents.train", "--config", str(cfg), "--timesteps", "512",
-           "--out", str(out), "--no-progress"]
+    # 8 validation draws: the moments fall on the imports, the training and the saves
+    cmd = [sys.executable, "-m", "hydro_env.agents.train", "--config", str(cfg), "--timesteps",
+           "512", "--validation-draws", "8", "--out", str(out), "--no-progress"]
     t0 = time.perf_counter()
     subprocess.run(cmd, cwd=root, check=True, capture_output=True, timeout=600)
     full = time.perf_counter() - t0

@@ -45,22 +45,6 @@ def test_zoo_files_are_the_agent_configs_in_rl_zoo3_format() -> None:
     assert main(["--check"]) == 0
 
 
-def test_rl_zoo3_trains_and_enjoy_replays(tmp_path: Path) -> None:
-    pytest.importorskip("rl_zoo3", reason="the zoo extra: pip install -e '.[zoo]'")
-    from hydro_env.agents.zoo import zoo_path
-
-    common = ["--algo", "ppo", "--env", "HydroImpedance-v1", "--gym-packages", "hydro_env"]
-    _run(["-m", "rl_zoo3.train", *common, "-conf", str(zoo_path("ppo")), "-n", "2048",
-          "--eval-freq", "-1", "-f", "logs", "--seed", "0", "--vec-env", "dummy",
-          "--hyperparams", "n_envs:2", "n_steps:64", "batch_size:64", "n_epochs:1"], tmp_path)
-    run = tmp_path / "logs" / "ppo" / "HydroImpedance-v1_1"
-    assert (run / "HydroImpedance-v1.zip").is_file()
-    assert (run / "HydroImpedance-v1" / "vecnormalize.pkl").is_file()
-    out = _run(["-m", "rl_zoo3.enjoy", *common, "-f", "logs", "--exp-id", "1", "-n", "1000",
-                "--no-render", "--deterministic"], tmp_path)
-    assert "Episode Reward" in out and "Loading running average" in out
-
-
 def test_rl_zoo3_enjoy_replays_the_shipped_scheduler_exactly(tmp_path: Path) -> None:
     """The zoo's replay of the shipped model earns what load_shipped earns on the same seed."""
     pytest.importorskip("rl_zoo3", reason="the zoo extra: pip install -e '.[zoo]'")

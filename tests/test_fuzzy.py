@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import itertools
 import math
+import tempfile
 from pathlib import Path
 
 import numpy as np
@@ -21,14 +22,37 @@ def fuzzy() -> FuzzyScheduler:
     return FuzzyScheduler()
 
 
+def _reference_outputs(args: tuple[str, list]) -> list[tuple[float, float]]:
+    """scikit-fuzzy's (M, B) of a table (given by its YAML text) at each point (pool worker)."""
+    text, pts = args
+    with tempfile.TemporaryDirectory() as tmp:
+        path = Path(tmp) / "table.yaml"
+        path.write_text(text)
+        sim = FuzzyScheduler(path).reference_system()
+    return [FuzzyScheduler.reference_infer(sim, *p) for p in pts]
+
+
 def worst_reference_gap(table: FuzzyScheduler, pts: list) -> float:
-    """Largest |dM|, |dB| of the fast path against scikit-fuzzy over ``pts`` (printed)."""
-    sim = table.reference_system()
+    """Largest |dM|, |dB| of the fast path against scikit-fuzzy over ``pts`` (printed).
+
+    scikit-fuzzy takes about 0.3 s a point, so the points are split over two processes.
+    """
+    from concurrent.futures import ProcessPoolExecutor
+    from multiprocessing import get_context
+
+    from hydro_env.baselines.fuzzy import write_fuzzy_config
+
+    with tempfile.TemporaryDirectory() as tmp:
+        text = write_fuzzy_config(table.config, Path(tmp) / "t.yaml", "reference").read_text()
+    pts = [tuple(float(x) for x in p) for p in pts]
+    halves = [pts[0::2], pts[1::2]]
+    with ProcessPoolExecutor(2, mp_context=get_context("spawn")) as pool:
+        refs = list(pool.map(_reference_outputs, [(text, h) for h in halves]))
     worst = 0.0
-    for p in pts:
-        m_ref, b_ref = FuzzyScheduler.reference_infer(sim, *p)
-        m, b = table.infer(*p)
-        worst = max(worst, abs(float(m) - m_ref), abs(float(b) - b_ref))
+    for half, ref in zip(halves, refs, strict=True):
+        for p, (m_ref, b_ref) in zip(half, ref, strict=True):
+            m, b = table.infer(*p)
+            worst = max(worst, abs(float(m) - m_ref), abs(float(b) - b_ref))
     print(f"{len(pts)} inputs: max |dM|, |dB| = {worst:.3g}")
     return worst
 

@@ -96,13 +96,14 @@ def test_installed_hydro_train_runs_its_default_config(
     """No --config: the agent config ships with the package."""
     py, work, env = installed
     out = subprocess.run([str(py), "-c", SCRIPT, "hydro-train", "--timesteps", "2048",
-                          "--n-envs", "2", "--eval-freq", "1000000", "--out", "run",
-                          "--no-progress"],
+                          "--n-envs", "2", "--eval-freq", "1000000", "--validation-draws", "8",
+                          "--out", "run", "--no-progress"],
                          cwd=work, env=env, capture_output=True, text=True, timeout=900)
     assert out.returncode == 0, (out.stdout[-2000:], out.stderr[-3000:])
     side = (work / "run" / "model.yaml").read_text()
     assert "n_timesteps: 4000000" in side  # the shipped configs/agents/ppo.yaml
     assert (work / "run" / "model.vecnormalize.pkl").is_file()
+    assert "train_seeds:\n  - 5000" in side  # the first 8 validation draws
 
 
 def test_installed_hydro_bench_runs_the_shipped_scheduler_by_alias(

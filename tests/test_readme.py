@@ -76,4 +76,7 @@ def test_use_with_zoo_block_runs(tmp_path: Path) -> None:
     out = subprocess.run(["bash", "-euo", "pipefail", "-c", code], cwd=tmp_path, env=env,
                          capture_output=True, text=True, timeout=900)
     assert out.returncode == 0, (out.stdout[-2000:], out.stderr[-3000:])
-    assert "Episode Reward" in out.stdout
+    run = tmp_path / "logs" / "ppo" / "HydroImpedance-v1_1"  # rl-zoo3's own layout
+    assert (run / "HydroImpedance-v1.zip").is_file()
+    assert (run / "HydroImpedance-v1" / "vecnormalize.pkl").is_file()
+    assert "Loading running average" in out.stdout and "Episode Reward" in out.stdout
