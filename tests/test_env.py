@@ -7,6 +7,7 @@ import pickle
 import subprocess
 import sys
 import warnings
+from pathlib import Path
 
 import gymnasium as gym
 import numpy as np
@@ -325,10 +326,59 @@ def test_render_rgb_array_shows_the_band_and_the_errors() -> None:
 
 def test_importing_the_package_leaves_the_matplotlib_backend_alone() -> None:
     code = ("import matplotlib; matplotlib.use('svg')\n"
-            "import hydro_env, hydro_env.plotting, hydro_env.env, hydro_env.frame, baselines\n"
+            "import hydro_env, hydro_env.plotting, hydro_env.env, hydro_env.frame\n"
+            "import hydro_env.baselines, hydro_env.agents.export, hydro_env.tools.record\n"
             "print(matplotlib.get_backend())\n")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.strip() == "svg"
+
+
+HUMAN = """
+import matplotlib, numpy as np, gymnasium as gym
+import hydro_env
+import matplotlib.pyplot as plt
+env = gym.make("HydroImpedance-v1", scenario="paper_fig11", render_mode="human")
+env.reset(seed=0)
+for _ in range(50):
+    env.step(np.zeros(2, np.float32))
+manager = plt.get_current_fig_manager()
+print(matplotlib.get_backend(), plt.get_fignums(), type(manager.window).__name__)
+env.close()
+print(plt.get_fignums())
+"""
+
+
+def test_human_render_opens_a_window_on_a_display(tmp_path: Path) -> None:
+    """On an X display (a virtual one, Xvfb, when no DISPLAY is set), render_mode='human'
+    opens a window with matplotlib's own choice of interactive backend, and close() shuts it."""
+    import os
+    import shutil
+    import time
+
+    env = dict(os.environ)
+    env.pop("MPLBACKEND", None)
+    xvfb = None
+    if not env.get("DISPLAY"):
+        if shutil.which("Xvfb") is None:
+            pytest.skip("no display and no Xvfb (apt install xvfb) to make one")
+        xvfb = subprocess.Popen(["Xvfb", ":97", "-screen", "0", "800x600x24"],
+                                stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        time.sleep(1.0)
+        env["DISPLAY"] = ":97"
+    try:
+        probe = subprocess.run([sys.executable, "-c", "import tkinter; tkinter.Tk().destroy()"],
+                               env=env, capture_output=True, timeout=60)
+        if probe.returncode != 0:
+            pytest.skip("this Python has no working tkinter on the display")
+        out = subprocess.run([sys.executable, "-c", HUMAN], env=env, capture_output=True,
+                             text=True, timeout=300, cwd=tmp_path)
+    finally:
+        if xvfb is not None:
+            xvfb.terminate()
+    assert out.returncode == 0, out.stderr[-2000:]
+    first, second = out.stdout.strip().splitlines()
+    assert first.lower().startswith("tkagg [1] tk"), first
+    assert second == "[]"
 
 
 def test_spec_kwargs_are_the_documented_defaults_and_length_is_known_before_reset() -> None:
