@@ -122,3 +122,13 @@ def test_installed_hydro_bench_runs_the_shipped_scheduler_by_alias(
     summary = (work / "bench" / "summary.csv").read_text()
     for name in ("fuzzy", "best_fixed", "ppo", "oracle_const"):
         assert f"\n{name}," in summary, summary
+
+
+def test_installed_hydro_export_writes_the_shipped_scheduler(
+        installed: tuple[Path, Path, dict[str, str]]) -> None:
+    pytest.importorskip("onnx", reason="the export extra: pip install -e '.[export]'")
+    py, work, env = installed
+    out = subprocess.run([str(py), "-c", SCRIPT, "hydro-export", "ppo", "--out", "ppo.onnx"],
+                         cwd=work, env=env, capture_output=True, text=True, timeout=600)
+    assert out.returncode == 0, (out.stdout[-2000:], out.stderr[-3000:])
+    assert (work / "ppo.onnx").stat().st_size > 10_000
