@@ -134,3 +134,19 @@ def test_record_video_of_a_1000_step_episode(tmp_path: Path) -> None:
     assert steps == 1000
     (video,) = (tmp_path / "v").glob("*.mp4")
     assert video.stat().st_size > 10_000
+
+
+def test_record_tool_writes_one_policy_and_refuses_the_rest(tmp_path: Path) -> None:
+    pytest.importorskip("moviepy", reason="the video extra: pip install -e '.[video]'")
+    from hydro_env.tools.record import main
+
+    scen = tmp_path / "short.yaml"
+    scen.write_text((ROOT / "configs" / "scenarios" / "paper_fig7.yaml").read_text()
+                    .replace("duration: 20.0", "duration: 2.0"))
+    assert main(["--policy", "fixed:1000,8e5", "--scenario", str(scen),
+                 "--out", str(tmp_path / "a.mp4")]) == 0
+    assert (tmp_path / "a.mp4").stat().st_size > 1000
+    for bad in ("ppo,fuzzy", "oracle_const", "nope"):
+        assert main(["--policy", bad, "--scenario", str(scen),
+                     "--out", str(tmp_path / "b.mp4")]) == 2, bad
+    assert not (tmp_path / "b.mp4").exists()
