@@ -25,7 +25,9 @@ from typing import Any
 
 import numpy as np
 
-from .scheduler import LearnedScheduler, load_scheduler, shipped_model_path
+from hydro_env.params import SHIPPED_MODELS, model_file
+
+from .scheduler import LearnedScheduler, load_scheduler
 
 OBS_DIM = 13
 ACT_DIM = 2
@@ -90,8 +92,7 @@ def export_onnx(model: str | Path, out: str | Path, opset: int = 17) -> Path:
     """Write the scheduler at ``model`` (a path or a shipped alias) to ``out`` as ONNX."""
     import torch
 
-    path = shipped_model_path(str(model)) if Path(str(model)).suffix != ".zip" else Path(model)
-    module = _torch_module(load_scheduler(path))
+    module = _torch_module(load_scheduler(model_file(model)))
     out = Path(out)
     tmp = out.with_name(out.name + ".tmp")
     with warnings.catch_warnings():
@@ -124,8 +125,7 @@ def max_action_difference(onnx_path: str | Path, model: str | Path, n: int = 10_
     """
     import gymnasium as gym
 
-    sched = load_scheduler(model if Path(str(model)).suffix == ".zip"
-                           else shipped_model_path(str(model)))
+    sched = load_scheduler(model_file(model))
     env = gym.make("HydroImpedance-v1")
     obs, _ = env.reset(seed=seed)
     rows = []
@@ -158,11 +158,9 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--overwrite", action="store_true", help="replace an existing --out")
     a = p.parse_args(argv)
     try:
-        if Path(a.model).suffix == ".zip":
-            if not Path(a.model).is_file():
-                raise ValueError(f"no model at {a.model}")
-        else:
-            shipped_model_path(a.model)
+        if not model_file(a.model).is_file():
+            raise ValueError(f"no model at {a.model}, and no shipped scheduler of that name "
+                             f"({', '.join(SHIPPED_MODELS)})")
         if Path(a.out).exists() and not a.overwrite:
             raise ValueError(f"{a.out} exists (pass --overwrite to replace it)")
         if a.check < 0:

@@ -368,14 +368,18 @@ def _train_into(work: Path, folder: Any, algo: str, cfg: dict[str, Any], cfg_pat
 
         def __init__(self) -> None:
             super().__init__()
-            # the next multiple of eval_freq: a resumed model starts at its own step count
-            self.next_at = (model.num_timesteps // eval_freq + 1) * eval_freq
+            # a resumed model starts at its own step count
+            self.next_at = self.after(model.num_timesteps)
+
+        @staticmethod
+        def after(steps: int) -> int:
+            """The first multiple of eval_freq past ``steps``."""
+            return (steps // eval_freq + 1) * eval_freq
 
         def _on_step(self) -> bool:
             if self.num_timesteps < self.next_at:
                 return True
-            # once per crossing, however many steps a vector step adds
-            self.next_at = (self.num_timesteps // eval_freq + 1) * eval_freq
+            self.next_at = self.after(self.num_timesteps)  # once per crossing
             ckpt = work / "checkpoints"
             ckpt.mkdir(exist_ok=True)
             wall_so_far = time.perf_counter() - clock["t0"]

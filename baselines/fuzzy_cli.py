@@ -156,11 +156,11 @@ def _tune(a: argparse.Namespace, command: str) -> int:
 
 def _distill(a: argparse.Namespace, command: str) -> int:
     from hydro_env.agents.scheduler import load_scheduler
-    from hydro_env.params import SHIPPED_MODELS, models_dir
+    from hydro_env.params import model_file
 
     from .fuzzy_learn import distill
 
-    model = models_dir() / SHIPPED_MODELS[a.model] if a.model in SHIPPED_MODELS else Path(a.model)
+    model = model_file(a.model)
     if not model.is_file():
         raise CliError(f"--model: no model at {model}")
     for name, value in (("--rounds", a.rounds), ("--iterations", a.iterations),

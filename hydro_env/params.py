@@ -91,6 +91,13 @@ def models_dir() -> Path:
     raise FileNotFoundError(f"cannot find the shipped models next to {here}")
 
 
+def model_file(name_or_path: str | Path) -> Path:
+    """A shipped scheduler's file by its alias (:data:`SHIPPED_MODELS`), or the path as given."""
+    if str(name_or_path) in SHIPPED_MODELS:
+        return models_dir() / SHIPPED_MODELS[str(name_or_path)]
+    return Path(name_or_path)
+
+
 def _pos(**kw: Any) -> Any:
     return field(metadata={"gt": 0.0, **kw})
 

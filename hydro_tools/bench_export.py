@@ -37,7 +37,8 @@ def main(argv: list[str] | None = None) -> None:
     import torch
 
     from hydro_env.agents.export import export_onnx, onnx_session
-    from hydro_env.agents.scheduler import load_scheduler, shipped_model_path
+    from hydro_env.agents.scheduler import load_scheduler
+    from hydro_env.params import model_file
 
     p = argparse.ArgumentParser(description="Latency of an exported scheduler.")
     p.add_argument("--model", default="ppo", help="a shipped alias or a .zip model")
@@ -46,7 +47,7 @@ def main(argv: list[str] | None = None) -> None:
     if a.calls < 1:
         p.error("--calls must be >= 1")
     torch.set_num_threads(1)
-    model = Path(a.model) if a.model.endswith(".zip") else shipped_model_path(a.model)
+    model = model_file(a.model)
     sched = load_scheduler(model)
     obs = np.random.default_rng(0).uniform(-1, 1, size=(1000, 1, 13)).astype(np.float32)
     with tempfile.TemporaryDirectory() as tmp:

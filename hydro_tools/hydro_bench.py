@@ -48,7 +48,7 @@ from tqdm import tqdm
 from hydro_env.evaluation import pool_map
 from hydro_env.metrics import METRIC_NAMES
 from hydro_env.params import SHIPPED_MODELS as SHIPPED
-from hydro_env.params import models_dir
+from hydro_env.params import model_file
 from hydro_env.policy import Policy
 from hydro_env.protocol import scenario_label
 from hydro_env.scenario import builtin_scenarios
@@ -111,7 +111,7 @@ def parse_policies(text: str, trust: bool = False) -> list[PolicySpec]:
             specs.append(PolicySpec(f"fixed:{m_c:g},{b_c:g}", "fixed", (m_c, b_c)))
             i += 1
         elif tok in SHIPPED:  # a shipped scheduler by alias
-            specs.append(PolicySpec(tok, "model", str(models_dir() / SHIPPED[tok])))
+            specs.append(PolicySpec(tok, "model", str(model_file(tok))))
         elif tok.endswith(".zip") or Path(tok).exists():
             if not Path(tok).is_file():
                 raise BenchError(f"policy {tok!r}: model file not found")
