@@ -6,7 +6,9 @@ Measures, in one run and on the same machine:
   ``gym.make("Pendulum-v1")``, both driven by the same kind of precomputed random
   actions, resetting when an episode ends;
 - aggregate env-steps/s of the native vector env (``gym.make_vec(...,
-  vectorization_mode="vector_entry_point")``) for N = 1, 16, 64 and 256.
+  vectorization_mode="vector_entry_point")``) for N = 1, 16, 64 and 256;
+- for the largest N, how one vector step splits into the compiled call, the
+  sensor-noise draws and Python.
 
 Each figure is the best of ``--repeat`` timed runs after a warm-up (which also
 triggers numba's compilation).
@@ -18,11 +20,14 @@ import argparse
 import os
 import platform
 import time
+from collections.abc import Callable
+from typing import Any
 
 import gymnasium as gym
 import numpy as np
 
 import hydro_env  # noqa: F401  (registers HydroImpedance-v1)
+from hydro_env.env import HydroImpedanceVectorEnv
 
 
 def _single_env_run(env: gym.Env, actions: np.ndarray, seed: int) -> float:
@@ -92,6 +97,45 @@ def vector_env_rate(num_envs: int, steps: int, repeat: int) -> float:
     return best
 
 
+def vector_step_breakdown(num_envs: int, steps: int) -> dict[str, float]:
+    """Where a native vector step's time goes: mean seconds per step in each part.
+
+    ``"kernel"`` is the compiled, parallel call that advances every environment;
+    ``"noise"`` the sensor-noise draws (numpy, one chunk per environment every
+    1000 ticks); ``"python"`` the rest of ``step``: action check, ``infos``,
+    float32 observation and autoreset. Timers wrap the batch core's own methods, so
+    the code timed is the code a user runs.
+    """
+    venv = gym.make_vec("HydroImpedance-v1", num_envs=num_envs,
+                        vectorization_mode="vector_entry_point")
+    native = venv.unwrapped
+    assert isinstance(native, HydroImpedanceVectorEnv), type(native)
+    core = native.core
+    spent = {"core": 0.0, "noise": 0.0}
+
+    def timed(fn: Callable[..., None], key: str) -> Callable[..., None]:
+        def run(*args: Any) -> None:
+            t = time.perf_counter()
+            fn(*args)
+            spent[key] += time.perf_counter() - t
+        return run
+
+    core.step = timed(core.step, "core")  # type: ignore[method-assign]
+    core._refill_noise = timed(core._refill_noise, "noise")  # type: ignore[method-assign]
+    actions = np.random.default_rng(0).uniform(-1, 1, size=(steps, num_envs, 2))
+    venv.reset(seed=0)
+    for a in actions[: steps // 4]:  # warm-up
+        venv.step(a)
+    spent.update(core=0.0, noise=0.0)
+    t0 = time.perf_counter()
+    for a in actions:
+        venv.step(a)
+    total = time.perf_counter() - t0
+    venv.close()
+    return {"kernel": (spent["core"] - spent["noise"]) / steps, "noise": spent["noise"] / steps,
+            "python": (total - spent["core"]) / steps}
+
+
 def main(argv: list[str] | None = None) -> None:
     """Run the benchmark and print its table."""
     parser = argparse.ArgumentParser(description="Throughput of HydroImpedance-v1.")
@@ -116,6 +160,13 @@ def main(argv: list[str] | None = None) -> None:
         rate = vector_env_rate(n, max(args.vector_steps // max(n // 16, 1), 200), args.repeat)
         print(f"| make_vec('HydroImpedance-v1', num_envs={n}) | {rate:,.0f} | "
               f"{rate / pendulum:.2f}x |")
+    if sizes:
+        n = max(sizes)
+        parts = vector_step_breakdown(n, max(args.vector_steps // max(n // 16, 1), 200))
+        total = sum(parts.values())
+        print(f"num_envs={n}, one step = {total * 1e3:.3f} ms: "
+              + ", ".join(f"{k} {v * 1e3:.3f} ms ({v / total:.0%})" for k, v in parts.items())
+              + f"; the compiled call alone would give {n / parts['kernel']:,.0f} env-steps/s")
     print(f"render_mode='rgb_array': {render_rate(args.repeat):,.0f} steps/s with a frame each")
     print("(one HydroImpedance-v1 step = 10 control ticks of 1 ms, each with 4 RK4 plant "
           "substeps, sensors, EDOBC and the impedance rule)")

@@ -19,6 +19,14 @@ def test_bench_env_prints_its_table(capsys: pytest.CaptureFixture[str]) -> None:
     bench_env.main(["--steps", "300", "--vector-steps", "200", "--sizes", "1,16", "--repeat", "1"])
     out = capsys.readouterr().out
     assert "Pendulum-v1" in out and "num_envs=16" in out and "steps/s" in out
+    assert "the compiled call alone would give" in out
+
+
+def test_vector_step_breakdown_times_each_part() -> None:
+    # 200 steps of 10 ticks pass two 1000-tick noise chunks, so every part has run
+    parts = bench_env.vector_step_breakdown(4, 200)
+    assert set(parts) == {"kernel", "noise", "python"}
+    assert all(v > 0.0 for v in parts.values()), parts
 
 
 def test_bench_fuzzy_prints(capsys: pytest.CaptureFixture[str]) -> None:
