@@ -92,9 +92,7 @@ def valve_flows(xv, P1, P2, p):  # noqa: ANN001, ANN201
 def rhs(z, u, u_load, d, p):  # noqa: ANN001, ANN201
     """Mirror of :func:`hydro_env.plant.rhs` on a state tuple ``z``; returns a 7-tuple.
 
-    Two differences, both equal to rounding: tanh is :func:`fast_tanh`, and Newton's
-    law multiplies by 1/m, which does not depend on the state, so that the division
-    leaves the chain of dependent operations that sets the cost of an RK4 stage.
+    The one difference: tanh is :func:`fast_tanh` (equal to rounding).
     """
     x1, x2, P1, P2, PL, xv, vv = z
     u_sat = min(max(u, -p[P.u_max]), p[P.u_max])
@@ -109,11 +107,10 @@ def rhs(z, u, u_load, d, p):  # noqa: ANN001, ANN201
     VL = p[P.VL0] - p[P.A_L] * x1
     leak = p[P.Ct] * (P1 - P2)
     m = p[P.m]
-    inv_m = 1.0 / m  # state-free: computed off the critical path
     beta = p[P.beta_e]
     d0 = x2  # Eq. 7: position
     d1 = (p[P.A1] * P1 - p[P.A2] * P2 - p[P.b1] * x2 - F_L + m * p[P.g]
-          - p[P.b3] * fast_tanh(p[P.eta] * x2) - d) * inv_m  # Eq. 1: Newton
+          - p[P.b3] * fast_tanh(p[P.eta] * x2) - d) / m  # Eq. 1: Newton
     d2 = beta / V1 * (q1 - p[P.A1] * x2 - leak)  # Eq. 2: cap-side continuity
     d3 = beta / V2 * (-q2 + p[P.A2] * x2 + leak)  # Eq. 3: rod-side continuity
     d4 = beta / VL * (p[P.A_L] * x2 - qL)  # load chamber
