@@ -100,7 +100,8 @@ def vector_env_rate(num_envs: int, steps: int, repeat: int) -> float:
 def vector_step_breakdown(num_envs: int, steps: int) -> dict[str, float]:
     """Where a native vector step's time goes: mean seconds per step in each part.
 
-    ``"kernel"`` is the compiled, parallel call that advances every environment;
+    ``"kernel"`` is the batch core's ``step`` less its noise draws: the compiled,
+    parallel call that advances every environment, and one index update;
     ``"noise"`` the sensor-noise draws (numpy, one chunk per environment every
     1000 ticks); ``"python"`` the rest of ``step``: action check, ``infos``,
     float32 observation and autoreset. Timers wrap the batch core's own methods, so

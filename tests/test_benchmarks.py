@@ -23,7 +23,8 @@ def test_bench_env_prints_its_table(capsys: pytest.CaptureFixture[str]) -> None:
 
 
 def test_vector_step_breakdown_times_each_part() -> None:
-    # 200 steps of 10 ticks pass two 1000-tick noise chunks, so every part has run
+    # the timers wrap what the vector env's step really calls: a part it stopped calling
+    # would read 0 (the kernel part, core minus noise, even below 0)
     parts = bench_env.vector_step_breakdown(4, 200)
     assert set(parts) == {"kernel", "noise", "python"}
     assert all(v > 0.0 for v in parts.values()), parts
