@@ -20,7 +20,7 @@ from stable_baselines3.common.vec_env import VecEnv, VecEnvWrapper
 
 from hydro_env.baselines import FuzzyScheduler
 from hydro_env.evaluation import suite_metrics
-from hydro_env.params import SHIPPED_MODELS, models_dir, read_yaml
+from hydro_env.params import SHIPPED_MODELS, model_file, read_yaml
 from hydro_env.policy import Policy
 from hydro_env.protocol import PAPER_LOAD_FIGS, VALIDATION_SEEDS, validation_suite
 
@@ -318,7 +318,7 @@ def shipped_model_path(name: str = "ppo") -> Path:
     """The file of a shipped scheduler, by alias (:data:`SHIPPED`), installed or in a checkout."""
     if name not in SHIPPED:
         raise ValueError(f"no shipped scheduler {name!r}; the shipped ones are {sorted(SHIPPED)}")
-    return models_dir() / SHIPPED[name]
+    return model_file(name)
 
 
 def load_shipped(name: str = "ppo", device: str = "cpu") -> LearnedScheduler:

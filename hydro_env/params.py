@@ -82,7 +82,7 @@ def models_dir() -> Path:
 
     In a source checkout this is the top-level ``models/``; in an installed
     (non-editable) package it is ``hydro_env/models`` (see ``pyproject.toml``).
-    ``hydro_env.agents.shipped_model_path`` resolves a model's alias in it.
+    :func:`model_file` resolves a model's alias in it.
     """
     here = Path(__file__).resolve().parent
     for candidate in (here / "models", here.parent / "models"):

@@ -137,6 +137,11 @@ def vector_step_breakdown(num_envs: int, steps: int) -> dict[str, float]:
             "python": (total - spent["core"]) / steps}
 
 
+def _vector_steps(total: int, num_envs: int) -> int:
+    """Steps of a vector-env run: ``total`` shared out per 16 environments, at least 200."""
+    return max(total // max(num_envs // 16, 1), 200)
+
+
 def main(argv: list[str] | None = None) -> None:
     """Run the benchmark and print its table."""
     parser = argparse.ArgumentParser(description="Throughput of HydroImpedance-v1.")
@@ -158,12 +163,12 @@ def main(argv: list[str] | None = None) -> None:
     print(f"| gym.make('Pendulum-v1') | {pendulum:,.0f} | 1.00x |")
     print(f"| gym.make('HydroImpedance-v1') | {hydro:,.0f} | {hydro / pendulum:.2f}x |")
     for n in sizes:
-        rate = vector_env_rate(n, max(args.vector_steps // max(n // 16, 1), 200), args.repeat)
+        rate = vector_env_rate(n, _vector_steps(args.vector_steps, n), args.repeat)
         print(f"| make_vec('HydroImpedance-v1', num_envs={n}) | {rate:,.0f} | "
               f"{rate / pendulum:.2f}x |")
     if sizes:
         n = max(sizes)
-        parts = vector_step_breakdown(n, max(args.vector_steps // max(n // 16, 1), 200))
+        parts = vector_step_breakdown(n, _vector_steps(args.vector_steps, n))
         total = sum(parts.values())
         print(f"num_envs={n}, one step = {total * 1e3:.3f} ms: "
               + ", ".join(f"{k} {v * 1e3:.3f} ms ({v / total:.0%})" for k, v in parts.items())
