@@ -18,6 +18,8 @@ from hydro_env.baselines import (
     reproduce,
 )
 from hydro_env.baselines.best_fixed import grid_search
+from hydro_env.baselines.grid import constant_actions, grid_metrics, wide_pairs
+from hydro_env.baselines.headroom import SegmentSchedule, segment_search, switching_costs
 from hydro_env.evaluation import episode_metrics_batch
 from hydro_env.params import config_dir, read_yaml
 from hydro_env.protocol import TUNING_SEEDS
@@ -114,6 +116,33 @@ def test_switching_rule() -> None:
     bf = read_yaml(config_dir() / "best_fixed.yaml")
     assert data["path"][0]["cost"] == pytest.approx(bf["cost"], rel=1e-9)
     assert data["cost"] <= bf["cost"]
+
+
+def test_hindsight_segments_start_at_oracle_const_and_replay() -> None:
+    """The greedy segment search: segment 0 is the best constant, later segments only
+    lower the cost, and the schedule found replays to exactly its cost."""
+    wide = ActionMap.named("wide")
+    pairs = wide_pairs(wide, 2, 3)
+    seeds = [1000, 1001]
+    const = grid_metrics("train", seeds, constant_actions(pairs, wide))["cost"]
+    seg = segment_search("train", seeds, pairs, n_segments=3)
+    np.testing.assert_array_equal(seg["first"], const.min(axis=1))
+    assert np.all(seg["cost"] <= seg["first"])
+    sched = constant_actions(pairs, wide)[seg["schedule"]]  # (n, K, 2)
+    replay = [m["cost"] for m in episode_metrics_batch(SegmentSchedule(sched), "train", seeds)]
+    np.testing.assert_array_equal(replay, seg["cost"])
+    with pytest.raises(ValueError, match="shape"):
+        SegmentSchedule(np.zeros((2, 3)))
+
+
+def test_hindsight_switching_with_one_damping_is_the_constant() -> None:
+    """A switching rule with b_over = b_under costs exactly what that constant costs."""
+    wide = ActionMap.named("wide")
+    pairs = wide_pairs(wide, 2, 2)
+    seeds = [1000]
+    const = grid_metrics("train", seeds, constant_actions(pairs, wide))["cost"]
+    sw = switching_costs("train", seeds, [(m, b, b) for m, b in pairs])
+    np.testing.assert_array_equal(sw, const)
 
 
 def test_ficedob_narrows_the_force_band(fuzzy: FuzzyScheduler) -> None:
