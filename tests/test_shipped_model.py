@@ -96,8 +96,9 @@ def test_shipped_model_on_the_test_suite() -> None:
 
 
 @pytest.mark.slow
-@pytest.mark.xfail(strict=True, reason="not reached yet: measured score 80.8 [78.0, 83.4], and "
-                   "costs above best_fixed's on Figs. 11, 13 and 14 of the test suite")
+@pytest.mark.xfail(strict=True, reason="not reached yet: measured score 80.8 [78.0, 83.4] "
+                   "(81.0 [78.1, 83.6] on another CPU), and costs above best_fixed's on "
+                   "Figs. 11, 13 and 14 of the test suite")
 def test_shipped_model_beats_every_constant() -> None:
     """Targets not reached yet: a score above 100 (below oracle_const), and no more than
     best_fixed on each of Figs. 11-14."""
