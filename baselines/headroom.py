@@ -26,7 +26,8 @@ with the score of each against the fuzzy scheduler and ``oracle_const`` there::
 
 The episodes are ``train`` draws of the tuning seeds (``TUNING_SEEDS``), which
 ``best_fixed`` and ``switching`` are tuned on, so the run touches neither the
-validation nor the test suite. The default run takes about 35 minutes on 2 cores.
+validation nor the test suite. The default run took 37 minutes on 2 cores on a quiet
+host and 54 on a busy one.
 """
 
 from __future__ import annotations
