@@ -15,6 +15,7 @@ import os
 import shutil
 import signal
 import sys
+import threading
 from pathlib import Path
 from types import TracebackType
 from typing import NoReturn
@@ -99,10 +100,20 @@ class OutputFolder:
         return self.work
 
     def commit(self) -> None:
-        """Swap the finished work folder into place (SIGINT is held off meanwhile)."""
-        blocked = hasattr(signal, "pthread_sigmask")
-        if blocked:
-            signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
+        """Swap the finished work folder into place; a Ctrl-C meanwhile is held until it is done.
+
+        The Python-level SIGINT handler is deferred rather than the signal masked: the
+        kernel hands a process-directed signal to any thread that does not block it
+        (numba's and torch's workers), and CPython then raises KeyboardInterrupt in the
+        main thread whatever that thread's own mask. After the swap, a deferred Ctrl-C
+        raises KeyboardInterrupt with :attr:`committed` already true.
+        """
+        pending: list[int] = []
+        previous = None
+        if threading.current_thread() is threading.main_thread():
+            previous = signal.getsignal(signal.SIGINT)
+            if previous is not None:  # None: a handler set from C, which cannot be restored
+                signal.signal(signal.SIGINT, lambda signum, frame: pending.append(signum))
         try:
             if self.out.exists():
                 self.out.rename(self._old)
@@ -110,8 +121,12 @@ class OutputFolder:
             self.committed = True
             shutil.rmtree(self._old, ignore_errors=True)
         finally:
-            if blocked:
-                signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT})
+            if previous is not None:
+                signal.signal(signal.SIGINT, previous)
+        if pending and callable(previous):
+            previous(signal.SIGINT, None)  # Python's default handler raises KeyboardInterrupt
+        elif pending and previous == signal.SIG_DFL:
+            os.kill(os.getpid(), signal.SIGINT)
 
     def __exit__(self, exc_type: type[BaseException] | None, exc: BaseException | None,
                  tb: TracebackType | None) -> None:
