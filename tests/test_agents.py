@@ -384,6 +384,8 @@ def test_sigint_during_an_overwrite_training_leaves_the_old_or_the_new_run(
     subprocess.run(cmd, cwd=root, check=True, capture_output=True, timeout=600)
     full = time.perf_counter() - t0
     (out / "marker.txt").write_text("old run")
+    old = {p.name for p in out.iterdir()}
+    assert "model.zip" in old
     for k in range(10):
         proc = subprocess.Popen([*cmd, "--overwrite"], cwd=root, stdout=subprocess.DEVNULL,
                                 stderr=subprocess.DEVNULL)
@@ -394,14 +396,15 @@ def test_sigint_during_an_overwrite_training_leaves_the_old_or_the_new_run(
         assert time.perf_counter() - t_sig < 5.0
         assert proc.returncode in (0, 130, -signal.SIGINT)
         names = {p.name for p in out.iterdir()}
-        if "marker.txt" in names:  # the old run, untouched
-            assert proc.returncode != 0 and "interrupted.zip" not in names
-            assert (out / "marker.txt").read_text() == "old run" and "model.zip" in names
+        if "marker.txt" in names:  # the previous run (which may itself be an interrupted one), untouched
+            assert proc.returncode != 0 and names == old
+            assert (out / "marker.txt").read_text() == "old run"
         else:  # the new run as a whole: finished (also if SIGINT came during the swap), or
             # interrupted in training with its model pair
             pair = "interrupted" if "interrupted.zip" in names else "model"
             assert {f"{pair}.zip", f"{pair}.yaml", f"{pair}.vecnormalize.json"} <= names
             (out / "marker.txt").write_text("old run")
+            old = {p.name for p in out.iterdir()}
         assert [p.name for p in tmp_path.iterdir() if p.name.startswith(".")] == []
 
 
