@@ -194,13 +194,18 @@ def profile_eval(prof, t):  # noqa: ANN001, ANN201
         arg = prof[4] * t + prof[5]
         return (prof[2] + prof[3] * math.sin(arg), prof[3] * prof[4] * math.cos(arg),
                 -prof[3] * prof[4] ** 2 * math.sin(arg))
+    if prof[0] > 1.5:  # chirp: the angular frequency rises by prof[7] rad/s per s
+        arg = prof[5] + prof[4] * t + 0.5 * prof[7] * t * t
+        w = prof[4] + prof[7] * t
+        return (prof[2] + prof[3] * math.sin(arg), prof[3] * w * math.cos(arg),
+                prof[3] * (prof[7] * math.cos(arg) - w * w * math.sin(arg)))
     ramp = prof[1]
     n = int(prof[6])
-    value = prof[8]
+    value = prof[9]
     rate = 0.0
-    for i in range(1, n):
-        t_i = prof[7 + 2 * i]
-        jump = prof[8 + 2 * i] - prof[8 + 2 * (i - 1)]
+    for i in range(1, n):  # breakpoint i at prof[8 + 2i] (time), prof[9 + 2i] (value)
+        t_i = prof[8 + 2 * i]
+        jump = prof[9 + 2 * i] - prof[9 + 2 * (i - 1)]
         if t >= t_i + ramp:
             value += jump
         elif t >= t_i:

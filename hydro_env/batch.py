@@ -168,7 +168,8 @@ class BatchCore:
         noise_on = self.sensor_noise
         if noise_on is None:
             noise_on = bool(sc.sensors.get("noise", self.sensors_base.noise))
-        sensors = self.sensors_base.replace(noise=bool(noise_on))
+        # the scenario's SensorParams overrides (twice the noise, say), then the noise switch
+        sensors = self.sensors_base.replace(**{**sc.sensors, "noise": bool(noise_on)})
         b2_nom = self.model.b2(sc.load_nominal)
         f_max = relief_force(self.model)
         self.rngs[i] = rng

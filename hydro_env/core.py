@@ -91,8 +91,8 @@ def make_episode(
         true_plant = true_plant.replace(**dict(plant))
     model = ActuatorParams.default()
     sensors = sensors or SensorParams.default()
-    if "noise" in sc.sensors:
-        sensors = sensors.replace(noise=sc.sensors["noise"])
+    if sc.sensors:  # the scenario's SensorParams overrides
+        sensors = sensors.replace(**dict(sc.sensors))
     if sensor_noise is not None:
         if not isinstance(sensor_noise, (bool, np.bool_)):
             raise TypeError(f"sensor_noise must be True, False or None, got {sensor_noise!r}")

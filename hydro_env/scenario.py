@@ -18,14 +18,20 @@ from typing import Any
 
 import numpy as np
 
-from .params import ActuatorParams, config_dir, read_yaml
+from .params import ActuatorParams, SensorParams, config_dir, read_yaml
 
 #: Maximum number of breakpoints of a ``steps`` profile (size of the packed array).
 MAX_STEPS = 16
-#: Packed profile layout: [kind, ramp, offset, amplitude, omega, phase, n, t_0, v_0, ..., t_15, v_15].
-PROFILE_LEN = 7 + 2 * MAX_STEPS
+#: Packed profile layout:
+#: [kind, ramp, offset, amplitude, omega, phase, n, sweep, t_0, v_0, ..., t_15, v_15].
+PROFILE_LEN = 8 + 2 * MAX_STEPS
+#: Index of the first breakpoint time in a packed profile.
+STEPS_START = 8
 KIND_SINE = 0.0  # constant profiles are sines of zero amplitude
 KIND_STEPS = 1.0
+KIND_CHIRP = 2.0
+#: The kinds of :class:`Profile` and their packed codes.
+PROFILE_KINDS = {"sine": KIND_SINE, "steps": KIND_STEPS, "chirp": KIND_CHIRP}
 
 #: Physical range of velocity commands, m/s (beyond it the drive cannot follow).
 VELOCITY_RANGE = (-0.5, 0.5)
@@ -37,19 +43,27 @@ NOMINAL_LOAD_MAX = -0.01
 
 @dataclass(frozen=True)
 class Profile:
-    """A scalar time profile: ``offset + amplitude*sin(omega*t + phase)``, or steps.
+    """A scalar time profile: a sine, a linear chirp, or steps.
 
-    Steps are ``[[t_i, v_i], ...]``: the value is ``v_0`` until ``t_1``, then moves
-    linearly to ``v_1`` over ``ramp`` seconds, and so on.
+    - ``sine``: ``offset + amplitude*sin(omega*t + phase)`` (a constant has amplitude 0);
+    - ``chirp``: ``offset + amplitude*sin(phase + omega*t + sweep*t^2/2)``, whose frequency
+      rises linearly from ``omega`` at rate ``sweep`` (rad/s^2);
+    - ``steps``: ``[[t_i, v_i], ...]``: the value is ``v_0`` until ``t_1``, then moves
+      linearly to ``v_1`` over ``ramp`` seconds, and so on.
     """
 
-    kind: str  # "sine" (constant: amplitude 0) or "steps"
+    kind: str  # "sine", "chirp" or "steps"
     offset: float = 0.0
     amplitude: float = 0.0
-    omega: float = 0.0  # rad/s
+    omega: float = 0.0  # rad/s (the chirp's at t = 0)
     phase: float = 0.0  # rad
     steps: tuple[tuple[float, float], ...] = ()
     ramp: float = 0.05  # s
+    sweep: float = 0.0  # rad/s^2, the chirp's rate of angular frequency
+
+    def __post_init__(self) -> None:
+        if self.kind not in PROFILE_KINDS:
+            raise ValueError(f"Profile.kind must be one of {list(PROFILE_KINDS)}, got {self.kind!r}")
 
     def evaluate(self, t: float) -> tuple[float, float, float]:
         """Return the value and its first two time derivatives at ``t``."""
@@ -58,6 +72,12 @@ class Profile:
             return (self.offset + self.amplitude * math.sin(arg),
                     self.amplitude * self.omega * math.cos(arg),
                     -self.amplitude * self.omega**2 * math.sin(arg))
+        if self.kind == "chirp":
+            arg = self.phase + self.omega * t + 0.5 * self.sweep * t * t
+            w = self.omega + self.sweep * t  # the instantaneous angular frequency
+            return (self.offset + self.amplitude * math.sin(arg),
+                    self.amplitude * w * math.cos(arg),
+                    self.amplitude * (self.sweep * math.cos(arg) - w * w * math.sin(arg)))
         value = self.steps[0][1]
         rate = 0.0
         for i in range(1, len(self.steps)):
@@ -71,20 +91,21 @@ class Profile:
         return value, rate, 0.0
 
     def pack(self) -> np.ndarray:
-        """Flat float64 array read by the compiled kernel."""
+        """Flat float64 array read by the compiled kernel (layout: :data:`PROFILE_LEN`)."""
         out = np.zeros(PROFILE_LEN)
-        out[0] = KIND_SINE if self.kind == "sine" else KIND_STEPS
+        out[0] = PROFILE_KINDS[self.kind]
         out[1] = self.ramp
         out[2:6] = (self.offset, self.amplitude, self.omega, self.phase)
         out[6] = len(self.steps)
+        out[7] = self.sweep
         for i, (t_i, v_i) in enumerate(self.steps):
-            out[7 + 2 * i] = t_i
-            out[8 + 2 * i] = v_i
+            out[STEPS_START + 2 * i] = t_i
+            out[STEPS_START + 1 + 2 * i] = v_i
         return out
 
     def values(self) -> tuple[float, float]:
-        """Smallest and largest value the profile takes."""
-        if self.kind == "sine":
+        """Smallest and largest value the profile takes (a sine's or chirp's bounds)."""
+        if self.kind in ("sine", "chirp"):
             return self.offset - abs(self.amplitude), self.offset + abs(self.amplitude)
         vs = [v for _, v in self.steps]
         return min(vs), max(vs)
@@ -92,16 +113,27 @@ class Profile:
 
 @dataclass(frozen=True)
 class Disturbance:
-    """Slowly varying disturbance force d(t) = bias + amplitude*sin(omega*t + phase), N (Eq. 1)."""
+    """The disturbance force d(t) of Eq. 1, N.
 
-    bias: float = 0.0
-    amplitude: float = 0.0
-    omega: float = 0.0
-    phase: float = 0.0
+    By default ``bias + amplitude*sin(omega*t + phase)``; with ``sweep`` != 0 a chirp
+    (see :class:`Profile`); with ``steps`` a sequence of ramped steps ``[[t_i, d_i], ...]``
+    (the sine's fields are then unused).
+    """
+
+    bias: float = 0.0  # N
+    amplitude: float = 0.0  # N
+    omega: float = 0.0  # rad/s
+    phase: float = 0.0  # rad
+    sweep: float = 0.0  # rad/s^2 (a chirp)
+    steps: tuple[tuple[float, float], ...] = ()  # [[t, N], ...] (steps)
+    ramp: float = 0.05  # s, ramp of each step
 
     def profile(self) -> Profile:
         """The same signal as a :class:`Profile`."""
-        return Profile("sine", self.bias, self.amplitude, self.omega, self.phase)
+        if self.steps:
+            return Profile("steps", steps=self.steps, ramp=self.ramp)
+        kind = "chirp" if self.sweep != 0.0 else "sine"
+        return Profile(kind, self.bias, self.amplitude, self.omega, self.phase, sweep=self.sweep)
 
 
 @dataclass(frozen=True)
@@ -123,8 +155,9 @@ class Scenario:
 
     @property
     def velocity_nominal(self) -> float:
-        """Nominal velocity command, m/s: the constant, the sine's offset, or the first step."""
-        return self.velocity.offset if self.velocity.kind == "sine" else self.velocity.steps[0][1]
+        """Nominal velocity command, m/s: the constant, the sine's or chirp's offset, or the
+        first step."""
+        return self.velocity.steps[0][1] if self.velocity.kind == "steps" else self.velocity.offset
 
     def n_ticks(self, dt: float) -> int:
         """Number of control ticks in the episode."""
@@ -150,12 +183,47 @@ def parse_start(where: str, data: Mapping[str, Any]) -> str:
     if start not in START_MODES:
         raise ValueError(f"{where}: start must be one of {list(START_MODES)}, got {start!r}")
     return str(start)
+_CHIRP_KEYS = {"offset", "amplitude", "f0", "f1", "phase"}
 _VEL_KEYS = {"constant": {"kind", "value"},
              "sine": {"kind", "offset", "amplitude", "omega", "phase"},
+             "chirp": {"kind"} | _CHIRP_KEYS,
              "steps": {"kind", "steps", "ramp"}}
-_LOAD_KEYS = {"nominal", "steps", "ramp", "value"}
-_DIST_KEYS = {"bias", "amplitude", "omega", "phase"}
-_SENSOR_KEYS = {"noise"}
+_LOAD_KEYS = {"nominal", "steps", "ramp", "value", "chirp"}
+_DIST_KEYS = {"bias", "amplitude", "omega", "phase", "steps", "ramp"}
+#: Highest frequency of a chirp, Hz (the impedance loop reacts within about a second).
+CHIRP_MAX_HZ = 20.0
+
+
+def chirp_profile(where: str, raw: Any, duration: float, lo: float, hi: float) -> Profile:
+    """A chirp from ``{offset, amplitude, f0, f1, phase}``: f0 Hz at t = 0 rising (or
+    falling) linearly to f1 Hz at ``duration``; its values must stay inside [lo, hi]."""
+    if not isinstance(raw, Mapping):
+        raise ValueError(f"{where}: expected a mapping with keys {sorted(_CHIRP_KEYS)}")
+    _check_keys(where, raw, _CHIRP_KEYS)
+    f0 = _num(f"{where}.f0", raw.get("f0"), 0.0, CHIRP_MAX_HZ)
+    f1 = _num(f"{where}.f1", raw.get("f1"), 0.0, CHIRP_MAX_HZ)
+    prof = Profile("chirp", offset=_num(f"{where}.offset", raw.get("offset"), lo, hi),
+                   amplitude=_num(f"{where}.amplitude", raw.get("amplitude"), 0.0, hi - lo),
+                   omega=2.0 * math.pi * f0, phase=_num(f"{where}.phase", raw.get("phase", 0.0)),
+                   sweep=2.0 * math.pi * (f1 - f0) / duration)
+    v_lo, v_hi = prof.values()
+    if v_lo < lo or v_hi > hi:
+        raise ValueError(f"{where}: offset ± amplitude leaves [{lo}, {hi}]")
+    return prof
+
+
+def check_sensors(where: str, sensors: Any) -> dict[str, Any]:
+    """A scenario's ``sensors`` block: overrides of :class:`~hydro_env.params.SensorParams`
+    (``noise``, ``pos_noise_std``, ``pressure_noise_std`` ...), validated against it."""
+    if not isinstance(sensors, Mapping):
+        raise ValueError(f"{where}: sensors must be a mapping of SensorParams overrides")
+    if "noise" in sensors and not isinstance(sensors["noise"], bool):
+        raise ValueError(f"{where}: sensors.noise must be true or false, got {sensors['noise']!r}")
+    try:
+        SensorParams.default().replace(**dict(sensors))
+    except (ValueError, TypeError) as exc:
+        raise ValueError(f"{where}: sensors: {exc}") from None
+    return dict(sensors)
 
 
 def builtin_scenarios() -> list[str]:
@@ -248,9 +316,9 @@ def parse_scenario(data: Mapping[str, Any], source: str = "<dict>") -> Scenario:
     duration = _num(f"{source}: duration", data["duration"], 0.0, 3600.0, lo_open=True)
 
     vel = data["velocity"]
-    if not isinstance(vel, Mapping) or vel.get("kind") not in _VEL_KEYS:
+    kind = vel.get("kind") if isinstance(vel, Mapping) else None
+    if not isinstance(kind, str) or kind not in _VEL_KEYS:
         raise ValueError(f"{source}: velocity.kind must be one of {sorted(_VEL_KEYS)}")
-    kind = vel["kind"]
     _check_keys(f"{source}: velocity", vel, _VEL_KEYS[kind])
     vlo, vhi = VELOCITY_RANGE
     if kind == "constant":
@@ -267,6 +335,9 @@ def parse_scenario(data: Mapping[str, Any], source: str = "<dict>") -> Scenario:
         lo_v, hi_v = velocity.values()
         if lo_v < vlo or hi_v > vhi:
             raise ValueError(f"{source}: velocity sine leaves {VELOCITY_RANGE} m/s")
+    elif kind == "chirp":
+        velocity = chirp_profile(f"{source}: velocity", {k: v for k, v in vel.items()
+                                                         if k != "kind"}, duration, vlo, vhi)
     else:
         ramp = _num(f"{source}: velocity.ramp", vel.get("ramp", 0.05), 0.0, 10.0, lo_open=True)
         velocity = Profile("steps", steps=_steps(f"{source}: velocity.steps", vel.get("steps"),
@@ -277,21 +348,23 @@ def parse_scenario(data: Mapping[str, Any], source: str = "<dict>") -> Scenario:
         raise ValueError(f"{source}: load must be a mapping")
     _check_keys(f"{source}: load", load, _LOAD_KEYS)
     llo, lhi = LOAD_RANGE
-    if "steps" in load and "value" in load:
-        raise ValueError(f"{source}: load takes either 'value' or 'steps', not both")
+    given = [k for k in ("value", "steps", "chirp") if k in load]
+    if len(given) != 1:
+        raise ValueError(f"{source}: load takes exactly one of 'value', 'steps' or 'chirp', "
+                         f"got {given or 'none'}")
     ramp = _num(f"{source}: load.ramp", load.get("ramp", 0.05), 0.0, 10.0, lo_open=True)
     if "value" in load:
-        steps: tuple[tuple[float, float], ...] = (
-            (0.0, _num(f"{source}: load.value", load["value"], llo, lhi)),)
+        load_profile = Profile("steps", steps=(
+            (0.0, _num(f"{source}: load.value", load["value"], llo, lhi)),), ramp=ramp)
     elif "steps" in load:
-        steps = _steps(f"{source}: load.steps", load["steps"], llo, lhi, ramp, duration)
+        load_profile = Profile("steps", steps=_steps(f"{source}: load.steps", load["steps"], llo,
+                                                     lhi, ramp, duration), ramp=ramp)
     else:
-        raise ValueError(f"{source}: load needs 'value' or 'steps'")
-    load_profile = Profile("steps", steps=steps, ramp=ramp)
+        load_profile = chirp_profile(f"{source}: load.chirp", load["chirp"], duration, llo, lhi)
     # F_Ld = b2*v^2 with b2 = A_L^3/(kqxL*u_l)^2: a nominal command near 0 V (a closed
-    # load valve) has no finite nominal load force
-    nominal = _num(f"{source}: load.nominal", load.get("nominal", steps[0][1]), llo,
-                   NOMINAL_LOAD_MAX)
+    # load valve) has no finite nominal load force; by default the command at t = 0
+    nominal = _num(f"{source}: load.nominal", load.get("nominal", load_profile.evaluate(0.0)[0]),
+                   llo, NOMINAL_LOAD_MAX)
     if load_profile.values()[1] >= 0.0 or nominal >= 0.0:
         raise ValueError(f"{source}: load commands must be negative volts (the paper's "
                          "convention), e.g. -1.0")
@@ -303,23 +376,31 @@ def parse_scenario(data: Mapping[str, Any], source: str = "<dict>") -> Scenario:
         ActuatorParams.default().replace(**dict(plant))
     except ValueError as exc:
         raise ValueError(f"{source}: plant: {exc}") from None
-    sensors = data.get("sensors") or {}
-    if not isinstance(sensors, Mapping):
-        raise ValueError(f"{source}: sensors must be a mapping")
-    _check_keys(f"{source}: sensors", sensors, _SENSOR_KEYS)
-    if "noise" in sensors and not isinstance(sensors["noise"], bool):
-        raise ValueError(f"{source}: sensors.noise must be true or false")
+    sensors = check_sensors(source, data.get("sensors") or {})
 
     dist = data.get("disturbance") or {}
     if not isinstance(dist, Mapping):
         raise ValueError(f"{source}: disturbance must be a mapping")
     _check_keys(f"{source}: disturbance", dist, _DIST_KEYS)
-    disturbance = Disturbance(
-        bias=_num(f"{source}: disturbance.bias", dist.get("bias", 0.0), -5e4, 5e4),
-        amplitude=_num(f"{source}: disturbance.amplitude", dist.get("amplitude", 0.0), 0.0, 5e4),
-        omega=_num(f"{source}: disturbance.omega", dist.get("omega", 0.0), 0.0, 100.0),
-        phase=_num(f"{source}: disturbance.phase", dist.get("phase", 0.0)),
-    )
+    if "steps" in dist:
+        mixed = sorted(set(dist) - {"steps", "ramp"})
+        if mixed:
+            raise ValueError(f"{source}: disturbance takes either steps (and ramp) or the sine's "
+                             f"keys, not both; got {mixed} with steps")
+        d_ramp = _num(f"{source}: disturbance.ramp", dist.get("ramp", 0.05), 0.0, 10.0,
+                      lo_open=True)
+        disturbance = Disturbance(steps=_steps(f"{source}: disturbance.steps", dist["steps"],
+                                               -5e4, 5e4, d_ramp, duration), ramp=d_ramp)
+    else:
+        if "ramp" in dist:
+            raise ValueError(f"{source}: disturbance.ramp belongs to disturbance.steps")
+        disturbance = Disturbance(
+            bias=_num(f"{source}: disturbance.bias", dist.get("bias", 0.0), -5e4, 5e4),
+            amplitude=_num(f"{source}: disturbance.amplitude", dist.get("amplitude", 0.0), 0.0,
+                           5e4),
+            omega=_num(f"{source}: disturbance.omega", dist.get("omega", 0.0), 0.0, 100.0),
+            phase=_num(f"{source}: disturbance.phase", dist.get("phase", 0.0)),
+        )
     return Scenario(name=name, duration=duration, velocity=velocity, load=load_profile,
                     load_nominal=nominal, plant=dict(plant), sensors=dict(sensors),
                     disturbance=disturbance, source=source, start=parse_start(source, data))

@@ -152,3 +152,73 @@ def test_any_train_spread_is_a_clear_error_or_always_resets(spread: dict, seed: 
         sc = dist.sample(rng)
         x0, _ = start_state(sc, sc.actuator())
         assert np.all(np.isfinite(x0))
+
+
+#: SHA-256 over the first 200 train draws (profiles at 101 instants, plant, nominal load):
+#: the draws of `train` never change, whatever options the distribution format grows.
+TRAIN_DIGEST = "8fdc90fc9a08727c3ad355ed4ad2adbc550b926e91d0851af6a416ff1bd8ae09"
+
+
+def test_train_draws_are_unchanged() -> None:
+    import hashlib
+
+    src = load_scenario_source("train")
+    h = hashlib.sha256()
+    for seed in range(200):
+        sc = src.sample(np.random.default_rng(seed))
+        for prof in (sc.velocity, sc.load, sc.disturbance.profile()):
+            h.update(np.array([prof.evaluate(t)
+                               for t in np.linspace(0, sc.duration, 101)]).tobytes())
+        h.update(repr(sorted(sc.plant.items())).encode() + repr(sc.load_nominal).encode())
+    assert h.hexdigest() == TRAIN_DIGEST
+
+
+def test_the_distribution_options_draw_inside_their_ranges() -> None:
+    dist = parse_distribution({
+        "name": "x", "duration": 12.0, "sensors": {"pressure_noise_std": 4e4},
+        "randomize": {
+            "velocity": {"kinds": ["chirp", "steps"], "range": [0.01, 0.04], "chirp": [0.1, 0.8],
+                         "steps": [1, 2], "ramp": [1.0, 3.0]},
+            "load": {"kinds": ["chirp", "steps"], "range": [-3.0, -1.0], "chirp": [0.05, 0.3],
+                     "steps": [1, 3], "ramp": [0.5, 2.0]},
+            "disturbance": {"probability": 1.0, "kinds": ["steps"], "steps": [2, 4],
+                            "bias": [-3000.0, 3000.0], "ramp": 0.1}}})
+    rng = np.random.default_rng(0)
+    kinds = set()
+    for _ in range(300):
+        sc = dist.sample(rng)
+        kinds |= {("v", sc.velocity.kind), ("l", sc.load.kind)}
+        t = np.linspace(0.0, sc.duration, 401)
+        v = np.array([sc.velocity.evaluate(x)[0] for x in t])
+        u = np.array([sc.load.evaluate(x)[0] for x in t])
+        assert v.min() >= 0.01 - 1e-12 and v.max() <= 0.04 + 1e-12
+        assert u.min() >= -3.0 - 1e-12 and u.max() <= -1.0 + 1e-12
+        assert sc.load_nominal == u[0]
+        for prof, (lo, hi) in ((sc.velocity, (1.0, 3.0)), (sc.load, (0.5, 2.0))):
+            if prof.kind == "steps":
+                assert lo <= prof.ramp <= hi
+            else:  # the start and end frequencies inside the chirp interval
+                f0 = prof.omega / (2 * np.pi)
+                f1 = (prof.omega + prof.sweep * sc.duration) / (2 * np.pi)
+                flo, fhi = (0.1, 0.8) if prof is sc.velocity else (0.05, 0.3)
+                assert flo - 1e-12 <= f0 <= fhi + 1e-12 and flo - 1e-12 <= f1 <= fhi + 1e-12
+        d = sc.disturbance.steps
+        assert 3 <= len(d) <= 5 and all(-3000.0 <= x <= 3000.0 for _, x in d)
+        assert sc.sensors == {"pressure_noise_std": 4e4}
+    assert kinds == {("v", "chirp"), ("v", "steps"), ("l", "chirp"), ("l", "steps")}
+
+
+@pytest.mark.parametrize(("patch", "message"), [
+    ({"velocity": {"kinds": ["ramp"]}}, "velocity.kinds"),
+    ({"velocity": {"kinds": "sine"}}, "velocity.kinds"),
+    ({"load": {"kinds": ["sine"]}}, "load.kinds"),
+    ({"load": {"ramp": [0.0, 1.0]}}, "load.ramp"),
+    ({"load": {"ramp": [2.0, 1.0]}}, "load.ramp"),
+    ({"velocity": None, "load": 5}, "randomize.load"),
+    ({"disturbance": {"kinds": ["chirp"]}}, "disturbance.kinds"),
+    ({"velocity": {"chirp": [0.1, 50.0]}}, "velocity.chirp"),
+])
+def test_bad_distribution_options_name_the_key(patch: dict, message: str) -> None:
+    with pytest.raises(ValueError, match=message):
+        parse_distribution({"name": "x", "duration": 10.0, "randomize": patch})
+

@@ -191,3 +191,75 @@ def test_any_scenario_mapping_is_a_clear_error_or_a_bounded_finite_run(data: dic
         return
     assert time.perf_counter() - t0 < max(sc.duration, 0.05) + 0.5
     assert all(np.all(np.isfinite(v)) for v in res.traces.values())
+
+
+def test_chirp_profile_is_its_formula_and_the_kernel_agrees() -> None:
+    """A chirp sweeps f0 -> f1 Hz over the episode; its derivatives are the analytic ones,
+    and the compiled kernel evaluates the same numbers."""
+    sc = parse_scenario({**BASE, "duration": 10.0,
+                         "velocity": {"kind": "chirp", "offset": 0.03, "amplitude": 0.01,
+                                      "f0": 0.1, "f1": 1.1, "phase": 0.3},
+                         "load": {"chirp": {"offset": -2.0, "amplitude": 1.0, "f0": 0.5,
+                                            "f1": 0.05}}})
+    prof = sc.velocity
+    for t in (0.0, 2.5, 9.9):
+        phase = 0.3 + 2 * math.pi * (0.1 * t + 0.5 * (1.1 - 0.1) / 10.0 * t * t)
+        assert prof.evaluate(t)[0] == pytest.approx(0.03 + 0.01 * math.sin(phase), abs=1e-15)
+        h = 1e-5  # the rate and acceleration against central differences
+        v_m, v_p = prof.evaluate(t + h)[0], prof.evaluate(t - h)[0]
+        assert prof.evaluate(t)[1] == pytest.approx((v_m - v_p) / (2 * h), rel=1e-6)
+        a_m, a_p = prof.evaluate(t + h)[1], prof.evaluate(t - h)[1]
+        assert prof.evaluate(t)[2] == pytest.approx((a_m - a_p) / (2 * h), rel=1e-5, abs=1e-9)
+    assert sc.velocity_nominal == 0.03
+    assert sc.load_nominal == sc.load.evaluate(0.0)[0] == -2.0
+    for p in (sc.velocity, sc.load):
+        packed = p.pack()
+        for t in np.linspace(0.0, 10.0, 501):
+            assert profile_eval(packed, t) == pytest.approx(p.evaluate(t), abs=1e-15)
+
+
+def test_disturbance_steps_reach_the_plant() -> None:
+    """A stepped disturbance is a step profile of d(t), run by the kernel like the sine."""
+    sc = parse_scenario({**BASE, "disturbance": {"steps": [[0.0, 0.0], [1.0, 3000.0]],
+                                                 "ramp": 0.1}})
+    d = sc.disturbance.profile()
+    assert d.evaluate(0.5)[0] == 0.0 and d.evaluate(2.0)[0] == 3000.0
+    assert profile_eval(d.pack(), 1.05) == pytest.approx(d.evaluate(1.05), abs=1e-12)
+    plain = run_scenario(parse_scenario(BASE), impedance=False, sensor_noise=False)
+    pushed = run_scenario(sc, impedance=False, sensor_noise=False)
+    t = plain.traces["t"]
+    before, after = t < 0.99, t > 2.0
+    assert np.array_equal(plain.traces["velocity"][before], pushed.traces["velocity"][before])
+    assert not np.allclose(plain.traces["valve"][after], pushed.traces["valve"][after])
+
+
+def test_sensor_overrides_scale_the_noise() -> None:
+    """``sensors:`` takes SensorParams overrides: twice the white noise doubles the noise
+    on the measured position (same draws, so exactly twice)."""
+    quiet = {**BASE, "sensors": {"pos_resolution": 0.0}}
+    loud = {**BASE, "sensors": {"pos_resolution": 0.0, "pos_noise_std": 1.0e-6}}
+    runs = [run_scenario(parse_scenario(d), impedance=False, sensor_noise=True, seed=4)
+            for d in (quiet, loud)]
+    assert runs[1].episode.sensors.pos_noise_std == 2 * runs[0].episode.sensors.pos_noise_std
+    # the first tick's measured position differs from the true one by exactly the noise
+    errs = [r.traces["velocity_measured"][0] - r.traces["velocity"][0] for r in runs]
+    assert errs[1] == pytest.approx(2 * errs[0], rel=1e-9)
+
+
+@pytest.mark.parametrize(("patch", "message"), [
+    ({"velocity": {"kind": ["sine"]}}, "velocity.kind"),  # unhashable: a clear error
+    ({"velocity": {"kind": "chirp", "offset": 0.03, "amplitude": 0.6, "f0": 0.1, "f1": 1.0}},
+     "leaves"),
+    ({"velocity": {"kind": "chirp", "offset": 0.03, "amplitude": 0.01, "f0": 0.1, "f1": 99.0}},
+     "f1"),
+    ({"load": {"chirp": {"offset": -2.0, "amplitude": 1.0, "f0": 0.1, "f1": 0.2},
+               "value": -1.0}}, "exactly one"),
+    ({"disturbance": {"steps": [[0.0, 0.0]], "bias": 1.0}}, "not both"),
+    ({"disturbance": {"ramp": 0.2}}, "ramp"),
+    ({"sensors": {"pressure_noise_std": -1.0}}, "pressure_noise_std"),
+    ({"sensors": {"noize": True}}, "noize"),
+    ({"sensors": 5}, "sensors"),
+])
+def test_new_scenario_keys_are_checked(patch: dict, message: str) -> None:
+    with pytest.raises(ValueError, match=message):
+        parse_scenario({**BASE, **patch})
