@@ -24,8 +24,10 @@ from .randomize import ScenarioDistribution, load_scenario_source  # noqa: E402
 from .scenario import Scenario, builtin_scenarios, load_scenario, parse_scenario
 from .sim import ScenarioResult, run_scenario, simulate_open_loop
 
+#: The environment's id (its Version History: HydroImpedanceEnv's docstring).
+ENV_ID = "HydroImpedance-v1"
 _register(
-    id="HydroImpedance-v1",
+    id=ENV_ID,
     entry_point="hydro_env.env:HydroImpedanceEnv",
     vector_entry_point="hydro_env.env:HydroImpedanceVectorEnv",
     # None on purpose: episodes end with their scenario (floor(duration/agent_dt) steps),
@@ -35,11 +37,12 @@ _register(
     # them to the signature)
     kwargs={"scenario": "train", "impedance": True, "sensor_noise": True, "agent_dt": 0.01,
             "w_v": 1.0, "w_F": 1.0, "w_a": 0.01, "termination_penalty": 100.0,
-            "action_range": "wide", "reward": "bounded"},
+            "action_range": "wide", "reward": "bounded", "observation": "instant"},
 )
 
 __all__ = [
-    "ACTION_RANGES", "ActionMap", "OBS_NAMES", "HydroImpedanceEnv", "HydroImpedanceVectorEnv",
+    "ACTION_RANGES", "ActionMap", "ENV_ID", "OBS_NAMES", "HydroImpedanceEnv",
+    "HydroImpedanceVectorEnv",
     "InLoopScheduler", "Policy",
     "ScenarioDistribution",
     "load_scenario_source",

@@ -32,6 +32,7 @@ from ._layout import (
     A,
     C,
     E,
+    F,
     G,
     O,
     P,
@@ -472,14 +473,62 @@ def scale_action(a, lo, hi, log):  # noqa: ANN001, ANN201
 
 
 @_jit
-def fill_obs(row, a_prev, t_frac, e, obs):  # noqa: ANN001, ANN201
-    """Observation from one trace row (the last tick of a step); see HydroImpedanceEnv."""
+def band_ratio(F_Lm, F_Ld, e):  # noqa: ANN001, ANN201
+    """The measured band ratio (F_L - F_Ld)/max(delta, delta_floor), clipped to [-10, 10]."""
+    delta = max(e[E.delta_frac] * abs(F_Ld), e[E.delta_floor])
+    return _clip((F_Lm - F_Ld) / delta, -10.0, 10.0)
+
+
+@_jit
+def feature_inputs(row, e):  # noqa: ANN001, ANN201
+    """The four inputs of the history features at one trace row (measured signals only):
+    the band ratio, its excess beyond the band, the velocity error and the adjustment.
+
+    Mirror of :func:`hydro_env.features.feature_inputs`.
+    """
+    band = band_ratio(row[TR.load_force_measured], row[TR.load_force_nominal], e)
+    v_ref = e[E.v_ref]
+    return (band, max(abs(band) - 1.0, 0.0),
+            _clip((row[TR.velocity_command] - row[TR.velocity_measured]) / v_ref, -10.0, 10.0),
+            _clip(row[TR.velocity_adjustment] / v_ref, -10.0, 10.0))
+
+
+@_jit
+def reset_features(row, e, feat):  # noqa: ANN001, ANN201
+    """The history features' filters settled on one row (the first observation's).
+
+    Mirror of :func:`hydro_env.features.history_features`' start.
+    """
+    feat[F.band_lp], feat[F.excess_lp], feat[F.error_lp], feat[F.adj_lp] = feature_inputs(row, e)
+
+
+@_jit
+def update_features(trace, n, e, feat):  # noqa: ANN001, ANN201
+    """Advance the history features' 1 kHz low-passes over ``n`` trace rows.
+
+    Each is y += (1 - a)*(x - y) at every tick, with the pole ``a_fast`` (band ratio,
+    velocity error, adjustment) or ``a_slow`` (the excess beyond the band). Mirror of
+    :func:`hydro_env.features.history_features`.
+    """
+    a_f, a_s = e[E.a_fast], e[E.a_slow]
+    for i in range(n):
+        band, excess, err, adj = feature_inputs(trace[i], e)
+        feat[F.band_lp] += (1.0 - a_f) * (band - feat[F.band_lp])
+        feat[F.excess_lp] += (1.0 - a_s) * (excess - feat[F.excess_lp])
+        feat[F.error_lp] += (1.0 - a_f) * (err - feat[F.error_lp])
+        feat[F.adj_lp] += (1.0 - a_f) * (adj - feat[F.adj_lp])
+
+
+@_jit
+def fill_obs(row, a_prev, t_frac, e, feat, d_hat, obs):  # noqa: ANN001, ANN201
+    """Every observation entry from one trace row (the last tick of a step), the history
+    features ``feat`` and the observer's disturbance estimate ``d_hat`` (N); see
+    HydroImpedanceEnv and ``hydro_env.features``."""
     v_cmd = row[TR.velocity_command]
     F_Lm = row[TR.load_force_measured]
     F_Ld = row[TR.load_force_nominal]
     v_m = row[TR.velocity_measured]
     d_f = F_Lm - F_Ld
-    delta = max(e[E.delta_frac] * abs(F_Ld), e[E.delta_floor])
     v_ref = e[E.v_ref]
     # the fuzzy scheduler's inputs (Eqs. 22-24) with Table 5's constants
     obs[O.v_c], obs[O.dF_c], obs[O.dF_dt] = _fuzzy.fuzzy_inputs(
@@ -487,7 +536,7 @@ def fill_obs(row, a_prev, t_frac, e, obs):  # noqa: ANN001, ANN201
         e[E.dFdt_max], e[E.dF_Lmax])
     obs[O.e_v] = _clip((v_cmd - v_m) / v_ref, -10.0, 10.0)
     obs[O.e_adj] = _clip((row[TR.velocity_adjusted] - v_m) / v_ref, -10.0, 10.0)
-    obs[O.band] = _clip(d_f / delta, -10.0, 10.0)
+    obs[O.band] = band_ratio(F_Lm, F_Ld, e)
     obs[O.ebar] = _clip(row[TR.velocity_adjustment] / v_ref, -10.0, 10.0)
     obs[O.F_Ld] = _clip(F_Ld / e[E.dF_Lmax], 0.0, 1.0)
     obs[O.valve] = _clip(row[TR.valve] / e[E.u_max], -1.0, 1.0)
@@ -495,6 +544,13 @@ def fill_obs(row, a_prev, t_frac, e, obs):  # noqa: ANN001, ANN201
     obs[O.a_prev1] = a_prev[1]
     obs[O.time] = _clip(t_frac, 0.0, 1.0)
     obs[O.a_cmd] = _clip(row[TR.acceleration_command] / e[E.a_max], -1.0, 1.0)
+    obs[O.band_lp] = feat[F.band_lp]
+    obs[O.excess_lp] = feat[F.excess_lp]
+    obs[O.error_lp] = feat[F.error_lp]
+    obs[O.adj_lp] = feat[F.adj_lp]
+    # the signed rate of the measured load force, scaled as |dF_c/dt| (Eq. 23's 1e5 N/s)
+    obs[O.dF_rate] = _clip(row[TR.load_force_rate_measured] / e[E.dFdt_max], -1.0, 1.0)
+    obs[O.d_hat] = _clip(d_hat / e[E.dF_Lmax], -1.0, 1.0)
 
 
 @_jit
@@ -590,7 +646,11 @@ def env_step(s, noise, j, n_ticks, a0, a1, trace):  # noqa: ANN001, ANN201
     _report(res, e, acc, last, (s_v, s_f, da2), flag, done)
     # the one definition of truncation: the episode's time is up and it did not terminate
     res[R.truncated] = 1.0 if flag == FLAG_OK and c[C.tick] >= e[E.max_ticks] else 0.0
-    fill_obs(last, a_prev, c[C.tick] * s[B0.g + G.dt] / e[E.duration], e, s[B0.obs:B1.obs])
+    feat = s[B0.feat:B1.feat]
+    if e[E.history] > 0.5:  # only the history observation shows them
+        update_features(trace, done, e, feat)
+    fill_obs(last, a_prev, c[C.tick] * s[B0.g + G.dt] / e[E.duration], e, feat, c[C.d_hat],
+             s[B0.obs:B1.obs])
 
 
 @nb.njit(cache=True, parallel=True)

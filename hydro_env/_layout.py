@@ -139,7 +139,12 @@ TRACE_NAMES = TRACE.names
 ENV = Layout("Env", (
     "w_v", "w_F", "w_a", "v_ref", "delta_floor", "delta_frac", "v_min", "v_max", "dFdt_min",
     "dFdt_max", "dF_Lmax", "m_c_min", "m_c_max", "b_c_min", "b_c_max", "u_max", "duration",
-    "max_ticks", "penalty", "a_max", "log_action", "saturation"))
+    "max_ticks", "penalty", "a_max", "log_action", "saturation", "history", "a_fast",
+    "a_slow"))
+#: the observation's history features (``hydro_env.features``): 1 kHz low-passes of measured
+#: signals, with the poles ``a_fast``, ``a_slow`` of the environment settings, run only where
+#: ``history`` is 1 (the ``history`` observation kind)
+FEAT = Layout("Feat", ("band_lp", "excess_lp", "error_lp", "adj_lp"))
 #: per-episode accumulators of the episode metrics
 ACCUM = Layout("Accum", ("n", "ev2", "eadj2", "viol2", "viol_max", "n_out", "u2", "reward",
                          "steps"))
@@ -153,9 +158,11 @@ RESULT = Layout("Result", (
     "velocity_command", "velocity_adjusted", "velocity", "load_force", "load_force_nominal",
     "valve"))
 INFO_START = RESULT.names.index("reward_velocity")
-#: observation entries (see HydroImpedanceEnv's docstring)
+#: observation entries: every entry of every observation kind (``hydro_env.features.OBSERVATIONS``
+#: selects each kind's entries; HydroImpedanceEnv's docstring has the table)
 OBS = Layout("Obs", ("v_c", "dF_c", "dF_dt", "e_v", "e_adj", "band", "ebar", "F_Ld", "valve",
-                     "a_prev0", "a_prev1", "time", "a_cmd"))
+                     "a_prev0", "a_prev1", "time", "a_cmd", "band_lp", "excess_lp", "error_lp",
+                     "adj_lp", "dF_rate", "d_hat"))
 
 
 class Block:
@@ -186,6 +193,7 @@ BLOCK = Block((
     ("vel", PROFILE_LEN), ("load", PROFILE_LEN), ("dist", PROFILE_LEN),  # xd_dot, u_l, d
     ("off", N_OFFSETS),  # pressure-sensor offsets of P1, P2, PL
     ("a_prev", 2), ("e", ENV.size), ("acc", ACCUM.size), ("res", RESULT.size), ("obs", OBS.size),
+    ("feat", FEAT.size),  # the history features' filter states
     ("n_sub", 1),  # RK4 substeps per tick
     ("impedance", 1),  # 0: plain EDOBC
     ("use_fz", 1),  # 1: the packed fuzzy scheduler below sets (m_c, b_c) at every tick
@@ -194,8 +202,8 @@ BLOCK = Block((
 ))
 
 # the index namedtuples the kernel reads
-P, G, S, X, C, TR, E, A, R, O = (PLANT.ix, GAINS.ix, SENSORS.ix, STATE.ix, CONTROLLER.ix,
-                                 TRACE.ix, ENV.ix, ACCUM.ix, RESULT.ix, OBS.ix)
+P, G, S, X, C, TR, E, A, R, O, F = (PLANT.ix, GAINS.ix, SENSORS.ix, STATE.ix, CONTROLLER.ix,
+                                    TRACE.ix, ENV.ix, ACCUM.ix, RESULT.ix, OBS.ix, FEAT.ix)
 B0, B1 = BLOCK.start, BLOCK.stop
 N_X, N_TR, N_OBS, N_BLOCK = STATE.size, TRACE.size, OBS.size, BLOCK.size
 
@@ -203,7 +211,7 @@ N_X, N_TR, N_OBS, N_BLOCK = STATE.size, TRACE.size, OBS.size, BLOCK.size
 #: cache on the kernel's source only, and these indices are compiled in as constants)
 SIGNATURE = hashlib.sha256(repr([
     (lay.typename, lay.names) for lay in (PLANT, GAINS, SENSORS, STATE, CONTROLLER, TRACE, ENV,
-                                          ACCUM, RESULT, OBS)] + [tuple(BLOCK.start), BLOCK.size]
+                                          ACCUM, RESULT, OBS, FEAT)] + [tuple(BLOCK.start), BLOCK.size]
 ).encode()).hexdigest()[:16]
 
 # --- kernel status flags ---------------------------------------------------------------

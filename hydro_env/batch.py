@@ -25,6 +25,7 @@ from . import _kernel
 from ._layout import ACCUM, BLOCK, ENV, INFO_START, N_BLOCK, N_TR, RESULT, TR, R
 from .action import ActionMap
 from .core import in_loop_schedule, pack_loop, pack_plant, set_in_loop, start_state
+from .features import TAU_FAST, TAU_SLOW, check_observation, obs_index, pole
 from .impedance import nominal_load_force
 from .metrics import RewardWeights, metrics_from_sums, reference_velocity
 from .params import ActuatorParams, EdobcParams, ImpedanceParams, SensorParams, SimParams
@@ -66,6 +67,8 @@ class BatchCore:
             the compiled loop; the action is then ignored.
         action_range: ``"wide"`` (log-scaled, the default), ``"paper"`` (Table 5, linear)
             or an :class:`~hydro_env.action.ActionMap`.
+        observation: the observation kind, ``"instant"`` (the default) or ``"history"``
+            (``hydro_env.features``); :meth:`observe` gives its entries.
     """
 
     def __init__(self, num_envs: int, scenario: str | Path | Scenario | ScenarioDistribution = "train",
@@ -73,7 +76,9 @@ class BatchCore:
                  weights: RewardWeights | None = None, termination_penalty: float = 100.0,
                  impedance_params: ImpedanceParams | None = None,
                  inner_scheduler: InLoopScheduler | None = None,
-                 action_range: str | ActionMap = "wide") -> None:
+                 action_range: str | ActionMap = "wide", observation: str = "instant") -> None:
+        self.observation = check_observation(observation)
+        self.obs_index = obs_index(observation)
         if isinstance(num_envs, bool) or not isinstance(num_envs, (int, np.integer)) or num_envs < 1:
             raise ValueError(f"num_envs must be a positive integer, got {num_envs!r}")
         self.sim = SimParams.default()
@@ -132,11 +137,12 @@ class BatchCore:
         self.X, self.C, self.P, self.MP = self.parts.x, self.parts.c, self.parts.p, self.parts.mp
         self.OFF, self.APREV, self.E = self.parts.off, self.parts.a_prev, self.parts.e
         self.ACC, self.RES, self.OBS = self.parts.acc, self.parts.res, self.parts.obs
+        self.FEAT = self.parts.feat
         # views of slot 0 for the single environment's fast path
         self._s0, self._noise0, self._trace0 = self.S[0], self.NOISE[0], self.TRACE[0]
         self._obs0, self._res0, self._noise_len = self.OBS[0], self.RES[0], self.NOISE.shape[1]
 
-    _VIEWS = ("parts", "X", "C", "P", "MP", "OFF", "APREV", "E", "ACC", "RES", "OBS", "_s0",
+    _VIEWS = ("parts", "X", "C", "P", "MP", "OFF", "APREV", "E", "ACC", "RES", "OBS", "FEAT", "_s0",
               "_noise0", "_trace0", "_obs0", "_res0", "_noise_len")
 
     def __getstate__(self) -> dict[str, object]:
@@ -205,8 +211,18 @@ class BatchCore:
         row[TR.valve] = x0[5]  # the valve command that holds a steady start (0 at rest)
         row[TR.load_force_nominal] = nominal_load_force(v_cmd, b2_nom, f_max)
         row[TR.load_force_measured] = self.model.A_L * (x0[4] + self.OFF[i, 2] - self.model.Pt)
-        _kernel.fill_obs(row, self.APREV[i], 0.0, self.E[i], self.OBS[i])
-        return self.OBS[i]
+        _kernel.reset_features(row, self.E[i], self.FEAT[i])
+        _kernel.fill_obs(row, self.APREV[i], 0.0, self.E[i], self.FEAT[i], self.gains.d_hat0,
+                         self.OBS[i])
+        return self.OBS[i, self.obs_index]
+
+    def observe(self) -> np.ndarray:
+        """Every environment's observation (of this core's kind), float32, shape (N, n_obs)."""
+        return self.OBS[:, self.obs_index].astype(np.float32)
+
+    def observe_one(self) -> np.ndarray:
+        """Slot 0's observation, float32 (the single environment's)."""
+        return self._obs0[self.obs_index].astype(np.float32)
 
     def env_settings(self, sc: Scenario, steps: int) -> np.ndarray:
         """The environment-settings part of a block (``_layout.ENV``): ``sc`` over ``steps``."""
@@ -221,6 +237,9 @@ class BatchCore:
             "u_max": self.model.u_max, "duration": steps * self.agent_dt,
             "max_ticks": steps * self.n_ticks, "penalty": self.penalty,
             "a_max": imp.v_max,  # acceleration commands are scaled by v_max per second
+            "history": float(self.observation == "history"),  # run the history features
+            "a_fast": pole(TAU_FAST, self.sim.dt_control),  # the history features' poles
+            "a_slow": pole(TAU_SLOW, self.sim.dt_control),
         })
 
     # ------------------------------------------------------------------ stepping

@@ -16,6 +16,7 @@ from gymnasium.vector.utils import batch_space
 from ._layout import N_OBS, TRACE_NAMES, C, E, R
 from .action import ActionMap
 from .batch import INFO_COLUMNS, BatchCore
+from .features import obs_bounds, obs_names
 from .metrics import METRIC_NAMES, reward_weights
 from .params import ImpedanceParams
 from .policy import InLoopScheduler
@@ -24,18 +25,16 @@ from .scenario import Scenario
 
 _FLAG, _TRUNCATED = R.flag, R.truncated  # plain ints on the hot path
 
-#: Observation names, in index order (see the table in HydroImpedanceEnv's docstring).
-OBS_NAMES = ("V_c", "dF_c", "abs_dF_c_dt", "velocity_error", "adjusted_error", "band_ratio",
-             "adjustment", "nominal_force", "valve", "prev_action_M", "prev_action_B",
-             "time", "acceleration_command")
-OBS_LOW = np.array([0, -1, 0, -10, -10, -10, -10, 0, -1, -1, -1, 0, -1], dtype=np.float32)
-OBS_HIGH = np.array([1, 1, 1, 10, 10, 10, 10, 1, 1, 1, 1, 1, 1], dtype=np.float32)
-assert len(OBS_NAMES) == N_OBS == OBS_LOW.size
+#: Observation names of the default (``instant``) observation, in index order (the table in
+#: HydroImpedanceEnv's docstring); ``hydro_env.features.obs_names(kind)`` for either kind.
+OBS_NAMES = obs_names("instant")
+assert N_OBS == len(set(OBS_NAMES) | set(obs_names("history")))
 
 
-def observation_space() -> spaces.Box:
-    """The flat observation Box of one environment."""
-    return spaces.Box(OBS_LOW, OBS_HIGH, dtype=np.float32)
+def observation_space(observation: str = "instant") -> spaces.Box:
+    """The flat observation Box of one environment with observation kind ``observation``."""
+    low, high = obs_bounds(observation)
+    return spaces.Box(low, high, dtype=np.float32)
 
 
 def action_space() -> spaces.Box:
@@ -84,28 +83,46 @@ class HydroImpedanceEnv(gym.Env[np.ndarray, np.ndarray]):
 
     ## Observation Space
 
-    One flat ``Box(13,)`` of float32. Signals are what the controller measures at
-    the step's last 1 ms tick; each entry is clipped to its bounds.
+    One flat ``Box`` of float32, of the kind chosen by ``observation``: ``Box(13,)`` for
+    ``"instant"`` (the default), ``Box(18,)`` for ``"history"``. Signals are what the
+    controller measures; each entry is clipped to its bounds. The instant entries are
+    read at the step's last 1 ms tick:
 
-    | index | name | meaning | scaling | bounds |
+    | history | instant | name | meaning | scaling | bounds |
+    |---|---|---|---|---|---|
+    | 0 | 0 | V_c | fuzzy input V_c (Eq. 22): velocity command | (xd_dot - v_min)/(v_max - v_min) | [0, 1] |
+    | 1 | 1 | dF_c | fuzzy input dF_c (Eq. 24): measured F_L - F_Ld | / dF_Lmax = 76970 N | [-1, 1] |
+    | 2 | 2 | abs_dF_c_dt | fuzzy input (Eq. 23): filtered rate of measured F_L | abs(rate)/1e5 N/s | [0, 1] |
+    | 3 | 3 | velocity_error | xd_dot - x2_measured (original command) | / v_ref | [-10, 10] |
+    | 4 | 4 | adjusted_error | xs_dot - x2_measured (adjusted command) | / v_ref | [-10, 10] |
+    | 5 | 5 | band_ratio | measured F_L - F_Ld in band half-widths | / max(delta, 770 N) | [-10, 10] |
+    | 6 | 6 | adjustment | the impedance adjustment ebar = xd_dot - xs_dot | / v_ref | [-10, 10] |
+    | 7 | 7 | nominal_force | F_Ld | / dF_Lmax | [0, 1] |
+    | 8 | 8 | valve | valve command u | / 10 V | [-1, 1] |
+    | 9, 10 | 9, 10 | prev_action_M, _B | the previous action (0 at reset) | as the action | [-1, 1] |
+    | | 11 | time | elapsed fraction of the episode | t / (steps*agent_dt) | [0, 1] |
+    | 11 | 12 | acceleration_command | xd_ddot | / (0.05 m/s per s) | [-1, 1] |
+
+    The history entries (``observation="history"`` only) carry the episode's recent past:
+    1 kHz first-order low-passes of measured signals, started settled on the first
+    observation (``hydro_env.features`` has the definitions and the reference code). With
+    the shipped PPO recipe they trained worse than the instant entries (docs/benchmark.md),
+    so they are an option for schedulers that identify the episode online:
+
+    | history | name | meaning | scaling | bounds |
     |---|---|---|---|---|
-    | 0 | V_c | fuzzy input V_c (Eq. 22): velocity command | (xd_dot - v_min)/(v_max - v_min) | [0, 1] |
-    | 1 | dF_c | fuzzy input dF_c (Eq. 24): measured F_L - F_Ld | / dF_Lmax = 76970 N | [-1, 1] |
-    | 2 | abs_dF_c_dt | fuzzy input (Eq. 23): filtered rate of measured F_L | abs(rate)/1e5 N/s | [0, 1] |
-    | 3 | velocity_error | xd_dot - x2_measured (original command) | / v_ref | [-10, 10] |
-    | 4 | adjusted_error | xs_dot - x2_measured (adjusted command) | / v_ref | [-10, 10] |
-    | 5 | band_ratio | measured F_L - F_Ld in band half-widths | / max(delta, 770 N) | [-10, 10] |
-    | 6 | adjustment | the impedance adjustment ebar = xd_dot - xs_dot | / v_ref | [-10, 10] |
-    | 7 | nominal_force | F_Ld | / dF_Lmax | [0, 1] |
-    | 8 | valve | valve command u | / 10 V | [-1, 1] |
-    | 9, 10 | prev_action_M, prev_action_B | the previous action (0 at reset) | as the action | [-1, 1] |
-    | 11 | time | elapsed fraction of the episode | t / (steps*agent_dt) | [0, 1] |
-    | 12 | acceleration_command | xd_ddot | / (0.05 m/s per s) | [-1, 1] |
+    | 12 | band_ratio_lp | band_ratio, low-passed, tau = 0.5 s | as band_ratio | [-10, 10] |
+    | 13 | band_excess_lp | max(abs(band_ratio) - 1, 0), low-passed, tau = 2 s | band half-widths | [0, 9] |
+    | 14 | velocity_error_lp | velocity_error, low-passed, tau = 0.5 s | as velocity_error | [-10, 10] |
+    | 15 | adjustment_lp | adjustment, low-passed, tau = 0.5 s | as adjustment | [-10, 10] |
+    | 16 | force_rate | the signed filtered rate of measured F_L | / 1e5 N/s | [-1, 1] |
+    | 17 | disturbance_estimate | EDOBC's lumped-disturbance estimate d_hat (Eq. 31) | / dF_Lmax | [-1, 1] |
 
     v_ref = max(10 % of the scenario's nominal velocity command, 1 mm/s). Entries
-    0-2 are exactly the fuzzy scheduler's inputs (Eqs. 22-24), so the paper's
-    scheduler is a function of the observation (``baselines``). ``OBS_NAMES`` lists
-    the names in index order.
+    0-2 are exactly the fuzzy scheduler's inputs (Eqs. 22-24) in both kinds, so the
+    paper's scheduler is a function of the observation (``baselines``). ``OBS_NAMES``
+    lists the default kind's names in index order, ``hydro_env.features.obs_names(kind)``
+    either kind's.
 
     ## Rewards
 
@@ -153,7 +170,7 @@ class HydroImpedanceEnv(gym.Env[np.ndarray, np.ndarray]):
     ```python
     gym.make("HydroImpedance-v1", scenario="train", impedance=True, sensor_noise=True,
              agent_dt=0.01, w_v=1.0, w_F=1.0, w_a=0.01, termination_penalty=100.0,
-             action_range="wide", reward="bounded", render_mode=None)
+             action_range="wide", reward="bounded", observation="instant", render_mode=None)
     ```
 
     - ``scenario``: a built-in name (``hydro_env.builtin_scenarios()``: ``train``,
@@ -170,6 +187,7 @@ class HydroImpedanceEnv(gym.Env[np.ndarray, np.ndarray]):
     - ``action_range``: ``"wide"`` (log-scaled, default), ``"paper"`` (Table 5) or a
       ``hydro_env.ActionMap``.
     - ``reward``: ``"bounded"`` (default) or ``"quadratic"`` (the unbounded penalty).
+    - ``observation``: ``"instant"`` (default) or ``"history"``; see above.
     - ``render_mode``: ``"rgb_array"`` returns a 212 x 400 frame of the last 400 steps,
       drawn with numpy in under 1 ms (``hydro_env.frame``: the force deviation over
       its allowed band, the velocity error, the episode's progress); ``"human"`` shows
@@ -182,6 +200,15 @@ class HydroImpedanceEnv(gym.Env[np.ndarray, np.ndarray]):
     ## Version History
 
     - v1: episodes start in steady motion (``start: steady``); the default action
+      range is wide and log-scaled (``action_range="wide"``); the per-tick cost
+      terms saturate (``reward="bounded"``). The old behaviour is
+      ``action_range="paper"``, ``reward="quadratic"`` and scenarios with
+      ``start: rest``. Later additions that change no episode of the defaults: the
+      optional ``observation="history"`` (18 entries, the instant ones without the
+      elapsed fraction plus six history entries; rewards and metrics are identical for
+      the same seed and actions); chirp profiles, stepped disturbances and sensor
+      overrides in scenario files.
+    - v1 (as first released): episodes start in steady motion (``start: steady``); the default action
       range is wide and log-scaled (``action_range="wide"``); the per-tick cost
       terms saturate (``reward="bounded"``). The old behaviour is
       ``action_range="paper"``, ``reward="quadratic"`` and scenarios with
@@ -206,7 +233,7 @@ class HydroImpedanceEnv(gym.Env[np.ndarray, np.ndarray]):
                  impedance_params: ImpedanceParams | None = None,
                  inner_scheduler: InLoopScheduler | None = None,
                  action_range: str | ActionMap = "wide", reward: str = "bounded",
-                 render_mode: str | None = None) -> None:
+                 observation: str = "instant", render_mode: str | None = None) -> None:
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
             raise ValueError(f"render_mode must be one of {self.metadata['render_modes']} or None, "
                              f"got {render_mode!r}")
@@ -215,8 +242,8 @@ class HydroImpedanceEnv(gym.Env[np.ndarray, np.ndarray]):
                               agent_dt=agent_dt, weights=reward_weights(w_v, w_F, w_a, reward),
                               termination_penalty=termination_penalty,
                               impedance_params=impedance_params, inner_scheduler=inner_scheduler,
-                              action_range=action_range)
-        self.observation_space = observation_space()
+                              action_range=action_range, observation=observation)
+        self.observation_space = observation_space(observation)
         self.action_space = action_space()
         # the agent rate: a recorded video plays in real time
         self.metadata = {**self.metadata, "render_fps": int(round(1.0 / self.core.agent_dt))}
@@ -249,13 +276,13 @@ class HydroImpedanceEnv(gym.Env[np.ndarray, np.ndarray]):
         super().reset(seed=seed)
         if options:
             raise ValueError(f"reset options are not supported, got {sorted(options)}")
-        obs = self.core.reset_env(0, self.np_random).astype(np.float32)
+        obs = self.core.reset_env(0, self.np_random)
         self._needs_reset = False
         self._history = []
         self._strip = []
         if self.render_mode == "human":
             self.render()
-        return obs, {}
+        return obs.astype(np.float32), {}
 
     def step(self, action: np.ndarray) -> tuple[np.ndarray, SupportsFloat, bool, bool, dict[str, Any]]:
         if self._needs_reset:
@@ -282,7 +309,7 @@ class HydroImpedanceEnv(gym.Env[np.ndarray, np.ndarray]):
             self._strip.append(self._strip_values(res))
             if self.render_mode == "human":
                 self.render()
-        return core._obs0.astype(np.float32), res[R.reward], terminated, truncated, info
+        return core.observe_one(), res[R.reward], terminated, truncated, info
 
     def last_step_traces(self) -> dict[str, np.ndarray]:
         """The 1 kHz traces of the last step's ticks (true and measured signals)."""
@@ -391,7 +418,7 @@ class HydroImpedanceVectorEnv(VectorEnv):
                  impedance_params: ImpedanceParams | None = None,
                  inner_scheduler: InLoopScheduler | None = None,
                  action_range: str | ActionMap = "wide", reward: str = "bounded",
-                 render_mode: str | None = None,
+                 observation: str = "instant", render_mode: str | None = None,
                  autoreset_mode: str | AutoresetMode = AutoresetMode.NEXT_STEP) -> None:
         if render_mode is not None:
             raise ValueError("the native vector env does not render; use HydroImpedanceEnv")
@@ -408,10 +435,10 @@ class HydroImpedanceVectorEnv(VectorEnv):
                               agent_dt=agent_dt, weights=reward_weights(w_v, w_F, w_a, reward),
                               termination_penalty=termination_penalty,
                               impedance_params=impedance_params, inner_scheduler=inner_scheduler,
-                              action_range=action_range)
+                              action_range=action_range, observation=observation)
         self.num_envs = self.core.num_envs
         self.render_mode = None
-        self.single_observation_space = observation_space()
+        self.single_observation_space = observation_space(observation)
         self.single_action_space = action_space()
         self.observation_space = batch_space(self.single_observation_space, self.num_envs)
         self.action_space = batch_space(self.single_action_space, self.num_envs)
@@ -437,7 +464,7 @@ class HydroImpedanceVectorEnv(VectorEnv):
             self.core.reset_env(i, rng)
         self._autoreset[:] = False
         self._reset_done = True
-        return self.core.OBS.astype(np.float32), {}
+        return self.core.observe(), {}
 
     def step(self, actions: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray,
                                                  dict[str, Any]]:
@@ -457,19 +484,19 @@ class HydroImpedanceVectorEnv(VectorEnv):
         if self.autoreset_mode is AutoresetMode.NEXT_STEP:
             infos = self._infos(active, done)
             self._autoreset = done
-            return core.OBS.astype(np.float32), rewards, terminated, truncated, infos
+            return core.observe(), rewards, terminated, truncated, infos
         # SAME_STEP: the ended episodes' last observation and info go to final_obs and
         # final_info, and their environments start again at once
         infos = self._infos(active & ~done, np.zeros_like(done))
         if done.any():
-            final_obs = np.where(done[:, None], core.OBS, 0.0).astype(np.float32)
+            final_obs = np.where(done[:, None], core.observe(), np.float32(0.0))
             infos["final_info"] = self._infos(done, done)
             infos["_final_info"] = done.copy()
             for i in np.flatnonzero(done):
                 core.reset_env(int(i), core.rng(int(i)))
             infos["final_obs"] = final_obs
             infos["_final_obs"] = done.copy()
-        return core.OBS.astype(np.float32), rewards, terminated, truncated, infos
+        return core.observe(), rewards, terminated, truncated, infos
 
     def _infos(self, active: np.ndarray, done: np.ndarray) -> dict[str, Any]:
         core = self.core

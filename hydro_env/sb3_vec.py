@@ -39,7 +39,8 @@ class HydroImpedanceSB3VecEnv(VecEnv):
         env_kwargs.pop("render_mode", None)
         self.core = BatchCore(n_envs, weights=weights, **env_kwargs)
         self.render_mode = None
-        super().__init__(self.core.num_envs, observation_space(), action_space())
+        super().__init__(self.core.num_envs, observation_space(self.core.observation),
+                         action_space())
         self._actions = np.zeros((self.num_envs, 2))
         self._all = np.ones(self.num_envs, dtype=bool)
         self._started = False
@@ -53,7 +54,7 @@ class HydroImpedanceSB3VecEnv(VecEnv):
         self._reset_seeds()
         self._reset_options()
         self._started = True
-        return self.core.OBS.astype(np.float32)
+        return self.core.observe()
 
     def step_async(self, actions: np.ndarray) -> None:
         self._actions = self.core.check_actions(actions)
@@ -63,7 +64,7 @@ class HydroImpedanceSB3VecEnv(VecEnv):
             raise RuntimeError("call reset() before step()")
         core = self.core
         core.step(self._actions, self._all)
-        obs = core.OBS.astype(np.float32)
+        obs = core.observe()
         rewards = core.RES[:, R.reward].astype(np.float32)
         terminated = core.terminated()
         truncated = core.truncated()

@@ -1,0 +1,145 @@
+"""The observation kinds of the environment, and the reference of the history features.
+
+Two observation kinds exist; both are selections from one superset that the compiled
+kernel fills at every step (``hydro_env._layout.OBS``):
+
+- ``instant`` (the default of ``HydroImpedance-v1``): 13 entries, all read at the step's
+  last 1 ms tick: the fuzzy inputs of Eqs. 22-24, the errors, the band ratio, the
+  adjustment, F_Ld, the valve, the previous action, the elapsed fraction of the
+  episode, the acceleration command.
+- ``history`` (``observation="history"``): the instant entries without the elapsed
+  fraction (a cue tied to one episode length), plus six entries that carry the
+  episode's recent past, so that a scheduler can tell a lasting overload from a passing
+  one and a heavy load from a disturbance:
+
+  | entry | meaning | bounds |
+  |---|---|---|
+  | ``band_lp`` | the measured band ratio (F_L - F_Ld)/max(delta, 770 N), tau = 0.5 s | [-10, 10] |
+  | ``excess_lp`` | its excess beyond the band, max(\\|band\\| - 1, 0), low-passed with tau = 2 s | [0, 9] |
+  | ``error_lp`` | the measured velocity error (xd_dot - x2_measured)/v_ref, tau = 0.5 s | [-10, 10] |
+  | ``adj_lp`` | the adjustment ebar/v_ref, tau = 0.5 s | [-10, 10] |
+  | ``dF_rate`` | the signed rate of the measured load force / 1e5 N/s (Eq. 23's, signed) | [-1, 1] |
+  | ``d_hat`` | EDOBC's lumped-disturbance estimate (Eq. 31) / dF_Lmax | [-1, 1] |
+
+  With the shipped PPO recipe this observation trained *worse* than the instant one
+  (docs/benchmark.md "Reporting learned schedulers"), so it is an option, not the
+  default: a starting point for schedulers that identify the episode online.
+
+Every low-pass is first order, updated at every 1 ms control tick from what the
+controller measures (never the true plant state), y += (1 - a)*(x - y) with
+a = exp(-dt/tau), and starts settled on the first observation's inputs. A rig computes
+the same four filters beside its controller. :func:`history_features` is the plain
+reference the compiled kernel (``hydro_env._kernel.update_features``) is held to; the
+kernel runs the filters only for the ``history`` kind.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+
+import numpy as np
+
+from ._layout import OBS
+
+#: Time constant of the fast history filters (band ratio, velocity error, adjustment), s.
+TAU_FAST = 0.5
+#: Time constant of the slow history filter (the excess beyond the band), s.
+TAU_SLOW = 2.0
+#: Entries the history kind adds to the instant ones.
+HISTORY_ENTRIES = ("band_lp", "excess_lp", "error_lp", "adj_lp", "dF_rate", "d_hat")
+
+#: The public names of the superset's entries (``OBS_NAMES`` of each kind draw from these).
+_PUBLIC = {"v_c": "V_c", "dF_c": "dF_c", "dF_dt": "abs_dF_c_dt", "e_v": "velocity_error",
+           "e_adj": "adjusted_error", "band": "band_ratio", "ebar": "adjustment",
+           "F_Ld": "nominal_force", "valve": "valve", "a_prev0": "prev_action_M",
+           "a_prev1": "prev_action_B", "time": "time", "a_cmd": "acceleration_command",
+           "band_lp": "band_ratio_lp", "excess_lp": "band_excess_lp",
+           "error_lp": "velocity_error_lp", "adj_lp": "adjustment_lp",
+           "dF_rate": "force_rate", "d_hat": "disturbance_estimate"}
+#: Bounds of each superset entry.
+_BOUNDS = {"v_c": (0, 1), "dF_c": (-1, 1), "dF_dt": (0, 1), "e_v": (-10, 10),
+           "e_adj": (-10, 10), "band": (-10, 10), "ebar": (-10, 10), "F_Ld": (0, 1),
+           "valve": (-1, 1), "a_prev0": (-1, 1), "a_prev1": (-1, 1), "time": (0, 1),
+           "a_cmd": (-1, 1), "band_lp": (-10, 10), "excess_lp": (0, 9), "error_lp": (-10, 10),
+           "adj_lp": (-10, 10), "dF_rate": (-1, 1), "d_hat": (-1, 1)}
+assert set(_PUBLIC) == set(_BOUNDS) == set(OBS.names)
+
+_INSTANT = OBS.names[:OBS.names.index("a_cmd") + 1]
+#: The slots of each observation kind, in order.
+OBSERVATIONS: dict[str, tuple[str, ...]] = {
+    "instant": _INSTANT,
+    "history": tuple(n for n in _INSTANT if n != "time") + HISTORY_ENTRIES,
+}
+def check_observation(kind: object) -> str:
+    """``kind`` if it names an observation kind, else ``ValueError`` listing them."""
+    if not isinstance(kind, str) or kind not in OBSERVATIONS:
+        raise ValueError(f"observation must be one of {list(OBSERVATIONS)}, got {kind!r}")
+    return kind
+
+
+def obs_index(kind: str) -> np.ndarray:
+    """Indices of an observation kind's entries in the kernel's superset."""
+    return np.array([OBS.names.index(n) for n in OBSERVATIONS[check_observation(kind)]],
+                    dtype=np.intp)
+
+
+def obs_names(kind: str) -> tuple[str, ...]:
+    """The public entry names of an observation kind, in index order."""
+    return tuple(_PUBLIC[n] for n in OBSERVATIONS[check_observation(kind)])
+
+
+def obs_bounds(kind: str) -> tuple[np.ndarray, np.ndarray]:
+    """Lower and upper bounds of an observation kind's entries (float32)."""
+    lo, hi = zip(*(_BOUNDS[n] for n in OBSERVATIONS[check_observation(kind)]), strict=True)
+    return np.array(lo, dtype=np.float32), np.array(hi, dtype=np.float32)
+
+
+def pole(tau: float, dt: float) -> float:
+    """a = exp(-dt/tau) of a first-order low-pass sampled every ``dt``."""
+    return math.exp(-dt / tau)
+
+
+def _clip(x: np.ndarray | float, lo: float, hi: float) -> np.ndarray:
+    return np.minimum(np.maximum(x, lo), hi)
+
+
+def feature_inputs(traces: Mapping[str, np.ndarray], v_ref: float, delta_frac: float,
+                   delta_floor: float) -> dict[str, np.ndarray]:
+    """The four filters' inputs at every tick of ``traces`` (the ``*_measured`` channels)."""
+    f_ld = np.asarray(traces["load_force_nominal"])
+    delta = np.maximum(delta_frac * np.abs(f_ld), delta_floor)
+    band = _clip((np.asarray(traces["load_force_measured"]) - f_ld) / delta, -10.0, 10.0)
+    return {"band_lp": band, "excess_lp": np.maximum(np.abs(band) - 1.0, 0.0),
+            "error_lp": _clip((np.asarray(traces["velocity_command"])
+                               - np.asarray(traces["velocity_measured"])) / v_ref, -10.0, 10.0),
+            "adj_lp": _clip(np.asarray(traces["velocity_adjustment"]) / v_ref, -10.0, 10.0)}
+
+
+def history_features(start: Mapping[str, float], traces: Mapping[str, np.ndarray],
+                     v_ref: float, delta_frac: float, delta_floor: float, dt: float
+                     ) -> dict[str, np.ndarray]:
+    """The four filtered features after every tick of ``traces`` (the reference).
+
+    Args:
+        start: the filters' values at the first observation (``band_lp``, ``excess_lp``,
+            ``error_lp``, ``adj_lp``): :func:`feature_inputs` of the reset's row, where
+            they start settled.
+        traces: 1 kHz traces of the episode (``hydro_env.run_scenario`` channels).
+        v_ref, delta_frac, delta_floor: the episode's scales (docs/env.md).
+        dt: the control period, s.
+
+    Returns:
+        ``band_lp``, ``excess_lp``, ``error_lp``, ``adj_lp``: one value per tick.
+    """
+    xs = feature_inputs(traces, v_ref, delta_frac, delta_floor)
+    out = {}
+    for name, x in xs.items():
+        a = pole(TAU_SLOW if name == "excess_lp" else TAU_FAST, dt)
+        y = float(start[name])
+        ys = np.empty(x.size)
+        for k, v in enumerate(x):
+            y += (1.0 - a) * (float(v) - y)
+            ys[k] = y
+        out[name] = ys
+    return out

@@ -1,0 +1,115 @@
+"""The observation kinds: v1's instant observation, v2's history features (kernel vs reference)."""
+
+from __future__ import annotations
+
+import gymnasium as gym
+import numpy as np
+import pytest
+
+import hydro_env
+from hydro_env import HydroImpedanceEnv
+from hydro_env.features import (
+    HISTORY_ENTRIES,
+    OBSERVATIONS,
+    TAU_FAST,
+    TAU_SLOW,
+    history_features,
+    obs_names,
+)
+from hydro_env.metrics import RewardWeights, reference_velocity
+from hydro_env.params import ImpedanceParams, SimParams
+
+
+def _rollout(observation: str, seed: int, scenario: str = "train", n: int = 300
+             ) -> tuple[HydroImpedanceEnv, list[np.ndarray], list[float], np.ndarray]:
+    """A seeded random rollout; ``env.start_features`` holds the filters after the reset."""
+    env = HydroImpedanceEnv(scenario=scenario, observation=observation, render_mode="rgb_array")
+    obs, _ = env.reset(seed=seed)
+    env.start_features = env.core.FEAT[0].copy()  # type: ignore[attr-defined]
+    rng = np.random.default_rng(seed)
+    observations, rewards = [obs], []
+    for _ in range(n):
+        obs, r, term, trunc, _ = env.step(rng.uniform(-1, 1, 2).astype(np.float32))
+        observations.append(obs)
+        rewards.append(float(r))
+        if term or trunc:
+            break
+    return env, observations, rewards, obs
+
+
+def test_the_observation_kinds_share_the_dynamics() -> None:
+    """Either observation kind gives identical rewards, metrics and common entries for the
+    same seed and actions: the option changes what is observed, never an episode."""
+    runs = {k: _rollout(k, seed=7) for k in ("instant", "history")}
+    assert runs["instant"][2] == runs["history"][2]
+    common = [n for n in obs_names("instant") if n in obs_names("history")]
+    for name in common:
+        i, h = obs_names("instant").index(name), obs_names("history").index(name)
+        assert np.array_equal(np.array(runs["instant"][1])[:, i],
+                              np.array(runs["history"][1])[:, h]), name
+    assert "time" not in obs_names("history") and len(obs_names("history")) == 18
+    assert obs_names("instant") == hydro_env.OBS_NAMES and len(hydro_env.OBS_NAMES) == 13
+    env = gym.make("HydroImpedance-v1")  # the registered default is the instant kind
+    assert env.spec is not None and env.spec.kwargs["observation"] == "instant"
+    assert env.observation_space.shape == (len(OBSERVATIONS["instant"]),)
+    env = gym.make("HydroImpedance-v1", observation="history")
+    assert env.observation_space.shape == (18,)
+    assert hydro_env.ENV_ID == "HydroImpedance-v1"
+
+
+def test_the_instant_kind_skips_the_history_filters() -> None:
+    """The kernel runs the four filters only for the history kind (no work for the default)."""
+    env, *_ = _rollout("instant", seed=2, n=50)
+    assert np.array_equal(env.core.FEAT[0], env.start_features)
+    env, *_ = _rollout("history", seed=2, n=50)
+    assert not np.array_equal(env.core.FEAT[0], env.start_features)
+
+
+@pytest.mark.parametrize("scenario", ["train", "paper_fig11"])
+def test_history_features_match_the_reference(scenario: str) -> None:
+    """The kernel's 1 kHz low-passes equal the plain reference on the episode's own traces,
+    to 1e-9 (the same measured signals, filtered again in Python)."""
+    env, observations, _, _ = _rollout("history", seed=3, scenario=scenario, n=400)
+    traces = env.traces()
+    weights = RewardWeights()
+    imp = ImpedanceParams.default()
+    names = obs_names("history")
+    v_ref = reference_velocity(env.scenario.velocity_nominal, weights)
+    start = dict(zip(("band_lp", "excess_lp", "error_lp", "adj_lp"), env.start_features,
+                     strict=True))
+    # the filters start settled on the reset's inputs: the first observation shows them
+    for entry, value in start.items():
+        public = names[len(names) - len(HISTORY_ENTRIES) + HISTORY_ENTRIES.index(entry)]
+        assert observations[0][names.index(public)] == np.float32(value)
+    ref = history_features(start, traces, v_ref, imp.delta_frac, weights.delta_floor,
+                           SimParams.default().dt_control)
+    ticks = env.core.n_ticks
+    for entry in ("band_lp", "excess_lp", "error_lp", "adj_lp"):
+        public = names[len(names) - len(HISTORY_ENTRIES) + HISTORY_ENTRIES.index(entry)]
+        got = np.array([o[names.index(public)] for o in observations[1:]], dtype=float)
+        want = ref[entry][ticks - 1::ticks][: got.size]
+        scale = max(float(np.max(np.abs(want))), 1.0)
+        # the observation is float32: compare at its resolution, the float64 kernel state
+        # is compared exactly below
+        assert np.max(np.abs(got - want)) <= 2e-6 * scale, entry
+    # the float64 filter state after the last step against the reference's last value
+    state = dict(zip(("band_lp", "excess_lp", "error_lp", "adj_lp"), env.core.FEAT[0], strict=True))
+    for entry, value in state.items():
+        assert value == pytest.approx(ref[entry][-1], rel=1e-9, abs=1e-12), entry
+
+
+def test_history_filters_have_their_time_constants() -> None:
+    """A band ratio held constant: the fast filter reaches 1 - 1/e of it after TAU_FAST."""
+    from hydro_env.features import pole
+
+    a = pole(TAU_FAST, 1e-3)
+    y = 0.0
+    for _ in range(int(round(TAU_FAST / 1e-3))):
+        y += (1 - a) * (1.0 - y)
+    assert y == pytest.approx(1 - np.exp(-1), rel=1e-9)
+    assert pole(TAU_SLOW, 1e-3) > a
+
+
+def test_unknown_observation_kind_is_refused() -> None:
+    with pytest.raises(ValueError, match="observation must be one of"):
+        HydroImpedanceEnv(observation="full")
