@@ -1,11 +1,14 @@
 """``hydro-export``: a learned scheduler as one ONNX graph, normalization included.
 
-The graph maps a batch of raw observations ``obs`` (float32, ``(n, 13)``, as the env
-returns them) to the deterministic action ``action`` (float32, ``(n, 2)`` in
-[-1, 1]): the VecNormalize statistics of the sidecar, the policy network and the
-clip of SB3's ``predict``. Nothing else is needed on a rig's controller: feed it the
-13 observation entries of ``docs/env.md`` every 10 ms and apply
-``hydro_env.ActionMap.to_impedance`` (or its two-line formula) to the output.
+The graph maps a batch of raw observations ``obs`` (float32, ``(n, n_obs)``, as the
+env the scheduler was trained in returns them: 13 entries, or 18 with
+``observation="history"``) to the deterministic action ``action`` (float32, ``(n, 2)``,
+in [-1, 1]): the VecNormalize statistics of the sidecar, the policy network and the clip of SB3's
+``predict``. Nothing else is needed on a rig's controller: feed it the observation
+entries of ``docs/env.md`` every 10 ms (the history kind's entries are four first-order
+low-passes that the rig runs beside its controller, ``hydro_env.features``) and apply
+``hydro_env.ActionMap.to_impedance`` (or its two-line formula) to the output. The
+graph holds no state: a scheduler's memory is in the observation.
 
     hydro-export ppo --out ppo_scheduler.onnx           # the shipped scheduler, by alias
     hydro-export runs/ppo_s0/best_model.zip --out s0.onnx --check 10000
@@ -29,8 +32,14 @@ from hydro_env.params import SHIPPED_MODELS, model_file
 
 from .scheduler import LearnedScheduler, load_scheduler
 
-OBS_DIM = 13
 ACT_DIM = 2
+
+
+def obs_dim(sched: LearnedScheduler) -> int:
+    """The number of observation entries of the environment ``sched`` was trained in."""
+    from hydro_env.features import OBSERVATIONS
+
+    return len(OBSERVATIONS[(sched.env_kwargs or {}).get("observation", "instant")])
 
 
 def _torch_module(sched: LearnedScheduler) -> Any:
@@ -65,8 +74,9 @@ def _torch_module(sched: LearnedScheduler) -> Any:
     else:
         raise ValueError(f"cannot export a {algo} model (PPO, SAC, TQC or TD3)")
 
-    mean = np.zeros(OBS_DIM) if sched.obs_mean is None else sched.obs_mean
-    scale = np.ones(OBS_DIM) if sched.obs_var is None else np.sqrt(sched.obs_var + sched.epsilon)
+    n_obs = obs_dim(sched)
+    mean = np.zeros(n_obs) if sched.obs_mean is None else sched.obs_mean
+    scale = np.ones(n_obs) if sched.obs_var is None else np.sqrt(sched.obs_var + sched.epsilon)
     clip = float(sched.clip_obs) if sched.obs_mean is not None else float("inf")
 
     class Exported(nn.Module):
@@ -92,13 +102,14 @@ def export_onnx(model: str | Path, out: str | Path, opset: int = 17) -> Path:
     """Write the scheduler at ``model`` (a path or a shipped alias) to ``out`` as ONNX."""
     import torch
 
-    module = _torch_module(load_scheduler(model_file(model)))
+    sched = load_scheduler(model_file(model))
+    module = _torch_module(sched)
     out = Path(out)
     tmp = out.with_name(out.name + ".tmp")
     with warnings.catch_warnings():
         # the TorchScript exporter: it handles these small MLPs without onnxscript
         warnings.simplefilter("ignore", DeprecationWarning)
-        torch.onnx.export(module, (torch.zeros(1, OBS_DIM),), str(tmp), dynamo=False,
+        torch.onnx.export(module, (torch.zeros(1, obs_dim(sched)),), str(tmp), dynamo=False,
                           input_names=["obs"], output_names=["action"],
                           dynamic_axes={"obs": {0: "batch"}, "action": {0: "batch"}},
                           opset_version=opset)
@@ -123,10 +134,10 @@ def max_action_difference(onnx_path: str | Path, model: str | Path, n: int = 10_
     The observations are those of the scheduler itself on ``train`` episodes (so they
     cover what it meets), mixed with uniform draws over the observation box.
     """
-    import gymnasium as gym
+    from hydro_env.env import HydroImpedanceEnv
 
     sched = load_scheduler(model_file(model))
-    env = gym.make("HydroImpedance-v1")
+    env = HydroImpedanceEnv(**(sched.env_kwargs or {}))  # the environment it was trained in
     obs, _ = env.reset(seed=seed)
     rows = []
     for _ in range(n // 2):
@@ -137,7 +148,7 @@ def max_action_difference(onnx_path: str | Path, model: str | Path, n: int = 10_
             obs, _ = env.reset()
     space = env.observation_space
     rng = np.random.default_rng(seed)
-    rows.extend(rng.uniform(space.low, space.high, size=(n - len(rows), OBS_DIM)))
+    rows.extend(rng.uniform(space.low, space.high, size=(n - len(rows), obs_dim(sched))))
     batch = np.asarray(rows, dtype=np.float32)
     env.close()
     ref, _ = sched.predict(batch)

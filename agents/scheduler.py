@@ -63,7 +63,11 @@ class ResidualVecEnv(VecEnvWrapper):
 
 @dataclass
 class LearnedScheduler:
-    """An SB3 model as a scheduler: normalization and residual mode applied in ``predict``."""
+    """An SB3 model as a scheduler: normalization and residual mode applied in ``predict``.
+
+    ``env_kwargs`` are the interface it was trained with (:data:`INTERFACE_KWARGS`: its
+    observation kind, action range and step); every evaluation runs it with them.
+    """
 
     model: Any
     obs_mean: np.ndarray | None = None
@@ -72,6 +76,7 @@ class LearnedScheduler:
     epsilon: float = 1e-8
     residual: bool = False
     meta: dict[str, Any] | None = None
+    env_kwargs: dict[str, Any] | None = None
 
     def __post_init__(self) -> None:
         self._fuzzy = FuzzyScheduler() if self.residual else None
@@ -85,7 +90,7 @@ class LearnedScheduler:
 
     def predict(self, observation: np.ndarray, state: Any = None, episode_start: Any = None,
                 deterministic: bool = True) -> tuple[np.ndarray, Any]:
-        """SB3-style ``predict`` on one observation (13,) or a batch (n, 13)."""
+        """SB3-style ``predict`` on one observation (n_obs,) or a batch (n, n_obs)."""
         obs = np.asarray(observation, dtype=np.float32)
         action, state = self.model.predict(self.normalize(obs), state=state,
                                            episode_start=episode_start,
@@ -157,13 +162,15 @@ def _recorded_shape(path: str | Path, key: str) -> tuple[int, ...] | None:
 
 
 def load_model(path: str | Path, algo: str, device: str = "cpu", trust: bool = False,
-               schedules: dict[str, Any] | None = None, **load_kwargs: Any) -> Any:
+               schedules: dict[str, Any] | None = None, observation: str = "instant",
+               **load_kwargs: Any) -> Any:
     """An SB3 model from ``path`` without running code from the file (unless ``trust``).
 
     SB3 unpickles some entries of a saved model with cloudpickle, which can execute
     anything a file's author planted. Here every such entry is replaced through SB3's
     ``custom_objects`` by a value built from this project's own definitions (the
-    algorithm's MLP policy class, the environment's spaces, constant schedules, or the
+    algorithm's MLP policy class, the spaces of the environment with observation kind
+    ``observation``, constant schedules, or the
     ``schedules`` given: the learning rate and clip range of the config a resumed
     training continues with), so
     nothing is unpickled; the weights load with ``torch.load(weights_only=True)`` (SB3's
@@ -179,11 +186,12 @@ def load_model(path: str | Path, algo: str, device: str = "cpu", trust: bool = F
     if trust:
         return model_cls.load(str(path), device=device, **load_kwargs)
     entries = pickled_entries(path)
-    for key, want in (("observation_space", observation_space()), ("action_space", action_space())):
+    obs_space = observation_space(observation)
+    for key, want in (("observation_space", obs_space), ("action_space", action_space())):
         shape = _recorded_shape(path, key)
         if shape is not None and shape != want.shape:
-            raise ValueError(f"{path}: a model for {key.split('_')[0]}s of shape {shape}; "
-                             f"HydroImpedance-v1 has {want.shape}")
+            raise ValueError(f"{path}: a model for {key.split('_')[0]}s of shape {shape}; the "
+                             f"{observation!r} observation of HydroImpedance has {want.shape}")
     unknown = sorted(set(entries) - set(_SAFE_ENTRIES))
     if unknown:
         raise ValueError(f"{path}: holds pickled entries this project never writes ({unknown}); "
@@ -191,7 +199,7 @@ def load_model(path: str | Path, algo: str, device: str = "cpu", trust: bool = F
                          "(trust=True) only for a file you trust")
     safe: dict[str, Any] = dict.fromkeys(entries)
     safe.update({"policy_class": model_cls.policy_aliases["MlpPolicy"],
-                 "observation_space": observation_space(), "action_space": action_space(),
+                 "observation_space": obs_space, "action_space": action_space(),
                  "clip_range": ConstantSchedule(0.2), "lr_schedule": ConstantSchedule(3e-4),
                  "learning_rate": 3e-4,
                  # SAC and TD3 pickle train_freq: every pickled entry must be replaced, or
@@ -245,9 +253,10 @@ def write_sb3_vecnormalize(model_path: str | Path, vecnorm: Any | None = None) -
         norm = meta.get("normalization") if isinstance(meta, dict) else None
         if not norm:
             raise ValueError(f"{sidecar_path(model_path)}: records no normalization statistics")
-        import gymnasium as gym
+        from hydro_env.env import HydroImpedanceEnv
 
-        venv = DummyVecEnv([lambda: gym.make("HydroImpedance-v1")])
+        env_kwargs = trained_env_kwargs(meta, sidecar_path(model_path))
+        venv = DummyVecEnv([lambda: HydroImpedanceEnv(**env_kwargs)])  # the model's own env
         vecnorm = VecNormalize(venv, training=False, norm_obs=True, norm_reward=False,
                                clip_obs=float(norm["clip_obs"]), epsilon=float(norm["epsilon"]))
         vecnorm.obs_rms.mean = np.asarray(norm["obs_mean"], dtype=np.float64)
@@ -297,17 +306,51 @@ def load_scheduler(path: str | Path, device: str = "cpu", trust: bool = False
     if not isinstance(meta, dict):
         raise ValueError(f"{side}: expected a mapping")
     algo = str(meta.get("algo", "ppo")).lower()
-    model = load_model(path, algo, device=device, trust=trust)
+    env_kwargs = trained_env_kwargs(meta, side)
+    model = load_model(path, algo, device=device, trust=trust,
+                       observation=env_kwargs["observation"])
     norm = meta.get("normalization")
     residual = meta.get("residual", False)
     if not isinstance(residual, bool):
         raise ValueError(f"{side}: residual must be true or false, got {residual!r}")
-    kwargs: dict[str, Any] = {"residual": residual, "meta": meta}
+    kwargs: dict[str, Any] = {"residual": residual, "meta": meta, "env_kwargs": env_kwargs}
     if norm:
         kwargs.update(obs_mean=np.asarray(norm["obs_mean"], dtype=np.float64),
                       obs_var=np.asarray(norm["obs_var"], dtype=np.float64),
                       clip_obs=float(norm["clip_obs"]), epsilon=float(norm["epsilon"]))
     return LearnedScheduler(model, **kwargs)
+
+
+#: The environment arguments that make a scheduler's interface: what it observes, how its
+#: action maps to (m_c, b_c), how often it acts. A model is always evaluated with its own
+#: (from its sidecar). The reward arguments (``w_v``, ``w_F``, ``w_a``,
+#: ``termination_penalty``, ``reward``) are the benchmark's: a training run may shape its
+#: reward, but validation and every report use the protocol's cost (docs/benchmark.md).
+INTERFACE_KWARGS = ("observation", "action_range", "agent_dt")
+
+
+def interface_kwargs(env_kwargs: dict[str, Any]) -> dict[str, Any]:
+    """The :data:`INTERFACE_KWARGS` among ``env_kwargs``."""
+    return {k: env_kwargs[k] for k in INTERFACE_KWARGS if k in env_kwargs}
+
+
+def trained_env_kwargs(meta: dict[str, Any], where: str | Path = "sidecar") -> dict[str, Any]:
+    """The interface a model was trained with (:data:`INTERFACE_KWARGS`), from its sidecar.
+
+    Sidecars written before the observation kinds existed record none: their models were
+    trained on ``HydroImpedance-v1``, the ``instant`` observation.
+    """
+    from hydro_env.features import check_observation
+
+    env_kwargs = meta.get("env_kwargs") or {}
+    if not isinstance(env_kwargs, dict):
+        raise ValueError(f"{where}: env_kwargs must be a mapping, got {env_kwargs!r}")
+    out = {"observation": "instant", **interface_kwargs(env_kwargs)}
+    try:
+        check_observation(out["observation"])
+    except ValueError as exc:
+        raise ValueError(f"{where}: env_kwargs: {exc}") from None
+    return out
 
 
 #: The shipped schedulers' aliases (``hydro_env.params.SHIPPED_MODELS``).

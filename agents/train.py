@@ -39,6 +39,7 @@ from .scheduler import (
     ALGOS,
     LearnedScheduler,
     algorithm_class,
+    interface_kwargs,
     validation_metrics,
     write_sidecar,
 )
@@ -310,7 +311,9 @@ def _train_into(work: Path, folder: Any, algo: str, cfg: dict[str, Any], cfg_pat
     n_envs = int(n_envs if n_envs is not None else cfg.get("n_envs", 16))
     timesteps = int(timesteps if timesteps is not None else cfg.get("n_timesteps", 1_000_000))
     eval_freq = int(eval_freq if eval_freq is not None else cfg.get("eval_freq", 200_000))
-    env_kwargs = dict(cfg.get("env_kwargs") or {})
+    # the environment the run trains in, recorded in full in every sidecar (with its
+    # observation kind), so that validation and every later evaluation use the same one
+    env_kwargs = {"observation": "instant", **dict(cfg.get("env_kwargs") or {})}
     hyper = {k: v for k, v in cfg.items() if k not in OWN_KEYS}
     policy_kwargs = cfg.get("policy_kwargs") or {}
     if isinstance(policy_kwargs, str):
@@ -329,6 +332,7 @@ def _train_into(work: Path, folder: Any, algo: str, cfg: dict[str, Any], cfg_pat
         schedules = {k: hyper[k] for k in ("learning_rate", "clip_range", "train_freq")
                      if k in hyper}
         model = load_model(resume, algo, device="cpu", trust=trust_model, schedules=schedules,
+                           observation=env_kwargs["observation"],
                            env=venv, tensorboard_log=str(work / "tb"))
     else:
         try:
@@ -346,7 +350,10 @@ def _train_into(work: Path, folder: Any, algo: str, cfg: dict[str, Any], cfg_pat
                                 epsilon=1e-8 if vn is None else vn.epsilon, residual=residual)
 
     def validate(policy: Policy) -> list[dict[str, float]]:
-        return validation_metrics(policy, validation_train_seeds, validation_paper)
+        # with the run's interface (observation, action range, step) and the protocol's
+        # cost, whatever reward the run trains on
+        return validation_metrics(policy, validation_train_seeds, validation_paper,
+                                  **interface_kwargs(env_kwargs))
 
     fuzzy_val = _summary(validate(FuzzyScheduler()))
     meta: dict[str, Any] = {

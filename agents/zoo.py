@@ -17,6 +17,9 @@ A shipped scheduler can be laid out the way rl-zoo3 saves its runs, so that
     python -m rl_zoo3.enjoy --algo ppo --env HydroImpedance-v1 --gym-packages hydro_env \\
         -f logs --exp-id 1 --no-render -n 1000
 
+(the run's ``config.yml`` carries the model's interface, its observation kind among them,
+as ``env_kwargs``, which ``rl_zoo3.enjoy`` passes to the env).
+
 What changes on the way: ``eval_freq`` is rl-zoo3's ``--eval-freq`` flag, not a
 hyperparameter, so it is left out (rl-zoo3 evaluates on its own schedule with its own
 evaluation env, not on this project's validation suite); ``action_noise: {sigma: s}``
@@ -33,11 +36,11 @@ from typing import Any
 
 import yaml
 
+from hydro_env import ENV_ID
 from hydro_env.params import config_dir
 
 #: The algorithms with a zoo file.
 ZOO_ALGOS = ("ppo", "sac", "td3")
-ENV_ID = "HydroImpedance-v1"
 
 
 def zoo_path(algo: str) -> Path:
@@ -84,7 +87,7 @@ def zoo_layout(folder: str | Path, name: str = "ppo", exp_id: int = 1) -> Path:
 
     from hydro_env.params import read_yaml
 
-    from .scheduler import sb3_vecnormalize_path, shipped_model_path, sidecar_path
+    from .scheduler import sb3_vecnormalize_path, shipped_model_path, sidecar_path, trained_env_kwargs
 
     model = shipped_model_path(name)
     meta = read_yaml(sidecar_path(model))
@@ -99,6 +102,8 @@ def zoo_layout(folder: str | Path, name: str = "ppo", exp_id: int = 1) -> Path:
     config = dict(meta["config"])
     config.pop("eval_freq", None)
     config["normalize"] = {"norm_obs": True, "norm_reward": False}
+    # the interface the model was trained with (rl_zoo3.enjoy passes it to the env)
+    config["env_kwargs"] = trained_env_kwargs(meta)
     (stats / "config.yml").write_text(yaml.safe_dump(config, sort_keys=True))
     return run
 

@@ -158,7 +158,8 @@ def build_policy(spec: PolicySpec) -> tuple[Policy | None, dict[str, Any]]:
         return FixedImpedance(*spec.arg), {}
     from hydro_env.agents.scheduler import load_scheduler
 
-    return load_scheduler(spec.arg, trust=spec.kind == "trusted_model"), {}
+    policy = load_scheduler(spec.arg, trust=spec.kind == "trusted_model")
+    return policy, dict(policy.env_kwargs or {})  # the interface it was trained with
 
 
 def parse_suite(suite: str, seeds: int) -> list[tuple[str, list[int]]]:
@@ -223,7 +224,8 @@ def run_job(job: tuple[PolicySpec, str, list[int], float]) -> list[dict[str, Any
 
     spec, scenario, seeds, agent_dt = job
     policy, kwargs = policy_for(spec, scenario, seeds)
-    metrics = episode_metrics_batch(policy, scenario, seeds, agent_dt=agent_dt, **kwargs)
+    # a model runs in the environment it was trained for (validate() checked its rate)
+    metrics = episode_metrics_batch(policy, scenario, seeds, **{**kwargs, "agent_dt": agent_dt})
     return [{"policy": spec.name, "scenario": scenario_label(scenario), "seed": s, **m}
             for s, m in zip(seeds, metrics, strict=True)]
 
@@ -316,8 +318,8 @@ def _trace_figures(specs: list[PolicySpec], entries: list[tuple[str, list[int]]]
         runs = {}
         for spec in specs:
             policy, kwargs = policy_for(spec, scenario, seeds[:1])
-            env = HydroImpedanceEnv(scenario=scenario, render_mode="rgb_array", agent_dt=agent_dt,
-                                    **kwargs)
+            env = HydroImpedanceEnv(scenario=scenario, render_mode="rgb_array",
+                                    **{**kwargs, "agent_dt": agent_dt})
             obs, _ = env.reset(seed=seeds[0])
             while True:
                 a = np.zeros(2, np.float32) if policy is None else policy.predict(obs)[0]
@@ -410,22 +412,32 @@ def _with_oracle(specs: list[PolicySpec], suite: str, entries: list[tuple[str, l
             for sp in specs]
 
 
-def _check_models(specs: list[PolicySpec]) -> None:
-    """Every model loads (with its sidecar) and has the environment's spaces."""
+def _check_models(specs: list[PolicySpec], rate: int) -> None:
+    """Every model loads (with its sidecar), has the spaces of the environment it was
+    trained in, and can run at the suite's rate (its own ``agent_dt``)."""
+    from hydro_env.env import action_space, observation_space
+
     for spec in specs:
         if spec.kind not in ("model", "trusted_model"):
             continue
         try:
-            policy, _ = build_policy(spec)
+            policy, env_kwargs = build_policy(spec)
         except Exception as exc:  # noqa: BLE001 - any failure to load is the same bad input
             first = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
             raise BenchError(f"policy {spec.arg}: cannot load it as a scheduler: {first}") from None
         model = getattr(policy, "model", None)
+        kind = env_kwargs.get("observation", "instant")
+        want = (observation_space(kind).shape, action_space().shape)
         obs = getattr(getattr(model, "observation_space", None), "shape", None)
         act = getattr(getattr(model, "action_space", None), "shape", None)
-        if obs != (13,) or act != (2,):
+        if (obs, act) != want:
             raise BenchError(f"policy {spec.arg}: a model for observations {obs} and actions "
-                             f"{act}; HydroImpedance-v1 has (13,) and (2,)")
+                             f"{act}; its sidecar's environment ({kind!r} observation) has "
+                             f"{want[0]} and {want[1]}")
+        trained_dt = float(env_kwargs.get("agent_dt", 0.01))
+        if abs(trained_dt - 1.0 / rate) > 1e-12:
+            raise BenchError(f"policy {spec.arg}: trained at agent_dt = {trained_dt} s, so it "
+                             f"runs at --rate {round(1.0 / trained_dt)}, not {rate}")
 
 
 def _check_durations(entries: list[tuple[str, list[int]]], agent_dt: float) -> None:
@@ -462,7 +474,7 @@ def validate(policies: str, suite: str, seeds: int, rate: int, jobs: int, out: P
     if len(set(labels)) != len(labels):
         raise BenchError(f"suite {suite!r}: two scenarios share a name in {labels}")
     _check_durations(entries, 1.0 / rate)
-    _check_models(specs)
+    _check_models(specs, rate)
     return specs, entries
 
 

@@ -29,7 +29,7 @@ def record(policy_name: str, scenario: str, out: str | Path, seed: int = 0) -> t
     import gymnasium as gym
     from gymnasium.wrappers import RecordVideo
 
-    import hydro_env  # noqa: F401  (registers the env)
+    import hydro_env  # registers the env
     from hydro_env.tools.hydro_bench import REFERENCES, build_policy, parse_policies
 
     given = [t.strip() for t in policy_name.split(",")]
@@ -44,7 +44,8 @@ def record(policy_name: str, scenario: str, out: str | Path, seed: int = 0) -> t
     out = Path(out)
     with tempfile.TemporaryDirectory() as tmp:
         t0 = time.perf_counter()
-        env = RecordVideo(gym.make("HydroImpedance-v1", scenario=scenario, render_mode="rgb_array",
+        # the current version, with the policy's own environment (a model's sidecar)
+        env = RecordVideo(gym.make(hydro_env.ENV_ID, scenario=scenario, render_mode="rgb_array",
                                    **env_kwargs),
                           str(Path(tmp) / "video"), episode_trigger=lambda _: True,
                           disable_logger=True)
