@@ -88,9 +88,22 @@ def wide_pairs(action_map: ActionMap, n_m: int, n_b: int) -> list[tuple[float, f
     return [(float(m), float(b)) for m in ms for b in bs]
 
 
+class _Dumper(yaml.SafeDumper):
+    """Flat lists of numbers on one line (a grid's hundreds of values stay readable)."""
+
+
+def _represent_list(dumper: yaml.SafeDumper, data: list[Any]) -> yaml.Node:
+    flat = bool(data) and all(isinstance(v, (int, float)) and not isinstance(v, bool)
+                              for v in data)
+    return dumper.represent_sequence("tag:yaml.org,2002:seq", data, flow_style=flat)
+
+
+_Dumper.add_representer(list, _represent_list)
+
+
 def write_yaml(out: Path, header: str, body: dict[str, Any]) -> None:
     """Write a stored baseline (``header`` comment lines, then ``body``) atomically."""
     out.parent.mkdir(parents=True, exist_ok=True)
     tmp = out.with_suffix(".yaml.tmp")
-    tmp.write_text(header + yaml.safe_dump(body, sort_keys=False, width=200))
+    tmp.write_text(header + yaml.dump(body, Dumper=_Dumper, sort_keys=False, width=200))
     tmp.replace(out)

@@ -6,11 +6,17 @@ cheapest is kept. No deployable constant policy can do better on average: it is
 the ceiling of the constant schedulers and the 100 of the normalized score
 (``hydro_env.protocol``). It is a reference row, not a policy.
 
+The same run measures every constant of the grid on every episode, so it also yields
+the **constant front**: each grid point's mean velocity RMSE, force-violation RMS and
+cost per scenario (``grid`` in the stored file). ``hydro-bench`` draws its Pareto plots
+from it and answers ``--dominance`` (which constant, if any, beats a policy on both
+axes) without running the grid again.
+
 The named suites' tables are expensive (episodes x grid points), so they are
 stored in ``configs/oracle_const_<suite>.yaml``:
 
     python -m hydro_env.baselines.oracle --suite test
-    python -m hydro_env.baselines.oracle --suite validation
+    python -m hydro_env.baselines.oracle --suite shift
 
 Each table records the grid and the environment settings it holds for; other
 suites (or settings) are computed on demand by ``hydro-bench``.
@@ -38,21 +44,54 @@ GRID_M, GRID_B = 11, 25
 ENV = {"agent_dt": 0.01, "action_range": "wide", "reward": "bounded", "sensor_noise": True}
 
 
-def oracle_costs(entries: Suite, n_m: int = GRID_M, n_b: int = GRID_B, progress: bool = True,
-                 agent_dt: float = 0.01) -> list[dict[str, Any]]:
-    """One row per episode: ``scenario``, ``seed``, the best ``m_c``, ``b_c`` and its ``cost``."""
+#: The metrics of the constant front, per scenario and grid point.
+FRONT_METRICS = ("velocity_rmse_mm_s", "force_violation_rms_kN", "cost")
+
+
+def grid_survey(entries: Suite, n_m: int = GRID_M, n_b: int = GRID_B, progress: bool = True,
+                agent_dt: float = 0.01) -> tuple[list[dict[str, Any]], dict[str, Any]]:
+    """Every constant of the grid on every episode of ``entries``.
+
+    Returns:
+        ``(rows, grid)``: one row per episode (``scenario``, ``seed``, its best ``m_c``,
+        ``b_c`` and that ``cost``), and the constant front: ``grid["points"]`` the
+        (m_c, b_c) pairs, ``grid["scenarios"][label]`` the episode count and each
+        :data:`FRONT_METRICS` entry's mean per grid point over that scenario's episodes.
+    """
     amap = ActionMap.named("wide")
     pairs = wide_pairs(amap, n_m, n_b)
     actions = constant_actions(pairs, amap)
     rows = []
+    front: dict[str, Any] = {}
     for scenario, seeds in entries:
-        cost = grid_metrics(scenario, seeds, actions, progress=progress,
-                            desc=f"oracle_const {scenario_label(scenario)}", agent_dt=agent_dt)["cost"]
+        label = scenario_label(scenario)
+        res = grid_metrics(scenario, seeds, actions, progress=progress,
+                           desc=f"constant grid, {label}", agent_dt=agent_dt)
+        cost = res["cost"]
         for i, s in enumerate(seeds):
             j = int(np.argmin(cost[i]))
-            rows.append({"scenario": scenario_label(scenario), "seed": int(s), "m_c": pairs[j][0],
+            rows.append({"scenario": label, "seed": int(s), "m_c": pairs[j][0],
                          "b_c": pairs[j][1], "cost": float(cost[i, j])})
-    return rows
+        front[label] = {"episodes": len(seeds),
+                        **{m: [float(v) for v in res[m].mean(axis=0)] for m in FRONT_METRICS}}
+    grid = {"points": [[float(m), float(b)] for m, b in pairs], "scenarios": front}
+    return rows, grid
+
+
+def oracle_costs(entries: Suite, n_m: int = GRID_M, n_b: int = GRID_B, progress: bool = True,
+                 agent_dt: float = 0.01) -> list[dict[str, Any]]:
+    """One row per episode: ``scenario``, ``seed``, the best ``m_c``, ``b_c`` and its ``cost``."""
+    return grid_survey(entries, n_m, n_b, progress, agent_dt)[0]
+
+
+def front_means(grid: dict[str, Any], labels: list[str] | None = None) -> dict[str, np.ndarray]:
+    """Each grid point's mean of every :data:`FRONT_METRICS` entry over the episodes of
+    ``labels`` (default: every scenario of the survey), weighted by their episode counts."""
+    scen = grid["scenarios"]
+    labels = list(scen) if labels is None else labels
+    n = np.array([scen[lab]["episodes"] for lab in labels], dtype=float)
+    return {m: np.average(np.array([scen[lab][m] for lab in labels]), axis=0, weights=n)
+            for m in FRONT_METRICS}
 
 
 def oracle_path(suite_name: str) -> Path:
@@ -60,15 +99,29 @@ def oracle_path(suite_name: str) -> Path:
     return config_dir() / f"oracle_const_{suite_name}.yaml"
 
 
-def load_oracle(suite_name: str) -> dict[tuple[str, int], dict[str, Any]] | None:
-    """The stored table of a named suite, keyed by (scenario, seed); None if absent."""
+def _stored(suite_name: str) -> dict[str, Any] | None:
     path = oracle_path(suite_name)
     if not path.is_file():
         return None
     data = read_yaml(path)
     if data.get("env") != ENV or data.get("grid") != [GRID_M, GRID_B]:
         return None
+    return data
+
+
+def load_oracle(suite_name: str) -> dict[tuple[str, int], dict[str, Any]] | None:
+    """The stored table of a named suite, keyed by (scenario, seed); None if absent."""
+    data = _stored(suite_name)
+    if data is None:
+        return None
     return {(r["scenario"], int(r["seed"])): r for r in data["episodes"]}
+
+
+def load_front(suite_name: str) -> dict[str, Any] | None:
+    """The stored constant front of a named suite (:func:`grid_survey`'s ``grid``); None if
+    absent."""
+    data = _stored(suite_name)
+    return None if data is None else data.get("front")
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -80,14 +133,16 @@ def main(argv: list[str] | None = None) -> int:
     a = p.parse_args(argv)
     out = a.out or Path("configs") / f"oracle_const_{a.suite}.yaml"
     t0 = time.perf_counter()
-    rows = oracle_costs(suite(a.suite))
+    rows, front = grid_survey(suite(a.suite))
     wall = time.perf_counter() - t0
     command = f"python -m hydro_env.baselines.oracle --suite {a.suite} --out {out}"
     header = (f"# oracle_const on the {a.suite} suite: the best constant of a {GRID_M} x {GRID_B} "
               "log grid over the wide range, per episode, in hindsight.\n"
-              f"# Produced by: {command} ({wall:.0f} s wall). Not a policy: the 100 of the score.\n")
+              f"# Produced by: {command} ({wall:.0f} s wall). Not a policy: the 100 of the score.\n"
+              "# front: every grid point's mean metrics per scenario (the constant front).\n")
     body = {"command": command, "suite": a.suite, "grid": [GRID_M, GRID_B], "env": ENV,
-            "mean_cost": float(np.mean([r["cost"] for r in rows])), "episodes": rows}
+            "mean_cost": float(np.mean([r["cost"] for r in rows])), "episodes": rows,
+            "front": front}
     write_yaml(out, header, body)
     print(f"oracle_const on {a.suite}: mean cost {body['mean_cost']:.4g} over {len(rows)} episodes "
           f"({wall:.0f} s); wrote {out}")

@@ -14,6 +14,23 @@ from typing import Any
 import numpy as np
 from matplotlib.figure import Figure
 
+#: A fixed colour for each named policy, the same in every figure (tab10, then others).
+POLICY_COLORS = {"edobc": "#7f7f7f", "fuzzy": "#d62728", "best_fixed_paper": "#ff7f0e",
+                 "best_fixed": "#1f77b4", "switching": "#9467bd", "fuzzy_tuned": "#8c564b",
+                 "fuzzy_distilled": "#e377c2", "ppo": "#2ca02c", "oracle_const": "#000000"}
+_SPARE_COLORS = ("#17becf", "#bcbd22", "#393b79", "#ad494a", "#637939", "#843c39", "#7b4173",
+                 "#3182bd", "#e6550d", "#31a354")
+
+
+def policy_color(name: str) -> str:
+    """The colour of a policy in every figure: fixed for the named ones, and for any other
+    name one of a spare palette chosen by a stable hash of the name."""
+    if name in POLICY_COLORS:
+        return POLICY_COLORS[name]
+    import zlib
+
+    return _SPARE_COLORS[zlib.crc32(name.encode()) % len(_SPARE_COLORS)]
+
 
 def new_figure(figsize: tuple[float, float], **subplots: Any) -> tuple[Figure, Any]:
     """A constrained-layout figure outside pyplot and its axes (``Figure.subplots`` args)."""

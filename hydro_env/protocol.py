@@ -11,6 +11,11 @@ the scenario).
   (seeds 10000-10499). Disjoint from every seed used for training (the trainers'
   vector envs are seeded below 1000), tuning (``best_fixed`` and ``switching``:
   seeds 1000-1199) and selection (``validation``). Report results on it.
+- ``shift``: ten scenario families that ``train`` never draws (``configs/shift/``:
+  other profile shapes, commands and loads beyond ``train``'s ranges, the plant spread
+  to its limits, twice the sensor noise, other disturbances), 32 draws each (seeds
+  71000-71031): 320 episodes. For reporting only: nothing is tuned or selected on it
+  (``tests/test_protocol.py`` holds its seeds and files apart).
 
 The **normalized score** of a policy on a suite is
 ``100 * (C_fuzzy - C) / (C_fuzzy - C_oracle)`` with C the mean episode cost over
@@ -38,6 +43,20 @@ VALIDATION_SEEDS = tuple(range(5000, 5500))
 TEST_SEEDS = tuple(range(10000, 10500))
 #: Noise seeds of the paper figures in the test suite.
 TEST_NOISE_SEEDS = (100, 101, 102, 103)
+#: Seeds of the draws of each family of the shift suite.
+SHIFT_SEEDS = tuple(range(71000, 71032))
+#: The shift suite's scenario families (``configs/shift/<name>.yaml``), in report order.
+SHIFT_FAMILIES = ("load_ramps", "chirps", "step_sequences", "velocity_shapes", "fast",
+                  "slow_heavy", "slow_light", "plant_spread", "noise_x2", "disturbances")
+
+
+def shift_file(family: str) -> Path:
+    """The distribution file of a family of the shift suite."""
+    from .params import config_dir
+
+    if family not in SHIFT_FAMILIES:
+        raise ValueError(f"unknown shift family {family!r}; the families are {list(SHIFT_FAMILIES)}")
+    return config_dir() / "shift" / f"{family}.yaml"
 
 Suite = list[tuple[str, list[int]]]
 
@@ -52,18 +71,20 @@ def validation_suite(train_seeds: Sequence[int] = VALIDATION_SEEDS,
 
 
 def suite(name: str) -> Suite:
-    """The entries of a named suite: ``paper``, ``validation`` or ``test``."""
+    """The entries of a named suite: ``paper``, ``validation``, ``test`` or ``shift``."""
     if name == "paper":
         return [(fig, [0]) for fig in PAPER_FIGS]
     if name == "validation":
         return validation_suite()
     if name == "test":
         return [(fig, list(TEST_NOISE_SEEDS)) for fig in PAPER_FIGS] + [("train", list(TEST_SEEDS))]
+    if name == "shift":
+        return [(str(shift_file(f)), list(SHIFT_SEEDS)) for f in SHIFT_FAMILIES]
     raise ValueError(f"unknown suite {name!r}; named suites are {list(SUITES)}")
 
 
 #: The named suites.
-SUITES = ("paper", "validation", "test")
+SUITES = ("paper", "validation", "test", "shift")
 
 
 def scenario_label(scenario: str) -> str:
@@ -131,3 +152,47 @@ def normalized_score(cost: np.ndarray, fuzzy: np.ndarray, oracle: np.ndarray,
     alpha = (1.0 - confidence) / 2.0
     q = np.quantile(vals, [alpha, 1.0 - alpha])
     return point, float(q[0]), float(q[1])
+
+
+# --------------------------------------------------------------------------- trade-offs
+
+#: kN: an episode where plain EDOBC's force-violation RMS exceeds this counts toward
+#: "impedance off" (docs/benchmark.md "Trade-offs").
+OFF_EDOBC_MIN_KN = 0.5
+#: A scheduler has switched the impedance off in such an episode when its force-violation
+#: RMS is at least this fraction of EDOBC's.
+OFF_RATIO = 0.8
+#: Dominance on the two axes counts only beyond this relative margin on both, so that
+#: ties do not count (docs/benchmark.md "Trade-offs").
+DOMINANCE_MARGIN = 0.02
+
+
+def impedance_off(force_violation: np.ndarray | Sequence[float],
+                  edobc_violation: np.ndarray | Sequence[float]) -> tuple[int, int]:
+    """How often a scheduler switched the impedance off: ``(off, eligible)``.
+
+    ``eligible`` counts the episodes where plain EDOBC leaves the band by more than
+    :data:`OFF_EDOBC_MIN_KN` (force-violation RMS, kN); ``off`` those of them where the
+    scheduler's force-violation RMS is at least :data:`OFF_RATIO` times EDOBC's. Both
+    arguments are per-episode values on the same episodes, in the same order.
+    """
+    f = np.asarray(force_violation, dtype=float).ravel()
+    e = np.asarray(edobc_violation, dtype=float).ravel()
+    if f.shape != e.shape:
+        raise ValueError(f"need the same episodes, got {f.size} and {e.size} values")
+    eligible = e > OFF_EDOBC_MIN_KN
+    return int(np.sum(eligible & (f >= OFF_RATIO * e))), int(np.sum(eligible))
+
+
+def dominance_margins(point: tuple[float, float], others: np.ndarray) -> np.ndarray:
+    """How far each of ``others`` (shape (n, 2)) lies below ``point`` on both axes.
+
+    The margin of other k is min over the two axes of 1 - other/point: positive when
+    other k is lower on both; it *dominates* ``point`` when the margin exceeds
+    :data:`DOMINANCE_MARGIN`.
+    """
+    p = np.asarray(point, dtype=float)
+    o = np.atleast_2d(np.asarray(others, dtype=float))
+    with np.errstate(divide="ignore", invalid="ignore"):
+        rel = np.where(p > 0, 1.0 - o / p, np.where(o < p, np.inf, -np.inf))
+    return rel.min(axis=1)

@@ -57,8 +57,9 @@ PARETO_EPISODES = 50  # episodes of the suite used for the Pareto plot and its g
 #: Named policies (besides fixed:<m_c>,<b_c> and model paths), in ladder order.
 NAMED = ("edobc", "fuzzy", "best_fixed_paper", "best_fixed", "switching", "fuzzy_tuned",
          "fuzzy_distilled", "oracle_const")
-#: The score's references, evaluated in every run.
-REFERENCES = ("fuzzy", "oracle_const")
+#: The references evaluated in every run: the score's 0 and 100 (fuzzy, oracle_const) and
+#: plain EDOBC, against which "impedance off" is counted.
+REFERENCES = ("edobc", "fuzzy", "oracle_const")
 
 
 class Interrupted(KeyboardInterrupt):
@@ -115,7 +116,12 @@ def parse_policies(text: str, trust: bool = False) -> list[PolicySpec]:
         elif tok.endswith(".zip") or Path(tok).exists():
             if not Path(tok).is_file():
                 raise BenchError(f"policy {tok!r}: model file not found")
-            specs.append(PolicySpec(Path(tok).stem, "trusted_model" if trust else "model",
+            # a file is named by its stem, or by its path where the stem is a built-in's
+            # name: a model never stands in for a reference row (fuzzy.zip, oracle_const.zip)
+            name = Path(tok).stem
+            if name in NAMED or name in SHIPPED or name in REFERENCES:
+                name = tok
+            specs.append(PolicySpec(name, "trusted_model" if trust else "model",
                                     str(Path(tok).resolve())))
         else:
             raise BenchError(f"unknown policy {tok!r} ({', '.join(NAMED + tuple(SHIPPED))}, "
@@ -123,7 +129,7 @@ def parse_policies(text: str, trust: bool = False) -> list[PolicySpec]:
         i += 1
     if not specs:
         raise BenchError("no policies given")
-    for ref in REFERENCES:  # the normalized score needs both
+    for ref in REFERENCES:  # the score and the off counts need them
         if ref not in [sp.name for sp in specs]:
             specs.append(PolicySpec(ref, ref))
     names = [s.name for s in specs]
@@ -159,7 +165,7 @@ def build_policy(spec: PolicySpec) -> tuple[Policy | None, dict[str, Any]]:
     from hydro_env.agents.scheduler import load_scheduler
 
     policy = load_scheduler(spec.arg, trust=spec.kind == "trusted_model")
-    return policy, dict(policy.env_kwargs or {})  # the interface it was trained with
+    return policy, dict(policy.env_kwargs or {})  # the environment it was trained in
 
 
 def parse_suite(suite: str, seeds: int) -> list[tuple[str, list[int]]]:
@@ -262,8 +268,23 @@ def summarize(rows: list[dict[str, Any]], policies: list[str]) -> list[dict[str,
         score = (normalized_score(costs(p), fuzzy, oracle)
                  if fuzzy.size == oracle.size == len(mine) > 0 else (np.nan,) * 3)
         row["score"], row["score_ci_low"], row["score_ci_high"] = score
+        row["impedance_off"], row["off_eligible"] = _off_count(rows, p)
         out.append(row)
     return out
+
+
+def _off_count(rows: list[dict[str, Any]], policy: str) -> tuple[int, int]:
+    """:func:`hydro_env.protocol.impedance_off` of a policy against the run's edobc rows."""
+    from hydro_env.protocol import impedance_off
+
+    edobc = {(r["scenario"], r["seed"]): r["force_violation_rms_kN"] for r in rows
+             if r["policy"] == "edobc"}
+    mine = {(r["scenario"], r["seed"]): r["force_violation_rms_kN"] for r in rows
+            if r["policy"] == policy}
+    if set(mine) != set(edobc):
+        return 0, 0
+    keys = sorted(edobc)
+    return impedance_off([mine[k] for k in keys], [edobc[k] for k in keys])
 
 
 #: Columns of the summary table, in order (each with its 95 % CI).
@@ -306,14 +327,105 @@ def report_markdown(summary: list[dict[str, Any]], title: str,
     return "\n".join(lines) + "\n"
 
 
+def _cell(r: dict[str, Any], m: str, fmt: str = ".4g") -> str:
+    return f"{r[m]:{fmt}} [{r[f'{m}_ci_low']:{fmt}}, {r[f'{m}_ci_high']:{fmt}}]"
+
+
+def policy_points(rows: list[dict[str, Any]], policies: list[str], label: str | None = None
+                  ) -> dict[str, tuple[float, float]]:
+    """Each policy's mean (velocity RMSE, force-violation RMS) over the run's episodes, or
+    over one scenario's."""
+    out = {}
+    for p in policies:
+        mine = [r for r in rows if r["policy"] == p and (label is None or r["scenario"] == label)]
+        out[p] = (float(np.mean([r["velocity_rmse_mm_s"] for r in mine])),
+                  float(np.mean([r["force_violation_rms_kN"] for r in mine])))
+    return out
+
+
+def tradeoff_markdown(summary: list[dict[str, Any]], rows: list[dict[str, Any]]) -> str:
+    """The two objectives of every policy with their CIs, how often it held the impedance
+    off, and which deployable policies are lower on both suite means."""
+    from hydro_env.protocol import dominance_margins
+
+    policies = [r["policy"] for r in summary]
+    points = policy_points(rows, policies)
+    deployable = [p for p in policies if p != "oracle_const"]
+    lines = ["| policy | cost | velocity_rmse_mm_s | force_violation_rms_kN | impedance off | "
+             "dominated by |", "|---|---|---|---|---|---|"]
+    for r in summary:
+        p = r["policy"]
+        others = [q for q in deployable if q != p]
+        margins = dominance_margins(points[p], np.array([points[q] for q in others])) \
+            if others else np.array([])
+        by = [f"{q} ({100 * m:.0f} %)" for q, m in zip(others, margins, strict=True) if m > 0]
+        lines.append(f"| {p} | {_cell(r, 'cost')} | {_cell(r, 'velocity_rmse_mm_s')} | "
+                     f"{_cell(r, 'force_violation_rms_kN')} | "
+                     f"{r['impedance_off']} of {r['off_eligible']} | {', '.join(by) or 'none'} |")
+    return "\n".join(lines) + "\n"
+
+
+def dominance_rows(rows: list[dict[str, Any]], policies: list[str], front: dict[str, Any]
+                   ) -> list[dict[str, Any]]:
+    """Per scenario and policy: the constant of the grid that dominates it by the most
+    (lower by more than ``DOMINANCE_MARGIN`` on both axes, means over the scenario's
+    episodes), or none."""
+    from hydro_env.protocol import DOMINANCE_MARGIN, dominance_margins
+
+    out = []
+    pts = np.array(front["points"])
+    for label, grid in front["scenarios"].items():
+        others = np.column_stack([grid["velocity_rmse_mm_s"], grid["force_violation_rms_kN"]])
+        for p, point in policy_points(rows, policies, label).items():
+            margins = dominance_margins(point, others)
+            j = int(np.argmax(margins))
+            row = {"scenario": label, "policy": p, "velocity_rmse_mm_s": point[0],
+                   "force_violation_rms_kN": point[1], "dominated": bool(margins[j] > DOMINANCE_MARGIN)}
+            if row["dominated"]:
+                row.update(m_c=float(pts[j, 0]), b_c=float(pts[j, 1]),
+                           its_velocity=float(others[j, 0]), its_force=float(others[j, 1]),
+                           n_dominating=int(np.sum(margins > DOMINANCE_MARGIN)))
+            out.append(row)
+    return out
+
+
+def dominance_markdown(dom: list[dict[str, Any]]) -> str:
+    """:func:`dominance_rows` as a table: a cell per scenario and policy."""
+    from hydro_env.protocol import DOMINANCE_MARGIN
+
+    labels = list(dict.fromkeys(d["scenario"] for d in dom))
+    policies = [p for p in dict.fromkeys(d["policy"] for d in dom) if p != "oracle_const"]
+    cell = {(d["scenario"], d["policy"]): d for d in dom}
+    lines = [f"A constant dominates a policy on a scenario when its mean velocity RMSE and "
+             f"force-violation RMS are both lower by more than {100 * DOMINANCE_MARGIN:g} % "
+             "(means over the scenario's episodes; the 11 x 25 grid of oracle_const). Each "
+             "cell: the policy's point (mm/s, kN), then the constant that dominates it by the "
+             "most, its point, and how many constants dominate it.", "",
+             "| scenario | " + " | ".join(policies) + " |", "|---|" + "---|" * len(policies)]
+    for lab in labels:
+        cells = []
+        for p in policies:
+            d = cell[(lab, p)]
+            c = f"({d['velocity_rmse_mm_s']:.3g}, {d['force_violation_rms_kN']:.3g})"
+            if d["dominated"]:
+                c += (f": by ({d['m_c']:.3g}, {d['b_c']:.3g}) at ({d['its_velocity']:.3g}, "
+                      f"{d['its_force']:.3g}), {d['n_dominating']} in all")
+            else:
+                c += ": none"
+            cells.append(c)
+        lines.append(f"| {lab} | " + " | ".join(cells) + " |")
+    return "\n".join(lines) + "\n"
+
+
 def _trace_figures(specs: list[PolicySpec], entries: list[tuple[str, list[int]]], out: Path,
                    agent_dt: float) -> list[Path]:
     from hydro_env import HydroImpedanceEnv
     from hydro_env.plotting import save_trace_figure
+    from hydro_env.randomize import ScenarioDistribution, load_scenario_source
 
     paths = []
     for scenario, seeds in entries:
-        if scenario == "train":
+        if isinstance(load_scenario_source(scenario), ScenarioDistribution):
             continue  # a distribution: no single trace to show
         runs = {}
         for spec in specs:
@@ -333,83 +445,67 @@ def _trace_figures(specs: list[PolicySpec], entries: list[tuple[str, list[int]]]
     return paths
 
 
-def _pareto(rows: list[dict[str, Any]], specs: list[PolicySpec],
-            entries: list[tuple[str, list[int]]], out: Path, agent_dt: float) -> Path:
-    """Velocity RMSE vs force violation on the suite's first PARETO_EPISODES episodes."""
-    from hydro_env.action import ActionMap
-    from hydro_env.baselines.grid import TablePolicy, constant_actions, wide_pairs
-    from hydro_env.evaluation import episode_metrics_batch
-    from hydro_env.plotting import new_figure
+def _pareto(rows: list[dict[str, Any]], specs: list[PolicySpec], front: dict[str, Any],
+            out: Path, suite: str) -> Path:
+    """Velocity RMSE against force violation over the whole suite: every constant of the
+    grid (the stored or just computed front), the grid's Pareto front, and each policy
+    with 95 % CI whiskers."""
+    from hydro_env.baselines.oracle import front_means
+    from hydro_env.plotting import new_figure, policy_color
     from hydro_env.stats import bootstrap_ci
 
-    chosen: list[tuple[str, int]] = []
-    for scenario, seeds in entries:
-        for s in seeds:
-            if len(chosen) < PARETO_EPISODES:
-                chosen.append((scenario_label(scenario), s))
-    keep = set(chosen)
-    amap = ActionMap.named("wide")
-    grid = wide_pairs(amap, 6, 13)  # decades of m_c by half-decades of b_c
-    grid_actions = constant_actions(grid, amap)
-    front_v = np.zeros(len(grid))
-    front_f = np.zeros(len(grid))
-    count = 0
-    for scenario, seeds in entries:
-        label = scenario_label(scenario)
-        use = [s for s in seeds if (label, s) in keep]
-        if not use:
-            continue
-        for s in use:  # all grid points side by side, one env per point
-            policy = TablePolicy(grid_actions)
-            ms = episode_metrics_batch(policy, scenario, [s] * len(grid), agent_dt=agent_dt)
-            front_v += [m["velocity_rmse_mm_s"] for m in ms]
-            front_f += [m["force_violation_rms_kN"] for m in ms]
-            count += 1
-    front_v /= count
-    front_f /= count
-    fig, ax = new_figure((7.0, 5.0))
-    ax.scatter(front_v, front_f, s=12, color="0.6", label="constant (m_c, b_c), 6 x 13 log grid")
-    order = np.argsort(front_v)
+    grid = front_means(front)
+    gv, gf = grid["velocity_rmse_mm_s"], grid["force_violation_rms_kN"]
+    fig, ax = new_figure((9.0, 5.0))
+    ax.scatter(gv, gf, s=10, color="0.75", label=f"constant (m_c, b_c), {len(gv)}-point log grid")
     pareto_v, pareto_f, best = [], [], np.inf
-    for i in order:
-        if front_f[i] < best:
-            best = front_f[i]
-            pareto_v.append(front_v[i])
-            pareto_f.append(front_f[i])
-    ax.plot(pareto_v, pareto_f, color="0.3", lw=1.0, label="front of the grid")
+    for i in np.argsort(gv):
+        if gf[i] < best:
+            best = gf[i]
+            pareto_v.append(gv[i])
+            pareto_f.append(gf[i])
+    ax.plot(pareto_v, pareto_f, color="0.45", lw=1.0, label="front of the constants")
     for spec in specs:
-        mine = [r for r in rows if r["policy"] == spec.name and (r["scenario"], r["seed"]) in keep]
+        mine = [r for r in rows if r["policy"] == spec.name]
         v = bootstrap_ci([r["velocity_rmse_mm_s"] for r in mine])
         f = bootstrap_ci([r["force_violation_rms_kN"] for r in mine])
         ax.errorbar(v[0], f[0], xerr=[[v[0] - v[1]], [v[2] - v[0]]],
-                    yerr=[[f[0] - f[1]], [f[2] - f[0]]], fmt="o", capsize=3, label=spec.name)
+                    yerr=[[f[0] - f[1]], [f[2] - f[0]]], fmt="o", capsize=3, ms=6,
+                    color=policy_color(spec.name), label=spec.name, zorder=3)
     ax.set_xscale("log")  # oscillating constants lie decades to the right of the rest
-    ax.set_xlabel("velocity_rmse_mm_s (log scale)")
-    ax.set_ylabel("force_violation_rms_kN")
-    ax.set_title(f"Pareto plot on the suite's first {len(chosen)} episodes (95 % CI whiskers)")
+    ax.set_xlabel("velocity RMSE against the original command, mm/s (log scale)")
+    ax.set_ylabel("force-violation RMS, kN")
+    n = len({(r["scenario"], r["seed"]) for r in rows})
+    ax.set_title(f"suite {Path(suite).name}: means over {n} episodes, 95 % CI whiskers",
+                 fontsize=10)
     ax.grid(True, lw=0.3)
-    ax.legend(fontsize=8)
+    ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0)
     path = out / "pareto.png"
     fig.savefig(path, dpi=100)
     return path
 
 
 def _with_oracle(specs: list[PolicySpec], suite: str, entries: list[tuple[str, list[int]]],
-                 rate: int, progress: bool) -> list[PolicySpec]:
-    """Attach the per-episode best constants to the ``oracle_const`` spec.
+                 rate: int, progress: bool) -> tuple[list[PolicySpec], dict[str, Any]]:
+    """Attach the per-episode best constants to the ``oracle_const`` spec; also return the
+    constant front (:func:`hydro_env.baselines.oracle.grid_survey`).
 
     The named suites' tables are stored (``hydro_env.baselines.oracle``); anything else is
     computed here, over the same grid, with a progress bar.
     """
-    from hydro_env.baselines.oracle import load_oracle, oracle_costs
+    from hydro_env.baselines.oracle import grid_survey, load_front, load_oracle
 
     table = load_oracle(suite) if rate == 100 else None
+    front = load_front(suite) if rate == 100 else None
     needed = {(scenario_label(sc), s) for sc, seeds in entries for s in seeds}
-    if table is None or not needed <= set(table):
-        rows = oracle_costs(entries, progress=progress, agent_dt=1.0 / rate)
+    if table is None or front is None or not needed <= set(table):
+        if progress:
+            print(f"hydro-bench: running the {len(needed)} episodes under every constant of the "
+                  "grid (oracle_const and the constant front)", file=sys.stderr, flush=True)
+        rows, front = grid_survey(entries, progress=progress, agent_dt=1.0 / rate)
         table = {(r["scenario"], r["seed"]): r for r in rows}
-    return [PolicySpec(sp.name, sp.kind, table) if sp.kind == "oracle_const" else sp
-            for sp in specs]
+    return ([PolicySpec(sp.name, sp.kind, table) if sp.kind == "oracle_const" else sp
+             for sp in specs], front)
 
 
 def _check_models(specs: list[PolicySpec], rate: int) -> None:
@@ -522,27 +618,56 @@ def run(policies: str, suite: str, seeds: int = 1, rate: int = 100, jobs: int = 
     return summary
 
 
+#: Section headings of report.md (``main`` prints the first ones, and dominance on request).
+TRADEOFF_HEADING = "## The trade-off: both objectives, and the impedance held off"
+DOMINANCE_HEADING = "## Dominance by a constant, per scenario"
+
+
+def _stage(progress: bool, text: str) -> None:
+    """One line on stderr saying what a stage of the run does (none without progress)."""
+    if progress:
+        print(f"hydro-bench: {text}", file=sys.stderr, flush=True)
+
+
 def _run_into(work: Path, specs: list[PolicySpec], entries: list[tuple[str, list[int]]],
               suite: str, rate: int, jobs: int, figures: bool, progress: bool,
               agent_dt: float) -> list[dict[str, Any]]:
     """Compute the benchmark and write every result file into ``work``."""
-    specs = _with_oracle(specs, suite, entries, rate, progress)
+    from hydro_env.protocol import DOMINANCE_MARGIN, OFF_EDOBC_MIN_KN, OFF_RATIO
+
+    specs, front = _with_oracle(specs, suite, entries, rate, progress)
     job_list = [(spec, scenario, s, agent_dt) for spec in specs for scenario, s in entries]
     t0 = time.perf_counter()
     rows = _run_jobs(job_list, jobs, progress)
     cols = ["policy", "scenario", "seed", *METRIC_NAMES]
     (work / "metrics.csv").write_text(_csv(rows, cols))
-    summary = summarize(rows, [s.name for s in specs])
+    names = [s.name for s in specs]
+    summary = summarize(rows, names)
     scols = ["policy", "episodes"] + [c for m in SUMMARY_COLUMNS
-                                      for c in (m, f"{m}_ci_low", f"{m}_ci_high")]
+                                      for c in (m, f"{m}_ci_low", f"{m}_ci_high")] + [
+        "impedance_off", "off_eligible"]
     (work / "summary.csv").write_text(_csv(summary, scols))
+    dom = dominance_rows(rows, names, front)
+    dcols = ["scenario", "policy", "velocity_rmse_mm_s", "force_violation_rms_kN", "dominated",
+             "m_c", "b_c", "its_velocity", "its_force", "n_dominating"]
+    (work / "dominance.csv").write_text(_csv([{c: d.get(c, "") for c in dcols} for d in dom],
+                                             dcols))
     title = (f"hydro-bench: suite {suite}, {len(rows) // len(specs)} episodes per policy, "
              f"{rate} Hz, {time.strftime('%Y-%m-%d')}, {platform.machine()} "
              f"{os.cpu_count()} cores")
     text = report_markdown(summary, title, rows)
+    text += (f"\n{TRADEOFF_HEADING}\n\nMean [95 % bootstrap CI] of the cost and of the two "
+             "objectives; *impedance off*: in how many of the episodes where plain EDOBC leaves "
+             f"the band by more than {OFF_EDOBC_MIN_KN:g} kN RMS the policy keeps at least "
+             f"{OFF_RATIO:g} of EDOBC's force violation; *dominated by*: the deployable "
+             "policies with both suite means lower (and by how much, the smaller of the two "
+             "relative margins).\n\n" + tradeoff_markdown(summary, rows))
+    text += (f"\n{DOMINANCE_HEADING}\n\n" + dominance_markdown(dom)
+             + f"\n(margin {100 * DOMINANCE_MARGIN:g} %; dominance.csv has every cell)\n")
     if figures:
+        _stage(progress, "drawing the trace figures and the Pareto plot")
         pics = _trace_figures(specs, entries, work, agent_dt)
-        pics.append(_pareto(rows, specs, entries, work, agent_dt))
+        pics.append(_pareto(rows, specs, front, work, suite))
         text += "\n" + "\n".join(f"![{p.stem}]({p.name})" for p in pics) + "\n"
     text += f"\n({time.perf_counter() - t0:.0f} s)\n"
     (work / "report.md").write_text(text)
@@ -566,6 +691,9 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--overwrite", action="store_true",
                    help="replace an existing --out (as a whole, at the end of the run)")
     p.add_argument("--no-figures", action="store_true", help="skip the PNG figures")
+    p.add_argument("--dominance", action="store_true",
+                   help="also print, per scenario, the constant of the grid that dominates each "
+                        "policy on both objectives (report.md and dominance.csv always have it)")
     p.add_argument("--trust-model", action="store_true",
                    help="load model files the plain SB3 way, unpickling them: a planted file can "
                         "then run code; by default nothing in a model file is executed")
@@ -581,7 +709,10 @@ def main(argv: list[str] | None = None) -> int:
         print(f"hydro-bench: interrupted; {a.out} " + ("holds this run's complete results" if done
               else "is as it was before this run"), file=sys.stderr)
         return 130
-    print((Path(a.out) / "report.md").read_text().split("\n\n![")[0])
+    report = (Path(a.out) / "report.md").read_text().split("\n\n![")[0]
+    if not a.dominance:
+        report = report.split(f"\n{DOMINANCE_HEADING}")[0]
+    print(report)
     print(f"wrote {a.out}/metrics.csv, summary.csv, report.md" +
           ("" if a.no_figures else " and figures"))
     del summary

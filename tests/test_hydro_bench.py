@@ -294,3 +294,71 @@ def test_an_unwritable_output_is_found_before_computing(tmp_path: Path,
         assert "not writable" in capsys.readouterr().err
     finally:
         locked.chmod(0o700)
+
+
+def test_tradeoff_off_counts_and_dominance_hold_their_definitions(
+        tiny_suite: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """The trade-off table's off counts and the per-scenario dominance follow the protocol's
+    definitions, recomputed here from metrics.csv and from a fresh run of the grid."""
+    from hydro_env.action import ActionMap
+    from hydro_env.baselines.grid import constant_actions, grid_metrics, wide_pairs
+    from hydro_env.baselines.oracle import GRID_B, GRID_M
+    from hydro_env.protocol import DOMINANCE_MARGIN, impedance_off
+
+    out = tmp_path / "out"
+    assert main(["--policies", "fuzzy,fixed:3000,1e8,best_fixed", "--suite", str(tiny_suite),
+                 "--seeds", "2", "--out", str(out), "--no-figures", "--dominance"]) == 0
+    printed = capsys.readouterr().out
+    assert hydro_bench.TRADEOFF_HEADING in printed and hydro_bench.DOMINANCE_HEADING in printed
+    rows = list(csv.DictReader((out / "metrics.csv").open()))
+    assert {r["policy"] for r in rows} >= {"edobc", "fuzzy", "oracle_const"}  # references
+    summary = {r["policy"]: r for r in csv.DictReader((out / "summary.csv").open())}
+    key = lambda r: (r["scenario"], int(r["seed"]))  # noqa: E731
+    edobc = {key(r): float(r["force_violation_rms_kN"]) for r in rows if r["policy"] == "edobc"}
+    for p, s in summary.items():
+        mine = {key(r): float(r["force_violation_rms_kN"]) for r in rows if r["policy"] == p}
+        ks = sorted(edobc)
+        want = impedance_off([mine[k] for k in ks], [edobc[k] for k in ks])
+        assert (int(s["impedance_off"]), int(s["off_eligible"])) == want, p
+    # holding the impedance off (b_c = 1e8) keeps EDOBC's violation: off wherever eligible
+    off, eligible = int(summary["fixed:3000,1e+08"]["impedance_off"]), int(
+        summary["fixed:3000,1e+08"]["off_eligible"])
+    assert eligible > 0 and off == eligible
+    # every "dominated" cell: that constant's means are lower by more than the margin;
+    # every "none" cell: no constant of the grid is
+    amap = ActionMap.named("wide")
+    pairs = wide_pairs(amap, GRID_M, GRID_B)
+    dom = list(csv.DictReader((out / "dominance.csv").open()))
+    assert {d["scenario"] for d in dom} == {"tiny_a", "tiny_b"}
+    for label in ("tiny_a", "tiny_b"):
+        res = grid_metrics(str(tiny_suite / f"{label}.yaml"), [0, 1],
+                           constant_actions(pairs, amap))
+        gv, gf = res["velocity_rmse_mm_s"].mean(0), res["force_violation_rms_kN"].mean(0)
+        for d in (d for d in dom if d["scenario"] == label):
+            v, f = float(d["velocity_rmse_mm_s"]), float(d["force_violation_rms_kN"])
+            beats = (gv < (1 - DOMINANCE_MARGIN) * v) & (gf < (1 - DOMINANCE_MARGIN) * f)
+            assert (d["dominated"] == "True") == bool(beats.any()), (label, d["policy"])
+            if beats.any():
+                j = pairs.index((float(d["m_c"]), float(d["b_c"])))
+                assert beats[j] and int(d["n_dominating"]) == int(beats.sum())
+
+
+def test_a_model_file_never_takes_a_reference_name(tmp_path: Path) -> None:
+    """A model saved as fuzzy.zip or oracle_const.zip is named by its path: the rows of
+    the score's references stay the built-ins."""
+    import shutil
+
+    from hydro_env.agents import shipped_model_path
+    from hydro_env.agents.scheduler import sidecar_path
+
+    src = shipped_model_path("ppo")
+    for name in ("fuzzy", "oracle_const", "edobc", "ppo"):
+        target = tmp_path / "hij" / f"{name}.zip"
+        target.parent.mkdir(exist_ok=True)
+        shutil.copyfile(src, target)
+        shutil.copyfile(sidecar_path(src), sidecar_path(target))
+        specs = parse_policies(f"edobc,{target}")
+        model = [s for s in specs if s.kind == "model"]
+        assert len(model) == 1 and model[0].name == str(target)
+        refs = {s.name: s.kind for s in specs if s.kind != "model"}
+        assert refs == {"edobc": "edobc", "fuzzy": "fuzzy", "oracle_const": "oracle_const"}

@@ -222,3 +222,14 @@ def test_bad_distribution_options_name_the_key(patch: dict, message: str) -> Non
     with pytest.raises(ValueError, match=message):
         parse_distribution({"name": "x", "duration": 10.0, "randomize": patch})
 
+
+def test_every_shift_draw_resets_and_runs() -> None:
+    """Each family of the shift suite: every one of its episodes starts (a steady state
+    exists) and runs under plain EDOBC to finite metrics."""
+    from hydro_env import protocol
+    from hydro_env.evaluation import episode_metrics_batch
+
+    for scenario, seeds in protocol.suite("shift"):
+        ms = episode_metrics_batch(None, scenario, seeds, impedance=False)
+        assert len(ms) == len(seeds)
+        assert all(np.isfinite(m["cost"]) for m in ms)
