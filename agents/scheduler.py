@@ -35,6 +35,39 @@ def validation_metrics(policy: Policy | None, train_seeds: Sequence[int] = VALID
     return suite_metrics(policy, validation_suite(train_seeds, paper), **env_kwargs)
 
 
+def dominated_figures(metrics: Sequence[dict[str, float]], paper: Sequence[str],
+                      interface: dict[str, Any] | None = None) -> list[str] | None:
+    """The paper figures of a validation run on which a constant dominates the scheduler.
+
+    ``metrics`` are :func:`validation_metrics`' rows (the figures first, one episode each,
+    at noise seed 0: the ``paper`` suite's episodes), ``paper`` the figures' names. A
+    figure counts when a constant of the 11 x 25 grid has both a lower velocity RMSE and a
+    lower force-violation RMS by more than ``hydro_env.protocol.DOMINANCE_MARGIN`` (the
+    stored front of the ``paper`` suite, ``configs/oracle_const_paper.yaml``). None when
+    that front does not hold for the run's interface (another step or action range).
+    """
+    from hydro_env.baselines.oracle import ENV, load_front
+    from hydro_env.protocol import DOMINANCE_MARGIN, dominance_margins
+
+    interface = interface or {}
+    if (float(interface.get("agent_dt", ENV["agent_dt"])) != ENV["agent_dt"]
+            or interface.get("action_range", ENV["action_range"]) != ENV["action_range"]):
+        return None
+    front = load_front("paper")
+    if front is None:
+        return None
+    out = []
+    for fig, m in zip(paper, metrics, strict=False):
+        grid = front["scenarios"].get(fig)
+        if grid is None:
+            return None
+        others = np.column_stack([grid["velocity_rmse_mm_s"], grid["force_violation_rms_kN"]])
+        point = (m["velocity_rmse_mm_s"], m["force_violation_rms_kN"])
+        if np.any(dominance_margins(point, others) > DOMINANCE_MARGIN):
+            out.append(fig)
+    return out
+
+
 class ResidualVecEnv(VecEnvWrapper):
     """The policy's action is added to the fuzzy scheduler's, then clipped to [-1, 1].
 

@@ -39,10 +39,39 @@ from .scheduler import (
     ALGOS,
     LearnedScheduler,
     algorithm_class,
+    dominated_figures,
     interface_kwargs,
     validation_metrics,
     write_sidecar,
 )
+
+#: A checkpoint competes on the figures only when its validation cost is at most this
+#: fraction of best_fixed's: the strictest cost margin by which the benchmark asks a learned
+#: scheduler to beat the best constant (docs/benchmark.md "Reporting learned schedulers").
+SELECTION_BAR = 0.85
+#: How best_model.zip is chosen, as its sidecar records it (:func:`selection_key`).
+SELECTED_ON = ("the validation suite: among the checkpoints whose mean validation cost is at "
+               f"most {SELECTION_BAR:g} x best_fixed's, the fewest of its Figs. 11-14 (noise "
+               "seed 0) on which a constant of the 11 x 25 grid dominates the checkpoint on "
+               "both objectives, then the lowest mean cost; the lowest mean cost if none is")
+
+
+def selection_key(result: dict[str, Any], best_fixed_cost: float) -> tuple[float, float, float]:
+    """The key hydro-train minimizes to choose ``best_model.zip`` (:data:`SELECTED_ON`).
+
+    ``result`` is a checkpoint's validation summary (``cost`` and ``figures_dominated``,
+    None where the figures could not be checked), ``best_fixed_cost`` the validation cost
+    of the ``best_fixed`` constant. A checkpoint at least 15 % cheaper than ``best_fixed``
+    (:data:`SELECTION_BAR`) always ranks before one that is not; among those, the fewer
+    figures a constant dominates, the better, and then the lower cost. A bar of merely
+    "below best_fixed" would ship schedulers that hold the impedance off on the figures
+    (never dominated there) at a cost close to best_fixed's.
+    """
+    figs = result.get("figures_dominated")
+    cost = float(result["cost"])
+    if cost <= SELECTION_BAR * best_fixed_cost:
+        return (0.0, 0.0 if figs is None else float(len(figs)), cost)
+    return (1.0, 0.0, cost)
 
 #: Keys of an agent config that the train command consumes itself.
 OWN_KEYS = {"policy", "n_envs", "n_timesteps", "normalize", "policy_kwargs", "env_kwargs",
@@ -356,6 +385,7 @@ def _train_into(work: Path, folder: Any, algo: str, cfg: dict[str, Any], cfg_pat
                                   **interface_kwargs(env_kwargs))
 
     fuzzy_val = _summary(validate(FuzzyScheduler()))
+    best_fixed_val = _summary(validate(load_best_fixed()))  # the selection's bar
     meta: dict[str, Any] = {
         "algo": algo, "command": command or "hydro_env.agents.train.train(...)", "config_file": cfg_path,
         "config": cfg, "scenario": scenario, "seed": seed, "n_envs": n_envs,
@@ -366,9 +396,19 @@ def _train_into(work: Path, folder: Any, algo: str, cfg: dict[str, Any], cfg_pat
                        if len(validation_train_seeds) <= 20 else
                        f"{min(validation_train_seeds)}..{max(validation_train_seeds)}"},
         "fuzzy_validation": fuzzy_val,
+        "best_fixed_validation": best_fixed_val,
     }
-    best = {"cost": np.inf}
+    # best_model: selection_key (docs/tools.md "Training")
+    best: dict[str, Any] = {"key": (np.inf, np.inf, np.inf)}
     clock = {"t0": time.perf_counter()}
+
+    def checked(policy: Policy) -> dict[str, Any]:
+        """The validation summary of ``policy``, with the figures a constant dominates."""
+        metrics = validate(policy)
+        res: dict[str, Any] = _summary(metrics)
+        res["figures_dominated"] = dominated_figures(metrics, validation_paper,
+                                                     interface_kwargs(env_kwargs))
+        return res
 
     class Validation(BaseCallback):
         """Validation every ``eval_freq`` steps, and checkpoints with their statistics."""
@@ -393,20 +433,28 @@ def _train_into(work: Path, folder: Any, algo: str, cfg: dict[str, Any], cfg_pat
             _save_pair(model, ckpt / f"rl_model_{self.num_timesteps}_steps.zip",
                        {**meta, "steps": self.num_timesteps, "wall_time_s": round(wall_so_far, 1),
                         "checkpoint": True}, vn)
-            res = _summary(validate(as_scheduler()))
-            for k, v in res.items():
-                self.logger.record(f"validation/{k}", v)
+            res = checked(as_scheduler())
+            for k in fuzzy_val:
+                self.logger.record(f"validation/{k}", res[k])
                 self.logger.record(f"validation/fuzzy_{k}", fuzzy_val[k])
-            if res["cost"] < best["cost"]:
-                best.update(res)
+            figs = res["figures_dominated"]
+            if figs is not None:
+                self.logger.record("validation/figures_dominated", len(figs))
+            write_sidecar(ckpt / f"rl_model_{self.num_timesteps}_steps.zip",
+                          {**meta, "steps": self.num_timesteps, "checkpoint": True,
+                           "wall_time_s": round(wall_so_far, 1), "validation_result": res}, vn)
+            key = selection_key(res, best_fixed_val["cost"])
+            if key < best["key"]:
+                best["key"] = key
                 _save_pair(model, work / "best_model.zip",
                            {**meta, "steps": self.num_timesteps, "validation_result": res,
                             "wall_time_s": round(wall_so_far, 1),
-                            "selected_on": "the validation suite (lowest mean cost of "
-                                           "the periodic validation runs)"}, vn)
+                            "selected_on": SELECTED_ON}, vn)
             if verbose:
+                dom = "" if figs is None else (
+                    f", figures a constant dominates: {', '.join(figs) or 'none'}")
                 print(f"[{self.num_timesteps:>9d} steps] validation cost {res['cost']:.3f} "
-                      f"(fuzzy {fuzzy_val['cost']:.3f})", flush=True)
+                      f"(fuzzy {fuzzy_val['cost']:.3f}){dom}", flush=True)
             return True
 
     t0 = clock["t0"] = time.perf_counter()
@@ -429,9 +477,8 @@ def _train_into(work: Path, folder: Any, algo: str, cfg: dict[str, Any], cfg_pat
         folder.commit()
         venv.close()
         raise KeyboardInterrupt
-    final = _summary(validate(as_scheduler()))
-    meta.update({"validation_result": final,
-                 "best_fixed_validation": _summary(validate(load_best_fixed()))})
+    final = checked(as_scheduler())
+    meta["validation_result"] = final
     write_sidecar(target, meta, vn)
     if verbose:
         print(f"saved {target.name} (+ sidecar)")
@@ -440,6 +487,52 @@ def _train_into(work: Path, folder: Any, algo: str, cfg: dict[str, Any], cfg_pat
               f"best_fixed {meta['best_fixed_validation']['cost']:.3f}")
     venv.close()
     return meta
+
+
+# --------------------------------------------------------------------------- selection
+
+
+def run_checkpoints(run: str | Path) -> list[tuple[Path, dict[str, Any]]]:
+    """The checkpoints of a hydro-train run with their sidecars (validated ones only), in
+    step order."""
+    from .scheduler import sidecar_path
+
+    run = Path(run)
+    if not (run / "checkpoints").is_dir():
+        raise FileNotFoundError(f"{run}: no checkpoints/ folder (not a hydro-train run)")
+    # the run's own record of best_fixed's validation cost, for checkpoints saved without it
+    final = read_yaml(run / "model.yaml") if (run / "model.yaml").is_file() else {}
+    out = []
+    for zip_path in (run / "checkpoints").glob("rl_model_*_steps.zip"):
+        meta = read_yaml(sidecar_path(zip_path)) if sidecar_path(zip_path).is_file() else None
+        if not isinstance(meta, dict) or not isinstance(meta.get("validation_result"), dict):
+            continue
+        meta.setdefault("best_fixed_validation", (final or {}).get("best_fixed_validation"))
+        if isinstance(meta["best_fixed_validation"], dict):
+            out.append((zip_path, meta))
+    return sorted(out, key=lambda pm: int(pm[1]["steps"]))
+
+
+def select(runs: Sequence[str | Path]) -> list[dict[str, Any]]:
+    """Rank every checkpoint of ``runs`` by :func:`selection_key`; one row per checkpoint,
+    best first (``rank`` 1 is the pick across the runs, ``best_of_run`` marks each run's)."""
+    rows = []
+    for run in runs:
+        for path, meta in run_checkpoints(run):
+            res = meta["validation_result"]
+            rows.append({"run": str(run), "checkpoint": str(path), "steps": int(meta["steps"]),
+                         "cost": float(res["cost"]), "figures_dominated": res.get("figures_dominated"),
+                         "best_fixed_cost": float(meta["best_fixed_validation"]["cost"]),
+                         "key": selection_key(res, float(meta["best_fixed_validation"]["cost"]))})
+    if not rows:
+        raise ValueError("no validated checkpoints in " + ", ".join(map(str, runs)))
+    rows.sort(key=lambda r: r["key"])
+    seen: set[str] = set()
+    for rank, r in enumerate(rows, 1):
+        r["rank"] = rank
+        r["best_of_run"] = r["run"] not in seen
+        seen.add(r["run"])
+    return rows
 
 
 # --------------------------------------------------------------------------- sweeps
@@ -564,11 +657,33 @@ def _sweep_parser() -> argparse.ArgumentParser:
     return p
 
 
+def _select_main(argv: list[str]) -> int:
+    p = argparse.ArgumentParser(
+        prog="hydro-train select",
+        description="Rank the checkpoints of hydro-train runs by the validation selection "
+                    "(the rule of best_model.zip) and name the pick.")
+    p.add_argument("runs", nargs="+", help="hydro-train output folders")
+    a = p.parse_args(argv)
+    rows = select(a.runs)
+    print("| rank | run | steps | validation cost | / best_fixed | figures a constant dominates |")
+    print("|---|---|---|---|---|---|")
+    for r in sorted(rows, key=lambda r: (r["run"], r["steps"])):
+        figs = r["figures_dominated"]
+        mark = " **(pick)**" if r["rank"] == 1 else (" (best of run)" if r["best_of_run"] else "")
+        print(f"| {r['rank']}{mark} | {r['run']} | {r['steps']} | {r['cost']:.3f} | "
+              f"{r['cost'] / r['best_fixed_cost']:.3f} | "
+              f"{'not checked' if figs is None else (', '.join(figs) or 'none')} |")
+    print(f"pick: {rows[0]['checkpoint']} ({SELECTED_ON})")
+    return 0
+
+
 def main(argv: list[str] | None = None) -> int:
     """Entry point of ``hydro-train``."""
     argv = list(sys.argv[1:] if argv is None else argv)
     command = "hydro-train " + " ".join(shlex.quote(a) for a in argv)
     try:
+        if argv and argv[0] == "select":
+            return _select_main(argv[1:])
         if argv and argv[0] == "sweep":
             a = _sweep_parser().parse_args(argv[1:])
             try:

@@ -425,3 +425,44 @@ def test_every_shipped_agent_config_passes_its_own_check(algo: str) -> None:
 
     cfg, where = load_agent_config(algo)
     check_config(algo, cfg, where)
+
+
+def test_the_selection_prefers_beating_best_fixed_then_fewer_dominated_figures() -> None:
+    """best_model.zip: a checkpoint at least 15 % cheaper than best_fixed on validation
+    always ranks first; among those, fewer figures dominated by a constant, then the lower
+    cost."""
+    from hydro_env.agents.train import SELECTION_BAR, selection_key
+
+    bf = 5.0
+    assert SELECTION_BAR * bf == pytest.approx(4.25)
+    ckpts = {"off": {"cost": 6.2, "figures_dominated": []},
+             "not_clear": {"cost": 4.7, "figures_dominated": []},
+             "cheap_dominated": {"cost": 4.0, "figures_dominated": ["paper_fig11", "paper_fig14"]},
+             "fair_one": {"cost": 4.2, "figures_dominated": ["paper_fig11"]},
+             "fair_one_dearer": {"cost": 4.25, "figures_dominated": ["paper_fig13"]},
+             "unchecked": {"cost": 5.1, "figures_dominated": None}}
+    order = sorted(ckpts, key=lambda k: selection_key(ckpts[k], bf))
+    assert order == ["fair_one", "fair_one_dearer", "cheap_dominated", "not_clear", "unchecked",
+                     "off"]
+    # when no checkpoint clears the bar, the cheapest one
+    above = {k: v for k, v in ckpts.items() if v["cost"] > SELECTION_BAR * bf}
+    assert min(above, key=lambda k: selection_key(above[k], bf)) == "not_clear"
+
+
+def test_dominated_figures_reads_the_paper_front() -> None:
+    """A point on a figure's front is dominated by no constant; a point 10 % above a
+    constant on both axes is; another agent step cannot be checked against the front."""
+    from hydro_env.agents.scheduler import dominated_figures
+    from hydro_env.baselines.oracle import load_front
+
+    front = load_front("paper")
+    assert front is not None
+    grid = front["scenarios"]["paper_fig11"]
+    v, f = np.array(grid["velocity_rmse_mm_s"]), np.array(grid["force_violation_rms_kN"])
+    best_v = int(np.argmin(v))  # the lowest velocity error of the grid: nothing beats it there
+    on_front = {"velocity_rmse_mm_s": float(v[best_v]), "force_violation_rms_kN": float(f[best_v])}
+    j = int(np.argmin(f + v))
+    above = {"velocity_rmse_mm_s": 1.1 * float(v[j]), "force_violation_rms_kN": 1.1 * float(f[j])}
+    assert dominated_figures([on_front], ["paper_fig11"]) == []
+    assert dominated_figures([above], ["paper_fig11"]) == ["paper_fig11"]
+    assert dominated_figures([above], ["paper_fig11"], {"agent_dt": 0.001}) is None
