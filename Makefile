@@ -32,15 +32,19 @@ test-slow: $(STAMP)
 	$(PY) -m pytest -m slow
 
 ## The main job: hydro-bench of the whole ladder (EDOBC, fuzzy, best_fixed_paper, best_fixed,
-## switching, the two learned tables, the shipped agent, oracle_const) on the paper suite and
-## on the test suite; tables printed, files under results/demo/; then the learned tables in
-## the paper's form with their heat maps; then an MP4 of the shipped agent on Fig. 11.
+## switching, the two learned tables, the shipped agent, oracle_const) on the paper suite, on
+## the test suite and on the shift suite (families outside train); tables printed (with the
+## per-scenario dominance on the paper figures), files and Pareto plots under results/demo/;
+## then the learned tables in the paper's form with their heat maps; then an MP4 of the
+## shipped agent on Fig. 11.
 BENCH_POLICIES := edobc,fuzzy,best_fixed_paper,best_fixed,switching,fuzzy_tuned,fuzzy_distilled,ppo,oracle_const
 demo: $(STAMP)
 	$(PY) -m hydro_env.tools.hydro_bench --policies $(BENCH_POLICIES) --suite paper --jobs 2 \
-		--out results/demo/paper --overwrite
+		--out results/demo/paper --overwrite --dominance
 	$(PY) -m hydro_env.tools.hydro_bench --policies $(BENCH_POLICIES) --suite test --jobs 2 \
 		--out results/demo/test --overwrite
+	$(PY) -m hydro_env.tools.hydro_bench --policies $(BENCH_POLICIES) --suite shift --jobs 2 \
+		--out results/demo/shift --overwrite
 	$(PY) -m hydro_env.baselines.fuzzy_cli show --figure results/demo/fuzzy_tables.png \
 		--markdown results/demo/fuzzy_tables.md > /dev/null
 	$(PY) -m hydro_env.tools.record --policy ppo --scenario paper_fig11 \

@@ -358,7 +358,7 @@ def tradeoff_markdown(summary: list[dict[str, Any]], rows: list[dict[str, Any]])
         others = [q for q in deployable if q != p]
         margins = dominance_margins(points[p], np.array([points[q] for q in others])) \
             if others else np.array([])
-        by = [f"{q} ({100 * m:.0f} %)" for q, m in zip(others, margins, strict=True) if m > 0]
+        by = [f"{q} ({100 * m:.1f} %)" for q, m in zip(others, margins, strict=True) if m > 0]
         lines.append(f"| {p} | {_cell(r, 'cost')} | {_cell(r, 'velocity_rmse_mm_s')} | "
                      f"{_cell(r, 'force_violation_rms_kN')} | "
                      f"{r['impedance_off']} of {r['off_eligible']} | {', '.join(by) or 'none'} |")
