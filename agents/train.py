@@ -246,15 +246,13 @@ def _vecnormalize_of(checkpoint: Path, trust: bool = False) -> Path | None:
 
 
 def _save_pair(model: Any, target: Path, meta: dict[str, Any], vn: Any | None) -> None:
-    """A model, its sidecar and its normalization file, written as one (SIGINT held off)."""
-    import signal
+    """A model, its sidecar and its normalization file, written as one: Ctrl-C and
+    SIGTERM are held until all of them are in place (:func:`hydro_env.outdir.held_signals`)."""
+    from hydro_env.outdir import held_signals
 
     from .scheduler import save_vecnormalize, write_sb3_vecnormalize
 
-    blocked = hasattr(signal, "pthread_sigmask")
-    if blocked:
-        signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
-    try:
+    with held_signals():
         tmp = target.with_name(f".{target.name}.tmp.zip")
         model.save(str(tmp))
         if vn is not None:
@@ -262,9 +260,29 @@ def _save_pair(model: Any, target: Path, meta: dict[str, Any], vn: Any | None) -
             write_sb3_vecnormalize(target, vn)  # SB3's own format, for VecNormalize.load
         write_sidecar(target, meta, vn)
         tmp.replace(target)
-    finally:
-        if blocked:
-            signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT})
+
+
+def _commit(folder: Any, note: str) -> None:
+    """Commit the run; a Ctrl-C or SIGTERM held during the swap is raised after it with
+    ``note`` (what is now in place) attached for the message."""
+    try:
+        folder.commit()
+    except KeyboardInterrupt as exc:
+        exc.hydro_note = note  # type: ignore[attr-defined]
+        raise
+
+
+def _check_run_folder(run: Path) -> None:
+    """A run folder a resume copies into its new version: only files, folders and links."""
+    for p in run.rglob("*"):
+        if not (p.is_symlink() or p.is_file() or p.is_dir()):
+            raise ValueError(f"--resume: {p} in the run folder is neither a file, a folder nor "
+                             "a link (a pipe or a device); move it out first")
+
+
+def _copy_run(run: Path, work: Path) -> None:
+    """Copy a run into the work folder of its continuation, links as links."""
+    shutil.copytree(run, work, symlinks=True, dirs_exist_ok=True)
 
 
 def train(algo: str = "ppo", config: str | Path | None = None, scenario: str = "train",
@@ -284,7 +302,7 @@ def train(algo: str = "ppo", config: str | Path | None = None, scenario: str = "
     shrink the validation set (for smoke tests); the defaults are the ``validation`` suite
     of :mod:`hydro_env.protocol`. ``trust_model`` lets ``resume`` unpickle what it needs.
     """
-    from hydro_env.outdir import OutputFolder
+    from hydro_env.outdir import OutputFolder, describe_leftovers
 
     if algo not in ALGOS:
         raise ValueError(f"unknown algorithm {algo!r}; choose one of {list(ALGOS)}")
@@ -307,17 +325,27 @@ def train(algo: str = "ppo", config: str | Path | None = None, scenario: str = "
         if value is not None and value < 1:
             raise ValueError(f"{name} must be >= 1, got {value}")
     vecnorm_path = _vecnormalize_of(resume, trust_model) if resume is not None else None
-    folder = OutputFolder(out, overwrite or same_run)
+    if same_run and out.is_dir():
+        _check_run_folder(out)
+    inputs = [Path(cfg_path)]
+    if Path(scenario).suffix in (".yaml", ".yml"):
+        inputs.append(Path(scenario))
+    if resume is not None:
+        inputs += [resume, resume.with_suffix(".yaml")]
+    folder = OutputFolder(out, overwrite or same_run, inputs=inputs, own=same_run,
+                          tool="hydro-train")
+    for line in describe_leftovers(folder.leftovers):
+        print(f"hydro-train: note: {line}", file=sys.stderr)
     with folder as work:
         if same_run and out.is_dir():
-            shutil.copytree(out, work, dirs_exist_ok=True)
-        # an interrupt during training commits the run so far, with interrupted.zip
-        # (inside _train_into); one before or after leaves the old folder as it was
+            _copy_run(out, work)
+        # an interrupt during training or the final validation commits the run so far
+        # (inside _train_into); one before leaves the old folder as it was
         meta = _train_into(work, folder, algo, cfg, cfg_path, scenario, timesteps, seed,
                            n_envs, residual, resume, eval_freq, command, verbose,
                            progress_bar, validation_train_seeds, validation_paper,
                            vecnorm_path, trust_model)
-        folder.commit()
+        _commit(folder, "the run is complete and in place (the signal came as it was committed)")
     return meta
 
 
@@ -460,12 +488,14 @@ def _train_into(work: Path, folder: Any, algo: str, cfg: dict[str, Any], cfg_pat
     t0 = clock["t0"] = time.perf_counter()
     start_steps = model.num_timesteps
     interrupted = False
+    interrupted_by: KeyboardInterrupt | None = None
     try:
         model.learn(total_timesteps=timesteps, callback=CallbackList([Validation()]),
                     progress_bar=progress_bar, reset_num_timesteps=resume is None,
                     tb_log_name="run")
-    except KeyboardInterrupt:
+    except KeyboardInterrupt as exc:  # Ctrl-C or SIGTERM (hydro_env.outdir.Terminated)
         interrupted = True
+        interrupted_by = exc
     wall = time.perf_counter() - t0
     steps = model.num_timesteps - start_steps
     target = work / ("interrupted.zip" if interrupted else "model.zip")
@@ -474,10 +504,22 @@ def _train_into(work: Path, folder: Any, algo: str, cfg: dict[str, Any], cfg_pat
                  "interrupted": interrupted, "torch": str(torch.__version__)})
     _save_pair(model, target, meta, vn)  # saved with its sidecar before anything else
     if interrupted:
-        folder.commit()
+        note = (f"the run is in place with {target.name} (training stopped at "
+                f"{model.num_timesteps} steps)")
+        _commit(folder, note)
         venv.close()
-        raise KeyboardInterrupt
-    final = checked(as_scheduler())
+        stop = interrupted_by or KeyboardInterrupt()
+        stop.hydro_note = note  # type: ignore[attr-defined]
+        raise stop
+    try:
+        final = checked(as_scheduler())
+    except KeyboardInterrupt as exc:  # the training is done: keep it
+        note = (f"stopped during the final validation; the trained run is in place with "
+                f"{target.name} (its sidecar lacks the final validation result)")
+        _commit(folder, note)
+        venv.close()
+        exc.hydro_note = note  # type: ignore[attr-defined]
+        raise
     meta["validation_result"] = final
     write_sidecar(target, meta, vn)
     if verbose:
@@ -566,7 +608,7 @@ def sweep(algo: str, seeds: Sequence[int], out: str | Path, jobs: int = 2, backe
         raise ValueError(f"unknown backend {backend!r}; choose local or ray")
     cfg, cfg_path = load_agent_config(algo, train_kwargs.get("config"))
     check_config(algo, cfg, cfg_path)
-    folder = OutputFolder(out, overwrite)
+    folder = OutputFolder(out, overwrite, inputs=[Path(cfg_path)], tool="hydro-train sweep")
     with folder as work:
         rows = _sweep_into(work, algo, seeds, jobs, backend, train_kwargs)
         folder.commit()
@@ -712,19 +754,28 @@ def main(argv: list[str] | None = None) -> int:
               validation_train_seeds=list(VALIDATION_SEEDS)[:a.validation_draws],
               trust_model=a.trust_model)
         return 0
-    except KeyboardInterrupt:
-        print("hydro-train: interrupted (a run interrupted while training is in place, with "
-              "interrupted.zip)", file=sys.stderr)
-        return 130
+    except KeyboardInterrupt as exc:
+        from hydro_env.outdir import interrupt_code
+
+        code = interrupt_code(exc)
+        note = getattr(exc, "hydro_note", "the output folder is as it was before this run")
+        print(f"hydro-train: {'terminated' if code == 143 else 'interrupted'}; {note}",
+              file=sys.stderr)
+        return code
     except (ValueError, FileNotFoundError, FileExistsError, OutputError) as exc:
         print(f"hydro-train: {str(exc).splitlines()[0]}", file=sys.stderr)
+        return 2
+    except OSError as exc:  # a full disk, a folder that vanished ...
+        where = f" ({exc.filename})" if getattr(exc, "filename", None) else ""
+        print(f"hydro-train: {exc.strerror or exc}{where}", file=sys.stderr)
         return 2
 
 
 def cli() -> None:
-    """Console entry point: :func:`main`, exiting at once after Ctrl-C."""
-    from hydro_env.outdir import exit_with
+    """Console entry point: :func:`main`, exiting at once after Ctrl-C or SIGTERM."""
+    from hydro_env.outdir import exit_with, handle_sigterm
 
+    handle_sigterm()
     exit_with(main())
 
 

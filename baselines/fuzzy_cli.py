@@ -128,9 +128,23 @@ def _tune(a: argparse.Namespace, command: str) -> int:
     if not a.resume and ckpt.exists() and not a.overwrite:
         raise CliError(f"{ckpt} exists: pass --resume to continue it or --overwrite to restart")
     for name, value, lo in (("--generations", a.generations, 1), ("--popsize", a.popsize, 4),
-                            ("--jobs", a.jobs, 1), ("--select-every", a.select_every, 1)):
+                            ("--jobs", a.jobs, 1), ("--select-every", a.select_every, 1),
+                            ("--train-draws", a.train_draws, 1)):
         if value < lo:
             raise CliError(f"{name} must be >= {lo}, got {value}")
+    from hydro_env.protocol import TUNING_SEEDS
+
+    if a.train_draws > len(TUNING_SEEDS):
+        raise CliError(f"--train-draws must be <= {len(TUNING_SEEDS)}, got {a.train_draws}")
+    if a.resume:
+        from .fuzzy_learn import load_state
+
+        try:
+            load_state(ckpt, a.trust_checkpoint)  # before anything is created
+        except (ValueError, OSError) as exc:
+            raise CliError(str(exc)) from None
+        except Exception as exc:  # noqa: BLE001 - a trusted but broken pickle
+            raise CliError(f"{ckpt}: cannot read it as a checkpoint ({type(exc).__name__})") from None
     if not 0 < a.sigma0 <= 0.5:
         raise CliError(f"--sigma0 must be in (0, 0.5], got {a.sigma0}")
     if a.backend == "ray":
@@ -142,7 +156,8 @@ def _tune(a: argparse.Namespace, command: str) -> int:
     t0 = time.time()
     cfg, state = tune(ckpt, generations=a.generations, popsize=a.popsize, sigma0=a.sigma0,
                       seed=a.seed, train_draws=a.train_draws, jobs=a.jobs, backend=a.backend,
-                      select_every=a.select_every, resume=a.resume, progress=not a.no_progress)
+                      select_every=a.select_every, resume=a.resume, progress=not a.no_progress,
+                      trust_checkpoint=a.trust_checkpoint)
     seconds = time.time() - t0
     last = state.history[-1] if state.history else {}
     extra = [f"seed {a.seed}, {state.generation} generations x {a.popsize}, "
@@ -222,6 +237,10 @@ def _parser() -> argparse.ArgumentParser:
     t.add_argument("--select-every", type=int, default=5,
                    help="generations between validation runs of the search's mean")
     t.add_argument("--resume", action="store_true")
+    t.add_argument("--trust-checkpoint", action="store_true",
+                   help="resume from a checkpoint this user's hydro-fuzzy did not write (no "
+                        "valid MAC): it is a pickle, which can run code; only for files you "
+                        "trust")
     t.add_argument("--overwrite", action="store_true", help="restart over an old checkpoint")
     t.add_argument("--no-progress", action="store_true")
     d = sub.add_parser("distill", help="fit a table to a learned scheduler (DAgger)")
@@ -242,6 +261,10 @@ def _parser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str] | None = None) -> int:
+    """Entry point of ``hydro-fuzzy``: one line and exit 2 on a bad argument, 130 after
+    Ctrl-C and 143 after SIGTERM."""
+    from hydro_env.outdir import interrupt_code
+
     argv = list(sys.argv[1:] if argv is None else argv)
     a = _parser().parse_args(argv)
     command = "hydro-fuzzy " + " ".join(argv)
@@ -252,13 +275,22 @@ def main(argv: list[str] | None = None) -> int:
             return _distill(a, command)
         return _show(a)
     except (CliError, ValueError) as exc:
-        print(f"hydro-fuzzy: error: {exc}", file=sys.stderr)
+        print(f"hydro-fuzzy: error: {' '.join(str(exc).split())}", file=sys.stderr)
         return 2
-    except KeyboardInterrupt:
-        print("hydro-fuzzy: interrupted; the checkpoint holds the last full generation",
-              file=sys.stderr)
-        return 130
+    except KeyboardInterrupt as exc:
+        code = interrupt_code(exc)
+        print(f"hydro-fuzzy: {'terminated' if code == 143 else 'interrupted'}; the checkpoint "
+              "holds the last full generation", file=sys.stderr)
+        return code
+
+
+def cli() -> None:
+    """Console entry point: :func:`main`, exiting at once after Ctrl-C or SIGTERM."""
+    from hydro_env.outdir import exit_with, handle_sigterm
+
+    handle_sigterm()
+    exit_with(main())
 
 
 if __name__ == "__main__":
-    raise SystemExit(main())
+    cli()

@@ -255,11 +255,67 @@ class TuneState:
     best_validation: float
 
 
+#: The first line of a checkpoint; the second is its HMAC-SHA256, then the pickle.
+CHECKPOINT_MAGIC = b"hydro-fuzzy tune checkpoint 1\n"
+
+
+def checkpoint_key() -> bytes:
+    """This user's key for checkpoint MACs (``$XDG_CONFIG_HOME/hydro-impedance``, made on
+    first use, readable by the user only): a checkpoint from elsewhere carries no valid
+    MAC and is not unpickled without ``trust``."""
+    import os
+    import secrets
+
+    home = Path(os.environ.get("XDG_CONFIG_HOME") or Path.home() / ".config")
+    path = home / "hydro-impedance" / "checkpoint.key"
+    if not path.is_file():
+        path.parent.mkdir(parents=True, exist_ok=True)
+        tmp = path.with_name(f".checkpoint.key.{os.getpid()}")
+        fd = os.open(tmp, os.O_CREAT | os.O_WRONLY | os.O_TRUNC, 0o600)
+        with os.fdopen(fd, "wb") as fh:
+            fh.write(secrets.token_bytes(32))
+        os.replace(tmp, path)
+    return path.read_bytes()
+
+
+def _mac(data: bytes) -> bytes:
+    import hashlib
+    import hmac
+
+    return hmac.new(checkpoint_key(), data, hashlib.sha256).hexdigest().encode()
+
+
 def _save(state: TuneState, path: Path) -> None:
+    """Write a checkpoint: the magic line, the MAC of the pickle, the pickle (atomically)."""
+    data = pickle.dumps(state)
     tmp = path.with_name(path.name + ".tmp")
-    with tmp.open("wb") as fh:
-        pickle.dump(state, fh)
+    tmp.write_bytes(CHECKPOINT_MAGIC + _mac(data) + b"\n" + data)
     tmp.replace(path)
+
+
+def load_state(path: Path, trust: bool = False) -> TuneState:
+    """A checkpoint of :func:`tune`, unpickled only when its MAC is this user's (or
+    ``trust``): a planted pickle could run any code."""
+    import hmac
+
+    raw = path.read_bytes()
+    data = None
+    if raw.startswith(CHECKPOINT_MAGIC):
+        mac, _, rest = raw[len(CHECKPOINT_MAGIC):].partition(b"\n")
+        if hmac.compare_digest(mac, _mac(rest)):
+            data = rest
+        elif trust:
+            data = rest
+    elif trust:
+        data = raw  # a plain pickle (a checkpoint of an older version)
+    if data is None:
+        raise ValueError(f"{path} is not a checkpoint this user's hydro-fuzzy wrote (no valid "
+                         "MAC); unpickling it could run code from the file. Pass "
+                         "--trust-checkpoint only for a file you trust")
+    state = pickle.loads(data)  # noqa: S301 - authenticated, or trusted by the caller
+    if not isinstance(state, TuneState):
+        raise ValueError(f"{path}: not a hydro-fuzzy tune checkpoint")
+    return state
 
 
 def tune(out: str | Path, generations: int = 60, popsize: int = 16, sigma0: float = 0.15,
@@ -267,7 +323,8 @@ def tune(out: str | Path, generations: int = 60, popsize: int = 16, sigma0: floa
          select_every: int = 5, resume: bool = False, progress: bool = True,
          x0: np.ndarray | None = None,
          validation: tuple[Sequence[int], Sequence[str]] = (VALIDATION_SEEDS, PAPER_LOAD_FIGS),
-         log: Callable[[str], None] = print) -> tuple[FuzzyConfig, TuneState]:
+         log: Callable[[str], None] = print,
+         trust_checkpoint: bool = False) -> tuple[FuzzyConfig, TuneState]:
     """CMA-ES over :class:`TableCoder` points; returns the selected table and the final state.
 
     Args:
@@ -287,6 +344,7 @@ def tune(out: str | Path, generations: int = 60, popsize: int = 16, sigma0: floa
             (``configs/switching.yaml``).
         validation: the selection episodes, (train seeds, paper scenarios); the
             ``validation`` suite unless a test shrinks it.
+        trust_checkpoint: resume from a checkpoint without a valid MAC (:func:`load_state`).
     """
     import cma
 
@@ -298,8 +356,7 @@ def tune(out: str | Path, generations: int = 60, popsize: int = 16, sigma0: floa
     seeds = list(TUNING_SEEDS)[:train_draws]
     coder = TableCoder(ImpedanceParams.default())
     if resume:
-        with out.open("rb") as fh:
-            state: TuneState = pickle.load(fh)  # noqa: S301 - our own checkpoint
+        state = load_state(out, trust_checkpoint)
         np.random.set_state(state.rng_state)  # noqa: NPY002 - cma samples from numpy's global RNG
         log(f"resumed {out} at generation {state.generation}")
     else:

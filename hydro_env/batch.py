@@ -50,6 +50,29 @@ INFO_COLUMNS = {key: INFO_START + k for k, key in enumerate(RESULT.names[INFO_ST
 INFO_KEYS = tuple(INFO_COLUMNS)
 
 
+def check_starts(source: Scenario | ScenarioDistribution, seeds: Sequence[int]) -> None:
+    """Raise ``ValueError`` (naming the seed) unless every episode of ``source`` at ``seeds``
+    can start: the same scenario draw a reset makes, its steady start and its substeps.
+
+    A scenario without a steady state (a command the valve cannot pass against its load)
+    or a plant too stiff for the substep cap is then found before anything is computed.
+    """
+    from gymnasium.utils import seeding
+
+    sim = SimParams.default()
+    fixed = not isinstance(source, ScenarioDistribution)
+    for seed in ([0] if fixed else seeds):
+        rng, _ = seeding.np_random(int(seed))
+        sc = sample_scenario(source, rng)
+        plant = sc.actuator()
+        where = f"scenario {sc.name}" + ("" if fixed else f", seed {seed}")
+        try:
+            start_state(sc, plant)
+            sim.substeps_for(plant)
+        except ValueError as exc:
+            raise ValueError(f"{where}: {exc}") from None
+
+
 class BatchCore:
     """N closed-loop actuators in lockstep.
 

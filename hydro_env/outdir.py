@@ -3,26 +3,50 @@
 The command-line tools (``hydro-bench``, ``hydro-train``) write their results through
 :class:`OutputFolder`: the run builds everything in a private temporary folder beside
 the target, and :meth:`OutputFolder.commit` swaps it into place at the end, replacing
-the whole target with ``overwrite``. A lock file beside the target refuses a second
-concurrent writer. An interrupted run (Ctrl-C) removes its temporary folder and leaves
-the target as it was.
+the whole target with ``overwrite``. What it guarantees (docs/tools.md "Reliability"):
+
+- ``overwrite`` replaces only a folder that one of these tools wrote (it holds the
+  marker file :data:`MANIFEST`) or an empty one, and never the working directory or
+  one of its ancestors, a symbolic link, or a folder that is, holds or contains an
+  input of the run. Anything else is refused before anything is computed.
+- An advisory lock (``fcntl.flock`` on a lock file beside the target) refuses a second
+  concurrent writer; only the process that holds the lock removes the file.
+- Ctrl-C and SIGTERM (:func:`handle_sigterm`) during a swap or a save are held until it
+  is done (:func:`held_signals`); an interrupted run removes its temporary folder and
+  leaves the target as it was.
+- What a *killed* run left (a ``.<name>.tmp-<pid>`` or ``.<name>.old-<pid>`` folder of
+  a process that no longer exists) is named by the next run (:attr:`OutputFolder.leftovers`).
 """
 
 from __future__ import annotations
 
 import contextlib
+import errno
+import fcntl
+import json
 import os
+import re
 import shutil
 import signal
 import sys
+import tempfile
 import threading
+import time
+from collections.abc import Iterable, Iterator
 from pathlib import Path
 from types import TracebackType
-from typing import NoReturn
+from typing import Any, NoReturn
+
+#: The marker file in every folder a tool commits: ``--overwrite`` replaces only these.
+MANIFEST = ".hydro-output.json"
 
 
 class OutputError(Exception):
-    """The output folder cannot be used (exists, is a file, unwritable, or locked)."""
+    """The output folder cannot be used (exists, is a file, unwritable, locked, an input)."""
+
+
+class Terminated(KeyboardInterrupt):
+    """SIGTERM, raised where Ctrl-C would be (:func:`handle_sigterm`): the same clean-up."""
 
 
 def _pid_alive(pid: int) -> bool:
@@ -35,17 +59,147 @@ def _pid_alive(pid: int) -> bool:
     return True
 
 
-def check_output(out: Path, overwrite: bool) -> None:
-    """Raise :class:`OutputError` unless ``out`` can receive a run (nothing is created)."""
+def _resolved(path: Path) -> Path:
+    """``path`` made absolute with its parent's links resolved (the path itself kept)."""
+    path = Path(os.path.abspath(path))
+    return path.parent.resolve() / path.name
+
+
+def _probe_writable(folder: Path, out: Path) -> None:
+    """Raise OutputError unless a folder can be made in ``folder`` (made and removed)."""
+    try:
+        probe = tempfile.mkdtemp(prefix=f".{out.name[:40]}.probe-", dir=folder)
+    except OSError as exc:
+        raise OutputError(f"output {out}: cannot create a folder in {folder}: "
+                          f"{exc.strerror or exc}") from None
+    os.rmdir(probe)
+
+
+def leftovers(out: str | Path) -> list[Path]:
+    """What killed runs left beside ``out``: ``.<name>.tmp-<pid>`` (a run's partial
+    results, for hydro-train its checkpoints) and ``.<name>.old-<pid>`` (the previous
+    run, moved aside by a run killed mid-swap), of processes that no longer exist."""
+    out = Path(out)
+    pattern = re.compile(rf"^\.{re.escape(out.name)}\.(tmp|old)-(\d+)$")
+    found = []
+    with contextlib.suppress(OSError):
+        for p in out.parent.iterdir():
+            m = pattern.match(p.name)
+            if m and int(m.group(2)) != os.getpid() and not _pid_alive(int(m.group(2))):
+                found.append(p)
+    return sorted(found)
+
+
+def describe_leftovers(found: Iterable[Path]) -> list[str]:
+    """One line per leftover, saying what it is and how to remove it."""
+    lines = []
+    for p in found:
+        what = ("the results (for hydro-train: the checkpoints) of a run that was killed"
+                if ".tmp-" in p.name else
+                "the run that was in place when a run was killed while swapping; move it "
+                "back if the target is missing")
+        lines.append(f"{p}: {what}; nothing of it is used: remove it with rm -r '{p}'")
+    return lines
+
+
+def check_output(out: Path, overwrite: bool, inputs: Iterable[str | Path] = ()) -> None:
+    """Raise :class:`OutputError` unless ``out`` can receive a run; nothing is left created.
+
+    Args:
+        out: the target folder.
+        overwrite: whether an existing target may be replaced (only one a tool wrote).
+        inputs: files and folders the run reads: the target may not be, hold or
+            contain any of them.
+    """
+    try:
+        _check_output(Path(out), overwrite, inputs)
+    except OSError as exc:  # a name too long, a path through a file ...
+        raise OutputError(f"output {out}: {exc.strerror or exc}") from None
+
+
+def _check_output(out: Path, overwrite: bool, inputs: Iterable[str | Path]) -> None:
+    if not out.name or out.name in (".", ".."):
+        raise OutputError(f"output {out}: give a folder name, not {str(out)!r}")
+    if len(out.name.encode()) > 200:
+        raise OutputError(f"output {out}: the folder name is longer than 200 bytes")
+    if out.is_symlink():
+        raise OutputError(f"output {out} is a symbolic link (to {os.readlink(out)}); the "
+                          "tools replace folders, not links: give the folder itself")
+    target = _resolved(out)
+    here = Path.cwd().resolve()
+    if target == here or target in here.parents:
+        raise OutputError(f"output {out} is the working directory or holds it; give a "
+                          "folder inside it")
+    for item in inputs:
+        p = _resolved(Path(item))
+        if p == target or target in p.parents:
+            raise OutputError(f"output {out} is or holds {item}, an input of this run; "
+                              "give another --out")
     if out.exists() and not out.is_dir():
         raise OutputError(f"output {out} exists and is not a directory")
-    if out.exists() and not overwrite:
-        raise OutputError(f"output directory {out} exists; pass --overwrite to replace it")
-    parent = out.resolve().parent
+    if out.exists():
+        if not overwrite:
+            raise OutputError(f"output directory {out} exists; pass --overwrite to replace it")
+        if not (out / MANIFEST).is_file() and any(out.iterdir()):
+            raise OutputError(f"output {out} was not written by hydro-bench or hydro-train "
+                              f"(it has no {MANIFEST}); --overwrite replaces only such "
+                              "folders: move or remove it yourself")
+    parent = target.parent
     while not parent.exists():
         parent = parent.parent
-    if not os.access(parent, os.W_OK | os.X_OK):
-        raise OutputError(f"output {out}: {parent} is not writable")
+    if not parent.is_dir():
+        raise OutputError(f"output {out}: {parent} is not a directory")
+    _probe_writable(parent, out)
+
+
+@contextlib.contextmanager
+def held_signals() -> Iterator[None]:
+    """Hold Ctrl-C (SIGINT) and SIGTERM until the block is done, then act on them.
+
+    The Python-level handlers are deferred rather than the signals masked: the kernel
+    hands a process-directed signal to any thread that does not block it (numba's and
+    torch's workers), and CPython then runs the handler in the main thread whatever that
+    thread's own mask. After the block, a held signal runs its handler (KeyboardInterrupt
+    for Ctrl-C, :class:`Terminated` under :func:`handle_sigterm`, the default action
+    otherwise). Off the main thread it does nothing.
+    """
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    pending: list[int] = []
+    previous: dict[int, Any] = {}
+    for sig in (signal.SIGINT, signal.SIGTERM):
+        handler = signal.getsignal(sig)
+        if handler is not None:  # None: a handler set from C, which cannot be restored
+            previous[sig] = handler
+            signal.signal(sig, lambda signum, frame: pending.append(signum))
+    try:
+        yield
+    finally:
+        for signum, handler in previous.items():
+            signal.signal(signum, handler)
+    for signum in dict.fromkeys(pending):
+        handler = previous.get(signum)
+        if callable(handler):
+            handler(signum, None)  # raises KeyboardInterrupt (or Terminated)
+        elif handler == signal.SIG_DFL:
+            os.kill(os.getpid(), signum)
+
+
+def handle_sigterm() -> None:
+    """From now on SIGTERM raises :class:`Terminated` (a KeyboardInterrupt) in the main
+    thread, so a tool cleans up after ``kill``, ``timeout`` or ``docker stop`` as after
+    Ctrl-C. The command-line tools call it first thing."""
+    def raise_terminated(signum: int, frame: object) -> None:
+        raise Terminated
+
+    if threading.current_thread() is threading.main_thread():
+        signal.signal(signal.SIGTERM, raise_terminated)
+
+
+def interrupt_code(exc: BaseException) -> int:
+    """The exit code of an interrupted tool: 143 after SIGTERM, 130 after Ctrl-C."""
+    return 143 if isinstance(exc, Terminated) else 130
 
 
 class OutputFolder:
@@ -56,90 +210,112 @@ class OutputFolder:
 
     Args:
         out: the target folder.
-        overwrite: replace an existing target at commit (else it must not exist).
+        overwrite: replace an existing target at commit (else it must not exist); only a
+            folder a tool wrote (:data:`MANIFEST`) or an empty one.
+        inputs: what the run reads (:func:`check_output`).
+        own: the target is the run's own earlier state, copied into the work folder
+            first (a resumed training): it may hold inputs and need no marker.
+        tool: the tool's name, recorded in :data:`MANIFEST`.
     """
 
-    def __init__(self, out: str | Path, overwrite: bool = False) -> None:
+    def __init__(self, out: str | Path, overwrite: bool = False,
+                 inputs: Iterable[str | Path] = (), own: bool = False,
+                 tool: str = "hydro-env") -> None:
         self.out = Path(out)
         self.overwrite = overwrite
-        check_output(self.out, overwrite)
+        self.inputs = [] if own else list(inputs)
+        self.own = own
+        self.tool = tool
+        self._check()
         name = self.out.name
         self.lock = self.out.parent / f".{name}.lock"
         self.work = self.out.parent / f".{name}.tmp-{os.getpid()}"
         self._old = self.out.parent / f".{name}.old-{os.getpid()}"
-        self._locked = False
+        self._fd: int | None = None
         self.committed = False
+        #: what killed runs left beside the target (:func:`leftovers`)
+        self.leftovers = leftovers(self.out)
+
+    def _check(self) -> None:
+        if self.own and self.out.is_dir() and not self.out.is_symlink():
+            _probe_writable(_resolved(self.out).parent, self.out)  # it is replaced there
+            return
+        check_output(self.out, self.overwrite, self.inputs)
 
     def _acquire(self) -> None:
+        """Take the advisory lock: open, flock, then check that the file locked is still
+        the one at the path (a holder removes it on release), and write the pid."""
         self.out.parent.mkdir(parents=True, exist_ok=True)
-        for _ in range(2):
+        deadline = time.monotonic() + 5.0
+        while True:
+            fd = os.open(self.lock, os.O_CREAT | os.O_RDWR, 0o644)
             try:
-                fd = os.open(self.lock, os.O_CREAT | os.O_EXCL | os.O_WRONLY, 0o644)
-            except FileExistsError:
+                fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+            except OSError as exc:
+                os.close(fd)
+                if exc.errno not in (errno.EAGAIN, errno.EACCES):
+                    raise OutputError(f"cannot lock {self.lock}: {exc.strerror}") from None
                 try:
-                    pid = int(self.lock.read_text().strip() or "0")
-                except (OSError, ValueError):
-                    pid = 0
-                if pid and _pid_alive(pid):
-                    raise OutputError(f"output {self.out} is being written by process {pid} "
-                                      f"(lock file {self.lock})") from None
-                self.lock.unlink(missing_ok=True)  # a stale lock of a dead process
-                continue
-            with os.fdopen(fd, "w") as fh:
-                fh.write(str(os.getpid()))
-            self._locked = True
+                    pid = self.lock.read_text().strip() or "another process"
+                except OSError:
+                    pid = "another process"
+                raise OutputError(f"output {self.out} is being written by process {pid} "
+                                  f"(lock file {self.lock})") from None
+            try:
+                same = os.fstat(fd).st_ino == os.stat(self.lock).st_ino
+            except FileNotFoundError:
+                same = False
+            if same:
+                os.ftruncate(fd, 0)
+                os.write(fd, str(os.getpid()).encode())
+                self._fd = fd
+                return
+            os.close(fd)  # locked a file its holder had just removed: try the new one
+            if time.monotonic() > deadline:
+                raise OutputError(f"cannot take the lock {self.lock}")
+
+    def _release(self) -> None:
+        if self._fd is None:
             return
-        raise OutputError(f"cannot take the lock {self.lock}")
+        with contextlib.suppress(OSError):
+            self.lock.unlink()  # still ours: we hold the flock on this very file
+        os.close(self._fd)
+        self._fd = None
 
     def __enter__(self) -> Path:
         self._acquire()
-        # the target may have appeared since the check (another run finished)
-        check_output(self.out, self.overwrite)
-        shutil.rmtree(self.work, ignore_errors=True)
-        self.work.mkdir()
+        try:
+            # the target may have appeared since the check (another run finished)
+            self._check()
+            shutil.rmtree(self.work, ignore_errors=True)
+            self.work.mkdir()
+        except BaseException:
+            self._release()
+            raise
         return self.work
 
     def commit(self) -> None:
-        """Swap the finished work folder into place; a Ctrl-C meanwhile is held until it is done.
-
-        The Python-level SIGINT handler is deferred rather than the signal masked: the
-        kernel hands a process-directed signal to any thread that does not block it
-        (numba's and torch's workers), and CPython then raises KeyboardInterrupt in the
-        main thread whatever that thread's own mask. After the swap, a deferred Ctrl-C
-        raises KeyboardInterrupt with :attr:`committed` already true.
-        """
-        pending: list[int] = []
-        previous = None
-        if threading.current_thread() is threading.main_thread():
-            previous = signal.getsignal(signal.SIGINT)
-            if previous is not None:  # None: a handler set from C, which cannot be restored
-                signal.signal(signal.SIGINT, lambda signum, frame: pending.append(signum))
-        try:
+        """Swap the finished work folder into place; Ctrl-C or SIGTERM meanwhile is held
+        until it is done (:func:`held_signals`), then raised with :attr:`committed` true."""
+        with held_signals():
+            (self.work / MANIFEST).write_text(json.dumps(
+                {"tool": self.tool, "pid": os.getpid(),
+                 "written": time.strftime("%Y-%m-%dT%H:%M:%S%z")}) + "\n")
             if self.out.exists():
                 self.out.rename(self._old)
             self.work.rename(self.out)
             self.committed = True
             shutil.rmtree(self._old, ignore_errors=True)
-        finally:
-            if previous is not None:
-                signal.signal(signal.SIGINT, previous)
-        if pending and callable(previous):
-            previous(signal.SIGINT, None)  # Python's default handler raises KeyboardInterrupt
-        elif pending and previous == signal.SIG_DFL:
-            os.kill(os.getpid(), signal.SIGINT)
 
     def __exit__(self, exc_type: type[BaseException] | None, exc: BaseException | None,
                  tb: TracebackType | None) -> None:
         if not self.committed:
             shutil.rmtree(self.work, ignore_errors=True)
-        if self._locked:
-            with contextlib.suppress(OSError):
-                self.lock.unlink()
-            self._locked = False
+        self._release()
 
 
 def exit_with(code: int) -> NoReturn:
-    """End a command-line tool with ``code``; after Ctrl-C (130) at once.
+    """End a command-line tool with ``code``; after Ctrl-C (130) or SIGTERM (143) at once.
 
     After an interrupt every file is closed and the output folder settled; skipping the
     interpreter's teardown (numba's and torch's thread pools take most of a second)
@@ -147,6 +323,6 @@ def exit_with(code: int) -> NoReturn:
     """
     sys.stdout.flush()
     sys.stderr.flush()
-    if code == 130:
-        os._exit(130)
+    if code in (130, 143):
+        os._exit(code)
     sys.exit(code)

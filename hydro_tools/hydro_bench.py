@@ -32,6 +32,7 @@ a front, on the same episodes).
 from __future__ import annotations
 
 import argparse
+import contextlib
 import csv
 import io
 import os
@@ -63,11 +64,13 @@ REFERENCES = ("edobc", "fuzzy", "oracle_const")
 
 
 class Interrupted(KeyboardInterrupt):
-    """Ctrl-C; ``committed`` tells whether the new results were already in place."""
+    """Ctrl-C or SIGTERM; ``committed`` tells whether the new results were already in
+    place, ``code`` is the exit code (130 after Ctrl-C, 143 after SIGTERM)."""
 
-    def __init__(self, committed: bool) -> None:
+    def __init__(self, committed: bool, code: int = 130) -> None:
         super().__init__()
         self.committed = committed
+        self.code = code
 
 
 class BenchError(Exception):
@@ -198,11 +201,13 @@ def parse_suite(suite: str, seeds: int) -> list[tuple[str, list[int]]]:
 
 
 def _check_scenarios(entries: list[tuple[str, list[int]]]) -> None:
+    """Every scenario file parses, and every episode of the suite can start."""
+    from hydro_env.batch import check_starts
     from hydro_env.randomize import load_scenario_source
 
-    for name, _ in entries:
+    for name, seeds in entries:
         try:
-            load_scenario_source(name)
+            check_starts(load_scenario_source(name), seeds)
         except (ValueError, FileNotFoundError) as exc:
             raise BenchError(f"scenario {name!r}: {exc}") from None
 
@@ -559,12 +564,12 @@ def validate(policies: str, suite: str, seeds: int, rate: int, jobs: int, out: P
         raise BenchError(f"--jobs must be >= 1, got {jobs}")
     if rate not in (100, 1000):
         raise BenchError(f"--rate must be 100 or 1000, got {rate}")
-    try:
-        check_output(out, overwrite)
-    except OutputError as exc:
-        raise BenchError(str(exc)) from None
     specs = parse_policies(policies, trust)
     entries = parse_suite(suite, seeds)
+    try:
+        check_output(out, overwrite, run_inputs(specs, entries))
+    except OutputError as exc:
+        raise BenchError(str(exc)) from None
     _check_scenarios(entries)
     labels = [scenario_label(sc) for sc, _ in entries]
     if len(set(labels)) != len(labels):
@@ -572,6 +577,21 @@ def validate(policies: str, suite: str, seeds: int, rate: int, jobs: int, out: P
     _check_durations(entries, 1.0 / rate)
     _check_models(specs, rate)
     return specs, entries
+
+
+def run_inputs(specs: list[PolicySpec], entries: list[tuple[str, list[int]]]) -> list[Path]:
+    """The files a run reads: model files with their sidecars, and scenario files."""
+    from hydro_env.scenario import resolve_scenario_path
+
+    out: list[Path] = []
+    for spec in specs:
+        if spec.kind in ("model", "trusted_model"):
+            zip_path = Path(spec.arg)
+            out += [zip_path, zip_path.with_suffix(".yaml")]
+    for scenario, _ in entries:
+        with contextlib.suppress(ValueError, FileNotFoundError):  # reported by the checks
+            out.append(resolve_scenario_path(scenario))
+    return out
 
 
 def _run_jobs(job_list: list[tuple[PolicySpec, str, list[int], float]], jobs: int,
@@ -600,21 +620,25 @@ def run(policies: str, suite: str, seeds: int = 1, rate: int = 100, jobs: int = 
     folder beside ``out`` and swapped into place at the end (:mod:`hydro_env.outdir`), so
     ``out`` is always entirely the old run or entirely the new one.
     """
-    from hydro_env.outdir import OutputError, OutputFolder
+    from hydro_env.outdir import OutputError, OutputFolder, describe_leftovers, interrupt_code
 
     out = Path(out)
     specs, entries = validate(policies, suite, seeds, rate, jobs, out, overwrite, trust)
     agent_dt = 1.0 / rate
+    folder: OutputFolder | None = None
     try:
-        folder = OutputFolder(out, overwrite)
+        folder = OutputFolder(out, overwrite, inputs=run_inputs(specs, entries),
+                              tool="hydro-bench")
+        for line in describe_leftovers(folder.leftovers):
+            print(f"hydro-bench: note: {line}", file=sys.stderr)
         with folder as work:
             summary = _run_into(work, specs, entries, suite, rate, jobs, figures, progress,
                                 agent_dt)
             folder.commit()
     except OutputError as exc:
         raise BenchError(str(exc)) from None
-    except KeyboardInterrupt:
-        raise Interrupted(folder.committed) from None
+    except KeyboardInterrupt as exc:
+        raise Interrupted(folder is not None and folder.committed, interrupt_code(exc)) from None
     return summary
 
 
@@ -705,10 +729,14 @@ def main(argv: list[str] | None = None) -> int:
         print(f"hydro-bench: {' '.join(str(exc).split())}", file=sys.stderr)  # one line
         return 2
     except KeyboardInterrupt as exc:
+        from hydro_env.outdir import interrupt_code
+
         done = isinstance(exc, Interrupted) and exc.committed
-        print(f"hydro-bench: interrupted; {a.out} " + ("holds this run's complete results" if done
-              else "is as it was before this run"), file=sys.stderr)
-        return 130
+        code = exc.code if isinstance(exc, Interrupted) else interrupt_code(exc)
+        print(f"hydro-bench: {'terminated' if code == 143 else 'interrupted'}; {a.out} "
+              + ("holds this run's complete results" if done
+                 else "is as it was before this run"), file=sys.stderr)
+        return code
     report = (Path(a.out) / "report.md").read_text().split("\n\n![")[0]
     if not a.dominance:
         report = report.split(f"\n{DOMINANCE_HEADING}")[0]
@@ -720,9 +748,10 @@ def main(argv: list[str] | None = None) -> int:
 
 
 def cli() -> None:
-    """Console entry point: :func:`main`, exiting at once after Ctrl-C."""
-    from hydro_env.outdir import exit_with
+    """Console entry point: :func:`main`, exiting at once after Ctrl-C or SIGTERM."""
+    from hydro_env.outdir import exit_with, handle_sigterm
 
+    handle_sigterm()
     exit_with(main())
 
 

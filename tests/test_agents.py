@@ -364,11 +364,11 @@ def test_a_learned_action_barely_depends_on_its_batch() -> None:
         assert np.max(np.abs(parts - full)) <= 2e-6, size
 
 
-def test_sigint_during_an_overwrite_training_leaves_the_old_or_the_new_run(
-        tmp_path: Path) -> None:
-    """SIGINT at ten moments of an --overwrite hydro-train over an existing run: each time
-    the folder is the old run untouched, or the new run (complete, or interrupted in
-    training with interrupted.zip and its sidecar); exit 130 within 5 s; nothing left aside."""
+def _kill_training_at_moments(tmp_path: Path, sig: int, moments: int) -> None:
+    """``sig`` at ``moments`` moments of an --overwrite hydro-train over an existing run:
+    each time the folder is the old run untouched, or the new run (complete, or stopped in
+    training with interrupted.zip, or stopped in its final validation with model.zip, each
+    with its sidecar); the signal's exit code within 5 s; nothing left aside."""
     import signal
     import subprocess
     import sys
@@ -377,7 +377,8 @@ def test_sigint_during_an_overwrite_training_leaves_the_old_or_the_new_run(
     root = Path(__file__).resolve().parents[1]
     cfg = tiny_config(tmp_path, "ppo", eval_freq=10_000)
     out = tmp_path / "run"
-    # 8 validation draws: the moments fall on the imports, the training and the saves
+    # 8 validation draws: the moments fall on the imports, the training, the saves and
+    # the final validation
     cmd = [sys.executable, "-m", "hydro_env.agents.train", "--config", str(cfg), "--timesteps",
            "512", "--validation-draws", "8", "--out", str(out), "--no-progress"]
     t0 = time.perf_counter()
@@ -386,36 +387,122 @@ def test_sigint_during_an_overwrite_training_leaves_the_old_or_the_new_run(
     (out / "marker.txt").write_text("old run")
     old = {p.name for p in out.iterdir()}
     assert "model.zip" in old
-    for k in range(10):
+    code_of = {signal.SIGINT: 130, signal.SIGTERM: 143}[sig]
+    for k in range(moments):
         proc = subprocess.Popen([*cmd, "--overwrite"], cwd=root, stdout=subprocess.DEVNULL,
-                                stderr=subprocess.DEVNULL)
-        time.sleep(full * (0.1 + 0.85 * k / 10))
-        proc.send_signal(signal.SIGINT)
+                                stderr=subprocess.PIPE, text=True)
+        time.sleep(full * (0.1 + 0.85 * k / moments))
+        proc.send_signal(sig)
         t_sig = time.perf_counter()
-        proc.wait(timeout=60)
+        _, err = proc.communicate(timeout=60)
         assert time.perf_counter() - t_sig < 5.0
-        assert proc.returncode in (0, 130, -signal.SIGINT)
+        assert proc.returncode in (0, code_of, -sig)
         names = {p.name for p in out.iterdir()}
         if "marker.txt" in names:  # the previous run (which may itself be an interrupted one), untouched
             assert proc.returncode != 0 and names == old
             assert (out / "marker.txt").read_text() == "old run"
-        else:  # the new run as a whole: finished (also if SIGINT came during the swap), or
-            # interrupted in training with its model pair
+        else:  # the new run as a whole: finished (also if the signal came during the
+            # swap), interrupted in training, or in its final validation
             pair = "interrupted" if "interrupted.zip" in names else "model"
             assert {f"{pair}.zip", f"{pair}.yaml", f"{pair}.vecnormalize.json"} <= names
+            if proc.returncode == code_of:  # the tool's own message says so
+                assert "in place" in err, err
             (out / "marker.txt").write_text("old run")
             old = {p.name for p in out.iterdir()}
         assert [p.name for p in tmp_path.iterdir() if p.name.startswith(".")] == []
 
 
+def test_sigint_during_an_overwrite_training_leaves_the_old_or_the_new_run(
+        tmp_path: Path) -> None:
+    """SIGINT at ten moments of an --overwrite training (_kill_training_at_moments)."""
+    import signal
+
+    _kill_training_at_moments(tmp_path, signal.SIGINT, 10)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("sig_name", ["SIGINT", "SIGTERM"])
+def test_either_signal_at_twenty_moments_of_a_training(tmp_path: Path, sig_name: str) -> None:
+    import signal
+
+    _kill_training_at_moments(tmp_path, getattr(signal, sig_name), 20)
+
+
+def test_sigterm_during_training_commits_the_run_like_ctrl_c(tmp_path: Path) -> None:
+    """SIGTERM in the middle of training: the run so far is in place with interrupted.zip
+    and its sidecar, exit 143 (not a lost .tmp folder)."""
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    root = Path(__file__).resolve().parents[1]
+    cfg = tiny_config(tmp_path, "ppo", eval_freq=10_000_000)
+    out = tmp_path / "run"
+    proc = subprocess.Popen([sys.executable, "-m", "hydro_env.agents.train", "--config", str(cfg),
+                             "--timesteps", "10000000", "--validation-draws", "0", "--out",
+                             str(out)], cwd=root, stdout=subprocess.DEVNULL,
+                            stderr=subprocess.PIPE, text=True)
+    deadline = time.perf_counter() + 120
+    while not list(tmp_path.glob(".run.tmp-*/tb/*")) and time.perf_counter() < deadline:
+        time.sleep(0.2)  # training has begun: TensorBoard's folder exists
+    time.sleep(2.0)
+    proc.send_signal(signal.SIGTERM)
+    _, err = proc.communicate(timeout=60)
+    assert proc.returncode == 143, err
+    assert "terminated" in err and "interrupted.zip" in err
+    assert {"interrupted.zip", "interrupted.yaml", ".hydro-output.json"} <= {
+        p.name for p in out.iterdir()}
+    assert [p.name for p in tmp_path.iterdir() if p.name.startswith(".")] == []
+
+
+def test_ctrl_c_during_the_final_validation_keeps_the_finished_training(tmp_path: Path) -> None:
+    """Ctrl-C once the trained model is saved, during the final validation: the run is in
+    place with model.zip, its sidecar and its checkpoints (it was discarded before)."""
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    root = Path(__file__).resolve().parents[1]
+    cfg = tiny_config(tmp_path, "ppo", eval_freq=256)
+    out = tmp_path / "r"
+    proc = subprocess.Popen([sys.executable, "-m", "hydro_env.agents.train", "--config", str(cfg),
+                             "--timesteps", "512", "--validation-draws", "100", "--out", str(out),
+                             "--no-progress"], cwd=root, stdout=subprocess.DEVNULL,
+                            stderr=subprocess.PIPE, text=True)
+    deadline = time.perf_counter() + 300
+    while not list(tmp_path.glob(".r.tmp-*/model.zip")) and time.perf_counter() < deadline:
+        time.sleep(0.05)
+    assert proc.poll() is None, "the run ended before its final validation"
+    proc.send_signal(signal.SIGINT)
+    _, err = proc.communicate(timeout=60)
+    assert proc.returncode == 130 and "final validation" in err and "in place" in err, err
+    names = {p.name for p in out.iterdir()}
+    assert {"model.zip", "model.yaml", "model.vecnormalize.json", "checkpoints"} <= names
+    assert [p.name for p in tmp_path.iterdir() if p.name.startswith(".")] == []
+
+
 def test_a_second_concurrent_training_is_refused(tmp_path: Path) -> None:
-    """While a live process holds the output folder's lock, hydro-train exits 2."""
+    """While another writer holds the output folder's lock (a flock, here this test's
+    own), hydro-train exits 2 and leaves the lock to its holder; a lock file that nobody
+    holds (its writer died) is taken over."""
+    import fcntl
     import os
 
-    (tmp_path / ".run.lock").write_text(str(os.getppid()))  # a live process: pytest's parent
+    lock = tmp_path / ".run.lock"
+    fd = os.open(lock, os.O_CREAT | os.O_RDWR)
+    fcntl.flock(fd, fcntl.LOCK_EX)
+    try:
+        code = main(["--config", str(tiny_config(tmp_path, "ppo")), "--out",
+                     str(tmp_path / "run"), "--timesteps", "64", "--no-progress"])
+        assert code == 2 and not (tmp_path / "run").exists() and lock.exists()
+    finally:
+        os.close(fd)
+    lock.write_text("12345")  # a dead writer's file
     code = main(["--config", str(tiny_config(tmp_path, "ppo")), "--out", str(tmp_path / "run"),
-                 "--timesteps", "64", "--no-progress"])
-    assert code == 2 and not (tmp_path / "run").exists()
+                 "--timesteps", "64", "--validation-draws", "0", "--no-progress"])
+    assert code == 0 and (tmp_path / "run" / "model.zip").is_file() and not lock.exists()
 
 
 @pytest.mark.parametrize("algo", ["ppo", "sac", "td3"])
@@ -466,3 +553,38 @@ def test_dominated_figures_reads_the_paper_front() -> None:
     assert dominated_figures([on_front], ["paper_fig11"]) == []
     assert dominated_figures([above], ["paper_fig11"]) == ["paper_fig11"]
     assert dominated_figures([above], ["paper_fig11"], {"agent_dt": 0.001}) is None
+
+
+def test_a_model_is_evaluated_with_the_interface_it_was_trained_with(
+        tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """A model trained with action_range: paper and agent_dt: 0.001 is validated and
+    benchmarked in that environment (the protocol's reward), and refused at another rate;
+    before, both ignored the sidecar's env_kwargs."""
+    import csv
+
+    from hydro_env.evaluation import episode_metrics_batch
+    from hydro_env.tools.hydro_bench import main as bench
+
+    cfg = tiny_config(tmp_path, "ppo", env_kwargs={"action_range": "paper", "agent_dt": 0.001,
+                                                   "w_a": 0.5})
+    out = tmp_path / "run"
+    meta = train("ppo", cfg, timesteps=128, seed=0, out=out, command="test",
+                 **{**FAST, "validation_train_seeds": (5000, 5001)})
+    sched = load_scheduler(out / "model.zip")
+    assert sched.env_kwargs == {"observation": "instant", "action_range": "paper",
+                                "agent_dt": 0.001}  # the interface, not the reward weight
+    own = episode_metrics_batch(sched, "train", [5000, 5001], **sched.env_kwargs)
+    assert meta["validation_result"]["cost"] == pytest.approx(
+        float(np.mean([m["cost"] for m in own])), rel=1e-9)
+    suite = tmp_path / "s.yaml"
+    suite.write_text(yaml.safe_dump({"name": "s", "duration": 1.0,
+                                     "velocity": {"kind": "constant", "value": 0.02},
+                                     "load": {"steps": [[0.0, -1.0], [0.5, -0.7]], "ramp": 0.05}}))
+    args = ["--policies", str(out / "model.zip"), "--suite", str(suite), "--no-figures"]
+    assert bench([*args, "--out", str(tmp_path / "b100")]) == 2
+    assert "--rate 1000" in capsys.readouterr().err and not (tmp_path / "b100").exists()
+    assert bench([*args, "--rate", "1000", "--out", str(tmp_path / "b")]) == 0
+    row = next(r for r in csv.DictReader((tmp_path / "b" / "metrics.csv").open())
+               if r["policy"] == "model")
+    direct = episode_metrics_batch(sched, str(suite), [0], **sched.env_kwargs)[0]
+    assert float(row["cost"]) == pytest.approx(direct["cost"], rel=1e-9)

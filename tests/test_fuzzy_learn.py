@@ -13,12 +13,14 @@ from hydro_env.action import ActionMap
 from hydro_env.baselines import FixedImpedance, FuzzyScheduler, load_switching
 from hydro_env.baselines.fuzzy_cli import main as fuzzy_main
 from hydro_env.baselines.fuzzy_learn import (
+    CHECKPOINT_MAGIC,
     N_SETS,
     TableCoder,
     collect_states,
     distill,
     fit_consequents,
     imitation_loss,
+    load_state,
     switching_start,
     tune,
 )
@@ -76,9 +78,45 @@ def test_tune_is_seeded_and_resumes_to_the_same_table(tmp_path: Path) -> None:
     assert [h["best"] for h in sa.history] == [h["best"] for h in sb.history]
     assert np.array_equal(FuzzyScheduler(a).pack(), FuzzyScheduler(b).pack())
     # selection keeps the best validated point: never worse than the start
-    with (tmp_path / "a.pkl").open("rb") as fh:
-        state = pickle.load(fh)
+    state = load_state(tmp_path / "a.pkl")
     assert state.best_validation <= min(h.get("validation", np.inf) for h in state.history)
+
+
+class _Payload:
+    """Unpickling it runs os.system: what a planted checkpoint could do."""
+
+    def __init__(self, marker: Path) -> None:
+        self.marker = marker
+
+    def __reduce__(self) -> tuple:
+        import os
+
+        return (os.system, (f"touch {self.marker}",))
+
+
+def test_a_planted_checkpoint_never_runs(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """hydro-fuzzy tune --resume unpickles only a checkpoint with this user's MAC: a planted
+    pickle is refused (exit 2, nothing run, nothing created); --trust-checkpoint opts in."""
+    from hydro_env.baselines.fuzzy_cli import main
+
+    marker = tmp_path / "ran"
+    planted = tmp_path / "ckpt" / "planted.pkl"
+    planted.parent.mkdir()
+    planted.write_bytes(pickle.dumps(_Payload(marker)))
+    before = sorted(tmp_path.rglob("*"))
+    assert main(["tune", "--resume", "--checkpoint", str(planted)]) == 2
+    err = capsys.readouterr().err
+    assert "--trust-checkpoint" in err and len(err.strip().splitlines()) == 1
+    assert not marker.exists() and sorted(tmp_path.rglob("*")) == before
+    # a forged MAC line is refused too
+    forged = tmp_path / "ckpt" / "forged.pkl"
+    forged.write_bytes(CHECKPOINT_MAGIC + b"0" * 64 + b"\n" + pickle.dumps(_Payload(marker)))
+    with pytest.raises(ValueError, match="no valid MAC"):
+        load_state(forged)
+    assert not marker.exists()
+    with pytest.raises(ValueError, match="not a hydro-fuzzy tune checkpoint"):
+        load_state(planted, trust=True)  # trusted: it runs, and is then refused by type
+    assert marker.exists()
 
 
 def test_distill_fits_a_constant_teacher(coder: TableCoder) -> None:

@@ -156,11 +156,11 @@ def _folder_state(out: Path) -> dict[str, str]:
     return {p.name: p.read_text() for p in sorted(out.iterdir())} if out.exists() else {}
 
 
-def test_sigint_at_any_moment_leaves_the_old_or_the_new_run(tiny_suite: Path,
-                                                            tmp_path: Path) -> None:
-    """SIGINT at ten moments of an --overwrite run over an existing folder: each time the
-    folder is entirely the old run or entirely a new one, exit 130 (or 0 if it finished
-    first) within 5 s of the signal, and no temporary folder or lock is left."""
+def _kill_at_moments(tiny_suite: Path, tmp_path: Path, sig: int, moments: int) -> None:
+    """``sig`` at ``moments`` moments of an --overwrite run over an existing folder: each
+    time the folder is entirely the old run or entirely a new one, the exit code is the
+    signal's (130 for SIGINT, 143 for SIGTERM; 0 if the run finished first) within 5 s,
+    and no temporary folder or lock is left."""
     out = tmp_path / "res"
     env = {**os.environ, "PYTHONPATH": str(ROOT)}
     subprocess.run(_bench_cmd(tiny_suite, out), env=env, check=True, capture_output=True,
@@ -171,27 +171,48 @@ def test_sigint_at_any_moment_leaves_the_old_or_the_new_run(tiny_suite: Path,
                    capture_output=True, timeout=300)
     full = time.perf_counter() - t0
     interrupted = 0
-    for k in range(10):
+    code_of = {signal.SIGINT: 130, signal.SIGTERM: 143}[sig]
+    for k in range(moments):
         proc = subprocess.Popen(_bench_cmd(tiny_suite, out, "--overwrite"), env=env,
                                 stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
-        time.sleep(full * (0.1 + 0.9 * k / 10))
-        proc.send_signal(signal.SIGINT)
+        time.sleep(full * (0.1 + 0.9 * k / moments))
+        proc.send_signal(sig)
         t_sig = time.perf_counter()
         _, err = proc.communicate(timeout=30)
         code = proc.returncode
         assert time.perf_counter() - t_sig < 5.0
-        # 130 from hydro-bench's handler; -SIGINT (the shell's 130) if the signal came
-        # while Python was still importing, before main() runs
-        assert code in (0, 130, -signal.SIGINT), code
+        # the tool's own code; -sig if the signal came while Python was still importing,
+        # before the handlers are set
+        assert code in (0, code_of, -sig), code
         interrupted += code != 0
         state = _folder_state(out)
         assert set(state) == set(old)  # a complete run, never a mixture of files
         assert state["metrics.csv"] == old["metrics.csv"]  # every row there (runs are seeded)
-        if code != 0 and "complete results" not in err:
+        if code == code_of and "complete results" not in err:
             assert state == old  # untouched, report.md (with its run time) included
+        # -sig: the signal's default action, before the handlers are set (no run yet) or
+        # while the interpreter shuts down after the run (in place): complete either way
         old = state
         assert [p.name for p in tmp_path.iterdir() if p.name.startswith(".")] == []
-    assert interrupted >= 3
+    assert interrupted >= moments // 3
+
+
+def test_sigint_at_any_moment_leaves_the_old_or_the_new_run(tiny_suite: Path,
+                                                            tmp_path: Path) -> None:
+    """SIGINT at ten moments: entirely the old run or entirely a new one (_kill_at_moments)."""
+    _kill_at_moments(tiny_suite, tmp_path, signal.SIGINT, 10)
+
+
+def test_sigterm_at_any_moment_leaves_the_old_or_the_new_run(tiny_suite: Path,
+                                                             tmp_path: Path) -> None:
+    """SIGTERM (kill, timeout, docker stop) at five moments: handled as Ctrl-C, exit 143."""
+    _kill_at_moments(tiny_suite, tmp_path, signal.SIGTERM, 5)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM])
+def test_either_signal_at_twenty_moments(tiny_suite: Path, tmp_path: Path, sig: int) -> None:
+    _kill_at_moments(tiny_suite, tmp_path, sig, 20)
 
 
 def test_a_second_concurrent_run_is_refused(tiny_suite: Path, tmp_path: Path) -> None:
@@ -362,3 +383,57 @@ def test_a_model_file_never_takes_a_reference_name(tmp_path: Path) -> None:
         assert len(model) == 1 and model[0].name == str(target)
         refs = {s.name: s.kind for s in specs if s.kind != "model"}
         assert refs == {"edobc": "edobc", "fuzzy": "fuzzy", "oracle_const": "oracle_const"}
+
+
+def test_overwrite_never_replaces_an_input_or_a_folder_no_tool_wrote(
+        tiny_suite: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str],
+        monkeypatch: pytest.MonkeyPatch) -> None:
+    """--overwrite onto the folder of the model being benchmarked, onto the suite being
+    run, onto the user's own folder, onto the working directory or through a symbolic
+    link: exit 2 and one line before anything is computed, every file as it was."""
+    import shutil
+
+    from hydro_env.agents import shipped_model_path
+    from hydro_env.agents.scheduler import sidecar_path
+
+    runs = tmp_path / "runs" / "x"
+    runs.mkdir(parents=True)
+    src = shipped_model_path("ppo")
+    shutil.copyfile(src, runs / "model.zip")
+    shutil.copyfile(sidecar_path(src), runs / "model.yaml")
+    (runs / "NOTES.md").write_text("mine")
+    mine = tmp_path / "mine"
+    mine.mkdir()
+    (mine / "NOTES.md").write_text("mine")
+    (tmp_path / "link").symlink_to(mine)
+    (tmp_path / "dangling").symlink_to(tmp_path / "nowhere")
+
+    def snapshot() -> dict[str, bytes]:
+        return {str(p): p.read_bytes() for p in sorted(tmp_path.rglob("*"))
+                if p.is_file() and not p.is_symlink()}
+
+    before = snapshot()
+    cases = [
+        (["--policies", str(runs / "model.zip"), "--suite", str(tiny_suite), "--out", str(runs)],
+         "input of this run"),
+        (["--policies", "fuzzy", "--suite", str(tiny_suite), "--out", str(tiny_suite)],
+         "input of this run"),
+        (["--policies", "fuzzy", "--suite", str(tiny_suite), "--out", str(mine)],
+         "was not written by"),
+        (["--policies", "fuzzy", "--suite", str(tiny_suite), "--out", str(tmp_path / "link")],
+         "symbolic link"),
+        (["--policies", "fuzzy", "--suite", str(tiny_suite), "--out", str(tmp_path / "dangling")],
+         "symbolic link"),
+        (["--policies", "fuzzy", "--suite", str(tiny_suite), "--out", "."], "folder name"),
+        (["--policies", "fuzzy", "--suite", str(tiny_suite), "--out", str(tmp_path)],
+         "working directory"),
+        (["--policies", "fuzzy", "--suite", str(tiny_suite), "--out", "x" * 300], "longer than"),
+        (["--policies", "fuzzy", "--suite", str(tiny_suite), "--out", "/proc/x/y"], "/proc"),
+    ]
+    monkeypatch.chdir(tmp_path)
+    for argv, message in cases:
+        assert main([*argv, "--overwrite", "--no-figures"]) == 2, argv
+        err = capsys.readouterr().err.strip()
+        assert len(err.splitlines()) == 1 and message in err, (argv, err)
+        assert snapshot() == before, argv
+    assert not (tmp_path / "nowhere").exists()

@@ -9,7 +9,16 @@ from pathlib import Path
 
 import pytest
 
-from hydro_env.outdir import OutputFolder
+from hydro_env.outdir import MANIFEST, OutputError, OutputFolder
+
+
+def _commit(out: Path, files: dict[str, str], overwrite: bool = False) -> None:
+    """A run committed into ``out`` the way the tools do it."""
+    folder = OutputFolder(out, overwrite)
+    with folder as work:
+        for name, text in files.items():
+            (work / name).write_text(text)
+        folder.commit()
 
 
 def test_ctrl_c_taken_by_another_thread_during_commit_waits_for_the_swap(
@@ -18,8 +27,7 @@ def test_ctrl_c_taken_by_another_thread_during_commit_waits_for_the_swap(
     the swap completes, then KeyboardInterrupt is raised with ``committed`` true, the new
     run is in place, nothing is left beside it, and the SIGINT handler is restored."""
     out = tmp_path / "run"
-    out.mkdir()
-    (out / "old.txt").write_text("old")
+    _commit(out, {"old.txt": "old"})
     handler = signal.getsignal(signal.SIGINT)
     real_rename = Path.rename
     calls: list[Path] = []
@@ -40,7 +48,7 @@ def test_ctrl_c_taken_by_another_thread_during_commit_waits_for_the_swap(
             folder.commit()
     monkeypatch.undo()
     assert len(calls) == 2 and folder.committed
-    assert sorted(p.name for p in out.iterdir()) == ["new.txt"]
+    assert sorted(p.name for p in out.iterdir()) == [MANIFEST, "new.txt"]
     assert sorted(p.name for p in tmp_path.iterdir()) == ["run"]  # no .old, .tmp or lock
     assert signal.getsignal(signal.SIGINT) is handler
 
@@ -55,6 +63,152 @@ def test_commit_without_ctrl_c_swaps_and_restores_the_handler(tmp_path: Path) ->
     with folder as work:
         (work / "a.txt").write_text("a")
         folder.commit()
-    assert [p.name for p in out.iterdir()] == ["a.txt"]
+    assert sorted(p.name for p in out.iterdir()) == [MANIFEST, "a.txt"]
     assert sorted(p.name for p in tmp_path.iterdir()) == ["run"]
     assert signal.getsignal(signal.SIGINT) is handler
+
+
+def test_overwrite_replaces_only_a_folder_a_tool_wrote(tmp_path: Path) -> None:
+    """--overwrite: a folder without the marker (the user's own, or an input's) is never
+    replaced; an empty one and a tool's own run are."""
+    mine = tmp_path / "notes"
+    mine.mkdir()
+    (mine / "NOTES.md").write_text("precious")
+    with pytest.raises(OutputError, match="was not written by"):
+        OutputFolder(mine, overwrite=True)
+    assert (mine / "NOTES.md").read_text() == "precious"
+    (tmp_path / "empty").mkdir()
+    _commit(tmp_path / "empty", {"a.txt": "a"}, overwrite=True)
+    _commit(tmp_path / "run", {"a.txt": "a"})
+    _commit(tmp_path / "run", {"b.txt": "b"}, overwrite=True)
+    assert sorted(p.name for p in (tmp_path / "run").iterdir()) == [MANIFEST, "b.txt"]
+
+
+def test_an_input_the_working_directory_and_links_are_refused(
+        tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    run = tmp_path / "run"
+    _commit(run, {"model.zip": "m"})
+    for inputs in ([run / "model.zip"], [run], [run / "sub" / "x.yaml"]):
+        with pytest.raises(OutputError, match="an input of this run"):
+            OutputFolder(run, overwrite=True, inputs=inputs)
+    OutputFolder(tmp_path / "other", inputs=[run / "model.zip"])  # elsewhere: fine
+    monkeypatch.chdir(run)
+    for out in (Path("."), run, tmp_path):
+        with pytest.raises(OutputError, match="working directory|folder name"):
+            OutputFolder(out, overwrite=True)
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "dangling").symlink_to(tmp_path / "nowhere")
+    (tmp_path / "link").symlink_to(run)
+    for out in (tmp_path / "dangling", tmp_path / "link"):
+        with pytest.raises(OutputError, match="symbolic link"):
+            OutputFolder(out, overwrite=True)
+    with pytest.raises(OutputError, match="longer than"):
+        OutputFolder(tmp_path / ("x" * 300))
+    with pytest.raises(OutputError, match="not a directory"):
+        (tmp_path / "file").write_text("")
+        OutputFolder(tmp_path / "file" / "out")
+    assert not (tmp_path / "nowhere").exists()
+
+
+def test_only_the_holder_releases_the_lock(tmp_path: Path) -> None:
+    out = tmp_path / "run"
+    first = OutputFolder(out)
+    second = OutputFolder(out)
+    with first:
+        with pytest.raises(OutputError, match="being written by process"):
+            second.__enter__()
+        assert first.lock.is_file()  # the refused second writer left the lock alone
+    assert not first.lock.exists()
+
+
+def test_sigterm_is_held_like_ctrl_c_during_a_commit(tmp_path: Path,
+                                                    monkeypatch: pytest.MonkeyPatch) -> None:
+    """Under handle_sigterm, SIGTERM mid-swap waits for the swap, then raises Terminated
+    (a KeyboardInterrupt: the tools' clean-up path), and the handler is restored."""
+    from hydro_env.outdir import Terminated, handle_sigterm
+
+    previous = signal.getsignal(signal.SIGTERM)
+    handle_sigterm()
+    try:
+        handler = signal.getsignal(signal.SIGTERM)
+        out = tmp_path / "run"
+        _commit(out, {"old.txt": "old"})
+        real_rename = Path.rename
+        calls: list[Path] = []
+
+        def rename(self: Path, target: str | Path) -> Path:
+            calls.append(self)
+            if len(calls) == 1:
+                os.kill(os.getpid(), signal.SIGTERM)
+            return real_rename(self, target)
+
+        folder = OutputFolder(out, overwrite=True)
+        with pytest.raises(Terminated):
+            with folder as work:
+                (work / "new.txt").write_text("new")
+                monkeypatch.setattr(Path, "rename", rename)
+                folder.commit()
+        monkeypatch.undo()
+        assert folder.committed and sorted(p.name for p in out.iterdir()) == [MANIFEST, "new.txt"]
+        assert signal.getsignal(signal.SIGTERM) is handler
+    finally:
+        signal.signal(signal.SIGTERM, previous)
+
+
+def test_the_next_run_names_what_a_killed_run_left(tmp_path: Path) -> None:
+    import subprocess
+    import sys
+
+    dead = subprocess.run([sys.executable, "-c", "import os; print(os.getpid())"],
+                          capture_output=True, text=True, check=True).stdout.strip()
+    (tmp_path / f".run.tmp-{dead}").mkdir()
+    (tmp_path / f".run.old-{dead}").mkdir()
+    (tmp_path / f".other.tmp-{dead}").mkdir()
+    folder = OutputFolder(tmp_path / "run")
+    assert [p.name for p in folder.leftovers] == [f".run.old-{dead}", f".run.tmp-{dead}"]
+    from hydro_env.outdir import describe_leftovers
+
+    lines = describe_leftovers(folder.leftovers)
+    assert len(lines) == 2 and all("rm -r" in line for line in lines)
+
+
+_RACER = """
+import importlib.util, os, sys, time
+from pathlib import Path
+spec = importlib.util.spec_from_file_location("outdir", sys.argv[1])
+m = importlib.util.module_from_spec(spec)
+spec.loader.exec_module(m)
+start = float(sys.argv[3])
+while time.time() < start:
+    pass
+try:
+    folder = m.OutputFolder(sys.argv[2])
+    with folder as work:
+        (Path(work) / "who").write_text(str(os.getpid()))
+        folder.commit()
+except m.OutputError:
+    sys.exit(2)
+"""
+
+
+def test_of_four_writers_started_together_exactly_one_commits(tmp_path: Path) -> None:
+    """4 processes race for one output folder, 200 times: each time exactly one commits
+    (exit 0, its pid in the folder) and the three others exit 2; nothing else is left."""
+    import subprocess
+    import sys
+    import time
+
+    import hydro_env.outdir as outdir
+
+    source = outdir.__file__
+    for trial in range(200):
+        base = tmp_path / f"t{trial}"
+        base.mkdir()
+        start = time.time() + 0.15
+        procs = [subprocess.Popen([sys.executable, "-c", _RACER, source, str(base / "run"),
+                                   repr(start)]) for _ in range(4)]
+        codes = [p.wait(timeout=30) for p in procs]
+        assert sorted(codes) == [0, 2, 2, 2], (trial, codes)
+        winner = procs[codes.index(0)].pid
+        assert (base / "run" / "who").read_text() == str(winner)
+        assert sorted(p.name for p in base.iterdir()) == ["run"], trial
