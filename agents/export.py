@@ -20,7 +20,6 @@ extra: ``pip install "hydro-impedance[export]"`` (onnx, onnxruntime).
 
 from __future__ import annotations
 
-import argparse
 import sys
 import warnings
 from pathlib import Path
@@ -156,39 +155,62 @@ def max_action_difference(onnx_path: str | Path, model: str | Path, n: int = 10_
     return float(np.max(np.abs(got - ref)))
 
 
+#: The ONNX opsets the export is offered for (torch's TorchScript exporter).
+OPSETS = (9, 20)
+
+
 def main(argv: list[str] | None = None) -> int:
-    """Entry point of ``hydro-export``."""
-    p = argparse.ArgumentParser(prog="hydro-export",
-                                description="Export a learned scheduler to ONNX.")
+    """Entry point of ``hydro-export``: every input is checked (the model loaded with its
+    sidecar) before anything is written; a bad one is one line and exit 2."""
+    from hydro_env.outdir import OneLineParser
+
+    p = OneLineParser(prog="hydro-export", description="Export a learned scheduler to ONNX.")
     p.add_argument("model", help="a shipped scheduler's alias (ppo) or a .zip model path")
     p.add_argument("--out", required=True, help="the .onnx file to write")
-    p.add_argument("--opset", type=int, default=17)
+    p.add_argument("--opset", type=int, default=17,
+                   help=f"ONNX opset of the graph, {OPSETS[0]}-{OPSETS[1]} (default 17)")
     p.add_argument("--check", type=int, default=0, metavar="N",
                    help="compare with the SB3 scheduler on N observations and print the "
                         "largest action difference")
     p.add_argument("--overwrite", action="store_true", help="replace an existing --out")
     a = p.parse_args(argv)
+    out_path = Path(a.out)
     try:
         if not model_file(a.model).is_file():
             raise ValueError(f"no model at {a.model}, and no shipped scheduler of that name "
                              f"({', '.join(SHIPPED_MODELS)})")
-        if Path(a.out).exists() and not a.overwrite:
+        if out_path.is_dir():
+            raise ValueError(f"--out {a.out} is a folder; give the .onnx file to write")
+        if out_path.exists() and not a.overwrite:
             raise ValueError(f"{a.out} exists (pass --overwrite to replace it)")
+        if not out_path.resolve().parent.is_dir():
+            raise ValueError(f"--out {a.out}: the folder {out_path.parent} does not exist")
+        if not OPSETS[0] <= a.opset <= OPSETS[1]:
+            raise ValueError(f"--opset must be in {OPSETS[0]}..{OPSETS[1]}, got {a.opset}")
         if a.check < 0:
             raise ValueError(f"--check must be >= 0, got {a.check}")
         for module in ("onnx", "onnxruntime") if a.check else ("onnx",):
             __import__(module)
+        try:
+            _torch_module(load_scheduler(model_file(a.model)))  # loads, and is exportable
+        except (ValueError, FileNotFoundError):
+            raise
+        except Exception as exc:  # noqa: BLE001 - a file that does not load is a bad input
+            raise ValueError(f"{a.model}: cannot load it as a scheduler: "
+                             f"{type(exc).__name__}: {str(exc).splitlines()[0] if str(exc) else ''}"
+                             ) from None
     except ImportError as exc:
         print(f"hydro-export: {exc.name} is missing: pip install 'hydro-impedance[export]'",
               file=sys.stderr)
         return 2
-    except (ValueError, FileNotFoundError) as exc:
-        print(f"hydro-export: {exc}", file=sys.stderr)
+    except (ValueError, FileNotFoundError, OSError) as exc:
+        print(f"hydro-export: {' '.join(str(exc).split())}", file=sys.stderr)
         return 2
     try:
         out = export_onnx(a.model, a.out, a.opset)
-    except ValueError as exc:
-        print(f"hydro-export: {exc}", file=sys.stderr)
+    except (ValueError, OSError) as exc:
+        Path(a.out + ".tmp").unlink(missing_ok=True)
+        print(f"hydro-export: {' '.join(str(exc).split())}", file=sys.stderr)
         return 2
     print(f"wrote {out} ({out.stat().st_size / 1024:.0f} kB)")
     if a.check:

@@ -164,6 +164,33 @@ _SAFE_ENTRIES = ("policy_class", "observation_space", "action_space", "_last_obs
                  "target_policy_noise", "target_noise_clip", "action_noise")
 
 
+#: Bytes a model file may unpack to: its ``data`` JSON, each entry, and all of them (the
+#: shipped scheduler's zip holds 0.5 MB; a crafted zip could hold gigabytes).
+ZIP_LIMITS = {"data": 16 * 2**20, "entry": 256 * 2**20, "total": 512 * 2**20}
+
+
+def check_zip_sizes(path: str | Path) -> None:
+    """Refuse an SB3 zip that would unpack to more than :data:`ZIP_LIMITS` (``ValueError``),
+    before anything of it is read."""
+    import zipfile
+
+    try:
+        with zipfile.ZipFile(path) as z:
+            infos = z.infolist()
+    except (zipfile.BadZipFile, OSError) as exc:
+        raise ValueError(f"{path}: not an SB3 model file ({exc})") from None
+    total = sum(i.file_size for i in infos)
+    for info in infos:
+        cap = ZIP_LIMITS["data"] if info.filename == "data" else ZIP_LIMITS["entry"]
+        if info.file_size > cap:
+            raise ValueError(f"{path}: its entry {info.filename} unpacks to "
+                             f"{info.file_size / 2**20:.0f} MB, more than a scheduler holds "
+                             f"({cap // 2**20} MB)")
+    if total > ZIP_LIMITS["total"]:
+        raise ValueError(f"{path}: unpacks to {total / 2**20:.0f} MB, more than a scheduler "
+                         f"holds ({ZIP_LIMITS['total'] // 2**20} MB)")
+
+
 def pickled_entries(path: str | Path) -> dict[str, str]:
     """The entries of an SB3 zip's ``data`` that would be unpickled on load, and their types.
 
@@ -172,6 +199,7 @@ def pickled_entries(path: str | Path) -> dict[str, str]:
     import json
     import zipfile
 
+    check_zip_sizes(path)
     try:
         with zipfile.ZipFile(path) as z:
             data = json.loads(z.read("data"))
@@ -216,6 +244,7 @@ def load_model(path: str | Path, algo: str, device: str = "cpu", trust: bool = F
     from hydro_env.env import action_space, observation_space
 
     model_cls = algorithm_class(algo)
+    check_zip_sizes(path)
     if trust:
         return model_cls.load(str(path), device=device, **load_kwargs)
     entries = pickled_entries(path)
@@ -301,14 +330,15 @@ def write_sb3_vecnormalize(model_path: str | Path, vecnorm: Any | None = None) -
     return target
 
 
-def load_vecnormalize(path: str | Path, venv: Any) -> Any:
-    """A VecNormalize around ``venv`` with the statistics of :func:`save_vecnormalize`."""
+def load_vecnormalize(path: str | Path | dict[str, Any], venv: Any) -> Any:
+    """A VecNormalize around ``venv`` with the statistics of :func:`save_vecnormalize`
+    (its JSON file, or the same state as a mapping)."""
     import json
 
     from stable_baselines3.common.vec_env import VecNormalize
 
     try:
-        state = json.loads(Path(path).read_text())
+        state = path if isinstance(path, dict) else json.loads(Path(path).read_text())
         vn = VecNormalize(venv, norm_obs=state["norm_obs"], norm_reward=state["norm_reward"],
                           clip_obs=state["clip_obs"], clip_reward=state["clip_reward"],
                           gamma=state["gamma"], epsilon=state["epsilon"])
@@ -338,20 +368,51 @@ def load_scheduler(path: str | Path, device: str = "cpu", trust: bool = False
     meta = read_yaml(side)
     if not isinstance(meta, dict):
         raise ValueError(f"{side}: expected a mapping")
-    algo = str(meta.get("algo", "ppo")).lower()
+    algo = meta.get("algo", "ppo")
+    if not isinstance(algo, str) or algo.lower() not in ALGOS:
+        raise ValueError(f"{side}: algo must be one of {list(ALGOS)}, got {algo!r}")
     env_kwargs = trained_env_kwargs(meta, side)
-    model = load_model(path, algo, device=device, trust=trust,
-                       observation=env_kwargs["observation"])
-    norm = meta.get("normalization")
     residual = meta.get("residual", False)
     if not isinstance(residual, bool):
         raise ValueError(f"{side}: residual must be true or false, got {residual!r}")
     kwargs: dict[str, Any] = {"residual": residual, "meta": meta, "env_kwargs": env_kwargs}
+    norm = meta.get("normalization")
     if norm:
-        kwargs.update(obs_mean=np.asarray(norm["obs_mean"], dtype=np.float64),
-                      obs_var=np.asarray(norm["obs_var"], dtype=np.float64),
-                      clip_obs=float(norm["clip_obs"]), epsilon=float(norm["epsilon"]))
+        kwargs.update(checked_normalization(norm, env_kwargs["observation"], side))
+    model = load_model(path, algo.lower(), device=device, trust=trust,
+                       observation=env_kwargs["observation"])
     return LearnedScheduler(model, **kwargs)
+
+
+def checked_normalization(norm: Any, observation: str, where: str | Path) -> dict[str, Any]:
+    """A sidecar's normalization block as LearnedScheduler arguments, or ``ValueError``:
+    one mean and one variance per observation entry, all finite, variances >= 0,
+    ``clip_obs`` and ``epsilon`` positive."""
+    from hydro_env.features import OBSERVATIONS
+
+    n = len(OBSERVATIONS[observation])
+    if not isinstance(norm, dict) or not {"obs_mean", "obs_var", "clip_obs", "epsilon"} <= set(norm):
+        raise ValueError(f"{where}: normalization must hold obs_mean, obs_var, clip_obs and "
+                         "epsilon")
+    out: dict[str, Any] = {}
+    for key in ("obs_mean", "obs_var"):
+        try:
+            v = np.asarray(norm[key], dtype=np.float64)
+        except (TypeError, ValueError):
+            raise ValueError(f"{where}: normalization.{key} must be a list of numbers") from None
+        if v.shape != (n,) or not np.all(np.isfinite(v)):
+            raise ValueError(f"{where}: normalization.{key} must be {n} finite numbers (the "
+                             f"{observation!r} observation), got shape {v.shape}")
+        out[key] = v
+    if np.any(out["obs_var"] < 0):
+        raise ValueError(f"{where}: normalization.obs_var must be >= 0")
+    for key in ("clip_obs", "epsilon"):
+        v = norm[key]
+        if isinstance(v, bool) or not isinstance(v, (int, float)) or not (
+                np.isfinite(v) and v > 0):
+            raise ValueError(f"{where}: normalization.{key} must be a positive number, got {v!r}")
+        out[key] = float(v)
+    return out
 
 
 #: The environment arguments that make a scheduler's interface: what it observes, how its
@@ -381,8 +442,11 @@ def trained_env_kwargs(meta: dict[str, Any], where: str | Path = "sidecar") -> d
     out = {"observation": "instant", **interface_kwargs(env_kwargs)}
     try:
         check_observation(out["observation"])
-    except ValueError as exc:
-        raise ValueError(f"{where}: env_kwargs: {exc}") from None
+        from hydro_env.env import HydroImpedanceEnv
+
+        HydroImpedanceEnv(**out).close()  # the interface's own checks (types, ranges)
+    except (ValueError, TypeError) as exc:
+        raise ValueError(f"{where}: env_kwargs: {' '.join(str(exc).split())}") from None
     return out
 
 

@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import os
 import shlex
 import shutil
@@ -30,7 +31,7 @@ from typing import Any
 
 import numpy as np
 
-from hydro_env.outdir import OutputError
+from hydro_env.outdir import OneLineParser, OutputError
 from hydro_env.params import config_dir, read_yaml
 from hydro_env.policy import Policy
 from hydro_env.protocol import PAPER_LOAD_FIGS, VALIDATION_SEEDS
@@ -113,7 +114,7 @@ def _summary(metrics: list[dict[str, float]]) -> dict[str, float]:
 
 def make_training_env(n_envs: int, seed: int, scenario: str, residual: bool,
                       env_kwargs: dict[str, Any], normalize: dict[str, Any] | bool | None,
-                      vecnorm_path: Path | None = None) -> Any:
+                      vecnorm_path: Any = None) -> Any:
     """The SB3 training VecEnv: batched core [+ residual] + VecMonitor [+ VecNormalize].
 
     ``vecnorm_path``: a normalization file of :func:`hydro_env.agents.scheduler.save_vecnormalize`
@@ -143,49 +144,198 @@ def _signature_keys(fn: Any, drop: tuple[str, ...] = ("self",)) -> set[str]:
     return {n for n in inspect.signature(fn).parameters if n not in drop}
 
 
+#: Hyperparameters a config may set, with their kind and range (SB3's defaults are of
+#: these kinds): ``int``, ``float`` (finite), ``bool``, ``rate`` (a number or lin_<x>, > 0),
+#: ``opt_float`` (a float or null), ``ent_coef`` (a number, or SAC's "auto"/"auto_<x>"),
+#: ``entropy`` (a number or "auto"), ``train_freq`` (an int or [n, step|episode]).
+#: Each range is (low, high, low_open); None is unbounded.
+HYPER_RULES: dict[str, tuple[str, float | None, float | None, bool]] = {
+    "learning_rate": ("rate", 0.0, None, True), "n_steps": ("int", 1, None, False),
+    "batch_size": ("int", 1, None, False), "n_epochs": ("int", 1, None, False),
+    "gamma": ("float", 0.0, 1.0, True), "gae_lambda": ("float", 0.0, 1.0, False),
+    "clip_range": ("rate", 0.0, None, True), "clip_range_vf": ("opt_float", 0.0, None, True),
+    "normalize_advantage": ("bool", None, None, False), "ent_coef": ("ent_coef", 0.0, None, False),
+    "vf_coef": ("float", 0.0, None, False), "max_grad_norm": ("float", 0.0, None, True),
+    "use_sde": ("bool", None, None, False), "sde_sample_freq": ("int", -1, None, False),
+    "target_kl": ("opt_float", 0.0, None, True), "stats_window_size": ("int", 1, None, False),
+    "buffer_size": ("int", 1, None, False), "learning_starts": ("int", 0, None, False),
+    "tau": ("float", 0.0, 1.0, True), "train_freq": ("train_freq", 1, None, False),
+    "gradient_steps": ("int", -1, None, False), "optimize_memory_usage": ("bool", None, None, False),
+    "target_update_interval": ("int", 1, None, False), "target_entropy": ("entropy", None, None, False),
+    "use_sde_at_warmup": ("bool", None, None, False), "policy_delay": ("int", 1, None, False),
+    "target_policy_noise": ("float", 0.0, None, False), "target_noise_clip": ("float", 0.0, None, False),
+}
+#: policy_kwargs a config may set (plain data), with their kind.
+POLICY_KWARGS = {"net_arch": "net_arch", "ortho_init": "bool", "log_std_init": "float",
+                 "full_std": "bool", "use_expln": "bool", "squash_output": "bool",
+                 "share_features_extractor": "bool", "n_critics": "int", "clip_mean": "float",
+                 "use_sde": "bool"}
+#: HydroImpedanceEnv arguments that a YAML config cannot hold or that hydro-train sets.
+_ENV_KWARGS_NOT_FROM_YAML = {"scenario": "give the scenario with --scenario",
+                             "render_mode": "training does not render",
+                             "impedance_params": "an object, not data",
+                             "inner_scheduler": "an object, not data"}
+
+
+def _is_number(v: Any) -> bool:
+    return isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v)
+
+
+def _check_value(where: str, key: str, value: Any, kind: str, lo: float | None,
+                 hi: float | None, lo_open: bool) -> None:
+    """One hyperparameter against its kind and range (:data:`HYPER_RULES`)."""
+    def in_range(v: float) -> bool:
+        return ((lo is None or (v > lo if lo_open else v >= lo)) and (hi is None or v <= hi))
+
+    span = f"{'(' if lo_open else '['}{lo if lo is not None else '-inf'}, " \
+           f"{hi if hi is not None else 'inf'}]"
+    if kind == "bool":
+        if not isinstance(value, bool):
+            raise ValueError(f"{where}: {key} must be true or false, got {value!r}")
+    elif kind == "int":
+        if isinstance(value, bool) or not isinstance(value, int) or not in_range(value):
+            raise ValueError(f"{where}: {key} must be a whole number in {span}, got {value!r}")
+        if key == "sde_sample_freq" and value == 0 or key == "gradient_steps" and value == 0:
+            raise ValueError(f"{where}: {key} must be -1 or >= 1, got 0")
+    elif kind == "rate":
+        if isinstance(value, str):
+            schedule_of(key, value, where)
+        elif not _is_number(value) or not in_range(value):
+            raise ValueError(f"{where}: {key} must be a number in {span} or lin_<number>, "
+                             f"got {value!r}")
+    elif kind == "opt_float":
+        if value is not None and (not _is_number(value) or not in_range(value)):
+            raise ValueError(f"{where}: {key} must be null or a number in {span}, got {value!r}")
+    elif kind == "ent_coef":
+        ok = _is_number(value) and in_range(value) or (
+            isinstance(value, str) and (value == "auto" or value.startswith("auto_")
+                                        and _is_float_text(value[5:])))
+        if not ok:
+            raise ValueError(f"{where}: {key} must be a number >= 0 or auto / auto_<number>, "
+                             f"got {value!r}")
+    elif kind == "entropy":
+        if not (_is_number(value) or value == "auto"):
+            raise ValueError(f"{where}: {key} must be a number or auto, got {value!r}")
+    elif kind == "train_freq":
+        pair = (isinstance(value, list) and len(value) == 2 and not isinstance(value[0], bool)
+                and isinstance(value[0], int) and value[0] >= 1 and value[1] in ("step", "episode"))
+        if not (pair or not isinstance(value, bool) and isinstance(value, int) and value >= 1):
+            raise ValueError(f"{where}: {key} must be a whole number >= 1 or [n, step|episode], "
+                             f"got {value!r}")
+    else:  # float
+        if not _is_number(value) or not in_range(value):
+            raise ValueError(f"{where}: {key} must be a number in {span}, got {value!r}")
+
+
+def _is_float_text(text: str) -> bool:
+    try:
+        return math.isfinite(float(text))
+    except ValueError:
+        return False
+
+
+def _check_policy_kwargs(where: str, algo: str, kwargs: Any) -> None:
+    if not isinstance(kwargs, dict):
+        raise ValueError(f"{where}: policy_kwargs must be a mapping, got {kwargs!r}")
+    for key, value in kwargs.items():
+        kind = POLICY_KWARGS.get(key)
+        if kind is None:
+            raise ValueError(f"{where}: policy_kwargs.{key} cannot be set from a config; "
+                             f"the keys are {sorted(POLICY_KWARGS)}")
+        if kind == "net_arch":
+            def layers(v: Any) -> bool:
+                return isinstance(v, list) and all(
+                    isinstance(n, int) and not isinstance(n, bool) and 1 <= n <= 4096 for n in v)
+            ok = layers(value) or (isinstance(value, dict) and value and set(value) <= (
+                {"pi", "vf"} if algo == "ppo" else {"pi", "qf"}) and all(
+                layers(v) for v in value.values()))
+            if not ok:
+                raise ValueError(f"{where}: policy_kwargs.net_arch must be a list of layer "
+                                 f"sizes (1-4096) or a mapping of such lists, got {value!r}")
+        else:
+            _check_value(where, f"policy_kwargs.{key}", value, kind,
+                         1 if kind == "int" else None, None, False)
+
+
 def check_config(algo: str, cfg: dict[str, Any], where: str) -> None:
-    """Every key and value of an agent config, before anything is built (``ValueError``)."""
+    """Every key and value of an agent config, before anything is built (``ValueError``):
+    the train command's own keys, each hyperparameter's kind and range (:data:`HYPER_RULES`;
+    only the algorithm's own), ``policy_kwargs``, ``normalize``, ``action_noise``, and the
+    environment ``env_kwargs`` describe (built once, so its own checks run)."""
     from stable_baselines3.common.vec_env import VecNormalize
 
     from hydro_env.env import HydroImpedanceEnv
 
+    if not isinstance(cfg, dict):
+        raise ValueError(f"{where}: an agent config must be a mapping")
+    bad_keys = sorted(repr(k) for k in cfg if not isinstance(k, str))
+    if bad_keys:
+        raise ValueError(f"{where}: keys must be names, got {', '.join(bad_keys)}")
+    policy = cfg.get("policy", "MlpPolicy")
+    if policy != "MlpPolicy":
+        raise ValueError(f"{where}: policy must be MlpPolicy (the observation is a flat "
+                         f"vector), got {policy!r}")
     env_kwargs = cfg.get("env_kwargs") or {}
     if not isinstance(env_kwargs, dict):
         raise ValueError(f"{where}: env_kwargs must be a mapping")
-    bad = sorted(set(env_kwargs) - _signature_keys(HydroImpedanceEnv.__init__,
-                                                   ("self", "render_mode")))
+    for key in env_kwargs:
+        if key in _ENV_KWARGS_NOT_FROM_YAML:
+            raise ValueError(f"{where}: env_kwargs.{key}: {_ENV_KWARGS_NOT_FROM_YAML[key]}")
+    bad = sorted(map(str, set(env_kwargs) - _signature_keys(HydroImpedanceEnv.__init__,
+                                                            ("self", "render_mode"))))
     if bad:
         raise ValueError(f"{where}: env_kwargs: unknown HydroImpedanceEnv argument(s) {bad}")
+    try:
+        HydroImpedanceEnv(**env_kwargs).close()  # its own checks: types, ranges, choices
+    except (ValueError, TypeError) as exc:
+        raise ValueError(f"{where}: env_kwargs: {' '.join(str(exc).split())}") from None
     norm = cfg.get("normalize")
     if norm is not None and not isinstance(norm, (bool, dict)):
         raise ValueError(f"{where}: normalize must be true, false or a mapping, got {norm!r}")
     if isinstance(norm, dict):
-        bad = sorted(set(norm) - _signature_keys(VecNormalize.__init__, ("self", "venv")))
+        bad = sorted(map(str, set(norm) - _signature_keys(VecNormalize.__init__, ("self", "venv"))))
         if bad:
             raise ValueError(f"{where}: normalize: unknown VecNormalize argument(s) {bad}")
         for key in ("training", "norm_obs", "norm_reward"):
             if key in norm and not isinstance(norm[key], bool):
                 raise ValueError(f"{where}: normalize.{key} must be true or false, "
                                  f"got {norm[key]!r}")
+        for key, lo, hi, lo_open in (("clip_obs", 0.0, None, True), ("clip_reward", 0.0, None, True),
+                                     ("gamma", 0.0, 1.0, True), ("epsilon", 0.0, 1.0, True)):
+            if key in norm:
+                _check_value(where, f"normalize.{key}", norm[key], "float", lo, hi, lo_open)
+        if "norm_obs_keys" in norm:
+            raise ValueError(f"{where}: normalize.norm_obs_keys is for dict observations")
     if "action_noise" in cfg:
         noise = cfg["action_noise"]
         sigma = noise.get("sigma") if isinstance(noise, dict) else None
-        if (not isinstance(noise, dict) or set(noise) != {"sigma"} or isinstance(sigma, bool)
-                or not isinstance(sigma, (int, float)) or not sigma > 0):
+        if (not isinstance(noise, dict) or set(noise) != {"sigma"} or not _is_number(sigma)
+                or not sigma > 0):
             raise ValueError(f"{where}: action_noise must be {{sigma: <positive number>}}, "
                              f"got {noise!r}")
+    if "policy_kwargs" in cfg and cfg["policy_kwargs"] is not None:
+        _check_policy_kwargs(where, algo, cfg["policy_kwargs"])
     hyper = {k: v for k, v in cfg.items() if k not in OWN_KEYS}
-    bad = sorted(set(hyper) - _signature_keys(algorithm_class(algo).__init__,
-                                              ("self", "policy", "env")))
+    allowed = _signature_keys(algorithm_class(algo).__init__, ("self", "policy", "env"))
+    bad = sorted(set(hyper) - allowed)
     if bad:
         raise ValueError(f"{where}: unknown {algo.upper()} hyperparameter(s) {bad}")
-    for key in ("learning_rate", "clip_range"):
-        if key in hyper:
-            schedule_of(key, hyper[key], where)
+    for key, value in hyper.items():
+        if key not in HYPER_RULES:
+            raise ValueError(f"{where}: {key} is set by hydro-train, not by a config")
+        kind, lo, hi, lo_open = HYPER_RULES[key]
+        if kind == "ent_coef" and algo == "ppo":
+            kind = "float"
+        _check_value(where, key, value, kind, lo, hi, lo_open)
     for key in ("n_envs", "n_timesteps", "eval_freq"):
         v = cfg.get(key)
         if v is not None and (isinstance(v, bool) or not isinstance(v, int) or v < 1):
             raise ValueError(f"{where}: {key} must be a whole number >= 1, got {v!r}")
+    n_envs, n_steps, batch = cfg.get("n_envs", 16), hyper.get("n_steps"), hyper.get("batch_size")
+    if algo == "ppo" and isinstance(n_steps, int) and isinstance(batch, int) and isinstance(
+            n_envs, int) and batch > n_steps * n_envs:
+        raise ValueError(f"{where}: batch_size {batch} exceeds n_steps x n_envs = "
+                         f"{n_steps * n_envs}")
 
 
 #: The module of each algorithm's policy class, as recorded in an SB3 zip's JSON.
@@ -212,8 +362,9 @@ def run_dir_of(checkpoint: Path) -> Path:
     return parent.parent if parent.name == "checkpoints" else parent
 
 
-def _vecnormalize_of(checkpoint: Path, trust: bool = False) -> Path | None:
-    """The normalization statistics saved next to a checkpoint, if any (JSON).
+def _vecnormalize_of(checkpoint: Path, trust: bool = False) -> Any:
+    """The normalization statistics saved next to a checkpoint (the JSON's path), or else
+    those its sidecar records (a state mapping), or None.
 
     A pickled ``.pkl`` of SB3's own format is refused unless ``trust`` (it would be
     unpickled); it is then converted to JSON beside it.
@@ -242,7 +393,31 @@ def _vecnormalize_of(checkpoint: Path, trust: bool = False) -> Path | None:
             if not isinstance(vn, VecNormalize):
                 raise ValueError(f"{pkl}: not VecNormalize statistics")
             return save_vecnormalize(vn, base.with_name(base.name + ".json"))
-    return None
+    return _normalization_of_sidecar(checkpoint)
+
+
+def _normalization_of_sidecar(checkpoint: Path) -> Any:
+    """Without a statistics file, the observation statistics the checkpoint's sidecar
+    records (its reward statistics start afresh, as a sidecar keeps none), as the state
+    :func:`hydro_env.agents.scheduler.load_vecnormalize` reads; None without them."""
+    from .scheduler import checked_normalization, sidecar_path, trained_env_kwargs
+
+    side = sidecar_path(checkpoint)
+    meta = read_yaml(side) if side.is_file() else None
+    if not isinstance(meta, dict) or not meta.get("normalization"):
+        return None
+    norm = checked_normalization(meta["normalization"],
+                                 trained_env_kwargs(meta, side)["observation"], side)
+    config = meta.get("config") if isinstance(meta.get("config"), dict) else {}
+    settings = config.get("normalize") if isinstance(config.get("normalize"), dict) else {}
+    steps = meta.get("steps")
+    count = float(steps) if isinstance(steps, int) and steps > 0 else 1e4
+    return {"norm_obs": True, "norm_reward": bool(settings.get("norm_reward", True)),
+            "clip_obs": norm["clip_obs"], "clip_reward": float(settings.get("clip_reward", 10.0)),
+            "gamma": float(config.get("gamma", 0.99)), "epsilon": norm["epsilon"],
+            "obs_rms": {"mean": norm["obs_mean"].tolist(), "var": norm["obs_var"].tolist(),
+                        "count": count},
+            "ret_rms": {"mean": 0.0, "var": 1.0, "count": 1e-4}}
 
 
 def _save_pair(model: Any, target: Path, meta: dict[str, Any], vn: Any | None) -> None:
@@ -354,7 +529,7 @@ def _train_into(work: Path, folder: Any, algo: str, cfg: dict[str, Any], cfg_pat
                 residual: bool, resume: Path | None, eval_freq: int | None,
                 command: str | None, verbose: bool, progress_bar: bool,
                 validation_train_seeds: Sequence[int], validation_paper: Sequence[str],
-                vecnorm_path: Path | None, trust_model: bool) -> dict[str, Any]:
+                vecnorm_path: Any, trust_model: bool) -> dict[str, Any]:
     """The training itself, writing into the work folder ``work``."""
     import torch
     from stable_baselines3.common.callbacks import BaseCallback, CallbackList
@@ -658,7 +833,7 @@ def _sweep_into(work: Path, algo: str, seeds: list[int], jobs: int, backend: str
 
 
 def _train_parser() -> argparse.ArgumentParser:
-    p = argparse.ArgumentParser(prog="hydro-train", description="Train an impedance scheduler.")
+    p = OneLineParser(prog="hydro-train", description="Train an impedance scheduler.")
     p.add_argument("--algo", choices=ALGOS, default="ppo")
     p.add_argument("--config", help="agent config YAML (default configs/agents/<algo>.yaml)")
     p.add_argument("--scenario", default="train", help="built-in scenario name or YAML path")
@@ -683,7 +858,7 @@ def _train_parser() -> argparse.ArgumentParser:
 
 
 def _sweep_parser() -> argparse.ArgumentParser:
-    p = argparse.ArgumentParser(prog="hydro-train sweep", description="Multi-seed sweep.")
+    p = OneLineParser(prog="hydro-train sweep", description="Multi-seed sweep.")
     p.add_argument("--algo", choices=ALGOS, default="ppo")
     p.add_argument("--config")
     p.add_argument("--scenario", default="train")
@@ -700,7 +875,7 @@ def _sweep_parser() -> argparse.ArgumentParser:
 
 
 def _select_main(argv: list[str]) -> int:
-    p = argparse.ArgumentParser(
+    p = OneLineParser(
         prog="hydro-train select",
         description="Rank the checkpoints of hydro-train runs by the validation selection "
                     "(the rule of best_model.zip) and name the pick.")

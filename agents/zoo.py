@@ -29,7 +29,6 @@ becomes ``noise_type: normal`` with ``noise_std: s``. ``lin_<x>`` rates, ``norma
 
 from __future__ import annotations
 
-import argparse
 import sys
 from pathlib import Path
 from typing import Any
@@ -37,6 +36,7 @@ from typing import Any
 import yaml
 
 from hydro_env import ENV_ID
+from hydro_env.outdir import OneLineParser
 from hydro_env.params import config_dir
 
 #: The algorithms with a zoo file.
@@ -110,7 +110,7 @@ def zoo_layout(folder: str | Path, name: str = "ppo", exp_id: int = 1) -> Path:
 
 def main(argv: list[str] | None = None) -> int:
     """Write or check the zoo files."""
-    p = argparse.ArgumentParser(prog="python -m hydro_env.agents.zoo",
+    p = OneLineParser(prog="python -m hydro_env.agents.zoo",
                                 description="rl-zoo3 files from configs/agents/.")
     group = p.add_mutually_exclusive_group(required=True)
     group.add_argument("--write", action="store_true", help="regenerate configs/zoo/*.yml")

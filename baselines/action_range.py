@@ -18,13 +18,13 @@ The wide range must hold every best constant and reach below the boundary.
 
 from __future__ import annotations
 
-import argparse
 import sys
 import time
 
 import numpy as np
 
 from hydro_env.action import ActionMap
+from hydro_env.outdir import OneLineParser
 from hydro_env.protocol import PAPER_FIGS, TUNING_SEEDS
 
 from .grid import constant_actions, grid_metrics, log_grid
@@ -32,7 +32,8 @@ from .grid import constant_actions, grid_metrics, log_grid
 
 def main(argv: list[str] | None = None) -> int:
     """Command line: print the table."""
-    p = argparse.ArgumentParser(description="Best constants and oscillation boundary.")
+    p = OneLineParser(prog="python -m hydro_env.baselines.action_range",
+                      description="Best constants and oscillation boundary.")
     p.add_argument("--train-draws", type=int, default=100, help="train draws (tuning seeds)")
     p.add_argument("--osc-mm-s", type=float, default=50.0,
                    help="velocity RMSE above which the loop counts as oscillating, mm/s")

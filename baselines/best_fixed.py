@@ -20,7 +20,6 @@ a :class:`~hydro_env.baselines.fixed.FixedImpedance`.
 
 from __future__ import annotations
 
-import argparse
 import sys
 import time
 from collections.abc import Sequence
@@ -30,6 +29,7 @@ from typing import Any
 import numpy as np
 
 from hydro_env.action import ActionMap
+from hydro_env.outdir import OneLineParser
 from hydro_env.params import config_dir, read_yaml
 from hydro_env.protocol import TUNING_SEEDS
 
@@ -91,7 +91,8 @@ def load_best_fixed(path: str | Path | None = None, name: str = "best_fixed",
 
 def main(argv: list[str] | None = None) -> int:
     """Command line: run the grid search and write the YAML."""
-    parser = argparse.ArgumentParser(description="Grid search of the best constant impedance.")
+    parser = OneLineParser(prog="python -m hydro_env.baselines.best_fixed",
+                           description="Grid search of the best constant impedance.")
     parser.add_argument("--range", dest="action_range", choices=("wide", "paper"), default="wide",
                         help="wide: log grid over the wide action range; paper: Table 5 box")
     parser.add_argument("--grid-m", type=int, default=11, help="points along m_c (>= 2)")

@@ -20,6 +20,8 @@ from pathlib import Path
 
 import numpy as np
 
+from hydro_env.outdir import OneLineParser
+
 from .fuzzy import TABLES, FuzzyConfig, FuzzyScheduler, load_fuzzy_config, table_path, write_fuzzy_config
 
 # --------------------------------------------------------------------------- show
@@ -221,7 +223,7 @@ def _show(a: argparse.Namespace) -> int:
 
 
 def _parser() -> argparse.ArgumentParser:
-    p = argparse.ArgumentParser(prog="hydro-fuzzy", description="Learned Mamdani tables.")
+    p = OneLineParser(prog="hydro-fuzzy", description="Learned Mamdani tables.")
     sub = p.add_subparsers(dest="cmd", required=True)
     t = sub.add_parser("tune", help="CMA-ES on the closed-loop cost (train draws)")
     t.add_argument("--out", default=str(table_path("fuzzy_tuned")))

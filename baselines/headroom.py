@@ -32,7 +32,6 @@ host and 54 on a busy one.
 
 from __future__ import annotations
 
-import argparse
 import sys
 import time
 from collections.abc import Sequence
@@ -44,6 +43,7 @@ from tqdm import tqdm
 from hydro_env.action import ActionMap
 from hydro_env.env import OBS_NAMES
 from hydro_env.evaluation import episode_metrics_batch
+from hydro_env.outdir import OneLineParser
 from hydro_env.protocol import TUNING_SEEDS, score
 from hydro_env.stats import bootstrap_ci
 
@@ -161,7 +161,8 @@ def report(costs: dict[str, np.ndarray], fuzzy: str, oracle: str) -> str:
 
 def main(argv: list[str] | None = None) -> int:
     """Command line: measure the hindsight ceilings and print the table."""
-    p = argparse.ArgumentParser(description="Hindsight ceilings above oracle_const (the score's 100).")
+    p = OneLineParser(prog="python -m hydro_env.baselines.headroom",
+                      description="Hindsight ceilings above oracle_const (the score's 100).")
     p.add_argument("--seeds", type=int, default=100, help="train draws of the tuning seeds")
     p.add_argument("--segments", type=int, default=5, help="time segments of oracle_segments")
     p.add_argument("--grid-m", type=int, default=GRID_M, help="masses of the constant grid")

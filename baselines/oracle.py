@@ -24,7 +24,6 @@ suites (or settings) are computed on demand by ``hydro-bench``.
 
 from __future__ import annotations
 
-import argparse
 import sys
 import time
 from pathlib import Path
@@ -33,6 +32,7 @@ from typing import Any
 import numpy as np
 
 from hydro_env.action import ActionMap
+from hydro_env.outdir import OneLineParser
 from hydro_env.params import config_dir, read_yaml
 from hydro_env.protocol import SUITES, Suite, scenario_label, suite
 
@@ -126,7 +126,8 @@ def load_front(suite_name: str) -> dict[str, Any] | None:
 
 def main(argv: list[str] | None = None) -> int:
     """Command line: compute and store the table of a named suite."""
-    p = argparse.ArgumentParser(description="Best constant impedance per episode, in hindsight.")
+    p = OneLineParser(prog="python -m hydro_env.baselines.oracle",
+                      description="Best constant impedance per episode, in hindsight.")
     p.add_argument("--suite", choices=SUITES, default="test")
     p.add_argument("--out", type=Path, default=None,
                    help="output YAML (default configs/oracle_const_<suite>.yaml)")

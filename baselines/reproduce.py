@@ -16,7 +16,6 @@ and prints the table.
 
 from __future__ import annotations
 
-import argparse
 import sys
 from pathlib import Path
 
@@ -25,6 +24,7 @@ from tqdm import tqdm
 
 from hydro_env import run_scenario
 from hydro_env.metrics import METRIC_NAMES
+from hydro_env.outdir import OneLineParser
 from hydro_env.plotting import format_table, save_trace_figure
 from hydro_env.sim import ScenarioResult
 
@@ -71,7 +71,8 @@ def run_all(seed: int = 0, figures: tuple[str, ...] = FIGURES) -> dict[str, dict
 
 def main(argv: list[str] | None = None) -> int:
     """Command line."""
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser = OneLineParser(prog="python -m hydro_env.baselines.reproduce",
+                           description=__doc__.splitlines()[0])
     parser.add_argument("--out", type=Path, default=Path("results/paper"))
     parser.add_argument("--seed", type=int, default=0, help="sensor-noise seed")
     args = parser.parse_args(argv)

@@ -20,7 +20,6 @@ rounds. ``load_switching()`` returns the winner as a policy.
 
 from __future__ import annotations
 
-import argparse
 import sys
 import time
 from pathlib import Path
@@ -30,6 +29,7 @@ import numpy as np
 
 from hydro_env.action import ActionMap
 from hydro_env.env import OBS_NAMES
+from hydro_env.outdir import OneLineParser
 from hydro_env.params import ImpedanceParams, config_dir, read_yaml
 from hydro_env.protocol import TUNING_SEEDS
 
@@ -148,7 +148,8 @@ def load_switching(path: str | Path | None = None,
 
 def main(argv: list[str] | None = None) -> int:
     """Command line: tune the rule and write the YAML."""
-    p = argparse.ArgumentParser(description="Grid-tune the two-constant switching impedance.")
+    p = OneLineParser(prog="python -m hydro_env.baselines.switching",
+                      description="Grid-tune the two-constant switching impedance.")
     p.add_argument("--masses", default="1,3,10,30,100,300,1000,3000,10000",
                    help="comma list of m_c values, N*s^2/m")
     p.add_argument("--grid-b", type=int, default=13, help="log points along b_c (>= 2)")

@@ -41,6 +41,10 @@ _env_step = _kernel.env_step
 PARALLEL_MIN = 8
 #: Ticks of sensor noise drawn at a time per environment.
 NOISE_CHUNK = 1000
+#: s, the longest agent step: one step is one compiled call, which Ctrl-C cannot break, so
+#: it is kept to a second of plant time (a second of wall time at most on the stiffest
+#: plant the substep cap admits)
+MAX_AGENT_DT = 1.0
 
 #: The entries of a step's ``info`` and their columns in the per-step results (layout
 #: ``_layout.RESULT``, from ``INFO_START`` on): reward components, the safety cost, and the
@@ -106,14 +110,18 @@ class BatchCore:
             raise ValueError(f"num_envs must be a positive integer, got {num_envs!r}")
         self.sim = SimParams.default()
         dt = self.sim.dt_control
-        if not (isinstance(agent_dt, (int, float)) and math.isfinite(agent_dt) and agent_dt > 0):
-            raise ValueError(f"agent_dt must be a positive number of seconds, got {agent_dt!r}")
+        if (isinstance(agent_dt, bool) or not isinstance(agent_dt, (int, float))
+                or not math.isfinite(agent_dt) or not 0 < agent_dt <= MAX_AGENT_DT):
+            raise ValueError(f"agent_dt must be a number of seconds in (0, {MAX_AGENT_DT:g}], "
+                             f"got {agent_dt!r}")
         ticks = agent_dt / dt
         if abs(ticks - round(ticks)) > 1e-6 or round(ticks) < 1:
             raise ValueError(f"agent_dt = {agent_dt} s must be a whole multiple of the control "
                              f"period {dt} s")
-        if not (math.isfinite(termination_penalty) and termination_penalty >= 0.0):
-            raise ValueError(f"termination_penalty must be >= 0, got {termination_penalty}")
+        if (isinstance(termination_penalty, bool) or not isinstance(termination_penalty, (int, float))
+                or not math.isfinite(termination_penalty) or not 0.0 <= termination_penalty <= 1e6):
+            raise ValueError(f"termination_penalty must be a number in [0, 1e6], got "
+                             f"{termination_penalty!r}")
         self.num_envs = int(num_envs)
         self.n_ticks = int(round(ticks))
         self.agent_dt = self.n_ticks * dt
@@ -276,13 +284,13 @@ class BatchCore:
 
     def check_actions(self, actions: np.ndarray, rows: Sequence[int] | np.ndarray | None = None
                       ) -> np.ndarray:
-        """Actions as a float64 (N, 2) array; NaN or inf raises ``ValueError``."""
-        a = np.asarray(actions, dtype=np.float64)
-        if a.shape != (self.num_envs, 2):
-            if a.size == 2 * self.num_envs:
-                a = a.reshape(self.num_envs, 2)
-            else:
-                raise ValueError(f"expected actions of shape ({self.num_envs}, 2), got {a.shape}")
+        """Actions as a float64 (N, 2) array. Any other shape (a transposed (2, N) batch
+        included), a non-real dtype, NaN or inf raises ``ValueError``."""
+        raw = np.asarray(actions)
+        if raw.shape != (self.num_envs, 2) or raw.dtype.kind not in "fiub":
+            raise ValueError(f"expected real-valued actions of shape ({self.num_envs}, 2), got "
+                             f"shape {raw.shape} of {raw.dtype}")
+        a = raw.astype(np.float64)
         check = a if rows is None else a[rows]
         if not np.all(np.isfinite(check)):
             raise ValueError(f"action contains NaN or inf: {check.tolist()}")

@@ -273,6 +273,8 @@ class HydroImpedanceEnv(gym.Env[np.ndarray, np.ndarray]):
 
     def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None
               ) -> tuple[np.ndarray, dict[str, Any]]:
+        if isinstance(seed, np.integer):  # numpy's integers seed as Python's do
+            seed = int(seed)
         super().reset(seed=seed)
         if options:
             raise ValueError(f"reset options are not supported, got {sorted(options)}")
@@ -287,13 +289,13 @@ class HydroImpedanceEnv(gym.Env[np.ndarray, np.ndarray]):
     def step(self, action: np.ndarray) -> tuple[np.ndarray, SupportsFloat, bool, bool, dict[str, Any]]:
         if self._needs_reset:
             raise RuntimeError("call reset() before step() (and after an episode ends)")
-        if type(action) is np.ndarray and action.shape == (2,):
+        if type(action) is np.ndarray and action.shape == (2,) and action.dtype.kind in "fiu":
             a0, a1 = action.tolist()  # the common case, fast
         else:
-            try:
-                a0, a1 = np.asarray(action, dtype=np.float64).reshape(2).tolist()
-            except (TypeError, ValueError):
-                raise ValueError(f"expected an action of shape (2,), got {action!r}") from None
+            a = np.asarray(action)
+            if a.shape != (2,) or a.dtype.kind not in "fiub":
+                raise ValueError(f"expected a real-valued action of shape (2,), got {action!r}")
+            a0, a1 = a.astype(np.float64).tolist()
         if not (math.isfinite(a0) and math.isfinite(a1)):
             raise ValueError(f"action contains NaN or inf: {[a0, a1]}")
         core = self.core

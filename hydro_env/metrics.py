@@ -35,9 +35,10 @@ METRIC_NAMES = ("velocity_rmse_mm_s", "velocity_rmse_adjusted_mm_s", "force_viol
 class RewardWeights:
     """Weights and shape of the per-tick cost (see the module docstring)."""
 
-    w_v: float = field(default=1.0, metadata={"ge": 0.0})  # -, velocity-error weight
-    w_F: float = field(default=1.0, metadata={"ge": 0.0})  # -, band-violation weight
-    w_a: float = field(default=0.01, metadata={"ge": 0.0})  # -, action-change weight
+    # -, the three weights; bounded so that a step's reward stays finite (ours)
+    w_v: float = field(default=1.0, metadata={"ge": 0.0, "le": 1e6})  # velocity-error weight
+    w_F: float = field(default=1.0, metadata={"ge": 0.0, "le": 1e6})  # band-violation weight
+    w_a: float = field(default=0.01, metadata={"ge": 0.0, "le": 1e6})  # action-change weight
     v_ref_frac: float = field(default=0.1, metadata={"gt": 0.0})  # -, v_ref = frac*|nominal cmd|
     v_ref_floor: float = field(default=1e-3, metadata={"gt": 0.0})  # m/s, floor of v_ref
     # N, floor of delta in viol/delta: the load-force sensor's static error bound,

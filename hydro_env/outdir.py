@@ -20,6 +20,7 @@ the whole target with ``overwrite``. What it guarantees (docs/tools.md "Reliabil
 
 from __future__ import annotations
 
+import argparse
 import contextlib
 import errno
 import fcntl
@@ -312,6 +313,14 @@ class OutputFolder:
         if not self.committed:
             shutil.rmtree(self.work, ignore_errors=True)
         self._release()
+
+
+class OneLineParser(argparse.ArgumentParser):
+    """An ``ArgumentParser`` whose errors are one line and exit 2, like every other bad
+    input of the tools (argparse prints the whole usage first)."""
+
+    def error(self, message: str) -> NoReturn:
+        self.exit(2, f"{self.prog}: error: {' '.join(message.split())} (see --help)\n")
 
 
 def exit_with(code: int) -> NoReturn:

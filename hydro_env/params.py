@@ -32,10 +32,15 @@ class _Loader(yaml.SafeLoader):
         seen: set[Any] = set()
         for key_node, _ in node.value:
             key = self.construct_object(key_node, deep=deep)
-            if key in seen:
+            try:
+                if key in seen:
+                    raise yaml.constructor.ConstructorError(
+                        None, None, f"duplicate key {key!r}", key_node.start_mark)
+                seen.add(key)
+            except TypeError:  # a list or mapping as a key
                 raise yaml.constructor.ConstructorError(
-                    None, None, f"duplicate key {key!r}", key_node.start_mark)
-            seen.add(key)
+                    None, None, f"a key must be a name or a number, got {key!r}",
+                    key_node.start_mark) from None
         return super().construct_mapping(node, deep=deep)
 
 
@@ -50,13 +55,29 @@ _Loader.add_implicit_resolver(
 )
 
 
+#: Bytes of a YAML file read at most (the largest shipped one is under 300 kB).
+MAX_YAML_BYTES = 16 * 1024 * 1024
+
+
 def read_yaml(path: str | Path) -> Any:
-    """Read a YAML file with :class:`_Loader` (floats such as ``21.0e6`` parse as floats)."""
-    with Path(path).open() as fh:
-        try:
-            return yaml.load(fh, Loader=_Loader)  # noqa: S506 - _Loader is a SafeLoader
-        except yaml.YAMLError as exc:
-            raise ValueError(f"{path}: not valid YAML: {' '.join(str(exc).split())}") from None
+    """Read a YAML file with :class:`_Loader` (floats such as ``21.0e6`` parse as floats).
+
+    A file that is not UTF-8, not valid YAML, nested too deeply, keyed by lists or larger
+    than :data:`MAX_YAML_BYTES` is a ``ValueError`` naming the file.
+    """
+    path = Path(path)
+    if path.is_file() and path.stat().st_size > MAX_YAML_BYTES:
+        raise ValueError(f"{path}: larger than {MAX_YAML_BYTES // 2**20} MB; not a config")
+    try:
+        text = path.read_text(encoding="utf-8")
+    except UnicodeDecodeError as exc:
+        raise ValueError(f"{path}: not UTF-8 text (byte {exc.start})") from None
+    try:
+        return yaml.load(text, Loader=_Loader)  # noqa: S506 - _Loader is a SafeLoader
+    except yaml.YAMLError as exc:
+        raise ValueError(f"{path}: not valid YAML: {' '.join(str(exc).split())}") from None
+    except RecursionError:
+        raise ValueError(f"{path}: nested too deeply to be a config") from None
 
 
 def config_dir() -> Path:

@@ -16,7 +16,6 @@ triggers numba's compilation).
 
 from __future__ import annotations
 
-import argparse
 import os
 import platform
 import time
@@ -28,6 +27,7 @@ import numpy as np
 
 import hydro_env  # noqa: F401  (registers HydroImpedance-v1)
 from hydro_env.env import HydroImpedanceVectorEnv
+from hydro_env.outdir import OneLineParser
 
 
 def _single_env_run(env: gym.Env, actions: np.ndarray, seed: int) -> float:
@@ -144,7 +144,8 @@ def _vector_steps(total: int, num_envs: int) -> int:
 
 def main(argv: list[str] | None = None) -> None:
     """Run the benchmark and print its table."""
-    parser = argparse.ArgumentParser(description="Throughput of HydroImpedance-v1.")
+    parser = OneLineParser(prog="python -m hydro_env.tools.bench_env",
+                           description="Throughput of HydroImpedance-v1.")
     parser.add_argument("--steps", type=int, default=20_000, help="steps of the single-env runs")
     parser.add_argument("--vector-steps", type=int, default=2_000,
                         help="steps of each vector-env run")

@@ -10,13 +10,14 @@ Needs the ``export`` extra.
 
 from __future__ import annotations
 
-import argparse
 import platform
 import tempfile
 import time
 from pathlib import Path
 
 import numpy as np
+
+from hydro_env.outdir import OneLineParser
 
 
 def _latencies(fn, obs: np.ndarray, calls: int) -> np.ndarray:  # noqa: ANN001
@@ -40,7 +41,8 @@ def main(argv: list[str] | None = None) -> None:
     from hydro_env.agents.scheduler import load_scheduler
     from hydro_env.params import model_file
 
-    p = argparse.ArgumentParser(description="Latency of an exported scheduler.")
+    p = OneLineParser(prog="python -m hydro_env.tools.bench_export",
+                      description="Latency of an exported scheduler.")
     p.add_argument("--model", default="ppo", help="a shipped alias or a .zip model")
     p.add_argument("--calls", type=int, default=20_000)
     a = p.parse_args(argv)

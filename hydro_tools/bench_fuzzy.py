@@ -9,7 +9,6 @@ scheduler at 1 kHz over the same loop with a constant schedule).
 
 from __future__ import annotations
 
-import argparse
 import time
 
 import numba as nb
@@ -19,6 +18,7 @@ from hydro_env import _fuzzy, _kernel
 from hydro_env._layout import N_TR, TR
 from hydro_env.baselines.fuzzy import TABLES, FuzzyScheduler, load_fuzzy
 from hydro_env.core import make_episode, pack_episode
+from hydro_env.outdir import OneLineParser
 from hydro_env.scenario import parse_scenario
 from hydro_env.tools.bench_sim import BENCH_SCENARIO
 
@@ -45,7 +45,8 @@ def _best(f, repeat: int) -> float:  # noqa: ANN001
 
 def main(argv: list[str] | None = None) -> None:
     """Run the benchmark and print its table."""
-    parser = argparse.ArgumentParser(description="Speed of the fuzzy scheduler.")
+    parser = OneLineParser(prog="python -m hydro_env.tools.bench_fuzzy",
+                           description="Speed of the fuzzy scheduler.")
     parser.add_argument("--repeat", type=int, default=5)
     parser.add_argument("--table", default="fuzzy",
                         help="fuzzy (the paper's), fuzzy_tuned, fuzzy_distilled or a YAML path")

@@ -8,7 +8,6 @@ of ``--repeat`` timed runs after a warm-up run (which also triggers compilation)
 
 from __future__ import annotations
 
-import argparse
 import platform
 import time
 
@@ -17,6 +16,7 @@ import numpy as np
 from hydro_env import _kernel
 from hydro_env._layout import N_TR
 from hydro_env.core import make_episode, pack_episode, pack_plant
+from hydro_env.outdir import OneLineParser
 from hydro_env.params import ActuatorParams, SimParams
 from hydro_env.plant import equilibrium
 from hydro_env.scenario import parse_scenario
@@ -62,7 +62,8 @@ def time_substep(repeat: int, n_samples: int = 20_000) -> float:
 
 def main() -> None:
     """Run the benchmark and print its table."""
-    parser = argparse.ArgumentParser(description="Speed benchmark of the hydro-impedance core.")
+    parser = OneLineParser(prog="python -m hydro_env.tools.bench_sim",
+                           description="Speed benchmark of the hydro-impedance core.")
     parser.add_argument("--repeat", type=int, default=5, help="timed runs (best is reported)")
     args = parser.parse_args()
     if args.repeat < 1:

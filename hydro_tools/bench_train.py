@@ -9,7 +9,6 @@ environment's ``step`` (measured by a timing wrapper).
 
 from __future__ import annotations
 
-import argparse
 import time
 from typing import Any
 
@@ -19,6 +18,7 @@ from stable_baselines3.common.env_util import make_vec_env
 from stable_baselines3.common.vec_env import VecEnvWrapper, VecNormalize
 
 from hydro_env.agents.train import OWN_KEYS, load_agent_config
+from hydro_env.outdir import OneLineParser
 from hydro_env.sb3_vec import make_sb3_vec_env
 
 
@@ -64,7 +64,8 @@ def main(argv: list[str] | None = None) -> None:
     """Run both trainings and print the table."""
     import torch
 
-    parser = argparse.ArgumentParser(description="PPO training throughput, Hydro vs Pendulum.")
+    parser = OneLineParser(prog="python -m hydro_env.tools.bench_train",
+                           description="PPO training throughput, Hydro vs Pendulum.")
     parser.add_argument("--timesteps", type=int, default=200_000)
     args = parser.parse_args(argv)
     torch.set_num_threads(1)

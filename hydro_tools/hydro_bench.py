@@ -31,7 +31,6 @@ a front, on the same episodes).
 
 from __future__ import annotations
 
-import argparse
 import contextlib
 import csv
 import io
@@ -48,6 +47,7 @@ from tqdm import tqdm
 
 from hydro_env.evaluation import pool_map
 from hydro_env.metrics import METRIC_NAMES
+from hydro_env.outdir import OneLineParser
 from hydro_env.params import SHIPPED_MODELS as SHIPPED
 from hydro_env.params import model_file
 from hydro_env.policy import Policy
@@ -700,7 +700,7 @@ def _run_into(work: Path, specs: list[PolicySpec], entries: list[tuple[str, list
 
 def main(argv: list[str] | None = None) -> int:
     """Entry point of ``hydro-bench``."""
-    p = argparse.ArgumentParser(prog="hydro-bench", description="Compare impedance schedulers.")
+    p = OneLineParser(prog="hydro-bench", description="Compare impedance schedulers.")
     p.add_argument("--policies", default=",".join(NAMED),
                    help=f"comma list: {', '.join(NAMED + tuple(SHIPPED))}, fixed:<m_c>,<b_c>, or a "
                         ".zip model")

@@ -17,10 +17,9 @@ Run ``python -m hydro_env.tools.identify``.
 
 from __future__ import annotations
 
-import argparse
-
 import numpy as np
 
+from hydro_env.outdir import OneLineParser
 from hydro_env.params import ActuatorParams
 from hydro_env.sim import simulate_open_loop
 
@@ -62,7 +61,7 @@ def identify_friction(params: ActuatorParams | None = None, u_load: float = -1.0
 
 def main() -> None:
     """Print the identified initial estimates."""
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser = OneLineParser(prog="python -m hydro_env.tools.identify", description=__doc__.splitlines()[0])
     parser.add_argument("--u-load", type=float, default=-1.0, help="load-valve command, V")
     args = parser.parse_args()
     out = identify_friction(u_load=args.u_load)

@@ -14,7 +14,6 @@ velocity error in blue, and the episode's progress below. Needs the ``video`` ex
 
 from __future__ import annotations
 
-import argparse
 import shutil
 import sys
 import tempfile
@@ -22,6 +21,8 @@ import time
 from pathlib import Path
 
 import numpy as np
+
+from hydro_env.outdir import OneLineParser
 
 
 def record(policy_name: str, scenario: str, out: str | Path, seed: int = 0) -> tuple[int, float]:
@@ -68,7 +69,8 @@ def record(policy_name: str, scenario: str, out: str | Path, seed: int = 0) -> t
 
 def main(argv: list[str] | None = None) -> int:
     """Entry point."""
-    p = argparse.ArgumentParser(description="Record a scheduler's episode as an MP4.")
+    p = OneLineParser(prog="python -m hydro_env.tools.record",
+                      description="Record a scheduler's episode as an MP4.")
     p.add_argument("--policy", default="ppo",
                    help="a hydro-bench policy name (ppo, fuzzy, best_fixed, ...) or a .zip")
     p.add_argument("--scenario", default="paper_fig11")

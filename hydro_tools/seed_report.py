@@ -13,7 +13,6 @@ baseline row of the file.
 
 from __future__ import annotations
 
-import argparse
 import csv
 import sys
 from collections import defaultdict
@@ -21,6 +20,7 @@ from pathlib import Path
 
 import numpy as np
 
+from hydro_env.outdir import OneLineParser
 from hydro_env.protocol import bootstrap_iqm, score
 from hydro_env.stats import bootstrap_ci
 
@@ -36,7 +36,8 @@ def episode_costs(path: Path) -> dict[str, np.ndarray]:
 
 def main(argv: list[str] | None = None) -> int:
     """Command line: print one table per group."""
-    p = argparse.ArgumentParser(description="Aggregate training seeds (mean, IQM, bootstrap CIs).")
+    p = OneLineParser(prog="python -m hydro_env.tools.seed_report",
+                      description="Aggregate training seeds (mean, IQM, bootstrap CIs).")
     p.add_argument("metrics", type=Path, help="a hydro-bench metrics.csv")
     p.add_argument("--group", action="append", required=True, help="NAME=PREFIX of the seeds' policies")
     a = p.parse_args(argv)

@@ -20,7 +20,6 @@ spool model on).
 
 from __future__ import annotations
 
-import argparse
 import itertools
 import json
 from multiprocessing import Pool
@@ -29,6 +28,7 @@ from typing import Any
 import numpy as np
 
 from hydro_env.core import make_episode, run_fast
+from hydro_env.outdir import OneLineParser
 from hydro_env.params import ActuatorParams, EdobcParams, SensorParams
 
 #: Search box (log-uniform) of stage 1.
@@ -89,7 +89,8 @@ def current() -> dict[str, float]:
 
 def main() -> None:
     """Run the search and print the best candidates."""
-    parser = argparse.ArgumentParser(description="Random search of the EDOBC gains.")
+    parser = OneLineParser(prog="python -m hydro_env.tools.tune_edobc",
+                           description="Random search of the EDOBC gains.")
     parser.add_argument("--stage", choices=("wide", "local"), default="local")
     parser.add_argument("--samples", type=int, default=160)
     parser.add_argument("--seeds", type=int, default=3, help="noise seeds per scenario")

@@ -588,3 +588,103 @@ def test_a_model_is_evaluated_with_the_interface_it_was_trained_with(
                if r["policy"] == "model")
     direct = episode_metrics_batch(sched, str(suite), [0], **sched.env_kwargs)[0]
     assert float(row["cost"]) == pytest.approx(direct["cost"], rel=1e-9)
+
+
+@pytest.mark.parametrize(("extra", "match"), [
+    ({"use_sde": "false"}, "use_sde must be true or false"),
+    ({"normalize_advantage": "no"}, "normalize_advantage must be true or false"),
+    ({"env_kwargs": {"agent_dt": True}}, "agent_dt"),
+    ({"env_kwargs": {"scenario": "x"}}, "--scenario"),
+    ({"env_kwargs": {"impedance": "yes"}}, "impedance must be True or False"),
+    ({"n_steps": 0}, "n_steps must be a whole number"),
+    ({"gamma": "abc"}, "gamma must be a number"),
+    ({"gamma": 1.5}, "gamma must be a number"),
+    ({"policy": "CnnPolicy"}, "policy must be MlpPolicy"),
+    ({"device": "cuda"}, "set by hydro-train"),
+    ({"policy_kwargs": {"net_arch": [8, "x"]}}, "net_arch"),
+    ({"policy_kwargs": {"activation_fn": "ReLU"}}, "activation_fn cannot be set"),
+    ({"learning_rate": "lin_x"}, "lin_<number>"),
+    ({"normalize": {"clip_obs": -1.0}}, "normalize.clip_obs"),
+    ({"batch_size": 10_000}, "exceeds n_steps x n_envs"),
+])
+def test_every_hyperparameter_is_type_and_range_checked(tmp_path: Path, extra: dict,
+                                                        match: str) -> None:
+    """Mistyped or out-of-range hyperparameters are an error naming the key, before
+    anything is built (they trained with a string read as true, or crashed)."""
+    from hydro_env.agents.train import check_config
+
+    cfg = {**TINY["ppo"], **extra}
+    with pytest.raises(ValueError, match=match):
+        check_config("ppo", cfg, "cfg")
+    code = main(["--config", str(tiny_config(tmp_path, "ppo", **extra)), "--out",
+                 str(tmp_path / "run"), "--no-progress"])
+    assert code == 2 and not (tmp_path / "run").exists()
+
+
+@pytest.mark.parametrize(("change", "match"), [
+    ({"normalization": {"obs_mean": [0.0] * 3}}, "normalization must hold"),
+    ("short_mean", r"13 finite numbers"),
+    ("nan_var", r"13 finite numbers"),
+    ("negative_var", "obs_var must be >= 0"),
+    ({"algo": "dqn"}, "algo must be one of"),
+    ({"env_kwargs": {"observation": "full"}}, "observation must be one of"),
+    ({"env_kwargs": {"agent_dt": "x"}}, "agent_dt"),
+    ({"residual": "no"}, "residual must be true or false"),
+])
+def test_a_broken_sidecar_is_refused_before_the_model_loads(tmp_path: Path, change: object,
+                                                             match: str) -> None:
+    import shutil
+
+    from hydro_env.agents import shipped_model_path
+    from hydro_env.agents.scheduler import sidecar_path
+
+    src = shipped_model_path("ppo")
+    target = tmp_path / "m.zip"
+    shutil.copyfile(src, target)
+    meta = read_yaml(sidecar_path(src))
+    norm = meta["normalization"]
+    if change == "short_mean":
+        norm["obs_mean"] = norm["obs_mean"][:3]
+    elif change == "nan_var":
+        norm["obs_var"][0] = float("nan")
+    elif change == "negative_var":
+        norm["obs_var"][0] = -1.0
+    else:
+        meta.update(change)  # type: ignore[arg-type]
+    (tmp_path / "m.yaml").write_text(yaml.safe_dump(meta))
+    with pytest.raises(ValueError, match=match):
+        load_scheduler(target)
+
+
+def test_a_model_zip_that_unpacks_to_too_much_is_refused_unread(tmp_path: Path) -> None:
+    """A small zip whose data entry unpacks to hundreds of MB is refused from the sizes in
+    its directory (it loaded for 8 s with 0.9 GB before)."""
+    import zipfile
+
+    from hydro_env.agents.scheduler import ZIP_LIMITS, load_model
+
+    bomb = tmp_path / "bomb.zip"
+    with zipfile.ZipFile(bomb, "w", compression=zipfile.ZIP_DEFLATED) as z:
+        z.writestr("data", b" " * (ZIP_LIMITS["data"] + 1))
+    assert bomb.stat().st_size < 100_000
+    with pytest.raises(ValueError, match="unpacks to"):
+        load_model(bomb, "ppo")
+
+
+def test_a_resume_without_its_statistics_file_takes_the_sidecars(tmp_path: Path) -> None:
+    """A checkpoint whose .vecnormalize.json is gone resumes with the observation
+    statistics its sidecar records, not with fresh ones."""
+    from hydro_env.agents.scheduler import sidecar_path
+    from hydro_env.agents.train import _vecnormalize_of
+
+    out = tmp_path / "run"
+    train("ppo", tiny_config(tmp_path, "ppo"), timesteps=512, seed=0, out=out, **FAST)
+    ckpt = next((out / "checkpoints").glob("rl_model_*_steps.zip"))
+    for p in ckpt.parent.glob(ckpt.stem + ".vecnormalize.*"):
+        p.unlink()
+    state = _vecnormalize_of(ckpt)
+    side = read_yaml(sidecar_path(ckpt))["normalization"]
+    assert state["obs_rms"]["mean"] == side["obs_mean"] and state["obs_rms"]["var"] == side["obs_var"]
+    meta = train("ppo", tiny_config(tmp_path, "ppo"), timesteps=640, resume=ckpt,
+                 out=tmp_path / "cont", **FAST)
+    assert meta["steps"] >= 640

@@ -150,3 +150,47 @@ def test_record_tool_writes_one_policy_and_refuses_the_rest(tmp_path: Path) -> N
         assert main(["--policy", bad, "--scenario", str(scen),
                      "--out", str(tmp_path / "b.mp4")]) == 2, bad
     assert not (tmp_path / "b.mp4").exists()
+
+
+def test_hydro_export_checks_every_input_before_writing(tmp_path: Path,
+                                                        capsys: pytest.CaptureFixture[str]) -> None:
+    """A missing sidecar, a weights file torch refuses, a bad opset, a missing folder or a
+    folder as --out: one line, exit 2, nothing written (no .onnx.tmp left)."""
+    pytest.importorskip("onnx", reason="the export extra: pip install -e '.[export]'")
+    import shutil
+    import zipfile
+
+    from hydro_env.agents import shipped_model_path
+    from hydro_env.agents.export import main
+    from hydro_env.agents.scheduler import sidecar_path
+
+    src = shipped_model_path("ppo")
+    lonely = tmp_path / "lonely.zip"
+    shutil.copyfile(src, lonely)  # no sidecar beside it
+    evil = tmp_path / "evil.zip"
+    with zipfile.ZipFile(src) as zin, zipfile.ZipFile(evil, "w") as zout:
+        for item in zin.infolist():  # policy.pth replaced by bytes torch cannot read
+            zout.writestr(item, b"not a torch file" if item.filename == "policy.pth"
+                          else zin.read(item.filename))
+    shutil.copyfile(sidecar_path(src), tmp_path / "evil.yaml")
+    (tmp_path / "folder").mkdir()
+    cases = [(["ppo", "--out", str(tmp_path / "x.onnx"), "--opset", "99"], "--opset"),
+             (["ppo", "--out", str(tmp_path / "no" / "x.onnx")], "does not exist"),
+             (["ppo", "--out", str(tmp_path / "folder")], "is a folder"),
+             ([str(lonely), "--out", str(tmp_path / "x.onnx")], "sidecar"),
+             ([str(evil), "--out", str(tmp_path / "x.onnx")], "cannot load it"),
+             (["ppo", "--out", str(tmp_path / "x.onnx"), "--bogus"], "unrecognized")]
+    before = sorted(tmp_path.rglob("*"))
+    for argv, message in cases:
+        with pytest.raises(SystemExit) if "--bogus" in argv else _no_exit():
+            code = main(argv)
+            assert code == 2, argv
+        err = capsys.readouterr().err.strip()
+        assert len(err.splitlines()) == 1 and message in err, (argv, err)
+        assert sorted(tmp_path.rglob("*")) == before, argv
+
+
+def _no_exit():  # noqa: ANN202 - a do-nothing context for the cases that return
+    import contextlib
+
+    return contextlib.nullcontext()

@@ -448,3 +448,27 @@ def test_ctrl_c_stops_a_stepping_env_within_a_second() -> None:
     t0 = time.perf_counter()
     proc.wait(timeout=30)
     assert time.perf_counter() - t0 < 1.0
+
+
+def test_numpy_integer_seeds_and_non_real_actions() -> None:
+    """reset takes numpy's integers as seeds; an action of strings or complex numbers is a
+    ValueError (it was a TypeError), like any other malformed action."""
+    env = HydroImpedanceEnv()
+    a, _ = env.reset(seed=np.int64(3))
+    b, _ = HydroImpedanceEnv().reset(seed=3)
+    assert np.array_equal(a, b)
+    for bad in ("ab", np.array(["a", "b"]), np.array([1 + 2j, 0.0]), [1j, 0.0], None):
+        with pytest.raises(ValueError, match="real-valued action"):
+            env.step(bad)
+
+
+@pytest.mark.parametrize(("kwargs", "match"), [
+    ({"agent_dt": True}, "agent_dt"), ({"agent_dt": 300.0}, r"agent_dt.*\(0, 1\]"),
+    ({"w_v": 1e308}, "RewardWeights.w_v"), ({"w_F": float("inf")}, "RewardWeights.w_F"),
+    ({"termination_penalty": "x"}, "termination_penalty"),
+    ({"termination_penalty": 1e9}, "termination_penalty")])
+def test_unbounded_or_mistyped_arguments_are_refused(kwargs: dict, match: str) -> None:
+    """An agent step beyond 1 s (one uninterruptible compiled call) and weights or a
+    penalty that make the reward infinite are refused by name."""
+    with pytest.raises(ValueError, match=match):
+        HydroImpedanceEnv(**kwargs)

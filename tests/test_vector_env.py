@@ -195,3 +195,15 @@ def test_async_vector_env() -> None:
     for a in acts:
         ref_obs, *_ = ref.step(a)
     assert np.array_equal(obs, ref_obs)
+
+
+def test_only_an_n_by_2_batch_of_real_actions_is_taken() -> None:
+    """A transposed (2, n) batch, a flat one and complex actions are refused: they were
+    reshaped (or cast) silently into other environments' actions."""
+    venv = HydroImpedanceVectorEnv(num_envs=3)
+    venv.reset(seed=0)
+    for bad in (np.zeros((2, 3)), np.zeros(6), np.zeros((3, 2), dtype=complex),
+                np.array([["a", "b"]] * 3)):
+        with pytest.raises(ValueError, match=r"shape \(3, 2\)"):
+            venv.step(bad)
+    venv.step(np.zeros((3, 2), dtype=np.float32))
