@@ -187,8 +187,8 @@ def main(argv: list[str] | None = None) -> int:
             raise ValueError(f"--out {a.out}: the folder {out_path.parent} does not exist")
         if not OPSETS[0] <= a.opset <= OPSETS[1]:
             raise ValueError(f"--opset must be in {OPSETS[0]}..{OPSETS[1]}, got {a.opset}")
-        if a.check < 0:
-            raise ValueError(f"--check must be >= 0, got {a.check}")
+        if not 0 <= a.check <= 1_000_000:
+            raise ValueError(f"--check must be in 0..1000000, got {a.check}")
         for module in ("onnx", "onnxruntime") if a.check else ("onnx",):
             __import__(module)
         try:

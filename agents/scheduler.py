@@ -134,6 +134,25 @@ class LearnedScheduler:
         return np.asarray(action, dtype=np.float32), state
 
 
+#: The module of each algorithm's policy class, as recorded in an SB3 zip's JSON.
+_POLICY_MODULES = {"ppo": "stable_baselines3.common.policies", "sac": "stable_baselines3.sac.policies",
+                   "td3": "stable_baselines3.td3.policies", "tqc": "sb3_contrib.tqc.policies"}
+
+
+def zip_algorithm(path: Path) -> str | None:
+    """The algorithm an SB3 zip was saved by, read from its JSON (nothing is unpickled)."""
+    import json
+    import zipfile
+
+    check_zip_sizes(path)
+    try:
+        with zipfile.ZipFile(path) as z:
+            module = json.loads(z.read("data")).get("policy_class", {}).get("__module__")
+    except (zipfile.BadZipFile, KeyError, ValueError, OSError, AttributeError) as exc:
+        raise ValueError(f"{path}: not an SB3 model file ({exc})") from None
+    return next((a for a, m in _POLICY_MODULES.items() if m == module), None)
+
+
 def sidecar_path(model_path: str | Path) -> Path:
     """``runs/x/model.zip`` -> ``runs/x/model.yaml``."""
     p = Path(model_path)
@@ -371,6 +390,9 @@ def load_scheduler(path: str | Path, device: str = "cpu", trust: bool = False
     algo = meta.get("algo", "ppo")
     if not isinstance(algo, str) or algo.lower() not in ALGOS:
         raise ValueError(f"{side}: algo must be one of {list(ALGOS)}, got {algo!r}")
+    saved_by = zip_algorithm(path)
+    if saved_by is not None and saved_by != algo.lower():
+        raise ValueError(f"{side}: says algo {algo}, but {path.name} was saved by {saved_by}")
     env_kwargs = trained_env_kwargs(meta, side)
     residual = meta.get("residual", False)
     if not isinstance(residual, bool):

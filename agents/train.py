@@ -44,6 +44,7 @@ from .scheduler import (
     interface_kwargs,
     validation_metrics,
     write_sidecar,
+    zip_algorithm,
 )
 
 #: A checkpoint competes on the figures only when its validation cost is at most this
@@ -73,6 +74,9 @@ def selection_key(result: dict[str, Any], best_fixed_cost: float) -> tuple[float
     if cost <= SELECTION_BAR * best_fixed_cost:
         return (0.0, 0.0 if figs is None else float(len(figs)), cost)
     return (1.0, 0.0, cost)
+
+#: The most environments one training steps side by side.
+MAX_ENVS = 4096
 
 #: Keys of an agent config that the train command consumes itself.
 OWN_KEYS = {"policy", "n_envs", "n_timesteps", "normalize", "policy_kwargs", "env_kwargs",
@@ -327,33 +331,15 @@ def check_config(algo: str, cfg: dict[str, Any], where: str) -> None:
         if kind == "ent_coef" and algo == "ppo":
             kind = "float"
         _check_value(where, key, value, kind, lo, hi, lo_open)
-    for key in ("n_envs", "n_timesteps", "eval_freq"):
+    for key, hi in (("n_envs", MAX_ENVS), ("n_timesteps", 10**10), ("eval_freq", 10**10)):
         v = cfg.get(key)
-        if v is not None and (isinstance(v, bool) or not isinstance(v, int) or v < 1):
-            raise ValueError(f"{where}: {key} must be a whole number >= 1, got {v!r}")
+        if v is not None and (isinstance(v, bool) or not isinstance(v, int) or not 1 <= v <= hi):
+            raise ValueError(f"{where}: {key} must be a whole number in 1..{hi}, got {v!r}")
     n_envs, n_steps, batch = cfg.get("n_envs", 16), hyper.get("n_steps"), hyper.get("batch_size")
     if algo == "ppo" and isinstance(n_steps, int) and isinstance(batch, int) and isinstance(
             n_envs, int) and batch > n_steps * n_envs:
         raise ValueError(f"{where}: batch_size {batch} exceeds n_steps x n_envs = "
                          f"{n_steps * n_envs}")
-
-
-#: The module of each algorithm's policy class, as recorded in an SB3 zip's JSON.
-_POLICY_MODULES = {"ppo": "stable_baselines3.common.policies", "sac": "stable_baselines3.sac.policies",
-                   "td3": "stable_baselines3.td3.policies", "tqc": "sb3_contrib.tqc.policies"}
-
-
-def zip_algorithm(path: Path) -> str | None:
-    """The algorithm an SB3 zip was saved by, read from its JSON (nothing is unpickled)."""
-    import json
-    import zipfile
-
-    try:
-        with zipfile.ZipFile(path) as z:
-            module = json.loads(z.read("data")).get("policy_class", {}).get("__module__")
-    except (zipfile.BadZipFile, KeyError, ValueError, OSError, AttributeError) as exc:
-        raise ValueError(f"--resume {path}: not an SB3 model file ({exc})") from None
-    return next((a for a, m in _POLICY_MODULES.items() if m == module), None)
 
 
 def run_dir_of(checkpoint: Path) -> Path:
@@ -494,11 +480,12 @@ def train(algo: str = "ppo", config: str | Path | None = None, scenario: str = "
         out = out if out is not None else run_dir_of(resume)
         same_run = Path(out).resolve() == run_dir_of(resume)
     out = Path(out if out is not None else f"runs/{algo}_s{seed}")
-    if eval_freq is not None and eval_freq < 1:
-        raise ValueError(f"--eval-freq must be >= 1, got {eval_freq}")
-    for name, value in (("--n-envs", n_envs), ("--timesteps", timesteps)):
-        if value is not None and value < 1:
-            raise ValueError(f"{name} must be >= 1, got {value}")
+    for name, value, hi in (("--eval-freq", eval_freq, 10**10), ("--n-envs", n_envs, MAX_ENVS),
+                            ("--timesteps", timesteps, 10**10)):
+        if value is not None and not 1 <= value <= hi:
+            raise ValueError(f"{name} must be in 1..{hi}, got {value}")
+    if not 0 <= seed < 2**32:
+        raise ValueError(f"--seed must be in 0..{2**32 - 1}, got {seed}")
     vecnorm_path = _vecnormalize_of(resume, trust_model) if resume is not None else None
     if same_run and out.is_dir():
         _check_run_folder(out)
@@ -524,6 +511,27 @@ def train(algo: str = "ppo", config: str | Path | None = None, scenario: str = "
     return meta
 
 
+def model_arguments(cfg: dict[str, Any], cfg_path: str) -> tuple[dict[str, Any], dict[str, Any]]:
+    """The SB3 keyword arguments of a checked config (:func:`check_config`): its
+    hyperparameters (``lin_<x>`` rates as schedules, ``action_noise`` as SB3's noise, a
+    ``[n, step]`` train frequency as a tuple) and its ``policy_kwargs``."""
+    from stable_baselines3.common.noise import NormalActionNoise
+
+    hyper = {k: v for k, v in cfg.items() if k not in OWN_KEYS}
+    policy_kwargs = cfg.get("policy_kwargs") or {}
+    if isinstance(policy_kwargs, str):
+        policy_kwargs = json.loads(policy_kwargs)
+    for key in ("learning_rate", "clip_range"):
+        if key in hyper:
+            hyper[key] = schedule_of(key, hyper[key], cfg_path)
+    if isinstance(hyper.get("train_freq"), list):
+        hyper["train_freq"] = tuple(hyper["train_freq"])
+    if "action_noise" in cfg:
+        sigma = float(cfg["action_noise"]["sigma"])
+        hyper["action_noise"] = NormalActionNoise(np.zeros(2), sigma * np.ones(2))
+    return hyper, dict(policy_kwargs)
+
+
 def _train_into(work: Path, folder: Any, algo: str, cfg: dict[str, Any], cfg_path: str,
                 scenario: str, timesteps: int | None, seed: int, n_envs: int | None,
                 residual: bool, resume: Path | None, eval_freq: int | None,
@@ -533,7 +541,6 @@ def _train_into(work: Path, folder: Any, algo: str, cfg: dict[str, Any], cfg_pat
     """The training itself, writing into the work folder ``work``."""
     import torch
     from stable_baselines3.common.callbacks import BaseCallback, CallbackList
-    from stable_baselines3.common.noise import NormalActionNoise
     from stable_baselines3.common.vec_env import VecNormalize
 
     from hydro_env.baselines import FuzzyScheduler, load_best_fixed
@@ -546,16 +553,7 @@ def _train_into(work: Path, folder: Any, algo: str, cfg: dict[str, Any], cfg_pat
     # the environment the run trains in, recorded in full in every sidecar (with its
     # observation kind), so that validation and every later evaluation use the same one
     env_kwargs = {"observation": "instant", **dict(cfg.get("env_kwargs") or {})}
-    hyper = {k: v for k, v in cfg.items() if k not in OWN_KEYS}
-    policy_kwargs = cfg.get("policy_kwargs") or {}
-    if isinstance(policy_kwargs, str):
-        policy_kwargs = json.loads(policy_kwargs)
-    for key in ("learning_rate", "clip_range"):
-        if key in hyper:
-            hyper[key] = schedule_of(key, hyper[key], cfg_path)
-    if "action_noise" in cfg:
-        sigma = float(cfg["action_noise"]["sigma"])
-        hyper["action_noise"] = NormalActionNoise(np.zeros(2), sigma * np.ones(2))
+    hyper, policy_kwargs = model_arguments(cfg, cfg_path)
     torch.set_num_threads(max(1, int(os.environ.get("HYDRO_TORCH_THREADS", "1"))))
     model_cls = algorithm_class(algo)
     venv = make_training_env(n_envs, seed, scenario, residual, env_kwargs, cfg.get("normalize"),
@@ -777,8 +775,11 @@ def sweep(algo: str, seeds: Sequence[int], out: str | Path, jobs: int = 2, backe
     twice = sorted({s for s in seeds if seeds.count(s) > 1})
     if twice:
         raise ValueError(f"sweep: seed(s) {twice} given twice")
-    if jobs < 1:
-        raise ValueError(f"--jobs must be >= 1, got {jobs}")
+    if not 1 <= jobs <= 64:
+        raise ValueError(f"--jobs must be in 1..64, got {jobs}")
+    bad_seeds = [s for s in seeds if not 0 <= s < 2**32]
+    if bad_seeds:
+        raise ValueError(f"sweep: seeds must be in 0..{2**32 - 1}, got {bad_seeds}")
     if backend not in ("local", "ray"):
         raise ValueError(f"unknown backend {backend!r}; choose local or ray")
     cfg, cfg_path = load_agent_config(algo, train_kwargs.get("config"))

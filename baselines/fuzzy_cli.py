@@ -129,15 +129,12 @@ def _tune(a: argparse.Namespace, command: str) -> int:
         raise CliError(f"--resume: no checkpoint at {ckpt}")
     if not a.resume and ckpt.exists() and not a.overwrite:
         raise CliError(f"{ckpt} exists: pass --resume to continue it or --overwrite to restart")
-    for name, value, lo in (("--generations", a.generations, 1), ("--popsize", a.popsize, 4),
-                            ("--jobs", a.jobs, 1), ("--select-every", a.select_every, 1),
-                            ("--train-draws", a.train_draws, 1)):
-        if value < lo:
-            raise CliError(f"{name} must be >= {lo}, got {value}")
-    from hydro_env.protocol import TUNING_SEEDS
-
-    if a.train_draws > len(TUNING_SEEDS):
-        raise CliError(f"--train-draws must be <= {len(TUNING_SEEDS)}, got {a.train_draws}")
+    for name, value, lo, hi in (("--generations", a.generations, 1, 100_000),
+                                ("--popsize", a.popsize, 4, 1024), ("--jobs", a.jobs, 1, 64),
+                                ("--select-every", a.select_every, 1, 100_000),
+                                ("--train-draws", a.train_draws, 1, 200)):  # the tuning seeds
+        if not lo <= value <= hi:
+            raise CliError(f"{name} must be in {lo}..{hi}, got {value}")
     if a.resume:
         from .fuzzy_learn import load_state
 

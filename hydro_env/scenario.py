@@ -267,7 +267,7 @@ def load_scenario(scenario: str | Path | Scenario) -> Scenario:
 
 
 def _check_keys(where: str, got: Mapping[str, Any], allowed: set[str]) -> None:
-    unknown = sorted(set(got) - allowed)
+    unknown = sorted(map(str, set(got) - allowed))  # keys of any type: numbers too
     if unknown:
         raise ValueError(f"{where}: unknown key(s) {unknown}; allowed keys are {sorted(allowed)}")
 

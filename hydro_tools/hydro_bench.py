@@ -558,10 +558,10 @@ def validate(policies: str, suite: str, seeds: int, rate: int, jobs: int, out: P
     created; the first problem raises :class:`BenchError`."""
     from hydro_env.outdir import OutputError, check_output
 
-    if seeds < 1:
-        raise BenchError(f"--seeds must be >= 1, got {seeds}")
-    if jobs < 1:
-        raise BenchError(f"--jobs must be >= 1, got {jobs}")
+    if not 1 <= seeds <= 10_000:
+        raise BenchError(f"--seeds must be in 1..10000, got {seeds}")
+    if not 1 <= jobs <= 64:
+        raise BenchError(f"--jobs must be in 1..64, got {jobs}")
     if rate not in (100, 1000):
         raise BenchError(f"--rate must be 100 or 1000, got {rate}")
     specs = parse_policies(policies, trust)

@@ -266,8 +266,10 @@ def test_the_documented_ranges_are_the_code_ranges() -> None:
     """docs/model.md "Plausible ranges" lists every bounded field with the code's range."""
     from pathlib import Path
 
+    from hydro_env.metrics import RewardWeights
+
     text = (Path(__file__).resolve().parents[1] / "docs" / "model.md").read_text()
-    for cls in (ActuatorParams, SensorParams, SimParams):
+    for cls in (ActuatorParams, SensorParams, SimParams, RewardWeights):
         for f in dataclasses.fields(cls):
             m = f.metadata
             if "ge" in m and "le" in m:
