@@ -433,6 +433,20 @@ def _commit(folder: Any, note: str) -> None:
         raise
 
 
+def _check_scenario(scenario: str, seed: int, n_envs: int) -> None:
+    """The training scenario parses and its first episode in every environment can start
+    (hydro_env.batch.check_starts), before anything is built."""
+    from hydro_env.batch import check_starts
+    from hydro_env.randomize import load_scenario_source
+
+    try:
+        check_starts(load_scenario_source(scenario), range(seed, seed + n_envs))
+    except FileNotFoundError as exc:
+        raise ValueError(f"--scenario: {exc}") from None
+    except ValueError as exc:
+        raise ValueError(f"--scenario {scenario}: {exc}") from None
+
+
 def _check_run_folder(run: Path) -> None:
     """A run folder a resume copies into its new version: only files, folders and links."""
     for p in run.rglob("*"):
@@ -487,6 +501,7 @@ def train(algo: str = "ppo", config: str | Path | None = None, scenario: str = "
     if not 0 <= seed < 2**32:
         raise ValueError(f"--seed must be in 0..{2**32 - 1}, got {seed}")
     vecnorm_path = _vecnormalize_of(resume, trust_model) if resume is not None else None
+    _check_scenario(scenario, seed, int(n_envs if n_envs is not None else cfg.get("n_envs", 16)))
     if same_run and out.is_dir():
         _check_run_folder(out)
     inputs = [Path(cfg_path)]

@@ -276,6 +276,10 @@ def main(argv: list[str] | None = None) -> int:
     except (CliError, ValueError) as exc:
         print(f"hydro-fuzzy: error: {' '.join(str(exc).split())}", file=sys.stderr)
         return 2
+    except OSError as exc:  # a path too long, a folder that cannot be made ...
+        where = f" ({exc.filename})" if getattr(exc, "filename", None) else ""
+        print(f"hydro-fuzzy: error: {exc.strerror or exc}{where}", file=sys.stderr)
+        return 2
     except KeyboardInterrupt as exc:
         code = interrupt_code(exc)
         print(f"hydro-fuzzy: {'terminated' if code == 143 else 'interrupted'}; the checkpoint "

@@ -234,12 +234,19 @@ def builtin_scenarios() -> list[str]:
 def resolve_scenario_path(scenario: str | Path) -> Path:
     """Return the YAML path of a built-in name or an explicit path."""
     path = Path(scenario)
+
+    def is_file(p: Path) -> bool:
+        try:
+            return p.is_file()
+        except OSError:  # a name the system cannot look up (too long ...)
+            return False
+
     if path.suffix in (".yaml", ".yml"):
-        if not path.is_file():
+        if not is_file(path):
             raise FileNotFoundError(f"scenario file not found: {path}")
         return path
     builtin = config_dir() / "scenarios" / f"{scenario}.yaml"
-    if builtin.is_file():
+    if is_file(builtin):
         return builtin
     raise ValueError(f"unknown scenario {str(scenario)!r}; built-in scenarios are "
                      f"{builtin_scenarios()}, or pass a path to a .yaml file")

@@ -10,5 +10,6 @@
 - Calibration: :mod:`hydro_env.tools.tune_edobc` (how the EDOBC gains were chosen) and
   :mod:`hydro_env.tools.identify` (the initial friction estimates).
 
-Each is a command, ``python -m hydro_tools.<name> --help``; ``docs/tools.md`` describes them.
+Each is a command, ``python -m hydro_env.tools.<name> --help`` (installed name); ``docs/tools.md``
+describes them.
 """

@@ -86,6 +86,15 @@ class PolicySpec:
     arg: Any = None
 
 
+def _is(path: Path, test: str) -> bool:
+    """``path.exists()``, ``is_file()`` or ``is_dir()``, False for a path the system cannot
+    even look up (a name too long, a component that is a file)."""
+    try:
+        return bool(getattr(path, test)())
+    except OSError:
+        return False
+
+
 def parse_policies(text: str, trust: bool = False) -> list[PolicySpec]:
     """Parse the ``--policies`` list (``fixed:<m_c>,<b_c>`` spans two comma fields).
 
@@ -116,8 +125,8 @@ def parse_policies(text: str, trust: bool = False) -> list[PolicySpec]:
             i += 1
         elif tok in SHIPPED:  # a shipped scheduler by alias
             specs.append(PolicySpec(tok, "model", str(model_file(tok))))
-        elif tok.endswith(".zip") or Path(tok).exists():
-            if not Path(tok).is_file():
+        elif tok.endswith(".zip") or _is(Path(tok), "exists"):
+            if not _is(Path(tok), "is_file"):
                 raise BenchError(f"policy {tok!r}: model file not found")
             # a file is named by its stem, or by its path where the stem is a built-in's
             # name: a model never stands in for a reference row (fuzzy.zip, oracle_const.zip)
@@ -180,7 +189,7 @@ def parse_suite(suite: str, seeds: int) -> list[tuple[str, list[int]]]:
     if suite in SUITES:
         return named_suite(suite)
     path = Path(suite)
-    if path.is_dir():
+    if _is(path, "is_dir"):
         files = sorted(path.glob("*.yaml")) + sorted(path.glob("*.yml"))
         if not files:
             raise BenchError(f"suite {suite!r}: no .yaml files in that directory")
@@ -191,7 +200,7 @@ def parse_suite(suite: str, seeds: int) -> list[tuple[str, list[int]]]:
                              f"{', '.join(twins)} appear as both .yaml and .yml")
         return [(str(f), noise_seeds) for f in files]
     if path.suffix in (".yaml", ".yml"):
-        if not path.is_file():
+        if not _is(path, "is_file"):
             raise BenchError(f"suite {suite!r}: file not found")
         return [(str(path), noise_seeds)]
     if suite in builtin_scenarios():
