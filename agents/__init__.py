@@ -10,15 +10,19 @@ Installed as ``hydro_env.agents`` (the repository's ``agents/`` folder).
 - :func:`validation_metrics`: the fixed validation set (Figs. 11-14 + 500 ``train`` draws).
 """
 
-from .scheduler import (
-    SHIPPED,
-    LearnedScheduler,
-    ResidualVecEnv,
-    load_scheduler,
-    load_shipped,
-    shipped_model_path,
-    validation_metrics,
-)
+from hydro_env._startup import deferred_sigint
+
+# torch's pybind11 code aborts on a Ctrl-C raised inside its import: deferred until it is in
+with deferred_sigint():
+    from .scheduler import (
+        SHIPPED,
+        LearnedScheduler,
+        ResidualVecEnv,
+        load_scheduler,
+        load_shipped,
+        shipped_model_path,
+        validation_metrics,
+    )
 
 __all__ = ["SHIPPED", "LearnedScheduler", "ResidualVecEnv", "load_scheduler", "load_shipped",
            "shipped_model_path", "validation_metrics"]

@@ -34,8 +34,12 @@ class TablePolicy:
 
     def predict(self, observation: np.ndarray, state: Any = None, episode_start: Any = None,
                 deterministic: bool = True) -> tuple[np.ndarray, Any]:
-        """The table, whatever the observation (shape (n, 2))."""
-        return self.actions[: np.asarray(observation).shape[0]], state
+        """The table's first n rows for a batch of n observations (shape (n, 2)); its first
+        row for one observation (shape (2,), as SB3's ``predict`` gives)."""
+        obs = np.asarray(observation)
+        if obs.ndim == 1:
+            return self.actions[0], state
+        return self.actions[: obs.shape[0]], state
 
 
 def log_grid(lo: float, hi: float, n: int) -> np.ndarray:
@@ -62,17 +66,16 @@ def grid_metrics(scenario: str | Path, seeds: Sequence[int], actions: np.ndarray
     n_pts = actions.shape[0]
     pairs = [(s, j) for s in seeds for j in range(n_pts)]
     out = {m: np.zeros(len(pairs)) for m in METRIC_NAMES}
-    bar = tqdm(total=len(pairs), desc=desc, unit="episode", disable=not progress)
-    for start in range(0, len(pairs), BATCH):
-        chunk = pairs[start:start + BATCH]
-        rows = np.array([j for _, j in chunk])
-        policy = policy_of(actions[rows]) if policy_of is not None else TablePolicy(actions[rows])
-        metrics = episode_metrics_batch(policy, scenario, [s for s, _ in chunk], **env_kwargs)
-        for k, m in enumerate(metrics):
-            for name in METRIC_NAMES:
-                out[name][start + k] = m[name]
-        bar.update(len(chunk))
-    bar.close()
+    with tqdm(total=len(pairs), desc=desc, unit="episode", disable=not progress) as bar:
+        for start in range(0, len(pairs), BATCH):
+            chunk = pairs[start:start + BATCH]
+            rows = np.array([j for _, j in chunk])
+            policy = policy_of(actions[rows]) if policy_of is not None else TablePolicy(actions[rows])
+            metrics = episode_metrics_batch(policy, scenario, [s for s, _ in chunk], **env_kwargs)
+            for k, m in enumerate(metrics):
+                for name in METRIC_NAMES:
+                    out[name][start + k] = m[name]
+            bar.update(len(chunk))
     return {m: v.reshape(len(seeds), n_pts) for m, v in out.items()}
 
 

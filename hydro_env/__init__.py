@@ -5,24 +5,28 @@ actuator with an extended disturbance observer" (FITEE 2019): plant, sensors,
 EDOBC inner loop and impedance rule. See README.md and docs/ (docs/env.md for the environment).
 """
 
-from gymnasium.envs.registration import register as _register  # noqa: E402
+from ._startup import deferred_sigint as _deferred_sigint
 
-from .action import ACTION_RANGES, ActionMap
-from .env import OBS_NAMES, HydroImpedanceEnv, HydroImpedanceVectorEnv  # noqa: E402
-from .metrics import METRIC_NAMES, RewardWeights, episode_metrics
-from .params import (
-    ActuatorParams,
-    EdobcParams,
-    ImpedanceParams,
-    SensorParams,
-    SimParams,
-    config_dir,
-    models_dir,
-)
-from .policy import InLoopScheduler, Policy
-from .randomize import ScenarioDistribution, load_scenario_source  # noqa: E402
-from .scenario import Scenario, builtin_scenarios, load_scenario, parse_scenario
-from .sim import ScenarioResult, run_scenario, simulate_open_loop
+# a Ctrl-C while the compiled dependencies load is acted on after them (hydro_env._startup)
+with _deferred_sigint():
+    from gymnasium.envs.registration import register as _register  # noqa: E402
+
+    from .action import ACTION_RANGES, ActionMap
+    from .env import OBS_NAMES, HydroImpedanceEnv, HydroImpedanceVectorEnv  # noqa: E402
+    from .metrics import METRIC_NAMES, RewardWeights, episode_metrics
+    from .params import (
+        ActuatorParams,
+        EdobcParams,
+        ImpedanceParams,
+        SensorParams,
+        SimParams,
+        config_dir,
+        models_dir,
+    )
+    from .policy import InLoopScheduler, Policy
+    from .randomize import ScenarioDistribution, load_scenario_source  # noqa: E402
+    from .scenario import Scenario, builtin_scenarios, load_scenario, parse_scenario
+    from .sim import ScenarioResult, run_scenario, simulate_open_loop
 
 #: The environment's id (its Version History: HydroImpedanceEnv's docstring).
 ENV_ID = "HydroImpedance-v1"
