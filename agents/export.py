@@ -20,6 +20,7 @@ extra: ``pip install "hydro-impedance[export]"`` (onnx, onnxruntime).
 
 from __future__ import annotations
 
+import os
 import sys
 import warnings
 from pathlib import Path
@@ -27,6 +28,7 @@ from typing import Any
 
 import numpy as np
 
+from hydro_env.outdir import interrupt_code, run_cli
 from hydro_env.params import SHIPPED_MODELS, model_file
 
 from .scheduler import LearnedScheduler, load_scheduler
@@ -104,15 +106,19 @@ def export_onnx(model: str | Path, out: str | Path, opset: int = 17) -> Path:
     sched = load_scheduler(model_file(model))
     module = _torch_module(sched)
     out = Path(out)
-    tmp = out.with_name(out.name + ".tmp")
-    with warnings.catch_warnings():
-        # the TorchScript exporter: it handles these small MLPs without onnxscript
-        warnings.simplefilter("ignore", DeprecationWarning)
-        torch.onnx.export(module, (torch.zeros(1, obs_dim(sched)),), str(tmp), dynamo=False,
-                          input_names=["obs"], output_names=["action"],
-                          dynamic_axes={"obs": {0: "batch"}, "action": {0: "batch"}},
-                          opset_version=opset)
-    tmp.replace(out)
+    tmp = out.with_name(f".{out.name}.tmp-{os.getpid()}")  # renamed into place when whole
+    try:
+        with warnings.catch_warnings():
+            # the TorchScript exporter: it handles these small MLPs without onnxscript
+            warnings.simplefilter("ignore", DeprecationWarning)
+            torch.onnx.export(module, (torch.zeros(1, obs_dim(sched)),), str(tmp),
+                              dynamo=False, input_names=["obs"], output_names=["action"],
+                              dynamic_axes={"obs": {0: "batch"}, "action": {0: "batch"}},
+                              opset_version=opset)
+        tmp.replace(out)
+    except BaseException:  # an error, Ctrl-C or SIGTERM: no partial file left behind
+        tmp.unlink(missing_ok=True)
+        raise
     return out
 
 
@@ -209,9 +215,13 @@ def main(argv: list[str] | None = None) -> int:
     try:
         out = export_onnx(a.model, a.out, a.opset)
     except (ValueError, OSError) as exc:
-        Path(a.out + ".tmp").unlink(missing_ok=True)
         print(f"hydro-export: {' '.join(str(exc).split())}", file=sys.stderr)
         return 2
+    except KeyboardInterrupt as exc:
+        code = interrupt_code(exc)
+        print(f"hydro-export: {'terminated' if code == 143 else 'interrupted'}; {a.out} is as "
+              "it was before this run", file=sys.stderr)
+        return code
     print(f"wrote {out} ({out.stat().st_size / 1024:.0f} kB)")
     if a.check:
         diff = max_action_difference(out, a.model, a.check)
@@ -220,8 +230,8 @@ def main(argv: list[str] | None = None) -> int:
 
 
 def cli() -> None:
-    """Console-script wrapper."""
-    sys.exit(main())
+    """Console entry point: :func:`main`, exiting at once after Ctrl-C or SIGTERM."""
+    run_cli(main, "hydro-export")
 
 
 if __name__ == "__main__":

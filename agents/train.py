@@ -964,10 +964,9 @@ def main(argv: list[str] | None = None) -> int:
 
 def cli() -> None:
     """Console entry point: :func:`main`, exiting at once after Ctrl-C or SIGTERM."""
-    from hydro_env.outdir import exit_with, handle_sigterm
+    from hydro_env.outdir import run_cli
 
-    handle_sigterm()
-    exit_with(main())
+    run_cli(main, "hydro-train")
 
 
 if __name__ == "__main__":

@@ -289,10 +289,9 @@ def main(argv: list[str] | None = None) -> int:
 
 def cli() -> None:
     """Console entry point: :func:`main`, exiting at once after Ctrl-C or SIGTERM."""
-    from hydro_env.outdir import exit_with, handle_sigterm
+    from hydro_env.outdir import run_cli
 
-    handle_sigterm()
-    exit_with(main())
+    run_cli(main, "hydro-fuzzy")
 
 
 if __name__ == "__main__":

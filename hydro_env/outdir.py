@@ -33,7 +33,7 @@ import sys
 import tempfile
 import threading
 import time
-from collections.abc import Iterable, Iterator
+from collections.abc import Callable, Iterable, Iterator
 from pathlib import Path
 from types import TracebackType
 from typing import Any, NoReturn
@@ -323,15 +323,40 @@ class OneLineParser(argparse.ArgumentParser):
         self.exit(2, f"{self.prog}: error: {' '.join(message.split())} (see --help)\n")
 
 
-def exit_with(code: int) -> NoReturn:
+def exit_with(code: int, tool: str = "hydro-env") -> NoReturn:
     """End a command-line tool with ``code``; after Ctrl-C (130) or SIGTERM (143) at once.
 
     After an interrupt every file is closed and the output folder settled; skipping the
     interpreter's teardown (numba's and torch's thread pools take most of a second)
-    keeps Ctrl-C within a second.
+    keeps Ctrl-C within a second. After a successful run (0) the teardown runs, and a
+    Ctrl-C or SIGTERM during it ends the process at once with one line saying the
+    results are complete (not a traceback).
     """
     sys.stdout.flush()
     sys.stderr.flush()
     if code in (130, 143):
         os._exit(code)
+    if code == 0 and threading.current_thread() is threading.main_thread():
+        def late(signum: int, frame: object) -> None:
+            word = "terminated" if signum == signal.SIGTERM else "interrupted"
+            print(f"{tool}: {word} while exiting; the run had finished, its complete "
+                  "results are in place", file=sys.stderr, flush=True)
+            os._exit(128 + signum)
+
+        signal.signal(signal.SIGINT, late)
+        signal.signal(signal.SIGTERM, late)
     sys.exit(code)
+
+
+def run_cli(main: Callable[[], int], tool: str) -> NoReturn:
+    """A tool's console entry point: SIGTERM handled like Ctrl-C (:func:`handle_sigterm`),
+    ``main()`` run, and its code passed to :func:`exit_with`. A Ctrl-C outside ``main``'s
+    own handling (while its arguments are parsed) ends it with one line and 130."""
+    handle_sigterm()
+    try:
+        code = main()
+    except KeyboardInterrupt as exc:
+        code = interrupt_code(exc)
+        word = "terminated" if code == 143 else "interrupted"
+        print(f"{tool}: {word}", file=sys.stderr, flush=True)
+    exit_with(code, tool)

@@ -605,15 +605,14 @@ def run_inputs(specs: list[PolicySpec], entries: list[tuple[str, list[int]]]) ->
 
 def _run_jobs(job_list: list[tuple[PolicySpec, str, list[int], float]], jobs: int,
               progress: bool) -> list[dict[str, Any]]:
-    bar = tqdm(total=len(job_list), desc="hydro-bench", unit="job", disable=not progress)
-    if jobs == 1:
-        results = []
-        for job in job_list:
-            results.append(run_job(job))
-            bar.update()
-    else:
-        results = pool_map(run_job, job_list, jobs, on_result=lambda _: bar.update())
-    bar.close()
+    with tqdm(total=len(job_list), desc="hydro-bench", unit="job", disable=not progress) as bar:
+        if jobs == 1:
+            results = []
+            for job in job_list:
+                results.append(run_job(job))
+                bar.update()
+        else:
+            results = pool_map(run_job, job_list, jobs, on_result=lambda _: bar.update())
     return [row for rows in results for row in rows]
 
 
@@ -731,37 +730,38 @@ def main(argv: list[str] | None = None) -> int:
                    help="load model files the plain SB3 way, unpickling them: a planted file can "
                         "then run code; by default nothing in a model file is executed")
     a = p.parse_args(argv)
+    finished = False  # the results are in place (a Ctrl-C while printing them loses nothing)
     try:
         summary = run(a.policies, a.suite, a.seeds, a.rate, a.jobs, a.out, a.overwrite,
                       not a.no_figures, trust=a.trust_model)
+        finished = True
+        report = (Path(a.out) / "report.md").read_text().split("\n\n![")[0]
+        if not a.dominance:
+            report = report.split(f"\n{DOMINANCE_HEADING}")[0]
+        print(report)
+        print(f"wrote {a.out}/metrics.csv, summary.csv, report.md" +
+              ("" if a.no_figures else " and figures"))
+        del summary
     except BenchError as exc:
         print(f"hydro-bench: {' '.join(str(exc).split())}", file=sys.stderr)  # one line
         return 2
     except KeyboardInterrupt as exc:
         from hydro_env.outdir import interrupt_code
 
-        done = isinstance(exc, Interrupted) and exc.committed
+        done = finished or (isinstance(exc, Interrupted) and exc.committed)
         code = exc.code if isinstance(exc, Interrupted) else interrupt_code(exc)
         print(f"hydro-bench: {'terminated' if code == 143 else 'interrupted'}; {a.out} "
               + ("holds this run's complete results" if done
                  else "is as it was before this run"), file=sys.stderr)
         return code
-    report = (Path(a.out) / "report.md").read_text().split("\n\n![")[0]
-    if not a.dominance:
-        report = report.split(f"\n{DOMINANCE_HEADING}")[0]
-    print(report)
-    print(f"wrote {a.out}/metrics.csv, summary.csv, report.md" +
-          ("" if a.no_figures else " and figures"))
-    del summary
     return 0
 
 
 def cli() -> None:
     """Console entry point: :func:`main`, exiting at once after Ctrl-C or SIGTERM."""
-    from hydro_env.outdir import exit_with, handle_sigterm
+    from hydro_env.outdir import run_cli
 
-    handle_sigterm()
-    exit_with(main())
+    run_cli(main, "hydro-bench")
 
 
 if __name__ == "__main__":

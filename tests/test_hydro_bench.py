@@ -165,11 +165,11 @@ def _kill_at_moments(tiny_suite: Path, tmp_path: Path, sig: int, moments: int) -
     env = {**os.environ, "PYTHONPATH": str(ROOT)}
     subprocess.run(_bench_cmd(tiny_suite, out), env=env, check=True, capture_output=True,
                    timeout=300)
-    old = _folder_state(out)
     t0 = time.perf_counter()
     subprocess.run(_bench_cmd(tiny_suite, out, "--overwrite"), env=env, check=True,
                    capture_output=True, timeout=300)
     full = time.perf_counter() - t0
+    old = _folder_state(out)  # the timed run replaced the first one
     interrupted = 0
     code_of = {signal.SIGINT: 130, signal.SIGTERM: 143}[sig]
     for k in range(moments):
@@ -189,7 +189,7 @@ def _kill_at_moments(tiny_suite: Path, tmp_path: Path, sig: int, moments: int) -
         assert set(state) == set(old)  # a complete run, never a mixture of files
         assert state["metrics.csv"] == old["metrics.csv"]  # every row there (runs are seeded)
         if code == code_of and "complete results" not in err:
-            assert state == old  # untouched, report.md (with its run time) included
+            assert state == old, err  # untouched, report.md (with its run time) included
         # -sig: the signal's default action, before the handlers are set (no run yet) or
         # while the interpreter shuts down after the run (in place): complete either way
         old = state

@@ -4,12 +4,17 @@ from __future__ import annotations
 
 import os
 import signal
+import subprocess
+import sys
+import textwrap
 import threading
 from pathlib import Path
 
 import pytest
 
 from hydro_env.outdir import MANIFEST, OutputError, OutputFolder
+
+ROOT = Path(__file__).resolve().parents[1]
 
 
 def _commit(out: Path, files: dict[str, str], overwrite: bool = False) -> None:
@@ -212,3 +217,53 @@ def test_of_four_writers_started_together_exactly_one_commits(tmp_path: Path) ->
         winner = procs[codes.index(0)].pid
         assert (base / "run" / "who").read_text() == str(winner)
         assert sorted(p.name for p in base.iterdir()) == ["run"], trial
+
+
+def _python(code: str) -> subprocess.CompletedProcess[str]:
+    return subprocess.run([sys.executable, "-c", textwrap.dedent(code)], capture_output=True,
+                          text=True, timeout=120, env={**os.environ, "PYTHONPATH": str(ROOT)})
+
+
+def test_ctrl_c_while_the_package_imports_is_one_line_and_130() -> None:
+    """A Ctrl-C inside ``deferred_sigint`` (which wraps the imports of torch and numba, whose
+    C++ code aborts on a KeyboardInterrupt) lets the block finish, then ends the process
+    with exit 130 and one line, no traceback and no abort."""
+    done = _python("""
+        import os, signal
+        from hydro_env._startup import deferred_sigint
+        with deferred_sigint():
+            os.kill(os.getpid(), signal.SIGINT)
+            print("the block finished")
+        print("after the block")
+    """)
+    assert done.returncode == 130
+    assert done.stdout.splitlines() == ["the block finished"]
+    assert done.stderr.splitlines() == ["hydro-impedance: interrupted while starting"]
+
+
+def test_ctrl_c_while_a_finished_tool_exits_says_its_results_are_complete() -> None:
+    """``exit_with(0)`` runs the interpreter's teardown; a Ctrl-C there (here from an atexit
+    hook) ends the process at once with 130 and one line saying the results are in place."""
+    done = _python("""
+        import atexit, os, signal, time
+        from hydro_env.outdir import exit_with
+        atexit.register(lambda: (os.kill(os.getpid(), signal.SIGINT), time.sleep(5)))
+        exit_with(0, "tool")
+    """)
+    assert done.returncode == 130
+    assert done.stderr.splitlines() == [
+        "tool: interrupted while exiting; the run had finished, its complete results are in place"]
+
+
+def test_run_cli_turns_a_stray_ctrl_c_into_one_line() -> None:
+    """A KeyboardInterrupt that escapes a tool's ``main`` (while its arguments are parsed):
+    exit 130 and one line; a Terminated one exits 143."""
+    for raised, code, word in (("KeyboardInterrupt", 130, "interrupted"),
+                               ("Terminated", 143, "terminated")):
+        done = _python(f"""
+            from hydro_env.outdir import Terminated, run_cli
+            def main():
+                raise {raised}
+            run_cli(main, "tool")
+        """)
+        assert (done.returncode, done.stderr.splitlines()) == (code, [f"tool: {word}"])
