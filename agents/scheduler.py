@@ -19,6 +19,7 @@ import yaml
 from stable_baselines3.common.vec_env import VecEnv, VecEnvWrapper
 
 from hydro_env.baselines import FuzzyScheduler
+from hydro_env.config import EnvConfig
 from hydro_env.evaluation import suite_metrics
 from hydro_env.params import SHIPPED_MODELS, model_file, read_yaml
 from hydro_env.policy import Policy
@@ -242,7 +243,8 @@ def _recorded_shape(path: str | Path, key: str) -> tuple[int, ...] | None:
 
 
 def load_model(path: str | Path, algo: str, device: str = "cpu", trust: bool = False,
-               schedules: dict[str, Any] | None = None, observation: str = "instant",
+               schedules: dict[str, Any] | None = None,
+               observation: str = EnvConfig.observation,
                **load_kwargs: Any) -> Any:
     """An SB3 model from ``path`` without running code from the file (unless ``trust``).
 

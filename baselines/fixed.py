@@ -7,6 +7,7 @@ from typing import Any
 import numpy as np
 
 from hydro_env.action import ActionMap
+from hydro_env.config import EnvConfig
 from hydro_env.params import ImpedanceParams
 
 
@@ -25,7 +26,7 @@ class FixedImpedance:
     """
 
     def __init__(self, m_c: float, b_c: float, impedance: ImpedanceParams | None = None,
-                 action_range: str | ActionMap = "wide") -> None:
+                 action_range: str | ActionMap = EnvConfig.action_range) -> None:
         for name, value in (("m_c", m_c), ("b_c", b_c)):
             if isinstance(value, bool) or not isinstance(value, (int, float, np.floating)):
                 raise ValueError(f"{name} must be a number, got {value!r}")

@@ -18,6 +18,7 @@ import numpy as np
 
 from hydro_env import _fuzzy
 from hydro_env.action import ActionMap
+from hydro_env.config import EnvConfig
 from hydro_env.params import ImpedanceParams, config_dir, read_yaml
 
 _INPUTS = ("V_c", "dF_c", "abs_dF_c_dt")
@@ -261,7 +262,7 @@ class FuzzyScheduler:
 
     def __init__(self, config: str | Path | FuzzyConfig | None = None,
                  impedance: ImpedanceParams | None = None,
-                 action_range: str | ActionMap = "wide") -> None:
+                 action_range: str | ActionMap = EnvConfig.action_range) -> None:
         self.config = config if isinstance(config, FuzzyConfig) else load_fuzzy_config(config)
         self.impedance = impedance or ImpedanceParams.default()
         self.action_map = ActionMap.named(action_range, self.impedance)
@@ -423,7 +424,8 @@ def table_path(name: str) -> Path:
     return config_dir() / TABLES[name]
 
 
-def load_fuzzy(name: str = "fuzzy", action_range: str | ActionMap = "wide") -> FuzzyScheduler:
+def load_fuzzy(name: str = "fuzzy", action_range: str | ActionMap = EnvConfig.action_range
+               ) -> FuzzyScheduler:
     """A shipped table as a policy: ``fuzzy`` (the paper's), ``fuzzy_tuned`` or ``fuzzy_distilled``."""
     path = table_path(name)
     if not path.is_file():

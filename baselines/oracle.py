@@ -32,6 +32,7 @@ from typing import Any
 import numpy as np
 
 from hydro_env.action import ActionMap
+from hydro_env.config import EnvConfig
 from hydro_env.outdir import OneLineParser
 from hydro_env.params import config_dir, read_yaml
 from hydro_env.protocol import SUITES, Suite, scenario_label, suite
@@ -41,7 +42,7 @@ from .grid import constant_actions, grid_metrics, wide_pairs, write_yaml
 #: The oracle's grid: half-decades of m_c by quarter-decades of b_c over the wide range.
 GRID_M, GRID_B = 11, 25
 #: The environment settings the stored tables hold for (the HydroImpedance-v1 defaults).
-ENV = {"agent_dt": 0.01, "action_range": "wide", "reward": "bounded", "sensor_noise": True}
+ENV = {k: getattr(EnvConfig(), k) for k in ("agent_dt", "action_range", "reward", "sensor_noise")}
 
 
 #: The metrics of the constant front, per scenario and grid point.
@@ -49,7 +50,7 @@ FRONT_METRICS = ("velocity_rmse_mm_s", "force_violation_rms_kN", "cost")
 
 
 def grid_survey(entries: Suite, n_m: int = GRID_M, n_b: int = GRID_B, progress: bool = True,
-                agent_dt: float = 0.01) -> tuple[list[dict[str, Any]], dict[str, Any]]:
+                agent_dt: float = EnvConfig.agent_dt) -> tuple[list[dict[str, Any]], dict[str, Any]]:
     """Every constant of the grid on every episode of ``entries``.
 
     Returns:

@@ -12,6 +12,7 @@ with _deferred_sigint():
     from gymnasium.envs.registration import register as _register  # noqa: E402
 
     from .action import ACTION_RANGES, ActionMap
+    from .config import EnvConfig
     from .env import OBS_NAMES, HydroImpedanceEnv, HydroImpedanceVectorEnv  # noqa: E402
     from .metrics import METRIC_NAMES, RewardWeights, episode_metrics
     from .params import (
@@ -37,15 +38,13 @@ _register(
     # None on purpose: episodes end with their scenario (floor(duration/agent_dt) steps),
     # so the environment truncates itself; a fixed TimeLimit would cut other scenarios.
     max_episode_steps=None,
-    # the documented defaults of HydroImpedanceEnv (spec.kwargs shows them; a test holds
-    # them to the signature)
-    kwargs={"scenario": "train", "impedance": True, "sensor_noise": True, "agent_dt": 0.01,
-            "w_v": 1.0, "w_F": 1.0, "w_a": 0.01, "termination_penalty": 100.0,
-            "action_range": "wide", "reward": "bounded", "observation": "instant"},
+    # the defaults, written in EnvConfig only; spec.kwargs shows them, and gym.make's
+    # keywords replace its fields (gym.make(ENV_ID, config=EnvConfig(...)) a whole one)
+    kwargs={"config": EnvConfig()},
 )
 
 __all__ = [
-    "ACTION_RANGES", "ActionMap", "ENV_ID", "OBS_NAMES", "HydroImpedanceEnv",
+    "ACTION_RANGES", "ActionMap", "ENV_ID", "EnvConfig", "OBS_NAMES", "HydroImpedanceEnv",
     "HydroImpedanceVectorEnv",
     "InLoopScheduler", "Policy",
     "ScenarioDistribution",

@@ -16,7 +16,6 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -24,13 +23,13 @@ import numpy as np
 from . import _kernel
 from ._layout import ACCUM, BLOCK, ENV, INFO_START, N_BLOCK, N_TR, RESULT, TR, R
 from .action import ActionMap
+from .config import EnvConfig
 from .core import in_loop_schedule, pack_loop, pack_plant, set_in_loop, start_state
 from .features import TAU_FAST, TAU_SLOW, check_observation, obs_index, pole
 from .impedance import nominal_load_force
-from .metrics import RewardWeights, metrics_from_sums, reference_velocity
+from .metrics import metrics_from_sums, reference_velocity
 from .params import ActuatorParams, EdobcParams, ImpedanceParams, SensorParams, SimParams
 from .plant import relief_force
-from .policy import InLoopScheduler
 from .randomize import ScenarioDistribution, load_scenario_source, sample_scenario
 from .scenario import Scenario
 from .sensors import N_NOISE, N_OFFSETS
@@ -41,10 +40,6 @@ _env_step = _kernel.env_step
 PARALLEL_MIN = 8
 #: Ticks of sensor noise drawn at a time per environment.
 NOISE_CHUNK = 1000
-#: s, the longest agent step: one step is one compiled call, which Ctrl-C cannot break, so
-#: it is kept to a second of plant time (a second of wall time at most on the stiffest
-#: plant the substep cap admits)
-MAX_AGENT_DT = 1.0
 
 #: The entries of a step's ``info`` and their columns in the per-step results (layout
 #: ``_layout.RESULT``, from ``INFO_START`` on): reward components, the safety cost, and the
@@ -82,60 +77,42 @@ class BatchCore:
 
     Args:
         num_envs: number of actuators.
-        scenario: built-in name, YAML path, :class:`Scenario` or :class:`ScenarioDistribution`.
-        impedance: False gives plain EDOBC (the action is then ignored).
-        sensor_noise: False gives ideal sensors; None defers to the scenario.
-        agent_dt: scheduler period, s; a whole multiple of the 1 ms control period.
-        weights: reward weights.
-        termination_penalty: subtracted from the reward of a terminating step.
-        impedance_params: action ranges and fuzzy scaling (default ``configs/impedance.yaml``).
-        inner_scheduler: an in-loop scheduler (an object with ``pack()``, e.g.
-            ``hydro_env.baselines.FuzzyScheduler()``) that sets (m_c, b_c) at every 1 ms tick inside
-            the compiled loop; the action is then ignored.
-        action_range: ``"wide"`` (log-scaled, the default), ``"paper"`` (Table 5, linear)
-            or an :class:`~hydro_env.action.ActionMap`.
-        observation: the observation kind, ``"instant"`` (the default) or ``"history"``
-            (``hydro_env.features``); :meth:`observe` gives its entries.
+        config: the environment's :class:`~hydro_env.config.EnvConfig` (default
+            ``EnvConfig()``, the registered defaults).
+        **overrides: fields of the config to replace (``scenario``, ``agent_dt`` ...).
+
+    The config's ``scenario`` is loaded here (a built-in name, a YAML path, a
+    :class:`Scenario` or a :class:`ScenarioDistribution`), its ``action_range`` resolved
+    to an :class:`~hydro_env.action.ActionMap`, and its ``observation`` kind to the
+    entries :meth:`observe` gives (``hydro_env.features``). With an ``inner_scheduler``
+    (an object with ``pack()``, e.g. ``hydro_env.baselines.FuzzyScheduler()``), it sets
+    (m_c, b_c) at every 1 ms tick inside the compiled loop and the action is ignored.
     """
 
-    def __init__(self, num_envs: int, scenario: str | Path | Scenario | ScenarioDistribution = "train",
-                 impedance: bool = True, sensor_noise: bool | None = True, agent_dt: float = 0.01,
-                 weights: RewardWeights | None = None, termination_penalty: float = 100.0,
-                 impedance_params: ImpedanceParams | None = None,
-                 inner_scheduler: InLoopScheduler | None = None,
-                 action_range: str | ActionMap = "wide", observation: str = "instant") -> None:
-        self.observation = check_observation(observation)
-        self.obs_index = obs_index(observation)
+    def __init__(self, num_envs: int, config: EnvConfig | None = None, **overrides: Any) -> None:
+        cfg = EnvConfig.make(config, **overrides)
+        self.config = cfg
+        self.observation = check_observation(cfg.observation)
+        self.obs_index = obs_index(cfg.observation)
         if isinstance(num_envs, bool) or not isinstance(num_envs, (int, np.integer)) or num_envs < 1:
             raise ValueError(f"num_envs must be a positive integer, got {num_envs!r}")
         self.sim = SimParams.default()
         dt = self.sim.dt_control
-        if (isinstance(agent_dt, bool) or not isinstance(agent_dt, (int, float))
-                or not math.isfinite(agent_dt) or not 0 < agent_dt <= MAX_AGENT_DT):
-            raise ValueError(f"agent_dt must be a number of seconds in (0, {MAX_AGENT_DT:g}], "
-                             f"got {agent_dt!r}")
-        ticks = agent_dt / dt
+        ticks = cfg.agent_dt / dt
         if abs(ticks - round(ticks)) > 1e-6 or round(ticks) < 1:
-            raise ValueError(f"agent_dt = {agent_dt} s must be a whole multiple of the control "
-                             f"period {dt} s")
-        if (isinstance(termination_penalty, bool) or not isinstance(termination_penalty, (int, float))
-                or not math.isfinite(termination_penalty) or not 0.0 <= termination_penalty <= 1e6):
-            raise ValueError(f"termination_penalty must be a number in [0, 1e6], got "
-                             f"{termination_penalty!r}")
+            raise ValueError(f"agent_dt = {cfg.agent_dt} s must be a whole multiple of the "
+                             f"control period {dt} s")
         self.num_envs = int(num_envs)
         self.n_ticks = int(round(ticks))
         self.agent_dt = self.n_ticks * dt
-        self.source = load_scenario_source(scenario)
-        if not isinstance(impedance, (bool, np.bool_)):
-            raise TypeError(f"impedance must be True or False, got {impedance!r}")
-        if sensor_noise is not None and not isinstance(sensor_noise, (bool, np.bool_)):
-            raise TypeError(f"sensor_noise must be True, False or None, got {sensor_noise!r}")
-        self.impedance = bool(impedance)
-        self.sensor_noise = None if sensor_noise is None else bool(sensor_noise)
-        self.weights = weights or RewardWeights()
-        self.penalty = float(termination_penalty)
-        self.imp = impedance_params or ImpedanceParams.default()
-        self.action_map = ActionMap.named(action_range, self.imp)
+        self.source = load_scenario_source(cfg.scenario)
+        self.impedance = bool(cfg.impedance)
+        self.sensor_noise = None if cfg.sensor_noise is None else bool(cfg.sensor_noise)
+        self.weights = cfg.weights()
+        self.penalty = float(cfg.termination_penalty)
+        self.imp = cfg.impedance_params or ImpedanceParams.default()
+        self.action_map = ActionMap.named(cfg.action_range, self.imp)
+        inner_scheduler = cfg.inner_scheduler
         self.model = ActuatorParams.default()
         self.gains = EdobcParams.default()
         self.sensors_base = SensorParams.default()

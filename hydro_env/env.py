@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import math
-from pathlib import Path
 from typing import Any, SupportsFloat
 
 import gymnasium as gym
@@ -14,13 +13,10 @@ from gymnasium.vector import AutoresetMode, VectorEnv
 from gymnasium.vector.utils import batch_space
 
 from ._layout import N_OBS, TRACE_NAMES, C, E, R
-from .action import ActionMap
 from .batch import INFO_COLUMNS, BatchCore
+from .config import EnvConfig
 from .features import obs_bounds, obs_names
-from .metrics import METRIC_NAMES, reward_weights
-from .params import ImpedanceParams
-from .policy import InLoopScheduler
-from .randomize import ScenarioDistribution
+from .metrics import METRIC_NAMES
 from .scenario import Scenario
 
 _FLAG, _TRUNCATED = R.flag, R.truncated  # plain ints on the hot path
@@ -31,7 +27,7 @@ OBS_NAMES = obs_names("instant")
 assert N_OBS == len(set(OBS_NAMES) | set(obs_names("history")))
 
 
-def observation_space(observation: str = "instant") -> spaces.Box:
+def observation_space(observation: str = EnvConfig.observation) -> spaces.Box:
     """The flat observation Box of one environment with observation kind ``observation``."""
     low, high = obs_bounds(observation)
     return spaces.Box(low, high, dtype=np.float32)
@@ -167,10 +163,13 @@ class HydroImpedanceEnv(gym.Env[np.ndarray, np.ndarray]):
 
     ## Arguments
 
+    The keyword arguments are the fields of :class:`hydro_env.EnvConfig`, which holds
+    their defaults (registered as ``config``: ``gym.spec("HydroImpedance-v1").kwargs``
+    shows them); ``config=`` passes a whole one, and keywords beside it replace its fields:
+
     ```python
-    gym.make("HydroImpedance-v1", scenario="train", impedance=True, sensor_noise=True,
-             agent_dt=0.01, w_v=1.0, w_F=1.0, w_a=0.01, termination_penalty=100.0,
-             action_range="wide", reward="bounded", observation="instant", render_mode=None)
+    gym.make("HydroImpedance-v1", scenario="paper_fig11", agent_dt=0.001)
+    gym.make("HydroImpedance-v1", config=hydro_env.EnvConfig(scenario="paper_fig11"))
     ```
 
     - ``scenario``: a built-in name (``hydro_env.builtin_scenarios()``: ``train``,
@@ -178,16 +177,16 @@ class HydroImpedanceEnv(gym.Env[np.ndarray, np.ndarray]):
       ``train`` is a randomized distribution (``configs/scenarios/train.yaml``).
     - ``impedance``: False gives plain EDOBC.
     - ``sensor_noise``: False gives ideal sensors; None defers to the scenario.
-    - ``agent_dt``: scheduler period in s, a whole multiple of 1 ms (default 10 ticks).
+    - ``agent_dt``: scheduler period in s, a whole multiple of 1 ms, at most 1 s.
     - ``w_v``, ``w_F``, ``w_a``: reward weights; ``termination_penalty``.
     - ``impedance_params``: an ``ImpedanceParams`` with other Table 5 ranges.
     - ``inner_scheduler``: an in-loop scheduler such as ``hydro_env.baselines.FuzzyScheduler()``
       that sets (m_c, b_c) at every 1 ms tick inside the compiled loop (the paper's
       1 kHz fuzzy impedance); the action is then ignored.
-    - ``action_range``: ``"wide"`` (log-scaled, default), ``"paper"`` (Table 5) or a
+    - ``action_range``: ``"wide"`` (log-scaled), ``"paper"`` (Table 5) or a
       ``hydro_env.ActionMap``.
-    - ``reward``: ``"bounded"`` (default) or ``"quadratic"`` (the unbounded penalty).
-    - ``observation``: ``"instant"`` (default) or ``"history"``; see above.
+    - ``reward``: ``"bounded"`` or ``"quadratic"`` (the unbounded penalty).
+    - ``observation``: ``"instant"`` or ``"history"``; see above.
     - ``render_mode``: ``"rgb_array"`` returns a 212 x 400 frame of the last 400 steps,
       drawn with numpy in under 1 ms (``hydro_env.frame``: the force deviation over
       its allowed band, the velocity error, the episode's progress); ``"human"`` shows
@@ -226,23 +225,15 @@ class HydroImpedanceEnv(gym.Env[np.ndarray, np.ndarray]):
 
     metadata = {"render_modes": ["human", "rgb_array"], "render_fps": 10}
 
-    def __init__(self, scenario: str | Path | Scenario | ScenarioDistribution = "train",
-                 impedance: bool = True, sensor_noise: bool | None = True, agent_dt: float = 0.01,
-                 w_v: float = 1.0, w_F: float = 1.0, w_a: float = 0.01,
-                 termination_penalty: float = 100.0,
-                 impedance_params: ImpedanceParams | None = None,
-                 inner_scheduler: InLoopScheduler | None = None,
-                 action_range: str | ActionMap = "wide", reward: str = "bounded",
-                 observation: str = "instant", render_mode: str | None = None) -> None:
+    def __init__(self, config: EnvConfig | None = None, render_mode: str | None = None,
+                 **overrides: Any) -> None:
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
             raise ValueError(f"render_mode must be one of {self.metadata['render_modes']} or None, "
                              f"got {render_mode!r}")
         self.render_mode = render_mode
-        self.core = BatchCore(1, scenario, impedance=impedance, sensor_noise=sensor_noise,
-                              agent_dt=agent_dt, weights=reward_weights(w_v, w_F, w_a, reward),
-                              termination_penalty=termination_penalty,
-                              impedance_params=impedance_params, inner_scheduler=inner_scheduler,
-                              action_range=action_range, observation=observation)
+        self.core = BatchCore(1, config, **overrides)
+        self.config = self.core.config
+        observation = self.config.observation
         self.observation_space = observation_space(observation)
         self.action_space = action_space()
         # the agent rate: a recorded video plays in real time
@@ -412,16 +403,10 @@ class HydroImpedanceVectorEnv(VectorEnv):
     #: the autoreset modes offered
     AUTORESET_MODES = (AutoresetMode.NEXT_STEP, AutoresetMode.SAME_STEP)
 
-    def __init__(self, num_envs: int = 1,
-                 scenario: str | Path | Scenario | ScenarioDistribution = "train",
-                 impedance: bool = True, sensor_noise: bool | None = True, agent_dt: float = 0.01,
-                 w_v: float = 1.0, w_F: float = 1.0, w_a: float = 0.01,
-                 termination_penalty: float = 100.0,
-                 impedance_params: ImpedanceParams | None = None,
-                 inner_scheduler: InLoopScheduler | None = None,
-                 action_range: str | ActionMap = "wide", reward: str = "bounded",
-                 observation: str = "instant", render_mode: str | None = None,
-                 autoreset_mode: str | AutoresetMode = AutoresetMode.NEXT_STEP) -> None:
+    def __init__(self, num_envs: int = 1, config: EnvConfig | None = None,
+                 render_mode: str | None = None,
+                 autoreset_mode: str | AutoresetMode = AutoresetMode.NEXT_STEP,
+                 **overrides: Any) -> None:
         if render_mode is not None:
             raise ValueError("the native vector env does not render; use HydroImpedanceEnv")
         try:
@@ -433,14 +418,11 @@ class HydroImpedanceVectorEnv(VectorEnv):
             raise ValueError(f"autoreset_mode must be one of {offered}, got {autoreset_mode!r}")
         self.autoreset_mode = mode
         self.metadata = {**type(self).metadata, "autoreset_mode": mode}
-        self.core = BatchCore(num_envs, scenario, impedance=impedance, sensor_noise=sensor_noise,
-                              agent_dt=agent_dt, weights=reward_weights(w_v, w_F, w_a, reward),
-                              termination_penalty=termination_penalty,
-                              impedance_params=impedance_params, inner_scheduler=inner_scheduler,
-                              action_range=action_range, observation=observation)
+        self.core = BatchCore(num_envs, config, **overrides)
+        self.config = self.core.config
         self.num_envs = self.core.num_envs
         self.render_mode = None
-        self.single_observation_space = observation_space(observation)
+        self.single_observation_space = observation_space(self.config.observation)
         self.single_action_space = action_space()
         self.observation_space = batch_space(self.single_observation_space, self.num_envs)
         self.action_space = batch_space(self.single_action_space, self.num_envs)

@@ -69,14 +69,6 @@ class RewardWeights:
 REWARD_FORMS = ("bounded", "quadratic")
 
 
-def reward_weights(w_v: float = 1.0, w_F: float = 1.0, w_a: float = 0.01,
-                   reward: str = "bounded") -> RewardWeights:
-    """The :class:`RewardWeights` of the environment's ``w_*`` and ``reward`` arguments."""
-    if reward not in REWARD_FORMS:
-        raise ValueError(f"reward must be one of {list(REWARD_FORMS)}, got {reward!r}")
-    return RewardWeights(w_v=w_v, w_F=w_F, w_a=w_a, bounded=reward == "bounded")
-
-
 def band_excess(force: np.ndarray, force_nominal: np.ndarray, delta_frac: float) -> np.ndarray:
     """viol = max(0, |F_L - F_Ld| - delta), N, with delta = delta_frac*F_Ld."""
     delta = delta_frac * np.abs(force_nominal)

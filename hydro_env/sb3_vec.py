@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import inspect
 from collections.abc import Iterable, Sequence
 from typing import Any
 
@@ -13,8 +12,8 @@ from stable_baselines3.common.vec_env.base_vec_env import VecEnv, VecEnvIndices,
 
 from ._layout import R
 from .batch import BatchCore
-from .env import HydroImpedanceEnv, action_space, observation_space
-from .metrics import reward_weights
+from .config import EnvConfig
+from .env import action_space, observation_space
 
 
 class HydroImpedanceSB3VecEnv(VecEnv):
@@ -31,13 +30,12 @@ class HydroImpedanceSB3VecEnv(VecEnv):
     (without ``render_mode``).
     """
 
-    def __init__(self, n_envs: int = 1, **env_kwargs: Any) -> None:
-        weights = reward_weights(env_kwargs.pop("w_v", 1.0), env_kwargs.pop("w_F", 1.0),
-                                 env_kwargs.pop("w_a", 0.01), env_kwargs.pop("reward", "bounded"))
-        if env_kwargs.get("render_mode") is not None:
+    def __init__(self, n_envs: int = 1, config: EnvConfig | None = None,
+                 render_mode: str | None = None, **overrides: Any) -> None:
+        if render_mode is not None:
             raise ValueError("HydroImpedanceSB3VecEnv does not render; use HydroImpedanceEnv")
-        env_kwargs.pop("render_mode", None)
-        self.core = BatchCore(n_envs, weights=weights, **env_kwargs)
+        self.core = BatchCore(n_envs, config, **overrides)
+        self.config = self.core.config
         self.render_mode = None
         super().__init__(self.core.num_envs, observation_space(self.core.observation),
                          action_space())
@@ -115,26 +113,24 @@ class HydroImpedanceSB3VecEnv(VecEnv):
         return indices
 
 
-def make_sb3_vec_env(n_envs: int = 1, seed: int | None = None, **env_kwargs: Any
-                     ) -> HydroImpedanceSB3VecEnv:
+def make_sb3_vec_env(n_envs: int = 1, seed: int | None = None, config: EnvConfig | None = None,
+                     **overrides: Any) -> HydroImpedanceSB3VecEnv:
     """An SB3 ``VecEnv`` of ``n_envs`` actuators on the batched compiled core.
 
     Args:
         n_envs: number of environments.
         seed: if given, environment i is seeded with seed + i at the first reset.
-        **env_kwargs: arguments of :class:`~hydro_env.env.HydroImpedanceEnv`
-            (``scenario``, ``impedance``, ``sensor_noise``, ``agent_dt``, weights ...).
+        config: the environment's :class:`~hydro_env.config.EnvConfig` (default: the
+            registered defaults).
+        **overrides: fields of the config to replace, the keyword arguments of
+            :class:`~hydro_env.env.HydroImpedanceEnv` (``scenario``, ``agent_dt`` ...).
 
     Example:
         >>> from stable_baselines3 import PPO
         >>> venv = make_sb3_vec_env(16, seed=0)
         >>> model = PPO("MlpPolicy", venv).learn(10_000)  # doctest: +SKIP
     """
-    allowed = set(inspect.signature(HydroImpedanceEnv.__init__).parameters) - {"self"}
-    unknown = set(env_kwargs) - allowed
-    if unknown:
-        raise TypeError(f"make_sb3_vec_env() got unexpected keyword argument(s) {sorted(unknown)}")
-    venv = HydroImpedanceSB3VecEnv(n_envs, **env_kwargs)
+    venv = HydroImpedanceSB3VecEnv(n_envs, config, **overrides)
     if seed is not None:
         venv.seed(seed)
     return venv

@@ -13,6 +13,7 @@ import numpy as np
 from . import _kernel
 from ._layout import FLAG_NONPHYSICAL, FLAG_STOP, TRACE_NAMES
 from .action import ActionMap
+from .config import EnvConfig
 from .core import CHUNK_SUBSTEPS, Episode, Schedule, make_episode, pack_plant, run_fast
 from .metrics import RewardWeights, episode_metrics, reference_velocity
 from .params import ActuatorParams, ImpedanceParams, SimParams
@@ -120,7 +121,7 @@ def _schedule_or_default(schedule: Schedule | None, imp: ImpedanceParams) -> Sch
 def run_scenario(scenario: str | Path | Scenario, schedule: Schedule | None = None,
                  impedance: bool = True, sensor_noise: bool | None = True, seed: int | None = 0,
                  plant: Mapping[str, Any] | None = None,
-                 action_range: str | ActionMap = "wide") -> ScenarioResult:
+                 action_range: str | ActionMap = EnvConfig.action_range) -> ScenarioResult:
     """Run one scenario closed loop (EDOBC + impedance rule) on the compiled kernel.
 
     Args:

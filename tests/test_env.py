@@ -8,6 +8,7 @@ import subprocess
 import sys
 import warnings
 from pathlib import Path
+from typing import Any
 
 import gymnasium as gym
 import numpy as np
@@ -16,10 +17,18 @@ from gymnasium.utils.env_checker import check_env
 from stable_baselines3.common.env_checker import check_env as sb3_check_env
 
 import hydro_env
-from hydro_env import HydroImpedanceEnv, builtin_scenarios, parse_scenario, run_scenario
+from hydro_env import (
+    EnvConfig,
+    HydroImpedanceEnv,
+    HydroImpedanceVectorEnv,
+    builtin_scenarios,
+    parse_scenario,
+    run_scenario,
+)
 from hydro_env._kernel import score_ticks
 from hydro_env._layout import ACCUM, ENV, N_TR, TR, E
 from hydro_env.metrics import RewardWeights, cost_terms
+from hydro_env.sb3_vec import make_sb3_vec_env
 
 SCENARIOS = builtin_scenarios()
 
@@ -381,17 +390,50 @@ def test_human_render_opens_a_window_on_a_display(tmp_path: Path) -> None:
     assert second == "[]"
 
 
-def test_spec_kwargs_are_the_documented_defaults_and_length_is_known_before_reset() -> None:
-    import inspect
-
+def test_the_config_alone_makes_the_registered_env_and_length_is_known_before_reset() -> None:
+    """The defaults live in EnvConfig only: the env built from ``EnvConfig()`` alone (each
+    adapter) gives the episodes ``gym.make`` gives with no argument, and keywords replace
+    a config's fields, under ``gym.make`` too."""
     spec = gym.spec("HydroImpedance-v1")
-    defaults = {k: p.default for k, p in inspect.signature(HydroImpedanceEnv.__init__).parameters.items()
-                if k != "self"}
-    assert spec.kwargs and all(defaults[k] == v for k, v in spec.kwargs.items())
-    assert set(defaults) - set(spec.kwargs) <= {"impedance_params", "inner_scheduler", "render_mode"}
-    env = gym.make("HydroImpedance-v1", scenario="paper_fig11")
-    assert env.unwrapped.max_episode_steps == 1500  # 15 s at 10 ms, before any reset
+    assert spec.kwargs == {"config": EnvConfig()}
+    assert set(EnvConfig.names()) >= {"scenario", "agent_dt", "w_v", "observation"}
+
+    def episode(env: Any) -> list[float]:
+        obs, _ = env.reset(seed=11)
+        out = list(obs)
+        for k in range(60):
+            obs, reward, *_ = env.step(np.array([np.sin(k / 7), -0.3], dtype=np.float32))
+            out += [*obs, reward]
+        return out
+
+    made = episode(gym.make("HydroImpedance-v1"))
+    assert episode(HydroImpedanceEnv(config=EnvConfig())) == made
+    assert episode(HydroImpedanceEnv()) == made
+    vec = HydroImpedanceVectorEnv(1, config=EnvConfig())
+    obs, _ = vec.reset(seed=11)
+    out = list(obs[0])
+    for k in range(60):
+        obs, reward, *_ = vec.step(np.array([[np.sin(k / 7), -0.3]], dtype=np.float32))
+        out += [*obs[0], reward[0]]
+    assert out == made
+    sb3 = make_sb3_vec_env(1, seed=11, config=EnvConfig())
+    out = list(sb3.reset()[0])
+    for k in range(60):
+        obs, reward, *_ = sb3.step(np.array([[np.sin(k / 7), -0.3]], dtype=np.float32))
+        out += [*obs[0], reward[0]]
+    assert out == made
+    cfg = EnvConfig(scenario="paper_fig11", agent_dt=0.02)
+    for env in (gym.make("HydroImpedance-v1", config=cfg),
+                gym.make("HydroImpedance-v1", scenario="paper_fig11", agent_dt=0.02),
+                gym.make("HydroImpedance-v1", config=EnvConfig(agent_dt=0.02),
+                         scenario="paper_fig11")):
+        assert env.unwrapped.config == cfg
+        assert env.unwrapped.max_episode_steps == 750  # 15 s at 20 ms, before any reset
     assert gym.make("HydroImpedance-v1").unwrapped.max_episode_steps == 1000  # train: 10 s
+    with pytest.raises(TypeError, match="agent_dtt"):
+        gym.make("HydroImpedance-v1", agent_dtt=0.01)
+    with pytest.raises(TypeError, match="config must be an EnvConfig"):
+        HydroImpedanceEnv(config={"agent_dt": 0.01})  # type: ignore[arg-type]
 
 
 def test_pickle_roundtrip_continues_identically() -> None:

@@ -1,0 +1,120 @@
+"""The environment's configuration: the one place where its defaults are written.
+
+Every environment adapter (:class:`~hydro_env.env.HydroImpedanceEnv`,
+:class:`~hydro_env.env.HydroImpedanceVectorEnv`, the SB3 ``VecEnv`` of
+:mod:`hydro_env.sb3_vec`), the batched core under them and the registration in
+``hydro_env/__init__.py`` take an :class:`EnvConfig`; their keyword arguments are its
+fields. ``EnvConfig()`` is the registered ``HydroImpedance-v1``.
+
+Example:
+    >>> import gymnasium as gym
+    >>> import hydro_env
+    >>> cfg = hydro_env.EnvConfig(scenario="paper_fig11", agent_dt=0.001)
+    >>> env = gym.make("HydroImpedance-v1", config=cfg)          # the same as
+    >>> env = gym.make("HydroImpedance-v1", scenario="paper_fig11", agent_dt=0.001)
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from dataclasses import dataclass
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+
+from .metrics import REWARD_FORMS, RewardWeights
+
+if TYPE_CHECKING:
+    from .action import ActionMap
+    from .params import ImpedanceParams
+    from .policy import InLoopScheduler
+    from .randomize import ScenarioDistribution
+    from .scenario import Scenario
+
+#: s, the longest agent step: one step is one compiled call, which Ctrl-C cannot break, so
+#: it is kept to a second of plant time (a second of wall time at most on the stiffest
+#: plant the substep cap admits; ours, docs/model.md)
+MAX_AGENT_DT = 1.0
+#: the largest termination penalty (ours: a step's reward stays finite)
+MAX_PENALTY = 1e6
+
+
+def _real(value: Any) -> bool:
+    return not isinstance(value, bool) and isinstance(value, (int, float, np.integer, np.floating))
+
+
+@dataclass(frozen=True)
+class EnvConfig:
+    """Arguments of the environment, checked when made (a ``ValueError`` or ``TypeError``
+    naming the field). The scenario is loaded, and the action range and observation kind
+    resolved, by the batched core that takes the config."""
+
+    # a built-in name ("train", "paper_fig11" ...), a YAML file, a Scenario or a
+    # ScenarioDistribution (docs/scenarios.md)
+    scenario: str | Path | Scenario | ScenarioDistribution = "train"
+    # False: plain EDOBC, the impedance rule held off (the paper's Figs. 12-13 "without")
+    impedance: bool = True
+    # False: ideal sensors; None: the scenario's own choice
+    sensor_noise: bool | None = True
+    # s, the scheduler period: a whole multiple of the 1 ms control period, in (0, 1] (ours)
+    agent_dt: float = 0.01
+    # -, reward weights of the velocity error, band violation and action change
+    # (hydro_env.metrics.RewardWeights holds their defaults and bounds)
+    w_v: float = RewardWeights.w_v
+    w_F: float = RewardWeights.w_F
+    w_a: float = RewardWeights.w_a
+    # -, subtracted once when an episode terminates early (an end stop); in [0, 1e6] (ours)
+    termination_penalty: float = 100.0
+    # "wide" (log-scaled), "paper" (Table 5, linear) or a hydro_env.ActionMap
+    action_range: str | ActionMap = "wide"
+    # "bounded" (saturated cost terms) or "quadratic" (the unbounded penalty)
+    reward: str = "bounded"
+    # "instant" (13 entries) or "history" (18; hydro_env.features)
+    observation: str = "instant"
+    # other Table 5 ranges and band; None: ImpedanceParams.default()
+    impedance_params: ImpedanceParams | None = None
+    # a scheduler that sets (m_c, b_c) inside the 1 kHz loop (the paper's fuzzy table);
+    # the action is then ignored
+    inner_scheduler: InLoopScheduler | None = None
+
+    def __post_init__(self) -> None:
+        if not isinstance(self.impedance, (bool, np.bool_)):
+            raise TypeError(f"impedance must be True or False, got {self.impedance!r}")
+        if self.sensor_noise is not None and not isinstance(self.sensor_noise, (bool, np.bool_)):
+            raise TypeError(f"sensor_noise must be True, False or None, got {self.sensor_noise!r}")
+        dt = self.agent_dt
+        if not _real(dt) or not math.isfinite(dt) or not 0 < dt <= MAX_AGENT_DT:
+            raise ValueError(f"agent_dt must be a number of seconds in (0, {MAX_AGENT_DT:g}], "
+                             f"got {dt!r}")
+        pen = self.termination_penalty
+        if not _real(pen) or not math.isfinite(pen) or not 0.0 <= pen <= MAX_PENALTY:
+            raise ValueError(f"termination_penalty must be a number in [0, {MAX_PENALTY:g}], got "
+                             f"{pen!r}")
+        if self.reward not in REWARD_FORMS:
+            raise ValueError(f"reward must be one of {list(REWARD_FORMS)}, got {self.reward!r}")
+        self.weights()  # the weights' own checks (types, bounds)
+
+    @classmethod
+    def make(cls, config: EnvConfig | None = None, **overrides: Any) -> EnvConfig:
+        """``config`` (default ``EnvConfig()``) with ``overrides`` of its fields; an unknown
+        name is a ``TypeError`` naming it, as a misspelled keyword argument is."""
+        base = cls() if config is None else config
+        if not isinstance(base, cls):
+            raise TypeError(f"config must be an EnvConfig, got {type(base).__name__}")
+        unknown = sorted(set(overrides) - set(cls.names()))
+        if unknown:
+            raise TypeError(f"unexpected keyword argument(s) {unknown}; the environment takes "
+                            f"{', '.join(cls.names())}")
+        return dataclasses.replace(base, **overrides) if overrides else base
+
+    @classmethod
+    def names(cls) -> tuple[str, ...]:
+        """The fields, in order: the environment's keyword arguments."""
+        return tuple(f.name for f in dataclasses.fields(cls))
+
+    def weights(self) -> RewardWeights:
+        """The per-tick cost's :class:`~hydro_env.metrics.RewardWeights`."""
+        return RewardWeights(w_v=self.w_v, w_F=self.w_F, w_a=self.w_a,
+                             bounded=self.reward == "bounded")
