@@ -45,7 +45,7 @@ demo: $(STAMP)
 		--out results/demo/test --overwrite
 	$(PY) -m hydro_env.tools.hydro_bench --policies $(BENCH_POLICIES) --suite shift --jobs 2 \
 		--out results/demo/shift --overwrite
-	$(PY) -m hydro_env.baselines.fuzzy_cli show --figure results/demo/fuzzy_tables.png \
+	$(PY) -m hydro_env.tools.fuzzy_cli show --figure results/demo/fuzzy_tables.png \
 		--markdown results/demo/fuzzy_tables.md > /dev/null
 	$(PY) -m hydro_env.tools.record --policy ppo --scenario paper_fig11 \
 		--out results/demo/ppo_paper_fig11.mp4
@@ -69,8 +69,8 @@ train: $(STAMP)
 ## Reproduce the learned tables: CMA-ES on the closed-loop cost (configs/fuzzy_tuned.yaml),
 ## then the shipped agent distilled into a table (configs/fuzzy_distilled.yaml).
 tables: $(STAMP)
-	$(PY) -m hydro_env.baselines.fuzzy_cli tune --overwrite --no-progress
-	$(PY) -m hydro_env.baselines.fuzzy_cli distill --no-progress
+	$(PY) -m hydro_env.tools.fuzzy_cli tune --overwrite --no-progress
+	$(PY) -m hydro_env.tools.fuzzy_cli distill --no-progress
 
 lint: $(STAMP)
 	$(PY) -m ruff check .

@@ -14,8 +14,6 @@
   overload, another otherwise (``configs/switching.yaml``).
 - :func:`oracle_costs`: the best constant per episode in hindsight
   (``oracle_const``), the ceiling of every constant policy (not deployable).
-- :mod:`hydro_env.baselines.headroom`: how far above ``oracle_const`` two richer
-  hindsight schedules get (per-episode switching, piecewise-constant in time).
 - Plain EDOBC is the environment with ``impedance=False`` (the action is ignored).
 
 Every policy has SB3's ``predict(observation, state, episode_start, deterministic)``

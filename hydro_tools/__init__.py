@@ -3,6 +3,10 @@
 - ``hydro-bench`` (:mod:`hydro_env.tools.hydro_bench`): the policy benchmark on the fixed
   suites of :mod:`hydro_env.protocol`, for baselines and learned schedulers alike;
   :mod:`hydro_env.tools.seed_report` summarizes training seeds from its output.
+- ``hydro-fuzzy`` (:mod:`hydro_env.tools.fuzzy_cli`): the Mamdani tables, shown, tuned
+  by CMA-ES or distilled from a learned scheduler (:mod:`hydro_env.baselines.fuzzy_learn`).
+- :mod:`hydro_env.tools.headroom`: how far above ``oracle_const`` two richer hindsight
+  schedules get (per-episode switching, piecewise-constant in time).
 - Speed: :mod:`hydro_env.tools.bench_sim` (the compiled closed loop),
   :mod:`hydro_env.tools.bench_env` (Gymnasium steps/s against Pendulum-v1),
   :mod:`hydro_env.tools.bench_fuzzy` (the fuzzy scheduler),

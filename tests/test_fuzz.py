@@ -297,7 +297,7 @@ def _cli_vocabulary(folder: Path) -> dict[str, tuple[Callable[[list[str]], int],
     from hydro_env.agents import shipped_model_path
     from hydro_env.agents.export import main as export_main
     from hydro_env.agents.train import main as train_main
-    from hydro_env.baselines.fuzzy_cli import main as fuzzy_main
+    from hydro_env.tools.fuzzy_cli import main as fuzzy_main
     from hydro_env.tools.hydro_bench import main as bench_main
 
     suite = folder / "suite"

@@ -11,7 +11,7 @@ import pytest
 
 from hydro_env.action import ActionMap
 from hydro_env.baselines import FixedImpedance, FuzzyScheduler, load_switching
-from hydro_env.baselines.fuzzy_cli import main as fuzzy_main
+from hydro_env.tools.fuzzy_cli import main as fuzzy_main
 from hydro_env.baselines.fuzzy_learn import (
     CHECKPOINT_MAGIC,
     N_SETS,
@@ -97,7 +97,7 @@ class _Payload:
 def test_a_planted_checkpoint_never_runs(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     """hydro-fuzzy tune --resume unpickles only a checkpoint with this user's MAC: a planted
     pickle is refused (exit 2, nothing run, nothing created); --trust-checkpoint opts in."""
-    from hydro_env.baselines.fuzzy_cli import main
+    from hydro_env.tools.fuzzy_cli import main
 
     marker = tmp_path / "ran"
     planted = tmp_path / "ckpt" / "planted.pkl"

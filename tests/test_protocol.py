@@ -76,7 +76,7 @@ def test_the_shift_suite_is_apart_from_everything_tuned_or_selected() -> None:
                 assert not min(shift) <= node.value <= max(shift), f"{rel}: {node.value}"
     # the training and tuning commands never take a named suite other than their own
     for rel in ("agents/train.py", "baselines/fuzzy_learn.py", "baselines/best_fixed.py",
-                "baselines/switching.py", "baselines/fuzzy_cli.py"):
+                "baselines/switching.py", "hydro_tools/fuzzy_cli.py"):
         assert "\"shift\"" not in (repo / rel).read_text(), rel
 
 

@@ -22,7 +22,7 @@ import numpy as np
 
 from hydro_env.outdir import OneLineParser
 
-from .fuzzy import TABLES, FuzzyConfig, FuzzyScheduler, load_fuzzy_config, table_path, write_fuzzy_config
+from hydro_env.baselines.fuzzy import TABLES, FuzzyConfig, FuzzyScheduler, load_fuzzy_config, table_path, write_fuzzy_config
 
 # --------------------------------------------------------------------------- show
 
@@ -122,7 +122,7 @@ def _header(kind: str, command: str, seconds: float, extra: Sequence[str]) -> st
 
 
 def _tune(a: argparse.Namespace, command: str) -> int:
-    from .fuzzy_learn import tune
+    from hydro_env.baselines.fuzzy_learn import tune
 
     ckpt = Path(a.checkpoint)
     if a.resume and not ckpt.is_file():
@@ -136,7 +136,7 @@ def _tune(a: argparse.Namespace, command: str) -> int:
         if not lo <= value <= hi:
             raise CliError(f"{name} must be in {lo}..{hi}, got {value}")
     if a.resume:
-        from .fuzzy_learn import load_state
+        from hydro_env.baselines.fuzzy_learn import load_state
 
         try:
             load_state(ckpt, a.trust_checkpoint)  # before anything is created
@@ -172,7 +172,7 @@ def _distill(a: argparse.Namespace, command: str) -> int:
     from hydro_env.agents.scheduler import load_scheduler
     from hydro_env.params import model_file
 
-    from .fuzzy_learn import distill
+    from hydro_env.baselines.fuzzy_learn import distill
 
     model = model_file(a.model)
     if not model.is_file():

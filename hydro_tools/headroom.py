@@ -22,7 +22,7 @@ scheduler of the same class gets. The run also prints the fuzzy scheduler, the
 stored ``best_fixed`` and ``switching`` and the shipped agent on the same episodes,
 with the score of each against the fuzzy scheduler and ``oracle_const`` there::
 
-    python -m hydro_env.baselines.headroom --seeds 100 --segments 5
+    python -m hydro_env.tools.headroom --seeds 100 --segments 5
 
 The episodes are ``train`` draws of the tuning seeds (``TUNING_SEEDS``), which
 ``best_fixed`` and ``switching`` are tuned on, so the run touches neither the
@@ -47,9 +47,9 @@ from hydro_env.outdir import OneLineParser
 from hydro_env.protocol import TUNING_SEEDS, score
 from hydro_env.stats import bootstrap_ci
 
-from .grid import BATCH, constant_actions, grid_metrics, log_grid, wide_pairs
-from .oracle import GRID_B, GRID_M
-from .switching import _SwitchingTable
+from hydro_env.baselines.grid import BATCH, constant_actions, grid_metrics, log_grid, wide_pairs
+from hydro_env.baselines.oracle import GRID_B, GRID_M
+from hydro_env.baselines.switching import _SwitchingTable
 
 _TIME = OBS_NAMES.index("time")
 #: Masses of the default ``oracle_switching`` grid, N*s^2/m (decades over the wide range).
@@ -136,9 +136,7 @@ def policy_costs(scenario: str, seeds: Sequence[int]) -> dict[str, np.ndarray]:
     """Per-episode costs of the fuzzy scheduler, the stored constants and the shipped agent."""
     from hydro_env.agents import load_shipped
 
-    from .best_fixed import load_best_fixed
-    from .fuzzy import load_fuzzy
-    from .switching import load_switching
+    from hydro_env.baselines import load_best_fixed, load_fuzzy, load_switching
 
     policies = {"fuzzy (paper)": load_fuzzy(), "best_fixed": load_best_fixed(),
                 "switching": load_switching(), "PPO agent (ppo)": load_shipped("ppo")}
@@ -161,7 +159,7 @@ def report(costs: dict[str, np.ndarray], fuzzy: str, oracle: str) -> str:
 
 def main(argv: list[str] | None = None) -> int:
     """Command line: measure the hindsight ceilings and print the table."""
-    p = OneLineParser(prog="python -m hydro_env.baselines.headroom",
+    p = OneLineParser(prog="python -m hydro_env.tools.headroom",
                       description="Hindsight ceilings above oracle_const (the score's 100).")
     p.add_argument("--seeds", type=int, default=100, help="train draws of the tuning seeds")
     p.add_argument("--segments", type=int, default=5, help="time segments of oracle_segments")
