@@ -20,9 +20,15 @@ from pathlib import Path
 
 import numpy as np
 
+from hydro_env.baselines.fuzzy import (
+    TABLES,
+    FuzzyConfig,
+    FuzzyScheduler,
+    load_fuzzy_config,
+    table_path,
+    write_fuzzy_config,
+)
 from hydro_env.outdir import OneLineParser
-
-from hydro_env.baselines.fuzzy import TABLES, FuzzyConfig, FuzzyScheduler, load_fuzzy_config, table_path, write_fuzzy_config
 
 # --------------------------------------------------------------------------- show
 
@@ -170,9 +176,8 @@ def _tune(a: argparse.Namespace, command: str) -> int:
 
 def _distill(a: argparse.Namespace, command: str) -> int:
     from hydro_env.agents.scheduler import load_scheduler
-    from hydro_env.params import model_file
-
     from hydro_env.baselines.fuzzy_learn import distill
+    from hydro_env.params import model_file
 
     model = model_file(a.model)
     if not model.is_file():

@@ -41,15 +41,14 @@ import numpy as np
 from tqdm import tqdm
 
 from hydro_env.action import ActionMap
+from hydro_env.baselines.grid import BATCH, constant_actions, grid_metrics, log_grid, wide_pairs
+from hydro_env.baselines.oracle import GRID_B, GRID_M
+from hydro_env.baselines.switching import _SwitchingTable
 from hydro_env.env import OBS_NAMES
 from hydro_env.evaluation import episode_metrics_batch
 from hydro_env.outdir import OneLineParser
 from hydro_env.protocol import TUNING_SEEDS, score
 from hydro_env.stats import bootstrap_ci
-
-from hydro_env.baselines.grid import BATCH, constant_actions, grid_metrics, log_grid, wide_pairs
-from hydro_env.baselines.oracle import GRID_B, GRID_M
-from hydro_env.baselines.switching import _SwitchingTable
 
 _TIME = OBS_NAMES.index("time")
 #: Masses of the default ``oracle_switching`` grid, N*s^2/m (decades over the wide range).
@@ -135,7 +134,6 @@ def segment_search(scenario: str, seeds: Sequence[int], pairs: Sequence[tuple[fl
 def policy_costs(scenario: str, seeds: Sequence[int]) -> dict[str, np.ndarray]:
     """Per-episode costs of the fuzzy scheduler, the stored constants and the shipped agent."""
     from hydro_env.agents import load_shipped
-
     from hydro_env.baselines import load_best_fixed, load_fuzzy, load_switching
 
     policies = {"fuzzy (paper)": load_fuzzy(), "best_fixed": load_best_fixed(),

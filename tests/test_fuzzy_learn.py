@@ -11,7 +11,6 @@ import pytest
 
 from hydro_env.action import ActionMap
 from hydro_env.baselines import FixedImpedance, FuzzyScheduler, load_switching
-from hydro_env.tools.fuzzy_cli import main as fuzzy_main
 from hydro_env.baselines.fuzzy_learn import (
     CHECKPOINT_MAGIC,
     N_SETS,
@@ -26,6 +25,7 @@ from hydro_env.baselines.fuzzy_learn import (
 )
 from hydro_env.params import ImpedanceParams
 from hydro_env.protocol import TUNING_SEEDS
+from hydro_env.tools.fuzzy_cli import main as fuzzy_main
 
 #: A tiny selection set for smoke runs: two train draws, no paper figure.
 TINY_VALIDATION = ((5000, 5001), ())
