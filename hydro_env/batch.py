@@ -89,7 +89,7 @@ class BatchCore:
     (m_c, b_c) at every 1 ms tick inside the compiled loop and the action is ignored.
     """
 
-    def __init__(self, num_envs: int, config: EnvConfig | None = None, **overrides: Any) -> None:
+    def __init__(self, num_envs: int, *, config: EnvConfig | None = None, **overrides: Any) -> None:
         cfg = EnvConfig.make(config, **overrides)
         self.config = cfg
         self.observation = check_observation(cfg.observation)

@@ -225,13 +225,13 @@ class HydroImpedanceEnv(gym.Env[np.ndarray, np.ndarray]):
 
     metadata = {"render_modes": ["human", "rgb_array"], "render_fps": 10}
 
-    def __init__(self, config: EnvConfig | None = None, render_mode: str | None = None,
+    def __init__(self, *, config: EnvConfig | None = None, render_mode: str | None = None,
                  **overrides: Any) -> None:
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
             raise ValueError(f"render_mode must be one of {self.metadata['render_modes']} or None, "
                              f"got {render_mode!r}")
         self.render_mode = render_mode
-        self.core = BatchCore(1, config, **overrides)
+        self.core = BatchCore(1, config=config, **overrides)
         self.config = self.core.config
         observation = self.config.observation
         self.observation_space = observation_space(observation)
@@ -403,7 +403,7 @@ class HydroImpedanceVectorEnv(VectorEnv):
     #: the autoreset modes offered
     AUTORESET_MODES = (AutoresetMode.NEXT_STEP, AutoresetMode.SAME_STEP)
 
-    def __init__(self, num_envs: int = 1, config: EnvConfig | None = None,
+    def __init__(self, num_envs: int = 1, *, config: EnvConfig | None = None,
                  render_mode: str | None = None,
                  autoreset_mode: str | AutoresetMode = AutoresetMode.NEXT_STEP,
                  **overrides: Any) -> None:
@@ -418,7 +418,7 @@ class HydroImpedanceVectorEnv(VectorEnv):
             raise ValueError(f"autoreset_mode must be one of {offered}, got {autoreset_mode!r}")
         self.autoreset_mode = mode
         self.metadata = {**type(self).metadata, "autoreset_mode": mode}
-        self.core = BatchCore(num_envs, config, **overrides)
+        self.core = BatchCore(num_envs, config=config, **overrides)
         self.config = self.core.config
         self.num_envs = self.core.num_envs
         self.render_mode = None

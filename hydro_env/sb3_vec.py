@@ -30,11 +30,11 @@ class HydroImpedanceSB3VecEnv(VecEnv):
     (without ``render_mode``).
     """
 
-    def __init__(self, n_envs: int = 1, config: EnvConfig | None = None,
+    def __init__(self, n_envs: int = 1, *, config: EnvConfig | None = None,
                  render_mode: str | None = None, **overrides: Any) -> None:
         if render_mode is not None:
             raise ValueError("HydroImpedanceSB3VecEnv does not render; use HydroImpedanceEnv")
-        self.core = BatchCore(n_envs, config, **overrides)
+        self.core = BatchCore(n_envs, config=config, **overrides)
         self.config = self.core.config
         self.render_mode = None
         super().__init__(self.core.num_envs, observation_space(self.core.observation),
@@ -113,8 +113,8 @@ class HydroImpedanceSB3VecEnv(VecEnv):
         return indices
 
 
-def make_sb3_vec_env(n_envs: int = 1, seed: int | None = None, config: EnvConfig | None = None,
-                     **overrides: Any) -> HydroImpedanceSB3VecEnv:
+def make_sb3_vec_env(n_envs: int = 1, seed: int | None = None, *,
+                     config: EnvConfig | None = None, **overrides: Any) -> HydroImpedanceSB3VecEnv:
     """An SB3 ``VecEnv`` of ``n_envs`` actuators on the batched compiled core.
 
     Args:
@@ -130,7 +130,7 @@ def make_sb3_vec_env(n_envs: int = 1, seed: int | None = None, config: EnvConfig
         >>> venv = make_sb3_vec_env(16, seed=0)
         >>> model = PPO("MlpPolicy", venv).learn(10_000)  # doctest: +SKIP
     """
-    venv = HydroImpedanceSB3VecEnv(n_envs, config, **overrides)
+    venv = HydroImpedanceSB3VecEnv(n_envs, config=config, **overrides)
     if seed is not None:
         venv.seed(seed)
     return venv

@@ -112,7 +112,7 @@ def _check_scenario(data: Any) -> None:
         try:
             source = load_scenario_source(path)
             check_starts(source, [0, 1, 2])
-            core = BatchCore(1, source)
+            core = BatchCore(1, scenario=source)
             core.reset_env(0, np.random.default_rng(0))
             core.step(np.zeros((1, 2)), np.ones(1, dtype=bool))
         except ValueError as exc:
