@@ -28,7 +28,7 @@ from typing import Any
 
 import numpy as np
 
-from hydro_env.outdir import interrupt_code, run_cli
+from hydro_env.outdir import report_interrupt, run_cli
 from hydro_env.params import SHIPPED_MODELS, model_file
 
 from .scheduler import LearnedScheduler, load_scheduler
@@ -218,10 +218,7 @@ def main(argv: list[str] | None = None) -> int:
         print(f"hydro-export: {' '.join(str(exc).split())}", file=sys.stderr)
         return 2
     except KeyboardInterrupt as exc:
-        code = interrupt_code(exc)
-        print(f"hydro-export: {'terminated' if code == 143 else 'interrupted'}; {a.out} is as "
-              "it was before this run", file=sys.stderr)
-        return code
+        return report_interrupt("hydro-export", exc, f"{a.out} is as it was before this run")
     print(f"wrote {out} ({out.stat().st_size / 1024:.0f} kB)")
     if a.check:
         diff = max_action_difference(out, a.model, a.check)

@@ -946,19 +946,17 @@ def main(argv: list[str] | None = None) -> int:
               trust_model=a.trust_model)
         return 0
     except KeyboardInterrupt as exc:
-        from hydro_env.outdir import interrupt_code
+        from hydro_env.outdir import report_interrupt
 
-        code = interrupt_code(exc)
-        note = getattr(exc, "hydro_note", "the output folder is as it was before this run")
-        print(f"hydro-train: {'terminated' if code == 143 else 'interrupted'}; {note}",
-              file=sys.stderr)
-        return code
+        return report_interrupt("hydro-train", exc, getattr(
+            exc, "hydro_note", "the output folder is as it was before this run"))
     except (ValueError, FileNotFoundError, FileExistsError, OutputError) as exc:
         print(f"hydro-train: {str(exc).splitlines()[0]}", file=sys.stderr)
         return 2
     except OSError as exc:  # a full disk, a folder that vanished ...
-        where = f" ({exc.filename})" if getattr(exc, "filename", None) else ""
-        print(f"hydro-train: {exc.strerror or exc}{where}", file=sys.stderr)
+        from hydro_env.outdir import os_error_line
+
+        print(f"hydro-train: {os_error_line(exc)}", file=sys.stderr)
         return 2
 
 

@@ -203,6 +203,22 @@ def interrupt_code(exc: BaseException) -> int:
     return 143 if isinstance(exc, Terminated) else 130
 
 
+def report_interrupt(tool: str, exc: BaseException, state: str, code: int | None = None) -> int:
+    """Print the one line of an interrupted tool, ``<tool>: interrupted; <state>``
+    (``terminated`` after SIGTERM), and return its exit code: ``code``, or
+    :func:`interrupt_code` of ``exc``."""
+    code = interrupt_code(exc) if code is None else code
+    print(f"{tool}: {'terminated' if code == 143 else 'interrupted'}; {state}", file=sys.stderr)
+    return code
+
+
+def os_error_line(exc: OSError) -> str:
+    """An OSError (a full disk, a path too long, a folder that vanished ...) in one line,
+    with the file it names."""
+    where = f" ({exc.filename})" if getattr(exc, "filename", None) else ""
+    return f"{exc.strerror or exc}{where}"
+
+
 class OutputFolder:
     """A run's output folder, built aside and swapped into place by :meth:`commit`.
 

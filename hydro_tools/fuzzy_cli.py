@@ -267,7 +267,7 @@ def _parser() -> argparse.ArgumentParser:
 def main(argv: list[str] | None = None) -> int:
     """Entry point of ``hydro-fuzzy``: one line and exit 2 on a bad argument, 130 after
     Ctrl-C and 143 after SIGTERM."""
-    from hydro_env.outdir import interrupt_code
+    from hydro_env.outdir import os_error_line, report_interrupt
 
     argv = list(sys.argv[1:] if argv is None else argv)
     a = _parser().parse_args(argv)
@@ -282,14 +282,11 @@ def main(argv: list[str] | None = None) -> int:
         print(f"hydro-fuzzy: error: {' '.join(str(exc).split())}", file=sys.stderr)
         return 2
     except OSError as exc:  # a path too long, a folder that cannot be made ...
-        where = f" ({exc.filename})" if getattr(exc, "filename", None) else ""
-        print(f"hydro-fuzzy: error: {exc.strerror or exc}{where}", file=sys.stderr)
+        print(f"hydro-fuzzy: error: {os_error_line(exc)}", file=sys.stderr)
         return 2
     except KeyboardInterrupt as exc:
-        code = interrupt_code(exc)
-        print(f"hydro-fuzzy: {'terminated' if code == 143 else 'interrupted'}; the checkpoint "
-              "holds the last full generation", file=sys.stderr)
-        return code
+        return report_interrupt("hydro-fuzzy", exc, "the checkpoint holds the last full "
+                                "generation")
 
 
 def cli() -> None:

@@ -746,14 +746,12 @@ def main(argv: list[str] | None = None) -> int:
         print(f"hydro-bench: {' '.join(str(exc).split())}", file=sys.stderr)  # one line
         return 2
     except KeyboardInterrupt as exc:
-        from hydro_env.outdir import interrupt_code
+        from hydro_env.outdir import report_interrupt
 
         done = finished or (isinstance(exc, Interrupted) and exc.committed)
-        code = exc.code if isinstance(exc, Interrupted) else interrupt_code(exc)
-        print(f"hydro-bench: {'terminated' if code == 143 else 'interrupted'}; {a.out} "
-              + ("holds this run's complete results" if done
-                 else "is as it was before this run"), file=sys.stderr)
-        return code
+        return report_interrupt("hydro-bench", exc, f"{a.out} " + (
+            "holds this run's complete results" if done else "is as it was before this run"),
+            exc.code if isinstance(exc, Interrupted) else None)
     return 0
 
 
