@@ -9,17 +9,23 @@ docstring), operation for operation, so that the two agree to rounding;
 Array layouts are named in :mod:`hydro_env._layout`: ``p[P.A1]`` is the plant's A1,
 ``c[C.b1_hat]`` the b1 estimate, ``s[B0.x:B1.x]`` the plant-state part of an
 environment's block ``s``. The index namedtuples are compiled in as constants, so the
-on-disk cache is keyed on the layouts' digest as well as on this file (end of module).
+on-disk cache is keyed on the layouts' digest and on the sources compiled in as well as
+on this file (:func:`cache_key`, end of module).
 """
 
 from __future__ import annotations
 
+import hashlib
 import math
+from pathlib import Path
+from typing import Any
 
 import numba as nb
 import numpy as np
+from numba.core.registry import CPUDispatcher as Dispatcher
 
 from . import _fuzzy
+from . import formulas as _formulas
 from ._layout import (
     B0,
     B1,
@@ -40,6 +46,7 @@ from ._layout import (
     S,
     X,
 )
+from .formulas import band_half_width, band_violation, floored_half_width, load_force
 
 _jit = nb.njit(cache=True, fastmath=False, error_model="numpy")
 _inline = nb.njit(cache=True, fastmath=False, error_model="numpy", inline="always")
@@ -102,7 +109,7 @@ def rhs(z, u, u_load, d, p):  # noqa: ANN001, ANN201
         xv = u_sat
     q1, q2 = valve_flows(xv, P1, P2, p)
     qL = p[P.kqxL] * abs(u_load) * sroot(PL - p[P.Pt], p[P.dp_lin])  # plant.load_flow
-    F_L = p[P.A_L] * (PL - p[P.Pt])  # plant.load_force
+    F_L = load_force(p[P.A_L], PL, p[P.Pt])
     V1 = p[P.V01] + p[P.A1] * x1
     V2 = p[P.V02] - p[P.A2] * x1
     VL = p[P.VL0] - p[P.A_L] * x1
@@ -243,7 +250,7 @@ def measure(x, c, sp, off, nz, mp, dt):  # noqa: ANN001, ANN201
         PLm = x[X.PL] + off[2] + sp[S.pressure_noise_std] * nz[3]
     else:
         y, P1m, P2m, PLm = x[X.x1], x[X.P1], x[X.P2], x[X.PL]
-    Fm = mp[P.A_L] * (PLm - mp[P.Pt])
+    Fm = load_force(mp[P.A_L], PLm, mp[P.Pt])
     if c[C.started] < 0.5:  # start every filter on its first sample
         c[C.started] = 1.0
         c[C.y_prev] = y - c[C.v0] * dt
@@ -389,7 +396,7 @@ def record(row, t, x, p, y, cmd):  # noqa: ANN001, ANN201
     row[TR.velocity_command] = v_cmd
     row[TR.velocity_adjusted] = v_adj
     row[TR.velocity] = x[X.x2]
-    row[TR.load_force] = p[P.A_L] * (x[X.PL] - p[P.Pt])
+    row[TR.load_force] = load_force(p[P.A_L], x[X.PL], p[P.Pt])
     row[TR.load_force_nominal] = F_Ld
     row[TR.valve] = u
     row[TR.position] = x[X.x1]
@@ -475,7 +482,7 @@ def scale_action(a, lo, hi, log):  # noqa: ANN001, ANN201
 @_jit
 def band_ratio(F_Lm, F_Ld, e):  # noqa: ANN001, ANN201
     """The measured band ratio (F_L - F_Ld)/max(delta, delta_floor), clipped to [-10, 10]."""
-    delta = max(e[E.delta_frac] * abs(F_Ld), e[E.delta_floor])
+    delta = floored_half_width(e[E.delta_frac], F_Ld, e[E.delta_floor])
     return _clip((F_Lm - F_Ld) / delta, -10.0, 10.0)
 
 
@@ -577,17 +584,16 @@ def score_ticks(trace, n, e, acc):  # noqa: ANN001, ANN201
         row = trace[i]
         e_v = row[TR.velocity_command] - row[TR.velocity]
         F_Ld = row[TR.load_force_nominal]
-        dev = abs(row[TR.load_force] - F_Ld)
-        delta = e[E.delta_frac] * abs(F_Ld)
-        viol = max(0.0, dev - delta)
-        delta_n = max(delta, e[E.delta_floor])
+        delta = band_half_width(e[E.delta_frac], F_Ld)
+        viol = band_violation(row[TR.load_force], F_Ld, delta)
+        delta_n = floored_half_width(e[E.delta_frac], F_Ld, e[E.delta_floor])
         s_v += saturate((e_v / v_ref) ** 2, bound)
         s_f += saturate((viol / delta_n) ** 2, bound)
         acc[A.ev2] += e_v * e_v
         acc[A.eadj2] += (row[TR.velocity_adjusted] - row[TR.velocity]) ** 2
         acc[A.viol2] += viol * viol
         acc[A.viol_max] = max(acc[A.viol_max], viol)
-        if dev > delta:
+        if viol > 0.0:  # |F_L - F_Ld| > delta
             acc[A.n_out] += 1.0
         acc[A.u2] += row[TR.valve] * row[TR.valve]
     acc[A.n] += n
@@ -672,22 +678,39 @@ def env_step_blocks_serial(S, NOISE, NIDX, n_ticks, ACT, TRACE, ACTIVE):  # noqa
 # =============================================================================== cache key
 
 
-def _key_cache_on_layout() -> None:
-    """Add the layouts' digest to every compiled function's on-disk cache key.
+#: the sources compiled into the kernel besides this file, whose edits numba's cache
+#: does not see (it stamps a cached function with its own file only)
+COMPILED_IN = (_fuzzy.__file__, _formulas.__file__)
+#: what every compiled function's on-disk cache is keyed on, beyond numba's own key
+CACHE_KEY = (SIGNATURE, hashlib.sha256(b"".join(
+    Path(f).read_bytes() for f in COMPILED_IN)).hexdigest()[:16])
 
-    numba keys a cached function on its own bytecode, not on the global constants it
-    reads, so a changed layout (a new parameter field) would otherwise load stale code.
+
+def cache_key() -> int:
+    """Key every cached function of this module on :data:`CACHE_KEY` too; returns how many.
+
+    numba keys a cached function on its own bytecode and its own file's time stamp, not on
+    the global constants it reads (the layouts' indices) nor on the functions of other
+    files it calls (:mod:`hydro_env._fuzzy`, :mod:`hydro_env.formulas`), so a changed
+    layout or formula would otherwise load stale machine code. numba has no public hook
+    for this: the one private access is here, to ``Dispatcher._cache._index_key``, and
+    ``tests/test_kernel.py`` fails if a numba release moves it.
     """
+    keyed_count = 0
     for obj in list(globals().values()):
-        cache = getattr(obj, "_cache", None)
+        if not isinstance(obj, Dispatcher) or obj.py_func.__module__ != __name__:
+            continue
+        cache: Any = getattr(obj, "_cache", None)
         index_key = getattr(cache, "_index_key", None)
-        if cache is None or index_key is None:
+        if index_key is None:  # not cached, or a numba that keys otherwise (the test says)
             continue
 
         def keyed(sig, codegen, _orig=index_key):  # noqa: ANN001, ANN202
-            return (_orig(sig, codegen), SIGNATURE)
+            return (_orig(sig, codegen), CACHE_KEY)
 
         cache._index_key = keyed
+        keyed_count += 1
+    return keyed_count
 
 
-_key_cache_on_layout()
+KEYED = cache_key()

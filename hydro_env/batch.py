@@ -26,6 +26,7 @@ from .action import ActionMap
 from .config import EnvConfig
 from .core import in_loop_schedule, pack_loop, pack_plant, set_in_loop, start_state
 from .features import TAU_FAST, TAU_SLOW, check_observation, obs_index, pole
+from .formulas import load_force
 from .impedance import nominal_load_force
 from .metrics import metrics_from_sums, reference_velocity
 from .params import ActuatorParams, EdobcParams, ImpedanceParams, SensorParams, SimParams
@@ -218,7 +219,8 @@ class BatchCore:
         row[TR.velocity_measured] = v0
         row[TR.valve] = x0[5]  # the valve command that holds a steady start (0 at rest)
         row[TR.load_force_nominal] = nominal_load_force(v_cmd, b2_nom, f_max)
-        row[TR.load_force_measured] = self.model.A_L * (x0[4] + self.OFF[i, 2] - self.model.Pt)
+        row[TR.load_force_measured] = load_force(self.model.A_L, x0[4] + self.OFF[i, 2],
+                                                 self.model.Pt)
         _kernel.reset_features(row, self.E[i], self.FEAT[i])
         _kernel.fill_obs(row, self.APREV[i], 0.0, self.E[i], self.FEAT[i], self.gains.d_hat0,
                          self.OBS[i])

@@ -16,6 +16,7 @@ from ._layout import N_OBS, TRACE_NAMES, C, E, R
 from .batch import INFO_COLUMNS, BatchCore
 from .config import EnvConfig
 from .features import obs_bounds, obs_names
+from .formulas import floored_half_width
 from .metrics import METRIC_NAMES
 from .scenario import Scenario
 
@@ -322,7 +323,7 @@ class HydroImpedanceEnv(gym.Env[np.ndarray, np.ndarray]):
         """(F_L - F_Ld)/delta and (xd_dot - x2)/v_ref at a step's last tick (the frame's)."""
         core = self.core
         f_ld = res[R.load_force_nominal]
-        delta = max(core.imp.delta_frac * abs(f_ld), core.weights.delta_floor)
+        delta = floored_half_width(core.imp.delta_frac, f_ld, core.weights.delta_floor)
         return ((res[R.load_force] - f_ld) / delta,
                 (res[R.velocity_command] - res[R.velocity]) / core.E[0, E.v_ref])
 

@@ -27,6 +27,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from .formulas import band_half_width, band_violation, floored_half_width
+
 METRIC_NAMES = ("velocity_rmse_mm_s", "velocity_rmse_adjusted_mm_s", "force_violation_rms_kN",
                 "force_violation_peak_kN", "time_out_of_band_frac", "valve_rms_V", "cost")
 
@@ -70,9 +72,9 @@ REWARD_FORMS = ("bounded", "quadratic")
 
 
 def band_excess(force: np.ndarray, force_nominal: np.ndarray, delta_frac: float) -> np.ndarray:
-    """viol = max(0, |F_L - F_Ld| - delta), N, with delta = delta_frac*F_Ld."""
-    delta = delta_frac * np.abs(force_nominal)
-    return np.maximum(0.0, np.abs(force - force_nominal) - delta)
+    """viol = max(0, |F_L - F_Ld| - delta), N, with delta = delta_frac*|F_Ld|."""
+    return band_violation(force, force_nominal,
+                          band_half_width(delta_frac, force_nominal))
 
 
 def saturate(q: np.ndarray | float, bound: float) -> np.ndarray | float:
@@ -88,7 +90,7 @@ def cost_terms(traces: Mapping[str, np.ndarray], delta_frac: float, v_ref: float
     """Per-tick cost components: ``velocity``, ``force``, ``action`` and their sum ``total``."""
     e_v = traces["velocity_command"] - traces["velocity"]
     viol = band_excess(traces["load_force"], traces["load_force_nominal"], delta_frac)
-    delta = np.maximum(delta_frac * np.abs(traces["load_force_nominal"]), weights.delta_floor)
+    delta = floored_half_width(delta_frac, traces["load_force_nominal"], weights.delta_floor)
     c_v = weights.w_v * saturate((e_v / v_ref) ** 2, weights.saturation)
     c_f = weights.w_F * saturate((viol / delta) ** 2, weights.saturation)
     c_a = weights.w_a * np.broadcast_to(np.asarray(action_change_sq, dtype=float), np.shape(c_v))
@@ -115,13 +117,11 @@ def episode_metrics(traces: Mapping[str, np.ndarray], delta_frac: float, v_ref: 
         action_change_sq = np.asarray(action_change_sq)[keep]
     e_v = tr["velocity_command"] - tr["velocity"]
     e_adj = tr["velocity_adjusted"] - tr["velocity"]
-    dev = np.abs(tr["load_force"] - tr["load_force_nominal"])
-    delta = delta_frac * np.abs(tr["load_force_nominal"])
-    viol = np.maximum(0.0, dev - delta)
+    viol = band_excess(tr["load_force"], tr["load_force_nominal"], delta_frac)
     cost = cost_terms(tr, delta_frac, v_ref, weights, action_change_sq)["total"]
     sums = {"n": float(e_v.size), "ev2": float(np.sum(e_v**2)), "eadj2": float(np.sum(e_adj**2)),
             "viol2": float(np.sum(viol**2)), "viol_max": float(np.max(viol)),
-            "n_out": float(np.sum(dev > delta)), "u2": float(np.sum(tr["valve"] ** 2))}
+            "n_out": float(np.sum(viol > 0.0)), "u2": float(np.sum(tr["valve"] ** 2))}
     return metrics_from_sums(sums, float(np.mean(cost)))
 
 

@@ -24,6 +24,7 @@ from typing import TypeVar
 
 import numpy as np
 
+from . import formulas as _formulas
 from .params import ActuatorParams
 
 FloatOrArray = TypeVar("FloatOrArray", float, np.ndarray)
@@ -68,7 +69,7 @@ def load_force(PL: FloatOrArray, p: ActuatorParams) -> FloatOrArray:
     """Load force on the drive, N: F_L = A_L*(PL - Pt), the load piston's other side vented
     to tank. At PL = Pt (a drained chamber, the static start) there is no load force.
     ``PL`` may be an array (a trace)."""
-    return p.A_L * (PL - p.Pt)
+    return _formulas.load_force(p.A_L, PL, p.Pt)
 
 
 def relief_force(p: ActuatorParams) -> float:

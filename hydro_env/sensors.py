@@ -19,6 +19,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .formulas import load_force
 from .params import SensorParams
 
 #: Standard-normal draws used per control tick: position, P1, P2, PL.
@@ -108,7 +109,7 @@ class Sensors:
             PL = x[4] + self.offsets[2] + p.pressure_noise_std * noise[3]
         else:
             y, P1, P2, PL = x[0], x[2], x[3], x[4]
-        F = self.A_L * (PL - self.Pt)
+        F = load_force(self.A_L, PL, self.Pt)
         if not self.started:  # start every filter at rest on its first sample
             self.started = True
             self.y_prev, self.P1, self.P2, self.F, self.F_prev = y - self.v0 * self.dt, P1, P2, F, F

@@ -162,3 +162,34 @@ def test_a_run_in_chunks_equals_one_call(monkeypatch: pytest.MonkeyPatch) -> Non
     one = sim.simulate_open_loop(u, -1.0)
     monkeypatch.setattr(sim, "CHUNK_SUBSTEPS", 4 * 101)
     assert all(np.array_equal(one[k], v) for k, v in sim.simulate_open_loop(u, -1.0).items())
+
+
+def test_the_kernel_cache_is_keyed_on_the_layouts_and_the_sources_compiled_in() -> None:
+    """Every cached function of the kernel carries CACHE_KEY in its on-disk index key, so
+    an edited layout, fuzzy kernel or shared formula never loads stale machine code. This
+    is the one private numba access (``_cache._index_key``): a numba that moves it fails
+    here, not silently."""
+    from numba.core.registry import CPUDispatcher
+
+    from hydro_env import _fuzzy, _kernel, formulas
+
+    own = [f for f in vars(_kernel).values()
+           if isinstance(f, CPUDispatcher) and f.py_func.__module__ == _kernel.__name__]
+    assert len(own) > 20 and _kernel.KEYED == len(own)
+    assert set(_kernel.COMPILED_IN) == {_fuzzy.__file__, formulas.__file__}
+    _kernel.sroot(2e5, 1e5)
+    f = _kernel.sroot
+    key = f._cache._index_key(f.signatures[0], f.targetctx.codegen())
+    assert key[-1] == _kernel.CACHE_KEY
+
+
+def test_the_shared_formulas_from_python_and_numpy() -> None:
+    """The formulas take numbers and arrays alike and are the textbook expressions."""
+    from hydro_env.formulas import band_half_width, band_violation, floored_half_width, load_force
+
+    assert load_force(3.85e-3, 2.5e6, 5e5) == 3.85e-3 * (2.5e6 - 5e5)
+    f = np.array([900.0, 1000.0, 1200.0, 700.0])
+    assert np.array_equal(band_violation(f, 1000.0, band_half_width(0.1, 1000.0)),
+                          [0.0, 0.0, 100.0, 200.0])
+    assert floored_half_width(0.1, 0.0, 770.0) == 770.0
+    assert floored_half_width(0.1, -2e4, 770.0) == 2000.0
