@@ -24,7 +24,15 @@ from . import _kernel
 from ._layout import ACCUM, BLOCK, ENV, INFO_START, N_BLOCK, N_TR, RESULT, TR, R
 from .action import ActionMap
 from .config import EnvConfig
-from .core import in_loop_schedule, pack_loop, pack_plant, set_in_loop, start_state
+from .core import (
+    draw_sensor_errors,
+    episode_sensors,
+    in_loop_schedule,
+    pack_loop,
+    pack_plant,
+    set_in_loop,
+    start_state,
+)
 from .features import TAU_FAST, TAU_SLOW, check_observation, obs_index, pole
 from .formulas import load_force
 from .impedance import nominal_load_force
@@ -33,7 +41,7 @@ from .params import ActuatorParams, EdobcParams, ImpedanceParams, SensorParams, 
 from .plant import relief_force
 from .randomize import ScenarioDistribution, load_scenario_source, sample_scenario
 from .scenario import Scenario
-from .sensors import N_NOISE, N_OFFSETS
+from .sensors import N_NOISE
 
 _env_step = _kernel.env_step
 
@@ -180,23 +188,14 @@ class BatchCore:
         """Start a new episode in slot ``i`` drawing from ``rng``; returns its observation."""
         sc = sample_scenario(self.source, rng)
         plant = sc.actuator()
-        noise_on = self.sensor_noise
-        if noise_on is None:
-            noise_on = bool(sc.sensors.get("noise", self.sensors_base.noise))
-        # the scenario's SensorParams overrides (twice the noise, say), then the noise switch
-        sensors = self.sensors_base.replace(**{**sc.sensors, "noise": bool(noise_on)})
+        sensors = episode_sensors(self.sensors_base, sc, self.sensor_noise)
         b2_nom = self.model.b2(sc.load_nominal)
         f_max = relief_force(self.model)
         self.rngs[i] = rng
         self.scenarios[i] = sc
         self.noisy[i] = sensors.noise
         x0, v0 = start_state(sc, plant)
-        if sensors.noise:
-            offsets = sensors.pressure_offset * rng.uniform(-1.0, 1.0, N_OFFSETS)
-            self.NOISE[i] = rng.standard_normal(self.NOISE[i].shape)
-        else:
-            offsets = np.zeros(N_OFFSETS)
-            self.NOISE[i] = 0.0
+        offsets, self.NOISE[i] = draw_sensor_errors(rng, sensors, self.NOISE.shape[1])
         pack_loop(self.S[i], scenario=sc, plant=plant, model=self.model, gains=self.gains,
                   sensors=sensors, impedance=self.imp, sim=self.sim, x0=x0, v0=v0,
                   offsets=offsets)

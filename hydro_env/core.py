@@ -90,27 +90,35 @@ def make_episode(
     if plant:
         true_plant = true_plant.replace(**dict(plant))
     model = ActuatorParams.default()
-    sensors = sensors or SensorParams.default()
-    if sc.sensors:  # the scenario's SensorParams overrides
-        sensors = sensors.replace(**dict(sc.sensors))
-    if sensor_noise is not None:
-        if not isinstance(sensor_noise, (bool, np.bool_)):
-            raise TypeError(f"sensor_noise must be True, False or None, got {sensor_noise!r}")
-        sensors = sensors.replace(noise=bool(sensor_noise))
+    if sensor_noise is not None and not isinstance(sensor_noise, (bool, np.bool_)):
+        raise TypeError(f"sensor_noise must be True, False or None, got {sensor_noise!r}")
+    sensors = episode_sensors(sensors or SensorParams.default(), sc, sensor_noise)
     sim = sim or SimParams.default()
     n = sc.n_ticks(sim.dt_control)
-    rng = np.random.default_rng(seed)
-    if sensors.noise:
-        offsets = sensors.pressure_offset * rng.uniform(-1.0, 1.0, N_OFFSETS)
-        noise = rng.standard_normal((n, N_NOISE))
-    else:
-        offsets = np.zeros(N_OFFSETS)
-        noise = np.zeros((n, N_NOISE))
+    offsets, noise = draw_sensor_errors(np.random.default_rng(seed), sensors, n)
     x0, v0 = start_state(sc, true_plant)
     return Episode(scenario=sc, plant=true_plant, model=model, gains=gains or EdobcParams.default(),
                    sensors=sensors, impedance=impedance or ImpedanceParams.default(), sim=sim,
                    b2_nominal=model.b2(sc.load_nominal), offsets=offsets, noise=noise,
                    n_substeps=sim.substeps_for(true_plant), x0=x0, v0=v0)
+
+
+def episode_sensors(base: SensorParams, sc: Scenario, sensor_noise: bool | None) -> SensorParams:
+    """The sensors of an episode: ``base`` with the scenario's overrides (twice the noise,
+    say), then the noise switch (None: the scenario's, else ``base``'s)."""
+    noise = sensor_noise if sensor_noise is not None else sc.sensors.get("noise", base.noise)
+    return base.replace(**{**sc.sensors, "noise": bool(noise)})
+
+
+def draw_sensor_errors(rng: np.random.Generator, sensors: SensorParams, n_ticks: int
+                       ) -> tuple[np.ndarray, np.ndarray]:
+    """An episode's sensor errors, in the order every path draws them: the pressure
+    sensors' offsets (uniform within ``pressure_offset``), then ``n_ticks`` rows of
+    standard-normal noise; zeros for ideal sensors (nothing drawn)."""
+    if not sensors.noise:
+        return np.zeros(N_OFFSETS), np.zeros((n_ticks, N_NOISE))
+    offsets = sensors.pressure_offset * rng.uniform(-1.0, 1.0, N_OFFSETS)
+    return offsets, rng.standard_normal((n_ticks, N_NOISE))
 
 
 def start_state(sc: Scenario, plant: ActuatorParams) -> tuple[np.ndarray, float]:
