@@ -8,7 +8,7 @@ PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed-stamp
 TORCH  := torch==2.13.0
 
-.PHONY: all venv test test-slow demo bench train tables lint clean
+.PHONY: all venv test typecheck test-slow demo bench train tables lint clean
 
 all: test
 
@@ -21,11 +21,21 @@ $(STAMP): pyproject.toml
 
 venv: $(STAMP)
 
-## Default test run (< 10 min on 2 cores): the type check of hydro_env, then the tests;
-## slow tests are marked and excluded.
-test: $(STAMP)
-	$(PY) -m mypy
+## Default test run (< 10 min on 2 cores): the type check of every package, then the
+## tests; slow tests are marked and excluded.
+test: typecheck
 	$(PY) -m pytest
+
+## mypy over the four packages under their installed names (pyproject.toml's package-dir):
+## a tree of links in build/typecheck, so that hydro_env.agents, .baselines and .tools resolve.
+TYPECHECK := build/typecheck
+typecheck: $(STAMP)
+	rm -rf $(TYPECHECK)/hydro_env && mkdir -p $(TYPECHECK)/hydro_env
+	ln -s $(CURDIR)/hydro_env/*.py $(TYPECHECK)/hydro_env/
+	ln -s $(CURDIR)/agents $(TYPECHECK)/hydro_env/agents
+	ln -s $(CURDIR)/baselines $(TYPECHECK)/hydro_env/baselines
+	ln -s $(CURDIR)/hydro_tools $(TYPECHECK)/hydro_env/tools
+	cd $(TYPECHECK) && $(CURDIR)/$(PY) -m mypy --config-file $(CURDIR)/pyproject.toml hydro_env
 
 ## The slow tests only.
 test-slow: $(STAMP)

@@ -26,6 +26,7 @@ import warnings
 from pathlib import Path
 from typing import Any
 
+import gymnasium as gym
 import numpy as np
 
 from hydro_env.outdir import report_interrupt, run_cli
@@ -83,6 +84,8 @@ def _torch_module(sched: LearnedScheduler) -> Any:
     class Exported(nn.Module):
         def __init__(self) -> None:
             super().__init__()
+            self.mean: torch.Tensor
+            self.scale: torch.Tensor
             self.register_buffer("mean", torch.as_tensor(mean, dtype=torch.float32))
             self.register_buffer("scale", torch.as_tensor(scale, dtype=torch.float32))
             self.clip = clip
@@ -152,6 +155,8 @@ def max_action_difference(onnx_path: str | Path, model: str | Path, n: int = 10_
         if terminated or truncated:
             obs, _ = env.reset()
     space = env.observation_space
+    if not isinstance(space, gym.spaces.Box):
+        raise TypeError("expected the environment's flat Box observation")
     rng = np.random.default_rng(seed)
     rows.extend(rng.uniform(space.low, space.high, size=(n - len(rows), obs_dim(sched))))
     batch = np.asarray(rows, dtype=np.float32)

@@ -16,6 +16,7 @@ from typing import Any
 
 import numpy as np
 import yaml
+from stable_baselines3.common.running_mean_std import RunningMeanStd
 from stable_baselines3.common.vec_env import VecEnv, VecEnvWrapper
 
 from hydro_env.baselines import FuzzyScheduler
@@ -69,6 +70,15 @@ def dominated_figures(metrics: Sequence[dict[str, float]], paper: Sequence[str],
     return out
 
 
+def obs_statistics(vecnorm: Any) -> RunningMeanStd:
+    """The observation statistics of a ``VecNormalize`` over the env's flat ``Box``
+    observation (SB3 types them as a dict too, for dict observations)."""
+    rms = vecnorm.obs_rms
+    if not isinstance(rms, RunningMeanStd):
+        raise TypeError("expected the statistics of a flat Box observation, got a dict")
+    return rms
+
+
 class ResidualVecEnv(VecEnvWrapper):
     """The policy's action is added to the fuzzy scheduler's, then clipped to [-1, 1].
 
@@ -82,16 +92,19 @@ class ResidualVecEnv(VecEnvWrapper):
         self._obs: np.ndarray | None = None
 
     def reset(self) -> np.ndarray:
-        self._obs = self.venv.reset()
-        return self._obs
+        obs = np.asarray(self.venv.reset())  # a flat Box observation
+        self._obs = obs
+        return obs
 
     def step_async(self, actions: np.ndarray) -> None:
+        if self._obs is None:
+            raise RuntimeError("call reset() before step_async()")
         base, _ = self.fuzzy.predict(self._obs)
         self.venv.step_async(np.clip(np.asarray(actions) + base, -1.0, 1.0))
 
     def step_wait(self) -> Any:
         obs, rewards, dones, infos = self.venv.step_wait()
-        self._obs = obs
+        self._obs = np.asarray(obs)
         return obs, rewards, dones, infos
 
 
@@ -117,7 +130,7 @@ class LearnedScheduler:
 
     def normalize(self, obs: np.ndarray) -> np.ndarray:
         """The observation as the network saw it in training."""
-        if self.obs_mean is None:
+        if self.obs_mean is None or self.obs_var is None:
             return obs
         z = (obs - self.obs_mean) / np.sqrt(self.obs_var + self.epsilon)
         return np.clip(z, -self.clip_obs, self.clip_obs).astype(np.float32)
@@ -342,8 +355,9 @@ def write_sb3_vecnormalize(model_path: str | Path, vecnorm: Any | None = None) -
         venv = DummyVecEnv([lambda: HydroImpedanceEnv(**env_kwargs)])  # the model's own env
         vecnorm = VecNormalize(venv, training=False, norm_obs=True, norm_reward=False,
                                clip_obs=float(norm["clip_obs"]), epsilon=float(norm["epsilon"]))
-        vecnorm.obs_rms.mean = np.asarray(norm["obs_mean"], dtype=np.float64)
-        vecnorm.obs_rms.var = np.asarray(norm["obs_var"], dtype=np.float64)
+        rms = obs_statistics(vecnorm)
+        rms.mean = np.asarray(norm["obs_mean"], dtype=np.float64)
+        rms.var = np.asarray(norm["obs_var"], dtype=np.float64)
         venv.close()
     tmp = target.with_name(target.name + ".tmp")
     vecnorm.save(str(tmp))

@@ -31,6 +31,7 @@ from typing import Any
 
 import numpy as np
 
+from hydro_env.config import EnvConfig
 from hydro_env.outdir import OneLineParser, OutputError
 from hydro_env.params import config_dir, read_yaml
 from hydro_env.policy import Policy
@@ -42,6 +43,7 @@ from .scheduler import (
     algorithm_class,
     dominated_figures,
     interface_kwargs,
+    obs_statistics,
     validation_metrics,
     write_sidecar,
     zip_algorithm,
@@ -178,7 +180,8 @@ POLICY_KWARGS = {"net_arch": "net_arch", "ortho_init": "bool", "log_std_init": "
 _ENV_KWARGS_NOT_FROM_YAML = {"scenario": "give the scenario with --scenario",
                              "render_mode": "training does not render",
                              "impedance_params": "an object, not data",
-                             "inner_scheduler": "an object, not data"}
+                             "inner_scheduler": "an object, not data",
+                             "config": "an object, not data: give its fields"}
 
 
 def _is_number(v: Any) -> bool:
@@ -285,8 +288,7 @@ def check_config(algo: str, cfg: dict[str, Any], where: str) -> None:
     for key in env_kwargs:
         if key in _ENV_KWARGS_NOT_FROM_YAML:
             raise ValueError(f"{where}: env_kwargs.{key}: {_ENV_KWARGS_NOT_FROM_YAML[key]}")
-    bad = sorted(map(str, set(env_kwargs) - _signature_keys(HydroImpedanceEnv.__init__,
-                                                            ("self", "render_mode"))))
+    bad = sorted(map(str, set(env_kwargs) - set(EnvConfig.names())))
     if bad:
         raise ValueError(f"{where}: env_kwargs: unknown HydroImpedanceEnv argument(s) {bad}")
     try:
@@ -304,17 +306,17 @@ def check_config(algo: str, cfg: dict[str, Any], where: str) -> None:
             if key in norm and not isinstance(norm[key], bool):
                 raise ValueError(f"{where}: normalize.{key} must be true or false, "
                                  f"got {norm[key]!r}")
-        for key, lo, hi, lo_open in (("clip_obs", 0.0, None, True), ("clip_reward", 0.0, None, True),
-                                     ("gamma", 0.0, 1.0, True), ("epsilon", 0.0, 1.0, True)):
+        for key, low, high, open_low in (("clip_obs", 0.0, None, True),
+                                         ("clip_reward", 0.0, None, True),
+                                         ("gamma", 0.0, 1.0, True), ("epsilon", 0.0, 1.0, True)):
             if key in norm:
-                _check_value(where, f"normalize.{key}", norm[key], "float", lo, hi, lo_open)
+                _check_value(where, f"normalize.{key}", norm[key], "float", low, high, open_low)
         if "norm_obs_keys" in norm:
             raise ValueError(f"{where}: normalize.norm_obs_keys is for dict observations")
     if "action_noise" in cfg:
         noise = cfg["action_noise"]
-        sigma = noise.get("sigma") if isinstance(noise, dict) else None
-        if (not isinstance(noise, dict) or set(noise) != {"sigma"} or not _is_number(sigma)
-                or not sigma > 0):
+        if (not isinstance(noise, dict) or set(noise) != {"sigma"}
+                or not _is_number(noise["sigma"]) or not noise["sigma"] > 0):
             raise ValueError(f"{where}: action_noise must be {{sigma: <positive number>}}, "
                              f"got {noise!r}")
     if "policy_kwargs" in cfg and cfg["policy_kwargs"] is not None:
@@ -394,8 +396,10 @@ def _normalization_of_sidecar(checkpoint: Path) -> Any:
         return None
     norm = checked_normalization(meta["normalization"],
                                  trained_env_kwargs(meta, side)["observation"], side)
-    config = meta.get("config") if isinstance(meta.get("config"), dict) else {}
-    settings = config.get("normalize") if isinstance(config.get("normalize"), dict) else {}
+    raw = meta.get("config")
+    config: dict[str, Any] = raw if isinstance(raw, dict) else {}
+    raw = config.get("normalize")
+    settings: dict[str, Any] = raw if isinstance(raw, dict) else {}
     steps = meta.get("steps")
     count = float(steps) if isinstance(steps, int) and steps > 0 else 1e4
     return {"norm_obs": True, "norm_reward": bool(settings.get("norm_reward", True)),
@@ -564,18 +568,18 @@ def _train_into(work: Path, folder: Any, algo: str, cfg: dict[str, Any], cfg_pat
 
     n_envs = int(n_envs if n_envs is not None else cfg.get("n_envs", 16))
     timesteps = int(timesteps if timesteps is not None else cfg.get("n_timesteps", 1_000_000))
-    eval_freq = int(eval_freq if eval_freq is not None else cfg.get("eval_freq", 200_000))
+    every = int(eval_freq if eval_freq is not None else cfg.get("eval_freq", 200_000))
     # the environment the run trains in, recorded in full in every sidecar (with its
     # observation kind), so that validation and every later evaluation use the same one
-    env_kwargs = {"observation": "instant", **dict(cfg.get("env_kwargs") or {})}
+    env_kwargs = {"observation": EnvConfig.observation, **dict(cfg.get("env_kwargs") or {})}
     hyper, policy_kwargs = model_arguments(cfg, cfg_path)
     torch.set_num_threads(max(1, int(os.environ.get("HYDRO_TORCH_THREADS", "1"))))
     model_cls = algorithm_class(algo)
     venv = make_training_env(n_envs, seed, scenario, residual, env_kwargs, cfg.get("normalize"),
                              vecnorm_path)
     if resume is not None:
-        schedules = {k: hyper[k] for k in ("learning_rate", "clip_range", "train_freq")
-                     if k in hyper}
+        schedules: dict[str, Any] = {k: hyper[k] for k in ("learning_rate", "clip_range",
+                                                           "train_freq") if k in hyper}
         model = load_model(resume, algo, device="cpu", trust=trust_model, schedules=schedules,
                            observation=env_kwargs["observation"],
                            env=venv, tensorboard_log=str(work / "tb"))
@@ -589,8 +593,9 @@ def _train_into(work: Path, folder: Any, algo: str, cfg: dict[str, Any], cfg_pat
     vn = venv if isinstance(venv, VecNormalize) else None
 
     def as_scheduler() -> LearnedScheduler:
-        return LearnedScheduler(model, obs_mean=None if vn is None else vn.obs_rms.mean.copy(),
-                                obs_var=None if vn is None else vn.obs_rms.var.copy(),
+        rms = None if vn is None else obs_statistics(vn)
+        return LearnedScheduler(model, obs_mean=None if rms is None else rms.mean.copy(),
+                                obs_var=None if rms is None else rms.var.copy(),
                                 clip_obs=10.0 if vn is None else vn.clip_obs,
                                 epsilon=1e-8 if vn is None else vn.epsilon, residual=residual)
 
@@ -636,8 +641,8 @@ def _train_into(work: Path, folder: Any, algo: str, cfg: dict[str, Any], cfg_pat
 
         @staticmethod
         def after(steps: int) -> int:
-            """The first multiple of eval_freq past ``steps``."""
-            return (steps // eval_freq + 1) * eval_freq
+            """The first multiple of eval_freq (``every``) past ``steps``."""
+            return (steps // every + 1) * every
 
         def _on_step(self) -> bool:
             if self.num_timesteps < self.next_at:

@@ -63,13 +63,13 @@ def main(argv: list[str] | None = None) -> int:
         boundary |= (r["velocity_rmse_mm_s"][0] > a.osc_mm_s).reshape(len(ms), len(bs))
     r = grid_metrics("train", list(TUNING_SEEDS[: a.train_draws]), actions, action_range=probe)
     best = np.argmin(r["cost"], axis=1)
-    inside = [wide.contains(*pairs[j]) for j in best]
-    inside_all &= all(inside)
+    per_draw = [wide.contains(*pairs[j]) for j in best]
+    inside_all &= all(per_draw)
     j = int(np.argmin(r["cost"].mean(axis=0)))
     in_wide = np.array([wide.contains(*pr) for pr in pairs])
     gaps = [r["cost"][i, in_wide].min() / r["cost"][i, best[i]] - 1.0
-            for i in range(len(best)) if not inside[i]]
-    print(f"| train ({a.train_draws} draws), per draw | | | | {sum(inside)} of {len(inside)} |")
+            for i in range(len(best)) if not per_draw[i]]
+    print(f"| train ({a.train_draws} draws), per draw | | | | {sum(per_draw)} of {len(per_draw)} |")
     print(f"| train, mean over draws | {pairs[j][0]:g} | {pairs[j][1]:.3g} | "
           f"{r['cost'].mean(axis=0)[j]:.3f} | {wide.contains(*pairs[j])} |")
     if gaps:

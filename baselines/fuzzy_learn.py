@@ -98,9 +98,10 @@ class TableCoder:
         amap = ActionMap.named("wide", self.impedance)
         return amap.m_c, amap.b_c
 
-    def decode(self, x: Sequence[float], source: str = "fuzzy_learn") -> FuzzyConfig:
-        """The table of point ``x`` (clipped to the unit cube)."""
-        x = np.clip(np.asarray(x, dtype=float), 0.0, 1.0)
+    def decode(self, point: Sequence[float] | np.ndarray, source: str = "fuzzy_learn"
+               ) -> FuzzyConfig:
+        """The table of ``point`` (clipped to the unit cube)."""
+        x = np.clip(np.asarray(point, dtype=float), 0.0, 1.0)
         if x.shape != (self.size,):
             raise ValueError(f"expected {self.size} coordinates, got shape {x.shape}")
         paper = _paper_config()

@@ -49,8 +49,12 @@ def single_env_rates(env_ids: list[str], steps: int, repeat: int) -> list[float]
     """
     envs = [gym.make(env_id) for env_id in env_ids]
     rng = np.random.default_rng(0)
-    actions = [rng.uniform(e.action_space.low, e.action_space.high,
-                           size=(steps, *e.action_space.shape)).astype(np.float32) for e in envs]
+    actions = []
+    for env_id, e in zip(env_ids, envs, strict=True):
+        box = e.action_space
+        if not isinstance(box, gym.spaces.Box):
+            raise TypeError(f"{env_id}: a continuous (Box) action space is needed")
+        actions.append(rng.uniform(box.low, box.high, size=(steps, *box.shape)).astype(np.float32))
     best = [0.0] * len(envs)
     for r in range(repeat + 1):
         for k, env in enumerate(envs):

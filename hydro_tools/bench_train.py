@@ -31,7 +31,7 @@ class TimedVecEnv(VecEnvWrapper):
 
     def reset(self) -> np.ndarray:
         t0 = time.perf_counter()
-        obs = self.venv.reset()
+        obs = np.asarray(self.venv.reset())  # the env's flat Box observation
         self.seconds += time.perf_counter() - t0
         return obs
 

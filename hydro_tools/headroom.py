@@ -47,6 +47,7 @@ from hydro_env.baselines.switching import _SwitchingTable
 from hydro_env.env import OBS_NAMES
 from hydro_env.evaluation import episode_metrics_batch
 from hydro_env.outdir import OneLineParser
+from hydro_env.policy import Policy
 from hydro_env.protocol import TUNING_SEEDS, score
 from hydro_env.stats import bootstrap_ci
 
@@ -109,7 +110,7 @@ def segment_search(scenario: str, seeds: Sequence[int], pairs: Sequence[tuple[fl
     bar = tqdm(total=n_segments * len(jobs), desc="oracle_segments", unit="episode",
                disable=not progress)
     for k in range(n_segments):
-        cost = np.zeros(len(jobs))
+        flat = np.zeros(len(jobs))
         for start in range(0, len(jobs), BATCH):
             chunk = jobs[start:start + BATCH]
             sched = np.empty((len(chunk), n_segments, 2), dtype=np.float32)
@@ -118,9 +119,9 @@ def segment_search(scenario: str, seeds: Sequence[int], pairs: Sequence[tuple[fl
                 sched[r, k:] = actions[j]
             metrics = episode_metrics_batch(SegmentSchedule(sched), scenario,
                                             [seeds[i] for i, _ in chunk])
-            cost[start:start + len(chunk)] = [m["cost"] for m in metrics]
+            flat[start:start + len(chunk)] = [m["cost"] for m in metrics]
             bar.update(len(chunk))
-        cost = cost.reshape(n, n_pts)
+        cost = flat.reshape(n, n_pts)
         j = cost.argmin(axis=1)
         better = cost[np.arange(n), j] < best_cost  # the held schedule is a candidate too
         best[better, k:] = j[better, None]
@@ -136,7 +137,7 @@ def policy_costs(scenario: str, seeds: Sequence[int]) -> dict[str, np.ndarray]:
     from hydro_env.agents import load_shipped
     from hydro_env.baselines import load_best_fixed, load_fuzzy, load_switching
 
-    policies = {"fuzzy (paper)": load_fuzzy(), "best_fixed": load_best_fixed(),
+    policies: dict[str, Policy] = {"fuzzy (paper)": load_fuzzy(), "best_fixed": load_best_fixed(),
                 "switching": load_switching(), "PPO agent (ppo)": load_shipped("ppo")}
     return {name: np.array([m["cost"] for m in episode_metrics_batch(pol, scenario, seeds)])
             for name, pol in policies.items()}
