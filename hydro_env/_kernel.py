@@ -506,7 +506,8 @@ def reset_features(row, e, feat):  # noqa: ANN001, ANN201
 
     Mirror of :func:`hydro_env.features.history_features`' start.
     """
-    feat[F.band_lp], feat[F.excess_lp], feat[F.error_lp], feat[F.adj_lp] = feature_inputs(row, e)
+    (feat[F.band_ratio_lp], feat[F.band_excess_lp], feat[F.velocity_error_lp],
+     feat[F.adjustment_lp]) = feature_inputs(row, e)
 
 
 @_jit
@@ -520,10 +521,10 @@ def update_features(trace, n, e, feat):  # noqa: ANN001, ANN201
     a_f, a_s = e[E.a_fast], e[E.a_slow]
     for i in range(n):
         band, excess, err, adj = feature_inputs(trace[i], e)
-        feat[F.band_lp] += (1.0 - a_f) * (band - feat[F.band_lp])
-        feat[F.excess_lp] += (1.0 - a_s) * (excess - feat[F.excess_lp])
-        feat[F.error_lp] += (1.0 - a_f) * (err - feat[F.error_lp])
-        feat[F.adj_lp] += (1.0 - a_f) * (adj - feat[F.adj_lp])
+        feat[F.band_ratio_lp] += (1.0 - a_f) * (band - feat[F.band_ratio_lp])
+        feat[F.band_excess_lp] += (1.0 - a_s) * (excess - feat[F.band_excess_lp])
+        feat[F.velocity_error_lp] += (1.0 - a_f) * (err - feat[F.velocity_error_lp])
+        feat[F.adjustment_lp] += (1.0 - a_f) * (adj - feat[F.adjustment_lp])
 
 
 @_jit
@@ -538,26 +539,26 @@ def fill_obs(row, a_prev, t_frac, e, feat, d_hat, obs):  # noqa: ANN001, ANN201
     d_f = F_Lm - F_Ld
     v_ref = e[E.v_ref]
     # the fuzzy scheduler's inputs (Eqs. 22-24) with Table 5's constants
-    obs[O.v_c], obs[O.dF_c], obs[O.dF_dt] = _fuzzy.fuzzy_inputs(
+    obs[O.V_c], obs[O.dF_c], obs[O.abs_dF_c_dt] = _fuzzy.fuzzy_inputs(
         v_cmd, d_f, row[TR.load_force_rate_measured], e[E.v_min], e[E.v_max], e[E.dFdt_min],
         e[E.dFdt_max], e[E.dF_Lmax])
-    obs[O.e_v] = _clip((v_cmd - v_m) / v_ref, -10.0, 10.0)
-    obs[O.e_adj] = _clip((row[TR.velocity_adjusted] - v_m) / v_ref, -10.0, 10.0)
-    obs[O.band] = band_ratio(F_Lm, F_Ld, e)
-    obs[O.ebar] = _clip(row[TR.velocity_adjustment] / v_ref, -10.0, 10.0)
-    obs[O.F_Ld] = _clip(F_Ld / e[E.dF_Lmax], 0.0, 1.0)
+    obs[O.velocity_error] = _clip((v_cmd - v_m) / v_ref, -10.0, 10.0)
+    obs[O.adjusted_error] = _clip((row[TR.velocity_adjusted] - v_m) / v_ref, -10.0, 10.0)
+    obs[O.band_ratio] = band_ratio(F_Lm, F_Ld, e)
+    obs[O.adjustment] = _clip(row[TR.velocity_adjustment] / v_ref, -10.0, 10.0)
+    obs[O.nominal_force] = _clip(F_Ld / e[E.dF_Lmax], 0.0, 1.0)
     obs[O.valve] = _clip(row[TR.valve] / e[E.u_max], -1.0, 1.0)
-    obs[O.a_prev0] = a_prev[0]
-    obs[O.a_prev1] = a_prev[1]
+    obs[O.prev_action_M] = a_prev[0]
+    obs[O.prev_action_B] = a_prev[1]
     obs[O.time] = _clip(t_frac, 0.0, 1.0)
-    obs[O.a_cmd] = _clip(row[TR.acceleration_command] / e[E.a_max], -1.0, 1.0)
-    obs[O.band_lp] = feat[F.band_lp]
-    obs[O.excess_lp] = feat[F.excess_lp]
-    obs[O.error_lp] = feat[F.error_lp]
-    obs[O.adj_lp] = feat[F.adj_lp]
+    obs[O.acceleration_command] = _clip(row[TR.acceleration_command] / e[E.a_max], -1.0, 1.0)
+    obs[O.band_ratio_lp] = feat[F.band_ratio_lp]
+    obs[O.band_excess_lp] = feat[F.band_excess_lp]
+    obs[O.velocity_error_lp] = feat[F.velocity_error_lp]
+    obs[O.adjustment_lp] = feat[F.adjustment_lp]
     # the signed rate of the measured load force, scaled as |dF_c/dt| (Eq. 23's 1e5 N/s)
-    obs[O.dF_rate] = _clip(row[TR.load_force_rate_measured] / e[E.dFdt_max], -1.0, 1.0)
-    obs[O.d_hat] = _clip(d_hat / e[E.dF_Lmax], -1.0, 1.0)
+    obs[O.force_rate] = _clip(row[TR.load_force_rate_measured] / e[E.dFdt_max], -1.0, 1.0)
+    obs[O.disturbance_estimate] = _clip(d_hat / e[E.dF_Lmax], -1.0, 1.0)
 
 
 @_jit

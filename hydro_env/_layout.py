@@ -144,7 +144,7 @@ ENV = Layout("Env", (
 #: the observation's history features (``hydro_env.features``): 1 kHz low-passes of measured
 #: signals, with the poles ``a_fast``, ``a_slow`` of the environment settings, run only where
 #: ``history`` is 1 (the ``history`` observation kind)
-FEAT = Layout("Feat", ("band_lp", "excess_lp", "error_lp", "adj_lp"))
+FEAT = Layout("Feat", ("band_ratio_lp", "band_excess_lp", "velocity_error_lp", "adjustment_lp"))
 #: per-episode accumulators of the episode metrics
 ACCUM = Layout("Accum", ("n", "ev2", "eadj2", "viol2", "viol_max", "n_out", "u2", "reward",
                          "steps"))
@@ -158,11 +158,15 @@ RESULT = Layout("Result", (
     "velocity_command", "velocity_adjusted", "velocity", "load_force", "load_force_nominal",
     "valve"))
 INFO_START = RESULT.names.index("reward_velocity")
-#: observation entries: every entry of every observation kind (``hydro_env.features.OBSERVATIONS``
-#: selects each kind's entries; HydroImpedanceEnv's docstring has the table)
-OBS = Layout("Obs", ("v_c", "dF_c", "dF_dt", "e_v", "e_adj", "band", "ebar", "F_Ld", "valve",
-                     "a_prev0", "a_prev1", "time", "a_cmd", "band_lp", "excess_lp", "error_lp",
-                     "adj_lp", "dF_rate", "d_hat"))
+#: observation entries: every entry of every observation kind, under the public names that
+#: ``OBS_NAMES`` gives (``hydro_env.features.OBSERVATIONS`` selects each kind's entries;
+#: HydroImpedanceEnv's docstring has the table)
+OBS = Layout("Obs", (
+    "V_c", "dF_c", "abs_dF_c_dt", "velocity_error", "adjusted_error", "band_ratio",
+    "adjustment", "nominal_force", "valve", "prev_action_M", "prev_action_B", "time",
+    "acceleration_command", "band_ratio_lp", "band_excess_lp", "velocity_error_lp",
+    "adjustment_lp", "force_rate", "disturbance_estimate",
+))
 
 
 class Block:

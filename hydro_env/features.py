@@ -14,12 +14,12 @@ kernel fills at every step (``hydro_env._layout.OBS``):
 
   | entry | meaning | bounds |
   |---|---|---|
-  | ``band_lp`` | the measured band ratio (F_L - F_Ld)/max(delta, 770 N), tau = 0.5 s | [-10, 10] |
-  | ``excess_lp`` | its excess beyond the band, max(\\|band\\| - 1, 0), low-passed with tau = 2 s | [0, 9] |
-  | ``error_lp`` | the measured velocity error (xd_dot - x2_measured)/v_ref, tau = 0.5 s | [-10, 10] |
-  | ``adj_lp`` | the adjustment ebar/v_ref, tau = 0.5 s | [-10, 10] |
-  | ``dF_rate`` | the signed rate of the measured load force / 1e5 N/s (Eq. 23's, signed) | [-1, 1] |
-  | ``d_hat`` | EDOBC's lumped-disturbance estimate (Eq. 31) / dF_Lmax | [-1, 1] |
+  | ``band_ratio_lp`` | the measured band ratio (F_L - F_Ld)/max(delta, 770 N), tau = 0.5 s | [-10, 10] |
+  | ``band_excess_lp`` | its excess beyond the band, max(\\|band\\| - 1, 0), tau = 2 s | [0, 9] |
+  | ``velocity_error_lp`` | the measured velocity error (xd_dot - x2_meas)/v_ref, tau = 0.5 s | [-10, 10] |
+  | ``adjustment_lp`` | the adjustment ebar/v_ref, tau = 0.5 s | [-10, 10] |
+  | ``force_rate`` | the signed rate of the measured load force / 1e5 N/s (Eq. 23's, signed) | [-1, 1] |
+  | ``disturbance_estimate`` | EDOBC's lumped-disturbance estimate (Eq. 31) / dF_Lmax | [-1, 1] |
 
   With the shipped PPO recipe this observation trained *worse* than the instant one
   (docs/benchmark.md "Reporting learned schedulers"), so it is an option, not the
@@ -47,30 +47,27 @@ TAU_FAST = 0.5
 #: Time constant of the slow history filter (the excess beyond the band), s.
 TAU_SLOW = 2.0
 #: Entries the history kind adds to the instant ones.
-HISTORY_ENTRIES = ("band_lp", "excess_lp", "error_lp", "adj_lp", "dF_rate", "d_hat")
+HISTORY_ENTRIES = ("band_ratio_lp", "band_excess_lp", "velocity_error_lp", "adjustment_lp",
+                   "force_rate", "disturbance_estimate")
 
-#: The public names of the superset's entries (``OBS_NAMES`` of each kind draw from these).
-_PUBLIC = {"v_c": "V_c", "dF_c": "dF_c", "dF_dt": "abs_dF_c_dt", "e_v": "velocity_error",
-           "e_adj": "adjusted_error", "band": "band_ratio", "ebar": "adjustment",
-           "F_Ld": "nominal_force", "valve": "valve", "a_prev0": "prev_action_M",
-           "a_prev1": "prev_action_B", "time": "time", "a_cmd": "acceleration_command",
-           "band_lp": "band_ratio_lp", "excess_lp": "band_excess_lp",
-           "error_lp": "velocity_error_lp", "adj_lp": "adjustment_lp",
-           "dF_rate": "force_rate", "d_hat": "disturbance_estimate"}
 #: Bounds of each superset entry.
-_BOUNDS = {"v_c": (0, 1), "dF_c": (-1, 1), "dF_dt": (0, 1), "e_v": (-10, 10),
-           "e_adj": (-10, 10), "band": (-10, 10), "ebar": (-10, 10), "F_Ld": (0, 1),
-           "valve": (-1, 1), "a_prev0": (-1, 1), "a_prev1": (-1, 1), "time": (0, 1),
-           "a_cmd": (-1, 1), "band_lp": (-10, 10), "excess_lp": (0, 9), "error_lp": (-10, 10),
-           "adj_lp": (-10, 10), "dF_rate": (-1, 1), "d_hat": (-1, 1)}
-assert set(_PUBLIC) == set(_BOUNDS) == set(OBS.names)
+_BOUNDS = {"V_c": (0, 1), "dF_c": (-1, 1), "abs_dF_c_dt": (0, 1), "velocity_error": (-10, 10),
+           "adjusted_error": (-10, 10), "band_ratio": (-10, 10), "adjustment": (-10, 10),
+           "nominal_force": (0, 1), "valve": (-1, 1), "prev_action_M": (-1, 1),
+           "prev_action_B": (-1, 1), "time": (0, 1), "acceleration_command": (-1, 1),
+           "band_ratio_lp": (-10, 10), "band_excess_lp": (0, 9),
+           "velocity_error_lp": (-10, 10), "adjustment_lp": (-10, 10), "force_rate": (-1, 1),
+           "disturbance_estimate": (-1, 1)}
+assert set(_BOUNDS) == set(OBS.names)
 
-_INSTANT = OBS.names[:OBS.names.index("a_cmd") + 1]
+_INSTANT = OBS.names[:OBS.names.index("acceleration_command") + 1]
 #: The slots of each observation kind, in order.
 OBSERVATIONS: dict[str, tuple[str, ...]] = {
     "instant": _INSTANT,
     "history": tuple(n for n in _INSTANT if n != "time") + HISTORY_ENTRIES,
 }
+
+
 def check_observation(kind: object) -> str:
     """``kind`` if it names an observation kind, else ``ValueError`` listing them."""
     if not isinstance(kind, str) or kind not in OBSERVATIONS:
@@ -85,8 +82,8 @@ def obs_index(kind: str) -> np.ndarray:
 
 
 def obs_names(kind: str) -> tuple[str, ...]:
-    """The public entry names of an observation kind, in index order."""
-    return tuple(_PUBLIC[n] for n in OBSERVATIONS[check_observation(kind)])
+    """The entry names of an observation kind, in index order."""
+    return OBSERVATIONS[check_observation(kind)]
 
 
 def obs_bounds(kind: str) -> tuple[np.ndarray, np.ndarray]:
@@ -110,10 +107,10 @@ def feature_inputs(traces: Mapping[str, np.ndarray], v_ref: float, delta_frac: f
     f_ld = np.asarray(traces["load_force_nominal"])
     delta = np.maximum(delta_frac * np.abs(f_ld), delta_floor)
     band = _clip((np.asarray(traces["load_force_measured"]) - f_ld) / delta, -10.0, 10.0)
-    return {"band_lp": band, "excess_lp": np.maximum(np.abs(band) - 1.0, 0.0),
-            "error_lp": _clip((np.asarray(traces["velocity_command"])
+    return {"band_ratio_lp": band, "band_excess_lp": np.maximum(np.abs(band) - 1.0, 0.0),
+            "velocity_error_lp": _clip((np.asarray(traces["velocity_command"])
                                - np.asarray(traces["velocity_measured"])) / v_ref, -10.0, 10.0),
-            "adj_lp": _clip(np.asarray(traces["velocity_adjustment"]) / v_ref, -10.0, 10.0)}
+            "adjustment_lp": _clip(np.asarray(traces["velocity_adjustment"]) / v_ref, -10.0, 10.0)}
 
 
 def history_features(start: Mapping[str, float], traces: Mapping[str, np.ndarray],
@@ -122,20 +119,20 @@ def history_features(start: Mapping[str, float], traces: Mapping[str, np.ndarray
     """The four filtered features after every tick of ``traces`` (the reference).
 
     Args:
-        start: the filters' values at the first observation (``band_lp``, ``excess_lp``,
-            ``error_lp``, ``adj_lp``): :func:`feature_inputs` of the reset's row, where
+        start: the filters' values at the first observation (``band_ratio_lp``, ``band_excess_lp``,
+            ``velocity_error_lp``, ``adjustment_lp``): :func:`feature_inputs` of the reset's row, where
             they start settled.
         traces: 1 kHz traces of the episode (``hydro_env.run_scenario`` channels).
         v_ref, delta_frac, delta_floor: the episode's scales (docs/env.md).
         dt: the control period, s.
 
     Returns:
-        ``band_lp``, ``excess_lp``, ``error_lp``, ``adj_lp``: one value per tick.
+        ``band_ratio_lp``, ``band_excess_lp``, ``velocity_error_lp``, ``adjustment_lp``: one value per tick.
     """
     xs = feature_inputs(traces, v_ref, delta_frac, delta_floor)
     out = {}
     for name, x in xs.items():
-        a = pole(TAU_SLOW if name == "excess_lp" else TAU_FAST, dt)
+        a = pole(TAU_SLOW if name == "band_excess_lp" else TAU_FAST, dt)
         y = float(start[name])
         ys = np.empty(x.size)
         for k, v in enumerate(x):

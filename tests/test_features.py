@@ -76,25 +76,23 @@ def test_history_features_match_the_reference(scenario: str) -> None:
     imp = ImpedanceParams.default()
     names = obs_names("history")
     v_ref = reference_velocity(env.scenario.velocity_nominal, weights)
-    start = dict(zip(("band_lp", "excess_lp", "error_lp", "adj_lp"), env.start_features,
-                     strict=True))
+    filters = HISTORY_ENTRIES[:4]  # the four low-passes, named as their observation entries
+    start = dict(zip(filters, env.start_features, strict=True))
     # the filters start settled on the reset's inputs: the first observation shows them
     for entry, value in start.items():
-        public = names[len(names) - len(HISTORY_ENTRIES) + HISTORY_ENTRIES.index(entry)]
-        assert observations[0][names.index(public)] == np.float32(value)
+        assert observations[0][names.index(entry)] == np.float32(value)
     ref = history_features(start, traces, v_ref, imp.delta_frac, weights.delta_floor,
                            SimParams.default().dt_control)
     ticks = env.core.n_ticks
-    for entry in ("band_lp", "excess_lp", "error_lp", "adj_lp"):
-        public = names[len(names) - len(HISTORY_ENTRIES) + HISTORY_ENTRIES.index(entry)]
-        got = np.array([o[names.index(public)] for o in observations[1:]], dtype=float)
+    for entry in filters:
+        got = np.array([o[names.index(entry)] for o in observations[1:]], dtype=float)
         want = ref[entry][ticks - 1::ticks][: got.size]
         scale = max(float(np.max(np.abs(want))), 1.0)
         # the observation is float32: compare at its resolution, the float64 kernel state
         # is compared exactly below
         assert np.max(np.abs(got - want)) <= 2e-6 * scale, entry
     # the float64 filter state after the last step against the reference's last value
-    state = dict(zip(("band_lp", "excess_lp", "error_lp", "adj_lp"), env.core.FEAT[0], strict=True))
+    state = dict(zip(filters, env.core.FEAT[0], strict=True))
     for entry, value in state.items():
         assert value == pytest.approx(ref[entry][-1], rel=1e-9, abs=1e-12), entry
 
