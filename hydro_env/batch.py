@@ -24,7 +24,7 @@ from . import _kernel
 from ._layout import ACCUM, BLOCK, ENV, INFO_START, N_BLOCK, N_TR, RESULT, TR, R
 from .action import ActionMap
 from .config import EnvConfig
-from .core import (
+from .episode import (
     draw_sensor_errors,
     episode_sensors,
     in_loop_schedule,

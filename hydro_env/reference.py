@@ -20,7 +20,8 @@ import numpy as np
 from ._fuzzy import SCRATCH_LEN
 from ._fuzzy import decide as fuzzy_decide
 from ._layout import FLAG_NONPHYSICAL, FLAG_OK, FLAG_STOP, N_TR, TR
-from .core import (
+from .edobc import Edobc
+from .episode import (
     Episode,
     Schedule,
     check_schedule_value,
@@ -28,7 +29,6 @@ from .core import (
     in_loop_schedule,
     signals_of,
 )
-from .edobc import Edobc
 from .impedance import nominal_load_force, soft_deadband, zoh_step
 from .plant import load_force, relief_force, rk4_step
 from .sensors import Sensors

@@ -14,7 +14,7 @@ from . import _kernel
 from ._layout import FLAG_NONPHYSICAL, FLAG_STOP, TRACE_NAMES
 from .action import ActionMap
 from .config import EnvConfig
-from .core import CHUNK_SUBSTEPS, Episode, Schedule, make_episode, pack_plant, run_fast
+from .episode import CHUNK_SUBSTEPS, Episode, Schedule, make_episode, pack_plant, run_fast
 from .metrics import RewardWeights, episode_metrics, reference_velocity
 from .params import ActuatorParams, ImpedanceParams, SimParams
 from .plant import N_STATE, equilibrium, load_force
@@ -86,7 +86,7 @@ class ScenarioResult:
             ``p1``, ``p2``, ``p_load``, ``velocity_adjustment`` and ``load_command``.
         metrics: the metrics of the whole episode.
         hit_end_stop: True if the piston touched an end stop.
-        episode: the :class:`~hydro_env.core.Episode` that was run.
+        episode: the :class:`~hydro_env.episode.Episode` that was run.
     """
 
     traces: dict[str, np.ndarray]

@@ -15,7 +15,7 @@ import numpy as np
 
 from hydro_env import _kernel
 from hydro_env._layout import N_TR
-from hydro_env.core import make_episode, pack_episode, pack_plant
+from hydro_env.episode import make_episode, pack_episode, pack_plant
 from hydro_env.outdir import OneLineParser
 from hydro_env.params import ActuatorParams, SimParams
 from hydro_env.plant import equilibrium

@@ -27,7 +27,7 @@ from typing import Any
 
 import numpy as np
 
-from hydro_env.core import make_episode, run_fast
+from hydro_env.episode import make_episode, run_fast
 from hydro_env.outdir import OneLineParser
 from hydro_env.params import ActuatorParams, EdobcParams, SensorParams
 

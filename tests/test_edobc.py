@@ -9,8 +9,8 @@ import numpy as np
 import pytest
 
 from hydro_env import EdobcParams, parse_scenario, run_scenario
-from hydro_env.core import make_episode, run_fast
 from hydro_env.edobc import Edobc
+from hydro_env.episode import make_episode, run_fast
 from hydro_env.params import ActuatorParams
 from hydro_env.sensors import Measurement
 from hydro_env.sim import ScenarioResult

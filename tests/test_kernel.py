@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from hydro_env._layout import TRACE_NAMES
-from hydro_env.core import make_episode, run_fast
+from hydro_env.episode import make_episode, run_fast
 from hydro_env.params import EdobcParams
 from hydro_env.reference import run_reference
 
@@ -110,7 +110,7 @@ def test_fast_matches_reference_with_disturbance_and_a_perturbed_true_plant() ->
     """d(t) != 0 and a true plant that differs from the controller's model, drawn at random:
     traces agree, and so do the controller's estimator states at the end."""
     from hydro_env import parse_scenario
-    from hydro_env.core import pack_episode
+    from hydro_env.episode import pack_episode
     from hydro_env.params import ActuatorParams
 
     rng = np.random.default_rng(17)

@@ -15,7 +15,7 @@ import numpy as np
 import pytest
 
 from hydro_env import _layout as L
-from hydro_env.core import make_episode, pack_episode, pack_plant
+from hydro_env.episode import make_episode, pack_episode, pack_plant
 from hydro_env.params import ActuatorParams, EdobcParams, SensorParams
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -80,7 +80,7 @@ def test_a_new_plant_parameter_reaches_the_kernel(tmp_path: Path) -> None:
         import numpy as np
         import hydro_env
         from hydro_env import _layout as L
-        from hydro_env.core import make_episode, pack_episode, run_fast
+        from hydro_env.episode import make_episode, pack_episode, run_fast
         from hydro_env.reference import run_reference
         assert hydro_env.__file__.startswith(ROOT), hydro_env.__file__
         assert L.P.k_test == 0 and L.P.m == 1

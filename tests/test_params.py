@@ -156,7 +156,7 @@ def _run_bounded(plant: dict | None = None, sensors: SensorParams | None = None,
                  scenario: dict | None = None) -> None:
     """A short closed loop: finite traces, and wall time below the simulated duration."""
     from hydro_env import parse_scenario
-    from hydro_env.core import make_episode, run_fast
+    from hydro_env.episode import make_episode, run_fast
 
     sc = parse_scenario(scenario or _SHORT)
     ep = make_episode(sc, plant=plant, sensors=sensors, seed=0)

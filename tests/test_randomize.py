@@ -102,7 +102,7 @@ def test_every_corner_of_the_widest_spread_has_a_steady_state() -> None:
 
 def test_ten_thousand_resets_at_the_widest_spread_all_start() -> None:
     """reset() of the train distribution never fails: 10,000 draws at the widest spreads."""
-    from hydro_env.core import start_state
+    from hydro_env.episode import start_state
 
     dist = _widest_train()
     rng = np.random.default_rng(2026)
@@ -137,7 +137,7 @@ def test_any_train_spread_is_a_clear_error_or_always_resets(spread: dict, seed: 
     that all start (a steady state exists) and are finite."""
     import copy
 
-    from hydro_env.core import start_state
+    from hydro_env.episode import start_state
     from hydro_env.params import config_dir, read_yaml
 
     data = copy.deepcopy(read_yaml(config_dir() / "scenarios" / "train.yaml"))

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from hydro_env import SensorParams
-from hydro_env.core import make_episode
+from hydro_env.episode import make_episode
 from hydro_env.params import ActuatorParams
 from hydro_env.plant import equilibrium
 from hydro_env.sensors import Sensors, butter2_coefs, lowpass_coef
