@@ -149,11 +149,11 @@ def test_fast_matches_reference_with_disturbance_and_a_perturbed_true_plant() ->
 def test_a_run_in_chunks_equals_one_call(monkeypatch: pytest.MonkeyPatch) -> None:
     """Long runs go through the kernel in chunks (so that Ctrl-C is handled between them);
     the chunks continue each other exactly: the same trace, bit for bit."""
-    from hydro_env import core
+    from hydro_env import episode
 
     ep = make_episode("paper_fig11", sensor_noise=True, seed=2)
     whole, flag = run_fast(ep, (400.0, 1.2e6))
-    monkeypatch.setattr(core, "CHUNK_SUBSTEPS", 4 * 377)  # 377 ticks a chunk, uneven
+    monkeypatch.setattr(episode, "CHUNK_SUBSTEPS", 4 * 377)  # 377 ticks a chunk, uneven
     chunked, flag2 = run_fast(ep, (400.0, 1.2e6))
     assert flag == flag2 and np.array_equal(whole, chunked)
     from hydro_env import sim
