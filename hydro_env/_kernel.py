@@ -575,7 +575,7 @@ def score_ticks(trace, n, e, acc):  # noqa: ANN001, ANN201
 
     Each term is rho((e_v/v_ref)^2) and rho((viol/delta)^2) with rho = :func:`saturate`.
     Mirror of :func:`hydro_env.metrics.cost_terms`; also adds the rows to the metric
-    accumulators ``acc`` (whose read-out is :func:`hydro_env.metrics.from_sums`).
+    accumulators ``acc`` (whose read-out is :func:`hydro_env.metrics.metrics_from_sums`).
     """
     bound = e[E.saturation]
     v_ref = e[E.v_ref]

@@ -10,7 +10,7 @@ Two ranges ship (``action_range`` of the environment):
   ``m_c = m_c_min + (a0 + 1)/2 * (m_c_max - m_c_min)``.
 
 :meth:`ActionMap.to_impedance` is the exact formula of the compiled step
-(``hydro_env._kernel.action_to_impedance``), and :meth:`ActionMap.to_action` its
+(``hydro_env._kernel.scale_action``), and :meth:`ActionMap.to_action` its
 inverse, so a scheduler that wants a given (m_c, b_c), such as the paper's fuzzy
 table, emits the action that gives it in either range.
 """
@@ -103,7 +103,7 @@ class ActionMap:
 
 
 def _scale(a: float, lo: float, hi: float, log: bool) -> float:
-    """Mirror of ``hydro_env._kernel._scale``: a in [-1, 1] to [lo, hi]."""
+    """Mirror of ``hydro_env._kernel.scale_action``: a in [-1, 1] to [lo, hi]."""
     frac = 0.5 * (a + 1.0)
     if log:
         return lo * math.exp(frac * math.log(hi / lo))

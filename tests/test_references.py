@@ -1,0 +1,57 @@
+"""Every ``hydro_env.<name>`` that the code's docstrings and the docs cite exists."""
+
+from __future__ import annotations
+
+import importlib
+import re
+from pathlib import Path
+
+import tomllib
+
+ROOT = Path(__file__).resolve().parents[1]
+#: a dotted name of the project, not inside a longer dotted name
+NAME = re.compile(r"(?<![\w.])(hydro_env(?:\.[A-Za-z_][A-Za-z0-9_]*)+)")
+
+
+def data_packages() -> set[str]:
+    """The installed packages that hold only data (configs, models): pyproject's package-dir
+    entries whose folder has no ``__init__.py``."""
+    setup = tomllib.loads((ROOT / "pyproject.toml").read_text())["tool"]["setuptools"]
+    return {name for name, folder in setup["package-dir"].items()
+            if not (ROOT / folder / "__init__.py").exists()}
+
+
+def resolves(name: str) -> bool:
+    """Whether ``name`` is a module, or an attribute chain under the longest module prefix."""
+    parts = name.split(".")
+    for i in range(len(parts), 0, -1):
+        try:
+            obj = importlib.import_module(".".join(parts[:i]))
+        except ImportError:
+            continue
+        try:
+            for part in parts[i:]:
+                obj = getattr(obj, part)
+        except AttributeError:
+            return False
+        return True
+    return False
+
+
+def test_every_cited_name_exists() -> None:
+    files = [p for folder in ("hydro_env", "agents", "baselines", "hydro_tools")
+             for p in sorted((ROOT / folder).rglob("*.py"))]
+    files += sorted((ROOT / "docs").glob("*.md")) + [ROOT / "README.md"]
+    data = data_packages()
+    missing = sorted({f"{path.relative_to(ROOT)}: {name}"
+                      for path in files for name in NAME.findall(path.read_text())
+                      if name not in data and not resolves(name)})
+    assert missing == [], "cited names that do not exist:\n" + "\n".join(missing)
+
+
+def test_the_check_sees_a_missing_name() -> None:
+    assert resolves("hydro_env.metrics.metrics_from_sums")
+    assert resolves("hydro_env.tools.hydro_bench")
+    assert not resolves("hydro_env.metrics.from_sums")
+    assert not resolves("hydro_env.no_such_module")
+    assert data_packages() >= {"hydro_env.configs", "hydro_env.models"}
