@@ -25,11 +25,12 @@ import shlex
 import shutil
 import sys
 import time
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any
 
 import numpy as np
+from stable_baselines3.common.callbacks import BaseCallback
 
 from hydro_env.config import EnvConfig
 from hydro_env.outdir import OneLineParser, OutputError
@@ -551,6 +552,92 @@ def model_arguments(cfg: dict[str, Any], cfg_path: str) -> tuple[dict[str, Any],
     return hyper, dict(policy_kwargs)
 
 
+def scheduler_of(model: Any, residual: bool) -> LearnedScheduler:
+    """A model in training as a scheduler, with the statistics of its ``VecNormalize`` as
+    they are now (copied), so that it sees observations as the network does."""
+    vn = model.get_vec_normalize_env()
+    rms = None if vn is None else obs_statistics(vn)
+    return LearnedScheduler(model, obs_mean=None if rms is None else rms.mean.copy(),
+                            obs_var=None if rms is None else rms.var.copy(),
+                            clip_obs=10.0 if vn is None else vn.clip_obs,
+                            epsilon=1e-8 if vn is None else vn.epsilon, residual=residual)
+
+
+class ValidationCallback(BaseCallback):
+    """Every ``every`` steps: a checkpoint, a validation run, and ``best_model.zip`` kept.
+
+    An SB3 callback (the shape of ``EvalCallback``, with the project's validation suite
+    and selection rule). At each multiple of ``every`` it saves
+    ``checkpoints/rl_model_<steps>_steps.zip`` with its sidecar and normalization, runs
+    ``validate`` on the model as a scheduler (:func:`scheduler_of`), logs the result
+    (``validation/*``), records it in the sidecar, and replaces ``best_model.zip`` when
+    :func:`selection_key` says the checkpoint is better (docs/tools.md "Training").
+
+    Args:
+        work: the run's folder.
+        meta: the run's sidecar record, copied into every checkpoint's.
+        every: steps between validations.
+        validate: a scheduler's validation summary (``cost`` ..., ``figures_dominated``).
+        bar: ``best_fixed``'s validation cost, the selection's bar.
+        residual: the policy acts on top of the fuzzy scheduler.
+        verbose: print a line per validation.
+        t0: ``time.perf_counter()`` at the start of training (the sidecars' wall time).
+    """
+
+    def __init__(self, work: Path, meta: dict[str, Any], every: int,
+                 validate: Callable[[Policy], dict[str, Any]], bar: float, residual: bool,
+                 verbose: bool, t0: float) -> None:
+        super().__init__()
+        self.work, self.meta, self.every = work, meta, int(every)
+        self.validate, self.bar, self.residual = validate, float(bar), residual
+        self.print_lines, self.t0 = verbose, t0
+        self.next_at = 0
+        #: the selection key of best_model.zip so far
+        self.best_key: tuple[float, float, float] = (np.inf, np.inf, np.inf)
+
+    def _init_callback(self) -> None:
+        # a resumed model starts at its own step count
+        self.next_at = self.after(self.model.num_timesteps)
+
+    def after(self, steps: int) -> int:
+        """The first multiple of ``every`` past ``steps``."""
+        return (steps // self.every + 1) * self.every
+
+    def _on_step(self) -> bool:
+        if self.num_timesteps < self.next_at:
+            return True
+        self.next_at = self.after(self.num_timesteps)  # once per crossing
+        steps = self.num_timesteps
+        vn = self.model.get_vec_normalize_env()
+        ckpt = self.work / "checkpoints"
+        ckpt.mkdir(exist_ok=True)
+        record = {**self.meta, "steps": steps,
+                  "wall_time_s": round(time.perf_counter() - self.t0, 1)}
+        _save_pair(self.model, ckpt / f"rl_model_{steps}_steps.zip",
+                   {**record, "checkpoint": True}, vn)
+        res = self.validate(scheduler_of(self.model, self.residual))
+        fuzzy_val = self.meta["fuzzy_validation"]
+        for k in fuzzy_val:
+            self.logger.record(f"validation/{k}", res[k])
+            self.logger.record(f"validation/fuzzy_{k}", fuzzy_val[k])
+        figs = res["figures_dominated"]
+        if figs is not None:
+            self.logger.record("validation/figures_dominated", len(figs))
+        write_sidecar(ckpt / f"rl_model_{steps}_steps.zip",
+                      {**record, "checkpoint": True, "validation_result": res}, vn)
+        key = selection_key(res, self.bar)
+        if key < self.best_key:
+            self.best_key = key
+            _save_pair(self.model, self.work / "best_model.zip",
+                       {**record, "validation_result": res, "selected_on": SELECTED_ON}, vn)
+        if self.print_lines:
+            dom = "" if figs is None else (
+                f", figures a constant dominates: {', '.join(figs) or 'none'}")
+            print(f"[{steps:>9d} steps] validation cost {res['cost']:.3f} "
+                  f"(fuzzy {fuzzy_val['cost']:.3f}){dom}", flush=True)
+        return True
+
+
 def _train_into(work: Path, folder: Any, algo: str, cfg: dict[str, Any], cfg_path: str,
                 scenario: str, timesteps: int | None, seed: int, n_envs: int | None,
                 residual: bool, resume: Path | None, eval_freq: int | None,
@@ -559,7 +646,7 @@ def _train_into(work: Path, folder: Any, algo: str, cfg: dict[str, Any], cfg_pat
                 vecnorm_path: Any, trust_model: bool) -> dict[str, Any]:
     """The training itself, writing into the work folder ``work``."""
     import torch
-    from stable_baselines3.common.callbacks import BaseCallback, CallbackList
+    from stable_baselines3.common.callbacks import CallbackList
     from stable_baselines3.common.vec_env import VecNormalize
 
     from hydro_env.baselines import FuzzyScheduler, load_best_fixed
@@ -592,13 +679,6 @@ def _train_into(work: Path, folder: Any, algo: str, cfg: dict[str, Any], cfg_pat
             raise ValueError(f"{cfg_path}: {exc}") from None
     vn = venv if isinstance(venv, VecNormalize) else None
 
-    def as_scheduler() -> LearnedScheduler:
-        rms = None if vn is None else obs_statistics(vn)
-        return LearnedScheduler(model, obs_mean=None if rms is None else rms.mean.copy(),
-                                obs_var=None if rms is None else rms.var.copy(),
-                                clip_obs=10.0 if vn is None else vn.clip_obs,
-                                epsilon=1e-8 if vn is None else vn.epsilon, residual=residual)
-
     def validate(policy: Policy) -> list[dict[str, float]]:
         # with the run's interface (observation, action range, step) and the protocol's
         # cost, whatever reward the run trains on
@@ -619,9 +699,6 @@ def _train_into(work: Path, folder: Any, algo: str, cfg: dict[str, Any], cfg_pat
         "fuzzy_validation": fuzzy_val,
         "best_fixed_validation": best_fixed_val,
     }
-    # best_model: selection_key (docs/tools.md "Training")
-    best: dict[str, Any] = {"key": (np.inf, np.inf, np.inf)}
-    clock = {"t0": time.perf_counter()}
 
     def checked(policy: Policy) -> dict[str, Any]:
         """The validation summary of ``policy``, with the figures a constant dominates."""
@@ -631,59 +708,14 @@ def _train_into(work: Path, folder: Any, algo: str, cfg: dict[str, Any], cfg_pat
                                                      interface_kwargs(env_kwargs))
         return res
 
-    class Validation(BaseCallback):
-        """Validation every ``eval_freq`` steps, and checkpoints with their statistics."""
-
-        def __init__(self) -> None:
-            super().__init__()
-            # a resumed model starts at its own step count
-            self.next_at = self.after(model.num_timesteps)
-
-        @staticmethod
-        def after(steps: int) -> int:
-            """The first multiple of eval_freq (``every``) past ``steps``."""
-            return (steps // every + 1) * every
-
-        def _on_step(self) -> bool:
-            if self.num_timesteps < self.next_at:
-                return True
-            self.next_at = self.after(self.num_timesteps)  # once per crossing
-            ckpt = work / "checkpoints"
-            ckpt.mkdir(exist_ok=True)
-            wall_so_far = time.perf_counter() - clock["t0"]
-            _save_pair(model, ckpt / f"rl_model_{self.num_timesteps}_steps.zip",
-                       {**meta, "steps": self.num_timesteps, "wall_time_s": round(wall_so_far, 1),
-                        "checkpoint": True}, vn)
-            res = checked(as_scheduler())
-            for k in fuzzy_val:
-                self.logger.record(f"validation/{k}", res[k])
-                self.logger.record(f"validation/fuzzy_{k}", fuzzy_val[k])
-            figs = res["figures_dominated"]
-            if figs is not None:
-                self.logger.record("validation/figures_dominated", len(figs))
-            write_sidecar(ckpt / f"rl_model_{self.num_timesteps}_steps.zip",
-                          {**meta, "steps": self.num_timesteps, "checkpoint": True,
-                           "wall_time_s": round(wall_so_far, 1), "validation_result": res}, vn)
-            key = selection_key(res, best_fixed_val["cost"])
-            if key < best["key"]:
-                best["key"] = key
-                _save_pair(model, work / "best_model.zip",
-                           {**meta, "steps": self.num_timesteps, "validation_result": res,
-                            "wall_time_s": round(wall_so_far, 1),
-                            "selected_on": SELECTED_ON}, vn)
-            if verbose:
-                dom = "" if figs is None else (
-                    f", figures a constant dominates: {', '.join(figs) or 'none'}")
-                print(f"[{self.num_timesteps:>9d} steps] validation cost {res['cost']:.3f} "
-                      f"(fuzzy {fuzzy_val['cost']:.3f}){dom}", flush=True)
-            return True
-
-    t0 = clock["t0"] = time.perf_counter()
+    t0 = time.perf_counter()
+    validation = ValidationCallback(work, meta, every, checked, best_fixed_val["cost"],
+                                    residual, verbose, t0)
     start_steps = model.num_timesteps
     interrupted = False
     interrupted_by: KeyboardInterrupt | None = None
     try:
-        model.learn(total_timesteps=timesteps, callback=CallbackList([Validation()]),
+        model.learn(total_timesteps=timesteps, callback=CallbackList([validation]),
                     progress_bar=progress_bar, reset_num_timesteps=resume is None,
                     tb_log_name="run")
     except KeyboardInterrupt as exc:  # Ctrl-C or SIGTERM (hydro_env.outdir.Terminated)
@@ -705,7 +737,7 @@ def _train_into(work: Path, folder: Any, algo: str, cfg: dict[str, Any], cfg_pat
         stop.hydro_note = note  # type: ignore[attr-defined]
         raise stop
     try:
-        final = checked(as_scheduler())
+        final = checked(scheduler_of(model, residual))
     except KeyboardInterrupt as exc:  # the training is done: keep it
         note = (f"stopped during the final validation; the trained run is in place with "
                 f"{target.name} (its sidecar lacks the final validation result)")
