@@ -10,19 +10,17 @@ Installed as ``hydro_env.agents`` (the repository's ``agents/`` folder).
 - :func:`validation_metrics`: the fixed validation set (Figs. 11-14 + 500 ``train`` draws).
 """
 
-from hydro_env._startup import deferred_sigint
+from typing import Any
 
-# torch's pybind11 code aborts on a Ctrl-C raised inside its import: deferred until it is in
-with deferred_sigint():
-    from .scheduler import (
-        SHIPPED,
-        LearnedScheduler,
-        ResidualVecEnv,
-        load_scheduler,
-        load_shipped,
-        shipped_model_path,
-        validation_metrics,
-    )
-
+#: the package's names, loaded from :mod:`hydro_env.agents.scheduler` when first asked for,
+#: so that ``hydro_env.agents.policies`` (the policy registry) comes without torch
 __all__ = ["SHIPPED", "LearnedScheduler", "ResidualVecEnv", "load_scheduler", "load_shipped",
            "shipped_model_path", "validation_metrics"]
+
+
+def __getattr__(name: str) -> Any:
+    if name in __all__:
+        from . import scheduler
+
+        return getattr(scheduler, name)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

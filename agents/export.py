@@ -30,8 +30,8 @@ import gymnasium as gym
 import numpy as np
 
 from hydro_env.outdir import report_interrupt, run_cli
-from hydro_env.params import SHIPPED_MODELS, model_file
 
+from .policies import model_path
 from .scheduler import LearnedScheduler, load_scheduler
 
 ACT_DIM = 2
@@ -106,7 +106,7 @@ def export_onnx(model: str | Path, out: str | Path, opset: int = 17) -> Path:
     """Write the scheduler at ``model`` (a path or a shipped alias) to ``out`` as ONNX."""
     import torch
 
-    sched = load_scheduler(model_file(model))
+    sched = load_scheduler(model_path(str(model)))
     module = _torch_module(sched)
     out = Path(out)
     tmp = out.with_name(f".{out.name}.tmp-{os.getpid()}")  # renamed into place when whole
@@ -144,7 +144,7 @@ def max_action_difference(onnx_path: str | Path, model: str | Path, n: int = 10_
     """
     from hydro_env.env import HydroImpedanceEnv
 
-    sched = load_scheduler(model_file(model))
+    sched = load_scheduler(model_path(str(model)))
     env = HydroImpedanceEnv(**(sched.env_kwargs or {}))  # the environment it was trained in
     obs, _ = env.reset(seed=seed)
     rows = []
@@ -187,9 +187,7 @@ def main(argv: list[str] | None = None) -> int:
     a = p.parse_args(argv)
     out_path = Path(a.out)
     try:
-        if not model_file(a.model).is_file():
-            raise ValueError(f"no model at {a.model}, and no shipped scheduler of that name "
-                             f"({', '.join(SHIPPED_MODELS)})")
+        model_path(a.model)  # a shipped alias or a model file (the policy registry)
         if out_path.is_dir():
             raise ValueError(f"--out {a.out} is a folder; give the .onnx file to write")
         if out_path.exists() and not a.overwrite:
@@ -203,7 +201,7 @@ def main(argv: list[str] | None = None) -> int:
         for module in ("onnx", "onnxruntime") if a.check else ("onnx",):
             __import__(module)
         try:
-            _torch_module(load_scheduler(model_file(a.model)))  # loads, and is exportable
+            _torch_module(load_scheduler(model_path(a.model)))  # loads, and is exportable
         except (ValueError, FileNotFoundError):
             raise
         except Exception as exc:  # noqa: BLE001 - a file that does not load is a bad input

@@ -16,8 +16,13 @@ from typing import Any
 
 import numpy as np
 import yaml
-from stable_baselines3.common.running_mean_std import RunningMeanStd
-from stable_baselines3.common.vec_env import VecEnv, VecEnvWrapper
+
+from hydro_env._startup import deferred_sigint
+
+# torch's pybind11 code aborts on a Ctrl-C raised inside its import: deferred until it is in
+with deferred_sigint():
+    from stable_baselines3.common.running_mean_std import RunningMeanStd
+    from stable_baselines3.common.vec_env import VecEnv, VecEnvWrapper
 
 from hydro_env.baselines import FuzzyScheduler
 from hydro_env.config import EnvConfig

@@ -30,8 +30,8 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-from stable_baselines3.common.callbacks import BaseCallback
 
+from hydro_env._startup import deferred_sigint
 from hydro_env.config import EnvConfig
 from hydro_env.outdir import OneLineParser, OutputError
 from hydro_env.params import config_dir, read_yaml
@@ -49,6 +49,10 @@ from .scheduler import (
     write_sidecar,
     zip_algorithm,
 )
+
+# torch's pybind11 code aborts on a Ctrl-C raised inside its import: deferred until it is in
+with deferred_sigint():
+    from stable_baselines3.common.callbacks import BaseCallback
 
 #: A checkpoint competes on the figures only when its validation cost is at most this
 #: fraction of best_fixed's: the strictest cost margin by which the benchmark asks a learned

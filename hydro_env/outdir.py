@@ -198,6 +198,15 @@ def handle_sigterm() -> None:
         signal.signal(signal.SIGTERM, raise_terminated)
 
 
+def path_is(path: Path, test: str) -> bool:
+    """``path.exists()``, ``is_file()`` or ``is_dir()``, False for a path the system cannot
+    even look up (a name too long, a component that is a file)."""
+    try:
+        return bool(getattr(path, test)())
+    except OSError:
+        return False
+
+
 def interrupt_code(exc: BaseException) -> int:
     """The exit code of an interrupted tool: 143 after SIGTERM, 130 after Ctrl-C."""
     return 143 if isinstance(exc, Terminated) else 130

@@ -175,13 +175,14 @@ def _tune(a: argparse.Namespace, command: str) -> int:
 
 
 def _distill(a: argparse.Namespace, command: str) -> int:
+    from hydro_env.agents.policies import PolicyError, model_path
     from hydro_env.agents.scheduler import load_scheduler
     from hydro_env.baselines.fuzzy_learn import distill
-    from hydro_env.params import model_file
 
-    model = model_file(a.model)
-    if not model.is_file():
-        raise CliError(f"--model: no model at {model}")
+    try:
+        model = model_path(a.model)  # a shipped alias or a model file (the policy registry)
+    except PolicyError as exc:
+        raise CliError(f"--model: {exc}") from None
     for name, value in (("--rounds", a.rounds), ("--iterations", a.iterations),
                         ("--draws", a.draws)):
         if value < 1:

@@ -38,26 +38,26 @@ import os
 import platform
 import sys
 import time
-from dataclasses import dataclass
+from dataclasses import replace
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from tqdm import tqdm
 
 from hydro_env.evaluation import pool_map
 from hydro_env.metrics import METRIC_NAMES
-from hydro_env.outdir import OneLineParser
+from hydro_env.outdir import OneLineParser, path_is
 from hydro_env.params import SHIPPED_MODELS as SHIPPED
-from hydro_env.params import model_file
 from hydro_env.policy import Policy
+from hydro_env.protocol import NAMED_POLICIES as NAMED
 from hydro_env.protocol import scenario_label
 from hydro_env.scenario import builtin_scenarios
 
+if TYPE_CHECKING:
+    from hydro_env.agents.policies import PolicySpec
+
 PARETO_EPISODES = 50  # episodes of the suite used for the Pareto plot and its grid front
-#: Named policies (besides fixed:<m_c>,<b_c> and model paths), in ladder order.
-NAMED = ("edobc", "fuzzy", "best_fixed_paper", "best_fixed", "switching", "fuzzy_tuned",
-         "fuzzy_distilled", "oracle_const")
 #: The references evaluated in every run: the score's 0 and 100 (fuzzy, oracle_const) and
 #: plain EDOBC, against which "impedance off" is counted.
 REFERENCES = ("edobc", "fuzzy", "oracle_const")
@@ -77,107 +77,25 @@ class BenchError(Exception):
     """A bad argument: reported on one line with exit code 2."""
 
 
-@dataclass(frozen=True)
-class PolicySpec:
-    """A parsed ``--policies`` entry."""
-
-    name: str  # as shown in the tables
-    kind: str  # fuzzy | edobc | best_fixed | fixed | model
-    arg: Any = None
-
-
-def _is(path: Path, test: str) -> bool:
-    """``path.exists()``, ``is_file()`` or ``is_dir()``, False for a path the system cannot
-    even look up (a name too long, a component that is a file)."""
-    try:
-        return bool(getattr(path, test)())
-    except OSError:
-        return False
-
-
 def parse_policies(text: str, trust: bool = False) -> list[PolicySpec]:
-    """Parse the ``--policies`` list (``fixed:<m_c>,<b_c>`` spans two comma fields).
+    """The ``--policies`` list (:func:`hydro_env.agents.policies.parse_policies`), with the
+    references every run needs (:data:`REFERENCES`) added; a bad entry is a BenchError.
 
     ``trust``: model files load the plain SB3 way (unpickling), see ``--trust-model``.
     """
-    tokens = [t.strip() for t in text.split(",") if t.strip()]
-    specs: list[PolicySpec] = []
-    i = 0
-    while i < len(tokens):
-        tok = tokens[i]
-        if tok in NAMED:
-            specs.append(PolicySpec(tok, tok))
-        elif tok.startswith("fixed:"):
-            if i + 1 >= len(tokens):
-                raise BenchError(f"policy {tok!r}: expected fixed:<m_c>,<b_c>")
-            try:
-                m_c, b_c = float(tok[6:]), float(tokens[i + 1])
-            except ValueError:
-                raise BenchError(f"policy {tok},{tokens[i + 1]}: expected fixed:<m_c>,<b_c> with "
-                                 "numbers") from None
-            from hydro_env.baselines import FixedImpedance
+    # the registry lives with the agents (it loads models): imported when first needed, so
+    # that the tool starts without torch
+    from hydro_env.agents.policies import PolicyError, PolicySpec
+    from hydro_env.agents.policies import parse_policies as parse_named
 
-            try:
-                FixedImpedance(m_c, b_c)
-            except ValueError as exc:
-                raise BenchError(f"policy {tok},{tokens[i + 1]}: {exc}") from None
-            specs.append(PolicySpec(f"fixed:{m_c:g},{b_c:g}", "fixed", (m_c, b_c)))
-            i += 1
-        elif tok in SHIPPED:  # a shipped scheduler by alias
-            specs.append(PolicySpec(tok, "model", str(model_file(tok))))
-        elif tok.endswith(".zip") or _is(Path(tok), "exists"):
-            if not _is(Path(tok), "is_file"):
-                raise BenchError(f"policy {tok!r}: model file not found")
-            # a file is named by its stem, or by its path where the stem is a built-in's
-            # name: a model never stands in for a reference row (fuzzy.zip, oracle_const.zip)
-            name = Path(tok).stem
-            if name in NAMED or name in SHIPPED or name in REFERENCES:
-                name = tok
-            specs.append(PolicySpec(name, "trusted_model" if trust else "model",
-                                    str(Path(tok).resolve())))
-        else:
-            raise BenchError(f"unknown policy {tok!r} ({', '.join(NAMED + tuple(SHIPPED))}, "
-                             "fixed:<m_c>,<b_c>, or a path to a .zip model)")
-        i += 1
-    if not specs:
-        raise BenchError("no policies given")
+    try:
+        specs = parse_named(text, trust)
+    except PolicyError as exc:
+        raise BenchError(str(exc)) from None
     for ref in REFERENCES:  # the score and the off counts need them
         if ref not in [sp.name for sp in specs]:
             specs.append(PolicySpec(ref, ref))
-    names = [s.name for s in specs]
-    if len(set(names)) != len(names):
-        raise BenchError(f"duplicate policies in {names}")
     return specs
-
-
-def build_policy(spec: PolicySpec) -> tuple[Policy | None, dict[str, Any]]:
-    """The policy object and the env arguments it needs."""
-    if spec.kind == "edobc":
-        return None, {"impedance": False}
-    if spec.kind == "fuzzy":
-        from hydro_env.baselines import FuzzyScheduler
-
-        return FuzzyScheduler(), {}
-    if spec.kind in ("best_fixed", "best_fixed_paper"):
-        from hydro_env.baselines import load_best_fixed
-
-        return load_best_fixed(name=spec.kind), {}
-    if spec.kind == "switching":
-        from hydro_env.baselines import load_switching
-
-        return load_switching(), {}
-    if spec.kind in ("fuzzy_tuned", "fuzzy_distilled"):
-        from hydro_env.baselines import load_fuzzy
-
-        return load_fuzzy(spec.kind), {}
-    if spec.kind == "fixed":
-        from hydro_env.baselines import FixedImpedance
-
-        return FixedImpedance(*spec.arg), {}
-    from hydro_env.agents.scheduler import load_scheduler
-
-    policy = load_scheduler(spec.arg, trust=spec.kind == "trusted_model")
-    return policy, dict(policy.env_kwargs or {})  # the environment it was trained in
 
 
 def parse_suite(suite: str, seeds: int) -> list[tuple[str, list[int]]]:
@@ -189,7 +107,7 @@ def parse_suite(suite: str, seeds: int) -> list[tuple[str, list[int]]]:
     if suite in SUITES:
         return named_suite(suite)
     path = Path(suite)
-    if _is(path, "is_dir"):
+    if path_is(path, "is_dir"):
         files = sorted(path.glob("*.yaml")) + sorted(path.glob("*.yml"))
         if not files:
             raise BenchError(f"suite {suite!r}: no .yaml files in that directory")
@@ -200,7 +118,7 @@ def parse_suite(suite: str, seeds: int) -> list[tuple[str, list[int]]]:
                              f"{', '.join(twins)} appear as both .yaml and .yml")
         return [(str(f), noise_seeds) for f in files]
     if path.suffix in (".yaml", ".yml"):
-        if not _is(path, "is_file"):
+        if not path_is(path, "is_file"):
             raise BenchError(f"suite {suite!r}: file not found")
         return [(str(path), noise_seeds)]
     if suite in builtin_scenarios():
@@ -223,7 +141,10 @@ def _check_scenarios(entries: list[tuple[str, list[int]]]) -> None:
 
 def policy_for(spec: PolicySpec, scenario: str, seeds: list[int]
                ) -> tuple[Policy | None, dict[str, Any]]:
-    """:func:`build_policy`, and for ``oracle_const`` the table of each seed's own constant."""
+    """The registry's policy (:func:`hydro_env.agents.policies.build_policy`), and for
+    ``oracle_const`` the table of each seed's own constant."""
+    from hydro_env.agents.policies import build_policy
+
     if spec.kind != "oracle_const":
         return build_policy(spec)
     from hydro_env.action import ActionMap
@@ -518,13 +439,14 @@ def _with_oracle(specs: list[PolicySpec], suite: str, entries: list[tuple[str, l
                   "grid (oracle_const and the constant front)", file=sys.stderr, flush=True)
         rows, front = grid_survey(entries, progress=progress, agent_dt=1.0 / rate)
         table = {(r["scenario"], r["seed"]): r for r in rows}
-    return ([PolicySpec(sp.name, sp.kind, table) if sp.kind == "oracle_const" else sp
-             for sp in specs], front)
+    return ([replace(sp, arg=table) if sp.kind == "oracle_const" else sp for sp in specs],
+            front)
 
 
 def _check_models(specs: list[PolicySpec], rate: int) -> None:
     """Every model loads (with its sidecar), has the spaces of the environment it was
     trained in, and can run at the suite's rate (its own ``agent_dt``)."""
+    from hydro_env.agents.policies import build_policy
     from hydro_env.env import action_space, observation_space
 
     for spec in specs:

@@ -31,14 +31,9 @@ def record(policy_name: str, scenario: str, out: str | Path, seed: int = 0) -> t
     from gymnasium.wrappers import RecordVideo
 
     import hydro_env  # registers the env
-    from hydro_env.tools.hydro_bench import REFERENCES, build_policy, parse_policies
+    from hydro_env.agents.policies import build_policy, parse_policy
 
-    given = [t.strip() for t in policy_name.split(",")]
-    # parse_policies adds the score's references; keep what was asked for
-    specs = [s for s in parse_policies(policy_name) if s.name not in REFERENCES or s.name in given]
-    if len(specs) != 1:
-        raise ValueError(f"one policy, please: {policy_name!r}")
-    spec = specs[0]
+    spec = parse_policy(policy_name)
     if spec.kind == "oracle_const":
         raise ValueError("oracle_const is a reference row (chosen in hindsight), not a policy")
     policy, env_kwargs = build_policy(spec)

@@ -184,9 +184,9 @@ def test_show_prints_the_tables_and_draws_the_heat_maps(tmp_path: Path,
 
 @pytest.mark.parametrize("name", ["fuzzy_tuned", "fuzzy_distilled"])
 def test_shipped_tables_load_and_are_on_the_ladder(name: str) -> None:
+    from hydro_env.agents.policies import build_policy, parse_policies
     from hydro_env.baselines import load_fuzzy
     from hydro_env.baselines.fuzzy import table_path
-    from hydro_env.tools.hydro_bench import build_policy, parse_policies
 
     head = table_path(name).read_text().splitlines()[:4]
     assert any(line.startswith("# Produced by: hydro-fuzzy ") for line in head)

@@ -15,10 +15,11 @@ import numpy as np
 import pytest
 import yaml
 
+from hydro_env.agents.policies import build_policy
 from hydro_env.metrics import METRIC_NAMES
 from hydro_env.stats import bootstrap_ci
 from hydro_env.tools import hydro_bench
-from hydro_env.tools.hydro_bench import build_policy, main, parse_policies
+from hydro_env.tools.hydro_bench import main, parse_policies
 
 ROOT = Path(__file__).resolve().parents[1]
 
