@@ -74,8 +74,9 @@ class SwitchingImpedance:
         return self.table[np.where(obs[:, _DFC] > 0.0, 0, 1)], state
 
 
-class _SwitchingTable:
-    """Environment i plays switching row i: [a_over (2), a_under (2)] (grid tuning)."""
+class SwitchingTable:
+    """A batch of switching rules: environment i plays row i of ``rows``, [a_over (2),
+    a_under (2)] (the grid searches of the tuning and the headroom study)."""
 
     def __init__(self, rows: np.ndarray) -> None:
         self.over = np.asarray(rows[:, :2], dtype=np.float32)
@@ -92,7 +93,7 @@ def _evaluate(triples: list[tuple[float, float, float]], seeds: list[int], amap:
     """Mean cost of each (m_c, b_over, b_under) triple over ``seeds``."""
     rows = np.array([np.concatenate([amap.to_action(m, bo), amap.to_action(m, bu)])
                      for m, bo, bu in triples])
-    res = grid_metrics("train", seeds, rows, policy_of=_SwitchingTable, progress=progress,
+    res = grid_metrics("train", seeds, rows, policy_of=SwitchingTable, progress=progress,
                        desc=desc)
     return res["cost"].mean(axis=0)
 

@@ -62,9 +62,9 @@ class RewardWeights:
         return (self.w_v + self.w_F) * self.term_bound + 8.0 * self.w_a
 
     def __post_init__(self) -> None:
-        from .params import _validate
+        from .params import validate_fields
 
-        _validate(self)
+        validate_fields(self)
 
 
 #: The ``reward`` argument of the environment: bounded (saturated) or quadratic cost terms.

@@ -166,7 +166,7 @@ class ActuatorParams:
     valve_damping: float = _range(1e-3, 10.0)  # -, spool damping ratio (option); docs/model.md
 
     def __post_init__(self) -> None:
-        _validate(self)
+        validate_fields(self)
         if self.s0 >= self.stroke:
             raise ValueError(f"ActuatorParams.s0 = {self.s0} must be below stroke = {self.stroke}")
         if self.A2 >= self.A1:
@@ -235,7 +235,7 @@ class SensorParams:
     force_rate_cutoff: float = _range(0.01, 450.0)  # Hz, low-pass of the load-force derivative; ours
 
     def __post_init__(self) -> None:
-        _validate(self)
+        validate_fields(self)
         if 0.0 < self.pos_resolution < 1e-9:  # a quantum of 1e-300 m would overflow y/res
             raise ValueError(f"SensorParams.pos_resolution = {self.pos_resolution} must be 0 (none) "
                              "or at least 1e-9 m")
@@ -263,7 +263,7 @@ class SimParams:
     max_substeps: int = _meta(type=int, ge=1, le=100_000)
 
     def __post_init__(self) -> None:
-        _validate(self)
+        validate_fields(self)
         if self.n_substeps != "auto" and int(self.n_substeps) > self.max_substeps:
             raise ValueError(f"SimParams.n_substeps = {self.n_substeps} exceeds max_substeps = "
                              f"{self.max_substeps}")
@@ -333,7 +333,7 @@ class EdobcParams:
     dp_min: float = _pos()  # Pa, floor of the valve pressure drops inside f3 (avoids 1/0)
 
     def __post_init__(self) -> None:
-        _validate(self)
+        validate_fields(self)
 
     def replace(self, **overrides: Any) -> EdobcParams:
         """Return a validated copy with ``overrides`` applied."""
@@ -371,7 +371,7 @@ class ImpedanceParams:
     wide_b_c_max: float = _pos()  # N*s/m
 
     def __post_init__(self) -> None:
-        _validate(self)
+        validate_fields(self)
         for lo, hi in (("m_c_min", "m_c_max"), ("b_c_min", "b_c_max"), ("v_min", "v_max"),
                        ("dFdt_min", "dFdt_max"), ("wide_m_c_min", "wide_m_c_max"),
                        ("wide_b_c_min", "wide_b_c_max")):
@@ -392,7 +392,10 @@ class ImpedanceParams:
 # --------------------------------------------------------------------------- validation
 
 
-def _validate(obj: Any) -> None:
+def validate_fields(obj: Any) -> None:
+    """Check every field of a parameter dataclass against its metadata (``type``,
+    ``choices``, ``interval``, ``gt``, ``ge``, ``le`` ...): a ``TypeError`` or ``ValueError`` naming
+    ``<Class>.<field>``. The parameter classes (and ``RewardWeights``) call it when made."""
     name = type(obj).__name__
     for f in dataclasses.fields(obj):
         value = getattr(obj, f.name)

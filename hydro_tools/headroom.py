@@ -43,7 +43,7 @@ from tqdm import tqdm
 from hydro_env.action import ActionMap
 from hydro_env.baselines.grid import BATCH, constant_actions, grid_metrics, log_grid, wide_pairs
 from hydro_env.baselines.oracle import GRID_B, GRID_M
-from hydro_env.baselines.switching import _SwitchingTable
+from hydro_env.baselines.switching import SwitchingTable
 from hydro_env.env import OBS_NAMES
 from hydro_env.evaluation import episode_metrics_batch
 from hydro_env.outdir import OneLineParser
@@ -86,7 +86,7 @@ def switching_costs(scenario: str, seeds: Sequence[int],
     amap = ActionMap.named("wide")
     rows = np.array([np.concatenate([amap.to_action(m, bo), amap.to_action(m, bu)])
                      for m, bo, bu in triples])
-    return grid_metrics(scenario, seeds, rows, policy_of=_SwitchingTable, progress=progress,
+    return grid_metrics(scenario, seeds, rows, policy_of=SwitchingTable, progress=progress,
                         desc="oracle_switching")["cost"]
 
 
