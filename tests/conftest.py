@@ -19,3 +19,14 @@ def _private_config_home(tmp_path_factory: pytest.TempPathFactory) -> None:
     """Per-user files the tools create (hydro-fuzzy's checkpoint key) go to a temporary
     folder, never to the real ~/.config; subprocesses inherit it."""
     os.environ["XDG_CONFIG_HOME"] = str(Path(tmp_path_factory.mktemp("config")))
+
+
+def pytest_configure(config: pytest.Config) -> None:
+    """The tests send Ctrl-C to the tools and to themselves. A shell without job control
+    starts a background job (``make test &`` in a script) with SIGINT ignored, and an
+    ignored signal stays ignored in every child: restore Python's default so that the
+    tests see the tools' behaviour, not the shell's."""
+    import signal
+
+    if signal.getsignal(signal.SIGINT) is signal.SIG_IGN:
+        signal.signal(signal.SIGINT, signal.default_int_handler)

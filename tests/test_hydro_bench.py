@@ -265,8 +265,14 @@ def _pendulum_model(tmp_path: Path) -> Path:
 @pytest.mark.parametrize("case", ["corrupt_zip", "pendulum", "no_sidecar", "yaml_syntax",
                                   "bad_distribution", "out_is_file", "short_scenario"])
 def test_every_bad_input_is_found_before_computing(case: str, tmp_path: Path,
-                                                   capsys: pytest.CaptureFixture[str]) -> None:
+                                                   capsys: pytest.CaptureFixture[str],
+                                                   monkeypatch: pytest.MonkeyPatch) -> None:
     """Exit 2 with one line, before any simulation and without creating any folder."""
+
+    def computing(*args: object, **kwargs: object) -> None:
+        raise AssertionError("the run computed before its inputs were checked")
+
+    monkeypatch.setattr(hydro_bench, "_run_into", computing)
     out = tmp_path / "out"
     policies, suite = "edobc", "paper_fig11"
     if case == "corrupt_zip":
@@ -296,12 +302,10 @@ def test_every_bad_input_is_found_before_computing(case: str, tmp_path: Path,
              "load": {"value": -1.0}}))
         suite, needle = str(tmp_path / "short.yaml"), "shorter than one scheduler step"
     before = sorted(p.name for p in tmp_path.iterdir())
-    t0 = time.perf_counter()
     code = main(["--policies", policies, "--suite", suite, "--out", str(out), "--no-figures"])
     err = capsys.readouterr().err.strip()
     assert code == 2 and needle in err and "\n" not in err, err
     assert sorted(p.name for p in tmp_path.iterdir()) == before  # nothing created
-    assert time.perf_counter() - t0 < 10.0
 
 
 @pytest.mark.skipif(os.geteuid() == 0, reason="root may write anywhere")

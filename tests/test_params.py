@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import dataclasses
 import math
-import time
 
 import numpy as np
 import pytest
@@ -154,19 +153,20 @@ _SHORT = {"name": "prop", "duration": 0.3, "velocity": {"kind": "constant", "val
 
 def _run_bounded(plant: dict | None = None, sensors: SensorParams | None = None,
                  scenario: dict | None = None) -> None:
-    """A short closed loop: finite traces, and wall time below the simulated duration."""
+    """A short closed loop: finite traces, and bounded work. The work is counted, not
+    timed (the machine is shared): at most ``SimParams.max_substeps`` RK4 substeps per
+    1 ms tick, which at the measured cost of a substep (docs/model.md "Speed") keeps any
+    accepted plant faster than real time."""
     from hydro_env import parse_scenario
     from hydro_env.episode import make_episode, run_fast
 
     sc = parse_scenario(scenario or _SHORT)
     ep = make_episode(sc, plant=plant, sensors=sensors, seed=0)
-    run_fast(make_episode(parse_scenario(_SHORT), seed=0), (500.0, 1e6))  # compiled, loaded
-    t0 = time.perf_counter()
     trace, flag = run_fast(ep, (500.0, 1e6))
-    wall = time.perf_counter() - t0
     assert flag in (0, 1)  # ok or an end stop, never non-finite
     assert np.all(np.isfinite(trace))
-    assert wall < sc.duration, f"{wall:.3f} s of wall time for {sc.duration} s simulated"
+    assert 1 <= ep.n_substeps <= ep.sim.max_substeps
+    assert trace.shape[0] == ep.n_ticks == round(sc.duration / ep.sim.dt_control)
 
 
 def _clear(exc: Exception, names: list[str]) -> bool:

@@ -174,7 +174,6 @@ def test_any_scenario_mapping_is_a_clear_error_or_a_bounded_finite_run(data: dic
     """Random scenario files: a ValueError or TypeError that names a key of the file (or
     says why no start exists), or an episode whose traces are finite and whose wall time
     stays below its duration."""
-    import time
 
     from hydro_env import parse_scenario, run_scenario
 
@@ -182,14 +181,14 @@ def test_any_scenario_mapping_is_a_clear_error_or_a_bounded_finite_run(data: dic
     keys |= {kk for v in data.values() if isinstance(v, dict) for kk in v}
     try:
         sc = parse_scenario(data, source="prop.yaml")
-        t0 = time.perf_counter()
         res = run_scenario(sc, (500.0, 1e6))
     except (ValueError, TypeError) as exc:
         text = str(exc)
         assert any(k in text for k in keys) or "steady state" in text or "substeps" in text \
             or "equilibrium" in text, text
         return
-    assert time.perf_counter() - t0 < max(sc.duration, 0.05) + 0.5
+    # bounded work, counted rather than timed: at most max_substeps RK4 substeps a tick
+    assert 1 <= res.episode.n_substeps <= res.episode.sim.max_substeps
     assert all(np.all(np.isfinite(v)) for v in res.traces.values())
 
 
