@@ -50,7 +50,8 @@ from .scheduler import (
     zip_algorithm,
 )
 
-# torch's pybind11 code aborts on a Ctrl-C raised inside its import: deferred until it is in
+# after .scheduler, which imports SB3 (and torch) with Ctrl-C deferred: kept under the
+# same guard so that no import order makes this the first one (hydro_env._startup)
 with deferred_sigint():
     from stable_baselines3.common.callbacks import BaseCallback
 

@@ -121,7 +121,6 @@ class BatchCore:
         self.penalty = float(cfg.termination_penalty)
         self.imp = cfg.impedance_params or ImpedanceParams.default()
         self.action_map = ActionMap.named(cfg.action_range, self.imp)
-        inner_scheduler = cfg.inner_scheduler
         self.model = ActuatorParams.default()
         self.gains = EdobcParams.default()
         self.sensors_base = SensorParams.default()
@@ -134,7 +133,7 @@ class BatchCore:
         self.TRACE = np.zeros((n, self.n_ticks, N_TR))
         self._make_views()
         self.MP[:] = pack_plant(self.model)
-        self.inner_scheduler = inner_scheduler
+        self.inner_scheduler = inner_scheduler = cfg.inner_scheduler
         fz = None
         if inner_scheduler is not None:
             fz = in_loop_schedule(inner_scheduler)

@@ -8,6 +8,7 @@ import subprocess
 import sys
 import textwrap
 import threading
+from collections.abc import Callable
 from pathlib import Path
 
 import pytest
@@ -26,6 +27,31 @@ def _commit(out: Path, files: dict[str, str], overwrite: bool = False) -> None:
         folder.commit()
 
 
+def _commit_signalled_mid_swap(out: Path, monkeypatch: pytest.MonkeyPatch,
+                               send: Callable[[], None], raised: type[BaseException]
+                               ) -> tuple[OutputFolder, list[Path]]:
+    """Commit a new run over ``out``, calling ``send`` (a signal) between moving the old
+    run aside and moving the new one in; the commit must raise ``raised`` afterwards.
+    Returns the folder and the paths renamed."""
+    real_rename = Path.rename
+    calls: list[Path] = []
+
+    def rename(self: Path, target: str | Path) -> Path:
+        calls.append(self)
+        if len(calls) == 1:
+            send()
+        return real_rename(self, target)
+
+    folder = OutputFolder(out, overwrite=True)
+    with pytest.raises(raised):
+        with folder as work:
+            (work / "new.txt").write_text("new")
+            monkeypatch.setattr(Path, "rename", rename)
+            folder.commit()
+    monkeypatch.undo()
+    return folder, calls
+
+
 def test_ctrl_c_taken_by_another_thread_during_commit_waits_for_the_swap(
         tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     """SIGINT arriving mid-swap, handled by a worker thread (as numba's or torch's would):
@@ -34,24 +60,14 @@ def test_ctrl_c_taken_by_another_thread_during_commit_waits_for_the_swap(
     out = tmp_path / "run"
     _commit(out, {"old.txt": "old"})
     handler = signal.getsignal(signal.SIGINT)
-    real_rename = Path.rename
-    calls: list[Path] = []
 
-    def rename(self: Path, target: str | Path) -> Path:
-        calls.append(self)
-        if len(calls) == 1:  # between moving the old run aside and moving the new one in
-            worker = threading.Thread(target=os.kill, args=(os.getpid(), signal.SIGINT))
-            worker.start()
-            worker.join()
-        return real_rename(self, target)
+    def from_a_worker() -> None:
+        worker = threading.Thread(target=os.kill, args=(os.getpid(), signal.SIGINT))
+        worker.start()
+        worker.join()
 
-    folder = OutputFolder(out, overwrite=True)
-    with pytest.raises(KeyboardInterrupt):
-        with folder as work:
-            (work / "new.txt").write_text("new")
-            monkeypatch.setattr(Path, "rename", rename)
-            folder.commit()
-    monkeypatch.undo()
+    folder, calls = _commit_signalled_mid_swap(out, monkeypatch, from_a_worker,
+                                               KeyboardInterrupt)
     assert len(calls) == 2 and folder.committed
     assert sorted(p.name for p in out.iterdir()) == [MANIFEST, "new.txt"]
     assert sorted(p.name for p in tmp_path.iterdir()) == ["run"]  # no .old, .tmp or lock
@@ -138,22 +154,8 @@ def test_sigterm_is_held_like_ctrl_c_during_a_commit(tmp_path: Path,
         handler = signal.getsignal(signal.SIGTERM)
         out = tmp_path / "run"
         _commit(out, {"old.txt": "old"})
-        real_rename = Path.rename
-        calls: list[Path] = []
-
-        def rename(self: Path, target: str | Path) -> Path:
-            calls.append(self)
-            if len(calls) == 1:
-                os.kill(os.getpid(), signal.SIGTERM)
-            return real_rename(self, target)
-
-        folder = OutputFolder(out, overwrite=True)
-        with pytest.raises(Terminated):
-            with folder as work:
-                (work / "new.txt").write_text("new")
-                monkeypatch.setattr(Path, "rename", rename)
-                folder.commit()
-        monkeypatch.undo()
+        folder, _ = _commit_signalled_mid_swap(
+            out, monkeypatch, lambda: os.kill(os.getpid(), signal.SIGTERM), Terminated)
         assert folder.committed and sorted(p.name for p in out.iterdir()) == [MANIFEST, "new.txt"]
         assert signal.getsignal(signal.SIGTERM) is handler
     finally:
