@@ -14,10 +14,10 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from hydro_env.outdir import path_is
 from hydro_env.params import SHIPPED_MODELS, model_file
 from hydro_env.policy import Policy
-from hydro_env.protocol import NAMED_POLICIES
+from hydro_env.tools.outdir import path_is
+from hydro_env.tools.protocol import NAMED_POLICIES
 
 #: Named policies (besides fixed:<m_c>,<b_c> and model files), in ladder order.
 NAMED = NAMED_POLICIES

@@ -29,7 +29,7 @@ from hydro_env.config import EnvConfig
 from hydro_env.evaluation import suite_metrics
 from hydro_env.params import SHIPPED_MODELS, model_file, read_yaml
 from hydro_env.policy import Policy
-from hydro_env.protocol import PAPER_LOAD_FIGS, VALIDATION_SEEDS, validation_suite
+from hydro_env.tools.protocol import PAPER_LOAD_FIGS, VALIDATION_SEEDS, validation_suite
 
 ALGOS = ("ppo", "sac", "td3", "tqc")
 
@@ -38,7 +38,7 @@ def validation_metrics(policy: Policy | None, train_seeds: Sequence[int] = VALID
                        paper: Sequence[str] = PAPER_LOAD_FIGS,
                        **env_kwargs: Any) -> list[dict[str, float]]:
     """Episode metrics of ``policy`` on every episode of the ``validation`` suite
-    (``hydro_env.protocol.validation_suite``; paper figures first)."""
+    (``hydro_env.tools.protocol.validation_suite``; paper figures first)."""
     return suite_metrics(policy, validation_suite(train_seeds, paper), **env_kwargs)
 
 
@@ -49,12 +49,12 @@ def dominated_figures(metrics: Sequence[dict[str, float]], paper: Sequence[str],
     ``metrics`` are :func:`validation_metrics`' rows (the figures first, one episode each,
     at noise seed 0: the ``paper`` suite's episodes), ``paper`` the figures' names. A
     figure counts when a constant of the 11 x 25 grid has both a lower velocity RMSE and a
-    lower force-violation RMS by more than ``hydro_env.protocol.DOMINANCE_MARGIN`` (the
+    lower force-violation RMS by more than ``hydro_env.tools.protocol.DOMINANCE_MARGIN`` (the
     stored front of the ``paper`` suite, ``configs/oracle_const_paper.yaml``). None when
     that front does not hold for the run's interface (another step or action range).
     """
     from hydro_env.baselines.oracle import ENV, load_front
-    from hydro_env.protocol import DOMINANCE_MARGIN, dominance_margins
+    from hydro_env.tools.protocol import DOMINANCE_MARGIN, dominance_margins
 
     interface = interface or {}
     if (float(interface.get("agent_dt", ENV["agent_dt"])) != ENV["agent_dt"]

@@ -33,10 +33,10 @@ import numpy as np
 
 from hydro_env._startup import deferred_sigint
 from hydro_env.config import EnvConfig
-from hydro_env.outdir import OneLineParser, OutputError
 from hydro_env.params import config_dir, read_yaml
 from hydro_env.policy import Policy
-from hydro_env.protocol import PAPER_LOAD_FIGS, VALIDATION_SEEDS
+from hydro_env.tools.outdir import OneLineParser, OutputError
+from hydro_env.tools.protocol import PAPER_LOAD_FIGS, VALIDATION_SEEDS
 
 from .scheduler import (
     ALGOS,
@@ -418,8 +418,8 @@ def _normalization_of_sidecar(checkpoint: Path) -> Any:
 
 def _save_pair(model: Any, target: Path, meta: dict[str, Any], vn: Any | None) -> None:
     """A model, its sidecar and its normalization file, written as one: Ctrl-C and
-    SIGTERM are held until all of them are in place (:func:`hydro_env.outdir.held_signals`)."""
-    from hydro_env.outdir import held_signals
+    SIGTERM are held until all of them are in place (:func:`hydro_env.tools.outdir.held_signals`)."""
+    from hydro_env.tools.outdir import held_signals
 
     from .scheduler import save_vecnormalize, write_sb3_vecnormalize
 
@@ -482,12 +482,12 @@ def train(algo: str = "ppo", config: str | Path | None = None, scenario: str = "
 
     ``out`` defaults to ``runs/<algo>_s<seed>``, or with ``resume`` to the run being
     resumed. Everything is checked before anything is built; the run is written into a
-    private folder and swapped into place at the end (:mod:`hydro_env.outdir`), also on
+    private folder and swapped into place at the end (:mod:`hydro_env.tools.outdir`), also on
     Ctrl-C (with ``interrupted.zip``). ``validation_train_seeds`` and ``validation_paper``
     shrink the validation set (for smoke tests); the defaults are the ``validation`` suite
-    of :mod:`hydro_env.protocol`. ``trust_model`` lets ``resume`` unpickle what it needs.
+    of :mod:`hydro_env.tools.protocol`. ``trust_model`` lets ``resume`` unpickle what it needs.
     """
-    from hydro_env.outdir import OutputFolder, describe_leftovers
+    from hydro_env.tools.outdir import OutputFolder, describe_leftovers
 
     if algo not in ALGOS:
         raise ValueError(f"unknown algorithm {algo!r}; choose one of {list(ALGOS)}")
@@ -723,7 +723,7 @@ def _train_into(work: Path, folder: Any, algo: str, cfg: dict[str, Any], cfg_pat
         model.learn(total_timesteps=timesteps, callback=CallbackList([validation]),
                     progress_bar=progress_bar, reset_num_timesteps=resume is None,
                     tb_log_name="run")
-    except KeyboardInterrupt as exc:  # Ctrl-C or SIGTERM (hydro_env.outdir.Terminated)
+    except KeyboardInterrupt as exc:  # Ctrl-C or SIGTERM (hydro_env.tools.outdir.Terminated)
         interrupted = True
         interrupted_by = exc
     wall = time.perf_counter() - t0
@@ -821,10 +821,10 @@ def sweep(algo: str, seeds: Sequence[int], out: str | Path, jobs: int = 2, backe
     """Train one scheduler per seed, in a local process pool or on Ray; one result table.
 
     The sweep's folder is built aside and swapped into place at the end, like a run's
-    (:mod:`hydro_env.outdir`); an existing one needs ``overwrite``, and a seed given twice
+    (:mod:`hydro_env.tools.outdir`); an existing one needs ``overwrite``, and a seed given twice
     is refused.
     """
-    from hydro_env.outdir import OutputFolder
+    from hydro_env.tools.outdir import OutputFolder
 
     seeds = [int(s) for s in seeds]
     if not seeds:
@@ -857,7 +857,7 @@ def _sweep_into(work: Path, algo: str, seeds: list[int], jobs: int, backend: str
         # threads), which on a small machine beats sharing the cores between trainings
         rows = [_sweep_job(j) for j in job_list]
     elif backend == "local":
-        from hydro_env.evaluation import pool_map
+        from hydro_env.tools.pool import pool_map
 
         rows = pool_map(_sweep_job, job_list, jobs)
     elif backend == "ray":
@@ -988,7 +988,7 @@ def main(argv: list[str] | None = None) -> int:
               trust_model=a.trust_model)
         return 0
     except KeyboardInterrupt as exc:
-        from hydro_env.outdir import report_interrupt
+        from hydro_env.tools.outdir import report_interrupt
 
         return report_interrupt("hydro-train", exc, getattr(
             exc, "hydro_note", "the output folder is as it was before this run"))
@@ -996,7 +996,7 @@ def main(argv: list[str] | None = None) -> int:
         print(f"hydro-train: {str(exc).splitlines()[0]}", file=sys.stderr)
         return 2
     except OSError as exc:  # a full disk, a folder that vanished ...
-        from hydro_env.outdir import os_error_line
+        from hydro_env.tools.outdir import os_error_line
 
         print(f"hydro-train: {os_error_line(exc)}", file=sys.stderr)
         return 2
@@ -1004,7 +1004,7 @@ def main(argv: list[str] | None = None) -> int:
 
 def cli() -> None:
     """Console entry point: :func:`main`, exiting at once after Ctrl-C or SIGTERM."""
-    from hydro_env.outdir import run_cli
+    from hydro_env.tools.outdir import run_cli
 
     run_cli(main, "hydro-train")
 

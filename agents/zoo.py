@@ -36,8 +36,8 @@ from typing import Any
 import yaml
 
 from hydro_env import ENV_ID
-from hydro_env.outdir import OneLineParser
 from hydro_env.params import config_dir
+from hydro_env.tools.outdir import OneLineParser
 
 #: The algorithms with a zoo file.
 ZOO_ALGOS = ("ppo", "sac", "td3")

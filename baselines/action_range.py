@@ -24,8 +24,8 @@ import time
 import numpy as np
 
 from hydro_env.action import ActionMap
-from hydro_env.outdir import OneLineParser
-from hydro_env.protocol import PAPER_FIGS, TUNING_SEEDS
+from hydro_env.tools.outdir import OneLineParser
+from hydro_env.tools.protocol import PAPER_FIGS, TUNING_SEEDS
 
 from .grid import constant_actions, grid_metrics, log_grid
 

@@ -1,7 +1,7 @@
 """``best_fixed``: the best constant (m_c, b_c) on ``train`` draws, by grid search.
 
 Two searches ship, both over the ``train`` draws of the tuning seeds
-(``hydro_env.protocol.TUNING_SEEDS``, sensor noise on), minimizing the mean
+(``hydro_env.tools.protocol.TUNING_SEEDS``, sensor noise on), minimizing the mean
 episode ``cost``:
 
 - ``best_fixed`` (``configs/best_fixed.yaml``): a log grid over the wide action
@@ -29,9 +29,9 @@ from typing import Any
 import numpy as np
 
 from hydro_env.action import ActionMap
-from hydro_env.outdir import OneLineParser
 from hydro_env.params import config_dir, read_yaml
-from hydro_env.protocol import TUNING_SEEDS
+from hydro_env.tools.outdir import OneLineParser
+from hydro_env.tools.protocol import TUNING_SEEDS
 
 from .fixed import FixedImpedance
 from .grid import constant_actions, grid_metrics, wide_pairs, write_yaml

@@ -39,7 +39,7 @@ import numpy as np
 from hydro_env.action import ActionMap
 from hydro_env.params import ImpedanceParams
 from hydro_env.policy import Policy
-from hydro_env.protocol import PAPER_LOAD_FIGS, TUNING_SEEDS, VALIDATION_SEEDS, validation_suite
+from hydro_env.tools.protocol import PAPER_LOAD_FIGS, TUNING_SEEDS, VALIDATION_SEEDS, validation_suite
 
 from .fuzzy import FuzzyConfig, FuzzyScaling, FuzzyScheduler, load_fuzzy_config
 
@@ -218,7 +218,7 @@ class Evaluator:
             import multiprocessing as mp
             from concurrent.futures import ProcessPoolExecutor
 
-            from hydro_env.evaluation import single_threaded_worker
+            from hydro_env.tools.pool import single_threaded_worker
 
             self._pool = ProcessPoolExecutor(max_workers=self.jobs,
                                              mp_context=mp.get_context("spawn"),

@@ -4,7 +4,7 @@ For every episode of a suite, every constant (m_c, b_c) of a log grid over the
 wide action range is run on that very episode (same draw, same noise), and the
 cheapest is kept. No deployable constant policy can do better on average: it is
 the ceiling of the constant schedulers and the 100 of the normalized score
-(``hydro_env.protocol``). It is a reference row, not a policy.
+(``hydro_env.tools.protocol``). It is a reference row, not a policy.
 
 The same run measures every constant of the grid on every episode, so it also yields
 the **constant front**: each grid point's mean velocity RMSE, force-violation RMS and
@@ -33,9 +33,9 @@ import numpy as np
 
 from hydro_env.action import ActionMap
 from hydro_env.config import EnvConfig
-from hydro_env.outdir import OneLineParser
 from hydro_env.params import config_dir, read_yaml
-from hydro_env.protocol import SUITES, Suite, scenario_label, suite
+from hydro_env.tools.outdir import OneLineParser
+from hydro_env.tools.protocol import SUITES, Suite, scenario_label, suite
 
 from .grid import constant_actions, grid_metrics, wide_pairs, write_yaml
 

@@ -24,9 +24,9 @@ from tqdm import tqdm
 
 from hydro_env import run_scenario
 from hydro_env.metrics import METRIC_NAMES
-from hydro_env.outdir import OneLineParser
-from hydro_env.plotting import format_table, save_trace_figure
 from hydro_env.sim import ScenarioResult
+from hydro_env.tools.outdir import OneLineParser
+from hydro_env.tools.plotting import format_table, save_trace_figure
 
 from .fuzzy import FuzzyScheduler
 

@@ -8,7 +8,7 @@ The rule reads the sign of the measured load-force error (observation entry
     m_c = m_c      throughout
 
 Its three constants are grid-tuned on ``train`` draws of the tuning seeds
-(``hydro_env.protocol.TUNING_SEEDS``) and stored in ``configs/switching.yaml``:
+(``hydro_env.tools.protocol.TUNING_SEEDS``) and stored in ``configs/switching.yaml``:
 
     python -m hydro_env.baselines.switching --seeds 200
 
@@ -29,9 +29,9 @@ import numpy as np
 
 from hydro_env.action import ActionMap
 from hydro_env.env import OBS_NAMES
-from hydro_env.outdir import OneLineParser
 from hydro_env.params import ImpedanceParams, config_dir, read_yaml
-from hydro_env.protocol import TUNING_SEEDS
+from hydro_env.tools.outdir import OneLineParser
+from hydro_env.tools.protocol import TUNING_SEEDS
 
 from .grid import grid_metrics, log_grid, write_yaml
 

@@ -193,7 +193,7 @@ class HydroImpedanceEnv(gym.Env[np.ndarray, np.ndarray]):
       its allowed band, the velocity error, the episode's progress); ``"human"`` shows
       the same frame in a matplotlib window. ``metadata["render_fps"]`` is the agent
       rate, so a recorded video plays in real time. ``traces()`` returns the 1 kHz
-      traces of the episode for a paper-style figure (``hydro_env.plotting``).
+      traces of the episode for a paper-style figure (``hydro_env.tools.plotting``).
 
     Unknown keyword arguments raise ``TypeError`` naming them.
 

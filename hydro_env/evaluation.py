@@ -9,8 +9,7 @@ in the native vector env, and returns each episode's metrics.
 
 from __future__ import annotations
 
-import os
-from collections.abc import Callable, Sequence
+from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
@@ -21,52 +20,7 @@ from .policy import Policy
 from .randomize import ScenarioDistribution
 from .scenario import Scenario
 
-__all__ = ["Policy", "episode_metrics_batch", "pool_map", "single_threaded_worker",
-           "suite_metrics"]
-
-
-def single_threaded_worker() -> None:
-    """Process-pool initializer: one numba thread per worker (the workers share the cores)."""
-    import numba
-
-    os.environ["NUMBA_NUM_THREADS"] = "1"
-    numba.set_num_threads(1)  # numba is imported already: the variable alone comes too late
-
-
-def _pool_worker() -> None:
-    """Pool initializer: one numba thread, and Ctrl-C is left to the parent."""
-    import signal
-
-    single_threaded_worker()
-    signal.signal(signal.SIGINT, signal.SIG_IGN)
-
-
-def pool_map(fn: Callable[[Any], Any], items: Sequence[Any], jobs: int,
-             on_result: Callable[[Any], None] | None = None) -> list[Any]:
-    """``[fn(x) for x in items]`` in ``jobs`` spawned worker processes, in order.
-
-    The workers run one numba thread each and ignore SIGINT; on Ctrl-C (or any error)
-    in the parent they are terminated at once instead of awaited, so an interrupted
-    command exits promptly. ``on_result`` sees each result as it arrives.
-    """
-    import multiprocessing as mp
-    from concurrent.futures import ProcessPoolExecutor
-
-    out: list[Any] = []
-    pool = ProcessPoolExecutor(max_workers=jobs, mp_context=mp.get_context("spawn"),
-                               initializer=_pool_worker)
-    try:
-        for result in pool.map(fn, items):
-            out.append(result)
-            if on_result is not None:
-                on_result(result)
-    except BaseException:
-        for proc in list(getattr(pool, "_processes", {}).values()):
-            proc.terminate()
-        pool.shutdown(wait=False, cancel_futures=True)
-        raise
-    pool.shutdown()
-    return out
+__all__ = ["Policy", "episode_metrics_batch", "suite_metrics"]
 
 
 def episode_metrics_batch(policy: Policy | None,
@@ -106,7 +60,7 @@ def episode_metrics_batch(policy: Policy | None,
 
 def suite_metrics(policy: Policy | None, entries: Sequence[tuple[str, Sequence[int]]],
                   **env_kwargs: Any) -> list[dict[str, float]]:
-    """Episode metrics over the entries of a suite (``hydro_env.protocol``), in order."""
+    """Episode metrics over the entries of a suite (``hydro_env.tools.protocol``), in order."""
     out: list[dict[str, float]] = []
     for scenario, seeds in entries:
         out += episode_metrics_batch(policy, scenario, seeds, **env_kwargs)

@@ -1,7 +1,11 @@
 """Tools around hydro-impedance that the environment itself does not need at run time.
 
+- Shared by every command (and by the baselines' and agents' commands):
+  :mod:`hydro_env.tools.protocol` (suites, score), :mod:`hydro_env.tools.outdir` (output
+  folders, one-line errors), :mod:`hydro_env.tools.stats`, :mod:`hydro_env.tools.plotting`,
+  :mod:`hydro_env.tools.pool` (worker processes).
 - ``hydro-bench`` (:mod:`hydro_env.tools.hydro_bench`): the policy benchmark on the fixed
-  suites of :mod:`hydro_env.protocol`, for baselines and learned schedulers alike;
+  suites of :mod:`hydro_env.tools.protocol`, for baselines and learned schedulers alike;
   :mod:`hydro_env.tools.seed_report` summarizes training seeds from its output.
 - ``hydro-fuzzy`` (:mod:`hydro_env.tools.fuzzy_cli`): the Mamdani tables, shown, tuned
   by CMA-ES or distilled from a learned scheduler (:mod:`hydro_env.baselines.fuzzy_learn`).

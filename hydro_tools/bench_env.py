@@ -27,7 +27,7 @@ import numpy as np
 
 import hydro_env  # noqa: F401  (registers HydroImpedance-v1)
 from hydro_env.env import HydroImpedanceVectorEnv
-from hydro_env.outdir import OneLineParser
+from hydro_env.tools.outdir import OneLineParser
 
 
 def _single_env_run(env: gym.Env, actions: np.ndarray, seed: int) -> float:

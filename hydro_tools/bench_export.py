@@ -17,7 +17,7 @@ from pathlib import Path
 
 import numpy as np
 
-from hydro_env.outdir import OneLineParser
+from hydro_env.tools.outdir import OneLineParser
 
 
 def _latencies(fn, obs: np.ndarray, calls: int) -> np.ndarray:  # noqa: ANN001

@@ -16,10 +16,10 @@ import numpy as np
 from hydro_env import _kernel
 from hydro_env._layout import N_TR
 from hydro_env.episode import make_episode, pack_episode, pack_plant
-from hydro_env.outdir import OneLineParser
 from hydro_env.params import ActuatorParams, SimParams
 from hydro_env.plant import equilibrium
 from hydro_env.scenario import parse_scenario
+from hydro_env.tools.outdir import OneLineParser
 
 #: 10 s at constant speed with two load steps (as the paper's Figs. 11-14).
 BENCH_SCENARIO = {"name": "bench_10s", "duration": 10.0,

@@ -28,7 +28,7 @@ from hydro_env.baselines.fuzzy import (
     table_path,
     write_fuzzy_config,
 )
-from hydro_env.outdir import OneLineParser
+from hydro_env.tools.outdir import OneLineParser
 
 # --------------------------------------------------------------------------- show
 
@@ -80,7 +80,7 @@ def heatmap_figure(tables: dict[str, FuzzyConfig], path: str | Path,
     M's rules read (|dF_c/dt|, V_c) and B's (dF_c, V_c), as in the paper's Tables 1 and
     2, so m_c changes with the level and b_c does not: one b_c panel per table.
     """
-    from hydro_env.plotting import new_figure
+    from hydro_env.tools.plotting import new_figure
 
     v = np.linspace(0.0, 1.0, n)
     f = np.linspace(-0.25, 0.25, n)
@@ -268,7 +268,7 @@ def _parser() -> argparse.ArgumentParser:
 def main(argv: list[str] | None = None) -> int:
     """Entry point of ``hydro-fuzzy``: one line and exit 2 on a bad argument, 130 after
     Ctrl-C and 143 after SIGTERM."""
-    from hydro_env.outdir import os_error_line, report_interrupt
+    from hydro_env.tools.outdir import os_error_line, report_interrupt
 
     argv = list(sys.argv[1:] if argv is None else argv)
     a = _parser().parse_args(argv)
@@ -292,7 +292,7 @@ def main(argv: list[str] | None = None) -> int:
 
 def cli() -> None:
     """Console entry point: :func:`main`, exiting at once after Ctrl-C or SIGTERM."""
-    from hydro_env.outdir import run_cli
+    from hydro_env.tools.outdir import run_cli
 
     run_cli(main, "hydro-fuzzy")
 

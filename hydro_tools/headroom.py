@@ -46,10 +46,10 @@ from hydro_env.baselines.oracle import GRID_B, GRID_M
 from hydro_env.baselines.switching import SwitchingTable
 from hydro_env.env import OBS_NAMES
 from hydro_env.evaluation import episode_metrics_batch
-from hydro_env.outdir import OneLineParser
 from hydro_env.policy import Policy
-from hydro_env.protocol import TUNING_SEEDS, score
-from hydro_env.stats import bootstrap_ci
+from hydro_env.tools.outdir import OneLineParser
+from hydro_env.tools.protocol import TUNING_SEEDS, score
+from hydro_env.tools.stats import bootstrap_ci
 
 _TIME = OBS_NAMES.index("time")
 #: Masses of the default ``oracle_switching`` grid, N*s^2/m (decades over the wide range).

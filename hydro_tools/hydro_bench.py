@@ -14,7 +14,7 @@ alias; ``hydro_env.params.SHIPPED_MODELS``), or a path to an SB3 model ``.zip``
 and 100 of the normalized score, and lists them.
 
 Suites (``--suite``): ``paper``, ``validation`` and ``test`` of
-:mod:`hydro_env.protocol`, a directory of scenario YAMLs, or one YAML (each file
+:mod:`hydro_env.tools.protocol`, a directory of scenario YAMLs, or one YAML (each file
 runs with noise seeds 0 .. ``--seeds`` - 1). ``validation`` is for tuning and
 model selection; report on ``test``.
 
@@ -45,14 +45,14 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 from tqdm import tqdm
 
-from hydro_env.evaluation import pool_map
 from hydro_env.metrics import METRIC_NAMES
-from hydro_env.outdir import OneLineParser, path_is
 from hydro_env.params import SHIPPED_MODELS as SHIPPED
 from hydro_env.policy import Policy
-from hydro_env.protocol import NAMED_POLICIES as NAMED
-from hydro_env.protocol import scenario_label
 from hydro_env.scenario import builtin_scenarios
+from hydro_env.tools.outdir import OneLineParser, path_is
+from hydro_env.tools.pool import pool_map
+from hydro_env.tools.protocol import NAMED_POLICIES as NAMED
+from hydro_env.tools.protocol import scenario_label
 
 if TYPE_CHECKING:
     from hydro_env.agents.policies import PolicySpec
@@ -100,8 +100,8 @@ def parse_policies(text: str, trust: bool = False) -> list[PolicySpec]:
 
 def parse_suite(suite: str, seeds: int) -> list[tuple[str, list[int]]]:
     """(scenario, seeds) pairs of a suite; unknown names and missing paths raise BenchError."""
-    from hydro_env.protocol import SUITES
-    from hydro_env.protocol import suite as named_suite
+    from hydro_env.tools.protocol import SUITES
+    from hydro_env.tools.protocol import suite as named_suite
 
     noise_seeds = list(range(seeds))
     if suite in SUITES:
@@ -183,8 +183,8 @@ def _csv(rows: list[dict[str, Any]], cols: list[str]) -> str:
 def summarize(rows: list[dict[str, Any]], policies: list[str]) -> list[dict[str, Any]]:
     """Per-policy means with 95 % bootstrap CIs of every metric, the IQM of the cost and
     the normalized score (0 = fuzzy, 100 = oracle_const, paired over episodes)."""
-    from hydro_env.protocol import bootstrap_iqm, normalized_score
-    from hydro_env.stats import bootstrap_ci
+    from hydro_env.tools.protocol import bootstrap_iqm, normalized_score
+    from hydro_env.tools.stats import bootstrap_ci
 
     def costs(p: str) -> np.ndarray:
         mine = sorted((r for r in rows if r["policy"] == p), key=lambda r: (r["scenario"], r["seed"]))
@@ -209,8 +209,8 @@ def summarize(rows: list[dict[str, Any]], policies: list[str]) -> list[dict[str,
 
 
 def _off_count(rows: list[dict[str, Any]], policy: str) -> tuple[int, int]:
-    """:func:`hydro_env.protocol.impedance_off` of a policy against the run's edobc rows."""
-    from hydro_env.protocol import impedance_off
+    """:func:`hydro_env.tools.protocol.impedance_off` of a policy against the run's edobc rows."""
+    from hydro_env.tools.protocol import impedance_off
 
     edobc = {(r["scenario"], r["seed"]): r["force_violation_rms_kN"] for r in rows
              if r["policy"] == "edobc"}
@@ -281,7 +281,7 @@ def policy_points(rows: list[dict[str, Any]], policies: list[str], label: str | 
 def tradeoff_markdown(summary: list[dict[str, Any]], rows: list[dict[str, Any]]) -> str:
     """The two objectives of every policy with their CIs, how often it held the impedance
     off, and which deployable policies are lower on both suite means."""
-    from hydro_env.protocol import dominance_margins
+    from hydro_env.tools.protocol import dominance_margins
 
     policies = [r["policy"] for r in summary]
     points = policy_points(rows, policies)
@@ -305,7 +305,7 @@ def dominance_rows(rows: list[dict[str, Any]], policies: list[str], front: dict[
     """Per scenario and policy: the constant of the grid that dominates it by the most
     (lower by more than ``DOMINANCE_MARGIN`` on both axes, means over the scenario's
     episodes), or none."""
-    from hydro_env.protocol import DOMINANCE_MARGIN, dominance_margins
+    from hydro_env.tools.protocol import DOMINANCE_MARGIN, dominance_margins
 
     out = []
     pts = np.array(front["points"])
@@ -326,7 +326,7 @@ def dominance_rows(rows: list[dict[str, Any]], policies: list[str], front: dict[
 
 def dominance_markdown(dom: list[dict[str, Any]]) -> str:
     """:func:`dominance_rows` as a table: a cell per scenario and policy."""
-    from hydro_env.protocol import DOMINANCE_MARGIN
+    from hydro_env.tools.protocol import DOMINANCE_MARGIN
 
     labels = list(dict.fromkeys(d["scenario"] for d in dom))
     policies = [p for p in dict.fromkeys(d["policy"] for d in dom) if p != "oracle_const"]
@@ -355,8 +355,8 @@ def dominance_markdown(dom: list[dict[str, Any]]) -> str:
 def _trace_figures(specs: list[PolicySpec], entries: list[tuple[str, list[int]]], out: Path,
                    agent_dt: float) -> list[Path]:
     from hydro_env import HydroImpedanceEnv
-    from hydro_env.plotting import save_trace_figure
     from hydro_env.randomize import ScenarioDistribution, load_scenario_source
+    from hydro_env.tools.plotting import save_trace_figure
 
     paths = []
     for scenario, seeds in entries:
@@ -386,8 +386,8 @@ def _pareto(rows: list[dict[str, Any]], specs: list[PolicySpec], front: dict[str
     grid (the stored or just computed front), the grid's Pareto front, and each policy
     with 95 % CI whiskers."""
     from hydro_env.baselines.oracle import front_means
-    from hydro_env.plotting import new_figure, policy_color
-    from hydro_env.stats import bootstrap_ci
+    from hydro_env.tools.plotting import new_figure, policy_color
+    from hydro_env.tools.stats import bootstrap_ci
 
     grid = front_means(front)
     gv, gf = grid["velocity_rmse_mm_s"], grid["force_violation_rms_kN"]
@@ -487,7 +487,7 @@ def validate(policies: str, suite: str, seeds: int, rate: int, jobs: int, out: P
              ) -> tuple[list[PolicySpec], list[tuple[str, list[int]]]]:
     """Every argument, scenario, model and the output path, before anything is computed or
     created; the first problem raises :class:`BenchError`."""
-    from hydro_env.outdir import OutputError, check_output
+    from hydro_env.tools.outdir import OutputError, check_output
 
     if not 1 <= seeds <= 10_000:
         raise BenchError(f"--seeds must be in 1..10000, got {seeds}")
@@ -547,10 +547,10 @@ def run(policies: str, suite: str, seeds: int = 1, rate: int = 100, jobs: int = 
     in a model file is executed (``hydro_env.agents.scheduler.load_model``).
 
     Everything is checked first (:func:`validate`); the results are built in a private
-    folder beside ``out`` and swapped into place at the end (:mod:`hydro_env.outdir`), so
+    folder beside ``out`` and swapped into place at the end (:mod:`hydro_env.tools.outdir`), so
     ``out`` is always entirely the old run or entirely the new one.
     """
-    from hydro_env.outdir import OutputError, OutputFolder, describe_leftovers, interrupt_code
+    from hydro_env.tools.outdir import OutputError, OutputFolder, describe_leftovers, interrupt_code
 
     out = Path(out)
     specs, entries = validate(policies, suite, seeds, rate, jobs, out, overwrite, trust)
@@ -587,7 +587,7 @@ def _run_into(work: Path, specs: list[PolicySpec], entries: list[tuple[str, list
               suite: str, rate: int, jobs: int, figures: bool, progress: bool,
               agent_dt: float) -> list[dict[str, Any]]:
     """Compute the benchmark and write every result file into ``work``."""
-    from hydro_env.protocol import DOMINANCE_MARGIN, OFF_EDOBC_MIN_KN, OFF_RATIO
+    from hydro_env.tools.protocol import DOMINANCE_MARGIN, OFF_EDOBC_MIN_KN, OFF_RATIO
 
     specs, front = _with_oracle(specs, suite, entries, rate, progress)
     job_list = [(spec, scenario, s, agent_dt) for spec in specs for scenario, s in entries]
@@ -668,7 +668,7 @@ def main(argv: list[str] | None = None) -> int:
         print(f"hydro-bench: {' '.join(str(exc).split())}", file=sys.stderr)  # one line
         return 2
     except KeyboardInterrupt as exc:
-        from hydro_env.outdir import report_interrupt
+        from hydro_env.tools.outdir import report_interrupt
 
         done = finished or (isinstance(exc, Interrupted) and exc.committed)
         return report_interrupt("hydro-bench", exc, f"{a.out} " + (
@@ -679,7 +679,7 @@ def main(argv: list[str] | None = None) -> int:
 
 def cli() -> None:
     """Console entry point: :func:`main`, exiting at once after Ctrl-C or SIGTERM."""
-    from hydro_env.outdir import run_cli
+    from hydro_env.tools.outdir import run_cli
 
     run_cli(main, "hydro-bench")
 

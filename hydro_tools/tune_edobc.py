@@ -28,8 +28,8 @@ from typing import Any
 import numpy as np
 
 from hydro_env.episode import make_episode, run_fast
-from hydro_env.outdir import OneLineParser
 from hydro_env.params import ActuatorParams, EdobcParams, SensorParams
+from hydro_env.tools.outdir import OneLineParser
 
 #: Search box (log-uniform) of stage 1.
 SPACE = {"c1": (10, 150), "c2": (30, 400), "lam": (2, 60), "pressure_cutoff": (20, 400),

@@ -240,7 +240,7 @@ def test_sweeps_refuse_duplicate_seeds_and_existing_folders(tmp_path: Path) -> N
     with pytest.raises(ValueError, match=r"seed\(s\) \[0\] given twice"):
         sweep("ppo", [0, 0], tmp_path / "s", jobs=1, config=str(tiny_config(tmp_path, "ppo")))
     (tmp_path / "s").mkdir()
-    from hydro_env.outdir import OutputError
+    from hydro_env.tools.outdir import OutputError
 
     with pytest.raises(OutputError, match="--overwrite"):
         sweep("ppo", [0], tmp_path / "s", jobs=1, config=str(tiny_config(tmp_path, "ppo")))

@@ -24,8 +24,8 @@ from hydro_env.baselines.fuzzy_learn import (
     tune,
 )
 from hydro_env.params import ImpedanceParams
-from hydro_env.protocol import TUNING_SEEDS
 from hydro_env.tools.fuzzy_cli import main as fuzzy_main
+from hydro_env.tools.protocol import TUNING_SEEDS
 
 #: A tiny selection set for smoke runs: two train draws, no paper figure.
 TINY_VALIDATION = ((5000, 5001), ())

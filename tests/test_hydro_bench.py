@@ -17,9 +17,9 @@ import yaml
 
 from hydro_env.agents.policies import build_policy
 from hydro_env.metrics import METRIC_NAMES
-from hydro_env.stats import bootstrap_ci
 from hydro_env.tools import hydro_bench
 from hydro_env.tools.hydro_bench import main, parse_policies
+from hydro_env.tools.stats import bootstrap_ci
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -329,7 +329,7 @@ def test_tradeoff_off_counts_and_dominance_hold_their_definitions(
     from hydro_env.action import ActionMap
     from hydro_env.baselines.grid import constant_actions, grid_metrics, wide_pairs
     from hydro_env.baselines.oracle import GRID_B, GRID_M
-    from hydro_env.protocol import DOMINANCE_MARGIN, impedance_off
+    from hydro_env.tools.protocol import DOMINANCE_MARGIN, impedance_off
 
     out = tmp_path / "out"
     assert main(["--policies", "fuzzy,fixed:3000,1e8,best_fixed", "--suite", str(tiny_suite),

@@ -226,8 +226,8 @@ def test_bad_distribution_options_name_the_key(patch: dict, message: str) -> Non
 def test_every_shift_draw_resets_and_runs() -> None:
     """Each family of the shift suite: every one of its episodes starts (a steady state
     exists) and runs under plain EDOBC to finite metrics."""
-    from hydro_env import protocol
     from hydro_env.evaluation import episode_metrics_batch
+    from hydro_env.tools import protocol
 
     for scenario, seeds in protocol.suite("shift"):
         ms = episode_metrics_batch(None, scenario, seeds, impedance=False)
