@@ -14,7 +14,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from hydro_env.params import SHIPPED_MODELS, model_file
+from hydro_env.agents.shipped import SHIPPED_MODELS, model_file
 from hydro_env.policy import Policy
 from hydro_env.tools.outdir import path_is
 from hydro_env.tools.protocol import NAMED_POLICIES

@@ -24,12 +24,13 @@ with deferred_sigint():
     from stable_baselines3.common.running_mean_std import RunningMeanStd
     from stable_baselines3.common.vec_env import VecEnv, VecEnvWrapper
 
+from hydro_env.agents.shipped import SHIPPED_MODELS, model_file
 from hydro_env.baselines import FuzzyScheduler
 from hydro_env.config import EnvConfig
 from hydro_env.evaluation import suite_metrics
-from hydro_env.params import SHIPPED_MODELS, model_file, read_yaml
 from hydro_env.policy import Policy
 from hydro_env.tools.protocol import PAPER_LOAD_FIGS, VALIDATION_SEEDS, validation_suite
+from hydro_env.yaml_files import read_yaml
 
 ALGOS = ("ppo", "sac", "td3", "tqc")
 
@@ -493,7 +494,7 @@ def trained_env_kwargs(meta: dict[str, Any], where: str | Path = "sidecar") -> d
     return out
 
 
-#: The shipped schedulers' aliases (``hydro_env.params.SHIPPED_MODELS``).
+#: The shipped schedulers' aliases (``hydro_env.agents.shipped.SHIPPED_MODELS``).
 SHIPPED = SHIPPED_MODELS
 
 

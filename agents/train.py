@@ -33,10 +33,10 @@ import numpy as np
 
 from hydro_env._startup import deferred_sigint
 from hydro_env.config import EnvConfig
-from hydro_env.params import config_dir, read_yaml
 from hydro_env.policy import Policy
 from hydro_env.tools.outdir import OneLineParser, OutputError
 from hydro_env.tools.protocol import PAPER_LOAD_FIGS, VALIDATION_SEEDS
+from hydro_env.yaml_files import config_dir, read_yaml
 
 from .scheduler import (
     ALGOS,

@@ -36,8 +36,8 @@ from typing import Any
 import yaml
 
 from hydro_env import ENV_ID
-from hydro_env.params import config_dir
 from hydro_env.tools.outdir import OneLineParser
+from hydro_env.yaml_files import config_dir
 
 #: The algorithms with a zoo file.
 ZOO_ALGOS = ("ppo", "sac", "td3")
@@ -85,7 +85,7 @@ def zoo_layout(folder: str | Path, name: str = "ppo", exp_id: int = 1) -> Path:
     """
     import shutil
 
-    from hydro_env.params import read_yaml
+    from hydro_env.yaml_files import read_yaml
 
     from .scheduler import sb3_vecnormalize_path, shipped_model_path, sidecar_path, trained_env_kwargs
 

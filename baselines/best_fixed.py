@@ -29,9 +29,9 @@ from typing import Any
 import numpy as np
 
 from hydro_env.action import ActionMap
-from hydro_env.params import config_dir, read_yaml
 from hydro_env.tools.outdir import OneLineParser
 from hydro_env.tools.protocol import TUNING_SEEDS
+from hydro_env.yaml_files import config_dir, read_yaml
 
 from .fixed import FixedImpedance
 from .grid import constant_actions, grid_metrics, wide_pairs, write_yaml

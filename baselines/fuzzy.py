@@ -19,7 +19,8 @@ import numpy as np
 from hydro_env import _fuzzy
 from hydro_env.action import ActionMap
 from hydro_env.config import EnvConfig
-from hydro_env.params import ImpedanceParams, config_dir, read_yaml
+from hydro_env.params import ImpedanceParams
+from hydro_env.yaml_files import config_dir, read_yaml
 
 _INPUTS = ("V_c", "dF_c", "abs_dF_c_dt")
 _OUTPUTS = ("M", "B")

@@ -33,9 +33,9 @@ import numpy as np
 
 from hydro_env.action import ActionMap
 from hydro_env.config import EnvConfig
-from hydro_env.params import config_dir, read_yaml
 from hydro_env.tools.outdir import OneLineParser
 from hydro_env.tools.protocol import SUITES, Suite, scenario_label, suite
+from hydro_env.yaml_files import config_dir, read_yaml
 
 from .grid import constant_actions, grid_metrics, wide_pairs, write_yaml
 

@@ -29,9 +29,10 @@ import numpy as np
 
 from hydro_env.action import ActionMap
 from hydro_env.env import OBS_NAMES
-from hydro_env.params import ImpedanceParams, config_dir, read_yaml
+from hydro_env.params import ImpedanceParams
 from hydro_env.tools.outdir import OneLineParser
 from hydro_env.tools.protocol import TUNING_SEEDS
+from hydro_env.yaml_files import config_dir, read_yaml
 
 from .grid import grid_metrics, log_grid, write_yaml
 

@@ -21,13 +21,12 @@ with _deferred_sigint():
         ImpedanceParams,
         SensorParams,
         SimParams,
-        config_dir,
-        models_dir,
     )
     from .policy import InLoopScheduler, Policy
     from .randomize import ScenarioDistribution, load_scenario_source  # noqa: E402
     from .scenario import Scenario, builtin_scenarios, load_scenario, parse_scenario
     from .sim import ScenarioResult, run_scenario, simulate_open_loop
+    from .yaml_files import config_dir
 
 #: The environment's id (its Version History: HydroImpedanceEnv's docstring).
 ENV_ID = "HydroImpedance-v1"
@@ -51,7 +50,7 @@ __all__ = [
     "load_scenario_source",
     "METRIC_NAMES", "ActuatorParams", "EdobcParams", "ImpedanceParams", "RewardWeights",
     "Scenario", "ScenarioResult", "SensorParams", "SimParams", "builtin_scenarios",
-    "config_dir", "models_dir", "episode_metrics", "load_scenario", "parse_scenario", "run_scenario",
+    "config_dir", "episode_metrics", "load_scenario", "parse_scenario", "run_scenario",
     "simulate_open_loop",
 ]
 __version__ = "0.1.0"

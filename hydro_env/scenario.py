@@ -18,7 +18,8 @@ from typing import Any
 
 import numpy as np
 
-from .params import ActuatorParams, SensorParams, config_dir, read_yaml
+from .params import ActuatorParams, SensorParams
+from .yaml_files import config_dir, read_yaml
 
 #: Maximum number of breakpoints of a ``steps`` profile (size of the packed array).
 MAX_STEPS = 16

@@ -39,7 +39,7 @@ def main(argv: list[str] | None = None) -> None:
 
     from hydro_env.agents.export import export_onnx, onnx_session
     from hydro_env.agents.scheduler import load_scheduler
-    from hydro_env.params import model_file
+    from hydro_env.agents.shipped import model_file
 
     p = OneLineParser(prog="python -m hydro_env.tools.bench_export",
                       description="Latency of an exported scheduler.")

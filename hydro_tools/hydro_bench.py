@@ -9,7 +9,7 @@ range, ``configs/best_fixed.yaml``), ``best_fixed_paper`` (the best constant in
 the paper's Table 5 box), ``switching`` (``configs/switching.yaml``),
 ``fixed:<m_c>,<b_c>``, ``oracle_const`` (the best constant per episode in
 hindsight: a reference row, not a policy), ``ppo`` (the shipped scheduler, by its
-alias; ``hydro_env.params.SHIPPED_MODELS``), or a path to an SB3 model ``.zip``
+alias; ``hydro_env.agents.shipped.SHIPPED_MODELS``), or a path to an SB3 model ``.zip``
 (with its sidecar). Every run also evaluates ``fuzzy`` and ``oracle_const``, the 0
 and 100 of the normalized score, and lists them.
 
@@ -45,8 +45,8 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 from tqdm import tqdm
 
+from hydro_env.agents.shipped import SHIPPED_MODELS as SHIPPED
 from hydro_env.metrics import METRIC_NAMES
-from hydro_env.params import SHIPPED_MODELS as SHIPPED
 from hydro_env.policy import Policy
 from hydro_env.scenario import builtin_scenarios
 from hydro_env.tools.outdir import OneLineParser, path_is

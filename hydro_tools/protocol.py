@@ -52,7 +52,7 @@ SHIFT_FAMILIES = ("load_ramps", "chirps", "step_sequences", "velocity_shapes", "
 
 def shift_file(family: str) -> Path:
     """The distribution file of a family of the shift suite."""
-    from hydro_env.params import config_dir
+    from hydro_env.yaml_files import config_dir
 
     if family not in SHIFT_FAMILIES:
         raise ValueError(f"unknown shift family {family!r}; the families are {list(SHIFT_FAMILIES)}")

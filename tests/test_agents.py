@@ -12,7 +12,7 @@ from hydro_env import HydroImpedanceEnv
 from hydro_env.agents import load_scheduler
 from hydro_env.agents.train import main, sweep, train
 from hydro_env.baselines import FuzzyScheduler
-from hydro_env.params import read_yaml
+from hydro_env.yaml_files import read_yaml
 
 TINY = {
     "ppo": {"policy": "MlpPolicy", "n_envs": 2, "policy_kwargs": {"net_arch": [8, 8]},

@@ -20,9 +20,9 @@ from hydro_env.baselines import (
 from hydro_env.baselines.best_fixed import grid_search
 from hydro_env.baselines.grid import constant_actions, grid_metrics, wide_pairs
 from hydro_env.evaluation import episode_metrics_batch
-from hydro_env.params import config_dir, read_yaml
 from hydro_env.tools.headroom import SegmentSchedule, segment_search, switching_costs
 from hydro_env.tools.protocol import TUNING_SEEDS
+from hydro_env.yaml_files import config_dir, read_yaml
 
 STEP_FIGS = ("paper_fig11", "paper_fig12", "paper_fig13", "paper_fig14")
 

@@ -25,7 +25,7 @@ import yaml
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from hydro_env.params import config_dir, read_yaml
+from hydro_env.yaml_files import config_dir, read_yaml
 
 FEW, MANY = 150, 2000
 #: the outcomes seen by the last run of each fuzz test: {"accepted": n, "refused": n}

@@ -14,7 +14,7 @@ import yaml
 from hydro_env import ActionMap, HydroImpedanceEnv
 from hydro_env._fuzzy import centroid
 from hydro_env.baselines import FuzzyScheduler, load_fuzzy_config
-from hydro_env.params import config_dir
+from hydro_env.yaml_files import config_dir
 
 
 @pytest.fixture(scope="module")

@@ -32,8 +32,9 @@ import hydro_env.agents, hydro_env.baselines, hydro_env.tools.hydro_bench
 for mod in (hydro_env.agents, hydro_env.baselines, hydro_env.tools.hydro_bench):
     assert not mod.__file__.startswith(repo), mod.__file__
 assert (hydro_env.config_dir() / "agents" / "ppo.yaml").is_file()
-assert not str(hydro_env.models_dir()).startswith(repo), hydro_env.models_dir()
-assert (hydro_env.models_dir() / "ppo_scheduler.vecnormalize.pkl").is_file()  # SB3's format
+from hydro_env.agents.shipped import models_dir
+assert not str(models_dir()).startswith(repo), models_dir()
+assert (models_dir() / "ppo_scheduler.vecnormalize.pkl").is_file()  # SB3's format
 from hydro_env.agents.zoo import ZOO_ALGOS, zoo_path
 assert all(zoo_path(a).is_file() for a in ZOO_ALGOS)  # rl-zoo3's files ship too
 # the documented loader of the shipped scheduler

@@ -251,7 +251,7 @@ def test_a_plant_too_stiff_for_the_substep_cap_is_refused() -> None:
 
 
 def test_duplicate_yaml_keys_are_refused(tmp_path) -> None:  # noqa: ANN001
-    from hydro_env.params import read_yaml
+    from hydro_env.yaml_files import read_yaml
 
     path = tmp_path / "dup.yaml"
     path.write_text("m: 175.0\nA1: 5e-3\nm: 200.0\n")

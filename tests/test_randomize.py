@@ -75,8 +75,8 @@ def _widest_train() -> ScenarioDistribution:
     """The built-in ``train`` distribution with every plant spread at its allowed limit."""
     import copy
 
-    from hydro_env.params import config_dir, read_yaml
     from hydro_env.randomize import SPREAD_LIMITS
+    from hydro_env.yaml_files import config_dir, read_yaml
 
     data = copy.deepcopy(read_yaml(config_dir() / "scenarios" / "train.yaml"))
     data["randomize"]["plant"] = dict(SPREAD_LIMITS)
@@ -138,7 +138,7 @@ def test_any_train_spread_is_a_clear_error_or_always_resets(spread: dict, seed: 
     import copy
 
     from hydro_env.episode import start_state
-    from hydro_env.params import config_dir, read_yaml
+    from hydro_env.yaml_files import config_dir, read_yaml
 
     data = copy.deepcopy(read_yaml(config_dir() / "scenarios" / "train.yaml"))
     data["randomize"]["plant"] = spread

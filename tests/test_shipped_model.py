@@ -9,7 +9,7 @@ import pytest
 
 from hydro_env.agents import load_scheduler, validation_metrics
 from hydro_env.baselines import FuzzyScheduler, load_best_fixed, load_switching
-from hydro_env.params import read_yaml
+from hydro_env.yaml_files import read_yaml
 
 MODEL = Path(__file__).resolve().parent.parent / "models" / "ppo_scheduler.zip"
 

@@ -91,7 +91,7 @@ def test_metrics_on_a_hand_made_trace() -> None:
 def test_steady_start_has_no_transient() -> None:
     """Ideal sensors, constant command, no load step: within 0.1 mm/s and 1 % from t = 0."""
     from hydro_env import config_dir, load_scenario, parse_scenario
-    from hydro_env.params import read_yaml
+    from hydro_env.yaml_files import read_yaml
 
     for v, u_l in ((0.02, -1.0), (0.04, -2.2), (0.03, -3.5)):
         sc = parse_scenario({"name": "steady", "duration": 2.0,
