@@ -610,7 +610,7 @@ def _report(res, e, acc, last, terms, flag, done):  # noqa: ANN001, ANN201
     r_a = -e[E.w_a] * da2
     reward = r_v + r_f + r_a
     if flag != FLAG_OK:
-        reward -= e[E.penalty]
+        reward -= e[E.termination_penalty]
     acc[A.reward] += reward
     acc[A.steps] += 1.0
     res[R.reward], res[R.reward_velocity], res[R.reward_force] = reward, r_v, r_f

@@ -31,6 +31,7 @@ from typing import Any
 import numpy as np
 
 from ._fuzzy import FZ_LEN, SCRATCH_LEN  # the packed fuzzy scheduler's layout has one owner
+from .config import EnvConfig
 from .params import ActuatorParams, EdobcParams, SensorParams
 from .scenario import PROFILE_LEN
 from .sensors import N_OFFSETS
@@ -132,15 +133,18 @@ TRACE_NAMES = TRACE.names
 
 # --------------------------------------------------------------------------- environment
 
-#: environment settings: reward weights and scales, the fuzzy inputs' scaling (Table 5),
-#: the action range (log-scaled where ``log_action`` is 1, hydro_env.action), the bound
-#: of each saturated cost term (``saturation``; 0: the unbounded quadratic), and the
-#: episode's length (``duration``, s, and the same in control ticks, ``max_ticks``)
-ENV = Layout("Env", (
-    "w_v", "w_F", "w_a", "v_ref", "delta_floor", "delta_frac", "v_min", "v_max", "dFdt_min",
-    "dFdt_max", "dF_Lmax", "m_c_min", "m_c_max", "b_c_min", "b_c_max", "u_max", "duration",
-    "max_ticks", "penalty", "a_max", "log_action", "saturation", "history", "a_fast",
-    "a_slow"))
+#: environment-setting slots beyond EnvConfig's (whose numeric fields the kernel reads come
+#: first: the reward weights and the termination penalty, EnvConfig.slots): the velocity
+#: error's scale, the fuzzy inputs' scaling (Table 5), the action range (log-scaled where
+#: ``log_action`` is 1, hydro_env.action), the bound of each saturated cost term
+#: (``saturation``; 0: the unbounded quadratic), the episode's length (``duration``, s, and
+#: the same in control ticks, ``max_ticks``) and the history features' switch and poles
+ENV_DERIVED = (
+    "v_ref", "delta_floor", "delta_frac", "v_min", "v_max", "dFdt_min", "dFdt_max", "dF_Lmax",
+    "m_c_min", "m_c_max", "b_c_min", "b_c_max", "u_max", "duration", "max_ticks", "a_max",
+    "log_action", "saturation", "history", "a_fast", "a_slow")
+#: environment settings, as the plant's slots are generated from its parameters
+ENV = Layout("Env", EnvConfig.slots() + ENV_DERIVED)
 #: the observation's history features (``hydro_env.features``): 1 kHz low-passes of measured
 #: signals, with the poles ``a_fast``, ``a_slow`` of the environment settings, run only where
 #: ``history`` is 1 (the ``history`` observation kind)

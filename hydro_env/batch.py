@@ -21,12 +21,13 @@ from typing import Any
 import numpy as np
 
 from . import _kernel
-from ._layout import ACCUM, BLOCK, ENV, INFO_START, N_BLOCK, N_TR, RESULT, TR, R
+from ._layout import ACCUM, BLOCK, ENV, INFO_START, N_BLOCK, N_TR, RESULT, R
 from .action import ActionMap
 from .config import EnvConfig
 from .episode import (
     draw_sensor_errors,
     episode_sensors,
+    first_row,
     in_loop_schedule,
     pack_loop,
     pack_plant,
@@ -34,11 +35,8 @@ from .episode import (
     start_state,
 )
 from .features import TAU_FAST, TAU_SLOW, check_observation, obs_index, pole
-from .formulas import load_force
-from .impedance import nominal_load_force
 from .metrics import metrics_from_sums, reference_velocity
 from .params import ActuatorParams, EdobcParams, ImpedanceParams, SensorParams, SimParams
-from .plant import relief_force
 from .randomize import ScenarioDistribution, load_scenario_source, sample_scenario
 from .scenario import Scenario
 from .sensors import N_NOISE
@@ -118,7 +116,6 @@ class BatchCore:
         self.impedance = bool(cfg.impedance)
         self.sensor_noise = None if cfg.sensor_noise is None else bool(cfg.sensor_noise)
         self.weights = cfg.weights()
-        self.penalty = float(cfg.termination_penalty)
         self.imp = cfg.impedance_params or ImpedanceParams.default()
         self.action_map = ActionMap.named(cfg.action_range, self.imp)
         self.model = ActuatorParams.default()
@@ -189,7 +186,6 @@ class BatchCore:
         plant = sc.actuator()
         sensors = episode_sensors(self.sensors_base, sc, self.sensor_noise)
         b2_nom = self.model.b2(sc.load_nominal)
-        f_max = relief_force(self.model)
         self.rngs[i] = rng
         self.scenarios[i] = sc
         self.noisy[i] = sensors.noise
@@ -206,19 +202,7 @@ class BatchCore:
             self._j0 = 0
         self.max_steps[i] = self.max_episode_steps(sc)
         self.E[i] = self.env_settings(sc, int(self.max_steps[i]))
-        # the observation before the first tick: the sensors have seen nothing yet, so the
-        # force reads the start's chamber pressure plus the offset, and the velocity
-        # estimate is the start's velocity (0 at rest)
-        row = np.zeros(N_TR)
-        v_cmd, a_cmd, _ = sc.velocity.evaluate(0.0)
-        row[TR.velocity_command] = v_cmd
-        row[TR.velocity_adjusted] = v_cmd
-        row[TR.acceleration_command] = a_cmd
-        row[TR.velocity_measured] = v0
-        row[TR.valve] = x0[5]  # the valve command that holds a steady start (0 at rest)
-        row[TR.load_force_nominal] = nominal_load_force(v_cmd, b2_nom, f_max)
-        row[TR.load_force_measured] = load_force(self.model.A_L, x0[4] + self.OFF[i, 2],
-                                                 self.model.Pt)
+        row = first_row(sc, self.model, b2_nom, x0, v0, self.OFF[i])
         _kernel.reset_features(row, self.E[i], self.FEAT[i])
         _kernel.fill_obs(row, self.APREV[i], 0.0, self.E[i], self.FEAT[i], self.gains.d_hat0,
                          self.OBS[i])
@@ -236,14 +220,14 @@ class BatchCore:
         """The environment-settings part of a block (``_layout.ENV``): ``sc`` over ``steps``."""
         imp, am, w = self.imp, self.action_map, self.weights
         return ENV.pack({
-            "w_v": w.w_v, "w_F": w.w_F, "w_a": w.w_a,
+            **self.config.slot_values(),  # the reward weights and the termination penalty
             "v_ref": reference_velocity(sc.velocity_nominal, w), "delta_floor": w.delta_floor,
             "delta_frac": imp.delta_frac, "v_min": imp.v_min, "v_max": imp.v_max,
             "dFdt_min": imp.dFdt_min, "dFdt_max": imp.dFdt_max, "dF_Lmax": imp.dF_Lmax,
             "m_c_min": am.m_c[0], "m_c_max": am.m_c[1], "b_c_min": am.b_c[0],
             "b_c_max": am.b_c[1], "log_action": float(am.log), "saturation": w.saturation,
             "u_max": self.model.u_max, "duration": steps * self.agent_dt,
-            "max_ticks": steps * self.n_ticks, "penalty": self.penalty,
+            "max_ticks": steps * self.n_ticks,
             "a_max": imp.v_max,  # acceleration commands are scaled by v_max per second
             "history": float(self.observation == "history"),  # run the history features
             "a_fast": pole(TAU_FAST, self.sim.dt_control),  # the history features' poles

@@ -18,7 +18,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
@@ -39,6 +39,12 @@ if TYPE_CHECKING:
 MAX_AGENT_DT = 1.0
 #: the largest termination penalty (ours: a step's reward stays finite)
 MAX_PENALTY = 1e6
+
+
+def _slot(default: float) -> Any:
+    """A numeric field that the compiled kernel reads: it has a slot of the same name in the
+    environment settings (``hydro_env._layout.ENV``), generated from these fields."""
+    return field(default=default, metadata={"slot": True})
 
 
 def _real(value: Any) -> bool:
@@ -62,11 +68,11 @@ class EnvConfig:
     agent_dt: float = 0.01
     # -, reward weights of the velocity error, band violation and action change
     # (hydro_env.metrics.RewardWeights holds their defaults and bounds)
-    w_v: float = RewardWeights.w_v
-    w_F: float = RewardWeights.w_F
-    w_a: float = RewardWeights.w_a
+    w_v: float = _slot(RewardWeights.w_v)
+    w_F: float = _slot(RewardWeights.w_F)
+    w_a: float = _slot(RewardWeights.w_a)
     # -, subtracted once when an episode terminates early (an end stop); in [0, 1e6] (ours)
-    termination_penalty: float = 100.0
+    termination_penalty: float = _slot(100.0)
     # "wide" (log-scaled), "paper" (Table 5, linear) or a hydro_env.ActionMap
     action_range: str | ActionMap = "wide"
     # "bounded" (saturated cost terms) or "quadratic" (the unbounded penalty)
@@ -108,6 +114,16 @@ class EnvConfig:
             raise TypeError(f"unexpected keyword argument(s) {unknown}; the environment takes "
                             f"{', '.join(cls.names())}")
         return dataclasses.replace(base, **overrides) if overrides else base
+
+    @classmethod
+    def slots(cls) -> tuple[str, ...]:
+        """The numeric fields the compiled kernel reads, in order (``hydro_env._layout.ENV``
+        begins with them)."""
+        return tuple(f.name for f in dataclasses.fields(cls) if f.metadata.get("slot"))
+
+    def slot_values(self) -> dict[str, float]:
+        """The :meth:`slots` of this config, as floats."""
+        return {name: float(getattr(self, name)) for name in self.slots()}
 
     @classmethod
     def names(cls) -> tuple[str, ...]:

@@ -28,9 +28,12 @@ from ._layout import (
     N_TR,
     PLANT,
     SENSORS,
+    TR,
     TRACE_NAMES,
     flatten,
 )
+from .formulas import load_force
+from .impedance import nominal_load_force
 from .params import ActuatorParams, EdobcParams, ImpedanceParams, SensorParams, SimParams
 from .plant import equilibrium, relief_force, steady_state
 from .policy import InLoopScheduler
@@ -65,6 +68,11 @@ class Episode:
     def n_ticks(self) -> int:
         """Number of control ticks."""
         return self.noise.shape[0]
+
+    def first_row(self) -> np.ndarray:
+        """The trace row that the episode's first observation reads (:func:`first_row`)."""
+        return first_row(self.scenario, self.model, self.b2_nominal, self.x0, self.v0,
+                         self.offsets)
 
 
 def make_episode(
@@ -119,6 +127,25 @@ def draw_sensor_errors(rng: np.random.Generator, sensors: SensorParams, n_ticks:
         return np.zeros(N_OFFSETS), np.zeros((n_ticks, N_NOISE))
     offsets = sensors.pressure_offset * rng.uniform(-1.0, 1.0, N_OFFSETS)
     return offsets, rng.standard_normal((n_ticks, N_NOISE))
+
+
+def first_row(sc: Scenario, model: ActuatorParams, b2_nominal: float, x0: np.ndarray,
+              v0: float, offsets: np.ndarray) -> np.ndarray:
+    """The trace row (:data:`hydro_env._layout.TRACE_NAMES`) that the first observation reads,
+    before the first tick: the commands at t = 0, and sensors that have seen nothing yet. The
+    force reads the start's load-chamber pressure plus its offset (``offsets``: P1, P2, PL),
+    the velocity estimate is the start's velocity (0 at rest) and the valve the command that
+    holds a steady start; ``model`` is the controller's nominal model."""
+    row = np.zeros(N_TR)
+    v_cmd, a_cmd, _ = sc.velocity.evaluate(0.0)
+    row[TR.velocity_command] = v_cmd
+    row[TR.velocity_adjusted] = v_cmd
+    row[TR.acceleration_command] = a_cmd
+    row[TR.velocity_measured] = v0
+    row[TR.valve] = x0[5]
+    row[TR.load_force_nominal] = nominal_load_force(v_cmd, b2_nominal, relief_force(model))
+    row[TR.load_force_measured] = load_force(model.A_L, x0[4] + offsets[2], model.Pt)
+    return row
 
 
 def start_state(sc: Scenario, plant: ActuatorParams) -> tuple[np.ndarray, float]:

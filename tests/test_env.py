@@ -514,3 +514,28 @@ def test_unbounded_or_mistyped_arguments_are_refused(kwargs: dict, match: str) -
     penalty that make the reward infinite are refused by name."""
     with pytest.raises(ValueError, match=match):
         HydroImpedanceEnv(**kwargs)
+
+
+@pytest.mark.parametrize(("scenario", "seed"), [("paper_fig11", 3), ("paper_fig7", 5)])
+def test_the_first_observation_comes_from_the_episodes_first_row(scenario: str, seed: int) -> None:
+    """``make_episode`` and the env draw the same sensor errors from a seed, and the env's
+    reset observation is the kernel's observation of the episode's first trace row."""
+    from hydro_env import _kernel
+    from hydro_env._layout import FEAT, OBS
+    from hydro_env.episode import make_episode
+    from hydro_env.features import obs_index
+
+    env = HydroImpedanceEnv(scenario=scenario, observation="history")
+    obs, _ = env.reset(seed=seed)
+    ep = make_episode(scenario, sensor_noise=True, seed=seed)
+    core = env.core
+    assert np.array_equal(core.OFF[0], ep.offsets)
+    buffer = core.NOISE.shape[1]  # the env draws its noise a buffer at a time
+    assert np.array_equal(core.NOISE[0], ep.noise[:buffer])
+    e = core.E[0]
+    feat, out = np.zeros(FEAT.size), np.zeros(OBS.size)
+    row = ep.first_row()
+    _kernel.reset_features(row, e, feat)
+    _kernel.fill_obs(row, np.zeros(2), 0.0, e, feat, ep.gains.d_hat0, out)
+    assert np.array_equal(obs, out[obs_index("history")].astype(np.float32))
+    assert np.array_equal(core.FEAT[0], feat)

@@ -36,6 +36,21 @@ def test_every_parameter_field_has_a_slot_holding_its_value() -> None:
     assert set(L.field_slots(SensorParams)) <= set(L.SENSORS.names)
 
 
+def test_the_env_configs_kernel_fields_generate_their_slots() -> None:
+    """The environment settings begin with EnvConfig's numeric kernel fields, under their
+    names, and an env's block holds the values it was made with."""
+    from hydro_env import EnvConfig, HydroImpedanceEnv
+
+    assert EnvConfig.slots() == ("w_v", "w_F", "w_a", "termination_penalty")
+    assert L.ENV.names[: len(EnvConfig.slots())] == EnvConfig.slots()
+    cfg = EnvConfig(w_v=2.5, w_F=0.25, w_a=0.5, termination_penalty=7.0)
+    env = HydroImpedanceEnv(config=cfg)
+    env.reset(seed=0)
+    e = env.core.E[0]
+    assert {n: e[getattr(L.E, n)] for n in EnvConfig.slots()} == cfg.slot_values()
+    assert cfg.slot_values() == {"w_v": 2.5, "w_F": 0.25, "w_a": 0.5, "termination_penalty": 7.0}
+
+
 def test_layout_pack_rejects_missing_and_unknown_slots() -> None:
     values = L.STATE.unpack(np.arange(7.0))
     assert L.STATE.pack(values).tolist() == list(range(7))
