@@ -371,6 +371,27 @@ def write_sb3_vecnormalize(model_path: str | Path, vecnorm: Any | None = None) -
     return target
 
 
+def save_model(model: Any, target: Path, meta: dict[str, Any], vecnorm: Any | None) -> None:
+    """Save a model with its sidecar and its normalization, as one: the one way a model is
+    written (:func:`load_scheduler` reads it back).
+
+    ``target`` gets the zip; beside it the sidecar (:func:`write_sidecar`, ``meta`` and the
+    statistics of ``vecnorm``) and, with a ``VecNormalize``, its JSON state and SB3's own
+    file. Ctrl-C and SIGTERM are held until all of them are in place
+    (:func:`hydro_env.tools.outdir.held_signals`), and the zip is moved into place last.
+    """
+    from hydro_env.tools.outdir import held_signals
+
+    with held_signals():
+        tmp = target.with_name(f".{target.name}.tmp.zip")
+        model.save(str(tmp))
+        if vecnorm is not None:
+            save_vecnormalize(vecnorm, target.with_suffix(".vecnormalize.json"))
+            write_sb3_vecnormalize(target, vecnorm)  # SB3's own format, for VecNormalize.load
+        write_sidecar(target, meta, vecnorm)
+        tmp.replace(target)
+
+
 def load_vecnormalize(path: str | Path | dict[str, Any], venv: Any) -> Any:
     """A VecNormalize around ``venv`` with the statistics of :func:`save_vecnormalize`
     (its JSON file, or the same state as a mapping)."""

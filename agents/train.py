@@ -26,8 +26,9 @@ import shutil
 import sys
 import time
 from collections.abc import Callable, Sequence
+from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import Any, NoReturn
 
 import numpy as np
 
@@ -45,6 +46,7 @@ from .scheduler import (
     dominated_figures,
     interface_kwargs,
     obs_statistics,
+    save_model,
     validation_metrics,
     write_sidecar,
     zip_algorithm,
@@ -416,23 +418,6 @@ def _normalization_of_sidecar(checkpoint: Path) -> Any:
             "ret_rms": {"mean": 0.0, "var": 1.0, "count": 1e-4}}
 
 
-def _save_pair(model: Any, target: Path, meta: dict[str, Any], vn: Any | None) -> None:
-    """A model, its sidecar and its normalization file, written as one: Ctrl-C and
-    SIGTERM are held until all of them are in place (:func:`hydro_env.tools.outdir.held_signals`)."""
-    from hydro_env.tools.outdir import held_signals
-
-    from .scheduler import save_vecnormalize, write_sb3_vecnormalize
-
-    with held_signals():
-        tmp = target.with_name(f".{target.name}.tmp.zip")
-        model.save(str(tmp))
-        if vn is not None:
-            save_vecnormalize(vn, target.with_suffix(".vecnormalize.json"))
-            write_sb3_vecnormalize(target, vn)  # SB3's own format, for VecNormalize.load
-        write_sidecar(target, meta, vn)
-        tmp.replace(target)
-
-
 def _commit(folder: Any, note: str) -> None:
     """Commit the run; a Ctrl-C or SIGTERM held during the swap is raised after it with
     ``note`` (what is now in place) attached for the message."""
@@ -510,8 +495,17 @@ def train(algo: str = "ppo", config: str | Path | None = None, scenario: str = "
             raise ValueError(f"{name} must be in 1..{hi}, got {value}")
     if not 0 <= seed < 2**32:
         raise ValueError(f"--seed must be in 0..{2**32 - 1}, got {seed}")
-    vecnorm_path = _vecnormalize_of(resume, trust_model) if resume is not None else None
-    _check_scenario(scenario, seed, int(n_envs if n_envs is not None else cfg.get("n_envs", 16)))
+    spec = TrainSpec(
+        algo=algo, config=cfg, config_file=cfg_path, scenario=scenario, seed=seed,
+        n_envs=int(n_envs if n_envs is not None else cfg.get("n_envs", 16)),
+        timesteps=int(timesteps if timesteps is not None else cfg.get("n_timesteps", 1_000_000)),
+        eval_freq=int(eval_freq if eval_freq is not None else cfg.get("eval_freq", 200_000)),
+        residual=residual, resume=resume, trust_model=trust_model,
+        vecnormalize=_vecnormalize_of(resume, trust_model) if resume is not None else None,
+        command=command, verbose=verbose, progress_bar=progress_bar,
+        validation_train_seeds=tuple(int(x) for x in validation_train_seeds),
+        validation_paper=tuple(validation_paper))
+    _check_scenario(scenario, seed, spec.n_envs)
     if same_run and out.is_dir():
         _check_run_folder(out)
     inputs = [Path(cfg_path)]
@@ -528,10 +522,7 @@ def train(algo: str = "ppo", config: str | Path | None = None, scenario: str = "
             _copy_run(out, work)
         # an interrupt during training or the final validation commits the run so far
         # (inside _train_into); one before leaves the old folder as it was
-        meta = _train_into(work, folder, algo, cfg, cfg_path, scenario, timesteps, seed,
-                           n_envs, residual, resume, eval_freq, command, verbose,
-                           progress_bar, validation_train_seeds, validation_paper,
-                           vecnorm_path, trust_model)
+        meta = _train_into(work, folder, spec)
         _commit(folder, "the run is complete and in place (the signal came as it was committed)")
     return meta
 
@@ -618,7 +609,7 @@ class ValidationCallback(BaseCallback):
         ckpt.mkdir(exist_ok=True)
         record = {**self.meta, "steps": steps,
                   "wall_time_s": round(time.perf_counter() - self.t0, 1)}
-        _save_pair(self.model, ckpt / f"rl_model_{steps}_steps.zip",
+        save_model(self.model, ckpt / f"rl_model_{steps}_steps.zip",
                    {**record, "checkpoint": True}, vn)
         res = self.validate(scheduler_of(self.model, self.residual))
         fuzzy_val = self.meta["fuzzy_validation"]
@@ -633,7 +624,7 @@ class ValidationCallback(BaseCallback):
         key = selection_key(res, self.bar)
         if key < self.best_key:
             self.best_key = key
-            _save_pair(self.model, self.work / "best_model.zip",
+            save_model(self.model, self.work / "best_model.zip",
                        {**record, "validation_result": res, "selected_on": SELECTED_ON}, vn)
         if self.print_lines:
             dom = "" if figs is None else (
@@ -643,116 +634,147 @@ class ValidationCallback(BaseCallback):
         return True
 
 
-def _train_into(work: Path, folder: Any, algo: str, cfg: dict[str, Any], cfg_path: str,
-                scenario: str, timesteps: int | None, seed: int, n_envs: int | None,
-                residual: bool, resume: Path | None, eval_freq: int | None,
-                command: str | None, verbose: bool, progress_bar: bool,
-                validation_train_seeds: Sequence[int], validation_paper: Sequence[str],
-                vecnorm_path: Any, trust_model: bool) -> dict[str, Any]:
-    """The training itself, writing into the work folder ``work``."""
+@dataclass(frozen=True)
+class TrainSpec:
+    """One training run, every default resolved: what :func:`train` has checked, and what
+    the sidecar of each of its models records (:func:`sidecar_record`)."""
+
+    algo: str  # one of ALGOS
+    config: dict[str, Any]  # the checked agent config (check_config)
+    config_file: str  # where it was read from
+    scenario: str  # a built-in name or a YAML file (checked by _check_scenario)
+    seed: int  # the model's and the training envs' seed
+    n_envs: int  # training environments side by side
+    timesteps: int  # steps to train (on top of a resumed model's)
+    eval_freq: int  # steps between validations
+    residual: bool = False  # act on top of the fuzzy scheduler
+    resume: Path | None = None  # the checkpoint continued
+    vecnormalize: Any = None  # the resumed run's normalization (_vecnormalize_of)
+    trust_model: bool = False  # the resumed zip may be unpickled
+    command: str | None = None  # the command line, for the sidecar
+    verbose: bool = True  # a line per validation and a summary
+    progress_bar: bool = True  # SB3's progress bar
+    validation_train_seeds: tuple[int, ...] = VALIDATION_SEEDS  # the validation's draws
+    validation_paper: tuple[str, ...] = PAPER_LOAD_FIGS  # and its paper figures
+
+    @property
+    def env_kwargs(self) -> dict[str, Any]:
+        """The environment the run trains in, recorded in full in every sidecar (with its
+        observation kind), so that validation and every later evaluation use the same one."""
+        return {"observation": EnvConfig.observation, **dict(self.config.get("env_kwargs") or {})}
+
+    def validate(self, policy: Policy) -> list[dict[str, float]]:
+        """The validation episodes' metrics of ``policy``, with the run's interface
+        (observation, action range, step) and the protocol's cost, whatever reward the run
+        trains on."""
+        return validation_metrics(policy, self.validation_train_seeds, self.validation_paper,
+                                  **interface_kwargs(self.env_kwargs))
+
+    def checked(self, policy: Policy) -> dict[str, Any]:
+        """The validation summary of ``policy``, with the figures a constant dominates."""
+        metrics = self.validate(policy)
+        res: dict[str, Any] = _summary(metrics)
+        res["figures_dominated"] = dominated_figures(metrics, self.validation_paper,
+                                                     interface_kwargs(self.env_kwargs))
+        return res
+
+
+def sidecar_record(spec: TrainSpec, fuzzy_val: dict[str, float],
+                   best_fixed_val: dict[str, float]) -> dict[str, Any]:
+    """What every sidecar of the run records of it: the spec and the baselines' validation."""
+    seeds = spec.validation_train_seeds
+    return {
+        "algo": spec.algo, "command": spec.command or "hydro_env.agents.train.train(...)",
+        "config_file": spec.config_file, "config": spec.config, "scenario": spec.scenario,
+        "seed": spec.seed, "n_envs": spec.n_envs, "residual": spec.residual,
+        "env_kwargs": spec.env_kwargs,
+        "resumed_from": str(spec.resume) if spec.resume else None,
+        "validation": {"paper": list(spec.validation_paper),
+                       "train_seeds": list(seeds) if len(seeds) <= 20 else
+                       f"{min(seeds)}..{max(seeds)}"},
+        "fuzzy_validation": fuzzy_val,
+        "best_fixed_validation": best_fixed_val,
+    }
+
+
+def build_model(spec: TrainSpec, work: Path) -> tuple[Any, Any]:
+    """The SB3 model of a run (new, or the resumed checkpoint) and its training VecEnv."""
+    from .scheduler import load_model
+
+    hyper, policy_kwargs = model_arguments(spec.config, spec.config_file)
+    venv = make_training_env(spec.n_envs, spec.seed, spec.scenario, spec.residual,
+                             spec.env_kwargs, spec.config.get("normalize"), spec.vecnormalize)
+    if spec.resume is not None:
+        schedules: dict[str, Any] = {k: hyper[k] for k in ("learning_rate", "clip_range",
+                                                           "train_freq") if k in hyper}
+        model = load_model(spec.resume, spec.algo, device="cpu", trust=spec.trust_model,
+                           schedules=schedules, observation=spec.env_kwargs["observation"],
+                           env=venv, tensorboard_log=str(work / "tb"))
+        return model, venv
+    try:
+        model = algorithm_class(spec.algo)(
+            spec.config.get("policy", "MlpPolicy"), venv, seed=spec.seed, verbose=0,
+            device="cpu", tensorboard_log=str(work / "tb"), policy_kwargs=policy_kwargs, **hyper)
+    except TypeError as exc:
+        raise ValueError(f"{spec.config_file}: {exc}") from None
+    return model, venv
+
+
+def _stop(folder: Any, venv: Any, exc: KeyboardInterrupt, note: str) -> NoReturn:
+    """Commit the run as it is, then raise the interrupt with ``note`` for the message."""
+    _commit(folder, note)
+    venv.close()
+    exc.hydro_note = note  # type: ignore[attr-defined]
+    raise exc
+
+
+def _train_into(work: Path, folder: Any, spec: TrainSpec) -> dict[str, Any]:
+    """The training itself, writing into the work folder ``work``: the baselines'
+    validation, SB3's ``learn`` with the :class:`ValidationCallback`, the final model and
+    its validation. An interrupt commits what is done (``interrupted.zip``, or
+    ``model.zip`` when only the final validation was left)."""
     import torch
     from stable_baselines3.common.callbacks import CallbackList
     from stable_baselines3.common.vec_env import VecNormalize
 
     from hydro_env.baselines import FuzzyScheduler, load_best_fixed
 
-    from .scheduler import load_model
-
-    n_envs = int(n_envs if n_envs is not None else cfg.get("n_envs", 16))
-    timesteps = int(timesteps if timesteps is not None else cfg.get("n_timesteps", 1_000_000))
-    every = int(eval_freq if eval_freq is not None else cfg.get("eval_freq", 200_000))
-    # the environment the run trains in, recorded in full in every sidecar (with its
-    # observation kind), so that validation and every later evaluation use the same one
-    env_kwargs = {"observation": EnvConfig.observation, **dict(cfg.get("env_kwargs") or {})}
-    hyper, policy_kwargs = model_arguments(cfg, cfg_path)
     torch.set_num_threads(max(1, int(os.environ.get("HYDRO_TORCH_THREADS", "1"))))
-    model_cls = algorithm_class(algo)
-    venv = make_training_env(n_envs, seed, scenario, residual, env_kwargs, cfg.get("normalize"),
-                             vecnorm_path)
-    if resume is not None:
-        schedules: dict[str, Any] = {k: hyper[k] for k in ("learning_rate", "clip_range",
-                                                           "train_freq") if k in hyper}
-        model = load_model(resume, algo, device="cpu", trust=trust_model, schedules=schedules,
-                           observation=env_kwargs["observation"],
-                           env=venv, tensorboard_log=str(work / "tb"))
-    else:
-        try:
-            model = model_cls(cfg.get("policy", "MlpPolicy"), venv, seed=seed, verbose=0,
-                              device="cpu", tensorboard_log=str(work / "tb"),
-                              policy_kwargs=policy_kwargs, **hyper)
-        except TypeError as exc:
-            raise ValueError(f"{cfg_path}: {exc}") from None
+    model, venv = build_model(spec, work)
     vn = venv if isinstance(venv, VecNormalize) else None
-
-    def validate(policy: Policy) -> list[dict[str, float]]:
-        # with the run's interface (observation, action range, step) and the protocol's
-        # cost, whatever reward the run trains on
-        return validation_metrics(policy, validation_train_seeds, validation_paper,
-                                  **interface_kwargs(env_kwargs))
-
-    fuzzy_val = _summary(validate(FuzzyScheduler()))
-    best_fixed_val = _summary(validate(load_best_fixed()))  # the selection's bar
-    meta: dict[str, Any] = {
-        "algo": algo, "command": command or "hydro_env.agents.train.train(...)", "config_file": cfg_path,
-        "config": cfg, "scenario": scenario, "seed": seed, "n_envs": n_envs,
-        "residual": residual, "env_kwargs": env_kwargs,
-        "resumed_from": str(resume) if resume else None,
-        "validation": {"paper": list(validation_paper),
-                       "train_seeds": [int(s) for s in validation_train_seeds]
-                       if len(validation_train_seeds) <= 20 else
-                       f"{min(validation_train_seeds)}..{max(validation_train_seeds)}"},
-        "fuzzy_validation": fuzzy_val,
-        "best_fixed_validation": best_fixed_val,
-    }
-
-    def checked(policy: Policy) -> dict[str, Any]:
-        """The validation summary of ``policy``, with the figures a constant dominates."""
-        metrics = validate(policy)
-        res: dict[str, Any] = _summary(metrics)
-        res["figures_dominated"] = dominated_figures(metrics, validation_paper,
-                                                     interface_kwargs(env_kwargs))
-        return res
-
+    fuzzy_val = _summary(spec.validate(FuzzyScheduler()))
+    best_fixed_val = _summary(spec.validate(load_best_fixed()))  # the selection's bar
+    meta = sidecar_record(spec, fuzzy_val, best_fixed_val)
     t0 = time.perf_counter()
-    validation = ValidationCallback(work, meta, every, checked, best_fixed_val["cost"],
-                                    residual, verbose, t0)
+    validation = ValidationCallback(work, meta, spec.eval_freq, spec.checked,
+                                    best_fixed_val["cost"], spec.residual, spec.verbose, t0)
     start_steps = model.num_timesteps
-    interrupted = False
     interrupted_by: KeyboardInterrupt | None = None
     try:
-        model.learn(total_timesteps=timesteps, callback=CallbackList([validation]),
-                    progress_bar=progress_bar, reset_num_timesteps=resume is None,
+        model.learn(total_timesteps=spec.timesteps, callback=CallbackList([validation]),
+                    progress_bar=spec.progress_bar, reset_num_timesteps=spec.resume is None,
                     tb_log_name="run")
     except KeyboardInterrupt as exc:  # Ctrl-C or SIGTERM (hydro_env.tools.outdir.Terminated)
-        interrupted = True
         interrupted_by = exc
     wall = time.perf_counter() - t0
     steps = model.num_timesteps - start_steps
+    interrupted = interrupted_by is not None
     target = work / ("interrupted.zip" if interrupted else "model.zip")
     meta.update({"steps": int(model.num_timesteps), "steps_this_run": int(steps),
                  "wall_time_s": round(wall, 1), "steps_per_s": round(steps / max(wall, 1e-9), 1),
                  "interrupted": interrupted, "torch": str(torch.__version__)})
-    _save_pair(model, target, meta, vn)  # saved with its sidecar before anything else
-    if interrupted:
-        note = (f"the run is in place with {target.name} (training stopped at "
-                f"{model.num_timesteps} steps)")
-        _commit(folder, note)
-        venv.close()
-        stop = interrupted_by or KeyboardInterrupt()
-        stop.hydro_note = note  # type: ignore[attr-defined]
-        raise stop
+    save_model(model, target, meta, vn)  # saved with its sidecar before anything else
+    if interrupted_by is not None:
+        _stop(folder, venv, interrupted_by, f"the run is in place with {target.name} (training "
+              f"stopped at {model.num_timesteps} steps)")
     try:
-        final = checked(scheduler_of(model, residual))
+        final = spec.checked(scheduler_of(model, spec.residual))
     except KeyboardInterrupt as exc:  # the training is done: keep it
-        note = (f"stopped during the final validation; the trained run is in place with "
-                f"{target.name} (its sidecar lacks the final validation result)")
-        _commit(folder, note)
-        venv.close()
-        exc.hydro_note = note  # type: ignore[attr-defined]
-        raise
+        _stop(folder, venv, exc, f"stopped during the final validation; the trained run is in "
+              f"place with {target.name} (its sidecar lacks the final validation result)")
     meta["validation_result"] = final
     write_sidecar(target, meta, vn)
-    if verbose:
+    if spec.verbose:
         print(f"saved {target.name} (+ sidecar)")
         print(f"trained {steps} steps in {wall:.1f} s: {steps / max(wall, 1e-9):,.0f} steps/s")
         print(f"validation cost: agent {final['cost']:.3f}, fuzzy {fuzzy_val['cost']:.3f}, "
