@@ -414,10 +414,11 @@ def _kill_training_at_moments(tmp_path: Path, sig: int, moments: int) -> None:
 
 def test_sigint_during_an_overwrite_training_leaves_the_old_or_the_new_run(
         tmp_path: Path) -> None:
-    """SIGINT at ten moments of an --overwrite training (_kill_training_at_moments)."""
+    """SIGINT at four moments of an --overwrite training, from the imports to the final
+    validation (_kill_training_at_moments); 20 of each signal in the slow run."""
     import signal
 
-    _kill_training_at_moments(tmp_path, signal.SIGINT, 10)
+    _kill_training_at_moments(tmp_path, signal.SIGINT, 4)
 
 
 @pytest.mark.slow

@@ -57,19 +57,26 @@ def worst_reference_gap(table: FuzzyScheduler, pts: list) -> float:
     return worst
 
 
-def test_fast_path_matches_scikit_fuzzy(fuzzy: FuzzyScheduler) -> None:
-    """>= 500 inputs: random, on the universes' edges, corners and set peaks; |dM|, |dB| <= 1e-3."""
+#: every input in the slow run; every third in the default one (scikit-fuzzy is slow)
+STRIDES = [3, pytest.param(1, marks=pytest.mark.slow)]
+
+
+@pytest.mark.parametrize("stride", STRIDES, ids=["third", "all"])
+def test_fast_path_matches_scikit_fuzzy(fuzzy: FuzzyScheduler, stride: int) -> None:
+    """>= 500 inputs (every third of each kind in the default run, the corners all):
+    random, on the universes' edges, corners and set peaks; |dM|, |dB| <= 1e-3."""
     rng = np.random.default_rng(2024)
-    pts = list(rng.uniform([0, -1, 0], [1, 1, 1], (300, 3)))
-    pts += list(itertools.product([0.0, 1.0], [-1.0, 1.0], [0.0, 1.0]))  # corners
+    kinds = [list(rng.uniform([0, -1, 0], [1, 1, 1], (300, 3)))]
+    corners = list(itertools.product([0.0, 1.0], [-1.0, 1.0], [0.0, 1.0]))
     edge = rng.uniform([0, -1, 0], [1, 1, 1], (60, 3))
     for k in range(60):  # one coordinate pinned to a universe edge
         j = k % 3
         edge[k, j] = [0.0, 1.0][k % 2] if j != 1 else [-1.0, 1.0][k % 2]
-    pts += list(edge)
-    pts += [(a / 6, b / 3 - 1, c / 6) for a in range(7) for b in range(7) for c in (0, 3, 6)]
-    pts += list(rng.uniform([-0.5, -2, -0.5], [1.5, 2, 1.5], (20, 3)))  # outside: clipped
-    assert len(pts) >= 500
+    kinds.append(list(edge))
+    kinds.append([(a / 6, b / 3 - 1, c / 6) for a in range(7) for b in range(7) for c in (0, 3, 6)])
+    kinds.append(list(rng.uniform([-0.5, -2, -0.5], [1.5, 2, 1.5], (20, 3))))  # outside: clipped
+    assert sum(map(len, kinds)) + len(corners) >= 500
+    pts = corners + [p for kind in kinds for p in kind[::stride]]
     assert worst_reference_gap(fuzzy, pts) <= 1e-3
 
 
@@ -217,12 +224,14 @@ def learned_like() -> FuzzyScheduler:
     return FuzzyScheduler(coder.decode(x))
 
 
-def test_any_table_matches_scikit_fuzzy(learned_like: FuzzyScheduler) -> None:
-    """Moved peaks and 61 output sets: the exact centroid against scikit-fuzzy, <= 1e-3."""
+@pytest.mark.parametrize("stride", STRIDES, ids=["third", "all"])
+def test_any_table_matches_scikit_fuzzy(learned_like: FuzzyScheduler, stride: int) -> None:
+    """Moved peaks and 61 output sets: the exact centroid against scikit-fuzzy, <= 1e-3, on
+    every moved peak and 60 random inputs (every third of them in the default run)."""
     cfg = learned_like.config
     assert len(cfg.sets["B"]) == 61 and "dF_c" in cfg.peaks
     rng = np.random.default_rng(3)
-    pts = list(rng.uniform([0, -1, 0], [1, 1, 1], (60, 3)))
+    pts = list(rng.uniform([0, -1, 0], [1, 1, 1], (60, 3)))[::stride]
     for name, j in (("V_c", 0), ("dF_c", 1), ("abs_dF_c_dt", 2)):  # on every moved peak
         lo, hi = cfg.universes[name]
         for f in cfg.peaks[name]:

@@ -200,14 +200,15 @@ def _kill_at_moments(tiny_suite: Path, tmp_path: Path, sig: int, moments: int) -
 
 def test_sigint_at_any_moment_leaves_the_old_or_the_new_run(tiny_suite: Path,
                                                             tmp_path: Path) -> None:
-    """SIGINT at ten moments: entirely the old run or entirely a new one (_kill_at_moments)."""
-    _kill_at_moments(tiny_suite, tmp_path, signal.SIGINT, 10)
+    """SIGINT at five moments: entirely the old run or entirely a new one (_kill_at_moments;
+    20 of each signal in the slow run)."""
+    _kill_at_moments(tiny_suite, tmp_path, signal.SIGINT, 5)
 
 
 def test_sigterm_at_any_moment_leaves_the_old_or_the_new_run(tiny_suite: Path,
                                                              tmp_path: Path) -> None:
-    """SIGTERM (kill, timeout, docker stop) at five moments: handled as Ctrl-C, exit 143."""
-    _kill_at_moments(tiny_suite, tmp_path, signal.SIGTERM, 5)
+    """SIGTERM (kill, timeout, docker stop) at three moments: handled as Ctrl-C, exit 143."""
+    _kill_at_moments(tiny_suite, tmp_path, signal.SIGTERM, 3)
 
 
 @pytest.mark.slow

@@ -198,9 +198,13 @@ except m.OutputError:
 """
 
 
-def test_of_four_writers_started_together_exactly_one_commits(tmp_path: Path) -> None:
-    """4 processes race for one output folder, 200 times: each time exactly one commits
-    (exit 0, its pid in the folder) and the three others exit 2; nothing else is left."""
+@pytest.mark.parametrize("trials", [50, pytest.param(200, marks=pytest.mark.slow)],
+                         ids=["50", "200"])
+def test_of_four_writers_started_together_exactly_one_commits(tmp_path: Path,
+                                                              trials: int) -> None:
+    """4 processes race for one output folder, ``trials`` times (50 in the default run, 200
+    in the slow one): each time exactly one commits (exit 0, its pid in the folder) and the
+    three others exit 2; nothing else is left."""
     import subprocess
     import sys
     import time
@@ -208,7 +212,7 @@ def test_of_four_writers_started_together_exactly_one_commits(tmp_path: Path) ->
     import hydro_env.tools.outdir as outdir
 
     source = outdir.__file__
-    for trial in range(200):
+    for trial in range(trials):
         base = tmp_path / f"t{trial}"
         base.mkdir()
         start = time.time() + 0.15

@@ -223,13 +223,17 @@ def test_bad_distribution_options_name_the_key(patch: dict, message: str) -> Non
         parse_distribution({"name": "x", "duration": 10.0, "randomize": patch})
 
 
-def test_every_shift_draw_resets_and_runs() -> None:
-    """Each family of the shift suite: every one of its episodes starts (a steady state
-    exists) and runs under plain EDOBC to finite metrics."""
+@pytest.mark.parametrize("draws", [4, pytest.param(None, marks=pytest.mark.slow)],
+                         ids=["first_4", "all"])
+def test_every_shift_draw_resets_and_runs(draws: int | None) -> None:
+    """Each family of the shift suite: its episodes start (a steady state exists) and run
+    under plain EDOBC to finite metrics; the first ``draws`` of each family in the default
+    run, every one (32 a family) in the slow run."""
     from hydro_env.evaluation import episode_metrics_batch
     from hydro_env.tools import protocol
 
-    for scenario, seeds in protocol.suite("shift"):
+    for scenario, all_seeds in protocol.suite("shift"):
+        seeds = all_seeds[:draws]
         ms = episode_metrics_batch(None, scenario, seeds, impedance=False)
         assert len(ms) == len(seeds)
         assert all(np.isfinite(m["cost"]) for m in ms)
