@@ -49,7 +49,7 @@ class FuzzyScaling:
         return cls((imp.v_min, imp.v_max), (imp.dFdt_min, imp.dFdt_max), imp.dF_Lmax,
                    (imp.m_c_min, imp.m_c_max), (imp.b_c_min, imp.b_c_max), "linear")
 
-    def packed(self) -> list[float]:
+    def table_slots(self) -> list[float]:
         """Slots 11-20 of the packed layout (:mod:`hydro_env._fuzzy`)."""
         return [*self.v_cmd, *self.force_rate, self.dF_Lmax, *self.m_c, *self.b_c,
                 1.0 if self.output_map == "log" else 0.0]
@@ -275,18 +275,18 @@ class FuzzyScheduler:
                                  f"leaves the action range [{a_lo:g}, {a_hi:g}]")
         self._obs_scaling = FuzzyScaling.from_impedance(self.impedance)
         self._rescale = self.config.scaling is not None and (
-            self.scaling.packed()[:5] != self._obs_scaling.packed()[:5])
-        self._packed = self.pack()
-        self._obs_packed = np.array(self._obs_scaling.packed())
+            self.scaling.table_slots()[:5] != self._obs_scaling.table_slots()[:5])
+        self._packed = self.fuzzy_table()
+        self._obs_packed = np.array(self._obs_scaling.table_slots())
         self._scratch = np.zeros(_fuzzy.SCRATCH_LEN)
 
-    def pack(self) -> np.ndarray:
+    def fuzzy_table(self) -> np.ndarray:
         """Flat float64 array for the compiled path (layout in :mod:`hydro_env._fuzzy`)."""
         c = self.config
         head = [len(c.sets["V_c"]), len(c.sets["dF_c"]), len(c.sets["abs_dF_c_dt"]),
                 len(c.sets["M"]), len(c.sets["B"]),
                 *c.universes["V_c"], *c.universes["dF_c"], *c.universes["abs_dF_c_dt"],
-                *self.scaling.packed()]
+                *self.scaling.table_slots()]
         assert len(head) == _fuzzy.FZ_PEAKS
         peaks = np.zeros(_fuzzy.FZ_TABLES - _fuzzy.FZ_PEAKS)
         for name, off in zip((*_INPUTS, *_OUTPUTS), _fuzzy.FZ_PEAK_OFFSETS, strict=True):

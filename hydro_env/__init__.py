@@ -22,7 +22,7 @@ with _deferred_sigint():
         SensorParams,
         SimParams,
     )
-    from .policy import InLoopScheduler, Policy
+    from .policy import InLoopFuzzyTable, Policy
     from .randomize import ScenarioDistribution, load_scenario_source  # noqa: E402
     from .scenario import Scenario, builtin_scenarios, load_scenario, parse_scenario
     from .sim import ScenarioResult, run_scenario, simulate_open_loop
@@ -45,7 +45,7 @@ _register(
 __all__ = [
     "ACTION_RANGES", "ActionMap", "ENV_ID", "EnvConfig", "OBS_NAMES", "HydroImpedanceEnv",
     "HydroImpedanceVectorEnv",
-    "InLoopScheduler", "Policy",
+    "InLoopFuzzyTable", "Policy",
     "ScenarioDistribution",
     "load_scenario_source",
     "METRIC_NAMES", "ActuatorParams", "EdobcParams", "ImpedanceParams", "RewardWeights",

@@ -14,7 +14,8 @@ with its kinks among seven known points, so the centroid integral is computed
 computation is the reference it is tested against (``tests/test_fuzzy.py``);
 this module is what runs inside the compiled loop, and it owns the packed layout.
 
-Packed layout of a scheduler (``fz``, built by ``hydro_env.baselines.fuzzy.FuzzyScheduler.pack``)::
+Array layout of a fuzzy table (``fz``, built by
+``hydro_env.baselines.fuzzy.FuzzyScheduler.fuzzy_table``)::
 
     0..4      number of sets of V_c, dF_c, |dF_c/dt|, M, B
     5..10     universes (low, high) of V_c, dF_c, |dF_c/dt|
@@ -51,13 +52,13 @@ FZ_PEAKS = 21
 FZ_PEAK_OFFSETS = (FZ_PEAKS, FZ_PEAKS + MAX_IN_SETS, FZ_PEAKS + 2 * MAX_IN_SETS,
                    FZ_PEAKS + 3 * MAX_IN_SETS, FZ_PEAKS + 3 * MAX_IN_SETS + MAX_OUT_SETS)
 FZ_TABLES = FZ_PEAKS + 3 * MAX_IN_SETS + 2 * MAX_OUT_SETS
-#: Length of the largest packed scheduler (the kernel reserves this much per environment).
+#: Length of the largest fuzzy table array (the kernel reserves this much per environment).
 FZ_LEN = FZ_TABLES + 2 * MAX_IN_SETS * MAX_IN_SETS
 _P_VC, _P_DFC, _P_DT, _P_M, _P_B = FZ_PEAK_OFFSETS
 
 
-def check_packed(fz: np.ndarray) -> None:
-    """Raise ``ValueError`` unless ``fz`` is a well-formed packed scheduler (layout above).
+def check_table(fz: np.ndarray) -> None:
+    """Raise ``ValueError`` unless ``fz`` is a well-formed fuzzy table array (layout above).
 
     The compiled loop trusts the layout; a table of zeros or NaN would otherwise end
     every episode at its first step without a word.
@@ -65,31 +66,31 @@ def check_packed(fz: np.ndarray) -> None:
     import math
 
     if len(fz) < FZ_TABLES or not all(math.isfinite(v) for v in fz):
-        raise ValueError("an in-loop scheduler's pack() must return finite values in the "
+        raise ValueError("an in-loop fuzzy table's fuzzy_table() must return finite values in the "
                          "layout of hydro_env._fuzzy")
     n = [int(v) for v in fz[:5]]
     if any(v != int(v) for v in fz[:5]) or not (all(2 <= k <= MAX_IN_SETS for k in n[:3])
                                                  and all(2 <= k <= MAX_OUT_SETS for k in n[3:])):
-        raise ValueError(f"packed scheduler: set counts {list(fz[:5])} out of range")
+        raise ValueError(f"fuzzy table: set counts {list(fz[:5])} out of range")
     for lo, hi, what in ((fz[5], fz[6], "V_c universe"), (fz[7], fz[8], "dF_c universe"),
                          (fz[9], fz[10], "|dF_c/dt| universe"), (fz[11], fz[12], "v_cmd scaling"),
                          (fz[13], fz[14], "force_rate scaling"), (fz[16], fz[17], "m_c range"),
                          (fz[18], fz[19], "b_c range")):
         if not lo < hi:
-            raise ValueError(f"packed scheduler: {what} [{lo}, {hi}] is empty")
+            raise ValueError(f"fuzzy table: {what} [{lo}, {hi}] is empty")
     if not (fz[15] > 0 and fz[16] > 0 and fz[18] > 0):
-        raise ValueError("packed scheduler: dF_Lmax and the output ranges must be positive")
+        raise ValueError("fuzzy table: dF_Lmax and the output ranges must be positive")
     for base, k in zip(FZ_PEAK_OFFSETS, n, strict=True):
         peaks = list(fz[base:base + k])
         if peaks[0] != 0.0 or peaks[-1] != 1.0 or any(np.diff(peaks) <= 0.0):
-            raise ValueError(f"packed scheduler: peaks {peaks} must rise from 0 to 1")
+            raise ValueError(f"fuzzy table: peaks {peaks} must rise from 0 to 1")
     size_m, size_b = n[2] * n[0], n[1] * n[0]
     if len(fz) < FZ_TABLES + size_m + size_b:
-        raise ValueError("packed scheduler: the rule tables are cut short")
+        raise ValueError("fuzzy table: the rule tables are cut short")
     for start, size, k_out in ((FZ_TABLES, size_m, n[3]), (FZ_TABLES + size_m, size_b, n[4])):
         entries = fz[start:start + size]
         if any(v != int(v) or not 0 <= v < k_out for v in entries):
-            raise ValueError("packed scheduler: rule consequents must be output-set indices")
+            raise ValueError("fuzzy table: rule consequents must be output-set indices")
 
 
 @_jit

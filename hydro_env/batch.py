@@ -92,7 +92,7 @@ class BatchCore:
     :class:`Scenario` or a :class:`ScenarioDistribution`), its ``action_range`` resolved
     to an :class:`~hydro_env.action.ActionMap`, and its ``observation`` kind to the
     entries :meth:`observe` gives (``hydro_env.features``). With an ``inner_scheduler``
-    (an object with ``pack()``, e.g. ``hydro_env.baselines.FuzzyScheduler()``), it sets
+    (an object with ``fuzzy_table()``, e.g. ``hydro_env.baselines.FuzzyScheduler()``), it sets
     (m_c, b_c) at every 1 ms tick inside the compiled loop and the action is ignored.
     """
 
@@ -135,7 +135,7 @@ class BatchCore:
         if inner_scheduler is not None:
             fz = in_loop_schedule(inner_scheduler)
             if fz is None:
-                raise ValueError("inner_scheduler must have a pack() method (e.g. "
+                raise ValueError("inner_scheduler must have a fuzzy_table() method (e.g. "
                                  "hydro_env.baselines.FuzzyScheduler())")
         set_in_loop(self.S, self.impedance, fz)
         self.noisy = np.zeros(n, dtype=bool)

@@ -29,7 +29,7 @@ from .metrics import REWARD_FORMS, RewardWeights
 if TYPE_CHECKING:
     from .action import ActionMap
     from .params import ImpedanceParams
-    from .policy import InLoopScheduler
+    from .policy import InLoopFuzzyTable
     from .randomize import ScenarioDistribution
     from .scenario import Scenario
 
@@ -83,7 +83,7 @@ class EnvConfig:
     impedance_params: ImpedanceParams | None = None
     # a scheduler that sets (m_c, b_c) inside the 1 kHz loop (the paper's fuzzy table);
     # the action is then ignored
-    inner_scheduler: InLoopScheduler | None = None
+    inner_scheduler: InLoopFuzzyTable | None = None
 
     def __post_init__(self) -> None:
         if not isinstance(self.impedance, (bool, np.bool_)):

@@ -36,14 +36,14 @@ from .formulas import load_force
 from .impedance import nominal_load_force
 from .params import ActuatorParams, EdobcParams, ImpedanceParams, SensorParams, SimParams
 from .plant import equilibrium, relief_force, steady_state
-from .policy import InLoopScheduler
+from .policy import InLoopFuzzyTable
 from .scenario import Scenario, load_scenario
 from .sensors import N_NOISE, N_OFFSETS, butter2_coefs, butter2_settled, lowpass_coef
 
 #: A schedule: constant (m_c, b_c), a callable (t, signals) -> (m_c, b_c), or an in-loop
-#: scheduler (:class:`hydro_env.policy.InLoopScheduler`).
+#: scheduler (:class:`hydro_env.policy.InLoopFuzzyTable`).
 Schedule = (tuple[float, float] | Callable[[float, Mapping[str, float]], tuple[float, float]]
-            | InLoopScheduler)
+            | InLoopFuzzyTable)
 
 
 @dataclass(frozen=True)
@@ -238,9 +238,9 @@ def pack_loop(block: np.ndarray, *, scenario: Scenario, plant: ActuatorParams,
     v.mp[:] = pack_plant(model)
     v.g[:] = pack_gains(gains, dt, b2_nominal, impedance.delta_frac, relief_force(model))
     v.s[:] = pack_sensors(sensors, dt)
-    v.vel[:] = scenario.velocity.pack()
-    v.load[:] = scenario.load.pack()
-    v.dist[:] = scenario.disturbance.profile().pack()
+    v.vel[:] = scenario.velocity.to_array()
+    v.load[:] = scenario.load.to_array()
+    v.dist[:] = scenario.disturbance.profile().to_array()
     v.off[:] = offsets
     v.n_sub[:] = sim.substeps_for(plant)
 
@@ -284,7 +284,7 @@ def constant_schedule(schedule: object) -> tuple[float, float]:
     """A constant schedule's validated (m_c, b_c); anything but a pair raises ``TypeError``."""
     if not isinstance(schedule, (tuple, list)) or len(schedule) != 2:
         raise TypeError("a schedule is an (m_c, b_c) pair, a callable (t, signals) -> (m_c, b_c) "
-                        f"or an in-loop scheduler with pack(); got {schedule!r}")
+                        f"or an in-loop fuzzy table (fuzzy_table()); got {schedule!r}")
     return check_schedule_value(*schedule)
 
 
@@ -294,15 +294,15 @@ def signals_of(row: np.ndarray) -> dict[str, float]:
 
 
 def in_loop_schedule(schedule: object) -> np.ndarray | None:
-    """The packed scheduler of an in-loop schedule (an object with ``pack()``), else None."""
-    pack = getattr(schedule, "pack", None)
-    if pack is None or isinstance(schedule, tuple):
+    """The packed scheduler of an in-loop schedule (an object with ``fuzzy_table()``), else None."""
+    table = getattr(schedule, "fuzzy_table", None)
+    if table is None or isinstance(schedule, tuple):
         return None
-    fz = np.asarray(pack(), dtype=float)
+    fz = np.asarray(table(), dtype=float)
     if fz.ndim != 1 or fz.size > FZ_LEN:
-        raise ValueError("an in-loop schedule's pack() must return the flat layout of "
+        raise ValueError("an in-loop schedule's fuzzy_table() must return the flat layout of "
                          "hydro_env._fuzzy")
-    _fuzzy.check_packed(fz)
+    _fuzzy.check_table(fz)
     return fz
 
 
@@ -311,7 +311,7 @@ def run_fast(ep: Episode, schedule: Schedule, impedance: bool = True) -> tuple[n
 
     A constant schedule runs in compiled calls of about 10 ms each (:data:`CHUNK_SUBSTEPS`,
     so that Ctrl-C is handled between them); so does an in-loop scheduler (an object with
-    ``pack()``, such as ``hydro_env.baselines.FuzzyScheduler``), which decides at every tick inside
+    ``fuzzy_table()``, such as ``hydro_env.baselines.FuzzyScheduler``), which decides at every tick inside
     the kernel. A callable schedule is asked before
     every tick with the previous tick's signals (the initial row before the first)
     and then advances the kernel by one tick.

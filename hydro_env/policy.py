@@ -3,7 +3,7 @@
 - :class:`Policy`: stable-baselines3's ``predict`` shape, on a batch of observations.
   SB3 models, ``hydro_env.agents.LearnedScheduler`` and every ``baselines`` class have it, so one
   evaluation loop (:func:`hydro_env.evaluation.episode_metrics_batch`) serves them all.
-- :class:`InLoopScheduler`: an object whose ``pack()`` returns a packed fuzzy table
+- :class:`InLoopFuzzyTable`: an object whose ``fuzzy_table()`` returns its Mamdani table as a flat array
   (the layout of :mod:`hydro_env._fuzzy`), which the compiled loop evaluates at every
   1 ms tick (``inner_scheduler=`` of the environments, or a schedule of
   :func:`hydro_env.run_scenario`). ``hydro_env.baselines.FuzzyScheduler`` has both.
@@ -29,9 +29,9 @@ class Policy(Protocol):
 
 
 @runtime_checkable
-class InLoopScheduler(Protocol):
-    """A scheduler the compiled loop runs at every control tick."""
+class InLoopFuzzyTable(Protocol):
+    """A fuzzy table the compiled loop evaluates at every control tick."""
 
-    def pack(self) -> np.ndarray:
-        """The packed table, a flat float64 array (layout of :mod:`hydro_env._fuzzy`)."""
+    def fuzzy_table(self) -> np.ndarray:
+        """The table as a flat float64 array (layout of :mod:`hydro_env._fuzzy`)."""
         ...

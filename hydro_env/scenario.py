@@ -5,7 +5,7 @@ A scenario is a YAML file; the built-in ones live in ``configs/scenarios/``.
 out-of-range values raise ``ValueError`` naming the offending key.
 
 Profiles are evaluated with :meth:`Profile.evaluate` (reference) and, inside the
-compiled kernel, from the flat array of :meth:`Profile.pack`.
+compiled kernel, from the flat array of :meth:`Profile.to_array`.
 """
 
 from __future__ import annotations
@@ -91,7 +91,7 @@ class Profile:
                 rate += jump / self.ramp
         return value, rate, 0.0
 
-    def pack(self) -> np.ndarray:
+    def to_array(self) -> np.ndarray:
         """Flat float64 array read by the compiled kernel (layout: :data:`PROFILE_LEN`)."""
         out = np.zeros(PROFILE_LEN)
         out[0] = PROFILE_KINDS[self.kind]

@@ -191,9 +191,9 @@ def test_reproduce_command(tmp_path: Path) -> None:
 
 
 def test_every_baseline_has_the_policy_interface() -> None:
-    from hydro_env import InLoopScheduler, Policy
+    from hydro_env import InLoopFuzzyTable, Policy
 
     for pol in (FuzzyScheduler(), FixedImpedance(500.0, 1e6), load_best_fixed(), load_switching()):
         assert isinstance(pol, Policy), type(pol).__name__
-    assert isinstance(FuzzyScheduler(), InLoopScheduler)  # it also runs inside the 1 kHz loop
-    assert not isinstance(FixedImpedance(500.0, 1e6), InLoopScheduler)
+    assert isinstance(FuzzyScheduler(), InLoopFuzzyTable)  # it also runs inside the 1 kHz loop
+    assert not isinstance(FixedImpedance(500.0, 1e6), InLoopFuzzyTable)

@@ -55,7 +55,7 @@ def test_step_ramp_profile() -> None:
 def test_kernel_profile_matches_reference() -> None:
     for sc in (load_scenario("paper_fig7"), load_scenario("paper_fig13"), parse_scenario(BASE)):
         for prof in (sc.velocity, sc.load):
-            packed = prof.pack()
+            packed = prof.to_array()
             for t in np.linspace(0.0, sc.duration, 997):
                 assert profile_eval(packed, t) == pytest.approx(prof.evaluate(t), abs=1e-15)
 
@@ -212,7 +212,7 @@ def test_chirp_profile_is_its_formula_and_the_kernel_agrees() -> None:
     assert sc.velocity_nominal == 0.03
     assert sc.load_nominal == sc.load.evaluate(0.0)[0] == -2.0
     for p in (sc.velocity, sc.load):
-        packed = p.pack()
+        packed = p.to_array()
         for t in np.linspace(0.0, 10.0, 501):
             assert profile_eval(packed, t) == pytest.approx(p.evaluate(t), abs=1e-15)
 
@@ -223,7 +223,7 @@ def test_disturbance_steps_reach_the_plant() -> None:
                                                  "ramp": 0.1}})
     d = sc.disturbance.profile()
     assert d.evaluate(0.5)[0] == 0.0 and d.evaluate(2.0)[0] == 3000.0
-    assert profile_eval(d.pack(), 1.05) == pytest.approx(d.evaluate(1.05), abs=1e-12)
+    assert profile_eval(d.to_array(), 1.05) == pytest.approx(d.evaluate(1.05), abs=1e-12)
     plain = run_scenario(parse_scenario(BASE), impedance=False, sensor_noise=False)
     pushed = run_scenario(sc, impedance=False, sensor_noise=False)
     t = plain.traces["t"]
