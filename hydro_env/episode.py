@@ -79,7 +79,7 @@ def make_episode(
     scenario: str | Path | Scenario,
     sensor_noise: bool | None = None,
     seed: int | None = 0,
-    plant: Mapping[str, Any] | None = None,
+    plant_overrides: Mapping[str, Any] | None = None,
     gains: EdobcParams | None = None,
     sensors: SensorParams | None = None,
     impedance: ImpedanceParams | None = None,
@@ -91,12 +91,12 @@ def make_episode(
         scenario: built-in name, YAML path, or a :class:`Scenario`.
         sensor_noise: overrides the scenario's ``sensors.noise`` (default: noise on).
         seed: seed of the episode's random draws (offsets first, then per-tick noise).
-        plant: ``ActuatorParams`` overrides applied after the scenario's own.
+        plant_overrides: ``ActuatorParams`` overrides applied after the scenario's own.
     """
     sc = load_scenario(scenario)
     true_plant = sc.actuator()
-    if plant:
-        true_plant = true_plant.replace(**dict(plant))
+    if plant_overrides:
+        true_plant = true_plant.replace(**dict(plant_overrides))
     model = ActuatorParams.default()
     if sensor_noise is not None and not isinstance(sensor_noise, (bool, np.bool_)):
         raise TypeError(f"sensor_noise must be True, False or None, got {sensor_noise!r}")

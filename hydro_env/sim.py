@@ -120,7 +120,7 @@ def _schedule_or_default(schedule: Schedule | None, imp: ImpedanceParams) -> Sch
 
 def run_scenario(scenario: str | Path | Scenario, schedule: Schedule | None = None,
                  impedance: bool = True, sensor_noise: bool | None = True, seed: int | None = 0,
-                 plant: Mapping[str, Any] | None = None,
+                 plant_overrides: Mapping[str, Any] | None = None,
                  action_range: str | ActionMap = EnvConfig.action_range) -> ScenarioResult:
     """Run one scenario closed loop (EDOBC + impedance rule) on the compiled kernel.
 
@@ -136,7 +136,7 @@ def run_scenario(scenario: str | Path | Scenario, schedule: Schedule | None = No
         sensor_noise: False gives ideal sensors; None uses the scenario's
             ``sensors.noise`` (itself defaulting to noise on).
         seed: seed of the sensor offsets and noise.
-        plant: ``ActuatorParams`` overrides of the true plant (the controller keeps
+        plant_overrides: ``ActuatorParams`` overrides of the true plant (the controller keeps
             its nominal model).
         action_range: the action range in which a callable schedule's decisions are
             scored for the cost's action-change term, as the env would (``"wide"``).
@@ -147,7 +147,8 @@ def run_scenario(scenario: str | Path | Scenario, schedule: Schedule | None = No
     """
     if not isinstance(impedance, (bool, np.bool_)):
         raise TypeError(f"impedance must be True or False, got {impedance!r}")
-    ep = make_episode(scenario, sensor_noise=sensor_noise, seed=seed, plant=plant)
+    ep = make_episode(scenario, sensor_noise=sensor_noise, seed=seed,
+                      plant_overrides=plant_overrides)
     sched = _schedule_or_default(schedule, ep.impedance)
     imp = ep.impedance
     decisions: list[tuple[float, float]] = []

@@ -42,7 +42,7 @@ TRANSIENT = 2.0
 def _rmse(gains: EdobcParams, sensors: SensorParams, scenario: str, noise: bool, seed: int,
           plant: dict[str, float] | None = None) -> float:
     ep = make_episode(scenario, sensor_noise=noise, seed=seed, gains=gains, sensors=sensors,
-                      plant=plant)
+                      plant_overrides=plant)
     trace, flag = run_fast(ep, (550.0, 2.4e6), impedance=False)
     if flag:
         return 1e3

@@ -63,7 +63,7 @@ def test_robust_tracking_parameter_corners() -> None:
         rmses = []
         for corner in CORNERS:
             res = run_scenario(sc, impedance=False, sensor_noise=True, seed=0,
-                               plant=corner_plant(corner))
+                               plant_overrides=corner_plant(corner))
             assert not res.hit_end_stop
             assert np.all(np.isfinite(res.traces["velocity"]))
             rmses.append(after(res, "velocity_rmse_mm_s"))
@@ -173,9 +173,9 @@ def test_identification_reproduces_initial_estimates() -> None:
 def test_tracking_with_the_optional_spool_model() -> None:
     """The 80 Hz / 0.7 spool model (off by default) does not destabilize the loop."""
     ideal = run_scenario("paper_fig7", impedance=False, sensor_noise=False,
-                         plant={"valve_dynamics": True})
+                         plant_overrides={"valve_dynamics": True})
     noisy = run_scenario("paper_fig7", impedance=False, sensor_noise=True, seed=0,
-                         plant={"valve_dynamics": True})
+                         plant_overrides={"valve_dynamics": True})
     r_i, r_n = after(ideal, "velocity_rmse_mm_s"), after(noisy, "velocity_rmse_mm_s")
     print(f"paper_fig7 with spool dynamics: ideal {r_i:.3f} mm/s, noisy {r_n:.3f} mm/s")
     assert r_i <= 0.2

@@ -61,7 +61,7 @@ def test_fast_matches_reference_with_tick_varying_schedule() -> None:
 def test_fast_matches_reference_b2_model_and_valve_dynamics() -> None:
     gains = EdobcParams.default().replace(load_model="b2", k12=1e10)
     ep = make_episode("paper_fig13", sensor_noise=True, seed=1, gains=gains,
-                      plant={"valve_dynamics": True})
+                      plant_overrides={"valve_dynamics": True})
     fast, _ = run_fast(ep, (550.0, 2.4e6), impedance=True)
     ref, _ = run_reference(ep, (550.0, 2.4e6), impedance=True, n_ticks=1000)
     assert_traces_agree(fast[:1000], ref)
@@ -86,7 +86,7 @@ def test_fast_matches_reference_with_the_in_loop_fuzzy_scheduler() -> None:
 def test_fast_matches_reference_with_tank_pressure() -> None:
     """Pt != 0 in the true plant (the controller's model keeps Pt = 0): the load force,
     its measurement and the flows agree between kernel and reference."""
-    ep = make_episode("paper_fig12", sensor_noise=True, seed=4, plant={"Pt": 2e5})
+    ep = make_episode("paper_fig12", sensor_noise=True, seed=4, plant_overrides={"Pt": 2e5})
     fast, _ = run_fast(ep, (550.0, 2.4e6), impedance=True)
     ref, _ = run_reference(ep, (550.0, 2.4e6), impedance=True, n_ticks=1000)
     assert_traces_agree(fast[:1000], ref)
@@ -122,7 +122,7 @@ def test_fast_matches_reference_with_disturbance_and_a_perturbed_true_plant() ->
                          "load": {"steps": [[0.0, -1.2], [0.5, -0.8]], "ramp": 0.05},
                          "disturbance": {"bias": 600.0, "amplitude": 1500.0, "omega": 9.0,
                                          "phase": 0.3}})
-    ep = make_episode(sc, sensor_noise=True, seed=8, plant=plant)
+    ep = make_episode(sc, sensor_noise=True, seed=8, plant_overrides=plant)
     assert ep.plant.m != ep.model.m
     fast, flag_f = run_fast(ep, (300.0, 1.0e6), impedance=True)
     ref, flag_r = run_reference(ep, (300.0, 1.0e6), impedance=True)

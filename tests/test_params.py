@@ -161,7 +161,7 @@ def _run_bounded(plant: dict | None = None, sensors: SensorParams | None = None,
     from hydro_env.episode import make_episode, run_fast
 
     sc = parse_scenario(scenario or _SHORT)
-    ep = make_episode(sc, plant=plant, sensors=sensors, seed=0)
+    ep = make_episode(sc, plant_overrides=plant, sensors=sensors, seed=0)
     trace, flag = run_fast(ep, (500.0, 1e6))
     assert flag in (0, 1)  # ok or an end stop, never non-finite
     assert np.all(np.isfinite(trace))
