@@ -5,6 +5,7 @@
 PYTHON ?= python3
 VENV   := .venv
 PY     := $(VENV)/bin/python
+BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed-stamp
 TORCH  := torch==2.13.0
 
@@ -49,13 +50,13 @@ test-slow: $(STAMP)
 ## shipped agent on Fig. 11.
 BENCH_POLICIES := edobc,fuzzy,best_fixed_paper,best_fixed,switching,fuzzy_tuned,fuzzy_distilled,ppo,oracle_const
 demo: $(STAMP)
-	$(PY) -m hydro_env.tools.hydro_bench --policies $(BENCH_POLICIES) --suite paper --jobs 2 \
+	$(BIN)/hydro-bench --policies $(BENCH_POLICIES) --suite paper --jobs 2 \
 		--out results/demo/paper --overwrite --dominance
-	$(PY) -m hydro_env.tools.hydro_bench --policies $(BENCH_POLICIES) --suite test --jobs 2 \
+	$(BIN)/hydro-bench --policies $(BENCH_POLICIES) --suite test --jobs 2 \
 		--out results/demo/test --overwrite
-	$(PY) -m hydro_env.tools.hydro_bench --policies $(BENCH_POLICIES) --suite shift --jobs 2 \
+	$(BIN)/hydro-bench --policies $(BENCH_POLICIES) --suite shift --jobs 2 \
 		--out results/demo/shift --overwrite
-	$(PY) -m hydro_env.tools.fuzzy_cli show --figure results/demo/fuzzy_tables.png \
+	$(BIN)/hydro-fuzzy show --figure results/demo/fuzzy_tables.png \
 		--markdown results/demo/fuzzy_tables.md > /dev/null
 	$(PY) -m hydro_env.tools.record --policy ppo --scenario paper_fig11 \
 		--out results/demo/ppo_paper_fig11.mp4
@@ -69,7 +70,7 @@ bench: $(STAMP)
 ## with the best validation cost (about 6 min on 2 cores).
 SHIP_SEED := 2
 train: $(STAMP)
-	$(PY) -m hydro_env.agents.train --algo ppo --config configs/agents/ppo.yaml --seed $(SHIP_SEED) \
+	$(BIN)/hydro-train --algo ppo --config configs/agents/ppo.yaml --seed $(SHIP_SEED) \
 		--n-envs 32 --timesteps 4000000 --out runs/ppo_shipped --overwrite --no-progress
 	mkdir -p models
 	cp runs/ppo_shipped/best_model.zip models/ppo_scheduler.zip
@@ -79,8 +80,8 @@ train: $(STAMP)
 ## Reproduce the learned tables: CMA-ES on the closed-loop cost (configs/fuzzy_tuned.yaml),
 ## then the shipped agent distilled into a table (configs/fuzzy_distilled.yaml).
 tables: $(STAMP)
-	$(PY) -m hydro_env.tools.fuzzy_cli tune --overwrite --no-progress
-	$(PY) -m hydro_env.tools.fuzzy_cli distill --no-progress
+	$(BIN)/hydro-fuzzy tune --overwrite --no-progress
+	$(BIN)/hydro-fuzzy distill --no-progress
 
 lint: $(STAMP)
 	$(PY) -m ruff check .

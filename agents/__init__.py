@@ -2,7 +2,7 @@
 
 Installed as ``hydro_env.agents`` (the repository's ``agents/`` folder).
 
-- ``hydro-train`` / ``python -m hydro_env.agents.train``: training, resume, sweeps
+- ``hydro-train``: training, resume, sweeps
   (:mod:`hydro_env.agents.train`).
 - :func:`load_scheduler`: a trained model as a policy with the baselines' ``predict`` shape.
 - :func:`load_shipped`: a shipped scheduler by alias (``"ppo"``); :func:`shipped_model_path`

@@ -7,7 +7,7 @@
     hydro-train sweep --algo ppo --seeds 0,1,2 --timesteps 500000 --jobs 2 --out runs/sweep
     hydro-train sweep ... --backend ray            # the same jobs on a Ray cluster (.[ray])
 
-Also ``python -m hydro_env.agents.train``. Writes ``OUT/model.zip`` and its sidecar
+Writes ``OUT/model.zip`` and its sidecar
 ``OUT/model.yaml`` (command, config, seed, steps, wall time, normalization),
 ``OUT/best_model.zip`` (best validation cost), ``OUT/checkpoints/``,
 TensorBoard logs in ``OUT/tb/``, and on Ctrl-C ``OUT/interrupted.zip``.

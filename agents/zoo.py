@@ -4,16 +4,16 @@
 ``configs/zoo/<algo>.yml`` are rl-zoo3's format of the same values (the env id as the
 top key, rl-zoo3's keys), written by this module and held equal to it by a test::
 
-    python -m hydro_env.agents.zoo --write      # regenerate configs/zoo/*.yml
-    python -m hydro_env.agents.zoo --check      # exit 1 if a file differs
+    python -m hydro_env.tools.zoo --write      # regenerate configs/zoo/*.yml
+    python -m hydro_env.tools.zoo --check      # exit 1 if a file differs
 
     python -m rl_zoo3.train --algo ppo --env HydroImpedance-v1 --gym-packages hydro_env \\
-        -conf "$(python -m hydro_env.agents.zoo --path ppo)"
+        -conf "$(python -m hydro_env.tools.zoo --path ppo)"
 
 A shipped scheduler can be laid out the way rl-zoo3 saves its runs, so that
 ``rl_zoo3.enjoy`` replays it::
 
-    python -m hydro_env.agents.zoo --layout logs            # logs/ppo/HydroImpedance-v1_1/
+    python -m hydro_env.tools.zoo --layout logs            # logs/ppo/HydroImpedance-v1_1/
     python -m rl_zoo3.enjoy --algo ppo --env HydroImpedance-v1 --gym-packages hydro_env \\
         -f logs --exp-id 1 --no-render -n 1000
 
@@ -29,14 +29,12 @@ becomes ``noise_type: normal`` with ``noise_std: s``. ``lin_<x>`` rates, ``norma
 
 from __future__ import annotations
 
-import sys
 from pathlib import Path
 from typing import Any
 
 import yaml
 
 from hydro_env import ENV_ID
-from hydro_env.tools.outdir import OneLineParser
 from hydro_env.yaml_files import config_dir
 
 #: The algorithms with a zoo file.
@@ -72,7 +70,7 @@ def zoo_text(algo: str) -> str:
     """The file :func:`zoo_path` should hold."""
     head = (f"# rl-zoo3 hyperparameters of {ENV_ID} for {algo.upper()}, generated from\n"
             f"# configs/agents/{algo}.yaml (the source; edit that file, then run\n"
-            "# `python -m hydro_env.agents.zoo --write`). eval_freq is rl-zoo3's --eval-freq flag.\n")
+            "# `python -m hydro_env.tools.zoo --write`). eval_freq is rl-zoo3's --eval-freq flag.\n")
     return head + yaml.safe_dump(zoo_hyperparams(algo), sort_keys=False)
 
 
@@ -106,46 +104,3 @@ def zoo_layout(folder: str | Path, name: str = "ppo", exp_id: int = 1) -> Path:
     config["env_kwargs"] = trained_env_kwargs(meta)
     (stats / "config.yml").write_text(yaml.safe_dump(config, sort_keys=True))
     return run
-
-
-def main(argv: list[str] | None = None) -> int:
-    """Write or check the zoo files."""
-    p = OneLineParser(prog="python -m hydro_env.agents.zoo",
-                                description="rl-zoo3 files from configs/agents/.")
-    group = p.add_mutually_exclusive_group(required=True)
-    group.add_argument("--write", action="store_true", help="regenerate configs/zoo/*.yml")
-    group.add_argument("--check", action="store_true", help="exit 1 if a file is out of date")
-    group.add_argument("--path", metavar="ALGO", choices=ZOO_ALGOS,
-                       help="print the installed zoo file of ALGO (for rl_zoo3.train -conf)")
-    group.add_argument("--layout", metavar="DIR",
-                       help="lay the shipped scheduler (--model) out as an rl-zoo3 run in DIR")
-    p.add_argument("--model", default="ppo", help="the shipped scheduler's alias (--layout)")
-    a = p.parse_args(argv)
-    if a.path:
-        print(zoo_path(a.path))
-        return 0
-    if a.layout:
-        try:
-            print(zoo_layout(a.layout, a.model))
-        except (FileExistsError, ValueError) as exc:
-            print(f"error: {exc}", file=sys.stderr)
-            return 2
-        return 0
-    stale = []
-    for algo in ZOO_ALGOS:
-        path, text = zoo_path(algo), zoo_text(algo)
-        if a.write:
-            path.parent.mkdir(parents=True, exist_ok=True)
-            path.write_text(text)
-            print(f"wrote {path}")
-        elif not path.is_file() or path.read_text() != text:
-            stale.append(str(path))
-    if stale:
-        print("out of date (run python -m hydro_env.agents.zoo --write): " + ", ".join(stale),
-              file=sys.stderr)
-        return 1
-    return 0
-
-
-if __name__ == "__main__":
-    sys.exit(main())

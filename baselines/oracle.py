@@ -15,8 +15,8 @@ axes) without running the grid again.
 The named suites' tables are expensive (episodes x grid points), so they are
 stored in ``configs/oracle_const_<suite>.yaml``:
 
-    python -m hydro_env.baselines.oracle --suite test
-    python -m hydro_env.baselines.oracle --suite shift
+    python -m hydro_env.tools.oracle --suite test
+    python -m hydro_env.tools.oracle --suite shift
 
 Each table records the grid and the environment settings it holds for; other
 suites (or settings) are computed on demand by ``hydro-bench``.
@@ -24,8 +24,6 @@ suites (or settings) are computed on demand by ``hydro-bench``.
 
 from __future__ import annotations
 
-import sys
-import time
 from pathlib import Path
 from typing import Any
 
@@ -33,11 +31,10 @@ import numpy as np
 
 from hydro_env.action import ActionMap
 from hydro_env.config import EnvConfig
-from hydro_env.tools.outdir import OneLineParser
-from hydro_env.tools.protocol import SUITES, Suite, scenario_label, suite
+from hydro_env.tools.protocol import Suite, scenario_label
 from hydro_env.yaml_files import config_dir, read_yaml
 
-from .grid import constant_actions, grid_metrics, wide_pairs, write_yaml
+from .grid import constant_actions, grid_metrics, wide_pairs
 
 #: The oracle's grid: half-decades of m_c by quarter-decades of b_c over the wide range.
 GRID_M, GRID_B = 11, 25
@@ -123,33 +120,3 @@ def load_front(suite_name: str) -> dict[str, Any] | None:
     absent."""
     data = _stored(suite_name)
     return None if data is None else data.get("front")
-
-
-def main(argv: list[str] | None = None) -> int:
-    """Command line: compute and store the table of a named suite."""
-    p = OneLineParser(prog="python -m hydro_env.baselines.oracle",
-                      description="Best constant impedance per episode, in hindsight.")
-    p.add_argument("--suite", choices=SUITES, default="test")
-    p.add_argument("--out", type=Path, default=None,
-                   help="output YAML (default configs/oracle_const_<suite>.yaml)")
-    a = p.parse_args(argv)
-    out = a.out or Path("configs") / f"oracle_const_{a.suite}.yaml"
-    t0 = time.perf_counter()
-    rows, front = grid_survey(suite(a.suite))
-    wall = time.perf_counter() - t0
-    command = f"python -m hydro_env.baselines.oracle --suite {a.suite} --out {out}"
-    header = (f"# oracle_const on the {a.suite} suite: the best constant of a {GRID_M} x {GRID_B} "
-              "log grid over the wide range, per episode, in hindsight.\n"
-              f"# Produced by: {command} ({wall:.0f} s wall). Not a policy: the 100 of the score.\n"
-              "# front: every grid point's mean metrics per scenario (the constant front).\n")
-    body = {"command": command, "suite": a.suite, "grid": [GRID_M, GRID_B], "env": ENV,
-            "mean_cost": float(np.mean([r["cost"] for r in rows])), "episodes": rows,
-            "front": front}
-    write_yaml(out, header, body)
-    print(f"oracle_const on {a.suite}: mean cost {body['mean_cost']:.4g} over {len(rows)} episodes "
-          f"({wall:.0f} s); wrote {out}")
-    return 0
-
-
-if __name__ == "__main__":
-    sys.exit(main())

@@ -10,7 +10,7 @@ The rule reads the sign of the measured load-force error (observation entry
 Its three constants are grid-tuned on ``train`` draws of the tuning seeds
 (``hydro_env.tools.protocol.TUNING_SEEDS``) and stored in ``configs/switching.yaml``:
 
-    python -m hydro_env.baselines.switching --seeds 200
+    python -m hydro_env.tools.switching --seeds 200
 
 The search is a coordinate search from the stored ``best_fixed`` constant (so it
 never does worse than it on the tuning draws): each of b_over, b_under and m_c in
@@ -20,8 +20,6 @@ rounds. ``load_switching()`` returns the winner as a policy.
 
 from __future__ import annotations
 
-import sys
-import time
 from pathlib import Path
 from typing import Any
 
@@ -30,11 +28,10 @@ import numpy as np
 from hydro_env.action import ActionMap
 from hydro_env.env import OBS_NAMES
 from hydro_env.params import ImpedanceParams
-from hydro_env.tools.outdir import OneLineParser
 from hydro_env.tools.protocol import TUNING_SEEDS
 from hydro_env.yaml_files import config_dir, read_yaml
 
-from .grid import grid_metrics, log_grid, write_yaml
+from .grid import grid_metrics, log_grid
 
 DEFAULT_PATH = "switching.yaml"
 _DFC = OBS_NAMES.index("dF_c")
@@ -142,44 +139,7 @@ def load_switching(path: str | Path | None = None,
     """The tuned rule stored in ``configs/switching.yaml`` as a policy."""
     path = Path(path) if path is not None else config_dir() / DEFAULT_PATH
     if not path.is_file():
-        raise FileNotFoundError(f"{path} not found; run `python -m hydro_env.baselines.switching`")
+        raise FileNotFoundError(f"{path} not found; run `python -m hydro_env.tools.switching`")
     d = read_yaml(path)
     return SwitchingImpedance(float(d["m_c"]), float(d["b_over"]), float(d["b_under"]),
                               action_range=action_range)
-
-
-def main(argv: list[str] | None = None) -> int:
-    """Command line: tune the rule and write the YAML."""
-    p = OneLineParser(prog="python -m hydro_env.baselines.switching",
-                      description="Grid-tune the two-constant switching impedance.")
-    p.add_argument("--masses", default="1,3,10,30,100,300,1000,3000,10000",
-                   help="comma list of m_c values, N*s^2/m")
-    p.add_argument("--grid-b", type=int, default=13, help="log points along b_c (>= 2)")
-    p.add_argument("--seeds", type=int, default=len(TUNING_SEEDS), help="train draws")
-    p.add_argument("--sweeps", type=int, default=3, help="coordinate sweeps at most")
-    p.add_argument("--out", type=Path, default=Path("configs") / DEFAULT_PATH)
-    a = p.parse_args(argv)
-    try:
-        masses = [float(m) for m in a.masses.split(",") if m.strip()]
-    except ValueError:
-        p.error(f"--masses: expected numbers, got {a.masses!r}")
-    n = len(TUNING_SEEDS)
-    if not masses or a.grid_b < 2 or not 1 <= a.seeds <= n or a.sweeps < 1:
-        p.error(f"need masses, --grid-b >= 2, --seeds in 1..{n} and --sweeps >= 1")
-    t0 = time.perf_counter()
-    result = tune(masses, a.grid_b, a.seeds, a.sweeps)
-    wall = time.perf_counter() - t0
-    command = (f"python -m hydro_env.baselines.switching --masses {a.masses} --grid-b {a.grid_b} "
-               f"--seeds {a.seeds} --sweeps {a.sweeps} --out {a.out}")
-    header = ("# switching: b_c = b_over while F_L > F_Ld, b_under otherwise, m_c constant.\n"
-              f"# Produced by: {command}\n"
-              f"# Tuned on train draws only, HydroImpedance-v1 defaults ({wall:.0f} s wall).\n")
-    write_yaml(a.out, header, {"command": command, **result})
-    print(f"switching: m_c = {result['m_c']:g}, b_over = {result['b_over']:g}, "
-          f"b_under = {result['b_under']:g}, mean cost {result['cost']:.4g} ({wall:.0f} s); "
-          f"wrote {a.out}")
-    return 0
-
-
-if __name__ == "__main__":
-    sys.exit(main())

@@ -1,7 +1,7 @@
 # best_fixed: the best constant (m_c, b_c) on the train scenario.
-# Produced by: python -m hydro_env.baselines.best_fixed --range wide --grid-m 11 --grid-b 25 --seeds 200 --out configs/best_fixed.yaml
+# Produced by: python -m hydro_env.tools.best_fixed --range wide --grid-m 11 --grid-b 25 --seeds 200 --out configs/best_fixed.yaml
 # Grid 11 x 25 over the wide range, mean episode cost over train seeds 1000..1199, sensor noise on, HydroImpedance-v1 defaults (270 s wall).
-command: python -m hydro_env.baselines.best_fixed --range wide --grid-m 11 --grid-b 25 --seeds
+command: python -m hydro_env.tools.best_fixed --range wide --grid-m 11 --grid-b 25 --seeds
   200 --out configs/best_fixed.yaml
 m_c: 100.0
 b_c: 56234.13251903491

@@ -1,7 +1,7 @@
 # best_fixed_paper: the best constant (m_c, b_c) on the train scenario.
-# Produced by: python -m hydro_env.baselines.best_fixed --range paper --grid-m 8 --grid-b 8 --seeds 200 --out configs/best_fixed_paper.yaml
+# Produced by: python -m hydro_env.tools.best_fixed --range paper --grid-m 8 --grid-b 8 --seeds 200 --out configs/best_fixed_paper.yaml
 # Grid 8 x 8 over the paper range, mean episode cost over train seeds 1000..1199, sensor noise on, HydroImpedance-v1 defaults (113 s wall).
-command: python -m hydro_env.baselines.best_fixed --range paper --grid-m 8 --grid-b 8 --seeds
+command: python -m hydro_env.tools.best_fixed --range paper --grid-m 8 --grid-b 8 --seeds
   200 --out configs/best_fixed_paper.yaml
 m_c: 485.7142857142858
 b_c: 4000000.0

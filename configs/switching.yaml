@@ -1,7 +1,7 @@
 # switching: b_c = b_over while F_L > F_Ld, b_under otherwise, m_c constant.
-# Produced by: python -m hydro_env.baselines.switching --masses 1,3,10,30,100,300,1000,3000,10000 --grid-b 13 --seeds 200 --sweeps 3 --out configs/switching.yaml
+# Produced by: python -m hydro_env.tools.switching --masses 1,3,10,30,100,300,1000,3000,10000 --grid-b 13 --seeds 200 --sweeps 3 --out configs/switching.yaml
 # Tuned on train draws only, HydroImpedance-v1 defaults (126 s wall).
-command: python -m hydro_env.baselines.switching --masses 1,3,10,30,100,300,1000,3000,10000
+command: python -m hydro_env.tools.switching --masses 1,3,10,30,100,300,1000,3000,10000
   --grid-b 13 --seeds 200 --sweeps 3 --out configs/switching.yaml
 m_c: 3000.0
 b_over: 31622.776601683792

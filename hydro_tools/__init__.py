@@ -17,6 +17,11 @@
   :mod:`hydro_env.tools.bench_train` (SB3 training throughput).
 - Calibration: :mod:`hydro_env.tools.tune_edobc` (how the EDOBC gains were chosen) and
   :mod:`hydro_env.tools.identify` (the initial friction estimates).
+- The baselines' stored files: :mod:`hydro_env.tools.best_fixed`,
+  :mod:`hydro_env.tools.switching`, :mod:`hydro_env.tools.oracle` (the grid searches) and
+  :mod:`hydro_env.tools.action_range` (the evidence for the wide action range);
+  :mod:`hydro_env.tools.reproduce` (the paper's figures and Table 6);
+  :mod:`hydro_env.tools.zoo` (rl-zoo3's files from the agent configs).
 
 Each is a command, ``python -m hydro_env.tools.<name> --help`` (installed name); ``docs/tools.md``
 describes them.

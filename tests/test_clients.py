@@ -34,7 +34,8 @@ def test_zoo_files_are_the_agent_configs_in_rl_zoo3_format() -> None:
     """configs/zoo/*.yml are generated from configs/agents/*.yaml: one source of truth."""
     import yaml
 
-    from hydro_env.agents.zoo import ENV_ID, ZOO_ALGOS, main, zoo_path, zoo_text
+    from hydro_env.agents.zoo import ENV_ID, ZOO_ALGOS, zoo_path, zoo_text
+    from hydro_env.tools.zoo import main
 
     for algo in ZOO_ALGOS:
         assert zoo_path(algo).read_text() == zoo_text(algo), f"{algo}: run --write"
@@ -48,7 +49,7 @@ def test_zoo_files_are_the_agent_configs_in_rl_zoo3_format() -> None:
 def test_rl_zoo3_enjoy_replays_the_shipped_scheduler_exactly(tmp_path: Path) -> None:
     """The zoo's replay of the shipped model earns what load_shipped earns on the same seed."""
     pytest.importorskip("rl_zoo3", reason="the zoo extra: pip install -e '.[zoo]'")
-    _run(["-m", "hydro_env.agents.zoo", "--layout", "ship"], tmp_path)
+    _run(["-m", "hydro_env.tools.zoo", "--layout", "ship"], tmp_path)
     out = _run(["-m", "rl_zoo3.enjoy", "--algo", "ppo", "--env", "HydroImpedance-v1",
                 "--gym-packages", "hydro_env", "-f", "ship", "--exp-id", "1", "-n", "1000",
                 "--no-render", "--deterministic", "--seed", "7"], tmp_path)

@@ -55,3 +55,24 @@ def test_the_check_sees_a_missing_name() -> None:
     assert not resolves("hydro_env.metrics.from_sums")
     assert not resolves("hydro_env.no_such_module")
     assert data_packages() >= {"hydro_env.configs", "hydro_env.models"}
+
+
+def test_each_command_is_named_one_way() -> None:
+    """The docs, the code and the Makefile run an installed entry point by its script name
+    only, and every other command as ``python -m hydro_env.tools.<name>``, a module that
+    exists and runs as ``__main__``."""
+    scripts = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]["scripts"]
+    script_modules = {target.split(":")[0] for target in scripts.values()}
+    files = [p for folder in ("hydro_env", "agents", "baselines", "hydro_tools", "configs")
+             for p in sorted((ROOT / folder).rglob("*")) if p.suffix in (".py", ".yaml", ".yml")]
+    files += sorted((ROOT / "docs").glob("*.md")) + [ROOT / "README.md", ROOT / "Makefile"]
+    wrong = []
+    for path in files:
+        for module in re.findall(r"-m (hydro_env[\w.]*)", path.read_text()):
+            if module.endswith("."):  # the pattern itself: ``-m hydro_env.tools.<name>``
+                continue
+            if module in script_modules or not module.startswith("hydro_env.tools."):
+                wrong.append(f"{path.relative_to(ROOT)}: -m {module}")
+            elif "__main__" not in (ROOT / "hydro_tools" / f"{module.split('.')[2]}.py").read_text():
+                wrong.append(f"{path.relative_to(ROOT)}: {module} does not run as a command")
+    assert wrong == [], "commands named another way:\n" + "\n".join(sorted(set(wrong)))

@@ -1,6 +1,6 @@
 # rl-zoo3 hyperparameters of HydroImpedance-v1 for PPO, generated from
 # configs/agents/ppo.yaml (the source; edit that file, then run
-# `python -m hydro_env.agents.zoo --write`). eval_freq is rl-zoo3's --eval-freq flag.
+# `python -m hydro_env.tools.zoo --write`). eval_freq is rl-zoo3's --eval-freq flag.
 HydroImpedance-v1:
   policy: MlpPolicy
   n_envs: 32

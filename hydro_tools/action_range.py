@@ -1,6 +1,6 @@
 """The evidence behind the wide action range: where the best constants and the oscillations lie.
 
-    python -m hydro_env.baselines.action_range --train-draws 100
+    python -m hydro_env.tools.action_range --train-draws 100
 
 Runs a log grid of constant impedances that is one decade *wider* than the wide
 action range on every side, on each built-in load-step scenario (noise seed 0) and
@@ -24,15 +24,14 @@ import time
 import numpy as np
 
 from hydro_env.action import ActionMap
+from hydro_env.baselines.grid import constant_actions, grid_metrics, log_grid
 from hydro_env.tools.outdir import OneLineParser
 from hydro_env.tools.protocol import PAPER_FIGS, TUNING_SEEDS
-
-from .grid import constant_actions, grid_metrics, log_grid
 
 
 def main(argv: list[str] | None = None) -> int:
     """Command line: print the table."""
-    p = OneLineParser(prog="python -m hydro_env.baselines.action_range",
+    p = OneLineParser(prog="python -m hydro_env.tools.action_range",
                       description="Best constants and oscillation boundary.")
     p.add_argument("--train-draws", type=int, default=100, help="train draws (tuning seeds)")
     p.add_argument("--osc-mm-s", type=float, default=50.0,

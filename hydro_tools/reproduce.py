@@ -1,4 +1,4 @@
-"""Reproduce the paper's experiments: ``python -m hydro_env.baselines.reproduce --out results/paper``.
+"""Reproduce the paper's experiments: ``python -m hydro_env.tools.reproduce --out results/paper``.
 
 Runs Figs. 7 and 11-14 (``configs/scenarios/paper_fig*.yaml``) with EDOBC alone and
 with FICEDOB (the fuzzy scheduler at every 1 ms tick inside the compiled loop, as
@@ -23,12 +23,11 @@ import numpy as np
 from tqdm import tqdm
 
 from hydro_env import run_scenario
+from hydro_env.baselines.fuzzy import FuzzyScheduler
 from hydro_env.metrics import METRIC_NAMES
 from hydro_env.sim import ScenarioResult
 from hydro_env.tools.outdir import OneLineParser
 from hydro_env.tools.plotting import format_table, save_trace_figure
-
-from .fuzzy import FuzzyScheduler
 
 FIGURES = ("paper_fig7", "paper_fig11", "paper_fig12", "paper_fig13", "paper_fig14")
 
@@ -71,7 +70,7 @@ def run_all(seed: int = 0, figures: tuple[str, ...] = FIGURES) -> dict[str, dict
 
 def main(argv: list[str] | None = None) -> int:
     """Command line."""
-    parser = OneLineParser(prog="python -m hydro_env.baselines.reproduce",
+    parser = OneLineParser(prog="python -m hydro_env.tools.reproduce",
                            description=__doc__.splitlines()[0])
     parser.add_argument("--out", type=Path, default=Path("results/paper"))
     parser.add_argument("--seed", type=int, default=0, help="sensor-noise seed")
