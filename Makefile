@@ -9,7 +9,7 @@ BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed-stamp
 TORCH  := torch==2.13.0
 
-.PHONY: all venv test typecheck test-slow demo bench train tables lint clean
+.PHONY: all venv test typecheck test-slow demo bench bench-tests train tables lint clean
 
 all: test
 
@@ -61,10 +61,26 @@ demo: $(STAMP)
 	$(PY) -m hydro_env.tools.record --policy ppo --scenario paper_fig11 \
 		--out results/demo/ppo_paper_fig11.mp4
 
-## Speed benchmarks: the simulator core, then the environments against Pendulum-v1.
+## Speed benchmarks, each recorded in the results file $(SPEED) with its date and machine,
+## then rendered as docs/speed.md (the only place the docs quote speed figures): the compiled
+## closed loop, the environments against Pendulum-v1, the fuzzy scheduler's three tables,
+## PPO's training throughput and the exported scheduler's latency.
+SPEED := docs/speed.json
 bench: $(STAMP)
-	$(PY) -m hydro_env.tools.bench_sim
-	$(PY) -m hydro_env.tools.bench_env
+	$(PY) -m hydro_env.tools.bench_sim --results $(SPEED)
+	$(PY) -m hydro_env.tools.bench_env --results $(SPEED)
+	$(PY) -m hydro_env.tools.bench_fuzzy --results $(SPEED)
+	$(PY) -m hydro_env.tools.bench_fuzzy --table fuzzy_tuned --results $(SPEED)
+	$(PY) -m hydro_env.tools.bench_fuzzy --table fuzzy_distilled --results $(SPEED)
+	$(PY) -m hydro_env.tools.bench_train --results $(SPEED)
+	$(PY) -m hydro_env.tools.bench_export --results $(SPEED)
+	$(PY) -m hydro_env.tools.speed --results $(SPEED) --out docs/speed.md
+
+## The default test run's wall time, three runs each beside a CPU-bound job (about 30 min),
+## recorded in $(SPEED) and docs/speed.md like the benchmarks.
+bench-tests: $(STAMP)
+	$(PY) -m hydro_env.tools.bench_make --target test --runs 3 --busy --results $(SPEED)
+	$(PY) -m hydro_env.tools.speed --results $(SPEED) --out docs/speed.md
 
 ## Reproduce the shipped scheduler models/ppo_scheduler.zip: PPO seed $(SHIP_SEED), the checkpoint
 ## with the best validation cost (about 6 min on 2 cores).

@@ -257,7 +257,9 @@ class BatchCore:
             raise ValueError(f"action contains NaN or inf: {check.tolist()}")
         return a
 
-    def _refill_noise(self, active: np.ndarray) -> None:
+    def refill_noise(self, active: np.ndarray) -> None:
+        """Draw a new noise buffer for each active slot whose next step would run past its
+        own (ideal sensors only wrap the index)."""
         exhausted = active & (self.NIDX + self.n_ticks > self.NOISE.shape[1])
         if not exhausted.any():
             return
@@ -268,7 +270,7 @@ class BatchCore:
 
     def step(self, actions: np.ndarray, active: np.ndarray) -> None:
         """Advance the ``active`` environments by one agent step (results in OBS, RES, ...)."""
-        self._refill_noise(active)
+        self.refill_noise(active)
         # small batches do not pay for waking the thread pool
         step = _kernel.env_step_blocks if self.num_envs >= PARALLEL_MIN else _kernel.env_step_blocks_serial
         step(self.S, self.NOISE, self.NIDX, self.n_ticks, actions, self.TRACE, active)

@@ -16,8 +16,6 @@ triggers numba's compilation).
 
 from __future__ import annotations
 
-import os
-import platform
 import time
 from collections.abc import Callable
 from typing import Any
@@ -28,6 +26,7 @@ import numpy as np
 import hydro_env  # noqa: F401  (registers HydroImpedance-v1)
 from hydro_env.env import HydroImpedanceVectorEnv
 from hydro_env.tools.outdir import OneLineParser
+from hydro_env.tools.speed import Table, add_results_flag, command_line, record
 
 
 def _single_env_run(env: gym.Env, actions: np.ndarray, seed: int) -> float:
@@ -126,7 +125,7 @@ def vector_step_breakdown(num_envs: int, steps: int) -> dict[str, float]:
         return run
 
     core.step = timed(core.step, "core")  # type: ignore[method-assign]
-    core._refill_noise = timed(core._refill_noise, "noise")  # type: ignore[method-assign]
+    core.refill_noise = timed(core.refill_noise, "noise")  # type: ignore[method-assign]
     actions = np.random.default_rng(0).uniform(-1, 1, size=(steps, num_envs, 2))
     venv.reset(seed=0)
     for a in actions[: steps // 4]:  # warm-up
@@ -148,39 +147,43 @@ def _vector_steps(total: int, num_envs: int) -> int:
 
 def main(argv: list[str] | None = None) -> None:
     """Run the benchmark and print its table."""
-    parser = OneLineParser(prog="python -m hydro_env.tools.bench_env",
-                           description="Throughput of HydroImpedance-v1.")
+    prog = "python -m hydro_env.tools.bench_env"
+    parser = OneLineParser(prog=prog, description="Throughput of HydroImpedance-v1.")
     parser.add_argument("--steps", type=int, default=20_000, help="steps of the single-env runs")
     parser.add_argument("--vector-steps", type=int, default=2_000,
                         help="steps of each vector-env run")
     parser.add_argument("--sizes", default="1,16,64,256", help="vector-env sizes")
     parser.add_argument("--repeat", type=int, default=3, help="timed runs (best is reported)")
+    add_results_flag(parser)
     args = parser.parse_args(argv)
     if args.steps < 1 or args.vector_steps < 1 or args.repeat < 1:
         parser.error("--steps, --vector-steps and --repeat must be >= 1")
     sizes = [int(s) for s in args.sizes.split(",") if s]
     hydro, pendulum = single_env_rates(["HydroImpedance-v1", "Pendulum-v1"], args.steps,
                                        args.repeat)
-    print(f"machine: {platform.machine()}, {os.cpu_count()} cores, python "
-          f"{platform.python_version()}, gymnasium {gym.__version__}")
-    print("| environment | steps/s | vs Pendulum-v1 |")
-    print("|---|---|---|")
-    print(f"| gym.make('Pendulum-v1') | {pendulum:,.0f} | 1.00x |")
-    print(f"| gym.make('HydroImpedance-v1') | {hydro:,.0f} | {hydro / pendulum:.2f}x |")
+    rows = [("gym.make('Pendulum-v1')", f"{pendulum:,.0f}", "1.00×"),
+            ("gym.make('HydroImpedance-v1')", f"{hydro:,.0f}", f"{hydro / pendulum:.2f}×")]
     for n in sizes:
         rate = vector_env_rate(n, _vector_steps(args.vector_steps, n), args.repeat)
-        print(f"| make_vec('HydroImpedance-v1', num_envs={n}) | {rate:,.0f} | "
-              f"{rate / pendulum:.2f}x |")
+        rows.append((f"make_vec('HydroImpedance-v1', num_envs={n})", f"{rate:,.0f}",
+                     f"{rate / pendulum:.2f}×"))
+    notes = []
     if sizes:
         n = max(sizes)
         parts = vector_step_breakdown(n, _vector_steps(args.vector_steps, n))
         total = sum(parts.values())
-        print(f"num_envs={n}, one step = {total * 1e3:.3f} ms: "
-              + ", ".join(f"{k} {v * 1e3:.3f} ms ({v / total:.0%})" for k, v in parts.items())
-              + f"; the compiled call alone would give {n / parts['kernel']:,.0f} env-steps/s")
-    print(f"render_mode='rgb_array': {render_rate(args.repeat):,.0f} steps/s with a frame each")
-    print("(one HydroImpedance-v1 step = 10 control ticks of 1 ms, each with 4 RK4 plant "
-          "substeps, sensors, EDOBC and the impedance rule)")
+        notes.append(f"num_envs={n}, one step = {total * 1e3:.3f} ms: "
+                     + ", ".join(f"{k} {v * 1e3:.3f} ms ({v / total:.0%})" for k, v in parts.items())
+                     + f"; the compiled call alone would give {n / parts['kernel']:,.0f} "
+                     "env-steps/s.")
+    notes.append(f"render_mode='rgb_array': {render_rate(args.repeat):,.0f} steps/s with a frame "
+                 "each.")
+    notes.append(f"Best of {args.repeat} after a warm-up. One HydroImpedance-v1 step = 10 control "
+                 "ticks of 1 ms, each with 4 RK4 plant substeps, sensors, EDOBC and the impedance "
+                 "rule.")
+    record(args.results, "bench_env", command_line(prog, argv), Table(
+        "Environment steps against Pendulum-v1 (bench_env)",
+        ("environment", "steps/s", "vs Pendulum-v1"), tuple(rows), tuple(notes)))
 
 
 if __name__ == "__main__":

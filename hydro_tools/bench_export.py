@@ -10,7 +10,6 @@ Needs the ``export`` extra.
 
 from __future__ import annotations
 
-import platform
 import tempfile
 import time
 from pathlib import Path
@@ -18,6 +17,7 @@ from pathlib import Path
 import numpy as np
 
 from hydro_env.tools.outdir import OneLineParser
+from hydro_env.tools.speed import Table, add_results_flag, command_line, record
 
 
 def _latencies(fn, obs: np.ndarray, calls: int) -> np.ndarray:  # noqa: ANN001
@@ -41,15 +41,16 @@ def main(argv: list[str] | None = None) -> None:
     from hydro_env.agents.scheduler import load_scheduler
     from hydro_env.agents.shipped import model_file
 
-    p = OneLineParser(prog="python -m hydro_env.tools.bench_export",
-                      description="Latency of an exported scheduler.")
+    prog = "python -m hydro_env.tools.bench_export"
+    p = OneLineParser(prog=prog, description="Latency of an exported scheduler.")
     p.add_argument("--model", default="ppo", help="a shipped alias or a .zip model")
     p.add_argument("--calls", type=int, default=20_000)
+    add_results_flag(p)
     a = p.parse_args(argv)
     if a.calls < 1:
         p.error("--calls must be >= 1")
-    torch.set_num_threads(1)
     model = model_file(a.model)
+    torch.set_num_threads(1)  # as a rig's controller would run it
     sched = load_scheduler(model)
     obs = np.random.default_rng(0).uniform(-1, 1, size=(1000, 1, 13)).astype(np.float32)
     with tempfile.TemporaryDirectory() as tmp:
@@ -57,14 +58,14 @@ def main(argv: list[str] | None = None) -> None:
         session = onnx_session(path, threads=1)
         onnx_us = _latencies(lambda o: session.run(["action"], {"obs": o}), obs, a.calls)
     sb3_us = _latencies(lambda o: sched.predict(o[0]), obs, a.calls)
-    print(f"machine: {platform.machine()}, python {platform.python_version()}, "
-          f"onnxruntime {ort.__version__}, torch {torch.__version__}; model {model.name}")
-    print("| one decision (1 observation -> 1 action), 1 thread | median µs | p99 µs | max µs |")
-    print("|---|---|---|---|")
-    for name, us in (("onnxruntime, exported graph", onnx_us),
-                     ("SB3 scheduler predict (torch)", sb3_us)):
-        print(f"| {name} | {np.median(us):.1f} | {np.percentile(us, 99):.1f} | {us.max():.0f} |")
-    print(f"(the agent period is 10 ms = 10000 µs; {a.calls} timed calls each)")
+    rows = tuple((name, f"{np.median(us):.1f}", f"{np.percentile(us, 99):.1f}", f"{us.max():.0f}")
+                 for name, us in (("onnxruntime, exported graph", onnx_us),
+                                  ("SB3 scheduler predict (torch)", sb3_us)))
+    record(a.results, "bench_export", command_line(prog, argv), Table(
+        "One decision of an exported scheduler (bench_export)",
+        ("one decision (1 observation -> 1 action), 1 thread", "median µs", "p99 µs", "max µs"),
+        rows, (f"Model {model.name}; the agent period is 10 ms = 10000 µs; {a.calls} timed calls "
+               f"each, after a warm-up; onnxruntime {ort.__version__}, torch {torch.__version__}.",)))
 
 
 if __name__ == "__main__":

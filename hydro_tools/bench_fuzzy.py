@@ -10,6 +10,7 @@ scheduler at 1 kHz over the same loop with a constant schedule).
 from __future__ import annotations
 
 import time
+from pathlib import Path
 
 import numba as nb
 import numpy as np
@@ -21,6 +22,7 @@ from hydro_env.episode import make_episode, pack_episode
 from hydro_env.scenario import parse_scenario
 from hydro_env.tools.bench_sim import BENCH_SCENARIO
 from hydro_env.tools.outdir import OneLineParser
+from hydro_env.tools.speed import Table, add_results_flag, command_line, record
 
 
 @nb.njit(cache=True)
@@ -45,14 +47,14 @@ def _best(f, repeat: int) -> float:  # noqa: ANN001
 
 def main(argv: list[str] | None = None) -> None:
     """Run the benchmark and print its table."""
-    parser = OneLineParser(prog="python -m hydro_env.tools.bench_fuzzy",
-                           description="Speed of the fuzzy scheduler.")
+    prog = "python -m hydro_env.tools.bench_fuzzy"
+    parser = OneLineParser(prog=prog, description="Speed of the fuzzy scheduler.")
     parser.add_argument("--repeat", type=int, default=5)
     parser.add_argument("--table", default="fuzzy",
                         help="fuzzy (the paper's), fuzzy_tuned, fuzzy_distilled or a YAML path")
+    add_results_flag(parser)
     args = parser.parse_args(argv)
     fs = load_fuzzy(args.table) if args.table in TABLES else FuzzyScheduler(args.table)
-    print(f"table: {fs.config.source}")
     rng = np.random.default_rng(0)
     pts = rng.uniform([0, -1, 0], [1, 1, 1], (200, 3))
     sim = fs.reference_system()
@@ -83,17 +85,22 @@ def main(argv: list[str] | None = None) -> None:
                             trace[:, TR.load_force_measured] - trace[:, TR.load_force_nominal],
                             trace[:, TR.load_force_rate_measured]])
     t_seen = _best(lambda: _decide_loop(fz, seen, out), args.repeat) / len(seen)
-    print("| operation | time |")
-    print("|---|---|")
-    print(f"| scikit-fuzzy control API, one evaluation (reference) | {1e3 * t_ref:.2f} ms |")
-    print(f"| FuzzyScheduler.predict, one observation, from Python | {1e6 * t_pred:.2f} us |")
-    print(f"| FuzzyScheduler.infer, batch of 1e5, per input | {1e9 * t_batch:.0f} ns |")
-    print(f"| one decision in a compiled loop (decide) | {1e9 * t_loop:.0f} ns |")
-    print(f"| one decision on the closed loop's own inputs ({BENCH_SCENARIO['name']}) | "
-          f"{1e9 * t_seen:.0f} ns |")
-    print(f"| extra cost per tick of the 1 kHz fuzzy in the closed loop | {1e9 * per_tick:.0f} ns |")
-    print(f"(closed loop 10 s: constant schedule {1e3 * t_const:.2f} ms, fuzzy at 1 kHz "
-          f"{1e3 * t_fuzzy:.2f} ms; speed-up of predict over scikit-fuzzy {t_ref / t_pred:,.0f}x)")
+    rows = (("scikit-fuzzy control API, one evaluation (reference)", f"{1e3 * t_ref:.2f} ms"),
+            ("FuzzyScheduler.predict, one observation, from Python", f"{1e6 * t_pred:.2f} µs"),
+            ("FuzzyScheduler.infer, batch of 1e5, per input", f"{1e9 * t_batch:.0f} ns"),
+            ("one decision in a compiled loop (decide)", f"{1e9 * t_loop:.0f} ns"),
+            (f"one decision on the closed loop's own inputs ({BENCH_SCENARIO['name']})",
+             f"{1e9 * t_seen:.0f} ns"),
+            ("extra time per tick of the 1 kHz fuzzy in the closed loop, against a constant "
+             "schedule", f"{1e9 * per_tick:.0f} ns"))
+    stem = Path(args.table).stem
+    section = "bench_fuzzy" if stem == "fuzzy" else f"bench_fuzzy_{stem.removeprefix('fuzzy_')}"
+    record(args.results, section, command_line(prog, argv), Table(
+        f"The fuzzy scheduler, table {Path(fs.config.source).stem} (bench_fuzzy)",
+        ("operation", "time"), rows,
+        (f"Closed loop 10 s: constant schedule {1e3 * t_const:.2f} ms, fuzzy at 1 kHz "
+         f"{1e3 * t_fuzzy:.2f} ms; predict is {t_ref / t_pred:,.0f}× faster than scikit-fuzzy. "
+         f"Best of {args.repeat} after a warm-up.",)))
 
 
 if __name__ == "__main__":

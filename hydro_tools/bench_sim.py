@@ -8,7 +8,6 @@ of ``--repeat`` timed runs after a warm-up run (which also triggers compilation)
 
 from __future__ import annotations
 
-import platform
 import time
 
 import numpy as np
@@ -20,6 +19,7 @@ from hydro_env.params import ActuatorParams, SimParams
 from hydro_env.plant import equilibrium
 from hydro_env.scenario import parse_scenario
 from hydro_env.tools.outdir import OneLineParser
+from hydro_env.tools.speed import Table, add_results_flag, command_line, record
 
 #: 10 s at constant speed with two load steps (as the paper's Figs. 11-14).
 BENCH_SCENARIO = {"name": "bench_10s", "duration": 10.0,
@@ -60,12 +60,13 @@ def time_substep(repeat: int, n_samples: int = 20_000) -> float:
     return best / (n_samples * n_sub)
 
 
-def main() -> None:
-    """Run the benchmark and print its table."""
-    parser = OneLineParser(prog="python -m hydro_env.tools.bench_sim",
-                           description="Speed benchmark of the hydro-impedance core.")
+def main(argv: list[str] | None = None) -> None:
+    """Run the benchmark and print its table (and record it with ``--results``)."""
+    prog = "python -m hydro_env.tools.bench_sim"
+    parser = OneLineParser(prog=prog, description="Speed benchmark of the hydro-impedance core.")
     parser.add_argument("--repeat", type=int, default=5, help="timed runs (best is reported)")
-    args = parser.parse_args()
+    add_results_flag(parser)
+    args = parser.parse_args(argv)
     if args.repeat < 1:
         parser.error("--repeat must be >= 1")
     t0 = time.perf_counter()
@@ -73,15 +74,17 @@ def main() -> None:
     ns = 1e9 * time_substep(args.repeat)
     total = time.perf_counter() - t0
     sim = SimParams.default()
-    print(f"machine: {platform.processor() or platform.machine()}, python {platform.python_version()}")
-    print(f"{'quantity':<52}{'value':>14}")
-    print(f"{'closed loop, 10 s episode: wall time':<52}{1e3 * wall:>11.2f} ms")
-    print(f"{'closed loop: real-time factor':<52}{sim_t / wall:>12.0f} x")
-    print(f"{'closed loop: per control tick':<52}{1e6 * wall / (sim_t / sim.dt_control):>11.3f} us")
     n_sub = sim.substeps_for(ActuatorParams.default())
-    label = f"plant RK4 substep (h = {sim.dt_control / n_sub:.2e} s, {n_sub} per tick)"
-    print(f"{label:<52}{ns:>11.1f} ns")
-    print(f"(best of {args.repeat} after warm-up; whole benchmark incl. compilation {total:.1f} s)")
+    rows = (("closed loop, 10 s episode: wall time", f"{1e3 * wall:.2f} ms"),
+            ("closed loop: real-time factor", f"{sim_t / wall:.0f}×"),
+            ("closed loop: per control tick", f"{1e6 * wall / (sim_t / sim.dt_control):.3f} µs"),
+            (f"plant RK4 substep (h = {sim.dt_control / n_sub:.2e} s, {n_sub} per tick)",
+             f"{ns:.1f} ns"))
+    record(args.results, "bench_sim", command_line(prog, argv), Table(
+        "The compiled closed loop (bench_sim)", ("quantity", "value"), rows,
+        (f"Best of {args.repeat} after a warm-up; the whole benchmark, compilation included, "
+         f"took {total:.1f} s. One actuator: 1 kHz control, RK4 substeps, sensors with noise, "
+         "EDOBC and the impedance rule, all in one compiled call.",)))
 
 
 if __name__ == "__main__":

@@ -10,6 +10,7 @@ environment's ``step`` (measured by a timing wrapper).
 from __future__ import annotations
 
 import time
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -20,6 +21,7 @@ from stable_baselines3.common.vec_env import VecEnvWrapper, VecNormalize
 from hydro_env.agents.train import OWN_KEYS, load_agent_config
 from hydro_env.sb3_vec import make_sb3_vec_env
 from hydro_env.tools.outdir import OneLineParser
+from hydro_env.tools.speed import Table, add_results_flag, command_line, record
 
 
 class TimedVecEnv(VecEnvWrapper):
@@ -64,20 +66,24 @@ def main(argv: list[str] | None = None) -> None:
     """Run both trainings and print the table."""
     import torch
 
-    parser = OneLineParser(prog="python -m hydro_env.tools.bench_train",
-                           description="PPO training throughput, Hydro vs Pendulum.")
+    prog = "python -m hydro_env.tools.bench_train"
+    parser = OneLineParser(prog=prog, description="PPO training throughput, Hydro vs Pendulum.")
     parser.add_argument("--timesteps", type=int, default=200_000)
+    add_results_flag(parser)
     args = parser.parse_args(argv)
+    if args.timesteps < 1:
+        parser.error("--timesteps must be >= 1")
     torch.set_num_threads(1)
     cfg, path = load_agent_config("ppo")
     n = int(cfg.get("n_envs", 16))
     hydro = measure(make_sb3_vec_env(n, seed=0), args.timesteps, cfg)
     pend = measure(make_vec_env("Pendulum-v1", n_envs=n, seed=0), args.timesteps, cfg)
-    print(f"PPO with {path} ({n} envs), {args.timesteps} steps, torch threads 1")
-    print("| environment | steps/s | share of wall time in env.step |")
-    print("|---|---|---|")
-    print(f"| HydroImpedance-v1 (batched SB3 VecEnv) | {hydro[0]:,.0f} | {100 * hydro[1]:.1f} % |")
-    print(f"| Pendulum-v1 (make_vec_env) | {pend[0]:,.0f} | {100 * pend[1]:.1f} % |")
+    record(args.results, "bench_train", command_line(prog, argv), Table(
+        "PPO training throughput (bench_train)",
+        ("environment", "steps/s", "share of wall time in env.step"),
+        (("HydroImpedance-v1 (batched SB3 VecEnv)", f"{hydro[0]:,.0f}", f"{100 * hydro[1]:.1f} %"),
+         ("Pendulum-v1 (make_vec_env)", f"{pend[0]:,.0f}", f"{100 * pend[1]:.1f} %")),
+        (f"PPO with {Path(path).name} ({n} envs), {args.timesteps} steps, torch threads 1.",)))
 
 
 if __name__ == "__main__":

@@ -1,0 +1,100 @@
+"""How long a ``make`` target takes: ``python -m hydro_env.tools.bench_make``.
+
+    python -m hydro_env.tools.bench_make --target test --runs 3 --busy --results docs/speed.json
+
+Runs ``make TARGET`` in the checkout ``--runs`` times in a row and reports each run's wall
+time and the last line it printed (pytest's summary, for ``test``). With ``--busy`` every
+run has a CPU-bound job beside it (one Python process spinning), as on a shared machine;
+that is how the README's time of ``make test`` is measured. A run that fails stops the
+benchmark (exit 1) and records nothing. Each run's output goes to
+``build/bench/make_<target>_<k>.log``. Needs the repository's checkout (the Makefile).
+"""
+
+from __future__ import annotations
+
+import contextlib
+import shutil
+import subprocess
+import sys
+import time
+from collections.abc import Iterator
+from pathlib import Path
+
+from hydro_env.tools.outdir import OneLineParser
+from hydro_env.tools.speed import Table, add_results_flag, command_line, record
+
+#: the targets whose time the docs quote
+TARGETS = ("test", "demo")
+
+
+@contextlib.contextmanager
+def cpu_bound_job(on: bool) -> Iterator[None]:
+    """One process that spins on a core while the block runs (nothing when ``on`` is False)."""
+    if not on:
+        yield
+        return
+    proc = subprocess.Popen([sys.executable, "-c", "while True: pass"])
+    try:
+        yield
+    finally:
+        proc.kill()
+        proc.wait()
+
+
+def run_target(folder: Path, target: str, log: Path, busy: bool) -> tuple[float, str]:
+    """Wall time (s) of ``make target`` in ``folder`` and its last printed line.
+
+    Raises:
+        RuntimeError: when the run fails (its log is named).
+    """
+    log.parent.mkdir(parents=True, exist_ok=True)
+    with cpu_bound_job(busy), log.open("w") as out:
+        t0 = time.perf_counter()
+        code = subprocess.run(["make", target], cwd=folder, stdout=out, stderr=subprocess.STDOUT,
+                              check=False).returncode
+        wall = time.perf_counter() - t0
+    lines = [ln.strip() for ln in log.read_text(errors="replace").splitlines() if ln.strip()]
+    if code != 0:
+        raise RuntimeError(f"make {target} failed with exit {code} after {wall:.0f} s; see {log}")
+    return wall, (lines[-1].strip("= ") if lines else "")
+
+
+def _minutes(seconds: float) -> str:
+    return f"{int(seconds // 60)} min {seconds % 60:.0f} s ({seconds:.0f} s)"
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Time the target's runs and print (and record) the table."""
+    prog = "python -m hydro_env.tools.bench_make"
+    p = OneLineParser(prog=prog, description="Wall time of make targets, quiet or busy.")
+    p.add_argument("--target", choices=TARGETS, default="test")
+    p.add_argument("--runs", type=int, default=3, help="runs in a row (1..10)")
+    p.add_argument("--busy", action="store_true", help="a CPU-bound job beside every run")
+    p.add_argument("--dir", type=Path, default=Path("."), help="the checkout (its Makefile)")
+    add_results_flag(p)
+    a = p.parse_args(argv)
+    if not 1 <= a.runs <= 10:
+        p.error("--runs must be in 1..10")
+    if not (a.dir / "Makefile").is_file():
+        p.error(f"--dir {a.dir}: no Makefile there; run this in the repository's checkout")
+    if shutil.which("make") is None:
+        p.error("make is not installed")
+    rows = []
+    for k in range(1, a.runs + 1):
+        log = a.dir / "build" / "bench" / f"make_{a.target}_{k}.log"
+        try:
+            wall, last = run_target(a.dir, a.target, log, a.busy)
+        except RuntimeError as exc:
+            print(f"{prog}: {exc}", file=sys.stderr)
+            return 1
+        print(f"run {k}: {_minutes(wall)}: {last}", flush=True)
+        rows.append((str(k), "yes" if a.busy else "no", _minutes(wall), last))
+    record(a.results, f"make_{a.target}", command_line(prog, argv), Table(
+        f"make {a.target}", ("run", "beside a CPU-bound job", "wall time", "last line"),
+        tuple(rows), (f"`make {a.target}` with the virtual environment in place, runs in a row"
+                      + (", each beside one process spinning on a core." if a.busy else "."),)))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
