@@ -1,11 +1,14 @@
-"""A non-editable install, used from outside the repository: configs, models, CLIs, namespace."""
+"""A non-editable install, used from outside the repository: configs, models, CLIs, namespace,
+and the README's "Use with" blocks, with exactly the distributions ``pip install
+hydro-impedance[clients]`` brings (no ``[dev]``)."""
 
 from __future__ import annotations
 
 import os
 import subprocess
 import sys
-import sysconfig
+import zipfile
+from importlib import metadata
 from pathlib import Path
 
 import pytest
@@ -61,9 +64,71 @@ sys.exit(ep.load()())
 """
 
 
+#: the extras a user installs (the README's "Use with" section)
+USER_EXTRAS = frozenset({"clients"})
+
+
+def wheel_requirements(wheel: Path) -> list[str]:
+    """The ``Requires-Dist`` lines of a wheel's METADATA."""
+    with zipfile.ZipFile(wheel) as z:
+        name = next(n for n in z.namelist() if n.endswith(".dist-info/METADATA"))
+        text = z.read(name).decode()
+    return [ln.split(":", 1)[1].strip() for ln in text.splitlines()
+            if ln.startswith("Requires-Dist:")]
+
+
+def requirement_closure(requirements: list[str], extras: frozenset[str],
+                        own: str = "hydro-impedance") -> dict[str, frozenset[str]]:
+    """The distributions pip would install for ``own[extras]`` (name -> extras asked of
+    it), resolved against this environment's installed versions: every requirement whose
+    marker holds, followed through each installed distribution's own requirements."""
+    from packaging.requirements import Requirement
+    from packaging.utils import canonicalize_name
+
+    def holds(req: Requirement, asked: frozenset[str]) -> bool:
+        return req.marker is None or any(req.marker.evaluate({"extra": e})
+                                         for e in asked | {""})
+
+    reqs = [Requirement(r) for r in requirements]
+    while True:  # the project's own extras may name others (clients = export, zoo, ...)
+        more = frozenset(e for r in reqs if canonicalize_name(r.name) == own and holds(r, extras)
+                         for e in r.extras) | extras
+        if more == extras:
+            break
+        extras = more
+    todo = [(r.name, frozenset(r.extras)) for r in reqs
+            if canonicalize_name(r.name) != own and holds(r, extras)]
+    seen: dict[str, frozenset[str]] = {}
+    while todo:
+        name, asked = todo.pop()
+        key = str(canonicalize_name(name))
+        if key in seen and asked <= seen[key]:
+            continue
+        seen[key] = seen.get(key, frozenset()) | asked
+        for text in metadata.distribution(name).requires or []:
+            r = Requirement(text)
+            if holds(r, seen[key]):
+                todo.append((r.name, frozenset(r.extras)))
+    return seen
+
+
+def link_distributions(names: list[str], site: Path) -> None:
+    """Each installed distribution's files (its RECORD), linked into ``site``."""
+    for name in names:
+        dist = metadata.distribution(name)
+        for f in dist.files or []:
+            if str(f).startswith(".."):  # scripts outside site-packages
+                continue
+            src, dst = Path(str(dist.locate_file(f))), site / str(f)
+            if src.is_file() and not dst.exists():
+                dst.parent.mkdir(parents=True, exist_ok=True)
+                dst.symlink_to(src)
+
+
 @pytest.fixture(scope="module")
 def installed(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, Path, dict[str, str]]:
-    """A venv holding only the wheel (dependencies added as a plain path), and a work folder."""
+    """A venv holding the wheel and exactly the distributions its ``[clients]`` install
+    brings (this environment's files, linked), and a work folder outside the repository."""
     tmp = tmp_path_factory.mktemp("install")
     wheels = tmp / "wheels"
     subprocess.run([sys.executable, "-m", "pip", "wheel", "--no-deps", "--no-build-isolation",
@@ -76,15 +141,24 @@ def installed(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, Path, dic
                           capture_output=True, text=True, check=True).stdout.strip()
     subprocess.run([sys.executable, "-m", "pip", "install", "--no-deps", "--no-index", "-q",
                     "--target", site, str(wheel)], check=True, timeout=600)
-    # the dependencies come from this environment's site-packages, added as a plain path
-    # (a .pth line of a directory: its own .pth files, e.g. the editable install, are not run)
-    Path(site, "deps.pth").write_text(sysconfig.get_paths()["purelib"] + "\n")
+    deps = requirement_closure(wheel_requirements(wheel), USER_EXTRAS)
+    assert "ray" not in deps and "pytest" not in deps, sorted(deps)  # nothing of [dev]
+    link_distributions(sorted(deps), Path(site))
     installed_tops = {p.name for p in Path(site).iterdir()}
     assert not installed_tops & {"agents", "baselines", "hydro_tools"}, installed_tops
     env = {k: v for k, v in os.environ.items() if k != "PYTHONPATH"}
+    env["PATH"] = f"{venv / 'bin'}{os.pathsep}{env['PATH']}"  # its python first, as activated
     work = tmp / "work"
     work.mkdir()
     return py, work, env
+
+
+def test_the_closure_follows_extras_and_markers() -> None:
+    """The resolver of the test itself: the project's own extras expand, markers hold."""
+    deps = requirement_closure(["numpy>=1", "pytest; extra == 'dev'",
+                                "hydro-impedance[video]; extra == 'clients'",
+                                "moviepy>=1.0; extra == 'video'"], frozenset({"clients"}))
+    assert "numpy" in deps and "moviepy" in deps and "pytest" not in deps
 
 
 def test_wheel_install_outside_the_repo(installed: tuple[Path, Path, dict[str, str]]) -> None:
@@ -133,3 +207,36 @@ def test_installed_hydro_export_writes_the_shipped_scheduler(
                          cwd=work, env=env, capture_output=True, text=True, timeout=600)
     assert out.returncode == 0, (out.stdout[-2000:], out.stderr[-3000:])
     assert (work / "ppo.onnx").stat().st_size > 10_000
+
+
+#: what each README "Use with" block must leave behind, run after it in the same process
+USE_WITH_CHECKS = {
+    "sb3": "import numpy as np\nassert model.num_timesteps >= 2000 and np.isfinite(mean)\n",
+    "torchrl": "assert tuple(rollout.batch_size) == (8, 1000)\n",
+    "cleanrl": "import numpy as np\nassert len(returns) >= 8 and np.all(np.isfinite(returns))\n",
+}
+
+
+@pytest.mark.parametrize("name", ["sb3", "zoo", "torchrl", "cleanrl"])
+def test_readme_use_with_block_runs_in_the_clients_install(
+        installed: tuple[Path, Path, dict[str, str]], name: str, tmp_path: Path) -> None:
+    """Every "Use with" block of the README, as written, in the venv of the wheel and
+    exactly ``[clients]``: a dependency that only ``[dev]`` brings fails here."""
+    from test_readme import use_with_blocks
+
+    py, _, env = installed
+    lang, code = use_with_blocks()[name]
+    env = {**env, "MPLBACKEND": "Agg"}
+    if lang == "python":
+        out = subprocess.run([str(py), "-c", code + USE_WITH_CHECKS[name]], cwd=tmp_path, env=env,
+                             capture_output=True, text=True, timeout=900)
+        assert out.returncode == 0, (out.stdout[-2000:], out.stderr[-3000:])
+        return
+    assert (name, lang) == ("zoo", "bash")
+    out = subprocess.run(["bash", "-euo", "pipefail", "-c", code], cwd=tmp_path, env=env,
+                         capture_output=True, text=True, timeout=900)
+    assert out.returncode == 0, (out.stdout[-2000:], out.stderr[-3000:])
+    run = tmp_path / "logs" / "ppo" / "HydroImpedance-v1_1"  # rl-zoo3's own layout
+    assert (run / "HydroImpedance-v1.zip").is_file()
+    assert (run / "HydroImpedance-v1" / "vecnormalize.pkl").is_file()
+    assert "Loading running average" in out.stdout and "Episode Reward" in out.stdout
