@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import time
 from collections.abc import Iterable, Sequence
 from typing import Any
 
@@ -22,9 +23,13 @@ class HydroImpedanceSB3VecEnv(VecEnv):
     Episodes reset in the same step that ends them: the returned observation is
     the new episode's, the final one is in ``infos[i]["terminal_observation"]``,
     ``infos[i]["TimeLimit.truncated"]`` marks time-limit ends, and
-    ``infos[i]["metrics"]`` holds the episode metrics of the ended episode.
-    ``seed(s)`` seeds environment i with s + i at the next ``reset()``, exactly as
-    a single :class:`~hydro_env.env.HydroImpedanceEnv` reset with that seed.
+    ``infos[i]["metrics"]`` holds the episode metrics of the ended episode, and
+    ``infos[i]["episode"]`` its return, length and wall time (``{"r", "l", "t"}``, as SB3's
+    ``Monitor`` and ``VecMonitor`` write them), so that SB3 logs ``ep_rew_mean`` and
+    ``ep_len_mean`` and ``evaluate_policy`` counts whole episodes: ``env_is_wrapped(Monitor)``
+    is True, the statistics being recorded here. ``seed(s)`` seeds environment i with s + i
+    at the next ``reset()``, exactly as a single :class:`~hydro_env.env.HydroImpedanceEnv`
+    reset with that seed.
 
     Takes the keyword arguments of :class:`~hydro_env.env.HydroImpedanceEnv`
     (without ``render_mode``).
@@ -42,6 +47,10 @@ class HydroImpedanceSB3VecEnv(VecEnv):
         self._actions = np.zeros((self.num_envs, 2))
         self._all = np.ones(self.num_envs, dtype=bool)
         self._started = False
+        # Monitor's episode statistics: return and length so far, and the start time
+        self._returns = np.zeros(self.num_envs)
+        self._lengths = np.zeros(self.num_envs, dtype=np.int64)
+        self._t_start = time.time()
 
     # ------------------------------------------------------------------ VecEnv API
 
@@ -52,6 +61,8 @@ class HydroImpedanceSB3VecEnv(VecEnv):
         self._reset_seeds()
         self._reset_options()
         self._started = True
+        self._returns[:] = 0.0
+        self._lengths[:] = 0
         return self.core.observe()
 
     def step_async(self, actions: np.ndarray) -> None:
@@ -68,11 +79,16 @@ class HydroImpedanceSB3VecEnv(VecEnv):
         truncated = core.truncated()
         dones = terminated | truncated
         infos = core.step_infos()
+        self._returns += rewards
+        self._lengths += 1
         for i in np.flatnonzero(dones):
             info = infos[i]
             info["terminal_observation"] = obs[i].copy()
             info["TimeLimit.truncated"] = bool(truncated[i])
             info["metrics"] = core.metrics(int(i))
+            info["episode"] = {"r": float(self._returns[i]), "l": int(self._lengths[i]),
+                               "t": round(time.time() - self._t_start, 6)}
+            self._returns[i], self._lengths[i] = 0.0, 0
             obs[i] = core.reset_env(int(i), core.rng(int(i)))
         return obs, rewards, dones, infos
 
@@ -100,7 +116,11 @@ class HydroImpedanceSB3VecEnv(VecEnv):
 
     def env_is_wrapped(self, wrapper_class: type[gym.Wrapper],
                        indices: VecEnvIndices = None) -> list[bool]:
-        return [False for _ in self._get_indices(indices)]
+        from stable_baselines3.common.monitor import Monitor
+
+        # each environment records Monitor's episode statistics itself (infos["episode"])
+        wrapped = isinstance(wrapper_class, type) and issubclass(wrapper_class, Monitor)
+        return [wrapped for _ in self._get_indices(indices)]
 
     def get_images(self) -> Sequence[np.ndarray | None]:
         return [None for _ in range(self.num_envs)]

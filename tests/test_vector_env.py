@@ -207,3 +207,35 @@ def test_only_an_n_by_2_batch_of_real_actions_is_taken() -> None:
         with pytest.raises(ValueError, match=r"shape \(3, 2\)"):
             venv.step(bad)
     venv.step(np.zeros((3, 2), dtype=np.float32))
+
+
+def test_sb3_vec_env_records_monitor_episode_statistics() -> None:
+    """SB3 reads each ended episode's return and length (``infos[i]["episode"]``, Monitor's
+    shape): ``learn`` fills ``ep_info_buffer``, the return is the sum of the episode's
+    rewards, and ``evaluate_policy`` takes the env as Monitor-wrapped (no warning)."""
+    import warnings
+
+    from stable_baselines3 import PPO
+    from stable_baselines3.common.evaluation import evaluate_policy
+    from stable_baselines3.common.monitor import Monitor
+
+    model = PPO("MlpPolicy", make_sb3_vec_env(8, seed=0), n_steps=256, batch_size=512,
+                policy_kwargs={"net_arch": [8]}, seed=0, device="cpu").learn(20_000)
+    assert len(model.ep_info_buffer) >= 8
+    assert all(0 < ep["l"] <= 1000 and np.isfinite(ep["r"]) for ep in model.ep_info_buffer)
+    venv = make_sb3_vec_env(2, seed=3, scenario="paper_fig11", agent_dt=0.05)
+    assert venv.env_is_wrapped(Monitor) == [True, True]
+    venv.reset()
+    total, steps = np.zeros(2), 0
+    while True:
+        _, rewards, dones, infos = venv.step(np.full((2, 2), 0.3, dtype=np.float32))
+        total += rewards
+        steps += 1
+        if dones.all():
+            break
+    assert [info["episode"]["l"] for info in infos] == [steps, steps]
+    assert [info["episode"]["r"] for info in infos] == pytest.approx(total.tolist(), rel=1e-12)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # the Monitor warning would raise here
+        evaluate_policy(model, make_sb3_vec_env(2, seed=1, scenario="paper_fig11"),
+                        n_eval_episodes=2)
