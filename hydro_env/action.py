@@ -18,7 +18,7 @@ table, emits the action that gives it in either range.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -28,23 +28,38 @@ from .params import ImpedanceParams
 ACTION_RANGES = ("wide", "paper")
 
 
+def _wide(name: str) -> tuple[float, float]:
+    """The wide range of ``name`` ("m_c" or "b_c"), from ``configs/impedance.yaml``."""
+    imp = ImpedanceParams.default()
+    return getattr(imp, f"wide_{name}_min"), getattr(imp, f"wide_{name}_max")
+
+
 @dataclass(frozen=True)
 class ActionMap:
     """An action range: ``kind`` ("log" or "linear") over ``m_c`` and ``b_c`` intervals.
+    ``ActionMap()`` is the environment's default, the wide log-scaled range.
 
     Args:
         kind: "log" (log-scaled) or "linear" (Eqs. 25-26).
-        m_c: (low, high) impedance mass, N*s^2/m.
-        b_c: (low, high) impedance damping, N*s/m.
+        m_c: (low, high) impedance mass, N*s^2/m (default: the wide range's).
+        b_c: (low, high) impedance damping, N*s/m (default: the wide range's).
     """
 
-    kind: str
-    m_c: tuple[float, float]
-    b_c: tuple[float, float]
+    kind: str = "log"
+    m_c: tuple[float, float] = field(default_factory=lambda: _wide("m_c"))
+    b_c: tuple[float, float] = field(default_factory=lambda: _wide("b_c"))
 
     def __post_init__(self) -> None:
         if self.kind not in ("log", "linear"):
             raise ValueError(f"ActionMap.kind must be 'log' or 'linear', got {self.kind!r}")
+        for name in ("m_c", "b_c"):
+            pair = getattr(self, name)
+            if (not isinstance(pair, (tuple, list)) or len(pair) != 2
+                    or not all(isinstance(v, (int, float, np.integer, np.floating))
+                               and not isinstance(v, bool) for v in pair)):
+                raise TypeError(f"ActionMap.{name} must be a (low, high) pair of numbers, "
+                                f"got {pair!r}")
+            object.__setattr__(self, name, (float(pair[0]), float(pair[1])))
         for name, (lo, hi) in (("m_c", self.m_c), ("b_c", self.b_c)):
             if not (math.isfinite(lo) and math.isfinite(hi) and 0.0 < lo < hi):
                 raise ValueError(f"ActionMap.{name} must be an interval 0 < low < high, "
@@ -58,7 +73,7 @@ class ActionMap:
         imp = impedance or ImpedanceParams.default()
         if name == "wide":
             return ActionMap("log", (imp.wide_m_c_min, imp.wide_m_c_max),
-                             (imp.wide_b_c_min, imp.wide_b_c_max))
+                             (imp.wide_b_c_min, imp.wide_b_c_max))  # ActionMap() for the default
         if name == "paper":
             return ActionMap("linear", (imp.m_c_min, imp.m_c_max), (imp.b_c_min, imp.b_c_max))
         raise ValueError(f"action_range must be one of {list(ACTION_RANGES)} or an ActionMap, "

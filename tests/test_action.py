@@ -26,6 +26,17 @@ def test_wide_range_is_log_scaled_and_holds_the_paper_box() -> None:
     assert wide.contains(imp.m_c_min, imp.b_c_min) and wide.contains(imp.m_c_max, imp.b_c_max)
 
 
+def test_the_default_action_map_is_the_wide_range() -> None:
+    assert ActionMap() == ActionMap.named("wide") == HydroImpedanceEnv().core.action_map
+    assert ActionMap("linear", [10, 20], (1, 2)).m_c == (10.0, 20.0)  # a YAML list is a pair
+    with pytest.raises(TypeError, match=r"ActionMap.m_c must be a \(low, high\) pair"):
+        ActionMap("log", 1.0, (1.0, 2.0))  # type: ignore[arg-type]
+    with pytest.raises(TypeError, match="ActionMap.b_c"):
+        ActionMap("log", (1.0, 2.0), ("1", "2"))  # type: ignore[arg-type]
+    with pytest.raises(ValueError, match="0 < low < high"):
+        ActionMap("log", (2.0, 1.0))
+
+
 @pytest.mark.parametrize("name", ["wide", "paper"])
 def test_inverse_round_trips(name: str) -> None:
     amap = ActionMap.named(name)
