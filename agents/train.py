@@ -913,12 +913,20 @@ def _sweep_into(work: Path, algo: str, seeds: list[int], jobs: int, backend: str
 
 
 def _train_parser() -> argparse.ArgumentParser:
-    p = OneLineParser(prog="hydro-train", description="Train an impedance scheduler.")
-    p.add_argument("--algo", choices=ALGOS, default="ppo")
+    p = OneLineParser(
+        prog="hydro-train", description="Train an impedance scheduler.",
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+        epilog="other commands:\n"
+               "  hydro-train sweep --algo ppo --seeds 0,1,2 --out runs/sweep   several seeds, "
+               "in parallel (sweep --help)\n"
+               "  hydro-train select RUN [RUN ...]   the checkpoints of runs, ranked as the "
+               "validation selects (select --help)")
+    p.add_argument("--algo", choices=ALGOS, default="ppo", help="the SB3 algorithm (default ppo)")
     p.add_argument("--config", help="agent config YAML (default configs/agents/<algo>.yaml)")
     p.add_argument("--scenario", default="train", help="built-in scenario name or YAML path")
     p.add_argument("--timesteps", type=int, help="total env steps (default: the config's)")
-    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--seed", type=int, default=0,
+                   help="seed of the model and of the training envs (env i gets seed + i)")
     p.add_argument("--n-envs", type=int, help="parallel actuators (default: the config's)")
     p.add_argument("--out", default=None, help="output folder (default runs/<algo>_s<seed>)")
     p.add_argument("--residual", action="store_true",
@@ -939,17 +947,20 @@ def _train_parser() -> argparse.ArgumentParser:
 
 def _sweep_parser() -> argparse.ArgumentParser:
     p = OneLineParser(prog="hydro-train sweep", description="Multi-seed sweep.")
-    p.add_argument("--algo", choices=ALGOS, default="ppo")
-    p.add_argument("--config")
-    p.add_argument("--scenario", default="train")
-    p.add_argument("--timesteps", type=int)
-    p.add_argument("--n-envs", type=int)
+    p.add_argument("--algo", choices=ALGOS, default="ppo", help="the SB3 algorithm (default ppo)")
+    p.add_argument("--config", help="agent config YAML (default configs/agents/<algo>.yaml)")
+    p.add_argument("--scenario", default="train", help="built-in scenario name or YAML path")
+    p.add_argument("--timesteps", type=int, help="env steps per seed (default: the config's)")
+    p.add_argument("--n-envs", type=int, help="parallel actuators per run (default: the config's)")
     p.add_argument("--seeds", default="0,1,2", help="comma list of seeds")
     p.add_argument("--jobs", type=int, default=2, help="parallel trainings")
-    p.add_argument("--backend", choices=("local", "ray"), default="local")
-    p.add_argument("--residual", action="store_true")
-    p.add_argument("--eval-freq", type=int)
-    p.add_argument("--out", default="runs/sweep")
+    p.add_argument("--backend", choices=("local", "ray"), default="local",
+                   help="local worker processes, or a Ray cluster (the ray extra)")
+    p.add_argument("--residual", action="store_true",
+                   help="add the policy's action to the fuzzy scheduler's")
+    p.add_argument("--eval-freq", type=int, help="env steps between validation runs")
+    p.add_argument("--out", default="runs/sweep",
+                   help="output folder: a run per seed and sweep.csv (default runs/sweep)")
     p.add_argument("--overwrite", action="store_true", help="replace an existing --out folder")
     return p
 

@@ -44,7 +44,7 @@ def main(argv: list[str] | None = None) -> None:
     prog = "python -m hydro_env.tools.bench_export"
     p = OneLineParser(prog=prog, description="Latency of an exported scheduler.")
     p.add_argument("--model", default="ppo", help="a shipped alias or a .zip model")
-    p.add_argument("--calls", type=int, default=20_000)
+    p.add_argument("--calls", type=int, default=20_000, help="timed calls of each (default 20000)")
     add_results_flag(p)
     a = p.parse_args(argv)
     if a.calls < 1:

@@ -49,7 +49,7 @@ def main(argv: list[str] | None = None) -> None:
     """Run the benchmark and print its table."""
     prog = "python -m hydro_env.tools.bench_fuzzy"
     parser = OneLineParser(prog=prog, description="Speed of the fuzzy scheduler.")
-    parser.add_argument("--repeat", type=int, default=5)
+    parser.add_argument("--repeat", type=int, default=5, help="timed runs (best is reported)")
     parser.add_argument("--table", default="fuzzy",
                         help="fuzzy (the paper's), fuzzy_tuned, fuzzy_distilled or a YAML path")
     add_results_flag(parser)

@@ -67,7 +67,7 @@ def main(argv: list[str] | None = None) -> int:
     """Time the target's runs and print (and record) the table."""
     prog = "python -m hydro_env.tools.bench_make"
     p = OneLineParser(prog=prog, description="Wall time of make targets, quiet or busy.")
-    p.add_argument("--target", choices=TARGETS, default="test")
+    p.add_argument("--target", choices=TARGETS, default="test", help="the make target (default test)")
     p.add_argument("--runs", type=int, default=3, help="runs in a row (1..10)")
     p.add_argument("--busy", action="store_true", help="a CPU-bound job beside every run")
     p.add_argument("--dir", type=Path, default=Path("."), help="the checkout (its Makefile)")

@@ -68,7 +68,8 @@ def main(argv: list[str] | None = None) -> None:
 
     prog = "python -m hydro_env.tools.bench_train"
     parser = OneLineParser(prog=prog, description="PPO training throughput, Hydro vs Pendulum.")
-    parser.add_argument("--timesteps", type=int, default=200_000)
+    parser.add_argument("--timesteps", type=int, default=200_000,
+                        help="PPO steps on each env (default 200000)")
     add_results_flag(parser)
     args = parser.parse_args(argv)
     if args.timesteps < 1:

@@ -229,38 +229,46 @@ def _parser() -> argparse.ArgumentParser:
     p = OneLineParser(prog="hydro-fuzzy", description="Learned Mamdani tables.")
     sub = p.add_subparsers(dest="cmd", required=True)
     t = sub.add_parser("tune", help="CMA-ES on the closed-loop cost (train draws)")
-    t.add_argument("--out", default=str(table_path("fuzzy_tuned")))
+    t.add_argument("--out", default=str(table_path("fuzzy_tuned")),
+                   help="the table's YAML (default: the shipped fuzzy_tuned)")
     t.add_argument("--checkpoint", default="runs/fuzzy_tune/state.pkl",
                    help="written after every generation; --resume continues it")
-    t.add_argument("--generations", type=int, default=100)
-    t.add_argument("--popsize", type=int, default=16)
-    t.add_argument("--sigma0", type=float, default=0.15)
-    t.add_argument("--seed", type=int, default=0)
-    t.add_argument("--train-draws", type=int, default=64)
+    t.add_argument("--generations", type=int, default=100, help="CMA-ES generations (default 100)")
+    t.add_argument("--popsize", type=int, default=16, help="CMA-ES population (default 16)")
+    t.add_argument("--sigma0", type=float, default=0.15,
+                   help="CMA-ES initial step, in the table's coded space (default 0.15)")
+    t.add_argument("--seed", type=int, default=0, help="seed of the search (default 0)")
+    t.add_argument("--train-draws", type=int, default=64,
+                   help="train draws (the first N tuning seeds) per evaluation (default 64)")
     t.add_argument("--jobs", type=int, default=2, help="parallel evaluations")
-    t.add_argument("--backend", choices=("local", "ray"), default="local")
+    t.add_argument("--backend", choices=("local", "ray"), default="local",
+                   help="local worker processes, or a Ray cluster (the ray extra)")
     t.add_argument("--select-every", type=int, default=5,
                    help="generations between validation runs of the search's mean")
-    t.add_argument("--resume", action="store_true")
+    t.add_argument("--resume", action="store_true", help="continue from --checkpoint")
     t.add_argument("--trust-checkpoint", action="store_true",
                    help="resume from a checkpoint this user's hydro-fuzzy did not write (no "
                         "valid MAC): it is a pickle, which can run code; only for files you "
                         "trust")
     t.add_argument("--overwrite", action="store_true", help="restart over an old checkpoint")
-    t.add_argument("--no-progress", action="store_true")
+    t.add_argument("--no-progress", action="store_true", help="no progress bar")
     d = sub.add_parser("distill", help="fit a table to a learned scheduler (DAgger)")
     d.add_argument("--model", default="ppo",
                    help="the teacher: a shipped scheduler's alias (ppo) or a .zip model path")
-    d.add_argument("--out", default=str(table_path("fuzzy_distilled")))
-    d.add_argument("--rounds", type=int, default=3)
-    d.add_argument("--iterations", type=int, default=60)
-    d.add_argument("--draws", type=int, default=64)
-    d.add_argument("--seed", type=int, default=0)
-    d.add_argument("--no-progress", action="store_true")
+    d.add_argument("--out", default=str(table_path("fuzzy_distilled")),
+                   help="the table's YAML (default: the shipped fuzzy_distilled)")
+    d.add_argument("--rounds", type=int, default=3, help="DAgger rounds (default 3)")
+    d.add_argument("--iterations", type=int, default=60,
+                   help="CMA-ES generations per round (default 60)")
+    d.add_argument("--draws", type=int, default=64,
+                   help="train draws (the first N tuning seeds) the teacher is asked on (default 64)")
+    d.add_argument("--seed", type=int, default=0, help="seed of the fit (default 0)")
+    d.add_argument("--no-progress", action="store_true", help="no progress bar")
     s = sub.add_parser("show", help="print the rule tables and draw heat maps")
     s.add_argument("--tables", default="fuzzy,fuzzy_tuned,fuzzy_distilled",
                    help="comma list: fuzzy, fuzzy_tuned, fuzzy_distilled or YAML paths")
-    s.add_argument("--figure", default="results/fuzzy_tables.png")
+    s.add_argument("--figure", default="results/fuzzy_tables.png",
+                   help="the heat maps' PNG (default results/fuzzy_tables.png)")
     s.add_argument("--markdown", help="also write the tables to this file")
     return p
 

@@ -24,7 +24,7 @@ def main(argv: list[str] | None = None) -> int:
     """Command line: compute and store the table of a named suite."""
     p = OneLineParser(prog="python -m hydro_env.tools.oracle",
                       description="Best constant impedance per episode, in hindsight.")
-    p.add_argument("--suite", choices=SUITES, default="test")
+    p.add_argument("--suite", choices=SUITES, default="test", help="the named suite (default test)")
     p.add_argument("--out", type=Path, default=None,
                    help="output YAML (default configs/oracle_const_<suite>.yaml)")
     a = p.parse_args(argv)

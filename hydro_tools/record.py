@@ -68,8 +68,9 @@ def main(argv: list[str] | None = None) -> int:
                       description="Record a scheduler's episode as an MP4.")
     p.add_argument("--policy", default="ppo",
                    help="a hydro-bench policy name (ppo, fuzzy, best_fixed, ...) or a .zip")
-    p.add_argument("--scenario", default="paper_fig11")
-    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--scenario", default="paper_fig11",
+                   help="built-in scenario name or YAML path (default paper_fig11)")
+    p.add_argument("--seed", type=int, default=0, help="the episode's seed (default 0)")
     p.add_argument("--out", required=True, help="the .mp4 to write")
     a = p.parse_args(argv)
     if not a.out.endswith(".mp4"):

@@ -72,7 +72,8 @@ def main(argv: list[str] | None = None) -> int:
     """Command line."""
     parser = OneLineParser(prog="python -m hydro_env.tools.reproduce",
                            description=__doc__.splitlines()[0])
-    parser.add_argument("--out", type=Path, default=Path("results/paper"))
+    parser.add_argument("--out", type=Path, default=Path("results/paper"),
+                        help="folder of the figures and table6.md (default results/paper)")
     parser.add_argument("--seed", type=int, default=0, help="sensor-noise seed")
     args = parser.parse_args(argv)
     args.out.mkdir(parents=True, exist_ok=True)

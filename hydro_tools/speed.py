@@ -175,7 +175,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     """Render a results file as Markdown."""
     p = OneLineParser(prog="python -m hydro_env.tools.speed",
                       description="Render the speed results file as Markdown.")
-    p.add_argument("--results", type=Path, default=Path("docs/speed.json"))
+    p.add_argument("--results", type=Path, default=Path("docs/speed.json"),
+                   help="the results file (default docs/speed.json)")
     p.add_argument("--out", type=Path, default=None, help="the page (default: print it)")
     a = p.parse_args(argv)
     try:

@@ -25,7 +25,8 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--grid-b", type=int, default=13, help="log points along b_c (>= 2)")
     p.add_argument("--seeds", type=int, default=len(TUNING_SEEDS), help="train draws")
     p.add_argument("--sweeps", type=int, default=3, help="coordinate sweeps at most")
-    p.add_argument("--out", type=Path, default=Path("configs") / DEFAULT_PATH)
+    p.add_argument("--out", type=Path, default=Path("configs") / DEFAULT_PATH,
+                   help=f"output YAML (default configs/{DEFAULT_PATH})")
     a = p.parse_args(argv)
     try:
         masses = [float(m) for m in a.masses.split(",") if m.strip()]

@@ -91,11 +91,12 @@ def main() -> None:
     """Run the search and print the best candidates."""
     parser = OneLineParser(prog="python -m hydro_env.tools.tune_edobc",
                            description="Random search of the EDOBC gains.")
-    parser.add_argument("--stage", choices=("wide", "local"), default="local")
-    parser.add_argument("--samples", type=int, default=160)
+    parser.add_argument("--stage", choices=("wide", "local"), default="local",
+                        help="wide: sample the whole box; local: perturb --base (default local)")
+    parser.add_argument("--samples", type=int, default=160, help="gain sets tried (default 160)")
     parser.add_argument("--seeds", type=int, default=3, help="noise seeds per scenario")
     parser.add_argument("--seed", type=int, default=1, help="seed of the search itself")
-    parser.add_argument("--jobs", type=int, default=2)
+    parser.add_argument("--jobs", type=int, default=2, help="worker processes (default 2)")
     parser.add_argument("--base", type=json.loads, default=None,
                         help="JSON dict to start the local stage from (default: shipped values)")
     args = parser.parse_args()
