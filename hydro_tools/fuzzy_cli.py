@@ -17,6 +17,7 @@ import sys
 import time
 from collections.abc import Sequence
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -73,6 +74,15 @@ def rule_tables(cfg: FuzzyConfig, title: str) -> str:
 
 def heatmap_figure(tables: dict[str, FuzzyConfig], path: str | Path,
                    rate_levels: Sequence[float] = (0.0, 0.2, 0.6), n: int = 121) -> Path:
+    """:func:`heatmaps`, written to ``path`` (PNG)."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    heatmaps(tables, rate_levels, n).savefig(path, dpi=110)
+    return path
+
+
+def heatmaps(tables: dict[str, FuzzyConfig], rate_levels: Sequence[float] = (0.0, 0.2, 0.6),
+             n: int = 121) -> Any:
     """log10 m_c at a few |dF_c/dt| levels and log10 b_c, over (V_c, dF_c), a row per table.
 
     The grid is in the paper's scaled inputs (Table 5's constants), so the tables are
@@ -102,16 +112,15 @@ def heatmap_figure(tables: dict[str, FuzzyConfig], path: str | Path,
             else:
                 im = ax.pcolormesh(V, F, np.log10(m_c).reshape(V.shape), vmin=0, vmax=5,
                                    cmap="magma", shading="auto")
-                ax.set_title(f"{name}: log10 m_c, |dF_c/dt| = {level:g}", fontsize=8)
+                ax.set_title(f"{name}: log10 m_c (N*s^2/m), |dF_c/dt| = {level:g}", fontsize=8)
             ax.set_xlabel("V_c")
             if j == 0:
                 ax.set_ylabel("dF_c")
             if j == 0 or level is None:
-                fig.colorbar(im, ax=ax, fraction=0.05)
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=110)
-    return path
+                bar = fig.colorbar(im, ax=ax, fraction=0.05)
+                bar.set_label("log10 b_c, N*s/m" if level is None else "log10 m_c, N*s^2/m",
+                              fontsize=7)
+    return fig
 
 
 # --------------------------------------------------------------------------- CLI

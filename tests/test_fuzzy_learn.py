@@ -179,6 +179,16 @@ def test_show_prints_the_tables_and_draws_the_heat_maps(tmp_path: Path,
     assert fig.stat().st_size > 10_000
 
 
+def test_every_colour_bar_of_the_heat_maps_has_its_unit() -> None:
+    from hydro_env.baselines import load_fuzzy_config
+    from hydro_env.tools.fuzzy_cli import heatmaps
+
+    fig = heatmaps({"fuzzy": load_fuzzy_config()}, n=11)
+    bars = [ax.get_ylabel() for ax in fig.axes if ax.get_ylabel().startswith("log10")]
+    assert bars == ["log10 m_c, N*s^2/m", "log10 b_c, N*s/m"]
+    assert all("N*s" in ax.get_title() for ax in fig.axes if ax.get_title())
+
+
 # --------------------------------------------------------------------------- shipped tables
 
 
