@@ -14,10 +14,14 @@ TORCH  := torch==2.13.0
 all: test
 
 $(STAMP): pyproject.toml
+	@echo "==> creating $(VENV) and installing into it (once; the first time takes several minutes of downloads)"
 	test -x $(PY) || $(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install --quiet --upgrade pip
-	$(PY) -m pip install --quiet $(TORCH)
-	$(PY) -m pip install --quiet -e ".[dev,clients]"
+	@echo "==> 1/2: torch 2.13.0, the CPU wheel (pinned, so that no CUDA build is pulled in)"
+	$(PY) -m pip install --progress-bar on $(TORCH)
+	@echo "==> 2/2: hydro-impedance (editable) with its dependencies and the [dev,clients] extras"
+	$(PY) -m pip install --progress-bar on -e ".[dev,clients]"
+	@echo "==> installed: $$($(PY) -c 'import hydro_env, torch; print("hydro_env", hydro_env.__version__, "with torch", torch.__version__)')"
 	touch $(STAMP)
 
 venv: $(STAMP)
