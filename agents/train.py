@@ -629,7 +629,7 @@ class ValidationCallback(BaseCallback):
         if self.print_lines:
             dom = "" if figs is None else (
                 f", figures a constant dominates: {', '.join(figs) or 'none'}")
-            print(f"[{steps:>9d} steps] validation cost {res['cost']:.3f} "
+            print(f"[{steps:>9d} steps] checkpoint validation cost {res['cost']:.3f} "
                   f"(fuzzy {fuzzy_val['cost']:.3f}){dom}", flush=True)
         return True
 
@@ -777,8 +777,11 @@ def _train_into(work: Path, folder: Any, spec: TrainSpec) -> dict[str, Any]:
     if spec.verbose:
         print(f"saved {target.name} (+ sidecar)")
         print(f"trained {steps} steps in {wall:.1f} s: {steps / max(wall, 1e-9):,.0f} steps/s")
-        print(f"validation cost: agent {final['cost']:.3f}, fuzzy {fuzzy_val['cost']:.3f}, "
+        print(f"validation cost: final model {final['cost']:.3f}, fuzzy {fuzzy_val['cost']:.3f}, "
               f"best_fixed {meta['best_fixed_validation']['cost']:.3f}")
+        print("(a checkpoint is validated as its step count is reached, inside a rollout, so "
+              "its weights are those before that rollout's update; the final model has had "
+              "it: the two costs differ even at the same step count)")
     venv.close()
     return meta
 

@@ -99,6 +99,27 @@ def test_a_resumed_run_validates_once_per_eval_freq(tmp_path: Path) -> None:
     assert steps[0] >= 1024 + 256 - 128, steps  # none before the first multiple past 1024
 
 
+def test_the_checkpoint_and_final_costs_are_named_apart(tmp_path: Path,
+                                                      capsys: pytest.CaptureFixture[str]) -> None:
+    """At eval_freq = the run's length, the checkpoint is validated inside the last rollout,
+    before its update, and the final model after it: the log names them apart and says
+    why, and the two zips do hold different weights."""
+    from stable_baselines3 import PPO
+
+    out = tmp_path / "run"
+    meta = train("ppo", tiny_config(tmp_path, "ppo", eval_freq=256), timesteps=256, out=out,
+                 **{**FAST, "verbose": True})
+    text = capsys.readouterr().out
+    ckpt = next((out / "checkpoints").glob("rl_model_*_steps.zip"))
+    side = read_yaml(ckpt.with_suffix(".yaml"))
+    assert f"checkpoint validation cost {side['validation_result']['cost']:.3f}" in text
+    assert f"validation cost: final model {meta['validation_result']['cost']:.3f}" in text
+    assert "weights are those before that rollout's update" in text
+    before = PPO.load(ckpt, device="cpu").policy.state_dict()
+    after = PPO.load(out / "model.zip", device="cpu").policy.state_dict()
+    assert any(not np.array_equal(before[k].numpy(), after[k].numpy()) for k in before)
+
+
 def test_ctrl_c_saves(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     import stable_baselines3
 
