@@ -129,12 +129,13 @@ def _summary(metrics: list[dict[str, float]]) -> dict[str, float]:
 def make_training_env(n_envs: int, seed: int, scenario: str, residual: bool,
                       env_kwargs: dict[str, Any], normalize: dict[str, Any] | bool | None,
                       vecnorm_path: Any = None) -> Any:
-    """The SB3 training VecEnv: batched core [+ residual] + VecMonitor [+ VecNormalize].
+    """The SB3 training VecEnv: batched core [+ residual] [+ VecNormalize]. The core records
+    Monitor's episode statistics itself (``infos[i]["episode"]``), so no ``VecMonitor``.
 
     ``vecnorm_path``: a normalization file of :func:`hydro_env.agents.scheduler.save_vecnormalize`
     (JSON) to continue from.
     """
-    from stable_baselines3.common.vec_env import VecMonitor, VecNormalize
+    from stable_baselines3.common.vec_env import VecNormalize
 
     from hydro_env.sb3_vec import make_sb3_vec_env
 
@@ -143,7 +144,6 @@ def make_training_env(n_envs: int, seed: int, scenario: str, residual: bool,
     venv: Any = make_sb3_vec_env(n_envs, seed=seed, scenario=scenario, **env_kwargs)
     if residual:
         venv = ResidualVecEnv(venv)
-    venv = VecMonitor(venv)
     if vecnorm_path is not None:
         venv = load_vecnormalize(vecnorm_path, venv)
         venv.training = True

@@ -120,6 +120,30 @@ def test_the_checkpoint_and_final_costs_are_named_apart(tmp_path: Path,
     assert any(not np.array_equal(before[k].numpy(), after[k].numpy()) for k in before)
 
 
+@pytest.mark.parametrize("limit", [3_000, 20_000])
+def test_a_full_disk_is_one_line_and_exit_2(tmp_path: Path, limit: int) -> None:
+    """Writes that fail as on a full disk (a file-size limit, RLIMIT_FSIZE, at two sizes that
+    stop different writes): one line, exit 2, no traceback, nothing left beside --out."""
+    import resource
+    import signal
+    import subprocess
+    import sys
+
+    def limited() -> None:
+        signal.signal(signal.SIGXFSZ, signal.SIG_IGN)  # the write fails instead of the process
+        resource.setrlimit(resource.RLIMIT_FSIZE, (limit, limit))
+
+    cfg = tiny_config(tmp_path, "ppo")
+    out = subprocess.run([sys.executable, "-m", "hydro_env.agents.train", "--config", str(cfg),
+                          "--timesteps", "512", "--validation-draws", "2", "--out",
+                          str(tmp_path / "run"), "--no-progress"], preexec_fn=limited,
+                         cwd=tmp_path, capture_output=True, text=True, timeout=600)
+    assert out.returncode == 2, out.stderr[-2000:]
+    lines = [ln for ln in out.stderr.splitlines() if ln.strip()]
+    assert lines == [lines[-1]] and lines[-1].startswith("hydro-train: File too large"), lines
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["ppo.yaml"]
+
+
 def test_ctrl_c_saves(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     import stable_baselines3
 
