@@ -9,6 +9,8 @@ from pathlib import Path
 import tomllib
 
 ROOT = Path(__file__).resolve().parents[1]
+#: the docs, but the list of changes (which names the old, removed names on purpose)
+DOCS = [p for p in sorted((ROOT / "docs").glob("*.md")) if p.name != "changes.md"]
 #: a dotted name of the project, not inside a longer dotted name
 NAME = re.compile(r"(?<![\w.])(hydro_env(?:\.[A-Za-z_][A-Za-z0-9_]*)+)")
 
@@ -41,7 +43,7 @@ def resolves(name: str) -> bool:
 def test_every_cited_name_exists() -> None:
     files = [p for folder in ("hydro_env", "agents", "baselines", "hydro_tools")
              for p in sorted((ROOT / folder).rglob("*.py"))]
-    files += sorted((ROOT / "docs").glob("*.md")) + [ROOT / "README.md"]
+    files += DOCS + [ROOT / "README.md"]
     data = data_packages()
     missing = sorted({f"{path.relative_to(ROOT)}: {name}"
                       for path in files for name in NAME.findall(path.read_text())
@@ -65,7 +67,7 @@ def test_each_command_is_named_one_way() -> None:
     script_modules = {target.split(":")[0] for target in scripts.values()}
     files = [p for folder in ("hydro_env", "agents", "baselines", "hydro_tools", "configs")
              for p in sorted((ROOT / folder).rglob("*")) if p.suffix in (".py", ".yaml", ".yml")]
-    files += sorted((ROOT / "docs").glob("*.md")) + [ROOT / "README.md", ROOT / "Makefile"]
+    files += DOCS + [ROOT / "README.md", ROOT / "Makefile"]
     wrong = []
     for path in files:
         for module in re.findall(r"-m (hydro_env[\w.]*)", path.read_text()):
