@@ -26,10 +26,11 @@ $(STAMP): pyproject.toml
 
 venv: $(STAMP)
 
-## Default test run (< 10 min on 2 cores): the type check of every package, then the
-## tests; slow tests are marked and excluded.
+## Default test run (under 10 minutes on 2 cores, also beside a CPU-bound job): the type
+## check of every package, then the tests in two pytest-xdist workers (a test file per
+## worker at a time: module fixtures are built once); slow tests are marked and excluded.
 test: typecheck
-	$(PY) -m pytest
+	$(PY) -m pytest -n 2 --dist loadfile
 
 ## mypy over the four packages under their installed names (pyproject.toml's package-dir):
 ## a tree of links in build/typecheck, so that hydro_env.agents, .baselines and .tools resolve.

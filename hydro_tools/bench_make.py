@@ -50,8 +50,10 @@ def run_target(folder: Path, target: str, log: Path, busy: bool) -> tuple[float,
     log.parent.mkdir(parents=True, exist_ok=True)
     with cpu_bound_job(busy), log.open("w") as out:
         t0 = time.perf_counter()
-        code = subprocess.run(["make", target], cwd=folder, stdout=out, stderr=subprocess.STDOUT,
-                              check=False).returncode
+        # --no-print-directory: under another make (make bench-tests) the last line stays
+        # the target's own, not make's "Leaving directory"
+        code = subprocess.run(["make", "--no-print-directory", target], cwd=folder, stdout=out,
+                              stderr=subprocess.STDOUT, check=False).returncode
         wall = time.perf_counter() - t0
     lines = [ln.strip() for ln in log.read_text(errors="replace").splitlines() if ln.strip()]
     if code != 0:
