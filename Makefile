@@ -30,7 +30,7 @@ venv: $(STAMP)
 ## check of every package, then the tests in two pytest-xdist workers (a test file per
 ## worker at a time: module fixtures are built once); slow tests are marked and excluded.
 test: typecheck
-	$(PY) -m pytest -n 2 --dist loadfile
+	$(PY) -m pytest -n 2 --dist loadfile --durations=15
 
 ## mypy over the four packages under their installed names (pyproject.toml's package-dir):
 ## a tree of links in build/typecheck, so that hydro_env.agents, .baselines and .tools resolve.

@@ -139,6 +139,25 @@ def _check_scenarios(entries: list[tuple[str, list[int]]]) -> None:
             raise BenchError(f"scenario {name!r}: {exc}") from None
 
 
+#: the policies this process has built (:func:`policy_for`)
+_BUILT: dict[tuple[Any, ...], tuple[Policy | None, dict[str, Any]]] = {}
+
+
+def _build_key(spec: PolicySpec) -> tuple[Any, ...] | None:
+    """What a built policy depends on: the spec, and for a model its files as they are now
+    (a file replaced at the same path is loaded again); None: do not keep it."""
+    key: tuple[Any, ...] = (spec.name, spec.kind, spec.arg)
+    try:
+        hash(key)
+    except TypeError:
+        return None
+    if spec.kind in ("model", "trusted_model"):
+        for path in (Path(spec.arg), Path(spec.arg).with_suffix(".yaml")):
+            st = path.stat()
+            key += (st.st_mtime_ns, st.st_size)
+    return key
+
+
 def policy_for(spec: PolicySpec, scenario: str, seeds: list[int]
                ) -> tuple[Policy | None, dict[str, Any]]:
     """The registry's policy (:func:`hydro_env.agents.policies.build_policy`), and for
@@ -146,13 +165,24 @@ def policy_for(spec: PolicySpec, scenario: str, seeds: list[int]
     from hydro_env.agents.policies import build_policy
 
     if spec.kind != "oracle_const":
-        return build_policy(spec)
+        # built once per process: a process runs many jobs of one policy (a model loads in
+        # about a second), and every policy's predict keeps no state between episodes
+        key = _build_key(spec)
+        if key is None:
+            return build_policy(spec)
+        if key not in _BUILT:
+            _BUILT[key] = build_policy(spec)
+        return _BUILT[key]
     from hydro_env.action import ActionMap
     from hydro_env.baselines.grid import TablePolicy
 
     amap = ActionMap.named("wide")
     best = [spec.arg[(scenario_label(scenario), s)] for s in seeds]
     return TablePolicy(np.array([amap.to_action(b["m_c"], b["b_c"]) for b in best])), {}
+
+
+#: episodes of one job at most (a job runs them side by side in one vector env)
+JOB_EPISODES = 100
 
 
 def run_job(job: tuple[PolicySpec, str, list[int], float]) -> list[dict[str, Any]]:
@@ -180,9 +210,11 @@ def _csv(rows: list[dict[str, Any]], cols: list[str]) -> str:
     return buf.getvalue()
 
 
-def summarize(rows: list[dict[str, Any]], policies: list[str]) -> list[dict[str, Any]]:
+def summarize(rows: list[dict[str, Any]], policies: list[str], progress: bool = False
+              ) -> list[dict[str, Any]]:
     """Per-policy means with 95 % bootstrap CIs of every metric, the IQM of the cost and
-    the normalized score (0 = fuzzy, 100 = oracle_const, paired over episodes)."""
+    the normalized score (0 = fuzzy, 100 = oracle_const, paired over episodes); a bar
+    over the policies with ``progress``."""
     from hydro_env.tools.protocol import bootstrap_iqm, normalized_score
     from hydro_env.tools.stats import bootstrap_ci
 
@@ -192,7 +224,8 @@ def summarize(rows: list[dict[str, Any]], policies: list[str]) -> list[dict[str,
 
     fuzzy, oracle = costs("fuzzy"), costs("oracle_const")
     out = []
-    for p in policies:
+    for p in tqdm(policies, desc="hydro-bench: bootstrap intervals", unit="policy",
+                  disable=not progress):
         mine = [r for r in rows if r["policy"] == p]
         row: dict[str, Any] = {"policy": p, "episodes": len(mine)}
         for m in METRIC_NAMES:
@@ -443,15 +476,21 @@ def _with_oracle(specs: list[PolicySpec], suite: str, entries: list[tuple[str, l
             front)
 
 
-def _check_models(specs: list[PolicySpec], rate: int) -> None:
+def _check_models(specs: list[PolicySpec], rate: int, progress: bool = False) -> None:
     """Every model loads (with its sidecar), has the spaces of the environment it was
     trained in, and can run at the suite's rate (its own ``agent_dt``)."""
-    from hydro_env.agents.policies import build_policy
     from hydro_env.env import action_space, observation_space
 
-    for spec in specs:
-        if spec.kind not in ("model", "trusted_model"):
-            continue
+    models = [spec for spec in specs if spec.kind in ("model", "trusted_model")]
+    if not models:
+        return
+    _status(progress, "importing torch and stable-baselines3 for the learned models")
+    import stable_baselines3  # noqa: F401 - imported here so that the line above tells the wait
+
+    from hydro_env.agents.policies import build_policy
+
+    for spec in models:
+        _status(progress, f"loading {spec.name} ({Path(spec.arg).name}) to check its interface")
         try:
             policy, env_kwargs = build_policy(spec)
         except Exception as exc:  # noqa: BLE001 - any failure to load is the same bad input
@@ -483,7 +522,7 @@ def _check_durations(entries: list[tuple[str, list[int]]], agent_dt: float) -> N
 
 
 def validate(policies: str, suite: str, seeds: int, rate: int, jobs: int, out: Path,
-             overwrite: bool, trust: bool = False
+             overwrite: bool, trust: bool = False, progress: bool = False
              ) -> tuple[list[PolicySpec], list[tuple[str, list[int]]]]:
     """Every argument, scenario, model and the output path, before anything is computed or
     created; the first problem raises :class:`BenchError`."""
@@ -506,7 +545,7 @@ def validate(policies: str, suite: str, seeds: int, rate: int, jobs: int, out: P
     if len(set(labels)) != len(labels):
         raise BenchError(f"suite {suite!r}: two scenarios share a name in {labels}")
     _check_durations(entries, 1.0 / rate)
-    _check_models(specs, rate)
+    _check_models(specs, rate, progress)
     return specs, entries
 
 
@@ -553,7 +592,7 @@ def run(policies: str, suite: str, seeds: int = 1, rate: int = 100, jobs: int = 
     from hydro_env.tools.outdir import OutputError, OutputFolder, describe_leftovers, interrupt_code
 
     out = Path(out)
-    specs, entries = validate(policies, suite, seeds, rate, jobs, out, overwrite, trust)
+    specs, entries = validate(policies, suite, seeds, rate, jobs, out, overwrite, trust, progress)
     agent_dt = 1.0 / rate
     folder: OutputFolder | None = None
     try:
@@ -577,8 +616,29 @@ TRADEOFF_HEADING = "## The trade-off: both objectives, and the impedance held of
 DOMINANCE_HEADING = "## Dominance by a constant, per scenario"
 
 
+#: the length of the status line on stderr now (0: none)
+_STATUS = [0]
+
+
+def _status(progress: bool, text: str) -> None:
+    """A transient status line on stderr, as a progress bar is: the next line (a bar, a
+    stage or an error) replaces it, so bad input found behind it is still one line."""
+    if progress:
+        line = f"hydro-bench: {text}"
+        print(f"\r{line:<{_STATUS[0]}}", end="", file=sys.stderr, flush=True)
+        _STATUS[0] = len(line)
+
+
+def _clear_status() -> None:
+    """Blank the status line, if there is one, and go back to its start."""
+    if _STATUS[0]:
+        print("\r" + " " * _STATUS[0] + "\r", end="", file=sys.stderr, flush=True)
+        _STATUS[0] = 0
+
+
 def _stage(progress: bool, text: str) -> None:
     """One line on stderr saying what a stage of the run does (none without progress)."""
+    _clear_status()
     if progress:
         print(f"hydro-bench: {text}", file=sys.stderr, flush=True)
 
@@ -587,16 +647,20 @@ def _run_into(work: Path, specs: list[PolicySpec], entries: list[tuple[str, list
               suite: str, rate: int, jobs: int, figures: bool, progress: bool,
               agent_dt: float) -> list[dict[str, Any]]:
     """Compute the benchmark and write every result file into ``work``."""
+    _clear_status()
     from hydro_env.tools.protocol import DOMINANCE_MARGIN, OFF_EDOBC_MIN_KN, OFF_RATIO
 
     specs, front = _with_oracle(specs, suite, entries, rate, progress)
-    job_list = [(spec, scenario, s, agent_dt) for spec in specs for scenario, s in entries]
+    # at most JOB_EPISODES episodes a job: the bar moves every few seconds, and --jobs
+    # shares the work evenly; each episode is its own seed, so the rows are the same
+    job_list = [(spec, scenario, s[k:k + JOB_EPISODES], agent_dt) for spec in specs
+                for scenario, s in entries for k in range(0, len(s), JOB_EPISODES)]
     t0 = time.perf_counter()
     rows = _run_jobs(job_list, jobs, progress)
     cols = ["policy", "scenario", "seed", *METRIC_NAMES]
     (work / "metrics.csv").write_text(_csv(rows, cols))
     names = [s.name for s in specs]
-    summary = summarize(rows, names)
+    summary = summarize(rows, names, progress)
     scols = ["policy", "episodes"] + [c for m in SUMMARY_COLUMNS
                                       for c in (m, f"{m}_ci_low", f"{m}_ci_high")] + [
         "impedance_off", "off_eligible"]
@@ -665,11 +729,13 @@ def main(argv: list[str] | None = None) -> int:
               ("" if a.no_figures else " and figures"))
         del summary
     except BenchError as exc:
+        _clear_status()
         print(f"hydro-bench: {' '.join(str(exc).split())}", file=sys.stderr)  # one line
         return 2
     except KeyboardInterrupt as exc:
         from hydro_env.tools.outdir import report_interrupt
 
+        _clear_status()
         done = finished or (isinstance(exc, Interrupted) and exc.committed)
         return report_interrupt("hydro-bench", exc, f"{a.out} " + (
             "holds this run's complete results" if done else "is as it was before this run"),

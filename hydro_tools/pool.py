@@ -11,11 +11,20 @@ __all__ = ["pool_map", "single_threaded_worker"]
 
 
 def single_threaded_worker() -> None:
-    """Process-pool initializer: one numba thread per worker (the workers share the cores)."""
+    """Process-pool initializer: one numba thread and one torch thread per worker (the
+    workers share the cores; two workers with a thread pool each per core ran a learned
+    policy four times slower than one thread each)."""
+    import sys
+
     import numba
 
     os.environ["NUMBA_NUM_THREADS"] = "1"
     numba.set_num_threads(1)  # numba is imported already: the variable alone comes too late
+    # torch (and its OpenMP) read these when imported, which a worker does later, if at all
+    os.environ["OMP_NUM_THREADS"] = "1"
+    os.environ["MKL_NUM_THREADS"] = "1"
+    if "torch" in sys.modules:
+        sys.modules["torch"].set_num_threads(1)
 
 
 def _pool_worker() -> None:

@@ -443,3 +443,45 @@ def test_overwrite_never_replaces_an_input_or_a_folder_no_tool_wrote(
         assert len(err.splitlines()) == 1 and message in err, (argv, err)
         assert snapshot() == before, argv
     assert not (tmp_path / "nowhere").exists()
+
+
+def _cpu_seconds(pid: int) -> float:
+    """User + system CPU time of a running process (Linux /proc), s."""
+    fields = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()
+    return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
+
+
+@pytest.mark.skipif(not Path("/proc/self/stat").exists(), reason="reads the CPU time in /proc")
+def test_no_five_seconds_of_work_pass_without_a_word(tmp_path: Path) -> None:
+    """hydro-bench on the paper suite with --jobs 1 says what it does: between two writes to
+    stderr (a stage's line or a bar's step) at most 5 s of its own work pass. The gaps are
+    counted in the command's CPU time (one numba thread), so a busy machine, which
+    stretches wall time, does not change them; the wall gaps are in the message."""
+    import selectors
+
+    env = {**os.environ, "PYTHONPATH": str(ROOT), "NUMBA_NUM_THREADS": "1"}
+    proc = subprocess.Popen([sys.executable, "-m", "hydro_env.tools.hydro_bench", "--policies",
+                             "fuzzy,best_fixed,ppo", "--suite", "paper", "--jobs", "1", "--out",
+                             str(tmp_path / "b")], env=env, stdout=subprocess.DEVNULL,
+                            stderr=subprocess.PIPE)
+    assert proc.stderr is not None
+    os.set_blocking(proc.stderr.fileno(), False)
+    sel = selectors.DefaultSelector()
+    sel.register(proc.stderr, selectors.EVENT_READ)
+    marks = [(0.0, time.perf_counter(), b"(start)")]
+    cpu = 0.0
+    while proc.poll() is None:
+        with_data = sel.select(timeout=0.1)
+        try:
+            cpu = _cpu_seconds(proc.pid)
+        except (FileNotFoundError, ProcessLookupError):
+            break
+        if with_data and (data := proc.stderr.read()):
+            marks.append((cpu, time.perf_counter(), data[-80:]))
+    rest = proc.stderr.read() or b""
+    assert proc.wait(timeout=60) == 0, rest.decode(errors="replace")[-2000:]
+    gaps = [(b[0] - a[0], b[1] - a[1], a[2]) for a, b in zip(marks, marks[1:], strict=False)]
+    worst = max(gaps)
+    assert worst[0] < 5.0, (f"{worst[0]:.1f} s of work ({worst[1]:.1f} s of wall time) after "
+                            f"{worst[2].decode(errors='replace')!r}")
+    assert len(marks) > 20  # the stages and the bars did write
