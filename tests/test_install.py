@@ -239,4 +239,5 @@ def test_readme_use_with_block_runs_in_the_clients_install(
     run = tmp_path / "logs" / "ppo" / "HydroImpedance-v1_1"  # rl-zoo3's own layout
     assert (run / "HydroImpedance-v1.zip").is_file()
     assert (run / "HydroImpedance-v1" / "vecnormalize.pkl").is_file()
+    assert "ep_rew_mean" in out.stdout  # the training's episodes end, and SB3 logs them
     assert "Loading running average" in out.stdout and "Episode Reward" in out.stdout
