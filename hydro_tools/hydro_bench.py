@@ -385,6 +385,19 @@ def dominance_markdown(dom: list[dict[str, Any]]) -> str:
     return "\n".join(lines) + "\n"
 
 
+def _traced(specs: list[PolicySpec], names: str | None) -> set[str]:
+    """The policies of the trace figures: ``names`` (a comma list of the run's), or all."""
+    run = [s.name for s in specs]
+    if names is None:
+        return set(run)
+    chosen = [n.strip() for n in names.split(",") if n.strip()]
+    unknown = [n for n in chosen if n not in run]
+    if not chosen or unknown:
+        raise BenchError(f"--trace-policies: {', '.join(unknown) or 'empty'}: not among this "
+                         f"run's policies ({', '.join(run)})")
+    return set(chosen)
+
+
 def _trace_figures(specs: list[PolicySpec], entries: list[tuple[str, list[int]]], out: Path,
                    agent_dt: float) -> list[Path]:
     from hydro_env import HydroImpedanceEnv
@@ -579,11 +592,14 @@ def _run_jobs(job_list: list[tuple[PolicySpec, str, list[int], float]], jobs: in
 
 def run(policies: str, suite: str, seeds: int = 1, rate: int = 100, jobs: int = 1,
         out: str | Path = "results/bench", overwrite: bool = False,
-        figures: bool = True, progress: bool = True, trust: bool = False) -> list[dict[str, Any]]:
+        figures: bool = True, progress: bool = True, trust: bool = False,
+        trace_policies: str | None = None) -> list[dict[str, Any]]:
     """Run the benchmark; returns the summary rows. Raises BenchError on bad input.
 
     ``trust``: load model files the plain SB3 way (``--trust-model``); by default nothing
     in a model file is executed (``hydro_env.agents.scheduler.load_model``).
+    ``trace_policies``: a comma list of the run's policies that the trace figures show
+    (default: all of them).
 
     Everything is checked first (:func:`validate`); the results are built in a private
     folder beside ``out`` and swapped into place at the end (:mod:`hydro_env.tools.outdir`), so
@@ -593,6 +609,7 @@ def run(policies: str, suite: str, seeds: int = 1, rate: int = 100, jobs: int = 
 
     out = Path(out)
     specs, entries = validate(policies, suite, seeds, rate, jobs, out, overwrite, trust, progress)
+    traced = _traced(specs, trace_policies)
     agent_dt = 1.0 / rate
     folder: OutputFolder | None = None
     try:
@@ -601,7 +618,7 @@ def run(policies: str, suite: str, seeds: int = 1, rate: int = 100, jobs: int = 
         for line in describe_leftovers(folder.leftovers):
             print(f"hydro-bench: note: {line}", file=sys.stderr)
         with folder as work:
-            summary = _run_into(work, specs, entries, suite, rate, jobs, figures, progress,
+            summary = _run_into(work, specs, entries, suite, rate, jobs, figures, progress, traced,
                                 agent_dt)
             folder.commit()
     except OutputError as exc:
@@ -644,7 +661,7 @@ def _stage(progress: bool, text: str) -> None:
 
 
 def _run_into(work: Path, specs: list[PolicySpec], entries: list[tuple[str, list[int]]],
-              suite: str, rate: int, jobs: int, figures: bool, progress: bool,
+              suite: str, rate: int, jobs: int, figures: bool, progress: bool, traced: set[str],
               agent_dt: float) -> list[dict[str, Any]]:
     """Compute the benchmark and write every result file into ``work``."""
     _clear_status()
@@ -684,7 +701,7 @@ def _run_into(work: Path, specs: list[PolicySpec], entries: list[tuple[str, list
              + f"\n(margin {100 * DOMINANCE_MARGIN:g} %; dominance.csv has every cell)\n")
     if figures:
         _stage(progress, "drawing the trace figures and the Pareto plot")
-        pics = _trace_figures(specs, entries, work, agent_dt)
+        pics = _trace_figures([s for s in specs if s.name in traced], entries, work, agent_dt)
         pics.append(_pareto(rows, specs, front, work, suite))
         text += "\n" + "\n".join(f"![{p.stem}]({p.name})" for p in pics) + "\n"
     text += f"\n({time.perf_counter() - t0:.0f} s)\n"
@@ -709,6 +726,9 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--overwrite", action="store_true",
                    help="replace an existing --out (as a whole, at the end of the run)")
     p.add_argument("--no-figures", action="store_true", help="skip the PNG figures")
+    p.add_argument("--trace-policies", default=None, metavar="A,B,...",
+                   help="the policies the trace figures show, a subset of --policies "
+                        "(default: all; the tables and the Pareto plot always have all)")
     p.add_argument("--dominance", action="store_true",
                    help="also print, per scenario, the constant of the grid that dominates each "
                         "policy on both objectives (report.md and dominance.csv always have it)")
@@ -719,7 +739,7 @@ def main(argv: list[str] | None = None) -> int:
     finished = False  # the results are in place (a Ctrl-C while printing them loses nothing)
     try:
         summary = run(a.policies, a.suite, a.seeds, a.rate, a.jobs, a.out, a.overwrite,
-                      not a.no_figures, trust=a.trust_model)
+                      not a.no_figures, trust=a.trust_model, trace_policies=a.trace_policies)
         finished = True
         report = (Path(a.out) / "report.md").read_text().split("\n\n![")[0]
         if not a.dominance:

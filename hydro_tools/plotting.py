@@ -38,11 +38,19 @@ def new_figure(figsize: tuple[float, float], **subplots: Any) -> tuple[Figure, A
     return fig, fig.subplots(**subplots)
 
 
+#: policies drawn first, under the others (references that would hide them)
+DRAWN_FIRST = ("oracle_const", "edobc")
+
+
 def trace_figure(runs: Mapping[str, Mapping[str, np.ndarray]], title: str,
                  delta_frac: float = 0.1, valve: bool = True) -> Figure:
     """Stacked panels, runs overlaid, laid out like the paper's Figs. 11-14: (a) load
     command, (b) velocity command, adjusted command and velocity, (c) velocity
     tracking error, (d) load force with its band, and (e) the valve command.
+
+    Each run has its policy's colour (:func:`policy_color`, the same in every figure);
+    ``oracle_const`` and ``edobc`` are drawn first, under the others; one legend, outside
+    the panels on the right, names the policies and the line styles.
 
     Args:
         runs: label -> traces (the keys of ``run_scenario(...).traces``).
@@ -51,30 +59,33 @@ def trace_figure(runs: Mapping[str, Mapping[str, np.ndarray]], title: str,
         valve: False drops panel (e), as in the paper.
     """
     n = 5 if valve else 4
-    fig, axes = new_figure((8.0, 2.0 * n), nrows=n, ncols=1, sharex=True)
+    fig, axes = new_figure((9.5, 2.0 * n), nrows=n, ncols=1, sharex=True)
     first = next(iter(runs.values()))
     t = first["t"]
     axes[0].plot(t, first["load_command"], color="k")
     axes[0].set_ylabel("(a) load cmd\nu_l [V]")
-    axes[1].plot(t, 1e3 * first["velocity_command"], color="k", ls="--", lw=1.2,
-                 label="command")
-    band_drawn = False
-    for label, tr in runs.items():
-        line, = axes[1].plot(t, 1e3 * tr["velocity"], lw=0.8, label=f"{label}: velocity")
+    handles = axes[1].plot(t, 1e3 * first["velocity_command"], color="k", ls="--", lw=1.2,
+                           label="velocity command")
+    fd = 1e-3 * first["load_force_nominal"]
+    handles.append(axes[3].fill_between(t, fd * (1 - delta_frac), fd * (1 + delta_frac),
+                                        color="0.85", label="allowed band F_Ld ± δ"))
+    handles += axes[3].plot(t, fd, color="0.4", lw=0.8, ls="--", label="F_Ld")
+    adjusted = False
+    order = sorted(runs, key=lambda name: name not in DRAWN_FIRST)  # stable: else as given
+    for label in order:
+        tr = runs[label]
+        color = policy_color(label)
+        handles += axes[1].plot(t, 1e3 * tr["velocity"], lw=0.8, color=color, label=label)
         if not np.array_equal(tr["velocity_adjusted"], tr["velocity_command"]):
-            axes[1].plot(t, 1e3 * tr["velocity_adjusted"], lw=1.2, ls=":", color=line.get_color(),
-                         label=f"{label}: adjusted command")
-        axes[2].plot(t, 1e3 * (tr["velocity_command"] - tr["velocity"]), lw=0.8,
-                     color=line.get_color(), label=label)
-        axes[3].plot(t, 1e-3 * tr["load_force"], lw=0.8, color=line.get_color(), label=label)
+            axes[1].plot(t, 1e3 * tr["velocity_adjusted"], lw=1.2, ls=":", color=color)
+            adjusted = True
+        axes[2].plot(t, 1e3 * (tr["velocity_command"] - tr["velocity"]), lw=0.8, color=color)
+        axes[3].plot(t, 1e-3 * tr["load_force"], lw=0.8, color=color)
         if valve:
-            axes[4].plot(t, tr["valve"], lw=0.6, color=line.get_color(), label=label)
-        if not band_drawn:
-            fd = 1e-3 * tr["load_force_nominal"]
-            axes[3].fill_between(t, fd * (1 - delta_frac), fd * (1 + delta_frac), color="0.85",
-                                 label="allowed band F_Ld ± δ")
-            axes[3].plot(t, fd, color="0.4", lw=0.8, ls="--", label="F_Ld")
-            band_drawn = True
+            axes[4].plot(t, tr["valve"], lw=0.6, color=color)
+    if adjusted:
+        handles += axes[1].plot([], [], color="0.3", ls=":", lw=1.2,
+                                label="adjusted command (dotted, its policy's colour)")
     axes[1].set_ylabel("(b) velocity\n[mm/s]")
     axes[2].set_ylabel("(c) error ẋd − x2\n[mm/s]")
     axes[3].set_ylabel("(d) load force\n[kN]")
@@ -83,8 +94,7 @@ def trace_figure(runs: Mapping[str, Mapping[str, np.ndarray]], title: str,
     axes[-1].set_xlabel("time [s]")
     for ax in axes:
         ax.grid(True, lw=0.3)
-    for ax in axes[1:]:
-        ax.legend(fontsize=7, loc="best")
+    fig.legend(handles=handles, loc="outside right upper", fontsize=7)
     fig.suptitle(title)
     return fig
 

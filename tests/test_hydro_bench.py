@@ -485,3 +485,38 @@ def test_no_five_seconds_of_work_pass_without_a_word(tmp_path: Path) -> None:
     assert worst[0] < 5.0, (f"{worst[0]:.1f} s of work ({worst[1]:.1f} s of wall time) after "
                             f"{worst[2].decode(errors='replace')!r}")
     assert len(marks) > 20  # the stages and the bars did write
+
+
+def test_trace_figures_have_stable_colours_and_one_legend_outside() -> None:
+    """Each policy has its colour of every figure, the references are drawn under the
+    others, and the one legend sits outside every panel."""
+    import matplotlib.colors as mcolors
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+    from hydro_env import run_scenario
+    from hydro_env.tools.plotting import policy_color, trace_figure
+
+    tr = run_scenario("paper_fig11", schedule=(550.0, 2.4e6)).traces
+    runs = {"ppo": tr, "oracle_const": tr, "fuzzy": tr}
+    fig = trace_figure(runs, "three runs")
+    FigureCanvasAgg(fig).draw()
+    assert all(ax.get_legend() is None for ax in fig.axes)
+    (legend,) = fig.legends
+    box = legend.get_window_extent()
+    assert not any(box.overlaps(ax.get_window_extent()) for ax in fig.axes)
+    lines = [ln for ln in fig.axes[1].get_lines() if ln.get_label() in runs]
+    assert [ln.get_label() for ln in lines] == ["oracle_const", "ppo", "fuzzy"]
+    assert all(mcolors.same_color(ln.get_color(), policy_color(ln.get_label())) for ln in lines)
+    assert {t.get_text() for t in legend.get_texts()} >= {"ppo", "fuzzy", "oracle_const", "F_Ld"}
+
+
+def test_trace_policies_choose_a_subset_of_the_run(tiny_suite: Path, tmp_path: Path,
+                                                   capsys: pytest.CaptureFixture[str]) -> None:
+    specs = parse_policies("fuzzy,best_fixed")
+    assert hydro_bench._traced(specs, None) == {s.name for s in specs}
+    assert hydro_bench._traced(specs, "fuzzy") == {"fuzzy"}
+    assert main(["--policies", "fuzzy,best_fixed", "--suite", str(tiny_suite), "--out",
+                 str(tmp_path / "o"), "--trace-policies", "fuzzy,ppo"]) == 2
+    err = capsys.readouterr().err.strip()
+    assert "--trace-policies: ppo: not among this run's policies" in err and "\n" not in err
+    assert not (tmp_path / "o").exists()
