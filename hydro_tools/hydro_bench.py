@@ -505,7 +505,7 @@ def _check_models(specs: list[PolicySpec], rate: int, progress: bool = False) ->
     for spec in models:
         _status(progress, f"loading {spec.name} ({Path(spec.arg).name}) to check its interface")
         try:
-            policy, env_kwargs = build_policy(spec)
+            policy, env_kwargs = built = build_policy(spec)
         except Exception as exc:  # noqa: BLE001 - any failure to load is the same bad input
             first = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
             raise BenchError(f"policy {spec.arg}: cannot load it as a scheduler: {first}") from None
@@ -518,6 +518,9 @@ def _check_models(specs: list[PolicySpec], rate: int, progress: bool = False) ->
             raise BenchError(f"policy {spec.arg}: a model for observations {obs} and actions "
                              f"{act}; its sidecar's environment ({kind!r} observation) has "
                              f"{want[0]} and {want[1]}")
+        key = _build_key(spec)
+        if key is not None:  # the jobs of this process use it, not a second load
+            _BUILT[key] = built
         trained_dt = float(env_kwargs.get("agent_dt", 0.01))
         if abs(trained_dt - 1.0 / rate) > 1e-12:
             raise BenchError(f"policy {spec.arg}: trained at agent_dt = {trained_dt} s, so it "

@@ -141,8 +141,12 @@ def test_the_speed_page_is_the_rendered_results_file() -> None:
         assert name in speed.ORDER
     for tool in re.findall(r"-m hydro_env\.tools\.(bench_(?!make)\w+)", makefile):
         assert tool in data["sections"], tool
+    # every make target that make bench-tests times, but the test run itself: that one is
+    # recorded only once a whole run (this test included) has passed, so it cannot be asked
+    # for here; its section, when there, is held to the rendering like every other
     for target in re.findall(r"-m hydro_env\.tools\.bench_make --target (\w+)", makefile):
-        assert f"make_{target}" in data["sections"], target
+        if target != "test":
+            assert f"make_{target}" in data["sections"], target
 
 
 #: a speed figure: a number with a rate or a time per operation

@@ -451,6 +451,7 @@ def _cpu_seconds(pid: int) -> float:
     return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
 
 
+@pytest.mark.slow  # a timing: on a busy 2-core host even CPU time stretches (7.2 s seen)
 @pytest.mark.skipif(not Path("/proc/self/stat").exists(), reason="reads the CPU time in /proc")
 def test_no_five_seconds_of_work_pass_without_a_word(tmp_path: Path) -> None:
     """hydro-bench on the paper suite with --jobs 1 says what it does: between two writes to
