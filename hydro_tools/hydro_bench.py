@@ -143,36 +143,29 @@ def _check_scenarios(entries: list[tuple[str, list[int]]]) -> None:
 _BUILT: dict[tuple[Any, ...], tuple[Policy | None, dict[str, Any]]] = {}
 
 
-def _build_key(spec: PolicySpec) -> tuple[Any, ...] | None:
-    """What a built policy depends on: the spec, and for a model its files as they are now
-    (a file replaced at the same path is loaded again); None: do not keep it."""
+def built_policy(spec: PolicySpec) -> tuple[Policy | None, dict[str, Any]]:
+    """The registry's policy of ``spec`` (:func:`hydro_env.agents.policies.build_policy`),
+    built once per process: a process runs many jobs of one policy (a model loads in about a
+    second), and no policy's predict keeps state between episodes. A model file replaced at
+    the same path is loaded again (its files' times and sizes are part of the key)."""
+    from hydro_env.agents.policies import build_policy
+
     key: tuple[Any, ...] = (spec.name, spec.kind, spec.arg)
-    try:
-        hash(key)
-    except TypeError:
-        return None
     if spec.kind in ("model", "trusted_model"):
         for path in (Path(spec.arg), Path(spec.arg).with_suffix(".yaml")):
-            st = path.stat()
-            key += (st.st_mtime_ns, st.st_size)
-    return key
+            # a missing file is left to build_policy, which says what it needs
+            st = path.stat() if path.is_file() else None
+            key += (None,) if st is None else (st.st_mtime_ns, st.st_size)
+    if key not in _BUILT:
+        _BUILT[key] = build_policy(spec)
+    return _BUILT[key]
 
 
 def policy_for(spec: PolicySpec, scenario: str, seeds: list[int]
                ) -> tuple[Policy | None, dict[str, Any]]:
-    """The registry's policy (:func:`hydro_env.agents.policies.build_policy`), and for
-    ``oracle_const`` the table of each seed's own constant."""
-    from hydro_env.agents.policies import build_policy
-
+    """:func:`built_policy`, and for ``oracle_const`` the table of each seed's own constant."""
     if spec.kind != "oracle_const":
-        # built once per process: a process runs many jobs of one policy (a model loads in
-        # about a second), and every policy's predict keeps no state between episodes
-        key = _build_key(spec)
-        if key is None:
-            return build_policy(spec)
-        if key not in _BUILT:
-            _BUILT[key] = build_policy(spec)
-        return _BUILT[key]
+        return built_policy(spec)
     from hydro_env.action import ActionMap
     from hydro_env.baselines.grid import TablePolicy
 
@@ -500,12 +493,10 @@ def _check_models(specs: list[PolicySpec], rate: int, progress: bool = False) ->
     _status(progress, "importing torch and stable-baselines3 for the learned models")
     import stable_baselines3  # noqa: F401 - imported here so that the line above tells the wait
 
-    from hydro_env.agents.policies import build_policy
-
     for spec in models:
         _status(progress, f"loading {spec.name} ({Path(spec.arg).name}) to check its interface")
         try:
-            policy, env_kwargs = built = build_policy(spec)
+            policy, env_kwargs = built_policy(spec)  # the one the jobs of this process use
         except Exception as exc:  # noqa: BLE001 - any failure to load is the same bad input
             first = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
             raise BenchError(f"policy {spec.arg}: cannot load it as a scheduler: {first}") from None
@@ -518,9 +509,6 @@ def _check_models(specs: list[PolicySpec], rate: int, progress: bool = False) ->
             raise BenchError(f"policy {spec.arg}: a model for observations {obs} and actions "
                              f"{act}; its sidecar's environment ({kind!r} observation) has "
                              f"{want[0]} and {want[1]}")
-        key = _build_key(spec)
-        if key is not None:  # the jobs of this process use it, not a second load
-            _BUILT[key] = built
         trained_dt = float(env_kwargs.get("agent_dt", 0.01))
         if abs(trained_dt - 1.0 / rate) > 1e-12:
             raise BenchError(f"policy {spec.arg}: trained at agent_dt = {trained_dt} s, so it "
