@@ -96,7 +96,6 @@ train: $(STAMP)
 	mkdir -p models
 	cp runs/ppo_shipped/best_model.zip models/ppo_scheduler.zip
 	cp runs/ppo_shipped/best_model.yaml models/ppo_scheduler.yaml
-	cp runs/ppo_shipped/best_model.vecnormalize.pkl models/ppo_scheduler.vecnormalize.pkl
 
 ## Reproduce the learned tables: CMA-ES on the closed-loop cost (configs/fuzzy_tuned.yaml),
 ## then the shipped agent distilled into a table (configs/fuzzy_distilled.yaml).

@@ -3,8 +3,9 @@
 The graph maps a batch of raw observations ``obs`` (float32, ``(n, n_obs)``, as the
 env the scheduler was trained in returns them: 13 entries, or 18 with
 ``observation="history"``) to the deterministic action ``action`` (float32, ``(n, 2)``,
-in [-1, 1]): the VecNormalize statistics of the sidecar, the policy network and the clip of SB3's
-``predict``. Nothing else is needed on a rig's controller: feed it the observation
+in [-1, 1]): the observation normalization (the policy's own, or for a model saved before
+policies normalized their input, the sidecar's statistics), the policy network and the
+clip of SB3's ``predict``. Nothing else is needed on a rig's controller: feed it the observation
 entries of ``docs/env.md`` every 10 ms (the history kind's entries are four first-order
 low-passes that the rig runs beside its controller, ``hydro_env.features``) and apply
 ``hydro_env.ActionMap.to_impedance`` (or its two-line formula) to the output. The
@@ -77,9 +78,11 @@ def _torch_module(sched: LearnedScheduler) -> Any:
         raise ValueError(f"cannot export a {algo} model (PPO, SAC, TQC or TD3)")
 
     n_obs = obs_dim(sched)
-    mean = np.zeros(n_obs) if sched.obs_mean is None else sched.obs_mean
-    scale = np.ones(n_obs) if sched.obs_var is None else np.sqrt(sched.obs_var + sched.epsilon)
-    clip = float(sched.clip_obs) if sched.obs_mean is not None else float("inf")
+    # a policy that normalizes its own input (NormalizedObs) has it in ``head`` already
+    mean, scale, clip = np.zeros(n_obs), np.ones(n_obs), float("inf")
+    if sched.obs_mean is not None and sched.obs_var is not None and not sched.in_policy:
+        mean, scale = sched.obs_mean, np.sqrt(sched.obs_var + sched.epsilon)
+        clip = float(sched.clip_obs)
 
     class Exported(nn.Module):
         def __init__(self) -> None:

@@ -3,8 +3,10 @@
 A trained scheduler is an SB3 model ``<name>.zip`` plus a sidecar ``<name>.yaml``
 that records how it was made (command, config, seed, steps, wall time), whether
 it is residual (its action is added to the fuzzy scheduler's), and the
-``VecNormalize`` observation statistics it was trained with. ``load_scheduler``
-returns a policy with the baselines' ``predict`` shape that applies both.
+``VecNormalize`` observation statistics it was trained with. The model normalizes its
+own input with those statistics (:mod:`hydro_env.agents.normalizing`), so a plain SB3
+``PPO.load`` acts right on raw observations; ``load_scheduler`` returns a policy with the
+baselines' ``predict`` shape that also applies the residual mode.
 """
 
 from __future__ import annotations
@@ -24,6 +26,14 @@ with deferred_sigint():
     from stable_baselines3.common.running_mean_std import RunningMeanStd
     from stable_baselines3.common.vec_env import VecEnv, VecEnvWrapper
 
+from hydro_env.agents.normalizing import (
+    CLASS_TEXT,
+    NormalizedObs,
+    policy_normalization,
+    saved_with,
+    set_normalizing,
+    vecnormalize_statistics,
+)
 from hydro_env.agents.shipped import SHIPPED_MODELS, model_file
 from hydro_env.baselines import FuzzyScheduler
 from hydro_env.config import EnvConfig
@@ -120,6 +130,9 @@ class LearnedScheduler:
 
     ``env_kwargs`` are the interface it was trained with (:data:`INTERFACE_KWARGS`: its
     observation kind, action range and step); every evaluation runs it with them.
+    ``in_policy``: the model's policy normalizes its own input (:class:`NormalizedObs`,
+    every model this version saves) with ``obs_mean``/``obs_var``, so ``predict`` hands it
+    the raw observation; otherwise (models saved before) ``predict`` normalizes first.
     """
 
     model: Any
@@ -130,12 +143,13 @@ class LearnedScheduler:
     residual: bool = False
     meta: dict[str, Any] | None = None
     env_kwargs: dict[str, Any] | None = None
+    in_policy: bool = False
 
     def __post_init__(self) -> None:
         self._fuzzy = FuzzyScheduler() if self.residual else None
 
     def normalize(self, obs: np.ndarray) -> np.ndarray:
-        """The observation as the network saw it in training."""
+        """The observation as the network's layers saw it in training (VecNormalize's)."""
         if self.obs_mean is None or self.obs_var is None:
             return obs
         z = (obs - self.obs_mean) / np.sqrt(self.obs_var + self.epsilon)
@@ -145,7 +159,8 @@ class LearnedScheduler:
                 deterministic: bool = True) -> tuple[np.ndarray, Any]:
         """SB3-style ``predict`` on one observation (n_obs,) or a batch (n, n_obs)."""
         obs = np.asarray(observation, dtype=np.float32)
-        action, state = self.model.predict(self.normalize(obs), state=state,
+        action, state = self.model.predict(obs if self.in_policy else self.normalize(obs),
+                                           state=state,
                                            episode_start=episode_start,
                                            deterministic=deterministic)
         if self._fuzzy is not None:
@@ -182,11 +197,9 @@ def sidecar_path(model_path: str | Path) -> Path:
 def write_sidecar(model_path: str | Path, meta: dict[str, Any], vecnorm: Any | None) -> Path:
     """Write the sidecar next to a saved model (normalization statistics included)."""
     data = dict(meta)
-    if vecnorm is not None and getattr(vecnorm, "norm_obs", False):
-        data["normalization"] = {"obs_mean": vecnorm.obs_rms.mean.astype(float).tolist(),
-                                 "obs_var": vecnorm.obs_rms.var.astype(float).tolist(),
-                                 "clip_obs": float(vecnorm.clip_obs),
-                                 "epsilon": float(vecnorm.epsilon)}
+    stats = vecnormalize_statistics(vecnorm)
+    if stats is not None:
+        data["normalization"] = stats
     path = sidecar_path(model_path)
     tmp = path.with_suffix(".yaml.tmp")
     tmp.write_text(yaml.safe_dump(data, sort_keys=False))
@@ -196,7 +209,7 @@ def write_sidecar(model_path: str | Path, meta: dict[str, Any], vecnorm: Any | N
 
 #: The pickled entries an SB3 zip of this project holds, each with its safe replacement
 #: (None: SB3 rebuilds it, or it is only needed while training).
-_SAFE_ENTRIES = ("policy_class", "observation_space", "action_space", "_last_obs",
+_SAFE_ENTRIES = ("policy_class", "policy_kwargs", "observation_space", "action_space", "_last_obs",
                  "_last_episode_starts", "_last_original_obs", "ep_info_buffer",
                  "ep_success_buffer", "rollout_buffer_class", "replay_buffer_class",
                  "clip_range", "lr_schedule", "learning_rate", "train_freq",
@@ -250,20 +263,53 @@ def pickled_entries(path: str | Path) -> dict[str, str]:
             if isinstance(v, dict) and ":serialized:" in v}
 
 
-def _recorded_shape(path: str | Path, key: str) -> tuple[int, ...] | None:
-    """The shape SB3 records in plain JSON beside a pickled space (None if absent)."""
+def _json_entry(path: str | Path, key: str) -> Any:
+    """An entry of an SB3 zip's ``data`` JSON, as plain JSON (nothing is unpickled)."""
     import json
     import zipfile
 
     with zipfile.ZipFile(path) as z:
-        entry = json.loads(z.read("data")).get(key)
+        return json.loads(z.read("data")).get(key)
+
+
+def _recorded_shape(path: str | Path, key: str) -> tuple[int, ...] | None:
+    """The shape SB3 records in plain JSON beside a pickled space (None if absent)."""
+    entry = _json_entry(path, key)
     shape = entry.get("_shape") if isinstance(entry, dict) else None
     return tuple(int(v) for v in shape) if isinstance(shape, list) else None
 
 
+def safe_policy_kwargs(path: str | Path, observation: str) -> dict[str, Any]:
+    """A saved model's ``policy_kwargs`` rebuilt from the plain JSON SB3 writes beside the
+    pickle: the config's plain values and, where the file names it, the project's
+    :class:`NormalizedObs` with its statistics (checked). Anything else that is not plain
+    data is refused with ``ValueError``."""
+    entry = _json_entry(path, "policy_kwargs")
+    if not isinstance(entry, dict):
+        raise ValueError(f"{path}: its policy_kwargs are not a mapping")
+    out = {k: v for k, v in entry.items() if not k.startswith(":")}
+    extractor = out.pop("features_extractor_class", None)
+    stats = out.pop("features_extractor_kwargs", None)
+    if extractor is not None:
+        if extractor != CLASS_TEXT:
+            raise ValueError(f"{path}: its policy's features extractor is {extractor}, not "
+                             f"the project's {CLASS_TEXT}; loading it could run code from "
+                             "the file. Pass --trust-model (trust=True) only for a file you trust")
+        out["features_extractor_class"] = NormalizedObs
+        out["features_extractor_kwargs"] = checked_normalization(
+            stats, observation, f"{path}: policy_kwargs.features_extractor_kwargs")
+    # SB3 writes str(value) for what JSON cannot hold: a class or a function would show so
+    odd = sorted(k for k, v in out.items() if isinstance(v, str) and v.startswith("<"))
+    if odd:
+        raise ValueError(f"{path}: its policy_kwargs hold objects ({odd}) the project never "
+                         "writes; loading them could run code from the file. Pass "
+                         "--trust-model (trust=True) only for a file you trust")
+    return out
+
+
 def load_model(path: str | Path, algo: str, device: str = "cpu", trust: bool = False,
                schedules: dict[str, Any] | None = None,
-               observation: str = EnvConfig.observation,
+               observation: str = EnvConfig.observation, normalizing: bool = True,
                **load_kwargs: Any) -> Any:
     """An SB3 model from ``path`` without running code from the file (unless ``trust``).
 
@@ -277,6 +323,10 @@ def load_model(path: str | Path, algo: str, device: str = "cpu", trust: bool = F
     nothing is unpickled; the weights load with ``torch.load(weights_only=True)`` (SB3's
     own). A file with any other pickled entry is refused with ``ValueError``; ``trust``
     loads it the plain SB3 way.
+
+    ``normalizing`` False turns the policy's own normalization off
+    (:func:`hydro_env.agents.normalizing.set_normalizing`): a resumed run, where
+    ``VecNormalize`` normalizes.
     """
     from stable_baselines3.common.type_aliases import TrainFreq, TrainFrequencyUnit
     from stable_baselines3.common.utils import ConstantSchedule
@@ -286,7 +336,9 @@ def load_model(path: str | Path, algo: str, device: str = "cpu", trust: bool = F
     model_cls = algorithm_class(algo)
     check_zip_sizes(path)
     if trust:
-        return model_cls.load(str(path), device=device, **load_kwargs)
+        model = model_cls.load(str(path), device=device, **load_kwargs)
+        set_normalizing(model.policy, normalizing)
+        return model
     entries = pickled_entries(path)
     obs_space = observation_space(observation)
     for key, want in (("observation_space", obs_space), ("action_space", action_space())):
@@ -308,9 +360,13 @@ def load_model(path: str | Path, algo: str, device: str = "cpu", trust: bool = F
                  # SB3 would unpickle it
                  "train_freq": TrainFreq(1, TrainFrequencyUnit.STEP),
                  "target_policy_noise": 0.2, "target_noise_clip": 0.5})
+    if "policy_kwargs" in entries:  # a pickle where it holds the extractor NormalizedObs
+        safe["policy_kwargs"] = safe_policy_kwargs(path, observation)
     safe.update(schedules or {})  # a resume's own config values
     safe = {k: v for k, v in safe.items() if k in entries}
-    return model_cls.load(str(path), device=device, custom_objects=safe, **load_kwargs)
+    model = model_cls.load(str(path), device=device, custom_objects=safe, **load_kwargs)
+    set_normalizing(model.policy, normalizing)
+    return model
 
 
 def save_vecnormalize(vecnorm: Any, path: str | Path) -> Path:
@@ -332,62 +388,26 @@ def save_vecnormalize(vecnorm: Any, path: str | Path) -> Path:
     return path
 
 
-def sb3_vecnormalize_path(model_path: str | Path) -> Path:
-    """``models/x.zip`` -> ``models/x.vecnormalize.pkl``: SB3's own format, next to the model."""
-    p = Path(model_path)
-    return p.with_suffix(".vecnormalize.pkl") if p.suffix == ".zip" else p.with_name(
-        p.name + ".vecnormalize.pkl")
-
-
-def write_sb3_vecnormalize(model_path: str | Path, vecnorm: Any | None = None) -> Path:
-    """Write the model's normalization in SB3's format (``VecNormalize.save``), for standard tools.
-
-    ``VecNormalize.load(path, venv)`` (and rl-zoo3) read it back. With ``vecnorm`` None
-    the statistics come from the model's sidecar (observation normalization only, in
-    evaluation mode), as for the shipped schedulers. The file is a pickle, as SB3
-    writes it: load it only from a source you trust. The sidecar stays the record.
-    """
-    from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
-
-    target = sb3_vecnormalize_path(model_path)
-    if vecnorm is None:
-        meta = read_yaml(sidecar_path(model_path))
-        norm = meta.get("normalization") if isinstance(meta, dict) else None
-        if not norm:
-            raise ValueError(f"{sidecar_path(model_path)}: records no normalization statistics")
-        from hydro_env.env import HydroImpedanceEnv
-
-        env_kwargs = trained_env_kwargs(meta, sidecar_path(model_path))
-        venv = DummyVecEnv([lambda: HydroImpedanceEnv(**env_kwargs)])  # the model's own env
-        vecnorm = VecNormalize(venv, training=False, norm_obs=True, norm_reward=False,
-                               clip_obs=float(norm["clip_obs"]), epsilon=float(norm["epsilon"]))
-        rms = obs_statistics(vecnorm)
-        rms.mean = np.asarray(norm["obs_mean"], dtype=np.float64)
-        rms.var = np.asarray(norm["obs_var"], dtype=np.float64)
-        venv.close()
-    tmp = target.with_name(target.name + ".tmp")
-    vecnorm.save(str(tmp))
-    tmp.replace(target)
-    return target
-
-
 def save_model(model: Any, target: Path, meta: dict[str, Any], vecnorm: Any | None) -> None:
     """Save a model with its sidecar and its normalization, as one: the one way a model is
     written (:func:`load_scheduler` reads it back).
 
-    ``target`` gets the zip; beside it the sidecar (:func:`write_sidecar`, ``meta`` and the
-    statistics of ``vecnorm``) and, with a ``VecNormalize``, its JSON state and SB3's own
-    file. Ctrl-C and SIGTERM are held until all of them are in place
-    (:func:`hydro_env.tools.outdir.held_signals`), and the zip is moved into place last.
+    ``target`` gets the zip, its policy normalizing its own input with the observation
+    statistics of ``vecnorm`` (:func:`hydro_env.agents.normalizing.saved_with`: a plain
+    SB3 ``load`` acts right on raw observations); beside it the sidecar
+    (:func:`write_sidecar`, ``meta`` and the same statistics) and, with a ``VecNormalize``,
+    its JSON state (what ``--resume`` continues from). Ctrl-C and SIGTERM are held until
+    all of them are in place (:func:`hydro_env.tools.outdir.held_signals`), and the zip is
+    moved into place last.
     """
     from hydro_env.tools.outdir import held_signals
 
     with held_signals():
         tmp = target.with_name(f".{target.name}.tmp.zip")
-        model.save(str(tmp))
+        with saved_with(model, vecnormalize_statistics(vecnorm)):
+            model.save(str(tmp))
         if vecnorm is not None:
             save_vecnormalize(vecnorm, target.with_suffix(".vecnormalize.json"))
-            write_sb3_vecnormalize(target, vecnorm)  # SB3's own format, for VecNormalize.load
         write_sidecar(target, meta, vecnorm)
         tmp.replace(target)
 
@@ -446,6 +466,13 @@ def load_scheduler(path: str | Path, device: str = "cpu", trust: bool = False
         kwargs.update(checked_normalization(norm, env_kwargs["observation"], side))
     model = load_model(path, algo.lower(), device=device, trust=trust,
                        observation=env_kwargs["observation"])
+    own = policy_normalization(model)
+    if own is not None:  # the policy normalizes its input: it must be the sidecar's record
+        mine = checked_normalization(own, env_kwargs["observation"], path)
+        if not norm or any(not np.array_equal(mine[k], kwargs[k]) for k in mine):
+            raise ValueError(f"{path}: the model normalizes its input with statistics that "
+                             f"differ from those its sidecar {side.name} records")
+        kwargs["in_policy"] = True
     return LearnedScheduler(model, **kwargs)
 
 

@@ -11,7 +11,7 @@ from pathlib import Path
 __all__ = ["SHIPPED_MODELS", "model_file", "models_dir"]
 
 #: The shipped schedulers: alias -> model file in :func:`models_dir` (each with its ``.yaml``
-#: sidecar and SB3's ``_vecnormalize.pkl``), e.g. ``hydro-bench --policies ppo``.
+#: sidecar; the model normalizes its own input), e.g. ``hydro-bench --policies ppo``.
 SHIPPED_MODELS = {"ppo": "ppo_scheduler.zip"}
 
 

@@ -709,7 +709,8 @@ def build_model(spec: TrainSpec, work: Path) -> tuple[Any, Any]:
                                                            "train_freq") if k in hyper}
         model = load_model(spec.resume, spec.algo, device="cpu", trust=spec.trust_model,
                            schedules=schedules, observation=spec.env_kwargs["observation"],
-                           env=venv, tensorboard_log=str(work / "tb"))
+                           # VecNormalize normalizes while it trains, not the policy
+                           normalizing=False, env=venv, tensorboard_log=str(work / "tb"))
         return model, venv
     try:
         model = algorithm_class(spec.algo)(

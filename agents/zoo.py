@@ -77,15 +77,17 @@ def zoo_text(algo: str) -> str:
 def zoo_layout(folder: str | Path, name: str = "ppo", exp_id: int = 1) -> Path:
     """Lay a shipped scheduler out as an rl-zoo3 run: ``<folder>/<algo>/<ENV_ID>_<exp_id>/``.
 
-    The run holds the model as ``<ENV_ID>.zip`` and, in ``<ENV_ID>/``, SB3's
-    ``vecnormalize.pkl`` and a ``config.yml`` with the sidecar's config (normalization in
-    evaluation mode). Returns the run folder; an existing one is refused.
+    The run holds the model as ``<ENV_ID>.zip`` and, in ``<ENV_ID>/``, a ``config.yml``
+    with the sidecar's config. The model normalizes its own input
+    (:mod:`hydro_env.agents.normalizing`), so the config says ``normalize: false`` and
+    there is no ``vecnormalize.pkl``: rl-zoo3 hands it the raw observations. Returns the
+    run folder; an existing one is refused.
     """
     import shutil
 
     from hydro_env.yaml_files import read_yaml
 
-    from .scheduler import sb3_vecnormalize_path, shipped_model_path, sidecar_path, trained_env_kwargs
+    from .scheduler import shipped_model_path, sidecar_path, trained_env_kwargs
 
     model = shipped_model_path(name)
     meta = read_yaml(sidecar_path(model))
@@ -96,10 +98,9 @@ def zoo_layout(folder: str | Path, name: str = "ppo", exp_id: int = 1) -> Path:
     stats = run / ENV_ID
     stats.mkdir(parents=True)
     shutil.copyfile(model, run / f"{ENV_ID}.zip")
-    shutil.copyfile(sb3_vecnormalize_path(model), stats / "vecnormalize.pkl")
     config = dict(meta["config"])
     config.pop("eval_freq", None)
-    config["normalize"] = {"norm_obs": True, "norm_reward": False}
+    config["normalize"] = False  # the policy does it (a VecNormalize would do it twice)
     # the interface the model was trained with (rl_zoo3.enjoy passes it to the env)
     config["env_kwargs"] = trained_env_kwargs(meta)
     (stats / "config.yml").write_text(yaml.safe_dump(config, sort_keys=True))

@@ -54,6 +54,18 @@ def test_train_save_load_predict(tmp_path: Path, algo: str) -> None:
     assert list((out / "checkpoints").glob("*.zip"))
 
 
+def _raw_observations(n: int = 512) -> np.ndarray:
+    """Observations of a fuzzy rollout and wide uniform draws (beyond the clip of 10)."""
+    env, fuzzy = HydroImpedanceEnv(scenario="train"), FuzzyScheduler()
+    obs, _ = env.reset(seed=3)
+    rows = []
+    for _ in range(n // 2):
+        rows.append(obs)
+        obs, *_ = env.step(fuzzy.predict(obs)[0])
+    wide = np.random.default_rng(0).normal(0.0, 30.0, size=(n // 2, obs.size))
+    return np.concatenate([np.array(rows), wide]).astype(np.float32)
+
+
 def test_normalization_is_applied(tmp_path: Path) -> None:
     out = tmp_path / "run"
     train("ppo", tiny_config(tmp_path, "ppo"), timesteps=256, out=out, **FAST)
@@ -61,8 +73,69 @@ def test_normalization_is_applied(tmp_path: Path) -> None:
     obs = np.linspace(-1, 1, 13).astype(np.float32)
     z = (obs - sched.obs_mean) / np.sqrt(sched.obs_var + sched.epsilon)
     assert np.allclose(sched.normalize(obs), np.clip(z, -10, 10), atol=1e-6)
-    direct, _ = sched.model.predict(sched.normalize(obs), deterministic=True)
-    assert np.allclose(sched.predict(obs)[0], direct, atol=1e-6)
+    assert sched.in_policy  # the policy normalizes: predict hands it the raw observation
+    direct, _ = sched.model.predict(obs, deterministic=True)
+    np.testing.assert_array_equal(sched.predict(obs)[0], direct)
+
+
+def test_a_plain_sb3_load_acts_right_on_raw_observations(tmp_path: Path) -> None:
+    """``PPO.load`` of a hydro-train model, fed the env's raw observations, gives the
+    scheduler's actions bit for bit: the policy normalizes with the sidecar's statistics
+    as VecNormalize does (float64, clipped, cast to float32), and no weights change."""
+    from stable_baselines3 import PPO
+    from stable_baselines3.common.vec_env import DummyVecEnv
+
+    from hydro_env.agents.normalizing import NormalizedObs, set_normalizing
+    from hydro_env.agents.scheduler import load_vecnormalize
+
+    out = tmp_path / "run"
+    train("ppo", tiny_config(tmp_path, "ppo"), timesteps=256, out=out, **FAST)
+    obs = _raw_observations()
+    sched = load_scheduler(out / "model.zip")
+    plain = PPO.load(str(out / "model.zip"), device="cpu")  # SB3's own loading (our file)
+    assert isinstance(plain.policy.features_extractor, NormalizedObs)
+    a, _ = plain.predict(obs, deterministic=True)
+    np.testing.assert_array_equal(a, sched.predict(obs)[0])
+    # the same as SB3's VecNormalize in front of the network with its normalizer off
+    vn = load_vecnormalize(out / "model.vecnormalize.json",
+                           DummyVecEnv([lambda: HydroImpedanceEnv()]))
+    vn.training = False
+    assert set_normalizing(plain.policy, False) == 1  # PPO shares one extractor
+    np.testing.assert_array_equal(plain.predict(vn.normalize_obs(obs), deterministic=True)[0], a)
+    assert not list(out.glob("*.pkl"))  # no VecNormalize file to apply a second time
+
+
+def test_a_resumed_run_normalizes_once(tmp_path: Path) -> None:
+    """A resumed run trains on VecNormalize's observations with the policy's own
+    normalization off: its actions on them are the checkpoint's on raw observations."""
+    from hydro_env.agents.normalizing import NormalizedObs
+    from hydro_env.agents.train import TrainSpec, _vecnormalize_of, build_model, load_agent_config
+
+    out = tmp_path / "run"
+    train("ppo", tiny_config(tmp_path, "ppo"), timesteps=256, out=out, **FAST)
+    ckpt = next((out / "checkpoints").glob("rl_model_*_steps.zip"))
+    cfg, cfg_path = load_agent_config("ppo", tiny_config(tmp_path, "ppo"))
+    spec = TrainSpec(algo="ppo", config=cfg, config_file=cfg_path, scenario="train", seed=0,
+                     n_envs=2, timesteps=64, eval_freq=256, resume=ckpt,
+                     vecnormalize=_vecnormalize_of(ckpt))
+    model, venv = build_model(spec, tmp_path / "work")
+    extractors = [m for m in model.policy.modules() if isinstance(m, NormalizedObs)]
+    assert extractors and not any(m.active for m in extractors)
+    obs = _raw_observations()
+    resumed, _ = model.predict(venv.normalize_obs(obs), deterministic=True)
+    np.testing.assert_array_equal(resumed, load_scheduler(ckpt).predict(obs)[0])
+    venv.close()
+
+
+def test_a_model_whose_normalization_disagrees_with_its_sidecar_is_refused(
+        tmp_path: Path) -> None:
+    out = tmp_path / "run"
+    train("ppo", tiny_config(tmp_path, "ppo"), timesteps=256, out=out, **FAST)
+    side = read_yaml(out / "model.yaml")
+    side["normalization"]["obs_mean"][0] += 1.0
+    (out / "model.yaml").write_text(yaml.safe_dump(side))
+    with pytest.raises(ValueError, match="differ from those its sidecar"):
+        load_scheduler(out / "model.zip")
 
 
 def test_residual_mode(tmp_path: Path) -> None:
@@ -71,7 +144,7 @@ def test_residual_mode(tmp_path: Path) -> None:
     sched = load_scheduler(out / "model.zip")
     assert sched.residual
     obs = HydroImpedanceEnv(scenario="paper_fig11").reset(seed=0)[0]
-    raw, _ = sched.model.predict(sched.normalize(obs), deterministic=True)
+    raw, _ = sched.model.predict(obs, deterministic=True)  # the policy normalizes
     base, _ = FuzzyScheduler().predict(obs)
     assert np.allclose(sched.predict(obs)[0], np.clip(raw + base, -1, 1), atol=1e-6)
 
@@ -357,7 +430,9 @@ def _planted(tmp_path: Path, key: str, marker: Path) -> Path:
             data = zin.read(item)
             if item == "data":
                 d = json.loads(data)
-                d[key] = {":type:": "<class 'object'>",
+                # the payload in the pickle; the plain JSON beside it kept, as an attacker would
+                plain = {k: v for k, v in d.get(key, {}).items() if not k.startswith(":")}
+                d[key] = {**plain, ":type:": "<class 'object'>",
                           ":serialized:": base64.b64encode(cloudpickle.dumps(Payload())).decode()}
                 data = json.dumps(d).encode()
             zout.writestr(item, data)
@@ -376,6 +451,10 @@ def test_a_planted_payload_never_runs(tmp_path: Path) -> None:
     sched = load_scheduler(replaced)  # loads, with the project's own policy class
     assert sched.predict(np.zeros(13, np.float32))[0].shape == (2,)
     load_scheduler(_planted(tmp_path, "train_freq", marker))  # SAC's pickled entry, replaced
+    # the policy's kwargs (a pickle, for the extractor that normalizes): rebuilt from the JSON
+    planted = _planted(tmp_path, "policy_kwargs", marker)
+    np.testing.assert_array_equal(load_scheduler(planted).predict(np.ones(13, np.float32))[0],
+                                  sched.predict(np.ones(13, np.float32))[0])
     with pytest.raises(ValueError, match="never writes"):
         load_scheduler(extra)
     assert bench(["--policies", str(extra), "--suite", "paper_fig11", "--out",
@@ -385,6 +464,31 @@ def test_a_planted_payload_never_runs(tmp_path: Path) -> None:
     train("ppo", tiny_config(tmp_path, "ppo"), timesteps=64, resume=replaced,
           out=tmp_path / "r2", **FAST)  # resumes safely, with the project's policy class
     assert not marker.exists()
+
+
+@pytest.mark.parametrize("key,value,match", [
+    ("features_extractor_class", "<class 'evil.Extractor'>", "not the project's"),
+    ("activation_fn", "<class 'torch.nn.modules.activation.ReLU'>", "never writes")])
+def test_policy_kwargs_with_foreign_objects_are_refused_unread(tmp_path: Path, key: str,
+                                                               value: str, match: str) -> None:
+    """The safe loader rebuilds policy_kwargs from the JSON: the project's extractor only."""
+    import json
+    import shutil
+    import zipfile
+
+    src = Path(__file__).resolve().parents[1] / "models" / "ppo_scheduler.zip"
+    dst = tmp_path / "m.zip"
+    with zipfile.ZipFile(src) as zin, zipfile.ZipFile(dst, "w") as zout:
+        for item in zin.namelist():
+            data = zin.read(item)
+            if item == "data":
+                d = json.loads(data)
+                d["policy_kwargs"][key] = value
+                data = json.dumps(d).encode()
+            zout.writestr(item, data)
+    shutil.copy(src.with_suffix(".yaml"), dst.with_suffix(".yaml"))
+    with pytest.raises(ValueError, match=match):
+        load_scheduler(dst)
 
 
 def test_a_model_without_its_sidecar_is_refused(tmp_path: Path) -> None:

@@ -53,6 +53,7 @@ def test_rl_zoo3_enjoy_replays_the_shipped_scheduler_exactly(tmp_path: Path) -> 
     out = _run(["-m", "rl_zoo3.enjoy", "--algo", "ppo", "--env", "HydroImpedance-v1",
                 "--gym-packages", "hydro_env", "-f", "ship", "--exp-id", "1", "-n", "1000",
                 "--no-render", "--deterministic", "--seed", "7"], tmp_path)
+    assert "Loading running average" not in out  # the policy normalizes, not a VecNormalize
     zoo_return = float(re.search(r"Episode Reward: (-?[\d.]+)", out).group(1))
     env = gym.make("HydroImpedance-v1")
     obs, _ = env.reset(seed=7)

@@ -37,7 +37,8 @@ for mod in (hydro_env.agents, hydro_env.baselines, hydro_env.tools.hydro_bench):
 assert (hydro_env.config_dir() / "agents" / "ppo.yaml").is_file()
 from hydro_env.agents.shipped import models_dir
 assert not str(models_dir()).startswith(repo), models_dir()
-assert (models_dir() / "ppo_scheduler.vecnormalize.pkl").is_file()  # SB3's format
+# the model normalizes its own input: no VecNormalize file to apply a second time
+assert not list(models_dir().glob("*.pkl")), list(models_dir().glob("*"))
 from hydro_env.agents.zoo import ZOO_ALGOS, zoo_path
 assert all(zoo_path(a).is_file() for a in ZOO_ALGOS)  # rl-zoo3's files ship too
 # the documented loader of the shipped scheduler
@@ -50,6 +51,10 @@ for _ in range(20):
     action, _ = policy.predict(obs, deterministic=True)
     obs, reward, terminated, truncated, info = env.step(action)
 assert np.all(np.abs(action) <= 1) and np.isfinite(reward)
+# plain SB3 loading of the installed zip acts the same on the raw observation
+from stable_baselines3 import PPO
+plain = PPO.load(str(models_dir() / "ppo_scheduler.zip"), device="cpu")
+assert np.array_equal(plain.predict(obs, deterministic=True)[0], policy.predict(obs)[0])
 print("ok", len(names), hydro_env.config_dir())
 """
 
@@ -180,7 +185,8 @@ def test_installed_hydro_train_runs_its_default_config(
     assert out.returncode == 0, (out.stdout[-2000:], out.stderr[-3000:])
     side = (work / "run" / "model.yaml").read_text()
     assert "n_timesteps: 4000000" in side  # the shipped configs/agents/ppo.yaml
-    assert (work / "run" / "model.vecnormalize.pkl").is_file()
+    assert (work / "run" / "model.vecnormalize.json").is_file()  # what --resume reads
+    assert not list((work / "run").glob("*.pkl"))  # the model normalizes its own input
     assert "train_seeds:\n  - 5000" in side  # the first 8 validation draws
 
 

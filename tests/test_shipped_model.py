@@ -38,25 +38,31 @@ def test_shipped_alias_and_loader_find_the_shipped_file() -> None:
         shipped_model_path("sac")
 
 
-def test_sb3_vecnormalize_file_matches_the_sidecar() -> None:
-    """SB3's own ``VecNormalize.load`` on the shipped .pkl gives the scheduler's actions."""
+def test_a_plain_sb3_load_of_the_shipped_scheduler_gives_its_actions() -> None:
+    """``PPO.load`` of the shipped zip, given the env's raw observations, acts as
+    ``load_shipped`` does, bit for bit: the policy normalizes its own input with the
+    sidecar's statistics. No VecNormalize file ships beside it to apply them twice."""
     import gymnasium as gym
     from stable_baselines3 import PPO
-    from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
 
-    from hydro_env.agents.scheduler import sb3_vecnormalize_path
+    from hydro_env.agents.normalizing import NormalizedObs, policy_normalization
 
-    venv = DummyVecEnv([lambda: gym.make("HydroImpedance-v1")])
-    vn = VecNormalize.load(str(sb3_vecnormalize_path(MODEL)), venv)
-    assert not vn.training and vn.norm_obs
-    sched = load_scheduler(MODEL)
-    obs = np.random.default_rng(1).uniform(-1, 1, size=(256, 13)).astype(np.float32)
-    np.testing.assert_allclose(vn.normalize_obs(obs), sched.normalize(obs), rtol=0, atol=1e-6)
     model = PPO.load(str(MODEL), device="cpu")  # the repository's own file: trusted
-    a, _ = model.predict(vn.normalize_obs(obs), deterministic=True)
-    b, _ = sched.predict(obs)
-    np.testing.assert_allclose(a, b, rtol=0, atol=1e-6)
-    venv.close()
+    assert isinstance(model.policy.features_extractor, NormalizedObs)
+    side = read_yaml(MODEL.with_suffix(".yaml"))["normalization"]
+    assert policy_normalization(model) == side
+    sched = load_scheduler(MODEL)
+    env = gym.make("HydroImpedance-v1", scenario="paper_fig11")
+    obs, _ = env.reset(seed=0)
+    rows = []
+    for _ in range(300):
+        rows.append(obs)
+        obs, *_ = env.step(sched.predict(obs)[0])
+    raw = np.concatenate([np.array(rows, dtype=np.float32),
+                          np.random.default_rng(1).normal(0, 30, size=(256, 13)).astype(np.float32)])
+    a, _ = model.predict(raw, deterministic=True)
+    np.testing.assert_array_equal(a, sched.predict(raw)[0])
+    assert not list(MODEL.parent.glob("*.pkl"))
 
 
 def test_shipped_model_beats_the_baselines_on_average() -> None:
