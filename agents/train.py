@@ -80,7 +80,7 @@ def selection_key(result: dict[str, Any], best_fixed_cost: float) -> tuple[float
     (never dominated there) at a cost close to best_fixed's.
     """
     figs = result.get("figures_dominated")
-    cost = float(result["cost"])
+    cost = float(result["total_cost"])
     if cost <= SELECTION_BAR * best_fixed_cost:
         return (0.0, 0.0 if figs is None else float(len(figs)), cost)
     return (1.0, 0.0, cost)
@@ -122,7 +122,7 @@ def schedule_of(key: str, value: Any, where: str = "config") -> Any:
 
 
 def _summary(metrics: list[dict[str, float]]) -> dict[str, float]:
-    keys = ("cost", "velocity_rmse_mm_s", "force_violation_rms_kN")
+    keys = ("total_cost", "velocity_rmse_mm_s", "force_violation_rms_kN")
     return {k: float(np.mean([m[k] for m in metrics])) for k in keys}
 
 
@@ -629,8 +629,8 @@ class ValidationCallback(BaseCallback):
         if self.print_lines:
             dom = "" if figs is None else (
                 f", figures a constant dominates: {', '.join(figs) or 'none'}")
-            print(f"[{steps:>9d} steps] checkpoint validation cost {res['cost']:.3f} "
-                  f"(fuzzy {fuzzy_val['cost']:.3f}){dom}", flush=True)
+            print(f"[{steps:>9d} steps] checkpoint validation cost {res['total_cost']:.3f} "
+                  f"(fuzzy {fuzzy_val['total_cost']:.3f}){dom}", flush=True)
         return True
 
 
@@ -748,7 +748,7 @@ def _train_into(work: Path, folder: Any, spec: TrainSpec) -> dict[str, Any]:
     meta = sidecar_record(spec, fuzzy_val, best_fixed_val)
     t0 = time.perf_counter()
     validation = ValidationCallback(work, meta, spec.eval_freq, spec.checked,
-                                    best_fixed_val["cost"], spec.residual, spec.verbose, t0)
+                                    best_fixed_val["total_cost"], spec.residual, spec.verbose, t0)
     start_steps = model.num_timesteps
     interrupted_by: KeyboardInterrupt | None = None
     try:
@@ -778,8 +778,8 @@ def _train_into(work: Path, folder: Any, spec: TrainSpec) -> dict[str, Any]:
     if spec.verbose:
         print(f"saved {target.name} (+ sidecar)")
         print(f"trained {steps} steps in {wall:.1f} s: {steps / max(wall, 1e-9):,.0f} steps/s")
-        print(f"validation cost: final model {final['cost']:.3f}, fuzzy {fuzzy_val['cost']:.3f}, "
-              f"best_fixed {meta['best_fixed_validation']['cost']:.3f}")
+        print(f"validation cost: final model {final['total_cost']:.3f}, fuzzy {fuzzy_val['total_cost']:.3f}, "
+              f"best_fixed {meta['best_fixed_validation']['total_cost']:.3f}")
         print("(a checkpoint is validated as its step count is reached, inside a rollout, so "
               "its weights are those before that rollout's update; the final model has had "
               "it: the two costs differ even at the same step count)")
@@ -790,9 +790,24 @@ def _train_into(work: Path, folder: Any, spec: TrainSpec) -> dict[str, Any]:
 # --------------------------------------------------------------------------- selection
 
 
+def renamed_summaries(meta: dict[str, Any]) -> dict[str, Any]:
+    """A sidecar with its validation summaries in today's names: a sidecar written before
+    the metric ``cost`` was named ``total_cost`` (hydro_env.metrics.RENAMED_METRICS) reads
+    as one written now."""
+    from hydro_env.metrics import RENAMED_METRICS
+
+    for key in ("validation_result", "fuzzy_validation", "best_fixed_validation"):
+        summary = meta.get(key)
+        if isinstance(summary, dict):
+            for old, new in RENAMED_METRICS.items():
+                if old in summary and new not in summary:
+                    summary[new] = summary.pop(old)
+    return meta
+
+
 def run_checkpoints(run: str | Path) -> list[tuple[Path, dict[str, Any]]]:
     """The checkpoints of a hydro-train run with their sidecars (validated ones only), in
-    step order."""
+    step order; sidecars of earlier versions read in today's names (:func:`renamed_summaries`)."""
     from .scheduler import sidecar_path
 
     run = Path(run)
@@ -800,11 +815,13 @@ def run_checkpoints(run: str | Path) -> list[tuple[Path, dict[str, Any]]]:
         raise FileNotFoundError(f"{run}: no checkpoints/ folder (not a hydro-train run)")
     # the run's own record of best_fixed's validation cost, for checkpoints saved without it
     final = read_yaml(run / "model.yaml") if (run / "model.yaml").is_file() else {}
+    final = renamed_summaries(final) if isinstance(final, dict) else {}
     out = []
     for zip_path in (run / "checkpoints").glob("rl_model_*_steps.zip"):
         meta = read_yaml(sidecar_path(zip_path)) if sidecar_path(zip_path).is_file() else None
         if not isinstance(meta, dict) or not isinstance(meta.get("validation_result"), dict):
             continue
+        meta = renamed_summaries(meta)
         meta.setdefault("best_fixed_validation", (final or {}).get("best_fixed_validation"))
         if isinstance(meta["best_fixed_validation"], dict):
             out.append((zip_path, meta))
@@ -819,9 +836,10 @@ def select(runs: Sequence[str | Path]) -> list[dict[str, Any]]:
         for path, meta in run_checkpoints(run):
             res = meta["validation_result"]
             rows.append({"run": str(run), "checkpoint": str(path), "steps": int(meta["steps"]),
-                         "cost": float(res["cost"]), "figures_dominated": res.get("figures_dominated"),
-                         "best_fixed_cost": float(meta["best_fixed_validation"]["cost"]),
-                         "key": selection_key(res, float(meta["best_fixed_validation"]["cost"]))})
+                         "total_cost": float(res["total_cost"]),
+                         "figures_dominated": res.get("figures_dominated"),
+                         "best_fixed_cost": float(meta["best_fixed_validation"]["total_cost"]),
+                         "key": selection_key(res, float(meta["best_fixed_validation"]["total_cost"]))})
     if not rows:
         raise ValueError("no validated checkpoints in " + ", ".join(map(str, runs)))
     rows.sort(key=lambda r: r["key"])
@@ -904,7 +922,7 @@ def _sweep_into(work: Path, algo: str, seeds: list[int], jobs: int, backend: str
     else:
         raise ValueError(f"unknown backend {backend!r}; choose local or ray")
     rows.sort(key=lambda r: r["seed"])
-    cols = ["seed", "cost", "velocity_rmse_mm_s", "force_violation_rms_kN", "steps_per_s",
+    cols = ["seed", "total_cost", "velocity_rmse_mm_s", "force_violation_rms_kN", "steps_per_s",
             "wall_time_s", "out"]
     for r in rows:  # the seed folders' final place
         r["out"] = str(Path(r["out"]).name)
@@ -982,8 +1000,8 @@ def _select_main(argv: list[str]) -> int:
     for r in sorted(rows, key=lambda r: (r["run"], r["steps"])):
         figs = r["figures_dominated"]
         mark = " **(pick)**" if r["rank"] == 1 else (" (best of run)" if r["best_of_run"] else "")
-        print(f"| {r['rank']}{mark} | {r['run']} | {r['steps']} | {r['cost']:.3f} | "
-              f"{r['cost'] / r['best_fixed_cost']:.3f} | "
+        print(f"| {r['rank']}{mark} | {r['run']} | {r['steps']} | {r['total_cost']:.3f} | "
+              f"{r['total_cost'] / r['best_fixed_cost']:.3f} | "
               f"{'not checked' if figs is None else (', '.join(figs) or 'none')} |")
     print(f"pick: {rows[0]['checkpoint']} ({SELECTED_ON})")
     return 0
@@ -1009,9 +1027,9 @@ def main(argv: list[str] | None = None) -> int:
             print("| seed | validation cost | velocity_rmse_mm_s | force_violation_rms_kN | steps/s |")
             print("|---|---|---|---|---|")
             for r in rows:
-                print(f"| {r['seed']} | {r['cost']:.3f} | {r['velocity_rmse_mm_s']:.3f} | "
+                print(f"| {r['seed']} | {r['total_cost']:.3f} | {r['velocity_rmse_mm_s']:.3f} | "
                       f"{r['force_violation_rms_kN']:.3f} | {r['steps_per_s']:,.0f} |")
-            costs = [r["cost"] for r in rows]
+            costs = [r["total_cost"] for r in rows]
             print(f"mean validation cost over {len(rows)} seeds: {np.mean(costs):.3f} "
                   f"(std {np.std(costs):.3f}); table in {Path(a.out) / 'sweep.csv'}")
             return 0

@@ -60,8 +60,8 @@ def grid_search(action_range: str = "wide", n_m: int = 11, n_b: int = 25,
     for j, (m_c, b_c) in enumerate(pairs):
         points.append({"m_c": m_c, "b_c": b_c,
                        **{k: float(v[:, j].mean()) for k, v in res.items()}})
-    best = min(points, key=lambda p: p["cost"])  # first minimum in grid order
-    return {"m_c": best["m_c"], "b_c": best["b_c"], "cost": best["cost"],
+    best = min(points, key=lambda p: p["total_cost"])  # first minimum in grid order
+    return {"m_c": best["m_c"], "b_c": best["b_c"], "total_cost": best["total_cost"],
             "action_range": action_range, "scenario": scenario, "grid": [n_m, n_b],
             "seeds": f"{min(seeds)}..{max(seeds)}", "points": points}
 

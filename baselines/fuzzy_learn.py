@@ -174,7 +174,7 @@ def table_cost(x: np.ndarray, seeds: Sequence[int], impedance: ImpedanceParams |
 
     coder = TableCoder(impedance or ImpedanceParams.default())
     policy = FuzzyScheduler(coder.decode(x), impedance=coder.impedance)
-    return float(np.mean([m["cost"] for m in suite_metrics(policy, validation_suite(seeds, paper))]))
+    return float(np.mean([m["total_cost"] for m in suite_metrics(policy, validation_suite(seeds, paper))]))
 
 
 def validation_cost(x: np.ndarray, seeds: Sequence[int] = VALIDATION_SEEDS,

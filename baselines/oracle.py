@@ -43,7 +43,7 @@ ENV = {k: getattr(EnvConfig(), k) for k in ("agent_dt", "action_range", "reward"
 
 
 #: The metrics of the constant front, per scenario and grid point.
-FRONT_METRICS = ("velocity_rmse_mm_s", "force_violation_rms_kN", "cost")
+FRONT_METRICS = ("velocity_rmse_mm_s", "force_violation_rms_kN", "total_cost")
 
 
 def grid_survey(entries: Suite, n_m: int = GRID_M, n_b: int = GRID_B, progress: bool = True,
@@ -65,11 +65,11 @@ def grid_survey(entries: Suite, n_m: int = GRID_M, n_b: int = GRID_B, progress: 
         label = scenario_label(scenario)
         res = grid_metrics(scenario, seeds, actions, progress=progress,
                            desc=f"constant grid, {label}", agent_dt=agent_dt)
-        cost = res["cost"]
+        cost = res["total_cost"]
         for i, s in enumerate(seeds):
             j = int(np.argmin(cost[i]))
             rows.append({"scenario": label, "seed": int(s), "m_c": pairs[j][0],
-                         "b_c": pairs[j][1], "cost": float(cost[i, j])})
+                         "b_c": pairs[j][1], "total_cost": float(cost[i, j])})
         front[label] = {"episodes": len(seeds),
                         **{m: [float(v) for v in res[m].mean(axis=0)] for m in FRONT_METRICS}}
     grid = {"points": [[float(m), float(b)] for m, b in pairs], "scenarios": front}

@@ -93,7 +93,7 @@ def _evaluate(triples: list[tuple[float, float, float]], seeds: list[int], amap:
                      for m, bo, bu in triples])
     res = grid_metrics("train", seeds, rows, policy_of=SwitchingTable, progress=progress,
                        desc=desc)
-    return res["cost"].mean(axis=0)
+    return res["total_cost"].mean(axis=0)
 
 
 def tune(masses: list[float], n_b: int = 13, seeds: int = 200, sweeps: int = 3,
@@ -116,7 +116,7 @@ def tune(masses: list[float], n_b: int = 13, seeds: int = 200, sweeps: int = 3,
     best = tuple(float(v) for v in start)
     history = []
     best_cost = float(_evaluate([best], seed_list, amap, False, "start")[0])  # type: ignore[list-item]
-    history.append({"m_c": best[0], "b_over": best[1], "b_under": best[2], "cost": best_cost})
+    history.append({"m_c": best[0], "b_over": best[1], "b_under": best[2], "total_cost": best_cost})
     for sweep in range(sweeps):
         changed = False
         for axis, values in ((1, bs), (2, bs), (0, masses)):
@@ -127,10 +127,10 @@ def tune(masses: list[float], n_b: int = 13, seeds: int = 200, sweeps: int = 3,
             if costs[k] < best_cost:
                 best, best_cost, changed = cands[k], float(costs[k]), True
                 history.append({"m_c": best[0], "b_over": best[1], "b_under": best[2],
-                                "cost": best_cost})
+                                "total_cost": best_cost})
         if not changed:
             break
-    return {"m_c": best[0], "b_over": best[1], "b_under": best[2], "cost": best_cost,
+    return {"m_c": best[0], "b_over": best[1], "b_under": best[2], "total_cost": best_cost,
             "seeds": f"{seed_list[0]}..{seed_list[-1]}", "path": history}
 
 

@@ -5,7 +5,7 @@ command: python -m hydro_env.tools.best_fixed --range wide --grid-m 11 --grid-b 
   200 --out configs/best_fixed.yaml
 m_c: 100.0
 b_c: 56234.13251903491
-cost: 5.4336640078919185
+total_cost: 5.4336640078919185
 action_range: wide
 scenario: train
 grid:
@@ -21,7 +21,7 @@ points:
   force_violation_peak_kN: 14.898317275356208
   time_out_of_band_frac: 0.665413244980767
   valve_rms_V: 7.65263582451273
-  cost: 23.703116081149282
+  total_cost: 23.703116081149282
 - m_c: 1.0
   b_c: 177.82794100389228
   velocity_rmse_mm_s: 503.5974287777054
@@ -30,7 +30,7 @@ points:
   force_violation_peak_kN: 17.057300751573848
   time_out_of_band_frac: 0.6203550266975052
   valve_rms_V: 7.1780913012285215
-  cost: 22.407178631909364
+  total_cost: 22.407178631909364
 - m_c: 1.0
   b_c: 316.2277660168379
   velocity_rmse_mm_s: 504.89333219940426
@@ -39,7 +39,7 @@ points:
   force_violation_peak_kN: 18.428516919959936
   time_out_of_band_frac: 0.57536037007026
   valve_rms_V: 6.607728988090766
-  cost: 20.89796928476411
+  total_cost: 20.89796928476411
 - m_c: 1.0
   b_c: 562.341325190349
   velocity_rmse_mm_s: 415.2373745647778
@@ -48,7 +48,7 @@ points:
   force_violation_peak_kN: 16.913717430923807
   time_out_of_band_frac: 0.5162403694058311
   valve_rms_V: 5.623972330948468
-  cost: 17.680429557999936
+  total_cost: 17.680429557999936
 - m_c: 1.0
   b_c: 1000.0
   velocity_rmse_mm_s: 234.8380359139483
@@ -57,7 +57,7 @@ points:
   force_violation_peak_kN: 12.244809783942603
   time_out_of_band_frac: 0.4296681481866482
   valve_rms_V: 3.839172934414082
-  cost: 11.768509422273636
+  total_cost: 11.768509422273636
 - m_c: 1.0
   b_c: 1778.2794100389228
   velocity_rmse_mm_s: 129.48493735338545
@@ -66,7 +66,7 @@ points:
   force_violation_peak_kN: 8.77818775413638
   time_out_of_band_frac: 0.38574147419804744
   valve_rms_V: 2.570253140319678
-  cost: 8.214153939575322
+  total_cost: 8.214153939575322
 - m_c: 1.0
   b_c: 3162.2776601683795
   velocity_rmse_mm_s: 96.37981932943104
@@ -75,7 +75,7 @@ points:
   force_violation_peak_kN: 7.595021898861234
   time_out_of_band_frac: 0.37570930956394366
   valve_rms_V: 2.112201493043039
-  cost: 7.081820354665072
+  total_cost: 7.081820354665072
 - m_c: 1.0
   b_c: 5623.413251903491
   velocity_rmse_mm_s: 52.89165702124767
@@ -84,7 +84,7 @@ points:
   force_violation_peak_kN: 5.466769154933755
   time_out_of_band_frac: 0.3710841708860759
   valve_rms_V: 1.7493861290768136
-  cost: 6.391529937536263
+  total_cost: 6.391529937536263
 - m_c: 1.0
   b_c: 10000.0
   velocity_rmse_mm_s: 17.635746936662056
@@ -93,7 +93,7 @@ points:
   force_violation_peak_kN: 2.5764231707040692
   time_out_of_band_frac: 0.37274459064318366
   valve_rms_V: 1.4420682048698097
-  cost: 5.83175631823247
+  total_cost: 5.83175631823247
 - m_c: 1.0
   b_c: 17782.794100389227
   velocity_rmse_mm_s: 11.206943040862198
@@ -102,7 +102,7 @@ points:
   force_violation_peak_kN: 1.1448732618192075
   time_out_of_band_frac: 0.40081654978354975
   valve_rms_V: 1.3613494541476525
-  cost: 5.635255168849199
+  total_cost: 5.635255168849199
 - m_c: 1.0
   b_c: 31622.776601683792
   velocity_rmse_mm_s: 10.836869098677063
@@ -111,7 +111,7 @@ points:
   force_violation_peak_kN: 1.2482210006623344
   time_out_of_band_frac: 0.4260996434735707
   valve_rms_V: 1.3512489486056838
-  cost: 5.51903711607762
+  total_cost: 5.51903711607762
 - m_c: 1.0
   b_c: 56234.13251903491
   velocity_rmse_mm_s: 10.417505017410509
@@ -120,7 +120,7 @@ points:
   force_violation_peak_kN: 1.627701202474138
   time_out_of_band_frac: 0.45854014171123
   valve_rms_V: 1.3398966893001898
-  cost: 5.438768272627451
+  total_cost: 5.438768272627451
 - m_c: 1.0
   b_c: 100000.0
   velocity_rmse_mm_s: 9.797687248074142
@@ -129,7 +129,7 @@ points:
   force_violation_peak_kN: 2.6068871072784594
   time_out_of_band_frac: 0.4772538157894736
   valve_rms_V: 1.3225234818703604
-  cost: 5.474724027134839
+  total_cost: 5.474724027134839
 - m_c: 1.0
   b_c: 177827.94100389228
   velocity_rmse_mm_s: 8.899207197450353
@@ -138,7 +138,7 @@ points:
   force_violation_peak_kN: 3.970860960346405
   time_out_of_band_frac: 0.48886155327868847
   valve_rms_V: 1.296970394584334
-  cost: 5.711806057316823
+  total_cost: 5.711806057316823
 - m_c: 1.0
   b_c: 316227.7660168379
   velocity_rmse_mm_s: 7.704179762147044
@@ -147,7 +147,7 @@ points:
   force_violation_peak_kN: 5.469766939782711
   time_out_of_band_frac: 0.488245
   valve_rms_V: 1.2641223068149074
-  cost: 6.094698535832375
+  total_cost: 6.094698535832375
 - m_c: 1.0
   b_c: 562341.3251903491
   velocity_rmse_mm_s: 6.290700488493195
@@ -156,7 +156,7 @@ points:
   force_violation_peak_kN: 7.5069563565931094
   time_out_of_band_frac: 0.476491
   valve_rms_V: 1.2289075749113794
-  cost: 6.421087684054004
+  total_cost: 6.421087684054004
 - m_c: 1.0
   b_c: 1000000.0
   velocity_rmse_mm_s: 4.8281114618491054
@@ -165,7 +165,7 @@ points:
   force_violation_peak_kN: 9.704326241845672
   time_out_of_band_frac: 0.469978
   valve_rms_V: 1.198486964802827
-  cost: 6.507518769632084
+  total_cost: 6.507518769632084
 - m_c: 1.0
   b_c: 1778279.410038923
   velocity_rmse_mm_s: 3.5065813334340934
@@ -174,7 +174,7 @@ points:
   force_violation_peak_kN: 11.881775394266047
   time_out_of_band_frac: 0.47491
   valve_rms_V: 1.1781201814407736
-  cost: 6.33845085131901
+  total_cost: 6.33845085131901
 - m_c: 1.0
   b_c: 3162277.660168379
   velocity_rmse_mm_s: 2.4552991713489707
@@ -183,7 +183,7 @@ points:
   force_violation_peak_kN: 13.910523697136925
   time_out_of_band_frac: 0.48127849999999994
   valve_rms_V: 1.1685597579725862
-  cost: 6.054195969961878
+  total_cost: 6.054195969961878
 - m_c: 1.0
   b_c: 5623413.251903491
   velocity_rmse_mm_s: 1.7110875858372687
@@ -192,7 +192,7 @@ points:
   force_violation_peak_kN: 15.650447568510176
   time_out_of_band_frac: 0.486719
   valve_rms_V: 1.1679106645025783
-  cost: 5.819686445955109
+  total_cost: 5.819686445955109
 - m_c: 1.0
   b_c: 10000000.0
   velocity_rmse_mm_s: 1.2289642096907423
@@ -201,7 +201,7 @@ points:
   force_violation_peak_kN: 16.8043196887546
   time_out_of_band_frac: 0.4893995
   valve_rms_V: 1.1707904316534128
-  cost: 5.694942890704579
+  total_cost: 5.694942890704579
 - m_c: 1.0
   b_c: 17782794.100389227
   velocity_rmse_mm_s: 0.9584984469421246
@@ -210,7 +210,7 @@ points:
   force_violation_peak_kN: 17.471876053413556
   time_out_of_band_frac: 0.49082899999999996
   valve_rms_V: 1.1736823295426664
-  cost: 5.660243269176398
+  total_cost: 5.660243269176398
 - m_c: 1.0
   b_c: 31622776.60168379
   velocity_rmse_mm_s: 0.827603244021453
@@ -219,7 +219,7 @@ points:
   force_violation_peak_kN: 17.88722992052625
   time_out_of_band_frac: 0.4915735
   valve_rms_V: 1.1759753046451193
-  cost: 5.665799608878447
+  total_cost: 5.665799608878447
 - m_c: 1.0
   b_c: 56234132.51903491
   velocity_rmse_mm_s: 0.7721010779422732
@@ -228,7 +228,7 @@ points:
   force_violation_peak_kN: 18.128145205186744
   time_out_of_band_frac: 0.4920165
   valve_rms_V: 1.1774548061717507
-  cost: 5.679895098074139
+  total_cost: 5.679895098074139
 - m_c: 1.0
   b_c: 100000000.0
   velocity_rmse_mm_s: 0.7515380362732796
@@ -237,7 +237,7 @@ points:
   force_violation_peak_kN: 18.263247080987448
   time_out_of_band_frac: 0.492264
   valve_rms_V: 1.1783037207547828
-  cost: 5.691892217349725
+  total_cost: 5.691892217349725
 - m_c: 3.1622776601683795
   b_c: 100.0
   velocity_rmse_mm_s: 326.3508585017411
@@ -246,7 +246,7 @@ points:
   force_violation_peak_kN: 11.151956869498235
   time_out_of_band_frac: 0.6572092717413064
   valve_rms_V: 7.259130972512828
-  cost: 22.623553202235925
+  total_cost: 22.623553202235925
 - m_c: 3.1622776601683795
   b_c: 177.82794100389228
   velocity_rmse_mm_s: 339.06388672462947
@@ -255,7 +255,7 @@ points:
   force_violation_peak_kN: 10.887692341665165
   time_out_of_band_frac: 0.6446364039491103
   valve_rms_V: 6.889632293119103
-  cost: 22.12748116533519
+  total_cost: 22.12748116533519
 - m_c: 3.1622776601683795
   b_c: 316.2277660168379
   velocity_rmse_mm_s: 368.6214792498486
@@ -264,7 +264,7 @@ points:
   force_violation_peak_kN: 11.984543204909796
   time_out_of_band_frac: 0.5996950869134974
   valve_rms_V: 6.6684265654029025
-  cost: 20.885274838184515
+  total_cost: 20.885274838184515
 - m_c: 3.1622776601683795
   b_c: 562.341325190349
   velocity_rmse_mm_s: 333.3213763399103
@@ -273,7 +273,7 @@ points:
   force_violation_peak_kN: 14.091722131134256
   time_out_of_band_frac: 0.5090805021557275
   valve_rms_V: 5.520540062399407
-  cost: 16.86841387332865
+  total_cost: 16.86841387332865
 - m_c: 3.1622776601683795
   b_c: 1000.0
   velocity_rmse_mm_s: 203.06036684308287
@@ -282,7 +282,7 @@ points:
   force_violation_peak_kN: 11.185950017755124
   time_out_of_band_frac: 0.41070387003664327
   valve_rms_V: 3.285811590587689
-  cost: 10.225533181997914
+  total_cost: 10.225533181997914
 - m_c: 3.1622776601683795
   b_c: 1778.2794100389228
   velocity_rmse_mm_s: 125.85900184616843
@@ -291,7 +291,7 @@ points:
   force_violation_peak_kN: 8.2761300374626
   time_out_of_band_frac: 0.38362165363624257
   valve_rms_V: 2.3059571218438073
-  cost: 7.88766548719266
+  total_cost: 7.88766548719266
 - m_c: 3.1622776601683795
   b_c: 3162.2776601683795
   velocity_rmse_mm_s: 84.90025479097382
@@ -300,7 +300,7 @@ points:
   force_violation_peak_kN: 6.905531230985723
   time_out_of_band_frac: 0.36768088784231634
   valve_rms_V: 1.9297994767566737
-  cost: 6.767947147225913
+  total_cost: 6.767947147225913
 - m_c: 3.1622776601683795
   b_c: 5623.413251903491
   velocity_rmse_mm_s: 54.146672517756684
@@ -309,7 +309,7 @@ points:
   force_violation_peak_kN: 5.650852221366767
   time_out_of_band_frac: 0.36831316666666664
   valve_rms_V: 1.716605103076143
-  cost: 6.34867188610837
+  total_cost: 6.34867188610837
 - m_c: 3.1622776601683795
   b_c: 10000.0
   velocity_rmse_mm_s: 17.442913936316558
@@ -318,7 +318,7 @@ points:
   force_violation_peak_kN: 2.5807422147954786
   time_out_of_band_frac: 0.3723356402604053
   valve_rms_V: 1.4375371219137678
-  cost: 5.826145918602549
+  total_cost: 5.826145918602549
 - m_c: 3.1622776601683795
   b_c: 17782.794100389227
   velocity_rmse_mm_s: 11.206719019746679
@@ -327,7 +327,7 @@ points:
   force_violation_peak_kN: 1.1449113829808102
   time_out_of_band_frac: 0.4008020086580087
   valve_rms_V: 1.3613179211490745
-  cost: 5.635146687686563
+  total_cost: 5.635146687686563
 - m_c: 3.1622776601683795
   b_c: 31622.776601683792
   velocity_rmse_mm_s: 10.836875530893286
@@ -336,7 +336,7 @@ points:
   force_violation_peak_kN: 1.248208250474893
   time_out_of_band_frac: 0.4261026434735707
   valve_rms_V: 1.3512489114159576
-  cost: 5.519027045700429
+  total_cost: 5.519027045700429
 - m_c: 3.1622776601683795
   b_c: 56234.13251903491
   velocity_rmse_mm_s: 10.417505017350337
@@ -345,7 +345,7 @@ points:
   force_violation_peak_kN: 1.6277012026705706
   time_out_of_band_frac: 0.45854014171123
   valve_rms_V: 1.3398966892856168
-  cost: 5.438764671315473
+  total_cost: 5.438764671315473
 - m_c: 3.1622776601683795
   b_c: 100000.0
   velocity_rmse_mm_s: 9.79768724807414
@@ -354,7 +354,7 @@ points:
   force_violation_peak_kN: 2.6068871072784607
   time_out_of_band_frac: 0.4772538157894736
   valve_rms_V: 1.3225234818703604
-  cost: 5.474720426187662
+  total_cost: 5.474720426187662
 - m_c: 3.1622776601683795
   b_c: 177827.94100389228
   velocity_rmse_mm_s: 8.899207197450353
@@ -363,7 +363,7 @@ points:
   force_violation_peak_kN: 3.970860960346405
   time_out_of_band_frac: 0.48886155327868847
   valve_rms_V: 1.296970394584334
-  cost: 5.7118024568743895
+  total_cost: 5.7118024568743895
 - m_c: 3.1622776601683795
   b_c: 316227.7660168379
   velocity_rmse_mm_s: 7.704179762147044
@@ -372,7 +372,7 @@ points:
   force_violation_peak_kN: 5.469766939782711
   time_out_of_band_frac: 0.488245
   valve_rms_V: 1.2641223068149074
-  cost: 6.0946949358325675
+  total_cost: 6.0946949358325675
 - m_c: 3.1622776601683795
   b_c: 562341.3251903491
   velocity_rmse_mm_s: 6.290700488493195
@@ -381,7 +381,7 @@ points:
   force_violation_peak_kN: 7.5069563565931094
   time_out_of_band_frac: 0.476491
   valve_rms_V: 1.2289075749113794
-  cost: 6.421084084054193
+  total_cost: 6.421084084054193
 - m_c: 3.1622776601683795
   b_c: 1000000.0
   velocity_rmse_mm_s: 4.8281114618491054
@@ -390,7 +390,7 @@ points:
   force_violation_peak_kN: 9.704326241845672
   time_out_of_band_frac: 0.469978
   valve_rms_V: 1.198486964802827
-  cost: 6.507515169632274
+  total_cost: 6.507515169632274
 - m_c: 3.1622776601683795
   b_c: 1778279.410038923
   velocity_rmse_mm_s: 3.5065813334340934
@@ -399,7 +399,7 @@ points:
   force_violation_peak_kN: 11.881775394266047
   time_out_of_band_frac: 0.47491
   valve_rms_V: 1.1781201814407736
-  cost: 6.3384472513192005
+  total_cost: 6.3384472513192005
 - m_c: 3.1622776601683795
   b_c: 3162277.660168379
   velocity_rmse_mm_s: 2.4552991713489707
@@ -408,7 +408,7 @@ points:
   force_violation_peak_kN: 13.910523697136925
   time_out_of_band_frac: 0.48127849999999994
   valve_rms_V: 1.1685597579725862
-  cost: 6.054192369962068
+  total_cost: 6.054192369962068
 - m_c: 3.1622776601683795
   b_c: 5623413.251903491
   velocity_rmse_mm_s: 1.7110875858372687
@@ -417,7 +417,7 @@ points:
   force_violation_peak_kN: 15.650447568510176
   time_out_of_band_frac: 0.486719
   valve_rms_V: 1.1679106645025783
-  cost: 5.8196828459553
+  total_cost: 5.8196828459553
 - m_c: 3.1622776601683795
   b_c: 10000000.0
   velocity_rmse_mm_s: 1.2289642096907423
@@ -426,7 +426,7 @@ points:
   force_violation_peak_kN: 16.8043196887546
   time_out_of_band_frac: 0.4893995
   valve_rms_V: 1.1707904316534128
-  cost: 5.694939290704769
+  total_cost: 5.694939290704769
 - m_c: 3.1622776601683795
   b_c: 17782794.100389227
   velocity_rmse_mm_s: 0.9584984469421246
@@ -435,7 +435,7 @@ points:
   force_violation_peak_kN: 17.471876053413556
   time_out_of_band_frac: 0.49082899999999996
   valve_rms_V: 1.1736823295426664
-  cost: 5.660239669176589
+  total_cost: 5.660239669176589
 - m_c: 3.1622776601683795
   b_c: 31622776.60168379
   velocity_rmse_mm_s: 0.827603244021453
@@ -444,7 +444,7 @@ points:
   force_violation_peak_kN: 17.88722992052625
   time_out_of_band_frac: 0.4915735
   valve_rms_V: 1.1759753046451193
-  cost: 5.665796008878638
+  total_cost: 5.665796008878638
 - m_c: 3.1622776601683795
   b_c: 56234132.51903491
   velocity_rmse_mm_s: 0.7721010779422732
@@ -453,7 +453,7 @@ points:
   force_violation_peak_kN: 18.128145205186744
   time_out_of_band_frac: 0.4920165
   valve_rms_V: 1.1774548061717507
-  cost: 5.679891498074332
+  total_cost: 5.679891498074332
 - m_c: 3.1622776601683795
   b_c: 100000000.0
   velocity_rmse_mm_s: 0.7515380362732796
@@ -462,7 +462,7 @@ points:
   force_violation_peak_kN: 18.263247080987448
   time_out_of_band_frac: 0.492264
   valve_rms_V: 1.1783037207547828
-  cost: 5.691888617349917
+  total_cost: 5.691888617349917
 - m_c: 10.0
   b_c: 100.0
   velocity_rmse_mm_s: 219.48702323450095
@@ -471,7 +471,7 @@ points:
   force_violation_peak_kN: 9.466560195724448
   time_out_of_band_frac: 0.6603283907835398
   valve_rms_V: 7.253417110635476
-  cost: 22.362764483886814
+  total_cost: 22.362764483886814
 - m_c: 10.0
   b_c: 177.82794100389228
   velocity_rmse_mm_s: 213.80612789470564
@@ -480,7 +480,7 @@ points:
   force_violation_peak_kN: 8.90114957716352
   time_out_of_band_frac: 0.6476735778090702
   valve_rms_V: 7.020532147349185
-  cost: 21.709362702193165
+  total_cost: 21.709362702193165
 - m_c: 10.0
   b_c: 316.2277660168379
   velocity_rmse_mm_s: 210.1619495835634
@@ -489,7 +489,7 @@ points:
   force_violation_peak_kN: 8.204748046999724
   time_out_of_band_frac: 0.639854338158892
   valve_rms_V: 6.764214403809749
-  cost: 21.165969928445666
+  total_cost: 21.165969928445666
 - m_c: 10.0
   b_c: 562.341325190349
   velocity_rmse_mm_s: 196.7012186145863
@@ -498,7 +498,7 @@ points:
   force_violation_peak_kN: 7.2950741448536975
   time_out_of_band_frac: 0.583599464393966
   valve_rms_V: 6.081903020595965
-  cost: 19.39175603686017
+  total_cost: 19.39175603686017
 - m_c: 10.0
   b_c: 1000.0
   velocity_rmse_mm_s: 118.64575885558342
@@ -507,7 +507,7 @@ points:
   force_violation_peak_kN: 4.742507662629906
   time_out_of_band_frac: 0.42123369586562553
   valve_rms_V: 3.797479964483658
-  cost: 11.988271561994209
+  total_cost: 11.988271561994209
 - m_c: 10.0
   b_c: 1778.2794100389228
   velocity_rmse_mm_s: 42.09040674611415
@@ -516,7 +516,7 @@ points:
   force_violation_peak_kN: 3.3449646861081193
   time_out_of_band_frac: 0.34593060495716704
   valve_rms_V: 1.7986753099896606
-  cost: 6.0412132488164465
+  total_cost: 6.0412132488164465
 - m_c: 10.0
   b_c: 3162.2776601683795
   velocity_rmse_mm_s: 42.63303432878278
@@ -525,7 +525,7 @@ points:
   force_violation_peak_kN: 4.0714625801086894
   time_out_of_band_frac: 0.3526482750537794
   valve_rms_V: 1.5999442024863293
-  cost: 5.679466185525975
+  total_cost: 5.679466185525975
 - m_c: 10.0
   b_c: 5623.413251903491
   velocity_rmse_mm_s: 37.13144283952257
@@ -534,7 +534,7 @@ points:
   force_violation_peak_kN: 3.786242908533504
   time_out_of_band_frac: 0.35811827235772353
   valve_rms_V: 1.5252033152206275
-  cost: 5.915900632665625
+  total_cost: 5.915900632665625
 - m_c: 10.0
   b_c: 10000.0
   velocity_rmse_mm_s: 15.85380798869355
@@ -543,7 +543,7 @@ points:
   force_violation_peak_kN: 1.9995254037764238
   time_out_of_band_frac: 0.36945704565923715
   valve_rms_V: 1.4036267060576733
-  cost: 5.781365003994012
+  total_cost: 5.781365003994012
 - m_c: 10.0
   b_c: 17782.794100389227
   velocity_rmse_mm_s: 11.198358248045656
@@ -552,7 +552,7 @@ points:
   force_violation_peak_kN: 0.9290955325909845
   time_out_of_band_frac: 0.40029887703141925
   valve_rms_V: 1.360015581454049
-  cost: 5.631366083088357
+  total_cost: 5.631366083088357
 - m_c: 10.0
   b_c: 31622.776601683792
   velocity_rmse_mm_s: 10.835872390408545
@@ -561,7 +561,7 @@ points:
   force_violation_peak_kN: 1.2481273456471436
   time_out_of_band_frac: 0.4260521434735707
   valve_rms_V: 1.3511307069135272
-  cost: 5.518388478846589
+  total_cost: 5.518388478846589
 - m_c: 10.0
   b_c: 56234.13251903491
   velocity_rmse_mm_s: 10.417481512693241
@@ -570,7 +570,7 @@ points:
   force_violation_peak_kN: 1.6277350698260022
   time_out_of_band_frac: 0.45853164171122995
   valve_rms_V: 1.339894054042445
-  cost: 5.4387318823770485
+  total_cost: 5.4387318823770485
 - m_c: 10.0
   b_c: 100000.0
   velocity_rmse_mm_s: 9.797689284198603
@@ -579,7 +579,7 @@ points:
   force_violation_peak_kN: 2.6068845023018876
   time_out_of_band_frac: 0.47725531578947367
   valve_rms_V: 1.322523598041549
-  cost: 5.474723462451368
+  total_cost: 5.474723462451368
 - m_c: 10.0
   b_c: 177827.94100389228
   velocity_rmse_mm_s: 8.899207197433709
@@ -588,7 +588,7 @@ points:
   force_violation_peak_kN: 3.9708609605342917
   time_out_of_band_frac: 0.48886155327868847
   valve_rms_V: 1.296970394583492
-  cost: 5.711799656513964
+  total_cost: 5.711799656513964
 - m_c: 10.0
   b_c: 316227.7660168379
   velocity_rmse_mm_s: 7.704179762147044
@@ -597,7 +597,7 @@ points:
   force_violation_peak_kN: 5.46976693978271
   time_out_of_band_frac: 0.488245
   valve_rms_V: 1.2641223068149072
-  cost: 6.094692135832662
+  total_cost: 6.094692135832662
 - m_c: 10.0
   b_c: 562341.3251903491
   velocity_rmse_mm_s: 6.290700488493195
@@ -606,7 +606,7 @@ points:
   force_violation_peak_kN: 7.5069563565931094
   time_out_of_band_frac: 0.476491
   valve_rms_V: 1.2289075749113794
-  cost: 6.4210812840542895
+  total_cost: 6.4210812840542895
 - m_c: 10.0
   b_c: 1000000.0
   velocity_rmse_mm_s: 4.8281114618491054
@@ -615,7 +615,7 @@ points:
   force_violation_peak_kN: 9.704326241845672
   time_out_of_band_frac: 0.469978
   valve_rms_V: 1.198486964802827
-  cost: 6.50751236963237
+  total_cost: 6.50751236963237
 - m_c: 10.0
   b_c: 1778279.410038923
   velocity_rmse_mm_s: 3.5065813334340934
@@ -624,7 +624,7 @@ points:
   force_violation_peak_kN: 11.881775394266047
   time_out_of_band_frac: 0.47491
   valve_rms_V: 1.1781201814407736
-  cost: 6.338444451319297
+  total_cost: 6.338444451319297
 - m_c: 10.0
   b_c: 3162277.660168379
   velocity_rmse_mm_s: 2.4552991713489707
@@ -633,7 +633,7 @@ points:
   force_violation_peak_kN: 13.910523697136925
   time_out_of_band_frac: 0.48127849999999994
   valve_rms_V: 1.1685597579725862
-  cost: 6.054189569962164
+  total_cost: 6.054189569962164
 - m_c: 10.0
   b_c: 5623413.251903491
   velocity_rmse_mm_s: 1.7110875858372687
@@ -642,7 +642,7 @@ points:
   force_violation_peak_kN: 15.650447568510176
   time_out_of_band_frac: 0.486719
   valve_rms_V: 1.1679106645025783
-  cost: 5.819680045955395
+  total_cost: 5.819680045955395
 - m_c: 10.0
   b_c: 10000000.0
   velocity_rmse_mm_s: 1.2289642096907423
@@ -651,7 +651,7 @@ points:
   force_violation_peak_kN: 16.8043196887546
   time_out_of_band_frac: 0.4893995
   valve_rms_V: 1.1707904316534128
-  cost: 5.694936490704865
+  total_cost: 5.694936490704865
 - m_c: 10.0
   b_c: 17782794.100389227
   velocity_rmse_mm_s: 0.9584984469421246
@@ -660,7 +660,7 @@ points:
   force_violation_peak_kN: 17.471876053413556
   time_out_of_band_frac: 0.49082899999999996
   valve_rms_V: 1.1736823295426664
-  cost: 5.660236869176683
+  total_cost: 5.660236869176683
 - m_c: 10.0
   b_c: 31622776.60168379
   velocity_rmse_mm_s: 0.827603244021453
@@ -669,7 +669,7 @@ points:
   force_violation_peak_kN: 17.88722992052625
   time_out_of_band_frac: 0.4915735
   valve_rms_V: 1.1759753046451193
-  cost: 5.665793208878734
+  total_cost: 5.665793208878734
 - m_c: 10.0
   b_c: 56234132.51903491
   velocity_rmse_mm_s: 0.7721010779422732
@@ -678,7 +678,7 @@ points:
   force_violation_peak_kN: 18.128145205186744
   time_out_of_band_frac: 0.4920165
   valve_rms_V: 1.1774548061717507
-  cost: 5.679888698074426
+  total_cost: 5.679888698074426
 - m_c: 10.0
   b_c: 100000000.0
   velocity_rmse_mm_s: 0.7515380362732796
@@ -687,7 +687,7 @@ points:
   force_violation_peak_kN: 18.263247080987448
   time_out_of_band_frac: 0.492264
   valve_rms_V: 1.1783037207547828
-  cost: 5.691885817350012
+  total_cost: 5.691885817350012
 - m_c: 31.622776601683793
   b_c: 100.0
   velocity_rmse_mm_s: 173.80143492520858
@@ -696,7 +696,7 @@ points:
   force_violation_peak_kN: 9.320739604751088
   time_out_of_band_frac: 0.6550473970364555
   valve_rms_V: 6.899111176587098
-  cost: 22.215244222858118
+  total_cost: 22.215244222858118
 - m_c: 31.622776601683793
   b_c: 177.82794100389228
   velocity_rmse_mm_s: 172.9701534886529
@@ -705,7 +705,7 @@ points:
   force_violation_peak_kN: 8.707109999350614
   time_out_of_band_frac: 0.6536830140084744
   valve_rms_V: 6.831059379794369
-  cost: 22.063765738764843
+  total_cost: 22.063765738764843
 - m_c: 31.622776601683793
   b_c: 316.2277660168379
   velocity_rmse_mm_s: 169.03755490778454
@@ -714,7 +714,7 @@ points:
   force_violation_peak_kN: 8.438288315469414
   time_out_of_band_frac: 0.6470170542637556
   valve_rms_V: 6.674222270349431
-  cost: 21.70242888508126
+  total_cost: 21.70242888508126
 - m_c: 31.622776601683793
   b_c: 562.341325190349
   velocity_rmse_mm_s: 161.1353154469141
@@ -723,7 +723,7 @@ points:
   force_violation_peak_kN: 7.636972541315868
   time_out_of_band_frac: 0.6357152600309401
   valve_rms_V: 6.4194790103711945
-  cost: 21.022306054817133
+  total_cost: 21.022306054817133
 - m_c: 31.622776601683793
   b_c: 1000.0
   velocity_rmse_mm_s: 146.31326895316968
@@ -732,7 +732,7 @@ points:
   force_violation_peak_kN: 6.78498438073234
   time_out_of_band_frac: 0.6059073169580188
   valve_rms_V: 5.86197322551543
-  cost: 19.569689615400524
+  total_cost: 19.569689615400524
 - m_c: 31.622776601683793
   b_c: 1778.2794100389228
   velocity_rmse_mm_s: 85.71007815139886
@@ -741,7 +741,7 @@ points:
   force_violation_peak_kN: 4.1835156271360985
   time_out_of_band_frac: 0.4556763612780022
   valve_rms_V: 3.8502273793622805
-  cost: 13.188752775336333
+  total_cost: 13.188752775336333
 - m_c: 31.622776601683793
   b_c: 3162.2776601683795
   velocity_rmse_mm_s: 14.24514645883422
@@ -750,7 +750,7 @@ points:
   force_violation_peak_kN: 1.134751249525169
   time_out_of_band_frac: 0.34359357911002036
   valve_rms_V: 1.4452560838707023
-  cost: 5.605591160844594
+  total_cost: 5.605591160844594
 - m_c: 31.622776601683793
   b_c: 5623.413251903491
   velocity_rmse_mm_s: 12.593073165665315
@@ -759,7 +759,7 @@ points:
   force_violation_peak_kN: 1.050472164394146
   time_out_of_band_frac: 0.35771673148804367
   valve_rms_V: 1.3844004103567236
-  cost: 5.539950634817459
+  total_cost: 5.539950634817459
 - m_c: 31.622776601683793
   b_c: 10000.0
   velocity_rmse_mm_s: 11.658552034308043
@@ -768,7 +768,7 @@ points:
   force_violation_peak_kN: 1.065530362242557
   time_out_of_band_frac: 0.36942859229595726
   valve_rms_V: 1.3666968609426986
-  cost: 5.689442061522869
+  total_cost: 5.689442061522869
 - m_c: 31.622776601683793
   b_c: 17782.794100389227
   velocity_rmse_mm_s: 11.13841968426482
@@ -777,7 +777,7 @@ points:
   force_violation_peak_kN: 0.9058426641406686
   time_out_of_band_frac: 0.39993028524945773
   valve_rms_V: 1.3581502014995632
-  cost: 5.621946351581142
+  total_cost: 5.621946351581142
 - m_c: 31.622776601683793
   b_c: 31622.776601683792
   velocity_rmse_mm_s: 10.829914960961814
@@ -786,7 +786,7 @@ points:
   force_violation_peak_kN: 1.2539495752572702
   time_out_of_band_frac: 0.42567364347357073
   valve_rms_V: 1.3505353738892671
-  cost: 5.513185329496847
+  total_cost: 5.513185329496847
 - m_c: 31.622776601683793
   b_c: 56234.13251903491
   velocity_rmse_mm_s: 10.416337569908436
@@ -795,7 +795,7 @@ points:
   force_violation_peak_kN: 1.6315638037364664
   time_out_of_band_frac: 0.4583801417112299
   valve_rms_V: 1.3397961570659942
-  cost: 5.437120541902202
+  total_cost: 5.437120541902202
 - m_c: 31.622776601683793
   b_c: 100000.0
   velocity_rmse_mm_s: 9.797631128981166
@@ -804,7 +804,7 @@ points:
   force_violation_peak_kN: 2.6077507855847886
   time_out_of_band_frac: 0.4772688157894737
   valve_rms_V: 1.3225177938349193
-  cost: 5.474473780387985
+  total_cost: 5.474473780387985
 - m_c: 31.622776601683793
   b_c: 177827.94100389228
   velocity_rmse_mm_s: 8.899206294131014
@@ -813,7 +813,7 @@ points:
   force_violation_peak_kN: 3.970911727219907
   time_out_of_band_frac: 0.48886855327868856
   valve_rms_V: 1.296969974311981
-  cost: 5.711785184368946
+  total_cost: 5.711785184368946
 - m_c: 31.622776601683793
   b_c: 316227.7660168379
   velocity_rmse_mm_s: 7.704178069255283
@@ -822,7 +822,7 @@ points:
   force_violation_peak_kN: 5.469769949618163
   time_out_of_band_frac: 0.48824100000000004
   valve_rms_V: 1.264122373045516
-  cost: 6.094692141064672
+  total_cost: 6.094692141064672
 - m_c: 31.622776601683793
   b_c: 562341.3251903491
   velocity_rmse_mm_s: 6.290700488470789
@@ -831,7 +831,7 @@ points:
   force_violation_peak_kN: 7.506956356693306
   time_out_of_band_frac: 0.476491
   valve_rms_V: 1.2289075749110727
-  cost: 6.4210792840517135
+  total_cost: 6.4210792840517135
 - m_c: 31.622776601683793
   b_c: 1000000.0
   velocity_rmse_mm_s: 4.828111461849104
@@ -840,7 +840,7 @@ points:
   force_violation_peak_kN: 9.704326241845672
   time_out_of_band_frac: 0.469978
   valve_rms_V: 1.198486964802827
-  cost: 6.507510369632132
+  total_cost: 6.507510369632132
 - m_c: 31.622776601683793
   b_c: 1778279.410038923
   velocity_rmse_mm_s: 3.5065813334340934
@@ -849,7 +849,7 @@ points:
   force_violation_peak_kN: 11.881775394266047
   time_out_of_band_frac: 0.47491
   valve_rms_V: 1.1781201814407736
-  cost: 6.338442451319057
+  total_cost: 6.338442451319057
 - m_c: 31.622776601683793
   b_c: 3162277.660168379
   velocity_rmse_mm_s: 2.4552991713489707
@@ -858,7 +858,7 @@ points:
   force_violation_peak_kN: 13.910523697136925
   time_out_of_band_frac: 0.48127849999999994
   valve_rms_V: 1.1685597579725862
-  cost: 6.054187569961925
+  total_cost: 6.054187569961925
 - m_c: 31.622776601683793
   b_c: 5623413.251903491
   velocity_rmse_mm_s: 1.7110875858372687
@@ -867,7 +867,7 @@ points:
   force_violation_peak_kN: 15.650447568510176
   time_out_of_band_frac: 0.486719
   valve_rms_V: 1.1679106645025783
-  cost: 5.819678045955157
+  total_cost: 5.819678045955157
 - m_c: 31.622776601683793
   b_c: 10000000.0
   velocity_rmse_mm_s: 1.2289642096907423
@@ -876,7 +876,7 @@ points:
   force_violation_peak_kN: 16.8043196887546
   time_out_of_band_frac: 0.4893995
   valve_rms_V: 1.1707904316534128
-  cost: 5.694934490704627
+  total_cost: 5.694934490704627
 - m_c: 31.622776601683793
   b_c: 17782794.100389227
   velocity_rmse_mm_s: 0.9584984469421246
@@ -885,7 +885,7 @@ points:
   force_violation_peak_kN: 17.471876053413556
   time_out_of_band_frac: 0.49082899999999996
   valve_rms_V: 1.1736823295426664
-  cost: 5.6602348691764455
+  total_cost: 5.6602348691764455
 - m_c: 31.622776601683793
   b_c: 31622776.60168379
   velocity_rmse_mm_s: 0.827603244021453
@@ -894,7 +894,7 @@ points:
   force_violation_peak_kN: 17.88722992052625
   time_out_of_band_frac: 0.4915735
   valve_rms_V: 1.1759753046451193
-  cost: 5.665791208878495
+  total_cost: 5.665791208878495
 - m_c: 31.622776601683793
   b_c: 56234132.51903491
   velocity_rmse_mm_s: 0.7721010779422732
@@ -903,7 +903,7 @@ points:
   force_violation_peak_kN: 18.128145205186744
   time_out_of_band_frac: 0.4920165
   valve_rms_V: 1.1774548061717507
-  cost: 5.679886698074188
+  total_cost: 5.679886698074188
 - m_c: 31.622776601683793
   b_c: 100000000.0
   velocity_rmse_mm_s: 0.7515380362732796
@@ -912,7 +912,7 @@ points:
   force_violation_peak_kN: 18.263247080987448
   time_out_of_band_frac: 0.492264
   valve_rms_V: 1.1783037207547828
-  cost: 5.6918838173497734
+  total_cost: 5.6918838173497734
 - m_c: 100.0
   b_c: 100.0
   velocity_rmse_mm_s: 144.46060182950063
@@ -921,7 +921,7 @@ points:
   force_violation_peak_kN: 10.552525614107775
   time_out_of_band_frac: 0.6484456525104596
   valve_rms_V: 6.4665694807086345
-  cost: 22.362517054940486
+  total_cost: 22.362517054940486
 - m_c: 100.0
   b_c: 177.82794100389228
   velocity_rmse_mm_s: 143.90111938122038
@@ -930,7 +930,7 @@ points:
   force_violation_peak_kN: 10.376752067587166
   time_out_of_band_frac: 0.6477136533677986
   valve_rms_V: 6.429022272583783
-  cost: 22.301755330063315
+  total_cost: 22.301755330063315
 - m_c: 100.0
   b_c: 316.2277660168379
   velocity_rmse_mm_s: 142.73195555338123
@@ -939,7 +939,7 @@ points:
   force_violation_peak_kN: 10.08796477858526
   time_out_of_band_frac: 0.6471115313225403
   valve_rms_V: 6.366250806897694
-  cost: 22.180548366554248
+  total_cost: 22.180548366554248
 - m_c: 100.0
   b_c: 562.341325190349
   velocity_rmse_mm_s: 139.30201311268033
@@ -948,7 +948,7 @@ points:
   force_violation_peak_kN: 9.86256819042153
   time_out_of_band_frac: 0.6415625273927514
   valve_rms_V: 6.217903809249894
-  cost: 21.86428654902038
+  total_cost: 21.86428654902038
 - m_c: 100.0
   b_c: 1000.0
   velocity_rmse_mm_s: 133.04995947660117
@@ -957,7 +957,7 @@ points:
   force_violation_peak_kN: 9.250488171663676
   time_out_of_band_frac: 0.6332136952493219
   valve_rms_V: 5.959790219791587
-  cost: 21.250361794528935
+  total_cost: 21.250361794528935
 - m_c: 100.0
   b_c: 1778.2794100389228
   velocity_rmse_mm_s: 116.32378068093094
@@ -966,7 +966,7 @@ points:
   force_violation_peak_kN: 7.9000098216707695
   time_out_of_band_frac: 0.6001581484957706
   valve_rms_V: 5.321240980091467
-  cost: 19.533063610873523
+  total_cost: 19.533063610873523
 - m_c: 100.0
   b_c: 3162.2776601683795
   velocity_rmse_mm_s: 81.78905968944821
@@ -975,7 +975,7 @@ points:
   force_violation_peak_kN: 5.339309784092916
   time_out_of_band_frac: 0.5309642261551253
   valve_rms_V: 4.0375150092095
-  cost: 15.902732827445211
+  total_cost: 15.902732827445211
 - m_c: 100.0
   b_c: 5623.413251903491
   velocity_rmse_mm_s: 14.037748861840898
@@ -984,7 +984,7 @@ points:
   force_violation_peak_kN: 1.2182661343464758
   time_out_of_band_frac: 0.3658082973856209
   valve_rms_V: 1.4586346667846897
-  cost: 6.079803254219801
+  total_cost: 6.079803254219801
 - m_c: 100.0
   b_c: 10000.0
   velocity_rmse_mm_s: 11.47305861831292
@@ -993,7 +993,7 @@ points:
   force_violation_peak_kN: 1.1939310502310372
   time_out_of_band_frac: 0.37160049437519005
   valve_rms_V: 1.3670328506655784
-  cost: 5.716959913139784
+  total_cost: 5.716959913139784
 - m_c: 100.0
   b_c: 17782.794100389227
   velocity_rmse_mm_s: 11.145026437422253
@@ -1002,7 +1002,7 @@ points:
   force_violation_peak_kN: 1.0161229446664064
   time_out_of_band_frac: 0.39973978524945764
   valve_rms_V: 1.3584589345314968
-  cost: 5.618271610579286
+  total_cost: 5.618271610579286
 - m_c: 100.0
   b_c: 31622.776601683792
   velocity_rmse_mm_s: 10.834326227311914
@@ -1011,7 +1011,7 @@ points:
   force_violation_peak_kN: 1.3101035699164223
   time_out_of_band_frac: 0.4255481434735707
   valve_rms_V: 1.3505735260306535
-  cost: 5.508801999164767
+  total_cost: 5.508801999164767
 - m_c: 100.0
   b_c: 56234.13251903491
   velocity_rmse_mm_s: 10.417944118264764
@@ -1020,7 +1020,7 @@ points:
   force_violation_peak_kN: 1.6574958877447579
   time_out_of_band_frac: 0.4579226417112299
   valve_rms_V: 1.3398064918230614
-  cost: 5.4336640078919185
+  total_cost: 5.4336640078919185
 - m_c: 100.0
   b_c: 100000.0
   velocity_rmse_mm_s: 9.798312370620033
@@ -1029,7 +1029,7 @@ points:
   force_violation_peak_kN: 2.619052416475725
   time_out_of_band_frac: 0.4770353157894736
   valve_rms_V: 1.322532303476849
-  cost: 5.472756648925435
+  total_cost: 5.472756648925435
 - m_c: 100.0
   b_c: 177827.94100389228
   velocity_rmse_mm_s: 8.899390085953224
@@ -1038,7 +1038,7 @@ points:
   force_violation_peak_kN: 3.974757378552447
   time_out_of_band_frac: 0.4888240532786885
   valve_rms_V: 1.296978517948227
-  cost: 5.711297999298063
+  total_cost: 5.711297999298063
 - m_c: 100.0
   b_c: 316227.7660168379
   velocity_rmse_mm_s: 7.704196859435062
@@ -1047,7 +1047,7 @@ points:
   force_violation_peak_kN: 5.470578039066282
   time_out_of_band_frac: 0.488249
   valve_rms_V: 1.2641239819159884
-  cost: 6.0946379424021675
+  total_cost: 6.0946379424021675
 - m_c: 100.0
   b_c: 562341.3251903491
   velocity_rmse_mm_s: 6.290692726930611
@@ -1056,7 +1056,7 @@ points:
   force_violation_peak_kN: 7.506985309478881
   time_out_of_band_frac: 0.4765005
   valve_rms_V: 1.2289076383187143
-  cost: 6.421069192797949
+  total_cost: 6.421069192797949
 - m_c: 100.0
   b_c: 1000000.0
   velocity_rmse_mm_s: 4.828109568697019
@@ -1065,7 +1065,7 @@ points:
   force_violation_peak_kN: 9.704327617586555
   time_out_of_band_frac: 0.46997749999999994
   valve_rms_V: 1.198486950841743
-  cost: 6.5075094058403815
+  total_cost: 6.5075094058403815
 - m_c: 100.0
   b_c: 1778279.410038923
   velocity_rmse_mm_s: 3.506581333410744
@@ -1074,7 +1074,7 @@ points:
   force_violation_peak_kN: 11.881775394320098
   time_out_of_band_frac: 0.47491
   valve_rms_V: 1.178120181440493
-  cost: 6.338441251313655
+  total_cost: 6.338441251313655
 - m_c: 100.0
   b_c: 3162277.660168379
   velocity_rmse_mm_s: 2.4552991713489707
@@ -1083,7 +1083,7 @@ points:
   force_violation_peak_kN: 13.910523697136927
   time_out_of_band_frac: 0.48127849999999994
   valve_rms_V: 1.1685597579725862
-  cost: 6.05418636996189
+  total_cost: 6.05418636996189
 - m_c: 100.0
   b_c: 5623413.251903491
   velocity_rmse_mm_s: 1.7110875858372687
@@ -1092,7 +1092,7 @@ points:
   force_violation_peak_kN: 15.650447568510176
   time_out_of_band_frac: 0.486719
   valve_rms_V: 1.1679106645025783
-  cost: 5.8196768459551205
+  total_cost: 5.8196768459551205
 - m_c: 100.0
   b_c: 10000000.0
   velocity_rmse_mm_s: 1.2289642096907423
@@ -1101,7 +1101,7 @@ points:
   force_violation_peak_kN: 16.8043196887546
   time_out_of_band_frac: 0.4893995
   valve_rms_V: 1.1707904316534128
-  cost: 5.694933290704592
+  total_cost: 5.694933290704592
 - m_c: 100.0
   b_c: 17782794.100389227
   velocity_rmse_mm_s: 0.9584984469421246
@@ -1110,7 +1110,7 @@ points:
   force_violation_peak_kN: 17.471876053413556
   time_out_of_band_frac: 0.49082899999999996
   valve_rms_V: 1.1736823295426664
-  cost: 5.660233669176409
+  total_cost: 5.660233669176409
 - m_c: 100.0
   b_c: 31622776.60168379
   velocity_rmse_mm_s: 0.827603244021453
@@ -1119,7 +1119,7 @@ points:
   force_violation_peak_kN: 17.88722992052625
   time_out_of_band_frac: 0.4915735
   valve_rms_V: 1.1759753046451193
-  cost: 5.665790008878458
+  total_cost: 5.665790008878458
 - m_c: 100.0
   b_c: 56234132.51903491
   velocity_rmse_mm_s: 0.7721010779422732
@@ -1128,7 +1128,7 @@ points:
   force_violation_peak_kN: 18.128145205186744
   time_out_of_band_frac: 0.4920165
   valve_rms_V: 1.1774548061717507
-  cost: 5.679885498074152
+  total_cost: 5.679885498074152
 - m_c: 100.0
   b_c: 100000000.0
   velocity_rmse_mm_s: 0.7515380362732796
@@ -1137,7 +1137,7 @@ points:
   force_violation_peak_kN: 18.263247080987448
   time_out_of_band_frac: 0.492264
   valve_rms_V: 1.1783037207547828
-  cost: 5.691882617349738
+  total_cost: 5.691882617349738
 - m_c: 316.2277660168379
   b_c: 100.0
   velocity_rmse_mm_s: 120.0293011971304
@@ -1146,7 +1146,7 @@ points:
   force_violation_peak_kN: 12.931591801057666
   time_out_of_band_frac: 0.6584729698310849
   valve_rms_V: 5.686527198621035
-  cost: 22.30761678619463
+  total_cost: 22.30761678619463
 - m_c: 316.2277660168379
   b_c: 177.82794100389228
   velocity_rmse_mm_s: 118.13376598732603
@@ -1155,7 +1155,7 @@ points:
   force_violation_peak_kN: 12.764972797667742
   time_out_of_band_frac: 0.6520824868627518
   valve_rms_V: 5.611632892090127
-  cost: 22.055898035145255
+  total_cost: 22.055898035145255
 - m_c: 316.2277660168379
   b_c: 316.2277660168379
   velocity_rmse_mm_s: 117.40689551819324
@@ -1164,7 +1164,7 @@ points:
   force_violation_peak_kN: 12.795835822650506
   time_out_of_band_frac: 0.6507949722493417
   valve_rms_V: 5.57091383493507
-  cost: 22.000003913982283
+  total_cost: 22.000003913982283
 - m_c: 316.2277660168379
   b_c: 562.341325190349
   velocity_rmse_mm_s: 115.69992608742335
@@ -1173,7 +1173,7 @@ points:
   force_violation_peak_kN: 12.64278710959164
   time_out_of_band_frac: 0.6466585007748565
   valve_rms_V: 5.490603702039811
-  cost: 21.78605965763841
+  total_cost: 21.78605965763841
 - m_c: 316.2277660168379
   b_c: 1000.0
   velocity_rmse_mm_s: 113.79702158048923
@@ -1182,7 +1182,7 @@ points:
   force_violation_peak_kN: 12.280380872402969
   time_out_of_band_frac: 0.6456879339586677
   valve_rms_V: 5.400396455990301
-  cost: 21.68852117596764
+  total_cost: 21.68852117596764
 - m_c: 316.2277660168379
   b_c: 1778.2794100389228
   velocity_rmse_mm_s: 106.67307506393655
@@ -1191,7 +1191,7 @@ points:
   force_violation_peak_kN: 11.439215964429737
   time_out_of_band_frac: 0.6259173576731275
   valve_rms_V: 5.111365216891139
-  cost: 20.753823302406445
+  total_cost: 20.753823302406445
 - m_c: 316.2277660168379
   b_c: 3162.2776601683795
   velocity_rmse_mm_s: 95.94354490266396
@@ -1200,7 +1200,7 @@ points:
   force_violation_peak_kN: 10.291743780272016
   time_out_of_band_frac: 0.6046782088090218
   valve_rms_V: 4.687397319458628
-  cost: 19.44538279844828
+  total_cost: 19.44538279844828
 - m_c: 316.2277660168379
   b_c: 5623.413251903491
   velocity_rmse_mm_s: 71.14400225365299
@@ -1209,7 +1209,7 @@ points:
   force_violation_peak_kN: 8.06336230515422
   time_out_of_band_frac: 0.5358369423054243
   valve_rms_V: 3.732867082098817
-  cost: 15.880254579027218
+  total_cost: 15.880254579027218
 - m_c: 316.2277660168379
   b_c: 10000.0
   velocity_rmse_mm_s: 23.610868730687425
@@ -1218,7 +1218,7 @@ points:
   force_violation_peak_kN: 3.28648060693019
   time_out_of_band_frac: 0.3900700723768432
   valve_rms_V: 1.8460998362115943
-  cost: 7.74546745236438
+  total_cost: 7.74546745236438
 - m_c: 316.2277660168379
   b_c: 17782.794100389227
   velocity_rmse_mm_s: 11.329747042286677
@@ -1227,7 +1227,7 @@ points:
   force_violation_peak_kN: 1.2951494237385206
   time_out_of_band_frac: 0.4002769240780911
   valve_rms_V: 1.3632178020097248
-  cost: 5.636867212182506
+  total_cost: 5.636867212182506
 - m_c: 316.2277660168379
   b_c: 31622.776601683792
   velocity_rmse_mm_s: 10.88898350528014
@@ -1236,7 +1236,7 @@ points:
   force_violation_peak_kN: 1.5160496733548279
   time_out_of_band_frac: 0.4255721434735706
   valve_rms_V: 1.3521037383291725
-  cost: 5.515635148223787
+  total_cost: 5.515635148223787
 - m_c: 316.2277660168379
   b_c: 56234.13251903491
   velocity_rmse_mm_s: 10.439487836731143
@@ -1245,7 +1245,7 @@ points:
   force_violation_peak_kN: 1.7677052979044232
   time_out_of_band_frac: 0.4578191417112299
   valve_rms_V: 1.3404239357215704
-  cost: 5.435029317698545
+  total_cost: 5.435029317698545
 - m_c: 316.2277660168379
   b_c: 100000.0
   velocity_rmse_mm_s: 9.80799750147371
@@ -1254,7 +1254,7 @@ points:
   force_violation_peak_kN: 2.6623697945426703
   time_out_of_band_frac: 0.47694631578947366
   valve_rms_V: 1.3228195401116554
-  cost: 5.472396357721539
+  total_cost: 5.472396357721539
 - m_c: 316.2277660168379
   b_c: 177827.94100389228
   velocity_rmse_mm_s: 8.90255654838621
@@ -1263,7 +1263,7 @@ points:
   force_violation_peak_kN: 3.996099855680545
   time_out_of_band_frac: 0.4886480532786885
   valve_rms_V: 1.2970823037314454
-  cost: 5.710658407538842
+  total_cost: 5.710658407538842
 - m_c: 316.2277660168379
   b_c: 316227.7660168379
   velocity_rmse_mm_s: 7.7048648340643
@@ -1272,7 +1272,7 @@ points:
   force_violation_peak_kN: 5.479489346835892
   time_out_of_band_frac: 0.488193
   valve_rms_V: 1.2641525453745077
-  cost: 6.094289648238186
+  total_cost: 6.094289648238186
 - m_c: 316.2277660168379
   b_c: 562341.3251903491
   velocity_rmse_mm_s: 6.290739842242833
@@ -1281,7 +1281,7 @@ points:
   force_violation_peak_kN: 7.509104406135322
   time_out_of_band_frac: 0.4764045
   valve_rms_V: 1.2289129309027311
-  cost: 6.421003663742019
+  total_cost: 6.421003663742019
 - m_c: 316.2277660168379
   b_c: 1000000.0
   velocity_rmse_mm_s: 4.828091564822459
@@ -1290,7 +1290,7 @@ points:
   force_violation_peak_kN: 9.70464334075989
   time_out_of_band_frac: 0.4699695
   valve_rms_V: 1.198487589760529
-  cost: 6.507497694976236
+  total_cost: 6.507497694976236
 - m_c: 316.2277660168379
   b_c: 1778279.410038923
   velocity_rmse_mm_s: 3.506578869388502
@@ -1299,7 +1299,7 @@ points:
   force_violation_peak_kN: 11.881775734815845
   time_out_of_band_frac: 0.4749105
   valve_rms_V: 1.1781201992200117
-  cost: 6.338432585866451
+  total_cost: 6.338432585866451
 - m_c: 316.2277660168379
   b_c: 3162277.660168379
   velocity_rmse_mm_s: 2.455294738220673
@@ -1308,7 +1308,7 @@ points:
   force_violation_peak_kN: 13.910532821935044
   time_out_of_band_frac: 0.481278
   valve_rms_V: 1.1685597587192784
-  cost: 6.054184601703621
+  total_cost: 6.054184601703621
 - m_c: 316.2277660168379
   b_c: 5623413.251903491
   velocity_rmse_mm_s: 1.7110875858232646
@@ -1317,7 +1317,7 @@ points:
   force_violation_peak_kN: 15.650447568544392
   time_out_of_band_frac: 0.486719
   valve_rms_V: 1.167910664502594
-  cost: 5.819676445951143
+  total_cost: 5.819676445951143
 - m_c: 316.2277660168379
   b_c: 10000000.0
   velocity_rmse_mm_s: 1.2289642096907425
@@ -1326,7 +1326,7 @@ points:
   force_violation_peak_kN: 16.804319688754603
   time_out_of_band_frac: 0.4893995
   valve_rms_V: 1.1707904316534128
-  cost: 5.694932890704579
+  total_cost: 5.694932890704579
 - m_c: 316.2277660168379
   b_c: 17782794.100389227
   velocity_rmse_mm_s: 0.9584984469421246
@@ -1335,7 +1335,7 @@ points:
   force_violation_peak_kN: 17.471876053413556
   time_out_of_band_frac: 0.49082899999999996
   valve_rms_V: 1.1736823295426664
-  cost: 5.660233269176397
+  total_cost: 5.660233269176397
 - m_c: 316.2277660168379
   b_c: 31622776.60168379
   velocity_rmse_mm_s: 0.827603244021453
@@ -1344,7 +1344,7 @@ points:
   force_violation_peak_kN: 17.88722992052625
   time_out_of_band_frac: 0.4915735
   valve_rms_V: 1.1759753046451193
-  cost: 5.6657896088784465
+  total_cost: 5.6657896088784465
 - m_c: 316.2277660168379
   b_c: 56234132.51903491
   velocity_rmse_mm_s: 0.7721010779422732
@@ -1353,7 +1353,7 @@ points:
   force_violation_peak_kN: 18.128145205186744
   time_out_of_band_frac: 0.4920165
   valve_rms_V: 1.1774548061717507
-  cost: 5.6798850980741395
+  total_cost: 5.6798850980741395
 - m_c: 316.2277660168379
   b_c: 100000000.0
   velocity_rmse_mm_s: 0.7515380362732796
@@ -1362,7 +1362,7 @@ points:
   force_violation_peak_kN: 18.263247080987448
   time_out_of_band_frac: 0.492264
   valve_rms_V: 1.1783037207547828
-  cost: 5.691882217349725
+  total_cost: 5.691882217349725
 - m_c: 1000.0
   b_c: 100.0
   velocity_rmse_mm_s: 89.78434319931388
@@ -1371,7 +1371,7 @@ points:
   force_violation_peak_kN: 14.190043916597443
   time_out_of_band_frac: 0.6473934007473876
   valve_rms_V: 4.470891295443351
-  cost: 20.69639923695079
+  total_cost: 20.69639923695079
 - m_c: 1000.0
   b_c: 177.82794100389228
   velocity_rmse_mm_s: 89.35839785847082
@@ -1380,7 +1380,7 @@ points:
   force_violation_peak_kN: 14.399859451829048
   time_out_of_band_frac: 0.644090204117919
   valve_rms_V: 4.448861133616383
-  cost: 20.65783612468316
+  total_cost: 20.65783612468316
 - m_c: 1000.0
   b_c: 316.2277660168379
   velocity_rmse_mm_s: 88.47417340209367
@@ -1389,7 +1389,7 @@ points:
   force_violation_peak_kN: 14.523108780707739
   time_out_of_band_frac: 0.6431895461916287
   valve_rms_V: 4.409065682434269
-  cost: 20.513713629599465
+  total_cost: 20.513713629599465
 - m_c: 1000.0
   b_c: 562.341325190349
   velocity_rmse_mm_s: 87.49938925749761
@@ -1398,7 +1398,7 @@ points:
   force_violation_peak_kN: 14.210017157651746
   time_out_of_band_frac: 0.6362881857369286
   valve_rms_V: 4.364897940404443
-  cost: 20.312546755379238
+  total_cost: 20.312546755379238
 - m_c: 1000.0
   b_c: 1000.0
   velocity_rmse_mm_s: 85.33148203007676
@@ -1407,7 +1407,7 @@ points:
   force_violation_peak_kN: 14.035977625194356
   time_out_of_band_frac: 0.6327033051174191
   valve_rms_V: 4.26026171657831
-  cost: 19.95870516121386
+  total_cost: 19.95870516121386
 - m_c: 1000.0
   b_c: 1778.2794100389228
   velocity_rmse_mm_s: 82.20910485461093
@@ -1416,7 +1416,7 @@ points:
   force_violation_peak_kN: 13.293706336211894
   time_out_of_band_frac: 0.623605794542605
   valve_rms_V: 4.139125880182252
-  cost: 19.462233548586727
+  total_cost: 19.462233548586727
 - m_c: 1000.0
   b_c: 3162.2776601683795
   velocity_rmse_mm_s: 75.43694371258549
@@ -1425,7 +1425,7 @@ points:
   force_violation_peak_kN: 12.244244741285552
   time_out_of_band_frac: 0.5971065179526622
   valve_rms_V: 3.8690920998509197
-  cost: 18.239977238339524
+  total_cost: 18.239977238339524
 - m_c: 1000.0
   b_c: 5623.413251903491
   velocity_rmse_mm_s: 65.71071023900386
@@ -1434,7 +1434,7 @@ points:
   force_violation_peak_kN: 11.193905204575467
   time_out_of_band_frac: 0.5608418501951156
   valve_rms_V: 3.502995371230475
-  cost: 16.343273185955617
+  total_cost: 16.343273185955617
 - m_c: 1000.0
   b_c: 10000.0
   velocity_rmse_mm_s: 50.777956517694626
@@ -1443,7 +1443,7 @@ points:
   force_violation_peak_kN: 9.033085263648973
   time_out_of_band_frac: 0.5093632702761123
   valve_rms_V: 2.926322904930489
-  cost: 13.635611096386347
+  total_cost: 13.635611096386347
 - m_c: 1000.0
   b_c: 17782.794100389227
   velocity_rmse_mm_s: 26.262252783132954
@@ -1452,7 +1452,7 @@ points:
   force_violation_peak_kN: 5.591274187070372
   time_out_of_band_frac: 0.4107464096844396
   valve_rms_V: 1.9686957676366046
-  cost: 8.435871559786577
+  total_cost: 8.435871559786577
 - m_c: 1000.0
   b_c: 31622.776601683792
   velocity_rmse_mm_s: 11.65127249527055
@@ -1461,7 +1461,7 @@ points:
   force_violation_peak_kN: 2.4490481583700063
   time_out_of_band_frac: 0.4007018651564185
   valve_rms_V: 1.387518874327576
-  cost: 5.525345662229036
+  total_cost: 5.525345662229036
 - m_c: 1000.0
   b_c: 56234.13251903491
   velocity_rmse_mm_s: 10.521788051013932
@@ -1470,7 +1470,7 @@ points:
   force_violation_peak_kN: 2.387575288091422
   time_out_of_band_frac: 0.4568920555555556
   valve_rms_V: 1.342762497932804
-  cost: 5.442914953416059
+  total_cost: 5.442914953416059
 - m_c: 1000.0
   b_c: 100000.0
   velocity_rmse_mm_s: 9.847335627547585
@@ -1479,7 +1479,7 @@ points:
   force_violation_peak_kN: 2.8334522980355543
   time_out_of_band_frac: 0.4771463157894737
   valve_rms_V: 1.3239567684408373
-  cost: 5.477474685816264
+  total_cost: 5.477474685816264
 - m_c: 1000.0
   b_c: 177827.94100389228
   velocity_rmse_mm_s: 8.918140100117713
@@ -1488,7 +1488,7 @@ points:
   force_violation_peak_kN: 4.078959824008818
   time_out_of_band_frac: 0.4887055532786886
   valve_rms_V: 1.2975066166284859
-  cost: 5.712960847223417
+  total_cost: 5.712960847223417
 - m_c: 1000.0
   b_c: 316227.7660168379
   velocity_rmse_mm_s: 7.709690571265182
@@ -1497,7 +1497,7 @@ points:
   force_violation_peak_kN: 5.5161711074183355
   time_out_of_band_frac: 0.488019
   valve_rms_V: 1.2642854148875968
-  cost: 6.094905438918672
+  total_cost: 6.094905438918672
 - m_c: 1000.0
   b_c: 562341.3251903491
   velocity_rmse_mm_s: 6.291798169211263
@@ -1506,7 +1506,7 @@ points:
   force_violation_peak_kN: 7.521466537222377
   time_out_of_band_frac: 0.47623850000000006
   valve_rms_V: 1.2289474165690286
-  cost: 6.421118809029454
+  total_cost: 6.421118809029454
 - m_c: 1000.0
   b_c: 1000000.0
   velocity_rmse_mm_s: 4.828207552737907
@@ -1515,7 +1515,7 @@ points:
   force_violation_peak_kN: 9.708231763975018
   time_out_of_band_frac: 0.46991999999999995
   valve_rms_V: 1.1984958219004034
-  cost: 6.507542922235641
+  total_cost: 6.507542922235641
 - m_c: 1000.0
   b_c: 1778279.410038923
   velocity_rmse_mm_s: 3.5065620381807525
@@ -1524,7 +1524,7 @@ points:
   force_violation_peak_kN: 11.882669918726947
   time_out_of_band_frac: 0.4749075
   valve_rms_V: 1.1781221059837856
-  cost: 6.338435715264313
+  total_cost: 6.338435715264313
 - m_c: 1000.0
   b_c: 3162277.660168379
   velocity_rmse_mm_s: 2.4553155933660107
@@ -1533,7 +1533,7 @@ points:
   force_violation_peak_kN: 13.910593109472165
   time_out_of_band_frac: 0.4812759999999999
   valve_rms_V: 1.1685601210926109
-  cost: 6.054197406704798
+  total_cost: 6.054197406704798
 - m_c: 1000.0
   b_c: 5623413.251903491
   velocity_rmse_mm_s: 1.711095151407954
@@ -1542,7 +1542,7 @@ points:
   force_violation_peak_kN: 15.650443339835697
   time_out_of_band_frac: 0.4867275
   valve_rms_V: 1.1679107191372156
-  cost: 5.819678635128792
+  total_cost: 5.819678635128792
 - m_c: 1000.0
   b_c: 10000000.0
   velocity_rmse_mm_s: 1.228966181153174
@@ -1551,7 +1551,7 @@ points:
   force_violation_peak_kN: 16.80431676209004
   time_out_of_band_frac: 0.4893965
   valve_rms_V: 1.1707904228635768
-  cost: 5.694934013762247
+  total_cost: 5.694934013762247
 - m_c: 1000.0
   b_c: 17782794.100389227
   velocity_rmse_mm_s: 0.9584984469370739
@@ -1560,7 +1560,7 @@ points:
   force_violation_peak_kN: 17.471876053428133
   time_out_of_band_frac: 0.49082899999999996
   valve_rms_V: 1.1736823295427392
-  cost: 5.660233669176026
+  total_cost: 5.660233669176026
 - m_c: 1000.0
   b_c: 31622776.60168379
   velocity_rmse_mm_s: 0.827603244021453
@@ -1569,7 +1569,7 @@ points:
   force_violation_peak_kN: 17.88722992052625
   time_out_of_band_frac: 0.4915735
   valve_rms_V: 1.1759753046451196
-  cost: 5.665790008878458
+  total_cost: 5.665790008878458
 - m_c: 1000.0
   b_c: 56234132.51903491
   velocity_rmse_mm_s: 0.7721010779422732
@@ -1578,7 +1578,7 @@ points:
   force_violation_peak_kN: 18.128145205186744
   time_out_of_band_frac: 0.4920165
   valve_rms_V: 1.1774548061717507
-  cost: 5.679885498074152
+  total_cost: 5.679885498074152
 - m_c: 1000.0
   b_c: 100000000.0
   velocity_rmse_mm_s: 0.7515380362732796
@@ -1587,7 +1587,7 @@ points:
   force_violation_peak_kN: 18.263247080987448
   time_out_of_band_frac: 0.492264
   valve_rms_V: 1.1783037207547828
-  cost: 5.691882617349738
+  total_cost: 5.691882617349738
 - m_c: 3162.2776601683795
   b_c: 100.0
   velocity_rmse_mm_s: 53.7950586729327
@@ -1596,7 +1596,7 @@ points:
   force_violation_peak_kN: 12.954693307035063
   time_out_of_band_frac: 0.593834077651902
   valve_rms_V: 3.0580262875388593
-  cost: 15.157182421951138
+  total_cost: 15.157182421951138
 - m_c: 3162.2776601683795
   b_c: 177.82794100389228
   velocity_rmse_mm_s: 53.69600639112017
@@ -1605,7 +1605,7 @@ points:
   force_violation_peak_kN: 12.756693905819793
   time_out_of_band_frac: 0.5903773619287884
   valve_rms_V: 3.054354656338534
-  cost: 15.12447148259297
+  total_cost: 15.12447148259297
 - m_c: 3162.2776601683795
   b_c: 316.2277660168379
   velocity_rmse_mm_s: 53.459977226110055
@@ -1614,7 +1614,7 @@ points:
   force_violation_peak_kN: 12.730499809204671
   time_out_of_band_frac: 0.5840616573719912
   valve_rms_V: 3.043425753311677
-  cost: 15.072075983467306
+  total_cost: 15.072075983467306
 - m_c: 3162.2776601683795
   b_c: 562.341325190349
   velocity_rmse_mm_s: 52.958415808544736
@@ -1623,7 +1623,7 @@ points:
   force_violation_peak_kN: 12.777610537619132
   time_out_of_band_frac: 0.5731025518983321
   valve_rms_V: 3.0200974907941416
-  cost: 14.97764646462982
+  total_cost: 14.97764646462982
 - m_c: 3162.2776601683795
   b_c: 1000.0
   velocity_rmse_mm_s: 52.07174556828289
@@ -1632,7 +1632,7 @@ points:
   force_violation_peak_kN: 12.728535854070646
   time_out_of_band_frac: 0.5644146697503057
   valve_rms_V: 2.9767792272674867
-  cost: 14.729118399071908
+  total_cost: 14.729118399071908
 - m_c: 3162.2776601683795
   b_c: 1778.2794100389228
   velocity_rmse_mm_s: 50.636151968981395
@@ -1641,7 +1641,7 @@ points:
   force_violation_peak_kN: 12.328622582811292
   time_out_of_band_frac: 0.5509613971085892
   valve_rms_V: 2.90292029225639
-  cost: 14.415186844413965
+  total_cost: 14.415186844413965
 - m_c: 3162.2776601683795
   b_c: 3162.2776601683795
   velocity_rmse_mm_s: 48.78067676672738
@@ -1650,7 +1650,7 @@ points:
   force_violation_peak_kN: 12.169454016844293
   time_out_of_band_frac: 0.5415314623188259
   valve_rms_V: 2.8309660995378776
-  cost: 14.089490797412276
+  total_cost: 14.089490797412276
 - m_c: 3162.2776601683795
   b_c: 5623.413251903491
   velocity_rmse_mm_s: 45.02187552726173
@@ -1659,7 +1659,7 @@ points:
   force_violation_peak_kN: 11.769939766305045
   time_out_of_band_frac: 0.523226660063333
   valve_rms_V: 2.681814700263502
-  cost: 13.14656078544192
+  total_cost: 13.14656078544192
 - m_c: 3162.2776601683795
   b_c: 10000.0
   velocity_rmse_mm_s: 38.902218163638096
@@ -1668,7 +1668,7 @@ points:
   force_violation_peak_kN: 9.943891209116332
   time_out_of_band_frac: 0.4951731248454643
   valve_rms_V: 2.4510046626592223
-  cost: 11.689853878583742
+  total_cost: 11.689853878583742
 - m_c: 3162.2776601683795
   b_c: 17782.794100389227
   velocity_rmse_mm_s: 30.78289566782717
@@ -1677,7 +1677,7 @@ points:
   force_violation_peak_kN: 8.656564833793825
   time_out_of_band_frac: 0.457722386214442
   valve_rms_V: 2.1352505332271003
-  cost: 9.85691339885594
+  total_cost: 9.85691339885594
 - m_c: 3162.2776601683795
   b_c: 31622.776601683792
   velocity_rmse_mm_s: 18.317493192304
@@ -1686,7 +1686,7 @@ points:
   force_violation_peak_kN: 5.882334602824748
   time_out_of_band_frac: 0.4107592121212121
   valve_rms_V: 1.6538545024381555
-  cost: 6.997849955002785
+  total_cost: 6.997849955002785
 - m_c: 3162.2776601683795
   b_c: 56234.13251903491
   velocity_rmse_mm_s: 11.457992751647446
@@ -1695,7 +1695,7 @@ points:
   force_violation_peak_kN: 3.7085083034830713
   time_out_of_band_frac: 0.4336817222222223
   valve_rms_V: 1.3856493416463667
-  cost: 5.5476893625037205
+  total_cost: 5.5476893625037205
 - m_c: 3162.2776601683795
   b_c: 100000.0
   velocity_rmse_mm_s: 9.982858796340997
@@ -1704,7 +1704,7 @@ points:
   force_violation_peak_kN: 3.56602441339037
   time_out_of_band_frac: 0.4774869737118823
   valve_rms_V: 1.328978186883383
-  cost: 5.499579259903165
+  total_cost: 5.499579259903165
 - m_c: 3162.2776601683795
   b_c: 177827.94100389228
   velocity_rmse_mm_s: 8.968011766654568
@@ -1713,7 +1713,7 @@ points:
   force_violation_peak_kN: 4.381857148413413
   time_out_of_band_frac: 0.4891530532786885
   valve_rms_V: 1.2990740854084126
-  cost: 5.723091759828403
+  total_cost: 5.723091759828403
 - m_c: 3162.2776601683795
   b_c: 316227.7660168379
   velocity_rmse_mm_s: 7.726816229013021
@@ -1722,7 +1722,7 @@ points:
   force_violation_peak_kN: 5.649603700071179
   time_out_of_band_frac: 0.48766750000000003
   valve_rms_V: 1.264731433962527
-  cost: 6.098943443752209
+  total_cost: 6.098943443752209
 - m_c: 3162.2776601683795
   b_c: 562341.3251903491
   velocity_rmse_mm_s: 6.296989946647175
@@ -1731,7 +1731,7 @@ points:
   force_violation_peak_kN: 7.565334138523294
   time_out_of_band_frac: 0.476015
   valve_rms_V: 1.2290661313878026
-  cost: 6.422718802436703
+  total_cost: 6.422718802436703
 - m_c: 3162.2776601683795
   b_c: 1000000.0
   velocity_rmse_mm_s: 4.82954266728189
@@ -1740,7 +1740,7 @@ points:
   force_violation_peak_kN: 9.72266228694069
   time_out_of_band_frac: 0.4698245
   valve_rms_V: 1.198528950479168
-  cost: 6.508173808224382
+  total_cost: 6.508173808224382
 - m_c: 3162.2776601683795
   b_c: 1778279.410038923
   velocity_rmse_mm_s: 3.506790886653176
@@ -1749,7 +1749,7 @@ points:
   force_violation_peak_kN: 11.88744227462942
   time_out_of_band_frac: 0.47487450000000003
   valve_rms_V: 1.1781331722892823
-  cost: 6.338660284938221
+  total_cost: 6.338660284938221
 - m_c: 3162.2776601683795
   b_c: 3162277.660168379
   velocity_rmse_mm_s: 2.455310745899657
@@ -1758,7 +1758,7 @@ points:
   force_violation_peak_kN: 13.912067796006331
   time_out_of_band_frac: 0.48125799999999996
   valve_rms_V: 1.168564241475474
-  cost: 6.054257348798025
+  total_cost: 6.054257348798025
 - m_c: 3162.2776601683795
   b_c: 5623413.251903491
   velocity_rmse_mm_s: 1.711071145975753
@@ -1767,7 +1767,7 @@ points:
   force_violation_peak_kN: 15.650770407768128
   time_out_of_band_frac: 0.486716
   valve_rms_V: 1.1679119848278825
-  cost: 5.8196862593208145
+  total_cost: 5.8196862593208145
 - m_c: 3162.2776601683795
   b_c: 10000000.0
   velocity_rmse_mm_s: 1.2289839646200644
@@ -1776,7 +1776,7 @@ points:
   force_violation_peak_kN: 16.80436593504852
   time_out_of_band_frac: 0.489396
   valve_rms_V: 1.1707906651919364
-  cost: 5.694946935603501
+  total_cost: 5.694946935603501
 - m_c: 3162.2776601683795
   b_c: 17782794.100389227
   velocity_rmse_mm_s: 0.9584905520787322
@@ -1785,7 +1785,7 @@ points:
   force_violation_peak_kN: 17.47186857695687
   time_out_of_band_frac: 0.490828
   valve_rms_V: 1.1736823118512794
-  cost: 5.660231091517814
+  total_cost: 5.660231091517814
 - m_c: 3162.2776601683795
   b_c: 31622776.60168379
   velocity_rmse_mm_s: 0.8276053640525324
@@ -1794,7 +1794,7 @@ points:
   force_violation_peak_kN: 17.887228351782024
   time_out_of_band_frac: 0.4915735
   valve_rms_V: 1.1759752995905952
-  cost: 5.665791337784061
+  total_cost: 5.665791337784061
 - m_c: 3162.2776601683795
   b_c: 56234132.51903491
   velocity_rmse_mm_s: 0.7721010779412165
@@ -1803,7 +1803,7 @@ points:
   force_violation_peak_kN: 18.12814520519198
   time_out_of_band_frac: 0.4920165
   valve_rms_V: 1.1774548061717838
-  cost: 5.679886698074432
+  total_cost: 5.679886698074432
 - m_c: 3162.2776601683795
   b_c: 100000000.0
   velocity_rmse_mm_s: 0.7515380362732796
@@ -1812,7 +1812,7 @@ points:
   force_violation_peak_kN: 18.263247080987448
   time_out_of_band_frac: 0.492264
   valve_rms_V: 1.1783037207547828
-  cost: 5.691883817349773
+  total_cost: 5.691883817349773
 - m_c: 10000.0
   b_c: 100.0
   velocity_rmse_mm_s: 28.88747451209864
@@ -1821,7 +1821,7 @@ points:
   force_violation_peak_kN: 10.340258957347688
   time_out_of_band_frac: 0.5057168878967466
   valve_rms_V: 2.1286506793744833
-  cost: 10.45780697170052
+  total_cost: 10.45780697170052
 - m_c: 10000.0
   b_c: 177.82794100389228
   velocity_rmse_mm_s: 28.80551300524173
@@ -1830,7 +1830,7 @@ points:
   force_violation_peak_kN: 10.36692240304726
   time_out_of_band_frac: 0.5027341643863624
   valve_rms_V: 2.1252816337417024
-  cost: 10.431507827360205
+  total_cost: 10.431507827360205
 - m_c: 10000.0
   b_c: 316.2277660168379
   velocity_rmse_mm_s: 28.67917046405008
@@ -1839,7 +1839,7 @@ points:
   force_violation_peak_kN: 10.299293424555515
   time_out_of_band_frac: 0.500828386949677
   valve_rms_V: 2.119676582564667
-  cost: 10.394726027678512
+  total_cost: 10.394726027678512
 - m_c: 10000.0
   b_c: 562.341325190349
   velocity_rmse_mm_s: 28.46345808305214
@@ -1848,7 +1848,7 @@ points:
   force_violation_peak_kN: 10.41453290963107
   time_out_of_band_frac: 0.49676542974935195
   valve_rms_V: 2.110094374689081
-  cost: 10.33623139782952
+  total_cost: 10.33623139782952
 - m_c: 10000.0
   b_c: 1000.0
   velocity_rmse_mm_s: 28.36387520237333
@@ -1857,7 +1857,7 @@ points:
   force_violation_peak_kN: 10.427391587220495
   time_out_of_band_frac: 0.4930074628716353
   valve_rms_V: 2.103119250033828
-  cost: 10.317160783838379
+  total_cost: 10.317160783838379
 - m_c: 10000.0
   b_c: 1778.2794100389228
   velocity_rmse_mm_s: 27.764677524988873
@@ -1866,7 +1866,7 @@ points:
   force_violation_peak_kN: 10.284736956575916
   time_out_of_band_frac: 0.4858323858344735
   valve_rms_V: 2.0743317867801894
-  cost: 10.17235288761554
+  total_cost: 10.17235288761554
 - m_c: 10000.0
   b_c: 3162.2776601683795
   velocity_rmse_mm_s: 26.615962556383284
@@ -1875,7 +1875,7 @@ points:
   force_violation_peak_kN: 10.038660288279331
   time_out_of_band_frac: 0.47501643192777054
   valve_rms_V: 2.0232233376355744
-  cost: 9.922681305439127
+  total_cost: 9.922681305439127
 - m_c: 10000.0
   b_c: 5623.413251903491
   velocity_rmse_mm_s: 24.715910390281582
@@ -1884,7 +1884,7 @@ points:
   force_violation_peak_kN: 9.457847489833975
   time_out_of_band_frac: 0.4580643392449511
   valve_rms_V: 1.9407878060324166
-  cost: 9.409903952396665
+  total_cost: 9.409903952396665
 - m_c: 10000.0
   b_c: 10000.0
   velocity_rmse_mm_s: 22.96927798280315
@@ -1893,7 +1893,7 @@ points:
   force_violation_peak_kN: 8.83926764643252
   time_out_of_band_frac: 0.44734212388758193
   valve_rms_V: 1.8523546073968113
-  cost: 9.033529333346523
+  total_cost: 9.033529333346523
 - m_c: 10000.0
   b_c: 17782.794100389227
   velocity_rmse_mm_s: 20.036006295522697
@@ -1902,7 +1902,7 @@ points:
   force_violation_peak_kN: 8.115911452550362
   time_out_of_band_frac: 0.4331518501646542
   valve_rms_V: 1.7239165509946162
-  cost: 8.178071410668721
+  total_cost: 8.178071410668721
 - m_c: 10000.0
   b_c: 31622.776601683792
   velocity_rmse_mm_s: 16.37010746560118
@@ -1911,7 +1911,7 @@ points:
   force_violation_peak_kN: 6.577758188884948
   time_out_of_band_frac: 0.428619152173913
   valve_rms_V: 1.577132578517829
-  cost: 7.220416445515311
+  total_cost: 7.220416445515311
 - m_c: 10000.0
   b_c: 56234.13251903491
   velocity_rmse_mm_s: 12.161056327736778
@@ -1920,7 +1920,7 @@ points:
   force_violation_peak_kN: 5.327484065401942
   time_out_of_band_frac: 0.4335287572347267
   valve_rms_V: 1.41363361149452
-  cost: 5.9009235171788
+  total_cost: 5.9009235171788
 - m_c: 10000.0
   b_c: 100000.0
   velocity_rmse_mm_s: 10.356509180761536
@@ -1929,7 +1929,7 @@ points:
   force_violation_peak_kN: 4.791455943834761
   time_out_of_band_frac: 0.47307800788643534
   valve_rms_V: 1.346838177241154
-  cost: 5.609293877520411
+  total_cost: 5.609293877520411
 - m_c: 10000.0
   b_c: 177827.94100389228
   velocity_rmse_mm_s: 9.086205991524706
@@ -1938,7 +1938,7 @@ points:
   force_violation_peak_kN: 5.185883236745286
   time_out_of_band_frac: 0.49005555327868855
   valve_rms_V: 1.3038427827178558
-  cost: 5.761520974906558
+  total_cost: 5.761520974906558
 - m_c: 10000.0
   b_c: 316227.7660168379
   velocity_rmse_mm_s: 7.769914918475922
@@ -1947,7 +1947,7 @@ points:
   force_violation_peak_kN: 6.138138057916262
   time_out_of_band_frac: 0.48753050000000003
   valve_rms_V: 1.266200353732614
-  cost: 6.113282760163354
+  total_cost: 6.113282760163354
 - m_c: 10000.0
   b_c: 562341.3251903491
   velocity_rmse_mm_s: 6.3116064140966595
@@ -1956,7 +1956,7 @@ points:
   force_violation_peak_kN: 7.723305079363943
   time_out_of_band_frac: 0.4756235
   valve_rms_V: 1.229439322989562
-  cost: 6.428285923046356
+  total_cost: 6.428285923046356
 - m_c: 10000.0
   b_c: 1000000.0
   velocity_rmse_mm_s: 4.834358043524612
@@ -1965,7 +1965,7 @@ points:
   force_violation_peak_kN: 9.770094418280827
   time_out_of_band_frac: 0.4697115
   valve_rms_V: 1.1986292210157568
-  cost: 6.510696089009083
+  total_cost: 6.510696089009083
 - m_c: 10000.0
   b_c: 1778279.410038923
   velocity_rmse_mm_s: 3.5083156772732877
@@ -1974,7 +1974,7 @@ points:
   force_violation_peak_kN: 11.903809312357856
   time_out_of_band_frac: 0.474846
   valve_rms_V: 1.1781688582700596
-  cost: 6.339728992687501
+  total_cost: 6.339728992687501
 - m_c: 10000.0
   b_c: 3162277.660168379
   velocity_rmse_mm_s: 2.4557405944455546
@@ -1983,7 +1983,7 @@ points:
   force_violation_peak_kN: 13.917724513314338
   time_out_of_band_frac: 0.4812595
   valve_rms_V: 1.1685794762493078
-  cost: 6.054640142971027
+  total_cost: 6.054640142971027
 - m_c: 10000.0
   b_c: 5623413.251903491
   velocity_rmse_mm_s: 1.7111328897113323
@@ -1992,7 +1992,7 @@ points:
   force_violation_peak_kN: 15.652744163543757
   time_out_of_band_frac: 0.486706
   valve_rms_V: 1.1679190405482744
-  cost: 5.819798280023105
+  total_cost: 5.819798280023105
 - m_c: 10000.0
   b_c: 10000000.0
   velocity_rmse_mm_s: 1.229007206970995
@@ -2001,7 +2001,7 @@ points:
   force_violation_peak_kN: 16.804920861020715
   time_out_of_band_frac: 0.48938499999999996
   valve_rms_V: 1.1707934027105276
-  cost: 5.694982484616036
+  total_cost: 5.694982484616036
 - m_c: 10000.0
   b_c: 17782794.100389227
   velocity_rmse_mm_s: 0.9584795361848246
@@ -2010,7 +2010,7 @@ points:
   force_violation_peak_kN: 17.472029077567022
   time_out_of_band_frac: 0.490826
   valve_rms_V: 1.1736829496884857
-  cost: 5.660241717672976
+  total_cost: 5.660241717672976
 - m_c: 10000.0
   b_c: 31622776.60168379
   velocity_rmse_mm_s: 0.8275954030034083
@@ -2019,7 +2019,7 @@ points:
   force_violation_peak_kN: 17.88722480076551
   time_out_of_band_frac: 0.49157799999999996
   valve_rms_V: 1.1759753807807756
-  cost: 5.665791198981636
+  total_cost: 5.665791198981636
 - m_c: 10000.0
   b_c: 56234132.51903491
   velocity_rmse_mm_s: 0.7720989453042715
@@ -2028,7 +2028,7 @@ points:
   force_violation_peak_kN: 18.128137832405898
   time_out_of_band_frac: 0.49201999999999996
   valve_rms_V: 1.1774547944912654
-  cost: 5.679888535795649
+  total_cost: 5.679888535795649
 - m_c: 10000.0
   b_c: 100000000.0
   velocity_rmse_mm_s: 0.7515379167626425
@@ -2037,7 +2037,7 @@ points:
   force_violation_peak_kN: 18.26324697359088
   time_out_of_band_frac: 0.492264
   valve_rms_V: 1.178303722597352
-  cost: 5.691885742265871
+  total_cost: 5.691885742265871
 - m_c: 31622.776601683792
   b_c: 100.0
   velocity_rmse_mm_s: 16.02669549066309
@@ -2046,7 +2046,7 @@ points:
   force_violation_peak_kN: 7.50396610540825
   time_out_of_band_frac: 0.4055587691982156
   valve_rms_V: 1.6187906783061823
-  cost: 7.664552184858365
+  total_cost: 7.664552184858365
 - m_c: 31622.776601683792
   b_c: 177.82794100389228
   velocity_rmse_mm_s: 16.00219882101465
@@ -2055,7 +2055,7 @@ points:
   force_violation_peak_kN: 7.578121887735617
   time_out_of_band_frac: 0.40473290957231206
   valve_rms_V: 1.6178089577527714
-  cost: 7.654989927951123
+  total_cost: 7.654989927951123
 - m_c: 31622.776601683792
   b_c: 316.2277660168379
   velocity_rmse_mm_s: 15.96309410526047
@@ -2064,7 +2064,7 @@ points:
   force_violation_peak_kN: 7.511825193999143
   time_out_of_band_frac: 0.4022724294322332
   valve_rms_V: 1.6162686438639082
-  cost: 7.638473252823108
+  total_cost: 7.638473252823108
 - m_c: 31622.776601683792
   b_c: 562.341325190349
   velocity_rmse_mm_s: 15.890096373989547
@@ -2073,7 +2073,7 @@ points:
   force_violation_peak_kN: 7.490887259951482
   time_out_of_band_frac: 0.3978090371574985
   valve_rms_V: 1.6130912643421778
-  cost: 7.60663096621279
+  total_cost: 7.60663096621279
 - m_c: 31622.776601683792
   b_c: 1000.0
   velocity_rmse_mm_s: 15.775147756984392
@@ -2082,7 +2082,7 @@ points:
   force_violation_peak_kN: 7.426869426416966
   time_out_of_band_frac: 0.39899247831623236
   valve_rms_V: 1.6075763937773342
-  cost: 7.55351906019386
+  total_cost: 7.55351906019386
 - m_c: 31622.776601683792
   b_c: 1778.2794100389228
   velocity_rmse_mm_s: 15.569958377557148
@@ -2091,7 +2091,7 @@ points:
   force_violation_peak_kN: 7.375729781124091
   time_out_of_band_frac: 0.4016809192510934
   valve_rms_V: 1.5968694330971271
-  cost: 7.475289384643747
+  total_cost: 7.475289384643747
 - m_c: 31622.776601683792
   b_c: 3162.2776601683795
   velocity_rmse_mm_s: 15.233593672400751
@@ -2100,7 +2100,7 @@ points:
   force_violation_peak_kN: 7.35491433180947
   time_out_of_band_frac: 0.4023474720236165
   valve_rms_V: 1.57817673325797
-  cost: 7.3565381578253515
+  total_cost: 7.3565381578253515
 - m_c: 31622.776601683792
   b_c: 5623.413251903491
   velocity_rmse_mm_s: 14.690257450973977
@@ -2109,7 +2109,7 @@ points:
   force_violation_peak_kN: 7.224406020291737
   time_out_of_band_frac: 0.4028780727799701
   valve_rms_V: 1.5480463824829327
-  cost: 7.178582031807159
+  total_cost: 7.178582031807159
 - m_c: 31622.776601683792
   b_c: 10000.0
   velocity_rmse_mm_s: 14.132808342899512
@@ -2118,7 +2118,7 @@ points:
   force_violation_peak_kN: 7.176808932656968
   time_out_of_band_frac: 0.404028688120807
   valve_rms_V: 1.51807197441337
-  cost: 6.984679831352428
+  total_cost: 6.984679831352428
 - m_c: 31622.776601683792
   b_c: 17782.794100389227
   velocity_rmse_mm_s: 13.32280340022715
@@ -2127,7 +2127,7 @@ points:
   force_violation_peak_kN: 6.853874936647447
   time_out_of_band_frac: 0.4077405820568928
   valve_rms_V: 1.4750239407355628
-  cost: 6.67784774609715
+  total_cost: 6.67784774609715
 - m_c: 31622.776601683792
   b_c: 31622.776601683792
   velocity_rmse_mm_s: 12.386471051170851
@@ -2136,7 +2136,7 @@ points:
   force_violation_peak_kN: 6.737064953305151
   time_out_of_band_frac: 0.4170281341991342
   valve_rms_V: 1.4288706155970494
-  cost: 6.325072583656151
+  total_cost: 6.325072583656151
 - m_c: 31622.776601683792
   b_c: 56234.13251903491
   velocity_rmse_mm_s: 11.313355212014079
@@ -2145,7 +2145,7 @@ points:
   force_violation_peak_kN: 6.388739553268109
   time_out_of_band_frac: 0.4406056524064171
   valve_rms_V: 1.3847257843255358
-  cost: 5.933207490595699
+  total_cost: 5.933207490595699
 - m_c: 31622.776601683792
   b_c: 100000.0
   velocity_rmse_mm_s: 10.272506016365906
@@ -2154,7 +2154,7 @@ points:
   force_violation_peak_kN: 6.456439622315164
   time_out_of_band_frac: 0.47174512184873946
   valve_rms_V: 1.3447454650126556
-  cost: 5.740970670446338
+  total_cost: 5.740970670446338
 - m_c: 31622.776601683792
   b_c: 177827.94100389228
   velocity_rmse_mm_s: 9.144122254019639
@@ -2163,7 +2163,7 @@ points:
   force_violation_peak_kN: 6.769238128740519
   time_out_of_band_frac: 0.4904344795501022
   valve_rms_V: 1.3077413773077025
-  cost: 5.84894047241586
+  total_cost: 5.84894047241586
 - m_c: 31622.776601683792
   b_c: 316227.7660168379
   velocity_rmse_mm_s: 7.813563495833389
@@ -2172,7 +2172,7 @@ points:
   force_violation_peak_kN: 7.2578785340756875
   time_out_of_band_frac: 0.48912300000000003
   valve_rms_V: 1.268925556092433
-  cost: 6.158843655893353
+  total_cost: 6.158843655893353
 - m_c: 31622.776601683792
   b_c: 562341.3251903491
   velocity_rmse_mm_s: 6.334618351949655
@@ -2181,7 +2181,7 @@ points:
   force_violation_peak_kN: 8.276188930248688
   time_out_of_band_frac: 0.4751645
   valve_rms_V: 1.2304055134266605
-  cost: 6.445362574918027
+  total_cost: 6.445362574918027
 - m_c: 31622.776601683792
   b_c: 1000000.0
   velocity_rmse_mm_s: 4.844524189933428
@@ -2190,7 +2190,7 @@ points:
   force_violation_peak_kN: 9.923285896697887
   time_out_of_band_frac: 0.469335
   valve_rms_V: 1.1989014922647612
-  cost: 6.518054022511149
+  total_cost: 6.518054022511149
 - m_c: 31622.776601683792
   b_c: 1778279.410038923
   velocity_rmse_mm_s: 3.5124896955145535
@@ -2199,7 +2199,7 @@ points:
   force_violation_peak_kN: 11.953835582925135
   time_out_of_band_frac: 0.474765
   valve_rms_V: 1.1782705393392012
-  cost: 6.343006469336549
+  total_cost: 6.343006469336549
 - m_c: 31622.776601683792
   b_c: 3162277.660168379
   velocity_rmse_mm_s: 2.4573884739845493
@@ -2208,7 +2208,7 @@ points:
   force_violation_peak_kN: 13.935518279141242
   time_out_of_band_frac: 0.48121400000000003
   valve_rms_V: 1.168626400044096
-  cost: 6.055976232392969
+  total_cost: 6.055976232392969
 - m_c: 31622.776601683792
   b_c: 5623413.251903491
   velocity_rmse_mm_s: 1.7118285611846082
@@ -2217,7 +2217,7 @@ points:
   force_violation_peak_kN: 15.659230789245598
   time_out_of_band_frac: 0.4867115
   valve_rms_V: 1.1679423059900123
-  cost: 5.820321075438066
+  total_cost: 5.820321075438066
 - m_c: 31622.776601683792
   b_c: 10000000.0
   velocity_rmse_mm_s: 1.2292306445127377
@@ -2226,7 +2226,7 @@ points:
   force_violation_peak_kN: 16.807183875180325
   time_out_of_band_frac: 0.489389
   valve_rms_V: 1.1708032227682263
-  cost: 5.695166023375043
+  total_cost: 5.695166023375043
 - m_c: 31622.776601683792
   b_c: 17782794.100389227
   velocity_rmse_mm_s: 0.9585853175064988
@@ -2235,7 +2235,7 @@ points:
   force_violation_peak_kN: 17.47268394815999
   time_out_of_band_frac: 0.49082099999999995
   valve_rms_V: 1.1736864813389243
-  cost: 5.660309053133967
+  total_cost: 5.660309053133967
 - m_c: 31622.776601683792
   b_c: 31622776.60168379
   velocity_rmse_mm_s: 0.8276198538594564
@@ -2244,7 +2244,7 @@ points:
   force_violation_peak_kN: 17.88743420074508
   time_out_of_band_frac: 0.491576
   valve_rms_V: 1.1759766022456613
-  cost: 5.665809132821145
+  total_cost: 5.665809132821145
 - m_c: 31622.776601683792
   b_c: 56234132.51903491
   velocity_rmse_mm_s: 0.7720916453296599
@@ -2253,7 +2253,7 @@ points:
   force_violation_peak_kN: 18.128176890224523
   time_out_of_band_frac: 0.49201350000000005
   valve_rms_V: 1.1774550388206477
-  cost: 5.679890988821401
+  total_cost: 5.679890988821401
 - m_c: 31622.776601683792
   b_c: 100000000.0
   velocity_rmse_mm_s: 0.7515227927506711
@@ -2262,7 +2262,7 @@ points:
   force_violation_peak_kN: 18.263237974794645
   time_out_of_band_frac: 0.4922685
   valve_rms_V: 1.1783037352368229
-  cost: 5.6918825832746265
+  total_cost: 5.6918825832746265
 - m_c: 100000.0
   b_c: 100.0
   velocity_rmse_mm_s: 13.464903007523116
@@ -2271,7 +2271,7 @@ points:
   force_violation_peak_kN: 8.537580574205604
   time_out_of_band_frac: 0.3799110422992485
   valve_rms_V: 1.5056665678753347
-  cost: 6.97598599584332
+  total_cost: 6.97598599584332
 - m_c: 100000.0
   b_c: 177.82794100389228
   velocity_rmse_mm_s: 13.454209933762654
@@ -2280,7 +2280,7 @@ points:
   force_violation_peak_kN: 8.587579087854692
   time_out_of_band_frac: 0.3796736606934793
   valve_rms_V: 1.505213450615786
-  cost: 6.972712885881577
+  total_cost: 6.972712885881577
 - m_c: 100000.0
   b_c: 316.2277660168379
   velocity_rmse_mm_s: 13.435752634739902
@@ -2289,7 +2289,7 @@ points:
   force_violation_peak_kN: 8.55889030486466
   time_out_of_band_frac: 0.37898312605852896
   valve_rms_V: 1.5044460368634724
-  cost: 6.966732479498623
+  total_cost: 6.966732479498623
 - m_c: 100000.0
   b_c: 562.341325190349
   velocity_rmse_mm_s: 13.403361699503616
@@ -2298,7 +2298,7 @@ points:
   force_violation_peak_kN: 8.534485375668824
   time_out_of_band_frac: 0.3781207470749301
   valve_rms_V: 1.5030906417128884
-  cost: 6.955739895522251
+  total_cost: 6.955739895522251
 - m_c: 100000.0
   b_c: 1000.0
   velocity_rmse_mm_s: 13.346157175089186
@@ -2307,7 +2307,7 @@ points:
   force_violation_peak_kN: 8.584992624086281
   time_out_of_band_frac: 0.37754515021882457
   valve_rms_V: 1.500571619837424
-  cost: 6.938158011078194
+  total_cost: 6.938158011078194
 - m_c: 100000.0
   b_c: 1778.2794100389228
   velocity_rmse_mm_s: 13.250325345479036
@@ -2316,7 +2316,7 @@ points:
   force_violation_peak_kN: 8.52644858653948
   time_out_of_band_frac: 0.37899419975884596
   valve_rms_V: 1.4962639326508305
-  cost: 6.90807125041888
+  total_cost: 6.90807125041888
 - m_c: 100000.0
   b_c: 3162.2776601683795
   velocity_rmse_mm_s: 13.087976925002637
@@ -2325,7 +2325,7 @@ points:
   force_violation_peak_kN: 8.542049842101093
   time_out_of_band_frac: 0.3824044842239153
   valve_rms_V: 1.4884566382159163
-  cost: 6.859383083413818
+  total_cost: 6.859383083413818
 - m_c: 100000.0
   b_c: 5623.413251903491
   velocity_rmse_mm_s: 12.825879090059411
@@ -2334,7 +2334,7 @@ points:
   force_violation_peak_kN: 8.449269310140954
   time_out_of_band_frac: 0.3878220718747981
   valve_rms_V: 1.4750038864964472
-  cost: 6.787787683346619
+  total_cost: 6.787787683346619
 - m_c: 100000.0
   b_c: 10000.0
   velocity_rmse_mm_s: 12.461481935442349
@@ -2343,7 +2343,7 @@ points:
   force_violation_peak_kN: 8.521049707222794
   time_out_of_band_frac: 0.3962809025191676
   valve_rms_V: 1.455658148290906
-  cost: 6.672644919712538
+  total_cost: 6.672644919712538
 - m_c: 100000.0
   b_c: 17782.794100389227
   velocity_rmse_mm_s: 11.989941281717224
@@ -2352,7 +2352,7 @@ points:
   force_violation_peak_kN: 8.364371039554863
   time_out_of_band_frac: 0.40742887378114845
   valve_rms_V: 1.4304653291249414
-  cost: 6.5005007962320915
+  total_cost: 6.5005007962320915
 - m_c: 100000.0
   b_c: 31622.776601683792
   velocity_rmse_mm_s: 11.431739847607826
@@ -2361,7 +2361,7 @@ points:
   force_violation_peak_kN: 8.296249322218717
   time_out_of_band_frac: 0.42524308154506435
   valve_rms_V: 1.4026721965130233
-  cost: 6.282572531616426
+  total_cost: 6.282572531616426
 - m_c: 100000.0
   b_c: 56234.13251903491
   velocity_rmse_mm_s: 10.780490345326507
@@ -2370,7 +2370,7 @@ points:
   force_violation_peak_kN: 8.383744108573342
   time_out_of_band_frac: 0.4471627942735949
   valve_rms_V: 1.3733547225027445
-  cost: 6.060214069031258
+  total_cost: 6.060214069031258
 - m_c: 100000.0
   b_c: 100000.0
   velocity_rmse_mm_s: 9.971556725063376
@@ -2379,7 +2379,7 @@ points:
   force_violation_peak_kN: 8.37971463134985
   time_out_of_band_frac: 0.46960302192066805
   valve_rms_V: 1.341216693051829
-  cost: 5.923366334782421
+  total_cost: 5.923366334782421
 - m_c: 100000.0
   b_c: 177827.94100389228
   velocity_rmse_mm_s: 8.970342290362705
@@ -2388,7 +2388,7 @@ points:
   force_violation_peak_kN: 8.574793747122483
   time_out_of_band_frac: 0.48808546642929806
   valve_rms_V: 1.306592397074532
-  cost: 5.983454525382237
+  total_cost: 5.983454525382237
 - m_c: 100000.0
   b_c: 316227.7660168379
   velocity_rmse_mm_s: 7.733777703775592
@@ -2397,7 +2397,7 @@ points:
   force_violation_peak_kN: 8.794372194600541
   time_out_of_band_frac: 0.4901965
   valve_rms_V: 1.2690860152033043
-  cost: 6.244118643735435
+  total_cost: 6.244118643735435
 - m_c: 100000.0
   b_c: 562341.3251903491
   velocity_rmse_mm_s: 6.30979030626453
@@ -2406,7 +2406,7 @@ points:
   force_violation_peak_kN: 9.400800038455227
   time_out_of_band_frac: 0.4766025
   valve_rms_V: 1.231389072402765
-  cost: 6.4894741139554455
+  total_cost: 6.4894741139554455
 - m_c: 100000.0
   b_c: 1000000.0
   velocity_rmse_mm_s: 4.843754829536614
@@ -2415,7 +2415,7 @@ points:
   force_violation_peak_kN: 10.421734314294
   time_out_of_band_frac: 0.46850200000000003
   valve_rms_V: 1.1993831828096924
-  cost: 6.535161734875824
+  total_cost: 6.535161734875824
 - m_c: 100000.0
   b_c: 1778279.410038923
   velocity_rmse_mm_s: 3.517196076242882
@@ -2424,7 +2424,7 @@ points:
   force_violation_peak_kN: 12.090623315961492
   time_out_of_band_frac: 0.47426650000000004
   valve_rms_V: 1.1784978419053578
-  cost: 6.350827978727641
+  total_cost: 6.350827978727641
 - m_c: 100000.0
   b_c: 3162277.660168379
   velocity_rmse_mm_s: 2.461030441150026
@@ -2433,7 +2433,7 @@ points:
   force_violation_peak_kN: 13.986182712324648
   time_out_of_band_frac: 0.4810735
   valve_rms_V: 1.1687553416299088
-  cost: 6.059620842412624
+  total_cost: 6.059620842412624
 - m_c: 100000.0
   b_c: 5623413.251903491
   velocity_rmse_mm_s: 1.713760053701862
@@ -2442,7 +2442,7 @@ points:
   force_violation_peak_kN: 15.67877882854487
   time_out_of_band_frac: 0.48667550000000004
   valve_rms_V: 1.1680128209278386
-  cost: 5.821849633908232
+  total_cost: 5.821849633908232
 - m_c: 100000.0
   b_c: 10000000.0
   velocity_rmse_mm_s: 1.2301292049103676
@@ -2451,7 +2451,7 @@ points:
   force_violation_peak_kN: 16.814164620697696
   time_out_of_band_frac: 0.4893675
   valve_rms_V: 1.17083434526821
-  cost: 5.695777521808607
+  total_cost: 5.695777521808607
 - m_c: 100000.0
   b_c: 17782794.100389227
   velocity_rmse_mm_s: 0.9589441510740226
@@ -2460,7 +2460,7 @@ points:
   force_violation_peak_kN: 17.475049622273115
   time_out_of_band_frac: 0.4908125
   valve_rms_V: 1.1736981833364901
-  cost: 5.660527068549349
+  total_cost: 5.660527068549349
 - m_c: 100000.0
   b_c: 31622776.60168379
   velocity_rmse_mm_s: 0.8277753043430031
@@ -2469,7 +2469,7 @@ points:
   force_violation_peak_kN: 17.888142103421295
   time_out_of_band_frac: 0.49158450000000004
   valve_rms_V: 1.1759806404205495
-  cost: 5.665890238342944
+  total_cost: 5.665890238342944
 - m_c: 100000.0
   b_c: 56234132.51903491
   velocity_rmse_mm_s: 0.7721556176316693
@@ -2478,7 +2478,7 @@ points:
   force_violation_peak_kN: 18.128444109606427
   time_out_of_band_frac: 0.4920045
   valve_rms_V: 1.1774564538861456
-  cost: 5.679929097027582
+  total_cost: 5.679929097027582
 - m_c: 100000.0
   b_c: 100000000.0
   velocity_rmse_mm_s: 0.7515243979551802
@@ -2487,4 +2487,4 @@ points:
   force_violation_peak_kN: 18.26333268618091
   time_out_of_band_frac: 0.4922685
   valve_rms_V: 1.1783040386991224
-  cost: 5.691895643575477
+  total_cost: 5.691895643575477

@@ -5,7 +5,7 @@ command: python -m hydro_env.tools.best_fixed --range paper --grid-m 8 --grid-b 
   200 --out configs/best_fixed_paper.yaml
 m_c: 485.7142857142858
 b_c: 4000000.0
-cost: 5.946090052059139
+total_cost: 5.946090052059139
 action_range: paper
 scenario: train
 grid:
@@ -21,7 +21,7 @@ points:
   force_violation_peak_kN: 8.846137748427486
   time_out_of_band_frac: 0.471417
   valve_rms_V: 1.209291916596203
-  cost: 6.507787548208183
+  total_cost: 6.507787548208183
 - m_c: 100.0
   b_c: 1257142.8571428573
   velocity_rmse_mm_s: 4.277164067213057
@@ -30,7 +30,7 @@ points:
   force_violation_peak_kN: 10.58336337417508
   time_out_of_band_frac: 0.47139650000000005
   valve_rms_V: 1.1890322453593276
-  cost: 6.466000122253256
+  total_cost: 6.466000122253256
 - m_c: 100.0
   b_c: 1714285.7142857143
   velocity_rmse_mm_s: 3.5836703806086176
@@ -39,7 +39,7 @@ points:
   force_violation_peak_kN: 11.747396014482831
   time_out_of_band_frac: 0.4745675
   valve_rms_V: 1.1790810810516588
-  cost: 6.354722221699586
+  total_cost: 6.354722221699586
 - m_c: 100.0
   b_c: 2171428.5714285714
   velocity_rmse_mm_s: 3.1070321673291117
@@ -48,7 +48,7 @@ points:
   force_violation_peak_kN: 12.606623806431887
   time_out_of_band_frac: 0.477126
   valve_rms_V: 1.1736514200785506
-  cost: 6.242953718811353
+  total_cost: 6.242953718811353
 - m_c: 100.0
   b_c: 2628571.4285714286
   velocity_rmse_mm_s: 2.759132013889042
@@ -57,7 +57,7 @@ points:
   force_violation_peak_kN: 13.282634968117796
   time_out_of_band_frac: 0.47926749999999996
   valve_rms_V: 1.1705471895161126
-  cost: 6.146443074829198
+  total_cost: 6.146443074829198
 - m_c: 100.0
   b_c: 3085714.285714286
   velocity_rmse_mm_s: 2.4937030668703977
@@ -66,7 +66,7 @@ points:
   force_violation_peak_kN: 13.828847261359465
   time_out_of_band_frac: 0.4809865
   valve_rms_V: 1.1687685257073588
-  cost: 6.06615781187166
+  total_cost: 6.06615781187166
 - m_c: 100.0
   b_c: 3542857.1428571427
   velocity_rmse_mm_s: 2.284551515833823
@@ -75,7 +75,7 @@ points:
   force_violation_peak_kN: 14.282039606152312
   time_out_of_band_frac: 0.482423
   valve_rms_V: 1.1678008474521957
-  cost: 6.000206969692693
+  total_cost: 6.000206969692693
 - m_c: 100.0
   b_c: 4000000.0
   velocity_rmse_mm_s: 2.115504430566932
@@ -84,7 +84,7 @@ points:
   force_violation_peak_kN: 14.665439179750246
   time_out_of_band_frac: 0.48365700000000006
   valve_rms_V: 1.1673561746929255
-  cost: 5.946092303025975
+  total_cost: 5.946092303025975
 - m_c: 228.57142857142858
   b_c: 800000.0
   velocity_rmse_mm_s: 5.388015971292468
@@ -93,7 +93,7 @@ points:
   force_violation_peak_kN: 8.846386497081411
   time_out_of_band_frac: 0.4714
   valve_rms_V: 1.2092923987324427
-  cost: 6.507779357238508
+  total_cost: 6.507779357238508
 - m_c: 228.57142857142858
   b_c: 1257142.8571428573
   velocity_rmse_mm_s: 4.277178264101508
@@ -102,7 +102,7 @@ points:
   force_violation_peak_kN: 10.583394177960809
   time_out_of_band_frac: 0.47139300000000006
   valve_rms_V: 1.1890323659867452
-  cost: 6.466001393072681
+  total_cost: 6.466001393072681
 - m_c: 228.57142857142858
   b_c: 1714285.7142857143
   velocity_rmse_mm_s: 3.5836710455309015
@@ -111,7 +111,7 @@ points:
   force_violation_peak_kN: 11.747402593238737
   time_out_of_band_frac: 0.4745654999999999
   valve_rms_V: 1.1790811025530263
-  cost: 6.354722606203245
+  total_cost: 6.354722606203245
 - m_c: 228.57142857142858
   b_c: 2171428.5714285714
   velocity_rmse_mm_s: 3.10703130993809
@@ -120,7 +120,7 @@ points:
   force_violation_peak_kN: 12.606634835860813
   time_out_of_band_frac: 0.4771255
   valve_rms_V: 1.1736514293534626
-  cost: 6.242951568906835
+  total_cost: 6.242951568906835
 - m_c: 228.57142857142858
   b_c: 2628571.4285714286
   velocity_rmse_mm_s: 2.7591336984949133
@@ -129,7 +129,7 @@ points:
   force_violation_peak_kN: 13.282634371502395
   time_out_of_band_frac: 0.47926700000000005
   valve_rms_V: 1.170547185928598
-  cost: 6.146443416838135
+  total_cost: 6.146443416838135
 - m_c: 228.57142857142858
   b_c: 3085714.285714286
   velocity_rmse_mm_s: 2.4937022531294373
@@ -138,7 +138,7 @@ points:
   force_violation_peak_kN: 13.828847454791472
   time_out_of_band_frac: 0.480985
   valve_rms_V: 1.1687685203734306
-  cost: 6.06615682604016
+  total_cost: 6.06615682604016
 - m_c: 228.57142857142858
   b_c: 3542857.1428571427
   velocity_rmse_mm_s: 2.2845515156559846
@@ -147,7 +147,7 @@ points:
   force_violation_peak_kN: 14.282039606569377
   time_out_of_band_frac: 0.482423
   valve_rms_V: 1.1678008474511719
-  cost: 6.000206601438818
+  total_cost: 6.000206601438818
 - m_c: 228.57142857142858
   b_c: 4000000.0
   velocity_rmse_mm_s: 2.1155044305443536
@@ -156,7 +156,7 @@ points:
   force_violation_peak_kN: 14.665439179804851
   time_out_of_band_frac: 0.48365700000000006
   valve_rms_V: 1.1673561746928316
-  cost: 5.946091934818862
+  total_cost: 5.946091934818862
 - m_c: 357.14285714285717
   b_c: 800000.0
   velocity_rmse_mm_s: 5.388024066451412
@@ -165,7 +165,7 @@ points:
   force_violation_peak_kN: 8.847040338676885
   time_out_of_band_frac: 0.471359
   valve_rms_V: 1.2092938244390883
-  cost: 6.507764012490839
+  total_cost: 6.507764012490839
 - m_c: 357.14285714285717
   b_c: 1257142.8571428573
   velocity_rmse_mm_s: 4.2771625494132275
@@ -174,7 +174,7 @@ points:
   force_violation_peak_kN: 10.583516891104322
   time_out_of_band_frac: 0.4713940000000001
   valve_rms_V: 1.1890325987456236
-  cost: 6.465993006976252
+  total_cost: 6.465993006976252
 - m_c: 357.14285714285717
   b_c: 1714285.7142857143
   velocity_rmse_mm_s: 3.5836726782903408
@@ -183,7 +183,7 @@ points:
   force_violation_peak_kN: 11.74743897774375
   time_out_of_band_frac: 0.4745614999999999
   valve_rms_V: 1.1790812362330514
-  cost: 6.354725716811076
+  total_cost: 6.354725716811076
 - m_c: 357.14285714285717
   b_c: 2171428.5714285714
   velocity_rmse_mm_s: 3.107024327803507
@@ -192,7 +192,7 @@ points:
   force_violation_peak_kN: 12.606647431405543
   time_out_of_band_frac: 0.47712299999999996
   valve_rms_V: 1.1736514309381034
-  cost: 6.24294904661118
+  total_cost: 6.24294904661118
 - m_c: 357.14285714285717
   b_c: 2628571.4285714286
   velocity_rmse_mm_s: 2.759128906910275
@@ -201,7 +201,7 @@ points:
   force_violation_peak_kN: 13.282640569412557
   time_out_of_band_frac: 0.47926699999999994
   valve_rms_V: 1.1705471561886518
-  cost: 6.146440086535056
+  total_cost: 6.146440086535056
 - m_c: 357.14285714285717
   b_c: 3085714.285714286
   velocity_rmse_mm_s: 2.493708025804176
@@ -210,7 +210,7 @@ points:
   force_violation_peak_kN: 13.828840715639103
   time_out_of_band_frac: 0.481004
   valve_rms_V: 1.168768563761256
-  cost: 6.066158109986466
+  total_cost: 6.066158109986466
 - m_c: 357.14285714285717
   b_c: 3542857.1428571427
   velocity_rmse_mm_s: 2.2845524609134116
@@ -219,7 +219,7 @@ points:
   force_violation_peak_kN: 14.282029865935142
   time_out_of_band_frac: 0.4824235
   valve_rms_V: 1.167800828105545
-  cost: 6.000206195008694
+  total_cost: 6.000206195008694
 - m_c: 357.14285714285717
   b_c: 4000000.0
   velocity_rmse_mm_s: 2.1155054950748218
@@ -228,7 +228,7 @@ points:
   force_violation_peak_kN: 14.665437692610922
   time_out_of_band_frac: 0.48365700000000006
   valve_rms_V: 1.1673561682583646
-  cost: 5.946092207589045
+  total_cost: 5.946092207589045
 - m_c: 485.7142857142858
   b_c: 800000.0
   velocity_rmse_mm_s: 5.3880297085625966
@@ -237,7 +237,7 @@ points:
   force_violation_peak_kN: 8.847976479640272
   time_out_of_band_frac: 0.47132099999999993
   valve_rms_V: 1.209296166310946
-  cost: 6.50774310887873
+  total_cost: 6.50774310887873
 - m_c: 485.7142857142858
   b_c: 1257142.8571428573
   velocity_rmse_mm_s: 4.277141609131057
@@ -246,7 +246,7 @@ points:
   force_violation_peak_kN: 10.583773616351682
   time_out_of_band_frac: 0.471391
   valve_rms_V: 1.1890331650884334
-  cost: 6.465997648931225
+  total_cost: 6.465997648931225
 - m_c: 485.7142857142858
   b_c: 1714285.7142857143
   velocity_rmse_mm_s: 3.5836668989363223
@@ -255,7 +255,7 @@ points:
   force_violation_peak_kN: 11.747455213788282
   time_out_of_band_frac: 0.4745625
   valve_rms_V: 1.1790815243769928
-  cost: 6.35472935040987
+  total_cost: 6.35472935040987
 - m_c: 485.7142857142858
   b_c: 2171428.5714285714
   velocity_rmse_mm_s: 3.107038590243038
@@ -264,7 +264,7 @@ points:
   force_violation_peak_kN: 12.60669513651631
   time_out_of_band_frac: 0.47712299999999996
   valve_rms_V: 1.173651533158577
-  cost: 6.242960337685973
+  total_cost: 6.242960337685973
 - m_c: 485.7142857142858
   b_c: 2628571.4285714286
   velocity_rmse_mm_s: 2.759131362239963
@@ -273,7 +273,7 @@ points:
   force_violation_peak_kN: 13.28266108587457
   time_out_of_band_frac: 0.479271
   valve_rms_V: 1.170547235774558
-  cost: 6.146445686029865
+  total_cost: 6.146445686029865
 - m_c: 485.7142857142858
   b_c: 3085714.285714286
   velocity_rmse_mm_s: 2.4937124892004445
@@ -282,7 +282,7 @@ points:
   force_violation_peak_kN: 13.828871297569192
   time_out_of_band_frac: 0.48100449999999995
   valve_rms_V: 1.1687685354197435
-  cost: 6.066162190713403
+  total_cost: 6.066162190713403
 - m_c: 485.7142857142858
   b_c: 3542857.1428571427
   velocity_rmse_mm_s: 2.284541549601622
@@ -291,7 +291,7 @@ points:
   force_violation_peak_kN: 14.28203866373282
   time_out_of_band_frac: 0.482423
   valve_rms_V: 1.1678008324225388
-  cost: 6.000197173286532
+  total_cost: 6.000197173286532
 - m_c: 485.7142857142858
   b_c: 4000000.0
   velocity_rmse_mm_s: 2.1155023136350635
@@ -300,7 +300,7 @@ points:
   force_violation_peak_kN: 14.66543938510427
   time_out_of_band_frac: 0.48365499999999995
   valve_rms_V: 1.1673561879427021
-  cost: 5.946090052059139
+  total_cost: 5.946090052059139
 - m_c: 614.2857142857143
   b_c: 800000.0
   velocity_rmse_mm_s: 5.388076257100546
@@ -309,7 +309,7 @@ points:
   force_violation_peak_kN: 8.849051073615643
   time_out_of_band_frac: 0.471284
   valve_rms_V: 1.2092987821072503
-  cost: 6.507751392789987
+  total_cost: 6.507751392789987
 - m_c: 614.2857142857143
   b_c: 1257142.8571428573
   velocity_rmse_mm_s: 4.277156491169611
@@ -318,7 +318,7 @@ points:
   force_violation_peak_kN: 10.584138858271713
   time_out_of_band_frac: 0.4713805
   valve_rms_V: 1.18903394881215
-  cost: 6.4659959426821
+  total_cost: 6.4659959426821
 - m_c: 614.2857142857143
   b_c: 1714285.7142857143
   velocity_rmse_mm_s: 3.5836652524796055
@@ -327,7 +327,7 @@ points:
   force_violation_peak_kN: 11.747659361579235
   time_out_of_band_frac: 0.4745695
   valve_rms_V: 1.1790818921366049
-  cost: 6.354732729333232
+  total_cost: 6.354732729333232
 - m_c: 614.2857142857143
   b_c: 2171428.5714285714
   velocity_rmse_mm_s: 3.10702820732732
@@ -336,7 +336,7 @@ points:
   force_violation_peak_kN: 12.60672706297884
   time_out_of_band_frac: 0.4771145
   valve_rms_V: 1.173651716743777
-  cost: 6.242956711535808
+  total_cost: 6.242956711535808
 - m_c: 614.2857142857143
   b_c: 2628571.4285714286
   velocity_rmse_mm_s: 2.7591350475455654
@@ -345,7 +345,7 @@ points:
   force_violation_peak_kN: 13.282654991800134
   time_out_of_band_frac: 0.4792735
   valve_rms_V: 1.170547335147618
-  cost: 6.14644277393219
+  total_cost: 6.14644277393219
 - m_c: 614.2857142857143
   b_c: 3085714.285714286
   velocity_rmse_mm_s: 2.4937157059630475
@@ -354,7 +354,7 @@ points:
   force_violation_peak_kN: 13.828874903279441
   time_out_of_band_frac: 0.4809895
   valve_rms_V: 1.168768587141453
-  cost: 6.066162265968195
+  total_cost: 6.066162265968195
 - m_c: 614.2857142857143
   b_c: 3542857.1428571427
   velocity_rmse_mm_s: 2.2845457250336567
@@ -363,7 +363,7 @@ points:
   force_violation_peak_kN: 14.282049426272003
   time_out_of_band_frac: 0.482419
   valve_rms_V: 1.1678008377304407
-  cost: 6.0002025978601194
+  total_cost: 6.0002025978601194
 - m_c: 614.2857142857143
   b_c: 4000000.0
   velocity_rmse_mm_s: 2.115511974202523
@@ -372,7 +372,7 @@ points:
   force_violation_peak_kN: 14.665442182116971
   time_out_of_band_frac: 0.483661
   valve_rms_V: 1.1673561985570557
-  cost: 5.946093455030889
+  total_cost: 5.946093455030889
 - m_c: 742.8571428571429
   b_c: 800000.0
   velocity_rmse_mm_s: 5.388165468076441
@@ -381,7 +381,7 @@ points:
   force_violation_peak_kN: 8.850185669098789
   time_out_of_band_frac: 0.4712755
   valve_rms_V: 1.2093017510672743
-  cost: 6.507779566674751
+  total_cost: 6.507779566674751
 - m_c: 742.8571428571429
   b_c: 1257142.8571428573
   velocity_rmse_mm_s: 4.277155940044906
@@ -390,7 +390,7 @@ points:
   force_violation_peak_kN: 10.584607054801635
   time_out_of_band_frac: 0.471383
   valve_rms_V: 1.1890349855138769
-  cost: 6.4660068270159465
+  total_cost: 6.4660068270159465
 - m_c: 742.8571428571429
   b_c: 1714285.7142857143
   velocity_rmse_mm_s: 3.583659849675089
@@ -399,7 +399,7 @@ points:
   force_violation_peak_kN: 11.747807937752336
   time_out_of_band_frac: 0.47455749999999997
   valve_rms_V: 1.1790821313986148
-  cost: 6.35473134944654
+  total_cost: 6.35473134944654
 - m_c: 742.8571428571429
   b_c: 2171428.5714285714
   velocity_rmse_mm_s: 3.1070251401972415
@@ -408,7 +408,7 @@ points:
   force_violation_peak_kN: 12.60681783255141
   time_out_of_band_frac: 0.47712249999999995
   valve_rms_V: 1.1736519535345211
-  cost: 6.242959503663567
+  total_cost: 6.242959503663567
 - m_c: 742.8571428571429
   b_c: 2628571.4285714286
   velocity_rmse_mm_s: 2.7591253785849488
@@ -417,7 +417,7 @@ points:
   force_violation_peak_kN: 13.28269976145264
   time_out_of_band_frac: 0.47926949999999996
   valve_rms_V: 1.1705473048657715
-  cost: 6.146440591482681
+  total_cost: 6.146440591482681
 - m_c: 742.8571428571429
   b_c: 3085714.285714286
   velocity_rmse_mm_s: 2.4937027705064585
@@ -426,7 +426,7 @@ points:
   force_violation_peak_kN: 13.828915673883298
   time_out_of_band_frac: 0.4810025
   valve_rms_V: 1.1687686809548732
-  cost: 6.066160586338936
+  total_cost: 6.066160586338936
 - m_c: 742.8571428571429
   b_c: 3542857.1428571427
   velocity_rmse_mm_s: 2.2845518527822803
@@ -435,7 +435,7 @@ points:
   force_violation_peak_kN: 14.282043598468695
   time_out_of_band_frac: 0.48242099999999993
   valve_rms_V: 1.167800860706094
-  cost: 6.00020920160765
+  total_cost: 6.00020920160765
 - m_c: 742.8571428571429
   b_c: 4000000.0
   velocity_rmse_mm_s: 2.115512719393542
@@ -444,7 +444,7 @@ points:
   force_violation_peak_kN: 14.665455144920983
   time_out_of_band_frac: 0.48365449999999993
   valve_rms_V: 1.167356191050148
-  cost: 5.946095729701501
+  total_cost: 5.946095729701501
 - m_c: 871.4285714285716
   b_c: 800000.0
   velocity_rmse_mm_s: 5.388233006870922
@@ -453,7 +453,7 @@ points:
   force_violation_peak_kN: 8.85140170422617
   time_out_of_band_frac: 0.47122050000000004
   valve_rms_V: 1.2093046507130603
-  cost: 6.507800679386955
+  total_cost: 6.507800679386955
 - m_c: 871.4285714285716
   b_c: 1257142.8571428573
   velocity_rmse_mm_s: 4.277175050633815
@@ -462,7 +462,7 @@ points:
   force_violation_peak_kN: 10.585110328262054
   time_out_of_band_frac: 0.47137100000000004
   valve_rms_V: 1.1890361301109378
-  cost: 6.466009650548217
+  total_cost: 6.466009650548217
 - m_c: 871.4285714285716
   b_c: 1714285.7142857143
   velocity_rmse_mm_s: 3.5836567148671548
@@ -471,7 +471,7 @@ points:
   force_violation_peak_kN: 11.748077536974384
   time_out_of_band_frac: 0.47455249999999993
   valve_rms_V: 1.179082689270482
-  cost: 6.354739937743131
+  total_cost: 6.354739937743131
 - m_c: 871.4285714285716
   b_c: 2171428.5714285714
   velocity_rmse_mm_s: 3.107017948860733
@@ -480,7 +480,7 @@ points:
   force_violation_peak_kN: 12.606921454083512
   time_out_of_band_frac: 0.47712450000000006
   valve_rms_V: 1.1736522266863711
-  cost: 6.242960020630694
+  total_cost: 6.242960020630694
 - m_c: 871.4285714285716
   b_c: 2628571.4285714286
   velocity_rmse_mm_s: 2.759118916483833
@@ -489,7 +489,7 @@ points:
   force_violation_peak_kN: 13.282722912002452
   time_out_of_band_frac: 0.479262
   valve_rms_V: 1.1705474172059882
-  cost: 6.146448093074114
+  total_cost: 6.146448093074114
 - m_c: 871.4285714285716
   b_c: 3085714.285714286
   velocity_rmse_mm_s: 2.4937178790251573
@@ -498,7 +498,7 @@ points:
   force_violation_peak_kN: 13.828968986145679
   time_out_of_band_frac: 0.48099050000000004
   valve_rms_V: 1.1687688925213422
-  cost: 6.066169272516727
+  total_cost: 6.066169272516727
 - m_c: 871.4285714285716
   b_c: 3542857.1428571427
   velocity_rmse_mm_s: 2.284559519164798
@@ -507,7 +507,7 @@ points:
   force_violation_peak_kN: 14.282119876921616
   time_out_of_band_frac: 0.4824285
   valve_rms_V: 1.1678010044749942
-  cost: 6.0002139496285505
+  total_cost: 6.0002139496285505
 - m_c: 871.4285714285716
   b_c: 4000000.0
   velocity_rmse_mm_s: 2.115508327552306
@@ -516,7 +516,7 @@ points:
   force_violation_peak_kN: 14.665466149818593
   time_out_of_band_frac: 0.4836615
   valve_rms_V: 1.1673562428173858
-  cost: 5.946095090502501
+  total_cost: 5.946095090502501
 - m_c: 1000.0
   b_c: 800000.0
   velocity_rmse_mm_s: 5.388288370191515
@@ -525,7 +525,7 @@ points:
   force_violation_peak_kN: 8.852538265736653
   time_out_of_band_frac: 0.47118849999999995
   valve_rms_V: 1.209307624283266
-  cost: 6.507817677347496
+  total_cost: 6.507817677347496
 - m_c: 1000.0
   b_c: 1257142.8571428573
   velocity_rmse_mm_s: 4.277181124818265
@@ -534,7 +534,7 @@ points:
   force_violation_peak_kN: 10.585553691820898
   time_out_of_band_frac: 0.47134600000000004
   valve_rms_V: 1.1890371649292695
-  cost: 6.466029602284068
+  total_cost: 6.466029602284068
 - m_c: 1000.0
   b_c: 1714285.7142857143
   velocity_rmse_mm_s: 3.5836482406336745
@@ -543,7 +543,7 @@ points:
   force_violation_peak_kN: 11.748278020022918
   time_out_of_band_frac: 0.474549
   valve_rms_V: 1.179083190515091
-  cost: 6.354731112792308
+  total_cost: 6.354731112792308
 - m_c: 1000.0
   b_c: 2171428.5714285714
   velocity_rmse_mm_s: 3.107020828761707
@@ -552,7 +552,7 @@ points:
   force_violation_peak_kN: 12.607071154719204
   time_out_of_band_frac: 0.477115
   valve_rms_V: 1.1736526502517073
-  cost: 6.242970442553949
+  total_cost: 6.242970442553949
 - m_c: 1000.0
   b_c: 2628571.4285714286
   velocity_rmse_mm_s: 2.759112690569524
@@ -561,7 +561,7 @@ points:
   force_violation_peak_kN: 13.282816895477009
   time_out_of_band_frac: 0.47926749999999996
   valve_rms_V: 1.1705477465221492
-  cost: 6.14644686318557
+  total_cost: 6.14644686318557
 - m_c: 1000.0
   b_c: 3085714.285714286
   velocity_rmse_mm_s: 2.4937029820655723
@@ -570,7 +570,7 @@ points:
   force_violation_peak_kN: 13.828983321396558
   time_out_of_band_frac: 0.480989
   valve_rms_V: 1.1687689449393888
-  cost: 6.066164416829284
+  total_cost: 6.066164416829284
 - m_c: 1000.0
   b_c: 3542857.1428571427
   velocity_rmse_mm_s: 2.284541616281868
@@ -579,7 +579,7 @@ points:
   force_violation_peak_kN: 14.282112264904626
   time_out_of_band_frac: 0.48242850000000004
   valve_rms_V: 1.1678010693669856
-  cost: 6.000209523525383
+  total_cost: 6.000209523525383
 - m_c: 1000.0
   b_c: 4000000.0
   velocity_rmse_mm_s: 2.1155138197895633
@@ -588,4 +588,4 @@ points:
   force_violation_peak_kN: 14.665455736413136
   time_out_of_band_frac: 0.4836575000000001
   valve_rms_V: 1.1673563036358443
-  cost: 5.946098717120212
+  total_cost: 5.946098717120212

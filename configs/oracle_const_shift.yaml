@@ -9,1608 +9,1608 @@ env:
   action_range: wide
   reward: bounded
   sensor_noise: true
-mean_cost: 4.334657173841831
+mean_total_cost: 4.334657173841831
 episodes:
 - scenario: load_ramps
   seed: 71000
   m_c: 3162.2776601683795
   b_c: 1778279.410038923
-  cost: 0.8790858249635627
+  total_cost: 0.8790858249635627
 - scenario: load_ramps
   seed: 71001
   m_c: 3162.2776601683795
   b_c: 5623413.251903491
-  cost: 0.09698454799563953
+  total_cost: 0.09698454799563953
 - scenario: load_ramps
   seed: 71002
   m_c: 10.0
   b_c: 1000.0
-  cost: 5.178860579743121
+  total_cost: 5.178860579743121
 - scenario: load_ramps
   seed: 71003
   m_c: 10.0
   b_c: 177827.94100389228
-  cost: 0.22143993016469934
+  total_cost: 0.22143993016469934
 - scenario: load_ramps
   seed: 71004
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 7.906851980060058
+  total_cost: 7.906851980060058
 - scenario: load_ramps
   seed: 71005
   m_c: 100.0
   b_c: 177827.94100389228
-  cost: 3.0996109177441777
+  total_cost: 3.0996109177441777
 - scenario: load_ramps
   seed: 71006
   m_c: 316.2277660168379
   b_c: 1778279.410038923
-  cost: 0.02644888432465406
+  total_cost: 0.02644888432465406
 - scenario: load_ramps
   seed: 71007
   m_c: 10.0
   b_c: 1000.0
-  cost: 9.909709094869271
+  total_cost: 9.909709094869271
 - scenario: load_ramps
   seed: 71008
   m_c: 100.0
   b_c: 56234.13251903491
-  cost: 0.49048199536405257
+  total_cost: 0.49048199536405257
 - scenario: load_ramps
   seed: 71009
   m_c: 316.2277660168379
   b_c: 100000000.0
-  cost: 15.97586658539181
+  total_cost: 15.97586658539181
 - scenario: load_ramps
   seed: 71010
   m_c: 316.2277660168379
   b_c: 5623413.251903491
-  cost: 11.768912127468655
+  total_cost: 11.768912127468655
 - scenario: load_ramps
   seed: 71011
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 5.65661030602856
+  total_cost: 5.65661030602856
 - scenario: load_ramps
   seed: 71012
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 4.739131864896342
+  total_cost: 4.739131864896342
 - scenario: load_ramps
   seed: 71013
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 8.684234894157344
+  total_cost: 8.684234894157344
 - scenario: load_ramps
   seed: 71014
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 8.738614663822695
+  total_cost: 8.738614663822695
 - scenario: load_ramps
   seed: 71015
   m_c: 316.2277660168379
   b_c: 100000.0
-  cost: 8.104550739799075
+  total_cost: 8.104550739799075
 - scenario: load_ramps
   seed: 71016
   m_c: 1000.0
   b_c: 1000000.0
-  cost: 2.2584609026076996
+  total_cost: 2.2584609026076996
 - scenario: load_ramps
   seed: 71017
   m_c: 1000.0
   b_c: 562341.3251903491
-  cost: 3.8167861358850956
+  total_cost: 3.8167861358850956
 - scenario: load_ramps
   seed: 71018
   m_c: 1000.0
   b_c: 100000.0
-  cost: 4.612275112735714
+  total_cost: 4.612275112735714
 - scenario: load_ramps
   seed: 71019
   m_c: 10000.0
   b_c: 31622776.60168379
-  cost: 10.477730193092597
+  total_cost: 10.477730193092597
 - scenario: load_ramps
   seed: 71020
   m_c: 316.2277660168379
   b_c: 177827.94100389228
-  cost: 0.7145185064461648
+  total_cost: 0.7145185064461648
 - scenario: load_ramps
   seed: 71021
   m_c: 100.0
   b_c: 177827.94100389228
-  cost: 1.8995448879462016
+  total_cost: 1.8995448879462016
 - scenario: load_ramps
   seed: 71022
   m_c: 31.622776601683793
   b_c: 562341.3251903491
-  cost: 0.12269452703201002
+  total_cost: 0.12269452703201002
 - scenario: load_ramps
   seed: 71023
   m_c: 3162.2776601683795
   b_c: 10000000.0
-  cost: 13.51880909455
+  total_cost: 13.51880909455
 - scenario: load_ramps
   seed: 71024
   m_c: 100.0
   b_c: 17782.794100389227
-  cost: 1.544644997951048
+  total_cost: 1.544644997951048
 - scenario: load_ramps
   seed: 71025
   m_c: 10.0
   b_c: 1000.0
-  cost: 3.5650592476023637
+  total_cost: 3.5650592476023637
 - scenario: load_ramps
   seed: 71026
   m_c: 10.0
   b_c: 1000.0
-  cost: 10.500096500212551
+  total_cost: 10.500096500212551
 - scenario: load_ramps
   seed: 71027
   m_c: 3162.2776601683795
   b_c: 10000000.0
-  cost: 6.4693931277593695
+  total_cost: 6.4693931277593695
 - scenario: load_ramps
   seed: 71028
   m_c: 10.0
   b_c: 3162.2776601683795
-  cost: 10.505779987087948
+  total_cost: 10.505779987087948
 - scenario: load_ramps
   seed: 71029
   m_c: 1000.0
   b_c: 562341.3251903491
-  cost: 1.0282184592701065
+  total_cost: 1.0282184592701065
 - scenario: load_ramps
   seed: 71030
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 9.820915309899384
+  total_cost: 9.820915309899384
 - scenario: load_ramps
   seed: 71031
   m_c: 3.1622776601683795
   b_c: 562.341325190349
-  cost: 11.056724286012198
+  total_cost: 11.056724286012198
 - scenario: chirps
   seed: 71000
   m_c: 1000.0
   b_c: 1778279.410038923
-  cost: 1.8620451682568921
+  total_cost: 1.8620451682568921
 - scenario: chirps
   seed: 71001
   m_c: 100000.0
   b_c: 31622776.60168379
-  cost: 0.11525643268441978
+  total_cost: 0.11525643268441978
 - scenario: chirps
   seed: 71002
   m_c: 10.0
   b_c: 177827.94100389228
-  cost: 5.385204018683606
+  total_cost: 5.385204018683606
 - scenario: chirps
   seed: 71003
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 6.269962807890343
+  total_cost: 6.269962807890343
 - scenario: chirps
   seed: 71004
   m_c: 316.2277660168379
   b_c: 177827.94100389228
-  cost: 4.7093671982044025
+  total_cost: 4.7093671982044025
 - scenario: chirps
   seed: 71005
   m_c: 31622.776601683792
   b_c: 100000000.0
-  cost: 0.1957318555667469
+  total_cost: 0.1957318555667469
 - scenario: chirps
   seed: 71006
   m_c: 316.2277660168379
   b_c: 316227.7660168379
-  cost: 0.49152163570771207
+  total_cost: 0.49152163570771207
 - scenario: chirps
   seed: 71007
   m_c: 31.622776601683793
   b_c: 316227.7660168379
-  cost: 3.724093787810367
+  total_cost: 3.724093787810367
 - scenario: chirps
   seed: 71008
   m_c: 10.0
   b_c: 1000.0
-  cost: 5.349616305091187
+  total_cost: 5.349616305091187
 - scenario: chirps
   seed: 71009
   m_c: 1000.0
   b_c: 1778279.410038923
-  cost: 3.569479151243998
+  total_cost: 3.569479151243998
 - scenario: chirps
   seed: 71010
   m_c: 100.0
   b_c: 177827.94100389228
-  cost: 1.723683909707484
+  total_cost: 1.723683909707484
 - scenario: chirps
   seed: 71011
   m_c: 10.0
   b_c: 1000.0
-  cost: 11.328377391339
+  total_cost: 11.328377391339
 - scenario: chirps
   seed: 71012
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 2.357314324953913
+  total_cost: 2.357314324953913
 - scenario: chirps
   seed: 71013
   m_c: 100.0
   b_c: 17782.794100389227
-  cost: 0.3934405181934751
+  total_cost: 0.3934405181934751
 - scenario: chirps
   seed: 71014
   m_c: 3.1622776601683795
   b_c: 1000.0
-  cost: 8.93750860830173
+  total_cost: 8.93750860830173
 - scenario: chirps
   seed: 71015
   m_c: 316.2277660168379
   b_c: 56234132.51903491
-  cost: 12.854588555756408
+  total_cost: 12.854588555756408
 - scenario: chirps
   seed: 71016
   m_c: 1000.0
   b_c: 562341.3251903491
-  cost: 3.8791851247260682
+  total_cost: 3.8791851247260682
 - scenario: chirps
   seed: 71017
   m_c: 1000.0
   b_c: 1778279.410038923
-  cost: 6.721221183056629
+  total_cost: 6.721221183056629
 - scenario: chirps
   seed: 71018
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 2.2629219308775324
+  total_cost: 2.2629219308775324
 - scenario: chirps
   seed: 71019
   m_c: 10.0
   b_c: 1000.0
-  cost: 6.681870590853219
+  total_cost: 6.681870590853219
 - scenario: chirps
   seed: 71020
   m_c: 100.0
   b_c: 1000000.0
-  cost: 2.4348730457507566
+  total_cost: 2.4348730457507566
 - scenario: chirps
   seed: 71021
   m_c: 10.0
   b_c: 1000.0
-  cost: 2.9659293771995454
+  total_cost: 2.9659293771995454
 - scenario: chirps
   seed: 71022
   m_c: 316.2277660168379
   b_c: 316227.7660168379
-  cost: 0.011189316373513156
+  total_cost: 0.011189316373513156
 - scenario: chirps
   seed: 71023
   m_c: 1000.0
   b_c: 1000000.0
-  cost: 1.8627274446482973
+  total_cost: 1.8627274446482973
 - scenario: chirps
   seed: 71024
   m_c: 31.622776601683793
   b_c: 316227.7660168379
-  cost: 2.1180715027872896
+  total_cost: 2.1180715027872896
 - scenario: chirps
   seed: 71025
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 5.413974619774305
+  total_cost: 5.413974619774305
 - scenario: chirps
   seed: 71026
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 7.062454052298951
+  total_cost: 7.062454052298951
 - scenario: chirps
   seed: 71027
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 9.933971697867143
+  total_cost: 9.933971697867143
 - scenario: chirps
   seed: 71028
   m_c: 316.2277660168379
   b_c: 5623413.251903491
-  cost: 0.09796449558830801
+  total_cost: 0.09796449558830801
 - scenario: chirps
   seed: 71029
   m_c: 316.2277660168379
   b_c: 316227.7660168379
-  cost: 1.3788444484742004
+  total_cost: 1.3788444484742004
 - scenario: chirps
   seed: 71030
   m_c: 100000.0
   b_c: 17782794.100389227
-  cost: 12.48032149902568
+  total_cost: 12.48032149902568
 - scenario: chirps
   seed: 71031
   m_c: 316.2277660168379
   b_c: 31622776.60168379
-  cost: 8.929508310136146
+  total_cost: 8.929508310136146
 - scenario: step_sequences
   seed: 71000
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 11.059653350928464
+  total_cost: 11.059653350928464
 - scenario: step_sequences
   seed: 71001
   m_c: 10000.0
   b_c: 56234132.51903491
-  cost: 8.514588888530088
+  total_cost: 8.514588888530088
 - scenario: step_sequences
   seed: 71002
   m_c: 100000.0
   b_c: 100000000.0
-  cost: 11.010325290340422
+  total_cost: 11.010325290340422
 - scenario: step_sequences
   seed: 71003
   m_c: 316.2277660168379
   b_c: 56234132.51903491
-  cost: 13.679384662675483
+  total_cost: 13.679384662675483
 - scenario: step_sequences
   seed: 71004
   m_c: 3162.2776601683795
   b_c: 5623413.251903491
-  cost: 7.406796772970134
+  total_cost: 7.406796772970134
 - scenario: step_sequences
   seed: 71005
   m_c: 316.2277660168379
   b_c: 31622776.60168379
-  cost: 7.883754685349001
+  total_cost: 7.883754685349001
 - scenario: step_sequences
   seed: 71006
   m_c: 31.622776601683793
   b_c: 100000.0
-  cost: 7.190090087172901
+  total_cost: 7.190090087172901
 - scenario: step_sequences
   seed: 71007
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 4.2247473989346895
+  total_cost: 4.2247473989346895
 - scenario: step_sequences
   seed: 71008
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 10.00480952043629
+  total_cost: 10.00480952043629
 - scenario: step_sequences
   seed: 71009
   m_c: 10.0
   b_c: 3162.2776601683795
-  cost: 10.437646811485862
+  total_cost: 10.437646811485862
 - scenario: step_sequences
   seed: 71010
   m_c: 316.2277660168379
   b_c: 17782794.100389227
-  cost: 5.714328845764695
+  total_cost: 5.714328845764695
 - scenario: step_sequences
   seed: 71011
   m_c: 10.0
   b_c: 5623.413251903491
-  cost: 11.518696955733144
+  total_cost: 11.518696955733144
 - scenario: step_sequences
   seed: 71012
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 11.940026958595768
+  total_cost: 11.940026958595768
 - scenario: step_sequences
   seed: 71013
   m_c: 100.0
   b_c: 177827.94100389228
-  cost: 5.934966498140673
+  total_cost: 5.934966498140673
 - scenario: step_sequences
   seed: 71014
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 9.967185666105962
+  total_cost: 9.967185666105962
 - scenario: step_sequences
   seed: 71015
   m_c: 10.0
   b_c: 316227.7660168379
-  cost: 5.160911731369145
+  total_cost: 5.160911731369145
 - scenario: step_sequences
   seed: 71016
   m_c: 316.2277660168379
   b_c: 316227.7660168379
-  cost: 5.401598798231926
+  total_cost: 5.401598798231926
 - scenario: step_sequences
   seed: 71017
   m_c: 1000.0
   b_c: 1778279.410038923
-  cost: 5.47119564609899
+  total_cost: 5.47119564609899
 - scenario: step_sequences
   seed: 71018
   m_c: 10.0
   b_c: 1000.0
-  cost: 8.59122481510653
+  total_cost: 8.59122481510653
 - scenario: step_sequences
   seed: 71019
   m_c: 100.0
   b_c: 100000.0
-  cost: 4.29350434888469
+  total_cost: 4.29350434888469
 - scenario: step_sequences
   seed: 71020
   m_c: 1000.0
   b_c: 1778279.410038923
-  cost: 4.472423653561136
+  total_cost: 4.472423653561136
 - scenario: step_sequences
   seed: 71021
   m_c: 316.2277660168379
   b_c: 562341.3251903491
-  cost: 3.119408312130909
+  total_cost: 3.119408312130909
 - scenario: step_sequences
   seed: 71022
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 4.8975147447443526
+  total_cost: 4.8975147447443526
 - scenario: step_sequences
   seed: 71023
   m_c: 31.622776601683793
   b_c: 5623.413251903491
-  cost: 7.674425118866473
+  total_cost: 7.674425118866473
 - scenario: step_sequences
   seed: 71024
   m_c: 10.0
   b_c: 1000.0
-  cost: 11.642721576099065
+  total_cost: 11.642721576099065
 - scenario: step_sequences
   seed: 71025
   m_c: 10.0
   b_c: 316227.7660168379
-  cost: 4.797498760209097
+  total_cost: 4.797498760209097
 - scenario: step_sequences
   seed: 71026
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 7.342406394981567
+  total_cost: 7.342406394981567
 - scenario: step_sequences
   seed: 71027
   m_c: 31.622776601683793
   b_c: 56234.13251903491
-  cost: 3.6603618320062843
+  total_cost: 3.6603618320062843
 - scenario: step_sequences
   seed: 71028
   m_c: 31.622776601683793
   b_c: 3162.2776601683795
-  cost: 4.752298157826471
+  total_cost: 4.752298157826471
 - scenario: step_sequences
   seed: 71029
   m_c: 10000.0
   b_c: 100000000.0
-  cost: 16.458359675311005
+  total_cost: 16.458359675311005
 - scenario: step_sequences
   seed: 71030
   m_c: 100000.0
   b_c: 100000000.0
-  cost: 13.718833427860723
+  total_cost: 13.718833427860723
 - scenario: step_sequences
   seed: 71031
   m_c: 10.0
   b_c: 3162.2776601683795
-  cost: 5.235273566244535
+  total_cost: 5.235273566244535
 - scenario: velocity_shapes
   seed: 71000
   m_c: 31.622776601683793
   b_c: 56234.13251903491
-  cost: 3.26244661320748
+  total_cost: 3.26244661320748
 - scenario: velocity_shapes
   seed: 71001
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 10.332651666873206
+  total_cost: 10.332651666873206
 - scenario: velocity_shapes
   seed: 71002
   m_c: 31622.776601683792
   b_c: 17782794.100389227
-  cost: 0.02342860294054277
+  total_cost: 0.02342860294054277
 - scenario: velocity_shapes
   seed: 71003
   m_c: 3162.2776601683795
   b_c: 17782794.100389227
-  cost: 6.312125821621069
+  total_cost: 6.312125821621069
 - scenario: velocity_shapes
   seed: 71004
   m_c: 3162.2776601683795
   b_c: 3162277.660168379
-  cost: 1.3801739260541284
+  total_cost: 1.3801739260541284
 - scenario: velocity_shapes
   seed: 71005
   m_c: 10000.0
   b_c: 3162277.660168379
-  cost: 1.1388394208720394
+  total_cost: 1.1388394208720394
 - scenario: velocity_shapes
   seed: 71006
   m_c: 100.0
   b_c: 316227.7660168379
-  cost: 1.1116092646271036
+  total_cost: 1.1116092646271036
 - scenario: velocity_shapes
   seed: 71007
   m_c: 100000.0
   b_c: 100000000.0
-  cost: 13.148086637705372
+  total_cost: 13.148086637705372
 - scenario: velocity_shapes
   seed: 71008
   m_c: 316.2277660168379
   b_c: 100000.0
-  cost: 0.02532063745510208
+  total_cost: 0.02532063745510208
 - scenario: velocity_shapes
   seed: 71009
   m_c: 31622.776601683792
   b_c: 56234132.51903491
-  cost: 0.06407898195905244
+  total_cost: 0.06407898195905244
 - scenario: velocity_shapes
   seed: 71010
   m_c: 3162.2776601683795
   b_c: 3162277.660168379
-  cost: 2.4928707687723386
+  total_cost: 2.4928707687723386
 - scenario: velocity_shapes
   seed: 71011
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 4.548599115675321
+  total_cost: 4.548599115675321
 - scenario: velocity_shapes
   seed: 71012
   m_c: 100000.0
   b_c: 100000000.0
-  cost: 13.601465711541042
+  total_cost: 13.601465711541042
 - scenario: velocity_shapes
   seed: 71013
   m_c: 100000.0
   b_c: 31622776.60168379
-  cost: 14.518661478774508
+  total_cost: 14.518661478774508
 - scenario: velocity_shapes
   seed: 71014
   m_c: 316.2277660168379
   b_c: 56234132.51903491
-  cost: 0.14733953559009624
+  total_cost: 0.14733953559009624
 - scenario: velocity_shapes
   seed: 71015
   m_c: 10.0
   b_c: 56234.13251903491
-  cost: 4.228283208849755
+  total_cost: 4.228283208849755
 - scenario: velocity_shapes
   seed: 71016
   m_c: 100.0
   b_c: 100000.0
-  cost: 0.9453428005062218
+  total_cost: 0.9453428005062218
 - scenario: velocity_shapes
   seed: 71017
   m_c: 316.2277660168379
   b_c: 100000.0
-  cost: 0.0177580349678916
+  total_cost: 0.0177580349678916
 - scenario: velocity_shapes
   seed: 71018
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 5.102774874870773
+  total_cost: 5.102774874870773
 - scenario: velocity_shapes
   seed: 71019
   m_c: 316.2277660168379
   b_c: 5623413.251903491
-  cost: 0.01486852090077345
+  total_cost: 0.01486852090077345
 - scenario: velocity_shapes
   seed: 71020
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 11.665766305426553
+  total_cost: 11.665766305426553
 - scenario: velocity_shapes
   seed: 71021
   m_c: 316.2277660168379
   b_c: 10000000.0
-  cost: 5.412863648906677
+  total_cost: 5.412863648906677
 - scenario: velocity_shapes
   seed: 71022
   m_c: 100.0
   b_c: 1778279.410038923
-  cost: 0.6661655925446355
+  total_cost: 0.6661655925446355
 - scenario: velocity_shapes
   seed: 71023
   m_c: 316.2277660168379
   b_c: 100000.0
-  cost: 0.01981813151620091
+  total_cost: 0.01981813151620091
 - scenario: velocity_shapes
   seed: 71024
   m_c: 3.1622776601683795
   b_c: 56234.13251903491
-  cost: 5.437012857842408
+  total_cost: 5.437012857842408
 - scenario: velocity_shapes
   seed: 71025
   m_c: 31.622776601683793
   b_c: 3162.2776601683795
-  cost: 3.2820680786398557
+  total_cost: 3.2820680786398557
 - scenario: velocity_shapes
   seed: 71026
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 6.850543755213444
+  total_cost: 6.850543755213444
 - scenario: velocity_shapes
   seed: 71027
   m_c: 31.622776601683793
   b_c: 1778.2794100389228
-  cost: 13.883160268696273
+  total_cost: 13.883160268696273
 - scenario: velocity_shapes
   seed: 71028
   m_c: 316.2277660168379
   b_c: 100000000.0
-  cost: 0.07125968476419181
+  total_cost: 0.07125968476419181
 - scenario: velocity_shapes
   seed: 71029
   m_c: 316.2277660168379
   b_c: 5623413.251903491
-  cost: 0.13817324034851078
+  total_cost: 0.13817324034851078
 - scenario: velocity_shapes
   seed: 71030
   m_c: 10000.0
   b_c: 10000000.0
-  cost: 0.17709766053017606
+  total_cost: 0.17709766053017606
 - scenario: velocity_shapes
   seed: 71031
   m_c: 100.0
   b_c: 562341.3251903491
-  cost: 0.20134400174899356
+  total_cost: 0.20134400174899356
 - scenario: fast
   seed: 71000
   m_c: 10.0
   b_c: 1000.0
-  cost: 6.832149274962203
+  total_cost: 6.832149274962203
 - scenario: fast
   seed: 71001
   m_c: 316.2277660168379
   b_c: 31622776.60168379
-  cost: 11.346143952317389
+  total_cost: 11.346143952317389
 - scenario: fast
   seed: 71002
   m_c: 3.1622776601683795
   b_c: 31622.776601683792
-  cost: 3.0796345060817867
+  total_cost: 3.0796345060817867
 - scenario: fast
   seed: 71003
   m_c: 100.0
   b_c: 56234.13251903491
-  cost: 1.0208783682429132
+  total_cost: 1.0208783682429132
 - scenario: fast
   seed: 71004
   m_c: 10.0
   b_c: 1000.0
-  cost: 3.7476743648759725
+  total_cost: 3.7476743648759725
 - scenario: fast
   seed: 71005
   m_c: 10.0
   b_c: 1000.0
-  cost: 2.7198817046694517
+  total_cost: 2.7198817046694517
 - scenario: fast
   seed: 71006
   m_c: 316.2277660168379
   b_c: 562341.3251903491
-  cost: 0.01137344934053341
+  total_cost: 0.01137344934053341
 - scenario: fast
   seed: 71007
   m_c: 100.0
   b_c: 177827.94100389228
-  cost: 0.11501763900854022
+  total_cost: 0.11501763900854022
 - scenario: fast
   seed: 71008
   m_c: 316.2277660168379
   b_c: 100000.0
-  cost: 0.005323475125803405
+  total_cost: 0.005323475125803405
 - scenario: fast
   seed: 71009
   m_c: 316.2277660168379
   b_c: 10000000.0
-  cost: 0.007739217760333258
+  total_cost: 0.007739217760333258
 - scenario: fast
   seed: 71010
   m_c: 10.0
   b_c: 1000.0
-  cost: 4.49941490042823
+  total_cost: 4.49941490042823
 - scenario: fast
   seed: 71011
   m_c: 10.0
   b_c: 1000.0
-  cost: 3.9054122691360673
+  total_cost: 3.9054122691360673
 - scenario: fast
   seed: 71012
   m_c: 10.0
   b_c: 1000.0
-  cost: 9.418493926928665
+  total_cost: 9.418493926928665
 - scenario: fast
   seed: 71013
   m_c: 100.0
   b_c: 56234.13251903491
-  cost: 0.9228373160790967
+  total_cost: 0.9228373160790967
 - scenario: fast
   seed: 71014
   m_c: 10.0
   b_c: 56234.13251903491
-  cost: 0.19191590523154756
+  total_cost: 0.19191590523154756
 - scenario: fast
   seed: 71015
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 6.535209829816551
+  total_cost: 6.535209829816551
 - scenario: fast
   seed: 71016
   m_c: 100.0
   b_c: 56234.13251903491
-  cost: 0.36655669177191014
+  total_cost: 0.36655669177191014
 - scenario: fast
   seed: 71017
   m_c: 100.0
   b_c: 316227.7660168379
-  cost: 1.2091007660903486
+  total_cost: 1.2091007660903486
 - scenario: fast
   seed: 71018
   m_c: 31.622776601683793
   b_c: 177827.94100389228
-  cost: 0.011422537215150132
+  total_cost: 0.011422537215150132
 - scenario: fast
   seed: 71019
   m_c: 316.2277660168379
   b_c: 100000.0
-  cost: 0.004792957319775974
+  total_cost: 0.004792957319775974
 - scenario: fast
   seed: 71020
   m_c: 316.2277660168379
   b_c: 100000.0
-  cost: 0.02287411848087029
+  total_cost: 0.02287411848087029
 - scenario: fast
   seed: 71021
   m_c: 100.0
   b_c: 562341.3251903491
-  cost: 0.010148436929349353
+  total_cost: 0.010148436929349353
 - scenario: fast
   seed: 71022
   m_c: 100.0
   b_c: 1000000.0
-  cost: 1.020052901214109
+  total_cost: 1.020052901214109
 - scenario: fast
   seed: 71023
   m_c: 100.0
   b_c: 1778279.410038923
-  cost: 6.058789791601717
+  total_cost: 6.058789791601717
 - scenario: fast
   seed: 71024
   m_c: 100.0
   b_c: 177827.94100389228
-  cost: 1.2271122957274512
+  total_cost: 1.2271122957274512
 - scenario: fast
   seed: 71025
   m_c: 31.622776601683793
   b_c: 562341.3251903491
-  cost: 3.1909160490993758
+  total_cost: 3.1909160490993758
 - scenario: fast
   seed: 71026
   m_c: 10.0
   b_c: 1000.0
-  cost: 5.128927834589818
+  total_cost: 5.128927834589818
 - scenario: fast
   seed: 71027
   m_c: 31.622776601683793
   b_c: 56234.13251903491
-  cost: 2.63694822015579
+  total_cost: 2.63694822015579
 - scenario: fast
   seed: 71028
   m_c: 316.2277660168379
   b_c: 100000.0
-  cost: 0.007049568510778469
+  total_cost: 0.007049568510778469
 - scenario: fast
   seed: 71029
   m_c: 316.2277660168379
   b_c: 100000.0
-  cost: 0.009963769609245223
+  total_cost: 0.009963769609245223
 - scenario: fast
   seed: 71030
   m_c: 31.622776601683793
   b_c: 3162.2776601683795
-  cost: 3.535665203728568
+  total_cost: 3.535665203728568
 - scenario: fast
   seed: 71031
   m_c: 100.0
   b_c: 17782.794100389227
-  cost: 0.3522885498333547
+  total_cost: 0.3522885498333547
 - scenario: slow_heavy
   seed: 71000
   m_c: 31.622776601683793
   b_c: 100000.0
-  cost: 0.8122038396933962
+  total_cost: 0.8122038396933962
 - scenario: slow_heavy
   seed: 71001
   m_c: 1000.0
   b_c: 1000000.0
-  cost: 2.7584613639540745
+  total_cost: 2.7584613639540745
 - scenario: slow_heavy
   seed: 71002
   m_c: 316.2277660168379
   b_c: 1000000.0
-  cost: 0.6792835011172224
+  total_cost: 0.6792835011172224
 - scenario: slow_heavy
   seed: 71003
   m_c: 10000.0
   b_c: 10000000.0
-  cost: 0.4735008681171892
+  total_cost: 0.4735008681171892
 - scenario: slow_heavy
   seed: 71004
   m_c: 3.1622776601683795
   b_c: 562.341325190349
-  cost: 1.743023758632281
+  total_cost: 1.743023758632281
 - scenario: slow_heavy
   seed: 71005
   m_c: 100.0
   b_c: 316227.7660168379
-  cost: 1.0312546025178773
+  total_cost: 1.0312546025178773
 - scenario: slow_heavy
   seed: 71006
   m_c: 10.0
   b_c: 3162.2776601683795
-  cost: 0.8463068878662694
+  total_cost: 0.8463068878662694
 - scenario: slow_heavy
   seed: 71007
   m_c: 316.2277660168379
   b_c: 100000.0
-  cost: 0.12207428286822977
+  total_cost: 0.12207428286822977
 - scenario: slow_heavy
   seed: 71008
   m_c: 316.2277660168379
   b_c: 100000.0
-  cost: 0.1494394609902151
+  total_cost: 0.1494394609902151
 - scenario: slow_heavy
   seed: 71009
   m_c: 3162.2776601683795
   b_c: 3162277.660168379
-  cost: 0.3301013749501451
+  total_cost: 0.3301013749501451
 - scenario: slow_heavy
   seed: 71010
   m_c: 3.1622776601683795
   b_c: 562.341325190349
-  cost: 1.937131130164863
+  total_cost: 1.937131130164863
 - scenario: slow_heavy
   seed: 71011
   m_c: 3.1622776601683795
   b_c: 562.341325190349
-  cost: 1.5285438153818705
+  total_cost: 1.5285438153818705
 - scenario: slow_heavy
   seed: 71012
   m_c: 316.2277660168379
   b_c: 3162277.660168379
-  cost: 2.082819825039167
+  total_cost: 2.082819825039167
 - scenario: slow_heavy
   seed: 71013
   m_c: 316.2277660168379
   b_c: 1000000.0
-  cost: 0.20256948993728371
+  total_cost: 0.20256948993728371
 - scenario: slow_heavy
   seed: 71014
   m_c: 1.0
   b_c: 1778.2794100389228
-  cost: 1.2087795713681528
+  total_cost: 1.2087795713681528
 - scenario: slow_heavy
   seed: 71015
   m_c: 31.622776601683793
   b_c: 177827.94100389228
-  cost: 1.9042184489002747
+  total_cost: 1.9042184489002747
 - scenario: slow_heavy
   seed: 71016
   m_c: 316.2277660168379
   b_c: 316.2277660168379
-  cost: 0.23637495655139865
+  total_cost: 0.23637495655139865
 - scenario: slow_heavy
   seed: 71017
   m_c: 100.0
   b_c: 100000.0
-  cost: 0.19610607761795715
+  total_cost: 0.19610607761795715
 - scenario: slow_heavy
   seed: 71018
   m_c: 3.1622776601683795
   b_c: 1778.2794100389228
-  cost: 1.0510095387736376
+  total_cost: 1.0510095387736376
 - scenario: slow_heavy
   seed: 71019
   m_c: 10000.0
   b_c: 17782794.100389227
-  cost: 0.19755662849015557
+  total_cost: 0.19755662849015557
 - scenario: slow_heavy
   seed: 71020
   m_c: 316.2277660168379
   b_c: 100000.0
-  cost: 0.19118652972506442
+  total_cost: 0.19118652972506442
 - scenario: slow_heavy
   seed: 71021
   m_c: 10.0
   b_c: 3162.2776601683795
-  cost: 0.5698472697239735
+  total_cost: 0.5698472697239735
 - scenario: slow_heavy
   seed: 71022
   m_c: 316.2277660168379
   b_c: 3162277.660168379
-  cost: 0.3370681591494361
+  total_cost: 0.3370681591494361
 - scenario: slow_heavy
   seed: 71023
   m_c: 3162.2776601683795
   b_c: 1778279.410038923
-  cost: 0.5708330005717029
+  total_cost: 0.5708330005717029
 - scenario: slow_heavy
   seed: 71024
   m_c: 3162.2776601683795
   b_c: 3162277.660168379
-  cost: 0.249651959554887
+  total_cost: 0.249651959554887
 - scenario: slow_heavy
   seed: 71025
   m_c: 316.2277660168379
   b_c: 3162277.660168379
-  cost: 0.3964766816043825
+  total_cost: 0.3964766816043825
 - scenario: slow_heavy
   seed: 71026
   m_c: 10.0
   b_c: 56234.13251903491
-  cost: 1.4037989950337513
+  total_cost: 1.4037989950337513
 - scenario: slow_heavy
   seed: 71027
   m_c: 100.0
   b_c: 177827.94100389228
-  cost: 1.4982499643928013
+  total_cost: 1.4982499643928013
 - scenario: slow_heavy
   seed: 71028
   m_c: 316.2277660168379
   b_c: 100000.0
-  cost: 0.13297705650520608
+  total_cost: 0.13297705650520608
 - scenario: slow_heavy
   seed: 71029
   m_c: 316.2277660168379
   b_c: 100000.0
-  cost: 0.1724166253035328
+  total_cost: 0.1724166253035328
 - scenario: slow_heavy
   seed: 71030
   m_c: 3162.2776601683795
   b_c: 5623413.251903491
-  cost: 1.104648497493618
+  total_cost: 1.104648497493618
 - scenario: slow_heavy
   seed: 71031
   m_c: 100.0
   b_c: 56234.13251903491
-  cost: 0.15462491931386238
+  total_cost: 0.15462491931386238
 - scenario: slow_light
   seed: 71000
   m_c: 31622.776601683792
   b_c: 100000000.0
-  cost: 0.2901772230681733
+  total_cost: 0.2901772230681733
 - scenario: slow_light
   seed: 71001
   m_c: 100000.0
   b_c: 56234132.51903491
-  cost: 0.145724001548555
+  total_cost: 0.145724001548555
 - scenario: slow_light
   seed: 71002
   m_c: 316.2277660168379
   b_c: 5623413.251903491
-  cost: 0.21323454045577267
+  total_cost: 0.21323454045577267
 - scenario: slow_light
   seed: 71003
   m_c: 3162.2776601683795
   b_c: 5623413.251903491
-  cost: 0.19886440478293202
+  total_cost: 0.19886440478293202
 - scenario: slow_light
   seed: 71004
   m_c: 31622.776601683792
   b_c: 100000000.0
-  cost: 0.23110262057257683
+  total_cost: 0.23110262057257683
 - scenario: slow_light
   seed: 71005
   m_c: 10000.0
   b_c: 10000000.0
-  cost: 0.21257773455797116
+  total_cost: 0.21257773455797116
 - scenario: slow_light
   seed: 71006
   m_c: 1000.0
   b_c: 5623413.251903491
-  cost: 0.17895275101835273
+  total_cost: 0.17895275101835273
 - scenario: slow_light
   seed: 71007
   m_c: 316.2277660168379
   b_c: 31622776.60168379
-  cost: 0.13995865371312718
+  total_cost: 0.13995865371312718
 - scenario: slow_light
   seed: 71008
   m_c: 31622.776601683792
   b_c: 100000000.0
-  cost: 0.17168265874489555
+  total_cost: 0.17168265874489555
 - scenario: slow_light
   seed: 71009
   m_c: 31622.776601683792
   b_c: 56234132.51903491
-  cost: 0.25132859680698444
+  total_cost: 0.25132859680698444
 - scenario: slow_light
   seed: 71010
   m_c: 100.0
   b_c: 316227.7660168379
-  cost: 0.31841882513898756
+  total_cost: 0.31841882513898756
 - scenario: slow_light
   seed: 71011
   m_c: 100000.0
   b_c: 100000000.0
-  cost: 0.3524194623068556
+  total_cost: 0.3524194623068556
 - scenario: slow_light
   seed: 71012
   m_c: 316.2277660168379
   b_c: 100000000.0
-  cost: 0.16625803364806818
+  total_cost: 0.16625803364806818
 - scenario: slow_light
   seed: 71013
   m_c: 100000.0
   b_c: 31622776.60168379
-  cost: 0.1452946714338159
+  total_cost: 0.1452946714338159
 - scenario: slow_light
   seed: 71014
   m_c: 100000.0
   b_c: 56234132.51903491
-  cost: 0.2830757323556502
+  total_cost: 0.2830757323556502
 - scenario: slow_light
   seed: 71015
   m_c: 10000.0
   b_c: 10000000.0
-  cost: 0.20972916868953576
+  total_cost: 0.20972916868953576
 - scenario: slow_light
   seed: 71016
   m_c: 100000.0
   b_c: 100000000.0
-  cost: 0.2816767956726872
+  total_cost: 0.2816767956726872
 - scenario: slow_light
   seed: 71017
   m_c: 100000.0
   b_c: 31622776.60168379
-  cost: 0.21569252709608863
+  total_cost: 0.21569252709608863
 - scenario: slow_light
   seed: 71018
   m_c: 100000.0
   b_c: 100000000.0
-  cost: 0.21036242935185043
+  total_cost: 0.21036242935185043
 - scenario: slow_light
   seed: 71019
   m_c: 10000.0
   b_c: 3162277.660168379
-  cost: 0.16621436644043458
+  total_cost: 0.16621436644043458
 - scenario: slow_light
   seed: 71020
   m_c: 316.2277660168379
   b_c: 100000000.0
-  cost: 0.21577033765899845
+  total_cost: 0.21577033765899845
 - scenario: slow_light
   seed: 71021
   m_c: 1000.0
   b_c: 5623413.251903491
-  cost: 0.18480925712595156
+  total_cost: 0.18480925712595156
 - scenario: slow_light
   seed: 71022
   m_c: 10000.0
   b_c: 31622776.60168379
-  cost: 0.14169720461504873
+  total_cost: 0.14169720461504873
 - scenario: slow_light
   seed: 71023
   m_c: 31622.776601683792
   b_c: 100000000.0
-  cost: 0.19096709429417694
+  total_cost: 0.19096709429417694
 - scenario: slow_light
   seed: 71024
   m_c: 100000.0
   b_c: 100000000.0
-  cost: 0.12745764375980856
+  total_cost: 0.12745764375980856
 - scenario: slow_light
   seed: 71025
   m_c: 100.0
   b_c: 177827.94100389228
-  cost: 0.1745546550466041
+  total_cost: 0.1745546550466041
 - scenario: slow_light
   seed: 71026
   m_c: 100000.0
   b_c: 100000000.0
-  cost: 0.23089580332955445
+  total_cost: 0.23089580332955445
 - scenario: slow_light
   seed: 71027
   m_c: 10000.0
   b_c: 56234132.51903491
-  cost: 0.2241427468633033
+  total_cost: 0.2241427468633033
 - scenario: slow_light
   seed: 71028
   m_c: 31622.776601683792
   b_c: 31622776.60168379
-  cost: 0.15894085888406934
+  total_cost: 0.15894085888406934
 - scenario: slow_light
   seed: 71029
   m_c: 31622.776601683792
   b_c: 100000000.0
-  cost: 0.21558427118643356
+  total_cost: 0.21558427118643356
 - scenario: slow_light
   seed: 71030
   m_c: 31622.776601683792
   b_c: 100000000.0
-  cost: 0.3261157389055783
+  total_cost: 0.3261157389055783
 - scenario: slow_light
   seed: 71031
   m_c: 31622.776601683792
   b_c: 100000000.0
-  cost: 0.19655341245711128
+  total_cost: 0.19655341245711128
 - scenario: plant_spread
   seed: 71000
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 12.08629328388529
+  total_cost: 12.08629328388529
 - scenario: plant_spread
   seed: 71001
   m_c: 31622.776601683792
   b_c: 100000000.0
-  cost: 15.532917194040303
+  total_cost: 15.532917194040303
 - scenario: plant_spread
   seed: 71002
   m_c: 3.1622776601683795
   b_c: 17782.794100389227
-  cost: 0.12148603871783527
+  total_cost: 0.12148603871783527
 - scenario: plant_spread
   seed: 71003
   m_c: 10000.0
   b_c: 31622776.60168379
-  cost: 6.672611373983256
+  total_cost: 6.672611373983256
 - scenario: plant_spread
   seed: 71004
   m_c: 31.622776601683793
   b_c: 5623.413251903491
-  cost: 16.96898941329013
+  total_cost: 16.96898941329013
 - scenario: plant_spread
   seed: 71005
   m_c: 31.622776601683793
   b_c: 316227.7660168379
-  cost: 1.3556079462617698
+  total_cost: 1.3556079462617698
 - scenario: plant_spread
   seed: 71006
   m_c: 316.2277660168379
   b_c: 177827.94100389228
-  cost: 0.9185703484490381
+  total_cost: 0.9185703484490381
 - scenario: plant_spread
   seed: 71007
   m_c: 3.1622776601683795
   b_c: 177.82794100389228
-  cost: 3.5474678694237727
+  total_cost: 3.5474678694237727
 - scenario: plant_spread
   seed: 71008
   m_c: 1000.0
   b_c: 56234.13251903491
-  cost: 0.937298680523499
+  total_cost: 0.937298680523499
 - scenario: plant_spread
   seed: 71009
   m_c: 31622.776601683792
   b_c: 5623.413251903491
-  cost: 0.5011935596619816
+  total_cost: 0.5011935596619816
 - scenario: plant_spread
   seed: 71010
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 8.08075738908213
+  total_cost: 8.08075738908213
 - scenario: plant_spread
   seed: 71011
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 5.7517863632052855
+  total_cost: 5.7517863632052855
 - scenario: plant_spread
   seed: 71012
   m_c: 316.2277660168379
   b_c: 17782794.100389227
-  cost: 13.952879665517766
+  total_cost: 13.952879665517766
 - scenario: plant_spread
   seed: 71013
   m_c: 10.0
   b_c: 1000.0
-  cost: 10.122871352452252
+  total_cost: 10.122871352452252
 - scenario: plant_spread
   seed: 71014
   m_c: 31.622776601683793
   b_c: 31622.776601683792
-  cost: 0.29533047175660904
+  total_cost: 0.29533047175660904
 - scenario: plant_spread
   seed: 71015
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 9.110353201939121
+  total_cost: 9.110353201939121
 - scenario: plant_spread
   seed: 71016
   m_c: 316.2277660168379
   b_c: 562341.3251903491
-  cost: 1.4694667497882359
+  total_cost: 1.4694667497882359
 - scenario: plant_spread
   seed: 71017
   m_c: 100.0
   b_c: 177827.94100389228
-  cost: 6.267819840407172
+  total_cost: 6.267819840407172
 - scenario: plant_spread
   seed: 71018
   m_c: 3162.2776601683795
   b_c: 17782794.100389227
-  cost: 9.371091056385346
+  total_cost: 9.371091056385346
 - scenario: plant_spread
   seed: 71019
   m_c: 316.2277660168379
   b_c: 177827.94100389228
-  cost: 0.3514627116338592
+  total_cost: 0.3514627116338592
 - scenario: plant_spread
   seed: 71020
   m_c: 316.2277660168379
   b_c: 100000.0
-  cost: 0.3222919510319008
+  total_cost: 0.3222919510319008
 - scenario: plant_spread
   seed: 71021
   m_c: 316.2277660168379
   b_c: 17782794.100389227
-  cost: 5.273520057182902
+  total_cost: 5.273520057182902
 - scenario: plant_spread
   seed: 71022
   m_c: 3.1622776601683795
   b_c: 1778.2794100389228
-  cost: 11.589034942078769
+  total_cost: 11.589034942078769
 - scenario: plant_spread
   seed: 71023
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 13.713593089419119
+  total_cost: 13.713593089419119
 - scenario: plant_spread
   seed: 71024
   m_c: 31.622776601683793
   b_c: 3162.2776601683795
-  cost: 9.80932123974198
+  total_cost: 9.80932123974198
 - scenario: plant_spread
   seed: 71025
   m_c: 31.622776601683793
   b_c: 5623.413251903491
-  cost: 8.832752984141852
+  total_cost: 8.832752984141852
 - scenario: plant_spread
   seed: 71026
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 6.6143485916810905
+  total_cost: 6.6143485916810905
 - scenario: plant_spread
   seed: 71027
   m_c: 31.622776601683793
   b_c: 5623.413251903491
-  cost: 12.608647365169334
+  total_cost: 12.608647365169334
 - scenario: plant_spread
   seed: 71028
   m_c: 3.1622776601683795
   b_c: 31622.776601683792
-  cost: 2.446180520339788
+  total_cost: 2.446180520339788
 - scenario: plant_spread
   seed: 71029
   m_c: 316.2277660168379
   b_c: 316227.7660168379
-  cost: 2.3887618953667267
+  total_cost: 2.3887618953667267
 - scenario: plant_spread
   seed: 71030
   m_c: 100.0
   b_c: 10000.0
-  cost: 1.3874467146624052
+  total_cost: 1.3874467146624052
 - scenario: plant_spread
   seed: 71031
   m_c: 10.0
   b_c: 100000.0
-  cost: 3.467519942587253
+  total_cost: 3.467519942587253
 - scenario: noise_x2
   seed: 71000
   m_c: 316.2277660168379
   b_c: 31622776.60168379
-  cost: 10.487565043539991
+  total_cost: 10.487565043539991
 - scenario: noise_x2
   seed: 71001
   m_c: 31622.776601683792
   b_c: 100000000.0
-  cost: 13.26130801550501
+  total_cost: 13.26130801550501
 - scenario: noise_x2
   seed: 71002
   m_c: 316.2277660168379
   b_c: 100000.0
-  cost: 0.06354203127357878
+  total_cost: 0.06354203127357878
 - scenario: noise_x2
   seed: 71003
   m_c: 316.2277660168379
   b_c: 56234132.51903491
-  cost: 5.805191229106143
+  total_cost: 5.805191229106143
 - scenario: noise_x2
   seed: 71004
   m_c: 31622.776601683792
   b_c: 56234132.51903491
-  cost: 15.537579708412423
+  total_cost: 15.537579708412423
 - scenario: noise_x2
   seed: 71005
   m_c: 3162.2776601683795
   b_c: 3162277.660168379
-  cost: 0.2753181761035497
+  total_cost: 0.2753181761035497
 - scenario: noise_x2
   seed: 71006
   m_c: 100.0
   b_c: 177827.94100389228
-  cost: 1.541958280470337
+  total_cost: 1.541958280470337
 - scenario: noise_x2
   seed: 71007
   m_c: 100.0
   b_c: 562341.3251903491
-  cost: 0.9609934891594555
+  total_cost: 0.9609934891594555
 - scenario: noise_x2
   seed: 71008
   m_c: 316.2277660168379
   b_c: 100000.0
-  cost: 0.0640710910622843
+  total_cost: 0.0640710910622843
 - scenario: noise_x2
   seed: 71009
   m_c: 10000.0
   b_c: 56234132.51903491
-  cost: 0.16556230545056735
+  total_cost: 0.16556230545056735
 - scenario: noise_x2
   seed: 71010
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 6.31118976325478
+  total_cost: 6.31118976325478
 - scenario: noise_x2
   seed: 71011
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 5.931512255030634
+  total_cost: 5.931512255030634
 - scenario: noise_x2
   seed: 71012
   m_c: 316.2277660168379
   b_c: 31622776.60168379
-  cost: 13.350270339588095
+  total_cost: 13.350270339588095
 - scenario: noise_x2
   seed: 71013
   m_c: 10.0
   b_c: 1000.0
-  cost: 8.8118885877369
+  total_cost: 8.8118885877369
 - scenario: noise_x2
   seed: 71014
   m_c: 316.2277660168379
   b_c: 56234132.51903491
-  cost: 0.37722146849944616
+  total_cost: 0.37722146849944616
 - scenario: noise_x2
   seed: 71015
   m_c: 10.0
   b_c: 3162.2776601683795
-  cost: 8.420226500383547
+  total_cost: 8.420226500383547
 - scenario: noise_x2
   seed: 71016
   m_c: 316.2277660168379
   b_c: 1000000.0
-  cost: 0.45900466184641237
+  total_cost: 0.45900466184641237
 - scenario: noise_x2
   seed: 71017
   m_c: 316.2277660168379
   b_c: 316227.7660168379
-  cost: 5.052357009544668
+  total_cost: 5.052357009544668
 - scenario: noise_x2
   seed: 71018
   m_c: 10000.0
   b_c: 31622776.60168379
-  cost: 10.639702042383473
+  total_cost: 10.639702042383473
 - scenario: noise_x2
   seed: 71019
   m_c: 1000.0
   b_c: 3162277.660168379
-  cost: 0.0664963190766858
+  total_cost: 0.0664963190766858
 - scenario: noise_x2
   seed: 71020
   m_c: 316.2277660168379
   b_c: 100000.0
-  cost: 0.07762074858986485
+  total_cost: 0.07762074858986485
 - scenario: noise_x2
   seed: 71021
   m_c: 316.2277660168379
   b_c: 17782794.100389227
-  cost: 4.806824102431665
+  total_cost: 4.806824102431665
 - scenario: noise_x2
   seed: 71022
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 10.427036519714957
+  total_cost: 10.427036519714957
 - scenario: noise_x2
   seed: 71023
   m_c: 316.2277660168379
   b_c: 31622776.60168379
-  cost: 10.38161714459059
+  total_cost: 10.38161714459059
 - scenario: noise_x2
   seed: 71024
   m_c: 10.0
   b_c: 1000.0
-  cost: 8.599348940221416
+  total_cost: 8.599348940221416
 - scenario: noise_x2
   seed: 71025
   m_c: 31.622776601683793
   b_c: 1778.2794100389228
-  cost: 6.001344213648058
+  total_cost: 6.001344213648058
 - scenario: noise_x2
   seed: 71026
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 6.454571043956486
+  total_cost: 6.454571043956486
 - scenario: noise_x2
   seed: 71027
   m_c: 316.2277660168379
   b_c: 31622776.60168379
-  cost: 13.71502394862584
+  total_cost: 13.71502394862584
 - scenario: noise_x2
   seed: 71028
   m_c: 100.0
   b_c: 17782.794100389227
-  cost: 2.358859641088257
+  total_cost: 2.358859641088257
 - scenario: noise_x2
   seed: 71029
   m_c: 316.2277660168379
   b_c: 1778279.410038923
-  cost: 0.3442073508376244
+  total_cost: 0.3442073508376244
 - scenario: noise_x2
   seed: 71030
   m_c: 31.622776601683793
   b_c: 177827.94100389228
-  cost: 1.864187668246694
+  total_cost: 1.864187668246694
 - scenario: noise_x2
   seed: 71031
   m_c: 316.2277660168379
   b_c: 316227.7660168379
-  cost: 0.7426371105901042
+  total_cost: 0.7426371105901042
 - scenario: disturbances
   seed: 71000
   m_c: 1.0
   b_c: 562.341325190349
-  cost: 11.540040995559817
+  total_cost: 11.540040995559817
 - scenario: disturbances
   seed: 71001
   m_c: 10000.0
   b_c: 100000000.0
-  cost: 13.283432796709265
+  total_cost: 13.283432796709265
 - scenario: disturbances
   seed: 71002
   m_c: 31.622776601683793
   b_c: 17782.794100389227
-  cost: 0.13789386447137963
+  total_cost: 0.13789386447137963
 - scenario: disturbances
   seed: 71003
   m_c: 10000.0
   b_c: 31622776.60168379
-  cost: 6.135010055803426
+  total_cost: 6.135010055803426
 - scenario: disturbances
   seed: 71004
   m_c: 31622.776601683792
   b_c: 31622776.60168379
-  cost: 16.889835599745144
+  total_cost: 16.889835599745144
 - scenario: disturbances
   seed: 71005
   m_c: 1000.0
   b_c: 177827.94100389228
-  cost: 1.6439971418052157
+  total_cost: 1.6439971418052157
 - scenario: disturbances
   seed: 71006
   m_c: 100.0
   b_c: 100000.0
-  cost: 1.9512865018161583
+  total_cost: 1.9512865018161583
 - scenario: disturbances
   seed: 71007
   m_c: 1.0
   b_c: 31622.776601683792
-  cost: 2.9715254828802395
+  total_cost: 2.9715254828802395
 - scenario: disturbances
   seed: 71008
   m_c: 316.2277660168379
   b_c: 100000.0
-  cost: 0.694079356467444
+  total_cost: 0.694079356467444
 - scenario: disturbances
   seed: 71009
   m_c: 10.0
   b_c: 100000.0
-  cost: 1.6937745518266918
+  total_cost: 1.6937745518266918
 - scenario: disturbances
   seed: 71010
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 6.062809187923359
+  total_cost: 6.062809187923359
 - scenario: disturbances
   seed: 71011
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 5.702903984917533
+  total_cost: 5.702903984917533
 - scenario: disturbances
   seed: 71012
   m_c: 316.2277660168379
   b_c: 17782794.100389227
-  cost: 14.173479629450213
+  total_cost: 14.173479629450213
 - scenario: disturbances
   seed: 71013
   m_c: 10.0
   b_c: 1000.0
-  cost: 8.897156465095316
+  total_cost: 8.897156465095316
 - scenario: disturbances
   seed: 71014
   m_c: 31.622776601683793
   b_c: 17782.794100389227
-  cost: 0.46343572284390155
+  total_cost: 0.46343572284390155
 - scenario: disturbances
   seed: 71015
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 8.44040325521372
+  total_cost: 8.44040325521372
 - scenario: disturbances
   seed: 71016
   m_c: 100.0
   b_c: 100000.0
-  cost: 0.7910648098241334
+  total_cost: 0.7910648098241334
 - scenario: disturbances
   seed: 71017
   m_c: 31.622776601683793
   b_c: 316227.7660168379
-  cost: 5.00032075715101
+  total_cost: 5.00032075715101
 - scenario: disturbances
   seed: 71018
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 13.952266974242804
+  total_cost: 13.952266974242804
 - scenario: disturbances
   seed: 71019
   m_c: 1.0
   b_c: 17782.794100389227
-  cost: 0.24893931911484352
+  total_cost: 0.24893931911484352
 - scenario: disturbances
   seed: 71020
   m_c: 316.2277660168379
   b_c: 100000.0
-  cost: 0.5381942305114474
+  total_cost: 0.5381942305114474
 - scenario: disturbances
   seed: 71021
   m_c: 316.2277660168379
   b_c: 17782794.100389227
-  cost: 4.902225378366241
+  total_cost: 4.902225378366241
 - scenario: disturbances
   seed: 71022
   m_c: 10.0
   b_c: 3162.2776601683795
-  cost: 11.23966724548995
+  total_cost: 11.23966724548995
 - scenario: disturbances
   seed: 71023
   m_c: 3.1622776601683795
   b_c: 316.2277660168379
-  cost: 10.289902666547148
+  total_cost: 10.289902666547148
 - scenario: disturbances
   seed: 71024
   m_c: 10.0
   b_c: 1000.0
-  cost: 8.751153474633332
+  total_cost: 8.751153474633332
 - scenario: disturbances
   seed: 71025
   m_c: 31.622776601683793
   b_c: 1778.2794100389228
-  cost: 6.0902809162453
+  total_cost: 6.0902809162453
 - scenario: disturbances
   seed: 71026
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 6.7314490455149
+  total_cost: 6.7314490455149
 - scenario: disturbances
   seed: 71027
   m_c: 3162.2776601683795
   b_c: 31622776.60168379
-  cost: 13.754861996764081
+  total_cost: 13.754861996764081
 - scenario: disturbances
   seed: 71028
   m_c: 10.0
   b_c: 100000.0
-  cost: 2.330744604118777
+  total_cost: 2.330744604118777
 - scenario: disturbances
   seed: 71029
   m_c: 1000.0
   b_c: 562341.3251903491
-  cost: 0.9946704605875715
+  total_cost: 0.9946704605875715
 - scenario: disturbances
   seed: 71030
   m_c: 3.1622776601683795
   b_c: 56234.13251903491
-  cost: 1.9013229623620729
+  total_cost: 1.9013229623620729
 - scenario: disturbances
   seed: 71031
   m_c: 316.2277660168379
   b_c: 100000.0
-  cost: 1.1815442225378785
+  total_cost: 1.1815442225378785
 front:
   points:
   - [1.0, 100.0]
@@ -1947,7 +1947,7 @@ front:
         0.8185878133511227, 0.8217563957544831, 0.8174702455953321, 0.8236862375861729, 0.8263795780585893, 0.8388438188835884, 0.8671789757011915, 0.9395618542432992, 1.112898157736325, 1.472907564906068,
         2.093645004507541, 3.0343992184651563, 4.2653960706043685, 5.676276847074947, 7.094717068124704, 8.438269205608286, 9.560091246451165, 10.193693926448654, 10.618997551195633, 10.86977518016289,
         11.00818390341227, 11.087690930033547]
-      cost: [26.780048830012515, 25.217893146205896, 24.285902880444617, 20.323434483878614, 10.801042822262524, 9.718955460325429, 9.16347231481619, 8.802854619118936, 7.8540638787615356, 7.619033513276963,
+      total_cost: [26.780048830012515, 25.217893146205896, 24.285902880444617, 20.323434483878614, 10.801042822262524, 9.718955460325429, 9.16347231481619, 8.802854619118936, 7.8540638787615356, 7.619033513276963,
         7.490675373098391, 7.419427697108755, 7.485226451002173, 7.800310832153272, 8.31371311726772, 8.758751128994247, 8.876264660970682, 8.663597404831224, 8.3477767770995, 8.047620600118185, 7.806536167226156,
         7.698511620838426, 7.6752659042291524, 7.68160627393125, 7.69271812606477, 25.781109144976853, 25.457790888118158, 23.97355954539281, 18.68101637946465, 13.364757301794217, 9.856945753458122, 8.85123905696642,
         8.646415006027034, 7.852998959340935, 7.618883924911009, 7.490671518821003, 7.419425258990335, 7.485224014726336, 7.800308399187947, 8.31371068990206, 8.758748710555832, 8.876262255035554, 8.663595004831354,
@@ -2029,7 +2029,7 @@ front:
         2.8734829812127485, 2.8725246516135567, 2.870928328548172, 2.867592622589793, 2.861591982193928, 2.853400069732217, 2.8416872743825987, 2.824791792635733, 2.796365481309304, 2.7501088892797068,
         2.678289151186203, 2.5800043061427154, 2.4802628487496685, 2.523126563708196, 2.850339175514308, 3.483896933593927, 4.325596602147249, 5.2092696856311385, 6.0591169348171645, 6.78347841648096, 7.341280511824304,
         7.733671625056008, 7.990013588778977, 8.1485469440105, 8.24300004477208]
-      cost: [30.85861527703482, 27.457703042441455, 25.819184623620917, 22.538092550252127, 16.588510297211037, 9.460080893556487, 8.52269369353435, 7.78303286109515, 7.106031152164769, 6.748328897507203,
+      total_cost: [30.85861527703482, 27.457703042441455, 25.819184623620917, 22.538092550252127, 16.588510297211037, 9.460080893556487, 8.52269369353435, 7.78303286109515, 7.106031152164769, 6.748328897507203,
         6.542919611895935, 6.333596504206349, 6.199035739550455, 6.2532386489800285, 6.518790062620521, 6.85764699374928, 7.052807987014686, 7.001412758194822, 6.812767943392442, 6.660468065270333, 6.601203209999971,
         6.605458743933609, 6.631716829399989, 6.657211036235494, 6.675591571192688, 29.839731954068252, 28.725278349902762, 25.913643545621763, 19.784738910217712, 9.836345797662277, 8.77040194585175, 8.118825365620989,
         7.724157747085462, 7.102197039360686, 6.748320951536628, 6.542920951967357, 6.333594104126446, 6.199033339550581, 6.253236248980156, 6.518787662620648, 6.857644593749409, 7.052805587014809, 7.001410358194948,
@@ -2112,7 +2112,7 @@ front:
         13.105844850306694, 13.307349373770588, 13.425233230663292, 2.873299943136099, 2.8719872540683884, 2.870037595919038, 2.866780747529222, 2.8630484001139505, 2.8565437553035005, 2.847427308263085,
         2.837015235983567, 2.819795656129619, 2.8107739379500267, 2.8101772598997123, 2.8417579496163983, 2.954019253089974, 3.380208861030531, 4.242543730926255, 5.581283563985483, 7.125170075789739, 8.732972188611228,
         10.179479119225785, 11.362711609285403, 12.230922991462124, 12.770874112311072, 13.106168515244084, 13.307452769834526, 13.425257501328447]
-      cost: [31.214240868620397, 31.667745122261962, 33.349046255197855, 31.44882848124703, 19.543316095074925, 13.535252316283751, 12.068277179502385, 11.025072312530947, 10.357006825309336, 9.967580101459607,
+      total_cost: [31.214240868620397, 31.667745122261962, 33.349046255197855, 31.44882848124703, 19.543316095074925, 13.535252316283751, 12.068277179502385, 11.025072312530947, 10.357006825309336, 9.967580101459607,
         9.838068879834431, 9.734833760675887, 9.798561632918137, 10.196512741683547, 10.895708044243007, 11.595995479480964, 11.964135954013331, 11.907317408894844, 11.56762477637463, 11.112786924609603,
         10.703931636629683, 10.446178236189725, 10.34251338550588, 10.320278453447798, 10.32438546234168, 28.55532098137228, 29.022962812754958, 29.40414646660046, 26.925686363241986, 20.094518553946042,
         13.341580027290824, 11.795610336412402, 10.922883888933669, 10.358657324557887, 9.967123027380623, 9.83805621703359, 9.734831458961064, 9.79855933514286, 10.196510449897305, 10.895705762425223,
@@ -2197,7 +2197,7 @@ front:
         1.1926289720079641, 1.1922776472909729, 1.1913953327108906, 1.1909825202391473, 1.1897898106716625, 1.1900128153065619, 1.1861862821478801, 1.1838952138004906, 1.1766503095542622, 1.1704898994990056,
         1.1826859003901342, 1.2476827869539406, 1.44727660039743, 1.8766915704065128, 2.6258517898129714, 3.6538598340952997, 4.809861233753514, 5.900642042900087, 6.810181363452876, 7.5201612884424645,
         8.03683534005805, 8.387530150036422, 8.611300848601516, 8.747162362464106, 8.826720513360197]
-      cost: [23.375719162848377, 23.167280827192247, 23.036621417354088, 20.544063649249757, 14.264182395080777, 9.122604470747135, 7.700134840135232, 7.0221496943028345, 6.201112482569855, 5.859700542569216,
+      total_cost: [23.375719162848377, 23.167280827192247, 23.036621417354088, 20.544063649249757, 14.264182395080777, 9.122604470747135, 7.700134840135232, 7.0221496943028345, 6.201112482569855, 5.859700542569216,
         5.69389932525869, 5.532826302955035, 5.494298226597663, 5.708173950812599, 6.115907913901848, 6.481844132636333, 6.576768689332611, 6.369112639055672, 6.027287407132051, 5.745074659727587, 5.5887315329286436,
         5.530192575296156, 5.519373096151932, 5.524225730880998, 5.53137325007878, 22.296719632264228, 21.33239233863239, 20.78022825334939, 18.331213066742816, 13.782032677254776, 8.686650735616324, 7.484904976741196,
         6.907046485512269, 6.208100687706632, 5.8596739203790715, 5.693904279667795, 5.532823853440223, 5.494295782765092, 5.708171516067162, 6.115905487943533, 6.4818417179235395, 6.576766284090226, 6.369110239055802,
@@ -2279,7 +2279,7 @@ front:
         1.4449270063993644, 1.443395612313162, 1.4407975155682395, 1.4362303275687922, 1.4283239043714722, 1.4147605795874492, 1.3918758223535332, 1.3784601351962769, 1.3813675203278484, 1.397849313671925,
         1.455231562697848, 1.6142934715085837, 1.966285539718497, 2.5846324076620717, 3.4551144578065904, 4.445908771659197, 5.391467742271823, 6.177182409024743, 6.761793039643835, 7.159930638396281, 7.413411558726244,
         7.567324240559714, 7.657933089915662, 7.710266226480843]
-      cost: [15.177434957967057, 11.036584757315813, 8.837973847399894, 9.054126128069335, 7.655991162947532, 5.947521302435425, 6.095746008030595, 5.057157482838948, 3.2375291538832203, 2.9797800437187942,
+      total_cost: [15.177434957967057, 11.036584757315813, 8.837973847399894, 9.054126128069335, 7.655991162947532, 5.947521302435425, 6.095746008030595, 5.057157482838948, 3.2375291538832203, 2.9797800437187942,
         2.9793526947593323, 3.0237939220654106, 3.1779562622198427, 3.4853399134730396, 3.8800391881418226, 4.214191972624137, 4.393564406324522, 4.46000912016814, 4.510134198649902, 4.577456438905351,
         4.644782551585819, 4.697095072965213, 4.732313335320829, 4.754202592454861, 4.767229791983851, 16.950856282134136, 14.635590690237358, 9.964204375504606, 6.61255381036669, 5.134914166131997, 5.428123871977369,
         5.450226066563232, 4.847042202150507, 3.2385466065216284, 2.979500988297459, 2.9793482402859315, 3.0237894220652017, 3.1779517622200815, 3.4853354134732784, 3.8800346881420613, 4.214187472624376,
@@ -2364,7 +2364,7 @@ front:
         1.7758179303156822, 1.7634714771521227, 1.7411945214810853, 1.7052049700391823, 1.65097315715802, 1.5775264505761994, 1.4518513760362424, 1.2094479264259579, 1.0184713644061603, 0.8965310086158913,
         0.7602635478285743, 0.7062135137005883, 0.7727218823315004, 0.9483105143478486, 1.2276107225091408, 1.5750050357513072, 1.9278649002712103, 2.2307740881558282, 2.4572247045468547, 2.6097242008846715,
         2.7053598596917716, 2.7627065915524485]
-      cost: [9.104179328494082, 4.62681760298531, 3.5019721730786566, 2.5843842909755557, 1.2930535217879626, 1.2916434205172906, 1.2537534572278695, 1.1770129748725542, 1.074103667354432, 1.0101971789442192,
+      total_cost: [9.104179328494082, 4.62681760298531, 3.5019721730786566, 2.5843842909755557, 1.2930535217879626, 1.2916434205172906, 1.2537534572278695, 1.1770129748725542, 1.074103667354432, 1.0101971789442192,
         0.9838661596764371, 0.9737481380577617, 0.9705515459038272, 0.9729353837862815, 0.9858952060713851, 1.011797025330828, 1.0605132598062017, 1.1581987900655724, 1.3203281483636458, 1.5221360304712142,
         1.7193872855992982, 1.8798142909499278, 1.9938567148163375, 2.0678033484138307, 2.113025431192791, 10.493222124335382, 9.238144719429641, 4.681570525078677, 0.9952990015623715, 1.0710889836771995,
         1.1878113807050672, 1.2119436298143922, 1.1684495466768652, 1.0731482588096755, 1.0100869326912063, 0.9838462319415675, 0.9737394577017043, 0.9705479459040169, 0.9729317837864729, 0.9858916060715758,
@@ -2450,7 +2450,7 @@ front:
         0.06891245000866728, 0.22860034638597806, 0.22833789076034444, 0.22787592512244506, 0.2270622010512893, 0.22563818667899085, 0.2231776382963746, 0.21900877282839992, 0.2121339084327728, 0.20126535276933474,
         0.18441164892111986, 0.15969568360577924, 0.12818766190845216, 0.09549891519883079, 0.07421129366961503, 0.06819888422361774, 0.06750954250107499, 0.06771026332832654, 0.06807157167700129, 0.06838798727589813,
         0.06860447372369528, 0.06873980714446774, 0.06882069009611205, 0.06887005240972849, 0.06889763414499597, 0.06891126413109011]
-      cost: [27.097392173036823, 27.861578339164577, 28.947977880477072, 28.232520272499674, 23.86471927622816, 21.39722582249348, 17.25846144878104, 16.33579869679314, 15.751985333411993, 14.47985389969626,
+      total_cost: [27.097392173036823, 27.861578339164577, 28.947977880477072, 28.232520272499674, 23.86471927622816, 21.39722582249348, 17.25846144878104, 16.33579869679314, 15.751985333411993, 14.47985389969626,
         12.502425715559891, 9.64753417252013, 6.321137791695401, 3.3948853648377635, 1.5514865008049834, 0.7025119913979255, 0.37947870085668484, 0.26760541011669225, 0.2306239487355493, 0.2184326533909826,
         0.2144227805141414, 0.21320904243235553, 0.21277659713719546, 0.21277271901524383, 0.21255941675265858, 26.307106466289685, 26.05923909329198, 25.798293454786354, 25.03642178594787, 24.048095780884292,
         22.548881235666087, 17.457857192747504, 16.30819864131855, 15.746971548294457, 14.479641250411692, 12.502416665775046, 9.647530392316165, 6.3211341916955925, 3.394881764837955, 1.5514829008051743,
@@ -2534,7 +2534,7 @@ front:
         12.014226667276201, 12.497666549827757, 12.754225774427766, 12.899702599834056, 12.982732400988418, 3.576995352430206, 3.5762004027372614, 3.574719086506735, 3.572217872971823, 3.56682936397008,
         3.5514794738013262, 3.797115289410848, 3.7537607484614517, 3.6794320417664195, 3.5146115902793373, 3.299919343924093, 3.121781661936418, 2.931236725827522, 3.3518521230484963, 4.226040694590572,
         5.577425718621607, 7.124686038251549, 8.738795187400427, 10.160257779906424, 11.270854961020268, 12.017741295764099, 12.49882312264468, 12.754574567224257, 12.899808462521, 12.982762124383697]
-      cost: [29.300385280437574, 29.934322491457156, 29.0802562057713, 27.386749832672532, 19.30452458863181, 12.613972150247806, 10.698155272998735, 9.11017424863124, 7.894929558721883, 7.694681501695363,
+      total_cost: [29.300385280437574, 29.934322491457156, 29.0802562057713, 27.386749832672532, 19.30452458863181, 12.613972150247806, 10.698155272998735, 9.11017424863124, 7.894929558721883, 7.694681501695363,
         7.665625487891537, 7.704600297145742, 7.923973833041198, 8.42552877668874, 9.128706759828951, 9.743565812930555, 9.937569527318955, 9.626839588868517, 9.103084178620039, 8.722785871709084, 8.555553881726986,
         8.52773811965157, 8.548210336922399, 8.574092865937937, 8.593783264221475, 26.202599360453387, 24.06326706470571, 24.35382938982867, 24.139651012064, 17.729343462895354, 11.413510564076413, 10.040825472352806,
         8.965875948396008, 7.8946137427106295, 7.6945590378866635, 7.665619804346188, 7.704596696883997, 7.923970233041388, 8.42552517668893, 9.128703159829142, 9.743562212930746, 9.937565927319142, 9.626835988868706,
@@ -2617,7 +2617,7 @@ front:
         2.0962659742859078, 2.091630201119335, 2.079480467134734, 2.0685888975607942, 2.0612711420949354, 2.057114144602332, 2.0740639320868453, 2.151079641710975, 2.362461893408395, 2.8723312072277634,
         3.8167158804213877, 5.175156945431526, 6.7422277207499395, 8.277613881732242, 9.606932273228823, 10.65281796787622, 11.357537065069566, 11.756088989264423, 11.995465313586962, 12.12941976662755,
         12.206302808422354]
-      cost: [22.322593473826206, 22.327907768993203, 22.392328615244022, 20.201699868216316, 15.262440194532958, 10.792070963051435, 9.59034352219349, 8.42338494293213, 7.554339669778435, 7.32067423545459,
+      total_cost: [22.322593473826206, 22.327907768993203, 22.392328615244022, 20.201699868216316, 15.262440194532958, 10.792070963051435, 9.59034352219349, 8.42338494293213, 7.554339669778435, 7.32067423545459,
         7.28132663959707, 7.302368224727732, 7.49126332964915, 7.932045681391338, 8.525199036066793, 8.976119097846432, 8.980854511968179, 8.480204566980985, 7.783810604730141, 7.271469496119403, 7.024516233914371,
         6.944478521661136, 6.9345292578885775, 6.944054938815873, 6.954543805297382, 20.863225287970746, 20.494076253299568, 20.163924842106525, 18.82235395824956, 14.682614890733486, 10.12798549352445,
         9.193629464531835, 8.29399382334449, 7.5527948856214, 7.320663734396045, 7.281337851325306, 7.302364624187781, 7.49125972964934, 7.9320420813915264, 8.525195436066983, 8.976115497846628, 8.98085091196837,
@@ -2699,7 +2699,7 @@ front:
         11.413800101719021, 11.82331498582618, 12.063010981023341, 12.197847889276662, 12.275907722427595, 2.2290309638358172, 2.2283575894296734, 2.2292933598784637, 2.2259623648033813, 2.2257595452341334,
         2.2211082876543786, 2.211989495849539, 2.202481009849261, 2.196965602030064, 2.1950872031065454, 2.2182385869546515, 2.295414382660113, 2.5006191756407214, 3.006203596337421, 3.9281163874428184,
         5.261828878989838, 6.812126097231528, 8.334738153578678, 9.660315632621923, 10.707188563921193, 11.416645985292622, 11.824262602372352, 12.063270843753248, 12.197932743244904, 12.275932630246688]
-      cost: [24.534469867478904, 22.516744766404944, 21.658896085031923, 18.746946542282565, 11.635488214679603, 10.289399955725155, 9.58774770240572, 8.477620450371795, 7.537028144661842, 7.309653743738442,
+      total_cost: [24.534469867478904, 22.516744766404944, 21.658896085031923, 18.746946542282565, 11.635488214679603, 10.289399955725155, 9.58774770240572, 8.477620450371795, 7.537028144661842, 7.309653743738442,
         7.299475849072052, 7.369998712040343, 7.62960464566466, 8.1532868273153, 8.814829461582514, 9.330977850311267, 9.41203716638745, 9.002519159196492, 8.423411758859595, 8.017490424694127, 7.833747999058351,
         7.781967970037797, 7.783096789816477, 7.796930018943688, 7.809976393069168, 23.59861039566661, 22.630448230209037, 20.33475267395917, 18.9523357181864, 12.045280332288394, 9.84091561735795, 9.210132320432127,
         8.396119208624537, 7.535700255280073, 7.309709650307065, 7.299429626138314, 7.369995111438761, 7.6296010456648515, 8.15328322731549, 8.814825861582706, 9.330974250311462, 9.412033566387636, 9.002515559196683,

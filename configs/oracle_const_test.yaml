@@ -9,2608 +9,2608 @@ env:
   action_range: wide
   reward: bounded
   sensor_noise: true
-mean_cost: 3.7563008246794607
+mean_total_cost: 3.7563008246794607
 episodes:
 - scenario: paper_fig7
   seed: 100
   m_c: 3162.2776601683795
   b_c: 1000000.0
-  cost: 0.04340216543809478
+  total_cost: 0.04340216543809478
 - scenario: paper_fig7
   seed: 101
   m_c: 316.2277660168379
   b_c: 1778279.410038923
-  cost: 0.04082071968606969
+  total_cost: 0.04082071968606969
 - scenario: paper_fig7
   seed: 102
   m_c: 3162.2776601683795
   b_c: 1000000.0
-  cost: 0.055233245500228526
+  total_cost: 0.055233245500228526
 - scenario: paper_fig7
   seed: 103
   m_c: 100000.0
   b_c: 1000000.0
-  cost: 0.04903744737992201
+  total_cost: 0.04903744737992201
 - scenario: paper_fig11
   seed: 100
   m_c: 3.1622776601683795
   b_c: 562.341325190349
-  cost: 1.3914877898914353
+  total_cost: 1.3914877898914353
 - scenario: paper_fig11
   seed: 101
   m_c: 3.1622776601683795
   b_c: 562.341325190349
-  cost: 1.496629274039907
+  total_cost: 1.496629274039907
 - scenario: paper_fig11
   seed: 102
   m_c: 3.1622776601683795
   b_c: 562.341325190349
-  cost: 1.5071274716640775
+  total_cost: 1.5071274716640775
 - scenario: paper_fig11
   seed: 103
   m_c: 3.1622776601683795
   b_c: 562.341325190349
-  cost: 1.3922003573616268
+  total_cost: 1.3922003573616268
 - scenario: paper_fig12
   seed: 100
   m_c: 10.0
   b_c: 1000.0
-  cost: 4.532507249407852
+  total_cost: 4.532507249407852
 - scenario: paper_fig12
   seed: 101
   m_c: 10.0
   b_c: 1000.0
-  cost: 4.390366932897147
+  total_cost: 4.390366932897147
 - scenario: paper_fig12
   seed: 102
   m_c: 10.0
   b_c: 1000.0
-  cost: 4.522239240385674
+  total_cost: 4.522239240385674
 - scenario: paper_fig12
   seed: 103
   m_c: 10.0
   b_c: 1000.0
-  cost: 4.6997902622341945
+  total_cost: 4.6997902622341945
 - scenario: paper_fig13
   seed: 100
   m_c: 100.0
   b_c: 562341.3251903491
-  cost: 1.7019583742220188
+  total_cost: 1.7019583742220188
 - scenario: paper_fig13
   seed: 101
   m_c: 31.622776601683793
   b_c: 562341.3251903491
-  cost: 1.7157924567334297
+  total_cost: 1.7157924567334297
 - scenario: paper_fig13
   seed: 102
   m_c: 31.622776601683793
   b_c: 562341.3251903491
-  cost: 1.716682396114439
+  total_cost: 1.716682396114439
 - scenario: paper_fig13
   seed: 103
   m_c: 100.0
   b_c: 562341.3251903491
-  cost: 1.6969074127801742
+  total_cost: 1.6969074127801742
 - scenario: paper_fig14
   seed: 100
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 2.3768093166530324
+  total_cost: 2.3768093166530324
 - scenario: paper_fig14
   seed: 101
   m_c: 10.0
   b_c: 56234.13251903491
-  cost: 2.533025156768151
+  total_cost: 2.533025156768151
 - scenario: paper_fig14
   seed: 102
   m_c: 10.0
   b_c: 100000.0
-  cost: 2.5410465293710476
+  total_cost: 2.5410465293710476
 - scenario: paper_fig14
   seed: 103
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 2.3791527775883585
+  total_cost: 2.3791527775883585
 - scenario: train
   seed: 10000
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 4.526045972426651
+  total_cost: 4.526045972426651
 - scenario: train
   seed: 10001
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 6.727332548148766
+  total_cost: 6.727332548148766
 - scenario: train
   seed: 10002
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 4.327753299723929
+  total_cost: 4.327753299723929
 - scenario: train
   seed: 10003
   m_c: 31.622776601683793
   b_c: 177827.94100389228
-  cost: 2.6784832739661812
+  total_cost: 2.6784832739661812
 - scenario: train
   seed: 10004
   m_c: 316.2277660168379
   b_c: 3162277.660168379
-  cost: 0.21986981448057602
+  total_cost: 0.21986981448057602
 - scenario: train
   seed: 10005
   m_c: 31.622776601683793
   b_c: 316227.7660168379
-  cost: 0.026620713083342545
+  total_cost: 0.026620713083342545
 - scenario: train
   seed: 10006
   m_c: 3.1622776601683795
   b_c: 1000.0
-  cost: 10.310655656413092
+  total_cost: 10.310655656413092
 - scenario: train
   seed: 10007
   m_c: 1000.0
   b_c: 5623413.251903491
-  cost: 5.401852464979568
+  total_cost: 5.401852464979568
 - scenario: train
   seed: 10008
   m_c: 10.0
   b_c: 1000.0
-  cost: 3.8376060103017062
+  total_cost: 3.8376060103017062
 - scenario: train
   seed: 10009
   m_c: 100.0
   b_c: 100000.0
-  cost: 1.7281170915723787
+  total_cost: 1.7281170915723787
 - scenario: train
   seed: 10010
   m_c: 3162.2776601683795
   b_c: 17782794.100389227
-  cost: 10.099824956332066
+  total_cost: 10.099824956332066
 - scenario: train
   seed: 10011
   m_c: 31622.776601683792
   b_c: 100000000.0
-  cost: 5.798459374442097
+  total_cost: 5.798459374442097
 - scenario: train
   seed: 10012
   m_c: 10.0
   b_c: 1000.0
-  cost: 4.975812833739076
+  total_cost: 4.975812833739076
 - scenario: train
   seed: 10013
   m_c: 3162.2776601683795
   b_c: 17782794.100389227
-  cost: 0.025196495305490015
+  total_cost: 0.025196495305490015
 - scenario: train
   seed: 10014
   m_c: 316.2277660168379
   b_c: 100000.0
-  cost: 0.008354076295445396
+  total_cost: 0.008354076295445396
 - scenario: train
   seed: 10015
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 7.6741468502323835
+  total_cost: 7.6741468502323835
 - scenario: train
   seed: 10016
   m_c: 316.2277660168379
   b_c: 1000000.0
-  cost: 0.10065489028286499
+  total_cost: 0.10065489028286499
 - scenario: train
   seed: 10017
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 6.409143679929139
+  total_cost: 6.409143679929139
 - scenario: train
   seed: 10018
   m_c: 31.622776601683793
   b_c: 316227.7660168379
-  cost: 0.6080566395801732
+  total_cost: 0.6080566395801732
 - scenario: train
   seed: 10019
   m_c: 31.622776601683793
   b_c: 177827.94100389228
-  cost: 0.07944129531344117
+  total_cost: 0.07944129531344117
 - scenario: train
   seed: 10020
   m_c: 316.2277660168379
   b_c: 100000.0
-  cost: 0.015579395955812418
+  total_cost: 0.015579395955812418
 - scenario: train
   seed: 10021
   m_c: 316.2277660168379
   b_c: 100000.0
-  cost: 0.039779971243747075
+  total_cost: 0.039779971243747075
 - scenario: train
   seed: 10022
   m_c: 31.622776601683793
   b_c: 3162.2776601683795
-  cost: 1.3131759888389993
+  total_cost: 1.3131759888389993
 - scenario: train
   seed: 10023
   m_c: 3.1622776601683795
   b_c: 562.341325190349
-  cost: 4.812772238520923
+  total_cost: 4.812772238520923
 - scenario: train
   seed: 10024
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 6.12090763430132
+  total_cost: 6.12090763430132
 - scenario: train
   seed: 10025
   m_c: 31.622776601683793
   b_c: 562341.3251903491
-  cost: 0.03672810891050275
+  total_cost: 0.03672810891050275
 - scenario: train
   seed: 10026
   m_c: 31.622776601683793
   b_c: 316227.7660168379
-  cost: 1.9824745706206648
+  total_cost: 1.9824745706206648
 - scenario: train
   seed: 10027
   m_c: 31622.776601683792
   b_c: 56234132.51903491
-  cost: 0.29980604764773733
+  total_cost: 0.29980604764773733
 - scenario: train
   seed: 10028
   m_c: 316.2277660168379
   b_c: 100000.0
-  cost: 0.015331047594745115
+  total_cost: 0.015331047594745115
 - scenario: train
   seed: 10029
   m_c: 316.2277660168379
   b_c: 100000.0
-  cost: 0.008205399384798976
+  total_cost: 0.008205399384798976
 - scenario: train
   seed: 10030
   m_c: 316.2277660168379
   b_c: 31622776.60168379
-  cost: 3.09221010133366
+  total_cost: 3.09221010133366
 - scenario: train
   seed: 10031
   m_c: 316.2277660168379
   b_c: 100000.0
-  cost: 0.025553640698046578
+  total_cost: 0.025553640698046578
 - scenario: train
   seed: 10032
   m_c: 31622.776601683792
   b_c: 5623413.251903491
-  cost: 0.932936637924226
+  total_cost: 0.932936637924226
 - scenario: train
   seed: 10033
   m_c: 31.622776601683793
   b_c: 56234.13251903491
-  cost: 0.01063524562838558
+  total_cost: 0.01063524562838558
 - scenario: train
   seed: 10034
   m_c: 10.0
   b_c: 100000.0
-  cost: 3.7925032546293846
+  total_cost: 3.7925032546293846
 - scenario: train
   seed: 10035
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 6.339818061342752
+  total_cost: 6.339818061342752
 - scenario: train
   seed: 10036
   m_c: 316.2277660168379
   b_c: 177827.94100389228
-  cost: 5.484883662216838
+  total_cost: 5.484883662216838
 - scenario: train
   seed: 10037
   m_c: 31622.776601683792
   b_c: 17782794.100389227
-  cost: 9.24567599600208
+  total_cost: 9.24567599600208
 - scenario: train
   seed: 10038
   m_c: 10.0
   b_c: 177827.94100389228
-  cost: 1.31472756792122
+  total_cost: 1.31472756792122
 - scenario: train
   seed: 10039
   m_c: 31622.776601683792
   b_c: 10000000.0
-  cost: 0.08041003335027548
+  total_cost: 0.08041003335027548
 - scenario: train
   seed: 10040
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 10.70651608956725
+  total_cost: 10.70651608956725
 - scenario: train
   seed: 10041
   m_c: 10.0
   b_c: 100000.0
-  cost: 5.2322652761430435
+  total_cost: 5.2322652761430435
 - scenario: train
   seed: 10042
   m_c: 316.2277660168379
   b_c: 100000000.0
-  cost: 2.0966047661928355
+  total_cost: 2.0966047661928355
 - scenario: train
   seed: 10043
   m_c: 100000.0
   b_c: 100000000.0
-  cost: 16.45015977805065
+  total_cost: 16.45015977805065
 - scenario: train
   seed: 10044
   m_c: 31.622776601683793
   b_c: 100000.0
-  cost: 5.052960240055156
+  total_cost: 5.052960240055156
 - scenario: train
   seed: 10045
   m_c: 10.0
   b_c: 1000.0
-  cost: 5.798308614369681
+  total_cost: 5.798308614369681
 - scenario: train
   seed: 10046
   m_c: 100.0
   b_c: 1778279.410038923
-  cost: 0.5825115308959641
+  total_cost: 0.5825115308959641
 - scenario: train
   seed: 10047
   m_c: 100.0
   b_c: 1778279.410038923
-  cost: 2.490940405798324
+  total_cost: 2.490940405798324
 - scenario: train
   seed: 10048
   m_c: 3162.2776601683795
   b_c: 1000000.0
-  cost: 4.515663546325077
+  total_cost: 4.515663546325077
 - scenario: train
   seed: 10049
   m_c: 31.622776601683793
   b_c: 316227.7660168379
-  cost: 1.1528111637931797
+  total_cost: 1.1528111637931797
 - scenario: train
   seed: 10050
   m_c: 100000.0
   b_c: 17782794.100389227
-  cost: 12.086241584899701
+  total_cost: 12.086241584899701
 - scenario: train
   seed: 10051
   m_c: 316.2277660168379
   b_c: 562341.3251903491
-  cost: 0.06488269061269694
+  total_cost: 0.06488269061269694
 - scenario: train
   seed: 10052
   m_c: 316.2277660168379
   b_c: 100000.0
-  cost: 0.8004044775407299
+  total_cost: 0.8004044775407299
 - scenario: train
   seed: 10053
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 7.7717896553617845
+  total_cost: 7.7717896553617845
 - scenario: train
   seed: 10054
   m_c: 31.622776601683793
   b_c: 316227.7660168379
-  cost: 4.249454007831979
+  total_cost: 4.249454007831979
 - scenario: train
   seed: 10055
   m_c: 3162.2776601683795
   b_c: 17782794.100389227
-  cost: 0.057604845392085324
+  total_cost: 0.057604845392085324
 - scenario: train
   seed: 10056
   m_c: 316.2277660168379
   b_c: 1000000.0
-  cost: 0.30247611294754545
+  total_cost: 0.30247611294754545
 - scenario: train
   seed: 10057
   m_c: 31.622776601683793
   b_c: 562341.3251903491
-  cost: 1.6738601314696206
+  total_cost: 1.6738601314696206
 - scenario: train
   seed: 10058
   m_c: 3.1622776601683795
   b_c: 316.2277660168379
-  cost: 2.9194149377210894
+  total_cost: 2.9194149377210894
 - scenario: train
   seed: 10059
   m_c: 10.0
   b_c: 100000.0
-  cost: 2.5678824289411235
+  total_cost: 2.5678824289411235
 - scenario: train
   seed: 10060
   m_c: 100.0
   b_c: 31622.776601683792
-  cost: 0.11290446515188472
+  total_cost: 0.11290446515188472
 - scenario: train
   seed: 10061
   m_c: 1000.0
   b_c: 562341.3251903491
-  cost: 1.1920707136595354
+  total_cost: 1.1920707136595354
 - scenario: train
   seed: 10062
   m_c: 10.0
   b_c: 1000.0
-  cost: 8.511117770385269
+  total_cost: 8.511117770385269
 - scenario: train
   seed: 10063
   m_c: 31622.776601683792
   b_c: 56234132.51903491
-  cost: 0.08944452707006542
+  total_cost: 0.08944452707006542
 - scenario: train
   seed: 10064
   m_c: 100.0
   b_c: 31622.776601683792
-  cost: 0.6054652009837665
+  total_cost: 0.6054652009837665
 - scenario: train
   seed: 10065
   m_c: 316.2277660168379
   b_c: 100000.0
-  cost: 0.06766041067604504
+  total_cost: 0.06766041067604504
 - scenario: train
   seed: 10066
   m_c: 10000.0
   b_c: 31622776.60168379
-  cost: 4.674771984902574
+  total_cost: 4.674771984902574
 - scenario: train
   seed: 10067
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 6.921930536128468
+  total_cost: 6.921930536128468
 - scenario: train
   seed: 10068
   m_c: 31.622776601683793
   b_c: 562341.3251903491
-  cost: 0.753876584501312
+  total_cost: 0.753876584501312
 - scenario: train
   seed: 10069
   m_c: 31622.776601683792
   b_c: 56234132.51903491
-  cost: 14.453494733143499
+  total_cost: 14.453494733143499
 - scenario: train
   seed: 10070
   m_c: 316.2277660168379
   b_c: 100000.0
-  cost: 0.011343090119047088
+  total_cost: 0.011343090119047088
 - scenario: train
   seed: 10071
   m_c: 100.0
   b_c: 56234.13251903491
-  cost: 0.3997538031115785
+  total_cost: 0.3997538031115785
 - scenario: train
   seed: 10072
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 1.1249884367393017
+  total_cost: 1.1249884367393017
 - scenario: train
   seed: 10073
   m_c: 316.2277660168379
   b_c: 100000000.0
-  cost: 15.066714343584502
+  total_cost: 15.066714343584502
 - scenario: train
   seed: 10074
   m_c: 10.0
   b_c: 100000.0
-  cost: 2.1010427650930588
+  total_cost: 2.1010427650930588
 - scenario: train
   seed: 10075
   m_c: 100.0
   b_c: 1000000.0
-  cost: 0.04150161217608097
+  total_cost: 0.04150161217608097
 - scenario: train
   seed: 10076
   m_c: 100.0
   b_c: 1000000.0
-  cost: 2.702256908598768
+  total_cost: 2.702256908598768
 - scenario: train
   seed: 10077
   m_c: 100000.0
   b_c: 56234132.51903491
-  cost: 11.460268549073595
+  total_cost: 11.460268549073595
 - scenario: train
   seed: 10078
   m_c: 10.0
   b_c: 3162.2776601683795
-  cost: 12.715994115121498
+  total_cost: 12.715994115121498
 - scenario: train
   seed: 10079
   m_c: 31.622776601683793
   b_c: 562341.3251903491
-  cost: 0.01138964115939284
+  total_cost: 0.01138964115939284
 - scenario: train
   seed: 10080
   m_c: 10.0
   b_c: 31622.776601683792
-  cost: 0.039148346552300185
+  total_cost: 0.039148346552300185
 - scenario: train
   seed: 10081
   m_c: 316.2277660168379
   b_c: 10000000.0
-  cost: 2.790389976172335
+  total_cost: 2.790389976172335
 - scenario: train
   seed: 10082
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 10.59615987206324
+  total_cost: 10.59615987206324
 - scenario: train
   seed: 10083
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 2.81824891204289
+  total_cost: 2.81824891204289
 - scenario: train
   seed: 10084
   m_c: 316.2277660168379
   b_c: 100000.0
-  cost: 0.008560133709989764
+  total_cost: 0.008560133709989764
 - scenario: train
   seed: 10085
   m_c: 316.2277660168379
   b_c: 100000000.0
-  cost: 0.027470867276363584
+  total_cost: 0.027470867276363584
 - scenario: train
   seed: 10086
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 2.6818463432149384
+  total_cost: 2.6818463432149384
 - scenario: train
   seed: 10087
   m_c: 316.2277660168379
   b_c: 100000.0
-  cost: 0.0451323175488199
+  total_cost: 0.0451323175488199
 - scenario: train
   seed: 10088
   m_c: 316.2277660168379
   b_c: 562341.3251903491
-  cost: 8.237736802496201
+  total_cost: 8.237736802496201
 - scenario: train
   seed: 10089
   m_c: 31622.776601683792
   b_c: 31622776.60168379
-  cost: 0.019815447095698026
+  total_cost: 0.019815447095698026
 - scenario: train
   seed: 10090
   m_c: 3162.2776601683795
   b_c: 1778279.410038923
-  cost: 2.9416578062636063
+  total_cost: 2.9416578062636063
 - scenario: train
   seed: 10091
   m_c: 1000.0
   b_c: 5623413.251903491
-  cost: 0.11548928936054294
+  total_cost: 0.11548928936054294
 - scenario: train
   seed: 10092
   m_c: 10000.0
   b_c: 5623413.251903491
-  cost: 0.3108583284585877
+  total_cost: 0.3108583284585877
 - scenario: train
   seed: 10093
   m_c: 10000.0
   b_c: 56234132.51903491
-  cost: 10.897782970657099
+  total_cost: 10.897782970657099
 - scenario: train
   seed: 10094
   m_c: 316.2277660168379
   b_c: 100000000.0
-  cost: 0.08250721340906092
+  total_cost: 0.08250721340906092
 - scenario: train
   seed: 10095
   m_c: 316.2277660168379
   b_c: 100000000.0
-  cost: 6.590225226559881
+  total_cost: 6.590225226559881
 - scenario: train
   seed: 10096
   m_c: 31.622776601683793
   b_c: 562341.3251903491
-  cost: 7.103811732614617
+  total_cost: 7.103811732614617
 - scenario: train
   seed: 10097
   m_c: 316.2277660168379
   b_c: 10000000.0
-  cost: 0.204557351635836
+  total_cost: 0.204557351635836
 - scenario: train
   seed: 10098
   m_c: 1000.0
   b_c: 1000000.0
-  cost: 6.355890939019796
+  total_cost: 6.355890939019796
 - scenario: train
   seed: 10099
   m_c: 316.2277660168379
   b_c: 31622776.60168379
-  cost: 6.3255227478347305
+  total_cost: 6.3255227478347305
 - scenario: train
   seed: 10100
   m_c: 31622.776601683792
   b_c: 100000000.0
-  cost: 14.790212182652839
+  total_cost: 14.790212182652839
 - scenario: train
   seed: 10101
   m_c: 100000.0
   b_c: 17782794.100389227
-  cost: 0.044064761107900155
+  total_cost: 0.044064761107900155
 - scenario: train
   seed: 10102
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 4.734819332640137
+  total_cost: 4.734819332640137
 - scenario: train
   seed: 10103
   m_c: 10.0
   b_c: 5623.413251903491
-  cost: 0.6150784424893359
+  total_cost: 0.6150784424893359
 - scenario: train
   seed: 10104
   m_c: 316.2277660168379
   b_c: 31622776.60168379
-  cost: 6.823254405317265
+  total_cost: 6.823254405317265
 - scenario: train
   seed: 10105
   m_c: 316.2277660168379
   b_c: 100000.0
-  cost: 0.11665537985486019
+  total_cost: 0.11665537985486019
 - scenario: train
   seed: 10106
   m_c: 10.0
   b_c: 1000.0
-  cost: 5.096682471541965
+  total_cost: 5.096682471541965
 - scenario: train
   seed: 10107
   m_c: 316.2277660168379
   b_c: 31622776.60168379
-  cost: 10.484727199988598
+  total_cost: 10.484727199988598
 - scenario: train
   seed: 10108
   m_c: 31.622776601683793
   b_c: 3162.2776601683795
-  cost: 1.799581013601117
+  total_cost: 1.799581013601117
 - scenario: train
   seed: 10109
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 2.287341347467582
+  total_cost: 2.287341347467582
 - scenario: train
   seed: 10110
   m_c: 316.2277660168379
   b_c: 100000.0
-  cost: 0.030159298406918188
+  total_cost: 0.030159298406918188
 - scenario: train
   seed: 10111
   m_c: 100.0
   b_c: 1778279.410038923
-  cost: 0.0892604151088565
+  total_cost: 0.0892604151088565
 - scenario: train
   seed: 10112
   m_c: 316.2277660168379
   b_c: 100000000.0
-  cost: 13.062015550910925
+  total_cost: 13.062015550910925
 - scenario: train
   seed: 10113
   m_c: 316.2277660168379
   b_c: 10000000.0
-  cost: 5.321131677929347
+  total_cost: 5.321131677929347
 - scenario: train
   seed: 10114
   m_c: 316.2277660168379
   b_c: 100000.0
-  cost: 0.021006579095306448
+  total_cost: 0.021006579095306448
 - scenario: train
   seed: 10115
   m_c: 100000.0
   b_c: 31622776.60168379
-  cost: 5.21106094874383
+  total_cost: 5.21106094874383
 - scenario: train
   seed: 10116
   m_c: 316.2277660168379
   b_c: 17782.794100389227
-  cost: 4.794498148281608
+  total_cost: 4.794498148281608
 - scenario: train
   seed: 10117
   m_c: 31.622776601683793
   b_c: 1778.2794100389228
-  cost: 0.5081862034607676
+  total_cost: 0.5081862034607676
 - scenario: train
   seed: 10118
   m_c: 100.0
   b_c: 3162.2776601683795
-  cost: 4.655828547969624
+  total_cost: 4.655828547969624
 - scenario: train
   seed: 10119
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 3.8537256595011193
+  total_cost: 3.8537256595011193
 - scenario: train
   seed: 10120
   m_c: 31.622776601683793
   b_c: 3162.2776601683795
-  cost: 0.4029009902669327
+  total_cost: 0.4029009902669327
 - scenario: train
   seed: 10121
   m_c: 100.0
   b_c: 1778279.410038923
-  cost: 0.31895564992012837
+  total_cost: 0.31895564992012837
 - scenario: train
   seed: 10122
   m_c: 10.0
   b_c: 1000.0
-  cost: 8.983210106836333
+  total_cost: 8.983210106836333
 - scenario: train
   seed: 10123
   m_c: 1000.0
   b_c: 1000000.0
-  cost: 0.26347825984114287
+  total_cost: 0.26347825984114287
 - scenario: train
   seed: 10124
   m_c: 1.0
   b_c: 1000.0
-  cost: 9.216134045870403
+  total_cost: 9.216134045870403
 - scenario: train
   seed: 10125
   m_c: 100.0
   b_c: 316227.7660168379
-  cost: 0.20106421723762552
+  total_cost: 0.20106421723762552
 - scenario: train
   seed: 10126
   m_c: 316.2277660168379
   b_c: 10000000.0
-  cost: 0.3379587382743574
+  total_cost: 0.3379587382743574
 - scenario: train
   seed: 10127
   m_c: 1000.0
   b_c: 562341.3251903491
-  cost: 0.1070223265734837
+  total_cost: 0.1070223265734837
 - scenario: train
   seed: 10128
   m_c: 100000.0
   b_c: 31622776.60168379
-  cost: 10.626960898939988
+  total_cost: 10.626960898939988
 - scenario: train
   seed: 10129
   m_c: 316.2277660168379
   b_c: 100000.0
-  cost: 4.115916536304809
+  total_cost: 4.115916536304809
 - scenario: train
   seed: 10130
   m_c: 316.2277660168379
   b_c: 316227.7660168379
-  cost: 5.793517919884141
+  total_cost: 5.793517919884141
 - scenario: train
   seed: 10131
   m_c: 100000.0
   b_c: 316227.7660168379
-  cost: 0.3699835790010661
+  total_cost: 0.3699835790010661
 - scenario: train
   seed: 10132
   m_c: 316.2277660168379
   b_c: 562341.3251903491
-  cost: 0.0631728913668272
+  total_cost: 0.0631728913668272
 - scenario: train
   seed: 10133
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 4.145742982275327
+  total_cost: 4.145742982275327
 - scenario: train
   seed: 10134
   m_c: 100.0
   b_c: 56234.13251903491
-  cost: 0.01900430849878454
+  total_cost: 0.01900430849878454
 - scenario: train
   seed: 10135
   m_c: 10.0
   b_c: 1000.0
-  cost: 9.121453299082129
+  total_cost: 9.121453299082129
 - scenario: train
   seed: 10136
   m_c: 10000.0
   b_c: 10000000.0
-  cost: 0.05084852853494385
+  total_cost: 0.05084852853494385
 - scenario: train
   seed: 10137
   m_c: 31622.776601683792
   b_c: 100.0
-  cost: 0.4117578840971848
+  total_cost: 0.4117578840971848
 - scenario: train
   seed: 10138
   m_c: 316.2277660168379
   b_c: 5623413.251903491
-  cost: 0.04194683788047896
+  total_cost: 0.04194683788047896
 - scenario: train
   seed: 10139
   m_c: 316.2277660168379
   b_c: 562341.3251903491
-  cost: 1.0223157013430058
+  total_cost: 1.0223157013430058
 - scenario: train
   seed: 10140
   m_c: 10000.0
   b_c: 5623413.251903491
-  cost: 2.7180997480416274
+  total_cost: 2.7180997480416274
 - scenario: train
   seed: 10141
   m_c: 10.0
   b_c: 1000.0
-  cost: 4.787178945882388
+  total_cost: 4.787178945882388
 - scenario: train
   seed: 10142
   m_c: 10000.0
   b_c: 31622776.60168379
-  cost: 7.311205648787983
+  total_cost: 7.311205648787983
 - scenario: train
   seed: 10143
   m_c: 10000.0
   b_c: 10000000.0
-  cost: 0.1679349650433539
+  total_cost: 0.1679349650433539
 - scenario: train
   seed: 10144
   m_c: 316.2277660168379
   b_c: 100000.0
-  cost: 0.016167104984501232
+  total_cost: 0.016167104984501232
 - scenario: train
   seed: 10145
   m_c: 3.1622776601683795
   b_c: 562.341325190349
-  cost: 7.916265113093277
+  total_cost: 7.916265113093277
 - scenario: train
   seed: 10146
   m_c: 316.2277660168379
   b_c: 5623413.251903491
-  cost: 7.445461732390737
+  total_cost: 7.445461732390737
 - scenario: train
   seed: 10147
   m_c: 316.2277660168379
   b_c: 17782794.100389227
-  cost: 7.748753362896282
+  total_cost: 7.748753362896282
 - scenario: train
   seed: 10148
   m_c: 31.622776601683793
   b_c: 3162.2776601683795
-  cost: 5.18267091742606
+  total_cost: 5.18267091742606
 - scenario: train
   seed: 10149
   m_c: 316.2277660168379
   b_c: 10000000.0
-  cost: 3.9292273778124533
+  total_cost: 3.9292273778124533
 - scenario: train
   seed: 10150
   m_c: 3162.2776601683795
   b_c: 10000000.0
-  cost: 1.128854329312958
+  total_cost: 1.128854329312958
 - scenario: train
   seed: 10151
   m_c: 1000.0
   b_c: 100.0
-  cost: 0.06627275613277919
+  total_cost: 0.06627275613277919
 - scenario: train
   seed: 10152
   m_c: 316.2277660168379
   b_c: 100000.0
-  cost: 0.02662768806576736
+  total_cost: 0.02662768806576736
 - scenario: train
   seed: 10153
   m_c: 316.2277660168379
   b_c: 1000000.0
-  cost: 5.74865791317765
+  total_cost: 5.74865791317765
 - scenario: train
   seed: 10154
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 8.220386145686126
+  total_cost: 8.220386145686126
 - scenario: train
   seed: 10155
   m_c: 3.1622776601683795
   b_c: 1778.2794100389228
-  cost: 11.109987167044997
+  total_cost: 11.109987167044997
 - scenario: train
   seed: 10156
   m_c: 1000.0
   b_c: 1000000.0
-  cost: 0.012521316064271763
+  total_cost: 0.012521316064271763
 - scenario: train
   seed: 10157
   m_c: 10.0
   b_c: 177827.94100389228
-  cost: 7.95811896258394
+  total_cost: 7.95811896258394
 - scenario: train
   seed: 10158
   m_c: 10.0
   b_c: 1000.0
-  cost: 5.927657432282513
+  total_cost: 5.927657432282513
 - scenario: train
   seed: 10159
   m_c: 316.2277660168379
   b_c: 100000.0
-  cost: 0.017504932844142236
+  total_cost: 0.017504932844142236
 - scenario: train
   seed: 10160
   m_c: 100.0
   b_c: 562341.3251903491
-  cost: 3.4598551722765576
+  total_cost: 3.4598551722765576
 - scenario: train
   seed: 10161
   m_c: 100000.0
   b_c: 100000000.0
-  cost: 13.804304124966137
+  total_cost: 13.804304124966137
 - scenario: train
   seed: 10162
   m_c: 10.0
   b_c: 1000.0
-  cost: 4.657424462067118
+  total_cost: 4.657424462067118
 - scenario: train
   seed: 10163
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 7.9882121275541085
+  total_cost: 7.9882121275541085
 - scenario: train
   seed: 10164
   m_c: 316.2277660168379
   b_c: 100000000.0
-  cost: 0.04544058333696009
+  total_cost: 0.04544058333696009
 - scenario: train
   seed: 10165
   m_c: 316.2277660168379
   b_c: 31622776.60168379
-  cost: 0.08676420850042606
+  total_cost: 0.08676420850042606
 - scenario: train
   seed: 10166
   m_c: 10000.0
   b_c: 10000000.0
-  cost: 10.500113463626375
+  total_cost: 10.500113463626375
 - scenario: train
   seed: 10167
   m_c: 100.0
   b_c: 562341.3251903491
-  cost: 3.071617776467569
+  total_cost: 3.071617776467569
 - scenario: train
   seed: 10168
   m_c: 10.0
   b_c: 100000.0
-  cost: 2.4777986387565996
+  total_cost: 2.4777986387565996
 - scenario: train
   seed: 10169
   m_c: 10.0
   b_c: 1000.0
-  cost: 8.229080472645842
+  total_cost: 8.229080472645842
 - scenario: train
   seed: 10170
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 5.200258838254577
+  total_cost: 5.200258838254577
 - scenario: train
   seed: 10171
   m_c: 316.2277660168379
   b_c: 100000000.0
-  cost: 0.034906992943436875
+  total_cost: 0.034906992943436875
 - scenario: train
   seed: 10172
   m_c: 10.0
   b_c: 1000.0
-  cost: 8.76145209959676
+  total_cost: 8.76145209959676
 - scenario: train
   seed: 10173
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 3.5496359038751146
+  total_cost: 3.5496359038751146
 - scenario: train
   seed: 10174
   m_c: 10.0
   b_c: 1000.0
-  cost: 7.394390356262905
+  total_cost: 7.394390356262905
 - scenario: train
   seed: 10175
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 10.6249088298903
+  total_cost: 10.6249088298903
 - scenario: train
   seed: 10176
   m_c: 31.622776601683793
   b_c: 562341.3251903491
-  cost: 0.177942649453922
+  total_cost: 0.177942649453922
 - scenario: train
   seed: 10177
   m_c: 316.2277660168379
   b_c: 100000.0
-  cost: 0.01480878702697863
+  total_cost: 0.01480878702697863
 - scenario: train
   seed: 10178
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 6.194535015346475
+  total_cost: 6.194535015346475
 - scenario: train
   seed: 10179
   m_c: 100000.0
   b_c: 100000000.0
-  cost: 13.359755296521161
+  total_cost: 13.359755296521161
 - scenario: train
   seed: 10180
   m_c: 3.1622776601683795
   b_c: 562.341325190349
-  cost: 5.657447922698899
+  total_cost: 5.657447922698899
 - scenario: train
   seed: 10181
   m_c: 316.2277660168379
   b_c: 100000.0
-  cost: 0.017930295969826125
+  total_cost: 0.017930295969826125
 - scenario: train
   seed: 10182
   m_c: 31622.776601683792
   b_c: 100000000.0
-  cost: 12.043066405433455
+  total_cost: 12.043066405433455
 - scenario: train
   seed: 10183
   m_c: 31622.776601683792
   b_c: 100000000.0
-  cost: 0.2106094889831926
+  total_cost: 0.2106094889831926
 - scenario: train
   seed: 10184
   m_c: 100.0
   b_c: 100000.0
-  cost: 0.20517420345896778
+  total_cost: 0.20517420345896778
 - scenario: train
   seed: 10185
   m_c: 31.622776601683793
   b_c: 100000.0
-  cost: 0.03353603158553613
+  total_cost: 0.03353603158553613
 - scenario: train
   seed: 10186
   m_c: 316.2277660168379
   b_c: 100000.0
-  cost: 0.12279234134745942
+  total_cost: 0.12279234134745942
 - scenario: train
   seed: 10187
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 9.74222754952417
+  total_cost: 9.74222754952417
 - scenario: train
   seed: 10188
   m_c: 1000.0
   b_c: 5623413.251903491
-  cost: 0.34872475885594734
+  total_cost: 0.34872475885594734
 - scenario: train
   seed: 10189
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 7.517953092479877
+  total_cost: 7.517953092479877
 - scenario: train
   seed: 10190
   m_c: 31.622776601683793
   b_c: 5623.413251903491
-  cost: 9.115548011159989
+  total_cost: 9.115548011159989
 - scenario: train
   seed: 10191
   m_c: 10.0
   b_c: 1000.0
-  cost: 3.600168839552298
+  total_cost: 3.600168839552298
 - scenario: train
   seed: 10192
   m_c: 10.0
   b_c: 177827.94100389228
-  cost: 2.4364076173453366
+  total_cost: 2.4364076173453366
 - scenario: train
   seed: 10193
   m_c: 31.622776601683793
   b_c: 177827.94100389228
-  cost: 3.328243527210345
+  total_cost: 3.328243527210345
 - scenario: train
   seed: 10194
   m_c: 10.0
   b_c: 177827.94100389228
-  cost: 1.4678551471292007
+  total_cost: 1.4678551471292007
 - scenario: train
   seed: 10195
   m_c: 3162.2776601683795
   b_c: 3162277.660168379
-  cost: 0.07996407524003694
+  total_cost: 0.07996407524003694
 - scenario: train
   seed: 10196
   m_c: 10.0
   b_c: 316227.7660168379
-  cost: 0.13029642363323848
+  total_cost: 0.13029642363323848
 - scenario: train
   seed: 10197
   m_c: 31.622776601683793
   b_c: 177827.94100389228
-  cost: 1.0650558296705288
+  total_cost: 1.0650558296705288
 - scenario: train
   seed: 10198
   m_c: 316.2277660168379
   b_c: 100000.0
-  cost: 0.02653333494780892
+  total_cost: 0.02653333494780892
 - scenario: train
   seed: 10199
   m_c: 3.1622776601683795
   b_c: 31622.776601683792
-  cost: 0.9670114529100263
+  total_cost: 0.9670114529100263
 - scenario: train
   seed: 10200
   m_c: 100.0
   b_c: 1000000.0
-  cost: 0.09305736364961567
+  total_cost: 0.09305736364961567
 - scenario: train
   seed: 10201
   m_c: 31.622776601683793
   b_c: 177827.94100389228
-  cost: 0.8070352126968352
+  total_cost: 0.8070352126968352
 - scenario: train
   seed: 10202
   m_c: 31.622776601683793
   b_c: 3162.2776601683795
-  cost: 5.9195668909602865
+  total_cost: 5.9195668909602865
 - scenario: train
   seed: 10203
   m_c: 316.2277660168379
   b_c: 100000.0
-  cost: 0.10279725624767806
+  total_cost: 0.10279725624767806
 - scenario: train
   seed: 10204
   m_c: 10.0
   b_c: 177827.94100389228
-  cost: 2.8228829638328747
+  total_cost: 2.8228829638328747
 - scenario: train
   seed: 10205
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 5.845179325171547
+  total_cost: 5.845179325171547
 - scenario: train
   seed: 10206
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 9.01384174460106
+  total_cost: 9.01384174460106
 - scenario: train
   seed: 10207
   m_c: 316.2277660168379
   b_c: 31622776.60168379
-  cost: 13.398685719406568
+  total_cost: 13.398685719406568
 - scenario: train
   seed: 10208
   m_c: 3.1622776601683795
   b_c: 562.341325190349
-  cost: 6.041728469123
+  total_cost: 6.041728469123
 - scenario: train
   seed: 10209
   m_c: 3.1622776601683795
   b_c: 316.2277660168379
-  cost: 6.466324730187531
+  total_cost: 6.466324730187531
 - scenario: train
   seed: 10210
   m_c: 31622.776601683792
   b_c: 100000000.0
-  cost: 13.891662336402906
+  total_cost: 13.891662336402906
 - scenario: train
   seed: 10211
   m_c: 100.0
   b_c: 100000.0
-  cost: 4.985295271936791
+  total_cost: 4.985295271936791
 - scenario: train
   seed: 10212
   m_c: 3162.2776601683795
   b_c: 17782794.100389227
-  cost: 10.721570622350644
+  total_cost: 10.721570622350644
 - scenario: train
   seed: 10213
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 0.38590331157754126
+  total_cost: 0.38590331157754126
 - scenario: train
   seed: 10214
   m_c: 100.0
   b_c: 177827.94100389228
-  cost: 0.35061289642677584
+  total_cost: 0.35061289642677584
 - scenario: train
   seed: 10215
   m_c: 100.0
   b_c: 562341.3251903491
-  cost: 0.2652545388805622
+  total_cost: 0.2652545388805622
 - scenario: train
   seed: 10216
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 8.716989934881816
+  total_cost: 8.716989934881816
 - scenario: train
   seed: 10217
   m_c: 316.2277660168379
   b_c: 316227.7660168379
-  cost: 0.4606557316055736
+  total_cost: 0.4606557316055736
 - scenario: train
   seed: 10218
   m_c: 31.622776601683793
   b_c: 562341.3251903491
-  cost: 0.5229445830640655
+  total_cost: 0.5229445830640655
 - scenario: train
   seed: 10219
   m_c: 31.622776601683793
   b_c: 177827.94100389228
-  cost: 2.5446621676431986
+  total_cost: 2.5446621676431986
 - scenario: train
   seed: 10220
   m_c: 3.1622776601683795
   b_c: 562.341325190349
-  cost: 5.334890085707853
+  total_cost: 5.334890085707853
 - scenario: train
   seed: 10221
   m_c: 31.622776601683793
   b_c: 3162.2776601683795
-  cost: 3.018683617866676
+  total_cost: 3.018683617866676
 - scenario: train
   seed: 10222
   m_c: 10.0
   b_c: 1000.0
-  cost: 5.387913525935627
+  total_cost: 5.387913525935627
 - scenario: train
   seed: 10223
   m_c: 316.2277660168379
   b_c: 100000.0
-  cost: 0.009929929000111894
+  total_cost: 0.009929929000111894
 - scenario: train
   seed: 10224
   m_c: 10.0
   b_c: 1000.0
-  cost: 2.570281763549389
+  total_cost: 2.570281763549389
 - scenario: train
   seed: 10225
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 12.601594568590524
+  total_cost: 12.601594568590524
 - scenario: train
   seed: 10226
   m_c: 316.2277660168379
   b_c: 100000.0
-  cost: 0.019315762428191226
+  total_cost: 0.019315762428191226
 - scenario: train
   seed: 10227
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 4.922351546763189
+  total_cost: 4.922351546763189
 - scenario: train
   seed: 10228
   m_c: 316.2277660168379
   b_c: 56234132.51903491
-  cost: 13.215472369902933
+  total_cost: 13.215472369902933
 - scenario: train
   seed: 10229
   m_c: 31622.776601683792
   b_c: 17782794.100389227
-  cost: 0.11119771866335786
+  total_cost: 0.11119771866335786
 - scenario: train
   seed: 10230
   m_c: 100000.0
   b_c: 17782794.100389227
-  cost: 0.02157822903193799
+  total_cost: 0.02157822903193799
 - scenario: train
   seed: 10231
   m_c: 100.0
   b_c: 316227.7660168379
-  cost: 1.7995329456256013
+  total_cost: 1.7995329456256013
 - scenario: train
   seed: 10232
   m_c: 316.2277660168379
   b_c: 17782794.100389227
-  cost: 9.951262033222584
+  total_cost: 9.951262033222584
 - scenario: train
   seed: 10233
   m_c: 1000.0
   b_c: 31622.776601683792
-  cost: 1.1262859359212114
+  total_cost: 1.1262859359212114
 - scenario: train
   seed: 10234
   m_c: 3.1622776601683795
   b_c: 1000.0
-  cost: 1.974112663494418
+  total_cost: 1.974112663494418
 - scenario: train
   seed: 10235
   m_c: 100.0
   b_c: 1778279.410038923
-  cost: 4.895393802133673
+  total_cost: 4.895393802133673
 - scenario: train
   seed: 10236
   m_c: 316.2277660168379
   b_c: 100000000.0
-  cost: 5.047471367016874
+  total_cost: 5.047471367016874
 - scenario: train
   seed: 10237
   m_c: 316.2277660168379
   b_c: 10000000.0
-  cost: 10.765886806043147
+  total_cost: 10.765886806043147
 - scenario: train
   seed: 10238
   m_c: 31.622776601683793
   b_c: 177827.94100389228
-  cost: 0.028349066421787465
+  total_cost: 0.028349066421787465
 - scenario: train
   seed: 10239
   m_c: 3162.2776601683795
   b_c: 10000000.0
-  cost: 0.2732631020417562
+  total_cost: 0.2732631020417562
 - scenario: train
   seed: 10240
   m_c: 31.622776601683793
   b_c: 316227.7660168379
-  cost: 0.3409899247645781
+  total_cost: 0.3409899247645781
 - scenario: train
   seed: 10241
   m_c: 31.622776601683793
   b_c: 562341.3251903491
-  cost: 3.1127376463417513
+  total_cost: 3.1127376463417513
 - scenario: train
   seed: 10242
   m_c: 100000.0
   b_c: 10000000.0
-  cost: 0.01483109299952234
+  total_cost: 0.01483109299952234
 - scenario: train
   seed: 10243
   m_c: 316.2277660168379
   b_c: 31622776.60168379
-  cost: 0.10310551636565511
+  total_cost: 0.10310551636565511
 - scenario: train
   seed: 10244
   m_c: 1000.0
   b_c: 316227.7660168379
-  cost: 0.015905562174696117
+  total_cost: 0.015905562174696117
 - scenario: train
   seed: 10245
   m_c: 31622.776601683792
   b_c: 17782794.100389227
-  cost: 0.02519621001281978
+  total_cost: 0.02519621001281978
 - scenario: train
   seed: 10246
   m_c: 100.0
   b_c: 56234.13251903491
-  cost: 1.2982549810271402
+  total_cost: 1.2982549810271402
 - scenario: train
   seed: 10247
   m_c: 316.2277660168379
   b_c: 100000.0
-  cost: 1.439399508107638
+  total_cost: 1.439399508107638
 - scenario: train
   seed: 10248
   m_c: 31.622776601683793
   b_c: 316227.7660168379
-  cost: 0.3745571173008526
+  total_cost: 0.3745571173008526
 - scenario: train
   seed: 10249
   m_c: 316.2277660168379
   b_c: 100000.0
-  cost: 0.019270272467914507
+  total_cost: 0.019270272467914507
 - scenario: train
   seed: 10250
   m_c: 1000.0
   b_c: 5623413.251903491
-  cost: 1.3318768431657113
+  total_cost: 1.3318768431657113
 - scenario: train
   seed: 10251
   m_c: 3.1622776601683795
   b_c: 562.341325190349
-  cost: 3.587802619640613
+  total_cost: 3.587802619640613
 - scenario: train
   seed: 10252
   m_c: 31622.776601683792
   b_c: 3162.2776601683795
-  cost: 0.3152246020471354
+  total_cost: 0.3152246020471354
 - scenario: train
   seed: 10253
   m_c: 316.2277660168379
   b_c: 17782.794100389227
-  cost: 0.31762895668512664
+  total_cost: 0.31762895668512664
 - scenario: train
   seed: 10254
   m_c: 1000.0
   b_c: 316227.7660168379
-  cost: 5.310624686733444
+  total_cost: 5.310624686733444
 - scenario: train
   seed: 10255
   m_c: 316.2277660168379
   b_c: 100000.0
-  cost: 0.06729936622710644
+  total_cost: 0.06729936622710644
 - scenario: train
   seed: 10256
   m_c: 10000.0
   b_c: 10000000.0
-  cost: 6.344191833110995
+  total_cost: 6.344191833110995
 - scenario: train
   seed: 10257
   m_c: 3.1622776601683795
   b_c: 1778.2794100389228
-  cost: 9.636770635014265
+  total_cost: 9.636770635014265
 - scenario: train
   seed: 10258
   m_c: 31.622776601683793
   b_c: 562341.3251903491
-  cost: 1.8632184315251428
+  total_cost: 1.8632184315251428
 - scenario: train
   seed: 10259
   m_c: 1.0
   b_c: 562.341325190349
-  cost: 7.633335284616653
+  total_cost: 7.633335284616653
 - scenario: train
   seed: 10260
   m_c: 31622.776601683792
   b_c: 31622776.60168379
-  cost: 15.075453603782481
+  total_cost: 15.075453603782481
 - scenario: train
   seed: 10261
   m_c: 3.1622776601683795
   b_c: 562.341325190349
-  cost: 3.340350159869317
+  total_cost: 3.340350159869317
 - scenario: train
   seed: 10262
   m_c: 100.0
   b_c: 316227.7660168379
-  cost: 0.3970419388642616
+  total_cost: 0.3970419388642616
 - scenario: train
   seed: 10263
   m_c: 316.2277660168379
   b_c: 100000.0
-  cost: 0.008700857160115465
+  total_cost: 0.008700857160115465
 - scenario: train
   seed: 10264
   m_c: 10.0
   b_c: 1000.0
-  cost: 10.060055512593602
+  total_cost: 10.060055512593602
 - scenario: train
   seed: 10265
   m_c: 316.2277660168379
   b_c: 31622776.60168379
-  cost: 0.012630220855388417
+  total_cost: 0.012630220855388417
 - scenario: train
   seed: 10266
   m_c: 1.0
   b_c: 1778.2794100389228
-  cost: 2.5511721286998283
+  total_cost: 2.5511721286998283
 - scenario: train
   seed: 10267
   m_c: 100.0
   b_c: 100000.0
-  cost: 0.09469695555135821
+  total_cost: 0.09469695555135821
 - scenario: train
   seed: 10268
   m_c: 100000.0
   b_c: 31622776.60168379
-  cost: 12.731746449908742
+  total_cost: 12.731746449908742
 - scenario: train
   seed: 10269
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 11.840910927365915
+  total_cost: 11.840910927365915
 - scenario: train
   seed: 10270
   m_c: 10000.0
   b_c: 3162277.660168379
-  cost: 0.3591856962469615
+  total_cost: 0.3591856962469615
 - scenario: train
   seed: 10271
   m_c: 316.2277660168379
   b_c: 100000000.0
-  cost: 13.336941446698724
+  total_cost: 13.336941446698724
 - scenario: train
   seed: 10272
   m_c: 316.2277660168379
   b_c: 17782794.100389227
-  cost: 1.2780380964919205
+  total_cost: 1.2780380964919205
 - scenario: train
   seed: 10273
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 5.268927564356408
+  total_cost: 5.268927564356408
 - scenario: train
   seed: 10274
   m_c: 316.2277660168379
   b_c: 31622776.60168379
-  cost: 0.008182079320322692
+  total_cost: 0.008182079320322692
 - scenario: train
   seed: 10275
   m_c: 316.2277660168379
   b_c: 1778279.410038923
-  cost: 0.016055800474958193
+  total_cost: 0.016055800474958193
 - scenario: train
   seed: 10276
   m_c: 316.2277660168379
   b_c: 56234132.51903491
-  cost: 6.649988771655277
+  total_cost: 6.649988771655277
 - scenario: train
   seed: 10277
   m_c: 10000.0
   b_c: 3162277.660168379
-  cost: 0.9105072571519182
+  total_cost: 0.9105072571519182
 - scenario: train
   seed: 10278
   m_c: 316.2277660168379
   b_c: 100000.0
-  cost: 0.03467901178981842
+  total_cost: 0.03467901178981842
 - scenario: train
   seed: 10279
   m_c: 316.2277660168379
   b_c: 3162277.660168379
-  cost: 0.5285667907536381
+  total_cost: 0.5285667907536381
 - scenario: train
   seed: 10280
   m_c: 3.1622776601683795
   b_c: 562.341325190349
-  cost: 7.830184248986072
+  total_cost: 7.830184248986072
 - scenario: train
   seed: 10281
   m_c: 10.0
   b_c: 3162.2776601683795
-  cost: 0.8907029083365797
+  total_cost: 0.8907029083365797
 - scenario: train
   seed: 10282
   m_c: 3162.2776601683795
   b_c: 1778279.410038923
-  cost: 0.11557316028149935
+  total_cost: 0.11557316028149935
 - scenario: train
   seed: 10283
   m_c: 316.2277660168379
   b_c: 100000.0
-  cost: 0.03704565508312075
+  total_cost: 0.03704565508312075
 - scenario: train
   seed: 10284
   m_c: 1000.0
   b_c: 3162277.660168379
-  cost: 0.11118881443142485
+  total_cost: 0.11118881443142485
 - scenario: train
   seed: 10285
   m_c: 1000.0
   b_c: 562341.3251903491
-  cost: 0.613534752016141
+  total_cost: 0.613534752016141
 - scenario: train
   seed: 10286
   m_c: 10.0
   b_c: 177827.94100389228
-  cost: 1.9810583964573705
+  total_cost: 1.9810583964573705
 - scenario: train
   seed: 10287
   m_c: 100.0
   b_c: 562341.3251903491
-  cost: 2.9635513556414486
+  total_cost: 2.9635513556414486
 - scenario: train
   seed: 10288
   m_c: 316.2277660168379
   b_c: 3162277.660168379
-  cost: 0.028205838335008088
+  total_cost: 0.028205838335008088
 - scenario: train
   seed: 10289
   m_c: 316.2277660168379
   b_c: 100000.0
-  cost: 0.013682303688641229
+  total_cost: 0.013682303688641229
 - scenario: train
   seed: 10290
   m_c: 316.2277660168379
   b_c: 100000.0
-  cost: 0.09768576434640251
+  total_cost: 0.09768576434640251
 - scenario: train
   seed: 10291
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 7.317906982072575
+  total_cost: 7.317906982072575
 - scenario: train
   seed: 10292
   m_c: 100.0
   b_c: 316227.7660168379
-  cost: 1.1325969372300706
+  total_cost: 1.1325969372300706
 - scenario: train
   seed: 10293
   m_c: 316.2277660168379
   b_c: 177827.94100389228
-  cost: 7.403408607750057
+  total_cost: 7.403408607750057
 - scenario: train
   seed: 10294
   m_c: 10.0
   b_c: 3162.2776601683795
-  cost: 8.817468446300687
+  total_cost: 8.817468446300687
 - scenario: train
   seed: 10295
   m_c: 10.0
   b_c: 3162.2776601683795
-  cost: 12.677135040258744
+  total_cost: 12.677135040258744
 - scenario: train
   seed: 10296
   m_c: 31.622776601683793
   b_c: 316227.7660168379
-  cost: 0.04302178463332319
+  total_cost: 0.04302178463332319
 - scenario: train
   seed: 10297
   m_c: 100.0
   b_c: 562341.3251903491
-  cost: 3.678986617430708
+  total_cost: 3.678986617430708
 - scenario: train
   seed: 10298
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 5.725695871997394
+  total_cost: 5.725695871997394
 - scenario: train
   seed: 10299
   m_c: 3162.2776601683795
   b_c: 3162277.660168379
-  cost: 1.5255645730458105
+  total_cost: 1.5255645730458105
 - scenario: train
   seed: 10300
   m_c: 3.1622776601683795
   b_c: 316.2277660168379
-  cost: 6.178792680167577
+  total_cost: 6.178792680167577
 - scenario: train
   seed: 10301
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 5.252641761232514
+  total_cost: 5.252641761232514
 - scenario: train
   seed: 10302
   m_c: 31622.776601683792
   b_c: 100000000.0
-  cost: 9.955010331720093
+  total_cost: 9.955010331720093
 - scenario: train
   seed: 10303
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 6.537924334909111
+  total_cost: 6.537924334909111
 - scenario: train
   seed: 10304
   m_c: 10.0
   b_c: 177827.94100389228
-  cost: 3.103236657035222
+  total_cost: 3.103236657035222
 - scenario: train
   seed: 10305
   m_c: 316.2277660168379
   b_c: 3162277.660168379
-  cost: 0.2623553195912467
+  total_cost: 0.2623553195912467
 - scenario: train
   seed: 10306
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 1.9501371648919212
+  total_cost: 1.9501371648919212
 - scenario: train
   seed: 10307
   m_c: 31.622776601683793
   b_c: 316227.7660168379
-  cost: 0.11791248506641953
+  total_cost: 0.11791248506641953
 - scenario: train
   seed: 10308
   m_c: 316.2277660168379
   b_c: 31622776.60168379
-  cost: 0.0348949737776556
+  total_cost: 0.0348949737776556
 - scenario: train
   seed: 10309
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 5.46089292179414
+  total_cost: 5.46089292179414
 - scenario: train
   seed: 10310
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 6.515294079775325
+  total_cost: 6.515294079775325
 - scenario: train
   seed: 10311
   m_c: 316.2277660168379
   b_c: 100000.0
-  cost: 0.009385990667310192
+  total_cost: 0.009385990667310192
 - scenario: train
   seed: 10312
   m_c: 316.2277660168379
   b_c: 1778279.410038923
-  cost: 0.05411990882345958
+  total_cost: 0.05411990882345958
 - scenario: train
   seed: 10313
   m_c: 316.2277660168379
   b_c: 100000.0
-  cost: 0.07899357832596947
+  total_cost: 0.07899357832596947
 - scenario: train
   seed: 10314
   m_c: 10.0
   b_c: 56234.13251903491
-  cost: 2.5317055964395476
+  total_cost: 2.5317055964395476
 - scenario: train
   seed: 10315
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 7.378361786290263
+  total_cost: 7.378361786290263
 - scenario: train
   seed: 10316
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 7.454311367058873
+  total_cost: 7.454311367058873
 - scenario: train
   seed: 10317
   m_c: 100.0
   b_c: 562341.3251903491
-  cost: 0.3051035724570794
+  total_cost: 0.3051035724570794
 - scenario: train
   seed: 10318
   m_c: 316.2277660168379
   b_c: 100000.0
-  cost: 5.1368020905627585
+  total_cost: 5.1368020905627585
 - scenario: train
   seed: 10319
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 9.397270014480705
+  total_cost: 9.397270014480705
 - scenario: train
   seed: 10320
   m_c: 1000.0
   b_c: 31622.776601683792
-  cost: 1.8971276562092154
+  total_cost: 1.8971276562092154
 - scenario: train
   seed: 10321
   m_c: 31622.776601683792
   b_c: 100000000.0
-  cost: 11.682530282085889
+  total_cost: 11.682530282085889
 - scenario: train
   seed: 10322
   m_c: 31622.776601683792
   b_c: 31622776.60168379
-  cost: 14.897783684879382
+  total_cost: 14.897783684879382
 - scenario: train
   seed: 10323
   m_c: 100000.0
   b_c: 100000000.0
-  cost: 0.0638802526889911
+  total_cost: 0.0638802526889911
 - scenario: train
   seed: 10324
   m_c: 100000.0
   b_c: 100000000.0
-  cost: 0.05752955686553083
+  total_cost: 0.05752955686553083
 - scenario: train
   seed: 10325
   m_c: 316.2277660168379
   b_c: 100000.0
-  cost: 0.03657766543810656
+  total_cost: 0.03657766543810656
 - scenario: train
   seed: 10326
   m_c: 10.0
   b_c: 1000.0
-  cost: 7.970358166262549
+  total_cost: 7.970358166262549
 - scenario: train
   seed: 10327
   m_c: 10000.0
   b_c: 31622776.60168379
-  cost: 10.822696816764685
+  total_cost: 10.822696816764685
 - scenario: train
   seed: 10328
   m_c: 10.0
   b_c: 1000.0
-  cost: 7.468282539271512
+  total_cost: 7.468282539271512
 - scenario: train
   seed: 10329
   m_c: 316.2277660168379
   b_c: 1000000.0
-  cost: 2.050502405826439
+  total_cost: 2.050502405826439
 - scenario: train
   seed: 10330
   m_c: 316.2277660168379
   b_c: 56234132.51903491
-  cost: 8.5360381791519
+  total_cost: 8.5360381791519
 - scenario: train
   seed: 10331
   m_c: 316.2277660168379
   b_c: 562341.3251903491
-  cost: 0.06645927322167502
+  total_cost: 0.06645927322167502
 - scenario: train
   seed: 10332
   m_c: 316.2277660168379
   b_c: 56234132.51903491
-  cost: 0.053986456501006024
+  total_cost: 0.053986456501006024
 - scenario: train
   seed: 10333
   m_c: 10000.0
   b_c: 1000000.0
-  cost: 0.08113862086426832
+  total_cost: 0.08113862086426832
 - scenario: train
   seed: 10334
   m_c: 316.2277660168379
   b_c: 1000000.0
-  cost: 3.307694956482315
+  total_cost: 3.307694956482315
 - scenario: train
   seed: 10335
   m_c: 316.2277660168379
   b_c: 17782794.100389227
-  cost: 14.741819850381596
+  total_cost: 14.741819850381596
 - scenario: train
   seed: 10336
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 7.948298262492954
+  total_cost: 7.948298262492954
 - scenario: train
   seed: 10337
   m_c: 10.0
   b_c: 1000.0
-  cost: 4.4330076732739965
+  total_cost: 4.4330076732739965
 - scenario: train
   seed: 10338
   m_c: 1000.0
   b_c: 562341.3251903491
-  cost: 0.47247580397355027
+  total_cost: 0.47247580397355027
 - scenario: train
   seed: 10339
   m_c: 31.622776601683793
   b_c: 316227.7660168379
-  cost: 1.0601659928576106
+  total_cost: 1.0601659928576106
 - scenario: train
   seed: 10340
   m_c: 10000.0
   b_c: 56234132.51903491
-  cost: 15.434329153681595
+  total_cost: 15.434329153681595
 - scenario: train
   seed: 10341
   m_c: 3162.2776601683795
   b_c: 3162277.660168379
-  cost: 0.6781947374564209
+  total_cost: 0.6781947374564209
 - scenario: train
   seed: 10342
   m_c: 3162.2776601683795
   b_c: 1000000.0
-  cost: 0.015157073810780792
+  total_cost: 0.015157073810780792
 - scenario: train
   seed: 10343
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 5.10787830169414
+  total_cost: 5.10787830169414
 - scenario: train
   seed: 10344
   m_c: 10.0
   b_c: 1000.0
-  cost: 3.5692513217804565
+  total_cost: 3.5692513217804565
 - scenario: train
   seed: 10345
   m_c: 100.0
   b_c: 1778279.410038923
-  cost: 6.000719441088182
+  total_cost: 6.000719441088182
 - scenario: train
   seed: 10346
   m_c: 316.2277660168379
   b_c: 56234132.51903491
-  cost: 14.448895013790047
+  total_cost: 14.448895013790047
 - scenario: train
   seed: 10347
   m_c: 316.2277660168379
   b_c: 10000000.0
-  cost: 12.496054641942177
+  total_cost: 12.496054641942177
 - scenario: train
   seed: 10348
   m_c: 3.1622776601683795
   b_c: 562.341325190349
-  cost: 7.626431121867611
+  total_cost: 7.626431121867611
 - scenario: train
   seed: 10349
   m_c: 316.2277660168379
   b_c: 56234132.51903491
-  cost: 0.25631146472337174
+  total_cost: 0.25631146472337174
 - scenario: train
   seed: 10350
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 11.665304428969277
+  total_cost: 11.665304428969277
 - scenario: train
   seed: 10351
   m_c: 100.0
   b_c: 100000.0
-  cost: 0.017178201811263685
+  total_cost: 0.017178201811263685
 - scenario: train
   seed: 10352
   m_c: 316.2277660168379
   b_c: 100000.0
-  cost: 0.05825860812702557
+  total_cost: 0.05825860812702557
 - scenario: train
   seed: 10353
   m_c: 100.0
   b_c: 316227.7660168379
-  cost: 0.09751938930408573
+  total_cost: 0.09751938930408573
 - scenario: train
   seed: 10354
   m_c: 10.0
   b_c: 1000.0
-  cost: 6.980693215879854
+  total_cost: 6.980693215879854
 - scenario: train
   seed: 10355
   m_c: 10000.0
   b_c: 316227.7660168379
-  cost: 4.29748630719631
+  total_cost: 4.29748630719631
 - scenario: train
   seed: 10356
   m_c: 10.0
   b_c: 177827.94100389228
-  cost: 2.466824102268327
+  total_cost: 2.466824102268327
 - scenario: train
   seed: 10357
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 6.436074534481255
+  total_cost: 6.436074534481255
 - scenario: train
   seed: 10358
   m_c: 3.1622776601683795
   b_c: 1000.0
-  cost: 5.647457305948293
+  total_cost: 5.647457305948293
 - scenario: train
   seed: 10359
   m_c: 1000.0
   b_c: 1000000.0
-  cost: 1.491066945246381
+  total_cost: 1.491066945246381
 - scenario: train
   seed: 10360
   m_c: 3.1622776601683795
   b_c: 316.2277660168379
-  cost: 1.1659030913762083
+  total_cost: 1.1659030913762083
 - scenario: train
   seed: 10361
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 6.908239241876279
+  total_cost: 6.908239241876279
 - scenario: train
   seed: 10362
   m_c: 10.0
   b_c: 1000.0
-  cost: 5.431299308151209
+  total_cost: 5.431299308151209
 - scenario: train
   seed: 10363
   m_c: 316.2277660168379
   b_c: 1000000.0
-  cost: 2.551929280007694
+  total_cost: 2.551929280007694
 - scenario: train
   seed: 10364
   m_c: 10000.0
   b_c: 17782794.100389227
-  cost: 0.2591389057167033
+  total_cost: 0.2591389057167033
 - scenario: train
   seed: 10365
   m_c: 1000.0
   b_c: 5623413.251903491
-  cost: 0.37795411797450534
+  total_cost: 0.37795411797450534
 - scenario: train
   seed: 10366
   m_c: 316.2277660168379
   b_c: 100000.0
-  cost: 0.008288489021591605
+  total_cost: 0.008288489021591605
 - scenario: train
   seed: 10367
   m_c: 31622.776601683792
   b_c: 5623413.251903491
-  cost: 0.2863662314364773
+  total_cost: 0.2863662314364773
 - scenario: train
   seed: 10368
   m_c: 3.1622776601683795
   b_c: 316.2277660168379
-  cost: 6.303615149982068
+  total_cost: 6.303615149982068
 - scenario: train
   seed: 10369
   m_c: 316.2277660168379
   b_c: 177827.94100389228
-  cost: 7.59334814739212
+  total_cost: 7.59334814739212
 - scenario: train
   seed: 10370
   m_c: 100.0
   b_c: 56234.13251903491
-  cost: 5.432415093068034
+  total_cost: 5.432415093068034
 - scenario: train
   seed: 10371
   m_c: 316.2277660168379
   b_c: 1000000.0
-  cost: 1.4106242444278243
+  total_cost: 1.4106242444278243
 - scenario: train
   seed: 10372
   m_c: 10.0
   b_c: 100000.0
-  cost: 3.821781004206146
+  total_cost: 3.821781004206146
 - scenario: train
   seed: 10373
   m_c: 1000.0
   b_c: 1000000.0
-  cost: 0.07149810281803282
+  total_cost: 0.07149810281803282
 - scenario: train
   seed: 10374
   m_c: 100000.0
   b_c: 56234132.51903491
-  cost: 16.91137701303148
+  total_cost: 16.91137701303148
 - scenario: train
   seed: 10375
   m_c: 100000.0
   b_c: 31622776.60168379
-  cost: 0.03605313045469756
+  total_cost: 0.03605313045469756
 - scenario: train
   seed: 10376
   m_c: 316.2277660168379
   b_c: 17782794.100389227
-  cost: 0.031201597881309086
+  total_cost: 0.031201597881309086
 - scenario: train
   seed: 10377
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 3.9174827449087526
+  total_cost: 3.9174827449087526
 - scenario: train
   seed: 10378
   m_c: 316.2277660168379
   b_c: 100000.0
-  cost: 0.11251722494128709
+  total_cost: 0.11251722494128709
 - scenario: train
   seed: 10379
   m_c: 31.622776601683793
   b_c: 177827.94100389228
-  cost: 0.03828389478541042
+  total_cost: 0.03828389478541042
 - scenario: train
   seed: 10380
   m_c: 1000.0
   b_c: 316227.7660168379
-  cost: 4.0087827581801285
+  total_cost: 4.0087827581801285
 - scenario: train
   seed: 10381
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 2.92460620640856
+  total_cost: 2.92460620640856
 - scenario: train
   seed: 10382
   m_c: 10000.0
   b_c: 31622776.60168379
-  cost: 0.09105206797782922
+  total_cost: 0.09105206797782922
 - scenario: train
   seed: 10383
   m_c: 316.2277660168379
   b_c: 100000000.0
-  cost: 11.723893571773608
+  total_cost: 11.723893571773608
 - scenario: train
   seed: 10384
   m_c: 3162.2776601683795
   b_c: 5623413.251903491
-  cost: 2.5659601794085183
+  total_cost: 2.5659601794085183
 - scenario: train
   seed: 10385
   m_c: 1000.0
   b_c: 56234.13251903491
-  cost: 0.3272980133887771
+  total_cost: 0.3272980133887771
 - scenario: train
   seed: 10386
   m_c: 100000.0
   b_c: 56234132.51903491
-  cost: 0.19502464346008913
+  total_cost: 0.19502464346008913
 - scenario: train
   seed: 10387
   m_c: 3162.2776601683795
   b_c: 1778279.410038923
-  cost: 2.399191221167001
+  total_cost: 2.399191221167001
 - scenario: train
   seed: 10388
   m_c: 100000.0
   b_c: 31622776.60168379
-  cost: 0.0747352168566013
+  total_cost: 0.0747352168566013
 - scenario: train
   seed: 10389
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 6.436238480140566
+  total_cost: 6.436238480140566
 - scenario: train
   seed: 10390
   m_c: 31.622776601683793
   b_c: 177827.94100389228
-  cost: 1.97454266072855
+  total_cost: 1.97454266072855
 - scenario: train
   seed: 10391
   m_c: 316.2277660168379
   b_c: 316227.7660168379
-  cost: 5.627286411732268
+  total_cost: 5.627286411732268
 - scenario: train
   seed: 10392
   m_c: 3.1622776601683795
   b_c: 562.341325190349
-  cost: 6.178462920989594
+  total_cost: 6.178462920989594
 - scenario: train
   seed: 10393
   m_c: 316.2277660168379
   b_c: 100000000.0
-  cost: 14.46173359918602
+  total_cost: 14.46173359918602
 - scenario: train
   seed: 10394
   m_c: 316.2277660168379
   b_c: 17782794.100389227
-  cost: 6.541057925092503
+  total_cost: 6.541057925092503
 - scenario: train
   seed: 10395
   m_c: 316.2277660168379
   b_c: 100000.0
-  cost: 0.04832786936749977
+  total_cost: 0.04832786936749977
 - scenario: train
   seed: 10396
   m_c: 316.2277660168379
   b_c: 316227.7660168379
-  cost: 0.14647455861560021
+  total_cost: 0.14647455861560021
 - scenario: train
   seed: 10397
   m_c: 316.2277660168379
   b_c: 100000.0
-  cost: 0.007355059476369049
+  total_cost: 0.007355059476369049
 - scenario: train
   seed: 10398
   m_c: 10.0
   b_c: 100000.0
-  cost: 3.146360653166529
+  total_cost: 3.146360653166529
 - scenario: train
   seed: 10399
   m_c: 10.0
   b_c: 1000.0
-  cost: 3.844006647239778
+  total_cost: 3.844006647239778
 - scenario: train
   seed: 10400
   m_c: 31.622776601683793
   b_c: 5623.413251903491
-  cost: 2.761233218715334
+  total_cost: 2.761233218715334
 - scenario: train
   seed: 10401
   m_c: 31622.776601683792
   b_c: 10000000.0
-  cost: 0.07319197829897041
+  total_cost: 0.07319197829897041
 - scenario: train
   seed: 10402
   m_c: 316.2277660168379
   b_c: 1778279.410038923
-  cost: 0.3855844477548403
+  total_cost: 0.3855844477548403
 - scenario: train
   seed: 10403
   m_c: 1000.0
   b_c: 3162277.660168379
-  cost: 8.21275893522626
+  total_cost: 8.21275893522626
 - scenario: train
   seed: 10404
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 4.1003622589739175
+  total_cost: 4.1003622589739175
 - scenario: train
   seed: 10405
   m_c: 316.2277660168379
   b_c: 1000000.0
-  cost: 0.05489382264040274
+  total_cost: 0.05489382264040274
 - scenario: train
   seed: 10406
   m_c: 100.0
   b_c: 1000000.0
-  cost: 4.877263281644003
+  total_cost: 4.877263281644003
 - scenario: train
   seed: 10407
   m_c: 3.1622776601683795
   b_c: 562.341325190349
-  cost: 3.5287471719389085
+  total_cost: 3.5287471719389085
 - scenario: train
   seed: 10408
   m_c: 10.0
   b_c: 3162.2776601683795
-  cost: 5.00793775162527
+  total_cost: 5.00793775162527
 - scenario: train
   seed: 10409
   m_c: 31.622776601683793
   b_c: 100000.0
-  cost: 3.556699795600568
+  total_cost: 3.556699795600568
 - scenario: train
   seed: 10410
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 8.119341110671604
+  total_cost: 8.119341110671604
 - scenario: train
   seed: 10411
   m_c: 31.622776601683793
   b_c: 562341.3251903491
-  cost: 0.1512532237813319
+  total_cost: 0.1512532237813319
 - scenario: train
   seed: 10412
   m_c: 3162.2776601683795
   b_c: 1000000.0
-  cost: 0.015536668638428099
+  total_cost: 0.015536668638428099
 - scenario: train
   seed: 10413
   m_c: 316.2277660168379
   b_c: 100000.0
-  cost: 0.031952132954892354
+  total_cost: 0.031952132954892354
 - scenario: train
   seed: 10414
   m_c: 100.0
   b_c: 562341.3251903491
-  cost: 1.9305295225020631
+  total_cost: 1.9305295225020631
 - scenario: train
   seed: 10415
   m_c: 316.2277660168379
   b_c: 100000.0
-  cost: 0.05541120225574742
+  total_cost: 0.05541120225574742
 - scenario: train
   seed: 10416
   m_c: 3.1622776601683795
   b_c: 1778.2794100389228
-  cost: 11.928694915278212
+  total_cost: 11.928694915278212
 - scenario: train
   seed: 10417
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 6.748802915922502
+  total_cost: 6.748802915922502
 - scenario: train
   seed: 10418
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 6.036353466994617
+  total_cost: 6.036353466994617
 - scenario: train
   seed: 10419
   m_c: 10.0
   b_c: 3162.2776601683795
-  cost: 5.69212028204109
+  total_cost: 5.69212028204109
 - scenario: train
   seed: 10420
   m_c: 316.2277660168379
   b_c: 100000.0
-  cost: 0.021570094901488295
+  total_cost: 0.021570094901488295
 - scenario: train
   seed: 10421
   m_c: 316.2277660168379
   b_c: 10000000.0
-  cost: 0.03230928015163207
+  total_cost: 0.03230928015163207
 - scenario: train
   seed: 10422
   m_c: 31.622776601683793
   b_c: 5623.413251903491
-  cost: 2.742234780508021
+  total_cost: 2.742234780508021
 - scenario: train
   seed: 10423
   m_c: 316.2277660168379
   b_c: 1778279.410038923
-  cost: 0.12029869592154288
+  total_cost: 0.12029869592154288
 - scenario: train
   seed: 10424
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 5.817388901892329
+  total_cost: 5.817388901892329
 - scenario: train
   seed: 10425
   m_c: 316.2277660168379
   b_c: 1000000.0
-  cost: 3.472759796053514
+  total_cost: 3.472759796053514
 - scenario: train
   seed: 10426
   m_c: 316.2277660168379
   b_c: 3162277.660168379
-  cost: 5.656341829566115
+  total_cost: 5.656341829566115
 - scenario: train
   seed: 10427
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 2.2113930456819455
+  total_cost: 2.2113930456819455
 - scenario: train
   seed: 10428
   m_c: 316.2277660168379
   b_c: 100000.0
-  cost: 0.0784457285481063
+  total_cost: 0.0784457285481063
 - scenario: train
   seed: 10429
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 3.830910453710907
+  total_cost: 3.830910453710907
 - scenario: train
   seed: 10430
   m_c: 1.0
   b_c: 1778.2794100389228
-  cost: 1.8806805394021802
+  total_cost: 1.8806805394021802
 - scenario: train
   seed: 10431
   m_c: 10.0
   b_c: 3162.2776601683795
-  cost: 5.6410140852259865
+  total_cost: 5.6410140852259865
 - scenario: train
   seed: 10432
   m_c: 10000.0
   b_c: 31622776.60168379
-  cost: 14.497136397694915
+  total_cost: 14.497136397694915
 - scenario: train
   seed: 10433
   m_c: 1000.0
   b_c: 10000000.0
-  cost: 4.475768268423902
+  total_cost: 4.475768268423902
 - scenario: train
   seed: 10434
   m_c: 316.2277660168379
   b_c: 56234132.51903491
-  cost: 0.05483297165128421
+  total_cost: 0.05483297165128421
 - scenario: train
   seed: 10435
   m_c: 316.2277660168379
   b_c: 100000.0
-  cost: 0.019677708325486425
+  total_cost: 0.019677708325486425
 - scenario: train
   seed: 10436
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 3.8456062415408456
+  total_cost: 3.8456062415408456
 - scenario: train
   seed: 10437
   m_c: 31622.776601683792
   b_c: 56234132.51903491
-  cost: 13.048449491852201
+  total_cost: 13.048449491852201
 - scenario: train
   seed: 10438
   m_c: 100000.0
   b_c: 56234132.51903491
-  cost: 10.67313605622907
+  total_cost: 10.67313605622907
 - scenario: train
   seed: 10439
   m_c: 100.0
   b_c: 17782.794100389227
-  cost: 1.9798226476047152
+  total_cost: 1.9798226476047152
 - scenario: train
   seed: 10440
   m_c: 3.1622776601683795
   b_c: 562.341325190349
-  cost: 4.908565655247902
+  total_cost: 4.908565655247902
 - scenario: train
   seed: 10441
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 6.041212558969366
+  total_cost: 6.041212558969366
 - scenario: train
   seed: 10442
   m_c: 10.0
   b_c: 3162.2776601683795
-  cost: 10.959600241961326
+  total_cost: 10.959600241961326
 - scenario: train
   seed: 10443
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 8.716357509450841
+  total_cost: 8.716357509450841
 - scenario: train
   seed: 10444
   m_c: 31622.776601683792
   b_c: 5623413.251903491
-  cost: 8.101280742821263
+  total_cost: 8.101280742821263
 - scenario: train
   seed: 10445
   m_c: 31622.776601683792
   b_c: 56234132.51903491
-  cost: 0.07750658111518853
+  total_cost: 0.07750658111518853
 - scenario: train
   seed: 10446
   m_c: 10.0
   b_c: 1000.0
-  cost: 9.983642381358115
+  total_cost: 9.983642381358115
 - scenario: train
   seed: 10447
   m_c: 10000.0
   b_c: 100000000.0
-  cost: 16.80727375274611
+  total_cost: 16.80727375274611
 - scenario: train
   seed: 10448
   m_c: 1000.0
   b_c: 10000000.0
-  cost: 10.733902447128058
+  total_cost: 10.733902447128058
 - scenario: train
   seed: 10449
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 2.0813005125758064
+  total_cost: 2.0813005125758064
 - scenario: train
   seed: 10450
   m_c: 316.2277660168379
   b_c: 177827.94100389228
-  cost: 0.9185565536354858
+  total_cost: 0.9185565536354858
 - scenario: train
   seed: 10451
   m_c: 3.1622776601683795
   b_c: 56234.13251903491
-  cost: 2.4316795028570612
+  total_cost: 2.4316795028570612
 - scenario: train
   seed: 10452
   m_c: 31622.776601683792
   b_c: 100000000.0
-  cost: 15.435867985824192
+  total_cost: 15.435867985824192
 - scenario: train
   seed: 10453
   m_c: 316.2277660168379
   b_c: 316227.7660168379
-  cost: 0.9288922038216894
+  total_cost: 0.9288922038216894
 - scenario: train
   seed: 10454
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 5.680720844616157
+  total_cost: 5.680720844616157
 - scenario: train
   seed: 10455
   m_c: 316.2277660168379
   b_c: 3162277.660168379
-  cost: 4.2068392535379
+  total_cost: 4.2068392535379
 - scenario: train
   seed: 10456
   m_c: 100.0
   b_c: 100000.0
-  cost: 1.0037204139035525
+  total_cost: 1.0037204139035525
 - scenario: train
   seed: 10457
   m_c: 316.2277660168379
   b_c: 3162277.660168379
-  cost: 0.7242941909960546
+  total_cost: 0.7242941909960546
 - scenario: train
   seed: 10458
   m_c: 31622.776601683792
   b_c: 56234132.51903491
-  cost: 0.019817246096634152
+  total_cost: 0.019817246096634152
 - scenario: train
   seed: 10459
   m_c: 31.622776601683793
   b_c: 316227.7660168379
-  cost: 1.4229952967386896
+  total_cost: 1.4229952967386896
 - scenario: train
   seed: 10460
   m_c: 1000.0
   b_c: 562341.3251903491
-  cost: 1.3788031094649529
+  total_cost: 1.3788031094649529
 - scenario: train
   seed: 10461
   m_c: 3.1622776601683795
   b_c: 56234.13251903491
-  cost: 1.573809642754123
+  total_cost: 1.573809642754123
 - scenario: train
   seed: 10462
   m_c: 10.0
   b_c: 1000.0
-  cost: 6.337874972639494
+  total_cost: 6.337874972639494
 - scenario: train
   seed: 10463
   m_c: 316.2277660168379
   b_c: 100000.0
-  cost: 0.020835563254242868
+  total_cost: 0.020835563254242868
 - scenario: train
   seed: 10464
   m_c: 10.0
   b_c: 3162.2776601683795
-  cost: 4.720170698437209
+  total_cost: 4.720170698437209
 - scenario: train
   seed: 10465
   m_c: 10.0
   b_c: 31622.776601683792
-  cost: 0.10251048797120224
+  total_cost: 0.10251048797120224
 - scenario: train
   seed: 10466
   m_c: 10.0
   b_c: 1778.2794100389228
-  cost: 1.5129397500283468
+  total_cost: 1.5129397500283468
 - scenario: train
   seed: 10467
   m_c: 316.2277660168379
   b_c: 1778279.410038923
-  cost: 0.16663625199285922
+  total_cost: 0.16663625199285922
 - scenario: train
   seed: 10468
   m_c: 10.0
   b_c: 177827.94100389228
-  cost: 2.345656537984258
+  total_cost: 2.345656537984258
 - scenario: train
   seed: 10469
   m_c: 10.0
   b_c: 100000.0
-  cost: 2.1757936502170825
+  total_cost: 2.1757936502170825
 - scenario: train
   seed: 10470
   m_c: 10.0
   b_c: 1000.0
-  cost: 6.436607538918371
+  total_cost: 6.436607538918371
 - scenario: train
   seed: 10471
   m_c: 316.2277660168379
   b_c: 100000000.0
-  cost: 9.629173096077823
+  total_cost: 9.629173096077823
 - scenario: train
   seed: 10472
   m_c: 316.2277660168379
   b_c: 100000.0
-  cost: 0.008731910079511714
+  total_cost: 0.008731910079511714
 - scenario: train
   seed: 10473
   m_c: 316.2277660168379
   b_c: 100000.0
-  cost: 0.014727962975159454
+  total_cost: 0.014727962975159454
 - scenario: train
   seed: 10474
   m_c: 100.0
   b_c: 1778279.410038923
-  cost: 2.0898929280307725
+  total_cost: 2.0898929280307725
 - scenario: train
   seed: 10475
   m_c: 31.622776601683793
   b_c: 177827.94100389228
-  cost: 2.7304361106383968
+  total_cost: 2.7304361106383968
 - scenario: train
   seed: 10476
   m_c: 100000.0
   b_c: 56234132.51903491
-  cost: 14.179708335838752
+  total_cost: 14.179708335838752
 - scenario: train
   seed: 10477
   m_c: 316.2277660168379
   b_c: 100000.0
-  cost: 0.011775031747862933
+  total_cost: 0.011775031747862933
 - scenario: train
   seed: 10478
   m_c: 316.2277660168379
   b_c: 100000.0
-  cost: 0.026381391125497294
+  total_cost: 0.026381391125497294
 - scenario: train
   seed: 10479
   m_c: 10.0
   b_c: 100000.0
-  cost: 2.8870390198066826
+  total_cost: 2.8870390198066826
 - scenario: train
   seed: 10480
   m_c: 100.0
   b_c: 1000000.0
-  cost: 0.14699200325409428
+  total_cost: 0.14699200325409428
 - scenario: train
   seed: 10481
   m_c: 100.0
   b_c: 56234.13251903491
-  cost: 3.058039694764272
+  total_cost: 3.058039694764272
 - scenario: train
   seed: 10482
   m_c: 10.0
   b_c: 100000.0
-  cost: 0.07083310763850859
+  total_cost: 0.07083310763850859
 - scenario: train
   seed: 10483
   m_c: 3162.2776601683795
   b_c: 1778279.410038923
-  cost: 0.17599334065330835
+  total_cost: 0.17599334065330835
 - scenario: train
   seed: 10484
   m_c: 316.2277660168379
   b_c: 100000.0
-  cost: 0.015961883440584242
+  total_cost: 0.015961883440584242
 - scenario: train
   seed: 10485
   m_c: 100.0
   b_c: 10000.0
-  cost: 2.2321400001167833
+  total_cost: 2.2321400001167833
 - scenario: train
   seed: 10486
   m_c: 31622.776601683792
   b_c: 100000000.0
-  cost: 0.5606404820622587
+  total_cost: 0.5606404820622587
 - scenario: train
   seed: 10487
   m_c: 10.0
   b_c: 177827.94100389228
-  cost: 1.750798147393854
+  total_cost: 1.750798147393854
 - scenario: train
   seed: 10488
   m_c: 316.2277660168379
   b_c: 100000.0
-  cost: 0.047524135292030305
+  total_cost: 0.047524135292030305
 - scenario: train
   seed: 10489
   m_c: 100.0
   b_c: 562341.3251903491
-  cost: 0.08584812841326524
+  total_cost: 0.08584812841326524
 - scenario: train
   seed: 10490
   m_c: 31.622776601683793
   b_c: 562341.3251903491
-  cost: 0.10830086492190831
+  total_cost: 0.10830086492190831
 - scenario: train
   seed: 10491
   m_c: 316.2277660168379
   b_c: 56234132.51903491
-  cost: 13.536603352329454
+  total_cost: 13.536603352329454
 - scenario: train
   seed: 10492
   m_c: 10.0
   b_c: 1000.0
-  cost: 6.449757178489446
+  total_cost: 6.449757178489446
 - scenario: train
   seed: 10493
   m_c: 100.0
   b_c: 1000000.0
-  cost: 0.2050527082792022
+  total_cost: 0.2050527082792022
 - scenario: train
   seed: 10494
   m_c: 31.622776601683793
   b_c: 316227.7660168379
-  cost: 1.408237910653754
+  total_cost: 1.408237910653754
 - scenario: train
   seed: 10495
   m_c: 1000.0
   b_c: 562341.3251903491
-  cost: 3.8159621890318625
+  total_cost: 3.8159621890318625
 - scenario: train
   seed: 10496
   m_c: 316.2277660168379
   b_c: 100000.0
-  cost: 0.06112476909874039
+  total_cost: 0.06112476909874039
 - scenario: train
   seed: 10497
   m_c: 3162.2776601683795
   b_c: 10000000.0
-  cost: 10.990497047867903
+  total_cost: 10.990497047867903
 - scenario: train
   seed: 10498
   m_c: 31.622776601683793
   b_c: 316227.7660168379
-  cost: 1.3320763715637538
+  total_cost: 1.3320763715637538
 - scenario: train
   seed: 10499
   m_c: 31.622776601683793
   b_c: 5623.413251903491
-  cost: 7.448854314468599
+  total_cost: 7.448854314468599
 front:
   points:
   - [1.0, 100.0]
@@ -2947,7 +2947,7 @@ front:
         0.25240913075018157, 0.2201021411265485, 0.21989808280643233, 0.2195558423749851, 0.2189208766593661, 0.21783846248026717, 0.2159405696290101, 0.21264555571987084, 0.20682754941990245, 0.1972102290108203,
         0.17993348994906566, 0.1654770526234109, 0.14786891431567628, 0.13310203859463374, 0.128883279711025, 0.13296424650357164, 0.14165055397594625, 0.15730666498478818, 0.18077313106812049, 0.2042787628218606,
         0.22274176535848428, 0.2353520627854848, 0.2432872776574978, 0.24803968853876768, 0.25081512947146484, 0.25240879626447815]
-      cost: [32.12836732303205, 34.995691802170484, 36.899145572233465, 35.112203040580205, 3.963394147784075, 0.9478587175492578, 0.557726396717109, 0.36975528557476683, 0.24524556476939086, 0.16735976266499666,
+      total_cost: [32.12836732303205, 34.995691802170484, 36.899145572233465, 35.112203040580205, 3.963394147784075, 0.9478587175492578, 0.557726396717109, 0.36975528557476683, 0.24524556476939086, 0.16735976266499666,
         0.12915254109278287, 0.10822564323657194, 0.09083241688069159, 0.07535850765236604, 0.06210106552270973, 0.052278907063897026, 0.047488105412936785, 0.04831053461622625, 0.0524188842692204, 0.05690196505760195,
         0.06050792094624162, 0.06296771977171171, 0.06452371917909029, 0.06542242137273835, 0.06598491615766783, 28.985427435332877, 28.759357171589226, 31.302486426653147, 33.070967066637664, 20.737664164060213,
         1.075546893810597, 0.49250827924753315, 0.35468671286228737, 0.24278121621522059, 0.16726854628471224, 0.12914112983907827, 0.10822384314968092, 0.09083061688078699, 0.07535670765246141, 0.0620992655228051,
@@ -3031,7 +3031,7 @@ front:
         7.10816185240945, 7.572302703606895, 7.862024471705582, 8.035274202123654, 0.6180161426352944, 0.6171304539200482, 0.6157056284822494, 0.6131541035650484, 0.6086946278732288, 0.6009603157148342,
         0.5876531039145899, 0.5663733120184083, 0.5452244137676874, 0.5463480995890088, 0.5166402529250794, 0.5299310378179226, 0.5612531207718742, 0.6591984956268594, 0.9182337151103666, 1.4278808966561156,
         2.197167013852086, 3.2054925708498363, 4.353175246190216, 5.473728350407303, 6.414791280949315, 7.108831831853475, 7.5725482890929365, 7.862107967127343, 8.035295140595734]
-      cost: [7.3055059737810515, 1.539317188802645, 1.742339678179184, 2.1457225881469935, 2.4287228095388658, 2.564610882505536, 2.517498148736264, 2.1148308943089673, 1.87378002533518, 1.8403379470488421,
+      total_cost: [7.3055059737810515, 1.539317188802645, 1.742339678179184, 2.1457225881469935, 2.4287228095388658, 2.564610882505536, 2.517498148736264, 2.1148308943089673, 1.87378002533518, 1.8403379470488421,
         1.82538682478611, 1.8059262886625422, 1.7768866675557842, 1.7471241280347114, 1.756717982291748, 1.9020117040381, 2.3206935915326143, 3.042323946839879, 3.86804830622229, 4.568196369193371, 5.071800297877474,
         5.407003863080228, 5.619443373755708, 5.74885229027071, 5.825466122142707, 20.84431071761078, 20.3173387006763, 1.5973321899045876, 1.4468612232392615, 1.8858082117496469, 2.3184320000265513, 2.4587449690917085,
         2.115749535172497, 1.8736498480126675, 1.8403360306884957, 1.8253822978287633, 1.805923888660996, 1.7768842675559129, 1.7471217280348386, 1.756715582291875, 1.902009304038227, 2.3206911915327417,
@@ -3114,7 +3114,7 @@ front:
         6.6285316788836965, 2.058331344517674, 2.0533246780069567, 2.0445543777628403, 2.0288418342021957, 2.000872926950465, 1.9498384422020854, 1.8635626419016482, 1.7674245989177495, 1.747849994051309,
         1.710717377751048, 1.6601401324596958, 1.6157852775893695, 1.6425596137111365, 1.8893021806788148, 2.497909434072159, 3.3983031075480055, 4.366496772856476, 5.183155059069889, 5.765168555312995,
         6.136396619630664, 6.359083002176906, 6.488561508942928, 6.562673280490133, 6.604747179932529, 6.628533694049093]
-      cost: [17.764988820209425, 5.652551604666267, 5.232899700118182, 4.911101935275282, 6.052616774694206, 6.192855484323492, 6.143945309956101, 5.748438637498969, 6.2667013698475476, 6.29773640595616,
+      total_cost: [17.764988820209425, 5.652551604666267, 5.232899700118182, 4.911101935275282, 6.052616774694206, 6.192855484323492, 6.143945309956101, 5.748438637498969, 6.2667013698475476, 6.29773640595616,
         6.277954911966735, 6.24981047837085, 6.249851684119157, 6.342558855223021, 6.554831248648484, 6.694996696478154, 6.442139958813791, 5.879940044376904, 5.431914859749087, 5.251940823144224, 5.229819840513152,
         5.257005477295691, 5.2876588350652565, 5.310237446823601, 5.324663674282959, 23.344054313577377, 23.336091476689703, 12.774419424578262, 4.6869726339610045, 5.477641527682314, 5.9918029244378, 6.027012988346954,
         5.771456478986131, 6.266906698301795, 6.297748200109366, 6.277949785246748, 6.2498080783832375, 6.249849284119286, 6.342556455223148, 6.5548288486486115, 6.694994296478281, 6.4421375588139185, 5.879937644377032,
@@ -3196,7 +3196,7 @@ front:
         5.766904940376214, 5.799465538543972, 1.3883233271573605, 1.384056769363667, 1.3766480931397984, 1.364012706377716, 1.341816556594851, 1.3026547115725315, 1.2347454850284296, 1.1236766070263662,
         1.0401215094514975, 1.0363600597043903, 1.0289254529931091, 1.0341318555106618, 1.0981822754177342, 1.309093139972245, 1.7746876870492923, 2.4899352897676272, 3.3194584875460986, 4.102577116383207,
         4.726465136585932, 5.162584342406469, 5.441615057629779, 5.610642903244541, 5.709803752413609, 5.766917324433788, 5.799467978232328]
-      cost: [10.901398564019088, 20.990988937463257, 21.519519959452168, 3.5080708554462836, 3.677395944117242, 4.109457900342721, 4.384985230181981, 4.065011070015195, 2.2156635989514886, 2.1730672486626963,
+      total_cost: [10.901398564019088, 20.990988937463257, 21.519519959452168, 3.5080708554462836, 3.677395944117242, 4.109457900342721, 4.384985230181981, 4.065011070015195, 2.2156635989514886, 2.1730672486626963,
         2.1329012577887316, 2.0668418915559474, 1.9693179890889247, 1.8471918374558531, 1.7374514703250021, 1.7078415367394624, 1.8081493622367364, 2.0153239233543836, 2.254506015667156, 2.4615363469928595,
         2.61192075747628, 2.7100323668899993, 2.770097853698837, 2.805557611708163, 2.8260417782287135, 22.632342877891833, 21.896911332229546, 2.16342310728693, 2.227657907537669, 3.102338550611457, 3.7321951137559357,
         4.165074149484705, 4.015792793783198, 2.2249931086283614, 2.1730690877432526, 2.132899305058714, 2.0668394915595036, 1.9693155890890528, 1.84718943745598, 1.7374490703251293, 1.7078391367395893,
@@ -3280,7 +3280,7 @@ front:
         4.616934227120982, 4.6621917964159145, 4.688086165954097, 0.7603195623049787, 0.7591010867757201, 0.7570024991563521, 0.7535534090444821, 0.7479966786436528, 0.739479176668303, 0.7291849254167952,
         0.734226078890238, 0.7375675692881168, 0.7423874049357486, 0.7562296768221225, 0.7977888952590833, 0.9194408486013539, 1.189453840702656, 1.6320090367761642, 2.2077399124619497, 2.831631985978329,
         3.40678507788537, 3.8665935866452594, 4.193841007019202, 4.407463881560289, 4.538966955933105, 4.616969089402814, 4.662199940200383, 4.688088022243671]
-      cost: [29.02435274289557, 26.74706676093212, 26.95622663631049, 25.086663229917722, 18.504475225161293, 3.980402149980074, 3.9265342523223055, 3.4916955748162692, 2.6566909239058556, 2.641359539468868,
+      total_cost: [29.02435274289557, 26.74706676093212, 26.95622663631049, 25.086663229917722, 18.504475225161293, 3.980402149980074, 3.9265342523223055, 3.4916955748162692, 2.6566909239058556, 2.641359539468868,
         2.609655146972155, 2.600357489481522, 2.7367665294338845, 3.188054322749738, 3.9920779277177365, 4.885633985170216, 5.584234843531947, 6.043682387228399, 6.336056742764271, 6.521959282636562, 6.637888229598419,
         6.708005820906429, 6.749345100617862, 6.7732313723949, 6.786888705320506, 29.130736676622952, 27.188937393944546, 25.750180965430886, 26.020954226590305, 3.003152076889119, 3.595338111134456, 3.8037713367989445,
         3.502475471780955, 2.656750112046118, 2.6413447464249074, 2.609650905716805, 2.60035508948588, 2.736764129434012, 3.188051922749865, 3.992075527717864, 4.8856315851703425, 5.584232443532075, 6.043679987228527,
@@ -3362,7 +3362,7 @@ front:
         1.7963525696165448, 1.7956956189961493, 1.7946396815538461, 1.7920563840353778, 1.7890081777060258, 1.7836958652374801, 1.77541083046747, 1.7650132018540232, 1.7562654479280577, 1.7415393829440244,
         1.7377687336038514, 1.7773255525351337, 1.9308185576868442, 2.302988862635485, 3.006156347881714, 4.068188256997801, 5.371981684704066, 6.760444298565623, 8.018401689444184, 8.877931756283502, 9.443097937803014,
         9.806474114177876, 10.017575981133433, 10.139720471841429, 10.209539089050237]
-      cost: [22.44925231332935, 21.842351830857314, 20.075432784570243, 17.239162350059548, 11.557629839416235, 7.9049855193612455, 6.967744002381754, 6.2301245883918135, 5.624413208657122, 5.4197720301887475,
+      total_cost: [22.44925231332935, 21.842351830857314, 20.075432784570243, 17.239162350059548, 11.557629839416235, 7.9049855193612455, 6.967744002381754, 6.2301245883918135, 5.624413208657122, 5.4197720301887475,
         5.325179142641508, 5.262052977117324, 5.3119546296180715, 5.560561277561108, 5.967005899824678, 6.349579316776233, 6.524366406466357, 6.441293216553378, 6.174345016044705, 5.87524639127892, 5.693610621193322,
         5.626041064473397, 5.614901167158074, 5.621298390478375, 5.629635591965489, 21.906997886850753, 21.029132669002408, 19.759951060578484, 15.615974741093638, 9.904518627831386, 7.619592698188156,
         6.738155462987828, 6.173396104607999, 5.624035373645111, 5.419686680028806, 5.325177852560952, 5.262049497326829, 5.311951019231808, 5.5605576701279, 5.967002296567865, 6.3495757164842255, 6.524362806466547,

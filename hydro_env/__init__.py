@@ -14,7 +14,7 @@ with _deferred_sigint():
     from .action import ACTION_RANGES, ActionMap
     from .config import EnvConfig
     from .env import OBS_NAMES, HydroImpedanceEnv, HydroImpedanceVectorEnv  # noqa: E402
-    from .metrics import METRIC_NAMES, RewardWeights, episode_metrics
+    from .metrics import CONSTRAINT_BUDGETS, METRIC_NAMES, RewardWeights, episode_metrics
     from .params import (
         ActuatorParams,
         EdobcParams,
@@ -43,7 +43,8 @@ _register(
 )
 
 __all__ = [
-    "ACTION_RANGES", "ActionMap", "ENV_ID", "EnvConfig", "OBS_NAMES", "HydroImpedanceEnv",
+    "ACTION_RANGES", "CONSTRAINT_BUDGETS", "ActionMap", "ENV_ID", "EnvConfig", "OBS_NAMES",
+    "HydroImpedanceEnv",
     "HydroImpedanceVectorEnv",
     "InLoopFuzzyTable", "Policy",
     "ScenarioDistribution",

@@ -613,6 +613,7 @@ def _report(res, e, acc, last, terms, flag, done):  # noqa: ANN001, ANN201
         reward -= e[E.termination_penalty]
     acc[A.reward] += reward
     acc[A.steps] += 1.0
+    acc[A.constraint] += s_f / done  # the step's info["cost"]
     res[R.reward], res[R.reward_velocity], res[R.reward_force] = reward, r_v, r_f
     res[R.reward_action], res[R.cost], res[R.flag], res[R.ticks] = r_a, s_f / done, flag, done
     res[R.velocity_command] = last[TR.velocity_command]

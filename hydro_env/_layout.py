@@ -149,9 +149,10 @@ ENV = Layout("Env", EnvConfig.slots() + ENV_DERIVED)
 #: signals, with the poles ``a_fast``, ``a_slow`` of the environment settings, run only where
 #: ``history`` is 1 (the ``history`` observation kind)
 FEAT = Layout("Feat", ("band_ratio_lp", "band_excess_lp", "velocity_error_lp", "adjustment_lp"))
-#: per-episode accumulators of the episode metrics
+#: per-episode accumulators of the episode metrics; ``constraint`` sums the steps'
+#: constraint costs (``info["cost"]``)
 ACCUM = Layout("Accum", ("n", "ev2", "eadj2", "viol2", "viol_max", "n_out", "u2", "reward",
-                         "steps"))
+                         "steps", "constraint"))
 #: per-step results; ``flag`` != 0 terminates, ``truncated`` is 1 when the episode's time is
 #: up and it did not terminate. From ``reward_velocity`` on, the slots are the step's ``info``
 #: in order (:data:`INFO_START`): the reward terms, the safety cost, and the raw signals of

@@ -17,7 +17,7 @@ from .batch import INFO_COLUMNS, BatchCore
 from .config import EnvConfig
 from .features import obs_bounds, obs_names
 from .formulas import floored_half_width
-from .metrics import METRIC_NAMES
+from .metrics import METRIC_NAMES, EpisodeMetrics
 from .scenario import Scenario
 
 _FLAG, _TRUNCATED = R.flag, R.truncated  # plain ints on the hot path
@@ -133,12 +133,21 @@ class HydroImpedanceEnv(gym.Env[np.ndarray, np.ndarray]):
     (w_v = w_F = 1, w_a = 0.01; in general ``-(w_v + w_F)*25 - 8*w_a``), and a
     terminating step also subtracts ``termination_penalty`` (default 100).
     ``reward="quadratic"`` gives the unbounded rho(q) = q. ``info`` carries the terms
-    ``reward_velocity``, ``reward_force``, ``reward_action``, the safety cost
-    ``cost`` = mean rho((viol/delta)^2) over the step (unweighted, for constrained
-    RL), and the raw signals at the step's last tick: ``velocity_command``,
-    ``velocity_adjusted``, ``velocity``, ``load_force``, ``load_force_nominal``
-    (N, m/s) and ``valve`` (V). On the last step of an episode, ``info["metrics"]``
-    holds the episode metrics (their ``cost`` is the episode's negated mean reward).
+    ``reward_velocity``, ``reward_force``, ``reward_action``, the constraint cost
+    ``cost`` = mean rho((viol/delta)^2) over the step (the force term without its
+    weight, for constrained RL: Safety-Gymnasium's ``info["cost"]``), and the raw
+    signals at the step's last tick: ``velocity_command``, ``velocity_adjusted``,
+    ``velocity``, ``load_force``, ``load_force_nominal`` (N, m/s) and ``valve`` (V).
+    On the last step of an episode, ``info["metrics"]`` holds the episode metrics:
+    ``total_cost`` is the episode's negated mean reward, ``constraint_cost`` the sum
+    of its steps' ``info["cost"]`` and ``constraint_rate`` that sum per 1000 steps.
+
+    ## Constraint
+
+    An episode satisfies the constraint budget b when its ``constraint_rate`` is at
+    most b, i.e. the sum of its ``info["cost"]`` is at most b per 1000 steps
+    (``hydro_env.CONSTRAINT_BUDGETS``: 25, Safety-Gym's number, and 250, a loose one;
+    ``docs/benchmark.md``). The rate does not depend on ``agent_dt``.
 
     ## Starting State
 
@@ -207,7 +216,10 @@ class HydroImpedanceEnv(gym.Env[np.ndarray, np.ndarray]):
       optional ``observation="history"`` (18 entries, the instant ones without the
       elapsed fraction plus six history entries; rewards and metrics are identical for
       the same seed and actions); chirp profiles, stepped disturbances and sensor
-      overrides in scenario files.
+      overrides in scenario files. The episode metrics' ``cost`` is named
+      ``total_cost`` (``info["metrics"]["cost"]`` still reads it, with a
+      ``DeprecationWarning``, until 0.2.0), and the metrics gained
+      ``constraint_cost`` and ``constraint_rate``; no value changed.
     - v1 (as first released): episodes start in steady motion (``start: steady``); the default action
       range is wide and log-scaled (``action_range="wide"``); the per-tick cost
       terms saturate (``reward="bounded"``). The old behaviour is
@@ -493,7 +505,8 @@ class HydroImpedanceVectorEnv(VectorEnv):
             infos[key] = values[:, col]
             infos["_" + key] = mask
         if done.any():
-            metrics = {name: np.zeros(self.num_envs) for name in METRIC_NAMES}
+            # one array per metric; the renamed keys still answer (EpisodeMetrics)
+            metrics = EpisodeMetrics({name: np.zeros(self.num_envs) for name in METRIC_NAMES})
             for i in np.flatnonzero(done):
                 for name, value in core.metrics(int(i)).items():
                     metrics[name][i] = value

@@ -16,6 +16,7 @@ from typing import Any
 import numpy as np
 
 from .env import HydroImpedanceVectorEnv
+from .metrics import EpisodeMetrics
 from .policy import Policy
 from .randomize import ScenarioDistribution
 from .scenario import Scenario
@@ -54,7 +55,7 @@ def episode_metrics_batch(policy: Policy | None,
         starts = term | trunc
         for i in np.flatnonzero(starts):
             if results[i] is None:
-                results[i] = {k: float(v[i]) for k, v in infos["metrics"].items()}
+                results[i] = EpisodeMetrics({k: float(v[i]) for k, v in infos["metrics"].items()})
     return results  # type: ignore[return-value]
 
 

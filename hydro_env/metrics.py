@@ -24,13 +24,76 @@ from __future__ import annotations
 import math
 from collections.abc import Mapping
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
+import yaml
 
 from .formulas import band_half_width, band_violation, floored_half_width
 
 METRIC_NAMES = ("velocity_rmse_mm_s", "velocity_rmse_adjusted_mm_s", "force_violation_rms_kN",
-                "force_violation_peak_kN", "time_out_of_band_frac", "valve_rms_V", "cost")
+                "force_violation_peak_kN", "time_out_of_band_frac", "valve_rms_V", "total_cost",
+                "constraint_cost", "constraint_rate")
+
+#: Budgets of the constraint, in constraint cost per 1000 steps (the metric
+#: ``constraint_rate``): an episode satisfies budget b when the sum of its steps'
+#: ``info["cost"]`` is at most b * steps / 1000. 25 is Safety-Gym's 25 per 1000 steps
+#: (there a step's cost is 0 or 1, here rho((viol/delta)^2) >= 0: 25 per 1000 steps
+#: is a mean of 0.025, a band violation of about 0.16 delta RMS); 250 is a loose budget
+#: (about 0.5 delta RMS). docs/benchmark.md "Constraint" explains the choice.
+CONSTRAINT_BUDGETS = (25.0, 250.0)
+
+
+def budget_column(budget: float) -> str:
+    """The name of the fraction of episodes within ``budget``: ``within_budget_25``."""
+    return f"within_budget_{budget:g}"
+
+
+def within_budget(metrics: Mapping[str, float], budget: float) -> bool:
+    """Whether an episode's constraint cost is within ``budget`` per 1000 steps."""
+    return bool(metrics["constraint_rate"] <= budget)
+
+
+#: Metric keys renamed, old -> new, still readable (with a ``DeprecationWarning``) in 0.1.x
+#: and gone in 0.2.0. ``cost`` was the episode's weighted total: the name belongs to the
+#: per-step constraint signal ``info["cost"]`` (the force term only).
+RENAMED_METRICS = {"cost": "total_cost"}
+
+
+class EpisodeMetrics(dict[str, Any]):
+    """One episode's metrics (:data:`METRIC_NAMES` -> float), a plain ``dict`` that still
+    answers the renamed keys of :data:`RENAMED_METRICS` (``m["cost"]``, ``m.get("cost")``)
+    with a ``DeprecationWarning``; they are not among its keys."""
+
+    def __missing__(self, key: str) -> Any:
+        if key in RENAMED_METRICS:
+            _warn_renamed(key)
+            return self[RENAMED_METRICS[key]]
+        raise KeyError(key)
+
+    def get(self, key: str, default: object = None) -> object:
+        if key not in self and key in RENAMED_METRICS:
+            _warn_renamed(key)
+            return super().get(RENAMED_METRICS[key], default)
+        return super().get(key, default)
+
+    def __reduce__(self) -> tuple[object, ...]:  # pickles (vector env workers) as itself
+        return (EpisodeMetrics, (dict(self),))
+
+
+def _warn_renamed(key: str) -> None:
+    import warnings
+
+    warnings.warn(f"the episode metric {key!r} is now {RENAMED_METRICS[key]!r} (the episode's "
+                  "weighted total cost; info['cost'] is the per-step constraint cost); "
+                  f"{key!r} goes in hydro-impedance 0.2.0", DeprecationWarning, stacklevel=3)
+
+
+def _represent_metrics(dumper: yaml.SafeDumper, data: EpisodeMetrics) -> yaml.Node:
+    return dumper.represent_dict(dict(data))
+
+
+yaml.SafeDumper.add_representer(EpisodeMetrics, _represent_metrics)  # yaml.safe_dump writes it
 
 
 @dataclass(frozen=True)
@@ -106,8 +169,12 @@ def reference_velocity(nominal_command: float, weights: RewardWeights) -> float:
 def episode_metrics(traces: Mapping[str, np.ndarray], delta_frac: float, v_ref: float,
                     weights: RewardWeights | None = None,
                     action_change_sq: np.ndarray | float = 0.0,
-                    t_start: float = 0.0) -> dict[str, float]:
-    """Episode metrics over the ticks with ``t >= t_start`` (default: the whole episode)."""
+                    t_start: float = 0.0, ticks_per_step: int = 1) -> EpisodeMetrics:
+    """Episode metrics over the ticks with ``t >= t_start`` (default: the whole episode).
+
+    ``ticks_per_step``: 1 kHz ticks per scheduler decision (1 for a scheduler acting at
+    every tick, as ``run_scenario``'s), which counts the steps of ``constraint_cost``.
+    """
     weights = weights or RewardWeights()
     keep = traces["t"] >= t_start - 1e-12
     tr = {k: np.asarray(v)[keep] for k, v in traces.items() if np.ndim(v) == 1}
@@ -119,28 +186,42 @@ def episode_metrics(traces: Mapping[str, np.ndarray], delta_frac: float, v_ref: 
     e_adj = tr["velocity_adjusted"] - tr["velocity"]
     viol = band_excess(tr["load_force"], tr["load_force_nominal"], delta_frac)
     cost = cost_terms(tr, delta_frac, v_ref, weights, action_change_sq)["total"]
+    # the constraint: the force term without its weight (info["cost"] of each step)
+    delta = floored_half_width(delta_frac, tr["load_force_nominal"], weights.delta_floor)
+    constraint = float(np.sum(saturate((viol / delta) ** 2, weights.saturation))) / ticks_per_step
     sums = {"n": float(e_v.size), "ev2": float(np.sum(e_v**2)), "eadj2": float(np.sum(e_adj**2)),
             "viol2": float(np.sum(viol**2)), "viol_max": float(np.max(viol)),
-            "n_out": float(np.sum(viol > 0.0)), "u2": float(np.sum(tr["valve"] ** 2))}
+            "n_out": float(np.sum(viol > 0.0)), "u2": float(np.sum(tr["valve"] ** 2)),
+            "steps": e_v.size / ticks_per_step, "constraint": constraint}
     return metrics_from_sums(sums, float(np.mean(cost)))
 
 
-def metrics_from_sums(sums: Mapping[str, float], cost: float) -> dict[str, float]:
+def metrics_from_sums(sums: Mapping[str, float], cost: float) -> EpisodeMetrics:
     """The episode metrics from per-tick sums: the one definition of the metrics.
 
     ``sums`` holds ``n`` (ticks), ``ev2``, ``eadj2`` and ``viol2`` (sums of the squared
     velocity error, adjusted-velocity error and band violation), ``viol_max``, ``n_out``
-    (ticks out of the band) and ``u2`` (sum of the squared valve command); the compiled
-    kernel accumulates the same sums (``hydro_env._kernel.score_ticks``). ``cost`` is
-    the mean per-tick cost.
+    (ticks out of the band), ``u2`` (sum of the squared valve command), ``steps`` (the
+    scheduler's decisions) and ``constraint`` (the sum over the steps of each step's
+    constraint cost ``info["cost"]``, the mean over its ticks of rho((viol/delta)^2)); the
+    compiled kernel accumulates the same sums (``hydro_env._kernel.score_ticks`` and
+    ``_report``). ``cost`` is the mean per-tick cost (``total_cost``).
+
+    ``constraint_cost`` is the episode's constraint cost as Safety-Gymnasium sums it (the
+    sum of ``info["cost"]``); ``constraint_rate`` is the same per 1000 steps, the unit of
+    the constraint budgets (:data:`CONSTRAINT_BUDGETS`), which does not depend on the
+    agent's step (``info["cost"]`` is a mean over the step's ticks).
     """
     n = max(sums["n"], 1.0)
-    return {
+    steps = max(sums["steps"], 1.0)
+    return EpisodeMetrics({
         "velocity_rmse_mm_s": 1e3 * math.sqrt(sums["ev2"] / n),
         "velocity_rmse_adjusted_mm_s": 1e3 * math.sqrt(sums["eadj2"] / n),
         "force_violation_rms_kN": 1e-3 * math.sqrt(sums["viol2"] / n),
         "force_violation_peak_kN": 1e-3 * sums["viol_max"],
         "time_out_of_band_frac": sums["n_out"] / n,
         "valve_rms_V": math.sqrt(sums["u2"] / n),
-        "cost": cost,
-    }
+        "total_cost": cost,
+        "constraint_cost": sums["constraint"],
+        "constraint_rate": 1000.0 * sums["constraint"] / steps,
+    })

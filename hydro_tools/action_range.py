@@ -54,23 +54,23 @@ def main(argv: list[str] | None = None) -> int:
     inside_all = True
     for name in PAPER_FIGS:
         r = grid_metrics(name, [0], actions, action_range=probe)
-        cost = r["cost"][0]
+        cost = r["total_cost"][0]
         j = int(np.argmin(cost))
         inside = wide.contains(*pairs[j])
         inside_all &= inside
         print(f"| {name} | {pairs[j][0]:g} | {pairs[j][1]:.3g} | {cost[j]:.3f} | {inside} |")
         boundary |= (r["velocity_rmse_mm_s"][0] > a.osc_mm_s).reshape(len(ms), len(bs))
     r = grid_metrics("train", list(TUNING_SEEDS[: a.train_draws]), actions, action_range=probe)
-    best = np.argmin(r["cost"], axis=1)
+    best = np.argmin(r["total_cost"], axis=1)
     per_draw = [wide.contains(*pairs[j]) for j in best]
     inside_all &= all(per_draw)
-    j = int(np.argmin(r["cost"].mean(axis=0)))
+    j = int(np.argmin(r["total_cost"].mean(axis=0)))
     in_wide = np.array([wide.contains(*pr) for pr in pairs])
-    gaps = [r["cost"][i, in_wide].min() / r["cost"][i, best[i]] - 1.0
+    gaps = [r["total_cost"][i, in_wide].min() / r["total_cost"][i, best[i]] - 1.0
             for i in range(len(best)) if not per_draw[i]]
     print(f"| train ({a.train_draws} draws), per draw | | | | {sum(per_draw)} of {len(per_draw)} |")
     print(f"| train, mean over draws | {pairs[j][0]:g} | {pairs[j][1]:.3g} | "
-          f"{r['cost'].mean(axis=0)[j]:.3f} | {wide.contains(*pairs[j])} |")
+          f"{r['total_cost'].mean(axis=0)[j]:.3f} | {wide.contains(*pairs[j])} |")
     if gaps:
         print(f"\ndraws whose best lies outside: the best constant inside the wide range costs at "
               f"most {100 * max(gaps):.3g} % more (median {100 * float(np.median(gaps)):.3g} %)")

@@ -47,7 +47,7 @@ def main(argv: list[str] | None = None) -> int:
               f"HydroImpedance-v1 defaults ({wall:.0f} s wall).\n")
     write_yaml(out, header, {"command": command, **result})
     print(f"{name}: m_c = {result['m_c']:g} N*s^2/m, b_c = {result['b_c']:g} N*s/m, "
-          f"mean cost {result['cost']:.4g} ({wall:.1f} s); wrote {out}")
+          f"mean cost {result['total_cost']:.4g} ({wall:.1f} s); wrote {out}")
     return 0
 
 

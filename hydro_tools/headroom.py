@@ -87,7 +87,7 @@ def switching_costs(scenario: str, seeds: Sequence[int],
     rows = np.array([np.concatenate([amap.to_action(m, bo), amap.to_action(m, bu)])
                      for m, bo, bu in triples])
     return grid_metrics(scenario, seeds, rows, policy_of=SwitchingTable, progress=progress,
-                        desc="oracle_switching")["cost"]
+                        desc="oracle_switching")["total_cost"]
 
 
 def segment_search(scenario: str, seeds: Sequence[int], pairs: Sequence[tuple[float, float]],
@@ -119,7 +119,7 @@ def segment_search(scenario: str, seeds: Sequence[int], pairs: Sequence[tuple[fl
                 sched[r, k:] = actions[j]
             metrics = episode_metrics_batch(SegmentSchedule(sched), scenario,
                                             [seeds[i] for i, _ in chunk])
-            flat[start:start + len(chunk)] = [m["cost"] for m in metrics]
+            flat[start:start + len(chunk)] = [m["total_cost"] for m in metrics]
             bar.update(len(chunk))
         cost = flat.reshape(n, n_pts)
         j = cost.argmin(axis=1)
@@ -129,7 +129,7 @@ def segment_search(scenario: str, seeds: Sequence[int], pairs: Sequence[tuple[fl
         if k == 0:
             first = best_cost.copy()
     bar.close()
-    return {"cost": best_cost, "first": first, "schedule": best}
+    return {"total_cost": best_cost, "first": first, "schedule": best}
 
 
 def policy_costs(scenario: str, seeds: Sequence[int]) -> dict[str, np.ndarray]:
@@ -139,7 +139,7 @@ def policy_costs(scenario: str, seeds: Sequence[int]) -> dict[str, np.ndarray]:
 
     policies: dict[str, Policy] = {"fuzzy (paper)": load_fuzzy(), "best_fixed": load_best_fixed(),
                 "switching": load_switching(), "PPO agent (ppo)": load_shipped("ppo")}
-    return {name: np.array([m["cost"] for m in episode_metrics_batch(pol, scenario, seeds)])
+    return {name: np.array([m["total_cost"] for m in episode_metrics_batch(pol, scenario, seeds)])
             for name, pol in policies.items()}
 
 
@@ -191,8 +191,8 @@ def main(argv: list[str] | None = None) -> int:
     costs = policy_costs("train", seeds)
     costs["oracle_const"] = seg["first"]
     costs["oracle_switching (hindsight)"] = switch
-    costs[f"oracle_segments, K = {a.segments} (hindsight)"] = seg["cost"]
-    costs["best of the three oracles"] = np.minimum.reduce([seg["first"], switch, seg["cost"]])
+    costs[f"oracle_segments, K = {a.segments} (hindsight)"] = seg["total_cost"]
+    costs["best of the three oracles"] = np.minimum.reduce([seg["first"], switch, seg["total_cost"]])
     wall = time.perf_counter() - t0
     print(f"{a.seeds} train draws (seeds {seeds[0]}..{seeds[-1]}); constants: {a.grid_m} x "
           f"{a.grid_b} log grid; switching: m_c in {{{a.switch_masses}}} x {a.switch_grid_b} x "

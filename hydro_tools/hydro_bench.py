@@ -46,7 +46,7 @@ import numpy as np
 from tqdm import tqdm
 
 from hydro_env.agents.shipped import SHIPPED_MODELS as SHIPPED
-from hydro_env.metrics import METRIC_NAMES
+from hydro_env.metrics import CONSTRAINT_BUDGETS, METRIC_NAMES, budget_column, within_budget
 from hydro_env.policy import Policy
 from hydro_env.scenario import builtin_scenarios
 from hydro_env.tools.outdir import OneLineParser, path_is
@@ -213,7 +213,7 @@ def summarize(rows: list[dict[str, Any]], policies: list[str], progress: bool = 
 
     def costs(p: str) -> np.ndarray:
         mine = sorted((r for r in rows if r["policy"] == p), key=lambda r: (r["scenario"], r["seed"]))
-        return np.array([r["cost"] for r in mine])
+        return np.array([r["total_cost"] for r in mine])
 
     fuzzy, oracle = costs("fuzzy"), costs("oracle_const")
     out = []
@@ -224,8 +224,12 @@ def summarize(rows: list[dict[str, Any]], policies: list[str], progress: bool = 
         for m in METRIC_NAMES:
             mean, lo, hi = bootstrap_ci([r[m] for r in mine])
             row[m], row[f"{m}_ci_low"], row[f"{m}_ci_high"] = mean, lo, hi
-        row["cost_iqm"], row["cost_iqm_ci_low"], row["cost_iqm_ci_high"] = bootstrap_iqm(
-            [r["cost"] for r in mine])
+        row["total_cost_iqm"], row["total_cost_iqm_ci_low"], row["total_cost_iqm_ci_high"] = bootstrap_iqm(
+            [r["total_cost"] for r in mine])
+        for b in CONSTRAINT_BUDGETS:  # the constraint's satisfaction: episodes within budget
+            c = budget_column(b)
+            row[c], row[f"{c}_ci_low"], row[f"{c}_ci_high"] = bootstrap_ci(
+                [float(within_budget(r, b)) for r in mine])
         score = (normalized_score(costs(p), fuzzy, oracle)
                  if fuzzy.size == oracle.size == len(mine) > 0 else (np.nan,) * 3)
         row["score"], row["score_ci_low"], row["score_ci_high"] = score
@@ -249,14 +253,18 @@ def _off_count(rows: list[dict[str, Any]], policy: str) -> tuple[int, int]:
 
 
 #: Columns of the summary table, in order (each with its 95 % CI).
-SUMMARY_COLUMNS = ("score", "cost", "cost_iqm", *[m for m in METRIC_NAMES if m != "cost"])
+SUMMARY_COLUMNS = ("score", "total_cost", "total_cost_iqm",
+                   *[m for m in METRIC_NAMES if m != "total_cost"],
+                   *[budget_column(b) for b in CONSTRAINT_BUDGETS])
+#: The summary columns where higher is better (lower is, in every other one).
+HIGHER_IS_BETTER = ("score", *[budget_column(b) for b in CONSTRAINT_BUDGETS])
 
 
 def per_scenario(rows: list[dict[str, Any]], policies: list[str]
                  ) -> tuple[list[str], dict[str, dict[str, float]]]:
     """Mean cost of each policy on each scenario label: (labels, {policy: {label: cost}})."""
     labels = list(dict.fromkeys(r["scenario"] for r in rows))
-    table = {p: {lab: float(np.mean([r["cost"] for r in rows if r["policy"] == p
+    table = {p: {lab: float(np.mean([r["total_cost"] for r in rows if r["policy"] == p
                                      and r["scenario"] == lab])) for lab in labels}
              for p in policies}
     return labels, table
@@ -266,12 +274,15 @@ def report_markdown(summary: list[dict[str, Any]], title: str,
                     rows: list[dict[str, Any]] | None = None) -> str:
     """Markdown tables of the summary (and per-scenario costs); the best of each column in bold."""
     lines = [f"# {title}", "", "Mean (or IQM) [95 % bootstrap CI] over all episodes; lower is "
-             "better except the score (0 = fuzzy, 100 = oracle_const, higher is better); the "
-             "best deployable policy of each column in **bold**.", "",
+             "better except the score (0 = fuzzy, 100 = oracle_const, higher is better) and "
+             "the fractions of episodes within a constraint budget (within_budget_<b>: "
+             "constraint_rate, the episode's sum of info['cost'] per 1000 steps, at most b); "
+             "the best deployable policy of each column in **bold**.", "",
              "| policy | episodes | " + " | ".join(SUMMARY_COLUMNS) + " |",
              "|---|---|" + "---|" * len(SUMMARY_COLUMNS)]
     deployable = [r for r in summary if r["policy"] != "oracle_const"] or summary
-    best = {m: (max if m == "score" else min)(r[m] for r in deployable) for m in SUMMARY_COLUMNS}
+    best = {m: (max if m in HIGHER_IS_BETTER else min)(r[m] for r in deployable)
+            for m in SUMMARY_COLUMNS}
     for r in summary:
         cells = []
         for m in SUMMARY_COLUMNS:
@@ -305,24 +316,29 @@ def policy_points(rows: list[dict[str, Any]], policies: list[str], label: str | 
 
 
 def tradeoff_markdown(summary: list[dict[str, Any]], rows: list[dict[str, Any]]) -> str:
-    """The two objectives of every policy with their CIs, how often it held the impedance
-    off, and which deployable policies are lower on both suite means."""
+    """The two objectives of every policy with their CIs, its constraint satisfaction (the
+    mean constraint cost per 1000 steps and the fraction of episodes within each budget),
+    how often it held the impedance off, and which deployable policies are lower on both
+    suite means."""
     from hydro_env.tools.protocol import dominance_margins
 
     policies = [r["policy"] for r in summary]
     points = policy_points(rows, policies)
     deployable = [p for p in policies if p != "oracle_const"]
-    lines = ["| policy | cost | velocity_rmse_mm_s | force_violation_rms_kN | impedance off | "
-             "dominated by |", "|---|---|---|---|---|---|"]
+    budgets = [budget_column(b) for b in CONSTRAINT_BUDGETS]
+    lines = ["| policy | total_cost | velocity_rmse_mm_s | force_violation_rms_kN | "
+             "constraint_rate | " + " | ".join(budgets) + " | impedance off | dominated by |",
+             "|---|---|---|---|---|" + "---|" * len(budgets) + "---|---|"]
     for r in summary:
         p = r["policy"]
         others = [q for q in deployable if q != p]
         margins = dominance_margins(points[p], np.array([points[q] for q in others])) \
             if others else np.array([])
         by = [f"{q} ({100 * m:.1f} %)" for q, m in zip(others, margins, strict=True) if m > 0]
-        lines.append(f"| {p} | {_cell(r, 'cost')} | {_cell(r, 'velocity_rmse_mm_s')} | "
-                     f"{_cell(r, 'force_violation_rms_kN')} | "
-                     f"{r['impedance_off']} of {r['off_eligible']} | {', '.join(by) or 'none'} |")
+        lines.append(f"| {p} | {_cell(r, 'total_cost')} | {_cell(r, 'velocity_rmse_mm_s')} | "
+                     f"{_cell(r, 'force_violation_rms_kN')} | {_cell(r, 'constraint_rate')} | "
+                     + "".join(f"{_cell(r, c, '.2f')} | " for c in budgets)
+                     + f"{r['impedance_off']} of {r['off_eligible']} | {', '.join(by) or 'none'} |")
     return "\n".join(lines) + "\n"
 
 
@@ -682,8 +698,13 @@ def _run_into(work: Path, specs: list[PolicySpec], entries: list[tuple[str, list
              f"{rate} Hz, {time.strftime('%Y-%m-%d')}, {platform.machine()} "
              f"{os.cpu_count()} cores")
     text = report_markdown(summary, title, rows)
+    budgets = ", ".join(f"{b:g}" for b in CONSTRAINT_BUDGETS)
     text += (f"\n{TRADEOFF_HEADING}\n\nMean [95 % bootstrap CI] of the cost and of the two "
-             "objectives; *impedance off*: in how many of the episodes where plain EDOBC leaves "
+             "objectives; *constraint_rate*: the episode's constraint cost (the sum of "
+             "info['cost'], the unweighted force term) per 1000 steps, and *within_budget_b*: "
+             f"the fraction of episodes with constraint_rate <= b, for the budgets {budgets} "
+             "(docs/benchmark.md \"The constraint\"); *impedance off*: in how many of the "
+             "episodes where plain EDOBC leaves "
              f"the band by more than {OFF_EDOBC_MIN_KN:g} kN RMS the policy keeps at least "
              f"{OFF_RATIO:g} of EDOBC's force violation; *dominated by*: the deployable "
              "policies with both suite means lower (and by how much, the smaller of the two "

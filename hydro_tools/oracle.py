@@ -38,10 +38,10 @@ def main(argv: list[str] | None = None) -> int:
               f"# Produced by: {command} ({wall:.0f} s wall). Not a policy: the 100 of the score.\n"
               "# front: every grid point's mean metrics per scenario (the constant front).\n")
     body = {"command": command, "suite": a.suite, "grid": [GRID_M, GRID_B], "env": ENV,
-            "mean_cost": float(np.mean([r["cost"] for r in rows])), "episodes": rows,
+            "mean_total_cost": float(np.mean([r["total_cost"] for r in rows])), "episodes": rows,
             "front": front}
     write_yaml(out, header, body)
-    print(f"oracle_const on {a.suite}: mean cost {body['mean_cost']:.4g} over {len(rows)} episodes "
+    print(f"oracle_const on {a.suite}: mean cost {body['mean_total_cost']:.4g} over {len(rows)} episodes "
           f"({wall:.0f} s); wrote {out}")
     return 0
 

@@ -30,7 +30,7 @@ def episode_costs(path: Path) -> dict[str, np.ndarray]:
     rows: dict[str, list[tuple[str, int, float]]] = defaultdict(list)
     with path.open() as fh:
         for r in csv.DictReader(fh):
-            rows[r["policy"]].append((r["scenario"], int(r["seed"]), float(r["cost"])))
+            rows[r["policy"]].append((r["scenario"], int(r["seed"]), float(r["total_cost"])))
     return {p: np.array([c for *_, c in sorted(v)]) for p, v in rows.items()}
 
 

@@ -45,7 +45,7 @@ def main(argv: list[str] | None = None) -> int:
               f"# Tuned on train draws only, HydroImpedance-v1 defaults ({wall:.0f} s wall).\n")
     write_yaml(a.out, header, {"command": command, **result})
     print(f"switching: m_c = {result['m_c']:g}, b_over = {result['b_over']:g}, "
-          f"b_under = {result['b_under']:g}, mean cost {result['cost']:.4g} ({wall:.0f} s); "
+          f"b_under = {result['b_under']:g}, mean cost {result['total_cost']:.4g} ({wall:.0f} s); "
           f"wrote {a.out}")
     return 0
 

@@ -37,12 +37,12 @@ validation:
   - paper_fig14
   train_seeds: 5000..5499
 fuzzy_validation:
-  cost: 6.657511487200548
+  total_cost: 6.657511487200548
   velocity_rmse_mm_s: 3.638395065613458
   force_violation_rms_kN: 7.009604194918781
 steps: 1500000
 validation_result:
-  cost: 4.405364386593679
+  total_cost: 4.405364386593679
   velocity_rmse_mm_s: 6.0794155154550165
   force_violation_rms_kN: 5.082758468725277
 wall_time_s: 163.4

@@ -163,7 +163,7 @@ def test_reward_tails_over_1000_train_draws() -> None:
         lowest, highest = min(lowest, r[live].min()), max(highest, r[live].max())
         ended = live & (term | trunc)
         if ended.any():
-            cost[ended] = infos["metrics"]["cost"][ended]
+            cost[ended] = infos["metrics"]["total_cost"][ended]
             done |= ended
     bound = RewardWeights().tick_cost_bound()
     worst = np.sort(cost)[::-1]
@@ -179,7 +179,7 @@ def test_callable_schedule_outside_the_range_is_scored_as_the_env_clips() -> Non
     """run_scenario scores a callable's decisions in the action range, clipped as the env does."""
     inside = run_scenario("paper_fig11", schedule=lambda t, s: (300.0, 1e5), sensor_noise=False)
     const = run_scenario("paper_fig11", schedule=(300.0, 1e5), sensor_noise=False)
-    assert inside.metrics["cost"] == pytest.approx(const.metrics["cost"], rel=1e-12)
+    assert inside.metrics["total_cost"] == pytest.approx(const.metrics["total_cost"], rel=1e-12)
     res = run_scenario("paper_fig11", schedule=lambda t, s: (0.5 if t < 1.0 else 300.0, 1e5),
                        sensor_noise=False)  # m_c = 0.5 lies below the wide range's 1
-    assert math.isfinite(res.metrics["cost"])
+    assert math.isfinite(res.metrics["total_cost"])

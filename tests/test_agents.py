@@ -185,8 +185,8 @@ def test_the_checkpoint_and_final_costs_are_named_apart(tmp_path: Path,
     text = capsys.readouterr().out
     ckpt = next((out / "checkpoints").glob("rl_model_*_steps.zip"))
     side = read_yaml(ckpt.with_suffix(".yaml"))
-    assert f"checkpoint validation cost {side['validation_result']['cost']:.3f}" in text
-    assert f"validation cost: final model {meta['validation_result']['cost']:.3f}" in text
+    assert f"checkpoint validation cost {side['validation_result']['total_cost']:.3f}" in text
+    assert f"validation cost: final model {meta['validation_result']['total_cost']:.3f}" in text
     assert "weights are those before that rollout's update" in text
     before = PPO.load(ckpt, device="cpu").policy.state_dict()
     after = PPO.load(out / "model.zip", device="cpu").policy.state_dict()
@@ -254,7 +254,7 @@ def _tiny_sweep(tmp_path: Path, backend: str) -> None:
                  validation_train_seeds=(5000,), validation_paper=())
     assert [r["seed"] for r in rows] == [0, 1]
     lines = (tmp_path / backend / "sweep.csv").read_text().splitlines()
-    assert lines[0].startswith("seed,cost") and len(lines) == 3
+    assert lines[0].startswith("seed,total_cost") and len(lines) == 3
     assert all((tmp_path / backend / f"seed{s}" / "model.zip").is_file() for s in (0, 1))
 
 
@@ -317,7 +317,7 @@ def test_sweep_in_process_equals_pool(tmp_path: Path) -> None:
           "validation_train_seeds": (5000,), "validation_paper": ()}
     one = sweep("ppo", [3], tmp_path / "one", jobs=1, **kw)
     pool = sweep("ppo", [3], tmp_path / "pool", jobs=2, **kw)
-    assert one[0]["cost"] == pool[0]["cost"]
+    assert one[0]["total_cost"] == pool[0]["total_cost"]
     a = load_scheduler(tmp_path / "one" / "seed3" / "model.zip")
     b = load_scheduler(tmp_path / "pool" / "seed3" / "model.zip")
     obs = np.linspace(-1, 1, 13).astype(np.float32)
@@ -708,6 +708,23 @@ def test_every_shipped_agent_config_passes_its_own_check(algo: str) -> None:
     check_config(algo, cfg, where)
 
 
+def test_select_reads_the_sidecars_of_earlier_versions(tmp_path: Path) -> None:
+    """Sidecars written when the metric was named ``cost`` rank as they did."""
+    from hydro_env.agents.scheduler import sidecar_path
+    from hydro_env.agents.train import select
+
+    out = tmp_path / "run"
+    train("ppo", tiny_config(tmp_path, "ppo"), timesteps=512, out=out, **FAST)
+    now = select([out])
+    for path in [*(out / "checkpoints").glob("*.zip"), out / "model.zip"]:
+        side = sidecar_path(path)
+        side.write_text(side.read_text().replace("total_cost:", "cost:"))
+    assert "total_cost" not in sidecar_path(out / "model.zip").read_text()
+    before = select([out])
+    assert [(r["checkpoint"], r["total_cost"]) for r in before] == \
+        [(r["checkpoint"], r["total_cost"]) for r in now]
+
+
 def test_the_selection_prefers_beating_best_fixed_then_fewer_dominated_figures() -> None:
     """best_model.zip: a checkpoint at least 15 % cheaper than best_fixed on validation
     always ranks first; among those, fewer figures dominated by a constant, then the lower
@@ -716,17 +733,17 @@ def test_the_selection_prefers_beating_best_fixed_then_fewer_dominated_figures()
 
     bf = 5.0
     assert SELECTION_BAR * bf == pytest.approx(4.25)
-    ckpts = {"off": {"cost": 6.2, "figures_dominated": []},
-             "not_clear": {"cost": 4.7, "figures_dominated": []},
-             "cheap_dominated": {"cost": 4.0, "figures_dominated": ["paper_fig11", "paper_fig14"]},
-             "fair_one": {"cost": 4.2, "figures_dominated": ["paper_fig11"]},
-             "fair_one_dearer": {"cost": 4.25, "figures_dominated": ["paper_fig13"]},
-             "unchecked": {"cost": 5.1, "figures_dominated": None}}
+    ckpts = {"off": {"total_cost": 6.2, "figures_dominated": []},
+             "not_clear": {"total_cost": 4.7, "figures_dominated": []},
+             "cheap_dominated": {"total_cost": 4.0, "figures_dominated": ["paper_fig11", "paper_fig14"]},
+             "fair_one": {"total_cost": 4.2, "figures_dominated": ["paper_fig11"]},
+             "fair_one_dearer": {"total_cost": 4.25, "figures_dominated": ["paper_fig13"]},
+             "unchecked": {"total_cost": 5.1, "figures_dominated": None}}
     order = sorted(ckpts, key=lambda k: selection_key(ckpts[k], bf))
     assert order == ["fair_one", "fair_one_dearer", "cheap_dominated", "not_clear", "unchecked",
                      "off"]
     # when no checkpoint clears the bar, the cheapest one
-    above = {k: v for k, v in ckpts.items() if v["cost"] > SELECTION_BAR * bf}
+    above = {k: v for k, v in ckpts.items() if v["total_cost"] > SELECTION_BAR * bf}
     assert min(above, key=lambda k: selection_key(above[k], bf)) == "not_clear"
 
 
@@ -768,8 +785,8 @@ def test_a_model_is_evaluated_with_the_interface_it_was_trained_with(
     assert sched.env_kwargs == {"observation": "instant", "action_range": "paper",
                                 "agent_dt": 0.001}  # the interface, not the reward weight
     own = episode_metrics_batch(sched, "train", [5000, 5001], **sched.env_kwargs)
-    assert meta["validation_result"]["cost"] == pytest.approx(
-        float(np.mean([m["cost"] for m in own])), rel=1e-9)
+    assert meta["validation_result"]["total_cost"] == pytest.approx(
+        float(np.mean([m["total_cost"] for m in own])), rel=1e-9)
     suite = tmp_path / "s.yaml"
     suite.write_text(yaml.safe_dump({"name": "s", "duration": 1.0,
                                      "velocity": {"kind": "constant", "value": 0.02},
@@ -781,7 +798,7 @@ def test_a_model_is_evaluated_with_the_interface_it_was_trained_with(
     row = next(r for r in csv.DictReader((tmp_path / "b" / "metrics.csv").open())
                if r["policy"] == "model")
     direct = episode_metrics_batch(sched, str(suite), [0], **sched.env_kwargs)[0]
-    assert float(row["cost"]) == pytest.approx(direct["cost"], rel=1e-9)
+    assert float(row["total_cost"]) == pytest.approx(direct["total_cost"], rel=1e-9)
 
 
 @pytest.mark.parametrize(("extra", "match"), [

@@ -84,18 +84,18 @@ def test_stored_best_fixed(name: str) -> None:
     # the stored cost of two grid points is reproduced on the first 20 tuning seeds
     # (determinism of the whole chain) and the winner beats the other point there too
     seeds = list(TUNING_SEEDS[:20])
-    worst = max(data["points"], key=lambda p: p["cost"])
+    worst = max(data["points"], key=lambda p: p["total_cost"])
     sub = {}
     for p in (data, worst):
         metrics = episode_metrics_batch(FixedImpedance(p["m_c"], p["b_c"]), "train", seeds)
-        sub[p is data] = np.mean([m["cost"] for m in metrics])
+        sub[p is data] = np.mean([m["total_cost"] for m in metrics])
     assert sub[True] < sub[False]
 
 
 def test_stored_best_fixed_cost_is_reproduced() -> None:
     data = read_yaml(config_dir() / "best_fixed.yaml")
     metrics = episode_metrics_batch(load_best_fixed(), "train", list(TUNING_SEEDS))
-    assert np.mean([m["cost"] for m in metrics]) == pytest.approx(data["cost"], rel=1e-9)
+    assert np.mean([m["total_cost"] for m in metrics]) == pytest.approx(data["total_cost"], rel=1e-9)
 
 
 def test_switching_rule() -> None:
@@ -114,8 +114,8 @@ def test_switching_rule() -> None:
                                                            data["b_under"])
     # the search starts at best_fixed, so on its draws it is never worse than best_fixed
     bf = read_yaml(config_dir() / "best_fixed.yaml")
-    assert data["path"][0]["cost"] == pytest.approx(bf["cost"], rel=1e-9)
-    assert data["cost"] <= bf["cost"]
+    assert data["path"][0]["total_cost"] == pytest.approx(bf["total_cost"], rel=1e-9)
+    assert data["total_cost"] <= bf["total_cost"]
 
 
 def test_hindsight_segments_start_at_oracle_const_and_replay() -> None:
@@ -124,13 +124,13 @@ def test_hindsight_segments_start_at_oracle_const_and_replay() -> None:
     wide = ActionMap.named("wide")
     pairs = wide_pairs(wide, 2, 3)
     seeds = [1000, 1001]
-    const = grid_metrics("train", seeds, constant_actions(pairs, wide))["cost"]
+    const = grid_metrics("train", seeds, constant_actions(pairs, wide))["total_cost"]
     seg = segment_search("train", seeds, pairs, n_segments=3)
     np.testing.assert_array_equal(seg["first"], const.min(axis=1))
-    assert np.all(seg["cost"] <= seg["first"])
+    assert np.all(seg["total_cost"] <= seg["first"])
     sched = constant_actions(pairs, wide)[seg["schedule"]]  # (n, K, 2)
-    replay = [m["cost"] for m in episode_metrics_batch(SegmentSchedule(sched), "train", seeds)]
-    np.testing.assert_array_equal(replay, seg["cost"])
+    replay = [m["total_cost"] for m in episode_metrics_batch(SegmentSchedule(sched), "train", seeds)]
+    np.testing.assert_array_equal(replay, seg["total_cost"])
     with pytest.raises(ValueError, match="shape"):
         SegmentSchedule(np.zeros((2, 3)))
 
@@ -140,7 +140,7 @@ def test_hindsight_switching_with_one_damping_is_the_constant() -> None:
     wide = ActionMap.named("wide")
     pairs = wide_pairs(wide, 2, 2)
     seeds = [1000]
-    const = grid_metrics("train", seeds, constant_actions(pairs, wide))["cost"]
+    const = grid_metrics("train", seeds, constant_actions(pairs, wide))["total_cost"]
     sw = switching_costs("train", seeds, [(m, b, b) for m, b in pairs])
     np.testing.assert_array_equal(sw, const)
 

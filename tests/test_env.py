@@ -210,16 +210,23 @@ def test_episode_metrics_equal_run_scenario() -> None:
     env = gym.make("HydroImpedance-v1", scenario="paper_fig11", sensor_noise=False,
                    action_range="paper")
     env.reset(seed=0)
-    steps = 0
+    steps, constraint = 0, 0.0
     while True:
         *_, term, trunc, info = env.step(np.zeros(2, dtype=np.float32))
         steps += 1
+        constraint += info["cost"]
         if term or trunc:
             break
     assert trunc and not term and steps == 1500
     ref = run_scenario("paper_fig11", schedule=(550.0, 2.4e6), sensor_noise=False).metrics
+    # run_scenario's scheduler acts at every tick: its episode has 10x the env's steps, each
+    # with a tenth of the ticks, so the sum of the steps' constraint costs is 10x the env's
+    ref = {**ref, "constraint_cost": ref["constraint_cost"] / 10}
     for name, value in ref.items():
         assert info["metrics"][name] == pytest.approx(value, rel=1e-9, abs=1e-12), name
+    # the episode's constraint cost is the sum of its steps' info["cost"] (Safety-Gym's)
+    assert info["metrics"]["constraint_cost"] == pytest.approx(constraint, rel=1e-12)
+    assert info["metrics"]["constraint_rate"] == pytest.approx(1000 * constraint / steps, rel=1e-12)
 
 
 def test_out_of_box_actions_are_clipped() -> None:
@@ -539,3 +546,43 @@ def test_the_first_observation_comes_from_the_episodes_first_row(scenario: str, 
     _kernel.fill_obs(row, np.zeros(2), 0.0, e, feat, ep.gains.d_hat0, out)
     assert np.array_equal(obs, out[obs_index("history")].astype(np.float32))
     assert np.array_equal(core.FEAT[0], feat)
+
+
+def test_the_renamed_metric_cost_still_reads_with_a_deprecation_warning() -> None:
+    """``info["metrics"]["cost"]`` was the episode's total cost: it reads ``total_cost``
+    with a DeprecationWarning (until 0.2.0), and is no key of its own."""
+    import pickle
+    import warnings
+
+    import yaml
+
+    env = gym.make("HydroImpedance-v1", scenario="paper_fig11")
+    env.reset(seed=0)
+    while True:
+        *_, term, trunc, info = env.step(np.zeros(2, dtype=np.float32))
+        if term or trunc:
+            break
+    m = info["metrics"]
+    assert "cost" not in m and "cost" not in list(m) and "total_cost" in m
+    with pytest.warns(DeprecationWarning, match="'cost' is now 'total_cost'"):
+        assert m["cost"] == m["total_cost"]
+    with pytest.warns(DeprecationWarning):
+        assert m.get("cost") == m["total_cost"]
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # today's names warn nothing
+        assert m.get("total_cost") == m["total_cost"] and m.get("nothing", 1.0) == 1.0
+        with pytest.raises(KeyError):
+            m["nothing"]
+        assert yaml.safe_load(yaml.safe_dump(m)) == dict(m)  # writes as a plain mapping
+        again = pickle.loads(pickle.dumps(m))
+    with pytest.warns(DeprecationWarning):
+        assert again["cost"] == m["total_cost"]
+    venv = gym.make_vec("HydroImpedance-v1", num_envs=2, vectorization_mode="vector_entry_point",
+                        scenario="paper_fig11")
+    venv.reset(seed=0)
+    while True:
+        *_, term, trunc, infos = venv.step(np.zeros((2, 2), dtype=np.float32))
+        if np.any(term | trunc):
+            break
+    with pytest.warns(DeprecationWarning):
+        np.testing.assert_array_equal(infos["metrics"]["cost"], infos["metrics"]["total_cost"])

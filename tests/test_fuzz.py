@@ -264,12 +264,12 @@ def _stub_computations(monkeypatch: pytest.MonkeyPatch) -> None:
 
     def train_into(work: Path, *args: Any, **kwargs: Any) -> dict[str, Any]:
         (work / "model.zip").write_text("stub")
-        return {"validation_result": {"cost": 1.0}, "steps_per_s": 1.0, "wall_time_s": 1.0}
+        return {"validation_result": {"total_cost": 1.0}, "steps_per_s": 1.0, "wall_time_s": 1.0}
 
     def sweep_into(work: Path, algo: str, seeds: list[int], *args: Any,
                    **kwargs: Any) -> list[Any]:
         (work / "sweep.csv").write_text("stub\n")
-        return [{"seed": s, "cost": 1.0, "velocity_rmse_mm_s": 1.0,
+        return [{"seed": s, "total_cost": 1.0, "velocity_rmse_mm_s": 1.0,
                  "force_violation_rms_kN": 1.0, "steps_per_s": 1.0} for s in seeds]
 
     def export_onnx(model: Any, out: Any, opset: int = 17) -> Path:

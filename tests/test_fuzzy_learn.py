@@ -218,8 +218,8 @@ def _ladder_on_test() -> tuple[dict, float]:
     summary = run(f"best_fixed,fuzzy_tuned,fuzzy_distilled,{model}", "test", jobs=2, out=out,
                   figures=False, progress=False)
     s = {r["policy"]: r for r in summary}
-    print({p: (round(r["cost"], 3), round(r["score"], 1)) for p, r in s.items()})
-    return s, s[model.stem]["cost"]
+    print({p: (round(r["total_cost"], 3), round(r["score"], 1)) for p, r in s.items()})
+    return s, s[model.stem]["total_cost"]
 
 
 @pytest.mark.slow
@@ -228,5 +228,6 @@ def test_learned_tables_on_the_test_suite() -> None:
     the shipped agent's cost reduction over best_fixed."""
     s, agent = _ladder_on_test()
     bf, tuned, dist = s["best_fixed"], s["fuzzy_tuned"], s["fuzzy_distilled"]
-    assert tuned["cost"] <= 0.85 * bf["cost"] and tuned["cost_ci_high"] < bf["cost_ci_low"]
-    assert bf["cost"] - dist["cost"] >= 0.8 * (bf["cost"] - agent)
+    assert tuned["total_cost"] <= 0.85 * bf["total_cost"]
+    assert tuned["total_cost_ci_high"] < bf["total_cost_ci_low"]
+    assert bf["total_cost"] - dist["total_cost"] >= 0.8 * (bf["total_cost"] - agent)

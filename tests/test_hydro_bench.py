@@ -68,18 +68,18 @@ def test_end_to_end(tiny_suite: Path, tmp_path: Path, capsys: pytest.CaptureFixt
         for m in METRIC_NAMES:
             assert float(row[m]) == pytest.approx(ref[m], rel=1e-9, abs=1e-12), (row["policy"], m)
     # the oracle is the cheapest constant of its grid on each episode: no constant beats it
-    oracle = {(r["scenario"], r["seed"]): float(r["cost"]) for r in rows
+    oracle = {(r["scenario"], r["seed"]): float(r["total_cost"]) for r in rows
               if r["policy"] == "oracle_const"}
     for r in rows:
         if r["policy"] == "fixed:300,1.5e+06":
-            assert oracle[(r["scenario"], r["seed"])] <= float(r["cost"])
+            assert oracle[(r["scenario"], r["seed"])] <= float(r["total_cost"])
     summary = list(csv.DictReader((out / "summary.csv").open()))
     assert [r["policy"] for r in summary] == ["fuzzy", "fixed:300,1.5e+06", "edobc",
                                               "oracle_const"]
     score = {r["policy"]: float(r["score"]) for r in summary}
     assert score["fuzzy"] == pytest.approx(0.0, abs=1e-9)
     assert score["oracle_const"] == pytest.approx(100.0)
-    assert "cost_ci_low" in summary[0] and "cost_iqm" in summary[0]
+    assert "total_cost_ci_low" in summary[0] and "total_cost_iqm" in summary[0]
     report = (out / "report.md").read_text()
     assert "95 % bootstrap CI" in report
     for png in ("traces_tiny_a.png", "traces_tiny_b.png", "pareto.png"):

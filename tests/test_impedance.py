@@ -83,7 +83,8 @@ def test_schedule_can_change_at_every_tick() -> None:
     assert len(calls) == res.traces["t"].size
     assert np.all(np.isfinite(res.traces["velocity_adjusted"]))
     # alternating extremes every tick give a visible action-change cost
-    assert res.metrics["cost"] > run_scenario("paper_fig11", schedule=(100.0, 8e5)).metrics["cost"]
+    steady = run_scenario("paper_fig11", schedule=(100.0, 8e5)).metrics["total_cost"]
+    assert res.metrics["total_cost"] > steady
 
 
 @pytest.mark.parametrize("bad", [(0.0, 1e6), (100.0, -1.0), (math.nan, 1e6), (100.0, math.inf)])

@@ -130,6 +130,27 @@ def link_distributions(names: list[str], site: Path) -> None:
                 dst.symlink_to(src)
 
 
+def source_tree(dst: Path) -> Path:
+    """The repository's files as a clean clone has them (git's tracked files, or without
+    git everything but the build output): a wheel built in the checkout itself would
+    also pack what a stale ``build/`` kept of files deleted since."""
+    import shutil
+
+    try:
+        files = subprocess.run(["git", "-C", str(REPO), "ls-files", "-z", "--cached", "--others",
+                                "--exclude-standard"], capture_output=True, check=True,
+                               timeout=60).stdout.decode().split("\0")
+    except (OSError, subprocess.CalledProcessError):
+        shutil.copytree(REPO, dst, ignore=shutil.ignore_patterns(
+            ".git", ".venv", "build", "dist", "*.egg-info", "__pycache__", "runs", "results"))
+        return dst
+    for name in filter(None, files):
+        if (REPO / name).is_file():
+            (dst / name).parent.mkdir(parents=True, exist_ok=True)
+            shutil.copy2(REPO / name, dst / name)
+    return dst
+
+
 @pytest.fixture(scope="module")
 def installed(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, Path, dict[str, str]]:
     """A venv holding the wheel and exactly the distributions its ``[clients]`` install
@@ -137,7 +158,8 @@ def installed(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, Path, dic
     tmp = tmp_path_factory.mktemp("install")
     wheels = tmp / "wheels"
     subprocess.run([sys.executable, "-m", "pip", "wheel", "--no-deps", "--no-build-isolation",
-                    "-q", "-w", str(wheels), str(REPO)], check=True, timeout=600)
+                    "-q", "-w", str(wheels), str(source_tree(tmp / "src"))], check=True,
+                   timeout=600)
     wheel = next(wheels.glob("hydro_impedance-*.whl"))
     venv = tmp / "venv"
     subprocess.run([sys.executable, "-m", "venv", "--without-pip", str(venv)], check=True)

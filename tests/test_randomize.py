@@ -236,4 +236,4 @@ def test_every_shift_draw_resets_and_runs(draws: int | None) -> None:
         seeds = all_seeds[:draws]
         ms = episode_metrics_batch(None, scenario, seeds, impedance=False)
         assert len(ms) == len(seeds)
-        assert all(np.isfinite(m["cost"]) for m in ms)
+        assert all(np.isfinite(m["total_cost"]) for m in ms)

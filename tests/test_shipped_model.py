@@ -71,7 +71,7 @@ def test_shipped_model_beats_the_baselines_on_average() -> None:
     cost = {}
     for name, pol in (("agent", load_scheduler(MODEL)), ("fuzzy", FuzzyScheduler()),
                       ("best_fixed", load_best_fixed()), ("switching", load_switching())):
-        cost[name] = np.mean([m["cost"] for m in validation_metrics(pol, seeds)])
+        cost[name] = np.mean([m["total_cost"] for m in validation_metrics(pol, seeds)])
     print({k: round(float(v), 3) for k, v in cost.items()})
     assert cost["agent"] < cost["switching"] < cost["best_fixed"] < cost["fuzzy"]
 
@@ -86,9 +86,9 @@ def _test_suite_run() -> tuple[dict, dict]:
     out = Path(tempfile.mkdtemp()) / "bench"
     summary = run(f"best_fixed,switching,{MODEL}", "test", jobs=2, out=out, figures=False,
                   progress=False)
-    rows = [{**r, "cost": float(r["cost"])} for r in csv.DictReader((out / "metrics.csv").open())]
+    rows = [{**r, "total_cost": float(r["total_cost"])} for r in csv.DictReader((out / "metrics.csv").open())]
     s = {r["policy"]: r for r in summary}
-    print({p: (round(r["cost"], 3), round(r["score"], 1)) for p, r in s.items()})
+    print({p: (round(r["total_cost"], 3), round(r["score"], 1)) for p, r in s.items()})
     return s, per_scenario(rows, list(s))[1]
 
 
@@ -97,8 +97,9 @@ def test_shipped_model_on_the_test_suite() -> None:
     """The test protocol: <= 0.85 x best_fixed with disjoint CIs, and <= switching."""
     s, _ = _test_suite_run()
     agent, bf, sw = s[MODEL.stem], s["best_fixed"], s["switching"]
-    assert agent["cost"] <= 0.85 * bf["cost"] and agent["cost_ci_high"] < bf["cost_ci_low"]
-    assert agent["cost"] <= sw["cost"]
+    assert agent["total_cost"] <= 0.85 * bf["total_cost"]
+    assert agent["total_cost_ci_high"] < bf["total_cost_ci_low"]
+    assert agent["total_cost"] <= sw["total_cost"]
 
 
 @pytest.mark.slow

@@ -81,11 +81,11 @@ def test_metrics_on_a_hand_made_trace() -> None:
 
     qf = (100 / 770) ** 2
     expected = np.mean([0, rho(0.25), rho(0.25), 0]) + np.mean([0, rho(qf), rho(qf), 0])
-    assert m["cost"] == pytest.approx(expected)
+    assert m["total_cost"] == pytest.approx(expected)
     w = RewardWeights(w_v=2.0, w_F=0.0)
-    assert episode_metrics(traces, 0.1, 0.002, w)["cost"] == pytest.approx(2 * rho(0.25) / 2)
+    assert episode_metrics(traces, 0.1, 0.002, w)["total_cost"] == pytest.approx(2 * rho(0.25) / 2)
     quad = RewardWeights(bounded=False)
-    assert episode_metrics(traces, 0.1, 0.002, quad)["cost"] == pytest.approx(0.125 + 0.5 * qf)
+    assert episode_metrics(traces, 0.1, 0.002, quad)["total_cost"] == pytest.approx(0.125 + 0.5 * qf)
 
 
 def test_steady_start_has_no_transient() -> None:

@@ -96,7 +96,7 @@ def test_same_step_autoreset_equals_gymnasiums_sync_vector_env() -> None:
             # (SyncVectorEnv holds them in an object array; the native env in one float32 array)
             assert np.array_equal(i1["final_obs"][done], np.stack(i2["final_obs"][done]))
             f1, f2 = i1["final_info"], i2["final_info"]
-            for name in ("cost", "velocity_rmse_mm_s", "force_violation_rms_kN"):
+            for name in ("total_cost", "velocity_rmse_mm_s", "force_violation_rms_kN"):
                 assert np.array_equal(f1["metrics"][name][done], f2["metrics"][name][done])
             assert np.array_equal(f1["reward_force"][done], f2["reward_force"][done])
             # the reset environments report no step info of their own, as in SyncVectorEnv
