@@ -197,9 +197,10 @@ class HydroImpedanceEnv(gym.Env[np.ndarray, np.ndarray]):
       ``hydro_env.ActionMap``.
     - ``reward``: ``"bounded"`` or ``"quadratic"`` (the unbounded penalty).
     - ``observation``: ``"instant"`` or ``"history"``; see above.
-    - ``render_mode``: ``"rgb_array"`` returns a 212 x 400 frame of the last 400 steps,
-      drawn with numpy in under 1 ms (``hydro_env.frame``: the force deviation over
-      its allowed band, the velocity error, the episode's progress); ``"human"`` shows
+    - ``render_mode``: ``"rgb_array"`` returns a 288 x 464 frame of the last 400 steps,
+      drawn with numpy in about 1 ms (``hydro_env.frame``: the force deviation over
+      its allowed band and the velocity error, with their scale, a time axis, a
+      legend, the scenario and the time); ``"human"`` shows
       the same frame in a matplotlib window. ``metadata["render_fps"]`` is the agent
       rate, so a recorded video plays in real time. ``traces()`` returns the 1 kHz
       traces of the episode for a paper-style figure (``hydro_env.tools.plotting``).
@@ -341,11 +342,15 @@ class HydroImpedanceEnv(gym.Env[np.ndarray, np.ndarray]):
 
     def frame(self) -> np.ndarray:
         """The ``rgb_array`` frame of the episode so far (:mod:`hydro_env.frame`)."""
-        from .frame import draw_frame
+        from .frame import WIDTH, draw_frame
 
-        strip = np.asarray(self._strip, dtype=float).reshape(-1, 2)
+        done = len(self._strip)
+        strip = np.asarray(self._strip[-WIDTH:], dtype=float).reshape(-1, 2)  # what is drawn
         steps = max(self.max_episode_steps, 1)
-        return draw_frame(strip[:, 0], strip[:, 1], len(self._strip) / steps)
+        dt = self.core.agent_dt
+        return draw_frame(strip[:, 0], strip[:, 1], done / steps, time_s=done * dt,
+                          duration_s=steps * dt, agent_dt=dt,
+                          title=self.scenario.name if self.scenario else "", steps=done)
 
     def render(self) -> np.ndarray | None:
         if self.render_mode is None:
@@ -358,7 +363,7 @@ class HydroImpedanceEnv(gym.Env[np.ndarray, np.ndarray]):
         import matplotlib.pyplot as plt  # only for a window, and only when asked
 
         if self._figure is None or not plt.fignum_exists(self._figure.number):
-            self._figure = plt.figure("HydroImpedance-v1", figsize=(6.0, 3.2))
+            self._figure = plt.figure("HydroImpedance-v1", figsize=(6.96, 4.32))  # 1.5 px a pixel
             ax = self._figure.add_axes((0, 0, 1, 1))
             ax.set_axis_off()
             self._image = ax.imshow(img)

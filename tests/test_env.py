@@ -320,24 +320,54 @@ def test_render_rgb_array_shows_the_band_and_the_errors() -> None:
     env = gym.make("HydroImpedance-v1", scenario="paper_fig11", render_mode="rgb_array")
     assert env.metadata["render_fps"] == 100  # the agent rate: videos play in real time
     env.reset(seed=0)
-    for _ in range(50):
+    for _ in range(150):
         env.step(np.array([0.0, 0.5], np.float32))
     img = env.render()
-    assert img.shape == (frame.HEIGHT + frame.BAR, frame.WIDTH, 3) and img.dtype == np.uint8
-    red = np.all(img[:frame.HEIGHT] == (200, 30, 30), axis=2)
-    assert red[:, -50:].any(axis=0).all() and not red[:, :-51].any()  # 50 steps drawn, newest right
+    assert img.shape == (frame.FRAME_HEIGHT, frame.FRAME_WIDTH, 3) and img.dtype == np.uint8
+    assert img.shape[0] % 16 == 0 and img.shape[1] % 16 == 0  # what video encoders want
+    chart = img[frame.TOP:frame.TOP + frame.HEIGHT, frame.LEFT:frame.LEFT + frame.WIDTH]
+    red = np.all(chart == (200, 30, 30), axis=2)
+    assert red[:, -150:].any(axis=0).all() and not red[:, :-151].any()  # newest right
     strip = np.asarray(env.unwrapped._strip)
     rows = frame._row(strip[:, 0])
-    for col, r in zip(range(frame.WIDTH - 50, frame.WIDTH), rows, strict=True):
+    for col, r in zip(range(frame.WIDTH - 150, frame.WIDTH), rows, strict=True):
         assert red[r, col]  # the red line passes through each step's value
-    band = np.all(img[:frame.HEIGHT, 0] == (214, 240, 214), axis=1)
+    band = np.all(chart[:, 0] == (214, 240, 214), axis=1)
     top, bottom = frame._row(np.array([1.0, -1.0]))
     zero = frame._row(np.array([0.0]))[0]
     assert band[top:zero].all() and band[zero + 1:bottom + 1].all() and not band[:top].any()
-    progress = np.all(img[frame.HEIGHT + 5] == (90, 90, 90), axis=1)
-    assert progress.sum() == round(50 / env.unwrapped.max_episode_steps * frame.WIDTH)
+    bar = np.all(img[frame.FRAME_HEIGHT - 2, frame.LEFT:] == (120, 120, 120), axis=1)
+    assert bar.sum() == round(150 / env.unwrapped.max_episode_steps * frame.WIDTH)
+    # the time axis: a tick at 1.0 s, the end of step 100 (column 99 of the 150 drawn)
+    below = frame.TOP + frame.HEIGHT + 1
+    tick = frame.LEFT + frame.WIDTH - 150 + 99
+    assert np.all(img[below:below + 4, tick] == (90, 90, 90))
+    assert not np.all(img[below:below + 4, tick + 1] == (90, 90, 90))
+    # the legend's samples above the chart, and text (dark pixels) in its rows
+    legend = img[:frame.TOP - 2]
+    for color in ((200, 30, 30), (30, 70, 200), (214, 240, 214)):
+        assert np.all(legend == color, axis=2).sum() >= 50, color
+    dark = img.sum(axis=2) < 300
+    assert dark[:frame.TOP - 2].sum() > 300 and dark[:, :frame.LEFT - 2].sum() > 30  # ticks
+    # the time at the top right (to 0.1 s) changes; the rest of the frame's top does not
+    for _ in range(10):
+        env.step(np.array([0.0, 0.5], np.float32))
+    later = env.render()
+    changed = np.any(later[:16] != img[:16], axis=(0, 2))
+    assert changed.any() and changed[:frame.LEFT + frame.WIDTH // 2].sum() == 0
     tr = env.unwrapped.traces()
-    assert tr["t"].size == 500 and math.isclose(tr["t"][-1], 0.499)
+    assert tr["t"].size == 1600 and math.isclose(tr["t"][-1], 1.599)
+
+
+def test_a_frame_is_drawn_the_same_from_the_last_steps_or_all_of_them() -> None:
+    from hydro_env.frame import WIDTH, draw_frame
+
+    rng = np.random.default_rng(0)
+    f, v = rng.normal(0, 2, 900), rng.normal(0, 2, 900)
+    whole = draw_frame(f, v, 0.6, time_s=9.0, duration_s=15.0, agent_dt=0.01, title="x")
+    last = draw_frame(f[-WIDTH:], v[-WIDTH:], 0.6, time_s=9.0, duration_s=15.0, agent_dt=0.01,
+                      title="x", steps=900)
+    np.testing.assert_array_equal(whole, last)
 
 
 def test_importing_the_package_leaves_the_matplotlib_backend_alone() -> None:
