@@ -87,23 +87,28 @@ class SwitchingTable:
 
 
 def _evaluate(triples: list[tuple[float, float, float]], seeds: list[int], amap: ActionMap,
-              progress: bool, desc: str) -> np.ndarray:
-    """Mean cost of each (m_c, b_over, b_under) triple over ``seeds``."""
+              progress: bool, desc: str, preference: float | None = None) -> np.ndarray:
+    """Mean cost of each (m_c, b_over, b_under) triple over ``seeds`` (at ``preference``,
+    hydro_env.config.weights_of; None: the default weighting)."""
     rows = np.array([np.concatenate([amap.to_action(m, bo), amap.to_action(m, bu)])
                      for m, bo, bu in triples])
+    kwargs = {} if preference is None else {"preference": float(preference)}
     res = grid_metrics("train", seeds, rows, policy_of=SwitchingTable, progress=progress,
-                       desc=desc)
+                       desc=desc, **kwargs)
     return res["total_cost"].mean(axis=0)
 
 
 def tune(masses: list[float], n_b: int = 13, seeds: int = 200, sweeps: int = 3,
-         start: tuple[float, float, float] | None = None, progress: bool = True) -> dict[str, Any]:
+         start: tuple[float, float, float] | None = None, progress: bool = True,
+         preference: float | None = None) -> dict[str, Any]:
     """Coordinate search over (m_c, b_over, b_under) on the first ``seeds`` tuning draws.
 
     Starts from ``start`` (default: the stored ``best_fixed`` constant, so the result is
     never worse than it on these draws) and, ``sweeps`` times, replaces each coordinate
     in turn by its best value on the grid (``masses``; ``n_b`` log points over the wide
     b_c range), the other two held. Stops early when a sweep changes nothing.
+    ``preference``: minimize the cost at that trade-off (hydro_env.config.weights_of)
+    instead of the default weighting's.
     """
     amap = ActionMap.named("wide")
     bs = [float(b) for b in log_grid(*amap.b_c, n_b)]
@@ -115,14 +120,16 @@ def tune(masses: list[float], n_b: int = 13, seeds: int = 200, sweeps: int = 3,
     seed_list = list(TUNING_SEEDS[:seeds])
     best = tuple(float(v) for v in start)
     history = []
-    best_cost = float(_evaluate([best], seed_list, amap, False, "start")[0])  # type: ignore[list-item]
+    best_cost = float(_evaluate([best], seed_list, amap, False, "start",  # type: ignore[list-item]
+                                preference)[0])
     history.append({"m_c": best[0], "b_over": best[1], "b_under": best[2], "total_cost": best_cost})
     for sweep in range(sweeps):
         changed = False
         for axis, values in ((1, bs), (2, bs), (0, masses)):
             cands = [tuple(v if k == axis else best[k] for k in range(3)) for v in values]
             costs = _evaluate(cands, seed_list, amap, progress,  # type: ignore[arg-type]
-                              f"switching sweep {sweep + 1}, {('m_c', 'b_over', 'b_under')[axis]}")
+                              f"switching sweep {sweep + 1}, {('m_c', 'b_over', 'b_under')[axis]}",
+                              preference)
             k = int(np.argmin(costs))
             if costs[k] < best_cost:
                 best, best_cost, changed = cands[k], float(costs[k]), True

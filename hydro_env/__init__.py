@@ -42,8 +42,14 @@ _register(
     kwargs={"config": EnvConfig()},
 )
 
+#: The multi-objective version (MO-Gymnasium's convention: vector reward, reward_space).
+MO_ENV_ID = "mo-hydro-impedance-v1"
+_register(id=MO_ENV_ID, entry_point="hydro_env.mo_env:HydroImpedanceMOEnv",
+          max_episode_steps=None, kwargs={"config": EnvConfig()})
+
 __all__ = [
-    "ACTION_RANGES", "CONSTRAINT_BUDGETS", "ActionMap", "ENV_ID", "EnvConfig", "OBS_NAMES",
+    "ACTION_RANGES", "CONSTRAINT_BUDGETS", "ActionMap", "ENV_ID", "EnvConfig", "MO_ENV_ID",
+    "OBS_NAMES",
     "HydroImpedanceEnv",
     "HydroImpedanceVectorEnv",
     "InLoopFuzzyTable", "Policy",

@@ -559,6 +559,7 @@ def fill_obs(row, a_prev, t_frac, e, feat, d_hat, obs):  # noqa: ANN001, ANN201
     # the signed rate of the measured load force, scaled as |dF_c/dt| (Eq. 23's 1e5 N/s)
     obs[O.force_rate] = _clip(row[TR.load_force_rate_measured] / e[E.dFdt_max], -1.0, 1.0)
     obs[O.disturbance_estimate] = _clip(d_hat / e[E.dF_Lmax], -1.0, 1.0)
+    obs[O.preference] = e[E.preference]  # the episode's trade-off, in [0, 1]
 
 
 @_jit
@@ -611,9 +612,12 @@ def _report(res, e, acc, last, terms, flag, done):  # noqa: ANN001, ANN201
     reward = r_v + r_f + r_a
     if flag != FLAG_OK:
         reward -= e[E.termination_penalty]
+        acc[A.penalty] += e[E.termination_penalty]
     acc[A.reward] += reward
     acc[A.steps] += 1.0
     acc[A.constraint] += s_f / done  # the step's info["cost"]
+    acc[A.velocity_term] += s_v / done  # and its velocity term, both without their weights
+    acc[A.action_term] += da2
     res[R.reward], res[R.reward_velocity], res[R.reward_force] = reward, r_v, r_f
     res[R.reward_action], res[R.cost], res[R.flag], res[R.ticks] = r_a, s_f / done, flag, done
     res[R.velocity_command] = last[TR.velocity_command]

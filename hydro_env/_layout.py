@@ -138,11 +138,12 @@ TRACE_NAMES = TRACE.names
 #: error's scale, the fuzzy inputs' scaling (Table 5), the action range (log-scaled where
 #: ``log_action`` is 1, hydro_env.action), the bound of each saturated cost term
 #: (``saturation``; 0: the unbounded quadratic), the episode's length (``duration``, s, and
-#: the same in control ticks, ``max_ticks``) and the history features' switch and poles
+#: the same in control ticks, ``max_ticks``), the history features' switch and poles, and
+#: the episode's preference lambda = w_F/(w_v + w_F) (hydro_env.config.preference_of)
 ENV_DERIVED = (
     "v_ref", "delta_floor", "delta_frac", "v_min", "v_max", "dFdt_min", "dFdt_max", "dF_Lmax",
     "m_c_min", "m_c_max", "b_c_min", "b_c_max", "u_max", "duration", "max_ticks", "a_max",
-    "log_action", "saturation", "history", "a_fast", "a_slow")
+    "log_action", "saturation", "history", "a_fast", "a_slow", "preference")
 #: environment settings, as the plant's slots are generated from its parameters
 ENV = Layout("Env", EnvConfig.slots() + ENV_DERIVED)
 #: the observation's history features (``hydro_env.features``): 1 kHz low-passes of measured
@@ -150,9 +151,11 @@ ENV = Layout("Env", EnvConfig.slots() + ENV_DERIVED)
 #: ``history`` is 1 (the ``history`` observation kind)
 FEAT = Layout("Feat", ("band_ratio_lp", "band_excess_lp", "velocity_error_lp", "adjustment_lp"))
 #: per-episode accumulators of the episode metrics; ``constraint`` sums the steps'
-#: constraint costs (``info["cost"]``)
+#: constraint costs (``info["cost"]``, the force term), ``velocity_term`` the steps' mean
+#: velocity terms, ``action_term`` their squared action changes, ``penalty`` the
+#: termination penalty paid: the cost at any preference follows (metrics.cost_at)
 ACCUM = Layout("Accum", ("n", "ev2", "eadj2", "viol2", "viol_max", "n_out", "u2", "reward",
-                         "steps", "constraint"))
+                         "steps", "constraint", "velocity_term", "action_term", "penalty"))
 #: per-step results; ``flag`` != 0 terminates, ``truncated`` is 1 when the episode's time is
 #: up and it did not terminate. From ``reward_velocity`` on, the slots are the step's ``info``
 #: in order (:data:`INFO_START`): the reward terms, the safety cost, and the raw signals of
@@ -170,7 +173,7 @@ OBS = Layout("Obs", (
     "V_c", "dF_c", "abs_dF_c_dt", "velocity_error", "adjusted_error", "band_ratio",
     "adjustment", "nominal_force", "valve", "prev_action_M", "prev_action_B", "time",
     "acceleration_command", "band_ratio_lp", "band_excess_lp", "velocity_error_lp",
-    "adjustment_lp", "force_rate", "disturbance_estimate",
+    "adjustment_lp", "force_rate", "disturbance_estimate", "preference",
 ))
 
 

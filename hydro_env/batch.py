@@ -23,7 +23,7 @@ import numpy as np
 from . import _kernel
 from ._layout import ACCUM, BLOCK, ENV, INFO_START, N_BLOCK, N_TR, RESULT, R
 from .action import ActionMap
-from .config import EnvConfig
+from .config import PREFERENCE_DRAW, EnvConfig, preference_of, weights_of
 from .episode import (
     draw_sensor_errors,
     episode_sensors,
@@ -54,6 +54,8 @@ NOISE_CHUNK = 1000
 INFO_COLUMNS = {key: INFO_START + k for k, key in enumerate(RESULT.names[INFO_START:])}
 
 INFO_KEYS = tuple(INFO_COLUMNS)
+
+_E = ENV.ix  # the environment settings' slots
 
 
 def check_starts(source: Scenario | ScenarioDistribution, seeds: Sequence[int]) -> None:
@@ -180,8 +182,17 @@ class BatchCore:
                              f"{scenario.name}'s duration of {scenario.duration} s")
         return steps
 
-    def reset_env(self, i: int, rng: np.random.Generator) -> np.ndarray:
-        """Start a new episode in slot ``i`` drawing from ``rng``; returns its observation."""
+    def reset_env(self, i: int, rng: np.random.Generator, preference: float | None = None
+                  ) -> np.ndarray:
+        """Start a new episode in slot ``i`` drawing from ``rng``; returns its observation.
+
+        ``preference``: the episode's trade-off lambda in [0, 1] (its weights
+        ``weights_of(lambda)``); None: the config's, or with ``preference="random"`` a draw
+        from :data:`~hydro_env.config.PREFERENCE_DRAW`, made after the episode's other draws.
+        """
+        if preference is not None and (isinstance(preference, bool) or not isinstance(
+                preference, (int, float, np.integer, np.floating)) or not 0.0 <= preference <= 1.0):
+            raise ValueError(f"preference must be a number in [0, 1], got {preference!r}")
         sc = sample_scenario(self.source, rng)
         plant = sc.actuator()
         sensors = episode_sensors(self.sensors_base, sc, self.sensor_noise)
@@ -202,6 +213,11 @@ class BatchCore:
             self._j0 = 0
         self.max_steps[i] = self.max_episode_steps(sc)
         self.E[i] = self.env_settings(sc, int(self.max_steps[i]))
+        if preference is None and self.config.preference == "random":
+            preference = float(rng.uniform(*PREFERENCE_DRAW))
+        if preference is not None:  # this episode's weights
+            self.E[i, _E.w_v], self.E[i, _E.w_F] = weights_of(float(preference))
+            self.E[i, _E.preference] = float(preference)
         row = first_row(sc, self.model, b2_nom, x0, v0, self.OFF[i])
         _kernel.reset_features(row, self.E[i], self.FEAT[i])
         _kernel.fill_obs(row, self.APREV[i], 0.0, self.E[i], self.FEAT[i], self.gains.d_hat0,
@@ -229,7 +245,9 @@ class BatchCore:
             "u_max": self.model.u_max, "duration": steps * self.agent_dt,
             "max_ticks": steps * self.n_ticks,
             "a_max": imp.v_max,  # acceleration commands are scaled by v_max per second
-            "history": float(self.observation == "history"),  # run the history features
+            # run the history features (the history kinds)
+            "history": float(self.observation.startswith("history")),
+            "preference": preference_of(*self.config.velocity_force_weights()),
             "a_fast": pole(TAU_FAST, self.sim.dt_control),  # the history features' poles
             "a_slow": pole(TAU_SLOW, self.sim.dt_control),
         })

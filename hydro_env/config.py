@@ -39,6 +39,22 @@ if TYPE_CHECKING:
 MAX_AGENT_DT = 1.0
 #: the largest termination penalty (ours: a step's reward stays finite)
 MAX_PENALTY = 1e6
+#: the range ``preference="random"`` draws each episode's preference from, uniformly (ours:
+#: it covers the benchmark's preference set, hydro_env.tools.protocol.PREFERENCES, and
+#: leaves out the ends, where one of the two objectives is not weighed at all)
+PREFERENCE_DRAW = (0.05, 0.95)
+
+
+def weights_of(preference: float) -> tuple[float, float]:
+    """(w_v, w_F) of a preference lambda in [0, 1]: (2(1 - lambda), 2 lambda); 0.5 gives
+    the default weights (1, 1), and w_v + w_F = 2 at every preference."""
+    return 2.0 * (1.0 - preference), 2.0 * preference
+
+
+def preference_of(w_v: float, w_F: float) -> float:
+    """The preference lambda = w_F/(w_v + w_F) of two weights (0.5 where both are 0)."""
+    total = w_v + w_F
+    return 0.5 if total <= 0.0 else w_F / total
 
 
 def _slot(default: float) -> Any:
@@ -84,6 +100,11 @@ class EnvConfig:
     # a scheduler that sets (m_c, b_c) inside the 1 kHz loop (the paper's fuzzy table);
     # the action is then ignored
     inner_scheduler: InLoopFuzzyTable | None = None
+    # -, the trade-off lambda in [0, 1] between the velocity term and the force term of the
+    # cost: w_v = 2(1 - lambda), w_F = 2 lambda (weights_of; 0.5 is the default weighting).
+    # None: w_v and w_F as given. "random": each episode draws its own from PREFERENCE_DRAW
+    # (or takes reset's options["preference"]); the "+preference" observation kinds show it
+    preference: float | str | None = None
 
     def __post_init__(self) -> None:
         if not isinstance(self.impedance, (bool, np.bool_)):
@@ -100,6 +121,19 @@ class EnvConfig:
                              f"{pen!r}")
         if self.reward not in REWARD_FORMS:
             raise ValueError(f"reward must be one of {list(REWARD_FORMS)}, got {self.reward!r}")
+        pref = self.preference
+        if pref is not None:
+            if (self.w_v, self.w_F) != (RewardWeights.w_v, RewardWeights.w_F):
+                raise ValueError(f"preference sets w_v and w_F (w_v = 2(1 - preference), w_F = "
+                                 f"2 preference); give one or the other, got preference={pref!r} "
+                                 f"with w_v={self.w_v!r}, w_F={self.w_F!r}")
+            if isinstance(pref, str):
+                if pref != "random":
+                    raise ValueError(f"preference must be a number in [0, 1], 'random' or None, "
+                                     f"got {pref!r}")
+            elif not _real(pref) or not 0.0 <= pref <= 1.0:
+                raise ValueError(f"preference must be a number in [0, 1], 'random' or None, got "
+                                 f"{pref!r}")
         self.weights()  # the weights' own checks (types, bounds)
 
     @classmethod
@@ -122,8 +156,20 @@ class EnvConfig:
         return tuple(f.name for f in dataclasses.fields(cls) if f.metadata.get("slot"))
 
     def slot_values(self) -> dict[str, float]:
-        """The :meth:`slots` of this config, as floats."""
-        return {name: float(getattr(self, name)) for name in self.slots()}
+        """The :meth:`slots` of this config, as floats (the weights of a fixed preference)."""
+        out = {name: float(getattr(self, name)) for name in self.slots()}
+        out["w_v"], out["w_F"] = self.velocity_force_weights()
+        return out
+
+    def velocity_force_weights(self, preference: float | None = None) -> tuple[float, float]:
+        """(w_v, w_F): of ``preference`` where given, else of the config's own numeric
+        preference, else its w_v and w_F (``preference="random"``: the default weighting,
+        which each episode replaces with its own draw)."""
+        if preference is not None:
+            return weights_of(float(preference))
+        if self.preference is not None and not isinstance(self.preference, str):
+            return weights_of(float(self.preference))
+        return float(self.w_v), float(self.w_F)
 
     @classmethod
     def names(cls) -> tuple[str, ...]:
@@ -132,5 +178,5 @@ class EnvConfig:
 
     def weights(self) -> RewardWeights:
         """The per-tick cost's :class:`~hydro_env.metrics.RewardWeights`."""
-        return RewardWeights(w_v=self.w_v, w_F=self.w_F, w_a=self.w_a,
-                             bounded=self.reward == "bounded")
+        w_v, w_F = self.velocity_force_weights()
+        return RewardWeights(w_v=w_v, w_F=w_F, w_a=self.w_a, bounded=self.reward == "bounded")

@@ -15,7 +15,7 @@ from gymnasium.vector.utils import batch_space
 from ._layout import N_OBS, TRACE_NAMES, C, E, R
 from .batch import INFO_COLUMNS, BatchCore
 from .config import EnvConfig
-from .features import obs_bounds, obs_names
+from .features import OBSERVATIONS, obs_bounds, obs_names
 from .formulas import floored_half_width
 from .metrics import METRIC_NAMES, EpisodeMetrics
 from .scenario import Scenario
@@ -25,7 +25,7 @@ _FLAG, _TRUNCATED = R.flag, R.truncated  # plain ints on the hot path
 #: Observation names of the default (``instant``) observation, in index order (the table in
 #: HydroImpedanceEnv's docstring); ``hydro_env.features.obs_names(kind)`` for either kind.
 OBS_NAMES = obs_names("instant")
-assert N_OBS == len(set(OBS_NAMES) | set(obs_names("history")))
+assert N_OBS == len(set().union(*OBSERVATIONS.values()))
 
 
 def observation_space(observation: str = EnvConfig.observation) -> spaces.Box:
@@ -81,7 +81,9 @@ class HydroImpedanceEnv(gym.Env[np.ndarray, np.ndarray]):
     ## Observation Space
 
     One flat ``Box`` of float32, of the kind chosen by ``observation``: ``Box(13,)`` for
-    ``"instant"`` (the default), ``Box(18,)`` for ``"history"``. Signals are what the
+    ``"instant"`` (the default), ``Box(18,)`` for ``"history"``; ``"instant+preference"``
+    and ``"history+preference"`` append the episode's preference lambda in [0, 1] (see
+    ``preference``). Signals are what the
     controller measures; each entry is clipped to its bounds. The instant entries are
     read at the step's last 1 ms tick:
 
@@ -196,7 +198,11 @@ class HydroImpedanceEnv(gym.Env[np.ndarray, np.ndarray]):
     - ``action_range``: ``"wide"`` (log-scaled), ``"paper"`` (Table 5) or a
       ``hydro_env.ActionMap``.
     - ``reward``: ``"bounded"`` or ``"quadratic"`` (the unbounded penalty).
-    - ``observation``: ``"instant"`` or ``"history"``; see above.
+    - ``observation``: ``"instant"`` or ``"history"``, each also ``"+preference"``; see above.
+    - ``preference``: the trade-off lambda in [0, 1] between the velocity and the force
+      term: w_v = 2(1 - lambda), w_F = 2 lambda (0.5: the default weights); ``"random"``
+      draws it per episode from [0.05, 0.95] (or takes ``reset(options={"preference":
+      lambda})``). docs/env.md "The trade-off as an input".
     - ``render_mode``: ``"rgb_array"`` returns a 288 x 464 frame of the last 400 steps,
       drawn with numpy in about 1 ms (``hydro_env.frame``: the force deviation over
       its allowed band and the velocity error, with their scale, a time axis, a
@@ -220,7 +226,9 @@ class HydroImpedanceEnv(gym.Env[np.ndarray, np.ndarray]):
       overrides in scenario files. The episode metrics' ``cost`` is named
       ``total_cost`` (``info["metrics"]["cost"]`` still reads it, with a
       ``DeprecationWarning``, until 0.2.0), and the metrics gained
-      ``constraint_cost`` and ``constraint_rate``; no value changed.
+      ``constraint_cost`` and ``constraint_rate``, and the cost's unweighted terms
+      (``velocity_term``, ``force_term``, ``action_term``, ``penalty_term``); no value
+      changed. The optional ``preference`` and the ``"+preference"`` observation kinds.
     - v1 (as first released): episodes start in steady motion (``start: steady``); the default action
       range is wide and log-scaled (``action_range="wide"``); the per-tick cost
       terms saturate (``reward="bounded"``). The old behaviour is
@@ -281,9 +289,7 @@ class HydroImpedanceEnv(gym.Env[np.ndarray, np.ndarray]):
         if isinstance(seed, np.integer):  # numpy's integers seed as Python's do
             seed = int(seed)
         super().reset(seed=seed)
-        if options:
-            raise ValueError(f"reset options are not supported, got {sorted(options)}")
-        obs = self.core.reset_env(0, self.np_random)
+        obs = self.core.reset_env(0, self.np_random, preference=_preference_option(options))
         self._needs_reset = False
         self._history = []
         self._strip = []
@@ -390,6 +396,26 @@ class HydroImpedanceEnv(gym.Env[np.ndarray, np.ndarray]):
             self._figure = None
 
 
+def _preference_option(options: dict[str, Any] | None, n: int | None = None) -> Any:
+    """The preference of ``reset``'s ``options`` (its only key): None without one; one
+    number, or with ``n`` environments also one per environment."""
+    if not options:
+        return None
+    unknown = sorted(set(options) - {"preference"})
+    if unknown:
+        raise ValueError(f"unknown reset options {unknown}; the only option is 'preference', a "
+                         "number in [0, 1] (the trade-off, EnvConfig.preference)")
+    value = options["preference"]
+    if n is not None and np.ndim(value) == 1:
+        if np.shape(value) != (n,):
+            raise ValueError(f"options['preference'] must be one number or {n}, one per "
+                             f"environment, got shape {np.shape(value)}")
+        return [float(v) for v in value]
+    if np.ndim(value) != 0:
+        raise ValueError(f"options['preference'] must be a number in [0, 1], got {value!r}")
+    return value
+
+
 class HydroImpedanceVectorEnv(VectorEnv):
     """``num_envs`` actuators advanced by one compiled, parallel call per step.
 
@@ -449,9 +475,9 @@ class HydroImpedanceVectorEnv(VectorEnv):
 
     def reset(self, *, seed: int | list[int | None] | None = None,
               options: dict[str, Any] | None = None) -> tuple[np.ndarray, dict[str, Any]]:
-        if options:
-            raise ValueError(f"reset options are not supported, got {sorted(options)}")
         n = self.num_envs
+        pref = _preference_option(options, n)  # for this reset's episodes (not the autoresets)
+        prefs = pref if isinstance(pref, list) else [pref] * n
         if seed is None:
             seeds: list[int | None] = [None] * n
         elif isinstance(seed, (int, np.integer)):
@@ -463,7 +489,7 @@ class HydroImpedanceVectorEnv(VectorEnv):
             seeds = list(seed)
         for i, s in enumerate(seeds):
             rng, _ = seeding.np_random(s)
-            self.core.reset_env(i, rng)
+            self.core.reset_env(i, rng, preference=prefs[i])
         self._autoreset[:] = False
         self._reset_done = True
         return self.core.observe(), {}

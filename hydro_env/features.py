@@ -57,14 +57,19 @@ _BOUNDS = {"V_c": (0, 1), "dF_c": (-1, 1), "abs_dF_c_dt": (0, 1), "velocity_erro
            "prev_action_B": (-1, 1), "time": (0, 1), "acceleration_command": (-1, 1),
            "band_ratio_lp": (-10, 10), "band_excess_lp": (0, 9),
            "velocity_error_lp": (-10, 10), "adjustment_lp": (-10, 10), "force_rate": (-1, 1),
-           "disturbance_estimate": (-1, 1)}
+           "disturbance_estimate": (-1, 1), "preference": (0, 1)}
 assert set(_BOUNDS) == set(OBS.names)
 
 _INSTANT = OBS.names[:OBS.names.index("acceleration_command") + 1]
 #: The slots of each observation kind, in order.
+_HISTORY = tuple(n for n in _INSTANT if n != "time") + HISTORY_ENTRIES
 OBSERVATIONS: dict[str, tuple[str, ...]] = {
     "instant": _INSTANT,
-    "history": tuple(n for n in _INSTANT if n != "time") + HISTORY_ENTRIES,
+    "history": _HISTORY,
+    # the conditioned kinds: the same, then the episode's preference lambda in [0, 1]
+    # (EnvConfig.preference; "random" draws it per episode)
+    "instant+preference": _INSTANT + ("preference",),
+    "history+preference": _HISTORY + ("preference",),
 }
 
 

@@ -33,7 +33,12 @@ from .formulas import band_half_width, band_violation, floored_half_width
 
 METRIC_NAMES = ("velocity_rmse_mm_s", "velocity_rmse_adjusted_mm_s", "force_violation_rms_kN",
                 "force_violation_peak_kN", "time_out_of_band_frac", "valve_rms_V", "total_cost",
-                "constraint_cost", "constraint_rate")
+                "constraint_cost", "constraint_rate", "velocity_term", "force_term",
+                "action_term", "penalty_term")
+#: The metrics the cost is a weighted sum of, each a mean per step without its weight
+#: (:func:`cost_at`): total_cost = w_v*velocity_term + w_F*force_term + w_a*action_term +
+#: penalty_term.
+TERM_NAMES = ("velocity_term", "force_term", "action_term", "penalty_term")
 
 #: Budgets of the constraint, in constraint cost per 1000 steps (the metric
 #: ``constraint_rate``): an episode satisfies budget b when the sum of its steps'
@@ -192,7 +197,11 @@ def episode_metrics(traces: Mapping[str, np.ndarray], delta_frac: float, v_ref: 
     sums = {"n": float(e_v.size), "ev2": float(np.sum(e_v**2)), "eadj2": float(np.sum(e_adj**2)),
             "viol2": float(np.sum(viol**2)), "viol_max": float(np.max(viol)),
             "n_out": float(np.sum(viol > 0.0)), "u2": float(np.sum(tr["valve"] ** 2)),
-            "steps": e_v.size / ticks_per_step, "constraint": constraint}
+            "steps": e_v.size / ticks_per_step, "constraint": constraint,
+            "velocity_term": float(np.sum(saturate((e_v / v_ref) ** 2, weights.saturation)))
+            / ticks_per_step,
+            "action_term": float(np.sum(np.broadcast_to(action_change_sq, e_v.shape))),
+            "penalty": 0.0}
     return metrics_from_sums(sums, float(np.mean(cost)))
 
 
@@ -202,8 +211,10 @@ def metrics_from_sums(sums: Mapping[str, float], cost: float) -> EpisodeMetrics:
     ``sums`` holds ``n`` (ticks), ``ev2``, ``eadj2`` and ``viol2`` (sums of the squared
     velocity error, adjusted-velocity error and band violation), ``viol_max``, ``n_out``
     (ticks out of the band), ``u2`` (sum of the squared valve command), ``steps`` (the
-    scheduler's decisions) and ``constraint`` (the sum over the steps of each step's
-    constraint cost ``info["cost"]``, the mean over its ticks of rho((viol/delta)^2)); the
+    scheduler's decisions), ``constraint`` (the sum over the steps of each step's
+    constraint cost ``info["cost"]``, the mean over its ticks of rho((viol/delta)^2)),
+    ``velocity_term`` (the same of rho((e_v/v_ref)^2)), ``action_term`` (the sum of the
+    squared action changes) and ``penalty`` (the termination penalty paid); the
     compiled kernel accumulates the same sums (``hydro_env._kernel.score_ticks`` and
     ``_report``). ``cost`` is the mean per-tick cost (``total_cost``).
 
@@ -224,4 +235,19 @@ def metrics_from_sums(sums: Mapping[str, float], cost: float) -> EpisodeMetrics:
         "total_cost": cost,
         "constraint_cost": sums["constraint"],
         "constraint_rate": 1000.0 * sums["constraint"] / steps,
+        "velocity_term": sums["velocity_term"] / steps,
+        "force_term": sums["constraint"] / steps,
+        "action_term": sums["action_term"] / steps,
+        "penalty_term": sums["penalty"] / steps,
     })
+
+
+def cost_at(metrics: Mapping[str, float], preference: float, w_a: float = RewardWeights.w_a
+            ) -> float:
+    """An episode's total cost under another preference lambda (weights
+    ``hydro_env.config.weights_of``): 2(1 - lambda)*velocity_term + 2*lambda*force_term +
+    w_a*action_term + penalty_term. The episode itself does not depend on the weights, so
+    one run gives its cost at every preference."""
+    return (2.0 * (1.0 - preference) * metrics["velocity_term"]
+            + 2.0 * preference * metrics["force_term"] + w_a * metrics["action_term"]
+            + metrics["penalty_term"])

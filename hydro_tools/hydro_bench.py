@@ -46,7 +46,13 @@ import numpy as np
 from tqdm import tqdm
 
 from hydro_env.agents.shipped import SHIPPED_MODELS as SHIPPED
-from hydro_env.metrics import CONSTRAINT_BUDGETS, METRIC_NAMES, budget_column, within_budget
+from hydro_env.metrics import (
+    CONSTRAINT_BUDGETS,
+    METRIC_NAMES,
+    TERM_NAMES,
+    budget_column,
+    within_budget,
+)
 from hydro_env.policy import Policy
 from hydro_env.scenario import builtin_scenarios
 from hydro_env.tools.outdir import OneLineParser, path_is
@@ -221,7 +227,7 @@ def summarize(rows: list[dict[str, Any]], policies: list[str], progress: bool = 
                   disable=not progress):
         mine = [r for r in rows if r["policy"] == p]
         row: dict[str, Any] = {"policy": p, "episodes": len(mine)}
-        for m in METRIC_NAMES:
+        for m in SUMMARY_METRICS:
             mean, lo, hi = bootstrap_ci([r[m] for r in mine])
             row[m], row[f"{m}_ci_low"], row[f"{m}_ci_high"] = mean, lo, hi
         row["total_cost_iqm"], row["total_cost_iqm_ci_low"], row["total_cost_iqm_ci_high"] = bootstrap_iqm(
@@ -253,8 +259,11 @@ def _off_count(rows: list[dict[str, Any]], policy: str) -> tuple[int, int]:
 
 
 #: Columns of the summary table, in order (each with its 95 % CI).
+#: The metrics the summary has a mean and CI of (the cost's unweighted terms stay in
+#: metrics.csv, where hydro_env.metrics.cost_at turns them into any preference's cost).
+SUMMARY_METRICS = tuple(m for m in METRIC_NAMES if m not in TERM_NAMES)
 SUMMARY_COLUMNS = ("score", "total_cost", "total_cost_iqm",
-                   *[m for m in METRIC_NAMES if m != "total_cost"],
+                   *[m for m in SUMMARY_METRICS if m != "total_cost"],
                    *[budget_column(b) for b in CONSTRAINT_BUDGETS])
 #: The summary columns where higher is better (lower is, in every other one).
 HIGHER_IS_BETTER = ("score", *[budget_column(b) for b in CONSTRAINT_BUDGETS])

@@ -45,6 +45,12 @@ TEST_SEEDS = tuple(range(10000, 10500))
 TEST_NOISE_SEEDS = (100, 101, 102, 103)
 #: Seeds of the draws of each family of the shift suite.
 SHIFT_SEEDS = tuple(range(71000, 71032))
+#: The benchmark's preferences lambda (hydro_env.config.weights_of: w_v = 2(1 - lambda),
+#: w_F = 2 lambda), from velocity first to force first; 0.5 is the default weighting.
+PREFERENCES = (0.1, 0.25, 0.5, 0.75, 0.9)
+#: A preference is *open* when oracle_const costs at most this fraction of best_fixed's
+#: cost on test: there is something to schedule.
+OPEN_RATIO = 0.85
 #: The shift suite's scenario families (``configs/shift/<name>.yaml``), in report order.
 SHIFT_FAMILIES = ("load_ramps", "chirps", "step_sequences", "velocity_shapes", "fast",
                   "slow_heavy", "slow_light", "plant_spread", "noise_x2", "disturbances")

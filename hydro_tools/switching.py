@@ -25,9 +25,30 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--grid-b", type=int, default=13, help="log points along b_c (>= 2)")
     p.add_argument("--seeds", type=int, default=len(TUNING_SEEDS), help="train draws")
     p.add_argument("--sweeps", type=int, default=3, help="coordinate sweeps at most")
-    p.add_argument("--out", type=Path, default=Path("configs") / DEFAULT_PATH,
-                   help=f"output YAML (default configs/{DEFAULT_PATH})")
+    p.add_argument("--preference", type=float, default=None,
+                   help="tune for this trade-off lambda in [0, 1] (w_v = 2(1 - lambda), w_F = "
+                        "2 lambda), starting from its best_fixed in configs/preferences_tuning.yaml "
+                        "(default: the default weighting, from configs/best_fixed.yaml)")
+    p.add_argument("--out", type=Path, default=None,
+                   help=f"output YAML (default configs/{DEFAULT_PATH}, or with --preference "
+                        "configs/switching_preference_<lambda>.yaml)")
     a = p.parse_args(argv)
+    start = None
+    if a.preference is not None:
+        if not 0.0 <= a.preference <= 1.0:
+            p.error(f"--preference must be in [0, 1], got {a.preference:g}")
+        from hydro_env.yaml_files import config_dir, read_yaml
+
+        tuned = config_dir() / "preferences_tuning.yaml"
+        if not tuned.is_file():
+            p.error(f"{tuned} is missing: run python -m hydro_env.tools.preferences first")
+        rows = [r for r in read_yaml(tuned)["best_fixed"] if r["preference"] == a.preference]
+        if not rows:
+            p.error(f"--preference {a.preference:g} is not in {tuned}'s preference set")
+        start = (rows[0]["m_c"], rows[0]["b_c"], rows[0]["b_c"])
+    if a.out is None:
+        a.out = Path("configs") / (DEFAULT_PATH if a.preference is None
+                                   else f"switching_preference_{a.preference:g}.yaml")
     try:
         masses = [float(m) for m in a.masses.split(",") if m.strip()]
     except ValueError:
@@ -36,14 +57,20 @@ def main(argv: list[str] | None = None) -> int:
     if not masses or a.grid_b < 2 or not 1 <= a.seeds <= n or a.sweeps < 1:
         p.error(f"need masses, --grid-b >= 2, --seeds in 1..{n} and --sweeps >= 1")
     t0 = time.perf_counter()
-    result = tune(masses, a.grid_b, a.seeds, a.sweeps)
+    result = tune(masses, a.grid_b, a.seeds, a.sweeps, start=start, preference=a.preference)
     wall = time.perf_counter() - t0
     command = (f"python -m hydro_env.tools.switching --masses {a.masses} --grid-b {a.grid_b} "
-               f"--seeds {a.seeds} --sweeps {a.sweeps} --out {a.out}")
+               f"--seeds {a.seeds} --sweeps {a.sweeps}"
+               + (f" --preference {a.preference:g}" if a.preference is not None else "")
+               + f" --out {a.out}")
     header = ("# switching: b_c = b_over while F_L > F_Ld, b_under otherwise, m_c constant.\n"
               f"# Produced by: {command}\n"
-              f"# Tuned on train draws only, HydroImpedance-v1 defaults ({wall:.0f} s wall).\n")
-    write_yaml(a.out, header, {"command": command, **result})
+              "# Tuned on train draws only, HydroImpedance-v1 defaults"
+              + ("" if a.preference is None else f" at preference {a.preference:g}")
+              + f" ({wall:.0f} s wall).\n")
+    body = {"command": command, **({} if a.preference is None else {"preference": a.preference}),
+            **result}
+    write_yaml(a.out, header, body)
     print(f"switching: m_c = {result['m_c']:g}, b_over = {result['b_over']:g}, "
           f"b_under = {result['b_under']:g}, mean cost {result['total_cost']:.4g} ({wall:.0f} s); "
           f"wrote {a.out}")

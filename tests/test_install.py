@@ -242,10 +242,11 @@ USE_WITH_CHECKS = {
     "sb3": "import numpy as np\nassert model.num_timesteps >= 2000 and np.isfinite(mean)\n",
     "torchrl": "assert tuple(rollout.batch_size) == (8, 1000)\n",
     "cleanrl": "import numpy as np\nassert len(returns) >= 8 and np.all(np.isfinite(returns))\n",
+    "mo": "assert vector_reward.shape == (2,) and np.isfinite(reward)\n",
 }
 
 
-@pytest.mark.parametrize("name", ["sb3", "zoo", "torchrl", "cleanrl"])
+@pytest.mark.parametrize("name", ["sb3", "zoo", "torchrl", "cleanrl", "mo"])
 def test_readme_use_with_block_runs_in_the_clients_install(
         installed: tuple[Path, Path, dict[str, str]], name: str, tmp_path: Path) -> None:
     """Every "Use with" block of the README, as written, in the venv of the wheel and

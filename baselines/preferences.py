@@ -1,0 +1,97 @@
+"""The baselines at every preference of the benchmark's set, from one grid run each.
+
+The trade-off lambda only weighs an episode (hydro_env.config.weights_of): the episode
+and its unweighted cost terms are the same at every preference, so one run of the
+11 x 25 constant grid over a set of episodes gives every constant's cost at every
+preference (:func:`hydro_env.metrics.cost_at`). From the ``train`` tuning draws it gives
+``best_fixed`` per preference; from a reporting suite (``test``, ``shift``) it gives
+``oracle_const`` per preference (the best constant of each episode, in hindsight) and
+what each preference's ``best_fixed`` costs there.
+
+    python -m hydro_env.tools.preferences --suite tuning   # configs/preferences_tuning.yaml
+    python -m hydro_env.tools.preferences --suite test     # configs/preferences_test.yaml
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from typing import Any
+
+import numpy as np
+
+from hydro_env.action import ActionMap
+from hydro_env.metrics import RewardWeights
+from hydro_env.tools.protocol import PREFERENCES, Suite, scenario_label
+
+from .grid import constant_actions, grid_metrics, wide_pairs
+from .oracle import GRID_B, GRID_M
+
+#: The metrics one grid run keeps per (episode, grid point): the cost's unweighted terms
+#: and the two objectives.
+KEPT = ("velocity_term", "force_term", "action_term", "penalty_term", "velocity_rmse_mm_s",
+        "force_violation_rms_kN")
+
+
+def costs_at(res: dict[str, np.ndarray], preference: float,
+             w_a: float = RewardWeights.w_a) -> np.ndarray:
+    """Each (episode, grid point)'s total cost at ``preference``, from one run's terms
+    (:func:`hydro_env.metrics.cost_at`, on arrays)."""
+    return (2.0 * (1.0 - preference) * res["velocity_term"] + 2.0 * preference * res["force_term"]
+            + w_a * res["action_term"] + res["penalty_term"])
+
+
+def grid_run(entries: Suite, n_m: int = GRID_M, n_b: int = GRID_B, progress: bool = True
+             ) -> tuple[list[tuple[float, float]], list[tuple[str, int]], dict[str, np.ndarray]]:
+    """The constant grid on every episode of ``entries``: its (m_c, b_c) points, the
+    episodes (scenario label, seed), and :data:`KEPT` as (episodes, points) arrays."""
+    amap = ActionMap.named("wide")
+    pairs = wide_pairs(amap, n_m, n_b)
+    actions = constant_actions(pairs, amap)
+    episodes: list[tuple[str, int]] = []
+    parts: dict[str, list[np.ndarray]] = {k: [] for k in KEPT}
+    for scenario, seeds in entries:
+        label = scenario_label(scenario)
+        res = grid_metrics(scenario, list(seeds), actions, progress=progress,
+                           desc=f"constant grid, {label}")
+        episodes += [(label, int(s)) for s in seeds]
+        for k in KEPT:
+            parts[k].append(res[k])
+    return pairs, episodes, {k: np.concatenate(v) for k, v in parts.items()}
+
+
+def best_fixed_per_preference(pairs: Sequence[tuple[float, float]], res: dict[str, np.ndarray],
+                              preferences: Sequence[float] = PREFERENCES) -> list[dict[str, Any]]:
+    """Per preference, the constant of lowest mean cost over the run's episodes (the first
+    in grid order on ties), with that cost and its two objectives."""
+    out = []
+    for lam in preferences:
+        mean = costs_at(res, lam).mean(axis=0)
+        j = int(np.argmin(mean))
+        out.append({"preference": float(lam), "m_c": pairs[j][0], "b_c": pairs[j][1],
+                    "total_cost": float(mean[j]),
+                    "velocity_rmse_mm_s": float(res["velocity_rmse_mm_s"][:, j].mean()),
+                    "force_violation_rms_kN": float(res["force_violation_rms_kN"][:, j].mean())})
+    return out
+
+
+def suite_per_preference(pairs: Sequence[tuple[float, float]], episodes: Sequence[tuple[str, int]],
+                         res: dict[str, np.ndarray], best_fixed: Sequence[dict[str, Any]]
+                         ) -> list[dict[str, Any]]:
+    """Per preference of ``best_fixed`` (its tuned constants): on the run's episodes, each
+    episode's ``oracle_const`` (best constant in hindsight, its cost) and the cost of that
+    preference's ``best_fixed``, and their means."""
+    index = {(float(m), float(b)): j for j, (m, b) in enumerate(pairs)}
+    out = []
+    for bf in best_fixed:
+        lam = bf["preference"]
+        cost = costs_at(res, lam)
+        best = np.argmin(cost, axis=1)
+        j = index[(float(bf["m_c"]), float(bf["b_c"]))]
+        rows = [{"scenario": sc, "seed": seed, "m_c": pairs[int(k)][0], "b_c": pairs[int(k)][1],
+                 "total_cost": float(cost[i, k]), "best_fixed_cost": float(cost[i, j])}
+                for i, ((sc, seed), k) in enumerate(zip(episodes, best, strict=True))]
+        oracle = float(np.mean([r["total_cost"] for r in rows]))
+        fixed = float(np.mean([r["best_fixed_cost"] for r in rows]))
+        out.append({"preference": lam, "oracle_const": oracle, "best_fixed": fixed,
+                    "ratio": oracle / fixed, "episodes": rows})
+    return out

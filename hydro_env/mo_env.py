@@ -1,0 +1,73 @@
+"""The multi-objective environment ``mo-hydro-impedance-v1``, in MO-Gymnasium's convention.
+
+MO-Gymnasium (and MORL-Baselines on top of it) expects the environment class itself to
+return a vector reward and to carry ``reward_space`` and ``reward_dim``; it is not a
+wrapper. :class:`HydroImpedanceMOEnv` is :class:`~hydro_env.env.HydroImpedanceEnv` with
+that reward, registered as ``mo-hydro-impedance-v1`` (``gym.make`` it, or
+``mo_gymnasium.make``, which is the same registry).
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+from gymnasium import spaces
+
+from .config import EnvConfig
+from .env import HydroImpedanceEnv
+from .metrics import RewardWeights
+
+#: The discount the project's agents train with (configs/agents/ppo.yaml's gamma), the one
+#: MORL results on this environment should use to be comparable.
+GAMMA = 0.99
+
+
+class HydroImpedanceMOEnv(HydroImpedanceEnv):
+    """``HydroImpedance-v1`` with a two-objective reward.
+
+    ## Rewards
+
+    ``step`` returns the vector ``[r_velocity, r_force]`` (float32): the negated mean
+    over the step's ticks of rho((e_v/v_ref)^2) and of rho((viol/delta)^2), the two terms
+    of the scalar env's reward *without* their weights, each in [-25, 0] with the bounded
+    shape (``reward_space``). A preference is the weight vector ``(w_v, w_F)``: with
+    MO-Gymnasium's ``LinearReward(env, weight=np.array([w_v, w_F]))`` the scalar reward
+    is that of ``HydroImpedance-v1`` with those weights, less the two parts that lie
+    outside the preference and are the same for every one: the action-change term
+    ``-w_a*|a - a_prev|^2`` and, on a terminating step, ``-termination_penalty``. Their
+    sum is ``info["reward_outside"]`` on every step, so ``LinearReward``'s reward plus it
+    is the scalar env's. The weights ``w_v``, ``w_F`` and ``preference`` are the MO
+    algorithm's: passing them is a ``TypeError``.
+
+    Everything else (observation, action, dynamics, starting state, episode end, the
+    other arguments, ``info``) is ``HydroImpedance-v1``'s.
+
+    ## Version History
+
+    - v1: first version, on ``HydroImpedance-v1``.
+    """
+
+    def __init__(self, *, config: EnvConfig | None = None, render_mode: str | None = None,
+                 **overrides: Any) -> None:
+        taken = sorted({"w_v", "w_F", "preference"} & set(overrides))
+        if taken:
+            raise TypeError(f"mo-hydro-impedance-v1 takes no {taken}: the preference is the MO "
+                            "algorithm's weight vector over the two objectives")
+        cfg = EnvConfig.make(config, **overrides)
+        if (cfg.w_v, cfg.w_F, cfg.preference) != (RewardWeights.w_v, RewardWeights.w_F, None):
+            raise ValueError("mo-hydro-impedance-v1 needs a config with w_v = w_F = 1 and no "
+                             "preference: the objectives are the unweighted terms")
+        super().__init__(config=cfg, render_mode=render_mode)
+        bound = self.core.weights.saturation  # 0: the unbounded quadratic
+        low = -bound if bound > 0 else -np.inf
+        self.reward_space = spaces.Box(low=np.array([low, low], dtype=np.float32),
+                                       high=np.zeros(2, dtype=np.float32), dtype=np.float32)
+        self.reward_dim = 2
+
+    def step(self, action: np.ndarray) -> tuple[np.ndarray, np.ndarray, bool, bool,
+                                                 dict[str, Any]]:
+        obs, reward, terminated, truncated, info = super().step(action)
+        r_v, r_f = info["reward_velocity"], info["reward_force"]  # w_v = w_F = 1
+        info["reward_outside"] = float(reward) - r_v - r_f
+        return obs, np.array([r_v, r_f], dtype=np.float32), terminated, truncated, info

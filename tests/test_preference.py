@@ -1,0 +1,155 @@
+"""The trade-off as an input: EnvConfig.preference, the conditioned observation, the cost at
+any preference from one run, and the MO-Gymnasium environment."""
+
+from __future__ import annotations
+
+import warnings
+
+import gymnasium as gym
+import numpy as np
+import pytest
+from gymnasium.utils.env_checker import check_env
+
+import hydro_env
+from hydro_env import EnvConfig, HydroImpedanceEnv, HydroImpedanceVectorEnv
+from hydro_env.baselines import FuzzyScheduler
+from hydro_env.config import PREFERENCE_DRAW, preference_of, weights_of
+from hydro_env.evaluation import episode_metrics_batch
+from hydro_env.metrics import METRIC_NAMES, TERM_NAMES, cost_at, metrics_from_sums
+
+
+def _rollout(env: gym.Env, seed: int, steps: int = 300) -> tuple[list[float], list[np.ndarray]]:
+    obs, _ = env.reset(seed=seed)
+    fuzzy, rewards, seen = FuzzyScheduler(), [], [obs]
+    for _ in range(steps):
+        obs, r, term, trunc, _ = env.step(fuzzy.predict(obs)[0])
+        rewards.append(float(r))
+        seen.append(obs)
+        if term or trunc:
+            break
+    return rewards, seen
+
+
+def test_the_preference_sets_the_two_weights_and_half_is_the_default() -> None:
+    assert weights_of(0.5) == (1.0, 1.0) and weights_of(0.2) == (1.6, 0.4)
+    assert preference_of(*weights_of(0.3)) == pytest.approx(0.3) and preference_of(0, 0) == 0.5
+    assert EnvConfig(preference=0.2).weights().w_F == pytest.approx(0.4)
+    # the default weighting, written as a preference, is the same environment
+    a, _ = _rollout(gym.make("HydroImpedance-v1", preference=0.5), 4)
+    b, _ = _rollout(gym.make("HydroImpedance-v1"), 4)
+    assert a == b
+    # another preference: the same episode (the weights only weigh it), another reward
+    c, _ = _rollout(gym.make("HydroImpedance-v1", preference=0.9), 4)
+    assert len(c) == len(b) and c != b
+
+
+@pytest.mark.parametrize("kwargs,match", [
+    ({"preference": 1.5}, "preference must be a number in \\[0, 1\\]"),
+    ({"preference": "sometimes"}, "'random'"),
+    ({"preference": True}, "preference must be a number"),
+    ({"preference": 0.3, "w_F": 2.0}, "give one or the other"),
+])
+def test_a_bad_preference_is_refused_naming_it(kwargs: dict, match: str) -> None:
+    with pytest.raises(ValueError, match=match):
+        gym.make("HydroImpedance-v1", **kwargs)
+
+
+def test_the_conditioned_observation_shows_the_episodes_preference() -> None:
+    env = gym.make("HydroImpedance-v1", observation="instant+preference", preference="random")
+    assert env.observation_space.shape == (14,)
+    check_env(env.unwrapped)
+    drawn = [env.reset(seed=s)[0][-1] for s in range(200)]
+    assert PREFERENCE_DRAW[0] <= min(drawn) and max(drawn) <= PREFERENCE_DRAW[1]
+    assert np.std(drawn) > 0.2  # uniform over [0.05, 0.95]: std 0.26
+    assert env.reset(seed=0)[0][-1] == env.reset(seed=0)[0][-1]  # from np_random
+    obs, _ = env.reset(seed=0, options={"preference": 0.8})
+    assert obs[-1] == pytest.approx(0.8)
+    # the episode's weights are the observed preference's: its reward is that env's
+    fixed = gym.make("HydroImpedance-v1", observation="instant+preference", preference=0.8)
+    assert fixed.reset(seed=0)[0][-1] == pytest.approx(0.8)
+    for _ in range(20):
+        a = np.array([0.3, -0.2], np.float32)
+        o1, r1, *_ = env.step(a)
+        o2, r2, *_ = fixed.step(a)
+        assert r1 == r2 and np.array_equal(o1, o2)
+    # without a preference the entry is the default weighting's, 0.5
+    assert gym.make("HydroImpedance-v1", observation="history+preference").reset(
+        seed=0)[0][-1] == 0.5
+    with pytest.raises(ValueError, match="the only option is 'preference'"):
+        env.reset(options={"weights": 1})
+    with pytest.raises(ValueError, match="in \\[0, 1\\]"):
+        env.reset(options={"preference": 2.0})
+
+
+def test_the_vector_env_takes_one_preference_per_environment() -> None:
+    venv = HydroImpedanceVectorEnv(3, observation="instant+preference", preference="random")
+    obs, _ = venv.reset(seed=0, options={"preference": [0.1, 0.5, 0.9]})
+    np.testing.assert_allclose(obs[:, -1], [0.1, 0.5, 0.9], rtol=1e-6)
+    obs, _ = venv.reset(seed=0, options={"preference": 0.25})
+    np.testing.assert_allclose(obs[:, -1], 0.25, rtol=1e-6)
+    with pytest.raises(ValueError, match="one per environment"):
+        venv.reset(seed=0, options={"preference": [0.1, 0.5]})
+
+
+def test_one_run_gives_the_cost_at_every_preference() -> None:
+    """The weights do not change the episode: cost_at over one run's unweighted terms is
+    the total cost of a run at another preference."""
+    seeds = list(range(1000, 1012))
+    base = episode_metrics_batch(FuzzyScheduler(), "train", seeds)
+    assert set(TERM_NAMES) <= set(METRIC_NAMES)
+    for lam in (0.0, 0.1, 0.5, 0.9, 1.0):
+        at = episode_metrics_batch(FuzzyScheduler(), "train", seeds, preference=lam)
+        for b, m in zip(base, at, strict=True):
+            assert cost_at(b, lam) == pytest.approx(m["total_cost"], rel=1e-12)
+            assert b["velocity_rmse_mm_s"] == m["velocity_rmse_mm_s"]
+    # the termination penalty is outside the preference: the same at every one
+    sums = {"n": 10.0, "ev2": 0.0, "eadj2": 0.0, "viol2": 0.0, "viol_max": 0.0, "n_out": 0.0,
+            "u2": 0.0, "steps": 4.0, "constraint": 2.0, "velocity_term": 6.0,
+            "action_term": 1.0, "penalty": 100.0}
+    m = metrics_from_sums(sums, 0.0)
+    assert m["penalty_term"] == 25.0 and m["force_term"] == 0.5 and m["velocity_term"] == 1.5
+    assert cost_at(m, 0.25) == pytest.approx(1.5 * 1.5 + 0.5 * 0.5 + 0.01 * 0.25 + 25.0)
+
+
+def test_the_mo_env_passes_the_checker_and_linear_reward_gives_the_scalar_reward() -> None:
+    mo = pytest.importorskip("mo_gymnasium", reason="the mo extra: pip install -e '.[mo]'")
+    from mo_gymnasium.wrappers import LinearReward
+
+    env = mo.make(hydro_env.MO_ENV_ID)
+    assert env.unwrapped.reward_dim == 2 and env.unwrapped.reward_space.shape == (2,)
+    with warnings.catch_warnings(record=True) as seen:
+        warnings.simplefilter("always")
+        check_env(env.unwrapped)
+    # the one warning: Gymnasium's checker expects a scalar reward, MO-Gymnasium a vector
+    assert all("must be a float" in str(w.message) for w in seen), [str(w.message) for w in seen]
+    for w_v, w_F in ((1.0, 1.0), (1.6, 0.4), (0.2, 1.8)):
+        lin = LinearReward(mo.make(hydro_env.MO_ENV_ID, scenario="paper_fig11"),
+                           weight=np.array([w_v, w_F]))
+        ref = gym.make("HydroImpedance-v1", scenario="paper_fig11", w_v=w_v, w_F=w_F)
+        lin.reset(seed=0)
+        ref.reset(seed=0)
+        rng = np.random.default_rng(0)
+        for _ in range(200):
+            a = rng.uniform(-1, 1, 2).astype(np.float32)
+            _, r, *_, info = lin.step(a)
+            _, r_ref, *_ = ref.step(a)
+            space = lin.unwrapped.reward_space
+            assert space.contains(info["vector_reward"])
+            assert r + info["reward_outside"] == pytest.approx(r_ref, rel=1e-6, abs=1e-6)
+    with pytest.raises(TypeError, match="takes no \\['w_F'\\]"):
+        gym.make(hydro_env.MO_ENV_ID, w_F=2.0)
+
+
+def test_the_mo_env_is_the_scalar_env_in_everything_but_the_reward() -> None:
+    from hydro_env.mo_env import HydroImpedanceMOEnv
+
+    mo_env, env = HydroImpedanceMOEnv(scenario="paper_fig12"), HydroImpedanceEnv(scenario="paper_fig12")
+    o1, _ = mo_env.reset(seed=5)
+    o2, _ = env.reset(seed=5)
+    np.testing.assert_array_equal(o1, o2)
+    for _ in range(50):
+        o1, r, *_, i1 = mo_env.step(np.zeros(2, np.float32))
+        o2, s, *_, i2 = env.step(np.zeros(2, np.float32))
+        np.testing.assert_array_equal(o1, o2)
+        assert r.shape == (2,) and r.dtype == np.float32
+        assert float(r.sum()) == pytest.approx(s - i2["reward_action"], rel=1e-6, abs=1e-6)
