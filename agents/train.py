@@ -36,7 +36,7 @@ from hydro_env._startup import deferred_sigint
 from hydro_env.config import EnvConfig
 from hydro_env.policy import Policy
 from hydro_env.tools.outdir import OneLineParser, OutputError
-from hydro_env.tools.protocol import PAPER_LOAD_FIGS, VALIDATION_SEEDS
+from hydro_env.tools.protocol import PAPER_LOAD_FIGS, PREFERENCES, VALIDATION_SEEDS
 from hydro_env.yaml_files import config_dir, read_yaml
 
 from .scheduler import (
@@ -663,20 +663,50 @@ class TrainSpec:
         observation kind), so that validation and every later evaluation use the same one."""
         return {"observation": EnvConfig.observation, **dict(self.config.get("env_kwargs") or {})}
 
+    @property
+    def preferences(self) -> tuple[float, ...]:
+        """The preferences a run is validated at: the benchmark's set for a conditioned
+        observation (``"+preference"``: one network for every preference), else none (the
+        protocol's default weighting)."""
+        return PREFERENCES if self.env_kwargs["observation"].endswith("+preference") else ()
+
     def validate(self, policy: Policy) -> list[dict[str, float]]:
         """The validation episodes' metrics of ``policy``, with the run's interface
         (observation, action range, step) and the protocol's cost, whatever reward the run
-        trains on."""
-        return validation_metrics(policy, self.validation_train_seeds, self.validation_paper,
-                                  **interface_kwargs(self.env_kwargs))
+        trains on. A conditioned run's: the suite at each of :attr:`preferences` in turn
+        (the observation showing it), so that their mean is the mean over the preferences."""
+        kwargs = interface_kwargs(self.env_kwargs)
+        if not self.preferences:
+            return validation_metrics(policy, self.validation_train_seeds, self.validation_paper,
+                                      **kwargs)
+        return [m for lam in self.preferences
+                for m in validation_metrics(policy, self.validation_train_seeds,
+                                            self.validation_paper, preference=lam, **kwargs)]
 
     def checked(self, policy: Policy) -> dict[str, Any]:
-        """The validation summary of ``policy``, with the figures a constant dominates."""
+        """The validation summary of ``policy``, with the figures a constant dominates (a
+        conditioned run's: at the default weighting's block, preference 0.5)."""
         metrics = self.validate(policy)
         res: dict[str, Any] = _summary(metrics)
-        res["figures_dominated"] = dominated_figures(metrics, self.validation_paper,
+        block = metrics
+        if self.preferences:
+            n = len(metrics) // len(self.preferences)
+            k = self.preferences.index(0.5) if 0.5 in self.preferences else 0
+            block = metrics[k * n:(k + 1) * n]
+        res["figures_dominated"] = dominated_figures(block, self.validation_paper,
                                                      interface_kwargs(self.env_kwargs))
         return res
+
+    def best_fixed(self) -> Policy:
+        """The selection's bar: ``best_fixed``, or for a conditioned run ``best_fixed`` of
+        each preference (hydro_env.baselines.preferences.PreferenceTable)."""
+        from hydro_env.baselines import load_best_fixed
+
+        if not self.preferences:
+            return load_best_fixed(action_range=self.env_kwargs.get("action_range", "wide"))
+        from hydro_env.baselines.preferences import load_preference_table
+
+        return load_preference_table(action_range=self.env_kwargs.get("action_range", "wide"))
 
 
 def sidecar_record(spec: TrainSpec, fuzzy_val: dict[str, float],
@@ -738,13 +768,13 @@ def _train_into(work: Path, folder: Any, spec: TrainSpec) -> dict[str, Any]:
     from stable_baselines3.common.callbacks import CallbackList
     from stable_baselines3.common.vec_env import VecNormalize
 
-    from hydro_env.baselines import FuzzyScheduler, load_best_fixed
+    from hydro_env.baselines import FuzzyScheduler
 
     torch.set_num_threads(max(1, int(os.environ.get("HYDRO_TORCH_THREADS", "1"))))
     model, venv = build_model(spec, work)
     vn = venv if isinstance(venv, VecNormalize) else None
     fuzzy_val = _summary(spec.validate(FuzzyScheduler()))
-    best_fixed_val = _summary(spec.validate(load_best_fixed()))  # the selection's bar
+    best_fixed_val = _summary(spec.validate(spec.best_fixed()))  # the selection's bar
     meta = sidecar_record(spec, fuzzy_val, best_fixed_val)
     t0 = time.perf_counter()
     validation = ValidationCallback(work, meta, spec.eval_freq, spec.checked,

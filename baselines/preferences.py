@@ -95,3 +95,46 @@ def suite_per_preference(pairs: Sequence[tuple[float, float]], episodes: Sequenc
         out.append({"preference": lam, "oracle_const": oracle, "best_fixed": fixed,
                     "ratio": oracle / fixed, "episodes": rows})
     return out
+
+
+class PreferenceTable:
+    """A constant per preference, chosen by the preference the observation shows (its last
+    entry, in the ``"+preference"`` observation kinds): the nearest preference of the
+    table. ``best_fixed`` at every preference, as one deployable policy.
+
+    Args:
+        rows: ``{"preference", "m_c", "b_c"}`` mappings (``best_fixed`` of
+            ``configs/preferences_tuning.yaml``).
+        action_range: the environment's action range.
+    """
+
+    def __init__(self, rows: Sequence[dict[str, Any]],
+                 action_range: str | ActionMap = "wide") -> None:
+        if not rows:
+            raise ValueError("PreferenceTable needs at least one preference")
+        amap = ActionMap.named(action_range) if isinstance(action_range, str) else action_range
+        self.preferences = np.array([float(r["preference"]) for r in rows])
+        self.actions = np.array([amap.to_action(float(r["m_c"]), float(r["b_c"])) for r in rows],
+                                dtype=np.float32)
+
+    def predict(self, observation: np.ndarray, state: Any = None, episode_start: Any = None,
+                deterministic: bool = True) -> tuple[np.ndarray, Any]:
+        """The action of the constant of the preference nearest the observation's last entry."""
+        obs = np.asarray(observation, dtype=np.float64)
+        lam = obs[..., -1]
+        k = np.argmin(np.abs(lam[..., None] - self.preferences), axis=-1)
+        return self.actions[k].copy(), state
+
+
+def load_preference_table(path: str | None = None, action_range: str | ActionMap = "wide"
+                          ) -> PreferenceTable:
+    """``best_fixed`` per preference, stored by ``python -m hydro_env.tools.preferences``."""
+    from pathlib import Path
+
+    from hydro_env.yaml_files import config_dir, read_yaml
+
+    p = Path(path) if path is not None else config_dir() / "preferences_tuning.yaml"
+    if not p.is_file():
+        raise FileNotFoundError(f"{p}: no per-preference table; run python -m "
+                                "hydro_env.tools.preferences --suite tuning")
+    return PreferenceTable(read_yaml(p)["best_fixed"], action_range)

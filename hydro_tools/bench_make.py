@@ -84,6 +84,8 @@ def main(argv: list[str] | None = None) -> int:
     rows = []
     for k in range(1, a.runs + 1):
         log = a.dir / "build" / "bench" / f"make_{a.target}_{k}.log"
+        print(f"run {k} of {a.runs}: make {a.target}" + (" beside a CPU-bound job" if a.busy else "")
+              + f", its output in {log} (minutes)", file=sys.stderr, flush=True)
         try:
             wall, last = run_target(a.dir, a.target, log, a.busy)
         except RuntimeError as exc:

@@ -699,13 +699,52 @@ def test_a_second_concurrent_training_is_refused(tmp_path: Path) -> None:
     assert code == 0 and (tmp_path / "run" / "model.zip").is_file() and not lock.exists()
 
 
-@pytest.mark.parametrize("algo", ["ppo", "sac", "td3"])
-def test_every_shipped_agent_config_passes_its_own_check(algo: str) -> None:
-    """hydro-train's default config of each algorithm is accepted as it ships."""
+@pytest.mark.parametrize("name", ["ppo", "sac", "td3", "ppo_preference"])
+def test_every_shipped_agent_config_passes_its_own_check(name: str) -> None:
+    """Each config of configs/agents/ (named <algo> or <algo>_<variant>) is accepted as it
+    ships."""
     from hydro_env.agents.train import check_config, load_agent_config
+    from hydro_env.yaml_files import config_dir
 
-    cfg, where = load_agent_config(algo)
+    assert sorted(p.stem for p in (config_dir() / "agents").glob("*.yaml")) == sorted(
+        ["ppo", "sac", "td3", "ppo_preference"])
+    algo = name.split("_")[0]
+    cfg, where = load_agent_config(algo, config_dir() / "agents" / f"{name}.yaml")
     check_config(algo, cfg, where)
+
+
+def test_a_conditioned_run_validates_over_the_preferences_and_reads_its_own(
+        tmp_path: Path) -> None:
+    """A "+preference" run: validation at every preference of the set against best_fixed
+    of each; the trained policy's action depends on the preference it is shown."""
+    from hydro_env.tools.protocol import PREFERENCES
+
+    cfg = tiny_config(tmp_path, "ppo", env_kwargs={"observation": "instant+preference",
+                                                   "preference": "random"})
+    out = tmp_path / "run"
+    train("ppo", cfg, timesteps=512, out=out, **FAST)
+    side = read_yaml(out / "model.yaml")
+    assert side["env_kwargs"]["observation"] == "instant+preference"
+    sched = load_scheduler(out / "model.zip")
+    env = HydroImpedanceEnv(observation="instant+preference", preference=0.1, scenario="paper_fig11")
+    obs, _ = env.reset(seed=0)
+    for _ in range(30):
+        obs, *_ = env.step(sched.predict(obs)[0])
+    shown = {lam: sched.predict(np.concatenate([obs[:-1], [lam]]).astype(np.float32))[0]
+             for lam in PREFERENCES}
+    assert len({tuple(a) for a in shown.values()}) == len(PREFERENCES)  # it reads it
+    # the bar: each preference's best_fixed, chosen by the preference the observation shows
+    from hydro_env.agents.train import TrainSpec, load_agent_config
+
+    config, where = load_agent_config("ppo", cfg)
+    spec = TrainSpec(algo="ppo", config=config, config_file=where, scenario="train", seed=0,
+                     n_envs=2, timesteps=64, eval_freq=256, validation_train_seeds=(5000,),
+                     validation_paper=())
+    assert spec.preferences == PREFERENCES
+    rows = spec.validate(spec.best_fixed())
+    assert len(rows) == len(PREFERENCES)
+    assert side["best_fixed_validation"]["total_cost"] == pytest.approx(
+        float(np.mean([r["total_cost"] for r in rows])), rel=1e-9)
 
 
 def test_select_reads_the_sidecars_of_earlier_versions(tmp_path: Path) -> None:

@@ -153,3 +153,53 @@ def test_the_mo_env_is_the_scalar_env_in_everything_but_the_reward() -> None:
         np.testing.assert_array_equal(o1, o2)
         assert r.shape == (2,) and r.dtype == np.float32
         assert float(r.sum()) == pytest.approx(s - i2["reward_action"], rel=1e-6, abs=1e-6)
+
+
+def _stored(name: str) -> dict:
+    from hydro_env.yaml_files import config_dir, read_yaml
+
+    return read_yaml(config_dir() / f"preferences_{name}.yaml")
+
+
+def test_the_stored_best_fixed_per_preference_reproduces_on_its_draws() -> None:
+    """Each preference's stored constant, run at that preference on the 200 tuning draws,
+    costs what the table says; at 0.5 it is configs/best_fixed.yaml's constant."""
+    from hydro_env.baselines import FixedImpedance
+    from hydro_env.tools.protocol import PREFERENCES, TUNING_SEEDS
+    from hydro_env.yaml_files import config_dir, read_yaml
+
+    table = _stored("tuning")
+    assert table["preferences"] == list(PREFERENCES)
+    for row in table["best_fixed"]:
+        ms = episode_metrics_batch(FixedImpedance(row["m_c"], row["b_c"]), "train",
+                                   list(TUNING_SEEDS), preference=row["preference"])
+        assert np.mean([m["total_cost"] for m in ms]) == pytest.approx(row["total_cost"], rel=1e-9)
+        assert np.mean([m["force_violation_rms_kN"] for m in ms]) == pytest.approx(
+            row["force_violation_rms_kN"], rel=1e-9)
+    half = next(r for r in table["best_fixed"] if r["preference"] == 0.5)
+    bf = read_yaml(config_dir() / "best_fixed.yaml")
+    assert (half["m_c"], half["b_c"], half["total_cost"]) == (bf["m_c"], bf["b_c"], bf["total_cost"])
+
+
+def test_the_preference_table_plays_each_preferences_constant() -> None:
+    from hydro_env.baselines import FixedImpedance
+    from hydro_env.baselines.preferences import load_preference_table
+
+    table = load_preference_table()
+    rows = _stored("tuning")["best_fixed"]
+    obs = np.zeros((len(rows), 14), np.float32)
+    obs[:, -1] = [r["preference"] + 0.01 for r in rows]  # the nearest is the row's own
+    actions, _ = table.predict(obs)
+    for a, r in zip(actions, rows, strict=True):
+        np.testing.assert_array_equal(a, FixedImpedance(r["m_c"], r["b_c"]).action)
+
+
+@pytest.mark.slow
+def test_the_per_preference_tables_are_reproduced_by_their_command(tmp_path) -> None:  # noqa: ANN001
+    """The full grid over the tuning draws (about 5 min on 2 cores): the same table."""
+    from hydro_env.tools.preferences import main
+
+    assert main(["--suite", "tuning", "--out", str(tmp_path / "t.yaml")]) == 0
+    from hydro_env.yaml_files import read_yaml
+
+    assert read_yaml(tmp_path / "t.yaml")["best_fixed"] == _stored("tuning")["best_fixed"]

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -120,14 +122,24 @@ def test_steady_start_has_no_transient() -> None:
                         "velocity": {"kind": "constant", "value": 0.02}, "load": {"value": -1.0}})
 
 
+def _cpu_seconds(pid: int) -> float:
+    """User + system CPU time of a running process so far (Linux /proc)."""
+    import os
+
+    fields = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()
+    return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
+
+
 def test_ctrl_c_stops_a_long_run_within_a_second() -> None:
     """A half-hour episode in a subprocess: SIGINT while the compiled loop runs ends the
-    process within 1 s (the loop runs in chunks of about 10 ms)."""
+    process within 1 s of its own CPU time (the loop runs in chunks of about 10 ms). CPU
+    time, not wall time: on a loaded machine the process may wait for a core, which is no
+    delay of its own."""
+    import os
     import signal
     import subprocess
     import sys
     import time
-    from pathlib import Path
 
     code = ("import sys, hydro_env\n"
             "sc = hydro_env.parse_scenario({'name': 'long', 'duration': 1800.0, 'velocity':"
@@ -141,8 +153,13 @@ def test_ctrl_c_stops_a_long_run_within_a_second() -> None:
                             stderr=subprocess.DEVNULL, text=True, cwd=root)
     assert proc.stdout is not None and proc.stdout.readline().strip() == "running"
     time.sleep(0.3)  # the run takes about a second
+    at_signal = _cpu_seconds(proc.pid)
     proc.send_signal(signal.SIGINT)
     t0 = time.perf_counter()
-    proc.wait(timeout=30)
-    assert time.perf_counter() - t0 < 1.0
+    _, status, usage = os.wait4(proc.pid, 0)
+    proc.returncode = os.waitstatus_to_exitcode(status)
+    assert time.perf_counter() - t0 < 30
+    after = usage.ru_utime + usage.ru_stime - at_signal
+    print(f"CPU time from SIGINT to exit: {after:.3f} s")
+    assert after < 1.0
     assert "finished" not in proc.stdout.read()
