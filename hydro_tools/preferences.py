@@ -11,6 +11,14 @@ seeds 1000-1199) chooses each preference's ``best_fixed`` and writes
 preference, every episode's ``oracle_const`` and the suite's cost of that preference's
 ``best_fixed`` to ``configs/preferences_<suite>.yaml``, with which preferences are *open*
 (``oracle_const`` at most 0.85 x ``best_fixed``).
+
+    python -m hydro_env.tools.preferences --evaluate runs/ppo_pref_s0/best_model.zip --suite test
+
+runs one scheduler at every preference of the stored table of the suite (the episodes'
+weights set to that preference; a conditioned scheduler is shown it) and prints, per
+preference, its mean cost beside that preference's ``best_fixed`` and ``oracle_const``
+with 95 % bootstrap intervals, the share of the gap from ``best_fixed`` to
+``oracle_const`` it recovers, and its two objectives.
 """
 
 from __future__ import annotations
@@ -38,6 +46,47 @@ def stored_path(name: str) -> Path:
     return config_dir() / f"preferences_{name}.yaml"
 
 
+def evaluate(policy_name: str, suite_name: str) -> int:
+    """Print one policy's comparison at every preference of a suite's stored table."""
+    import numpy as np
+
+    from hydro_env.agents.policies import PolicyError, build_policy, parse_policy
+    from hydro_env.evaluation import suite_metrics
+    from hydro_env.tools.protocol import scenario_label
+    from hydro_env.tools.stats import bootstrap_ci
+
+    source = stored_path(suite_name)
+    if not source.is_file():
+        print(f"preferences: {source} is missing: run --suite {suite_name} first", file=sys.stderr)
+        return 2
+    try:
+        policy, env_kwargs = build_policy(parse_policy(policy_name))
+    except (PolicyError, ValueError, FileNotFoundError) as exc:
+        print(f"preferences: {' '.join(str(exc).split())}", file=sys.stderr)
+        return 2
+    entries = suite(suite_name)
+    print(f"| preference | {policy_name} | best_fixed | oracle_const | vs best_fixed | "
+          "gap recovered | velocity_rmse_mm_s | force_violation_rms_kN | open |")
+    print("|---|---|---|---|---|---|---|---|---|")
+    for row in read_yaml(source)["per_preference"]:
+        lam = float(row["preference"])
+        ms = suite_metrics(policy, entries, **{**env_kwargs, "preference": lam})
+        keys = [(scenario_label(sc), int(s)) for sc, seeds in entries for s in seeds]
+        ref = {(r["scenario"], int(r["seed"])): r for r in row["episodes"]}
+        mine = np.array([m["total_cost"] for m in ms])
+        fixed = np.array([ref[k]["best_fixed_cost"] for k in keys])
+        oracle = np.array([ref[k]["total_cost"] for k in keys])
+        c, bf, orc = bootstrap_ci(mine), bootstrap_ci(fixed), bootstrap_ci(oracle)
+        # the gap is the measure where there is one to close (open); elsewhere the ratio
+        gap = f"{100 * (bf[0] - c[0]) / (bf[0] - orc[0]):.0f} %" if row["open"] else "-"
+        v = np.mean([m["velocity_rmse_mm_s"] for m in ms])
+        f = np.mean([m["force_violation_rms_kN"] for m in ms])
+        print(f"| {lam:g} | {c[0]:.4g} [{c[1]:.4g}, {c[2]:.4g}] | {bf[0]:.4g} [{bf[1]:.4g}, "
+              f"{bf[2]:.4g}] | {orc[0]:.4g} | {c[0] / bf[0]:.3f}x | {gap} | {v:.3g} | {f:.3g} | "
+              f"{'yes' if row['open'] else 'no'} |", flush=True)
+    return 0
+
+
 def main(argv: list[str] | None = None) -> int:
     """Command line: compute and store one suite's table."""
     p = OneLineParser(prog="python -m hydro_env.tools.preferences",
@@ -47,7 +96,15 @@ def main(argv: list[str] | None = None) -> int:
                    help="tuning (choose best_fixed per preference), test or shift (default tuning)")
     p.add_argument("--out", type=Path, default=None,
                    help="output YAML (default configs/preferences_<suite>.yaml)")
+    p.add_argument("--evaluate", metavar="POLICY", default=None,
+                   help="instead: run POLICY (a name of hydro-bench's --policies or a model "
+                        "file) at every preference of the suite's stored table and print the "
+                        "comparison")
     a = p.parse_args(argv)
+    if a.evaluate is not None:
+        if a.suite == "tuning":
+            p.error("--evaluate needs a reporting suite: --suite test or shift")
+        return evaluate(a.evaluate, a.suite)
     out = a.out or Path("configs") / f"preferences_{a.suite}.yaml"
     command = f"python -m hydro_env.tools.preferences --suite {a.suite} --out {out}"
     tuned = None

@@ -3,7 +3,9 @@ any preference from one run, and the MO-Gymnasium environment."""
 
 from __future__ import annotations
 
+import contextlib
 import warnings
+from collections.abc import Iterator
 
 import gymnasium as gym
 import numpy as np
@@ -16,6 +18,11 @@ from hydro_env.baselines import FuzzyScheduler
 from hydro_env.config import PREFERENCE_DRAW, preference_of, weights_of
 from hydro_env.evaluation import episode_metrics_batch
 from hydro_env.metrics import METRIC_NAMES, TERM_NAMES, cost_at, metrics_from_sums
+
+
+@contextlib.contextmanager
+def _no_raise() -> Iterator[None]:
+    yield
 
 
 def _rollout(env: gym.Env, seed: int, steps: int = 300) -> tuple[list[float], list[np.ndarray]]:
@@ -203,3 +210,65 @@ def test_the_per_preference_tables_are_reproduced_by_their_command(tmp_path) -> 
     from hydro_env.yaml_files import read_yaml
 
     assert read_yaml(tmp_path / "t.yaml")["best_fixed"] == _stored("tuning")["best_fixed"]
+
+
+@pytest.mark.parametrize("lam", [0.9, pytest.param(0.1, marks=pytest.mark.slow),
+                                 pytest.param(0.25, marks=pytest.mark.slow),
+                                 pytest.param(0.5, marks=pytest.mark.slow),
+                                 pytest.param(0.75, marks=pytest.mark.slow)])
+def test_the_stored_test_table_replays_episode_by_episode(lam: float) -> None:
+    """configs/preferences_test.yaml at one preference: each episode's best_fixed cost and
+    its oracle_const constant's cost come back when run at that preference."""
+    from hydro_env.action import ActionMap
+    from hydro_env.baselines import FixedImpedance
+    from hydro_env.baselines.grid import TablePolicy
+    from hydro_env.tools.protocol import OPEN_RATIO, scenario_label, suite
+
+    table = _stored("test")
+    row = next(r for r in table["per_preference"] if r["preference"] == lam)
+    tuned = next(r for r in _stored("tuning")["best_fixed"] if r["preference"] == lam)
+    ref = {(r["scenario"], int(r["seed"])): r for r in row["episodes"]}
+    amap = ActionMap.named("wide")
+    for scenario, seeds in suite("test"):
+        mine = [ref[(scenario_label(scenario), s)] for s in seeds]
+        fixed = episode_metrics_batch(FixedImpedance(tuned["m_c"], tuned["b_c"]), scenario,
+                                      seeds, preference=lam)
+        oracle = episode_metrics_batch(TablePolicy(np.array(
+            [amap.to_action(r["m_c"], r["b_c"]) for r in mine])), scenario, seeds, preference=lam)
+        for r, f, o in zip(mine, fixed, oracle, strict=True):
+            assert f["total_cost"] == pytest.approx(r["best_fixed_cost"], rel=1e-9)
+            assert o["total_cost"] == pytest.approx(r["total_cost"], rel=1e-9)
+            assert r["total_cost"] <= r["best_fixed_cost"]  # the best in hindsight
+    assert row["open"] == (row["oracle_const"] <= OPEN_RATIO * row["best_fixed"])
+
+
+def test_evaluate_prints_each_preference_beside_its_baselines(capsys: pytest.CaptureFixture[str]
+                                                              ) -> None:
+    """A preference's own best_fixed constant, evaluated at every preference: 1.000x of
+    best_fixed at its own (the table's numbers come back), and no gap column where the
+    preference is not open."""
+    from hydro_env.tools.preferences import main
+
+    tuned = next(r for r in _stored("tuning")["best_fixed"] if r["preference"] == 0.9)
+    policy = f"fixed:{tuned['m_c']!r},{tuned['b_c']!r}"
+    assert main(["--evaluate", policy, "--suite", "test"]) == 0
+    rows = {float(line.split("|")[1]): [c.strip() for c in line.split("|")[1:-1]]
+            for line in capsys.readouterr().out.splitlines()
+            if line.startswith("| 0.") or line.startswith("| 1 ")}
+    assert sorted(rows) == [0.1, 0.25, 0.5, 0.75, 0.9]
+    assert rows[0.9][4] == "1.000x" and rows[0.9][5] == "0 %"
+    assert rows[0.1][8] == "no" and rows[0.1][5] == "-"
+
+
+@pytest.mark.parametrize("argv,match", [
+    (["--evaluate", "fuzzy", "--suite", "tuning"], "needs a reporting suite"),
+    (["--evaluate", "nothing_like_it", "--suite", "test"], "unknown policy"),
+])
+def test_evaluate_refuses_bad_input_in_one_line(argv: list[str], match: str,
+                                                capsys: pytest.CaptureFixture[str]) -> None:
+    from hydro_env.tools.preferences import main
+
+    with pytest.raises(SystemExit) if argv[-1] == "tuning" else _no_raise():
+        assert main(argv) == 2
+    err = capsys.readouterr().err.strip()
+    assert match in err and "\n" not in err
