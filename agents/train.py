@@ -698,15 +698,23 @@ class TrainSpec:
         return res
 
     def best_fixed(self) -> Policy:
-        """The selection's bar: ``best_fixed``, or for a conditioned run ``best_fixed`` of
+        """The selection's bar: the best constant of the run's action range (``best_fixed``,
+        or ``best_fixed_paper`` in Table 5's box), or for a conditioned run ``best_fixed`` of
         each preference (hydro_env.baselines.preferences.PreferenceTable)."""
         from hydro_env.baselines import load_best_fixed
 
+        action_range = self.env_kwargs.get("action_range", "wide")
         if not self.preferences:
-            return load_best_fixed(action_range=self.env_kwargs.get("action_range", "wide"))
+            if action_range == "paper":
+                return load_best_fixed(name="best_fixed_paper", action_range="paper")
+            return load_best_fixed()
         from hydro_env.baselines.preferences import load_preference_table
 
-        return load_preference_table(action_range=self.env_kwargs.get("action_range", "wide"))
+        try:
+            return load_preference_table(action_range=action_range)
+        except ValueError as exc:  # a constant of the wide grid outside the run's range
+            raise ValueError(f"{self.config_file}: a conditioned run's bar is best_fixed of "
+                             f"each preference, over the wide range; {exc}") from None
 
 
 def sidecar_record(spec: TrainSpec, fuzzy_val: dict[str, float],
