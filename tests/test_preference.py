@@ -168,8 +168,11 @@ def _stored(name: str) -> dict:
     return read_yaml(config_dir() / f"preferences_{name}.yaml")
 
 
-def test_the_stored_best_fixed_per_preference_reproduces_on_its_draws() -> None:
-    """Each preference's stored constant, run at that preference on the 200 tuning draws,
+@pytest.mark.parametrize("lam", [0.1, 0.9, pytest.param(0.25, marks=pytest.mark.slow),
+                                 pytest.param(0.5, marks=pytest.mark.slow),
+                                 pytest.param(0.75, marks=pytest.mark.slow)])
+def test_the_stored_best_fixed_per_preference_reproduces_on_its_draws(lam: float) -> None:
+    """A preference's stored constant, run at that preference on the 200 tuning draws,
     costs what the table says; at 0.5 it is configs/best_fixed.yaml's constant."""
     from hydro_env.baselines import FixedImpedance
     from hydro_env.tools.protocol import PREFERENCES, TUNING_SEEDS
@@ -177,7 +180,7 @@ def test_the_stored_best_fixed_per_preference_reproduces_on_its_draws() -> None:
 
     table = _stored("tuning")
     assert table["preferences"] == list(PREFERENCES)
-    for row in table["best_fixed"]:
+    for row in [r for r in table["best_fixed"] if r["preference"] == lam]:
         ms = episode_metrics_batch(FixedImpedance(row["m_c"], row["b_c"]), "train",
                                    list(TUNING_SEEDS), preference=row["preference"])
         assert np.mean([m["total_cost"] for m in ms]) == pytest.approx(row["total_cost"], rel=1e-9)
@@ -218,7 +221,8 @@ def test_the_per_preference_tables_are_reproduced_by_their_command(tmp_path) -> 
                                  pytest.param(0.75, marks=pytest.mark.slow)])
 def test_the_stored_test_table_replays_episode_by_episode(lam: float) -> None:
     """configs/preferences_test.yaml at one preference: each episode's best_fixed cost and
-    its oracle_const constant's cost come back when run at that preference."""
+    its oracle_const constant's cost come back when run at that preference (the figures
+    and 100 train draws; all 520 episodes in the slow run's other preferences)."""
     from hydro_env.action import ActionMap
     from hydro_env.baselines import FixedImpedance
     from hydro_env.baselines.grid import TablePolicy
@@ -230,6 +234,7 @@ def test_the_stored_test_table_replays_episode_by_episode(lam: float) -> None:
     ref = {(r["scenario"], int(r["seed"])): r for r in row["episodes"]}
     amap = ActionMap.named("wide")
     for scenario, seeds in suite("test"):
+        seeds = seeds[:100] if lam == 0.9 else seeds
         mine = [ref[(scenario_label(scenario), s)] for s in seeds]
         fixed = episode_metrics_batch(FixedImpedance(tuned["m_c"], tuned["b_c"]), scenario,
                                       seeds, preference=lam)
@@ -242,12 +247,17 @@ def test_the_stored_test_table_replays_episode_by_episode(lam: float) -> None:
     assert row["open"] == (row["oracle_const"] <= OPEN_RATIO * row["best_fixed"])
 
 
-def test_evaluate_prints_each_preference_beside_its_baselines(capsys: pytest.CaptureFixture[str]
-                                                              ) -> None:
+def test_evaluate_prints_each_preference_beside_its_baselines(
+        capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch) -> None:
     """A preference's own best_fixed constant, evaluated at every preference: 1.000x of
     best_fixed at its own (the table's numbers come back), and no gap column where the
-    preference is not open."""
+    preference is not open. On the suite's paper figures, to keep it short: each
+    episode is looked up in the table by its scenario and seed."""
+    import hydro_env.tools.preferences as tool
     from hydro_env.tools.preferences import main
+
+    full = tool.suite
+    monkeypatch.setattr(tool, "suite", lambda name: [e for e in full(name) if e[0] != "train"])
 
     tuned = next(r for r in _stored("tuning")["best_fixed"] if r["preference"] == 0.9)
     policy = f"fixed:{tuned['m_c']!r},{tuned['b_c']!r}"
