@@ -282,3 +282,22 @@ def test_evaluate_refuses_bad_input_in_one_line(argv: list[str], match: str,
         assert main(argv) == 2
     err = capsys.readouterr().err.strip()
     assert match in err and "\n" not in err
+
+
+@pytest.mark.parametrize("lam", [0.1, 0.9, pytest.param(0.25, marks=pytest.mark.slow),
+                                 pytest.param(0.75, marks=pytest.mark.slow)])
+def test_the_stored_switching_rule_of_each_preference_reproduces_its_cost(lam: float) -> None:
+    """configs/switching_preference_<lambda>.yaml: the rule, run at that preference on the
+    tuning draws it was tuned on, costs what the file says, and no more than that
+    preference's best_fixed."""
+    from hydro_env.baselines import load_switching
+    from hydro_env.tools.protocol import TUNING_SEEDS
+    from hydro_env.yaml_files import config_dir, read_yaml
+
+    path = config_dir() / f"switching_preference_{lam:g}.yaml"
+    data = read_yaml(path)
+    assert data["preference"] == lam and data["seeds"] == "1000..1199"
+    ms = episode_metrics_batch(load_switching(path), "train", list(TUNING_SEEDS), preference=lam)
+    assert np.mean([m["total_cost"] for m in ms]) == pytest.approx(data["total_cost"], rel=1e-9)
+    bf = next(r for r in _stored("tuning")["best_fixed"] if r["preference"] == lam)
+    assert data["total_cost"] <= bf["total_cost"] + 1e-12
