@@ -33,11 +33,41 @@ with deferred_sigint():  # torch's import must not be cut by a Ctrl-C (hydro_env
     from stable_baselines3.common.preprocessing import get_flattened_obs_dim
     from stable_baselines3.common.torch_layers import BaseFeaturesExtractor
 
-__all__ = ["CLASS_TEXT", "STAT_KEYS", "NormalizedObs", "normalization_of", "policy_normalization",
-           "saved_with", "set_normalizing", "vecnormalize_statistics", "with_normalization"]
+__all__ = ["CLASS_TEXT", "STAT_KEYS", "NormalizedObs", "checked_statistics", "normalization_of",
+           "policy_normalization", "saved_with", "set_normalizing", "vecnormalize_statistics",
+           "with_normalization"]
 
 #: The keys of a normalization record (a sidecar's ``normalization``, the extractor's arguments).
 STAT_KEYS = ("obs_mean", "obs_var", "clip_obs", "epsilon")
+
+
+def checked_statistics(norm: Any, n: int, where: str, entries: str = "the observation's entries"
+                       ) -> dict[str, Any]:
+    """A normalization record (:data:`STAT_KEYS`) checked, as float64 arrays and floats, or
+    ``ValueError`` naming ``where``: ``n`` finite means and variances (``entries`` says
+    which), variances >= 0, ``clip_obs`` and ``epsilon`` positive."""
+    if not isinstance(norm, Mapping) or not set(STAT_KEYS) <= set(norm):
+        raise ValueError(f"{where}: normalization must hold obs_mean, obs_var, clip_obs and "
+                         "epsilon")
+    out: dict[str, Any] = {}
+    for key in ("obs_mean", "obs_var"):
+        try:
+            v = np.asarray(norm[key], dtype=np.float64)
+        except (TypeError, ValueError):
+            raise ValueError(f"{where}: normalization.{key} must be a list of numbers") from None
+        if v.shape != (n,) or not np.all(np.isfinite(v)):
+            raise ValueError(f"{where}: normalization.{key} must be {n} finite numbers "
+                             f"({entries}), got shape {v.shape}")
+        out[key] = v
+    if np.any(out["obs_var"] < 0):
+        raise ValueError(f"{where}: normalization.obs_var must be >= 0")
+    for key in ("clip_obs", "epsilon"):
+        v = norm[key]
+        if isinstance(v, bool) or not isinstance(v, (int, float)) or not (
+                np.isfinite(v) and v > 0):
+            raise ValueError(f"{where}: normalization.{key} must be a positive number, got {v!r}")
+        out[key] = float(v)
+    return out
 
 
 class NormalizedObs(BaseFeaturesExtractor):
@@ -61,18 +91,10 @@ class NormalizedObs(BaseFeaturesExtractor):
                  clip_obs: float = 10.0, epsilon: float = 1e-8) -> None:
         n = get_flattened_obs_dim(observation_space)
         super().__init__(observation_space, n)
-        mean = np.asarray(obs_mean, dtype=np.float64)
-        var = np.asarray(obs_var, dtype=np.float64)
-        for name, v in (("obs_mean", mean), ("obs_var", var)):
-            if v.shape != (n,) or not np.all(np.isfinite(v)):
-                raise ValueError(f"NormalizedObs: {name} must be {n} finite numbers (the "
-                                 f"observation's entries), got shape {v.shape}")
-        if np.any(var < 0):
-            raise ValueError("NormalizedObs: obs_var must be >= 0")
-        if not (np.isfinite(clip_obs) and clip_obs > 0 and np.isfinite(epsilon) and epsilon > 0):
-            raise ValueError(f"NormalizedObs: clip_obs and epsilon must be positive, got "
-                             f"{clip_obs!r} and {epsilon!r}")
-        self.clip_obs, self.epsilon = float(clip_obs), float(epsilon)
+        stats = checked_statistics({"obs_mean": obs_mean, "obs_var": obs_var,
+                                    "clip_obs": clip_obs, "epsilon": epsilon}, n, "NormalizedObs")
+        mean, var = stats["obs_mean"], stats["obs_var"]
+        self.clip_obs, self.epsilon = stats["clip_obs"], stats["epsilon"]
         self.active = True
         # buffers follow the policy's device; not persistent: the statistics are arguments
         self.obs_mean: torch.Tensor

@@ -29,6 +29,7 @@ with deferred_sigint():
 from hydro_env.agents.normalizing import (
     CLASS_TEXT,
     NormalizedObs,
+    checked_statistics,
     policy_normalization,
     saved_with,
     set_normalizing,
@@ -477,34 +478,13 @@ def load_scheduler(path: str | Path, device: str = "cpu", trust: bool = False
 
 
 def checked_normalization(norm: Any, observation: str, where: str | Path) -> dict[str, Any]:
-    """A sidecar's normalization block as LearnedScheduler arguments, or ``ValueError``:
-    one mean and one variance per observation entry, all finite, variances >= 0,
-    ``clip_obs`` and ``epsilon`` positive."""
+    """A sidecar's normalization block as LearnedScheduler arguments, or ``ValueError``
+    (:func:`hydro_env.agents.normalizing.checked_statistics`, one mean and one variance
+    per entry of the ``observation`` kind)."""
     from hydro_env.features import OBSERVATIONS
 
-    n = len(OBSERVATIONS[observation])
-    if not isinstance(norm, dict) or not {"obs_mean", "obs_var", "clip_obs", "epsilon"} <= set(norm):
-        raise ValueError(f"{where}: normalization must hold obs_mean, obs_var, clip_obs and "
-                         "epsilon")
-    out: dict[str, Any] = {}
-    for key in ("obs_mean", "obs_var"):
-        try:
-            v = np.asarray(norm[key], dtype=np.float64)
-        except (TypeError, ValueError):
-            raise ValueError(f"{where}: normalization.{key} must be a list of numbers") from None
-        if v.shape != (n,) or not np.all(np.isfinite(v)):
-            raise ValueError(f"{where}: normalization.{key} must be {n} finite numbers (the "
-                             f"{observation!r} observation), got shape {v.shape}")
-        out[key] = v
-    if np.any(out["obs_var"] < 0):
-        raise ValueError(f"{where}: normalization.obs_var must be >= 0")
-    for key in ("clip_obs", "epsilon"):
-        v = norm[key]
-        if isinstance(v, bool) or not isinstance(v, (int, float)) or not (
-                np.isfinite(v) and v > 0):
-            raise ValueError(f"{where}: normalization.{key} must be a positive number, got {v!r}")
-        out[key] = float(v)
-    return out
+    return checked_statistics(norm, len(OBSERVATIONS[observation]), str(where),
+                              f"the {observation!r} observation")
 
 
 #: The environment arguments that make a scheduler's interface: what it observes, how its

@@ -15,13 +15,15 @@ what each preference's ``best_fixed`` costs there.
 from __future__ import annotations
 
 from collections.abc import Sequence
+from pathlib import Path
 from typing import Any
 
 import numpy as np
 
 from hydro_env.action import ActionMap
-from hydro_env.metrics import RewardWeights
+from hydro_env.metrics import cost_at
 from hydro_env.tools.protocol import PREFERENCES, Suite, scenario_label
+from hydro_env.yaml_files import config_dir, read_yaml
 
 from .grid import constant_actions, grid_metrics, wide_pairs
 from .oracle import GRID_B, GRID_M
@@ -32,12 +34,20 @@ KEPT = ("velocity_term", "force_term", "action_term", "penalty_term", "velocity_
         "force_violation_rms_kN")
 
 
-def costs_at(res: dict[str, np.ndarray], preference: float,
-             w_a: float = RewardWeights.w_a) -> np.ndarray:
-    """Each (episode, grid point)'s total cost at ``preference``, from one run's terms
-    (:func:`hydro_env.metrics.cost_at`, on arrays)."""
-    return (2.0 * (1.0 - preference) * res["velocity_term"] + 2.0 * preference * res["force_term"]
-            + w_a * res["action_term"] + res["penalty_term"])
+def table_path(name: str) -> Path:
+    """The stored table of ``name``: ``tuning`` (best_fixed per preference), ``test`` or
+    ``shift`` (oracle_const per preference), ``configs/preferences_<name>.yaml``."""
+    return config_dir() / f"preferences_{name}.yaml"
+
+
+def best_fixed_rows(path: str | Path | None = None) -> list[dict[str, Any]]:
+    """``best_fixed`` of each preference (``preference``, ``m_c``, ``b_c``, its cost and
+    objectives), from the stored tuning table (or ``path``)."""
+    p = Path(path) if path is not None else table_path("tuning")
+    if not p.is_file():
+        raise FileNotFoundError(f"{p}: no per-preference table; run python -m "
+                                "hydro_env.tools.preferences --suite tuning")
+    return list(read_yaml(p)["best_fixed"])
 
 
 def grid_run(entries: Suite, n_m: int = GRID_M, n_b: int = GRID_B, progress: bool = True
@@ -65,7 +75,7 @@ def best_fixed_per_preference(pairs: Sequence[tuple[float, float]], res: dict[st
     in grid order on ties), with that cost and its two objectives."""
     out = []
     for lam in preferences:
-        mean = costs_at(res, lam).mean(axis=0)
+        mean = cost_at(res, lam).mean(axis=0)
         j = int(np.argmin(mean))
         out.append({"preference": float(lam), "m_c": pairs[j][0], "b_c": pairs[j][1],
                     "total_cost": float(mean[j]),
@@ -84,7 +94,7 @@ def suite_per_preference(pairs: Sequence[tuple[float, float]], episodes: Sequenc
     out = []
     for bf in best_fixed:
         lam = bf["preference"]
-        cost = costs_at(res, lam)
+        cost = cost_at(res, lam)
         best = np.argmin(cost, axis=1)
         j = index[(float(bf["m_c"]), float(bf["b_c"]))]
         rows = [{"scenario": sc, "seed": seed, "m_c": pairs[int(k)][0], "b_c": pairs[int(k)][1],
@@ -126,15 +136,7 @@ class PreferenceTable:
         return self.actions[k].copy(), state
 
 
-def load_preference_table(path: str | None = None, action_range: str | ActionMap = "wide"
-                          ) -> PreferenceTable:
+def load_preference_table(path: str | Path | None = None,
+                          action_range: str | ActionMap = "wide") -> PreferenceTable:
     """``best_fixed`` per preference, stored by ``python -m hydro_env.tools.preferences``."""
-    from pathlib import Path
-
-    from hydro_env.yaml_files import config_dir, read_yaml
-
-    p = Path(path) if path is not None else config_dir() / "preferences_tuning.yaml"
-    if not p.is_file():
-        raise FileNotFoundError(f"{p}: no per-preference table; run python -m "
-                                "hydro_env.tools.preferences --suite tuning")
-    return PreferenceTable(read_yaml(p)["best_fixed"], action_range)
+    return PreferenceTable(best_fixed_rows(path), action_range)

@@ -23,7 +23,7 @@ import numpy as np
 from . import _kernel
 from ._layout import ACCUM, BLOCK, ENV, INFO_START, N_BLOCK, N_TR, RESULT, R
 from .action import ActionMap
-from .config import PREFERENCE_DRAW, EnvConfig, preference_of, weights_of
+from .config import PREFERENCE_DRAW, EnvConfig, is_preference, preference_of, weights_of
 from .episode import (
     draw_sensor_errors,
     episode_sensors,
@@ -190,8 +190,7 @@ class BatchCore:
         ``weights_of(lambda)``); None: the config's, or with ``preference="random"`` a draw
         from :data:`~hydro_env.config.PREFERENCE_DRAW`, made after the episode's other draws.
         """
-        if preference is not None and (isinstance(preference, bool) or not isinstance(
-                preference, (int, float, np.integer, np.floating)) or not 0.0 <= preference <= 1.0):
+        if preference is not None and not is_preference(preference):
             raise ValueError(f"preference must be a number in [0, 1], got {preference!r}")
         sc = sample_scenario(self.source, rng)
         plant = sc.actuator()

@@ -24,7 +24,9 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from .metrics import REWARD_FORMS, RewardWeights
+from .metrics import REWARD_FORMS, RewardWeights, preference_of, weights_of
+
+__all__ = ["EnvConfig", "PREFERENCE_DRAW", "is_preference", "preference_of", "weights_of"]
 
 if TYPE_CHECKING:
     from .action import ActionMap
@@ -45,16 +47,9 @@ MAX_PENALTY = 1e6
 PREFERENCE_DRAW = (0.05, 0.95)
 
 
-def weights_of(preference: float) -> tuple[float, float]:
-    """(w_v, w_F) of a preference lambda in [0, 1]: (2(1 - lambda), 2 lambda); 0.5 gives
-    the default weights (1, 1), and w_v + w_F = 2 at every preference."""
-    return 2.0 * (1.0 - preference), 2.0 * preference
-
-
-def preference_of(w_v: float, w_F: float) -> float:
-    """The preference lambda = w_F/(w_v + w_F) of two weights (0.5 where both are 0)."""
-    total = w_v + w_F
-    return 0.5 if total <= 0.0 else w_F / total
+def is_preference(value: Any) -> bool:
+    """Whether ``value`` is a preference: a real number in [0, 1] (not a bool)."""
+    return _real(value) and 0.0 <= value <= 1.0
 
 
 def _slot(default: float) -> Any:
@@ -131,7 +126,7 @@ class EnvConfig:
                 if pref != "random":
                     raise ValueError(f"preference must be a number in [0, 1], 'random' or None, "
                                      f"got {pref!r}")
-            elif not _real(pref) or not 0.0 <= pref <= 1.0:
+            elif not is_preference(pref):
                 raise ValueError(f"preference must be a number in [0, 1], 'random' or None, got "
                                  f"{pref!r}")
         self.weights()  # the weights' own checks (types, bounds)
@@ -161,12 +156,10 @@ class EnvConfig:
         out["w_v"], out["w_F"] = self.velocity_force_weights()
         return out
 
-    def velocity_force_weights(self, preference: float | None = None) -> tuple[float, float]:
-        """(w_v, w_F): of ``preference`` where given, else of the config's own numeric
-        preference, else its w_v and w_F (``preference="random"``: the default weighting,
-        which each episode replaces with its own draw)."""
-        if preference is not None:
-            return weights_of(float(preference))
+    def velocity_force_weights(self) -> tuple[float, float]:
+        """(w_v, w_F): of the config's numeric preference, else its w_v and w_F
+        (``preference="random"``: the default weighting, which each episode replaces with
+        its own draw)."""
         if self.preference is not None and not isinstance(self.preference, str):
             return weights_of(float(self.preference))
         return float(self.w_v), float(self.w_F)

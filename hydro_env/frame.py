@@ -46,7 +46,6 @@ _FORCE = np.array([200, 30, 30], dtype=np.uint8)
 _VELOCITY = np.array([30, 70, 200], dtype=np.uint8)
 _PROGRESS = np.array([120, 120, 120], dtype=np.uint8)
 
-_ROWS = np.arange(HEIGHT)[:, None]
 TICKS = (-4.0, -2.0, 0.0, 2.0, 4.0)  # the vertical axis's labelled ticks
 
 

@@ -242,12 +242,24 @@ def metrics_from_sums(sums: Mapping[str, float], cost: float) -> EpisodeMetrics:
     })
 
 
-def cost_at(metrics: Mapping[str, float], preference: float, w_a: float = RewardWeights.w_a
-            ) -> float:
-    """An episode's total cost under another preference lambda (weights
-    ``hydro_env.config.weights_of``): 2(1 - lambda)*velocity_term + 2*lambda*force_term +
-    w_a*action_term + penalty_term. The episode itself does not depend on the weights, so
-    one run gives its cost at every preference."""
-    return (2.0 * (1.0 - preference) * metrics["velocity_term"]
-            + 2.0 * preference * metrics["force_term"] + w_a * metrics["action_term"]
-            + metrics["penalty_term"])
+def weights_of(preference: float) -> tuple[float, float]:
+    """(w_v, w_F) of a preference lambda in [0, 1]: (2(1 - lambda), 2 lambda); 0.5 gives
+    the default weights (1, 1), and w_v + w_F = 2 at every preference."""
+    return 2.0 * (1.0 - preference), 2.0 * preference
+
+
+def preference_of(w_v: float, w_F: float) -> float:
+    """The preference lambda = w_F/(w_v + w_F) of two weights (0.5 where both are 0)."""
+    total = w_v + w_F
+    return 0.5 if total <= 0.0 else w_F / total
+
+
+def cost_at(metrics: Mapping[str, Any], preference: float, w_a: float = RewardWeights.w_a
+            ) -> Any:
+    """An episode's total cost under another preference lambda (:func:`weights_of`):
+    w_v*velocity_term + w_F*force_term + w_a*action_term + penalty_term. The episode itself
+    does not depend on the weights, so one run gives its cost at every preference. The
+    terms may be arrays (a grid run's, one per episode and grid point): so is the cost."""
+    w_v, w_F = weights_of(preference)
+    return (w_v * metrics["velocity_term"] + w_F * metrics["force_term"]
+            + w_a * metrics["action_term"] + metrics["penalty_term"])

@@ -31,19 +31,16 @@ from hydro_env.baselines.grid import write_yaml
 from hydro_env.baselines.oracle import ENV, GRID_B, GRID_M
 from hydro_env.baselines.preferences import (
     best_fixed_per_preference,
+    best_fixed_rows,
     grid_run,
     suite_per_preference,
+    table_path,
 )
 from hydro_env.tools.outdir import OneLineParser
 from hydro_env.tools.protocol import OPEN_RATIO, PREFERENCES, TUNING_SEEDS, suite
-from hydro_env.yaml_files import config_dir, read_yaml
+from hydro_env.yaml_files import read_yaml
 
 CHOICES = ("tuning", "test", "shift")
-
-
-def stored_path(name: str) -> Path:
-    """The stored table of ``name`` (``tuning``, ``test`` or ``shift``)."""
-    return config_dir() / f"preferences_{name}.yaml"
 
 
 def evaluate(policy_name: str, suite_name: str) -> int:
@@ -55,7 +52,7 @@ def evaluate(policy_name: str, suite_name: str) -> int:
     from hydro_env.tools.protocol import scenario_label
     from hydro_env.tools.stats import bootstrap_ci
 
-    source = stored_path(suite_name)
+    source = table_path(suite_name)
     if not source.is_file():
         print(f"preferences: {source} is missing: run --suite {suite_name} first", file=sys.stderr)
         return 2
@@ -109,11 +106,11 @@ def main(argv: list[str] | None = None) -> int:
     command = f"python -m hydro_env.tools.preferences --suite {a.suite} --out {out}"
     tuned = None
     if a.suite != "tuning":
-        source = stored_path("tuning")
-        if not source.is_file():
-            print(f"preferences: {source} is missing: run --suite tuning first", file=sys.stderr)
+        try:
+            tuned = best_fixed_rows()
+        except FileNotFoundError as exc:
+            print(f"preferences: {exc}", file=sys.stderr)
             return 2
-        tuned = read_yaml(source)["best_fixed"]
     entries = [("train", list(TUNING_SEEDS))] if a.suite == "tuning" else suite(a.suite)
     t0 = time.perf_counter()
     pairs, episodes, res = grid_run(entries)

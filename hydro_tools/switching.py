@@ -37,14 +37,15 @@ def main(argv: list[str] | None = None) -> int:
     if a.preference is not None:
         if not 0.0 <= a.preference <= 1.0:
             p.error(f"--preference must be in [0, 1], got {a.preference:g}")
-        from hydro_env.yaml_files import config_dir, read_yaml
+        from hydro_env.baselines.preferences import best_fixed_rows, table_path
 
-        tuned = config_dir() / "preferences_tuning.yaml"
-        if not tuned.is_file():
-            p.error(f"{tuned} is missing: run python -m hydro_env.tools.preferences first")
-        rows = [r for r in read_yaml(tuned)["best_fixed"] if r["preference"] == a.preference]
+        try:
+            rows = [r for r in best_fixed_rows() if r["preference"] == a.preference]
+        except FileNotFoundError as exc:
+            p.error(str(exc))
         if not rows:
-            p.error(f"--preference {a.preference:g} is not in {tuned}'s preference set")
+            p.error(f"--preference {a.preference:g} is not in {table_path('tuning')}'s "
+                    "preference set")
         start = (rows[0]["m_c"], rows[0]["b_c"], rows[0]["b_c"])
     if a.out is None:
         a.out = Path("configs") / (DEFAULT_PATH if a.preference is None
