@@ -18,8 +18,11 @@ def single_threaded_worker() -> None:
 
     import numba
 
-    os.environ["NUMBA_NUM_THREADS"] = "1"
-    numba.set_num_threads(1)  # numba is imported already: the variable alone comes too late
+    # numba.set_num_threads, not the NUMBA_NUM_THREADS variable: numba is imported already,
+    # and a variable changed after its import makes the worker's first compilation (a cold
+    # cache) fail ("Cannot set NUMBA_NUM_THREADS to a different value once the threads
+    # have been launched")
+    numba.set_num_threads(1)
     # torch (and its OpenMP) read these when imported, which a worker does later, if at all
     os.environ["OMP_NUM_THREADS"] = "1"
     os.environ["MKL_NUM_THREADS"] = "1"
