@@ -27,6 +27,15 @@ the best of each column in bold), ``traces_<scenario>.png`` (paper-style panels,
 all policies overlaid, first seed) and ``pareto.png`` (velocity RMSE against force
 violation, each policy with CI whiskers, and a log grid of constant impedances as
 a front, on the same episodes).
+
+With ``--preferences`` (on by itself when a policy is conditioned on the preference, a
+model trained with a ``"+preference"`` observation; suites ``test`` and ``shift``, whose
+per-preference baselines are stored), the run also compares the policies at every
+preference lambda of the set (:mod:`hydro_env.tools.bench_preferences`) and writes
+``preferences.csv`` (per preference and policy: cost, score, both objectives, ratio to
+that preference's best_fixed, gap recovered, with CIs), ``preferences_metrics.csv`` (the
+episodes), ``fronts.yaml`` (the points, hypervolumes and the constant grid's front) and
+``fronts_<suite>.png`` with one ``fronts_<suite>_<figure>.png`` per paper figure.
 """
 
 from __future__ import annotations
@@ -184,19 +193,35 @@ def policy_for(spec: PolicySpec, scenario: str, seeds: list[int]
 JOB_EPISODES = 100
 
 
-def run_job(job: tuple[PolicySpec, str, list[int], float]) -> list[dict[str, Any]]:
+#: One job: a policy, a scenario, its seeds, the agent rate's step, and optionally the
+#: preference lambda the episodes run at (``--preferences``; None: the default weights).
+Job = tuple["PolicySpec", str, list[int], float] | tuple["PolicySpec", str, list[int], float,
+                                                           float | None]
+
+
+def run_job(job: Job) -> list[dict[str, Any]]:
     """One policy on one scenario, all its seeds side by side; one row per seed.
 
     ``oracle_const`` replays each episode's own best constant (``spec.arg`` maps
-    (scenario, seed) to it), so its rows carry every metric of that constant.
+    (scenario, seed) to it), so its rows carry every metric of that constant. A job with
+    a preference runs the episodes at that lambda (a conditioned policy sees it); a
+    conditioned policy trained on random preferences runs at the default weights
+    (lambda = 0.5) otherwise. Rows of a job with a preference carry it.
     """
     from hydro_env.evaluation import episode_metrics_batch
 
-    spec, scenario, seeds, agent_dt = job
+    spec, scenario, seeds, agent_dt = job[:4]
+    lam = job[4] if len(job) > 4 else None
     policy, kwargs = policy_for(spec, scenario, seeds)
     # a model runs in the environment it was trained for (validate() checked its rate)
-    metrics = episode_metrics_batch(policy, scenario, seeds, **{**kwargs, "agent_dt": agent_dt})
-    return [{"policy": spec.name, "scenario": scenario_label(scenario), "seed": s, **m}
+    env_kwargs = {**kwargs, "agent_dt": agent_dt}
+    if lam is not None:
+        env_kwargs["preference"] = lam
+    elif env_kwargs.get("preference") == "random":
+        env_kwargs.pop("preference")
+    metrics = episode_metrics_batch(policy, scenario, seeds, **env_kwargs)
+    extra = {} if lam is None else {"preference": lam}
+    return [{"policy": spec.name, "scenario": scenario_label(scenario), "seed": s, **m, **extra}
             for s, m in zip(seeds, metrics, strict=True)]
 
 
@@ -550,6 +575,43 @@ def _check_durations(entries: list[tuple[str, list[int]]], agent_dt: float) -> N
                              f"scheduler step ({agent_dt} s)")
 
 
+def conditioned_specs(specs: list[PolicySpec]) -> list[PolicySpec]:
+    """The policies conditioned on the preference (models with a ``"+preference"``
+    observation; their sidecars say so)."""
+    from hydro_env.tools.bench_preferences import is_conditioned
+
+    return [sp for sp in specs if sp.kind in ("model", "trusted_model")
+            and is_conditioned(built_policy(sp)[1])]
+
+
+def check_preferences(specs: list[PolicySpec], suite: str, entries: list[tuple[str, list[int]]],
+                      rate: int, wanted: bool) -> dict[str, Any] | None:
+    """The suite's stored per-preference table when the per-preference section runs
+    (``wanted``, or a conditioned policy among ``specs``), else None; BenchError when it
+    cannot run."""
+    from hydro_env.tools.bench_preferences import labels_of, reference_specs, stored_table
+
+    conditioned = conditioned_specs(specs)
+    if not (wanted or conditioned):
+        return None
+    why = "--preferences" if wanted else f"the conditioned policy {conditioned[0].name}"
+    table = stored_table(suite)
+    if table is None:
+        raise BenchError(f"{why} needs a suite with stored per-preference baselines (test or "
+                         f"shift; python -m hydro_env.tools.preferences --suite <suite>), not "
+                         f"{suite!r}")
+    if rate != 100:
+        raise BenchError(f"{why}: the stored per-preference baselines are at --rate 100")
+    try:
+        refs = reference_specs(table)
+    except (ValueError, FileNotFoundError) as exc:
+        raise BenchError(str(exc)) from None
+    if not labels_of(entries) <= set(next(iter(refs.values()))[1].arg):
+        raise BenchError(f"the stored per-preference table of {suite!r} lacks episodes of the "
+                         "suite: recompute it (python -m hydro_env.tools.preferences)")
+    return table
+
+
 def validate(policies: str, suite: str, seeds: int, rate: int, jobs: int, out: Path,
              overwrite: bool, trust: bool = False, progress: bool = False
              ) -> tuple[list[PolicySpec], list[tuple[str, list[int]]]]:
@@ -593,9 +655,9 @@ def run_inputs(specs: list[PolicySpec], entries: list[tuple[str, list[int]]]) ->
     return out
 
 
-def _run_jobs(job_list: list[tuple[PolicySpec, str, list[int], float]], jobs: int,
-              progress: bool) -> list[dict[str, Any]]:
-    with tqdm(total=len(job_list), desc="hydro-bench", unit="job", disable=not progress) as bar:
+def _run_jobs(job_list: list[Job], jobs: int, progress: bool, desc: str = "hydro-bench"
+              ) -> list[dict[str, Any]]:
+    with tqdm(total=len(job_list), desc=desc, unit="job", disable=not progress) as bar:
         if jobs == 1:
             results = []
             for job in job_list:
@@ -609,13 +671,15 @@ def _run_jobs(job_list: list[tuple[PolicySpec, str, list[int], float]], jobs: in
 def run(policies: str, suite: str, seeds: int = 1, rate: int = 100, jobs: int = 1,
         out: str | Path = "results/bench", overwrite: bool = False,
         figures: bool = True, progress: bool = True, trust: bool = False,
-        trace_policies: str | None = None) -> list[dict[str, Any]]:
+        trace_policies: str | None = None, preferences: bool = False) -> list[dict[str, Any]]:
     """Run the benchmark; returns the summary rows. Raises BenchError on bad input.
 
     ``trust``: load model files the plain SB3 way (``--trust-model``); by default nothing
     in a model file is executed (``hydro_env.agents.scheduler.load_model``).
     ``trace_policies``: a comma list of the run's policies that the trace figures show
-    (default: all of them).
+    (default: all of them). ``preferences``: also compare every policy at every
+    preference of the set (:mod:`hydro_env.tools.bench_preferences`; on by itself when a
+    policy is conditioned on the preference).
 
     Everything is checked first (:func:`validate`); the results are built in a private
     folder beside ``out`` and swapped into place at the end (:mod:`hydro_env.tools.outdir`), so
@@ -625,6 +689,7 @@ def run(policies: str, suite: str, seeds: int = 1, rate: int = 100, jobs: int = 
 
     out = Path(out)
     specs, entries = validate(policies, suite, seeds, rate, jobs, out, overwrite, trust, progress)
+    table = check_preferences(specs, suite, entries, rate, preferences)
     traced = _traced(specs, trace_policies)
     agent_dt = 1.0 / rate
     folder: OutputFolder | None = None
@@ -635,7 +700,7 @@ def run(policies: str, suite: str, seeds: int = 1, rate: int = 100, jobs: int = 
             print(f"hydro-bench: note: {line}", file=sys.stderr)
         with folder as work:
             summary = _run_into(work, specs, entries, suite, rate, jobs, figures, progress, traced,
-                                agent_dt)
+                                agent_dt, table)
             folder.commit()
     except OutputError as exc:
         raise BenchError(str(exc)) from None
@@ -646,6 +711,7 @@ def run(policies: str, suite: str, seeds: int = 1, rate: int = 100, jobs: int = 
 
 #: Section headings of report.md (``main`` prints the first ones, and dominance on request).
 TRADEOFF_HEADING = "## The trade-off: both objectives, and the impedance held off"
+PREFERENCES_HEADING = "## Per preference: the ladder at each lambda, and the fronts"
 DOMINANCE_HEADING = "## Dominance by a constant, per scenario"
 
 
@@ -678,8 +744,9 @@ def _stage(progress: bool, text: str) -> None:
 
 def _run_into(work: Path, specs: list[PolicySpec], entries: list[tuple[str, list[int]]],
               suite: str, rate: int, jobs: int, figures: bool, progress: bool, traced: set[str],
-              agent_dt: float) -> list[dict[str, Any]]:
-    """Compute the benchmark and write every result file into ``work``."""
+              agent_dt: float, table: dict[str, Any] | None = None) -> list[dict[str, Any]]:
+    """Compute the benchmark and write every result file into ``work`` (with ``table``, the
+    suite's stored per-preference baselines, also the per-preference section)."""
     _clear_status()
     from hydro_env.tools.protocol import DOMINANCE_MARGIN, OFF_EDOBC_MIN_KN, OFF_RATIO
 
@@ -718,16 +785,54 @@ def _run_into(work: Path, specs: list[PolicySpec], entries: list[tuple[str, list
              f"{OFF_RATIO:g} of EDOBC's force violation; *dominated by*: the deployable "
              "policies with both suite means lower (and by how much, the smaller of the two "
              "relative margins).\n\n" + tradeoff_markdown(summary, rows))
+    fronts = None
+    if table is not None:
+        fronts, section = _preference_section(work, specs, entries, rows, front, suite, jobs,
+                                              progress, agent_dt, table)
+        text += f"\n{PREFERENCES_HEADING}\n\n" + section
     text += (f"\n{DOMINANCE_HEADING}\n\n" + dominance_markdown(dom)
              + f"\n(margin {100 * DOMINANCE_MARGIN:g} %; dominance.csv has every cell)\n")
     if figures:
         _stage(progress, "drawing the trace figures and the Pareto plot")
         pics = _trace_figures([s for s in specs if s.name in traced], entries, work, agent_dt)
         pics.append(_pareto(rows, specs, front, work, suite))
+        if fronts is not None:
+            from hydro_env.tools.fronts import draw_fronts
+
+            pics += draw_fronts(fronts, work)
         text += "\n" + "\n".join(f"![{p.stem}]({p.name})" for p in pics) + "\n"
     text += f"\n({time.perf_counter() - t0:.0f} s)\n"
     (work / "report.md").write_text(text)
     return summary
+
+
+def _preference_section(work: Path, specs: list[PolicySpec], entries: list[tuple[str, list[int]]],
+                        rows: list[dict[str, Any]], front: dict[str, Any], suite: str, jobs: int,
+                        progress: bool, agent_dt: float, table: dict[str, Any]
+                        ) -> tuple[dict[str, Any], str]:
+    """Run the conditioned policies and the references at every preference; write
+    ``preferences.csv``, ``preferences_metrics.csv`` and ``fronts.yaml``; return the fronts
+    and the report's section."""
+    from hydro_env.baselines.grid import write_yaml
+    from hydro_env.tools import bench_preferences as bp
+
+    conditioned = conditioned_specs(specs)
+    refs = bp.reference_specs(table)
+    _stage(progress, f"running {', '.join(sp.name for sp in conditioned) or 'the references'} "
+                     f"at each of the {len(refs)} preferences")
+    job_list = bp.preference_jobs(conditioned, refs, entries, agent_dt, JOB_EPISODES)
+    pref_rows = _run_jobs(job_list, jobs, progress, desc="hydro-bench: preferences")
+    free = [sp.name for sp in specs if sp not in conditioned and sp.name not in bp.NOT_DERIVED]
+    pref_rows += bp.derived_rows(rows, free)
+    cols = ["preference", "policy", "scenario", "seed", *METRIC_NAMES]
+    (work / "preferences_metrics.csv").write_text(_csv(pref_rows, cols))
+    names = [sp.name for sp in specs if sp.name not in bp.NOT_DERIVED]
+    summary = bp.summarize_preferences(pref_rows, names, table)
+    (work / "preferences.csv").write_text(_csv(summary, bp.SUMMARY_COLUMNS))
+    fronts = bp.fronts_data(pref_rows, names, {sp.name for sp in conditioned}, front, suite)
+    write_yaml(work / "fronts.yaml", f"# The fronts of a hydro-bench run on suite {suite} "
+               "(python -m hydro_env.tools.fronts draws them).\n", fronts)
+    return fronts, bp.preferences_markdown(summary, fronts)
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -750,6 +855,10 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--trace-policies", default=None, metavar="A,B,...",
                    help="the policies the trace figures show, a subset of --policies "
                         "(default: all; the tables and the Pareto plot always have all)")
+    p.add_argument("--preferences", action="store_true",
+                   help="also compare the policies at every preference of the set, with their "
+                        "fronts and hypervolumes (suites test and shift; on by itself for a "
+                        "policy conditioned on the preference)")
     p.add_argument("--dominance", action="store_true",
                    help="also print, per scenario, the constant of the grid that dominates each "
                         "policy on both objectives (report.md and dominance.csv always have it)")
@@ -760,7 +869,8 @@ def main(argv: list[str] | None = None) -> int:
     finished = False  # the results are in place (a Ctrl-C while printing them loses nothing)
     try:
         summary = run(a.policies, a.suite, a.seeds, a.rate, a.jobs, a.out, a.overwrite,
-                      not a.no_figures, trust=a.trust_model, trace_policies=a.trace_policies)
+                      not a.no_figures, trust=a.trust_model, trace_policies=a.trace_policies,
+                      preferences=a.preferences)
         finished = True
         report = (Path(a.out) / "report.md").read_text().split("\n\n![")[0]
         if not a.dominance:

@@ -17,8 +17,9 @@ from matplotlib.figure import Figure
 #: A fixed colour for each named policy, the same in every figure (tab10, then others).
 POLICY_COLORS = {"edobc": "#7f7f7f", "fuzzy": "#d62728", "best_fixed_paper": "#ff7f0e",
                  "best_fixed": "#1f77b4", "switching": "#9467bd", "fuzzy_tuned": "#8c564b",
-                 "fuzzy_distilled": "#e377c2", "ppo": "#2ca02c", "oracle_const": "#000000"}
-_SPARE_COLORS = ("#17becf", "#bcbd22", "#393b79", "#ad494a", "#637939", "#843c39", "#7b4173",
+                 "fuzzy_distilled": "#e377c2", "ppo": "#2ca02c", "oracle_const": "#000000",
+                 "best_fixed_per_preference": "#1f77b4", "ppo_preference": "#17becf"}
+_SPARE_COLORS = ("#bcbd22", "#393b79", "#ad494a", "#637939", "#843c39", "#7b4173",
                  "#3182bd", "#e6550d", "#31a354")
 
 

@@ -1,0 +1,249 @@
+"""``hydro-bench --preferences``: every policy at every preference of the set, and the fronts.
+
+The preference lambda weighs an episode's two cost terms (w_v = 2(1 - lambda),
+w_F = 2 lambda; ``hydro_env.metrics.weights_of``). At each lambda of
+:data:`~hydro_env.tools.protocol.PREFERENCES` the section compares:
+
+- each *conditioned* policy (a model trained with a ``"+preference"`` observation): run
+  again with the episodes' preference set to lambda, which its observation shows;
+- the references of that lambda, run again: ``best_fixed_per_preference`` (the constant
+  chosen for lambda on the tuning draws, ``configs/preferences_tuning.yaml``) and
+  ``oracle_const`` (each episode's best constant at lambda, in hindsight, from the
+  suite's stored table ``configs/preferences_<suite>.yaml``);
+- every other policy (preference-free: ``fuzzy``, plain EDOBC, constants, single-preference
+  models): its episodes do not depend on lambda, so its cost at lambda comes from the
+  main run's rows (``hydro_env.metrics.cost_at`` of their terms), and its front is one
+  point.
+
+Per lambda and policy: the mean cost with its 95 % bootstrap CI, the normalized score
+(0 = fuzzy, 100 = oracle_const, both at lambda), the two objectives, the ratio to
+``best_fixed_per_preference`` and, where lambda is *open* (oracle_const at most 0.85 x
+best_fixed), the share of the gap recovered. Per policy: the hypervolume of its points
+(:mod:`hydro_env.tools.fronts`) with a bootstrap CI.
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+
+from hydro_env.metrics import cost_at
+from hydro_env.tools.fronts import HYPERVOLUME_REFERENCE, OBJECTIVES, hypervolume_ci
+from hydro_env.tools.protocol import OPEN_RATIO, PREFERENCES, scenario_label
+
+if TYPE_CHECKING:
+    from hydro_env.agents.policies import PolicySpec
+
+#: The per-preference references' names in the tables.
+BEST_FIXED = "best_fixed_per_preference"
+ORACLE = "oracle_const"
+#: The preference-free policies' rows whose cost at lambda the section does not derive:
+#: the main run's oracle_const is the best constant at lambda = 0.5 only.
+NOT_DERIVED = ("oracle_const",)
+
+
+def is_conditioned(env_kwargs: dict[str, Any]) -> bool:
+    """Whether a policy's environment shows it the preference (a ``"+preference"`` kind)."""
+    return str(env_kwargs.get("observation", "instant")).endswith("+preference")
+
+
+def stored_table(suite: str) -> dict[str, Any] | None:
+    """The suite's stored per-preference table (``configs/preferences_<suite>.yaml``), or
+    None when the suite has none."""
+    from hydro_env.baselines.preferences import table_path
+    from hydro_env.yaml_files import read_yaml
+
+    if suite not in ("test", "shift") or not table_path(suite).is_file():
+        return None
+    return read_yaml(table_path(suite))
+
+
+def reference_specs(table: dict[str, Any]) -> dict[float, list[PolicySpec]]:
+    """Per preference of the table: ``best_fixed_per_preference`` (a constant) and
+    ``oracle_const`` (each episode's constant), as policy specs."""
+    from hydro_env.agents.policies import PolicySpec
+    from hydro_env.baselines.preferences import best_fixed_rows
+
+    fixed = {float(r["preference"]): (float(r["m_c"]), float(r["b_c"])) for r in best_fixed_rows()}
+    stored = {float(r["preference"]) for r in table["per_preference"]}
+    missing = [lam for lam in PREFERENCES if float(lam) not in stored or float(lam) not in fixed]
+    if missing:
+        raise ValueError(f"the stored per-preference tables lack the preferences {missing}")
+    out = {}
+    for row in table["per_preference"]:
+        lam = float(row["preference"])
+        episodes = {(r["scenario"], int(r["seed"])): r for r in row["episodes"]}
+        out[lam] = [PolicySpec(BEST_FIXED, "fixed", fixed[lam]),
+                    PolicySpec(ORACLE, "oracle_const", episodes)]
+    return out
+
+
+def preference_jobs(conditioned: list[PolicySpec], references: dict[float, list[PolicySpec]],
+                    entries: list[tuple[str, list[int]]], agent_dt: float, chunk: int
+                    ) -> list[tuple[PolicySpec, str, list[int], float, float | None]]:
+    """The jobs of the section: each conditioned policy and each reference at every
+    preference, on every episode of the suite."""
+    jobs = []
+    for lam in PREFERENCES:
+        for spec in [*conditioned, *references[lam]]:
+            for scenario, seeds in entries:
+                for k in range(0, len(seeds), chunk):
+                    jobs.append((spec, scenario, seeds[k:k + chunk], agent_dt, float(lam)))
+    return jobs
+
+
+def derived_rows(rows: list[dict[str, Any]], names: list[str]) -> list[dict[str, Any]]:
+    """The main run's rows of preference-free policies, at every preference: the same
+    episodes, with ``total_cost`` at that preference."""
+    out = []
+    for lam in PREFERENCES:
+        for r in rows:
+            if r["policy"] in names:
+                out.append({**r, "preference": float(lam), "total_cost": float(cost_at(r, lam))})
+    return out
+
+
+def _by_episode(rows: list[dict[str, Any]], policy: str, lam: float) -> list[dict[str, Any]]:
+    mine = [r for r in rows if r["policy"] == policy and r["preference"] == lam]
+    return sorted(mine, key=lambda r: (r["scenario"], r["seed"]))
+
+
+def summarize_preferences(rows: list[dict[str, Any]], policies: list[str],
+                          table: dict[str, Any]) -> list[dict[str, Any]]:
+    """One row per preference and policy (the references first): the mean cost, the score,
+    the two objectives (each with a 95 % CI), the ratio to best_fixed_per_preference, the
+    gap recovered where the preference is open, and the impedance-off count."""
+    from hydro_env.tools.protocol import impedance_off, normalized_score
+    from hydro_env.tools.stats import bootstrap_ci
+
+    opened = {float(r["preference"]): bool(r["open"]) for r in table["per_preference"]}
+    out = []
+    for lam in map(float, PREFERENCES):
+        fuzzy = np.array([r["total_cost"] for r in _by_episode(rows, "fuzzy", lam)])
+        oracle = np.array([r["total_cost"] for r in _by_episode(rows, ORACLE, lam)])
+        fixed = np.array([r["total_cost"] for r in _by_episode(rows, BEST_FIXED, lam)])
+        edobc = [r["force_violation_rms_kN"] for r in _by_episode(rows, "edobc", lam)]
+        for p in [BEST_FIXED, ORACLE, *[q for q in policies if q not in (BEST_FIXED, ORACLE)]]:
+            mine = _by_episode(rows, p, lam)
+            cost = np.array([r["total_cost"] for r in mine])
+            row: dict[str, Any] = {"preference": lam, "policy": p, "episodes": len(mine),
+                                   "open": opened[lam]}
+            row["total_cost"], row["total_cost_ci_low"], row["total_cost_ci_high"] = bootstrap_ci(cost)
+            row["score"], row["score_ci_low"], row["score_ci_high"] = normalized_score(
+                cost, fuzzy, oracle)
+            for m in OBJECTIVES:
+                row[m], row[f"{m}_ci_low"], row[f"{m}_ci_high"] = bootstrap_ci(
+                    [r[m] for r in mine])
+            row["vs_best_fixed"] = float(cost.mean() / fixed.mean())
+            gap = fixed.mean() - oracle.mean()
+            row["gap_recovered"] = (float((fixed.mean() - cost.mean()) / gap)
+                                    if opened[lam] and gap > 0 else float("nan"))
+            row["impedance_off"], row["off_eligible"] = impedance_off(
+                [r["force_violation_rms_kN"] for r in mine], edobc)
+            out.append(row)
+    return out
+
+
+#: Columns of ``preferences.csv``.
+SUMMARY_COLUMNS = ["preference", "open", "policy", "episodes", "total_cost", "total_cost_ci_low",
+                   "total_cost_ci_high", "score", "score_ci_low", "score_ci_high",
+                   *[c for m in OBJECTIVES for c in (m, f"{m}_ci_low", f"{m}_ci_high")],
+                   "vs_best_fixed", "gap_recovered", "impedance_off", "off_eligible"]
+
+
+def _objective_matrix(rows: list[dict[str, Any]], policy: str, lams: list[float],
+                      label: str | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """Per-episode objectives of a policy, shape (episodes, preferences)."""
+    cols = [[r for r in _by_episode(rows, policy, lam) if label is None or r["scenario"] == label]
+            for lam in lams]
+    v = np.array([[r["velocity_rmse_mm_s"] for r in c] for c in cols]).T
+    f = np.array([[r["force_violation_rms_kN"] for r in c] for c in cols]).T
+    return v, f
+
+
+def _points(v: np.ndarray, f: np.ndarray, lams: list[float], with_ci: bool
+            ) -> list[dict[str, Any]]:
+    from hydro_env.tools.stats import bootstrap_ci
+
+    pts = []
+    for k, lam in enumerate(lams):
+        p: dict[str, Any] = {"preference": lam, "velocity_rmse_mm_s": float(v[:, k].mean()),
+                             "force_violation_rms_kN": float(f[:, k].mean())}
+        if with_ci:
+            p["velocity_ci"] = list(bootstrap_ci(v[:, k])[1:])
+            p["force_ci"] = list(bootstrap_ci(f[:, k])[1:])
+        pts.append(p)
+    return pts
+
+
+def fronts_data(rows: list[dict[str, Any]], policies: list[str], conditioned: set[str],
+                front: dict[str, Any], suite: str) -> dict[str, Any]:
+    """The run's fronts, as ``fronts.yaml`` stores them: per policy its points (a
+    conditioned policy and the references at every preference, a preference-free policy
+    once) with CIs and its hypervolume [CI]; the constant grid's mean points; and the
+    same, without CIs, per paper figure of the suite."""
+    from hydro_env.baselines.oracle import front_means
+
+    lams = [float(x) for x in PREFERENCES]
+    names = [BEST_FIXED, ORACLE, *[p for p in policies if p not in (BEST_FIXED, ORACLE)]]
+
+    def part(label: str | None) -> dict[str, Any]:
+        grid = front_means(front, None if label is None else [label])
+        body: dict[str, Any] = {
+            "grid": {"points": [list(map(float, p)) for p in front["points"]],
+                     **{m: [float(x) for x in grid[m]] for m in OBJECTIVES}},
+            "policies": {}}
+        for p in names:
+            multi = p in conditioned or p in (BEST_FIXED, ORACLE)
+            v, f = _objective_matrix(rows, p, lams if multi else lams[:1], label)
+            body["episodes"] = int(v.shape[0])
+            entry: dict[str, Any] = {"conditioned": multi,
+                                     "points": _points(v, f, lams if multi else [None], label is None)}
+            if label is None:
+                entry["hypervolume"] = list(hypervolume_ci(v, f))
+            body["policies"][p] = entry
+        return body
+
+    labels = list(dict.fromkeys(r["scenario"] for r in rows))
+    figures = [lab for lab in labels if lab.startswith("paper_fig")]
+    return {"suite": suite, "reference_point": list(HYPERVOLUME_REFERENCE),
+            "preferences": lams, **part(None),
+            "scenarios": {lab: part(lab) for lab in figures}}
+
+
+def preferences_markdown(summary: list[dict[str, Any]], fronts: dict[str, Any]) -> str:
+    """The per-preference ladder (one table per preference) and the hypervolumes."""
+    from hydro_env.tools.fronts import hypervolume_markdown
+
+    def cell(r: dict[str, Any], m: str) -> str:
+        return f"{r[m]:.4g} [{r[f'{m}_ci_low']:.4g}, {r[f'{m}_ci_high']:.4g}]"
+
+    opened = [f"{r['preference']:g}" for r in summary if r["policy"] == BEST_FIXED and r["open"]]
+    lines = [f"A preference is *open* when oracle_const costs at most {OPEN_RATIO:g} x "
+             f"{BEST_FIXED} on this suite; open here: {', '.join(opened) or 'none'}. "
+             "Costs and scores are at the preference's weights; preference-free policies "
+             "run once and are weighed at each preference.", ""]
+    for lam in dict.fromkeys(r["preference"] for r in summary):
+        mine = [r for r in summary if r["preference"] == lam]
+        lines += [f"### lambda = {lam:g}{' (open)' if mine[0]['open'] else ''}", "",
+                  "| policy | total_cost | vs best_fixed | gap recovered | score | "
+                  "velocity_rmse_mm_s | force_violation_rms_kN | impedance off |",
+                  "|---|---|---|---|---|---|---|---|"]
+        for r in mine:
+            gap = "-" if np.isnan(r["gap_recovered"]) else f"{100 * r['gap_recovered']:.0f} %"
+            lines.append(f"| {r['policy']} | {cell(r, 'total_cost')} | {r['vs_best_fixed']:.3f}x | "
+                         f"{gap} | {cell(r, 'score')} | {cell(r, 'velocity_rmse_mm_s')} | "
+                         f"{cell(r, 'force_violation_rms_kN')} | {r['impedance_off']} of "
+                         f"{r['off_eligible']} |")
+        lines.append("")
+    lines += ["### Hypervolume", "", "Of each policy's points (a conditioned policy and the "
+              "references: one per preference; a preference-free policy: one), means over "
+              "the suite's episodes; 95 % bootstrap CI over the episodes.", "",
+              hypervolume_markdown(fronts)]
+    return "\n".join(lines)
+
+
+def labels_of(entries: list[tuple[str, list[int]]]) -> set[tuple[str, int]]:
+    """The (scenario label, seed) pairs of a suite."""
+    return {(scenario_label(sc), int(s)) for sc, seeds in entries for s in seeds}
