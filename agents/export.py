@@ -14,8 +14,10 @@ graph holds no state: a scheduler's memory is in the observation.
     hydro-export ppo --out ppo_scheduler.onnx           # the shipped scheduler, by alias
     hydro-export runs/ppo_s0/best_model.zip --out s0.onnx --check 10000
 
-PPO (the Gaussian's mean), SAC (tanh of the mean) and TD3 (the actor) export;
-residual schedulers do not (their fuzzy part is not a network). Needs the ``export``
+PPO (the Gaussian's mean), SAC (tanh of the mean) and TD3 (the actor) export; so do
+schedulers residual on ``best_fixed_per_preference`` (the graph adds the constant of the
+preference nearest the observation's last entry, then clips), but not those residual on the
+fuzzy table (not a network). Needs the ``export``
 extra: ``pip install "hydro-impedance[export]"`` (onnx, onnxruntime).
 """
 
@@ -50,9 +52,13 @@ def _torch_module(sched: LearnedScheduler) -> Any:
     import torch
     from torch import nn
 
-    if sched.residual:
+    from .scheduler import residual_name
+
+    base = residual_name(sched.residual)
+    if base == "fuzzy":
         raise ValueError("a residual scheduler adds the fuzzy table's action, which is not a "
                          "network: it cannot be exported to ONNX")
+    table = sched._base if base == "best_fixed_per_preference" else None
     policy = sched.model.policy
     algo = type(sched.model).__name__
 
@@ -93,12 +99,25 @@ def _torch_module(sched: LearnedScheduler) -> Any:
             self.register_buffer("scale", torch.as_tensor(scale, dtype=torch.float32))
             self.clip = clip
             self.policy = policy
+            self.residual = table is not None
+            # a residual on best_fixed_per_preference: its constants and their preferences
+            self.preferences: torch.Tensor
+            self.base_actions: torch.Tensor
+            prefs, acts = ((table.preferences, table.actions) if table is not None
+                           else (np.zeros(1), np.zeros((1, ACT_DIM))))
+            self.register_buffer("preferences", torch.as_tensor(prefs, dtype=torch.float32))
+            self.register_buffer("base_actions", torch.as_tensor(acts, dtype=torch.float32))
 
         def forward(self, obs: torch.Tensor) -> torch.Tensor:
             z = (obs - self.mean) / self.scale
             if self.clip != float("inf"):
                 z = torch.clamp(z, -self.clip, self.clip)
-            return torch.clamp(head(z), -1.0, 1.0)  # SB3's predict clips to the action space
+            action = torch.clamp(head(z), -1.0, 1.0)  # SB3's predict clips to the action space
+            if not self.residual:
+                return action
+            # the constant of the preference nearest the observation's (its last entry)
+            k = torch.argmin(torch.abs(obs[:, -1:] - self.preferences[None, :]), dim=1)
+            return torch.clamp(action + self.base_actions[k], -1.0, 1.0)
 
     module = Exported().eval()
     policy.set_training_mode(False)

@@ -96,16 +96,52 @@ def obs_statistics(vecnorm: Any) -> RunningMeanStd:
     return rms
 
 
-class ResidualVecEnv(VecEnvWrapper):
-    """The policy's action is added to the fuzzy scheduler's, then clipped to [-1, 1].
+#: The schedulers a residual policy can act on top of (its action is added to theirs):
+#: the paper's fuzzy table, or for a conditioned policy (a ``"+preference"`` observation)
+#: ``best_fixed`` of the preference its observation shows (the nearest of the set;
+#: :class:`hydro_env.baselines.preferences.PreferenceTable`).
+RESIDUAL_BASES = ("fuzzy", "best_fixed_per_preference")
 
-    Wraps the raw (unnormalized) environment, so the fuzzy scheduler sees the true
+
+def residual_name(residual: Any, where: str | Path = "residual") -> str | None:
+    """The base of a residual mode: None (not residual), or one of :data:`RESIDUAL_BASES`
+    (``True`` is ``"fuzzy"``, as sidecars wrote it before the choice existed)."""
+    if residual is False:
+        return None
+    if residual is True:
+        return "fuzzy"
+    if isinstance(residual, str) and residual in RESIDUAL_BASES:
+        return residual
+    raise ValueError(f"{where}: residual must be true or false, or a base "
+                     f"({', '.join(RESIDUAL_BASES)}), got {residual!r}")
+
+
+def residual_base(residual: Any, table: Sequence[dict[str, Any]] | None = None,
+                  action_range: str = "wide") -> Policy | None:
+    """The scheduler a residual policy acts on top of, or None. ``table``: the
+    ``{"preference", "m_c", "b_c"}`` rows of ``best_fixed_per_preference`` (a sidecar records
+    them; default the stored tuning table)."""
+    name = residual_name(residual)
+    if name is None:
+        return None
+    if name == "fuzzy":
+        return FuzzyScheduler()
+    from hydro_env.baselines.preferences import PreferenceTable, best_fixed_rows
+
+    return PreferenceTable(list(table) if table is not None else best_fixed_rows(), action_range)
+
+
+class ResidualVecEnv(VecEnvWrapper):
+    """The policy's action is added to a base scheduler's (the fuzzy one unless given),
+    then clipped to [-1, 1].
+
+    Wraps the raw (unnormalized) environment, so the base scheduler sees the true
     observation; ``VecNormalize`` goes outside it.
     """
 
-    def __init__(self, venv: VecEnv, fuzzy: FuzzyScheduler | None = None) -> None:
+    def __init__(self, venv: VecEnv, base: Policy | None = None) -> None:
         super().__init__(venv)
-        self.fuzzy = fuzzy or FuzzyScheduler()
+        self.base: Policy = base if base is not None else FuzzyScheduler()
         self._obs: np.ndarray | None = None
 
     def reset(self) -> np.ndarray:
@@ -116,7 +152,7 @@ class ResidualVecEnv(VecEnvWrapper):
     def step_async(self, actions: np.ndarray) -> None:
         if self._obs is None:
             raise RuntimeError("call reset() before step_async()")
-        base, _ = self.fuzzy.predict(self._obs)
+        base, _ = self.base.predict(self._obs)
         self.venv.step_async(np.clip(np.asarray(actions) + base, -1.0, 1.0))
 
     def step_wait(self) -> Any:
@@ -134,6 +170,9 @@ class LearnedScheduler:
     ``in_policy``: the model's policy normalizes its own input (:class:`NormalizedObs`,
     every model this version saves) with ``obs_mean``/``obs_var``, so ``predict`` hands it
     the raw observation; otherwise (models saved before) ``predict`` normalizes first.
+    ``residual``: False, or the base scheduler whose action the model's is added to
+    (:data:`RESIDUAL_BASES`; True is ``"fuzzy"``), with ``residual_table`` the rows of
+    ``best_fixed_per_preference`` (the sidecar's record).
     """
 
     model: Any
@@ -141,13 +180,14 @@ class LearnedScheduler:
     obs_var: np.ndarray | None = None
     clip_obs: float = 10.0
     epsilon: float = 1e-8
-    residual: bool = False
+    residual: bool | str = False
     meta: dict[str, Any] | None = None
     env_kwargs: dict[str, Any] | None = None
     in_policy: bool = False
+    residual_table: list[dict[str, Any]] | None = None
 
     def __post_init__(self) -> None:
-        self._fuzzy = FuzzyScheduler() if self.residual else None
+        self._base = residual_base(self.residual, self.residual_table)
 
     def normalize(self, obs: np.ndarray) -> np.ndarray:
         """The observation as the network's layers saw it in training (VecNormalize's)."""
@@ -164,8 +204,8 @@ class LearnedScheduler:
                                            state=state,
                                            episode_start=episode_start,
                                            deterministic=deterministic)
-        if self._fuzzy is not None:
-            base, _ = self._fuzzy.predict(obs)
+        if self._base is not None:
+            base, _ = self._base.predict(obs)
             action = np.clip(action + base, -1.0, 1.0)
         return np.asarray(action, dtype=np.float32), state
 
@@ -459,9 +499,10 @@ def load_scheduler(path: str | Path, device: str = "cpu", trust: bool = False
         raise ValueError(f"{side}: says algo {algo}, but {path.name} was saved by {saved_by}")
     env_kwargs = trained_env_kwargs(meta, side)
     residual = meta.get("residual", False)
-    if not isinstance(residual, bool):
-        raise ValueError(f"{side}: residual must be true or false, got {residual!r}")
     kwargs: dict[str, Any] = {"residual": residual, "meta": meta, "env_kwargs": env_kwargs}
+    if residual_name(residual, side) == "best_fixed_per_preference":
+        kwargs["residual_table"] = checked_residual_table(meta.get("residual_table"), env_kwargs,
+                                                          side)
     norm = meta.get("normalization")
     if norm:
         kwargs.update(checked_normalization(norm, env_kwargs["observation"], side))
@@ -475,6 +516,35 @@ def load_scheduler(path: str | Path, device: str = "cpu", trust: bool = False
                              f"differ from those its sidecar {side.name} records")
         kwargs["in_policy"] = True
     return LearnedScheduler(model, **kwargs)
+
+
+def checked_residual_table(rows: Any, env_kwargs: dict[str, Any], where: str | Path
+                           ) -> list[dict[str, Any]]:
+    """The sidecar's ``residual_table`` of a model residual on ``best_fixed_per_preference``:
+    ``{"preference", "m_c", "b_c"}`` rows, preferences in [0, 1], constants in the model's
+    action range; the observation must show the preference."""
+    from hydro_env.action import ActionMap
+    from hydro_env.config import is_preference
+
+    if not str(env_kwargs.get("observation", "")).endswith("+preference"):
+        raise ValueError(f"{where}: a residual on best_fixed_per_preference needs a "
+                         "'+preference' observation")
+    if not isinstance(rows, list) or not rows:
+        raise ValueError(f"{where}: residual_table must be a non-empty list of "
+                         "{preference, m_c, b_c} mappings")
+    amap = ActionMap.named(str(env_kwargs.get("action_range", "wide")))
+    out = []
+    for r in rows:
+        if not (isinstance(r, dict) and set(r) == {"preference", "m_c", "b_c"}
+                and is_preference(r["preference"])
+                and all(isinstance(r[k], (int, float)) and not isinstance(r[k], bool)
+                        for k in ("m_c", "b_c"))
+                and amap.m_c[0] <= r["m_c"] <= amap.m_c[1]
+                and amap.b_c[0] <= r["b_c"] <= amap.b_c[1]):
+            raise ValueError(f"{where}: bad residual_table row {r!r}: need a preference in "
+                             f"[0, 1] and m_c, b_c inside the action range")
+        out.append({k: float(r[k]) for k in ("preference", "m_c", "b_c")})
+    return out
 
 
 def checked_normalization(norm: Any, observation: str, where: str | Path) -> dict[str, Any]:

@@ -3,6 +3,8 @@
     hydro-train --algo ppo --config configs/agents/ppo.yaml --scenario train \\
         --timesteps 3000000 --seed 0 --n-envs 32 --out runs/ppo_s0
     hydro-train --algo ppo --residual ...          # act on top of the fuzzy scheduler
+    hydro-train --config configs/agents/ppo_preference.yaml \
+        --residual best_fixed_per_preference        # conditioned, on top of best_fixed(lambda)
     hydro-train --resume runs/ppo_s0/checkpoints/rl_model_800000_steps.zip --out runs/ppo_s0
     hydro-train sweep --algo ppo --seeds 0,1,2 --timesteps 500000 --jobs 2 --out runs/sweep
     hydro-train sweep ... --backend ray            # the same jobs on a Ray cluster (.[ray])
@@ -126,7 +128,7 @@ def _summary(metrics: list[dict[str, float]]) -> dict[str, float]:
     return {k: float(np.mean([m[k] for m in metrics])) for k in keys}
 
 
-def make_training_env(n_envs: int, seed: int, scenario: str, residual: bool,
+def make_training_env(n_envs: int, seed: int, scenario: str, residual: bool | str,
                       env_kwargs: dict[str, Any], normalize: dict[str, Any] | bool | None,
                       vecnorm_path: Any = None) -> Any:
     """The SB3 training VecEnv: batched core [+ residual] [+ VecNormalize]. The core records
@@ -139,11 +141,12 @@ def make_training_env(n_envs: int, seed: int, scenario: str, residual: bool,
 
     from hydro_env.sb3_vec import make_sb3_vec_env
 
-    from .scheduler import ResidualVecEnv, load_vecnormalize
+    from .scheduler import ResidualVecEnv, load_vecnormalize, residual_base
 
     venv: Any = make_sb3_vec_env(n_envs, seed=seed, scenario=scenario, **env_kwargs)
-    if residual:
-        venv = ResidualVecEnv(venv)
+    base = residual_base(residual, action_range=str(env_kwargs.get("action_range", "wide")))
+    if base is not None:
+        venv = ResidualVecEnv(venv, base)
     if vecnorm_path is not None:
         venv = load_vecnormalize(vecnorm_path, venv)
         venv.training = True
@@ -457,7 +460,7 @@ def _copy_run(run: Path, work: Path) -> None:
 
 def train(algo: str = "ppo", config: str | Path | None = None, scenario: str = "train",
           timesteps: int | None = None, seed: int = 0, n_envs: int | None = None,
-          out: str | Path | None = None, residual: bool = False,
+          out: str | Path | None = None, residual: bool | str = False,
           resume: str | Path | None = None, overwrite: bool = False, progress_bar: bool = True,
           eval_freq: int | None = None, command: str | None = None, verbose: bool = True,
           validation_train_seeds: Sequence[int] = VALIDATION_SEEDS,
@@ -506,6 +509,7 @@ def train(algo: str = "ppo", config: str | Path | None = None, scenario: str = "
         validation_train_seeds=tuple(int(x) for x in validation_train_seeds),
         validation_paper=tuple(validation_paper))
     _check_scenario(scenario, seed, spec.n_envs)
+    _check_residual(spec)
     if same_run and out.is_dir():
         _check_run_folder(out)
     inputs = [Path(cfg_path)]
@@ -525,6 +529,26 @@ def train(algo: str = "ppo", config: str | Path | None = None, scenario: str = "
         meta = _train_into(work, folder, spec)
         _commit(folder, "the run is complete and in place (the signal came as it was committed)")
     return meta
+
+
+#: ``--residual``'s bases (hydro_env.agents.scheduler.RESIDUAL_BASES, without importing
+#: torch for the parser).
+RESIDUAL_CHOICES = ("fuzzy", "best_fixed_per_preference")
+
+
+def _check_residual(spec: TrainSpec) -> None:
+    """The residual base fits the run: ``best_fixed_per_preference`` reads the preference
+    from the observation, so it needs a conditioned run over the wide range."""
+    from .scheduler import residual_name
+
+    name = residual_name(spec.residual, "--residual")
+    if name == "best_fixed_per_preference" and not spec.preferences:
+        raise ValueError(f"--residual best_fixed_per_preference needs a '+preference' "
+                         f"observation (env_kwargs of {spec.config_file})")
+    if name == "best_fixed_per_preference" and spec.env_kwargs.get("action_range",
+                                                                   "wide") != "wide":
+        raise ValueError("--residual best_fixed_per_preference: its constants are of the wide "
+                         "action range")
 
 
 def model_arguments(cfg: dict[str, Any], cfg_path: str) -> tuple[dict[str, Any], dict[str, Any]]:
@@ -548,7 +572,7 @@ def model_arguments(cfg: dict[str, Any], cfg_path: str) -> tuple[dict[str, Any],
     return hyper, dict(policy_kwargs)
 
 
-def scheduler_of(model: Any, residual: bool) -> LearnedScheduler:
+def scheduler_of(model: Any, residual: bool | str) -> LearnedScheduler:
     """A model in training as a scheduler, with the statistics of its ``VecNormalize`` as
     they are now (copied), so that it sees observations as the network does."""
     vn = model.get_vec_normalize_env()
@@ -575,13 +599,13 @@ class ValidationCallback(BaseCallback):
         every: steps between validations.
         validate: a scheduler's validation summary (``cost`` ..., ``figures_dominated``).
         bar: ``best_fixed``'s validation cost, the selection's bar.
-        residual: the policy acts on top of the fuzzy scheduler.
+        residual: False, or the base the policy acts on top of (scheduler.RESIDUAL_BASES).
         verbose: print a line per validation.
         t0: ``time.perf_counter()`` at the start of training (the sidecars' wall time).
     """
 
     def __init__(self, work: Path, meta: dict[str, Any], every: int,
-                 validate: Callable[[Policy], dict[str, Any]], bar: float, residual: bool,
+                 validate: Callable[[Policy], dict[str, Any]], bar: float, residual: bool | str,
                  verbose: bool, t0: float) -> None:
         super().__init__()
         self.work, self.meta, self.every = work, meta, int(every)
@@ -647,7 +671,7 @@ class TrainSpec:
     n_envs: int  # training environments side by side
     timesteps: int  # steps to train (on top of a resumed model's)
     eval_freq: int  # steps between validations
-    residual: bool = False  # act on top of the fuzzy scheduler
+    residual: bool | str = False  # act on top of a base scheduler (scheduler.RESIDUAL_BASES)
     resume: Path | None = None  # the checkpoint continued
     vecnormalize: Any = None  # the resumed run's normalization (_vecnormalize_of)
     trust_model: bool = False  # the resumed zip may be unpickled
@@ -732,7 +756,19 @@ def sidecar_record(spec: TrainSpec, fuzzy_val: dict[str, float],
                        f"{min(seeds)}..{max(seeds)}"},
         "fuzzy_validation": fuzzy_val,
         "best_fixed_validation": best_fixed_val,
+        **_residual_record(spec.residual),
     }
+
+
+def _residual_record(residual: bool | str) -> dict[str, Any]:
+    """The sidecar's record of a residual base that is a table: its rows, so that the model
+    acts the same whatever the stored table becomes."""
+    if residual != "best_fixed_per_preference":
+        return {}
+    from hydro_env.baselines.preferences import best_fixed_rows
+
+    return {"residual_table": [{k: float(r[k]) for k in ("preference", "m_c", "b_c")}
+                               for r in best_fixed_rows()]}
 
 
 def build_model(spec: TrainSpec, work: Path) -> tuple[Any, Any]:
@@ -989,8 +1025,10 @@ def _train_parser() -> argparse.ArgumentParser:
                    help="seed of the model and of the training envs (env i gets seed + i)")
     p.add_argument("--n-envs", type=int, help="parallel actuators (default: the config's)")
     p.add_argument("--out", default=None, help="output folder (default runs/<algo>_s<seed>)")
-    p.add_argument("--residual", action="store_true",
-                   help="add the policy's action to the fuzzy scheduler's")
+    p.add_argument("--residual", nargs="?", const="fuzzy", default=False,
+                   choices=RESIDUAL_CHOICES, metavar="BASE",
+                   help="add the policy's action to a base scheduler's: fuzzy (the default "
+                        "base) or best_fixed_per_preference (a conditioned run)")
     p.add_argument("--resume", help="checkpoint .zip to continue from")
     p.add_argument("--overwrite", action="store_true",
                    help="replace an existing --out folder (as a whole, at the end)")
@@ -1016,8 +1054,10 @@ def _sweep_parser() -> argparse.ArgumentParser:
     p.add_argument("--jobs", type=int, default=2, help="parallel trainings")
     p.add_argument("--backend", choices=("local", "ray"), default="local",
                    help="local worker processes, or a Ray cluster (the ray extra)")
-    p.add_argument("--residual", action="store_true",
-                   help="add the policy's action to the fuzzy scheduler's")
+    p.add_argument("--residual", nargs="?", const="fuzzy", default=False,
+                   choices=RESIDUAL_CHOICES, metavar="BASE",
+                   help="add the policy's action to a base scheduler's: fuzzy (the default "
+                        "base) or best_fixed_per_preference (a conditioned run)")
     p.add_argument("--eval-freq", type=int, help="env steps between validation runs")
     p.add_argument("--out", default="runs/sweep",
                    help="output folder: a run per seed and sweep.csv (default runs/sweep)")

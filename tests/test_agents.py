@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import importlib.util
 from pathlib import Path
 
 import numpy as np
@@ -147,6 +148,46 @@ def test_residual_mode(tmp_path: Path) -> None:
     raw, _ = sched.model.predict(obs, deterministic=True)  # the policy normalizes
     base, _ = FuzzyScheduler().predict(obs)
     assert np.allclose(sched.predict(obs)[0], np.clip(raw + base, -1, 1), atol=1e-6)
+
+
+def test_residual_on_best_fixed_per_preference(tmp_path: Path) -> None:
+    """A conditioned run residual on each preference's best_fixed: the sidecar records the
+    table, the scheduler adds the constant of the observation's preference, and the ONNX
+    graph does the same."""
+    from hydro_env.action import ActionMap
+    from hydro_env.agents.scheduler import RESIDUAL_BASES
+    from hydro_env.agents.train import RESIDUAL_CHOICES
+    from hydro_env.baselines.preferences import best_fixed_rows
+
+    assert RESIDUAL_CHOICES == RESIDUAL_BASES  # the parser's copy
+    out = tmp_path / "run"
+    cfg = tiny_config(tmp_path, "ppo", env_kwargs={"observation": "instant+preference",
+                                                   "preference": "random"})
+    train("ppo", cfg, timesteps=256, out=out, residual="best_fixed_per_preference", **FAST)
+    side = read_yaml(out / "model.yaml")
+    rows = best_fixed_rows()
+    assert side["residual"] == "best_fixed_per_preference"
+    assert [r["preference"] for r in side["residual_table"]] == [r["preference"] for r in rows]
+    sched = load_scheduler(out / "model.zip")
+    amap = ActionMap.named("wide")
+    env = HydroImpedanceEnv(observation="instant+preference")
+    for row in rows:
+        obs = env.reset(seed=0, options={"preference": row["preference"]})[0]
+        raw, _ = sched.model.predict(obs, deterministic=True)
+        base = amap.to_action(row["m_c"], row["b_c"])
+        assert np.allclose(sched.predict(obs)[0], np.clip(raw + base, -1, 1), atol=1e-6)
+    if importlib.util.find_spec("onnxruntime") and importlib.util.find_spec("onnx"):
+        from hydro_env.agents.export import export_onnx, max_action_difference
+
+        onnx = export_onnx(out / "model.zip", tmp_path / "model.onnx")
+        assert max_action_difference(onnx, out / "model.zip", n=2000) <= 1e-5
+    with pytest.raises(ValueError, match="needs a '\\+preference' observation"):
+        train("ppo", tiny_config(tmp_path, "ppo"), timesteps=256, out=tmp_path / "no",
+              residual="best_fixed_per_preference", **FAST)
+    side["residual_table"] = [{"preference": 0.5, "m_c": 1e9, "b_c": 1e5}]
+    (out / "model.yaml").write_text(yaml.safe_dump(side))
+    with pytest.raises(ValueError, match="bad residual_table row"):
+        load_scheduler(out / "model.zip")
 
 
 def test_resume_from_checkpoint(tmp_path: Path) -> None:
