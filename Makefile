@@ -21,6 +21,8 @@ $(STAMP): pyproject.toml
 	$(PY) -m pip install --progress-bar on $(TORCH)
 	@echo "==> 2/2: hydro-impedance (editable) with its dependencies and the [dev,clients] extras"
 	$(PY) -m pip install --progress-bar on -e ".[dev,clients]"
+	@echo "==> pygame-ce again, last: morl-baselines' pygame and mo-gymnasium's pygame-ce share one folder"
+	$(PY) -m pip install --quiet --force-reinstall --no-deps pygame-ce
 	@echo "==> installed: $$($(PY) -c 'import hydro_env, torch; print("hydro_env", hydro_env.__version__, "with torch", torch.__version__)')"
 	touch $(STAMP)
 

@@ -21,6 +21,14 @@ from .metrics import RewardWeights
 #: The discount the project's agents train with (configs/agents/ppo.yaml's gamma), the one
 #: MORL results on this environment should use to be comparable.
 GAMMA = 0.99
+#: A hypervolume reference point in the space of this env's vector returns discounted with
+#: :data:`GAMMA` (what MORL-Baselines' ``ref_point`` is): the lowest discounted return an
+#: objective can have, -25/(1 - GAMMA), since every step's term is at least -25 with the
+#: default bounded shape. Every policy's point dominates it. The benchmark's own fronts
+#: are in its two objectives (velocity RMSE, force-violation RMS) with their own point,
+#: ``hydro_env.tools.fronts.HYPERVOLUME_REFERENCE``, and the reference front is stored per
+#: suite (``configs/fronts_<suite>.yaml``; docs/env.md "Multi-objective use").
+REFERENCE_POINT = (-25.0 / (1.0 - GAMMA), -25.0 / (1.0 - GAMMA))
 
 
 class HydroImpedanceMOEnv(HydroImpedanceEnv):

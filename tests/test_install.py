@@ -243,10 +243,12 @@ USE_WITH_CHECKS = {
     "torchrl": "assert tuple(rollout.batch_size) == (8, 1000)\n",
     "cleanrl": "import numpy as np\nassert len(returns) >= 8 and np.all(np.isfinite(returns))\n",
     "mo": "assert vector_reward.shape == (2,) and np.isfinite(reward)\n",
+    "morl": "assert agent.global_step == 300 and vec_return.shape == (2,)\n"
+            "assert np.all(disc_return <= 0) and np.all(disc_return >= REFERENCE_POINT)\n",
 }
 
 
-@pytest.mark.parametrize("name", ["sb3", "zoo", "torchrl", "cleanrl", "mo"])
+@pytest.mark.parametrize("name", ["sb3", "zoo", "torchrl", "cleanrl", "mo", "morl"])
 def test_readme_use_with_block_runs_in_the_clients_install(
         installed: tuple[Path, Path, dict[str, str]], name: str, tmp_path: Path) -> None:
     """Every "Use with" block of the README, as written, in the venv of the wheel and

@@ -40,6 +40,6 @@ def use_with_blocks() -> dict[str, tuple[str, str]]:
 
 def test_use_with_section_has_every_client() -> None:
     blocks = use_with_blocks()
-    assert set(blocks) == {"sb3", "zoo", "torchrl", "cleanrl", "mo"}
+    assert set(blocks) == {"sb3", "zoo", "torchrl", "cleanrl", "mo", "morl"}
     for name, (_, code) in blocks.items():
         assert len([ln for ln in code.splitlines() if ln.strip()]) <= 16, name
