@@ -603,14 +603,68 @@ def shipped_model_path(name: str = "ppo") -> Path:
     return model_file(name)
 
 
-def load_shipped(name: str = "ppo", device: str = "cpu") -> LearnedScheduler:
-    """A shipped scheduler as a policy: ``load_scheduler(shipped_model_path(name))``.
+@dataclass
+class AtPreference:
+    """A scheduler conditioned on the preference, held at one preference lambda.
+
+    ``predict`` takes the observation of the environment without the preference (the
+    ``instant`` or ``history`` kind the scheduler's ``"+preference"`` kind extends, e.g.
+    ``HydroImpedance-v1``'s default) and appends lambda; an observation that already ends in
+    the preference must show this lambda. So a deployed scheduler runs at the operator's
+    preference on the plain observation.
+    """
+
+    scheduler: LearnedScheduler
+    preference: float
+
+    def __post_init__(self) -> None:
+        from hydro_env.config import is_preference
+        from hydro_env.features import OBSERVATIONS
+
+        kind = str((self.scheduler.env_kwargs or {}).get("observation", "instant"))
+        if not kind.endswith("+preference"):
+            raise ValueError(f"a preference needs a scheduler conditioned on it (a "
+                             f"'+preference' observation); this one observes {kind!r}")
+        if not is_preference(self.preference):
+            raise ValueError(f"preference must be a number in [0, 1], got {self.preference!r}")
+        self.preference = float(self.preference)
+        self.n_obs = len(OBSERVATIONS[kind])
+
+    @property
+    def env_kwargs(self) -> dict[str, Any]:
+        """The scheduler's interface at this preference (its episodes' weights too)."""
+        return {**(self.scheduler.env_kwargs or {}), "preference": self.preference}
+
+    def predict(self, observation: np.ndarray, state: Any = None, episode_start: Any = None,
+                deterministic: bool = True) -> tuple[np.ndarray, Any]:
+        """The scheduler's action at this preference, on one observation or a batch."""
+        obs = np.asarray(observation, dtype=np.float32)
+        if obs.shape[-1] == self.n_obs - 1:
+            lam = np.full(obs.shape[:-1] + (1,), self.preference, dtype=np.float32)
+            obs = np.concatenate([obs, lam], axis=-1)
+        elif obs.shape[-1] == self.n_obs:
+            if not np.allclose(obs[..., -1], self.preference, atol=1e-6):
+                raise ValueError(f"the observation shows the preference {obs[..., -1].ravel()[0]:g}"
+                                 f", not this scheduler's {self.preference:g}")
+        else:
+            raise ValueError(f"expected observations of {self.n_obs - 1} entries (or "
+                             f"{self.n_obs} ending in the preference), got shape {obs.shape}")
+        return self.scheduler.predict(obs, state, episode_start, deterministic)
+
+
+def load_shipped(name: str = "ppo", device: str = "cpu", preference: float | None = None
+                 ) -> LearnedScheduler | AtPreference:
+    """A shipped scheduler as a policy: ``load_scheduler(shipped_model_path(name))``; with a
+    ``preference``, a conditioned one (``ppo_preference``) held at that lambda
+    (:class:`AtPreference`: it takes the plain observation).
 
     >>> from hydro_env.agents import load_shipped
     >>> policy = load_shipped("ppo")
     >>> action, _ = policy.predict(obs, deterministic=True)
+    >>> force_first = load_shipped("ppo_preference", preference=0.9)
     """
-    return load_scheduler(shipped_model_path(name), device=device)
+    sched = load_scheduler(shipped_model_path(name), device=device)
+    return sched if preference is None else AtPreference(sched, preference)
 
 
 def algorithm_class(algo: str) -> Any:

@@ -521,3 +521,79 @@ def test_trace_policies_choose_a_subset_of_the_run(tiny_suite: Path, tmp_path: P
     err = capsys.readouterr().err.strip()
     assert "--trace-policies: ppo: not among this run's policies" in err and "\n" not in err
     assert not (tmp_path / "o").exists()
+
+
+@pytest.fixture()
+def small_test_suite(monkeypatch: pytest.MonkeyPatch) -> None:
+    """The ``test`` suite cut to two episodes each of Fig. 11 and of the train draws (its
+    stored per-preference tables hold them)."""
+    from hydro_env.tools import protocol
+
+    full = protocol.suite
+    monkeypatch.setattr(protocol, "suite", lambda name: [
+        (sc, seeds[:2]) for sc, seeds in full(name) if sc in ("paper_fig11", "train")])
+
+
+def test_preferences_section_replays_the_stored_baselines(small_test_suite: None, tmp_path: Path,
+                                                          capsys: pytest.CaptureFixture[str]) -> None:
+    """--preferences: at each preference, best_fixed_per_preference and oracle_const cost
+    per episode what the stored tables say, a preference-free policy costs its terms at
+    that preference, and the fronts file holds every policy's points and hypervolume."""
+    from hydro_env.metrics import cost_at
+    from hydro_env.tools.bench_preferences import BEST_FIXED, ORACLE
+    from hydro_env.tools.protocol import PREFERENCES
+    from hydro_env.yaml_files import read_yaml
+
+    out = tmp_path / "out"
+    assert main(["--policies", "fuzzy", "--suite", "test", "--out", str(out), "--preferences",
+                 "--trace-policies", "fuzzy"]) == 0
+    printed = capsys.readouterr().out
+    assert "## Per preference" in printed and "### Hypervolume" in printed
+    with (out / "preferences_metrics.csv").open() as fh:
+        rows = list(csv.DictReader(fh))
+    with (out / "metrics.csv").open() as fh:
+        main_rows = {(r["policy"], r["scenario"], r["seed"]): r for r in csv.DictReader(fh)}
+    table = read_yaml(ROOT / "configs" / "preferences_test.yaml")
+    for block in table["per_preference"]:
+        lam = float(block["preference"])
+        stored = {(e["scenario"], str(e["seed"])): e for e in block["episodes"]}
+        mine = [r for r in rows if float(r["preference"]) == lam]
+        # fuzzy and edobc (a reference of every run), best_fixed_per_preference, oracle_const
+        assert len(mine) == 4 * 4
+        for r in mine:
+            e = stored[(r["scenario"], r["seed"])]
+            cost = float(r["total_cost"])
+            if r["policy"] == BEST_FIXED:
+                assert cost == pytest.approx(e["best_fixed_cost"], rel=1e-9)
+            elif r["policy"] == ORACLE:
+                assert cost == pytest.approx(e["total_cost"], rel=1e-9)
+            else:
+                terms = {k: float(v) for k, v in main_rows[(r["policy"], r["scenario"], r["seed"])].items()
+                         if k not in ("policy", "scenario", "seed")}
+                assert cost == pytest.approx(cost_at(terms, lam), rel=1e-9)
+    fronts = read_yaml(out / "fronts.yaml")
+    assert [p["preference"] for p in fronts["policies"][BEST_FIXED]["points"]] == list(PREFERENCES)
+    assert len(fronts["policies"]["fuzzy"]["points"]) == 1
+    assert set(fronts["scenarios"]) == {"paper_fig11"}
+    for pol in fronts["policies"].values():
+        hv, lo, hi = pol["hypervolume"]
+        assert lo <= hv <= hi
+    assert (out / "fronts_test.png").is_file() and (out / "fronts_test_paper_fig11.png").is_file()
+    with (out / "preferences.csv").open() as fh:
+        summary = list(csv.DictReader(fh))
+    opened = {float(b["preference"]): b["open"] for b in table["per_preference"]}
+    for r in summary:
+        assert (r["open"] == "True") == opened[float(r["preference"])]
+        if r["policy"] == BEST_FIXED:
+            assert float(r["vs_best_fixed"]) == 1.0
+
+
+@pytest.mark.parametrize(("args", "needle"), [
+    (["--preferences", "--suite", "paper"], "stored per-preference baselines"),
+    (["--preferences", "--suite", "test", "--rate", "1000"], "--rate 100"),
+])
+def test_preferences_need_a_stored_suite_at_100_hz(tmp_path: Path, capsys: pytest.CaptureFixture[str],
+                                                   args: list[str], needle: str) -> None:
+    assert main(["--policies", "fuzzy", *args, "--out", str(tmp_path / "o"), "--no-figures"]) == 2
+    err = capsys.readouterr().err.strip()
+    assert needle in err and err.startswith("hydro-bench:") and "\n" not in err
