@@ -19,6 +19,13 @@ weights set to that preference; a conditioned scheduler is shown it) and prints,
 preference, its mean cost beside that preference's ``best_fixed`` and ``oracle_const``
 with 95 % bootstrap intervals, the share of the gap from ``best_fixed`` to
 ``oracle_const`` it recovers, and its two objectives.
+
+    python -m hydro_env.tools.preferences --figures ppo_preference
+
+runs a conditioned scheduler at the preferences 0.05, 0.10, ..., 0.95 on each load-step
+figure (Figs. 11-14 at the test noise seeds 100-103) and prints, per figure, the fuzzy
+table's point (velocity RMSE, force-violation RMS), the preferences at which the scheduler
+is lower on both axes, and its closest point.
 """
 
 from __future__ import annotations
@@ -84,6 +91,58 @@ def evaluate(policy_name: str, suite_name: str) -> int:
     return 0
 
 
+#: The preferences the figure check sweeps: the set's range in steps of 0.05.
+FIGURE_SWEEP = tuple(round(0.05 * k, 2) for k in range(1, 20))
+
+
+def figures(policy_name: str, sweep: tuple[float, ...] = FIGURE_SWEEP) -> int:
+    """Print, per load-step figure (Figs. 11-14 at the test noise seeds), the fuzzy table's
+    point and the conditioned policy's at each preference of ``sweep``, whether one of them
+    is lower on both axes, and otherwise the closest (the largest dominance margin)."""
+    import numpy as np
+
+    from hydro_env.agents.policies import PolicyError, build_policy, parse_policy
+    from hydro_env.baselines import FuzzyScheduler
+    from hydro_env.evaluation import episode_metrics_batch
+    from hydro_env.tools.protocol import PAPER_LOAD_FIGS, TEST_NOISE_SEEDS, dominance_margins
+
+    try:
+        policy, env_kwargs = build_policy(parse_policy(policy_name))
+    except (PolicyError, ValueError, FileNotFoundError) as exc:
+        print(f"preferences: {' '.join(str(exc).split())}", file=sys.stderr)
+        return 2
+    if not str(env_kwargs.get("observation", "")).endswith("+preference"):
+        print(f"preferences: {policy_name} is not conditioned on the preference", file=sys.stderr)
+        return 2
+    seeds = list(TEST_NOISE_SEEDS)
+
+    def point(ms: list[dict]) -> tuple[float, float]:
+        return (float(np.mean([m["velocity_rmse_mm_s"] for m in ms])),
+                float(np.mean([m["force_violation_rms_kN"] for m in ms])))
+
+    print(f"| figure | fuzzy (mm/s, kN) | {policy_name}: lower on both axes at | closest "
+          "(lambda: mm/s, kN; margin) |")
+    print("|---|---|---|---|")
+    met = 0
+    for fig in PAPER_LOAD_FIGS:
+        fz = point(episode_metrics_batch(FuzzyScheduler(), fig, seeds))
+        pts = {lam: point(episode_metrics_batch(policy, fig, seeds,
+                                                **{**env_kwargs, "preference": lam}))
+               for lam in sweep}
+        margins = dominance_margins(fz, np.array(list(pts.values())))
+        lams = list(pts)
+        wins = [lams[k] for k in np.flatnonzero(margins > 0)]
+        k = int(np.argmax(margins))
+        met += bool(wins)
+        print(f"| {fig} | ({fz[0]:.3g}, {fz[1]:.3g}) | {', '.join(f'{x:g}' for x in wins) or 'none'} "
+              f"| {lams[k]:g}: ({pts[lams[k]][0]:.3g}, {pts[lams[k]][1]:.3g}); "
+              f"{100 * margins[k]:+.1f} % |", flush=True)
+    print(f"{met} of {len(PAPER_LOAD_FIGS)} figures: some preference is lower than fuzzy on both "
+          f"axes (means over noise seeds {seeds[0]}-{seeds[-1]}; margin: the smaller relative "
+          "gain of the two axes, positive when lower on both)")
+    return 0
+
+
 def main(argv: list[str] | None = None) -> int:
     """Command line: compute and store one suite's table."""
     p = OneLineParser(prog="python -m hydro_env.tools.preferences",
@@ -97,7 +156,12 @@ def main(argv: list[str] | None = None) -> int:
                    help="instead: run POLICY (a name of hydro-bench's --policies or a model "
                         "file) at every preference of the suite's stored table and print the "
                         "comparison")
+    p.add_argument("--figures", metavar="POLICY", default=None,
+                   help="instead: a conditioned POLICY at preferences 0.05 ... 0.95 on each of "
+                        "Figs. 11-14 (test noise seeds) against the fuzzy table's point")
     a = p.parse_args(argv)
+    if a.figures is not None:
+        return figures(a.figures)
     if a.evaluate is not None:
         if a.suite == "tuning":
             p.error("--evaluate needs a reporting suite: --suite test or shift")
