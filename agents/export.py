@@ -58,7 +58,9 @@ def _torch_module(sched: LearnedScheduler) -> Any:
     if base == "fuzzy":
         raise ValueError("a residual scheduler adds the fuzzy table's action, which is not a "
                          "network: it cannot be exported to ONNX")
-    table = sched._base if base == "best_fixed_per_preference" else None
+    from hydro_env.baselines.preferences import PreferenceTable
+
+    table = sched._base if isinstance(sched._base, PreferenceTable) else None
     policy = sched.model.policy
     algo = type(sched.model).__name__
 

@@ -24,6 +24,7 @@ best_fixed), the share of the gap recovered. Per policy: the hypervolume of its 
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
@@ -84,7 +85,7 @@ def preference_jobs(conditioned: list[PolicySpec], references: dict[float, list[
                     ) -> list[tuple[PolicySpec, str, list[int], float, float | None]]:
     """The jobs of the section: each conditioned policy and each reference at every
     preference, on every episode of the suite."""
-    jobs = []
+    jobs: list[tuple[PolicySpec, str, list[int], float, float | None]] = []
     for lam in PREFERENCES:
         for spec in [*conditioned, *references[lam]]:
             for scenario, seeds in entries:
@@ -162,7 +163,7 @@ def _objective_matrix(rows: list[dict[str, Any]], policy: str, lams: list[float]
     return v, f
 
 
-def _points(v: np.ndarray, f: np.ndarray, lams: list[float], with_ci: bool
+def _points(v: np.ndarray, f: np.ndarray, lams: Sequence[float | None], with_ci: bool
             ) -> list[dict[str, Any]]:
     from hydro_env.tools.stats import bootstrap_ci
 

@@ -48,6 +48,7 @@ import platform
 import sys
 import time
 from dataclasses import replace
+from collections.abc import Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
@@ -655,7 +656,7 @@ def run_inputs(specs: list[PolicySpec], entries: list[tuple[str, list[int]]]) ->
     return out
 
 
-def _run_jobs(job_list: list[Job], jobs: int, progress: bool, desc: str = "hydro-bench"
+def _run_jobs(job_list: Sequence[Job], jobs: int, progress: bool, desc: str = "hydro-bench"
               ) -> list[dict[str, Any]]:
     with tqdm(total=len(job_list), desc=desc, unit="job", disable=not progress) as bar:
         if jobs == 1:
