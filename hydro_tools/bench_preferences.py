@@ -60,6 +60,13 @@ def stored_table(suite: str) -> dict[str, Any] | None:
     return read_yaml(table_path(suite))
 
 
+def open_preferences(table: dict[str, Any]) -> dict[float, bool]:
+    """Which preferences are open: by the ``test`` suite's stored table (the definition:
+    oracle_const at most 0.85 x best_fixed on ``test``), whichever suite ``table`` is of."""
+    test = stored_table("test") or table
+    return {float(r["preference"]): bool(r["open"]) for r in test["per_preference"]}
+
+
 def reference_specs(table: dict[str, Any]) -> dict[float, list[PolicySpec]]:
     """Per preference of the table: ``best_fixed_per_preference`` (a constant) and
     ``oracle_const`` (each episode's constant), as policy specs."""
@@ -118,7 +125,7 @@ def summarize_preferences(rows: list[dict[str, Any]], policies: list[str],
     from hydro_env.tools.protocol import impedance_off, normalized_score
     from hydro_env.tools.stats import bootstrap_ci
 
-    opened = {float(r["preference"]): bool(r["open"]) for r in table["per_preference"]}
+    opened = open_preferences(table)
     out = []
     for lam in map(float, PREFERENCES):
         fuzzy = np.array([r["total_cost"] for r in _by_episode(rows, "fuzzy", lam)])
@@ -222,7 +229,7 @@ def preferences_markdown(summary: list[dict[str, Any]], fronts: dict[str, Any]) 
 
     opened = [f"{r['preference']:g}" for r in summary if r["policy"] == BEST_FIXED and r["open"]]
     lines = [f"A preference is *open* when oracle_const costs at most {OPEN_RATIO:g} x "
-             f"{BEST_FIXED} on this suite; open here: {', '.join(opened) or 'none'}. "
+             f"{BEST_FIXED} on the test suite; open: {', '.join(opened) or 'none'}. "
              "Costs and scores are at the preference's weights; preference-free policies "
              "run once and are weighed at each preference.", ""]
     for lam in dict.fromkeys(r["preference"] for r in summary):
