@@ -12,7 +12,9 @@ __all__ = ["SHIPPED_MODELS", "model_file", "models_dir"]
 
 #: The shipped schedulers: alias -> model file in :func:`models_dir` (each with its ``.yaml``
 #: sidecar; the model normalizes its own input), e.g. ``hydro-bench --policies ppo``.
-SHIPPED_MODELS = {"ppo": "ppo_scheduler.zip"}
+#: ``ppo`` trades at the default weights; ``ppo_preference`` is conditioned on the preference
+#: lambda (its observation ends in it; ``load_shipped("ppo_preference", preference=...)``).
+SHIPPED_MODELS = {"ppo": "ppo_scheduler.zip", "ppo_preference": "ppo_preference_scheduler.zip"}
 
 
 def models_dir() -> Path:

@@ -104,6 +104,18 @@ def test_onnx_export_equals_sb3_to_1e5_over_ten_thousand_observations(tmp_path: 
     assert not (tmp_path / "x.onnx").exists()
 
 
+def test_onnx_export_of_the_conditioned_scheduler(tmp_path: Path) -> None:
+    """The shipped conditioned scheduler exports too: the graph takes the 14-entry
+    observation, the preference last, and acts as the scheduler to 1e-5."""
+    pytest.importorskip("onnxruntime", reason="the export extra: pip install -e '.[export]'")
+    pytest.importorskip("onnx", reason="the export extra: pip install -e '.[export]'")
+    from hydro_env.agents.export import main, max_action_difference
+
+    out = tmp_path / "ppo_preference.onnx"
+    assert main(["ppo_preference", "--out", str(out)]) == 0
+    assert max_action_difference(out, "ppo_preference", n=4000) <= 1e-5
+
+
 def test_onnx_export_refuses_a_residual_scheduler() -> None:
     pytest.importorskip("onnx", reason="the export extra: pip install -e '.[export]'")
     from hydro_env.agents.export import _torch_module

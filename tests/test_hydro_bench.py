@@ -597,3 +597,22 @@ def test_preferences_need_a_stored_suite_at_100_hz(tmp_path: Path, capsys: pytes
     assert main(["--policies", "fuzzy", *args, "--out", str(tmp_path / "o"), "--no-figures"]) == 2
     err = capsys.readouterr().err.strip()
     assert needle in err and err.startswith("hydro-bench:") and "\n" not in err
+
+
+def test_a_conditioned_policy_turns_the_preferences_on_and_runs_at_each(
+        small_test_suite: None, tmp_path: Path) -> None:
+    """The shipped conditioned scheduler: hydro-bench runs the per-preference section by
+    itself, and reruns it at each preference (its points differ), while its main rows run
+    at the default weights."""
+    out = tmp_path / "out"
+    assert main(["--policies", "ppo_preference", "--suite", "test", "--out", str(out),
+                 "--no-figures"]) == 0
+    with (out / "preferences_metrics.csv").open() as fh:
+        rows = [r for r in csv.DictReader(fh) if r["policy"] == "ppo_preference"]
+    with (out / "metrics.csv").open() as fh:
+        main_rows = [r for r in csv.DictReader(fh) if r["policy"] == "ppo_preference"]
+    at = {lam: sorted((r["scenario"], r["seed"], r["force_violation_rms_kN"]) for r in rows
+                      if float(r["preference"]) == lam) for lam in (0.1, 0.5, 0.9)}
+    assert at[0.1] != at[0.9]  # another preference, another episode
+    default = sorted((r["scenario"], r["seed"], r["force_violation_rms_kN"]) for r in main_rows)
+    assert default == at[0.5]  # the main rows: lambda = 0.5, the default weights

@@ -113,3 +113,39 @@ def test_shipped_model_beats_every_constant() -> None:
     assert s[MODEL.stem]["score"] > 100.0
     for fig in ("paper_fig11", "paper_fig12", "paper_fig13", "paper_fig14"):
         assert table[MODEL.stem][fig] <= table["best_fixed"][fig], fig
+
+
+def test_the_conditioned_scheduler_reads_the_preference_in_its_observation() -> None:
+    """The shipped conditioned scheduler: the preference it observes reaches the policy (the
+    same state at another lambda gives another action), and ``load_shipped(...,
+    preference=lambda)`` is it held at lambda on the plain observation."""
+    from hydro_env import HydroImpedanceEnv
+    from hydro_env.agents import load_shipped
+    from hydro_env.tools.protocol import PREFERENCES
+
+    sched = load_shipped("ppo_preference")
+    assert sched.env_kwargs["observation"] == "instant+preference"
+    env = HydroImpedanceEnv(scenario="paper_fig11", observation="instant+preference")
+    plain = HydroImpedanceEnv(scenario="paper_fig11")
+    obs = env.reset(seed=0, options={"preference": 0.5})[0]
+    for _ in range(150):  # into the first load step
+        obs = env.step(sched.predict(obs)[0])[0]
+    actions = []
+    for lam in PREFERENCES:
+        shown = obs.copy()
+        shown[-1] = lam
+        actions.append(sched.predict(shown)[0])
+    assert len({tuple(np.round(a, 6)) for a in actions}) == len(PREFERENCES)
+    held = load_shipped("ppo_preference", preference=0.9)
+    assert np.allclose(held.predict(obs[:-1])[0], actions[-1], atol=1e-6)  # lambda appended
+    assert np.allclose(held.predict(np.tile(obs[:-1], (3, 1)))[0][1], actions[-1], atol=1e-6)
+    with pytest.raises(ValueError, match="shows the preference 0.5"):
+        held.predict(obs)
+    with pytest.raises(ValueError, match="expected observations of 13 entries"):
+        held.predict(obs[:5])
+    with pytest.raises(ValueError, match="conditioned"):
+        load_shipped("ppo", preference=0.5)
+    with pytest.raises(ValueError, match="number in \\[0, 1\\]"):
+        load_shipped("ppo_preference", preference=1.5)
+    obs0 = plain.reset(seed=0)[0]
+    assert held.predict(obs0)[0].shape == (2,)
