@@ -51,6 +51,9 @@ for _ in range(20):
     action, _ = policy.predict(obs, deterministic=True)
     obs, reward, terminated, truncated, info = env.step(action)
 assert np.all(np.abs(action) <= 1) and np.isfinite(reward)
+# the conditioned scheduler, held at a preference, on the same plain observation
+force_first = load_shipped("ppo_preference", preference=0.9)
+assert np.all(np.abs(force_first.predict(obs)[0]) <= 1)
 # plain SB3 loading of the installed zip acts the same on the raw observation
 from stable_baselines3 import PPO
 plain = PPO.load(str(models_dir() / "ppo_scheduler.zip"), device="cpu")
