@@ -54,7 +54,8 @@ test-slow: $(STAMP)
 ## the test suite and on the shift suite (families outside train); tables printed (with the
 ## per-scenario dominance on the paper figures), files and Pareto plots under results/demo/;
 ## then the learned tables in the paper's form with their heat maps; then an MP4 of the
-## shipped agent on Fig. 11.
+## shipped agent on Fig. 11; then the two-objective fronts of the conditioned scheduler
+## (stored by hydro-bench --preferences: configs/fronts_<suite>.yaml) under results/demo/fronts/.
 BENCH_POLICIES := edobc,fuzzy,best_fixed_paper,best_fixed,switching,fuzzy_tuned,fuzzy_distilled,ppo,oracle_const
 demo: $(STAMP)
 	$(BIN)/hydro-bench --policies $(BENCH_POLICIES) --suite paper --jobs 2 \
@@ -67,6 +68,8 @@ demo: $(STAMP)
 		--markdown results/demo/fuzzy_tables.md > /dev/null
 	$(PY) -m hydro_env.tools.record --policy ppo --scenario paper_fig11 \
 		--out results/demo/ppo_paper_fig11.mp4
+	$(PY) -m hydro_env.tools.fronts configs/fronts_test.yaml configs/fronts_shift.yaml \
+		--out results/demo/fronts
 
 ## Speed benchmarks, each recorded in the results file $(SPEED) with its date and machine,
 ## then rendered as docs/speed.md (the only place the docs quote speed figures): the compiled
