@@ -740,7 +740,10 @@ def test_a_second_concurrent_training_is_refused(tmp_path: Path) -> None:
     assert code == 0 and (tmp_path / "run" / "model.zip").is_file() and not lock.exists()
 
 
-@pytest.mark.parametrize("name", ["ppo", "sac", "td3", "ppo_preference"])
+SHIPPED_CONFIGS = ["ppo", "sac", "td3", "ppo_preference", "ppo_preference_residual"]
+
+
+@pytest.mark.parametrize("name", SHIPPED_CONFIGS)
 def test_every_shipped_agent_config_passes_its_own_check(name: str) -> None:
     """Each config of configs/agents/ (named <algo> or <algo>_<variant>) is accepted as it
     ships."""
@@ -748,7 +751,7 @@ def test_every_shipped_agent_config_passes_its_own_check(name: str) -> None:
     from hydro_env.yaml_files import config_dir
 
     assert sorted(p.stem for p in (config_dir() / "agents").glob("*.yaml")) == sorted(
-        ["ppo", "sac", "td3", "ppo_preference"])
+        SHIPPED_CONFIGS)
     algo = name.split("_")[0]
     cfg, where = load_agent_config(algo, config_dir() / "agents" / f"{name}.yaml")
     check_config(algo, cfg, where)
