@@ -43,11 +43,14 @@ from hydro_env.yaml_files import config_dir, read_yaml
 
 from .scheduler import (
     ALGOS,
+    RESIDUAL_BASES,
     LearnedScheduler,
     algorithm_class,
     dominated_figures,
     interface_kwargs,
     obs_statistics,
+    residual_base,
+    residual_name,
     save_model,
     validation_metrics,
     write_sidecar,
@@ -141,7 +144,7 @@ def make_training_env(n_envs: int, seed: int, scenario: str, residual: bool | st
 
     from hydro_env.sb3_vec import make_sb3_vec_env
 
-    from .scheduler import ResidualVecEnv, load_vecnormalize, residual_base
+    from .scheduler import ResidualVecEnv, load_vecnormalize
 
     venv: Any = make_sb3_vec_env(n_envs, seed=seed, scenario=scenario, **env_kwargs)
     base = residual_base(residual, action_range=str(env_kwargs.get("action_range", "wide")))
@@ -531,16 +534,13 @@ def train(algo: str = "ppo", config: str | Path | None = None, scenario: str = "
     return meta
 
 
-#: ``--residual``'s bases (hydro_env.agents.scheduler.RESIDUAL_BASES, without importing
-#: torch for the parser).
-RESIDUAL_CHOICES = ("fuzzy", "best_fixed_per_preference")
+#: ``--residual``'s bases (hydro_env.agents.scheduler.RESIDUAL_BASES)
+RESIDUAL_CHOICES = RESIDUAL_BASES
 
 
 def _check_residual(spec: TrainSpec) -> None:
     """The residual base fits the run: ``best_fixed_per_preference`` reads the preference
     from the observation, so it needs a conditioned run over the wide range."""
-    from .scheduler import residual_name
-
     name = residual_name(spec.residual, "--residual")
     if name == "best_fixed_per_preference" and not spec.preferences:
         raise ValueError(f"--residual best_fixed_per_preference needs a '+preference' "

@@ -31,7 +31,7 @@ import numpy as np
 
 from hydro_env.metrics import cost_at
 from hydro_env.tools.fronts import HYPERVOLUME_REFERENCE, OBJECTIVES, hypervolume_ci
-from hydro_env.tools.protocol import OPEN_RATIO, PREFERENCES, scenario_label
+from hydro_env.tools.protocol import OPEN_RATIO, PREFERENCES
 
 if TYPE_CHECKING:
     from hydro_env.agents.policies import PolicySpec
@@ -87,20 +87,6 @@ def reference_specs(table: dict[str, Any]) -> dict[float, list[PolicySpec]]:
     return out
 
 
-def preference_jobs(conditioned: list[PolicySpec], references: dict[float, list[PolicySpec]],
-                    entries: list[tuple[str, list[int]]], agent_dt: float, chunk: int
-                    ) -> list[tuple[PolicySpec, str, list[int], float, float | None]]:
-    """The jobs of the section: each conditioned policy and each reference at every
-    preference, on every episode of the suite."""
-    jobs: list[tuple[PolicySpec, str, list[int], float, float | None]] = []
-    for lam in PREFERENCES:
-        for spec in [*conditioned, *references[lam]]:
-            for scenario, seeds in entries:
-                for k in range(0, len(seeds), chunk):
-                    jobs.append((spec, scenario, seeds[k:k + chunk], agent_dt, float(lam)))
-    return jobs
-
-
 def derived_rows(rows: list[dict[str, Any]], names: list[str]) -> list[dict[str, Any]]:
     """The main run's rows of preference-free policies, at every preference: the same
     episodes, with ``total_cost`` at that preference."""
@@ -112,9 +98,18 @@ def derived_rows(rows: list[dict[str, Any]], names: list[str]) -> list[dict[str,
     return out
 
 
-def _by_episode(rows: list[dict[str, Any]], policy: str, lam: float) -> list[dict[str, Any]]:
-    mine = [r for r in rows if r["policy"] == policy and r["preference"] == lam]
-    return sorted(mine, key=lambda r: (r["scenario"], r["seed"]))
+def _by_episode(rows: list[dict[str, Any]]) -> dict[tuple[str, float], list[dict[str, Any]]]:
+    """The rows of each (policy, preference), in episode order (scenario, seed): the same
+    episodes line up across policies and preferences."""
+    out: dict[tuple[str, float], list[dict[str, Any]]] = {}
+    for r in sorted(rows, key=lambda r: (r["scenario"], r["seed"])):
+        out.setdefault((r["policy"], r["preference"]), []).append(r)
+    return out
+
+
+def _in_table_order(policies: Sequence[str]) -> list[str]:
+    """The references of each preference first, then the run's policies."""
+    return [BEST_FIXED, ORACLE, *[p for p in policies if p not in (BEST_FIXED, ORACLE)]]
 
 
 def summarize_preferences(rows: list[dict[str, Any]], policies: list[str],
@@ -126,14 +121,15 @@ def summarize_preferences(rows: list[dict[str, Any]], policies: list[str],
     from hydro_env.tools.stats import bootstrap_ci
 
     opened = open_preferences(table)
+    runs = _by_episode(rows)
     out = []
     for lam in map(float, PREFERENCES):
-        fuzzy = np.array([r["total_cost"] for r in _by_episode(rows, "fuzzy", lam)])
-        oracle = np.array([r["total_cost"] for r in _by_episode(rows, ORACLE, lam)])
-        fixed = np.array([r["total_cost"] for r in _by_episode(rows, BEST_FIXED, lam)])
-        edobc = [r["force_violation_rms_kN"] for r in _by_episode(rows, "edobc", lam)]
-        for p in [BEST_FIXED, ORACLE, *[q for q in policies if q not in (BEST_FIXED, ORACLE)]]:
-            mine = _by_episode(rows, p, lam)
+        fuzzy = np.array([r["total_cost"] for r in runs[("fuzzy", lam)]])
+        oracle = np.array([r["total_cost"] for r in runs[(ORACLE, lam)]])
+        fixed = np.array([r["total_cost"] for r in runs[(BEST_FIXED, lam)]])
+        edobc = [r["force_violation_rms_kN"] for r in runs[("edobc", lam)]]
+        for p in _in_table_order(policies):
+            mine = runs[(p, lam)]
             cost = np.array([r["total_cost"] for r in mine])
             row: dict[str, Any] = {"preference": lam, "policy": p, "episodes": len(mine),
                                    "open": opened[lam]}
@@ -160,10 +156,10 @@ SUMMARY_COLUMNS = ["preference", "open", "policy", "episodes", "total_cost", "to
                    "vs_best_fixed", "gap_recovered", "impedance_off", "off_eligible"]
 
 
-def _objective_matrix(rows: list[dict[str, Any]], policy: str, lams: list[float],
-                      label: str | None = None) -> tuple[np.ndarray, np.ndarray]:
+def _objective_matrix(runs: dict[tuple[str, float], list[dict[str, Any]]], policy: str,
+                      lams: list[float], label: str | None = None) -> tuple[np.ndarray, np.ndarray]:
     """Per-episode objectives of a policy, shape (episodes, preferences)."""
-    cols = [[r for r in _by_episode(rows, policy, lam) if label is None or r["scenario"] == label]
+    cols = [[r for r in runs[(policy, lam)] if label is None or r["scenario"] == label]
             for lam in lams]
     v = np.array([[r["velocity_rmse_mm_s"] for r in c] for c in cols]).T
     f = np.array([[r["force_violation_rms_kN"] for r in c] for c in cols]).T
@@ -194,17 +190,18 @@ def fronts_data(rows: list[dict[str, Any]], policies: list[str], conditioned: se
     from hydro_env.baselines.oracle import front_means
 
     lams = [float(x) for x in PREFERENCES]
-    names = [BEST_FIXED, ORACLE, *[p for p in policies if p not in (BEST_FIXED, ORACLE)]]
+    runs = _by_episode(rows)
 
     def part(label: str | None) -> dict[str, Any]:
         grid = front_means(front, None if label is None else [label])
-        body: dict[str, Any] = {
-            "grid": {"points": [list(map(float, p)) for p in front["points"]],
-                     **{m: [float(x) for x in grid[m]] for m in OBJECTIVES}},
-            "policies": {}}
-        for p in names:
+        body: dict[str, Any] = {"grid": {m: [float(x) for x in grid[m]] for m in OBJECTIVES},
+                                "policies": {}}
+        if label is None:  # the grid's (m_c, b_c), once: the same for every scenario
+            body["grid"] = {"points": [list(map(float, p)) for p in front["points"]],
+                            **body["grid"]}
+        for p in _in_table_order(policies):
             multi = p in conditioned or p in (BEST_FIXED, ORACLE)
-            v, f = _objective_matrix(rows, p, lams if multi else lams[:1], label)
+            v, f = _objective_matrix(runs, p, lams if multi else lams[:1], label)
             body["episodes"] = int(v.shape[0])
             entry: dict[str, Any] = {"conditioned": multi,
                                      "points": _points(v, f, lams if multi else [None], label is None)}
@@ -251,7 +248,3 @@ def preferences_markdown(summary: list[dict[str, Any]], fronts: dict[str, Any]) 
               hypervolume_markdown(fronts)]
     return "\n".join(lines)
 
-
-def labels_of(entries: list[tuple[str, list[int]]]) -> set[tuple[str, int]]:
-    """The (scenario label, seed) pairs of a suite."""
-    return {(scenario_label(sc), int(s)) for sc, seeds in entries for s in seeds}

@@ -68,7 +68,7 @@ from hydro_env.scenario import builtin_scenarios
 from hydro_env.tools.outdir import OneLineParser, path_is
 from hydro_env.tools.pool import pool_map
 from hydro_env.tools.protocol import NAMED_POLICIES as NAMED
-from hydro_env.tools.protocol import scenario_label
+from hydro_env.tools.protocol import episode_keys, scenario_label
 
 if TYPE_CHECKING:
     from hydro_env.agents.policies import PolicySpec
@@ -194,10 +194,18 @@ def policy_for(spec: PolicySpec, scenario: str, seeds: list[int]
 JOB_EPISODES = 100
 
 
-#: One job: a policy, a scenario, its seeds, the agent rate's step, and optionally the
-#: preference lambda the episodes run at (``--preferences``; None: the default weights).
-Job = tuple["PolicySpec", str, list[int], float] | tuple["PolicySpec", str, list[int], float,
-                                                           float | None]
+#: One job: a policy, a scenario, its seeds, the agent rate's step, and the preference
+#: lambda the episodes run at (``--preferences``; None: the default weights).
+Job = tuple["PolicySpec", str, list[int], float, float | None]
+
+
+def jobs_of(specs: Sequence[PolicySpec], entries: list[tuple[str, list[int]]], agent_dt: float,
+            preference: float | None = None) -> list[Job]:
+    """Every policy on every scenario, at most :data:`JOB_EPISODES` episodes a job (the bar
+    moves every few seconds, and --jobs shares the work evenly; each episode is its own
+    seed, so the rows do not depend on the split)."""
+    return [(spec, scenario, s[k:k + JOB_EPISODES], agent_dt, preference) for spec in specs
+            for scenario, s in entries for k in range(0, len(s), JOB_EPISODES)]
 
 
 def run_job(job: Job) -> list[dict[str, Any]]:
@@ -211,8 +219,7 @@ def run_job(job: Job) -> list[dict[str, Any]]:
     """
     from hydro_env.evaluation import episode_metrics_batch
 
-    spec, scenario, seeds, agent_dt = job[:4]
-    lam = job[4] if len(job) > 4 else None
+    spec, scenario, seeds, agent_dt, lam = job
     policy, kwargs = policy_for(spec, scenario, seeds)
     # a model runs in the environment it was trained for (validate() checked its rate)
     env_kwargs = {**kwargs, "agent_dt": agent_dt}
@@ -476,6 +483,7 @@ def _pareto(rows: list[dict[str, Any]], specs: list[PolicySpec], front: dict[str
     grid (the stored or just computed front), the grid's Pareto front, and each policy
     with 95 % CI whiskers."""
     from hydro_env.baselines.oracle import front_means
+    from hydro_env.tools.fronts import grid_front
     from hydro_env.tools.plotting import new_figure, policy_color
     from hydro_env.tools.stats import bootstrap_ci
 
@@ -483,13 +491,7 @@ def _pareto(rows: list[dict[str, Any]], specs: list[PolicySpec], front: dict[str
     gv, gf = grid["velocity_rmse_mm_s"], grid["force_violation_rms_kN"]
     fig, ax = new_figure((9.0, 5.0))
     ax.scatter(gv, gf, s=10, color="0.75", label=f"constant (m_c, b_c), {len(gv)}-point log grid")
-    pareto_v, pareto_f, best = [], [], np.inf
-    for i in np.argsort(gv):
-        if gf[i] < best:
-            best = gf[i]
-            pareto_v.append(gv[i])
-            pareto_f.append(gf[i])
-    ax.plot(pareto_v, pareto_f, color="0.45", lw=1.0, label="front of the constants")
+    ax.plot(*grid_front(gv, gf), color="0.45", lw=1.0, label="front of the constants")
     for spec in specs:
         mine = [r for r in rows if r["policy"] == spec.name]
         v = bootstrap_ci([r["velocity_rmse_mm_s"] for r in mine])
@@ -522,7 +524,7 @@ def _with_oracle(specs: list[PolicySpec], suite: str, entries: list[tuple[str, l
 
     table = load_oracle(suite) if rate == 100 else None
     front = load_front(suite) if rate == 100 else None
-    needed = {(scenario_label(sc), s) for sc, seeds in entries for s in seeds}
+    needed = episode_keys(entries)
     if table is None or front is None or not needed <= set(table):
         if progress:
             print(f"hydro-bench: running the {len(needed)} episodes under every constant of the "
@@ -590,7 +592,7 @@ def check_preferences(specs: list[PolicySpec], suite: str, entries: list[tuple[s
     """The suite's stored per-preference table when the per-preference section runs
     (``wanted``, or a conditioned policy among ``specs``), else None; BenchError when it
     cannot run."""
-    from hydro_env.tools.bench_preferences import labels_of, reference_specs, stored_table
+    from hydro_env.tools.bench_preferences import reference_specs, stored_table
 
     conditioned = conditioned_specs(specs)
     if not (wanted or conditioned):
@@ -604,10 +606,12 @@ def check_preferences(specs: list[PolicySpec], suite: str, entries: list[tuple[s
     if rate != 100:
         raise BenchError(f"{why}: the stored per-preference baselines are at --rate 100")
     try:
-        refs = reference_specs(table)
+        reference_specs(table)  # every preference of the set, with its best_fixed
     except (ValueError, FileNotFoundError) as exc:
         raise BenchError(str(exc)) from None
-    if not labels_of(entries) <= set(next(iter(refs.values()))[1].arg):
+    stored = {(e["scenario"], int(e["seed"])) for row in table["per_preference"]
+              for e in row["episodes"]}
+    if not episode_keys(entries) <= stored:
         raise BenchError(f"the stored per-preference table of {suite!r} lacks episodes of the "
                          "suite: recompute it (python -m hydro_env.tools.preferences)")
     return table
@@ -752,12 +756,8 @@ def _run_into(work: Path, specs: list[PolicySpec], entries: list[tuple[str, list
     from hydro_env.tools.protocol import DOMINANCE_MARGIN, OFF_EDOBC_MIN_KN, OFF_RATIO
 
     specs, front = _with_oracle(specs, suite, entries, rate, progress)
-    # at most JOB_EPISODES episodes a job: the bar moves every few seconds, and --jobs
-    # shares the work evenly; each episode is its own seed, so the rows are the same
-    job_list = [(spec, scenario, s[k:k + JOB_EPISODES], agent_dt) for spec in specs
-                for scenario, s in entries for k in range(0, len(s), JOB_EPISODES)]
     t0 = time.perf_counter()
-    rows = _run_jobs(job_list, jobs, progress)
+    rows = _run_jobs(jobs_of(specs, entries, agent_dt), jobs, progress)
     cols = ["policy", "scenario", "seed", *METRIC_NAMES]
     (work / "metrics.csv").write_text(_csv(rows, cols))
     names = [s.name for s in specs]
@@ -816,12 +816,14 @@ def _preference_section(work: Path, specs: list[PolicySpec], entries: list[tuple
     and the report's section."""
     from hydro_env.baselines.grid import write_yaml
     from hydro_env.tools import bench_preferences as bp
+    from hydro_env.tools.protocol import PREFERENCES
 
     conditioned = conditioned_specs(specs)
     refs = bp.reference_specs(table)
     _stage(progress, f"running {', '.join(sp.name for sp in conditioned) or 'the references'} "
                      f"at each of the {len(refs)} preferences")
-    job_list = bp.preference_jobs(conditioned, refs, entries, agent_dt, JOB_EPISODES)
+    job_list = [job for lam in PREFERENCES
+                for job in jobs_of([*conditioned, *refs[lam]], entries, agent_dt, float(lam))]
     pref_rows = _run_jobs(job_list, jobs, progress, desc="hydro-bench: preferences")
     free = [sp.name for sp in specs if sp not in conditioned and sp.name not in bp.NOT_DERIVED]
     pref_rows += bp.derived_rows(rows, free)

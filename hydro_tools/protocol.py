@@ -102,6 +102,11 @@ def scenario_label(scenario: str) -> str:
     return Path(scenario).stem
 
 
+def episode_keys(entries: Suite) -> set[tuple[str, int]]:
+    """The episodes of a suite as result tables key them: (scenario label, seed)."""
+    return {(scenario_label(sc), int(s)) for sc, seeds in entries for s in seeds}
+
+
 def _middle_half(n: int) -> slice:
     """The indices of the middle 50 % of n sorted samples (at least one)."""
     lo, hi = int(np.floor(0.25 * n)), int(np.ceil(0.75 * n))
