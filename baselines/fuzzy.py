@@ -9,6 +9,7 @@ scikit-fuzzy's control API, the reference the fast path is tested against.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -279,6 +280,9 @@ class FuzzyScheduler:
         self._packed = self.fuzzy_table()
         self._obs_packed = np.array(self._obs_scaling.table_slots())
         self._scratch = np.zeros(_fuzzy.SCRATCH_LEN)
+        am = self.action_map
+        #: the single-observation path's settings (:func:`_act_one`)
+        self._one = np.array([float(self._rescale), float(am.log), *am.m_c, *am.b_c])
 
     def fuzzy_table(self) -> np.ndarray:
         """Flat float64 array for the compiled path (layout in :mod:`hydro_env._fuzzy`)."""
@@ -336,11 +340,9 @@ class FuzzyScheduler:
         if obs.ndim == 1:
             if obs.shape[0] < 3:
                 raise ValueError(f"expected a HydroImpedance observation, got shape {obs.shape}")
-            vc, dfc, dfdtc = float(obs[0]), float(obs[1]), float(obs[2])
-            if self._rescale:
-                vc, dfc, dfdtc = _rescaled(self._obs_packed, self._packed, vc, dfc, dfdtc)
-            M, B = _fuzzy.infer(self._packed, vc, dfc, dfdtc, self._scratch)
-            return self._actions(np.array([M]), np.array([B]))[0], state
+            # one compiled call: the same formulas as the batch path's, without its numpy
+            # overhead (tests/test_fuzzy.py holds the two equal)
+            return _act_one(self._packed, self._obs_packed, self._one, obs, self._scratch), state
         if obs.ndim != 2 or obs.shape[1] < 3:
             raise ValueError(f"expected observations of shape (n, 13), got {obs.shape}")
         M, B = self.infer(*self.table_inputs(obs))
@@ -444,6 +446,34 @@ def _rescaled(o, fz, vc, dfc, dfdtc):  # noqa: ANN001, ANN202
     v = o[0] + vc * (o[1] - o[0])
     rate = o[2] + dfdtc * (o[3] - o[2])
     return _fuzzy.scaled_inputs(fz, v, dfc * o[4], rate)
+
+
+@_nb.njit(cache=True)
+def _fraction(value, lo, hi, log):  # noqa: ANN001, ANN202
+    """Mirror of ``ActionMap._fractions`` for one value: the action in [-1, 1]."""
+    frac = math.log(value / lo) / math.log(hi / lo) if log else (value - lo) / (hi - lo)
+    return min(max(2.0 * frac - 1.0, -1.0), 1.0)
+
+
+@_nb.njit(cache=True)
+def _act_one(fz, o, one, obs, s):  # noqa: ANN001, ANN202
+    """``FuzzyScheduler.predict`` on one observation: rescale, infer, map to the action.
+
+    ``one`` = (rescale, log, m_lo, m_hi, b_lo, b_hi) of the scheduler's action range.
+    Returns the action, float32 (2,); a non-finite input raises ``ValueError``.
+    """
+    vc, dfc, dfdtc = float(obs[0]), float(obs[1]), float(obs[2])
+    if not (math.isfinite(vc) and math.isfinite(dfc) and math.isfinite(dfdtc)):
+        raise ValueError("fuzzy inputs must be finite")
+    if one[0] > 0.5:
+        vc, dfc, dfdtc = _rescaled(o, fz, vc, dfc, dfdtc)
+    M, B = _fuzzy.infer(fz, vc, dfc, dfdtc, s)
+    m_c, b_c = _fuzzy.to_impedance(fz, M, B)
+    log = one[1] > 0.5
+    out = np.empty(2, dtype=np.float32)
+    out[0] = _fraction(m_c, one[2], one[3], log)
+    out[1] = _fraction(b_c, one[4], one[5], log)
+    return out
 
 
 @_nb.njit(cache=True)

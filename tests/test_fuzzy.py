@@ -307,3 +307,23 @@ def test_a_malformed_packed_scheduler_is_refused(bad: str) -> None:
 
     with pytest.raises(ValueError, match="fuzzy_table|fuzzy table"):
         HydroImpedanceEnv(scenario="paper_fig11", inner_scheduler=Bad())
+
+
+@pytest.mark.parametrize("which", ["paper_wide", "paper_paper", "learned"])
+def test_one_observation_is_the_batch_row(which: str, learned_like: FuzzyScheduler) -> None:
+    """predict's compiled single-observation path gives, bit for bit, the batch path's row:
+    the paper's table in both action ranges (log and linear maps) and a rescaled table with
+    a log output map; inputs beyond the universes included (they are clipped)."""
+    fs = {"paper_wide": FuzzyScheduler(), "paper_paper": FuzzyScheduler(action_range="paper"),
+          "learned": learned_like}[which]
+    rng = np.random.default_rng(5)
+    obs = rng.uniform([-0.2, -1.3, -0.2], [1.2, 1.3, 1.2], (2000, 3))
+    obs = np.column_stack([obs, np.zeros((2000, 10))]).astype(np.float32)
+    batch, _ = fs.predict(obs)
+    one = np.array([fs.predict(row)[0] for row in obs])
+    assert one.dtype == np.float32 and np.array_equal(one, batch)
+    assert np.array_equal(fs.predict(obs[0].astype(np.float64))[0], batch[0])  # any real dtype
+    bad = obs[0].copy()
+    bad[1] = np.nan
+    with pytest.raises(ValueError, match="finite"):
+        fs.predict(bad)
