@@ -22,7 +22,9 @@ from typing import Any
 
 import numba as nb
 import numpy as np
+from llvmlite import ir as llvm_ir
 from numba.core.registry import CPUDispatcher as Dispatcher
+from numba.extending import intrinsic
 
 from . import _fuzzy
 from . import formulas as _formulas
@@ -64,16 +66,54 @@ def sroot(dp: float, dp_lin: float) -> float:
     return dp / math.sqrt(dp_lin)
 
 
+@intrinsic
+def _f64_from_bits(typingctx, bits):  # noqa: ANN001, ANN202
+    """The float64 whose IEEE-754 bits are the int64 ``bits`` (an LLVM bitcast, no call)."""
+    sig = nb.types.float64(nb.types.int64)
+
+    def codegen(context, builder, signature, args):  # noqa: ANN001, ANN202
+        return builder.bitcast(args[0], llvm_ir.DoubleType())
+
+    return sig, codegen
+
+
+#: exp's argument reduction x = k*ln2 + r, with ln2 split so that k*_LN2_HI is exact
+_LOG2E = 1.4426950408889634
+_LN2_HI = 6.93147180369123816490e-01
+_LN2_LO = 1.90821492927058770002e-10
+#: 1/n!, n = 0 .. 13: the Taylor polynomial of exp on |r| <= ln2/2 (truncation < 1e-17)
+_EXP_TAYLOR = tuple(1.0 / math.factorial(n) for n in range(14))
+
+
+@_jit
+def exp_clamped(x: float) -> float:
+    """exp(x) for x in [-708, 709], within 1 ulp of libm's; x clamped to that interval
+    (so no overflow to inf); NaN stays NaN.
+
+    Straight-line arithmetic with no call (argument reduction, Horner, and 2^k built from
+    its bits), so that LLVM vectorizes it across the lanes of :func:`rhs_lanes`, where
+    libm's exp is a scalar call on every lane. ``tests/test_kernel.py`` holds it to libm.
+    """
+    xc = min(max(x, -708.0), 709.0)
+    k = math.floor(xc * _LOG2E + 0.5)
+    r = (xc - k * _LN2_HI) - k * _LN2_LO
+    c = _EXP_TAYLOR
+    p = c[13]
+    for n in nb.literal_unroll((12, 11, 10, 9, 8, 7, 6, 5, 4, 3, 2, 1, 0)):
+        p = c[n] + r * p
+    e = p * _f64_from_bits((np.int64(k) + 1023) << 52)  # 2^k, k in [-1021, 1023]
+    return e if x == x else x
+
+
 @_jit
 def fast_tanh(y: float) -> float:
-    """tanh(y) as 1 - 2/(exp(2y) + 1): one exp and one division.
+    """tanh(y) as 1 - 2/(exp(2y) + 1): one exp (:func:`exp_clamped`) and one division.
 
-    About 3x faster than libm's tanh inside the RK4 chain (it was 2/3 of a
-    substep's cost), and within 2 ulp of 1.0 (4.4e-16) of ``math.tanh``
-    (``tests/test_kernel.py``), which is all the friction term b3*tanh(eta*x2)
-    needs. Saturates correctly: exp overflow gives 1, underflow gives -1.
+    Within 2 ulp of 1.0 (4.4e-16) of ``math.tanh`` (``tests/test_kernel.py``), which is
+    all the friction term b3*tanh(eta*x2) needs, and vectorizable across lanes; libm's
+    tanh was 2/3 of a substep's cost. Saturates correctly: 1 for large y, -1 for small.
     """
-    return 1.0 - 2.0 / (math.exp(2.0 * y) + 1.0)
+    return 1.0 - 2.0 / (exp_clamped(2.0 * y) + 1.0)
 
 
 @_jit

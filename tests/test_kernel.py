@@ -29,6 +29,22 @@ def test_fast_tanh_equals_tanh() -> None:
     assert err <= 2 * np.finfo(float).eps  # 2 ulp of 1.0
 
 
+def test_exp_clamped_is_libm_exp_to_one_ulp() -> None:
+    """The kernel's vectorizable exp against libm's over its whole range, and at the edges."""
+    from hydro_env._kernel import exp_clamped
+
+    xs = np.concatenate([np.linspace(-708.0, 709.0, 400001), np.linspace(-1.0, 1.0, 100001),
+                         [0.0, -0.0, 1e-300, -1e-300, 0.5 * math.log(2.0), -0.5 * math.log(2.0)]])
+    got = np.array([exp_clamped(float(x)) for x in xs])
+    want = np.exp(xs)
+    assert np.max(np.abs(got - want) / np.spacing(want)) <= 1.0
+    assert exp_clamped(0.0) == 1.0
+    # beyond the interval: clamped, not inf or 0; NaN stays NaN
+    assert exp_clamped(1e4) == exp_clamped(709.0) and math.isfinite(exp_clamped(1e4))
+    assert exp_clamped(-1e4) == exp_clamped(-708.0) > 0.0
+    assert math.isnan(exp_clamped(math.nan))
+
+
 def varying_schedule(t: float, signals: dict[str, float]) -> tuple[float, float]:
     """(m_c, b_c) that changes at every tick and depends on the measured force."""
     return 100.0 + 900.0 * (0.5 + 0.5 * np.sin(40.0 * t)), 8e5 + 10.0 * abs(
