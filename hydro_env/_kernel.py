@@ -22,9 +22,7 @@ from typing import Any
 
 import numba as nb
 import numpy as np
-from llvmlite import ir as llvm_ir
 from numba.core.registry import CPUDispatcher as Dispatcher
-from numba.extending import intrinsic
 
 from . import _fuzzy
 from . import formulas as _formulas
@@ -66,54 +64,20 @@ def sroot(dp: float, dp_lin: float) -> float:
     return dp / math.sqrt(dp_lin)
 
 
-@intrinsic
-def _f64_from_bits(typingctx, bits):  # noqa: ANN001, ANN202
-    """The float64 whose IEEE-754 bits are the int64 ``bits`` (an LLVM bitcast, no call)."""
-    sig = nb.types.float64(nb.types.int64)
-
-    def codegen(context, builder, signature, args):  # noqa: ANN001, ANN202
-        return builder.bitcast(args[0], llvm_ir.DoubleType())
-
-    return sig, codegen
-
-
-#: exp's argument reduction x = k*ln2 + r, with ln2 split so that k*_LN2_HI is exact
-_LOG2E = 1.4426950408889634
-_LN2_HI = 6.93147180369123816490e-01
-_LN2_LO = 1.90821492927058770002e-10
-#: 1/n!, n = 0 .. 13: the Taylor polynomial of exp on |r| <= ln2/2 (truncation < 1e-17)
-_EXP_TAYLOR = tuple(1.0 / math.factorial(n) for n in range(14))
-
-
-@_jit
-def exp_clamped(x: float) -> float:
-    """exp(x) for x in [-708, 709], within 1 ulp of libm's; x clamped to that interval
-    (so no overflow to inf); NaN stays NaN.
-
-    Straight-line arithmetic with no call (argument reduction, Horner, and 2^k built from
-    its bits), so that LLVM vectorizes it across the lanes of :func:`rhs_lanes`, where
-    libm's exp is a scalar call on every lane. ``tests/test_kernel.py`` holds it to libm.
-    """
-    xc = min(max(x, -708.0), 709.0)
-    k = math.floor(xc * _LOG2E + 0.5)
-    r = (xc - k * _LN2_HI) - k * _LN2_LO
-    c = _EXP_TAYLOR
-    p = c[13]
-    for n in nb.literal_unroll((12, 11, 10, 9, 8, 7, 6, 5, 4, 3, 2, 1, 0)):
-        p = c[n] + r * p
-    e = p * _f64_from_bits((np.int64(k) + 1023) << 52)  # 2^k, k in [-1021, 1023]
-    return e if x == x else x
-
-
-@_jit
+@_inline
 def fast_tanh(y: float) -> float:
-    """tanh(y) as 1 - 2/(exp(2y) + 1): one exp (:func:`exp_clamped`) and one division.
+    """tanh(y) as 1 - 2/(exp(2y) + 1): one exp and one division.
 
-    Within 2 ulp of 1.0 (4.4e-16) of ``math.tanh`` (``tests/test_kernel.py``), which is
-    all the friction term b3*tanh(eta*x2) needs, and vectorizable across lanes; libm's
-    tanh was 2/3 of a substep's cost. Saturates correctly: 1 for large y, -1 for small.
+    About 3x faster than libm's tanh inside the RK4 chain (it was 2/3 of a
+    substep's cost), and within 2 ulp of 1.0 (4.4e-16) of ``math.tanh``
+    (``tests/test_kernel.py``), which is all the friction term b3*tanh(eta*x2)
+    needs. Saturates correctly: exp overflow gives 1, underflow gives -1.
+
+    libm's exp is a call on every lane of :func:`rhs_lanes` (numba has no vector exp
+    here); a call-free polynomial exp vectorized, but being 1 ulp off libm's on a tenth of
+    arguments it moved stored baselines beyond 1e-9, so the kernel keeps libm's.
     """
-    return 1.0 - 2.0 / (exp_clamped(2.0 * y) + 1.0)
+    return 1.0 - 2.0 / (math.exp(2.0 * y) + 1.0)
 
 
 @_jit
@@ -451,12 +415,41 @@ def record(row, t, x, p, y, cmd):  # noqa: ANN001, ANN201
     row[TR.acceleration_command] = a_cmd
 
 
+@_inline
+def control_tick(s, noise_row, m_c, b_c, row):  # noqa: ANN001, ANN201
+    """Steps 1-4 of one control tick of block ``s``: sensors, the impedance rule, EDOBC and
+    the trace row ``row``. Returns the plant's inputs over the tick, (u, u_load, d).
+
+    The part of a tick that :func:`closed_loop` and the lane kernel
+    (:func:`closed_loop_lanes`) share; only the plant's substeps differ between them.
+    """
+    x, c, p, mp = s[B0.x:B1.x], s[B0.c:B1.c], s[B0.p:B1.p], s[B0.mp:B1.mp]
+    g, sp, off = s[B0.g:B1.g], s[B0.s:B1.s], s[B0.off:B1.off]
+    dt = g[G.dt]
+    t = c[C.tick] * dt
+    y = measure(x, c, sp, off, noise_row, mp, dt)  # 1. sensors
+    v_cmd, a_cmd, _ = profile_eval(s[B0.vel:B1.vel], t)
+    u_load = profile_eval(s[B0.load:B1.load], t)[0]
+    d = profile_eval(s[B0.dist:B1.dist], t)[0]
+    F_Ld = nominal_load_force(v_cmd, g[G.b2_nominal], g[G.f_ld_max])
+    if s[B0.use_fz] > 0.5:  # the packed fuzzy scheduler decides at every tick
+        m_c, b_c = _fuzzy.decide(s[B0.fz:B1.fz], v_cmd, y[4] - F_Ld, y[5],
+                                 s[B0.scratch:B1.scratch])
+    ebar, ebar_dot = c[C.ebar], 0.0
+    if s[B0.impedance] > 0.5:  # 2. the impedance rule
+        ebar, ebar_dot = impedance_rule(c, y[4] - F_Ld, g[G.delta_frac] * F_Ld, m_c, b_c, dt)
+    v_adj = v_cmd - ebar
+    u = edobc(c, g, mp, y, v_adj, a_cmd - ebar_dot)  # 3. EDOBC
+    record(row, t, x, p, y, (v_cmd, v_adj, F_Ld, u, ebar, u_load, a_cmd))  # 4.
+    return u, u_load, d
+
+
 @_jit
 def closed_loop(s, noise, n_ticks, m_c, b_c, trace):  # noqa: ANN001, ANN201
     """Advance one actuator's block ``s`` by ``n_ticks`` control ticks.
 
     Mirror of :func:`hydro_env.reference.run_reference`, tick by tick: sensors, the
-    impedance rule, EDOBC, the trace row, the plant's RK4 substeps.
+    impedance rule, EDOBC, the trace row (:func:`control_tick`), the plant's RK4 substeps.
 
     Args:
         s: the environment's block (layout ``_layout.BLOCK``); its states are updated.
@@ -469,30 +462,12 @@ def closed_loop(s, noise, n_ticks, m_c, b_c, trace):  # noqa: ANN001, ANN201
     Returns:
         FLAG_OK, FLAG_STOP (an end stop was touched) or FLAG_NONPHYSICAL.
     """
-    x, c, p, mp = s[B0.x:B1.x], s[B0.c:B1.c], s[B0.p:B1.p], s[B0.mp:B1.mp]
-    g, sp, off = s[B0.g:B1.g], s[B0.s:B1.s], s[B0.off:B1.off]
-    vel, load, dist = s[B0.vel:B1.vel], s[B0.load:B1.load], s[B0.dist:B1.dist]
-    impedance, use_fz, fz = s[B0.impedance] > 0.5, s[B0.use_fz] > 0.5, s[B0.fz:B1.fz]
-    dt = g[G.dt]
+    x, c, p = s[B0.x:B1.x], s[B0.c:B1.c], s[B0.p:B1.p]
     n_sub = int(s[B0.n_sub])
-    h = dt / n_sub
-    scratch = s[B0.scratch:B1.scratch]  # the fuzzy scheduler's work space
+    h = s[B0.g + G.dt] / n_sub
     flag = FLAG_OK
     for i in range(n_ticks):
-        t = c[C.tick] * dt
-        y = measure(x, c, sp, off, noise[i], mp, dt)  # 1. sensors
-        v_cmd, a_cmd, _ = profile_eval(vel, t)
-        u_load = profile_eval(load, t)[0]
-        d = profile_eval(dist, t)[0]
-        F_Ld = nominal_load_force(v_cmd, g[G.b2_nominal], g[G.f_ld_max])
-        if use_fz:
-            m_c, b_c = _fuzzy.decide(fz, v_cmd, y[4] - F_Ld, y[5], scratch)
-        ebar, ebar_dot = c[C.ebar], 0.0
-        if impedance:  # 2. the impedance rule
-            ebar, ebar_dot = impedance_rule(c, y[4] - F_Ld, g[G.delta_frac] * F_Ld, m_c, b_c, dt)
-        v_adj = v_cmd - ebar
-        u = edobc(c, g, mp, y, v_adj, a_cmd - ebar_dot)  # 3. EDOBC
-        record(trace[i], t, x, p, y, (v_cmd, v_adj, F_Ld, u, ebar, u_load, a_cmd))  # 4.
+        u, u_load, d = control_tick(s, noise[i], m_c, b_c, trace[i])
         if rk4_substeps(x, u, u_load, d, h, n_sub, p):  # 5. the plant
             flag = FLAG_STOP
         c[C.tick] += 1.0
@@ -668,16 +643,13 @@ def _report(res, e, acc, last, terms, flag, done):  # noqa: ANN001, ANN201
     res[R.valve] = last[TR.valve]
 
 
-@_jit
-def env_step(s, noise, j, n_ticks, a0, a1, trace):  # noqa: ANN001, ANN201
-    """One environment step on block ``s``: map the action, run ``n_ticks`` ticks, score, observe.
-
-    The action (already checked finite) is clipped to [-1, 1]^2 and mapped to (m_c, b_c)
-    by :func:`scale_action` (``hydro_env.action.ActionMap.to_impedance``). Rows
-    ``j .. j + n_ticks - 1`` of ``noise`` are used. Writes the observation, the step's
-    results (layout ``R``) and the episode accumulators (layout ``A``) into the block.
-    """
-    e, a_prev, c = s[B0.e:B1.e], s[B0.a_prev:B1.a_prev], s[B0.c:B1.c]
+@_inline
+def begin_step(s, a0, a1):  # noqa: ANN001, ANN201
+    """The first part of an environment step: the action (already checked finite) clipped
+    to [-1, 1]^2 and mapped to (m_c, b_c) by :func:`scale_action`
+    (``hydro_env.action.ActionMap.to_impedance``). Returns (m_c, b_c, da2), da2 the squared
+    change of the action, which becomes the previous action."""
+    e, a_prev = s[B0.e:B1.e], s[B0.a_prev:B1.a_prev]
     a0 = _clip(a0, -1.0, 1.0)
     a1 = _clip(a1, -1.0, 1.0)
     log = e[E.log_action] > 0.5
@@ -686,9 +658,15 @@ def env_step(s, noise, j, n_ticks, a0, a1, trace):  # noqa: ANN001, ANN201
     da2 = (a0 - a_prev[0]) ** 2 + (a1 - a_prev[1]) ** 2
     a_prev[0] = a0
     a_prev[1] = a1
-    tick0 = c[C.tick]
-    flag = closed_loop(s, noise[j:j + n_ticks], n_ticks, m_c, b_c, trace)
-    done = int(c[C.tick] - tick0)
+    return m_c, b_c, da2
+
+
+@_inline
+def finish_step(s, trace, done, flag, da2):  # noqa: ANN001, ANN201
+    """The last part of an environment step, after ``done`` ticks that ended with ``flag``:
+    score the trace rows, write the step's results (layout ``R``) and the episode
+    accumulators (layout ``A``), advance the history features, and observe."""
+    e, a_prev, c = s[B0.e:B1.e], s[B0.a_prev:B1.a_prev], s[B0.c:B1.c]
     if flag == FLAG_NONPHYSICAL:
         done = max(done, 1)
     acc = s[B0.acc:B1.acc]
@@ -705,6 +683,21 @@ def env_step(s, noise, j, n_ticks, a0, a1, trace):  # noqa: ANN001, ANN201
              s[B0.obs:B1.obs])
 
 
+@_jit
+def env_step(s, noise, j, n_ticks, a0, a1, trace):  # noqa: ANN001, ANN201
+    """One environment step on block ``s``: map the action, run ``n_ticks`` ticks, score, observe.
+
+    Rows ``j .. j + n_ticks - 1`` of ``noise`` are used. Writes the observation, the
+    step's results (layout ``R``) and the episode accumulators (layout ``A``) into the
+    block. The single environment's step; a batch steps in lanes (:func:`env_step_lanes`),
+    with the same result bit for bit.
+    """
+    m_c, b_c, da2 = begin_step(s, a0, a1)
+    tick0 = s[B0.c + C.tick]
+    flag = closed_loop(s, noise[j:j + n_ticks], n_ticks, m_c, b_c, trace)
+    finish_step(s, trace, int(s[B0.c + C.tick] - tick0), flag, da2)
+
+
 @nb.njit(cache=True, parallel=True)
 def env_step_blocks(S, NOISE, NIDX, n_ticks, ACT, TRACE, ACTIVE):  # noqa: ANN001, ANN201
     """:func:`env_step` for every active environment of a batch, in parallel."""
@@ -719,6 +712,263 @@ def env_step_blocks_serial(S, NOISE, NIDX, n_ticks, ACT, TRACE, ACTIVE):  # noqa
     for k in range(S.shape[0]):
         if ACTIVE[k]:
             env_step(S[k], NOISE[k], NIDX[k], n_ticks, ACT[k, 0], ACT[k, 1], TRACE[k])
+
+
+# =============================================================================== lanes
+
+#: Environments stepped together by one thread: each RK4 stage runs as a loop over the
+#: lanes, which LLVM vectorizes (4 float64 per AVX2 register, two registers per stage
+#: operation) and whose independent chains fill the pipeline. ``tests/test_kernel.py``
+#: fails if :func:`rhs_lanes` loses its vector instructions.
+LANES = 8
+
+# The lane work buffer ``W``: one flat float64 array of rows of LANES values, lane l of
+# row r at W[r*LANES + l]. Flat, with constant offsets, so that LLVM sees that the rows
+# do not overlap (row views of a 2-D array would hide it, and the loops stay scalar).
+W_P = 0  # the true plant of each lane (layout P), one row per slot
+W_X = W_P + len(P)  # the plant state (layout X)
+W_Z = W_X + N_X  # an RK4 stage's state
+W_K = W_Z + N_X  # the four stages' derivatives, N_X rows each
+W_U = W_K + 4 * N_X  # drive-valve command, held over the tick
+W_UL = W_U + 1  # load-valve command
+W_D = W_UL + 1  # disturbance force, N
+W_H = W_D + 1  # RK4 step, s
+W_NSUB = W_H + 1  # RK4 substeps per tick
+W_STOP = W_NSUB + 1  # 1 where a substep of this tick touched an end stop
+W_TH = W_STOP + 1  # tanh(eta*x2) of the stage
+W_SQRT_DP_LIN = W_TH + 1  # sqrt(dp_lin), Pa^0.5, once per call rather than per flow and stage
+W_ROWS = W_SQRT_DP_LIN + 1
+W_LEN = W_ROWS * LANES
+
+
+@_inline
+def sroot_select(dp: float, dp_lin: float, sqrt_dp_lin: float) -> float:
+    """:func:`sroot` with its branches as selects and sqrt(dp_lin) given (the same value,
+    bit for bit)."""
+    r = math.sqrt(abs(dp))
+    out = r if dp >= dp_lin else dp / sqrt_dp_lin
+    return -r if dp <= -dp_lin else out
+
+
+@_inline
+def _held(value: float, rate: float, lo: float, hi: float) -> float:
+    """:func:`_hold` as a select."""
+    return 0.0 if (value >= hi and rate > 0.0) or (value <= lo and rate < 0.0) else rate
+
+
+@_inline
+def rhs_lanes(W, zr, kr):  # noqa: ANN001, ANN201
+    """:func:`rhs` on every lane: the state at rows ``zr``.., the derivative into rows ``kr``...
+
+    The same operations in the same order as :func:`rhs`, branches as selects, so every
+    lane equals :func:`rhs` bit for bit.
+    """
+    for l in range(LANES):  # the friction's tanh first: a loop of its own vectorizes
+        W[W_TH * LANES + l] = fast_tanh(W[P.eta * LANES + l] * W[(zr + X.x2) * LANES + l])
+    for l in range(LANES):
+        x1, x2 = W[(zr + X.x1) * LANES + l], W[(zr + X.x2) * LANES + l]
+        P1, P2 = W[(zr + X.P1) * LANES + l], W[(zr + X.P2) * LANES + l]
+        PL, xv, vv = W[(zr + X.PL) * LANES + l], W[(zr + X.xv) * LANES + l], W[(zr + X.vv) * LANES + l]
+        u_max = W[P.u_max * LANES + l]
+        u_sat = min(max(W[W_U * LANES + l], -u_max), u_max)
+        valve = W[P.valve_dynamics * LANES + l] > 0.5
+        xv = xv if valve else u_sat
+        Ps, Pt = W[P.Ps * LANES + l], W[P.Pt * LANES + l]
+        dp_lin, kqx = W[P.dp_lin * LANES + l], W[P.kqx * LANES + l]
+        sq = W[W_SQRT_DP_LIN * LANES + l]
+        pos = xv >= 0.0  # valve_flows
+        q1 = kqx * xv * sroot_select(Ps - P1 if pos else P1 - Pt, dp_lin, sq)
+        q2 = kqx * xv * sroot_select(P2 - Pt if pos else Ps - P2, dp_lin, sq)
+        qL = W[P.kqxL * LANES + l] * abs(W[W_UL * LANES + l]) * sroot_select(PL - Pt, dp_lin, sq)
+        A1, A2, A_L = W[P.A1 * LANES + l], W[P.A2 * LANES + l], W[P.A_L * LANES + l]
+        F_L = load_force(A_L, PL, Pt)
+        V1 = W[P.V01 * LANES + l] + A1 * x1
+        V2 = W[P.V02 * LANES + l] - A2 * x1
+        VL = W[P.VL0 * LANES + l] - A_L * x1
+        leak = W[P.Ct * LANES + l] * (P1 - P2)
+        m = W[P.m * LANES + l]
+        beta = W[P.beta_e * LANES + l]
+        d1 = (A1 * P1 - A2 * P2 - W[P.b1 * LANES + l] * x2 - F_L + m * W[P.g * LANES + l]
+              - W[P.b3 * LANES + l] * W[W_TH * LANES + l]
+              - W[W_D * LANES + l]) / m
+        d2 = beta / V1 * (q1 - A1 * x2 - leak)
+        d3 = beta / V2 * (-q2 + A2 * x2 + leak)
+        d4 = beta / VL * (A_L * x2 - qL)
+        wv = W[P.wv * LANES + l]
+        d5 = vv if valve else 0.0
+        d6 = (wv * wv * (u_sat - xv) - 2.0 * W[P.valve_damping * LANES + l] * wv * vv
+              if valve else 0.0)
+        W[(kr + 0) * LANES + l] = x2
+        W[(kr + 1) * LANES + l] = d1
+        W[(kr + 2) * LANES + l] = _held(P1, d2, Pt, Ps)
+        W[(kr + 3) * LANES + l] = _held(P2, d3, Pt, Ps)
+        W[(kr + 4) * LANES + l] = _held(PL, d4, Pt, W[P.PL_max * LANES + l])
+        W[(kr + 5) * LANES + l] = d5
+        W[(kr + 6) * LANES + l] = d6
+
+
+@_inline
+def _stage(W, a_half, kr):  # noqa: ANN001, ANN201
+    """An RK4 stage's state: W_Z = W_X + a*h*k, a = 1/2 (``a_half``) or 1."""
+    for j in range(N_X):
+        for l in range(LANES):
+            a = 0.5 * W[W_H * LANES + l] if a_half else W[W_H * LANES + l]
+            W[(W_Z + j) * LANES + l] = W[(W_X + j) * LANES + l] + a * W[(kr + j) * LANES + l]
+
+
+@_inline
+def project_lanes(W, i):  # noqa: ANN001, ANN201
+    """:func:`project` on the lanes whose substep ``i`` this is (i < their W_NSUB); where
+    it is at an end stop, W_STOP becomes 1."""
+    for l in range(LANES):
+        live = i < W[W_NSUB * LANES + l]
+        x1, x2 = W[(W_X + X.x1) * LANES + l], W[(W_X + X.x2) * LANES + l]
+        x_min, x_max = W[P.x_min * LANES + l], W[P.x_max * LANES + l]
+        lo = x1 <= x_min
+        hi = (not lo) and x1 >= x_max
+        W[(W_X + X.x2) * LANES + l] = max(x2, 0.0) if lo else (min(x2, 0.0) if hi else x2)
+        W[(W_X + X.x1) * LANES + l] = x_min if lo else (x_max if hi else x1)
+        W[W_STOP * LANES + l] = 1.0 if live and (lo or hi) else W[W_STOP * LANES + l]
+        Pt = W[P.Pt * LANES + l]
+        for j, top in ((X.P1, P.Ps), (X.P2, P.Ps), (X.PL, P.PL_max)):
+            W[(W_X + j) * LANES + l] = min(max(W[(W_X + j) * LANES + l], Pt),
+                                           W[top * LANES + l])
+        xv, u_max = W[(W_X + X.xv) * LANES + l], W[P.u_max * LANES + l]
+        at = W[P.valve_dynamics * LANES + l] > 0.5 and abs(xv) >= u_max
+        W[(W_X + X.xv) * LANES + l] = math.copysign(u_max, xv) if at else xv
+        W[(W_X + X.vv) * LANES + l] = 0.0 if at else W[(W_X + X.vv) * LANES + l]
+
+
+@_jit
+def rk4_lanes(W, n_max):  # noqa: ANN001, ANN201
+    """:func:`rk4_substeps` on every lane: lane l takes W_NSUB[l] steps of W_H[l] (the
+    lanes with fewer keep their state over the rest of the ``n_max``)."""
+    for i in range(n_max):
+        rhs_lanes(W, W_X, W_K)
+        _stage(W, True, W_K)
+        rhs_lanes(W, W_Z, W_K + N_X)
+        _stage(W, True, W_K + N_X)
+        rhs_lanes(W, W_Z, W_K + 2 * N_X)
+        _stage(W, False, W_K + 2 * N_X)
+        rhs_lanes(W, W_Z, W_K + 3 * N_X)
+        for j in range(N_X):
+            for l in range(LANES):
+                h6 = W[W_H * LANES + l] / 6.0
+                x = W[(W_X + j) * LANES + l]
+                new = x + h6 * (W[(W_K + j) * LANES + l] + 2.0 * W[(W_K + N_X + j) * LANES + l]
+                                + 2.0 * W[(W_K + 2 * N_X + j) * LANES + l]
+                                + W[(W_K + 3 * N_X + j) * LANES + l])
+                W[(W_X + j) * LANES + l] = new if i < W[W_NSUB * LANES + l] else x
+        project_lanes(W, i)
+
+
+@_jit
+def closed_loop_lanes(S, rows, NOISE, NIDX, n_ticks, MB, TRACE, W, flags, done):  # noqa: ANN001, ANN201
+    """:func:`closed_loop` on up to LANES blocks in lock-step: ``S[rows[l]]`` is lane l
+    (``rows[l]`` < 0: an empty lane). The controllers run lane by lane
+    (:func:`control_tick`), the plants together (:func:`rk4_lanes`).
+
+    ``MB[l]`` holds lane l's (m_c, b_c); lane l reads noise rows ``NIDX[rows[l]]``... of
+    ``NOISE[rows[l]]`` and writes ``TRACE[rows[l]]``. On return ``flags[l]`` is the lane's
+    flag and ``done[l]`` its ticks run: a lane that turns non-physical stops there, the
+    others go on.
+    """
+    first = rows[0]
+    n_max = 0
+    for l in range(LANES):
+        k = rows[l] if rows[l] >= 0 else first  # an empty lane computes a copy of lane 0
+        for r in range(len(P)):
+            W[(W_P + r) * LANES + l] = S[k, B0.p + r]
+        for j in range(N_X):
+            W[(W_X + j) * LANES + l] = S[k, B0.x + j]
+        W[W_SQRT_DP_LIN * LANES + l] = math.sqrt(S[k, B0.p + P.dp_lin])
+        n_sub = int(S[k, B0.n_sub])
+        W[W_NSUB * LANES + l] = n_sub
+        W[W_H * LANES + l] = S[k, B0.g + G.dt] / n_sub
+        n_max = max(n_max, n_sub)
+        flags[l] = FLAG_OK
+        done[l] = 0
+    for i in range(n_ticks):
+        for l in range(LANES):
+            k = rows[l]
+            if k >= 0 and flags[l] != FLAG_NONPHYSICAL:
+                u, u_load, d = control_tick(S[k], NOISE[k, NIDX[k] + i], MB[l, 0], MB[l, 1],
+                                            TRACE[k, i])
+                W[W_U * LANES + l], W[W_UL * LANES + l], W[W_D * LANES + l] = u, u_load, d
+            W[W_STOP * LANES + l] = 0.0
+        rk4_lanes(W, n_max)  # 5. the plants
+        for l in range(LANES):
+            k = rows[l]
+            if k < 0 or flags[l] == FLAG_NONPHYSICAL:
+                continue
+            finite = True
+            for j in range(N_X):
+                S[k, B0.x + j] = W[(W_X + j) * LANES + l]
+                finite = finite and math.isfinite(W[(W_X + j) * LANES + l])
+            if W[W_STOP * LANES + l] > 0.5:
+                flags[l] = FLAG_STOP
+            S[k, B0.c + C.tick] += 1.0
+            done[l] += 1
+            if not finite:
+                flags[l] = FLAG_NONPHYSICAL
+
+
+@_jit
+def env_step_lanes(S, rows, NOISE, NIDX, n_ticks, ACT, TRACE):  # noqa: ANN001, ANN201
+    """:func:`env_step` on up to LANES blocks in lock-step (``rows`` as in
+    :func:`closed_loop_lanes`); each block ends as :func:`env_step` leaves it, bit for bit."""
+    W = np.zeros(W_LEN)
+    MB = np.empty((LANES, 2))
+    da2 = np.zeros(LANES)
+    flags = np.zeros(LANES, dtype=np.int64)
+    done = np.zeros(LANES, dtype=np.int64)
+    for l in range(LANES):
+        k = rows[l]
+        if k >= 0:
+            MB[l, 0], MB[l, 1], da2[l] = begin_step(S[k], ACT[k, 0], ACT[k, 1])
+    closed_loop_lanes(S, rows, NOISE, NIDX, n_ticks, MB, TRACE, W, flags, done)
+    for l in range(LANES):
+        k = rows[l]
+        if k >= 0:
+            finish_step(S[k], TRACE[k], done[l], flags[l], da2[l])
+
+
+@_jit
+def lane_rows(S, ACTIVE):  # noqa: ANN001, ANN201
+    """The active environments in groups of LANES: shape (groups, LANES), -1 where empty.
+
+    Ordered by their RK4 substeps per tick (stable), so that a group's lanes take the
+    same number (a randomized plant may need more); the grouping changes no result.
+    """
+    idx = np.flatnonzero(ACTIVE)
+    idx = idx[np.argsort(S[idx, B0.n_sub], kind="mergesort")]
+    n_groups = (idx.size + LANES - 1) // LANES
+    rows = np.full((n_groups, LANES), -1, dtype=np.int64)
+    for i in range(idx.size):
+        rows[i // LANES, i % LANES] = idx[i]
+    # the groups interleaved from both ends (first, last, second, ...), so that the threads'
+    # equal shares of a parallel loop mix the groups with few substeps and with many
+    order = np.empty(n_groups, dtype=np.int64)
+    for i in range(n_groups):
+        order[i] = i // 2 if i % 2 == 0 else n_groups - 1 - i // 2
+    return rows[order]
+
+
+@nb.njit(cache=True, parallel=True)
+def env_step_blocks_lanes(S, NOISE, NIDX, n_ticks, ACT, TRACE, ACTIVE):  # noqa: ANN001, ANN201
+    """:func:`env_step_blocks` in lanes: the active environments in groups of LANES, the
+    groups in parallel threads."""
+    rows = lane_rows(S, ACTIVE)
+    for g in nb.prange(rows.shape[0]):
+        env_step_lanes(S, rows[g], NOISE, NIDX, n_ticks, ACT, TRACE)
+
+
+@_jit
+def env_step_blocks_lanes_serial(S, NOISE, NIDX, n_ticks, ACT, TRACE, ACTIVE):  # noqa: ANN001, ANN201
+    """:func:`env_step_blocks_lanes` in one thread."""
+    rows = lane_rows(S, ACTIVE)
+    for g in range(rows.shape[0]):
+        env_step_lanes(S, rows[g], NOISE, NIDX, n_ticks, ACT, TRACE)
 
 
 # =============================================================================== cache key

@@ -45,6 +45,17 @@ _env_step = _kernel.env_step
 
 #: Batches at least this large step in parallel threads; smaller ones serially.
 PARALLEL_MIN = 8
+
+#: The compiled batch steps: ``"lanes"`` (the default) steps the environments in groups of
+#: ``_kernel.LANES`` in lock-step, one group per thread at a time; ``"scalar"``, the kernel
+#: before lanes, one environment per thread at a time (kept for ``bench_env --compare``).
+#: Both give the same results bit for bit. Each: (serial step, parallel step, the batch size
+#: from which the parallel one is used).
+KERNELS: dict[str, tuple[Any, Any, int]] = {
+    "lanes": (_kernel.env_step_blocks_lanes_serial, _kernel.env_step_blocks_lanes,
+              _kernel.LANES + 1),
+    "scalar": (_kernel.env_step_blocks_serial, _kernel.env_step_blocks, PARALLEL_MIN),
+}
 #: Ticks of sensor noise drawn at a time per environment.
 NOISE_CHUNK = 1000
 
@@ -112,6 +123,7 @@ class BatchCore:
             raise ValueError(f"agent_dt = {cfg.agent_dt} s must be a whole multiple of the "
                              f"control period {dt} s")
         self.num_envs = int(num_envs)
+        self.kernel = "lanes"
         self.n_ticks = int(round(ticks))
         self.agent_dt = self.n_ticks * dt
         self.source = load_scenario_source(cfg.scenario)
@@ -145,6 +157,17 @@ class BatchCore:
         self.scenarios: list[Scenario | None] = [None] * n
         self.rngs: list[np.random.Generator | None] = [None] * n
 
+
+    @property
+    def kernel(self) -> str:
+        """The compiled batch step, a key of :data:`KERNELS` (``"lanes"`` by default)."""
+        return self._kernel
+
+    @kernel.setter
+    def kernel(self, name: str) -> None:
+        if name not in KERNELS:
+            raise ValueError(f"kernel must be one of {list(KERNELS)}, got {name!r}")
+        self._kernel = name
 
     def _make_views(self) -> None:
         """The named parts of the per-environment blocks, as numpy views into ``S``."""
@@ -288,8 +311,9 @@ class BatchCore:
     def step(self, actions: np.ndarray, active: np.ndarray) -> None:
         """Advance the ``active`` environments by one agent step (results in OBS, RES, ...)."""
         self.refill_noise(active)
+        serial, parallel, parallel_min = KERNELS[self.kernel]
         # small batches do not pay for waking the thread pool
-        step = _kernel.env_step_blocks if self.num_envs >= PARALLEL_MIN else _kernel.env_step_blocks_serial
+        step = parallel if self.num_envs >= parallel_min else serial
         step(self.S, self.NOISE, self.NIDX, self.n_ticks, actions, self.TRACE, active)
         self.NIDX[active] += self.n_ticks
 

@@ -29,22 +29,6 @@ def test_fast_tanh_equals_tanh() -> None:
     assert err <= 2 * np.finfo(float).eps  # 2 ulp of 1.0
 
 
-def test_exp_clamped_is_libm_exp_to_one_ulp() -> None:
-    """The kernel's vectorizable exp against libm's over its whole range, and at the edges."""
-    from hydro_env._kernel import exp_clamped
-
-    xs = np.concatenate([np.linspace(-708.0, 709.0, 400001), np.linspace(-1.0, 1.0, 100001),
-                         [0.0, -0.0, 1e-300, -1e-300, 0.5 * math.log(2.0), -0.5 * math.log(2.0)]])
-    got = np.array([exp_clamped(float(x)) for x in xs])
-    want = np.exp(xs)
-    assert np.max(np.abs(got - want) / np.spacing(want)) <= 1.0
-    assert exp_clamped(0.0) == 1.0
-    # beyond the interval: clamped, not inf or 0; NaN stays NaN
-    assert exp_clamped(1e4) == exp_clamped(709.0) and math.isfinite(exp_clamped(1e4))
-    assert exp_clamped(-1e4) == exp_clamped(-708.0) > 0.0
-    assert math.isnan(exp_clamped(math.nan))
-
-
 def varying_schedule(t: float, signals: dict[str, float]) -> tuple[float, float]:
     """(m_c, b_c) that changes at every tick and depends on the measured force."""
     return 100.0 + 900.0 * (0.5 + 0.5 * np.sin(40.0 * t)), 8e5 + 10.0 * abs(
@@ -209,3 +193,164 @@ def test_the_shared_formulas_from_python_and_numpy() -> None:
                           [0.0, 0.0, 100.0, 200.0])
     assert floored_half_width(0.1, 0.0, 770.0) == 770.0
     assert floored_half_width(0.1, -2e4, 770.0) == 2000.0
+
+
+# ------------------------------------------------------------------------------- lanes
+
+
+def _lane_episodes() -> list[tuple[object, object, bool]]:
+    """Seven different episodes for the lanes, with their schedules and impedance switch:
+    noise, ideal sensors, plain EDOBC, the b2 model with valve dynamics, tank pressure,
+    a perturbed plant with a disturbance at 5 substeps, the paper's table and a learned
+    one in the loop."""
+    from hydro_env import parse_scenario
+    from hydro_env.baselines import FuzzyScheduler
+    from hydro_env.baselines.fuzzy_learn import TableCoder
+    from hydro_env.params import ImpedanceParams, SimParams
+
+    coder = TableCoder(ImpedanceParams.default())
+    learned = FuzzyScheduler(coder.decode(np.random.default_rng(5).uniform(0, 1, coder.size)))
+    dist = parse_scenario({"name": "dist", "duration": 1.0,
+                           "velocity": {"kind": "constant", "value": 0.03},
+                           "load": {"steps": [[0.0, -1.2], [0.5, -0.8]], "ramp": 0.05},
+                           "disturbance": {"bias": 600.0, "amplitude": 1500.0, "omega": 9.0,
+                                           "phase": 0.3}})
+    b2 = EdobcParams.default().replace(load_model="b2", k12=1e10)
+    return [
+        (make_episode("paper_fig11", sensor_noise=True, seed=3), (300.0, 1.0e6), True),
+        (make_episode("paper_fig12", sensor_noise=False), (550.0, 2.4e6), False),
+        (make_episode("paper_fig13", sensor_noise=True, seed=1, gains=b2,
+                      plant_overrides={"valve_dynamics": True}), (550.0, 2.4e6), True),
+        (make_episode("paper_fig12", sensor_noise=True, seed=4, plant_overrides={"Pt": 2e5}),
+         (550.0, 2.4e6), True),
+        (make_episode(dist, sensor_noise=True, seed=8, plant_overrides={"m": 190.0, "b3": 900.0},
+                      sim=SimParams.default().replace(n_substeps=5)), (300.0, 1.0e6), True),
+        (make_episode("paper_fig11", sensor_noise=True, seed=2), FuzzyScheduler(), True),
+        (make_episode("paper_fig14", sensor_noise=True, seed=3), learned, True),
+    ]
+
+
+def _lanes_setup(episodes: list, n_ticks: int) -> tuple[np.ndarray, ...]:
+    """Blocks, noise, schedules and traces of ``episodes`` for closed_loop_lanes; a block
+    beyond the episodes holds a copy of the first and is left out of the lanes."""
+    from hydro_env import _kernel
+    from hydro_env._layout import N_TR
+    from hydro_env.episode import in_loop_schedule, pack_episode
+
+    n = len(episodes) + 1
+    S = np.stack([pack_episode(ep, imp, in_loop_schedule(sch)) for ep, sch, imp in episodes]
+                 + [pack_episode(episodes[0][0])])
+    NOISE = np.stack([ep.noise[:n_ticks] for ep, _, _ in episodes] + [episodes[0][0].noise[:n_ticks]])
+    MB = np.ones((_kernel.LANES, 2))
+    for k, (_, sch, _) in enumerate(episodes):
+        if isinstance(sch, tuple):
+            MB[k] = sch
+    TRACE = np.zeros((n, n_ticks, N_TR))
+    return S, NOISE, MB, TRACE
+
+
+def test_lanes_match_the_reference_lane_by_lane() -> None:
+    """Seven different actuators in one lane group (one lane empty), 1 s: every lane's
+    trace agrees with the Python reference to 1e-9, and equals the scalar kernel's bit for
+    bit, as do the blocks' final states; the empty lane's block is not touched."""
+    from hydro_env import _kernel
+
+    assert _kernel.LANES >= 8
+    episodes = _lane_episodes()
+    n = 1000
+    S, NOISE, MB, TRACE = _lanes_setup(episodes, n)
+    S_scalar = S.copy()
+    rows = np.full(_kernel.LANES, -1, dtype=np.int64)
+    rows[:len(episodes)] = np.arange(len(episodes))
+    flags = np.zeros(_kernel.LANES, dtype=np.int64)
+    done = np.zeros(_kernel.LANES, dtype=np.int64)
+    untouched = S[-1].copy()
+    _kernel.closed_loop_lanes(S, rows, NOISE, np.zeros(len(S), dtype=np.int64), n, MB, TRACE,
+                              np.zeros(_kernel.W_LEN), flags, done)
+    assert np.array_equal(S[-1], untouched, equal_nan=True)
+    for k, (ep, sch, imp) in enumerate(episodes):
+        ref, flag_r = run_reference(ep, sch, impedance=imp, n_ticks=n)
+        assert flags[k] == flag_r and done[k] == n
+        assert_traces_agree(TRACE[k], ref)
+        trace = np.zeros_like(TRACE[k])
+        flag_s = _kernel.closed_loop(S_scalar[k], NOISE[k], n, MB[k, 0], MB[k, 1], trace)
+        assert flag_s == flags[k]
+        assert np.array_equal(trace, TRACE[k]) and np.array_equal(S_scalar[k], S[k], equal_nan=True), k
+
+
+def test_a_lane_that_stops_or_turns_nonphysical_leaves_the_others_alone() -> None:
+    """One lane driven into its end stop (FLAG_STOP, it runs on), one that turns
+    non-physical (it stops at that tick), the rest running: each lane ends as the scalar
+    kernel leaves it, bit for bit."""
+    from hydro_env import _kernel
+    from hydro_env._layout import B0, P, X
+
+    episodes = [(make_episode("paper_fig11", sensor_noise=True, seed=s), (300.0, 1e6), True)
+                for s in range(8)]
+    n = 200
+    S, NOISE, MB, TRACE = _lanes_setup(episodes, n)
+    S[2, B0.x + X.x1] = S[2, B0.p + P.x_max] - 1e-4  # 0.1 mm from the stop, moving at it
+    S[5, B0.x + X.P1] = np.nan
+    S_scalar, TRACE_scalar = S.copy(), TRACE.copy()
+    rows = np.arange(_kernel.LANES, dtype=np.int64)
+    flags = np.zeros(_kernel.LANES, dtype=np.int64)
+    done = np.zeros(_kernel.LANES, dtype=np.int64)
+    _kernel.closed_loop_lanes(S, rows, NOISE, np.zeros(len(S), dtype=np.int64), n, MB, TRACE,
+                              np.zeros(_kernel.W_LEN), flags, done)
+    assert flags[2] == _kernel.FLAG_STOP and done[2] == n
+    assert flags[5] == _kernel.FLAG_NONPHYSICAL and done[5] == 1
+    assert all(flags[k] == _kernel.FLAG_OK and done[k] == n for k in (0, 1, 3, 4, 6, 7))
+    for k in range(_kernel.LANES):
+        flag = _kernel.closed_loop(S_scalar[k], NOISE[k], n, MB[k, 0], MB[k, 1], TRACE_scalar[k])
+        assert flag == flags[k]
+        assert np.array_equal(S_scalar[k], S[k], equal_nan=True), k
+        assert np.array_equal(TRACE_scalar[k], TRACE[k], equal_nan=True), k
+
+
+@pytest.mark.parametrize("num_envs", [5, 21])
+def test_batch_steps_in_lanes_equal_the_scalar_kernel(num_envs: int) -> None:
+    """Randomized episodes (plants that need 4 or 5 substeps, mixed in the lanes), each
+    environment active or not at random per step, so that lanes end at different ticks and
+    groups change: the lane kernel leaves every block, observation and result exactly as
+    the scalar one does."""
+    from hydro_env.batch import KERNELS, BatchCore
+    from hydro_env._layout import B0
+
+    cores = {}
+    for kernel in KERNELS:
+        core = BatchCore(num_envs, scenario="train")
+        core.kernel = kernel
+        for i in range(num_envs):
+            core.reset_env(i, np.random.default_rng(100 + i))
+        cores[kernel] = core
+    assert len(np.unique(cores["lanes"].S[:, B0.n_sub])) > 1 or num_envs < 8
+    rng = np.random.default_rng(0)
+    for _ in range(60):
+        actions = rng.uniform(-1, 1, (num_envs, 2))
+        active = rng.uniform(size=num_envs) < 0.7
+        for core in cores.values():
+            core.step(actions, active)
+    a, b = cores["lanes"], cores["scalar"]
+    assert np.array_equal(a.S, b.S, equal_nan=True) and np.array_equal(a.observe(), b.observe())
+    with pytest.raises(ValueError, match="kernel must be one of"):
+        a.kernel = "simd"
+
+
+def test_the_lane_plant_is_vectorized() -> None:
+    """The lanes' RK4 compiles to packed (SIMD) divisions and square roots: a numba or
+    code change that turns the hot loop back into scalar code fails here. (Compiled anew:
+    numba does not show the machine code of a cached function.)"""
+    import platform
+    import re
+
+    import numba
+
+    from hydro_env import _kernel
+
+    if platform.machine() not in ("x86_64", "AMD64"):
+        pytest.skip("the instruction names checked are x86-64's")
+    f = numba.njit(error_model="numpy")(_kernel.rk4_lanes.py_func)
+    f(np.zeros(_kernel.W_LEN), 1)
+    asm = f.inspect_asm(f.signatures[0])
+    packed = re.findall(r"^\s+v?(divpd|sqrtpd)\s", asm, re.M)
+    assert packed.count("divpd") >= 4 and packed.count("sqrtpd") >= 2, packed
