@@ -313,8 +313,8 @@ def test_batch_steps_in_lanes_equal_the_scalar_kernel(num_envs: int) -> None:
     environment active or not at random per step, so that lanes end at different ticks and
     groups change: the lane kernel leaves every block, observation and result exactly as
     the scalar one does."""
-    from hydro_env.batch import KERNELS, BatchCore
     from hydro_env._layout import B0
+    from hydro_env.batch import KERNELS, BatchCore
 
     cores = {}
     for kernel in KERNELS:
