@@ -737,7 +737,26 @@ W_NSUB = W_H + 1  # RK4 substeps per tick
 W_STOP = W_NSUB + 1  # 1 where a substep of this tick touched an end stop
 W_TH = W_STOP + 1  # tanh(eta*x2) of the stage
 W_SQRT_DP_LIN = W_TH + 1  # sqrt(dp_lin), Pa^0.5, once per call rather than per flow and stage
-W_ROWS = W_SQRT_DP_LIN + 1
+# the controllers: their states and settings for the call, then one tick's signals
+W_C = W_SQRT_DP_LIN + 1  # controller and sensor states (layout C)
+W_G = W_C + len(C)  # EDOBC gains (layout G)
+W_S = W_G + len(G)  # sensor settings (layout S)
+W_MP = W_S + len(S)  # the controller's model of the plant (layout P)
+W_OFF = W_MP + len(P)  # pressure-sensor offsets of P1, P2, PL
+W_IMP = W_OFF + 3  # 1: the impedance rule runs, 0: plain EDOBC
+W_NZ = W_IMP + 1  # this tick's 4 standard normals
+W_Y = W_NZ + 4  # the measurements (x1, x2, P1, P2, F_L, dF_L/dt) of measure
+W_VCMD = W_Y + 6  # velocity command and its rate
+W_ACMD = W_VCMD + 1
+W_FLD = W_ACMD + 1  # F_Ld (Eq. 21)
+W_MC = W_FLD + 1  # the impedance (m_c, b_c) of the tick
+W_BC = W_MC + 1
+W_DECAY = W_BC + 1  # exp(-dt b_c/m_c) of the impedance rule
+W_EBAR = W_DECAY + 1  # ebar and its rate after the impedance rule
+W_EBAR_DOT = W_EBAR + 1
+W_TANH = W_EBAR_DOT + 1  # EDOBC's tanh(eta*x2) of the measured velocity
+W_UOUT = W_TANH + 1  # EDOBC's saturated command (the plant's is W_U)
+W_ROWS = W_UOUT + 1
 W_LEN = W_ROWS * LANES
 
 
@@ -862,55 +881,286 @@ def rk4_lanes(W, n_max):  # noqa: ANN001, ANN201
         project_lanes(W, i)
 
 
+@_inline
+def measure_lanes(W):  # noqa: ANN001, ANN201
+    """:func:`measure` on every lane: from the plant state (W_X) and the tick's normals
+    (W_NZ) into the measurements (W_Y), updating the filter states in W_C."""
+    for l in range(LANES):
+        sp, c = W_S * LANES + l, W_C * LANES + l  # + slot*LANES: a slot of lane l
+        x1 = W[(W_X + X.x1) * LANES + l]
+        noise = W[sp + S.noise * LANES] > 0.5
+        res = W[sp + S.pos_resolution * LANES]
+        yn = x1 + W[sp + S.pos_noise_std * LANES] * W[W_NZ * LANES + l]
+        yn = res * np.rint(yn / res) if res > 0.0 else yn
+        p_std = W[sp + S.pressure_noise_std * LANES]
+        P1m = W[(W_X + X.P1) * LANES + l]
+        P2m = W[(W_X + X.P2) * LANES + l]
+        PLm = W[(W_X + X.PL) * LANES + l]
+        P1n = P1m + W[W_OFF * LANES + l] + p_std * W[(W_NZ + 1) * LANES + l]
+        P2n = P2m + W[(W_OFF + 1) * LANES + l] + p_std * W[(W_NZ + 2) * LANES + l]
+        PLn = PLm + W[(W_OFF + 2) * LANES + l] + p_std * W[(W_NZ + 3) * LANES + l]
+        y = yn if noise else x1
+        P1m = P1n if noise else P1m
+        P2m = P2n if noise else P2m
+        PLm = PLn if noise else PLm
+        Fm = load_force(W[(W_MP + P.A_L) * LANES + l], PLm, W[(W_MP + P.Pt) * LANES + l])
+        dt = W[(W_G + G.dt) * LANES + l]
+        first = W[c + C.started * LANES] < 0.5  # start every filter on its first sample
+        W[c + C.started * LANES] = 1.0
+        y_prev = y - W[c + C.v0 * LANES] * dt if first else W[c + C.y_prev * LANES]
+        P1f = P1m if first else W[c + C.P1f * LANES]
+        P2f = P2m if first else W[c + C.P2f * LANES]
+        F_f = Fm if first else W[c + C.F_f * LANES]
+        F_prev = Fm if first else W[c + C.F_prev * LANES]
+        raw = (y - y_prev) / dt  # velocity: backward difference, then Butterworth (DF2T)
+        W[c + C.y_prev * LANES] = y
+        v_m = W[sp + S.vb0 * LANES] * raw + W[c + C.z1 * LANES]
+        W[c + C.z1 * LANES] = (W[sp + S.vb1 * LANES] * raw - W[sp + S.va1 * LANES] * v_m
+                               + W[c + C.z2 * LANES])
+        W[c + C.z2 * LANES] = W[sp + S.vb2 * LANES] * raw - W[sp + S.va2 * LANES] * v_m
+        P1f = P1f + (1.0 - W[sp + S.a_p * LANES]) * (P1m - P1f)  # 1st-order low-passes
+        P2f = P2f + (1.0 - W[sp + S.a_p * LANES]) * (P2m - P2f)
+        F_f = F_f + (1.0 - W[sp + S.a_f * LANES]) * (Fm - F_f)
+        rate = (F_f - F_prev) / dt
+        F_rate = W[c + C.F_rate * LANES]
+        F_rate = F_rate + (1.0 - W[sp + S.a_r * LANES]) * (rate - F_rate)
+        W[c + C.P1f * LANES], W[c + C.P2f * LANES] = P1f, P2f
+        W[c + C.F_f * LANES], W[c + C.F_prev * LANES], W[c + C.F_rate * LANES] = F_f, F_f, F_rate
+        W[W_Y * LANES + l], W[(W_Y + 1) * LANES + l] = y, v_m
+        W[(W_Y + 2) * LANES + l], W[(W_Y + 3) * LANES + l] = P1f, P2f
+        W[(W_Y + 4) * LANES + l], W[(W_Y + 5) * LANES + l] = F_f, F_rate
+
+
+@_inline
+def impedance_lanes(W):  # noqa: ANN001, ANN201
+    """:func:`impedance_rule` on the lanes whose impedance runs (W_IMP): ebar and its rate
+    into W_EBAR, W_EBAR_DOT (unchanged ebar and 0 elsewhere). W_DECAY holds the tick's
+    exp(-dt b_c/m_c), computed before (libm's exp, a call per lane)."""
+    for l in range(LANES):
+        c = W_C * LANES + l
+        ebar = W[c + C.ebar * LANES]
+        F_Ld = W[W_FLD * LANES + l]
+        err = W[(W_Y + 4) * LANES + l] - F_Ld
+        delta = W[(W_G + G.delta_frac) * LANES + l] * F_Ld
+        e_F = err - min(max(err, -delta), delta)
+        target = e_F / W[W_BC * LANES + l]
+        ebar_new = target + (ebar - target) * W[W_DECAY * LANES + l]
+        on = W[W_IMP * LANES + l] > 0.5
+        rate = (ebar_new - ebar) / W[(W_G + G.dt) * LANES + l]
+        out = ebar_new if on else ebar
+        W[c + C.ebar * LANES] = out
+        W[W_EBAR * LANES + l] = out
+        W[W_EBAR_DOT * LANES + l] = rate if on else 0.0
+
+
+@_inline
+def edobc_lanes(W):  # noqa: ANN001, ANN201
+    """:func:`edobc` on every lane: tracking v_adj = v_cmd - ebar with the acceleration
+    a_cmd - ebar'; the saturated command into W_UOUT, the states in W_C. W_TANH holds
+    tanh(eta*x2) of the measured velocity, computed before (libm's, a call per lane)."""
+    for l in range(LANES):
+        c, g, mp = W_C * LANES + l, W_G * LANES + l, W_MP * LANES + l
+        y0, y1, y2, y3 = (W[W_Y * LANES + l], W[(W_Y + 1) * LANES + l], W[(W_Y + 2) * LANES + l],
+                          W[(W_Y + 3) * LANES + l])
+        ebar = W[W_EBAR * LANES + l]
+        xs_dot = W[W_VCMD * LANES + l] - ebar
+        xs_ddot = W[W_ACMD * LANES + l] - W[W_EBAR_DOT * LANES + l]
+        x2_tilde = y1 - xs_dot
+        s_ = x2_tilde + W[g + G.lam * LANES] * W[c + C.integral * LANES]  # Eq. 35
+        A1, A2, m = W[mp + P.A1 * LANES], W[mp + P.A2 * LANES], W[mp + P.m * LANES]
+        x3bar = y2 - A2 / A1 * y3
+        b2_model = W[g + G.load_model * LANES] > 0.5  # _load_term
+        load = (W[c + C.b2_hat * LANES] * y1 * y1 if y1 >= 0.0 else 0.0) if b2_model else \
+            W[(W_Y + 4) * LANES + l]
+        tanh_x2 = W[W_TANH * LANES + l]
+        # virtual_control (Eq. 37)
+        alpha3 = (W[c + C.b1_hat * LANES] * y1 + load - m * W[mp + P.g * LANES]
+                  + W[c + C.b3_hat * LANES] * tanh_x2 + W[c + C.d_hat * LANES]
+                  + m * (xs_ddot - W[g + G.lam * LANES] * x2_tilde - W[g + G.c1 * LANES] * s_)
+                  ) / A1
+        prev = W[c + C.alpha3_prev * LANES]
+        prev = alpha3 if math.isnan(prev) else prev
+        raw_rate = (alpha3 - prev) / W[g + G.dt * LANES]
+        a3d = W[c + C.alpha3_dot * LANES]
+        a3d = a3d + (1.0 - W[g + G.a_alpha_dot * LANES]) * (raw_rate - a3d)
+        W[c + C.alpha3_dot * LANES] = a3d
+        W[c + C.alpha3_prev * LANES] = alpha3
+        z3 = x3bar - alpha3
+        # valve_command (Eqs. 48-49)
+        alpha = A2 / A1
+        x1 = min(max(y0, W[mp + P.x_min * LANES]), W[mp + P.x_max * LANES])
+        beta = W[mp + P.beta_e * LANES]
+        h1 = beta / (W[mp + P.V01 * LANES] + A1 * x1)  # Eq. 11
+        h2 = beta / (W[mp + P.V02 * LANES] - A2 * x1)  # Eq. 12
+        f1 = h1 * A1 + alpha * h2 * A2  # Eq. 18
+        f2 = h1 + alpha * h2  # Eq. 19
+        u_b = (f1 * y1 + f2 * W[mp + P.Ct * LANES] * (y2 - y3) + a3d - W[g + G.c2 * LANES] * z3
+               - W[g + G.k3 * LANES] / W[g + G.k2 * LANES] * A1 / m * s_)
+        dp_min = W[g + G.dp_min * LANES]
+        Ps, Pt = W[mp + P.Ps * LANES], W[mp + P.Pt * LANES]
+        pos = u_b >= 0.0
+        g1 = math.sqrt(max(Ps - y2 if pos else y2 - Pt, dp_min))
+        g2 = math.sqrt(max(y3 - Pt if pos else Ps - y3, dp_min))
+        f3 = h1 * g1 + alpha * h2 * g2  # Eq. 20
+        u_free = u_b / (W[mp + P.kqx * LANES] * f3)
+        # adapt: observer (Eq. 27), adaptation (Eqs. 29-32, 41-44), anti-windup integral
+        dt = W[g + G.dt * LANES]
+        x2p_tilde = y1 - W[c + C.x2p_hat * LANES]
+        W[c + C.x2p_hat * LANES] = W[c + C.x2p_hat * LANES] + dt * (
+            A1 * x3bar - W[c + C.b1_hat * LANES] * y1 - load + m * W[mp + P.g * LANES]
+            - W[c + C.b3_hat * LANES] * tanh_x2 - W[c + C.d_hat * LANES]
+            + W[g + G.w1 * LANES] * x2p_tilde) / m
+        e_a = x2p_tilde + s_ / W[g + G.k2 * LANES]
+        W[c + C.b1_hat * LANES] = min(max(
+            W[c + C.b1_hat * LANES] - dt * W[g + G.k11 * LANES] / m * y1 * e_a,
+            W[g + G.b1_bounds_lo * LANES]), W[g + G.b1_bounds_hi * LANES])
+        sg_x2sq = y1 * y1 if y1 >= 0.0 else 0.0
+        b2_new = min(max(W[c + C.b2_hat * LANES] - dt * W[g + G.k12 * LANES] / m * sg_x2sq * e_a,
+                         W[g + G.b2_bounds_lo * LANES]), W[g + G.b2_bounds_hi * LANES])
+        W[c + C.b2_hat * LANES] = b2_new if b2_model else W[c + C.b2_hat * LANES]
+        W[c + C.b3_hat * LANES] = min(max(
+            W[c + C.b3_hat * LANES] - dt * W[g + G.k13 * LANES] / m * tanh_x2 * e_a,
+            W[g + G.b3_bounds_lo * LANES]), W[g + G.b3_bounds_hi * LANES])
+        W[c + C.d_hat * LANES] = min(max(
+            W[c + C.d_hat * LANES] - dt * W[g + G.k14 * LANES] / m * e_a,
+            W[g + G.d_bounds_lo * LANES]), W[g + G.d_bounds_hi * LANES])
+        u_max = W[mp + P.u_max * LANES]
+        saturated = (u_free > u_max and x2_tilde < 0.0) or (u_free < -u_max and x2_tilde > 0.0)
+        lim = W[g + G.integral_limit * LANES]
+        integral = W[c + C.integral * LANES]
+        W[c + C.integral * LANES] = integral if saturated else min(max(integral + dt * x2_tilde,
+                                                                       -lim), lim)
+        W[W_UOUT * LANES + l] = min(max(u_free, -u_max), u_max)
+
+
+@_inline
+def _lane_slots(W, block, first_row, part, n, l):  # noqa: ANN001, ANN201
+    """Copy ``n`` slots of a block (from ``part``) into lane l of W from row ``first_row``."""
+    for r in range(n):
+        W[(first_row + r) * LANES + l] = block[part + r]
+
+
+@_inline
+def _block_slots(W, block, first_row, part, n, l):  # noqa: ANN001, ANN201
+    """The inverse of :func:`_lane_slots`: lane l of W back into the block."""
+    for r in range(n):
+        block[part + r] = W[(first_row + r) * LANES + l]
+
+
 @_jit
 def closed_loop_lanes(S, rows, NOISE, NIDX, n_ticks, MB, TRACE, W, flags, done):  # noqa: ANN001, ANN201
     """:func:`closed_loop` on up to LANES blocks in lock-step: ``S[rows[l]]`` is lane l
-    (``rows[l]`` < 0: an empty lane). The controllers run lane by lane
-    (:func:`control_tick`), the plants together (:func:`rk4_lanes`).
+    (``rows[l]`` < 0: an empty lane, which computes a copy of lane 0 and is never written).
 
-    ``MB[l]`` holds lane l's (m_c, b_c); lane l reads noise rows ``NIDX[rows[l]]``... of
-    ``NOISE[rows[l]]`` and writes ``TRACE[rows[l]]``. On return ``flags[l]`` is the lane's
-    flag and ``done[l]`` its ticks run: a lane that turns non-physical stops there, the
-    others go on.
+    The sensors, the impedance rule, EDOBC (:func:`measure_lanes`, :func:`impedance_lanes`,
+    :func:`edobc_lanes`) and the plants (:func:`rk4_lanes`) run as loops over the lanes;
+    the commands' profiles, libm's exp and tanh, an in-loop fuzzy table and the trace rows
+    lane by lane. ``MB[l]`` holds lane l's (m_c, b_c); lane l reads noise rows
+    ``NIDX[rows[l]]``... of ``NOISE[rows[l]]`` and writes ``TRACE[rows[l]]``. On return
+    ``flags[l]`` is the lane's flag and ``done[l]`` its ticks run: a lane that turns
+    non-physical stops there (its block as :func:`closed_loop` leaves it), the others go on.
     """
     first = rows[0]
     n_max = 0
     for l in range(LANES):
-        k = rows[l] if rows[l] >= 0 else first  # an empty lane computes a copy of lane 0
-        for r in range(len(P)):
-            W[(W_P + r) * LANES + l] = S[k, B0.p + r]
-        for j in range(N_X):
-            W[(W_X + j) * LANES + l] = S[k, B0.x + j]
-        W[W_SQRT_DP_LIN * LANES + l] = math.sqrt(S[k, B0.p + P.dp_lin])
-        n_sub = int(S[k, B0.n_sub])
+        k = rows[l] if rows[l] >= 0 else first
+        b = S[k]
+        _lane_slots(W, b, W_P, B0.p, len(P), l)
+        _lane_slots(W, b, W_X, B0.x, N_X, l)
+        _lane_slots(W, b, W_C, B0.c, len(C), l)
+        _lane_slots(W, b, W_G, B0.g, len(G), l)
+        _lane_slots(W, b, W_S, B0.s, W_MP - W_S, l)  # the sensor settings (S is the blocks here)
+        _lane_slots(W, b, W_MP, B0.mp, len(P), l)
+        _lane_slots(W, b, W_OFF, B0.off, 3, l)
+        W[W_IMP * LANES + l] = b[B0.impedance]
+        W[W_MC * LANES + l], W[W_BC * LANES + l] = MB[l, 0], MB[l, 1]
+        W[W_SQRT_DP_LIN * LANES + l] = math.sqrt(b[B0.p + P.dp_lin])
+        n_sub = int(b[B0.n_sub])
         W[W_NSUB * LANES + l] = n_sub
-        W[W_H * LANES + l] = S[k, B0.g + G.dt] / n_sub
+        W[W_H * LANES + l] = b[B0.g + G.dt] / n_sub
         n_max = max(n_max, n_sub)
         flags[l] = FLAG_OK
         done[l] = 0
     for i in range(n_ticks):
-        for l in range(LANES):
+        for l in range(LANES):  # the tick's inputs, lane by lane
+            k = rows[l] if rows[l] >= 0 else first
+            b = S[k]
+            j = NIDX[k] + i
+            for q in range(4):
+                W[(W_NZ + q) * LANES + l] = NOISE[k, j, q]
+            t = W[(W_C + C.tick) * LANES + l] * W[(W_G + G.dt) * LANES + l]
+            v_cmd, a_cmd, _ = profile_eval(b[B0.vel:B1.vel], t)
+            W[W_VCMD * LANES + l], W[W_ACMD * LANES + l] = v_cmd, a_cmd
+            W[W_UL * LANES + l] = profile_eval(b[B0.load:B1.load], t)[0]
+            W[W_D * LANES + l] = profile_eval(b[B0.dist:B1.dist], t)[0]
+            W[W_FLD * LANES + l] = nominal_load_force(v_cmd, b[B0.g + G.b2_nominal],
+                                                      b[B0.g + G.f_ld_max])
+        measure_lanes(W)  # 1. sensors
+        for l in range(LANES):  # an in-loop fuzzy table, libm's exp and tanh: lane by lane
+            k = rows[l] if rows[l] >= 0 else first
+            b = S[k]
+            if b[B0.use_fz] > 0.5:
+                W[W_MC * LANES + l], W[W_BC * LANES + l] = _fuzzy.decide(
+                    b[B0.fz:B1.fz], W[W_VCMD * LANES + l],
+                    W[(W_Y + 4) * LANES + l] - W[W_FLD * LANES + l], W[(W_Y + 5) * LANES + l],
+                    b[B0.scratch:B1.scratch])
+            W[W_DECAY * LANES + l] = math.exp(-W[(W_G + G.dt) * LANES + l] * W[W_BC * LANES + l]
+                                              / W[W_MC * LANES + l])
+            W[W_TANH * LANES + l] = math.tanh(W[(W_MP + P.eta) * LANES + l]
+                                              * W[(W_Y + 1) * LANES + l])
+        impedance_lanes(W)  # 2. the impedance rule
+        edobc_lanes(W)  # 3. EDOBC
+        for l in range(LANES):  # 4. the trace rows
             k = rows[l]
             if k >= 0 and flags[l] != FLAG_NONPHYSICAL:
-                u, u_load, d = control_tick(S[k], NOISE[k, NIDX[k] + i], MB[l, 0], MB[l, 1],
-                                            TRACE[k, i])
-                W[W_U * LANES + l], W[W_UL * LANES + l], W[W_D * LANES + l] = u, u_load, d
+                _record_lane(TRACE[k, i], W, l)
+            W[W_U * LANES + l] = W[W_UOUT * LANES + l]
             W[W_STOP * LANES + l] = 0.0
         rk4_lanes(W, n_max)  # 5. the plants
         for l in range(LANES):
             k = rows[l]
             if k < 0 or flags[l] == FLAG_NONPHYSICAL:
                 continue
-            finite = True
-            for j in range(N_X):
-                S[k, B0.x + j] = W[(W_X + j) * LANES + l]
-                finite = finite and math.isfinite(W[(W_X + j) * LANES + l])
             if W[W_STOP * LANES + l] > 0.5:
                 flags[l] = FLAG_STOP
-            S[k, B0.c + C.tick] += 1.0
+            W[(W_C + C.tick) * LANES + l] += 1.0
             done[l] += 1
-            if not finite:
+            finite = True
+            for j in range(N_X):
+                finite = finite and math.isfinite(W[(W_X + j) * LANES + l])
+            if not finite:  # this lane stops here: its block as the scalar kernel leaves it
                 flags[l] = FLAG_NONPHYSICAL
+                _block_slots(W, S[k], W_X, B0.x, N_X, l)
+                _block_slots(W, S[k], W_C, B0.c, len(C), l)
+    for l in range(LANES):
+        k = rows[l]
+        if k >= 0 and flags[l] != FLAG_NONPHYSICAL:
+            _block_slots(W, S[k], W_X, B0.x, N_X, l)
+            _block_slots(W, S[k], W_C, B0.c, len(C), l)
+
+
+@_inline
+def _record_lane(row, W, l):  # noqa: ANN001, ANN201
+    """:func:`record` of lane l: the trace row of the tick (the true plant at its start)."""
+    t = W[(W_C + C.tick) * LANES + l] * W[(W_G + G.dt) * LANES + l]
+    row[TR.t] = t
+    row[TR.velocity_command] = W[W_VCMD * LANES + l]
+    row[TR.velocity_adjusted] = W[W_VCMD * LANES + l] - W[W_EBAR * LANES + l]
+    row[TR.velocity] = W[(W_X + X.x2) * LANES + l]
+    row[TR.load_force] = load_force(W[(W_P + P.A_L) * LANES + l], W[(W_X + X.PL) * LANES + l],
+                                    W[(W_P + P.Pt) * LANES + l])
+    row[TR.load_force_nominal] = W[W_FLD * LANES + l]
+    row[TR.valve] = W[W_UOUT * LANES + l]
+    row[TR.position] = W[(W_X + X.x1) * LANES + l]
+    row[TR.p1] = W[(W_X + X.P1) * LANES + l]
+    row[TR.p2] = W[(W_X + X.P2) * LANES + l]
+    row[TR.p_load] = W[(W_X + X.PL) * LANES + l]
+    row[TR.load_force_measured] = W[(W_Y + 4) * LANES + l]
+    row[TR.load_force_rate_measured] = W[(W_Y + 5) * LANES + l]
+    row[TR.velocity_measured] = W[(W_Y + 1) * LANES + l]
+    row[TR.velocity_adjustment] = W[W_EBAR * LANES + l]
+    row[TR.load_command] = W[W_UL * LANES + l]
+    row[TR.acceleration_command] = W[W_ACMD * LANES + l]
 
 
 @_jit

@@ -51,7 +51,7 @@ PARALLEL_MIN = 8
 #: before lanes, one environment per thread at a time (kept for ``bench_env --compare``).
 #: Both give the same results bit for bit. Each: (serial step, parallel step, the batch size
 #: from which the parallel one is used).
-KERNELS: dict[str, tuple[Any, Any, int]] = {
+KERNELS: dict[str, tuple[Any, Any, int]] = {  # keyed as config.KERNEL_NAMES
     "lanes": (_kernel.env_step_blocks_lanes_serial, _kernel.env_step_blocks_lanes,
               _kernel.LANES + 1),
     "scalar": (_kernel.env_step_blocks_serial, _kernel.env_step_blocks, PARALLEL_MIN),
@@ -123,7 +123,8 @@ class BatchCore:
             raise ValueError(f"agent_dt = {cfg.agent_dt} s must be a whole multiple of the "
                              f"control period {dt} s")
         self.num_envs = int(num_envs)
-        self.kernel = "lanes"
+        #: the compiled batch step, a key of :data:`KERNELS` (``EnvConfig.kernel``)
+        self.kernel = cfg.kernel
         self.n_ticks = int(round(ticks))
         self.agent_dt = self.n_ticks * dt
         self.source = load_scenario_source(cfg.scenario)
@@ -157,17 +158,6 @@ class BatchCore:
         self.scenarios: list[Scenario | None] = [None] * n
         self.rngs: list[np.random.Generator | None] = [None] * n
 
-
-    @property
-    def kernel(self) -> str:
-        """The compiled batch step, a key of :data:`KERNELS` (``"lanes"`` by default)."""
-        return self._kernel
-
-    @kernel.setter
-    def kernel(self, name: str) -> None:
-        if name not in KERNELS:
-            raise ValueError(f"kernel must be one of {list(KERNELS)}, got {name!r}")
-        self._kernel = name
 
     def _make_views(self) -> None:
         """The named parts of the per-environment blocks, as numpy views into ``S``."""

@@ -10,6 +10,11 @@ Measures, in one run and on the same machine:
 - for the largest N, how one vector step splits into the compiled call, the
   sensor-noise draws and Python.
 
+``--compare`` instead runs the scalar kernel (one environment per thread at a time, the
+kernel before lanes) and the lane kernel (``hydro_env._kernel.LANES`` environments per
+thread in lock-step) in turns in the same process: the vector env at N = 256 and the grid
+engine over the wide grid and 32 ``train`` draws, per round, with the ratios.
+
 Each figure is the best of ``--repeat`` timed runs after a warm-up (which also
 triggers numba's compilation).
 """
@@ -81,10 +86,10 @@ def render_rate(repeat: int, steps: int = 1000) -> float:
     return best
 
 
-def vector_env_rate(num_envs: int, steps: int, repeat: int) -> float:
-    """Best aggregate env-steps/s of the native vector env."""
+def vector_env_rate(num_envs: int, steps: int, repeat: int, kernel: str = "lanes") -> float:
+    """Best aggregate env-steps/s of the native vector env (with the compiled step ``kernel``)."""
     venv = gym.make_vec("HydroImpedance-v1", num_envs=num_envs,
-                        vectorization_mode="vector_entry_point")
+                        vectorization_mode="vector_entry_point", kernel=kernel)
     rng = np.random.default_rng(0)
     actions = rng.uniform(-1, 1, size=(steps, num_envs, 2)).astype(np.float32)
     best = 0.0
@@ -140,6 +145,63 @@ def vector_step_breakdown(num_envs: int, steps: int) -> dict[str, float]:
             "python": (total - spent["core"]) / steps}
 
 
+#: The grid engine's workload of ``--compare``: the wide grid (11 masses x 25 dampings)
+#: over 32 tuning draws of ``train`` (the seeds best_fixed tunes on begin at 1000).
+GRID_SHAPE = (11, 25)
+GRID_SEEDS = tuple(range(1000, 1032))
+
+
+def grid_seconds(kernel: str, seeds: tuple[int, ...] = GRID_SEEDS) -> float:
+    """Wall time of ``baselines.grid.grid_metrics`` over the wide grid and ``seeds``."""
+    from hydro_env.action import ActionMap
+    from hydro_env.baselines.grid import constant_actions, grid_metrics, wide_pairs
+
+    amap = ActionMap.named("wide")
+    actions = constant_actions(wide_pairs(amap, *GRID_SHAPE), amap)
+    t0 = time.perf_counter()
+    grid_metrics("train", list(seeds), actions, progress=False, kernel=kernel)
+    return time.perf_counter() - t0
+
+
+def compare(num_envs: int, steps: int, rounds: int, grid: bool) -> Table:
+    """The scalar kernel against the lane kernel, in turns in this one process: per round,
+    the vector env's env-steps/s with each (best of 2 passes) and, with ``grid``, the grid
+    engine's wall time with each; and the ratios."""
+    from tqdm import tqdm
+
+    rows = []
+    ratios: dict[str, list[float]] = {"env": [], "grid": []}
+    for name in ("scalar", "lanes"):  # warm-up: compile both
+        vector_env_rate(num_envs, 20, 1, name)
+        if grid:
+            grid_seconds(name, GRID_SEEDS[:1])
+    for r in tqdm(range(1, rounds + 1), desc="compare", unit="round"):
+        rate = {k: vector_env_rate(num_envs, steps, 2, k) for k in ("scalar", "lanes")}
+        ratios["env"].append(rate["lanes"] / rate["scalar"])
+        rows.append((f"{r}", f"make_vec(num_envs={num_envs}), env-steps/s", f"{rate['scalar']:,.0f}",
+                     f"{rate['lanes']:,.0f}", f"{ratios['env'][-1]:.2f}×"))
+        if grid:
+            wall = {k: grid_seconds(k) for k in ("scalar", "lanes")}
+            ratios["grid"].append(wall["scalar"] / wall["lanes"])
+            rows.append((f"{r}", f"grid_metrics, {GRID_SHAPE[0] * GRID_SHAPE[1]} constants × "
+                         f"{len(GRID_SEEDS)} train draws, s", f"{wall['scalar']:.1f}",
+                         f"{wall['lanes']:.1f}", f"{ratios['grid'][-1]:.2f}×"))
+    notes = [f"{what}: lanes/scalar speed {min(v):.2f}×–{max(v):.2f}× over {len(v)} rounds"
+             for what, v in (("vector env", ratios["env"]), ("grid engine", ratios["grid"])) if v]
+    notes.append("The two kernels take turns in one process (the same machine state); both give "
+                 "the same results bit for bit (tests/test_kernel.py). Lanes: "
+                 f"{_lanes()} environments per thread in lock-step.")
+    return Table("The lane kernel against the scalar kernel (bench_env --compare)",
+                 ("round", "workload", "scalar", "lanes", "lanes/scalar speed"), tuple(rows),
+                 tuple(notes))
+
+
+def _lanes() -> int:
+    from hydro_env import _kernel
+
+    return int(_kernel.LANES)
+
+
 def _vector_steps(total: int, num_envs: int) -> int:
     """Steps of a vector-env run: ``total`` shared out per 16 environments, at least 200."""
     return max(total // max(num_envs // 16, 1), 200)
@@ -154,10 +216,23 @@ def main(argv: list[str] | None = None) -> None:
                         help="steps of each vector-env run")
     parser.add_argument("--sizes", default="1,16,64,256", help="vector-env sizes")
     parser.add_argument("--repeat", type=int, default=3, help="timed runs (best is reported)")
+    parser.add_argument("--compare", action="store_true",
+                        help="instead: the scalar kernel against the lane kernel, in turns, "
+                             "--repeat rounds (the vector env at the largest of --sizes, and "
+                             "the grid engine)")
+    parser.add_argument("--no-grid", action="store_true",
+                        help="with --compare: leave the grid engine out (about a minute a round)")
     add_results_flag(parser)
     args = parser.parse_args(argv)
     if args.steps < 1 or args.vector_steps < 1 or args.repeat < 1:
         parser.error("--steps, --vector-steps and --repeat must be >= 1")
+    if args.no_grid and not args.compare:
+        parser.error("--no-grid goes with --compare")
+    if args.compare:
+        n = max(int(s) for s in args.sizes.split(",") if s)
+        record(args.results, "bench_env_compare", command_line(prog, argv),
+               compare(n, _vector_steps(args.vector_steps, n), args.repeat, not args.no_grid))
+        return
     sizes = [int(s) for s in args.sizes.split(",") if s]
     hydro, pendulum = single_env_rates(["HydroImpedance-v1", "Pendulum-v1"], args.steps,
                                        args.repeat)
