@@ -71,7 +71,10 @@ def grid_metrics(scenario: str | Path, seeds: Sequence[int], actions: np.ndarray
             chunk = pairs[start:start + BATCH]
             rows = np.array([j for _, j in chunk])
             policy = policy_of(actions[rows]) if policy_of is not None else TablePolicy(actions[rows])
-            metrics = episode_metrics_batch(policy, scenario, [s for s, _ in chunk], **env_kwargs)
+            # each row's action depends on its own environment alone (a table, or the
+            # batched elementwise rules of policy_of)
+            metrics = episode_metrics_batch(policy, scenario, [s for s, _ in chunk],
+                                            elementwise=True, **env_kwargs)
             for k, m in enumerate(metrics):
                 for name in METRIC_NAMES:
                     out[name][start + k] = m[name]

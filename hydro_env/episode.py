@@ -10,6 +10,8 @@ one row per control tick and the channels of :data:`hydro_env._layout.TRACE_NAME
 
 from __future__ import annotations
 
+import functools
+
 import math
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
@@ -162,10 +164,20 @@ def start_state(sc: Scenario, plant: ActuatorParams) -> tuple[np.ndarray, float]
     u_load0 = sc.load.evaluate(0.0)[0]
     d0 = sc.disturbance.profile().evaluate(0.0)[0]
     try:
-        x0, _ = steady_state(plant, v0, u_load0, d0)
+        x0 = _steady_start(plant, float(v0), float(u_load0), float(d0))
     except ValueError as exc:
         raise ValueError(f"scenario {sc.name}: {exc}; use `start: rest`") from None
-    return x0, float(v0)
+    return x0.copy(), float(v0)
+
+
+@functools.lru_cache(maxsize=4096)
+def _steady_start(plant: ActuatorParams, v0: float, u_load0: float, d0: float) -> np.ndarray:
+    """:func:`hydro_env.plant.steady_state`'s state, remembered: a grid study resets the
+    same draws once per grid point, and the bisection is most of a reset's time. A pure
+    function of its (frozen, hashable) arguments, so the result is the same either way."""
+    x0, _ = steady_state(plant, v0, u_load0, d0)
+    x0.flags.writeable = False  # the cached array is only ever copied out
+    return x0
 
 
 # --------------------------------------------------------------------------- packing

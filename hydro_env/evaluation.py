@@ -26,7 +26,8 @@ __all__ = ["Policy", "episode_metrics_batch", "suite_metrics"]
 
 def episode_metrics_batch(policy: Policy | None,
                           scenario: str | Path | Scenario | ScenarioDistribution,
-                          seeds: Sequence[int], **env_kwargs: Any) -> list[dict[str, float]]:
+                          seeds: Sequence[int], *, elementwise: bool = False,
+                          **env_kwargs: Any) -> list[dict[str, float]]:
     """Episode metrics of one episode per seed (environment i is reset with ``seeds[i]``).
 
     Args:
@@ -34,6 +35,11 @@ def episode_metrics_batch(policy: Policy | None,
             ``inner_scheduler``, where the action is ignored).
         scenario: scenario name, path or object.
         seeds: one episode per seed, exactly as a single env reset with that seed.
+        elementwise: the policy's action for environment i depends on environment i's
+            observations alone (constants, tables, the baselines; not a torch network,
+            whose float32 kernels differ with the batch). An episode that ends early is
+            then left alone until the last one ends, instead of restarting and stepping
+            on: the same metrics, with less work.
         **env_kwargs: further arguments of ``HydroImpedanceEnv``.
     """
     if len(seeds) == 0:
@@ -45,6 +51,22 @@ def episode_metrics_batch(policy: Policy | None,
     state = None
     starts = np.ones(n, dtype=bool)
     zeros = np.zeros((n, 2), dtype=np.float32)
+    if elementwise:
+        core = venv.core
+        running = np.ones(n, dtype=bool)
+        while running.any():
+            if policy is None:
+                actions = zeros
+            else:
+                actions, state = policy.predict(obs, state=state, episode_start=starts,
+                                                deterministic=True)
+            core.step(core.check_actions(np.asarray(actions, dtype=np.float32), running), running)
+            starts = running & (core.terminated() | core.truncated())
+            for i in np.flatnonzero(starts):
+                results[i] = EpisodeMetrics(core.metrics(int(i)))
+            running &= ~starts
+            obs = core.observe()
+        return results  # type: ignore[return-value]
     while any(r is None for r in results):
         if policy is None:
             actions = zeros
