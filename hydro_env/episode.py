@@ -11,7 +11,6 @@ one row per control tick and the channels of :data:`hydro_env._layout.TRACE_NAME
 from __future__ import annotations
 
 import functools
-
 import math
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
