@@ -151,16 +151,43 @@ GRID_SHAPE = (11, 25)
 GRID_SEEDS = tuple(range(1000, 1032))
 
 
-def grid_seconds(kernel: str, seeds: tuple[int, ...] = GRID_SEEDS) -> float:
-    """Wall time of ``baselines.grid.grid_metrics`` over the wide grid and ``seeds``."""
+def grid_seconds(previous: bool, seeds: tuple[int, ...] = GRID_SEEDS) -> float:
+    """Wall time of :func:`grid_run`."""
+    t0 = time.perf_counter()
+    grid_run(previous, seeds)
+    return time.perf_counter() - t0
+
+
+def grid_run(previous: bool, seeds: tuple[int, ...] = GRID_SEEDS) -> dict[str, np.ndarray]:
+    """``baselines.grid.grid_metrics`` over the wide grid and ``seeds``: its metrics.
+
+    ``previous``: the engine as it was before lanes, rebuilt here from today's parts: the
+    scalar kernel, an episode that ends early restarted and stepped on until its batch
+    ends (``elementwise=False``), and each reset's steady start solved anew. Otherwise
+    the engine as it is. Both give the same metrics.
+    """
+    from unittest import mock
+
+    from hydro_env import episode
     from hydro_env.action import ActionMap
-    from hydro_env.baselines.grid import constant_actions, grid_metrics, wide_pairs
+    from hydro_env.baselines import grid
+    from hydro_env.evaluation import episode_metrics_batch
 
     amap = ActionMap.named("wide")
-    actions = constant_actions(wide_pairs(amap, *GRID_SHAPE), amap)
-    t0 = time.perf_counter()
-    grid_metrics("train", list(seeds), actions, progress=False, kernel=kernel)
-    return time.perf_counter() - t0
+    actions = grid.constant_actions(grid.wide_pairs(amap, *GRID_SHAPE), amap)
+    if not previous:
+        return grid.grid_metrics("train", list(seeds), actions, progress=False)
+
+    def unremembered(plant: Any, v0: float, u_load0: float, d0: float) -> np.ndarray:
+        return episode.steady_state(plant, v0, u_load0, d0)[0]
+
+    def restarting(policy: Any, scenario: Any, batch_seeds: Any, **kwargs: Any) -> Any:
+        kwargs.pop("elementwise", None)
+        return episode_metrics_batch(policy, scenario, batch_seeds, kernel="scalar", **kwargs)
+
+    with mock.patch.object(episode, "_steady_start", unremembered), \
+            mock.patch.object(grid, "episode_metrics_batch", restarting):
+        return grid.grid_metrics("train", list(seeds), actions, progress=False)
 
 
 def compare(num_envs: int, steps: int, rounds: int, grid: bool) -> Table:
@@ -173,27 +200,33 @@ def compare(num_envs: int, steps: int, rounds: int, grid: bool) -> Table:
     ratios: dict[str, list[float]] = {"env": [], "grid": []}
     for name in ("scalar", "lanes"):  # warm-up: compile both
         vector_env_rate(num_envs, 20, 1, name)
-        if grid:
-            grid_seconds(name, GRID_SEEDS[:1])
+    if grid:
+        for previous in (True, False):
+            grid_seconds(previous, GRID_SEEDS[:1])
     for r in tqdm(range(1, rounds + 1), desc="compare", unit="round"):
         rate = {k: vector_env_rate(num_envs, steps, 2, k) for k in ("scalar", "lanes")}
         ratios["env"].append(rate["lanes"] / rate["scalar"])
         rows.append((f"{r}", f"make_vec(num_envs={num_envs}), env-steps/s", f"{rate['scalar']:,.0f}",
                      f"{rate['lanes']:,.0f}", f"{ratios['env'][-1]:.2f}×"))
         if grid:
-            wall = {k: grid_seconds(k) for k in ("scalar", "lanes")}
-            ratios["grid"].append(wall["scalar"] / wall["lanes"])
+            before, now = grid_seconds(True), grid_seconds(False)
+            ratios["grid"].append(before / now)
             rows.append((f"{r}", f"grid_metrics, {GRID_SHAPE[0] * GRID_SHAPE[1]} constants × "
-                         f"{len(GRID_SEEDS)} train draws, s", f"{wall['scalar']:.1f}",
-                         f"{wall['lanes']:.1f}", f"{ratios['grid'][-1]:.2f}×"))
+                         f"{len(GRID_SEEDS)} train draws, s", f"{before:.1f}", f"{now:.1f}",
+                         f"{ratios['grid'][-1]:.2f}×"))
     notes = [f"{what}: lanes/scalar speed {min(v):.2f}×–{max(v):.2f}× over {len(v)} rounds"
              for what, v in (("vector env", ratios["env"]), ("grid engine", ratios["grid"])) if v]
-    notes.append("The two kernels take turns in one process (the same machine state); both give "
-                 "the same results bit for bit (tests/test_kernel.py). Lanes: "
-                 f"{_lanes()} environments per thread in lock-step.")
+    notes.append("The two take turns in one process (the same machine state) and give the "
+                 "same results bit for bit (tests/test_kernel.py, tests/test_evaluation.py). "
+                 "Vector env: the scalar kernel against the lane kernel "
+                 f"({_lanes()} environments per thread in lock-step). Grid engine: as it was "
+                 "before lanes (the scalar kernel; an episode that ends early restarted and "
+                 "stepped on until its batch ends; every steady start solved anew) against "
+                 "today's (lanes; ended episodes left alone; the starts of the draws "
+                 "remembered).")
     return Table("The lane kernel against the scalar kernel (bench_env --compare)",
-                 ("round", "workload", "scalar", "lanes", "lanes/scalar speed"), tuple(rows),
-                 tuple(notes))
+                 ("round", "workload", "before (scalar)", "now (lanes)", "speed-up"),
+                 tuple(rows), tuple(notes))
 
 
 def _lanes() -> int:

@@ -9,6 +9,7 @@ import re
 from pathlib import Path
 from typing import Any
 
+import numpy as np
 import pytest
 
 from hydro_env.tools import bench_env, bench_fuzzy, bench_make, bench_sim, speed
@@ -65,6 +66,31 @@ def test_bench_env_records_its_table(tmp_path: Path) -> None:
     total, kernel, _, noise, _, python, _, alone = step.groups()
     assert float(kernel) + float(noise) + float(python) == pytest.approx(float(total), abs=0.0021)
     assert float(alone.replace(",", "")) == pytest.approx(16 / (float(kernel) * 1e-3), rel=0.02)
+
+
+def test_bench_env_compare_records_both_kernels_and_their_ratio(tmp_path: Path) -> None:
+    results = tmp_path / "speed.json"
+    bench_env.main(["--compare", "--no-grid", "--sizes", "16", "--vector-steps", "50",
+                    "--repeat", "2", "--results", str(results)])
+    sec = _section(results, "bench_env_compare")
+    assert [r[0] for r in sec["rows"]] == ["1", "2"]
+    for _, workload, before, now, ratio in sec["rows"]:
+        assert workload == "make_vec(num_envs=16), env-steps/s"
+        assert _value(ratio) == pytest.approx(_value(now) / _value(before), abs=0.006)
+    assert "over 2 rounds" in " ".join(sec["notes"])
+    with pytest.raises(SystemExit):
+        bench_env.main(["--no-grid"])  # only with --compare
+
+
+def test_the_grid_engine_before_lanes_gives_todays_metrics() -> None:
+    """bench_env --compare's rebuilt previous grid engine (scalar kernel, ended episodes
+    restarted, starts solved anew) computes what today's does, so its time is a fair
+    "before"."""
+    before = bench_env.grid_run(True, (1001,))
+    now = bench_env.grid_run(False, (1001,))
+    assert before.keys() == now.keys()
+    assert all(np.array_equal(before[k], now[k]) for k in now)
+    assert np.sum(now["penalty_term"] > 0) > 10  # episodes that end early are among them
 
 
 def test_vector_step_breakdown_times_each_part() -> None:
