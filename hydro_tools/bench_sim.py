@@ -2,7 +2,9 @@
 
 Prints the closed-loop real-time factor of one actuator (1 kHz control, RK4
 substeps as configured (4 per tick by default), sensors with noise, EDOBC and the impedance rule all inside
-the compiled call) and the cost of one plant substep. Each figure is the best
+the compiled call), the cost of one plant substep, and the time per control tick of one
+actuator in the scalar kernel, of one lane of a lane group and of a full group
+(``hydro_env._kernel.LANES`` actuators in lock-step), with the throughput ratios. Each figure is the best
 of ``--repeat`` timed runs after a warm-up run (which also triggers compilation).
 """
 
@@ -41,6 +43,43 @@ def time_closed_loop(repeat: int) -> tuple[float, float]:
     return best, ep.scenario.duration
 
 
+def time_lanes(repeat: int, n_ticks: int = 2000) -> tuple[float, float, float]:
+    """Best wall time per control tick of: one actuator in the scalar kernel
+    (``closed_loop``), one lane of a lane group (the others empty), and a full group of
+    ``_kernel.LANES`` lanes (``closed_loop_lanes``); the BENCH_SCENARIO's first ticks."""
+    L = _kernel.LANES
+    ep = make_episode(parse_scenario(BENCH_SCENARIO), sensor_noise=True, seed=0)
+    S = np.stack([pack_episode(ep)] * L)
+    NOISE = np.stack([ep.noise[:n_ticks]] * L)
+    TRACE = np.zeros((L, n_ticks, N_TR))
+    MB = np.tile([550.0, 2.4e6], (L, 1))
+    W, flags, done = np.zeros(_kernel.W_LEN), np.zeros(L, np.int64), np.zeros(L, np.int64)
+    nidx = np.zeros(L, np.int64)
+
+    def group(rows: np.ndarray) -> float:
+        blocks = S.copy()
+        t0 = time.perf_counter()
+        _kernel.closed_loop_lanes(blocks, rows, NOISE, nidx, n_ticks, MB, TRACE, W, flags, done)
+        return time.perf_counter() - t0
+
+    def scalar() -> float:
+        block = S[0].copy()
+        t0 = time.perf_counter()
+        _kernel.closed_loop(block, NOISE[0], n_ticks, 550.0, 2.4e6, TRACE[0])
+        return time.perf_counter() - t0
+
+    one = np.full(L, -1, np.int64)
+    one[0] = 0
+    full = np.arange(L, dtype=np.int64)
+    best = [np.inf, np.inf, np.inf]
+    for r in range(repeat + 1):  # in turns; the first round warms up (and compiles)
+        for k, f in enumerate((scalar, lambda: group(one), lambda: group(full))):
+            t = f()
+            if r > 0:
+                best[k] = min(best[k], t)
+    return best[0] / n_ticks, best[1] / n_ticks, best[2] / n_ticks
+
+
 def time_substep(repeat: int, n_samples: int = 20_000) -> float:
     """Best wall time of one RK4 plant substep, s."""
     p = ActuatorParams.default()
@@ -72,19 +111,29 @@ def main(argv: list[str] | None = None) -> None:
     t0 = time.perf_counter()
     wall, sim_t = time_closed_loop(args.repeat)
     ns = 1e9 * time_substep(args.repeat)
+    t_scalar, t_one, t_full = time_lanes(args.repeat)
     total = time.perf_counter() - t0
+    L = _kernel.LANES
     sim = SimParams.default()
     n_sub = sim.substeps_for(ActuatorParams.default())
     rows = (("closed loop, 10 s episode: wall time", f"{1e3 * wall:.2f} ms"),
             ("closed loop: real-time factor", f"{sim_t / wall:.0f}×"),
             ("closed loop: per control tick", f"{1e6 * wall / (sim_t / sim.dt_control):.3f} µs"),
             (f"plant RK4 substep (h = {sim.dt_control / n_sub:.2e} s, {n_sub} per tick)",
-             f"{ns:.1f} ns"))
+             f"{ns:.1f} ns"),
+            ("one actuator, scalar kernel: per control tick", f"{1e6 * t_scalar:.3f} µs"),
+            (f"lane group, 1 of {L} lanes running: per control tick", f"{1e6 * t_one:.3f} µs"),
+            (f"lane group, {L} of {L} lanes running: per control tick", f"{1e6 * t_full:.3f} µs"),
+            (f"{L} lanes against {L}× one actuator (scalar): throughput", f"{L * t_scalar / t_full:.2f}×"),
+            (f"{L} lanes against {L}× one lane: throughput", f"{L * t_one / t_full:.2f}×"))
     record(args.results, "bench_sim", command_line(prog, argv), Table(
         "The compiled closed loop (bench_sim)", ("quantity", "value"), rows,
         (f"Best of {args.repeat} after a warm-up; the whole benchmark, compilation included, "
          f"took {total:.1f} s. One actuator: 1 kHz control, RK4 substeps, sensors with noise, "
-         "EDOBC and the impedance rule, all in one compiled call.",)))
+         "EDOBC and the impedance rule, all in one compiled call. A lane group steps "
+         f"{L} actuators in lock-step in one thread (the batch kernel); an empty lane costs "
+         f"what a running one does in the vectorized parts, so {L} lanes give at most {L}× the "
+         "throughput of one lane.",)))
 
 
 if __name__ == "__main__":

@@ -46,6 +46,15 @@ def test_bench_sim_records_figures_that_agree(tmp_path: Path) -> None:
     assert factor == pytest.approx(10.0 / (wall_ms * 1e-3), rel=0.01)  # 10 s simulated
     assert tick_us == pytest.approx(wall_ms * 1e3 / 10_000, rel=0.01)  # 10,000 ticks
     assert _value(substep[0][0]) > 0.0
+    # the lane rows: three times per tick and the two throughput ratios they give
+    lanes = 8
+    scalar = _value(rows["one actuator, scalar kernel: per control tick"][0])
+    one = _value(rows[f"lane group, 1 of {lanes} lanes running: per control tick"][0])
+    full = _value(rows[f"lane group, {lanes} of {lanes} lanes running: per control tick"][0])
+    assert _value(rows[f"{lanes} lanes against {lanes}× one actuator (scalar): throughput"][0]) \
+        == pytest.approx(lanes * scalar / full, rel=0.01)
+    assert _value(rows[f"{lanes} lanes against {lanes}× one lane: throughput"][0]) \
+        == pytest.approx(lanes * one / full, rel=0.01)
 
 
 def test_bench_env_records_its_table(tmp_path: Path) -> None:
