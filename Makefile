@@ -79,6 +79,7 @@ SPEED := docs/speed.json
 bench: $(STAMP)
 	$(PY) -m hydro_env.tools.bench_sim --results $(SPEED)
 	$(PY) -m hydro_env.tools.bench_env --results $(SPEED)
+	$(PY) -m hydro_env.tools.bench_env --compare --results $(SPEED)
 	$(PY) -m hydro_env.tools.bench_fuzzy --results $(SPEED)
 	$(PY) -m hydro_env.tools.bench_fuzzy --table fuzzy_tuned --results $(SPEED)
 	$(PY) -m hydro_env.tools.bench_fuzzy --table fuzzy_distilled --results $(SPEED)
