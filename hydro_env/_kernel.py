@@ -728,8 +728,9 @@ LANES = 8
 W_P = 0  # the true plant of each lane (layout P), one row per slot
 W_X = W_P + len(P)  # the plant state (layout X)
 W_Z = W_X + N_X  # an RK4 stage's state
-W_K = W_Z + N_X  # the four stages' derivatives, N_X rows each
-W_U = W_K + 4 * N_X  # drive-valve command, held over the tick
+W_K = W_Z + N_X  # a stage's derivative
+W_KSUM = W_K + N_X  # k1 + 2 k2 + 2 k3 so far
+W_U = W_KSUM + N_X  # drive-valve command, held over the tick
 W_UL = W_U + 1  # load-valve command
 W_D = W_UL + 1  # disturbance force, N
 W_H = W_D + 1  # RK4 step, s
@@ -775,13 +776,17 @@ def _held(value: float, rate: float, lo: float, hi: float) -> float:
     return 0.0 if (value >= hi and rate > 0.0) or (value <= lo and rate < 0.0) else rate
 
 
-@_inline
-def rhs_lanes(W, zr, kr):  # noqa: ANN001, ANN201
-    """:func:`rhs` on every lane: the state at rows ``zr``.., the derivative into rows ``kr``...
+@_jit
+def rhs_lanes(W):  # noqa: ANN001, ANN201
+    """:func:`rhs` on every lane: the stage's state at rows W_Z.., the derivative into rows
+    W_K...
 
     The same operations in the same order as :func:`rhs`, branches as selects, so every
-    lane equals :func:`rhs` bit for bit.
+    lane equals :func:`rhs` bit for bit. Its rows are constants: with them LLVM sees that
+    the loads and stores do not overlap, and vectorizes the loops over the lanes (one
+    compiled function, called at each stage, also compiles fast).
     """
+    zr, kr = W_Z, W_K
     for l in range(LANES):  # the friction's tanh first: a loop of its own vectorizes
         W[W_TH * LANES + l] = fast_tanh(W[P.eta * LANES + l] * W[(zr + X.x2) * LANES + l])
     for l in range(LANES):
@@ -826,16 +831,49 @@ def rhs_lanes(W, zr, kr):  # noqa: ANN001, ANN201
         W[(kr + 6) * LANES + l] = d6
 
 
-@_inline
-def _stage(W, a_half, kr):  # noqa: ANN001, ANN201
-    """An RK4 stage's state: W_Z = W_X + a*h*k, a = 1/2 (``a_half``) or 1."""
+@_jit
+def _stage_first(W):  # noqa: ANN001, ANN201
+    """After k1: the sum of the k's so far, and the second stage's state x + h/2 k1."""
     for j in range(N_X):
         for l in range(LANES):
-            a = 0.5 * W[W_H * LANES + l] if a_half else W[W_H * LANES + l]
-            W[(W_Z + j) * LANES + l] = W[(W_X + j) * LANES + l] + a * W[(kr + j) * LANES + l]
+            k = W[(W_K + j) * LANES + l]
+            W[(W_KSUM + j) * LANES + l] = k
+            W[(W_Z + j) * LANES + l] = W[(W_X + j) * LANES + l] + 0.5 * W[W_H * LANES + l] * k
 
 
-@_inline
+@_jit
+def _stage_second(W):  # noqa: ANN001, ANN201
+    """After k2: k1 + 2 k2, and the third stage's state x + h/2 k2."""
+    for j in range(N_X):
+        for l in range(LANES):
+            k = W[(W_K + j) * LANES + l]
+            W[(W_KSUM + j) * LANES + l] = W[(W_KSUM + j) * LANES + l] + 2.0 * k
+            W[(W_Z + j) * LANES + l] = W[(W_X + j) * LANES + l] + 0.5 * W[W_H * LANES + l] * k
+
+
+@_jit
+def _stage_third(W):  # noqa: ANN001, ANN201
+    """After k3: k1 + 2 k2 + 2 k3, and the fourth stage's state x + h k3."""
+    for j in range(N_X):
+        for l in range(LANES):
+            k = W[(W_K + j) * LANES + l]
+            W[(W_KSUM + j) * LANES + l] = W[(W_KSUM + j) * LANES + l] + 2.0 * k
+            W[(W_Z + j) * LANES + l] = W[(W_X + j) * LANES + l] + W[W_H * LANES + l] * k
+
+
+@_jit
+def _stage_last(W, i):  # noqa: ANN001, ANN201
+    """After k4: x + h/6 (k1 + 2 k2 + 2 k3 + k4) on the lanes whose substep ``i`` this is
+    (summed in the order :func:`rk4_substeps` sums, so the same value bit for bit)."""
+    for j in range(N_X):
+        for l in range(LANES):
+            h6 = W[W_H * LANES + l] / 6.0
+            x = W[(W_X + j) * LANES + l]
+            new = x + h6 * (W[(W_KSUM + j) * LANES + l] + W[(W_K + j) * LANES + l])
+            W[(W_X + j) * LANES + l] = new if i < W[W_NSUB * LANES + l] else x
+
+
+@_jit
 def project_lanes(W, i):  # noqa: ANN001, ANN201
     """:func:`project` on the lanes whose substep ``i`` this is (i < their W_NSUB); where
     it is at an end stop, W_STOP becomes 1."""
@@ -863,25 +901,20 @@ def rk4_lanes(W, n_max):  # noqa: ANN001, ANN201
     """:func:`rk4_substeps` on every lane: lane l takes W_NSUB[l] steps of W_H[l] (the
     lanes with fewer keep their state over the rest of the ``n_max``)."""
     for i in range(n_max):
-        rhs_lanes(W, W_X, W_K)
-        _stage(W, True, W_K)
-        rhs_lanes(W, W_Z, W_K + N_X)
-        _stage(W, True, W_K + N_X)
-        rhs_lanes(W, W_Z, W_K + 2 * N_X)
-        _stage(W, False, W_K + 2 * N_X)
-        rhs_lanes(W, W_Z, W_K + 3 * N_X)
-        for j in range(N_X):
-            for l in range(LANES):
-                h6 = W[W_H * LANES + l] / 6.0
-                x = W[(W_X + j) * LANES + l]
-                new = x + h6 * (W[(W_K + j) * LANES + l] + 2.0 * W[(W_K + N_X + j) * LANES + l]
-                                + 2.0 * W[(W_K + 2 * N_X + j) * LANES + l]
-                                + W[(W_K + 3 * N_X + j) * LANES + l])
-                W[(W_X + j) * LANES + l] = new if i < W[W_NSUB * LANES + l] else x
+        for j in range(N_X * LANES):  # the first stage's state is the state
+            W[W_Z * LANES + j] = W[W_X * LANES + j]
+        rhs_lanes(W)
+        _stage_first(W)
+        rhs_lanes(W)
+        _stage_second(W)
+        rhs_lanes(W)
+        _stage_third(W)
+        rhs_lanes(W)
+        _stage_last(W, i)
         project_lanes(W, i)
 
 
-@_inline
+@_jit
 def measure_lanes(W):  # noqa: ANN001, ANN201
     """:func:`measure` on every lane: from the plant state (W_X) and the tick's normals
     (W_NZ) into the measurements (W_Y), updating the filter states in W_C."""
@@ -931,7 +964,7 @@ def measure_lanes(W):  # noqa: ANN001, ANN201
         W[(W_Y + 4) * LANES + l], W[(W_Y + 5) * LANES + l] = F_f, F_rate
 
 
-@_inline
+@_jit
 def impedance_lanes(W):  # noqa: ANN001, ANN201
     """:func:`impedance_rule` on the lanes whose impedance runs (W_IMP): ebar and its rate
     into W_EBAR, W_EBAR_DOT (unchanged ebar and 0 elsewhere). W_DECAY holds the tick's
@@ -953,7 +986,7 @@ def impedance_lanes(W):  # noqa: ANN001, ANN201
         W[W_EBAR_DOT * LANES + l] = rate if on else 0.0
 
 
-@_inline
+@_jit
 def edobc_lanes(W):  # noqa: ANN001, ANN201
     """:func:`edobc` on every lane: tracking v_adj = v_cmd - ebar with the acceleration
     a_cmd - ebar'; the saturated command into W_UOUT, the states in W_C. W_TANH holds

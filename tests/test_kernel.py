@@ -338,10 +338,10 @@ def test_batch_steps_in_lanes_equal_the_scalar_kernel(num_envs: int) -> None:
     assert tuple(KERNELS) == KERNEL_NAMES
 
 
-def test_the_lane_plant_is_vectorized() -> None:
-    """The lanes' RK4 compiles to packed (SIMD) divisions and square roots: a numba or
-    code change that turns the hot loop back into scalar code fails here. (Compiled anew:
-    numba does not show the machine code of a cached function.)"""
+def test_the_lane_loops_are_vectorized() -> None:
+    """The lanes' plant derivative, sensors and EDOBC compile to packed (SIMD) arithmetic:
+    a numba or code change that turns a hot loop back into scalar code fails here.
+    (Compiled anew: numba does not show the machine code of a cached function.)"""
     import platform
     import re
 
@@ -351,8 +351,12 @@ def test_the_lane_plant_is_vectorized() -> None:
 
     if platform.machine() not in ("x86_64", "AMD64"):
         pytest.skip("the instruction names checked are x86-64's")
-    f = numba.njit(error_model="numpy")(_kernel.rk4_lanes.py_func)
-    f(np.zeros(_kernel.W_LEN), 1)
-    asm = f.inspect_asm(f.signatures[0])
-    packed = re.findall(r"^\s+v?(divpd|sqrtpd)\s", asm, re.M)
-    assert packed.count("divpd") >= 4 and packed.count("sqrtpd") >= 2, packed
+    need = {"rhs_lanes": {"divpd": 4, "sqrtpd": 2, "mulpd": 8},
+            "measure_lanes": {"mulpd": 8, "divpd": 2},
+            "edobc_lanes": {"divpd": 4, "sqrtpd": 2, "mulpd": 8}}
+    for name, counts in need.items():
+        f = numba.njit(error_model="numpy")(getattr(_kernel, name).py_func)
+        f(np.ones(_kernel.W_LEN))
+        packed = re.findall(r"^\s+v?(divpd|sqrtpd|mulpd)\s", f.inspect_asm(f.signatures[0]), re.M)
+        for op, n in counts.items():
+            assert packed.count(op) >= n, (name, op, packed.count(op))
