@@ -15,6 +15,7 @@ but the scenario.
 from __future__ import annotations
 
 import math
+from collections import OrderedDict
 from collections.abc import Sequence
 from typing import Any
 
@@ -58,6 +59,8 @@ KERNELS: dict[str, tuple[Any, Any, int]] = {  # keyed as config.KERNEL_NAMES
 }
 #: Ticks of sensor noise drawn at a time per environment.
 NOISE_CHUNK = 1000
+#: Noise chunks a core remembers by the generator state they were drawn from (32 KB each).
+NOISE_MEMO = 64
 
 #: The entries of a step's ``info`` and their columns in the per-step results (layout
 #: ``_layout.RESULT``, from ``INFO_START`` on): reward components, the safety cost, and the
@@ -157,6 +160,8 @@ class BatchCore:
         self.max_steps = np.zeros(n, dtype=np.int64)
         self.scenarios: list[Scenario | None] = [None] * n
         self.rngs: list[np.random.Generator | None] = [None] * n
+        #: noise chunks by the generator state they were drawn from (draw_noise)
+        self._noise_memo: OrderedDict[str, tuple[np.ndarray, dict[str, Any]]] = OrderedDict()
 
 
     def _make_views(self) -> None:
@@ -174,11 +179,13 @@ class BatchCore:
               "_noise0", "_trace0", "_obs0", "_res0", "_noise_len")
 
     def __getstate__(self) -> dict[str, object]:
-        # views are not pickled as views; rebuild them on load
-        return {k: v for k, v in self.__dict__.items() if k not in self._VIEWS}
+        # views are not pickled as views; rebuild them on load (the noise memo starts empty)
+        return {k: v for k, v in self.__dict__.items()
+                if k not in self._VIEWS and k != "_noise_memo"}
 
     def __setstate__(self, state: dict[str, object]) -> None:
         self.__dict__.update(state)
+        self._noise_memo = OrderedDict()
         self._make_views()
 
     # ------------------------------------------------------------------ episodes
@@ -213,7 +220,11 @@ class BatchCore:
         self.scenarios[i] = sc
         self.noisy[i] = sensors.noise
         x0, v0 = start_state(sc, plant)
-        offsets, self.NOISE[i] = draw_sensor_errors(rng, sensors, self.NOISE.shape[1])
+        offsets, _ = draw_sensor_errors(rng, sensors, 0)  # the offsets, then the noise
+        if sensors.noise:
+            self.draw_noise(i, rng)
+        else:
+            self.NOISE[i] = 0.0
         pack_loop(self.S[i], scenario=sc, plant=plant, model=self.model, gains=self.gains,
                   sensors=sensors, impedance=self.imp, sim=self.sim, x0=x0, v0=v0,
                   offsets=offsets)
@@ -295,8 +306,29 @@ class BatchCore:
             return
         for i in np.flatnonzero(exhausted):
             if self.noisy[i]:  # ideal sensors read zeros: only the index wraps
-                self.NOISE[i] = self.rng(int(i)).standard_normal(self.NOISE[i].shape)
+                self.draw_noise(int(i), self.rng(int(i)))
             self.NIDX[i] = 0
+
+    def draw_noise(self, i: int, rng: np.random.Generator) -> None:
+        """Fill slot ``i``'s noise buffer with ``rng``'s next standard normals.
+
+        Remembered by the generator's state: where another slot's generator stood in the
+        same state (a grid study replays each draw once per grid point), its chunk is
+        copied and ``rng`` is set to the state the draw would have left, which is the
+        same buffer and the same generator afterwards as drawing; only the time differs.
+        """
+        out = self.NOISE[i]
+        key = repr(rng.bit_generator.state)
+        hit = self._noise_memo.get(key)
+        if hit is not None:
+            self._noise_memo.move_to_end(key)
+            out[:] = hit[0]
+            rng.bit_generator.state = hit[1]
+            return
+        rng.standard_normal(out=out)
+        self._noise_memo[key] = (out.copy(), rng.bit_generator.state)
+        if len(self._noise_memo) > NOISE_MEMO:
+            self._noise_memo.popitem(last=False)
 
     def step(self, actions: np.ndarray, active: np.ndarray) -> None:
         """Advance the ``active`` environments by one agent step (results in OBS, RES, ...)."""
@@ -318,7 +350,7 @@ class BatchCore:
         n = self.n_ticks
         if j + n > self._noise_len:
             if self.noisy[0]:
-                self._noise0[:] = self.rng(0).standard_normal(self._noise0.shape)
+                self.draw_noise(0, self.rng(0))
             j = 0
         _env_step(self._s0, self._noise0, j, n, a0, a1, self._trace0)
         self._j0 = j + n

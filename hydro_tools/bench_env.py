@@ -29,6 +29,7 @@ import gymnasium as gym
 import numpy as np
 
 import hydro_env  # noqa: F401  (registers HydroImpedance-v1)
+from hydro_env.batch import BatchCore
 from hydro_env.env import HydroImpedanceVectorEnv
 from hydro_env.tools.outdir import OneLineParser
 from hydro_env.tools.speed import Table, add_results_flag, command_line, record
@@ -163,8 +164,8 @@ def grid_run(previous: bool, seeds: tuple[int, ...] = GRID_SEEDS) -> dict[str, n
 
     ``previous``: the engine as it was before lanes, rebuilt here from today's parts: the
     scalar kernel, an episode that ends early restarted and stepped on until its batch
-    ends (``elementwise=False``), and each reset's steady start solved anew. Otherwise
-    the engine as it is. Both give the same metrics.
+    ends (``elementwise=False``), each reset's steady start solved anew and every noise
+    chunk drawn. Otherwise the engine as it is. Both give the same metrics.
     """
     from unittest import mock
 
@@ -185,8 +186,12 @@ def grid_run(previous: bool, seeds: tuple[int, ...] = GRID_SEEDS) -> dict[str, n
         kwargs.pop("elementwise", None)
         return episode_metrics_batch(policy, scenario, batch_seeds, kernel="scalar", **kwargs)
 
+    def drawn(core: BatchCore, i: int, rng: np.random.Generator) -> None:
+        rng.standard_normal(out=core.NOISE[i])
+
     with mock.patch.object(episode, "_steady_start", unremembered), \
-            mock.patch.object(grid, "episode_metrics_batch", restarting):
+            mock.patch.object(grid, "episode_metrics_batch", restarting), \
+            mock.patch.object(BatchCore, "draw_noise", drawn):
         return grid.grid_metrics("train", list(seeds), actions, progress=False)
 
 
@@ -221,9 +226,9 @@ def compare(num_envs: int, steps: int, rounds: int, grid: bool) -> Table:
                  "Vector env: the scalar kernel against the lane kernel "
                  f"({_lanes()} environments per thread in lock-step). Grid engine: as it was "
                  "before lanes (the scalar kernel; an episode that ends early restarted and "
-                 "stepped on until its batch ends; every steady start solved anew) against "
-                 "today's (lanes; ended episodes left alone; the starts of the draws "
-                 "remembered).")
+                 "stepped on until its batch ends; every steady start solved anew; every noise "
+                 "chunk drawn) against today's (lanes; ended episodes left alone; the starts "
+                 "and noise chunks of the draws remembered).")
     return Table("The lane kernel against the scalar kernel (bench_env --compare)",
                  ("round", "workload", "before (scalar)", "now (lanes)", "speed-up"),
                  tuple(rows), tuple(notes))

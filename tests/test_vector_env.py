@@ -239,3 +239,28 @@ def test_sb3_vec_env_records_monitor_episode_statistics() -> None:
         warnings.simplefilter("error")  # the Monitor warning would raise here
         evaluate_policy(model, make_sb3_vec_env(2, seed=1, scenario="paper_fig11"),
                         n_eval_episodes=2)
+
+
+def test_environments_of_one_seed_share_noise_and_still_equal_single_envs() -> None:
+    """Several environments reset with the same seed (as a grid study does): the remembered
+    noise chunks give each exactly what a single env with that seed gives, through
+    several chunk refills, and leave every generator where drawing would have."""
+    from hydro_env.batch import NOISE_CHUNK
+
+    seeds = [7, 7, 8, 7]
+    venv = HydroImpedanceVectorEnv(num_envs=len(seeds), scenario="paper_fig11")
+    obs, _ = venv.reset(seed=seeds)
+    singles = [HydroImpedanceEnv(scenario="paper_fig11") for _ in seeds]
+    for k, (env, seed) in enumerate(zip(singles, seeds, strict=True)):
+        assert np.array_equal(env.reset(seed=seed)[0], obs[k])
+    actions = np.random.default_rng(0).uniform(-1, 1, (2 * NOISE_CHUNK // 10 + 30, 2))
+    actions = actions.astype(np.float32)
+    for a in actions:
+        obs, rew, *_ = venv.step(np.tile(a, (len(seeds), 1)))
+        for k, env in enumerate(singles):
+            o, r, *_ = env.step(a)
+            assert np.array_equal(obs[k], o) and rew[k] == r
+    assert len(venv.core._noise_memo) >= 2  # the chunks of seed 7 were shared
+    for k, env in enumerate(singles):
+        assert (venv.core.rng(k).bit_generator.state
+                == env.unwrapped.core.rng(0).bit_generator.state)
