@@ -197,19 +197,35 @@ def grid_run(previous: bool, seeds: tuple[int, ...] = GRID_SEEDS) -> dict[str, n
 
 def compare(num_envs: int, steps: int, rounds: int, grid: bool) -> Table:
     """The scalar kernel against the lane kernel, in turns in this one process: per round,
-    the vector env's env-steps/s with each (best of 2 passes) and, with ``grid``, the grid
-    engine's wall time with each; and the ratios."""
+    the vector env's env-steps/s with each (best of 3 passes, the kernels alternating) and,
+    with ``grid``, the grid engine's wall time before lanes and now; and the ratios."""
     from tqdm import tqdm
 
     rows = []
     ratios: dict[str, list[float]] = {"env": [], "grid": []}
-    for name in ("scalar", "lanes"):  # warm-up: compile both
-        vector_env_rate(num_envs, 20, 1, name)
+    kernels = ("scalar", "lanes")
+    venvs = {k: gym.make_vec("HydroImpedance-v1", num_envs=num_envs,
+                             vectorization_mode="vector_entry_point", kernel=k) for k in kernels}
+    actions = np.random.default_rng(0).uniform(-1, 1, (steps, num_envs, 2)).astype(np.float32)
+
+    def env_pass(k: str, seed: int) -> float:
+        venvs[k].reset(seed=seed)
+        t0 = time.perf_counter()
+        for a in actions:
+            venvs[k].step(a)
+        return steps * num_envs / (time.perf_counter() - t0)
+
+    for k in kernels:  # warm-up: compile both
+        env_pass(k, 0)
     if grid:
         for previous in (True, False):
             grid_seconds(previous, GRID_SEEDS[:1])
     for r in tqdm(range(1, rounds + 1), desc="compare", unit="round"):
-        rate = {k: vector_env_rate(num_envs, steps, 2, k) for k in ("scalar", "lanes")}
+        # three passes each, the kernels in turns, so that a slow spell weighs on both
+        rate = dict.fromkeys(kernels, 0.0)
+        for p in range(3):
+            for k in kernels:
+                rate[k] = max(rate[k], env_pass(k, 3 * r + p))
         ratios["env"].append(rate["lanes"] / rate["scalar"])
         rows.append((f"{r}", f"make_vec(num_envs={num_envs}), env-steps/s", f"{rate['scalar']:,.0f}",
                      f"{rate['lanes']:,.0f}", f"{ratios['env'][-1]:.2f}×"))
@@ -219,7 +235,9 @@ def compare(num_envs: int, steps: int, rounds: int, grid: bool) -> Table:
             rows.append((f"{r}", f"grid_metrics, {GRID_SHAPE[0] * GRID_SHAPE[1]} constants × "
                          f"{len(GRID_SEEDS)} train draws, s", f"{before:.1f}", f"{now:.1f}",
                          f"{ratios['grid'][-1]:.2f}×"))
-    notes = [f"{what}: lanes/scalar speed {min(v):.2f}×–{max(v):.2f}× over {len(v)} rounds"
+    for venv in venvs.values():
+        venv.close()
+    notes = [f"{what}: speed-up {min(v):.2f}×–{max(v):.2f}× over {len(v)} rounds"
              for what, v in (("vector env", ratios["env"]), ("grid engine", ratios["grid"])) if v]
     notes.append("The two take turns in one process (the same machine state) and give the "
                  "same results bit for bit (tests/test_kernel.py, tests/test_evaluation.py). "

@@ -86,7 +86,7 @@ def test_bench_env_compare_records_both_kernels_and_their_ratio(tmp_path: Path) 
     for _, workload, before, now, ratio in sec["rows"]:
         assert workload == "make_vec(num_envs=16), env-steps/s"
         assert _value(ratio) == pytest.approx(_value(now) / _value(before), abs=0.006)
-    assert "over 2 rounds" in " ".join(sec["notes"])
+    assert "vector env: speed-up" in " ".join(sec["notes"]) and "over 2 rounds" in " ".join(sec["notes"])
     with pytest.raises(SystemExit):
         bench_env.main(["--no-grid"])  # only with --compare
 
