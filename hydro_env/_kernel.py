@@ -1237,13 +1237,35 @@ def lane_rows(S, ACTIVE):  # noqa: ANN001, ANN201
     return rows[order]
 
 
+#: A group with at most this many running lanes steps them one by one (:func:`env_step`):
+#: the vectorized parts cost all LANES lanes whether they run or not, so a nearly empty
+#: group (a batch smaller than LANES, or its last group) is faster in the scalar kernel.
+SCALAR_GROUP_MAX = 3
+
+
+@_jit
+def step_group(S, rows, NOISE, NIDX, n_ticks, ACT, TRACE):  # noqa: ANN001, ANN201
+    """One group of :func:`lane_rows`: in lanes, or one by one if it is nearly empty (the
+    same results either way)."""
+    running = 0
+    for l in range(LANES):
+        running += rows[l] >= 0
+    if running > SCALAR_GROUP_MAX:
+        env_step_lanes(S, rows, NOISE, NIDX, n_ticks, ACT, TRACE)
+        return
+    for l in range(LANES):
+        k = rows[l]
+        if k >= 0:
+            env_step(S[k], NOISE[k], NIDX[k], n_ticks, ACT[k, 0], ACT[k, 1], TRACE[k])
+
+
 @nb.njit(cache=True, parallel=True)
 def env_step_blocks_lanes(S, NOISE, NIDX, n_ticks, ACT, TRACE, ACTIVE):  # noqa: ANN001, ANN201
     """:func:`env_step_blocks` in lanes: the active environments in groups of LANES, the
     groups in parallel threads."""
     rows = lane_rows(S, ACTIVE)
     for g in nb.prange(rows.shape[0]):
-        env_step_lanes(S, rows[g], NOISE, NIDX, n_ticks, ACT, TRACE)
+        step_group(S, rows[g], NOISE, NIDX, n_ticks, ACT, TRACE)
 
 
 @_jit
@@ -1251,7 +1273,7 @@ def env_step_blocks_lanes_serial(S, NOISE, NIDX, n_ticks, ACT, TRACE, ACTIVE):  
     """:func:`env_step_blocks_lanes` in one thread."""
     rows = lane_rows(S, ACTIVE)
     for g in range(rows.shape[0]):
-        env_step_lanes(S, rows[g], NOISE, NIDX, n_ticks, ACT, TRACE)
+        step_group(S, rows[g], NOISE, NIDX, n_ticks, ACT, TRACE)
 
 
 # =============================================================================== cache key

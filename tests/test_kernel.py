@@ -307,7 +307,7 @@ def test_a_lane_that_stops_or_turns_nonphysical_leaves_the_others_alone() -> Non
         assert np.array_equal(TRACE_scalar[k], TRACE[k], equal_nan=True), k
 
 
-@pytest.mark.parametrize("num_envs", [5, 21])
+@pytest.mark.parametrize("num_envs", [2, 5, 21])
 def test_batch_steps_in_lanes_equal_the_scalar_kernel(num_envs: int) -> None:
     """Randomized episodes (plants that need 4 or 5 substeps, mixed in the lanes), each
     environment active or not at random per step, so that lanes end at different ticks and
