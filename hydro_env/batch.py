@@ -161,7 +161,7 @@ class BatchCore:
         self.scenarios: list[Scenario | None] = [None] * n
         self.rngs: list[np.random.Generator | None] = [None] * n
         #: noise chunks by the generator state they were drawn from (draw_noise)
-        self._noise_memo: OrderedDict[str, tuple[np.ndarray, dict[str, Any]]] = OrderedDict()
+        self._noise_memo: OrderedDict[str, tuple[np.ndarray, Any]] = OrderedDict()
 
 
     def _make_views(self) -> None:
