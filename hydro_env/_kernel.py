@@ -832,33 +832,15 @@ def rhs_lanes(W):  # noqa: ANN001, ANN201
 
 
 @_jit
-def _stage_first(W):  # noqa: ANN001, ANN201
-    """After k1: the sum of the k's so far, and the second stage's state x + h/2 k1."""
+def _stage(W, first, half):  # noqa: ANN001, ANN201
+    """After k1, k2 or k3: the sum k1 + 2 k2 + 2 k3 so far (``first``: k1 starts it), and
+    the next stage's state x + h/2 k (``half``) or x + h k."""
     for j in range(N_X):
         for l in range(LANES):
             k = W[(W_K + j) * LANES + l]
-            W[(W_KSUM + j) * LANES + l] = k
-            W[(W_Z + j) * LANES + l] = W[(W_X + j) * LANES + l] + 0.5 * W[W_H * LANES + l] * k
-
-
-@_jit
-def _stage_second(W):  # noqa: ANN001, ANN201
-    """After k2: k1 + 2 k2, and the third stage's state x + h/2 k2."""
-    for j in range(N_X):
-        for l in range(LANES):
-            k = W[(W_K + j) * LANES + l]
-            W[(W_KSUM + j) * LANES + l] = W[(W_KSUM + j) * LANES + l] + 2.0 * k
-            W[(W_Z + j) * LANES + l] = W[(W_X + j) * LANES + l] + 0.5 * W[W_H * LANES + l] * k
-
-
-@_jit
-def _stage_third(W):  # noqa: ANN001, ANN201
-    """After k3: k1 + 2 k2 + 2 k3, and the fourth stage's state x + h k3."""
-    for j in range(N_X):
-        for l in range(LANES):
-            k = W[(W_K + j) * LANES + l]
-            W[(W_KSUM + j) * LANES + l] = W[(W_KSUM + j) * LANES + l] + 2.0 * k
-            W[(W_Z + j) * LANES + l] = W[(W_X + j) * LANES + l] + W[W_H * LANES + l] * k
+            W[(W_KSUM + j) * LANES + l] = k if first else W[(W_KSUM + j) * LANES + l] + 2.0 * k
+            a = 0.5 * W[W_H * LANES + l] if half else W[W_H * LANES + l]
+            W[(W_Z + j) * LANES + l] = W[(W_X + j) * LANES + l] + a * k
 
 
 @_jit
@@ -904,11 +886,11 @@ def rk4_lanes(W, n_max):  # noqa: ANN001, ANN201
         for j in range(N_X * LANES):  # the first stage's state is the state
             W[W_Z * LANES + j] = W[W_X * LANES + j]
         rhs_lanes(W)
-        _stage_first(W)
+        _stage(W, True, True)
         rhs_lanes(W)
-        _stage_second(W)
+        _stage(W, False, True)
         rhs_lanes(W)
-        _stage_third(W)
+        _stage(W, False, False)
         rhs_lanes(W)
         _stage_last(W, i)
         project_lanes(W, i)
@@ -1223,12 +1205,20 @@ def lane_rows(S, ACTIVE):  # noqa: ANN001, ANN201
     Ordered by their RK4 substeps per tick (stable), so that a group's lanes take the
     same number (a randomized plant may need more); the grouping changes no result.
     """
-    idx = np.flatnonzero(ACTIVE)
-    idx = idx[np.argsort(S[idx, B0.n_sub], kind="mergesort")]
-    n_groups = (idx.size + LANES - 1) // LANES
+    n_active = 0
+    n_max = 0
+    for k in range(ACTIVE.shape[0]):
+        if ACTIVE[k]:
+            n_active += 1
+            n_max = max(n_max, int(S[k, B0.n_sub]))
+    n_groups = (n_active + LANES - 1) // LANES
     rows = np.full((n_groups, LANES), -1, dtype=np.int64)
-    for i in range(idx.size):
-        rows[i // LANES, i % LANES] = idx[i]
+    i = 0
+    for n_sub in range(1, n_max + 1):  # a stable counting sort on the substeps
+        for k in range(ACTIVE.shape[0]):
+            if ACTIVE[k] and int(S[k, B0.n_sub]) == n_sub:
+                rows[i // LANES, i % LANES] = k
+                i += 1
     # the groups interleaved from both ends (first, last, second, ...), so that the threads'
     # equal shares of a parallel loop mix the groups with few substeps and with many
     order = np.empty(n_groups, dtype=np.int64)
