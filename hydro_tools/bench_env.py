@@ -159,8 +159,10 @@ def grid_seconds(previous: bool, seeds: tuple[int, ...] = GRID_SEEDS) -> float:
     return time.perf_counter() - t0
 
 
-def grid_run(previous: bool, seeds: tuple[int, ...] = GRID_SEEDS) -> dict[str, np.ndarray]:
-    """``baselines.grid.grid_metrics`` over the wide grid and ``seeds``: its metrics.
+def grid_run(previous: bool, seeds: tuple[int, ...] = GRID_SEEDS,
+             shape: tuple[int, int] = GRID_SHAPE) -> dict[str, np.ndarray]:
+    """``baselines.grid.grid_metrics`` over the wide grid (``shape``: masses by dampings)
+    and ``seeds``: its metrics.
 
     ``previous``: the engine as it was before lanes, rebuilt here from today's parts: the
     scalar kernel, an episode that ends early restarted and stepped on until its batch
@@ -175,7 +177,7 @@ def grid_run(previous: bool, seeds: tuple[int, ...] = GRID_SEEDS) -> dict[str, n
     from hydro_env.evaluation import episode_metrics_batch
 
     amap = ActionMap.named("wide")
-    actions = grid.constant_actions(grid.wide_pairs(amap, *GRID_SHAPE), amap)
+    actions = grid.constant_actions(grid.wide_pairs(amap, *shape), amap)
     if not previous:
         return grid.grid_metrics("train", list(seeds), actions, progress=False)
 

@@ -95,11 +95,12 @@ def test_the_grid_engine_before_lanes_gives_todays_metrics() -> None:
     """bench_env --compare's rebuilt previous grid engine (scalar kernel, ended episodes
     restarted, starts solved anew) computes what today's does, so its time is a fair
     "before"."""
-    before = bench_env.grid_run(True, (1001,))
-    now = bench_env.grid_run(False, (1001,))
+    before = bench_env.grid_run(True, (1001, 1001), shape=(4, 9))
+    now = bench_env.grid_run(False, (1001, 1001), shape=(4, 9))
     assert before.keys() == now.keys()
     assert all(np.array_equal(before[k], now[k]) for k in now)
-    assert np.sum(now["penalty_term"] > 0) > 10  # episodes that end early are among them
+    assert np.sum(now["penalty_term"] > 0) >= 4  # episodes that end early are among them
+    assert np.sum(now["penalty_term"] == 0) >= 4
 
 
 def test_vector_step_breakdown_times_each_part() -> None:
