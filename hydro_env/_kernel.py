@@ -415,41 +415,12 @@ def record(row, t, x, p, y, cmd):  # noqa: ANN001, ANN201
     row[TR.acceleration_command] = a_cmd
 
 
-@_inline
-def control_tick(s, noise_row, m_c, b_c, row):  # noqa: ANN001, ANN201
-    """Steps 1-4 of one control tick of block ``s``: sensors, the impedance rule, EDOBC and
-    the trace row ``row``. Returns the plant's inputs over the tick, (u, u_load, d).
-
-    The part of a tick that :func:`closed_loop` and the lane kernel
-    (:func:`closed_loop_lanes`) share; only the plant's substeps differ between them.
-    """
-    x, c, p, mp = s[B0.x:B1.x], s[B0.c:B1.c], s[B0.p:B1.p], s[B0.mp:B1.mp]
-    g, sp, off = s[B0.g:B1.g], s[B0.s:B1.s], s[B0.off:B1.off]
-    dt = g[G.dt]
-    t = c[C.tick] * dt
-    y = measure(x, c, sp, off, noise_row, mp, dt)  # 1. sensors
-    v_cmd, a_cmd, _ = profile_eval(s[B0.vel:B1.vel], t)
-    u_load = profile_eval(s[B0.load:B1.load], t)[0]
-    d = profile_eval(s[B0.dist:B1.dist], t)[0]
-    F_Ld = nominal_load_force(v_cmd, g[G.b2_nominal], g[G.f_ld_max])
-    if s[B0.use_fz] > 0.5:  # the packed fuzzy scheduler decides at every tick
-        m_c, b_c = _fuzzy.decide(s[B0.fz:B1.fz], v_cmd, y[4] - F_Ld, y[5],
-                                 s[B0.scratch:B1.scratch])
-    ebar, ebar_dot = c[C.ebar], 0.0
-    if s[B0.impedance] > 0.5:  # 2. the impedance rule
-        ebar, ebar_dot = impedance_rule(c, y[4] - F_Ld, g[G.delta_frac] * F_Ld, m_c, b_c, dt)
-    v_adj = v_cmd - ebar
-    u = edobc(c, g, mp, y, v_adj, a_cmd - ebar_dot)  # 3. EDOBC
-    record(row, t, x, p, y, (v_cmd, v_adj, F_Ld, u, ebar, u_load, a_cmd))  # 4.
-    return u, u_load, d
-
-
 @_jit
 def closed_loop(s, noise, n_ticks, m_c, b_c, trace):  # noqa: ANN001, ANN201
     """Advance one actuator's block ``s`` by ``n_ticks`` control ticks.
 
     Mirror of :func:`hydro_env.reference.run_reference`, tick by tick: sensors, the
-    impedance rule, EDOBC, the trace row (:func:`control_tick`), the plant's RK4 substeps.
+    impedance rule, EDOBC, the trace row, the plant's RK4 substeps.
 
     Args:
         s: the environment's block (layout ``_layout.BLOCK``); its states are updated.
@@ -462,12 +433,30 @@ def closed_loop(s, noise, n_ticks, m_c, b_c, trace):  # noqa: ANN001, ANN201
     Returns:
         FLAG_OK, FLAG_STOP (an end stop was touched) or FLAG_NONPHYSICAL.
     """
-    x, c, p = s[B0.x:B1.x], s[B0.c:B1.c], s[B0.p:B1.p]
+    x, c, p, mp = s[B0.x:B1.x], s[B0.c:B1.c], s[B0.p:B1.p], s[B0.mp:B1.mp]
+    g, sp, off = s[B0.g:B1.g], s[B0.s:B1.s], s[B0.off:B1.off]
+    vel, load, dist = s[B0.vel:B1.vel], s[B0.load:B1.load], s[B0.dist:B1.dist]
+    impedance, use_fz, fz = s[B0.impedance] > 0.5, s[B0.use_fz] > 0.5, s[B0.fz:B1.fz]
+    dt = g[G.dt]
     n_sub = int(s[B0.n_sub])
-    h = s[B0.g + G.dt] / n_sub
+    h = dt / n_sub
+    scratch = s[B0.scratch:B1.scratch]  # the fuzzy scheduler's work space
     flag = FLAG_OK
     for i in range(n_ticks):
-        u, u_load, d = control_tick(s, noise[i], m_c, b_c, trace[i])
+        t = c[C.tick] * dt
+        y = measure(x, c, sp, off, noise[i], mp, dt)  # 1. sensors
+        v_cmd, a_cmd, _ = profile_eval(vel, t)
+        u_load = profile_eval(load, t)[0]
+        d = profile_eval(dist, t)[0]
+        F_Ld = nominal_load_force(v_cmd, g[G.b2_nominal], g[G.f_ld_max])
+        if use_fz:
+            m_c, b_c = _fuzzy.decide(fz, v_cmd, y[4] - F_Ld, y[5], scratch)
+        ebar, ebar_dot = c[C.ebar], 0.0
+        if impedance:  # 2. the impedance rule
+            ebar, ebar_dot = impedance_rule(c, y[4] - F_Ld, g[G.delta_frac] * F_Ld, m_c, b_c, dt)
+        v_adj = v_cmd - ebar
+        u = edobc(c, g, mp, y, v_adj, a_cmd - ebar_dot)  # 3. EDOBC
+        record(trace[i], t, x, p, y, (v_cmd, v_adj, F_Ld, u, ebar, u_load, a_cmd))  # 4.
         if rk4_substeps(x, u, u_load, d, h, n_sub, p):  # 5. the plant
             flag = FLAG_STOP
         c[C.tick] += 1.0
@@ -721,6 +710,8 @@ def env_step_blocks_serial(S, NOISE, NIDX, n_ticks, ACT, TRACE, ACTIVE):  # noqa
 #: operation) and whose independent chains fill the pipeline. ``tests/test_kernel.py``
 #: fails if :func:`rhs_lanes` loses its vector instructions.
 LANES = 8
+#: sensor-setting slots (the kernel's functions take the blocks as ``S``, shadowing the layout)
+N_S = len(S)
 
 # The lane work buffer ``W``: one flat float64 array of rows of LANES values, lane l of
 # row r at W[r*LANES + l]. Flat, with constant offsets, so that LLVM sees that the rows
@@ -741,8 +732,8 @@ W_SQRT_DP_LIN = W_TH + 1  # sqrt(dp_lin), Pa^0.5, once per call rather than per 
 # the controllers: their states and settings for the call, then one tick's signals
 W_C = W_SQRT_DP_LIN + 1  # controller and sensor states (layout C)
 W_G = W_C + len(C)  # EDOBC gains (layout G)
-W_S = W_G + len(G)  # sensor settings (layout S)
-W_MP = W_S + len(S)  # the controller's model of the plant (layout P)
+W_S = W_G + len(G)  # sensor settings (layout S, N_S slots)
+W_MP = W_S + N_S  # the controller's model of the plant (layout P)
 W_OFF = W_MP + len(P)  # pressure-sensor offsets of P1, P2, PL
 W_IMP = W_OFF + 3  # 1: the impedance rule runs, 0: plain EDOBC
 W_NZ = W_IMP + 1  # this tick's 4 standard normals
@@ -786,13 +777,12 @@ def rhs_lanes(W):  # noqa: ANN001, ANN201
     the loads and stores do not overlap, and vectorizes the loops over the lanes (one
     compiled function, called at each stage, also compiles fast).
     """
-    zr, kr = W_Z, W_K
     for l in range(LANES):  # the friction's tanh first: a loop of its own vectorizes
-        W[W_TH * LANES + l] = fast_tanh(W[P.eta * LANES + l] * W[(zr + X.x2) * LANES + l])
+        W[W_TH * LANES + l] = fast_tanh(W[P.eta * LANES + l] * W[(W_Z + X.x2) * LANES + l])
     for l in range(LANES):
-        x1, x2 = W[(zr + X.x1) * LANES + l], W[(zr + X.x2) * LANES + l]
-        P1, P2 = W[(zr + X.P1) * LANES + l], W[(zr + X.P2) * LANES + l]
-        PL, xv, vv = W[(zr + X.PL) * LANES + l], W[(zr + X.xv) * LANES + l], W[(zr + X.vv) * LANES + l]
+        x1, x2 = W[(W_Z + X.x1) * LANES + l], W[(W_Z + X.x2) * LANES + l]
+        P1, P2 = W[(W_Z + X.P1) * LANES + l], W[(W_Z + X.P2) * LANES + l]
+        PL, xv, vv = W[(W_Z + X.PL) * LANES + l], W[(W_Z + X.xv) * LANES + l], W[(W_Z + X.vv) * LANES + l]
         u_max = W[P.u_max * LANES + l]
         u_sat = min(max(W[W_U * LANES + l], -u_max), u_max)
         valve = W[P.valve_dynamics * LANES + l] > 0.5
@@ -822,13 +812,13 @@ def rhs_lanes(W):  # noqa: ANN001, ANN201
         d5 = vv if valve else 0.0
         d6 = (wv * wv * (u_sat - xv) - 2.0 * W[P.valve_damping * LANES + l] * wv * vv
               if valve else 0.0)
-        W[(kr + 0) * LANES + l] = x2
-        W[(kr + 1) * LANES + l] = d1
-        W[(kr + 2) * LANES + l] = _held(P1, d2, Pt, Ps)
-        W[(kr + 3) * LANES + l] = _held(P2, d3, Pt, Ps)
-        W[(kr + 4) * LANES + l] = _held(PL, d4, Pt, W[P.PL_max * LANES + l])
-        W[(kr + 5) * LANES + l] = d5
-        W[(kr + 6) * LANES + l] = d6
+        W[(W_K + 0) * LANES + l] = x2
+        W[(W_K + 1) * LANES + l] = d1
+        W[(W_K + 2) * LANES + l] = _held(P1, d2, Pt, Ps)
+        W[(W_K + 3) * LANES + l] = _held(P2, d3, Pt, Ps)
+        W[(W_K + 4) * LANES + l] = _held(PL, d4, Pt, W[P.PL_max * LANES + l])
+        W[(W_K + 5) * LANES + l] = d5
+        W[(W_K + 6) * LANES + l] = d6
 
 
 @_jit
@@ -1084,7 +1074,7 @@ def closed_loop_lanes(S, rows, NOISE, NIDX, n_ticks, MB, TRACE, W, flags, done):
         _lane_slots(W, b, W_X, B0.x, N_X, l)
         _lane_slots(W, b, W_C, B0.c, len(C), l)
         _lane_slots(W, b, W_G, B0.g, len(G), l)
-        _lane_slots(W, b, W_S, B0.s, W_MP - W_S, l)  # the sensor settings (S is the blocks here)
+        _lane_slots(W, b, W_S, B0.s, N_S, l)
         _lane_slots(W, b, W_MP, B0.mp, len(P), l)
         _lane_slots(W, b, W_OFF, B0.off, 3, l)
         W[W_IMP * LANES + l] = b[B0.impedance]

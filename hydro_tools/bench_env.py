@@ -10,10 +10,11 @@ Measures, in one run and on the same machine:
 - for the largest N, how one vector step splits into the compiled call, the
   sensor-noise draws and Python.
 
-``--compare`` instead runs the scalar kernel (one environment per thread at a time, the
-kernel before lanes) and the lane kernel (``hydro_env._kernel.LANES`` environments per
-thread in lock-step) in turns in the same process: the vector env at N = 256 and the grid
-engine over the wide grid and 32 ``train`` draws, per round, with the ratios.
+``--compare`` instead times, in turns in the same process and per round, the vector env
+at N = 256 with the scalar kernel (one environment per thread at a time, the kernel
+before lanes) and with the lane kernel (``hydro_env._kernel.LANES`` environments per
+thread in lock-step), and the grid engine over the wide grid and 32 ``train`` draws as it
+was before lanes and as it is (:func:`grid_run`), with the ratios.
 
 Each figure is the best of ``--repeat`` timed runs after a warm-up (which also
 triggers numba's compilation).
@@ -29,6 +30,7 @@ import gymnasium as gym
 import numpy as np
 
 import hydro_env  # noqa: F401  (registers HydroImpedance-v1)
+from hydro_env._kernel import LANES
 from hydro_env.batch import BatchCore
 from hydro_env.env import HydroImpedanceVectorEnv
 from hydro_env.tools.outdir import OneLineParser
@@ -87,19 +89,24 @@ def render_rate(repeat: int, steps: int = 1000) -> float:
     return best
 
 
-def vector_env_rate(num_envs: int, steps: int, repeat: int, kernel: str = "lanes") -> float:
-    """Best aggregate env-steps/s of the native vector env (with the compiled step ``kernel``)."""
+def _vector_pass(venv: Any, actions: np.ndarray, seed: int) -> float:
+    """Aggregate env-steps/s of one pass of a vector env over ``actions`` (steps, N, 2)."""
+    venv.reset(seed=seed)
+    t0 = time.perf_counter()
+    for a in actions:
+        venv.step(a)
+    return actions.shape[0] * actions.shape[1] / (time.perf_counter() - t0)
+
+
+def vector_env_rate(num_envs: int, steps: int, repeat: int) -> float:
+    """Best aggregate env-steps/s of the native vector env."""
     venv = gym.make_vec("HydroImpedance-v1", num_envs=num_envs,
-                        vectorization_mode="vector_entry_point", kernel=kernel)
+                        vectorization_mode="vector_entry_point")
     rng = np.random.default_rng(0)
     actions = rng.uniform(-1, 1, size=(steps, num_envs, 2)).astype(np.float32)
     best = 0.0
     for r in range(repeat + 1):
-        venv.reset(seed=r)
-        t0 = time.perf_counter()
-        for a in actions:
-            venv.step(a)
-        rate = steps * num_envs / (time.perf_counter() - t0)
+        rate = _vector_pass(venv, actions, r)
         if r > 0:
             best = max(best, rate)
     venv.close()
@@ -209,16 +216,8 @@ def compare(num_envs: int, steps: int, rounds: int, grid: bool) -> Table:
     venvs = {k: gym.make_vec("HydroImpedance-v1", num_envs=num_envs,
                              vectorization_mode="vector_entry_point", kernel=k) for k in kernels}
     actions = np.random.default_rng(0).uniform(-1, 1, (steps, num_envs, 2)).astype(np.float32)
-
-    def env_pass(k: str, seed: int) -> float:
-        venvs[k].reset(seed=seed)
-        t0 = time.perf_counter()
-        for a in actions:
-            venvs[k].step(a)
-        return steps * num_envs / (time.perf_counter() - t0)
-
     for k in kernels:  # warm-up: compile both
-        env_pass(k, 0)
+        _vector_pass(venvs[k], actions, 0)
     if grid:
         for previous in (True, False):
             grid_seconds(previous, GRID_SEEDS[:1])
@@ -227,7 +226,7 @@ def compare(num_envs: int, steps: int, rounds: int, grid: bool) -> Table:
         rate = dict.fromkeys(kernels, 0.0)
         for p in range(3):
             for k in kernels:
-                rate[k] = max(rate[k], env_pass(k, 3 * r + p))
+                rate[k] = max(rate[k], _vector_pass(venvs[k], actions, 3 * r + p))
         ratios["env"].append(rate["lanes"] / rate["scalar"])
         rows.append((f"{r}", f"make_vec(num_envs={num_envs}), env-steps/s", f"{rate['scalar']:,.0f}",
                      f"{rate['lanes']:,.0f}", f"{ratios['env'][-1]:.2f}×"))
@@ -244,7 +243,7 @@ def compare(num_envs: int, steps: int, rounds: int, grid: bool) -> Table:
     notes.append("The two take turns in one process (the same machine state) and give the "
                  "same results bit for bit (tests/test_kernel.py, tests/test_evaluation.py). "
                  "Vector env: the scalar kernel against the lane kernel "
-                 f"({_lanes()} environments per thread in lock-step). Grid engine: as it was "
+                 f"({LANES} environments per thread in lock-step). Grid engine: as it was "
                  "before lanes (the scalar kernel; an episode that ends early restarted and "
                  "stepped on until its batch ends; every steady start solved anew; every noise "
                  "chunk drawn) against today's (lanes; ended episodes left alone; the starts "
@@ -252,12 +251,6 @@ def compare(num_envs: int, steps: int, rounds: int, grid: bool) -> Table:
     return Table("The lane kernel against the scalar kernel (bench_env --compare)",
                  ("round", "workload", "before (scalar)", "now (lanes)", "speed-up"),
                  tuple(rows), tuple(notes))
-
-
-def _lanes() -> int:
-    from hydro_env import _kernel
-
-    return int(_kernel.LANES)
 
 
 def _vector_steps(total: int, num_envs: int) -> int:
