@@ -37,6 +37,7 @@ import numpy as np
 from hydro_env._startup import deferred_sigint
 from hydro_env.config import EnvConfig
 from hydro_env.policy import Policy
+from hydro_env.tools.executor import Executor, TaskFailed, add_backend_arguments, executor_for
 from hydro_env.tools.outdir import OneLineParser, OutputError
 from hydro_env.tools.protocol import PAPER_LOAD_FIGS, PREFERENCES, VALIDATION_SEEDS
 from hydro_env.yaml_files import config_dir, read_yaml
@@ -935,8 +936,11 @@ def _sweep_job(job: dict[str, Any]) -> dict[str, Any]:
 
 
 def sweep(algo: str, seeds: Sequence[int], out: str | Path, jobs: int = 2, backend: str = "local",
-          overwrite: bool = False, **train_kwargs: Any) -> list[dict[str, Any]]:
-    """Train one scheduler per seed, in a local process pool or on Ray; one result table.
+          overwrite: bool = False, address: str | None = None, **train_kwargs: Any
+          ) -> list[dict[str, Any]]:
+    """Train one scheduler per seed, in a local process pool or on Ray
+    (:mod:`hydro_env.tools.executor`; ``address``: a running cluster); one result table.
+    On a multi-node cluster ``out`` must be a folder every node sees at that path.
 
     The sweep's folder is built aside and swapped into place at the end, like a run's
     (:mod:`hydro_env.tools.outdir`); an existing one needs ``overwrite``, and a seed given twice
@@ -955,46 +959,24 @@ def sweep(algo: str, seeds: Sequence[int], out: str | Path, jobs: int = 2, backe
     bad_seeds = [s for s in seeds if not 0 <= s < 2**32]
     if bad_seeds:
         raise ValueError(f"sweep: seeds must be in 0..{2**32 - 1}, got {bad_seeds}")
-    if backend not in ("local", "ray"):
-        raise ValueError(f"unknown backend {backend!r}; choose local or ray")
+    executor = executor_for(backend, jobs, address)  # Ray installed, an address only with it
     cfg, cfg_path = load_agent_config(algo, train_kwargs.get("config"))
     check_config(algo, cfg, cfg_path)
     folder = OutputFolder(out, overwrite, inputs=[Path(cfg_path)], tool="hydro-train sweep")
     with folder as work:
-        rows = _sweep_into(work, algo, seeds, jobs, backend, train_kwargs)
+        with executor:
+            rows = _sweep_into(work, algo, seeds, executor, train_kwargs)
         folder.commit()
     return rows
 
 
-def _sweep_into(work: Path, algo: str, seeds: list[int], jobs: int, backend: str,
+def _sweep_into(work: Path, algo: str, seeds: list[int], executor: Executor,
                 train_kwargs: dict[str, Any]) -> list[dict[str, Any]]:
+    # --jobs 1 trains in this process, one seed after the other: each training gets every
+    # core (numba's threads), which on a small machine beats sharing the cores
     job_list = [{"algo": algo, "seed": s, "out": work / f"seed{s}", **train_kwargs}
                 for s in seeds]
-    if backend == "local" and jobs == 1:
-        # in this process, one after the other: each training gets every core (numba's
-        # threads), which on a small machine beats sharing the cores between trainings
-        rows = [_sweep_job(j) for j in job_list]
-    elif backend == "local":
-        from hydro_env.tools.pool import pool_map
-
-        rows = pool_map(_sweep_job, job_list, jobs)
-    elif backend == "ray":
-        try:
-            import ray
-        except ImportError as exc:
-            raise ValueError("--backend ray needs Ray: pip install 'hydro-impedance[ray]'") from exc
-        started = not ray.is_initialized()
-        if started:
-            ray.init(num_cpus=jobs, include_dashboard=False, log_to_driver=False,
-                     runtime_env={"env_vars": {"NUMBA_NUM_THREADS": "1"}})
-        try:
-            remote = ray.remote(num_cpus=1)(_sweep_job)
-            rows = ray.get([remote.remote(j) for j in job_list])
-        finally:
-            if started:
-                ray.shutdown()
-    else:
-        raise ValueError(f"unknown backend {backend!r}; choose local or ray")
+    rows = executor.map(_sweep_job, job_list, names=[f"{algo} seed {s}" for s in seeds])
     rows.sort(key=lambda r: r["seed"])
     cols = ["seed", "total_cost", "velocity_rmse_mm_s", "force_violation_rms_kN", "steps_per_s",
             "wall_time_s", "out"]
@@ -1051,9 +1033,7 @@ def _sweep_parser() -> argparse.ArgumentParser:
     p.add_argument("--timesteps", type=int, help="env steps per seed (default: the config's)")
     p.add_argument("--n-envs", type=int, help="parallel actuators per run (default: the config's)")
     p.add_argument("--seeds", default="0,1,2", help="comma list of seeds")
-    p.add_argument("--jobs", type=int, default=2, help="parallel trainings")
-    p.add_argument("--backend", choices=("local", "ray"), default="local",
-                   help="local worker processes, or a Ray cluster (the ray extra)")
+    add_backend_arguments(p, jobs_default=2, jobs_help="parallel trainings")
     p.add_argument("--residual", nargs="?", const="fuzzy", default=False,
                    choices=RESIDUAL_CHOICES, metavar="BASE",
                    help="add the policy's action to a base scheduler's: fuzzy (the default "
@@ -1098,7 +1078,7 @@ def main(argv: list[str] | None = None) -> int:
                 seeds = [int(s) for s in a.seeds.split(",") if s.strip()]
             except ValueError:
                 raise ValueError(f"--seeds must be a comma list of integers, got {a.seeds!r}") from None
-            rows = sweep(a.algo, seeds, a.out, jobs=a.jobs, backend=a.backend,
+            rows = sweep(a.algo, seeds, a.out, jobs=a.jobs, backend=a.backend, address=a.address,
                          overwrite=a.overwrite, config=a.config, scenario=a.scenario,
                          timesteps=a.timesteps, n_envs=a.n_envs, residual=a.residual,
                          eval_freq=a.eval_freq, command=command)
@@ -1128,6 +1108,9 @@ def main(argv: list[str] | None = None) -> int:
     except (ValueError, FileNotFoundError, FileExistsError, OutputError) as exc:
         print(f"hydro-train: {str(exc).splitlines()[0]}", file=sys.stderr)
         return 2
+    except TaskFailed as exc:  # a sweep's training that failed on both of its tries (Ray)
+        print(f"hydro-train: {str(exc).splitlines()[0]}", file=sys.stderr)
+        return 1
     except OSError as exc:  # a full disk, a folder that vanished ...
         from hydro_env.tools.outdir import os_error_line
 

@@ -27,6 +27,7 @@ from typing import Any
 import numpy as np
 
 from hydro_env.action import ActionMap
+from hydro_env.tools.executor import Executor
 from hydro_env.tools.protocol import TUNING_SEEDS
 from hydro_env.yaml_files import config_dir, read_yaml
 
@@ -48,14 +49,16 @@ def grid_pairs(action_range: str, n_m: int, n_b: int) -> list[tuple[float, float
 
 def grid_search(action_range: str = "wide", n_m: int = 11, n_b: int = 25,
                 seeds: Sequence[int] = TUNING_SEEDS, scenario: str = "train",
-                progress: bool = True) -> dict[str, Any]:
-    """Evaluate the grid; returns the winner and every grid point's mean metrics."""
+                progress: bool = True, executor: Executor | None = None) -> dict[str, Any]:
+    """Evaluate the grid (on ``executor``, default this process); returns the winner and
+    every grid point's mean metrics."""
     if n_m < 2 or n_b < 2 or len(seeds) < 1:
         raise ValueError("need at least 2 points per axis and 1 seed")
     pairs = grid_pairs(action_range, n_m, n_b)
     # evaluated in the env's default (wide) action range, which holds both grids
     res = grid_metrics(scenario, list(seeds), constant_actions(pairs, ActionMap.named("wide")),
-                       progress=progress, desc=f"best_fixed ({action_range})")
+                       progress=progress, desc=f"best_fixed ({action_range})",
+                       executor=executor)
     points = []
     for j, (m_c, b_c) in enumerate(pairs):
         points.append({"m_c": m_c, "b_c": b_c,

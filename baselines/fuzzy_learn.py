@@ -188,57 +188,26 @@ def _train_cost(args: tuple[np.ndarray, tuple[int, ...]]) -> float:
 
 
 class Evaluator:
-    """Evaluates many points in parallel: a process pool (default) or Ray."""
+    """Train costs of many points in parallel, on an executor (local processes or Ray,
+    :mod:`hydro_env.tools.executor`) that keeps its workers across generations."""
 
-    def __init__(self, jobs: int = 2, backend: str = "local") -> None:
-        if jobs < 1:
-            raise ValueError(f"jobs must be >= 1, got {jobs}")
-        self.jobs, self.backend = jobs, backend
-        self._pool: Any = None
-        self._ray: Any = None
-        if backend == "ray":
-            try:
-                import ray
-            except ImportError as exc:
-                raise ValueError("--backend ray needs Ray: pip install 'hydro-impedance[ray]'"
-                                 ) from exc
-            self._ray = ray
-        elif backend != "local":
-            raise ValueError(f"unknown backend {backend!r}; choose local or ray")
+    def __init__(self, jobs: int = 2, backend: str = "local", address: str | None = None) -> None:
+        from hydro_env.tools.executor import executor_for
+
+        self.executor = executor_for(backend, jobs, address)
 
     def __enter__(self) -> Evaluator:
-        if self._ray is not None:
-            ray = self._ray
-            self._started = not ray.is_initialized()
-            if self._started:
-                ray.init(num_cpus=self.jobs, include_dashboard=False, log_to_driver=False,
-                         runtime_env={"env_vars": {"NUMBA_NUM_THREADS": "1"}})
-            self._remote = ray.remote(num_cpus=1)(_train_cost)
-        elif self.jobs > 1:
-            import multiprocessing as mp
-            from concurrent.futures import ProcessPoolExecutor
-
-            from hydro_env.tools.pool import single_threaded_worker
-
-            self._pool = ProcessPoolExecutor(max_workers=self.jobs,
-                                             mp_context=mp.get_context("spawn"),
-                                             initializer=single_threaded_worker)
+        self.executor.__enter__()
         return self
 
     def __exit__(self, *exc: Any) -> None:
-        if self._pool is not None:
-            self._pool.shutdown(cancel_futures=True)
-        if self._ray is not None and self._started:
-            self._ray.shutdown()
+        self.executor.__exit__(*exc)
 
     def map(self, points: Sequence[np.ndarray], seeds: Sequence[int]) -> list[float]:
         """Train cost of every point, in order."""
         jobs = [(np.asarray(p), tuple(int(s) for s in seeds)) for p in points]
-        if self._ray is not None:
-            return [float(v) for v in self._ray.get([self._remote.remote(j) for j in jobs])]
-        if self._pool is not None:
-            return list(self._pool.map(_train_cost, jobs))
-        return [_train_cost(j) for j in jobs]
+        return [float(v) for v in self.executor.map(
+            _train_cost, jobs, names=[f"CMA-ES candidate {i}" for i in range(len(jobs))])]
 
 
 # --------------------------------------------------------------------------- tune
@@ -321,7 +290,7 @@ def load_state(path: Path, trust: bool = False) -> TuneState:
 
 def tune(out: str | Path, generations: int = 60, popsize: int = 16, sigma0: float = 0.15,
          seed: int = 0, train_draws: int = 96, jobs: int = 2, backend: str = "local",
-         select_every: int = 5, resume: bool = False, progress: bool = True,
+         address: str | None = None, select_every: int = 5, resume: bool = False, progress: bool = True,
          x0: np.ndarray | None = None,
          validation: tuple[Sequence[int], Sequence[str]] = (VALIDATION_SEEDS, PAPER_LOAD_FIGS),
          log: Callable[[str], None] = print,
@@ -336,7 +305,8 @@ def tune(out: str | Path, generations: int = 60, popsize: int = 16, sigma0: floa
         seed: CMA-ES seed; the same seed gives the same table.
         train_draws: ``train`` draws per evaluation, the first of the tuning seeds.
         jobs: parallel evaluations.
-        backend: ``local`` (a process pool) or ``ray``.
+        backend: ``local`` (a process pool) or ``ray`` (:mod:`hydro_env.tools.executor`).
+        address: with ``ray``, a running cluster to use (default: Ray starts here).
         select_every: generations between validation runs of the search's mean point
             and of its best evaluated point; the best of these on validation is kept.
         resume: continue from ``out`` instead of starting afresh.
@@ -376,7 +346,7 @@ def tune(out: str | Path, generations: int = 60, popsize: int = 16, sigma0: floa
         from tqdm import tqdm
 
         bar = tqdm(total=generations, initial=state.generation, desc="CMA-ES", unit="gen")
-    with Evaluator(jobs, backend) as ev:
+    with Evaluator(jobs, backend, address) as ev:
         while state.generation < generations:
             t0 = time.time()
             es = state.es

@@ -31,10 +31,11 @@ import numpy as np
 
 from hydro_env.action import ActionMap
 from hydro_env.config import EnvConfig
+from hydro_env.tools.executor import Executor
 from hydro_env.tools.protocol import Suite, scenario_label
 from hydro_env.yaml_files import config_dir, read_yaml
 
-from .grid import constant_actions, grid_metrics, wide_pairs
+from .grid import constant_actions, grid_metrics_many, wide_pairs
 
 #: The oracle's grid: half-decades of m_c by quarter-decades of b_c over the wide range.
 GRID_M, GRID_B = 11, 25
@@ -47,8 +48,10 @@ FRONT_METRICS = ("velocity_rmse_mm_s", "force_violation_rms_kN", "total_cost")
 
 
 def grid_survey(entries: Suite, n_m: int = GRID_M, n_b: int = GRID_B, progress: bool = True,
-                agent_dt: float = EnvConfig.agent_dt) -> tuple[list[dict[str, Any]], dict[str, Any]]:
-    """Every constant of the grid on every episode of ``entries``.
+                agent_dt: float = EnvConfig.agent_dt, executor: Executor | None = None
+                ) -> tuple[list[dict[str, Any]], dict[str, Any]]:
+    """Every constant of the grid on every episode of ``entries``, all scenarios' work at
+    once on ``executor`` (default: this process).
 
     Returns:
         ``(rows, grid)``: one row per episode (``scenario``, ``seed``, its best ``m_c``,
@@ -61,10 +64,10 @@ def grid_survey(entries: Suite, n_m: int = GRID_M, n_b: int = GRID_B, progress: 
     actions = constant_actions(pairs, amap)
     rows = []
     front: dict[str, Any] = {}
-    for scenario, seeds in entries:
+    results = grid_metrics_many(entries, actions, progress=progress, desc="constant grid",
+                                executor=executor, agent_dt=agent_dt)
+    for (scenario, seeds), res in zip(entries, results, strict=True):
         label = scenario_label(scenario)
-        res = grid_metrics(scenario, seeds, actions, progress=progress,
-                           desc=f"constant grid, {label}", agent_dt=agent_dt)
         cost = res["total_cost"]
         for i, s in enumerate(seeds):
             j = int(np.argmin(cost[i]))
@@ -77,9 +80,9 @@ def grid_survey(entries: Suite, n_m: int = GRID_M, n_b: int = GRID_B, progress: 
 
 
 def oracle_costs(entries: Suite, n_m: int = GRID_M, n_b: int = GRID_B, progress: bool = True,
-                 agent_dt: float = 0.01) -> list[dict[str, Any]]:
+                 agent_dt: float = 0.01, executor: Executor | None = None) -> list[dict[str, Any]]:
     """One row per episode: ``scenario``, ``seed``, the best ``m_c``, ``b_c`` and its ``cost``."""
-    return grid_survey(entries, n_m, n_b, progress, agent_dt)[0]
+    return grid_survey(entries, n_m, n_b, progress, agent_dt, executor)[0]
 
 
 def front_means(grid: dict[str, Any], labels: list[str] | None = None) -> dict[str, np.ndarray]:

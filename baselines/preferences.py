@@ -22,10 +22,11 @@ import numpy as np
 
 from hydro_env.action import ActionMap
 from hydro_env.metrics import cost_at
+from hydro_env.tools.executor import Executor
 from hydro_env.tools.protocol import PREFERENCES, Suite, scenario_label
 from hydro_env.yaml_files import config_dir, read_yaml
 
-from .grid import constant_actions, grid_metrics, wide_pairs
+from .grid import constant_actions, grid_metrics_many, wide_pairs
 from .oracle import GRID_B, GRID_M
 
 #: The metrics one grid run keeps per (episode, grid point): the cost's unweighted terms
@@ -50,19 +51,21 @@ def best_fixed_rows(path: str | Path | None = None) -> list[dict[str, Any]]:
     return list(read_yaml(p)["best_fixed"])
 
 
-def grid_run(entries: Suite, n_m: int = GRID_M, n_b: int = GRID_B, progress: bool = True
+def grid_run(entries: Suite, n_m: int = GRID_M, n_b: int = GRID_B, progress: bool = True,
+             executor: Executor | None = None
              ) -> tuple[list[tuple[float, float]], list[tuple[str, int]], dict[str, np.ndarray]]:
-    """The constant grid on every episode of ``entries``: its (m_c, b_c) points, the
-    episodes (scenario label, seed), and :data:`KEPT` as (episodes, points) arrays."""
+    """The constant grid on every episode of ``entries`` (on ``executor``, default this
+    process): its (m_c, b_c) points, the episodes (scenario label, seed), and :data:`KEPT`
+    as (episodes, points) arrays."""
     amap = ActionMap.named("wide")
     pairs = wide_pairs(amap, n_m, n_b)
     actions = constant_actions(pairs, amap)
     episodes: list[tuple[str, int]] = []
     parts: dict[str, list[np.ndarray]] = {k: [] for k in KEPT}
-    for scenario, seeds in entries:
+    results = grid_metrics_many([(sc, list(seeds)) for sc, seeds in entries], actions,
+                                progress=progress, desc="constant grid", executor=executor)
+    for (scenario, seeds), res in zip(entries, results, strict=True):
         label = scenario_label(scenario)
-        res = grid_metrics(scenario, list(seeds), actions, progress=progress,
-                           desc=f"constant grid, {label}")
         episodes += [(label, int(s)) for s in seeds]
         for k in KEPT:
             parts[k].append(res[k])

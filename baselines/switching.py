@@ -28,6 +28,7 @@ import numpy as np
 from hydro_env.action import ActionMap
 from hydro_env.env import OBS_NAMES
 from hydro_env.params import ImpedanceParams
+from hydro_env.tools.executor import Executor
 from hydro_env.tools.protocol import TUNING_SEEDS
 from hydro_env.yaml_files import config_dir, read_yaml
 
@@ -87,20 +88,21 @@ class SwitchingTable:
 
 
 def _evaluate(triples: list[tuple[float, float, float]], seeds: list[int], amap: ActionMap,
-              progress: bool, desc: str, preference: float | None = None) -> np.ndarray:
+              progress: bool, desc: str, preference: float | None = None,
+              executor: Executor | None = None) -> np.ndarray:
     """Mean cost of each (m_c, b_over, b_under) triple over ``seeds`` (at ``preference``,
     hydro_env.config.weights_of; None: the default weighting)."""
     rows = np.array([np.concatenate([amap.to_action(m, bo), amap.to_action(m, bu)])
                      for m, bo, bu in triples])
     kwargs = {} if preference is None else {"preference": float(preference)}
     res = grid_metrics("train", seeds, rows, policy_of=SwitchingTable, progress=progress,
-                       desc=desc, **kwargs)
+                       desc=desc, executor=executor, **kwargs)
     return res["total_cost"].mean(axis=0)
 
 
 def tune(masses: list[float], n_b: int = 13, seeds: int = 200, sweeps: int = 3,
          start: tuple[float, float, float] | None = None, progress: bool = True,
-         preference: float | None = None) -> dict[str, Any]:
+         preference: float | None = None, executor: Executor | None = None) -> dict[str, Any]:
     """Coordinate search over (m_c, b_over, b_under) on the first ``seeds`` tuning draws.
 
     Starts from ``start`` (default: the stored ``best_fixed`` constant, so the result is
@@ -108,7 +110,8 @@ def tune(masses: list[float], n_b: int = 13, seeds: int = 200, sweeps: int = 3,
     in turn by its best value on the grid (``masses``; ``n_b`` log points over the wide
     b_c range), the other two held. Stops early when a sweep changes nothing.
     ``preference``: minimize the cost at that trade-off (hydro_env.config.weights_of)
-    instead of the default weighting's.
+    instead of the default weighting's. ``executor``: where the grid runs (default: this
+    process).
     """
     amap = ActionMap.named("wide")
     bs = [float(b) for b in log_grid(*amap.b_c, n_b)]
@@ -121,7 +124,7 @@ def tune(masses: list[float], n_b: int = 13, seeds: int = 200, sweeps: int = 3,
     best = tuple(float(v) for v in start)
     history = []
     best_cost = float(_evaluate([best], seed_list, amap, False, "start",  # type: ignore[list-item]
-                                preference)[0])
+                                preference, executor)[0])
     history.append({"m_c": best[0], "b_over": best[1], "b_under": best[2], "total_cost": best_cost})
     for sweep in range(sweeps):
         changed = False
@@ -129,7 +132,7 @@ def tune(masses: list[float], n_b: int = 13, seeds: int = 200, sweeps: int = 3,
             cands = [tuple(v if k == axis else best[k] for k in range(3)) for v in values]
             costs = _evaluate(cands, seed_list, amap, progress,  # type: ignore[arg-type]
                               f"switching sweep {sweep + 1}, {('m_c', 'b_over', 'b_under')[axis]}",
-                              preference)
+                              preference, executor)
             k = int(np.argmin(costs))
             if costs[k] < best_cost:
                 best, best_cost, changed = cands[k], float(costs[k]), True

@@ -3,7 +3,7 @@
 - Shared by every command (and by the baselines' and agents' commands):
   :mod:`hydro_env.tools.protocol` (suites, score), :mod:`hydro_env.tools.outdir` (output
   folders, one-line errors), :mod:`hydro_env.tools.stats`, :mod:`hydro_env.tools.plotting`,
-  :mod:`hydro_env.tools.pool` (worker processes).
+  :mod:`hydro_env.tools.executor` (local worker processes or a Ray cluster).
 - ``hydro-bench`` (:mod:`hydro_env.tools.hydro_bench`): the policy benchmark on the fixed
   suites of :mod:`hydro_env.tools.protocol`, for baselines and learned schedulers alike;
   :mod:`hydro_env.tools.seed_report` summarizes training seeds from its output.

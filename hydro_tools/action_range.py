@@ -24,7 +24,8 @@ import time
 import numpy as np
 
 from hydro_env.action import ActionMap
-from hydro_env.baselines.grid import constant_actions, grid_metrics, log_grid
+from hydro_env.baselines.grid import constant_actions, grid_metrics_many, log_grid
+from hydro_env.tools.executor import add_backend_arguments, executor_from_args
 from hydro_env.tools.outdir import OneLineParser
 from hydro_env.tools.protocol import PAPER_FIGS, TUNING_SEEDS
 
@@ -36,9 +37,11 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--train-draws", type=int, default=100, help="train draws (tuning seeds)")
     p.add_argument("--osc-mm-s", type=float, default=50.0,
                    help="velocity RMSE above which the loop counts as oscillating, mm/s")
+    add_backend_arguments(p)
     a = p.parse_args(argv)
     if not 1 <= a.train_draws <= len(TUNING_SEEDS):
         p.error(f"--train-draws must be in 1..{len(TUNING_SEEDS)}")
+    executor = executor_from_args(a, p)
     wide = ActionMap.named("wide")
     probe = ActionMap("log", (wide.m_c[0] / 10, wide.m_c[1] * 10), (wide.b_c[0] / 10, wide.b_c[1] * 10))
     ms = log_grid(*probe.m_c, 8)  # decades
@@ -46,21 +49,24 @@ def main(argv: list[str] | None = None) -> int:
     pairs = [(float(m), float(b)) for m in ms for b in bs]
     actions = constant_actions(pairs, probe)
     t0 = time.perf_counter()
+    runs = [(name, [0]) for name in PAPER_FIGS] + [("train", list(TUNING_SEEDS[: a.train_draws]))]
+    with executor:
+        results = grid_metrics_many(runs, actions, progress=True, desc="action_range grid",
+                                    executor=executor, action_range=probe)
     print(f"grid: m_c {ms[0]:g} .. {ms[-1]:g} (decades), b_c {bs[0]:g} .. {bs[-1]:g} "
           f"(half-decades); wide range m_c {wide.m_c}, b_c {wide.b_c}\n")
     print("| scenario | best m_c | best b_c | its cost | inside wide |")
     print("|---|---|---|---|---|")
     boundary = np.zeros((len(ms), len(bs)), dtype=bool)
     inside_all = True
-    for name in PAPER_FIGS:
-        r = grid_metrics(name, [0], actions, action_range=probe)
+    for name, r in zip(PAPER_FIGS, results, strict=False):
         cost = r["total_cost"][0]
         j = int(np.argmin(cost))
         inside = wide.contains(*pairs[j])
         inside_all &= inside
         print(f"| {name} | {pairs[j][0]:g} | {pairs[j][1]:.3g} | {cost[j]:.3f} | {inside} |")
         boundary |= (r["velocity_rmse_mm_s"][0] > a.osc_mm_s).reshape(len(ms), len(bs))
-    r = grid_metrics("train", list(TUNING_SEEDS[: a.train_draws]), actions, action_range=probe)
+    r = results[-1]
     best = np.argmin(r["total_cost"], axis=1)
     per_draw = [wide.contains(*pairs[j]) for j in best]
     inside_all &= all(per_draw)

@@ -173,8 +173,8 @@ def grid_run(previous: bool, seeds: tuple[int, ...] = GRID_SEEDS,
 
     ``previous``: the engine as it was before lanes, rebuilt here from today's parts: the
     scalar kernel, an episode that ends early restarted and stepped on until its batch
-    ends (``elementwise=False``), each reset's steady start solved anew and every noise
-    chunk drawn. Otherwise the engine as it is. Both give the same metrics.
+    ends (``elementwise=False``), each reset's steady start solved anew, every noise
+    chunk drawn, and units of 512 environments. Otherwise the engine as it is. Both give the same metrics.
     """
     from unittest import mock
 
@@ -200,6 +200,7 @@ def grid_run(previous: bool, seeds: tuple[int, ...] = GRID_SEEDS,
 
     with mock.patch.object(episode, "_steady_start", unremembered), \
             mock.patch.object(grid, "episode_metrics_batch", restarting), \
+            mock.patch.object(grid, "BATCH", 512), \
             mock.patch.object(BatchCore, "draw_noise", drawn):
         return grid.grid_metrics("train", list(seeds), actions, progress=False)
 

@@ -13,6 +13,7 @@ from pathlib import Path
 
 from hydro_env.baselines.best_fixed import FILES, grid_search
 from hydro_env.baselines.grid import write_yaml
+from hydro_env.tools.executor import add_backend_arguments, executor_from_args
 from hydro_env.tools.outdir import OneLineParser
 from hydro_env.tools.protocol import TUNING_SEEDS
 
@@ -29,14 +30,18 @@ def main(argv: list[str] | None = None) -> int:
                         help=f"train draws (the first N tuning seeds, at most {len(TUNING_SEEDS)})")
     parser.add_argument("--out", type=Path, default=None,
                         help="output YAML (default configs/best_fixed.yaml or best_fixed_paper.yaml)")
+    add_backend_arguments(parser)
     args = parser.parse_args(argv)
     if args.grid_m < 2 or args.grid_b < 2 or not 1 <= args.seeds <= len(TUNING_SEEDS):
         parser.error(f"--grid-m and --grid-b must be >= 2, --seeds in 1..{len(TUNING_SEEDS)}")
+    executor = executor_from_args(args, parser)
     name = "best_fixed" if args.action_range == "wide" else "best_fixed_paper"
     out = args.out or Path("configs") / FILES[name]
     seeds = TUNING_SEEDS[: args.seeds]
     t0 = time.perf_counter()
-    result = grid_search(args.action_range, args.grid_m, args.grid_b, seeds)
+    with executor:
+        result = grid_search(args.action_range, args.grid_m, args.grid_b, seeds,
+                             executor=executor)
     wall = time.perf_counter() - t0
     command = (f"python -m hydro_env.tools.best_fixed --range {args.action_range} --grid-m {args.grid_m} "
                f"--grid-b {args.grid_b} --seeds {args.seeds} --out {out}")

@@ -29,6 +29,7 @@ from hydro_env.baselines.fuzzy import (
     table_path,
     write_fuzzy_config,
 )
+from hydro_env.tools.executor import add_backend_arguments
 from hydro_env.tools.outdir import OneLineParser
 
 # --------------------------------------------------------------------------- show
@@ -161,15 +162,17 @@ def _tune(a: argparse.Namespace, command: str) -> int:
             raise CliError(f"{ckpt}: cannot read it as a checkpoint ({type(exc).__name__})") from None
     if not 0 < a.sigma0 <= 0.5:
         raise CliError(f"--sigma0 must be in (0, 0.5], got {a.sigma0}")
-    if a.backend == "ray":
-        try:
-            import ray  # noqa: F401
-        except ImportError:
-            raise CliError("--backend ray needs Ray: pip install 'hydro-impedance[ray]'") from None
+    from hydro_env.tools.executor import executor_for
+
+    try:
+        executor_for(a.backend, a.jobs, a.address)  # Ray installed, an address only with it
+    except ValueError as exc:
+        raise CliError(str(exc)) from None
     ckpt.parent.mkdir(parents=True, exist_ok=True)
     t0 = time.time()
     cfg, state = tune(ckpt, generations=a.generations, popsize=a.popsize, sigma0=a.sigma0,
                       seed=a.seed, train_draws=a.train_draws, jobs=a.jobs, backend=a.backend,
+                      address=a.address,
                       select_every=a.select_every, resume=a.resume, progress=not a.no_progress,
                       trust_checkpoint=a.trust_checkpoint)
     seconds = time.time() - t0
@@ -249,9 +252,7 @@ def _parser() -> argparse.ArgumentParser:
     t.add_argument("--seed", type=int, default=0, help="seed of the search (default 0)")
     t.add_argument("--train-draws", type=int, default=64,
                    help="train draws (the first N tuning seeds) per evaluation (default 64)")
-    t.add_argument("--jobs", type=int, default=2, help="parallel evaluations")
-    t.add_argument("--backend", choices=("local", "ray"), default="local",
-                   help="local worker processes, or a Ray cluster (the ray extra)")
+    add_backend_arguments(t, jobs_default=2, jobs_help="parallel evaluations")
     t.add_argument("--select-every", type=int, default=5,
                    help="generations between validation runs of the search's mean")
     t.add_argument("--resume", action="store_true", help="continue from --checkpoint")

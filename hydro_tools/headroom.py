@@ -41,12 +41,13 @@ import numpy as np
 from tqdm import tqdm
 
 from hydro_env.action import ActionMap
-from hydro_env.baselines.grid import BATCH, constant_actions, grid_metrics, log_grid, wide_pairs
+from hydro_env.baselines.grid import constant_actions, grid_metrics, log_grid, pair_metrics_many, wide_pairs
 from hydro_env.baselines.oracle import GRID_B, GRID_M
 from hydro_env.baselines.switching import SwitchingTable
 from hydro_env.env import OBS_NAMES
 from hydro_env.evaluation import episode_metrics_batch
 from hydro_env.policy import Policy
+from hydro_env.tools.executor import Executor, add_backend_arguments, executor_from_args
 from hydro_env.tools.outdir import OneLineParser
 from hydro_env.tools.protocol import TUNING_SEEDS, score
 from hydro_env.tools.stats import bootstrap_ci
@@ -81,17 +82,18 @@ class SegmentSchedule:
 
 def switching_costs(scenario: str, seeds: Sequence[int],
                     triples: Sequence[tuple[float, float, float]],
-                    progress: bool = False) -> np.ndarray:
+                    progress: bool = False, executor: Executor | None = None) -> np.ndarray:
     """Cost of every (seed, (m_c, b_over, b_under)) pair, shape (len(seeds), len(triples))."""
     amap = ActionMap.named("wide")
     rows = np.array([np.concatenate([amap.to_action(m, bo), amap.to_action(m, bu)])
                      for m, bo, bu in triples])
     return grid_metrics(scenario, seeds, rows, policy_of=SwitchingTable, progress=progress,
-                        desc="oracle_switching")["total_cost"]
+                        desc="oracle_switching", executor=executor)["total_cost"]
 
 
 def segment_search(scenario: str, seeds: Sequence[int], pairs: Sequence[tuple[float, float]],
-                   n_segments: int, progress: bool = False) -> dict[str, np.ndarray]:
+                   n_segments: int, progress: bool = False, executor: Executor | None = None
+                   ) -> dict[str, np.ndarray]:
     """The greedy hindsight piecewise-constant schedule of each episode.
 
     Returns:
@@ -110,17 +112,13 @@ def segment_search(scenario: str, seeds: Sequence[int], pairs: Sequence[tuple[fl
     bar = tqdm(total=n_segments * len(jobs), desc="oracle_segments", unit="episode",
                disable=not progress)
     for k in range(n_segments):
-        flat = np.zeros(len(jobs))
-        for start in range(0, len(jobs), BATCH):
-            chunk = jobs[start:start + BATCH]
-            sched = np.empty((len(chunk), n_segments, 2), dtype=np.float32)
-            for r, (i, j) in enumerate(chunk):
-                sched[r, :k] = actions[best[i, :k]]
-                sched[r, k:] = actions[j]
-            metrics = episode_metrics_batch(SegmentSchedule(sched), scenario,
-                                            [seeds[i] for i, _ in chunk])
-            flat[start:start + len(chunk)] = [m["total_cost"] for m in metrics]
-            bar.update(len(chunk))
+        sched = np.empty((len(jobs), n_segments, 2), dtype=np.float32)
+        for r, (i, j) in enumerate(jobs):
+            sched[r, :k] = actions[best[i, :k]]
+            sched[r, k:] = actions[j]
+        flat = pair_metrics_many([(scenario, [seeds[i] for i, _ in jobs], sched)],
+                                 policy_of=SegmentSchedule, desc=f"oracle_segments {k}",
+                                 executor=executor, bar=bar)[0]["total_cost"]
         cost = flat.reshape(n, n_pts)
         j = cost.argmin(axis=1)
         better = cost[np.arange(n), j] < best_cost  # the held schedule is a candidate too
@@ -168,6 +166,7 @@ def main(argv: list[str] | None = None) -> int:
                    help="comma list of m_c values of the switching grid, N*s^2/m")
     p.add_argument("--switch-grid-b", type=int, default=SWITCH_GRID_B,
                    help="log points along b_over and b_under (>= 2)")
+    add_backend_arguments(p)
     a = p.parse_args(argv)
     try:
         masses = [float(m) for m in a.switch_masses.split(",") if m.strip()]
@@ -181,13 +180,16 @@ def main(argv: list[str] | None = None) -> int:
             or a.switch_grid_b < 2:
         p.error(f"need --seeds in 1..{n_tune}, --segments >= 1, --grid-m, --grid-b >= 1 and "
                 "--switch-grid-b >= 2")
+    executor = executor_from_args(a, p)
     seeds = list(TUNING_SEEDS[:a.seeds])
     t0 = time.perf_counter()
     bs = [float(b) for b in log_grid(*amap.b_c, a.switch_grid_b)]
     triples = [(m, bo, bu) for m in masses for bo in bs for bu in bs]
-    seg = segment_search("train", seeds, wide_pairs(amap, a.grid_m, a.grid_b), a.segments,
-                         progress=True)
-    switch = switching_costs("train", seeds, triples, progress=True).min(axis=1)
+    with executor:
+        seg = segment_search("train", seeds, wide_pairs(amap, a.grid_m, a.grid_b), a.segments,
+                             progress=True, executor=executor)
+        switch = switching_costs("train", seeds, triples, progress=True,
+                                 executor=executor).min(axis=1)
     costs = policy_costs("train", seeds)
     costs["oracle_const"] = seg["first"]
     costs["oracle_switching (hindsight)"] = switch

@@ -65,8 +65,13 @@ from hydro_env.metrics import (
 )
 from hydro_env.policy import Policy
 from hydro_env.scenario import builtin_scenarios
+from hydro_env.tools.executor import (
+    BackendUnavailable,
+    Executor,
+    TaskFailed,
+    add_backend_arguments,
+)
 from hydro_env.tools.outdir import OneLineParser, path_is
-from hydro_env.tools.pool import pool_map
 from hydro_env.tools.protocol import NAMED_POLICIES as NAMED
 from hydro_env.tools.protocol import episode_keys, scenario_label
 
@@ -141,6 +146,23 @@ def parse_suite(suite: str, seeds: int) -> list[tuple[str, list[int]]]:
         return [(suite, noise_seeds)]
     raise BenchError(f"unknown suite {suite!r} ({', '.join(SUITES)}, a directory of YAMLs, or a "
                      "YAML file)")
+
+
+def first_episodes(entries: list[tuple[str, list[int]]], n: int | None
+                   ) -> list[tuple[str, list[int]]]:
+    """The suite's first ``n`` episodes in its order (all of them for None)."""
+    if n is None:
+        return entries
+    total = sum(len(seeds) for _, seeds in entries)
+    if not 1 <= n <= total:
+        raise BenchError(f"--episodes must be in 1..{total} (the suite's episodes), got {n}")
+    out = []
+    for scenario, seeds in entries:
+        if n <= 0:
+            break
+        out.append((scenario, list(seeds[:n])))
+        n -= len(out[-1][1])
+    return out
 
 
 def _check_scenarios(entries: list[tuple[str, list[int]]]) -> None:
@@ -513,7 +535,8 @@ def _pareto(rows: list[dict[str, Any]], specs: list[PolicySpec], front: dict[str
 
 
 def _with_oracle(specs: list[PolicySpec], suite: str, entries: list[tuple[str, list[int]]],
-                 rate: int, progress: bool) -> tuple[list[PolicySpec], dict[str, Any]]:
+                 rate: int, progress: bool, executor: Executor | None = None
+                 ) -> tuple[list[PolicySpec], dict[str, Any]]:
     """Attach the per-episode best constants to the ``oracle_const`` spec; also return the
     constant front (:func:`hydro_env.baselines.oracle.grid_survey`).
 
@@ -529,7 +552,8 @@ def _with_oracle(specs: list[PolicySpec], suite: str, entries: list[tuple[str, l
         if progress:
             print(f"hydro-bench: running the {len(needed)} episodes under every constant of the "
                   "grid (oracle_const and the constant front)", file=sys.stderr, flush=True)
-        rows, front = grid_survey(entries, progress=progress, agent_dt=1.0 / rate)
+        rows, front = grid_survey(entries, progress=progress, agent_dt=1.0 / rate,
+                                  executor=executor)
         table = {(r["scenario"], r["seed"]): r for r in rows}
     return ([replace(sp, arg=table) if sp.kind == "oracle_const" else sp for sp in specs],
             front)
@@ -618,7 +642,8 @@ def check_preferences(specs: list[PolicySpec], suite: str, entries: list[tuple[s
 
 
 def validate(policies: str, suite: str, seeds: int, rate: int, jobs: int, out: Path,
-             overwrite: bool, trust: bool = False, progress: bool = False
+             overwrite: bool, trust: bool = False, progress: bool = False,
+             episodes: int | None = None
              ) -> tuple[list[PolicySpec], list[tuple[str, list[int]]]]:
     """Every argument, scenario, model and the output path, before anything is computed or
     created; the first problem raises :class:`BenchError`."""
@@ -631,7 +656,7 @@ def validate(policies: str, suite: str, seeds: int, rate: int, jobs: int, out: P
     if rate not in (100, 1000):
         raise BenchError(f"--rate must be 100 or 1000, got {rate}")
     specs = parse_policies(policies, trust)
-    entries = parse_suite(suite, seeds)
+    entries = first_episodes(parse_suite(suite, seeds), episodes)
     try:
         check_output(out, overwrite, run_inputs(specs, entries))
     except OutputError as exc:
@@ -660,31 +685,54 @@ def run_inputs(specs: list[PolicySpec], entries: list[tuple[str, list[int]]]) ->
     return out
 
 
-def _run_jobs(job_list: Sequence[Job], jobs: int, progress: bool, desc: str = "hydro-bench"
-              ) -> list[dict[str, Any]]:
+def job_name(job: Job) -> str:
+    """A job in a message: its policy, scenario, seeds (and preference)."""
+    spec, scenario, seeds, _, lam = job
+    at = "" if lam is None else f" at preference {lam:g}"
+    return f"{spec.name} on {scenario_label(scenario)}, seeds {seeds[0]}..{seeds[-1]}{at}"
+
+
+def _portable(job: Job) -> Job:
+    """The job with its scenario file and model file as absolute paths: a Ray worker's
+    working directory is not this process's."""
+    spec, scenario, seeds, agent_dt, lam = job
+    path = Path(scenario)
+    if path.suffix in (".yaml", ".yml") and path.is_file():
+        scenario = str(path.resolve())
+    if spec.kind in ("model", "trusted_model"):
+        spec = replace(spec, arg=str(Path(spec.arg).resolve()))
+    return spec, scenario, seeds, agent_dt, lam
+
+
+def _run_jobs(job_list: Sequence[Job], executor: Executor, progress: bool,
+              desc: str = "hydro-bench") -> list[dict[str, Any]]:
+    """Every job on ``executor``, one bar over them all; the rows in job order."""
+    if executor.backend == "ray":
+        job_list = [_portable(j) for j in job_list]
     with tqdm(total=len(job_list), desc=desc, unit="job", disable=not progress) as bar:
-        if jobs == 1:
-            results = []
-            for job in job_list:
-                results.append(run_job(job))
-                bar.update()
-        else:
-            results = pool_map(run_job, job_list, jobs, on_result=lambda _: bar.update())
+        results = executor.map(run_job, job_list, names=[job_name(j) for j in job_list],
+                               on_result=lambda _: bar.update())
     return [row for rows in results for row in rows]
 
 
 def run(policies: str, suite: str, seeds: int = 1, rate: int = 100, jobs: int = 1,
         out: str | Path = "results/bench", overwrite: bool = False,
         figures: bool = True, progress: bool = True, trust: bool = False,
-        trace_policies: str | None = None, preferences: bool = False) -> list[dict[str, Any]]:
-    """Run the benchmark; returns the summary rows. Raises BenchError on bad input.
+        trace_policies: str | None = None, preferences: bool = False,
+        backend: str = "local", address: str | None = None, episodes: int | None = None
+        ) -> list[dict[str, Any]]:
+    """Run the benchmark; returns the summary rows. Raises BenchError on bad input, and
+    :class:`hydro_env.tools.executor.TaskFailed` for a job that failed twice on Ray.
 
     ``trust``: load model files the plain SB3 way (``--trust-model``); by default nothing
     in a model file is executed (``hydro_env.agents.scheduler.load_model``).
     ``trace_policies``: a comma list of the run's policies that the trace figures show
     (default: all of them). ``preferences``: also compare every policy at every
     preference of the set (:mod:`hydro_env.tools.bench_preferences`; on by itself when a
-    policy is conditioned on the preference).
+    policy is conditioned on the preference). ``backend``, ``jobs``, ``address``: where the
+    jobs and the grid run (:mod:`hydro_env.tools.executor`; the numbers do not depend on
+    it). ``episodes``: only the suite's first so many episodes, in its order (a quick look;
+    not the protocol's score).
 
     Everything is checked first (:func:`validate`); the results are built in a private
     folder beside ``out`` and swapped into place at the end (:mod:`hydro_env.tools.outdir`), so
@@ -693,7 +741,14 @@ def run(policies: str, suite: str, seeds: int = 1, rate: int = 100, jobs: int = 
     from hydro_env.tools.outdir import OutputError, OutputFolder, describe_leftovers, interrupt_code
 
     out = Path(out)
-    specs, entries = validate(policies, suite, seeds, rate, jobs, out, overwrite, trust, progress)
+    from hydro_env.tools.executor import executor_for
+
+    specs, entries = validate(policies, suite, seeds, rate, jobs, out, overwrite, trust, progress,
+                              episodes)
+    try:
+        executor = executor_for(backend, jobs, address)
+    except ValueError as exc:
+        raise BenchError(str(exc)) from None
     table = check_preferences(specs, suite, entries, rate, preferences)
     traced = _traced(specs, trace_policies)
     agent_dt = 1.0 / rate
@@ -704,8 +759,16 @@ def run(policies: str, suite: str, seeds: int = 1, rate: int = 100, jobs: int = 
         for line in describe_leftovers(folder.leftovers):
             print(f"hydro-bench: note: {line}", file=sys.stderr)
         with folder as work:
-            summary = _run_into(work, specs, entries, suite, rate, jobs, figures, progress, traced,
-                                agent_dt, table)
+            if executor.backend == "ray":
+                _status(progress, "starting Ray" if address is None else f"connecting to {address}")
+            try:
+                with executor:
+                    _clear_status()
+                    _stage(progress, f"running on {executor.describe()}")
+                    summary = _run_into(work, specs, entries, suite, rate, executor, figures,
+                                        progress, traced, agent_dt, table)
+            except BackendUnavailable as exc:
+                raise BenchError(str(exc)) from None
             folder.commit()
     except OutputError as exc:
         raise BenchError(str(exc)) from None
@@ -748,16 +811,17 @@ def _stage(progress: bool, text: str) -> None:
 
 
 def _run_into(work: Path, specs: list[PolicySpec], entries: list[tuple[str, list[int]]],
-              suite: str, rate: int, jobs: int, figures: bool, progress: bool, traced: set[str],
-              agent_dt: float, table: dict[str, Any] | None = None) -> list[dict[str, Any]]:
+              suite: str, rate: int, executor: Executor, figures: bool, progress: bool,
+              traced: set[str], agent_dt: float, table: dict[str, Any] | None = None
+              ) -> list[dict[str, Any]]:
     """Compute the benchmark and write every result file into ``work`` (with ``table``, the
     suite's stored per-preference baselines, also the per-preference section)."""
     _clear_status()
     from hydro_env.tools.protocol import DOMINANCE_MARGIN, OFF_EDOBC_MIN_KN, OFF_RATIO
 
-    specs, front = _with_oracle(specs, suite, entries, rate, progress)
+    specs, front = _with_oracle(specs, suite, entries, rate, progress, executor)
     t0 = time.perf_counter()
-    rows = _run_jobs(jobs_of(specs, entries, agent_dt), jobs, progress)
+    rows = _run_jobs(jobs_of(specs, entries, agent_dt), executor, progress)
     cols = ["policy", "scenario", "seed", *METRIC_NAMES]
     (work / "metrics.csv").write_text(_csv(rows, cols))
     names = [s.name for s in specs]
@@ -788,8 +852,8 @@ def _run_into(work: Path, specs: list[PolicySpec], entries: list[tuple[str, list
              "relative margins).\n\n" + tradeoff_markdown(summary, rows))
     fronts = None
     if table is not None:
-        fronts, section = _preference_section(work, specs, entries, rows, front, suite, jobs,
-                                              progress, agent_dt, table)
+        fronts, section = _preference_section(work, specs, entries, rows, front, suite,
+                                              executor, progress, agent_dt, table)
         text += f"\n{PREFERENCES_HEADING}\n\n" + section
     text += (f"\n{DOMINANCE_HEADING}\n\n" + dominance_markdown(dom)
              + f"\n(margin {100 * DOMINANCE_MARGIN:g} %; dominance.csv has every cell)\n")
@@ -808,8 +872,8 @@ def _run_into(work: Path, specs: list[PolicySpec], entries: list[tuple[str, list
 
 
 def _preference_section(work: Path, specs: list[PolicySpec], entries: list[tuple[str, list[int]]],
-                        rows: list[dict[str, Any]], front: dict[str, Any], suite: str, jobs: int,
-                        progress: bool, agent_dt: float, table: dict[str, Any]
+                        rows: list[dict[str, Any]], front: dict[str, Any], suite: str,
+                        executor: Executor, progress: bool, agent_dt: float, table: dict[str, Any]
                         ) -> tuple[dict[str, Any], str]:
     """Run the conditioned policies and the references at every preference; write
     ``preferences.csv``, ``preferences_metrics.csv`` and ``fronts.yaml``; return the fronts
@@ -824,7 +888,7 @@ def _preference_section(work: Path, specs: list[PolicySpec], entries: list[tuple
                      f"at each of the {len(refs)} preferences")
     job_list = [job for lam in PREFERENCES
                 for job in jobs_of([*conditioned, *refs[lam]], entries, agent_dt, float(lam))]
-    pref_rows = _run_jobs(job_list, jobs, progress, desc="hydro-bench: preferences")
+    pref_rows = _run_jobs(job_list, executor, progress, desc="hydro-bench: preferences")
     free = [sp.name for sp in specs if sp not in conditioned and sp.name not in bp.NOT_DERIVED]
     pref_rows += bp.derived_rows(rows, free)
     cols = ["preference", "policy", "scenario", "seed", *METRIC_NAMES]
@@ -850,7 +914,10 @@ def main(argv: list[str] | None = None) -> int:
                    help="noise seeds per scenario file (named suites fix their own seeds)")
     p.add_argument("--rate", type=int, default=100, choices=(100, 1000),
                    help="scheduler rate, Hz (the env's agent_dt = 1/rate)")
-    p.add_argument("--jobs", type=int, default=1, help="parallel worker processes")
+    add_backend_arguments(p, jobs_help="parallel worker processes")
+    p.add_argument("--episodes", type=int, default=None, metavar="N",
+                   help="only the suite's first N episodes, in its order (a quick look, or a "
+                        "check of a backend; not the protocol's score)")
     p.add_argument("--out", default="results/bench", help="output directory")
     p.add_argument("--overwrite", action="store_true",
                    help="replace an existing --out (as a whole, at the end of the run)")
@@ -873,7 +940,8 @@ def main(argv: list[str] | None = None) -> int:
     try:
         summary = run(a.policies, a.suite, a.seeds, a.rate, a.jobs, a.out, a.overwrite,
                       not a.no_figures, trust=a.trust_model, trace_policies=a.trace_policies,
-                      preferences=a.preferences)
+                      preferences=a.preferences, backend=a.backend, address=a.address,
+                      episodes=a.episodes)
         finished = True
         report = (Path(a.out) / "report.md").read_text().split("\n\n![")[0]
         if not a.dominance:
@@ -886,6 +954,11 @@ def main(argv: list[str] | None = None) -> int:
         _clear_status()
         print(f"hydro-bench: {' '.join(str(exc).split())}", file=sys.stderr)  # one line
         return 2
+    except TaskFailed as exc:
+        _clear_status()
+        print(f"hydro-bench: {' '.join(str(exc).split())}; {a.out} is as it was before this run",
+              file=sys.stderr)
+        return 1
     except KeyboardInterrupt as exc:
         from hydro_env.tools.outdir import report_interrupt
 

@@ -16,6 +16,7 @@ import numpy as np
 
 from hydro_env.baselines.grid import write_yaml
 from hydro_env.baselines.oracle import ENV, GRID_B, GRID_M, grid_survey
+from hydro_env.tools.executor import add_backend_arguments, executor_from_args
 from hydro_env.tools.outdir import OneLineParser
 from hydro_env.tools.protocol import SUITES, suite
 
@@ -27,10 +28,13 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--suite", choices=SUITES, default="test", help="the named suite (default test)")
     p.add_argument("--out", type=Path, default=None,
                    help="output YAML (default configs/oracle_const_<suite>.yaml)")
+    add_backend_arguments(p)
     a = p.parse_args(argv)
+    executor = executor_from_args(a, p)
     out = a.out or Path("configs") / f"oracle_const_{a.suite}.yaml"
     t0 = time.perf_counter()
-    rows, front = grid_survey(suite(a.suite))
+    with executor:
+        rows, front = grid_survey(suite(a.suite), executor=executor)
     wall = time.perf_counter() - t0
     command = f"python -m hydro_env.tools.oracle --suite {a.suite} --out {out}"
     header = (f"# oracle_const on the {a.suite} suite: the best constant of a {GRID_M} x {GRID_B} "

@@ -43,6 +43,7 @@ from hydro_env.baselines.preferences import (
     suite_per_preference,
     table_path,
 )
+from hydro_env.tools.executor import add_backend_arguments, executor_from_args
 from hydro_env.tools.outdir import OneLineParser
 from hydro_env.tools.protocol import OPEN_RATIO, PREFERENCES, TUNING_SEEDS, suite
 from hydro_env.yaml_files import read_yaml
@@ -159,7 +160,12 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--figures", metavar="POLICY", default=None,
                    help="instead: a conditioned POLICY at preferences 0.05 ... 0.95 on each of "
                         "Figs. 11-14 (test noise seeds) against the fuzzy table's point")
+    add_backend_arguments(p)
     a = p.parse_args(argv)
+    executor = executor_from_args(a, p)
+    if executor.backend == "ray" and (a.figures is not None or a.evaluate is not None):
+        p.error("--backend ray distributes the constant grid; --evaluate and --figures run here "
+                "(hydro-bench --preferences --backend ray runs a policy at every preference)")
     if a.figures is not None:
         return figures(a.figures)
     if a.evaluate is not None:
@@ -177,7 +183,8 @@ def main(argv: list[str] | None = None) -> int:
             return 2
     entries = [("train", list(TUNING_SEEDS))] if a.suite == "tuning" else suite(a.suite)
     t0 = time.perf_counter()
-    pairs, episodes, res = grid_run(entries)
+    with executor:
+        pairs, episodes, res = grid_run(entries, executor=executor)
     wall = time.perf_counter() - t0
     body: dict = {"command": command, "suite": a.suite, "grid": [GRID_M, GRID_B], "env": ENV,
                   "preferences": list(PREFERENCES)}

@@ -12,6 +12,7 @@ from pathlib import Path
 
 from hydro_env.baselines.grid import write_yaml
 from hydro_env.baselines.switching import DEFAULT_PATH, tune
+from hydro_env.tools.executor import add_backend_arguments, executor_from_args
 from hydro_env.tools.outdir import OneLineParser
 from hydro_env.tools.protocol import TUNING_SEEDS
 
@@ -32,7 +33,9 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--out", type=Path, default=None,
                    help=f"output YAML (default configs/{DEFAULT_PATH}, or with --preference "
                         "configs/switching_preference_<lambda>.yaml)")
+    add_backend_arguments(p)
     a = p.parse_args(argv)
+    executor = executor_from_args(a, p)
     start = None
     if a.preference is not None:
         if not 0.0 <= a.preference <= 1.0:
@@ -58,7 +61,9 @@ def main(argv: list[str] | None = None) -> int:
     if not masses or a.grid_b < 2 or not 1 <= a.seeds <= n or a.sweeps < 1:
         p.error(f"need masses, --grid-b >= 2, --seeds in 1..{n} and --sweeps >= 1")
     t0 = time.perf_counter()
-    result = tune(masses, a.grid_b, a.seeds, a.sweeps, start=start, preference=a.preference)
+    with executor:
+        result = tune(masses, a.grid_b, a.seeds, a.sweeps, start=start, preference=a.preference,
+                      executor=executor)
     wall = time.perf_counter() - t0
     command = (f"python -m hydro_env.tools.switching --masses {a.masses} --grid-b {a.grid_b} "
                f"--seeds {a.seeds} --sweeps {a.sweeps}"

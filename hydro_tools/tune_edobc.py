@@ -22,13 +22,14 @@ from __future__ import annotations
 
 import itertools
 import json
-from multiprocessing import Pool
 from typing import Any
 
 import numpy as np
+from tqdm import tqdm
 
 from hydro_env.episode import make_episode, run_fast
 from hydro_env.params import ActuatorParams, EdobcParams, SensorParams
+from hydro_env.tools.executor import add_backend_arguments, executor_from_args
 from hydro_env.tools.outdir import OneLineParser
 
 #: Search box (log-uniform) of stage 1.
@@ -96,10 +97,11 @@ def main() -> None:
     parser.add_argument("--samples", type=int, default=160, help="gain sets tried (default 160)")
     parser.add_argument("--seeds", type=int, default=3, help="noise seeds per scenario")
     parser.add_argument("--seed", type=int, default=1, help="seed of the search itself")
-    parser.add_argument("--jobs", type=int, default=2, help="worker processes (default 2)")
+    add_backend_arguments(parser, jobs_default=2, jobs_help="worker processes")
     parser.add_argument("--base", type=json.loads, default=None,
                         help="JSON dict to start the local stage from (default: shipped values)")
     args = parser.parse_args()
+    executor = executor_from_args(args, parser)
     rng = np.random.default_rng(args.seed)
     base = args.base or current()
     if args.stage == "wide":
@@ -109,8 +111,10 @@ def main() -> None:
         cands = [{k: float(v * np.exp(rng.normal(0.0, 0.3))) for k, v in base.items()}
                  for _ in range(args.samples)]
     cands.insert(0, base)
-    with Pool(args.jobs) as pool:
-        out = pool.map(_evaluate, [(c, args.seeds) for c in cands])
+    with executor, tqdm(total=len(cands), desc="EDOBC gains", unit="candidate") as bar:
+        out = executor.map(_evaluate, [(c, args.seeds) for c in cands],
+                           names=[f"candidate {i}" for i in range(len(cands))],
+                           on_result=lambda _: bar.update())
     start_J = out[0][1]
     out.sort(key=lambda o: o[1])
     print("J (< 1 meets all requirements) | candidate | parts (mm/s)")

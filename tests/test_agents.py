@@ -309,33 +309,6 @@ def test_sweep_ray(tmp_path: Path) -> None:
     _tiny_sweep(tmp_path, "ray")
 
 
-class _InProcessRay:
-    """Ray's API as the sweep uses it, running each task at once in this process."""
-
-    def __init__(self) -> None:
-        self.calls: list[tuple[str, dict[str, object]]] = []
-
-    def is_initialized(self) -> bool:
-        return False
-
-    def init(self, **kwargs: object) -> None:
-        self.calls.append(("init", kwargs))
-
-    def remote(self, **kwargs: object):  # noqa: ANN201 - ray.remote(num_cpus=1)(fn)
-        self.calls.append(("remote", kwargs))
-
-        def wrap(fn):  # noqa: ANN001, ANN202
-            return type("Remote", (), {"remote": staticmethod(fn)})
-
-        return wrap
-
-    def get(self, refs: list[object]) -> list[object]:
-        return list(refs)
-
-    def shutdown(self) -> None:
-        self.calls.append(("shutdown", {}))
-
-
 def test_sweep_ray_backend_dispatches_the_pools_jobs(tmp_path: Path,
                                                       monkeypatch: pytest.MonkeyPatch) -> None:
     """The faster equivalent of test_sweep_ray (slow): the Ray path starts a cluster of
@@ -343,13 +316,15 @@ def test_sweep_ray_backend_dispatches_the_pools_jobs(tmp_path: Path,
     rows as the local pool, and shuts the cluster down."""
     import sys
 
-    fake = _InProcessRay()
+    from fake_ray import FakeRay
+
+    fake = FakeRay()
     monkeypatch.setitem(sys.modules, "ray", fake)
     _tiny_sweep(tmp_path, "ray")
     assert [c[0] for c in fake.calls] == ["init", "remote", "shutdown"]
     assert fake.calls[0][1]["num_cpus"] == 2
-    assert fake.calls[0][1]["runtime_env"] == {"env_vars": {"NUMBA_NUM_THREADS": "1"}}
-    assert fake.calls[1][1] == {"num_cpus": 1}
+    assert fake.calls[0][1]["runtime_env"]["env_vars"]["NUMBA_NUM_THREADS"] == "1"
+    assert fake.calls[1][1] == {"num_cpus": 1, "max_retries": 1, "retry_exceptions": True}
 
 
 def test_sweep_in_process_equals_pool(tmp_path: Path) -> None:

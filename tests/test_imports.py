@@ -3,7 +3,7 @@
 Every import counts, those inside functions included: a lazy import is a cycle all the
 same (it only fails later). The runtime (``hydro_env``: what ``gym.make`` needs) imports
 none of the others. The tools' shared modules (output folders, protocol and suites,
-statistics, plotting, the process pool: :data:`TOOL_BASE`) import only the runtime, so that
+statistics, plotting, the executor: :data:`TOOL_BASE`) import only the runtime, so that
 the baselines and agents commands can use them; the baselines import those two, the
 agents those three, and the tool commands any.
 """
@@ -17,7 +17,7 @@ ROOT = Path(__file__).resolve().parents[1]
 #: source folder -> its package layer, lowest first
 LAYERS = {"hydro_env": 0, "tool_base": 1, "baselines": 2, "agents": 3, "hydro_tools": 4}
 #: the modules of the tools' folder that form the layer below the baselines
-TOOL_BASE = ("outdir", "plotting", "pool", "protocol", "stats")
+TOOL_BASE = ("executor", "outdir", "plotting", "protocol", "stats")
 #: the installed name of each satellite folder (pyproject.toml's package-dir)
 INSTALLED = {"baselines": "baselines", "agents": "agents", "tools": "hydro_tools"}
 
