@@ -73,13 +73,15 @@ demo: $(STAMP)
 
 ## Speed benchmarks, each recorded in the results file $(SPEED) with its date and machine,
 ## then rendered as docs/speed.md (the only place the docs quote speed figures): the compiled
-## closed loop, the environments against Pendulum-v1, the fuzzy scheduler's three tables,
+## closed loop, the environments against Pendulum-v1, the lane kernel against the scalar one,
+## the grid engine on each backend (local processes, Ray), the fuzzy scheduler's three tables,
 ## PPO's training throughput and the exported scheduler's latency.
 SPEED := docs/speed.json
 bench: $(STAMP)
 	$(PY) -m hydro_env.tools.bench_sim --results $(SPEED)
 	$(PY) -m hydro_env.tools.bench_env --results $(SPEED)
 	$(PY) -m hydro_env.tools.bench_env --compare --results $(SPEED)
+	$(PY) -m hydro_env.tools.bench_executor --results $(SPEED)
 	$(PY) -m hydro_env.tools.bench_fuzzy --results $(SPEED)
 	$(PY) -m hydro_env.tools.bench_fuzzy --table fuzzy_tuned --results $(SPEED)
 	$(PY) -m hydro_env.tools.bench_fuzzy --table fuzzy_distilled --results $(SPEED)

@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import json
 import re
+import sys
 from pathlib import Path
 from typing import Any
 
@@ -89,6 +90,31 @@ def test_bench_env_compare_records_both_kernels_and_their_ratio(tmp_path: Path) 
     assert "vector env: speed-up" in " ".join(sec["notes"]) and "over 2 rounds" in " ".join(sec["notes"])
     with pytest.raises(SystemExit):
         bench_env.main(["--no-grid"])  # only with --compare
+
+
+def test_bench_executor_times_each_setup_on_the_same_numbers(
+        tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    """On a small grid: a row per setup with one time per round, each run's metrics checked
+    against the first's, and the ratios of two workers against one in the notes."""
+    from fake_ray import FakeRay
+
+    from hydro_env.tools import bench_executor
+
+    monkeypatch.setattr(bench_executor, "GRID_SHAPE", (2, 3))
+    monkeypatch.setattr(bench_executor, "GRID_SEEDS", (1000, 1001))
+    monkeypatch.setitem(sys.modules, "ray", FakeRay())  # Ray's path, run in this process
+    results = tmp_path / "speed.json"
+    bench_executor.main(["--rounds", "2", "--results", str(results)])
+    sec = _section(results, "bench_executor")
+    assert [r[0] for r in sec["rows"]] == list(bench_executor.SETUPS)
+    for _, times, _, ratios in sec["rows"]:
+        assert len(times.split(" / ")) == 2 and len(ratios.split(" / ")) == 2
+    assert sec["rows"][0][3] == "1.00× / 1.00×"
+    notes = " ".join(sec["notes"])
+    assert "Ray, 2 workers x 1 numba thread against Ray, 1 worker x 1 numba thread" in notes
+    assert "6 constants × 2 train draws = 12 episodes" in notes
+    bench_executor.main(["--rounds", "1", "--no-ray", "--results", str(results)])
+    assert len(_section(results, "bench_executor")["rows"]) == 2
 
 
 def test_the_grid_engine_before_lanes_gives_todays_metrics() -> None:
