@@ -25,15 +25,16 @@ from typing import Any
 
 import numpy as np
 
+from hydro_env.tools import bench_env
 from hydro_env.tools.executor import Executor, LocalExecutor, RayExecutor
 from hydro_env.tools.outdir import OneLineParser
 from hydro_env.tools.speed import Table, add_results_flag, command_line, record
 
-#: The workload: the wide grid over these train draws (bench_env --compare's).
-GRID_SHAPE = (11, 25)
-GRID_SEEDS = tuple(range(1000, 1032))
+#: The workload: bench_env --compare's, the wide grid over these train draws.
+GRID_SHAPE = bench_env.GRID_SHAPE
+GRID_SEEDS = bench_env.GRID_SEEDS
 
-#: label -> how to build the executor (None: this process, the local default)
+#: label -> how to build the executor
 SETUPS: dict[str, Callable[[], Executor]] = {
     "local default (1 process, numba threads on every core)": lambda: LocalExecutor(1),
     "local, 2 worker processes x 1 numba thread": lambda: LocalExecutor(2),
