@@ -21,7 +21,6 @@ from __future__ import annotations
 
 import time
 from collections.abc import Callable
-from typing import Any
 
 import numpy as np
 
@@ -131,7 +130,7 @@ def main(argv: list[str] | None = None) -> None:
     import importlib.util
 
     no_ray = args.no_ray or importlib.util.find_spec("ray") is None
-    setups: dict[str, Any] = {k: v for k, v in SETUPS.items()
+    setups = {k: v for k, v in SETUPS.items()
                               if not (no_ray and k.startswith("Ray"))}
     record(args.results, "bench_executor", command_line(prog, argv), run(args.rounds, setups))
 

@@ -38,9 +38,10 @@ import importlib.util
 import os
 import signal
 import sys
-import threading
 from collections.abc import Callable, Sequence
 from typing import Any, TypeVar
+
+from hydro_env.tools.outdir import held_signals
 
 __all__ = ["BACKENDS", "BackendUnavailable", "Executor", "LocalExecutor", "RayExecutor",
            "TaskFailed", "add_backend_arguments", "executor_for", "executor_from_args",
@@ -134,40 +135,6 @@ def single_threaded_worker() -> None:
     os.environ["MKL_NUM_THREADS"] = "1"
     if "torch" in sys.modules:
         sys.modules["torch"].set_num_threads(1)
-
-
-class _CaughtSignals:
-    """Ctrl-C and SIGTERM only noted while the block runs (``with _CaughtSignals() as c``).
-
-    Around Ray's calls: a KeyboardInterrupt raised inside them (Ray's C++ code checks for
-    signals) can leave its client half-way, and a shutdown after that can hang. The caller
-    tests :attr:`caught` between calls, cancels its tasks, then calls :meth:`reraise`. Off
-    the main thread nothing changes.
-    """
-
-    def __init__(self) -> None:
-        self.caught: list[int] = []
-        self._previous: dict[int, Any] = {}
-
-    def __enter__(self) -> _CaughtSignals:
-        if threading.current_thread() is threading.main_thread():
-            for sig in (signal.SIGINT, signal.SIGTERM):
-                handler = signal.getsignal(sig)
-                if callable(handler):  # SIG_IGN stays ignored, SIG_DFL and C handlers alone
-                    self._previous[sig] = handler
-                    signal.signal(sig, lambda signum, frame: self.caught.append(signum))
-        return self
-
-    def __exit__(self, *exc: object) -> None:
-        for sig, handler in self._previous.items():
-            signal.signal(sig, handler)
-
-    def reraise(self) -> None:
-        """Run the first noted signal's own handler: KeyboardInterrupt for Ctrl-C, the
-        tools' ``Terminated`` for SIGTERM (:func:`hydro_env.tools.outdir.handle_sigterm`)."""
-        signum = self.caught[0]
-        self._previous[signum](signum, None)
-        raise KeyboardInterrupt  # a handler that returned: still an interrupt
 
 
 def _pool_worker() -> None:
@@ -288,10 +255,11 @@ class RayExecutor(Executor):
         kwargs: dict[str, Any] = {"include_dashboard": False, "log_to_driver": False,
                                   "logging_level": "WARNING",
                                   "runtime_env": {"env_vars": dict(RAY_ENV_VARS)}}
-        # ray.init installs its own SIGTERM handler; the tools' one (SIGTERM as Ctrl-C,
-        # hydro_env.tools.outdir) is put back when the block ends, so a terminated run
-        # still cleans up; a Ctrl-C while Ray starts stops it once it has started
-        with _CaughtSignals() as signals:
+        # Ctrl-C and SIGTERM are held around Ray's calls (a KeyboardInterrupt raised inside
+        # them can leave its client half-way, and a shutdown after that can hang); the
+        # handlers are put back at the block's end, the tools' SIGTERM one too, which
+        # ray.init replaces. A signal while Ray starts stops it once it has started.
+        with held_signals() as caught:
             try:
                 if self.address is None:
                     # "local": a new cluster here, even where `ray start` runs one already
@@ -304,9 +272,8 @@ class RayExecutor(Executor):
                          else f"cannot reach the Ray cluster at {self.address}")
                 raise BackendUnavailable(f"{where}: {first}") from None
             self._started = True
-        if signals.caught:
-            self.__exit__(KeyboardInterrupt)
-            signals.reraise()
+            if caught:
+                self.__exit__(KeyboardInterrupt)
         return self
 
     def __exit__(self, *exc: object) -> None:
@@ -336,8 +303,8 @@ class RayExecutor(Executor):
         out: list[Any] = [None] * len(refs)
         pending = list(refs)
         try:
-            with _CaughtSignals() as signals:
-                while pending and not signals.caught:
+            with held_signals() as caught:  # as in __enter__; raised when the block ends
+                while pending and not caught:
                     done, pending = ray.wait(pending, num_returns=len(pending), timeout=0.2,
                                              fetch_local=False)
                     for ref in done:
@@ -345,12 +312,12 @@ class RayExecutor(Executor):
                         out[i] = self._get(ref, labels[i])
                         if on_result is not None:
                             on_result(out[i])
+                if caught:
+                    self._cancel(pending)
+                    pending = []
         except BaseException:
             self._cancel(pending)
             raise
-        if signals.caught:
-            self._cancel(pending)
-            signals.reraise()
         return out
 
     def _get(self, ref: Any, name: str) -> Any:

@@ -154,7 +154,7 @@ def _check_output(out: Path, overwrite: bool, inputs: Iterable[str | Path]) -> N
 
 
 @contextlib.contextmanager
-def held_signals() -> Iterator[None]:
+def held_signals() -> Iterator[list[int]]:
     """Hold Ctrl-C (SIGINT) and SIGTERM until the block is done, then act on them.
 
     The Python-level handlers are deferred rather than the signals masked: the kernel
@@ -163,19 +163,24 @@ def held_signals() -> Iterator[None]:
     thread's own mask. After the block, a held signal runs its handler (KeyboardInterrupt
     for Ctrl-C, :class:`Terminated` under :func:`handle_sigterm`, the default action
     otherwise). Off the main thread it does nothing.
+
+    It yields the list of the signals held so far, for a block that polls it between
+    calls and winds its work down first (:class:`hydro_env.tools.executor.RayExecutor`
+    cancels its tasks). An ignored signal stays ignored and is never listed.
     """
-    if threading.current_thread() is not threading.main_thread():
-        yield
-        return
     pending: list[int] = []
+    if threading.current_thread() is not threading.main_thread():
+        yield pending
+        return
     previous: dict[int, Any] = {}
     for sig in (signal.SIGINT, signal.SIGTERM):
         handler = signal.getsignal(sig)
-        if handler is not None:  # None: a handler set from C, which cannot be restored
+        # None: a handler set from C, which cannot be restored; SIG_IGN: nothing to hold
+        if handler is not None and handler != signal.SIG_IGN:
             previous[sig] = handler
             signal.signal(sig, lambda signum, frame: pending.append(signum))
     try:
-        yield
+        yield pending
     finally:
         for signum, handler in previous.items():
             signal.signal(signum, handler)
