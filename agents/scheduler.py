@@ -161,6 +161,57 @@ class ResidualVecEnv(VecEnvWrapper):
         return obs, rewards, dones, infos
 
 
+#: The training-side reward scales (an agent config's ``reward_scale``): ``none``, or
+#: ``best_fixed_per_preference``, which divides a conditioned episode's rewards by what
+#: best_fixed of its preference costs on the tuning draws (:class:`PreferenceRewardScale`).
+REWARD_SCALES = ("none", "best_fixed_per_preference")
+
+
+class PreferenceRewardScale(VecEnvWrapper):
+    """Divides each episode's rewards by a scale of its preference lambda: the per-episode
+    cost of ``best_fixed`` at lambda (``rows``: the tuning table's ``best_fixed``, linearly
+    interpolated between its preferences and held at its ends).
+
+    A conditioned environment's cost ranges over a factor of four across the preference set
+    (best_fixed's: 1.27 at lambda = 0.1, 5.43 at 0.5, on the tuning draws), so with one return
+    normalization the mid preferences' advantages drown out the force-first and
+    velocity-first ones. A positive factor per episode changes no episode's optimal
+    policy; it only weighs the preferences equally in the gradient. Training only: the
+    validation and every evaluation use the environment's own cost.
+
+    Wraps the raw environment of a ``"+preference"`` observation (the last entry is
+    lambda), inside ``VecNormalize``; each environment's lambda is read from its first
+    observation, so the reward of an episode's last step is scaled by that episode's.
+    """
+
+    def __init__(self, venv: VecEnv, rows: Sequence[dict[str, Any]]) -> None:
+        super().__init__(venv)
+        pts = sorted((float(r["preference"]), float(r["total_cost"])) for r in rows)
+        if len(pts) < 1 or any(not (c > 0 and np.isfinite(c)) for _, c in pts):
+            raise ValueError(f"PreferenceRewardScale needs rows with a positive total_cost, "
+                             f"got {[c for _, c in pts]}")
+        self.preferences = np.array([p for p, _ in pts])
+        self.costs = np.array([c for _, c in pts])
+        self._scale = np.ones(self.num_envs)
+
+    def scale_of(self, preference: np.ndarray) -> np.ndarray:
+        """The reward divisor at each of ``preference``."""
+        return np.interp(np.asarray(preference, dtype=float), self.preferences, self.costs)
+
+    def reset(self) -> np.ndarray:
+        obs = np.asarray(self.venv.reset())
+        self._scale = self.scale_of(obs[:, -1])
+        return obs
+
+    def step_wait(self) -> Any:
+        obs, rewards, dones, infos = self.venv.step_wait()
+        rewards = np.asarray(rewards) / self._scale
+        ended = np.flatnonzero(dones)
+        if ended.size:  # a new episode, with its own preference, starts there
+            self._scale[ended] = self.scale_of(np.asarray(obs)[ended, -1])
+        return obs, rewards, dones, infos
+
+
 @dataclass
 class LearnedScheduler:
     """An SB3 model as a scheduler: normalization and residual mode applied in ``predict``.

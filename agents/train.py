@@ -45,6 +45,7 @@ from hydro_env.yaml_files import config_dir, read_yaml
 from .scheduler import (
     ALGOS,
     RESIDUAL_BASES,
+    REWARD_SCALES,
     LearnedScheduler,
     algorithm_class,
     dominated_figures,
@@ -96,7 +97,7 @@ MAX_ENVS = 4096
 
 #: Keys of an agent config that the train command consumes itself.
 OWN_KEYS = {"policy", "n_envs", "n_timesteps", "normalize", "policy_kwargs", "env_kwargs",
-            "eval_freq", "action_noise"}
+            "eval_freq", "action_noise", "reward_scale"}
 
 
 def load_agent_config(algo: str, path: str | Path | None = None) -> tuple[dict[str, Any], str]:
@@ -134,23 +135,29 @@ def _summary(metrics: list[dict[str, float]]) -> dict[str, float]:
 
 def make_training_env(n_envs: int, seed: int, scenario: str, residual: bool | str,
                       env_kwargs: dict[str, Any], normalize: dict[str, Any] | bool | None,
-                      vecnorm_path: Any = None) -> Any:
-    """The SB3 training VecEnv: batched core [+ residual] [+ VecNormalize]. The core records
-    Monitor's episode statistics itself (``infos[i]["episode"]``), so no ``VecMonitor``.
+                      vecnorm_path: Any = None, reward_scale: str = "none") -> Any:
+    """The SB3 training VecEnv: batched core [+ residual] [+ reward scale] [+ VecNormalize].
+    The core records Monitor's episode statistics itself (``infos[i]["episode"]``, the
+    environment's own return), so no ``VecMonitor``.
 
     ``vecnorm_path``: a normalization file of :func:`hydro_env.agents.scheduler.save_vecnormalize`
-    (JSON) to continue from.
+    (JSON) to continue from. ``reward_scale``: one of
+    :data:`~hydro_env.agents.scheduler.REWARD_SCALES` (a config's ``reward_scale``).
     """
     from stable_baselines3.common.vec_env import VecNormalize
 
     from hydro_env.sb3_vec import make_sb3_vec_env
 
-    from .scheduler import ResidualVecEnv, load_vecnormalize
+    from .scheduler import PreferenceRewardScale, ResidualVecEnv, load_vecnormalize
 
     venv: Any = make_sb3_vec_env(n_envs, seed=seed, scenario=scenario, **env_kwargs)
     base = residual_base(residual, action_range=str(env_kwargs.get("action_range", "wide")))
     if base is not None:
         venv = ResidualVecEnv(venv, base)
+    if reward_scale == "best_fixed_per_preference":
+        from hydro_env.baselines.preferences import best_fixed_rows
+
+        venv = PreferenceRewardScale(venv, best_fixed_rows())
     if vecnorm_path is not None:
         venv = load_vecnormalize(vecnorm_path, venv)
         venv.training = True
@@ -334,6 +341,16 @@ def check_config(algo: str, cfg: dict[str, Any], where: str) -> None:
                 or not _is_number(noise["sigma"]) or not noise["sigma"] > 0):
             raise ValueError(f"{where}: action_noise must be {{sigma: <positive number>}}, "
                              f"got {noise!r}")
+    if "reward_scale" in cfg:
+        scale = cfg["reward_scale"]
+        if scale not in REWARD_SCALES:
+            raise ValueError(f"{where}: reward_scale must be one of {list(REWARD_SCALES)}, "
+                             f"got {scale!r}")
+        observation = str(env_kwargs.get("observation", EnvConfig.observation))
+        if scale != "none" and not observation.endswith("+preference"):
+            raise ValueError(f"{where}: reward_scale {scale} weighs each episode by its "
+                             f"preference; it needs a '+preference' observation, got "
+                             f"{observation!r}")
     if "policy_kwargs" in cfg and cfg["policy_kwargs"] is not None:
         _check_policy_kwargs(where, algo, cfg["policy_kwargs"])
     hyper = {k: v for k, v in cfg.items() if k not in OWN_KEYS}
@@ -778,7 +795,8 @@ def build_model(spec: TrainSpec, work: Path) -> tuple[Any, Any]:
 
     hyper, policy_kwargs = model_arguments(spec.config, spec.config_file)
     venv = make_training_env(spec.n_envs, spec.seed, spec.scenario, spec.residual,
-                             spec.env_kwargs, spec.config.get("normalize"), spec.vecnormalize)
+                             spec.env_kwargs, spec.config.get("normalize"), spec.vecnormalize,
+                             spec.config.get("reward_scale", "none"))
     if spec.resume is not None:
         schedules: dict[str, Any] = {k: hyper[k] for k in ("learning_rate", "clip_range",
                                                            "train_freq") if k in hyper}

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import importlib.util
+import re
 from pathlib import Path
 
 import numpy as np
@@ -188,6 +189,53 @@ def test_residual_on_best_fixed_per_preference(tmp_path: Path) -> None:
     (out / "model.yaml").write_text(yaml.safe_dump(side))
     with pytest.raises(ValueError, match="bad residual_table row"):
         load_scheduler(out / "model.zip")
+
+
+def test_the_preference_reward_scale_divides_each_episode_by_its_own_preference() -> None:
+    """reward_scale best_fixed_per_preference: every reward is the environment's, divided by
+    best_fixed's tuning cost at that episode's lambda, also on the step that ends an
+    episode (whose next observation already shows the new episode's lambda)."""
+    from hydro_env.agents.scheduler import PreferenceRewardScale
+    from hydro_env.baselines.preferences import best_fixed_rows
+    from hydro_env.sb3_vec import make_sb3_vec_env
+
+    # 0.5 s steps: a 10 s train episode ends every 20 steps
+    kw = {"observation": "instant+preference", "preference": "random", "agent_dt": 0.5}
+    raw = make_sb3_vec_env(3, seed=4, scenario="train", **kw)
+    scaled = PreferenceRewardScale(make_sb3_vec_env(3, seed=4, scenario="train", **kw),
+                                   best_fixed_rows())
+    rows = {float(r["preference"]): float(r["total_cost"]) for r in best_fixed_rows()}
+    assert np.allclose(scaled.scale_of(np.array(sorted(rows))), [rows[k] for k in sorted(rows)])
+    assert scaled.scale_of(np.array([0.0]))[0] == rows[min(rows)]  # held at the ends
+    assert np.isclose(scaled.scale_of(np.array([0.3]))[0],
+                      rows[0.25] + (rows[0.5] - rows[0.25]) * 0.2)
+    obs_r, obs_s = raw.reset(), scaled.reset()
+    lam = obs_r[:, -1].copy()
+    ends = 0
+    rng = np.random.default_rng(0)
+    for _ in range(45):
+        act = rng.uniform(-1, 1, size=(3, 2))
+        obs_r, rew_r, done, _ = raw.step(act)
+        obs_s, rew_s, done_s, _ = scaled.step(act)
+        assert np.array_equal(obs_r, obs_s) and np.array_equal(done, done_s)
+        assert np.allclose(rew_s, rew_r / scaled.scale_of(lam), rtol=1e-12)
+        ends += int(done.sum())
+        lam = np.where(done, obs_r[:, -1], lam)
+    assert ends == 6
+    with pytest.raises(ValueError, match="positive total_cost"):
+        PreferenceRewardScale(raw, [{"preference": 0.5, "total_cost": 0.0}])
+
+
+@pytest.mark.parametrize(("extra", "needle"), [
+    ({"reward_scale": "per_lambda"}, "reward_scale must be one of"),
+    ({"reward_scale": "best_fixed_per_preference"}, "needs a '+preference' observation"),
+])
+def test_a_bad_reward_scale_is_refused(tmp_path: Path, extra: dict, needle: str) -> None:
+    from hydro_env.agents.train import check_config, load_agent_config
+
+    cfg, where = load_agent_config("ppo", tiny_config(tmp_path, "ppo", **extra))
+    with pytest.raises(ValueError, match=re.escape(needle)):
+        check_config("ppo", cfg, where)
 
 
 def test_resume_from_checkpoint(tmp_path: Path) -> None:
