@@ -763,7 +763,8 @@ def test_a_second_concurrent_training_is_refused(tmp_path: Path) -> None:
     assert code == 0 and (tmp_path / "run" / "model.zip").is_file() and not lock.exists()
 
 
-SHIPPED_CONFIGS = ["ppo", "sac", "td3", "ppo_preference", "ppo_preference_residual"]
+SHIPPED_CONFIGS = ["ppo", "sac", "td3", "ppo_preference", "ppo_preference_residual",
+                   "ppo_preference_history"]
 
 
 @pytest.mark.parametrize("name", SHIPPED_CONFIGS)
