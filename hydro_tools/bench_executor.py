@@ -130,8 +130,7 @@ def main(argv: list[str] | None = None) -> None:
     import importlib.util
 
     no_ray = args.no_ray or importlib.util.find_spec("ray") is None
-    setups = {k: v for k, v in SETUPS.items()
-                              if not (no_ray and k.startswith("Ray"))}
+    setups = {k: v for k, v in SETUPS.items() if not (no_ray and k.startswith("Ray"))}
     record(args.results, "bench_executor", command_line(prog, argv), run(args.rounds, setups))
 
 

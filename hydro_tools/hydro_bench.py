@@ -70,6 +70,7 @@ from hydro_env.tools.executor import (
     Executor,
     TaskFailed,
     add_backend_arguments,
+    executor_for,
 )
 from hydro_env.tools.outdir import OneLineParser, path_is
 from hydro_env.tools.protocol import NAMED_POLICIES as NAMED
@@ -741,8 +742,6 @@ def run(policies: str, suite: str, seeds: int = 1, rate: int = 100, jobs: int = 
     from hydro_env.tools.outdir import OutputError, OutputFolder, describe_leftovers, interrupt_code
 
     out = Path(out)
-    from hydro_env.tools.executor import executor_for
-
     specs, entries = validate(policies, suite, seeds, rate, jobs, out, overwrite, trust, progress,
                               episodes)
     try:
