@@ -168,23 +168,28 @@ def switching_start(coder: TableCoder, m_c: float, b_over: float, b_under: float
 
 
 def table_cost(x: np.ndarray, seeds: Sequence[int], impedance: ImpedanceParams | None = None,
-               paper: Sequence[str] = ()) -> float:
-    """Mean closed-loop cost of the table at ``x`` over ``train`` draws and paper scenarios."""
+               paper: Sequence[str] = (), preference: float | None = None) -> float:
+    """Mean closed-loop cost of the table at ``x`` over ``train`` draws and paper scenarios:
+    the environment's own cost, or with ``preference`` the cost at that lambda
+    (:func:`hydro_env.metrics.cost_at`, from the same episodes)."""
     from hydro_env.evaluation import suite_metrics
+    from hydro_env.metrics import cost_at
 
     coder = TableCoder(impedance or ImpedanceParams.default())
     policy = FuzzyScheduler(coder.decode(x), impedance=coder.impedance)
-    return float(np.mean([m["total_cost"] for m in suite_metrics(policy, validation_suite(seeds, paper))]))
+    rows = suite_metrics(policy, validation_suite(seeds, paper))
+    return float(np.mean([m["total_cost"] if preference is None else cost_at(m, preference)
+                          for m in rows]))
 
 
 def validation_cost(x: np.ndarray, seeds: Sequence[int] = VALIDATION_SEEDS,
-                    paper: Sequence[str] = PAPER_LOAD_FIGS) -> float:
+                    paper: Sequence[str] = PAPER_LOAD_FIGS, preference: float | None = None) -> float:
     """Cost of the table at ``x`` on the ``validation`` suite (model selection only)."""
-    return table_cost(x, seeds, paper=paper)
+    return table_cost(x, seeds, paper=paper, preference=preference)
 
 
-def _train_cost(args: tuple[np.ndarray, tuple[int, ...]]) -> float:
-    return table_cost(args[0], args[1])
+def _train_cost(args: tuple[np.ndarray, tuple[int, ...], float | None]) -> float:
+    return table_cost(args[0], args[1], preference=args[2])
 
 
 class Evaluator:
@@ -203,9 +208,10 @@ class Evaluator:
     def __exit__(self, *exc: Any) -> None:
         self.executor.__exit__(*exc)
 
-    def map(self, points: Sequence[np.ndarray], seeds: Sequence[int]) -> list[float]:
-        """Train cost of every point, in order."""
-        jobs = [(np.asarray(p), tuple(int(s) for s in seeds)) for p in points]
+    def map(self, points: Sequence[np.ndarray], seeds: Sequence[int],
+            preference: float | None = None) -> list[float]:
+        """Train cost of every point, in order (at ``preference``, see :func:`table_cost`)."""
+        jobs = [(np.asarray(p), tuple(int(s) for s in seeds), preference) for p in points]
         return [float(v) for v in self.executor.map(
             _train_cost, jobs, names=[f"CMA-ES candidate {i}" for i in range(len(jobs))])]
 
@@ -223,6 +229,7 @@ class TuneState:
     history: list[dict[str, float]]
     best_x: np.ndarray
     best_validation: float
+    preference: float | None = None
 
 
 #: The first line of a checkpoint; the second is its HMAC-SHA256, then the pickle.
@@ -294,7 +301,8 @@ def tune(out: str | Path, generations: int = 60, popsize: int = 16, sigma0: floa
          x0: np.ndarray | None = None,
          validation: tuple[Sequence[int], Sequence[str]] = (VALIDATION_SEEDS, PAPER_LOAD_FIGS),
          log: Callable[[str], None] = print,
-         trust_checkpoint: bool = False) -> tuple[FuzzyConfig, TuneState]:
+         trust_checkpoint: bool = False,
+         preference: float | None = None) -> tuple[FuzzyConfig, TuneState]:
     """CMA-ES over :class:`TableCoder` points; returns the selected table and the final state.
 
     Args:
@@ -316,6 +324,9 @@ def tune(out: str | Path, generations: int = 60, popsize: int = 16, sigma0: floa
         validation: the selection episodes, (train seeds, paper scenarios); the
             ``validation`` suite unless a test shrinks it.
         trust_checkpoint: resume from a checkpoint without a valid MAC (:func:`load_state`).
+        preference: the lambda whose cost (:func:`hydro_env.metrics.cost_at`) is minimized
+            and selected on; default the environment's own cost. A resumed search keeps
+            the preference it started with.
     """
     import cma
 
@@ -323,12 +334,18 @@ def tune(out: str | Path, generations: int = 60, popsize: int = 16, sigma0: floa
 
     if train_draws < 1 or train_draws > len(TUNING_SEEDS):
         raise ValueError(f"train_draws must be 1-{len(TUNING_SEEDS)}, got {train_draws}")
+    if preference is not None and not 0.0 <= preference <= 1.0:
+        raise ValueError(f"preference must be in [0, 1], got {preference}")
     out = Path(out)
     seeds = list(TUNING_SEEDS)[:train_draws]
     coder = TableCoder(ImpedanceParams.default())
     if resume:
         state = load_state(out, trust_checkpoint)
         np.random.set_state(state.rng_state)  # noqa: NPY002 - cma samples from numpy's global RNG
+        started = getattr(state, "preference", None)  # checkpoints older than the field
+        if started != preference:
+            raise ValueError(f"{out} was started with preference {started}, not {preference}: "
+                             "resume it with the same preference")
         log(f"resumed {out} at generation {state.generation}")
     else:
         if x0 is None:
@@ -338,8 +355,9 @@ def tune(out: str | Path, generations: int = 60, popsize: int = 16, sigma0: floa
                 "CMA_diagonal": False}
         np.random.seed(seed + 1)  # noqa: NPY002 - cma samples from numpy's global RNG
         es = cma.CMAEvolutionStrategy(np.asarray(x0, dtype=float), sigma0, opts)
-        v0 = validation_cost(es.mean, *validation)
-        state = TuneState(es, np.random.get_state(), 0, [], np.array(es.mean), v0)  # noqa: NPY002
+        v0 = validation_cost(es.mean, *validation, preference=preference)
+        state = TuneState(es, np.random.get_state(), 0, [], np.array(es.mean), v0,  # noqa: NPY002
+                          preference)
         log(f"start: validation cost {v0:.4f}")
     bar = None
     if progress:
@@ -351,7 +369,7 @@ def tune(out: str | Path, generations: int = 60, popsize: int = 16, sigma0: floa
             t0 = time.time()
             es = state.es
             points = es.ask()
-            costs = ev.map(points, seeds)
+            costs = ev.map(points, seeds, preference)
             es.tell(points, costs)
             state.generation += 1
             row = {"generation": state.generation, "best": float(np.min(costs)),
@@ -360,7 +378,7 @@ def tune(out: str | Path, generations: int = 60, popsize: int = 16, sigma0: floa
             if state.generation % select_every == 0 or state.generation == generations:
                 # candidates: the search's mean and its best evaluated point so far
                 for x in (np.array(es.mean), np.array(es.result.xbest)):
-                    v = validation_cost(x, *validation)
+                    v = validation_cost(x, *validation, preference=preference)
                     row["validation"] = min(v, row.get("validation", np.inf))
                     if v < state.best_validation:
                         state.best_validation, state.best_x = v, x

@@ -162,6 +162,19 @@ def _tune(a: argparse.Namespace, command: str) -> int:
             raise CliError(f"{ckpt}: cannot read it as a checkpoint ({type(exc).__name__})") from None
     if not 0 < a.sigma0 <= 0.5:
         raise CliError(f"--sigma0 must be in (0, 0.5], got {a.sigma0}")
+    if a.preference is not None and not 0.0 <= a.preference <= 1.0:
+        raise CliError(f"--preference must be in [0, 1], got {a.preference}")
+    x0 = None
+    if a.start is not None:
+        from hydro_env.baselines.fuzzy_learn import TableCoder, switching_start
+        from hydro_env.baselines.switching import load_switching
+        from hydro_env.params import ImpedanceParams
+
+        try:
+            sw = load_switching(a.start)
+        except (OSError, KeyError, ValueError) as exc:
+            raise CliError(f"--start: {a.start} is not a switching rule's YAML ({exc})") from None
+        x0 = switching_start(TableCoder(ImpedanceParams.default()), sw.m_c, sw.b_over, sw.b_under)
     from hydro_env.tools.executor import executor_for
 
     try:
@@ -170,15 +183,20 @@ def _tune(a: argparse.Namespace, command: str) -> int:
         raise CliError(str(exc)) from None
     ckpt.parent.mkdir(parents=True, exist_ok=True)
     t0 = time.time()
-    cfg, state = tune(ckpt, generations=a.generations, popsize=a.popsize, sigma0=a.sigma0,
-                      seed=a.seed, train_draws=a.train_draws, jobs=a.jobs, backend=a.backend,
-                      address=a.address,
-                      select_every=a.select_every, resume=a.resume, progress=not a.no_progress,
-                      trust_checkpoint=a.trust_checkpoint)
+    try:
+        cfg, state = tune(ckpt, generations=a.generations, popsize=a.popsize, sigma0=a.sigma0,
+                          seed=a.seed, train_draws=a.train_draws, jobs=a.jobs, backend=a.backend,
+                          address=a.address, select_every=a.select_every, resume=a.resume,
+                          progress=not a.no_progress, trust_checkpoint=a.trust_checkpoint,
+                          preference=a.preference, x0=x0)
+    except ValueError as exc:  # a resumed checkpoint of another preference
+        raise CliError(str(exc)) from None
     seconds = time.time() - t0
     last = state.history[-1] if state.history else {}
+    cost = ("the environment's cost" if a.preference is None
+            else f"the cost at preference {a.preference:g}")
     extra = [f"seed {a.seed}, {state.generation} generations x {a.popsize}, "
-             f"{a.train_draws} train draws per evaluation;",
+             f"{a.train_draws} train draws per evaluation, {cost};",
              f"validation cost of the selected table: {state.best_validation:.4f}; "
              f"last generation's best train cost: {last.get('best', float('nan')):.4f}"]
     write_fuzzy_config(cfg, a.out, _header("Tuned", command, seconds, extra))
@@ -250,6 +268,12 @@ def _parser() -> argparse.ArgumentParser:
     t.add_argument("--sigma0", type=float, default=0.15,
                    help="CMA-ES initial step, in the table's coded space (default 0.15)")
     t.add_argument("--seed", type=int, default=0, help="seed of the search (default 0)")
+    t.add_argument("--preference", type=float, default=None,
+                   help="minimize the cost at this lambda in [0, 1] (w_v = 2(1 - lambda), "
+                        "w_F = 2 lambda); default the environment's own cost")
+    t.add_argument("--start", default=None,
+                   help="a switching rule's YAML to start from, as a table (default "
+                        "configs/switching.yaml; e.g. configs/switching_preference_0.9.yaml)")
     t.add_argument("--train-draws", type=int, default=64,
                    help="train draws (the first N tuning seeds) per evaluation (default 64)")
     add_backend_arguments(t, jobs_default=2, jobs_help="parallel evaluations")

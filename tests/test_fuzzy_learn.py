@@ -21,11 +21,13 @@ from hydro_env.baselines.fuzzy_learn import (
     imitation_loss,
     load_state,
     switching_start,
+    table_cost,
     tune,
+    validation_cost,
 )
 from hydro_env.params import ImpedanceParams
 from hydro_env.tools.fuzzy_cli import main as fuzzy_main
-from hydro_env.tools.protocol import TUNING_SEEDS
+from hydro_env.tools.protocol import TUNING_SEEDS, validation_suite
 
 #: A tiny selection set for smoke runs: two train draws, no paper figure.
 TINY_VALIDATION = ((5000, 5001), ())
@@ -80,6 +82,34 @@ def test_tune_is_seeded_and_resumes_to_the_same_table(tmp_path: Path) -> None:
     # selection keeps the best validated point: never worse than the start
     state = load_state(tmp_path / "a.pkl")
     assert state.best_validation <= min(h.get("validation", np.inf) for h in state.history)
+
+
+def test_tune_at_a_preference_minimizes_that_preferences_cost(tmp_path: Path) -> None:
+    """With a preference, every train and validation cost is cost_at(episode, lambda) of the
+    same episodes (not the environment's own cost), and a resume must keep the lambda."""
+    from hydro_env.evaluation import suite_metrics
+    from hydro_env.metrics import cost_at
+
+    coder = TableCoder(ImpedanceParams.default())
+    sw = load_switching()
+    x = switching_start(coder, sw.m_c, sw.b_over, sw.b_under)
+    rows = suite_metrics(FuzzyScheduler(coder.decode(x), impedance=coder.impedance),
+                         validation_suite([1000, 1001], ()))
+    at_09 = float(np.mean([cost_at(m, 0.9) for m in rows]))
+    assert table_cost(x, [1000, 1001], preference=0.9) == pytest.approx(at_09, rel=1e-12)
+    assert table_cost(x, [1000, 1001]) == pytest.approx(np.mean([m["total_cost"] for m in rows]))
+    assert abs(at_09 - table_cost(x, [1000, 1001])) > 0.05  # the weighting changes the objective
+    kw = dict(popsize=4, train_draws=2, jobs=1, select_every=1, progress=False,
+              validation=TINY_VALIDATION, log=lambda _: None)
+    _, state = tune(tmp_path / "p.pkl", generations=1, seed=3, preference=0.9, x0=x, **kw)
+    assert state.preference == 0.9
+    # the selection was made on the validation cost at the same preference
+    assert state.best_validation == pytest.approx(
+        validation_cost(state.best_x, *TINY_VALIDATION, preference=0.9), rel=1e-12)
+    with pytest.raises(ValueError, match="preference 0.9"):
+        tune(tmp_path / "p.pkl", generations=2, seed=3, resume=True, **kw)
+    with pytest.raises(ValueError, match="preference must be"):
+        tune(tmp_path / "q.pkl", generations=1, preference=1.5, **kw)
 
 
 class _Payload:
@@ -160,6 +190,11 @@ def test_cli_refuses_bad_arguments(tmp_path: Path, capsys: pytest.CaptureFixture
     assert "--overwrite" in capsys.readouterr().err
     assert fuzzy_main(["tune", "--checkpoint", str(tmp_path / "n.pkl"), "--popsize", "1"]) == 2
     assert "--popsize" in capsys.readouterr().err
+    assert fuzzy_main(["tune", "--checkpoint", str(tmp_path / "n.pkl"), "--preference", "2"]) == 2
+    assert "--preference must be in [0, 1], got 2.0" in capsys.readouterr().err
+    assert fuzzy_main(["tune", "--checkpoint", str(tmp_path / "n.pkl"),
+                       "--start", str(tmp_path / "none.yaml")]) == 2
+    assert "--start" in capsys.readouterr().err
     assert fuzzy_main(["distill", "--model", str(tmp_path / "none.zip")]) == 2
     assert "no model" in capsys.readouterr().err
     assert fuzzy_main(["show", "--tables", str(tmp_path / "none.yaml")]) == 2
