@@ -2,6 +2,8 @@
 
     hydro-fuzzy tune                          # CMA-ES -> configs/fuzzy_tuned.yaml
     hydro-fuzzy tune --resume                 # continue from the checkpoint
+    hydro-fuzzy tune --preference 0.9 --start configs/switching_preference_0.9.yaml \
+        --out T.yaml --checkpoint T.pkl       # a table minimizing the cost at one lambda
     hydro-fuzzy distill                       # the shipped agent -> configs/fuzzy_distilled.yaml
     hydro-fuzzy show                          # rule tables in the paper's form + heat maps
 
