@@ -157,11 +157,17 @@ def _tune(a: argparse.Namespace, command: str) -> int:
         from hydro_env.baselines.fuzzy_learn import load_state
 
         try:
-            load_state(ckpt, a.trust_checkpoint)  # before anything is created
+            started = load_state(ckpt, a.trust_checkpoint)  # before anything is created
         except (ValueError, OSError) as exc:
             raise CliError(str(exc)) from None
         except Exception as exc:  # noqa: BLE001 - a trusted but broken pickle
             raise CliError(f"{ckpt}: cannot read it as a checkpoint ({type(exc).__name__})") from None
+        began = getattr(started, "preference", None)  # checkpoints older than the field: None
+        if began != a.preference:
+            label = "no --preference" if began is None else f"--preference {began:g}"
+            raise CliError(f"{ckpt} was started with {label}: resume it with the same")
+        if a.start is not None:
+            raise CliError("--start begins a new search; --resume continues from the checkpoint")
     if not 0 < a.sigma0 <= 0.5:
         raise CliError(f"--sigma0 must be in (0, 0.5], got {a.sigma0}")
     if a.preference is not None and not 0.0 <= a.preference <= 1.0:
@@ -185,14 +191,11 @@ def _tune(a: argparse.Namespace, command: str) -> int:
         raise CliError(str(exc)) from None
     ckpt.parent.mkdir(parents=True, exist_ok=True)
     t0 = time.time()
-    try:
-        cfg, state = tune(ckpt, generations=a.generations, popsize=a.popsize, sigma0=a.sigma0,
-                          seed=a.seed, train_draws=a.train_draws, jobs=a.jobs, backend=a.backend,
-                          address=a.address, select_every=a.select_every, resume=a.resume,
-                          progress=not a.no_progress, trust_checkpoint=a.trust_checkpoint,
-                          preference=a.preference, x0=x0)
-    except ValueError as exc:  # a resumed checkpoint of another preference
-        raise CliError(str(exc)) from None
+    cfg, state = tune(ckpt, generations=a.generations, popsize=a.popsize, sigma0=a.sigma0,
+                      seed=a.seed, train_draws=a.train_draws, jobs=a.jobs, backend=a.backend,
+                      address=a.address, select_every=a.select_every, resume=a.resume,
+                      progress=not a.no_progress, trust_checkpoint=a.trust_checkpoint,
+                      preference=a.preference, x0=x0)
     seconds = time.time() - t0
     last = state.history[-1] if state.history else {}
     cost = ("the environment's cost" if a.preference is None

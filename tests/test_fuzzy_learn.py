@@ -84,7 +84,8 @@ def test_tune_is_seeded_and_resumes_to_the_same_table(tmp_path: Path) -> None:
     assert state.best_validation <= min(h.get("validation", np.inf) for h in state.history)
 
 
-def test_tune_at_a_preference_minimizes_that_preferences_cost(tmp_path: Path) -> None:
+def test_tune_at_a_preference_minimizes_that_preferences_cost(tmp_path: Path,
+                                                              capsys: pytest.CaptureFixture[str]) -> None:
     """With a preference, every train and validation cost is cost_at(episode, lambda) of the
     same episodes (not the environment's own cost), and a resume must keep the lambda."""
     from hydro_env.evaluation import suite_metrics
@@ -108,6 +109,11 @@ def test_tune_at_a_preference_minimizes_that_preferences_cost(tmp_path: Path) ->
         validation_cost(state.best_x, *TINY_VALIDATION, preference=0.9), rel=1e-12)
     with pytest.raises(ValueError, match="preference 0.9"):
         tune(tmp_path / "p.pkl", generations=2, seed=3, resume=True, **kw)
+    assert fuzzy_main(["tune", "--checkpoint", str(tmp_path / "p.pkl"), "--resume"]) == 2
+    assert "started with --preference 0.9: resume it with the same" in capsys.readouterr().err
+    assert fuzzy_main(["tune", "--checkpoint", str(tmp_path / "p.pkl"), "--resume",
+                       "--preference", "0.9", "--start", "configs/switching.yaml"]) == 2
+    assert "--start begins a new search" in capsys.readouterr().err
     with pytest.raises(ValueError, match="preference must be"):
         tune(tmp_path / "q.pkl", generations=1, preference=1.5, **kw)
 
