@@ -298,7 +298,7 @@ def load_state(path: Path, trust: bool = False) -> TuneState:
 def tune(out: str | Path, generations: int = 60, popsize: int = 16, sigma0: float = 0.15,
          seed: int = 0, train_draws: int = 96, jobs: int = 2, backend: str = "local",
          address: str | None = None, select_every: int = 5, resume: bool = False, progress: bool = True,
-         x0: np.ndarray | None = None,
+         x0: np.ndarray | None = None, start: str | Path | None = None,
          validation: tuple[Sequence[int], Sequence[str]] = (VALIDATION_SEEDS, PAPER_LOAD_FIGS),
          log: Callable[[str], None] = print,
          trust_checkpoint: bool = False,
@@ -319,8 +319,9 @@ def tune(out: str | Path, generations: int = 60, popsize: int = 16, sigma0: floa
             and of its best evaluated point; the best of these on validation is kept.
         resume: continue from ``out`` instead of starting afresh.
         progress: show a progress bar.
-        x0: start point; default the switching baseline as a table
-            (``configs/switching.yaml``).
+        x0: start point; default the switching rule of ``start`` as a table.
+        start: a switching rule's YAML (:func:`~.switching.load_switching`); default
+            ``configs/switching.yaml``.
         validation: the selection episodes, (train seeds, paper scenarios); the
             ``validation`` suite unless a test shrinks it.
         trust_checkpoint: resume from a checkpoint without a valid MAC (:func:`load_state`).
@@ -349,7 +350,7 @@ def tune(out: str | Path, generations: int = 60, popsize: int = 16, sigma0: floa
         log(f"resumed {out} at generation {state.generation}")
     else:
         if x0 is None:
-            sw = load_switching()
+            sw = load_switching(start)
             x0 = switching_start(coder, sw.m_c, sw.b_over, sw.b_under)
         opts = {"seed": seed + 1, "popsize": popsize, "bounds": [0.0, 1.0], "verbose": -9,
                 "CMA_diagonal": False}

@@ -172,17 +172,13 @@ def _tune(a: argparse.Namespace, command: str) -> int:
         raise CliError(f"--sigma0 must be in (0, 0.5], got {a.sigma0}")
     if a.preference is not None and not 0.0 <= a.preference <= 1.0:
         raise CliError(f"--preference must be in [0, 1], got {a.preference}")
-    x0 = None
     if a.start is not None:
-        from hydro_env.baselines.fuzzy_learn import TableCoder, switching_start
         from hydro_env.baselines.switching import load_switching
-        from hydro_env.params import ImpedanceParams
 
         try:
-            sw = load_switching(a.start)
+            load_switching(a.start)  # before anything is created
         except (OSError, KeyError, ValueError) as exc:
             raise CliError(f"--start: {a.start} is not a switching rule's YAML ({exc})") from None
-        x0 = switching_start(TableCoder(ImpedanceParams.default()), sw.m_c, sw.b_over, sw.b_under)
     from hydro_env.tools.executor import executor_for
 
     try:
@@ -195,7 +191,7 @@ def _tune(a: argparse.Namespace, command: str) -> int:
                       seed=a.seed, train_draws=a.train_draws, jobs=a.jobs, backend=a.backend,
                       address=a.address, select_every=a.select_every, resume=a.resume,
                       progress=not a.no_progress, trust_checkpoint=a.trust_checkpoint,
-                      preference=a.preference, x0=x0)
+                      preference=a.preference, start=a.start)
     seconds = time.time() - t0
     last = state.history[-1] if state.history else {}
     cost = ("the environment's cost" if a.preference is None
