@@ -8,21 +8,26 @@ PY     := $(VENV)/bin/python
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed-stamp
 TORCH  := torch==2.13.0
+PIP    := pip==26.3.1
+# Every version fixed (constraints.txt), so that a registry update cannot change what
+# `make test` installs; `make check-latest` sets it empty in a venv of its own.
+CONSTRAINTS := -c constraints.txt
 
-.PHONY: all venv test typecheck test-slow demo bench bench-tests train tables lint clean
+.PHONY: all venv test typecheck test-slow demo bench bench-tests train tables lint clean \
+	constraints check-latest
 
 all: test
 
-$(STAMP): pyproject.toml
+$(STAMP): pyproject.toml constraints.txt requirements-dev.txt
 	@echo "==> creating $(VENV) and installing into it (once; the first time takes several minutes of downloads)"
 	test -x $(PY) || $(PYTHON) -m venv $(VENV)
-	$(PY) -m pip install --quiet --upgrade pip
+	$(PY) -m pip install --quiet $(PIP)
 	@echo "==> 1/2: torch 2.13.0, the CPU wheel (pinned, so that no CUDA build is pulled in)"
-	$(PY) -m pip install --progress-bar on $(TORCH)
-	@echo "==> 2/2: hydro-impedance (editable) with its dependencies and the [dev,clients] extras"
-	$(PY) -m pip install --progress-bar on -e ".[dev,clients]"
+	$(PY) -m pip install --progress-bar on $(CONSTRAINTS) $(TORCH)
+	@echo "==> 2/2: hydro-impedance (editable) with the [clients] extra a user installs, and the development tools (requirements-dev.txt)"
+	$(PY) -m pip install --progress-bar on $(CONSTRAINTS) -e ".[clients]" -r requirements-dev.txt
 	@echo "==> pygame-ce again, last: morl-baselines' pygame and mo-gymnasium's pygame-ce share one folder"
-	$(PY) -m pip install --quiet --force-reinstall --no-deps pygame-ce
+	$(PY) -m pip install --quiet --force-reinstall --no-deps $(CONSTRAINTS) pygame-ce
 	@echo "==> installed: $$($(PY) -c 'import hydro_env, torch; print("hydro_env", hydro_env.__version__, "with torch", torch.__version__)')"
 	touch $(STAMP)
 
@@ -111,8 +116,24 @@ tables: $(STAMP)
 	$(BIN)/hydro-fuzzy tune --overwrite --no-progress
 	$(BIN)/hydro-fuzzy distill --no-progress
 
+## Write constraints.txt anew from what .venv holds (after `make check-latest` passed).
+constraints: $(STAMP)
+	{ sed -n '1,/^# `make check-latest`/p' constraints.txt; \
+	  $(PY) -m pip freeze --all --exclude-editable | grep -v '^hydro-impedance\|^pip==' \
+	  | sed 's/^torch==2.13.0+cpu$$/torch==2.13.0/'; } > constraints.txt.new
+	mv constraints.txt.new constraints.txt
+
+## Drift check, to run on a schedule: the newest releases of every dependency and tool in a
+## venv of their own (.venv-latest), a table of what differs from constraints.txt, then the
+## type check and the default tests there. A failure here is seen before it breaks `make test`.
+check-latest:
+	rm -rf .venv-latest
+	$(MAKE) --no-print-directory VENV=.venv-latest CONSTRAINTS= PIP=pip venv
+	.ci/compare_versions constraints.txt .venv-latest/bin/python
+	$(MAKE) --no-print-directory VENV=.venv-latest CONSTRAINTS= test
+
 lint: $(STAMP)
 	$(PY) -m ruff check .
 
 clean:
-	rm -rf $(VENV) results build *.egg-info
+	rm -rf $(VENV) .venv-latest results build *.egg-info

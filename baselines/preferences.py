@@ -103,8 +103,8 @@ def suite_per_preference(pairs: Sequence[tuple[float, float]], episodes: Sequenc
         rows = [{"scenario": sc, "seed": seed, "m_c": pairs[int(k)][0], "b_c": pairs[int(k)][1],
                  "total_cost": float(cost[i, k]), "best_fixed_cost": float(cost[i, j])}
                 for i, ((sc, seed), k) in enumerate(zip(episodes, best, strict=True))]
-        oracle = float(np.mean([r["total_cost"] for r in rows]))
-        fixed = float(np.mean([r["best_fixed_cost"] for r in rows]))
+        oracle = float(np.mean(cost[np.arange(len(rows)), best]))
+        fixed = float(np.mean(cost[:, j]))
         out.append({"preference": lam, "oracle_const": oracle, "best_fixed": fixed,
                     "ratio": oracle / fixed, "episodes": rows})
     return out
