@@ -5,6 +5,7 @@ from __future__ import annotations
 from pathlib import Path
 
 import numpy as np
+import proc_work
 import pytest
 
 from hydro_env import METRIC_NAMES, RewardWeights, episode_metrics, run_scenario, simulate_open_loop
@@ -122,20 +123,12 @@ def test_steady_start_has_no_transient() -> None:
                         "velocity": {"kind": "constant", "value": 0.02}, "load": {"value": -1.0}})
 
 
-def _cpu_seconds(pid: int) -> float:
-    """User + system CPU time of a running process so far (Linux /proc)."""
-    import os
-
-    fields = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()
-    return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
-
-
+@pytest.mark.skipif(not proc_work.AVAILABLE, reason="reads the CPU time in /proc")
 def test_ctrl_c_stops_a_long_run_within_a_second() -> None:
     """A half-hour episode in a subprocess: SIGINT while the compiled loop runs ends the
     process within 1 s of its own CPU time (the loop runs in chunks of about 10 ms). CPU
     time, not wall time: on a loaded machine the process may wait for a core, which is no
     delay of its own."""
-    import os
     import signal
     import subprocess
     import sys
@@ -153,13 +146,7 @@ def test_ctrl_c_stops_a_long_run_within_a_second() -> None:
                             stderr=subprocess.DEVNULL, text=True, cwd=root)
     assert proc.stdout is not None and proc.stdout.readline().strip() == "running"
     time.sleep(0.3)  # the run takes about a second
-    at_signal = _cpu_seconds(proc.pid)
-    proc.send_signal(signal.SIGINT)
-    t0 = time.perf_counter()
-    _, status, usage = os.wait4(proc.pid, 0)
-    proc.returncode = os.waitstatus_to_exitcode(status)
-    assert time.perf_counter() - t0 < 30
-    after = usage.ru_utime + usage.ru_stime - at_signal
+    _, after, _ = proc_work.signal_and_reap(proc, signal.SIGINT)
     print(f"CPU time from SIGINT to exit: {after:.3f} s")
     assert after < 1.0
     assert "finished" not in proc.stdout.read()
