@@ -37,15 +37,16 @@ _register(
     # None on purpose: episodes end with their scenario (floor(duration/agent_dt) steps),
     # so the environment truncates itself; a fixed TimeLimit would cut other scenarios.
     max_episode_steps=None,
-    # the defaults, written in EnvConfig only; spec.kwargs shows them, and gym.make's
-    # keywords replace its fields (gym.make(ENV_ID, config=EnvConfig(...)) a whole one)
-    kwargs={"config": EnvConfig()},
+    # the defaults, written in EnvConfig only, as plain values (EnvConfig.plain), so that the
+    # spec round-trips through EnvSpec.to_json / from_json; spec.kwargs shows them, and
+    # gym.make's keywords replace its fields (config=EnvConfig(...) or a mapping: a whole one)
+    kwargs={"config": EnvConfig().plain()},
 )
 
 #: The multi-objective version (MO-Gymnasium's convention: vector reward, reward_space).
 MO_ENV_ID = "mo-hydro-impedance-v1"
 _register(id=MO_ENV_ID, entry_point="hydro_env.mo_env:HydroImpedanceMOEnv",
-          max_episode_steps=None, kwargs={"config": EnvConfig()})
+          max_episode_steps=None, kwargs={"config": EnvConfig().plain()})
 
 __all__ = [
     "ACTION_RANGES", "CONSTRAINT_BUDGETS", "ActionMap", "ENV_ID", "EnvConfig", "MO_ENV_ID",

@@ -24,7 +24,7 @@ import numpy as np
 from . import _kernel
 from ._layout import ACCUM, BLOCK, ENV, INFO_START, N_BLOCK, N_TR, RESULT, R
 from .action import ActionMap
-from .config import PREFERENCE_DRAW, EnvConfig, is_preference, preference_of, weights_of
+from .config import PREFERENCE_DRAW, ConfigLike, EnvConfig, is_preference, preference_of, weights_of
 from .episode import (
     draw_sensor_errors,
     episode_sensors,
@@ -112,7 +112,7 @@ class BatchCore:
     (m_c, b_c) at every 1 ms tick inside the compiled loop and the action is ignored.
     """
 
-    def __init__(self, num_envs: int, *, config: EnvConfig | None = None, **overrides: Any) -> None:
+    def __init__(self, num_envs: int, *, config: ConfigLike = None, **overrides: Any) -> None:
         cfg = EnvConfig.make(config, **overrides)
         self.config = cfg
         self.observation = check_observation(cfg.observation)

@@ -12,21 +12,26 @@ Example:
     >>> cfg = hydro_env.EnvConfig(scenario="paper_fig11", agent_dt=0.001)
     >>> env = gym.make("HydroImpedance-v1", config=cfg)          # the same as
     >>> env = gym.make("HydroImpedance-v1", scenario="paper_fig11", agent_dt=0.001)
+    >>> env = gym.make("HydroImpedance-v1", config={"scenario": "paper_fig11", "agent_dt": 0.001})
+
+The registration holds :meth:`EnvConfig.plain` of the defaults, plain values only, so that
+``EnvSpec.from_json(gym.spec("HydroImpedance-v1").to_json())`` makes the same environment.
 """
 
 from __future__ import annotations
 
 import dataclasses
 import math
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, TypeAlias, Union
 
 import numpy as np
 
 from .metrics import REWARD_FORMS, RewardWeights, preference_of, weights_of
 
-__all__ = ["EnvConfig", "PREFERENCE_DRAW", "is_preference", "preference_of", "weights_of"]
+__all__ = ["ConfigLike", "EnvConfig", "PREFERENCE_DRAW", "is_preference", "preference_of", "weights_of"]
 
 if TYPE_CHECKING:
     from .action import ActionMap
@@ -141,17 +146,64 @@ class EnvConfig:
         self.weights()  # the weights' own checks (types, bounds)
 
     @classmethod
-    def make(cls, config: EnvConfig | None = None, **overrides: Any) -> EnvConfig:
-        """``config`` (default ``EnvConfig()``) with ``overrides`` of its fields; an unknown
-        name is a ``TypeError`` naming it, as a misspelled keyword argument is."""
-        base = cls() if config is None else config
-        if not isinstance(base, cls):
-            raise TypeError(f"config must be an EnvConfig, got {type(base).__name__}")
-        unknown = sorted(set(overrides) - set(cls.names()))
-        if unknown:
-            raise TypeError(f"unexpected keyword argument(s) {unknown}; the environment takes "
-                            f"{', '.join(cls.names())}")
+    def make(cls, config: EnvConfig | Mapping[str, Any] | None = None, **overrides: Any
+             ) -> EnvConfig:
+        """``config`` (default ``EnvConfig()``; a mapping of fields is read by
+        :meth:`from_mapping`) with ``overrides`` of its fields; an unknown name is a
+        ``TypeError`` naming it, as a misspelled keyword argument is."""
+        if config is None:
+            base = cls()
+        elif isinstance(config, cls):
+            base = config
+        elif isinstance(config, Mapping):
+            base = cls.from_mapping(config)
+        else:
+            raise TypeError(f"config must be an EnvConfig, a mapping of its fields or None, got "
+                            f"{type(config).__name__}")
+        cls._check_names(overrides, "keyword argument(s)")
         return dataclasses.replace(base, **overrides) if overrides else base
+
+    @classmethod
+    def _check_names(cls, names: Mapping[str, Any], what: str) -> None:
+        unknown = sorted(set(names) - set(cls.names()))
+        if unknown:
+            raise TypeError(f"unexpected {what} {unknown}; the environment takes "
+                            f"{', '.join(cls.names())}")
+
+    @classmethod
+    def from_mapping(cls, values: Mapping[str, Any]) -> EnvConfig:
+        """The config of ``values``, a mapping of some of its fields (the others keep their
+        defaults), as :meth:`plain` writes it or as JSON and YAML read it. An unknown key is a
+        ``TypeError`` naming it; ``impedance_params`` may be a mapping of
+        :class:`~hydro_env.params.ImpedanceParams` fields over their defaults."""
+        cls._check_names(values, "config key(s)")
+        fields = dict(values)
+        imp = fields.get("impedance_params")
+        if isinstance(imp, Mapping):
+            from .params import ImpedanceParams
+
+            fields["impedance_params"] = ImpedanceParams.default().replace(**imp)
+        return cls(**fields)
+
+    def plain(self) -> dict[str, Any]:
+        """The fields as plain values (strings, numbers, booleans, None, and a mapping for
+        ``impedance_params``), which JSON and YAML write and :meth:`from_mapping` reads back
+        to an equal config. A field that holds an object without a plain form (a
+        ``Scenario``, an ``ActionMap``, an in-loop table) is a ``TypeError`` naming it."""
+        out: dict[str, Any] = {}
+        for name in self.names():
+            value = getattr(self, name)
+            if isinstance(value, Path):
+                value = str(value)
+            elif name == "impedance_params" and value is not None:
+                value = {f.name: float(getattr(value, f.name)) for f in dataclasses.fields(value)}
+            elif isinstance(value, (np.bool_, np.integer, np.floating)):
+                value = value.item()
+            if not (value is None or isinstance(value, (str, bool, int, float, dict))):
+                raise TypeError(f"config field {name} holds a {type(value).__name__}, which has "
+                                f"no plain form; give it by name or as a file")
+            out[name] = value
+        return out
 
     @classmethod
     def slots(cls) -> tuple[str, ...]:
@@ -182,3 +234,8 @@ class EnvConfig:
         """The per-tick cost's :class:`~hydro_env.metrics.RewardWeights`."""
         w_v, w_F = self.velocity_force_weights()
         return RewardWeights(w_v=w_v, w_F=w_F, w_a=self.w_a, bounded=self.reward == "bounded")
+
+
+#: What the environments' ``config=`` takes: an EnvConfig, a mapping of some of its fields
+#: (:meth:`EnvConfig.from_mapping`), or None for the defaults.
+ConfigLike: TypeAlias = Union[EnvConfig, Mapping[str, Any], None]  # noqa: UP007 - a runtime alias

@@ -14,7 +14,7 @@ from gymnasium.vector.utils import batch_space
 
 from ._layout import N_OBS, TRACE_NAMES, C, E, R
 from .batch import INFO_COLUMNS, BatchCore
-from .config import EnvConfig
+from .config import ConfigLike, EnvConfig
 from .features import OBSERVATIONS, obs_bounds, obs_names
 from .formulas import floored_half_width
 from .metrics import METRIC_NAMES, EpisodeMetrics
@@ -252,7 +252,7 @@ class HydroImpedanceEnv(gym.Env[np.ndarray, np.ndarray]):
 
     metadata = {"render_modes": ["human", "rgb_array"], "render_fps": 10}
 
-    def __init__(self, *, config: EnvConfig | None = None, render_mode: str | None = None,
+    def __init__(self, *, config: ConfigLike = None, render_mode: str | None = None,
                  **overrides: Any) -> None:
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
             raise ValueError(f"render_mode must be one of {self.metadata['render_modes']} or None, "
@@ -452,7 +452,7 @@ class HydroImpedanceVectorEnv(VectorEnv):
     #: the autoreset modes offered
     AUTORESET_MODES = (AutoresetMode.NEXT_STEP, AutoresetMode.SAME_STEP)
 
-    def __init__(self, num_envs: int = 1, *, config: EnvConfig | None = None,
+    def __init__(self, num_envs: int = 1, *, config: ConfigLike = None,
                  render_mode: str | None = None,
                  autoreset_mode: str | AutoresetMode = AutoresetMode.NEXT_STEP,
                  **overrides: Any) -> None:

@@ -14,7 +14,7 @@ from typing import Any
 import numpy as np
 from gymnasium import spaces
 
-from .config import EnvConfig
+from .config import ConfigLike, EnvConfig
 from .env import HydroImpedanceEnv
 from .metrics import RewardWeights
 
@@ -56,7 +56,7 @@ class HydroImpedanceMOEnv(HydroImpedanceEnv):
     - v1: first version, on ``HydroImpedance-v1``.
     """
 
-    def __init__(self, *, config: EnvConfig | None = None, render_mode: str | None = None,
+    def __init__(self, *, config: ConfigLike = None, render_mode: str | None = None,
                  **overrides: Any) -> None:
         taken = sorted({"w_v", "w_F", "preference"} & set(overrides))
         if taken:

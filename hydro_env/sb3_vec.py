@@ -13,7 +13,7 @@ from stable_baselines3.common.vec_env.base_vec_env import VecEnv, VecEnvIndices,
 
 from ._layout import R
 from .batch import BatchCore
-from .config import EnvConfig
+from .config import ConfigLike
 from .env import action_space, observation_space
 
 
@@ -35,7 +35,7 @@ class HydroImpedanceSB3VecEnv(VecEnv):
     (without ``render_mode``).
     """
 
-    def __init__(self, n_envs: int = 1, *, config: EnvConfig | None = None,
+    def __init__(self, n_envs: int = 1, *, config: ConfigLike = None,
                  render_mode: str | None = None, **overrides: Any) -> None:
         if render_mode is not None:
             raise ValueError("HydroImpedanceSB3VecEnv does not render; use HydroImpedanceEnv")
@@ -134,7 +134,7 @@ class HydroImpedanceSB3VecEnv(VecEnv):
 
 
 def make_sb3_vec_env(n_envs: int = 1, seed: int | None = None, *,
-                     config: EnvConfig | None = None, **overrides: Any) -> HydroImpedanceSB3VecEnv:
+                     config: ConfigLike = None, **overrides: Any) -> HydroImpedanceSB3VecEnv:
     """An SB3 ``VecEnv`` of ``n_envs`` actuators on the batched compiled core.
 
     Args:

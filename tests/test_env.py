@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import pickle
 import subprocess
@@ -12,6 +13,7 @@ from typing import Any
 
 import gymnasium as gym
 import numpy as np
+import proc_work
 import pytest
 from gymnasium.utils.env_checker import check_env
 from stable_baselines3.common.env_checker import check_env as sb3_check_env
@@ -432,7 +434,8 @@ def test_the_config_alone_makes_the_registered_env_and_length_is_known_before_re
     adapter) gives the episodes ``gym.make`` gives with no argument, and keywords replace
     a config's fields, under ``gym.make`` too."""
     spec = gym.spec("HydroImpedance-v1")
-    assert spec.kwargs == {"config": EnvConfig()}
+    assert spec.kwargs == {"config": EnvConfig().plain()}
+    assert EnvConfig.from_mapping(spec.kwargs["config"]) == EnvConfig()
     assert set(EnvConfig.names()) >= {"scenario", "agent_dt", "w_v", "observation"}
 
     def episode(env: Any) -> list[float]:
@@ -469,8 +472,70 @@ def test_the_config_alone_makes_the_registered_env_and_length_is_known_before_re
     assert gym.make("HydroImpedance-v1").unwrapped.max_episode_steps == 1000  # train: 10 s
     with pytest.raises(TypeError, match="agent_dtt"):
         gym.make("HydroImpedance-v1", agent_dtt=0.01)
-    with pytest.raises(TypeError, match="config must be an EnvConfig"):
-        HydroImpedanceEnv(config={"agent_dt": 0.01})  # type: ignore[arg-type]
+    with pytest.raises(TypeError, match="config must be an EnvConfig, a mapping"):
+        HydroImpedanceEnv(config=[("agent_dt", 0.01)])  # type: ignore[arg-type]
+
+
+def _seeded_episode(env: Any, steps: int = 120) -> list[float]:
+    """Observations and rewards of ``steps`` steps of fixed actions, from reset(seed=11)."""
+    obs, _ = env.reset(seed=11)
+    out = list(obs)
+    for k in range(steps):
+        obs, reward, terminated, truncated, _ = env.step(
+            np.array([np.sin(k / 7), -0.3], dtype=np.float32))
+        out += [*obs, *np.ravel(reward), terminated, truncated]  # the MO env's is a vector
+    return out
+
+
+@pytest.mark.parametrize("env_id", ["HydroImpedance-v1", "mo-hydro-impedance-v1"])
+def test_the_registered_spec_round_trips_through_json(env_id: str) -> None:
+    """Registration holds plain values: ``EnvSpec.from_json(spec.to_json())`` makes an env
+    equal step for step to ``gym.make(env_id)`` (the vector reward of the MO env too)."""
+    from gymnasium.envs.registration import EnvSpec
+
+    spec = gym.spec(env_id)
+    again = EnvSpec.from_json(spec.to_json())
+    if env_id.startswith("mo-"):  # MO-Gymnasium's mo.make leaves the passive checker out
+        spec, again = (dataclasses.replace(s, disable_env_checker=True) for s in (spec, again))
+    assert again.kwargs == spec.kwargs
+    made = _seeded_episode(gym.make(spec))
+    assert _seeded_episode(gym.make(again)) == made
+    # the spec of a made env (gym.make's own kwargs merged in) round-trips too
+    env = gym.make(spec, scenario="paper_fig11", agent_dt=0.02)
+    assert env.spec is not None
+    assert (_seeded_episode(gym.make(EnvSpec.from_json(env.spec.to_json())), 30)
+            == _seeded_episode(env, 30))
+
+
+def test_config_takes_a_mapping_of_its_fields() -> None:
+    """``config=`` takes a mapping of some fields (the rest default), as JSON or YAML give it:
+    the same env as the EnvConfig; ``impedance_params`` as a mapping over its defaults; an
+    unknown key is a TypeError naming it; ``plain`` and ``from_mapping`` invert each other."""
+    from hydro_env import ImpedanceParams
+
+    cfg = EnvConfig(scenario="paper_fig11", agent_dt=0.02, preference=0.75)
+    as_map = {"scenario": "paper_fig11", "agent_dt": 0.02, "preference": 0.75}
+    assert gym.make("HydroImpedance-v1", config=as_map).unwrapped.config == cfg
+    assert (_seeded_episode(gym.make("HydroImpedance-v1", config=as_map), 40)
+            == _seeded_episode(gym.make("HydroImpedance-v1", config=cfg), 40))
+    vec = HydroImpedanceVectorEnv(2, config=as_map)
+    assert vec.core.config == cfg
+    # keywords still replace the mapping's fields
+    assert gym.make("HydroImpedance-v1", config=as_map, agent_dt=0.01).unwrapped.config.agent_dt == 0.01
+    wide = ImpedanceParams.default().replace(delta_frac=0.2)
+    custom = EnvConfig(impedance_params=wide, reward="quadratic")
+    assert EnvConfig.from_mapping(custom.plain()) == custom
+    assert custom.plain()["impedance_params"]["delta_frac"] == 0.2
+    assert EnvConfig.from_mapping({"impedance_params": {"delta_frac": 0.2},
+                                   "reward": "quadratic"}) == custom
+    with pytest.raises(TypeError, match=r"config key\(s\) \['agent_dtt'\]"):
+        gym.make("HydroImpedance-v1", config={"agent_dtt": 0.01})
+    with pytest.raises(ValueError, match="agent_dt must be"):
+        gym.make("HydroImpedance-v1", config={"agent_dt": -1.0})
+    with pytest.raises(ValueError, match="delta_fracc"):
+        EnvConfig.from_mapping({"impedance_params": {"delta_fracc": 0.2}})
+    with pytest.raises(TypeError, match="scenario holds a Scenario"):
+        EnvConfig(scenario=hydro_env.load_scenario("paper_fig11")).plain()
 
 
 def test_pickle_roundtrip_continues_identically() -> None:
@@ -508,8 +573,10 @@ def test_an_agent_step_longer_than_the_episode_is_refused() -> None:
         env.reset(seed=0)
 
 
-def test_ctrl_c_stops_a_stepping_env_within_a_second() -> None:
-    """A subprocess stepping the env without end: SIGINT ends it within 1 s."""
+@pytest.mark.skipif(not proc_work.AVAILABLE, reason="reads the CPU time in /proc")
+def test_ctrl_c_stops_a_stepping_env_within_a_second_of_work() -> None:
+    """A subprocess stepping the env without end: SIGINT ends it within 1 s of its own CPU
+    time (proc_work: a loaded machine stretches wall time, not work)."""
     import signal
     import time
 
@@ -523,10 +590,10 @@ def test_ctrl_c_stops_a_stepping_env_within_a_second() -> None:
                             stderr=subprocess.DEVNULL, text=True)
     assert proc.stdout is not None and proc.stdout.readline().strip() == "running"
     time.sleep(0.5)
-    proc.send_signal(signal.SIGINT)
-    t0 = time.perf_counter()
-    proc.wait(timeout=30)
-    assert time.perf_counter() - t0 < 1.0
+    code_, after, _ = proc_work.signal_and_reap(proc, signal.SIGINT)
+    print(f"CPU time from SIGINT to exit: {after:.3f} s")
+    assert code_ in (1, -signal.SIGINT)  # KeyboardInterrupt
+    assert after < 1.0
 
 
 def test_numpy_integer_seeds_and_non_real_actions() -> None:
