@@ -5,6 +5,7 @@ actuator with an extended disturbance observer" (FITEE 2019): plant, sensors,
 EDOBC inner loop and impedance rule. See README.md and docs/ (docs/env.md for the environment).
 """
 
+from ._startup import announce_compilation as _announce_compilation
 from ._startup import deferred_sigint as _deferred_sigint
 
 # a Ctrl-C while the compiled dependencies load is acted on after them (hydro_env._startup)
@@ -27,6 +28,8 @@ with _deferred_sigint():
     from .scenario import Scenario, builtin_scenarios, load_scenario, parse_scenario
     from .sim import ScenarioResult, run_scenario, simulate_open_loop
     from .yaml_files import config_dir
+
+_announce_compilation()  # a cold first use says that it compiles, once (hydro_env._startup)
 
 #: The environment's id (its Version History: HydroImpedanceEnv's docstring).
 ENV_ID = "HydroImpedance-v1"

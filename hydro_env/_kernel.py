@@ -49,6 +49,12 @@ from ._layout import (
 from .formulas import band_half_width, band_violation, floored_half_width, load_force
 
 _jit = nb.njit(cache=True, fastmath=False, error_model="numpy")
+# The closed loop's entry points take a trailing ``fuzzy`` argument: True for blocks with an
+# in-loop fuzzy table, left out otherwise. Left out, its type is numba's "omitted None", on
+# which numba prunes ``if fuzzy is None`` branches before type inference, so the table's code
+# (a quarter of the closed loop's compile time) is compiled only by the envs that use it.
+# Each function passes it on by branching, never as a variable, so that every call without a
+# table, from Python or from another kernel function, shares one compiled variant.
 _inline = nb.njit(cache=True, fastmath=False, error_model="numpy", inline="always")
 
 # =============================================================================== plant
@@ -416,7 +422,7 @@ def record(row, t, x, p, y, cmd):  # noqa: ANN001, ANN201
 
 
 @_jit
-def closed_loop(s, noise, n_ticks, m_c, b_c, trace):  # noqa: ANN001, ANN201
+def closed_loop(s, noise, n_ticks, m_c, b_c, trace, fuzzy=None):  # noqa: ANN001, ANN201
     """Advance one actuator's block ``s`` by ``n_ticks`` control ticks.
 
     Mirror of :func:`hydro_env.reference.run_reference`, tick by tick: sensors, the
@@ -429,6 +435,9 @@ def closed_loop(s, noise, n_ticks, m_c, b_c, trace):  # noqa: ANN001, ANN201
         m_c, b_c: impedance parameters held over the call; ignored when the block's
             ``use_fz`` is set (its packed fuzzy scheduler decides at every tick).
         trace: output, one row of ``_layout.TRACE`` channels per tick.
+        fuzzy: True for a block with an in-loop fuzzy table (``use_fz``); left out
+            otherwise. Left out, numba prunes the table's code before it compiles
+            (the note at the top of this module), and a block with ``use_fz`` set is an error.
 
     Returns:
         FLAG_OK, FLAG_STOP (an end stop was touched) or FLAG_NONPHYSICAL.
@@ -450,6 +459,8 @@ def closed_loop(s, noise, n_ticks, m_c, b_c, trace):  # noqa: ANN001, ANN201
         d = profile_eval(dist, t)[0]
         F_Ld = nominal_load_force(v_cmd, g[G.b2_nominal], g[G.f_ld_max])
         if use_fz:
+            if fuzzy is None:
+                raise ValueError("a block with an in-loop fuzzy table needs fuzzy=True")
             m_c, b_c = _fuzzy.decide(fz, v_cmd, y[4] - F_Ld, y[5], scratch)
         ebar, ebar_dot = c[C.ebar], 0.0
         if impedance:  # 2. the impedance rule
@@ -673,7 +684,7 @@ def finish_step(s, trace, done, flag, da2):  # noqa: ANN001, ANN201
 
 
 @_jit
-def env_step(s, noise, j, n_ticks, a0, a1, trace):  # noqa: ANN001, ANN201
+def env_step(s, noise, j, n_ticks, a0, a1, trace, fuzzy=None):  # noqa: ANN001, ANN201
     """One environment step on block ``s``: map the action, run ``n_ticks`` ticks, score, observe.
 
     Rows ``j .. j + n_ticks - 1`` of ``noise`` are used. Writes the observation, the
@@ -683,24 +694,35 @@ def env_step(s, noise, j, n_ticks, a0, a1, trace):  # noqa: ANN001, ANN201
     """
     m_c, b_c, da2 = begin_step(s, a0, a1)
     tick0 = s[B0.c + C.tick]
-    flag = closed_loop(s, noise[j:j + n_ticks], n_ticks, m_c, b_c, trace)
+    if fuzzy is None:
+        flag = closed_loop(s, noise[j:j + n_ticks], n_ticks, m_c, b_c, trace)
+    else:
+        flag = closed_loop(s, noise[j:j + n_ticks], n_ticks, m_c, b_c, trace, True)
     finish_step(s, trace, int(s[B0.c + C.tick] - tick0), flag, da2)
 
 
 @nb.njit(cache=True, parallel=True)
-def env_step_blocks(S, NOISE, NIDX, n_ticks, ACT, TRACE, ACTIVE):  # noqa: ANN001, ANN201
+def env_step_blocks(S, NOISE, NIDX, n_ticks, ACT, TRACE, ACTIVE, fuzzy=None):  # noqa: ANN001, ANN201
     """:func:`env_step` for every active environment of a batch, in parallel."""
-    for k in nb.prange(S.shape[0]):
-        if ACTIVE[k]:
-            env_step(S[k], NOISE[k], NIDX[k], n_ticks, ACT[k, 0], ACT[k, 1], TRACE[k])
+    if fuzzy is None:
+        for k in nb.prange(S.shape[0]):
+            if ACTIVE[k]:
+                env_step(S[k], NOISE[k], NIDX[k], n_ticks, ACT[k, 0], ACT[k, 1], TRACE[k])
+    else:
+        for k in nb.prange(S.shape[0]):
+            if ACTIVE[k]:
+                env_step(S[k], NOISE[k], NIDX[k], n_ticks, ACT[k, 0], ACT[k, 1], TRACE[k], True)
 
 
 @_jit
-def env_step_blocks_serial(S, NOISE, NIDX, n_ticks, ACT, TRACE, ACTIVE):  # noqa: ANN001, ANN201
+def env_step_blocks_serial(S, NOISE, NIDX, n_ticks, ACT, TRACE, ACTIVE, fuzzy=None):  # noqa: ANN001, ANN201
     """:func:`env_step_blocks` in one thread (small batches)."""
     for k in range(S.shape[0]):
         if ACTIVE[k]:
-            env_step(S[k], NOISE[k], NIDX[k], n_ticks, ACT[k, 0], ACT[k, 1], TRACE[k])
+            if fuzzy is None:
+                env_step(S[k], NOISE[k], NIDX[k], n_ticks, ACT[k, 0], ACT[k, 1], TRACE[k])
+            else:
+                env_step(S[k], NOISE[k], NIDX[k], n_ticks, ACT[k, 0], ACT[k, 1], TRACE[k], True)
 
 
 # =============================================================================== lanes
@@ -1053,7 +1075,7 @@ def _block_slots(W, block, first_row, part, n, l):  # noqa: ANN001, ANN201
 
 
 @_jit
-def closed_loop_lanes(S, rows, NOISE, NIDX, n_ticks, MB, TRACE, W, flags, done):  # noqa: ANN001, ANN201
+def closed_loop_lanes(S, rows, NOISE, NIDX, n_ticks, MB, TRACE, W, flags, done, fuzzy=None):  # noqa: ANN001, ANN201
     """:func:`closed_loop` on up to LANES blocks in lock-step: ``S[rows[l]]`` is lane l
     (``rows[l]`` < 0: an empty lane, which computes a copy of lane 0 and is never written).
 
@@ -1105,6 +1127,8 @@ def closed_loop_lanes(S, rows, NOISE, NIDX, n_ticks, MB, TRACE, W, flags, done):
             k = rows[l] if rows[l] >= 0 else first
             b = S[k]
             if b[B0.use_fz] > 0.5:
+                if fuzzy is None:
+                    raise ValueError("a block with an in-loop fuzzy table needs fuzzy=True")
                 W[W_MC * LANES + l], W[W_BC * LANES + l] = _fuzzy.decide(
                     b[B0.fz:B1.fz], W[W_VCMD * LANES + l],
                     W[(W_Y + 4) * LANES + l] - W[W_FLD * LANES + l], W[(W_Y + 5) * LANES + l],
@@ -1169,7 +1193,7 @@ def _record_lane(row, W, l):  # noqa: ANN001, ANN201
 
 
 @_jit
-def env_step_lanes(S, rows, NOISE, NIDX, n_ticks, ACT, TRACE):  # noqa: ANN001, ANN201
+def env_step_lanes(S, rows, NOISE, NIDX, n_ticks, ACT, TRACE, fuzzy=None):  # noqa: ANN001, ANN201
     """:func:`env_step` on up to LANES blocks in lock-step (``rows`` as in
     :func:`closed_loop_lanes`); each block ends as :func:`env_step` leaves it, bit for bit."""
     W = np.zeros(W_LEN)
@@ -1181,7 +1205,10 @@ def env_step_lanes(S, rows, NOISE, NIDX, n_ticks, ACT, TRACE):  # noqa: ANN001, 
         k = rows[l]
         if k >= 0:
             MB[l, 0], MB[l, 1], da2[l] = begin_step(S[k], ACT[k, 0], ACT[k, 1])
-    closed_loop_lanes(S, rows, NOISE, NIDX, n_ticks, MB, TRACE, W, flags, done)
+    if fuzzy is None:
+        closed_loop_lanes(S, rows, NOISE, NIDX, n_ticks, MB, TRACE, W, flags, done)
+    else:
+        closed_loop_lanes(S, rows, NOISE, NIDX, n_ticks, MB, TRACE, W, flags, done, True)
     for l in range(LANES):
         k = rows[l]
         if k >= 0:
@@ -1224,36 +1251,49 @@ SCALAR_GROUP_MAX = 3
 
 
 @_jit
-def step_group(S, rows, NOISE, NIDX, n_ticks, ACT, TRACE):  # noqa: ANN001, ANN201
+def step_group(S, rows, NOISE, NIDX, n_ticks, ACT, TRACE, fuzzy=None):  # noqa: ANN001, ANN201
     """One group of :func:`lane_rows`: in lanes, or one by one if it is nearly empty (the
     same results either way)."""
     running = 0
     for l in range(LANES):
         running += rows[l] >= 0
     if running > SCALAR_GROUP_MAX:
-        env_step_lanes(S, rows, NOISE, NIDX, n_ticks, ACT, TRACE)
+        if fuzzy is None:
+            env_step_lanes(S, rows, NOISE, NIDX, n_ticks, ACT, TRACE)
+        else:
+            env_step_lanes(S, rows, NOISE, NIDX, n_ticks, ACT, TRACE, True)
         return
     for l in range(LANES):
         k = rows[l]
         if k >= 0:
-            env_step(S[k], NOISE[k], NIDX[k], n_ticks, ACT[k, 0], ACT[k, 1], TRACE[k])
+            if fuzzy is None:
+                env_step(S[k], NOISE[k], NIDX[k], n_ticks, ACT[k, 0], ACT[k, 1], TRACE[k])
+            else:
+                env_step(S[k], NOISE[k], NIDX[k], n_ticks, ACT[k, 0], ACT[k, 1], TRACE[k], True)
 
 
 @nb.njit(cache=True, parallel=True)
-def env_step_blocks_lanes(S, NOISE, NIDX, n_ticks, ACT, TRACE, ACTIVE):  # noqa: ANN001, ANN201
+def env_step_blocks_lanes(S, NOISE, NIDX, n_ticks, ACT, TRACE, ACTIVE, fuzzy=None):  # noqa: ANN001, ANN201
     """:func:`env_step_blocks` in lanes: the active environments in groups of LANES, the
     groups in parallel threads."""
     rows = lane_rows(S, ACTIVE)
-    for g in nb.prange(rows.shape[0]):
-        step_group(S, rows[g], NOISE, NIDX, n_ticks, ACT, TRACE)
+    if fuzzy is None:
+        for g in nb.prange(rows.shape[0]):
+            step_group(S, rows[g], NOISE, NIDX, n_ticks, ACT, TRACE)
+    else:
+        for g in nb.prange(rows.shape[0]):
+            step_group(S, rows[g], NOISE, NIDX, n_ticks, ACT, TRACE, True)
 
 
 @_jit
-def env_step_blocks_lanes_serial(S, NOISE, NIDX, n_ticks, ACT, TRACE, ACTIVE):  # noqa: ANN001, ANN201
+def env_step_blocks_lanes_serial(S, NOISE, NIDX, n_ticks, ACT, TRACE, ACTIVE, fuzzy=None):  # noqa: ANN001, ANN201
     """:func:`env_step_blocks_lanes` in one thread."""
     rows = lane_rows(S, ACTIVE)
     for g in range(rows.shape[0]):
-        step_group(S, rows[g], NOISE, NIDX, n_ticks, ACT, TRACE)
+        if fuzzy is None:
+            step_group(S, rows[g], NOISE, NIDX, n_ticks, ACT, TRACE)
+        else:
+            step_group(S, rows[g], NOISE, NIDX, n_ticks, ACT, TRACE, True)
 
 
 # =============================================================================== cache key

@@ -44,3 +44,57 @@ def deferred_sigint() -> Iterator[None]:
             raise KeyboardInterrupt
         print("hydro-impedance: interrupted while starting", file=sys.stderr, flush=True)
         os._exit(130)
+
+
+#: what the first compilation of each part costs, as measured cold on a quiet 2-core
+#: machine (docs/speed.md, "First use"); said once, when numba starts compiling it
+COMPILE_NOTICE = ("hydro-impedance: compiling the simulator for this machine (numba), once: "
+                  "about 10 s for the environment and 20 s more for the batched vector env on "
+                  "a quiet 2-core machine; later runs load it from {cache}")
+#: set to 1 to keep the notice quiet
+QUIET_VARIABLE = "HYDRO_IMPEDANCE_QUIET_COMPILE"
+
+#: the modules of the compiled simulator (the baselines' own compiled helpers are quick)
+SIMULATOR_MODULES = ("hydro_env._kernel", "hydro_env._fuzzy", "hydro_env.formulas")
+
+_announced: list[bool] = []
+
+
+def announce_compilation() -> None:
+    """Print :data:`COMPILE_NOTICE` to stderr the first time numba compiles a function of
+    this package in this process (numba's ``numba:compile`` event fires only for a real
+    compilation, not for a function loaded from its on-disk cache), so that a cold first
+    use says what it is doing instead of a silent minute. Installed once, at import."""
+    if _announced:
+        return
+    _announced.append(True)
+    from numba.core import event
+
+    class _Notice(event.Listener):
+        said = False
+
+        def on_start(self, ev: event.Event) -> None:
+            if self.said or os.environ.get(QUIET_VARIABLE) == "1":
+                return
+            disp = (ev.data or {}).get("dispatcher")
+            module = getattr(getattr(disp, "py_func", None), "__module__", "") or ""
+            if module not in SIMULATOR_MODULES:
+                return
+            self.said = True
+            cache = getattr(getattr(disp, "_cache", None), "cache_path", None)
+            where = cache if cache else "numba's cache (NUMBA_CACHE_DIR)"
+            print(COMPILE_NOTICE.format(cache=where), file=sys.stderr, flush=True)
+
+        def on_end(self, ev: event.Event) -> None:
+            pass
+
+    event.register("numba:compile", _Notice())
+
+
+def moved_command(old: str, new: str) -> None:
+    """What a library module run as a command (``python -m OLD``, a command it was in an
+    earlier checkout) says: where the command is now, on stderr, and exit 2, rather than
+    doing nothing with exit 0."""
+    print(f"hydro-impedance: 'python -m {old}' is not a command (any more); run "
+          f"'python -m {new}' (docs/changes.md lists what moved)", file=sys.stderr, flush=True)
+    raise SystemExit(2)

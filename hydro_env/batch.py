@@ -336,7 +336,10 @@ class BatchCore:
         serial, parallel, parallel_min = KERNELS[self.kernel]
         # small batches do not pay for waking the thread pool
         step = parallel if self.num_envs >= parallel_min else serial
-        step(self.S, self.NOISE, self.NIDX, self.n_ticks, actions, self.TRACE, active)
+        if self.inner_scheduler is None:  # the in-loop table's code is not compiled in
+            step(self.S, self.NOISE, self.NIDX, self.n_ticks, actions, self.TRACE, active)
+        else:
+            step(self.S, self.NOISE, self.NIDX, self.n_ticks, actions, self.TRACE, active, True)
         self.NIDX[active] += self.n_ticks
 
     def step_one(self, a0: float, a1: float) -> list[float]:
@@ -352,7 +355,10 @@ class BatchCore:
             if self.noisy[0]:
                 self.draw_noise(0, self.rng(0))
             j = 0
-        _env_step(self._s0, self._noise0, j, n, a0, a1, self._trace0)
+        if self.inner_scheduler is None:  # the in-loop table's code is not compiled in
+            _env_step(self._s0, self._noise0, j, n, a0, a1, self._trace0)
+        else:
+            _env_step(self._s0, self._noise0, j, n, a0, a1, self._trace0, True)
         self._j0 = j + n
         return self._res0.tolist()
 

@@ -23,6 +23,7 @@ from . import _fuzzy, _kernel
 from ._layout import (
     BLOCK,
     CONTROLLER,
+    FLAG_NONPHYSICAL,
     FZ_LEN,
     GAINS,
     N_BLOCK,
@@ -332,7 +333,7 @@ def run_fast(ep: Episode, schedule: Schedule, impedance: bool = True) -> tuple[n
     n = ep.n_ticks
     trace = np.zeros((n, N_TR))
     if fz is not None:
-        return trace, _chunked(block, ep, 1.0, 1.0, trace)
+        return trace, _chunked(block, ep, 1.0, 1.0, trace, fuzzy=True)
     if callable(schedule):
         flag = 0
         prev = np.zeros(N_TR)
@@ -341,7 +342,7 @@ def run_fast(ep: Episode, schedule: Schedule, impedance: bool = True) -> tuple[n
             f = _kernel.closed_loop(block, ep.noise[k:k + 1], 1, m_c, b_c, trace[k:k + 1])
             flag = max(flag, f)
             prev = trace[k]
-            if f == 2:
+            if f == FLAG_NONPHYSICAL:
                 break
         return trace, flag
     m_c, b_c = constant_schedule(schedule)
@@ -353,15 +354,21 @@ def run_fast(ep: Episode, schedule: Schedule, impedance: bool = True) -> tuple[n
 CHUNK_SUBSTEPS = 80_000
 
 
-def _chunked(block: np.ndarray, ep: Episode, m_c: float, b_c: float, trace: np.ndarray) -> int:
-    """:func:`hydro_env._kernel.closed_loop` over the whole episode, in interruptible chunks."""
+def _chunked(block: np.ndarray, ep: Episode, m_c: float, b_c: float, trace: np.ndarray,
+             fuzzy: bool = False) -> int:
+    """:func:`hydro_env._kernel.closed_loop` over the whole episode, in interruptible chunks
+    (``fuzzy``: the block has an in-loop table)."""
     n = ep.n_ticks
     step = max(1, CHUNK_SUBSTEPS // max(ep.n_substeps, 1))
     flag = 0
     for k0 in range(0, n, step):
         k1 = min(n, k0 + step)
-        f = int(_kernel.closed_loop(block, ep.noise[k0:k1], k1 - k0, m_c, b_c, trace[k0:k1]))
+        if fuzzy:
+            f = int(_kernel.closed_loop(block, ep.noise[k0:k1], k1 - k0, m_c, b_c, trace[k0:k1],
+                                        True))
+        else:
+            f = int(_kernel.closed_loop(block, ep.noise[k0:k1], k1 - k0, m_c, b_c, trace[k0:k1]))
         flag = max(flag, f)
-        if f == 2:
+        if f == FLAG_NONPHYSICAL:
             break
     return flag

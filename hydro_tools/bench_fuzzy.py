@@ -75,7 +75,10 @@ def main(argv: list[str] | None = None) -> None:
 
     def closed(use_fuzzy: bool) -> None:
         block = pack_episode(ep, impedance=True, fz=fz if use_fuzzy else None)
-        _kernel.closed_loop(block, ep.noise, ep.n_ticks, 550.0, 2.4e6, trace)
+        if use_fuzzy:  # the kernel's variant with the in-loop table compiled in
+            _kernel.closed_loop(block, ep.noise, ep.n_ticks, 550.0, 2.4e6, trace, True)
+        else:
+            _kernel.closed_loop(block, ep.noise, ep.n_ticks, 550.0, 2.4e6, trace)
 
     t_const = _best(lambda: closed(False), args.repeat)
     t_fuzzy = _best(lambda: closed(True), args.repeat)

@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import math
+import subprocess
+import sys
 
 import numpy as np
 import pytest
@@ -266,14 +268,14 @@ def test_lanes_match_the_reference_lane_by_lane() -> None:
     done = np.zeros(_kernel.LANES, dtype=np.int64)
     untouched = S[-1].copy()
     _kernel.closed_loop_lanes(S, rows, NOISE, np.zeros(len(S), dtype=np.int64), n, MB, TRACE,
-                              np.zeros(_kernel.W_LEN), flags, done)
+                              np.zeros(_kernel.W_LEN), flags, done, True)  # in-loop tables
     assert np.array_equal(S[-1], untouched, equal_nan=True)
     for k, (ep, sch, imp) in enumerate(episodes):
         ref, flag_r = run_reference(ep, sch, impedance=imp, n_ticks=n)
         assert flags[k] == flag_r and done[k] == n
         assert_traces_agree(TRACE[k], ref)
         trace = np.zeros_like(TRACE[k])
-        flag_s = _kernel.closed_loop(S_scalar[k], NOISE[k], n, MB[k, 0], MB[k, 1], trace)
+        flag_s = _kernel.closed_loop(S_scalar[k], NOISE[k], n, MB[k, 0], MB[k, 1], trace, True)
         assert flag_s == flags[k]
         assert np.array_equal(trace, TRACE[k]) and np.array_equal(S_scalar[k], S[k], equal_nan=True), k
 
@@ -305,6 +307,47 @@ def test_a_lane_that_stops_or_turns_nonphysical_leaves_the_others_alone() -> Non
         assert flag == flags[k]
         assert np.array_equal(S_scalar[k], S[k], equal_nan=True), k
         assert np.array_equal(TRACE_scalar[k], TRACE[k], equal_nan=True), k
+
+
+def test_a_block_with_an_in_loop_table_needs_the_fuzzy_variant() -> None:
+    """The kernel's variant without the in-loop table (``fuzzy`` left out) refuses a block
+    that has one, in the scalar kernel and in lanes, rather than run it without its
+    scheduler."""
+    from hydro_env import _kernel
+    from hydro_env.episode import in_loop_schedule
+
+    episodes = _lane_episodes()
+    n = 5
+    S, NOISE, MB, TRACE = _lanes_setup(episodes, n)
+    with_table = [k for k, (_, sch, _) in enumerate(episodes) if in_loop_schedule(sch) is not None]
+    assert with_table
+    with pytest.raises(ValueError, match="needs fuzzy=True"):
+        _kernel.closed_loop(S[with_table[0]].copy(), NOISE[0], n, 1.0, 1.0, TRACE[0].copy())
+    rows = np.arange(_kernel.LANES, dtype=np.int64)
+    rows[len(episodes):] = -1
+    with pytest.raises(ValueError, match="needs fuzzy=True"):
+        _kernel.closed_loop_lanes(S.copy(), rows, NOISE, np.zeros(len(S), dtype=np.int64), n, MB,
+                                  TRACE.copy(), np.zeros(_kernel.W_LEN),
+                                  np.zeros(_kernel.LANES, dtype=np.int64),
+                                  np.zeros(_kernel.LANES, dtype=np.int64))
+
+
+def test_a_default_env_holds_none_of_the_in_loop_tables_code() -> None:
+    """In a fresh process, a default env's reset and steps (single and vector) compile or
+    load none of the fuzzy table's functions: that code is pruned from the variant they call
+    (a quarter of the cold compile); an env with an in-loop table then brings it in."""
+    code = ("import numpy as np, gymnasium as gym, hydro_env\n"
+            "from hydro_env import _fuzzy\n"
+            "env = gym.make('HydroImpedance-v1'); env.reset(seed=0); env.step(np.zeros(2))\n"
+            "v = hydro_env.HydroImpedanceVectorEnv(3); v.reset(seed=0); v.step(np.zeros((3, 2)))\n"
+            "print(len(_fuzzy.decide.signatures))\n"
+            "from hydro_env.baselines import FuzzyScheduler\n"
+            "env = gym.make('HydroImpedance-v1', inner_scheduler=FuzzyScheduler())\n"
+            "env.reset(seed=0); env.step(np.zeros(2))\n"
+            "print(len(_fuzzy.decide.signatures))\n")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True,
+                         timeout=600).stdout.split()
+    assert out == ["0", "1"], out
 
 
 @pytest.mark.parametrize("num_envs", [2, 5, 21])
