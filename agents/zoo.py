@@ -105,3 +105,9 @@ def zoo_layout(folder: str | Path, name: str = "ppo", exp_id: int = 1) -> Path:
     config["env_kwargs"] = trained_env_kwargs(meta)
     (stats / "config.yml").write_text(yaml.safe_dump(config, sort_keys=True))
     return run
+
+
+if __name__ == "__main__":  # the command moved (docs/changes.md)
+    from hydro_env._startup import moved_command
+
+    moved_command("hydro_env.agents.zoo", "hydro_env.tools.zoo")

@@ -87,3 +87,9 @@ def load_best_fixed(path: str | Path | None = None, name: str = "best_fixed",
         raise FileNotFoundError(f"{path} not found; run `python -m hydro_env.tools.best_fixed`")
     data = read_yaml(path)
     return FixedImpedance(float(data["m_c"]), float(data["b_c"]), action_range=action_range)
+
+
+if __name__ == "__main__":  # the command moved (docs/changes.md)
+    from hydro_env._startup import moved_command
+
+    moved_command("hydro_env.baselines.best_fixed", "hydro_env.tools.best_fixed")

@@ -123,3 +123,9 @@ def load_front(suite_name: str) -> dict[str, Any] | None:
     absent."""
     data = _stored(suite_name)
     return None if data is None else data.get("front")
+
+
+if __name__ == "__main__":  # the command moved (docs/changes.md)
+    from hydro_env._startup import moved_command
+
+    moved_command("hydro_env.baselines.oracle", "hydro_env.tools.oracle")

@@ -153,3 +153,9 @@ def load_switching(path: str | Path | None = None,
     d = read_yaml(path)
     return SwitchingImpedance(float(d["m_c"]), float(d["b_over"]), float(d["b_under"]),
                               action_range=action_range)
+
+
+if __name__ == "__main__":  # the command moved (docs/changes.md)
+    from hydro_env._startup import moved_command
+
+    moved_command("hydro_env.baselines.switching", "hydro_env.tools.switching")

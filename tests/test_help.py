@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import argparse
 import importlib
+import subprocess
+import sys
 from pathlib import Path
 from typing import Any
 
@@ -66,3 +68,20 @@ def test_every_option_has_help_and_the_usage_names_the_command(
                 if not isinstance(a, (argparse._HelpAction, argparse._SubParsersAction))
                 and not a.help]
         assert bare == [], f"{parser.prog}: options without help: {bare}"
+
+
+@pytest.mark.parametrize(("old", "new"), [
+    ("hydro_env.baselines.best_fixed", "hydro_env.tools.best_fixed"),
+    ("hydro_env.baselines.switching", "hydro_env.tools.switching"),
+    ("hydro_env.baselines.oracle", "hydro_env.tools.oracle"),
+    ("hydro_env.agents.zoo", "hydro_env.tools.zoo"),
+])
+def test_an_old_command_name_says_where_it_went(old: str, new: str) -> None:
+    """The library modules that were commands in an earlier checkout (docs/changes.md) exit 2
+    naming the command's new place, instead of exit 0 doing nothing; the new one answers
+    --help."""
+    out = subprocess.run([sys.executable, "-W", "ignore", "-m", old, "--help"],
+                         capture_output=True, text=True, timeout=120)
+    assert out.returncode == 2 and f"python -m {new}" in out.stderr, out.stderr
+    assert subprocess.run([sys.executable, "-m", new, "--help"], capture_output=True,
+                          timeout=120).returncode == 0
