@@ -114,10 +114,20 @@ _REFERENCE_STYLE = {"oracle_const": {"marker": "D", "ls": ":"},
 def front_figure(fronts: Mapping[str, Any], path: str | Path, label: str | None = None) -> Path:
     """One suite's fronts (``label`` None) or one scenario's, from a ``fronts.yaml``
     mapping (:func:`hydro_env.tools.hydro_bench` writes it): the constant grid's points
-    and front, each conditioned policy's points at the preferences (joined, annotated
-    with lambda, 95 % CI whiskers on the suite's figure), ``best_fixed`` and
-    ``oracle_const`` at each preference, and the preference-free policies as points."""
-    from hydro_env.tools.plotting import new_figure, policy_color
+    and front, each conditioned policy's points at the preferences (markers, not joined:
+    a straight segment on the log axis is no schedule's point; labelled with lambda where
+    the labels do not collide, 95 % CI whiskers on the suite's figure), ``best_fixed`` and
+    ``oracle_const`` at each preference, and the preference-free policies as points; the
+    axes on the region of interest, with an arrow to "better"."""
+    from hydro_env.tools.plotting import (
+        ORACLE_NOTE,
+        mark_better,
+        new_figure,
+        policy_color,
+        policy_marker,
+        region_of_interest,
+        save_png,
+    )
 
     part = fronts if label is None else fronts["scenarios"][label]
     fig, ax = new_figure((9.0, 5.2))
@@ -126,25 +136,28 @@ def front_figure(fronts: Mapping[str, Any], path: str | Path, label: str | None 
     ax.scatter(gv, gf, s=8, color="0.8", label=f"constant (m_c, b_c), {len(gv)}-point log grid")
     fv, ff = grid_front(gv, gf)
     ax.plot(fv, ff, color="0.5", lw=1.0, label="front of the constants")
+    px, py = list(fv), list(ff)
+    labelled: list[tuple[float, float]] = []  # where lambda labels are, in axes fractions
+    pending = []
     for name, pol in part["policies"].items():
         pts = pol["points"]
         v = np.array([p["velocity_rmse_mm_s"] for p in pts])
         f = np.array([p["force_violation_rms_kN"] for p in pts])
+        px += list(v)
+        py += list(f)
         color = policy_color(name)
-        style = _REFERENCE_STYLE.get(name, {"marker": "o", "ls": "-"})
+        style = _REFERENCE_STYLE.get(name, {"marker": policy_marker(name), "ls": "-"})
         if pol["conditioned"]:
             lams = ", ".join(f"{p['preference']:g}" for p in pts)
-            ax.plot(v, f, color=color, lw=1.2, ls=style["ls"], marker=style["marker"], ms=5,
-                    label=f"{name}, lambda = {lams}", zorder=3)
+            shown = ORACLE_NOTE.split(" (")[0] if name == "oracle_const" else name
+            ax.plot(v, f, color=color, ls="none", marker=style["marker"], ms=6,
+                    mec="white", mew=0.5, label=f"{shown}, at lambda = {lams}", zorder=3)
             if name not in _REFERENCE_STYLE:
-                for p in pts:
-                    ax.annotate(f"{p['preference']:g}", (p["velocity_rmse_mm_s"],
-                                                         p["force_violation_rms_kN"]),
-                                textcoords="offset points", xytext=(5, 4), fontsize=7,
-                                color=color)
+                pending += [(p["preference"], p["velocity_rmse_mm_s"],
+                             p["force_violation_rms_kN"], color) for p in pts]
         else:
-            ax.plot(v, f, ls="none", marker="*" if name == "fuzzy" else "P", ms=11,
-                    color=color, label=f"{name} (preference-free)", zorder=4)
+            ax.plot(v, f, ls="none", marker=policy_marker(name), ms=10, color=color,
+                    mec="white", mew=0.5, label=f"{name} (preference-free)", zorder=4)
         if label is None and "velocity_ci" in pts[0]:
             for p in pts:
                 (vl, vh), (fl, fh) = p["velocity_ci"], p["force_ci"]
@@ -152,19 +165,34 @@ def front_figure(fronts: Mapping[str, Any], path: str | Path, label: str | None 
                 ax.errorbar(vm, fm, xerr=[[vm - vl], [vh - vm]], yerr=[[fm - fl], [fh - fm]],
                             fmt="none", ecolor=color, lw=0.8, capsize=2, zorder=2)
     rx, ry = fronts["reference_point"]
-    ax.plot([rx], [ry], marker="x", color="k", ls="none", ms=8,
-            label=f"hypervolume reference ({rx:g} mm/s, {ry:g} kN)")
-    ax.set_xscale("log")  # oscillating constants lie decades to the right of the rest
+    if label is None:  # the suite's hypervolume is taken against it: in view
+        px, py = [*px, rx], [*py, ry]
+    xlim, ylim = region_of_interest(np.array(px), np.array(py))
+    ax.set_xscale("log")
+    ax.set_xlim(*xlim)
+    ax.set_ylim(*ylim)
+    inside = (gv >= xlim[0]) & (gv <= xlim[1]) & (gf <= ylim[1])
+    # lambda labels: one per point, skipped where it would overlap one already placed
+    lx = np.log10(xlim)
+    for lam, vm, fm, color in pending:
+        at = ((np.log10(vm) - lx[0]) / (lx[1] - lx[0]), (fm - ylim[0]) / (ylim[1] - ylim[0]))
+        if any(abs(at[0] - a) < 0.06 and abs(at[1] - b) < 0.04 for a, b in labelled):
+            continue
+        labelled.append(at)
+        ax.annotate(f"λ {lam:g}", (vm, fm), textcoords="offset points", xytext=(6, 5),
+                    fontsize=7, color=color)
+    if label is None:
+        ax.plot([rx], [ry], marker="x", color="k", ls="none", ms=8,
+                label=f"hypervolume reference ({rx:g} mm/s, {ry:g} kN)")
     ax.set_xlabel("velocity RMSE against the original command, mm/s (log scale)")
     ax.set_ylabel("force-violation RMS, kN")
     where = f"suite {fronts['suite']}" if label is None else f"{label} (suite {fronts['suite']})"
     ax.set_title(f"{where}: means over {part['episodes']} episodes at each preference"
                  + (", 95 % CI whiskers" if label is None else ""), fontsize=10)
     ax.grid(True, lw=0.3)
+    mark_better(ax, int(np.sum(~inside)))
     ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0)
-    out = Path(path)
-    fig.savefig(out, dpi=100)
-    return out
+    return save_png(fig, path)
 
 
 def draw_fronts(fronts: Mapping[str, Any], out: str | Path, prefix: str = "fronts"

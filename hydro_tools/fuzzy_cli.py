@@ -80,7 +80,9 @@ def heatmap_figure(tables: dict[str, FuzzyConfig], path: str | Path,
     """:func:`heatmaps`, written to ``path`` (PNG)."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    heatmaps(tables, rate_levels, n).savefig(path, dpi=110)
+    from hydro_env.tools.plotting import save_png
+
+    save_png(heatmaps(tables, rate_levels, n), path, dpi=110)
     return path
 
 
@@ -99,8 +101,9 @@ def heatmaps(tables: dict[str, FuzzyConfig], rate_levels: Sequence[float] = (0.0
     f = np.linspace(-0.25, 0.25, n)
     V, F = np.meshgrid(v, f)
     cols = len(rate_levels) + 1
-    fig, axes = new_figure((3.2 * cols, 2.8 * len(tables)), nrows=len(tables), ncols=cols,
-                           squeeze=False)
+    fig, axes = new_figure((3.0 * cols + 1.2, 2.5 * len(tables) + 0.6), nrows=len(tables),
+                           ncols=cols, squeeze=False, sharex=True, sharey=True)
+    im_m = im_b = None
     for row, (name, cfg) in enumerate(tables.items()):
         sch = FuzzyScheduler(cfg)
         for j, level in enumerate((*rate_levels, None)):
@@ -109,20 +112,26 @@ def heatmaps(tables: dict[str, FuzzyConfig], rate_levels: Sequence[float] = (0.0
             m_c, b_c = sch.impedance_of(*sch.infer(*sch.table_inputs(obs)))
             ax = axes[row, j]
             if level is None:
-                im = ax.pcolormesh(V, F, np.log10(b_c).reshape(V.shape), vmin=2, vmax=8,
-                                   cmap="viridis", shading="auto")
-                ax.set_title(f"{name}: log10 b_c (N*s/m)", fontsize=8)
+                im_b = ax.pcolormesh(V, F, np.log10(b_c).reshape(V.shape), vmin=2, vmax=8,
+                                     cmap="viridis", shading="auto")
             else:
-                im = ax.pcolormesh(V, F, np.log10(m_c).reshape(V.shape), vmin=0, vmax=5,
-                                   cmap="magma", shading="auto")
-                ax.set_title(f"{name}: log10 m_c (N*s^2/m), |dF_c/dt| = {level:g}", fontsize=8)
-            ax.set_xlabel("V_c")
-            if j == 0:
-                ax.set_ylabel("dF_c")
-            if j == 0 or level is None:
-                bar = fig.colorbar(im, ax=ax, fraction=0.05)
-                bar.set_label("log10 b_c, N*s/m" if level is None else "log10 m_c, N*s^2/m",
-                              fontsize=7)
+                im_m = ax.pcolormesh(V, F, np.log10(m_c).reshape(V.shape), vmin=0, vmax=5,
+                                     cmap="magma", shading="auto")
+            if row == 0:  # one title per column
+                ax.set_title("b_c" if level is None else f"m_c at |dF_c/dt| = {level:g}",
+                             fontsize=9)
+            if row == len(tables) - 1:
+                ax.set_xlabel("V_c")
+            if j == 0:  # the table's name labels its row
+                ax.set_ylabel(f"{name}\ndF_c", fontsize=9)
+    # one colour bar per quantity, beside the columns it colours
+    if im_m is not None:
+        bar = fig.colorbar(im_m, ax=axes[:, :-1], fraction=0.03, pad=0.01)
+        bar.set_label("log10 m_c, N*s^2/m", fontsize=8)
+    if im_b is not None:
+        bar = fig.colorbar(im_b, ax=axes[:, -1], fraction=0.08, pad=0.02)
+        bar.set_label("log10 b_c, N*s/m", fontsize=8)
+    fig.suptitle("The tables' impedance over the scaled inputs (rows: tables)", fontsize=10)
     return fig
 
 

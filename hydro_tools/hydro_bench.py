@@ -13,7 +13,7 @@ alias; ``hydro_env.agents.shipped.SHIPPED_MODELS``), or a path to an SB3 model `
 (with its sidecar). Every run also evaluates ``fuzzy`` and ``oracle_const``, the 0
 and 100 of the normalized score, and lists them.
 
-Suites (``--suite``): ``paper``, ``validation`` and ``test`` of
+Suites (``--suite``): ``paper``, ``validation``, ``test`` and ``shift`` of
 :mod:`hydro_env.tools.protocol`, a directory of scenario YAMLs, or one YAML (each file
 runs with noise seeds 0 .. ``--seeds`` - 1). ``validation`` is for tuning and
 model selection; report on ``test``.
@@ -74,7 +74,7 @@ from hydro_env.tools.executor import (
 )
 from hydro_env.tools.outdir import OneLineParser, path_is
 from hydro_env.tools.protocol import NAMED_POLICIES as NAMED
-from hydro_env.tools.protocol import episode_keys, scenario_label
+from hydro_env.tools.protocol import SUITES, episode_keys, scenario_label
 
 if TYPE_CHECKING:
     from hydro_env.agents.policies import PolicySpec
@@ -122,7 +122,6 @@ def parse_policies(text: str, trust: bool = False) -> list[PolicySpec]:
 
 def parse_suite(suite: str, seeds: int) -> list[tuple[str, list[int]]]:
     """(scenario, seeds) pairs of a suite; unknown names and missing paths raise BenchError."""
-    from hydro_env.tools.protocol import SUITES
     from hydro_env.tools.protocol import suite as named_suite
 
     noise_seeds = list(range(seeds))
@@ -474,9 +473,13 @@ def _traced(specs: list[PolicySpec], names: str | None) -> set[str]:
 
 def _trace_figures(specs: list[PolicySpec], entries: list[tuple[str, list[int]]], out: Path,
                    agent_dt: float) -> list[Path]:
+    """Per scenario, ``traces_<scenario>.png`` with at most four policies (the paper's
+    table, best_fixed, the shipped agent and EDOBC where the run has them:
+    ``plotting.trace_pages``) and, when the run has more, ``traces_<scenario>_all.png``
+    with every policy."""
     from hydro_env import HydroImpedanceEnv
     from hydro_env.randomize import ScenarioDistribution, load_scenario_source
-    from hydro_env.tools.plotting import save_trace_figure
+    from hydro_env.tools.plotting import save_trace_figure, scenario_title, trace_pages
 
     paths = []
     for scenario, seeds in entries:
@@ -495,8 +498,13 @@ def _trace_figures(specs: list[PolicySpec], entries: list[tuple[str, list[int]]]
                     break
             runs[spec.name] = env.traces()
         label = scenario_label(scenario)
-        paths.append(save_trace_figure(out / f"traces_{label}.png", runs,
-                                       f"{label}: all policies (seed {seeds[0]})", valve=True))
+        title = f"{scenario_title(scenario)} (sensor noise seed {seeds[0]})"
+        pages = trace_pages(list(runs))
+        for k, names in enumerate(pages):
+            last = k == len(pages) - 1 and len(pages) > 1
+            paths.append(save_trace_figure(
+                out / f"traces_{label}{'_all' if last else ''}.png",
+                {n: runs[n] for n in names}, title + (": every policy" if last else "")))
     return paths
 
 
@@ -504,35 +512,22 @@ def _pareto(rows: list[dict[str, Any]], specs: list[PolicySpec], front: dict[str
             out: Path, suite: str) -> Path:
     """Velocity RMSE against force violation over the whole suite: every constant of the
     grid (the stored or just computed front), the grid's Pareto front, and each policy
-    with 95 % CI whiskers."""
+    with 95 % CI whiskers (``plotting.pareto_figure``)."""
     from hydro_env.baselines.oracle import front_means
-    from hydro_env.tools.fronts import grid_front
-    from hydro_env.tools.plotting import new_figure, policy_color
+    from hydro_env.tools.plotting import pareto_figure, save_png
     from hydro_env.tools.stats import bootstrap_ci
 
     grid = front_means(front)
-    gv, gf = grid["velocity_rmse_mm_s"], grid["force_violation_rms_kN"]
-    fig, ax = new_figure((9.0, 5.0))
-    ax.scatter(gv, gf, s=10, color="0.75", label=f"constant (m_c, b_c), {len(gv)}-point log grid")
-    ax.plot(*grid_front(gv, gf), color="0.45", lw=1.0, label="front of the constants")
+    points = {}
     for spec in specs:
         mine = [r for r in rows if r["policy"] == spec.name]
-        v = bootstrap_ci([r["velocity_rmse_mm_s"] for r in mine])
-        f = bootstrap_ci([r["force_violation_rms_kN"] for r in mine])
-        ax.errorbar(v[0], f[0], xerr=[[v[0] - v[1]], [v[2] - v[0]]],
-                    yerr=[[f[0] - f[1]], [f[2] - f[0]]], fmt="o", capsize=3, ms=6,
-                    color=policy_color(spec.name), label=spec.name, zorder=3)
-    ax.set_xscale("log")  # oscillating constants lie decades to the right of the rest
-    ax.set_xlabel("velocity RMSE against the original command, mm/s (log scale)")
-    ax.set_ylabel("force-violation RMS, kN")
+        points[spec.name] = (bootstrap_ci([r["velocity_rmse_mm_s"] for r in mine]),
+                             bootstrap_ci([r["force_violation_rms_kN"] for r in mine]))
     n = len({(r["scenario"], r["seed"]) for r in rows})
-    ax.set_title(f"suite {Path(suite).name}: means over {n} episodes, 95 % CI whiskers",
-                 fontsize=10)
-    ax.grid(True, lw=0.3)
-    ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0)
-    path = out / "pareto.png"
-    fig.savefig(path, dpi=100)
-    return path
+    fig = pareto_figure(np.asarray(grid["velocity_rmse_mm_s"]),
+                        np.asarray(grid["force_violation_rms_kN"]), points,
+                        f"suite {Path(suite).name}: means over {n} episodes, 95 % CI whiskers")
+    return save_png(fig, out / "pareto.png")
 
 
 def _with_oracle(specs: list[PolicySpec], suite: str, entries: list[tuple[str, list[int]]],
@@ -908,7 +903,7 @@ def main(argv: list[str] | None = None) -> int:
                    help=f"comma list: {', '.join(NAMED + tuple(SHIPPED))}, fixed:<m_c>,<b_c>, or a "
                         ".zip model")
     p.add_argument("--suite", default="paper",
-                   help="paper, validation, test, a directory of scenario YAMLs, or one YAML")
+                   help=f"{', '.join(SUITES)}, a directory of scenario YAMLs, or one YAML")
     p.add_argument("--seeds", type=int, default=1,
                    help="noise seeds per scenario file (named suites fix their own seeds)")
     p.add_argument("--rate", type=int, default=100, choices=(100, 1000),

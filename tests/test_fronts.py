@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+from typing import Any
+
 import numpy as np
 import pytest
 
@@ -68,3 +71,46 @@ def test_reference_point_is_worse_than_the_stored_grid_fronts(suite: str) -> Non
     v, f = grid_front(grid["velocity_rmse_mm_s"], grid["force_violation_rms_kN"])
     assert v.max() < HYPERVOLUME_REFERENCE[0] and f.max() < HYPERVOLUME_REFERENCE[1]
     assert np.all(np.diff(v) >= 0) and np.all(np.diff(f) <= 0)  # a staircase
+
+
+def _stored_fronts(suite: str) -> dict:
+    from hydro_env.yaml_files import config_dir, read_yaml
+
+    return read_yaml(config_dir() / f"fronts_{suite}.yaml")
+
+
+def test_the_front_figure_joins_no_points_and_its_labels_do_not_collide(
+        tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    """On the stored test fronts: the conditioned policies' points are markers only (a segment
+    on the log axis would be no schedule's point), no two lambda labels overlap, the axes end
+    near the policies and the front (the oscillating constants are counted, not drawn), and
+    the PNG carries the drawing code's digest."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from PIL import Image
+
+    import hydro_env.tools.plotting as plotting
+    from hydro_env.tools import fronts as fr
+    from hydro_env.tools.plotting import STAMP_KEY, drawing_digest
+
+    captured = {}
+    original = plotting.save_png
+
+    def keep(fig: Any, path: Path, dpi: int = 100) -> Path:
+        captured["fig"] = fig
+        return original(fig, path, dpi)
+
+    monkeypatch.setattr(plotting, "save_png", keep)
+    path = fr.front_figure(_stored_fronts("test"), tmp_path / "f.png")
+    fig = captured["fig"]
+    FigureCanvasAgg(fig).draw()
+    ax = fig.axes[0]
+    conditioned = [ln for ln in ax.get_lines() if "at lambda" in str(ln.get_label())]
+    assert conditioned and all(ln.get_linestyle() == "None" for ln in conditioned)
+    boxes = [t.get_window_extent() for t in ax.texts if t.get_text().startswith("λ")]
+    assert boxes
+    assert not any(a.overlaps(b) for i, a in enumerate(boxes) for b in boxes[i + 1:])
+    assert ax.get_xlim()[1] < 100  # the grid reaches ~700 mm/s
+    assert any("beyond the axes" in t.get_text() for t in ax.texts)
+    assert any("better" in t.get_text() for t in ax.texts)
+    with Image.open(path) as im:
+        assert im.info[STAMP_KEY] == drawing_digest()

@@ -220,14 +220,28 @@ def test_show_prints_the_tables_and_draws_the_heat_maps(tmp_path: Path,
     assert fig.stat().st_size > 10_000
 
 
-def test_every_colour_bar_of_the_heat_maps_has_its_unit() -> None:
+def test_the_heat_maps_have_one_colour_bar_per_quantity_and_titles_that_fit() -> None:
+    """Two tables: one colour bar for m_c (its three columns) and one for b_c, each with its
+    unit; a title over each column of the top row only, and the table's name on its row,
+    so that no title runs into another."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
     from hydro_env.baselines import load_fuzzy_config
     from hydro_env.tools.fuzzy_cli import heatmaps
 
-    fig = heatmaps({"fuzzy": load_fuzzy_config()}, n=11)
+    fig = heatmaps({"fuzzy": load_fuzzy_config(), "again": load_fuzzy_config()}, n=11)
+    FigureCanvasAgg(fig).draw()
     bars = [ax.get_ylabel() for ax in fig.axes if ax.get_ylabel().startswith("log10")]
     assert bars == ["log10 m_c, N*s^2/m", "log10 b_c, N*s/m"]
-    assert all("N*s" in ax.get_title() for ax in fig.axes if ax.get_title())
+    panels = [ax for ax in fig.axes if ax.get_xlabel() == "V_c" or ax.get_title()
+              or "dF_c" in ax.get_ylabel()]
+    titles = [ax.title for ax in panels if ax.get_title()]
+    assert [t.get_text() for t in titles] == ["m_c at |dF_c/dt| = 0", "m_c at |dF_c/dt| = 0.2",
+                                              "m_c at |dF_c/dt| = 0.6", "b_c"]
+    boxes = [t.get_window_extent() for t in titles]
+    assert not any(a.overlaps(b) for i, a in enumerate(boxes) for b in boxes[i + 1:])
+    assert [ax.get_ylabel() for ax in panels if "dF_c" in ax.get_ylabel()] == ["fuzzy\ndF_c",
+                                                                               "again\ndF_c"]
 
 
 # --------------------------------------------------------------------------- shipped tables

@@ -610,3 +610,59 @@ def test_a_conditioned_policy_turns_the_preferences_on_and_runs_at_each(
     assert at[0.1] != at[0.9]  # another preference, another episode
     default = sorted((r["scenario"], r["seed"], r["force_violation_rms_kN"]) for r in main_rows)
     assert default == at[0.5]  # the main rows: lambda = 0.5, the default weights
+
+
+def test_trace_pages_show_four_policies_then_all() -> None:
+    """The first page holds the paper's table, best_fixed, the shipped agent and EDOBC, in
+    that order, where the run has them; the second every policy; four or fewer: one page."""
+    from hydro_env.tools.plotting import trace_pages
+
+    run = ["edobc", "fuzzy", "best_fixed_paper", "best_fixed", "switching", "ppo", "oracle_const"]
+    assert trace_pages(run) == [["fuzzy", "best_fixed", "ppo", "edobc"], run]
+    assert trace_pages(["fuzzy", "ppo"]) == [["fuzzy", "ppo"]]
+    five = ["a", "b", "c", "d", "e"]
+    assert trace_pages(five) == [five[:4], five]
+
+
+def test_trace_figure_flags_the_valve_limit_and_titles_plainly() -> None:
+    """Panel (e) draws the ±u_max lines and says how long each run sat at the limit; the
+    title of a paper figure is plain ("Fig. 11: load step ... V, 20 mm/s")."""
+    from hydro_env import run_scenario
+    from hydro_env.tools.plotting import scenario_title, trace_figure
+
+    tr = dict(run_scenario("paper_fig11", schedule=(550.0, 2.4e6)).traces)
+    assert scenario_title("paper_fig11") == "Fig. 11: load step -1 → -0.7 → -1 V, 20 mm/s"
+    clipped = dict(tr)
+    clipped["valve"] = np.where(np.arange(len(tr["valve"])) < 7, 10.0, tr["valve"])
+    fig = trace_figure({"fuzzy": tr, "ppo": clipped}, scenario_title("paper_fig11"))
+    valve = fig.axes[4]
+    assert sorted(ln.get_ydata()[0] for ln in valve.get_lines() if ln.get_label().startswith("_")
+                  and len(set(ln.get_ydata())) == 1)[-1] == 10.0
+    note = next(t.get_text() for t in valve.texts)
+    assert "ppo 7 ms" in note and "fuzzy" not in note
+
+
+def test_the_pareto_figure_keeps_to_the_region_of_interest_and_zooms_on_a_crowd() -> None:
+    """Grid points far right are counted in a note, not drawn into the axes' range; two
+    policies whose means nearly coincide get a zoom panel; every policy has its own marker;
+    the arrow says which way is better; oracle_const is explained."""
+    from hydro_env.tools.plotting import ORACLE_NOTE, pareto_figure, policy_marker
+
+    gv = np.array([0.8, 2.0, 5.0, 10.0, 300.0, 600.0])
+    gf = np.array([10.0, 6.0, 3.0, 0.3, 5.0, 6.0])
+    ci = lambda m: (m, 0.9 * m, 1.1 * m)  # noqa: E731
+    points = {"fuzzy": (ci(3.6), ci(6.9)), "switching": (ci(5.3), ci(5.28)),
+              "ppo": (ci(5.4), ci(5.25)), "oracle_const": (ci(8.5), ci(3.9))}
+    fig = pareto_figure(gv, gf, points, "t")
+    ax, zoom = fig.axes[0], fig.axes[1]
+    assert ax.get_xlim()[1] < 300
+    assert any("2 constants of the grid lie beyond" in t.get_text() for t in ax.texts)
+    assert any("better" in t.get_text() for t in ax.texts)
+    (x0, x1), (y0, y1) = zoom.get_xlim(), zoom.get_ylim()
+    inside = [n for n, (v, f) in points.items() if x0 <= v[0] <= x1 and y0 <= f[0] <= y1]
+    assert inside == ["switching", "ppo"]
+    labels = [t.get_text() for t in fig.legends[0].get_texts()]
+    assert ORACLE_NOTE in labels
+    assert len({policy_marker(n) for n in points}) == len(points)
+    single = pareto_figure(gv, gf, {"fuzzy": points["fuzzy"]}, "t")
+    assert len(single.axes) == 1

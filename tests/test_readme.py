@@ -11,24 +11,62 @@ import pytest
 README = Path(__file__).resolve().parent.parent / "README.md"
 
 
-def quickstart() -> str:
+def quickstart(name: str = "quickstart") -> str:
     text = README.read_text()
-    m = re.search(r"<!-- quickstart[^>]*-->\s*```python\n(.*?)```\s*<!-- /quickstart -->", text,
+    m = re.search(rf"<!-- {name}[:]?[^>]*-->\s*```python\n(.*?)```\s*<!-- /{name} -->", text,
                   re.S)
-    assert m, "README.md has no quickstart block"
+    assert m, f"README.md has no {name} block"
     return m.group(1)
 
 
 def test_quickstart_is_short() -> None:
-    lines = [ln for ln in quickstart().splitlines() if ln.strip()]
-    assert len(lines) <= 15
+    for name in ("quickstart", "quickstart-train"):
+        lines = [ln for ln in quickstart(name).splitlines() if ln.strip()]
+        assert len(lines) <= 12, name
 
 
 def test_quickstart_runs(capsys: pytest.CaptureFixture[str]) -> None:
     namespace: dict[str, object] = {}
     exec(compile(quickstart(), "README.md:quickstart", "exec"), namespace)  # noqa: S102
-    assert "velocity_rmse_mm_s" in capsys.readouterr().out
+    first = capsys.readouterr().out
+    assert "velocity_rmse_mm_s" in first
+    exec(compile(quickstart(), "README.md:quickstart", "exec"), {})  # noqa: S102
+    assert capsys.readouterr().out == first  # seeded: the same rollout again
+    exec(compile(quickstart("quickstart-train"), "README.md:quickstart-train", "exec"),  # noqa: S102
+         namespace)
     assert namespace["model"].num_timesteps >= 4096
+
+
+def _readme_images() -> list[Path]:
+    return [README.parent / m for m in re.findall(r"!\[[^]]*\]\(([^)]+\.png)\)", README.read_text())]
+
+
+def test_every_readme_image_is_drawn_by_make_demo() -> None:
+    """``make demo`` writes each image the README shows (its recipe copies it into docs/)."""
+    recipe = (README.parent / "Makefile").read_text().split("\ndemo:", 1)[1].split("\n\n", 1)[0]
+    images = _readme_images()
+    assert images
+    for image in images:
+        rel = image.relative_to(README.parent).as_posix()
+        assert re.search(rf"\s{re.escape(rel)}\s*(\\|$)", recipe, re.M), f"make demo does not write {rel}"
+
+
+def test_every_readme_image_comes_from_todays_drawing_code() -> None:
+    """Each PNG the README shows carries the digest of the code that drew it (plotting's
+    save_png); it fails when that code changed since: run ``make demo`` and commit the
+    images it writes into docs/."""
+    from PIL import Image
+
+    from hydro_env.tools.plotting import STAMP_KEY, drawing_digest
+
+    today = drawing_digest()
+    stale = []
+    for image in _readme_images():
+        with Image.open(image) as im:
+            stamp = im.info.get(STAMP_KEY)
+        if stamp != today:
+            stale.append(f"{image.name} ({stamp or 'no stamp'})")
+    assert not stale, f"drawn by other code than today's {today}: {', '.join(stale)}; run make demo"
 
 
 def use_with_blocks() -> dict[str, tuple[str, str]]:
