@@ -60,7 +60,8 @@ test-slow: $(STAMP)
 ## per-scenario dominance on the paper figures), files and Pareto plots under results/demo/;
 ## then the learned tables in the paper's form with their heat maps; then an MP4 of the
 ## shipped agent on Fig. 11; then the two-objective fronts of the conditioned scheduler
-## (stored by hydro-bench --preferences: configs/fronts_<suite>.yaml) under results/demo/fronts/.
+## (stored by hydro-bench --preferences: configs/fronts_<suite>.yaml) under results/demo/fronts/;
+## last, the images the README and docs show are copied from this run into docs/.
 BENCH_POLICIES := edobc,fuzzy,best_fixed_paper,best_fixed,switching,fuzzy_tuned,fuzzy_distilled,ppo,oracle_const
 demo: $(STAMP)
 	$(BIN)/hydro-bench --policies $(BENCH_POLICIES) --suite paper --jobs 2 \
@@ -75,14 +76,22 @@ demo: $(STAMP)
 		--out results/demo/ppo_paper_fig11.mp4
 	$(PY) -m hydro_env.tools.fronts configs/fronts_test.yaml configs/fronts_shift.yaml \
 		--out results/demo/fronts
+	@echo "==> the README's and docs' images, from this run"
+	cp results/demo/test/pareto.png docs/results_pareto_test.png
+	cp results/demo/shift/pareto.png docs/results_pareto_shift.png
+	cp results/demo/paper/traces_paper_fig11.png docs/results_traces_fig11.png
+	cp results/demo/fronts/fronts_test.png docs/results_fronts_test.png
+	cp results/demo/fronts/fronts_shift.png docs/results_fronts_shift.png
+	cp results/demo/fuzzy_tables.png docs/fuzzy_tables.png
 
 ## Speed benchmarks, each recorded in the results file $(SPEED) with its date and machine,
-## then rendered as docs/speed.md (the only place the docs quote speed figures): the compiled
-## closed loop, the environments against Pendulum-v1, the lane kernel against the scalar one,
+## then rendered as docs/speed.md (the only place the docs quote speed figures): the first
+## use (the README's quickstart cold and warm), the compiled closed loop, the environments against Pendulum-v1, the lane kernel against the scalar one,
 ## the grid engine on each backend (local processes, Ray), the fuzzy scheduler's three tables,
 ## PPO's training throughput and the exported scheduler's latency.
 SPEED := docs/speed.json
 bench: $(STAMP)
+	$(PY) -m hydro_env.tools.bench_first_use --results $(SPEED)
 	$(PY) -m hydro_env.tools.bench_sim --results $(SPEED)
 	$(PY) -m hydro_env.tools.bench_env --results $(SPEED)
 	$(PY) -m hydro_env.tools.bench_env --compare --results $(SPEED)
@@ -94,10 +103,10 @@ bench: $(STAMP)
 	$(PY) -m hydro_env.tools.bench_export --results $(SPEED)
 	$(PY) -m hydro_env.tools.speed --results $(SPEED) --out docs/speed.md
 
-## The default test run's wall time, three runs each beside a CPU-bound job (about 30 min),
+## The default test run's wall time, three runs each beside two CPU-bound jobs (a load of about 4),
 ## recorded in $(SPEED) and docs/speed.md like the benchmarks.
 bench-tests: $(STAMP)
-	$(PY) -m hydro_env.tools.bench_make --target test --runs 3 --busy --results $(SPEED)
+	$(PY) -m hydro_env.tools.bench_make --target test --runs 3 --busy 2 --results $(SPEED)
 	$(PY) -m hydro_env.tools.speed --results $(SPEED) --out docs/speed.md
 
 ## Reproduce the shipped scheduler models/ppo_scheduler.zip: PPO seed $(SHIP_SEED), the checkpoint
@@ -116,7 +125,8 @@ tables: $(STAMP)
 	$(BIN)/hydro-fuzzy tune --overwrite --no-progress
 	$(BIN)/hydro-fuzzy distill --no-progress
 
-## Write constraints.txt anew from what .venv holds (after `make check-latest` passed).
+## Write constraints.txt anew from what $(VENV) holds (VENV=.venv-latest after a passing
+## `make check-latest`: the newest releases become the pins).
 constraints: $(STAMP)
 	{ sed -n '1,/^# `make check-latest`/p' constraints.txt; \
 	  $(PY) -m pip freeze --all --exclude-editable | grep -v '^hydro-impedance\|^pip==' \

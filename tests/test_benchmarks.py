@@ -183,7 +183,7 @@ def test_bench_make_times_each_run_of_a_target(tmp_path: Path) -> None:
                             "--results", str(results)]) == 0
     sec = _section(results, "make_test")
     assert [r[0] for r in sec["rows"]] == ["1", "2"]
-    assert all(r[1] == "yes" and r[3] == "3 passed in 0.2s" for r in sec["rows"])
+    assert all(r[1] == "yes" and r[4] == "3 passed in 0.2s" for r in sec["rows"])
     assert all(float(re.search(r"\(([\d.]+) s\)", r[2]).group(1)) >= 0.0  # type: ignore[union-attr]
                for r in sec["rows"])
     assert (tmp_path / "build" / "bench" / "make_test_2.log").is_file()
