@@ -176,12 +176,15 @@ class HydroImpedanceEnv(gym.Env[np.ndarray, np.ndarray]):
     ## Arguments
 
     The keyword arguments are the fields of :class:`hydro_env.EnvConfig`, which holds
-    their defaults (registered as ``config``: ``gym.spec("HydroImpedance-v1").kwargs``
-    shows them); ``config=`` passes a whole one, and keywords beside it replace its fields:
+    their defaults (registered as ``config``, in plain values, ``EnvConfig().plain()``:
+    ``gym.spec("HydroImpedance-v1").kwargs`` shows them, and the spec round-trips through
+    ``EnvSpec.to_json`` and ``from_json``); ``config=`` passes a whole one, or a mapping of
+    some of its fields, and keywords beside it replace its fields:
 
     ```python
     gym.make("HydroImpedance-v1", scenario="paper_fig11", agent_dt=0.001)
     gym.make("HydroImpedance-v1", config=hydro_env.EnvConfig(scenario="paper_fig11"))
+    gym.make("HydroImpedance-v1", config={"scenario": "paper_fig11"})
     ```
 
     - ``scenario``: a built-in name (``hydro_env.builtin_scenarios()``: ``train``,

@@ -514,6 +514,7 @@ def _pareto(rows: list[dict[str, Any]], specs: list[PolicySpec], front: dict[str
     grid (the stored or just computed front), the grid's Pareto front, and each policy
     with 95 % CI whiskers (``plotting.pareto_figure``)."""
     from hydro_env.baselines.oracle import front_means
+    from hydro_env.tools.fronts import grid_front
     from hydro_env.tools.plotting import pareto_figure, save_png
     from hydro_env.tools.stats import bootstrap_ci
 
@@ -524,8 +525,8 @@ def _pareto(rows: list[dict[str, Any]], specs: list[PolicySpec], front: dict[str
         points[spec.name] = (bootstrap_ci([r["velocity_rmse_mm_s"] for r in mine]),
                              bootstrap_ci([r["force_violation_rms_kN"] for r in mine]))
     n = len({(r["scenario"], r["seed"]) for r in rows})
-    fig = pareto_figure(np.asarray(grid["velocity_rmse_mm_s"]),
-                        np.asarray(grid["force_violation_rms_kN"]), points,
+    gv, gf = np.asarray(grid["velocity_rmse_mm_s"]), np.asarray(grid["force_violation_rms_kN"])
+    fig = pareto_figure(gv, gf, grid_front(gv, gf), points,
                         f"suite {Path(suite).name}: means over {n} episodes, 95 % CI whiskers")
     return save_png(fig, out / "pareto.png")
 

@@ -237,17 +237,16 @@ ORACLE_FOOTNOTE = ("oracle_const takes each episode's cheapest constant in hinds
                    "those episodes' points need not lie on the front of the constants' means.")
 
 
-def pareto_figure(grid_v: np.ndarray, grid_f: np.ndarray,
+def pareto_figure(grid_v: np.ndarray, grid_f: np.ndarray, front: tuple[np.ndarray, np.ndarray],
                   points: Mapping[str, tuple[tuple[float, float, float], tuple[float, float, float]]],
                   title: str) -> Figure:
     """Velocity RMSE against force violation: every constant of the grid, the front of the
-    constants, and each policy's mean with its 95 % CI whiskers (``points``: name ->
+    constants (``front``: its velocities and forces, ``hydro_env.tools.fronts.grid_front``),
+    and each policy's mean with its 95 % CI whiskers (``points``: name ->
     ((mean, low, high) velocity, (mean, low, high) force)), each with its own colour and
     marker; axes on the region of interest, an arrow to "better", and where points crowd,
     an inset that zooms on them."""
-    from hydro_env.tools.fronts import grid_front
-
-    fv, ff = grid_front(grid_v, grid_f)
+    fv, ff = front
     px = np.array([v[0] for v, _ in points.values()] + list(fv))
     py = np.array([f[0] for _, f in points.values()] + list(ff))
     xlim, ylim = region_of_interest(px, py)

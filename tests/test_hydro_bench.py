@@ -646,6 +646,7 @@ def test_the_pareto_figure_keeps_to_the_region_of_interest_and_zooms_on_a_crowd(
     """Grid points far right are counted in a note, not drawn into the axes' range; two
     policies whose means nearly coincide get a zoom panel; every policy has its own marker;
     the arrow says which way is better; oracle_const is explained."""
+    from hydro_env.tools.fronts import grid_front
     from hydro_env.tools.plotting import ORACLE_NOTE, pareto_figure, policy_marker
 
     gv = np.array([0.8, 2.0, 5.0, 10.0, 300.0, 600.0])
@@ -653,7 +654,8 @@ def test_the_pareto_figure_keeps_to_the_region_of_interest_and_zooms_on_a_crowd(
     ci = lambda m: (m, 0.9 * m, 1.1 * m)  # noqa: E731
     points = {"fuzzy": (ci(3.6), ci(6.9)), "switching": (ci(5.3), ci(5.28)),
               "ppo": (ci(5.4), ci(5.25)), "oracle_const": (ci(8.5), ci(3.9))}
-    fig = pareto_figure(gv, gf, points, "t")
+    front = grid_front(gv, gf)
+    fig = pareto_figure(gv, gf, front, points, "t")
     ax, zoom = fig.axes[0], fig.axes[1]
     assert ax.get_xlim()[1] < 300
     assert any("2 constants of the grid lie beyond" in t.get_text() for t in ax.texts)
@@ -664,5 +666,5 @@ def test_the_pareto_figure_keeps_to_the_region_of_interest_and_zooms_on_a_crowd(
     labels = [t.get_text() for t in fig.legends[0].get_texts()]
     assert ORACLE_NOTE in labels
     assert len({policy_marker(n) for n in points}) == len(points)
-    single = pareto_figure(gv, gf, {"fuzzy": points["fuzzy"]}, "t")
+    single = pareto_figure(gv, gf, front, {"fuzzy": points["fuzzy"]}, "t")
     assert len(single.axes) == 1
