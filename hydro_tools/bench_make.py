@@ -86,12 +86,19 @@ def main(argv: list[str] | None = None) -> int:
     p = OneLineParser(prog=prog, description="Wall time of make targets, quiet or busy.")
     p.add_argument("--target", choices=TARGETS, default="test", help="the make target (default test)")
     p.add_argument("--runs", type=int, default=3, help="runs in a row (1..10)")
-    p.add_argument("--busy", type=int, nargs="?", const=1, default=0, metavar="JOBS",
+    p.add_argument("--busy", nargs="?", const="1", default="0", metavar="JOBS",
                    help="CPU-bound jobs beside every run (--busy alone: one; two with make "
-                        "test's two workers make a load of about 4)")
+                        "test's two workers make a load of about 4), or a comma list, one "
+                        "count per run in turn (2,1: the first run beside two, the next one)")
     p.add_argument("--dir", type=Path, default=Path("."), help="the checkout (its Makefile)")
     add_results_flag(p)
     a = p.parse_args(argv)
+    try:
+        busy = [int(x) for x in str(a.busy).split(",")]
+    except ValueError:
+        p.error(f"--busy takes a count of jobs or a comma list of counts, got {a.busy!r}")
+    if any(not 0 <= b <= 8 for b in busy):
+        p.error(f"--busy counts must be in 0..8, got {a.busy!r}")
     if not 1 <= a.runs <= 10:
         p.error("--runs must be in 1..10")
     if not (a.dir / "Makefile").is_file():
@@ -100,24 +107,25 @@ def main(argv: list[str] | None = None) -> int:
         p.error("make is not installed")
     rows = []
     for k in range(1, a.runs + 1):
+        jobs = busy[(k - 1) % len(busy)]
         log = a.dir / "build" / "bench" / f"make_{a.target}_{k}.log"
         print(f"run {k} of {a.runs}: make {a.target}"
-              + (f" beside {a.busy} CPU-bound job(s)" if a.busy else "")
+              + (f" beside {jobs} CPU-bound job(s)" if jobs else "")
               + f", its output in {log} (minutes)", file=sys.stderr, flush=True)
         try:
-            wall, last, load = run_target(a.dir, a.target, log, a.busy)
+            wall, last, load = run_target(a.dir, a.target, log, jobs)
         except RuntimeError as exc:
             print(f"{prog}: {exc}", file=sys.stderr)
             return 1
         print(f"run {k}: {_minutes(wall)}: {last}", flush=True)
-        rows.append((str(k), ("yes" if a.busy == 1 else f"yes, {a.busy}") if a.busy else "no",
+        rows.append((str(k), ("yes" if jobs == 1 else f"yes, {jobs}") if jobs else "no",
                      _minutes(wall), load, last))
     record(a.results, f"make_{a.target}", command_line(prog, argv), Table(
         f"make {a.target}", ("run", "beside CPU-bound jobs", "wall time",
                              "load average (1 min): mean, highest", "last line"),
         tuple(rows), (f"`make {a.target}` with the virtual environment in place, runs in a row"
-                      + (f", each beside {a.busy} process(es) spinning on a core."
-                         if a.busy else "."),)))
+                      + (", beside the processes spinning on a core that the table counts."
+                         if any(busy) else "."),)))
     return 0
 
 

@@ -57,13 +57,14 @@ def worst_reference_gap(table: FuzzyScheduler, pts: list) -> float:
     return worst
 
 
-#: every input in the slow run; every third in the default one (scikit-fuzzy is slow)
-STRIDES = [3, pytest.param(1, marks=pytest.mark.slow)]
+#: every input in the slow run; every sixth in the default one (scikit-fuzzy is slow: the
+#: default run's time on a busy machine, docs/speed.md)
+STRIDES = [6, pytest.param(1, marks=pytest.mark.slow)]
 
 
-@pytest.mark.parametrize("stride", STRIDES, ids=["third", "all"])
+@pytest.mark.parametrize("stride", STRIDES, ids=["sixth", "all"])
 def test_fast_path_matches_scikit_fuzzy(fuzzy: FuzzyScheduler, stride: int) -> None:
-    """>= 500 inputs (every third of each kind in the default run, the corners all):
+    """>= 500 inputs (every sixth of each kind in the default run, the corners all):
     random, on the universes' edges, corners and set peaks; |dM|, |dB| <= 1e-3."""
     rng = np.random.default_rng(2024)
     kinds = [list(rng.uniform([0, -1, 0], [1, 1, 1], (300, 3)))]
@@ -224,10 +225,10 @@ def learned_like() -> FuzzyScheduler:
     return FuzzyScheduler(coder.decode(x))
 
 
-@pytest.mark.parametrize("stride", STRIDES, ids=["third", "all"])
+@pytest.mark.parametrize("stride", STRIDES, ids=["sixth", "all"])
 def test_any_table_matches_scikit_fuzzy(learned_like: FuzzyScheduler, stride: int) -> None:
     """Moved peaks and 61 output sets: the exact centroid against scikit-fuzzy, <= 1e-3, on
-    every moved peak and 60 random inputs (every third of them in the default run)."""
+    every moved peak and 60 random inputs (every sixth of them in the default run)."""
     cfg = learned_like.config
     assert len(cfg.sets["B"]) == 61 and "dF_c" in cfg.peaks
     rng = np.random.default_rng(3)

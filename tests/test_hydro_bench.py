@@ -593,6 +593,7 @@ def test_preferences_need_a_stored_suite_at_100_hz(tmp_path: Path, capsys: pytes
     assert needle in err and err.startswith("hydro-bench:") and "\n" not in err
 
 
+@pytest.mark.slow  # 40 s; the section's machinery: test_preferences_section_replays_the_stored_baselines
 def test_a_conditioned_policy_turns_the_preferences_on_and_runs_at_each(
         small_test_suite: None, tmp_path: Path) -> None:
     """The shipped conditioned scheduler: hydro-bench runs the per-preference section by

@@ -332,22 +332,27 @@ def test_a_block_with_an_in_loop_table_needs_the_fuzzy_variant() -> None:
                                   np.zeros(_kernel.LANES, dtype=np.int64))
 
 
-def test_a_default_env_holds_none_of_the_in_loop_tables_code() -> None:
-    """In a fresh process, a default env's reset and steps (single and vector) compile or
-    load none of the fuzzy table's functions: that code is pruned from the variant they call
-    (a quarter of the cold compile); an env with an in-loop table then brings it in."""
+def test_a_default_env_calls_the_variant_without_the_in_loop_table() -> None:
+    """In a fresh process, a default env's steps (single, and vector in lanes) call only the
+    kernel's variant with ``fuzzy`` left out, whose table code numba prunes (the test above
+    shows that variant refusing a block with a table); an env with an in-loop table brings
+    in the variant with it. Read from the dispatchers' signatures, which hold compiled and
+    cache-loaded variants alike."""
     code = ("import numpy as np, gymnasium as gym, hydro_env\n"
-            "from hydro_env import _fuzzy\n"
+            "from hydro_env import _kernel\n"
+            "def last():\n"
+            "    return sorted({str(s[-1]) for d in (_kernel.env_step, _kernel.step_group)\n"
+            "                   for s in d.signatures})\n"
             "env = gym.make('HydroImpedance-v1'); env.reset(seed=0); env.step(np.zeros(2))\n"
-            "v = hydro_env.HydroImpedanceVectorEnv(3); v.reset(seed=0); v.step(np.zeros((3, 2)))\n"
-            "print(len(_fuzzy.decide.signatures))\n"
+            "v = hydro_env.HydroImpedanceVectorEnv(12); v.reset(seed=0); v.step(np.zeros((12, 2)))\n"
+            "print(last())\n"
             "from hydro_env.baselines import FuzzyScheduler\n"
             "env = gym.make('HydroImpedance-v1', inner_scheduler=FuzzyScheduler())\n"
             "env.reset(seed=0); env.step(np.zeros(2))\n"
-            "print(len(_fuzzy.decide.signatures))\n")
+            "print(last())\n")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True,
-                         timeout=600).stdout.split()
-    assert out == ["0", "1"], out
+                         timeout=600).stdout.splitlines()
+    assert out == ["['omitted(default=None)']", "['bool', 'omitted(default=None)']"], out
 
 
 @pytest.mark.parametrize("num_envs", [2, 5, 21])
