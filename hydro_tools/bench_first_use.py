@@ -31,17 +31,19 @@ BLOCKS = ("quickstart", "quickstart-train")
 NOTICE_START = COMPILE_NOTICE.split(":")[0]
 
 
+def readme_block(readme: Path, name: str) -> str:
+    """The code of the README's block marked ``<!-- name ... -->`` ... ``<!-- /name -->``
+    (``tests/test_readme.py`` runs the same blocks)."""
+    m = re.search(rf"<!-- {name}[:]?[^>]*-->\s*```python\n(.*?)```\s*<!-- /{name} -->",
+                  readme.read_text(), re.S)
+    if m is None:
+        raise ValueError(f"{readme} has no {name} block")
+    return m.group(1)
+
+
 def readme_blocks(readme: Path) -> list[str]:
-    """The code of the README's quickstart blocks (:data:`BLOCKS`)."""
-    text = readme.read_text()
-    out = []
-    for name in BLOCKS:
-        m = re.search(rf"<!-- {name}[:]?[^>]*-->\s*```python\n(.*?)```\s*<!-- /{name} -->", text,
-                      re.S)
-        if m is None:
-            raise ValueError(f"{readme} has no {name} block")
-        out.append(m.group(1))
-    return out
+    """The code of the README's quickstart blocks (:data:`BLOCKS`), in order."""
+    return [readme_block(readme, name) for name in BLOCKS]
 
 
 def one_run(blocks: list[str], cache: Path) -> tuple[float | None, list[float]]:

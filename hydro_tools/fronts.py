@@ -120,7 +120,6 @@ def front_figure(fronts: Mapping[str, Any], path: str | Path, label: str | None 
     ``oracle_const`` at each preference, and the preference-free policies as points; the
     axes on the region of interest, with an arrow to "better"."""
     from hydro_env.tools.plotting import (
-        ORACLE_NOTE,
         mark_better,
         new_figure,
         policy_color,
@@ -149,9 +148,8 @@ def front_figure(fronts: Mapping[str, Any], path: str | Path, label: str | None 
         style = _REFERENCE_STYLE.get(name, {"marker": policy_marker(name), "ls": "-"})
         if pol["conditioned"]:
             lams = ", ".join(f"{p['preference']:g}" for p in pts)
-            shown = ORACLE_NOTE.split(" (")[0] if name == "oracle_const" else name
             ax.plot(v, f, color=color, ls="none", marker=style["marker"], ms=6,
-                    mec="white", mew=0.5, label=f"{shown}, at lambda = {lams}", zorder=3)
+                    mec="white", mew=0.5, label=f"{name}, at lambda = {lams}", zorder=3)
             if name not in _REFERENCE_STYLE:
                 pending += [(p["preference"], p["velocity_rmse_mm_s"],
                              p["force_violation_rms_kN"], color) for p in pts]
@@ -171,7 +169,6 @@ def front_figure(fronts: Mapping[str, Any], path: str | Path, label: str | None 
     ax.set_xscale("log")
     ax.set_xlim(*xlim)
     ax.set_ylim(*ylim)
-    inside = (gv >= xlim[0]) & (gv <= xlim[1]) & (gf <= ylim[1])
     # lambda labels: one per point, skipped where it would overlap one already placed
     lx = np.log10(xlim)
     for lam, vm, fm, color in pending:
@@ -190,7 +187,7 @@ def front_figure(fronts: Mapping[str, Any], path: str | Path, label: str | None 
     ax.set_title(f"{where}: means over {part['episodes']} episodes at each preference"
                  + (", 95 % CI whiskers" if label is None else ""), fontsize=10)
     ax.grid(True, lw=0.3)
-    mark_better(ax, int(np.sum(~inside)))
+    mark_better(ax, gv, gf)
     ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0)
     return save_png(fig, path)
 

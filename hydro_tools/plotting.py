@@ -218,9 +218,11 @@ def region_of_interest(xs: np.ndarray, ys: np.ndarray, log_x: bool = True
     return xlim, (-0.04 * top, 1.12 * top)
 
 
-def mark_better(ax: Any, grid_outside: int = 0) -> None:
-    """An arrow to the lower left, "better (lower on both)", and a note of the grid's
-    constants left outside the axes."""
+def mark_better(ax: Any, grid_v: np.ndarray, grid_f: np.ndarray) -> None:
+    """An arrow to the lower left, "better (lower on both)", and a note of how many of the
+    grid's constants (``grid_v``, ``grid_f``) lie beyond the axes' limits, set before."""
+    (x0, x1), (_, y1) = ax.get_xlim(), ax.get_ylim()
+    grid_outside = int(np.sum((grid_v < x0) | (grid_v > x1) | (grid_f > y1)))
     ax.annotate("better: lower on both", xy=(0.04, 0.05), xytext=(0.2, 0.2),
                 xycoords="axes fraction", textcoords="axes fraction", fontsize=8,
                 arrowprops={"arrowstyle": "->", "color": "0.2"}, color="0.2")
@@ -245,12 +247,11 @@ def pareto_figure(grid_v: np.ndarray, grid_f: np.ndarray, front: tuple[np.ndarra
     and each policy's mean with its 95 % CI whiskers (``points``: name ->
     ((mean, low, high) velocity, (mean, low, high) force)), each with its own colour and
     marker; axes on the region of interest, an arrow to "better", and where points crowd,
-    an inset that zooms on them."""
+    a panel of its own beside the whole that zooms on them."""
     fv, ff = front
     px = np.array([v[0] for v, _ in points.values()] + list(fv))
     py = np.array([f[0] for _, f in points.values()] + list(ff))
     xlim, ylim = region_of_interest(px, py)
-    inside = (grid_v >= xlim[0]) & (grid_v <= xlim[1]) & (grid_f <= ylim[1])
     crowd = _crowded(points, xlim, ylim)
     if len(crowd) >= 2:  # the zoom, a panel of its own beside the whole
         fig, (ax, zoom) = new_figure((11.0, 5.6), ncols=2, width_ratios=(1.7, 1.0))
@@ -277,7 +278,7 @@ def pareto_figure(grid_v: np.ndarray, grid_f: np.ndarray, front: tuple[np.ndarra
     ax.set_xlabel("velocity RMSE against the original command, mm/s (log scale)")
     ax.set_ylabel("force-violation RMS, kN")
     ax.set_title(title, fontsize=10)
-    mark_better(ax, int(np.sum(~inside)))
+    mark_better(ax, grid_v, grid_f)
     if zoom is not None:
         cv = np.array([points[n][0][0] for n in crowd])
         cf = np.array([points[n][1][0] for n in crowd])

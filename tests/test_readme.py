@@ -12,11 +12,9 @@ README = Path(__file__).resolve().parent.parent / "README.md"
 
 
 def quickstart(name: str = "quickstart") -> str:
-    text = README.read_text()
-    m = re.search(rf"<!-- {name}[:]?[^>]*-->\s*```python\n(.*?)```\s*<!-- /{name} -->", text,
-                  re.S)
-    assert m, f"README.md has no {name} block"
-    return m.group(1)
+    from hydro_env.tools.bench_first_use import readme_block
+
+    return readme_block(README, name)
 
 
 def test_quickstart_is_short() -> None:
