@@ -7,14 +7,14 @@ top key, rl-zoo3's keys), written by this module and held equal to it by a test:
     python -m hydro_env.tools.zoo --write      # regenerate configs/zoo/*.yml
     python -m hydro_env.tools.zoo --check      # exit 1 if a file differs
 
-    python -m rl_zoo3.train --algo ppo --env HydroImpedance-v1 --gym-packages hydro_env \\
+    python -m rl_zoo3.train --algo ppo --env HydroImpedance-v2 --gym-packages hydro_env \\
         -conf "$(python -m hydro_env.tools.zoo --path ppo)"
 
 A shipped scheduler can be laid out the way rl-zoo3 saves its runs, so that
 ``rl_zoo3.enjoy`` replays it::
 
-    python -m hydro_env.tools.zoo --layout logs            # logs/ppo/HydroImpedance-v1_1/
-    python -m rl_zoo3.enjoy --algo ppo --env HydroImpedance-v1 --gym-packages hydro_env \\
+    python -m hydro_env.tools.zoo --layout logs            # logs/ppo/HydroImpedance-v2_1/
+    python -m rl_zoo3.enjoy --algo ppo --env HydroImpedance-v2 --gym-packages hydro_env \\
         -f logs --exp-id 1 --no-render -n 1000
 
 (the run's ``config.yml`` carries the model's interface, its observation kind among them,

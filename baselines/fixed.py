@@ -19,7 +19,7 @@ class FixedImpedance:
         b_c: impedance damping, N*s/m, within the action range.
         impedance: the ranges of ``configs/impedance.yaml``.
         action_range: the environment's action range (``"wide"``, the default of
-            ``HydroImpedance-v1``, ``"paper"`` for Table 5, or an ``ActionMap``).
+            ``HydroImpedance-v2``, ``"paper"`` for Table 5, or an ``ActionMap``).
 
     Raises:
         ValueError: for a value outside the range, which no action could represent.

@@ -251,10 +251,10 @@ class FuzzyScheduler:
             table's own unless its file has a ``scaling`` block, and always the
             scaling of the observation entries 0-2 that ``predict`` reads.
         action_range: the environment's action range (``"wide"``, the default of
-            ``HydroImpedance-v1``, ``"paper"`` or an ``ActionMap``).
+            ``HydroImpedance-v2``, ``"paper"`` or an ``ActionMap``).
 
     ``predict`` reads the three fuzzy inputs from observation entries 0-2 of
-    ``HydroImpedance-v1`` (scaled as Eqs. 22-24 define them with Table 5's
+    ``HydroImpedance-v2`` (scaled as Eqs. 22-24 define them with Table 5's
     constants; rescaled to the table's own when it has a ``scaling`` block) and
     returns the action that gives the table's (m_c, b_c) in ``action_range``:
     ``2*(M, B) - 1`` for the paper's table in the paper's range, its log-scaled

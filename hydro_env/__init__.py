@@ -13,7 +13,7 @@ with _deferred_sigint():
     from gymnasium.envs.registration import register as _register  # noqa: E402
 
     from .action import ACTION_RANGES, ActionMap
-    from .config import EnvConfig
+    from .config import V1_DEFAULTS, EnvConfig
     from .env import OBS_NAMES, HydroImpedanceEnv, HydroImpedanceVectorEnv  # noqa: E402
     from .metrics import CONSTRAINT_BUDGETS, METRIC_NAMES, RewardWeights, episode_metrics
     from .params import (
@@ -32,27 +32,35 @@ with _deferred_sigint():
 _announce_compilation()  # a cold first use says that it compiles, once (hydro_env._startup)
 
 #: The environment's id (its Version History: HydroImpedanceEnv's docstring).
-ENV_ID = "HydroImpedance-v1"
-_register(
-    id=ENV_ID,
-    entry_point="hydro_env.env:HydroImpedanceEnv",
-    vector_entry_point="hydro_env.env:HydroImpedanceVectorEnv",
-    # None on purpose: episodes end with their scenario (floor(duration/agent_dt) steps),
-    # so the environment truncates itself; a fixed TimeLimit would cut other scenarios.
-    max_episode_steps=None,
-    # the defaults, written in EnvConfig only, as plain values (EnvConfig.plain), so that the
-    # spec round-trips through EnvSpec.to_json / from_json; spec.kwargs shows them, and
-    # gym.make's keywords replace its fields (config=EnvConfig(...) or a mapping: a whole one)
-    kwargs={"config": EnvConfig().plain()},
-)
+ENV_ID = "HydroImpedance-v2"
+#: The previous version, still registered so that its results reproduce (Gymnasium's rule:
+#: old versions stay): the saturated cost (``EnvConfig.make(V1_DEFAULTS)``).
+ENV_ID_V1 = "HydroImpedance-v1"
+for _id, _config in ((ENV_ID, EnvConfig()), (ENV_ID_V1, EnvConfig.make(V1_DEFAULTS))):
+    _register(
+        id=_id,
+        entry_point="hydro_env.env:HydroImpedanceEnv",
+        vector_entry_point="hydro_env.env:HydroImpedanceVectorEnv",
+        # None on purpose: episodes end with their scenario (floor(duration/agent_dt) steps),
+        # so the environment truncates itself; a fixed TimeLimit would cut other scenarios.
+        max_episode_steps=None,
+        # the defaults, written in EnvConfig only, as plain values (EnvConfig.plain), so that
+        # the spec round-trips through EnvSpec.to_json / from_json; spec.kwargs shows them,
+        # and gym.make's keywords replace its fields (config=EnvConfig(...) or a mapping)
+        kwargs={"config": _config.plain()},
+    )
 
 #: The multi-objective version (MO-Gymnasium's convention: vector reward, reward_space).
-MO_ENV_ID = "mo-hydro-impedance-v1"
-_register(id=MO_ENV_ID, entry_point="hydro_env.mo_env:HydroImpedanceMOEnv",
-          max_episode_steps=None, kwargs={"config": EnvConfig().plain()})
+MO_ENV_ID = "mo-hydro-impedance-v2"
+MO_ENV_ID_V1 = "mo-hydro-impedance-v1"
+for _id, _config in ((MO_ENV_ID, EnvConfig()), (MO_ENV_ID_V1, EnvConfig.make(V1_DEFAULTS))):
+    _register(id=_id, entry_point="hydro_env.mo_env:HydroImpedanceMOEnv",
+              max_episode_steps=None, kwargs={"config": _config.plain()})
+del _id, _config
 
 __all__ = [
-    "ACTION_RANGES", "CONSTRAINT_BUDGETS", "ActionMap", "ENV_ID", "EnvConfig", "MO_ENV_ID",
+    "ACTION_RANGES", "CONSTRAINT_BUDGETS", "ActionMap", "ENV_ID", "ENV_ID_V1", "EnvConfig",
+    "MO_ENV_ID", "MO_ENV_ID_V1", "V1_DEFAULTS",
     "OBS_NAMES",
     "HydroImpedanceEnv",
     "HydroImpedanceVectorEnv",

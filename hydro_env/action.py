@@ -2,7 +2,7 @@
 
 Two ranges ship (``action_range`` of the environment):
 
-- ``"wide"`` (the default of ``HydroImpedance-v1``): log-scaled in both m_c and b_c,
+- ``"wide"`` (the default of ``HydroImpedance-v2``): log-scaled in both m_c and b_c,
   ``m_c = m_lo * (m_hi/m_lo)**((a0 + 1)/2)``, over ``configs/impedance.yaml``'s
   ``wide_*`` bounds. It reaches far below the paper's box, down past the damping at
   which the impedance loop oscillates.

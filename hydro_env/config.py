@@ -4,18 +4,19 @@ Every environment adapter (:class:`~hydro_env.env.HydroImpedanceEnv`,
 :class:`~hydro_env.env.HydroImpedanceVectorEnv`, the SB3 ``VecEnv`` of
 :mod:`hydro_env.sb3_vec`), the batched core under them and the registration in
 ``hydro_env/__init__.py`` take an :class:`EnvConfig`; their keyword arguments are its
-fields. ``EnvConfig()`` is the registered ``HydroImpedance-v1``.
+fields. ``EnvConfig()`` is the registered ``HydroImpedance-v2``; ``EnvConfig.make(V1_DEFAULTS)``
+the still registered ``HydroImpedance-v1``.
 
 Example:
     >>> import gymnasium as gym
     >>> import hydro_env
     >>> cfg = hydro_env.EnvConfig(scenario="paper_fig11", agent_dt=0.001)
-    >>> env = gym.make("HydroImpedance-v1", config=cfg)          # the same as
-    >>> env = gym.make("HydroImpedance-v1", scenario="paper_fig11", agent_dt=0.001)
-    >>> env = gym.make("HydroImpedance-v1", config={"scenario": "paper_fig11", "agent_dt": 0.001})
+    >>> env = gym.make("HydroImpedance-v2", config=cfg)          # the same as
+    >>> env = gym.make("HydroImpedance-v2", scenario="paper_fig11", agent_dt=0.001)
+    >>> env = gym.make("HydroImpedance-v2", config={"scenario": "paper_fig11", "agent_dt": 0.001})
 
 The registration holds :meth:`EnvConfig.plain` of the defaults, plain values only, so that
-``EnvSpec.from_json(gym.spec("HydroImpedance-v1").to_json())`` makes the same environment.
+``EnvSpec.from_json(gym.spec("HydroImpedance-v2").to_json())`` makes the same environment.
 """
 
 from __future__ import annotations
@@ -31,7 +32,8 @@ import numpy as np
 
 from .metrics import REWARD_FORMS, RewardWeights, preference_of, weights_of
 
-__all__ = ["ConfigLike", "EnvConfig", "PREFERENCE_DRAW", "is_preference", "preference_of", "weights_of"]
+__all__ = ["ConfigLike", "EnvConfig", "PREFERENCE_DRAW", "V1_DEFAULTS", "is_preference",
+           "preference_of", "weights_of"]
 
 if TYPE_CHECKING:
     from .action import ActionMap
@@ -50,6 +52,10 @@ MAX_PENALTY = 1e6
 #: it covers the benchmark's preference set, hydro_env.tools.protocol.PREFERENCES, and
 #: leaves out the ends, where one of the two objectives is not weighed at all)
 PREFERENCE_DRAW = (0.05, 0.95)
+#: The fields in which ``HydroImpedance-v1`` differs from the defaults (v2): the saturated
+#: per-tick cost and its action-change weight. ``EnvConfig.make(V1_DEFAULTS)`` is v1's
+#: config, and its registration holds it (the Version History: HydroImpedanceEnv's docstring).
+V1_DEFAULTS: Mapping[str, Any] = {"reward": "bounded", "w_a": 0.01}
 
 
 def is_preference(value: Any) -> bool:
@@ -95,8 +101,9 @@ class EnvConfig:
     termination_penalty: float = _slot(100.0)
     # "wide" (log-scaled), "paper" (Table 5, linear) or a hydro_env.ActionMap
     action_range: str | ActionMap = "wide"
-    # "bounded" (saturated cost terms) or "quadratic" (the unbounded penalty)
-    reward: str = "bounded"
+    # "quadratic" (v2: the cost is the weighted sum of the two objectives) or "bounded"
+    # (v1: saturated cost terms)
+    reward: str = "quadratic"
     # "instant" (13 entries) or "history" (18; hydro_env.features)
     observation: str = "instant"
     # other Table 5 ranges and band; None: ImpedanceParams.default()

@@ -1,4 +1,4 @@
-"""The Gymnasium environment ``HydroImpedance-v1`` and its native vector version."""
+"""The Gymnasium environment ``HydroImpedance-v2 (and v1)`` and its native vector version."""
 
 from __future__ import annotations
 
@@ -126,17 +126,22 @@ class HydroImpedanceEnv(gym.Env[np.ndarray, np.ndarray]):
     ## Rewards
 
     ``reward = -mean over the step's ticks of cost_t`` with
-    ``cost_t = w_v*rho((e_v/v_ref)^2) + w_F*rho((viol/delta)^2) + w_a*|a - a_prev|^2``,
+    ``cost_t = w_v*(e_v/v_ref)^2 + w_F*(viol/delta)^2 + w_a*|a - a_prev|^2``,
     where e_v = xd_dot - x2 (true velocity against the *original* command),
     viol = max(0, |F_L - F_Ld| - delta) (true load force), delta floored at 770 N
-    (the load-force sensor's static error bound, A_L*2e5 Pa) in the ratio, and
-    ``rho(q) = q/(1 + q/25)``: quadratic near the band, saturating at 25 far from
-    it. So **every step's reward lies in [-50.08, 0]** with the default weights
-    (w_v = w_F = 1, w_a = 0.01; in general ``-(w_v + w_F)*25 - 8*w_a``), and a
-    terminating step also subtracts ``termination_penalty`` (default 100).
-    ``reward="quadratic"`` gives the unbounded rho(q) = q. ``info`` carries the terms
+    (the load-force sensor's static error bound, A_L*2e5 Pa) in the ratio, and the
+    defaults w_v = w_F = 1, w_a = 0. The reward is unbounded below. Over an episode, the
+    mean cost is ``w_v*J_v + w_F*J_F`` (plus ``w_a`` times the mean squared action change
+    and, on a terminating step, ``termination_penalty``, default 100), where
+    J_v = mean (e_v/v_ref)^2 and J_F = mean (viol/delta)^2 are the **two objectives** the
+    benchmark reports (the metrics ``velocity_term`` and ``force_term``; their square
+    roots are normalized RMS errors, in multiples of v_ref and delta). So a schedule that
+    is lower on both objectives is always cheaper: the cost never prefers a schedule that
+    is worse on both (docs/benchmark.md "The cost"). ``reward="bounded"`` gives v1's
+    saturated terms, rho(q) = q/(1 + q/25) in place of q, each at most 25.
+    ``info`` carries the terms
     ``reward_velocity``, ``reward_force``, ``reward_action``, the constraint cost
-    ``cost`` = mean rho((viol/delta)^2) over the step (the force term without its
+    ``cost`` = mean (viol/delta)^2 over the step (the force term without its
     weight, for constrained RL: Safety-Gymnasium's ``info["cost"]``), and the raw
     signals at the step's last tick: ``velocity_command``, ``velocity_adjusted``,
     ``velocity``, ``load_force``, ``load_force_nominal`` (N, m/s) and ``valve`` (V).
@@ -177,14 +182,14 @@ class HydroImpedanceEnv(gym.Env[np.ndarray, np.ndarray]):
 
     The keyword arguments are the fields of :class:`hydro_env.EnvConfig`, which holds
     their defaults (registered as ``config``, in plain values, ``EnvConfig().plain()``:
-    ``gym.spec("HydroImpedance-v1").kwargs`` shows them, and the spec round-trips through
+    ``gym.spec("HydroImpedance-v2").kwargs`` shows them, and the spec round-trips through
     ``EnvSpec.to_json`` and ``from_json``); ``config=`` passes a whole one, or a mapping of
     some of its fields, and keywords beside it replace its fields:
 
     ```python
-    gym.make("HydroImpedance-v1", scenario="paper_fig11", agent_dt=0.001)
-    gym.make("HydroImpedance-v1", config=hydro_env.EnvConfig(scenario="paper_fig11"))
-    gym.make("HydroImpedance-v1", config={"scenario": "paper_fig11"})
+    gym.make("HydroImpedance-v2", scenario="paper_fig11", agent_dt=0.001)
+    gym.make("HydroImpedance-v2", config=hydro_env.EnvConfig(scenario="paper_fig11"))
+    gym.make("HydroImpedance-v2", config={"scenario": "paper_fig11"})
     ```
 
     - ``scenario``: a built-in name (``hydro_env.builtin_scenarios()``: ``train``,
@@ -200,7 +205,7 @@ class HydroImpedanceEnv(gym.Env[np.ndarray, np.ndarray]):
       1 kHz fuzzy impedance); the action is then ignored.
     - ``action_range``: ``"wide"`` (log-scaled), ``"paper"`` (Table 5) or a
       ``hydro_env.ActionMap``.
-    - ``reward``: ``"bounded"`` or ``"quadratic"`` (the unbounded penalty).
+    - ``reward``: ``"quadratic"`` (the default) or ``"bounded"`` (v1's saturated terms).
     - ``observation``: ``"instant"`` or ``"history"``, each also ``"+preference"``; see above.
     - ``preference``: the trade-off lambda in [0, 1] between the velocity and the force
       term: w_v = 2(1 - lambda), w_F = 2 lambda (0.5: the default weights); ``"random"``
@@ -222,6 +227,13 @@ class HydroImpedanceEnv(gym.Env[np.ndarray, np.ndarray]):
 
     ## Version History
 
+    - v2: the per-tick cost is quadratic in the two normalized errors (``reward="quadratic"``)
+      and has no action-change term (``w_a=0``), so the episode cost is the weighted sum
+      of the two objectives the benchmark reports: v1's saturation made a short, huge
+      error cheap, and schedules that were worse on both objectives cost less.
+      Everything else is v1's. ``gym.make("HydroImpedance-v1")`` still makes v1
+      (``EnvConfig.make(hydro_env.V1_DEFAULTS)``, with a deprecation warning); its results
+      are in docs/benchmark.md's version history.
     - v1: episodes start in steady motion (``start: steady``); the default action
       range is wide and log-scaled (``action_range="wide"``); the per-tick cost
       terms saturate (``reward="bounded"``). The old behaviour is
@@ -377,7 +389,7 @@ class HydroImpedanceEnv(gym.Env[np.ndarray, np.ndarray]):
         import matplotlib.pyplot as plt  # only for a window, and only when asked
 
         if self._figure is None or not plt.fignum_exists(self._figure.number):
-            self._figure = plt.figure("HydroImpedance-v1", figsize=(6.96, 4.32))  # 1.5 px a pixel
+            self._figure = plt.figure("HydroImpedance-v2", figsize=(6.96, 4.32))  # 1.5 px a pixel
             ax = self._figure.add_axes((0, 0, 1, 1))
             ax.set_axis_off()
             self._image = ax.imshow(img)
@@ -393,7 +405,7 @@ class HydroImpedanceEnv(gym.Env[np.ndarray, np.ndarray]):
         sc = self.scenario
         t = self.core.C[0, C.tick] * self.core.sim.dt_control
         self._figure.canvas.manager.set_window_title(
-            f"HydroImpedance-v1 {sc.name if sc else ''}: t = {t:.2f} s "
+            f"HydroImpedance-v2 {sc.name if sc else ''}: t = {t:.2f} s "
             "(red: force deviation over its green band; blue: velocity error)")
 
     def close(self) -> None:
@@ -427,7 +439,7 @@ def _preference_option(options: dict[str, Any] | None, n: int | None = None) -> 
 class HydroImpedanceVectorEnv(VectorEnv):
     """``num_envs`` actuators advanced by one compiled, parallel call per step.
 
-    Created by ``gym.make_vec("HydroImpedance-v1", num_envs=N,
+    Created by ``gym.make_vec("HydroImpedance-v2", num_envs=N,
     vectorization_mode="vector_entry_point", **env_kwargs)``. Takes the arguments
     of :class:`HydroImpedanceEnv` (without ``render_mode``). Environment i seeded
     with ``reset(seed=s)`` behaves exactly as a single ``HydroImpedanceEnv`` reset

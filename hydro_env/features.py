@@ -3,7 +3,7 @@
 Two observation kinds exist; both are selections from one superset that the compiled
 kernel fills at every step (``hydro_env._layout.OBS``):
 
-- ``instant`` (the default of ``HydroImpedance-v1``): 13 entries, all read at the step's
+- ``instant`` (the default of ``HydroImpedance-v2``): 13 entries, all read at the step's
   last 1 ms tick: the fuzzy inputs of Eqs. 22-24, the errors, the band ratio, the
   adjustment, F_Ld, the valve, the previous action, the elapsed fraction of the
   episode, the acceleration command.

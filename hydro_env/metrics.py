@@ -22,7 +22,7 @@ F_Ld = 0, and a band narrower than what the sensor can resolve does not dominate
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -39,6 +39,16 @@ METRIC_NAMES = ("velocity_rmse_mm_s", "velocity_rmse_adjusted_mm_s", "force_viol
 #: (:func:`cost_at`): total_cost = w_v*velocity_term + w_F*force_term + w_a*action_term +
 #: penalty_term.
 TERM_NAMES = ("velocity_term", "force_term", "action_term", "penalty_term")
+#: The benchmark's two objectives, both lower-is-better: per episode the cost's unweighted
+#: velocity and force terms (in v2 the mean squared normalized velocity error (e_v/v_ref)^2
+#: and band violation (viol/delta)^2), over a set of episodes their means. So a set's cost
+#: at any preference is the weighted sum of its objectives, and a schedule cheaper than
+#: another at some preference is not worse on both. They are shown as normalized RMS
+#: (:data:`OBJECTIVE_NAMES`), the square roots of those means, in multiples of v_ref and
+#: delta (docs/benchmark.md "The cost").
+OBJECTIVE_TERMS = ("velocity_term", "force_term")
+#: The objectives as shown: the normalized RMS velocity error and band violation.
+OBJECTIVE_NAMES = ("velocity_nrms", "force_nrms")
 
 #: Budgets of the constraint, in constraint cost per 1000 steps (the metric
 #: ``constraint_rate``): an episode satisfies budget b when the sum of its steps'
@@ -108,14 +118,16 @@ class RewardWeights:
     # -, the three weights; bounded so that a step's reward stays finite (ours)
     w_v: float = field(default=1.0, metadata={"ge": 0.0, "le": 1e6})  # velocity-error weight
     w_F: float = field(default=1.0, metadata={"ge": 0.0, "le": 1e6})  # band-violation weight
-    w_a: float = field(default=0.01, metadata={"ge": 0.0, "le": 1e6})  # action-change weight
+    # action-change weight: 0 from v2 on, so that the episode cost is the weighted sum of the
+    # two objectives alone (docs/benchmark.md "The cost"); v1 had 0.01 (V1_DEFAULTS)
+    w_a: float = field(default=0.0, metadata={"ge": 0.0, "le": 1e6})
     v_ref_frac: float = field(default=0.1, metadata={"gt": 0.0})  # -, v_ref = frac*|nominal cmd|
     v_ref_floor: float = field(default=1e-3, metadata={"gt": 0.0})  # m/s, floor of v_ref
     # N, floor of delta in viol/delta: the load-force sensor's static error bound,
     # A_L * 2e5 Pa = 770 N (docs/model.md "Parameters"). A narrower band cannot be enforced on measurements.
     delta_floor: float = field(default=770.0, metadata={"gt": 0.0})
-    # -, saturate each cost term at term_bound (rho above); False: the unbounded quadratic
-    bounded: bool = field(default=True, metadata={"type": bool})
+    # -, saturate each cost term at term_bound (rho above, v1); False: the quadratic (v2)
+    bounded: bool = field(default=False, metadata={"type": bool})
     term_bound: float = field(default=25.0, metadata={"gt": 0.0})  # -, K of rho (ours)
 
     @property
@@ -240,6 +252,15 @@ def metrics_from_sums(sums: Mapping[str, float], cost: float) -> EpisodeMetrics:
         "action_term": sums["action_term"] / steps,
         "penalty_term": sums["penalty"] / steps,
     })
+
+
+def objective_point(rows: Sequence[Mapping[str, Any]]) -> tuple[float, float]:
+    """The two objectives of a set of episodes (their metrics), as normalized RMS:
+    (sqrt(mean velocity_term), sqrt(mean force_term)) (:data:`OBJECTIVE_TERMS`)."""
+    if not rows:
+        raise ValueError("no episodes")
+    return tuple(math.sqrt(max(float(np.mean([r[t] for r in rows])), 0.0))  # type: ignore[return-value]
+                 for t in OBJECTIVE_TERMS)
 
 
 def weights_of(preference: float) -> tuple[float, float]:

@@ -1,9 +1,9 @@
-"""The multi-objective environment ``mo-hydro-impedance-v1``, in MO-Gymnasium's convention.
+"""The multi-objective environment ``mo-hydro-impedance-v2``, in MO-Gymnasium's convention.
 
 MO-Gymnasium (and MORL-Baselines on top of it) expects the environment class itself to
 return a vector reward and to carry ``reward_space`` and ``reward_dim``; it is not a
 wrapper. :class:`HydroImpedanceMOEnv` is :class:`~hydro_env.env.HydroImpedanceEnv` with
-that reward, registered as ``mo-hydro-impedance-v1`` (``gym.make`` it, or
+that reward, registered as ``mo-hydro-impedance-v2`` (``gym.make`` it, or
 ``mo_gymnasium.make``, which is the same registry).
 """
 
@@ -21,50 +21,58 @@ from .metrics import RewardWeights
 #: The discount the project's agents train with (configs/agents/ppo.yaml's gamma), the one
 #: MORL results on this environment should use to be comparable.
 GAMMA = 0.99
+#: A step's term at the hypervolume reference: 100, an error of 10 references (v_ref,
+#: delta) RMS over the whole step (ours). v1's terms were at most 25 (the saturation).
+REFERENCE_TERM = 100.0
 #: A hypervolume reference point in the space of this env's vector returns discounted with
-#: :data:`GAMMA` (what MORL-Baselines' ``ref_point`` is): the lowest discounted return an
-#: objective can have, -25/(1 - GAMMA), since every step's term is at least -25 with the
-#: default bounded shape. Every policy's point dominates it. The benchmark's own fronts
-#: are in its two objectives (velocity RMSE, force-violation RMS) with their own point,
+#: :data:`GAMMA` (what MORL-Baselines' ``ref_point`` is): -REFERENCE_TERM/(1 - GAMMA) per
+#: objective, the discounted return of steps that all sit at :data:`REFERENCE_TERM`. The
+#: quadratic terms of v2 have no lower bound, so a policy that errs by more than 10
+#: references RMS for a whole horizon falls outside it. The benchmark's own fronts are in its two
+#: objectives, the suite means of the same terms, with their own point,
 #: ``hydro_env.tools.fronts.HYPERVOLUME_REFERENCE``, and the reference front is stored per
 #: suite (``configs/fronts_<suite>.yaml``; docs/env.md "Multi-objective use").
-REFERENCE_POINT = (-25.0 / (1.0 - GAMMA), -25.0 / (1.0 - GAMMA))
+REFERENCE_POINT = (-REFERENCE_TERM / (1.0 - GAMMA), -REFERENCE_TERM / (1.0 - GAMMA))
 
 
 class HydroImpedanceMOEnv(HydroImpedanceEnv):
-    """``HydroImpedance-v1`` with a two-objective reward.
+    """``HydroImpedance-v2`` with a two-objective reward.
 
     ## Rewards
 
     ``step`` returns the vector ``[r_velocity, r_force]`` (float32): the negated mean
-    over the step's ticks of rho((e_v/v_ref)^2) and of rho((viol/delta)^2), the two terms
-    of the scalar env's reward *without* their weights, each in [-25, 0] with the bounded
-    shape (``reward_space``). A preference is the weight vector ``(w_v, w_F)``: with
-    MO-Gymnasium's ``LinearReward(env, weight=np.array([w_v, w_F]))`` the scalar reward
-    is that of ``HydroImpedance-v1`` with those weights, less the two parts that lie
-    outside the preference and are the same for every one: the action-change term
-    ``-w_a*|a - a_prev|^2`` and, on a terminating step, ``-termination_penalty``. Their
-    sum is ``info["reward_outside"]`` on every step, so ``LinearReward``'s reward plus it
-    is the scalar env's. The weights ``w_v``, ``w_F`` and ``preference`` are the MO
-    algorithm's: passing them is a ``TypeError``.
+    over the step's ticks of (e_v/v_ref)^2 and of (viol/delta)^2, the two terms of the
+    scalar env's reward *without* their weights, each in [-inf, 0] (``reward_space``; in
+    [-25, 0] with v1's saturated shape, ``reward="bounded"``). Summed over an episode and
+    divided by its steps, they are the benchmark's two objectives (negated). A preference
+    is the weight vector ``(w_v, w_F)``: with MO-Gymnasium's
+    ``LinearReward(env, weight=np.array([w_v, w_F]))`` the scalar reward is that of
+    ``HydroImpedance-v2`` with those weights, less the two parts that lie outside the
+    preference and are the same for every one: the action-change term
+    ``-w_a*|a - a_prev|^2`` (0 with v2's default w_a = 0) and, on a terminating step,
+    ``-termination_penalty``. Their sum is ``info["reward_outside"]`` on every step, so
+    ``LinearReward``'s reward plus it is the scalar env's. The weights ``w_v``, ``w_F`` and
+    ``preference`` are the MO algorithm's: passing them is a ``TypeError``.
 
     Everything else (observation, action, dynamics, starting state, episode end, the
-    other arguments, ``info``) is ``HydroImpedance-v1``'s.
+    other arguments, ``info``) is ``HydroImpedance-v2``'s.
 
     ## Version History
 
-    - v1: first version, on ``HydroImpedance-v1``.
+    - v2: on ``HydroImpedance-v2``: the terms are quadratic, unbounded below; the
+      hypervolume reference point moved from -25/(1 - GAMMA) to -100/(1 - GAMMA).
+    - v1: first version, on ``HydroImpedance-v1`` (saturated terms in [-25, 0]).
     """
 
     def __init__(self, *, config: ConfigLike = None, render_mode: str | None = None,
                  **overrides: Any) -> None:
         taken = sorted({"w_v", "w_F", "preference"} & set(overrides))
         if taken:
-            raise TypeError(f"mo-hydro-impedance-v1 takes no {taken}: the preference is the MO "
+            raise TypeError(f"mo-hydro-impedance-v2 takes no {taken}: the preference is the MO "
                             "algorithm's weight vector over the two objectives")
         cfg = EnvConfig.make(config, **overrides)
         if (cfg.w_v, cfg.w_F, cfg.preference) != (RewardWeights.w_v, RewardWeights.w_F, None):
-            raise ValueError("mo-hydro-impedance-v1 needs a config with w_v = w_F = 1 and no "
+            raise ValueError("mo-hydro-impedance-v2 needs a config with w_v = w_F = 1 and no "
                              "preference: the objectives are the unweighted terms")
         super().__init__(config=cfg, render_mode=render_mode)
         bound = self.core.weights.saturation  # 0: the unbounded quadratic

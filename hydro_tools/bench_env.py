@@ -2,7 +2,7 @@
 
 Measures, in one run and on the same machine:
 
-- steps/s of ``gym.make("HydroImpedance-v1")`` (with gym.make's wrappers) and of
+- steps/s of ``gym.make("HydroImpedance-v2")`` (with gym.make's wrappers) and of
   ``gym.make("Pendulum-v1")``, both driven by the same kind of precomputed random
   actions, resetting when an episode ends;
 - aggregate env-steps/s of the native vector env (``gym.make_vec(...,
@@ -29,7 +29,7 @@ from typing import Any
 import gymnasium as gym
 import numpy as np
 
-import hydro_env  # noqa: F401  (registers HydroImpedance-v1)
+import hydro_env  # noqa: F401  (registers HydroImpedance-v2)
 from hydro_env._kernel import LANES
 from hydro_env.batch import BatchCore
 from hydro_env.env import HydroImpedanceVectorEnv
@@ -75,7 +75,7 @@ def single_env_rates(env_ids: list[str], steps: int, repeat: int) -> list[float]
 
 def render_rate(repeat: int, steps: int = 1000) -> float:
     """Best steps/s of the single env stepping and rendering an rgb_array frame each step."""
-    env = gym.make("HydroImpedance-v1", scenario="paper_fig11", render_mode="rgb_array")
+    env = gym.make("HydroImpedance-v2", scenario="paper_fig11", render_mode="rgb_array")
     best = 0.0
     for r in range(repeat + 1):
         env.reset(seed=r)
@@ -100,7 +100,7 @@ def _vector_pass(venv: Any, actions: np.ndarray, seed: int) -> float:
 
 def vector_env_rate(num_envs: int, steps: int, repeat: int) -> float:
     """Best aggregate env-steps/s of the native vector env."""
-    venv = gym.make_vec("HydroImpedance-v1", num_envs=num_envs,
+    venv = gym.make_vec("HydroImpedance-v2", num_envs=num_envs,
                         vectorization_mode="vector_entry_point")
     rng = np.random.default_rng(0)
     actions = rng.uniform(-1, 1, size=(steps, num_envs, 2)).astype(np.float32)
@@ -123,7 +123,7 @@ def vector_step_breakdown(num_envs: int, steps: int) -> dict[str, float]:
     float32 observation and autoreset. Timers wrap the batch core's own methods, so
     the code timed is the code a user runs.
     """
-    venv = gym.make_vec("HydroImpedance-v1", num_envs=num_envs,
+    venv = gym.make_vec("HydroImpedance-v2", num_envs=num_envs,
                         vectorization_mode="vector_entry_point")
     native = venv.unwrapped
     assert isinstance(native, HydroImpedanceVectorEnv), type(native)
@@ -214,7 +214,7 @@ def compare(num_envs: int, steps: int, rounds: int, grid: bool) -> Table:
     rows = []
     ratios: dict[str, list[float]] = {"env": [], "grid": []}
     kernels = ("scalar", "lanes")
-    venvs = {k: gym.make_vec("HydroImpedance-v1", num_envs=num_envs,
+    venvs = {k: gym.make_vec("HydroImpedance-v2", num_envs=num_envs,
                              vectorization_mode="vector_entry_point", kernel=k) for k in kernels}
     actions = np.random.default_rng(0).uniform(-1, 1, (steps, num_envs, 2)).astype(np.float32)
     for k in kernels:  # warm-up: compile both
@@ -262,7 +262,7 @@ def _vector_steps(total: int, num_envs: int) -> int:
 def main(argv: list[str] | None = None) -> None:
     """Run the benchmark and print its table."""
     prog = "python -m hydro_env.tools.bench_env"
-    parser = OneLineParser(prog=prog, description="Throughput of HydroImpedance-v1.")
+    parser = OneLineParser(prog=prog, description="Throughput of HydroImpedance-v2.")
     parser.add_argument("--steps", type=int, default=20_000, help="steps of the single-env runs")
     parser.add_argument("--vector-steps", type=int, default=2_000,
                         help="steps of each vector-env run")
@@ -286,13 +286,13 @@ def main(argv: list[str] | None = None) -> None:
                compare(n, _vector_steps(args.vector_steps, n), args.repeat, not args.no_grid))
         return
     sizes = [int(s) for s in args.sizes.split(",") if s]
-    hydro, pendulum = single_env_rates(["HydroImpedance-v1", "Pendulum-v1"], args.steps,
+    hydro, pendulum = single_env_rates(["HydroImpedance-v2", "Pendulum-v1"], args.steps,
                                        args.repeat)
     rows = [("gym.make('Pendulum-v1')", f"{pendulum:,.0f}", "1.00×"),
-            ("gym.make('HydroImpedance-v1')", f"{hydro:,.0f}", f"{hydro / pendulum:.2f}×")]
+            ("gym.make('HydroImpedance-v2')", f"{hydro:,.0f}", f"{hydro / pendulum:.2f}×")]
     for n in sizes:
         rate = vector_env_rate(n, _vector_steps(args.vector_steps, n), args.repeat)
-        rows.append((f"make_vec('HydroImpedance-v1', num_envs={n})", f"{rate:,.0f}",
+        rows.append((f"make_vec('HydroImpedance-v2', num_envs={n})", f"{rate:,.0f}",
                      f"{rate / pendulum:.2f}×"))
     notes = []
     if sizes:
@@ -305,7 +305,7 @@ def main(argv: list[str] | None = None) -> None:
                      "env-steps/s.")
     notes.append(f"render_mode='rgb_array': {render_rate(args.repeat):,.0f} steps/s with a frame "
                  "each.")
-    notes.append(f"Best of {args.repeat} after a warm-up. One HydroImpedance-v1 step = 10 control "
+    notes.append(f"Best of {args.repeat} after a warm-up. One HydroImpedance-v2 step = 10 control "
                  "ticks of 1 ms, each with 4 RK4 plant substeps, sensors, EDOBC and the impedance "
                  "rule.")
     record(args.results, "bench_env", command_line(prog, argv), Table(

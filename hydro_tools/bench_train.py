@@ -1,7 +1,7 @@
 """Training throughput: ``python -m hydro_env.tools.bench_train``.
 
 Trains PPO with the settings of ``configs/agents/ppo.yaml`` for ``--timesteps``
-steps on HydroImpedance-v1 (the batched SB3 VecEnv) and on ``Pendulum-v1``
+steps on HydroImpedance-v2 (the batched SB3 VecEnv) and on ``Pendulum-v1``
 (SB3's ``make_vec_env``, the same number of envs, the same settings), on the same
 machine, and prints steps/s and the share of wall time spent inside the
 environment's ``step`` (measured by a timing wrapper).
@@ -82,7 +82,7 @@ def main(argv: list[str] | None = None) -> None:
     record(args.results, "bench_train", command_line(prog, argv), Table(
         "PPO training throughput (bench_train)",
         ("environment", "steps/s", "share of wall time in env.step"),
-        (("HydroImpedance-v1 (batched SB3 VecEnv)", f"{hydro[0]:,.0f}", f"{100 * hydro[1]:.1f} %"),
+        (("HydroImpedance-v2 (batched SB3 VecEnv)", f"{hydro[0]:,.0f}", f"{100 * hydro[1]:.1f} %"),
          ("Pendulum-v1 (make_vec_env)", f"{pend[0]:,.0f}", f"{100 * pend[1]:.1f} %")),
         (f"PPO with {Path(path).name} ({n} envs), {args.timesteps} steps, torch threads 1.",)))
 

@@ -49,7 +49,7 @@ def main(argv: list[str] | None = None) -> int:
               f"# Produced by: {command}\n"
               f"# Grid {args.grid_m} x {args.grid_b} over the {args.action_range} range, mean "
               f"episode cost over train seeds {seeds[0]}..{seeds[-1]}, sensor noise on, "
-              f"HydroImpedance-v1 defaults ({wall:.0f} s wall).\n")
+              f"HydroImpedance-v2 defaults ({wall:.0f} s wall).\n")
     write_yaml(out, header, {"command": command, **result})
     print(f"{name}: m_c = {result['m_c']:g} N*s^2/m, b_c = {result['b_c']:g} N*s/m, "
           f"mean cost {result['total_cost']:.4g} ({wall:.1f} s); wrote {out}")

@@ -71,7 +71,7 @@ def main(argv: list[str] | None = None) -> int:
                + f" --out {a.out}")
     header = ("# switching: b_c = b_over while F_L > F_Ld, b_under otherwise, m_c constant.\n"
               f"# Produced by: {command}\n"
-              "# Tuned on train draws only, HydroImpedance-v1 defaults"
+              "# Tuned on train draws only, HydroImpedance-v2 defaults"
               + ("" if a.preference is None else f" at preference {a.preference:g}")
               + f" ({wall:.0f} s wall).\n")
     body = {"command": command, **({} if a.preference is None else {"preference": a.preference}),

@@ -108,11 +108,13 @@ def test_low_damping_oscillates_and_stays_finite() -> None:
 
 
 def test_reward_is_bounded_under_extreme_actions() -> None:
-    """Bang-bang actions over the whole wide range: every reward in [-(bound + penalty), 0]."""
-    w = RewardWeights()
+    """v1's bounded reward: bang-bang actions over the whole wide range, every reward in
+    [-(bound + penalty), 0] (v2's quadratic reward has no lower bound)."""
+    w = RewardWeights(bounded=True, w_a=0.01)
     bound = w.tick_cost_bound()
     assert bound == pytest.approx(50.08)
-    env = gym.make("HydroImpedance-v1", scenario="train")
+    assert RewardWeights().tick_cost_bound() == float("inf")
+    env = gym.make("HydroImpedance-v2", scenario="train", reward="bounded", w_a=0.01)
     rng = np.random.default_rng(1)
     rewards = []
     for seed in range(3):

@@ -64,8 +64,8 @@ def test_bench_env_records_its_table(tmp_path: Path) -> None:
                     "--results", str(results)])
     sec = _section(results, "bench_env")
     assert [r[0] for r in sec["rows"]] == [
-        "gym.make('Pendulum-v1')", "gym.make('HydroImpedance-v1')",
-        "make_vec('HydroImpedance-v1', num_envs=1)", "make_vec('HydroImpedance-v1', num_envs=16)"]
+        "gym.make('Pendulum-v1')", "gym.make('HydroImpedance-v2')",
+        "make_vec('HydroImpedance-v2', num_envs=1)", "make_vec('HydroImpedance-v2', num_envs=16)"]
     pendulum = _value(sec["rows"][0][1])
     for _, rate, ratio in sec["rows"]:  # the ratio column is each rate over Pendulum's
         assert _value(ratio) == pytest.approx(_value(rate) / pendulum, abs=0.006)

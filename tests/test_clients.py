@@ -50,12 +50,12 @@ def test_rl_zoo3_enjoy_replays_the_shipped_scheduler_exactly(tmp_path: Path) -> 
     """The zoo's replay of the shipped model earns what load_shipped earns on the same seed."""
     pytest.importorskip("rl_zoo3", reason="the zoo extra: pip install -e '.[zoo]'")
     _run(["-m", "hydro_env.tools.zoo", "--layout", "ship"], tmp_path)
-    out = _run(["-m", "rl_zoo3.enjoy", "--algo", "ppo", "--env", "HydroImpedance-v1",
+    out = _run(["-m", "rl_zoo3.enjoy", "--algo", "ppo", "--env", "HydroImpedance-v2",
                 "--gym-packages", "hydro_env", "-f", "ship", "--exp-id", "1", "-n", "1000",
                 "--no-render", "--deterministic", "--seed", "7"], tmp_path)
     assert "Loading running average" not in out  # the policy normalizes, not a VecNormalize
     zoo_return = float(re.search(r"Episode Reward: (-?[\d.]+)", out).group(1))
-    env = gym.make("HydroImpedance-v1")
+    env = gym.make("HydroImpedance-v2")
     obs, _ = env.reset(seed=7)
     policy, total = load_shipped("ppo"), 0.0
     for _ in range(1000):
@@ -73,7 +73,7 @@ def test_torchrl_check_env_specs_over_the_native_vector_env() -> None:
     from torchrl.envs.utils import check_env_specs
 
     n = 4
-    venv = gym.make_vec("HydroImpedance-v1", num_envs=n, vectorization_mode="vector_entry_point",
+    venv = gym.make_vec("HydroImpedance-v2", num_envs=n, vectorization_mode="vector_entry_point",
                         autoreset_mode=AutoresetMode.SAME_STEP)
     env = GymWrapper(venv)
     assert tuple(env.batch_size) == (n,)
@@ -130,7 +130,7 @@ def test_record_video_of_a_1000_step_episode(tmp_path: Path) -> None:
     pytest.importorskip("moviepy", reason="the video extra: pip install -e '.[video]'")
     from gymnasium.wrappers import RecordVideo
 
-    env = RecordVideo(gym.make("HydroImpedance-v1", render_mode="rgb_array"), str(tmp_path / "v"),
+    env = RecordVideo(gym.make("HydroImpedance-v2", render_mode="rgb_array"), str(tmp_path / "v"),
                       episode_trigger=lambda _: True, disable_logger=True)
     assert env.metadata["render_fps"] == 100  # played at the agent rate
     policy = load_shipped("ppo")

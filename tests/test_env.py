@@ -1,4 +1,4 @@
-"""HydroImpedance-v1: registration, checkers, determinism, observation, reward, episode end."""
+"""HydroImpedance-v2: registration, checkers, determinism, observation, reward, episode end."""
 
 from __future__ import annotations
 
@@ -49,15 +49,15 @@ def rollout(env: gym.Env, seed: int, n: int, actions: np.ndarray | None = None) 
 
 
 def test_registered() -> None:
-    spec = gym.spec("HydroImpedance-v1")
+    spec = gym.spec("HydroImpedance-v2")
     assert spec.entry_point == "hydro_env.env:HydroImpedanceEnv"
     assert spec.vector_entry_point == "hydro_env.env:HydroImpedanceVectorEnv"
-    env = gym.make("HydroImpedance-v1")
+    env = gym.make("HydroImpedance-v2")
     assert isinstance(env.unwrapped, HydroImpedanceEnv)
 
 
 def test_make_with_module_prefix_without_import() -> None:
-    code = ("import gymnasium as gym; env = gym.make('hydro_env:HydroImpedance-v1'); "
+    code = ("import gymnasium as gym; env = gym.make('hydro_env:HydroImpedance-v2'); "
             "o, _ = env.reset(seed=0); print(o.shape)")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                          timeout=300, check=True)
@@ -69,12 +69,12 @@ def test_checkers_record_no_warnings(scenario: str) -> None:
     kwargs = {} if scenario == "default" else {"scenario": scenario}
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
-        env = gym.make("HydroImpedance-v1", **kwargs)  # with the PassiveEnvChecker
+        env = gym.make("HydroImpedance-v2", **kwargs)  # with the PassiveEnvChecker
         env.reset(seed=0)
         env.step(env.action_space.sample())
         check_env(env.unwrapped)
         sb3_check_env(HydroImpedanceEnv(**kwargs), warn=True)
-        check_env(gym.make("HydroImpedance-v1", render_mode="rgb_array", **kwargs).unwrapped)
+        check_env(gym.make("HydroImpedance-v2", render_mode="rgb_array", **kwargs).unwrapped)
     assert [str(w.message) for w in caught] == []
 
 
@@ -87,9 +87,9 @@ def test_spaces() -> None:
 
 
 def test_determinism() -> None:
-    a = rollout(gym.make("HydroImpedance-v1"), 7, 300)
-    b = rollout(gym.make("HydroImpedance-v1"), 7, 300)
-    c = rollout(gym.make("HydroImpedance-v1"), 8, 300)
+    a = rollout(gym.make("HydroImpedance-v2"), 7, 300)
+    b = rollout(gym.make("HydroImpedance-v2"), 7, 300)
+    c = rollout(gym.make("HydroImpedance-v2"), 8, 300)
     assert np.array_equal(a[0], b[0])
     for x, y in zip(a[1:], b[1:], strict=True):
         assert np.array_equal(x[0], y[0]) and x[1] == y[1] and x[4] == y[4]
@@ -168,7 +168,7 @@ def test_reward_on_a_hand_made_trace() -> None:
     b_v, b_f = score_ticks(trace, 3, e, np.zeros(ACCUM.size))
     assert b_v == pytest.approx(1 / (1 + 1 / 25) + 2.25 / (1 + 2.25 / 25))
     assert b_f == pytest.approx(2 / (1 + 1 / 25))
-    terms = cost_terms(signals, 0.1, 0.002, RewardWeights(delta_floor=100.0))
+    terms = cost_terms(signals, 0.1, 0.002, RewardWeights(bounded=True, delta_floor=100.0))
     assert terms["velocity"].sum() == pytest.approx(b_v)
     assert terms["force"].sum() == pytest.approx(b_f)
 
@@ -178,8 +178,12 @@ def rho(q: np.ndarray) -> np.ndarray:
     return q / (1.0 + q / 25.0)
 
 
-def test_reward_and_info_match_the_formula() -> None:
-    env = HydroImpedanceEnv(scenario="paper_fig12", w_v=0.7, w_F=1.3, w_a=0.05)
+@pytest.mark.parametrize("reward", ["quadratic", "bounded"])
+def test_reward_and_info_match_the_formula(reward: str) -> None:
+    """Each step's reward terms and info["cost"] against the formula of the reward form:
+    the squared normalized errors (v2's default) or their saturation rho (v1's)."""
+    env = HydroImpedanceEnv(scenario="paper_fig12", w_v=0.7, w_F=1.3, w_a=0.05, reward=reward)
+    shape = rho if reward == "bounded" else (lambda q: q)
     env.reset(seed=1)
     v_ref = max(0.1 * 0.02, 1e-3)
     prev = np.zeros(2)
@@ -193,15 +197,15 @@ def test_reward_and_info_match_the_formula() -> None:
         viol = np.maximum(0, np.abs(tr["load_force"] - fd) - 0.1 * fd)
         ratio = viol / np.maximum(0.1 * fd, 770.0)  # delta floored at the sensor accuracy
         clipped = np.clip(a, -1, 1)
-        r_v = -0.7 * np.mean(rho((e_v / v_ref) ** 2))
-        r_f = -1.3 * np.mean(rho(ratio**2))
+        r_v = -0.7 * np.mean(shape((e_v / v_ref) ** 2))
+        r_f = -1.3 * np.mean(shape(ratio**2))
         r_a = -0.05 * np.sum((clipped - prev) ** 2)
         prev = clipped
         assert info["reward_velocity"] == pytest.approx(r_v, rel=1e-9, abs=1e-12)
         assert info["reward_force"] == pytest.approx(r_f, rel=1e-9, abs=1e-12)
         assert info["reward_action"] == pytest.approx(r_a, rel=1e-9, abs=1e-15)
         assert r == pytest.approx(r_v + r_f + r_a, rel=1e-9)
-        assert info["cost"] == pytest.approx(np.mean(rho(ratio**2)), rel=1e-9, abs=1e-12)
+        assert info["cost"] == pytest.approx(np.mean(shape(ratio**2)), rel=1e-9, abs=1e-12)
         for key in ("velocity_command", "velocity_adjusted", "velocity", "load_force",
                     "load_force_nominal", "valve"):
             assert info[key] == tr[key if key != "valve" else "valve"][-1]
@@ -209,7 +213,7 @@ def test_reward_and_info_match_the_formula() -> None:
 
 def test_episode_metrics_equal_run_scenario() -> None:
     """Action 0 in the paper's range = the default schedule (550, 2.4e6): the same run."""
-    env = gym.make("HydroImpedance-v1", scenario="paper_fig11", sensor_noise=False,
+    env = gym.make("HydroImpedance-v2", scenario="paper_fig11", sensor_noise=False,
                    action_range="paper")
     env.reset(seed=0)
     steps, constraint = 0, 0.0
@@ -240,7 +244,7 @@ def test_out_of_box_actions_are_clipped() -> None:
 
 @pytest.mark.parametrize("bad", [[np.nan, 0.0], [0.0, np.inf], [-np.inf, 1.0]])
 def test_non_finite_action_raises(bad: list[float]) -> None:
-    env = gym.make("HydroImpedance-v1")
+    env = gym.make("HydroImpedance-v2")
     env.reset(seed=0)
     with pytest.raises(ValueError, match="NaN or inf"):
         env.step(np.array(bad, dtype=np.float32))
@@ -248,14 +252,14 @@ def test_non_finite_action_raises(bad: list[float]) -> None:
 
 def test_bad_arguments_name_themselves(tmp_path) -> None:  # noqa: ANN001
     with pytest.raises(TypeError, match="agent_period"):
-        gym.make("HydroImpedance-v1", agent_period=0.01)
+        gym.make("HydroImpedance-v2", agent_period=0.01)
     with pytest.raises(ValueError, match="multiple"):
-        gym.make("HydroImpedance-v1", agent_dt=0.0015)
+        gym.make("HydroImpedance-v2", agent_dt=0.0015)
     bad = tmp_path / "bad.yaml"
     bad.write_text("name: x\nduration: 2.0\nvelocity: {kind: constant, value: 0.02}\n"
                    "load: {value: -1.0}\nloadd: 3\n")
     with pytest.raises(ValueError, match="loadd"):
-        gym.make("HydroImpedance-v1", scenario=str(bad))
+        gym.make("HydroImpedance-v2", scenario=str(bad))
     with pytest.raises(ValueError, match="render_mode"):
         HydroImpedanceEnv(render_mode="ascii")
     with pytest.raises(ValueError, match="shape"):
@@ -270,7 +274,7 @@ def test_step_before_reset_raises() -> None:
 
 
 def test_truncation_at_the_scenario_end() -> None:
-    env = gym.make("HydroImpedance-v1", agent_dt=0.05)
+    env = gym.make("HydroImpedance-v2", agent_dt=0.05)
     env.reset(seed=0)
     assert env.unwrapped.max_episode_steps == 200  # 10 s / 50 ms
     for k in range(200):
@@ -319,7 +323,7 @@ def test_render_rgb_array_shows_the_band_and_the_errors() -> None:
     velocity error (blue), the progress bar; the 1 kHz traces stay available."""
     from hydro_env import frame
 
-    env = gym.make("HydroImpedance-v1", scenario="paper_fig11", render_mode="rgb_array")
+    env = gym.make("HydroImpedance-v2", scenario="paper_fig11", render_mode="rgb_array")
     assert env.metadata["render_fps"] == 100  # the agent rate: videos play in real time
     env.reset(seed=0)
     for _ in range(150):
@@ -385,7 +389,7 @@ HUMAN = """
 import matplotlib, numpy as np, gymnasium as gym
 import hydro_env
 import matplotlib.pyplot as plt
-env = gym.make("HydroImpedance-v1", scenario="paper_fig11", render_mode="human")
+env = gym.make("HydroImpedance-v2", scenario="paper_fig11", render_mode="human")
 env.reset(seed=0)
 for _ in range(50):
     env.step(np.zeros(2, np.float32))
@@ -433,7 +437,7 @@ def test_the_config_alone_makes_the_registered_env_and_length_is_known_before_re
     """The defaults live in EnvConfig only: the env built from ``EnvConfig()`` alone (each
     adapter) gives the episodes ``gym.make`` gives with no argument, and keywords replace
     a config's fields, under ``gym.make`` too."""
-    spec = gym.spec("HydroImpedance-v1")
+    spec = gym.spec("HydroImpedance-v2")
     assert spec.kwargs == {"config": EnvConfig().plain()}
     assert EnvConfig.from_mapping(spec.kwargs["config"]) == EnvConfig()
     assert set(EnvConfig.names()) >= {"scenario", "agent_dt", "w_v", "observation"}
@@ -446,7 +450,7 @@ def test_the_config_alone_makes_the_registered_env_and_length_is_known_before_re
             out += [*obs, reward]
         return out
 
-    made = episode(gym.make("HydroImpedance-v1"))
+    made = episode(gym.make("HydroImpedance-v2"))
     assert episode(HydroImpedanceEnv(config=EnvConfig())) == made
     assert episode(HydroImpedanceEnv()) == made
     vec = HydroImpedanceVectorEnv(1, config=EnvConfig())
@@ -463,15 +467,15 @@ def test_the_config_alone_makes_the_registered_env_and_length_is_known_before_re
         out += [*obs[0], reward[0]]
     assert out == made
     cfg = EnvConfig(scenario="paper_fig11", agent_dt=0.02)
-    for env in (gym.make("HydroImpedance-v1", config=cfg),
-                gym.make("HydroImpedance-v1", scenario="paper_fig11", agent_dt=0.02),
-                gym.make("HydroImpedance-v1", config=EnvConfig(agent_dt=0.02),
+    for env in (gym.make("HydroImpedance-v2", config=cfg),
+                gym.make("HydroImpedance-v2", scenario="paper_fig11", agent_dt=0.02),
+                gym.make("HydroImpedance-v2", config=EnvConfig(agent_dt=0.02),
                          scenario="paper_fig11")):
         assert env.unwrapped.config == cfg
         assert env.unwrapped.max_episode_steps == 750  # 15 s at 20 ms, before any reset
-    assert gym.make("HydroImpedance-v1").unwrapped.max_episode_steps == 1000  # train: 10 s
+    assert gym.make("HydroImpedance-v2").unwrapped.max_episode_steps == 1000  # train: 10 s
     with pytest.raises(TypeError, match="agent_dtt"):
-        gym.make("HydroImpedance-v1", agent_dtt=0.01)
+        gym.make("HydroImpedance-v2", agent_dtt=0.01)
     with pytest.raises(TypeError, match="config must be an EnvConfig, a mapping"):
         HydroImpedanceEnv(config=[("agent_dt", 0.01)])  # type: ignore[arg-type]
 
@@ -487,7 +491,7 @@ def _seeded_episode(env: Any, steps: int = 120) -> list[float]:
     return out
 
 
-@pytest.mark.parametrize("env_id", ["HydroImpedance-v1", "mo-hydro-impedance-v1"])
+@pytest.mark.parametrize("env_id", ["HydroImpedance-v2", "mo-hydro-impedance-v2"])
 def test_the_registered_spec_round_trips_through_json(env_id: str) -> None:
     """Registration holds plain values: ``EnvSpec.from_json(spec.to_json())`` makes an env
     equal step for step to ``gym.make(env_id)`` (the vector reward of the MO env too)."""
@@ -515,13 +519,13 @@ def test_config_takes_a_mapping_of_its_fields() -> None:
 
     cfg = EnvConfig(scenario="paper_fig11", agent_dt=0.02, preference=0.75)
     as_map = {"scenario": "paper_fig11", "agent_dt": 0.02, "preference": 0.75}
-    assert gym.make("HydroImpedance-v1", config=as_map).unwrapped.config == cfg
-    assert (_seeded_episode(gym.make("HydroImpedance-v1", config=as_map), 40)
-            == _seeded_episode(gym.make("HydroImpedance-v1", config=cfg), 40))
+    assert gym.make("HydroImpedance-v2", config=as_map).unwrapped.config == cfg
+    assert (_seeded_episode(gym.make("HydroImpedance-v2", config=as_map), 40)
+            == _seeded_episode(gym.make("HydroImpedance-v2", config=cfg), 40))
     vec = HydroImpedanceVectorEnv(2, config=as_map)
     assert vec.core.config == cfg
     # keywords still replace the mapping's fields
-    assert gym.make("HydroImpedance-v1", config=as_map, agent_dt=0.01).unwrapped.config.agent_dt == 0.01
+    assert gym.make("HydroImpedance-v2", config=as_map, agent_dt=0.01).unwrapped.config.agent_dt == 0.01
     wide = ImpedanceParams.default().replace(delta_frac=0.2)
     custom = EnvConfig(impedance_params=wide, reward="quadratic")
     assert EnvConfig.from_mapping(custom.plain()) == custom
@@ -529,9 +533,9 @@ def test_config_takes_a_mapping_of_its_fields() -> None:
     assert EnvConfig.from_mapping({"impedance_params": {"delta_frac": 0.2},
                                    "reward": "quadratic"}) == custom
     with pytest.raises(TypeError, match=r"config key\(s\) \['agent_dtt'\]"):
-        gym.make("HydroImpedance-v1", config={"agent_dtt": 0.01})
+        gym.make("HydroImpedance-v2", config={"agent_dtt": 0.01})
     with pytest.raises(ValueError, match="agent_dt must be"):
-        gym.make("HydroImpedance-v1", config={"agent_dt": -1.0})
+        gym.make("HydroImpedance-v2", config={"agent_dt": -1.0})
     with pytest.raises(ValueError, match="delta_fracc"):
         EnvConfig.from_mapping({"impedance_params": {"delta_fracc": 0.2}})
     with pytest.raises(TypeError, match="scenario holds a Scenario"):
@@ -558,7 +562,7 @@ def test_pickle_roundtrip_continues_identically() -> None:
 def test_booleans_are_booleans(kwargs: dict, match: str) -> None:
     """A string or a number where a bool belongs is refused, not read as truthy."""
     with pytest.raises(TypeError, match=match):
-        gym.make("HydroImpedance-v1", **kwargs)
+        gym.make("HydroImpedance-v2", **kwargs)
     with pytest.raises(TypeError, match=match):
         hydro_env.run_scenario("paper_fig11", **kwargs)
 
@@ -581,7 +585,7 @@ def test_ctrl_c_stops_a_stepping_env_within_a_second_of_work() -> None:
     import time
 
     code = ("import gymnasium as gym, hydro_env\n"
-            "env = gym.make('HydroImpedance-v1'); env.reset(seed=0)\n"
+            "env = gym.make('HydroImpedance-v2'); env.reset(seed=0)\n"
             "print('running', flush=True)\n"
             "while True:\n"
             "    _, _, te, tr, _ = env.step(env.action_space.sample())\n"
@@ -653,7 +657,7 @@ def test_the_renamed_metric_cost_still_reads_with_a_deprecation_warning() -> Non
 
     import yaml
 
-    env = gym.make("HydroImpedance-v1", scenario="paper_fig11")
+    env = gym.make("HydroImpedance-v2", scenario="paper_fig11")
     env.reset(seed=0)
     while True:
         *_, term, trunc, info = env.step(np.zeros(2, dtype=np.float32))
@@ -674,7 +678,7 @@ def test_the_renamed_metric_cost_still_reads_with_a_deprecation_warning() -> Non
         again = pickle.loads(pickle.dumps(m))
     with pytest.warns(DeprecationWarning):
         assert again["cost"] == m["total_cost"]
-    venv = gym.make_vec("HydroImpedance-v1", num_envs=2, vectorization_mode="vector_entry_point",
+    venv = gym.make_vec("HydroImpedance-v2", num_envs=2, vectorization_mode="vector_entry_point",
                         scenario="paper_fig11")
     venv.reset(seed=0)
     while True:

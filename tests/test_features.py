@@ -50,12 +50,12 @@ def test_the_observation_kinds_share_the_dynamics() -> None:
                               np.array(runs["history"][1])[:, h]), name
     assert "time" not in obs_names("history") and len(obs_names("history")) == 18
     assert obs_names("instant") == hydro_env.OBS_NAMES and len(hydro_env.OBS_NAMES) == 13
-    env = gym.make("HydroImpedance-v1")  # the registered default is the instant kind
+    env = gym.make("HydroImpedance-v2")  # the registered default is the instant kind
     assert env.spec is not None and env.spec.kwargs["config"]["observation"] == "instant"
     assert env.observation_space.shape == (len(OBSERVATIONS["instant"]),)
-    env = gym.make("HydroImpedance-v1", observation="history")
+    env = gym.make("HydroImpedance-v2", observation="history")
     assert env.observation_space.shape == (18,)
-    assert hydro_env.ENV_ID == "HydroImpedance-v1"
+    assert hydro_env.ENV_ID == "HydroImpedance-v2"
 
 
 def test_the_instant_kind_skips_the_history_filters() -> None:

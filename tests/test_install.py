@@ -25,7 +25,7 @@ assert not str(hydro_env.config_dir()).startswith(repo), hydro_env.config_dir()
 names = hydro_env.builtin_scenarios()
 assert {"train", "paper_fig7", "paper_fig11", "paper_fig12", "paper_fig13", "paper_fig14"} <= set(names)
 for name in names:
-    env = gym.make("HydroImpedance-v1", scenario=name)
+    env = gym.make("HydroImpedance-v2", scenario=name)
     env.reset(seed=0)
     env.step(env.action_space.sample())
 # the repository's folders live under the hydro_env namespace, nothing generic at the top
@@ -44,7 +44,7 @@ assert all(zoo_path(a).is_file() for a in ZOO_ALGOS)  # rl-zoo3's files ship too
 # the documented loader of the shipped scheduler
 import numpy as np
 from hydro_env.agents import load_shipped
-env = gym.make("HydroImpedance-v1", scenario="paper_fig11")
+env = gym.make("HydroImpedance-v2", scenario="paper_fig11")
 obs, _ = env.reset(seed=0)
 policy = load_shipped("ppo")
 for _ in range(20):
@@ -270,8 +270,8 @@ def test_readme_use_with_block_runs_in_the_clients_install(
     out = subprocess.run(["bash", "-euo", "pipefail", "-c", code], cwd=tmp_path, env=env,
                          capture_output=True, text=True, timeout=900)
     assert out.returncode == 0, (out.stdout[-2000:], out.stderr[-3000:])
-    run = tmp_path / "logs" / "ppo" / "HydroImpedance-v1_1"  # rl-zoo3's own layout
-    assert (run / "HydroImpedance-v1.zip").is_file()
-    assert (run / "HydroImpedance-v1" / "vecnormalize.pkl").is_file()
+    run = tmp_path / "logs" / "ppo" / "HydroImpedance-v2_1"  # rl-zoo3's own layout
+    assert (run / "HydroImpedance-v2.zip").is_file()
+    assert (run / "HydroImpedance-v2" / "vecnormalize.pkl").is_file()
     assert "ep_rew_mean" in out.stdout  # the training's episodes end, and SB3 logs them
     assert "Loading running average" in out.stdout and "Episode Reward" in out.stdout

@@ -343,11 +343,11 @@ def test_a_default_env_calls_the_variant_without_the_in_loop_table() -> None:
             "def last():\n"
             "    return sorted({str(s[-1]) for d in (_kernel.env_step, _kernel.step_group)\n"
             "                   for s in d.signatures})\n"
-            "env = gym.make('HydroImpedance-v1'); env.reset(seed=0); env.step(np.zeros(2))\n"
+            "env = gym.make('HydroImpedance-v2'); env.reset(seed=0); env.step(np.zeros(2))\n"
             "v = hydro_env.HydroImpedanceVectorEnv(12); v.reset(seed=0); v.step(np.zeros((12, 2)))\n"
             "print(last())\n"
             "from hydro_env.baselines import FuzzyScheduler\n"
-            "env = gym.make('HydroImpedance-v1', inner_scheduler=FuzzyScheduler())\n"
+            "env = gym.make('HydroImpedance-v2', inner_scheduler=FuzzyScheduler())\n"
             "env.reset(seed=0); env.step(np.zeros(2))\n"
             "print(last())\n")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True,

@@ -42,11 +42,11 @@ def test_the_preference_sets_the_two_weights_and_half_is_the_default() -> None:
     assert preference_of(*weights_of(0.3)) == pytest.approx(0.3) and preference_of(0, 0) == 0.5
     assert EnvConfig(preference=0.2).weights().w_F == pytest.approx(0.4)
     # the default weighting, written as a preference, is the same environment
-    a, _ = _rollout(gym.make("HydroImpedance-v1", preference=0.5), 4)
-    b, _ = _rollout(gym.make("HydroImpedance-v1"), 4)
+    a, _ = _rollout(gym.make("HydroImpedance-v2", preference=0.5), 4)
+    b, _ = _rollout(gym.make("HydroImpedance-v2"), 4)
     assert a == b
     # another preference: the same episode (the weights only weigh it), another reward
-    c, _ = _rollout(gym.make("HydroImpedance-v1", preference=0.9), 4)
+    c, _ = _rollout(gym.make("HydroImpedance-v2", preference=0.9), 4)
     assert len(c) == len(b) and c != b
 
 
@@ -58,11 +58,11 @@ def test_the_preference_sets_the_two_weights_and_half_is_the_default() -> None:
 ])
 def test_a_bad_preference_is_refused_naming_it(kwargs: dict, match: str) -> None:
     with pytest.raises(ValueError, match=match):
-        gym.make("HydroImpedance-v1", **kwargs)
+        gym.make("HydroImpedance-v2", **kwargs)
 
 
 def test_the_conditioned_observation_shows_the_episodes_preference() -> None:
-    env = gym.make("HydroImpedance-v1", observation="instant+preference", preference="random")
+    env = gym.make("HydroImpedance-v2", observation="instant+preference", preference="random")
     assert env.observation_space.shape == (14,)
     check_env(env.unwrapped)
     drawn = [env.reset(seed=s)[0][-1] for s in range(200)]
@@ -72,7 +72,7 @@ def test_the_conditioned_observation_shows_the_episodes_preference() -> None:
     obs, _ = env.reset(seed=0, options={"preference": 0.8})
     assert obs[-1] == pytest.approx(0.8)
     # the episode's weights are the observed preference's: its reward is that env's
-    fixed = gym.make("HydroImpedance-v1", observation="instant+preference", preference=0.8)
+    fixed = gym.make("HydroImpedance-v2", observation="instant+preference", preference=0.8)
     assert fixed.reset(seed=0)[0][-1] == pytest.approx(0.8)
     for _ in range(20):
         a = np.array([0.3, -0.2], np.float32)
@@ -80,7 +80,7 @@ def test_the_conditioned_observation_shows_the_episodes_preference() -> None:
         o2, r2, *_ = fixed.step(a)
         assert r1 == r2 and np.array_equal(o1, o2)
     # without a preference the entry is the default weighting's, 0.5
-    assert gym.make("HydroImpedance-v1", observation="history+preference").reset(
+    assert gym.make("HydroImpedance-v2", observation="history+preference").reset(
         seed=0)[0][-1] == 0.5
     with pytest.raises(ValueError, match="the only option is 'preference'"):
         env.reset(options={"weights": 1})
@@ -115,7 +115,8 @@ def test_one_run_gives_the_cost_at_every_preference() -> None:
             "action_term": 1.0, "penalty": 100.0}
     m = metrics_from_sums(sums, 0.0)
     assert m["penalty_term"] == 25.0 and m["force_term"] == 0.5 and m["velocity_term"] == 1.5
-    assert cost_at(m, 0.25) == pytest.approx(1.5 * 1.5 + 0.5 * 0.5 + 0.01 * 0.25 + 25.0)
+    assert cost_at(m, 0.25) == pytest.approx(1.5 * 1.5 + 0.5 * 0.5 + 25.0)  # v2: w_a = 0
+    assert cost_at(m, 0.25, w_a=0.01) == pytest.approx(1.5 * 1.5 + 0.5 * 0.5 + 0.01 * 0.25 + 25.0)
 
 
 def test_the_mo_env_passes_the_checker_and_linear_reward_gives_the_scalar_reward() -> None:
@@ -132,7 +133,7 @@ def test_the_mo_env_passes_the_checker_and_linear_reward_gives_the_scalar_reward
     for w_v, w_F in ((1.0, 1.0), (1.6, 0.4), (0.2, 1.8)):
         lin = LinearReward(mo.make(hydro_env.MO_ENV_ID, scenario="paper_fig11"),
                            weight=np.array([w_v, w_F]))
-        ref = gym.make("HydroImpedance-v1", scenario="paper_fig11", w_v=w_v, w_F=w_F)
+        ref = gym.make("HydroImpedance-v2", scenario="paper_fig11", w_v=w_v, w_F=w_F)
         lin.reset(seed=0)
         ref.reset(seed=0)
         rng = np.random.default_rng(0)

@@ -52,7 +52,7 @@ def test_a_plain_sb3_load_of_the_shipped_scheduler_gives_its_actions() -> None:
     side = read_yaml(MODEL.with_suffix(".yaml"))["normalization"]
     assert policy_normalization(model) == side
     sched = load_scheduler(MODEL)
-    env = gym.make("HydroImpedance-v1", scenario="paper_fig11")
+    env = gym.make("HydroImpedance-v2", scenario="paper_fig11")
     obs, _ = env.reset(seed=0)
     rows = []
     for _ in range(300):

@@ -77,18 +77,20 @@ def test_metrics_on_a_hand_made_trace() -> None:
     assert m["force_violation_peak_kN"] == pytest.approx(0.1)
     assert m["time_out_of_band_frac"] == 0.5
     assert m["valve_rms_V"] == pytest.approx(np.sqrt(6 / 4))
-    # cost = mean(w_v rho((e_v/v_ref)^2) + w_F rho((viol/delta_n)^2)), rho(q) = q/(1 + q/25),
-    # delta_n = max(delta, 770 N floor)
+    # v2's cost = mean(w_v (e_v/v_ref)^2 + w_F (viol/delta_n)^2), delta_n = max(delta, 770 N)
+    qf = (100 / 770) ** 2
+    assert m["total_cost"] == pytest.approx(0.125 + 0.5 * qf)
+    assert m["velocity_term"] == pytest.approx(0.125) and m["force_term"] == pytest.approx(0.5 * qf)
+
+    # v1's (bounded): rho(q) = q/(1 + q/25) of each term
     def rho(q: float) -> float:
         return q / (1 + q / 25)
 
-    qf = (100 / 770) ** 2
     expected = np.mean([0, rho(0.25), rho(0.25), 0]) + np.mean([0, rho(qf), rho(qf), 0])
-    assert m["total_cost"] == pytest.approx(expected)
-    w = RewardWeights(w_v=2.0, w_F=0.0)
+    v1 = RewardWeights(bounded=True)
+    assert episode_metrics(traces, 0.1, 0.002, v1)["total_cost"] == pytest.approx(expected)
+    w = RewardWeights(w_v=2.0, w_F=0.0, bounded=True)
     assert episode_metrics(traces, 0.1, 0.002, w)["total_cost"] == pytest.approx(2 * rho(0.25) / 2)
-    quad = RewardWeights(bounded=False)
-    assert episode_metrics(traces, 0.1, 0.002, quad)["total_cost"] == pytest.approx(0.125 + 0.5 * qf)
 
 
 def test_steady_start_has_no_transient() -> None:

@@ -22,7 +22,7 @@ def single_env_runs(seed: int, acts: np.ndarray, next_step_reset: bool, **kwargs
     """Per env: (obs, reward, terminated, truncated) per step, with the given autoreset style."""
     runs = []
     for i in range(acts.shape[1]):
-        env = gym.make("HydroImpedance-v1", **kwargs)
+        env = gym.make("HydroImpedance-v2", **kwargs)
         obs, _ = env.reset(seed=seed + i)
         rows = [(obs, 0.0, False, False)]
         pending = False
@@ -42,7 +42,7 @@ def single_env_runs(seed: int, acts: np.ndarray, next_step_reset: bool, **kwargs
 
 
 def test_make_vec_uses_the_native_vector_env() -> None:
-    venv = gym.make_vec("HydroImpedance-v1", num_envs=N, vectorization_mode="vector_entry_point")
+    venv = gym.make_vec("HydroImpedance-v2", num_envs=N, vectorization_mode="vector_entry_point")
     assert isinstance(venv.unwrapped, HydroImpedanceVectorEnv)
     assert venv.metadata["autoreset_mode"] is AutoresetMode.NEXT_STEP
     assert venv.observation_space.shape == (N, 13) and venv.action_space.shape == (N, 2)
@@ -52,7 +52,7 @@ def test_make_vec_uses_the_native_vector_env() -> None:
 def test_vector_env_equals_single_envs(kwargs: dict) -> None:
     """N envs seeded s give what N single envs seeded s + i give, across autoresets."""
     acts = actions(1200)  # the train episodes end at step 1000: includes an autoreset
-    venv = gym.make_vec("HydroImpedance-v1", num_envs=N, vectorization_mode="vector_entry_point",
+    venv = gym.make_vec("HydroImpedance-v2", num_envs=N, vectorization_mode="vector_entry_point",
                         **kwargs)
     obs, _ = venv.reset(seed=21)
     vec = [(obs, np.zeros(N), np.zeros(N, bool), np.zeros(N, bool))]
@@ -74,11 +74,11 @@ def test_vector_env_equals_single_envs(kwargs: dict) -> None:
 def test_same_step_autoreset_equals_gymnasiums_sync_vector_env() -> None:
     """SAME_STEP: bit for bit what SyncVectorEnv(autoreset_mode=SAME_STEP) of single envs gives."""
     acts = actions(1100)  # the train episodes end at step 1000
-    native = gym.make_vec("HydroImpedance-v1", num_envs=N, vectorization_mode="vector_entry_point",
+    native = gym.make_vec("HydroImpedance-v2", num_envs=N, vectorization_mode="vector_entry_point",
                           autoreset_mode=AutoresetMode.SAME_STEP)
     assert native.metadata["autoreset_mode"] is AutoresetMode.SAME_STEP
     assert native.unwrapped.autoreset_mode is AutoresetMode.SAME_STEP
-    sync = gym.make_vec("HydroImpedance-v1", num_envs=N, vectorization_mode="sync",
+    sync = gym.make_vec("HydroImpedance-v2", num_envs=N, vectorization_mode="sync",
                         vector_kwargs={"autoreset_mode": AutoresetMode.SAME_STEP})
     o1, _ = native.reset(seed=3)
     o2, _ = sync.reset(seed=3)
@@ -157,7 +157,7 @@ def test_sb3_vec_env_rejects_unknown_kwargs() -> None:
 
 
 def _make_env() -> gym.Env:
-    return gym.make("HydroImpedance-v1", scenario="paper_fig13")
+    return gym.make("HydroImpedance-v2", scenario="paper_fig13")
 
 
 def test_subproc_vec_env() -> None:
@@ -180,7 +180,7 @@ def test_subproc_vec_env() -> None:
 
 
 def test_async_vector_env() -> None:
-    venv = gym.make_vec("HydroImpedance-v1", num_envs=2, vectorization_mode="async",
+    venv = gym.make_vec("HydroImpedance-v2", num_envs=2, vectorization_mode="async",
                         scenario="paper_fig13", vector_kwargs={"context": "spawn"})
     try:
         venv.reset(seed=8)
@@ -189,7 +189,7 @@ def test_async_vector_env() -> None:
             obs, *_ = venv.step(a)
     finally:
         venv.close()
-    ref = gym.make_vec("HydroImpedance-v1", num_envs=2, vectorization_mode="vector_entry_point",
+    ref = gym.make_vec("HydroImpedance-v2", num_envs=2, vectorization_mode="vector_entry_point",
                        scenario="paper_fig13")
     ref.reset(seed=8)
     for a in acts:

@@ -1,4 +1,4 @@
-# PPO hyperparameters for HydroImpedance-v1, in the style of rl-zoo3 (hyperparams/ppo.yml).
+# PPO hyperparameters for HydroImpedance-v2, in the style of rl-zoo3 (hyperparams/ppo.yml).
 # Keys: the train command's own (n_envs, n_timesteps, normalize, policy, policy_kwargs,
 # env_kwargs, eval_freq) and any keyword of stable_baselines3.PPO; a rate may also be
 # lin_<x>, decaying linearly from x to 0, as in rl-zoo3.

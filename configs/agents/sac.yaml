@@ -1,4 +1,4 @@
-# SAC hyperparameters for HydroImpedance-v1 (rl-zoo3 style). SAC is sample-efficient but
+# SAC hyperparameters for HydroImpedance-v2 (rl-zoo3 style). SAC is sample-efficient but
 # makes one gradient step per 8 env steps here: slower in wall time than PPO per sample.
 # gamma and the network follow configs/agents/ppo.yaml; not tuned further.
 policy: MlpPolicy

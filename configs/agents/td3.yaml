@@ -1,4 +1,4 @@
-# TD3 hyperparameters for HydroImpedance-v1 (rl-zoo3 style).
+# TD3 hyperparameters for HydroImpedance-v2 (rl-zoo3 style).
 policy: MlpPolicy
 n_envs: 8
 n_timesteps: 200_000

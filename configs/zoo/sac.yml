@@ -1,7 +1,7 @@
-# rl-zoo3 hyperparameters of HydroImpedance-v1 for SAC, generated from
+# rl-zoo3 hyperparameters of HydroImpedance-v2 for SAC, generated from
 # configs/agents/sac.yaml (the source; edit that file, then run
 # `python -m hydro_env.tools.zoo --write`). eval_freq is rl-zoo3's --eval-freq flag.
-HydroImpedance-v1:
+HydroImpedance-v2:
   policy: MlpPolicy
   n_envs: 8
   n_timesteps: 200000
