@@ -66,6 +66,7 @@ def dominated_figures(metrics: Sequence[dict[str, float]], paper: Sequence[str],
     that front does not hold for the run's interface (another step or action range).
     """
     from hydro_env.baselines.oracle import ENV, load_front
+    from hydro_env.metrics import OBJECTIVE_TERMS, objective_point
     from hydro_env.tools.protocol import DOMINANCE_MARGIN, dominance_margins
 
     interface = interface or {}
@@ -80,8 +81,8 @@ def dominated_figures(metrics: Sequence[dict[str, float]], paper: Sequence[str],
         grid = front["scenarios"].get(fig)
         if grid is None:
             return None
-        others = np.column_stack([grid["velocity_rmse_mm_s"], grid["force_violation_rms_kN"]])
-        point = (m["velocity_rmse_mm_s"], m["force_violation_rms_kN"])
+        others = np.sqrt(np.column_stack([grid[t] for t in OBJECTIVE_TERMS]))
+        point = objective_point([m])
         if np.any(dominance_margins(point, others) > DOMINANCE_MARGIN):
             out.append(fig)
     return out
@@ -625,7 +626,7 @@ def trained_env_kwargs(meta: dict[str, Any], where: str | Path = "sidecar") -> d
     """The interface a model was trained with (:data:`INTERFACE_KWARGS`), from its sidecar.
 
     Sidecars written before the observation kinds existed record none: their models were
-    trained on ``HydroImpedance-v1``, the ``instant`` observation.
+    trained on ``HydroImpedance-v2``, the ``instant`` observation.
     """
     from hydro_env.features import check_observation
 
@@ -660,7 +661,7 @@ class AtPreference:
 
     ``predict`` takes the observation of the environment without the preference (the
     ``instant`` or ``history`` kind the scheduler's ``"+preference"`` kind extends, e.g.
-    ``HydroImpedance-v1``'s default) and appends lambda; an observation that already ends in
+    ``HydroImpedance-v2``'s default) and appends lambda; an observation that already ends in
     the preference must show this lambda. So a deployed scheduler runs at the operator's
     preference on the plain observation.
     """

@@ -39,12 +39,14 @@ from .grid import constant_actions, grid_metrics_many, wide_pairs
 
 #: The oracle's grid: half-decades of m_c by quarter-decades of b_c over the wide range.
 GRID_M, GRID_B = 11, 25
-#: The environment settings the stored tables hold for (the HydroImpedance-v1 defaults).
-ENV = {k: getattr(EnvConfig(), k) for k in ("agent_dt", "action_range", "reward", "sensor_noise")}
+#: The environment settings the stored tables hold for (the HydroImpedance-v2 defaults).
+ENV = {k: getattr(EnvConfig(), k)
+       for k in ("agent_dt", "action_range", "reward", "w_a", "sensor_noise")}
 
 
 #: The metrics of the constant front, per scenario and grid point.
-FRONT_METRICS = ("velocity_rmse_mm_s", "force_violation_rms_kN", "total_cost")
+FRONT_METRICS = ("velocity_rmse_mm_s", "force_violation_rms_kN", "total_cost", "velocity_term",
+                 "force_term")
 
 
 def grid_survey(entries: Suite, n_m: int = GRID_M, n_b: int = GRID_B, progress: bool = True,
@@ -59,13 +61,30 @@ def grid_survey(entries: Suite, n_m: int = GRID_M, n_b: int = GRID_B, progress: 
         (m_c, b_c) pairs, ``grid["scenarios"][label]`` the episode count and each
         :data:`FRONT_METRICS` entry's mean per grid point over that scenario's episodes.
     """
+    pairs, results = grid_results(entries, n_m, n_b, progress, agent_dt, executor)
+    return survey_of(entries, pairs, results)
+
+
+def grid_results(entries: Suite, n_m: int = GRID_M, n_b: int = GRID_B, progress: bool = True,
+                 agent_dt: float = EnvConfig.agent_dt, executor: Executor | None = None
+                 ) -> tuple[list[tuple[float, float]], list[dict[str, np.ndarray]]]:
+    """The grid's (m_c, b_c) points and, per (scenario, seeds) entry, every metric of every
+    (episode, point) pair as (episodes, points) arrays: the one run that
+    :func:`survey_of` and the per-preference tables (``hydro_env.baselines.preferences``)
+    both read."""
     amap = ActionMap.named("wide")
     pairs = wide_pairs(amap, n_m, n_b)
     actions = constant_actions(pairs, amap)
-    rows = []
-    front: dict[str, Any] = {}
     results = grid_metrics_many(entries, actions, progress=progress, desc="constant grid",
                                 executor=executor, agent_dt=agent_dt)
+    return pairs, results
+
+
+def survey_of(entries: Suite, pairs: list[tuple[float, float]],
+              results: list[dict[str, np.ndarray]]) -> tuple[list[dict[str, Any]], dict[str, Any]]:
+    """:func:`grid_survey`'s ``(rows, grid)`` from :func:`grid_results`' output."""
+    rows = []
+    front: dict[str, Any] = {}
     for (scenario, seeds), res in zip(entries, results, strict=True):
         label = scenario_label(scenario)
         cost = res["total_cost"]

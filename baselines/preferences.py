@@ -60,28 +60,40 @@ def grid_run(entries: Suite, n_m: int = GRID_M, n_b: int = GRID_B, progress: boo
     amap = ActionMap.named("wide")
     pairs = wide_pairs(amap, n_m, n_b)
     actions = constant_actions(pairs, amap)
-    episodes: list[tuple[str, int]] = []
-    parts: dict[str, list[np.ndarray]] = {k: [] for k in KEPT}
     results = grid_metrics_many([(sc, list(seeds)) for sc, seeds in entries], actions,
                                 progress=progress, desc="constant grid", executor=executor)
+    episodes, res = kept_of(entries, results)
+    return pairs, episodes, res
+
+
+def kept_of(entries: Suite, results: Sequence[dict[str, np.ndarray]]
+            ) -> tuple[list[tuple[str, int]], dict[str, np.ndarray]]:
+    """The episodes (scenario label, seed) and :data:`KEPT` as (episodes, points) arrays of a
+    grid run's per-entry results (``grid_metrics_many``'s, or
+    ``hydro_env.baselines.oracle.grid_results``')."""
+    episodes: list[tuple[str, int]] = []
+    parts: dict[str, list[np.ndarray]] = {k: [] for k in KEPT}
     for (scenario, seeds), res in zip(entries, results, strict=True):
         label = scenario_label(scenario)
         episodes += [(label, int(s)) for s in seeds]
         for k in KEPT:
             parts[k].append(res[k])
-    return pairs, episodes, {k: np.concatenate(v) for k, v in parts.items()}
+    return episodes, {k: np.concatenate(v) for k, v in parts.items()}
 
 
 def best_fixed_per_preference(pairs: Sequence[tuple[float, float]], res: dict[str, np.ndarray],
                               preferences: Sequence[float] = PREFERENCES) -> list[dict[str, Any]]:
     """Per preference, the constant of lowest mean cost over the run's episodes (the first
-    in grid order on ties), with that cost and its two objectives."""
+    in grid order on ties), with that cost, its two objectives (normalized RMS) and their
+    physical view (mean RMS in mm/s and kN)."""
     out = []
     for lam in preferences:
         mean = cost_at(res, lam).mean(axis=0)
         j = int(np.argmin(mean))
         out.append({"preference": float(lam), "m_c": pairs[j][0], "b_c": pairs[j][1],
                     "total_cost": float(mean[j]),
+                    "velocity_nrms": float(np.sqrt(res["velocity_term"][:, j].mean())),
+                    "force_nrms": float(np.sqrt(res["force_term"][:, j].mean())),
                     "velocity_rmse_mm_s": float(res["velocity_rmse_mm_s"][:, j].mean()),
                     "force_violation_rms_kN": float(res["force_violation_rms_kN"][:, j].mean())})
     return out

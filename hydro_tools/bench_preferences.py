@@ -117,8 +117,9 @@ def summarize_preferences(rows: list[dict[str, Any]], policies: list[str],
     """One row per preference and policy (the references first): the mean cost, the score,
     the two objectives (each with a 95 % CI), the ratio to best_fixed_per_preference, the
     gap recovered where the preference is open, and the impedance-off count."""
+    from hydro_env.metrics import OBJECTIVE_TERMS
     from hydro_env.tools.protocol import impedance_off, normalized_score
-    from hydro_env.tools.stats import bootstrap_ci
+    from hydro_env.tools.stats import bootstrap_ci, nrms_ci
 
     opened = open_preferences(table)
     runs = _by_episode(rows)
@@ -136,7 +137,10 @@ def summarize_preferences(rows: list[dict[str, Any]], policies: list[str],
             row["total_cost"], row["total_cost_ci_low"], row["total_cost_ci_high"] = bootstrap_ci(cost)
             row["score"], row["score_ci_low"], row["score_ci_high"] = normalized_score(
                 cost, fuzzy, oracle)
-            for m in OBJECTIVES:
+            for m, term in zip(OBJECTIVES, OBJECTIVE_TERMS, strict=True):
+                row[m], row[f"{m}_ci_low"], row[f"{m}_ci_high"] = nrms_ci(
+                    [r[term] for r in mine])
+            for m in PHYSICAL:
                 row[m], row[f"{m}_ci_low"], row[f"{m}_ci_high"] = bootstrap_ci(
                     [r[m] for r in mine])
             row["vs_best_fixed"] = float(cost.mean() / fixed.mean())
@@ -149,34 +153,39 @@ def summarize_preferences(rows: list[dict[str, Any]], policies: list[str],
     return out
 
 
+#: The physical view of the objectives, beside them in every table.
+PHYSICAL = ("velocity_rmse_mm_s", "force_violation_rms_kN", "force_violation_peak_kN")
 #: Columns of ``preferences.csv``.
 SUMMARY_COLUMNS = ["preference", "open", "policy", "episodes", "total_cost", "total_cost_ci_low",
                    "total_cost_ci_high", "score", "score_ci_low", "score_ci_high",
-                   *[c for m in OBJECTIVES for c in (m, f"{m}_ci_low", f"{m}_ci_high")],
+                   *[c for m in (*OBJECTIVES, *PHYSICAL)
+                     for c in (m, f"{m}_ci_low", f"{m}_ci_high")],
                    "vs_best_fixed", "gap_recovered", "impedance_off", "off_eligible"]
 
 
 def _objective_matrix(runs: dict[tuple[str, float], list[dict[str, Any]]], policy: str,
                       lams: list[float], label: str | None = None) -> tuple[np.ndarray, np.ndarray]:
-    """Per-episode objectives of a policy, shape (episodes, preferences)."""
+    """Per-episode terms of the objectives of a policy (velocity_term, force_term), shape
+    (episodes, preferences)."""
     cols = [[r for r in runs[(policy, lam)] if label is None or r["scenario"] == label]
             for lam in lams]
-    v = np.array([[r["velocity_rmse_mm_s"] for r in c] for c in cols]).T
-    f = np.array([[r["force_violation_rms_kN"] for r in c] for c in cols]).T
+    v = np.array([[r["velocity_term"] for r in c] for c in cols]).T
+    f = np.array([[r["force_term"] for r in c] for c in cols]).T
     return v, f
 
 
 def _points(v: np.ndarray, f: np.ndarray, lams: Sequence[float | None], with_ci: bool
             ) -> list[dict[str, Any]]:
-    from hydro_env.tools.stats import bootstrap_ci
+    """The objectives' points (normalized RMS) of per-episode terms, with their CIs."""
+    from hydro_env.tools.stats import nrms_ci
 
     pts = []
     for k, lam in enumerate(lams):
-        p: dict[str, Any] = {"preference": lam, "velocity_rmse_mm_s": float(v[:, k].mean()),
-                             "force_violation_rms_kN": float(f[:, k].mean())}
+        p: dict[str, Any] = {"preference": lam, "velocity_nrms": float(np.sqrt(v[:, k].mean())),
+                             "force_nrms": float(np.sqrt(f[:, k].mean()))}
         if with_ci:
-            p["velocity_ci"] = list(bootstrap_ci(v[:, k])[1:])
-            p["force_ci"] = list(bootstrap_ci(f[:, k])[1:])
+            p["velocity_ci"] = list(nrms_ci(v[:, k])[1:])
+            p["force_ci"] = list(nrms_ci(f[:, k])[1:])
         pts.append(p)
     return pts
 
@@ -188,13 +197,15 @@ def fronts_data(rows: list[dict[str, Any]], policies: list[str], conditioned: se
     once) with CIs and its hypervolume [CI]; the constant grid's mean points; and the
     same, without CIs, per paper figure of the suite."""
     from hydro_env.baselines.oracle import front_means
+    from hydro_env.metrics import OBJECTIVE_TERMS
 
     lams = [float(x) for x in PREFERENCES]
     runs = _by_episode(rows)
 
     def part(label: str | None) -> dict[str, Any]:
         grid = front_means(front, None if label is None else [label])
-        body: dict[str, Any] = {"grid": {m: [float(x) for x in grid[m]] for m in OBJECTIVES},
+        body: dict[str, Any] = {"grid": {m: [float(x) for x in np.sqrt(grid[t])]
+                                         for m, t in zip(OBJECTIVES, OBJECTIVE_TERMS, strict=True)},
                                 "policies": {}}
         if label is None:  # the grid's (m_c, b_c), once: the same for every scenario
             body["grid"] = {"points": [list(map(float, p)) for p in front["points"]],
@@ -233,13 +244,16 @@ def preferences_markdown(summary: list[dict[str, Any]], fronts: dict[str, Any]) 
         mine = [r for r in summary if r["preference"] == lam]
         lines += [f"### lambda = {lam:g}{' (open)' if mine[0]['open'] else ''}", "",
                   "| policy | total_cost | vs best_fixed | gap recovered | score | "
-                  "velocity_rmse_mm_s | force_violation_rms_kN | impedance off |",
-                  "|---|---|---|---|---|---|---|---|"]
+                  "velocity_nrms | force_nrms | velocity_rmse_mm_s | force_violation_rms_kN | "
+                  "force_violation_peak_kN | impedance off |",
+                  "|---|---|---|---|---|---|---|---|---|---|---|"]
         for r in mine:
             gap = "-" if np.isnan(r["gap_recovered"]) else f"{100 * r['gap_recovered']:.0f} %"
             lines.append(f"| {r['policy']} | {cell(r, 'total_cost')} | {r['vs_best_fixed']:.3f}x | "
-                         f"{gap} | {cell(r, 'score')} | {cell(r, 'velocity_rmse_mm_s')} | "
-                         f"{cell(r, 'force_violation_rms_kN')} | {r['impedance_off']} of "
+                         f"{gap} | {cell(r, 'score')} | {cell(r, 'velocity_nrms')} | "
+                         f"{cell(r, 'force_nrms')} | {cell(r, 'velocity_rmse_mm_s')} | "
+                         f"{cell(r, 'force_violation_rms_kN')} | "
+                         f"{cell(r, 'force_violation_peak_kN')} | {r['impedance_off']} of "
                          f"{r['off_eligible']} |")
         lines.append("")
     lines += ["### Hypervolume", "", "Of each policy's points (a conditioned policy and the "

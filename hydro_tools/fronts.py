@@ -1,10 +1,11 @@
 """Two-objective fronts: Pareto sets, hypervolume with a bootstrap CI, and their figures.
 
-The benchmark's two objectives are the episode's velocity RMSE against the original
-command (mm/s) and its force-violation RMS beyond the band (kN), both lower-is-better.
-A scheduler conditioned on the preference lambda (docs/env.md "The trade-off as an
-input") gives one point per preference of the set (:data:`PREFERENCES`): its mean of
-each objective over a suite's episodes at that lambda. Its *hypervolume* is the area
+The benchmark's two objectives are the normalized RMS velocity error against the original
+command and band violation over a suite's episodes (``velocity_nrms``, ``force_nrms``:
+the square roots of the means of the cost's two terms, ``hydro_env.metrics``), both
+lower-is-better. A scheduler conditioned on the preference lambda (docs/env.md "The
+trade-off as an input") gives one point per preference of the set (:data:`PREFERENCES`):
+its objectives over a suite's episodes at that lambda. Its *hypervolume* is the area
 those points dominate inside the box up to :data:`HYPERVOLUME_REFERENCE`.
 
     python -m hydro_env.tools.fronts configs/fronts_test.yaml configs/fronts_shift.yaml \
@@ -24,6 +25,7 @@ from typing import Any
 
 import numpy as np
 
+from hydro_env.metrics import OBJECTIVE_NAMES
 from hydro_env.tools.protocol import PREFERENCES
 
 #: The hypervolume's reference point, (velocity RMSE mm/s, force-violation RMS kN). It is
@@ -34,7 +36,7 @@ from hydro_env.tools.protocol import PREFERENCES
 #: Points beyond it (oscillating constants) add nothing.
 HYPERVOLUME_REFERENCE = (20.0, 12.0)
 #: The objectives, in axis order.
-OBJECTIVES = ("velocity_rmse_mm_s", "force_violation_rms_kN")
+OBJECTIVES = OBJECTIVE_NAMES
 
 
 def pareto_mask(points: np.ndarray | Sequence[Sequence[float]]) -> np.ndarray:
@@ -48,7 +50,8 @@ def pareto_mask(points: np.ndarray | Sequence[Sequence[float]]) -> np.ndarray:
 
 def hypervolume(points: np.ndarray | Sequence[Sequence[float]],
                 reference: Sequence[float] = HYPERVOLUME_REFERENCE) -> float:
-    """The area (mm/s x kN) dominated by ``points`` (shape (n, 2), minimized) and bounded
+    """The area (in the objectives' units, multiples of v_ref x multiples of delta)
+    dominated by ``points`` (shape (n, 2), minimized) and bounded
     by ``reference``: the union of the boxes [x, ref_x] x [y, ref_y]. Points not below the
     reference on both axes add nothing."""
     p = np.atleast_2d(np.asarray(points, dtype=float))
@@ -72,10 +75,11 @@ def hypervolume_ci(velocity: np.ndarray, force: np.ndarray,
     """The hypervolume of a policy's points and its percentile-bootstrap CI.
 
     Args:
-        velocity, force: per-episode objectives, shape (episodes, points): column k holds
-            the policy's episodes at its k-th preference (one column for a preference-free
-            policy). The episodes are resampled together across the columns (they are the
-            same episodes), and each resample's points are the columns' means.
+        velocity, force: per-episode terms (``velocity_term``, ``force_term``), shape
+            (episodes, points): column k holds the policy's episodes at its k-th preference
+            (one column for a preference-free policy). The episodes are resampled together
+            across the columns (they are the same episodes), and each resample's points are
+            the objectives of the columns, the square roots of their means.
 
     Returns:
         ``(hypervolume, low, high)`` of the points of the means.
@@ -84,13 +88,13 @@ def hypervolume_ci(velocity: np.ndarray, force: np.ndarray,
     if v.shape != f.shape or v.size == 0:
         raise ValueError(f"velocity and force need one equal, non-empty shape, got {v.shape} "
                          f"and {f.shape}")
-    point = hypervolume(np.column_stack([v.mean(axis=0), f.mean(axis=0)]), reference)
+    point = hypervolume(np.sqrt(np.column_stack([v.mean(axis=0), f.mean(axis=0)])), reference)
     n = v.shape[0]
     if n == 1:
         return point, point, point
     idx = np.random.default_rng(seed).integers(0, n, size=(n_resamples, n))
-    vals = [hypervolume(np.column_stack([v[i].mean(axis=0), f[i].mean(axis=0)]), reference)
-            for i in idx]
+    vals = [hypervolume(np.sqrt(np.column_stack([v[i].mean(axis=0), f[i].mean(axis=0)])),
+                        reference) for i in idx]
     alpha = (1.0 - confidence) / 2.0
     lo, hi = np.quantile(vals, [alpha, 1.0 - alpha])
     return point, float(lo), float(hi)
@@ -120,6 +124,8 @@ def front_figure(fronts: Mapping[str, Any], path: str | Path, label: str | None 
     ``oracle_const`` at each preference, and the preference-free policies as points; the
     axes on the region of interest, with an arrow to "better"."""
     from hydro_env.tools.plotting import (
+        FORCE_AXIS,
+        VELOCITY_AXIS,
         mark_better,
         new_figure,
         policy_color,
@@ -131,7 +137,7 @@ def front_figure(fronts: Mapping[str, Any], path: str | Path, label: str | None 
     part = fronts if label is None else fronts["scenarios"][label]
     fig, ax = new_figure((9.0, 5.2))
     g = part["grid"]
-    gv, gf = np.asarray(g["velocity_rmse_mm_s"]), np.asarray(g["force_violation_rms_kN"])
+    gv, gf = np.asarray(g["velocity_nrms"]), np.asarray(g["force_nrms"])
     ax.scatter(gv, gf, s=8, color="0.8", label=f"constant (m_c, b_c), {len(gv)}-point log grid")
     fv, ff = grid_front(gv, gf)
     ax.plot(fv, ff, color="0.5", lw=1.0, label="front of the constants")
@@ -140,8 +146,8 @@ def front_figure(fronts: Mapping[str, Any], path: str | Path, label: str | None 
     pending = []
     for name, pol in part["policies"].items():
         pts = pol["points"]
-        v = np.array([p["velocity_rmse_mm_s"] for p in pts])
-        f = np.array([p["force_violation_rms_kN"] for p in pts])
+        v = np.array([p["velocity_nrms"] for p in pts])
+        f = np.array([p["force_nrms"] for p in pts])
         px += list(v)
         py += list(f)
         color = policy_color(name)
@@ -151,15 +157,15 @@ def front_figure(fronts: Mapping[str, Any], path: str | Path, label: str | None 
             ax.plot(v, f, color=color, ls="none", marker=style["marker"], ms=6,
                     mec="white", mew=0.5, label=f"{name}, at lambda = {lams}", zorder=3)
             if name not in _REFERENCE_STYLE:
-                pending += [(p["preference"], p["velocity_rmse_mm_s"],
-                             p["force_violation_rms_kN"], color) for p in pts]
+                pending += [(p["preference"], p["velocity_nrms"],
+                             p["force_nrms"], color) for p in pts]
         else:
             ax.plot(v, f, ls="none", marker=policy_marker(name), ms=10, color=color,
                     mec="white", mew=0.5, label=f"{name} (preference-free)", zorder=4)
         if label is None and "velocity_ci" in pts[0]:
             for p in pts:
                 (vl, vh), (fl, fh) = p["velocity_ci"], p["force_ci"]
-                vm, fm = p["velocity_rmse_mm_s"], p["force_violation_rms_kN"]
+                vm, fm = p["velocity_nrms"], p["force_nrms"]
                 ax.errorbar(vm, fm, xerr=[[vm - vl], [vh - vm]], yerr=[[fm - fl], [fh - fm]],
                             fmt="none", ecolor=color, lw=0.8, capsize=2, zorder=2)
     rx, ry = fronts["reference_point"]
@@ -180,9 +186,9 @@ def front_figure(fronts: Mapping[str, Any], path: str | Path, label: str | None 
                     fontsize=7, color=color)
     if label is None:
         ax.plot([rx], [ry], marker="x", color="k", ls="none", ms=8,
-                label=f"hypervolume reference ({rx:g} mm/s, {ry:g} kN)")
-    ax.set_xlabel("velocity RMSE against the original command, mm/s (log scale)")
-    ax.set_ylabel("force-violation RMS, kN")
+                label=f"hypervolume reference ({rx:g}, {ry:g})")
+    ax.set_xlabel(VELOCITY_AXIS)
+    ax.set_ylabel(FORCE_AXIS)
     where = f"suite {fronts['suite']}" if label is None else f"{label} (suite {fronts['suite']})"
     ax.set_title(f"{where}: means over {part['episodes']} episodes at each preference"
                  + (", 95 % CI whiskers" if label is None else ""), fontsize=10)
@@ -209,15 +215,16 @@ def hypervolume_markdown(fronts: Mapping[str, Any]) -> str:
     """Each policy's hypervolume [95 % CI] against the reference point, and the constant
     grid's (its whole front, no CI: stored means)."""
     rx, ry = fronts["reference_point"]
-    lines = [f"| policy | points | hypervolume (mm/s x kN, reference ({rx:g}, {ry:g})) |",
+    lines = [f"| policy | points | hypervolume (velocity_nrms x force_nrms, reference ({rx:g}, "
+             f"{ry:g})) |",
              "|---|---|---|"]
     for name, pol in fronts["policies"].items():
         hv, lo, hi = pol["hypervolume"]
         lines.append(f"| {name} | {len(pol['points'])} | {hv:.4g} [{lo:.4g}, {hi:.4g}] |")
     g = fronts["grid"]
-    hv = hypervolume(np.column_stack([g["velocity_rmse_mm_s"], g["force_violation_rms_kN"]]),
+    hv = hypervolume(np.column_stack([g["velocity_nrms"], g["force_nrms"]]),
                      (rx, ry))
-    lines.append(f"| constant grid (its front) | {len(g['velocity_rmse_mm_s'])} | {hv:.4g} |")
+    lines.append(f"| constant grid (its front) | {len(g['velocity_nrms'])} | {hv:.4g} |")
     return "\n".join(lines) + "\n"
 
 

@@ -59,8 +59,11 @@ from hydro_env.agents.shipped import SHIPPED_MODELS as SHIPPED
 from hydro_env.metrics import (
     CONSTRAINT_BUDGETS,
     METRIC_NAMES,
+    OBJECTIVE_NAMES,
+    OBJECTIVE_TERMS,
     TERM_NAMES,
     budget_column,
+    objective_point,
     within_budget,
 )
 from hydro_env.policy import Policy
@@ -270,7 +273,7 @@ def summarize(rows: list[dict[str, Any]], policies: list[str], progress: bool = 
     the normalized score (0 = fuzzy, 100 = oracle_const, paired over episodes); a bar
     over the policies with ``progress``."""
     from hydro_env.tools.protocol import bootstrap_iqm, normalized_score
-    from hydro_env.tools.stats import bootstrap_ci
+    from hydro_env.tools.stats import bootstrap_ci, nrms_ci
 
     def costs(p: str) -> np.ndarray:
         mine = sorted((r for r in rows if r["policy"] == p), key=lambda r: (r["scenario"], r["seed"]))
@@ -287,6 +290,9 @@ def summarize(rows: list[dict[str, Any]], policies: list[str], progress: bool = 
             row[m], row[f"{m}_ci_low"], row[f"{m}_ci_high"] = mean, lo, hi
         row["total_cost_iqm"], row["total_cost_iqm_ci_low"], row["total_cost_iqm_ci_high"] = bootstrap_iqm(
             [r["total_cost"] for r in mine])
+        for name, term in zip(OBJECTIVE_NAMES, OBJECTIVE_TERMS, strict=True):  # the objectives
+            row[name], row[f"{name}_ci_low"], row[f"{name}_ci_high"] = nrms_ci(
+                [r[term] for r in mine])
         for b in CONSTRAINT_BUDGETS:  # the constraint's satisfaction: episodes within budget
             c = budget_column(b)
             row[c], row[f"{c}_ci_low"], row[f"{c}_ci_high"] = bootstrap_ci(
@@ -317,7 +323,7 @@ def _off_count(rows: list[dict[str, Any]], policy: str) -> tuple[int, int]:
 #: The metrics the summary has a mean and CI of (the cost's unweighted terms stay in
 #: metrics.csv, where hydro_env.metrics.cost_at turns them into any preference's cost).
 SUMMARY_METRICS = tuple(m for m in METRIC_NAMES if m not in TERM_NAMES)
-SUMMARY_COLUMNS = ("score", "total_cost", "total_cost_iqm",
+SUMMARY_COLUMNS = ("score", "total_cost", "total_cost_iqm", *OBJECTIVE_NAMES,
                    *[m for m in SUMMARY_METRICS if m != "total_cost"],
                    *[budget_column(b) for b in CONSTRAINT_BUDGETS])
 #: The summary columns where higher is better (lower is, in every other one).
@@ -369,14 +375,11 @@ def _cell(r: dict[str, Any], m: str, fmt: str = ".4g") -> str:
 
 def policy_points(rows: list[dict[str, Any]], policies: list[str], label: str | None = None
                   ) -> dict[str, tuple[float, float]]:
-    """Each policy's mean (velocity RMSE, force-violation RMS) over the run's episodes, or
-    over one scenario's."""
-    out = {}
-    for p in policies:
-        mine = [r for r in rows if r["policy"] == p and (label is None or r["scenario"] == label)]
-        out[p] = (float(np.mean([r["velocity_rmse_mm_s"] for r in mine])),
-                  float(np.mean([r["force_violation_rms_kN"] for r in mine])))
-    return out
+    """Each policy's two objectives (``hydro_env.metrics.objective_point``: the normalized
+    RMS velocity error and band violation) over the run's episodes, or over one scenario's."""
+    return {p: objective_point([r for r in rows if r["policy"] == p
+                                and (label is None or r["scenario"] == label)])
+            for p in policies}
 
 
 def tradeoff_markdown(summary: list[dict[str, Any]], rows: list[dict[str, Any]]) -> str:
@@ -390,17 +393,20 @@ def tradeoff_markdown(summary: list[dict[str, Any]], rows: list[dict[str, Any]])
     points = policy_points(rows, policies)
     deployable = [p for p in policies if p != "oracle_const"]
     budgets = [budget_column(b) for b in CONSTRAINT_BUDGETS]
-    lines = ["| policy | total_cost | velocity_rmse_mm_s | force_violation_rms_kN | "
-             "constraint_rate | " + " | ".join(budgets) + " | impedance off | dominated by |",
-             "|---|---|---|---|---|" + "---|" * len(budgets) + "---|---|"]
+    lines = ["| policy | total_cost | velocity_nrms | force_nrms | velocity_rmse_mm_s | "
+             "force_violation_rms_kN | force_violation_peak_kN | constraint_rate | "
+             + " | ".join(budgets) + " | impedance off | dominated by |",
+             "|---|---|---|---|---|---|---|---|" + "---|" * len(budgets) + "---|---|"]
     for r in summary:
         p = r["policy"]
         others = [q for q in deployable if q != p]
         margins = dominance_margins(points[p], np.array([points[q] for q in others])) \
             if others else np.array([])
         by = [f"{q} ({100 * m:.1f} %)" for q, m in zip(others, margins, strict=True) if m > 0]
-        lines.append(f"| {p} | {_cell(r, 'total_cost')} | {_cell(r, 'velocity_rmse_mm_s')} | "
-                     f"{_cell(r, 'force_violation_rms_kN')} | {_cell(r, 'constraint_rate')} | "
+        lines.append(f"| {p} | {_cell(r, 'total_cost')} | {_cell(r, 'velocity_nrms')} | "
+                     f"{_cell(r, 'force_nrms')} | {_cell(r, 'velocity_rmse_mm_s')} | "
+                     f"{_cell(r, 'force_violation_rms_kN')} | "
+                     f"{_cell(r, 'force_violation_peak_kN')} | {_cell(r, 'constraint_rate')} | "
                      + "".join(f"{_cell(r, c, '.2f')} | " for c in budgets)
                      + f"{r['impedance_off']} of {r['off_eligible']} | {', '.join(by) or 'none'} |")
     return "\n".join(lines) + "\n"
@@ -409,19 +415,19 @@ def tradeoff_markdown(summary: list[dict[str, Any]], rows: list[dict[str, Any]])
 def dominance_rows(rows: list[dict[str, Any]], policies: list[str], front: dict[str, Any]
                    ) -> list[dict[str, Any]]:
     """Per scenario and policy: the constant of the grid that dominates it by the most
-    (lower by more than ``DOMINANCE_MARGIN`` on both axes, means over the scenario's
-    episodes), or none."""
+    (lower by more than ``DOMINANCE_MARGIN`` on both objectives, the normalized RMS of the
+    means over the scenario's episodes), or none."""
     from hydro_env.tools.protocol import DOMINANCE_MARGIN, dominance_margins
 
     out = []
     pts = np.array(front["points"])
     for label, grid in front["scenarios"].items():
-        others = np.column_stack([grid["velocity_rmse_mm_s"], grid["force_violation_rms_kN"]])
+        others = np.sqrt(np.column_stack([grid[t] for t in OBJECTIVE_TERMS]))
         for p, point in policy_points(rows, policies, label).items():
             margins = dominance_margins(point, others)
             j = int(np.argmax(margins))
-            row = {"scenario": label, "policy": p, "velocity_rmse_mm_s": point[0],
-                   "force_violation_rms_kN": point[1], "dominated": bool(margins[j] > DOMINANCE_MARGIN)}
+            row = {"scenario": label, "policy": p, "velocity_nrms": point[0],
+                   "force_nrms": point[1], "dominated": bool(margins[j] > DOMINANCE_MARGIN)}
             if row["dominated"]:
                 row.update(m_c=float(pts[j, 0]), b_c=float(pts[j, 1]),
                            its_velocity=float(others[j, 0]), its_force=float(others[j, 1]),
@@ -437,17 +443,18 @@ def dominance_markdown(dom: list[dict[str, Any]]) -> str:
     labels = list(dict.fromkeys(d["scenario"] for d in dom))
     policies = [p for p in dict.fromkeys(d["policy"] for d in dom) if p != "oracle_const"]
     cell = {(d["scenario"], d["policy"]): d for d in dom}
-    lines = [f"A constant dominates a policy on a scenario when its mean velocity RMSE and "
-             f"force-violation RMS are both lower by more than {100 * DOMINANCE_MARGIN:g} % "
-             "(means over the scenario's episodes; the 11 x 25 grid of oracle_const). Each "
-             "cell: the policy's point (mm/s, kN), then the constant that dominates it by the "
-             "most, its point, and how many constants dominate it.", "",
+    lines = [f"A constant dominates a policy on a scenario when both of its objectives "
+             "(velocity_nrms, force_nrms: the normalized RMS over the scenario's episodes) are "
+             f"lower by more than {100 * DOMINANCE_MARGIN:g} % (the 11 x 25 grid of "
+             "oracle_const). Each cell: the policy's point (velocity_nrms, force_nrms), then "
+             "the constant that dominates it by the most, its point, and how many constants "
+             "dominate it.", "",
              "| scenario | " + " | ".join(policies) + " |", "|---|" + "---|" * len(policies)]
     for lab in labels:
         cells = []
         for p in policies:
             d = cell[(lab, p)]
-            c = f"({d['velocity_rmse_mm_s']:.3g}, {d['force_violation_rms_kN']:.3g})"
+            c = f"({d['velocity_nrms']:.3g}, {d['force_nrms']:.3g})"
             if d["dominated"]:
                 c += (f": by ({d['m_c']:.3g}, {d['b_c']:.3g}) at ({d['its_velocity']:.3g}, "
                       f"{d['its_force']:.3g}), {d['n_dominating']} in all")
@@ -510,22 +517,22 @@ def _trace_figures(specs: list[PolicySpec], entries: list[tuple[str, list[int]]]
 
 def _pareto(rows: list[dict[str, Any]], specs: list[PolicySpec], front: dict[str, Any],
             out: Path, suite: str) -> Path:
-    """Velocity RMSE against force violation over the whole suite: every constant of the
-    grid (the stored or just computed front), the grid's Pareto front, and each policy
-    with 95 % CI whiskers (``plotting.pareto_figure``)."""
+    """The two objectives over the whole suite (velocity_nrms against force_nrms): every
+    constant of the grid (the stored or just computed front), the grid's Pareto front, and
+    each policy with 95 % CI whiskers (``plotting.pareto_figure``)."""
     from hydro_env.baselines.oracle import front_means
     from hydro_env.tools.fronts import grid_front
     from hydro_env.tools.plotting import pareto_figure, save_png
-    from hydro_env.tools.stats import bootstrap_ci
+    from hydro_env.tools.stats import nrms_ci
 
     grid = front_means(front)
     points = {}
     for spec in specs:
         mine = [r for r in rows if r["policy"] == spec.name]
-        points[spec.name] = (bootstrap_ci([r["velocity_rmse_mm_s"] for r in mine]),
-                             bootstrap_ci([r["force_violation_rms_kN"] for r in mine]))
+        points[spec.name] = (nrms_ci([r["velocity_term"] for r in mine]),
+                             nrms_ci([r["force_term"] for r in mine]))
     n = len({(r["scenario"], r["seed"]) for r in rows})
-    gv, gf = np.asarray(grid["velocity_rmse_mm_s"]), np.asarray(grid["force_violation_rms_kN"])
+    gv, gf = (np.sqrt(np.asarray(grid[t])) for t in OBJECTIVE_TERMS)
     fig = pareto_figure(gv, gf, grid_front(gv, gf), points,
                         f"suite {Path(suite).name}: means over {n} episodes, 95 % CI whiskers")
     return save_png(fig, out / "pareto.png")
@@ -826,7 +833,7 @@ def _run_into(work: Path, specs: list[PolicySpec], entries: list[tuple[str, list
         "impedance_off", "off_eligible"]
     (work / "summary.csv").write_text(_csv(summary, scols))
     dom = dominance_rows(rows, names, front)
-    dcols = ["scenario", "policy", "velocity_rmse_mm_s", "force_violation_rms_kN", "dominated",
+    dcols = ["scenario", "policy", "velocity_nrms", "force_nrms", "dominated",
              "m_c", "b_c", "its_velocity", "its_force", "n_dominating"]
     (work / "dominance.csv").write_text(_csv([{c: d.get(c, "") for c in dcols} for d in dom],
                                              dcols))
@@ -835,8 +842,12 @@ def _run_into(work: Path, specs: list[PolicySpec], entries: list[tuple[str, list
              f"{os.cpu_count()} cores")
     text = report_markdown(summary, title, rows)
     budgets = ", ".join(f"{b:g}" for b in CONSTRAINT_BUDGETS)
-    text += (f"\n{TRADEOFF_HEADING}\n\nMean [95 % bootstrap CI] of the cost and of the two "
-             "objectives; *constraint_rate*: the episode's constraint cost (the sum of "
+    text += (f"\n{TRADEOFF_HEADING}\n\nMean [95 % bootstrap CI] of the cost, the two "
+             "objectives (*velocity_nrms*, *force_nrms*: the normalized RMS velocity error and "
+             "band violation, the square roots of the means of the cost's two terms, so that "
+             "the cost is their weighted sum of squares) and their physical views (RMS in "
+             "mm/s and kN, the violation's peak); *constraint_rate*: the episode's constraint "
+             "cost (the sum of "
              "info['cost'], the unweighted force term) per 1000 steps, and *within_budget_b*: "
              f"the fraction of episodes with constraint_rate <= b, for the budgets {budgets} "
              "(docs/benchmark.md \"The constraint\"); *impedance off*: in how many of the "

@@ -232,6 +232,10 @@ def mark_better(ax: Any, grid_v: np.ndarray, grid_f: np.ndarray) -> None:
                 ha="right", va="top", fontsize=7, color="0.4")
 
 
+#: The axes of the objectives' figures (the Pareto plot and the fronts).
+VELOCITY_AXIS = "velocity_nrms: RMS velocity error / v_ref (log scale)"
+FORCE_AXIS = "force_nrms: RMS band violation / delta"
+
 #: what oracle_const is, where it is drawn among the suite means
 ORACLE_NOTE = "oracle_const (hindsight, not a policy)"
 #: why it can lie off the front of the constants, under the figures that show it
@@ -242,7 +246,8 @@ ORACLE_FOOTNOTE = ("oracle_const takes each episode's cheapest constant in hinds
 def pareto_figure(grid_v: np.ndarray, grid_f: np.ndarray, front: tuple[np.ndarray, np.ndarray],
                   points: Mapping[str, tuple[tuple[float, float, float], tuple[float, float, float]]],
                   title: str) -> Figure:
-    """Velocity RMSE against force violation: every constant of the grid, the front of the
+    """The two objectives, velocity_nrms against force_nrms (the normalized RMS velocity error
+    and band violation, ``hydro_env.metrics.OBJECTIVE_NAMES``): every constant of the grid, the front of the
     constants (``front``: its velocities and forces, ``hydro_env.tools.fronts.grid_front``),
     and each policy's mean with its 95 % CI whiskers (``points``: name ->
     ((mean, low, high) velocity, (mean, low, high) force)), each with its own colour and
@@ -275,8 +280,8 @@ def pareto_figure(grid_v: np.ndarray, grid_f: np.ndarray, front: tuple[np.ndarra
     draw(ax)
     ax.set_xlim(*xlim)
     ax.set_ylim(*ylim)
-    ax.set_xlabel("velocity RMSE against the original command, mm/s (log scale)")
-    ax.set_ylabel("force-violation RMS, kN")
+    ax.set_xlabel(VELOCITY_AXIS)
+    ax.set_ylabel(FORCE_AXIS)
     ax.set_title(title, fontsize=10)
     mark_better(ax, grid_v, grid_f)
     if zoom is not None:
@@ -288,7 +293,7 @@ def pareto_figure(grid_v: np.ndarray, grid_f: np.ndarray, front: tuple[np.ndarra
         pad = 0.3 * max(float(cf.max() - cf.min()), 0.05 * float(cf.mean()))
         zoom.set_ylim(cf.min() - pad, cf.max() + pad)
         zoom.set_title("zoom on the crowded means (the whiskers run off)", fontsize=9)
-        zoom.set_xlabel("velocity RMSE, mm/s")
+        zoom.set_xlabel("velocity_nrms, multiples of v_ref")
         ax.indicate_inset_zoom(zoom, edgecolor="0.4")
     handles, labels = ax.get_legend_handles_labels()
     fig.legend(handles, labels, loc="outside lower center", ncols=4, fontsize=8)

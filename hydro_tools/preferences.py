@@ -24,7 +24,7 @@ with 95 % bootstrap intervals, the share of the gap from ``best_fixed`` to
 
 runs a conditioned scheduler at the preferences 0.05, 0.10, ..., 0.95 on each load-step
 figure (Figs. 11-14 at the test noise seeds 100-103) and prints, per figure, the fuzzy
-table's point (velocity RMSE, force-violation RMS), the preferences at which the scheduler
+table's point (velocity_nrms, force_nrms: the two objectives), the preferences at which the scheduler
 is lower on both axes, and its closest point.
 """
 
@@ -33,6 +33,7 @@ from __future__ import annotations
 import sys
 import time
 from pathlib import Path
+from typing import Any
 
 from hydro_env.baselines.grid import write_yaml
 from hydro_env.baselines.oracle import ENV, GRID_B, GRID_M
@@ -43,6 +44,7 @@ from hydro_env.baselines.preferences import (
     suite_per_preference,
     table_path,
 )
+from hydro_env.metrics import objective_point
 from hydro_env.tools.executor import add_backend_arguments, executor_from_args
 from hydro_env.tools.outdir import OneLineParser
 from hydro_env.tools.protocol import OPEN_RATIO, PREFERENCES, TUNING_SEEDS, suite
@@ -71,8 +73,9 @@ def evaluate(policy_name: str, suite_name: str) -> int:
         return 2
     entries = suite(suite_name)
     print(f"| preference | {policy_name} | best_fixed | oracle_const | vs best_fixed | "
-          "gap recovered | velocity_rmse_mm_s | force_violation_rms_kN | open |")
-    print("|---|---|---|---|---|---|---|---|---|")
+          "gap recovered | velocity_nrms | force_nrms | velocity_rmse_mm_s | "
+          "force_violation_rms_kN | open |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
     for row in read_yaml(source)["per_preference"]:
         lam = float(row["preference"])
         ms = suite_metrics(policy, entries, **{**env_kwargs, "preference": lam})
@@ -84,10 +87,12 @@ def evaluate(policy_name: str, suite_name: str) -> int:
         c, bf, orc = bootstrap_ci(mine), bootstrap_ci(fixed), bootstrap_ci(oracle)
         # the gap is the measure where there is one to close (open); elsewhere the ratio
         gap = f"{100 * (bf[0] - c[0]) / (bf[0] - orc[0]):.0f} %" if row["open"] else "-"
+        vn, fn = objective_point(ms)
         v = np.mean([m["velocity_rmse_mm_s"] for m in ms])
         f = np.mean([m["force_violation_rms_kN"] for m in ms])
         print(f"| {lam:g} | {c[0]:.4g} [{c[1]:.4g}, {c[2]:.4g}] | {bf[0]:.4g} [{bf[1]:.4g}, "
-              f"{bf[2]:.4g}] | {orc[0]:.4g} | {c[0] / bf[0]:.3f}x | {gap} | {v:.3g} | {f:.3g} | "
+              f"{bf[2]:.4g}] | {orc[0]:.4g} | {c[0] / bf[0]:.3f}x | {gap} | {vn:.3g} | "
+              f"{fn:.3g} | {v:.3g} | {f:.3g} | "
               f"{'yes' if row['open'] else 'no'} |", flush=True)
     return 0
 
@@ -117,12 +122,10 @@ def figures(policy_name: str, sweep: tuple[float, ...] = FIGURE_SWEEP) -> int:
         return 2
     seeds = list(TEST_NOISE_SEEDS)
 
-    def point(ms: list[dict]) -> tuple[float, float]:
-        return (float(np.mean([m["velocity_rmse_mm_s"] for m in ms])),
-                float(np.mean([m["force_violation_rms_kN"] for m in ms])))
+    point = objective_point
 
-    print(f"| figure | fuzzy (mm/s, kN) | {policy_name}: lower on both axes at | closest "
-          "(lambda: mm/s, kN; margin) |")
+    print(f"| figure | fuzzy (velocity_nrms, force_nrms) | {policy_name}: lower on both "
+          "axes at | closest (lambda: velocity_nrms, force_nrms; margin) |")
     print("|---|---|---|---|")
     met = 0
     for fig in PAPER_LOAD_FIGS:
@@ -185,8 +188,17 @@ def main(argv: list[str] | None = None) -> int:
     t0 = time.perf_counter()
     with executor:
         pairs, episodes, res = grid_run(entries, executor=executor)
-    wall = time.perf_counter() - t0
-    body: dict = {"command": command, "suite": a.suite, "grid": [GRID_M, GRID_B], "env": ENV,
+    write_table(a.suite, out, command, pairs, episodes, res, tuned,
+                time.perf_counter() - t0)
+    return 0
+
+
+def write_table(suite_name: str, out: Path, command: str, pairs: list[tuple[float, float]],
+                episodes: list[tuple[str, int]], res: dict[str, Any],
+                tuned: list[dict] | None, wall: float) -> None:
+    """Write one suite's per-preference table from a grid run (``tuned``: best_fixed per
+    preference, for a reporting suite; None for the tuning draws) and print its lines."""
+    body: dict = {"command": command, "suite": suite_name, "grid": [GRID_M, GRID_B], "env": ENV,
                   "preferences": list(PREFERENCES)}
     if tuned is None:
         body["best_fixed"] = best_fixed_per_preference(pairs, res)
@@ -201,7 +213,7 @@ def main(argv: list[str] | None = None) -> int:
         lines = [f"  preference {r['preference']:g}: oracle_const {r['oracle_const']:.4g}, "
                  f"best_fixed {r['best_fixed']:.4g} ({r['ratio']:.3f}x){', open' if r['open'] else ''}"
                  for r in rows]
-        what = (f"oracle_const and best_fixed per preference on the {a.suite} suite; open: "
+        what = (f"oracle_const and best_fixed per preference on the {suite_name} suite; open: "
                 f"oracle_const <= {OPEN_RATIO:g} x best_fixed")
     header = (f"# {what}.\n# One run of the {GRID_M} x {GRID_B} constant grid serves every "
               "preference (the weights do not change an episode).\n"
@@ -209,7 +221,6 @@ def main(argv: list[str] | None = None) -> int:
     write_yaml(out, header, body)
     print("\n".join(lines))
     print(f"wrote {out} ({wall:.0f} s)")
-    return 0
 
 
 if __name__ == "__main__":

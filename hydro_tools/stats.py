@@ -26,3 +26,13 @@ def bootstrap_ci(samples: np.ndarray | list[float], confidence: float = 0.95,
     alpha = (1.0 - confidence) / 2.0
     low, high = np.quantile(means, [alpha, 1.0 - alpha])
     return float(x.mean()), float(low), float(high)
+
+
+def nrms_ci(terms: np.ndarray | list[float], confidence: float = 0.95, n_resamples: int = 10_000,
+            seed: int = 0) -> tuple[float, float, float]:
+    """A normalized RMS objective of per-episode terms (``velocity_term`` or ``force_term``)
+    and its CI: the square roots of :func:`bootstrap_ci` of their mean (the square root is
+    monotone, so the interval is the mean's, in the objective's unit)."""
+    mean, low, high = bootstrap_ci(terms, confidence, n_resamples, seed)
+    return (float(np.sqrt(max(mean, 0.0))), float(np.sqrt(max(low, 0.0))),
+            float(np.sqrt(max(high, 0.0))))

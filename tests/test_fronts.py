@@ -50,14 +50,16 @@ def test_pareto_mask_keeps_the_nondominated_and_ties() -> None:
 
 
 def test_hypervolume_ci_brackets_the_point_and_pairs_the_episodes() -> None:
-    """The CI holds the hypervolume of the means; identical episodes give a zero-width CI."""
+    """The CI holds the hypervolume of the objectives' points (the normalized RMS: square
+    roots of the per-episode terms' means); identical episodes give a zero-width CI."""
     rng = np.random.default_rng(0)
     v = rng.uniform(1, 5, size=(40, 3))
     f = rng.uniform(1, 5, size=(40, 3))
-    hv, lo, hi = hypervolume_ci(v, f)
+    hv, lo, hi = hypervolume_ci(v, f, reference=(3.0, 3.0))
     assert lo <= hv <= hi and lo < hi
-    assert hv == pytest.approx(hypervolume(np.column_stack([v.mean(0), f.mean(0)])))
-    same = hypervolume_ci(np.tile(v[:1], (10, 1)), np.tile(f[:1], (10, 1)))
+    assert hv == pytest.approx(hypervolume(np.sqrt(np.column_stack([v.mean(0), f.mean(0)])),
+                                           (3.0, 3.0)))
+    same = hypervolume_ci(np.tile(v[:1], (10, 1)), np.tile(f[:1], (10, 1)), reference=(3.0, 3.0))
     assert same[0] == pytest.approx(same[1]) == pytest.approx(same[2])
     with pytest.raises(ValueError, match="shape"):
         hypervolume_ci(v, f[:, :2])
@@ -68,7 +70,7 @@ def test_reference_point_is_worse_than_the_stored_grid_fronts(suite: str) -> Non
     """The published reference point lies beyond every point of the constant grid's front on
     both axes, as its definition says, so each of them counts."""
     grid = front_means(load_front(suite))
-    v, f = grid_front(grid["velocity_rmse_mm_s"], grid["force_violation_rms_kN"])
+    v, f = grid_front(np.sqrt(grid["velocity_term"]), np.sqrt(grid["force_term"]))
     assert v.max() < HYPERVOLUME_REFERENCE[0] and f.max() < HYPERVOLUME_REFERENCE[1]
     assert np.all(np.diff(v) >= 0) and np.all(np.diff(f) <= 0)  # a staircase
 

@@ -39,7 +39,7 @@ def tiny_suite(tmp_path: Path) -> Path:
 
 def direct_rollout(spec_text: str, scenario: Path, seed: int) -> dict[str, float]:
     policy, kwargs = build_policy(parse_policies(spec_text)[0])
-    env = gym.make("HydroImpedance-v1", scenario=str(scenario), **kwargs)
+    env = gym.make("HydroImpedance-v2", scenario=str(scenario), **kwargs)
     obs, _ = env.reset(seed=seed)
     while True:
         a = np.zeros(2, np.float32) if policy is None else policy.predict(obs)[0]
@@ -351,7 +351,7 @@ def test_tradeoff_off_counts_and_dominance_hold_their_definitions(
     off, eligible = int(summary["fixed:3000,1e+08"]["impedance_off"]), int(
         summary["fixed:3000,1e+08"]["off_eligible"])
     assert eligible > 0 and off == eligible
-    # every "dominated" cell: that constant's means are lower by more than the margin;
+    # every "dominated" cell: that constant's objectives are lower by more than the margin;
     # every "none" cell: no constant of the grid is
     amap = ActionMap.named("wide")
     pairs = wide_pairs(amap, GRID_M, GRID_B)
@@ -360,9 +360,10 @@ def test_tradeoff_off_counts_and_dominance_hold_their_definitions(
     for label in ("tiny_a", "tiny_b"):
         res = grid_metrics(str(tiny_suite / f"{label}.yaml"), [0, 1],
                            constant_actions(pairs, amap))
-        gv, gf = res["velocity_rmse_mm_s"].mean(0), res["force_violation_rms_kN"].mean(0)
+        # the objectives: the normalized RMS of the scenario's means of the cost's terms
+        gv, gf = np.sqrt(res["velocity_term"].mean(0)), np.sqrt(res["force_term"].mean(0))
         for d in (d for d in dom if d["scenario"] == label):
-            v, f = float(d["velocity_rmse_mm_s"]), float(d["force_violation_rms_kN"])
+            v, f = float(d["velocity_nrms"]), float(d["force_nrms"])
             beats = (gv < (1 - DOMINANCE_MARGIN) * v) & (gf < (1 - DOMINANCE_MARGIN) * f)
             assert (d["dominated"] == "True") == bool(beats.any()), (label, d["policy"])
             if beats.any():
