@@ -60,8 +60,9 @@ def dominated_figures(metrics: Sequence[dict[str, float]], paper: Sequence[str],
 
     ``metrics`` are :func:`validation_metrics`' rows (the figures first, one episode each,
     at noise seed 0: the ``paper`` suite's episodes), ``paper`` the figures' names. A
-    figure counts when a constant of the 11 x 25 grid has both a lower velocity RMSE and a
-    lower force-violation RMS by more than ``hydro_env.tools.protocol.DOMINANCE_MARGIN`` (the
+    figure counts when a constant of the 11 x 25 grid is lower on both objectives (the
+    normalized RMS velocity error and band violation) by more than
+    ``hydro_env.tools.protocol.DOMINANCE_MARGIN`` (the
     stored front of the ``paper`` suite, ``configs/oracle_const_paper.yaml``). None when
     that front does not hold for the run's interface (another step or action range).
     """

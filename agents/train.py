@@ -64,33 +64,30 @@ from .scheduler import (
 with deferred_sigint():
     from stable_baselines3.common.callbacks import BaseCallback
 
-#: A checkpoint competes on the figures only when its validation cost is at most this
-#: fraction of best_fixed's: the strictest cost margin by which the benchmark asks a learned
-#: scheduler to beat the best constant (docs/benchmark.md "Reporting learned schedulers").
-SELECTION_BAR = 0.85
 #: How best_model.zip is chosen, as its sidecar records it (:func:`selection_key`).
-SELECTED_ON = ("the validation suite: among the checkpoints whose mean validation cost is at "
-               f"most {SELECTION_BAR:g} x best_fixed's, the fewest of its Figs. 11-14 (noise "
-               "seed 0) on which a constant of the 11 x 25 grid dominates the checkpoint on "
-               "both objectives, then the lowest mean cost; the lowest mean cost if none is")
+SELECTED_ON = ("the validation suite: the lowest mean validation cost, then the fewest of its "
+               "Figs. 11-14 (noise seed 0) on which a constant of the 11 x 25 grid dominates "
+               "the checkpoint on both objectives")
 
 
-def selection_key(result: dict[str, Any], best_fixed_cost: float) -> tuple[float, float, float]:
+def selection_key(result: dict[str, Any]) -> tuple[float, float]:
     """The key hydro-train minimizes to choose ``best_model.zip`` (:data:`SELECTED_ON`).
 
-    ``result`` is a checkpoint's validation summary (``cost`` and ``figures_dominated``,
-    None where the figures could not be checked), ``best_fixed_cost`` the validation cost
-    of the ``best_fixed`` constant. A checkpoint at least 15 % cheaper than ``best_fixed``
-    (:data:`SELECTION_BAR`) always ranks before one that is not; among those, the fewer
-    figures a constant dominates, the better, and then the lower cost. A bar of merely
-    "below best_fixed" would ship schedulers that hold the impedance off on the figures
-    (never dominated there) at a cost close to best_fixed's.
+    ``result`` is a checkpoint's validation summary (``total_cost`` and
+    ``figures_dominated``, None where the figures could not be checked). The lower cost
+    ranks first: since v2 the cost is the weighted sum of the two objectives, so a cheaper
+    checkpoint is never worse on both over the validation suite. The figures a constant
+    dominates only break ties; every checkpoint's sidecar records them.
+
+    v1's rule put the figures first among the checkpoints at most 0.85 x best_fixed's
+    cost, because v1's cost preferred schedules that a constant beat on both RMS errors.
+    On v2 it would pass over much cheaper checkpoints: in the first v2 run of
+    ``configs/agents/ppo.yaml`` (seed 0) it kept 500k steps (validation cost 24.23, no
+    figure dominated) over 3M steps (14.06, Fig. 11 dominated), best_fixed 31.03.
     """
     figs = result.get("figures_dominated")
-    cost = float(result["total_cost"])
-    if cost <= SELECTION_BAR * best_fixed_cost:
-        return (0.0, 0.0 if figs is None else float(len(figs)), cost)
-    return (1.0, 0.0, cost)
+    return (float(result["total_cost"]), 0.0 if figs is None else float(len(figs)))
+
 
 #: The most environments one training steps side by side.
 MAX_ENVS = 4096
@@ -616,22 +613,21 @@ class ValidationCallback(BaseCallback):
         meta: the run's sidecar record, copied into every checkpoint's.
         every: steps between validations.
         validate: a scheduler's validation summary (``cost`` ..., ``figures_dominated``).
-        bar: ``best_fixed``'s validation cost, the selection's bar.
         residual: False, or the base the policy acts on top of (scheduler.RESIDUAL_BASES).
         verbose: print a line per validation.
         t0: ``time.perf_counter()`` at the start of training (the sidecars' wall time).
     """
 
     def __init__(self, work: Path, meta: dict[str, Any], every: int,
-                 validate: Callable[[Policy], dict[str, Any]], bar: float, residual: bool | str,
+                 validate: Callable[[Policy], dict[str, Any]], residual: bool | str,
                  verbose: bool, t0: float) -> None:
         super().__init__()
         self.work, self.meta, self.every = work, meta, int(every)
-        self.validate, self.bar, self.residual = validate, float(bar), residual
+        self.validate, self.residual = validate, residual
         self.print_lines, self.t0 = verbose, t0
         self.next_at = 0
         #: the selection key of best_model.zip so far
-        self.best_key: tuple[float, float, float] = (np.inf, np.inf, np.inf)
+        self.best_key: tuple[float, float] = (np.inf, np.inf)
 
     def _init_callback(self) -> None:
         # a resumed model starts at its own step count
@@ -663,7 +659,7 @@ class ValidationCallback(BaseCallback):
             self.logger.record("validation/figures_dominated", len(figs))
         write_sidecar(ckpt / f"rl_model_{steps}_steps.zip",
                       {**record, "checkpoint": True, "validation_result": res}, vn)
-        key = selection_key(res, self.bar)
+        key = selection_key(res)
         if key < self.best_key:
             self.best_key = key
             save_model(self.model, self.work / "best_model.zip",
@@ -740,7 +736,7 @@ class TrainSpec:
         return res
 
     def best_fixed(self) -> Policy:
-        """The selection's bar: the best constant of the run's action range (``best_fixed``,
+        """The run's reference: the best constant of the run's action range (``best_fixed``,
         or ``best_fixed_paper`` in Table 5's box), or for a conditioned run ``best_fixed`` of
         each preference (hydro_env.baselines.preferences.PreferenceTable)."""
         from hydro_env.baselines import load_best_fixed
@@ -840,8 +836,8 @@ def _train_into(work: Path, folder: Any, spec: TrainSpec) -> dict[str, Any]:
     best_fixed_val = _summary(spec.validate(spec.best_fixed()))  # the selection's bar
     meta = sidecar_record(spec, fuzzy_val, best_fixed_val)
     t0 = time.perf_counter()
-    validation = ValidationCallback(work, meta, spec.eval_freq, spec.checked,
-                                    best_fixed_val["total_cost"], spec.residual, spec.verbose, t0)
+    validation = ValidationCallback(work, meta, spec.eval_freq, spec.checked, spec.residual,
+                                    spec.verbose, t0)
     start_steps = model.num_timesteps
     interrupted_by: KeyboardInterrupt | None = None
     try:
@@ -932,7 +928,7 @@ def select(runs: Sequence[str | Path]) -> list[dict[str, Any]]:
                          "total_cost": float(res["total_cost"]),
                          "figures_dominated": res.get("figures_dominated"),
                          "best_fixed_cost": float(meta["best_fixed_validation"]["total_cost"]),
-                         "key": selection_key(res, float(meta["best_fixed_validation"]["total_cost"]))})
+                         "key": selection_key(res)})
     if not rows:
         raise ValueError("no validated checkpoints in " + ", ".join(map(str, runs)))
     rows.sort(key=lambda r: r["key"])

@@ -833,26 +833,18 @@ def test_select_reads_the_sidecars_of_earlier_versions(tmp_path: Path) -> None:
         [(r["checkpoint"], r["total_cost"]) for r in now]
 
 
-def test_the_selection_prefers_beating_best_fixed_then_fewer_dominated_figures() -> None:
-    """best_model.zip: a checkpoint at least 15 % cheaper than best_fixed on validation
-    always ranks first; among those, fewer figures dominated by a constant, then the lower
-    cost."""
-    from hydro_env.agents.train import SELECTION_BAR, selection_key
+def test_the_selection_prefers_the_lower_cost_then_fewer_dominated_figures() -> None:
+    """best_model.zip: the lowest validation cost; among equal costs, fewer figures
+    dominated by a constant (an unchecked checkpoint counts none)."""
+    from hydro_env.agents.train import selection_key
 
-    bf = 5.0
-    assert SELECTION_BAR * bf == pytest.approx(4.25)
     ckpts = {"off": {"total_cost": 6.2, "figures_dominated": []},
-             "not_clear": {"total_cost": 4.7, "figures_dominated": []},
              "cheap_dominated": {"total_cost": 4.0, "figures_dominated": ["paper_fig11", "paper_fig14"]},
+             "tie_fewer": {"total_cost": 4.0, "figures_dominated": ["paper_fig11"]},
              "fair_one": {"total_cost": 4.2, "figures_dominated": ["paper_fig11"]},
-             "fair_one_dearer": {"total_cost": 4.25, "figures_dominated": ["paper_fig13"]},
              "unchecked": {"total_cost": 5.1, "figures_dominated": None}}
-    order = sorted(ckpts, key=lambda k: selection_key(ckpts[k], bf))
-    assert order == ["fair_one", "fair_one_dearer", "cheap_dominated", "not_clear", "unchecked",
-                     "off"]
-    # when no checkpoint clears the bar, the cheapest one
-    above = {k: v for k, v in ckpts.items() if v["total_cost"] > SELECTION_BAR * bf}
-    assert min(above, key=lambda k: selection_key(above[k], bf)) == "not_clear"
+    order = sorted(ckpts, key=lambda k: selection_key(ckpts[k]))
+    assert order == ["tie_fewer", "cheap_dominated", "fair_one", "unchecked", "off"]
 
 
 def test_dominated_figures_reads_the_paper_front() -> None:
@@ -864,11 +856,12 @@ def test_dominated_figures_reads_the_paper_front() -> None:
     front = load_front("paper")
     assert front is not None
     grid = front["scenarios"]["paper_fig11"]
-    v, f = np.array(grid["velocity_rmse_mm_s"]), np.array(grid["force_violation_rms_kN"])
+    v, f = np.array(grid["velocity_term"]), np.array(grid["force_term"])
     best_v = int(np.argmin(v))  # the lowest velocity error of the grid: nothing beats it there
-    on_front = {"velocity_rmse_mm_s": float(v[best_v]), "force_violation_rms_kN": float(f[best_v])}
+    on_front = {"velocity_term": float(v[best_v]), "force_term": float(f[best_v])}
     j = int(np.argmin(f + v))
-    above = {"velocity_rmse_mm_s": 1.1 * float(v[j]), "force_violation_rms_kN": 1.1 * float(f[j])}
+    # 10 % above on both normalized RMS objectives: 1.21 x on both terms
+    above = {"velocity_term": 1.21 * float(v[j]), "force_term": 1.21 * float(f[j])}
     assert dominated_figures([on_front], ["paper_fig11"]) == []
     assert dominated_figures([above], ["paper_fig11"]) == ["paper_fig11"]
     assert dominated_figures([above], ["paper_fig11"], {"agent_dt": 0.001}) is None
