@@ -1,12 +1,14 @@
 """Which statistic of the episode cost should head the tables: the mean or the IQM?
 
-    python -m hydro_env.tools.headline results/seeds/test/metrics.csv \
+    python -m hydro_env.tools.headline results/demo/test/metrics.csv \
+        results/demo/shift/metrics.csv results/seeds/test/metrics.csv \
         results/seeds/shift/metrics.csv --group ppo=ppo_s
 
-reads ``hydro-bench`` runs of the same policies on several suites (one ``metrics.csv``
-each), with the seeds of a training recipe among them (``--group NAME=PREFIX``, as
-``seed_report`` takes it), and prints, for the mean and for the interquartile mean (IQM)
-of the episode cost, how stable each is:
+reads ``hydro-bench`` runs on several suites, each ``metrics.csv`` in a folder named after
+its suite (the files of one folder name are one suite: their policies are pooled, the
+first file's rows where two have the same policy), with the seeds of a training recipe
+among them (``--group NAME=PREFIX``, as ``seed_report`` takes it), and prints, for the
+mean and for the interquartile mean (IQM) of the episode cost, how stable each is:
 
 - **across training seeds**: per suite, the coefficient of variation (std/mean) of the
   statistic over the group's seeds, and its range relative to the median seed;
@@ -92,7 +94,11 @@ def main(argv: list[str] | None = None) -> int:
     if not prefix:
         print(f"headline: --group wants NAME=PREFIX, got {a.group!r}", file=sys.stderr)
         return 2
-    suites = {m.parent.name or str(m): episode_costs(m) for m in a.metrics}
+    suites: dict[str, dict[str, np.ndarray]] = {}
+    for m in a.metrics:  # pooled by the suite folder's name, the first file's rows first
+        pooled = suites.setdefault(m.parent.name or str(m), {})
+        for policy, costs in episode_costs(m).items():
+            pooled.setdefault(policy, costs)
     try:
         rows = stability(suites, prefix)
     except ValueError as exc:

@@ -55,5 +55,17 @@ def test_the_command_reads_two_runs_and_names_a_missing_file(
     assert main([*files, "--group", "ppo=ppo_s"]) == 0
     out = capsys.readouterr().out
     assert "| mean |" in out and "| IQM |" in out and "2 seeds" in out
+    # a second run of the same suites, with another seed: pooled by the folder's name
+    extra = tmp_path / "more"
+    for suite in ("test", "shift"):
+        (extra / suite).mkdir(parents=True)
+        with (extra / suite / "metrics.csv").open("w", newline="") as fh:
+            w = csv.writer(fh)
+            w.writerow(["policy", "scenario", "seed", "total_cost"])
+            for s in range(30):
+                w.writerow(["ppo_s2", "train", s, rng.lognormal()])
+    more = [str(extra / s / "metrics.csv") for s in ("test", "shift")]
+    assert main([*files, *more, "--group", "ppo=ppo_s"]) == 0
+    assert "3 seeds" in capsys.readouterr().out
     assert main([files[0], str(tmp_path / "nope.csv"), "--group", "ppo=ppo_s"]) == 2
     assert "nope.csv" in capsys.readouterr().err
