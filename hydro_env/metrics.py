@@ -4,12 +4,15 @@ All metrics are computed at the 1 kHz control rate from the true plant traces.
 The per-tick cost is the environment's reward with the sign flipped::
 
     cost_t = w_v*rho((e_v/v_ref)^2) + w_F*rho((viol/delta)^2) + w_a*|da|^2
-    rho(q) = q/(1 + q/K)          (bounded, the default; K = term_bound = 25)
-    rho(q) = q                    (bounded=False: the unbounded quadratic)
+    rho(q) = q                    (bounded=False, the default since v2; w_a = 0)
+    rho(q) = q/(1 + q/K)          (bounded=True, v1's; K = term_bound = 25, w_a = 0.01)
 
-rho is quadratic near the band (rho(1) = 0.96) and saturates at K far from it,
-so the per-tick cost is at most ``(w_v + w_F)*K + 8*w_a`` (|da|^2 <= 8), 50.08 with
-the defaults: no handful of episodes decides an average.
+With rho(q) = q and w_a = 0 an episode's mean cost is w_v*velocity_term +
+w_F*force_term (+ the termination penalty): the weighted sum of the benchmark's two
+objectives (:data:`OBJECTIVE_TERMS`), so a schedule lower on both is always cheaper.
+v1's saturation bounded a tick's cost by ``(w_v + w_F)*K + 8*w_a`` (|da|^2 <= 8), 50.08,
+but made a short, huge error cheap: it ranked schedules below others that were lower on
+both RMS errors (tests/test_metrics.py).
 
 with e_v = xd_dot - x2 (against the operator's original command),
 viol = max(0, |F_L - F_Ld| - delta), v_ref = max(0.1*|nominal command|, v_ref_floor),
@@ -53,9 +56,9 @@ OBJECTIVE_NAMES = ("velocity_nrms", "force_nrms")
 #: Budgets of the constraint, in constraint cost per 1000 steps (the metric
 #: ``constraint_rate``): an episode satisfies budget b when the sum of its steps'
 #: ``info["cost"]`` is at most b * steps / 1000. 25 is Safety-Gym's 25 per 1000 steps
-#: (there a step's cost is 0 or 1, here rho((viol/delta)^2) >= 0: 25 per 1000 steps
-#: is a mean of 0.025, a band violation of about 0.16 delta RMS); 250 is a loose budget
-#: (about 0.5 delta RMS). docs/benchmark.md "Constraint" explains the choice.
+#: (there a step's cost is 0 or 1, here (viol/delta)^2 >= 0: 25 per 1000 steps is a
+#: mean of 0.025, a band violation of 0.16 delta RMS); 250 is a loose budget (0.5 delta
+#: RMS). docs/benchmark.md "Constraint" explains the choice.
 CONSTRAINT_BUDGETS = (25.0, 250.0)
 
 
