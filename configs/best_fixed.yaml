@@ -1,16 +1,13 @@
 # best_fixed: the best constant (m_c, b_c) on the train scenario.
 # Produced by: python -m hydro_env.tools.best_fixed --range wide --grid-m 11 --grid-b 25 --seeds 200 --out configs/best_fixed.yaml
-# Grid 11 x 25 over the wide range, mean episode cost over train seeds 1000..1199, sensor noise on, HydroImpedance-v1 defaults (270 s wall).
-command: python -m hydro_env.tools.best_fixed --range wide --grid-m 11 --grid-b 25 --seeds
-  200 --out configs/best_fixed.yaml
-m_c: 100.0
-b_c: 56234.13251903491
-total_cost: 5.4336640078919185
+# Grid 11 x 25 over the wide range, mean episode cost over train seeds 1000..1199, sensor noise on, HydroImpedance-v2 defaults (247 s wall).
+command: python -m hydro_env.tools.best_fixed --range wide --grid-m 11 --grid-b 25 --seeds 200 --out configs/best_fixed.yaml
+m_c: 1.0
+b_c: 562341.3251903491
+total_cost: 23.33240578694611
 action_range: wide
 scenario: train
-grid:
-- 11
-- 25
+grid: [11, 25]
 seeds: 1000..1199
 points:
 - m_c: 1.0
@@ -21,7 +18,13 @@ points:
   force_violation_peak_kN: 14.898317275356208
   time_out_of_band_frac: 0.665413244980767
   valve_rms_V: 7.65263582451273
-  total_cost: 23.703116081149282
+  total_cost: 55547.689201233814
+  constraint_cost: 23267.65811688693
+  constraint_rate: 23710.448780930354
+  velocity_term: 55523.916610888184
+  force_term: 23.710448780930356
+  action_term: 0.003012831294070312
+  penalty_term: 0.06214156470351557
 - m_c: 1.0
   b_c: 177.82794100389228
   velocity_rmse_mm_s: 503.5974287777054
@@ -30,16 +33,28 @@ points:
   force_violation_peak_kN: 17.057300751573848
   time_out_of_band_frac: 0.6203550266975052
   valve_rms_V: 7.1780913012285215
-  total_cost: 22.407178631909364
+  total_cost: 65953.49095875958
+  constraint_cost: 33717.375347821144
+  constraint_rate: 34056.274793359145
+  velocity_term: 65919.39567277275
+  force_term: 34.056274793359144
+  action_term: 0.002447775483948381
+  penalty_term: 0.0390111934761706
 - m_c: 1.0
-  b_c: 316.2277660168379
+  b_c: 316.22776601683796
   velocity_rmse_mm_s: 504.89333219940426
   velocity_rmse_adjusted_mm_s: 13227.504721966487
   force_violation_rms_kN: 6.622786864178749
   force_violation_peak_kN: 18.428516919959936
   time_out_of_band_frac: 0.57536037007026
   valve_rms_V: 6.607728988090766
-  total_cost: 20.89796928476411
+  total_cost: 72083.08291657694
+  constraint_cost: 42550.902922226756
+  constraint_rate: 42990.36419747324
+  velocity_term: 72040.06228459213
+  force_term: 42.990364197473234
+  action_term: 0.0021225930216618085
+  penalty_term: 0.030267787333005704
 - m_c: 1.0
   b_c: 562.341325190349
   velocity_rmse_mm_s: 415.2373745647778
@@ -48,7 +63,13 @@ points:
   force_violation_peak_kN: 16.913717430923807
   time_out_of_band_frac: 0.5162403694058311
   valve_rms_V: 5.623972330948468
-  total_cost: 17.680429557999936
+  total_cost: 62795.12016695045
+  constraint_cost: 37089.1768592901
+  constraint_rate: 37243.95255664559
+  velocity_term: 62757.852769669335
+  force_term: 37.24395255664559
+  action_term: 0.0018897613196488714
+  penalty_term: 0.023444724457527752
 - m_c: 1.0
   b_c: 1000.0
   velocity_rmse_mm_s: 234.8380359139483
@@ -57,7 +78,13 @@ points:
   force_violation_peak_kN: 12.244809783942603
   time_out_of_band_frac: 0.4296681481866482
   valve_rms_V: 3.839172934414082
-  total_cost: 11.768509422273636
+  total_cost: 24314.532197183427
+  constraint_cost: 14238.372096763727
+  constraint_rate: 14336.011588618752
+  velocity_term: 24300.178299920677
+  force_term: 14.336011588618753
+  action_term: 0.001681126435013635
+  penalty_term: 0.017885674135674136
 - m_c: 1.0
   b_c: 1778.2794100389228
   velocity_rmse_mm_s: 129.48493735338545
@@ -66,7 +93,13 @@ points:
   force_violation_peak_kN: 8.77818775413638
   time_out_of_band_frac: 0.38574147419804744
   valve_rms_V: 2.570253140319678
-  total_cost: 8.214153939575322
+  total_cost: 9478.82935005989
+  constraint_cost: 2679.3549800779588
+  constraint_rate: 2682.0590363330534
+  velocity_term: 9476.138260340156
+  force_term: 2.6820590363330528
+  action_term: 0.0014479112177917283
+  penalty_term: 0.00903068340306834
 - m_c: 1.0
   b_c: 3162.2776601683795
   velocity_rmse_mm_s: 96.37981932943104
@@ -75,7 +108,13 @@ points:
   force_violation_peak_kN: 7.595021898861234
   time_out_of_band_frac: 0.37570930956394366
   valve_rms_V: 2.112201493043039
-  total_cost: 7.081820354665072
+  total_cost: 5753.714437331521
+  constraint_cost: 1173.2688377623824
+  constraint_rate: 1174.518591024412
+  velocity_term: 5752.534927068311
+  force_term: 1.1745185910244118
+  action_term: 0.0012998959023137278
+  penalty_term: 0.004991672185098228
 - m_c: 1.0
   b_c: 5623.413251903491
   velocity_rmse_mm_s: 52.89165702124767
@@ -84,7 +123,13 @@ points:
   force_violation_peak_kN: 5.466769154933755
   time_out_of_band_frac: 0.3710841708860759
   valve_rms_V: 1.7493861290768136
-  total_cost: 6.391529937536263
+  total_cost: 1847.5855447320005
+  constraint_cost: 576.8028554648178
+  constraint_rate: 577.6696704075525
+  velocity_term: 1847.005765356951
+  force_term: 0.5776696704075525
+  action_term: 0.0011925027752263874
+  penalty_term: 0.0021097046413502112
 - m_c: 1.0
   b_c: 10000.0
   velocity_rmse_mm_s: 17.635746936662056
@@ -93,7 +138,13 @@ points:
   force_violation_peak_kN: 2.5764231707040692
   time_out_of_band_frac: 0.37274459064318366
   valve_rms_V: 1.4420682048698097
-  total_cost: 5.83175631823247
+  total_cost: 136.00457819024254
+  constraint_cost: 140.37825557733404
+  constraint_rate: 141.3204800319125
+  velocity_term: 135.86184931891256
+  force_term: 0.14132048003191247
+  action_term: 0.0011156487988503293
+  penalty_term: 0.0014083912980489745
 - m_c: 1.0
   b_c: 17782.794100389227
   velocity_rmse_mm_s: 11.206943040862198
@@ -102,7 +153,13 @@ points:
   force_violation_peak_kN: 1.1448732618192075
   time_out_of_band_frac: 0.40081654978354975
   valve_rms_V: 1.3613494541476525
-  total_cost: 5.635255168849199
+  total_cost: 42.69610290461524
+  constraint_cost: 97.46854778018209
+  constraint_rate: 97.50767014133292
+  velocity_term: 42.59805410893277
+  force_term: 0.09750767014133292
+  action_term: 0.0010629369588744592
+  penalty_term: 0.0005411255411255411
 - m_c: 1.0
   b_c: 31622.776601683792
   velocity_rmse_mm_s: 10.836869098677063
@@ -111,7 +168,13 @@ points:
   force_violation_peak_kN: 1.2482210006623344
   time_out_of_band_frac: 0.4260996434735707
   valve_rms_V: 1.3512489486056838
-  total_cost: 5.51903711607762
+  total_cost: 39.68528002833873
+  constraint_cost: 156.45299404796225
+  constraint_rate: 156.4842604502728
+  velocity_term: 39.52825639356268
+  force_term: 0.1564842604502728
+  action_term: 0.0010281824600046527
+  penalty_term: 0.0005393743257820928
 - m_c: 1.0
   b_c: 56234.13251903491
   velocity_rmse_mm_s: 10.417505017410509
@@ -120,7 +183,13 @@ points:
   force_violation_peak_kN: 1.627701202474138
   time_out_of_band_frac: 0.45854014171123
   valve_rms_V: 1.3398966893001898
-  total_cost: 5.438768272627451
+  total_cost: 36.61924732712082
+  constraint_cost: 327.5970362760318
+  constraint_rate: 327.67343193329225
+  velocity_term: 36.29103913582923
+  force_term: 0.32767343193329224
+  action_term: 0.0010072944522857225
+  penalty_term: 0.0005347593582887701
 - m_c: 1.0
   b_c: 100000.0
   velocity_rmse_mm_s: 9.797687248074142
@@ -129,7 +198,13 @@ points:
   force_violation_peak_kN: 2.6068871072784594
   time_out_of_band_frac: 0.4772538157894736
   valve_rms_V: 1.3225234818703604
-  total_cost: 5.474724027134839
+  total_cost: 32.59275455497794
+  constraint_cost: 808.4543357019319
+  constraint_rate: 808.6221395188855
+  velocity_term: 31.783606099669573
+  force_term: 0.8086221395188854
+  action_term: 0.0010002631578947371
+  penalty_term: 0.0005263157894736842
 - m_c: 1.0
   b_c: 177827.94100389228
   velocity_rmse_mm_s: 8.899207197450353
@@ -138,7 +213,13 @@ points:
   force_violation_peak_kN: 3.970860960346405
   time_out_of_band_frac: 0.48886155327868847
   valve_rms_V: 1.296970394584334
-  total_cost: 5.711806057316823
+  total_cost: 27.901955176914143
+  constraint_cost: 2050.5049205527794
+  constraint_rate: 2050.7251611119445
+  velocity_term: 25.85071772072023
+  force_term: 2.050725161111944
+  action_term: 0.0010070682495032248
+  penalty_term: 0.0005122950819672131
 - m_c: 1.0
   b_c: 316227.7660168379
   velocity_rmse_mm_s: 7.704179762147044
@@ -147,7 +228,13 @@ points:
   force_violation_peak_kN: 5.469766939782711
   time_out_of_band_frac: 0.488245
   valve_rms_V: 1.2641223068149074
-  total_cost: 6.094698535832375
+  total_cost: 23.922468257985756
+  constraint_cost: 4951.49805113749
+  constraint_rate: 4951.49805113749
+  velocity_term: 18.97097020684826
+  force_term: 4.95149805113749
+  action_term: 0.0010277777794334626
+  penalty_term: 0.0
 - m_c: 1.0
   b_c: 562341.3251903491
   velocity_rmse_mm_s: 6.290700488493195
@@ -156,7 +243,13 @@ points:
   force_violation_peak_kN: 7.5069563565931094
   time_out_of_band_frac: 0.476491
   valve_rms_V: 1.2289075749113794
-  total_cost: 6.421087684054004
+  total_cost: 23.33240578694611
+  constraint_cost: 11073.737387752875
+  constraint_rate: 11073.737387752875
+  velocity_term: 12.25866839919323
+  force_term: 11.073737387752876
+  action_term: 0.0010625000000000003
+  penalty_term: 0.0
 - m_c: 1.0
   b_c: 1000000.0
   velocity_rmse_mm_s: 4.8281114618491054
@@ -165,7 +258,13 @@ points:
   force_violation_peak_kN: 9.704326241845672
   time_out_of_band_frac: 0.469978
   valve_rms_V: 1.198486964802827
-  total_cost: 6.507518769632084
+  total_cost: 29.710878758120476
+  constraint_cost: 22799.966226223147
+  constraint_rate: 22799.966226223147
+  velocity_term: 6.910912531897328
+  force_term: 22.79996622622315
+  action_term: 0.0011111111177338497
+  penalty_term: 0.0
 - m_c: 1.0
   b_c: 1778279.410038923
   velocity_rmse_mm_s: 3.5065813334340934
@@ -174,16 +273,28 @@ points:
   force_violation_peak_kN: 11.881775394266047
   time_out_of_band_frac: 0.47491
   valve_rms_V: 1.1781201814407736
-  total_cost: 6.33845085131901
+  total_cost: 46.477913306978756
+  constraint_cost: 43032.2462078262
+  constraint_rate: 43032.2462078262
+  velocity_term: 3.4456670991525438
+  force_term: 43.03224620782621
+  action_term: 0.0011736111028326883
+  penalty_term: 0.0
 - m_c: 1.0
-  b_c: 3162277.660168379
+  b_c: 3162277.6601683795
   velocity_rmse_mm_s: 2.4552991713489707
   velocity_rmse_adjusted_mm_s: 0.7313910878377693
   force_violation_rms_kN: 6.910916956813724
   force_violation_peak_kN: 13.910523697136925
   time_out_of_band_frac: 0.48127849999999994
   valve_rms_V: 1.1685597579725862
-  total_cost: 6.054195969961878
+  total_cost: 75.36023674202116
+  constraint_cost: 73787.53245658935
+  constraint_rate: 73787.53245658935
+  velocity_term: 1.5727042854317375
+  force_term: 73.78753245658936
+  action_term: 0.0012499999999999998
+  penalty_term: 0.0
 - m_c: 1.0
   b_c: 5623413.251903491
   velocity_rmse_mm_s: 1.7110875858372687
@@ -192,7 +303,13 @@ points:
   force_violation_peak_kN: 15.650447568510176
   time_out_of_band_frac: 0.486719
   valve_rms_V: 1.1679106645025783
-  total_cost: 5.819686445955109
+  total_cost: 114.23464383208074
+  constraint_cost: 113541.42580075248
+  constraint_rate: 113541.42580075248
+  velocity_term: 0.6932180313282993
+  force_term: 113.54142580075248
+  action_term: 0.0013402777545981942
+  penalty_term: 0.0
 - m_c: 1.0
   b_c: 10000000.0
   velocity_rmse_mm_s: 1.2289642096907423
@@ -201,7 +318,13 @@ points:
   force_violation_peak_kN: 16.8043196887546
   time_out_of_band_frac: 0.4893995
   valve_rms_V: 1.1707904316534128
-  total_cost: 5.694942890704579
+  total_cost: 140.12386588773228
+  constraint_cost: 139809.43455648783
+  constraint_rate: 139809.43455648783
+  velocity_term: 0.31443133124434314
+  force_term: 139.80943455648784
+  action_term: 0.0014444444709353981
+  penalty_term: 0.0
 - m_c: 1.0
   b_c: 17782794.100389227
   velocity_rmse_mm_s: 0.9584984469421246
@@ -210,7 +333,13 @@ points:
   force_violation_peak_kN: 17.471876053413556
   time_out_of_band_frac: 0.49082899999999996
   valve_rms_V: 1.1736823295426664
-  total_cost: 5.660243269176398
+  total_cost: 153.44773410926462
+  constraint_cost: 153277.977060078
+  constraint_rate: 153277.977060078
+  velocity_term: 0.16975704918660978
+  force_term: 153.277977060078
+  action_term: 0.0015625
+  penalty_term: 0.0
 - m_c: 1.0
   b_c: 31622776.60168379
   velocity_rmse_mm_s: 0.827603244021453
@@ -219,7 +348,13 @@ points:
   force_violation_peak_kN: 17.88722992052625
   time_out_of_band_frac: 0.4915735
   valve_rms_V: 1.1759753046451193
-  total_cost: 5.665799608878447
+  total_cost: 162.14436574746603
+  constraint_cost: 162024.3716836473
+  constraint_rate: 162024.3716836473
+  velocity_term: 0.11999406381872763
+  force_term: 162.0243716836473
+  action_term: 0.0016944444113307538
+  penalty_term: 0.0
 - m_c: 1.0
   b_c: 56234132.51903491
   velocity_rmse_mm_s: 0.7721010779422732
@@ -228,7 +363,13 @@ points:
   force_violation_peak_kN: 18.128145205186744
   time_out_of_band_frac: 0.4920165
   valve_rms_V: 1.1774548061717507
-  total_cost: 5.679895098074139
+  total_cost: 167.15283230480054
+  constraint_cost: 167049.01678945965
+  constraint_rate: 167049.01678945965
+  velocity_term: 0.10381551534097415
+  force_term: 167.04901678945964
+  action_term: 0.0018402778142028386
+  penalty_term: 0.0
 - m_c: 1.0
   b_c: 100000000.0
   velocity_rmse_mm_s: 0.7515380362732796
@@ -237,7 +378,13 @@ points:
   force_violation_peak_kN: 18.263247080987448
   time_out_of_band_frac: 0.492264
   valve_rms_V: 1.1783037207547828
-  total_cost: 5.691892217349725
+  total_cost: 169.86803182396588
+  constraint_cost: 169769.1136250085
+  constraint_rate: 169769.1136250085
+  velocity_term: 0.09891819895746931
+  force_term: 169.76911362500852
+  action_term: 0.0020000000000000005
+  penalty_term: 0.0
 - m_c: 3.1622776601683795
   b_c: 100.0
   velocity_rmse_mm_s: 326.3508585017411
@@ -246,7 +393,13 @@ points:
   force_violation_peak_kN: 11.151956869498235
   time_out_of_band_frac: 0.6572092717413064
   valve_rms_V: 7.259130972512828
-  total_cost: 22.623553202235925
+  total_cost: 24274.3988635106
+  constraint_cost: 11265.042905277183
+  constraint_rate: 11780.593676426373
+  velocity_term: 24262.52316975193
+  force_term: 11.780593676426374
+  action_term: 0.0028880413823727637
+  penalty_term: 0.09510008224294746
 - m_c: 3.1622776601683795
   b_c: 177.82794100389228
   velocity_rmse_mm_s: 339.06388672462947
@@ -255,16 +408,28 @@ points:
   force_violation_peak_kN: 10.887692341665165
   time_out_of_band_frac: 0.6446364039491103
   valve_rms_V: 6.889632293119103
-  total_cost: 22.12748116533519
+  total_cost: 26182.936085284062
+  constraint_cost: 12860.663853269192
+  constraint_rate: 13157.53264307239
+  velocity_term: 26169.71225837997
+  force_term: 13.157532643072392
+  action_term: 0.0022395754089820545
+  penalty_term: 0.06629426102565912
 - m_c: 3.1622776601683795
-  b_c: 316.2277660168379
+  b_c: 316.22776601683796
   velocity_rmse_mm_s: 368.6214792498486
   velocity_rmse_adjusted_mm_s: 4626.572857685653
   force_violation_rms_kN: 3.940967043009084
   force_violation_peak_kN: 11.984543204909796
   time_out_of_band_frac: 0.5996950869134974
   valve_rms_V: 6.6684265654029025
-  total_cost: 20.885274838184515
+  total_cost: 37892.07915716356
+  constraint_cost: 18473.796866422865
+  constraint_rate: 18731.54349239817
+  velocity_term: 37873.2832701276
+  force_term: 18.731543492398167
+  action_term: 0.0020062510434214857
+  penalty_term: 0.06434354355345745
 - m_c: 3.1622776601683795
   b_c: 562.341325190349
   velocity_rmse_mm_s: 333.3213763399103
@@ -273,7 +438,13 @@ points:
   force_violation_peak_kN: 14.091722131134256
   time_out_of_band_frac: 0.5090805021557275
   valve_rms_V: 5.520540062399407
-  total_cost: 16.86841387332865
+  total_cost: 37252.55664840591
+  constraint_cost: 19738.83963793744
+  constraint_rate: 19968.28676728113
+  velocity_term: 37232.540879285356
+  force_term: 19.968286767281132
+  action_term: 0.0016412003242839241
+  penalty_term: 0.04748235328498798
 - m_c: 3.1622776601683795
   b_c: 1000.0
   velocity_rmse_mm_s: 203.06036684308287
@@ -282,7 +453,13 @@ points:
   force_violation_peak_kN: 11.185950017755124
   time_out_of_band_frac: 0.41070387003664327
   valve_rms_V: 3.285811590587689
-  total_cost: 10.225533181997914
+  total_cost: 20387.267305986752
+  constraint_cost: 10254.055775930023
+  constraint_rate: 10339.169030912522
+  velocity_term: 20376.91621551354
+  force_term: 10.339169030912524
+  action_term: 0.0011974592468314705
+  penalty_term: 0.01192144230191626
 - m_c: 3.1622776601683795
   b_c: 1778.2794100389228
   velocity_rmse_mm_s: 125.85900184616843
@@ -291,7 +468,13 @@ points:
   force_violation_peak_kN: 8.2761300374626
   time_out_of_band_frac: 0.38362165363624257
   valve_rms_V: 2.3059571218438073
-  total_cost: 7.88766548719266
+  total_cost: 8905.09647179062
+  constraint_cost: 4204.240871798003
+  constraint_rate: 4205.38449241261
+  velocity_term: 8900.88233502417
+  force_term: 4.20538449241261
+  action_term: 0.0010562715930227478
+  penalty_term: 0.008752274038248213
 - m_c: 3.1622776601683795
   b_c: 3162.2776601683795
   velocity_rmse_mm_s: 84.90025479097382
@@ -300,7 +483,13 @@ points:
   force_violation_peak_kN: 6.905531230985723
   time_out_of_band_frac: 0.36768088784231634
   valve_rms_V: 1.9297994767566737
-  total_cost: 6.767947147225913
+  total_cost: 4945.638961032827
+  constraint_cost: 1071.3502710162452
+  constraint_rate: 1072.3889533082868
+  velocity_term: 4944.561731681821
+  force_term: 1.0723889533082867
+  action_term: 0.0009241795593140948
+  penalty_term: 0.004840397697540555
 - m_c: 3.1622776601683795
   b_c: 5623.413251903491
   velocity_rmse_mm_s: 54.146672517756684
@@ -309,7 +498,13 @@ points:
   force_violation_peak_kN: 5.650852221366767
   time_out_of_band_frac: 0.36831316666666664
   valve_rms_V: 1.716605103076143
-  total_cost: 6.34867188610837
+  total_cost: 2055.705662676519
+  constraint_cost: 561.7342125937718
+  constraint_rate: 562.5560105418344
+  velocity_term: 2055.141023332644
+  force_term: 0.5625560105418346
+  action_term: 0.0008264932980030226
+  penalty_term: 0.0020833333333333333
 - m_c: 3.1622776601683795
   b_c: 10000.0
   velocity_rmse_mm_s: 17.442913936316558
@@ -318,7 +513,13 @@ points:
   force_violation_peak_kN: 2.5807422147954786
   time_out_of_band_frac: 0.3723356402604053
   valve_rms_V: 1.4375371219137678
-  total_cost: 5.826145918602549
+  total_cost: 131.7444826306927
+  constraint_cost: 136.9760213029855
+  constraint_rate: 137.900542992861
+  velocity_term: 131.60517582627054
+  force_term: 0.137900542992861
+  action_term: 0.0007541626116473829
+  penalty_term: 0.001406261429302904
 - m_c: 3.1622776601683795
   b_c: 17782.794100389227
   velocity_rmse_mm_s: 11.206719019746679
@@ -327,7 +528,13 @@ points:
   force_violation_peak_kN: 1.1449113829808102
   time_out_of_band_frac: 0.4008020086580087
   valve_rms_V: 1.3613179211490745
-  total_cost: 5.635146687686563
+  total_cost: 42.69499981320373
+  constraint_cost: 97.46212504026863
+  constraint_rate: 97.50128917441496
+  velocity_term: 42.59695739848819
+  force_term: 0.09750128917441496
+  action_term: 0.0007027889260077375
+  penalty_term: 0.0005411255411255411
 - m_c: 3.1622776601683795
   b_c: 31622.776601683792
   velocity_rmse_mm_s: 10.836875530893286
@@ -336,7 +543,13 @@ points:
   force_violation_peak_kN: 1.248208250474893
   time_out_of_band_frac: 0.4261026434735707
   valve_rms_V: 1.3512489114159576
-  total_cost: 5.519027045700429
+  total_cost: 39.68529220214472
+  constraint_cost: 156.45309153923944
+  constraint_rate: 156.4843578741101
+  velocity_term: 39.528268469944834
+  force_term: 0.1564843578741101
+  action_term: 0.0006680407315128333
+  penalty_term: 0.0005393743257820928
 - m_c: 3.1622776601683795
   b_c: 56234.13251903491
   velocity_rmse_mm_s: 10.417505017350337
@@ -345,7 +558,13 @@ points:
   force_violation_peak_kN: 1.6277012026705706
   time_out_of_band_frac: 0.45854014171123
   valve_rms_V: 1.3398966892856168
-  total_cost: 5.438764671315473
+  total_cost: 36.619247327006576
+  constraint_cost: 327.5970362787707
+  constraint_rate: 327.67343193603193
+  velocity_term: 36.29103913571225
+  force_term: 0.32767343193603193
+  action_term: 0.0006471693376759994
+  penalty_term: 0.0005347593582887701
 - m_c: 3.1622776601683795
   b_c: 100000.0
   velocity_rmse_mm_s: 9.79768724807414
@@ -354,7 +573,13 @@ points:
   force_violation_peak_kN: 2.6068871072784607
   time_out_of_band_frac: 0.4772538157894736
   valve_rms_V: 1.3225234818703604
-  total_cost: 5.474720426187662
+  total_cost: 32.59275455497793
+  constraint_cost: 808.4543357019319
+  constraint_rate: 808.6221395188855
+  velocity_term: 31.783606099669573
+  force_term: 0.8086221395188855
+  action_term: 0.0006401684401311375
+  penalty_term: 0.0005263157894736842
 - m_c: 3.1622776601683795
   b_c: 177827.94100389228
   velocity_rmse_mm_s: 8.899207197450353
@@ -363,7 +588,13 @@ points:
   force_violation_peak_kN: 3.970860960346405
   time_out_of_band_frac: 0.48886155327868847
   valve_rms_V: 1.296970394584334
-  total_cost: 5.7118024568743895
+  total_cost: 27.901955176914143
+  constraint_cost: 2050.5049205527794
+  constraint_rate: 2050.7251611119445
+  velocity_term: 25.85071772072023
+  force_term: 2.050725161111944
+  action_term: 0.0006470240062839748
+  penalty_term: 0.0005122950819672131
 - m_c: 3.1622776601683795
   b_c: 316227.7660168379
   velocity_rmse_mm_s: 7.704179762147044
@@ -372,7 +603,13 @@ points:
   force_violation_peak_kN: 5.469766939782711
   time_out_of_band_frac: 0.488245
   valve_rms_V: 1.2641223068149074
-  total_cost: 6.0946949358325675
+  total_cost: 23.922468257985756
+  constraint_cost: 4951.49805113749
+  constraint_rate: 4951.49805113749
+  velocity_term: 18.97097020684826
+  force_term: 4.95149805113749
+  action_term: 0.0006677777985069488
+  penalty_term: 0.0
 - m_c: 3.1622776601683795
   b_c: 562341.3251903491
   velocity_rmse_mm_s: 6.290700488493195
@@ -381,7 +618,13 @@ points:
   force_violation_peak_kN: 7.5069563565931094
   time_out_of_band_frac: 0.476491
   valve_rms_V: 1.2289075749113794
-  total_cost: 6.421084084054193
+  total_cost: 23.33240578694611
+  constraint_cost: 11073.737387752875
+  constraint_rate: 11073.737387752875
+  velocity_term: 12.25866839919323
+  force_term: 11.073737387752876
+  action_term: 0.0007025000190734865
+  penalty_term: 0.0
 - m_c: 3.1622776601683795
   b_c: 1000000.0
   velocity_rmse_mm_s: 4.8281114618491054
@@ -390,7 +633,13 @@ points:
   force_violation_peak_kN: 9.704326241845672
   time_out_of_band_frac: 0.469978
   valve_rms_V: 1.198486964802827
-  total_cost: 6.507515169632274
+  total_cost: 29.710878758120476
+  constraint_cost: 22799.966226223147
+  constraint_rate: 22799.966226223147
+  velocity_term: 6.910912531897328
+  force_term: 22.79996622622315
+  action_term: 0.0007511111368073361
+  penalty_term: 0.0
 - m_c: 3.1622776601683795
   b_c: 1778279.410038923
   velocity_rmse_mm_s: 3.5065813334340934
@@ -399,16 +648,28 @@ points:
   force_violation_peak_kN: 11.881775394266047
   time_out_of_band_frac: 0.47491
   valve_rms_V: 1.1781201814407736
-  total_cost: 6.3384472513192005
+  total_cost: 46.477913306978756
+  constraint_cost: 43032.2462078262
+  constraint_rate: 43032.2462078262
+  velocity_term: 3.4456670991525438
+  force_term: 43.03224620782621
+  action_term: 0.0008136111219061748
+  penalty_term: 0.0
 - m_c: 3.1622776601683795
-  b_c: 3162277.660168379
+  b_c: 3162277.6601683795
   velocity_rmse_mm_s: 2.4552991713489707
   velocity_rmse_adjusted_mm_s: 0.7313910878377693
   force_violation_rms_kN: 6.910916956813724
   force_violation_peak_kN: 13.910523697136925
   time_out_of_band_frac: 0.48127849999999994
   valve_rms_V: 1.1685597579725862
-  total_cost: 6.054192369962068
+  total_cost: 75.36023674202116
+  constraint_cost: 73787.53245658935
+  constraint_rate: 73787.53245658935
+  velocity_term: 1.5727042854317375
+  force_term: 73.78753245658936
+  action_term: 0.0008900000190734861
+  penalty_term: 0.0
 - m_c: 3.1622776601683795
   b_c: 5623413.251903491
   velocity_rmse_mm_s: 1.7110875858372687
@@ -417,7 +678,13 @@ points:
   force_violation_peak_kN: 15.650447568510176
   time_out_of_band_frac: 0.486719
   valve_rms_V: 1.1679106645025783
-  total_cost: 5.8196828459553
+  total_cost: 114.23464383208074
+  constraint_cost: 113541.42580075248
+  constraint_rate: 113541.42580075248
+  velocity_term: 0.6932180313282993
+  force_term: 113.54142580075248
+  action_term: 0.0009802777736716806
+  penalty_term: 0.0
 - m_c: 3.1622776601683795
   b_c: 10000000.0
   velocity_rmse_mm_s: 1.2289642096907423
@@ -426,7 +693,13 @@ points:
   force_violation_peak_kN: 16.8043196887546
   time_out_of_band_frac: 0.4893995
   valve_rms_V: 1.1707904316534128
-  total_cost: 5.694939290704769
+  total_cost: 140.12386588773228
+  constraint_cost: 139809.43455648783
+  constraint_rate: 139809.43455648783
+  velocity_term: 0.31443133124434314
+  force_term: 139.80943455648784
+  action_term: 0.0010844444900088845
+  penalty_term: 0.0
 - m_c: 3.1622776601683795
   b_c: 17782794.100389227
   velocity_rmse_mm_s: 0.9584984469421246
@@ -435,7 +708,13 @@ points:
   force_violation_peak_kN: 17.471876053413556
   time_out_of_band_frac: 0.49082899999999996
   valve_rms_V: 1.1736823295426664
-  total_cost: 5.660239669176589
+  total_cost: 153.44773410926462
+  constraint_cost: 153277.977060078
+  constraint_rate: 153277.977060078
+  velocity_term: 0.16975704918660978
+  force_term: 153.277977060078
+  action_term: 0.0012025000190734863
+  penalty_term: 0.0
 - m_c: 3.1622776601683795
   b_c: 31622776.60168379
   velocity_rmse_mm_s: 0.827603244021453
@@ -444,7 +723,13 @@ points:
   force_violation_peak_kN: 17.88722992052625
   time_out_of_band_frac: 0.4915735
   valve_rms_V: 1.1759753046451193
-  total_cost: 5.665796008878638
+  total_cost: 162.14436574746603
+  constraint_cost: 162024.3716836473
+  constraint_rate: 162024.3716836473
+  velocity_term: 0.11999406381872763
+  force_term: 162.0243716836473
+  action_term: 0.0013344444304042402
+  penalty_term: 0.0
 - m_c: 3.1622776601683795
   b_c: 56234132.51903491
   velocity_rmse_mm_s: 0.7721010779422732
@@ -453,7 +738,13 @@ points:
   force_violation_peak_kN: 18.128145205186744
   time_out_of_band_frac: 0.4920165
   valve_rms_V: 1.1774548061717507
-  total_cost: 5.679891498074332
+  total_cost: 167.15283230480054
+  constraint_cost: 167049.01678945965
+  constraint_rate: 167049.01678945965
+  velocity_term: 0.10381551534097415
+  force_term: 167.04901678945964
+  action_term: 0.0014802778332763252
+  penalty_term: 0.0
 - m_c: 3.1622776601683795
   b_c: 100000000.0
   velocity_rmse_mm_s: 0.7515380362732796
@@ -462,7 +753,13 @@ points:
   force_violation_peak_kN: 18.263247080987448
   time_out_of_band_frac: 0.492264
   valve_rms_V: 1.1783037207547828
-  total_cost: 5.691888617349917
+  total_cost: 169.86803182396588
+  constraint_cost: 169769.1136250085
+  constraint_rate: 169769.1136250085
+  velocity_term: 0.09891819895746931
+  force_term: 169.76911362500852
+  action_term: 0.0016400000190734858
+  penalty_term: 0.0
 - m_c: 10.0
   b_c: 100.0
   velocity_rmse_mm_s: 219.48702323450095
@@ -471,7 +768,13 @@ points:
   force_violation_peak_kN: 9.466560195724448
   time_out_of_band_frac: 0.6603283907835398
   valve_rms_V: 7.253417110635476
-  total_cost: 22.362764483886814
+  total_cost: 11788.170185594978
+  constraint_cost: 8856.37027432656
+  constraint_rate: 10039.369625287698
+  velocity_term: 11777.970508475066
+  force_term: 10.039369625287698
+  action_term: 0.0031525819932048432
+  penalty_term: 0.16030749462383714
 - m_c: 10.0
   b_c: 177.82794100389228
   velocity_rmse_mm_s: 213.80612789470564
@@ -480,16 +783,28 @@ points:
   force_violation_peak_kN: 8.90114957716352
   time_out_of_band_frac: 0.6476735778090702
   valve_rms_V: 7.020532147349185
-  total_cost: 21.709362702193165
+  total_cost: 11619.867331315432
+  constraint_cost: 8780.0605833254
+  constraint_rate: 9776.135807968561
+  velocity_term: 11609.955461713527
+  force_term: 9.776135807968563
+  action_term: 0.002523389646685968
+  penalty_term: 0.13573379393324017
 - m_c: 10.0
-  b_c: 316.2277660168379
+  b_c: 316.22776601683796
   velocity_rmse_mm_s: 210.1619495835634
   velocity_rmse_adjusted_mm_s: 664.9739184219859
   force_violation_rms_kN: 2.6180540058332067
   force_violation_peak_kN: 8.204748046999724
   time_out_of_band_frac: 0.639854338158892
   valve_rms_V: 6.764214403809749
-  total_cost: 21.165969928445666
+  total_cost: 11155.26280432182
+  constraint_cost: 9068.52163076677
+  constraint_rate: 9605.584048877043
+  velocity_term: 11145.56581390002
+  force_term: 9.605584048877043
+  action_term: 0.0018021127468124476
+  penalty_term: 0.09140637292499837
 - m_c: 10.0
   b_c: 562.341325190349
   velocity_rmse_mm_s: 196.7012186145863
@@ -498,7 +813,13 @@ points:
   force_violation_peak_kN: 7.2950741448536975
   time_out_of_band_frac: 0.583599464393966
   valve_rms_V: 6.081903020595965
-  total_cost: 19.39175603686017
+  total_cost: 10641.355288765242
+  constraint_cost: 8404.913509734217
+  constraint_rate: 8666.940734929602
+  velocity_term: 10632.619335679692
+  force_term: 8.666940734929598
+  action_term: 0.001411538978273319
+  penalty_term: 0.0690123506228871
 - m_c: 10.0
   b_c: 1000.0
   velocity_rmse_mm_s: 118.64575885558342
@@ -507,7 +828,13 @@ points:
   force_violation_peak_kN: 4.742507662629906
   time_out_of_band_frac: 0.42123369586562553
   valve_rms_V: 3.797479964483658
-  total_cost: 11.988271561994209
+  total_cost: 6292.063131334647
+  constraint_cost: 5572.505288282822
+  constraint_rate: 5674.158992063307
+  velocity_term: 6286.3585834081505
+  force_term: 5.674158992063306
+  action_term: 0.0009724843836108096
+  penalty_term: 0.030388934433648894
 - m_c: 10.0
   b_c: 1778.2794100389228
   velocity_rmse_mm_s: 42.09040674611415
@@ -516,7 +843,13 @@ points:
   force_violation_peak_kN: 3.3449646861081193
   time_out_of_band_frac: 0.34593060495716704
   valve_rms_V: 1.7986753099896606
-  total_cost: 6.0412132488164465
+  total_cost: 1599.2278962425457
+  constraint_cost: 466.9069725172882
+  constraint_rate: 468.0672429466196
+  velocity_term: 1598.750948876716
+  force_term: 0.46806724294661955
+  action_term: 0.0007519591441324569
+  penalty_term: 0.008880122883128895
 - m_c: 10.0
   b_c: 3162.2776601683795
   velocity_rmse_mm_s: 42.63303432878278
@@ -525,7 +858,13 @@ points:
   force_violation_peak_kN: 4.0714625801086894
   time_out_of_band_frac: 0.3526482750537794
   valve_rms_V: 1.5999442024863293
-  total_cost: 5.679466185525975
+  total_cost: 1586.2934101997537
+  constraint_cost: 474.9353139811776
+  constraint_rate: 475.8634927319183
+  velocity_term: 1585.8128827355065
+  force_term: 0.4758634927319183
+  action_term: 0.0006323502559028447
+  penalty_term: 0.004663971515466212
 - m_c: 10.0
   b_c: 5623.413251903491
   velocity_rmse_mm_s: 37.13144283952257
@@ -534,7 +873,13 @@ points:
   force_violation_peak_kN: 3.786242908533504
   time_out_of_band_frac: 0.35811827235772353
   valve_rms_V: 1.5252033152206275
-  total_cost: 5.915900632665625
+  total_cost: 1040.905850004851
+  constraint_cost: 296.8834929145816
+  constraint_rate: 297.6466208203991
+  velocity_term: 1040.6061708637055
+  force_term: 0.2976466208203991
+  action_term: 0.0005417888304898284
+  penalty_term: 0.002032520325203252
 - m_c: 10.0
   b_c: 10000.0
   velocity_rmse_mm_s: 15.85380798869355
@@ -543,7 +888,13 @@ points:
   force_violation_peak_kN: 1.9995254037764238
   time_out_of_band_frac: 0.36945704565923715
   valve_rms_V: 1.4036267060576733
-  total_cost: 5.781365003994012
+  total_cost: 120.22293099450224
+  constraint_cost: 115.08572847238786
+  constraint_rate: 116.16874429676992
+  velocity_term: 120.1053586623011
+  force_term: 0.11616874429676992
+  action_term: 0.0004730124939469621
+  penalty_term: 0.0014035879043910024
 - m_c: 10.0
   b_c: 17782.794100389227
   velocity_rmse_mm_s: 11.198358248045656
@@ -552,7 +903,13 @@ points:
   force_violation_peak_kN: 0.9290955325909845
   time_out_of_band_frac: 0.40029887703141925
   valve_rms_V: 1.360015581454049
-  total_cost: 5.631366083088357
+  total_cost: 42.6576354106879
+  constraint_cost: 97.04404554173958
+  constraint_rate: 97.07462516582514
+  velocity_term: 42.56001907371276
+  force_term: 0.09707462516582513
+  action_term: 0.0004226762610165301
+  penalty_term: 0.0005417118093174431
 - m_c: 10.0
   b_c: 31622.776601683792
   velocity_rmse_mm_s: 10.835872390408545
@@ -561,7 +918,13 @@ points:
   force_violation_peak_kN: 1.2481273456471436
   time_out_of_band_frac: 0.4260521434735707
   valve_rms_V: 1.3511307069135272
-  total_cost: 5.518388478846589
+  total_cost: 39.68158680907438
+  constraint_cost: 156.42377855139068
+  constraint_rate: 156.45504580755633
+  velocity_term: 39.524592388941045
+  force_term: 0.15645504580755634
+  action_term: 0.0003879304929411422
+  penalty_term: 0.0005393743257820928
 - m_c: 10.0
   b_c: 56234.13251903491
   velocity_rmse_mm_s: 10.417481512693241
@@ -570,7 +933,13 @@ points:
   force_violation_peak_kN: 1.6277350698260022
   time_out_of_band_frac: 0.45853164171122995
   valve_rms_V: 1.339894054042445
-  total_cost: 5.4387318823770485
+  total_cost: 36.619198347982014
+  constraint_cost: 327.59689146929287
+  constraint_rate: 327.6732872759148
+  velocity_term: 36.290990301347804
+  force_term: 0.32767328727591477
+  action_term: 0.00036707202101284947
+  penalty_term: 0.0005347593582887701
 - m_c: 10.0
   b_c: 100000.0
   velocity_rmse_mm_s: 9.797689284198603
@@ -579,7 +948,13 @@ points:
   force_violation_peak_kN: 2.6068845023018876
   time_out_of_band_frac: 0.47725531578947367
   valve_rms_V: 1.322523598041549
-  total_cost: 5.474723462451368
+  total_cost: 32.592757659764295
+  constraint_cost: 808.4545984470304
+  constraint_rate: 808.6224022675406
+  velocity_term: 31.78360894170729
+  force_term: 0.8086224022675407
+  action_term: 0.00036009476545986437
+  penalty_term: 0.0005263157894736842
 - m_c: 10.0
   b_c: 177827.94100389228
   velocity_rmse_mm_s: 8.899207197433709
@@ -588,7 +963,13 @@ points:
   force_violation_peak_kN: 3.9708609605342917
   time_out_of_band_frac: 0.48886155327868847
   valve_rms_V: 1.296970394583492
-  total_cost: 5.711799656513964
+  total_cost: 27.901955176910597
+  constraint_cost: 2050.5049205727464
+  constraint_rate: 2050.7251611319125
+  velocity_term: 25.85071772069671
+  force_term: 2.050725161131913
+  action_term: 0.0003669895895923828
+  penalty_term: 0.0005122950819672131
 - m_c: 10.0
   b_c: 316227.7660168379
   velocity_rmse_mm_s: 7.704179762147044
@@ -597,7 +978,13 @@ points:
   force_violation_peak_kN: 5.46976693978271
   time_out_of_band_frac: 0.488245
   valve_rms_V: 1.2641223068149072
-  total_cost: 6.094692135832662
+  total_cost: 23.922468257985752
+  constraint_cost: 4951.498051137489
+  constraint_rate: 4951.498051137489
+  velocity_term: 18.97097020684826
+  force_term: 4.951498051137489
+  action_term: 0.0003877778080436925
+  penalty_term: 0.0
 - m_c: 10.0
   b_c: 562341.3251903491
   velocity_rmse_mm_s: 6.290700488493195
@@ -606,7 +993,13 @@ points:
   force_violation_peak_kN: 7.5069563565931094
   time_out_of_band_frac: 0.476491
   valve_rms_V: 1.2289075749113794
-  total_cost: 6.4210812840542895
+  total_cost: 23.33240578694611
+  constraint_cost: 11073.737387752875
+  constraint_rate: 11073.737387752875
+  velocity_term: 12.25866839919323
+  force_term: 11.073737387752876
+  action_term: 0.00042250002861023004
+  penalty_term: 0.0
 - m_c: 10.0
   b_c: 1000000.0
   velocity_rmse_mm_s: 4.8281114618491054
@@ -615,7 +1008,13 @@ points:
   force_violation_peak_kN: 9.704326241845672
   time_out_of_band_frac: 0.469978
   valve_rms_V: 1.198486964802827
-  total_cost: 6.50751236963237
+  total_cost: 29.710878758120476
+  constraint_cost: 22799.966226223147
+  constraint_rate: 22799.966226223147
+  velocity_term: 6.910912531897328
+  force_term: 22.79996622622315
+  action_term: 0.0004711111463440797
+  penalty_term: 0.0
 - m_c: 10.0
   b_c: 1778279.410038923
   velocity_rmse_mm_s: 3.5065813334340934
@@ -624,16 +1023,28 @@ points:
   force_violation_peak_kN: 11.881775394266047
   time_out_of_band_frac: 0.47491
   valve_rms_V: 1.1781201814407736
-  total_cost: 6.338444451319297
+  total_cost: 46.477913306978756
+  constraint_cost: 43032.2462078262
+  constraint_rate: 43032.2462078262
+  velocity_term: 3.4456670991525438
+  force_term: 43.03224620782621
+  action_term: 0.0005336111314429185
+  penalty_term: 0.0
 - m_c: 10.0
-  b_c: 3162277.660168379
+  b_c: 3162277.6601683795
   velocity_rmse_mm_s: 2.4552991713489707
   velocity_rmse_adjusted_mm_s: 0.7313910878377693
   force_violation_rms_kN: 6.910916956813724
   force_violation_peak_kN: 13.910523697136925
   time_out_of_band_frac: 0.48127849999999994
   valve_rms_V: 1.1685597579725862
-  total_cost: 6.054189569962164
+  total_cost: 75.36023674202116
+  constraint_cost: 73787.53245658935
+  constraint_rate: 73787.53245658935
+  velocity_term: 1.5727042854317375
+  force_term: 73.78753245658936
+  action_term: 0.00061000002861023
+  penalty_term: 0.0
 - m_c: 10.0
   b_c: 5623413.251903491
   velocity_rmse_mm_s: 1.7110875858372687
@@ -642,7 +1053,13 @@ points:
   force_violation_peak_kN: 15.650447568510176
   time_out_of_band_frac: 0.486719
   valve_rms_V: 1.1679106645025783
-  total_cost: 5.819680045955395
+  total_cost: 114.23464383208074
+  constraint_cost: 113541.42580075248
+  constraint_rate: 113541.42580075248
+  velocity_term: 0.6932180313282993
+  force_term: 113.54142580075248
+  action_term: 0.0007002777832084242
+  penalty_term: 0.0
 - m_c: 10.0
   b_c: 10000000.0
   velocity_rmse_mm_s: 1.2289642096907423
@@ -651,7 +1068,13 @@ points:
   force_violation_peak_kN: 16.8043196887546
   time_out_of_band_frac: 0.4893995
   valve_rms_V: 1.1707904316534128
-  total_cost: 5.694936490704865
+  total_cost: 140.12386588773228
+  constraint_cost: 139809.43455648783
+  constraint_rate: 139809.43455648783
+  velocity_term: 0.31443133124434314
+  force_term: 139.80943455648784
+  action_term: 0.0008044444995456284
+  penalty_term: 0.0
 - m_c: 10.0
   b_c: 17782794.100389227
   velocity_rmse_mm_s: 0.9584984469421246
@@ -660,7 +1083,13 @@ points:
   force_violation_peak_kN: 17.471876053413556
   time_out_of_band_frac: 0.49082899999999996
   valve_rms_V: 1.1736823295426664
-  total_cost: 5.660236869176683
+  total_cost: 153.44773410926462
+  constraint_cost: 153277.977060078
+  constraint_rate: 153277.977060078
+  velocity_term: 0.16975704918660978
+  force_term: 153.277977060078
+  action_term: 0.00092250002861023
+  penalty_term: 0.0
 - m_c: 10.0
   b_c: 31622776.60168379
   velocity_rmse_mm_s: 0.827603244021453
@@ -669,7 +1098,13 @@ points:
   force_violation_peak_kN: 17.88722992052625
   time_out_of_band_frac: 0.4915735
   valve_rms_V: 1.1759753046451193
-  total_cost: 5.665793208878734
+  total_cost: 162.14436574746603
+  constraint_cost: 162024.3716836473
+  constraint_rate: 162024.3716836473
+  velocity_term: 0.11999406381872763
+  force_term: 162.0243716836473
+  action_term: 0.001054444439940983
+  penalty_term: 0.0
 - m_c: 10.0
   b_c: 56234132.51903491
   velocity_rmse_mm_s: 0.7721010779422732
@@ -678,7 +1113,13 @@ points:
   force_violation_peak_kN: 18.128145205186744
   time_out_of_band_frac: 0.4920165
   valve_rms_V: 1.1774548061717507
-  total_cost: 5.679888698074426
+  total_cost: 167.15283230480054
+  constraint_cost: 167049.01678945965
+  constraint_rate: 167049.01678945965
+  velocity_term: 0.10381551534097415
+  force_term: 167.04901678945964
+  action_term: 0.001200277842813069
+  penalty_term: 0.0
 - m_c: 10.0
   b_c: 100000000.0
   velocity_rmse_mm_s: 0.7515380362732796
@@ -687,7 +1128,13 @@ points:
   force_violation_peak_kN: 18.263247080987448
   time_out_of_band_frac: 0.492264
   valve_rms_V: 1.1783037207547828
-  total_cost: 5.691885817350012
+  total_cost: 169.86803182396588
+  constraint_cost: 169769.1136250085
+  constraint_rate: 169769.1136250085
+  velocity_term: 0.09891819895746931
+  force_term: 169.76911362500852
+  action_term: 0.0013600000286102304
+  penalty_term: 0.0
 - m_c: 31.622776601683793
   b_c: 100.0
   velocity_rmse_mm_s: 173.80143492520858
@@ -696,7 +1143,13 @@ points:
   force_violation_peak_kN: 9.320739604751088
   time_out_of_band_frac: 0.6550473970364555
   valve_rms_V: 6.899111176587098
-  total_cost: 22.215244222858118
+  total_cost: 7736.011185223074
+  constraint_cost: 8308.458841471029
+  constraint_rate: 11169.143994173506
+  velocity_term: 7724.621189902088
+  force_term: 11.169143994173504
+  action_term: 0.003263675404442362
+  penalty_term: 0.22085132681262806
 - m_c: 31.622776601683793
   b_c: 177.82794100389228
   velocity_rmse_mm_s: 172.9701534886529
@@ -705,16 +1158,28 @@ points:
   force_violation_peak_kN: 8.707109999350614
   time_out_of_band_frac: 0.6536830140084744
   valve_rms_V: 6.831059379794369
-  total_cost: 22.063765738764843
+  total_cost: 7633.88188187951
+  constraint_cost: 8301.748073368692
+  constraint_rate: 10975.881117674695
+  velocity_term: 7622.698853137017
+  force_term: 10.975881117674694
+  action_term: 0.002692223991338617
+  penalty_term: 0.20714762481763102
 - m_c: 31.622776601683793
-  b_c: 316.2277660168379
+  b_c: 316.22776601683796
   velocity_rmse_mm_s: 169.03755490778454
   velocity_rmse_adjusted_mm_s: 452.0112186792604
   force_violation_rms_kN: 2.8499145429763986
   force_violation_peak_kN: 8.438288315469414
   time_out_of_band_frac: 0.6470170542637556
   valve_rms_V: 6.674222270349431
-  total_cost: 21.70242888508126
+  total_cost: 7374.6312016367665
+  constraint_cost: 8309.287730452403
+  constraint_rate: 10658.95915190944
+  velocity_term: 7363.784520174578
+  force_term: 10.658959151909439
+  action_term: 0.0021593716684128726
+  penalty_term: 0.18772231027867847
 - m_c: 31.622776601683793
   b_c: 562.341325190349
   velocity_rmse_mm_s: 161.1353154469141
@@ -723,7 +1188,13 @@ points:
   force_violation_peak_kN: 7.636972541315868
   time_out_of_band_frac: 0.6357152600309401
   valve_rms_V: 6.4194790103711945
-  total_cost: 21.022306054817133
+  total_cost: 6890.478425190235
+  constraint_cost: 8099.472681662508
+  constraint_rate: 9866.803171537644
+  velocity_term: 6880.4543776453775
+  force_term: 9.866803171537642
+  action_term: 0.00163822810805055
+  penalty_term: 0.15724437332021257
 - m_c: 31.622776601683793
   b_c: 1000.0
   velocity_rmse_mm_s: 146.31326895316968
@@ -732,7 +1203,13 @@ points:
   force_violation_peak_kN: 6.78498438073234
   time_out_of_band_frac: 0.6059073169580188
   valve_rms_V: 5.86197322551543
-  total_cost: 19.569689615400524
+  total_cost: 5741.729899529412
+  constraint_cost: 7519.011755593685
+  constraint_rate: 8501.34703056171
+  velocity_term: 5733.130677872719
+  force_term: 8.50134703056171
+  action_term: 0.0010388866827908318
+  penalty_term: 0.09787462613190905
 - m_c: 31.622776601683793
   b_c: 1778.2794100389228
   velocity_rmse_mm_s: 85.71007815139886
@@ -741,7 +1218,13 @@ points:
   force_violation_peak_kN: 4.1835156271360985
   time_out_of_band_frac: 0.4556763612780022
   valve_rms_V: 3.8502273793622805
-  total_cost: 13.188752775336333
+  total_cost: 3021.864466032059
+  constraint_cost: 3897.3337036224793
+  constraint_rate: 4188.186540844901
+  velocity_term: 3017.6415799133065
+  force_term: 4.188186540844901
+  action_term: 0.0006013317551272204
+  penalty_term: 0.034699577908201586
 - m_c: 31.622776601683793
   b_c: 3162.2776601683795
   velocity_rmse_mm_s: 14.24514645883422
@@ -750,7 +1233,13 @@ points:
   force_violation_peak_kN: 1.134751249525169
   time_out_of_band_frac: 0.34359357911002036
   valve_rms_V: 1.4452560838707023
-  total_cost: 5.605591160844594
+  total_cost: 109.13943489352239
+  constraint_cost: 78.61514314598894
+  constraint_rate: 79.554167465213
+  velocity_term: 109.05470545738491
+  force_term: 0.07955416746521299
+  action_term: 0.00042506860649991275
+  penalty_term: 0.005175268672266043
 - m_c: 31.622776601683793
   b_c: 5623.413251903491
   velocity_rmse_mm_s: 12.593073165665315
@@ -759,7 +1248,13 @@ points:
   force_violation_peak_kN: 1.050472164394146
   time_out_of_band_frac: 0.35771673148804367
   valve_rms_V: 1.3844004103567236
-  total_cost: 5.539950634817459
+  total_cost: 62.050297162404064
+  constraint_cost: 66.89790733103303
+  constraint_rate: 67.67236370495762
+  velocity_term: 61.98007210426125
+  force_term: 0.06767236370495762
+  action_term: 0.00033879106871293905
+  penalty_term: 0.002552694437882248
 - m_c: 31.622776601683793
   b_c: 10000.0
   velocity_rmse_mm_s: 11.658552034308043
@@ -768,7 +1263,13 @@ points:
   force_violation_peak_kN: 1.065530362242557
   time_out_of_band_frac: 0.36942859229595726
   valve_rms_V: 1.3666968609426986
-  total_cost: 5.689442061522869
+  total_cost: 47.77771915303034
+  constraint_cost: 74.12741615634727
+  constraint_rate: 74.58856984640963
+  velocity_term: 47.7017099119406
+  force_term: 0.07458856984640963
+  action_term: 0.0002722516090320455
+  penalty_term: 0.0014206712433257054
 - m_c: 31.622776601683793
   b_c: 17782.794100389227
   velocity_rmse_mm_s: 11.13841968426482
@@ -777,7 +1278,13 @@ points:
   force_violation_peak_kN: 0.9058426641406686
   time_out_of_band_frac: 0.39993028524945773
   valve_rms_V: 1.3581502014995632
-  total_cost: 5.621946351581142
+  total_cost: 42.35523747345699
+  constraint_cost: 96.32783933692158
+  constraint_rate: 96.33921575188143
+  velocity_term: 42.25835595835587
+  force_term: 0.09633921575188144
+  action_term: 0.00022259412082244924
+  penalty_term: 0.0005422993492407809
 - m_c: 31.622776601683793
   b_c: 31622.776601683792
   velocity_rmse_mm_s: 10.829914960961814
@@ -786,7 +1293,13 @@ points:
   force_violation_peak_kN: 1.2539495752572702
   time_out_of_band_frac: 0.42567364347357073
   valve_rms_V: 1.3505353738892671
-  total_cost: 5.513185329496847
+  total_cost: 39.66195266595017
+  constraint_cost: 156.2833908005763
+  constraint_rate: 156.3146753155765
+  velocity_term: 39.50509861630881
+  force_term: 0.1563146753155765
+  action_term: 0.00018785172043833204
+  penalty_term: 0.0005393743257820928
 - m_c: 31.622776601683793
   b_c: 56234.13251903491
   velocity_rmse_mm_s: 10.416337569908436
@@ -795,7 +1308,13 @@ points:
   force_violation_peak_kN: 1.6315638037364664
   time_out_of_band_frac: 0.4583801417112299
   valve_rms_V: 1.3397961570659942
-  total_cost: 5.437120541902202
+  total_cost: 36.6164036371031
+  constraint_cost: 327.5931984019114
+  constraint_rate: 327.6696052756037
+  velocity_term: 36.2881992724692
+  force_term: 0.32766960527560374
+  action_term: 0.00016700247844612617
+  penalty_term: 0.0005347593582887701
 - m_c: 31.622776601683793
   b_c: 100000.0
   velocity_rmse_mm_s: 9.797631128981166
@@ -804,7 +1323,13 @@ points:
   force_violation_peak_kN: 2.6077507855847886
   time_out_of_band_frac: 0.4772688157894737
   valve_rms_V: 1.3225177938349193
-  total_cost: 5.474473780387985
+  total_cost: 32.592829929473986
+  constraint_cost: 808.4713346686633
+  constraint_rate: 808.6391422573392
+  velocity_term: 31.783664471427176
+  force_term: 0.8086391422573393
+  action_term: 0.00016004211003278437
+  penalty_term: 0.0005263157894736842
 - m_c: 31.622776601683793
   b_c: 177827.94100389228
   velocity_rmse_mm_s: 8.899206294131014
@@ -813,7 +1338,13 @@ points:
   force_violation_peak_kN: 3.970911727219907
   time_out_of_band_frac: 0.48886855327868856
   valve_rms_V: 1.296969974311981
-  total_cost: 5.711785184368946
+  total_cost: 27.90194622767867
+  constraint_cost: 2050.5097109135368
+  constraint_rate: 2050.7299515995833
+  velocity_term: 25.850703980997125
+  force_term: 2.0507299515995836
+  action_term: 0.0001669649755836585
+  penalty_term: 0.0005122950819672131
 - m_c: 31.622776601683793
   b_c: 316227.7660168379
   velocity_rmse_mm_s: 7.704178069255283
@@ -822,7 +1353,13 @@ points:
   force_violation_peak_kN: 5.469769949618163
   time_out_of_band_frac: 0.48824100000000004
   valve_rms_V: 1.264122373045516
-  total_cost: 6.094692141064672
+  total_cost: 23.922470870831795
+  constraint_cost: 4951.497866947463
+  constraint_rate: 4951.497866947463
+  velocity_term: 18.97097300388433
+  force_term: 4.951497866947462
+  action_term: 0.00018777778420183403
+  penalty_term: 0.0
 - m_c: 31.622776601683793
   b_c: 562341.3251903491
   velocity_rmse_mm_s: 6.290700488470789
@@ -831,7 +1368,13 @@ points:
   force_violation_peak_kN: 7.506956356693306
   time_out_of_band_frac: 0.476491
   valve_rms_V: 1.2289075749110727
-  total_cost: 6.4210792840517135
+  total_cost: 23.33240578697053
+  constraint_cost: 11073.73738784238
+  constraint_rate: 11073.73738784238
+  velocity_term: 12.258668399128153
+  force_term: 11.073737387842378
+  action_term: 0.00022250000476837153
+  penalty_term: 0.0
 - m_c: 31.622776601683793
   b_c: 1000000.0
   velocity_rmse_mm_s: 4.828111461849104
@@ -840,7 +1383,13 @@ points:
   force_violation_peak_kN: 9.704326241845672
   time_out_of_band_frac: 0.469978
   valve_rms_V: 1.198486964802827
-  total_cost: 6.507510369632132
+  total_cost: 29.710878758120472
+  constraint_cost: 22799.966226223147
+  constraint_rate: 22799.966226223147
+  velocity_term: 6.9109125318973295
+  force_term: 22.79996622622315
+  action_term: 0.00027111112250222114
+  penalty_term: 0.0
 - m_c: 31.622776601683793
   b_c: 1778279.410038923
   velocity_rmse_mm_s: 3.5065813334340934
@@ -849,16 +1398,28 @@ points:
   force_violation_peak_kN: 11.881775394266047
   time_out_of_band_frac: 0.47491
   valve_rms_V: 1.1781201814407736
-  total_cost: 6.338442451319057
+  total_cost: 46.477913306978756
+  constraint_cost: 43032.2462078262
+  constraint_rate: 43032.2462078262
+  velocity_term: 3.4456670991525438
+  force_term: 43.03224620782621
+  action_term: 0.00033361110760106005
+  penalty_term: 0.0
 - m_c: 31.622776601683793
-  b_c: 3162277.660168379
+  b_c: 3162277.6601683795
   velocity_rmse_mm_s: 2.4552991713489707
   velocity_rmse_adjusted_mm_s: 0.7313910878377693
   force_violation_rms_kN: 6.910916956813724
   force_violation_peak_kN: 13.910523697136925
   time_out_of_band_frac: 0.48127849999999994
   valve_rms_V: 1.1685597579725862
-  total_cost: 6.054187569961925
+  total_cost: 75.36023674202116
+  constraint_cost: 73787.53245658935
+  constraint_rate: 73787.53245658935
+  velocity_term: 1.5727042854317375
+  force_term: 73.78753245658936
+  action_term: 0.00041000000476837145
+  penalty_term: 0.0
 - m_c: 31.622776601683793
   b_c: 5623413.251903491
   velocity_rmse_mm_s: 1.7110875858372687
@@ -867,7 +1428,13 @@ points:
   force_violation_peak_kN: 15.650447568510176
   time_out_of_band_frac: 0.486719
   valve_rms_V: 1.1679106645025783
-  total_cost: 5.819678045955157
+  total_cost: 114.23464383208074
+  constraint_cost: 113541.42580075248
+  constraint_rate: 113541.42580075248
+  velocity_term: 0.6932180313282993
+  force_term: 113.54142580075248
+  action_term: 0.0005002777593665656
+  penalty_term: 0.0
 - m_c: 31.622776601683793
   b_c: 10000000.0
   velocity_rmse_mm_s: 1.2289642096907423
@@ -876,7 +1443,13 @@ points:
   force_violation_peak_kN: 16.8043196887546
   time_out_of_band_frac: 0.4893995
   valve_rms_V: 1.1707904316534128
-  total_cost: 5.694934490704627
+  total_cost: 140.12386588773228
+  constraint_cost: 139809.43455648783
+  constraint_rate: 139809.43455648783
+  velocity_term: 0.31443133124434314
+  force_term: 139.80943455648784
+  action_term: 0.0006044444757037697
+  penalty_term: 0.0
 - m_c: 31.622776601683793
   b_c: 17782794.100389227
   velocity_rmse_mm_s: 0.9584984469421246
@@ -885,7 +1458,13 @@ points:
   force_violation_peak_kN: 17.471876053413556
   time_out_of_band_frac: 0.49082899999999996
   valve_rms_V: 1.1736823295426664
-  total_cost: 5.6602348691764455
+  total_cost: 153.44773410926462
+  constraint_cost: 153277.977060078
+  constraint_rate: 153277.977060078
+  velocity_term: 0.16975704918660978
+  force_term: 153.277977060078
+  action_term: 0.0007225000047683716
+  penalty_term: 0.0
 - m_c: 31.622776601683793
   b_c: 31622776.60168379
   velocity_rmse_mm_s: 0.827603244021453
@@ -894,7 +1473,13 @@ points:
   force_violation_peak_kN: 17.88722992052625
   time_out_of_band_frac: 0.4915735
   valve_rms_V: 1.1759753046451193
-  total_cost: 5.665791208878495
+  total_cost: 162.14436574746603
+  constraint_cost: 162024.3716836473
+  constraint_rate: 162024.3716836473
+  velocity_term: 0.11999406381872763
+  force_term: 162.0243716836473
+  action_term: 0.0008544444160991249
+  penalty_term: 0.0
 - m_c: 31.622776601683793
   b_c: 56234132.51903491
   velocity_rmse_mm_s: 0.7721010779422732
@@ -903,7 +1488,13 @@ points:
   force_violation_peak_kN: 18.128145205186744
   time_out_of_band_frac: 0.4920165
   valve_rms_V: 1.1774548061717507
-  total_cost: 5.679886698074188
+  total_cost: 167.15283230480054
+  constraint_cost: 167049.01678945965
+  constraint_rate: 167049.01678945965
+  velocity_term: 0.10381551534097415
+  force_term: 167.04901678945964
+  action_term: 0.0010002778189712107
+  penalty_term: 0.0
 - m_c: 31.622776601683793
   b_c: 100000000.0
   velocity_rmse_mm_s: 0.7515380362732796
@@ -912,7 +1503,13 @@ points:
   force_violation_peak_kN: 18.263247080987448
   time_out_of_band_frac: 0.492264
   valve_rms_V: 1.1783037207547828
-  total_cost: 5.6918838173497734
+  total_cost: 169.86803182396588
+  constraint_cost: 169769.1136250085
+  constraint_rate: 169769.1136250085
+  velocity_term: 0.09891819895746931
+  force_term: 169.76911362500852
+  action_term: 0.0011600000047683715
+  penalty_term: 0.0
 - m_c: 100.0
   b_c: 100.0
   velocity_rmse_mm_s: 144.46060182950063
@@ -921,7 +1518,13 @@ points:
   force_violation_peak_kN: 10.552525614107775
   time_out_of_band_frac: 0.6484456525104596
   valve_rms_V: 6.4665694807086345
-  total_cost: 22.362517054940486
+  total_cost: 5391.393378713053
+  constraint_cost: 9240.851716749006
+  constraint_rate: 16454.229690674812
+  velocity_term: 5374.6812107718215
+  force_term: 16.454229690674815
+  action_term: 0.0031453578094072145
+  penalty_term: 0.25793825055787195
 - m_c: 100.0
   b_c: 177.82794100389228
   velocity_rmse_mm_s: 143.90111938122038
@@ -930,16 +1533,28 @@ points:
   force_violation_peak_kN: 10.376752067587166
   time_out_of_band_frac: 0.6477136533677986
   valve_rms_V: 6.429022272583783
-  total_cost: 22.301755330063315
+  total_cost: 5344.845398134863
+  constraint_cost: 9226.443924038096
+  constraint_rate: 16279.40077415723
+  velocity_term: 5328.315233835806
+  force_term: 16.279400774157228
+  action_term: 0.002603540695715001
+  penalty_term: 0.2507635248988908
 - m_c: 100.0
-  b_c: 316.2277660168379
+  b_c: 316.22776601683796
   velocity_rmse_mm_s: 142.73195555338123
   velocity_rmse_adjusted_mm_s: 390.1017917937674
   force_violation_rms_kN: 3.6259839465738084
   force_violation_peak_kN: 10.08796477858526
   time_out_of_band_frac: 0.6471115313225403
   valve_rms_V: 6.366250806897694
-  total_cost: 22.180548366554248
+  total_cost: 5240.907675981533
+  constraint_cost: 9296.588757162064
+  constraint_rate: 16040.484001387345
+  velocity_term: 5224.6314210903065
+  force_term: 16.040484001387348
+  action_term: 0.0020731227786015796
+  penalty_term: 0.2357708898390716
 - m_c: 100.0
   b_c: 562.341325190349
   velocity_rmse_mm_s: 139.30201311268033
@@ -948,7 +1563,13 @@ points:
   force_violation_peak_kN: 9.86256819042153
   time_out_of_band_frac: 0.6415625273927514
   valve_rms_V: 6.217903809249894
-  total_cost: 21.86428654902038
+  total_cost: 5009.817611675883
+  constraint_cost: 9462.09218754227
+  constraint_rate: 15544.164734033397
+  velocity_term: 4994.0600624885665
+  force_term: 15.544164734033398
+  action_term: 0.001574841334150648
+  penalty_term: 0.21338445328376804
 - m_c: 100.0
   b_c: 1000.0
   velocity_rmse_mm_s: 133.04995947660117
@@ -957,7 +1578,13 @@ points:
   force_violation_peak_kN: 9.250488171663676
   time_out_of_band_frac: 0.6332136952493219
   valve_rms_V: 5.959790219791587
-  total_cost: 21.250361794528935
+  total_cost: 4604.796964880542
+  constraint_cost: 9569.616261741878
+  constraint_rate: 14347.973205671768
+  velocity_term: 4590.278217773826
+  force_term: 14.347973205671767
+  action_term: 0.0010913269607545854
+  penalty_term: 0.1707739010442009
 - m_c: 100.0
   b_c: 1778.2794100389228
   velocity_rmse_mm_s: 116.32378068093094
@@ -966,7 +1593,13 @@ points:
   force_violation_peak_kN: 7.9000098216707695
   time_out_of_band_frac: 0.6001581484957706
   valve_rms_V: 5.321240980091467
-  total_cost: 19.533063610873523
+  total_cost: 3734.189636493281
+  constraint_cost: 8289.425668543805
+  constraint_rate: 11429.733386612883
+  velocity_term: 3722.6452488815494
+  force_term: 11.429733386612881
+  action_term: 0.0006793822779070007
+  penalty_term: 0.11465422511898428
 - m_c: 100.0
   b_c: 3162.2776601683795
   velocity_rmse_mm_s: 81.78905968944821
@@ -975,7 +1608,13 @@ points:
   force_violation_peak_kN: 5.339309784092916
   time_out_of_band_frac: 0.5309642261551253
   valve_rms_V: 4.0375150092095
-  total_cost: 15.902732827445211
+  total_cost: 2385.979582656893
+  constraint_cost: 6403.355198233698
+  constraint_rate: 7335.151627524365
+  velocity_term: 2378.6071612485075
+  force_term: 7.335151627524365
+  action_term: 0.00035168236594197033
+  penalty_term: 0.037269780860800676
 - m_c: 100.0
   b_c: 5623.413251903491
   velocity_rmse_mm_s: 14.037748861840898
@@ -984,7 +1623,13 @@ points:
   force_violation_peak_kN: 1.2182661343464758
   time_out_of_band_frac: 0.3658082973856209
   valve_rms_V: 1.4586346667846897
-  total_cost: 6.079803254219801
+  total_cost: 115.29067307073896
+  constraint_cost: 215.80449199170232
+  constraint_rate: 216.5674987708167
+  velocity_term: 115.07156090965884
+  force_term: 0.2165674987708167
+  action_term: 0.0002169106742372773
+  penalty_term: 0.002544662309368192
 - m_c: 100.0
   b_c: 10000.0
   velocity_rmse_mm_s: 11.47305861831292
@@ -993,7 +1638,13 @@ points:
   force_violation_peak_kN: 1.1939310502310372
   time_out_of_band_frac: 0.37160049437519005
   valve_rms_V: 1.3670328506655784
-  total_cost: 5.716959913139784
+  total_cost: 46.45118219172637
+  constraint_cost: 74.22591433887112
+  constraint_rate: 74.67293407285968
+  velocity_term: 46.3750916535185
+  force_term: 0.07467293407285969
+  action_term: 0.00015174216520701505
+  penalty_term: 0.0014176041349954393
 - m_c: 100.0
   b_c: 17782.794100389227
   velocity_rmse_mm_s: 11.145026437422253
@@ -1002,7 +1653,13 @@ points:
   force_violation_peak_kN: 1.0161229446664064
   time_out_of_band_frac: 0.39973978524945764
   valve_rms_V: 1.3584589345314968
-  total_cost: 5.618271610579286
+  total_cost: 42.390860292448544
+  constraint_cost: 96.6468536502365
+  constraint_rate: 96.65827638980683
+  velocity_term: 42.2936597167095
+  force_term: 0.09665827638980684
+  action_term: 0.00010254335802556892
+  penalty_term: 0.0005422993492407809
 - m_c: 100.0
   b_c: 31622.776601683792
   velocity_rmse_mm_s: 10.834326227311914
@@ -1011,7 +1668,13 @@ points:
   force_violation_peak_kN: 1.3101035699164223
   time_out_of_band_frac: 0.4255481434735707
   valve_rms_V: 1.3505735260306535
-  total_cost: 5.508801999164767
+  total_cost: 39.68711265134665
+  constraint_cost: 156.53494554165812
+  constraint_rate: 156.5663004978826
+  velocity_term: 39.530006976522984
+  force_term: 0.1565663004978826
+  action_term: 6.780446766970666e-05
+  penalty_term: 0.0005393743257820928
 - m_c: 100.0
   b_c: 56234.13251903491
   velocity_rmse_mm_s: 10.417944118264764
@@ -1020,7 +1683,13 @@ points:
   force_violation_peak_kN: 1.6574958877447579
   time_out_of_band_frac: 0.4579226417112299
   valve_rms_V: 1.3398064918230614
-  total_cost: 5.4336640078919185
+  total_cost: 36.627257959047654
+  constraint_cost: 327.83331892887503
+  constraint_rate: 327.90978887131814
+  velocity_term: 36.29881341081806
+  force_term: 0.32790978887131805
+  action_term: 4.6960763638657867e-05
+  penalty_term: 0.0005347593582887701
 - m_c: 100.0
   b_c: 100000.0
   velocity_rmse_mm_s: 9.798312370620033
@@ -1029,7 +1698,13 @@ points:
   force_violation_peak_kN: 2.619052416475725
   time_out_of_band_frac: 0.4770353157894736
   valve_rms_V: 1.322532303476849
-  total_cost: 5.472756648925435
+  total_cost: 32.597563119470976
+  constraint_cost: 808.713368033914
+  constraint_rate: 808.8812223825454
+  velocity_term: 31.788155581298962
+  force_term: 0.8088812223825453
+  action_term: 4.001052750819609e-05
+  penalty_term: 0.0005263157894736842
 - m_c: 100.0
   b_c: 177827.94100389228
   velocity_rmse_mm_s: 8.899390085953224
@@ -1038,7 +1713,13 @@ points:
   force_violation_peak_kN: 3.974757378552447
   time_out_of_band_frac: 0.4888240532786885
   valve_rms_V: 1.296978517948227
-  total_cost: 5.711297999298063
+  total_cost: 27.903314276689795
+  constraint_cost: 2050.706410450613
+  constraint_rate: 2050.9266679577863
+  velocity_term: 25.85187531365004
+  force_term: 2.0509266679577864
+  action_term: 4.6950217908579455e-05
+  penalty_term: 0.0005122950819672131
 - m_c: 100.0
   b_c: 316227.7660168379
   velocity_rmse_mm_s: 7.704196859435062
@@ -1047,7 +1728,13 @@ points:
   force_violation_peak_kN: 5.470578039066282
   time_out_of_band_frac: 0.488249
   valve_rms_V: 1.2641239819159884
-  total_cost: 6.0946379424021675
+  total_cost: 23.92268197155441
+  constraint_cost: 4951.586061034093
+  constraint_rate: 4951.586061034093
+  velocity_term: 18.971095910520308
+  force_term: 4.951586061034095
+  action_term: 6.777778062555528e-05
+  penalty_term: 0.0
 - m_c: 100.0
   b_c: 562341.3251903491
   velocity_rmse_mm_s: 6.290692726930611
@@ -1056,7 +1743,13 @@ points:
   force_violation_peak_kN: 7.506985309478881
   time_out_of_band_frac: 0.4765005
   valve_rms_V: 1.2289076383187143
-  total_cost: 6.421069192797949
+  total_cost: 23.33241951885145
+  constraint_cost: 11073.750488090147
+  constraint_rate: 11073.750488090147
+  velocity_term: 12.258669030761299
+  force_term: 11.073750488090145
+  action_term: 0.00010250000119209286
+  penalty_term: 0.0
 - m_c: 100.0
   b_c: 1000000.0
   velocity_rmse_mm_s: 4.828109568697019
@@ -1065,7 +1758,13 @@ points:
   force_violation_peak_kN: 9.704327617586555
   time_out_of_band_frac: 0.46997749999999994
   valve_rms_V: 1.198486950841743
-  total_cost: 6.5075094058403815
+  total_cost: 29.71087851667789
+  constraint_cost: 22799.965836809646
+  constraint_rate: 22799.96583680965
+  velocity_term: 6.91091267986824
+  force_term: 22.79996583680965
+  action_term: 0.00015111111892594241
+  penalty_term: 0.0
 - m_c: 100.0
   b_c: 1778279.410038923
   velocity_rmse_mm_s: 3.506581333410744
@@ -1074,16 +1773,28 @@ points:
   force_violation_peak_kN: 11.881775394320098
   time_out_of_band_frac: 0.47491
   valve_rms_V: 1.178120181440493
-  total_cost: 6.338441251313655
+  total_cost: 46.477913307255584
+  constraint_cost: 43032.246208143995
+  constraint_rate: 43032.246208143995
+  velocity_term: 3.4456670991115868
+  force_term: 43.03224620814402
+  action_term: 0.00021361110402478122
+  penalty_term: 0.0
 - m_c: 100.0
-  b_c: 3162277.660168379
+  b_c: 3162277.6601683795
   velocity_rmse_mm_s: 2.4552991713489707
   velocity_rmse_adjusted_mm_s: 0.7313910878377693
   force_violation_rms_kN: 6.9109169568137245
   force_violation_peak_kN: 13.910523697136927
   time_out_of_band_frac: 0.48127849999999994
   valve_rms_V: 1.1685597579725862
-  total_cost: 6.05418636996189
+  total_cost: 75.36023674202116
+  constraint_cost: 73787.53245658935
+  constraint_rate: 73787.53245658935
+  velocity_term: 1.5727042854317372
+  force_term: 73.78753245658936
+  action_term: 0.00029000000119209287
+  penalty_term: 0.0
 - m_c: 100.0
   b_c: 5623413.251903491
   velocity_rmse_mm_s: 1.7110875858372687
@@ -1092,7 +1803,13 @@ points:
   force_violation_peak_kN: 15.650447568510176
   time_out_of_band_frac: 0.486719
   valve_rms_V: 1.1679106645025783
-  total_cost: 5.8196768459551205
+  total_cost: 114.23464383208074
+  constraint_cost: 113541.42580075248
+  constraint_rate: 113541.42580075248
+  velocity_term: 0.6932180313282993
+  force_term: 113.54142580075248
+  action_term: 0.0003802777557902871
+  penalty_term: 0.0
 - m_c: 100.0
   b_c: 10000000.0
   velocity_rmse_mm_s: 1.2289642096907423
@@ -1101,7 +1818,13 @@ points:
   force_violation_peak_kN: 16.8043196887546
   time_out_of_band_frac: 0.4893995
   valve_rms_V: 1.1707904316534128
-  total_cost: 5.694933290704592
+  total_cost: 140.12386588773228
+  constraint_cost: 139809.43455648783
+  constraint_rate: 139809.43455648783
+  velocity_term: 0.31443133124434314
+  force_term: 139.80943455648784
+  action_term: 0.00048444447212749096
+  penalty_term: 0.0
 - m_c: 100.0
   b_c: 17782794.100389227
   velocity_rmse_mm_s: 0.9584984469421246
@@ -1110,7 +1833,13 @@ points:
   force_violation_peak_kN: 17.471876053413556
   time_out_of_band_frac: 0.49082899999999996
   valve_rms_V: 1.1736823295426664
-  total_cost: 5.660233669176409
+  total_cost: 153.44773410926462
+  constraint_cost: 153277.977060078
+  constraint_rate: 153277.977060078
+  velocity_term: 0.16975704918660978
+  force_term: 153.277977060078
+  action_term: 0.0006025000011920929
+  penalty_term: 0.0
 - m_c: 100.0
   b_c: 31622776.60168379
   velocity_rmse_mm_s: 0.827603244021453
@@ -1119,7 +1848,13 @@ points:
   force_violation_peak_kN: 17.88722992052625
   time_out_of_band_frac: 0.4915735
   valve_rms_V: 1.1759753046451193
-  total_cost: 5.665790008878458
+  total_cost: 162.14436574746603
+  constraint_cost: 162024.3716836473
+  constraint_rate: 162024.3716836473
+  velocity_term: 0.11999406381872763
+  force_term: 162.0243716836473
+  action_term: 0.0007344444125228464
+  penalty_term: 0.0
 - m_c: 100.0
   b_c: 56234132.51903491
   velocity_rmse_mm_s: 0.7721010779422732
@@ -1128,7 +1863,13 @@ points:
   force_violation_peak_kN: 18.128145205186744
   time_out_of_band_frac: 0.4920165
   valve_rms_V: 1.1774548061717507
-  total_cost: 5.679885498074152
+  total_cost: 167.15283230480054
+  constraint_cost: 167049.01678945965
+  constraint_rate: 167049.01678945965
+  velocity_term: 0.10381551534097415
+  force_term: 167.04901678945964
+  action_term: 0.0008802778153949314
+  penalty_term: 0.0
 - m_c: 100.0
   b_c: 100000000.0
   velocity_rmse_mm_s: 0.7515380362732796
@@ -1137,8 +1878,14 @@ points:
   force_violation_peak_kN: 18.263247080987448
   time_out_of_band_frac: 0.492264
   valve_rms_V: 1.1783037207547828
-  total_cost: 5.691882617349738
-- m_c: 316.2277660168379
+  total_cost: 169.86803182396588
+  constraint_cost: 169769.1136250085
+  constraint_rate: 169769.1136250085
+  velocity_term: 0.09891819895746931
+  force_term: 169.76911362500852
+  action_term: 0.0010400000011920926
+  penalty_term: 0.0
+- m_c: 316.22776601683796
   b_c: 100.0
   velocity_rmse_mm_s: 120.0293011971304
   velocity_rmse_adjusted_mm_s: 266.9390429870916
@@ -1146,8 +1893,14 @@ points:
   force_violation_peak_kN: 12.931591801057666
   time_out_of_band_frac: 0.6584729698310849
   valve_rms_V: 5.686527198621035
-  total_cost: 22.30761678619463
-- m_c: 316.2277660168379
+  total_cost: 3590.1950230493517
+  constraint_cost: 11777.278015791191
+  constraint_rate: 20728.22090795191
+  velocity_term: 3569.2783312454885
+  force_term: 20.728220907951908
+  action_term: 0.0023197089591220368
+  penalty_term: 0.1884708959122037
+- m_c: 316.22776601683796
   b_c: 177.82794100389228
   velocity_rmse_mm_s: 118.13376598732603
   velocity_rmse_adjusted_mm_s: 251.31343397360135
@@ -1155,17 +1908,29 @@ points:
   force_violation_peak_kN: 12.764972797667742
   time_out_of_band_frac: 0.6520824868627518
   valve_rms_V: 5.611632892090127
-  total_cost: 22.055898035145255
-- m_c: 316.2277660168379
-  b_c: 316.2277660168379
+  total_cost: 3535.551669921737
+  constraint_cost: 11767.022705522724
+  constraint_rate: 20660.24597014505
+  velocity_term: 3514.7074040073144
+  force_term: 20.660245970145052
+  action_term: 0.0019202023927875323
+  penalty_term: 0.18401994427690618
+- m_c: 316.22776601683796
+  b_c: 316.22776601683796
   velocity_rmse_mm_s: 117.40689551819324
   velocity_rmse_adjusted_mm_s: 228.3808675207053
   force_violation_rms_kN: 4.387647833562414
   force_violation_peak_kN: 12.795835822650506
   time_out_of_band_frac: 0.6507949722493417
   valve_rms_V: 5.57091383493507
-  total_cost: 22.000003913982283
-- m_c: 316.2277660168379
+  total_cost: 3483.509333240517
+  constraint_cost: 11840.007975469303
+  constraint_rate: 20494.70785615484
+  velocity_term: 3462.8372658766416
+  force_term: 20.494707856154843
+  action_term: 0.0015511076185451289
+  penalty_term: 0.17735950772110975
+- m_c: 316.22776601683796
   b_c: 562.341325190349
   velocity_rmse_mm_s: 115.69992608742335
   velocity_rmse_adjusted_mm_s: 216.1375414873307
@@ -1173,8 +1938,14 @@ points:
   force_violation_peak_kN: 12.64278710959164
   time_out_of_band_frac: 0.6466585007748565
   valve_rms_V: 5.490603702039811
-  total_cost: 21.78605965763841
-- m_c: 316.2277660168379
+  total_cost: 3357.3070039348886
+  constraint_cost: 11945.619146260726
+  constraint_rate: 20254.68254387358
+  velocity_term: 3336.8863499312997
+  force_term: 20.254682543873578
+  action_term: 0.0011979644608997822
+  penalty_term: 0.16597145971551683
+- m_c: 316.22776601683796
   b_c: 1000.0
   velocity_rmse_mm_s: 113.79702158048923
   velocity_rmse_adjusted_mm_s: 192.20746913064443
@@ -1182,8 +1953,14 @@ points:
   force_violation_peak_kN: 12.280380872402969
   time_out_of_band_frac: 0.6456879339586677
   valve_rms_V: 5.400396455990301
-  total_cost: 21.68852117596764
-- m_c: 316.2277660168379
+  total_cost: 3237.458433535865
+  constraint_cost: 12233.982001645221
+  constraint_rate: 19966.399955041834
+  velocity_term: 3217.342856087539
+  force_term: 19.966399955041833
+  action_term: 0.0008830111338959023
+  penalty_term: 0.14917749328447644
+- m_c: 316.22776601683796
   b_c: 1778.2794100389228
   velocity_rmse_mm_s: 106.67307506393655
   velocity_rmse_adjusted_mm_s: 158.96099603041463
@@ -1191,8 +1968,14 @@ points:
   force_violation_peak_kN: 11.439215964429737
   time_out_of_band_frac: 0.6259173576731275
   valve_rms_V: 5.111365216891139
-  total_cost: 20.753823302406445
-- m_c: 316.2277660168379
+  total_cost: 2951.3199993609246
+  constraint_cost: 12433.031691897742
+  constraint_rate: 18710.18200470435
+  velocity_term: 2932.4904537663906
+  force_term: 18.710182004704354
+  action_term: 0.0005967232858571271
+  penalty_term: 0.11936358983023986
+- m_c: 316.22776601683796
   b_c: 3162.2776601683795
   velocity_rmse_mm_s: 95.94354490266396
   velocity_rmse_adjusted_mm_s: 122.37711907862995
@@ -1200,8 +1983,14 @@ points:
   force_violation_peak_kN: 10.291743780272016
   time_out_of_band_frac: 0.6046782088090218
   valve_rms_V: 4.687397319458628
-  total_cost: 19.44538279844828
-- m_c: 316.2277660168379
+  total_cost: 2499.87195224599
+  constraint_cost: 12570.262730394965
+  constraint_rate: 16734.045218925978
+  velocity_term: 2483.0651430256594
+  force_term: 16.73404521892598
+  action_term: 0.00035191000351193747
+  penalty_term: 0.07276400140477496
+- m_c: 316.22776601683796
   b_c: 5623.413251903491
   velocity_rmse_mm_s: 71.14400225365299
   velocity_rmse_adjusted_mm_s: 66.21182466787185
@@ -1209,8 +1998,14 @@ points:
   force_violation_peak_kN: 8.06336230515422
   time_out_of_band_frac: 0.5358369423054243
   valve_rms_V: 3.732867082098817
-  total_cost: 15.880254579027218
-- m_c: 316.2277660168379
+  total_cost: 1685.9286195796076
+  constraint_cost: 10379.90410929505
+  constraint_rate: 11150.72211561661
+  velocity_term: 1674.7595640468714
+  force_term: 11.15072211561661
+  action_term: 0.00018807884019757072
+  penalty_term: 0.018333417119540556
+- m_c: 316.22776601683796
   b_c: 10000.0
   velocity_rmse_mm_s: 23.610868730687425
   velocity_rmse_adjusted_mm_s: 13.207863233915884
@@ -1218,8 +2013,14 @@ points:
   force_violation_peak_kN: 3.28648060693019
   time_out_of_band_frac: 0.3900700723768432
   valve_rms_V: 1.8460998362115943
-  total_cost: 7.74546745236438
-- m_c: 316.2277660168379
+  total_cost: 276.586526476484
+  constraint_cost: 1900.3070525874634
+  constraint_rate: 1900.763385648551
+  velocity_term: 274.6843482693476
+  force_term: 1.9007633856485513
+  action_term: 0.00011157203052558695
+  penalty_term: 0.0014148214878384143
+- m_c: 316.22776601683796
   b_c: 17782.794100389227
   velocity_rmse_mm_s: 11.329747042286677
   velocity_rmse_adjusted_mm_s: 2.5012387775168867
@@ -1227,8 +2028,14 @@ points:
   force_violation_peak_kN: 1.2951494237385206
   time_out_of_band_frac: 0.4002769240780911
   valve_rms_V: 1.3632178020097248
-  total_cost: 5.636867212182506
-- m_c: 316.2277660168379
+  total_cost: 43.154524210493776
+  constraint_cost: 101.83357796513361
+  constraint_rate: 101.845880496498
+  velocity_term: 43.052136030648015
+  force_term: 0.10184588049649801
+  action_term: 6.25264370932755e-05
+  penalty_term: 0.0005422993492407809
+- m_c: 316.22776601683796
   b_c: 31622.776601683792
   velocity_rmse_mm_s: 10.88898350528014
   velocity_rmse_adjusted_mm_s: 1.6421767914961976
@@ -1236,8 +2043,14 @@ points:
   force_violation_peak_kN: 1.5160496733548279
   time_out_of_band_frac: 0.4255721434735706
   valve_rms_V: 1.3521037383291725
-  total_cost: 5.515635148223787
-- m_c: 316.2277660168379
+  total_cost: 39.8958621873363
+  constraint_cost: 158.640067875163
+  constraint_rate: 158.67155338055827
+  velocity_term: 39.73665125962996
+  force_term: 0.15867155338055827
+  action_term: 2.7788716746831536e-05
+  penalty_term: 0.0005393743257820928
+- m_c: 316.22776601683796
   b_c: 56234.13251903491
   velocity_rmse_mm_s: 10.439487836731143
   velocity_rmse_adjusted_mm_s: 1.2368865714559496
@@ -1245,8 +2058,14 @@ points:
   force_violation_peak_kN: 1.7677052979044232
   time_out_of_band_frac: 0.4578191417112299
   valve_rms_V: 1.3404239357215704
-  total_cost: 5.435029317698545
-- m_c: 316.2277660168379
+  total_cost: 36.71169119221951
+  constraint_cost: 329.28756265890894
+  constraint_rate: 329.36430148719694
+  velocity_term: 36.38179213137403
+  force_term: 0.3293643014871969
+  action_term: 6.946858702835078e-06
+  penalty_term: 0.0005347593582887701
+- m_c: 316.22776601683796
   b_c: 100000.0
   velocity_rmse_mm_s: 9.80799750147371
   velocity_rmse_adjusted_mm_s: 1.0329641623748236
@@ -1254,8 +2073,14 @@ points:
   force_violation_peak_kN: 2.6623697945426703
   time_out_of_band_frac: 0.47694631578947366
   valve_rms_V: 1.3228195401116554
-  total_cost: 5.472396357721539
-- m_c: 316.2277660168379
+  total_cost: 32.63538342848451
+  constraint_cost: 809.9182562166569
+  constraint_rate: 810.0861669394357
+  velocity_term: 31.8247709457556
+  force_term: 0.8100861669394358
+  action_term: 0.0
+  penalty_term: 0.0005263157894736842
+- m_c: 316.22776601683796
   b_c: 177827.94100389228
   velocity_rmse_mm_s: 8.90255654838621
   velocity_rmse_adjusted_mm_s: 0.9205359929444643
@@ -1263,8 +2088,14 @@ points:
   force_violation_peak_kN: 3.996099855680545
   time_out_of_band_frac: 0.4886480532786885
   valve_rms_V: 1.2970823037314454
-  total_cost: 5.710658407538842
-- m_c: 316.2277660168379
+  total_cost: 27.915731641508636
+  constraint_cost: 2051.8819105462453
+  constraint_rate: 2052.1021163613323
+  velocity_term: 25.86311723006533
+  force_term: 2.052102116361332
+  action_term: 6.945298683553097e-06
+  penalty_term: 0.0005122950819672131
+- m_c: 316.22776601683796
   b_c: 316227.7660168379
   velocity_rmse_mm_s: 7.7048648340643
   velocity_rmse_adjusted_mm_s: 0.8281879007265771
@@ -1272,8 +2103,14 @@ points:
   force_violation_peak_kN: 5.479489346835892
   time_out_of_band_frac: 0.488193
   valve_rms_V: 1.2641525453745077
-  total_cost: 6.094289648238186
-- m_c: 316.2277660168379
+  total_cost: 23.9259080966783
+  constraint_cost: 4952.660635439861
+  constraint_rate: 4952.660635439861
+  velocity_term: 18.97324746123844
+  force_term: 4.952660635439861
+  action_term: 2.7777779433462375e-05
+  penalty_term: 0.0
+- m_c: 316.22776601683796
   b_c: 562341.3251903491
   velocity_rmse_mm_s: 6.290739842242833
   velocity_rmse_adjusted_mm_s: 0.7763322212951808
@@ -1281,8 +2118,14 @@ points:
   force_violation_peak_kN: 7.509104406135322
   time_out_of_band_frac: 0.4764045
   valve_rms_V: 1.2289129309027311
-  total_cost: 6.421003663742019
-- m_c: 316.2277660168379
+  total_cost: 23.333298729543095
+  constraint_cost: 11074.4487408216
+  constraint_rate: 11074.4487408216
+  velocity_term: 12.258849988721487
+  force_term: 11.0744487408216
+  action_term: 6.250000000000001e-05
+  penalty_term: 0.0
+- m_c: 316.22776601683796
   b_c: 1000000.0
   velocity_rmse_mm_s: 4.828091564822459
   velocity_rmse_adjusted_mm_s: 0.7474634783202907
@@ -1290,8 +2133,14 @@ points:
   force_violation_peak_kN: 9.70464334075989
   time_out_of_band_frac: 0.4699695
   valve_rms_V: 1.198487589760529
-  total_cost: 6.507497694976236
-- m_c: 316.2277660168379
+  total_cost: 29.711121584313286
+  constraint_cost: 22800.22042534204
+  constraint_rate: 22800.22042534204
+  velocity_term: 6.910901158971244
+  force_term: 22.800220425342037
+  action_term: 0.0001111111177338495
+  penalty_term: 0.0
+- m_c: 316.22776601683796
   b_c: 1778279.410038923
   velocity_rmse_mm_s: 3.506578869388502
   velocity_rmse_adjusted_mm_s: 0.7348010488358641
@@ -1299,17 +2148,29 @@ points:
   force_violation_peak_kN: 11.881775734815845
   time_out_of_band_frac: 0.4749105
   valve_rms_V: 1.1781201992200117
-  total_cost: 6.338432585866451
-- m_c: 316.2277660168379
-  b_c: 3162277.660168379
+  total_cost: 46.47793414850463
+  constraint_cost: 43032.27455882417
+  constraint_rate: 43032.27455882417
+  velocity_term: 3.4456595896804445
+  force_term: 43.03227455882418
+  action_term: 0.0001736111028326883
+  penalty_term: 0.0
+- m_c: 316.22776601683796
+  b_c: 3162277.6601683795
   velocity_rmse_mm_s: 2.455294738220673
   velocity_rmse_adjusted_mm_s: 0.731386980633867
   force_violation_rms_kN: 6.9109170472000025
   force_violation_peak_kN: 13.910532821935044
   time_out_of_band_frac: 0.481278
   valve_rms_V: 1.1685597587192784
-  total_cost: 6.054184601703621
-- m_c: 316.2277660168379
+  total_cost: 75.3602341138312
+  constraint_cost: 73787.53047445271
+  constraint_rate: 73787.53047445271
+  velocity_term: 1.5727036393785085
+  force_term: 73.78753047445271
+  action_term: 0.00025000000000000006
+  penalty_term: 0.0
+- m_c: 316.22776601683796
   b_c: 5623413.251903491
   velocity_rmse_mm_s: 1.7110875858232646
   velocity_rmse_adjusted_mm_s: 0.7326260069790982
@@ -1317,8 +2178,14 @@ points:
   force_violation_peak_kN: 15.650447568544392
   time_out_of_band_frac: 0.486719
   valve_rms_V: 1.167910664502594
-  total_cost: 5.819676445951143
-- m_c: 316.2277660168379
+  total_cost: 114.23464383271056
+  constraint_cost: 113541.42580139377
+  constraint_rate: 113541.42580139377
+  velocity_term: 0.6932180313168285
+  force_term: 113.54142580139379
+  action_term: 0.00034027775459819415
+  penalty_term: 0.0
+- m_c: 316.22776601683796
   b_c: 10000000.0
   velocity_rmse_mm_s: 1.2289642096907425
   velocity_rmse_adjusted_mm_s: 0.735618770732488
@@ -1326,8 +2193,14 @@ points:
   force_violation_peak_kN: 16.804319688754603
   time_out_of_band_frac: 0.4893995
   valve_rms_V: 1.1707904316534128
-  total_cost: 5.694932890704579
-- m_c: 316.2277660168379
+  total_cost: 140.1238658877323
+  constraint_cost: 139809.43455648783
+  constraint_rate: 139809.43455648783
+  velocity_term: 0.31443133124434325
+  force_term: 139.80943455648787
+  action_term: 0.000444444470935398
+  penalty_term: 0.0
+- m_c: 316.22776601683796
   b_c: 17782794.100389227
   velocity_rmse_mm_s: 0.9584984469421246
   velocity_rmse_adjusted_mm_s: 0.7378943776222058
@@ -1335,8 +2208,14 @@ points:
   force_violation_peak_kN: 17.471876053413556
   time_out_of_band_frac: 0.49082899999999996
   valve_rms_V: 1.1736823295426664
-  total_cost: 5.660233269176397
-- m_c: 316.2277660168379
+  total_cost: 153.44773410926462
+  constraint_cost: 153277.977060078
+  constraint_rate: 153277.977060078
+  velocity_term: 0.16975704918660978
+  force_term: 153.277977060078
+  action_term: 0.0005624999999999998
+  penalty_term: 0.0
+- m_c: 316.22776601683796
   b_c: 31622776.60168379
   velocity_rmse_mm_s: 0.827603244021453
   velocity_rmse_adjusted_mm_s: 0.7395963352837852
@@ -1344,8 +2223,14 @@ points:
   force_violation_peak_kN: 17.88722992052625
   time_out_of_band_frac: 0.4915735
   valve_rms_V: 1.1759753046451193
-  total_cost: 5.6657896088784465
-- m_c: 316.2277660168379
+  total_cost: 162.14436574746603
+  constraint_cost: 162024.3716836473
+  constraint_rate: 162024.3716836473
+  velocity_term: 0.11999406381872763
+  force_term: 162.0243716836473
+  action_term: 0.0006944444113307532
+  penalty_term: 0.0
+- m_c: 316.22776601683796
   b_c: 56234132.51903491
   velocity_rmse_mm_s: 0.7721010779422732
   velocity_rmse_adjusted_mm_s: 0.740769078389983
@@ -1353,8 +2238,14 @@ points:
   force_violation_peak_kN: 18.128145205186744
   time_out_of_band_frac: 0.4920165
   valve_rms_V: 1.1774548061717507
-  total_cost: 5.6798850980741395
-- m_c: 316.2277660168379
+  total_cost: 167.15283230480054
+  constraint_cost: 167049.01678945965
+  constraint_rate: 167049.01678945965
+  velocity_term: 0.10381551534097415
+  force_term: 167.04901678945964
+  action_term: 0.0008402778142028391
+  penalty_term: 0.0
+- m_c: 316.22776601683796
   b_c: 100000000.0
   velocity_rmse_mm_s: 0.7515380362732796
   velocity_rmse_adjusted_mm_s: 0.7416133351052601
@@ -1362,7 +2253,13 @@ points:
   force_violation_peak_kN: 18.263247080987448
   time_out_of_band_frac: 0.492264
   valve_rms_V: 1.1783037207547828
-  total_cost: 5.691882217349725
+  total_cost: 169.86803182396588
+  constraint_cost: 169769.1136250085
+  constraint_rate: 169769.1136250085
+  velocity_term: 0.09891819895746931
+  force_term: 169.76911362500852
+  action_term: 0.0010000000000000002
+  penalty_term: 0.0
 - m_c: 1000.0
   b_c: 100.0
   velocity_rmse_mm_s: 89.78434319931388
@@ -1371,7 +2268,13 @@ points:
   force_violation_peak_kN: 14.190043916597443
   time_out_of_band_frac: 0.6473934007473876
   valve_rms_V: 4.470891295443351
-  total_cost: 20.69639923695079
+  total_cost: 2087.3563750381845
+  constraint_cost: 16148.74775905962
+  constraint_rate: 22421.137372111065
+  velocity_term: 2064.856667959653
+  force_term: 22.421137372111062
+  action_term: 0.001493124948484989
+  penalty_term: 0.07856970642052928
 - m_c: 1000.0
   b_c: 177.82794100389228
   velocity_rmse_mm_s: 89.35839785847082
@@ -1380,16 +2283,28 @@ points:
   force_violation_peak_kN: 14.399859451829048
   time_out_of_band_frac: 0.644090204117919
   valve_rms_V: 4.448861133616383
-  total_cost: 20.65783612468316
+  total_cost: 2079.933379734762
+  constraint_cost: 16297.985132241542
+  constraint_rate: 22595.728103603888
+  velocity_term: 2057.260540106816
+  force_term: 22.59572810360389
+  action_term: 0.0012509762219053955
+  penalty_term: 0.07711152434236372
 - m_c: 1000.0
-  b_c: 316.2277660168379
+  b_c: 316.22776601683796
   velocity_rmse_mm_s: 88.47417340209367
   velocity_rmse_adjusted_mm_s: 109.66887823916684
   force_violation_rms_kN: 4.929478236675243
   force_violation_peak_kN: 14.523108780707739
   time_out_of_band_frac: 0.6431895461916287
   valve_rms_V: 4.409065682434269
-  total_cost: 20.513713629599465
+  total_cost: 2051.2100308152612
+  constraint_cost: 16195.584011967025
+  constraint_rate: 22337.057644350898
+  velocity_term: 2028.798647078309
+  force_term: 22.337057644350892
+  action_term: 0.0010342893684906448
+  penalty_term: 0.07432609260213702
 - m_c: 1000.0
   b_c: 562.341325190349
   velocity_rmse_mm_s: 87.49938925749761
@@ -1398,7 +2313,13 @@ points:
   force_violation_peak_kN: 14.210017157651746
   time_out_of_band_frac: 0.6362881857369286
   valve_rms_V: 4.364897940404443
-  total_cost: 20.312546755379238
+  total_cost: 2004.6491611016893
+  constraint_cost: 16251.619698940358
+  constraint_rate: 22110.07795591882
+  velocity_term: 1982.4697167427314
+  force_term: 22.11007795591882
+  action_term: 0.00083365757995973
+  penalty_term: 0.06936640303904962
 - m_c: 1000.0
   b_c: 1000.0
   velocity_rmse_mm_s: 85.33148203007676
@@ -1407,7 +2328,13 @@ points:
   force_violation_peak_kN: 14.035977625194356
   time_out_of_band_frac: 0.6327033051174191
   valve_rms_V: 4.26026171657831
-  total_cost: 19.95870516121386
+  total_cost: 1928.0351045510386
+  constraint_cost: 16310.34363728848
+  constraint_rate: 21821.50593913044
+  velocity_term: 1906.1517404588587
+  force_term: 21.82150593913044
+  action_term: 0.000648468422940096
+  penalty_term: 0.06185815304946628
 - m_c: 1000.0
   b_c: 1778.2794100389228
   velocity_rmse_mm_s: 82.20910485461093
@@ -1416,7 +2343,13 @@ points:
   force_violation_peak_kN: 13.293706336211894
   time_out_of_band_frac: 0.623605794542605
   valve_rms_V: 4.139125880182252
-  total_cost: 19.462233548586727
+  total_cost: 1815.3575768186406
+  constraint_cost: 16288.408345767199
+  constraint_rate: 20829.645443587113
+  velocity_term: 1794.4757619841757
+  force_term: 20.829645443587115
+  action_term: 0.00048359690567960795
+  penalty_term: 0.05216939087709842
 - m_c: 1000.0
   b_c: 3162.2776601683795
   velocity_rmse_mm_s: 75.43694371258549
@@ -1425,7 +2358,13 @@ points:
   force_violation_peak_kN: 12.244244741285552
   time_out_of_band_frac: 0.5971065179526622
   valve_rms_V: 3.8690920998509197
-  total_cost: 18.239977238339524
+  total_cost: 1613.530950247699
+  constraint_cost: 15576.684481944982
+  constraint_rate: 18609.45540706421
+  velocity_term: 1594.8835991941442
+  force_term: 18.60945540706421
+  action_term: 0.0003418973762264125
+  penalty_term: 0.03789564648999549
 - m_c: 1000.0
   b_c: 5623.413251903491
   velocity_rmse_mm_s: 65.71071023900386
@@ -1434,7 +2373,13 @@ points:
   force_violation_peak_kN: 11.193905204575467
   time_out_of_band_frac: 0.5608418501951156
   valve_rms_V: 3.502995371230475
-  total_cost: 16.343273185955617
+  total_cost: 1356.2977313979166
+  constraint_cost: 14011.444661772553
+  constraint_rate: 15544.404944156455
+  velocity_term: 1340.7328795559858
+  force_term: 15.544404944156454
+  action_term: 0.00023165461561548397
+  penalty_term: 0.02044689777391417
 - m_c: 1000.0
   b_c: 10000.0
   velocity_rmse_mm_s: 50.777956517694626
@@ -1443,7 +2388,13 @@ points:
   force_violation_peak_kN: 9.033085263648973
   time_out_of_band_frac: 0.5093632702761123
   valve_rms_V: 2.926322904930489
-  total_cost: 13.635611096386347
+  total_cost: 909.4330510209995
+  constraint_cost: 10441.672180182602
+  constraint_rate: 10743.931912219961
+  velocity_term: 898.6852679791687
+  force_term: 10.743931912219962
+  action_term: 0.00015315282599929358
+  penalty_term: 0.0038511296110194117
 - m_c: 1000.0
   b_c: 17782.794100389227
   velocity_rmse_mm_s: 26.262252783132954
@@ -1452,7 +2403,13 @@ points:
   force_violation_peak_kN: 5.591274187070372
   time_out_of_band_frac: 0.4107464096844396
   valve_rms_V: 1.9686957676366046
-  total_cost: 8.435871559786577
+  total_cost: 226.6709175059789
+  constraint_cost: 4321.782210665352
+  constraint_rate: 4321.830462367119
+  velocity_term: 222.34854297397086
+  force_term: 4.321830462367119
+  action_term: 0.00010254517257455511
+  penalty_term: 0.000544069640914037
 - m_c: 1000.0
   b_c: 31622.776601683792
   velocity_rmse_mm_s: 11.65127249527055
@@ -1461,7 +2418,13 @@ points:
   force_violation_peak_kN: 2.4490481583700063
   time_out_of_band_frac: 0.4007018651564185
   valve_rms_V: 1.387518874327576
-  total_cost: 5.525345662229036
+  total_cost: 44.479175619746066
+  constraint_cost: 294.0876323785795
+  constraint_rate: 294.16362352462664
+  velocity_term: 44.18447262189565
+  force_term: 0.2941636235246266
+  action_term: 6.780446766970666e-05
+  penalty_term: 0.0005393743257820928
 - m_c: 1000.0
   b_c: 56234.13251903491
   velocity_rmse_mm_s: 10.521788051013932
@@ -1470,7 +2433,13 @@ points:
   force_violation_peak_kN: 2.387575288091422
   time_out_of_band_frac: 0.4568920555555556
   valve_rms_V: 1.342762497932804
-  total_cost: 5.442914953416059
+  total_cost: 37.04804546987653
+  constraint_cost: 337.4448146288123
+  constraint_rate: 337.53190681694787
+  velocity_term: 36.709979375025384
+  force_term: 0.3375319068169479
+  action_term: 4.696049543372362e-05
+  penalty_term: 0.0005341880341880341
 - m_c: 1000.0
   b_c: 100000.0
   velocity_rmse_mm_s: 9.847335627547585
@@ -1479,7 +2448,13 @@ points:
   force_violation_peak_kN: 2.8334522980355543
   time_out_of_band_frac: 0.4771463157894737
   valve_rms_V: 1.3239567684408373
-  total_cost: 5.477474685816264
+  total_cost: 32.78614051300033
+  constraint_cost: 815.1774754976042
+  constraint_rate: 815.3458291829583
+  velocity_term: 31.970268368027902
+  force_term: 0.8153458291829583
+  action_term: 4.001052750819609e-05
+  penalty_term: 0.0005263157894736842
 - m_c: 1000.0
   b_c: 177827.94100389228
   velocity_rmse_mm_s: 8.918140100117713
@@ -1488,7 +2463,13 @@ points:
   force_violation_peak_kN: 4.078959824008818
   time_out_of_band_frac: 0.4887055532786886
   valve_rms_V: 1.2975066166284859
-  total_cost: 5.712960847223417
+  total_cost: 27.969194309053204
+  constraint_cost: 2056.376229889805
+  constraint_rate: 2056.5964876754333
+  velocity_term: 25.912085526295805
+  force_term: 2.0565964876754332
+  action_term: 4.6950217908579455e-05
+  penalty_term: 0.0005122950819672131
 - m_c: 1000.0
   b_c: 316227.7660168379
   velocity_rmse_mm_s: 7.709690571265182
@@ -1497,7 +2478,13 @@ points:
   force_violation_peak_kN: 5.5161711074183355
   time_out_of_band_frac: 0.488019
   valve_rms_V: 1.2642854148875968
-  total_cost: 6.094905438918672
+  total_cost: 23.942524832664116
+  constraint_cost: 4957.0214856723505
+  constraint_rate: 4957.0214856723505
+  velocity_term: 18.985503346991766
+  force_term: 4.957021485672351
+  action_term: 6.777778062555528e-05
+  penalty_term: 0.0
 - m_c: 1000.0
   b_c: 562341.3251903491
   velocity_rmse_mm_s: 6.291798169211263
@@ -1506,7 +2493,13 @@ points:
   force_violation_peak_kN: 7.521466537222377
   time_out_of_band_frac: 0.47623850000000006
   valve_rms_V: 1.2289474165690286
-  total_cost: 6.421118809029454
+  total_cost: 23.339268070732327
+  constraint_cost: 11078.406481645277
+  constraint_rate: 11078.406481645277
+  velocity_term: 12.260861589087051
+  force_term: 11.078406481645278
+  action_term: 0.00010250000119209286
+  penalty_term: 0.0
 - m_c: 1000.0
   b_c: 1000000.0
   velocity_rmse_mm_s: 4.828207552737907
@@ -1515,7 +2508,13 @@ points:
   force_violation_peak_kN: 9.708231763975018
   time_out_of_band_frac: 0.46991999999999995
   valve_rms_V: 1.1984958219004034
-  total_cost: 6.507542922235641
+  total_cost: 29.714345276873946
+  constraint_cost: 22803.326764538248
+  constraint_rate: 22803.326764538248
+  velocity_term: 6.911018512335695
+  force_term: 22.803326764538248
+  action_term: 0.00015111111892594241
+  penalty_term: 0.0
 - m_c: 1000.0
   b_c: 1778279.410038923
   velocity_rmse_mm_s: 3.5065620381807525
@@ -1524,16 +2523,28 @@ points:
   force_violation_peak_kN: 11.882669918726947
   time_out_of_band_frac: 0.4749075
   valve_rms_V: 1.1781221059837856
-  total_cost: 6.338435715264313
+  total_cost: 46.47968237778754
+  constraint_cost: 43034.06261894816
+  constraint_rate: 43034.06261894816
+  velocity_term: 3.4456197588393684
+  force_term: 43.03406261894818
+  action_term: 0.00021361110402478122
+  penalty_term: 0.0
 - m_c: 1000.0
-  b_c: 3162277.660168379
+  b_c: 3162277.6601683795
   velocity_rmse_mm_s: 2.4553155933660107
   velocity_rmse_adjusted_mm_s: 0.731414971543855
   force_violation_rms_kN: 6.910942795600847
   force_violation_peak_kN: 13.910593109472165
   time_out_of_band_frac: 0.4812759999999999
   valve_rms_V: 1.1685601210926109
-  total_cost: 6.054197406704798
+  total_cost: 75.36081201259537
+  constraint_cost: 73788.0862033357
+  constraint_rate: 73788.0862033357
+  velocity_term: 1.5727258092596565
+  force_term: 73.7880862033357
+  action_term: 0.00029000000119209287
+  penalty_term: 0.0
 - m_c: 1000.0
   b_c: 5623413.251903491
   velocity_rmse_mm_s: 1.711095151407954
@@ -1542,7 +2553,13 @@ points:
   force_violation_peak_kN: 15.650443339835697
   time_out_of_band_frac: 0.4867275
   valve_rms_V: 1.1679107191372156
-  total_cost: 5.819678635128792
+  total_cost: 114.23469508839997
+  constraint_cost: 113541.47605657745
+  constraint_rate: 113541.47605657745
+  velocity_term: 0.6932190318225399
+  force_term: 113.54147605657745
+  action_term: 0.0003802777557902871
+  penalty_term: 0.0
 - m_c: 1000.0
   b_c: 10000000.0
   velocity_rmse_mm_s: 1.228966181153174
@@ -1551,7 +2568,13 @@ points:
   force_violation_peak_kN: 16.80431676209004
   time_out_of_band_frac: 0.4893965
   valve_rms_V: 1.1707904228635768
-  total_cost: 5.694934013762247
+  total_cost: 140.1238669391061
+  constraint_cost: 139809.43497086767
+  constraint_rate: 139809.43497086767
+  velocity_term: 0.314431968238498
+  force_term: 139.80943497086767
+  action_term: 0.00048444447212749096
+  penalty_term: 0.0
 - m_c: 1000.0
   b_c: 17782794.100389227
   velocity_rmse_mm_s: 0.9584984469370739
@@ -1560,7 +2583,13 @@ points:
   force_violation_peak_kN: 17.471876053428133
   time_out_of_band_frac: 0.49082899999999996
   valve_rms_V: 1.1736823295427392
-  total_cost: 5.660233669176026
+  total_cost: 153.44773410952732
+  constraint_cost: 153277.97706034276
+  constraint_rate: 153277.97706034276
+  velocity_term: 0.16975704918455015
+  force_term: 153.27797706034275
+  action_term: 0.0006025000011920929
+  penalty_term: 0.0
 - m_c: 1000.0
   b_c: 31622776.60168379
   velocity_rmse_mm_s: 0.827603244021453
@@ -1569,7 +2598,13 @@ points:
   force_violation_peak_kN: 17.88722992052625
   time_out_of_band_frac: 0.4915735
   valve_rms_V: 1.1759753046451196
-  total_cost: 5.665790008878458
+  total_cost: 162.14436574746605
+  constraint_cost: 162024.3716836473
+  constraint_rate: 162024.3716836473
+  velocity_term: 0.11999406381872754
+  force_term: 162.02437168364733
+  action_term: 0.0007344444125228464
+  penalty_term: 0.0
 - m_c: 1000.0
   b_c: 56234132.51903491
   velocity_rmse_mm_s: 0.7721010779422732
@@ -1578,7 +2613,13 @@ points:
   force_violation_peak_kN: 18.128145205186744
   time_out_of_band_frac: 0.4920165
   valve_rms_V: 1.1774548061717507
-  total_cost: 5.679885498074152
+  total_cost: 167.15283230480054
+  constraint_cost: 167049.01678945965
+  constraint_rate: 167049.01678945965
+  velocity_term: 0.10381551534097415
+  force_term: 167.04901678945964
+  action_term: 0.0008802778153949314
+  penalty_term: 0.0
 - m_c: 1000.0
   b_c: 100000000.0
   velocity_rmse_mm_s: 0.7515380362732796
@@ -1587,7 +2628,13 @@ points:
   force_violation_peak_kN: 18.263247080987448
   time_out_of_band_frac: 0.492264
   valve_rms_V: 1.1783037207547828
-  total_cost: 5.691882617349738
+  total_cost: 169.86803182396588
+  constraint_cost: 169769.1136250085
+  constraint_rate: 169769.1136250085
+  velocity_term: 0.09891819895746931
+  force_term: 169.76911362500852
+  action_term: 0.0010400000011920926
+  penalty_term: 0.0
 - m_c: 3162.2776601683795
   b_c: 100.0
   velocity_rmse_mm_s: 53.7950586729327
@@ -1596,7 +2643,13 @@ points:
   force_violation_peak_kN: 12.954693307035063
   time_out_of_band_frac: 0.593834077651902
   valve_rms_V: 3.0580262875388593
-  total_cost: 15.157182421951138
+  total_cost: 964.8701471435111
+  constraint_cost: 15350.491090183035
+  constraint_rate: 16581.184769387895
+  velocity_term: 948.2717661181663
+  force_term: 16.581184769387896
+  action_term: 0.0012434765742145065
+  penalty_term: 0.01719625595715438
 - m_c: 3162.2776601683795
   b_c: 177.82794100389228
   velocity_rmse_mm_s: 53.69600639112017
@@ -1605,16 +2658,28 @@ points:
   force_violation_peak_kN: 12.756693905819793
   time_out_of_band_frac: 0.5903773619287884
   valve_rms_V: 3.054354656338534
-  total_cost: 15.12447148259297
+  total_cost: 963.058445941622
+  constraint_cost: 15363.963778801326
+  constraint_rate: 16571.56229328486
+  velocity_term: 946.4699349727674
+  force_term: 16.571562293284863
+  action_term: 0.0010697838794097281
+  penalty_term: 0.016948675569953633
 - m_c: 3162.2776601683795
-  b_c: 316.2277660168379
+  b_c: 316.22776601683796
   velocity_rmse_mm_s: 53.459977226110055
   velocity_rmse_adjusted_mm_s: 37.51121607934159
   force_violation_rms_kN: 4.613967743615941
   force_violation_peak_kN: 12.730499809204671
   time_out_of_band_frac: 0.5840616573719912
   valve_rms_V: 3.043425753311677
-  total_cost: 15.072075983467306
+  total_cost: 957.7610399276805
+  constraint_cost: 15466.10552829076
+  constraint_rate: 16585.19533467326
+  velocity_term: 941.1593480524962
+  force_term: 16.58519533467326
+  action_term: 0.000909953743734074
+  penalty_term: 0.016496540510893748
 - m_c: 3162.2776601683795
   b_c: 562.341325190349
   velocity_rmse_mm_s: 52.958415808544736
@@ -1623,7 +2688,13 @@ points:
   force_violation_peak_kN: 12.777610537619132
   time_out_of_band_frac: 0.5731025518983321
   valve_rms_V: 3.0200974907941416
-  total_cost: 14.97764646462982
+  total_cost: 947.0838370989036
+  constraint_cost: 15419.005617741988
+  constraint_rate: 16439.064956100818
+  velocity_term: 930.6293426270375
+  force_term: 16.439064956100818
+  action_term: 0.0007653407564543022
+  penalty_term: 0.015429515765147285
 - m_c: 3162.2776601683795
   b_c: 1000.0
   velocity_rmse_mm_s: 52.07174556828289
@@ -1632,7 +2703,13 @@ points:
   force_violation_peak_kN: 12.728535854070646
   time_out_of_band_frac: 0.5644146697503057
   valve_rms_V: 2.9767792272674867
-  total_cost: 14.729118399071908
+  total_cost: 928.6341107720893
+  constraint_cost: 15019.477839263405
+  constraint_rate: 16009.362247661114
+  velocity_term: 912.6112501049984
+  force_term: 16.009362247661112
+  action_term: 0.0006376793681986266
+  penalty_term: 0.013498419429867523
 - m_c: 3162.2776601683795
   b_c: 1778.2794100389228
   velocity_rmse_mm_s: 50.636151968981395
@@ -1641,7 +2718,13 @@ points:
   force_violation_peak_kN: 12.328622582811292
   time_out_of_band_frac: 0.5509613971085892
   valve_rms_V: 2.90292029225639
-  total_cost: 14.415186844413965
+  total_cost: 892.5271167000584
+  constraint_cost: 14755.777090321713
+  constraint_rate: 15565.603084091344
+  velocity_term: 876.9503579264102
+  force_term: 15.565603084091343
+  action_term: 0.0005235691387650257
+  penalty_term: 0.01115568955692749
 - m_c: 3162.2776601683795
   b_c: 3162.2776601683795
   velocity_rmse_mm_s: 48.78067676672738
@@ -1650,7 +2733,13 @@ points:
   force_violation_peak_kN: 12.169454016844293
   time_out_of_band_frac: 0.5415314623188259
   valve_rms_V: 2.8309660995378776
-  total_cost: 14.089490797412276
+  total_cost: 842.6785438098019
+  constraint_cost: 14115.663325890517
+  constraint_rate: 14779.599252748387
+  velocity_term: 827.890819366343
+  force_term: 14.779599252748387
+  action_term: 0.0004248632868553723
+  penalty_term: 0.008125190710765414
 - m_c: 3162.2776601683795
   b_c: 5623.413251903491
   velocity_rmse_mm_s: 45.02187552726173
@@ -1659,7 +2748,13 @@ points:
   force_violation_peak_kN: 11.769939766305045
   time_out_of_band_frac: 0.523226660063333
   valve_rms_V: 2.681814700263502
-  total_cost: 13.14656078544192
+  total_cost: 747.1932952276413
+  constraint_cost: 12621.16155125555
+  constraint_rate: 12995.18449295002
+  velocity_term: 734.1934803362107
+  force_term: 12.99518449295002
+  action_term: 0.0003407183535695569
+  penalty_term: 0.00463039848091506
 - m_c: 3162.2776601683795
   b_c: 10000.0
   velocity_rmse_mm_s: 38.902218163638096
@@ -1668,7 +2763,13 @@ points:
   force_violation_peak_kN: 9.943891209116332
   time_out_of_band_frac: 0.4951731248454643
   valve_rms_V: 2.4510046626592223
-  total_cost: 11.689853878583742
+  total_cost: 618.4646392486366
+  constraint_cost: 10542.73094501255
+  constraint_rate: 10722.991739335419
+  velocity_term: 607.7388906658732
+  force_term: 10.722991739335418
+  action_term: 0.00027316300921431886
+  penalty_term: 0.0027568434275804716
 - m_c: 3162.2776601683795
   b_c: 17782.794100389227
   velocity_rmse_mm_s: 30.78289566782717
@@ -1677,7 +2778,13 @@ points:
   force_violation_peak_kN: 8.656564833793825
   time_out_of_band_frac: 0.457722386214442
   valve_rms_V: 2.1352505332271003
-  total_cost: 9.85691339885594
+  total_cost: 375.73662946692195
+  constraint_cost: 7492.982466712524
+  constraint_rate: 7493.047045828495
+  velocity_term: 368.24303537514163
+  force_term: 7.493047045828495
+  action_term: 0.00022260468201350323
+  penalty_term: 0.0005470459518599562
 - m_c: 3162.2776601683795
   b_c: 31622.776601683792
   velocity_rmse_mm_s: 18.317493192304
@@ -1686,7 +2793,13 @@ points:
   force_violation_peak_kN: 5.882334602824748
   time_out_of_band_frac: 0.4107592121212121
   valve_rms_V: 1.6538545024381555
-  total_cost: 6.997849955002785
+  total_cost: 101.90874542305916
+  constraint_cost: 2956.2678356996043
+  constraint_rate: 2956.3697200899082
+  velocity_term: 98.95183457742813
+  force_term: 2.956369720089908
+  action_term: 0.00018785500883170057
+  penalty_term: 0.0005411255411255411
 - m_c: 3162.2776601683795
   b_c: 56234.13251903491
   velocity_rmse_mm_s: 11.457992751647446
@@ -1695,7 +2808,13 @@ points:
   force_violation_peak_kN: 3.7085083034830713
   time_out_of_band_frac: 0.4336817222222223
   valve_rms_V: 1.3856493416463667
-  total_cost: 5.5476893625037205
+  total_cost: 42.13319323886422
+  constraint_cost: 591.0514419453191
+  constraint_rate: 591.217744090964
+  velocity_term: 41.541441306739074
+  force_term: 0.5912177440909641
+  action_term: 0.00016700152465225058
+  penalty_term: 0.0005341880341880341
 - m_c: 3162.2776601683795
   b_c: 100000.0
   velocity_rmse_mm_s: 9.982858796340997
@@ -1704,7 +2823,13 @@ points:
   force_violation_peak_kN: 3.56602441339037
   time_out_of_band_frac: 0.4774869737118823
   valve_rms_V: 1.328978186883383
-  total_cost: 5.499579259903165
+  total_cost: 33.36141731979038
+  constraint_cost: 846.6394841714315
+  constraint_rate: 846.8319521843014
+  velocity_term: 32.51405960525065
+  force_term: 0.8468319521843014
+  action_term: 0.00016004122453826464
+  penalty_term: 0.0005257623554153522
 - m_c: 3162.2776601683795
   b_c: 177827.94100389228
   velocity_rmse_mm_s: 8.968011766654568
@@ -1713,7 +2838,13 @@ points:
   force_violation_peak_kN: 4.381857148413413
   time_out_of_band_frac: 0.4891530532786885
   valve_rms_V: 1.2990740854084126
-  total_cost: 5.723091759828403
+  total_cost: 28.15516410688776
+  constraint_cost: 2075.4157150504725
+  constraint_rate: 2075.63619586604
+  velocity_term: 26.079015615939756
+  force_term: 2.0756361958660396
+  action_term: 0.0001669649755836585
+  penalty_term: 0.0005122950819672131
 - m_c: 3162.2776601683795
   b_c: 316227.7660168379
   velocity_rmse_mm_s: 7.726816229013021
@@ -1722,7 +2853,13 @@ points:
   force_violation_peak_kN: 5.649603700071179
   time_out_of_band_frac: 0.48766750000000003
   valve_rms_V: 1.264731433962527
-  total_cost: 6.098943443752209
+  total_cost: 24.001024961625752
+  constraint_cost: 4972.699518251096
+  constraint_rate: 4972.699518251096
+  velocity_term: 19.028325443374655
+  force_term: 4.972699518251096
+  action_term: 0.00018777778420183403
+  penalty_term: 0.0
 - m_c: 3162.2776601683795
   b_c: 562341.3251903491
   velocity_rmse_mm_s: 6.296989946647175
@@ -1731,7 +2868,13 @@ points:
   force_violation_peak_kN: 7.565334138523294
   time_out_of_band_frac: 0.476015
   valve_rms_V: 1.2290661313878026
-  total_cost: 6.422718802436703
+  total_cost: 23.362008653820588
+  constraint_cost: 11092.29138050397
+  constraint_rate: 11092.29138050397
+  velocity_term: 12.269717273316614
+  force_term: 11.09229138050397
+  action_term: 0.00022250000476837153
+  penalty_term: 0.0
 - m_c: 3162.2776601683795
   b_c: 1000000.0
   velocity_rmse_mm_s: 4.82954266728189
@@ -1740,7 +2883,13 @@ points:
   force_violation_peak_kN: 9.72266228694069
   time_out_of_band_frac: 0.4698245
   valve_rms_V: 1.198528950479168
-  total_cost: 6.508173808224382
+  total_cost: 29.72793672140023
+  constraint_cost: 22815.536468154485
+  constraint_rate: 22815.536468154485
+  velocity_term: 6.912400253245746
+  force_term: 22.815536468154487
+  action_term: 0.00027111112250222114
+  penalty_term: 0.0
 - m_c: 3162.2776601683795
   b_c: 1778279.410038923
   velocity_rmse_mm_s: 3.506790886653176
@@ -1749,16 +2898,28 @@ points:
   force_violation_peak_kN: 11.88744227462942
   time_out_of_band_frac: 0.47487450000000003
   valve_rms_V: 1.1781331722892823
-  total_cost: 6.338660284938221
+  total_cost: 46.48982291072954
+  constraint_cost: 43044.09421309716
+  constraint_rate: 43044.09421309716
+  velocity_term: 3.4457286976323713
+  force_term: 43.04409421309716
+  action_term: 0.00033361110760106005
+  penalty_term: 0.0
 - m_c: 3162.2776601683795
-  b_c: 3162277.660168379
+  b_c: 3162277.6601683795
   velocity_rmse_mm_s: 2.455310745899657
   velocity_rmse_adjusted_mm_s: 0.7313916773471576
   force_violation_rms_kN: 6.911265410065305
   force_violation_peak_kN: 13.912067796006331
   time_out_of_band_frac: 0.48125799999999996
   valve_rms_V: 1.168564241475474
-  total_cost: 6.054257348798025
+  total_cost: 75.36756509214277
+  constraint_cost: 73794.87292143551
+  constraint_rate: 73794.87292143551
+  velocity_term: 1.5726921707072594
+  force_term: 73.79487292143551
+  action_term: 0.00041000000476837145
+  penalty_term: 0.0
 - m_c: 3162.2776601683795
   b_c: 5623413.251903491
   velocity_rmse_mm_s: 1.711071145975753
@@ -1767,7 +2928,13 @@ points:
   force_violation_peak_kN: 15.650770407768128
   time_out_of_band_frac: 0.486716
   valve_rms_V: 1.1679119848278825
-  total_cost: 5.8196862593208145
+  total_cost: 114.23769183979051
+  constraint_cost: 113544.48659235779
+  constraint_rate: 113544.48659235779
+  velocity_term: 0.6932052474327236
+  force_term: 113.54448659235779
+  action_term: 0.0005002777593665656
+  penalty_term: 0.0
 - m_c: 3162.2776601683795
   b_c: 10000000.0
   velocity_rmse_mm_s: 1.2289839646200644
@@ -1776,7 +2943,13 @@ points:
   force_violation_peak_kN: 16.80436593504852
   time_out_of_band_frac: 0.489396
   valve_rms_V: 1.1707906651919364
-  total_cost: 5.694946935603501
+  total_cost: 140.1243778820386
+  constraint_cost: 139809.93203232487
+  constraint_rate: 139809.93203232487
+  velocity_term: 0.3144458497137338
+  force_term: 139.8099320323249
+  action_term: 0.0006044444757037697
+  penalty_term: 0.0
 - m_c: 3162.2776601683795
   b_c: 17782794.100389227
   velocity_rmse_mm_s: 0.9584905520787322
@@ -1785,7 +2958,13 @@ points:
   force_violation_peak_kN: 17.47186857695687
   time_out_of_band_frac: 0.490828
   valve_rms_V: 1.1736823118512794
-  total_cost: 5.660231091517814
+  total_cost: 153.44774454829118
+  constraint_cost: 153277.99260005011
+  constraint_rate: 153277.99260005011
+  velocity_term: 0.16975194824106288
+  force_term: 153.27799260005008
+  action_term: 0.0007225000047683716
+  penalty_term: 0.0
 - m_c: 3162.2776601683795
   b_c: 31622776.60168379
   velocity_rmse_mm_s: 0.8276053640525324
@@ -1794,7 +2973,13 @@ points:
   force_violation_peak_kN: 17.887228351782024
   time_out_of_band_frac: 0.4915735
   valve_rms_V: 1.1759752995905952
-  total_cost: 5.665791337784061
+  total_cost: 162.14436752783456
+  constraint_cost: 162024.37336985738
+  constraint_rate: 162024.37336985738
+  velocity_term: 0.11999415797712029
+  force_term: 162.0243733698574
+  action_term: 0.0008544444160991249
+  penalty_term: 0.0
 - m_c: 3162.2776601683795
   b_c: 56234132.51903491
   velocity_rmse_mm_s: 0.7721010779412165
@@ -1803,7 +2988,13 @@ points:
   force_violation_peak_kN: 18.12814520519198
   time_out_of_band_frac: 0.4920165
   valve_rms_V: 1.1774548061717838
-  total_cost: 5.679886698074432
+  total_cost: 167.15283230489067
+  constraint_cost: 167049.01678954996
+  constraint_rate: 167049.01678954996
+  velocity_term: 0.10381551534069397
+  force_term: 167.04901678954997
+  action_term: 0.0010002778189712107
+  penalty_term: 0.0
 - m_c: 3162.2776601683795
   b_c: 100000000.0
   velocity_rmse_mm_s: 0.7515380362732796
@@ -1812,7 +3003,13 @@ points:
   force_violation_peak_kN: 18.263247080987448
   time_out_of_band_frac: 0.492264
   valve_rms_V: 1.1783037207547828
-  total_cost: 5.691883817349773
+  total_cost: 169.86803182396588
+  constraint_cost: 169769.1136250085
+  constraint_rate: 169769.1136250085
+  velocity_term: 0.09891819895746932
+  force_term: 169.76911362500852
+  action_term: 0.0011600000047683715
+  penalty_term: 0.0
 - m_c: 10000.0
   b_c: 100.0
   velocity_rmse_mm_s: 28.88747451209864
@@ -1821,7 +3018,13 @@ points:
   force_violation_peak_kN: 10.340258957347688
   time_out_of_band_frac: 0.5057168878967466
   valve_rms_V: 2.1286506793744833
-  total_cost: 10.45780697170052
+  total_cost: 341.2028072968936
+  constraint_cost: 8066.040383252632
+  constraint_rate: 8092.089675991302
+  velocity_term: 333.10493453157096
+  force_term: 8.092089675991303
+  action_term: 0.0013842500440261745
+  penalty_term: 0.005783089331308723
 - m_c: 10000.0
   b_c: 177.82794100389228
   velocity_rmse_mm_s: 28.80551300524173
@@ -1830,16 +3033,28 @@ points:
   force_violation_peak_kN: 10.36692240304726
   time_out_of_band_frac: 0.5027341643863624
   valve_rms_V: 2.1252816337417024
-  total_cost: 10.431507827360205
+  total_cost: 339.412901611641
+  constraint_cost: 8059.057855590833
+  constraint_rate: 8077.585574488477
+  velocity_term: 331.32958603545524
+  force_term: 8.077585574488477
+  action_term: 0.0012210426698649837
+  penalty_term: 0.005730001697211104
 - m_c: 10000.0
-  b_c: 316.2277660168379
+  b_c: 316.22776601683796
   velocity_rmse_mm_s: 28.67917046405008
   velocity_rmse_adjusted_mm_s: 11.631136246235315
   force_violation_rms_kN: 3.418071234022359
   force_violation_peak_kN: 10.299293424555515
   time_out_of_band_frac: 0.500828386949677
   valve_rms_V: 2.119676582564667
-  total_cost: 10.394726027678512
+  total_cost: 336.4112370171928
+  constraint_cost: 8036.6084435745115
+  constraint_rate: 8047.392155309705
+  velocity_term: 328.35818518189114
+  force_term: 8.047392155309705
+  action_term: 0.0010719448433380392
+  penalty_term: 0.005659679992056833
 - m_c: 10000.0
   b_c: 562.341325190349
   velocity_rmse_mm_s: 28.46345808305214
@@ -1848,7 +3063,13 @@ points:
   force_violation_peak_kN: 10.41453290963107
   time_out_of_band_frac: 0.49676542974935195
   valve_rms_V: 2.110094374689081
-  total_cost: 10.33623139782952
+  total_cost: 331.43666432694476
+  constraint_cost: 7991.050643593631
+  constraint_rate: 7993.01694949657
+  velocity_term: 323.438582796495
+  force_term: 7.993016949496571
+  action_term: 0.0009369332883527118
+  penalty_term: 0.005064580953371438
 - m_c: 10000.0
   b_c: 1000.0
   velocity_rmse_mm_s: 28.36387520237333
@@ -1857,7 +3078,13 @@ points:
   force_violation_peak_kN: 10.427391587220495
   time_out_of_band_frac: 0.4930074628716353
   valve_rms_V: 2.103119250033828
-  total_cost: 10.317160783838379
+  total_cost: 328.13873230610193
+  constraint_cost: 8045.819595874974
+  constraint_rate: 8046.80920198923
+  velocity_term: 320.0874896658063
+  force_term: 8.04680920198923
+  action_term: 0.0008159757151562437
+  penalty_term: 0.004433438306449795
 - m_c: 10000.0
   b_c: 1778.2794100389228
   velocity_rmse_mm_s: 27.764677524988873
@@ -1866,7 +3093,13 @@ points:
   force_violation_peak_kN: 10.284736956575916
   time_out_of_band_frac: 0.4858323858344735
   valve_rms_V: 2.0743317867801894
-  total_cost: 10.17235288761554
+  total_cost: 315.6594599947623
+  constraint_cost: 7873.318231030242
+  constraint_rate: 7874.1405315063475
+  velocity_term: 307.78155648711635
+  force_term: 7.874140531506348
+  action_term: 0.0007091221245211517
+  penalty_term: 0.003762976139583615
 - m_c: 10000.0
   b_c: 3162.2776601683795
   velocity_rmse_mm_s: 26.615962556383284
@@ -1875,7 +3108,13 @@ points:
   force_violation_peak_kN: 10.038660288279331
   time_out_of_band_frac: 0.47501643192777054
   valve_rms_V: 2.0232233376355744
-  total_cost: 9.922681305439127
+  total_cost: 295.15654164195746
+  constraint_cost: 7473.145773099077
+  constraint_rate: 7473.885576256197
+  velocity_term: 287.68013124960936
+  force_term: 7.4738855762561975
+  action_term: 0.0006162514070636145
+  penalty_term: 0.0025248160918331613
 - m_c: 10000.0
   b_c: 5623.413251903491
   velocity_rmse_mm_s: 24.715910390281582
@@ -1884,7 +3123,13 @@ points:
   force_violation_peak_kN: 9.457847489833975
   time_out_of_band_frac: 0.4580643392449511
   valve_rms_V: 1.9407878060324166
-  total_cost: 9.409903952396665
+  total_cost: 259.0897995012071
+  constraint_cost: 6584.843500873609
+  constraint_rate: 6585.451202740528
+  velocity_term: 252.50265709801752
+  force_term: 6.585451202740528
+  action_term: 0.0005372994539791762
+  penalty_term: 0.0016912004489644241
 - m_c: 10000.0
   b_c: 10000.0
   velocity_rmse_mm_s: 22.96927798280315
@@ -1893,7 +3138,13 @@ points:
   force_violation_peak_kN: 8.83926764643252
   time_out_of_band_frac: 0.44734212388758193
   valve_rms_V: 1.8523546073968113
-  total_cost: 9.033529333346523
+  total_cost: 222.03365445475274
+  constraint_cost: 6050.527079206878
+  constraint_rate: 6050.87678495639
+  velocity_term: 215.98152133757077
+  force_term: 6.050876784956389
+  action_term: 0.0004723187560304721
+  penalty_term: 0.0012563322255828135
 - m_c: 10000.0
   b_c: 17782.794100389227
   velocity_rmse_mm_s: 20.036006295522697
@@ -1902,7 +3153,13 @@ points:
   force_violation_peak_kN: 8.115911452550362
   time_out_of_band_frac: 0.4331518501646542
   valve_rms_V: 1.7239165509946162
-  total_cost: 8.178071410668721
+  total_cost: 153.17683873123073
+  constraint_cost: 4611.496838203144
+  constraint_rate: 4611.5785534697725
+  velocity_term: 148.56471133034051
+  force_term: 4.611578553469772
+  action_term: 0.0004227064089754677
+  penalty_term: 0.0005488474204171241
 - m_c: 10000.0
   b_c: 31622.776601683792
   velocity_rmse_mm_s: 16.37010746560118
@@ -1911,7 +3168,13 @@ points:
   force_violation_peak_kN: 6.577758188884948
   time_out_of_band_frac: 0.428619152173913
   valve_rms_V: 1.577132578517829
-  total_cost: 7.220416445515311
+  total_cost: 103.72588038566957
+  constraint_cost: 2838.9038998799447
+  constraint_rate: 2839.021870523957
+  velocity_term: 100.88631503688474
+  force_term: 2.839021870523957
+  action_term: 0.00038794640709066794
+  penalty_term: 0.0005434782608695652
 - m_c: 10000.0
   b_c: 56234.13251903491
   velocity_rmse_mm_s: 12.161056327736778
@@ -1920,7 +3183,13 @@ points:
   force_violation_peak_kN: 5.327484065401942
   time_out_of_band_frac: 0.4335287572347267
   valve_rms_V: 1.41363361149452
-  total_cost: 5.9009235171788
+  total_cost: 46.356520688090875
+  constraint_cost: 1184.7221102708795
+  constraint_rate: 1184.9200538546536
+  velocity_term: 45.17106472855563
+  force_term: 1.1849200538546538
+  action_term: 0.0003670762273792195
+  penalty_term: 0.0005359056806002144
 - m_c: 10000.0
   b_c: 100000.0
   velocity_rmse_mm_s: 10.356509180761536
@@ -1929,7 +3198,13 @@ points:
   force_violation_peak_kN: 4.791455943834761
   time_out_of_band_frac: 0.47307800788643534
   valve_rms_V: 1.346838177241154
-  total_cost: 5.609293877520411
+  total_cost: 35.21981029189028
+  constraint_cost: 1024.5907559770699
+  constraint_rate: 1024.8764478681626
+  velocity_term: 34.19440808166671
+  force_term: 1.0248764478681627
+  action_term: 0.00036009277309709595
+  penalty_term: 0.0005257623554153522
 - m_c: 10000.0
   b_c: 177827.94100389228
   velocity_rmse_mm_s: 9.086205991524706
@@ -1938,7 +3213,13 @@ points:
   force_violation_peak_kN: 5.185883236745286
   time_out_of_band_frac: 0.49005555327868855
   valve_rms_V: 1.3038427827178558
-  total_cost: 5.761520974906558
+  total_cost: 28.691507694866687
+  constraint_cost: 2169.180184153833
+  constraint_rate: 2169.4047837038406
+  velocity_term: 26.52159061608088
+  force_term: 2.169404783703841
+  action_term: 0.0003669895895923828
+  penalty_term: 0.0005122950819672131
 - m_c: 10000.0
   b_c: 316227.7660168379
   velocity_rmse_mm_s: 7.769914918475922
@@ -1947,7 +3228,13 @@ points:
   force_violation_peak_kN: 6.138138057916262
   time_out_of_band_frac: 0.48753050000000003
   valve_rms_V: 1.266200353732614
-  total_cost: 6.113282760163354
+  total_cost: 24.17921737271851
+  constraint_cost: 5036.004362937102
+  constraint_rate: 5036.004362937102
+  velocity_term: 19.143213009781412
+  force_term: 5.036004362937101
+  action_term: 0.0003877778080436925
+  penalty_term: 0.0
 - m_c: 10000.0
   b_c: 562341.3251903491
   velocity_rmse_mm_s: 6.3116064140966595
@@ -1956,7 +3243,13 @@ points:
   force_violation_peak_kN: 7.723305079363943
   time_out_of_band_frac: 0.4756235
   valve_rms_V: 1.229439322989562
-  total_cost: 6.428285923046356
+  total_cost: 23.436123049226243
+  constraint_cost: 11141.01043813931
+  constraint_rate: 11141.01043813931
+  velocity_term: 12.295112611086926
+  force_term: 11.141010438139311
+  action_term: 0.00042250002861023004
+  penalty_term: 0.0
 - m_c: 10000.0
   b_c: 1000000.0
   velocity_rmse_mm_s: 4.834358043524612
@@ -1965,7 +3258,13 @@ points:
   force_violation_peak_kN: 9.770094418280827
   time_out_of_band_frac: 0.4697115
   valve_rms_V: 1.1986292210157568
-  total_cost: 6.510696089009083
+  total_cost: 29.773691706178944
+  constraint_cost: 22856.360274984025
+  constraint_rate: 22856.360274984025
+  velocity_term: 6.917331431194919
+  force_term: 22.856360274984024
+  action_term: 0.0004711111463440797
+  penalty_term: 0.0
 - m_c: 10000.0
   b_c: 1778279.410038923
   velocity_rmse_mm_s: 3.5083156772732877
@@ -1974,16 +3273,28 @@ points:
   force_violation_peak_kN: 11.903809312357856
   time_out_of_band_frac: 0.474846
   valve_rms_V: 1.1781688582700596
-  total_cost: 6.339728992687501
+  total_cost: 46.525195759013315
+  constraint_cost: 43078.527671730575
+  constraint_rate: 43078.527671730575
+  velocity_term: 3.4466680872827378
+  force_term: 43.07852767173057
+  action_term: 0.0005336111314429185
+  penalty_term: 0.0
 - m_c: 10000.0
-  b_c: 3162277.660168379
+  b_c: 3162277.6601683795
   velocity_rmse_mm_s: 2.4557405944455546
   velocity_rmse_adjusted_mm_s: 0.7317265648220769
   force_violation_rms_kN: 6.912530912789249
   force_violation_peak_kN: 13.917724513314338
   time_out_of_band_frac: 0.4812595
   valve_rms_V: 1.1685794762493078
-  total_cost: 6.054640142971027
+  total_cost: 75.39438121620691
+  constraint_cost: 73821.51380553795
+  constraint_rate: 73821.51380553795
+  velocity_term: 1.572867410668927
+  force_term: 73.82151380553795
+  action_term: 0.00061000002861023
+  penalty_term: 0.0
 - m_c: 10000.0
   b_c: 5623413.251903491
   velocity_rmse_mm_s: 1.7111328897113323
@@ -1992,7 +3303,13 @@ points:
   force_violation_peak_kN: 15.652744163543757
   time_out_of_band_frac: 0.486706
   valve_rms_V: 1.1679190405482744
-  total_cost: 5.819798280023105
+  total_cost: 114.25465804005897
+  constraint_cost: 113561.43581845175
+  constraint_rate: 113561.43581845175
+  velocity_term: 0.6932222216071918
+  force_term: 113.56143581845176
+  action_term: 0.0007002777832084242
+  penalty_term: 0.0
 - m_c: 10000.0
   b_c: 10000000.0
   velocity_rmse_mm_s: 1.229007206970995
@@ -2001,7 +3318,13 @@ points:
   force_violation_peak_kN: 16.804920861020715
   time_out_of_band_frac: 0.48938499999999996
   valve_rms_V: 1.1707934027105276
-  total_cost: 5.694982484616036
+  total_cost: 140.13039278450648
+  constraint_cost: 139815.94862053552
+  constraint_rate: 139815.94862053552
+  velocity_term: 0.314444163970885
+  force_term: 139.81594862053552
+  action_term: 0.0008044444995456284
+  penalty_term: 0.0
 - m_c: 10000.0
   b_c: 17782794.100389227
   velocity_rmse_mm_s: 0.9584795361848246
@@ -2010,7 +3333,13 @@ points:
   force_violation_peak_kN: 17.472029077567022
   time_out_of_band_frac: 0.490826
   valve_rms_V: 1.1736829496884857
-  total_cost: 5.660241717672976
+  total_cost: 153.44911749173784
+  constraint_cost: 153279.36438682518
+  constraint_rate: 153279.36438682518
+  velocity_term: 0.16975310491258866
+  force_term: 153.2793643868252
+  action_term: 0.00092250002861023
+  penalty_term: 0.0
 - m_c: 10000.0
   b_c: 31622776.60168379
   velocity_rmse_mm_s: 0.8275954030034083
@@ -2019,7 +3348,13 @@ points:
   force_violation_peak_kN: 17.88722480076551
   time_out_of_band_frac: 0.49157799999999996
   valve_rms_V: 1.1759753807807756
-  total_cost: 5.665791198981636
+  total_cost: 162.144562694873
+  constraint_cost: 162024.57220565045
+  constraint_rate: 162024.57220565045
+  velocity_term: 0.1199904892225749
+  force_term: 162.02457220565043
+  action_term: 0.001054444439940983
+  penalty_term: 0.0
 - m_c: 10000.0
   b_c: 56234132.51903491
   velocity_rmse_mm_s: 0.7720989453042715
@@ -2028,7 +3363,13 @@ points:
   force_violation_peak_kN: 18.128137832405898
   time_out_of_band_frac: 0.49201999999999996
   valve_rms_V: 1.1774547944912654
-  total_cost: 5.679888535795649
+  total_cost: 167.15282942266663
+  constraint_cost: 167049.01515190295
+  constraint_rate: 167049.01515190295
+  velocity_term: 0.10381427076377378
+  force_term: 167.04901515190298
+  action_term: 0.001200277842813069
+  penalty_term: 0.0
 - m_c: 10000.0
   b_c: 100000000.0
   velocity_rmse_mm_s: 0.7515379167626425
@@ -2037,7 +3378,13 @@ points:
   force_violation_peak_kN: 18.26324697359088
   time_out_of_band_frac: 0.492264
   valve_rms_V: 1.178303722597352
-  total_cost: 5.691885742265871
+  total_cost: 169.86803507516623
+  constraint_cost: 169769.116957972
+  constraint_rate: 169769.116957972
+  velocity_term: 0.09891811719437275
+  force_term: 169.769116957972
+  action_term: 0.0013600000286102304
+  penalty_term: 0.0
 - m_c: 31622.776601683792
   b_c: 100.0
   velocity_rmse_mm_s: 16.02669549066309
@@ -2046,7 +3393,13 @@ points:
   force_violation_peak_kN: 7.50396610540825
   time_out_of_band_frac: 0.4055587691982156
   valve_rms_V: 1.6187906783061823
-  total_cost: 7.664552184858365
+  total_cost: 91.97086040367485
+  constraint_cost: 1990.5407412173781
+  constraint_rate: 1993.4424409875066
+  velocity_term: 89.97369913083486
+  force_term: 1.9934424409875067
+  action_term: 0.0016517888615918263
+  penalty_term: 0.003718831852514277
 - m_c: 31622.776601683792
   b_c: 177.82794100389228
   velocity_rmse_mm_s: 16.00219882101465
@@ -2055,16 +3408,28 @@ points:
   force_violation_peak_kN: 7.578121887735617
   time_out_of_band_frac: 0.40473290957231206
   valve_rms_V: 1.6178089577527714
-  total_cost: 7.654989927951123
+  total_cost: 91.75038067809511
+  constraint_cost: 1986.5877157752914
+  constraint_rate: 1989.508799008174
+  velocity_term: 89.75715860654431
+  force_term: 1.9895087990081743
+  action_term: 0.001490836248615585
+  penalty_term: 0.0037132725426206703
 - m_c: 31622.776601683792
-  b_c: 316.2277660168379
+  b_c: 316.22776601683796
   velocity_rmse_mm_s: 15.96309410526047
   velocity_rmse_adjusted_mm_s: 2.717612551187055
   force_violation_rms_kN: 1.6051605158322286
   force_violation_peak_kN: 7.511825193999143
   time_out_of_band_frac: 0.4022724294322332
   valve_rms_V: 1.6162686438639082
-  total_cost: 7.638473252823108
+  total_cost: 91.43255518482252
+  constraint_cost: 1980.2234759331775
+  constraint_rate: 1983.100907298932
+  velocity_term: 89.44574980410442
+  force_term: 1.983100907298932
+  action_term: 0.0013438452367101348
+  penalty_term: 0.003704473419177665
 - m_c: 31622.776601683792
   b_c: 562.341325190349
   velocity_rmse_mm_s: 15.890096373989547
@@ -2073,7 +3438,13 @@ points:
   force_violation_peak_kN: 7.490887259951482
   time_out_of_band_frac: 0.3978090371574985
   valve_rms_V: 1.6130912643421778
-  total_cost: 7.60663096621279
+  total_cost: 90.9423126613917
+  constraint_cost: 1969.3514048818254
+  constraint_rate: 1972.2188891652372
+  velocity_term: 88.96640383886687
+  force_term: 1.9722188891652375
+  action_term: 0.0012107964678542548
+  penalty_term: 0.0036899333595986684
 - m_c: 31622.776601683792
   b_c: 1000.0
   velocity_rmse_mm_s: 15.775147756984392
@@ -2082,7 +3453,13 @@ points:
   force_violation_peak_kN: 7.426869426416966
   time_out_of_band_frac: 0.39899247831623236
   valve_rms_V: 1.6075763937773342
-  total_cost: 7.55351906019386
+  total_cost: 90.33856580926742
+  constraint_cost: 1948.6569220769263
+  constraint_rate: 1951.4561989394178
+  velocity_term: 88.38344389875023
+  force_term: 1.9514561989394181
+  action_term: 0.0010916637625333252
+  penalty_term: 0.0036657115777665623
 - m_c: 31622.776601683792
   b_c: 1778.2794100389228
   velocity_rmse_mm_s: 15.569958377557148
@@ -2091,7 +3468,13 @@ points:
   force_violation_peak_kN: 7.375729781124091
   time_out_of_band_frac: 0.4016809192510934
   valve_rms_V: 1.5968694330971271
-  total_cost: 7.475289384643747
+  total_cost: 88.28949940059857
+  constraint_cost: 1908.0051735357224
+  constraint_rate: 1910.6475565125154
+  velocity_term: 86.37524836427365
+  force_term: 1.9106475565125152
+  action_term: 0.0009861935521415924
+  penalty_term: 0.0036034798124366346
 - m_c: 31622.776601683792
   b_c: 3162.2776601683795
   velocity_rmse_mm_s: 15.233593672400751
@@ -2100,7 +3483,13 @@ points:
   force_violation_peak_kN: 7.35491433180947
   time_out_of_band_frac: 0.4023474720236165
   valve_rms_V: 1.57817673325797
-  total_cost: 7.3565381578253515
+  total_cost: 83.24939963019129
+  constraint_cost: 1851.3081040846002
+  constraint_rate: 1853.7910296384675
+  velocity_term: 81.39263285795155
+  force_term: 1.8537910296384679
+  action_term: 0.000894234128315607
+  penalty_term: 0.0029757426012786735
 - m_c: 31622.776601683792
   b_c: 5623.413251903491
   velocity_rmse_mm_s: 14.690257450973977
@@ -2109,7 +3498,13 @@ points:
   force_violation_peak_kN: 7.224406020291737
   time_out_of_band_frac: 0.4028780727799701
   valve_rms_V: 1.5480463824829327
-  total_cost: 7.178582031807159
+  total_cost: 76.03031540042534
+  constraint_cost: 1744.2160221791619
+  constraint_rate: 1745.66459356328
+  velocity_term: 74.2823909179173
+  force_term: 1.7456645935632797
+  action_term: 0.0008157256072650906
+  penalty_term: 0.0022598889447285136
 - m_c: 31622.776601683792
   b_c: 10000.0
   velocity_rmse_mm_s: 14.132808342899512
@@ -2118,7 +3513,13 @@ points:
   force_violation_peak_kN: 7.176808932656968
   time_out_of_band_frac: 0.404028688120807
   valve_rms_V: 1.51807197441337
-  total_cost: 6.984679831352428
+  total_cost: 69.37267330626537
+  constraint_cost: 1633.5124227757985
+  constraint_rate: 1633.6682547913888
+  velocity_term: 67.73794165762203
+  force_term: 1.6336682547913888
+  action_term: 0.0007515872950894435
+  penalty_term: 0.0010633938519579655
 - m_c: 31622.776601683792
   b_c: 17782.794100389227
   velocity_rmse_mm_s: 13.32280340022715
@@ -2127,7 +3528,13 @@ points:
   force_violation_peak_kN: 6.853874936647447
   time_out_of_band_frac: 0.4077405820568928
   valve_rms_V: 1.4750239407355628
-  total_cost: 6.67784774609715
+  total_cost: 59.17190675756055
+  constraint_cost: 1458.85866796645
+  constraint_rate: 1458.9906344249328
+  velocity_term: 57.71236907718376
+  force_term: 1.4589906344249328
+  action_term: 0.0007028305168942761
+  penalty_term: 0.0005470459518599562
 - m_c: 31622.776601683792
   b_c: 31622.776601683792
   velocity_rmse_mm_s: 12.386471051170851
@@ -2136,7 +3543,13 @@ points:
   force_violation_peak_kN: 6.737064953305151
   time_out_of_band_frac: 0.4170281341991342
   valve_rms_V: 1.4288706155970494
-  total_cost: 6.325072583656151
+  total_cost: 50.25885124175625
+  constraint_cost: 1274.873455777522
+  constraint_rate: 1275.0265123419538
+  velocity_term: 48.98328360387317
+  force_term: 1.2750265123419537
+  action_term: 0.0006680524257401011
+  penalty_term: 0.0005411255411255411
 - m_c: 31622.776601683792
   b_c: 56234.13251903491
   velocity_rmse_mm_s: 11.313355212014079
@@ -2145,7 +3558,13 @@ points:
   force_violation_peak_kN: 6.388739553268109
   time_out_of_band_frac: 0.4406056524064171
   valve_rms_V: 1.3847257843255358
-  total_cost: 5.933207490595699
+  total_cost: 42.03895989138632
+  constraint_cost: 1138.2118152799546
+  constraint_rate: 1138.4042443464996
+  velocity_term: 40.90002088768154
+  force_term: 1.1384042443464994
+  action_term: 0.0006471693376759994
+  penalty_term: 0.0005347593582887701
 - m_c: 31622.776601683792
   b_c: 100000.0
   velocity_rmse_mm_s: 10.272506016365906
@@ -2154,7 +3573,13 @@ points:
   force_violation_peak_kN: 6.456439622315164
   time_out_of_band_frac: 0.47174512184873946
   valve_rms_V: 1.3447454650126556
-  total_cost: 5.740970670446338
+  total_cost: 35.29241951014867
+  constraint_cost: 1400.9631677213554
+  constraint_rate: 1401.1972665474584
+  velocity_term: 33.89069703351718
+  force_term: 1.4011972665474586
+  action_term: 0.0006401613636161102
+  penalty_term: 0.0005252100840336134
 - m_c: 31622.776601683792
   b_c: 177827.94100389228
   velocity_rmse_mm_s: 9.144122254019639
@@ -2163,7 +3588,13 @@ points:
   force_violation_peak_kN: 6.769238128740519
   time_out_of_band_frac: 0.4904344795501022
   valve_rms_V: 1.3077413773077025
-  total_cost: 5.84894047241586
+  total_cost: 29.24377386554303
+  constraint_cost: 2502.5958310700985
+  constraint_rate: 2502.821350017057
+  velocity_term: 26.740441268082215
+  force_term: 2.5028213500170566
+  action_term: 0.0006470172286466093
+  penalty_term: 0.0005112474437627812
 - m_c: 31622.776601683792
   b_c: 316227.7660168379
   velocity_rmse_mm_s: 7.813563495833389
@@ -2172,7 +3603,13 @@ points:
   force_violation_peak_kN: 7.2578785340756875
   time_out_of_band_frac: 0.48912300000000003
   valve_rms_V: 1.268925556092433
-  total_cost: 6.158843655893353
+  total_cost: 24.53494551571224
+  constraint_cost: 5287.440852476886
+  constraint_rate: 5287.440852476886
+  velocity_term: 19.24750466323535
+  force_term: 5.2874408524768866
+  action_term: 0.0006677777985069488
+  penalty_term: 0.0
 - m_c: 31622.776601683792
   b_c: 562341.3251903491
   velocity_rmse_mm_s: 6.334618351949655
@@ -2181,7 +3618,13 @@ points:
   force_violation_peak_kN: 8.276188930248688
   time_out_of_band_frac: 0.4751645
   valve_rms_V: 1.2304055134266605
-  total_cost: 6.445362574918027
+  total_cost: 23.652352670847204
+  constraint_cost: 11323.197330353838
+  constraint_rate: 11323.197330353838
+  velocity_term: 12.329155340493362
+  force_term: 11.323197330353837
+  action_term: 0.0007025000190734865
+  penalty_term: 0.0
 - m_c: 31622.776601683792
   b_c: 1000000.0
   velocity_rmse_mm_s: 4.844524189933428
@@ -2190,7 +3633,13 @@ points:
   force_violation_peak_kN: 9.923285896697887
   time_out_of_band_frac: 0.469335
   valve_rms_V: 1.1989014922647612
-  total_cost: 6.518054022511149
+  total_cost: 29.922770613897356
+  constraint_cost: 22996.56732803295
+  constraint_rate: 22996.56732803295
+  velocity_term: 6.926203285864396
+  force_term: 22.99656732803295
+  action_term: 0.0007511111368073361
+  penalty_term: 0.0
 - m_c: 31622.776601683792
   b_c: 1778279.410038923
   velocity_rmse_mm_s: 3.5124896955145535
@@ -2199,16 +3648,28 @@ points:
   force_violation_peak_kN: 11.953835582925135
   time_out_of_band_frac: 0.474765
   valve_rms_V: 1.1782705393392012
-  total_cost: 6.343006469336549
+  total_cost: 46.64079107731268
+  constraint_cost: 43191.71760165039
+  constraint_rate: 43191.71760165039
+  velocity_term: 3.449073475662284
+  force_term: 43.19171760165039
+  action_term: 0.0008136111219061748
+  penalty_term: 0.0
 - m_c: 31622.776601683792
-  b_c: 3162277.660168379
+  b_c: 3162277.6601683795
   velocity_rmse_mm_s: 2.4573884739845493
   velocity_rmse_adjusted_mm_s: 0.7328252458919888
   force_violation_rms_kN: 6.91669361447824
   force_violation_peak_kN: 13.935518279141242
   time_out_of_band_frac: 0.48121400000000003
   valve_rms_V: 1.168626400044096
-  total_cost: 6.055976232392969
+  total_cost: 75.48236042193116
+  constraint_cost: 73908.72121976508
+  constraint_rate: 73908.72121976508
+  velocity_term: 1.5736392021660788
+  force_term: 73.90872121976507
+  action_term: 0.0008900000190734861
+  penalty_term: 0.0
 - m_c: 31622.776601683792
   b_c: 5623413.251903491
   velocity_rmse_mm_s: 1.7118285611846082
@@ -2217,7 +3678,13 @@ points:
   force_violation_peak_kN: 15.659230789245598
   time_out_of_band_frac: 0.4867115
   valve_rms_V: 1.1679423059900123
-  total_cost: 5.820321075438066
+  total_cost: 114.31278102303105
+  constraint_cost: 113619.26952997375
+  constraint_rate: 113619.26952997375
+  velocity_term: 0.6935114930572821
+  force_term: 113.61926952997375
+  action_term: 0.0009802777736716806
+  penalty_term: 0.0
 - m_c: 31622.776601683792
   b_c: 10000000.0
   velocity_rmse_mm_s: 1.2292306445127377
@@ -2226,7 +3693,13 @@ points:
   force_violation_peak_kN: 16.807183875180325
   time_out_of_band_frac: 0.489389
   valve_rms_V: 1.1708032227682263
-  total_cost: 5.695166023375043
+  total_cost: 140.15405161782016
+  constraint_cost: 139839.50888049754
+  constraint_rate: 139839.50888049754
+  velocity_term: 0.31454273732258864
+  force_term: 139.83950888049756
+  action_term: 0.0010844444900088845
+  penalty_term: 0.0
 - m_c: 31622.776601683792
   b_c: 17782794.100389227
   velocity_rmse_mm_s: 0.9585853175064988
@@ -2235,7 +3708,13 @@ points:
   force_violation_peak_kN: 17.47268394815999
   time_out_of_band_frac: 0.49082099999999995
   valve_rms_V: 1.1736864813389243
-  total_cost: 5.660309053133967
+  total_cost: 153.4569864470225
+  constraint_cost: 153287.19800445274
+  constraint_rate: 153287.19800445274
+  velocity_term: 0.16978844256980133
+  force_term: 153.28719800445273
+  action_term: 0.0012025000190734863
+  penalty_term: 0.0
 - m_c: 31622.776601683792
   b_c: 31622776.60168379
   velocity_rmse_mm_s: 0.8276198538594564
@@ -2244,7 +3723,13 @@ points:
   force_violation_peak_kN: 17.88743420074508
   time_out_of_band_frac: 0.491576
   valve_rms_V: 1.1759766022456613
-  total_cost: 5.665809132821145
+  total_cost: 162.1468975335154
+  constraint_cost: 162026.9032668828
+  constraint_rate: 162026.9032668828
+  velocity_term: 0.11999426663249846
+  force_term: 162.0269032668828
+  action_term: 0.0013344444304042402
+  penalty_term: 0.0
 - m_c: 31622.776601683792
   b_c: 56234132.51903491
   velocity_rmse_mm_s: 0.7720916453296599
@@ -2253,7 +3738,13 @@ points:
   force_violation_peak_kN: 18.128176890224523
   time_out_of_band_frac: 0.49201350000000005
   valve_rms_V: 1.1774550388206477
-  total_cost: 5.679890988821401
+  total_cost: 167.1533099171195
+  constraint_cost: 167049.50212076015
+  constraint_rate: 167049.50212076015
+  velocity_term: 0.10380779635930042
+  force_term: 167.04950212076017
+  action_term: 0.0014802778332763252
+  penalty_term: 0.0
 - m_c: 31622.776601683792
   b_c: 100000000.0
   velocity_rmse_mm_s: 0.7515227927506711
@@ -2262,7 +3753,13 @@ points:
   force_violation_peak_kN: 18.263237974794645
   time_out_of_band_frac: 0.4922685
   valve_rms_V: 1.1783037352368229
-  total_cost: 5.6918825832746265
+  total_cost: 169.86808125556448
+  constraint_cost: 169769.1695367834
+  constraint_rate: 169769.1695367834
+  velocity_term: 0.09891171878115883
+  force_term: 169.76916953678338
+  action_term: 0.0016400000190734858
+  penalty_term: 0.0
 - m_c: 100000.0
   b_c: 100.0
   velocity_rmse_mm_s: 13.464903007523116
@@ -2271,7 +3768,13 @@ points:
   force_violation_peak_kN: 8.537580574205604
   time_out_of_band_frac: 0.3799110422992485
   valve_rms_V: 1.5056665678753347
-  total_cost: 6.97598599584332
+  total_cost: 62.400856446702164
+  constraint_cost: 2210.4957655954
+  constraint_rate: 2214.144082512178
+  velocity_term: 60.18456838552382
+  force_term: 2.214144082512178
+  action_term: 0.0020028795733233557
+  penalty_term: 0.0021439786661677602
 - m_c: 100000.0
   b_c: 177.82794100389228
   velocity_rmse_mm_s: 13.454209933762654
@@ -2280,16 +3783,28 @@ points:
   force_violation_peak_kN: 8.587579087854692
   time_out_of_band_frac: 0.3796736606934793
   valve_rms_V: 1.505213450615786
-  total_cost: 6.972712885881577
+  total_cost: 62.285877559724305
+  constraint_cost: 2209.454645851188
+  constraint_rate: 2213.107839100104
+  velocity_term: 60.070627480775876
+  force_term: 2.213107839100104
+  action_term: 0.0018428954225741829
+  penalty_term: 0.0021422398483067076
 - m_c: 100000.0
-  b_c: 316.2277660168379
+  b_c: 316.22776601683796
   velocity_rmse_mm_s: 13.435752634739902
   velocity_rmse_adjusted_mm_s: 1.0809393025820084
   force_violation_rms_kN: 1.6060840657406743
   force_violation_peak_kN: 8.55889030486466
   time_out_of_band_frac: 0.37898312605852896
   valve_rms_V: 1.5044460368634724
-  total_cost: 6.966732479498623
+  total_cost: 62.08783397415522
+  constraint_cost: 2207.2586233569355
+  constraint_rate: 2210.8994775779347
+  velocity_term: 59.87479393714413
+  force_term: 2.210899477577935
+  action_term: 0.0016968261127907078
+  penalty_term: 0.002140559433170408
 - m_c: 100000.0
   b_c: 562.341325190349
   velocity_rmse_mm_s: 13.403361699503616
@@ -2298,7 +3813,13 @@ points:
   force_violation_peak_kN: 8.534485375668824
   time_out_of_band_frac: 0.3781207470749301
   valve_rms_V: 1.5030906417128884
-  total_cost: 6.955739895522251
+  total_cost: 61.75154189066761
+  constraint_cost: 2203.507753331562
+  constraint_rate: 2207.0862948829563
+  velocity_term: 59.5428172723367
+  force_term: 2.207086294882956
+  action_term: 0.001564661303874571
+  penalty_term: 0.001638323447972537
 - m_c: 100000.0
   b_c: 1000.0
   velocity_rmse_mm_s: 13.346157175089186
@@ -2307,7 +3828,13 @@ points:
   force_violation_peak_kN: 8.584992624086281
   time_out_of_band_frac: 0.37754515021882457
   valve_rms_V: 1.500571619837424
-  total_cost: 6.938158011078194
+  total_cost: 61.163203956420965
+  constraint_cost: 2197.087959905571
+  constraint_rate: 2200.605223602007
+  velocity_term: 58.96096452573343
+  force_term: 2.200605223602007
+  action_term: 0.0014463830177620443
+  penalty_term: 0.0016342070855372409
 - m_c: 100000.0
   b_c: 1778.2794100389228
   velocity_rmse_mm_s: 13.250325345479036
@@ -2316,7 +3843,13 @@ points:
   force_violation_peak_kN: 8.52644858653948
   time_out_of_band_frac: 0.37899419975884596
   valve_rms_V: 1.4962639326508305
-  total_cost: 6.90807125041888
+  total_cost: 60.19335502843006
+  constraint_cost: 2186.3747437040965
+  constraint_rate: 2189.6670052713102
+  velocity_term: 58.00206129654227
+  force_term: 2.18966700527131
+  action_term: 0.001341976243248001
+  penalty_term: 0.0016267266164778189
 - m_c: 100000.0
   b_c: 3162.2776601683795
   velocity_rmse_mm_s: 13.087976925002637
@@ -2325,7 +3858,13 @@ points:
   force_violation_peak_kN: 8.542049842101093
   time_out_of_band_frac: 0.3824044842239153
   valve_rms_V: 1.4884566382159163
-  total_cost: 6.859383083413818
+  total_cost: 58.598265977745335
+  constraint_cost: 2172.1733682453805
+  constraint_rate: 2174.766258021365
+  velocity_term: 56.42189444010144
+  force_term: 2.1747662580213647
+  action_term: 0.0012513159952815122
+  penalty_term: 0.001605279622521002
 - m_c: 100000.0
   b_c: 5623.413251903491
   velocity_rmse_mm_s: 12.825879090059411
@@ -2334,7 +3873,13 @@ points:
   force_violation_peak_kN: 8.449269310140954
   time_out_of_band_frac: 0.3878220718747981
   valve_rms_V: 1.4750038864964472
-  total_cost: 6.787787683346619
+  total_cost: 56.036009174568264
+  constraint_cost: 2152.088597540776
+  constraint_rate: 2153.688382785637
+  velocity_term: 53.88075236880871
+  force_term: 2.153688382785637
+  action_term: 0.0011744141224513955
+  penalty_term: 0.0015684229739109528
 - m_c: 100000.0
   b_c: 10000.0
   velocity_rmse_mm_s: 12.461481935442349
@@ -2343,7 +3888,13 @@ points:
   force_violation_peak_kN: 8.521049707222794
   time_out_of_band_frac: 0.3962809025191676
   valve_rms_V: 1.455658148290906
-  total_cost: 6.672644919712538
+  total_cost: 52.6516189963925
+  constraint_cost: 2125.5022059322537
+  constraint_rate: 2126.374562676354
+  velocity_term: 50.524191738085136
+  force_term: 2.1263745626763537
+  action_term: 0.0011116966247485495
+  penalty_term: 0.001052695631008884
 - m_c: 100000.0
   b_c: 17782.794100389227
   velocity_rmse_mm_s: 11.989941281717224
@@ -2352,7 +3903,13 @@ points:
   force_violation_peak_kN: 8.364371039554863
   time_out_of_band_frac: 0.40742887378114845
   valve_rms_V: 1.4304653291249414
-  total_cost: 6.5005007962320915
+  total_cost: 48.78354400082038
+  constraint_cost: 2081.940529733123
+  constraint_rate: 2082.23335625049
+  velocity_term: 46.70076893276057
+  force_term: 2.0822333562504904
+  action_term: 0.0010629431879739984
+  penalty_term: 0.0005417118093174431
 - m_c: 100000.0
   b_c: 31622.776601683792
   velocity_rmse_mm_s: 11.431739847607826
@@ -2361,7 +3918,13 @@ points:
   force_violation_peak_kN: 8.296249322218717
   time_out_of_band_frac: 0.42524308154506435
   valve_rms_V: 1.4026721965130233
-  total_cost: 6.282572531616426
+  total_cost: 44.541858208360175
+  constraint_cost: 2034.279245748125
+  constraint_rate: 2034.5528791532238
+  velocity_term: 42.50676884852024
+  force_term: 2.034552879153224
+  action_term: 0.0010281527198251015
+  penalty_term: 0.000536480686695279
 - m_c: 100000.0
   b_c: 56234.13251903491
   velocity_rmse_mm_s: 10.780490345326507
@@ -2370,7 +3933,13 @@ points:
   force_violation_peak_kN: 8.383744108573342
   time_out_of_band_frac: 0.4471627942735949
   valve_rms_V: 1.3733547225027445
-  total_cost: 6.060214069031258
+  total_cost: 39.95911971674778
+  constraint_cost: 2090.546871707889
+  constraint_rate: 2090.824611732973
+  velocity_term: 37.86776488232129
+  force_term: 2.090824611732973
+  action_term: 0.0010072487705919649
+  penalty_term: 0.0005302226935312832
 - m_c: 100000.0
   b_c: 100000.0
   velocity_rmse_mm_s: 9.971556725063376
@@ -2379,7 +3948,13 @@ points:
   force_violation_peak_kN: 8.37971463134985
   time_out_of_band_frac: 0.46960302192066805
   valve_rms_V: 1.341216693051829
-  total_cost: 5.923366334782421
+  total_cost: 34.72671844966534
+  constraint_cost: 2413.0506754288353
+  constraint_rate: 2413.3386204740927
+  velocity_term: 32.312857908523185
+  force_term: 2.4133386204740925
+  action_term: 0.0010002192066805849
+  penalty_term: 0.0005219206680584551
 - m_c: 100000.0
   b_c: 177827.94100389228
   velocity_rmse_mm_s: 8.970342290362705
@@ -2388,7 +3963,13 @@ points:
   force_violation_peak_kN: 8.574793747122483
   time_out_of_band_frac: 0.48808546642929806
   valve_rms_V: 1.306592397074532
-  total_cost: 5.983454525382237
+  total_cost: 29.340941896532254
+  constraint_cost: 3454.259305391351
+  constraint_rate: 3454.4683684357606
+  velocity_term: 25.885964881097497
+  force_term: 3.4544683684357596
+  action_term: 0.0010070315153342686
+  penalty_term: 0.000508646998982706
 - m_c: 100000.0
   b_c: 316227.7660168379
   velocity_rmse_mm_s: 7.733777703775592
@@ -2397,7 +3978,13 @@ points:
   force_violation_peak_kN: 8.794372194600541
   time_out_of_band_frac: 0.4901965
   valve_rms_V: 1.2690860152033043
-  total_cost: 6.244118643735435
+  total_cost: 24.97148556141724
+  constraint_cost: 6093.387247101945
+  constraint_rate: 6093.387247101945
+  velocity_term: 18.878098314315295
+  force_term: 6.093387247101945
+  action_term: 0.0010277777794334626
+  penalty_term: 0.0
 - m_c: 100000.0
   b_c: 562341.3251903491
   velocity_rmse_mm_s: 6.30979030626453
@@ -2406,7 +3993,13 @@ points:
   force_violation_peak_kN: 9.400800038455227
   time_out_of_band_frac: 0.4766025
   valve_rms_V: 1.231389072402765
-  total_cost: 6.4894741139554455
+  total_cost: 24.170839556363738
+  constraint_cost: 11964.633469032753
+  constraint_rate: 11964.633469032753
+  velocity_term: 12.206206087330996
+  force_term: 11.964633469032755
+  action_term: 0.0010625000000000003
+  penalty_term: 0.0
 - m_c: 100000.0
   b_c: 1000000.0
   velocity_rmse_mm_s: 4.843754829536614
@@ -2415,7 +4008,13 @@ points:
   force_violation_peak_kN: 10.421734314294
   time_out_of_band_frac: 0.46850200000000003
   valve_rms_V: 1.1993831828096924
-  total_cost: 6.535161734875824
+  total_cost: 30.39145622491922
+  constraint_cost: 23491.513006557616
+  constraint_rate: 23491.513006557616
+  velocity_term: 6.8999432183616065
+  force_term: 23.491513006557614
+  action_term: 0.0011111111177338497
+  penalty_term: 0.0
 - m_c: 100000.0
   b_c: 1778279.410038923
   velocity_rmse_mm_s: 3.517196076242882
@@ -2424,16 +4023,28 @@ points:
   force_violation_peak_kN: 12.090623315961492
   time_out_of_band_frac: 0.47426650000000004
   valve_rms_V: 1.1784978419053578
-  total_cost: 6.350827978727641
+  total_cost: 47.02230177903308
+  constraint_cost: 43574.93964462906
+  constraint_rate: 43574.93964462906
+  velocity_term: 3.447362134404013
+  force_term: 43.57493964462907
+  action_term: 0.0011736111028326883
+  penalty_term: 0.0
 - m_c: 100000.0
-  b_c: 3162277.660168379
+  b_c: 3162277.6601683795
   velocity_rmse_mm_s: 2.461030441150026
   velocity_rmse_adjusted_mm_s: 0.7348035574877307
   force_violation_rms_kN: 6.930304042502359
   force_violation_peak_kN: 13.986182712324648
   time_out_of_band_frac: 0.4810735
   valve_rms_V: 1.1687553416299088
-  total_cost: 6.059620842412624
+  total_cost: 75.76930523615111
+  constraint_cost: 74194.35851019381
+  constraint_rate: 74194.35851019381
+  velocity_term: 1.5749467259572945
+  force_term: 74.1943585101938
+  action_term: 0.0012499999999999998
+  penalty_term: 0.0
 - m_c: 100000.0
   b_c: 5623413.251903491
   velocity_rmse_mm_s: 1.713760053701862
@@ -2442,7 +4053,13 @@ points:
   force_violation_peak_kN: 15.67877882854487
   time_out_of_band_frac: 0.48667550000000004
   valve_rms_V: 1.1680128209278386
-  total_cost: 5.821849633908232
+  total_cost: 114.50053549721062
+  constraint_cost: 113806.20755863994
+  constraint_rate: 113806.20755863994
+  velocity_term: 0.6943279385706651
+  force_term: 113.80620755863993
+  action_term: 0.0013402777545981942
+  penalty_term: 0.0
 - m_c: 100000.0
   b_c: 10000000.0
   velocity_rmse_mm_s: 1.2301292049103676
@@ -2451,7 +4068,13 @@ points:
   force_violation_peak_kN: 16.814164620697696
   time_out_of_band_frac: 0.4893675
   valve_rms_V: 1.17083434526821
-  total_cost: 5.695777521808607
+  total_cost: 140.23114599543698
+  constraint_cost: 139916.24226794025
+  constraint_rate: 139916.24226794025
+  velocity_term: 0.3149037274966611
+  force_term: 139.91624226794025
+  action_term: 0.0014444444709353981
+  penalty_term: 0.0
 - m_c: 100000.0
   b_c: 17782794.100389227
   velocity_rmse_mm_s: 0.9589441510740226
@@ -2460,7 +4083,13 @@ points:
   force_violation_peak_kN: 17.475049622273115
   time_out_of_band_frac: 0.4908125
   valve_rms_V: 1.1736981833364901
-  total_cost: 5.660527068549349
+  total_cost: 153.48372163642048
+  constraint_cost: 153313.80458628255
+  constraint_rate: 153313.80458628255
+  velocity_term: 0.1699170501378665
+  force_term: 153.31380458628254
+  action_term: 0.0015625
+  penalty_term: 0.0
 - m_c: 100000.0
   b_c: 31622776.60168379
   velocity_rmse_mm_s: 0.8277753043430031
@@ -2469,7 +4098,13 @@ points:
   force_violation_peak_kN: 17.888142103421295
   time_out_of_band_frac: 0.49158450000000004
   valve_rms_V: 1.1759806404205495
-  total_cost: 5.665890238342944
+  total_cost: 162.15611646486815
+  constraint_cost: 162036.07473491505
+  constraint_rate: 162036.07473491505
+  velocity_term: 0.12004172995308053
+  force_term: 162.03607473491505
+  action_term: 0.0016944444113307538
+  penalty_term: 0.0
 - m_c: 100000.0
   b_c: 56234132.51903491
   velocity_rmse_mm_s: 0.7721556176316693
@@ -2478,7 +4113,13 @@ points:
   force_violation_peak_kN: 18.128444109606427
   time_out_of_band_frac: 0.4920045
   valve_rms_V: 1.1774564538861456
-  total_cost: 5.679929097027582
+  total_cost: 167.15620032255808
+  constraint_cost: 167052.3596054879
+  constraint_rate: 167052.3596054879
+  velocity_term: 0.10384071707014282
+  force_term: 167.05235960548794
+  action_term: 0.0018402778142028386
+  penalty_term: 0.0
 - m_c: 100000.0
   b_c: 100000000.0
   velocity_rmse_mm_s: 0.7515243979551802
@@ -2487,4 +4128,10 @@ points:
   force_violation_peak_kN: 18.26333268618091
   time_out_of_band_frac: 0.4922685
   valve_rms_V: 1.1783040386991224
-  total_cost: 5.691895643575477
+  total_cost: 169.8688955868184
+  constraint_cost: 169769.97617710358
+  constraint_rate: 169769.97617710358
+  velocity_term: 0.098919409714916
+  force_term: 169.76997617710356
+  action_term: 0.0020000000000000005
+  penalty_term: 0.0

@@ -1,5 +1,5 @@
 # oracle_const on the test suite: the best constant of a 11 x 25 log grid over the wide range, per episode, in hindsight.
-# Produced by: python -m hydro_env.tools.oracle --suite test --out configs/oracle_const_test.yaml (1262 s wall). Not a policy: the 100 of the score.
+# Produced by: python -m hydro_env.tools.oracle --suite test --out configs/oracle_const_test.yaml (1456 s wall). Not a policy: the 100 of the score.
 # front: every grid point's mean metrics per scenario (the constant front).
 command: python -m hydro_env.tools.oracle --suite test --out configs/oracle_const_test.yaml
 suite: test
@@ -7,2615 +7,2616 @@ grid: [11, 25]
 env:
   agent_dt: 0.01
   action_range: wide
-  reward: bounded
+  reward: quadratic
+  w_a: 0.0
   sensor_noise: true
-mean_total_cost: 3.7563008246794607
+mean_total_cost: 10.940303032618981
 episodes:
 - scenario: paper_fig7
   seed: 100
   m_c: 3162.2776601683795
   b_c: 1000000.0
-  total_cost: 0.04340216543809478
+  total_cost: 0.04378013899188607
 - scenario: paper_fig7
   seed: 101
-  m_c: 316.2277660168379
+  m_c: 316.22776601683796
   b_c: 1778279.410038923
-  total_cost: 0.04082071968606969
+  total_cost: 0.04104502882669475
 - scenario: paper_fig7
   seed: 102
   m_c: 3162.2776601683795
   b_c: 1000000.0
-  total_cost: 0.055233245500228526
+  total_cost: 0.0563308297676829
 - scenario: paper_fig7
   seed: 103
   m_c: 100000.0
   b_c: 1000000.0
-  total_cost: 0.04903744737992201
+  total_cost: 0.0493245599154999
 - scenario: paper_fig11
   seed: 100
-  m_c: 3.1622776601683795
-  b_c: 562.341325190349
-  total_cost: 1.3914877898914353
+  m_c: 1.0
+  b_c: 316227.7660168379
+  total_cost: 2.105314875524744
 - scenario: paper_fig11
-  seed: 101
-  m_c: 3.1622776601683795
-  b_c: 562.341325190349
-  total_cost: 1.496629274039907
-- scenario: paper_fig11
-  seed: 102
-  m_c: 3.1622776601683795
-  b_c: 562.341325190349
-  total_cost: 1.5071274716640775
-- scenario: paper_fig11
-  seed: 103
-  m_c: 3.1622776601683795
-  b_c: 562.341325190349
-  total_cost: 1.3922003573616268
-- scenario: paper_fig12
-  seed: 100
-  m_c: 10.0
-  b_c: 1000.0
-  total_cost: 4.532507249407852
-- scenario: paper_fig12
-  seed: 101
-  m_c: 10.0
-  b_c: 1000.0
-  total_cost: 4.390366932897147
-- scenario: paper_fig12
-  seed: 102
-  m_c: 10.0
-  b_c: 1000.0
-  total_cost: 4.522239240385674
-- scenario: paper_fig12
-  seed: 103
-  m_c: 10.0
-  b_c: 1000.0
-  total_cost: 4.6997902622341945
-- scenario: paper_fig13
-  seed: 100
-  m_c: 100.0
-  b_c: 562341.3251903491
-  total_cost: 1.7019583742220188
-- scenario: paper_fig13
   seed: 101
   m_c: 31.622776601683793
+  b_c: 316227.7660168379
+  total_cost: 2.1123415181609317
+- scenario: paper_fig11
+  seed: 102
+  m_c: 100.0
+  b_c: 316227.7660168379
+  total_cost: 2.1293594996645395
+- scenario: paper_fig11
+  seed: 103
+  m_c: 31.622776601683793
+  b_c: 177827.94100389228
+  total_cost: 2.0914719614888044
+- scenario: paper_fig12
+  seed: 100
+  m_c: 1.0
+  b_c: 1778279.410038923
+  total_cost: 10.422620232785714
+- scenario: paper_fig12
+  seed: 101
+  m_c: 100.0
+  b_c: 1000000.0
+  total_cost: 10.476399329946823
+- scenario: paper_fig12
+  seed: 102
+  m_c: 1.0
+  b_c: 1000000.0
+  total_cost: 10.477055939264377
+- scenario: paper_fig12
+  seed: 103
+  m_c: 316.22776601683796
+  b_c: 1778279.410038923
+  total_cost: 10.395099703441053
+- scenario: paper_fig13
+  seed: 100
+  m_c: 1.0
   b_c: 562341.3251903491
-  total_cost: 1.7157924567334297
+  total_cost: 1.9152489767725431
+- scenario: paper_fig13
+  seed: 101
+  m_c: 1.0
+  b_c: 562341.3251903491
+  total_cost: 1.9186550003312781
 - scenario: paper_fig13
   seed: 102
-  m_c: 31.622776601683793
+  m_c: 1.0
   b_c: 562341.3251903491
-  total_cost: 1.716682396114439
+  total_cost: 1.919298853212953
 - scenario: paper_fig13
   seed: 103
   m_c: 100.0
   b_c: 562341.3251903491
-  total_cost: 1.6969074127801742
+  total_cost: 1.915075699670735
 - scenario: paper_fig14
   seed: 100
-  m_c: 10.0
-  b_c: 1778.2794100389228
-  total_cost: 2.3768093166530324
-- scenario: paper_fig14
-  seed: 101
-  m_c: 10.0
+  m_c: 31.622776601683793
   b_c: 56234.13251903491
-  total_cost: 2.533025156768151
+  total_cost: 3.378362374645481
+- scenario: paper_fig14
+  seed: 101
+  m_c: 1.0
+  b_c: 100000.0
+  total_cost: 3.3736834596477068
 - scenario: paper_fig14
   seed: 102
   m_c: 10.0
   b_c: 100000.0
-  total_cost: 2.5410465293710476
+  total_cost: 3.385918766879312
 - scenario: paper_fig14
   seed: 103
-  m_c: 10.0
-  b_c: 1778.2794100389228
-  total_cost: 2.3791527775883585
+  m_c: 100.0
+  b_c: 31622.776601683792
+  total_cost: 3.366839840900447
 - scenario: train
   seed: 10000
   m_c: 10.0
-  b_c: 1778.2794100389228
-  total_cost: 4.526045972426651
+  b_c: 100000.0
+  total_cost: 10.134954751997633
 - scenario: train
   seed: 10001
-  m_c: 10.0
-  b_c: 1778.2794100389228
-  total_cost: 6.727332548148766
+  m_c: 100.0
+  b_c: 562341.3251903491
+  total_cost: 24.987962891487424
 - scenario: train
   seed: 10002
-  m_c: 10.0
-  b_c: 1778.2794100389228
-  total_cost: 4.327753299723929
+  m_c: 100.0
+  b_c: 177827.94100389228
+  total_cost: 6.63972663656942
 - scenario: train
   seed: 10003
-  m_c: 31.622776601683793
-  b_c: 177827.94100389228
-  total_cost: 2.6784832739661812
+  m_c: 10.0
+  b_c: 316227.7660168379
+  total_cost: 3.035892963548531
 - scenario: train
   seed: 10004
-  m_c: 316.2277660168379
-  b_c: 3162277.660168379
-  total_cost: 0.21986981448057602
+  m_c: 1.0
+  b_c: 3162277.6601683795
+  total_cost: 0.23986945794173856
 - scenario: train
   seed: 10005
   m_c: 31.622776601683793
   b_c: 316227.7660168379
-  total_cost: 0.026620713083342545
+  total_cost: 0.027224483044181444
 - scenario: train
   seed: 10006
-  m_c: 3.1622776601683795
-  b_c: 1000.0
-  total_cost: 10.310655656413092
+  m_c: 10.0
+  b_c: 56234.13251903491
+  total_cost: 41.12512259939712
 - scenario: train
   seed: 10007
   m_c: 1000.0
   b_c: 5623413.251903491
-  total_cost: 5.401852464979568
+  total_cost: 7.631038228666896
 - scenario: train
   seed: 10008
   m_c: 10.0
-  b_c: 1000.0
-  total_cost: 3.8376060103017062
+  b_c: 56234.13251903491
+  total_cost: 6.817792747551818
 - scenario: train
   seed: 10009
   m_c: 100.0
   b_c: 100000.0
-  total_cost: 1.7281170915723787
+  total_cost: 1.8625731190962382
 - scenario: train
   seed: 10010
-  m_c: 3162.2776601683795
-  b_c: 17782794.100389227
-  total_cost: 10.099824956332066
+  m_c: 316.22776601683796
+  b_c: 1778279.410038923
+  total_cost: 25.765607433253038
 - scenario: train
   seed: 10011
-  m_c: 31622.776601683792
-  b_c: 100000000.0
-  total_cost: 5.798459374442097
+  m_c: 1000.0
+  b_c: 10000000.0
+  total_cost: 19.665993845304058
 - scenario: train
   seed: 10012
-  m_c: 10.0
-  b_c: 1000.0
-  total_cost: 4.975812833739076
+  m_c: 1.0
+  b_c: 177827.94100389228
+  total_cost: 8.368839925382384
 - scenario: train
   seed: 10013
   m_c: 3162.2776601683795
   b_c: 17782794.100389227
-  total_cost: 0.025196495305490015
+  total_cost: 0.025383432958469294
 - scenario: train
   seed: 10014
-  m_c: 316.2277660168379
-  b_c: 100000.0
-  total_cost: 0.008354076295445396
+  m_c: 1.0
+  b_c: 100.0
+  total_cost: 0.008362556182342612
 - scenario: train
   seed: 10015
-  m_c: 10.0
-  b_c: 1778.2794100389228
-  total_cost: 7.6741468502323835
+  m_c: 316.22776601683796
+  b_c: 177827.94100389228
+  total_cost: 16.834662411997083
 - scenario: train
   seed: 10016
-  m_c: 316.2277660168379
+  m_c: 316.22776601683796
   b_c: 1000000.0
-  total_cost: 0.10065489028286499
+  total_cost: 0.11026807497431354
 - scenario: train
   seed: 10017
-  m_c: 10.0
-  b_c: 1778.2794100389228
-  total_cost: 6.409143679929139
+  m_c: 31.622776601683793
+  b_c: 177827.94100389228
+  total_cost: 12.105252379050013
 - scenario: train
   seed: 10018
   m_c: 31.622776601683793
   b_c: 316227.7660168379
-  total_cost: 0.6080566395801732
+  total_cost: 0.711070511279592
 - scenario: train
   seed: 10019
   m_c: 31.622776601683793
   b_c: 177827.94100389228
-  total_cost: 0.07944129531344117
+  total_cost: 0.08305834117559133
 - scenario: train
   seed: 10020
-  m_c: 316.2277660168379
-  b_c: 100000.0
-  total_cost: 0.015579395955812418
+  m_c: 1.0
+  b_c: 100.0
+  total_cost: 0.015826854262481965
 - scenario: train
   seed: 10021
-  m_c: 316.2277660168379
-  b_c: 100000.0
-  total_cost: 0.039779971243747075
+  m_c: 1.0
+  b_c: 100.0
+  total_cost: 0.040733374282293164
 - scenario: train
   seed: 10022
-  m_c: 31.622776601683793
-  b_c: 3162.2776601683795
-  total_cost: 1.3131759888389993
+  m_c: 3.1622776601683795
+  b_c: 56234.13251903491
+  total_cost: 2.3735039564682014
 - scenario: train
   seed: 10023
   m_c: 3.1622776601683795
-  b_c: 562.341325190349
-  total_cost: 4.812772238520923
+  b_c: 100000.0
+  total_cost: 15.833604764609063
 - scenario: train
   seed: 10024
-  m_c: 10.0
-  b_c: 1778.2794100389228
-  total_cost: 6.12090763430132
+  m_c: 1.0
+  b_c: 316227.7660168379
+  total_cost: 13.72630528710306
 - scenario: train
   seed: 10025
   m_c: 31.622776601683793
   b_c: 562341.3251903491
-  total_cost: 0.03672810891050275
+  total_cost: 0.037311129691871
 - scenario: train
   seed: 10026
   m_c: 31.622776601683793
   b_c: 316227.7660168379
-  total_cost: 1.9824745706206648
+  total_cost: 2.268337641880538
 - scenario: train
   seed: 10027
   m_c: 31622.776601683792
   b_c: 56234132.51903491
-  total_cost: 0.29980604764773733
+  total_cost: 0.31241737946030856
 - scenario: train
   seed: 10028
-  m_c: 316.2277660168379
-  b_c: 100000.0
-  total_cost: 0.015331047594745115
+  m_c: 1.0
+  b_c: 100.0
+  total_cost: 0.015425816900735462
 - scenario: train
   seed: 10029
-  m_c: 316.2277660168379
-  b_c: 100000.0
-  total_cost: 0.008205399384798976
+  m_c: 1.0
+  b_c: 100.0
+  total_cost: 0.008217694202188016
 - scenario: train
   seed: 10030
-  m_c: 316.2277660168379
-  b_c: 31622776.60168379
-  total_cost: 3.09221010133366
+  m_c: 316.22776601683796
+  b_c: 3162277.6601683795
+  total_cost: 8.587571153444244
 - scenario: train
   seed: 10031
-  m_c: 316.2277660168379
-  b_c: 100000.0
-  total_cost: 0.025553640698046578
+  m_c: 1.0
+  b_c: 100.0
+  total_cost: 0.02568155681666931
 - scenario: train
   seed: 10032
   m_c: 31622.776601683792
   b_c: 5623413.251903491
-  total_cost: 0.932936637924226
+  total_cost: 1.005454768864075
 - scenario: train
   seed: 10033
   m_c: 31.622776601683793
   b_c: 56234.13251903491
-  total_cost: 0.01063524562838558
+  total_cost: 0.010647884619046363
 - scenario: train
   seed: 10034
-  m_c: 10.0
+  m_c: 100.0
   b_c: 100000.0
-  total_cost: 3.7925032546293846
+  total_cost: 4.832886972371897
 - scenario: train
   seed: 10035
-  m_c: 10.0
-  b_c: 1778.2794100389228
-  total_cost: 6.339818061342752
+  m_c: 1.0
+  b_c: 31622.776601683792
+  total_cost: 34.50193742537279
 - scenario: train
   seed: 10036
-  m_c: 316.2277660168379
-  b_c: 177827.94100389228
-  total_cost: 5.484883662216838
+  m_c: 316.22776601683796
+  b_c: 316227.7660168379
+  total_cost: 7.5932876545346035
 - scenario: train
   seed: 10037
-  m_c: 31622.776601683792
-  b_c: 17782794.100389227
-  total_cost: 9.24567599600208
+  m_c: 1000.0
+  b_c: 3162277.6601683795
+  total_cost: 26.913255750266927
 - scenario: train
   seed: 10038
-  m_c: 10.0
+  m_c: 1.0
   b_c: 177827.94100389228
-  total_cost: 1.31472756792122
+  total_cost: 1.4304954302712132
 - scenario: train
   seed: 10039
   m_c: 31622.776601683792
   b_c: 10000000.0
-  total_cost: 0.08041003335027548
+  total_cost: 0.08240203406075593
 - scenario: train
   seed: 10040
-  m_c: 10.0
-  b_c: 1778.2794100389228
-  total_cost: 10.70651608956725
+  m_c: 31.622776601683793
+  b_c: 17782.794100389227
+  total_cost: 47.55116843697093
 - scenario: train
   seed: 10041
-  m_c: 10.0
-  b_c: 100000.0
-  total_cost: 5.2322652761430435
+  m_c: 1.0
+  b_c: 177827.94100389228
+  total_cost: 7.21047702194468
 - scenario: train
   seed: 10042
-  m_c: 316.2277660168379
-  b_c: 100000000.0
-  total_cost: 2.0966047661928355
+  m_c: 3162.2776601683795
+  b_c: 17782794.100389227
+  total_cost: 4.49711959089682
 - scenario: train
   seed: 10043
-  m_c: 100000.0
-  b_c: 100000000.0
-  total_cost: 16.45015977805065
+  m_c: 31622.776601683792
+  b_c: 17782794.100389227
+  total_cost: 55.78414926496189
 - scenario: train
   seed: 10044
-  m_c: 31.622776601683793
-  b_c: 100000.0
-  total_cost: 5.052960240055156
+  m_c: 10.0
+  b_c: 177827.94100389228
+  total_cost: 6.4735845452831855
 - scenario: train
   seed: 10045
-  m_c: 10.0
-  b_c: 1000.0
-  total_cost: 5.798308614369681
+  m_c: 31.622776601683793
+  b_c: 17782.794100389227
+  total_cost: 27.12293739350473
 - scenario: train
   seed: 10046
-  m_c: 100.0
+  m_c: 1.0
   b_c: 1778279.410038923
-  total_cost: 0.5825115308959641
+  total_cost: 0.772977253797019
 - scenario: train
   seed: 10047
   m_c: 100.0
   b_c: 1778279.410038923
-  total_cost: 2.490940405798324
+  total_cost: 2.726847094937532
 - scenario: train
   seed: 10048
-  m_c: 3162.2776601683795
-  b_c: 1000000.0
-  total_cost: 4.515663546325077
+  m_c: 1000.0
+  b_c: 562341.3251903491
+  total_cost: 5.925183727561281
 - scenario: train
   seed: 10049
   m_c: 31.622776601683793
   b_c: 316227.7660168379
-  total_cost: 1.1528111637931797
+  total_cost: 1.3090379310872517
 - scenario: train
   seed: 10050
   m_c: 100000.0
-  b_c: 17782794.100389227
-  total_cost: 12.086241584899701
+  b_c: 3162277.6601683795
+  total_cost: 35.36372646737538
 - scenario: train
   seed: 10051
-  m_c: 316.2277660168379
+  m_c: 316.22776601683796
   b_c: 562341.3251903491
-  total_cost: 0.06488269061269694
+  total_cost: 0.06991655519711301
 - scenario: train
   seed: 10052
-  m_c: 316.2277660168379
-  b_c: 100000.0
-  total_cost: 0.8004044775407299
+  m_c: 316.22776601683796
+  b_c: 177827.94100389228
+  total_cost: 0.8445517370332445
 - scenario: train
   seed: 10053
-  m_c: 10.0
-  b_c: 1778.2794100389228
-  total_cost: 7.7717896553617845
+  m_c: 100.0
+  b_c: 17782.794100389227
+  total_cost: 15.466482526908482
 - scenario: train
   seed: 10054
   m_c: 31.622776601683793
   b_c: 316227.7660168379
-  total_cost: 4.249454007831979
+  total_cost: 4.873663128385844
 - scenario: train
   seed: 10055
   m_c: 3162.2776601683795
   b_c: 17782794.100389227
-  total_cost: 0.057604845392085324
+  total_cost: 0.05823228685819075
 - scenario: train
   seed: 10056
-  m_c: 316.2277660168379
+  m_c: 316.22776601683796
   b_c: 1000000.0
-  total_cost: 0.30247611294754545
+  total_cost: 0.3340809028450922
 - scenario: train
   seed: 10057
   m_c: 31.622776601683793
   b_c: 562341.3251903491
-  total_cost: 1.6738601314696206
+  total_cost: 1.884455777915003
 - scenario: train
   seed: 10058
-  m_c: 3.1622776601683795
-  b_c: 316.2277660168379
-  total_cost: 2.9194149377210894
+  m_c: 1.0
+  b_c: 562341.3251903491
+  total_cost: 4.100111204780349
 - scenario: train
   seed: 10059
-  m_c: 10.0
-  b_c: 100000.0
-  total_cost: 2.5678824289411235
+  m_c: 31.622776601683793
+  b_c: 177827.94100389228
+  total_cost: 3.0612748957284435
 - scenario: train
   seed: 10060
   m_c: 100.0
   b_c: 31622.776601683792
-  total_cost: 0.11290446515188472
+  total_cost: 0.11503527637901231
 - scenario: train
   seed: 10061
   m_c: 1000.0
-  b_c: 562341.3251903491
-  total_cost: 1.1920707136595354
+  b_c: 316227.7660168379
+  total_cost: 1.285485107476503
 - scenario: train
   seed: 10062
-  m_c: 10.0
-  b_c: 1000.0
-  total_cost: 8.511117770385269
+  m_c: 100.0
+  b_c: 562341.3251903491
+  total_cost: 16.044295734675888
 - scenario: train
   seed: 10063
   m_c: 31622.776601683792
   b_c: 56234132.51903491
-  total_cost: 0.08944452707006542
+  total_cost: 0.09318923108105306
 - scenario: train
   seed: 10064
   m_c: 100.0
-  b_c: 31622.776601683792
-  total_cost: 0.6054652009837665
+  b_c: 56234.13251903491
+  total_cost: 0.6343874785862953
 - scenario: train
   seed: 10065
-  m_c: 316.2277660168379
-  b_c: 100000.0
-  total_cost: 0.06766041067604504
+  m_c: 1.0
+  b_c: 100.0
+  total_cost: 0.06842269336723687
 - scenario: train
   seed: 10066
-  m_c: 10000.0
-  b_c: 31622776.60168379
-  total_cost: 4.674771984902574
+  m_c: 1000.0
+  b_c: 3162277.6601683795
+  total_cost: 13.767927951423589
 - scenario: train
   seed: 10067
-  m_c: 10.0
-  b_c: 1778.2794100389228
-  total_cost: 6.921930536128468
+  m_c: 100.0
+  b_c: 56234.13251903491
+  total_cost: 23.324169476412184
 - scenario: train
   seed: 10068
   m_c: 31.622776601683793
   b_c: 562341.3251903491
-  total_cost: 0.753876584501312
+  total_cost: 0.8088198265019066
 - scenario: train
   seed: 10069
-  m_c: 31622.776601683792
-  b_c: 56234132.51903491
-  total_cost: 14.453494733143499
+  m_c: 100000.0
+  b_c: 10000000.0
+  total_cost: 47.60368946629879
 - scenario: train
   seed: 10070
-  m_c: 316.2277660168379
-  b_c: 100000.0
-  total_cost: 0.011343090119047088
+  m_c: 1.0
+  b_c: 100.0
+  total_cost: 0.011381834501633322
 - scenario: train
   seed: 10071
   m_c: 100.0
   b_c: 56234.13251903491
-  total_cost: 0.3997538031115785
+  total_cost: 0.42200922294672477
 - scenario: train
   seed: 10072
-  m_c: 10.0
-  b_c: 1778.2794100389228
-  total_cost: 1.1249884367393017
+  m_c: 3.1622776601683795
+  b_c: 100000.0
+  total_cost: 2.38193081171851
 - scenario: train
   seed: 10073
-  m_c: 316.2277660168379
-  b_c: 100000000.0
-  total_cost: 15.066714343584502
+  m_c: 1000.0
+  b_c: 10000000.0
+  total_cost: 50.105496055691866
 - scenario: train
   seed: 10074
   m_c: 10.0
   b_c: 100000.0
-  total_cost: 2.1010427650930588
+  total_cost: 2.6446931792612656
 - scenario: train
   seed: 10075
-  m_c: 100.0
+  m_c: 1.0
   b_c: 1000000.0
-  total_cost: 0.04150161217608097
+  total_cost: 0.04227527210434437
 - scenario: train
   seed: 10076
   m_c: 100.0
   b_c: 1000000.0
-  total_cost: 2.702256908598768
+  total_cost: 3.0741698935173125
 - scenario: train
   seed: 10077
-  m_c: 100000.0
-  b_c: 56234132.51903491
-  total_cost: 11.460268549073595
+  m_c: 1000.0
+  b_c: 3162277.6601683795
+  total_cost: 41.78798599040231
 - scenario: train
   seed: 10078
-  m_c: 10.0
-  b_c: 3162.2776601683795
-  total_cost: 12.715994115121498
+  m_c: 1.0
+  b_c: 562341.3251903491
+  total_cost: 66.79517242389306
 - scenario: train
   seed: 10079
   m_c: 31.622776601683793
   b_c: 562341.3251903491
-  total_cost: 0.01138964115939284
+  total_cost: 0.011403683269690958
 - scenario: train
   seed: 10080
   m_c: 10.0
   b_c: 31622.776601683792
-  total_cost: 0.039148346552300185
+  total_cost: 0.04008586130334187
 - scenario: train
   seed: 10081
-  m_c: 316.2277660168379
-  b_c: 10000000.0
-  total_cost: 2.790389976172335
+  m_c: 1.0
+  b_c: 5623413.251903491
+  total_cost: 4.875211873182042
 - scenario: train
   seed: 10082
-  m_c: 10.0
-  b_c: 1778.2794100389228
-  total_cost: 10.59615987206324
+  m_c: 100.0
+  b_c: 562341.3251903491
+  total_cost: 22.983143141126455
 - scenario: train
   seed: 10083
   m_c: 10.0
-  b_c: 1778.2794100389228
-  total_cost: 2.81824891204289
+  b_c: 100000.0
+  total_cost: 5.876474433158309
 - scenario: train
   seed: 10084
-  m_c: 316.2277660168379
-  b_c: 100000.0
-  total_cost: 0.008560133709989764
+  m_c: 1.0
+  b_c: 100.0
+  total_cost: 0.008570448775352226
 - scenario: train
   seed: 10085
-  m_c: 316.2277660168379
+  m_c: 100000.0
   b_c: 100000000.0
-  total_cost: 0.027470867276363584
+  total_cost: 0.02766754811052067
 - scenario: train
   seed: 10086
-  m_c: 10.0
-  b_c: 1778.2794100389228
-  total_cost: 2.6818463432149384
+  m_c: 100.0
+  b_c: 100000.0
+  total_cost: 6.149288295581159
 - scenario: train
   seed: 10087
-  m_c: 316.2277660168379
-  b_c: 100000.0
-  total_cost: 0.0451323175488199
+  m_c: 1.0
+  b_c: 100.0
+  total_cost: 0.04659571322927991
 - scenario: train
   seed: 10088
-  m_c: 316.2277660168379
+  m_c: 316.22776601683796
   b_c: 562341.3251903491
-  total_cost: 8.237736802496201
+  total_cost: 10.703584989403838
 - scenario: train
   seed: 10089
   m_c: 31622.776601683792
   b_c: 31622776.60168379
-  total_cost: 0.019815447095698026
+  total_cost: 0.020038801951248235
 - scenario: train
   seed: 10090
   m_c: 3162.2776601683795
-  b_c: 1778279.410038923
-  total_cost: 2.9416578062636063
+  b_c: 1000000.0
+  total_cost: 3.3823130693570564
 - scenario: train
   seed: 10091
   m_c: 1000.0
   b_c: 5623413.251903491
-  total_cost: 0.11548928936054294
+  total_cost: 0.12483119475964212
 - scenario: train
   seed: 10092
   m_c: 10000.0
   b_c: 5623413.251903491
-  total_cost: 0.3108583284585877
+  total_cost: 0.3889662488608282
 - scenario: train
   seed: 10093
-  m_c: 10000.0
-  b_c: 56234132.51903491
-  total_cost: 10.897782970657099
+  m_c: 1.0
+  b_c: 3162277.6601683795
+  total_cost: 37.15154086592485
 - scenario: train
   seed: 10094
-  m_c: 316.2277660168379
+  m_c: 10000.0
   b_c: 100000000.0
-  total_cost: 0.08250721340906092
+  total_cost: 0.1066970374121579
 - scenario: train
   seed: 10095
-  m_c: 316.2277660168379
-  b_c: 100000000.0
-  total_cost: 6.590225226559881
+  m_c: 1000.0
+  b_c: 5623413.251903491
+  total_cost: 20.536493398567796
 - scenario: train
   seed: 10096
-  m_c: 31.622776601683793
+  m_c: 1.0
   b_c: 562341.3251903491
-  total_cost: 7.103811732614617
+  total_cost: 12.17763968980166
 - scenario: train
   seed: 10097
-  m_c: 316.2277660168379
+  m_c: 1000.0
   b_c: 10000000.0
-  total_cost: 0.204557351635836
+  total_cost: 0.20672073290017862
 - scenario: train
   seed: 10098
   m_c: 1000.0
   b_c: 1000000.0
-  total_cost: 6.355890939019796
+  total_cost: 7.895742976865241
 - scenario: train
   seed: 10099
-  m_c: 316.2277660168379
-  b_c: 31622776.60168379
-  total_cost: 6.3255227478347305
+  m_c: 316.22776601683796
+  b_c: 316227.7660168379
+  total_cost: 12.727199842206634
 - scenario: train
   seed: 10100
-  m_c: 31622.776601683792
-  b_c: 100000000.0
-  total_cost: 14.790212182652839
+  m_c: 1.0
+  b_c: 10000000.0
+  total_cost: 50.2638544140672
 - scenario: train
   seed: 10101
   m_c: 100000.0
   b_c: 17782794.100389227
-  total_cost: 0.044064761107900155
+  total_cost: 0.045096842850423126
 - scenario: train
   seed: 10102
-  m_c: 10.0
-  b_c: 1778.2794100389228
-  total_cost: 4.734819332640137
+  m_c: 100.0
+  b_c: 100000.0
+  total_cost: 7.458166461118172
 - scenario: train
   seed: 10103
-  m_c: 10.0
-  b_c: 5623.413251903491
-  total_cost: 0.6150784424893359
+  m_c: 1.0
+  b_c: 562341.3251903491
+  total_cost: 3.303303386586845
 - scenario: train
   seed: 10104
-  m_c: 316.2277660168379
-  b_c: 31622776.60168379
-  total_cost: 6.823254405317265
+  m_c: 1.0
+  b_c: 3162277.6601683795
+  total_cost: 14.894671734111983
 - scenario: train
   seed: 10105
-  m_c: 316.2277660168379
-  b_c: 100000.0
-  total_cost: 0.11665537985486019
+  m_c: 1.0
+  b_c: 100.0
+  total_cost: 0.11771959910657057
 - scenario: train
   seed: 10106
-  m_c: 10.0
-  b_c: 1000.0
-  total_cost: 5.096682471541965
+  m_c: 3.1622776601683795
+  b_c: 100000.0
+  total_cost: 9.21911669145885
 - scenario: train
   seed: 10107
-  m_c: 316.2277660168379
-  b_c: 31622776.60168379
-  total_cost: 10.484727199988598
+  m_c: 3162.2776601683795
+  b_c: 5623413.251903491
+  total_cost: 32.899256019542584
 - scenario: train
   seed: 10108
   m_c: 31.622776601683793
-  b_c: 3162.2776601683795
-  total_cost: 1.799581013601117
+  b_c: 17782.794100389227
+  total_cost: 3.715634010338165
 - scenario: train
   seed: 10109
-  m_c: 10.0
-  b_c: 1778.2794100389228
-  total_cost: 2.287341347467582
+  m_c: 1.0
+  b_c: 56234.13251903491
+  total_cost: 14.291667120974443
 - scenario: train
   seed: 10110
-  m_c: 316.2277660168379
-  b_c: 100000.0
-  total_cost: 0.030159298406918188
+  m_c: 1.0
+  b_c: 100.0
+  total_cost: 0.031232357333824505
 - scenario: train
   seed: 10111
-  m_c: 100.0
+  m_c: 1.0
   b_c: 1778279.410038923
-  total_cost: 0.0892604151088565
+  total_cost: 0.09144285495135722
 - scenario: train
   seed: 10112
-  m_c: 316.2277660168379
-  b_c: 100000000.0
-  total_cost: 13.062015550910925
+  m_c: 3162.2776601683795
+  b_c: 17782794.100389227
+  total_cost: 44.08649498238655
 - scenario: train
   seed: 10113
-  m_c: 316.2277660168379
-  b_c: 10000000.0
-  total_cost: 5.321131677929347
+  m_c: 316.22776601683796
+  b_c: 3162277.6601683795
+  total_cost: 7.747412957350942
 - scenario: train
   seed: 10114
-  m_c: 316.2277660168379
-  b_c: 100000.0
-  total_cost: 0.021006579095306448
+  m_c: 1.0
+  b_c: 100.0
+  total_cost: 0.02110210658698683
 - scenario: train
   seed: 10115
-  m_c: 100000.0
-  b_c: 31622776.60168379
-  total_cost: 5.21106094874383
+  m_c: 1.0
+  b_c: 10000000.0
+  total_cost: 17.244460546202358
 - scenario: train
   seed: 10116
-  m_c: 316.2277660168379
-  b_c: 17782.794100389227
-  total_cost: 4.794498148281608
+  m_c: 1.0
+  b_c: 56234.13251903491
+  total_cost: 7.436788049630147
 - scenario: train
   seed: 10117
-  m_c: 31.622776601683793
-  b_c: 1778.2794100389228
-  total_cost: 0.5081862034607676
+  m_c: 1.0
+  b_c: 17782794.100389227
+  total_cost: 0.861203206750773
 - scenario: train
   seed: 10118
-  m_c: 100.0
-  b_c: 3162.2776601683795
-  total_cost: 4.655828547969624
+  m_c: 1.0
+  b_c: 3162277.6601683795
+  total_cost: 10.973007328383225
 - scenario: train
   seed: 10119
-  m_c: 10.0
-  b_c: 1778.2794100389228
-  total_cost: 3.8537256595011193
+  m_c: 31.622776601683793
+  b_c: 31622.776601683792
+  total_cost: 8.084885685816
 - scenario: train
   seed: 10120
   m_c: 31.622776601683793
-  b_c: 3162.2776601683795
-  total_cost: 0.4029009902669327
+  b_c: 316227.7660168379
+  total_cost: 2.6354860539334055
 - scenario: train
   seed: 10121
-  m_c: 100.0
+  m_c: 1.0
   b_c: 1778279.410038923
-  total_cost: 0.31895564992012837
+  total_cost: 0.3740377697629912
 - scenario: train
   seed: 10122
-  m_c: 10.0
-  b_c: 1000.0
-  total_cost: 8.983210106836333
+  m_c: 31.622776601683793
+  b_c: 316227.7660168379
+  total_cost: 23.117533063377696
 - scenario: train
   seed: 10123
   m_c: 1000.0
   b_c: 1000000.0
-  total_cost: 0.26347825984114287
+  total_cost: 0.3222171087379586
 - scenario: train
   seed: 10124
   m_c: 1.0
-  b_c: 1000.0
-  total_cost: 9.216134045870403
+  b_c: 100000.0
+  total_cost: 114.78736086588445
 - scenario: train
   seed: 10125
   m_c: 100.0
   b_c: 316227.7660168379
-  total_cost: 0.20106421723762552
+  total_cost: 0.2059871657580279
 - scenario: train
   seed: 10126
-  m_c: 316.2277660168379
-  b_c: 10000000.0
-  total_cost: 0.3379587382743574
+  m_c: 1000.0
+  b_c: 5623413.251903491
+  total_cost: 0.44466084051937516
 - scenario: train
   seed: 10127
   m_c: 1000.0
   b_c: 562341.3251903491
-  total_cost: 0.1070223265734837
+  total_cost: 0.10830522148804603
 - scenario: train
   seed: 10128
-  m_c: 100000.0
-  b_c: 31622776.60168379
-  total_cost: 10.626960898939988
+  m_c: 3162.2776601683795
+  b_c: 5623413.251903491
+  total_cost: 27.145099427043696
 - scenario: train
   seed: 10129
-  m_c: 316.2277660168379
-  b_c: 100000.0
-  total_cost: 4.115916536304809
+  m_c: 316.22776601683796
+  b_c: 316227.7660168379
+  total_cost: 8.704909824526725
 - scenario: train
   seed: 10130
-  m_c: 316.2277660168379
+  m_c: 316.22776601683796
   b_c: 316227.7660168379
-  total_cost: 5.793517919884141
+  total_cost: 8.029118174686314
 - scenario: train
   seed: 10131
   m_c: 100000.0
   b_c: 316227.7660168379
-  total_cost: 0.3699835790010661
+  total_cost: 0.375268390450351
 - scenario: train
   seed: 10132
-  m_c: 316.2277660168379
+  m_c: 316.22776601683796
   b_c: 562341.3251903491
-  total_cost: 0.0631728913668272
+  total_cost: 0.06905291490854834
 - scenario: train
   seed: 10133
-  m_c: 10.0
-  b_c: 1778.2794100389228
-  total_cost: 4.145742982275327
+  m_c: 1.0
+  b_c: 56234.13251903491
+  total_cost: 12.018195657115383
 - scenario: train
   seed: 10134
   m_c: 100.0
   b_c: 56234.13251903491
-  total_cost: 0.01900430849878454
+  total_cost: 0.019056793507090882
 - scenario: train
   seed: 10135
-  m_c: 10.0
-  b_c: 1000.0
-  total_cost: 9.121453299082129
+  m_c: 1.0
+  b_c: 1778279.410038923
+  total_cost: 24.81775651801469
 - scenario: train
   seed: 10136
   m_c: 10000.0
   b_c: 10000000.0
-  total_cost: 0.05084852853494385
+  total_cost: 0.05177629995639209
 - scenario: train
   seed: 10137
   m_c: 31622.776601683792
   b_c: 100.0
-  total_cost: 0.4117578840971848
+  total_cost: 0.4194750638462107
 - scenario: train
   seed: 10138
-  m_c: 316.2277660168379
+  m_c: 316.22776601683796
   b_c: 5623413.251903491
-  total_cost: 0.04194683788047896
+  total_cost: 0.04237352642606995
 - scenario: train
   seed: 10139
-  m_c: 316.2277660168379
-  b_c: 562341.3251903491
-  total_cost: 1.0223157013430058
+  m_c: 316.22776601683796
+  b_c: 1000000.0
+  total_cost: 1.1053503288629096
 - scenario: train
   seed: 10140
-  m_c: 10000.0
-  b_c: 5623413.251903491
-  total_cost: 2.7180997480416274
+  m_c: 3162.2776601683795
+  b_c: 1778279.410038923
+  total_cost: 4.279005595603578
 - scenario: train
   seed: 10141
   m_c: 10.0
-  b_c: 1000.0
-  total_cost: 4.787178945882388
+  b_c: 56234.13251903491
+  total_cost: 10.326169273426544
 - scenario: train
   seed: 10142
-  m_c: 10000.0
-  b_c: 31622776.60168379
-  total_cost: 7.311205648787983
+  m_c: 316.22776601683796
+  b_c: 10000000.0
+  total_cost: 12.886585037612381
 - scenario: train
   seed: 10143
   m_c: 10000.0
   b_c: 10000000.0
-  total_cost: 0.1679349650433539
+  total_cost: 0.16969722045502397
 - scenario: train
   seed: 10144
-  m_c: 316.2277660168379
-  b_c: 100000.0
-  total_cost: 0.016167104984501232
+  m_c: 1.0
+  b_c: 100.0
+  total_cost: 0.016214986487692158
 - scenario: train
   seed: 10145
-  m_c: 3.1622776601683795
-  b_c: 562.341325190349
-  total_cost: 7.916265113093277
+  m_c: 31.622776601683793
+  b_c: 316227.7660168379
+  total_cost: 16.78638234475912
 - scenario: train
   seed: 10146
-  m_c: 316.2277660168379
-  b_c: 5623413.251903491
-  total_cost: 7.445461732390737
+  m_c: 316.22776601683796
+  b_c: 1000000.0
+  total_cost: 15.03227197864321
 - scenario: train
   seed: 10147
-  m_c: 316.2277660168379
-  b_c: 17782794.100389227
-  total_cost: 7.748753362896282
+  m_c: 31.622776601683793
+  b_c: 1000000.0
+  total_cost: 21.030314496427515
 - scenario: train
   seed: 10148
-  m_c: 31.622776601683793
-  b_c: 3162.2776601683795
-  total_cost: 5.18267091742606
+  m_c: 100.0
+  b_c: 56234.13251903491
+  total_cost: 17.08568271173452
 - scenario: train
   seed: 10149
-  m_c: 316.2277660168379
-  b_c: 10000000.0
-  total_cost: 3.9292273778124533
+  m_c: 1000.0
+  b_c: 5623413.251903491
+  total_cost: 5.237472481875816
 - scenario: train
   seed: 10150
-  m_c: 3162.2776601683795
-  b_c: 10000000.0
-  total_cost: 1.128854329312958
+  m_c: 316.22776601683796
+  b_c: 1778279.410038923
+  total_cost: 2.7035474348023114
 - scenario: train
   seed: 10151
   m_c: 1000.0
   b_c: 100.0
-  total_cost: 0.06627275613277919
+  total_cost: 0.06650998321635515
 - scenario: train
   seed: 10152
-  m_c: 316.2277660168379
-  b_c: 100000.0
-  total_cost: 0.02662768806576736
+  m_c: 1.0
+  b_c: 100.0
+  total_cost: 0.027116485624370718
 - scenario: train
   seed: 10153
-  m_c: 316.2277660168379
+  m_c: 316.22776601683796
   b_c: 1000000.0
-  total_cost: 5.74865791317765
+  total_cost: 7.635709694387032
 - scenario: train
   seed: 10154
-  m_c: 10.0
-  b_c: 1778.2794100389228
-  total_cost: 8.220386145686126
+  m_c: 31.622776601683793
+  b_c: 56234.13251903491
+  total_cost: 32.94022410319923
 - scenario: train
   seed: 10155
   m_c: 3.1622776601683795
-  b_c: 1778.2794100389228
-  total_cost: 11.109987167044997
+  b_c: 100000.0
+  total_cost: 42.2988463416184
 - scenario: train
   seed: 10156
   m_c: 1000.0
   b_c: 1000000.0
-  total_cost: 0.012521316064271763
+  total_cost: 0.012587730892982764
 - scenario: train
   seed: 10157
   m_c: 10.0
   b_c: 177827.94100389228
-  total_cost: 7.95811896258394
+  total_cost: 13.935646407517215
 - scenario: train
   seed: 10158
-  m_c: 10.0
-  b_c: 1000.0
-  total_cost: 5.927657432282513
-- scenario: train
-  seed: 10159
-  m_c: 316.2277660168379
-  b_c: 100000.0
-  total_cost: 0.017504932844142236
-- scenario: train
-  seed: 10160
   m_c: 100.0
   b_c: 562341.3251903491
-  total_cost: 3.4598551722765576
+  total_cost: 8.278837820939122
+- scenario: train
+  seed: 10159
+  m_c: 1.0
+  b_c: 100.0
+  total_cost: 0.017855986438354263
+- scenario: train
+  seed: 10160
+  m_c: 316.22776601683796
+  b_c: 1000000.0
+  total_cost: 4.079370389043528
 - scenario: train
   seed: 10161
-  m_c: 100000.0
-  b_c: 100000000.0
-  total_cost: 13.804304124966137
+  m_c: 1.0
+  b_c: 17782794.100389227
+  total_cost: 51.619934512273254
 - scenario: train
   seed: 10162
-  m_c: 10.0
-  b_c: 1000.0
-  total_cost: 4.657424462067118
+  m_c: 1.0
+  b_c: 316227.7660168379
+  total_cost: 6.20734978514582
 - scenario: train
   seed: 10163
-  m_c: 10.0
-  b_c: 1778.2794100389228
-  total_cost: 7.9882121275541085
+  m_c: 31.622776601683793
+  b_c: 177827.94100389228
+  total_cost: 29.961142117366098
 - scenario: train
   seed: 10164
-  m_c: 316.2277660168379
+  m_c: 10000.0
   b_c: 100000000.0
-  total_cost: 0.04544058333696009
+  total_cost: 0.05093563856695164
 - scenario: train
   seed: 10165
-  m_c: 316.2277660168379
+  m_c: 3162.2776601683795
   b_c: 31622776.60168379
-  total_cost: 0.08676420850042606
+  total_cost: 0.093744028386085
 - scenario: train
   seed: 10166
-  m_c: 10000.0
-  b_c: 10000000.0
-  total_cost: 10.500113463626375
+  m_c: 316.22776601683796
+  b_c: 1778279.410038923
+  total_cost: 24.30651132198761
 - scenario: train
   seed: 10167
   m_c: 100.0
   b_c: 562341.3251903491
-  total_cost: 3.071617776467569
+  total_cost: 3.6453407176612536
 - scenario: train
   seed: 10168
-  m_c: 10.0
+  m_c: 100.0
   b_c: 100000.0
-  total_cost: 2.4777986387565996
+  total_cost: 2.7775355530735975
 - scenario: train
   seed: 10169
-  m_c: 10.0
-  b_c: 1000.0
-  total_cost: 8.229080472645842
+  m_c: 100.0
+  b_c: 562341.3251903491
+  total_cost: 14.57770350478202
 - scenario: train
   seed: 10170
   m_c: 10.0
-  b_c: 1778.2794100389228
-  total_cost: 5.200258838254577
+  b_c: 100000.0
+  total_cost: 9.226718732250662
 - scenario: train
   seed: 10171
-  m_c: 316.2277660168379
+  m_c: 31622.776601683792
   b_c: 100000000.0
-  total_cost: 0.034906992943436875
+  total_cost: 0.036909512127894076
 - scenario: train
   seed: 10172
-  m_c: 10.0
-  b_c: 1000.0
-  total_cost: 8.76145209959676
+  m_c: 1.0
+  b_c: 562341.3251903491
+  total_cost: 21.543322974859322
 - scenario: train
   seed: 10173
-  m_c: 10.0
-  b_c: 1778.2794100389228
-  total_cost: 3.5496359038751146
+  m_c: 1.0
+  b_c: 1778279.410038923
+  total_cost: 10.774631714515005
 - scenario: train
   seed: 10174
-  m_c: 10.0
-  b_c: 1000.0
-  total_cost: 7.394390356262905
+  m_c: 316.22776601683796
+  b_c: 1000000.0
+  total_cost: 10.622102502287968
 - scenario: train
   seed: 10175
-  m_c: 10.0
-  b_c: 1778.2794100389228
-  total_cost: 10.6249088298903
+  m_c: 1.0
+  b_c: 1000000.0
+  total_cost: 29.122283143119446
 - scenario: train
   seed: 10176
-  m_c: 31.622776601683793
-  b_c: 562341.3251903491
-  total_cost: 0.177942649453922
+  m_c: 1.0
+  b_c: 316227.7660168379
+  total_cost: 0.1932674875532545
 - scenario: train
   seed: 10177
-  m_c: 316.2277660168379
-  b_c: 100000.0
-  total_cost: 0.01480878702697863
+  m_c: 1.0
+  b_c: 100.0
+  total_cost: 0.014840382768226508
 - scenario: train
   seed: 10178
-  m_c: 10.0
-  b_c: 1778.2794100389228
-  total_cost: 6.194535015346475
+  m_c: 1.0
+  b_c: 177827.94100389228
+  total_cost: 21.267057851828646
 - scenario: train
   seed: 10179
-  m_c: 100000.0
-  b_c: 100000000.0
-  total_cost: 13.359755296521161
+  m_c: 10000.0
+  b_c: 17782794.100389227
+  total_cost: 49.36280675799309
 - scenario: train
   seed: 10180
-  m_c: 3.1622776601683795
-  b_c: 562.341325190349
-  total_cost: 5.657447922698899
+  m_c: 1.0
+  b_c: 177827.94100389228
+  total_cost: 15.873950768571921
 - scenario: train
   seed: 10181
-  m_c: 316.2277660168379
-  b_c: 100000.0
-  total_cost: 0.017930295969826125
+  m_c: 1.0
+  b_c: 100.0
+  total_cost: 0.01797516971278853
 - scenario: train
   seed: 10182
   m_c: 31622.776601683792
-  b_c: 100000000.0
-  total_cost: 12.043066405433455
+  b_c: 31622776.60168379
+  total_cost: 38.076070087898735
 - scenario: train
   seed: 10183
   m_c: 31622.776601683792
   b_c: 100000000.0
-  total_cost: 0.2106094889831926
+  total_cost: 0.21934932622968936
 - scenario: train
   seed: 10184
-  m_c: 100.0
-  b_c: 100000.0
-  total_cost: 0.20517420345896778
+  m_c: 31.622776601683793
+  b_c: 177827.94100389228
+  total_cost: 0.21099720232876829
 - scenario: train
   seed: 10185
   m_c: 31.622776601683793
   b_c: 100000.0
-  total_cost: 0.03353603158553613
+  total_cost: 0.03609573453020172
 - scenario: train
   seed: 10186
-  m_c: 316.2277660168379
-  b_c: 100000.0
-  total_cost: 0.12279234134745942
+  m_c: 1.0
+  b_c: 100.0
+  total_cost: 0.13687616626402938
 - scenario: train
   seed: 10187
-  m_c: 10.0
-  b_c: 1778.2794100389228
-  total_cost: 9.74222754952417
+  m_c: 100.0
+  b_c: 1000000.0
+  total_cost: 21.933315461229242
 - scenario: train
   seed: 10188
   m_c: 1000.0
   b_c: 5623413.251903491
-  total_cost: 0.34872475885594734
+  total_cost: 0.40471722386565384
 - scenario: train
   seed: 10189
-  m_c: 10.0
-  b_c: 1778.2794100389228
-  total_cost: 7.517953092479877
+  m_c: 316.22776601683796
+  b_c: 100000.0
+  total_cost: 17.07407161413906
 - scenario: train
   seed: 10190
-  m_c: 31.622776601683793
-  b_c: 5623.413251903491
-  total_cost: 9.115548011159989
+  m_c: 1.0
+  b_c: 562341.3251903491
+  total_cost: 87.78352699742686
 - scenario: train
   seed: 10191
-  m_c: 10.0
-  b_c: 1000.0
-  total_cost: 3.600168839552298
+  m_c: 3.1622776601683795
+  b_c: 56234.13251903491
+  total_cost: 11.516006228047
 - scenario: train
   seed: 10192
-  m_c: 10.0
-  b_c: 177827.94100389228
-  total_cost: 2.4364076173453366
+  m_c: 1.0
+  b_c: 316227.7660168379
+  total_cost: 3.311871602751054
 - scenario: train
   seed: 10193
-  m_c: 31.622776601683793
-  b_c: 177827.94100389228
-  total_cost: 3.328243527210345
+  m_c: 1.0
+  b_c: 316227.7660168379
+  total_cost: 4.029012660604471
 - scenario: train
   seed: 10194
-  m_c: 10.0
+  m_c: 1.0
   b_c: 177827.94100389228
-  total_cost: 1.4678551471292007
+  total_cost: 1.9462277179678105
 - scenario: train
   seed: 10195
   m_c: 3162.2776601683795
-  b_c: 3162277.660168379
-  total_cost: 0.07996407524003694
+  b_c: 3162277.6601683795
+  total_cost: 0.08147966744590952
 - scenario: train
   seed: 10196
   m_c: 10.0
   b_c: 316227.7660168379
-  total_cost: 0.13029642363323848
+  total_cost: 0.14609892198892552
 - scenario: train
   seed: 10197
-  m_c: 31.622776601683793
+  m_c: 10.0
   b_c: 177827.94100389228
-  total_cost: 1.0650558296705288
+  total_cost: 1.4192410284356243
 - scenario: train
   seed: 10198
-  m_c: 316.2277660168379
-  b_c: 100000.0
-  total_cost: 0.02653333494780892
+  m_c: 1.0
+  b_c: 100.0
+  total_cost: 0.028131256764458365
 - scenario: train
   seed: 10199
-  m_c: 3.1622776601683795
-  b_c: 31622.776601683792
-  total_cost: 0.9670114529100263
+  m_c: 1.0
+  b_c: 562341.3251903491
+  total_cost: 15.376117670055141
 - scenario: train
   seed: 10200
   m_c: 100.0
   b_c: 1000000.0
-  total_cost: 0.09305736364961567
+  total_cost: 0.10307686007486178
 - scenario: train
   seed: 10201
   m_c: 31.622776601683793
   b_c: 177827.94100389228
-  total_cost: 0.8070352126968352
+  total_cost: 0.8463143092188906
 - scenario: train
   seed: 10202
-  m_c: 31.622776601683793
-  b_c: 3162.2776601683795
-  total_cost: 5.9195668909602865
+  m_c: 1.0
+  b_c: 177827.94100389228
+  total_cost: 11.005070815829319
 - scenario: train
   seed: 10203
-  m_c: 316.2277660168379
-  b_c: 100000.0
-  total_cost: 0.10279725624767806
+  m_c: 1.0
+  b_c: 100.0
+  total_cost: 0.1070196296186129
 - scenario: train
   seed: 10204
-  m_c: 10.0
-  b_c: 177827.94100389228
-  total_cost: 2.8228829638328747
+  m_c: 1.0
+  b_c: 316227.7660168379
+  total_cost: 3.256116713872665
 - scenario: train
   seed: 10205
-  m_c: 10.0
-  b_c: 1778.2794100389228
-  total_cost: 5.845179325171547
+  m_c: 1.0
+  b_c: 56234.13251903491
+  total_cost: 20.76822968407932
 - scenario: train
   seed: 10206
-  m_c: 10.0
-  b_c: 1778.2794100389228
-  total_cost: 9.01384174460106
+  m_c: 100.0
+  b_c: 1000000.0
+  total_cost: 19.430794700486477
 - scenario: train
   seed: 10207
-  m_c: 316.2277660168379
-  b_c: 31622776.60168379
-  total_cost: 13.398685719406568
+  m_c: 1.0
+  b_c: 3162277.6601683795
+  total_cost: 31.53054968527949
 - scenario: train
   seed: 10208
-  m_c: 3.1622776601683795
-  b_c: 562.341325190349
-  total_cost: 6.041728469123
+  m_c: 1.0
+  b_c: 100000.0
+  total_cost: 13.956256783965436
 - scenario: train
   seed: 10209
-  m_c: 3.1622776601683795
-  b_c: 316.2277660168379
-  total_cost: 6.466324730187531
+  m_c: 10.0
+  b_c: 316227.7660168379
+  total_cost: 35.87799761751947
 - scenario: train
   seed: 10210
-  m_c: 31622.776601683792
-  b_c: 100000000.0
-  total_cost: 13.891662336402906
-- scenario: train
-  seed: 10211
-  m_c: 100.0
-  b_c: 100000.0
-  total_cost: 4.985295271936791
-- scenario: train
-  seed: 10212
   m_c: 3162.2776601683795
   b_c: 17782794.100389227
-  total_cost: 10.721570622350644
+  total_cost: 51.59228563137808
+- scenario: train
+  seed: 10211
+  m_c: 10.0
+  b_c: 177827.94100389228
+  total_cost: 8.7292587872743
+- scenario: train
+  seed: 10212
+  m_c: 1000.0
+  b_c: 3162277.6601683795
+  total_cost: 28.912782864089323
 - scenario: train
   seed: 10213
   m_c: 10.0
-  b_c: 1778.2794100389228
-  total_cost: 0.38590331157754126
+  b_c: 100000.0
+  total_cost: 2.8785052196773715
 - scenario: train
   seed: 10214
   m_c: 100.0
   b_c: 177827.94100389228
-  total_cost: 0.35061289642677584
+  total_cost: 0.36498564098256137
 - scenario: train
   seed: 10215
   m_c: 100.0
   b_c: 562341.3251903491
-  total_cost: 0.2652545388805622
+  total_cost: 0.2880541145321901
 - scenario: train
   seed: 10216
-  m_c: 10.0
-  b_c: 1778.2794100389228
-  total_cost: 8.716989934881816
+  m_c: 100.0
+  b_c: 17782.794100389227
+  total_cost: 23.041030879150732
 - scenario: train
   seed: 10217
-  m_c: 316.2277660168379
+  m_c: 316.22776601683796
   b_c: 316227.7660168379
-  total_cost: 0.4606557316055736
+  total_cost: 0.47918694743261764
 - scenario: train
   seed: 10218
   m_c: 31.622776601683793
   b_c: 562341.3251903491
-  total_cost: 0.5229445830640655
+  total_cost: 0.546445000957903
 - scenario: train
   seed: 10219
   m_c: 31.622776601683793
   b_c: 177827.94100389228
-  total_cost: 2.5446621676431986
+  total_cost: 2.85685738070332
 - scenario: train
   seed: 10220
   m_c: 3.1622776601683795
-  b_c: 562.341325190349
-  total_cost: 5.334890085707853
+  b_c: 100000.0
+  total_cost: 11.852632847064104
 - scenario: train
   seed: 10221
-  m_c: 31.622776601683793
-  b_c: 3162.2776601683795
-  total_cost: 3.018683617866676
+  m_c: 100.0
+  b_c: 17782.794100389227
+  total_cost: 6.254152534634014
 - scenario: train
   seed: 10222
-  m_c: 10.0
-  b_c: 1000.0
-  total_cost: 5.387913525935627
+  m_c: 1.0
+  b_c: 177827.94100389228
+  total_cost: 7.611531904378617
 - scenario: train
   seed: 10223
-  m_c: 316.2277660168379
-  b_c: 100000.0
-  total_cost: 0.009929929000111894
+  m_c: 1.0
+  b_c: 100.0
+  total_cost: 0.010010177583248413
 - scenario: train
   seed: 10224
-  m_c: 10.0
-  b_c: 1000.0
-  total_cost: 2.570281763549389
+  m_c: 31.622776601683793
+  b_c: 56234.13251903491
+  total_cost: 3.4237011570202416
 - scenario: train
   seed: 10225
-  m_c: 10.0
-  b_c: 1778.2794100389228
-  total_cost: 12.601594568590524
+  m_c: 3162.2776601683795
+  b_c: 3162277.6601683795
+  total_cost: 32.45445882535551
 - scenario: train
   seed: 10226
-  m_c: 316.2277660168379
-  b_c: 100000.0
-  total_cost: 0.019315762428191226
+  m_c: 1.0
+  b_c: 100.0
+  total_cost: 0.01951369662190311
 - scenario: train
   seed: 10227
   m_c: 10.0
-  b_c: 1778.2794100389228
-  total_cost: 4.922351546763189
+  b_c: 100000.0
+  total_cost: 13.30657617925366
 - scenario: train
   seed: 10228
-  m_c: 316.2277660168379
-  b_c: 56234132.51903491
-  total_cost: 13.215472369902933
+  m_c: 1.0
+  b_c: 5623413.251903491
+  total_cost: 40.71628446046393
 - scenario: train
   seed: 10229
   m_c: 31622.776601683792
   b_c: 17782794.100389227
-  total_cost: 0.11119771866335786
+  total_cost: 0.11272671190997782
 - scenario: train
   seed: 10230
   m_c: 100000.0
   b_c: 17782794.100389227
-  total_cost: 0.02157822903193799
+  total_cost: 0.021622739960765497
 - scenario: train
   seed: 10231
   m_c: 100.0
   b_c: 316227.7660168379
-  total_cost: 1.7995329456256013
+  total_cost: 1.973586911118443
 - scenario: train
   seed: 10232
-  m_c: 316.2277660168379
-  b_c: 17782794.100389227
-  total_cost: 9.951262033222584
+  m_c: 1.0
+  b_c: 5623413.251903491
+  total_cost: 27.928948746221927
 - scenario: train
   seed: 10233
   m_c: 1000.0
-  b_c: 31622.776601683792
-  total_cost: 1.1262859359212114
+  b_c: 31622776.60168379
+  total_cost: 1.944118629832988
 - scenario: train
   seed: 10234
-  m_c: 3.1622776601683795
-  b_c: 1000.0
-  total_cost: 1.974112663494418
+  m_c: 10.0
+  b_c: 177827.94100389228
+  total_cost: 3.6271227336635286
 - scenario: train
   seed: 10235
   m_c: 100.0
-  b_c: 1778279.410038923
-  total_cost: 4.895393802133673
+  b_c: 1000000.0
+  total_cost: 6.233765793938177
 - scenario: train
   seed: 10236
-  m_c: 316.2277660168379
-  b_c: 100000000.0
-  total_cost: 5.047471367016874
+  m_c: 1.0
+  b_c: 10000000.0
+  total_cost: 14.232519681618914
 - scenario: train
   seed: 10237
-  m_c: 316.2277660168379
-  b_c: 10000000.0
-  total_cost: 10.765886806043147
+  m_c: 100.0
+  b_c: 1000000.0
+  total_cost: 23.638458576604886
 - scenario: train
   seed: 10238
   m_c: 31.622776601683793
   b_c: 177827.94100389228
-  total_cost: 0.028349066421787465
+  total_cost: 0.028512812368977597
 - scenario: train
   seed: 10239
   m_c: 3162.2776601683795
   b_c: 10000000.0
-  total_cost: 0.2732631020417562
+  total_cost: 0.27750316484262877
 - scenario: train
   seed: 10240
-  m_c: 31.622776601683793
+  m_c: 1.0
   b_c: 316227.7660168379
-  total_cost: 0.3409899247645781
+  total_cost: 0.41389930316559786
 - scenario: train
   seed: 10241
-  m_c: 31.622776601683793
-  b_c: 562341.3251903491
-  total_cost: 3.1127376463417513
+  m_c: 10.0
+  b_c: 316227.7660168379
+  total_cost: 4.329059708875436
 - scenario: train
   seed: 10242
   m_c: 100000.0
   b_c: 10000000.0
-  total_cost: 0.01483109299952234
+  total_cost: 0.01491622095753472
 - scenario: train
   seed: 10243
-  m_c: 316.2277660168379
+  m_c: 3162.2776601683795
   b_c: 31622776.60168379
-  total_cost: 0.10310551636565511
+  total_cost: 0.1044059059775712
 - scenario: train
   seed: 10244
   m_c: 1000.0
-  b_c: 316227.7660168379
-  total_cost: 0.015905562174696117
+  b_c: 3162277.6601683795
+  total_cost: 0.01644836377511224
 - scenario: train
   seed: 10245
   m_c: 31622.776601683792
   b_c: 17782794.100389227
-  total_cost: 0.02519621001281978
+  total_cost: 0.026522977552233765
 - scenario: train
   seed: 10246
   m_c: 100.0
-  b_c: 56234.13251903491
-  total_cost: 1.2982549810271402
+  b_c: 100000.0
+  total_cost: 1.6894562538976337
 - scenario: train
   seed: 10247
-  m_c: 316.2277660168379
+  m_c: 316.22776601683796
   b_c: 100000.0
-  total_cost: 1.439399508107638
+  total_cost: 1.4973358032842878
 - scenario: train
   seed: 10248
-  m_c: 31.622776601683793
-  b_c: 316227.7660168379
-  total_cost: 0.3745571173008526
+  m_c: 100.0
+  b_c: 562341.3251903491
+  total_cost: 0.38519979610516075
 - scenario: train
   seed: 10249
-  m_c: 316.2277660168379
-  b_c: 100000.0
-  total_cost: 0.019270272467914507
+  m_c: 1.0
+  b_c: 100.0
+  total_cost: 0.019606204828969534
 - scenario: train
   seed: 10250
-  m_c: 1000.0
-  b_c: 5623413.251903491
-  total_cost: 1.3318768431657113
+  m_c: 1.0
+  b_c: 1778279.410038923
+  total_cost: 2.275624981248049
 - scenario: train
   seed: 10251
-  m_c: 3.1622776601683795
-  b_c: 562.341325190349
-  total_cost: 3.587802619640613
+  m_c: 31.622776601683793
+  b_c: 177827.94100389228
+  total_cost: 6.66821262070512
 - scenario: train
   seed: 10252
   m_c: 31622.776601683792
   b_c: 3162.2776601683795
-  total_cost: 0.3152246020471354
+  total_cost: 0.3218114763603886
 - scenario: train
   seed: 10253
-  m_c: 316.2277660168379
-  b_c: 17782.794100389227
-  total_cost: 0.31762895668512664
+  m_c: 31.622776601683793
+  b_c: 1000000.0
+  total_cost: 3.10880179164992
 - scenario: train
   seed: 10254
   m_c: 1000.0
   b_c: 316227.7660168379
-  total_cost: 5.310624686733444
+  total_cost: 6.62877007764613
 - scenario: train
   seed: 10255
-  m_c: 316.2277660168379
-  b_c: 100000.0
-  total_cost: 0.06729936622710644
+  m_c: 1.0
+  b_c: 100.0
+  total_cost: 0.06804260143834988
 - scenario: train
   seed: 10256
-  m_c: 10000.0
-  b_c: 10000000.0
-  total_cost: 6.344191833110995
+  m_c: 1.0
+  b_c: 1778279.410038923
+  total_cost: 13.39860408546768
 - scenario: train
   seed: 10257
-  m_c: 3.1622776601683795
-  b_c: 1778.2794100389228
-  total_cost: 9.636770635014265
+  m_c: 316.22776601683796
+  b_c: 316227.7660168379
+  total_cost: 28.725953671363033
 - scenario: train
   seed: 10258
-  m_c: 31.622776601683793
-  b_c: 562341.3251903491
-  total_cost: 1.8632184315251428
+  m_c: 316.22776601683796
+  b_c: 1000000.0
+  total_cost: 2.220302055761415
 - scenario: train
   seed: 10259
-  m_c: 1.0
-  b_c: 562.341325190349
-  total_cost: 7.633335284616653
+  m_c: 10.0
+  b_c: 56234.13251903491
+  total_cost: 20.509818999818506
 - scenario: train
   seed: 10260
-  m_c: 31622.776601683792
-  b_c: 31622776.60168379
-  total_cost: 15.075453603782481
+  m_c: 10000.0
+  b_c: 3162277.6601683795
+  total_cost: 43.87525106454486
 - scenario: train
   seed: 10261
-  m_c: 3.1622776601683795
-  b_c: 562.341325190349
-  total_cost: 3.340350159869317
+  m_c: 100.0
+  b_c: 562341.3251903491
+  total_cost: 5.3083857269363355
 - scenario: train
   seed: 10262
   m_c: 100.0
   b_c: 316227.7660168379
-  total_cost: 0.3970419388642616
+  total_cost: 0.42266971263619796
 - scenario: train
   seed: 10263
-  m_c: 316.2277660168379
-  b_c: 100000.0
-  total_cost: 0.008700857160115465
+  m_c: 1.0
+  b_c: 100.0
+  total_cost: 0.008719610933027392
 - scenario: train
   seed: 10264
   m_c: 10.0
-  b_c: 1000.0
-  total_cost: 10.060055512593602
+  b_c: 316227.7660168379
+  total_cost: 15.293912324738779
 - scenario: train
   seed: 10265
-  m_c: 316.2277660168379
+  m_c: 10000.0
   b_c: 31622776.60168379
-  total_cost: 0.012630220855388417
+  total_cost: 0.012732643946129146
 - scenario: train
   seed: 10266
   m_c: 1.0
-  b_c: 1778.2794100389228
-  total_cost: 2.5511721286998283
+  b_c: 100000.0
+  total_cost: 9.111817596106194
 - scenario: train
   seed: 10267
   m_c: 100.0
   b_c: 100000.0
-  total_cost: 0.09469695555135821
+  total_cost: 0.09650905540287233
 - scenario: train
   seed: 10268
-  m_c: 100000.0
-  b_c: 31622776.60168379
-  total_cost: 12.731746449908742
+  m_c: 1000.0
+  b_c: 5623413.251903491
+  total_cost: 36.77631282462551
 - scenario: train
   seed: 10269
-  m_c: 10.0
-  b_c: 1778.2794100389228
-  total_cost: 11.840910927365915
+  m_c: 1.0
+  b_c: 177827.94100389228
+  total_cost: 105.00982980639596
 - scenario: train
   seed: 10270
   m_c: 10000.0
-  b_c: 3162277.660168379
-  total_cost: 0.3591856962469615
+  b_c: 3162277.6601683795
+  total_cost: 0.37007736381822587
 - scenario: train
   seed: 10271
-  m_c: 316.2277660168379
-  b_c: 100000000.0
-  total_cost: 13.336941446698724
+  m_c: 1.0
+  b_c: 10000000.0
+  total_cost: 44.65857147030931
 - scenario: train
   seed: 10272
-  m_c: 316.2277660168379
-  b_c: 17782794.100389227
-  total_cost: 1.2780380964919205
+  m_c: 1.0
+  b_c: 3162277.6601683795
+  total_cost: 2.9779496892199058
 - scenario: train
   seed: 10273
-  m_c: 10.0
-  b_c: 1778.2794100389228
-  total_cost: 5.268927564356408
+  m_c: 1.0
+  b_c: 562341.3251903491
+  total_cost: 11.729308348898678
 - scenario: train
   seed: 10274
-  m_c: 316.2277660168379
-  b_c: 31622776.60168379
-  total_cost: 0.008182079320322692
+  m_c: 100000.0
+  b_c: 17782794.100389227
+  total_cost: 0.008180883735777647
 - scenario: train
   seed: 10275
-  m_c: 316.2277660168379
+  m_c: 316.22776601683796
   b_c: 1778279.410038923
-  total_cost: 0.016055800474958193
+  total_cost: 0.016091310189388607
 - scenario: train
   seed: 10276
-  m_c: 316.2277660168379
-  b_c: 56234132.51903491
-  total_cost: 6.649988771655277
+  m_c: 1.0
+  b_c: 5623413.251903491
+  total_cost: 19.630065374931057
 - scenario: train
   seed: 10277
   m_c: 10000.0
-  b_c: 3162277.660168379
-  total_cost: 0.9105072571519182
+  b_c: 3162277.6601683795
+  total_cost: 0.9831799940012868
 - scenario: train
   seed: 10278
-  m_c: 316.2277660168379
-  b_c: 100000.0
-  total_cost: 0.03467901178981842
+  m_c: 1.0
+  b_c: 100.0
+  total_cost: 0.03483964270099522
 - scenario: train
   seed: 10279
-  m_c: 316.2277660168379
-  b_c: 3162277.660168379
-  total_cost: 0.5285667907536381
+  m_c: 100.0
+  b_c: 3162277.6601683795
+  total_cost: 0.7739621167081945
 - scenario: train
   seed: 10280
-  m_c: 3.1622776601683795
-  b_c: 562.341325190349
-  total_cost: 7.830184248986072
+  m_c: 31.622776601683793
+  b_c: 56234.13251903491
+  total_cost: 23.006612424597108
 - scenario: train
   seed: 10281
-  m_c: 10.0
-  b_c: 3162.2776601683795
-  total_cost: 0.8907029083365797
+  m_c: 1.0
+  b_c: 1778279.410038923
+  total_cost: 4.538108972905989
 - scenario: train
   seed: 10282
   m_c: 3162.2776601683795
   b_c: 1778279.410038923
-  total_cost: 0.11557316028149935
+  total_cost: 0.15791594721354715
 - scenario: train
   seed: 10283
-  m_c: 316.2277660168379
-  b_c: 100000.0
-  total_cost: 0.03704565508312075
+  m_c: 1.0
+  b_c: 100.0
+  total_cost: 0.03986137800654428
 - scenario: train
   seed: 10284
-  m_c: 1000.0
-  b_c: 3162277.660168379
-  total_cost: 0.11118881443142485
+  m_c: 10000.0
+  b_c: 3162277.6601683795
+  total_cost: 0.11793158062048488
 - scenario: train
   seed: 10285
   m_c: 1000.0
   b_c: 562341.3251903491
-  total_cost: 0.613534752016141
+  total_cost: 0.6261570036520202
 - scenario: train
   seed: 10286
-  m_c: 10.0
-  b_c: 177827.94100389228
-  total_cost: 1.9810583964573705
+  m_c: 31.622776601683793
+  b_c: 316227.7660168379
+  total_cost: 2.4819236046286206
 - scenario: train
   seed: 10287
   m_c: 100.0
   b_c: 562341.3251903491
-  total_cost: 2.9635513556414486
+  total_cost: 3.309133863507232
 - scenario: train
   seed: 10288
-  m_c: 316.2277660168379
-  b_c: 3162277.660168379
-  total_cost: 0.028205838335008088
+  m_c: 100000.0
+  b_c: 5623413.251903491
+  total_cost: 0.028607142508507776
 - scenario: train
   seed: 10289
-  m_c: 316.2277660168379
-  b_c: 100000.0
-  total_cost: 0.013682303688641229
+  m_c: 1.0
+  b_c: 100.0
+  total_cost: 0.01374153448470105
 - scenario: train
   seed: 10290
-  m_c: 316.2277660168379
-  b_c: 100000.0
-  total_cost: 0.09768576434640251
+  m_c: 1.0
+  b_c: 100.0
+  total_cost: 0.11074628471690871
 - scenario: train
   seed: 10291
-  m_c: 10.0
-  b_c: 1778.2794100389228
-  total_cost: 7.317906982072575
+  m_c: 1.0
+  b_c: 100000.0
+  total_cost: 18.45204246833196
 - scenario: train
   seed: 10292
-  m_c: 100.0
+  m_c: 1.0
   b_c: 316227.7660168379
-  total_cost: 1.1325969372300706
+  total_cost: 1.3621329349654745
 - scenario: train
   seed: 10293
-  m_c: 316.2277660168379
-  b_c: 177827.94100389228
-  total_cost: 7.403408607750057
+  m_c: 100.0
+  b_c: 562341.3251903491
+  total_cost: 12.067521586327286
 - scenario: train
   seed: 10294
-  m_c: 10.0
-  b_c: 3162.2776601683795
-  total_cost: 8.817468446300687
+  m_c: 3.1622776601683795
+  b_c: 100000.0
+  total_cost: 24.236059694241792
 - scenario: train
   seed: 10295
-  m_c: 10.0
-  b_c: 3162.2776601683795
-  total_cost: 12.677135040258744
+  m_c: 1.0
+  b_c: 316227.7660168379
+  total_cost: 319.34352285826117
 - scenario: train
   seed: 10296
-  m_c: 31.622776601683793
+  m_c: 1.0
   b_c: 316227.7660168379
-  total_cost: 0.04302178463332319
+  total_cost: 0.04399102723035071
 - scenario: train
   seed: 10297
   m_c: 100.0
-  b_c: 562341.3251903491
-  total_cost: 3.678986617430708
+  b_c: 316227.7660168379
+  total_cost: 4.623881627540861
 - scenario: train
   seed: 10298
-  m_c: 10.0
-  b_c: 1778.2794100389228
-  total_cost: 5.725695871997394
+  m_c: 3.1622776601683795
+  b_c: 56234.13251903491
+  total_cost: 15.05464447985653
 - scenario: train
   seed: 10299
-  m_c: 3162.2776601683795
-  b_c: 3162277.660168379
-  total_cost: 1.5255645730458105
+  m_c: 1000.0
+  b_c: 1778279.410038923
+  total_cost: 1.7238057642739497
 - scenario: train
   seed: 10300
-  m_c: 3.1622776601683795
-  b_c: 316.2277660168379
-  total_cost: 6.178792680167577
+  m_c: 1.0
+  b_c: 100000.0
+  total_cost: 24.595596123179096
 - scenario: train
   seed: 10301
-  m_c: 10.0
-  b_c: 1778.2794100389228
-  total_cost: 5.252641761232514
+  m_c: 3.1622776601683795
+  b_c: 31622.776601683792
+  total_cost: 21.283324416411656
 - scenario: train
   seed: 10302
-  m_c: 31622.776601683792
-  b_c: 100000000.0
-  total_cost: 9.955010331720093
+  m_c: 100000.0
+  b_c: 10000000.0
+  total_cost: 31.64268744539171
 - scenario: train
   seed: 10303
   m_c: 10.0
-  b_c: 1778.2794100389228
-  total_cost: 6.537924334909111
+  b_c: 177827.94100389228
+  total_cost: 31.009758961888554
 - scenario: train
   seed: 10304
-  m_c: 10.0
+  m_c: 31.622776601683793
   b_c: 177827.94100389228
-  total_cost: 3.103236657035222
+  total_cost: 3.639971631839388
 - scenario: train
   seed: 10305
-  m_c: 316.2277660168379
-  b_c: 3162277.660168379
-  total_cost: 0.2623553195912467
+  m_c: 316.22776601683796
+  b_c: 1778279.410038923
+  total_cost: 0.27767208828009865
 - scenario: train
   seed: 10306
   m_c: 10.0
-  b_c: 1778.2794100389228
-  total_cost: 1.9501371648919212
+  b_c: 100000.0
+  total_cost: 3.575885853005624
 - scenario: train
   seed: 10307
-  m_c: 31.622776601683793
+  m_c: 1.0
   b_c: 316227.7660168379
-  total_cost: 0.11791248506641953
+  total_cost: 0.13222844119422436
 - scenario: train
   seed: 10308
-  m_c: 316.2277660168379
-  b_c: 31622776.60168379
-  total_cost: 0.0348949737776556
+  m_c: 31622.776601683792
+  b_c: 17782794.100389227
+  total_cost: 0.039152976994117274
 - scenario: train
   seed: 10309
-  m_c: 10.0
-  b_c: 1778.2794100389228
-  total_cost: 5.46089292179414
+  m_c: 1.0
+  b_c: 316227.7660168379
+  total_cost: 7.6246647159042675
 - scenario: train
   seed: 10310
-  m_c: 10.0
-  b_c: 1778.2794100389228
-  total_cost: 6.515294079775325
+  m_c: 1.0
+  b_c: 56234.13251903491
+  total_cost: 19.356590360730067
 - scenario: train
   seed: 10311
-  m_c: 316.2277660168379
-  b_c: 100000.0
-  total_cost: 0.009385990667310192
+  m_c: 1.0
+  b_c: 100.0
+  total_cost: 0.009403062722843537
 - scenario: train
   seed: 10312
-  m_c: 316.2277660168379
+  m_c: 316.22776601683796
   b_c: 1778279.410038923
-  total_cost: 0.05411990882345958
+  total_cost: 0.05462874021753707
 - scenario: train
   seed: 10313
-  m_c: 316.2277660168379
-  b_c: 100000.0
-  total_cost: 0.07899357832596947
+  m_c: 1.0
+  b_c: 100.0
+  total_cost: 0.11871495191962682
 - scenario: train
   seed: 10314
-  m_c: 10.0
-  b_c: 56234.13251903491
-  total_cost: 2.5317055964395476
+  m_c: 1.0
+  b_c: 100000.0
+  total_cost: 3.067889520913889
 - scenario: train
   seed: 10315
-  m_c: 10.0
-  b_c: 1778.2794100389228
-  total_cost: 7.378361786290263
+  m_c: 31.622776601683793
+  b_c: 177827.94100389228
+  total_cost: 29.484441608491124
 - scenario: train
   seed: 10316
-  m_c: 10.0
-  b_c: 1778.2794100389228
-  total_cost: 7.454311367058873
+  m_c: 1.0
+  b_c: 56234.13251903491
+  total_cost: 25.983469782795687
 - scenario: train
   seed: 10317
-  m_c: 100.0
-  b_c: 562341.3251903491
-  total_cost: 0.3051035724570794
+  m_c: 1.0
+  b_c: 177827.94100389228
+  total_cost: 0.4320719007028407
 - scenario: train
   seed: 10318
-  m_c: 316.2277660168379
-  b_c: 100000.0
-  total_cost: 5.1368020905627585
+  m_c: 316.22776601683796
+  b_c: 177827.94100389228
+  total_cost: 6.741063969571597
 - scenario: train
   seed: 10319
-  m_c: 10.0
-  b_c: 1778.2794100389228
-  total_cost: 9.397270014480705
+  m_c: 100.0
+  b_c: 100000.0
+  total_cost: 29.97325101494517
 - scenario: train
   seed: 10320
-  m_c: 1000.0
-  b_c: 31622.776601683792
-  total_cost: 1.8971276562092154
+  m_c: 1.0
+  b_c: 17782794.100389227
+  total_cost: 3.693234994188597
 - scenario: train
   seed: 10321
-  m_c: 31622.776601683792
-  b_c: 100000000.0
-  total_cost: 11.682530282085889
+  m_c: 3162.2776601683795
+  b_c: 56234132.51903491
+  total_cost: 45.26524100925741
 - scenario: train
   seed: 10322
-  m_c: 31622.776601683792
-  b_c: 31622776.60168379
-  total_cost: 14.897783684879382
+  m_c: 100000.0
+  b_c: 3162277.6601683795
+  total_cost: 50.06976723854015
 - scenario: train
   seed: 10323
   m_c: 100000.0
   b_c: 100000000.0
-  total_cost: 0.0638802526889911
+  total_cost: 0.06440181025870062
 - scenario: train
   seed: 10324
   m_c: 100000.0
   b_c: 100000000.0
-  total_cost: 0.05752955686553083
+  total_cost: 0.0579948879744767
 - scenario: train
   seed: 10325
-  m_c: 316.2277660168379
-  b_c: 100000.0
-  total_cost: 0.03657766543810656
+  m_c: 1.0
+  b_c: 100.0
+  total_cost: 0.03673633621474012
 - scenario: train
   seed: 10326
-  m_c: 10.0
-  b_c: 1000.0
-  total_cost: 7.970358166262549
+  m_c: 316.22776601683796
+  b_c: 1778279.410038923
+  total_cost: 12.550715808612216
 - scenario: train
   seed: 10327
-  m_c: 10000.0
-  b_c: 31622776.60168379
-  total_cost: 10.822696816764685
+  m_c: 1000.0
+  b_c: 5623413.251903491
+  total_cost: 27.578769498474863
 - scenario: train
   seed: 10328
-  m_c: 10.0
-  b_c: 1000.0
-  total_cost: 7.468282539271512
+  m_c: 1.0
+  b_c: 562341.3251903491
+  total_cost: 19.42489376583473
 - scenario: train
   seed: 10329
-  m_c: 316.2277660168379
-  b_c: 1000000.0
-  total_cost: 2.050502405826439
+  m_c: 100.0
+  b_c: 562341.3251903491
+  total_cost: 2.4840505410843936
 - scenario: train
   seed: 10330
-  m_c: 316.2277660168379
-  b_c: 56234132.51903491
-  total_cost: 8.5360381791519
+  m_c: 1000.0
+  b_c: 5623413.251903491
+  total_cost: 26.418306090524588
 - scenario: train
   seed: 10331
-  m_c: 316.2277660168379
+  m_c: 316.22776601683796
   b_c: 562341.3251903491
-  total_cost: 0.06645927322167502
+  total_cost: 0.06692102461260167
 - scenario: train
   seed: 10332
-  m_c: 316.2277660168379
-  b_c: 56234132.51903491
-  total_cost: 0.053986456501006024
+  m_c: 1.0
+  b_c: 100000000.0
+  total_cost: 0.06562113658506419
 - scenario: train
   seed: 10333
   m_c: 10000.0
   b_c: 1000000.0
-  total_cost: 0.08113862086426832
+  total_cost: 0.08871209948373718
 - scenario: train
   seed: 10334
-  m_c: 316.2277660168379
+  m_c: 316.22776601683796
   b_c: 1000000.0
-  total_cost: 3.307694956482315
+  total_cost: 4.351514561513898
 - scenario: train
   seed: 10335
-  m_c: 316.2277660168379
-  b_c: 17782794.100389227
-  total_cost: 14.741819850381596
+  m_c: 100.0
+  b_c: 1778279.410038923
+  total_cost: 40.72619987866278
 - scenario: train
   seed: 10336
   m_c: 10.0
-  b_c: 1778.2794100389228
-  total_cost: 7.948298262492954
+  b_c: 31622.776601683792
+  total_cost: 37.42633567771148
 - scenario: train
   seed: 10337
-  m_c: 10.0
-  b_c: 1000.0
-  total_cost: 4.4330076732739965
+  m_c: 100000.0
+  b_c: 3162277.6601683795
+  total_cost: 12.085875354327369
 - scenario: train
   seed: 10338
   m_c: 1000.0
   b_c: 562341.3251903491
-  total_cost: 0.47247580397355027
+  total_cost: 0.48629517101341
 - scenario: train
   seed: 10339
   m_c: 31.622776601683793
   b_c: 316227.7660168379
-  total_cost: 1.0601659928576106
+  total_cost: 1.1604044795768629
 - scenario: train
   seed: 10340
-  m_c: 10000.0
-  b_c: 56234132.51903491
-  total_cost: 15.434329153681595
+  m_c: 1000.0
+  b_c: 5623413.251903491
+  total_cost: 49.27998378348354
 - scenario: train
   seed: 10341
   m_c: 3162.2776601683795
-  b_c: 3162277.660168379
-  total_cost: 0.6781947374564209
+  b_c: 3162277.6601683795
+  total_cost: 0.7011185560332139
 - scenario: train
   seed: 10342
   m_c: 3162.2776601683795
   b_c: 1000000.0
-  total_cost: 0.015157073810780792
+  total_cost: 0.01547218663038669
 - scenario: train
   seed: 10343
-  m_c: 10.0
-  b_c: 1778.2794100389228
-  total_cost: 5.10787830169414
+  m_c: 1.0
+  b_c: 100000.0
+  total_cost: 8.488708015561564
 - scenario: train
   seed: 10344
-  m_c: 10.0
-  b_c: 1000.0
-  total_cost: 3.5692513217804565
+  m_c: 31.622776601683793
+  b_c: 177827.94100389228
+  total_cost: 4.436490815024896
 - scenario: train
   seed: 10345
-  m_c: 100.0
-  b_c: 1778279.410038923
-  total_cost: 6.000719441088182
+  m_c: 31.622776601683793
+  b_c: 562341.3251903491
+  total_cost: 8.954282357183406
 - scenario: train
   seed: 10346
-  m_c: 316.2277660168379
-  b_c: 56234132.51903491
-  total_cost: 14.448895013790047
+  m_c: 1000.0
+  b_c: 5623413.251903491
+  total_cost: 42.831347351091274
 - scenario: train
   seed: 10347
-  m_c: 316.2277660168379
-  b_c: 10000000.0
-  total_cost: 12.496054641942177
+  m_c: 100.0
+  b_c: 1000000.0
+  total_cost: 24.364223773412583
 - scenario: train
   seed: 10348
-  m_c: 3.1622776601683795
-  b_c: 562.341325190349
-  total_cost: 7.626431121867611
+  m_c: 31.622776601683793
+  b_c: 562341.3251903491
+  total_cost: 12.096779718351897
 - scenario: train
   seed: 10349
-  m_c: 316.2277660168379
+  m_c: 3162.2776601683795
   b_c: 56234132.51903491
-  total_cost: 0.25631146472337174
+  total_cost: 0.39126044182935266
 - scenario: train
   seed: 10350
-  m_c: 10.0
-  b_c: 1778.2794100389228
-  total_cost: 11.665304428969277
+  m_c: 1.0
+  b_c: 177827.94100389228
+  total_cost: 64.76845329057859
 - scenario: train
   seed: 10351
   m_c: 100.0
   b_c: 100000.0
-  total_cost: 0.017178201811263685
+  total_cost: 0.017245691424811475
 - scenario: train
   seed: 10352
-  m_c: 316.2277660168379
-  b_c: 100000.0
-  total_cost: 0.05825860812702557
+  m_c: 1.0
+  b_c: 100.0
+  total_cost: 0.06181234718874808
 - scenario: train
   seed: 10353
-  m_c: 100.0
+  m_c: 31.622776601683793
   b_c: 316227.7660168379
-  total_cost: 0.09751938930408573
+  total_cost: 0.10031620081140945
 - scenario: train
   seed: 10354
-  m_c: 10.0
-  b_c: 1000.0
-  total_cost: 6.980693215879854
+  m_c: 316.22776601683796
+  b_c: 1778279.410038923
+  total_cost: 13.199553442566524
 - scenario: train
   seed: 10355
-  m_c: 10000.0
-  b_c: 316227.7660168379
-  total_cost: 4.29748630719631
+  m_c: 1.0
+  b_c: 1000000.0
+  total_cost: 6.290955884280375
 - scenario: train
   seed: 10356
   m_c: 10.0
   b_c: 177827.94100389228
-  total_cost: 2.466824102268327
+  total_cost: 2.8791028266855645
 - scenario: train
   seed: 10357
   m_c: 10.0
-  b_c: 1778.2794100389228
-  total_cost: 6.436074534481255
+  b_c: 177827.94100389228
+  total_cost: 18.641268803463607
 - scenario: train
   seed: 10358
-  m_c: 3.1622776601683795
-  b_c: 1000.0
-  total_cost: 5.647457305948293
+  m_c: 100.0
+  b_c: 316227.7660168379
+  total_cost: 15.43122085879403
 - scenario: train
   seed: 10359
   m_c: 1000.0
   b_c: 1000000.0
-  total_cost: 1.491066945246381
+  total_cost: 1.6734007056988556
 - scenario: train
   seed: 10360
-  m_c: 3.1622776601683795
-  b_c: 316.2277660168379
-  total_cost: 1.1659030913762083
+  m_c: 31.622776601683793
+  b_c: 1000000.0
+  total_cost: 1.6085166541014093
 - scenario: train
   seed: 10361
-  m_c: 10.0
-  b_c: 1778.2794100389228
-  total_cost: 6.908239241876279
+  m_c: 31.622776601683793
+  b_c: 17782.794100389227
+  total_cost: 24.905775085778966
 - scenario: train
   seed: 10362
-  m_c: 10.0
-  b_c: 1000.0
-  total_cost: 5.431299308151209
+  m_c: 100.0
+  b_c: 562341.3251903491
+  total_cost: 10.254194160967886
 - scenario: train
   seed: 10363
-  m_c: 316.2277660168379
-  b_c: 1000000.0
-  total_cost: 2.551929280007694
+  m_c: 1.0
+  b_c: 1778279.410038923
+  total_cost: 3.0708055313717404
 - scenario: train
   seed: 10364
   m_c: 10000.0
   b_c: 17782794.100389227
-  total_cost: 0.2591389057167033
+  total_cost: 0.388491691612506
 - scenario: train
   seed: 10365
   m_c: 1000.0
-  b_c: 5623413.251903491
-  total_cost: 0.37795411797450534
+  b_c: 3162277.6601683795
+  total_cost: 0.4862980661068656
 - scenario: train
   seed: 10366
-  m_c: 316.2277660168379
-  b_c: 100000.0
-  total_cost: 0.008288489021591605
+  m_c: 1.0
+  b_c: 100.0
+  total_cost: 0.008296937365540867
 - scenario: train
   seed: 10367
   m_c: 31622.776601683792
   b_c: 5623413.251903491
-  total_cost: 0.2863662314364773
+  total_cost: 0.31071210490035606
 - scenario: train
   seed: 10368
-  m_c: 3.1622776601683795
-  b_c: 316.2277660168379
-  total_cost: 6.303615149982068
+  m_c: 31.622776601683793
+  b_c: 562341.3251903491
+  total_cost: 9.719060874307717
 - scenario: train
   seed: 10369
-  m_c: 316.2277660168379
-  b_c: 177827.94100389228
-  total_cost: 7.59334814739212
+  m_c: 1000.0
+  b_c: 316227.7660168379
+  total_cost: 12.526845589554577
 - scenario: train
   seed: 10370
   m_c: 100.0
-  b_c: 56234.13251903491
-  total_cost: 5.432415093068034
+  b_c: 100000.0
+  total_cost: 7.3318882483752885
 - scenario: train
   seed: 10371
-  m_c: 316.2277660168379
+  m_c: 316.22776601683796
   b_c: 1000000.0
-  total_cost: 1.4106242444278243
+  total_cost: 1.5760505183137885
 - scenario: train
   seed: 10372
   m_c: 10.0
-  b_c: 100000.0
-  total_cost: 3.821781004206146
+  b_c: 177827.94100389228
+  total_cost: 4.406136117041258
 - scenario: train
   seed: 10373
   m_c: 1000.0
   b_c: 1000000.0
-  total_cost: 0.07149810281803282
+  total_cost: 0.07359291755792705
 - scenario: train
   seed: 10374
-  m_c: 100000.0
-  b_c: 56234132.51903491
-  total_cost: 16.91137701303148
+  m_c: 1.0
+  b_c: 5623413.251903491
+  total_cost: 57.497105210579385
 - scenario: train
   seed: 10375
   m_c: 100000.0
   b_c: 31622776.60168379
-  total_cost: 0.03605313045469756
+  total_cost: 0.03712605308511305
 - scenario: train
   seed: 10376
-  m_c: 316.2277660168379
+  m_c: 1.0
   b_c: 17782794.100389227
-  total_cost: 0.031201597881309086
+  total_cost: 0.03253556257321481
 - scenario: train
   seed: 10377
-  m_c: 10.0
-  b_c: 1778.2794100389228
-  total_cost: 3.9174827449087526
+  m_c: 100.0
+  b_c: 31622.776601683792
+  total_cost: 7.1852458751114305
 - scenario: train
   seed: 10378
-  m_c: 316.2277660168379
-  b_c: 100000.0
-  total_cost: 0.11251722494128709
+  m_c: 1.0
+  b_c: 100.0
+  total_cost: 0.20908340834079764
 - scenario: train
   seed: 10379
   m_c: 31.622776601683793
   b_c: 177827.94100389228
-  total_cost: 0.03828389478541042
+  total_cost: 0.03846093253830373
 - scenario: train
   seed: 10380
   m_c: 1000.0
   b_c: 316227.7660168379
-  total_cost: 4.0087827581801285
+  total_cost: 4.512022350729506
 - scenario: train
   seed: 10381
-  m_c: 10.0
-  b_c: 1778.2794100389228
-  total_cost: 2.92460620640856
+  m_c: 100.0
+  b_c: 100000.0
+  total_cost: 4.026054391157787
 - scenario: train
   seed: 10382
   m_c: 10000.0
   b_c: 31622776.60168379
-  total_cost: 0.09105206797782922
+  total_cost: 0.10136779504268678
 - scenario: train
   seed: 10383
-  m_c: 316.2277660168379
-  b_c: 100000000.0
-  total_cost: 11.723893571773608
+  m_c: 1.0
+  b_c: 17782794.100389227
+  total_cost: 42.625521572334726
 - scenario: train
   seed: 10384
-  m_c: 3162.2776601683795
-  b_c: 5623413.251903491
-  total_cost: 2.5659601794085183
+  m_c: 100.0
+  b_c: 1778279.410038923
+  total_cost: 3.874378767403209
 - scenario: train
   seed: 10385
-  m_c: 1000.0
-  b_c: 56234.13251903491
-  total_cost: 0.3272980133887771
+  m_c: 1.0
+  b_c: 177827.94100389228
+  total_cost: 1.1876278994320737
 - scenario: train
   seed: 10386
-  m_c: 100000.0
-  b_c: 56234132.51903491
-  total_cost: 0.19502464346008913
+  m_c: 31622.776601683792
+  b_c: 10000000.0
+  total_cost: 0.22667786750805954
 - scenario: train
   seed: 10387
-  m_c: 3162.2776601683795
-  b_c: 1778279.410038923
-  total_cost: 2.399191221167001
+  m_c: 1000.0
+  b_c: 1000000.0
+  total_cost: 2.985289498249308
 - scenario: train
   seed: 10388
   m_c: 100000.0
   b_c: 31622776.60168379
-  total_cost: 0.0747352168566013
+  total_cost: 0.07652823500263276
 - scenario: train
   seed: 10389
-  m_c: 10.0
-  b_c: 1778.2794100389228
-  total_cost: 6.436238480140566
+  m_c: 100.0
+  b_c: 17782.794100389227
+  total_cost: 18.19042458091731
 - scenario: train
   seed: 10390
   m_c: 31.622776601683793
   b_c: 177827.94100389228
-  total_cost: 1.97454266072855
+  total_cost: 2.1634358067984314
 - scenario: train
   seed: 10391
-  m_c: 316.2277660168379
+  m_c: 316.22776601683796
   b_c: 316227.7660168379
-  total_cost: 5.627286411732268
+  total_cost: 8.062172549309672
 - scenario: train
   seed: 10392
-  m_c: 3.1622776601683795
-  b_c: 562.341325190349
-  total_cost: 6.178462920989594
+  m_c: 31.622776601683793
+  b_c: 177827.94100389228
+  total_cost: 14.444517017016874
 - scenario: train
   seed: 10393
-  m_c: 316.2277660168379
-  b_c: 100000000.0
-  total_cost: 14.46173359918602
+  m_c: 3162.2776601683795
+  b_c: 10000000.0
+  total_cost: 48.82525550294194
 - scenario: train
   seed: 10394
-  m_c: 316.2277660168379
-  b_c: 17782794.100389227
-  total_cost: 6.541057925092503
+  m_c: 316.22776601683796
+  b_c: 1778279.410038923
+  total_cost: 15.199534598777792
 - scenario: train
   seed: 10395
-  m_c: 316.2277660168379
-  b_c: 100000.0
-  total_cost: 0.04832786936749977
+  m_c: 1.0
+  b_c: 100.0
+  total_cost: 0.05821495928024675
 - scenario: train
   seed: 10396
-  m_c: 316.2277660168379
+  m_c: 316.22776601683796
   b_c: 316227.7660168379
-  total_cost: 0.14647455861560021
+  total_cost: 0.14715043336092518
 - scenario: train
   seed: 10397
-  m_c: 316.2277660168379
-  b_c: 100000.0
-  total_cost: 0.007355059476369049
+  m_c: 1.0
+  b_c: 100.0
+  total_cost: 0.007361438830106483
 - scenario: train
   seed: 10398
   m_c: 10.0
   b_c: 100000.0
-  total_cost: 3.146360653166529
+  total_cost: 3.738622750628491
 - scenario: train
   seed: 10399
-  m_c: 10.0
-  b_c: 1000.0
-  total_cost: 3.844006647239778
+  m_c: 31.622776601683793
+  b_c: 316227.7660168379
+  total_cost: 4.982080637994841
 - scenario: train
   seed: 10400
-  m_c: 31.622776601683793
-  b_c: 5623.413251903491
-  total_cost: 2.761233218715334
+  m_c: 1.0
+  b_c: 31622.776601683792
+  total_cost: 9.389600983087574
 - scenario: train
   seed: 10401
   m_c: 31622.776601683792
   b_c: 10000000.0
-  total_cost: 0.07319197829897041
+  total_cost: 0.07382521358156781
 - scenario: train
   seed: 10402
-  m_c: 316.2277660168379
-  b_c: 1778279.410038923
-  total_cost: 0.3855844477548403
+  m_c: 316.22776601683796
+  b_c: 1000000.0
+  total_cost: 0.5423586839729404
 - scenario: train
   seed: 10403
-  m_c: 1000.0
-  b_c: 3162277.660168379
-  total_cost: 8.21275893522626
+  m_c: 1.0
+  b_c: 1778279.410038923
+  total_cost: 12.476123871471474
 - scenario: train
   seed: 10404
-  m_c: 10.0
-  b_c: 1778.2794100389228
-  total_cost: 4.1003622589739175
+  m_c: 1.0
+  b_c: 100000.0
+  total_cost: 9.30098702020503
 - scenario: train
   seed: 10405
-  m_c: 316.2277660168379
+  m_c: 316.22776601683796
   b_c: 1000000.0
-  total_cost: 0.05489382264040274
+  total_cost: 0.05639313225781169
 - scenario: train
   seed: 10406
-  m_c: 100.0
+  m_c: 1.0
   b_c: 1000000.0
-  total_cost: 4.877263281644003
+  total_cost: 5.63869151464551
 - scenario: train
   seed: 10407
-  m_c: 3.1622776601683795
-  b_c: 562.341325190349
-  total_cost: 3.5287471719389085
+  m_c: 1.0
+  b_c: 1778279.410038923
+  total_cost: 4.657192622828472
 - scenario: train
   seed: 10408
-  m_c: 10.0
-  b_c: 3162.2776601683795
-  total_cost: 5.00793775162527
+  m_c: 31.622776601683793
+  b_c: 56234.13251903491
+  total_cost: 26.129992112279332
 - scenario: train
   seed: 10409
   m_c: 31.622776601683793
   b_c: 100000.0
-  total_cost: 3.556699795600568
+  total_cost: 4.343108665891396
 - scenario: train
   seed: 10410
-  m_c: 10.0
-  b_c: 1778.2794100389228
-  total_cost: 8.119341110671604
+  m_c: 3.1622776601683795
+  b_c: 31622.776601683792
+  total_cost: 33.395963837321624
 - scenario: train
   seed: 10411
-  m_c: 31.622776601683793
+  m_c: 1.0
   b_c: 562341.3251903491
-  total_cost: 0.1512532237813319
+  total_cost: 0.17359428924143125
 - scenario: train
   seed: 10412
   m_c: 3162.2776601683795
   b_c: 1000000.0
-  total_cost: 0.015536668638428099
+  total_cost: 0.015652623006146126
 - scenario: train
   seed: 10413
-  m_c: 316.2277660168379
-  b_c: 100000.0
-  total_cost: 0.031952132954892354
+  m_c: 1.0
+  b_c: 100.0
+  total_cost: 0.03319989917667564
 - scenario: train
   seed: 10414
-  m_c: 100.0
+  m_c: 31.622776601683793
   b_c: 562341.3251903491
-  total_cost: 1.9305295225020631
+  total_cost: 2.097812912010019
 - scenario: train
   seed: 10415
-  m_c: 316.2277660168379
-  b_c: 100000.0
-  total_cost: 0.05541120225574742
+  m_c: 1.0
+  b_c: 100.0
+  total_cost: 0.0564666774762983
 - scenario: train
   seed: 10416
-  m_c: 3.1622776601683795
-  b_c: 1778.2794100389228
-  total_cost: 11.928694915278212
+  m_c: 1.0
+  b_c: 177827.94100389228
+  total_cost: 51.90980806145585
 - scenario: train
   seed: 10417
   m_c: 10.0
-  b_c: 1778.2794100389228
-  total_cost: 6.748802915922502
+  b_c: 100000.0
+  total_cost: 13.31075960991828
 - scenario: train
   seed: 10418
-  m_c: 10.0
-  b_c: 1778.2794100389228
-  total_cost: 6.036353466994617
+  m_c: 3.1622776601683795
+  b_c: 100000.0
+  total_cost: 17.26832141381279
 - scenario: train
   seed: 10419
-  m_c: 10.0
-  b_c: 3162.2776601683795
-  total_cost: 5.69212028204109
+  m_c: 316.22776601683796
+  b_c: 177827.94100389228
+  total_cost: 15.063348761730126
 - scenario: train
   seed: 10420
-  m_c: 316.2277660168379
-  b_c: 100000.0
-  total_cost: 0.021570094901488295
+  m_c: 1.0
+  b_c: 100.0
+  total_cost: 0.022302515619974872
 - scenario: train
   seed: 10421
-  m_c: 316.2277660168379
-  b_c: 10000000.0
-  total_cost: 0.03230928015163207
+  m_c: 1.0
+  b_c: 31622776.60168379
+  total_cost: 0.039974205359329676
 - scenario: train
   seed: 10422
-  m_c: 31.622776601683793
-  b_c: 5623.413251903491
-  total_cost: 2.742234780508021
+  m_c: 1.0
+  b_c: 1778279.410038923
+  total_cost: 12.737743353638658
 - scenario: train
   seed: 10423
-  m_c: 316.2277660168379
+  m_c: 316.22776601683796
   b_c: 1778279.410038923
-  total_cost: 0.12029869592154288
+  total_cost: 0.1318028995337733
 - scenario: train
   seed: 10424
-  m_c: 10.0
-  b_c: 1778.2794100389228
-  total_cost: 5.817388901892329
+  m_c: 100.0
+  b_c: 31622.776601683792
+  total_cost: 14.028038667628422
 - scenario: train
   seed: 10425
-  m_c: 316.2277660168379
-  b_c: 1000000.0
-  total_cost: 3.472759796053514
+  m_c: 316.22776601683796
+  b_c: 562341.3251903491
+  total_cost: 4.069543449244339
 - scenario: train
   seed: 10426
-  m_c: 316.2277660168379
-  b_c: 3162277.660168379
-  total_cost: 5.656341829566115
+  m_c: 316.22776601683796
+  b_c: 1778279.410038923
+  total_cost: 8.286915358794769
 - scenario: train
   seed: 10427
-  m_c: 10.0
-  b_c: 1778.2794100389228
-  total_cost: 2.2113930456819455
+  m_c: 1.0
+  b_c: 31622.776601683792
+  total_cost: 5.717566755843294
 - scenario: train
   seed: 10428
-  m_c: 316.2277660168379
-  b_c: 100000.0
-  total_cost: 0.0784457285481063
+  m_c: 1.0
+  b_c: 100.0
+  total_cost: 0.07912033631365455
 - scenario: train
   seed: 10429
-  m_c: 10.0
-  b_c: 1778.2794100389228
-  total_cost: 3.830910453710907
+  m_c: 100.0
+  b_c: 56234.13251903491
+  total_cost: 9.678010768209695
 - scenario: train
   seed: 10430
   m_c: 1.0
-  b_c: 1778.2794100389228
-  total_cost: 1.8806805394021802
+  b_c: 177827.94100389228
+  total_cost: 6.795367946406649
 - scenario: train
   seed: 10431
-  m_c: 10.0
-  b_c: 3162.2776601683795
-  total_cost: 5.6410140852259865
+  m_c: 316.22776601683796
+  b_c: 100000.0
+  total_cost: 15.983503654737037
 - scenario: train
   seed: 10432
-  m_c: 10000.0
-  b_c: 31622776.60168379
-  total_cost: 14.497136397694915
+  m_c: 1000.0
+  b_c: 3162277.6601683795
+  total_cost: 34.00243036164489
 - scenario: train
   seed: 10433
-  m_c: 1000.0
-  b_c: 10000000.0
-  total_cost: 4.475768268423902
+  m_c: 316.22776601683796
+  b_c: 1778279.410038923
+  total_cost: 7.203114838509861
 - scenario: train
   seed: 10434
-  m_c: 316.2277660168379
+  m_c: 10000.0
   b_c: 56234132.51903491
-  total_cost: 0.05483297165128421
+  total_cost: 0.055686860645233704
 - scenario: train
   seed: 10435
-  m_c: 316.2277660168379
-  b_c: 100000.0
-  total_cost: 0.019677708325486425
+  m_c: 1.0
+  b_c: 100.0
+  total_cost: 0.019726429850226334
 - scenario: train
   seed: 10436
-  m_c: 10.0
-  b_c: 1778.2794100389228
-  total_cost: 3.8456062415408456
+  m_c: 31.622776601683793
+  b_c: 10000.0
+  total_cost: 16.890136229261618
 - scenario: train
   seed: 10437
-  m_c: 31622.776601683792
-  b_c: 56234132.51903491
-  total_cost: 13.048449491852201
+  m_c: 3162.2776601683795
+  b_c: 5623413.251903491
+  total_cost: 42.430916943119065
 - scenario: train
   seed: 10438
-  m_c: 100000.0
-  b_c: 56234132.51903491
-  total_cost: 10.67313605622907
+  m_c: 31.622776601683793
+  b_c: 562341.3251903491
+  total_cost: 68.42765071620636
 - scenario: train
   seed: 10439
   m_c: 100.0
   b_c: 17782.794100389227
-  total_cost: 1.9798226476047152
+  total_cost: 2.1307203929810963
 - scenario: train
   seed: 10440
-  m_c: 3.1622776601683795
-  b_c: 562.341325190349
-  total_cost: 4.908565655247902
+  m_c: 10.0
+  b_c: 177827.94100389228
+  total_cost: 11.901463883087791
 - scenario: train
   seed: 10441
   m_c: 10.0
-  b_c: 1778.2794100389228
-  total_cost: 6.041212558969366
+  b_c: 100000.0
+  total_cost: 13.135415086126375
 - scenario: train
   seed: 10442
-  m_c: 10.0
-  b_c: 3162.2776601683795
-  total_cost: 10.959600241961326
+  m_c: 1.0
+  b_c: 177827.94100389228
+  total_cost: 117.47711699497812
 - scenario: train
   seed: 10443
-  m_c: 10.0
-  b_c: 1778.2794100389228
-  total_cost: 8.716357509450841
+  m_c: 1.0
+  b_c: 562341.3251903491
+  total_cost: 16.047427444148106
 - scenario: train
   seed: 10444
-  m_c: 31622.776601683792
-  b_c: 5623413.251903491
-  total_cost: 8.101280742821263
+  m_c: 1000.0
+  b_c: 562341.3251903491
+  total_cost: 18.87607801097768
 - scenario: train
   seed: 10445
   m_c: 31622.776601683792
   b_c: 56234132.51903491
-  total_cost: 0.07750658111518853
+  total_cost: 0.09559569020200771
 - scenario: train
   seed: 10446
-  m_c: 10.0
-  b_c: 1000.0
-  total_cost: 9.983642381358115
+  m_c: 31.622776601683793
+  b_c: 562341.3251903491
+  total_cost: 23.685007214611062
 - scenario: train
   seed: 10447
-  m_c: 10000.0
-  b_c: 100000000.0
-  total_cost: 16.80727375274611
+  m_c: 1.0
+  b_c: 31622776.60168379
+  total_cost: 64.09907566765035
 - scenario: train
   seed: 10448
-  m_c: 1000.0
-  b_c: 10000000.0
-  total_cost: 10.733902447128058
+  m_c: 1.0
+  b_c: 1000000.0
+  total_cost: 22.608829373777585
 - scenario: train
   seed: 10449
-  m_c: 10.0
-  b_c: 1778.2794100389228
-  total_cost: 2.0813005125758064
+  m_c: 1.0
+  b_c: 56234.13251903491
+  total_cost: 6.65458911431733
 - scenario: train
   seed: 10450
-  m_c: 316.2277660168379
+  m_c: 316.22776601683796
   b_c: 177827.94100389228
-  total_cost: 0.9185565536354858
+  total_cost: 0.9545463086395795
 - scenario: train
   seed: 10451
-  m_c: 3.1622776601683795
-  b_c: 56234.13251903491
-  total_cost: 2.4316795028570612
+  m_c: 10.0
+  b_c: 316227.7660168379
+  total_cost: 4.052807051941277
 - scenario: train
   seed: 10452
-  m_c: 31622.776601683792
-  b_c: 100000000.0
-  total_cost: 15.435867985824192
+  m_c: 1.0
+  b_c: 10000000.0
+  total_cost: 53.5592603002194
 - scenario: train
   seed: 10453
-  m_c: 316.2277660168379
+  m_c: 316.22776601683796
   b_c: 316227.7660168379
-  total_cost: 0.9288922038216894
+  total_cost: 0.9726484787966411
 - scenario: train
   seed: 10454
-  m_c: 10.0
-  b_c: 1778.2794100389228
-  total_cost: 5.680720844616157
+  m_c: 1.0
+  b_c: 177827.94100389228
+  total_cost: 17.292912321706826
 - scenario: train
   seed: 10455
-  m_c: 316.2277660168379
-  b_c: 3162277.660168379
-  total_cost: 4.2068392535379
+  m_c: 1000.0
+  b_c: 1778279.410038923
+  total_cost: 5.056093972454074
 - scenario: train
   seed: 10456
   m_c: 100.0
   b_c: 100000.0
-  total_cost: 1.0037204139035525
+  total_cost: 1.0617463058158936
 - scenario: train
   seed: 10457
-  m_c: 316.2277660168379
-  b_c: 3162277.660168379
-  total_cost: 0.7242941909960546
+  m_c: 1.0
+  b_c: 1000000.0
+  total_cost: 1.1969391400575757
 - scenario: train
   seed: 10458
   m_c: 31622.776601683792
   b_c: 56234132.51903491
-  total_cost: 0.019817246096634152
+  total_cost: 0.020734141659621334
 - scenario: train
   seed: 10459
-  m_c: 31.622776601683793
-  b_c: 316227.7660168379
-  total_cost: 1.4229952967386896
+  m_c: 1.0
+  b_c: 562341.3251903491
+  total_cost: 1.5170316217134185
 - scenario: train
   seed: 10460
   m_c: 1000.0
   b_c: 562341.3251903491
-  total_cost: 1.3788031094649529
+  total_cost: 1.5487220916686704
 - scenario: train
   seed: 10461
-  m_c: 3.1622776601683795
-  b_c: 56234.13251903491
-  total_cost: 1.573809642754123
+  m_c: 10.0
+  b_c: 100000.0
+  total_cost: 2.2877356193480516
 - scenario: train
   seed: 10462
-  m_c: 10.0
-  b_c: 1000.0
-  total_cost: 6.337874972639494
+  m_c: 1.0
+  b_c: 177827.94100389228
+  total_cost: 14.130252713523403
 - scenario: train
   seed: 10463
-  m_c: 316.2277660168379
-  b_c: 100000.0
-  total_cost: 0.020835563254242868
+  m_c: 1.0
+  b_c: 100.0
+  total_cost: 0.02149915557627962
 - scenario: train
   seed: 10464
-  m_c: 10.0
-  b_c: 3162.2776601683795
-  total_cost: 4.720170698437209
+  m_c: 1.0
+  b_c: 31622.776601683792
+  total_cost: 10.92916164496891
 - scenario: train
   seed: 10465
   m_c: 10.0
   b_c: 31622.776601683792
-  total_cost: 0.10251048797120224
+  total_cost: 0.1120892624647391
 - scenario: train
   seed: 10466
   m_c: 10.0
-  b_c: 1778.2794100389228
-  total_cost: 1.5129397500283468
+  b_c: 100000.0
+  total_cost: 2.143732385063278
 - scenario: train
   seed: 10467
-  m_c: 316.2277660168379
+  m_c: 1.0
   b_c: 1778279.410038923
-  total_cost: 0.16663625199285922
+  total_cost: 0.1907026540113761
 - scenario: train
   seed: 10468
-  m_c: 10.0
-  b_c: 177827.94100389228
-  total_cost: 2.345656537984258
+  m_c: 31.622776601683793
+  b_c: 316227.7660168379
+  total_cost: 2.6352395199900758
 - scenario: train
   seed: 10469
-  m_c: 10.0
-  b_c: 100000.0
-  total_cost: 2.1757936502170825
+  m_c: 31.622776601683793
+  b_c: 177827.94100389228
+  total_cost: 3.233201148518089
 - scenario: train
   seed: 10470
-  m_c: 10.0
-  b_c: 1000.0
-  total_cost: 6.436607538918371
+  m_c: 1.0
+  b_c: 100000.0
+  total_cost: 20.310742061346012
 - scenario: train
   seed: 10471
-  m_c: 316.2277660168379
-  b_c: 100000000.0
-  total_cost: 9.629173096077823
+  m_c: 1000.0
+  b_c: 10000000.0
+  total_cost: 33.69789804067724
 - scenario: train
   seed: 10472
-  m_c: 316.2277660168379
-  b_c: 100000.0
-  total_cost: 0.008731910079511714
+  m_c: 1.0
+  b_c: 100.0
+  total_cost: 0.00874453617994338
 - scenario: train
   seed: 10473
-  m_c: 316.2277660168379
-  b_c: 100000.0
-  total_cost: 0.014727962975159454
+  m_c: 1.0
+  b_c: 100.0
+  total_cost: 0.014779639337673721
 - scenario: train
   seed: 10474
   m_c: 100.0
-  b_c: 1778279.410038923
-  total_cost: 2.0898929280307725
+  b_c: 562341.3251903491
+  total_cost: 3.3606206004789896
 - scenario: train
   seed: 10475
-  m_c: 31.622776601683793
-  b_c: 177827.94100389228
-  total_cost: 2.7304361106383968
+  m_c: 10.0
+  b_c: 316227.7660168379
+  total_cost: 3.7613703530696685
 - scenario: train
   seed: 10476
   m_c: 100000.0
-  b_c: 56234132.51903491
-  total_cost: 14.179708335838752
+  b_c: 10000000.0
+  total_cost: 45.52025229894446
 - scenario: train
   seed: 10477
-  m_c: 316.2277660168379
-  b_c: 100000.0
-  total_cost: 0.011775031747862933
+  m_c: 1.0
+  b_c: 100.0
+  total_cost: 0.011838602855809923
 - scenario: train
   seed: 10478
-  m_c: 316.2277660168379
-  b_c: 100000.0
-  total_cost: 0.026381391125497294
+  m_c: 1.0
+  b_c: 100.0
+  total_cost: 0.026519634796654798
 - scenario: train
   seed: 10479
-  m_c: 10.0
-  b_c: 100000.0
-  total_cost: 2.8870390198066826
+  m_c: 1.0
+  b_c: 177827.94100389228
+  total_cost: 3.4043145621301205
 - scenario: train
   seed: 10480
-  m_c: 100.0
-  b_c: 1000000.0
-  total_cost: 0.14699200325409428
+  m_c: 1.0
+  b_c: 562341.3251903491
+  total_cost: 0.17095865541074667
 - scenario: train
   seed: 10481
   m_c: 100.0
-  b_c: 56234.13251903491
-  total_cost: 3.058039694764272
+  b_c: 100000.0
+  total_cost: 4.151323159535959
 - scenario: train
   seed: 10482
   m_c: 10.0
   b_c: 100000.0
-  total_cost: 0.07083310763850859
+  total_cost: 0.07142010740077738
 - scenario: train
   seed: 10483
   m_c: 3162.2776601683795
   b_c: 1778279.410038923
-  total_cost: 0.17599334065330835
+  total_cost: 0.17770071225338213
 - scenario: train
   seed: 10484
-  m_c: 316.2277660168379
-  b_c: 100000.0
-  total_cost: 0.015961883440584242
+  m_c: 1.0
+  b_c: 100.0
+  total_cost: 0.016134832029041143
 - scenario: train
   seed: 10485
   m_c: 100.0
-  b_c: 10000.0
-  total_cost: 2.2321400001167833
+  b_c: 17782.794100389227
+  total_cost: 2.4621800006718764
 - scenario: train
   seed: 10486
-  m_c: 31622.776601683792
-  b_c: 100000000.0
-  total_cost: 0.5606404820622587
+  m_c: 1.0
+  b_c: 17782794.100389227
+  total_cost: 0.9116327522478601
 - scenario: train
   seed: 10487
-  m_c: 10.0
+  m_c: 1.0
   b_c: 177827.94100389228
-  total_cost: 1.750798147393854
+  total_cost: 1.9595785204674194
 - scenario: train
   seed: 10488
-  m_c: 316.2277660168379
-  b_c: 100000.0
-  total_cost: 0.047524135292030305
+  m_c: 1.0
+  b_c: 100.0
+  total_cost: 0.05033516530335742
 - scenario: train
   seed: 10489
   m_c: 100.0
   b_c: 562341.3251903491
-  total_cost: 0.08584812841326524
+  total_cost: 0.0904259462583798
 - scenario: train
   seed: 10490
-  m_c: 31.622776601683793
+  m_c: 1.0
   b_c: 562341.3251903491
-  total_cost: 0.10830086492190831
+  total_cost: 0.12445058700425696
 - scenario: train
   seed: 10491
-  m_c: 316.2277660168379
-  b_c: 56234132.51903491
-  total_cost: 13.536603352329454
+  m_c: 1.0
+  b_c: 3162277.6601683795
+  total_cost: 42.27832156629781
 - scenario: train
   seed: 10492
-  m_c: 10.0
-  b_c: 1000.0
-  total_cost: 6.449757178489446
+  m_c: 100.0
+  b_c: 1000000.0
+  total_cost: 13.389080928169319
 - scenario: train
   seed: 10493
   m_c: 100.0
   b_c: 1000000.0
-  total_cost: 0.2050527082792022
+  total_cost: 0.2074728921481075
 - scenario: train
   seed: 10494
   m_c: 31.622776601683793
   b_c: 316227.7660168379
-  total_cost: 1.408237910653754
+  total_cost: 1.4832618775473327
 - scenario: train
   seed: 10495
   m_c: 1000.0
   b_c: 562341.3251903491
-  total_cost: 3.8159621890318625
+  total_cost: 4.706940007815743
 - scenario: train
   seed: 10496
-  m_c: 316.2277660168379
-  b_c: 100000.0
-  total_cost: 0.06112476909874039
+  m_c: 1.0
+  b_c: 100.0
+  total_cost: 0.06823768654525265
 - scenario: train
   seed: 10497
-  m_c: 3162.2776601683795
-  b_c: 10000000.0
-  total_cost: 10.990497047867903
+  m_c: 100.0
+  b_c: 1000000.0
+  total_cost: 27.631245678757455
 - scenario: train
   seed: 10498
   m_c: 31.622776601683793
   b_c: 316227.7660168379
-  total_cost: 1.3320763715637538
+  total_cost: 1.4465544391546274
 - scenario: train
   seed: 10499
-  m_c: 31.622776601683793
-  b_c: 5623.413251903491
-  total_cost: 7.448854314468599
+  m_c: 1.0
+  b_c: 1778279.410038923
+  total_cost: 20.615357807048422
 front:
   points:
   - [1.0, 100.0]
   - [1.0, 177.82794100389228]
-  - [1.0, 316.2277660168379]
+  - [1.0, 316.22776601683796]
   - [1.0, 562.341325190349]
   - [1.0, 1000.0]
   - [1.0, 1778.2794100389228]
@@ -2631,7 +2632,7 @@ front:
   - [1.0, 562341.3251903491]
   - [1.0, 1000000.0]
   - [1.0, 1778279.410038923]
-  - [1.0, 3162277.660168379]
+  - [1.0, 3162277.6601683795]
   - [1.0, 5623413.251903491]
   - [1.0, 10000000.0]
   - [1.0, 17782794.100389227]
@@ -2640,7 +2641,7 @@ front:
   - [1.0, 100000000.0]
   - [3.1622776601683795, 100.0]
   - [3.1622776601683795, 177.82794100389228]
-  - [3.1622776601683795, 316.2277660168379]
+  - [3.1622776601683795, 316.22776601683796]
   - [3.1622776601683795, 562.341325190349]
   - [3.1622776601683795, 1000.0]
   - [3.1622776601683795, 1778.2794100389228]
@@ -2656,7 +2657,7 @@ front:
   - [3.1622776601683795, 562341.3251903491]
   - [3.1622776601683795, 1000000.0]
   - [3.1622776601683795, 1778279.410038923]
-  - [3.1622776601683795, 3162277.660168379]
+  - [3.1622776601683795, 3162277.6601683795]
   - [3.1622776601683795, 5623413.251903491]
   - [3.1622776601683795, 10000000.0]
   - [3.1622776601683795, 17782794.100389227]
@@ -2665,7 +2666,7 @@ front:
   - [3.1622776601683795, 100000000.0]
   - [10.0, 100.0]
   - [10.0, 177.82794100389228]
-  - [10.0, 316.2277660168379]
+  - [10.0, 316.22776601683796]
   - [10.0, 562.341325190349]
   - [10.0, 1000.0]
   - [10.0, 1778.2794100389228]
@@ -2681,7 +2682,7 @@ front:
   - [10.0, 562341.3251903491]
   - [10.0, 1000000.0]
   - [10.0, 1778279.410038923]
-  - [10.0, 3162277.660168379]
+  - [10.0, 3162277.6601683795]
   - [10.0, 5623413.251903491]
   - [10.0, 10000000.0]
   - [10.0, 17782794.100389227]
@@ -2690,7 +2691,7 @@ front:
   - [10.0, 100000000.0]
   - [31.622776601683793, 100.0]
   - [31.622776601683793, 177.82794100389228]
-  - [31.622776601683793, 316.2277660168379]
+  - [31.622776601683793, 316.22776601683796]
   - [31.622776601683793, 562.341325190349]
   - [31.622776601683793, 1000.0]
   - [31.622776601683793, 1778.2794100389228]
@@ -2706,7 +2707,7 @@ front:
   - [31.622776601683793, 562341.3251903491]
   - [31.622776601683793, 1000000.0]
   - [31.622776601683793, 1778279.410038923]
-  - [31.622776601683793, 3162277.660168379]
+  - [31.622776601683793, 3162277.6601683795]
   - [31.622776601683793, 5623413.251903491]
   - [31.622776601683793, 10000000.0]
   - [31.622776601683793, 17782794.100389227]
@@ -2715,7 +2716,7 @@ front:
   - [31.622776601683793, 100000000.0]
   - [100.0, 100.0]
   - [100.0, 177.82794100389228]
-  - [100.0, 316.2277660168379]
+  - [100.0, 316.22776601683796]
   - [100.0, 562.341325190349]
   - [100.0, 1000.0]
   - [100.0, 1778.2794100389228]
@@ -2731,41 +2732,41 @@ front:
   - [100.0, 562341.3251903491]
   - [100.0, 1000000.0]
   - [100.0, 1778279.410038923]
-  - [100.0, 3162277.660168379]
+  - [100.0, 3162277.6601683795]
   - [100.0, 5623413.251903491]
   - [100.0, 10000000.0]
   - [100.0, 17782794.100389227]
   - [100.0, 31622776.60168379]
   - [100.0, 56234132.51903491]
   - [100.0, 100000000.0]
-  - [316.2277660168379, 100.0]
-  - [316.2277660168379, 177.82794100389228]
-  - [316.2277660168379, 316.2277660168379]
-  - [316.2277660168379, 562.341325190349]
-  - [316.2277660168379, 1000.0]
-  - [316.2277660168379, 1778.2794100389228]
-  - [316.2277660168379, 3162.2776601683795]
-  - [316.2277660168379, 5623.413251903491]
-  - [316.2277660168379, 10000.0]
-  - [316.2277660168379, 17782.794100389227]
-  - [316.2277660168379, 31622.776601683792]
-  - [316.2277660168379, 56234.13251903491]
-  - [316.2277660168379, 100000.0]
-  - [316.2277660168379, 177827.94100389228]
-  - [316.2277660168379, 316227.7660168379]
-  - [316.2277660168379, 562341.3251903491]
-  - [316.2277660168379, 1000000.0]
-  - [316.2277660168379, 1778279.410038923]
-  - [316.2277660168379, 3162277.660168379]
-  - [316.2277660168379, 5623413.251903491]
-  - [316.2277660168379, 10000000.0]
-  - [316.2277660168379, 17782794.100389227]
-  - [316.2277660168379, 31622776.60168379]
-  - [316.2277660168379, 56234132.51903491]
-  - [316.2277660168379, 100000000.0]
+  - [316.22776601683796, 100.0]
+  - [316.22776601683796, 177.82794100389228]
+  - [316.22776601683796, 316.22776601683796]
+  - [316.22776601683796, 562.341325190349]
+  - [316.22776601683796, 1000.0]
+  - [316.22776601683796, 1778.2794100389228]
+  - [316.22776601683796, 3162.2776601683795]
+  - [316.22776601683796, 5623.413251903491]
+  - [316.22776601683796, 10000.0]
+  - [316.22776601683796, 17782.794100389227]
+  - [316.22776601683796, 31622.776601683792]
+  - [316.22776601683796, 56234.13251903491]
+  - [316.22776601683796, 100000.0]
+  - [316.22776601683796, 177827.94100389228]
+  - [316.22776601683796, 316227.7660168379]
+  - [316.22776601683796, 562341.3251903491]
+  - [316.22776601683796, 1000000.0]
+  - [316.22776601683796, 1778279.410038923]
+  - [316.22776601683796, 3162277.6601683795]
+  - [316.22776601683796, 5623413.251903491]
+  - [316.22776601683796, 10000000.0]
+  - [316.22776601683796, 17782794.100389227]
+  - [316.22776601683796, 31622776.60168379]
+  - [316.22776601683796, 56234132.51903491]
+  - [316.22776601683796, 100000000.0]
   - [1000.0, 100.0]
   - [1000.0, 177.82794100389228]
-  - [1000.0, 316.2277660168379]
+  - [1000.0, 316.22776601683796]
   - [1000.0, 562.341325190349]
   - [1000.0, 1000.0]
   - [1000.0, 1778.2794100389228]
@@ -2781,7 +2782,7 @@ front:
   - [1000.0, 562341.3251903491]
   - [1000.0, 1000000.0]
   - [1000.0, 1778279.410038923]
-  - [1000.0, 3162277.660168379]
+  - [1000.0, 3162277.6601683795]
   - [1000.0, 5623413.251903491]
   - [1000.0, 10000000.0]
   - [1000.0, 17782794.100389227]
@@ -2790,7 +2791,7 @@ front:
   - [1000.0, 100000000.0]
   - [3162.2776601683795, 100.0]
   - [3162.2776601683795, 177.82794100389228]
-  - [3162.2776601683795, 316.2277660168379]
+  - [3162.2776601683795, 316.22776601683796]
   - [3162.2776601683795, 562.341325190349]
   - [3162.2776601683795, 1000.0]
   - [3162.2776601683795, 1778.2794100389228]
@@ -2806,7 +2807,7 @@ front:
   - [3162.2776601683795, 562341.3251903491]
   - [3162.2776601683795, 1000000.0]
   - [3162.2776601683795, 1778279.410038923]
-  - [3162.2776601683795, 3162277.660168379]
+  - [3162.2776601683795, 3162277.6601683795]
   - [3162.2776601683795, 5623413.251903491]
   - [3162.2776601683795, 10000000.0]
   - [3162.2776601683795, 17782794.100389227]
@@ -2815,7 +2816,7 @@ front:
   - [3162.2776601683795, 100000000.0]
   - [10000.0, 100.0]
   - [10000.0, 177.82794100389228]
-  - [10000.0, 316.2277660168379]
+  - [10000.0, 316.22776601683796]
   - [10000.0, 562.341325190349]
   - [10000.0, 1000.0]
   - [10000.0, 1778.2794100389228]
@@ -2831,7 +2832,7 @@ front:
   - [10000.0, 562341.3251903491]
   - [10000.0, 1000000.0]
   - [10000.0, 1778279.410038923]
-  - [10000.0, 3162277.660168379]
+  - [10000.0, 3162277.6601683795]
   - [10000.0, 5623413.251903491]
   - [10000.0, 10000000.0]
   - [10000.0, 17782794.100389227]
@@ -2840,7 +2841,7 @@ front:
   - [10000.0, 100000000.0]
   - [31622.776601683792, 100.0]
   - [31622.776601683792, 177.82794100389228]
-  - [31622.776601683792, 316.2277660168379]
+  - [31622.776601683792, 316.22776601683796]
   - [31622.776601683792, 562.341325190349]
   - [31622.776601683792, 1000.0]
   - [31622.776601683792, 1778.2794100389228]
@@ -2856,7 +2857,7 @@ front:
   - [31622.776601683792, 562341.3251903491]
   - [31622.776601683792, 1000000.0]
   - [31622.776601683792, 1778279.410038923]
-  - [31622.776601683792, 3162277.660168379]
+  - [31622.776601683792, 3162277.6601683795]
   - [31622.776601683792, 5623413.251903491]
   - [31622.776601683792, 10000000.0]
   - [31622.776601683792, 17782794.100389227]
@@ -2865,7 +2866,7 @@ front:
   - [31622.776601683792, 100000000.0]
   - [100000.0, 100.0]
   - [100000.0, 177.82794100389228]
-  - [100000.0, 316.2277660168379]
+  - [100000.0, 316.22776601683796]
   - [100000.0, 562.341325190349]
   - [100000.0, 1000.0]
   - [100000.0, 1778.2794100389228]
@@ -2881,7 +2882,7 @@ front:
   - [100000.0, 562341.3251903491]
   - [100000.0, 1000000.0]
   - [100000.0, 1778279.410038923]
-  - [100000.0, 3162277.660168379]
+  - [100000.0, 3162277.6601683795]
   - [100000.0, 5623413.251903491]
   - [100000.0, 10000000.0]
   - [100000.0, 17782794.100389227]
@@ -2947,34 +2948,90 @@ front:
         0.25240913075018157, 0.2201021411265485, 0.21989808280643233, 0.2195558423749851, 0.2189208766593661, 0.21783846248026717, 0.2159405696290101, 0.21264555571987084, 0.20682754941990245, 0.1972102290108203,
         0.17993348994906566, 0.1654770526234109, 0.14786891431567628, 0.13310203859463374, 0.128883279711025, 0.13296424650357164, 0.14165055397594625, 0.15730666498478818, 0.18077313106812049, 0.2042787628218606,
         0.22274176535848428, 0.2353520627854848, 0.2432872776574978, 0.24803968853876768, 0.25081512947146484, 0.25240879626447815]
-      total_cost: [32.12836732303205, 34.995691802170484, 36.899145572233465, 35.112203040580205, 3.963394147784075, 0.9478587175492578, 0.557726396717109, 0.36975528557476683, 0.24524556476939086, 0.16735976266499666,
-        0.12915254109278287, 0.10822564323657194, 0.09083241688069159, 0.07535850765236604, 0.06210106552270973, 0.052278907063897026, 0.047488105412936785, 0.04831053461622625, 0.0524188842692204, 0.05690196505760195,
-        0.06050792094624162, 0.06296771977171171, 0.06452371917909029, 0.06542242137273835, 0.06598491615766783, 28.985427435332877, 28.759357171589226, 31.302486426653147, 33.070967066637664, 20.737664164060213,
-        1.075546893810597, 0.49250827924753315, 0.35468671286228737, 0.24278121621522059, 0.16726854628471224, 0.12914112983907827, 0.10822384314968092, 0.09083061688078699, 0.07535670765246141, 0.0620992655228051,
-        0.052277107063992384, 0.04748630541303216, 0.04830873461632161, 0.052417084269315774, 0.056900165057697315, 0.06050612094633699, 0.06296591977180709, 0.06452191917918565, 0.0654206213728337, 0.06598311615776319,
-        28.41649390928161, 28.320433322100488, 27.817189001757647, 27.814693211082474, 24.17652557166285, 0.3329050507753081, 0.300014642867659, 0.276096819045826, 0.21458391051253994, 0.1587631923541985,
-        0.12809922976346844, 0.10817198659796917, 0.09083102196912679, 0.07535530763212973, 0.06209786552285293, 0.052275707064040076, 0.047484905413079835, 0.048307334616369296, 0.05241568426936346, 0.056898765057745,
-        0.06050472094638467, 0.06296451977185477, 0.06452051917923333, 0.06541922137288139, 0.06598171615781089, 28.81122930441412, 28.940025852884865, 29.244801366376695, 28.700967381147517, 28.451639411618487,
-        27.40720754000172, 0.21922260405351357, 0.17306340266663103, 0.15379465815316593, 0.13464792980879442, 0.11966636740571156, 0.10591051163111889, 0.09057911317073851, 0.07534971328037629, 0.0620994123150154,
-        0.052274707059081646, 0.047483905412960464, 0.04830633461625009, 0.05241468426924425, 0.05689776505762579, 0.06050372094626546, 0.06296351977173556, 0.06451951917911412, 0.06541822137276218, 0.06598071615769167,
-        28.3902109901846, 28.290139464438596, 28.51567521700194, 28.902055597572023, 29.8811691383298, 30.69416237097929, 28.758110254544867, 0.21675088526032232, 0.14388016590664354, 0.12356324196257892,
-        0.1118797063445423, 0.10140497787462743, 0.08873251684012395, 0.074911776126615, 0.06206089240886378, 0.0522587599972006, 0.047482098792732685, 0.04830573461501471, 0.05241408426922628, 0.05689716505760792,
-        0.060503120946247574, 0.06296291977171767, 0.06451891917909625, 0.06541762137274429, 0.06598011615767378, 29.815236607164188, 30.019952140542557, 30.326984847878283, 30.87044560317444, 31.37739941151613,
-        32.16840604417265, 31.50927963400569, 30.19065303831418, 2.9927160856146426, 0.14543399565302179, 0.11792959142088975, 0.10227647626663007, 0.0880314629275386, 0.07414716108702243, 0.06169446192861767,
-        0.05219362442224783, 0.04745451938214704, 0.048312404114553925, 0.05241445955706256, 0.05689696505731176, 0.06050292094624138, 0.06296271977171172, 0.06451871917909029, 0.06541742137273834, 0.06597991615766782,
-        32.164300769598825, 31.954450858035482, 32.266112019198914, 31.932674437703756, 32.14494586698943, 31.511750431005666, 31.046861557460346, 30.39879797470392, 18.944656381112235, 0.23280734203668044,
-        0.13854447664940375, 0.1092362564151399, 0.09071242893819394, 0.07482474964876468, 0.061633222130322754, 0.05208138430050514, 0.04740813186606662, 0.04829705370310749, 0.052412679561318204, 0.05688482531615617,
-        0.06050312058842818, 0.06296291977163923, 0.06451891917909638, 0.06541762137274429, 0.06598011615767378, 15.414631867480145, 15.394207108790566, 15.378113123693392, 15.340099514223986, 15.291875198398552,
-        15.20878052821362, 15.069590927715769, 14.805457935473935, 7.219640778267206, 0.17027373888120229, 0.13847029163731533, 0.11571233603175497, 0.09429781755591073, 0.07660202857232534, 0.06240395825629743,
-        0.05228074559116205, 0.047372070133098895, 0.04828652312409145, 0.05238072899607995, 0.056881072139574974, 0.06049665144948479, 0.06296161051583482, 0.06451951907884647, 0.06541822137273855, 0.06598071615769177,
-        0.2693956614104626, 0.2647567527080274, 0.2586987085351497, 0.2531188261473669, 0.24141706977452412, 0.22103285208880022, 0.20072565565216458, 0.18033288889488958, 0.15626532452964334, 0.13703472950695184,
-        0.12298321294820123, 0.10786423177759874, 0.09229951369159081, 0.07673962680911445, 0.06296601870477676, 0.05274569027407645, 0.047598101464317644, 0.04837780441651059, 0.05239723212771899, 0.05688460496885169,
-        0.060512895758948373, 0.06294999279115139, 0.06452131257490604, 0.06542155818444745, 0.06598375308989847, 0.2502454915372746, 0.2488191909967774, 0.24607077889810774, 0.24156941546131697, 0.23527385802120998,
-        0.22602261411135452, 0.21148729623466042, 0.1913522669486918, 0.16971503185766812, 0.1465876126321771, 0.12211053657057502, 0.10346098117137972, 0.08902168119139567, 0.07520136395989933, 0.06247269533094035,
-        0.05270832627012925, 0.04775960431660851, 0.048529510181989394, 0.05248430337429355, 0.056906548543457336, 0.0605141518416317, 0.06295315613319533, 0.06452078667488974, 0.06543326792251893, 0.06598047774488576,
-        0.21556444449298326, 0.21523048127228916, 0.21461446707357312, 0.21350270898368148, 0.21160561082777382, 0.20837836255866166, 0.2028474796186899, 0.19389771169420053, 0.1804252068886244, 0.15941154219943798,
-        0.13726683962249295, 0.11309233760657998, 0.09146181590062914, 0.07467574769995947, 0.06175137918876649, 0.0523094020015431, 0.04766624962302067, 0.04854394522258143, 0.05251709463725558, 0.0569916837887852,
-        0.060544587779136474, 0.06295602803186012, 0.06454198624478986, 0.06542982493329161, 0.06598512886681537]
+      total_cost: [53680.546114942845, 79158.69240503633, 103785.34664908578, 78661.07404440845, 2983.513028306154, 33.984629552740564, 2.124767333073278, 0.7666789232685001, 0.3684463218808586, 0.20518298764640674,
+        0.1404709735459787, 0.1121629161461491, 0.09266135380998443, 0.07644459995126034, 0.06285485745600464, 0.052881543198473754, 0.048029362737314486, 0.048853850551596294, 0.053017734086550056, 0.057575092266808764,
+        0.061250802857241785, 0.06376647869619381, 0.06535812694233538, 0.06627928570641922, 0.06685343770365425, 20399.278525287587, 20953.164606576767, 44623.34184821658, 59983.385960668, 44484.180890641495,
+        112.91012328500817, 1.2666338097375045, 0.6233172832178362, 0.35296056167348155, 0.2047434272991672, 0.14046073690542626, 0.11216291601592585, 0.09266135380998455, 0.07644459995126034, 0.06285485745600464,
+        0.052881543198473754, 0.048029362737314486, 0.048853850551596294, 0.053017734086550056, 0.057575092266808764, 0.061250802857241785, 0.06376647869619381, 0.06535812694233538, 0.06627928570641922,
+        0.06685343770365425, 7564.299026999704, 7053.295332730959, 8628.698661014969, 9032.869638672208, 11081.183256743578, 0.45825711345489417, 0.3394895660768074, 0.316947144012256, 0.2487013311381858,
+        0.18082571427811378, 0.1381141123412588, 0.11207895866220194, 0.09266321902658811, 0.07644459992854404, 0.06285485745600491, 0.052881543198473754, 0.048029362737314486, 0.048853850551596294, 0.053017734086550056,
+        0.057575092266808764, 0.061250802857241785, 0.06376647869619381, 0.06535812694233538, 0.06627928570641922, 0.06685343770365425, 3804.3335461016063, 3724.262769416645, 3613.6724432770216, 4718.163631125377,
+        5406.547015607866, 4841.205805200011, 0.2692984678121649, 0.18349343492954262, 0.15876237768956125, 0.13896532853723384, 0.12348832201053983, 0.10874805256774545, 0.09233029372864271, 0.07643877971077946,
+        0.06285767929702323, 0.052881543193308955, 0.04802936273731436, 0.048853850551596294, 0.053017734086550056, 0.057575092266808764, 0.061250802857241785, 0.06376647869619381, 0.06535812694233538,
+        0.06627928570641922, 0.06685343770365425, 2742.7629225517076, 2724.929708495065, 2703.430801767049, 2690.6794415751356, 2735.935608520318, 4118.207465120919, 3064.3331784911684, 0.2501241842806722,
+        0.15025081180885305, 0.12651371529989996, 0.1139592017284583, 0.10305468177125468, 0.09002759954845195, 0.0759042228868178, 0.06280902639159264, 0.052866056833344124, 0.04802814838834279, 0.04885385055030851,
+        0.053017734086549945, 0.057575092266808764, 0.061250802857241785, 0.06376647869619381, 0.06535812694233538, 0.06627928570641922, 0.06685343770365425, 2143.681570226206, 2185.4771877108487, 2229.9521098898135,
+        2471.1732706187036, 2661.0094888819467, 3205.4688243879937, 3064.4279015060083, 2435.545859373667, 125.83739826874225, 0.15205681725774237, 0.12084799684313483, 0.10394630827505039, 0.08913332339942084,
+        0.07497666428024041, 0.0623717223587281, 0.05278001993686792, 0.047995184217431125, 0.04886078216415382, 0.053018317912640694, 0.05757509226650108, 0.06125080285724158, 0.06376647869619381, 0.06535812694233538,
+        0.06627928570641922, 0.06685343770365425, 2582.149543232013, 2531.965623120257, 2602.193001983266, 2512.203281987229, 2617.5394606083732, 2463.3957405964347, 2338.0267701201874, 2154.3870362763614,
+        1176.949848763368, 0.2545343735275293, 0.1439461157199844, 0.11163201117294047, 0.09198831249225073, 0.0756475832988888, 0.062259675284638716, 0.05262958721554724, 0.047935140511827304, 0.048840532944066914,
+        0.053015198646403465, 0.05756269625807015, 0.06125080247581502, 0.06376647869611016, 0.06535812694233548, 0.06627928570641922, 0.06685343770365425, 854.8682461359202, 853.4060897671143, 850.6587441708971,
+        845.7921295640385, 837.2514784042007, 824.5436105732551, 801.487418795797, 761.505043420429, 341.48654943065407, 0.177919378195869, 0.14296358841730436, 0.11839807244694173, 0.09578641863802856,
+        0.07751535506410832, 0.06305026972276018, 0.05281788753552327, 0.04788074888720195, 0.04881809709939263, 0.05297475068335968, 0.05755499761076806, 0.06124347262890595, 0.0637645420178138, 0.06535812683502934,
+        0.06627928570639405, 0.06685343770365434, 0.2747435128297455, 0.2699613586905125, 0.2637746349173526, 0.2580344722526743, 0.2460672984425941, 0.22523801498936585, 0.20451553089953967, 0.1837444967903929,
+        0.15918158672402744, 0.13955765388198318, 0.12510084119926856, 0.10950812127693864, 0.09351940775697165, 0.07763429941335641, 0.06363869127134955, 0.05329963196594355, 0.0481102430470646, 0.048904237805409465,
+        0.0529855506667736, 0.05755476840921993, 0.06125858017358879, 0.06375178485244516, 0.06535889804703039, 0.06628164934685915, 0.0668554859437614, 0.25417639310379386, 0.25270721964962495, 0.24988060049283517,
+        0.2452537270311651, 0.238778798929412, 0.22930463490577302, 0.21444693110297022, 0.19394130643807775, 0.17192703316775962, 0.14840316481310864, 0.12357592686947835, 0.10466961393536875, 0.09001940590657338,
+        0.07600811285051678, 0.06312557595724658, 0.053264808529967886, 0.04827594284866011, 0.04905972410488249, 0.05307202349360371, 0.05757396153763623, 0.061257506565926226, 0.06375130191123332, 0.06535590068354653,
+        0.06629205629631402, 0.06685074696802026, 0.21865464666775167, 0.2183143158770136, 0.21768283679755332, 0.21654466972593106, 0.2146015257886259, 0.2112978456188007, 0.20563925560285018, 0.1964964306868469,
+        0.18275633588141166, 0.16139961174747175, 0.13888940482382106, 0.11435259625885669, 0.09244682141863386, 0.07545578596784706, 0.062386231808150255, 0.052857607977946065, 0.0481822491772288, 0.04907505814379089,
+        0.05310568651269681, 0.05765881016226845, 0.061286452515106185, 0.06375291319823309, 0.06537574880926765, 0.0662852878832805, 0.06685351885159828]
+      velocity_term: [53641.93562654437, 79076.02104811306, 103646.89213304267, 78515.65447653903, 2976.9620329713916, 33.92487549388201, 2.087281899279796, 0.7342737105657456, 0.340834683203508, 0.18245512110995238,
+        0.12116194880779144, 0.0950352693853215, 0.07755956376604523, 0.06248543787228268, 0.04880754406940251, 0.03764975799433747, 0.029925078573476815, 0.02532201239559192, 0.023106924223564057, 0.022080503078170825,
+        0.021667298373930183, 0.021496509076399665, 0.021437034611764487, 0.02137863280337121, 0.021387134368399903, 20385.581014604777, 20935.902332806014, 44594.10573163435, 59928.648945176035, 44433.77324715607,
+        112.78140279281197, 1.2331929805529303, 0.5925246160632596, 0.32574231397192754, 0.1820413991894726, 0.12115039315252624, 0.09503526926212028, 0.07755956376604523, 0.06248543787228268, 0.04880754406940251,
+        0.03764975799433747, 0.029925078573476815, 0.02532201239559192, 0.023106924223564057, 0.022080503078170825, 0.021667298373930183, 0.021496509076399665, 0.021437034611764487, 0.02137863280337121,
+        0.021387134368399903, 7555.018566226539, 7043.85529947274, 8617.751929718524, 9021.4566789123, 11062.937136366647, 0.4272298761912023, 0.312227010921091, 0.2912675192525809, 0.2247594544548947,
+        0.15941047164730826, 0.11889691878362224, 0.09495862802915703, 0.07756087226517962, 0.06248543785107599, 0.048807544069402686, 0.03764975799433747, 0.029925078573476815, 0.02532201239559192, 0.023106924223564057,
+        0.022080503078170825, 0.021667298373930183, 0.021496509076399665, 0.021437034611764487, 0.02137863280337121, 0.021387134368399903, 3794.2517293128412, 3713.6496515105055, 3601.986240882743, 4706.829108223868,
+        5395.159608030087, 4831.348374206259, 0.24354465328775404, 0.16148105729905693, 0.13790213523241696, 0.1190817767292919, 0.1048284725756191, 0.09180571007706863, 0.07724940382573806, 0.06248068357068278,
+        0.048810193561034554, 0.0376497579894407, 0.02992507857347684, 0.02532201239559192, 0.023106924223564057, 0.022080503078170825, 0.021667298373930183, 0.021496509076399665, 0.021437034611764487,
+        0.02137863280337121, 0.021387134368399903, 2730.0310591811867, 2712.79246326428, 2690.188541694208, 2675.663926548035, 2716.319672247534, 4099.642782873917, 3051.034435104787, 0.2231025549295908,
+        0.12893051248582463, 0.10679001989401049, 0.09571011999470957, 0.08641902925727286, 0.07508565268844802, 0.06197884875087685, 0.04876674215142602, 0.03763500102585341, 0.029923867503567354, 0.02532201239418854,
+        0.023106924223564095, 0.022080503078170825, 0.021667298373930183, 0.021496509076399665, 0.021437034611764487, 0.02137863280337121, 0.021387134368399903, 2114.3428115159086, 2155.491513939071, 2198.4730510145523,
+        2439.340661078795, 2628.2085961654825, 3175.534304908301, 3038.0731568517913, 2413.6840498981574, 124.31450454269297, 0.13052833248104884, 0.10228230670850305, 0.08733080554861981, 0.07426445060431484,
+        0.061109569359934224, 0.048352347296018255, 0.03755489441797081, 0.02989253777146656, 0.025328668857036697, 0.023107482276159184, 0.02208050307775479, 0.02166729837393007, 0.021496509076399665,
+        0.021437034611764487, 0.02137863280337121, 0.021387134368399903, 2541.0862026045065, 2491.717168486138, 2561.417792642895, 2472.203105009338, 2577.1788113112652, 2426.3652275390436, 2303.0947614865213,
+        2121.777669008875, 1157.8728662757303, 0.22186324431158633, 0.12371244149269595, 0.09459708796019661, 0.0769959722381628, 0.06177753386751153, 0.048257259175054086, 0.03741654547353561, 0.02983739134252367,
+        0.025310296808185334, 0.02310418687795075, 0.022068023648944262, 0.02166729781470937, 0.02149650907626922, 0.02143703461176444, 0.02137863280337121, 0.021387134368399903, 832.4077910794656, 830.99520129552,
+        828.3365406531659, 823.6235273693075, 815.3478049773541, 803.0291578483602, 780.6493529340697, 741.6800168108492, 332.5036037023268, 0.15127270886882513, 0.12119632375627833, 0.10046592784747821,
+        0.0804194022835158, 0.06355662959778258, 0.04903500742964558, 0.03761020961944057, 0.02978890032913945, 0.025289475098766622, 0.023066228808965812, 0.02206187469516116, 0.021660212362114302, 0.021494763721011795,
+        0.02143703443781132, 0.02137863280333079, 0.021387134368399976, 0.2209264826393377, 0.21642585445227877, 0.21181542220838126, 0.2057981117156751, 0.19540315576160214, 0.1773065071575534, 0.15924144859766765,
+        0.14399476104693215, 0.12874596460199517, 0.11623025496983813, 0.10534798626154819, 0.09224273038248954, 0.07832415111752815, 0.06365038907127324, 0.04960367846038838, 0.038088638201228264, 0.03001723290979176,
+        0.025376119075769456, 0.023075742925142546, 0.022060790910854944, 0.02167499189214313, 0.021481165612217988, 0.021437653406838418, 0.021380801685172042, 0.021389218731480395, 0.2000417202012358,
+        0.19874200405396072, 0.1963229549920933, 0.19234838550579159, 0.1865536561288044, 0.1784320515587582, 0.1656591740890078, 0.14930995250381904, 0.1321746373961432, 0.11546185388119534, 0.10063476273087074,
+        0.08776077035621524, 0.07538087333712713, 0.06224656607666031, 0.049156210184489964, 0.038071503077095135, 0.030180700062930877, 0.025524130654158657, 0.023157625638162725, 0.022078524074861234,
+        0.0216733412783901, 0.021480695087133274, 0.021434039141604497, 0.021391339559748646, 0.021384605855261366, 0.16600329006372377, 0.16573377844288467, 0.1652235150636837, 0.1643103048908451, 0.16274727347861312,
+        0.16009326213284109, 0.1555773844101786, 0.14833982244790386, 0.13757291272991928, 0.12220224451740722, 0.10585270066859362, 0.089747732097988, 0.07491947814088248, 0.061222004986131076, 0.048495989015924036,
+        0.03772749116992444, 0.03007071690854784, 0.025511683488449146, 0.023174942521430226, 0.02215527248250374, 0.02169805670528735, 0.021481364581254863, 0.02145318119168268, 0.021384629998455223, 0.021387903920933787]
+      force_term: [38.61048839852869, 82.6713569231822, 138.4545160431824, 145.41956786942978, 6.550995334760563, 0.05975405885852457, 0.03748543379348217, 0.0324052127027549, 0.02761163867735114, 0.022727866536454255,
+        0.019309024738187217, 0.01712764676082753, 0.015101790043939169, 0.013959162078977613, 0.014047313386602103, 0.015231785204136258, 0.018104284163837657, 0.02353183815600439, 0.029910809862986, 0.03549458918863793,
+        0.039583504483311625, 0.04226996961979415, 0.04392109233057087, 0.04490065290304798, 0.0454663033352543, 13.64891940486362, 17.262273770743207, 29.23611658223048, 54.737015491900465, 50.40764348547314,
+        0.128720492196493, 0.03344082918457553, 0.030792667154576823, 0.027218247701553545, 0.02270202810969453, 0.01931034375290016, 0.017127646753805556, 0.015101790043939257, 0.013959162078977613, 0.014047313386602103,
+        0.015231785204136258, 0.018104284163837657, 0.02353183815600439, 0.029910809862986, 0.03549458918863793, 0.039583504483311625, 0.04226996961979415, 0.04392109233057087, 0.04490065290304798, 0.0454663033352543,
+        8.817338989282284, 9.05263347361658, 10.902268267552111, 11.412959759903124, 18.246120376921617, 0.03102723726369156, 0.02726255515571603, 0.025679624759674984, 0.023941876683290748, 0.02141524263080543,
+        0.019217193557636538, 0.017120330633044974, 0.015102346761408453, 0.013959162077468081, 0.01404731338660211, 0.015231785204136258, 0.018104284163837657, 0.02353183815600439, 0.029910809862986, 0.03549458918863793,
+        0.039583504483311625, 0.04226996961979415, 0.04392109233057087, 0.04490065290304798, 0.0454663033352543, 9.187138494367227, 9.777400489257387, 10.946942207261781, 10.975984811649864, 11.387407577786107,
+        9.857430993748935, 0.02575381452441064, 0.022012377630485677, 0.020860242457144202, 0.01988355180794207, 0.018659849434920633, 0.01694234249067688, 0.015080889902904696, 0.013958096140096686, 0.01404748573598871,
+        0.015231785203868222, 0.018104284163837518, 0.02353183815600439, 0.029910809862986, 0.03549458918863793, 0.039583504483311625, 0.04226996961979415, 0.04392109233057087, 0.04490065290304798, 0.0454663033352543,
+        11.99972897491335, 11.40112868466651, 12.543554751383226, 14.372067911799919, 19.07554016322114, 18.54335118898352, 13.298743386380139, 0.027021629351081246, 0.021320299323028445, 0.01972369540588926,
+        0.01824908173374874, 0.016635652513981837, 0.014941946860003923, 0.01392537413594096, 0.014042284240166633, 0.015231055807490686, 0.018104280884775416, 0.023531838156119998, 0.029910809862985884,
+        0.03549458918863793, 0.039583504483311625, 0.04226996961979415, 0.04392109233057087, 0.04490065290304798, 0.0454663033352543, 28.868581969356192, 29.525085622784257, 31.03552367481717, 31.477847563619427,
+        32.539130789610375, 29.891465220953478, 26.35474465421927, 21.86180947551237, 1.5228937260491384, 0.021528484776693394, 0.018565690134631822, 0.01661550272643043, 0.014868872795105962, 0.013867094920306258,
+        0.014019375062709932, 0.01522512551889714, 0.01810264644596456, 0.02353211330711711, 0.02991083563648157, 0.03549458918874623, 0.03958350448331158, 0.04226996961979415, 0.04392109233057087, 0.04490065290304798,
+        0.0454663033352543, 40.9851504260517, 40.184685135864775, 40.718381612885004, 39.95962863165567, 40.34749140236633, 37.03051305738875, 34.932008633665035, 32.60936726748917, 19.07698248763875, 0.032671129215943215,
+        0.020233674227288424, 0.017034923212743885, 0.014992340254087909, 0.013870049431377388, 0.014002416109584574, 0.015213041742011615, 0.018097749169303602, 0.023530236135881552, 0.029911011768452647,
+        0.035494672609125866, 0.039583504661105634, 0.04226996961984095, 0.04392109233057103, 0.04490065290304798, 0.0454663033352543, 22.460455056455167, 22.4108884715955, 22.322203517730184, 22.168602194730965,
+        21.903673426846613, 21.514452724894653, 20.838065861726896, 19.825026609578764, 8.982945728326241, 0.026646669327043893, 0.021767264661026166, 0.017932144599463413, 0.015367016354512767, 0.013958725466325757,
+        0.01401526229311461, 0.015207677916082742, 0.018091848558062514, 0.023528622000625984, 0.0299085218743938, 0.0354931229156069, 0.03958326026679166, 0.04226977829680207, 0.043921092397217955, 0.044900652903063276,
+        0.045466303335254386, 0.05381703019040767, 0.05353550423823358, 0.05195921270897151, 0.0522363605369993, 0.0506641426809917, 0.047931507831812444, 0.04527408230187191, 0.03974973574346102, 0.03043562212203211,
+        0.023327398912145105, 0.019752854937720516, 0.017265390894449128, 0.01519525663944351, 0.013983910342083109, 0.014035012810961124, 0.015210993764715285, 0.01809301013727284, 0.023528118729640033,
+        0.029909807741631052, 0.035493977498364956, 0.03958358828144559, 0.04227061924022718, 0.043921244640191946, 0.04490084766168703, 0.045466267212281045, 0.054134672902558384, 0.05396521559566398,
+        0.05355764550074188, 0.05290534152537343, 0.052225142800607485, 0.05087258334701482, 0.048787757013962214, 0.04463135393425868, 0.03975239577161662, 0.03294131093191334, 0.022941164138607483, 0.016908843579153385,
+        0.014638532569446208, 0.013761546773856544, 0.013969365772756653, 0.015193305452872842, 0.01809524278572922, 0.0235355934507238, 0.02991439785544098, 0.035495437462774934, 0.03958416528753625, 0.04227060682410005,
+        0.04392186154194195, 0.0449007167365654, 0.04546614111275887, 0.05265135660402788, 0.052580537434129, 0.052459321733869684, 0.05223436483508611, 0.05185425231001267, 0.05120458348595971, 0.050061871192671595,
+        0.04815660823894315, 0.045183423151492534, 0.039197367230064624, 0.03303670415522745, 0.02460486416086882, 0.01752734327775131, 0.014233780981715976, 0.013890242792226271, 0.015130116808021649,
+        0.018111532268680897, 0.02356337465534179, 0.029930743991266565, 0.0355035376797647, 0.03958839580981893, 0.04227154861697824, 0.04392256761758505, 0.04490065788482521, 0.04546561493066448]
     paper_fig11:
       episodes: 4
       velocity_rmse_mm_s: [195.69257249434173, 11.117236386364368, 10.317196398799883, 8.141352127729501, 6.674345494947963, 5.767472287399375, 5.010486690165469, 3.9340275136298133, 3.2358234375812422,
@@ -3031,33 +3088,88 @@ front:
         7.10816185240945, 7.572302703606895, 7.862024471705582, 8.035274202123654, 0.6180161426352944, 0.6171304539200482, 0.6157056284822494, 0.6131541035650484, 0.6086946278732288, 0.6009603157148342,
         0.5876531039145899, 0.5663733120184083, 0.5452244137676874, 0.5463480995890088, 0.5166402529250794, 0.5299310378179226, 0.5612531207718742, 0.6591984956268594, 0.9182337151103666, 1.4278808966561156,
         2.197167013852086, 3.2054925708498363, 4.353175246190216, 5.473728350407303, 6.414791280949315, 7.108831831853475, 7.5725482890929365, 7.862107967127343, 8.035295140595734]
-      total_cost: [7.3055059737810515, 1.539317188802645, 1.742339678179184, 2.1457225881469935, 2.4287228095388658, 2.564610882505536, 2.517498148736264, 2.1148308943089673, 1.87378002533518, 1.8403379470488421,
-        1.82538682478611, 1.8059262886625422, 1.7768866675557842, 1.7471241280347114, 1.756717982291748, 1.9020117040381, 2.3206935915326143, 3.042323946839879, 3.86804830622229, 4.568196369193371, 5.071800297877474,
-        5.407003863080228, 5.619443373755708, 5.74885229027071, 5.825466122142707, 20.84431071761078, 20.3173387006763, 1.5973321899045876, 1.4468612232392615, 1.8858082117496469, 2.3184320000265513, 2.4587449690917085,
-        2.115749535172497, 1.8736498480126675, 1.8403360306884957, 1.8253822978287633, 1.805923888660996, 1.7768842675559129, 1.7471217280348386, 1.756715582291875, 1.902009304038227, 2.3206911915327417,
-        3.0423215468400056, 3.868045906222418, 4.5681939691935, 5.071797897877602, 5.407001463080356, 5.619440973755834, 5.7488498902708365, 5.825463722142834, 17.740823253708545, 17.644053417400933, 16.89905236247275,
-        1.9219114183654706, 1.6502803427723587, 1.769152222180636, 2.0602153333974513, 2.0486696084509517, 1.8703926427031203, 1.8400714680527623, 1.8253659262538882, 1.805903759524936, 1.7768841255594563,
-        1.7471198613690102, 1.756713715625272, 1.902007437371624, 2.320689324866138, 3.042319680173403, 3.868044039555815, 4.568192102526896, 5.071796031210998, 5.406999596413752, 5.619439107089232, 5.748848023604235,
-        5.825461855476231, 19.68770966414218, 19.650048542584543, 19.561790220742786, 17.371608828097127, 2.077882313239011, 1.936213445809492, 1.8324585100057533, 1.8806139220885307, 1.855911153677017,
-        1.8386801814190872, 1.8253408633311368, 1.8059302341294667, 1.7769286102456323, 1.7471005718503612, 1.7567169992234766, 1.9020061040411427, 2.320687991532647, 3.0423183468399104, 3.868042706222323,
-        4.568190769193404, 5.071794697877506, 5.4069982630802595, 5.61943777375574, 5.748846690270742, 5.825460522142739, 22.21886031615629, 22.137729702159714, 21.85994870423048, 20.554343877002857, 20.260843936763127,
-        2.1667483232677283, 2.0764881365248766, 1.877445244440382, 1.847216990301605, 1.8375176645813884, 1.825444680550494, 1.8061990754774644, 1.7770440612271954, 1.7472191018161838, 1.7567469678034051,
-        1.90199212381714, 2.320685479031666, 3.0423175468501586, 3.8680419062222993, 4.56818996919338, 5.071793897877482, 5.406997463080236, 5.6194369737557155, 5.748845890270719, 5.825459722142715, 23.486754811712686,
-        23.41757669166455, 23.34643542820734, 23.257322804789673, 23.135674484180004, 22.940636871963353, 7.771057269979623, 2.110758817112444, 1.9758356457710522, 1.8498931649294827, 1.8281056573939318,
-        1.8075390606748367, 1.7778180056278674, 1.7476221100486722, 1.7569408246442317, 1.9020623606682807, 2.3207186622306697, 3.042331952973493, 3.8680488561858373, 4.568189702537158, 5.071793631210809,
-        5.406997196413561, 5.619436707089041, 5.748845623604043, 5.82545945547604, 24.64436203963338, 24.632117540291432, 24.59232564678675, 24.5328968944765, 24.439955168845827, 24.295301763973725, 24.022647068122293,
-        10.332054866968813, 2.1253886830026163, 1.9896594879538314, 1.8657904959478284, 1.8120008243134644, 1.7805620515795235, 1.7491156045629643, 1.7577872248510427, 1.9025308651540327, 2.3209069243257225,
-        3.0423865332864346, 3.868074234296256, 4.568197742505331, 5.071792707278104, 5.406997463085544, 5.6194369737557155, 5.748845890270719, 5.825459722142715, 22.512579014956287, 22.482204487706177,
-        22.44232942370885, 22.795191815269103, 23.06383261247199, 23.66196956057732, 24.41418580784392, 24.03066191553596, 7.637995446009142, 2.1678076411841083, 1.9447681817152098, 1.8399282128139656,
-        1.7885681113730434, 1.7537967056597064, 1.7604619373943846, 1.9040978312035182, 2.3218206325986865, 3.0428438751362696, 3.8682967312811387, 4.568269422262149, 5.07178644806236, 5.407000360108609,
-        5.619437648336578, 5.748846690272851, 5.82546052214274, 22.595602042874663, 22.58363565849467, 22.560546512637025, 22.51306103611462, 22.435068137906335, 22.29638424081119, 21.994942485286238, 21.28874885346319,
-        14.618656376505237, 2.192122092208039, 2.0215131758952434, 1.8716820032170893, 1.810880858250861, 1.7663857227208635, 1.7685488595852787, 1.9090460190857799, 2.3249220485530038, 3.044614766957543,
-        3.8690787891488245, 4.568547767427836, 5.071863247594344, 5.406999831306089, 5.619453752651439, 5.748854208759778, 5.825473099135328, 2.688900105043619, 2.6685280566161227, 2.650471240096957, 2.62881038599738,
-        2.601643854427407, 2.558577909655751, 2.569540277888798, 2.4165483939534735, 2.359481550183805, 2.1893446826558725, 2.087445000974793, 1.959067128495743, 1.8706837789352861, 1.8028488397310294,
-        1.7914604247557653, 1.9242535403001735, 2.3345933255008404, 3.050056650806806, 3.871630755191212, 4.569540543633084, 5.072206429079138, 5.407115881161226, 5.619495103687769, 5.748852752660927, 5.825482819609251,
-        2.5497173124544976, 2.546644094974236, 2.541967171671866, 2.5334113076478415, 2.5188241320286853, 2.493967039685976, 2.4521442358513355, 2.388039752198465, 2.3121131184391124, 2.28060590925311,
-        2.2202408128553532, 2.160015895376012, 1.9895374215439336, 1.8959517997090884, 1.859614791377161, 1.9697628780708545, 2.3656673509953148, 3.0682223813144893, 3.8800785872183234, 4.572706699578022,
-        5.073271508136727, 5.407454950444238, 5.6195859803994495, 5.748925148716684, 5.825457305091077]
+      total_cost: [31491.232079098754, 30.96081925723572, 26.70958749269836, 16.61039398512726, 11.151652686847072, 8.328543346841316, 6.291167820915365, 3.881029457079662, 2.630783212310357, 2.3998396890455926,
+        2.3394266013399703, 2.2973163048042564, 2.239521000659625, 2.1654884605455336, 2.1142713506254123, 2.2088703117298873, 2.717508110835511, 4.02541588031621, 6.384070589089167, 9.570138090401622,
+        12.91353272711294, 15.766844614815142, 17.85552683019639, 19.233455130655187, 20.084742493395815, 70150.08238274851, 86075.9100608672, 15.012485780126696, 12.586897343718135, 8.421980463655512,
+        7.130026123585238, 6.035342684577791, 3.88783525264779, 2.630068365382823, 2.3998127739276063, 2.339424304008701, 2.2973163047626737, 2.2395210006596273, 2.1654884605455336, 2.1142713506254123,
+        2.2088703117298873, 2.717508110835511, 4.02541588031621, 6.384070589089167, 9.570138090401622, 12.91353272711294, 15.766844614815142, 17.85552683019639, 19.233455130655187, 20.084742493395815, 10422.129601483513,
+        10394.330595983694, 9821.510674149624, 9.346802899973273, 6.961225903294077, 4.890282507822403, 4.472943827721933, 3.621595051666195, 2.6084088690192235, 2.3971093282908034, 2.339226909293575, 2.297287175422073,
+        2.239522693082764, 2.1654884605355083, 2.1142713506254145, 2.2088703117298873, 2.717508110835511, 4.02541588031621, 6.384070589089167, 9.570138090401622, 12.91353272711294, 15.766844614815142, 17.85552683019639,
+        19.233455130655187, 20.084742493395815, 16283.692920171537, 16787.641134905778, 17535.0015881698, 8455.586512245158, 6.702347574960232, 4.960909859690102, 3.206374060942225, 2.837899268214385, 2.502375945540054,
+        2.381225070872709, 2.337115693185067, 2.297091393828977, 2.2395545777657158, 2.165470920590227, 2.114276074491138, 2.2088703117305166, 2.717508110835512, 4.02541588031621, 6.384070589089167, 9.570138090401622,
+        12.91353272711294, 15.766844614815142, 17.85552683019639, 19.233455130655187, 20.084742493395815, 9840.970545948543, 9880.594134214532, 9605.90288508788, 8575.573361639763, 8603.655607949424, 5.826710545341697,
+        4.427406549465724, 2.7561863959694506, 2.4269182683048944, 2.365483188232699, 2.334312221653702, 2.296792956884321, 2.239581516738103, 2.165581463436761, 2.114294820535052, 2.2088567448305376, 2.717505959887181,
+        4.025415880337336, 6.384070589089163, 9.570138090401622, 12.91353272711294, 15.766844614815142, 17.85552683019639, 19.233455130655187, 20.084742493395815, 6871.480832640216, 6837.687195790411, 6836.104778828152,
+        6861.583549703964, 6903.202855148615, 6918.257974301032, 1432.3142846975697, 4.374671062151068, 3.3490334749074693, 2.459822591729571, 2.3510120577015368, 2.3018825143748773, 2.241182490517857,
+        2.1660550468268243, 2.1145392264486214, 2.2089262687809956, 2.717537384110523, 4.025424315879057, 6.384077861128733, 9.570138090462422, 12.913532727112957, 15.766844614815142, 17.85552683019639,
+        19.233455130655187, 20.084742493395815, 5808.926622058086, 5801.283679763554, 5791.153042730506, 5771.215958856268, 5749.157418577408, 5707.261657341951, 5621.726153873532, 1891.547331377877, 4.131402698071805,
+        3.390419180361543, 2.653649576601873, 2.323563630868889, 2.2488582515736995, 2.169118485354618, 2.1157929645241906, 2.209515982839519, 2.7177907536155512, 4.025515959414056, 6.38413392106566, 9.570155172719138,
+        12.913526891122714, 15.766844614868115, 17.855526830196386, 19.233455130655187, 20.084742493395815, 3959.7087350933516, 3949.263927426562, 3925.274399368698, 3979.4076352078046, 3995.9263994192734,
+        4052.387198892661, 4091.3037576219103, 3779.170032546711, 692.4262735597556, 3.632669435565411, 3.0732372288403536, 2.4680356240265198, 2.26947428893154, 2.1777964559681164, 2.1200140818878044,
+        2.21165257185854, 2.7189795215518515, 4.026257320515744, 6.3846472807472034, 9.570377904672128, 12.913564848454946, 15.766851766717526, 17.855526783736316, 19.233455130679474, 20.084742493395826,
+        1522.513072387765, 1517.4807074351227, 1508.6089234283268, 1493.4541459302459, 1468.6345219043535, 1429.7982548683278, 1352.504970610303, 1184.3919508725635, 621.8293163859961, 3.314424567405452,
+        2.9674590676775168, 2.6171903380280668, 2.329025489653665, 2.2003478346194667, 2.131657788320687, 2.2182216431533366, 2.7231212140919427, 4.029100266828649, 6.386554394139523, 9.571526417800596,
+        12.91408778687647, 15.766979221014351, 17.855561882422833, 19.23346995351401, 20.084754767008203, 4.4570746099003, 4.419438296069749, 4.377941509451163, 4.320499618559579, 4.241000830428908, 4.122994716897103,
+        4.112545144910246, 3.7633853048710995, 3.548178071992219, 3.182770696709062, 2.943713923849576, 2.67451235588209, 2.442699765878684, 2.265850583005715, 2.1657218893725876, 2.2378933445046894, 2.7358036808389787,
+        4.037961397764414, 6.392806571813224, 9.57546441838947, 12.91614657004407, 15.76789029039088, 17.855854995193788, 19.233525139336017, 20.08477877746363, 3.736285525754713, 3.730494140167259, 3.721609533786923,
+        3.705601964959245, 3.6780614273413343, 3.6312336468847453, 3.552641206966379, 3.4310253450930883, 3.2838672819031336, 3.21250928906244, 3.092882056114526, 2.9488078133285702, 2.618458505593098,
+        2.407265856365063, 2.26402639568169, 2.299058328007659, 2.7776778959588335, 4.067918487341258, 6.413571424735895, 9.588265711564564, 12.922887321619825, 15.770871658770414, 17.857003953763176, 19.23397347255032,
+        20.08484826379971]
+      velocity_term: [31487.0735418858, 30.95946342928211, 26.706838334606598, 16.60495897823403, 11.144288663957155, 8.319984998464443, 6.281823706778283, 3.8709627904956774, 2.619735708850947, 2.3868942491947185,
+        2.322709714464339, 2.272782175519292, 2.1976015881264943, 2.074239127487653, 1.880930709384646, 1.6025014883681445, 1.2477668183650823, 0.8650796861228208, 0.528148550838343, 0.2911516943048775,
+        0.15712723090307465, 0.09437038956080529, 0.06897183244197995, 0.0596824361199128, 0.05660806982504755, 70137.9979246496, 86063.66620694535, 15.011052283577383, 12.58407966262433, 8.415731039190534,
+        7.121842600463387, 6.026090683447424, 3.877771433653204, 2.6190208137215514, 2.3868673633661093, 2.322707417063735, 2.2727821754776514, 2.197601588126499, 2.074239127487653, 1.880930709384646, 1.6025014883681445,
+        1.2477668183650823, 0.8650796861228208, 0.528148550838343, 0.2911516943048775, 0.15712723090307465, 0.09437038956080529, 0.06897183244197995, 0.0596824361199128, 0.05660806982504755, 10419.216887636658,
+        10391.54864752211, 9819.079462193611, 9.345315111764386, 6.95848640300924, 4.88315363208622, 4.463942064645924, 3.6115601334219187, 2.5973607421336693, 2.3841637256092065, 2.3225099489520318, 2.2727530431699376,
+        2.197603280145594, 2.0742391274771115, 1.8809307093846457, 1.6025014883681445, 1.2477668183650823, 0.8650796861228208, 0.528148550838343, 0.2911516943048775, 0.15712723090307465, 0.09437038956080529,
+        0.06897183244197995, 0.0596824361199128, 0.05660806982504755, 16274.418126780161, 16778.450607075283, 17526.028145291642, 8452.410404405799, 6.70074342353012, 4.9580041102125305, 3.1982156528350023,
+        2.827985678678437, 2.4913310168213316, 2.368278782361287, 2.3203978506399006, 2.272556675975006, 2.1976347373723266, 2.074221465793584, 1.8809354296296947, 1.6025014883646176, 1.2477668183650814,
+        0.8650796861228208, 0.528148550838343, 0.2911516943048775, 0.15712723090307465, 0.09437038956080529, 0.06897183244197995, 0.0596824361199128, 0.05660806982504755, 9821.96617889297, 9861.880815076287,
+        9588.771433386019, 8564.468620212472, 8593.336654437002, 5.824845634063148, 4.424153022716149, 2.747558946035828, 2.415890916713702, 2.3525307030066203, 2.3175892898192005, 2.272254497856582, 2.1976568750616847,
+        2.074327177278375, 1.880951997430003, 1.6024873525689356, 1.2477646680752355, 0.8650796861195759, 0.528148550838344, 0.2911516943048775, 0.15712723090307465, 0.09437038956080529, 0.06897183244197995,
+        0.0596824361199128, 0.05660806982504755, 6846.064289344013, 6812.616128842802, 6811.385403317303, 6837.2592572248595, 6879.427027024251, 6895.268171553596, 1427.435999210224, 4.370760950993961,
+        3.3419947058426107, 2.446834680335127, 2.33424720445138, 2.2773258151803426, 2.1992364645336924, 2.074774900687258, 1.881166262292269, 1.6025293659078153, 1.2477799266350167, 0.8650856439026913,
+        0.5281561352258926, 0.2911516943018981, 0.15712723090307518, 0.09437038956080529, 0.06897183244197995, 0.0596824361199128, 0.05660806982504755, 5771.600594507711, 5764.1731074730305, 5754.237920406242,
+        5734.895111435308, 5713.578295913116, 5672.698051468473, 5588.592099104891, 1880.404118690353, 4.125622233673999, 3.3807816200537166, 2.6363827595357385, 2.298889050194971, 2.2068204437563774, 2.077744499879533,
+        1.8822974537453006, 1.6029638980891256, 1.247876052430202, 0.8650646195278672, 0.5281740865077417, 0.2911592014336642, 0.15712470069662282, 0.09437038955988739, 0.0689718324419799, 0.0596824361199128,
+        0.05660806982504755, 3912.9703027464484, 3902.830282710371, 3879.3260744834174, 3932.556852171343, 3949.0423158649887, 4004.963788221503, 4043.9277358130166, 3736.4801510684533, 684.4408188671459,
+        3.6221343133291315, 3.057297815351277, 2.441790064693808, 2.2269471668147443, 2.086046465996832, 1.8860891760982548, 1.604558277963541, 1.2484441740292753, 0.8651996685688664, 0.5282468592911578,
+        0.2911915898022862, 0.15711206252556342, 0.09437284308881613, 0.06897169456102603, 0.05968243611974853, 0.05660806982504731, 1484.7805386408634, 1479.7959654453443, 1471.0143128200161, 1456.0261591213991,
+        1431.5225344582677, 1393.3018185505782, 1317.4418447025446, 1152.178232154732, 603.4337551514549, 3.299299234415746, 2.9491808299628826, 2.5879973743239884, 2.283804849172796, 2.1069133361587524,
+        1.8960807134049489, 1.6092453906029554, 1.25047704774745, 0.8659463909862428, 0.5284269865717679, 0.29122721884334746, 0.15711765785544976, 0.0943523817272714, 0.06898307991794525, 0.05968863281771399,
+        0.05662027187163407, 4.382669311226331, 4.346183803889139, 4.306280951150482, 4.250868057524619, 4.174983148680752, 4.062989843234673, 4.059689555454168, 3.721710620264885, 3.510834657741706, 3.1521167290543257,
+        2.9147482580979522, 2.636067653027594, 2.3869335168110277, 2.163615364703993, 1.9230462373370292, 1.621745618686309, 1.2558069870735458, 0.8678248297164243, 0.5289846592013216, 0.291377840077101,
+        0.15715880352009887, 0.09437811596360181, 0.06899714436454692, 0.059678708768923894, 0.05662657657443195, 3.617691676467243, 3.612240549648027, 3.6039012653634277, 3.5888681195873873, 3.563021108175366,
+        3.519101353787171, 3.4454271215844754, 3.331443896678848, 3.1916210095144355, 3.11968954131702, 3.0096379230154175, 2.8599229599180145, 2.5160101086191125, 2.2621119707494466, 1.9881557470631561,
+        1.6533417155503158, 1.2696143187905697, 0.8731404800793487, 0.5307177590563458, 0.2917966497912691, 0.15727085893363021, 0.09440520705008236, 0.06899241968467942, 0.0597198432376928, 0.056591690955116666]
+      force_term: [4.158537212955881, 0.0013558279536102392, 0.002749158091764476, 0.0054350068932229574, 0.007364022889916151, 0.008558348376873923, 0.009344114137081519, 0.0100666665839853, 0.011047503459410463,
+        0.01294543985087393, 0.016716886875631855, 0.024534129284964096, 0.041919412533129766, 0.09124933305788191, 0.2333406412407671, 0.6063688233617421, 1.4697412924704263, 3.160336194193389, 5.855922038250824,
+        9.278986396096741, 12.756405496209887, 15.672474225254348, 17.786554997754415, 19.173772694535273, 20.028134423570773, 12.084458098968048, 12.2438539218794, 0.0014334965493147385, 0.002817681093800586,
+        0.006249424464978108, 0.008183523121851477, 0.009252001130366009, 0.010063818994585683, 0.011047551661272484, 0.012945410561496375, 0.01671688694496523, 0.02453412928502316, 0.041919412533129724,
+        0.09124933305788191, 0.2333406412407671, 0.6063688233617421, 1.4697412924704263, 3.160336194193389, 5.855922038250824, 9.278986396096741, 12.756405496209887, 15.672474225254348, 17.786554997754415,
+        19.173772694535273, 20.028134423570773, 2.912713846864245, 2.781948461583007, 2.431211956007199, 0.0014877882088860806, 0.0027395002848370183, 0.007128875736182455, 0.009001763076007368, 0.010034918244277326,
+        0.01104812688555442, 0.012945602681595681, 0.016716960341543026, 0.02453413225213498, 0.0419194129371718, 0.09124933305839524, 0.23334064124076712, 0.6063688233617421, 1.4697412924704263, 3.160336194193389,
+        5.855922038250824, 9.278986396096741, 12.756405496209887, 15.672474225254348, 17.786554997754415, 19.173772694535273, 20.028134423570773, 9.274793391366899, 9.190527830483548, 8.973442878146525,
+        3.17610783934975, 0.0016041514301111453, 0.0029057494775702897, 0.008158408107221501, 0.009913589535947676, 0.011044928718721977, 0.012946288511421097, 0.01671784254516611, 0.024534717853972543,
+        0.04191984039338718, 0.09124945479664404, 0.23334064486144457, 0.6063688233658978, 1.4697412924704272, 3.160336194193389, 5.855922038250824, 9.278986396096741, 12.756405496209887, 15.672474225254348,
+        17.786554997754415, 19.173772694535273, 20.028134423570773, 19.004367055577852, 18.713319138244138, 17.13145170185707, 11.104741427295414, 10.318953512424017, 0.0018649112785501464, 0.0032535267495741793,
+        0.008627449933621918, 0.01102735159119257, 0.01295248522607859, 0.016722931834501506, 0.02453845902773921, 0.04192464167641717, 0.09125428615838585, 0.2333428231050495, 0.6063693922616032, 1.4697412918119461,
+        3.1603361942177592, 5.855922038250819, 9.278986396096741, 12.756405496209887, 15.672474225254348, 17.786554997754415, 19.173772694535273, 20.028134423570773, 25.416543296205894, 25.07106694761258,
+        24.719375510853503, 24.3242924791047, 23.775828124362036, 22.989802747437082, 4.878285487345037, 0.003910111157108706, 0.007038769064859734, 0.01298791139444279, 0.01676485325015674, 0.02455669919453434,
+        0.041946025984163984, 0.0912801461395668, 0.23337296415635192, 0.6063969028731804, 1.4697574574755088, 3.1603386719763686, 5.8559217259028475, 9.27898639616053, 12.756405496209899, 15.672474225254348,
+        17.786554997754415, 19.173772694535273, 20.028134423570773, 37.32602755037413, 37.09387222372274, 36.91512232426773, 36.32084742096311, 35.57912266429591, 34.56360587347935, 33.13405476864, 11.143212687522784,
+        0.005780464397806544, 0.009637560307826202, 0.017266817066135233, 0.024674580673917354, 0.04203780781732126, 0.09137398547508549, 0.23349551077889114, 0.606552084750394, 1.4699147011853486, 3.16045133988619,
+        5.855959834557916, 9.278995971285465, 12.75640219042608, 15.672474225308232, 17.786554997754415, 19.173772694535273, 20.028134423570773, 46.65931381142245, 46.35444861997469, 45.86904941381865,
+        46.77327596093855, 46.80812218956049, 47.35075161028632, 47.34140765190543, 42.68988147825523, 7.985454692609352, 0.010535122236281131, 0.015939413489077976, 0.026245559332711776, 0.042527122116796726,
+        0.0917499899712848, 0.2339249057895508, 0.6070942938950011, 1.4705353475225753, 3.1610576519468747, 5.856400421456046, 9.279186314869838, 12.756452785929378, 15.672478923628724, 17.78655508917528,
+        19.17377269455973, 20.02813442357079, 37.73253374690142, 37.68474198977894, 37.59461060831143, 37.427986808847464, 37.11198744608469, 36.49643631774917, 35.063125907758625, 32.21371871783137, 18.39556123454138,
+        0.015125332989707554, 0.018278237714633164, 0.029192963704079755, 0.04522064048086936, 0.09343449846071575, 0.23557707491573965, 0.6089762525503818, 1.4726441663444882, 3.1631538758424065, 5.858127407567756,
+        9.28029919895725, 12.756970129021028, 15.67262683928708, 17.78657880250488, 19.173781320696307, 20.028134495136566, 0.07440529867397197, 0.07325449218061025, 0.07166055830068166, 0.06963156103495982,
+        0.06601768174814993, 0.06000487366243041, 0.05285558945607819, 0.04167468460621453, 0.037343414250514254, 0.030653967654734875, 0.028965665751625715, 0.03844470285449439, 0.055766249067655746, 0.1022352183017243,
+        0.24267565203555738, 0.6161477258183806, 1.479996693765434, 3.1701365680479934, 5.863821912611909, 9.284086578312369, 12.758987766523974, 15.673512174427284, 17.786857850829243, 19.173846430567107,
+        20.02815220088921, 0.11859384928746786, 0.11825359051923148, 0.11770826842349774, 0.1167338453718585, 0.11504031916596805, 0.11213229309757622, 0.10721408538190241, 0.09958144841424137, 0.09224627238869795,
+        0.09281974774541897, 0.08324413309910784, 0.08888485341055535, 0.10244839697398736, 0.14515388561561743, 0.2758706486185328, 0.6457166124573419, 1.5080635771682647, 3.1947780072619087, 5.882853665679544,
+        9.2964690617733, 12.765616462686195, 15.676466451720321, 17.788011534078507, 19.174253629312645, 20.028256572844604]
     paper_fig12:
       episodes: 4
       velocity_rmse_mm_s: [576.098897856571, 27.187508243445524, 31.146562768411005, 31.150805124635884, 25.60494253334461, 24.126581062979643, 22.20827547739907, 15.719070426860144, 10.282102219976519,
@@ -3114,32 +3226,90 @@ front:
         6.6285316788836965, 2.058331344517674, 2.0533246780069567, 2.0445543777628403, 2.0288418342021957, 2.000872926950465, 1.9498384422020854, 1.8635626419016482, 1.7674245989177495, 1.747849994051309,
         1.710717377751048, 1.6601401324596958, 1.6157852775893695, 1.6425596137111365, 1.8893021806788148, 2.497909434072159, 3.3983031075480055, 4.366496772856476, 5.183155059069889, 5.765168555312995,
         6.136396619630664, 6.359083002176906, 6.488561508942928, 6.562673280490133, 6.604747179932529, 6.628533694049093]
-      total_cost: [17.764988820209425, 5.652551604666267, 5.232899700118182, 4.911101935275282, 6.052616774694206, 6.192855484323492, 6.143945309956101, 5.748438637498969, 6.2667013698475476, 6.29773640595616,
-        6.277954911966735, 6.24981047837085, 6.249851684119157, 6.342558855223021, 6.554831248648484, 6.694996696478154, 6.442139958813791, 5.879940044376904, 5.431914859749087, 5.251940823144224, 5.229819840513152,
-        5.257005477295691, 5.2876588350652565, 5.310237446823601, 5.324663674282959, 23.344054313577377, 23.336091476689703, 12.774419424578262, 4.6869726339610045, 5.477641527682314, 5.9918029244378, 6.027012988346954,
-        5.771456478986131, 6.266906698301795, 6.297748200109366, 6.277949785246748, 6.2498080783832375, 6.249849284119286, 6.342556455223148, 6.5548288486486115, 6.694994296478281, 6.4421375588139185, 5.879937644377032,
-        5.431912459749215, 5.2519384231443516, 5.22981744051328, 5.257003077295818, 5.287656435065384, 5.3102350468237285, 5.324661274283087, 19.21277908157324, 18.9071425362307, 18.904541649727857, 19.383408921351794,
-        4.5362259212312175, 4.895479372702243, 5.210814141548064, 5.53661162998497, 6.273240427478948, 6.298127143521022, 6.277961980741187, 6.249807663083051, 6.249853237984454, 6.342554588565052, 6.554826981982008,
-        6.694992429811678, 6.442135692147316, 5.879935777710428, 5.431910593082611, 5.251936556477748, 5.229815573846676, 5.257001210629215, 5.28765456839878, 5.310233180157125, 5.324659407616483, 20.126962610488253,
-        19.326436268481377, 18.989052293427463, 18.856354913836533, 18.64963664682166, 7.226187517198789, 5.659149757864704, 6.086922424140201, 6.300173648817189, 6.300755051911647, 6.2782865842534825,
-        6.249837898505854, 6.249836351531877, 6.342555940853627, 6.554827963711941, 6.69499109648356, 6.442134358813823, 5.879934444376936, 5.431909259749119, 5.251935223144256, 5.229814240513184, 5.256999877295723,
-        5.287653235065289, 5.3102318468236325, 5.324658074282992, 21.595157043244285, 21.56461133638304, 21.447950417910526, 21.270507404578815, 20.908507386599112, 20.39911159814176, 10.091724710261293,
-        6.237726366286976, 6.312154242276423, 6.3032982883607955, 6.27852130557113, 6.25009914433906, 6.250062113536508, 6.342653439568233, 6.554848432713321, 6.694982133625477, 6.442138674095903, 5.879933644368096,
-        5.431908459749096, 5.251934423144232, 5.22981344051316, 5.256999077295698, 5.287652435065265, 5.310231046823609, 5.324657274282968, 23.747217145171362, 23.735980538296396, 23.68647191955844, 23.632955788826614,
-        23.35662608161687, 23.058918048132334, 22.72483547522905, 21.28411200618975, 5.69466875478452, 6.288827993385013, 6.276621641867237, 6.250022074495261, 6.250556483200614, 6.3431307887412745, 6.5551034514741975,
-        6.695102838144573, 6.442140225488625, 5.879935740672533, 5.4319030384119875, 5.251934156475419, 5.229813173846487, 5.256998810629025, 5.287652168398591, 5.310230780156934, 5.324657007616294, 24.74704665185602,
-        24.7361634828051, 24.72657734730262, 24.702522338744906, 24.667413624917778, 24.61182754253704, 24.488746628470597, 24.26665477252061, 23.56155447177227, 8.692553846091922, 6.229056144472979, 6.252021600650202,
-        6.252729983089312, 6.34471033091631, 6.556195639811494, 6.695679627312918, 6.442331861834161, 5.8799573192326875, 5.431896120797654, 5.251945043856056, 5.229815399659367, 5.256999077296138, 5.287652435065265,
-        5.310231046823609, 5.324657274282968, 25.403387736476148, 25.39644374913341, 25.377749674774712, 25.33726358632535, 25.28963191141537, 25.198858047981744, 25.048357641386136, 24.81401375054061,
-        24.372600585833066, 18.317795506160124, 14.118116037969681, 6.249070894920221, 6.265028113916645, 6.351712812267196, 6.560065240112062, 6.697605018642019, 6.443092991199944, 5.880169915830824, 5.4319374452021725,
-        5.251968826739759, 5.229780347193409, 5.257001882729644, 5.287660142153616, 5.310231846823945, 5.324658074282991, 22.80356095320451, 22.791078802198896, 22.76843386776265, 22.724894996561574, 22.64814345073588,
-        22.509082389103934, 22.19147942303849, 21.397557355756522, 18.454869082651996, 17.19286959078793, 14.331161697809632, 6.490287928062436, 6.330611434422604, 6.379700835402244, 6.574619673000531,
-        6.704469057979114, 6.445638198134997, 5.880850754910195, 5.43210738742571, 5.251965123874832, 5.2297973646641776, 5.256994822621069, 5.287644132862651, 5.310229231172463, 5.324660554015071, 15.959560544092916,
-        15.919955708513626, 15.843564854192035, 15.708213413446742, 15.339911566224101, 14.632115840365229, 14.175414829361642, 13.325919346394082, 11.460737507586902, 8.775421970928434, 7.588861275057924,
-        6.95227344472482, 6.599985026397793, 6.5012212085732, 6.62397358296229, 6.726887607260885, 6.454018972987195, 5.883208825319592, 5.432596579775088, 5.252087078006536, 5.229801252612373, 5.257002342223859,
-        5.287677658450052, 5.310203794796607, 5.324656424459944, 8.404801468534197, 8.397454175161396, 8.384428828102582, 8.360426981927322, 8.316918888296321, 8.23164514189493, 8.08268263818786, 7.897031826216367,
-        7.793482719237737, 7.645040096393544, 7.450590542839487, 7.205688043135346, 6.981520378148478, 6.808444462323737, 6.7907635419817405, 6.791250606827229, 6.477348038212209, 5.890033326188177, 5.434217411620923,
-        5.252412035225019, 5.229880931196225, 5.256981957035322, 5.287631698976034, 5.310206514085053, 5.324670790019292]
+      total_cost: [109251.193031224, 184.82295597508772, 242.63262686041645, 242.70287289468217, 164.06455110845465, 145.6476330242012, 123.43700690211887, 61.85665339619483, 26.47523847543125, 25.594110128165433,
+        24.739572432515306, 23.416592879492438, 21.372530062089854, 18.51055353974757, 15.141032655423611, 12.158648051090694, 10.549606551875158, 10.455329591057826, 11.18094760466494, 12.033128077095258,
+        12.705620775792232, 13.156490339502279, 13.435283386837797, 13.600437334020588, 13.696009246838953, 126258.01119266183, 150799.5797687163, 42175.40924084528, 159.39133602118156, 114.70584466974182,
+        108.58723000868022, 109.2175749821544, 63.435851267869694, 26.473888794577366, 25.5939837407946, 24.739569272425456, 23.41659287945387, 21.37253006208985, 18.51055353974757, 15.141032655423611,
+        12.158648051090694, 10.549606551875158, 10.455329591057826, 11.18094760466494, 12.033128077095258, 12.705620775792232, 13.156490339502279, 13.435283386837797, 13.600437334020588, 13.696009246838953,
+        17227.191322913528, 14843.396452041206, 15473.03172715163, 24957.679249723387, 87.0795259216807, 60.13976834718258, 59.66720400903155, 51.05630513451716, 26.421788524302247, 25.590748938377466,
+        24.739497782596892, 23.41659536648205, 21.37253330236137, 18.51055353974041, 15.14103265542362, 12.158648051090694, 10.549606551875158, 10.455329591057826, 11.18094760466494, 12.033128077095258,
+        12.705620775792232, 13.156490339502279, 13.435283386837797, 13.600437334020588, 13.696009246838953, 18427.86077721743, 13319.825159878103, 10978.906750914754, 10079.350241722957, 9821.020601159284,
+        1050.9041659408058, 33.720329962400676, 28.30298368348871, 26.197827727502073, 25.569697840498886, 24.73846961494179, 23.41707706526441, 21.372632879755084, 18.51056235050286, 15.141028614865194,
+        12.158648051074328, 10.549606551875165, 10.455329591057826, 11.18094760466494, 12.033128077095258, 12.705620775792232, 13.156490339502279, 13.435283386837797, 13.600437334020588, 13.696009246838953,
+        9365.203037983183, 9398.707322745606, 9455.389295319841, 9498.591836407168, 9459.154406046957, 9158.61972327157, 1442.4880774521343, 27.337580218154347, 26.125479695634198, 25.563336725480777, 24.743448053360282,
+        23.421320594766506, 21.37461971994552, 18.511186306651805, 15.141132896533447, 12.158630732213158, 10.549604626806346, 10.455329591066587, 11.180947604664944, 12.033128077095258, 12.705620775792232,
+        13.156490339502279, 13.435283386837797, 13.600437334020588, 13.696009246838953, 7313.556287945742, 7307.445209150468, 7292.695704933448, 7263.623755012775, 6693.4764380061215, 6444.983923977312,
+        6185.4465643095355, 5006.966286770284, 35.05892069988904, 25.80079694943744, 24.804882370532297, 23.445601018706583, 21.384492028604747, 18.51498349891418, 15.14238433172491, 12.158976817518807,
+        10.54965626910407, 10.455346456353704, 11.180940892376896, 12.033128077110879, 12.70562077579223, 13.156490339502279, 13.435283386837797, 13.600437334020588, 13.696009246838953, 5732.813102326129,
+        5736.043908671478, 5739.22834661435, 5728.785894959979, 5715.3713200279835, 5691.100380661677, 5575.218452772075, 5234.670762267144, 4498.255352563967, 488.7124661061102, 25.583288448341175, 23.551397193510375,
+        21.42228517446338, 18.52999232106932, 15.147891364974555, 12.160732024203586, 10.550154730048249, 10.455424698639144, 11.180959142545625, 12.0331419158, 12.705623188677862, 13.156490339509698, 13.435283386837796,
+        13.600437334020588, 13.696009246838953, 4052.0974164911195, 4042.7041076954943, 4021.471045991328, 3998.761855811794, 3941.348611733755, 3858.103205863298, 3761.7444389402017, 3611.9146837695225,
+        3349.464786069867, 1484.5338139600294, 527.937251841531, 24.057785530320224, 21.5503214372375, 18.57931455515726, 15.166869010291107, 12.167320120941488, 10.552279269836117, 10.456113874690109,
+        11.181164146991506, 12.03320522279458, 12.70559338701879, 13.156491506104182, 13.435290311435587, 13.600437334023228, 13.696009246838955, 1115.4238937390114, 1112.146142268874, 1106.2166926413852,
+        1095.7060063630427, 1076.8856904409085, 1044.8259093502447, 987.7716914764176, 881.9882168931961, 597.6398693926336, 415.3230251502247, 215.85006278596927, 24.989178199754292, 21.92411791089485,
+        18.725809717096553, 15.225572740462045, 12.188899630752022, 10.559764383347108, 10.458571372700225, 11.181977518299618, 12.033405483938544, 12.705673436344718, 13.156497146257074, 13.435270140193895,
+        13.600433750415998, 13.696010417166335, 108.66065253908269, 107.74049460943856, 106.00254141069018, 103.08520176874384, 95.42929802663235, 81.24473799573286, 72.70645171338737, 59.642409024912425,
+        42.70895249598169, 32.89853947236964, 29.18000174839819, 25.773643692153005, 22.493238291381697, 19.040735221606532, 15.371081503493528, 12.251493293791915, 10.583559248973076, 10.46683045084512,
+        11.184604670662207, 12.034264836897169, 12.70591072314259, 13.156572431958502, 13.43532186720624, 13.600412840871268, 13.696003812468355, 39.80105178253398, 39.710525655665194, 39.55129610701098,
+        39.26962673713703, 38.77535311004728, 37.90978353354738, 36.445955944839135, 34.36120889091214, 32.74607735964668, 30.5363177978374, 28.065182772314095, 25.607127518954442, 22.8182437171193, 19.417422705909498,
+        15.622324428519054, 12.385658383535008, 10.651078568190053, 10.494049497582463, 11.193807234148142, 12.037112489979489, 12.706806790577577, 13.156803180441859, 13.43534996019593, 13.60043974036278,
+        13.69602386565807]
+      velocity_term: [109235.12278260576, 184.81894882336627, 242.6262589556996, 242.6940461073475, 164.05142731359354, 145.63166275080079, 123.41897094629613, 61.83779525440713, 26.453835852103357, 25.563205163578765,
+        24.686371387677536, 23.30096893881239, 21.084157444204944, 17.782446784451192, 13.43958523768165, 8.71000940266778, 4.708133218689171, 2.1510155486072606, 0.8804263382227275, 0.3554141918686366,
+        0.16272490423213978, 0.09697273939292356, 0.07555068663125616, 0.06881045258224837, 0.06672933047726542, 126236.06424568387, 150776.63879275086, 42167.31042872955, 159.3860186294372, 114.69512558284794,
+        108.57250014128302, 109.19993680827439, 63.416923176752604, 26.452485863558238, 25.563078749683037, 24.68636822700776, 23.300968938773153, 21.08415744420494, 17.782446784451192, 13.43958523768165,
+        8.71000940266778, 4.708133218689171, 2.1510155486072606, 0.8804263382227275, 0.3554141918686366, 0.16272490423213978, 0.09697273939292356, 0.07555068663125616, 0.06881045258224837, 0.06672933047726542,
+        17221.346620348366, 14838.779460715346, 15468.561671152902, 24950.838684985636, 87.07346622053736, 60.1281380205392, 59.651484355937995, 51.03768251008918, 26.40038260393338, 25.559842774326782,
+        24.686296030477166, 23.30097126514475, 21.084160676752383, 17.7824467844393, 13.439585237681639, 8.71000940266778, 4.708133218689171, 2.1510155486072606, 0.8804263382227275, 0.3554141918686366,
+        0.16272490423213978, 0.09697273939292356, 0.07555068663125616, 0.06881045258224837, 0.06672933047726542, 18417.177156511774, 13312.636768392826, 10973.486754757618, 10074.6095360843, 9816.607894265686,
+        1050.4115172685556, 33.706485215277915, 28.28593494238654, 26.176425683610336, 25.538785041566303, 24.685258280179482, 23.301444665771413, 21.084256446234242, 17.78245474173906, 13.439580908423759,
+        8.71000940262817, 4.708133218689174, 2.1510155486072606, 0.8804263382227275, 0.3554141918686366, 0.16272490423213978, 0.09697273939292356, 0.07555068663125616, 0.06881045258224837, 0.06672933047726542,
+        9349.051561576594, 9382.843807423445, 9440.020064637803, 9483.990107275644, 9445.875044574812, 9147.074666939912, 1440.9443314985483, 27.320875399847743, 26.10406016690931, 25.532385463644417, 24.690188115556424,
+        23.305639731623707, 21.086196046169317, 17.78304516873298, 13.439671659461915, 8.709989931518454, 4.7081318452222485, 2.1510155485771736, 0.8804263382227276, 0.3554141918686366, 0.16272490423213978,
+        0.09697273939292356, 0.07555068663125616, 0.06881045258224837, 0.06672933047726542, 7287.51782900001, 7281.470377265444, 7267.010179393897, 7238.335474156713, 6669.758869217241, 6422.573053235099,
+        6164.85951854931, 4990.863662759171, 35.03498372901069, 25.76934945263807, 24.751325281002885, 23.329708668927633, 21.095870766130062, 17.78664033647402, 13.440751507157316, 8.710247319163416, 4.708160641894853,
+        2.151032131662143, 0.8804197567522124, 0.3554141918621304, 0.16272490423213998, 0.09697273939292356, 0.07555068663125616, 0.06881045258224837, 0.06672933047726542, 5698.358569131238, 5701.684670206092,
+        5704.973218838326, 5694.728923569009, 5681.544643644362, 5657.705643690178, 5542.717994980227, 5203.655517022172, 4470.308836127102, 485.1186118650758, 25.524464220876954, 23.43430856392036, 21.132864876308428,
+        17.80090252337996, 13.445558535106553, 8.711474946847236, 4.708393088795017, 2.1510291195899574, 0.8804203759657379, 0.35542556218426424, 0.16272696010621732, 0.09697273939203484, 0.07555068663125616,
+        0.06881045258224837, 0.06672933047726542, 4005.195679089042, 3995.8882461746152, 3974.869967123371, 3952.6722840629436, 3895.885147634036, 3813.8051202125976, 3719.3109122444766, 3572.013101642235,
+        3312.797443184539, 1466.0617348349401, 518.8472201498544, 23.931456060820345, 21.257145321384485, 17.847312014510816, 13.462024839448471, 8.716187163083372, 4.7094449058524415, 2.1512614897744133,
+        0.8804784711646654, 0.35546168234357745, 0.162690969441639, 0.09697362468835105, 0.0755576477077726, 0.06881045258212957, 0.06672933047726534, 1082.1594111621791, 1078.9353991346563, 1073.1018186786198,
+        1062.7619129154382, 1044.2598071281536, 1012.809270759655, 957.0672360262737, 853.7696057288225, 577.7705072341207, 400.7197671022634, 207.42638460520698, 24.82497687508057, 21.609888313145035,
+        17.981324169267626, 13.510937487082487, 8.73094190451292, 4.713199506680914, 2.1521124980824675, 0.8807193946584788, 0.35548468481409307, 0.16272235006655827, 0.09696863376818009, 0.0755415754121154,
+        0.06880650852112255, 0.06673049703024984, 99.76364375956854, 98.92880390354095, 97.35311041265865, 94.71884488208809, 87.82435241495452, 75.02425306040965, 67.26770531275204, 55.78081683611436,
+        41.07665399687041, 32.28257625094934, 28.80679007773554, 25.457594079887386, 22.07465529630573, 18.233065575668554, 13.617296025482515, 8.766604827108443, 4.722963558753823, 2.1546785947039613,
+        0.8813849194522316, 0.3557223934369949, 0.1627717258643102, 0.09699035100664768, 0.07558214559776093, 0.06878011116627704, 0.06672414177234173, 38.486469722617386, 38.402334245006315, 38.254260861308424,
+        37.99246094511028, 37.533173609101986, 36.73022261808395, 35.36852769446517, 33.391565416797135, 31.798114152611035, 29.628385888108134, 27.21022130587064, 24.796654225390213, 21.97822518206328,
+        18.303526363502833, 13.679139303941806, 8.797629877988403, 4.733853027754101, 2.159370493626807, 0.8832921152289391, 0.35637039487579847, 0.16301502400920082, 0.09703182759849355, 0.07555041049222792,
+        0.06879267436389201, 0.06673590575219074]
+      force_term: [16.070248618332137, 0.004007151721481875, 0.006367904716885719, 0.008826787334769699, 0.013123794861169645, 0.015970273400356713, 0.018035955822735678, 0.018858141787704955, 0.0214026233278895,
+        0.030904964586663263, 0.053201044837784005, 0.11562394068004994, 0.28837261788489654, 0.7281067552963776, 1.7014474177419783, 3.448638648422926, 5.841473333185992, 8.304314042450578, 10.300521266442201,
+        11.677713885226636, 12.542895871560102, 13.05951760010937, 13.359732700206536, 13.531626881438337, 13.62927991636168, 21.946946977974, 22.94097596549649, 8.098812115728872, 0.005317391744405256,
+        0.010719086893897074, 0.014729867397184945, 0.017638173880043483, 0.01892809111706892, 0.021402931019138538, 0.030904991111565683, 0.053201045417706996, 0.11562394068071977, 0.2883726178848965,
+        0.7281067552963776, 1.7014474177419783, 3.448638648422926, 5.841473333185992, 8.304314042450578, 10.300521266442201, 11.677713885226636, 12.542895871560102, 13.05951760010937, 13.359732700206536,
+        13.531626881438337, 13.62927991636168, 5.844702565165219, 4.616991325866579, 4.470055998728806, 6.840564737742628, 0.006059701143374911, 0.011630326643386311, 0.015719653093571092, 0.018622624427981644,
+        0.021405920368868982, 0.030906164050679863, 0.05320175211970513, 0.11562410133727716, 0.2883726256089843, 0.7281067553011169, 1.7014474177419772, 3.448638648422926, 5.841473333185992, 8.304314042450578,
+        10.300521266442201, 11.677713885226636, 12.542895871560102, 13.05951760010937, 13.359732700206536, 13.531626881438337, 13.62927991636168, 10.683620705631233, 7.188391485275659, 5.4199961571488675,
+        4.740705638672776, 4.412706893595091, 0.49264867224984454, 0.01384474712276024, 0.017048741102140566, 0.021402043891746343, 0.030912798932581604, 0.053211334762294546, 0.1156323994929703, 0.28837643352082354,
+        0.7281076087638003, 1.7014477064414477, 3.4486386484461446, 5.841473333185991, 8.304314042450578, 10.300521266442201, 11.677713885226636, 12.542895871560102, 13.05951760010937, 13.359732700206536,
+        13.531626881438337, 13.62927991636168, 16.151476406589463, 15.86351532216278, 15.369230682037392, 14.601729131526366, 13.279361472151828, 11.54505633166279, 1.5437459535854696, 0.01670481830660145,
+        0.021419528724889128, 0.03095126183637737, 0.053259937803849196, 0.11568086314279492, 0.2884236737762136, 0.7281411379188245, 1.7014612370715385, 3.4486408006947187, 5.8414727815841125, 8.30431404248942,
+        10.300521266442201, 11.677713885226636, 12.542895871560102, 13.05951760010937, 13.359732700206536, 13.531626881438337, 13.62927991636168, 26.03845894572531, 25.974831885021626, 25.685525539547694,
+        25.288280856057654, 23.717568788877923, 22.41087074221871, 20.58704576022075, 16.10262401111511, 0.023936970878336315, 0.031447496799361235, 0.053557089529396376, 0.11589234977897694, 0.28862126247468645,
+        0.7283431624401423, 1.7016328245675945, 3.448729498355396, 5.841495627209206, 8.30431432469156, 10.300521135624678, 11.677713885248743, 12.5428958715601, 13.05951760010937, 13.359732700206536, 13.531626881438337,
+        13.62927991636168, 34.45453319489019, 34.35923846538658, 34.255127776023805, 34.056971390970006, 33.826676383622285, 33.39473697149977, 32.5004577918472, 31.0152452449726, 27.946516436865213, 3.593854241033823,
+        0.058824227464222986, 0.11708862959001105, 0.2894202981549481, 0.7290897976893461, 1.702332829868001, 3.4492570773563473, 5.841761641253223, 8.304395579049181, 10.300538766579878, 11.677716353615748,
+        12.542896228571639, 13.059517600117678, 13.359732700206536, 13.531626881438337, 13.62927991636168, 46.90173740208024, 46.81586152088015, 46.601078867955074, 46.08957174884707, 45.46346409972204,
+        44.29808565069935, 42.43352669572697, 39.90158212728835, 36.667342885328075, 18.472079125089586, 9.090031691676597, 0.1263294694998808, 0.2931761158530135, 0.7320025406464318, 1.7048441708426223,
+        3.451132957858115, 5.84283436398367, 8.304852384915694, 10.300685675826832, 11.677743540450997, 12.54290241757714, 13.059517881415832, 13.359732663727826, 13.531626881441117, 13.62927991636168,
+        33.26448257683255, 33.21074313421744, 33.114873962765614, 32.94409344760475, 32.62588331275472, 32.016638590589714, 30.704455450143975, 28.218611164373122, 19.86936215851338, 14.6032580479616, 8.423678180762192,
+        0.16420132467371104, 0.31422959774982095, 0.7444855478289263, 1.714635253379564, 3.4579577262390884, 5.846564876666193, 8.306458874617757, 10.301258123641144, 11.677920799124443, 12.54295108627815,
+        13.05952851248889, 13.359728564781783, 13.531627241894881, 13.629279920136076, 8.897008779514106, 8.811690705897599, 8.649430998031617, 8.366356886655769, 7.604945611677831, 6.22048493532318, 5.438746400635296,
+        3.86159218879808, 1.63229849911131, 0.6159632214203062, 0.3732116706626488, 0.3160496122656028, 0.4185829950759663, 0.8076696459379893, 1.7537854780110202, 3.484888466683465, 5.860595690219251,
+        8.312151856141156, 10.303219751209962, 11.67854244346017, 12.54313899727829, 13.059582080951856, 13.35973972160848, 13.531632729704997, 13.629279670696013, 1.3145820599165965, 1.3081914106589014,
+        1.297035245702589, 1.2771657920267434, 1.2421795009452983, 1.1795609154634386, 1.0774282503739563, 0.969643474115029, 0.9479632070356467, 0.9079319097292573, 0.85496146644346, 0.8104732935642045,
+        0.8400185350560238, 1.1138963424066632, 1.9431851245772482, 3.588028505546622, 5.917225540435953, 8.334679003955658, 10.3105151189192, 11.680742095103682, 12.543791766568358, 13.059771352843368,
+        13.359799549703698, 13.5316470659989, 13.629287959905886]
     paper_fig13:
       episodes: 4
       velocity_rmse_mm_s: [464.2562346304228, 885.6061111810556, 978.8498279137277, 22.46819064268292, 20.895762070661867, 19.2502646953509, 18.6515392258945, 16.2124570630174, 7.378689794233907, 6.880530142222587,
@@ -3196,34 +3366,89 @@ front:
         5.766904940376214, 5.799465538543972, 1.3883233271573605, 1.384056769363667, 1.3766480931397984, 1.364012706377716, 1.341816556594851, 1.3026547115725315, 1.2347454850284296, 1.1236766070263662,
         1.0401215094514975, 1.0363600597043903, 1.0289254529931091, 1.0341318555106618, 1.0981822754177342, 1.309093139972245, 1.7746876870492923, 2.4899352897676272, 3.3194584875460986, 4.102577116383207,
         4.726465136585932, 5.162584342406469, 5.441615057629779, 5.610642903244541, 5.709803752413609, 5.766917324433788, 5.799467978232328]
-      total_cost: [10.901398564019088, 20.990988937463257, 21.519519959452168, 3.5080708554462836, 3.677395944117242, 4.109457900342721, 4.384985230181981, 4.065011070015195, 2.2156635989514886, 2.1730672486626963,
-        2.1329012577887316, 2.0668418915559474, 1.9693179890889247, 1.8471918374558531, 1.7374514703250021, 1.7078415367394624, 1.8081493622367364, 2.0153239233543836, 2.254506015667156, 2.4615363469928595,
-        2.61192075747628, 2.7100323668899993, 2.770097853698837, 2.805557611708163, 2.8260417782287135, 22.632342877891833, 21.896911332229546, 2.16342310728693, 2.227657907537669, 3.102338550611457, 3.7321951137559357,
-        4.165074149484705, 4.015792793783198, 2.2249931086283614, 2.1730690877432526, 2.132899305058714, 2.0668394915595036, 1.9693155890890528, 1.84718943745598, 1.7374490703251293, 1.7078391367395893,
-        1.8081469622368633, 2.0153215233545105, 2.254503615667283, 2.4615339469929864, 2.6119183574764073, 2.7100299668901267, 2.770095453698964, 2.80555521170829, 2.8260393782288404, 19.049659592111475,
-        18.387761235053816, 17.976909076219677, 15.282290066148732, 1.983752268955422, 2.3586725793909924, 2.922059785969, 3.324430312979499, 2.2439430619476637, 2.173130374974541, 2.1329089454764842, 2.06684058608327,
-        1.9693148042107307, 1.8471875707914664, 1.7374472036585273, 1.7078372700729862, 1.8081450955702603, 2.0153196566879075, 2.25450174900068, 2.4615320803263834, 2.6119164908098043, 2.710028100223523,
-        2.770093587032361, 2.805553345041687, 2.8260375115622374, 17.424353417243047, 17.35874344462929, 17.478454989606995, 17.615128186692935, 15.11144876580911, 2.2448445701839317, 2.157223383143351,
-        2.2312356178123522, 2.19548730594125, 2.1734724285477935, 2.1330508624348234, 2.066898126169262, 1.9693371946634768, 1.8471875766074253, 1.7374467397061026, 1.707835936741589, 1.8081437622367669,
-        2.015318323354415, 2.2545004156671875, 2.4615307469928913, 2.611915157476312, 2.710026766890031, 2.7700922536988686, 2.805552011708195, 2.826036178228745, 19.047304216447046, 19.018887715113472,
-        18.866785787878047, 18.540223837980857, 17.529548492787075, 14.957093820165273, 2.5269064156701324, 2.212304133874535, 2.19698775300373, 2.1741231528638973, 2.1335348576883195, 2.06719853096815,
-        1.9694918248413749, 1.8472445526900896, 1.7374646510782654, 1.7078360642592478, 1.808144713593422, 2.0153175233589824, 2.254499615667164, 2.4615299469928673, 2.611914357476288, 2.710025966890007,
-        2.7700914536988446, 2.8055512117081713, 2.826035378228721, 21.244814447401538, 21.218868845906595, 21.182396797890025, 21.11401857359042, 20.993132035417037, 20.759323140491674, 19.91394823329795,
-        7.606562303605691, 2.3486732107548343, 2.1762561322906873, 2.134719860551899, 2.0682234545877045, 1.9701230543005481, 1.8475874295767185, 1.7376267299432524, 1.7078972078435972, 1.8081582947408519,
-        2.01531405704534, 2.2544993089775756, 2.461529680330579, 2.6119140908096137, 2.7100257002233326, 2.77009118703217, 2.805550945041496, 2.8260351115620463, 22.933536798060338, 22.921499799386982,
-        22.906751911531956, 22.87627077445945, 22.825830146654933, 22.727552513187145, 22.53641652033393, 22.022941103537068, 5.528154151244526, 5.031147517934724, 2.1650380488294125, 2.07148667487549,
-        1.9721929650350623, 1.848809355089791, 1.7382523639943546, 1.7081813497438123, 1.8082570149438588, 2.0153354152936838, 2.2545093614438323, 2.4615280399640476, 2.6119157081674516, 2.7100259668921014,
-        2.7700914536988446, 2.8055512117081713, 2.826035378228721, 23.186121953365667, 23.177293687550517, 23.164140659342532, 23.14521300451499, 23.108675124533672, 23.034931793673007, 22.909192738262703,
-        22.569077228337438, 14.621522918676032, 13.659209166522322, 2.455191678745891, 2.095198175902826, 1.9786625884892337, 1.8527369282549238, 1.740427708145574, 1.7092573420637094, 1.8087390415292524,
-        2.0155265640400373, 2.2545553640680005, 2.4615527700857984, 2.6119149422293475, 2.7100278769427457, 2.770093887993693, 2.8055520117089556, 2.8260361782287453, 17.99884656558798, 17.8941303227462,
-        17.70495802121419, 17.42753209322393, 16.900517290902705, 13.181572490736453, 12.844810027840184, 12.643081341769479, 12.229456174570673, 4.76555280328669, 2.3163861642490002, 2.1840831552892173,
-        2.001042834669943, 1.8649921702355652, 1.7473410329222316, 1.7127684217499435, 1.8103358571689039, 2.0161670715956133, 2.254773777411705, 2.461617966288235, 2.6119353902299385, 2.7100307585937617,
-        2.7700898057170917, 2.8055550828546005, 2.826037512614027, 2.987186512868496, 2.966405483703558, 2.944935754188326, 2.893448210191761, 2.830310897532933, 2.7950033860879984, 2.7564062850597213,
-        2.7252268109246423, 2.6753263841266115, 2.598396878146266, 2.4012003452151376, 2.2191299139559497, 2.0550596548989226, 1.8967805582525412, 1.7667663229492119, 1.723581660158862, 1.8155557097521844,
-        2.0182917930970827, 2.2555671428144755, 2.4618758291129677, 2.6120181806630813, 2.7100645858178596, 2.7701027772592206, 2.8055548331047064, 2.826036817840765, 3.7190087815655626, 3.7100256952317046,
-        3.6940976591463404, 3.666038572656203, 3.6164350287673637, 3.529733946095899, 3.3808530202276597, 3.135180789816545, 2.8101601439319213, 2.5937302178686243, 2.435642758228523, 2.291993971553331,
-        2.1288860615168588, 1.9593612058883454, 1.8110574848296679, 1.7518973679452494, 1.8309993080890161, 2.0253376762462985, 2.258171246047997, 2.4627628332952263, 2.6123074498155576, 2.7101556704681355,
-        2.7701371629851184, 2.8055727395271424, 2.8260416985760934]
+      total_cost: [17672.743563401888, 49234.26879721084, 60013.53858104141, 31.590333508359645, 27.324826644498692, 23.187979857594286, 21.780837601803952, 16.459794831339543, 3.4137302841733304, 2.972758975605543,
+        2.873538838774989, 2.7429498963676933, 2.5500203460343327, 2.296692380861172, 2.0414398753701484, 1.9170699747604252, 2.0601213225409083, 2.468749970794501, 2.9870805729772547, 3.4531308949100294,
+        3.7970780675009967, 4.023089400888187, 4.161952321484258, 4.244061853112806, 4.291552453279162, 36722.86183313123, 38411.27471233219, 23.589118250113554, 22.134878059516694, 16.566134546131742,
+        16.975684104995047, 18.347884893387, 15.871781710931025, 3.4720750110359733, 2.972710478477025, 2.873539121166053, 2.742949896350594, 2.5500203460343314, 2.296692380861172, 2.0414398753701484, 1.9170699747604252,
+        2.0601213225409083, 2.468749970794501, 2.9870805729772547, 3.4531308949100294, 3.7970780675009967, 4.023089400888187, 4.161952321484258, 4.244061853112806, 4.291552453279162, 6925.247083677621,
+        5375.704982061497, 4890.666826658357, 3352.6264993354066, 11.6481273138964, 7.939784508511327, 8.332310644406197, 10.332038474300642, 3.545411777727735, 2.9712592116223924, 2.8734650486417324, 2.74295483863798,
+        2.550021414294271, 2.29669238086012, 2.041439875370152, 1.9170699747604252, 2.0601213225409083, 2.468749970794501, 2.9870805729772547, 3.4531308949100294, 3.7970780675009967, 4.023089400888187,
+        4.161952321484258, 4.244061853112806, 4.291552453279162, 2813.924928819439, 2801.4764629318706, 2877.5320932715313, 3074.7325913313816, 2702.8691791390847, 6.80098103149103, 4.062021648341356, 3.8136982414618776,
+        3.0738735553696266, 2.9622398500300444, 2.872592001155353, 2.7429394435865135, 2.5500400158024177, 2.296695216735114, 2.0414410661813456, 1.917069974761945, 2.060121322540906, 2.468749970794501,
+        2.9870805729772547, 3.4531308949100294, 3.7970780675009967, 4.023089400888187, 4.161952321484258, 4.244061853112806, 4.291552453279162, 2316.5164408021838, 2334.943829529795, 2328.287188707761,
+        2284.3633437505305, 1737.067503569826, 1224.6101675506065, 5.775677827858433, 3.1417810284022063, 3.0155020384094904, 2.9537948074958376, 2.871774728132282, 2.7431609932122547, 2.550235593426436,
+        2.2967652060656123, 2.0414622440175756, 1.9170704828975418, 2.060123377287986, 2.468749970803609, 2.9870805729772534, 3.4531308949100294, 3.7970780675009967, 4.023089400888187, 4.161952321484258,
+        4.244061853112806, 4.291552453279162, 1534.185331551172, 1533.6911895624644, 1530.7848135009708, 1525.3949529040901, 1515.7783467889785, 1497.2557393190516, 1344.6653024498771, 236.18967878064788,
+        4.1294805971832504, 2.9894028472069367, 2.880576925112493, 2.746571084914841, 2.5515404492087836, 2.2972548580176473, 2.0416643167132364, 1.917149019840468, 2.0601412191384654, 2.4687465207567882,
+        2.987080576811617, 3.453130894920051, 3.7970780675009967, 4.023089400888187, 4.161952321484258, 4.244061853112806, 4.291552453279162, 1256.9852879787743, 1254.6405145390993, 1249.9664009782862,
+        1238.966092442583, 1218.9424732973544, 1189.7995226778398, 1147.3936050708376, 1077.33800600114, 133.45923372455488, 100.08558856900069, 3.174657220641758, 2.7629182591879675, 2.556984057488748,
+        2.299435003697591, 2.0425172060511225, 1.917476600900828, 2.0602640797662612, 2.4687775837427712, 2.9870928835594017, 3.4531290972561135, 3.797079432831896, 4.023089400893069, 4.161952321484258,
+        4.244061853112806, 4.291552453279162, 1071.3353127887694, 1070.8648888092773, 1069.5665243767048, 1066.310375891444, 1060.3895274905858, 1052.0869676922555, 1038.7822908561716, 994.972851704126,
+        543.8389699185103, 449.4867904601186, 4.016209208267367, 2.920955450106648, 2.5753343105894246, 2.3064509290077475, 2.0455467294865475, 1.9188086829209097, 2.060860722005064, 2.469037824858833,
+        2.987170790854051, 3.4531640235592427, 3.7970803466753047, 4.023090481525606, 4.1619539644715, 4.244061853114583, 4.291552453279161, 431.12724913446266, 428.2957768480804, 421.3218817393911, 411.2356165224418,
+        392.43541617814816, 263.72483533715666, 258.43923756156533, 251.00995152260435, 228.06994272466994, 46.97328395933071, 3.403912087339015, 3.0848979749335506, 2.63036464395346, 2.328167921551307,
+        2.0549933986569053, 1.9230874027460652, 2.062847814218498, 2.4699243251408567, 2.9875216677186565, 3.453283935586715, 3.797116257800741, 4.023096816050602, 4.161948774693527, 4.244063750683969,
+        4.291552455743121, 4.478308055460447, 4.441555783219716, 4.394776669984368, 4.309768618269821, 4.206851522686885, 4.136552827444319, 4.070650315796774, 4.015205543378926, 3.9357079962049273, 3.794154575810276,
+        3.3771287299510924, 3.023089111877839, 2.7002440597071784, 2.3749388017280593, 2.0810467436006523, 1.9363927470211377, 2.06939285467909, 2.4728879713887966, 2.988759716065061, 3.4537337043363987,
+        3.797269125727577, 4.023152854912265, 4.161966491776393, 4.244062607964354, 4.2915503219147215, 6.225507987742057, 6.202363542681672, 6.161570581521334, 6.089845335120882, 5.964623673069257, 5.750034894559533,
+        5.3935291982486335, 4.835634369360748, 4.135740546611611, 3.6725104751090516, 3.347359835334479, 3.066437518515343, 2.765405203039682, 2.4433782091549285, 2.1345288095794337, 1.9719338522737444,
+        2.0898378931689003, 2.48302997372229, 2.992929744684808, 3.4552805301107963, 3.797805034729808, 4.023327753560137, 4.162026031163672, 4.244089522621833, 4.291554179455682]
+      velocity_term: [17662.73242123999, 49216.77908381242, 59994.01391822178, 31.586350299162934, 27.320168054017174, 23.1821182147904, 21.77403410088641, 16.4522597349783, 3.4064102640972473, 2.9631818608758365,
+        2.8590797821215883, 2.716373814802831, 2.4897720032720057, 2.148328499225289, 1.6878616208690242, 1.1621968153925977, 0.6817274422812573, 0.34161389695847527, 0.15354184509354168, 0.06856727738009823,
+        0.03537793450106772, 0.023612923105185826, 0.01971026865573765, 0.01849694835015428, 0.01813648093304482, 36703.437867588975, 38393.05207291145, 23.587956623229836, 22.13312886499116, 16.5621481571102,
+        16.970198228217825, 18.341322764004612, 15.864286893718644, 3.4647421890663113, 2.9631333540439324, 2.8590800644022014, 2.7163738147855865, 2.489772003272005, 2.148328499225289, 1.6878616208690242,
+        1.1621968153925977, 0.6817274422812573, 0.34161389695847527, 0.15354184509354168, 0.06856727738009823, 0.03537793450106772, 0.023612923105185826, 0.01971026865573765, 0.01849694835015428, 0.01813648093304482,
+        6917.676289311704, 5370.348930464521, 4886.263721779792, 3349.7268191457542, 11.646194042007469, 7.9355543248684555, 8.326620703910773, 10.32503889929501, 3.5380505703628558, 2.961682075363961,
+        2.8590058693162836, 2.7163787064350284, 2.489773070645067, 2.1483284992232883, 1.6878616208690245, 1.1621968153925977, 0.6817274422812573, 0.34161389695847527, 0.15354184509354168, 0.06856727738009823,
+        0.03537793450106772, 0.023612923105185826, 0.01971026865573765, 0.01849694835015428, 0.01813648093304482, 2809.949324542404, 2797.530870229231, 2873.4880983515977, 3070.514003607811, 2699.058488888467,
+        6.7987162783026305, 4.056987125890532, 3.807456470241222, 3.066610471086877, 2.952662561340216, 2.8581308238207166, 2.716361338050076, 2.489790760486817, 2.1483312180847607, 1.6878628162575313,
+        1.1621968153889446, 0.6817274422812569, 0.34161389695847527, 0.15354184509354168, 0.06856727738009823, 0.03537793450106772, 0.023612923105185826, 0.01971026865573765, 0.01849694835015428, 0.01813648093304482,
+        2307.2630310582645, 2325.810214754825, 2319.6291472349944, 2276.5359743829304, 1732.2586947721886, 1221.0080892534443, 5.772833959748308, 3.135804135225924, 3.0082495591437786, 2.944210784522727,
+        2.85730307088956, 2.7165707913420443, 2.4899755353635364, 2.1483935945888697, 1.6878805907724397, 1.1621970399479535, 0.6817292700614779, 0.3416138969543915, 0.15354184509354188, 0.06856727738009823,
+        0.03537793450106772, 0.023612923105185826, 0.01971026865573765, 0.01849694835015428, 0.01813648093304482, 1517.1812055841222, 1516.8505914722396, 1514.1799060012934, 1509.203061605984, 1500.2555306046586,
+        1482.6690208993816, 1332.5282834114557, 233.39989138705948, 4.123112381855094, 2.9797203941507466, 2.8660344585147675, 2.7199257659310097, 2.491233368181338, 2.1488369072296787, 1.6880414618169988,
+        1.1622498240836374, 0.6817376565074211, 0.3416100799163617, 0.15354172423274154, 0.06856727737883808, 0.03537793450106768, 0.023612923105185826, 0.01971026865573765, 0.01849694835015428, 0.01813648093304482,
+        1232.948592469307, 1230.662894811572, 1226.060394534042, 1215.169856710752, 1195.3405280553889, 1166.545989814569, 1124.7386301347065, 1055.7610380064643, 130.23589910823648, 97.40005479627085,
+        3.1569735492956017, 2.735933612989415, 2.496483305504249, 2.1508456649239496, 1.6887245441336078, 1.1624325088244234, 0.681772293082366, 0.3416079726792254, 0.15354975604633783, 0.06856537325396253,
+        0.035379280822492594, 0.02361292310499117, 0.019710268655737627, 0.01849694835015428, 0.01813648093304482, 1041.4260164614486, 1040.9871069452581, 1039.7463827849863, 1036.5819572928683, 1030.7887083067426,
+        1022.7572666097815, 1009.8986694718035, 967.0818048078692, 527.3769870600482, 434.519706594933, 3.98891949660862, 2.888544068505569, 2.5138827908366435, 2.1571919188852493, 1.691150525170048, 1.1632458632316767,
+        0.6820021201452577, 0.3416689617670511, 0.15354880663072767, 0.06857686798355739, 0.035376537529688584, 0.023614382072326044, 0.01971189354523816, 0.0184969483501295, 0.01813648093304488, 404.72179233967677,
+        402.04115588038746, 395.3534819524232, 385.7412497258955, 367.9895619467202, 246.2750111662672, 241.39266452897039, 234.4139457977701, 212.6256241512516, 43.70901143357993, 3.377873698739937, 3.040764024124298,
+        2.5640051085351825, 2.1759777421115305, 1.6982776968088757, 1.1656715496793408, 0.6827287760914689, 0.34186479209273624, 0.15359041043014693, 0.06858077603861348, 0.035378609287077645, 0.023612312582115474,
+        0.019705945891514497, 0.01849887687216138, 0.018136480911232992, 4.389420986109721, 4.355394191943242, 4.312155683844412, 4.23200859544012, 4.133616344388312, 4.064719354432108, 4.001729546276875,
+        3.9498941983906244, 3.8761005791199215, 3.738386502342259, 3.323938463871119, 2.965558935334505, 2.61584461866307, 2.210231606884041, 1.715097048398294, 1.1719768465882578, 0.6847115225663996, 0.3424272941069271,
+        0.15378018387663311, 0.06863010504381105, 0.03539399993300116, 0.023624249403079473, 0.019710411442499697, 0.018495721921541215, 0.018133878397153604, 5.980365392699564, 5.958731105449597, 5.920547388666978,
+        5.853232842058361, 5.73565322085188, 5.534241932807793, 5.1996659590539345, 4.675115042594215, 3.998268568989091, 3.536041706745032, 3.212765925369967, 2.930097685009301, 2.6106017013106677, 2.2223927956759044,
+        1.7305409806389287, 1.1812826839756745, 0.6881295797283866, 0.3437059806503782, 0.1542075916997514, 0.06879385081815152, 0.03544917549775687, 0.023639913885031005, 0.01972061689790086, 0.01850449226919358,
+        0.018134142841887853]
+      force_term: [10.01114216190947, 17.48971339840709, 19.52466281961103, 0.003983209196710938, 0.004658590481517192, 0.005861642803883122, 0.006803500917533271, 0.007535096361233307, 0.007320020076084666,
+        0.009577114729705101, 0.014459056653400186, 0.026576081564862613, 0.06024834276232646, 0.14836388163588365, 0.3535782545011254, 0.7548731593678271, 1.37839388025965, 2.127136073836027, 2.8335387278837154,
+        3.3845636175299325, 3.761700132999934, 3.9994764777829976, 4.142242052828522, 4.2255649047626545, 4.273415972346119, 19.42396554226925, 18.222639420758224, 0.0011616268837109402, 0.0017491945255324287,
+        0.003986389021553202, 0.005485876777213203, 0.0065621293823953175, 0.007494817212384395, 0.007332821969662458, 0.009577124433092353, 0.014459056763850483, 0.02657608156500734, 0.0602483427623265,
+        0.14836388163588365, 0.3535782545011254, 0.7548731593678271, 1.37839388025965, 2.127136073836027, 2.8335387278837154, 3.3845636175299325, 3.761700132999934, 3.9994764777829976, 4.142242052828522,
+        4.2255649047626545, 4.273415972346119, 7.570794365913323, 5.356051596971819, 4.403104878566546, 2.899680189649158, 0.0019332718889297283, 0.004230183642874132, 0.005689940495423132, 0.006999575005638616,
+        0.007361207364878188, 0.009577136258430312, 0.01445917932544873, 0.02657613220295282, 0.060248343649204235, 0.1483638816368329, 0.35357825450112557, 0.7548731593678271, 1.37839388025965, 2.127136073836027,
+        2.8335387278837154, 3.3845636175299325, 3.761700132999934, 3.9994764777829976, 4.142242052828522, 4.2255649047626545, 4.273415972346119, 3.975604277034833, 3.9455927026430984, 4.0439949199334535,
+        4.2185877235702085, 3.810690250619807, 0.00226475318839938, 0.005034522450824346, 0.0062417712206543075, 0.0072630842827506046, 0.009577288689826552, 0.01446117733463858, 0.02657810553644211, 0.060249255315599284,
+        0.14836399865035355, 0.353578249923814, 0.7548731593730007, 1.3783938802596492, 2.127136073836027, 2.8335387278837154, 3.3845636175299325, 3.761700132999934, 3.9994764777829976, 4.142242052828522,
+        4.2255649047626545, 4.273415972346119, 9.253409743919159, 9.133614774971853, 8.65804147276493, 7.827369367597486, 4.808808797638531, 3.602078297162742, 0.002843868110124622, 0.0059768931762819895,
+        0.007252479265712572, 0.009584022973109226, 0.01447165724272172, 0.0265902018702107, 0.06026005806290061, 0.14837161147674152, 0.353581653245136, 0.7548734429495856, 1.378394107226509, 2.127136073849218,
+        2.833538727883715, 3.3845636175299325, 3.761700132999934, 3.9994764777829976, 4.142242052828522, 4.2255649047626545, 4.273415972346119, 17.004125967048672, 16.840598090223704, 16.604907499677985,
+        16.191891298106412, 15.522816184321371, 14.586718419670035, 12.137019038421979, 2.7897873935883246, 0.006368215328158191, 0.009682453056189677, 0.014542466597722868, 0.026645318983829124, 0.0603070810274433,
+        0.14841795078796882, 0.3536228548962383, 0.7548991957568298, 1.3784035626310458, 2.1271364408404265, 2.8335388525788736, 3.3845636175412133, 3.761700132999934, 3.9994764777829976, 4.142242052828522,
+        4.2255649047626545, 4.273415972346119, 24.036695509466448, 23.977619727527717, 23.906006444244372, 23.79623573183148, 23.601945241965467, 23.253532863270493, 22.654974936131186, 21.576967994675762,
+        3.2233346163184855, 2.685533772729692, 0.017683671346156657, 0.026984646198552013, 0.06050075198449923, 0.14858933877364272, 0.35379266191751546, 0.7550440920764062, 1.378491786683894, 2.127169611063545,
+        2.8335431275130616, 3.3845637240021453, 3.7617001520094004, 3.9994764777880754, 4.142242052828522, 4.2255649047626545, 4.273415972346119, 29.909296327322245, 29.8777818640203, 29.820141591718592,
+        29.72841859857528, 29.60081918384306, 29.329701082474386, 28.88362138436688, 27.891046896257862, 16.461982858462118, 14.96708386518539, 0.027289711658745545, 0.03241138160107866, 0.061451519752782256,
+        0.14925901012249987, 0.3543962043164992, 0.7555628196892346, 1.3788586018598061, 2.1273688630917835, 2.833621984223325, 3.3845871555756877, 3.7617038091456205, 3.999476099453278, 4.1422420709262635,
+        4.2255649047644495, 4.273415972346118, 26.405456794785763, 26.2546209676928, 25.968399786967872, 25.49436679654622, 24.44585423142791, 17.449824170889496, 17.046573032595006, 16.596005724834313,
+        15.444318573418478, 3.2642725257507808, 0.026038388599080895, 0.04413395080925409, 0.06635953541827756, 0.15219017943977545, 0.3567157018480289, 0.7574158530667251, 1.3801190381270294, 2.1280595330481193,
+        2.8339312572885085, 3.384703159548104, 3.7617376485136607, 3.999484503468489, 4.14224282880201, 4.22556487381181, 4.273415974831886, 0.08888706935072432, 0.08616159127647305, 0.08262098613995666,
+        0.0777600228297026, 0.07323517829857218, 0.0718334730122135, 0.06892076951989694, 0.065311344988301, 0.059607417085006456, 0.05576807346801807, 0.05319026607997227, 0.057530176543335615, 0.08439944104410824,
+        0.1647071948440176, 0.3659496952023585, 0.7644159004328799, 1.3846813321126905, 2.130460677281872, 2.8349795321884304, 3.385103599292589, 3.7618751257945746, 3.9995286055091865, 4.142256080333897,
+        4.225566886042813, 4.273416443517565, 0.24514259504249658, 0.2436324372320728, 0.24102319285436224, 0.23661249306252452, 0.22897045221737972, 0.2157929617517364, 0.193863239194698, 0.16051932676653263,
+        0.13747197762252145, 0.13646876836401833, 0.13459390996451304, 0.13633983350604173, 0.15480350172901375, 0.22098541347902387, 0.4039878289405039, 0.790651168298068, 1.401708313440512, 2.139323993071913,
+        2.838722152985057, 3.386486679292646, 3.7623558592320543, 3.999687839675104, 4.142305414265773, 4.225585030352637, 4.273420036613787]
     paper_fig14:
       episodes: 4
       velocity_rmse_mm_s: [663.5020665276744, 729.1265859614589, 773.442552894549, 758.2501488631129, 614.7611262380617, 17.68131907678536, 16.087795552878827, 13.28852505009175, 7.916022042637158, 7.655914654852456,
@@ -3280,32 +3505,88 @@ front:
         4.616934227120982, 4.6621917964159145, 4.688086165954097, 0.7603195623049787, 0.7591010867757201, 0.7570024991563521, 0.7535534090444821, 0.7479966786436528, 0.739479176668303, 0.7291849254167952,
         0.734226078890238, 0.7375675692881168, 0.7423874049357486, 0.7562296768221225, 0.7977888952590833, 0.9194408486013539, 1.189453840702656, 1.6320090367761642, 2.2077399124619497, 2.831631985978329,
         3.40678507788537, 3.8665935866452594, 4.193841007019202, 4.407463881560289, 4.538966955933105, 4.616969089402814, 4.662199940200383, 4.688088022243671]
-      total_cost: [29.02435274289557, 26.74706676093212, 26.95622663631049, 25.086663229917722, 18.504475225161293, 3.980402149980074, 3.9265342523223055, 3.4916955748162692, 2.6566909239058556, 2.641359539468868,
-        2.609655146972155, 2.600357489481522, 2.7367665294338845, 3.188054322749738, 3.9920779277177365, 4.885633985170216, 5.584234843531947, 6.043682387228399, 6.336056742764271, 6.521959282636562, 6.637888229598419,
-        6.708005820906429, 6.749345100617862, 6.7732313723949, 6.786888705320506, 29.130736676622952, 27.188937393944546, 25.750180965430886, 26.020954226590305, 3.003152076889119, 3.595338111134456, 3.8037713367989445,
-        3.502475471780955, 2.656750112046118, 2.6413447464249074, 2.609650905716805, 2.60035508948588, 2.736764129434012, 3.188051922749865, 3.992075527717864, 4.8856315851703425, 5.584232443532075, 6.043679987228527,
-        6.336054342764398, 6.5219568826366885, 6.637885829598545, 6.708003420906556, 6.749342700617989, 6.773228972395026, 6.786886305320634, 31.645473729238354, 28.981348829805437, 26.413138400353564,
-        23.981996850177246, 17.53071905220298, 2.4717345874441774, 3.031338451633191, 3.2004644302973366, 2.6578760779618587, 2.641502241872889, 2.6096556736870067, 2.6003529784645587, 2.7367625073457327,
-        3.188050056090281, 3.9920736610512595, 4.88562971850374, 5.584230576865472, 6.043678120561925, 6.336052476097796, 6.521955015970085, 6.637883962931943, 6.708001554239955, 6.749340833951385, 6.773227105728424,
-        6.78688443865403, 31.358155567583104, 31.369301432005983, 28.669842268851635, 26.09614341220078, 26.059274718234235, 20.66217144440533, 2.577215146647455, 2.6559879501532238, 2.6639910029054112,
-        2.6423930840703718, 2.6098783571001536, 2.6004227605022048, 2.7367752841347306, 3.1880458371838647, 3.992070927315682, 4.885628385180903, 5.584229243531981, 6.043676787228432, 6.336051142764303,
-        6.521953682636593, 6.63788262959845, 6.708000220906462, 6.749339500617894, 6.773225772394932, 6.786883105320538, 32.405692316647844, 29.79991853695656, 29.759346440839156, 29.630834486654717, 26.977803380488876,
-        26.690269829356083, 22.491891004352595, 2.6819925017662367, 2.669513383433435, 2.644135232739624, 2.6106492181760723, 2.6008211161950108, 2.7369806391237725, 3.188151655224366, 3.9920914545700663,
-        4.885628173634597, 5.584224519430106, 6.043675987235238, 6.336050342764279, 6.521952882636569, 6.6378818295984265, 6.707999420906438, 6.74933870061787, 6.7732249723949085, 6.786882305320514, 29.062057822691408,
-        29.069982611576606, 29.111683799412035, 29.228074054928086, 26.99063553002314, 27.181032178066832, 26.87426241095341, 22.808950160422736, 2.7901563987355953, 2.647860619704127, 2.612771866935047,
-        2.6021792103383947, 2.737850766292154, 3.1886825115906907, 3.992363943485407, 4.885710253484373, 5.584240122085025, 6.043677496300978, 6.336049275806215, 6.521952615973382, 6.637881562931751, 6.707999154239763,
-        6.749338433951196, 6.773224705728234, 6.7868820386538395, 25.587603194524426, 25.546434211542994, 25.523025710871625, 25.451858407885755, 25.326801103644087, 25.043910151846294, 22.37568687568739,
-        21.79440639365549, 20.74786905582847, 5.262941332467644, 2.62411278219448, 2.6073512956735128, 2.741052236290551, 3.1907291460655665, 3.9935120817624017, 4.886226044232108, 5.584404832584634, 6.043710538963804,
-        6.336050088545909, 6.5219542693507755, 6.637879877761124, 6.707999420907861, 6.749338700617869, 6.7732249723949085, 6.786882305320514, 18.38584384852817, 18.36514408542138, 18.327396481332972, 18.287382542116188,
-        18.227693102173156, 18.131242300249717, 17.98994337184429, 17.77554176217752, 17.252813080706662, 14.354157694014823, 2.762901713110428, 2.6361636940298916, 2.7538806793021635, 3.1979979584719125,
-        3.9975767386166923, 4.888109606167246, 5.585116364001705, 6.043938382161431, 6.336103731861574, 6.52196908799415, 6.637886933849584, 6.707999430797207, 6.749339375670603, 6.773225772395431, 6.786883105320538,
-        3.153597530424106, 3.1369392266278333, 3.119081924750409, 3.103158254707768, 3.089544604396174, 3.073076356439775, 3.0150893616060883, 2.972872439705979, 2.9066794565592593, 2.833785643191325, 2.7503631425725854,
-        2.700511618418932, 2.798535743421363, 3.22301363897457, 4.011318796123263, 4.894636069685434, 5.587612035509622, 6.044772959046649, 6.336368140228365, 6.522052674321038, 6.637911230521498, 6.708004481079803,
-        6.749339697649566, 6.773231847603839, 6.786884439335441, 3.220315310690232, 3.206872289203864, 3.1845634967511542, 3.160360015606245, 3.1372099706659333, 3.110496382943406, 3.077655625772171, 3.037896537583658,
-        2.9891792492870275, 2.929766847428988, 2.8591181609900325, 2.8021010113824145, 2.8913615253648524, 3.2896861667794832, 4.051443560428476, 4.91486503757719, 5.596081530091627, 6.047696610873964,
-        6.337280136866818, 6.52231524678116, 6.637990270119285, 6.7080347960199855, 6.749343242322028, 6.773231815171448, 6.786885396017312, 3.9219332843594765, 3.9119533244029343, 3.894378692669089, 3.8638374952692685,
-        3.811095442618949, 3.7214460136567324, 3.577004006803932, 3.4636924600695416, 3.3687871778254683, 3.270381632949865, 3.163639575246709, 3.0760390461888543, 3.1162611929389312, 3.4567154676926095,
-        4.154410583566424, 4.967752830309772, 5.619533037610626, 6.057137168299507, 6.340512537764915, 6.523315214450238, 6.638294916033726, 6.708122984694073, 6.749380547648846, 6.773249294126104, 6.786895171685061]
+      total_cost: [27637.95291038474, 33343.95843109151, 37536.50469307906, 36094.18109266194, 23765.721226320966, 19.667592515177816, 16.291123654440835, 11.124487493737956, 4.013339395279394, 3.7912365074751593,
+        3.6478235543681685, 3.5036209935311833, 3.5035810523287916, 4.002451449179062, 5.596934585710537, 8.871415918999096, 13.854792921136234, 19.7277833816572, 25.286900881092674, 29.703671715044266,
+        32.79143361536939, 34.77213858882925, 35.97560194706418, 36.68330600445376, 37.09153477045093, 11719.515514958268, 15020.738968777992, 22556.654617052558, 28697.16667198903, 16.118252221070637,
+        15.023878474185066, 14.636118108125366, 11.223246403919966, 4.013555850331772, 3.7912216123813534, 3.6478213186538757, 3.5036209935148315, 3.5035810523287916, 4.002451449179062, 5.596934585710537,
+        8.871415918999096, 13.854792921136234, 19.7277833816572, 25.286900881092674, 29.703671715044266, 32.79143361536939, 34.77213858882925, 35.97560194706418, 36.68330600445376, 37.09153477045093, 6868.676648680498,
+        6618.352774932982, 6676.0887692516335, 7001.84477235656, 8902.16136330128, 8.586893114893135, 8.89325164314694, 9.303021178286851, 3.996217867290655, 3.789998148195989, 3.647748559324254, 3.503616022126955,
+        3.503581273211138, 4.002451449186153, 5.596934585710533, 8.871415918999096, 13.854792921136234, 19.7277833816572, 25.286900881092674, 29.703671715044266, 32.79143361536939, 34.77213858882925, 35.97560194706418,
+        36.68330600445376, 37.09153477045093, 3798.482531239311, 3843.2503290064874, 3622.6829710133557, 3421.5854338125637, 3443.6190729265036, 2621.6146713384423, 5.042958391582461, 4.455938492231401,
+        3.911769478625015, 3.7827331418422907, 3.6469666684550637, 3.503598302464614, 3.5036022485592837, 4.00244645289246, 5.59693345012646, 8.871415919049063, 13.854792921136234, 19.7277833816572, 25.286900881092674,
+        29.703671715044266, 32.79143361536939, 34.77213858882925, 35.97560194706418, 36.68330600445376, 37.09153477045093, 2302.234582979384, 2068.4771987979184, 2059.417991753314, 2031.6429883097867, 1804.6835970681332,
+        1727.4920111433858, 1323.2801726463556, 4.008945057267163, 3.8723894665185457, 3.7759397518761246, 3.6462389496214977, 3.5038205854325293, 3.5038353073908954, 4.002598168019682, 5.596975493728902,
+        8.871420635087658, 13.854788317234359, 19.72778338176829, 25.286900881092663, 29.703671715044266, 32.79143361536939, 34.77213858882925, 35.97560194706418, 36.68330600445376, 37.09153477045093, 1714.7985149710453,
+        1711.4565177263325, 1711.8885127755748, 1704.4320952711037, 1560.7886563688285, 1532.0988219049286, 1443.2967801729744, 808.0830245008422, 4.9526139436654795, 3.80008047154819, 3.6536410788377682,
+        3.5070257598486854, 3.505338944694152, 4.00341169837752, 5.597487796070566, 8.871674488957417, 13.854855769592142, 19.72777662465548, 25.286899798765347, 29.703671715137148, 32.7914336153694, 34.77213858882925,
+        35.97560194706418, 36.68330600445376, 37.09153477045093, 883.1575288899161, 875.0112645716226, 868.3978791322395, 851.7903115957016, 822.7893927336027, 763.4432600670658, 526.6887837788438, 390.87736636879566,
+        251.5238513498328, 18.144499253772853, 3.7328531370911753, 3.5216564524057437, 3.511782791682912, 4.006948149895974, 5.599736306240529, 8.873172713129179, 13.855706032999514, 19.72806285994597,
+        25.28696790597371, 29.70367490139515, 32.79143090902855, 34.77213858887206, 35.97560194706418, 36.68330600445376, 37.09153477045093, 133.29480213768272, 132.86134607916514, 132.05889880497847, 130.71810990478673,
+        128.24777240597552, 124.33375377968076, 118.1641451776184, 110.01725698710024, 95.01785198760196, 65.05136031071473, 4.295489791072692, 3.5974358854159934, 3.537018080793312, 4.019706602468139,
+        5.607813743433846, 8.87860786555084, 13.859067492826252, 19.72980455171971, 25.28764704833308, 29.703875876697058, 32.79145091002711, 34.77213700284343, 35.975601882646075, 36.683306004469145, 37.09153477045093,
+        5.032043241892044, 4.99164964021217, 4.949955284750166, 4.9147955262888035, 4.892134756957148, 4.859896595292342, 4.726577574293411, 4.613878197482507, 4.434795026910717, 4.227888482458882, 3.959397871805755,
+        3.705945749974936, 3.6200990106030644, 4.067374601724316, 5.637206193500276, 8.897782415123205, 13.87070003614659, 19.735973744842298, 25.29041751961208, 29.70494707017015, 32.79178643777618, 34.772204385214465,
+        35.97560393102856, 36.683308836664075, 37.0915347917463, 4.880177750675186, 4.848845260822639, 4.798372600350189, 4.74622260787567, 4.701826591432019, 4.655274646911522, 4.599899036059641, 4.529268468573209,
+        4.432408562945652, 4.294990232131958, 4.102291820950401, 3.866573513533883, 3.790450212872871, 4.213442792820401, 5.742952684896182, 8.967258574670275, 13.911983460515623, 19.757151938925496, 25.2998491052731,
+        29.70862410621836, 32.7931588775828, 34.772629355184826, 35.975718725991406, 36.683330058535745, 37.09154149543381, 6.239784197855383, 6.21786959754261, 6.179113519083151, 6.111564013508831, 5.994818990067279,
+        5.797854167281503, 5.484713613352172, 5.222401124522504, 5.019315176554494, 4.819877585794676, 4.595737648050077, 4.365142264679281, 4.263948534580338, 4.640062263105591, 6.091566232614457, 9.213877160537223,
+        14.060033461516923, 19.83262163817836, 25.332621005316874, 29.721257464969185, 32.797618302755026, 34.77413248272721, 35.976271953668025, 36.68346742922604, 37.09157489138294]
+      velocity_term: [27567.234885971313, 33231.243046378026, 37392.75818106925, 35942.43515731273, 23627.376508579782, 19.60635275575771, 16.222357720899634, 11.047839061361568, 3.9314585496473264, 3.679032312601218,
+        3.471770228597119, 3.1693752635693233, 2.7329690728246456, 2.16698567042055, 1.5364885038312326, 0.953141250338184, 0.5142569776667426, 0.24659685126064274, 0.11212199922758244, 0.05463555901132369,
+        0.033015177535998724, 0.02564213091120977, 0.023361123992134948, 0.02271062578081089, 0.022575280154254355, 11694.252061842657, 14988.435210709802, 22497.73654444858, 28607.484179683626, 16.072501899853133,
+        14.966504269855747, 14.568661340043548, 11.146411239377272, 3.931670729536327, 3.6790174504025304, 3.4717679707806544, 3.1693752635512715, 2.7329690728246443, 2.16698567042055, 1.5364885038312326,
+        0.953141250338184, 0.5142569776667426, 0.24659685126064274, 0.11212199922758244, 0.05463555901132369, 0.033015177535998724, 0.02564213091120977, 0.023361123992134948, 0.02271062578081089, 0.022575280154254355,
+        6840.700946635619, 6592.535732508363, 6650.800758711426, 6976.848183528189, 8866.349384458927, 8.541403083798048, 8.831343472656393, 9.227872226600184, 3.9143304062617963, 3.6777925520192687, 3.4716937825262075,
+        3.169370089757552, 2.732969301313012, 2.1669856704154666, 1.5364885038312317, 0.953141250338184, 0.5142569776667426, 0.24659685126064274, 0.11212199922758244, 0.05463555901132369, 0.033015177535998724,
+        0.02564213091120977, 0.023361123992134948, 0.02271062578081089, 0.022575280154254355, 3767.647848288486, 3812.4921880240063, 3594.1833704911064, 3394.985970950915, 3417.422774832443, 2601.5239595113735,
+        4.9875763395184425, 4.387840134250693, 3.82999392847222, 3.6705222541556406, 3.4708956204762322, 3.1693340041958318, 2.732982732702469, 2.166978566625367, 1.5364873306167073, 0.9531412503326462,
+        0.5142569776667422, 0.24659685126064274, 0.11212199922758244, 0.05463555901132369, 0.033015177535998724, 0.02564213091120977, 0.023361123992134948, 0.02271062578081089, 0.022575280154254355, 2260.63513139407,
+        2031.137964396893, 2022.3693031827167, 1995.1912232470147, 1772.0995811937269, 1696.2991545708978, 1299.0971725475408, 3.9420620570838345, 3.7906018995210715, 3.6636683844366296, 3.4700821219007434,
+        3.1694459429634727, 2.7331004975412316, 2.167040216958697, 1.536495398606233, 0.9531397127665264, 0.5142548883200881, 0.2465968512570602, 0.11212199922758243, 0.05463555901132369, 0.033015177535998724,
+        0.02564213091120977, 0.023361123992134948, 0.02271062578081089, 0.022575280154254355, 1668.318550210925, 1664.9639372563822, 1665.7148811566465, 1658.0743138663008, 1518.711442521723, 1490.9559915886482,
+        1404.8044390668983, 781.5594509291435, 4.872876527784265, 3.686607994939933, 3.4768981968089077, 3.172158084593672, 2.7341148478645816, 2.167355831929414, 1.5365853831655112, 0.9531500647586231,
+        0.5142547093925609, 0.2465980257297937, 0.11212124170713694, 0.05463555901037418, 0.03301517753599868, 0.02564213091120977, 0.023361123992134948, 0.02271062578081089, 0.022575280154254355, 847.0530243155317,
+        839.2941734917761, 832.6229938910466, 816.3439909042538, 788.0658672105841, 729.6558925744147, 498.80236335498614, 365.5589455137266, 229.71004558169835, 16.12802726822867, 3.5464603487296014, 3.1839398648382335,
+        2.738553472667551, 2.1690118895404575, 1.537096257888174, 0.9532856519346818, 0.5142786643498786, 0.24659850988921972, 0.11211740952759702, 0.054636969213182986, 0.033013239773948065, 0.025642130911054238,
+        0.023361123992134924, 0.02271062578081089, 0.022575280154254355, 112.45357118371297, 112.04533624215912, 111.29835191251661, 110.05432784171612, 107.68451304069045, 103.99270120000799, 98.20380845132826,
+        90.53643739823062, 76.70133285892553, 50.949224832257116, 4.029632675914041, 3.237100886911807, 2.753685297768054, 2.174399851641204, 1.5389760465919828, 0.9538474512159876, 0.5144319459111382,
+        0.24663503582156093, 0.11211662429548698, 0.05464023574932666, 0.03301818329833798, 0.025641387262198286, 0.023360996823654678, 0.022710625780786364, 0.022575280154254355, 4.779409833547344, 4.73526549788291,
+        4.690734917643709, 4.653332801793788, 4.63473498306163, 4.608027835238563, 4.47909129017487, 4.374109445348393, 4.204332494620338, 3.9924166511268937, 3.679860162504017, 3.2871630992520218, 2.786768436787703,
+        2.189826688699273, 1.5448326684702454, 0.9558095949640069, 0.5150225469051222, 0.2468084803796814, 0.11216800782335161, 0.054659744907001435, 0.033026206668471336, 0.025641916114695268, 0.02335962666889695,
+        0.02271570719557686, 0.02257528012883446, 4.512311877883851, 4.480826751845507, 4.431035349442013, 4.3792820808612, 4.336235690391287, 4.291838405069814, 4.2380237352567205, 4.165813747624362, 4.062405910714845,
+        3.907652079437958, 3.668457550948913, 3.2886614551465616, 2.8013298667761872, 2.207184660183059, 1.5560569120697005, 0.9609390155794315, 0.5169294045162318, 0.24743393651362328, 0.11235971568659954,
+        0.054700402647315835, 0.0330366824675922, 0.025652487474026812, 0.02335787159226685, 0.02271233060405627, 0.022574273391837287, 5.263630739996263, 5.24489921705478, 5.211611795810313, 5.152998614283398,
+        5.050508846534081, 4.875082204371175, 4.587655836971989, 4.312807200360833, 4.10071604526522, 3.8873041084175344, 3.6229704678220447, 3.2706674446926027, 2.7994094779007326, 2.2064023573433453,
+        1.5580147324151135, 0.9645302884724816, 0.5199221301877716, 0.24913462324018149, 0.11305615363790686, 0.05493315190904417, 0.03310864644030852, 0.025667724464005493, 0.023368214124229632, 0.02272165429165486,
+        0.02257830016445594]
+      force_term: [70.71802441343785, 112.71538471348313, 143.74651200983146, 151.7459353492367, 138.34471774120368, 0.06123975942010463, 0.0687659335412077, 0.07664843237638455, 0.08188084563206889, 0.1122041948739437,
+        0.17605332577105015, 0.3342457299618585, 0.770611979504151, 1.8354657787585154, 4.060446081879306, 7.91827466866091, 13.340535943469508, 19.481186530396556, 25.174778881865084, 29.64903615603293,
+        32.75841843783338, 34.746496457918035, 35.95224082307205, 36.66059537867298, 37.06895949029669, 25.263453115616908, 32.303758068182454, 58.91807260398757, 89.68249230539294, 0.045750321217507085,
+        0.057374204329316794, 0.06745676808181784, 0.07683516454269483, 0.08188512079544613, 0.11220416197882233, 0.17605334787322102, 0.33424572996355967, 0.7706119795041507, 1.8354657787585154, 4.060446081879306,
+        7.91827466866091, 13.340535943469508, 19.481186530396556, 25.174778881865084, 29.64903615603293, 32.75841843783338, 34.746496457918035, 35.95224082307205, 36.66059537867298, 37.06895949029669, 27.975702044884347,
+        25.817042424619107, 25.28801054020495, 24.9965888283709, 35.81197884235387, 0.045490031095087397, 0.06190817049054581, 0.07514895168666746, 0.08188746102885924, 0.11220559617671905, 0.1760547767980452,
+        0.3342459323694005, 0.7706119718981297, 1.8354657787706845, 4.060446081879305, 7.91827466866091, 13.340535943469508, 19.481186530396556, 25.174778881865084, 29.64903615603293, 32.75841843783338,
+        34.746496457918035, 35.95224082307205, 36.66059537867298, 37.06895949029669, 30.834682950825048, 30.75814098248518, 28.49960052224842, 26.599462861646188, 26.196298094059248, 20.09071182706796,
+        0.055382052064021234, 0.06809835798070951, 0.08177555015279572, 0.11221088768665036, 0.17607104797883277, 0.33426429826878146, 0.7706195158568143, 1.8354678862670877, 4.060446119509751, 7.918274668716407,
+        13.340535943469508, 19.481186530396556, 25.174778881865084, 29.64903615603293, 32.75841843783338, 34.746496457918035, 35.95224082307205, 36.66059537867298, 37.06895949029669, 41.430232399659474,
+        37.21396016887519, 36.933772998363665, 36.355787050463086, 32.54276174899317, 31.192856572488072, 24.183000098813775, 0.06688300018332917, 0.08178756699747548, 0.11227136743949494, 0.17615682772075308,
+        0.33437464246905657, 0.7707348098496642, 1.8355579510609863, 4.06048009512267, 7.918280922321118, 13.340533428914261, 19.481186530511245, 25.174778881865073, 29.64903615603293, 32.75841843783338,
+        34.746496457918035, 35.95224082307205, 36.66059537867298, 37.06895949029669, 46.28321268403181, 46.29991795008435, 45.98309445969056, 46.17968898825309, 41.98421873465228, 41.06395388682978, 38.44801486493993,
+        26.523573571698826, 0.07973741588121455, 0.11347247660825727, 0.17674288202886307, 0.3348676752550124, 0.77122409682957, 1.836055866448103, 4.060902412905056, 7.918524424198795, 13.34060106019958,
+        19.48117859892568, 25.17477855705826, 29.649036156126797, 32.75841843783337, 34.746496457918035, 35.95224082307205, 36.66059537867298, 37.06895949029669, 36.058293853497325, 35.67096561859078, 35.730082373808955,
+        35.4028424305786, 34.68260899274078, 33.75340010134603, 27.886420423858212, 25.318420855068904, 21.813805768134443, 2.0164719855441695, 0.1863927883615711, 0.33771658756751016, 0.7732293190153594,
+        1.8379362603555187, 4.062640048352358, 7.919887061194499, 13.34142736864965, 19.48146435005677, 25.174850496446098, 29.64903793218194, 32.758417669254605, 34.746496457961, 35.95224082307206, 36.66059537867298,
+        37.06895949029669, 20.841230953969685, 20.816009837006, 20.760546892461804, 20.663782063070542, 20.56325936528511, 20.341052579672755, 19.960336726290077, 19.48081958886945, 18.316519128676422,
+        14.102135478457637, 0.2658571151586503, 0.3603349985041864, 0.7833327830252583, 1.845306750826933, 4.068837696841865, 7.924760414334852, 13.344635546915129, 19.483169515898147, 25.17553042403763,
+        29.649235640947722, 32.758432726728785, 34.74649561558122, 35.95224088582245, 36.660595378688406, 37.06895949029669, 0.2526334083446987, 0.25638414232925866, 0.2592203671064578, 0.2614627244950162,
+        0.25739977389551855, 0.25186876005377834, 0.24748628411853935, 0.23976875213411264, 0.23046253229037883, 0.23547183133198735, 0.27953770930173943, 0.4187826507229156, 0.8333305738153629, 1.8775479130250412,
+        4.0923735250300295, 7.941972820159196, 13.355677489241472, 19.48916526446263, 25.17824951178872, 29.650287325263157, 32.75876023110766, 34.74656246909977, 35.95224430435968, 36.660593129468474,
+        37.068959511617464, 0.3678658727913334, 0.36801850897713273, 0.3673372509081755, 0.36694052701446783, 0.36559090104073, 0.36343624184170364, 0.3618753008029214, 0.3634547209488463, 0.37000265223081036,
+        0.3873381526940016, 0.43383427000148767, 0.5779120583873241, 0.9891203460966878, 2.006258132637342, 4.186895772826478, 8.006319559090846, 13.39505405599939, 19.509718002411887, 25.187489389586517,
+        29.653923703571042, 32.76012219511523, 34.746976867710785, 35.95236085439917, 36.660617727931665, 37.06896722204198, 0.9761534578591264, 0.9729703804878312, 0.9675017232728352, 0.958565399225433,
+        0.9443101435331964, 0.9227719629103199, 0.8970577763801786, 0.9095939241616672, 0.9185991312892736, 0.9325734773771399, 0.9727671802280337, 1.0944748199866803, 1.4645390566796035, 2.433659905762247,
+        4.5335515001993425, 8.249346872064741, 13.540111331329166, 19.583487014938175, 25.21956485167899, 29.66632431306013, 32.764509656314715, 34.74846475826321, 35.95290373954379, 36.66074577493445,
+        37.06899659121849]
     train:
       episodes: 500
       velocity_rmse_mm_s: [468.74146068419844, 504.90468699674756, 501.4373969998737, 405.72186144548965, 232.5193821877811, 124.71032839572588, 94.21839078126304, 52.575766398174856, 22.085282370191948,
@@ -3362,29 +3643,84 @@ front:
         1.7963525696165448, 1.7956956189961493, 1.7946396815538461, 1.7920563840353778, 1.7890081777060258, 1.7836958652374801, 1.77541083046747, 1.7650132018540232, 1.7562654479280577, 1.7415393829440244,
         1.7377687336038514, 1.7773255525351337, 1.9308185576868442, 2.302988862635485, 3.006156347881714, 4.068188256997801, 5.371981684704066, 6.760444298565623, 8.018401689444184, 8.877931756283502, 9.443097937803014,
         9.806474114177876, 10.017575981133433, 10.139720471841429, 10.209539089050237]
-      total_cost: [22.44925231332935, 21.842351830857314, 20.075432784570243, 17.239162350059548, 11.557629839416235, 7.9049855193612455, 6.967744002381754, 6.2301245883918135, 5.624413208657122, 5.4197720301887475,
-        5.325179142641508, 5.262052977117324, 5.3119546296180715, 5.560561277561108, 5.967005899824678, 6.349579316776233, 6.524366406466357, 6.441293216553378, 6.174345016044705, 5.87524639127892, 5.693610621193322,
-        5.626041064473397, 5.614901167158074, 5.621298390478375, 5.629635591965489, 21.906997886850753, 21.029132669002408, 19.759951060578484, 15.615974741093638, 9.904518627831386, 7.619592698188156,
-        6.738155462987828, 6.173396104607999, 5.624035373645111, 5.419686680028806, 5.325177852560952, 5.262049497326829, 5.311951019231808, 5.5605576701279, 5.967002296567865, 6.3495757164842255, 6.524362806466547,
-        6.441289616553563, 6.174341416044892, 5.875242791279109, 5.693607021193517, 5.626037464473583, 5.614897567158267, 5.621294790478563, 5.629631991965687, 21.308422802919317, 20.69354314450732, 20.00749490095559,
-        18.650656692657705, 10.983495147724852, 6.032182825679607, 5.51225040604607, 5.768204678614289, 5.587136015692007, 5.4148548161982415, 5.324567386268233, 5.26200936390028, 5.311946753252547, 5.560554874411215,
-        5.966999494034744, 6.349572916257052, 6.5243600064666385, 6.441286816553653, 6.174338616044997, 5.875239991279207, 5.69360422119361, 5.62603466447368, 5.614894767158355, 5.62129199047866, 5.629629191965777,
-        21.30694152574443, 21.115998152446593, 20.705892162727757, 19.92656798592208, 18.602155148409878, 12.924113092785415, 5.362606561864405, 5.2982191113480015, 5.432548285303567, 5.402946830965408,
-        5.319761691790941, 5.260539832454674, 5.311721569446706, 5.5605453386770725, 5.967000786121703, 6.349570916092911, 6.524358006466399, 6.441284816553418, 6.174336616044757, 5.87523799127897, 5.693602221193375,
-        5.626032664473439, 5.6148927671581195, 5.621289990478424, 5.629627191965537, 21.702462431863754, 21.628245729196042, 21.449747319559396, 21.057888176508545, 20.35052123857912, 18.99054794891634,
-        15.113511838290679, 5.593631539838635, 5.4763889895448905, 5.4003439923212255, 5.315559816498492, 5.257279488950202, 5.310185563698037, 5.56015300339328, 5.966952831151762, 6.349564203103196, 6.524355530824461,
-        6.441283616549236, 6.17433541604472, 5.875236791278935, 5.693601021193339, 5.626031464473403, 5.614891567158082, 5.621288790478388, 5.6296259919655, 21.406820332654245, 21.316076246888095, 21.134037515228695,
-        20.947245282886332, 20.552559731051943, 19.91594194377269, 18.561210342015038, 15.18609885016946, 7.3032247282733085, 5.41796446163725, 5.320740705814295, 5.258231077626141, 5.309828128120326, 5.559685459593924,
-        5.966743128672656, 6.349506215198263, 6.524347158383328, 6.44128596129534, 6.174334293068905, 5.875236391273239, 5.69360062119333, 5.626031064473397, 5.6148911671580715, 5.621288390478374, 5.629625591965495,
-        19.489267368609333, 19.412532206913948, 19.38510885847695, 19.22910081435137, 18.937100871733616, 18.43038568701458, 17.46441008496717, 16.093611746505612, 12.578512402504568, 7.359572579807315,
-        5.365678311767345, 5.265438326646561, 5.31423926497336, 5.561640044826571, 5.96744567297825, 6.349654122782488, 6.52441544171017, 6.4413042149691035, 6.1743371782995755, 5.875236108500503, 5.693601780968051,
-        5.626031464472551, 5.614891567158082, 5.621288790478388, 5.6296259919655, 14.586730629889843, 14.541677909028378, 14.424673512009202, 14.347608117344903, 14.258969444759256, 14.001729763639874,
-        13.578642327690687, 12.59453044872772, 11.109885178177334, 8.744217218675068, 6.44110814088398, 5.3940862712405275, 5.333572694223706, 5.57090010293616, 5.971345685698318, 6.351142232264574, 6.525033388484847,
-        6.441521732269116, 6.174401649621043, 5.875259361392455, 5.693607535572516, 5.626031284203456, 5.614892646691964, 5.621289990478578, 5.629627191965537, 9.582380676646167, 9.566261998811918, 9.518568055533267,
-        9.465230891648366, 9.381530391810221, 9.191236039473289, 8.947062101767685, 8.5826419376671, 8.048218423571114, 7.482717464282786, 6.619896540372155, 5.78625372386534, 5.451790205818947, 5.6022967712524,
-        5.9849637855861175, 6.356411242553685, 6.5273242938362666, 6.442492444483108, 6.174761408941439, 5.8753700702901615, 5.6936429874797225, 5.626046250978699, 5.614892932184153, 5.621290883593308,
-        5.629629151513444, 7.273347457135986, 7.263727828577463, 7.246491602541238, 7.218595277497946, 7.176724672654543, 7.106075718109105, 7.013015193118971, 6.884241996053278, 6.699341732400742, 6.461768639992254,
-        6.13774425565693, 5.76299454549343, 5.596115215327382, 5.68256502734988, 6.025261592058547, 6.3735507553053035, 6.533896028651793, 6.445459662434108, 6.175970169614456, 5.8758399393993574, 5.693819260478448,
-        5.626098693434227, 5.614913256755484, 5.621299549781655, 5.629633295925111, 6.669629494014115, 6.666254251120528, 6.6603011531601135, 6.649914551759084, 6.632343076828373, 6.602473182140564, 6.554981090927807,
-        6.484626717141248, 6.386000516913189, 6.247783418362432, 6.075754480227454, 5.8915894736583745, 5.765794260295758, 5.818769606381322, 6.106412127047845, 6.415174365295869, 6.550946080595704, 6.452676770378954,
-        6.179248844549996, 5.877256380651657, 5.694417496075888, 5.626320139741711, 5.6149923318859125, 5.621320380501804, 5.629642313659272]
+      total_cost: [51398.32481089991, 63383.7078287918, 70760.48044265884, 58913.42971297895, 23542.34521389358, 8191.56173747448, 4674.143737216746, 1662.4931235579165, 282.1011996494819, 50.8417713302059,
+        46.900607437545624, 43.85247785512704, 39.63191755373971, 34.3415625526478, 29.158917282188515, 26.78974598090753, 31.29127792439844, 46.8882762725181, 74.10342524487376, 99.94684575597837, 120.02144223547126,
+        135.16263227589045, 144.1274374305969, 149.46036395471322, 152.532158144044, 23291.755021053712, 25714.592413888913, 35440.07068922357, 32077.65425197435, 16111.823098480894, 7626.951061817708,
+        4805.157245410366, 1775.6666229584732, 291.00186592327606, 50.84693107421891, 46.9006007672532, 43.85247799092669, 39.63191755373972, 34.3415625526478, 29.158917282188515, 26.78974598090753, 31.29127792439844,
+        46.8882762725181, 74.10342524487376, 99.94684575597837, 120.02144223547126, 135.16263227589045, 144.1274374305969, 149.46036395471322, 152.532158144044, 10554.474433524369, 10343.599075172391, 10114.982829560826,
+        9930.10539599837, 5656.636893610925, 1759.353062159179, 1852.6782775772438, 1411.2185465941782, 317.05995528952405, 50.78524538174548, 46.89783286400582, 43.85244779395459, 39.63192798889715, 34.34156256290357,
+        29.158917282188515, 26.78974598090753, 31.29127792439844, 46.8882762725181, 74.10342524487376, 99.94684575597837, 120.02144223547126, 135.16263227589045, 144.1274374305969, 149.46036395471322, 152.532158144044,
+        6887.166133611907, 6814.678929138227, 6511.352814685577, 5960.219070476622, 5166.522972272825, 2878.58500028306, 86.33594637232532, 60.51404349998927, 54.98947146164265, 48.955128271730764, 46.884930056184835,
+        43.85118589283243, 39.63213128775927, 34.34158785477332, 29.15892247380799, 26.789745980937035, 31.291277924398436, 46.8882762725181, 74.10342524487376, 99.94684575597837, 120.02144223547126, 135.16263227589045,
+        144.1274374305969, 149.46036395471322, 152.532158144044, 4838.639837405716, 4836.175289779165, 4714.628495453609, 4495.236661752374, 4136.462939876143, 3469.754184817389, 2092.098105386828, 56.36895508033491,
+        50.59426567652515, 48.99521894669639, 46.91235723353671, 43.863610278627256, 39.637525069309014, 34.343256266465744, 29.159176572679165, 26.789764507945268, 31.291275549590708, 46.88827627286039,
+        74.10342524487378, 99.94684575597837, 120.02144223547126, 135.16263227589045, 144.1274374305969, 149.46036395471322, 152.532158144044, 3180.860361539705, 3121.8908006983916, 3073.0470559591017,
+        2992.825832022482, 2856.9961970207087, 2661.4917880979656, 2302.6764833384545, 1525.8673919690514, 193.71988167274165, 49.67107289998794, 47.11418476589613, 43.94778454437761, 39.67330502850883,
+        34.356653938222216, 29.162797628075943, 26.791070996423784, 31.291582533924576, 46.88832328797317, 74.10342672059815, 99.94684575653245, 120.02144223547124, 135.16263227589045, 144.1274374305969,
+        149.46036395471322, 152.532158144044, 1885.7229045418405, 1869.6282320361456, 1846.0173389855606, 1796.8573154547503, 1746.493007482071, 1649.563649939234, 1485.4552906959989, 1194.7363619396544,
+        719.2218763537676, 169.31203297998883, 52.564590894060956, 44.33953601848123, 39.812996277385665, 34.411136957733405, 29.18038774938841, 26.7999963197118, 31.295632568335158, 46.89066491964204,
+        74.10415506258663, 99.94688221443657, 120.0214424997847, 135.162632276189, 144.1274374305969, 149.46036395471322, 152.532158144044, 803.8212437013922, 798.2650027735134, 789.2537261251867, 779.9536554718394,
+        776.6132027495319, 742.2567584786291, 695.6644392448788, 618.6409753032962, 489.677793514652, 268.4876639561849, 97.25499741231968, 50.70670183133249, 40.42628507289105, 34.62444610237369, 29.245954633987182,
+        26.826314253079627, 31.31237762309985, 46.90407458543704, 74.11303844774538, 99.94991548699804, 120.02201977708974, 135.16268218388433, 144.1274356482508, 149.46036395481775, 152.532158144044, 256.01277753656626,
+        255.39409930421542, 254.18296138721706, 251.98148412665893, 247.36027448841293, 237.0746440309566, 222.36472135789148, 193.19154325358002, 161.85480284398744, 128.66765727952512, 92.99711327420542,
+        58.25972424343329, 43.26312937368102, 35.22822304350478, 29.46586797241877, 26.91535343040079, 31.36879407518245, 46.950701544559074, 74.14829909806868, 99.9669867838794, 120.02822693010617, 135.16427564105538,
+        144.1276397424535, 149.46037694675476, 152.5321588097604, 108.69231901352777, 108.39162570161803, 107.87206876836674, 107.04004643770891, 105.57321345486379, 103.3120604019844, 100.23882614517913,
+        93.8566054435105, 82.58545635905395, 72.24245582284765, 62.01904817927968, 51.33504706793539, 43.4366930437571, 35.97758364403477, 29.92986123222001, 27.20900924363092, 31.55805568651768, 47.104191999957514,
+        74.26423777679973, 100.0257264424596, 120.05306407897194, 135.173270914684, 144.13017912056927, 149.4609352129154, 152.53226567227566, 84.55491496175614, 84.45690876888104, 84.28198174865875, 83.97877424715318,
+        83.4605570521789, 82.43569928183584, 80.38932274741828, 76.06793498543375, 69.22372736077867, 62.32750676504648, 55.67862355981842, 49.30648691888858, 42.98066781442845, 36.49956368751941, 30.678528513558952,
+        27.930911234356525, 32.184418898992, 47.620534340853986, 74.64559027722687, 100.21757708399579, 120.13408463998633, 135.20398335245906, 144.14023601431833, 149.46408395678807, 152.53308426718283]
+      velocity_term: [51373.68714004538, 63349.46382629948, 70718.56431074676, 58876.426316572564, 23528.03316939382, 8188.982956061754, 4672.812559034761, 1661.731443607508, 281.83358652110996, 50.73500905836956,
+        46.7362322426983, 43.522551772162636, 38.84681939761206, 32.39143072563019, 24.482496952332156, 16.286756002963262, 9.387517949421156, 4.767076832350892, 2.131774802147, 0.8614285281079446, 0.36320026245682746,
+        0.18478616714876103, 0.12462441236713237, 0.10547682118619586, 0.099743700006984, 23279.72684593926, 25701.372089218195, 35421.506487685954, 32058.906430560317, 16101.80845362721, 7624.046899198634,
+        4803.832525142203, 1774.9373484450787, 290.7317678305563, 50.74016109343854, 46.73622559638008, 43.52255190822202, 38.84681939761205, 32.39143072563019, 24.482496952332156, 16.286756002963262, 9.387517949421156,
+        4.767076832350892, 2.131774802147, 0.8614285281079446, 0.36320026245682746, 0.18478616714876103, 0.12462441236713237, 0.10547682118619586, 0.099743700006984, 10544.470526130208, 10334.036390109013,
+        10105.690557813807, 9921.554902832744, 5652.0528965508265, 1758.3033674806834, 1851.9848511849807, 1410.6140243848092, 316.83132873319704, 50.678873382320184, 46.733487801701465, 43.522522071636125,
+        38.84683000935371, 32.39143073608411, 24.482496952332166, 16.286756002963262, 9.387517949421156, 4.767076832350892, 2.131774802147, 0.8614285281079446, 0.36320026245682746, 0.18478616714876103,
+        0.12462441236713237, 0.10547682118619586, 0.099743700006984, 6875.891318612082, 6803.7575659064905, 6501.085688459156, 5950.753196763132, 5158.27273230402, 2874.300672391169, 86.23623409210487,
+        60.437691853402065, 54.9059290417436, 48.85026471593628, 46.72073705511077, 43.52127080503143, 38.84701989572228, 32.39145194916302, 24.48250197056101, 16.286756002894187, 9.38751794942115, 4.767076832350892,
+        2.131774802147, 0.8614285281079446, 0.36320026245682746, 0.18478616714876103, 0.12462441236713237, 0.10547682118619586, 0.099743700006984, 4822.105926990097, 4819.783780098878, 4698.618160952798,
+        4480.022285505167, 4122.55073759915, 3458.249701910717, 2084.9969960394023, 56.27243640988134, 50.5112390033002, 48.89012748773423, 46.74802093702576, 43.53353771673504, 38.852214814679634, 32.39293674185796,
+        24.482667719666054, 16.28676013253309, 9.387516167722806, 4.767076832299386, 2.131774802147, 0.8614285281079446, 0.36320026245682746, 0.18478616714876103, 0.12462441236713237, 0.10547682118619586,
+        0.099743700006984, 3160.217905659654, 3101.3572124337416, 3052.7718409079384, 2972.9275706415074, 2837.7998090016554, 2643.338053095354, 2286.7922918410377, 1515.1640329555119, 192.20163887137048,
+        49.56154881017605, 46.948415772736844, 43.616681864314224, 38.88699381910969, 32.405223628658895, 24.485187092031925, 16.287283071805597, 9.387518856306576, 4.767079588569439, 2.1317735397321402,
+        0.8614285280909434, 0.36320026245682746, 0.18478616714876103, 0.12462441236713237, 0.10547682118619586, 0.099743700006984, 1864.0941792248182, 1848.1089713204942, 1824.5828657494246, 1775.7653614448463,
+        1725.934068359987, 1629.9240783692808, 1467.669764766237, 1179.6282173506443, 709.312270691658, 166.3525410986196, 52.266855458165885, 44.00153598436659, 39.02221832994647, 32.455435226248255, 24.49828994009491,
+        16.291659230804484, 9.387825494591102, 4.767092157409362, 2.1317703934644947, 0.8614269648239596, 0.3632010190215781, 0.18478616714621007, 0.12462441236713236, 0.10547682118619586, 0.099743700006984,
+        788.0833547740509, 782.5917710890739, 773.7348476221871, 764.5532686548388, 761.2984085783855, 727.4758392873608, 681.685579850243, 606.2175940122713, 479.79349112054507, 262.7994997851672, 95.03302532901557,
+        50.03682493324598, 39.60129929063825, 32.64929958691072, 24.547409279929365, 16.301976599573504, 9.389739701156135, 4.767379562144643, 2.131764127449617, 0.8614306977714964, 0.3632017189978223,
+        0.18478456838139348, 0.1246242809241362, 0.10547682118587602, 0.09974370000698408, 249.41663948303238, 248.80031121163466, 247.60942241577436, 245.4512022722727, 240.90495442192642, 230.84310213323135,
+        216.42870335667783, 187.77424045801584, 157.24478673016532, 124.93541679027588, 90.50871941588375, 56.945750577534454, 42.13924481689095, 33.151747081231505, 24.698228238748623, 16.334756926333714,
+        9.396307312897262, 4.768803896718469, 2.131962324472419, 0.8614444539402634, 0.3632007316274739, 0.18479098304589886, 0.12462132277762589, 0.10547638230087135, 0.09974365622379017, 106.39484893658737,
+        106.09821956166473, 105.58525056116187, 104.76741056918078, 103.32041486691487, 101.08890896603965, 98.0631365477971, 91.76288649738878, 80.64867457379678, 70.46785306723295, 60.46426997175056,
+        49.978817247641544, 41.84950546392919, 33.51110912545021, 24.875951912791592, 16.412319320068665, 9.411936766596513, 4.772860738969683, 2.132746532133074, 0.8616750485744201, 0.3632767526607906,
+        0.1848039585646041, 0.12463065927336531, 0.1054798300297539, 0.09974467978029126, 82.02494675841005, 81.92855789568942, 81.75641795271454, 81.45791578299915, 80.94749688154602, 79.93630365304607,
+        77.91017080202556, 73.61673426275281, 66.80364121320176, 59.949815510913766, 53.329252817196746, 46.89994754132398, 40.289299609276334, 32.88809414153552, 24.648082450384166, 16.347827948001733,
+        9.407014293872406, 4.776474840249101, 2.134194356105628, 0.8623905118413954, 0.36360249308221554, 0.18492938138202417, 0.12467411636223497, 0.10548503501133827, 0.09974772275915442]
+      force_term: [24.583336088850007, 34.21215998472145, 41.900259469536834, 36.99498688536701, 14.304852588087963, 2.5756332249621763, 1.3297062011610845, 0.7601068834770665, 0.26572850788314917, 0.10372931444415509,
+        0.16137721455186835, 0.32737581491052276, 0.7826096434537684, 1.9483253437973855, 4.675129857742103, 10.502781861398962, 21.90375997497729, 42.12119944016722, 71.97165044272671, 99.0854172278704,
+        119.65824197301431, 134.97784610874172, 144.0028130182295, 149.3548871335269, 152.43241444403668, 11.941478215239506, 13.164767044943902, 18.514115880981198, 18.716589677177218, 10.007915650669517,
+        2.901144044083866, 1.3232713731504384, 0.72791529409365, 0.2682140271384897, 0.10373675762740621, 0.16137719057770208, 0.32737581465078647, 0.7826096434537683, 1.9483253437973855, 4.675129857742103,
+        10.502781861398962, 21.90375997497729, 42.12119944016722, 71.97165044272671, 99.0854172278704, 119.65824197301431, 134.97784610874172, 144.0028130182295, 149.3548871335269, 152.43241444403668, 9.864077953068684,
+        9.44443060336356, 9.215783067632831, 8.4976175686949, 4.5575863861407075, 1.0448414393858332, 0.6903995183836805, 0.6024156836237816, 0.22608630524772796, 0.10333930370414483, 0.1613470820088747,
+        0.32737545426449427, 0.7826094668694841, 1.9483253435992056, 4.675129857742102, 10.502781861398962, 21.90375997497729, 42.12119944016722, 71.97165044272671, 99.0854172278704, 119.65824197301431,
+        134.97784610874172, 144.0028130182295, 149.3548871335269, 152.43241444403668, 11.077385092750314, 10.736028736984618, 10.100575374098048, 9.332326856252134, 8.170698695009765, 4.256395200085996,
+        0.09523903516495776, 0.07278655557374926, 0.08049938358249208, 0.10183651277723381, 0.16119502077868564, 0.32736481974718, 0.7826228793631094, 1.9483294223900491, 4.675130031132721, 10.50278186149757,
+        21.903759974977298, 42.12119944016722, 71.97165044272671, 99.0854172278704, 119.65824197301431, 134.97784610874172, 144.0028130182295, 149.3548871335269, 152.43241444403668, 16.310406204876543,
+        16.174065854167452, 15.80475752136971, 15.029118850939394, 13.757662468281927, 11.401012029630111, 7.064841981053335, 0.09295536194264892, 0.07998386349621361, 0.10206470108642386, 0.1613383162154716,
+        0.3275222938382803, 0.7828217419554808, 1.948513041387557, 4.675218380898865, 10.502796258866889, 21.903759381867925, 42.12119944056094, 71.97165044272671, 99.0854172278704, 119.65824197301431,
+        134.97784610874172, 144.0028130182295, 149.3548871335269, 152.43241444403668, 20.474175174670293, 20.370030783547254, 20.118761925412542, 19.75236884813674, 19.066311887578102, 18.051559409343856,
+        15.81940267478837, 10.68455683005093, 1.5151766031961271, 0.10649710094388022, 0.1627707951701843, 0.32855241200950935, 0.7838226967252375, 1.9496238263430274, 4.676320063929768, 10.50357980807294,
+        21.904063677617998, 42.121243699403735, 71.97165318086603, 99.08541722844146, 119.65824197301428, 134.97784610874172, 144.0028130182295, 149.3548871335269, 152.43241444403668, 21.55604205910515,
+        21.448166198531098, 21.3652321529338, 21.028601757415483, 20.502124099392894, 19.593943516254416, 17.75472964084594, 15.093922746011309, 9.904401683287269, 2.9564265343566443, 0.2947273797570761,
+        0.3354452418649307, 0.7882897042409355, 1.9538952482649476, 4.680807337179246, 10.508128972362037, 21.90780707374401, 42.12357276223266, 71.97238466912208, 99.08545524961248, 119.65824148076283,
+        134.97784610904264, 144.0028130182295, 149.3548871335269, 152.43241444403668, 15.722057907224984, 15.65789737911955, 15.504384023900853, 15.386623345946552, 15.302610322128036, 14.770517689320416,
+        13.970571019325309, 12.41728666420721, 9.87972650168101, 5.684664730741352, 2.218939977152556, 0.6671151804895167, 0.8224929035587912, 1.9733369494897965, 4.6972548819435485, 10.52412953696086,
+        21.922637921943707, 42.1366950232924, 71.98127432029584, 99.08848478922648, 119.65881805809171, 134.9778976155028, 144.0028113673263, 149.35488713363173, 152.43241444403668, 6.58855681702368, 6.586226999689274,
+        6.5662213922363, 6.523033403656621, 6.448204264523508, 6.225073293198107, 5.930704492308438, 5.413048100269509, 4.606458279614392, 3.7289353747948866, 2.4851420502931636, 1.3112019097500645, 1.1213924950528609,
+        2.0746668685229346, 4.766349755226391, 10.580388387521802, 21.972486762285154, 42.18189764784063, 72.01633677359618, 99.10554232993883, 119.66502619847856, 134.97948465800954, 144.00301841967564,
+        149.3549005644538, 152.43241515353634, 2.2916121197123616, 2.287553261553242, 2.2809746671972193, 2.266807216814407, 2.2470035157629065, 2.217752071524835, 2.170768490796528, 2.089554438119873,
+        1.932977885273494, 1.7712827705663035, 1.551534387093805, 1.3534617263294866, 1.5846956287828449, 2.4646691073693425, 5.052420665076546, 10.79648202335438, 22.146118919921136, 42.3313312609878,
+        72.13149124466666, 99.16405139388509, 119.689787326311, 134.98846695611934, 144.00554846129572, 149.35545538288528, 152.43252099249537, 2.5248300027632795, 2.523214859198997, 2.520431630331527,
+        2.5157312388155026, 2.507942804259199, 2.494695410503234, 2.474486541612854, 2.4468183167060955, 2.416245198541865, 2.3741667776757116, 2.3461264423563204, 2.4037870604250684, 2.68909163382799,
+        3.6096724140478194, 6.028960453319312, 11.582876247017333, 22.777404605119624, 42.84405950060488, 72.51139592112125, 99.35518657215431, 119.770482146904, 135.01905397107663, 144.01556189795573,
+        149.35859892177655, 152.43333654442344]

@@ -1,9643 +1,9644 @@
 # oracle_const and best_fixed per preference on the shift suite; open: oracle_const <= 0.85 x best_fixed.
 # One run of the 11 x 25 constant grid serves every preference (the weights do not change an episode).
-# Produced by: python -m hydro_env.tools.preferences --suite shift --out configs/preferences_shift.yaml (3674 s wall).
-command: python -m hydro_env.tools.preferences --suite shift --out configs/preferences_shift.yaml
+# Produced by: python -m hydro_env.tools.oracle --suite shift --out configs/oracle_const_shift.yaml (the same grid run) (551 s wall).
+command: python -m hydro_env.tools.oracle --suite shift --out configs/oracle_const_shift.yaml (the same grid run)
 suite: shift
 grid: [11, 25]
 env:
   agent_dt: 0.01
   action_range: wide
-  reward: bounded
+  reward: quadratic
+  w_a: 0.0
   sensor_noise: true
 preferences: [0.1, 0.25, 0.5, 0.75, 0.9]
 per_preference:
 - preference: 0.1
-  oracle_const: 1.6129417639152486
-  best_fixed: 1.6635687152943917
-  ratio: 0.9695672616864618
+  oracle_const: 6.590373695122354
+  best_fixed: 17.161306149733385
+  ratio: 0.3840251806955114
   episodes:
   - scenario: load_ramps
     seed: 71000
     m_c: 3162.2776601683795
     b_c: 17782794.100389227
-    total_cost: 0.3714022921588709
-    best_fixed_cost: 0.3749650728244599
+    total_cost: 0.39393472827171594
+    best_fixed_cost: 0.645415396429384
   - scenario: load_ramps
     seed: 71001
     m_c: 3162.2776601683795
     b_c: 5623413.251903491
-    total_cost: 0.17420148909278677
-    best_fixed_cost: 0.174739115295055
+    total_cost: 0.17616458963931375
+    best_fixed_cost: 0.17750870336394803
   - scenario: load_ramps
     seed: 71002
-    m_c: 31622.776601683792
-    b_c: 56234132.51903491
-    total_cost: 1.2410919200601107
-    best_fixed_cost: 1.2414000039095898
+    m_c: 10000.0
+    b_c: 31622776.60168379
+    total_cost: 2.082944951927468
+    best_fixed_cost: 7.10062742771267
   - scenario: load_ramps
     seed: 71003
     m_c: 3162.2776601683795
-    b_c: 3162277.660168379
-    total_cost: 0.133928114510325
-    best_fixed_cost: 0.1432384794736313
+    b_c: 1778279.410038923
+    total_cost: 0.13802016347929183
+    best_fixed_cost: 0.1380446823841226
   - scenario: load_ramps
     seed: 71004
-    m_c: 10000.0
-    b_c: 31622776.60168379
-    total_cost: 2.3054858999068437
-    best_fixed_cost: 2.3259129262721463
+    m_c: 1.0
+    b_c: 5623413.251903491
+    total_cost: 5.499523969504654
+    best_fixed_cost: 7.640310033307647
   - scenario: load_ramps
     seed: 71005
-    m_c: 100000.0
-    b_c: 56234132.51903491
-    total_cost: 0.9395022340884178
-    best_fixed_cost: 0.9404990653809391
+    m_c: 316.22776601683796
+    b_c: 1000000.0
+    total_cost: 3.601672934336454
+    best_fixed_cost: 3.642187657841106
   - scenario: load_ramps
     seed: 71006
     m_c: 3162.2776601683795
     b_c: 10000000.0
-    total_cost: 0.02839583776874239
-    best_fixed_cost: 0.028485509821569326
+    total_cost: 0.02844569558664154
+    best_fixed_cost: 0.028491276524270324
   - scenario: load_ramps
     seed: 71007
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 2.5154958139964156
-    best_fixed_cost: 2.5154958139964156
-  - scenario: load_ramps
-    seed: 71008
-    m_c: 1000.0
-    b_c: 1778279.410038923
-    total_cost: 0.27395442086243893
-    best_fixed_cost: 0.3144407464717899
-  - scenario: load_ramps
-    seed: 71009
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 3.4189498489423675
-    best_fixed_cost: 3.4190971098976672
-  - scenario: load_ramps
-    seed: 71010
-    m_c: 10000.0
-    b_c: 56234132.51903491
-    total_cost: 2.442409499457141
-    best_fixed_cost: 2.443751332005663
-  - scenario: load_ramps
-    seed: 71011
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 2.1394889089335685
-    best_fixed_cost: 2.1394889089335685
-  - scenario: load_ramps
-    seed: 71012
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 1.9232542915616944
-    best_fixed_cost: 1.923308297370379
-  - scenario: load_ramps
-    seed: 71013
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 2.7028525050845458
-    best_fixed_cost: 2.702860714658499
-  - scenario: load_ramps
-    seed: 71014
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 2.2225821445054645
-    best_fixed_cost: 2.2225821445054645
-  - scenario: load_ramps
-    seed: 71015
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 2.0636604168281014
-    best_fixed_cost: 2.0637516510897553
-  - scenario: load_ramps
-    seed: 71016
-    m_c: 10000.0
-    b_c: 10000000.0
-    total_cost: 0.6793446718212185
-    best_fixed_cost: 0.6936435453166351
-  - scenario: load_ramps
-    seed: 71017
-    m_c: 31622.776601683792
-    b_c: 10000000.0
-    total_cost: 1.062746660693033
-    best_fixed_cost: 1.0748824069615892
-  - scenario: load_ramps
-    seed: 71018
-    m_c: 10000.0
-    b_c: 17782794.100389227
-    total_cost: 1.5015306321596262
-    best_fixed_cost: 1.5107856172210619
-  - scenario: load_ramps
-    seed: 71019
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 2.1467794829496474
-    best_fixed_cost: 2.146811879921672
-  - scenario: load_ramps
-    seed: 71020
-    m_c: 1000.0
-    b_c: 3162277.660168379
-    total_cost: 0.3333604446954714
-    best_fixed_cost: 0.36130626738688953
-  - scenario: load_ramps
-    seed: 71021
-    m_c: 316.2277660168379
-    b_c: 5623413.251903491
-    total_cost: 1.3289637536200198
-    best_fixed_cost: 1.3787139095109475
-  - scenario: load_ramps
-    seed: 71022
-    m_c: 316.2277660168379
-    b_c: 10000000.0
-    total_cost: 0.12682634267578752
-    best_fixed_cost: 0.12724925842664564
-  - scenario: load_ramps
-    seed: 71023
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 2.901958116162868
-    best_fixed_cost: 2.901958116162868
-  - scenario: load_ramps
-    seed: 71024
     m_c: 100.0
-    b_c: 1778279.410038923
-    total_cost: 1.2902787682259265
-    best_fixed_cost: 1.4089784656345459
+    b_c: 3162277.6601683795
+    total_cost: 17.437147243515046
+    best_fixed_cost: 18.274607324083647
   - scenario: load_ramps
-    seed: 71025
-    m_c: 10000.0
-    b_c: 56234132.51903491
-    total_cost: 1.4814412983247902
-    best_fixed_cost: 1.4834202211727887
-  - scenario: load_ramps
-    seed: 71026
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 2.2418801846236796
-    best_fixed_cost: 2.2419480276133945
-  - scenario: load_ramps
-    seed: 71027
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 1.4733763195389917
-    best_fixed_cost: 1.473581031709044
-  - scenario: load_ramps
-    seed: 71028
-    m_c: 316.2277660168379
-    b_c: 56234132.51903491
-    total_cost: 3.151883242257383
-    best_fixed_cost: 3.1536533904160295
-  - scenario: load_ramps
-    seed: 71029
-    m_c: 3162.2776601683795
-    b_c: 5623413.251903491
-    total_cost: 0.36615152999884676
-    best_fixed_cost: 0.37684685448334987
-  - scenario: load_ramps
-    seed: 71030
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 3.5604941668768677
-    best_fixed_cost: 3.5605852650956287
-  - scenario: load_ramps
-    seed: 71031
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 3.069101933607139
-    best_fixed_cost: 3.069101933607139
-  - scenario: chirps
-    seed: 71000
-    m_c: 100000.0
-    b_c: 17782794.100389227
-    total_cost: 0.6321812973810258
-    best_fixed_cost: 0.6407280590145653
-  - scenario: chirps
-    seed: 71001
-    m_c: 316.2277660168379
-    b_c: 56234132.51903491
-    total_cost: 0.2054565595416876
-    best_fixed_cost: 0.2060457018222247
-  - scenario: chirps
-    seed: 71002
-    m_c: 316.2277660168379
-    b_c: 10000000.0
-    total_cost: 1.4007942076108488
-    best_fixed_cost: 1.4148462970153877
-  - scenario: chirps
-    seed: 71003
-    m_c: 100000.0
-    b_c: 31622776.60168379
-    total_cost: 2.464613750932469
-    best_fixed_cost: 2.4805108583205677
-  - scenario: chirps
-    seed: 71004
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 1.3929683425495853
-    best_fixed_cost: 1.3930894936757963
-  - scenario: chirps
-    seed: 71005
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 0.2533933462952267
-    best_fixed_cost: 0.2533933462952267
-  - scenario: chirps
-    seed: 71006
-    m_c: 10000.0
-    b_c: 3162277.660168379
-    total_cost: 0.2547523261201867
-    best_fixed_cost: 0.28205105677404985
-  - scenario: chirps
-    seed: 71007
-    m_c: 1000.0
-    b_c: 5623413.251903491
-    total_cost: 1.0322422467599606
-    best_fixed_cost: 1.0577701422340915
-  - scenario: chirps
     seed: 71008
-    m_c: 100000.0
-    b_c: 31622776.60168379
-    total_cost: 2.980645996282815
-    best_fixed_cost: 2.9942837055672378
-  - scenario: chirps
-    seed: 71009
-    m_c: 10000.0
-    b_c: 31622776.60168379
-    total_cost: 0.8886755349550378
-    best_fixed_cost: 0.8909280559886934
-  - scenario: chirps
-    seed: 71010
-    m_c: 1000.0
-    b_c: 1778279.410038923
-    total_cost: 0.6748888544534514
-    best_fixed_cost: 0.7292325327187209
-  - scenario: chirps
-    seed: 71011
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 2.5007416049590847
-    best_fixed_cost: 2.5007416049590847
-  - scenario: chirps
-    seed: 71012
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 0.8434558751126896
-    best_fixed_cost: 0.843490750233042
-  - scenario: chirps
-    seed: 71013
     m_c: 1000.0
     b_c: 1000000.0
-    total_cost: 0.20497344526458877
-    best_fixed_cost: 0.2422281328225834
-  - scenario: chirps
-    seed: 71014
-    m_c: 316.2277660168379
+    total_cost: 0.290633059233676
+    best_fixed_cost: 0.295455106131039
+  - scenario: load_ramps
+    seed: 71009
+    m_c: 1.0
     b_c: 100000000.0
-    total_cost: 4.279793231140687
-    best_fixed_cost: 4.279937923341087
-  - scenario: chirps
-    seed: 71015
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 2.9846533857233815
-    best_fixed_cost: 2.98471300346194
-  - scenario: chirps
-    seed: 71016
-    m_c: 10000.0
+    total_cost: 12.44946054180012
+    best_fixed_cost: 316.64935860359503
+  - scenario: load_ramps
+    seed: 71010
+    m_c: 3162.2776601683795
     b_c: 10000000.0
-    total_cost: 1.2497530443564782
-    best_fixed_cost: 1.2886502417406422
-  - scenario: chirps
-    seed: 71017
-    m_c: 316.2277660168379
-    b_c: 17782794.100389227
-    total_cost: 1.6400851301505652
-    best_fixed_cost: 1.64898731973651
-  - scenario: chirps
-    seed: 71018
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 1.1315937081256129
-    best_fixed_cost: 1.1316288174446447
-  - scenario: chirps
-    seed: 71019
-    m_c: 100000.0
-    b_c: 17782794.100389227
-    total_cost: 2.4534571018347973
-    best_fixed_cost: 2.525014008441879
-  - scenario: chirps
-    seed: 71020
-    m_c: 316.2277660168379
-    b_c: 17782794.100389227
-    total_cost: 0.6715822260693141
-    best_fixed_cost: 0.6848888967054433
-  - scenario: chirps
-    seed: 71021
-    m_c: 316.2277660168379
-    b_c: 17782794.100389227
-    total_cost: 2.00639170597877
-    best_fixed_cost: 2.0374124386700956
-  - scenario: chirps
-    seed: 71022
-    m_c: 316.2277660168379
+    total_cost: 6.507286337641575
+    best_fixed_cost: 10.480824770602853
+  - scenario: load_ramps
+    seed: 71011
+    m_c: 31.622776601683793
     b_c: 316227.7660168379
-    total_cost: 0.020140621324166698
-    best_fixed_cost: 0.020654236052199727
-  - scenario: chirps
-    seed: 71023
-    m_c: 10000.0
-    b_c: 17782794.100389227
-    total_cost: 0.5895648934887489
-    best_fixed_cost: 0.5921257853849523
-  - scenario: chirps
-    seed: 71024
-    m_c: 3162.2776601683795
-    b_c: 10000000.0
-    total_cost: 0.7297285250207615
-    best_fixed_cost: 0.7523066446292124
-  - scenario: chirps
-    seed: 71025
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 1.8310510454909767
-    best_fixed_cost: 1.8310690413254274
-  - scenario: chirps
-    seed: 71026
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 3.0026961553223237
-    best_fixed_cost: 3.0027364947708737
-  - scenario: chirps
-    seed: 71027
-    m_c: 316.2277660168379
-    b_c: 17782794.100389227
-    total_cost: 2.237550982526422
-    best_fixed_cost: 2.246128729685392
-  - scenario: chirps
-    seed: 71028
-    m_c: 10000.0
-    b_c: 56234132.51903491
-    total_cost: 0.12572813379339043
-    best_fixed_cost: 0.12593823802533383
-  - scenario: chirps
-    seed: 71029
-    m_c: 316.2277660168379
-    b_c: 5623413.251903491
-    total_cost: 0.3907160371855447
-    best_fixed_cost: 0.3958060565534044
-  - scenario: chirps
-    seed: 71030
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 2.6808669847449877
-    best_fixed_cost: 2.681169668565116
-  - scenario: chirps
-    seed: 71031
-    m_c: 316.2277660168379
-    b_c: 56234132.51903491
-    total_cost: 1.9780089011876707
-    best_fixed_cost: 1.9918500696269406
-  - scenario: step_sequences
-    seed: 71000
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 2.498213560316683
-    best_fixed_cost: 2.4982480441896207
-  - scenario: step_sequences
-    seed: 71001
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 2.1496834367771123
-    best_fixed_cost: 2.1498490607519205
-  - scenario: step_sequences
-    seed: 71002
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 3.3095041755806087
-    best_fixed_cost: 3.3097080190813872
-  - scenario: step_sequences
-    seed: 71003
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 3.169498606815942
-    best_fixed_cost: 3.1697625885607223
-  - scenario: step_sequences
-    seed: 71004
-    m_c: 100000.0
-    b_c: 56234132.51903491
-    total_cost: 1.7246452502001648
-    best_fixed_cost: 1.7269541743932166
-  - scenario: step_sequences
-    seed: 71005
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 2.164387146352824
-    best_fixed_cost: 2.164559653662301
-  - scenario: step_sequences
-    seed: 71006
-    m_c: 316.2277660168379
-    b_c: 56234132.51903491
-    total_cost: 2.0534055306802026
-    best_fixed_cost: 2.055623936862422
-  - scenario: step_sequences
-    seed: 71007
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 1.6537013105765408
-    best_fixed_cost: 1.65371034951117
-  - scenario: step_sequences
-    seed: 71008
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 2.8553977654050025
-    best_fixed_cost: 2.8554460275453994
-  - scenario: step_sequences
-    seed: 71009
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 3.647227412095434
-    best_fixed_cost: 3.6474812722914525
-  - scenario: step_sequences
-    seed: 71010
-    m_c: 31622.776601683792
-    b_c: 56234132.51903491
-    total_cost: 1.593502456264124
-    best_fixed_cost: 1.596965629431839
-  - scenario: step_sequences
-    seed: 71011
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 3.3819659610514345
-    best_fixed_cost: 3.381983459314505
-  - scenario: step_sequences
+    total_cost: 25.34306039715986
+    best_fixed_cost: 61.60497132136675
+  - scenario: load_ramps
     seed: 71012
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 3.691279202707172
-    best_fixed_cost: 3.6915149897650585
-  - scenario: step_sequences
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 17.284275172498248
+    best_fixed_cost: 29.426742030045403
+  - scenario: load_ramps
     seed: 71013
-    m_c: 10000.0
-    b_c: 31622776.60168379
-    total_cost: 1.5462842050312604
-    best_fixed_cost: 1.5526467423053771
-  - scenario: step_sequences
-    seed: 71014
-    m_c: 31622.776601683792
-    b_c: 17782794.100389227
-    total_cost: 2.6183390879283612
-    best_fixed_cost: 2.635140756036214
-  - scenario: step_sequences
-    seed: 71015
-    m_c: 1000.0
-    b_c: 10000000.0
-    total_cost: 1.4283798900868947
-    best_fixed_cost: 1.462302247091195
-  - scenario: step_sequences
-    seed: 71016
-    m_c: 31622.776601683792
-    b_c: 17782794.100389227
-    total_cost: 1.5062596270256392
-    best_fixed_cost: 1.517230573547318
-  - scenario: step_sequences
-    seed: 71017
-    m_c: 31622.776601683792
-    b_c: 17782794.100389227
-    total_cost: 1.4423412576477168
-    best_fixed_cost: 1.4550234117224696
-  - scenario: step_sequences
-    seed: 71018
-    m_c: 100000.0
-    b_c: 31622776.60168379
-    total_cost: 3.365232869288524
-    best_fixed_cost: 3.3848281772950477
-  - scenario: step_sequences
-    seed: 71019
-    m_c: 100000.0
-    b_c: 31622776.60168379
-    total_cost: 1.2586678294314195
-    best_fixed_cost: 1.2667847391782323
-  - scenario: step_sequences
-    seed: 71020
-    m_c: 316.2277660168379
-    b_c: 31622776.60168379
-    total_cost: 1.128550337121723
-    best_fixed_cost: 1.1311760369180257
-  - scenario: step_sequences
-    seed: 71021
-    m_c: 10000.0
-    b_c: 17782794.100389227
-    total_cost: 0.8052486937128709
-    best_fixed_cost: 0.8086542673404151
-  - scenario: step_sequences
-    seed: 71022
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 2.809253969710705
-    best_fixed_cost: 2.809253969710705
-  - scenario: step_sequences
-    seed: 71023
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 2.714751974766186
-    best_fixed_cost: 2.714751974766186
-  - scenario: step_sequences
-    seed: 71024
-    m_c: 31622.776601683792
-    b_c: 56234132.51903491
-    total_cost: 2.7444623589767154
-    best_fixed_cost: 2.749366930715861
-  - scenario: step_sequences
-    seed: 71025
-    m_c: 316.2277660168379
-    b_c: 10000000.0
-    total_cost: 1.5451644489339715
-    best_fixed_cost: 1.5782744157074764
-  - scenario: step_sequences
-    seed: 71026
-    m_c: 10000.0
-    b_c: 31622776.60168379
-    total_cost: 2.947898367148167
-    best_fixed_cost: 2.970683482060274
-  - scenario: step_sequences
-    seed: 71027
-    m_c: 10000.0
-    b_c: 31622776.60168379
-    total_cost: 1.6006070730310074
-    best_fixed_cost: 1.6041387096955484
-  - scenario: step_sequences
-    seed: 71028
-    m_c: 31622.776601683792
-    b_c: 56234132.51903491
-    total_cost: 1.8952039995198138
-    best_fixed_cost: 1.8972760022152453
-  - scenario: step_sequences
-    seed: 71029
-    m_c: 10000.0
-    b_c: 100000000.0
-    total_cost: 4.0747416993587215
-    best_fixed_cost: 4.074902878507035
-  - scenario: step_sequences
-    seed: 71030
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 3.4244826036058478
-    best_fixed_cost: 3.4247668859327303
-  - scenario: step_sequences
-    seed: 71031
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 2.7042621526179147
-    best_fixed_cost: 2.70428765983289
-  - scenario: velocity_shapes
-    seed: 71000
-    m_c: 316.2277660168379
-    b_c: 56234132.51903491
-    total_cost: 1.608745327107237
-    best_fixed_cost: 1.6099509430887133
-  - scenario: velocity_shapes
-    seed: 71001
-    m_c: 316.2277660168379
-    b_c: 17782794.100389227
-    total_cost: 2.609010160239671
-    best_fixed_cost: 2.618436849370384
-  - scenario: velocity_shapes
-    seed: 71002
-    m_c: 31622.776601683792
-    b_c: 56234132.51903491
-    total_cost: 0.041908170314071375
-    best_fixed_cost: 0.04198536944054666
-  - scenario: velocity_shapes
-    seed: 71003
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 1.4316968734552775
-    best_fixed_cost: 1.4316968734552775
-  - scenario: velocity_shapes
-    seed: 71004
-    m_c: 316.2277660168379
-    b_c: 31622776.60168379
-    total_cost: 0.4840410686457947
-    best_fixed_cost: 0.4856979306089865
-  - scenario: velocity_shapes
-    seed: 71005
-    m_c: 100000.0
-    b_c: 17782794.100389227
-    total_cost: 0.42051488099627
-    best_fixed_cost: 0.42147646166268915
-  - scenario: velocity_shapes
-    seed: 71006
-    m_c: 100.0
-    b_c: 3162277.660168379
-    total_cost: 0.4091649309993655
-    best_fixed_cost: 0.4266573982019835
-  - scenario: velocity_shapes
-    seed: 71007
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 2.868563771060624
-    best_fixed_cost: 2.868574273135011
-  - scenario: velocity_shapes
-    seed: 71008
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.04557714741918375
-    best_fixed_cost: 0.04558808075264424
-  - scenario: velocity_shapes
-    seed: 71009
-    m_c: 31622.776601683792
-    b_c: 56234132.51903491
-    total_cost: 0.114877460348869
-    best_fixed_cost: 0.11512039144962018
-  - scenario: velocity_shapes
-    seed: 71010
-    m_c: 31622.776601683792
-    b_c: 17782794.100389227
-    total_cost: 0.8146723428990277
-    best_fixed_cost: 0.8250278573638418
-  - scenario: velocity_shapes
-    seed: 71011
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 1.6181083521958401
-    best_fixed_cost: 1.6181083521958401
-  - scenario: velocity_shapes
-    seed: 71012
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 3.271129637838075
-    best_fixed_cost: 3.271254228813656
-  - scenario: velocity_shapes
-    seed: 71013
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 3.011573811493372
-    best_fixed_cost: 3.0116685524286333
-  - scenario: velocity_shapes
-    seed: 71014
-    m_c: 316.2277660168379
-    b_c: 56234132.51903491
-    total_cost: 0.2603094613070446
-    best_fixed_cost: 0.26061717901311965
-  - scenario: velocity_shapes
-    seed: 71015
-    m_c: 3162.2776601683795
-    b_c: 10000000.0
-    total_cost: 2.5681330004549565
-    best_fixed_cost: 2.6298520811195703
-  - scenario: velocity_shapes
-    seed: 71016
-    m_c: 1000.0
+    m_c: 1.0
     b_c: 1000000.0
-    total_cost: 0.5801637360976853
-    best_fixed_cost: 0.7808490869434496
-  - scenario: velocity_shapes
-    seed: 71017
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.03196446294220488
-    best_fixed_cost: 0.031975396275665376
-  - scenario: velocity_shapes
-    seed: 71018
-    m_c: 31622.776601683792
-    b_c: 17782794.100389227
-    total_cost: 1.736977634459715
-    best_fixed_cost: 1.7622197376924327
-  - scenario: velocity_shapes
-    seed: 71019
-    m_c: 100000.0
-    b_c: 10000000.0
-    total_cost: 0.026746613644453285
-    best_fixed_cost: 0.026774578840084603
-  - scenario: velocity_shapes
-    seed: 71020
-    m_c: 10000.0
-    b_c: 100000000.0
-    total_cost: 2.4268508105684186
-    best_fixed_cost: 2.4268786523069923
-  - scenario: velocity_shapes
-    seed: 71021
-    m_c: 10000.0
-    b_c: 56234132.51903491
-    total_cost: 1.214728811907817
-    best_fixed_cost: 1.2168779321258387
-  - scenario: velocity_shapes
-    seed: 71022
-    m_c: 316.2277660168379
-    b_c: 31622776.60168379
-    total_cost: 0.2656517461955719
-    best_fixed_cost: 0.27183953052860654
-  - scenario: velocity_shapes
-    seed: 71023
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.03567263672916164
-    best_fixed_cost: 0.035683570062622134
-  - scenario: velocity_shapes
-    seed: 71024
-    m_c: 100000.0
-    b_c: 56234132.51903491
-    total_cost: 2.922618569409959
-    best_fixed_cost: 2.9230735027357713
-  - scenario: velocity_shapes
-    seed: 71025
-    m_c: 10000.0
-    b_c: 10000000.0
-    total_cost: 1.5831307369428687
-    best_fixed_cost: 1.5960327922208901
-  - scenario: velocity_shapes
-    seed: 71026
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 2.7669777399433912
-    best_fixed_cost: 2.7670155821914184
-  - scenario: velocity_shapes
-    seed: 71027
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 2.8773608014960175
-    best_fixed_cost: 2.877370328724768
-  - scenario: velocity_shapes
-    seed: 71028
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 0.1282546526186132
-    best_fixed_cost: 0.12828923164200826
-  - scenario: velocity_shapes
-    seed: 71029
-    m_c: 3162.2776601683795
-    b_c: 17782794.100389227
-    total_cost: 0.10021034660493862
-    best_fixed_cost: 0.10034432820588386
-  - scenario: velocity_shapes
-    seed: 71030
-    m_c: 316.2277660168379
-    b_c: 56234132.51903491
-    total_cost: 0.19356123906227837
-    best_fixed_cost: 0.19415707016851627
-  - scenario: velocity_shapes
-    seed: 71031
+    total_cost: 12.97113467120846
+    best_fixed_cost: 13.657121561131323
+  - scenario: load_ramps
+    seed: 71014
     m_c: 10000.0
     b_c: 5623413.251903491
-    total_cost: 0.14212994939789475
-    best_fixed_cost: 0.1440330864187941
-  - scenario: fast
-    seed: 71000
-    m_c: 316.2277660168379
-    b_c: 56234132.51903491
-    total_cost: 1.571727492172639
-    best_fixed_cost: 1.5733156884294137
-  - scenario: fast
-    seed: 71001
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 2.3801938061089443
-    best_fixed_cost: 2.380195446244741
-  - scenario: fast
-    seed: 71002
-    m_c: 1000.0
-    b_c: 5623413.251903491
-    total_cost: 1.9923024359874861
-    best_fixed_cost: 2.02323472500324
-  - scenario: fast
-    seed: 71003
-    m_c: 100.0
-    b_c: 1778279.410038923
-    total_cost: 0.7618167027007955
-    best_fixed_cost: 0.8853661138390597
-  - scenario: fast
-    seed: 71004
-    m_c: 316.2277660168379
-    b_c: 56234132.51903491
-    total_cost: 2.348399602412278
-    best_fixed_cost: 2.3486242533534343
-  - scenario: fast
-    seed: 71005
-    m_c: 316.2277660168379
-    b_c: 31622776.60168379
-    total_cost: 1.4315980960084835
-    best_fixed_cost: 1.4343375129866485
-  - scenario: fast
-    seed: 71006
-    m_c: 1000.0
-    b_c: 1778279.410038923
-    total_cost: 0.01971887410085112
-    best_fixed_cost: 0.019852045221864248
-  - scenario: fast
-    seed: 71007
-    m_c: 1000.0
-    b_c: 1778279.410038923
-    total_cost: 0.09287831960113306
-    best_fixed_cost: 0.13221315655353466
-  - scenario: fast
-    seed: 71008
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.00958225522644613
-    best_fixed_cost: 0.009602755226684549
-  - scenario: fast
-    seed: 71009
-    m_c: 100000.0
-    b_c: 10000000.0
-    total_cost: 0.0139230376808584
-    best_fixed_cost: 0.013994451918623543
-  - scenario: fast
-    seed: 71010
-    m_c: 31622.776601683792
-    b_c: 56234132.51903491
-    total_cost: 2.476850213295597
-    best_fixed_cost: 2.476966680853699
-  - scenario: fast
-    seed: 71011
-    m_c: 10000.0
-    b_c: 31622776.60168379
-    total_cost: 2.223045986038354
-    best_fixed_cost: 2.2270939995873413
-  - scenario: fast
-    seed: 71012
-    m_c: 316.2277660168379
-    b_c: 31622776.60168379
-    total_cost: 2.1829446912660475
-    best_fixed_cost: 2.1905368460146084
-  - scenario: fast
-    seed: 71013
-    m_c: 316.2277660168379
-    b_c: 1000000.0
-    total_cost: 0.77625091708249
-    best_fixed_cost: 1.0349431525062074
-  - scenario: fast
-    seed: 71014
-    m_c: 1000.0
-    b_c: 1000000.0
-    total_cost: 0.11853249306824097
-    best_fixed_cost: 0.1382466262995868
-  - scenario: fast
+    total_cost: 9.685921571406565
+    best_fixed_cost: 14.038290856189988
+  - scenario: load_ramps
     seed: 71015
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 3.0284272835793065
-    best_fixed_cost: 3.0284436224842097
-  - scenario: fast
-    seed: 71016
-    m_c: 100.0
+    m_c: 316.22776601683796
     b_c: 1000000.0
-    total_cost: 0.19948864774586145
-    best_fixed_cost: 0.222948387418795
-  - scenario: fast
-    seed: 71017
-    m_c: 10000.0
-    b_c: 5623413.251903491
-    total_cost: 0.5555672249973669
-    best_fixed_cost: 0.6043533742665668
-  - scenario: fast
-    seed: 71018
-    m_c: 3162.2776601683795
-    b_c: 3162277.660168379
-    total_cost: 0.012459537288373367
-    best_fixed_cost: 0.012511617642763975
-  - scenario: fast
-    seed: 71019
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.008627323175596753
-    best_fixed_cost: 0.008647823175835172
-  - scenario: fast
-    seed: 71020
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.041173413265566526
-    best_fixed_cost: 0.041193913265804946
-  - scenario: fast
-    seed: 71021
-    m_c: 1000.0
-    b_c: 1778279.410038923
-    total_cost: 0.01595174867666659
-    best_fixed_cost: 0.016027777488917597
-  - scenario: fast
-    seed: 71022
-    m_c: 316.2277660168379
-    b_c: 17782794.100389227
-    total_cost: 0.33864054795284493
-    best_fixed_cost: 0.34742023627967117
-  - scenario: fast
-    seed: 71023
-    m_c: 31622.776601683792
-    b_c: 31622776.60168379
-    total_cost: 1.390261969832288
-    best_fixed_cost: 1.3940638969745551
-  - scenario: fast
-    seed: 71024
-    m_c: 316.2277660168379
-    b_c: 1778279.410038923
-    total_cost: 1.010822607210082
-    best_fixed_cost: 1.1880850442091058
-  - scenario: fast
-    seed: 71025
-    m_c: 10000.0
-    b_c: 17782794.100389227
-    total_cost: 0.8648470365127493
-    best_fixed_cost: 0.8735301012679856
-  - scenario: fast
-    seed: 71026
-    m_c: 316.2277660168379
-    b_c: 10000000.0
-    total_cost: 1.5008963742275279
-    best_fixed_cost: 1.5481769289579843
-  - scenario: fast
-    seed: 71027
-    m_c: 3162.2776601683795
-    b_c: 10000000.0
-    total_cost: 1.4616462407700008
-    best_fixed_cost: 1.480029748824136
-  - scenario: fast
-    seed: 71028
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.012689223319401245
-    best_fixed_cost: 0.012709723319639663
-  - scenario: fast
-    seed: 71029
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.0179347852966414
-    best_fixed_cost: 0.01795528529687982
-  - scenario: fast
-    seed: 71030
-    m_c: 316.2277660168379
-    b_c: 56234132.51903491
-    total_cost: 1.7695329362887378
-    best_fixed_cost: 1.771229106568383
-  - scenario: fast
-    seed: 71031
-    m_c: 100.0
-    b_c: 1000000.0
-    total_cost: 0.2965462144594681
-    best_fixed_cost: 0.3657818633748435
-  - scenario: slow_heavy
-    seed: 71000
-    m_c: 3162.2776601683795
-    b_c: 5623413.251903491
-    total_cost: 0.837790851090452
-    best_fixed_cost: 0.9242859527678404
-  - scenario: slow_heavy
-    seed: 71001
-    m_c: 31622.776601683792
-    b_c: 31622776.60168379
-    total_cost: 1.4769196251355436
-    best_fixed_cost: 1.5051358724219281
-  - scenario: slow_heavy
-    seed: 71002
-    m_c: 10000.0
-    b_c: 17782794.100389227
-    total_cost: 0.5695859853284271
-    best_fixed_cost: 0.5973466771657727
-  - scenario: slow_heavy
-    seed: 71003
-    m_c: 316.2277660168379
-    b_c: 56234132.51903491
-    total_cost: 0.3436855410634766
-    best_fixed_cost: 0.34410068388214726
-  - scenario: slow_heavy
-    seed: 71004
-    m_c: 10000.0
-    b_c: 17782794.100389227
-    total_cost: 1.4037243778712998
-    best_fixed_cost: 1.4492443625764313
-  - scenario: slow_heavy
-    seed: 71005
-    m_c: 10000.0
-    b_c: 10000000.0
-    total_cost: 0.8022389099434812
-    best_fixed_cost: 0.8364889787152263
-  - scenario: slow_heavy
-    seed: 71006
-    m_c: 316.2277660168379
-    b_c: 17782794.100389227
-    total_cost: 0.7951279850761122
-    best_fixed_cost: 0.8274418629988363
-  - scenario: slow_heavy
-    seed: 71007
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.2197337091628136
-    best_fixed_cost: 0.21975010916300433
-  - scenario: slow_heavy
-    seed: 71008
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.2689910297823872
-    best_fixed_cost: 0.2690074297825779
-  - scenario: slow_heavy
-    seed: 71009
-    m_c: 10000.0
-    b_c: 17782794.100389227
-    total_cost: 0.3659333805177123
-    best_fixed_cost: 0.3676977529657477
-  - scenario: slow_heavy
-    seed: 71010
-    m_c: 31622.776601683792
-    b_c: 31622776.60168379
-    total_cost: 1.5801118635679932
-    best_fixed_cost: 1.5932457422496515
-  - scenario: slow_heavy
-    seed: 71011
-    m_c: 10000.0
-    b_c: 56234132.51903491
-    total_cost: 1.2169617090350457
-    best_fixed_cost: 1.2206931901364193
-  - scenario: slow_heavy
-    seed: 71012
-    m_c: 31622.776601683792
-    b_c: 56234132.51903491
-    total_cost: 0.8692665015903992
-    best_fixed_cost: 0.880241257706973
-  - scenario: slow_heavy
-    seed: 71013
-    m_c: 10000.0
-    b_c: 17782794.100389227
-    total_cost: 0.25795315049143885
-    best_fixed_cost: 0.2617390313018492
-  - scenario: slow_heavy
-    seed: 71014
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 0.8350910640169502
-    best_fixed_cost: 0.8350910640169502
-  - scenario: slow_heavy
-    seed: 71015
-    m_c: 100000.0
-    b_c: 17782794.100389227
-    total_cost: 2.131950165500158
-    best_fixed_cost: 2.180827722162016
-  - scenario: slow_heavy
+    total_cost: 13.999927585711944
+    best_fixed_cost: 14.339561457452604
+  - scenario: load_ramps
     seed: 71016
     m_c: 10000.0
-    b_c: 1778279.410038923
-    total_cost: 0.3913928840683923
-    best_fixed_cost: 0.3946063205724808
-  - scenario: slow_heavy
+    b_c: 5623413.251903491
+    total_cost: 0.9830386256849727
+    best_fixed_cost: 1.118325926785527
+  - scenario: load_ramps
     seed: 71017
-    m_c: 316.2277660168379
-    b_c: 3162277.660168379
-    total_cost: 0.32174011727484375
-    best_fixed_cost: 0.33039727535738067
-  - scenario: slow_heavy
+    m_c: 10000.0
+    b_c: 3162277.6601683795
+    total_cost: 1.7717632281279523
+    best_fixed_cost: 1.8642335512232844
+  - scenario: load_ramps
     seed: 71018
-    m_c: 100000.0
-    b_c: 31622776.60168379
-    total_cost: 0.9834612924996119
-    best_fixed_cost: 0.992308030375312
-  - scenario: slow_heavy
-    seed: 71019
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 0.25825208722222026
-    best_fixed_cost: 0.25825831709455255
-  - scenario: slow_heavy
-    seed: 71020
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.34413575350511594
-    best_fixed_cost: 0.34415215350530665
-  - scenario: slow_heavy
-    seed: 71021
-    m_c: 31622.776601683792
-    b_c: 31622776.60168379
-    total_cost: 0.6690835460531184
-    best_fixed_cost: 0.6840506981176078
-  - scenario: slow_heavy
-    seed: 71022
-    m_c: 10000.0
-    b_c: 17782794.100389227
-    total_cost: 0.263357435435854
-    best_fixed_cost: 0.26552723794802435
-  - scenario: slow_heavy
-    seed: 71023
-    m_c: 3162.2776601683795
-    b_c: 17782794.100389227
-    total_cost: 0.5356426683570773
-    best_fixed_cost: 0.5737578198944802
-  - scenario: slow_heavy
-    seed: 71024
-    m_c: 316.2277660168379
-    b_c: 31622776.60168379
-    total_cost: 0.25749237779716244
-    best_fixed_cost: 0.2630587696627341
-  - scenario: slow_heavy
-    seed: 71025
-    m_c: 316.2277660168379
-    b_c: 31622776.60168379
-    total_cost: 0.35280044295143964
-    best_fixed_cost: 0.3572174736229551
-  - scenario: slow_heavy
-    seed: 71026
-    m_c: 100000.0
-    b_c: 56234132.51903491
-    total_cost: 0.8332326264728461
-    best_fixed_cost: 0.8352955291268207
-  - scenario: slow_heavy
-    seed: 71027
-    m_c: 31622.776601683792
-    b_c: 17782794.100389227
-    total_cost: 0.9763005265118336
-    best_fixed_cost: 1.0250795471324967
-  - scenario: slow_heavy
-    seed: 71028
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.23935870170937096
-    best_fixed_cost: 0.2393751017095617
-  - scenario: slow_heavy
-    seed: 71029
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.3101518132203548
-    best_fixed_cost: 0.3101682132205455
-  - scenario: slow_heavy
-    seed: 71030
-    m_c: 31622.776601683792
-    b_c: 56234132.51903491
-    total_cost: 0.7036366186665883
-    best_fixed_cost: 0.7064872029006117
-  - scenario: slow_heavy
-    seed: 71031
-    m_c: 316.2277660168379
-    b_c: 31622776.60168379
-    total_cost: 0.2521986310531027
-    best_fixed_cost: 0.2525524243694944
-  - scenario: slow_light
-    seed: 71000
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 0.5089738794084065
-    best_fixed_cost: 0.5089738794084065
-  - scenario: slow_light
-    seed: 71001
-    m_c: 100000.0
-    b_c: 56234132.51903491
-    total_cost: 0.2549028038683919
-    best_fixed_cost: 0.25575468776300214
-  - scenario: slow_light
-    seed: 71002
-    m_c: 316.2277660168379
-    b_c: 10000000.0
-    total_cost: 0.35350107183920226
-    best_fixed_cost: 0.35669523868666847
-  - scenario: slow_light
-    seed: 71003
-    m_c: 3162.2776601683795
-    b_c: 5623413.251903491
-    total_cost: 0.3391344344711393
-    best_fixed_cost: 0.34154727430861137
-  - scenario: slow_light
-    seed: 71004
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 0.37616623847384495
-    best_fixed_cost: 0.37616623847384495
-  - scenario: slow_light
-    seed: 71005
-    m_c: 10000.0
-    b_c: 10000000.0
-    total_cost: 0.3536023023488999
-    best_fixed_cost: 0.35482450099982266
-  - scenario: slow_light
-    seed: 71006
-    m_c: 1000.0
-    b_c: 5623413.251903491
-    total_cost: 0.3114789528650325
-    best_fixed_cost: 0.3124759128020965
-  - scenario: slow_light
-    seed: 71007
-    m_c: 316.2277660168379
-    b_c: 31622776.60168379
-    total_cost: 0.25000787939519825
-    best_fixed_cost: 0.2512071098952738
-  - scenario: slow_light
-    seed: 71008
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 0.30867995011370675
-    best_fixed_cost: 0.30867995011370675
-  - scenario: slow_light
-    seed: 71009
-    m_c: 31622.776601683792
-    b_c: 56234132.51903491
-    total_cost: 0.4353670088484173
-    best_fixed_cost: 0.4362555264254739
-  - scenario: slow_light
-    seed: 71010
     m_c: 100.0
+    b_c: 3162277.6601683795
+    total_cost: 3.625348713313952
+    best_fixed_cost: 3.6632056120535226
+  - scenario: load_ramps
+    seed: 71019
+    m_c: 10000.0
+    b_c: 31622776.60168379
+    total_cost: 6.6391414722486575
+    best_fixed_cost: 18.258667514171265
+  - scenario: load_ramps
+    seed: 71020
+    m_c: 1000.0
+    b_c: 1778279.410038923
+    total_cost: 0.38192708610214016
+    best_fixed_cost: 0.38195880121948783
+  - scenario: load_ramps
+    seed: 71021
+    m_c: 31.622776601683793
+    b_c: 1000000.0
+    total_cost: 2.426078834274701
+    best_fixed_cost: 2.872936179577652
+  - scenario: load_ramps
+    seed: 71022
+    m_c: 1.0
+    b_c: 5623413.251903491
+    total_cost: 0.1350349864581031
+    best_fixed_cost: 0.13958273395105555
+  - scenario: load_ramps
+    seed: 71023
+    m_c: 100000.0
+    b_c: 17782794.100389227
+    total_cost: 8.026210992654654
+    best_fixed_cost: 13.077683591301756
+  - scenario: load_ramps
+    seed: 71024
+    m_c: 100.0
+    b_c: 562341.3251903491
+    total_cost: 1.7225632965868003
+    best_fixed_cost: 2.1597299634156624
+  - scenario: load_ramps
+    seed: 71025
+    m_c: 31.622776601683793
+    b_c: 1000000.0
+    total_cost: 6.8163627613513
+    best_fixed_cost: 8.012569875055473
+  - scenario: load_ramps
+    seed: 71026
+    m_c: 1.0
+    b_c: 31622776.60168379
+    total_cost: 6.247622811782769
+    best_fixed_cost: 20.100047386209575
+  - scenario: load_ramps
+    seed: 71027
+    m_c: 100000.0
+    b_c: 31622776.60168379
+    total_cost: 2.656234620802471
+    best_fixed_cost: 5.51499268425324
+  - scenario: load_ramps
+    seed: 71028
+    m_c: 316.22776601683796
+    b_c: 1778279.410038923
+    total_cost: 12.655090400379608
+    best_fixed_cost: 12.655090400379608
+  - scenario: load_ramps
+    seed: 71029
+    m_c: 3162.2776601683795
+    b_c: 5623413.251903491
+    total_cost: 0.39322700094298524
+    best_fixed_cost: 0.44915177739662043
+  - scenario: load_ramps
+    seed: 71030
+    m_c: 31.622776601683793
     b_c: 316227.7660168379
-    total_cost: 0.5321354349036035
-    best_fixed_cost: 0.5455845988899369
-  - scenario: slow_light
+    total_cost: 85.22396298303039
+    best_fixed_cost: 189.62199262635397
+  - scenario: load_ramps
+    seed: 71031
+    m_c: 1000.0
+    b_c: 3162277.6601683795
+    total_cost: 14.489350565379809
+    best_fixed_cost: 18.606693280495627
+  - scenario: chirps
+    seed: 71000
+    m_c: 1000.0
+    b_c: 10000000.0
+    total_cost: 0.8405965555194462
+    best_fixed_cost: 1.3010614521313877
+  - scenario: chirps
+    seed: 71001
+    m_c: 100000.0
+    b_c: 31622776.60168379
+    total_cost: 0.22623544263948567
+    best_fixed_cost: 0.27497799650123306
+  - scenario: chirps
+    seed: 71002
+    m_c: 1.0
+    b_c: 3162277.6601683795
+    total_cost: 2.399274122801481
+    best_fixed_cost: 2.5058905640872213
+  - scenario: chirps
+    seed: 71003
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 16.266478575170446
+    best_fixed_cost: 19.970608073210762
+  - scenario: chirps
+    seed: 71004
+    m_c: 1000.0
+    b_c: 1778279.410038923
+    total_cost: 6.3243060218756675
+    best_fixed_cost: 6.324553559769244
+  - scenario: chirps
+    seed: 71005
+    m_c: 31622.776601683792
+    b_c: 100000000.0
+    total_cost: 0.2573081046146144
+    best_fixed_cost: 0.3870424924555426
+  - scenario: chirps
+    seed: 71006
+    m_c: 316.22776601683796
+    b_c: 1778279.410038923
+    total_cost: 0.2915120541120557
+    best_fixed_cost: 0.2915120541120557
+  - scenario: chirps
+    seed: 71007
+    m_c: 316.22776601683796
+    b_c: 3162277.6601683795
+    total_cost: 1.541735730260406
+    best_fixed_cost: 1.5687159913467004
+  - scenario: chirps
+    seed: 71008
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 15.429444863492545
+    best_fixed_cost: 21.44137362294626
+  - scenario: chirps
+    seed: 71009
+    m_c: 10000.0
+    b_c: 17782794.100389227
+    total_cost: 1.1511025191247457
+    best_fixed_cost: 1.6782477436464582
+  - scenario: chirps
+    seed: 71010
+    m_c: 1000.0
+    b_c: 1778279.410038923
+    total_cost: 0.7833979995944982
+    best_fixed_cost: 0.7834484396033744
+  - scenario: chirps
     seed: 71011
+    m_c: 1.0
+    b_c: 17782794.100389227
+    total_cost: 8.049481967683885
+    best_fixed_cost: 19.071547693221966
+  - scenario: chirps
+    seed: 71012
+    m_c: 316.22776601683796
+    b_c: 562341.3251903491
+    total_cost: 8.931810637454484
+    best_fixed_cost: 15.417772871810325
+  - scenario: chirps
+    seed: 71013
+    m_c: 316.22776601683796
+    b_c: 562341.3251903491
+    total_cost: 0.21820013439439634
+    best_fixed_cost: 0.23191492028033445
+  - scenario: chirps
+    seed: 71014
+    m_c: 1000.0
+    b_c: 1778279.410038923
+    total_cost: 18.156046827760537
+    best_fixed_cost: 18.15641469012357
+  - scenario: chirps
+    seed: 71015
+    m_c: 1.0
+    b_c: 31622776.60168379
+    total_cost: 13.651328413245114
+    best_fixed_cost: 92.50275256768552
+  - scenario: chirps
+    seed: 71016
+    m_c: 3162.2776601683795
+    b_c: 3162277.6601683795
+    total_cost: 1.7719395816121724
+    best_fixed_cost: 1.9564654305733211
+  - scenario: chirps
+    seed: 71017
+    m_c: 316.22776601683796
+    b_c: 5623413.251903491
+    total_cost: 2.784604551436741
+    best_fixed_cost: 3.50989614650224
+  - scenario: chirps
+    seed: 71018
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 7.198981770892839
+    best_fixed_cost: 9.244258601217503
+  - scenario: chirps
+    seed: 71019
+    m_c: 1.0
+    b_c: 1778279.410038923
+    total_cost: 8.9982568580084
+    best_fixed_cost: 8.998281709016858
+  - scenario: chirps
+    seed: 71020
+    m_c: 1.0
+    b_c: 10000000.0
+    total_cost: 0.8875912732200979
+    best_fixed_cost: 1.3097497609466044
+  - scenario: chirps
+    seed: 71021
+    m_c: 316.22776601683796
+    b_c: 1778279.410038923
+    total_cost: 4.006201885603887
+    best_fixed_cost: 4.006201885603887
+  - scenario: chirps
+    seed: 71022
+    m_c: 316.22776601683796
+    b_c: 316227.7660168379
+    total_cost: 0.02017023219597733
+    best_fixed_cost: 0.02048068110351411
+  - scenario: chirps
+    seed: 71023
+    m_c: 31622.776601683792
+    b_c: 10000000.0
+    total_cost: 0.6807881024118025
+    best_fixed_cost: 0.7612347733912768
+  - scenario: chirps
+    seed: 71024
+    m_c: 1000.0
+    b_c: 3162277.6601683795
+    total_cost: 1.0119423992114551
+    best_fixed_cost: 1.1046120720037285
+  - scenario: chirps
+    seed: 71025
+    m_c: 1.0
+    b_c: 1778279.410038923
+    total_cost: 8.165703629622394
+    best_fixed_cost: 8.165814209313442
+  - scenario: chirps
+    seed: 71026
+    m_c: 31.622776601683793
+    b_c: 177827.94100389228
+    total_cost: 42.89218332140699
+    best_fixed_cost: 123.26632799293148
+  - scenario: chirps
+    seed: 71027
+    m_c: 3162.2776601683795
+    b_c: 5623413.251903491
+    total_cost: 4.417657810802063
+    best_fixed_cost: 4.866410359559444
+  - scenario: chirps
+    seed: 71028
+    m_c: 10000.0
+    b_c: 56234132.51903491
+    total_cost: 0.12736895319867383
+    best_fixed_cost: 0.16679123136766458
+  - scenario: chirps
+    seed: 71029
+    m_c: 3162.2776601683795
+    b_c: 3162277.6601683795
+    total_cost: 0.42670536575291057
+    best_fixed_cost: 0.43141070059837516
+  - scenario: chirps
+    seed: 71030
+    m_c: 100000.0
+    b_c: 31622776.60168379
+    total_cost: 8.196808196532377
+    best_fixed_cost: 20.926360373106956
+  - scenario: chirps
+    seed: 71031
+    m_c: 1.0
+    b_c: 17782794.100389227
+    total_cost: 14.461820161232033
+    best_fixed_cost: 42.03407630791459
+  - scenario: step_sequences
+    seed: 71000
+    m_c: 1000.0
+    b_c: 10000000.0
+    total_cost: 7.687907006457726
+    best_fixed_cost: 10.479104318601483
+  - scenario: step_sequences
+    seed: 71001
+    m_c: 1.0
+    b_c: 100000000.0
+    total_cost: 4.475930904490561
+    best_fixed_cost: 14.687290466824097
+  - scenario: step_sequences
+    seed: 71002
     m_c: 100000.0
     b_c: 100000000.0
-    total_cost: 0.6127783332404414
-    best_fixed_cost: 0.61333340219793
+    total_cost: 6.964144217461974
+    best_fixed_cost: 205.80227385448356
+  - scenario: step_sequences
+    seed: 71003
+    m_c: 3162.2776601683795
+    b_c: 56234132.51903491
+    total_cost: 10.281838385559544
+    best_fixed_cost: 66.42157676791776
+  - scenario: step_sequences
+    seed: 71004
+    m_c: 1.0
+    b_c: 1778279.410038923
+    total_cost: 8.766577664998804
+    best_fixed_cost: 8.766665807055823
+  - scenario: step_sequences
+    seed: 71005
+    m_c: 316.22776601683796
+    b_c: 1778279.410038923
+    total_cost: 22.86611309688164
+    best_fixed_cost: 22.86611309688164
+  - scenario: step_sequences
+    seed: 71006
+    m_c: 1.0
+    b_c: 1778279.410038923
+    total_cost: 7.789288306649324
+    best_fixed_cost: 7.789325717975416
+  - scenario: step_sequences
+    seed: 71007
+    m_c: 1.0
+    b_c: 316227.7660168379
+    total_cost: 15.28075087138461
+    best_fixed_cost: 28.94732781264486
+  - scenario: step_sequences
+    seed: 71008
+    m_c: 316.22776601683796
+    b_c: 1778279.410038923
+    total_cost: 21.897800723326917
+    best_fixed_cost: 21.897800723326917
+  - scenario: step_sequences
+    seed: 71009
+    m_c: 1.0
+    b_c: 1778279.410038923
+    total_cost: 33.311596699375215
+    best_fixed_cost: 33.311628073899996
+  - scenario: step_sequences
+    seed: 71010
+    m_c: 10000.0
+    b_c: 3162277.6601683795
+    total_cost: 7.65438991355226
+    best_fixed_cost: 8.407986736651676
+  - scenario: step_sequences
+    seed: 71011
+    m_c: 1.0
+    b_c: 1778279.410038923
+    total_cost: 26.62632915500368
+    best_fixed_cost: 26.626353368001247
+  - scenario: step_sequences
+    seed: 71012
+    m_c: 1000.0
+    b_c: 5623413.251903491
+    total_cost: 18.343091542953
+    best_fixed_cost: 26.691263367226988
+  - scenario: step_sequences
+    seed: 71013
+    m_c: 316.22776601683796
+    b_c: 1000000.0
+    total_cost: 4.531005903946475
+    best_fixed_cost: 4.661946235347033
+  - scenario: step_sequences
+    seed: 71014
+    m_c: 1.0
+    b_c: 3162277.6601683795
+    total_cost: 6.833558685586406
+    best_fixed_cost: 7.28995415830908
+  - scenario: step_sequences
+    seed: 71015
+    m_c: 1000.0
+    b_c: 3162277.6601683795
+    total_cost: 2.466935046366651
+    best_fixed_cost: 2.5309108863130767
+  - scenario: step_sequences
+    seed: 71016
+    m_c: 3162.2776601683795
+    b_c: 1778279.410038923
+    total_cost: 3.2799909560607956
+    best_fixed_cost: 3.280393867429063
+  - scenario: step_sequences
+    seed: 71017
+    m_c: 3162.2776601683795
+    b_c: 5623413.251903491
+    total_cost: 2.6515770231288314
+    best_fixed_cost: 3.3133185387001824
+  - scenario: step_sequences
+    seed: 71018
+    m_c: 1.0
+    b_c: 1000000.0
+    total_cost: 11.97374100806578
+    best_fixed_cost: 12.402080075853458
+  - scenario: step_sequences
+    seed: 71019
+    m_c: 316.22776601683796
+    b_c: 1000000.0
+    total_cost: 4.819905116332256
+    best_fixed_cost: 4.963616575643023
+  - scenario: step_sequences
+    seed: 71020
+    m_c: 10000.0
+    b_c: 10000000.0
+    total_cost: 1.6863705035257794
+    best_fixed_cost: 2.233103309090394
+  - scenario: step_sequences
+    seed: 71021
+    m_c: 100.0
+    b_c: 1778279.410038923
+    total_cost: 2.182841492205749
+    best_fixed_cost: 2.182910528263316
+  - scenario: step_sequences
+    seed: 71022
+    m_c: 10.0
+    b_c: 316227.7660168379
+    total_cost: 12.630586089038495
+    best_fixed_cost: 24.76536331346831
+  - scenario: step_sequences
+    seed: 71023
+    m_c: 1.0
+    b_c: 1000000.0
+    total_cost: 14.42108195286818
+    best_fixed_cost: 17.59520325313627
+  - scenario: step_sequences
+    seed: 71024
+    m_c: 10000.0
+    b_c: 17782794.100389227
+    total_cost: 6.844667562516257
+    best_fixed_cost: 21.524229443339877
+  - scenario: step_sequences
+    seed: 71025
+    m_c: 1000.0
+    b_c: 1778279.410038923
+    total_cost: 2.9369007580328135
+    best_fixed_cost: 2.9369626045813817
+  - scenario: step_sequences
+    seed: 71026
+    m_c: 100.0
+    b_c: 1778279.410038923
+    total_cost: 19.6326350928654
+    best_fixed_cost: 19.632725969493286
+  - scenario: step_sequences
+    seed: 71027
+    m_c: 100.0
+    b_c: 562341.3251903491
+    total_cost: 5.628950705705627
+    best_fixed_cost: 8.178288102211223
+  - scenario: step_sequences
+    seed: 71028
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 9.065488818206623
+    best_fixed_cost: 12.61541762288638
+  - scenario: step_sequences
+    seed: 71029
+    m_c: 10000.0
+    b_c: 100000000.0
+    total_cost: 14.089837481148109
+    best_fixed_cost: 723.1135569429783
+  - scenario: step_sequences
+    seed: 71030
+    m_c: 100000.0
+    b_c: 100000000.0
+    total_cost: 10.799939145790576
+    best_fixed_cost: 196.95585140425487
+  - scenario: step_sequences
+    seed: 71031
+    m_c: 100.0
+    b_c: 562341.3251903491
+    total_cost: 15.883159527342627
+    best_fixed_cost: 24.505375694842268
+  - scenario: velocity_shapes
+    seed: 71000
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 5.900766876487223
+    best_fixed_cost: 9.461824686238884
+  - scenario: velocity_shapes
+    seed: 71001
+    m_c: 100.0
+    b_c: 3162277.6601683795
+    total_cost: 8.829761557555255
+    best_fixed_cost: 9.044018050180663
+  - scenario: velocity_shapes
+    seed: 71002
+    m_c: 31622.776601683792
+    b_c: 56234132.51903491
+    total_cost: 0.04201516611050853
+    best_fixed_cost: 0.04477603678962233
+  - scenario: velocity_shapes
+    seed: 71003
+    m_c: 10000.0
+    b_c: 31622776.60168379
+    total_cost: 4.163742302175502
+    best_fixed_cost: 10.755944926199327
+  - scenario: velocity_shapes
+    seed: 71004
+    m_c: 10000.0
+    b_c: 5623413.251903491
+    total_cost: 0.7376867508021464
+    best_fixed_cost: 0.9770908024340784
+  - scenario: velocity_shapes
+    seed: 71005
+    m_c: 100000.0
+    b_c: 17782794.100389227
+    total_cost: 0.43642271302818847
+    best_fixed_cost: 0.5253741813033728
+  - scenario: velocity_shapes
+    seed: 71006
+    m_c: 1.0
+    b_c: 3162277.6601683795
+    total_cost: 0.4880584050644855
+    best_fixed_cost: 0.4951107466169157
+  - scenario: velocity_shapes
+    seed: 71007
+    m_c: 100000.0
+    b_c: 100000000.0
+    total_cost: 9.929682828781647
+    best_fixed_cost: 91.76748086074612
+  - scenario: velocity_shapes
+    seed: 71008
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.045957098084130836
+    best_fixed_cost: 0.045957098084130836
+  - scenario: velocity_shapes
+    seed: 71009
+    m_c: 31622.776601683792
+    b_c: 56234132.51903491
+    total_cost: 0.11914428740690025
+    best_fixed_cost: 0.1784961038408443
+  - scenario: velocity_shapes
+    seed: 71010
+    m_c: 10000.0
+    b_c: 5623413.251903491
+    total_cost: 1.2782297286855089
+    best_fixed_cost: 1.6172401684979523
+  - scenario: velocity_shapes
+    seed: 71011
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 13.556623534648292
+    best_fixed_cost: 19.892262922866948
+  - scenario: velocity_shapes
+    seed: 71012
+    m_c: 1000.0
+    b_c: 1778279.410038923
+    total_cost: 95.62716901715874
+    best_fixed_cost: 95.628068616013
+  - scenario: velocity_shapes
+    seed: 71013
+    m_c: 31622.776601683792
+    b_c: 31622776.60168379
+    total_cost: 9.008848729409369
+    best_fixed_cost: 25.351032553776527
+  - scenario: velocity_shapes
+    seed: 71014
+    m_c: 3162.2776601683795
+    b_c: 56234132.51903491
+    total_cost: 0.3503887403758163
+    best_fixed_cost: 0.45473371760329157
+  - scenario: velocity_shapes
+    seed: 71015
+    m_c: 31.622776601683793
+    b_c: 562341.3251903491
+    total_cost: 5.20194954835585
+    best_fixed_cost: 6.730516037069616
+  - scenario: velocity_shapes
+    seed: 71016
+    m_c: 1000.0
+    b_c: 1000000.0
+    total_cost: 0.6307400144711502
+    best_fixed_cost: 0.6898967164544323
+  - scenario: velocity_shapes
+    seed: 71017
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.03221585957587356
+    best_fixed_cost: 0.03221585957587356
+  - scenario: velocity_shapes
+    seed: 71018
+    m_c: 100.0
+    b_c: 1778279.410038923
+    total_cost: 5.599025098057201
+    best_fixed_cost: 5.599046954506581
+  - scenario: velocity_shapes
+    seed: 71019
+    m_c: 100000.0
+    b_c: 10000000.0
+    total_cost: 0.026784515824859276
+    best_fixed_cost: 0.02685607418181854
+  - scenario: velocity_shapes
+    seed: 71020
+    m_c: 1.0
+    b_c: 31622776.60168379
+    total_cost: 7.897319110865788
+    best_fixed_cost: 22.200822260268122
+  - scenario: velocity_shapes
+    seed: 71021
+    m_c: 1.0
+    b_c: 17782794.100389227
+    total_cost: 2.749906744292833
+    best_fixed_cost: 6.218101675053399
+  - scenario: velocity_shapes
+    seed: 71022
+    m_c: 3162.2776601683795
+    b_c: 17782794.100389227
+    total_cost: 0.32102388619374284
+    best_fixed_cost: 0.8101261490801929
+  - scenario: velocity_shapes
+    seed: 71023
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.035823163441652595
+    best_fixed_cost: 0.035823163441652595
+  - scenario: velocity_shapes
+    seed: 71024
+    m_c: 1.0
+    b_c: 316227.7660168379
+    total_cost: 9.797423067453495
+    best_fixed_cost: 19.06438941739055
+  - scenario: velocity_shapes
+    seed: 71025
+    m_c: 316.22776601683796
+    b_c: 562341.3251903491
+    total_cost: 3.890927114559629
+    best_fixed_cost: 4.90167184735807
+  - scenario: velocity_shapes
+    seed: 71026
+    m_c: 1.0
+    b_c: 316227.7660168379
+    total_cost: 32.310083988544235
+    best_fixed_cost: 74.98157009245769
+  - scenario: velocity_shapes
+    seed: 71027
+    m_c: 10000.0
+    b_c: 31622776.60168379
+    total_cost: 8.244807873606765
+    best_fixed_cost: 21.863610428732173
+  - scenario: velocity_shapes
+    seed: 71028
+    m_c: 10000.0
+    b_c: 100000000.0
+    total_cost: 0.13012582209859674
+    best_fixed_cost: 0.1457313343595949
+  - scenario: velocity_shapes
+    seed: 71029
+    m_c: 3162.2776601683795
+    b_c: 17782794.100389227
+    total_cost: 0.10117636753067617
+    best_fixed_cost: 0.17543446359329232
+  - scenario: velocity_shapes
+    seed: 71030
+    m_c: 3162.2776601683795
+    b_c: 56234132.51903491
+    total_cost: 0.20598581743306194
+    best_fixed_cost: 0.22979136706650719
+  - scenario: velocity_shapes
+    seed: 71031
+    m_c: 10000.0
+    b_c: 3162277.6601683795
+    total_cost: 0.15508980700383418
+    best_fixed_cost: 0.15831814269791059
+  - scenario: fast
+    seed: 71000
+    m_c: 1.0
+    b_c: 10000000.0
+    total_cost: 3.3583011216915337
+    best_fixed_cost: 5.387522421057907
+  - scenario: fast
+    seed: 71001
+    m_c: 1.0
+    b_c: 31622776.60168379
+    total_cost: 7.173494356569392
+    best_fixed_cost: 17.530760693544668
+  - scenario: fast
+    seed: 71002
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 3.9764725832458447
+    best_fixed_cost: 5.584493159118969
+  - scenario: fast
+    seed: 71003
+    m_c: 316.22776601683796
+    b_c: 562341.3251903491
+    total_cost: 0.9560175976415316
+    best_fixed_cost: 1.0910039485895158
+  - scenario: fast
+    seed: 71004
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 9.894611573183074
+    best_fixed_cost: 27.541919823182447
+  - scenario: fast
+    seed: 71005
+    m_c: 10.0
+    b_c: 316227.7660168379
+    total_cost: 7.871743400038511
+    best_fixed_cost: 18.140985455431945
+  - scenario: fast
+    seed: 71006
+    m_c: 1000.0
+    b_c: 1778279.410038923
+    total_cost: 0.019811665597016533
+    best_fixed_cost: 0.0198143911735356
+  - scenario: fast
+    seed: 71007
+    m_c: 1000.0
+    b_c: 1778279.410038923
+    total_cost: 0.09428382149936737
+    best_fixed_cost: 0.09428969878476347
+  - scenario: fast
+    seed: 71008
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.009608087369859
+    best_fixed_cost: 0.009608087369859
+  - scenario: fast
+    seed: 71009
+    m_c: 100000.0
+    b_c: 10000000.0
+    total_cost: 0.013990222895287329
+    best_fixed_cost: 0.014193947829261293
+  - scenario: fast
+    seed: 71010
+    m_c: 31.622776601683793
+    b_c: 316227.7660168379
+    total_cost: 11.407590162727473
+    best_fixed_cost: 24.249346745523656
+  - scenario: fast
+    seed: 71011
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 8.978356523438789
+    best_fixed_cost: 12.64469581304952
+  - scenario: fast
+    seed: 71012
+    m_c: 1000.0
+    b_c: 5623413.251903491
+    total_cost: 4.565839889288276
+    best_fixed_cost: 5.9999734292108515
+  - scenario: fast
+    seed: 71013
+    m_c: 100.0
+    b_c: 562341.3251903491
+    total_cost: 0.8738264120940041
+    best_fixed_cost: 0.9927620596906135
+  - scenario: fast
+    seed: 71014
+    m_c: 1000.0
+    b_c: 1000000.0
+    total_cost: 0.12234759461744213
+    best_fixed_cost: 0.126257231512216
+  - scenario: fast
+    seed: 71015
+    m_c: 31.622776601683793
+    b_c: 316227.7660168379
+    total_cost: 22.80519986006097
+    best_fixed_cost: 57.362247617817864
+  - scenario: fast
+    seed: 71016
+    m_c: 1.0
+    b_c: 1000000.0
+    total_cost: 0.21153856326827086
+    best_fixed_cost: 0.21654473759226073
+  - scenario: fast
+    seed: 71017
+    m_c: 1000.0
+    b_c: 3162277.6601683795
+    total_cost: 0.6243682628336272
+    best_fixed_cost: 0.6681033352110396
+  - scenario: fast
+    seed: 71018
+    m_c: 3162.2776601683795
+    b_c: 3162277.6601683795
+    total_cost: 0.012513343365470978
+    best_fixed_cost: 0.01252649187153912
+  - scenario: fast
+    seed: 71019
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.00863213233146378
+    best_fixed_cost: 0.00863213233146378
+  - scenario: fast
+    seed: 71020
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.04183816488180517
+    best_fixed_cost: 0.04183816488180517
+  - scenario: fast
+    seed: 71021
+    m_c: 1000.0
+    b_c: 1778279.410038923
+    total_cost: 0.01600465468083819
+    best_fixed_cost: 0.016008833593747322
+  - scenario: fast
+    seed: 71022
+    m_c: 1.0
+    b_c: 10000000.0
+    total_cost: 0.4524640897551729
+    best_fixed_cost: 0.7360497862213355
+  - scenario: fast
+    seed: 71023
+    m_c: 3162.2776601683795
+    b_c: 10000000.0
+    total_cost: 2.6046442320900174
+    best_fixed_cost: 4.249848691489058
+  - scenario: fast
+    seed: 71024
+    m_c: 1.0
+    b_c: 1000000.0
+    total_cost: 1.2393766804245399
+    best_fixed_cost: 1.3935855787045244
+  - scenario: fast
+    seed: 71025
+    m_c: 316.22776601683796
+    b_c: 5623413.251903491
+    total_cost: 1.4022935972482988
+    best_fixed_cost: 1.909786329636756
+  - scenario: fast
+    seed: 71026
+    m_c: 1.0
+    b_c: 5623413.251903491
+    total_cost: 2.5831530447359414
+    best_fixed_cost: 2.9483219248178285
+  - scenario: fast
+    seed: 71027
+    m_c: 100.0
+    b_c: 562341.3251903491
+    total_cost: 3.7036287593045185
+    best_fixed_cost: 5.102130314922259
+  - scenario: fast
+    seed: 71028
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.012700493901623018
+    best_fixed_cost: 0.012700493901623018
+  - scenario: fast
+    seed: 71029
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.018118262313990482
+    best_fixed_cost: 0.018118262313990482
+  - scenario: fast
+    seed: 71030
+    m_c: 1.0
+    b_c: 1000000.0
+    total_cost: 5.524439001842463
+    best_fixed_cost: 6.24329650837947
+  - scenario: fast
+    seed: 71031
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 0.3418861756776533
+    best_fixed_cost: 0.4072759004422243
+  - scenario: slow_heavy
+    seed: 71000
+    m_c: 3162.2776601683795
+    b_c: 5623413.251903491
+    total_cost: 1.0701591446348049
+    best_fixed_cost: 1.1490146132304573
+  - scenario: slow_heavy
+    seed: 71001
+    m_c: 3162.2776601683795
+    b_c: 10000000.0
+    total_cost: 2.0785349231843044
+    best_fixed_cost: 3.500014190906125
+  - scenario: slow_heavy
+    seed: 71002
+    m_c: 31622.776601683792
+    b_c: 10000000.0
+    total_cost: 0.6235611390473674
+    best_fixed_cost: 0.9090439269704342
+  - scenario: slow_heavy
+    seed: 71003
+    m_c: 10000.0
+    b_c: 56234132.51903491
+    total_cost: 0.3865588227461183
+    best_fixed_cost: 1.1460244444624972
+  - scenario: slow_heavy
+    seed: 71004
+    m_c: 3162.2776601683795
+    b_c: 3162277.6601683795
+    total_cost: 2.048636673873382
+    best_fixed_cost: 2.3223748220992126
+  - scenario: slow_heavy
+    seed: 71005
+    m_c: 3162.2776601683795
+    b_c: 3162277.6601683795
+    total_cost: 1.0341941966065558
+    best_fixed_cost: 1.1026307195803575
+  - scenario: slow_heavy
+    seed: 71006
+    m_c: 1.0
+    b_c: 5623413.251903491
+    total_cost: 1.5705988134611324
+    best_fixed_cost: 2.511340884063477
+  - scenario: slow_heavy
+    seed: 71007
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.22278617748658608
+    best_fixed_cost: 0.22278617748658608
+  - scenario: slow_heavy
+    seed: 71008
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.2884213358149429
+    best_fixed_cost: 0.2884213358149429
+  - scenario: slow_heavy
+    seed: 71009
+    m_c: 10000.0
+    b_c: 17782794.100389227
+    total_cost: 0.40916303329435955
+    best_fixed_cost: 0.5041495845005549
+  - scenario: slow_heavy
+    seed: 71010
+    m_c: 316.22776601683796
+    b_c: 5623413.251903491
+    total_cost: 2.5032179845464784
+    best_fixed_cost: 3.2599393720666057
+  - scenario: slow_heavy
+    seed: 71011
+    m_c: 10000.0
+    b_c: 17782794.100389227
+    total_cost: 2.3640177023887503
+    best_fixed_cost: 3.7288645848350073
+  - scenario: slow_heavy
+    seed: 71012
+    m_c: 100000.0
+    b_c: 31622776.60168379
+    total_cost: 0.9981070300365733
+    best_fixed_cost: 3.622956210447789
+  - scenario: slow_heavy
+    seed: 71013
+    m_c: 10000.0
+    b_c: 17782794.100389227
+    total_cost: 0.2776711575610055
+    best_fixed_cost: 0.33066726186147305
+  - scenario: slow_heavy
+    seed: 71014
+    m_c: 31622.776601683792
+    b_c: 100000000.0
+    total_cost: 1.2789215402676464
+    best_fixed_cost: 7.190421020520758
+  - scenario: slow_heavy
+    seed: 71015
+    m_c: 3162.2776601683795
+    b_c: 1778279.410038923
+    total_cost: 2.8298674502779524
+    best_fixed_cost: 2.830537996060867
+  - scenario: slow_heavy
+    seed: 71016
+    m_c: 10000.0
+    b_c: 1778279.410038923
+    total_cost: 0.5713828429644023
+    best_fixed_cost: 0.5735130281583501
+  - scenario: slow_heavy
+    seed: 71017
+    m_c: 316.22776601683796
+    b_c: 3162277.6601683795
+    total_cost: 0.3550540238909517
+    best_fixed_cost: 0.35747557232151234
+  - scenario: slow_heavy
+    seed: 71018
+    m_c: 3162.2776601683795
+    b_c: 10000000.0
+    total_cost: 2.6512296675392415
+    best_fixed_cost: 4.477306987216325
+  - scenario: slow_heavy
+    seed: 71019
+    m_c: 31622.776601683792
+    b_c: 100000000.0
+    total_cost: 0.26279426203276735
+    best_fixed_cost: 0.5046588571143473
+  - scenario: slow_heavy
+    seed: 71020
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.39581363957676663
+    best_fixed_cost: 0.39581363957676663
+  - scenario: slow_heavy
+    seed: 71021
+    m_c: 10000.0
+    b_c: 17782794.100389227
+    total_cost: 0.9920504866219565
+    best_fixed_cost: 2.740192741248582
+  - scenario: slow_heavy
+    seed: 71022
+    m_c: 10000.0
+    b_c: 17782794.100389227
+    total_cost: 0.278953728859403
+    best_fixed_cost: 0.4012149621773682
+  - scenario: slow_heavy
+    seed: 71023
+    m_c: 31622.776601683792
+    b_c: 10000000.0
+    total_cost: 0.5689170722408226
+    best_fixed_cost: 0.8946396653016776
+  - scenario: slow_heavy
+    seed: 71024
+    m_c: 3162.2776601683795
+    b_c: 31622776.60168379
+    total_cost: 0.2629551639735558
+    best_fixed_cost: 0.4647364966351128
+  - scenario: slow_heavy
+    seed: 71025
+    m_c: 3162.2776601683795
+    b_c: 31622776.60168379
+    total_cost: 0.3633178175331313
+    best_fixed_cost: 0.6567518507329516
+  - scenario: slow_heavy
+    seed: 71026
+    m_c: 100000.0
+    b_c: 56234132.51903491
+    total_cost: 1.1471860223180557
+    best_fixed_cost: 6.689605302555148
+  - scenario: slow_heavy
+    seed: 71027
+    m_c: 1000.0
+    b_c: 5623413.251903491
+    total_cost: 1.7443453696344502
+    best_fixed_cost: 2.269435995581565
+  - scenario: slow_heavy
+    seed: 71028
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.2430410281944086
+    best_fixed_cost: 0.2430410281944086
+  - scenario: slow_heavy
+    seed: 71029
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.39694244956484986
+    best_fixed_cost: 0.39694244956484986
+  - scenario: slow_heavy
+    seed: 71030
+    m_c: 31622.776601683792
+    b_c: 56234132.51903491
+    total_cost: 1.2057763986403083
+    best_fixed_cost: 2.9118099342774735
+  - scenario: slow_heavy
+    seed: 71031
+    m_c: 10000.0
+    b_c: 31622776.60168379
+    total_cost: 0.2569012951489339
+    best_fixed_cost: 0.25954442048590765
+  - scenario: slow_light
+    seed: 71000
+    m_c: 31622.776601683792
+    b_c: 100000000.0
+    total_cost: 0.7735902847573617
+    best_fixed_cost: 0.9484803361932338
+  - scenario: slow_light
+    seed: 71001
+    m_c: 100000.0
+    b_c: 56234132.51903491
+    total_cost: 0.25914584484392733
+    best_fixed_cost: 0.35794356013165013
+  - scenario: slow_light
+    seed: 71002
+    m_c: 1000.0
+    b_c: 10000000.0
+    total_cost: 0.36902696968583587
+    best_fixed_cost: 0.38257893258571457
+  - scenario: slow_light
+    seed: 71003
+    m_c: 3162.2776601683795
+    b_c: 5623413.251903491
+    total_cost: 0.389999174742659
+    best_fixed_cost: 0.39419871320671296
+  - scenario: slow_light
+    seed: 71004
+    m_c: 31622.776601683792
+    b_c: 100000000.0
+    total_cost: 0.4737633549974767
+    best_fixed_cost: 0.6431119407896787
+  - scenario: slow_light
+    seed: 71005
+    m_c: 10000.0
+    b_c: 5623413.251903491
+    total_cost: 0.41797728547195157
+    best_fixed_cost: 0.42392448018147316
+  - scenario: slow_light
+    seed: 71006
+    m_c: 1000.0
+    b_c: 5623413.251903491
+    total_cost: 0.35974762520146963
+    best_fixed_cost: 0.3798808588725111
+  - scenario: slow_light
+    seed: 71007
+    m_c: 3162.2776601683795
+    b_c: 31622776.60168379
+    total_cost: 0.25395738300023235
+    best_fixed_cost: 0.3062692470680515
+  - scenario: slow_light
+    seed: 71008
+    m_c: 31622.776601683792
+    b_c: 100000000.0
+    total_cost: 0.3339140469327517
+    best_fixed_cost: 0.4520715598240223
+  - scenario: slow_light
+    seed: 71009
+    m_c: 31622.776601683792
+    b_c: 56234132.51903491
+    total_cost: 0.5041920678511993
+    best_fixed_cost: 0.8469420497134756
+  - scenario: slow_light
+    seed: 71010
+    m_c: 100.0
+    b_c: 177827.94100389228
+    total_cost: 0.7705557801793309
+    best_fixed_cost: 0.7944077539742245
+  - scenario: slow_light
+    seed: 71011
+    m_c: 10000.0
+    b_c: 100000000.0
+    total_cost: 1.4946824732329798
+    best_fixed_cost: 1.7883638893937457
   - scenario: slow_light
     seed: 71012
-    m_c: 316.2277660168379
+    m_c: 10000.0
     b_c: 100000000.0
-    total_cost: 0.29877793650149975
-    best_fixed_cost: 0.29888535173961234
+    total_cost: 0.31591073498838823
+    best_fixed_cost: 0.3846427899263476
   - scenario: slow_light
     seed: 71013
     m_c: 100000.0
     b_c: 31622776.60168379
-    total_cost: 0.25582721957376414
-    best_fixed_cost: 0.25605888248885667
+    total_cost: 0.28573639569986553
+    best_fixed_cost: 0.31043929715236274
   - scenario: slow_light
     seed: 71014
     m_c: 100000.0
     b_c: 56234132.51903491
-    total_cost: 0.5007500334135976
-    best_fixed_cost: 0.5015258741742172
+    total_cost: 0.8430895771013062
+    best_fixed_cost: 1.0085815060854812
   - scenario: slow_light
     seed: 71015
-    m_c: 316.2277660168379
+    m_c: 1000.0
     b_c: 17782794.100389227
-    total_cost: 0.3294097223264738
-    best_fixed_cost: 0.33266034014872004
+    total_cost: 0.3361023621188922
+    best_fixed_cost: 0.34889801537487375
   - scenario: slow_light
     seed: 71016
     m_c: 100000.0
     b_c: 100000000.0
-    total_cost: 0.48914260903946266
-    best_fixed_cost: 0.489533765301109
+    total_cost: 0.7835663955634963
+    best_fixed_cost: 0.9220017428030853
   - scenario: slow_light
     seed: 71017
     m_c: 100000.0
     b_c: 31622776.60168379
-    total_cost: 0.37335053461466156
-    best_fixed_cost: 0.373545718857655
+    total_cost: 0.4273806665043107
+    best_fixed_cost: 0.4821490761861233
   - scenario: slow_light
     seed: 71018
     m_c: 100000.0
     b_c: 100000000.0
-    total_cost: 0.3620646123355891
-    best_fixed_cost: 0.3623158677668886
+    total_cost: 0.38862973306731247
+    best_fixed_cost: 0.4201914528918943
   - scenario: slow_light
     seed: 71019
-    m_c: 10000.0
-    b_c: 3162277.660168379
-    total_cost: 0.29484199908593894
-    best_fixed_cost: 0.29654637514783183
+    m_c: 316.22776601683796
+    b_c: 5623413.251903491
+    total_cost: 0.3006129355677275
+    best_fixed_cost: 0.30138460663873
   - scenario: slow_light
     seed: 71020
-    m_c: 316.2277660168379
+    m_c: 10000.0
     b_c: 100000000.0
-    total_cost: 0.38815991550428725
-    best_fixed_cost: 0.3887566367115227
+    total_cost: 0.4648035269344709
+    best_fixed_cost: 0.49426380629180533
   - scenario: slow_light
     seed: 71021
     m_c: 1000.0
     b_c: 5623413.251903491
-    total_cost: 0.32845129588953964
-    best_fixed_cost: 0.3297603922963087
+    total_cost: 0.3472302982460621
+    best_fixed_cost: 0.36852861932187103
   - scenario: slow_light
     seed: 71022
     m_c: 10000.0
     b_c: 31622776.60168379
-    total_cost: 0.24357956833426275
-    best_fixed_cost: 0.24514127689783768
+    total_cost: 0.24900222411884462
+    best_fixed_cost: 0.31829323378750235
   - scenario: slow_light
     seed: 71023
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 0.3335947583742655
-    best_fixed_cost: 0.3335970800760138
+    m_c: 10000.0
+    b_c: 31622776.60168379
+    total_cost: 0.35312440234785647
+    best_fixed_cost: 0.4610342980064625
   - scenario: slow_light
     seed: 71024
     m_c: 100000.0
     b_c: 100000000.0
-    total_cost: 0.22027175086944478
-    best_fixed_cost: 0.22098075952483023
+    total_cost: 0.22386025823665762
+    best_fixed_cost: 0.47442382769363967
   - scenario: slow_light
     seed: 71025
     m_c: 100.0
     b_c: 177827.94100389228
-    total_cost: 0.3110925967658486
-    best_fixed_cost: 0.3262313643236589
+    total_cost: 0.31749455642859714
+    best_fixed_cost: 0.33016289422961703
   - scenario: slow_light
     seed: 71026
     m_c: 100000.0
     b_c: 100000000.0
-    total_cost: 0.40941009804253203
-    best_fixed_cost: 0.41069763777655915
+    total_cost: 0.6179597095585497
+    best_fixed_cost: 0.8059586625941544
   - scenario: slow_light
     seed: 71027
     m_c: 10000.0
     b_c: 56234132.51903491
-    total_cost: 0.3742547125625119
-    best_fixed_cost: 0.37449181381430036
+    total_cost: 0.3982873550771443
+    best_fixed_cost: 0.6905328474502886
   - scenario: slow_light
     seed: 71028
     m_c: 31622.776601683792
     b_c: 31622776.60168379
-    total_cost: 0.26792154084985004
-    best_fixed_cost: 0.2682830263561686
+    total_cost: 0.27235982660969094
+    best_fixed_cost: 0.535655517010628
   - scenario: slow_light
     seed: 71029
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 0.36922966730551715
-    best_fixed_cost: 0.36922966730551715
+    m_c: 100000.0
+    b_c: 17782794.100389227
+    total_cost: 0.49495496463785726
+    best_fixed_cost: 0.628302504371113
   - scenario: slow_light
     seed: 71030
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 0.5718651017069877
-    best_fixed_cost: 0.5718651017069877
+    m_c: 10000.0
+    b_c: 31622776.60168379
+    total_cost: 1.2829908173586249
+    best_fixed_cost: 1.6105858641862725
   - scenario: slow_light
     seed: 71031
     m_c: 31622.776601683792
     b_c: 100000000.0
-    total_cost: 0.3326009217505576
-    best_fixed_cost: 0.3326009217505576
+    total_cost: 0.34079899633660204
+    best_fixed_cost: 0.4093938811257748
   - scenario: plant_spread
     seed: 71000
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 4.615294991740667
-    best_fixed_cost: 4.61535779165493
+    m_c: 31622.776601683792
+    b_c: 17782794.100389227
+    total_cost: 11.16230096433151
+    best_fixed_cost: 23.9111099861556
   - scenario: plant_spread
     seed: 71001
     m_c: 31622.776601683792
     b_c: 100000000.0
-    total_cost: 5.874383737469437
-    best_fixed_cost: 5.874383737469437
+    total_cost: 15.785646493844725
+    best_fixed_cost: 73.80660571332541
   - scenario: plant_spread
     seed: 71002
     m_c: 3.1622776601683795
     b_c: 17782.794100389227
-    total_cost: 0.20373328702424495
-    best_fixed_cost: 1.1622725312137183
+    total_cost: 0.26018140192637057
+    best_fixed_cost: 2.4938015986124196
   - scenario: plant_spread
     seed: 71003
-    m_c: 316.2277660168379
+    m_c: 31622.776601683792
     b_c: 100000000.0
-    total_cost: 1.7385707151974201
-    best_fixed_cost: 1.7385813886921004
+    total_cost: 4.014481237889369
+    best_fixed_cost: 18.470650929277696
   - scenario: plant_spread
     seed: 71004
-    m_c: 10000.0
-    b_c: 56234132.51903491
-    total_cost: 6.9697409883571595
-    best_fixed_cost: 6.980322130425974
+    m_c: 1.0
+    b_c: 17782794.100389227
+    total_cost: 15.594220004246822
+    best_fixed_cost: 34.3244258795769
   - scenario: plant_spread
     seed: 71005
-    m_c: 100.0
-    b_c: 562341.3251903491
-    total_cost: 2.2012952794821246
-    best_fixed_cost: 2.340314375698706
+    m_c: 316.22776601683796
+    b_c: 177827.94100389228
+    total_cost: 3.56411343830129
+    best_fixed_cost: 5.367713532251938
   - scenario: plant_spread
     seed: 71006
-    m_c: 316.2277660168379
-    b_c: 1778279.410038923
-    total_cost: 0.6052756094857736
-    best_fixed_cost: 0.7339950238638784
+    m_c: 1000.0
+    b_c: 1000000.0
+    total_cost: 0.6730074076971191
+    best_fixed_cost: 0.6808987669518811
   - scenario: plant_spread
     seed: 71007
-    m_c: 316.2277660168379
+    m_c: 1.0
     b_c: 17782794.100389227
-    total_cost: 3.5610621284695725
-    best_fixed_cost: 3.6033769684313084
+    total_cost: 6.614455873338944
+    best_fixed_cost: 7.419538341096187
   - scenario: plant_spread
     seed: 71008
-    m_c: 1000.0
-    b_c: 56234.13251903491
-    total_cost: 1.6869426075666107
-    best_fixed_cost: 1.9819115740902529
+    m_c: 1.0
+    b_c: 31622.776601683792
+    total_cost: 14.41675185488008
+    best_fixed_cost: 14.80551684726485
   - scenario: plant_spread
     seed: 71009
     m_c: 1000.0
     b_c: 1778279.410038923
-    total_cost: 0.2080323561033273
-    best_fixed_cost: 0.21036749755296139
+    total_cost: 0.21548935374060352
+    best_fixed_cost: 0.2155900343657568
   - scenario: plant_spread
     seed: 71010
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 7.281481542298001
-    best_fixed_cost: 7.281481542298001
+    m_c: 100.0
+    b_c: 316227.7660168379
+    total_cost: 27.825237082384863
+    best_fixed_cost: 66.77845388014264
   - scenario: plant_spread
     seed: 71011
-    m_c: 316.2277660168379
-    b_c: 56234132.51903491
-    total_cost: 2.678678001637796
-    best_fixed_cost: 2.6883651901696135
+    m_c: 316.22776601683796
+    b_c: 316227.7660168379
+    total_cost: 22.883848208996042
+    best_fixed_cost: 40.33118320294103
   - scenario: plant_spread
     seed: 71012
-    m_c: 316.2277660168379
-    b_c: 31622776.60168379
-    total_cost: 3.7847339798013717
-    best_fixed_cost: 3.808986089433958
+    m_c: 1.0
+    b_c: 17782794.100389227
+    total_cost: 9.645549613822737
+    best_fixed_cost: 22.938011009231055
   - scenario: plant_spread
     seed: 71013
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 4.499553017236749
-    best_fixed_cost: 4.4995543325159035
+    m_c: 316.22776601683796
+    b_c: 3162277.6601683795
+    total_cost: 19.301818751873633
+    best_fixed_cost: 19.843902483262863
   - scenario: plant_spread
     seed: 71014
     m_c: 31.622776601683793
     b_c: 31622.776601683792
-    total_cost: 0.35219839412458953
-    best_fixed_cost: 1.2235813719669
+    total_cost: 0.37777111938681507
+    best_fixed_cost: 3.11955951208009
   - scenario: plant_spread
     seed: 71015
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 4.383527332692586
-    best_fixed_cost: 4.383527332692586
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 40.47143238076967
+    best_fixed_cost: 57.58101259837744
   - scenario: plant_spread
     seed: 71016
-    m_c: 1000.0
-    b_c: 1778279.410038923
-    total_cost: 1.4568657660008821
-    best_fixed_cost: 1.5383519736472266
-  - scenario: plant_spread
-    seed: 71017
-    m_c: 10000.0
-    b_c: 10000000.0
-    total_cost: 3.4013487858102227
-    best_fixed_cost: 3.435209285662437
-  - scenario: plant_spread
-    seed: 71018
-    m_c: 100000.0
-    b_c: 56234132.51903491
-    total_cost: 2.7253098429016847
-    best_fixed_cost: 2.725820164633338
-  - scenario: plant_spread
-    seed: 71019
-    m_c: 316.2277660168379
-    b_c: 1778279.410038923
-    total_cost: 0.3153171894728608
-    best_fixed_cost: 0.4567772762889436
-  - scenario: plant_spread
-    seed: 71020
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.5801255118574214
-    best_fixed_cost: 0.5801419118576122
-  - scenario: plant_spread
-    seed: 71021
-    m_c: 316.2277660168379
-    b_c: 56234132.51903491
-    total_cost: 1.2141413783593873
-    best_fixed_cost: 1.2213350574955828
-  - scenario: plant_spread
-    seed: 71022
-    m_c: 31622.776601683792
-    b_c: 56234132.51903491
-    total_cost: 5.6654742726900045
-    best_fixed_cost: 5.700042890530592
-  - scenario: plant_spread
-    seed: 71023
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 5.332195419111049
-    best_fixed_cost: 5.332195419111049
-  - scenario: plant_spread
-    seed: 71024
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 3.6919843420869456
-    best_fixed_cost: 3.6919971102816707
-  - scenario: plant_spread
-    seed: 71025
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 2.87116653976527
-    best_fixed_cost: 2.87116653976527
-  - scenario: plant_spread
-    seed: 71026
-    m_c: 31622.776601683792
-    b_c: 56234132.51903491
-    total_cost: 3.0528500168804733
-    best_fixed_cost: 3.0638035442724547
-  - scenario: plant_spread
-    seed: 71027
-    m_c: 31622.776601683792
-    b_c: 56234132.51903491
-    total_cost: 3.6210774575544162
-    best_fixed_cost: 3.6303889619715095
-  - scenario: plant_spread
-    seed: 71028
-    m_c: 31.622776601683793
-    b_c: 316227.7660168379
-    total_cost: 3.3112262072958876
-    best_fixed_cost: 4.565573174326571
-  - scenario: plant_spread
-    seed: 71029
     m_c: 100.0
     b_c: 1000000.0
-    total_cost: 2.3113859136621953
-    best_fixed_cost: 2.3835615568310597
+    total_cost: 2.0135990716850616
+    best_fixed_cost: 2.083804117770703
+  - scenario: plant_spread
+    seed: 71017
+    m_c: 1000.0
+    b_c: 3162277.6601683795
+    total_cost: 5.208065429350183
+    best_fixed_cost: 5.338636681633445
+  - scenario: plant_spread
+    seed: 71018
+    m_c: 31622.776601683792
+    b_c: 31622776.60168379
+    total_cost: 5.132170555657962
+    best_fixed_cost: 19.961488742918814
+  - scenario: plant_spread
+    seed: 71019
+    m_c: 316.22776601683796
+    b_c: 1778279.410038923
+    total_cost: 0.3246561967105228
+    best_fixed_cost: 0.3246561967105228
+  - scenario: plant_spread
+    seed: 71020
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.9938679247049177
+    best_fixed_cost: 0.9938679247049177
+  - scenario: plant_spread
+    seed: 71021
+    m_c: 1000.0
+    b_c: 17782794.100389227
+    total_cost: 3.105756827733852
+    best_fixed_cost: 9.86169316230363
+  - scenario: plant_spread
+    seed: 71022
+    m_c: 1000.0
+    b_c: 5623413.251903491
+    total_cost: 35.513596282847324
+    best_fixed_cost: 45.91905717440616
+  - scenario: plant_spread
+    seed: 71023
+    m_c: 100000.0
+    b_c: 31622776.60168379
+    total_cost: 12.551836968317094
+    best_fixed_cost: 33.7564457622986
+  - scenario: plant_spread
+    seed: 71024
+    m_c: 3162.2776601683795
+    b_c: 17782794.100389227
+    total_cost: 10.972120204230613
+    best_fixed_cost: 20.095822990717306
+  - scenario: plant_spread
+    seed: 71025
+    m_c: 3162.2776601683795
+    b_c: 31622776.60168379
+    total_cost: 6.645867919629218
+    best_fixed_cost: 18.08920319021761
+  - scenario: plant_spread
+    seed: 71026
+    m_c: 316.22776601683796
+    b_c: 177827.94100389228
+    total_cost: 30.36716609606937
+    best_fixed_cost: 98.17936864252283
+  - scenario: plant_spread
+    seed: 71027
+    m_c: 10000.0
+    b_c: 17782794.100389227
+    total_cost: 8.925344610138938
+    best_fixed_cost: 21.638852317949333
+  - scenario: plant_spread
+    seed: 71028
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 3.9540312714892067
+    best_fixed_cost: 6.362812503838108
+  - scenario: plant_spread
+    seed: 71029
+    m_c: 1000.0
+    b_c: 562341.3251903491
+    total_cost: 3.6846516134742493
+    best_fixed_cost: 3.9469999490160226
   - scenario: plant_spread
     seed: 71030
-    m_c: 100.0
+    m_c: 31.622776601683793
     b_c: 316227.7660168379
-    total_cost: 1.6390227890736
-    best_fixed_cost: 2.6381175319521875
+    total_cost: 2.5576644357419633
+    best_fixed_cost: 3.6428003450713833
   - scenario: plant_spread
     seed: 71031
     m_c: 31.622776601683793
-    b_c: 1000000.0
-    total_cost: 3.6669610348696975
-    best_fixed_cost: 3.9720781507464182
+    b_c: 177827.94100389228
+    total_cost: 7.056421222256408
+    best_fixed_cost: 15.050106691023002
   - scenario: noise_x2
     seed: 71000
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 2.946141714838062
-    best_fixed_cost: 2.94638206553005
+    m_c: 1.0
+    b_c: 31622776.60168379
+    total_cost: 7.791950904848253
+    best_fixed_cost: 17.210624843620785
   - scenario: noise_x2
     seed: 71001
     m_c: 31622.776601683792
     b_c: 100000000.0
-    total_cost: 3.6456343318661117
-    best_fixed_cost: 3.6456343318661117
+    total_cost: 11.548178911556013
+    best_fixed_cost: 70.86194165559235
   - scenario: noise_x2
     seed: 71002
-    m_c: 316.2277660168379
+    m_c: 316.22776601683796
     b_c: 100000.0
-    total_cost: 0.11437565629244181
-    best_fixed_cost: 0.11452653566680748
+    total_cost: 0.11521220057805068
+    best_fixed_cost: 0.11533078568832696
   - scenario: noise_x2
     seed: 71003
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 1.381464739718662
-    best_fixed_cost: 1.3815075729685375
+    m_c: 10000.0
+    b_c: 56234132.51903491
+    total_cost: 4.089345100812607
+    best_fixed_cost: 21.70563249039535
   - scenario: noise_x2
     seed: 71004
     m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 3.4022185718942537
-    best_fixed_cost: 3.4022185718942537
+    b_c: 56234132.51903491
+    total_cost: 10.49473479204724
+    best_fixed_cost: 37.96957854990954
   - scenario: noise_x2
     seed: 71005
     m_c: 31622.776601683792
     b_c: 10000000.0
-    total_cost: 0.3747528473551034
-    best_fixed_cost: 0.3756397578164815
+    total_cost: 0.3973867488254706
+    best_fixed_cost: 0.40895533865387657
   - scenario: noise_x2
     seed: 71006
-    m_c: 1000.0
-    b_c: 5623413.251903491
-    total_cost: 0.5910856163854185
-    best_fixed_cost: 0.6106802177134671
+    m_c: 3162.2776601683795
+    b_c: 3162277.6601683795
+    total_cost: 0.7414857085626895
+    best_fixed_cost: 0.7560757497566919
   - scenario: noise_x2
     seed: 71007
-    m_c: 10000.0
-    b_c: 10000000.0
-    total_cost: 0.7242747078067544
-    best_fixed_cost: 0.7684246920383822
+    m_c: 3162.2776601683795
+    b_c: 5623413.251903491
+    total_cost: 0.9055766901026228
+    best_fixed_cost: 1.1197642440620783
   - scenario: noise_x2
     seed: 71008
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.11532796391211174
-    best_fixed_cost: 0.11534436391230247
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.11636465308650779
+    best_fixed_cost: 0.11636465308650779
   - scenario: noise_x2
     seed: 71009
     m_c: 10000.0
     b_c: 56234132.51903491
-    total_cost: 0.29755689287459475
-    best_fixed_cost: 0.29820562817613866
+    total_cost: 0.3064128428151581
+    best_fixed_cost: 0.34420084163656
   - scenario: noise_x2
     seed: 71010
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 2.585114263381375
-    best_fixed_cost: 2.5851545279495536
+    m_c: 31.622776601683793
+    b_c: 562341.3251903491
+    total_cost: 19.095437818295196
+    best_fixed_cost: 31.189798611411092
   - scenario: noise_x2
     seed: 71011
-    m_c: 100000.0
-    b_c: 56234132.51903491
-    total_cost: 2.6684106962486536
-    best_fixed_cost: 2.6730647019878773
+    m_c: 316.22776601683796
+    b_c: 316227.7660168379
+    total_cost: 23.815831198230327
+    best_fixed_cost: 44.3009192621139
   - scenario: noise_x2
     seed: 71012
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 2.9063313343456136
-    best_fixed_cost: 2.9063889101894755
+    m_c: 3162.2776601683795
+    b_c: 31622776.60168379
+    total_cost: 8.235695572578875
+    best_fixed_cost: 22.632661276496407
   - scenario: noise_x2
     seed: 71013
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 2.561638680176967
-    best_fixed_cost: 2.5616756089555652
+    m_c: 100.0
+    b_c: 3162277.6601683795
+    total_cost: 11.844635355123648
+    best_fixed_cost: 13.841202799349244
   - scenario: noise_x2
     seed: 71014
-    m_c: 316.2277660168379
+    m_c: 10000.0
     b_c: 56234132.51903491
-    total_cost: 0.6721908447116332
-    best_fixed_cost: 0.6733039090721125
+    total_cost: 0.8084583556052726
+    best_fixed_cost: 0.8989863769484001
   - scenario: noise_x2
     seed: 71015
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 3.360035726481927
-    best_fixed_cost: 3.3600952037516607
+    m_c: 100.0
+    b_c: 562341.3251903491
+    total_cost: 34.39266299899599
+    best_fixed_cost: 42.84114131097306
   - scenario: noise_x2
     seed: 71016
-    m_c: 316.2277660168379
+    m_c: 1000.0
     b_c: 10000000.0
-    total_cost: 0.39223621784259777
-    best_fixed_cost: 0.39362645494011916
+    total_cost: 0.4186372260539258
+    best_fixed_cost: 0.4376309646627817
   - scenario: noise_x2
     seed: 71017
-    m_c: 316.2277660168379
-    b_c: 10000000.0
-    total_cost: 1.8795760939055335
-    best_fixed_cost: 1.9078095800474606
+    m_c: 3162.2776601683795
+    b_c: 5623413.251903491
+    total_cost: 2.7474218984118814
+    best_fixed_cost: 3.01285961706973
   - scenario: noise_x2
     seed: 71018
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 2.63080853149377
-    best_fixed_cost: 2.63080853149377
+    m_c: 100000.0
+    b_c: 56234132.51903491
+    total_cost: 5.7293337536260225
+    best_fixed_cost: 25.175333679815374
   - scenario: noise_x2
     seed: 71019
-    m_c: 316.2277660168379
+    m_c: 1.0
     b_c: 56234132.51903491
-    total_cost: 0.0939155670522747
-    best_fixed_cost: 0.09394959534090276
+    total_cost: 0.0945697710039733
+    best_fixed_cost: 0.10147776018853535
   - scenario: noise_x2
     seed: 71020
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.13971734746175674
-    best_fixed_cost: 0.13973374746194747
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.14135517381932602
+    best_fixed_cost: 0.14135517381932602
   - scenario: noise_x2
     seed: 71021
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 1.1163522663292473
-    best_fixed_cost: 1.1163522663292473
+    m_c: 10000.0
+    b_c: 31622776.60168379
+    total_cost: 2.6507923061306493
+    best_fixed_cost: 8.007740673212643
   - scenario: noise_x2
     seed: 71022
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 3.63111889335224
-    best_fixed_cost: 3.6316335441457923
+    m_c: 1000.0
+    b_c: 5623413.251903491
+    total_cost: 49.42522965714098
+    best_fixed_cost: 59.505493869987504
   - scenario: noise_x2
     seed: 71023
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 2.4854735120596776
-    best_fixed_cost: 2.4854735120596776
+    m_c: 3162.2776601683795
+    b_c: 31622776.60168379
+    total_cost: 6.637089666241837
+    best_fixed_cost: 22.171743279879493
   - scenario: noise_x2
     seed: 71024
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 2.366812753171572
-    best_fixed_cost: 2.3668321827787726
+    m_c: 1.0
+    b_c: 17782794.100389227
+    total_cost: 6.372649130606286
+    best_fixed_cost: 13.667670350665748
   - scenario: noise_x2
     seed: 71025
     m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 1.4291689983084903
-    best_fixed_cost: 1.4291689983084903
+    b_c: 31622776.60168379
+    total_cost: 3.461329267825587
+    best_fixed_cost: 10.553385821890508
   - scenario: noise_x2
     seed: 71026
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 2.9427776075043144
-    best_fixed_cost: 2.9428901091260133
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 36.84145479546652
+    best_fixed_cost: 132.24656176980056
   - scenario: noise_x2
     seed: 71027
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 2.8615364763297033
-    best_fixed_cost: 2.8615846807580922
+    m_c: 1.0
+    b_c: 31622776.60168379
+    total_cost: 8.052269532648015
+    best_fixed_cost: 28.078158219453282
   - scenario: noise_x2
     seed: 71028
-    m_c: 316.2277660168379
-    b_c: 1778279.410038923
-    total_cost: 1.7591371928110884
-    best_fixed_cost: 1.9448554448577982
+    m_c: 31.622776601683793
+    b_c: 562341.3251903491
+    total_cost: 2.392646810478209
+    best_fixed_cost: 3.280139529212914
   - scenario: noise_x2
     seed: 71029
     m_c: 31622.776601683792
     b_c: 31622776.60168379
-    total_cost: 0.2632478625175386
-    best_fixed_cost: 0.26442752691767324
+    total_cost: 0.2677008193335394
+    best_fixed_cost: 0.33023458200633804
   - scenario: noise_x2
     seed: 71030
-    m_c: 316.2277660168379
-    b_c: 5623413.251903491
-    total_cost: 0.7038226119739835
-    best_fixed_cost: 0.7240660078530518
+    m_c: 1.0
+    b_c: 3162277.6601683795
+    total_cost: 1.1569081457846524
+    best_fixed_cost: 1.1578688504363297
   - scenario: noise_x2
     seed: 71031
     m_c: 10000.0
     b_c: 5623413.251903491
-    total_cost: 0.4203807008174652
-    best_fixed_cost: 0.42632578290914624
+    total_cost: 0.45866144433740896
+    best_fixed_cost: 0.4797456985777734
   - scenario: disturbances
     seed: 71000
     m_c: 10000.0
     b_c: 10000000.0
-    total_cost: 7.131845522029611
-    best_fixed_cost: 7.299718596905962
+    total_cost: 13.364343956586499
+    best_fixed_cost: 20.38404181304286
   - scenario: disturbances
     seed: 71001
     m_c: 10000.0
     b_c: 100000000.0
-    total_cost: 3.6929959116013533
-    best_fixed_cost: 3.6930524301300514
+    total_cost: 12.301935183073429
+    best_fixed_cost: 71.46012212158277
   - scenario: disturbances
     seed: 71002
     m_c: 31.622776601683793
     b_c: 17782.794100389227
-    total_cost: 0.2419894757417466
-    best_fixed_cost: 0.3108958985018805
+    total_cost: 0.3125646379842276
+    best_fixed_cost: 0.4123579285846369
   - scenario: disturbances
     seed: 71003
     m_c: 10000.0
     b_c: 56234132.51903491
-    total_cost: 1.96545318726156
-    best_fixed_cost: 1.965541674140419
+    total_cost: 5.090172765665066
+    best_fixed_cost: 22.691475251833634
   - scenario: disturbances
     seed: 71004
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 5.889613877875676
-    best_fixed_cost: 5.889701660738255
+    m_c: 10000.0
+    b_c: 56234132.51903491
+    total_cost: 13.393491678998798
+    best_fixed_cost: 39.3682324939455
   - scenario: disturbances
     seed: 71005
     m_c: 1000.0
     b_c: 177827.94100389228
-    total_cost: 2.6192558093845832
-    best_fixed_cost: 3.7849658469504197
+    total_cost: 2.9860766902175646
+    best_fixed_cost: 3.9171671807135064
   - scenario: disturbances
     seed: 71006
-    m_c: 31.622776601683793
+    m_c: 1.0
     b_c: 562341.3251903491
-    total_cost: 2.1021702043213675
-    best_fixed_cost: 2.6799553525579434
+    total_cost: 2.330180509483545
+    best_fixed_cost: 2.6071901192220213
   - scenario: disturbances
     seed: 71007
     m_c: 1.0
     b_c: 31622.776601683792
-    total_cost: 5.3365510209440625
-    best_fixed_cost: 5.801810525250208
+    total_cost: 6.385962373316864
+    best_fixed_cost: 7.099189010527917
   - scenario: disturbances
     seed: 71008
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 1.2493428416413992
-    best_fixed_cost: 1.24935924164159
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 1.3084326240240733
+    best_fixed_cost: 1.3084326240240733
   - scenario: disturbances
     seed: 71009
     m_c: 10.0
     b_c: 100000.0
-    total_cost: 2.8908947983593354
-    best_fixed_cost: 4.94468118824547
+    total_cost: 3.457203603596525
+    best_fixed_cost: 5.442276234064112
   - scenario: disturbances
     seed: 71010
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 2.8631047040375575
-    best_fixed_cost: 2.8631116348081185
+    m_c: 1.0
+    b_c: 316227.7660168379
+    total_cost: 19.286434026218988
+    best_fixed_cost: 33.03247788358082
   - scenario: disturbances
     seed: 71011
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 4.150750824941232
-    best_fixed_cost: 4.1507769831606245
+    m_c: 1.0
+    b_c: 316227.7660168379
+    total_cost: 24.639930965015438
+    best_fixed_cost: 43.56488585367305
   - scenario: disturbances
     seed: 71012
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 4.2886169419138644
-    best_fixed_cost: 4.288680011407744
+    m_c: 3162.2776601683795
+    b_c: 31622776.60168379
+    total_cost: 9.691072572002202
+    best_fixed_cost: 23.71558588643505
   - scenario: disturbances
     seed: 71013
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 2.4674725788832914
-    best_fixed_cost: 2.4675124893268037
+    m_c: 316.22776601683796
+    b_c: 3162277.6601683795
+    total_cost: 11.784689611315613
+    best_fixed_cost: 13.772990289315103
   - scenario: disturbances
     seed: 71014
-    m_c: 31.622776601683793
+    m_c: 10.0
     b_c: 17782.794100389227
-    total_cost: 0.8181393981108178
-    best_fixed_cost: 1.965841311197215
+    total_cost: 1.0304627908924264
+    best_fixed_cost: 4.341013657053748
   - scenario: disturbances
     seed: 71015
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 3.3520077732394977
-    best_fixed_cost: 3.3521627828609066
+    m_c: 316.22776601683796
+    b_c: 562341.3251903491
+    total_cost: 34.14754328072318
+    best_fixed_cost: 43.85221631455285
   - scenario: disturbances
     seed: 71016
-    m_c: 100.0
+    m_c: 31.622776601683793
     b_c: 177827.94100389228
-    total_cost: 1.1469084574627872
-    best_fixed_cost: 1.9237926628604538
+    total_cost: 1.3301356982238364
+    best_fixed_cost: 1.9253264929275105
   - scenario: disturbances
     seed: 71017
-    m_c: 10000.0
-    b_c: 10000000.0
-    total_cost: 1.7566302291978726
-    best_fixed_cost: 1.7958530137406183
+    m_c: 1000.0
+    b_c: 5623413.251903491
+    total_cost: 2.7448824993536403
+    best_fixed_cost: 2.999368438762523
   - scenario: disturbances
     seed: 71018
     m_c: 3162.2776601683795
-    b_c: 10000000.0
-    total_cost: 11.297462846577345
-    best_fixed_cost: 11.543870533368144
+    b_c: 17782794.100389227
+    total_cost: 18.853108733875523
+    best_fixed_cost: 34.01568565714011
   - scenario: disturbances
     seed: 71019
     m_c: 1.0
     b_c: 17782.794100389227
-    total_cost: 0.44612285417514913
-    best_fixed_cost: 0.48242214374371906
+    total_cost: 0.5816605023739667
+    best_fixed_cost: 0.653465961311731
   - scenario: disturbances
     seed: 71020
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.9687496149206054
-    best_fixed_cost: 0.9687660149207962
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 1.0096628661476972
+    best_fixed_cost: 1.0096628661476972
   - scenario: disturbances
     seed: 71021
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 1.297985157319171
-    best_fixed_cost: 1.297985157319171
+    m_c: 3162.2776601683795
+    b_c: 17782794.100389227
+    total_cost: 2.9822250477469723
+    best_fixed_cost: 8.139155016118496
   - scenario: disturbances
     seed: 71022
-    m_c: 10000.0
-    b_c: 100000000.0
-    total_cost: 5.100734562976737
-    best_fixed_cost: 5.100880418637982
-  - scenario: disturbances
-    seed: 71023
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 2.4167516580090593
-    best_fixed_cost: 2.4167516580090593
-  - scenario: disturbances
-    seed: 71024
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 2.745193721841858
-    best_fixed_cost: 2.745198525069521
-  - scenario: disturbances
-    seed: 71025
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 1.7717175631603481
-    best_fixed_cost: 1.7717223875053572
-  - scenario: disturbances
-    seed: 71026
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 2.928318498491051
-    best_fixed_cost: 2.9283337768541937
-  - scenario: disturbances
-    seed: 71027
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 2.9597695694873343
-    best_fixed_cost: 2.959821435239346
-  - scenario: disturbances
-    seed: 71028
-    m_c: 316.2277660168379
-    b_c: 1778279.410038923
-    total_cost: 1.8233218723021904
-    best_fixed_cost: 2.001870210420905
-  - scenario: disturbances
-    seed: 71029
-    m_c: 1000.0
-    b_c: 562341.3251903491
-    total_cost: 1.2751613561020316
-    best_fixed_cost: 1.3584869445048646
-  - scenario: disturbances
-    seed: 71030
     m_c: 1000.0
     b_c: 5623413.251903491
-    total_cost: 0.8479260836022923
-    best_fixed_cost: 0.8773247283343899
+    total_cost: 53.43768081022063
+    best_fixed_cost: 65.57459161963935
+  - scenario: disturbances
+    seed: 71023
+    m_c: 3162.2776601683795
+    b_c: 31622776.60168379
+    total_cost: 6.703439246676481
+    best_fixed_cost: 22.22363088975119
+  - scenario: disturbances
+    seed: 71024
+    m_c: 31622.776601683792
+    b_c: 17782794.100389227
+    total_cost: 6.713195413040952
+    best_fixed_cost: 14.171381482642719
+  - scenario: disturbances
+    seed: 71025
+    m_c: 10000.0
+    b_c: 31622776.60168379
+    total_cost: 3.9734620814682504
+    best_fixed_cost: 11.13508903426545
+  - scenario: disturbances
+    seed: 71026
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 37.12780947799759
+    best_fixed_cost: 128.390625880115
+  - scenario: disturbances
+    seed: 71027
+    m_c: 3162.2776601683795
+    b_c: 31622776.60168379
+    total_cost: 8.181172546859024
+    best_fixed_cost: 28.479012778880456
+  - scenario: disturbances
+    seed: 71028
+    m_c: 100.0
+    b_c: 562341.3251903491
+    total_cost: 2.445075205670457
+    best_fixed_cost: 3.024971326301049
+  - scenario: disturbances
+    seed: 71029
+    m_c: 3162.2776601683795
+    b_c: 1000000.0
+    total_cost: 1.9987449956852428
+    best_fixed_cost: 2.0190202297208923
+  - scenario: disturbances
+    seed: 71030
+    m_c: 1.0
+    b_c: 1778279.410038923
+    total_cost: 1.3485390826354746
+    best_fixed_cost: 1.348540847440551
   - scenario: disturbances
     seed: 71031
-    m_c: 316.2277660168379
+    m_c: 316.22776601683796
     b_c: 316227.7660168379
-    total_cost: 1.641416053487073
-    best_fixed_cost: 2.343685050611124
-  open: false
+    total_cost: 1.7737961948086987
+    best_fixed_cost: 2.0986663704674946
+  open: true
 - preference: 0.25
-  oracle_const: 3.1483545293634223
-  best_fixed: 3.3140643660470084
-  ratio: 0.9499980029412514
+  oracle_const: 9.54793484225713
+  best_fixed: 27.668963790014875
+  ratio: 0.3450774273557281
   episodes:
   - scenario: load_ramps
     seed: 71000
     m_c: 3162.2776601683795
     b_c: 5623413.251903491
-    total_cost: 0.5961568832879448
-    best_fixed_cost: 0.6250167658946196
+    total_cost: 0.6379060915540247
+    best_fixed_cost: 1.0709856993886757
   - scenario: load_ramps
     seed: 71001
     m_c: 3162.2776601683795
     b_c: 5623413.251903491
-    total_cost: 0.1452451361813565
-    best_fixed_cost: 0.14559341878659796
+    total_cost: 0.1468805042052156
+    best_fixed_cost: 0.15022756966966952
   - scenario: load_ramps
     seed: 71002
-    m_c: 316.2277660168379
-    b_c: 17782794.100389227
-    total_cost: 2.8839325448021778
-    best_fixed_cost: 2.906439684732235
+    m_c: 1000.0
+    b_c: 10000000.0
+    total_cost: 4.636760918858077
+    best_fixed_cost: 10.50252768144544
   - scenario: load_ramps
     seed: 71003
-    m_c: 100.0
-    b_c: 1000000.0
-    total_cost: 0.19779573800602104
-    best_fixed_cost: 0.2532392543999824
+    m_c: 31.622776601683793
+    b_c: 562341.3251903491
+    total_cost: 0.2029942808651594
+    best_fixed_cost: 0.2040568571125444
   - scenario: load_ramps
     seed: 71004
-    m_c: 316.2277660168379
-    b_c: 5623413.251903491
-    total_cost: 5.506288837062698
-    best_fixed_cost: 5.731416670445957
+    m_c: 1000.0
+    b_c: 3162277.6601683795
+    total_cost: 11.9907096191289
+    best_fixed_cost: 14.507359461739625
   - scenario: load_ramps
     seed: 71005
-    m_c: 10000.0
-    b_c: 17782794.100389227
-    total_cost: 2.2052419414650264
-    best_fixed_cost: 2.2213500471685563
+    m_c: 316.22776601683796
+    b_c: 562341.3251903491
+    total_cost: 4.841767860183428
+    best_fixed_cost: 5.443504914985248
   - scenario: load_ramps
     seed: 71006
     m_c: 3162.2776601683795
     b_c: 10000000.0
-    total_cost: 0.027675798329456536
-    best_fixed_cost: 0.027726414834526057
+    total_cost: 0.027723348560142632
+    best_fixed_cost: 0.027865470784121806
   - scenario: load_ramps
     seed: 71007
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 6.175689551000388
-    best_fixed_cost: 6.180734937794245
+    m_c: 316.22776601683796
+    b_c: 1778279.410038923
+    total_cost: 25.858673878362822
+    best_fixed_cost: 26.499053853461703
   - scenario: load_ramps
     seed: 71008
-    m_c: 316.2277660168379
+    m_c: 316.22776601683796
     b_c: 316227.7660168379
-    total_cost: 0.46239287041833405
-    best_fixed_cost: 0.7137274355182877
+    total_cost: 0.47560627228335506
+    best_fixed_cost: 0.551701806123522
   - scenario: load_ramps
     seed: 71009
-    m_c: 316.2277660168379
+    m_c: 1.0
     b_c: 100000000.0
-    total_cost: 8.12779362511092
-    best_fixed_cost: 8.377755514243146
+    total_cost: 30.69886723073526
+    best_fixed_cost: 578.929384511209
   - scenario: load_ramps
     seed: 71010
-    m_c: 316.2277660168379
-    b_c: 17782794.100389227
-    total_cost: 6.009844724079762
-    best_fixed_cost: 6.03187058347358
+    m_c: 1.0
+    b_c: 3162277.6601683795
+    total_cost: 15.500343498949174
+    best_fixed_cost: 21.580378031546086
   - scenario: load_ramps
     seed: 71011
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 5.256530198818876
-    best_fixed_cost: 5.2795261193298195
+    m_c: 100.0
+    b_c: 100000.0
+    total_cost: 23.902286823815178
+    best_fixed_cost: 72.68832247421977
   - scenario: load_ramps
     seed: 71012
-    m_c: 100000.0
-    b_c: 56234132.51903491
-    total_cost: 4.736692803527006
-    best_fixed_cost: 4.736764908114747
+    m_c: 316.22776601683796
+    b_c: 177827.94100389228
+    total_cost: 17.6395158370023
+    best_fixed_cost: 39.1609411245101
   - scenario: load_ramps
     seed: 71013
-    m_c: 31622.776601683792
-    b_c: 56234132.51903491
-    total_cost: 6.705260200583412
-    best_fixed_cost: 6.705263532409305
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 17.245279695133082
+    best_fixed_cost: 19.361190697653193
   - scenario: load_ramps
     seed: 71014
-    m_c: 100000.0
-    b_c: 56234132.51903491
-    total_cost: 5.085714036294811
-    best_fixed_cost: 5.086263701588235
+    m_c: 100.0
+    b_c: 1778279.410038923
+    total_cost: 18.588668217155973
+    best_fixed_cost: 21.808197666569356
   - scenario: load_ramps
     seed: 71015
-    m_c: 10000.0
-    b_c: 56234132.51903491
-    total_cost: 4.977986270470384
-    best_fixed_cost: 4.978011195082619
+    m_c: 1000.0
+    b_c: 562341.3251903491
+    total_cost: 17.798669905830955
+    best_fixed_cost: 20.059575184484597
   - scenario: load_ramps
     seed: 71016
-    m_c: 10000.0
-    b_c: 3162277.660168379
-    total_cost: 1.4529220801903135
-    best_fixed_cost: 1.5788401183298553
+    m_c: 1000.0
+    b_c: 1778279.410038923
+    total_cost: 1.915070442628008
+    best_fixed_cost: 2.015414793286379
   - scenario: load_ramps
     seed: 71017
-    m_c: 10000.0
-    b_c: 3162277.660168379
-    total_cost: 2.3304560921284603
-    best_fixed_cost: 2.4396954993045323
+    m_c: 3162.2776601683795
+    b_c: 1000000.0
+    total_cost: 3.4423105700130554
+    best_fixed_cost: 3.4461880906452578
   - scenario: load_ramps
     seed: 71018
-    m_c: 3162.2776601683795
-    b_c: 5623413.251903491
-    total_cost: 3.5963209372708884
-    best_fixed_cost: 3.703415143006577
+    m_c: 1.0
+    b_c: 1000000.0
+    total_cost: 6.887439473340967
+    best_fixed_cost: 6.887439473340967
   - scenario: load_ramps
     seed: 71019
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 5.276190570179586
-    best_fixed_cost: 5.279383835700399
+    m_c: 3162.2776601683795
+    b_c: 10000000.0
+    total_cost: 16.214411674087557
+    best_fixed_cost: 36.614368629901605
   - scenario: load_ramps
     seed: 71020
     m_c: 1000.0
     b_c: 562341.3251903491
-    total_cost: 0.6412342572513592
-    best_fixed_cost: 0.8510252793569599
+    total_cost: 0.6841940495587422
+    best_fixed_cost: 0.7270295589591822
   - scenario: load_ramps
     seed: 71021
     m_c: 31.622776601683793
     b_c: 316227.7660168379
-    total_cost: 2.416240833613177
-    best_fixed_cost: 3.3743031434438526
+    total_cost: 2.8807329892056317
+    best_fixed_cost: 4.307876071675409
   - scenario: load_ramps
     seed: 71022
-    m_c: 1000.0
-    b_c: 3162277.660168379
-    total_cost: 0.13078854679387814
-    best_fixed_cost: 0.13492057485826153
+    m_c: 1.0
+    b_c: 1778279.410038923
+    total_cost: 0.14213180920335883
+    best_fixed_cost: 0.14557364700419023
   - scenario: load_ramps
     seed: 71023
-    m_c: 31622.776601683792
-    b_c: 31622776.60168379
-    total_cost: 6.919581587845507
-    best_fixed_cost: 6.926625073382836
+    m_c: 3162.2776601683795
+    b_c: 5623413.251903491
+    total_cost: 19.095709838394324
+    best_fixed_cost: 27.923032242102565
   - scenario: load_ramps
     seed: 71024
-    m_c: 316.2277660168379
+    m_c: 316.22776601683796
     b_c: 177827.94100389228
-    total_cost: 1.9470444236183364
-    best_fixed_cost: 3.4679134172593837
+    total_cost: 2.136521036138076
+    best_fixed_cost: 3.6991134091848914
   - scenario: load_ramps
     seed: 71025
-    m_c: 3162.2776601683795
-    b_c: 17782794.100389227
-    total_cost: 3.5948114150001738
-    best_fixed_cost: 3.6104022785060614
+    m_c: 100.0
+    b_c: 316227.7660168379
+    total_cost: 8.103613901183271
+    best_fixed_cost: 11.763157245877363
   - scenario: load_ramps
     seed: 71026
-    m_c: 316.2277660168379
-    b_c: 56234132.51903491
-    total_cost: 5.444940144581776
-    best_fixed_cost: 5.444940144581776
+    m_c: 1000.0
+    b_c: 10000000.0
+    total_cost: 15.032331619019999
+    best_fixed_cost: 35.29028216648893
   - scenario: load_ramps
     seed: 71027
-    m_c: 100000.0
-    b_c: 31622776.60168379
-    total_cost: 3.366087899336667
-    best_fixed_cost: 3.369212299224659
+    m_c: 3162.2776601683795
+    b_c: 10000000.0
+    total_cost: 6.207280329829152
+    best_fixed_cost: 11.520138824570878
   - scenario: load_ramps
     seed: 71028
-    m_c: 3162.2776601683795
-    b_c: 17782794.100389227
-    total_cost: 7.678654306417834
-    best_fixed_cost: 7.7075758759689466
+    m_c: 316.22776601683796
+    b_c: 562341.3251903491
+    total_cost: 19.760285183077162
+    best_fixed_cost: 20.663981592243506
   - scenario: load_ramps
     seed: 71029
-    m_c: 316.2277660168379
+    m_c: 316.22776601683796
     b_c: 1778279.410038923
-    total_cost: 0.6861558156132739
-    best_fixed_cost: 0.7603572602996669
+    total_cost: 0.7240586556521911
+    best_fixed_cost: 0.7828633744130231
   - scenario: load_ramps
     seed: 71030
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 8.681413946989291
-    best_fixed_cost: 8.740709792641582
+    m_c: 100.0
+    b_c: 100000.0
+    total_cost: 79.87039018059862
+    best_fixed_cost: 214.10557519462705
   - scenario: load_ramps
     seed: 71031
-    m_c: 10000.0
-    b_c: 56234132.51903491
-    total_cost: 7.529162657453259
-    best_fixed_cost: 7.529184052685856
+    m_c: 316.22776601683796
+    b_c: 1778279.410038923
+    total_cost: 26.517133268005146
+    best_fixed_cost: 34.19118681644809
   - scenario: chirps
     seed: 71000
-    m_c: 31622.776601683792
-    b_c: 5623413.251903491
-    total_cost: 1.1790592553564587
-    best_fixed_cost: 1.233639843099989
+    m_c: 3162.2776601683795
+    b_c: 3162277.6601683795
+    total_cost: 1.5613723505182766
+    best_fixed_cost: 2.2366273348591603
   - scenario: chirps
     seed: 71001
-    m_c: 316.2277660168379
-    b_c: 56234132.51903491
-    total_cost: 0.17163554903984624
-    best_fixed_cost: 0.17163554903984624
+    m_c: 100000.0
+    b_c: 31622776.60168379
+    total_cost: 0.18894421068584136
+    best_fixed_cost: 0.28901214565707106
   - scenario: chirps
     seed: 71002
-    m_c: 316.2277660168379
-    b_c: 3162277.660168379
-    total_cost: 3.2876285672421894
-    best_fixed_cost: 3.444518964680851
+    m_c: 1.0
+    b_c: 1000000.0
+    total_cost: 5.085380710365048
+    best_fixed_cost: 5.085380710365048
   - scenario: chirps
     seed: 71003
-    m_c: 100000.0
-    b_c: 17782794.100389227
-    total_cost: 6.036536129633764
-    best_fixed_cost: 6.07344234651622
+    m_c: 31.622776601683793
+    b_c: 177827.94100389228
+    total_cost: 19.763820477136623
+    best_fixed_cost: 31.73948926900956
   - scenario: chirps
     seed: 71004
-    m_c: 10000.0
-    b_c: 31622776.60168379
-    total_cost: 3.2179909445035135
-    best_fixed_cost: 3.2184509060372313
+    m_c: 316.22776601683796
+    b_c: 1000000.0
+    total_cost: 9.05129985767465
+    best_fixed_cost: 9.051721187075332
   - scenario: chirps
     seed: 71005
     m_c: 31622.776601683792
     b_c: 100000000.0
-    total_cost: 0.2317702872720468
-    best_fixed_cost: 0.23297899318118437
+    total_cost: 0.2351123596701864
+    best_fixed_cost: 0.5651444867062334
   - scenario: chirps
     seed: 71006
-    m_c: 31.622776601683793
-    b_c: 1000000.0
-    total_cost: 0.4489109116098769
-    best_fixed_cost: 0.6267518545481296
+    m_c: 316.22776601683796
+    b_c: 562341.3251903491
+    total_cost: 0.4767667970067032
+    best_fixed_cost: 0.49827674408730577
   - scenario: chirps
     seed: 71007
-    m_c: 316.2277660168379
-    b_c: 1778279.410038923
-    total_cost: 2.3442740212924695
-    best_fixed_cost: 2.5205745848418264
+    m_c: 1.0
+    b_c: 1000000.0
+    total_cost: 3.2441473110496144
+    best_fixed_cost: 3.2441473110496144
   - scenario: chirps
     seed: 71008
-    m_c: 100000.0
-    b_c: 17782794.100389227
-    total_cost: 7.324255278885052
-    best_fixed_cost: 7.392083387662521
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 16.20376652622983
+    best_fixed_cost: 29.723670810797707
   - scenario: chirps
     seed: 71009
     m_c: 10000.0
     b_c: 5623413.251903491
-    total_cost: 1.9580958159334656
-    best_fixed_cost: 1.9865332843582104
+    total_cost: 2.546023574480264
+    best_fixed_cost: 3.4360700080113467
   - scenario: chirps
     seed: 71010
     m_c: 1000.0
     b_c: 562341.3251903491
-    total_cost: 1.3574152983258567
-    best_fixed_cost: 1.741588616486923
+    total_cost: 1.4755834133215693
+    best_fixed_cost: 1.5731773568313516
   - scenario: chirps
     seed: 71011
-    m_c: 31622.776601683792
-    b_c: 56234132.51903491
-    total_cost: 6.062442911060499
-    best_fixed_cost: 6.0625872613743725
+    m_c: 1.0
+    b_c: 5623413.251903491
+    total_cost: 18.174575275468047
+    best_fixed_cost: 34.76368993187584
   - scenario: chirps
     seed: 71012
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 2.024163001328503
-    best_fixed_cost: 2.0272301659753658
-  - scenario: chirps
-    seed: 71013
-    m_c: 316.2277660168379
+    m_c: 316.22776601683796
     b_c: 177827.94100389228
-    total_cost: 0.3583358600644206
-    best_fixed_cost: 0.5740084464843668
+    total_cost: 9.00442186155108
+    best_fixed_cost: 20.426114745228837
   - scenario: chirps
-    seed: 71014
-    m_c: 31622.776601683792
-    b_c: 56234132.51903491
-    total_cost: 10.378284680488266
-    best_fixed_cost: 10.378386198645964
-  - scenario: chirps
-    seed: 71015
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 6.690435647627308
-    best_fixed_cost: 6.728222023106377
-  - scenario: chirps
-    seed: 71016
-    m_c: 3162.2776601683795
-    b_c: 3162277.660168379
-    total_cost: 2.7341931846463177
-    best_fixed_cost: 3.0526964137204975
-  - scenario: chirps
-    seed: 71017
-    m_c: 316.2277660168379
-    b_c: 5623413.251903491
-    total_cost: 3.7466091621364526
-    best_fixed_cost: 3.8510781985949447
-  - scenario: chirps
-    seed: 71018
-    m_c: 10000.0
-    b_c: 56234132.51903491
-    total_cost: 2.5340570469033064
-    best_fixed_cost: 2.5340810675140015
-  - scenario: chirps
-    seed: 71019
-    m_c: 3162.2776601683795
-    b_c: 10000000.0
-    total_cost: 5.938536523001178
-    best_fixed_cost: 6.098767080630817
-  - scenario: chirps
-    seed: 71020
-    m_c: 1000.0
-    b_c: 5623413.251903491
-    total_cost: 1.521202383351144
-    best_fixed_cost: 1.6243552292494097
-  - scenario: chirps
-    seed: 71021
-    m_c: 100.0
-    b_c: 562341.3251903491
-    total_cost: 4.047151802326166
-    best_fixed_cost: 4.981549454775005
-  - scenario: chirps
-    seed: 71022
-    m_c: 316.2277660168379
-    b_c: 316227.7660168379
-    total_cost: 0.01678388196767162
-    best_fixed_cost: 0.017174673085491542
-  - scenario: chirps
-    seed: 71023
-    m_c: 10000.0
-    b_c: 5623413.251903491
-    total_cost: 1.094444116751964
-    best_fixed_cost: 1.1131449179195672
-  - scenario: chirps
-    seed: 71024
-    m_c: 1000.0
-    b_c: 1778279.410038923
-    total_cost: 1.619954898648252
-    best_fixed_cost: 1.8139415333998825
-  - scenario: chirps
-    seed: 71025
-    m_c: 3162.2776601683795
-    b_c: 17782794.100389227
-    total_cost: 4.330397343217252
-    best_fixed_cost: 4.360118188142648
-  - scenario: chirps
-    seed: 71026
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 7.395449602341162
-    best_fixed_cost: 7.440268475201182
-  - scenario: chirps
-    seed: 71027
-    m_c: 3162.2776601683795
-    b_c: 5623413.251903491
-    total_cost: 5.453939679688952
-    best_fixed_cost: 5.546656144272462
-  - scenario: chirps
-    seed: 71028
-    m_c: 10000.0
-    b_c: 10000000.0
-    total_cost: 0.11615075469658749
-    best_fixed_cost: 0.11703180710644885
-  - scenario: chirps
-    seed: 71029
-    m_c: 316.2277660168379
-    b_c: 1778279.410038923
-    total_cost: 0.80658861427589
-    best_fixed_cost: 0.8398469437148189
-  - scenario: chirps
-    seed: 71030
-    m_c: 31622.776601683792
-    b_c: 56234132.51903491
-    total_cost: 6.374227739420445
-    best_fixed_cost: 6.374275696652586
-  - scenario: chirps
-    seed: 71031
-    m_c: 316.2277660168379
-    b_c: 56234132.51903491
-    total_cost: 4.585679437762961
-    best_fixed_cost: 4.585679437762961
-  - scenario: step_sequences
-    seed: 71000
-    m_c: 316.2277660168379
-    b_c: 31622776.60168379
-    total_cost: 5.848062471911354
-    best_fixed_cost: 5.851563112187726
-  - scenario: step_sequences
-    seed: 71001
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 4.537409591975137
-    best_fixed_cost: 4.544645287149184
-  - scenario: step_sequences
-    seed: 71002
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 6.197312093615535
-    best_fixed_cost: 6.454997018545581
-  - scenario: step_sequences
-    seed: 71003
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 7.113030384831746
-    best_fixed_cost: 7.12683251116639
-  - scenario: step_sequences
-    seed: 71004
-    m_c: 31622.776601683792
-    b_c: 31622776.60168379
-    total_cost: 3.887591564835478
-    best_fixed_cost: 3.8961579369771546
-  - scenario: step_sequences
-    seed: 71005
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 4.3202818530373115
-    best_fixed_cost: 4.321286938242651
-  - scenario: step_sequences
-    seed: 71006
-    m_c: 316.2277660168379
-    b_c: 17782794.100389227
-    total_cost: 4.473427629354242
-    best_fixed_cost: 4.492787498468244
-  - scenario: step_sequences
-    seed: 71007
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 3.9964814720883393
-    best_fixed_cost: 3.999875624467867
-  - scenario: step_sequences
-    seed: 71008
-    m_c: 100000.0
-    b_c: 56234132.51903491
-    total_cost: 6.798457866897209
-    best_fixed_cost: 6.798570772183915
-  - scenario: step_sequences
-    seed: 71009
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 8.6446548445203
-    best_fixed_cost: 8.665476254330391
-  - scenario: step_sequences
-    seed: 71010
-    m_c: 100000.0
-    b_c: 31622776.60168379
-    total_cost: 3.1493924757095018
-    best_fixed_cost: 3.154965996303063
-  - scenario: step_sequences
-    seed: 71011
-    m_c: 31622.776601683792
-    b_c: 56234132.51903491
-    total_cost: 7.567530732813716
-    best_fixed_cost: 7.567576084892506
-  - scenario: step_sequences
-    seed: 71012
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 7.603502908322498
-    best_fixed_cost: 7.604782229893675
-  - scenario: step_sequences
     seed: 71013
-    m_c: 3162.2776601683795
-    b_c: 10000000.0
-    total_cost: 3.649525615702275
-    best_fixed_cost: 3.682456742835496
-  - scenario: step_sequences
+    m_c: 316.22776601683796
+    b_c: 177827.94100389228
+    total_cost: 0.3674826551595143
+    best_fixed_cost: 0.478541681646107
+  - scenario: chirps
     seed: 71014
-    m_c: 3162.2776601683795
-    b_c: 5623413.251903491
-    total_cost: 6.3183484422373315
-    best_fixed_cost: 6.391488047547798
-  - scenario: step_sequences
-    seed: 71015
-    m_c: 1000.0
-    b_c: 3162277.660168379
-    total_cost: 3.2558250721935478
-    best_fixed_cost: 3.50762956341296
-  - scenario: step_sequences
-    seed: 71016
-    m_c: 3162.2776601683795
-    b_c: 5623413.251903491
-    total_cost: 3.4072073713863307
-    best_fixed_cost: 3.509866103100597
-  - scenario: step_sequences
-    seed: 71017
-    m_c: 3162.2776601683795
-    b_c: 10000000.0
-    total_cost: 3.04468898665724
-    best_fixed_cost: 3.10073916745615
-  - scenario: step_sequences
-    seed: 71018
-    m_c: 316.2277660168379
-    b_c: 17782794.100389227
-    total_cost: 7.949159923912306
-    best_fixed_cost: 7.993020373951117
-  - scenario: step_sequences
-    seed: 71019
-    m_c: 31622.776601683792
-    b_c: 10000000.0
-    total_cost: 2.909817166232339
-    best_fixed_cost: 2.9482809036245277
-  - scenario: step_sequences
-    seed: 71020
-    m_c: 10000.0
-    b_c: 10000000.0
-    total_cost: 2.4595624135781535
-    best_fixed_cost: 2.492346145873018
-  - scenario: step_sequences
-    seed: 71021
-    m_c: 3162.2776601683795
-    b_c: 5623413.251903491
-    total_cost: 1.8056295984107968
-    best_fixed_cost: 1.8371571489102698
-  - scenario: step_sequences
-    seed: 71022
-    m_c: 100000.0
-    b_c: 31622776.60168379
-    total_cost: 6.6971117371545965
-    best_fixed_cost: 6.697508835491021
-  - scenario: step_sequences
-    seed: 71023
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 6.342580917596659
-    best_fixed_cost: 6.349244643075461
-  - scenario: step_sequences
-    seed: 71024
-    m_c: 10000.0
-    b_c: 31622776.60168379
-    total_cost: 6.267951342427485
-    best_fixed_cost: 6.280299550226263
-  - scenario: step_sequences
-    seed: 71025
-    m_c: 3162.2776601683795
-    b_c: 3162277.660168379
-    total_cost: 3.5162897030697406
-    best_fixed_cost: 3.785791174662992
-  - scenario: step_sequences
-    seed: 71026
-    m_c: 10000.0
-    b_c: 31622776.60168379
-    total_cost: 7.03321377289489
-    best_fixed_cost: 7.076707847928592
-  - scenario: step_sequences
-    seed: 71027
-    m_c: 316.2277660168379
-    b_c: 10000000.0
-    total_cost: 3.805979444972536
-    best_fixed_cost: 3.844474634786515
-  - scenario: step_sequences
-    seed: 71028
-    m_c: 100000.0
-    b_c: 17782794.100389227
-    total_cost: 4.618719561153399
-    best_fixed_cost: 4.639497032023354
-  - scenario: step_sequences
-    seed: 71029
-    m_c: 10000.0
-    b_c: 100000000.0
-    total_cost: 8.718598440340816
-    best_fixed_cost: 9.183600581994382
-  - scenario: step_sequences
-    seed: 71030
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 7.284864162701425
-    best_fixed_cost: 7.453644454209003
-  - scenario: step_sequences
-    seed: 71031
-    m_c: 31622.776601683792
-    b_c: 31622776.60168379
-    total_cost: 6.629964488248654
-    best_fixed_cost: 6.634022057887674
-  - scenario: velocity_shapes
-    seed: 71000
-    m_c: 3162.2776601683795
-    b_c: 17782794.100389227
-    total_cost: 3.8278510699891313
-    best_fixed_cost: 3.8425479686320227
-  - scenario: velocity_shapes
-    seed: 71001
-    m_c: 316.2277660168379
-    b_c: 10000000.0
-    total_cost: 6.3845695625585455
-    best_fixed_cost: 6.412395089271284
-  - scenario: velocity_shapes
-    seed: 71002
-    m_c: 31622.776601683792
-    b_c: 56234132.51903491
-    total_cost: 0.034978792471376495
-    best_fixed_cost: 0.03500774193978694
-  - scenario: velocity_shapes
-    seed: 71003
-    m_c: 316.2277660168379
-    b_c: 56234132.51903491
-    total_cost: 3.272130613639338
-    best_fixed_cost: 3.272130613639338
-  - scenario: velocity_shapes
-    seed: 71004
-    m_c: 3162.2776601683795
-    b_c: 10000000.0
-    total_cost: 0.8381844966222596
-    best_fixed_cost: 0.8474892009148867
-  - scenario: velocity_shapes
-    seed: 71005
-    m_c: 316.2277660168379
-    b_c: 10000000.0
-    total_cost: 0.6925765107950991
-    best_fixed_cost: 0.6940693049149024
-  - scenario: velocity_shapes
-    seed: 71006
-    m_c: 100.0
+    m_c: 316.22776601683796
     b_c: 1000000.0
-    total_cost: 0.8395363083535433
-    best_fixed_cost: 0.9768560696445654
-  - scenario: velocity_shapes
-    seed: 71007
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 6.723384846052411
-    best_fixed_cost: 6.778021659075282
-  - scenario: velocity_shapes
-    seed: 71008
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.037980956182653125
-    best_fixed_cost: 0.03798655803474781
-  - scenario: velocity_shapes
-    seed: 71009
-    m_c: 31622.776601683792
-    b_c: 56234132.51903491
-    total_cost: 0.09582803095268777
-    best_fixed_cost: 0.09590281413801764
-  - scenario: velocity_shapes
-    seed: 71010
-    m_c: 3162.2776601683795
-    b_c: 10000000.0
-    total_cost: 1.4727098345489003
-    best_fixed_cost: 1.4981393039932194
-  - scenario: velocity_shapes
-    seed: 71011
-    m_c: 100000.0
-    b_c: 31622776.60168379
-    total_cost: 3.913427372139185
-    best_fixed_cost: 3.914477816708109
-  - scenario: velocity_shapes
-    seed: 71012
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 7.145005665476675
-    best_fixed_cost: 7.270553733291503
-  - scenario: velocity_shapes
-    seed: 71013
-    m_c: 31622.776601683792
-    b_c: 56234132.51903491
-    total_cost: 7.339824140879797
-    best_fixed_cost: 7.339838240630318
-  - scenario: velocity_shapes
-    seed: 71014
-    m_c: 316.2277660168379
-    b_c: 56234132.51903491
-    total_cost: 0.21794573916318907
-    best_fixed_cost: 0.21794573916318907
-  - scenario: velocity_shapes
+    total_cost: 23.14725497935898
+    best_fixed_cost: 23.147307542203045
+  - scenario: chirps
     seed: 71015
-    m_c: 31.622776601683793
-    b_c: 316227.7660168379
-    total_cost: 5.150669896369461
-    best_fixed_cost: 6.457676497511261
-  - scenario: velocity_shapes
+    m_c: 1.0
+    b_c: 10000000.0
+    total_cost: 30.58159830293338
+    best_fixed_cost: 168.41396724920057
+  - scenario: chirps
     seed: 71016
-    m_c: 316.2277660168379
-    b_c: 316227.7660168379
-    total_cost: 0.9164472127792127
-    best_fixed_cost: 1.8781760390469244
-  - scenario: velocity_shapes
+    m_c: 3162.2776601683795
+    b_c: 1778279.410038923
+    total_cost: 3.4808683344821545
+    best_fixed_cost: 3.51295644930431
+  - scenario: chirps
     seed: 71017
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.0266370524518374
-    best_fixed_cost: 0.026642654303932083
-  - scenario: velocity_shapes
-    seed: 71018
-    m_c: 1000.0
-    b_c: 5623413.251903491
-    total_cost: 4.09093132608988
-    best_fixed_cost: 4.249305353029139
-  - scenario: velocity_shapes
-    seed: 71019
-    m_c: 100000.0
-    b_c: 10000000.0
-    total_cost: 0.022292426693721116
-    best_fixed_cost: 0.022324501842489346
-  - scenario: velocity_shapes
-    seed: 71020
-    m_c: 10000.0
-    b_c: 100000000.0
-    total_cost: 5.895961941686854
-    best_fixed_cost: 5.900218998100689
-  - scenario: velocity_shapes
-    seed: 71021
-    m_c: 10000.0
-    b_c: 31622776.60168379
-    total_cost: 2.822578161873834
-    best_fixed_cost: 2.8321488541495197
-  - scenario: velocity_shapes
-    seed: 71022
-    m_c: 316.2277660168379
-    b_c: 10000000.0
-    total_cost: 0.5312935033177772
-    best_fixed_cost: 0.5937304587562655
-  - scenario: velocity_shapes
-    seed: 71023
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.029727197274301367
-    best_fixed_cost: 0.02973279912639605
-  - scenario: velocity_shapes
-    seed: 71024
-    m_c: 10000.0
-    b_c: 17782794.100389227
-    total_cost: 7.177465129498758
-    best_fixed_cost: 7.200331476613071
-  - scenario: velocity_shapes
-    seed: 71025
     m_c: 100.0
     b_c: 1778279.410038923
-    total_cost: 3.7722921132423717
-    best_fixed_cost: 3.9298322094383904
-  - scenario: velocity_shapes
-    seed: 71026
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 6.7279083399631
-    best_fixed_cost: 6.747078765217236
-  - scenario: velocity_shapes
-    seed: 71027
-    m_c: 31622.776601683792
-    b_c: 56234132.51903491
-    total_cost: 7.09834405596348
-    best_fixed_cost: 7.098363434191615
-  - scenario: velocity_shapes
-    seed: 71028
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 0.1068815396732052
-    best_fixed_cost: 0.1073453250829877
-  - scenario: velocity_shapes
-    seed: 71029
-    m_c: 3162.2776601683795
-    b_c: 17782794.100389227
-    total_cost: 0.11620344178370433
-    best_fixed_cost: 0.11743376992008679
-  - scenario: velocity_shapes
-    seed: 71030
-    m_c: 10000.0
-    b_c: 10000000.0
-    total_cost: 0.1875255739713057
-    best_fixed_cost: 0.18774581505744398
-  - scenario: velocity_shapes
-    seed: 71031
-    m_c: 1000.0
-    b_c: 1778279.410038923
-    total_cost: 0.17705434587479854
-    best_fixed_cost: 0.19047212209130865
-  - scenario: fast
-    seed: 71000
-    m_c: 31622.776601683792
-    b_c: 17782794.100389227
-    total_cost: 3.768701834363856
-    best_fixed_cost: 3.7956618443018586
-  - scenario: fast
-    seed: 71001
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 5.748937723749466
-    best_fixed_cost: 5.751645038358084
-  - scenario: fast
-    seed: 71002
-    m_c: 31.622776601683793
-    b_c: 177827.94100389228
-    total_cost: 4.041368442321312
-    best_fixed_cost: 5.01354813744046
-  - scenario: fast
-    seed: 71003
-    m_c: 31.622776601683793
-    b_c: 316227.7660168379
-    total_cost: 1.2058878679965208
-    best_fixed_cost: 2.1696590794131856
-  - scenario: fast
-    seed: 71004
+    total_cost: 5.914050064773639
+    best_fixed_cost: 6.867178785390593
+  - scenario: chirps
+    seed: 71018
     m_c: 10.0
-    b_c: 1000.0
-    total_cost: 5.385515017639164
-    best_fixed_cost: 5.82644658755205
-  - scenario: fast
-    seed: 71005
-    m_c: 316.2277660168379
-    b_c: 17782794.100389227
-    total_cost: 3.3402068410189165
-    best_fixed_cost: 3.346611611400805
-  - scenario: fast
-    seed: 71006
-    m_c: 316.2277660168379
-    b_c: 1000000.0
-    total_cost: 0.016635350282677524
-    best_fixed_cost: 0.0168906151560931
-  - scenario: fast
-    seed: 71007
-    m_c: 316.2277660168379
-    b_c: 562341.3251903491
-    total_cost: 0.1305966635127436
-    best_fixed_cost: 0.3040384283221734
-  - scenario: fast
-    seed: 71008
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.007985212688705109
-    best_fixed_cost: 0.007995716161382645
-  - scenario: fast
-    seed: 71009
-    m_c: 100000.0
-    b_c: 10000000.0
-    total_cost: 0.011605540660029782
-    best_fixed_cost: 0.011659852804122316
-  - scenario: fast
-    seed: 71010
-    m_c: 316.2277660168379
-    b_c: 17782794.100389227
-    total_cost: 6.1246950414069055
-    best_fixed_cost: 6.129432631180868
-  - scenario: fast
-    seed: 71011
-    m_c: 316.2277660168379
-    b_c: 17782794.100389227
-    total_cost: 5.121487647867309
-    best_fixed_cost: 5.1345654537285395
-  - scenario: fast
-    seed: 71012
-    m_c: 3162.2776601683795
-    b_c: 10000000.0
-    total_cost: 5.262708932174488
-    best_fixed_cost: 5.319599767086345
-  - scenario: fast
-    seed: 71013
-    m_c: 100.0
     b_c: 177827.94100389228
-    total_cost: 1.1148868077139782
-    best_fixed_cost: 2.5466799758124474
-  - scenario: fast
-    seed: 71014
-    m_c: 31.622776601683793
-    b_c: 316227.7660168379
-    total_cost: 0.1744427021959751
-    best_fixed_cost: 0.2759533515040843
-  - scenario: fast
-    seed: 71015
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 7.434922140355677
-    best_fixed_cost: 7.4383783226833815
-  - scenario: fast
-    seed: 71016
-    m_c: 100.0
-    b_c: 316227.7660168379
-    total_cost: 0.343720691774279
-    best_fixed_cost: 0.5041348873838476
-  - scenario: fast
-    seed: 71017
-    m_c: 316.2277660168379
-    b_c: 1000000.0
-    total_cost: 1.0823684683417227
-    best_fixed_cost: 1.456757573915203
-  - scenario: fast
-    seed: 71018
-    m_c: 316.2277660168379
-    b_c: 562341.3251903491
-    total_cost: 0.012767651005770217
-    best_fixed_cost: 0.013336830885226832
-  - scenario: fast
+    total_cost: 7.892736571463654
+    best_fixed_cost: 12.689437809012379
+  - scenario: chirps
     seed: 71019
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.007189435979663962
-    best_fixed_cost: 0.007199939452341497
-  - scenario: fast
+    m_c: 1.0
+    b_c: 1000000.0
+    total_cost: 13.371082470670913
+    best_fixed_cost: 13.371082470670913
+  - scenario: chirps
     seed: 71020
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.03431117772130544
-    best_fixed_cost: 0.034321681193982975
-  - scenario: fast
+    m_c: 1.0
+    b_c: 3162277.6601683795
+    total_cost: 1.9312452710118302
+    best_fixed_cost: 2.3621111379495594
+  - scenario: chirps
     seed: 71021
     m_c: 100.0
-    b_c: 1000000.0
-    total_cost: 0.013849341653736509
-    best_fixed_cost: 0.014026445625344741
-  - scenario: fast
-    seed: 71022
-    m_c: 1000.0
-    b_c: 5623413.251903491
-    total_cost: 0.7442049535993219
-    best_fixed_cost: 0.8213041421194383
-  - scenario: fast
-    seed: 71023
-    m_c: 3162.2776601683795
-    b_c: 10000000.0
-    total_cost: 3.344519577242496
-    best_fixed_cost: 3.402409071038544
-  - scenario: fast
-    seed: 71024
-    m_c: 31.622776601683793
-    b_c: 316227.7660168379
-    total_cost: 1.4968930058624716
-    best_fixed_cost: 2.933229947228612
-  - scenario: fast
-    seed: 71025
-    m_c: 316.2277660168379
-    b_c: 5623413.251903491
-    total_cost: 2.0314913557847927
-    best_fixed_cost: 2.121113627150911
-  - scenario: fast
-    seed: 71026
-    m_c: 316.2277660168379
-    b_c: 3162277.660168379
-    total_cost: 3.417232609325527
-    best_fixed_cost: 3.772427696947114
-  - scenario: fast
-    seed: 71027
-    m_c: 1000.0
-    b_c: 1778279.410038923
-    total_cost: 3.399724543638656
-    best_fixed_cost: 3.6306708811513215
-  - scenario: fast
-    seed: 71028
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.010574352766167704
-    best_fixed_cost: 0.01058485623884524
-  - scenario: fast
-    seed: 71029
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.014945654413867835
-    best_fixed_cost: 0.014956157886545371
-  - scenario: fast
-    seed: 71030
-    m_c: 316.2277660168379
-    b_c: 10000000.0
-    total_cost: 4.171793144578423
-    best_fixed_cost: 4.198457742274851
-  - scenario: fast
-    seed: 71031
-    m_c: 31.622776601683793
-    b_c: 177827.94100389228
-    total_cost: 0.4251983368985655
-    best_fixed_cost: 0.8856493737846913
-  - scenario: slow_heavy
-    seed: 71000
-    m_c: 1000.0
-    b_c: 1000000.0
-    total_cost: 1.017360932128845
-    best_fixed_cost: 1.6042648891661468
-  - scenario: slow_heavy
-    seed: 71001
-    m_c: 316.2277660168379
-    b_c: 5623413.251903491
-    total_cost: 2.8753124010164037
-    best_fixed_cost: 3.3359565969624243
-  - scenario: slow_heavy
-    seed: 71002
-    m_c: 1000.0
-    b_c: 3162277.660168379
-    total_cost: 0.751293187153956
-    best_fixed_cost: 1.0042425008788207
-  - scenario: slow_heavy
-    seed: 71003
-    m_c: 100000.0
-    b_c: 31622776.60168379
-    total_cost: 0.39828560983847955
-    best_fixed_cost: 0.4003438954510948
-  - scenario: slow_heavy
-    seed: 71004
-    m_c: 100.0
-    b_c: 1778279.410038923
-    total_cost: 2.339413200653837
-    best_fixed_cost: 3.085233901782242
-  - scenario: slow_heavy
-    seed: 71005
-    m_c: 100.0
-    b_c: 1778279.410038923
-    total_cost: 1.159634725322409
-    best_fixed_cost: 1.592212574886258
-  - scenario: slow_heavy
-    seed: 71006
-    m_c: 10.0
-    b_c: 3162.2776601683795
-    total_cost: 1.2694569930170223
-    best_fixed_cost: 1.5806460127598212
-  - scenario: slow_heavy
-    seed: 71007
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.18311142430234467
-    best_fixed_cost: 0.1831198270804867
-  - scenario: slow_heavy
-    seed: 71008
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.22415919148532265
-    best_fixed_cost: 0.2241675942634647
-  - scenario: slow_heavy
-    seed: 71009
-    m_c: 316.2277660168379
-    b_c: 10000000.0
-    total_cost: 0.35990430506021837
-    best_fixed_cost: 0.3678439677726086
-  - scenario: slow_heavy
-    seed: 71010
-    m_c: 316.2277660168379
-    b_c: 3162277.660168379
-    total_cost: 2.692673069911395
-    best_fixed_cost: 3.2147960284457526
-  - scenario: slow_heavy
-    seed: 71011
-    m_c: 10000.0
-    b_c: 10000000.0
-    total_cost: 2.0403770676736834
-    best_fixed_cost: 2.156396944053092
-  - scenario: slow_heavy
-    seed: 71012
-    m_c: 31622.776601683792
-    b_c: 17782794.100389227
-    total_cost: 1.5846809971292504
-    best_fixed_cost: 1.7164839710484237
-  - scenario: slow_heavy
-    seed: 71013
-    m_c: 1000.0
-    b_c: 5623413.251903491
-    total_cost: 0.2567435204381811
-    best_fixed_cost: 0.2832715868047963
-  - scenario: slow_heavy
-    seed: 71014
-    m_c: 100000.0
-    b_c: 31622776.60168379
-    total_cost: 1.3549891628792727
-    best_fixed_cost: 1.3558201192134944
-  - scenario: slow_heavy
-    seed: 71015
-    m_c: 316.2277660168379
     b_c: 562341.3251903491
-    total_cost: 2.6472144160330995
-    best_fixed_cost: 4.929792247715648
-  - scenario: slow_heavy
-    seed: 71016
-    m_c: 316.2277660168379
-    b_c: 177827.94100389228
-    total_cost: 0.33542826340569293
-    best_fixed_cost: 0.351770356503141
-  - scenario: slow_heavy
-    seed: 71017
-    m_c: 31.622776601683793
+    total_cost: 4.909283017781029
+    best_fixed_cost: 4.985954923993782
+  - scenario: chirps
+    seed: 71022
+    m_c: 316.22776601683796
     b_c: 316227.7660168379
-    total_cost: 0.2796901734701962
-    best_fixed_cost: 0.32479298934651185
-  - scenario: slow_heavy
-    seed: 71018
+    total_cost: 0.01680852682998111
+    best_fixed_cost: 0.017037302129869952
+  - scenario: chirps
+    seed: 71023
+    m_c: 10000.0
+    b_c: 3162277.6601683795
+    total_cost: 1.2730449668204482
+    best_fixed_cost: 1.3937725696645265
+  - scenario: chirps
+    seed: 71024
+    m_c: 100.0
+    b_c: 1000000.0
+    total_cost: 1.9970313464991656
+    best_fixed_cost: 1.9970319974998898
+  - scenario: chirps
+    seed: 71025
+    m_c: 31.622776601683793
+    b_c: 1000000.0
+    total_cost: 13.304695051116397
+    best_fixed_cost: 13.304695051116411
+  - scenario: chirps
+    seed: 71026
     m_c: 3.1622776601683795
-    b_c: 1778.2794100389228
-    total_cost: 1.5764881556237271
-    best_fixed_cost: 1.9589076902292384
-  - scenario: slow_heavy
-    seed: 71019
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 0.23699955150116597
-    best_fixed_cost: 0.23725157371730696
-  - scenario: slow_heavy
-    seed: 71020
-    m_c: 316.2277660168379
     b_c: 100000.0
-    total_cost: 0.2867797945875966
-    best_fixed_cost: 0.28678819736573863
-  - scenario: slow_heavy
-    seed: 71021
-    m_c: 10.0
-    b_c: 3162.2776601683795
-    total_cost: 0.8547433136768382
-    best_fixed_cost: 1.226025990215884
-  - scenario: slow_heavy
-    seed: 71022
-    m_c: 316.2277660168379
-    b_c: 5623413.251903491
-    total_cost: 0.3025967579205008
-    best_fixed_cost: 0.3143845917414666
-  - scenario: slow_heavy
-    seed: 71023
-    m_c: 10000.0
-    b_c: 3162277.660168379
-    total_cost: 0.6755793199726623
-    best_fixed_cost: 0.9469913829180099
-  - scenario: slow_heavy
-    seed: 71024
-    m_c: 31622.776601683792
-    b_c: 10000000.0
-    total_cost: 0.289243757536418
-    best_fixed_cost: 0.3287232488276087
-  - scenario: slow_heavy
-    seed: 71025
-    m_c: 31622.776601683792
-    b_c: 10000000.0
-    total_cost: 0.41298372569374914
-    best_fixed_cost: 0.4445647747303992
-  - scenario: slow_heavy
-    seed: 71026
-    m_c: 316.2277660168379
-    b_c: 17782794.100389227
-    total_cost: 1.4440211868654798
-    best_fixed_cost: 1.4794900527094492
-  - scenario: slow_heavy
+    total_cost: 39.20932779535604
+    best_fixed_cost: 149.40629746135724
+  - scenario: chirps
     seed: 71027
     m_c: 1000.0
-    b_c: 3162277.660168379
-    total_cost: 1.539989111108041
-    best_fixed_cost: 2.0028357734774587
-  - scenario: slow_heavy
+    b_c: 1778279.410038923
+    total_cost: 9.74063574365167
+    best_fixed_cost: 9.81994729656378
+  - scenario: chirps
     seed: 71028
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.19946558475780912
-    best_fixed_cost: 0.19947398753595116
-  - scenario: slow_heavy
-    seed: 71029
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.25850111775154655
-    best_fixed_cost: 0.25850952052968856
-  - scenario: slow_heavy
-    seed: 71030
-    m_c: 316.2277660168379
-    b_c: 17782794.100389227
-    total_cost: 0.9243025702136174
-    best_fixed_cost: 0.9492235150967793
-  - scenario: slow_heavy
-    seed: 71031
-    m_c: 3162.2776601683795
-    b_c: 5623413.251903491
-    total_cost: 0.2187634907372891
-    best_fixed_cost: 0.21976911541233474
-  - scenario: slow_light
-    seed: 71000
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 0.426925133280819
-    best_fixed_cost: 0.42720367391915015
-  - scenario: slow_light
-    seed: 71001
-    m_c: 100000.0
-    b_c: 56234132.51903491
-    total_cost: 0.2139607529984529
-    best_fixed_cost: 0.21452220132531252
-  - scenario: slow_light
-    seed: 71002
-    m_c: 316.2277660168379
-    b_c: 5623413.251903491
-    total_cost: 0.3009391373115795
-    best_fixed_cost: 0.3037332108136411
-  - scenario: slow_light
-    seed: 71003
-    m_c: 3162.2776601683795
-    b_c: 5623413.251903491
-    total_cost: 0.2865331733380617
-    best_fixed_cost: 0.2879406728017235
-  - scenario: slow_light
-    seed: 71004
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 0.3217673817608695
-    best_fixed_cost: 0.32315641440183246
-  - scenario: slow_light
-    seed: 71005
     m_c: 10000.0
     b_c: 10000000.0
-    total_cost: 0.30071808942730155
-    best_fixed_cost: 0.3016848742811147
-  - scenario: slow_light
-    seed: 71006
+    total_cost: 0.11758238455015924
+    best_fixed_cost: 0.20906766852340086
+  - scenario: chirps
+    seed: 71029
+    m_c: 316.22776601683796
+    b_c: 1000000.0
+    total_cost: 0.8822335169551058
+    best_fixed_cost: 0.8822454266561705
+  - scenario: chirps
+    seed: 71030
     m_c: 1000.0
+    b_c: 10000000.0
+    total_cost: 19.855277709704286
+    best_fixed_cost: 44.86640973092388
+  - scenario: chirps
+    seed: 71031
+    m_c: 1.0
     b_c: 5623413.251903491
-    total_cost: 0.26178162717252756
-    best_fixed_cost: 0.26241143686501833
-  - scenario: slow_light
-    seed: 71007
-    m_c: 316.2277660168379
-    b_c: 31622776.60168379
-    total_cost: 0.2087394197644216
-    best_fixed_cost: 0.2113672103980461
-  - scenario: slow_light
-    seed: 71008
-    m_c: 31622.776601683792
+    total_cost: 33.7032959634993
+    best_fixed_cost: 79.4093805228981
+  - scenario: step_sequences
+    seed: 71000
+    m_c: 1.0
+    b_c: 3162277.6601683795
+    total_cost: 18.193582159126876
+    best_fixed_cost: 22.490553862880823
+  - scenario: step_sequences
+    seed: 71001
+    m_c: 3162.2776601683795
+    b_c: 17782794.100389227
+    total_cost: 9.953588873752995
+    best_fixed_cost: 31.12581207949374
+  - scenario: step_sequences
+    seed: 71002
+    m_c: 100000.0
     b_c: 100000000.0
-    total_cost: 0.2573059658504025
-    best_fixed_cost: 0.2579621498374732
-  - scenario: slow_light
+    total_cost: 14.742949684502179
+    best_fixed_cost: 304.4690730238369
+  - scenario: step_sequences
+    seed: 71003
+    m_c: 100000.0
+    b_c: 31622776.60168379
+    total_cost: 24.085383976414622
+    best_fixed_cost: 141.0661472569513
+  - scenario: step_sequences
+    seed: 71004
+    m_c: 100.0
+    b_c: 1000000.0
+    total_cost: 14.04935427758242
+    best_fixed_cost: 14.0493893054508
+  - scenario: step_sequences
+    seed: 71005
+    m_c: 316.22776601683796
+    b_c: 1000000.0
+    total_cost: 30.780630862077004
+    best_fixed_cost: 30.781535273020577
+  - scenario: step_sequences
+    seed: 71006
+    m_c: 31.622776601683793
+    b_c: 562341.3251903491
+    total_cost: 12.103143996373348
+    best_fixed_cost: 12.269865103711481
+  - scenario: step_sequences
+    seed: 71007
+    m_c: 31.622776601683793
+    b_c: 177827.94100389228
+    total_cost: 15.227250226172616
+    best_fixed_cost: 37.24041566424652
+  - scenario: step_sequences
+    seed: 71008
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 30.607436767987732
+    best_fixed_cost: 32.06638380417581
+  - scenario: step_sequences
+    seed: 71009
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 43.85622294450986
+    best_fixed_cost: 44.15028080618153
+  - scenario: step_sequences
+    seed: 71010
+    m_c: 1000.0
+    b_c: 1000000.0
+    total_cost: 12.915487073116806
+    best_fixed_cost: 12.919147105406282
+  - scenario: step_sequences
+    seed: 71011
+    m_c: 100.0
+    b_c: 562341.3251903491
+    total_cost: 36.11644577166247
+    best_fixed_cost: 40.145957191438484
+  - scenario: step_sequences
+    seed: 71012
+    m_c: 316.22776601683796
+    b_c: 3162277.6601683795
+    total_cost: 34.5147590250082
+    best_fixed_cost: 46.68007583884055
+  - scenario: step_sequences
+    seed: 71013
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 7.0365364351128346
+    best_fixed_cost: 7.862595931098501
+  - scenario: step_sequences
+    seed: 71014
+    m_c: 100.0
+    b_c: 1000000.0
+    total_cost: 15.233099641405989
+    best_fixed_cost: 15.233101313652107
+  - scenario: step_sequences
+    seed: 71015
+    m_c: 31.622776601683793
+    b_c: 1000000.0
+    total_cost: 4.980066951182326
+    best_fixed_cost: 4.980066951182327
+  - scenario: step_sequences
+    seed: 71016
+    m_c: 1000.0
+    b_c: 1000000.0
+    total_cost: 5.981419392024021
+    best_fixed_cost: 5.982160942119524
+  - scenario: step_sequences
+    seed: 71017
+    m_c: 1000.0
+    b_c: 1778279.410038923
+    total_cost: 5.308054554133519
+    best_fixed_cost: 6.125559641619227
+  - scenario: step_sequences
+    seed: 71018
+    m_c: 100.0
+    b_c: 562341.3251903491
+    total_cost: 18.478679129791253
+    best_fixed_cost: 19.92490444077743
+  - scenario: step_sequences
+    seed: 71019
+    m_c: 100.0
+    b_c: 562341.3251903491
+    total_cost: 6.966416621106324
+    best_fixed_cost: 8.064082178119758
+  - scenario: step_sequences
+    seed: 71020
+    m_c: 316.22776601683796
+    b_c: 3162277.6601683795
+    total_cost: 3.711807154799673
+    best_fixed_cost: 4.473754623863369
+  - scenario: step_sequences
+    seed: 71021
+    m_c: 100.0
+    b_c: 1000000.0
+    total_cost: 3.79677430903749
+    best_fixed_cost: 3.7967912759539963
+  - scenario: step_sequences
+    seed: 71022
+    m_c: 31.622776601683793
+    b_c: 177827.94100389228
+    total_cost: 12.57651846077434
+    best_fixed_cost: 31.58214030346973
+  - scenario: step_sequences
+    seed: 71023
+    m_c: 31.622776601683793
+    b_c: 316227.7660168379
+    total_cost: 16.459037840243855
+    best_fixed_cost: 22.019811864290638
+  - scenario: step_sequences
+    seed: 71024
+    m_c: 1000.0
+    b_c: 10000000.0
+    total_cost: 15.441120685074297
+    best_fixed_cost: 41.48988765080945
+  - scenario: step_sequences
+    seed: 71025
+    m_c: 31.622776601683793
+    b_c: 562341.3251903491
+    total_cost: 5.271957256045663
+    best_fixed_cost: 5.280277810330928
+  - scenario: step_sequences
+    seed: 71026
+    m_c: 1.0
+    b_c: 1000000.0
+    total_cost: 27.74454324533683
+    best_fixed_cost: 27.74454324533683
+  - scenario: step_sequences
+    seed: 71027
+    m_c: 10.0
+    b_c: 316227.7660168379
+    total_cost: 6.5969728010711
+    best_fixed_cost: 11.511636707767645
+  - scenario: step_sequences
+    seed: 71028
+    m_c: 31.622776601683793
+    b_c: 177827.94100389228
+    total_cost: 10.781314671851414
+    best_fixed_cost: 19.20376152950944
+  - scenario: step_sequences
+    seed: 71029
+    m_c: 10000.0
+    b_c: 100000000.0
+    total_cost: 32.26045997518949
+    best_fixed_cost: 1396.8129930604912
+  - scenario: step_sequences
+    seed: 71030
+    m_c: 100000.0
+    b_c: 100000000.0
+    total_cost: 25.118476264647928
+    best_fixed_cost: 364.71523692626994
+  - scenario: step_sequences
+    seed: 71031
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 16.251089400960804
+    best_fixed_cost: 30.552447894691817
+  - scenario: velocity_shapes
+    seed: 71000
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 6.4864184773014335
+    best_fixed_cost: 13.93349086094212
+  - scenario: velocity_shapes
+    seed: 71001
+    m_c: 100.0
+    b_c: 1000000.0
+    total_cost: 19.8961888615559
+    best_fixed_cost: 19.896191854970482
+  - scenario: velocity_shapes
+    seed: 71002
+    m_c: 31622.776601683792
+    b_c: 56234132.51903491
+    total_cost: 0.035066325819405116
+    best_fixed_cost: 0.03982470738813292
+  - scenario: velocity_shapes
+    seed: 71003
+    m_c: 1.0
+    b_c: 10000000.0
+    total_cost: 9.875716462967931
+    best_fixed_cost: 21.751480247849557
+  - scenario: velocity_shapes
+    seed: 71004
+    m_c: 3162.2776601683795
+    b_c: 3162277.6601683795
+    total_cost: 1.3216218016165735
+    best_fixed_cost: 1.7229413639452278
+  - scenario: velocity_shapes
+    seed: 71005
+    m_c: 1000.0
+    b_c: 10000000.0
+    total_cost: 0.726573560861615
+    best_fixed_cost: 0.9274509492061601
+  - scenario: velocity_shapes
+    seed: 71006
+    m_c: 100.0
+    b_c: 1000000.0
+    total_cost: 0.9436011856670432
+    best_fixed_cost: 0.94360280679622
+  - scenario: velocity_shapes
+    seed: 71007
+    m_c: 100000.0
+    b_c: 31622776.60168379
+    total_cost: 24.10621898832667
+    best_fixed_cost: 161.28727480645773
+  - scenario: velocity_shapes
+    seed: 71008
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.0382975817367757
+    best_fixed_cost: 0.0382975817367757
+  - scenario: velocity_shapes
     seed: 71009
     m_c: 31622.776601683792
     b_c: 56234132.51903491
-    total_cost: 0.3663526043328801
-    best_fixed_cost: 0.3669043959522592
-  - scenario: slow_light
+    total_cost: 0.0993820996151377
+    best_fixed_cost: 0.23645781875699023
+  - scenario: velocity_shapes
     seed: 71010
-    m_c: 100.0
-    b_c: 316227.7660168379
-    total_cost: 0.4519917062418724
-    best_fixed_cost: 0.46374008431529334
-  - scenario: slow_light
+    m_c: 3162.2776601683795
+    b_c: 3162277.6601683795
+    total_cost: 2.3757264121946533
+    best_fixed_cost: 2.8156555993873322
+  - scenario: velocity_shapes
     seed: 71011
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 0.5151437566403464
-    best_fixed_cost: 0.5159439640815369
-  - scenario: slow_light
+    m_c: 10.0
+    b_c: 177827.94100389228
+    total_cost: 14.50724291468155
+    best_fixed_cost: 25.866156969254867
+  - scenario: velocity_shapes
     seed: 71012
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 0.24908297293146292
-    best_fixed_cost: 0.24981975290446273
-  - scenario: slow_light
-    seed: 71013
-    m_c: 100000.0
-    b_c: 31622776.60168379
-    total_cost: 0.21437751402128363
-    best_fixed_cost: 0.21515647837471927
-  - scenario: slow_light
-    seed: 71014
-    m_c: 100000.0
-    b_c: 56234132.51903491
-    total_cost: 0.4191221705168675
-    best_fixed_cost: 0.42011547754457107
-  - scenario: slow_light
-    seed: 71015
-    m_c: 316.2277660168379
-    b_c: 17782794.100389227
-    total_cost: 0.28454518172484183
-    best_fixed_cost: 0.28712674267457017
-  - scenario: slow_light
-    seed: 71016
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 0.4113429290269218
-    best_fixed_cost: 0.4121473490587215
-  - scenario: slow_light
-    seed: 71017
-    m_c: 100000.0
-    b_c: 31622776.60168379
-    total_cost: 0.3142287817951966
-    best_fixed_cost: 0.3152432593402814
-  - scenario: slow_light
-    seed: 71018
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 0.305176293716687
-    best_fixed_cost: 0.30630396297005885
-  - scenario: slow_light
-    seed: 71019
-    m_c: 10000.0
-    b_c: 3162277.660168379
-    total_cost: 0.24660663684387493
-    best_fixed_cost: 0.24911672560743472
-  - scenario: slow_light
-    seed: 71020
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 0.323513823812304
-    best_fixed_cost: 0.3251281055973886
-  - scenario: slow_light
-    seed: 71021
     m_c: 1000.0
+    b_c: 562341.3251903491
+    total_cost: 116.38129375891293
+    best_fixed_cost: 121.59053310431801
+  - scenario: velocity_shapes
+    seed: 71013
+    m_c: 31622.776601683792
+    b_c: 10000000.0
+    total_cost: 21.948977768314915
+    best_fixed_cost: 51.38865463719262
+  - scenario: velocity_shapes
+    seed: 71014
+    m_c: 3162.2776601683795
+    b_c: 56234132.51903491
+    total_cost: 0.29301333955522785
+    best_fixed_cost: 0.5268461232251924
+  - scenario: velocity_shapes
+    seed: 71015
+    m_c: 10.0
+    b_c: 316227.7660168379
+    total_cost: 6.524081214838626
+    best_fixed_cost: 10.588811184720134
+  - scenario: velocity_shapes
+    seed: 71016
+    m_c: 316.22776601683796
+    b_c: 316227.7660168379
+    total_cost: 0.9449911858703095
+    best_fixed_cost: 1.22819701460086
+  - scenario: velocity_shapes
+    seed: 71017
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.0268465496465613
+    best_fixed_cost: 0.0268465496465613
+  - scenario: velocity_shapes
+    seed: 71018
+    m_c: 100.0
+    b_c: 562341.3251903491
+    total_cost: 7.79901320948525
+    best_fixed_cost: 8.503206368809224
+  - scenario: velocity_shapes
+    seed: 71019
+    m_c: 100000.0
+    b_c: 10000000.0
+    total_cost: 0.02232240696221348
+    best_fixed_cost: 0.02238474529658226
+  - scenario: velocity_shapes
+    seed: 71020
+    m_c: 3162.2776601683795
+    b_c: 10000000.0
+    total_cost: 19.166795716845463
+    best_fixed_cost: 42.363639871273136
+  - scenario: velocity_shapes
+    seed: 71021
+    m_c: 1.0
     b_c: 5623413.251903491
-    total_cost: 0.27458553135319425
-    best_fixed_cost: 0.2756039889407267
-  - scenario: slow_light
+    total_cost: 6.292408762822078
+    best_fixed_cost: 10.96090532814094
+  - scenario: velocity_shapes
     seed: 71022
-    m_c: 10000.0
-    b_c: 31622776.60168379
-    total_cost: 0.2053736819395574
-    best_fixed_cost: 0.20593497639221803
-  - scenario: slow_light
+    m_c: 1.0
+    b_c: 5623413.251903491
+    total_cost: 0.595023156043156
+    best_fixed_cost: 0.9972476198059708
+  - scenario: velocity_shapes
     seed: 71023
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 0.280109613355062
-    best_fixed_cost: 0.2808425477823514
-  - scenario: slow_light
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.029852636201377163
+    best_fixed_cost: 0.029852636201377163
+  - scenario: velocity_shapes
     seed: 71024
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 0.18546646070333125
-    best_fixed_cost: 0.18719202716136935
-  - scenario: slow_light
+    m_c: 31.622776601683793
+    b_c: 177827.94100389228
+    total_cost: 10.253035082785829
+    best_fixed_cost: 25.951412930701878
+  - scenario: velocity_shapes
     seed: 71025
     m_c: 100.0
     b_c: 177827.94100389228
-    total_cost: 0.25989086862113187
-    best_fixed_cost: 0.272092587188132
-  - scenario: slow_light
+    total_cost: 5.16652431856504
+    best_fixed_cost: 8.528350594268657
+  - scenario: velocity_shapes
     seed: 71026
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 0.34246723752516534
-    best_fixed_cost: 0.34399806576637376
-  - scenario: slow_light
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 31.854828077854876
+    best_fixed_cost: 95.50098835765989
+  - scenario: velocity_shapes
     seed: 71027
-    m_c: 10000.0
-    b_c: 56234132.51903491
-    total_cost: 0.3179627254253086
-    best_fixed_cost: 0.3180590676433871
-  - scenario: slow_light
+    m_c: 1.0
+    b_c: 10000000.0
+    total_cost: 19.828646923504333
+    best_fixed_cost: 40.21758132790103
+  - scenario: velocity_shapes
     seed: 71028
-    m_c: 31622.776601683792
-    b_c: 31622776.60168379
-    total_cost: 0.22705378511268223
-    best_fixed_cost: 0.22809963229980493
-  - scenario: slow_light
+    m_c: 10000.0
+    b_c: 100000000.0
+    total_cost: 0.1084397366253683
+    best_fixed_cost: 0.14881212472415903
+  - scenario: velocity_shapes
     seed: 71029
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 0.3116126437608607
-    best_fixed_cost: 0.31198649623688673
-  - scenario: slow_light
-    seed: 71030
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 0.47970909065645917
-    best_fixed_cost: 0.4798464668752913
-  - scenario: slow_light
-    seed: 71031
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 0.28158310576551515
-    best_fixed_cost: 0.28208832404145373
-  - scenario: plant_spread
-    seed: 71000
-    m_c: 316.2277660168379
-    b_c: 31622776.60168379
-    total_cost: 7.985741939681107
-    best_fixed_cost: 7.986831343304775
-  - scenario: plant_spread
-    seed: 71001
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 9.496333783683513
-    best_fixed_cost: 9.565990611447534
-  - scenario: plant_spread
-    seed: 71002
-    m_c: 3.1622776601683795
-    b_c: 17782.794100389227
-    total_cost: 0.17289056890934135
-    best_fixed_cost: 1.1784663573628003
-  - scenario: plant_spread
-    seed: 71003
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 3.6022682026778963
-    best_fixed_cost: 3.6131262372539568
-  - scenario: plant_spread
-    seed: 71004
-    m_c: 316.2277660168379
-    b_c: 31622776.60168379
-    total_cost: 10.836805476957707
-    best_fixed_cost: 10.851295297939688
-  - scenario: plant_spread
-    seed: 71005
-    m_c: 100.0
-    b_c: 562341.3251903491
-    total_cost: 1.8994061478323194
-    best_fixed_cost: 2.082658339229254
-  - scenario: plant_spread
-    seed: 71006
-    m_c: 316.2277660168379
-    b_c: 562341.3251903491
-    total_cost: 0.9140725190724437
-    best_fixed_cost: 1.4579429032002416
-  - scenario: plant_spread
-    seed: 71007
-    m_c: 3162.2776601683795
-    b_c: 1778279.410038923
-    total_cost: 5.305780994311368
-    best_fixed_cost: 5.413831918053681
-  - scenario: plant_spread
-    seed: 71008
     m_c: 1000.0
+    b_c: 10000000.0
+    total_cost: 0.11732526495248626
+    best_fixed_cost: 0.28768834987692404
+  - scenario: velocity_shapes
+    seed: 71030
+    m_c: 10000.0
+    b_c: 10000000.0
+    total_cost: 0.1988152117392792
+    best_fixed_cost: 0.25081201585726004
+  - scenario: velocity_shapes
+    seed: 71031
+    m_c: 100.0
+    b_c: 1000000.0
+    total_cost: 0.19375471135235955
+    best_fixed_cost: 0.19375471234000674
+  - scenario: fast
+    seed: 71000
+    m_c: 1000.0
+    b_c: 3162277.6601683795
+    total_cost: 7.548335698091501
+    best_fixed_cost: 9.799032116886199
+  - scenario: fast
+    seed: 71001
+    m_c: 3162.2776601683795
+    b_c: 10000000.0
+    total_cost: 17.313066076324322
+    best_fixed_cost: 34.397140694250474
+  - scenario: fast
+    seed: 71002
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 4.79420350639408
+    best_fixed_cost: 9.866422959334813
+  - scenario: fast
+    seed: 71003
+    m_c: 1.0
+    b_c: 316227.7660168379
+    total_cost: 1.3113084209775083
+    best_fixed_cost: 1.96538565338898
+  - scenario: fast
+    seed: 71004
+    m_c: 31.622776601683793
     b_c: 56234.13251903491
-    total_cost: 1.4058261349254435
-    best_fixed_cost: 1.652065785935603
-  - scenario: plant_spread
-    seed: 71009
-    m_c: 31.622776601683793
-    b_c: 316227.7660168379
-    total_cost: 0.3434141972695548
-    best_fixed_cost: 0.36540799174557587
-  - scenario: plant_spread
-    seed: 71010
-    m_c: 10000.0
-    b_c: 56234132.51903491
-    total_cost: 11.060685426861221
-    best_fixed_cost: 11.060938664665859
-  - scenario: plant_spread
-    seed: 71011
-    m_c: 100000.0
-    b_c: 31622776.60168379
-    total_cost: 6.049677804406577
-    best_fixed_cost: 6.062726023625274
-  - scenario: plant_spread
-    seed: 71012
-    m_c: 316.2277660168379
-    b_c: 31622776.60168379
-    total_cost: 7.61380712831897
-    best_fixed_cost: 7.635613129131259
-  - scenario: plant_spread
-    seed: 71013
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 7.4866983927908635
-    best_fixed_cost: 7.510886330382612
-  - scenario: plant_spread
-    seed: 71014
-    m_c: 31.622776601683793
-    b_c: 31622.776601683792
-    total_cost: 0.33087292323659684
-    best_fixed_cost: 1.1537892362975775
-  - scenario: plant_spread
-    seed: 71015
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 8.623397697867095
-    best_fixed_cost: 8.640304040031532
-  - scenario: plant_spread
-    seed: 71016
-    m_c: 316.2277660168379
-    b_c: 1000000.0
-    total_cost: 1.4876539746995994
-    best_fixed_cost: 1.61901820534469
-  - scenario: plant_spread
-    seed: 71017
-    m_c: 3162.2776601683795
-    b_c: 3162277.660168379
-    total_cost: 5.389425135501078
-    best_fixed_cost: 5.689530991685621
-  - scenario: plant_spread
-    seed: 71018
-    m_c: 100000.0
-    b_c: 56234132.51903491
-    total_cost: 5.232514993726625
-    best_fixed_cost: 5.232561027369973
-  - scenario: plant_spread
-    seed: 71019
-    m_c: 316.2277660168379
-    b_c: 562341.3251903491
-    total_cost: 0.399491371230578
-    best_fixed_cost: 0.9559995217546896
-  - scenario: plant_spread
-    seed: 71020
-    m_c: 316.2277660168379
+    total_cost: 9.978319094358326
+    best_fixed_cost: 44.382507955524915
+  - scenario: fast
+    seed: 71005
+    m_c: 1.0
     b_c: 100000.0
-    total_cost: 0.48343792654785117
-    best_fixed_cost: 0.4834463293259932
-  - scenario: plant_spread
-    seed: 71021
-    m_c: 3162.2776601683795
-    b_c: 31622776.60168379
-    total_cost: 2.747732609904695
-    best_fixed_cost: 2.758379127220363
-  - scenario: plant_spread
-    seed: 71022
-    m_c: 3162.2776601683795
-    b_c: 31622776.60168379
-    total_cost: 8.725643324097405
-    best_fixed_cost: 8.741384681040582
-  - scenario: plant_spread
-    seed: 71023
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 9.27759968609865
-    best_fixed_cost: 9.286250367243674
-  - scenario: plant_spread
-    seed: 71024
-    m_c: 316.2277660168379
-    b_c: 31622776.60168379
-    total_cost: 7.11738214482313
-    best_fixed_cost: 7.118093265551683
-  - scenario: plant_spread
-    seed: 71025
-    m_c: 10000.0
-    b_c: 31622776.60168379
-    total_cost: 5.175857089124825
-    best_fixed_cost: 5.178864767532392
-  - scenario: plant_spread
-    seed: 71026
-    m_c: 31622.776601683792
-    b_c: 56234132.51903491
-    total_cost: 7.148915925524922
-    best_fixed_cost: 7.148926685814001
-  - scenario: plant_spread
-    seed: 71027
-    m_c: 10000.0
-    b_c: 31622776.60168379
-    total_cost: 7.319051645782334
-    best_fixed_cost: 7.338706010734226
-  - scenario: plant_spread
-    seed: 71028
+    total_cost: 7.931793588930594
+    best_fixed_cost: 27.805475180926326
+  - scenario: fast
+    seed: 71006
+    m_c: 1.0
+    b_c: 1000000.0
+    total_cost: 0.01671362022520112
+    best_fixed_cost: 0.01671362022520112
+  - scenario: fast
+    seed: 71007
+    m_c: 316.22776601683796
+    b_c: 562341.3251903491
+    total_cost: 0.13155281341500902
+    best_fixed_cost: 0.13529494202008302
+  - scenario: fast
+    seed: 71008
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.0080067394748825
+    best_fixed_cost: 0.0080067394748825
+  - scenario: fast
+    seed: 71009
+    m_c: 100000.0
+    b_c: 10000000.0
+    total_cost: 0.011658519079406108
+    best_fixed_cost: 0.012191346997390978
+  - scenario: fast
+    seed: 71010
     m_c: 10.0
     b_c: 100000.0
-    total_cost: 3.2343246650651145
-    best_fixed_cost: 7.292148585970543
-  - scenario: plant_spread
-    seed: 71029
+    total_cost: 11.9188250809907
+    best_fixed_cost: 39.63712616909447
+  - scenario: fast
+    seed: 71011
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 9.810997584145314
+    best_fixed_cost: 18.029626176786948
+  - scenario: fast
+    seed: 71012
     m_c: 100.0
-    b_c: 1000000.0
-    total_cost: 2.376141834654169
-    best_fixed_cost: 2.4999333065315477
-  - scenario: plant_spread
-    seed: 71030
+    b_c: 1778279.410038923
+    total_cost: 10.257039205399137
+    best_fixed_cost: 11.523679113029404
+  - scenario: fast
+    seed: 71013
     m_c: 100.0
     b_c: 177827.94100389228
-    total_cost: 1.8332536809938065
-    best_fixed_cost: 3.6440545157626016
-  - scenario: plant_spread
+    total_cost: 1.1568482992501399
+    best_fixed_cost: 1.7424963249271457
+  - scenario: fast
+    seed: 71014
+    m_c: 31.622776601683793
+    b_c: 316227.7660168379
+    total_cost: 0.17819627401243832
+    best_fixed_cost: 0.2100650925027469
+  - scenario: fast
+    seed: 71015
+    m_c: 10.0
+    b_c: 100000.0
+    total_cost: 22.18210653366585
+    best_fixed_cost: 83.43003178813014
+  - scenario: fast
+    seed: 71016
+    m_c: 100.0
+    b_c: 316227.7660168379
+    total_cost: 0.35468187761886494
+    best_fixed_cost: 0.41976006048450726
+  - scenario: fast
+    seed: 71017
+    m_c: 316.22776601683796
+    b_c: 1000000.0
+    total_cost: 1.139019172340059
+    best_fixed_cost: 1.13904242417644
+  - scenario: fast
+    seed: 71018
+    m_c: 316.22776601683796
+    b_c: 562341.3251903491
+    total_cost: 0.012836579120899852
+    best_fixed_cost: 0.012900646920238151
+  - scenario: fast
+    seed: 71019
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.00719344360955315
+    best_fixed_cost: 0.00719344360955315
+  - scenario: fast
+    seed: 71020
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.034865137401504306
+    best_fixed_cost: 0.034865137401504306
+  - scenario: fast
+    seed: 71021
+    m_c: 31.622776601683793
+    b_c: 1000000.0
+    total_cost: 0.013896449699650574
+    best_fixed_cost: 0.013896449699650629
+  - scenario: fast
+    seed: 71022
+    m_c: 1.0
+    b_c: 3162277.6601683795
+    total_cost: 0.8992058207901231
+    best_fixed_cost: 1.1291439429285939
+  - scenario: fast
+    seed: 71023
+    m_c: 1.0
+    b_c: 3162277.6601683795
+    total_cost: 5.665396228832354
+    best_fixed_cost: 7.247903885904498
+  - scenario: fast
+    seed: 71024
+    m_c: 31.622776601683793
+    b_c: 316227.7660168379
+    total_cost: 1.5959555837374513
+    best_fixed_cost: 2.258473210594744
+  - scenario: fast
+    seed: 71025
+    m_c: 1.0
+    b_c: 1778279.410038923
+    total_cost: 2.931847848212348
+    best_fixed_cost: 3.2864201213176
+  - scenario: fast
+    seed: 71026
+    m_c: 316.22776601683796
+    b_c: 1778279.410038923
+    total_cost: 5.303480200311943
+    best_fixed_cost: 5.4812541224667015
+  - scenario: fast
+    seed: 71027
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 4.504512778199841
+    best_fixed_cost: 8.50871632055381
+  - scenario: fast
+    seed: 71028
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.01058374491801918
+    best_fixed_cost: 0.01058374491801918
+  - scenario: fast
+    seed: 71029
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.015098551928325401
+    best_fixed_cost: 0.015098551928325401
+  - scenario: fast
+    seed: 71030
+    m_c: 1.0
+    b_c: 316227.7660168379
+    total_cost: 6.559168889606472
+    best_fixed_cost: 8.991116524443592
+  - scenario: fast
     seed: 71031
     m_c: 31.622776601683793
-    b_c: 562341.3251903491
-    total_cost: 3.9682695991324715
-    best_fixed_cost: 4.786114368668662
-  - scenario: noise_x2
+    b_c: 177827.94100389228
+    total_cost: 0.4473419108359265
+    best_fixed_cost: 0.729974201708759
+  - scenario: slow_heavy
     seed: 71000
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 5.7784147871714096
-    best_fixed_cost: 5.780548191081993
-  - scenario: noise_x2
+    m_c: 1000.0
+    b_c: 1000000.0
+    total_cost: 1.205047736291391
+    best_fixed_cost: 1.205212804382664
+  - scenario: slow_heavy
     seed: 71001
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 7.251511963230694
-    best_fixed_cost: 7.286765104684963
-  - scenario: noise_x2
+    m_c: 316.22776601683796
+    b_c: 3162277.6601683795
+    total_cost: 3.317155706343804
+    best_fixed_cost: 4.080064218172325
+  - scenario: slow_heavy
     seed: 71002
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.09531304691036818
-    best_fixed_cost: 0.0954335949313514
-  - scenario: noise_x2
+    m_c: 1000.0
+    b_c: 3162277.6601683795
+    total_cost: 0.790656891755789
+    best_fixed_cost: 0.9727474151636349
+  - scenario: slow_heavy
     seed: 71003
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 3.0405422771671478
-    best_fixed_cost: 3.0485915453226515
-  - scenario: noise_x2
+    m_c: 3162.2776601683795
+    b_c: 17782794.100389227
+    total_cost: 0.4533657920309503
+    best_fixed_cost: 1.7556318049640922
+  - scenario: slow_heavy
     seed: 71004
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 7.95635824037932
-    best_fixed_cost: 7.971860787434002
-  - scenario: noise_x2
-    seed: 71005
-    m_c: 31622.776601683792
-    b_c: 10000000.0
-    total_cost: 0.3377076404201889
-    best_fixed_cost: 0.33860515106594447
-  - scenario: noise_x2
-    seed: 71006
-    m_c: 316.2277660168379
-    b_c: 1778279.410038923
-    total_cost: 1.191778148633019
-    best_fixed_cost: 1.3493591872211474
-  - scenario: noise_x2
-    seed: 71007
     m_c: 100.0
     b_c: 1778279.410038923
-    total_cost: 1.1262636585339116
-    best_fixed_cost: 1.6656423155718845
-  - scenario: noise_x2
-    seed: 71008
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.09610663659342644
-    best_fixed_cost: 0.09611503937156847
-  - scenario: noise_x2
-    seed: 71009
-    m_c: 10000.0
-    b_c: 56234132.51903491
-    total_cost: 0.24805892259058457
-    best_fixed_cost: 0.2483341009447271
-  - scenario: noise_x2
-    seed: 71010
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 6.277806612013586
-    best_fixed_cost: 6.278315629011995
-  - scenario: noise_x2
-    seed: 71011
-    m_c: 10000.0
-    b_c: 31622776.60168379
-    total_cost: 6.257955181120277
-    best_fixed_cost: 6.274585043649202
-  - scenario: noise_x2
-    seed: 71012
-    m_c: 10000.0
-    b_c: 56234132.51903491
-    total_cost: 6.834728896139881
-    best_fixed_cost: 6.834771733006735
-  - scenario: noise_x2
-    seed: 71013
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 5.978934510860064
-    best_fixed_cost: 5.980403983846689
-  - scenario: noise_x2
-    seed: 71014
-    m_c: 316.2277660168379
-    b_c: 56234132.51903491
-    total_cost: 0.5615773286320633
-    best_fixed_cost: 0.5615773286320633
-  - scenario: noise_x2
-    seed: 71015
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 7.675050240625391
-    best_fixed_cost: 7.704224423158791
-  - scenario: noise_x2
-    seed: 71016
-    m_c: 316.2277660168379
-    b_c: 3162277.660168379
-    total_cost: 0.4291196105918371
-    best_fixed_cost: 0.437507224158684
-  - scenario: noise_x2
-    seed: 71017
+    total_cost: 2.830266230131339
+    best_fixed_cost: 2.9615240853951654
+  - scenario: slow_heavy
+    seed: 71005
+    m_c: 316.22776601683796
+    b_c: 1000000.0
+    total_cost: 1.2903374902032017
+    best_fixed_cost: 1.2912818622974318
+  - scenario: slow_heavy
+    seed: 71006
     m_c: 1000.0
-    b_c: 3162277.660168379
-    total_cost: 3.694235458863107
-    best_fixed_cost: 3.932951808754104
-  - scenario: noise_x2
-    seed: 71018
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 5.640120654636232
-    best_fixed_cost: 5.645584859118646
-  - scenario: noise_x2
-    seed: 71019
-    m_c: 316.2277660168379
-    b_c: 56234132.51903491
-    total_cost: 0.08400639712630349
-    best_fixed_cost: 0.08400639712630349
-  - scenario: noise_x2
-    seed: 71020
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.11643112288479729
-    best_fixed_cost: 0.11643952566293932
-  - scenario: noise_x2
-    seed: 71021
-    m_c: 316.2277660168379
-    b_c: 56234132.51903491
-    total_cost: 2.5176091287037563
-    best_fixed_cost: 2.5176091287037563
-  - scenario: noise_x2
-    seed: 71022
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 6.967455792286238
-    best_fixed_cost: 6.990576000428848
-  - scenario: noise_x2
-    seed: 71023
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 5.458753037251564
-    best_fixed_cost: 5.460820578147363
-  - scenario: noise_x2
-    seed: 71024
-    m_c: 3162.2776601683795
-    b_c: 31622776.60168379
-    total_cost: 5.7590942287287605
-    best_fixed_cost: 5.761720905946634
-  - scenario: noise_x2
-    seed: 71025
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 3.2302082245155006
-    best_fixed_cost: 3.230771747355679
-  - scenario: noise_x2
-    seed: 71026
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 7.080785963610458
-    best_fixed_cost: 7.09295124282885
-  - scenario: noise_x2
-    seed: 71027
-    m_c: 10000.0
-    b_c: 56234132.51903491
-    total_cost: 6.950779581651225
-    best_fixed_cost: 6.950799791423646
-  - scenario: noise_x2
-    seed: 71028
-    m_c: 31.622776601683793
-    b_c: 177827.94100389228
-    total_cost: 2.7480977571253016
-    best_fixed_cost: 4.713517257415737
-  - scenario: noise_x2
-    seed: 71029
-    m_c: 316.2277660168379
+    b_c: 3162277.6601683795
+    total_cost: 2.604873752880534
+    best_fixed_cost: 3.763519406799458
+  - scenario: slow_heavy
+    seed: 71007
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.18565514790548837
+    best_fixed_cost: 0.18565514790548837
+  - scenario: slow_heavy
+    seed: 71008
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.24035111317911906
+    best_fixed_cost: 0.24035111317911906
+  - scenario: slow_heavy
+    seed: 71009
+    m_c: 1.0
+    b_c: 10000000.0
+    total_cost: 0.4011067654784492
+    best_fixed_cost: 0.5537587468008944
+  - scenario: slow_heavy
+    seed: 71010
+    m_c: 100.0
+    b_c: 1778279.410038923
+    total_cost: 3.1889379622106677
+    best_fixed_cost: 3.4072889898552137
+  - scenario: slow_heavy
+    seed: 71011
+    m_c: 316.22776601683796
+    b_c: 3162277.6601683795
+    total_cost: 3.122288171895965
+    best_fixed_cost: 3.966434853911213
+  - scenario: slow_heavy
+    seed: 71012
+    m_c: 1000.0
+    b_c: 10000000.0
+    total_cost: 1.7617744531752808
+    best_fixed_cost: 3.9905037928737674
+  - scenario: slow_heavy
+    seed: 71013
+    m_c: 1000.0
     b_c: 5623413.251903491
-    total_cost: 0.3025941974290479
-    best_fixed_cost: 0.3112622212501514
-  - scenario: noise_x2
+    total_cost: 0.27370557331807294
+    best_fixed_cost: 0.3010874752184357
+  - scenario: slow_heavy
+    seed: 71014
+    m_c: 31622.776601683792
+    b_c: 31622776.60168379
+    total_cost: 2.075807546045769
+    best_fixed_cost: 11.087425145347693
+  - scenario: slow_heavy
+    seed: 71015
+    m_c: 316.22776601683796
+    b_c: 562341.3251903491
+    total_cost: 2.9941036866229176
+    best_fixed_cost: 2.9971797234478452
+  - scenario: slow_heavy
+    seed: 71016
+    m_c: 316.22776601683796
+    b_c: 177827.94100389228
+    total_cost: 0.48560160645003836
+    best_fixed_cost: 0.48810536519842457
+  - scenario: slow_heavy
+    seed: 71017
+    m_c: 31.622776601683793
+    b_c: 316227.7660168379
+    total_cost: 0.3079150899454516
+    best_fixed_cost: 0.30999060091803726
+  - scenario: slow_heavy
+    seed: 71018
+    m_c: 1.0
+    b_c: 3162277.6601683795
+    total_cost: 4.609857190762186
+    best_fixed_cost: 6.887965070649196
+  - scenario: slow_heavy
+    seed: 71019
+    m_c: 31622.776601683792
+    b_c: 100000000.0
+    total_cost: 0.24154665305487283
+    best_fixed_cost: 0.636978894733678
+  - scenario: slow_heavy
+    seed: 71020
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.3298446996473055
+    best_fixed_cost: 0.3298446996473055
+  - scenario: slow_heavy
+    seed: 71021
+    m_c: 1000.0
+    b_c: 5623413.251903491
+    total_cost: 1.6982015402063242
+    best_fixed_cost: 4.199576403087276
+  - scenario: slow_heavy
+    seed: 71022
+    m_c: 1.0
+    b_c: 5623413.251903491
+    total_cost: 0.33002625000867875
+    best_fixed_cost: 0.5342115935421093
+  - scenario: slow_heavy
+    seed: 71023
+    m_c: 10000.0
+    b_c: 3162277.6601683795
+    total_cost: 0.704504523601192
+    best_fixed_cost: 0.913457745420764
+  - scenario: slow_heavy
+    seed: 71024
+    m_c: 31622.776601683792
+    b_c: 10000000.0
+    total_cost: 0.2947760498845258
+    best_fixed_cost: 0.45650988786988206
+  - scenario: slow_heavy
+    seed: 71025
+    m_c: 31622.776601683792
+    b_c: 10000000.0
+    total_cost: 0.42534069376254746
+    best_fixed_cost: 0.6575708991056655
+  - scenario: slow_heavy
+    seed: 71026
+    m_c: 1.0
+    b_c: 17782794.100389227
+    total_cost: 1.9187931259520916
+    best_fixed_cost: 10.134985741763485
+  - scenario: slow_heavy
+    seed: 71027
+    m_c: 1.0
+    b_c: 1778279.410038923
+    total_cost: 2.4643303790830062
+    best_fixed_cost: 3.004706112388954
+  - scenario: slow_heavy
+    seed: 71028
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.20253419016200716
+    best_fixed_cost: 0.20253419016200716
+  - scenario: slow_heavy
+    seed: 71029
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.3308266648869078
+    best_fixed_cost: 0.3308266648869078
+  - scenario: slow_heavy
+    seed: 71030
+    m_c: 1000.0
+    b_c: 17782794.100389227
+    total_cost: 1.3778819614230968
+    best_fixed_cost: 3.5374142769455523
+  - scenario: slow_heavy
+    seed: 71031
+    m_c: 3162.2776601683795
+    b_c: 5623413.251903491
+    total_cost: 0.22280952042228083
+    best_fixed_cost: 0.2236211144197582
+  - scenario: slow_light
+    seed: 71000
+    m_c: 31622.776601683792
+    b_c: 100000000.0
+    total_cost: 0.6474384470379556
+    best_fixed_cost: 1.0540803661982507
+  - scenario: slow_light
+    seed: 71001
+    m_c: 100000.0
+    b_c: 56234132.51903491
+    total_cost: 0.21749423529742537
+    best_fixed_cost: 0.48203834402356455
+  - scenario: slow_light
+    seed: 71002
+    m_c: 316.22776601683796
+    b_c: 5623413.251903491
+    total_cost: 0.3138559165840988
+    best_fixed_cost: 0.35978429438498316
+  - scenario: slow_light
+    seed: 71003
+    m_c: 3162.2776601683795
+    b_c: 5623413.251903491
+    total_cost: 0.32892173501359545
+    best_fixed_cost: 0.33547441716000503
+  - scenario: slow_light
+    seed: 71004
+    m_c: 31622.776601683792
+    b_c: 100000000.0
+    total_cost: 0.40310688583880605
+    best_fixed_cost: 0.8122015088207386
+  - scenario: slow_light
+    seed: 71005
+    m_c: 10000.0
+    b_c: 5623413.251903491
+    total_cost: 0.35438199012670685
+    best_fixed_cost: 0.36493016948802576
+  - scenario: slow_light
+    seed: 71006
+    m_c: 1000.0
+    b_c: 5623413.251903491
+    total_cost: 0.3020057394076696
+    best_fixed_cost: 0.3743054845689298
+  - scenario: slow_light
+    seed: 71007
+    m_c: 3162.2776601683795
+    b_c: 31622776.60168379
+    total_cost: 0.21202954599099708
+    best_fixed_cost: 0.3538662256155415
+  - scenario: slow_light
+    seed: 71008
+    m_c: 31622.776601683792
+    b_c: 100000000.0
+    total_cost: 0.278331672625996
+    best_fixed_cost: 0.5699546605168521
+  - scenario: slow_light
+    seed: 71009
+    m_c: 31622.776601683792
+    b_c: 56234132.51903491
+    total_cost: 0.42370605913297543
+    best_fixed_cost: 1.2852264149120012
+  - scenario: slow_light
+    seed: 71010
+    m_c: 100.0
+    b_c: 177827.94100389228
+    total_cost: 0.6507065412491795
+    best_fixed_cost: 0.6673379753043726
+  - scenario: slow_light
+    seed: 71011
+    m_c: 10000.0
+    b_c: 100000000.0
+    total_cost: 1.2500655325025987
+    best_fixed_cost: 1.9298310853944947
+  - scenario: slow_light
+    seed: 71012
+    m_c: 10000.0
+    b_c: 100000000.0
+    total_cost: 0.26335865731623526
+    best_fixed_cost: 0.4362946630382487
+  - scenario: slow_light
+    seed: 71013
+    m_c: 100000.0
+    b_c: 31622776.60168379
+    total_cost: 0.23929923621033708
+    best_fixed_cost: 0.29415582430557086
+  - scenario: slow_light
+    seed: 71014
+    m_c: 100000.0
+    b_c: 56234132.51903491
+    total_cost: 0.7044028951941005
+    best_fixed_cost: 1.0841891922852849
+  - scenario: slow_light
+    seed: 71015
+    m_c: 1000.0
+    b_c: 17782794.100389227
+    total_cost: 0.29013665029134633
+    best_fixed_cost: 0.32298247807116065
+  - scenario: slow_light
+    seed: 71016
+    m_c: 100000.0
+    b_c: 100000000.0
+    total_cost: 0.6566950955871381
+    best_fixed_cost: 0.9816095795843213
+  - scenario: slow_light
+    seed: 71017
+    m_c: 100000.0
+    b_c: 31622776.60168379
+    total_cost: 0.35925244147403856
+    best_fixed_cost: 0.49092942696036085
+  - scenario: slow_light
+    seed: 71018
+    m_c: 100000.0
+    b_c: 100000000.0
+    total_cost: 0.3273122661012444
+    best_fixed_cost: 0.40179418188407684
+  - scenario: slow_light
+    seed: 71019
+    m_c: 316.22776601683796
+    b_c: 5623413.251903491
+    total_cost: 0.2514355587394932
+    best_fixed_cost: 0.2604698243982805
+  - scenario: slow_light
+    seed: 71020
+    m_c: 10000.0
+    b_c: 100000000.0
+    total_cost: 0.38738186154069065
+    best_fixed_cost: 0.4578197298893751
+  - scenario: slow_light
+    seed: 71021
+    m_c: 1000.0
+    b_c: 5623413.251903491
+    total_cost: 0.290234382082893
+    best_fixed_cost: 0.3558336757201023
+  - scenario: slow_light
+    seed: 71022
+    m_c: 10000.0
+    b_c: 31622776.60168379
+    total_cost: 0.20989157954675156
+    best_fixed_cost: 0.39839086170031324
+  - scenario: slow_light
+    seed: 71023
+    m_c: 10000.0
+    b_c: 31622776.60168379
+    total_cost: 0.29640404561169587
+    best_fixed_cost: 0.5995734349819272
+  - scenario: slow_light
+    seed: 71024
+    m_c: 100000.0
+    b_c: 100000000.0
+    total_cost: 0.1884541351589687
+    best_fixed_cost: 0.8325843928381107
+  - scenario: slow_light
+    seed: 71025
+    m_c: 100.0
+    b_c: 177827.94100389228
+    total_cost: 0.26522585423070877
+    best_fixed_cost: 0.2719141611796867
+  - scenario: slow_light
+    seed: 71026
+    m_c: 100000.0
+    b_c: 100000000.0
+    total_cost: 0.5162565293062441
+    best_fixed_cost: 0.9556073746356274
+  - scenario: slow_light
+    seed: 71027
+    m_c: 10000.0
+    b_c: 56234132.51903491
+    total_cost: 0.3379931824535396
+    best_fixed_cost: 1.0799641971653193
+  - scenario: slow_light
+    seed: 71028
+    m_c: 31622.776601683792
+    b_c: 31622776.60168379
+    total_cost: 0.23075191927121894
+    best_fixed_cost: 0.9079392461122981
+  - scenario: slow_light
+    seed: 71029
+    m_c: 100000.0
+    b_c: 17782794.100389227
+    total_cost: 0.4164374698120899
+    best_fixed_cost: 0.7334729879549972
+  - scenario: slow_light
+    seed: 71030
+    m_c: 10000.0
+    b_c: 31622776.60168379
+    total_cost: 1.0722598510623333
+    best_fixed_cost: 1.8402580852725754
+  - scenario: slow_light
+    seed: 71031
+    m_c: 31622.776601683792
+    b_c: 100000000.0
+    total_cost: 0.2884146389891342
+    best_fixed_cost: 0.46366521623760826
+  - scenario: plant_spread
+    seed: 71000
+    m_c: 31622.776601683792
+    b_c: 10000000.0
+    total_cost: 21.912790878173702
+    best_fixed_cost: 47.24092191335688
+  - scenario: plant_spread
+    seed: 71001
+    m_c: 31622.776601683792
+    b_c: 100000000.0
+    total_cost: 30.287664365761234
+    best_fixed_cost: 154.79199112679638
+  - scenario: plant_spread
+    seed: 71002
+    m_c: 3.1622776601683795
+    b_c: 17782.794100389227
+    total_cost: 0.21993558358835827
+    best_fixed_cost: 1.9422564836505036
+  - scenario: plant_spread
+    seed: 71003
+    m_c: 10000.0
+    b_c: 17782794.100389227
+    total_cost: 9.027837925767503
+    best_fixed_cost: 31.812106246300544
+  - scenario: plant_spread
+    seed: 71004
+    m_c: 1000.0
+    b_c: 10000000.0
+    total_cost: 27.9254696388846
+    best_fixed_cost: 61.5856191174752
+  - scenario: plant_spread
+    seed: 71005
+    m_c: 316.22776601683796
+    b_c: 177827.94100389228
+    total_cost: 2.9967866655579796
+    best_fixed_cost: 4.11083465859269
+  - scenario: plant_spread
+    seed: 71006
+    m_c: 316.22776601683796
+    b_c: 562341.3251903491
+    total_cost: 0.9693696476167595
+    best_fixed_cost: 1.0675369366626046
+  - scenario: plant_spread
+    seed: 71007
+    m_c: 3162.2776601683795
+    b_c: 1778279.410038923
+    total_cost: 7.598145072733837
+    best_fixed_cost: 7.622965197388811
+  - scenario: plant_spread
+    seed: 71008
+    m_c: 1.0
+    b_c: 31622.776601683792
+    total_cost: 12.013966281601025
+    best_fixed_cost: 12.27544972042257
+  - scenario: plant_spread
+    seed: 71009
+    m_c: 100.0
+    b_c: 177827.94100389228
+    total_cost: 0.3528554909205598
+    best_fixed_cost: 0.3621579430579447
+  - scenario: plant_spread
+    seed: 71010
+    m_c: 316.22776601683796
+    b_c: 177827.94100389228
+    total_cost: 26.510788886894815
+    best_fixed_cost: 75.96903493430062
+  - scenario: plant_spread
+    seed: 71011
+    m_c: 316.22776601683796
+    b_c: 100000.0
+    total_cost: 22.545892610347536
+    best_fixed_cost: 52.1417544174889
+  - scenario: plant_spread
+    seed: 71012
+    m_c: 316.22776601683796
+    b_c: 5623413.251903491
+    total_cost: 20.747129510179096
+    best_fixed_cost: 42.66246446583349
+  - scenario: plant_spread
+    seed: 71013
+    m_c: 1.0
+    b_c: 1000000.0
+    total_cost: 25.994557768394525
+    best_fixed_cost: 25.994557768394525
+  - scenario: plant_spread
+    seed: 71014
+    m_c: 31.622776601683793
+    b_c: 31622.776601683792
+    total_cost: 0.35251906970905234
+    best_fixed_cost: 2.274783129478856
+  - scenario: plant_spread
+    seed: 71015
+    m_c: 31.622776601683793
+    b_c: 177827.94100389228
+    total_cost: 42.071561166986655
+    best_fixed_cost: 72.14337059342412
+  - scenario: plant_spread
+    seed: 71016
+    m_c: 100.0
+    b_c: 562341.3251903491
+    total_cost: 1.9300417521564195
+    best_fixed_cost: 1.9664453520360827
+  - scenario: plant_spread
+    seed: 71017
+    m_c: 100.0
+    b_c: 1000000.0
+    total_cost: 7.417661588692167
+    best_fixed_cost: 7.4176616147373275
+  - scenario: plant_spread
+    seed: 71018
+    m_c: 31622.776601683792
+    b_c: 17782794.100389227
+    total_cost: 10.903263303816654
+    best_fixed_cost: 38.87379311207009
+  - scenario: plant_spread
+    seed: 71019
+    m_c: 316.22776601683796
+    b_c: 562341.3251903491
+    total_cost: 0.40506782280288534
+    best_fixed_cost: 0.4461242736781442
+  - scenario: plant_spread
+    seed: 71020
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.8282232705874314
+    best_fixed_cost: 0.8282232705874314
+  - scenario: plant_spread
+    seed: 71021
+    m_c: 1.0
+    b_c: 10000000.0
+    total_cost: 7.23848226680818
+    best_fixed_cost: 17.62918621733012
+  - scenario: plant_spread
+    seed: 71022
+    m_c: 1.0
+    b_c: 1778279.410038923
+    total_cost: 56.41141339306509
+    best_fixed_cost: 62.9091587202608
+  - scenario: plant_spread
+    seed: 71023
+    m_c: 31622.776601683792
+    b_c: 10000000.0
+    total_cost: 24.04973432639739
+    best_fixed_cost: 60.41826045633019
+  - scenario: plant_spread
+    seed: 71024
+    m_c: 1.0
+    b_c: 5623413.251903491
+    total_cost: 19.392863779167122
+    best_fixed_cost: 28.846401285363953
+  - scenario: plant_spread
+    seed: 71025
+    m_c: 1000.0
+    b_c: 10000000.0
+    total_cost: 12.659990440677344
+    best_fixed_cost: 29.826720170899353
+  - scenario: plant_spread
+    seed: 71026
+    m_c: 100.0
+    b_c: 56234.13251903491
+    total_cost: 28.74150299999558
+    best_fixed_cost: 129.75614542364588
+  - scenario: plant_spread
+    seed: 71027
+    m_c: 10000.0
+    b_c: 5623413.251903491
+    total_cost: 17.357807514295292
+    best_fixed_cost: 34.665885037197754
+  - scenario: plant_spread
+    seed: 71028
+    m_c: 1.0
+    b_c: 100000.0
+    total_cost: 3.7747699435137134
+    best_fixed_cost: 8.261468331194088
+  - scenario: plant_spread
+    seed: 71029
+    m_c: 316.22776601683796
+    b_c: 316227.7660168379
+    total_cost: 3.4524798806423997
+    best_fixed_cost: 3.6752369864623637
+  - scenario: plant_spread
     seed: 71030
     m_c: 100.0
+    b_c: 100000.0
+    total_cost: 2.811303244669149
+    best_fixed_cost: 4.885971650564518
+  - scenario: plant_spread
+    seed: 71031
+    m_c: 31.622776601683793
+    b_c: 177827.94100389228
+    total_cost: 6.333124671253499
+    best_fixed_cost: 11.703172616301007
+  - scenario: noise_x2
+    seed: 71000
+    m_c: 10000.0
+    b_c: 10000000.0
+    total_cost: 17.396351809822534
+    best_fixed_cost: 35.04664696706877
+  - scenario: noise_x2
+    seed: 71001
+    m_c: 3162.2776601683795
+    b_c: 56234132.51903491
+    total_cost: 26.428057006434244
+    best_fixed_cost: 158.16663399926605
+  - scenario: noise_x2
+    seed: 71002
+    m_c: 316.22776601683796
+    b_c: 100000.0
+    total_cost: 0.09601016714837557
+    best_fixed_cost: 0.09609720367373797
+  - scenario: noise_x2
+    seed: 71003
+    m_c: 1000.0
+    b_c: 17782794.100389227
+    total_cost: 9.63366898666586
+    best_fixed_cost: 41.02426013608709
+  - scenario: noise_x2
+    seed: 71004
+    m_c: 10000.0
+    b_c: 17782794.100389227
+    total_cost: 25.38694276997475
+    best_fixed_cost: 74.32121099505336
+  - scenario: noise_x2
+    seed: 71005
+    m_c: 31622.776601683792
+    b_c: 10000000.0
+    total_cost: 0.3597662539567777
+    best_fixed_cost: 0.3888472418961695
+  - scenario: noise_x2
+    seed: 71006
+    m_c: 1000.0
+    b_c: 1000000.0
+    total_cost: 1.3874600750782276
+    best_fixed_cost: 1.3874901153672972
+  - scenario: noise_x2
+    seed: 71007
+    m_c: 1.0
     b_c: 1778279.410038923
-    total_cost: 1.4863069231325134
-    best_fixed_cost: 1.6800147586048317
+    total_cost: 1.217026889264231
+    best_fixed_cost: 1.280587767908045
+  - scenario: noise_x2
+    seed: 71008
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.09697054423875648
+    best_fixed_cost: 0.09697054423875648
+  - scenario: noise_x2
+    seed: 71009
+    m_c: 10000.0
+    b_c: 56234132.51903491
+    total_cost: 0.2554369248739238
+    best_fixed_cost: 0.3427631039246204
+  - scenario: noise_x2
+    seed: 71010
+    m_c: 316.22776601683796
+    b_c: 177827.94100389228
+    total_cost: 20.64713680664359
+    best_fixed_cost: 45.62204628361141
+  - scenario: noise_x2
+    seed: 71011
+    m_c: 100.0
+    b_c: 100000.0
+    total_cost: 23.435741381849986
+    best_fixed_cost: 56.99859748360531
+  - scenario: noise_x2
+    seed: 71012
+    m_c: 316.22776601683796
+    b_c: 10000000.0
+    total_cost: 19.55581722005553
+    best_fixed_cost: 42.636986274164364
+  - scenario: noise_x2
+    seed: 71013
+    m_c: 1.0
+    b_c: 1778279.410038923
+    total_cost: 19.980899022161957
+    best_fixed_cost: 21.562333638898856
+  - scenario: noise_x2
+    seed: 71014
+    m_c: 10000.0
+    b_c: 56234132.51903491
+    total_cost: 0.6751363603627419
+    best_fixed_cost: 0.8717015800655711
+  - scenario: noise_x2
+    seed: 71015
+    m_c: 100.0
+    b_c: 316227.7660168379
+    total_cost: 36.87108376227772
+    best_fixed_cost: 54.715504247567
+  - scenario: noise_x2
+    seed: 71016
+    m_c: 316.22776601683796
+    b_c: 3162277.6601683795
+    total_cost: 0.45427110114336
+    best_fixed_cost: 0.48126074063928637
+  - scenario: noise_x2
+    seed: 71017
+    m_c: 100.0
+    b_c: 1778279.410038923
+    total_cost: 5.041950610495677
+    best_fixed_cost: 5.064674029699632
+  - scenario: noise_x2
+    seed: 71018
+    m_c: 10000.0
+    b_c: 17782794.100389227
+    total_cost: 13.241812802099549
+    best_fixed_cost: 50.44112583684941
+  - scenario: noise_x2
+    seed: 71019
+    m_c: 1.0
+    b_c: 56234132.51903491
+    total_cost: 0.08478655871798257
+    best_fixed_cost: 0.09429143374997959
+  - scenario: noise_x2
+    seed: 71020
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.11779597818277168
+    best_fixed_cost: 0.11779597818277168
+  - scenario: noise_x2
+    seed: 71021
+    m_c: 3162.2776601683795
+    b_c: 10000000.0
+    total_cost: 6.06377524664206
+    best_fixed_cost: 13.302789172532556
+  - scenario: noise_x2
+    seed: 71022
+    m_c: 1.0
+    b_c: 1778279.410038923
+    total_cost: 76.72619293607946
+    best_fixed_cost: 79.71463564943511
+  - scenario: noise_x2
+    seed: 71023
+    m_c: 10000.0
+    b_c: 10000000.0
+    total_cost: 15.454151669041128
+    best_fixed_cost: 40.07950876912084
+  - scenario: noise_x2
+    seed: 71024
+    m_c: 1.0
+    b_c: 5623413.251903491
+    total_cost: 14.370026322644183
+    best_fixed_cost: 21.294052342705232
+  - scenario: noise_x2
+    seed: 71025
+    m_c: 1.0
+    b_c: 10000000.0
+    total_cost: 7.928094323142299
+    best_fixed_cost: 17.3289277877803
+  - scenario: noise_x2
+    seed: 71026
+    m_c: 3.1622776601683795
+    b_c: 56234.13251903491
+    total_cost: 33.82789606005123
+    best_fixed_cost: 167.23057359833714
+  - scenario: noise_x2
+    seed: 71027
+    m_c: 1.0
+    b_c: 10000000.0
+    total_cost: 19.248078723143895
+    best_fixed_cost: 48.857951190654916
+  - scenario: noise_x2
+    seed: 71028
+    m_c: 31.622776601683793
+    b_c: 177827.94100389228
+    total_cost: 3.0660242448885735
+    best_fixed_cost: 5.837179812792101
+  - scenario: noise_x2
+    seed: 71029
+    m_c: 316.22776601683796
+    b_c: 5623413.251903491
+    total_cost: 0.30793891738690626
+    best_fixed_cost: 0.43590426897583867
+  - scenario: noise_x2
+    seed: 71030
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 2.1532155760469767
+    best_fixed_cost: 2.1822656462209657
   - scenario: noise_x2
     seed: 71031
     m_c: 3162.2776601683795
     b_c: 1778279.410038923
-    total_cost: 0.6022773227273501
-    best_fixed_cost: 0.6496359333218285
+    total_cost: 0.65563210115222
+    best_fixed_cost: 0.6613290284666475
   - scenario: disturbances
     seed: 71000
-    m_c: 10000.0
-    b_c: 10000000.0
-    total_cost: 9.23933138117291
-    best_fixed_cost: 9.395847266434226
+    m_c: 1000.0
+    b_c: 5623413.251903491
+    total_cost: 21.797523018362437
+    best_fixed_cost: 36.48324321337758
   - scenario: disturbances
     seed: 71001
     m_c: 10000.0
-    b_c: 100000000.0
-    total_cost: 7.289409743516826
-    best_fixed_cost: 7.33827604419796
+    b_c: 56234132.51903491
+    total_cost: 27.042415255502164
+    best_fixed_cost: 158.5805291844802
   - scenario: disturbances
     seed: 71002
     m_c: 31.622776601683793
     b_c: 17782.794100389227
-    total_cost: 0.202953621515359
-    best_fixed_cost: 0.26603574500574195
+    total_cost: 0.26180036274493923
+    best_fixed_cost: 0.3467409808846746
   - scenario: disturbances
     seed: 71003
     m_c: 10000.0
-    b_c: 56234132.51903491
-    total_cost: 3.5293427966823305
-    best_fixed_cost: 3.529345344408754
+    b_c: 17782794.100389227
+    total_cost: 10.466933808342716
+    best_fixed_cost: 41.917002321304054
   - scenario: disturbances
     seed: 71004
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 10.021956716794191
-    best_fixed_cost: 10.031548750134412
+    m_c: 10000.0
+    b_c: 17782794.100389227
+    total_cost: 27.87306544442263
+    best_fixed_cost: 73.87330974718077
   - scenario: disturbances
     seed: 71005
     m_c: 1000.0
     b_c: 177827.94100389228
-    total_cost: 2.2535338090423216
-    best_fixed_cost: 3.2550075808091194
+    total_cost: 2.5615185831198333
+    best_fixed_cost: 3.1489622485316566
   - scenario: disturbances
     seed: 71006
     m_c: 100.0
     b_c: 316227.7660168379
-    total_cost: 2.222747199262997
-    best_fixed_cost: 3.2661922668861028
+    total_cost: 2.467065202197706
+    best_fixed_cost: 2.941600003030347
   - scenario: disturbances
     seed: 71007
     m_c: 1.0
     b_c: 31622.776601683792
-    total_cost: 4.449666444170128
-    best_fixed_cost: 5.871200423107927
+    total_cost: 5.324178313198733
+    best_fixed_cost: 6.1927240870903315
   - scenario: disturbances
     seed: 71008
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 1.041119034701166
-    best_fixed_cost: 1.041127437479308
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 1.090360520020061
+    best_fixed_cost: 1.090360520020061
   - scenario: disturbances
     seed: 71009
     m_c: 10.0
     b_c: 100000.0
-    total_cost: 2.4419747059095944
-    best_fixed_cost: 4.226883779655141
+    total_cost: 2.9143266457115997
+    best_fixed_cost: 4.274025274039624
   - scenario: disturbances
     seed: 71010
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 6.522717998747971
-    best_fixed_cost: 6.523378363352497
+    m_c: 10.0
+    b_c: 100000.0
+    total_cost: 20.929179189142083
+    best_fixed_cost: 49.97682062218982
   - scenario: disturbances
     seed: 71011
-    m_c: 316.2277660168379
-    b_c: 56234132.51903491
-    total_cost: 7.502118851900789
-    best_fixed_cost: 7.502118851900789
+    m_c: 31.622776601683793
+    b_c: 177827.94100389228
+    total_cost: 23.781072952814537
+    best_fixed_cost: 54.561041264008935
   - scenario: disturbances
     seed: 71012
-    m_c: 100000.0
-    b_c: 56234132.51903491
-    total_cost: 8.010724868387241
-    best_fixed_cost: 8.010738900517612
+    m_c: 1000.0
+    b_c: 10000000.0
+    total_cost: 20.795559812596807
+    best_fixed_cost: 43.11398751611499
   - scenario: disturbances
     seed: 71013
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 5.901652808638965
-    best_fixed_cost: 5.9030533186244645
+    m_c: 1.0
+    b_c: 1778279.410038923
+    total_cost: 19.937052228136853
+    best_fixed_cost: 21.505538781242585
   - scenario: disturbances
     seed: 71014
-    m_c: 31.622776601683793
+    m_c: 10.0
     b_c: 17782.794100389227
-    total_cost: 0.6851255198857242
-    best_fixed_cost: 1.6585040074477253
+    total_cost: 0.8620526973980629
+    best_fixed_cost: 3.512033740610305
   - scenario: disturbances
     seed: 71015
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 7.669919330143132
-    best_fixed_cost: 7.699273720872842
+    m_c: 316.22776601683796
+    b_c: 316227.7660168379
+    total_cost: 37.17888982168502
+    best_fixed_cost: 57.19872916524927
   - scenario: disturbances
     seed: 71016
-    m_c: 100.0
+    m_c: 31.622776601683793
     b_c: 100000.0
-    total_cost: 1.0283962981104882
-    best_fixed_cost: 1.7695120339209158
+    total_cost: 1.1811429331621162
+    best_fixed_cost: 1.6248749375984533
   - scenario: disturbances
     seed: 71017
-    m_c: 3162.2776601683795
-    b_c: 3162277.660168379
-    total_cost: 3.5762031044342693
-    best_fixed_cost: 3.8371096026203455
+    m_c: 316.22776601683796
+    b_c: 1778279.410038923
+    total_cost: 5.042642192970383
+    best_fixed_cost: 5.054191501437437
   - scenario: disturbances
     seed: 71018
     m_c: 3162.2776601683795
     b_c: 10000000.0
-    total_cost: 12.897492026465589
-    best_fixed_cost: 13.150455340084335
+    total_cost: 24.18784949490755
+    best_fixed_cost: 55.78002483240811
   - scenario: disturbances
     seed: 71019
     m_c: 1.0
     b_c: 17782.794100389227
-    total_cost: 0.3721790285275345
-    best_fixed_cost: 0.41506447538973634
+    total_cost: 0.4851292212826201
+    best_fixed_cost: 0.5486722648310318
   - scenario: disturbances
     seed: 71020
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.8072913457671711
-    best_fixed_cost: 0.8072997485453132
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.8413857217897476
+    best_fixed_cost: 0.8413857217897476
   - scenario: disturbances
     seed: 71021
-    m_c: 316.2277660168379
-    b_c: 56234132.51903491
-    total_cost: 2.666376133243785
-    best_fixed_cost: 2.666376133243785
+    m_c: 1.0
+    b_c: 10000000.0
+    total_cost: 6.3441311036908425
+    best_fixed_cost: 13.315473412695853
   - scenario: disturbances
     seed: 71022
-    m_c: 10000.0
-    b_c: 100000000.0
-    total_cost: 8.210579613094692
-    best_fixed_cost: 8.237762759790577
+    m_c: 1.0
+    b_c: 1778279.410038923
+    total_cost: 80.66857656031519
+    best_fixed_cost: 84.76377599159198
   - scenario: disturbances
     seed: 71023
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 5.405761606470989
-    best_fixed_cost: 5.409091770395773
+    m_c: 1000.0
+    b_c: 10000000.0
+    total_cost: 15.51598709200518
+    best_fixed_cost: 40.12615419100379
   - scenario: disturbances
     seed: 71024
-    m_c: 100000.0
-    b_c: 31622776.60168379
-    total_cost: 6.031453534317298
-    best_fixed_cost: 6.033918291328605
+    m_c: 1000.0
+    b_c: 5623413.251903491
+    total_cost: 14.5213996491638
+    best_fixed_cost: 21.657919003406345
   - scenario: disturbances
     seed: 71025
-    m_c: 31622.776601683792
-    b_c: 56234132.51903491
-    total_cost: 3.5121347740982265
-    best_fixed_cost: 3.5121410229826178
+    m_c: 1.0
+    b_c: 10000000.0
+    total_cost: 8.351196111956659
+    best_fixed_cost: 17.866894722108018
   - scenario: disturbances
     seed: 71026
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 7.0827085606770845
-    best_fixed_cost: 7.08800555056856
+    m_c: 1.0
+    b_c: 100000.0
+    total_cost: 33.91962195434122
+    best_fixed_cost: 158.17857381809338
   - scenario: disturbances
     seed: 71027
-    m_c: 10000.0
-    b_c: 56234132.51903491
-    total_cost: 7.027500021343119
-    best_fixed_cost: 7.027505653075542
+    m_c: 1000.0
+    b_c: 10000000.0
+    total_cost: 19.33908187272942
+    best_fixed_cost: 49.2990811107171
   - scenario: disturbances
     seed: 71028
-    m_c: 10.0
+    m_c: 1.0
     b_c: 316227.7660168379
-    total_cost: 2.7593709212175064
-    best_fixed_cost: 4.7183266539235476
+    total_cost: 3.0554443667326616
+    best_fixed_cost: 4.853723798911801
   - scenario: disturbances
     seed: 71029
-    m_c: 1000.0
-    b_c: 562341.3251903491
-    total_cost: 1.1699772702841091
-    best_fixed_cost: 1.2431767012901216
+    m_c: 3162.2776601683795
+    b_c: 1000000.0
+    total_cost: 1.778046683971725
+    best_fixed_cost: 1.7869284789391315
   - scenario: disturbances
     seed: 71030
-    m_c: 100.0
-    b_c: 1778279.410038923
-    total_cost: 1.6251653403320097
-    best_fixed_cost: 1.8340313683778173
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 2.2934424610004482
+    best_fixed_cost: 2.3846979637136423
   - scenario: disturbances
     seed: 71031
-    m_c: 316.2277660168379
+    m_c: 316.22776601683796
     b_c: 316227.7660168379
-    total_cost: 1.5015143536803859
-    best_fixed_cost: 2.3880698516861902
-  open: false
+    total_cost: 1.6213638185010741
+    best_fixed_cost: 1.8936253325508603
+  open: true
 - preference: 0.5
-  oracle_const: 4.334657173841832
-  best_fixed: 6.492529433794419
-  ratio: 0.6676376623384107
+  oracle_const: 11.613231963801525
+  best_fixed: 32.330433104827264
+  ratio: 0.35920434242705984
   episodes:
   - scenario: load_ramps
     seed: 71000
     m_c: 3162.2776601683795
     b_c: 1778279.410038923
-    total_cost: 0.8790858249635649
-    best_fixed_cost: 4.521628539083495
+    total_cost: 0.9258766529598625
+    best_fixed_cost: 1.4065120694909625
   - scenario: load_ramps
     seed: 71001
     m_c: 3162.2776601683795
     b_c: 5623413.251903491
-    total_cost: 0.09698454799563938
-    best_fixed_cost: 0.2808108916102538
+    total_cost: 0.09807369514838532
+    best_fixed_cost: 0.10540662257156128
   - scenario: load_ramps
     seed: 71002
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 5.17886057974312
-    best_fixed_cost: 6.498973780437062
+    m_c: 1000.0
+    b_c: 3162277.6601683795
+    total_cost: 7.323980311228114
+    best_fixed_cost: 10.584418475475594
   - scenario: load_ramps
     seed: 71003
     m_c: 10.0
     b_c: 177827.94100389228
-    total_cost: 0.22143993016469898
-    best_fixed_cost: 0.2578845094342662
+    total_cost: 0.22701722295433185
+    best_fixed_cost: 0.2546352562072104
   - scenario: load_ramps
     seed: 71004
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 7.906851980060067
-    best_fixed_cost: 8.881769629982886
+    m_c: 100.0
+    b_c: 1000000.0
+    total_cost: 18.21196123995084
+    best_fixed_cost: 19.161834084015055
   - scenario: load_ramps
     seed: 71005
     m_c: 100.0
-    b_c: 177827.94100389228
-    total_cost: 3.099610917744172
-    best_fixed_cost: 3.5769803571977827
+    b_c: 316227.7660168379
+    total_cost: 4.6482979872000145
+    best_fixed_cost: 5.719467839037871
   - scenario: load_ramps
     seed: 71006
-    m_c: 316.2277660168379
+    m_c: 316.22776601683796
     b_c: 1778279.410038923
-    total_cost: 0.02644888432465407
-    best_fixed_cost: 0.032706816792175276
+    total_cost: 0.026495598026282676
+    best_fixed_cost: 0.026924347266822378
   - scenario: load_ramps
     seed: 71007
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 9.909709094869275
-    best_fixed_cost: 12.16107383220927
-  - scenario: load_ramps
-    seed: 71008
-    m_c: 100.0
-    b_c: 56234.13251903491
-    total_cost: 0.49048199536405224
-    best_fixed_cost: 0.49048199536405224
-  - scenario: load_ramps
-    seed: 71009
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 15.97586658539184
-    best_fixed_cost: 20.398441097401307
-  - scenario: load_ramps
-    seed: 71010
-    m_c: 316.2277660168379
-    b_c: 5623413.251903491
-    total_cost: 11.768912127468655
-    best_fixed_cost: 13.853966856138308
-  - scenario: load_ramps
-    seed: 71011
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 5.656610306028563
-    best_fixed_cost: 7.132041722076103
-  - scenario: load_ramps
-    seed: 71012
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 4.739131864896343
-    best_fixed_cost: 5.683194969436606
-  - scenario: load_ramps
-    seed: 71013
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 8.68423489415734
-    best_fixed_cost: 10.00945955972289
-  - scenario: load_ramps
-    seed: 71014
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 8.738614663822688
-    best_fixed_cost: 10.206861551518196
-  - scenario: load_ramps
-    seed: 71015
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 8.104550739799059
-    best_fixed_cost: 8.437702373935004
-  - scenario: load_ramps
-    seed: 71016
-    m_c: 1000.0
-    b_c: 1000000.0
-    total_cost: 2.2584609026076983
-    best_fixed_cost: 5.397477433620061
-  - scenario: load_ramps
-    seed: 71017
-    m_c: 1000.0
-    b_c: 562341.3251903491
-    total_cost: 3.816786135885091
-    best_fixed_cost: 5.326180751185436
-  - scenario: load_ramps
-    seed: 71018
-    m_c: 1000.0
-    b_c: 100000.0
-    total_cost: 4.612275112735714
-    best_fixed_cost: 4.667765000613959
-  - scenario: load_ramps
-    seed: 71019
-    m_c: 10000.0
-    b_c: 31622776.60168379
-    total_cost: 10.477730193092608
-    best_fixed_cost: 13.806520212104882
-  - scenario: load_ramps
-    seed: 71020
-    m_c: 316.2277660168379
-    b_c: 177827.94100389228
-    total_cost: 0.7145185064461655
-    best_fixed_cost: 0.8153562619955769
-  - scenario: load_ramps
-    seed: 71021
-    m_c: 100.0
-    b_c: 177827.94100389228
-    total_cost: 1.8995448879462036
-    best_fixed_cost: 2.0980485642235296
-  - scenario: load_ramps
-    seed: 71022
-    m_c: 31.622776601683793
-    b_c: 562341.3251903491
-    total_cost: 0.12269452703200993
-    best_fixed_cost: 0.1480310307902925
-  - scenario: load_ramps
-    seed: 71023
-    m_c: 3162.2776601683795
-    b_c: 10000000.0
-    total_cost: 13.518809094550026
-    best_fixed_cost: 17.04171538335944
-  - scenario: load_ramps
-    seed: 71024
-    m_c: 100.0
-    b_c: 17782.794100389227
-    total_cost: 1.5446449979510455
-    best_fixed_cost: 1.605732679515694
-  - scenario: load_ramps
-    seed: 71025
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 3.565059247602362
-    best_fixed_cost: 3.849932151858278
-  - scenario: load_ramps
-    seed: 71026
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 10.50009650021255
-    best_fixed_cost: 12.892772532729289
-  - scenario: load_ramps
-    seed: 71027
-    m_c: 3162.2776601683795
-    b_c: 10000000.0
-    total_cost: 6.469393127759385
-    best_fixed_cost: 14.157209033073968
-  - scenario: load_ramps
-    seed: 71028
-    m_c: 10.0
-    b_c: 3162.2776601683795
-    total_cost: 10.505779987087973
-    best_fixed_cost: 11.855349609484659
-  - scenario: load_ramps
-    seed: 71029
-    m_c: 1000.0
-    b_c: 562341.3251903491
-    total_cost: 1.028218459270107
-    best_fixed_cost: 3.0553635098777354
-  - scenario: load_ramps
-    seed: 71030
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 9.820915309899375
-    best_fixed_cost: 14.928827368953577
-  - scenario: load_ramps
-    seed: 71031
-    m_c: 3.1622776601683795
-    b_c: 562.341325190349
-    total_cost: 11.056724286012194
-    best_fixed_cost: 13.204607990830324
-  - scenario: chirps
-    seed: 71000
-    m_c: 1000.0
-    b_c: 1778279.410038923
-    total_cost: 1.8620451682568915
-    best_fixed_cost: 9.202870048805233
-  - scenario: chirps
-    seed: 71001
-    m_c: 100000.0
-    b_c: 31622776.60168379
-    total_cost: 0.11525643268441971
-    best_fixed_cost: 0.7861786964975911
-  - scenario: chirps
-    seed: 71002
-    m_c: 10.0
-    b_c: 177827.94100389228
-    total_cost: 5.385204018683609
-    best_fixed_cost: 5.74726722679076
-  - scenario: chirps
-    seed: 71003
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 6.269962807890358
-    best_fixed_cost: 8.033705441062
-  - scenario: chirps
-    seed: 71004
-    m_c: 316.2277660168379
-    b_c: 177827.94100389228
-    total_cost: 4.709367198204405
-    best_fixed_cost: 4.983806295213201
-  - scenario: chirps
-    seed: 71005
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 0.19573185556674697
-    best_fixed_cost: 6.076727559566524
-  - scenario: chirps
-    seed: 71006
-    m_c: 316.2277660168379
-    b_c: 316227.7660168379
-    total_cost: 0.49152163570771223
-    best_fixed_cost: 0.6511687526333204
-  - scenario: chirps
-    seed: 71007
-    m_c: 31.622776601683793
-    b_c: 316227.7660168379
-    total_cost: 3.724093787810365
-    best_fixed_cost: 4.242586897974927
-  - scenario: chirps
-    seed: 71008
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 5.3496163050911845
-    best_fixed_cost: 6.397586198969711
-  - scenario: chirps
-    seed: 71009
-    m_c: 1000.0
-    b_c: 1778279.410038923
-    total_cost: 3.5694791512439963
-    best_fixed_cost: 8.558619282572504
-  - scenario: chirps
-    seed: 71010
-    m_c: 100.0
-    b_c: 177827.94100389228
-    total_cost: 1.7236839097074825
-    best_fixed_cost: 1.8922934283706272
-  - scenario: chirps
-    seed: 71011
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 11.328377391339002
-    best_fixed_cost: 13.882230200354565
-  - scenario: chirps
-    seed: 71012
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 2.357314324953912
-    best_fixed_cost: 2.6717441247868656
-  - scenario: chirps
-    seed: 71013
-    m_c: 100.0
-    b_c: 17782.794100389227
-    total_cost: 0.39344051819347475
-    best_fixed_cost: 0.40782010923122836
-  - scenario: chirps
-    seed: 71014
-    m_c: 3.1622776601683795
-    b_c: 1000.0
-    total_cost: 8.937508608301721
-    best_fixed_cost: 12.010801751103914
-  - scenario: chirps
-    seed: 71015
-    m_c: 316.2277660168379
-    b_c: 56234132.51903491
-    total_cost: 12.854588555756399
-    best_fixed_cost: 16.16134092008944
-  - scenario: chirps
-    seed: 71016
-    m_c: 1000.0
-    b_c: 562341.3251903491
-    total_cost: 3.8791851247260714
-    best_fixed_cost: 6.433816683307192
-  - scenario: chirps
-    seed: 71017
-    m_c: 1000.0
-    b_c: 1778279.410038923
-    total_cost: 6.721221183056645
-    best_fixed_cost: 10.469669673814279
-  - scenario: chirps
-    seed: 71018
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 2.26292193087753
-    best_fixed_cost: 2.9972192512768374
-  - scenario: chirps
-    seed: 71019
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 6.68187059085322
-    best_fixed_cost: 8.429337234009756
-  - scenario: chirps
-    seed: 71020
-    m_c: 100.0
-    b_c: 1000000.0
-    total_cost: 2.434873045750761
-    best_fixed_cost: 3.0065562586470045
-  - scenario: chirps
-    seed: 71021
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 2.9659293771995463
-    best_fixed_cost: 3.1679899310419164
-  - scenario: chirps
-    seed: 71022
-    m_c: 316.2277660168379
-    b_c: 316227.7660168379
-    total_cost: 0.011189316373513154
-    best_fixed_cost: 0.011287526665917896
-  - scenario: chirps
-    seed: 71023
-    m_c: 1000.0
-    b_c: 1000000.0
-    total_cost: 1.8627274446482964
-    best_fixed_cost: 3.6634902825260216
-  - scenario: chirps
-    seed: 71024
-    m_c: 31.622776601683793
-    b_c: 316227.7660168379
-    total_cost: 2.11807150278729
-    best_fixed_cost: 2.6514652996638937
-  - scenario: chirps
-    seed: 71025
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 5.413974619774298
-    best_fixed_cost: 6.682826647256528
-  - scenario: chirps
-    seed: 71026
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 7.062454052298956
-    best_fixed_cost: 11.264736837571784
-  - scenario: chirps
-    seed: 71027
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 9.93397169786713
-    best_fixed_cost: 10.63708583996718
-  - scenario: chirps
-    seed: 71028
-    m_c: 316.2277660168379
-    b_c: 5623413.251903491
-    total_cost: 0.09796449558830805
-    best_fixed_cost: 2.1569386751380306
-  - scenario: chirps
-    seed: 71029
-    m_c: 316.2277660168379
-    b_c: 316227.7660168379
-    total_cost: 1.3788444484742022
-    best_fixed_cost: 1.5627632380026308
-  - scenario: chirps
-    seed: 71030
-    m_c: 100000.0
-    b_c: 17782794.100389227
-    total_cost: 12.480321499025706
-    best_fixed_cost: 16.283152104788133
-  - scenario: chirps
-    seed: 71031
-    m_c: 316.2277660168379
-    b_c: 31622776.60168379
-    total_cost: 8.929508310136153
-    best_fixed_cost: 11.299828775156852
-  - scenario: step_sequences
-    seed: 71000
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 11.059653350928462
-    best_fixed_cost: 13.822523419584918
-  - scenario: step_sequences
-    seed: 71001
-    m_c: 10000.0
-    b_c: 56234132.51903491
-    total_cost: 8.514588888530074
-    best_fixed_cost: 16.199843916213528
-  - scenario: step_sequences
-    seed: 71002
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 11.010325290340411
-    best_fixed_cost: 14.920060090704256
-  - scenario: step_sequences
-    seed: 71003
-    m_c: 316.2277660168379
-    b_c: 56234132.51903491
-    total_cost: 13.679384662675478
-    best_fixed_cost: 18.51925424515551
-  - scenario: step_sequences
-    seed: 71004
-    m_c: 3162.2776601683795
-    b_c: 5623413.251903491
-    total_cost: 7.406796772970141
-    best_fixed_cost: 7.686727687074267
-  - scenario: step_sequences
-    seed: 71005
-    m_c: 316.2277660168379
-    b_c: 31622776.60168379
-    total_cost: 7.88375468534902
-    best_fixed_cost: 9.157571608864854
-  - scenario: step_sequences
-    seed: 71006
-    m_c: 31.622776601683793
-    b_c: 100000.0
-    total_cost: 7.190090087172901
-    best_fixed_cost: 7.3756740544023085
-  - scenario: step_sequences
-    seed: 71007
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 4.224747398934676
-    best_fixed_cost: 4.958518418098424
-  - scenario: step_sequences
-    seed: 71008
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 10.004809520436288
-    best_fixed_cost: 12.276680841610009
-  - scenario: step_sequences
-    seed: 71009
-    m_c: 10.0
-    b_c: 3162.2776601683795
-    total_cost: 10.43764681148587
-    best_fixed_cost: 12.15237677215612
-  - scenario: step_sequences
-    seed: 71010
-    m_c: 316.2277660168379
-    b_c: 17782794.100389227
-    total_cost: 5.714328845764703
-    best_fixed_cost: 7.967049043340028
-  - scenario: step_sequences
-    seed: 71011
-    m_c: 10.0
-    b_c: 5623.413251903491
-    total_cost: 11.518696955733159
-    best_fixed_cost: 12.74227763988385
-  - scenario: step_sequences
-    seed: 71012
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 11.940026958595773
-    best_fixed_cost: 14.24785878714961
-  - scenario: step_sequences
-    seed: 71013
-    m_c: 100.0
-    b_c: 177827.94100389228
-    total_cost: 5.934966498140681
-    best_fixed_cost: 6.238267560871147
-  - scenario: step_sequences
-    seed: 71014
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 9.967185666105953
-    best_fixed_cost: 11.508423528291297
-  - scenario: step_sequences
-    seed: 71015
-    m_c: 10.0
-    b_c: 316227.7660168379
-    total_cost: 5.160911731369153
-    best_fixed_cost: 5.709021473066781
-  - scenario: step_sequences
-    seed: 71016
-    m_c: 316.2277660168379
-    b_c: 316227.7660168379
-    total_cost: 5.401598798231929
-    best_fixed_cost: 5.83849400259956
-  - scenario: step_sequences
-    seed: 71017
-    m_c: 1000.0
-    b_c: 1778279.410038923
-    total_cost: 5.471195646098981
-    best_fixed_cost: 10.993851469155128
-  - scenario: step_sequences
-    seed: 71018
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 8.591224815106537
-    best_fixed_cost: 10.478225895647107
-  - scenario: step_sequences
-    seed: 71019
-    m_c: 100.0
-    b_c: 100000.0
-    total_cost: 4.2935043488846825
-    best_fixed_cost: 4.415343562792801
-  - scenario: step_sequences
-    seed: 71020
-    m_c: 1000.0
-    b_c: 1778279.410038923
-    total_cost: 4.472423653561142
-    best_fixed_cost: 6.398842905218245
-  - scenario: step_sequences
-    seed: 71021
-    m_c: 316.2277660168379
-    b_c: 562341.3251903491
-    total_cost: 3.1194083121309135
-    best_fixed_cost: 4.89508466521519
-  - scenario: step_sequences
-    seed: 71022
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 4.897514744744348
-    best_fixed_cost: 5.830223062689772
-  - scenario: step_sequences
-    seed: 71023
-    m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 7.67442511886649
-    best_fixed_cost: 7.789269530154644
-  - scenario: step_sequences
-    seed: 71024
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 11.642721576099067
-    best_fixed_cost: 14.296914803737065
-  - scenario: step_sequences
-    seed: 71025
-    m_c: 10.0
-    b_c: 316227.7660168379
-    total_cost: 4.797498760209103
-    best_fixed_cost: 5.640820736416342
-  - scenario: step_sequences
-    seed: 71026
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 7.342406394981559
-    best_fixed_cost: 8.710345992497171
-  - scenario: step_sequences
-    seed: 71027
-    m_c: 31.622776601683793
-    b_c: 56234.13251903491
-    total_cost: 3.6603618320062923
-    best_fixed_cost: 3.660505907268553
-  - scenario: step_sequences
-    seed: 71028
-    m_c: 31.622776601683793
-    b_c: 3162.2776601683795
-    total_cost: 4.752298157826477
-    best_fixed_cost: 5.124273167642626
-  - scenario: step_sequences
-    seed: 71029
-    m_c: 10000.0
-    b_c: 100000000.0
-    total_cost: 16.45835967531097
-    best_fixed_cost: 19.111180801770406
-  - scenario: step_sequences
-    seed: 71030
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 13.71883342786072
-    best_fixed_cost: 17.225219841021488
-  - scenario: step_sequences
-    seed: 71031
-    m_c: 10.0
-    b_c: 3162.2776601683795
-    total_cost: 5.235273566244543
-    best_fixed_cost: 5.50344795856981
-  - scenario: velocity_shapes
-    seed: 71000
-    m_c: 31.622776601683793
-    b_c: 56234.13251903491
-    total_cost: 3.2624466132074823
-    best_fixed_cost: 3.2626446027678395
-  - scenario: velocity_shapes
-    seed: 71001
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 10.332651666873206
-    best_fixed_cost: 12.732161537526636
-  - scenario: velocity_shapes
-    seed: 71002
-    m_c: 31622.776601683792
-    b_c: 17782794.100389227
-    total_cost: 0.02342860294054277
-    best_fixed_cost: 0.04791059492591216
-  - scenario: velocity_shapes
-    seed: 71003
-    m_c: 3162.2776601683795
-    b_c: 17782794.100389227
-    total_cost: 6.312125821621065
-    best_fixed_cost: 7.924554884279596
-  - scenario: velocity_shapes
-    seed: 71004
-    m_c: 3162.2776601683795
-    b_c: 3162277.660168379
-    total_cost: 1.38017392605413
-    best_fixed_cost: 5.957146757402161
-  - scenario: velocity_shapes
-    seed: 71005
-    m_c: 10000.0
-    b_c: 3162277.660168379
-    total_cost: 1.138839420872038
-    best_fixed_cost: 5.7314016969901544
-  - scenario: velocity_shapes
-    seed: 71006
-    m_c: 100.0
-    b_c: 316227.7660168379
-    total_cost: 1.1116092646271032
-    best_fixed_cost: 1.535019765987013
-  - scenario: velocity_shapes
-    seed: 71007
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 13.148086637705388
-    best_fixed_cost: 14.988896293341236
-  - scenario: velocity_shapes
-    seed: 71008
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.02532063745510208
-    best_fixed_cost: 0.02532095041807575
-  - scenario: velocity_shapes
-    seed: 71009
-    m_c: 31622.776601683792
-    b_c: 56234132.51903491
-    total_cost: 0.06407898195905241
-    best_fixed_cost: 2.805741481899022
-  - scenario: velocity_shapes
-    seed: 71010
-    m_c: 3162.2776601683795
-    b_c: 3162277.660168379
-    total_cost: 2.4928707687723386
-    best_fixed_cost: 4.9490897429537615
-  - scenario: velocity_shapes
-    seed: 71011
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 4.548599115675322
-    best_fixed_cost: 4.725019282399587
-  - scenario: velocity_shapes
-    seed: 71012
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 13.601465711541008
-    best_fixed_cost: 15.779028027590948
-  - scenario: velocity_shapes
-    seed: 71013
-    m_c: 100000.0
-    b_c: 31622776.60168379
-    total_cost: 14.518661478774499
-    best_fixed_cost: 19.212515092896773
-  - scenario: velocity_shapes
-    seed: 71014
-    m_c: 316.2277660168379
-    b_c: 56234132.51903491
-    total_cost: 0.14733953559009655
-    best_fixed_cost: 3.91256204167789
-  - scenario: velocity_shapes
-    seed: 71015
-    m_c: 10.0
-    b_c: 56234.13251903491
-    total_cost: 4.228283208849757
-    best_fixed_cost: 4.228521127027086
-  - scenario: velocity_shapes
-    seed: 71016
-    m_c: 100.0
-    b_c: 100000.0
-    total_cost: 0.9453428005062209
-    best_fixed_cost: 1.020352817985865
-  - scenario: velocity_shapes
-    seed: 71017
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.0177580349678916
-    best_fixed_cost: 0.017758347930865268
-  - scenario: velocity_shapes
-    seed: 71018
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 5.102774874870774
-    best_fixed_cost: 5.277553179104319
-  - scenario: velocity_shapes
-    seed: 71019
-    m_c: 316.2277660168379
-    b_c: 5623413.251903491
-    total_cost: 0.014868520900773449
-    best_fixed_cost: 0.015090754675395314
-  - scenario: velocity_shapes
-    seed: 71020
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 11.665766305426557
-    best_fixed_cost: 13.812328826986462
-  - scenario: velocity_shapes
-    seed: 71021
-    m_c: 316.2277660168379
-    b_c: 10000000.0
-    total_cost: 5.412863648906675
-    best_fixed_cost: 6.6580006475471825
-  - scenario: velocity_shapes
-    seed: 71022
-    m_c: 100.0
-    b_c: 1778279.410038923
-    total_cost: 0.6661655925446349
-    best_fixed_cost: 0.9515416443256031
-  - scenario: velocity_shapes
-    seed: 71023
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.01981813151620091
-    best_fixed_cost: 0.01981844447917458
-  - scenario: velocity_shapes
-    seed: 71024
-    m_c: 3.1622776601683795
-    b_c: 56234.13251903491
-    total_cost: 5.4370128578424035
-    best_fixed_cost: 5.437187584194263
-  - scenario: velocity_shapes
-    seed: 71025
-    m_c: 31.622776601683793
-    b_c: 3162.2776601683795
-    total_cost: 3.282068078639853
-    best_fixed_cost: 3.456232790181168
-  - scenario: velocity_shapes
-    seed: 71026
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 6.850543755213449
-    best_fixed_cost: 8.953526946604567
-  - scenario: velocity_shapes
-    seed: 71027
-    m_c: 31.622776601683793
-    b_c: 1778.2794100389228
-    total_cost: 13.883160268696269
-    best_fixed_cost: 17.2423304557643
-  - scenario: velocity_shapes
-    seed: 71028
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 0.07125968476419182
-    best_fixed_cost: 1.2523237505189193
-  - scenario: velocity_shapes
-    seed: 71029
-    m_c: 316.2277660168379
-    b_c: 5623413.251903491
-    total_cost: 0.13817324034851078
-    best_fixed_cost: 3.479066838641094
-  - scenario: velocity_shapes
-    seed: 71030
-    m_c: 10000.0
-    b_c: 10000000.0
-    total_cost: 0.17709766053017606
-    best_fixed_cost: 1.1151672384659537
-  - scenario: velocity_shapes
-    seed: 71031
-    m_c: 100.0
-    b_c: 562341.3251903491
-    total_cost: 0.20134400174899358
-    best_fixed_cost: 0.308404027166532
-  - scenario: fast
-    seed: 71000
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 6.832149274962206
-    best_fixed_cost: 8.058294750559444
-  - scenario: fast
-    seed: 71001
-    m_c: 316.2277660168379
-    b_c: 31622776.60168379
-    total_cost: 11.346143952317387
-    best_fixed_cost: 14.881157079961142
-  - scenario: fast
-    seed: 71002
-    m_c: 3.1622776601683795
-    b_c: 31622.776601683792
-    total_cost: 3.07963450608179
-    best_fixed_cost: 3.0861985121804363
-  - scenario: fast
-    seed: 71003
-    m_c: 100.0
-    b_c: 56234.13251903491
-    total_cost: 1.0208783682429121
-    best_fixed_cost: 1.0208783682429121
-  - scenario: fast
-    seed: 71004
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 3.747674364875969
-    best_fixed_cost: 5.91457290022847
-  - scenario: fast
-    seed: 71005
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 2.7198817046694495
-    best_fixed_cost: 3.6376476860981994
-  - scenario: fast
-    seed: 71006
-    m_c: 316.2277660168379
-    b_c: 562341.3251903491
-    total_cost: 0.011373449340533413
-    best_fixed_cost: 0.012906412491141973
-  - scenario: fast
-    seed: 71007
-    m_c: 100.0
-    b_c: 177827.94100389228
-    total_cost: 0.11501763900854006
-    best_fixed_cost: 0.1168838867845577
-  - scenario: fast
-    seed: 71008
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.005323475125803405
-    best_fixed_cost: 0.005324061931379036
-  - scenario: fast
-    seed: 71009
-    m_c: 316.2277660168379
-    b_c: 10000000.0
-    total_cost: 0.007739217760333259
-    best_fixed_cost: 0.012485055782638851
-  - scenario: fast
-    seed: 71010
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 4.49941490042823
-    best_fixed_cost: 6.091797313633681
-  - scenario: fast
-    seed: 71011
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 3.905412269136069
-    best_fixed_cost: 4.87393531278191
-  - scenario: fast
-    seed: 71012
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 9.418493926928665
-    best_fixed_cost: 11.359938460903722
-  - scenario: fast
-    seed: 71013
-    m_c: 100.0
-    b_c: 56234.13251903491
-    total_cost: 0.9228373160790975
-    best_fixed_cost: 0.9228373160790975
-  - scenario: fast
-    seed: 71014
-    m_c: 10.0
-    b_c: 56234.13251903491
-    total_cost: 0.1919159052315475
-    best_fixed_cost: 0.19218811615148115
-  - scenario: fast
-    seed: 71015
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 6.535209829816551
-    best_fixed_cost: 8.872870671388853
-  - scenario: fast
-    seed: 71016
-    m_c: 100.0
-    b_c: 56234.13251903491
-    total_cost: 0.36655669177190986
-    best_fixed_cost: 0.36655669177190986
-  - scenario: fast
-    seed: 71017
-    m_c: 100.0
-    b_c: 316227.7660168379
-    total_cost: 1.2091007660903492
-    best_fixed_cost: 1.4108579329375015
-  - scenario: fast
-    seed: 71018
-    m_c: 31.622776601683793
-    b_c: 177827.94100389228
-    total_cost: 0.011422537215150142
-    best_fixed_cost: 0.01196368179851398
-  - scenario: fast
-    seed: 71019
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.004792957319775974
-    best_fixed_cost: 0.004793544125351605
-  - scenario: fast
-    seed: 71020
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.02287411848087029
-    best_fixed_cost: 0.02287470528644592
-  - scenario: fast
-    seed: 71021
-    m_c: 100.0
-    b_c: 562341.3251903491
-    total_cost: 0.010148436929349355
-    best_fixed_cost: 0.012330826170999348
-  - scenario: fast
-    seed: 71022
-    m_c: 100.0
-    b_c: 1000000.0
-    total_cost: 1.0200529012141084
-    best_fixed_cost: 1.3738152882844168
-  - scenario: fast
-    seed: 71023
-    m_c: 100.0
-    b_c: 1778279.410038923
-    total_cost: 6.058789791601721
-    best_fixed_cost: 6.93496354480825
-  - scenario: fast
-    seed: 71024
-    m_c: 100.0
-    b_c: 177827.94100389228
-    total_cost: 1.2271122957274518
-    best_fixed_cost: 1.3710765987343567
-  - scenario: fast
-    seed: 71025
-    m_c: 31.622776601683793
-    b_c: 562341.3251903491
-    total_cost: 3.1909160490993767
-    best_fixed_cost: 3.745135188239074
-  - scenario: fast
-    seed: 71026
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 5.128927834589819
-    best_fixed_cost: 5.822847028168538
-  - scenario: fast
-    seed: 71027
-    m_c: 31.622776601683793
-    b_c: 56234.13251903491
-    total_cost: 2.6369482201557894
-    best_fixed_cost: 2.6371693253777932
-  - scenario: fast
-    seed: 71028
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.007049568510778469
-    best_fixed_cost: 0.0070501553163541
-  - scenario: fast
-    seed: 71029
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.009963769609245223
-    best_fixed_cost: 0.009964356414820854
-  - scenario: fast
-    seed: 71030
-    m_c: 31.622776601683793
-    b_c: 3162.2776601683795
-    total_cost: 3.535665203728568
-    best_fixed_cost: 3.6148559828229487
-  - scenario: fast
-    seed: 71031
-    m_c: 100.0
-    b_c: 17782.794100389227
-    total_cost: 0.3522885498333546
-    best_fixed_cost: 0.3608084179782362
-  - scenario: slow_heavy
-    seed: 71000
-    m_c: 31.622776601683793
-    b_c: 100000.0
-    total_cost: 0.8122038396933958
-    best_fixed_cost: 0.8137905773039263
-  - scenario: slow_heavy
-    seed: 71001
-    m_c: 1000.0
-    b_c: 1000000.0
-    total_cost: 2.758461363954073
-    best_fixed_cost: 3.3845959410055264
-  - scenario: slow_heavy
-    seed: 71002
-    m_c: 316.2277660168379
-    b_c: 1000000.0
-    total_cost: 0.6792835011172228
-    best_fixed_cost: 1.024292213216112
-  - scenario: slow_heavy
-    seed: 71003
-    m_c: 10000.0
-    b_c: 10000000.0
-    total_cost: 0.4735008681171896
-    best_fixed_cost: 0.7626731237459182
-  - scenario: slow_heavy
-    seed: 71004
-    m_c: 3.1622776601683795
-    b_c: 562.341325190349
-    total_cost: 1.7430237586322828
-    best_fixed_cost: 1.76089318441921
-  - scenario: slow_heavy
-    seed: 71005
-    m_c: 100.0
-    b_c: 316227.7660168379
-    total_cost: 1.031254602517878
-    best_fixed_cost: 1.1236899884490636
-  - scenario: slow_heavy
-    seed: 71006
-    m_c: 10.0
-    b_c: 3162.2776601683795
-    total_cost: 0.8463068878662694
-    best_fixed_cost: 0.9990473611366328
-  - scenario: slow_heavy
-    seed: 71007
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.12207428286822977
-    best_fixed_cost: 0.12207475231269027
-  - scenario: slow_heavy
-    seed: 71008
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.1494394609902151
-    best_fixed_cost: 0.1494399304346756
-  - scenario: slow_heavy
-    seed: 71009
-    m_c: 3162.2776601683795
-    b_c: 3162277.660168379
-    total_cost: 0.33010137495014535
-    best_fixed_cost: 0.47394032491818083
-  - scenario: slow_heavy
-    seed: 71010
-    m_c: 3.1622776601683795
-    b_c: 562.341325190349
-    total_cost: 1.9371311301648644
-    best_fixed_cost: 2.291348250855694
-  - scenario: slow_heavy
-    seed: 71011
-    m_c: 3.1622776601683795
-    b_c: 562.341325190349
-    total_cost: 1.5285438153818718
-    best_fixed_cost: 1.7168391620545016
-  - scenario: slow_heavy
-    seed: 71012
-    m_c: 316.2277660168379
-    b_c: 3162277.660168379
-    total_cost: 2.0828198250391683
-    best_fixed_cost: 3.111071089794519
-  - scenario: slow_heavy
-    seed: 71013
-    m_c: 316.2277660168379
-    b_c: 1000000.0
-    total_cost: 0.2025694899372837
-    best_fixed_cost: 0.20930466750409177
-  - scenario: slow_heavy
-    seed: 71014
     m_c: 1.0
-    b_c: 1778.2794100389228
-    total_cost: 1.2087795713681484
-    best_fixed_cost: 1.342581744796515
-  - scenario: slow_heavy
-    seed: 71015
+    b_c: 562341.3251903491
+    total_cost: 29.17735359467286
+    best_fixed_cost: 29.17735359467286
+  - scenario: load_ramps
+    seed: 71008
+    m_c: 100.0
+    b_c: 56234.13251903491
+    total_cost: 0.5036795094100129
+    best_fixed_cost: 0.7935627547333709
+  - scenario: load_ramps
+    seed: 71009
+    m_c: 31622.776601683792
+    b_c: 56234132.51903491
+    total_cost: 61.04323566872734
+    best_fixed_cost: 646.6448260992003
+  - scenario: load_ramps
+    seed: 71010
+    m_c: 100.0
+    b_c: 1000000.0
+    total_cost: 27.215363749168787
+    best_fixed_cost: 31.066742354915284
+  - scenario: load_ramps
+    seed: 71011
+    m_c: 100.0
+    b_c: 31622.776601683792
+    total_cost: 16.984920971657306
+    best_fixed_cost: 62.08754767399575
+  - scenario: load_ramps
+    seed: 71012
+    m_c: 316.22776601683796
+    b_c: 100000.0
+    total_cost: 13.049426010938246
+    best_fixed_cost: 35.865707703864665
+  - scenario: load_ramps
+    seed: 71013
     m_c: 31.622776601683793
-    b_c: 177827.94100389228
-    total_cost: 1.904218448900274
-    best_fixed_cost: 1.948494618029139
-  - scenario: slow_heavy
+    b_c: 316227.7660168379
+    total_cost: 16.83183624655785
+    best_fixed_cost: 20.276057697876897
+  - scenario: load_ramps
+    seed: 71014
+    m_c: 1000.0
+    b_c: 1000000.0
+    total_cost: 22.75656438213229
+    best_fixed_cost: 23.462710914134952
+  - scenario: load_ramps
+    seed: 71015
+    m_c: 316.22776601683796
+    b_c: 316227.7660168379
+    total_cost: 16.312785348454046
+    best_fixed_cost: 19.873810387448934
+  - scenario: load_ramps
     seed: 71016
-    m_c: 316.2277660168379
-    b_c: 316.2277660168379
-    total_cost: 0.23637495655139862
-    best_fixed_cost: 0.2393536540424693
-  - scenario: slow_heavy
+    m_c: 1000.0
+    b_c: 562341.3251903491
+    total_cost: 2.602926090215387
+    best_fixed_cost: 2.603980998112935
+  - scenario: load_ramps
     seed: 71017
+    m_c: 1000.0
+    b_c: 316227.7660168379
+    total_cost: 4.756850402696512
+    best_fixed_cost: 4.80405976764666
+  - scenario: load_ramps
+    seed: 71018
+    m_c: 31.622776601683793
+    b_c: 316227.7660168379
+    total_cost: 7.763319619421674
+    best_fixed_cost: 8.97488662617346
+  - scenario: load_ramps
+    seed: 71019
+    m_c: 1.0
+    b_c: 3162277.6601683795
+    total_cost: 30.43350839344107
+    best_fixed_cost: 49.839210693305674
+  - scenario: load_ramps
+    seed: 71020
+    m_c: 316.22776601683796
+    b_c: 177827.94100389228
+    total_cost: 0.7521631128934843
+    best_fixed_cost: 0.9975274784854427
+  - scenario: load_ramps
+    seed: 71021
+    m_c: 100.0
+    b_c: 177827.94100389228
+    total_cost: 2.319934999845551
+    best_fixed_cost: 4.280947810144075
+  - scenario: load_ramps
+    seed: 71022
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 0.13320454820658523
+    best_fixed_cost: 0.13320454820658523
+  - scenario: load_ramps
+    seed: 71023
+    m_c: 1.0
+    b_c: 1778279.410038923
+    total_cost: 34.68861232909072
+    best_fixed_cost: 43.16881918023233
+  - scenario: load_ramps
+    seed: 71024
+    m_c: 100.0
+    b_c: 17782.794100389227
+    total_cost: 1.7384819954679536
+    best_fixed_cost: 4.50974690523071
+  - scenario: load_ramps
+    seed: 71025
     m_c: 100.0
     b_c: 100000.0
-    total_cost: 0.19610607761795712
-    best_fixed_cost: 0.19773506278793476
-  - scenario: slow_heavy
-    seed: 71018
-    m_c: 3.1622776601683795
-    b_c: 1778.2794100389228
-    total_cost: 1.0510095387736376
-    best_fixed_cost: 1.1519965885838863
-  - scenario: slow_heavy
-    seed: 71019
-    m_c: 10000.0
-    b_c: 17782794.100389227
-    total_cost: 0.19755662849015543
-    best_fixed_cost: 0.4469987972600625
-  - scenario: slow_heavy
-    seed: 71020
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.19118652972506442
-    best_fixed_cost: 0.19118699916952492
-  - scenario: slow_heavy
-    seed: 71021
+    total_cost: 6.748212704998218
+    best_fixed_cost: 11.952052831608698
+  - scenario: load_ramps
+    seed: 71026
+    m_c: 1.0
+    b_c: 3162277.6601683795
+    total_cost: 27.260784646639276
+    best_fixed_cost: 41.89694671057242
+  - scenario: load_ramps
+    seed: 71027
+    m_c: 316.22776601683796
+    b_c: 3162277.6601683795
+    total_cost: 11.499560843246327
+    best_fixed_cost: 17.272803121334903
+  - scenario: load_ramps
+    seed: 71028
+    m_c: 316.22776601683796
+    b_c: 177827.94100389228
+    total_cost: 20.519720991582698
+    best_fixed_cost: 24.150622303058952
+  - scenario: load_ramps
+    seed: 71029
+    m_c: 1000.0
+    b_c: 562341.3251903491
+    total_cost: 1.0642775478563788
+    best_fixed_cost: 1.064402333210176
+  - scenario: load_ramps
+    seed: 71030
+    m_c: 100.0
+    b_c: 31622.776601683792
+    total_cost: 56.343180994721884
+    best_fixed_cost: 179.27203468142682
+  - scenario: load_ramps
+    seed: 71031
+    m_c: 100.0
+    b_c: 1000000.0
+    total_cost: 38.25083019324061
+    best_fixed_cost: 47.51907159322
+  - scenario: chirps
+    seed: 71000
+    m_c: 1000.0
+    b_c: 1000000.0
+    total_cost: 2.3017363190760554
+    best_fixed_cost: 2.8740825915640054
+  - scenario: chirps
+    seed: 71001
+    m_c: 100000.0
+    b_c: 31622776.60168379
+    total_cost: 0.12679215742976754
+    best_fixed_cost: 0.2731676597813673
+  - scenario: chirps
+    seed: 71002
+    m_c: 1.0
+    b_c: 316227.7660168379
+    total_cost: 6.9075457582691255
+    best_fixed_cost: 7.3611392345106115
+  - scenario: chirps
+    seed: 71003
+    m_c: 100.0
+    b_c: 56234.13251903491
+    total_cost: 16.20965231845125
+    best_fixed_cost: 35.08827605326754
+  - scenario: chirps
+    seed: 71004
+    m_c: 316.22776601683796
+    b_c: 316227.7660168379
+    total_cost: 8.58518480550032
+    best_fixed_cost: 9.078477230009181
+  - scenario: chirps
+    seed: 71005
+    m_c: 31622.776601683792
+    b_c: 100000000.0
+    total_cost: 0.19811945142947318
+    best_fixed_cost: 0.833817536054295
+  - scenario: chirps
+    seed: 71006
+    m_c: 316.22776601683796
+    b_c: 316227.7660168379
+    total_cost: 0.5151071166178558
+    best_fixed_cost: 0.6162802568279143
+  - scenario: chirps
+    seed: 71007
+    m_c: 31.622776601683793
+    b_c: 316227.7660168379
+    total_cost: 4.52316701432016
+    best_fixed_cost: 4.907857545222424
+  - scenario: chirps
+    seed: 71008
     m_c: 10.0
-    b_c: 3162.2776601683795
-    total_cost: 0.5698472697239735
-    best_fixed_cost: 0.6379709957966431
-  - scenario: slow_heavy
-    seed: 71022
-    m_c: 316.2277660168379
-    b_c: 3162277.660168379
-    total_cost: 0.33706815914943633
-    best_fixed_cost: 0.43059914131163646
-  - scenario: slow_heavy
-    seed: 71023
+    b_c: 100000.0
+    total_cost: 11.759764087447717
+    best_fixed_cost: 27.364260453773937
+  - scenario: chirps
+    seed: 71009
     m_c: 3162.2776601683795
     b_c: 1778279.410038923
-    total_cost: 0.5708330005717029
-    best_fixed_cost: 0.7836841749203668
-  - scenario: slow_heavy
-    seed: 71024
-    m_c: 3162.2776601683795
-    b_c: 3162277.660168379
-    total_cost: 0.24965195955488703
-    best_fixed_cost: 0.3745720974526718
-  - scenario: slow_heavy
-    seed: 71025
-    m_c: 316.2277660168379
-    b_c: 3162277.660168379
-    total_cost: 0.3964766816043824
-    best_fixed_cost: 0.539088802903166
-  - scenario: slow_heavy
-    seed: 71026
-    m_c: 10.0
-    b_c: 56234.13251903491
-    total_cost: 1.4037989950337517
-    best_fixed_cost: 1.405165193468712
-  - scenario: slow_heavy
-    seed: 71027
-    m_c: 100.0
-    b_c: 177827.94100389228
-    total_cost: 1.4982499643928004
-    best_fixed_cost: 1.5358665663008093
-  - scenario: slow_heavy
-    seed: 71028
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.13297705650520608
-    best_fixed_cost: 0.13297752594966658
-  - scenario: slow_heavy
-    seed: 71029
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.1724166253035328
-    best_fixed_cost: 0.1724170947479933
-  - scenario: slow_heavy
-    seed: 71030
-    m_c: 3162.2776601683795
-    b_c: 5623413.251903491
-    total_cost: 1.1046484974936208
-    best_fixed_cost: 1.5167334247028215
-  - scenario: slow_heavy
-    seed: 71031
-    m_c: 100.0
-    b_c: 56234.13251903491
-    total_cost: 0.15462491931386244
-    best_fixed_cost: 0.15462491931386244
-  - scenario: slow_light
-    seed: 71000
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 0.2901772230681732
-    best_fixed_cost: 14.63505776922982
-  - scenario: slow_light
-    seed: 71001
-    m_c: 100000.0
-    b_c: 56234132.51903491
-    total_cost: 0.14572400154855458
-    best_fixed_cost: 12.778301740836541
-  - scenario: slow_light
-    seed: 71002
-    m_c: 316.2277660168379
-    b_c: 5623413.251903491
-    total_cost: 0.2132345404557731
-    best_fixed_cost: 5.305516977998049
-  - scenario: slow_light
-    seed: 71003
-    m_c: 3162.2776601683795
-    b_c: 5623413.251903491
-    total_cost: 0.19886440478293232
-    best_fixed_cost: 0.6582476568418287
-  - scenario: slow_light
-    seed: 71004
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 0.23110262057257708
-    best_fixed_cost: 13.990952042042123
-  - scenario: slow_light
-    seed: 71005
-    m_c: 10000.0
-    b_c: 10000000.0
-    total_cost: 0.2125777345579711
-    best_fixed_cost: 0.9520189277032336
-  - scenario: slow_light
-    seed: 71006
-    m_c: 1000.0
-    b_c: 5623413.251903491
-    total_cost: 0.17895275101835273
-    best_fixed_cost: 7.1457610605773345
-  - scenario: slow_light
-    seed: 71007
-    m_c: 316.2277660168379
-    b_c: 31622776.60168379
-    total_cost: 0.13995865371312713
-    best_fixed_cost: 6.674140920182938
-  - scenario: slow_light
-    seed: 71008
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 0.17168265874489555
-    best_fixed_cost: 12.081641058150298
-  - scenario: slow_light
-    seed: 71009
-    m_c: 31622.776601683792
-    b_c: 56234132.51903491
-    total_cost: 0.2513285968069848
-    best_fixed_cost: 19.49883267573064
-  - scenario: slow_light
+    total_cost: 4.4850410341732365
+    best_fixed_cost: 5.246285453998331
+  - scenario: chirps
     seed: 71010
-    m_c: 100.0
-    b_c: 316227.7660168379
-    total_cost: 0.3184188251389873
-    best_fixed_cost: 0.4080301048631273
-  - scenario: slow_light
-    seed: 71011
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 0.35241946230685467
-    best_fixed_cost: 14.208642994923876
-  - scenario: slow_light
-    seed: 71012
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 0.1662580336480682
-    best_fixed_cost: 9.836742626431896
-  - scenario: slow_light
-    seed: 71013
-    m_c: 100000.0
-    b_c: 31622776.60168379
-    total_cost: 0.14529467143381608
-    best_fixed_cost: 3.034598277057592
-  - scenario: slow_light
-    seed: 71014
-    m_c: 100000.0
-    b_c: 56234132.51903491
-    total_cost: 0.28307573235565076
-    best_fixed_cost: 12.595956982086545
-  - scenario: slow_light
-    seed: 71015
-    m_c: 10000.0
-    b_c: 10000000.0
-    total_cost: 0.20972916868953584
-    best_fixed_cost: 3.1318716024830318
-  - scenario: slow_light
-    seed: 71016
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 0.281676795672687
-    best_fixed_cost: 13.474902380719355
-  - scenario: slow_light
-    seed: 71017
-    m_c: 100000.0
-    b_c: 31622776.60168379
-    total_cost: 0.21569252709608847
-    best_fixed_cost: 7.27229314590942
-  - scenario: slow_light
-    seed: 71018
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 0.2103624293518502
-    best_fixed_cost: 5.712972273816947
-  - scenario: slow_light
-    seed: 71019
-    m_c: 10000.0
-    b_c: 3162277.660168379
-    total_cost: 0.16621436644043486
-    best_fixed_cost: 1.6239943335995919
-  - scenario: slow_light
-    seed: 71020
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 0.21577033765899853
-    best_fixed_cost: 2.6706637778174955
-  - scenario: slow_light
-    seed: 71021
-    m_c: 1000.0
-    b_c: 5623413.251903491
-    total_cost: 0.1848092571259518
-    best_fixed_cost: 4.8953648723117515
-  - scenario: slow_light
-    seed: 71022
-    m_c: 10000.0
-    b_c: 31622776.60168379
-    total_cost: 0.14169720461504848
-    best_fixed_cost: 9.628483474630963
-  - scenario: slow_light
-    seed: 71023
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 0.1909670942941774
-    best_fixed_cost: 13.539748082048408
-  - scenario: slow_light
-    seed: 71024
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 0.12745764375980867
-    best_fixed_cost: 17.890642930384516
-  - scenario: slow_light
-    seed: 71025
-    m_c: 100.0
+    m_c: 316.22776601683796
     b_c: 177827.94100389228
-    total_cost: 0.17455465504660392
-    best_fixed_cost: 0.1872252292534144
-  - scenario: slow_light
-    seed: 71026
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 0.23089580332955414
-    best_fixed_cost: 14.666604026947464
-  - scenario: slow_light
-    seed: 71027
-    m_c: 10000.0
-    b_c: 56234132.51903491
-    total_cost: 0.22414274686330316
-    best_fixed_cost: 19.424909171007624
-  - scenario: slow_light
-    seed: 71028
-    m_c: 31622.776601683792
-    b_c: 31622776.60168379
-    total_cost: 0.1589408588840693
-    best_fixed_cost: 18.585683997825456
-  - scenario: slow_light
-    seed: 71029
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 0.21558427118643325
-    best_fixed_cost: 13.104595334776448
-  - scenario: slow_light
-    seed: 71030
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 0.3261157389055785
-    best_fixed_cost: 17.80615886563104
-  - scenario: slow_light
-    seed: 71031
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 0.19655341245711108
-    best_fixed_cost: 10.109552311927139
-  - scenario: plant_spread
-    seed: 71000
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 12.08629328388529
-    best_fixed_cost: 14.12862172370346
-  - scenario: plant_spread
-    seed: 71001
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 15.532917194040305
-    best_fixed_cost: 18.57678656674089
-  - scenario: plant_spread
-    seed: 71002
-    m_c: 3.1622776601683795
+    total_cost: 1.8148674846713873
+    best_fixed_cost: 2.351204035675892
+  - scenario: chirps
+    seed: 71011
+    m_c: 1.0
+    b_c: 1778279.410038923
+    total_cost: 29.993044410091983
+    best_fixed_cost: 43.28558511585832
+  - scenario: chirps
+    seed: 71012
+    m_c: 100.0
+    b_c: 100000.0
+    total_cost: 6.636286447097886
+    best_fixed_cost: 18.693995417317623
+  - scenario: chirps
+    seed: 71013
+    m_c: 100.0
     b_c: 17782.794100389227
-    total_cost: 0.12148603871783531
-    best_fixed_cost: 0.15925620009125283
-  - scenario: plant_spread
-    seed: 71003
+    total_cost: 0.40255718770422144
+    best_fixed_cost: 0.7601666751139745
+  - scenario: chirps
+    seed: 71014
+    m_c: 316.22776601683796
+    b_c: 316227.7660168379
+    total_cost: 19.357874821071963
+    best_fixed_cost: 20.242444455149865
+  - scenario: chirps
+    seed: 71015
+    m_c: 1.0
+    b_c: 5623413.251903491
+    total_cost: 52.81681482672589
+    best_fixed_cost: 208.49514493141896
+  - scenario: chirps
+    seed: 71016
+    m_c: 1000.0
+    b_c: 562341.3251903491
+    total_cost: 4.419938534905785
+    best_fixed_cost: 4.420501635435034
+  - scenario: chirps
+    seed: 71017
+    m_c: 100.0
+    b_c: 1000000.0
+    total_cost: 9.191015426529841
+    best_fixed_cost: 9.986892087308203
+  - scenario: chirps
+    seed: 71018
+    m_c: 31.622776601683793
+    b_c: 56234.13251903491
+    total_cost: 5.9977695117827725
+    best_fixed_cost: 12.378495933634472
+  - scenario: chirps
+    seed: 71019
+    m_c: 1.0
+    b_c: 316227.7660168379
+    total_cost: 12.92200660660735
+    best_fixed_cost: 13.749087780898174
+  - scenario: chirps
+    seed: 71020
+    m_c: 100.0
+    b_c: 1000000.0
+    total_cost: 2.8613660831017196
+    best_fixed_cost: 2.9095309067827024
+  - scenario: chirps
+    seed: 71021
+    m_c: 1.0
+    b_c: 316227.7660168379
+    total_cost: 3.8563601498398694
+    best_fixed_cost: 4.273959755203611
+  - scenario: chirps
+    seed: 71022
+    m_c: 316.22776601683796
+    b_c: 316227.7660168379
+    total_cost: 0.011205684553320739
+    best_fixed_cost: 0.011295213206984685
+  - scenario: chirps
+    seed: 71023
+    m_c: 1000.0
+    b_c: 1000000.0
+    total_cost: 2.1228422719471016
+    best_fixed_cost: 2.183920499794467
+  - scenario: chirps
+    seed: 71024
+    m_c: 100.0
+    b_c: 316227.7660168379
+    total_cost: 2.41648845768934
+    best_fixed_cost: 2.4618742970336243
+  - scenario: chirps
+    seed: 71025
+    m_c: 10.0
+    b_c: 316227.7660168379
+    total_cost: 13.499326346178051
+    best_fixed_cost: 14.448026631938506
+  - scenario: chirps
+    seed: 71026
+    m_c: 10.0
+    b_c: 31622.776601683792
+    total_cost: 27.2461179167366
+    best_fixed_cost: 129.96967010922293
+  - scenario: chirps
+    seed: 71027
+    m_c: 31.622776601683793
+    b_c: 316227.7660168379
+    total_cost: 13.709848632762455
+    best_fixed_cost: 13.972822928670874
+  - scenario: chirps
+    seed: 71028
+    m_c: 316.22776601683796
+    b_c: 5623413.251903491
+    total_cost: 0.0990254447986933
+    best_fixed_cost: 0.2521987495252505
+  - scenario: chirps
+    seed: 71029
+    m_c: 316.22776601683796
+    b_c: 316227.7660168379
+    total_cost: 1.480331448482537
+    best_fixed_cost: 1.5222942591314048
+  - scenario: chirps
+    seed: 71030
+    m_c: 316.22776601683796
+    b_c: 3162277.6601683795
+    total_cost: 37.78876458719144
+    best_fixed_cost: 67.57843310473109
+  - scenario: chirps
+    seed: 71031
+    m_c: 1.0
+    b_c: 1778279.410038923
+    total_cost: 57.69764115566592
+    best_fixed_cost: 95.46838269203552
+  - scenario: step_sequences
+    seed: 71000
+    m_c: 100.0
+    b_c: 1000000.0
+    total_cost: 32.67185354306011
+    best_fixed_cost: 34.79606181084039
+  - scenario: step_sequences
+    seed: 71001
+    m_c: 1000.0
+    b_c: 5623413.251903491
+    total_cost: 18.79058748976573
+    best_fixed_cost: 47.65296783870038
+  - scenario: step_sequences
+    seed: 71002
     m_c: 10000.0
     b_c: 31622776.60168379
-    total_cost: 6.67261137398327
-    best_fixed_cost: 7.9328854331137935
-  - scenario: plant_spread
+    total_cost: 27.34257715036256
+    best_fixed_cost: 302.6806543454952
+  - scenario: step_sequences
+    seed: 71003
+    m_c: 1000.0
+    b_c: 10000000.0
+    total_cost: 46.70656750379294
+    best_fixed_cost: 205.80612421198555
+  - scenario: step_sequences
     seed: 71004
     m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 16.96898941329012
-    best_fixed_cost: 18.65151087371374
-  - scenario: plant_spread
+    b_c: 316227.7660168379
+    total_cost: 14.879913913534992
+    best_fixed_cost: 15.971340061993835
+  - scenario: step_sequences
     seed: 71005
     m_c: 31.622776601683793
     b_c: 316227.7660168379
-    total_cost: 1.355607946261769
-    best_fixed_cost: 1.9841485044845664
-  - scenario: plant_spread
+    total_cost: 28.119109976895857
+    best_fixed_cost: 29.256538474743195
+  - scenario: step_sequences
     seed: 71006
-    m_c: 316.2277660168379
-    b_c: 177827.94100389228
-    total_cost: 0.9185703484490387
-    best_fixed_cost: 1.0117361540813372
-  - scenario: plant_spread
+    m_c: 10.0
+    b_c: 316227.7660168379
+    total_cost: 12.262445138161066
+    best_fixed_cost: 13.86607097585179
+  - scenario: step_sequences
     seed: 71007
     m_c: 3.1622776601683795
-    b_c: 177.82794100389228
-    total_cost: 3.5474678694237727
-    best_fixed_cost: 3.8639893082357673
-  - scenario: plant_spread
-    seed: 71008
-    m_c: 1000.0
     b_c: 56234.13251903491
-    total_cost: 0.9372986805234985
-    best_fixed_cost: 0.9437009690242104
-  - scenario: plant_spread
+    total_cost: 11.333296962041745
+    best_fixed_cost: 33.83488787233482
+  - scenario: step_sequences
+    seed: 71008
+    m_c: 31.622776601683793
+    b_c: 316227.7660168379
+    total_cost: 29.176969572953553
+    best_fixed_cost: 33.39667668958124
+  - scenario: step_sequences
     seed: 71009
-    m_c: 31622.776601683792
-    b_c: 5623.413251903491
-    total_cost: 0.5011935596619806
-    best_fixed_cost: 0.5215075849665599
-  - scenario: plant_spread
+    m_c: 31.622776601683793
+    b_c: 316227.7660168379
+    total_cost: 37.400189452269025
+    best_fixed_cost: 41.08949128713814
+  - scenario: step_sequences
     seed: 71010
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 8.080757389082136
-    best_fixed_cost: 8.65313678965858
-  - scenario: plant_spread
+    m_c: 1000.0
+    b_c: 562341.3251903491
+    total_cost: 14.260917750377736
+    best_fixed_cost: 14.263508854273425
+  - scenario: step_sequences
     seed: 71011
     m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 5.7517863632052855
-    best_fixed_cost: 6.792133689779762
-  - scenario: plant_spread
+    b_c: 177827.94100389228
+    total_cost: 34.32225190168404
+    best_fixed_cost: 43.28818040446714
+  - scenario: step_sequences
     seed: 71012
-    m_c: 316.2277660168379
-    b_c: 17782794.100389227
-    total_cost: 13.95287966551777
-    best_fixed_cost: 17.487241527555142
-  - scenario: plant_spread
+    m_c: 100.0
+    b_c: 1000000.0
+    total_cost: 46.86622807776916
+    best_fixed_cost: 60.073904681010696
+  - scenario: step_sequences
     seed: 71013
     m_c: 10.0
-    b_c: 1000.0
-    total_cost: 10.122871352452256
-    best_fixed_cost: 11.698478746000783
-  - scenario: plant_spread
+    b_c: 177827.94100389228
+    total_cost: 8.065223157776401
+    best_fixed_cost: 9.915162218378017
+  - scenario: step_sequences
     seed: 71014
-    m_c: 31.622776601683793
-    b_c: 31622.776601683792
-    total_cost: 0.295330471756609
-    best_fixed_cost: 0.32299681011993353
-  - scenario: plant_spread
+    m_c: 10.0
+    b_c: 316227.7660168379
+    total_cost: 21.569709939761445
+    best_fixed_cost: 22.613390607403176
+  - scenario: step_sequences
     seed: 71015
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 9.110353201939118
-    best_fixed_cost: 11.926770468247648
-  - scenario: plant_spread
+    m_c: 1.0
+    b_c: 316227.7660168379
+    total_cost: 7.052673021212392
+    best_fixed_cost: 7.105609730496547
+  - scenario: step_sequences
     seed: 71016
-    m_c: 316.2277660168379
-    b_c: 562341.3251903491
-    total_cost: 1.4694667497882363
-    best_fixed_cost: 2.562849098906995
-  - scenario: plant_spread
+    m_c: 316.22776601683796
+    b_c: 316227.7660168379
+    total_cost: 7.22962385280584
+    best_fixed_cost: 8.035176417485163
+  - scenario: step_sequences
     seed: 71017
-    m_c: 100.0
-    b_c: 177827.94100389228
-    total_cost: 6.267819840407165
-    best_fixed_cost: 6.625996779989869
-  - scenario: plant_spread
+    m_c: 316.22776601683796
+    b_c: 1000000.0
+    total_cost: 7.921007093563413
+    best_fixed_cost: 8.451336796681742
+  - scenario: step_sequences
     seed: 71018
-    m_c: 3162.2776601683795
-    b_c: 17782794.100389227
-    total_cost: 9.37109105638534
-    best_fixed_cost: 14.386183809095767
-  - scenario: plant_spread
+    m_c: 1.0
+    b_c: 316227.7660168379
+    total_cost: 20.615136743517276
+    best_fixed_cost: 23.956843040495684
+  - scenario: step_sequences
     seed: 71019
-    m_c: 316.2277660168379
+    m_c: 10.0
     b_c: 177827.94100389228
-    total_cost: 0.3514627116338595
-    best_fixed_cost: 0.3680431444846301
-  - scenario: plant_spread
+    total_cost: 6.675863641756594
+    best_fixed_cost: 9.28097340364041
+  - scenario: step_sequences
     seed: 71020
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.3222919510319008
-    best_fixed_cost: 0.3222924204763613
-  - scenario: plant_spread
+    m_c: 1.0
+    b_c: 1000000.0
+    total_cost: 6.424968285744724
+    best_fixed_cost: 6.832553003561129
+  - scenario: step_sequences
     seed: 71021
-    m_c: 316.2277660168379
-    b_c: 17782794.100389227
-    total_cost: 5.273520057182907
-    best_fixed_cost: 7.230292615974751
-  - scenario: plant_spread
+    m_c: 316.22776601683796
+    b_c: 316227.7660168379
+    total_cost: 4.472523305865065
+    best_fixed_cost: 4.667285271991376
+  - scenario: step_sequences
     seed: 71022
-    m_c: 3.1622776601683795
-    b_c: 1778.2794100389228
-    total_cost: 11.589034942078777
-    best_fixed_cost: 13.655155998135923
-  - scenario: plant_spread
+    m_c: 1.0
+    b_c: 56234.13251903491
+    total_cost: 9.145941251062144
+    best_fixed_cost: 28.916501852292654
+  - scenario: step_sequences
     seed: 71023
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 13.713593089419106
-    best_fixed_cost: 15.975627684124358
-  - scenario: plant_spread
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 13.979637480653455
+    best_fixed_cost: 21.037231077399873
+  - scenario: step_sequences
     seed: 71024
-    m_c: 31.622776601683793
-    b_c: 3162.2776601683795
-    total_cost: 9.809321239741983
-    best_fixed_cost: 12.920347095038403
-  - scenario: plant_spread
+    m_c: 1.0
+    b_c: 3162277.6601683795
+    total_cost: 27.50123135663384
+    best_fixed_cost: 55.19184597152445
+  - scenario: step_sequences
     seed: 71025
-    m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 8.832752984141859
-    best_fixed_cost: 9.983202799545868
-  - scenario: plant_spread
-    seed: 71026
     m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 6.614348591681088
-    best_fixed_cost: 9.883058561534876
-  - scenario: plant_spread
+    b_c: 316227.7660168379
+    total_cost: 5.898044415239816
+    best_fixed_cost: 6.686495013212117
+  - scenario: step_sequences
+    seed: 71026
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 29.322847953489266
+    best_fixed_cost: 29.322847953489266
+  - scenario: step_sequences
     seed: 71027
-    m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 12.608647365169297
-    best_fixed_cost: 15.922304674062502
-  - scenario: plant_spread
+    m_c: 3.1622776601683795
+    b_c: 100000.0
+    total_cost: 5.494988029749287
+    best_fixed_cost: 11.576930368463234
+  - scenario: step_sequences
     seed: 71028
     m_c: 3.1622776601683795
-    b_c: 31622.776601683792
-    total_cost: 2.44618052033979
-    best_fixed_cost: 2.477814257304759
-  - scenario: plant_spread
+    b_c: 56234.13251903491
+    total_cost: 8.841326153356729
+    best_fixed_cost: 20.72575819652457
+  - scenario: step_sequences
     seed: 71029
-    m_c: 316.2277660168379
-    b_c: 316227.7660168379
-    total_cost: 2.3887618953667284
-    best_fixed_cost: 3.044548380089562
-  - scenario: plant_spread
+    m_c: 10000.0
+    b_c: 100000000.0
+    total_cost: 62.54483079859179
+    best_fixed_cost: 1910.984509933282
+  - scenario: step_sequences
     seed: 71030
+    m_c: 3162.2776601683795
+    b_c: 31622776.60168379
+    total_cost: 48.754167726181564
+    best_fixed_cost: 450.0786962815391
+  - scenario: step_sequences
+    seed: 71031
+    m_c: 10.0
+    b_c: 100000.0
+    total_cost: 11.91599857486898
+    best_fixed_cost: 27.059905318856906
+  - scenario: velocity_shapes
+    seed: 71000
+    m_c: 31.622776601683793
+    b_c: 100000.0
+    total_cost: 5.1266796312345155
+    best_fixed_cost: 14.175433902205114
+  - scenario: velocity_shapes
+    seed: 71001
+    m_c: 1.0
+    b_c: 316227.7660168379
+    total_cost: 29.085720804497463
+    best_fixed_cost: 31.865417796384442
+  - scenario: velocity_shapes
+    seed: 71002
+    m_c: 31622.776601683792
+    b_c: 56234132.51903491
+    total_cost: 0.02348492533423276
+    best_fixed_cost: 0.029697800802922652
+  - scenario: velocity_shapes
+    seed: 71003
+    m_c: 1.0
+    b_c: 3162277.6601683795
+    total_cost: 18.496373017407116
+    best_fixed_cost: 30.19246784551568
+  - scenario: velocity_shapes
+    seed: 71004
+    m_c: 1000.0
+    b_c: 1000000.0
+    total_cost: 2.0050832919144925
+    best_fixed_cost: 2.4598184843774735
+  - scenario: velocity_shapes
+    seed: 71005
+    m_c: 10000.0
+    b_c: 3162277.6601683795
+    total_cost: 1.2009230590695736
+    best_fixed_cost: 1.5129802456921877
+  - scenario: velocity_shapes
+    seed: 71006
+    m_c: 100.0
+    b_c: 316227.7660168379
+    total_cost: 1.187436813917031
+    best_fixed_cost: 1.3100975080631954
+  - scenario: velocity_shapes
+    seed: 71007
+    m_c: 3162.2776601683795
+    b_c: 17782794.100389227
+    total_cost: 47.081659386633746
+    best_fixed_cost: 181.6275360440485
+  - scenario: velocity_shapes
+    seed: 71008
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.025531721157850466
+    best_fixed_cost: 0.025531721157850466
+  - scenario: velocity_shapes
+    seed: 71009
+    m_c: 31622.776601683792
+    b_c: 56234132.51903491
+    total_cost: 0.06644511996220015
+    best_fixed_cost: 0.3022402305054462
+  - scenario: velocity_shapes
+    seed: 71010
+    m_c: 1000.0
+    b_c: 1000000.0
+    total_cost: 3.475187328645216
+    best_fixed_cost: 3.728169405649383
+  - scenario: velocity_shapes
+    seed: 71011
+    m_c: 31.622776601683793
+    b_c: 100000.0
+    total_cost: 10.939866508122
+    best_fixed_cost: 23.67029084887911
+  - scenario: velocity_shapes
+    seed: 71012
+    m_c: 316.22776601683796
+    b_c: 316227.7660168379
+    total_cost: 97.35091562390241
+    best_fixed_cost: 109.3969834333634
+  - scenario: velocity_shapes
+    seed: 71013
+    m_c: 1000.0
+    b_c: 3162277.6601683795
+    total_cost: 41.377150304908184
+    best_fixed_cost: 71.2074144905232
+  - scenario: velocity_shapes
+    seed: 71014
+    m_c: 3162.2776601683795
+    b_c: 56234132.51903491
+    total_cost: 0.19738767152091374
+    best_fixed_cost: 0.5955551639438429
+  - scenario: velocity_shapes
+    seed: 71015
+    m_c: 10.0
+    b_c: 100000.0
+    total_cost: 5.560672150508735
+    best_fixed_cost: 11.742184796793872
+  - scenario: velocity_shapes
+    seed: 71016
+    m_c: 100.0
+    b_c: 177827.94100389228
+    total_cost: 0.9761521633972969
+    best_fixed_cost: 1.5801906922075957
+  - scenario: velocity_shapes
+    seed: 71017
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.0178976997643742
+    best_fixed_cost: 0.0178976997643742
+  - scenario: velocity_shapes
+    seed: 71018
+    m_c: 100.0
+    b_c: 177827.94100389228
+    total_cost: 7.537160056471832
+    best_fixed_cost: 9.077596338512041
+  - scenario: velocity_shapes
+    seed: 71019
+    m_c: 100000.0
+    b_c: 10000000.0
+    total_cost: 0.014885558857803818
+    best_fixed_cost: 0.015023115387676202
+  - scenario: velocity_shapes
+    seed: 71020
+    m_c: 100.0
+    b_c: 3162277.6601683795
+    total_cost: 35.67720201358449
+    best_fixed_cost: 53.895298892583575
+  - scenario: velocity_shapes
+    seed: 71021
+    m_c: 1.0
+    b_c: 1778279.410038923
+    total_cost: 10.426640288338689
+    best_fixed_cost: 12.946879057186392
+  - scenario: velocity_shapes
+    seed: 71022
+    m_c: 1.0
+    b_c: 1778279.410038923
+    total_cost: 0.7119736288017844
+    best_fixed_cost: 0.8590220890466214
+  - scenario: velocity_shapes
+    seed: 71023
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.019901757467584776
+    best_fixed_cost: 0.019901757467584776
+  - scenario: velocity_shapes
+    seed: 71024
+    m_c: 10.0
+    b_c: 100000.0
+    total_cost: 7.926893351172124
+    best_fixed_cost: 24.998478494849525
+  - scenario: velocity_shapes
+    seed: 71025
+    m_c: 100.0
+    b_c: 56234.13251903491
+    total_cost: 4.516581973546833
+    best_fixed_cost: 10.55565451184725
+  - scenario: velocity_shapes
+    seed: 71026
+    m_c: 3.1622776601683795
+    b_c: 56234.13251903491
+    total_cost: 22.87622091921275
+    best_fixed_cost: 85.80647392158166
+  - scenario: velocity_shapes
+    seed: 71027
+    m_c: 316.22776601683796
+    b_c: 1778279.410038923
+    total_cost: 35.149507984926515
+    best_fixed_cost: 49.616286770472456
+  - scenario: velocity_shapes
+    seed: 71028
+    m_c: 10000.0
+    b_c: 100000000.0
+    total_cost: 0.0722962608366542
+    best_fixed_cost: 0.14795866103830954
+  - scenario: velocity_shapes
+    seed: 71029
+    m_c: 316.22776601683796
+    b_c: 5623413.251903491
+    total_cost: 0.13946309801795834
+    best_fixed_cost: 0.4180116717850297
+  - scenario: velocity_shapes
+    seed: 71030
+    m_c: 10000.0
+    b_c: 10000000.0
+    total_cost: 0.18657622036570434
+    best_fixed_cost: 0.26712306668368097
+  - scenario: velocity_shapes
+    seed: 71031
+    m_c: 100.0
+    b_c: 562341.3251903491
+    total_cost: 0.21499188522347285
+    best_fixed_cost: 0.21499529020745844
+  - scenario: fast
+    seed: 71000
+    m_c: 100.0
+    b_c: 1000000.0
+    total_cost: 11.505901764077182
+    best_fixed_cost: 12.13275046256573
+  - scenario: fast
+    seed: 71001
+    m_c: 1000.0
+    b_c: 3162277.6601683795
+    total_cost: 31.880300441286188
+    best_fixed_cost: 45.70423846806773
+  - scenario: fast
+    seed: 71002
+    m_c: 3.1622776601683795
+    b_c: 56234.13251903491
+    total_cost: 3.8475947629777565
+    best_fixed_cost: 12.074360652324705
+  - scenario: fast
+    seed: 71003
+    m_c: 31.622776601683793
+    b_c: 100000.0
+    total_cost: 1.1209179404686869
+    best_fixed_cost: 2.4782853264790434
+  - scenario: fast
+    seed: 71004
     m_c: 100.0
     b_c: 10000.0
-    total_cost: 1.3874467146624048
-    best_fixed_cost: 1.5129770278313426
+    total_cost: 7.320966618225538
+    best_fixed_cost: 50.632142525869156
+  - scenario: fast
+    seed: 71005
+    m_c: 3.1622776601683795
+    b_c: 31622.776601683792
+    total_cost: 5.793598853618164
+    best_fixed_cost: 29.693841001315246
+  - scenario: fast
+    seed: 71006
+    m_c: 316.22776601683796
+    b_c: 562341.3251903491
+    total_cost: 0.011426195071739219
+    best_fixed_cost: 0.011426758451180088
+  - scenario: fast
+    seed: 71007
+    m_c: 100.0
+    b_c: 177827.94100389228
+    total_cost: 0.11600049843032212
+    best_fixed_cost: 0.14068429265741167
+  - scenario: fast
+    seed: 71008
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.005337826316588333
+    best_fixed_cost: 0.005337826316588333
+  - scenario: fast
+    seed: 71009
+    m_c: 100000.0
+    b_c: 10000000.0
+    total_cost: 0.007772346052937405
+    best_fixed_cost: 0.008638837998305837
+  - scenario: fast
+    seed: 71010
+    m_c: 100.0
+    b_c: 31622.776601683792
+    total_cost: 8.839221456605102
+    best_fixed_cost: 45.11101739957907
+  - scenario: fast
+    seed: 71011
+    m_c: 1.0
+    b_c: 56234.13251903491
+    total_cost: 7.483345579071205
+    best_fixed_cost: 18.190533874695745
+  - scenario: fast
+    seed: 71012
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 15.217167024581766
+    best_fixed_cost: 15.217167024581766
+  - scenario: fast
+    seed: 71013
+    m_c: 100.0
+    b_c: 56234.13251903491
+    total_cost: 0.9664702247380469
+    best_fixed_cost: 2.15163443313074
+  - scenario: fast
+    seed: 71014
+    m_c: 10.0
+    b_c: 56234.13251903491
+    total_cost: 0.19591410589317126
+    best_fixed_cost: 0.2966191262878628
+  - scenario: fast
+    seed: 71015
+    m_c: 31.622776601683793
+    b_c: 31622.776601683792
+    total_cost: 15.930517275296486
+    best_fixed_cost: 84.62450678893848
+  - scenario: fast
+    seed: 71016
+    m_c: 100.0
+    b_c: 56234.13251903491
+    total_cost: 0.3757442633177052
+    best_fixed_cost: 0.6333639266213038
+  - scenario: fast
+    seed: 71017
+    m_c: 100.0
+    b_c: 316227.7660168379
+    total_cost: 1.2586323550557688
+    best_fixed_cost: 1.3500115277386302
+  - scenario: fast
+    seed: 71018
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 0.01148043685918966
+    best_fixed_cost: 0.012449540919440213
+  - scenario: fast
+    seed: 71019
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.004795629073035434
+    best_fixed_cost: 0.004795629073035434
+  - scenario: fast
+    seed: 71020
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.023243424934336204
+    best_fixed_cost: 0.023243424934336204
+  - scenario: fast
+    seed: 71021
+    m_c: 100.0
+    b_c: 562341.3251903491
+    total_cost: 0.010183593723132581
+    best_fixed_cost: 0.010184985411811284
+  - scenario: fast
+    seed: 71022
+    m_c: 100.0
+    b_c: 1000000.0
+    total_cost: 1.1247351200444369
+    best_fixed_cost: 1.1706516923912011
+  - scenario: fast
+    seed: 71023
+    m_c: 100.0
+    b_c: 1000000.0
+    total_cost: 7.95670240507762
+    best_fixed_cost: 8.293032101185513
+  - scenario: fast
+    seed: 71024
+    m_c: 100.0
+    b_c: 177827.94100389228
+    total_cost: 1.322898517662347
+    best_fixed_cost: 2.431540464909908
+  - scenario: fast
+    seed: 71025
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 3.8298017452054136
+    best_fixed_cost: 3.8298017452054136
+  - scenario: fast
+    seed: 71026
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 7.164769389638181
+    best_fixed_cost: 7.164769389638181
+  - scenario: fast
+    seed: 71027
+    m_c: 10.0
+    b_c: 100000.0
+    total_cost: 3.5852264826196985
+    best_fixed_cost: 9.637177207730614
+  - scenario: fast
+    seed: 71028
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.00705582994534612
+    best_fixed_cost: 0.00705582994534612
+  - scenario: fast
+    seed: 71029
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.010065701285550267
+    best_fixed_cost: 0.010065701285550267
+  - scenario: fast
+    seed: 71030
+    m_c: 1.0
+    b_c: 100000.0
+    total_cost: 5.30887689073848
+    best_fixed_cost: 8.930687783861027
+  - scenario: fast
+    seed: 71031
+    m_c: 100.0
+    b_c: 31622.776601683792
+    total_cost: 0.37495709658038356
+    best_fixed_cost: 0.9397144018274413
+  - scenario: slow_heavy
+    seed: 71000
+    m_c: 31.622776601683793
+    b_c: 100000.0
+    total_cost: 0.9549935184913148
+    best_fixed_cost: 1.0041735415742394
+  - scenario: slow_heavy
+    seed: 71001
+    m_c: 1000.0
+    b_c: 1000000.0
+    total_cost: 3.138426894024331
+    best_fixed_cost: 3.3275726958205745
+  - scenario: slow_heavy
+    seed: 71002
+    m_c: 316.22776601683796
+    b_c: 1000000.0
+    total_cost: 0.7203225165918645
+    best_fixed_cost: 0.8027047534728863
+  - scenario: slow_heavy
+    seed: 71003
+    m_c: 10000.0
+    b_c: 10000000.0
+    total_cost: 0.5432818755816593
+    best_fixed_cost: 2.087782251738985
+  - scenario: slow_heavy
+    seed: 71004
+    m_c: 31.622776601683793
+    b_c: 562341.3251903491
+    total_cost: 2.9559086468813147
+    best_fixed_cost: 2.955908646882685
+  - scenario: slow_heavy
+    seed: 71005
+    m_c: 100.0
+    b_c: 562341.3251903491
+    total_cost: 1.159066062052688
+    best_fixed_cost: 1.1590796615754053
+  - scenario: slow_heavy
+    seed: 71006
+    m_c: 1.0
+    b_c: 1778279.410038923
+    total_cost: 3.334781894436757
+    best_fixed_cost: 4.242999464339254
+  - scenario: slow_heavy
+    seed: 71007
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.12377009860365892
+    best_fixed_cost: 0.12377009860365892
+  - scenario: slow_heavy
+    seed: 71008
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.16023407545274604
+    best_fixed_cost: 0.16023407545274604
+  - scenario: slow_heavy
+    seed: 71009
+    m_c: 3162.2776601683795
+    b_c: 3162277.6601683795
+    total_cost: 0.36496189632832077
+    best_fixed_cost: 0.53410804219182
+  - scenario: slow_heavy
+    seed: 71010
+    m_c: 31.622776601683793
+    b_c: 562341.3251903491
+    total_cost: 2.6392776897451005
+    best_fixed_cost: 2.639277689763654
+  - scenario: slow_heavy
+    seed: 71011
+    m_c: 1.0
+    b_c: 1778279.410038923
+    total_cost: 2.9037694455720113
+    best_fixed_cost: 3.28682014301125
+  - scenario: slow_heavy
+    seed: 71012
+    m_c: 316.22776601683796
+    b_c: 3162277.6601683795
+    total_cost: 2.2478552197765285
+    best_fixed_cost: 3.1812564929194145
+  - scenario: slow_heavy
+    seed: 71013
+    m_c: 316.22776601683796
+    b_c: 1000000.0
+    total_cost: 0.21487017199696715
+    best_fixed_cost: 0.2172208025690577
+  - scenario: slow_heavy
+    seed: 71014
+    m_c: 3162.2776601683795
+    b_c: 10000000.0
+    total_cost: 3.0617588590050713
+    best_fixed_cost: 12.76689199033058
+  - scenario: slow_heavy
+    seed: 71015
+    m_c: 316.22776601683796
+    b_c: 316227.7660168379
+    total_cost: 2.190246162453465
+    best_fixed_cost: 2.317986630920101
+  - scenario: slow_heavy
+    seed: 71016
+    m_c: 316.22776601683796
+    b_c: 316.22776601683796
+    total_cost: 0.33688992780610294
+    best_fixed_cost: 0.3442846389672585
+  - scenario: slow_heavy
+    seed: 71017
+    m_c: 100.0
+    b_c: 100000.0
+    total_cost: 0.21501739167872516
+    best_fixed_cost: 0.22107251017881535
+  - scenario: slow_heavy
+    seed: 71018
+    m_c: 1.0
+    b_c: 1778279.410038923
+    total_cost: 5.992418204099892
+    best_fixed_cost: 7.803367153332699
+  - scenario: slow_heavy
+    seed: 71019
+    m_c: 10000.0
+    b_c: 17782794.100389227
+    total_cost: 0.2019426631092139
+    best_fixed_cost: 0.6680008968674345
+  - scenario: slow_heavy
+    seed: 71020
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.219896466431537
+    best_fixed_cost: 0.219896466431537
+  - scenario: slow_heavy
+    seed: 71021
+    m_c: 1.0
+    b_c: 3162277.6601683795
+    total_cost: 2.2953306077091273
+    best_fixed_cost: 4.855918724152941
+  - scenario: slow_heavy
+    seed: 71022
+    m_c: 1.0
+    b_c: 3162277.6601683795
+    total_cost: 0.37976356935333755
+    best_fixed_cost: 0.6137838854773641
+  - scenario: slow_heavy
+    seed: 71023
+    m_c: 3162.2776601683795
+    b_c: 1778279.410038923
+    total_cost: 0.5968053595975569
+    best_fixed_cost: 0.6973847758842253
+  - scenario: slow_heavy
+    seed: 71024
+    m_c: 3162.2776601683795
+    b_c: 3162277.6601683795
+    total_cost: 0.2546486855994271
+    best_fixed_cost: 0.33971213983978216
+  - scenario: slow_heavy
+    seed: 71025
+    m_c: 316.22776601683796
+    b_c: 3162277.6601683795
+    total_cost: 0.40775376584268885
+    best_fixed_cost: 0.4954438008576603
+  - scenario: slow_heavy
+    seed: 71026
+    m_c: 1.0
+    b_c: 5623413.251903491
+    total_cost: 2.7921466033588036
+    best_fixed_cost: 11.500843888589415
+  - scenario: slow_heavy
+    seed: 71027
+    m_c: 1.0
+    b_c: 1000000.0
+    total_cost: 2.56264301792446
+    best_fixed_cost: 3.078104129999829
+  - scenario: slow_heavy
+    seed: 71028
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.1350227934413381
+    best_fixed_cost: 0.1350227934413381
+  - scenario: slow_heavy
+    seed: 71029
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.22063369042367112
+    best_fixed_cost: 0.22063369042367112
+  - scenario: slow_heavy
+    seed: 71030
+    m_c: 3162.2776601683795
+    b_c: 5623413.251903491
+    total_cost: 1.4450854382980083
+    best_fixed_cost: 3.444373331182175
+  - scenario: slow_heavy
+    seed: 71031
+    m_c: 100.0
+    b_c: 56234.13251903491
+    total_cost: 0.15753679745522012
+    best_fixed_cost: 0.15955675551273546
+  - scenario: slow_light
+    seed: 71000
+    m_c: 31622.776601683792
+    b_c: 100000000.0
+    total_cost: 0.43718538417227876
+    best_fixed_cost: 1.2129355790381082
+  - scenario: slow_light
+    seed: 71001
+    m_c: 100000.0
+    b_c: 56234132.51903491
+    total_cost: 0.14807488605325542
+    best_fixed_cost: 0.6905673297460798
+  - scenario: slow_light
+    seed: 71002
+    m_c: 316.22776601683796
+    b_c: 5623413.251903491
+    total_cost: 0.2218553973237782
+    best_fixed_cost: 0.3301477273202421
+  - scenario: slow_light
+    seed: 71003
+    m_c: 3162.2776601683795
+    b_c: 5623413.251903491
+    total_cost: 0.22712600213182296
+    best_fixed_cost: 0.23907674173879995
+  - scenario: slow_light
+    seed: 71004
+    m_c: 31622.776601683792
+    b_c: 100000000.0
+    total_cost: 0.2853461039076884
+    best_fixed_cost: 1.0840909305453381
+  - scenario: slow_light
+    seed: 71005
+    m_c: 10000.0
+    b_c: 5623413.251903491
+    total_cost: 0.24838983121796576
+    best_fixed_cost: 0.2671402084965836
+  - scenario: slow_light
+    seed: 71006
+    m_c: 1000.0
+    b_c: 5623413.251903491
+    total_cost: 0.20576926308466953
+    best_fixed_cost: 0.3766787607101402
+  - scenario: slow_light
+    seed: 71007
+    m_c: 3162.2776601683795
+    b_c: 31622776.60168379
+    total_cost: 0.14214981764227158
+    best_fixed_cost: 0.43893315190000837
+  - scenario: slow_light
+    seed: 71008
+    m_c: 31622.776601683792
+    b_c: 100000000.0
+    total_cost: 0.1856943821147365
+    best_fixed_cost: 0.7591605571102166
+  - scenario: slow_light
+    seed: 71009
+    m_c: 31622.776601683792
+    b_c: 56234132.51903491
+    total_cost: 0.2895627112692689
+    best_fixed_cost: 2.0003927816592975
+  - scenario: slow_light
+    seed: 71010
+    m_c: 100.0
+    b_c: 177827.94100389228
+    total_cost: 0.45095780969892724
+    best_fixed_cost: 0.45625421943287114
+  - scenario: slow_light
+    seed: 71011
+    m_c: 10000.0
+    b_c: 100000000.0
+    total_cost: 0.8423706312852964
+    best_fixed_cost: 2.1222118620479296
+  - scenario: slow_light
+    seed: 71012
+    m_c: 10000.0
+    b_c: 100000000.0
+    total_cost: 0.17577186119598032
+    best_fixed_cost: 0.5188968407940877
+  - scenario: slow_light
+    seed: 71013
+    m_c: 100000.0
+    b_c: 31622776.60168379
+    total_cost: 0.16190397039445645
+    best_fixed_cost: 0.2628894407789222
+  - scenario: slow_light
+    seed: 71014
+    m_c: 100000.0
+    b_c: 56234132.51903491
+    total_cost: 0.47325842534875745
+    best_fixed_cost: 1.1935194612428062
+  - scenario: slow_light
+    seed: 71015
+    m_c: 10000.0
+    b_c: 10000000.0
+    total_cost: 0.21349071640867462
+    best_fixed_cost: 0.28109615403143223
+  - scenario: slow_light
+    seed: 71016
+    m_c: 100000.0
+    b_c: 100000000.0
+    total_cost: 0.4452429289598746
+    best_fixed_cost: 1.0639025869046974
+  - scenario: slow_light
+    seed: 71017
+    m_c: 100000.0
+    b_c: 31622776.60168379
+    total_cost: 0.24570539975691832
+    best_fixed_cost: 0.49033391285817246
+  - scenario: slow_light
+    seed: 71018
+    m_c: 100000.0
+    b_c: 100000000.0
+    total_cost: 0.2251164878244643
+    best_fixed_cost: 0.3811652168807077
+  - scenario: slow_light
+    seed: 71019
+    m_c: 10000.0
+    b_c: 3162277.6601683795
+    total_cost: 0.16943703016993314
+    best_fixed_cost: 0.19361488459068443
+  - scenario: slow_light
+    seed: 71020
+    m_c: 10000.0
+    b_c: 100000000.0
+    total_cost: 0.25834575255105685
+    best_fixed_cost: 0.3884199059265145
+  - scenario: slow_light
+    seed: 71021
+    m_c: 1000.0
+    b_c: 5623413.251903491
+    total_cost: 0.19524118847761127
+    best_fixed_cost: 0.3455238200249328
+  - scenario: slow_light
+    seed: 71022
+    m_c: 10000.0
+    b_c: 31622776.60168379
+    total_cost: 0.1447071719265964
+    best_fixed_cost: 0.5344901642993657
+  - scenario: slow_light
+    seed: 71023
+    m_c: 10000.0
+    b_c: 31622776.60168379
+    total_cost: 0.20187011771809493
+    best_fixed_cost: 0.8458890710411379
+  - scenario: slow_light
+    seed: 71024
+    m_c: 100000.0
+    b_c: 100000000.0
+    total_cost: 0.1294439300294872
+    best_fixed_cost: 1.4315752957989325
+  - scenario: slow_light
+    seed: 71025
+    m_c: 100.0
+    b_c: 177827.94100389228
+    total_cost: 0.1781113505675615
+    best_fixed_cost: 0.18243835124689511
+  - scenario: slow_light
+    seed: 71026
+    m_c: 100000.0
+    b_c: 100000000.0
+    total_cost: 0.34675122888573495
+    best_fixed_cost: 1.1808356198245906
+  - scenario: slow_light
+    seed: 71027
+    m_c: 10000.0
+    b_c: 56234132.51903491
+    total_cost: 0.23750289474753172
+    best_fixed_cost: 1.7213698923014908
+  - scenario: slow_light
+    seed: 71028
+    m_c: 31622.776601683792
+    b_c: 31622776.60168379
+    total_cost: 0.16140540704043227
+    best_fixed_cost: 1.527599935796477
+  - scenario: slow_light
+    seed: 71029
+    m_c: 100000.0
+    b_c: 17782794.100389227
+    total_cost: 0.2855749784358109
+    best_fixed_cost: 0.9012063826580278
+  - scenario: slow_light
+    seed: 71030
+    m_c: 10000.0
+    b_c: 31622776.60168379
+    total_cost: 0.7210415739018476
+    best_fixed_cost: 2.1700809887536217
+  - scenario: slow_light
+    seed: 71031
+    m_c: 31622.776601683792
+    b_c: 100000000.0
+    total_cost: 0.20110737674335452
+    best_fixed_cost: 0.5574864065780889
+  - scenario: plant_spread
+    seed: 71000
+    m_c: 3162.2776601683795
+    b_c: 3162277.6601683795
+    total_cost: 38.16337977274202
+    best_fixed_cost: 68.57540858786868
+  - scenario: plant_spread
+    seed: 71001
+    m_c: 1.0
+    b_c: 17782794.100389227
+    total_cost: 54.27804864948924
+    best_fixed_cost: 233.4623725019173
+  - scenario: plant_spread
+    seed: 71002
+    m_c: 3.1622776601683795
+    b_c: 17782.794100389227
+    total_cost: 0.15285921969167118
+    best_fixed_cost: 1.2511833653121809
+  - scenario: plant_spread
+    seed: 71003
+    m_c: 3162.2776601683795
+    b_c: 5623413.251903491
+    total_cost: 16.32473600932032
+    best_fixed_cost: 36.93678391568352
+  - scenario: plant_spread
+    seed: 71004
+    m_c: 316.22776601683796
+    b_c: 3162277.6601683795
+    total_cost: 46.206503971581895
+    best_fixed_cost: 79.28853461791218
+  - scenario: plant_spread
+    seed: 71005
+    m_c: 316.22776601683796
+    b_c: 177827.94100389228
+    total_cost: 2.051242044319129
+    best_fixed_cost: 2.522239704002135
+  - scenario: plant_spread
+    seed: 71006
+    m_c: 316.22776601683796
+    b_c: 177827.94100389228
+    total_cost: 0.9648595079869192
+    best_fixed_cost: 1.308334906816914
+  - scenario: plant_spread
+    seed: 71007
+    m_c: 3162.2776601683795
+    b_c: 562341.3251903491
+    total_cost: 5.961160130137722
+    best_fixed_cost: 6.0126610545603505
+  - scenario: plant_spread
+    seed: 71008
+    m_c: 1.0
+    b_c: 31622.776601683792
+    total_cost: 8.009323659469272
+    best_fixed_cost: 8.135133408337762
+  - scenario: plant_spread
+    seed: 71009
+    m_c: 31622.776601683792
+    b_c: 5623.413251903491
+    total_cost: 0.5110383504198427
+    best_fixed_cost: 0.5889065570625006
+  - scenario: plant_spread
+    seed: 71010
+    m_c: 316.22776601683796
+    b_c: 100000.0
+    total_cost: 19.579674851734296
+    best_fixed_cost: 66.50871539286995
+  - scenario: plant_spread
+    seed: 71011
+    m_c: 100.0
+    b_c: 31622.776601683792
+    total_cost: 16.442705202116105
+    best_fixed_cost: 48.172316820266026
+  - scenario: plant_spread
+    seed: 71012
+    m_c: 1.0
+    b_c: 3162277.6601683795
+    total_cost: 36.25350932861864
+    best_fixed_cost: 53.67642840083994
+  - scenario: plant_spread
+    seed: 71013
+    m_c: 316.22776601683796
+    b_c: 316227.7660168379
+    total_cost: 24.925864215694826
+    best_fixed_cost: 25.260597499698036
+  - scenario: plant_spread
+    seed: 71014
+    m_c: 31.622776601683793
+    b_c: 17782.794100389227
+    total_cost: 0.30952490343411215
+    best_fixed_cost: 1.3595511839043544
+  - scenario: plant_spread
+    seed: 71015
+    m_c: 31.622776601683793
+    b_c: 56234.13251903491
+    total_cost: 31.835996146070677
+    best_fixed_cost: 66.46304970036519
+  - scenario: plant_spread
+    seed: 71016
+    m_c: 100.0
+    b_c: 316227.7660168379
+    total_cost: 1.743969833264176
+    best_fixed_cost: 1.7624139019992608
+  - scenario: plant_spread
+    seed: 71017
+    m_c: 31.622776601683793
+    b_c: 316227.7660168379
+    total_cost: 7.989577188313421
+    best_fixed_cost: 8.361468130774798
+  - scenario: plant_spread
+    seed: 71018
+    m_c: 3162.2776601683795
+    b_c: 5623413.251903491
+    total_cost: 19.928925393049166
+    best_fixed_cost: 52.87166568281496
+  - scenario: plant_spread
+    seed: 71019
+    m_c: 316.22776601683796
+    b_c: 177827.94100389228
+    total_cost: 0.3569783830422646
+    best_fixed_cost: 0.4710944260468118
+  - scenario: plant_spread
+    seed: 71020
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.5521488470582876
+    best_fixed_cost: 0.5521488470582876
+  - scenario: plant_spread
+    seed: 71021
+    m_c: 3162.2776601683795
+    b_c: 3162277.6601683795
+    total_cost: 12.87306825688879
+    best_fixed_cost: 20.81122486104991
+  - scenario: plant_spread
+    seed: 71022
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 60.50217419167349
+    best_fixed_cost: 60.50217419167349
+  - scenario: plant_spread
+    seed: 71023
+    m_c: 3162.2776601683795
+    b_c: 3162277.6601683795
+    total_cost: 40.7595986261224
+    best_fixed_cost: 76.04804874450952
+  - scenario: plant_spread
+    seed: 71024
+    m_c: 100.0
+    b_c: 1000000.0
+    total_cost: 26.335742196235053
+    best_fixed_cost: 28.94745009917255
+  - scenario: plant_spread
+    seed: 71025
+    m_c: 100.0
+    b_c: 3162277.6601683795
+    total_cost: 20.6306799717251
+    best_fixed_cost: 33.992956020416166
+  - scenario: plant_spread
+    seed: 71026
+    m_c: 100.0
+    b_c: 17782.794100389227
+    total_cost: 20.27245257485736
+    best_fixed_cost: 122.30365166806939
+  - scenario: plant_spread
+    seed: 71027
+    m_c: 3162.2776601683795
+    b_c: 1778279.410038923
+    total_cost: 27.074845282059922
+    best_fixed_cost: 37.91860921371592
+  - scenario: plant_spread
+    seed: 71028
+    m_c: 1.0
+    b_c: 31622.776601683792
+    total_cost: 2.8669032279431725
+    best_fixed_cost: 9.1325228192518
+  - scenario: plant_spread
+    seed: 71029
+    m_c: 316.22776601683796
+    b_c: 177827.94100389228
+    total_cost: 3.0150002512470735
+    best_fixed_cost: 3.24361790604637
+  - scenario: plant_spread
+    seed: 71030
+    m_c: 100.0
+    b_c: 56234.13251903491
+    total_cost: 2.330816112086502
+    best_fixed_cost: 6.034867137785685
   - scenario: plant_spread
     seed: 71031
     m_c: 10.0
     b_c: 100000.0
-    total_cost: 3.4675199425872507
-    best_fixed_cost: 3.4760349263198873
+    total_cost: 4.92771414438711
+    best_fixed_cost: 8.254426749679222
   - scenario: noise_x2
     seed: 71000
-    m_c: 316.2277660168379
-    b_c: 31622776.60168379
-    total_cost: 10.487565043539986
-    best_fixed_cost: 13.887828334574644
+    m_c: 1.0
+    b_c: 3162277.6601683795
+    total_cost: 32.097421393406876
+    best_fixed_cost: 50.927058841451604
   - scenario: noise_x2
     seed: 71001
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 13.261308015504998
-    best_fixed_cost: 18.34596482740661
+    m_c: 3162.2776601683795
+    b_c: 17782794.100389227
+    total_cost: 51.11382822980203
+    best_fixed_cost: 247.36026294350123
   - scenario: noise_x2
     seed: 71002
-    m_c: 316.2277660168379
+    m_c: 316.22776601683796
     b_c: 100000.0
-    total_cost: 0.06354203127357878
-    best_fixed_cost: 0.06361793477731154
+    total_cost: 0.06400677809891704
+    best_fixed_cost: 0.06404735629341932
   - scenario: noise_x2
     seed: 71003
-    m_c: 316.2277660168379
-    b_c: 56234132.51903491
-    total_cost: 5.80519122910614
-    best_fixed_cost: 7.9484162086753845
+    m_c: 1000.0
+    b_c: 5623413.251903491
+    total_cost: 18.36872173860025
+    best_fixed_cost: 51.60060307703518
   - scenario: noise_x2
     seed: 71004
-    m_c: 31622.776601683792
-    b_c: 56234132.51903491
-    total_cost: 15.537579708412425
-    best_fixed_cost: 19.388177978927956
+    m_c: 1.0
+    b_c: 5623413.251903491
+    total_cost: 48.63970581659138
+    best_fixed_cost: 100.7844552190061
   - scenario: noise_x2
     seed: 71005
     m_c: 3162.2776601683795
-    b_c: 3162277.660168379
-    total_cost: 0.27531817610354986
-    best_fixed_cost: 1.1520712696939304
+    b_c: 3162277.6601683795
+    total_cost: 0.2959237313782781
+    best_fixed_cost: 0.34686423901168845
   - scenario: noise_x2
     seed: 71006
-    m_c: 100.0
-    b_c: 177827.94100389228
-    total_cost: 1.5419582804703371
-    best_fixed_cost: 1.7461158186201182
+    m_c: 316.22776601683796
+    b_c: 316227.7660168379
+    total_cost: 1.690396648742057
+    best_fixed_cost: 1.886897260590426
   - scenario: noise_x2
     seed: 71007
     m_c: 100.0
     b_c: 562341.3251903491
-    total_cost: 0.9609934891594548
-    best_fixed_cost: 1.0891963283372375
+    total_cost: 1.0488603183577971
+    best_fixed_cost: 1.0488685188218516
   - scenario: noise_x2
     seed: 71008
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.0640710910622843
-    best_fixed_cost: 0.0640715605067448
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.06464702949250432
+    best_fixed_cost: 0.06464702949250432
   - scenario: noise_x2
     seed: 71009
     m_c: 10000.0
     b_c: 56234132.51903491
-    total_cost: 0.1655623054505675
-    best_fixed_cost: 1.5203734165494986
+    total_cost: 0.17047706163853318
+    best_fixed_cost: 0.3156333192087653
   - scenario: noise_x2
     seed: 71010
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 6.3111897632547755
-    best_fixed_cost: 7.476172022766467
+    m_c: 100.0
+    b_c: 100000.0
+    total_cost: 15.853811426675069
+    best_fixed_cost: 45.951925494297726
   - scenario: noise_x2
     seed: 71011
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 5.931512255030632
-    best_fixed_cost: 7.1191395639899975
+    m_c: 100.0
+    b_c: 31622.776601683792
+    total_cost: 17.10093923548356
+    best_fixed_cost: 52.377639730171325
   - scenario: noise_x2
     seed: 71012
-    m_c: 316.2277660168379
-    b_c: 31622776.60168379
-    total_cost: 13.350270339588096
-    best_fixed_cost: 17.415769024850107
+    m_c: 1.0
+    b_c: 3162277.6601683795
+    total_cost: 35.50644101405427
+    best_fixed_cost: 53.76550527963247
   - scenario: noise_x2
     seed: 71013
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 8.811888587736902
-    best_fixed_cost: 12.336971170176211
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 24.818872787278668
+    best_fixed_cost: 24.818872787278668
   - scenario: noise_x2
     seed: 71014
-    m_c: 316.2277660168379
+    m_c: 10000.0
     b_c: 56234132.51903491
-    total_cost: 0.377221468499447
-    best_fixed_cost: 3.254837203413709
+    total_cost: 0.45293303495852427
+    best_fixed_cost: 0.7812696977965059
   - scenario: noise_x2
     seed: 71015
-    m_c: 10.0
-    b_c: 3162.2776601683795
-    total_cost: 8.420226500383547
-    best_fixed_cost: 10.614246251459308
+    m_c: 31.622776601683793
+    b_c: 100000.0
+    total_cost: 29.193705316868073
+    best_fixed_cost: 50.13261821396156
   - scenario: noise_x2
     seed: 71016
-    m_c: 316.2277660168379
+    m_c: 316.22776601683796
     b_c: 1000000.0
-    total_cost: 0.4590046618464126
-    best_fixed_cost: 1.156865961388481
+    total_cost: 0.4800927166760962
+    best_fixed_cost: 0.49411800923822313
   - scenario: noise_x2
     seed: 71017
-    m_c: 316.2277660168379
+    m_c: 316.22776601683796
     b_c: 316227.7660168379
-    total_cost: 5.052357009544656
-    best_fixed_cost: 5.803182269871217
+    total_cost: 6.150610726591225
+    best_fixed_cost: 6.189279912391715
   - scenario: noise_x2
     seed: 71018
-    m_c: 10000.0
-    b_c: 31622776.60168379
-    total_cost: 10.639702042383467
-    best_fixed_cost: 15.750455372906238
+    m_c: 3162.2776601683795
+    b_c: 5623413.251903491
+    total_cost: 25.159015340029736
+    best_fixed_cost: 70.39550470500967
   - scenario: noise_x2
     seed: 71019
     m_c: 1000.0
-    b_c: 3162277.660168379
-    total_cost: 0.06649631907668585
-    best_fixed_cost: 0.09984878888410012
+    b_c: 3162277.6601683795
+    total_cost: 0.06733278999215936
+    best_fixed_cost: 0.07458316272639487
   - scenario: noise_x2
     seed: 71020
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.07762074858986485
-    best_fixed_cost: 0.07762121803432535
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.07853065212184779
+    best_fixed_cost: 0.07853065212184779
   - scenario: noise_x2
     seed: 71021
-    m_c: 316.2277660168379
-    b_c: 17782794.100389227
-    total_cost: 4.806824102431667
-    best_fixed_cost: 6.065028972208747
+    m_c: 316.22776601683796
+    b_c: 1778279.410038923
+    total_cost: 10.306373162264618
+    best_fixed_cost: 14.719606126666843
   - scenario: noise_x2
     seed: 71022
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 10.427036519714953
-    best_fixed_cost: 12.131239638015446
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 74.44488595225975
+    best_fixed_cost: 74.44488595225975
   - scenario: noise_x2
     seed: 71023
-    m_c: 316.2277660168379
-    b_c: 31622776.60168379
-    total_cost: 10.381617144590592
-    best_fixed_cost: 13.320715221367559
+    m_c: 1000.0
+    b_c: 3162277.6601683795
+    total_cost: 28.0890186081136
+    best_fixed_cost: 48.561015264086976
   - scenario: noise_x2
     seed: 71024
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 8.599348940221413
-    best_fixed_cost: 11.443912786721475
+    m_c: 31.622776601683793
+    b_c: 1000000.0
+    total_cost: 20.444456105726097
+    best_fixed_cost: 22.12702302243391
   - scenario: noise_x2
     seed: 71025
-    m_c: 31.622776601683793
-    b_c: 1778.2794100389228
-    total_cost: 6.00134421364806
-    best_fixed_cost: 7.841425955033277
+    m_c: 100.0
+    b_c: 1778279.410038923
+    total_cost: 13.392363891154272
+    best_fixed_cost: 19.016739933258975
   - scenario: noise_x2
     seed: 71026
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 6.454571043956491
-    best_fixed_cost: 10.545615916428902
-  - scenario: noise_x2
-    seed: 71027
-    m_c: 316.2277660168379
-    b_c: 31622776.60168379
-    total_cost: 13.715023948625856
-    best_fixed_cost: 17.737146401667097
-  - scenario: noise_x2
-    seed: 71028
     m_c: 100.0
     b_c: 17782.794100389227
-    total_cost: 2.3588596410882547
-    best_fixed_cost: 2.4647432446629556
+    total_cost: 23.520148337817535
+    best_fixed_cost: 151.33466184655865
+  - scenario: noise_x2
+    seed: 71027
+    m_c: 316.22776601683796
+    b_c: 3162277.6601683795
+    total_cost: 34.21706389156191
+    best_fixed_cost: 56.377111539935456
+  - scenario: noise_x2
+    seed: 71028
+    m_c: 31.622776601683793
+    b_c: 31622.776601683792
+    total_cost: 2.662943113143047
+    best_fixed_cost: 7.543770023148215
   - scenario: noise_x2
     seed: 71029
-    m_c: 316.2277660168379
+    m_c: 316.22776601683796
     b_c: 1778279.410038923
-    total_cost: 0.3442073508376239
-    best_fixed_cost: 2.830749608052873
+    total_cost: 0.3501305126563704
+    best_fixed_cost: 0.5190560326003517
   - scenario: noise_x2
     seed: 71030
     m_c: 31.622776601683793
     b_c: 177827.94100389228
-    total_cost: 1.8641876682466945
-    best_fixed_cost: 1.9454019222896926
+    total_cost: 2.40183719179466
+    best_fixed_cost: 2.9558291433120436
   - scenario: noise_x2
     seed: 71031
-    m_c: 316.2277660168379
+    m_c: 316.22776601683796
     b_c: 316227.7660168379
-    total_cost: 0.7426371105901035
-    best_fixed_cost: 0.8079181818583921
+    total_cost: 0.7998940522397961
+    best_fixed_cost: 0.8183023295690919
   - scenario: disturbances
     seed: 71000
-    m_c: 1.0
-    b_c: 562.341325190349
-    total_cost: 11.540040995559796
-    best_fixed_cost: 14.376366695952289
+    m_c: 316.22776601683796
+    b_c: 3162277.6601683795
+    total_cost: 34.692445124778345
+    best_fixed_cost: 51.201624663455384
   - scenario: disturbances
     seed: 71001
     m_c: 10000.0
-    b_c: 100000000.0
-    total_cost: 13.283432796709281
-    best_fixed_cost: 18.308440882144513
+    b_c: 17782794.100389227
+    total_cost: 51.49371352812027
+    best_fixed_cost: 247.5716097615233
   - scenario: disturbances
     seed: 71002
     m_c: 31.622776601683793
     b_c: 17782.794100389227
-    total_cost: 0.13789386447137972
-    best_fixed_cost: 0.15441962978899226
+    total_cost: 0.1771932373461252
+    best_fixed_cost: 0.23964815874517967
   - scenario: disturbances
     seed: 71003
-    m_c: 10000.0
-    b_c: 31622776.60168379
-    total_cost: 6.135010055803427
-    best_fixed_cost: 8.079634329739118
+    m_c: 316.22776601683796
+    b_c: 5623413.251903491
+    total_cost: 18.924861551871853
+    best_fixed_cost: 52.263499894259255
   - scenario: disturbances
     seed: 71004
-    m_c: 31622.776601683792
-    b_c: 31622776.60168379
-    total_cost: 16.889835599745147
-    best_fixed_cost: 19.636680664539107
+    m_c: 1.0
+    b_c: 5623413.251903491
+    total_cost: 50.50777727517001
+    best_fixed_cost: 98.96376301677911
   - scenario: disturbances
     seed: 71005
     m_c: 1000.0
     b_c: 177827.94100389228
-    total_cost: 1.6439971418052188
-    best_fixed_cost: 1.9514209509195306
+    total_cost: 1.8539217379569466
+    best_fixed_cost: 2.095932861832919
   - scenario: disturbances
     seed: 71006
     m_c: 100.0
     b_c: 100000.0
-    total_cost: 1.9512865018161587
-    best_fixed_cost: 1.9801726288282882
+    total_cost: 2.1782219839919588
+    best_fixed_cost: 3.086853456225188
   - scenario: disturbances
     seed: 71007
     m_c: 1.0
     b_c: 31622.776601683792
-    total_cost: 2.9715254828802378
-    best_fixed_cost: 2.985565967856935
+    total_cost: 3.5545382130018477
+    best_fixed_cost: 4.214615761233041
   - scenario: disturbances
     seed: 71008
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.694079356467444
-    best_fixed_cost: 0.6940798259119045
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.7269070133467074
+    best_fixed_cost: 0.7269070133467074
   - scenario: disturbances
     seed: 71009
     m_c: 10.0
     b_c: 100000.0
-    total_cost: 1.6937745518266925
-    best_fixed_cost: 1.8131643677619333
+    total_cost: 2.009531715903392
+    best_fixed_cost: 2.6626198320532732
   - scenario: disturbances
     seed: 71010
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 6.062809187923366
-    best_fixed_cost: 8.58036928666363
+    m_c: 100.0
+    b_c: 31622.776601683792
+    total_cost: 15.874687891078729
+    best_fixed_cost: 53.706848125553954
   - scenario: disturbances
     seed: 71011
     m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 5.70290398491753
-    best_fixed_cost: 6.629459774750654
+    b_c: 56234.13251903491
+    total_cost: 17.06454880010783
+    best_fixed_cost: 48.60863628239263
   - scenario: disturbances
     seed: 71012
-    m_c: 316.2277660168379
-    b_c: 17782794.100389227
-    total_cost: 14.173479629450224
-    best_fixed_cost: 17.492209334800272
+    m_c: 1.0
+    b_c: 3162277.6601683795
+    total_cost: 36.37363154706567
+    best_fixed_cost: 53.71567432310377
   - scenario: disturbances
     seed: 71013
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 8.897156465095316
-    best_fixed_cost: 12.351687038943455
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 24.781703432302997
+    best_fixed_cost: 24.781703432302997
   - scenario: disturbances
     seed: 71014
-    m_c: 31.622776601683793
+    m_c: 10.0
     b_c: 17782.794100389227
-    total_cost: 0.4634357228439018
-    best_fixed_cost: 0.6895467643125605
+    total_cost: 0.5813692082407904
+    best_fixed_cost: 2.24393200801752
   - scenario: disturbances
     seed: 71015
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 8.440403255213718
-    best_fixed_cost: 11.697420858945755
-  - scenario: disturbances
-    seed: 71016
     m_c: 100.0
     b_c: 100000.0
-    total_cost: 0.7910648098241329
-    best_fixed_cost: 0.8090616044852095
+    total_cost: 29.288150539242427
+    best_fixed_cost: 54.39053574062604
+  - scenario: disturbances
+    seed: 71016
+    m_c: 31.622776601683793
+    b_c: 100000.0
+    total_cost: 0.8946084453348107
+    best_fixed_cost: 1.2166249286912594
   - scenario: disturbances
     seed: 71017
-    m_c: 31.622776601683793
+    m_c: 100.0
     b_c: 316227.7660168379
-    total_cost: 5.000320757151013
-    best_fixed_cost: 5.758461080791988
+    total_cost: 6.127466001642609
+    best_fixed_cost: 6.190375386676209
   - scenario: disturbances
     seed: 71018
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 13.952266974242788
-    best_fixed_cost: 16.165066246840652
+    m_c: 1.0
+    b_c: 5623413.251903491
+    total_cost: 32.4970720933101
+    best_fixed_cost: 72.55603875476984
   - scenario: disturbances
     seed: 71019
     m_c: 1.0
     b_c: 17782.794100389227
-    total_cost: 0.24893931911484346
-    best_fixed_cost: 0.28397279151900967
+    total_cost: 0.3242437527970425
+    best_fixed_cost: 0.3788323487872446
   - scenario: disturbances
     seed: 71020
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.5381942305114474
-    best_fixed_cost: 0.538194699955908
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.5609238145264984
+    best_fixed_cost: 0.5609238145264984
   - scenario: disturbances
     seed: 71021
-    m_c: 316.2277660168379
-    b_c: 17782794.100389227
-    total_cost: 4.90222537836624
-    best_fixed_cost: 6.118930048712271
+    m_c: 1.0
+    b_c: 1778279.410038923
+    total_cost: 10.467861458302416
+    best_fixed_cost: 14.684216937627722
   - scenario: disturbances
     seed: 71022
-    m_c: 10.0
-    b_c: 3162.2776601683795
-    total_cost: 11.239667245489944
-    best_fixed_cost: 11.897694752080964
+    m_c: 100.0
+    b_c: 562341.3251903491
+    total_cost: 76.40507684381555
+    best_fixed_cost: 76.40565089182569
   - scenario: disturbances
     seed: 71023
-    m_c: 3.1622776601683795
-    b_c: 316.2277660168379
-    total_cost: 10.289902666547148
-    best_fixed_cost: 13.31085549363005
+    m_c: 316.22776601683796
+    b_c: 3162277.6601683795
+    total_cost: 28.141237284996027
+    best_fixed_cost: 48.591409041022466
   - scenario: disturbances
     seed: 71024
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 8.751153474633332
-    best_fixed_cost: 11.578190455226146
+    m_c: 100.0
+    b_c: 1000000.0
+    total_cost: 20.38698440313766
+    best_fixed_cost: 22.220121822691905
   - scenario: disturbances
     seed: 71025
-    m_c: 31.622776601683793
-    b_c: 1778.2794100389228
-    total_cost: 6.090280916245301
-    best_fixed_cost: 7.96577804525825
+    m_c: 316.22776601683796
+    b_c: 1778279.410038923
+    total_cost: 13.676404920098783
+    best_fixed_cost: 19.397329480029228
   - scenario: disturbances
     seed: 71026
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 6.731449045514901
-    best_fixed_cost: 9.107283516962765
+    m_c: 1.0
+    b_c: 56234.13251903491
+    total_cost: 23.617140186690175
+    best_fixed_cost: 136.80730046450196
   - scenario: disturbances
     seed: 71027
-    m_c: 3162.2776601683795
-    b_c: 31622776.60168379
-    total_cost: 13.754861996764074
-    best_fixed_cost: 17.760705056282124
+    m_c: 1.0
+    b_c: 3162277.6601683795
+    total_cost: 34.242330497294176
+    best_fixed_cost: 56.70209045998015
   - scenario: disturbances
     seed: 71028
-    m_c: 10.0
-    b_c: 100000.0
-    total_cost: 2.3307446041187796
-    best_fixed_cost: 2.5583423908037255
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 2.6473009922083226
+    best_fixed_cost: 5.372280873160854
   - scenario: disturbances
     seed: 71029
-    m_c: 1000.0
-    b_c: 562341.3251903491
-    total_cost: 0.9946704605875711
-    best_fixed_cost: 1.420289783719774
+    m_c: 3162.2776601683795
+    b_c: 1000000.0
+    total_cost: 1.410216164449196
+    best_fixed_cost: 1.427785748805749
   - scenario: disturbances
     seed: 71030
-    m_c: 3.1622776601683795
-    b_c: 56234.13251903491
-    total_cost: 1.901322962362076
-    best_fixed_cost: 1.903425294550824
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 2.493085571560761
+    best_fixed_cost: 3.210897833767322
   - scenario: disturbances
     seed: 71031
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 1.181544222537879
-    best_fixed_cost: 1.195752034186327
+    m_c: 316.22776601683796
+    b_c: 177827.94100389228
+    total_cost: 1.2989157890459513
+    best_fixed_cost: 1.556246449103309
   open: true
 - preference: 0.75
-  oracle_const: 2.389530898988216
-  best_fixed: 3.6331257061265476
-  ratio: 0.6577066394809145
+  oracle_const: 10.715182962391449
+  best_fixed: 26.249314099867824
+  ratio: 0.4082081124719904
   episodes:
   - scenario: load_ramps
     seed: 71000
-    m_c: 1000.0
-    b_c: 562341.3251903491
-    total_cost: 0.927439591977359
-    best_fixed_cost: 3.1913845891126886
+    m_c: 3162.2776601683795
+    b_c: 1000000.0
+    total_cost: 0.9725630247787891
+    best_fixed_cost: 1.8944362440450482
   - scenario: load_ramps
     seed: 71001
     m_c: 3162.2776601683795
     b_c: 5623413.251903491
-    total_cost: 0.04872395980992226
-    best_fixed_cost: 0.4460858375230991
+    total_cost: 0.04926688609155506
+    best_fixed_cost: 0.07628814905912519
   - scenario: load_ramps
     seed: 71002
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 2.608297917813305
-    best_fixed_cost: 2.9926769161119395
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 6.49319869149422
+    best_fixed_cost: 7.706363517626902
   - scenario: load_ramps
     seed: 71003
     m_c: 100.0
     b_c: 56234.13251903491
-    total_cost: 0.15251485574956233
-    best_fixed_cost: 0.19048082449317014
+    total_cost: 0.15929356531599043
+    best_fixed_cost: 0.18184764714665108
   - scenario: load_ramps
     seed: 71004
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 3.9584249420713595
-    best_fixed_cost: 4.358222653516891
+    m_c: 31.622776601683793
+    b_c: 316227.7660168379
+    total_cost: 15.920524664616504
+    best_fixed_cost: 16.388173683133648
   - scenario: load_ramps
     seed: 71005
     m_c: 100.0
     b_c: 100000.0
-    total_cost: 1.8269121436630684
-    best_fixed_cost: 2.1952426378359244
+    total_cost: 2.935148482634866
+    best_fixed_cost: 3.013298932755979
   - scenario: load_ramps
     seed: 71006
-    m_c: 316.2277660168379
+    m_c: 316.22776601683796
     b_c: 1778279.410038923
-    total_cost: 0.025205642891193838
-    best_fixed_cost: 0.040652465219927277
+    total_cost: 0.025248298965040397
+    best_fixed_cost: 0.026822381863320647
   - scenario: load_ramps
     seed: 71007
     m_c: 10.0
-    b_c: 1000.0
-    total_cost: 4.976743204671683
-    best_fixed_cost: 5.6073329951496484
+    b_c: 316227.7660168379
+    total_cost: 21.862293364331723
+    best_fixed_cost: 22.756304211176243
   - scenario: load_ramps
     seed: 71008
-    m_c: 3162.2776601683795
-    b_c: 1000.0
-    total_cost: 0.32296678911357246
-    best_fixed_cost: 0.3951296956292442
+    m_c: 10000.0
+    b_c: 1778.2794100389228
+    total_cost: 0.33647878401281095
+    best_fixed_cost: 0.5871873420531228
   - scenario: load_ramps
     seed: 71009
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 9.47418736741757
-    best_fixed_cost: 9.613288095692882
+    m_c: 1.0
+    b_c: 17782794.100389227
+    total_cost: 90.4615678108756
+    best_fixed_cost: 516.2484266405141
   - scenario: load_ramps
     seed: 71010
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 6.078547082724232
-    best_fixed_cost: 6.306505140903562
+    m_c: 31.622776601683793
+    b_c: 316227.7660168379
+    total_cost: 28.017198640721627
+    best_fixed_cost: 30.917165237991924
   - scenario: load_ramps
     seed: 71011
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 2.863468660847503
-    best_fixed_cost: 3.3879014373939467
+    m_c: 100.0
+    b_c: 17782.794100389227
+    total_cost: 8.737908706655892
+    best_fixed_cost: 18.405269751451286
   - scenario: load_ramps
     seed: 71012
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 2.4118633573993953
-    best_fixed_cost: 2.7597085808891055
+    m_c: 100.0
+    b_c: 56234.13251903491
+    total_cost: 6.842844200513259
+    best_fixed_cost: 10.725265132437109
   - scenario: load_ramps
     seed: 71013
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 4.354310704895927
-    best_fixed_cost: 4.646096267186769
+    m_c: 31.622776601683793
+    b_c: 100000.0
+    total_cost: 10.374702550340709
+    best_fixed_cost: 11.143982464860688
   - scenario: load_ramps
     seed: 71014
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 4.433528259139273
-    best_fixed_cost: 5.292640467360336
+    m_c: 316.22776601683796
+    b_c: 316227.7660168379
+    total_cost: 16.458228177958382
+    best_fixed_cost: 17.514155212188292
   - scenario: load_ramps
     seed: 71015
-    m_c: 3.1622776601683795
-    b_c: 1778.2794100389228
-    total_cost: 4.195404407140188
-    best_fixed_cost: 4.808073907001678
+    m_c: 316.22776601683796
+    b_c: 100000.0
+    total_cost: 10.0327069945185
+    best_fixed_cost: 10.205245365738389
   - scenario: load_ramps
     seed: 71016
     m_c: 1000.0
     b_c: 316227.7660168379
-    total_cost: 1.8758869108553735
-    best_fixed_cost: 3.6382124853760605
+    total_cost: 2.1642821581670866
+    best_fixed_cost: 2.411497398696726
   - scenario: load_ramps
     seed: 71017
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 3.482076703564518
-    best_fixed_cost: 3.842342775832027
+    m_c: 316.22776601683796
+    b_c: 177827.94100389228
+    total_cost: 4.285299400809317
+    best_fixed_cost: 4.296092997479376
   - scenario: load_ramps
     seed: 71018
-    m_c: 31.622776601683793
-    b_c: 3162.2776601683795
-    total_cost: 2.3187094620912365
-    best_fixed_cost: 2.39939390875575
+    m_c: 1.0
+    b_c: 100000.0
+    total_cost: 4.7689139972607215
+    best_fixed_cost: 5.387779567704433
   - scenario: load_ramps
     seed: 71019
     m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 6.030335427606746
-    best_fixed_cost: 6.030335427606746
+    b_c: 1000000.0
+    total_cost: 36.70368496287225
+    best_fixed_cost: 50.03059329201373
   - scenario: load_ramps
     seed: 71020
     m_c: 100.0
     b_c: 56234.13251903491
-    total_cost: 0.43610005090625165
-    best_fixed_cost: 0.5658646674802471
+    total_cost: 0.4776110073838436
+    best_fixed_cost: 0.6020947215830379
   - scenario: load_ramps
     seed: 71021
     m_c: 10.0
     b_c: 100000.0
-    total_cost: 0.9964370318099602
-    best_fixed_cost: 1.2070653265560924
+    total_cost: 1.2745072432720397
+    best_fixed_cost: 1.4474841108198948
   - scenario: load_ramps
     seed: 71022
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 0.06586659263497949
-    best_fixed_cost: 0.07645136731213682
+    m_c: 31.622776601683793
+    b_c: 177827.94100389228
+    total_cost: 0.09037017086110982
+    best_fixed_cost: 0.09037050800599174
   - scenario: load_ramps
     seed: 71023
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 6.815296664470054
-    best_fixed_cost: 7.988992702511989
+    m_c: 31.622776601683793
+    b_c: 562341.3251903491
+    total_cost: 40.94304708805598
+    best_fixed_cost: 52.26739620955362
   - scenario: load_ramps
     seed: 71024
     m_c: 3162.2776601683795
     b_c: 1778.2794100389228
-    total_cost: 0.8796660015853649
-    best_fixed_cost: 0.9772441637903265
+    total_cost: 1.0072369711253792
+    best_fixed_cost: 2.313516210902794
   - scenario: load_ramps
     seed: 71025
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 1.8102096217382249
-    best_fixed_cost: 2.0758122159699335
+    m_c: 100.0
+    b_c: 56234.13251903491
+    total_cost: 3.7158102710682965
+    best_fixed_cost: 4.851019669095553
   - scenario: load_ramps
     seed: 71026
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 5.267150332188519
-    best_fixed_cost: 6.164370475918768
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 29.2859190445945
+    best_fixed_cost: 35.418972537748814
   - scenario: load_ramps
     seed: 71027
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 6.165205327008255
-    best_fixed_cost: 7.046768972206509
+    m_c: 100.0
+    b_c: 562341.3251903491
+    total_cost: 14.296941894264384
+    best_fixed_cost: 21.398549461143077
   - scenario: load_ramps
     seed: 71028
-    m_c: 10.0
-    b_c: 3162.2776601683795
-    total_cost: 5.747150806729577
-    best_fixed_cost: 6.468828989698912
+    m_c: 100.0
+    b_c: 56234.13251903491
+    total_cost: 13.527610764958888
+    best_fixed_cost: 15.031529632033536
   - scenario: load_ramps
     seed: 71029
-    m_c: 316.2277660168379
+    m_c: 316.22776601683796
     b_c: 316227.7660168379
-    total_cost: 0.9211324868402532
-    best_fixed_cost: 2.262124171680037
+    total_cost: 0.9570046976818618
+    best_fixed_cost: 1.0501164720938656
   - scenario: load_ramps
     seed: 71030
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 5.187451088572477
-    best_fixed_cost: 6.251584100810165
+    m_c: 100.0
+    b_c: 10000.0
+    total_cost: 29.0602969307492
+    best_fixed_cost: 56.594293837701
   - scenario: load_ramps
     seed: 71031
-    m_c: 3.1622776601683795
-    b_c: 562.341325190349
-    total_cost: 5.556955802933472
-    best_fixed_cost: 6.271412714743068
+    m_c: 31.622776601683793
+    b_c: 562341.3251903491
+    total_cost: 39.06761553893226
+    best_fixed_cost: 53.67221251215728
   - scenario: chirps
     seed: 71000
     m_c: 1000.0
     b_c: 562341.3251903491
-    total_cost: 1.792251744443372
-    best_fixed_cost: 8.196081637778482
+    total_cost: 2.123743868120846
+    best_fixed_cost: 3.6605707058798815
   - scenario: chirps
     seed: 71001
     m_c: 100000.0
     b_c: 31622776.60168379
-    total_cost: 0.05887623914387468
-    best_fixed_cost: 0.7098419347755175
+    total_cost: 0.0646401041736937
+    best_fixed_cost: 0.2943332873352979
   - scenario: chirps
     seed: 71002
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 2.9501089127734175
-    best_fixed_cost: 3.1232198123380983
+    m_c: 3.1622776601683795
+    b_c: 100000.0
+    total_cost: 5.10096356796238
+    best_fixed_cost: 5.369374453555952
   - scenario: chirps
     seed: 71003
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 3.449459559361542
-    best_fixed_cost: 4.137016460690946
+    m_c: 100.0
+    b_c: 17782.794100389227
+    total_cost: 9.128095828467073
+    best_fixed_cost: 15.801392916953738
   - scenario: chirps
     seed: 71004
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 2.5809346138178593
-    best_fixed_cost: 2.8003008378474474
+    m_c: 316.22776601683796
+    b_c: 177827.94100389228
+    total_cost: 5.35392056737264
+    best_fixed_cost: 5.355517384164896
   - scenario: chirps
     seed: 71005
     m_c: 31622.776601683792
     b_c: 100000000.0
-    total_cost: 0.1596934238614471
-    best_fixed_cost: 5.019463274913445
+    total_cost: 0.16112654318875994
+    best_fixed_cost: 1.9622050505635058
   - scenario: chirps
     seed: 71006
     m_c: 100.0
     b_c: 100000.0
-    total_cost: 0.30413822092930853
-    best_fixed_cost: 0.4777000329415826
+    total_cost: 0.3311891508561208
+    best_fixed_cost: 0.35120896864924533
   - scenario: chirps
     seed: 71007
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 2.2977057296947896
-    best_fixed_cost: 2.439823928770513
+    m_c: 3.1622776601683795
+    b_c: 100000.0
+    total_cost: 3.474545758327791
+    best_fixed_cost: 3.8269405489728783
   - scenario: chirps
     seed: 71008
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 2.73955342526083
-    best_fixed_cost: 3.2879563537623544
+    m_c: 100.0
+    b_c: 56234.13251903491
+    total_cost: 6.120919871744023
+    best_fixed_cost: 8.398472168042924
   - scenario: chirps
     seed: 71009
-    m_c: 316.2277660168379
-    b_c: 177827.94100389228
-    total_cost: 3.977550077866911
-    best_fixed_cost: 4.784676325047553
+    m_c: 1000.0
+    b_c: 562341.3251903491
+    total_cost: 5.088188641816495
+    best_fixed_cost: 6.305255795626655
   - scenario: chirps
     seed: 71010
     m_c: 100.0
     b_c: 31622.776601683792
-    total_cost: 1.2040093645900378
-    best_fixed_cost: 1.335604085083668
+    total_cost: 1.3171148248497482
+    best_fixed_cost: 1.7778160438004862
   - scenario: chirps
     seed: 71011
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 5.673422919709147
-    best_fixed_cost: 6.289489593069836
+    m_c: 100.0
+    b_c: 562341.3251903491
+    total_cost: 30.787454411232275
+    best_fixed_cost: 39.20273997436788
   - scenario: chirps
     seed: 71012
-    m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 1.2012812798082348
-    best_fixed_cost: 1.2012812798082348
+    m_c: 100.0
+    b_c: 56234.13251903491
+    total_cost: 3.461902664150957
+    best_fixed_cost: 5.579145776857038
   - scenario: chirps
     seed: 71013
     m_c: 1000.0
     b_c: 1778.2794100389228
-    total_cost: 0.28300108040457267
-    best_fixed_cost: 0.3581856769522945
+    total_cost: 0.2922048126003989
+    best_fixed_cost: 0.6531235929550326
   - scenario: chirps
     seed: 71014
-    m_c: 3.1622776601683795
-    b_c: 1000.0
-    total_cost: 4.546543990421653
-    best_fixed_cost: 5.924714355114783
+    m_c: 316.22776601683796
+    b_c: 177827.94100389228
+    total_cost: 10.787555983603571
+    best_fixed_cost: 10.78962725186388
   - scenario: chirps
     seed: 71015
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 7.122284437120514
-    best_fixed_cost: 7.4026651826754835
+    m_c: 1.0
+    b_c: 3162277.6601683795
+    total_cost: 65.38982557337391
+    best_fixed_cost: 209.91230733997205
   - scenario: chirps
     seed: 71016
-    m_c: 316.2277660168379
-    b_c: 177827.94100389228
-    total_cost: 2.7122913229956174
-    best_fixed_cost: 3.7766272406645025
+    m_c: 316.22776601683796
+    b_c: 316227.7660168379
+    total_cost: 3.513136946045245
+    best_fixed_cost: 3.5228881856259977
   - scenario: chirps
     seed: 71017
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 4.824623190678024
-    best_fixed_cost: 5.653887501825006
+    m_c: 316.22776601683796
+    b_c: 316227.7660168379
+    total_cost: 9.679159764343755
+    best_fixed_cost: 11.565342532829877
   - scenario: chirps
     seed: 71018
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 1.165375750051211
-    best_fixed_cost: 1.3932299054498318
+    m_c: 100.0
+    b_c: 17782.794100389227
+    total_cost: 3.191664921796816
+    best_fixed_cost: 5.025925956003455
   - scenario: chirps
     seed: 71019
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 3.3575491114399174
-    best_fixed_cost: 4.165567229916086
+    m_c: 3.1622776601683795
+    b_c: 100000.0
+    total_cost: 8.02214569627329
+    best_fixed_cost: 8.046091748062805
   - scenario: chirps
     seed: 71020
-    m_c: 10.0
-    b_c: 100000.0
-    total_cost: 1.4942915487182336
-    best_fixed_cost: 1.6414615097633622
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 2.146768543837573
+    best_fixed_cost: 2.146768543837573
   - scenario: chirps
     seed: 71021
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 1.4829751162288272
-    best_fixed_cost: 1.6874811876407907
+    m_c: 100.0
+    b_c: 100000.0
+    total_cost: 2.0647190671282973
+    best_fixed_cost: 2.087958101774199
   - scenario: chirps
     seed: 71022
-    m_c: 316.2277660168379
+    m_c: 316.22776601683796
     b_c: 316227.7660168379
-    total_cost: 0.005594750779354688
-    best_fixed_cost: 0.007148654418243279
+    total_cost: 0.005602842276660369
+    best_fixed_cost: 0.00562879435908945
   - scenario: chirps
     seed: 71023
-    m_c: 316.2277660168379
-    b_c: 177827.94100389228
-    total_cost: 2.228547252143689
-    best_fixed_cost: 2.570210062107482
+    m_c: 316.22776601683796
+    b_c: 316227.7660168379
+    total_cost: 2.4983072420040036
+    best_fixed_cost: 2.5269219486686803
   - scenario: chirps
     seed: 71024
-    m_c: 31.622776601683793
-    b_c: 100000.0
-    total_cost: 1.2784610280165063
-    best_fixed_cost: 1.5169593153208967
+    m_c: 100.0
+    b_c: 177827.94100389228
+    total_cost: 1.5974993720664012
+    best_fixed_cost: 1.597512243581521
   - scenario: chirps
     seed: 71025
     m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 2.722103108835327
-    best_fixed_cost: 3.191755642885391
+    b_c: 100000.0
+    total_cost: 8.144279660024203
+    best_fixed_cost: 8.251930307001963
   - scenario: chirps
     seed: 71026
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 3.5892926407891173
-    best_fixed_cost: 4.361143486171004
+    m_c: 100.0
+    b_c: 10000.0
+    total_cost: 13.883909588341103
+    best_fixed_cost: 36.36261764011352
   - scenario: chirps
     seed: 71027
     m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 5.06559537288613
-    best_fixed_cost: 5.17293577772935
+    b_c: 100000.0
+    total_cost: 10.160607270736993
+    best_fixed_cost: 10.67863762920178
   - scenario: chirps
     seed: 71028
     m_c: 100.0
     b_c: 1778279.410038923
-    total_cost: 0.07233858033770806
-    best_fixed_cost: 2.346482970062623
+    total_cost: 0.0730365715929133
+    best_fixed_cost: 0.4690199374528586
   - scenario: chirps
     seed: 71029
     m_c: 100.0
-    b_c: 17782.794100389227
-    total_cost: 1.5080769243544478
-    best_fixed_cost: 1.5822559653011932
+    b_c: 31622.776601683792
+    total_cost: 1.611735986165709
+    best_fixed_cost: 1.804297058557992
   - scenario: chirps
     seed: 71030
-    m_c: 10.0
-    b_c: 3162.2776601683795
-    total_cost: 6.901915230954162
-    best_fixed_cost: 7.597692538107894
+    m_c: 100.0
+    b_c: 1000000.0
+    total_cost: 49.23886831830426
+    best_fixed_cost: 82.03400956322378
   - scenario: chirps
     seed: 71031
-    m_c: 10.0
-    b_c: 3162.2776601683795
-    total_cost: 4.788831270371202
-    best_fixed_cost: 5.493592552795257
+    m_c: 31.622776601683793
+    b_c: 1000000.0
+    total_cost: 56.96194749343953
+    best_fixed_cost: 76.00629464759203
   - scenario: step_sequences
     seed: 71000
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 5.705446540809531
-    best_fixed_cost: 6.180433715072505
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 34.2132440786696
+    best_fixed_cost: 34.2132440786696
   - scenario: step_sequences
     seed: 71001
-    m_c: 10.0
-    b_c: 3162.2776601683795
-    total_cost: 7.199593324160198
-    best_fixed_cost: 7.37025985800192
+    m_c: 100.0
+    b_c: 1778279.410038923
+    total_cost: 26.186220410720093
+    best_fixed_cost: 65.43567602613624
   - scenario: step_sequences
     seed: 71002
-    m_c: 31.622776601683793
-    b_c: 1778.2794100389228
-    total_cost: 6.499780527860825
-    best_fixed_cost: 6.7755178130901905
+    m_c: 1000.0
+    b_c: 10000000.0
+    total_cost: 37.5853069143878
+    best_fixed_cost: 228.2595976507488
   - scenario: step_sequences
     seed: 71003
-    m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 8.45117716172024
-    best_fixed_cost: 8.45117716172024
+    m_c: 1.0
+    b_c: 5623413.251903491
+    total_cost: 67.52276091553367
+    best_fixed_cost: 255.5348208422672
   - scenario: step_sequences
     seed: 71004
-    m_c: 10.0
-    b_c: 3162.2776601683795
-    total_cost: 3.983134915138643
-    best_fixed_cost: 4.119931123761088
+    m_c: 100.0
+    b_c: 100000.0
+    total_cost: 10.18907524239812
+    best_fixed_cost: 10.30106774085041
   - scenario: step_sequences
     seed: 71005
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 4.105625191619454
-    best_fixed_cost: 4.846301625047513
+    m_c: 100.0
+    b_c: 177827.94100389228
+    total_cost: 17.137617524229164
+    best_fixed_cost: 17.138468575205767
   - scenario: step_sequences
     seed: 71006
-    m_c: 10.0
-    b_c: 3162.2776601683795
-    total_cost: 3.702067435113743
-    best_fixed_cost: 3.8385003908398985
+    m_c: 31.622776601683793
+    b_c: 100000.0
+    total_cost: 8.061928331427142
+    best_fixed_cost: 8.460011482298036
   - scenario: step_sequences
     seed: 71007
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 2.1261154339725503
-    best_fixed_cost: 2.527849101289387
+    m_c: 31.622776601683793
+    b_c: 31622.776601683792
+    total_cost: 5.928112074558071
+    best_fixed_cost: 10.54519401094283
   - scenario: step_sequences
     seed: 71008
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 5.01374911546705
-    best_fixed_cost: 6.308536041765872
+    m_c: 100.0
+    b_c: 100000.0
+    total_cost: 18.672866621237905
+    best_fixed_cost: 18.87053677368732
   - scenario: step_sequences
     seed: 71009
-    m_c: 10.0
-    b_c: 3162.2776601683795
-    total_cost: 5.271885021751095
-    best_fixed_cost: 5.967977357051033
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 21.829115112349996
+    best_fixed_cost: 21.829115112349996
   - scenario: step_sequences
     seed: 71010
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 4.179103691467042
-    best_fixed_cost: 4.6317887294055815
+    m_c: 316.22776601683796
+    b_c: 177827.94100389228
+    total_cost: 10.269180026946064
+    best_fixed_cost: 10.278976646616758
   - scenario: step_sequences
     seed: 71011
-    m_c: 10.0
-    b_c: 5623.413251903491
-    total_cost: 5.991951789868609
-    best_fixed_cost: 6.031317293484494
+    m_c: 100.0
+    b_c: 100000.0
+    total_cost: 21.31091652554865
+    best_fixed_cost: 23.658323017351456
   - scenario: step_sequences
     seed: 71012
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 6.200151450109061
-    best_fixed_cost: 7.204411353612092
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 43.43090546646445
+    best_fixed_cost: 65.64632340293869
   - scenario: step_sequences
     seed: 71013
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 3.6884663995187825
-    best_fixed_cost: 4.033454419809815
+    m_c: 100.0
+    b_c: 56234.13251903491
+    total_cost: 6.1690647088103585
+    best_fixed_cost: 7.07185739840903
   - scenario: step_sequences
     seed: 71014
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 4.992389799996209
-    best_fixed_cost: 5.6538148020312615
+    m_c: 3.1622776601683795
+    b_c: 100000.0
+    total_cost: 15.661137780070845
+    best_fixed_cost: 16.957360517333775
   - scenario: step_sequences
     seed: 71015
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 2.9891279517448037
-    best_fixed_cost: 3.0939219875565986
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 5.689638919163918
+    best_fixed_cost: 5.689638919163918
   - scenario: step_sequences
     seed: 71016
-    m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 3.6621280355523855
-    best_fixed_cost: 3.6621280355523855
+    m_c: 100.0
+    b_c: 56234.13251903491
+    total_cost: 5.571702590999999
+    best_fixed_cost: 6.079216710970773
   - scenario: step_sequences
     seed: 71017
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 5.019450594222407
-    best_fixed_cost: 5.9298316206840935
+    m_c: 100.0
+    b_c: 316227.7660168379
+    total_cost: 7.783046817293641
+    best_fixed_cost: 9.001899742453757
   - scenario: step_sequences
     seed: 71018
     m_c: 10.0
-    b_c: 1000.0
-    total_cost: 4.314487697996615
-    best_fixed_cost: 5.117881286359123
+    b_c: 100000.0
+    total_cost: 13.922026401254968
+    best_fixed_cost: 15.076185320949742
   - scenario: step_sequences
     seed: 71019
-    m_c: 31.622776601683793
-    b_c: 3162.2776601683795
-    total_cost: 2.4453229349460437
-    best_fixed_cost: 2.500816237873311
+    m_c: 100.0
+    b_c: 56234.13251903491
+    total_cost: 4.226925084491602
+    best_fixed_cost: 5.042907264033264
   - scenario: step_sequences
     seed: 71020
     m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 3.5565344754145998
-    best_fixed_cost: 3.885814232079614
+    b_c: 316227.7660168379
+    total_cost: 7.165372269166472
+    best_fixed_cost: 7.360371646729826
   - scenario: step_sequences
     seed: 71021
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 2.18425531088573
-    best_fixed_cost: 4.048386878574047
+    m_c: 100.0
+    b_c: 177827.94100389228
+    total_cost: 3.249348336218114
+    best_fixed_cost: 3.249916212015655
   - scenario: step_sequences
     seed: 71022
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 2.4876760628262704
-    best_fixed_cost: 2.8206002133027304
+    m_c: 31.622776601683793
+    b_c: 17782.794100389227
+    total_cost: 4.795781266373147
+    best_fixed_cost: 9.565502287912292
   - scenario: step_sequences
     seed: 71023
-    m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 3.889095161344129
-    best_fixed_cost: 3.889095161344129
+    m_c: 1.0
+    b_c: 56234.13251903491
+    total_cost: 8.036665696975756
+    best_fixed_cost: 9.955907804041473
   - scenario: step_sequences
     seed: 71024
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 5.829159457328693
-    best_fixed_cost: 6.6817092326852725
+    m_c: 1.0
+    b_c: 1000000.0
+    total_cost: 32.20659381616393
+    best_fixed_cost: 59.96046436878877
   - scenario: step_sequences
     seed: 71025
-    m_c: 3.1622776601683795
-    b_c: 56234.13251903491
-    total_cost: 2.9266473032172984
-    best_fixed_cost: 3.303407215870232
+    m_c: 10.0
+    b_c: 100000.0
+    total_cost: 4.149068832629186
+    best_fixed_cost: 4.265418248650063
   - scenario: step_sequences
     seed: 71026
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 3.688197404161579
-    best_fixed_cost: 4.280013382149577
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 20.418871621546714
+    best_fixed_cost: 20.418871621546714
   - scenario: step_sequences
     seed: 71027
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 1.849307809496659
-    best_fixed_cost: 1.9375931949441987
+    m_c: 3.1622776601683795
+    b_c: 56234.13251903491
+    total_cost: 3.1360794537102583
+    best_fixed_cost: 4.6333515432642365
   - scenario: step_sequences
     seed: 71028
-    m_c: 31.622776601683793
-    b_c: 3162.2776601683795
-    total_cost: 2.5017318675577678
-    best_fixed_cost: 2.5728233053007696
+    m_c: 100.0
+    b_c: 17782.794100389227
+    total_cost: 4.929275071153434
+    best_fixed_cost: 8.911998356557133
   - scenario: step_sequences
     seed: 71029
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 9.28769467872615
-    best_fixed_cost: 9.351180712526045
+    m_c: 1.0
+    b_c: 31622776.60168379
+    total_cost: 92.68490006332847
+    best_fixed_cost: 1726.2482925790318
   - scenario: step_sequences
     seed: 71030
-    m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 7.985902269177886
-    best_fixed_cost: 7.985902269177886
+    m_c: 1.0
+    b_c: 10000000.0
+    total_cost: 70.86393160013805
+    best_fixed_cost: 381.8457181778954
   - scenario: step_sequences
     seed: 71031
-    m_c: 10.0
-    b_c: 3162.2776601683795
-    total_cost: 2.6215030538105557
-    best_fixed_cost: 2.7412504321241418
+    m_c: 1.0
+    b_c: 31622.776601683792
+    total_cost: 6.234536463594553
+    best_fixed_cost: 9.137213492862568
   - scenario: velocity_shapes
     seed: 71000
-    m_c: 31.622776601683793
-    b_c: 3162.2776601683795
-    total_cost: 1.812810049787485
-    best_fixed_cost: 1.8779994085604699
+    m_c: 3.1622776601683795
+    b_c: 56234.13251903491
+    total_cost: 2.952657591593776
+    best_fixed_cost: 4.887457401693482
   - scenario: velocity_shapes
     seed: 71001
     m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 5.223841076406688
-    best_fixed_cost: 5.6875494528977
+    b_c: 100000.0
+    total_cost: 20.6524342002678
+    best_fixed_cost: 24.3174757992439
   - scenario: velocity_shapes
     seed: 71002
     m_c: 31622.776601683792
     b_c: 5623413.251903491
-    total_cost: 0.011822323951359699
-    best_fixed_cost: 0.0426267223729935
+    total_cost: 0.011848976969803377
+    best_fixed_cost: 0.019793033115684453
   - scenario: velocity_shapes
     seed: 71003
-    m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 3.4497231993256747
-    best_fixed_cost: 3.4497231993256747
+    m_c: 100.0
+    b_c: 1000000.0
+    total_cost: 22.818143369538827
+    best_fixed_cost: 30.930603818296756
   - scenario: velocity_shapes
     seed: 71004
     m_c: 1000.0
-    b_c: 1000000.0
-    total_cost: 1.704767379861854
-    best_fixed_cost: 3.819849311603771
+    b_c: 562341.3251903491
+    total_cost: 2.1301792669743245
+    best_fixed_cost: 3.6286199638295615
   - scenario: velocity_shapes
     seed: 71005
     m_c: 1000.0
     b_c: 1000000.0
-    total_cost: 1.5553127961756077
-    best_fixed_cost: 4.114303735952647
+    total_cost: 1.6382435840136274
+    best_fixed_cost: 2.4399854476060137
   - scenario: velocity_shapes
     seed: 71006
     m_c: 100.0
     b_c: 100000.0
-    total_cost: 0.7504123869316099
-    best_fixed_cost: 1.0249782470367177
+    total_cost: 0.8555170805344029
+    best_fixed_cost: 0.8904653108900804
   - scenario: velocity_shapes
     seed: 71007
-    m_c: 1000.0
-    b_c: 100.0
-    total_cost: 6.806885968011237
-    best_fixed_cost: 6.834225069188019
+    m_c: 316.22776601683796
+    b_c: 3162277.6601683795
+    total_cost: 66.05711028819854
+    best_fixed_cost: 151.13168587104332
   - scenario: velocity_shapes
     seed: 71008
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.01266031872755104
-    best_fixed_cost: 0.012662542801601714
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.012765860578925233
+    best_fixed_cost: 0.012765860578925233
   - scenario: velocity_shapes
     seed: 71009
     m_c: 31622.776601683792
     b_c: 56234132.51903491
-    total_cost: 0.03232993296541706
-    best_fixed_cost: 2.8727636923302944
+    total_cost: 0.0335081403092626
+    best_fixed_cost: 0.6221529425871872
   - scenario: velocity_shapes
     seed: 71010
-    m_c: 316.2277660168379
-    b_c: 177827.94100389228
-    total_cost: 2.5072925302087907
-    best_fixed_cost: 3.122744750937808
+    m_c: 316.22776601683796
+    b_c: 316227.7660168379
+    total_cost: 3.392118528790526
+    best_fixed_cost: 3.7445871466867717
   - scenario: velocity_shapes
     seed: 71011
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 2.280495399734171
-    best_fixed_cost: 2.373547676877703
+    m_c: 100.0
+    b_c: 31622.776601683792
+    total_cost: 5.882400329574512
+    best_fixed_cost: 8.501022848357742
   - scenario: velocity_shapes
     seed: 71012
-    m_c: 10.0
-    b_c: 3162.2776601683795
-    total_cost: 7.329155166877192
-    best_fixed_cost: 8.547781403271344
+    m_c: 316.22776601683796
+    b_c: 177827.94100389228
+    total_cost: 56.117333770354115
+    best_fixed_cost: 56.13479846435117
   - scenario: velocity_shapes
     seed: 71013
-    m_c: 10.0
-    b_c: 3162.2776601683795
-    total_cost: 8.364216804810177
-    best_fixed_cost: 8.870291517197542
+    m_c: 31.622776601683793
+    b_c: 1000000.0
+    total_cost: 51.05320084694014
+    best_fixed_cost: 74.4608529195263
   - scenario: velocity_shapes
     seed: 71014
-    m_c: 316.2277660168379
-    b_c: 56234132.51903491
-    total_cost: 0.076733332017004
-    best_fixed_cost: 3.2179500405592867
+    m_c: 100000.0
+    b_c: 31622776.60168379
+    total_cost: 0.10172598130533067
+    best_fixed_cost: 1.0529561477901608
   - scenario: velocity_shapes
     seed: 71015
     m_c: 31.622776601683793
-    b_c: 17782.794100389227
-    total_cost: 2.2719019061515477
-    best_fixed_cost: 2.3254239454920618
+    b_c: 31622.776601683792
+    total_cost: 3.2129344085105127
+    best_fixed_cost: 5.074603145247671
   - scenario: velocity_shapes
     seed: 71016
     m_c: 100.0
     b_c: 56234.13251903491
-    total_cost: 0.6078306510683112
-    best_fixed_cost: 0.7206664944195201
+    total_cost: 0.6372753511231409
+    best_fixed_cost: 0.898425370392375
   - scenario: velocity_shapes
     seed: 71017
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.0088790174839458
-    best_fixed_cost: 0.008881241557996473
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.0089488498821871
+    best_fixed_cost: 0.0089488498821871
   - scenario: velocity_shapes
     seed: 71018
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 2.602099656539062
-    best_fixed_cost: 2.849781769917546
+    m_c: 100.0
+    b_c: 100000.0
+    total_cost: 4.5845496715668075
+    best_fixed_cost: 4.954169645662701
   - scenario: velocity_shapes
     seed: 71019
-    m_c: 316.2277660168379
-    b_c: 3162277.660168379
-    total_cost: 0.007438705583767928
-    best_fixed_cost: 0.007861741304741288
+    m_c: 10000.0
+    b_c: 3162277.6601683795
+    total_cost: 0.00744869580622289
+    best_fixed_cost: 0.007519664606674292
   - scenario: velocity_shapes
     seed: 71020
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 5.884789067007102
-    best_fixed_cost: 6.018132881439838
+    m_c: 100.0
+    b_c: 562341.3251903491
+    total_cost: 39.643576638290696
+    best_fixed_cost: 47.73151134184367
   - scenario: velocity_shapes
     seed: 71021
     m_c: 10.0
-    b_c: 1000.0
-    total_cost: 2.844683874399131
-    best_fixed_cost: 2.87498857171826
+    b_c: 316227.7660168379
+    total_cost: 9.62689568401036
+    best_fixed_cost: 10.378343716195815
   - scenario: velocity_shapes
     seed: 71022
     m_c: 100.0
     b_c: 562341.3251903491
-    total_cost: 0.42805266043547985
-    best_fixed_cost: 0.5476598805420483
+    total_cost: 0.48102384082677013
+    best_fixed_cost: 0.532192305007331
   - scenario: velocity_shapes
     seed: 71023
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.009909065758100456
-    best_fixed_cost: 0.00991128983215113
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.009950878733792388
+    best_fixed_cost: 0.009950878733792388
   - scenario: velocity_shapes
     seed: 71024
-    m_c: 31.622776601683793
-    b_c: 3162.2776601683795
-    total_cost: 2.794072336241314
-    best_fixed_cost: 2.837269796899854
+    m_c: 100.0
+    b_c: 31622.776601683792
+    total_cost: 4.247201306202165
+    best_fixed_cost: 8.0216625573721
   - scenario: velocity_shapes
     seed: 71025
-    m_c: 31.622776601683793
-    b_c: 3162.2776601683795
-    total_cost: 1.7667500440035213
-    best_fixed_cost: 1.8832507989147826
+    m_c: 100.0
+    b_c: 10000.0
+    total_cost: 2.634961304967579
+    best_fixed_cost: 5.371121679187244
   - scenario: velocity_shapes
     seed: 71026
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 3.5020820240374846
-    best_fixed_cost: 4.016397879977297
+    m_c: 31.622776601683793
+    b_c: 31622.776601683792
+    total_cost: 11.819950524081154
+    best_fixed_cost: 24.087834042074697
   - scenario: velocity_shapes
     seed: 71027
-    m_c: 31.622776601683793
-    b_c: 1778.2794100389228
-    total_cost: 7.033060088648549
-    best_fixed_cost: 7.538047294320317
+    m_c: 100.0
+    b_c: 562341.3251903491
+    total_cost: 35.7766207447449
+    best_fixed_cost: 38.30215962107255
   - scenario: velocity_shapes
     seed: 71028
-    m_c: 316.2277660168379
+    m_c: 10000.0
     b_c: 100000000.0
-    total_cost: 0.03563782985517845
-    best_fixed_cost: 1.658844818254151
+    total_cost: 0.03615278504794012
+    best_fixed_cost: 0.24665210454073724
   - scenario: velocity_shapes
     seed: 71029
-    m_c: 316.2277660168379
+    m_c: 316.22776601683796
     b_c: 1778279.410038923
-    total_cost: 0.1434865521128604
-    best_fixed_cost: 2.8219924477584346
+    total_cost: 0.1446561186137171
+    best_fixed_cost: 0.8857648139355703
   - scenario: velocity_shapes
     seed: 71030
     m_c: 3162.2776601683795
     b_c: 1778279.410038923
-    total_cost: 0.1643922288022288
-    best_fixed_cost: 1.1270158194482698
+    total_cost: 0.17142412886720607
+    best_fixed_cost: 0.3526048270268759
   - scenario: velocity_shapes
     seed: 71031
-    m_c: 31.622776601683793
-    b_c: 100000.0
-    total_cost: 0.15300961290839504
-    best_fixed_cost: 0.2056376125010774
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 0.16500607625019886
+    best_fixed_cost: 0.16500607625019886
   - scenario: fast
     seed: 71000
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 3.424073109418024
-    best_fixed_cost: 4.094181682731936
+    m_c: 31.622776601683793
+    b_c: 316227.7660168379
+    total_cost: 9.474689780662862
+    best_fixed_cost: 9.61719334568606
   - scenario: fast
     seed: 71001
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 6.392634567373337
-    best_fixed_cost: 6.5667607232926395
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 34.87611058053796
+    best_fixed_cost: 43.29633660734797
   - scenario: fast
     seed: 71002
-    m_c: 3.1622776601683795
-    b_c: 17782.794100389227
-    total_cost: 1.5912615230400842
-    best_fixed_cost: 1.6743765795431236
+    m_c: 31.622776601683793
+    b_c: 31622.776601683792
+    total_cost: 2.0779334008345898
+    best_fixed_cost: 5.00126951047043
   - scenario: fast
     seed: 71003
     m_c: 100.0
-    b_c: 17782.794100389227
-    total_cost: 0.5544988151686748
-    best_fixed_cost: 0.6479070950684661
+    b_c: 31622.776601683792
+    total_cost: 0.6230744624930143
+    best_fixed_cost: 1.1812992293970297
   - scenario: fast
     seed: 71004
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 2.109833712112774
-    best_fixed_cost: 2.836997154648562
+    m_c: 100.0
+    b_c: 5623.413251903491
+    total_cost: 4.215083187599699
+    best_fixed_cost: 20.05099847044486
   - scenario: fast
     seed: 71005
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 1.400834156464806
-    best_fixed_cost: 1.6462304393642264
+    m_c: 100.0
+    b_c: 10000.0
+    total_cost: 3.034151509192013
+    best_fixed_cost: 10.17114451723388
   - scenario: fast
     seed: 71006
-    m_c: 100.0
+    m_c: 1.0
     b_c: 316227.7660168379
-    total_cost: 0.005851075134469282
-    best_fixed_cost: 0.007683659860559281
+    total_cost: 0.005875100069094176
+    best_fixed_cost: 0.00591838365623058
   - scenario: fast
     seed: 71007
     m_c: 100.0
-    b_c: 17782.794100389227
-    total_cost: 0.06599824648810289
-    best_fixed_cost: 0.08543298191963869
+    b_c: 31622.776601683792
+    total_cost: 0.06670278846148392
+    best_fixed_cost: 0.08071634328181923
   - scenario: fast
     seed: 71008
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.0026617375629017026
-    best_fixed_cost: 0.0026659077017467158
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.0026689131582941666
+    best_fixed_cost: 0.0026689131582941666
   - scenario: fast
     seed: 71009
-    m_c: 316.2277660168379
+    m_c: 100000.0
     b_c: 10000000.0
-    total_cost: 0.0038723866581099756
-    best_fixed_cost: 0.013041869807506138
+    total_cost: 0.0038861730264687024
+    best_fixed_cost: 0.00527305902873228
   - scenario: fast
     seed: 71010
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 2.339331282246666
-    best_fixed_cost: 2.7010243161250544
+    m_c: 100.0
+    b_c: 10000.0
+    total_cost: 4.622647393483833
+    best_fixed_cost: 16.740262576301845
   - scenario: fast
     seed: 71011
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 1.992279085396208
-    best_fixed_cost: 2.409501480620484
+    m_c: 100.0
+    b_c: 10000.0
+    total_cost: 4.014676079922961
+    best_fixed_cost: 7.219442081431266
   - scenario: fast
     seed: 71012
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 4.725972571134632
-    best_fixed_cost: 5.313934899780979
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 11.985837912735587
+    best_fixed_cost: 11.985837912735587
   - scenario: fast
     seed: 71013
     m_c: 100.0
     b_c: 10000.0
-    total_cost: 0.5131781436957467
-    best_fixed_cost: 0.5810077930188022
+    total_cost: 0.5432670436423075
+    best_fixed_cost: 1.0779380797649376
   - scenario: fast
     seed: 71014
-    m_c: 316.2277660168379
-    b_c: 10000.0
-    total_cost: 0.17046067681290827
-    best_fixed_cost: 0.18020842831332537
+    m_c: 100.0
+    b_c: 17782.794100389227
+    total_cost: 0.17666486666227027
+    best_fixed_cost: 0.2531959286516822
   - scenario: fast
     seed: 71015
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 3.3110544414528587
-    best_fixed_cost: 3.89625266039402
+    m_c: 100.0
+    b_c: 10000.0
+    total_cost: 8.228947203522429
+    best_fixed_cost: 26.536158948518796
   - scenario: fast
     seed: 71016
     m_c: 100.0
     b_c: 10000.0
-    total_cost: 0.2487054664265121
-    best_fixed_cost: 0.2622155784515663
+    total_cost: 0.2566225437694783
+    best_fixed_cost: 0.48511192783518664
   - scenario: fast
     seed: 71017
     m_c: 100.0
-    b_c: 56234.13251903491
-    total_cost: 0.7458213048124014
-    best_fixed_cost: 0.868667372126347
+    b_c: 100000.0
+    total_cost: 0.7996495375688171
+    best_fixed_cost: 0.8493132528816696
   - scenario: fast
     seed: 71018
     m_c: 31.622776601683793
     b_c: 17782.794100389227
-    total_cost: 0.006431061285013901
-    best_fixed_cost: 0.0076699330195867405
+    total_cost: 0.006490289094809645
+    best_fixed_cost: 0.008727419653162953
   - scenario: fast
     seed: 71019
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.002396478659887987
-    best_fixed_cost: 0.0024006487987330003
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.002397814536517717
+    best_fixed_cost: 0.002397814536517717
   - scenario: fast
     seed: 71020
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.011437059240435145
-    best_fixed_cost: 0.011441229379280158
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.011621712467168102
+    best_fixed_cost: 0.011621712467168102
   - scenario: fast
     seed: 71021
-    m_c: 100.0
+    m_c: 1.0
     b_c: 177827.94100389228
-    total_cost: 0.005959874762081075
-    best_fixed_cost: 0.00839528714408129
+    total_cost: 0.005978855321866307
+    best_fixed_cost: 0.005978855321866307
   - scenario: fast
     seed: 71022
-    m_c: 31.622776601683793
-    b_c: 177827.94100389228
-    total_cost: 0.6448286838357625
-    best_fixed_cost: 0.7531749684215907
+    m_c: 10.0
+    b_c: 316227.7660168379
+    total_cost: 0.7777004591900072
+    best_fixed_cost: 0.8048135793543408
   - scenario: fast
     seed: 71023
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 3.0548385681910126
-    best_fixed_cost: 3.499288547471802
+    m_c: 1.0
+    b_c: 316227.7660168379
+    total_cost: 5.9534402682983405
+    best_fixed_cost: 6.1154548965646445
   - scenario: fast
     seed: 71024
     m_c: 100.0
     b_c: 100000.0
-    total_cost: 0.652400212813522
-    best_fixed_cost: 0.8658765370112432
+    total_cost: 0.7203901942787313
+    best_fixed_cost: 0.8798106610692391
   - scenario: fast
     seed: 71025
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 1.727436815882756
-    best_fixed_cost: 1.8802671499325672
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 2.7073795924054798
+    best_fixed_cost: 2.7073795924054798
   - scenario: fast
     seed: 71026
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 2.5748330759104587
-    best_fixed_cost: 3.1426563992978553
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 5.358811094824692
+    best_fixed_cost: 5.358811094824692
   - scenario: fast
     seed: 71027
     m_c: 10.0
     b_c: 56234.13251903491
-    total_cost: 1.376855243588601
-    best_fixed_cost: 1.515553207145359
+    total_cost: 1.9467950813400203
+    best_fixed_cost: 3.3955090092952975
   - scenario: fast
     seed: 71028
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.0035247842553892345
-    best_fixed_cost: 0.0035289543942342476
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.00352791497267306
+    best_fixed_cost: 0.00352791497267306
   - scenario: fast
     seed: 71029
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.004981884804622611
-    best_fixed_cost: 0.0049860549434676245
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.005032850642775134
+    best_fixed_cost: 0.005032850642775134
   - scenario: fast
     seed: 71030
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 1.7945835135596715
-    best_fixed_cost: 1.8754671280520818
+    m_c: 1.0
+    b_c: 56234.13251903491
+    total_cost: 2.883386384969899
+    best_fixed_cost: 3.6541594593821536
   - scenario: fast
     seed: 71031
     m_c: 100.0
     b_c: 10000.0
-    total_cost: 0.2112073107705881
-    best_fixed_cost: 0.248488702549834
+    total_cost: 0.22526934387550374
+    best_fixed_cost: 0.5111223991677514
   - scenario: slow_heavy
     seed: 71000
     m_c: 100.0
     b_c: 31622.776601683792
-    total_cost: 0.47959147952525016
-    best_fixed_cost: 0.5376627064987076
+    total_cost: 0.5535469410106648
+    best_fixed_cost: 0.5957438781643394
   - scenario: slow_heavy
     seed: 71001
-    m_c: 3.1622776601683795
-    b_c: 562.341325190349
-    total_cost: 1.4078139558778417
-    best_fixed_cost: 1.758361277739337
+    m_c: 31.622776601683793
+    b_c: 562341.3251903491
+    total_cost: 1.823634630377137
+    best_fixed_cost: 1.9850512129748201
   - scenario: slow_heavy
     seed: 71002
     m_c: 100.0
     b_c: 562341.3251903491
-    total_cost: 0.4097790306243446
-    best_fixed_cost: 0.5955198182189456
+    total_cost: 0.4413986248766728
+    best_fixed_cost: 0.5723526744095931
   - scenario: slow_heavy
     seed: 71003
-    m_c: 100.0
-    b_c: 56234.13251903491
-    total_cost: 0.383913465602477
-    best_fixed_cost: 0.4233444578446335
+    m_c: 1.0
+    b_c: 3162277.6601683795
+    total_cost: 0.5641481986725234
+    best_fixed_cost: 2.5205626937061023
   - scenario: slow_heavy
     seed: 71004
-    m_c: 3.1622776601683795
-    b_c: 562.341325190349
-    total_cost: 0.9365366429847205
-    best_fixed_cost: 1.0829701276470656
+    m_c: 1.0
+    b_c: 316227.7660168379
+    total_cost: 2.2015337703038886
+    best_fixed_cost: 2.344379069295385
   - scenario: slow_heavy
     seed: 71005
-    m_c: 3.1622776601683795
-    b_c: 562.341325190349
-    total_cost: 0.5625418310284405
-    best_fixed_cost: 0.6191999935339467
+    m_c: 100.0
+    b_c: 316227.7660168379
+    total_cost: 0.7637764991974187
+    best_fixed_cost: 0.7854301989546886
   - scenario: slow_heavy
     seed: 71006
-    m_c: 10.0
-    b_c: 3162.2776601683795
-    total_cost: 0.4231567827155166
-    best_fixed_cost: 0.4903466383073873
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 2.804513562107916
+    best_fixed_cost: 4.281831355932994
   - scenario: slow_heavy
     seed: 71007
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.061037141434114886
-    best_fixed_cost: 0.061040477545190895
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.06188504930182946
+    best_fixed_cost: 0.06188504930182946
   - scenario: slow_heavy
     seed: 71008
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.07471973049510755
-    best_fixed_cost: 0.07472306660618357
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.08011703772637302
+    best_fixed_cost: 0.08011703772637302
   - scenario: slow_heavy
     seed: 71009
     m_c: 1.0
-    b_c: 177.82794100389228
-    total_cost: 0.17456890356646088
-    best_fixed_cost: 0.2407404499602813
+    b_c: 1000000.0
+    total_cost: 0.28742807691863137
+    best_fixed_cost: 0.5362049176481742
   - scenario: slow_heavy
     seed: 71010
-    m_c: 3.1622776601683795
-    b_c: 562.341325190349
-    total_cost: 0.9694945010536453
-    best_fixed_cost: 1.2107868197537923
+    m_c: 316.22776601683796
+    b_c: 177827.94100389228
+    total_cost: 1.4366139845579982
+    best_fixed_cost: 1.4370296601104628
   - scenario: slow_heavy
     seed: 71011
-    m_c: 3.1622776601683795
-    b_c: 562.341325190349
-    total_cost: 0.7783768234647991
-    best_fixed_cost: 0.9268101183450659
+    m_c: 31.622776601683793
+    b_c: 562341.3251903491
+    total_cost: 1.872544461217445
+    best_fixed_cost: 2.193555536979534
   - scenario: slow_heavy
     seed: 71012
-    m_c: 1.0
-    b_c: 177.82794100389228
-    total_cost: 1.3223603737251495
-    best_fixed_cost: 1.630277251642163
+    m_c: 100.0
+    b_c: 1000000.0
+    total_cost: 1.6493687416171516
+    best_fixed_cost: 1.8529073969055856
   - scenario: slow_heavy
     seed: 71013
     m_c: 100.0
     b_c: 56234.13251903491
-    total_cost: 0.10893830643441327
-    best_fixed_cost: 0.14559837901809514
+    total_cost: 0.11533624237393406
+    best_fixed_cost: 0.11645717163636962
   - scenario: slow_heavy
     seed: 71014
-    m_c: 1.0
-    b_c: 1778.2794100389228
-    total_cost: 0.6068920144290049
-    best_fixed_cost: 0.71104211850893
+    m_c: 100.0
+    b_c: 3162277.6601683795
+    total_cost: 3.2764960820555014
+    best_fixed_cost: 13.454347953632306
   - scenario: slow_heavy
     seed: 71015
-    m_c: 3.1622776601683795
-    b_c: 562.341325190349
-    total_cost: 0.9523372912945662
-    best_fixed_cost: 1.0732049337518264
+    m_c: 31.622776601683793
+    b_c: 100000.0
+    total_cost: 1.1344298582334795
+    best_fixed_cost: 1.1512566852524773
   - scenario: slow_heavy
     seed: 71016
-    m_c: 10000.0
-    b_c: 5623.413251903491
-    total_cost: 0.12630127261113858
-    best_fixed_cost: 0.14574158480982694
+    m_c: 316.22776601683796
+    b_c: 100.0
+    total_cost: 0.17675704009394977
+    best_fixed_cost: 0.19392440404878022
   - scenario: slow_heavy
     seed: 71017
     m_c: 100000.0
     b_c: 17782.794100389227
-    total_cost: 0.10385825632265404
-    best_fixed_cost: 0.13459079279800842
+    total_cost: 0.11352275521675437
+    best_fixed_cost: 0.12250756753268892
   - scenario: slow_heavy
     seed: 71018
-    m_c: 3.1622776601683795
-    b_c: 1778.2794100389228
-    total_cost: 0.5255309219235481
-    best_fixed_cost: 0.6086006715151582
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 5.017144341101213
+    best_fixed_cost: 7.466821504675481
   - scenario: slow_heavy
     seed: 71019
-    m_c: 316.2277660168379
+    m_c: 1.0
     b_c: 5623413.251903491
-    total_cost: 0.14519637745913103
-    best_fixed_cost: 0.21725415333928172
+    total_cost: 0.14919896724925005
+    best_fixed_cost: 0.7294361525429731
   - scenario: slow_heavy
     seed: 71020
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.09559326486253221
-    best_fixed_cost: 0.09559660097360823
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.1099482332157685
+    best_fixed_cost: 0.1099482332157685
   - scenario: slow_heavy
     seed: 71021
-    m_c: 10.0
-    b_c: 3162.2776601683795
-    total_cost: 0.2849512257711087
-    best_fixed_cost: 0.3165126390823614
+    m_c: 1.0
+    b_c: 1000000.0
+    total_cost: 2.178388554132907
+    best_fixed_cost: 5.31690212528592
   - scenario: slow_heavy
     seed: 71022
-    m_c: 3.1622776601683795
-    b_c: 562.341325190349
-    total_cost: 0.16915422223452153
-    best_fixed_cost: 0.21771497639674456
+    m_c: 316.22776601683796
+    b_c: 1000000.0
+    total_cost: 0.35022787302648295
+    best_fixed_cost: 0.7871891135867519
   - scenario: slow_heavy
     seed: 71023
     m_c: 100.0
     b_c: 1000000.0
-    total_cost: 0.314137213076568
-    best_fixed_cost: 0.4784304795677543
+    total_cost: 0.33164603572005674
+    best_fixed_cost: 0.40265022888512647
   - scenario: slow_heavy
     seed: 71024
     m_c: 3162.2776601683795
     b_c: 1778279.410038923
-    total_cost: 0.14283152552786704
-    best_fixed_cost: 0.2493237229970613
+    total_cost: 0.14639450554525368
+    best_fixed_cost: 0.18869891359547125
   - scenario: slow_heavy
     seed: 71025
-    m_c: 316.2277660168379
+    m_c: 316.22776601683796
     b_c: 1000000.0
-    total_cost: 0.24101427600239322
-    best_fixed_cost: 0.34949724953501865
+    total_cost: 0.25147043287484483
+    best_fixed_cost: 0.2760575967400622
   - scenario: slow_heavy
     seed: 71026
-    m_c: 10.0
-    b_c: 31622.776601683792
-    total_cost: 0.7248836443097084
-    best_fixed_cost: 0.7653215402362158
+    m_c: 100.0
+    b_c: 3162277.6601683795
+    total_cost: 2.891531386312402
+    best_fixed_cost: 12.440329816679991
   - scenario: slow_heavy
     seed: 71027
-    m_c: 10.0
-    b_c: 56234.13251903491
-    total_cost: 0.7771999405193437
-    best_fixed_cost: 0.8532661566724822
+    m_c: 100.0
+    b_c: 562341.3251903491
+    total_cost: 1.9213218820088978
+    best_fixed_cost: 2.749441166536675
   - scenario: slow_heavy
     seed: 71028
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.06648852825260304
-    best_fixed_cost: 0.06649186436367906
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.06751139672066905
+    best_fixed_cost: 0.06751139672066905
   - scenario: slow_heavy
     seed: 71029
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.08633213285551906
-    best_fixed_cost: 0.08633546896659508
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.11044071596043437
+    best_fixed_cost: 0.11044071596043437
   - scenario: slow_heavy
     seed: 71030
-    m_c: 3.1622776601683795
-    b_c: 562.341325190349
-    total_cost: 0.7003893054114598
-    best_fixed_cost: 0.8050516961807013
+    m_c: 1.0
+    b_c: 1778279.410038923
+    total_cost: 1.1589811206841594
+    best_fixed_cost: 3.267693485663565
   - scenario: slow_heavy
     seed: 71031
     m_c: 1000.0
     b_c: 3162.2776601683795
-    total_cost: 0.08348143777320675
-    best_fixed_cost: 0.09214747566433819
+    total_cost: 0.0851592554749319
+    best_fixed_cost: 0.09004674548158992
   - scenario: slow_light
     seed: 71000
     m_c: 100000.0
     b_c: 17782794.100389227
-    total_cost: 0.15333642238251885
-    best_fixed_cost: 12.927004439390425
+    total_cost: 0.22680158498745864
+    best_fixed_cost: 3.2078979942994583
   - scenario: slow_light
     seed: 71001
     m_c: 100000.0
     b_c: 56234132.51903491
-    total_cost: 0.07748725009865629
-    best_fixed_cost: 10.23875486156547
+    total_cost: 0.07865553680908546
+    best_fixed_cost: 2.3459043808574442
   - scenario: slow_light
     seed: 71002
-    m_c: 316.2277660168379
-    b_c: 5623413.251903491
-    total_cost: 0.12552994359996664
-    best_fixed_cost: 7.80757406543662
+    m_c: 316.22776601683796
+    b_c: 3162277.6601683795
+    total_cost: 0.129789544326224
+    best_fixed_cost: 0.6483868483817916
   - scenario: slow_light
     seed: 71003
     m_c: 3162.2776601683795
     b_c: 5623413.251903491
-    total_cost: 0.11119563622780301
-    best_fixed_cost: 1.7239779073029602
+    total_cost: 0.12533026925005045
+    best_fixed_cost: 0.16771518277700645
   - scenario: slow_light
     seed: 71004
     m_c: 31622.776601683792
     b_c: 100000000.0
-    total_cost: 0.14043785938428466
-    best_fixed_cost: 10.32519267461858
+    total_cost: 0.1675853219765707
+    best_fixed_cost: 3.347220099421077
   - scenario: slow_light
     seed: 71005
     m_c: 10000.0
-    b_c: 10000000.0
-    total_cost: 0.12443737968864065
-    best_fixed_cost: 2.4468914788887446
+    b_c: 5623413.251903491
+    total_cost: 0.14239767230922465
+    best_fixed_cost: 0.21504236170288035
   - scenario: slow_light
     seed: 71006
     m_c: 1000.0
     b_c: 5623413.251903491
-    total_cost: 0.09612387486417788
-    best_fixed_cost: 9.65920999389912
+    total_cost: 0.10953278676166946
+    best_fixed_cost: 0.9112044811329406
   - scenario: slow_light
     seed: 71007
-    m_c: 316.2277660168379
+    m_c: 3162.2776601683795
     b_c: 31622776.60168379
-    total_cost: 0.0711778876618327
-    best_fixed_cost: 5.905676303886025
+    total_cost: 0.07227008929354613
+    best_fixed_cost: 1.2633008696677495
   - scenario: slow_light
     seed: 71008
     m_c: 31622.776601683792
     b_c: 100000000.0
-    total_cost: 0.08605935163938856
-    best_fixed_cost: 11.729139900620966
+    total_cost: 0.09305709160347701
+    best_fixed_cost: 2.3075684782619095
   - scenario: slow_light
     seed: 71009
     m_c: 31622.776601683792
     b_c: 56234132.51903491
-    total_cost: 0.13630458928108954
-    best_fixed_cost: 13.361549211399687
+    total_cost: 0.15541936340556242
+    best_fixed_cost: 7.189963442181034
   - scenario: slow_light
     seed: 71010
     m_c: 100.0
     b_c: 316227.7660168379
-    total_cost: 0.1848459440361021
-    best_fixed_cost: 0.8305073004836993
+    total_cost: 0.2512008048910121
+    best_fixed_cost: 0.25168590073980257
   - scenario: slow_light
     seed: 71011
-    m_c: 100000.0
+    m_c: 10000.0
     b_c: 100000000.0
-    total_cost: 0.18969516797336297
-    best_fixed_cost: 10.05775999492067
+    total_cost: 0.43467573006799426
+    best_fixed_cost: 5.0290183501648205
   - scenario: slow_light
     seed: 71012
-    m_c: 316.2277660168379
+    m_c: 10000.0
     b_c: 100000000.0
-    total_cost: 0.08343309436467351
-    best_fixed_cost: 10.560300602108216
+    total_cost: 0.08818506507572538
+    best_fixed_cost: 1.4813938083654896
   - scenario: slow_light
     seed: 71013
     m_c: 100000.0
     b_c: 31622776.60168379
-    total_cost: 0.07621182884634851
-    best_fixed_cost: 3.655432445890467
+    total_cost: 0.08450870457857579
+    best_fixed_cost: 0.4629546965670885
   - scenario: slow_light
     seed: 71014
     m_c: 100000.0
     b_c: 56234132.51903491
-    total_cost: 0.147029294194434
-    best_fixed_cost: 9.56648296886339
+    total_cost: 0.24211395550341452
+    best_fixed_cost: 3.0361903982226424
   - scenario: slow_light
     seed: 71015
     m_c: 10000.0
-    b_c: 3162277.660168379
-    total_cost: 0.1346535161994718
-    best_fixed_cost: 5.251229254183902
+    b_c: 3162277.6601683795
+    total_cost: 0.13662320888457105
+    best_fixed_cost: 0.4275686085440433
   - scenario: slow_light
     seed: 71016
     m_c: 100000.0
     b_c: 100000000.0
-    total_cost: 0.15201066231845223
-    best_fixed_cost: 12.737911412125476
+    total_cost: 0.23379076233261112
+    best_fixed_cost: 2.6843725161690055
   - scenario: slow_light
     seed: 71017
     m_c: 100000.0
     b_c: 31622776.60168379
-    total_cost: 0.11715627239698029
-    best_fixed_cost: 11.229819368069855
+    total_cost: 0.13215835803979806
+    best_fixed_cost: 1.0617503837868378
   - scenario: slow_light
     seed: 71018
     m_c: 100000.0
     b_c: 100000000.0
-    total_cost: 0.11554856498701346
-    best_fixed_cost: 7.30609681525177
+    total_cost: 0.12292070954768418
+    best_fixed_cost: 0.7602406844692491
   - scenario: slow_light
     seed: 71019
     m_c: 10000.0
-    b_c: 3162277.660168379
-    total_cost: 0.08582209603699478
-    best_fixed_cost: 3.4595448286821227
+    b_c: 3162277.6601683795
+    total_cost: 0.08743080366857213
+    best_fixed_cost: 0.21448433747783618
   - scenario: slow_light
     seed: 71020
-    m_c: 316.2277660168379
+    m_c: 10000.0
     b_c: 100000000.0
-    total_cost: 0.10802685150569308
-    best_fixed_cost: 2.862679992361137
+    total_cost: 0.12930964356142308
+    best_fixed_cost: 0.5408580349145519
   - scenario: slow_light
     seed: 71021
     m_c: 1000.0
     b_c: 5623413.251903491
-    total_cost: 0.09503298289870944
-    best_fixed_cost: 5.15003036616056
+    total_cost: 0.1002479948723295
+    best_fixed_cost: 0.7641917013326047
   - scenario: slow_light
     seed: 71022
     m_c: 10000.0
     b_c: 31622776.60168379
-    total_cost: 0.07802072729053955
-    best_fixed_cost: 7.752740013578091
+    total_cost: 0.07952276430644126
+    best_fixed_cost: 1.6595746898263188
   - scenario: slow_light
     seed: 71023
     m_c: 31622.776601683792
     b_c: 100000000.0
-    total_cost: 0.10182335318052967
-    best_fixed_cost: 9.91328260980593
+    total_cost: 0.10728251472449153
+    best_fixed_cost: 2.8146327432897933
   - scenario: slow_light
     seed: 71024
     m_c: 100000.0
     b_c: 100000000.0
-    total_cost: 0.06944882681628613
-    best_fixed_cost: 13.16534945661039
+    total_cost: 0.07043372490000568
+    best_fixed_cost: 5.424144344340333
   - scenario: slow_light
     seed: 71025
     m_c: 100.0
     b_c: 177827.94100389228
-    total_cost: 0.08921844147207601
-    best_fixed_cost: 0.3124189823141147
+    total_cost: 0.09099684690441424
+    best_fixed_cost: 0.09119077631729063
   - scenario: slow_light
     seed: 71026
     m_c: 100000.0
     b_c: 100000000.0
-    total_cost: 0.11932436913394302
-    best_fixed_cost: 12.87789637473505
+    total_cost: 0.17724592846522572
+    best_fixed_cost: 3.379296636176494
   - scenario: slow_light
     seed: 71027
     m_c: 10000.0
     b_c: 56234132.51903491
-    total_cost: 0.13032276830129771
-    best_fixed_cost: 13.286032891635246
+    total_cost: 0.13701260704152385
+    best_fixed_cost: 6.23487810550968
   - scenario: slow_light
     seed: 71028
     m_c: 31622.776601683792
     b_c: 31622776.60168379
-    total_cost: 0.0908279326554564
-    best_fixed_cost: 13.180807442426138
+    total_cost: 0.0920588948096456
+    best_fixed_cost: 5.590406016710666
   - scenario: slow_light
     seed: 71029
-    m_c: 31622.776601683792
+    m_c: 10000.0
     b_c: 100000000.0
-    total_cost: 0.11955589861200583
-    best_fixed_cost: 10.04600798525091
+    total_cost: 0.1546788986832239
+    best_fixed_cost: 2.568717535807665
   - scenario: slow_light
     seed: 71030
     m_c: 10000.0
     b_c: 31622776.60168379
-    total_cost: 0.17237048968903543
-    best_fixed_cost: 13.186127361903619
+    total_cost: 0.3698232967413618
+    best_fixed_cost: 5.909626602510142
   - scenario: slow_light
     seed: 71031
     m_c: 31622.776601683792
     b_c: 100000000.0
-    total_cost: 0.111523719148707
-    best_fixed_cost: 9.190905298878004
+    total_cost: 0.11380011449757482
+    best_fixed_cost: 1.58021872346465
   - scenario: plant_spread
     seed: 71000
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 6.043748982388881
-    best_fixed_cost: 6.999850295818972
+    m_c: 1000.0
+    b_c: 1000000.0
+    total_cost: 47.836922805139
+    best_fixed_cost: 81.83928066890888
   - scenario: plant_spread
     seed: 71001
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 7.95761126674689
-    best_fixed_cost: 8.716903777421834
+    m_c: 1000.0
+    b_c: 5623413.251903491
+    total_cost: 77.0011993525147
+    best_fixed_cost: 308.1600073366051
   - scenario: plant_spread
     seed: 71002
     m_c: 3.1622776601683795
     b_c: 17782.794100389227
-    total_cost: 0.07008150852632929
-    best_fixed_cost: 0.08353281651239455
+    total_cost: 0.08578285579498407
+    best_fixed_cost: 0.31743647405224096
   - scenario: plant_spread
     seed: 71003
-    m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 3.4558022494661227
-    best_fixed_cost: 3.4558022494661227
+    m_c: 3162.2776601683795
+    b_c: 1778279.410038923
+    total_cost: 19.534975371227972
+    best_fixed_cost: 32.23004942376671
   - scenario: plant_spread
     seed: 71004
-    m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 8.53258557827732
-    best_fixed_cost: 8.53258557827732
+    m_c: 100.0
+    b_c: 1000000.0
+    total_cost: 54.308642672672484
+    best_fixed_cost: 76.86098449006046
   - scenario: plant_spread
     seed: 71005
-    m_c: 100.0
+    m_c: 316.22776601683796
     b_c: 177827.94100389228
-    total_cost: 0.7760431227187753
-    best_fixed_cost: 1.972639098869981
+    total_cost: 1.1056974230802785
+    best_fixed_cost: 1.14562279894947
   - scenario: plant_spread
     seed: 71006
     m_c: 100.0
     b_c: 56234.13251903491
-    total_cost: 0.5589893308503213
-    best_fixed_cost: 0.6737607634798143
+    total_cost: 0.6034311376252167
+    best_fixed_cost: 0.7530887773188107
   - scenario: plant_spread
     seed: 71007
-    m_c: 3.1622776601683795
-    b_c: 177.82794100389228
-    total_cost: 1.780977431862238
-    best_fixed_cost: 2.0036081140537116
+    m_c: 1000.0
+    b_c: 316227.7660168379
+    total_cost: 3.3907950767042876
+    best_fixed_cost: 3.676343248957685
   - scenario: plant_spread
     seed: 71008
-    m_c: 1000.0
-    b_c: 56234.13251903491
-    total_cost: 0.46877122612155336
-    best_fixed_cost: 0.4847106415242078
+    m_c: 1.0
+    b_c: 31622.776601683792
+    total_cost: 4.004681037337518
+    best_fixed_cost: 4.025547178217855
   - scenario: plant_spread
     seed: 71009
-    m_c: 3162.2776601683795
-    b_c: 316.2277660168379
-    total_cost: 0.5297398380044828
-    best_fixed_cost: 0.6656549187743113
+    m_c: 10000.0
+    b_c: 100.0
+    total_cost: 0.5401246601814133
+    best_fixed_cost: 0.7550564301382043
   - scenario: plant_spread
     seed: 71010
-    m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 4.211336664624876
-    best_fixed_cost: 4.211336664624876
+    m_c: 316.22776601683796
+    b_c: 56234.13251903491
+    total_cost: 10.287340971792993
+    best_fixed_cost: 19.202151524188086
   - scenario: plant_spread
     seed: 71011
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 3.390439997670524
-    best_fixed_cost: 3.5821021579930634
+    m_c: 100.0
+    b_c: 10000.0
+    total_cost: 9.062890728590046
+    best_fixed_cost: 17.78383939636648
   - scenario: plant_spread
     seed: 71012
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 7.231559596050873
-    best_fixed_cost: 7.4275853706929444
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 38.37754629474192
+    best_fixed_cost: 48.206288054285416
   - scenario: plant_spread
     seed: 71013
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 5.116772142063288
-    best_fixed_cost: 5.890069701190179
+    m_c: 316.22776601683796
+    b_c: 177827.94100389228
+    total_cost: 15.585380232769346
+    best_fixed_cost: 15.640084833965188
   - scenario: plant_spread
     seed: 71014
     m_c: 31.622776601683793
     b_c: 17782.794100389227
-    total_cost: 0.2570646224785334
-    best_fixed_cost: 0.35514569830160875
+    total_cost: 0.26236479050954925
+    best_fixed_cost: 0.5144164807782192
   - scenario: plant_spread
     seed: 71015
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 4.911484392491221
-    best_fixed_cost: 5.84877064026193
+    m_c: 100.0
+    b_c: 17782.794100389227
+    total_cost: 17.115013005439817
+    best_fixed_cost: 26.631130728615137
   - scenario: plant_spread
     seed: 71016
-    m_c: 100.0
+    m_c: 31.622776601683793
     b_c: 177827.94100389228
-    total_cost: 1.171567924367373
-    best_fixed_cost: 1.8355906228185765
+    total_cost: 1.3036525568212352
+    best_fixed_cost: 1.303656131059069
   - scenario: plant_spread
     seed: 71017
-    m_c: 3.1622776601683795
-    b_c: 316.2277660168379
-    total_cost: 3.293628625628374
-    best_fixed_cost: 3.5158919403859525
+    m_c: 100.0
+    b_c: 100000.0
+    total_cost: 5.140934812000836
+    best_fixed_cost: 5.350127439616045
   - scenario: plant_spread
     seed: 71018
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 6.292409433247358
-    best_fixed_cost: 7.322113820001992
+    m_c: 1000.0
+    b_c: 1778279.410038923
+    total_cost: 26.493458123261505
+    best_fixed_cost: 59.63638416366326
   - scenario: plant_spread
     seed: 71019
     m_c: 100.0
-    b_c: 31622.776601683792
-    total_cost: 0.21920990469179596
-    best_fixed_cost: 0.29330701091177436
+    b_c: 56234.13251903491
+    total_cost: 0.2370984797336987
+    best_fixed_cost: 0.28538787709097346
   - scenario: plant_spread
     seed: 71020
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.1611459755159504
-    best_fixed_cost: 0.1611493116270264
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.2760744235291438
+    best_fixed_cost: 0.2760744235291438
   - scenario: plant_spread
     seed: 71021
-    m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 3.0515295560036786
-    best_fixed_cost: 3.0515295560036786
+    m_c: 3162.2776601683795
+    b_c: 562341.3251903491
+    total_cost: 13.724687708271903
+    best_fixed_cost: 17.6691576589479
   - scenario: plant_spread
     seed: 71022
-    m_c: 3.1622776601683795
-    b_c: 1778.2794100389228
-    total_cost: 5.968007646203052
-    best_fixed_cost: 6.921554989636571
+    m_c: 1.0
+    b_c: 316227.7660168379
+    total_cost: 38.8559418984262
+    best_fixed_cost: 40.516352837341884
   - scenario: plant_spread
     seed: 71023
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 6.94871391110835
-    best_fixed_cost: 7.901855858447199
+    m_c: 1000.0
+    b_c: 1000000.0
+    total_cost: 47.89883113965139
+    best_fixed_cost: 72.05239841759658
   - scenario: plant_spread
     seed: 71024
     m_c: 31.622776601683793
-    b_c: 3162.2776601683795
-    total_cost: 4.914625173215797
-    best_fixed_cost: 5.4073155273195574
+    b_c: 316227.7660168379
+    total_cost: 18.966487250901313
+    best_fixed_cost: 19.878917879482522
   - scenario: plant_spread
     seed: 71025
-    m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 4.426765261704327
-    best_fixed_cost: 4.426765261704327
+    m_c: 1000.0
+    b_c: 1000000.0
+    total_cost: 21.505017863662324
+    best_fixed_cost: 28.675176560699338
   - scenario: plant_spread
     seed: 71026
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 3.416441255599147
-    best_fixed_cost: 3.9824996827026173
+    m_c: 31.622776601683793
+    b_c: 10000.0
+    total_cost: 10.460170021532145
+    best_fixed_cost: 36.20523299958313
   - scenario: plant_spread
     seed: 71027
-    m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 6.3148221611665205
-    best_fixed_cost: 6.3148221611665205
+    m_c: 1000.0
+    b_c: 562341.3251903491
+    total_cost: 24.588509295927143
+    best_fixed_cost: 29.92539573296447
   - scenario: plant_spread
     seed: 71028
     m_c: 3.1622776601683795
     b_c: 17782.794100389227
-    total_cost: 1.3075150793233556
-    best_fixed_cost: 1.3393483126949275
+    total_cost: 1.555109066826574
+    best_fixed_cost: 4.406159599324186
   - scenario: plant_spread
     seed: 71029
-    m_c: 100.0
-    b_c: 56234.13251903491
-    total_cost: 1.9154291300253798
-    best_fixed_cost: 2.1039776716804
+    m_c: 316.22776601683796
+    b_c: 100000.0
+    total_cost: 2.2362328023973603
+    best_fixed_cost: 2.387671444171783
   - scenario: plant_spread
     seed: 71030
     m_c: 100.0
-    b_c: 10000.0
-    total_cost: 0.7174122142544009
-    best_fixed_cost: 0.7351162932040365
+    b_c: 31622.776601683792
+    total_cost: 1.3606455354250857
+    best_fixed_cost: 3.4935689169292607
   - scenario: plant_spread
     seed: 71031
     m_c: 31.622776601683793
-    b_c: 10000.0
-    total_cost: 2.232407131921458
-    best_fixed_cost: 2.2348959569616187
+    b_c: 31622.776601683792
+    total_cost: 3.1355495503097943
+    best_fixed_cost: 3.9223687234195728
   - scenario: noise_x2
     seed: 71000
     m_c: 1.0
-    b_c: 562.341325190349
-    total_cost: 5.336659037716926
-    best_fixed_cost: 6.602070177191706
+    b_c: 1000000.0
+    total_cost: 40.59650263136367
+    best_fixed_cost: 56.520156285717604
   - scenario: noise_x2
     seed: 71001
-    m_c: 10.0
-    b_c: 3162.2776601683795
-    total_cost: 7.9757970360972745
-    best_fixed_cost: 8.534510250443484
+    m_c: 1000.0
+    b_c: 5623413.251903491
+    total_cost: 75.13059365538437
+    best_fixed_cost: 341.52470632810076
   - scenario: noise_x2
     seed: 71002
-    m_c: 316.2277660168379
+    m_c: 316.22776601683796
     b_c: 100000.0
-    total_cost: 0.03177101563678939
-    best_fixed_cost: 0.0330189756994626
+    total_cost: 0.03200338904945852
+    best_fixed_cost: 0.032021276095927316
   - scenario: noise_x2
     seed: 71003
-    m_c: 316.2277660168379
-    b_c: 5623.413251903491
-    total_cost: 3.3311095117975267
-    best_fixed_cost: 3.5427371583570157
+    m_c: 1.0
+    b_c: 1778279.410038923
+    total_cost: 24.225614292265732
+    best_fixed_cost: 49.42459964481971
   - scenario: noise_x2
     seed: 71004
-    m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 8.728690012778241
-    best_fixed_cost: 8.728690012778241
+    m_c: 100.0
+    b_c: 1000000.0
+    total_cost: 64.09402117281559
+    best_fixed_cost: 105.37529254460998
   - scenario: noise_x2
     seed: 71005
     m_c: 3162.2776601683795
     b_c: 1778279.410038923
-    total_cost: 0.21113219839262437
-    best_fixed_cost: 1.4395385517041497
+    total_cost: 0.22968901139654213
+    best_fixed_cost: 0.37394719820578953
   - scenario: noise_x2
     seed: 71006
     m_c: 100.0
     b_c: 56234.13251903491
-    total_cost: 0.9648904458250022
-    best_fixed_cost: 1.0514690664425856
+    total_cost: 1.1471329850393888
+    best_fixed_cost: 1.297709669059829
   - scenario: noise_x2
     seed: 71007
     m_c: 100.0
     b_c: 177827.94100389228
-    total_cost: 0.5234312758341315
-    best_fixed_cost: 0.6311100910206623
+    total_cost: 0.5869693620090756
+    best_fixed_cost: 0.5869801919337925
   - scenario: noise_x2
     seed: 71008
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.03203554553114215
-    best_fixed_cost: 0.03203888164221816
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.03232351474625216
+    best_fixed_cost: 0.03232351474625216
   - scenario: noise_x2
     seed: 71009
     m_c: 10000.0
     b_c: 56234132.51903491
-    total_cost: 0.08306568831055042
-    best_fixed_cost: 1.6165717086695395
+    total_cost: 0.08551719840314258
+    best_fixed_cost: 0.4082736727076094
   - scenario: noise_x2
     seed: 71010
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 3.23595917290086
-    best_fixed_cost: 3.633107883630431
+    m_c: 100.0
+    b_c: 56234.13251903491
+    total_cost: 8.465594388216267
+    best_fixed_cost: 14.911939714435523
   - scenario: noise_x2
     seed: 71011
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 3.4773836737811057
-    best_fixed_cost: 3.739798249239897
+    m_c: 100.0
+    b_c: 10000.0
+    total_cost: 9.448704859012206
+    best_fixed_cost: 18.94354845487579
   - scenario: noise_x2
     seed: 71012
-    m_c: 31.622776601683793
-    b_c: 1778.2794100389228
-    total_cost: 7.240288609679642
-    best_fixed_cost: 7.64702537922994
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 38.347720416603515
+    best_fixed_cost: 48.34387267387928
   - scenario: noise_x2
     seed: 71013
     m_c: 10.0
-    b_c: 1000.0
-    total_cost: 4.4320904280279105
-    best_fixed_cost: 5.83378316009939
+    b_c: 316227.7660168379
+    total_cost: 19.371893653785655
+    best_fixed_cost: 19.780331588207144
   - scenario: noise_x2
     seed: 71014
-    m_c: 316.2277660168379
+    m_c: 10000.0
     b_c: 56234132.51903491
-    total_cost: 0.1928656083668307
-    best_fixed_cost: 2.7669539183312115
+    total_cost: 0.2307297095543066
+    best_fixed_cost: 0.9920680161641001
   - scenario: noise_x2
     seed: 71015
-    m_c: 10.0
-    b_c: 3162.2776601683795
-    total_cost: 4.225419876318717
-    best_fixed_cost: 4.826807417724298
+    m_c: 100.0
+    b_c: 56234.13251903491
+    total_cost: 15.828171267844295
+    best_fixed_cost: 20.109381897226303
   - scenario: noise_x2
     seed: 71016
-    m_c: 316.2277660168379
+    m_c: 316.22776601683796
     b_c: 316227.7660168379
-    total_cost: 0.39090231594751856
-    best_fixed_cost: 0.9078182360067417
+    total_cost: 0.4073869847117988
+    best_fixed_cost: 0.43850137884919294
   - scenario: noise_x2
     seed: 71017
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 2.626601610470505
-    best_fixed_cost: 3.032055153576543
+    m_c: 100.0
+    b_c: 100000.0
+    total_cost: 4.172969731830603
+    best_fixed_cost: 4.186779145622934
   - scenario: noise_x2
     seed: 71018
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 6.818311336372329
-    best_fixed_cost: 7.501359824059689
+    m_c: 100.0
+    b_c: 1778279.410038923
+    total_cost: 34.32813339729868
+    best_fixed_cost: 81.99041931627738
   - scenario: noise_x2
     seed: 71019
     m_c: 100.0
     b_c: 562341.3251903491
-    total_cost: 0.04319351357716841
-    best_fixed_cost: 0.05647843371007125
+    total_cost: 0.0440374948167909
+    best_fixed_cost: 0.04959307856301374
   - scenario: noise_x2
     seed: 71020
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.03881037429493243
-    best_fixed_cost: 0.038813710406008436
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.039265326060923894
+    best_fixed_cost: 0.039265326060923894
   - scenario: noise_x2
     seed: 71021
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 2.4537155692366945
-    best_fixed_cost: 2.52418571273358
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 9.606568874837661
+    best_fixed_cost: 11.45476926613603
   - scenario: noise_x2
     seed: 71022
     m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 5.275413337292606
-    best_fixed_cost: 5.972381359250523
+    b_c: 177827.94100389228
+    total_cost: 45.23961584398925
+    best_fixed_cost: 45.239615843995196
   - scenario: noise_x2
     seed: 71023
-    m_c: 3.1622776601683795
-    b_c: 316.2277660168379
-    total_cost: 5.2829155011380395
-    best_fixed_cost: 6.529971530662789
+    m_c: 100.0
+    b_c: 1000000.0
+    total_cost: 31.92100726350497
+    best_fixed_cost: 42.35578259012685
   - scenario: noise_x2
     seed: 71024
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 4.30496283281471
-    best_fixed_cost: 4.970177902933506
+    m_c: 1.0
+    b_c: 316227.7660168379
+    total_cost: 14.82861657703921
+    best_fixed_cost: 15.374571330452435
   - scenario: noise_x2
     seed: 71025
-    m_c: 31.622776601683793
-    b_c: 1778.2794100389228
-    total_cost: 3.005177415153798
-    best_fixed_cost: 3.6033342682474476
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 12.383255477445648
+    best_fixed_cost: 14.702127715713628
   - scenario: noise_x2
     seed: 71026
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 3.353605519685223
-    best_fixed_cost: 4.077131101196145
+    m_c: 100.0
+    b_c: 10000.0
+    total_cost: 12.097425726476235
+    best_fixed_cost: 42.42523042427607
   - scenario: noise_x2
     seed: 71027
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 7.563680770705339
-    best_fixed_cost: 7.793956113003253
+    m_c: 100.0
+    b_c: 1000000.0
+    total_cost: 36.078544683761564
+    best_fixed_cost: 46.68382124553376
   - scenario: noise_x2
     seed: 71028
     m_c: 100.0
     b_c: 10000.0
-    total_cost: 1.5597225007406896
-    best_fixed_cost: 1.580333944459437
+    total_cost: 1.7811025514520404
+    best_fixed_cost: 4.216069590511346
   - scenario: noise_x2
     seed: 71029
-    m_c: 316.2277660168379
+    m_c: 316.22776601683796
     b_c: 1000000.0
-    total_cost: 0.3187140952668541
-    best_fixed_cost: 2.2485664685043987
+    total_cost: 0.3239912995030102
+    best_fixed_cost: 0.7947909453799777
   - scenario: noise_x2
     seed: 71030
-    m_c: 3.1622776601683795
+    m_c: 1.0
     b_c: 56234.13251903491
-    total_cost: 1.029912193371545
-    best_fixed_cost: 1.1380121332082331
+    total_cost: 1.4938979434648145
+    best_fixed_cost: 1.8179591518109854
   - scenario: noise_x2
     seed: 71031
     m_c: 100.0
-    b_c: 31622.776601683792
-    total_cost: 0.5698481415232324
-    best_fixed_cost: 0.6739379557377083
+    b_c: 56234.13251903491
+    total_cost: 0.644737653835654
+    best_fixed_cost: 0.7069951161647103
   - scenario: disturbances
     seed: 71000
-    m_c: 1.0
-    b_c: 562.341325190349
-    total_cost: 5.867729567721599
-    best_fixed_cost: 7.000224048816534
+    m_c: 100.0
+    b_c: 1000000.0
+    total_cost: 41.638315105257696
+    best_fixed_cost: 56.33726907016475
   - scenario: disturbances
     seed: 71001
-    m_c: 10.0
-    b_c: 3162.2776601683795
-    total_cost: 7.939975455820191
-    best_fixed_cost: 8.468060066395303
+    m_c: 316.22776601683796
+    b_c: 5623413.251903491
+    total_cost: 75.28378675397207
+    best_fixed_cost: 341.5685807035397
   - scenario: disturbances
     seed: 71002
     m_c: 31.622776601683793
     b_c: 17782.794100389227
-    total_cost: 0.07283410742740043
-    best_fixed_cost: 0.08397097128752005
+    total_cost: 0.09258611194731119
+    best_fixed_cost: 0.12490493477881637
   - scenario: disturbances
     seed: 71003
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 3.482670547076947
-    best_fixed_cost: 3.5392469558519952
+    m_c: 316.22776601683796
+    b_c: 1778279.410038923
+    total_cost: 24.506826027296956
+    best_fixed_cost: 49.80173369816035
   - scenario: disturbances
     seed: 71004
-    m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 8.725480357881477
-    best_fixed_cost: 8.725480357881477
+    m_c: 1.0
+    b_c: 1000000.0
+    total_cost: 65.44715324069156
+    best_fixed_cost: 102.21734619210251
   - scenario: disturbances
     seed: 71005
-    m_c: 316.2277660168379
+    m_c: 1000.0
     b_c: 177827.94100389228
-    total_cost: 1.0342438433950176
-    best_fixed_cost: 1.8637683773439626
+    total_cost: 1.1463248927940604
+    best_fixed_cost: 1.1600306648296947
   - scenario: disturbances
     seed: 71006
     m_c: 100.0
-    b_c: 10000.0
-    total_cost: 1.1729455222954897
-    best_fixed_cost: 1.2341454684561395
+    b_c: 17782.794100389227
+    total_cost: 1.3630006312389875
+    best_fixed_cost: 1.8700820723693945
   - scenario: disturbances
     seed: 71007
-    m_c: 3.1622776601683795
+    m_c: 1.0
     b_c: 31622.776601683792
-    total_cost: 1.4933832460231407
-    best_fixed_cost: 1.5923610689005188
+    total_cost: 1.7848981128049632
+    best_fixed_cost: 1.941042273253204
   - scenario: disturbances
     seed: 71008
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.347039678233722
-    best_fixed_cost: 0.347043014344798
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.3634535066733537
+    best_fixed_cost: 0.3634535066733537
   - scenario: disturbances
     seed: 71009
     m_c: 10.0
     b_c: 100000.0
-    total_cost: 0.9455743977437909
-    best_fixed_cost: 1.5451055111553438
+    total_cost: 1.1047367860951842
+    best_fixed_cost: 1.1399939319264782
   - scenario: disturbances
     seed: 71010
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 3.2870603219038665
-    best_fixed_cost: 3.9864435430298415
+    m_c: 100.0
+    b_c: 10000.0
+    total_cost: 8.562204246560146
+    best_fixed_cost: 21.268298185245385
   - scenario: disturbances
     seed: 71011
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 2.89200927737509
-    best_fixed_cost: 3.0685508957783663
+    m_c: 100.0
+    b_c: 17782.794100389227
+    total_cost: 8.833147804699825
+    best_fixed_cost: 16.118081781699832
   - scenario: disturbances
     seed: 71012
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 7.450566413295022
-    best_fixed_cost: 7.740445700026845
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 38.53384781396793
+    best_fixed_cost: 47.93974693743148
   - scenario: disturbances
     seed: 71013
     m_c: 10.0
-    b_c: 1000.0
-    total_cost: 4.475411319405524
-    best_fixed_cost: 5.979206214605313
+    b_c: 316227.7660168379
+    total_cost: 19.354116448432656
+    best_fixed_cost: 19.761840503537258
   - scenario: disturbances
     seed: 71014
-    m_c: 31.622776601683793
+    m_c: 10.0
     b_c: 17782.794100389227
-    total_cost: 0.24174592580207918
-    best_fixed_cost: 0.31111177912564214
+    total_cost: 0.300685719083518
+    best_fixed_cost: 0.9180916980674554
   - scenario: disturbances
     seed: 71015
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 4.5313323265859955
-    best_fixed_cost: 5.600549019088561
+    m_c: 100.0
+    b_c: 17782.794100389227
+    total_cost: 16.167406455459652
+    best_fixed_cost: 23.245486385085158
   - scenario: disturbances
     seed: 71016
-    m_c: 100.0
+    m_c: 31.622776601683793
     b_c: 31622.776601683792
-    total_cost: 0.5136789435570891
-    best_fixed_cost: 0.631273189669448
+    total_cost: 0.5717610802555955
+    best_fixed_cost: 0.6936362644282326
   - scenario: disturbances
     seed: 71017
     m_c: 10.0
-    b_c: 1000.0
-    total_cost: 2.5653160979198963
-    best_fixed_cost: 3.0703773250176676
+    b_c: 100000.0
+    total_cost: 4.144310877789173
+    best_fixed_cost: 4.175053656902894
   - scenario: disturbances
     seed: 71018
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 7.123803700241175
-    best_fixed_cost: 7.760442731078611
+    m_c: 100.0
+    b_c: 1778279.410038923
+    total_cost: 37.9245508337378
+    best_fixed_cost: 82.10518052359599
   - scenario: disturbances
     seed: 71019
     m_c: 1.0
     b_c: 17782.794100389227
-    total_cost: 0.12569960970215244
-    best_fixed_cost: 0.1524177820967417
+    total_cost: 0.16335828431146482
+    best_fixed_cost: 0.20147577570420686
   - scenario: disturbances
     seed: 71020
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.2690971152557237
-    best_fixed_cost: 0.2691004513667997
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.2804619072632492
+    best_fixed_cost: 0.2804619072632492
   - scenario: disturbances
     seed: 71021
-    m_c: 10.0
-    b_c: 562.341325190349
-    total_cost: 2.4697499028225343
-    best_fixed_cost: 2.5519473531296075
+    m_c: 100.0
+    b_c: 562341.3251903491
+    total_cost: 9.690971522846601
+    best_fixed_cost: 11.370212576338357
   - scenario: disturbances
     seed: 71022
-    m_c: 10.0
-    b_c: 3162.2776601683795
-    total_cost: 5.782054983987303
-    best_fixed_cost: 6.382410770274332
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 45.6581524020679
+    best_fixed_cost: 45.6581524020679
   - scenario: disturbances
     seed: 71023
-    m_c: 3.1622776601683795
-    b_c: 316.2277660168379
-    total_cost: 5.165058339989646
-    best_fixed_cost: 6.6471093236818595
+    m_c: 31.622776601683793
+    b_c: 1000000.0
+    total_cost: 31.95240377382639
+    best_fixed_cost: 42.35851403947566
   - scenario: disturbances
     seed: 71024
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 4.3773326104031405
-    best_fixed_cost: 5.12563703096916
+    m_c: 1.0
+    b_c: 316227.7660168379
+    total_cost: 14.703266281003325
+    best_fixed_cost: 15.425369645147901
   - scenario: disturbances
     seed: 71025
-    m_c: 31.622776601683793
-    b_c: 1778.2794100389228
-    total_cost: 3.0485911660553207
-    best_fixed_cost: 3.7897672927184973
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 12.519902631894016
+    best_fixed_cost: 14.909111967655688
   - scenario: disturbances
     seed: 71026
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 3.4243776825812406
-    best_fixed_cost: 4.01616383207287
+    m_c: 3.1622776601683795
+    b_c: 31622.776601683792
+    total_cost: 11.994405667626523
+    best_fixed_cost: 32.5349529745004
   - scenario: disturbances
     seed: 71027
-    m_c: 31.622776601683793
-    b_c: 1778.2794100389228
-    total_cost: 7.727419013911704
-    best_fixed_cost: 7.832148053478036
+    m_c: 100.0
+    b_c: 1000000.0
+    total_cost: 36.033319988985525
+    best_fixed_cost: 46.892868985234905
   - scenario: disturbances
     seed: 71028
-    m_c: 10.0
-    b_c: 56234.13251903491
-    total_cost: 1.2877173178966637
-    best_fixed_cost: 1.6518467209782564
+    m_c: 3.1622776601683795
+    b_c: 100000.0
+    total_cost: 1.4965449781162055
+    best_fixed_cost: 2.0079399629421246
   - scenario: disturbances
     seed: 71029
-    m_c: 1000.0
-    b_c: 562341.3251903491
-    total_cost: 0.8193636508910335
-    best_fixed_cost: 1.3710727760239296
+    m_c: 3162.2776601683795
+    b_c: 1000000.0
+    total_cost: 1.0423856449266666
+    best_fixed_cost: 1.1572368792914864
   - scenario: disturbances
     seed: 71030
     m_c: 1.0
-    b_c: 17782.794100389227
-    total_cost: 1.0454784025547756
-    best_fixed_cost: 1.074354384936981
+    b_c: 56234.13251903491
+    total_cost: 1.5590977937092805
+    best_fixed_cost: 2.0626131795560596
   - scenario: disturbances
     seed: 71031
     m_c: 100.0
-    b_c: 17782.794100389227
-    total_cost: 0.7607603750960578
-    best_fixed_cost: 0.8447145465875465
+    b_c: 31622.776601683792
+    total_cost: 0.8451628722183958
+    best_fixed_cost: 0.9554398136979934
   open: true
 - preference: 0.9
-  oracle_const: 1.029988172196751
-  best_fixed: 1.5631022192136839
-  ratio: 0.6589384619483715
+  oracle_const: 7.299151158544032
+  best_fixed: 12.706503752312159
+  ratio: 0.5744421361553395
   episodes:
   - scenario: load_ramps
     seed: 71000
     m_c: 1000.0
     b_c: 316227.7660168379
-    total_cost: 0.6406290773128376
-    best_fixed_cost: 1.4957680051328222
+    total_cost: 0.7112053918124415
+    best_fixed_cost: 1.2159734056502183
   - scenario: load_ramps
     seed: 71001
     m_c: 3162.2776601683795
     b_c: 5623413.251903491
-    total_cost: 0.019767606898491986
-    best_fixed_cost: 0.1832403217922698
+    total_cost: 0.0199828006574569
+    best_fixed_cost: 0.042584113146471626
   - scenario: load_ramps
     seed: 71002
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 1.0659603206554151
-    best_fixed_cost: 1.2479834546524855
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 3.4204566141546193
+    best_fixed_cost: 3.4824146022944875
   - scenario: load_ramps
     seed: 71003
     m_c: 100.0
     b_c: 17782.794100389227
-    total_cost: 0.07777803795287504
-    best_fixed_cost: 0.0855027313726286
+    total_cost: 0.08215075686934863
+    best_fixed_cost: 0.11185352539251414
   - scenario: load_ramps
     seed: 71004
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 1.5893687192781338
-    best_fixed_cost: 1.7485080395782864
+    m_c: 3.1622776601683795
+    b_c: 100000.0
+    total_cost: 8.103091987960262
+    best_fixed_cost: 8.10309198796027
   - scenario: load_ramps
     seed: 71005
     m_c: 100.0
-    b_c: 31622.776601683792
-    total_cost: 0.7922596587997276
-    best_fixed_cost: 0.8822772371238112
+    b_c: 56234.13251903491
+    total_cost: 1.3459203003702542
+    best_fixed_cost: 1.4165797777684097
   - scenario: load_ramps
     seed: 71006
     m_c: 100.0
     b_c: 1000000.0
-    total_cost: 0.02445800296689823
-    best_fixed_cost: 0.03430383183481676
+    total_cost: 0.02449841891724152
+    best_fixed_cost: 0.026264197323320904
   - scenario: load_ramps
     seed: 71007
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 2.0169636705531278
-    best_fixed_cost: 2.306827970895131
+    m_c: 100.0
+    b_c: 100000.0
+    total_cost: 11.034428297937332
+    best_fixed_cost: 11.034459596090617
   - scenario: load_ramps
     seed: 71008
     m_c: 3162.2776601683795
     b_c: 100.0
-    total_cost: 0.1587742874345073
-    best_fixed_cost: 0.24051039096941257
+    total_cost: 0.1655189248983837
+    best_fixed_cost: 0.4313870012808373
   - scenario: load_ramps
     seed: 71009
-    m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 3.9264041066308177
-    best_fixed_cost: 3.9264041066308177
+    m_c: 1.0
+    b_c: 3162277.6601683795
+    total_cost: 103.51054301782142
+    best_fixed_cost: 226.93111723861412
   - scenario: load_ramps
     seed: 71010
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 2.462628661119201
-    best_fixed_cost: 2.5538117967315763
+    m_c: 100.0
+    b_c: 100000.0
+    total_cost: 15.976764055003894
+    best_fixed_cost: 15.976805407338503
   - scenario: load_ramps
     seed: 71011
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 1.1875836737388665
-    best_fixed_cost: 1.4106433623972852
-  - scenario: load_ramps
-    seed: 71012
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 1.015502252901226
-    best_fixed_cost: 1.1040609097832146
-  - scenario: load_ramps
-    seed: 71013
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 1.7563561913390788
-    best_fixed_cost: 1.8857124952087911
-  - scenario: load_ramps
-    seed: 71014
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 1.8504764163292233
-    best_fixed_cost: 2.211319391806542
-  - scenario: load_ramps
-    seed: 71015
-    m_c: 3.1622776601683795
-    b_c: 1778.2794100389228
-    total_cost: 1.7145833259539225
-    best_fixed_cost: 1.9320106992763315
-  - scenario: load_ramps
-    seed: 71016
-    m_c: 31622.776601683792
-    b_c: 100000.0
-    total_cost: 0.9395368520981142
-    best_fixed_cost: 1.5095441877000726
-  - scenario: load_ramps
-    seed: 71017
-    m_c: 31.622776601683793
-    b_c: 3162.2776601683795
-    total_cost: 2.289712181290787
-    best_fixed_cost: 2.3265635168277794
-  - scenario: load_ramps
-    seed: 71018
-    m_c: 31.622776601683793
-    b_c: 3162.2776601683795
-    total_cost: 0.9285930976484612
-    best_fixed_cost: 0.9608969346796997
-  - scenario: load_ramps
-    seed: 71019
-    m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 2.4234624996992338
-    best_fixed_cost: 2.4234624996992338
-  - scenario: load_ramps
-    seed: 71020
     m_c: 100.0
-    b_c: 31622.776601683792
-    total_cost: 0.18778304386132347
-    best_fixed_cost: 0.226862246492423
-  - scenario: load_ramps
-    seed: 71021
-    m_c: 31.622776601683793
-    b_c: 56234.13251903491
-    total_cost: 0.4207607026447959
-    best_fixed_cost: 0.48305343585159494
-  - scenario: load_ramps
-    seed: 71022
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 0.02634943816512462
-    best_fixed_cost: 0.030660387564688845
-  - scenario: load_ramps
-    seed: 71023
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 2.7523464771308728
-    best_fixed_cost: 3.2260272069733458
-  - scenario: load_ramps
-    seed: 71024
-    m_c: 1000.0
-    b_c: 100.0
-    total_cost: 0.40154636304660996
-    best_fixed_cost: 0.5758891224715921
-  - scenario: load_ramps
-    seed: 71025
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 0.7572998462197424
-    best_fixed_cost: 0.8686572814351983
-  - scenario: load_ramps
-    seed: 71026
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 2.1273826313741013
-    best_fixed_cost: 2.521469613327046
-  - scenario: load_ramps
-    seed: 71027
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 2.472025061035208
-    best_fixed_cost: 2.8193245381094254
-  - scenario: load_ramps
-    seed: 71028
-    m_c: 10.0
-    b_c: 3162.2776601683795
-    total_cost: 2.8919732985145394
-    best_fixed_cost: 3.2312568687427494
-  - scenario: load_ramps
-    seed: 71029
-    m_c: 100000.0
-    b_c: 100000.0
-    total_cost: 0.5092266987681154
-    best_fixed_cost: 0.9054050383177785
-  - scenario: load_ramps
-    seed: 71030
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 2.4073725557763375
-    best_fixed_cost: 3.0362690667973813
-  - scenario: load_ramps
-    seed: 71031
-    m_c: 3.1622776601683795
-    b_c: 562.341325190349
-    total_cost: 2.257094713086238
-    best_fixed_cost: 2.584459370385056
-  - scenario: chirps
-    seed: 71000
-    m_c: 1000.0
-    b_c: 177827.94100389228
-    total_cost: 1.0613519996457452
-    best_fixed_cost: 3.4833007410275463
-  - scenario: chirps
-    seed: 71001
-    m_c: 316.2277660168379
-    b_c: 17782794.100389227
-    total_cost: 0.025016108648940803
-    best_fixed_cost: 0.3715656642056098
-  - scenario: chirps
-    seed: 71002
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 1.2158420745764662
-    best_fixed_cost: 1.2816192667463904
-  - scenario: chirps
-    seed: 71003
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 1.757157610244252
-    best_fixed_cost: 2.15876221529825
-  - scenario: chirps
-    seed: 71004
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 1.1016091059414985
-    best_fixed_cost: 1.1844101022725604
-  - scenario: chirps
-    seed: 71005
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 0.1380703648382672
-    best_fixed_cost: 2.8356201207604808
-  - scenario: chirps
-    seed: 71006
-    m_c: 100.0
-    b_c: 56234.13251903491
-    total_cost: 0.1331773139371526
-    best_fixed_cost: 0.1910813476210634
-  - scenario: chirps
-    seed: 71007
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 0.9288678903870489
-    best_fixed_cost: 0.993448385883407
-  - scenario: chirps
-    seed: 71008
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 1.1362513339710552
-    best_fixed_cost: 1.315183875949372
-  - scenario: chirps
-    seed: 71009
-    m_c: 316.2277660168379
-    b_c: 56234.13251903491
-    total_cost: 1.7455807896914581
-    best_fixed_cost: 1.9171141689944093
-  - scenario: chirps
-    seed: 71010
-    m_c: 3162.2776601683795
-    b_c: 1778.2794100389228
-    total_cost: 0.5875491792496638
-    best_fixed_cost: 0.6358561789836914
-  - scenario: chirps
-    seed: 71011
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 2.2804502367312334
-    best_fixed_cost: 2.5284159660201566
-  - scenario: chirps
-    seed: 71012
-    m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 0.48122145640592434
-    best_fixed_cost: 0.48122145640592434
-  - scenario: chirps
-    seed: 71013
-    m_c: 316.2277660168379
-    b_c: 562.341325190349
-    total_cost: 0.1714431994293378
-    best_fixed_cost: 0.3029189417133081
-  - scenario: chirps
-    seed: 71014
-    m_c: 3.1622776601683795
-    b_c: 1000.0
-    total_cost: 1.9119652196936106
-    best_fixed_cost: 2.3756103181611223
-  - scenario: chirps
-    seed: 71015
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 2.8555310743900773
-    best_fixed_cost: 2.9667575056316786
-  - scenario: chirps
-    seed: 71016
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 1.211676731984465
-    best_fixed_cost: 1.5374570042277582
-  - scenario: chirps
-    seed: 71017
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 2.1204143332689958
-    best_fixed_cost: 2.4764535486847614
-  - scenario: chirps
-    seed: 71018
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 0.5068480415554195
-    best_fixed_cost: 0.6260944133608256
-  - scenario: chirps
-    seed: 71019
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 1.3629562237919355
-    best_fixed_cost: 1.731209460600155
-  - scenario: chirps
-    seed: 71020
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 0.6189454536439758
-    best_fixed_cost: 0.657330531068737
-  - scenario: chirps
-    seed: 71021
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 0.5932025596463956
-    best_fixed_cost: 0.6749938095007465
-  - scenario: chirps
-    seed: 71022
-    m_c: 316.2277660168379
-    b_c: 316227.7660168379
-    total_cost: 0.0022380114228596087
-    best_fixed_cost: 0.0028607962117277153
-  - scenario: chirps
-    seed: 71023
-    m_c: 31.622776601683793
-    b_c: 3162.2776601683795
-    total_cost: 1.3472982426982834
-    best_fixed_cost: 1.3795797555385418
-  - scenario: chirps
-    seed: 71024
-    m_c: 10.0
-    b_c: 56234.13251903491
-    total_cost: 0.5385967830843722
-    best_fixed_cost: 0.6067851005025661
-  - scenario: chirps
-    seed: 71025
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 1.1069802022719444
-    best_fixed_cost: 1.3114539217337826
-  - scenario: chirps
-    seed: 71026
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 1.5053957938832134
-    best_fixed_cost: 1.868758375270675
-  - scenario: chirps
-    seed: 71027
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 2.144569577897529
-    best_fixed_cost: 2.2409546554872835
-  - scenario: chirps
-    seed: 71028
-    m_c: 316.2277660168379
-    b_c: 1000000.0
-    total_cost: 0.04505031188842855
-    best_fixed_cost: 1.0402560809947246
-  - scenario: chirps
-    seed: 71029
-    m_c: 3162.2776601683795
-    b_c: 1000.0
-    total_cost: 1.2326293452450399
-    best_fixed_cost: 1.3651864937023297
-  - scenario: chirps
-    seed: 71030
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 2.7820076434209984
-    best_fixed_cost: 3.0500085282879477
-  - scenario: chirps
-    seed: 71031
-    m_c: 10.0
-    b_c: 3162.2776601683795
-    total_cost: 1.917612337805606
-    best_fixed_cost: 2.1996271723339156
-  - scenario: step_sequences
-    seed: 71000
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 2.492922454738171
-    best_fixed_cost: 2.7587183882566073
-  - scenario: step_sequences
-    seed: 71001
-    m_c: 10.0
-    b_c: 3162.2776601683795
-    total_cost: 2.907064383872421
-    best_fixed_cost: 2.955033985476577
-  - scenario: step_sequences
-    seed: 71002
-    m_c: 31.622776601683793
-    b_c: 1778.2794100389228
-    total_cost: 2.6072090949330584
-    best_fixed_cost: 2.7112429064537205
-  - scenario: step_sequences
-    seed: 71003
-    m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 3.4560749045524344
-    best_fixed_cost: 3.4560749045524344
-  - scenario: step_sequences
-    seed: 71004
-    m_c: 10.0
-    b_c: 3162.2776601683795
-    total_cost: 1.7012109784771974
-    best_fixed_cost: 1.768533231712297
-  - scenario: step_sequences
-    seed: 71005
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 1.7933306869648036
-    best_fixed_cost: 2.0815730062681905
-  - scenario: step_sequences
-    seed: 71006
-    m_c: 10.0
-    b_c: 3162.2776601683795
-    total_cost: 1.5401565921044893
-    best_fixed_cost: 1.6006450625110822
-  - scenario: step_sequences
-    seed: 71007
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 0.866936254995275
-    best_fixed_cost: 1.0274641651491672
-  - scenario: step_sequences
-    seed: 71008
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 2.0191128724855067
-    best_fixed_cost: 2.524004961789488
-  - scenario: step_sequences
-    seed: 71009
-    m_c: 10.0
-    b_c: 3162.2776601683795
-    total_cost: 2.1724279479102293
-    best_fixed_cost: 2.441513959309913
-  - scenario: step_sequences
-    seed: 71010
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 1.9257008032282084
-    best_fixed_cost: 2.1418980881739924
-  - scenario: step_sequences
-    seed: 71011
-    m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 2.673744587918266
-    best_fixed_cost: 2.673744587918266
-  - scenario: step_sequences
-    seed: 71012
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 2.7562261450170333
-    best_fixed_cost: 3.224340827328318
-  - scenario: step_sequences
-    seed: 71013
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 2.1939951754224225
-    best_fixed_cost: 2.4781932736026446
-  - scenario: step_sequences
-    seed: 71014
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 2.0075122803303613
-    best_fixed_cost: 2.273226371152646
-  - scenario: step_sequences
-    seed: 71015
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 1.2044908675240134
-    best_fixed_cost: 1.2518083375285438
-  - scenario: step_sequences
-    seed: 71016
-    m_c: 10.0
-    b_c: 3162.2776601683795
-    total_cost: 2.0542703321352693
-    best_fixed_cost: 2.0764413219399667
-  - scenario: step_sequences
-    seed: 71017
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 2.032061155450475
-    best_fixed_cost: 2.4070705827483705
-  - scenario: step_sequences
-    seed: 71018
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 1.748445427730662
-    best_fixed_cost: 2.072861527750351
-  - scenario: step_sequences
-    seed: 71019
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 1.0680033695014237
-    best_fixed_cost: 1.12175491422245
-  - scenario: step_sequences
-    seed: 71020
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 1.9353548356389045
-    best_fixed_cost: 2.159428364431227
-  - scenario: step_sequences
-    seed: 71021
-    m_c: 100.0
-    b_c: 56234.13251903491
-    total_cost: 1.0382574266244817
-    best_fixed_cost: 1.675860560441096
-  - scenario: step_sequences
-    seed: 71022
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 1.0417728536754234
-    best_fixed_cost: 1.2107740116643193
-  - scenario: step_sequences
-    seed: 71023
-    m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 1.6178971868307122
-    best_fixed_cost: 1.6178971868307122
-  - scenario: step_sequences
-    seed: 71024
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 2.3410221860664695
-    best_fixed_cost: 2.687545341786942
-  - scenario: step_sequences
-    seed: 71025
-    m_c: 3.1622776601683795
-    b_c: 31622.776601683792
-    total_cost: 1.2432413498231898
-    best_fixed_cost: 1.321778628054492
-  - scenario: step_sequences
-    seed: 71026
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 1.495672009669591
-    best_fixed_cost: 1.7383886127510613
-  - scenario: step_sequences
-    seed: 71027
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 0.7483823862298707
-    best_fixed_cost: 0.7839241615268192
-  - scenario: step_sequences
-    seed: 71028
-    m_c: 31.622776601683793
-    b_c: 3162.2776601683795
-    total_cost: 1.1513920933965418
-    best_fixed_cost: 1.2172865534805113
-  - scenario: step_sequences
-    seed: 71029
-    m_c: 31.622776601683793
     b_c: 10000.0
-    total_cost: 3.7996359406248774
-    best_fixed_cost: 3.814808367193195
-  - scenario: step_sequences
-    seed: 71030
-    m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 3.260070225439371
-    best_fixed_cost: 3.260070225439371
-  - scenario: step_sequences
-    seed: 71031
-    m_c: 10.0
-    b_c: 3162.2776601683795
-    total_cost: 1.0532407463501636
-    best_fixed_cost: 1.0995030934542547
-  - scenario: velocity_shapes
-    seed: 71000
-    m_c: 31.622776601683793
-    b_c: 3162.2776601683795
-    total_cost: 0.9410789833460571
-    best_fixed_cost: 0.9582805893855009
-  - scenario: velocity_shapes
-    seed: 71001
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 2.1585547221267785
-    best_fixed_cost: 2.2853342546109863
-  - scenario: velocity_shapes
-    seed: 71002
-    m_c: 316.2277660168379
-    b_c: 5623413.251903491
-    total_cost: 0.004774464928950223
-    best_fixed_cost: 0.017052023393627803
-  - scenario: velocity_shapes
-    seed: 71003
-    m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 1.3947577280863113
-    best_fixed_cost: 1.3947577280863113
-  - scenario: velocity_shapes
-    seed: 71004
-    m_c: 316.2277660168379
-    b_c: 177827.94100389228
-    total_cost: 1.2782507385164192
-    best_fixed_cost: 1.7617918760699154
-  - scenario: velocity_shapes
-    seed: 71005
-    m_c: 316.2277660168379
-    b_c: 316227.7660168379
-    total_cost: 1.6730507176554827
-    best_fixed_cost: 1.940387798448646
-  - scenario: velocity_shapes
-    seed: 71006
+    total_cost: 3.591173579574486
+    best_fixed_cost: 8.06304535650639
+  - scenario: load_ramps
+    seed: 71012
+    m_c: 100.0
+    b_c: 31622.776601683792
+    total_cost: 2.8158786038542343
+    best_fixed_cost: 4.043434341038891
+  - scenario: load_ramps
+    seed: 71013
+    m_c: 100.0
+    b_c: 31622.776601683792
+    total_cost: 4.585250183997338
+    best_fixed_cost: 5.351384195260689
+  - scenario: load_ramps
+    seed: 71014
+    m_c: 100.0
+    b_c: 100000.0
+    total_cost: 8.176334866344927
+    best_fixed_cost: 8.178925175209368
+  - scenario: load_ramps
+    seed: 71015
     m_c: 100.0
     b_c: 56234.13251903491
-    total_cost: 0.3476297861620927
-    best_fixed_cost: 0.42449073716151237
-  - scenario: velocity_shapes
-    seed: 71007
-    m_c: 1000.0
-    b_c: 100.0
-    total_cost: 2.793583560221258
-    best_fixed_cost: 2.823293193465658
-  - scenario: velocity_shapes
-    seed: 71008
-    m_c: 316.2277660168379
+    total_cost: 4.505208555045189
+    best_fixed_cost: 4.676532824189684
+  - scenario: load_ramps
+    seed: 71016
+    m_c: 316.22776601683796
+    b_c: 177827.94100389228
+    total_cost: 1.2119278419107717
+    best_fixed_cost: 1.3153056274708526
+  - scenario: load_ramps
+    seed: 71017
+    m_c: 100.0
+    b_c: 31622.776601683792
+    total_cost: 2.9378457653118284
+    best_fixed_cost: 3.151051321716384
+  - scenario: load_ramps
+    seed: 71018
+    m_c: 1.0
+    b_c: 31622.776601683792
+    total_cost: 2.0399682378199753
+    best_fixed_cost: 2.5582086285101306
+  - scenario: load_ramps
+    seed: 71019
+    m_c: 31.622776601683793
+    b_c: 177827.94100389228
+    total_cost: 23.134844138261418
+    best_fixed_cost: 24.524771140572696
+  - scenario: load_ramps
+    seed: 71020
+    m_c: 100.0
+    b_c: 31622.776601683792
+    total_cost: 0.208544224555687
+    best_fixed_cost: 0.30309063112218876
+  - scenario: load_ramps
+    seed: 71021
+    m_c: 3.1622776601683795
     b_c: 100000.0
-    total_cost: 0.005064127491020415
-    best_fixed_cost: 0.005066351565071089
-  - scenario: velocity_shapes
-    seed: 71009
+    total_cost: 0.5451957139009056
+    best_fixed_cost: 0.5451957139009062
+  - scenario: load_ramps
+    seed: 71022
+    m_c: 1.0
+    b_c: 56234.13251903491
+    total_cost: 0.040408817893480296
+    best_fixed_cost: 0.04072015325751664
+  - scenario: load_ramps
+    seed: 71023
+    m_c: 31.622776601683793
+    b_c: 177827.94100389228
+    total_cost: 28.839888825130547
+    best_fixed_cost: 29.659276075769746
+  - scenario: load_ramps
+    seed: 71024
+    m_c: 1000.0
+    b_c: 177.82794100389228
+    total_cost: 0.4602596326206412
+    best_fixed_cost: 1.4376048298344042
+  - scenario: load_ramps
+    seed: 71025
+    m_c: 100.0
+    b_c: 31622.776601683792
+    total_cost: 1.5946514017149376
+    best_fixed_cost: 2.132217601257801
+  - scenario: load_ramps
+    seed: 71026
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 16.546963483187653
+    best_fixed_cost: 16.705575800166034
+  - scenario: load_ramps
+    seed: 71027
+    m_c: 10.0
+    b_c: 177827.94100389228
+    total_cost: 10.49296149963017
+    best_fixed_cost: 11.759864618033667
+  - scenario: load_ramps
+    seed: 71028
+    m_c: 100.0
+    b_c: 10000.0
+    total_cost: 6.567405515138403
+    best_fixed_cost: 8.550734586085444
+  - scenario: load_ramps
+    seed: 71029
+    m_c: 100.0
+    b_c: 177827.94100389228
+    total_cost: 0.5672629927330112
+    best_fixed_cost: 0.5820627582722747
+  - scenario: load_ramps
+    seed: 71030
+    m_c: 100.0
+    b_c: 10000.0
+    total_cost: 12.30019127778284
+    best_fixed_cost: 25.79083504983552
+  - scenario: load_ramps
+    seed: 71031
+    m_c: 100.0
+    b_c: 177827.94100389228
+    total_cost: 26.460434943552077
+    best_fixed_cost: 28.3377876288784
+  - scenario: chirps
+    seed: 71000
+    m_c: 1000.0
+    b_c: 316227.7660168379
+    total_cost: 1.3622330554395519
+    best_fixed_cost: 2.3226277063505445
+  - scenario: chirps
+    seed: 71001
     m_c: 10000.0
+    b_c: 10000000.0
+    total_cost: 0.027324464881215208
+    best_fixed_cost: 0.18233252500212738
+  - scenario: chirps
+    seed: 71002
+    m_c: 100.0
+    b_c: 56234.13251903491
+    total_cost: 2.420114419598312
+    best_fixed_cost: 2.779070368455119
+  - scenario: chirps
+    seed: 71003
+    m_c: 100.0
+    b_c: 10000.0
+    total_cost: 4.2595045550828585
+    best_fixed_cost: 8.549576036276505
+  - scenario: chirps
+    seed: 71004
+    m_c: 100.0
+    b_c: 100000.0
+    total_cost: 2.5028870247974737
+    best_fixed_cost: 2.504142736884649
+  - scenario: chirps
+    seed: 71005
+    m_c: 31622.776601683792
+    b_c: 100000000.0
+    total_cost: 0.138930798244332
+    best_fixed_cost: 1.7405532966411623
+  - scenario: chirps
+    seed: 71006
+    m_c: 100.0
+    b_c: 56234.13251903491
+    total_cost: 0.14881265128111024
+    best_fixed_cost: 0.15889181580717832
+  - scenario: chirps
+    seed: 71007
+    m_c: 100.0
+    b_c: 31622.776601683792
+    total_cost: 1.671658853097565
+    best_fixed_cost: 2.2044123475272053
+  - scenario: chirps
+    seed: 71008
+    m_c: 31.622776601683793
+    b_c: 56234.13251903491
+    total_cost: 2.4932121658518542
+    best_fixed_cost: 3.084243565038155
+  - scenario: chirps
+    seed: 71009
+    m_c: 316.22776601683796
+    b_c: 177827.94100389228
+    total_cost: 3.3164921208447478
+    best_fixed_cost: 3.5544997608667206
+  - scenario: chirps
+    seed: 71010
+    m_c: 3162.2776601683795
+    b_c: 3162.2776601683795
+    total_cost: 0.6711978835353742
+    best_fixed_cost: 1.193844182161064
+  - scenario: chirps
+    seed: 71011
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 18.04300642867402
+    best_fixed_cost: 18.74569977740439
+  - scenario: chirps
+    seed: 71012
+    m_c: 100.0
+    b_c: 31622.776601683792
+    total_cost: 1.4159317004240743
+    best_fixed_cost: 2.110168373341964
+  - scenario: chirps
+    seed: 71013
+    m_c: 316.22776601683796
+    b_c: 562.341325190349
+    total_cost: 0.1765383647871537
+    best_fixed_cost: 0.5544270968519508
+  - scenario: chirps
+    seed: 71014
+    m_c: 316.22776601683796
+    b_c: 177827.94100389228
+    total_cost: 4.580322464563455
+    best_fixed_cost: 4.672546650107599
+  - scenario: chirps
+    seed: 71015
+    m_c: 100.0
+    b_c: 1000000.0
+    total_cost: 57.91255550197752
+    best_fixed_cost: 100.94784667954195
+  - scenario: chirps
+    seed: 71016
+    m_c: 316.22776601683796
+    b_c: 100000.0
+    total_cost: 1.765166734815406
+    best_fixed_cost: 1.7663599115853033
+  - scenario: chirps
+    seed: 71017
+    m_c: 316.22776601683796
+    b_c: 177827.94100389228
+    total_cost: 6.41590041567037
+    best_fixed_cost: 6.770930664758834
+  - scenario: chirps
+    seed: 71018
+    m_c: 100.0
+    b_c: 10000.0
+    total_cost: 1.3779023457678168
+    best_fixed_cost: 2.436295521042127
+  - scenario: chirps
+    seed: 71019
+    m_c: 10.0
+    b_c: 56234.13251903491
+    total_cost: 3.5661348315982115
+    best_fixed_cost: 3.7255668113108236
+  - scenario: chirps
+    seed: 71020
+    m_c: 10.0
+    b_c: 56234.13251903491
+    total_cost: 0.9684124376458143
+    best_fixed_cost: 0.9693666277251487
+  - scenario: chirps
+    seed: 71021
+    m_c: 100.0
+    b_c: 56234.13251903491
+    total_cost: 0.84792749677355
+    best_fixed_cost: 0.854163088601859
+  - scenario: chirps
+    seed: 71022
+    m_c: 316.22776601683796
+    b_c: 316227.7660168379
+    total_cost: 0.0022411369106641473
+    best_fixed_cost: 0.0022473474906180265
+  - scenario: chirps
+    seed: 71023
+    m_c: 100.0
+    b_c: 31622.776601683792
+    total_cost: 1.829414144886381
+    best_fixed_cost: 1.9423532018614076
+  - scenario: chirps
+    seed: 71024
+    m_c: 100.0
+    b_c: 56234.13251903491
+    total_cost: 0.720549868638545
+    best_fixed_cost: 0.7237195809637677
+  - scenario: chirps
+    seed: 71025
+    m_c: 3.1622776601683795
+    b_c: 31622.776601683792
+    total_cost: 3.4728829634357967
+    best_fixed_cost: 3.6824597769669385
+  - scenario: chirps
+    seed: 71026
+    m_c: 100.0
+    b_c: 10000.0
+    total_cost: 5.692678496972524
+    best_fixed_cost: 15.71748841870933
+  - scenario: chirps
+    seed: 71027
+    m_c: 100.0
+    b_c: 17782.794100389227
+    total_cost: 4.759268001344832
+    best_fixed_cost: 5.9157855348546935
+  - scenario: chirps
+    seed: 71028
+    m_c: 316.22776601683796
+    b_c: 1000000.0
+    total_cost: 0.04549744062069819
+    best_fixed_cost: 0.33301611167831496
+  - scenario: chirps
+    seed: 71029
+    m_c: 3162.2776601683795
+    b_c: 1000.0
+    total_cost: 1.3249017583308262
+    best_fixed_cost: 1.7719983142512412
+  - scenario: chirps
+    seed: 71030
+    m_c: 31.622776601683793
+    b_c: 316227.7660168379
+    total_cost: 38.58419201945755
+    best_fixed_cost: 43.26245275125358
+  - scenario: chirps
+    seed: 71031
+    m_c: 10.0
+    b_c: 316227.7660168379
+    total_cost: 30.49823583938577
+    best_fixed_cost: 33.57917078371145
+  - scenario: step_sequences
+    seed: 71000
+    m_c: 1.0
+    b_c: 56234.13251903491
+    total_cost: 18.2078960580363
+    best_fixed_cost: 19.188665151602365
+  - scenario: step_sequences
+    seed: 71001
+    m_c: 31.622776601683793
+    b_c: 562341.3251903491
+    total_cost: 25.142305276727996
+    best_fixed_cost: 35.90710390730876
+  - scenario: step_sequences
+    seed: 71002
+    m_c: 316.22776601683796
+    b_c: 3162277.6601683795
+    total_cost: 37.12173682257203
+    best_fixed_cost: 100.25724044557283
+  - scenario: step_sequences
+    seed: 71003
+    m_c: 100.0
+    b_c: 1000000.0
+    total_cost: 71.63515854191633
+    best_fixed_cost: 130.6115923624085
+  - scenario: step_sequences
+    seed: 71004
+    m_c: 100.0
+    b_c: 31622.776601683792
+    total_cost: 4.873291982287942
+    best_fixed_cost: 5.322793298880978
+  - scenario: step_sequences
+    seed: 71005
+    m_c: 100.0
+    b_c: 100000.0
+    total_cost: 7.9099943054443
+    best_fixed_cost: 7.91145921972374
+  - scenario: step_sequences
+    seed: 71006
+    m_c: 100.0
+    b_c: 31622.776601683792
+    total_cost: 3.7538089209022854
+    best_fixed_cost: 4.3394196062084305
+  - scenario: step_sequences
+    seed: 71007
+    m_c: 31.622776601683793
+    b_c: 17782.794100389227
+    total_cost: 2.439990835097598
+    best_fixed_cost: 4.399613635464726
+  - scenario: step_sequences
+    seed: 71008
+    m_c: 100.0
+    b_c: 56234.13251903491
+    total_cost: 8.417057589875087
+    best_fixed_cost: 8.905986922793204
+  - scenario: step_sequences
+    seed: 71009
+    m_c: 31.622776601683793
+    b_c: 56234.13251903491
+    total_cost: 9.336307059470547
+    best_fixed_cost: 9.486361673795866
+  - scenario: step_sequences
+    seed: 71010
+    m_c: 100.0
+    b_c: 56234.13251903491
+    total_cost: 5.388409610976443
+    best_fixed_cost: 5.4540876689108035
+  - scenario: step_sequences
+    seed: 71011
+    m_c: 100.0
+    b_c: 17782.794100389227
+    total_cost: 9.554460954142595
+    best_fixed_cost: 12.031298430794294
+  - scenario: step_sequences
+    seed: 71012
+    m_c: 31.622776601683793
+    b_c: 316227.7660168379
+    total_cost: 28.70719253667866
+    best_fixed_cost: 34.00337109872382
+  - scenario: step_sequences
+    seed: 71013
+    m_c: 100.0
+    b_c: 10000.0
+    total_cost: 3.5515368659739197
+    best_fixed_cost: 4.898765722728646
+  - scenario: step_sequences
+    seed: 71014
+    m_c: 3.1622776601683795
+    b_c: 31622.776601683792
+    total_cost: 7.135665574152167
+    best_fixed_cost: 8.944696293142208
+  - scenario: step_sequences
+    seed: 71015
+    m_c: 1.0
+    b_c: 56234.13251903491
+    total_cost: 2.8316123984444244
+    best_fixed_cost: 3.1295629666958393
+  - scenario: step_sequences
+    seed: 71016
+    m_c: 100.0
+    b_c: 10000.0
+    total_cost: 3.121688021850926
+    best_fixed_cost: 4.034648382239396
+  - scenario: step_sequences
+    seed: 71017
+    m_c: 100.0
+    b_c: 177827.94100389228
+    total_cost: 4.948697344302745
+    best_fixed_cost: 5.075543123561179
+  - scenario: step_sequences
+    seed: 71018
+    m_c: 1.0
+    b_c: 31622.776601683792
+    total_cost: 6.297464046962854
+    best_fixed_cost: 7.712888228387358
+  - scenario: step_sequences
+    seed: 71019
+    m_c: 100.0
+    b_c: 17782.794100389227
+    total_cost: 1.9705164633980565
+    best_fixed_cost: 2.691758841176895
+  - scenario: step_sequences
+    seed: 71020
+    m_c: 100.0
+    b_c: 31622.776601683792
+    total_cost: 4.7288931073494975
+    best_fixed_cost: 4.931923828766067
+  - scenario: step_sequences
+    seed: 71021
+    m_c: 100.0
+    b_c: 100000.0
+    total_cost: 1.6677113038120996
+    best_fixed_cost: 1.668754462005487
+  - scenario: step_sequences
+    seed: 71022
+    m_c: 31.622776601683793
+    b_c: 10000.0
+    total_cost: 2.047679126638631
+    best_fixed_cost: 4.405258492156781
+  - scenario: step_sequences
+    seed: 71023
+    m_c: 31.622776601683793
+    b_c: 17782.794100389227
+    total_cost: 3.451376857832586
+    best_fixed_cost: 4.832161183336435
+  - scenario: step_sequences
+    seed: 71024
+    m_c: 1.0
+    b_c: 316227.7660168379
+    total_cost: 23.560115755544828
+    best_fixed_cost: 29.888429251454678
+  - scenario: step_sequences
+    seed: 71025
+    m_c: 10.0
+    b_c: 56234.13251903491
+    total_cost: 1.9501586092947647
+    best_fixed_cost: 2.1354345399239367
+  - scenario: step_sequences
+    seed: 71026
+    m_c: 1.0
+    b_c: 56234.13251903491
+    total_cost: 9.556134125025947
+    best_fixed_cost: 9.685715516050005
+  - scenario: step_sequences
+    seed: 71027
+    m_c: 100.0
+    b_c: 17782.794100389227
+    total_cost: 1.335633293614753
+    best_fixed_cost: 2.1913044573364773
+  - scenario: step_sequences
+    seed: 71028
+    m_c: 100.0
+    b_c: 10000.0
+    total_cost: 2.2124898086131246
+    best_fixed_cost: 4.674597459073631
+  - scenario: step_sequences
+    seed: 71029
+    m_c: 3162.2776601683795
+    b_c: 10000000.0
+    total_cost: 109.64179117321078
+    best_fixed_cost: 783.4706417128621
+  - scenario: step_sequences
+    seed: 71030
+    m_c: 1.0
+    b_c: 3162277.6601683795
+    total_cost: 78.06169378273144
+    best_fixed_cost: 170.25142123455734
+  - scenario: step_sequences
+    seed: 71031
+    m_c: 31.622776601683793
+    b_c: 17782.794100389227
+    total_cost: 2.5458109377033846
+    best_fixed_cost: 3.7653577180586044
+  - scenario: velocity_shapes
+    seed: 71000
+    m_c: 31.622776601683793
+    b_c: 31622.776601683792
+    total_cost: 1.4622450546418466
+    best_fixed_cost: 2.207026879405364
+  - scenario: velocity_shapes
+    seed: 71001
+    m_c: 31.622776601683793
+    b_c: 31622.776601683792
+    total_cost: 9.19087628030057
+    best_fixed_cost: 12.816887974746596
+  - scenario: velocity_shapes
+    seed: 71002
+    m_c: 31622.776601683792
+    b_c: 5623413.251903491
+    total_cost: 0.0047819692775282925
+    best_fixed_cost: 0.008920923677765591
+  - scenario: velocity_shapes
+    seed: 71003
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 14.644815848498972
+    best_fixed_cost: 15.359893877625177
+  - scenario: velocity_shapes
+    seed: 71004
+    m_c: 316.22776601683796
+    b_c: 316227.7660168379
+    total_cost: 1.6766820451985183
+    best_fixed_cost: 2.4303453577986796
+  - scenario: velocity_shapes
+    seed: 71005
+    m_c: 316.22776601683796
+    b_c: 316227.7660168379
+    total_cost: 1.7612434060830007
+    best_fixed_cost: 2.052065177112995
+  - scenario: velocity_shapes
+    seed: 71006
+    m_c: 100.0
+    b_c: 56234.13251903491
+    total_cost: 0.41018255367775713
+    best_fixed_cost: 0.4438224752555382
+  - scenario: velocity_shapes
+    seed: 71007
+    m_c: 100.0
+    b_c: 562341.3251903491
+    total_cost: 54.364912420619206
+    best_fixed_cost: 68.36798368092134
+  - scenario: velocity_shapes
+    seed: 71008
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.005106344231570092
+    best_fixed_cost: 0.005106344231570092
+  - scenario: velocity_shapes
+    seed: 71009
+    m_c: 100000.0
     b_c: 17782794.100389227
-    total_cost: 0.013244859899916424
-    best_fixed_cost: 1.4575216053536981
+    total_cost: 0.013712687171392145
+    best_fixed_cost: 0.5032878212453589
   - scenario: velocity_shapes
     seed: 71010
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 1.3840837565497135
-    best_fixed_cost: 1.4712389341814354
+    m_c: 316.22776601683796
+    b_c: 100000.0
+    total_cost: 2.265765544613847
+    best_fixed_cost: 2.2718766572713807
   - scenario: velocity_shapes
     seed: 71011
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 0.9196331701694797
-    best_fixed_cost: 0.9593604869649943
+    m_c: 100.0
+    b_c: 17782.794100389227
+    total_cost: 2.4207789542816003
+    best_fixed_cost: 3.698025706155371
   - scenario: velocity_shapes
     seed: 71012
-    m_c: 10.0
-    b_c: 3162.2776601683795
-    total_cost: 3.099342962647878
-    best_fixed_cost: 3.559017089714147
+    m_c: 100.0
+    b_c: 56234.13251903491
+    total_cost: 24.1420113971425
+    best_fixed_cost: 24.16412671890243
   - scenario: velocity_shapes
     seed: 71013
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 3.353080790472324
-    best_fixed_cost: 3.5547709095058404
+    m_c: 31.622776601683793
+    b_c: 177827.94100389228
+    total_cost: 34.582785989958985
+    best_fixed_cost: 37.07491624814405
   - scenario: velocity_shapes
     seed: 71014
     m_c: 31622.776601683792
     b_c: 17782794.100389227
-    total_cost: 0.03415396139551229
-    best_fixed_cost: 1.5510899584721385
+    total_cost: 0.04412457413258616
+    best_fixed_cost: 0.7582552262429294
   - scenario: velocity_shapes
     seed: 71015
-    m_c: 3.1622776601683795
-    b_c: 10000.0
-    total_cost: 0.9386884286257302
-    best_fixed_cost: 0.9432387715524596
+    m_c: 31.622776601683793
+    b_c: 17782.794100389227
+    total_cost: 1.3742904829623002
+    best_fixed_cost: 2.489913485094875
   - scenario: velocity_shapes
     seed: 71016
     m_c: 100.0
-    b_c: 10000.0
-    total_cost: 0.29269059769869876
-    best_fixed_cost: 0.3134876646452617
+    b_c: 17782.794100389227
+    total_cost: 0.3133401256978412
+    best_fixed_cost: 0.5172150209197888
   - scenario: velocity_shapes
     seed: 71017
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.003551606993578319
-    best_fixed_cost: 0.003553831067628993
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.003579539952874839
+    best_fixed_cost: 0.003579539952874839
   - scenario: velocity_shapes
     seed: 71018
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 1.1016945255400348
-    best_fixed_cost: 1.226702690598651
+    m_c: 100.0
+    b_c: 31622.776601683792
+    total_cost: 2.1028086480704724
+    best_fixed_cost: 2.4496330991347395
   - scenario: velocity_shapes
     seed: 71019
-    m_c: 316.2277660168379
-    b_c: 3162277.660168379
-    total_cost: 0.0029796948592750064
-    best_fixed_cost: 0.003146030966326919
+    m_c: 10000.0
+    b_c: 3162277.6601683795
+    total_cost: 0.0029827700180085925
+    best_fixed_cost: 0.0030153136255695575
   - scenario: velocity_shapes
     seed: 71020
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 2.416202723955427
-    best_fixed_cost: 2.4758001095114697
-  - scenario: velocity_shapes
-    seed: 71021
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 1.1500354563060913
-    best_fixed_cost: 1.1841926238528369
-  - scenario: velocity_shapes
-    seed: 71022
     m_c: 31.622776601683793
     b_c: 177827.94100389228
-    total_cost: 0.18383854671987584
-    best_fixed_cost: 0.21906532633721604
+    total_cost: 22.420265595283286
+    best_fixed_cost: 22.943151710218697
+  - scenario: velocity_shapes
+    seed: 71021
+    m_c: 1.0
+    b_c: 100000.0
+    total_cost: 4.888040111670172
+    best_fixed_cost: 4.888040111670172
+  - scenario: velocity_shapes
+    seed: 71022
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 0.21786177462441703
+    best_fixed_cost: 0.22407149316903838
   - scenario: velocity_shapes
     seed: 71023
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.003963626303240182
-    best_fixed_cost: 0.003965850377290856
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.003980351493516954
+    best_fixed_cost: 0.003980351493516954
   - scenario: velocity_shapes
     seed: 71024
-    m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 1.1356766268771432
-    best_fixed_cost: 1.1356766268771432
+    m_c: 100.0
+    b_c: 17782.794100389227
+    total_cost: 1.7587508742194047
+    best_fixed_cost: 3.3725180503522876
   - scenario: velocity_shapes
     seed: 71025
-    m_c: 31.622776601683793
-    b_c: 3162.2776601683795
-    total_cost: 0.8575592232217218
-    best_fixed_cost: 0.9661523290779074
+    m_c: 100.0
+    b_c: 10000.0
+    total_cost: 1.3089675888428318
+    best_fixed_cost: 3.153094713499992
   - scenario: velocity_shapes
     seed: 71026
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 1.4930049853319054
-    best_fixed_cost: 1.6072901891652156
+    m_c: 31.622776601683793
+    b_c: 31622.776601683792
+    total_cost: 4.825446142907042
+    best_fixed_cost: 9.43403956480291
   - scenario: velocity_shapes
     seed: 71027
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 2.8863898379976343
-    best_fixed_cost: 3.10649064927364
+    m_c: 3.1622776601683795
+    b_c: 100000.0
+    total_cost: 17.355015186231313
+    best_fixed_cost: 17.355015186231316
   - scenario: velocity_shapes
     seed: 71028
-    m_c: 316.2277660168379
+    m_c: 10000.0
     b_c: 100000000.0
-    total_cost: 0.014264716909770424
-    best_fixed_cost: 0.7513736222128006
+    total_cost: 0.014466699574711665
+    best_fixed_cost: 0.18827878838787243
   - scenario: velocity_shapes
     seed: 71029
-    m_c: 316.2277660168379
-    b_c: 562341.3251903491
-    total_cost: 0.11551459913782763
-    best_fixed_cost: 1.3301593567836023
+    m_c: 31.622776601683793
+    b_c: 1000000.0
+    total_cost: 0.11729917896290087
+    best_fixed_cost: 0.6302360140904928
   - scenario: velocity_shapes
     seed: 71030
-    m_c: 1000.0
+    m_c: 3162.2776601683795
     b_c: 1000000.0
-    total_cost: 0.1495237117677877
-    best_fixed_cost: 0.5705385534651448
+    total_cost: 0.15474428410897867
+    best_fixed_cost: 0.27179370344886145
   - scenario: velocity_shapes
     seed: 71031
-    m_c: 10.0
-    b_c: 31622.776601683792
-    total_cost: 0.07332880409009519
-    best_fixed_cost: 0.0829415792408973
+    m_c: 31.622776601683793
+    b_c: 56234.13251903491
+    total_cost: 0.08563942002178514
+    best_fixed_cost: 0.09118605678957216
   - scenario: fast
     seed: 71000
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 1.3792274100915143
-    best_fixed_cost: 1.6568605097076445
+    m_c: 1.0
+    b_c: 56234.13251903491
+    total_cost: 4.632318859071993
+    best_fixed_cost: 4.656299977469327
   - scenario: fast
     seed: 71001
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 2.5593366526138457
-    best_fixed_cost: 2.639787772713032
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 20.51390222502618
+    best_fixed_cost: 21.056017647569163
   - scenario: fast
     seed: 71002
-    m_c: 31.622776601683793
-    b_c: 10000.0
-    total_cost: 0.6463995901126312
-    best_fixed_cost: 0.6785215185293725
+    m_c: 100.0
+    b_c: 17782.794100389227
+    total_cost: 0.8586722296570937
+    best_fixed_cost: 2.355084068969762
   - scenario: fast
     seed: 71003
     m_c: 100.0
     b_c: 10000.0
-    total_cost: 0.23177256942324168
-    best_fixed_cost: 0.26591923613801494
+    total_cost: 0.2622227052730529
+    best_fixed_cost: 0.5977752953334939
   - scenario: fast
     seed: 71004
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 1.1271293204548571
-    best_fixed_cost: 1.7767174039278277
+    m_c: 100.0
+    b_c: 5623.413251903491
+    total_cost: 2.348143069783897
+    best_fixed_cost: 11.194054396159466
   - scenario: fast
     seed: 71005
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 0.6094056275420195
-    best_fixed_cost: 0.7070892746381829
+    m_c: 100.0
+    b_c: 10000.0
+    total_cost: 1.297195769825551
+    best_fixed_cost: 4.839810534920951
   - scenario: fast
     seed: 71006
-    m_c: 100.0
+    m_c: 31.622776601683793
     b_c: 177827.94100389228
-    total_cost: 0.00237153319295869
-    best_fixed_cost: 0.0030759660275307193
+    total_cost: 0.002382229815901689
+    best_fixed_cost: 0.0024889105617044065
   - scenario: fast
     seed: 71007
     m_c: 100.0
     b_c: 10000.0
-    total_cost: 0.03288908419330939
-    best_fixed_cost: 0.0396018418293786
+    total_cost: 0.03326766300466807
+    best_fixed_cost: 0.04473322561511195
   - scenario: fast
     seed: 71008
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.0010646950251606809
-    best_fixed_cost: 0.0010688651640056942
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.0010675652633176664
+    best_fixed_cost: 0.0010675652633176664
   - scenario: fast
     seed: 71009
-    m_c: 316.2277660168379
-    b_c: 5623413.251903491
-    total_cost: 0.0015521333653100151
-    best_fixed_cost: 0.0052192500063094616
+    m_c: 100000.0
+    b_c: 10000000.0
+    total_cost: 0.0015544692105874806
+    best_fixed_cost: 0.0023263809369580162
   - scenario: fast
     seed: 71010
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 1.0432811113377283
-    best_fixed_cost: 1.1652400456980465
+    m_c: 100.0
+    b_c: 5623.413251903491
+    total_cost: 1.9296428571440334
+    best_fixed_cost: 8.210431974770628
   - scenario: fast
     seed: 71011
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 0.8443991751522911
-    best_fixed_cost: 1.0981892728329978
+    m_c: 100.0
+    b_c: 10000.0
+    total_cost: 1.7710830730304437
+    best_fixed_cost: 3.5948645328101176
   - scenario: fast
     seed: 71012
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 1.91045975765821
-    best_fixed_cost: 2.1691090505269175
+    m_c: 1.0
+    b_c: 56234.13251903491
+    total_cost: 5.768522956007079
+    best_fixed_cost: 6.026757289756555
   - scenario: fast
     seed: 71013
     m_c: 100.0
     b_c: 5623.413251903491
-    total_cost: 0.24570134206837457
-    best_fixed_cost: 0.2701993899209137
+    total_cost: 0.2612572053670878
+    best_fixed_cost: 0.6090390468214956
   - scenario: fast
     seed: 71014
     m_c: 100.0
     b_c: 3162.2776601683795
-    total_cost: 0.10980269560089073
-    best_fixed_cost: 0.15279114693984075
+    total_cost: 0.11829388578627202
+    best_fixed_cost: 0.22195906650028896
   - scenario: fast
     seed: 71015
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 1.3765612084346435
-    best_fixed_cost: 1.5803116031003033
+    m_c: 100.0
+    b_c: 10000.0
+    total_cost: 3.356621377734833
+    best_fixed_cost: 11.845836134097516
   - scenario: fast
     seed: 71016
-    m_c: 31.622776601683793
-    b_c: 1778.2794100389228
-    total_cost: 0.14619489665058147
-    best_fixed_cost: 0.1664380168172917
+    m_c: 100.0
+    b_c: 5623.413251903491
+    total_cost: 0.16112116516481612
+    best_fixed_cost: 0.35830818751109395
   - scenario: fast
     seed: 71017
     m_c: 100.0
-    b_c: 10000.0
-    total_cost: 0.3221691063000207
-    best_fixed_cost: 0.3555238596774829
+    b_c: 17782.794100389227
+    total_cost: 0.35089436434734517
+    best_fixed_cost: 0.4237873973782792
   - scenario: fast
     seed: 71018
     m_c: 31.622776601683793
     b_c: 17782.794100389227
-    total_cost: 0.0030216171507938226
-    best_fixed_cost: 0.003352909085382097
+    total_cost: 0.0030441559354401153
+    best_fixed_cost: 0.005153500191893775
   - scenario: fast
     seed: 71019
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.0009585914639551946
-    best_fixed_cost: 0.0009627616028002079
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.0009591258146070866
+    best_fixed_cost: 0.0009591258146070866
   - scenario: fast
     seed: 71020
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.004574823696174057
-    best_fixed_cost: 0.00457899383501907
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.00464868498686724
+    best_fixed_cost: 0.00464868498686724
   - scenario: fast
     seed: 71021
-    m_c: 31.622776601683793
+    m_c: 3.1622776601683795
     b_c: 17782.794100389227
-    total_cost: 0.0027021739666029084
-    best_fixed_cost: 0.003404088633176488
+    total_cost: 0.002720830307574147
+    best_fixed_cost: 0.0029214260696048197
   - scenario: fast
     seed: 71022
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 0.26710025404647453
-    best_fixed_cost: 0.3012768839090493
+    m_c: 3.1622776601683795
+    b_c: 100000.0
+    total_cost: 0.35502678397164555
+    best_fixed_cost: 0.355026783971646
   - scenario: fast
     seed: 71023
     m_c: 10.0
-    b_c: 1000.0
-    total_cost: 1.221971240565066
-    best_fixed_cost: 1.3997184945516898
+    b_c: 100000.0
+    total_cost: 2.7880145275817974
+    best_fixed_cost: 2.7880149439647197
   - scenario: fast
     seed: 71024
     m_c: 100.0
     b_c: 56234.13251903491
-    total_cost: 0.27421594232660473
-    best_fixed_cost: 0.34635311688780424
+    total_cost: 0.30874574573383984
+    best_fixed_cost: 0.32124083664550085
   - scenario: fast
     seed: 71025
     m_c: 10.0
-    b_c: 1000.0
-    total_cost: 0.6927286979615206
-    best_fixed_cost: 0.753967029106841
+    b_c: 56234.13251903491
+    total_cost: 1.2399575304808803
+    best_fixed_cost: 1.2609946683889501
   - scenario: fast
     seed: 71026
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 1.042376220702843
-    best_fixed_cost: 1.2843476242430276
+    m_c: 1.0
+    b_c: 31622.776601683792
+    total_cost: 2.510837217407641
+    best_fixed_cost: 2.7602739952583413
   - scenario: fast
     seed: 71027
     m_c: 100.0
     b_c: 31622.776601683792
-    total_cost: 0.5521099953216607
-    best_fixed_cost: 0.6062237849414506
+    total_cost: 0.8155799587028872
+    best_fixed_cost: 1.3365191212782903
   - scenario: fast
     seed: 71028
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.0014099137021556934
-    best_fixed_cost: 0.0014140838410007068
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.0014111659890692237
+    best_fixed_cost: 0.0014111659890692237
   - scenario: fast
     seed: 71029
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.001992753921849044
-    best_fixed_cost: 0.001996924060694057
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.002013140257110053
+    best_fixed_cost: 0.002013140257110053
   - scenario: fast
     seed: 71030
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 0.748720230155698
-    best_fixed_cost: 0.7941655626532004
+    m_c: 3.1622776601683795
+    b_c: 31622.776601683792
+    total_cost: 1.2452998037231182
+    best_fixed_cost: 1.5975056943476567
   - scenario: fast
     seed: 71031
     m_c: 100.0
     b_c: 5623.413251903491
-    total_cost: 0.11791135141327175
-    best_fixed_cost: 0.13521955654862583
+    total_cost: 0.1269771841962505
+    best_fixed_cost: 0.3196116754643323
   - scenario: slow_heavy
     seed: 71000
     m_c: 31622.776601683792
     b_c: 17782.794100389227
-    total_cost: 0.2411243314262442
-    best_fixed_cost: 0.2833925229460603
+    total_cost: 0.28472010955162513
+    best_fixed_cost: 0.33818162379005234
   - scenario: slow_heavy
     seed: 71001
-    m_c: 3.1622776601683795
-    b_c: 562.341325190349
-    total_cost: 0.563132797351251
-    best_fixed_cost: 0.7033465127623802
-  - scenario: slow_heavy
-    seed: 71002
     m_c: 100.0
     b_c: 316227.7660168379
-    total_cost: 0.18792049587029167
-    best_fixed_cost: 0.23822217277818603
+    total_cost: 0.7608741963620991
+    best_fixed_cost: 0.8334063346989943
+  - scenario: slow_heavy
+    seed: 71002
+    m_c: 31.622776601683793
+    b_c: 316227.7660168379
+    total_cost: 0.21089071822287983
+    best_fixed_cost: 0.2711591197783114
   - scenario: slow_heavy
     seed: 71003
-    m_c: 3.1622776601683795
-    b_c: 316.2277660168379
-    total_cost: 0.1544448275397081
-    best_fixed_cost: 0.1693819737264325
+    m_c: 1.0
+    b_c: 1000000.0
+    total_cost: 0.466017351171074
+    best_fixed_cost: 1.3178845203235412
   - scenario: slow_heavy
     seed: 71004
     m_c: 3.1622776601683795
-    b_c: 562.341325190349
-    total_cost: 0.4526443735961831
-    best_fixed_cost: 0.5951189942541864
+    b_c: 31622.776601683792
+    total_cost: 1.271546676104354
+    best_fixed_cost: 1.304968670762665
   - scenario: slow_heavy
     seed: 71005
-    m_c: 3.1622776601683795
-    b_c: 562.341325190349
-    total_cost: 0.22859580817137942
-    best_fixed_cost: 0.2578867661310953
+    m_c: 31.622776601683793
+    b_c: 100000.0
+    total_cost: 0.3859257818418609
+    best_fixed_cost: 0.38608572186550383
   - scenario: slow_heavy
     seed: 71006
-    m_c: 10.0
-    b_c: 3162.2776601683795
-    total_cost: 0.16926671962506487
-    best_fixed_cost: 0.1971451761438592
+    m_c: 31.622776601683793
+    b_c: 316227.7660168379
+    total_cost: 1.6946669527121672
+    best_fixed_cost: 2.1592875788617754
   - scenario: slow_heavy
     seed: 71007
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.02441485657364595
-    best_fixed_cost: 0.024418192684721958
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.02475401972073178
+    best_fixed_cost: 0.02475401972073178
   - scenario: slow_heavy
     seed: 71008
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.029887892198043012
-    best_fixed_cost: 0.02989122830911902
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.0320468150905492
+    best_fixed_cost: 0.0320468150905492
   - scenario: slow_heavy
     seed: 71009
-    m_c: 1.0
-    b_c: 177.82794100389228
-    total_cost: 0.07017047872985475
-    best_fixed_cost: 0.09804994907156403
+    m_c: 100.0
+    b_c: 562341.3251903491
+    total_cost: 0.19037138518846186
+    best_fixed_cost: 0.2879233096724453
   - scenario: slow_heavy
     seed: 71010
-    m_c: 3.1622776601683795
-    b_c: 562.341325190349
-    total_cost: 0.38891252358691375
-    best_fixed_cost: 0.4887216893066917
+    m_c: 100.0
+    b_c: 31622.776601683792
+    total_cost: 0.5923883375047808
+    best_fixed_cost: 0.6022208211799941
   - scenario: slow_heavy
     seed: 71011
-    m_c: 1.0
-    b_c: 177.82794100389228
-    total_cost: 0.31903726628138535
-    best_fixed_cost: 0.4028466659182939
+    m_c: 31.622776601683793
+    b_c: 316227.7660168379
+    total_cost: 0.9480348781626977
+    best_fixed_cost: 0.9903189817775138
   - scenario: slow_heavy
     seed: 71012
-    m_c: 1.0
-    b_c: 177.82794100389228
-    total_cost: 0.530193723567107
-    best_fixed_cost: 0.6606262733078869
+    m_c: 10.0
+    b_c: 177827.94100389228
+    total_cost: 0.7756655950216547
+    best_fixed_cost: 0.7810492976561773
   - scenario: slow_heavy
     seed: 71013
     m_c: 100.0
     b_c: 56234.13251903491
-    total_cost: 0.04871848979260617
-    best_fixed_cost: 0.06190304296812278
+    total_cost: 0.05127931940376326
+    best_fixed_cost: 0.05222915081891234
   - scenario: slow_heavy
     seed: 71014
-    m_c: 1.0
-    b_c: 1778.2794100389228
-    total_cost: 0.24575948026551855
-    best_fixed_cost: 0.30093490885961766
+    m_c: 31.622776601683793
+    b_c: 1000000.0
+    total_cost: 2.6776747826882215
+    best_fixed_cost: 6.409809624227254
   - scenario: slow_heavy
     seed: 71015
-    m_c: 3.1622776601683795
-    b_c: 562.341325190349
-    total_cost: 0.38097325155141276
-    best_fixed_cost: 0.4293104917054227
+    m_c: 100.0
+    b_c: 56234.13251903491
+    total_cost: 0.4600719799009648
+    best_fixed_cost: 0.4702455772741185
   - scenario: slow_heavy
     seed: 71016
     m_c: 1000.0
     b_c: 1000.0
-    total_cost: 0.05625482772563917
-    best_fixed_cost: 0.07687421112557093
+    total_cost: 0.07660444673208815
+    best_fixed_cost: 0.1031938470607616
   - scenario: slow_heavy
     seed: 71017
     m_c: 31622.776601683792
     b_c: 5623.413251903491
-    total_cost: 0.0443639735252281
-    best_fixed_cost: 0.06161702085772259
+    total_cost: 0.04834188854671522
+    best_fixed_cost: 0.06345646231264422
   - scenario: slow_heavy
     seed: 71018
-    m_c: 3.1622776601683795
-    b_c: 1778.2794100389228
-    total_cost: 0.2102437518134944
-    best_fixed_cost: 0.24420364124812968
+    m_c: 31.622776601683793
+    b_c: 316227.7660168379
+    total_cost: 2.9455352808398207
+    best_fixed_cost: 3.483801270157691
   - scenario: slow_heavy
     seed: 71019
-    m_c: 1.0
-    b_c: 177.82794100389228
-    total_cost: 0.06688739520378825
-    best_fixed_cost: 0.08690845297766939
+    m_c: 1000.0
+    b_c: 1778279.410038923
+    total_cost: 0.09895925328143422
+    best_fixed_cost: 0.37027977280644025
   - scenario: slow_heavy
     seed: 71020
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.03823730594501287
-    best_fixed_cost: 0.03824064205608888
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.04397929328630739
+    best_fixed_cost: 0.04397929328630739
   - scenario: slow_heavy
     seed: 71021
-    m_c: 10.0
-    b_c: 3162.2776601683795
-    total_cost: 0.1140135993993898
-    best_fixed_cost: 0.126669725002755
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 1.4568250211620706
+    best_fixed_cost: 2.6255113810874455
   - scenario: slow_heavy
     seed: 71022
-    m_c: 3.1622776601683795
-    b_c: 562.341325190349
-    total_cost: 0.06774692890589643
-    best_fixed_cost: 0.08750671971798042
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 0.25878597621716676
+    best_fixed_cost: 0.4589842438705008
   - scenario: slow_heavy
     seed: 71023
     m_c: 1000.0
     b_c: 562341.3251903491
-    total_cost: 0.1307330268115283
-    best_fixed_cost: 0.1913741934937473
+    total_cost: 0.1395524198788623
+    best_fixed_cost: 0.1661075502229727
   - scenario: slow_heavy
     seed: 71024
     m_c: 3162.2776601683795
     b_c: 1000000.0
-    total_cost: 0.059514659758448746
-    best_fixed_cost: 0.0997314908654701
+    total_cost: 0.06143486621501894
+    best_fixed_cost: 0.07714326205235761
   - scenario: slow_heavy
     seed: 71025
-    m_c: 316.2277660168379
+    m_c: 316.22776601683796
     b_c: 316227.7660168379
-    total_cost: 0.10343036305012074
-    best_fixed_cost: 0.13980090154819624
+    total_cost: 0.10947158042123374
+    best_fixed_cost: 0.11320219913186068
   - scenario: slow_heavy
     seed: 71026
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 0.3113424181907054
-    best_fixed_cost: 0.32393294475670903
+    m_c: 31.622776601683793
+    b_c: 1000000.0
+    total_cost: 2.255387191935857
+    best_fixed_cost: 6.124457973996664
   - scenario: slow_heavy
     seed: 71027
-    m_c: 31.622776601683793
-    b_c: 31622.776601683792
-    total_cost: 0.3227601120102675
-    best_fixed_cost: 0.34377235497859426
+    m_c: 1.0
+    b_c: 316227.7660168379
+    total_cost: 1.0877717851909814
+    best_fixed_cost: 1.2856924611030613
   - scenario: slow_heavy
     seed: 71028
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.02659541130104121
-    best_fixed_cost: 0.026598747412117218
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.027004558688267614
+    best_fixed_cost: 0.027004558688267614
   - scenario: slow_heavy
     seed: 71029
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.034681437386710805
-    best_fixed_cost: 0.034684773497786814
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.0443249312824923
+    best_fixed_cost: 0.0443249312824923
   - scenario: slow_heavy
     seed: 71030
-    m_c: 3.1622776601683795
-    b_c: 562.341325190349
-    total_cost: 0.2803066517472837
-    best_fixed_cost: 0.322598802632038
+    m_c: 1.0
+    b_c: 1000000.0
+    total_cost: 0.7022133144778995
+    best_fixed_cost: 1.5902287466176046
   - scenario: slow_heavy
     seed: 71031
     m_c: 1000.0
     b_c: 1778.2794100389228
-    total_cost: 0.03743832653004751
-    best_fixed_cost: 0.04590579979576517
+    total_cost: 0.03820978803045931
+    best_fixed_cost: 0.047839691217388736
   - scenario: slow_light
     seed: 71000
     m_c: 100000.0
     b_c: 17782794.100389227
-    total_cost: 0.0711380209470184
-    best_fixed_cost: 5.521366185215224
+    total_cost: 0.10052306835401228
+    best_fixed_cost: 3.0970274773214044
   - scenario: slow_light
     seed: 71001
     m_c: 100000.0
     b_c: 56234132.51903491
-    total_cost: 0.03654519922871729
-    best_fixed_cost: 4.451427355619005
+    total_cost: 0.03700392726258348
+    best_fixed_cost: 2.419479336342973
   - scenario: slow_light
     seed: 71002
-    m_c: 316.2277660168379
-    b_c: 3162277.660168379
-    total_cost: 0.07258954585340004
-    best_fixed_cost: 3.129177489207029
+    m_c: 316.22776601683796
+    b_c: 3162277.6601683795
+    total_cost: 0.07427518290370191
+    best_fixed_cost: 0.6188952605338288
   - scenario: slow_light
     seed: 71003
     m_c: 3162.2776601683795
     b_c: 1000000.0
-    total_cost: 0.058309008127432595
-    best_fixed_cost: 0.6920057653654192
+    total_cost: 0.06399648994188596
+    best_fixed_cost: 0.10574399462652506
   - scenario: slow_light
     seed: 71004
     m_c: 31622.776601683792
     b_c: 100000000.0
-    total_cost: 0.08603900267130918
-    best_fixed_cost: 4.846198862365531
+    total_cost: 0.09692885281790006
+    best_fixed_cost: 3.3858806013396356
   - scenario: slow_light
     seed: 71005
-    m_c: 10000.0
-    b_c: 10000000.0
-    total_cost: 0.07155316676704236
-    best_fixed_cost: 1.028496774279412
+    m_c: 100000.0
+    b_c: 31622776.60168379
+    total_cost: 0.07873560834476104
+    best_fixed_cost: 0.15887274828401005
   - scenario: slow_light
     seed: 71006
-    m_c: 1000.0
-    b_c: 5623413.251903491
-    total_cost: 0.04642654917167296
-    best_fixed_cost: 3.8965849945361515
+    m_c: 100.0
+    b_c: 3162277.6601683795
+    total_cost: 0.051736900046602405
+    best_fixed_cost: 0.898366733506174
   - scenario: slow_light
     seed: 71007
-    m_c: 316.2277660168379
+    m_c: 3162.2776601683795
     b_c: 31622776.60168379
-    total_cost: 0.029909428031056014
-    best_fixed_cost: 2.58370179580406
+    total_cost: 0.03034225228431084
+    best_fixed_cost: 1.0975715505909198
   - scenario: slow_light
     seed: 71008
     m_c: 31622.776601683792
     b_c: 100000000.0
-    total_cost: 0.03468536737608436
-    best_fixed_cost: 4.850829059039433
+    total_cost: 0.037474717296721305
+    best_fixed_cost: 2.22995456544422
   - scenario: slow_light
     seed: 71009
     m_c: 31622.776601683792
     b_c: 17782794.100389227
-    total_cost: 0.0671586294115533
-    best_fixed_cost: 5.922762431038399
+    total_cost: 0.07484449547815963
+    best_fixed_cost: 7.424870524691833
   - scenario: slow_light
     seed: 71010
     m_c: 100.0
     b_c: 316227.7660168379
-    total_cost: 0.10470221537437101
-    best_fixed_cost: 0.36555426069368274
+    total_cost: 0.13128575244274862
+    best_fixed_cost: 0.13402011718235513
   - scenario: slow_light
     seed: 71011
-    m_c: 316.2277660168379
+    m_c: 10000.0
     b_c: 100000000.0
-    total_cost: 0.09205919826579655
-    best_fixed_cost: 4.901460636843732
+    total_cost: 0.19005878933761294
+    best_fixed_cost: 4.370126832650873
   - scenario: slow_light
     seed: 71012
-    m_c: 316.2277660168379
+    m_c: 10000.0
     b_c: 100000000.0
-    total_cost: 0.0337381307946367
-    best_fixed_cost: 4.367920593399745
+    total_cost: 0.0356329874035724
+    best_fixed_cost: 1.4801619771347891
   - scenario: slow_light
     seed: 71013
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 0.034744317238777946
-    best_fixed_cost: 1.5681067983977985
+    m_c: 100000.0
+    b_c: 31622776.60168379
+    total_cost: 0.0380715450890474
+    best_fixed_cost: 0.41350283744842553
   - scenario: slow_light
     seed: 71014
     m_c: 100000.0
     b_c: 56234132.51903491
-    total_cost: 0.06540143129770394
-    best_fixed_cost: 4.27813316481215
+    total_cost: 0.10342727359620872
+    best_fixed_cost: 2.810440531745739
   - scenario: slow_light
     seed: 71015
     m_c: 3162.2776601683795
     b_c: 1778279.410038923
-    total_cost: 0.0891559232141561
-    best_fixed_cost: 2.1011081549610573
+    total_cost: 0.09003113205794586
+    best_fixed_cost: 0.37475715327999054
   - scenario: slow_light
     seed: 71016
     m_c: 100000.0
-    b_c: 17782794.100389227
-    total_cost: 0.07418706721381106
-    best_fixed_cost: 5.349826030830506
+    b_c: 100000000.0
+    total_cost: 0.10691946235625299
+    best_fixed_cost: 2.6371392027997955
   - scenario: slow_light
     seed: 71017
     m_c: 100000.0
     b_c: 31622776.60168379
-    total_cost: 0.058034519577515375
-    best_fixed_cost: 4.511915914282186
+    total_cost: 0.06403013300952591
+    best_fixed_cost: 0.9911995624349668
   - scenario: slow_light
     seed: 71018
     m_c: 100000.0
     b_c: 100000000.0
-    total_cost: 0.058660246368111395
-    best_fixed_cost: 3.0783799663353615
+    total_cost: 0.06160324258161609
+    best_fixed_cost: 0.7353594770817683
   - scenario: slow_light
     seed: 71019
-    m_c: 316.2277660168379
+    m_c: 316.22776601683796
     b_c: 1778279.410038923
-    total_cost: 0.03748370116860851
-    best_fixed_cost: 1.3847070919025322
+    total_cost: 0.03811842165724656
+    best_fixed_cost: 0.17286611057640716
   - scenario: slow_light
     seed: 71020
-    m_c: 316.2277660168379
+    m_c: 10000.0
     b_c: 100000000.0
-    total_cost: 0.043380759813709806
-    best_fixed_cost: 1.2155904060482747
+    total_cost: 0.051887978167642776
+    best_fixed_cost: 0.40058321305371064
   - scenario: slow_light
     seed: 71021
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 0.04107761790812473
-    best_fixed_cost: 2.2006177857063736
+    m_c: 1000.0
+    b_c: 5623413.251903491
+    total_cost: 0.043252078709160424
+    best_fixed_cost: 0.6823290435643392
   - scenario: slow_light
     seed: 71022
     m_c: 10000.0
     b_c: 31622776.60168379
-    total_cost: 0.03981484089583419
-    best_fixed_cost: 3.4355402658045286
+    total_cost: 0.040412119734348176
+    best_fixed_cost: 1.6504360338129127
   - scenario: slow_light
     seed: 71023
     m_c: 31622.776601683792
     b_c: 100000000.0
-    total_cost: 0.04833710851234101
-    best_fixed_cost: 4.456619445967454
+    total_cost: 0.05051378337680176
+    best_fixed_cost: 2.859143642016254
   - scenario: slow_light
     seed: 71024
     m_c: 3162.2776601683795
     b_c: 17782794.100389227
-    total_cost: 0.034511885264945495
-    best_fixed_cost: 5.7575097538330935
+    total_cost: 0.03491916255866677
+    best_fixed_cost: 5.564910910080911
   - scenario: slow_light
     seed: 71025
     m_c: 100.0
     b_c: 177827.94100389228
-    total_cost: 0.03801671332735926
-    best_fixed_cost: 0.12823618715664473
+    total_cost: 0.03872814470652588
+    best_fixed_cost: 0.039441846904421624
   - scenario: slow_light
     seed: 71026
     m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 0.05238150861657633
-    best_fixed_cost: 5.476115116968334
+    b_c: 31622776.60168379
+    total_cost: 0.07553841074554185
+    best_fixed_cost: 3.305888327154135
   - scenario: slow_light
     seed: 71027
     m_c: 31622.776601683792
     b_c: 17782794.100389227
-    total_cost: 0.07400921375469291
-    best_fixed_cost: 5.850644468509964
+    total_cost: 0.0766768842621644
+    best_fixed_cost: 6.419004710065729
   - scenario: slow_light
     seed: 71028
     m_c: 31622.776601683792
     b_c: 17782794.100389227
-    total_cost: 0.049947968544505686
-    best_fixed_cost: 5.751542047746979
+    total_cost: 0.050447173817710425
+    best_fixed_cost: 5.603355300137091
   - scenario: slow_light
     seed: 71029
-    m_c: 31622.776601683792
+    m_c: 10000.0
     b_c: 100000000.0
-    total_cost: 0.06193887506734937
-    best_fixed_cost: 4.465751160228949
+    total_cost: 0.07598514572802512
+    best_fixed_cost: 2.5832556316469524
   - scenario: slow_light
     seed: 71030
-    m_c: 10000.0
-    b_c: 31622776.60168379
-    total_cost: 0.08009385279010839
-    best_fixed_cost: 5.759642335179749
+    m_c: 100000.0
+    b_c: 17782794.100389227
+    total_cost: 0.1590270491780326
+    best_fixed_cost: 5.764033861696013
   - scenario: slow_light
     seed: 71031
     m_c: 31622.776601683792
     b_c: 100000000.0
-    total_cost: 0.06050590316366453
-    best_fixed_cost: 3.9800168246099186
+    total_cost: 0.061415757150106984
+    best_fixed_cost: 1.610296204919996
   - scenario: plant_spread
     seed: 71000
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 2.4182224014910347
-    best_fixed_cost: 2.800525686567539
+    m_c: 1000.0
+    b_c: 316227.7660168379
+    total_cost: 36.721723635698886
+    best_fixed_cost: 42.56485311052987
   - scenario: plant_spread
     seed: 71001
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 3.277346720664381
-    best_fixed_cost: 3.586186898755307
+    m_c: 1.0
+    b_c: 1000000.0
+    total_cost: 84.80762567912801
+    best_fixed_cost: 160.33288939651584
   - scenario: plant_spread
     seed: 71002
     m_c: 3.1622776601683795
     b_c: 17782.794100389227
-    total_cost: 0.03923879041142567
-    best_fixed_cost: 0.044594809445225536
+    total_cost: 0.04553703745697181
+    best_fixed_cost: 0.106074962011683
   - scenario: plant_spread
     seed: 71003
-    m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 1.4000817168942088
-    best_fixed_cost: 1.4000817168942088
+    m_c: 1000.0
+    b_c: 316227.7660168379
+    total_cost: 12.833169114123846
+    best_fixed_cost: 15.08570145717422
   - scenario: plant_spread
     seed: 71004
-    m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 3.4707432772696385
-    best_fixed_cost: 3.4707432772696385
+    m_c: 316.22776601683796
+    b_c: 177827.94100389228
+    total_cost: 36.042423271066696
+    best_fixed_cost: 37.678918440326875
   - scenario: plant_spread
     seed: 71005
-    m_c: 316.2277660168379
+    m_c: 316.22776601683796
     b_c: 177827.94100389228
-    total_cost: 0.4020835772327754
-    best_fixed_cost: 0.8997177799293963
+    total_cost: 0.5383706503369681
+    best_fixed_cost: 0.5881404721120609
   - scenario: plant_spread
     seed: 71006
     m_c: 100.0
     b_c: 17782.794100389227
-    total_cost: 0.24821926932738328
-    best_fixed_cost: 0.2779159584093092
+    total_cost: 0.2724881571988137
+    best_fixed_cost: 0.3967125360084179
   - scenario: plant_spread
     seed: 71007
-    m_c: 3.1622776601683795
-    b_c: 177.82794100389228
-    total_cost: 0.7210831693253174
-    best_fixed_cost: 0.8115353358633329
+    m_c: 1000.0
+    b_c: 177827.94100389228
+    total_cost: 1.5381062896878768
+    best_fixed_cost: 1.7632744832865628
   - scenario: plant_spread
     seed: 71008
-    m_c: 1000.0
-    b_c: 56234.13251903491
-    total_cost: 0.18765475348038618
-    best_fixed_cost: 0.1938897686307546
+    m_c: 1.0
+    b_c: 31622.776601683792
+    total_cost: 1.601895464058465
+    best_fixed_cost: 1.6054340890858636
   - scenario: plant_spread
     seed: 71009
     m_c: 3162.2776601683795
     b_c: 100.0
-    total_cost: 0.45761840486131605
-    best_fixed_cost: 0.7353428908938897
+    total_cost: 0.46651534416174895
+    best_fixed_cost: 0.8398102299012362
   - scenario: plant_spread
     seed: 71010
-    m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 1.6852829633211333
-    best_fixed_cost: 1.6852829633211333
+    m_c: 100.0
+    b_c: 31622.776601683792
+    total_cost: 4.181485560668864
+    best_fixed_cost: 7.494339766498389
   - scenario: plant_spread
     seed: 71011
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 1.973632178349667
-    best_fixed_cost: 2.2188993913826844
+    m_c: 100.0
+    b_c: 10000.0
+    total_cost: 4.517768067455707
+    best_fixed_cost: 9.303168134960751
   - scenario: plant_spread
     seed: 71012
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 2.9033253318736296
-    best_fixed_cost: 2.9886994359009043
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 22.09254873119372
+    best_fixed_cost: 22.872175266309046
   - scenario: plant_spread
     seed: 71013
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 2.113112615829907
-    best_fixed_cost: 2.4625129068517517
+    m_c: 100.0
+    b_c: 31622.776601683792
+    total_cost: 7.0112397299276425
+    best_fixed_cost: 7.519446648047931
   - scenario: plant_spread
     seed: 71014
     m_c: 31.622776601683793
     b_c: 17782.794100389227
-    total_cost: 0.2310229555777543
-    best_fixed_cost: 0.2625317268767632
+    total_cost: 0.23406872275481153
+    best_fixed_cost: 0.3235934010199691
   - scenario: plant_spread
     seed: 71015
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 2.3921631068224816
-    best_fixed_cost: 2.86663417692361
+    m_c: 100.0
+    b_c: 5623.413251903491
+    total_cost: 7.44666728770616
+    best_fixed_cost: 13.16483783519483
   - scenario: plant_spread
     seed: 71016
     m_c: 100.0
     b_c: 56234.13251903491
-    total_cost: 0.6033714911804628
-    best_fixed_cost: 0.7343645272935658
+    total_cost: 0.7311201621426262
+    best_fixed_cost: 0.7477291034457856
   - scenario: plant_spread
     seed: 71017
-    m_c: 3.1622776601683795
-    b_c: 316.2277660168379
-    total_cost: 1.3177045022552565
-    best_fixed_cost: 1.4069660592982745
+    m_c: 100.0
+    b_c: 31622.776601683792
+    total_cost: 2.267927410744162
+    best_fixed_cost: 2.5581112325053463
   - scenario: plant_spread
     seed: 71018
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 2.699513460892925
-    best_fixed_cost: 3.134328612431824
+    m_c: 316.22776601683796
+    b_c: 562341.3251903491
+    total_cost: 23.47073005236631
+    best_fixed_cost: 30.920864019649944
   - scenario: plant_spread
     seed: 71019
     m_c: 100.0
-    b_c: 17782.794100389227
-    total_cost: 0.11905459776275631
-    best_fixed_cost: 0.13688101386005333
+    b_c: 31622.776601683792
+    total_cost: 0.13580717886324054
+    best_fixed_cost: 0.18662856620038548
   - scenario: plant_spread
     seed: 71020
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.06445839020638014
-    best_fixed_cost: 0.06446172631745616
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.1104297694116575
+    best_fixed_cost: 0.1104297694116575
   - scenario: plant_spread
     seed: 71021
-    m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 1.2237204119184903
-    best_fixed_cost: 1.2237204119184903
+    m_c: 1000.0
+    b_c: 177827.94100389228
+    total_cost: 7.7186219137023455
+    best_fixed_cost: 8.3450147685357
   - scenario: plant_spread
     seed: 71022
-    m_c: 3.1622776601683795
-    b_c: 1778.2794100389228
-    total_cost: 2.5953912686776155
-    best_fixed_cost: 2.9571609326162256
+    m_c: 1.0
+    b_c: 100000.0
+    total_cost: 18.221910577465003
+    best_fixed_cost: 18.221910577465003
   - scenario: plant_spread
     seed: 71023
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 2.889786404121896
-    best_fixed_cost: 3.3311179960172597
+    m_c: 1000.0
+    b_c: 316227.7660168379
+    total_cost: 32.76729855785111
+    best_fixed_cost: 35.01061501689341
   - scenario: plant_spread
     seed: 71024
-    m_c: 31.622776601683793
-    b_c: 3162.2776601683795
-    total_cost: 1.9778075333000844
-    best_fixed_cost: 2.168223448538991
+    m_c: 1.0
+    b_c: 100000.0
+    total_cost: 8.858835904930617
+    best_fixed_cost: 8.858835904930617
   - scenario: plant_spread
     seed: 71025
-    m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 1.7831726282418079
-    best_fixed_cost: 1.7831726282418079
+    m_c: 316.22776601683796
+    b_c: 177827.94100389228
+    total_cost: 12.368191733833708
+    best_fixed_cost: 13.62029993610748
   - scenario: plant_spread
     seed: 71026
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 1.4976968539499815
-    best_fixed_cost: 1.80128833135071
+    m_c: 31.622776601683793
+    b_c: 10000.0
+    total_cost: 4.4568748928361455
+    best_fixed_cost: 16.567904648279693
   - scenario: plant_spread
     seed: 71027
-    m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 2.5385270387648533
-    best_fixed_cost: 2.5385270387648533
+    m_c: 1000.0
+    b_c: 177827.94100389228
+    total_cost: 13.007577004896808
+    best_fixed_cost: 13.676704558560761
   - scenario: plant_spread
     seed: 71028
-    m_c: 100.0
-    b_c: 5623.413251903491
-    total_cost: 0.5507596516637008
-    best_fixed_cost: 0.5511404492610416
+    m_c: 1.0
+    b_c: 10000.0
+    total_cost: 0.6692283748553616
+    best_fixed_cost: 2.355049878668131
   - scenario: plant_spread
     seed: 71029
-    m_c: 31.622776601683793
-    b_c: 3162.2776601683795
-    total_cost: 0.9688633712319272
-    best_fixed_cost: 0.9691021003038702
+    m_c: 100.0
+    b_c: 17782.794100389227
+    total_cost: 1.2423014673550878
+    best_fixed_cost: 1.6411260585442653
   - scenario: plant_spread
     seed: 71030
     m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 0.314877409864344
-    best_fixed_cost: 0.314877409864344
+    b_c: 17782.794100389227
+    total_cost: 0.6148682585948538
+    best_fixed_cost: 1.959279354478405
   - scenario: plant_spread
     seed: 71031
-    m_c: 31.622776601683793
-    b_c: 3162.2776601683795
-    total_cost: 1.3252330545037057
-    best_fixed_cost: 1.3597805260210734
+    m_c: 100.0
+    b_c: 10000.0
+    total_cost: 1.8157887541094486
+    best_fixed_cost: 2.4033073395869935
   - scenario: noise_x2
     seed: 71000
-    m_c: 1.0
-    b_c: 562.341325190349
-    total_cost: 2.230166708376621
-    best_fixed_cost: 2.8216028229120274
+    m_c: 31.622776601683793
+    b_c: 177827.94100389228
+    total_cost: 28.613975362874775
+    best_fixed_cost: 29.761988695673406
   - scenario: noise_x2
     seed: 71001
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 3.314639445974906
-    best_fixed_cost: 3.5210521824981864
+    m_c: 316.22776601683796
+    b_c: 1778279.410038923
+    total_cost: 85.51392603231832
+    best_fixed_cost: 179.39550997669917
   - scenario: noise_x2
     seed: 71002
-    m_c: 316.2277660168379
+    m_c: 316.22776601683796
     b_c: 100000.0
-    total_cost: 0.012708406254715754
-    best_fixed_cost: 0.013209591946430644
+    total_cost: 0.012801355619783406
+    best_fixed_cost: 0.01281234843415116
   - scenario: noise_x2
     seed: 71003
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 1.3616722945091615
-    best_fixed_cost: 1.4197423374351523
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 18.94632998469634
+    best_fixed_cost: 23.33429832957718
   - scenario: noise_x2
     seed: 71004
-    m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 3.501213627772158
-    best_fixed_cost: 3.501213627772158
+    m_c: 10.0
+    b_c: 316227.7660168379
+    total_cost: 47.275906072338046
+    best_fixed_cost: 52.0403101583689
   - scenario: noise_x2
     seed: 71005
     m_c: 1000.0
     b_c: 562341.3251903491
-    total_cost: 0.168231473172687
-    best_fixed_cost: 0.6987032230012847
+    total_cost: 0.18259867397557628
+    best_fixed_cost: 0.28600669474378587
   - scenario: noise_x2
     seed: 71006
     m_c: 100.0
-    b_c: 10000.0
-    total_cost: 0.4152238876396159
-    best_fixed_cost: 0.43243614681171694
+    b_c: 17782.794100389227
+    total_cost: 0.5196841622723932
+    best_fixed_cost: 0.7086333151248592
   - scenario: noise_x2
     seed: 71007
     m_c: 100.0
     b_c: 100000.0
-    total_cost: 0.21534775823318997
-    best_fixed_cost: 0.25244603807491045
+    total_cost: 0.2430270708089445
+    best_fixed_cost: 0.24308239625341013
   - scenario: noise_x2
     seed: 71008
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.012814218212456856
-    best_fixed_cost: 0.012817554323532867
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.012929405898500862
+    best_fixed_cost: 0.012929405898500862
   - scenario: noise_x2
     seed: 71009
-    m_c: 316.2277660168379
-    b_c: 10000000.0
-    total_cost: 0.033543192959703094
-    best_fixed_cost: 0.8277564457789819
+    m_c: 31622.776601683792
+    b_c: 17782794.100389227
+    total_cost: 0.034525488020347134
+    best_fixed_cost: 0.28011891268409805
   - scenario: noise_x2
     seed: 71010
-    m_c: 31.622776601683793
-    b_c: 3162.2776601683795
-    total_cost: 1.3894509693747268
-    best_fixed_cost: 1.4532594821636897
+    m_c: 100.0
+    b_c: 31622.776601683792
+    total_cost: 3.4683793134674574
+    best_fixed_cost: 5.918432526714479
   - scenario: noise_x2
     seed: 71011
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 2.0049065250313896
-    best_fixed_cost: 2.2677054416359943
+    m_c: 100.0
+    b_c: 10000.0
+    total_cost: 4.67998451853636
+    best_fixed_cost: 9.84237101407364
   - scenario: noise_x2
     seed: 71012
-    m_c: 31.622776601683793
-    b_c: 1778.2794100389228
-    total_cost: 2.9239336519018884
-    best_fixed_cost: 3.073644885791151
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 22.142473846359188
+    best_fixed_cost: 22.940281861751224
   - scenario: noise_x2
     seed: 71013
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 1.8042115322025145
-    best_fixed_cost: 2.4167716625936926
+    m_c: 3.1622776601683795
+    b_c: 56234.13251903491
+    total_cost: 9.868055312845957
+    best_fixed_cost: 9.897027658885076
   - scenario: noise_x2
     seed: 71014
     m_c: 10000.0
     b_c: 10000000.0
-    total_cost: 0.08180670235198463
-    best_fixed_cost: 1.3568928836503187
+    total_cost: 0.09698708327064325
+    best_fixed_cost: 0.6654337024088285
   - scenario: noise_x2
     seed: 71015
-    m_c: 10.0
-    b_c: 3162.2776601683795
-    total_cost: 1.7085359018798172
-    best_fixed_cost: 1.9484572187328055
+    m_c: 100.0
+    b_c: 17782.794100389227
+    total_cost: 6.618697448467516
+    best_fixed_cost: 8.914967374732603
   - scenario: noise_x2
     seed: 71016
     m_c: 100.0
     b_c: 100000.0
-    total_cost: 0.22208475376317383
-    best_fixed_cost: 0.36327688126485297
+    total_cost: 0.24166996281478323
+    best_fixed_cost: 0.24187944527272426
   - scenario: noise_x2
     seed: 71017
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 1.0519117558566535
-    best_fixed_cost: 1.2139905692610964
+    m_c: 100.0
+    b_c: 56234.13251903491
+    total_cost: 1.8670766977279531
+    best_fixed_cost: 2.006651797639852
   - scenario: noise_x2
     seed: 71018
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 2.8370615887491093
-    best_fixed_cost: 3.1880646349887427
+    m_c: 100.0
+    b_c: 562341.3251903491
+    total_cost: 31.258150880803086
+    best_fixed_cost: 42.392973779522876
   - scenario: noise_x2
     seed: 71019
-    m_c: 10.0
-    b_c: 56234.13251903491
-    total_cost: 0.020081825701935507
-    best_fixed_cost: 0.022596266658067896
+    m_c: 3.1622776601683795
+    b_c: 100000.0
+    total_cost: 0.021745071530066485
+    best_fixed_cost: 0.021745071530066527
   - scenario: noise_x2
     seed: 71020
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.015524149717972967
-    best_fixed_cost: 0.015527485829048978
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.015706130424369556
+    best_fixed_cost: 0.015706130424369556
   - scenario: noise_x2
     seed: 71021
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 0.982139849153088
-    best_fixed_cost: 1.0108086441908035
+    m_c: 31.622776601683793
+    b_c: 177827.94100389228
+    total_cost: 5.029036581880801
+    best_fixed_cost: 5.171474156365717
   - scenario: noise_x2
     seed: 71022
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 2.1844394278391963
-    best_fixed_cost: 2.4896013787727473
+    m_c: 31.622776601683793
+    b_c: 56234.13251903491
+    total_cost: 19.87074614090351
+    best_fixed_cost: 20.158441587110396
   - scenario: noise_x2
     seed: 71023
-    m_c: 3.1622776601683795
-    b_c: 316.2277660168379
-    total_cost: 2.1376181493982593
-    best_fixed_cost: 2.7289598559039776
+    m_c: 100.0
+    b_c: 177827.94100389228
+    total_cost: 19.38084130191503
+    best_fixed_cost: 20.0537776834847
   - scenario: noise_x2
     seed: 71024
     m_c: 10.0
-    b_c: 1000.0
-    total_cost: 1.728331168370688
-    best_fixed_cost: 1.9981254324217337
+    b_c: 100000.0
+    total_cost: 6.981088199720611
+    best_fixed_cost: 6.981089469835738
   - scenario: noise_x2
     seed: 71025
-    m_c: 31.622776601683793
-    b_c: 1778.2794100389228
-    total_cost: 1.2074773360572417
-    best_fixed_cost: 1.4453262631796795
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 6.500374065343793
+    best_fixed_cost: 6.653092551494863
   - scenario: noise_x2
     seed: 71026
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 1.4930262051224614
-    best_fixed_cost: 1.8678760472242906
+    m_c: 100.0
+    b_c: 10000.0
+    total_cost: 5.151100772532324
+    best_fixed_cost: 19.045357924393315
   - scenario: noise_x2
     seed: 71027
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 3.0946986758227877
-    best_fixed_cost: 3.1968973626788832
+    m_c: 31.622776601683793
+    b_c: 177827.94100389228
+    total_cost: 20.431485910999303
+    best_fixed_cost: 21.40558439333148
   - scenario: noise_x2
     seed: 71028
-    m_c: 31.622776601683793
-    b_c: 3162.2776601683795
-    total_cost: 0.9474631796391175
-    best_fixed_cost: 1.0157922578828056
+    m_c: 100.0
+    b_c: 5623.413251903491
+    total_cost: 1.1465536102493914
+    best_fixed_cost: 2.806408142052393
   - scenario: noise_x2
     seed: 71029
     m_c: 31.622776601683793
     b_c: 316227.7660168379
-    total_cost: 0.19466908820043466
-    best_fixed_cost: 1.0204271689473041
+    total_cost: 0.20523626590637117
+    best_fixed_cost: 0.5286863820345852
   - scenario: noise_x2
     seed: 71030
-    m_c: 10.0
+    m_c: 3.1622776601683795
     b_c: 31622.776601683792
-    total_cost: 0.42451888833255896
-    best_fixed_cost: 0.45550611285169745
+    total_cost: 0.6437696257490525
+    best_fixed_cost: 0.8735202387167215
   - scenario: noise_x2
     seed: 71031
     m_c: 100.0
-    b_c: 5623.413251903491
-    total_cost: 0.3830909053788789
-    best_fixed_cost: 0.4110536633300686
+    b_c: 17782.794100389227
+    total_cost: 0.4345116615087577
+    best_fixed_cost: 0.5319339303571384
   - scenario: disturbances
     seed: 71000
-    m_c: 1.0
-    b_c: 562.341325190349
-    total_cost: 2.4643427110186815
-    best_fixed_cost: 3.017061761378697
+    m_c: 31.622776601683793
+    b_c: 177827.94100389228
+    total_cost: 28.813469546370726
+    best_fixed_cost: 29.80211628889952
   - scenario: disturbances
     seed: 71001
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 3.313695843674968
-    best_fixed_cost: 3.4959574655575665
+    m_c: 316.22776601683796
+    b_c: 1778279.410038923
+    total_cost: 85.54852755709054
+    best_fixed_cost: 179.39396901963792
   - scenario: disturbances
     seed: 71002
     m_c: 31.622776601683793
     b_c: 17782.794100389227
-    total_cost: 0.03379825320101285
-    best_fixed_cost: 0.03692803752721275
+    total_cost: 0.04182183670802277
+    best_fixed_cost: 0.058775951779627994
   - scenario: disturbances
     seed: 71003
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 1.3939292923580675
-    best_fixed_cost: 1.417953931026436
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 19.049278188721217
+    best_fixed_cost: 23.47282625045001
   - scenario: disturbances
     seed: 71004
-    m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 3.5792180205441393
-    best_fixed_cost: 3.5792180205441393
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 48.080987045620176
+    best_fixed_cost: 51.06676195316649
   - scenario: disturbances
     seed: 71005
-    m_c: 316.2277660168379
+    m_c: 316.22776601683796
     b_c: 177827.94100389228
-    total_cost: 0.6682452096276308
-    best_fixed_cost: 1.008281144386562
+    total_cost: 0.7215228487511602
+    best_fixed_cost: 0.7384283385937824
   - scenario: disturbances
     seed: 71006
-    m_c: 31.622776601683793
-    b_c: 1778.2794100389228
-    total_cost: 0.5665256093209153
-    best_fixed_cost: 0.6234336274921518
+    m_c: 100.0
+    b_c: 5623.413251903491
+    total_cost: 0.6797132948163336
+    best_fixed_cost: 1.1398657618966397
   - scenario: disturbances
     seed: 71007
     m_c: 3.1622776601683795
     b_c: 17782.794100389227
-    total_cost: 0.6032843867495751
-    best_fixed_cost: 0.640661939688859
+    total_cost: 0.7209439985805894
+    best_fixed_cost: 0.7715835558329526
   - scenario: disturbances
     seed: 71008
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.13881587129348877
-    best_fixed_cost: 0.13881920740456477
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.14538140266934144
+    best_fixed_cost: 0.14538140266934144
   - scenario: disturbances
     seed: 71009
-    m_c: 31.622776601683793
+    m_c: 10.0
     b_c: 100000.0
-    total_cost: 0.49665297775982853
-    best_fixed_cost: 0.7811941745888451
+    total_cost: 0.5618598282102594
+    best_fixed_cost: 0.5618930147557064
   - scenario: disturbances
     seed: 71010
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 1.6216110022921666
-    best_fixed_cost: 2.0319217634634605
+    m_c: 100.0
+    b_c: 5623.413251903491
+    total_cost: 3.883829964767891
+    best_fixed_cost: 11.151505209221742
   - scenario: disturbances
     seed: 71011
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 1.2054724528496252
-    best_fixed_cost: 1.3034943494954165
+    m_c: 100.0
+    b_c: 10000.0
+    total_cost: 3.6395872860618277
+    best_fixed_cost: 7.189076191806251
   - scenario: disturbances
     seed: 71012
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 2.99201742896742
-    best_fixed_cost: 3.1234824853692458
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 22.17073797631994
+    best_fixed_cost: 22.81423348287339
   - scenario: disturbances
     seed: 71013
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 1.8223642319916473
-    best_fixed_cost: 2.4735632520625432
+    m_c: 1.0
+    b_c: 56234.13251903491
+    total_cost: 9.859816166462611
+    best_fixed_cost: 9.890011756252564
   - scenario: disturbances
     seed: 71014
     m_c: 31.622776601683793
     b_c: 10000.0
-    total_cost: 0.10866148580257252
-    best_fixed_cost: 0.13453236454292014
+    total_cost: 0.1317098319131591
+    best_fixed_cost: 0.32427812623927565
   - scenario: disturbances
     seed: 71015
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 2.185889769409361
-    best_fixed_cost: 2.7434538217426203
+    m_c: 100.0
+    b_c: 10000.0
+    total_cost: 7.132381905074155
+    best_fixed_cost: 11.691714617992867
   - scenario: disturbances
     seed: 71016
     m_c: 100.0
     b_c: 17782.794100389227
-    total_cost: 0.29352476245639453
-    best_fixed_cost: 0.31455907297395547
+    total_cost: 0.32019409515802355
+    best_fixed_cost: 0.4361624840081916
   - scenario: disturbances
     seed: 71017
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 1.0271961486644106
-    best_fixed_cost: 1.2288064179818916
+    m_c: 31.622776601683793
+    b_c: 56234.13251903491
+    total_cost: 1.854226637762301
+    best_fixed_cost: 2.0031608876372604
   - scenario: disturbances
     seed: 71018
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 2.9885410522737286
-    best_fixed_cost: 3.332965965924106
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 32.66027049120953
+    best_fixed_cost: 42.55356377373298
   - scenario: disturbances
     seed: 71019
     m_c: 1.0
     b_c: 17782.794100389227
-    total_cost: 0.05175578405453784
-    best_fixed_cost: 0.06189836002890854
+    total_cost: 0.06682700322011823
+    best_fixed_cost: 0.08583195514749506
   - scenario: disturbances
     seed: 71020
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.10763884610228946
-    best_fixed_cost: 0.10764218221336548
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.11218476290529966
+    best_fixed_cost: 0.11218476290529966
   - scenario: disturbances
     seed: 71021
-    m_c: 10.0
-    b_c: 562.341325190349
-    total_cost: 0.9893274477885885
-    best_fixed_cost: 1.024587119357637
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 5.064543622905596
+    best_fixed_cost: 5.152247121424475
   - scenario: disturbances
     seed: 71022
     m_c: 10.0
-    b_c: 3162.2776601683795
-    total_cost: 2.5074876270857183
-    best_fixed_cost: 2.7340714318452113
+    b_c: 100000.0
+    total_cost: 19.778896910824244
+    best_fixed_cost: 19.778975810782693
   - scenario: disturbances
     seed: 71023
-    m_c: 3.1622776601683795
-    b_c: 316.2277660168379
-    total_cost: 2.0901517440551447
-    best_fixed_cost: 2.77495107036875
+    m_c: 10.0
+    b_c: 177827.94100389228
+    total_cost: 19.383366374074072
+    best_fixed_cost: 20.05167054533359
   - scenario: disturbances
     seed: 71024
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 1.7530400918650244
-    best_fixed_cost: 2.0513592242880847
+    m_c: 3.1622776601683795
+    b_c: 100000.0
+    total_cost: 6.9332646317230795
+    best_fixed_cost: 6.933264631723084
   - scenario: disturbances
     seed: 71025
-    m_c: 31.622776601683793
-    b_c: 1778.2794100389228
-    total_cost: 1.2235773159413332
-    best_fixed_cost: 1.5173172307377703
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 6.5468281729437505
+    best_fixed_cost: 6.719486576367912
   - scenario: disturbances
     seed: 71026
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 1.4401348648210437
-    best_fixed_cost: 1.6064675692996484
+    m_c: 1.0
+    b_c: 31622.776601683792
+    total_cost: 4.8621246175399175
+    best_fixed_cost: 11.795923195603393
   - scenario: disturbances
     seed: 71027
-    m_c: 31.622776601683793
-    b_c: 1778.2794100389228
-    total_cost: 3.1583088138695046
-    best_fixed_cost: 3.206432470163674
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 20.44446022884379
+    best_fixed_cost: 21.47211127842671
   - scenario: disturbances
     seed: 71028
-    m_c: 10.0
+    m_c: 1.0
     b_c: 56234.13251903491
-    total_cost: 0.5263387657449976
-    best_fixed_cost: 0.6852074442098938
+    total_cost: 0.6305391325441182
+    best_fixed_cost: 0.7722351298767869
   - scenario: disturbances
     seed: 71029
     m_c: 1000.0
     b_c: 562341.3251903491
-    total_cost: 0.7141795650731108
-    best_fixed_cost: 1.0301891241696872
+    total_cost: 0.8191003416490759
+    best_fixed_cost: 0.9373740265780848
   - scenario: disturbances
     seed: 71030
-    m_c: 31.622776601683793
-    b_c: 3162.2776601683795
-    total_cost: 0.45355884040852656
-    best_fixed_cost: 0.4687645258150422
+    m_c: 1.0
+    b_c: 17782.794100389227
+    total_cost: 0.711203430753225
+    best_fixed_cost: 1.1224037921802363
   - scenario: disturbances
     seed: 71031
     m_c: 100.0
     b_c: 5623.413251903491
-    total_cost: 0.45032658569211986
-    best_fixed_cost: 0.49681132655656907
+    total_cost: 0.5107069039430714
+    best_fixed_cost: 0.62627291862784
   open: true

@@ -1,15643 +1,15644 @@
 # oracle_const and best_fixed per preference on the test suite; open: oracle_const <= 0.85 x best_fixed.
 # One run of the 11 x 25 constant grid serves every preference (the weights do not change an episode).
-# Produced by: python -m hydro_env.tools.preferences --suite test --out configs/preferences_test.yaml (1787 s wall).
-command: python -m hydro_env.tools.preferences --suite test --out configs/preferences_test.yaml
+# Produced by: python -m hydro_env.tools.oracle --suite test --out configs/oracle_const_test.yaml (the same grid run) (1456 s wall).
+command: python -m hydro_env.tools.oracle --suite test --out configs/oracle_const_test.yaml (the same grid run)
 suite: test
 grid: [11, 25]
 env:
   agent_dt: 0.01
   action_range: wide
-  reward: bounded
+  reward: quadratic
+  w_a: 0.0
   sensor_noise: true
 preferences: [0.1, 0.25, 0.5, 0.75, 0.9]
 per_preference:
 - preference: 0.1
-  oracle_const: 1.2339966388570054
-  best_fixed: 1.244167689555944
-  ratio: 0.9918250162061605
+  oracle_const: 7.143758943780879
+  best_fixed: 16.45212829333298
+  ratio: 0.43421488189317115
   episodes:
   - scenario: paper_fig7
     seed: 100
     m_c: 31622.776601683792
     b_c: 10000000.0
-    total_cost: 0.04495400553807488
-    best_fixed_cost: 0.045215676542902254
+    total_cost: 0.04548919467278484
+    best_fixed_cost: 0.048840466650462815
   - scenario: paper_fig7
     seed: 101
     m_c: 10000.0
     b_c: 17782794.100389227
-    total_cost: 0.044270011556016335
-    best_fixed_cost: 0.04440052921809623
+    total_cost: 0.04456920618153236
+    best_fixed_cost: 0.048467295773921046
   - scenario: paper_fig7
     seed: 102
     m_c: 31622.776601683792
     b_c: 5623413.251903491
-    total_cost: 0.05354309085435342
-    best_fixed_cost: 0.05592729565974966
+    total_cost: 0.05523960539458628
+    best_fixed_cost: 0.058086076069205544
   - scenario: paper_fig7
     seed: 103
     m_c: 3162.2776601683795
     b_c: 10000000.0
-    total_cost: 0.041197023614788296
-    best_fixed_cost: 0.04196358798573082
+    total_cost: 0.041377135822461934
+    best_fixed_cost: 0.04579826792276851
   - scenario: paper_fig11
     seed: 100
-    m_c: 3162.2776601683795
-    b_c: 17782794.100389227
-    total_cost: 1.2288940952003935
-    best_fixed_cost: 1.2523048114271038
+    m_c: 1000.0
+    b_c: 3162277.6601683795
+    total_cost: 2.1292850044953338
+    best_fixed_cost: 2.163810383908338
   - scenario: paper_fig11
     seed: 101
-    m_c: 316.2277660168379
-    b_c: 17782794.100389227
-    total_cost: 1.230674326576376
-    best_fixed_cost: 1.2535241877896655
+    m_c: 1.0
+    b_c: 3162277.6601683795
+    total_cost: 2.1086527781009625
+    best_fixed_cost: 2.216414449558255
   - scenario: paper_fig11
+    seed: 102
+    m_c: 100.0
+    b_c: 3162277.6601683795
+    total_cost: 2.1278066341060864
+    best_fixed_cost: 2.238542369071189
+  - scenario: paper_fig11
+    seed: 103
+    m_c: 100.0
+    b_c: 3162277.6601683795
+    total_cost: 2.121643198581808
+    best_fixed_cost: 2.13812037114269
+  - scenario: paper_fig12
+    seed: 100
+    m_c: 1.0
+    b_c: 17782794.100389227
+    total_cost: 2.7860699046087927
+    best_fixed_cost: 5.720895030656184
+  - scenario: paper_fig12
+    seed: 101
+    m_c: 3162.2776601683795
+    b_c: 17782794.100389227
+    total_cost: 2.7896146059184734
+    best_fixed_cost: 5.299416204563327
+  - scenario: paper_fig12
     seed: 102
     m_c: 10000.0
     b_c: 17782794.100389227
-    total_cost: 1.2406246020958778
-    best_fixed_cost: 1.2653326371222982
-  - scenario: paper_fig11
+    total_cost: 2.8046085960175535
+    best_fixed_cost: 5.29650550283359
+  - scenario: paper_fig12
     seed: 103
     m_c: 10000.0
     b_c: 17782794.100389227
-    total_cost: 1.2143483140492735
-    best_fixed_cost: 1.240416052962599
-  - scenario: paper_fig12
-    seed: 100
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 1.1682543898191853
-    best_fixed_cost: 1.1682620033061135
-  - scenario: paper_fig12
-    seed: 101
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 1.1706689304299867
-    best_fixed_cost: 1.1706689304299867
-  - scenario: paper_fig12
-    seed: 102
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 1.1806686919451304
-    best_fixed_cost: 1.1807336406439226
-  - scenario: paper_fig12
-    seed: 103
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 1.1509834692816934
-    best_fixed_cost: 1.1510216717054265
+    total_cost: 2.765377252717134
+    best_fixed_cost: 5.814066069667578
   - scenario: paper_fig13
     seed: 100
-    m_c: 3162.2776601683795
-    b_c: 10000000.0
-    total_cost: 0.5783442314639868
-    best_fixed_cost: 0.5944347683205763
+    m_c: 1000.0
+    b_c: 5623413.251903491
+    total_cost: 0.7999019039972193
+    best_fixed_cost: 1.063873662961944
   - scenario: paper_fig13
     seed: 101
-    m_c: 3162.2776601683795
-    b_c: 10000000.0
-    total_cost: 0.5814653433616419
-    best_fixed_cost: 0.5985228659295905
+    m_c: 1.0
+    b_c: 5623413.251903491
+    total_cost: 0.8038237852299347
+    best_fixed_cost: 1.0101942266724029
   - scenario: paper_fig13
-    seed: 102
-    m_c: 10000.0
-    b_c: 10000000.0
-    total_cost: 0.5822549726700048
-    best_fixed_cost: 0.5973157118095783
-  - scenario: paper_fig13
-    seed: 103
-    m_c: 3162.2776601683795
-    b_c: 17782794.100389227
-    total_cost: 0.5715225792222439
-    best_fixed_cost: 0.5855436699706538
-  - scenario: paper_fig14
-    seed: 100
-    m_c: 10000.0
-    b_c: 10000000.0
-    total_cost: 1.3794300646727968
-    best_fixed_cost: 1.3920620840604896
-  - scenario: paper_fig14
-    seed: 101
-    m_c: 316.2277660168379
-    b_c: 10000000.0
-    total_cost: 1.3815380345470574
-    best_fixed_cost: 1.3938521803485142
-  - scenario: paper_fig14
     seed: 102
     m_c: 1000.0
-    b_c: 10000000.0
-    total_cost: 1.3832320802327183
-    best_fixed_cost: 1.3962016238650399
+    b_c: 5623413.251903491
+    total_cost: 0.8043677697040419
+    best_fixed_cost: 1.0104759188857626
+  - scenario: paper_fig13
+    seed: 103
+    m_c: 1000.0
+    b_c: 5623413.251903491
+    total_cost: 0.7932139993277828
+    best_fixed_cost: 1.076757919550036
+  - scenario: paper_fig14
+    seed: 100
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 3.295950865247212
+    best_fixed_cost: 4.4234412413358335
+  - scenario: paper_fig14
+    seed: 101
+    m_c: 100.0
+    b_c: 562341.3251903491
+    total_cost: 3.2955914190307825
+    best_fixed_cost: 4.228762641649133
+  - scenario: paper_fig14
+    seed: 102
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 3.3033642786594912
+    best_fixed_cost: 4.2294546223377925
   - scenario: paper_fig14
     seed: 103
-    m_c: 316.2277660168379
-    b_c: 10000000.0
-    total_cost: 1.3751059239008017
-    best_fixed_cost: 1.3893167194978782
+    m_c: 100.0
+    b_c: 562341.3251903491
+    total_cost: 3.302315001255441
+    best_fixed_cost: 4.478790159072303
   - scenario: train
     seed: 10000
-    m_c: 316.2277660168379
-    b_c: 56234132.51903491
-    total_cost: 1.8832359035390362
-    best_fixed_cost: 1.8840265573672266
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 9.769548031836353
+    best_fixed_cost: 11.675048632186655
   - scenario: train
     seed: 10001
-    m_c: 10000.0
-    b_c: 56234132.51903491
-    total_cost: 2.338983733229872
-    best_fixed_cost: 2.343618239776294
+    m_c: 100.0
+    b_c: 3162277.6601683795
+    total_cost: 17.35445163119816
+    best_fixed_cost: 19.72004767598922
   - scenario: train
     seed: 10002
-    m_c: 10000.0
-    b_c: 17782794.100389227
-    total_cost: 1.6679294446757111
-    best_fixed_cost: 1.6800250073454992
+    m_c: 1.0
+    b_c: 1778279.410038923
+    total_cost: 4.353011691495341
+    best_fixed_cost: 4.353023535730377
   - scenario: train
     seed: 10003
-    m_c: 316.2277660168379
-    b_c: 10000000.0
-    total_cost: 0.9266478380413619
-    best_fixed_cost: 0.9478877616183704
+    m_c: 3162.2776601683795
+    b_c: 3162277.6601683795
+    total_cost: 1.301558050168773
+    best_fixed_cost: 1.3655859774296384
   - scenario: train
     seed: 10004
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 0.15831949682605467
-    best_fixed_cost: 0.1583236688188523
+    m_c: 31622.776601683792
+    b_c: 56234132.51903491
+    total_cost: 0.17449987075299025
+    best_fixed_cost: 0.26621627069598935
   - scenario: train
     seed: 10005
-    m_c: 316.2277660168379
+    m_c: 1000.0
     b_c: 5623413.251903491
-    total_cost: 0.028240559719953862
-    best_fixed_cost: 0.028357080330755128
+    total_cost: 0.029150010631189244
+    best_fixed_cost: 0.029439950726290954
   - scenario: train
     seed: 10006
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 4.311001205154719
-    best_fixed_cost: 4.311009235303429
+    m_c: 100.0
+    b_c: 562341.3251903491
+    total_cost: 57.72562765363924
+    best_fixed_cost: 93.91316253970048
   - scenario: train
     seed: 10007
-    m_c: 100000.0
-    b_c: 56234132.51903491
-    total_cost: 1.3051223189394403
-    best_fixed_cost: 1.3057578724494778
+    m_c: 31622.776601683792
+    b_c: 31622776.60168379
+    total_cost: 1.7987831620703618
+    best_fixed_cost: 3.6551448091903724
   - scenario: train
     seed: 10008
-    m_c: 100000.0
-    b_c: 31622776.60168379
-    total_cost: 2.3414625797549293
-    best_fixed_cost: 2.3484997270925434
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 7.894405220395575
+    best_fixed_cost: 12.044807836871941
   - scenario: train
     seed: 10009
-    m_c: 3162.2776601683795
-    b_c: 1778279.410038923
-    total_cost: 0.7914862243797933
-    best_fixed_cost: 0.8595514136090346
+    m_c: 1000.0
+    b_c: 1000000.0
+    total_cost: 0.9701813525818825
+    best_fixed_cost: 0.9780695071285682
   - scenario: train
     seed: 10010
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 2.1125492562673753
-    best_fixed_cost: 2.1125671634368293
+    m_c: 3162.2776601683795
+    b_c: 17782794.100389227
+    total_cost: 5.816943752974076
+    best_fixed_cost: 12.702499781844114
   - scenario: train
     seed: 10011
     m_c: 31622.776601683792
     b_c: 100000000.0
-    total_cost: 1.4633511435253892
-    best_fixed_cost: 1.4633511435253892
+    total_cost: 4.46186028069899
+    best_fixed_cost: 25.684793018524083
   - scenario: train
     seed: 10012
-    m_c: 1000.0
-    b_c: 5623413.251903491
-    total_cost: 1.581744253127832
-    best_fixed_cost: 1.6095294983932509
+    m_c: 316.22776601683796
+    b_c: 1778279.410038923
+    total_cost: 3.1116090938452645
+    best_fixed_cost: 3.1116090938452645
   - scenario: train
     seed: 10013
     m_c: 31622.776601683792
     b_c: 56234132.51903491
-    total_cost: 0.04102207095066701
-    best_fixed_cost: 0.041045924667943046
+    total_cost: 0.04132863516867033
+    best_fixed_cost: 0.044845073217442376
   - scenario: train
     seed: 10014
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.015037337331801712
-    best_fixed_cost: 0.015053737331992447
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.015052601128216702
+    best_fixed_cost: 0.015052601128216702
   - scenario: train
     seed: 10015
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 3.195034886164877
-    best_fixed_cost: 3.195232155126725
+    m_c: 1000.0
+    b_c: 1000000.0
+    total_cost: 16.432703134782138
+    best_fixed_cost: 17.871562380515968
   - scenario: train
     seed: 10016
     m_c: 10000.0
     b_c: 5623413.251903491
-    total_cost: 0.13856192702295744
-    best_fixed_cost: 0.1500574067163582
+    total_cost: 0.15553056856207875
+    best_fixed_cost: 0.16883233259712294
   - scenario: train
     seed: 10017
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 2.383359980693788
-    best_fixed_cost: 2.383359980693788
+    m_c: 316.22776601683796
+    b_c: 1000000.0
+    total_cost: 11.654195307272307
+    best_fixed_cost: 13.454380274718064
   - scenario: train
     seed: 10018
-    m_c: 1000.0
-    b_c: 3162277.660168379
-    total_cost: 0.23959594335134848
-    best_fixed_cost: 0.2593654611519175
+    m_c: 100.0
+    b_c: 1778279.410038923
+    total_cost: 0.3392023706598369
+    best_fixed_cost: 0.33930747718407384
   - scenario: train
     seed: 10019
-    m_c: 316.2277660168379
-    b_c: 3162277.660168379
-    total_cost: 0.051511791591154585
-    best_fixed_cost: 0.052582703295864425
+    m_c: 100.0
+    b_c: 3162277.6601683795
+    total_cost: 0.05434463893104602
+    best_fixed_cost: 0.054381116930557395
   - scenario: train
     seed: 10020
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.028042912720462353
-    best_fixed_cost: 0.02805931272065309
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.028488337672467536
+    best_fixed_cost: 0.028488337672467536
   - scenario: train
     seed: 10021
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.07160394823874473
-    best_fixed_cost: 0.07162034823893547
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.0733200737081277
+    best_fixed_cost: 0.0733200737081277
   - scenario: train
     seed: 10022
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 0.5640001878106109
-    best_fixed_cost: 0.5640212813119247
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 2.6084839833186457
+    best_fixed_cost: 3.7299798778062767
   - scenario: train
     seed: 10023
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 2.727743042118486
-    best_fixed_cost: 2.7277635817781127
+    m_c: 31.622776601683793
+    b_c: 1000000.0
+    total_cost: 21.06055517647028
+    best_fixed_cost: 21.6730572984269
   - scenario: train
     seed: 10024
-    m_c: 316.2277660168379
-    b_c: 31622776.60168379
-    total_cost: 1.4832487358982769
-    best_fixed_cost: 1.4864331359061331
+    m_c: 1.0
+    b_c: 10000000.0
+    total_cost: 3.440491748688147
+    best_fixed_cost: 4.2954665627423685
   - scenario: train
     seed: 10025
     m_c: 100.0
     b_c: 1778279.410038923
-    total_cost: 0.03463344883864078
-    best_fixed_cost: 0.03647683917503691
+    total_cost: 0.03486659291662042
+    best_fixed_cost: 0.03487077733494011
   - scenario: train
     seed: 10026
-    m_c: 316.2277660168379
-    b_c: 5623413.251903491
-    total_cost: 0.6154514840637128
-    best_fixed_cost: 0.6347396716584719
+    m_c: 316.22776601683796
+    b_c: 3162277.6601683795
+    total_cost: 0.8230752678022228
+    best_fixed_cost: 0.8472734568676236
   - scenario: train
     seed: 10027
     m_c: 31622.776601683792
     b_c: 56234132.51903491
-    total_cost: 0.2503105116853646
-    best_fixed_cost: 0.25189065083774553
+    total_cost: 0.26011241005073876
+    best_fixed_cost: 0.3522250334714667
   - scenario: train
     seed: 10028
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.027595885670541206
-    best_fixed_cost: 0.027612285670731943
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.02776647042132383
+    best_fixed_cost: 0.02776647042132383
   - scenario: train
     seed: 10029
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.014769718892638157
-    best_fixed_cost: 0.014786118892828892
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.014791849563938428
+    best_fixed_cost: 0.014791849563938428
   - scenario: train
     seed: 10030
-    m_c: 316.2277660168379
-    b_c: 56234132.51903491
-    total_cost: 0.7683340990518426
-    best_fixed_cost: 0.7693274165439474
+    m_c: 100000.0
+    b_c: 31622776.60168379
+    total_cost: 2.0436713201910544
+    best_fixed_cost: 6.866252072780264
   - scenario: train
     seed: 10031
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.045996553256483844
-    best_fixed_cost: 0.04601295325667458
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.04622680227000476
+    best_fixed_cost: 0.04622680227000476
   - scenario: train
     seed: 10032
     m_c: 31622.776601683792
     b_c: 31622776.60168379
-    total_cost: 0.45993839871911985
-    best_fixed_cost: 0.4618478125528678
+    total_cost: 0.5241922983190698
+    best_fixed_cost: 0.8424193207054229
   - scenario: train
     seed: 10033
     m_c: 31.622776601683793
     b_c: 56234.13251903491
-    total_cost: 0.01914210657549703
-    best_fixed_cost: 0.021915644280186705
+    total_cost: 0.019166192314283452
+    best_fixed_cost: 0.021159961678728002
   - scenario: train
     seed: 10034
-    m_c: 316.2277660168379
-    b_c: 10000000.0
-    total_cost: 1.5803829118276604
-    best_fixed_cost: 1.6098254343056162
+    m_c: 1.0
+    b_c: 1000000.0
+    total_cost: 3.1380052709739044
+    best_fixed_cost: 3.275999936816997
   - scenario: train
     seed: 10035
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 2.9397951754724616
-    best_fixed_cost: 2.9397951754724616
+    m_c: 31.622776601683793
+    b_c: 316227.7660168379
+    total_cost: 54.17791478229512
+    best_fixed_cost: 133.70347459283124
   - scenario: train
     seed: 10036
-    m_c: 31622.776601683792
-    b_c: 10000000.0
-    total_cost: 1.5636721992174245
-    best_fixed_cost: 1.5887530010840998
+    m_c: 1000.0
+    b_c: 1778279.410038923
+    total_cost: 4.078136442670001
+    best_fixed_cost: 4.078587441345968
   - scenario: train
     seed: 10037
-    m_c: 100000.0
-    b_c: 56234132.51903491
-    total_cost: 2.1262303723253613
-    best_fixed_cost: 2.127793165847225
+    m_c: 31622.776601683792
+    b_c: 17782794.100389227
+    total_cost: 5.881218176349002
+    best_fixed_cost: 8.617828974226484
   - scenario: train
     seed: 10038
-    m_c: 100.0
-    b_c: 1778279.410038923
-    total_cost: 0.9165605927182376
-    best_fixed_cost: 1.0994752711007711
+    m_c: 31.622776601683793
+    b_c: 1000000.0
+    total_cost: 1.2079519936312224
+    best_fixed_cost: 1.3890168317677165
   - scenario: train
     seed: 10039
     m_c: 31622.776601683792
     b_c: 10000000.0
-    total_cost: 0.14472294007278513
-    best_fixed_cost: 0.1456458805433856
+    total_cost: 0.14831721639469536
+    best_fixed_cost: 0.15033309234812334
   - scenario: train
     seed: 10040
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 4.325312164474978
-    best_fixed_cost: 4.325324972734906
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 78.59029885840091
+    best_fixed_cost: 216.3473232151109
   - scenario: train
     seed: 10041
-    m_c: 100000.0
-    b_c: 17782794.100389227
-    total_cost: 2.8367544462518035
-    best_fixed_cost: 2.8558254877330356
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 7.7332514071494485
+    best_fixed_cost: 9.846412673784576
   - scenario: train
     seed: 10042
-    m_c: 316.2277660168379
+    m_c: 1.0
     b_c: 100000000.0
-    total_cost: 0.6100509605017478
-    best_fixed_cost: 0.6100784245667576
+    total_cost: 1.1351646187595634
+    best_fixed_cost: 12.860824291067043
   - scenario: train
     seed: 10043
     m_c: 100000.0
     b_c: 100000000.0
-    total_cost: 3.5326122051735007
-    best_fixed_cost: 3.5327934022993848
+    total_cost: 11.515101328301437
+    best_fixed_cost: 139.59094995143548
   - scenario: train
     seed: 10044
-    m_c: 3162.2776601683795
-    b_c: 10000000.0
-    total_cost: 3.386128841325133
-    best_fixed_cost: 3.427719206806492
+    m_c: 100.0
+    b_c: 562341.3251903491
+    total_cost: 6.842345958325336
+    best_fixed_cost: 8.796088291267964
   - scenario: train
     seed: 10045
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 2.2054671407145574
-    best_fixed_cost: 2.205480705642387
+    m_c: 31.622776601683793
+    b_c: 177827.94100389228
+    total_cost: 45.76670217629078
+    best_fixed_cost: 169.4217220847325
   - scenario: train
     seed: 10046
-    m_c: 316.2277660168379
-    b_c: 3162277.660168379
-    total_cost: 0.5048986219212775
-    best_fixed_cost: 0.5586331140237081
+    m_c: 100.0
+    b_c: 3162277.6601683795
+    total_cost: 0.5767255582828952
+    best_fixed_cost: 0.5860042982485749
   - scenario: train
     seed: 10047
-    m_c: 100000.0
-    b_c: 17782794.100389227
-    total_cost: 0.8110891628596467
-    best_fixed_cost: 0.8207600382807391
+    m_c: 31622.776601683792
+    b_c: 10000000.0
+    total_cost: 0.9165342748871914
+    best_fixed_cost: 1.4130246682060832
   - scenario: train
     seed: 10048
-    m_c: 100000.0
-    b_c: 31622776.60168379
-    total_cost: 1.2981967405891395
-    best_fixed_cost: 1.3039742258455929
-  - scenario: train
-    seed: 10049
     m_c: 10000.0
     b_c: 5623413.251903491
-    total_cost: 0.4014984730656896
-    best_fixed_cost: 0.41772540558342347
+    total_cost: 2.3401623177081143
+    best_fixed_cost: 2.7838078544806004
+  - scenario: train
+    seed: 10049
+    m_c: 100.0
+    b_c: 3162277.6601683795
+    total_cost: 0.5468946009401946
+    best_fixed_cost: 0.5939587366413509
   - scenario: train
     seed: 10050
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 2.5917063258065602
-    best_fixed_cost: 2.5917431201449617
+    m_c: 100000.0
+    b_c: 31622776.60168379
+    total_cost: 7.770165429493717
+    best_fixed_cost: 24.987421424845802
   - scenario: train
     seed: 10051
-    m_c: 316.2277660168379
-    b_c: 3162277.660168379
-    total_cost: 0.04532390089083151
-    best_fixed_cost: 0.046150082742619655
+    m_c: 316.22776601683796
+    b_c: 3162277.6601683795
+    total_cost: 0.04843167632920811
+    best_fixed_cost: 0.04859464269620975
   - scenario: train
     seed: 10052
     m_c: 3162.2776601683795
     b_c: 1778279.410038923
-    total_cost: 0.3168304082836754
-    best_fixed_cost: 0.3407461242937954
+    total_cost: 0.3600713652170996
+    best_fixed_cost: 0.3602627544692928
   - scenario: train
     seed: 10053
-    m_c: 100000.0
-    b_c: 56234132.51903491
-    total_cost: 4.146116760374615
-    best_fixed_cost: 4.148024027130461
+    m_c: 316.22776601683796
+    b_c: 316227.7660168379
+    total_cost: 17.175398217141055
+    best_fixed_cost: 28.507740129572003
   - scenario: train
     seed: 10054
     m_c: 1000.0
-    b_c: 5623413.251903491
-    total_cost: 1.6912917531160974
-    best_fixed_cost: 1.7810708395741222
+    b_c: 3162277.6601683795
+    total_cost: 2.4022708709471248
+    best_fixed_cost: 2.5283712768156437
   - scenario: train
     seed: 10055
     m_c: 3162.2776601683795
     b_c: 17782794.100389227
-    total_cost: 0.10368294170571545
-    best_fixed_cost: 0.10392199036841185
+    total_cost: 0.10481811634474335
+    best_fixed_cost: 0.1319182465262096
   - scenario: train
     seed: 10056
-    m_c: 316.2277660168379
+    m_c: 316.22776601683796
     b_c: 5623413.251903491
-    total_cost: 0.1956315221990774
-    best_fixed_cost: 0.19683954615001942
+    total_cost: 0.2372130882249509
+    best_fixed_cost: 0.24411271229957693
   - scenario: train
     seed: 10057
     m_c: 3162.2776601683795
     b_c: 5623413.251903491
-    total_cost: 0.4800340826588249
-    best_fixed_cost: 0.49067264998940857
+    total_cost: 0.6143342832254566
+    best_fixed_cost: 0.6615500300043616
   - scenario: train
     seed: 10058
-    m_c: 316.2277660168379
+    m_c: 10000.0
     b_c: 100000000.0
-    total_cost: 0.9282476747299947
-    best_fixed_cost: 0.9282555528367193
+    total_cost: 1.225255595810692
+    best_fixed_cost: 4.761617477264476
   - scenario: train
     seed: 10059
-    m_c: 3162.2776601683795
-    b_c: 10000000.0
-    total_cost: 1.8655085604188368
-    best_fixed_cost: 1.911355286609672
+    m_c: 31.622776601683793
+    b_c: 1000000.0
+    total_cost: 3.1749384694733656
+    best_fixed_cost: 3.2083220590945527
   - scenario: train
     seed: 10060
     m_c: 1000.0
     b_c: 1000000.0
-    total_cost: 0.09547428549485573
-    best_fixed_cost: 0.10610894904350913
+    total_cost: 0.0989190142607515
+    best_fixed_cost: 0.09990924734421158
   - scenario: train
     seed: 10061
     m_c: 10000.0
-    b_c: 3162277.660168379
-    total_cost: 0.37063684579816036
-    best_fixed_cost: 0.38473013269918765
+    b_c: 3162277.6601683795
+    total_cost: 0.4152922362699981
+    best_fixed_cost: 0.42174523654304175
   - scenario: train
     seed: 10062
-    m_c: 316.2277660168379
-    b_c: 31622776.60168379
-    total_cost: 1.9590224643036058
-    best_fixed_cost: 1.9604796965111115
+    m_c: 1000.0
+    b_c: 5623413.251903491
+    total_cost: 4.439152054641286
+    best_fixed_cost: 5.412201985108968
   - scenario: train
     seed: 10063
     m_c: 31622.776601683792
     b_c: 56234132.51903491
-    total_cost: 0.16092432606472076
-    best_fixed_cost: 0.16159258965097506
+    total_cost: 0.16767659999974985
+    best_fixed_cost: 0.17557069460969488
   - scenario: train
     seed: 10064
     m_c: 1000.0
     b_c: 1000000.0
-    total_cost: 0.3845359711104727
-    best_fixed_cost: 0.4506857566775814
+    total_cost: 0.42830531113397163
+    best_fixed_cost: 0.45358083591087156
   - scenario: train
     seed: 10065
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.12178873921688108
-    best_fixed_cost: 0.12180513921707181
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.12316084806102637
+    best_fixed_cost: 0.12316084806102637
   - scenario: train
     seed: 10066
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 1.073091857325264
-    best_fixed_cost: 1.0731612561131794
+    m_c: 10000.0
+    b_c: 31622776.60168379
+    total_cost: 3.1362149902131486
+    best_fixed_cost: 7.68649581085412
   - scenario: train
     seed: 10067
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 2.669407884175168
-    best_fixed_cost: 2.669463799340626
+    m_c: 316.22776601683796
+    b_c: 316227.7660168379
+    total_cost: 34.048006447010664
+    best_fixed_cost: 82.29865931884308
   - scenario: train
     seed: 10068
-    m_c: 1000.0
-    b_c: 5623413.251903491
-    total_cost: 0.2491127953063528
-    best_fixed_cost: 0.25882614942934984
+    m_c: 3162.2776601683795
+    b_c: 3162277.6601683795
+    total_cost: 0.28675973649807057
+    best_fixed_cost: 0.3040708282247943
   - scenario: train
     seed: 10069
     m_c: 31622.776601683792
     b_c: 100000000.0
-    total_cost: 3.378432168540803
-    best_fixed_cost: 3.378432168540803
+    total_cost: 10.537181654083064
+    best_fixed_cost: 116.3380592883745
   - scenario: train
     seed: 10070
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.02041756221428476
-    best_fixed_cost: 0.020433962214475496
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.020487302102939982
+    best_fixed_cost: 0.020487302102939982
   - scenario: train
     seed: 10071
-    m_c: 100.0
-    b_c: 1778279.410038923
-    total_cost: 0.19664512276426216
-    best_fixed_cost: 0.21072399968416225
+    m_c: 1.0
+    b_c: 1000000.0
+    total_cost: 0.22548691961441997
+    best_fixed_cost: 0.2287161116167447
   - scenario: train
     seed: 10072
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 0.5340389893328553
-    best_fixed_cost: 0.5340421409240689
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 3.1098657901467415
+    best_fixed_cost: 4.959317580386312
   - scenario: train
     seed: 10073
-    m_c: 316.2277660168379
+    m_c: 1.0
     b_c: 100000000.0
-    total_cost: 3.576173175156859
-    best_fixed_cost: 3.5763411119623125
+    total_cost: 10.988805683200951
+    best_fixed_cost: 90.0172070490612
   - scenario: train
     seed: 10074
-    m_c: 10000.0
-    b_c: 10000000.0
-    total_cost: 1.455781835693297
-    best_fixed_cost: 1.486813091826039
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 2.848335904891779
+    best_fixed_cost: 3.4367949412144485
   - scenario: train
     seed: 10075
-    m_c: 316.2277660168379
+    m_c: 1.0
     b_c: 5623413.251903491
-    total_cost: 0.04324607657558249
-    best_fixed_cost: 0.04414228657827415
+    total_cost: 0.04372225190480665
+    best_fixed_cost: 0.04579175591336207
   - scenario: train
     seed: 10076
-    m_c: 316.2277660168379
-    b_c: 17782794.100389227
-    total_cost: 0.7731004958152012
-    best_fixed_cost: 0.7832809009020976
+    m_c: 1000.0
+    b_c: 10000000.0
+    total_cost: 1.089131330086434
+    best_fixed_cost: 1.9212875827428162
   - scenario: train
     seed: 10077
     m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 2.5480607909189765
-    best_fixed_cost: 2.5480607909189765
+    b_c: 31622776.60168379
+    total_cost: 8.804287630143733
+    best_fixed_cost: 14.960644268808199
   - scenario: train
     seed: 10078
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 3.1730166031182123
-    best_fixed_cost: 3.1730338443517985
+    m_c: 1.0
+    b_c: 1778279.410038923
+    total_cost: 40.727961922395124
+    best_fixed_cost: 40.728165931869455
   - scenario: train
     seed: 10079
     m_c: 31.622776601683793
     b_c: 562341.3251903491
-    total_cost: 0.020499574086868963
-    best_fixed_cost: 0.020620854252267833
+    total_cost: 0.020526629885443726
+    best_fixed_cost: 0.020588807194814346
   - scenario: train
     seed: 10080
     m_c: 10.0
     b_c: 31622.776601683792
-    total_cost: 0.07046392157167598
-    best_fixed_cost: 0.08766635612139582
+    total_cost: 0.07215455034601537
+    best_fixed_cost: 0.10112915653497033
   - scenario: train
     seed: 10081
-    m_c: 31622.776601683792
-    b_c: 56234132.51903491
-    total_cost: 0.7948240066643831
-    best_fixed_cost: 0.7957354802896215
+    m_c: 10000.0
+    b_c: 31622776.60168379
+    total_cost: 1.277893500127976
+    best_fixed_cost: 4.6330124861337305
   - scenario: train
     seed: 10082
-    m_c: 10000.0
-    b_c: 56234132.51903491
-    total_cost: 2.2848917074330513
-    best_fixed_cost: 2.28652154755155
+    m_c: 3162.2776601683795
+    b_c: 10000000.0
+    total_cost: 5.869033496648949
+    best_fixed_cost: 7.536919345484753
   - scenario: train
     seed: 10083
-    m_c: 316.2277660168379
-    b_c: 56234132.51903491
-    total_cost: 1.1071606956767697
-    best_fixed_cost: 1.1079054114609916
+    m_c: 316.22776601683796
+    b_c: 562341.3251903491
+    total_cost: 5.626613910197421
+    best_fixed_cost: 7.015721785522333
   - scenario: train
     seed: 10084
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.015408240677981576
-    best_fixed_cost: 0.01542464067817231
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.015426807795634007
+    best_fixed_cost: 0.015426807795634007
   - scenario: train
     seed: 10085
-    m_c: 316.2277660168379
+    m_c: 100000.0
     b_c: 100000000.0
-    total_cost: 0.04742065316073296
-    best_fixed_cost: 0.04742704994209003
+    total_cost: 0.047775641203901965
+    best_fixed_cost: 0.052997756242030174
   - scenario: train
     seed: 10086
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 1.1706907588345596
-    best_fixed_cost: 1.170692963097337
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 6.730864765168446
+    best_fixed_cost: 9.555383805224505
   - scenario: train
     seed: 10087
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.08123817158787582
-    best_fixed_cost: 0.08125457158806655
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.08387228381270384
+    best_fixed_cost: 0.08387228381270384
   - scenario: train
     seed: 10088
-    m_c: 10000.0
-    b_c: 17782794.100389227
-    total_cost: 1.934542504828004
-    best_fixed_cost: 1.948023115482173
+    m_c: 3162.2776601683795
+    b_c: 5623413.251903491
+    total_cost: 3.3677311763507527
+    best_fixed_cost: 3.639637153899348
   - scenario: train
     seed: 10089
     m_c: 31622.776601683792
     b_c: 31622776.60168379
-    total_cost: 0.02213789546684001
-    best_fixed_cost: 0.022212273225007836
+    total_cost: 0.022265083108840462
+    best_fixed_cost: 0.025130248449442477
   - scenario: train
     seed: 10090
-    m_c: 100000.0
-    b_c: 17782794.100389227
-    total_cost: 1.1085869154227246
-    best_fixed_cost: 1.1307580819455412
+    m_c: 10000.0
+    b_c: 10000000.0
+    total_cost: 1.4840866783562072
+    best_fixed_cost: 2.439830857853927
   - scenario: train
     seed: 10091
     m_c: 100000.0
     b_c: 100000000.0
-    total_cost: 0.2054390435979911
-    best_fixed_cost: 0.20575837756230128
+    total_cost: 0.22226970029491294
+    best_fixed_cost: 0.23395743245649211
   - scenario: train
     seed: 10092
-    m_c: 3162.2776601683795
-    b_c: 17782794.100389227
-    total_cost: 0.3385147832009963
-    best_fixed_cost: 0.34190510229226184
+    m_c: 31622.776601683792
+    b_c: 10000000.0
+    total_cost: 0.3997162667164332
+    best_fixed_cost: 0.4678763434164511
   - scenario: train
     seed: 10093
     m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 2.2952227937494554
-    best_fixed_cost: 2.295233762428427
+    b_c: 56234132.51903491
+    total_cost: 8.181769185765933
+    best_fixed_cost: 33.06797253813171
   - scenario: train
     seed: 10094
-    m_c: 316.2277660168379
+    m_c: 10000.0
     b_c: 100000000.0
-    total_cost: 0.14727279047013955
-    best_fixed_cost: 0.1472968741405512
+    total_cost: 0.190815230056921
+    best_fixed_cost: 0.21653855696763938
   - scenario: train
     seed: 10095
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 1.5467001957114546
-    best_fixed_cost: 1.5467241222319017
+    m_c: 10000.0
+    b_c: 56234132.51903491
+    total_cost: 4.595543348423429
+    best_fixed_cost: 25.841225851304287
   - scenario: train
     seed: 10096
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 1.9500138263938678
-    best_fixed_cost: 1.9504478832858956
+    m_c: 1000.0
+    b_c: 3162277.6601683795
+    total_cost: 7.721091194834882
+    best_fixed_cost: 8.63567782051913
   - scenario: train
     seed: 10097
     m_c: 31622.776601683792
     b_c: 100000000.0
-    total_cost: 0.22337019080608117
-    best_fixed_cost: 0.22337019080608117
+    total_cost: 0.2263499730015639
+    best_fixed_cost: 0.3661915991404994
   - scenario: train
     seed: 10098
-    m_c: 31622.776601683792
-    b_c: 17782794.100389227
-    total_cost: 1.9270905425425222
-    best_fixed_cost: 1.953685525230621
+    m_c: 10000.0
+    b_c: 5623413.251903491
+    total_cost: 3.0955667119939934
+    best_fixed_cost: 3.9969705346740194
   - scenario: train
     seed: 10099
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 1.5313695174885915
-    best_fixed_cost: 1.5316165032870748
+    m_c: 1000.0
+    b_c: 1778279.410038923
+    total_cost: 9.778351986994892
+    best_fixed_cost: 9.778440544426758
   - scenario: train
     seed: 10100
-    m_c: 31622.776601683792
+    m_c: 100000.0
     b_c: 100000000.0
-    total_cost: 3.3039819253456426
-    best_fixed_cost: 3.3039819253456426
+    total_cost: 10.68671014834803
+    best_fixed_cost: 57.19521472539448
   - scenario: train
     seed: 10101
     m_c: 100000.0
     b_c: 17782794.100389227
-    total_cost: 0.0793040699942203
-    best_fixed_cost: 0.07969147449889917
+    total_cost: 0.08117431713076163
+    best_fixed_cost: 0.08981888341119763
   - scenario: train
     seed: 10102
-    m_c: 31622.776601683792
-    b_c: 31622776.60168379
-    total_cost: 1.8567346103983162
-    best_fixed_cost: 1.862639652464857
+    m_c: 316.22776601683796
+    b_c: 562341.3251903491
+    total_cost: 6.917338566728359
+    best_fixed_cost: 8.576877798484892
   - scenario: train
     seed: 10103
-    m_c: 3162.2776601683795
-    b_c: 17782794.100389227
-    total_cost: 0.4860279720204476
-    best_fixed_cost: 0.4940302908591408
+    m_c: 1.0
+    b_c: 3162277.6601683795
+    total_cost: 1.8209598563824043
+    best_fixed_cost: 1.9040476177161052
   - scenario: train
     seed: 10104
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 1.4847229428852202
-    best_fixed_cost: 1.4847520077021956
+    m_c: 3162.2776601683795
+    b_c: 31622776.60168379
+    total_cost: 3.7491051099260546
+    best_fixed_cost: 14.456738802286395
   - scenario: train
     seed: 10105
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.20997968373874834
-    best_fixed_cost: 0.20999608373893908
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.21189527839182704
+    best_fixed_cost: 0.21189527839182704
   - scenario: train
     seed: 10106
-    m_c: 100000.0
-    b_c: 31622776.60168379
-    total_cost: 2.620895087875392
-    best_fixed_cost: 2.6283550909877387
+    m_c: 100.0
+    b_c: 1000000.0
+    total_cost: 8.712856479604316
+    best_fixed_cost: 10.189307934496771
   - scenario: train
     seed: 10107
     m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 2.3173238546983277
-    best_fixed_cost: 2.3173701253075825
+    b_c: 31622776.60168379
+    total_cost: 7.271484642683803
+    best_fixed_cost: 30.64475643280018
   - scenario: train
     seed: 10108
-    m_c: 3162.2776601683795
-    b_c: 17782794.100389227
-    total_cost: 1.0127446055201506
-    best_fixed_cost: 1.0254411868191795
+    m_c: 1.0
+    b_c: 316227.7660168379
+    total_cost: 4.601863340822799
+    best_fixed_cost: 8.765966819053933
   - scenario: train
     seed: 10109
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 0.7963280260092449
-    best_fixed_cost: 0.7963280260092449
+    m_c: 100.0
+    b_c: 562341.3251903491
+    total_cost: 19.543814238148013
+    best_fixed_cost: 30.20568838927073
   - scenario: train
     seed: 10110
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.05428673713245274
-    best_fixed_cost: 0.054303137132643474
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.05621824320088411
+    best_fixed_cost: 0.05621824320088411
   - scenario: train
     seed: 10111
     m_c: 10000.0
     b_c: 56234132.51903491
-    total_cost: 0.08400291387808119
-    best_fixed_cost: 0.08401294196321828
+    total_cost: 0.08736569691114492
+    best_fixed_cost: 0.12490056797548287
   - scenario: train
     seed: 10112
-    m_c: 316.2277660168379
+    m_c: 31622.776601683792
     b_c: 100000000.0
-    total_cost: 3.050648875169688
-    best_fixed_cost: 3.0506535926603107
+    total_cost: 9.625907344773733
+    best_fixed_cost: 130.75289796353564
   - scenario: train
     seed: 10113
-    m_c: 10000.0
-    b_c: 56234132.51903491
-    total_cost: 1.2840063168464733
-    best_fixed_cost: 1.2846588236306953
+    m_c: 31622.776601683792
+    b_c: 31622776.60168379
+    total_cost: 1.8198906576065226
+    best_fixed_cost: 3.604500097274633
   - scenario: train
     seed: 10114
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.03781184237155161
-    best_fixed_cost: 0.03782824237174234
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.03798379185657629
+    best_fixed_cost: 0.03798379185657629
   - scenario: train
     seed: 10115
     m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 1.2380574791997403
-    best_fixed_cost: 1.2380762366962264
+    b_c: 56234132.51903491
+    total_cost: 3.858257013199311
+    best_fixed_cost: 21.710946185005703
   - scenario: train
     seed: 10116
-    m_c: 10000.0
-    b_c: 10000000.0
-    total_cost: 2.9947714704362633
-    best_fixed_cost: 3.0258388622046413
+    m_c: 1.0
+    b_c: 316227.7660168379
+    total_cost: 8.518974803178327
+    best_fixed_cost: 16.209204948361297
   - scenario: train
     seed: 10117
     m_c: 100000.0
     b_c: 100000000.0
-    total_cost: 0.2407863582385503
-    best_fixed_cost: 0.2408696096569097
+    total_cost: 0.30900141291635663
+    best_fixed_cost: 1.6426894220320762
   - scenario: train
     seed: 10118
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 1.2517299115452707
-    best_fixed_cost: 1.251741871959725
+    m_c: 1.0
+    b_c: 56234132.51903491
+    total_cost: 2.8972431401928045
+    best_fixed_cost: 11.614388742108527
   - scenario: train
     seed: 10119
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 2.3917424373017884
-    best_fixed_cost: 2.3917424373017884
+    m_c: 1.0
+    b_c: 316227.7660168379
+    total_cost: 11.802872152611261
+    best_fixed_cost: 23.072023632052
   - scenario: train
     seed: 10120
-    m_c: 10000.0
-    b_c: 17782794.100389227
-    total_cost: 0.30877522991131157
-    best_fixed_cost: 0.3117368982321098
+    m_c: 31.622776601683793
+    b_c: 1000000.0
+    total_cost: 1.9756393043382139
+    best_fixed_cost: 2.0209284386949493
   - scenario: train
     seed: 10121
-    m_c: 316.2277660168379
+    m_c: 1.0
     b_c: 17782794.100389227
-    total_cost: 0.15596287380557183
-    best_fixed_cost: 0.15806642786174024
+    total_cost: 0.19089091859629626
+    best_fixed_cost: 0.3644742050636864
   - scenario: train
     seed: 10122
-    m_c: 316.2277660168379
-    b_c: 56234132.51903491
-    total_cost: 3.030690710585854
-    best_fixed_cost: 3.034627680752802
+    m_c: 100.0
+    b_c: 1000000.0
+    total_cost: 15.533776825328935
+    best_fixed_cost: 16.215007279069802
   - scenario: train
     seed: 10123
     m_c: 1000.0
-    b_c: 1778279.410038923
-    total_cost: 0.259086724903508
-    best_fixed_cost: 0.30526207963277446
+    b_c: 1000000.0
+    total_cost: 0.28300095001973585
+    best_fixed_cost: 0.28623450216764573
   - scenario: train
     seed: 10124
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 2.6811117759306744
-    best_fixed_cost: 2.6811117759306744
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 168.75410524249057
+    best_fixed_cost: 222.10253036720934
   - scenario: train
     seed: 10125
     m_c: 1000.0
     b_c: 1000000.0
-    total_cost: 0.17844166833313732
-    best_fixed_cost: 0.23002934251596413
+    total_cost: 0.18630640451690111
+    best_fixed_cost: 0.18882748234307442
   - scenario: train
     seed: 10126
-    m_c: 316.2277660168379
+    m_c: 1.0
     b_c: 100000000.0
-    total_cost: 0.12027596066138009
-    best_fixed_cost: 0.12032576206602123
+    total_cost: 0.1470728084893398
+    best_fixed_cost: 0.6244180758712585
   - scenario: train
     seed: 10127
-    m_c: 316.2277660168379
-    b_c: 3162277.660168379
-    total_cost: 0.12101846883217933
-    best_fixed_cost: 0.13953920019638408
+    m_c: 316.22776601683796
+    b_c: 3162277.6601683795
+    total_cost: 0.1231378702231743
+    best_fixed_cost: 0.12663822768604496
   - scenario: train
     seed: 10128
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 2.247614811945562
-    best_fixed_cost: 2.247614811945562
+    m_c: 3162.2776601683795
+    b_c: 56234132.51903491
+    total_cost: 5.7581369196388374
+    best_fixed_cost: 18.812748583629435
   - scenario: train
     seed: 10129
-    m_c: 100000.0
-    b_c: 31622776.60168379
-    total_cost: 1.3552792138943062
-    best_fixed_cost: 1.3635834834836755
+    m_c: 1000.0
+    b_c: 1000000.0
+    total_cost: 7.947821359639561
+    best_fixed_cost: 8.070754833344386
   - scenario: train
     seed: 10130
-    m_c: 31622.776601683792
-    b_c: 17782794.100389227
-    total_cost: 1.6474249483389818
-    best_fixed_cost: 1.6631706323677433
+    m_c: 3162.2776601683795
+    b_c: 1778279.410038923
+    total_cost: 4.163077753272928
+    best_fixed_cost: 4.16371363880817
   - scenario: train
     seed: 10131
     m_c: 3162.2776601683795
-    b_c: 3162277.660168379
-    total_cost: 0.15593454067910614
-    best_fixed_cost: 0.1588364622688301
+    b_c: 3162277.6601683795
+    total_cost: 0.15828577945303385
+    best_fixed_cost: 0.16044260756458004
   - scenario: train
     seed: 10132
-    m_c: 316.2277660168379
+    m_c: 1.0
     b_c: 31622776.60168379
-    total_cost: 0.09315945130201253
-    best_fixed_cost: 0.09324249060701487
+    total_cost: 0.10315579229080822
+    best_fixed_cost: 0.10345880297317589
   - scenario: train
     seed: 10133
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 2.09620068534598
-    best_fixed_cost: 2.096211812422437
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 18.766288235815622
+    best_fixed_cost: 64.08926370159335
   - scenario: train
     seed: 10134
     m_c: 100.0
     b_c: 56234.13251903491
-    total_cost: 0.03420737974224377
-    best_fixed_cost: 0.03432801177651213
+    total_cost: 0.03430222831276359
+    best_fixed_cost: 0.0344039039511691
   - scenario: train
     seed: 10135
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 2.592759198530186
-    best_fixed_cost: 2.5927683946496343
+    m_c: 1000.0
+    b_c: 17782794.100389227
+    total_cost: 7.2918891194031685
+    best_fixed_cost: 20.922480582278087
   - scenario: train
     seed: 10136
     m_c: 10000.0
     b_c: 10000000.0
-    total_cost: 0.09152091580690258
-    best_fixed_cost: 0.09178460351087589
+    total_cost: 0.09319733992150576
+    best_fixed_cost: 0.09787101421907748
   - scenario: train
     seed: 10137
-    m_c: 316.2277660168379
+    m_c: 316.22776601683796
     b_c: 177827.94100389228
-    total_cost: 0.26275256677540715
-    best_fixed_cost: 0.34163226857719836
+    total_cost: 0.27029132742810874
+    best_fixed_cost: 0.32105522610338694
   - scenario: train
     seed: 10138
-    m_c: 316.2277660168379
+    m_c: 316.22776601683796
     b_c: 5623413.251903491
-    total_cost: 0.05046507975521253
-    best_fixed_cost: 0.05185373525003415
+    total_cost: 0.05108006927924806
+    best_fixed_cost: 0.05273601864829091
   - scenario: train
     seed: 10139
-    m_c: 31622.776601683792
-    b_c: 10000000.0
-    total_cost: 0.7134330180414608
-    best_fixed_cost: 0.8045334145198846
+    m_c: 10000.0
+    b_c: 5623413.251903491
+    total_cost: 0.8456739960640727
+    best_fixed_cost: 1.1509892855576802
   - scenario: train
     seed: 10140
-    m_c: 31622.776601683792
-    b_c: 31622776.60168379
-    total_cost: 0.7029389259175481
-    best_fixed_cost: 0.7042448950399459
+    m_c: 100000.0
+    b_c: 17782794.100389227
+    total_cost: 1.0811017289747886
+    best_fixed_cost: 1.5509059719894895
   - scenario: train
     seed: 10141
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 2.4718102414965277
-    best_fixed_cost: 2.4718102414965277
+    m_c: 1.0
+    b_c: 316227.7660168379
+    total_cost: 13.76067245929712
+    best_fixed_cost: 28.02031997667565
   - scenario: train
     seed: 10142
     m_c: 100000.0
     b_c: 100000000.0
-    total_cost: 1.824065579652156
-    best_fixed_cost: 1.8248054791505426
+    total_cost: 3.0180077797056244
+    best_fixed_cost: 10.918068441656631
   - scenario: train
     seed: 10143
     m_c: 10000.0
     b_c: 31622776.60168379
-    total_cost: 0.17993779560288015
-    best_fixed_cost: 0.18078199044074103
+    total_cost: 0.18253500307837642
+    best_fixed_cost: 0.3430057217317596
   - scenario: train
     seed: 10144
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.029100788972102217
-    best_fixed_cost: 0.029117188972292953
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.029186975677845884
+    best_fixed_cost: 0.029186975677845884
   - scenario: train
     seed: 10145
-    m_c: 10000.0
-    b_c: 31622776.60168379
-    total_cost: 2.717108402875313
-    best_fixed_cost: 2.7317728218064787
+    m_c: 316.22776601683796
+    b_c: 1778279.410038923
+    total_cost: 7.911224789742837
+    best_fixed_cost: 7.911224789742837
   - scenario: train
     seed: 10146
-    m_c: 316.2277660168379
-    b_c: 56234132.51903491
-    total_cost: 1.6326547404259812
-    best_fixed_cost: 1.6339774970105432
+    m_c: 3162.2776601683795
+    b_c: 10000000.0
+    total_cost: 3.7395673564355842
+    best_fixed_cost: 5.358578541550269
   - scenario: train
     seed: 10147
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 1.6850636803194612
-    best_fixed_cost: 1.685108204835669
+    m_c: 10000.0
+    b_c: 17782794.100389227
+    total_cost: 4.897925855462449
+    best_fixed_cost: 7.46150357205342
   - scenario: train
     seed: 10148
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 2.0568483192442173
-    best_fixed_cost: 2.0568483192442173
+    m_c: 316.22776601683796
+    b_c: 562341.3251903491
+    total_cost: 21.95721396781163
+    best_fixed_cost: 26.372366062422746
   - scenario: train
     seed: 10149
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 1.0432207583944584
-    best_fixed_cost: 1.0439411562001935
+    m_c: 3162.2776601683795
+    b_c: 31622776.60168379
+    total_cost: 1.3421769304531566
+    best_fixed_cost: 3.147832482950202
   - scenario: train
     seed: 10150
-    m_c: 316.2277660168379
-    b_c: 31622776.60168379
-    total_cost: 0.3125689177413752
-    best_fixed_cost: 0.3157850203035813
+    m_c: 3162.2776601683795
+    b_c: 10000000.0
+    total_cost: 0.7134349553664019
+    best_fixed_cost: 1.3985235864204275
   - scenario: train
     seed: 10151
     m_c: 31622.776601683792
     b_c: 1000.0
-    total_cost: 0.04742539605546006
-    best_fixed_cost: 0.04886437497385718
+    total_cost: 0.047694100530082315
+    best_fixed_cost: 0.0490583560379315
   - scenario: train
     seed: 10152
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.04792983851838125
-    best_fixed_cost: 0.047946238518571986
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.048809674123867296
+    best_fixed_cost: 0.048809674123867296
   - scenario: train
     seed: 10153
     m_c: 3162.2776601683795
-    b_c: 10000000.0
-    total_cost: 1.424475749573328
-    best_fixed_cost: 1.4428908409432388
+    b_c: 5623413.251903491
+    total_cost: 2.2155287130881556
+    best_fixed_cost: 2.5126923454777064
   - scenario: train
     seed: 10154
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 3.0167923704854576
-    best_fixed_cost: 3.0167923704854576
+    m_c: 31.622776601683793
+    b_c: 316227.7660168379
+    total_cost: 48.513880524846144
+    best_fixed_cost: 103.47279368798124
   - scenario: train
     seed: 10155
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 4.403299942592452
-    best_fixed_cost: 4.403453871212915
+    m_c: 100.0
+    b_c: 562341.3251903491
+    total_cost: 60.71450384978468
+    best_fixed_cost: 105.10085548363836
   - scenario: train
     seed: 10156
     m_c: 1000.0
     b_c: 1000000.0
-    total_cost: 0.022537160026737762
-    best_fixed_cost: 0.02277208549740574
+    total_cost: 0.022657915607368975
+    best_fixed_cost: 0.02282222897276289
   - scenario: train
     seed: 10157
-    m_c: 100000.0
-    b_c: 56234132.51903491
-    total_cost: 2.123302674800993
-    best_fixed_cost: 2.1235377604258012
+    m_c: 1.0
+    b_c: 1000000.0
+    total_cost: 12.846611325691343
+    best_fixed_cost: 15.54818971250497
   - scenario: train
     seed: 10158
-    m_c: 316.2277660168379
-    b_c: 31622776.60168379
-    total_cost: 1.5268886299956146
-    best_fixed_cost: 1.5392218294026891
+    m_c: 3162.2776601683795
+    b_c: 10000000.0
+    total_cost: 2.731596346368334
+    best_fixed_cost: 3.9123314737923796
   - scenario: train
     seed: 10159
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.031508879119456025
-    best_fixed_cost: 0.03152527911964676
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.032140775589037676
+    best_fixed_cost: 0.032140775589037676
   - scenario: train
     seed: 10160
     m_c: 10000.0
-    b_c: 31622776.60168379
-    total_cost: 1.0206491999910394
-    best_fixed_cost: 1.0299021314304413
+    b_c: 10000000.0
+    total_cost: 1.562089284440471
+    best_fixed_cost: 2.4494950203105113
   - scenario: train
     seed: 10161
     m_c: 100000.0
     b_c: 100000000.0
-    total_cost: 3.2691388965064334
-    best_fixed_cost: 3.2704559249222758
+    total_cost: 11.201333849662827
+    best_fixed_cost: 77.07295295509729
   - scenario: train
     seed: 10162
-    m_c: 10000.0
-    b_c: 17782794.100389227
-    total_cost: 1.3830485625426048
-    best_fixed_cost: 1.3990762562943753
+    m_c: 3162.2776601683795
+    b_c: 5623413.251903491
+    total_cost: 2.4214236787982957
+    best_fixed_cost: 2.7547215532652416
   - scenario: train
     seed: 10163
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 3.002580571436057
-    best_fixed_cost: 3.0026356981694557
+    m_c: 1000.0
+    b_c: 1000000.0
+    total_cost: 24.1690147316691
+    best_fixed_cost: 24.87339815373199
   - scenario: train
     seed: 10164
-    m_c: 316.2277660168379
+    m_c: 10000.0
     b_c: 100000000.0
-    total_cost: 0.08120714348390805
-    best_fixed_cost: 0.08128976929307069
+    total_cost: 0.09110406222768114
+    best_fixed_cost: 0.10683832542707379
   - scenario: train
     seed: 10165
-    m_c: 316.2277660168379
+    m_c: 3162.2776601683795
     b_c: 31622776.60168379
-    total_cost: 0.144777292403258
-    best_fixed_cost: 0.14526374371820117
+    total_cost: 0.15723460002222453
+    best_fixed_cost: 0.17276922245181456
   - scenario: train
     seed: 10166
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 2.211629385311117
-    best_fixed_cost: 2.2116579193265045
+    m_c: 3162.2776601683795
+    b_c: 17782794.100389227
+    total_cost: 5.857597819421735
+    best_fixed_cost: 13.28665773643062
   - scenario: train
     seed: 10167
-    m_c: 10000.0
-    b_c: 10000000.0
-    total_cost: 1.0254440661640005
-    best_fixed_cost: 1.0488029232176388
+    m_c: 3162.2776601683795
+    b_c: 5623413.251903491
+    total_cost: 1.5378623747130555
+    best_fixed_cost: 1.9358716659852446
   - scenario: train
     seed: 10168
-    m_c: 3162.2776601683795
-    b_c: 3162277.660168379
-    total_cost: 0.9108009374800576
-    best_fixed_cost: 0.9487166556310562
+    m_c: 316.22776601683796
+    b_c: 1778279.410038923
+    total_cost: 1.2292581568113827
+    best_fixed_cost: 1.2292581568113827
   - scenario: train
     seed: 10169
-    m_c: 100000.0
-    b_c: 31622776.60168379
-    total_cost: 1.8152507869160666
-    best_fixed_cost: 1.8177917848578917
+    m_c: 1000.0
+    b_c: 5623413.251903491
+    total_cost: 3.8721029465243526
+    best_fixed_cost: 4.3873193701145485
   - scenario: train
     seed: 10170
-    m_c: 100000.0
-    b_c: 56234132.51903491
-    total_cost: 3.044139998645324
-    best_fixed_cost: 3.045454910727961
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 11.38999289319829
+    best_fixed_cost: 17.84908636999919
   - scenario: train
     seed: 10171
     m_c: 31622.776601683792
     b_c: 100000000.0
-    total_cost: 0.06281398127284438
-    best_fixed_cost: 0.06281398127284438
+    total_cost: 0.06642715849499706
+    best_fixed_cost: 0.06787833142515012
   - scenario: train
     seed: 10172
     m_c: 31622.776601683792
     b_c: 100000000.0
-    total_cost: 2.714615951076877
-    best_fixed_cost: 2.714615951076877
+    total_cost: 6.5311667040808015
+    best_fixed_cost: 21.551396314926045
   - scenario: train
     seed: 10173
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 0.813238448511169
-    best_fixed_cost: 0.8132599195532934
+    m_c: 1.0
+    b_c: 17782794.100389227
+    total_cost: 2.490976783827543
+    best_fixed_cost: 4.864056755087645
   - scenario: train
     seed: 10174
-    m_c: 31622.776601683792
-    b_c: 56234132.51903491
-    total_cost: 1.8847099866239758
-    best_fixed_cost: 1.8881003860430603
+    m_c: 3162.2776601683795
+    b_c: 10000000.0
+    total_cost: 3.524772666125759
+    best_fixed_cost: 6.862752973676586
   - scenario: train
     seed: 10175
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 2.861834753474689
-    best_fixed_cost: 2.861843947161063
+    m_c: 10000.0
+    b_c: 56234132.51903491
+    total_cost: 8.493593990075912
+    best_fixed_cost: 17.24074528351425
   - scenario: train
     seed: 10176
     m_c: 1000.0
     b_c: 1778279.410038923
-    total_cost: 0.12003741690164726
-    best_fixed_cost: 0.13224976729054855
+    total_cost: 0.12843258946344316
+    best_fixed_cost: 0.12872742735929088
   - scenario: train
     seed: 10177
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.026655816648561533
-    best_fixed_cost: 0.02667221664875227
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.026712688982807715
+    best_fixed_cost: 0.026712688982807715
   - scenario: train
     seed: 10178
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 2.433602504553748
-    best_fixed_cost: 2.433631238843105
+    m_c: 31.622776601683793
+    b_c: 562341.3251903491
+    total_cost: 27.55506813421007
+    best_fixed_cost: 34.24493028837575
   - scenario: train
     seed: 10179
     m_c: 100000.0
     b_c: 100000000.0
-    total_cost: 2.9881528089604013
-    best_fixed_cost: 2.9881699275924984
+    total_cost: 10.525123333099776
+    best_fixed_cost: 92.46797148907942
   - scenario: train
     seed: 10180
-    m_c: 100000.0
-    b_c: 31622776.60168379
-    total_cost: 2.248260280765176
-    best_fixed_cost: 2.273298272421465
+    m_c: 100.0
+    b_c: 1000000.0
+    total_cost: 13.795988860030878
+    best_fixed_cost: 14.767740481321226
   - scenario: train
     seed: 10181
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.03227453274568703
-    best_fixed_cost: 0.032290932745877764
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.032355305483019355
+    best_fixed_cost: 0.032355305483019355
   - scenario: train
     seed: 10182
     m_c: 31622.776601683792
     b_c: 100000000.0
-    total_cost: 2.7708495478684108
-    best_fixed_cost: 2.7708495478684108
+    total_cost: 8.24592811208738
+    best_fixed_cost: 208.25327225107404
   - scenario: train
     seed: 10183
     m_c: 31622.776601683792
     b_c: 100000000.0
-    total_cost: 0.3169759275865638
-    best_fixed_cost: 0.3169759275865638
+    total_cost: 0.33145006463288823
+    best_fixed_cost: 0.5217652230388974
   - scenario: train
     seed: 10184
     m_c: 1000.0
-    b_c: 1778279.410038923
-    total_cost: 0.10423104932190394
-    best_fixed_cost: 0.11514612681114915
+    b_c: 1000000.0
+    total_cost: 0.11262289993702915
+    best_fixed_cost: 0.11277011144627438
   - scenario: train
     seed: 10185
-    m_c: 31.622776601683793
+    m_c: 1.0
     b_c: 316227.7660168379
-    total_cost: 0.05718047523624732
-    best_fixed_cost: 0.0579304430962035
+    total_cost: 0.06177221299568709
+    best_fixed_cost: 0.062298944791533514
   - scenario: train
     seed: 10186
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.22102621442542697
-    best_fixed_cost: 0.2210426144256177
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.2463770992752529
+    best_fixed_cost: 0.2463770992752529
   - scenario: train
     seed: 10187
-    m_c: 100000.0
-    b_c: 56234132.51903491
-    total_cost: 2.655738602123451
-    best_fixed_cost: 2.6579077782694807
+    m_c: 3162.2776601683795
+    b_c: 5623413.251903491
+    total_cost: 6.505270667907615
+    best_fixed_cost: 8.790908787572857
   - scenario: train
     seed: 10188
     m_c: 3162.2776601683795
     b_c: 17782794.100389227
-    total_cost: 0.28612623752704547
-    best_fixed_cost: 0.28788070454604237
+    total_cost: 0.30269220726122686
+    best_fixed_cost: 0.4073189059749396
   - scenario: train
     seed: 10189
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 2.8893351097786697
-    best_fixed_cost: 2.889357401353756
+    m_c: 1000.0
+    b_c: 562341.3251903491
+    total_cost: 16.663765757317915
+    best_fixed_cost: 21.231057035407908
   - scenario: train
     seed: 10190
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 2.371796900800111
-    best_fixed_cost: 2.371814817406325
+    m_c: 1.0
+    b_c: 5623413.251903491
+    total_cost: 36.253749925528076
+    best_fixed_cost: 44.78994477455487
   - scenario: train
     seed: 10191
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 1.8647355970603636
-    best_fixed_cost: 1.864749668616557
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 16.41009228332884
+    best_fixed_cost: 26.26204612957524
   - scenario: train
     seed: 10192
-    m_c: 3162.2776601683795
-    b_c: 17782794.100389227
-    total_cost: 1.9817844630471868
-    best_fixed_cost: 2.031974935700868
+    m_c: 316.22776601683796
+    b_c: 1778279.410038923
+    total_cost: 3.7054833136711274
+    best_fixed_cost: 3.7054833136711274
   - scenario: train
     seed: 10193
-    m_c: 10000.0
-    b_c: 5623413.251903491
-    total_cost: 1.0680298966888406
-    best_fixed_cost: 1.1265687151025794
+    m_c: 1000.0
+    b_c: 3162277.6601683795
+    total_cost: 1.597907336217478
+    best_fixed_cost: 1.630814286286096
   - scenario: train
     seed: 10194
-    m_c: 316.2277660168379
-    b_c: 17782794.100389227
-    total_cost: 0.4004854289959036
-    best_fixed_cost: 0.40169179322186316
+    m_c: 100.0
+    b_c: 562341.3251903491
+    total_cost: 1.6338701303079697
+    best_fixed_cost: 2.3031812944224193
   - scenario: train
     seed: 10195
-    m_c: 316.2277660168379
+    m_c: 1000.0
     b_c: 10000000.0
-    total_cost: 0.0843361331467882
-    best_fixed_cost: 0.08435596746720025
+    total_cost: 0.08566496110275974
+    best_fixed_cost: 0.08763605761801682
   - scenario: train
     seed: 10196
-    m_c: 316.2277660168379
-    b_c: 10000000.0
-    total_cost: 0.07380530612144816
-    best_fixed_cost: 0.07452407754741788
+    m_c: 1000.0
+    b_c: 3162277.6601683795
+    total_cost: 0.08938759918919861
+    best_fixed_cost: 0.09168422076905108
   - scenario: train
     seed: 10197
-    m_c: 10000.0
-    b_c: 17782794.100389227
-    total_cost: 0.48911768428224045
-    best_fixed_cost: 0.4931519225523409
+    m_c: 316.22776601683796
+    b_c: 1000000.0
+    total_cost: 1.095120684904249
+    best_fixed_cost: 1.135156649199553
   - scenario: train
     seed: 10198
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.04776000290605606
-    best_fixed_cost: 0.047776402906246795
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.05063626217602506
+    best_fixed_cost: 0.05063626217602506
   - scenario: train
     seed: 10199
-    m_c: 316.2277660168379
-    b_c: 31622776.60168379
-    total_cost: 0.8207792729450607
-    best_fixed_cost: 0.8275568986808588
+    m_c: 1.0
+    b_c: 3162277.6601683795
+    total_cost: 7.625458917291207
+    best_fixed_cost: 8.210267503269268
   - scenario: train
     seed: 10200
-    m_c: 1000.0
+    m_c: 100000.0
     b_c: 5623413.251903491
-    total_cost: 0.13289429396302188
-    best_fixed_cost: 0.13571907297470637
+    total_cost: 0.15070055577512517
+    best_fixed_cost: 0.15584104489251752
   - scenario: train
     seed: 10201
-    m_c: 316.2277660168379
+    m_c: 316.22776601683796
     b_c: 1778279.410038923
-    total_cost: 0.2898986622429308
-    best_fixed_cost: 0.3006651247820514
+    total_cost: 0.324155289751415
+    best_fixed_cost: 0.324155289751415
   - scenario: train
     seed: 10202
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 1.8602498221744241
-    best_fixed_cost: 1.8602871994873356
+    m_c: 31.622776601683793
+    b_c: 1000000.0
+    total_cost: 10.7801475130101
+    best_fixed_cost: 11.958512879502353
   - scenario: train
     seed: 10203
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.1850350612458205
-    best_fixed_cost: 0.18505146124601124
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.19263533331350322
+    best_fixed_cost: 0.19263533331350322
   - scenario: train
     seed: 10204
     m_c: 1000.0
-    b_c: 5623413.251903491
-    total_cost: 1.062323826010201
-    best_fixed_cost: 1.1046132186235869
+    b_c: 1778279.410038923
+    total_cost: 1.5477044659565986
+    best_fixed_cost: 1.547746507670662
   - scenario: train
     seed: 10205
-    m_c: 100000.0
-    b_c: 56234132.51903491
-    total_cost: 2.7056634504512687
-    best_fixed_cost: 2.7073773737715814
+    m_c: 31.622776601683793
+    b_c: 177827.94100389228
+    total_cost: 32.19724356630371
+    best_fixed_cost: 95.31058794475747
   - scenario: train
     seed: 10206
-    m_c: 316.2277660168379
-    b_c: 31622776.60168379
-    total_cost: 2.2895487640650765
-    best_fixed_cost: 2.3014204196916803
+    m_c: 1000.0
+    b_c: 10000000.0
+    total_cost: 4.462904336879521
+    best_fixed_cost: 6.229391842612621
   - scenario: train
     seed: 10207
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 2.787329199568389
-    best_fixed_cost: 2.787336400250936
+    m_c: 10000.0
+    b_c: 31622776.60168379
+    total_cost: 7.633810666151784
+    best_fixed_cost: 28.924557346151914
   - scenario: train
     seed: 10208
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 3.6189077963726084
-    best_fixed_cost: 3.618922683534345
+    m_c: 100.0
+    b_c: 1000000.0
+    total_cost: 18.64626628917464
+    best_fixed_cost: 21.297887083145724
   - scenario: train
     seed: 10209
     m_c: 31622.776601683792
     b_c: 100000000.0
-    total_cost: 2.667325640998554
-    best_fixed_cost: 2.667325640998554
+    total_cost: 16.434353491856534
+    best_fixed_cost: 41.55113149087866
   - scenario: train
     seed: 10210
     m_c: 31622.776601683792
     b_c: 100000000.0
-    total_cost: 3.2255551937046056
-    best_fixed_cost: 3.2255551937046056
+    total_cost: 10.976836572005015
+    best_fixed_cost: 112.83657537394367
   - scenario: train
     seed: 10211
-    m_c: 10000.0
-    b_c: 56234132.51903491
-    total_cost: 1.6202581618131995
-    best_fixed_cost: 1.623356114815481
+    m_c: 316.22776601683796
+    b_c: 1000000.0
+    total_cost: 7.589472427033342
+    best_fixed_cost: 8.084569774721057
   - scenario: train
     seed: 10212
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 2.3701491899793194
-    best_fixed_cost: 2.3702303006587764
+    m_c: 3162.2776601683795
+    b_c: 31622776.60168379
+    total_cost: 6.537064187923161
+    best_fixed_cost: 21.70621785911087
   - scenario: train
     seed: 10213
-    m_c: 1000.0
-    b_c: 5623413.251903491
-    total_cost: 0.2894132118843612
-    best_fixed_cost: 0.3212382602037636
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 1.9959039091048965
+    best_fixed_cost: 2.3659862455291045
   - scenario: train
     seed: 10214
-    m_c: 3162.2776601683795
-    b_c: 1778279.410038923
-    total_cost: 0.30553383346286744
-    best_fixed_cost: 0.36260766885454465
+    m_c: 316.22776601683796
+    b_c: 1000000.0
+    total_cost: 0.33070073460137955
+    best_fixed_cost: 0.33495135767660145
   - scenario: train
     seed: 10215
-    m_c: 316.2277660168379
-    b_c: 3162277.660168379
-    total_cost: 0.13973011189527937
-    best_fixed_cost: 0.16751929503241975
+    m_c: 316.22776601683796
+    b_c: 3162277.6601683795
+    total_cost: 0.1482430243689146
+    best_fixed_cost: 0.15016584814966402
   - scenario: train
     seed: 10216
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 4.13733507884506
-    best_fixed_cost: 4.13736816296714
+    m_c: 31.622776601683793
+    b_c: 316227.7660168379
+    total_cost: 29.444292087612553
+    best_fixed_cost: 60.161712734423936
   - scenario: train
     seed: 10217
     m_c: 3162.2776601683795
-    b_c: 3162277.660168379
-    total_cost: 0.24324756927009938
-    best_fixed_cost: 0.2534986482370381
+    b_c: 3162277.6601683795
+    total_cost: 0.26185804225970505
+    best_fixed_cost: 0.2721503051238736
   - scenario: train
     seed: 10218
     m_c: 10000.0
-    b_c: 3162277.660168379
-    total_cost: 0.2018336434168641
-    best_fixed_cost: 0.21732001703670514
+    b_c: 3162277.6601683795
+    total_cost: 0.2128672758213449
+    best_fixed_cost: 0.22117967971774638
   - scenario: train
     seed: 10219
-    m_c: 3162.2776601683795
-    b_c: 3162277.660168379
-    total_cost: 1.4849597606101694
-    best_fixed_cost: 1.720751874246865
+    m_c: 100.0
+    b_c: 1778279.410038923
+    total_cost: 1.832119148380573
+    best_fixed_cost: 1.8321313344214467
   - scenario: train
     seed: 10220
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 2.867910199258599
-    best_fixed_cost: 2.867928505684967
+    m_c: 100.0
+    b_c: 562341.3251903491
+    total_cost: 15.394872091188791
+    best_fixed_cost: 20.44333988394945
   - scenario: train
     seed: 10221
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 1.0537459216780094
-    best_fixed_cost: 1.0537459216780094
+    m_c: 31.622776601683793
+    b_c: 177827.94100389228
+    total_cost: 9.633990722073486
+    best_fixed_cost: 41.92370361921861
   - scenario: train
     seed: 10222
-    m_c: 316.2277660168379
-    b_c: 31622776.60168379
-    total_cost: 2.4368695573177064
-    best_fixed_cost: 2.445365258043952
+    m_c: 100.0
+    b_c: 1000000.0
+    total_cost: 6.511623528987407
+    best_fixed_cost: 7.272862385455015
   - scenario: train
     seed: 10223
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.01787387220020141
-    best_fixed_cost: 0.017890272200392146
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.018018319649847146
+    best_fixed_cost: 0.018018319649847146
   - scenario: train
     seed: 10224
-    m_c: 31622.776601683792
-    b_c: 17782794.100389227
-    total_cost: 1.6164224011907722
-    best_fixed_cost: 1.6303103534141072
+    m_c: 100.0
+    b_c: 562341.3251903491
+    total_cost: 3.72234849943323
+    best_fixed_cost: 4.485796694564779
   - scenario: train
     seed: 10225
     m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 2.82743869613727
-    best_fixed_cost: 2.8277325357788343
+    b_c: 17782794.100389227
+    total_cost: 7.64148055555486
+    best_fixed_cost: 18.964342315806995
   - scenario: train
     seed: 10226
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.034768372370744205
-    best_fixed_cost: 0.03478477237093494
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.0351246539194256
+    best_fixed_cost: 0.0351246539194256
   - scenario: train
     seed: 10227
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 2.260737198045506
-    best_fixed_cost: 2.2607531703312618
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 17.452655155353867
+    best_fixed_cost: 25.121202336383107
   - scenario: train
     seed: 10228
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 2.8078518828996293
-    best_fixed_cost: 2.8078677487204726
+    m_c: 10000.0
+    b_c: 56234132.51903491
+    total_cost: 8.923372325155393
+    best_fixed_cost: 47.82071624547569
   - scenario: train
     seed: 10229
     m_c: 31622.776601683792
     b_c: 17782794.100389227
-    total_cost: 0.20014627359389156
-    best_fixed_cost: 0.20136766484986623
+    total_cost: 0.20290808143796008
+    best_fixed_cost: 0.23246330166497145
   - scenario: train
     seed: 10230
     m_c: 100000.0
     b_c: 17782794.100389227
-    total_cost: 0.03882823401718395
-    best_fixed_cost: 0.03886159035761912
+    total_cost: 0.03892085368885926
+    best_fixed_cost: 0.05138706283125897
   - scenario: train
     seed: 10231
-    m_c: 316.2277660168379
-    b_c: 5623413.251903491
-    total_cost: 0.634122276999548
-    best_fixed_cost: 0.6661668884983467
+    m_c: 1000.0
+    b_c: 3162277.6601683795
+    total_cost: 0.8152789249968901
+    best_fixed_cost: 0.832487972288878
   - scenario: train
     seed: 10232
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 2.3695160347088273
-    best_fixed_cost: 2.369517383953959
+    m_c: 10000.0
+    b_c: 56234132.51903491
+    total_cost: 6.511933364785171
+    best_fixed_cost: 27.195795549374314
   - scenario: train
     seed: 10233
-    m_c: 316.2277660168379
+    m_c: 1.0
     b_c: 56234132.51903491
-    total_cost: 0.5321446523432617
-    best_fixed_cost: 0.5363175893890968
+    total_cost: 0.7934741830146768
+    best_fixed_cost: 13.635030895982142
   - scenario: train
     seed: 10234
-    m_c: 316.2277660168379
-    b_c: 31622776.60168379
-    total_cost: 0.8118421676943468
-    best_fixed_cost: 0.8131964115287014
+    m_c: 1.0
+    b_c: 1778279.410038923
+    total_cost: 2.71499305568536
+    best_fixed_cost: 2.7150822239772148
   - scenario: train
     seed: 10235
-    m_c: 100000.0
-    b_c: 17782794.100389227
-    total_cost: 1.1620305567137907
-    best_fixed_cost: 1.1665951772716854
+    m_c: 316.22776601683796
+    b_c: 10000000.0
+    total_cost: 1.5090023925516305
+    best_fixed_cost: 1.8614274769363666
   - scenario: train
     seed: 10236
-    m_c: 316.2277660168379
+    m_c: 3162.2776601683795
     b_c: 100000000.0
-    total_cost: 1.4835365688395337
-    best_fixed_cost: 1.483602728261038
+    total_cost: 3.656461733815234
+    best_fixed_cost: 20.741165498147478
   - scenario: train
     seed: 10237
-    m_c: 316.2277660168379
-    b_c: 56234132.51903491
-    total_cost: 2.246528609481246
-    best_fixed_cost: 2.2469674449665766
+    m_c: 3162.2776601683795
+    b_c: 10000000.0
+    total_cost: 5.6518935748132595
+    best_fixed_cost: 7.193334873048414
   - scenario: train
     seed: 10238
     m_c: 100.0
     b_c: 316227.7660168379
-    total_cost: 0.04346405551943381
-    best_fixed_cost: 0.04460850254345293
+    total_cost: 0.04370283413794752
+    best_fixed_cost: 0.04439215075619924
   - scenario: train
     seed: 10239
     m_c: 10000.0
     b_c: 31622776.60168379
-    total_cost: 0.20445984685179086
-    best_fixed_cost: 0.20504906146977767
+    total_cost: 0.20752560889310767
+    best_fixed_cost: 0.3488063796253446
   - scenario: train
     seed: 10240
-    m_c: 3162.2776601683795
-    b_c: 10000000.0
-    total_cost: 0.1369650257579977
-    best_fixed_cost: 0.13836473527922297
+    m_c: 1000.0
+    b_c: 3162277.6601683795
+    total_cost: 0.18809329054601498
+    best_fixed_cost: 0.19176841296478186
   - scenario: train
     seed: 10241
-    m_c: 3162.2776601683795
-    b_c: 3162277.660168379
-    total_cost: 0.8233767656451123
-    best_fixed_cost: 0.876779709768307
+    m_c: 1000.0
+    b_c: 1778279.410038923
+    total_cost: 1.3757434428313446
+    best_fixed_cost: 1.375763436425252
   - scenario: train
     seed: 10242
     m_c: 100000.0
     b_c: 10000000.0
-    total_cost: 0.02668441184337273
-    best_fixed_cost: 0.02671958706607631
+    total_cost: 0.026849197723562496
+    best_fixed_cost: 0.027239967413578627
   - scenario: train
     seed: 10243
-    m_c: 316.2277660168379
+    m_c: 3162.2776601683795
     b_c: 31622776.60168379
-    total_cost: 0.1855825976946228
-    best_fixed_cost: 0.1868325479484617
+    total_cost: 0.18792885452905408
+    best_fixed_cost: 0.332092624647523
   - scenario: train
     seed: 10244
     m_c: 1000.0
-    b_c: 316227.7660168379
-    total_cost: 0.028629469692208
-    best_fixed_cost: 0.028682657113651373
+    b_c: 3162277.6601683795
+    total_cost: 0.02960705479520203
+    best_fixed_cost: 0.029654156993602188
   - scenario: train
     seed: 10245
     m_c: 31622.776601683792
     b_c: 17782794.100389227
-    total_cost: 0.04534355802292302
-    best_fixed_cost: 0.04544487903156956
+    total_cost: 0.04774135959402078
+    best_fixed_cost: 0.04806135164586851
   - scenario: train
     seed: 10246
     m_c: 1000.0
-    b_c: 5623413.251903491
-    total_cost: 0.6039064605840109
-    best_fixed_cost: 0.6256971509187025
+    b_c: 1000000.0
+    total_cost: 1.088346349053669
+    best_fixed_cost: 1.1286151718366737
   - scenario: train
     seed: 10247
-    m_c: 3162.2776601683795
+    m_c: 10000.0
     b_c: 1778279.410038923
-    total_cost: 0.5027257769325023
-    best_fixed_cost: 0.5252776941246164
+    total_cost: 0.5519118446445004
+    best_fixed_cost: 0.553148100550666
   - scenario: train
     seed: 10248
-    m_c: 316.2277660168379
-    b_c: 3162277.660168379
-    total_cost: 0.23864568283103926
-    best_fixed_cost: 0.288599681158728
+    m_c: 1000.0
+    b_c: 1778279.410038923
+    total_cost: 0.25943297187260606
+    best_fixed_cost: 0.2595145627384394
   - scenario: train
     seed: 10249
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.034686490442246115
-    best_fixed_cost: 0.03470289044243685
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.035291168692145165
+    best_fixed_cost: 0.035291168692145165
   - scenario: train
     seed: 10250
-    m_c: 10000.0
-    b_c: 17782794.100389227
-    total_cost: 0.4586387613931724
-    best_fixed_cost: 0.46781988072426345
+    m_c: 1000.0
+    b_c: 10000000.0
+    total_cost: 0.7029230151273368
+    best_fixed_cost: 1.0697150016454469
   - scenario: train
     seed: 10251
-    m_c: 10000.0
-    b_c: 31622776.60168379
-    total_cost: 1.8590186207571708
-    best_fixed_cost: 1.866754031936697
+    m_c: 1.0
+    b_c: 1778279.410038923
+    total_cost: 5.224363996114767
+    best_fixed_cost: 5.224400754245391
   - scenario: train
     seed: 10252
     m_c: 1000.0
     b_c: 316227.7660168379
-    total_cost: 0.14014566576673307
-    best_fixed_cost: 0.16547665437380663
+    total_cost: 0.14504759874205056
+    best_fixed_cost: 0.16037909450103385
   - scenario: train
     seed: 10253
-    m_c: 316.2277660168379
-    b_c: 17782794.100389227
-    total_cost: 0.484549105976173
-    best_fixed_cost: 0.5099153330914089
+    m_c: 1.0
+    b_c: 3162277.6601683795
+    total_cost: 1.5741837426512837
+    best_fixed_cost: 1.8149111428460802
   - scenario: train
     seed: 10254
     m_c: 10000.0
-    b_c: 10000000.0
-    total_cost: 1.5487607067377038
-    best_fixed_cost: 1.5701508741571557
+    b_c: 3162277.6601683795
+    total_cost: 2.679676772228818
+    best_fixed_cost: 2.79564502888139
   - scenario: train
     seed: 10255
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.1211388592087916
-    best_fixed_cost: 0.12115525920898233
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.12247668258902979
+    best_fixed_cost: 0.12247668258902979
   - scenario: train
     seed: 10256
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 1.3814749340536276
-    best_fixed_cost: 1.3814813662600904
+    m_c: 10000.0
+    b_c: 17782794.100389227
+    total_cost: 2.9983705814073107
+    best_fixed_cost: 4.529910833012439
   - scenario: train
     seed: 10257
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 3.0938758054032625
-    best_fixed_cost: 3.0939121680921606
+    m_c: 1.0
+    b_c: 1778279.410038923
+    total_cost: 26.5355102465632
+    best_fixed_cost: 26.53557741969179
   - scenario: train
     seed: 10258
-    m_c: 31622.776601683792
-    b_c: 17782794.100389227
-    total_cost: 0.6562515810758413
-    best_fixed_cost: 0.6658400383359951
+    m_c: 1000.0
+    b_c: 10000000.0
+    total_cost: 0.9230438986026783
+    best_fixed_cost: 1.3495571235812533
   - scenario: train
     seed: 10259
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 3.924291670354272
-    best_fixed_cost: 3.924324721655596
+    m_c: 10.0
+    b_c: 316227.7660168379
+    total_cost: 28.369492208615533
+    best_fixed_cost: 56.33423170350155
   - scenario: train
     seed: 10260
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 3.137054718579967
-    best_fixed_cost: 3.137064936163811
+    m_c: 100000.0
+    b_c: 31622776.60168379
+    total_cost: 9.63050472428054
+    best_fixed_cost: 35.41958799581381
   - scenario: train
     seed: 10261
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 1.2499297291492442
-    best_fixed_cost: 1.2500874394402781
+    m_c: 1.0
+    b_c: 5623413.251903491
+    total_cost: 4.3706242396472135
+    best_fixed_cost: 5.476471394575247
   - scenario: train
     seed: 10262
     m_c: 100.0
     b_c: 562341.3251903491
-    total_cost: 0.5058296176884123
-    best_fixed_cost: 0.620189045691567
+    total_cost: 0.5234902895969947
+    best_fixed_cost: 0.5616449982421607
   - scenario: train
     seed: 10263
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.015661542888207838
-    best_fixed_cost: 0.015677942888398574
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.015695299679449305
+    best_fixed_cost: 0.015695299679449305
   - scenario: train
     seed: 10264
-    m_c: 316.2277660168379
-    b_c: 17782794.100389227
-    total_cost: 2.374974725586137
-    best_fixed_cost: 2.385160198477522
+    m_c: 1000.0
+    b_c: 5623413.251903491
+    total_cost: 4.798375760562719
+    best_fixed_cost: 5.215916291991978
   - scenario: train
     seed: 10265
-    m_c: 316.2277660168379
+    m_c: 10000.0
     b_c: 31622776.60168379
-    total_cost: 0.022728841984408502
-    best_fixed_cost: 0.022855611437004316
+    total_cost: 0.02291875910303246
+    best_fixed_cost: 0.023048794843038373
   - scenario: train
     seed: 10266
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 1.1780601368353676
-    best_fixed_cost: 1.178073248509026
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 13.436701823627907
+    best_fixed_cost: 16.89413912134584
   - scenario: train
     seed: 10267
     m_c: 100.0
     b_c: 100000.0
-    total_cost: 0.17045419999243525
-    best_fixed_cost: 0.17140459122993082
+    total_cost: 0.1737162997251702
+    best_fixed_cost: 0.17576228373001965
   - scenario: train
     seed: 10268
     m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 2.7925769932156497
-    best_fixed_cost: 2.7925818712784913
+    b_c: 31622776.60168379
+    total_cost: 8.250951612832269
+    best_fixed_cost: 37.43260185887111
   - scenario: train
     seed: 10269
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 3.957490817724479
-    best_fixed_cost: 3.957588305636554
+    m_c: 100.0
+    b_c: 1000000.0
+    total_cost: 123.51770541416717
+    best_fixed_cost: 123.85692699468561
   - scenario: train
     seed: 10270
     m_c: 31622.776601683792
     b_c: 17782794.100389227
-    total_cost: 0.1846037049319668
-    best_fixed_cost: 0.1858680676370478
+    total_cost: 0.19503579864730866
+    best_fixed_cost: 0.30839586465564756
   - scenario: train
     seed: 10271
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 3.143988239876047
-    best_fixed_cost: 3.1440349351261845
+    m_c: 31622.776601683792
+    b_c: 56234132.51903491
+    total_cost: 9.863282744589412
+    best_fixed_cost: 55.64257754489567
   - scenario: train
     seed: 10272
     m_c: 100000.0
     b_c: 100000000.0
-    total_cost: 0.6554728004174816
-    best_fixed_cost: 0.6554830902719685
+    total_cost: 1.062005003543278
+    best_fixed_cost: 2.5096694722158452
   - scenario: train
     seed: 10273
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 2.1618229106196765
-    best_fixed_cost: 2.1618229106196765
+    m_c: 1.0
+    b_c: 1778279.410038923
+    total_cost: 6.474161123631861
+    best_fixed_cost: 6.4742255476763315
   - scenario: train
     seed: 10274
-    m_c: 316.2277660168379
-    b_c: 31622776.60168379
-    total_cost: 0.014722187221290204
-    best_fixed_cost: 0.014732178959615202
+    m_c: 100000.0
+    b_c: 17782794.100389227
+    total_cost: 0.014725590724399764
+    best_fixed_cost: 0.014862701249107347
   - scenario: train
     seed: 10275
-    m_c: 316.2277660168379
+    m_c: 316.22776601683796
     b_c: 1778279.410038923
-    total_cost: 0.028879871653408166
-    best_fixed_cost: 0.02998143287209268
+    total_cost: 0.028945177331437224
+    best_fixed_cost: 0.028945177331437224
   - scenario: train
     seed: 10276
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 1.7278829693263535
-    best_fixed_cost: 1.7279173200239488
+    m_c: 10000.0
+    b_c: 56234132.51903491
+    total_cost: 4.758584283021974
+    best_fixed_cost: 20.819849291768335
   - scenario: train
     seed: 10277
-    m_c: 316.2277660168379
-    b_c: 56234132.51903491
-    total_cost: 0.5234376221429112
-    best_fixed_cost: 0.5247244047595381
+    m_c: 100000.0
+    b_c: 17782794.100389227
+    total_cost: 0.6156599551735381
+    best_fixed_cost: 0.9187695453432294
   - scenario: train
     seed: 10278
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.06242222122167316
-    best_fixed_cost: 0.062438621221863895
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.0627113568617914
+    best_fixed_cost: 0.0627113568617914
   - scenario: train
     seed: 10279
-    m_c: 316.2277660168379
+    m_c: 1.0
     b_c: 5623413.251903491
-    total_cost: 0.4618913836597748
-    best_fixed_cost: 0.48851944552223575
+    total_cost: 0.5389536949593552
+    best_fixed_cost: 0.6168192160202304
   - scenario: train
     seed: 10280
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 4.143560233820807
-    best_fixed_cost: 4.143560233820807
+    m_c: 316.22776601683796
+    b_c: 562341.3251903491
+    total_cost: 32.24800264981793
+    best_fixed_cost: 50.018086718936836
   - scenario: train
     seed: 10281
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 0.5794179180065145
-    best_fixed_cost: 0.5794179180065145
+    m_c: 1.0
+    b_c: 17782794.100389227
+    total_cost: 1.5487658123618928
+    best_fixed_cost: 4.230827977099041
   - scenario: train
     seed: 10282
     m_c: 31622.776601683792
     b_c: 5623413.251903491
-    total_cost: 0.16925670719827582
-    best_fixed_cost: 0.17856230277017193
+    total_cost: 0.2452495952792631
+    best_fixed_cost: 0.27073832095522304
   - scenario: train
     seed: 10283
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.06668217914961735
-    best_fixed_cost: 0.06669857914980809
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.07175048041177971
+    best_fixed_cost: 0.07175048041177971
   - scenario: train
     seed: 10284
-    m_c: 316.2277660168379
+    m_c: 10000.0
     b_c: 100000000.0
-    total_cost: 0.1701695923414922
-    best_fixed_cost: 0.17020127316052872
+    total_cost: 0.18166506997973297
+    best_fixed_cost: 0.1885691784833694
   - scenario: train
     seed: 10285
     m_c: 3162.2776601683795
     b_c: 5623413.251903491
-    total_cost: 0.33049360778698955
-    best_fixed_cost: 0.3784782067189055
+    total_cost: 0.34649430635850476
+    best_fixed_cost: 0.4513445191437053
   - scenario: train
     seed: 10286
-    m_c: 31622.776601683792
-    b_c: 17782794.100389227
-    total_cost: 0.6102383495728547
-    best_fixed_cost: 0.6134050175591753
+    m_c: 1.0
+    b_c: 3162277.6601683795
+    total_cost: 1.0419634702035019
+    best_fixed_cost: 1.0829472172239207
   - scenario: train
     seed: 10287
-    m_c: 316.2277660168379
-    b_c: 10000000.0
-    total_cost: 0.9097828224933802
-    best_fixed_cost: 0.935990900512973
+    m_c: 3162.2776601683795
+    b_c: 5623413.251903491
+    total_cost: 1.196710273660796
+    best_fixed_cost: 1.3902065015033733
   - scenario: train
     seed: 10288
-    m_c: 10000.0
-    b_c: 10000000.0
-    total_cost: 0.05063185447352788
-    best_fixed_cost: 0.05069546387135312
+    m_c: 100000.0
+    b_c: 5623413.251903491
+    total_cost: 0.05135345338665183
+    best_fixed_cost: 0.051398932263106274
   - scenario: train
     seed: 10289
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.024628146639554212
-    best_fixed_cost: 0.024644546639744948
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.02473476207246189
+    best_fixed_cost: 0.02473476207246189
   - scenario: train
     seed: 10290
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.1758343758235245
-    best_fixed_cost: 0.17585077582371525
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.1993433124904357
+    best_fixed_cost: 0.1993433124904357
   - scenario: train
     seed: 10291
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 2.9985582208392403
-    best_fixed_cost: 2.9985804567546896
+    m_c: 100.0
+    b_c: 562341.3251903491
+    total_cost: 22.23278807385391
+    best_fixed_cost: 34.128025407543184
   - scenario: train
     seed: 10292
-    m_c: 1000.0
-    b_c: 5623413.251903491
-    total_cost: 0.4048494833784339
-    best_fixed_cost: 0.42433841214651496
+    m_c: 316.22776601683796
+    b_c: 3162277.6601683795
+    total_cost: 0.5863627763847512
+    best_fixed_cost: 0.6077155988410887
   - scenario: train
     seed: 10293
-    m_c: 31622.776601683792
-    b_c: 56234132.51903491
-    total_cost: 2.172907357804328
-    best_fixed_cost: 2.1755394390565757
+    m_c: 100.0
+    b_c: 3162277.6601683795
+    total_cost: 7.239718835777525
+    best_fixed_cost: 7.540367247661245
   - scenario: train
     seed: 10294
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 3.533217616292379
-    best_fixed_cost: 3.5333389485456697
+    m_c: 100.0
+    b_c: 562341.3251903491
+    total_cost: 28.717709047067025
+    best_fixed_cost: 46.755176987405896
   - scenario: train
     seed: 10295
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 3.3555629474225444
-    best_fixed_cost: 3.355730065997568
+    m_c: 100000.0
+    b_c: 5623413.251903491
+    total_cost: 227.61803452218186
+    best_fixed_cost: 379.25946053947933
   - scenario: train
     seed: 10296
     m_c: 100.0
     b_c: 1000000.0
-    total_cost: 0.05041474046472228
-    best_fixed_cost: 0.05752242073311328
+    total_cost: 0.05156816722574527
+    best_fixed_cost: 0.05320424485026286
   - scenario: train
     seed: 10297
     m_c: 1000.0
-    b_c: 5623413.251903491
-    total_cost: 0.894312730938073
-    best_fixed_cost: 0.9064359620517775
+    b_c: 3162277.6601683795
+    total_cost: 1.2834873808416383
+    best_fixed_cost: 1.333587022576261
   - scenario: train
     seed: 10298
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 2.58651175814294
-    best_fixed_cost: 2.5865234642123043
+    m_c: 1.0
+    b_c: 316227.7660168379
+    total_cost: 21.466519914747288
+    best_fixed_cost: 48.99620480841808
   - scenario: train
     seed: 10299
-    m_c: 31622.776601683792
-    b_c: 56234132.51903491
-    total_cost: 0.49699197202342243
-    best_fixed_cost: 0.4975597068805831
+    m_c: 10000.0
+    b_c: 31622776.60168379
+    total_cost: 0.5789295792063284
+    best_fixed_cost: 0.7533573971405886
   - scenario: train
     seed: 10300
     m_c: 100000.0
     b_c: 100000000.0
-    total_cost: 2.8916019152677443
-    best_fixed_cost: 2.891644680130186
+    total_cost: 26.606121957510975
+    best_fixed_cost: 38.990943780937044
   - scenario: train
     seed: 10301
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 1.9824711913907236
-    best_fixed_cost: 1.98249566211894
+    m_c: 31.622776601683793
+    b_c: 177827.94100389228
+    total_cost: 33.48427266854594
+    best_fixed_cost: 111.84729049683106
   - scenario: train
     seed: 10302
     m_c: 31622.776601683792
     b_c: 100000000.0
-    total_cost: 2.36679747358123
-    best_fixed_cost: 2.36679747358123
+    total_cost: 7.145032826675652
+    best_fixed_cost: 79.91324389895516
   - scenario: train
     seed: 10303
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 1.9390117616599918
-    best_fixed_cost: 1.9392951642814136
+    m_c: 100.0
+    b_c: 1000000.0
+    total_cost: 33.122002693993764
+    best_fixed_cost: 35.662628165442555
   - scenario: train
     seed: 10304
-    m_c: 1000.0
-    b_c: 3162277.660168379
-    total_cost: 1.8297049415598325
-    best_fixed_cost: 1.9374635814849492
+    m_c: 316.22776601683796
+    b_c: 1000000.0
+    total_cost: 2.8281841301784203
+    best_fixed_cost: 2.967840408177193
   - scenario: train
     seed: 10305
-    m_c: 316.2277660168379
-    b_c: 3162277.660168379
-    total_cost: 0.4005173506196577
-    best_fixed_cost: 0.40874666107307367
+    m_c: 316.22776601683796
+    b_c: 3162277.6601683795
+    total_cost: 0.41938104792891095
+    best_fixed_cost: 0.4226843098487294
   - scenario: train
     seed: 10306
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 0.939519431946736
-    best_fixed_cost: 0.9395341957812938
+    m_c: 31.622776601683793
+    b_c: 1000000.0
+    total_cost: 3.6549302354145907
+    best_fixed_cost: 3.920069186965997
   - scenario: train
     seed: 10307
-    m_c: 316.2277660168379
-    b_c: 3162277.660168379
-    total_cost: 0.08053348430416375
-    best_fixed_cost: 0.08246880103947798
+    m_c: 100.0
+    b_c: 1778279.410038923
+    total_cost: 0.09246605049802883
+    best_fixed_cost: 0.09246626014684255
   - scenario: train
     seed: 10308
     m_c: 31622.776601683792
     b_c: 17782794.100389227
-    total_cost: 0.06280196211197138
-    best_fixed_cost: 0.0628606559820236
+    total_cost: 0.07047535858941109
+    best_fixed_cost: 0.07072340195322391
   - scenario: train
     seed: 10309
-    m_c: 31622.776601683792
-    b_c: 31622776.60168379
-    total_cost: 2.5158092688596025
-    best_fixed_cost: 2.524341827054692
+    m_c: 100.0
+    b_c: 1000000.0
+    total_cost: 5.078062598280278
+    best_fixed_cost: 5.255257267692624
   - scenario: train
     seed: 10310
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 3.2017401704096735
-    best_fixed_cost: 3.2017764002487867
+    m_c: 31.622776601683793
+    b_c: 316227.7660168379
+    total_cost: 28.795904225199436
+    best_fixed_cost: 53.196525550079414
   - scenario: train
     seed: 10311
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.016894783201158347
-    best_fixed_cost: 0.016911183201349083
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.016925512901118368
+    best_fixed_cost: 0.016925512901118368
   - scenario: train
     seed: 10312
     m_c: 3162.2776601683795
     b_c: 5623413.251903491
-    total_cost: 0.05723228069295586
-    best_fixed_cost: 0.05840233695668011
+    total_cost: 0.058094809904414395
+    best_fixed_cost: 0.06660835605133604
   - scenario: train
     seed: 10313
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.14218844098674505
-    best_fixed_cost: 0.14220484098693578
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.21368691345532828
+    best_fixed_cost: 0.21368691345532828
   - scenario: train
     seed: 10314
-    m_c: 1000.0
-    b_c: 3162277.660168379
-    total_cost: 1.6883381936567339
-    best_fixed_cost: 1.7956357551715916
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 2.713499233598344
+    best_fixed_cost: 3.293461283014108
   - scenario: train
     seed: 10315
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 2.587521623622343
-    best_fixed_cost: 2.587521623622343
+    m_c: 1.0
+    b_c: 10000000.0
+    total_cost: 31.663388344264984
+    best_fixed_cost: 33.70792480722795
   - scenario: train
     seed: 10316
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 3.603207230351302
-    best_fixed_cost: 3.6032502568379385
+    m_c: 1.0
+    b_c: 316227.7660168379
+    total_cost: 40.88437507228585
+    best_fixed_cost: 97.40038589438335
   - scenario: train
     seed: 10317
-    m_c: 316.2277660168379
-    b_c: 3162277.660168379
-    total_cost: 0.09598689176259297
-    best_fixed_cost: 0.10016458522289612
+    m_c: 31.622776601683793
+    b_c: 1000000.0
+    total_cost: 0.21851077991194434
+    best_fixed_cost: 0.22469981135670206
   - scenario: train
     seed: 10318
-    m_c: 10000.0
-    b_c: 10000000.0
-    total_cost: 2.35436955514698
-    best_fixed_cost: 2.3822633894608694
+    m_c: 1000.0
+    b_c: 1000000.0
+    total_cost: 5.3694877404971155
+    best_fixed_cost: 5.863986349392835
   - scenario: train
     seed: 10319
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 3.4146544411312245
-    best_fixed_cost: 3.4146595315612136
+    m_c: 100.0
+    b_c: 316227.7660168379
+    total_cost: 41.66495716699289
+    best_fixed_cost: 93.58052585282732
   - scenario: train
     seed: 10320
     m_c: 31622.776601683792
     b_c: 100000000.0
-    total_cost: 0.8669496931575194
-    best_fixed_cost: 0.8669496931575194
+    total_cost: 1.241034854924211
+    best_fixed_cost: 19.516603530214972
   - scenario: train
     seed: 10321
     m_c: 31622.776601683792
     b_c: 100000000.0
-    total_cost: 3.07701094200866
-    best_fixed_cost: 3.07701094200866
+    total_cost: 10.260702709501372
+    best_fixed_cost: 253.3816599266922
   - scenario: train
     seed: 10322
     m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 3.1705484072948873
-    best_fixed_cost: 3.1705484072948873
+    b_c: 31622776.60168379
+    total_cost: 10.606310422837016
+    best_fixed_cost: 19.439531029717653
   - scenario: train
     seed: 10323
     m_c: 100000.0
     b_c: 100000000.0
-    total_cost: 0.09236340230896166
-    best_fixed_cost: 0.09270473594327726
+    total_cost: 0.09326972620979355
+    best_fixed_cost: 0.09748395206266694
   - scenario: train
     seed: 10324
     m_c: 100000.0
     b_c: 100000000.0
-    total_cost: 0.10351782493123445
-    best_fixed_cost: 0.10385159459428851
+    total_cost: 0.10437142050161761
+    best_fixed_cost: 0.1288497104685902
   - scenario: train
     seed: 10325
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.06583979778859181
-    best_fixed_cost: 0.06585619778878254
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.06612540518653222
+    best_fixed_cost: 0.06612540518653222
   - scenario: train
     seed: 10326
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 1.9782845052211901
-    best_fixed_cost: 1.9783116479955474
+    m_c: 3162.2776601683795
+    b_c: 17782794.100389227
+    total_cost: 3.8671820230249145
+    best_fixed_cost: 12.244517356895983
   - scenario: train
     seed: 10327
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 2.3682300905223284
-    best_fixed_cost: 2.3682300905223284
+    m_c: 10000.0
+    b_c: 56234132.51903491
+    total_cost: 6.458173356000714
+    best_fixed_cost: 31.531059800597824
   - scenario: train
     seed: 10328
-    m_c: 316.2277660168379
-    b_c: 31622776.60168379
-    total_cost: 2.6043902304309117
-    best_fixed_cost: 2.6174336068893798
+    m_c: 1000.0
+    b_c: 5623413.251903491
+    total_cost: 6.792886842374947
+    best_fixed_cost: 8.56297279101043
   - scenario: train
     seed: 10329
-    m_c: 31622.776601683792
-    b_c: 10000000.0
-    total_cost: 0.5647392191704105
-    best_fixed_cost: 0.5700943424645475
+    m_c: 10000.0
+    b_c: 5623413.251903491
+    total_cost: 0.7562091611788626
+    best_fixed_cost: 0.9051032227212661
   - scenario: train
     seed: 10330
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 2.0270184685143513
-    best_fixed_cost: 2.0270184685143513
+    m_c: 1.0
+    b_c: 56234132.51903491
+    total_cost: 5.903458328597529
+    best_fixed_cost: 37.361760188747134
   - scenario: train
     seed: 10331
     m_c: 1000.0
-    b_c: 3162277.660168379
-    total_cost: 0.09920596144384199
-    best_fixed_cost: 0.10024946023931988
+    b_c: 3162277.6601683795
+    total_cost: 0.09986825190511697
+    best_fixed_cost: 0.10042722223599646
   - scenario: train
     seed: 10332
-    m_c: 316.2277660168379
+    m_c: 1.0
     b_c: 100000000.0
-    total_cost: 0.09386767284392776
-    best_fixed_cost: 0.09387407915342036
+    total_cost: 0.11475925334055785
+    best_fixed_cost: 0.11524315364268453
   - scenario: train
     seed: 10333
     m_c: 10000.0
     b_c: 1000000.0
-    total_cost: 0.1460457486665122
-    best_fixed_cost: 0.1467825985958104
+    total_cost: 0.15968177907072692
+    best_fixed_cost: 0.15992057293166584
   - scenario: train
     seed: 10334
     m_c: 10000.0
     b_c: 5623413.251903491
-    total_cost: 0.9376696684873815
-    best_fixed_cost: 0.965198073717102
+    total_cost: 1.243682472999669
+    best_fixed_cost: 1.3792653982116785
   - scenario: train
     seed: 10335
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 3.1770021483680746
-    best_fixed_cost: 3.1773421676881233
+    m_c: 1000.0
+    b_c: 17782794.100389227
+    total_cost: 8.880240724274099
+    best_fixed_cost: 16.06511381209612
   - scenario: train
     seed: 10336
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 3.338795994284175
-    best_fixed_cost: 3.338795994284175
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 60.75004957016576
+    best_fixed_cost: 220.97065433394937
   - scenario: train
     seed: 10337
     m_c: 100000.0
-    b_c: 31622776.60168379
-    total_cost: 1.5645185561721322
-    best_fixed_cost: 1.57992700730549
+    b_c: 17782794.100389227
+    total_cost: 3.6592102645636437
+    best_fixed_cost: 14.96446371091884
   - scenario: train
     seed: 10338
     m_c: 10000.0
-    b_c: 5623413.251903491
-    total_cost: 0.25610341235899
-    best_fixed_cost: 0.28215175204029674
+    b_c: 3162277.6601683795
+    total_cost: 0.2706480155463983
+    best_fixed_cost: 0.29434241646210535
   - scenario: train
     seed: 10339
-    m_c: 316.2277660168379
-    b_c: 10000000.0
-    total_cost: 0.3435117434549075
-    best_fixed_cost: 0.34694523797776033
+    m_c: 316.22776601683796
+    b_c: 3162277.6601683795
+    total_cost: 0.41713089653845636
+    best_fixed_cost: 0.43473528231440417
   - scenario: train
     seed: 10340
-    m_c: 10000.0
-    b_c: 100000000.0
-    total_cost: 3.2378409044072027
-    best_fixed_cost: 3.237950870870526
+    m_c: 31622.776601683792
+    b_c: 56234132.51903491
+    total_cost: 10.546020273667347
+    best_fixed_cost: 62.45833399587219
   - scenario: train
     seed: 10341
     m_c: 31622.776601683792
     b_c: 5623413.251903491
-    total_cost: 0.2767106567501202
-    best_fixed_cost: 0.27786322742981084
+    total_cost: 0.28536674010788965
+    best_fixed_cost: 0.29608907998564393
   - scenario: train
     seed: 10342
     m_c: 10000.0
     b_c: 1778279.410038923
-    total_cost: 0.02690557316995146
-    best_fixed_cost: 0.027159866537410083
+    total_cost: 0.027471825949744958
+    best_fixed_cost: 0.027492179752341923
   - scenario: train
     seed: 10343
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 1.6591016872612256
-    best_fixed_cost: 1.659137963376522
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 7.8192550300642125
+    best_fixed_cost: 13.96387664389459
   - scenario: train
     seed: 10344
-    m_c: 31622.776601683792
-    b_c: 17782794.100389227
-    total_cost: 2.435483494084003
-    best_fixed_cost: 2.4685871804721007
+    m_c: 1000.0
+    b_c: 1000000.0
+    total_cost: 4.697102951986158
+    best_fixed_cost: 5.132197092372462
   - scenario: train
     seed: 10345
-    m_c: 316.2277660168379
-    b_c: 17782794.100389227
-    total_cost: 1.367563952616819
-    best_fixed_cost: 1.3796822618781042
+    m_c: 10000.0
+    b_c: 5623413.251903491
+    total_cost: 2.601972865524379
+    best_fixed_cost: 3.159690965510796
   - scenario: train
     seed: 10346
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 3.1839398593140578
-    best_fixed_cost: 3.1840037176853393
+    m_c: 1.0
+    b_c: 56234132.51903491
+    total_cost: 9.572781861231991
+    best_fixed_cost: 51.99699619767091
   - scenario: train
     seed: 10347
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 2.634858297005299
-    best_fixed_cost: 2.6349966260110063
+    m_c: 316.22776601683796
+    b_c: 10000000.0
+    total_cost: 6.4514489117754055
+    best_fixed_cost: 10.432188211106908
   - scenario: train
     seed: 10348
-    m_c: 100000.0
-    b_c: 56234132.51903491
-    total_cost: 2.355382309409921
-    best_fixed_cost: 2.357870053777339
+    m_c: 316.22776601683796
+    b_c: 1778279.410038923
+    total_cost: 6.438128328914209
+    best_fixed_cost: 6.438128328914209
   - scenario: train
     seed: 10349
-    m_c: 316.2277660168379
+    m_c: 3162.2776601683795
     b_c: 56234132.51903491
-    total_cost: 0.4580880933455149
-    best_fixed_cost: 0.4589386848283929
+    total_cost: 0.7009740199367088
+    best_fixed_cost: 0.7409355217541334
   - scenario: train
     seed: 10350
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 4.046442057479302
-    best_fixed_cost: 4.046470672481543
+    m_c: 1.0
+    b_c: 1778279.410038923
+    total_cost: 62.042218512761465
+    best_fixed_cost: 62.04226510648503
   - scenario: train
     seed: 10351
     m_c: 100.0
     b_c: 100000.0
-    total_cost: 0.030920443260265103
-    best_fixed_cost: 0.034388129431603486
+    total_cost: 0.031042244564660655
+    best_fixed_cost: 0.03377510732059191
   - scenario: train
     seed: 10352
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.10486549462864603
-    best_fixed_cost: 0.10488189462883676
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.11126222493974655
+    best_fixed_cost: 0.11126222493974655
   - scenario: train
     seed: 10353
     m_c: 3162.2776601683795
-    b_c: 3162277.660168379
-    total_cost: 0.09178800947532557
-    best_fixed_cost: 0.09688088860233737
+    b_c: 3162277.6601683795
+    total_cost: 0.09584797446484071
+    best_fixed_cost: 0.09618909975144638
   - scenario: train
     seed: 10354
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 2.051343461889962
-    best_fixed_cost: 2.051343461889962
+    m_c: 1000.0
+    b_c: 17782794.100389227
+    total_cost: 4.421744307403603
+    best_fixed_cost: 12.015695258355315
   - scenario: train
     seed: 10355
-    m_c: 316.2277660168379
-    b_c: 31622776.60168379
-    total_cost: 1.3983185965789602
-    best_fixed_cost: 1.404419668262377
+    m_c: 1000.0
+    b_c: 10000000.0
+    total_cost: 2.3479457449323857
+    best_fixed_cost: 3.4406780329789814
   - scenario: train
     seed: 10356
-    m_c: 10000.0
-    b_c: 3162277.660168379
-    total_cost: 1.4160059921982397
-    best_fixed_cost: 1.4953935633069646
+    m_c: 1000.0
+    b_c: 1000000.0
+    total_cost: 2.3355300371616052
+    best_fixed_cost: 2.601782802693912
   - scenario: train
     seed: 10357
-    m_c: 100000.0
-    b_c: 56234132.51903491
-    total_cost: 3.2234875668181178
-    best_fixed_cost: 3.23269291910236
+    m_c: 31.622776601683793
+    b_c: 562341.3251903491
+    total_cost: 17.190143413061175
+    best_fixed_cost: 23.067305748059226
   - scenario: train
     seed: 10358
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 2.021807466493389
-    best_fixed_cost: 2.0222785006522583
+    m_c: 316.22776601683796
+    b_c: 1778279.410038923
+    total_cost: 12.762544836046509
+    best_fixed_cost: 12.762544836046509
   - scenario: train
     seed: 10359
-    m_c: 3162.2776601683795
-    b_c: 17782794.100389227
-    total_cost: 0.6156006339472174
-    best_fixed_cost: 0.617206209604241
+    m_c: 10000.0
+    b_c: 10000000.0
+    total_cost: 0.7498368106923763
+    best_fixed_cost: 0.96771564711457
   - scenario: train
     seed: 10360
-    m_c: 31622.776601683792
-    b_c: 31622776.60168379
-    total_cost: 0.3352525379917357
-    best_fixed_cost: 0.33791028068909096
+    m_c: 1000.0
+    b_c: 10000000.0
+    total_cost: 0.5367958331650718
+    best_fixed_cost: 0.9914055520381484
   - scenario: train
     seed: 10361
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 3.224032633386372
-    best_fixed_cost: 3.224032633386372
+    m_c: 31.622776601683793
+    b_c: 177827.94100389228
+    total_cost: 37.79606902443506
+    best_fixed_cost: 116.04782006592883
   - scenario: train
     seed: 10362
-    m_c: 100000.0
-    b_c: 17782794.100389227
-    total_cost: 1.4162814702379292
-    best_fixed_cost: 1.4297929100353743
+    m_c: 316.22776601683796
+    b_c: 5623413.251903491
+    total_cost: 2.98382495406484
+    best_fixed_cost: 3.3484582474598312
   - scenario: train
     seed: 10363
-    m_c: 10000.0
-    b_c: 31622776.60168379
-    total_cost: 0.7877411854824943
-    best_fixed_cost: 0.7928614849060629
+    m_c: 31622.776601683792
+    b_c: 17782794.100389227
+    total_cost: 1.1353455291454824
+    best_fixed_cost: 2.712262499076025
   - scenario: train
     seed: 10364
-    m_c: 100000.0
-    b_c: 56234132.51903491
-    total_cost: 0.43894681159995946
-    best_fixed_cost: 0.43933286076676303
+    m_c: 10000.0
+    b_c: 17782794.100389227
+    total_cost: 0.6711476502927599
+    best_fixed_cost: 0.6790329833871896
   - scenario: train
     seed: 10365
-    m_c: 316.2277660168379
-    b_c: 17782794.100389227
-    total_cost: 0.3549157788357362
-    best_fixed_cost: 0.3574620709837025
+    m_c: 1000.0
+    b_c: 10000000.0
+    total_cost: 0.39476905912507904
+    best_fixed_cost: 0.45974580075444615
   - scenario: train
     seed: 10366
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.01491928023886489
-    best_fixed_cost: 0.014935680239055624
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.014934487257973562
+    best_fixed_cost: 0.014934487257973562
   - scenario: train
     seed: 10367
     m_c: 10000.0
     b_c: 56234132.51903491
-    total_cost: 0.19065892143955612
-    best_fixed_cost: 0.19093061770505598
+    total_cost: 0.22375861782983275
+    best_fixed_cost: 0.2438556754397883
   - scenario: train
     seed: 10368
-    m_c: 31622.776601683792
-    b_c: 31622776.60168379
-    total_cost: 2.439946848173332
-    best_fixed_cost: 2.451956869208868
+    m_c: 1000.0
+    b_c: 5623413.251903491
+    total_cost: 4.819894563093353
+    best_fixed_cost: 6.0761682833174575
   - scenario: train
     seed: 10369
-    m_c: 31622.776601683792
-    b_c: 31622776.60168379
-    total_cost: 2.131640693342005
-    best_fixed_cost: 2.1421108758738505
+    m_c: 3162.2776601683795
+    b_c: 3162277.6601683795
+    total_cost: 7.345357997349673
+    best_fixed_cost: 7.486608113178308
   - scenario: train
     seed: 10370
-    m_c: 316.2277660168379
-    b_c: 10000000.0
-    total_cost: 1.7818617709450344
-    best_fixed_cost: 1.795656191462461
+    m_c: 100.0
+    b_c: 1000000.0
+    total_cost: 4.499536182924938
+    best_fixed_cost: 4.758937095570251
   - scenario: train
     seed: 10371
     m_c: 10000.0
     b_c: 10000000.0
-    total_cost: 0.4865728553912213
-    best_fixed_cost: 0.48810753704670057
+    total_cost: 0.6091782466342495
+    best_fixed_cost: 0.654526840255895
   - scenario: train
     seed: 10372
-    m_c: 3162.2776601683795
-    b_c: 3162277.660168379
-    total_cost: 1.7903108875605562
-    best_fixed_cost: 1.8940612998914963
+    m_c: 1000.0
+    b_c: 1000000.0
+    total_cost: 2.770993872955127
+    best_fixed_cost: 2.8794965058813657
   - scenario: train
     seed: 10373
     m_c: 1000.0
     b_c: 1000000.0
-    total_cost: 0.12866092857435282
-    best_fixed_cost: 0.1302097287141722
+    total_cost: 0.13243279403456582
+    best_fixed_cost: 0.13265433730180906
   - scenario: train
     seed: 10374
     m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 3.5457922947176814
-    best_fixed_cost: 3.546193811678561
+    b_c: 56234132.51903491
+    total_cost: 12.048155593694899
+    best_fixed_cost: 37.830996871065075
   - scenario: train
     seed: 10375
     m_c: 100000.0
     b_c: 31622776.60168379
-    total_cost: 0.06484953526999208
-    best_fixed_cost: 0.0652209080424499
+    total_cost: 0.06679433976506421
+    best_fixed_cost: 0.06995983032216226
   - scenario: train
     seed: 10376
-    m_c: 316.2277660168379
+    m_c: 1.0
     b_c: 17782794.100389227
-    total_cost: 0.05615698212602827
-    best_fixed_cost: 0.056253354845755534
+    total_cost: 0.0585626185269449
+    best_fixed_cost: 0.05880487056226489
   - scenario: train
     seed: 10377
-    m_c: 316.2277660168379
-    b_c: 17782794.100389227
-    total_cost: 2.0479164239413445
-    best_fixed_cost: 2.060704811491667
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 7.703978251544967
+    best_fixed_cost: 11.411166282449846
   - scenario: train
     seed: 10378
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.20253100489431677
-    best_fixed_cost: 0.2025474048945075
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.3763501350134358
+    best_fixed_cost: 0.3763501350134358
   - scenario: train
     seed: 10379
     m_c: 31.622776601683793
     b_c: 177827.94100389228
-    total_cost: 0.06890967505814176
-    best_fixed_cost: 0.06986588578335268
+    total_cost: 0.06922967856894671
+    best_fixed_cost: 0.07013097932303747
   - scenario: train
     seed: 10380
-    m_c: 31622.776601683792
-    b_c: 10000000.0
-    total_cost: 1.2921833885031464
-    best_fixed_cost: 1.3147436473444423
+    m_c: 3162.2776601683795
+    b_c: 5623413.251903491
+    total_cost: 1.7208019030671249
+    best_fixed_cost: 1.8515494401682622
   - scenario: train
     seed: 10381
-    m_c: 316.2277660168379
-    b_c: 10000000.0
-    total_cost: 1.3059061742969664
-    best_fixed_cost: 1.3256829876190035
+    m_c: 316.22776601683796
+    b_c: 1000000.0
+    total_cost: 2.82871204516405
+    best_fixed_cost: 3.0512444652081427
   - scenario: train
     seed: 10382
     m_c: 10000.0
     b_c: 31622776.60168379
-    total_cost: 0.1634492533832385
-    best_fixed_cost: 0.16395181201497885
+    total_cost: 0.18202511699933813
+    best_fixed_cost: 0.26003771470894743
   - scenario: train
     seed: 10383
-    m_c: 316.2277660168379
+    m_c: 100000.0
     b_c: 100000000.0
-    total_cost: 2.607320964947379
-    best_fixed_cost: 2.6073265219524755
+    total_cost: 9.095008289617875
+    best_fixed_cost: 82.61918198976133
   - scenario: train
     seed: 10384
-    m_c: 10000.0
-    b_c: 56234132.51903491
-    total_cost: 0.6902118161476333
-    best_fixed_cost: 0.6906698434890921
+    m_c: 1000.0
+    b_c: 17782794.100389227
+    total_cost: 1.140392890445376
+    best_fixed_cost: 2.6175122756011255
   - scenario: train
     seed: 10385
-    m_c: 316.2277660168379
-    b_c: 5623413.251903491
-    total_cost: 0.1739957257676174
-    best_fixed_cost: 0.18431775128514244
+    m_c: 31.622776601683793
+    b_c: 1000000.0
+    total_cost: 0.9325743810268428
+    best_fixed_cost: 1.0560830786314968
   - scenario: train
     seed: 10386
-    m_c: 100000.0
-    b_c: 56234132.51903491
-    total_cost: 0.24597956391812492
-    best_fixed_cost: 0.24662619540000247
+    m_c: 31622.776601683792
+    b_c: 10000000.0
+    total_cost: 0.29976248416581286
+    best_fixed_cost: 0.32465068714535195
   - scenario: train
     seed: 10387
-    m_c: 316.2277660168379
-    b_c: 17782794.100389227
-    total_cost: 0.8097226999522292
-    best_fixed_cost: 0.8146721291370815
+    m_c: 3162.2776601683795
+    b_c: 10000000.0
+    total_cost: 1.173857135908718
+    best_fixed_cost: 1.6524897757321422
   - scenario: train
     seed: 10388
     m_c: 100000.0
     b_c: 31622776.60168379
-    total_cost: 0.13448025195394528
-    best_fixed_cost: 0.13485744058578167
+    total_cost: 0.1377212332627814
+    best_fixed_cost: 0.1740597812968458
   - scenario: train
     seed: 10389
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 2.926398730866233
-    best_fixed_cost: 2.926401971463207
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 26.862247142303488
+    best_fixed_cost: 75.13083320386754
   - scenario: train
     seed: 10390
-    m_c: 1000.0
-    b_c: 1778279.410038923
-    total_cost: 0.8920668994150074
-    best_fixed_cost: 0.9865249835082558
+    m_c: 316.22776601683796
+    b_c: 1000000.0
+    total_cost: 1.1321904720714457
+    best_fixed_cost: 1.1570948429509338
   - scenario: train
     seed: 10391
-    m_c: 31622.776601683792
-    b_c: 56234132.51903491
-    total_cost: 1.3566488509682446
-    best_fixed_cost: 1.3576947745696422
+    m_c: 316.22776601683796
+    b_c: 1778279.410038923
+    total_cost: 4.635665158280675
+    best_fixed_cost: 4.635665158280675
   - scenario: train
     seed: 10392
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 4.018939189136259
-    best_fixed_cost: 4.018956596835379
+    m_c: 1.0
+    b_c: 1000000.0
+    total_cost: 17.60287365320604
+    best_fixed_cost: 20.078719291612636
   - scenario: train
     seed: 10393
-    m_c: 316.2277660168379
+    m_c: 1.0
     b_c: 100000000.0
-    total_cost: 3.1151103968994756
-    best_fixed_cost: 3.115127266441723
+    total_cost: 10.3757504752051
+    best_fixed_cost: 66.55636393158619
   - scenario: train
     seed: 10394
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 1.4145919917232472
-    best_fixed_cost: 1.414596421442195
+    m_c: 10000.0
+    b_c: 17782794.100389227
+    total_cost: 3.6903836579132987
+    best_fixed_cost: 9.610808292039824
   - scenario: train
     seed: 10395
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.08699016486149959
-    best_fixed_cost: 0.08700656486169032
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.10478692670444416
+    best_fixed_cost: 0.10478692670444416
   - scenario: train
     seed: 10396
     m_c: 3162.2776601683795
     b_c: 1778279.410038923
-    total_cost: 0.09056830599528952
-    best_fixed_cost: 0.10629359946009538
+    total_cost: 0.09134583428117232
+    best_fixed_cost: 0.09145560776946962
   - scenario: train
     seed: 10397
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.013239107057464288
-    best_fixed_cost: 0.013255507057655023
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.01325058989419167
+    best_fixed_cost: 0.01325058989419167
   - scenario: train
     seed: 10398
-    m_c: 1000.0
-    b_c: 5623413.251903491
-    total_cost: 1.6532120572727975
-    best_fixed_cost: 1.7280993593905942
+    m_c: 100.0
+    b_c: 1000000.0
+    total_cost: 2.727297651477474
+    best_fixed_cost: 2.8495124984428997
   - scenario: train
     seed: 10399
-    m_c: 31622.776601683792
-    b_c: 10000000.0
-    total_cost: 1.0692928153181198
-    best_fixed_cost: 1.0807031263352656
+    m_c: 3162.2776601683795
+    b_c: 5623413.251903491
+    total_cost: 1.6998778594710513
+    best_fixed_cost: 1.8968288129232023
   - scenario: train
     seed: 10400
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 1.0991354574426677
-    best_fixed_cost: 1.0991377779078026
+    m_c: 31.622776601683793
+    b_c: 177827.94100389228
+    total_cost: 14.849829851836468
+    best_fixed_cost: 49.365810437938215
   - scenario: train
     seed: 10401
     m_c: 31622.776601683792
     b_c: 10000000.0
-    total_cost: 0.1317368853822267
-    best_fixed_cost: 0.13260549437193683
+    total_cost: 0.13288538444682205
+    best_fixed_cost: 0.13584370780583593
   - scenario: train
     seed: 10402
-    m_c: 316.2277660168379
-    b_c: 3162277.660168379
-    total_cost: 0.2843077711032885
-    best_fixed_cost: 0.3196852743071246
+    m_c: 316.22776601683796
+    b_c: 3162277.6601683795
+    total_cost: 0.3617793226640723
+    best_fixed_cost: 0.3699244692112007
   - scenario: train
     seed: 10403
-    m_c: 316.2277660168379
-    b_c: 31622776.60168379
-    total_cost: 1.8637128353596066
-    best_fixed_cost: 1.8672999812943196
+    m_c: 10000.0
+    b_c: 10000000.0
+    total_cost: 3.0996046076537604
+    best_fixed_cost: 4.874387656431857
   - scenario: train
     seed: 10404
-    m_c: 10000.0
-    b_c: 56234132.51903491
-    total_cost: 1.7518344829829895
-    best_fixed_cost: 1.751857118460795
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 12.100896880053096
+    best_fixed_cost: 20.535706165253604
   - scenario: train
     seed: 10405
-    m_c: 316.2277660168379
+    m_c: 1000.0
     b_c: 10000000.0
-    total_cost: 0.08013971162198129
-    best_fixed_cost: 0.08210848842248128
+    total_cost: 0.08277217420206127
+    best_fixed_cost: 0.08818641243634391
   - scenario: train
     seed: 10406
-    m_c: 31622.776601683792
-    b_c: 31622776.60168379
-    total_cost: 1.4192206811137826
-    best_fixed_cost: 1.4421854758624042
+    m_c: 10000.0
+    b_c: 10000000.0
+    total_cost: 2.0542965162634803
+    best_fixed_cost: 4.432738518399068
   - scenario: train
     seed: 10407
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 1.1346839625955516
-    best_fixed_cost: 1.1346839625955516
+    m_c: 1.0
+    b_c: 31622776.60168379
+    total_cost: 1.7690008336868668
+    best_fixed_cost: 5.298247837999862
   - scenario: train
     seed: 10408
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 1.6245946957235962
-    best_fixed_cost: 1.624859897151665
+    m_c: 10.0
+    b_c: 316227.7660168379
+    total_cost: 38.55693537532287
+    best_fixed_cost: 78.29853695883233
   - scenario: train
     seed: 10409
-    m_c: 1000.0
-    b_c: 5623413.251903491
-    total_cost: 2.145491868591167
-    best_fixed_cost: 2.203767832293325
+    m_c: 31.622776601683793
+    b_c: 1000000.0
+    total_cost: 3.9962925354999066
+    best_fixed_cost: 4.580144200951548
   - scenario: train
     seed: 10410
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 3.624632441154245
-    best_fixed_cost: 3.624632441154245
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 55.258567742858204
+    best_fixed_cost: 221.67429513595457
   - scenario: train
     seed: 10411
-    m_c: 100.0
+    m_c: 1.0
     b_c: 1778279.410038923
-    total_cost: 0.15341922317641427
-    best_fixed_cost: 0.1626868459777873
+    total_cost: 0.1841056646401681
+    best_fixed_cost: 0.18411292123135126
   - scenario: train
     seed: 10412
     m_c: 3162.2776601683795
     b_c: 1000000.0
-    total_cost: 0.027963834660190562
-    best_fixed_cost: 0.028146115323892405
+    total_cost: 0.028174721411063027
+    best_fixed_cost: 0.028353999447677945
   - scenario: train
     seed: 10413
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.057513839318806236
-    best_fixed_cost: 0.05753023931899697
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.05975981851801615
+    best_fixed_cost: 0.05975981851801615
   - scenario: train
     seed: 10414
     m_c: 10000.0
-    b_c: 10000000.0
-    total_cost: 0.6239433508349094
-    best_fixed_cost: 0.6454417032947634
+    b_c: 5623413.251903491
+    total_cost: 0.7444028360758029
+    best_fixed_cost: 0.9632552520705333
   - scenario: train
     seed: 10415
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.09974016406034536
-    best_fixed_cost: 0.0997565640605361
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.10164001945733694
+    best_fixed_cost: 0.10164001945733694
   - scenario: train
     seed: 10416
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 4.235094805451027
-    best_fixed_cost: 4.23519006658611
+    m_c: 100.0
+    b_c: 562341.3251903491
+    total_cost: 64.68001629906439
+    best_fixed_cost: 81.89221221902933
   - scenario: train
     seed: 10417
-    m_c: 100000.0
-    b_c: 31622776.60168379
-    total_cost: 2.8692884637714657
-    best_fixed_cost: 2.8754215252578774
+    m_c: 316.22776601683796
+    b_c: 1000000.0
+    total_cost: 10.522851744907012
+    best_fixed_cost: 11.39443742926585
   - scenario: train
     seed: 10418
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 2.97113623923592
-    best_fixed_cost: 2.97113623923592
+    m_c: 1.0
+    b_c: 1000000.0
+    total_cost: 18.916215792883534
+    best_fixed_cost: 21.880943594334695
   - scenario: train
     seed: 10419
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 1.7312289476049632
-    best_fixed_cost: 1.7315710879532742
-  - scenario: train
-    seed: 10420
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.03882617082267893
-    best_fixed_cost: 0.03884257082286967
-  - scenario: train
-    seed: 10421
-    m_c: 316.2277660168379
-    b_c: 31622776.60168379
-    total_cost: 0.05814132689083433
-    best_fixed_cost: 0.058232621667258455
-  - scenario: train
-    seed: 10422
-    m_c: 316.2277660168379
-    b_c: 31622776.60168379
-    total_cost: 0.9423263117163188
-    best_fixed_cost: 0.9634987178033256
-  - scenario: train
-    seed: 10423
-    m_c: 316.2277660168379
-    b_c: 5623413.251903491
-    total_cost: 0.10380745421795684
-    best_fixed_cost: 0.10765335066998376
-  - scenario: train
-    seed: 10424
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 2.6131471024703745
-    best_fixed_cost: 2.613182294895134
-  - scenario: train
-    seed: 10425
-    m_c: 3162.2776601683795
-    b_c: 10000000.0
-    total_cost: 0.8798489302534725
-    best_fixed_cost: 0.8890623509549538
-  - scenario: train
-    seed: 10426
-    m_c: 10000.0
-    b_c: 31622776.60168379
-    total_cost: 1.6264524723709282
-    best_fixed_cost: 1.6307480440557254
-  - scenario: train
-    seed: 10427
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 1.0864849874665978
-    best_fixed_cost: 1.0864849874665978
-  - scenario: train
-    seed: 10428
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.14120231138659134
-    best_fixed_cost: 0.14121871138678208
-  - scenario: train
-    seed: 10429
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 1.6231596710500587
-    best_fixed_cost: 1.6232220804991837
-  - scenario: train
-    seed: 10430
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 0.9546674199269299
-    best_fixed_cost: 0.9546794397687989
-  - scenario: train
-    seed: 10431
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 1.8525147207333021
-    best_fixed_cost: 1.8525147207333021
-  - scenario: train
-    seed: 10432
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 3.0311996166654245
-    best_fixed_cost: 3.0312156043079588
-  - scenario: train
-    seed: 10433
-    m_c: 10000.0
-    b_c: 56234132.51903491
-    total_cost: 1.0647344122583644
-    best_fixed_cost: 1.0656066114970806
-  - scenario: train
-    seed: 10434
-    m_c: 316.2277660168379
-    b_c: 56234132.51903491
-    total_cost: 0.09869262674979795
-    best_fixed_cost: 0.09918151769703039
-  - scenario: train
-    seed: 10435
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.035419874985875566
-    best_fixed_cost: 0.0354362749860663
-  - scenario: train
-    seed: 10436
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 2.0228538074573637
-    best_fixed_cost: 2.022895047237381
-  - scenario: train
-    seed: 10437
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 2.7996217612301
-    best_fixed_cost: 2.7997151003704315
-  - scenario: train
-    seed: 10438
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 2.68045270771872
-    best_fixed_cost: 2.68045270771872
-  - scenario: train
-    seed: 10439
     m_c: 3162.2776601683795
     b_c: 1000000.0
-    total_cost: 1.2194191452985073
-    best_fixed_cost: 1.4077745529668602
+    total_cost: 15.115462876289747
+    best_fixed_cost: 15.213685337969066
   - scenario: train
-    seed: 10440
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 3.1657099209176436
-    best_fixed_cost: 3.1658494107565076
+    seed: 10420
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.04014452811595477
+    best_fixed_cost: 0.04014452811595477
   - scenario: train
-    seed: 10441
-    m_c: 100000.0
+    seed: 10421
+    m_c: 1.0
     b_c: 31622776.60168379
-    total_cost: 2.5609764742383887
-    best_fixed_cost: 2.5658635271886747
+    total_cost: 0.07194304674646491
+    best_fixed_cost: 0.07222443135446505
   - scenario: train
-    seed: 10442
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 3.0708047230670013
-    best_fixed_cost: 3.0708346221734986
+    seed: 10422
+    m_c: 316.22776601683796
+    b_c: 10000000.0
+    total_cost: 4.030148589149912
+    best_fixed_cost: 7.394918908386837
   - scenario: train
-    seed: 10443
+    seed: 10423
+    m_c: 316.22776601683796
+    b_c: 5623413.251903491
+    total_cost: 0.10841245849848861
+    best_fixed_cost: 0.11948552240838214
+  - scenario: train
+    seed: 10424
+    m_c: 1000.0
+    b_c: 562341.3251903491
+    total_cost: 15.783325724303701
+    best_fixed_cost: 22.024310550330572
+  - scenario: train
+    seed: 10425
+    m_c: 1000.0
+    b_c: 5623413.251903491
+    total_cost: 1.094006473162819
+    best_fixed_cost: 1.2479173455912005
+  - scenario: train
+    seed: 10426
+    m_c: 3162.2776601683795
+    b_c: 17782794.100389227
+    total_cost: 2.4767048378740295
+    best_fixed_cost: 4.370730192608197
+  - scenario: train
+    seed: 10427
+    m_c: 31.622776601683793
+    b_c: 177827.94100389228
+    total_cost: 9.013153815179262
+    best_fixed_cost: 27.918744299928232
+  - scenario: train
+    seed: 10428
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.14241660536457817
+    best_fixed_cost: 0.14241660536457817
+  - scenario: train
+    seed: 10429
+    m_c: 100.0
+    b_c: 562341.3251903491
+    total_cost: 13.450705983364601
+    best_fixed_cost: 22.36018337436454
+  - scenario: train
+    seed: 10430
+    m_c: 1.0
+    b_c: 1000000.0
+    total_cost: 9.40581258096566
+    best_fixed_cost: 10.020993767167665
+  - scenario: train
+    seed: 10431
+    m_c: 1000.0
+    b_c: 1000000.0
+    total_cost: 16.372785325500757
+    best_fixed_cost: 18.370248935495443
+  - scenario: train
+    seed: 10432
     m_c: 10000.0
     b_c: 31622776.60168379
-    total_cost: 2.456681537055444
-    best_fixed_cost: 2.460729429658091
+    total_cost: 8.225312706282194
+    best_fixed_cost: 42.18662390059565
+  - scenario: train
+    seed: 10433
+    m_c: 1.0
+    b_c: 17782794.100389227
+    total_cost: 2.1440496834625624
+    best_fixed_cost: 6.8191807400342626
+  - scenario: train
+    seed: 10434
+    m_c: 10000.0
+    b_c: 56234132.51903491
+    total_cost: 0.10023634916142067
+    best_fixed_cost: 0.10252894644810158
+  - scenario: train
+    seed: 10435
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.0355075737304074
+    best_fixed_cost: 0.0355075737304074
+  - scenario: train
+    seed: 10436
+    m_c: 10.0
+    b_c: 100000.0
+    total_cost: 28.16951113114331
+    best_fixed_cost: 125.89666105453762
+  - scenario: train
+    seed: 10437
+    m_c: 10000.0
+    b_c: 31622776.60168379
+    total_cost: 9.138842878330568
+    best_fixed_cost: 33.92838686750063
+  - scenario: train
+    seed: 10438
+    m_c: 1.0
+    b_c: 5623413.251903491
+    total_cost: 28.120063630852833
+    best_fixed_cost: 36.80443984895604
+  - scenario: train
+    seed: 10439
+    m_c: 1000.0
+    b_c: 562341.3251903491
+    total_cost: 1.4870613351047202
+    best_fixed_cost: 1.6713783558120772
+  - scenario: train
+    seed: 10440
+    m_c: 1.0
+    b_c: 1000000.0
+    total_cost: 15.432231146420353
+    best_fixed_cost: 16.485916910474064
+  - scenario: train
+    seed: 10441
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 11.964112149768354
+    best_fixed_cost: 14.188778154977268
+  - scenario: train
+    seed: 10442
+    m_c: 31.622776601683793
+    b_c: 1000000.0
+    total_cost: 116.32462210668874
+    best_fixed_cost: 117.76948975366199
+  - scenario: train
+    seed: 10443
+    m_c: 316.22776601683796
+    b_c: 5623413.251903491
+    total_cost: 5.479097509231638
+    best_fixed_cost: 6.726557918613787
   - scenario: train
     seed: 10444
-    m_c: 316.2277660168379
-    b_c: 31622776.60168379
-    total_cost: 2.1105117595146416
-    best_fixed_cost: 2.119483804265364
+    m_c: 31622.776601683792
+    b_c: 5623413.251903491
+    total_cost: 6.7019072053801825
+    best_fixed_cost: 8.116341386399913
   - scenario: train
     seed: 10445
     m_c: 31622.776601683792
     b_c: 56234132.51903491
-    total_cost: 0.13889610466022992
-    best_fixed_cost: 0.1389921932458504
+    total_cost: 0.17146574314973442
+    best_fixed_cost: 0.17343015740788514
   - scenario: train
     seed: 10446
-    m_c: 10000.0
-    b_c: 56234132.51903491
-    total_cost: 2.9374463212780735
-    best_fixed_cost: 2.9379060772631487
+    m_c: 316.22776601683796
+    b_c: 3162277.6601683795
+    total_cost: 9.208534328937032
+    best_fixed_cost: 10.195650879926367
   - scenario: train
     seed: 10447
     m_c: 10000.0
     b_c: 100000000.0
-    total_cost: 3.851131928613781
-    best_fixed_cost: 3.85118067837029
+    total_cost: 13.535861883449993
+    best_fixed_cost: 178.92680098126394
   - scenario: train
     seed: 10448
-    m_c: 316.2277660168379
-    b_c: 56234132.51903491
-    total_cost: 2.2592739066151455
-    best_fixed_cost: 2.2618659578987033
+    m_c: 1000.0
+    b_c: 10000000.0
+    total_cost: 5.730549408669728
+    best_fixed_cost: 9.109358211551825
   - scenario: train
     seed: 10449
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 0.8452085813688918
-    best_fixed_cost: 0.8452094212334667
+    m_c: 10.0
+    b_c: 316227.7660168379
+    total_cost: 9.367033427141164
+    best_fixed_cost: 20.172931698000607
   - scenario: train
     seed: 10450
-    m_c: 316.2277660168379
-    b_c: 3162277.660168379
-    total_cost: 0.3177007076433058
-    best_fixed_cost: 0.3311360950252496
+    m_c: 3162.2776601683795
+    b_c: 1778279.410038923
+    total_cost: 0.3505091647941771
+    best_fixed_cost: 0.3507557469574325
   - scenario: train
     seed: 10451
-    m_c: 3162.2776601683795
-    b_c: 5623413.251903491
-    total_cost: 0.978473376066194
-    best_fixed_cost: 1.031170344965374
+    m_c: 1.0
+    b_c: 1000000.0
+    total_cost: 2.424986574899952
+    best_fixed_cost: 2.5281857500759046
   - scenario: train
     seed: 10452
     m_c: 31622.776601683792
     b_c: 100000000.0
-    total_cost: 3.34319924679887
-    best_fixed_cost: 3.34319924679887
+    total_cost: 11.303094562961675
+    best_fixed_cost: 69.09146355023991
   - scenario: train
     seed: 10453
-    m_c: 316.2277660168379
-    b_c: 5623413.251903491
-    total_cost: 0.2980439232233491
-    best_fixed_cost: 0.304767559394612
+    m_c: 3162.2776601683795
+    b_c: 3162277.6601683795
+    total_cost: 0.3212356499331002
+    best_fixed_cost: 0.3316377672624593
   - scenario: train
     seed: 10454
-    m_c: 10000.0
-    b_c: 31622776.60168379
-    total_cost: 2.069804346486043
-    best_fixed_cost: 2.082222907015756
+    m_c: 31.622776601683793
+    b_c: 1000000.0
+    total_cost: 16.887921914695177
+    best_fixed_cost: 18.574637830547445
   - scenario: train
     seed: 10455
     m_c: 31622.776601683792
-    b_c: 31622776.60168379
-    total_cost: 1.0536663139697744
-    best_fixed_cost: 1.055937055336014
+    b_c: 17782794.100389227
+    total_cost: 1.2924893065901728
+    best_fixed_cost: 1.7992735205592245
   - scenario: train
     seed: 10456
-    m_c: 3162.2776601683795
-    b_c: 3162277.660168379
-    total_cost: 0.46355822980527295
-    best_fixed_cost: 0.5039396106738623
+    m_c: 1000.0
+    b_c: 1778279.410038923
+    total_cost: 0.5386030582209307
+    best_fixed_cost: 0.5386056011259719
   - scenario: train
     seed: 10457
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 0.2881882047779691
-    best_fixed_cost: 0.28819287479863404
+    m_c: 1.0
+    b_c: 10000000.0
+    total_cost: 0.5152424963331477
+    best_fixed_cost: 0.6945534870326886
   - scenario: train
     seed: 10458
     m_c: 31622.776601683792
     b_c: 56234132.51903491
-    total_cost: 0.03557204451196557
-    best_fixed_cost: 0.035621651095969396
+    total_cost: 0.03723421554631738
+    best_fixed_cost: 0.03876033418807623
   - scenario: train
     seed: 10459
-    m_c: 316.2277660168379
+    m_c: 1.0
     b_c: 5623413.251903491
-    total_cost: 0.6502800106344989
-    best_fixed_cost: 0.7096781267422921
+    total_cost: 0.764827063923524
+    best_fixed_cost: 0.9403418932063853
   - scenario: train
     seed: 10460
-    m_c: 1000.0
-    b_c: 10000000.0
-    total_cost: 0.4987242412814198
-    best_fixed_cost: 0.5123309376222278
+    m_c: 10000.0
+    b_c: 3162277.6601683795
+    total_cost: 0.6805975696034411
+    best_fixed_cost: 0.7391088906616394
   - scenario: train
     seed: 10461
-    m_c: 316.2277660168379
-    b_c: 3162277.660168379
-    total_cost: 1.4844018251556002
-    best_fixed_cost: 1.6096500462597905
+    m_c: 100.0
+    b_c: 562341.3251903491
+    total_cost: 2.205297424362172
+    best_fixed_cost: 2.550806125230101
   - scenario: train
     seed: 10462
-    m_c: 100000.0
-    b_c: 56234132.51903491
-    total_cost: 2.3138741957236566
-    best_fixed_cost: 2.3185562330414826
+    m_c: 1.0
+    b_c: 1000000.0
+    total_cost: 13.291258950500612
+    best_fixed_cost: 15.429236313152614
   - scenario: train
     seed: 10463
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.037504013857637165
-    best_fixed_cost: 0.0375204138578279
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.03869848003730332
+    best_fixed_cost: 0.03869848003730332
   - scenario: train
     seed: 10464
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 2.621203750789842
-    best_fixed_cost: 2.6212418443740964
+    m_c: 1.0
+    b_c: 316227.7660168379
+    total_cost: 15.963906691728823
+    best_fixed_cost: 31.81105588298479
   - scenario: train
     seed: 10465
     m_c: 10.0
     b_c: 31622.776601683792
-    total_cost: 0.1842680250202475
-    best_fixed_cost: 0.19306436382343267
+    total_cost: 0.20151266345887578
+    best_fixed_cost: 0.2182324180510387
   - scenario: train
     seed: 10466
-    m_c: 3162.2776601683795
-    b_c: 17782794.100389227
-    total_cost: 0.8769770827051953
-    best_fixed_cost: 0.8874035914452896
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 2.313895871269143
+    best_fixed_cost: 3.243507705296036
   - scenario: train
     seed: 10467
-    m_c: 316.2277660168379
+    m_c: 1.0
     b_c: 56234132.51903491
-    total_cost: 0.21247008765416953
-    best_fixed_cost: 0.21273624706889688
+    total_cost: 0.24514699067832132
+    best_fixed_cost: 0.2554481390743046
   - scenario: train
     seed: 10468
-    m_c: 1000.0
-    b_c: 5623413.251903491
-    total_cost: 0.8076745677682661
-    best_fixed_cost: 0.8416371877015904
+    m_c: 100.0
+    b_c: 3162277.6601683795
+    total_cost: 1.101783259421165
+    best_fixed_cost: 1.121243748160672
   - scenario: train
     seed: 10469
-    m_c: 10000.0
-    b_c: 31622776.60168379
-    total_cost: 1.0362252440006567
-    best_fixed_cost: 1.0446185485340636
+    m_c: 100.0
+    b_c: 1000000.0
+    total_cost: 3.3109559981899253
+    best_fixed_cost: 3.3861490656734627
   - scenario: train
     seed: 10470
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 2.9574901447283697
-    best_fixed_cost: 2.9575037044409753
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 29.873895459776204
+    best_fixed_cost: 45.530196957627446
   - scenario: train
     seed: 10471
-    m_c: 316.2277660168379
+    m_c: 1.0
     b_c: 100000000.0
-    total_cost: 2.259120551026492
-    best_fixed_cost: 2.259173233662059
+    total_cost: 7.375496306473896
+    best_fixed_cost: 65.01792179456517
   - scenario: train
     seed: 10472
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.015717438143121085
-    best_fixed_cost: 0.01573383814331182
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.015740165123898087
+    best_fixed_cost: 0.015740165123898087
   - scenario: train
     seed: 10473
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.02651033335528702
-    best_fixed_cost: 0.026526733355477755
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.0266033508078127
+    best_fixed_cost: 0.0266033508078127
   - scenario: train
     seed: 10474
     m_c: 100000.0
-    b_c: 10000000.0
-    total_cost: 0.5412591422995701
-    best_fixed_cost: 0.5557543629804618
+    b_c: 5623413.251903491
+    total_cost: 1.0721403678199957
+    best_fixed_cost: 1.3094807157288244
   - scenario: train
     seed: 10475
-    m_c: 100000.0
-    b_c: 56234132.51903491
-    total_cost: 1.0524332043014808
-    best_fixed_cost: 1.0534104821169674
+    m_c: 316.22776601683796
+    b_c: 1778279.410038923
+    total_cost: 2.392966945890879
+    best_fixed_cost: 2.392966945890879
   - scenario: train
     seed: 10476
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 3.4306310412083407
-    best_fixed_cost: 3.4306310412083407
+    m_c: 100000.0
+    b_c: 56234132.51903491
+    total_cost: 10.405869143268424
+    best_fixed_cost: 57.24454023531723
   - scenario: train
     seed: 10477
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.02119505714615328
-    best_fixed_cost: 0.021211457146344016
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.021309485140457864
+    best_fixed_cost: 0.021309485140457864
   - scenario: train
     seed: 10478
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.04748650402589513
-    best_fixed_cost: 0.04750290402608587
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.04773534263397864
+    best_fixed_cost: 0.04773534263397864
   - scenario: train
     seed: 10479
-    m_c: 3162.2776601683795
-    b_c: 3162277.660168379
-    total_cost: 0.8705254850046619
-    best_fixed_cost: 0.8975347622486428
+    m_c: 100.0
+    b_c: 1778279.410038923
+    total_cost: 1.3062724829597931
+    best_fixed_cost: 1.3062828597319673
   - scenario: train
     seed: 10480
-    m_c: 316.2277660168379
-    b_c: 5623413.251903491
-    total_cost: 0.08736259013191983
-    best_fixed_cost: 0.08897683619152232
+    m_c: 3162.2776601683795
+    b_c: 3162277.6601683795
+    total_cost: 0.09590216327732151
+    best_fixed_cost: 0.09881998346713956
   - scenario: train
     seed: 10481
-    m_c: 10000.0
-    b_c: 17782794.100389227
-    total_cost: 1.216870606072403
-    best_fixed_cost: 1.2263306769739357
+    m_c: 100.0
+    b_c: 1000000.0
+    total_cost: 3.190061802738472
+    best_fixed_cost: 3.33401719428267
   - scenario: train
     seed: 10482
     m_c: 10.0
     b_c: 100000.0
-    total_cost: 0.12749671374908655
-    best_fixed_cost: 0.12777574674892075
+    total_cost: 0.12855619332139928
+    best_fixed_cost: 0.12886039522636236
   - scenario: train
     seed: 10483
     m_c: 10000.0
     b_c: 10000000.0
-    total_cost: 0.15182293927854698
-    best_fixed_cost: 0.1530660949812959
+    total_cost: 0.15326756402761327
+    best_fixed_cost: 0.19576152558909463
   - scenario: train
     seed: 10484
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.028731390193051636
-    best_fixed_cost: 0.028747790193242372
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.029042697652274057
+    best_fixed_cost: 0.029042697652274057
   - scenario: train
     seed: 10485
-    m_c: 3162.2776601683795
-    b_c: 1778279.410038923
-    total_cost: 1.514821289176878
-    best_fixed_cost: 1.6815177462859174
+    m_c: 316.22776601683796
+    b_c: 562341.3251903491
+    total_cost: 1.9964703909084256
+    best_fixed_cost: 2.4567085819505543
   - scenario: train
     seed: 10486
     m_c: 31622.776601683792
     b_c: 100000000.0
-    total_cost: 0.3211583413621161
-    best_fixed_cost: 0.3211583413621161
+    total_cost: 0.4005085709338492
+    best_fixed_cost: 1.4585712916233442
   - scenario: train
     seed: 10487
     m_c: 1000.0
-    b_c: 5623413.251903491
-    total_cost: 1.0164993106701847
-    best_fixed_cost: 1.0960008902244098
+    b_c: 1778279.410038923
+    total_cost: 1.421856241104905
+    best_fixed_cost: 1.4218660458121346
   - scenario: train
     seed: 10488
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.08554344352565454
-    best_fixed_cost: 0.08555984352584528
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.09060329754604335
+    best_fixed_cost: 0.09060329754604335
   - scenario: train
     seed: 10489
-    m_c: 3162.2776601683795
-    b_c: 3162277.660168379
-    total_cost: 0.06769075222348608
-    best_fixed_cost: 0.07275201356959263
+    m_c: 316.22776601683796
+    b_c: 1778279.410038923
+    total_cost: 0.07007058016696513
+    best_fixed_cost: 0.07007058016696513
   - scenario: train
     seed: 10490
-    m_c: 316.2277660168379
-    b_c: 3162277.660168379
-    total_cost: 0.045187584109913775
-    best_fixed_cost: 0.04698710974787125
+    m_c: 316.22776601683796
+    b_c: 3162277.6601683795
+    total_cost: 0.05107745591653281
+    best_fixed_cost: 0.05130298837391957
   - scenario: train
     seed: 10491
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 2.8197350001353843
-    best_fixed_cost: 2.8197356304612886
+    m_c: 10000.0
+    b_c: 31622776.60168379
+    total_cost: 9.300958443034023
+    best_fixed_cost: 26.20317404951856
   - scenario: train
     seed: 10492
-    m_c: 316.2277660168379
-    b_c: 56234132.51903491
-    total_cost: 1.4325127172911303
-    best_fixed_cost: 1.432570200375842
+    m_c: 10000.0
+    b_c: 17782794.100389227
+    total_cost: 3.4901754272876233
+    best_fixed_cost: 6.533734011688859
   - scenario: train
     seed: 10493
-    m_c: 316.2277660168379
+    m_c: 316.22776601683796
     b_c: 5623413.251903491
-    total_cost: 0.10556679436090408
-    best_fixed_cost: 0.11223919062642082
+    total_cost: 0.1078756244232244
+    best_fixed_cost: 0.12985838208083592
   - scenario: train
     seed: 10494
     m_c: 1000.0
     b_c: 1778279.410038923
-    total_cost: 0.5376970718142073
-    best_fixed_cost: 0.6007028980587623
+    total_cost: 0.6165609532461837
+    best_fixed_cost: 0.6166324339802791
   - scenario: train
     seed: 10495
     m_c: 3162.2776601683795
-    b_c: 5623413.251903491
-    total_cost: 1.2967889510369506
-    best_fixed_cost: 1.3724306845507424
+    b_c: 3162277.6601683795
+    total_cost: 1.805308547006554
+    best_fixed_cost: 1.8307493415552147
   - scenario: train
     seed: 10496
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.11002458437773271
-    best_fixed_cost: 0.11004098437792345
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.12282783578145479
+    best_fixed_cost: 0.12282783578145479
   - scenario: train
     seed: 10497
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 2.2798394478383917
-    best_fixed_cost: 2.279883228878219
+    m_c: 3162.2776601683795
+    b_c: 10000000.0
+    total_cost: 6.540524580849616
+    best_fixed_cost: 8.649432435345346
   - scenario: train
     seed: 10498
-    m_c: 1000.0
-    b_c: 3162277.660168379
-    total_cost: 0.6159190422969337
-    best_fixed_cost: 0.6915288566011459
+    m_c: 316.22776601683796
+    b_c: 1778279.410038923
+    total_cost: 0.7614766160021282
+    best_fixed_cost: 0.7614766160021282
   - scenario: train
     seed: 10499
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 2.186229786280119
-    best_fixed_cost: 2.1862599930986595
-  open: false
+    m_c: 1000.0
+    b_c: 31622776.60168379
+    total_cost: 5.0804733659718595
+    best_fixed_cost: 11.511769531403445
+  open: true
 - preference: 0.25
-  oracle_const: 2.7660886639593
-  best_fixed: 2.868810356030209
-  ratio: 0.9641936275588976
+  oracle_const: 9.85237868454205
+  best_fixed: 24.238011174020645
+  ratio: 0.40648461681964476
   episodes:
   - scenario: paper_fig7
     seed: 100
     m_c: 3162.2776601683795
-    b_c: 3162277.660168379
-    total_cost: 0.04719222912221217
-    best_fixed_cost: 0.050634307666210146
+    b_c: 1778279.410038923
+    total_cost: 0.047680273143803825
+    best_fixed_cost: 0.05033698485303354
   - scenario: paper_fig7
     seed: 101
     m_c: 1000.0
-    b_c: 3162277.660168379
-    total_cost: 0.044681644838991015
-    best_fixed_cost: 0.047817826625496336
+    b_c: 3162277.6601683795
+    total_cost: 0.044951081127320526
+    best_fixed_cost: 0.04989818675783307
   - scenario: paper_fig7
     seed: 102
     m_c: 3162.2776601683795
     b_c: 1778279.410038923
-    total_cost: 0.056394802610268566
-    best_fixed_cost: 0.06584522749370213
+    total_cost: 0.05787209899011461
+    best_fixed_cost: 0.06277201571429544
   - scenario: paper_fig7
     seed: 103
     m_c: 10000.0
-    b_c: 3162277.660168379
-    total_cost: 0.04631406618040731
-    best_fixed_cost: 0.05070183977105649
+    b_c: 3162277.6601683795
+    total_cost: 0.04656522756908316
+    best_fixed_cost: 0.05275185244337413
   - scenario: paper_fig11
     seed: 100
-    m_c: 3.1622776601683795
-    b_c: 562.341325190349
-    total_cost: 2.0841621436560747
-    best_fixed_cost: 2.9318790377505346
+    m_c: 100.0
+    b_c: 1000000.0
+    total_cost: 2.610973280680504
+    best_fixed_cost: 2.6109782015507617
   - scenario: paper_fig11
     seed: 101
     m_c: 100.0
     b_c: 1000000.0
-    total_cost: 2.240250316989923
-    best_fixed_cost: 2.9282878207534893
+    total_cost: 2.59312494606793
+    best_fixed_cost: 2.5931386732016763
   - scenario: paper_fig11
     seed: 102
-    m_c: 316.2277660168379
+    m_c: 316.22776601683796
     b_c: 1000000.0
-    total_cost: 2.253414874012981
-    best_fixed_cost: 2.942196931720334
+    total_cost: 2.6122811318636616
+    best_fixed_cost: 2.6123401797415164
   - scenario: paper_fig11
     seed: 103
-    m_c: 3.1622776601683795
-    b_c: 562.341325190349
-    total_cost: 2.0801226743711903
-    best_fixed_cost: 2.9269377765993174
+    m_c: 31.622776601683793
+    b_c: 1000000.0
+    total_cost: 2.609626440637387
+    best_fixed_cost: 2.6096264406373906
   - scenario: paper_fig12
     seed: 100
-    m_c: 316.2277660168379
-    b_c: 31622776.60168379
-    total_cost: 2.717162041834912
-    best_fixed_cost: 2.72203553216818
+    m_c: 1.0
+    b_c: 5623413.251903491
+    total_cost: 6.3674374390174435
+    best_fixed_cost: 10.280002368391775
   - scenario: paper_fig12
     seed: 101
-    m_c: 10000.0
-    b_c: 31622776.60168379
-    total_cost: 2.7198018145484752
-    best_fixed_cost: 2.7248509958910927
+    m_c: 1.0
+    b_c: 5623413.251903491
+    total_cost: 6.381102207080844
+    best_fixed_cost: 9.625557028062245
   - scenario: paper_fig12
     seed: 102
-    m_c: 31622.776601683792
-    b_c: 31622776.60168379
-    total_cost: 2.727752050035901
-    best_fixed_cost: 2.7321704819249586
-  - scenario: paper_fig12
-    seed: 103
-    m_c: 10000.0
-    b_c: 31622776.60168379
-    total_cost: 2.7023164820694987
-    best_fixed_cost: 2.7065410188337276
-  - scenario: paper_fig13
-    seed: 100
-    m_c: 100.0
-    b_c: 3162277.660168379
-    total_cost: 1.2779981427427407
-    best_fixed_cost: 1.4228124195137608
-  - scenario: paper_fig13
-    seed: 101
-    m_c: 100.0
-    b_c: 3162277.660168379
-    total_cost: 1.2808042190324127
-    best_fixed_cost: 1.427758016666401
-  - scenario: paper_fig13
-    seed: 102
-    m_c: 316.2277660168379
-    b_c: 3162277.660168379
-    total_cost: 1.280502764553722
-    best_fixed_cost: 1.4226665223416013
-  - scenario: paper_fig13
-    seed: 103
-    m_c: 1000.0
-    b_c: 3162277.660168379
-    total_cost: 1.2725717446421856
-    best_fixed_cost: 1.4111760874690795
-  - scenario: paper_fig14
-    seed: 100
-    m_c: 1000.0
-    b_c: 1778279.410038923
-    total_cost: 3.261338636408585
-    best_fixed_cost: 3.407613952873571
-  - scenario: paper_fig14
-    seed: 101
-    m_c: 316.2277660168379
-    b_c: 1778279.410038923
-    total_cost: 3.261275143019387
-    best_fixed_cost: 3.4082891028395044
-  - scenario: paper_fig14
-    seed: 102
-    m_c: 100.0
-    b_c: 1778279.410038923
-    total_cost: 3.263970817553004
-    best_fixed_cost: 3.411562750819335
-  - scenario: paper_fig14
-    seed: 103
-    m_c: 100.0
-    b_c: 1778279.410038923
-    total_cost: 3.258601275019286
-    best_fixed_cost: 3.4082635449082077
-  - scenario: train
-    seed: 10000
-    m_c: 31622.776601683792
-    b_c: 17782794.100389227
-    total_cost: 4.505343870331816
-    best_fixed_cost: 4.515131197004178
-  - scenario: train
-    seed: 10001
-    m_c: 10000.0
-    b_c: 56234132.51903491
-    total_cost: 5.4865145953640555
-    best_fixed_cost: 5.486525437186495
-  - scenario: train
-    seed: 10002
     m_c: 1000.0
     b_c: 5623413.251903491
-    total_cost: 3.933090672113419
-    best_fixed_cost: 4.061376998283366
-  - scenario: train
-    seed: 10003
+    total_cost: 6.392246036867278
+    best_fixed_cost: 9.597561163146237
+  - scenario: paper_fig12
+    seed: 103
+    m_c: 1.0
+    b_c: 5623413.251903491
+    total_cost: 6.3470939724779365
+    best_fixed_cost: 10.428625418906751
+  - scenario: paper_fig13
+    seed: 100
+    m_c: 316.22776601683796
+    b_c: 1778279.410038923
+    total_cost: 1.5758463792030821
+    best_fixed_cost: 1.7380514757665977
+  - scenario: paper_fig13
+    seed: 101
+    m_c: 316.22776601683796
+    b_c: 1778279.410038923
+    total_cost: 1.5784025440250868
+    best_fixed_cost: 1.6798994321891327
+  - scenario: paper_fig13
+    seed: 102
     m_c: 1000.0
     b_c: 1778279.410038923
-    total_cost: 2.003909731715313
-    best_fixed_cost: 2.2143485867434407
+    total_cost: 1.5782598303085655
+    best_fixed_cost: 1.6775854628664122
+  - scenario: paper_fig13
+    seed: 103
+    m_c: 1.0
+    b_c: 1778279.410038923
+    total_cost: 1.57140679792392
+    best_fixed_cost: 1.751616043384701
+  - scenario: paper_fig14
+    seed: 100
+    m_c: 31.622776601683793
+    b_c: 177827.94100389228
+    total_cost: 4.105646181109181
+    best_fixed_cost: 7.736468708002954
+  - scenario: paper_fig14
+    seed: 101
+    m_c: 1.0
+    b_c: 316227.7660168379
+    total_cost: 4.178081181615019
+    best_fixed_cost: 7.068337568557043
+  - scenario: paper_fig14
+    seed: 102
+    m_c: 31.622776601683793
+    b_c: 316227.7660168379
+    total_cost: 4.173292263124112
+    best_fixed_cost: 7.047749416118037
+  - scenario: paper_fig14
+    seed: 103
+    m_c: 31.622776601683793
+    b_c: 177827.94100389228
+    total_cost: 4.1157184568115435
+    best_fixed_cost: 7.914058060261436
+  - scenario: train
+    seed: 10000
+    m_c: 31.622776601683793
+    b_c: 316227.7660168379
+    total_cost: 11.973541634183661
+    best_fixed_cost: 18.043267954647703
+  - scenario: train
+    seed: 10001
+    m_c: 1.0
+    b_c: 1000000.0
+    total_cost: 26.70142393800359
+    best_fixed_cost: 26.70142393800359
+  - scenario: train
+    seed: 10002
+    m_c: 100.0
+    b_c: 562341.3251903491
+    total_cost: 6.661967902902154
+    best_fixed_cost: 7.312658586642762
+  - scenario: train
+    seed: 10003
+    m_c: 316.22776601683796
+    b_c: 1000000.0
+    total_cost: 2.503343247371631
+    best_fixed_cost: 2.503359447398034
   - scenario: train
     seed: 10004
-    m_c: 316.2277660168379
-    b_c: 17782794.100389227
-    total_cost: 0.18647102298216967
-    best_fixed_cost: 0.18820672164173682
+    m_c: 3162.2776601683795
+    b_c: 10000000.0
+    total_cost: 0.20537637395069616
+    best_fixed_cost: 0.35395764573781097
   - scenario: train
     seed: 10005
-    m_c: 100.0
+    m_c: 1.0
     b_c: 1000000.0
-    total_cost: 0.030413976673802273
-    best_fixed_cost: 0.03308643996983943
+    total_cost: 0.03131676199282668
+    best_fixed_cost: 0.03131676199282668
   - scenario: train
     seed: 10006
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 10.43371056389505
-    best_fixed_cost: 10.502287039316219
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 56.7270762799901
+    best_fixed_cost: 112.59148370068392
   - scenario: train
     seed: 10007
-    m_c: 10000.0
-    b_c: 17782794.100389227
-    total_cost: 2.855905926550825
-    best_fixed_cost: 2.860082241623021
+    m_c: 31622.776601683792
+    b_c: 10000000.0
+    total_cost: 4.033685612744547
+    best_fixed_cost: 8.126106700492958
   - scenario: train
     seed: 10008
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 5.7499560163945596
-    best_fixed_cost: 5.802224947297762
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 8.813219450750069
+    best_fixed_cost: 19.101708533257188
   - scenario: train
     seed: 10009
-    m_c: 31.622776601683793
-    b_c: 562341.3251903491
-    total_cost: 1.4963173690794127
-    best_fixed_cost: 1.9871865193580984
+    m_c: 316.22776601683796
+    b_c: 316227.7660168379
+    total_cost: 1.6731547927677648
+    best_fixed_cost: 1.8674851015945961
   - scenario: train
     seed: 10010
-    m_c: 316.2277660168379
-    b_c: 56234132.51903491
-    total_cost: 5.118922423152735
-    best_fixed_cost: 5.118922423152735
+    m_c: 1000.0
+    b_c: 5623413.251903491
+    total_cost: 14.034674902671638
+    best_fixed_cost: 25.698245337226
   - scenario: train
     seed: 10011
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 3.089016730119153
-    best_fixed_cost: 3.1079538108742213
+    m_c: 3162.2776601683795
+    b_c: 31622776.60168379
+    total_cost: 10.325499140514939
+    best_fixed_cost: 47.591879057319254
   - scenario: train
     seed: 10012
-    m_c: 316.2277660168379
-    b_c: 1778279.410038923
-    total_cost: 3.6014231392665907
-    best_fixed_cost: 3.7613549370256045
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 6.292082590209272
+    best_fixed_cost: 6.5162064208430355
   - scenario: train
     seed: 10013
     m_c: 31622.776601683792
     b_c: 56234132.51903491
-    total_cost: 0.035091605973261
-    best_fixed_cost: 0.03509304169103003
+    total_cost: 0.03534999781879972
+    best_fixed_cost: 0.04353477713682637
   - scenario: train
     seed: 10014
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.012531114443168094
-    best_fixed_cost: 0.012539517221310121
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.012543834273513917
+    best_fixed_cost: 0.012543834273513917
   - scenario: train
     seed: 10015
-    m_c: 31622.776601683792
-    b_c: 56234132.51903491
-    total_cost: 7.852420860546211
-    best_fixed_cost: 7.852498692852584
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 20.538894288462323
+    best_fixed_cost: 25.219500841931534
   - scenario: train
     seed: 10016
     m_c: 3162.2776601683795
-    b_c: 3162277.660168379
-    total_cost: 0.13187599701121974
-    best_fixed_cost: 0.16888509268232813
+    b_c: 3162277.6601683795
+    total_cost: 0.14608387783940605
+    best_fixed_cost: 0.15699579272629474
   - scenario: train
     seed: 10017
-    m_c: 31622.776601683792
-    b_c: 31622776.60168379
-    total_cost: 5.5497703658290805
-    best_fixed_cost: 5.5537102585421065
+    m_c: 31.622776601683793
+    b_c: 316227.7660168379
+    total_cost: 14.08540676129971
+    best_fixed_cost: 19.003066133130428
   - scenario: train
     seed: 10018
-    m_c: 100.0
-    b_c: 1778279.410038923
-    total_cost: 0.4439393107700825
-    best_fixed_cost: 0.503826545815605
+    m_c: 316.22776601683796
+    b_c: 562341.3251903491
+    total_cost: 0.583633649616836
+    best_fixed_cost: 0.5976361759256998
   - scenario: train
     seed: 10019
     m_c: 100.0
-    b_c: 1000000.0
-    total_cost: 0.07208823149687067
-    best_fixed_cost: 0.08142087688960235
+    b_c: 562341.3251903491
+    total_cost: 0.07611946587608791
+    best_fixed_cost: 0.07646183822121708
   - scenario: train
     seed: 10020
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.023369093933718627
-    best_fixed_cost: 0.023377496711860655
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.023740281393722945
+    best_fixed_cost: 0.023740281393722945
   - scenario: train
     seed: 10021
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.05966995686562061
-    best_fixed_cost: 0.05967835964376264
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.061100061423439746
+    best_fixed_cost: 0.061100061423439746
   - scenario: train
     seed: 10022
-    m_c: 316.2277660168379
-    b_c: 31622776.60168379
-    total_cost: 1.2830141966254716
-    best_fixed_cost: 1.2833981114008997
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 2.9894067300411624
+    best_fixed_cost: 5.911676767571535
   - scenario: train
     seed: 10023
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 6.729624662532313
-    best_fixed_cost: 6.751088500328732
+    m_c: 100.0
+    b_c: 316227.7660168379
+    total_cost: 21.720840938173602
+    best_fixed_cost: 24.651170702398677
   - scenario: train
     seed: 10024
-    m_c: 10000.0
-    b_c: 17782794.100389227
-    total_cost: 3.5631225462876537
-    best_fixed_cost: 3.579556155767243
+    m_c: 1.0
+    b_c: 3162277.6601683795
+    total_cost: 8.12993083473716
+    best_fixed_cost: 9.060718522809148
   - scenario: train
     seed: 10025
-    m_c: 316.2277660168379
+    m_c: 316.22776601683796
     b_c: 1000000.0
-    total_cost: 0.03633971642576768
-    best_fixed_cost: 0.04006822346962258
+    total_cost: 0.036754899273061394
+    best_fixed_cost: 0.0367638205739341
   - scenario: train
     seed: 10026
-    m_c: 316.2277660168379
-    b_c: 1778279.410038923
-    total_cost: 1.3690373710152417
-    best_fixed_cost: 1.5125661742009846
+    m_c: 100.0
+    b_c: 1000000.0
+    total_cost: 1.7016460210829498
+    best_fixed_cost: 1.7016535383589941
   - scenario: train
     seed: 10027
     m_c: 31622.776601683792
     b_c: 56234132.51903491
-    total_cost: 0.2688713376712544
-    best_fixed_cost: 0.2691337216211697
+    total_cost: 0.27972677357932735
+    best_fixed_cost: 0.470708844261848
   - scenario: train
     seed: 10028
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.022996571392117672
-    best_fixed_cost: 0.0230049741702597
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.023138725351103194
+    best_fixed_cost: 0.023138725351103194
   - scenario: train
     seed: 10029
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.012308099077198464
-    best_fixed_cost: 0.012316501855340492
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.012326541303282024
+    best_fixed_cost: 0.012326541303282024
   - scenario: train
     seed: 10030
-    m_c: 316.2277660168379
-    b_c: 56234132.51903491
-    total_cost: 1.6417073362313968
-    best_fixed_cost: 1.6417073362313968
+    m_c: 10000.0
+    b_c: 10000000.0
+    total_cost: 4.691701041230061
+    best_fixed_cost: 12.907748132186574
   - scenario: train
     seed: 10031
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.038330461047069865
-    best_fixed_cost: 0.03833886382521189
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.038522335225003965
+    best_fixed_cost: 0.038522335225003965
   - scenario: train
     seed: 10032
     m_c: 31622.776601683792
-    b_c: 31622776.60168379
-    total_cost: 0.6397521682127918
-    best_fixed_cost: 0.6416336136734399
+    b_c: 10000000.0
+    total_cost: 0.70780834708393
+    best_fixed_cost: 1.4744455244429275
   - scenario: train
     seed: 10033
     m_c: 31.622776601683793
     b_c: 56234.13251903491
-    total_cost: 0.015952033720330237
-    best_fixed_cost: 0.01819167835184012
+    total_cost: 0.015971826928569542
+    best_fixed_cost: 0.017309511216936288
   - scenario: train
     seed: 10034
-    m_c: 316.2277660168379
-    b_c: 1778279.410038923
-    total_cost: 3.6056928695054586
-    best_fixed_cost: 3.94249240922588
+    m_c: 100.0
+    b_c: 316227.7660168379
+    total_cost: 4.920147893935805
+    best_fixed_cost: 5.98098850998475
   - scenario: train
     seed: 10035
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 6.523546466622816
-    best_fixed_cost: 6.583489274531795
+    m_c: 3.1622776601683795
+    b_c: 100000.0
+    total_cost: 49.43866735714206
+    best_fixed_cost: 149.20244659431438
   - scenario: train
     seed: 10036
-    m_c: 31622.776601683792
-    b_c: 3162277.660168379
-    total_cost: 3.625839120136338
-    best_fixed_cost: 3.773776344474448
+    m_c: 1000.0
+    b_c: 562341.3251903491
+    total_cost: 7.048717688989543
+    best_fixed_cost: 7.192705949349292
   - scenario: train
     seed: 10037
-    m_c: 316.2277660168379
-    b_c: 31622776.60168379
-    total_cost: 4.797978636723228
-    best_fixed_cost: 4.798993310698408
+    m_c: 1.0
+    b_c: 10000000.0
+    total_cost: 13.956185284578133
+    best_fixed_cost: 19.81012298046372
   - scenario: train
     seed: 10038
-    m_c: 31.622776601683793
-    b_c: 562341.3251903491
-    total_cost: 1.4796047519858897
-    best_fixed_cost: 2.6819267620970884
+    m_c: 1.0
+    b_c: 316227.7660168379
+    total_cost: 1.6169880414384687
+    best_fixed_cost: 2.3245641737905514
   - scenario: train
     seed: 10039
     m_c: 31622.776601683792
     b_c: 10000000.0
-    total_cost: 0.12060560005184401
-    best_fixed_cost: 0.12148336387082057
+    total_cost: 0.12359902301946808
+    best_fixed_cost: 0.13160439360116838
   - scenario: train
     seed: 10040
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 10.631885565097653
-    best_fixed_cost: 10.67067008951756
+    m_c: 1.0
+    b_c: 56234.13251903491
+    total_cost: 69.51722725870552
+    best_fixed_cost: 235.7556330754042
   - scenario: train
     seed: 10041
-    m_c: 3162.2776601683795
-    b_c: 3162277.660168379
-    total_cost: 6.853823562211711
-    best_fixed_cost: 7.0429532786122495
+    m_c: 31.622776601683793
+    b_c: 316227.7660168379
+    total_cost: 8.954875050936444
+    best_fixed_cost: 14.64545476331789
   - scenario: train
     seed: 10042
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 1.1675086376359056
-    best_fixed_cost: 1.185597636072354
+    m_c: 10000.0
+    b_c: 56234132.51903491
+    total_cost: 2.45623850573098
+    best_fixed_cost: 19.846140350199974
   - scenario: train
     seed: 10043
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 8.37669254500243
-    best_fixed_cost: 8.486387993348899
+    m_c: 31622.776601683792
+    b_c: 56234132.51903491
+    total_cost: 28.27905945877517
+    best_fixed_cost: 254.78712249756484
   - scenario: train
     seed: 10044
     m_c: 31.622776601683793
     b_c: 316227.7660168379
-    total_cost: 6.779154208932959
-    best_fixed_cost: 8.486794503156904
+    total_cost: 8.084415111353536
+    best_fixed_cost: 13.767813905613213
   - scenario: train
     seed: 10045
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 5.261481070851217
-    best_fixed_cost: 5.273092323751466
+    m_c: 1.0
+    b_c: 56234.13251903491
+    total_cost: 39.88015441512364
+    best_fixed_cost: 177.1930976260202
   - scenario: train
     seed: 10046
-    m_c: 316.2277660168379
-    b_c: 3162277.660168379
-    total_cost: 0.5392402741879252
-    best_fixed_cost: 0.5922331662911512
+    m_c: 1.0
+    b_c: 1778279.410038923
+    total_cost: 0.6559865358520475
+    best_fixed_cost: 0.7441181244429915
   - scenario: train
     seed: 10047
     m_c: 1000.0
-    b_c: 5623413.251903491
-    total_cost: 1.5504874664860935
-    best_fixed_cost: 1.6326228877722733
+    b_c: 3162277.6601683795
+    total_cost: 1.7443137731189597
+    best_fixed_cost: 2.5325983083613717
   - scenario: train
     seed: 10048
-    m_c: 10000.0
-    b_c: 5623413.251903491
-    total_cost: 2.7224922438130514
-    best_fixed_cost: 2.7954288716278177
+    m_c: 3162.2776601683795
+    b_c: 1778279.410038923
+    total_cost: 4.414465972057728
+    best_fixed_cost: 4.7066937113463485
   - scenario: train
     seed: 10049
-    m_c: 100.0
-    b_c: 1778279.410038923
-    total_cost: 0.8623229497105065
-    best_fixed_cost: 0.972934001655229
+    m_c: 1000.0
+    b_c: 1000000.0
+    total_cost: 1.0687468654951886
+    best_fixed_cost: 1.0687593085165528
   - scenario: train
     seed: 10050
     m_c: 100000.0
-    b_c: 56234132.51903491
-    total_cost: 6.168827113972917
-    best_fixed_cost: 6.16894769369178
+    b_c: 10000000.0
+    total_cost: 18.725319759540405
+    best_fixed_cost: 50.66312785642716
   - scenario: train
     seed: 10051
-    m_c: 316.2277660168379
+    m_c: 316.22776601683796
     b_c: 1778279.410038923
-    total_cost: 0.05336428390114653
-    best_fixed_cost: 0.05518824808457822
+    total_cost: 0.05772972037437281
+    best_fixed_cost: 0.058147314709768465
   - scenario: train
     seed: 10052
     m_c: 1000.0
     b_c: 562341.3251903491
-    total_cost: 0.6097894913491944
-    best_fixed_cost: 0.7581741899352475
+    total_cost: 0.65979527174248
+    best_fixed_cost: 0.696204518044075
   - scenario: train
     seed: 10053
-    m_c: 31622.776601683792
-    b_c: 17782794.100389227
-    total_cost: 10.292828680226004
-    best_fixed_cost: 10.316274036487714
+    m_c: 100.0
+    b_c: 100000.0
+    total_cost: 19.724856120837593
+    best_fixed_cost: 48.72719036755513
   - scenario: train
     seed: 10054
-    m_c: 316.2277660168379
-    b_c: 1778279.410038923
-    total_cost: 3.2764062327301984
-    best_fixed_cost: 3.863589917317585
+    m_c: 316.22776601683796
+    b_c: 1000000.0
+    total_cost: 4.084885167206532
+    best_fixed_cost: 4.085246266282287
   - scenario: train
     seed: 10055
     m_c: 3162.2776601683795
     b_c: 17782794.100389227
-    total_cost: 0.08640365558810414
-    best_fixed_cost: 0.08674696706918406
+    total_cost: 0.08734843028728612
+    best_fixed_cost: 0.15744889594529052
   - scenario: train
     seed: 10056
-    m_c: 1000.0
-    b_c: 3162277.660168379
-    total_cost: 0.24200251316514748
-    best_fixed_cost: 0.2468966132538267
+    m_c: 3162.2776601683795
+    b_c: 1778279.410038923
+    total_cost: 0.28104177580811496
+    best_fixed_cost: 0.28936751352369455
   - scenario: train
     seed: 10057
     m_c: 1000.0
     b_c: 1778279.410038923
-    total_cost: 1.0551772626619622
-    best_fixed_cost: 1.1290403304172998
+    total_cost: 1.2954796934497816
+    best_fixed_cost: 1.31104723042995
   - scenario: train
     seed: 10058
     m_c: 10000.0
     b_c: 56234132.51903491
-    total_cost: 2.2232045262789764
-    best_fixed_cost: 2.2232228832554157
+    total_cost: 2.9636780629474297
+    best_fixed_cost: 5.112503916870969
   - scenario: train
     seed: 10059
-    m_c: 31.622776601683793
+    m_c: 1.0
     b_c: 562341.3251903491
-    total_cost: 3.350737612961069
-    best_fixed_cost: 4.715209867100609
+    total_cost: 3.8488434104411056
+    best_fixed_cost: 4.442962865864926
   - scenario: train
     seed: 10060
-    m_c: 316.2277660168379
+    m_c: 316.22776601683796
     b_c: 316227.7660168379
-    total_cost: 0.12199855664897576
-    best_fixed_cost: 0.18080849930913576
+    total_cost: 0.1249764754145346
+    best_fixed_cost: 0.14039412241882018
   - scenario: train
     seed: 10061
     m_c: 3162.2776601683795
     b_c: 1000000.0
-    total_cost: 0.7438604084622958
-    best_fixed_cost: 0.8295493023335749
+    total_cost: 0.8203125700913476
+    best_fixed_cost: 0.8215574287452034
   - scenario: train
     seed: 10062
-    m_c: 10000.0
-    b_c: 10000000.0
-    total_cost: 4.648025151085322
-    best_fixed_cost: 4.677410367658117
+    m_c: 100.0
+    b_c: 1778279.410038923
+    total_cost: 10.112127682810128
+    best_fixed_cost: 11.047750166558565
   - scenario: train
     seed: 10063
     m_c: 31622.776601683792
     b_c: 56234132.51903491
-    total_cost: 0.13411940144172502
-    best_fixed_cost: 0.13437136045711723
+    total_cost: 0.13974383665523854
+    best_fixed_cost: 0.15521848074995062
   - scenario: train
     seed: 10064
     m_c: 31.622776601683793
     b_c: 316227.7660168379
-    total_cost: 0.6241600227625806
-    best_fixed_cost: 1.0469214079804896
+    total_cost: 0.6557824982203639
+    best_fixed_cost: 0.8450700996532055
   - scenario: train
     seed: 10065
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.10149061601406756
-    best_fixed_cost: 0.10149901879220959
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.1026340400508553
+    best_fixed_cost: 0.1026340400508553
   - scenario: train
     seed: 10066
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 2.425646363785978
-    best_fixed_cost: 2.4266913697751904
+    m_c: 3162.2776601683795
+    b_c: 10000000.0
+    total_cost: 7.4183140575057855
+    best_fixed_cost: 15.419098297992269
   - scenario: train
     seed: 10067
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 6.549943227922292
-    best_fixed_cost: 6.559694364566381
+    m_c: 316.22776601683796
+    b_c: 177827.94100389228
+    total_cost: 32.70520197856401
+    best_fixed_cost: 100.26903443502653
   - scenario: train
     seed: 10068
-    m_c: 3162.2776601683795
-    b_c: 1778279.410038923
-    total_cost: 0.5077051313418294
-    best_fixed_cost: 0.5729599315300623
+    m_c: 316.22776601683796
+    b_c: 1000000.0
+    total_cost: 0.5752610142148317
+    best_fixed_cost: 0.5752655444026924
   - scenario: train
     seed: 10069
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 7.535306306350361
-    best_fixed_cost: 7.572932549670538
+    m_c: 10000.0
+    b_c: 31622776.60168379
+    total_cost: 24.79626216870352
+    best_fixed_cost: 208.9762152272637
   - scenario: train
     seed: 10070
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.01701463517857063
-    best_fixed_cost: 0.01702303795671266
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.01707275175244998
+    best_fixed_cost: 0.01707275175244998
   - scenario: train
     seed: 10071
     m_c: 100.0
     b_c: 316227.7660168379
-    total_cost: 0.3615140014435236
-    best_fixed_cost: 0.4634253250212317
+    total_cost: 0.38631500712766054
+    best_fixed_cost: 0.4430141351375872
   - scenario: train
     seed: 10072
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 1.242245636171473
-    best_fixed_cost: 1.2425112551476967
+    m_c: 31.622776601683793
+    b_c: 177827.94100389228
+    total_cost: 3.211919926927993
+    best_fixed_cost: 7.180436768721338
   - scenario: train
     seed: 10073
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 7.885126113317224
-    best_fixed_cost: 7.952404882689982
+    m_c: 10000.0
+    b_c: 31622776.60168379
+    total_cost: 25.960997654665878
+    best_fixed_cost: 164.63435566624915
   - scenario: train
     seed: 10074
-    m_c: 31.622776601683793
+    m_c: 10.0
     b_c: 316227.7660168379
-    total_cost: 2.8050004731872
-    best_fixed_cost: 3.663498823323966
+    total_cost: 3.330069694941597
+    best_fixed_cost: 5.274351024527843
   - scenario: train
     seed: 10075
     m_c: 3162.2776601683795
-    b_c: 3162277.660168379
-    total_cost: 0.04360881645908143
-    best_fixed_cost: 0.04586696200227382
+    b_c: 3162277.6601683795
+    total_cost: 0.04434340770525674
+    best_fixed_cost: 0.04828210414022302
   - scenario: train
     seed: 10076
     m_c: 1000.0
-    b_c: 5623413.251903491
-    total_cost: 1.7762993650986634
-    best_fixed_cost: 1.887983941840056
+    b_c: 3162277.6601683795
+    total_cost: 2.2880374348374133
+    best_fixed_cost: 3.0763235152721067
   - scenario: train
     seed: 10077
-    m_c: 100000.0
-    b_c: 56234132.51903491
-    total_cost: 5.890922699135996
-    best_fixed_cost: 5.8911368336192975
+    m_c: 3162.2776601683795
+    b_c: 10000000.0
+    total_cost: 21.366509965577134
+    best_fixed_cost: 34.83660256975292
   - scenario: train
     seed: 10078
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 7.303218687098361
-    best_fixed_cost: 7.338299147961912
+    m_c: 100.0
+    b_c: 1000000.0
+    total_cost: 59.961959106408806
+    best_fixed_cost: 59.96202226643088
   - scenario: train
     seed: 10079
     m_c: 31.622776601683793
     b_c: 562341.3251903491
-    total_cost: 0.017083349239065414
-    best_fixed_cost: 0.017192360237122117
+    total_cost: 0.017105524904536436
+    best_fixed_cost: 0.017172091439592155
   - scenario: train
     seed: 10080
     m_c: 10.0
     b_c: 31622.776601683792
-    total_cost: 0.05872058093941006
-    best_fixed_cost: 0.07310855440591094
+    total_cost: 0.060128791955012806
+    best_fixed_cost: 0.08332505957135465
   - scenario: train
     seed: 10081
     m_c: 10000.0
-    b_c: 31622776.60168379
-    total_cost: 1.5520039223034832
-    best_fixed_cost: 1.554944227921084
+    b_c: 17782794.100389227
+    total_cost: 2.7088825438871975
+    best_fixed_cost: 8.657114972907959
   - scenario: train
     seed: 10082
-    m_c: 10000.0
-    b_c: 17782794.100389227
-    total_cost: 5.600088095634979
-    best_fixed_cost: 5.614656132142965
+    m_c: 1000.0
+    b_c: 3162277.6601683795
+    total_cost: 13.771981884031758
+    best_fixed_cost: 15.686211349965792
   - scenario: train
     seed: 10083
-    m_c: 31622.776601683792
-    b_c: 17782794.100389227
-    total_cost: 2.7063862182060086
-    best_fixed_cost: 2.7110117380496517
+    m_c: 31.622776601683793
+    b_c: 316227.7660168379
+    total_cost: 7.105150983999418
+    best_fixed_cost: 11.552182528698633
   - scenario: train
     seed: 10084
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.012840200564984645
-    best_fixed_cost: 0.012848603343126673
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.012855673163028339
+    best_fixed_cost: 0.012855673163028339
   - scenario: train
     seed: 10085
-    m_c: 316.2277660168379
+    m_c: 100000.0
     b_c: 100000000.0
-    total_cost: 0.03993948345409445
-    best_fixed_cost: 0.04004396726145198
+    total_cost: 0.04023510629388398
+    best_fixed_cost: 0.049200229132752814
   - scenario: train
     seed: 10086
-    m_c: 31622.776601683792
-    b_c: 56234132.51903491
-    total_cost: 2.8322434003423993
-    best_fixed_cost: 2.8322734204393716
+    m_c: 31.622776601683793
+    b_c: 177827.94100389228
+    total_cost: 7.867904712524367
+    best_fixed_cost: 14.246357279285391
   - scenario: train
     seed: 10087
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.06769847632322984
-    best_fixed_cost: 0.06770687910137187
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.06989356984391987
+    best_fixed_cost: 0.06989356984391987
   - scenario: train
     seed: 10088
-    m_c: 3162.2776601683795
-    b_c: 3162277.660168379
-    total_cost: 4.637364454037047
-    best_fixed_cost: 4.765589818244062
+    m_c: 1000.0
+    b_c: 1778279.410038923
+    total_cost: 7.420587723727581
+    best_fixed_cost: 7.447091227720827
   - scenario: train
     seed: 10089
     m_c: 31622.776601683792
     b_c: 31622776.60168379
-    total_cost: 0.021266977327661758
-    best_fixed_cost: 0.021291057530774832
+    total_cost: 0.021430227674743386
+    best_fixed_cost: 0.02890318097963647
   - scenario: train
     seed: 10090
-    m_c: 316.2277660168379
-    b_c: 5623413.251903491
-    total_cost: 2.065514236369418
-    best_fixed_cost: 2.2649148239766475
+    m_c: 31622.776601683792
+    b_c: 3162277.6601683795
+    total_cost: 2.5523839210787758
+    best_fixed_cost: 3.802754487887856
   - scenario: train
     seed: 10091
     m_c: 31622.776601683792
     b_c: 10000000.0
-    total_cost: 0.17193149006312228
-    best_fixed_cost: 0.17240546712902702
+    total_cost: 0.1859902219475297
+    best_fixed_cost: 0.20727980478456925
   - scenario: train
     seed: 10092
     m_c: 31622.776601683792
     b_c: 10000000.0
-    total_cost: 0.32848711839869726
-    best_fixed_cost: 0.3310598405163304
+    total_cost: 0.39639717774725003
+    best_fixed_cost: 0.5784444528378853
   - scenario: train
     seed: 10093
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 5.521828560927868
-    best_fixed_cost: 5.537481643045833
+    m_c: 3162.2776601683795
+    b_c: 17782794.100389227
+    total_cost: 19.927137061350574
+    best_fixed_cost: 56.83192189488446
   - scenario: train
     seed: 10094
-    m_c: 316.2277660168379
+    m_c: 10000.0
     b_c: 100000000.0
-    total_cost: 0.12298569907223504
-    best_fixed_cost: 0.12325962613230457
+    total_cost: 0.15927090781513484
+    best_fixed_cost: 0.20493605092483766
   - scenario: train
     seed: 10095
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 3.438023563732626
-    best_fixed_cost: 3.450633779038118
+    m_c: 3162.2776601683795
+    b_c: 17782794.100389227
+    total_cost: 10.848011510095617
+    best_fixed_cost: 46.47313615734971
   - scenario: train
     seed: 10096
-    m_c: 316.2277660168379
-    b_c: 56234132.51903491
-    total_cost: 3.9904221339685035
-    best_fixed_cost: 3.9904221339685035
+    m_c: 316.22776601683796
+    b_c: 1778279.410038923
+    total_cost: 11.94854492532522
+    best_fixed_cost: 12.124569965554102
   - scenario: train
     seed: 10097
     m_c: 100000.0
     b_c: 17782794.100389227
-    total_cost: 0.2170190641182198
-    best_fixed_cost: 0.2178905565217915
+    total_cost: 0.2196850829902165
+    best_fixed_cost: 0.5654257752131491
   - scenario: train
     seed: 10098
-    m_c: 10000.0
-    b_c: 5623413.251903491
-    total_cost: 4.104770391782725
-    best_fixed_cost: 4.351165704109367
+    m_c: 100.0
+    b_c: 1778279.410038923
+    total_cost: 5.89531847201625
+    best_fixed_cost: 6.699825110689411
   - scenario: train
     seed: 10099
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 3.331248871743527
-    best_fixed_cost: 3.3344550432061646
+    m_c: 1.0
+    b_c: 1000000.0
+    total_cost: 13.602365932871916
+    best_fixed_cost: 13.602365932871916
   - scenario: train
     seed: 10100
     m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 7.611318271835838
-    best_fixed_cost: 7.6317643389952945
+    b_c: 31622776.60168379
+    total_cost: 25.72396841523001
+    best_fixed_cost: 123.53943900851777
   - scenario: train
     seed: 10101
     m_c: 100000.0
     b_c: 17782794.100389227
-    total_cost: 0.06608932916185024
-    best_fixed_cost: 0.06627414233243292
+    total_cost: 0.06764526427563469
+    best_fixed_cost: 0.08393832786466363
   - scenario: train
     seed: 10102
-    m_c: 3162.2776601683795
-    b_c: 5623413.251903491
-    total_cost: 4.4930077148686545
-    best_fixed_cost: 4.563368495267195
+    m_c: 100.0
+    b_c: 316227.7660168379
+    total_cost: 8.686287716793476
+    best_fixed_cost: 13.757216121918841
   - scenario: train
     seed: 10103
-    m_c: 10.0
-    b_c: 5623.413251903491
-    total_cost: 0.9225414030118466
-    best_fixed_cost: 1.0691459884963717
+    m_c: 100.0
+    b_c: 1000000.0
+    total_cost: 2.961473356782541
+    best_fixed_cost: 2.9614741260394126
   - scenario: train
     seed: 10104
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 3.499888345631956
-    best_fixed_cost: 3.5037181145650127
+    m_c: 1.0
+    b_c: 10000000.0
+    total_cost: 8.751643109012198
+    best_fixed_cost: 22.799674449905893
   - scenario: train
     seed: 10105
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.17498306978229028
-    best_fixed_cost: 0.17499147256043232
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.17657939865985584
+    best_fixed_cost: 0.17657939865985584
   - scenario: train
     seed: 10106
-    m_c: 10000.0
-    b_c: 17782794.100389227
-    total_cost: 6.316531603478486
-    best_fixed_cost: 6.346078365747821
+    m_c: 31.622776601683793
+    b_c: 316227.7660168379
+    total_cost: 10.667265500122793
+    best_fixed_cost: 14.086536801256994
   - scenario: train
     seed: 10107
     m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 5.384184389488229
-    best_fixed_cost: 5.385583256702342
+    b_c: 17782794.100389227
+    total_cost: 17.37494638981273
+    best_fixed_cost: 59.270437670339334
   - scenario: train
     seed: 10108
-    m_c: 31.622776601683793
-    b_c: 31622.776601683792
-    total_cost: 2.0679789532270494
-    best_fixed_cost: 2.337356147264269
+    m_c: 1.0
+    b_c: 56234.13251903491
+    total_cost: 4.693127319015559
+    best_fixed_cost: 13.557364140288058
   - scenario: train
     seed: 10109
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 1.7064625215602622
-    best_fixed_cost: 1.720764346348487
+    m_c: 31.622776601683793
+    b_c: 177827.94100389228
+    total_cost: 19.537133736352946
+    best_fixed_cost: 39.51592720667429
   - scenario: train
     seed: 10110
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.04523894761037728
-    best_fixed_cost: 0.045247350388519306
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.046848536000736754
+    best_fixed_cost: 0.046848536000736754
   - scenario: train
     seed: 10111
-    m_c: 316.2277660168379
-    b_c: 10000000.0
-    total_cost: 0.09421795219512112
-    best_fixed_cost: 0.09763074858804587
+    m_c: 1.0
+    b_c: 5623413.251903491
+    total_cost: 0.09742006147567119
+    best_fixed_cost: 0.13041244279748285
   - scenario: train
     seed: 10112
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 6.80491137857265
-    best_fixed_cost: 6.905701043626192
+    m_c: 1.0
+    b_c: 56234132.51903491
+    total_cost: 22.801549468252748
+    best_fixed_cost: 220.77550525071854
   - scenario: train
     seed: 10113
-    m_c: 31622.776601683792
-    b_c: 17782794.100389227
-    total_cost: 2.8100557893340024
-    best_fixed_cost: 2.813348229002887
+    m_c: 1000.0
+    b_c: 10000000.0
+    total_cost: 4.102198430440771
+    best_fixed_cost: 7.957903765090709
   - scenario: train
     seed: 10114
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.03150986864295967
-    best_fixed_cost: 0.031518271421101696
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.031653159880480244
+    best_fixed_cost: 0.031653159880480244
   - scenario: train
     seed: 10115
-    m_c: 31622.776601683792
-    b_c: 56234132.51903491
-    total_cost: 2.730687368340196
-    best_fixed_cost: 2.7306873924148594
+    m_c: 100000.0
+    b_c: 17782794.100389227
+    total_cost: 9.023088488334048
+    best_fixed_cost: 41.16029201486319
   - scenario: train
     seed: 10116
-    m_c: 3162.2776601683795
+    m_c: 3.1622776601683795
     b_c: 100000.0
-    total_cost: 6.411932352204306
-    best_fixed_cost: 7.485855231707986
+    total_cost: 9.558086643383717
+    best_fixed_cost: 25.903170601966522
   - scenario: train
     seed: 10117
     m_c: 100000.0
     b_c: 100000000.0
-    total_cost: 0.3585840739060984
-    best_fixed_cost: 0.3628366174097476
+    total_cost: 0.5187583845478556
+    best_fixed_cost: 2.681791378908892
   - scenario: train
     seed: 10118
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 2.696413984989763
-    best_fixed_cost: 2.6987198798365513
+    m_c: 3162.2776601683795
+    b_c: 10000000.0
+    total_cost: 6.504411963042172
+    best_fixed_cost: 17.88742432736273
   - scenario: train
     seed: 10119
     m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 5.74732913557686
-    best_fixed_cost: 5.888213672812649
+    b_c: 100000.0
+    total_cost: 11.402693162570193
+    best_fixed_cost: 29.918288224062547
   - scenario: train
     seed: 10120
-    m_c: 1000.0
-    b_c: 56234.13251903491
-    total_cost: 0.5878541843766161
-    best_fixed_cost: 0.6815306292717456
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 2.7993941940066387
+    best_fixed_cost: 3.236144534280773
   - scenario: train
     seed: 10121
     m_c: 1000.0
     b_c: 5623413.251903491
-    total_cost: 0.24075409191808025
-    best_fixed_cost: 0.2658500734517561
+    total_cost: 0.2874127154235876
+    best_fixed_cost: 0.5367170640073825
   - scenario: train
     seed: 10122
-    m_c: 10000.0
-    b_c: 31622776.60168379
-    total_cost: 7.023587977027907
-    best_fixed_cost: 7.025838316004032
+    m_c: 31.622776601683793
+    b_c: 562341.3251903491
+    total_cost: 22.001866654556373
+    best_fixed_cost: 23.874897932886846
   - scenario: train
     seed: 10123
     m_c: 1000.0
     b_c: 1000000.0
-    total_cost: 0.2607997653668227
-    best_fixed_cost: 0.3094325751912211
+    total_cost: 0.29770700953906953
+    best_fixed_cost: 0.29840542127942715
   - scenario: train
     seed: 10124
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 5.973331158319298
-    best_fixed_cost: 6.089116026817611
+    m_c: 1.0
+    b_c: 316227.7660168379
+    total_cost: 161.21689360435388
+    best_fixed_cost: 241.5310647798884
   - scenario: train
     seed: 10125
-    m_c: 316.2277660168379
+    m_c: 316.22776601683796
     b_c: 562341.3251903491
-    total_cost: 0.22946006789428178
-    best_fixed_cost: 0.4746565012109165
+    total_cost: 0.2361983681982076
+    best_fixed_cost: 0.2680613900792655
   - scenario: train
     seed: 10126
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 0.20818850444946793
-    best_fixed_cost: 0.20835301898307895
+    m_c: 31622.776601683792
+    b_c: 31622776.60168379
+    total_cost: 0.27302642289736856
+    best_fixed_cost: 1.0058013728095032
   - scenario: train
     seed: 10127
-    m_c: 316.2277660168379
+    m_c: 316.22776601683796
     b_c: 1000000.0
-    total_cost: 0.13481248826518538
-    best_fixed_cost: 0.22650333082971655
+    total_cost: 0.13609722959906329
+    best_fixed_cost: 0.13612780778766406
   - scenario: train
     seed: 10128
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 5.39633106279441
-    best_fixed_cost: 5.398934286148646
+    m_c: 100000.0
+    b_c: 17782794.100389227
+    total_cost: 14.048379211592552
+    best_fixed_cost: 39.40345746313354
   - scenario: train
     seed: 10129
-    m_c: 100000.0
-    b_c: 31622776.60168379
-    total_cost: 3.028877048665289
-    best_fixed_cost: 3.038466172390121
+    m_c: 1000.0
+    b_c: 562341.3251903491
+    total_cost: 9.962361217294962
+    best_fixed_cost: 11.33095003999918
   - scenario: train
     seed: 10130
-    m_c: 10000.0
-    b_c: 5623413.251903491
-    total_cost: 3.8358182516109824
-    best_fixed_cost: 3.974823568714216
+    m_c: 1000.0
+    b_c: 1000000.0
+    total_cost: 7.16224600828777
+    best_fixed_cost: 7.162360403710931
   - scenario: train
     seed: 10131
-    m_c: 316.2277660168379
+    m_c: 316.22776601683796
     b_c: 1000000.0
-    total_cost: 0.25313349394136003
-    best_fixed_cost: 0.2716396022844451
+    total_cost: 0.2572452410120228
+    best_fixed_cost: 0.2573666446153
   - scenario: train
     seed: 10132
-    m_c: 316.2277660168379
+    m_c: 1.0
     b_c: 1778279.410038923
-    total_cost: 0.08231907765893179
-    best_fixed_cost: 0.08264318442564772
+    total_cost: 0.0907862316116295
+    best_fixed_cost: 0.09118710519716429
   - scenario: train
     seed: 10133
-    m_c: 10000.0
-    b_c: 56234132.51903491
-    total_cost: 4.627695085497566
-    best_fixed_cost: 4.627702853373774
+    m_c: 1.0
+    b_c: 100000.0
+    total_cost: 17.13461931909254
+    best_fixed_cost: 76.87362533189932
   - scenario: train
     seed: 10134
     m_c: 100.0
     b_c: 56234.13251903491
-    total_cost: 0.02850622802594656
-    best_fixed_cost: 0.028596490349363648
+    total_cost: 0.02858519026063632
+    best_fixed_cost: 0.02866737281717784
   - scenario: train
     seed: 10135
-    m_c: 31622.776601683792
-    b_c: 56234132.51903491
-    total_cost: 6.329493336144156
-    best_fixed_cost: 6.329508066342535
+    m_c: 1.0
+    b_c: 5623413.251903491
+    total_cost: 16.594916869715526
+    best_fixed_cost: 30.346859050086756
   - scenario: train
     seed: 10136
     m_c: 10000.0
     b_c: 10000000.0
-    total_cost: 0.07626877057991806
-    best_fixed_cost: 0.0765504841467004
+    total_cost: 0.07766444993458813
+    best_fixed_cost: 0.09110842675831199
   - scenario: train
     seed: 10137
     m_c: 100000.0
     b_c: 100.0
-    total_cost: 0.41545092592150845
-    best_fixed_cost: 0.793087420453018
+    total_cost: 0.4234631667941424
+    best_fixed_cost: 0.672130194297062
   - scenario: train
     seed: 10138
-    m_c: 316.2277660168379
+    m_c: 316.22776601683796
     b_c: 5623413.251903491
-    total_cost: 0.04727073905218745
-    best_fixed_cost: 0.04824054029142171
+    total_cost: 0.047815115709306265
+    best_fixed_cost: 0.0559293178993067
   - scenario: train
     seed: 10139
-    m_c: 316.2277660168379
+    m_c: 316.22776601683796
     b_c: 1778279.410038923
-    total_cost: 1.1434275730808632
-    best_fixed_cost: 1.860916913650154
+    total_cost: 1.2082477663353874
+    best_fixed_cost: 1.3389305215229155
   - scenario: train
     seed: 10140
-    m_c: 316.2277660168379
-    b_c: 17782794.100389227
-    total_cost: 1.4684429226908695
-    best_fixed_cost: 1.4740853892858146
+    m_c: 10000.0
+    b_c: 5623413.251903491
+    total_cost: 2.3543516816709054
+    best_fixed_cost: 3.2851023847406458
   - scenario: train
     seed: 10141
-    m_c: 316.2277660168379
-    b_c: 31622776.60168379
-    total_cost: 6.048588273950496
-    best_fixed_cost: 6.049994325760414
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 14.191866654152046
+    best_fixed_cost: 41.18845554262985
   - scenario: train
     seed: 10142
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 3.884758594378252
-    best_fixed_cost: 3.8895795416901815
+    m_c: 10000.0
+    b_c: 31622776.60168379
+    total_cost: 6.79599673467951
+    best_fixed_cost: 22.378352765341283
   - scenario: train
     seed: 10143
     m_c: 10000.0
     b_c: 17782794.100389227
-    total_cost: 0.17624349918586465
-    best_fixed_cost: 0.1775527626248158
+    total_cost: 0.17852661897773286
+    best_fixed_cost: 0.5470943187855747
   - scenario: train
     seed: 10144
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.024250657476751848
-    best_fixed_cost: 0.024259060254893876
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.024322479731538237
+    best_fixed_cost: 0.024322479731538237
   - scenario: train
     seed: 10145
-    m_c: 10000.0
-    b_c: 10000000.0
-    total_cost: 6.486981279136889
-    best_fixed_cost: 6.5598436811185685
+    m_c: 100.0
+    b_c: 1000000.0
+    total_cost: 13.733577465337259
+    best_fixed_cost: 13.733587663514395
   - scenario: train
     seed: 10146
-    m_c: 3162.2776601683795
-    b_c: 17782794.100389227
-    total_cost: 3.8579327876308547
-    best_fixed_cost: 3.875436639830571
+    m_c: 1000.0
+    b_c: 3162277.6601683795
+    total_cost: 8.716305463201419
+    best_fixed_cost: 11.11290499442949
   - scenario: train
     seed: 10147
-    m_c: 316.2277660168379
-    b_c: 56234132.51903491
-    total_cost: 3.9660695488996742
-    best_fixed_cost: 3.9660695488996742
+    m_c: 1.0
+    b_c: 5623413.251903491
+    total_cost: 11.639394588485708
+    best_fixed_cost: 15.66930065748635
   - scenario: train
     seed: 10148
-    m_c: 10000.0
-    b_c: 56234132.51903491
-    total_cost: 4.6765884217636176
-    best_fixed_cost: 4.676600424647489
+    m_c: 100.0
+    b_c: 316227.7660168379
+    total_cost: 22.835444179687094
+    best_fixed_cost: 33.784802285913486
   - scenario: train
     seed: 10149
-    m_c: 10000.0
-    b_c: 17782794.100389227
-    total_cost: 2.13985870323634
-    best_fixed_cost: 2.1441993701741815
+    m_c: 1000.0
+    b_c: 10000000.0
+    total_cost: 2.8488281956559893
+    best_fixed_cost: 6.668060658486093
   - scenario: train
     seed: 10150
-    m_c: 3162.2776601683795
-    b_c: 17782794.100389227
-    total_cost: 0.6199511206752645
-    best_fixed_cost: 0.6233173764349114
+    m_c: 1.0
+    b_c: 5623413.251903491
+    total_cost: 1.5494812347987303
+    best_fixed_cost: 2.7263819752653853
   - scenario: train
     seed: 10151
     m_c: 1000.0
     b_c: 100.0
-    total_cost: 0.05578993028401596
-    best_fixed_cost: 0.0664037259424008
+    total_cost: 0.056047873546224154
+    best_fixed_cost: 0.06657405503170892
   - scenario: train
     seed: 10152
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.03994153209865104
-    best_fixed_cost: 0.03994993487679307
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.040674728436556076
+    best_fixed_cost: 0.040674728436556076
   - scenario: train
     seed: 10153
-    m_c: 3162.2776601683795
-    b_c: 3162277.660168379
-    total_cost: 3.2496675830991664
-    best_fixed_cost: 3.3928508794858128
+    m_c: 1000.0
+    b_c: 1778279.410038923
+    total_cost: 4.708722406446441
+    best_fixed_cost: 5.098467131292608
   - scenario: train
     seed: 10154
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 7.137810727957955
-    best_fixed_cost: 7.190506776561103
+    m_c: 10.0
+    b_c: 100000.0
+    total_cost: 46.202608326145516
+    best_fixed_cost: 119.1959857743482
   - scenario: train
     seed: 10155
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 10.281066548818032
-    best_fixed_cost: 10.394700485135099
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 58.231043894864584
+    best_fixed_cost: 118.6539802096642
   - scenario: train
     seed: 10156
     m_c: 1000.0
     b_c: 1000000.0
-    total_cost: 0.01878121854081301
-    best_fixed_cost: 0.01899396069497441
+    total_cost: 0.018881596339474147
+    best_fixed_cost: 0.01903208426950733
   - scenario: train
     seed: 10157
-    m_c: 10000.0
-    b_c: 31622776.60168379
-    total_cost: 5.050929359850499
-    best_fixed_cost: 5.061311023471624
+    m_c: 31.622776601683793
+    b_c: 316227.7660168379
+    total_cost: 15.989484236546062
+    best_fixed_cost: 21.740589537989443
   - scenario: train
     seed: 10158
-    m_c: 316.2277660168379
-    b_c: 5623413.251903491
-    total_cost: 3.6352698715809715
-    best_fixed_cost: 3.757454015305918
+    m_c: 100.0
+    b_c: 3162277.6601683795
+    total_cost: 5.906220334858138
+    best_fixed_cost: 6.87384889435872
   - scenario: train
     seed: 10159
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.026257399266213354
-    best_fixed_cost: 0.026265802044355382
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.026783979657531397
+    best_fixed_cost: 0.026783979657531397
   - scenario: train
     seed: 10160
-    m_c: 316.2277660168379
-    b_c: 5623413.251903491
-    total_cost: 2.3368906876413504
-    best_fixed_cost: 2.46147939458141
+    m_c: 1000.0
+    b_c: 3162277.6601683795
+    total_cost: 3.1936002616880677
+    best_fixed_cost: 3.898414014412362
   - scenario: train
     seed: 10161
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 7.2198258571788285
-    best_fixed_cost: 7.254122942285434
+    m_c: 10000.0
+    b_c: 31622776.60168379
+    total_cost: 26.505334273544417
+    best_fixed_cost: 161.1140191180549
   - scenario: train
     seed: 10162
-    m_c: 3162.2776601683795
-    b_c: 5623413.251903491
-    total_cost: 3.268163354713785
-    best_fixed_cost: 3.4032237576815945
+    m_c: 316.22776601683796
+    b_c: 1778279.410038923
+    total_cost: 4.997601491398812
+    best_fixed_cost: 5.045528912582396
   - scenario: train
     seed: 10163
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 7.301788380958873
-    best_fixed_cost: 7.303345451314891
+    m_c: 100.0
+    b_c: 562341.3251903491
+    total_cost: 33.30099451895296
+    best_fixed_cost: 38.786963839763075
   - scenario: train
     seed: 10164
-    m_c: 316.2277660168379
+    m_c: 10000.0
     b_c: 100000000.0
-    total_cost: 0.06779468342880257
-    best_fixed_cost: 0.06789555930841171
+    total_cost: 0.07604090335490758
+    best_fixed_cost: 0.10733535182642769
   - scenario: train
     seed: 10165
-    m_c: 316.2277660168379
-    b_c: 31622776.60168379
-    total_cost: 0.123022385939696
-    best_fixed_cost: 0.12329513902032195
-  - scenario: train
-    seed: 10166
     m_c: 3162.2776601683795
     b_c: 31622776.60168379
-    total_cost: 5.374711336739041
-    best_fixed_cost: 5.383028420280557
+    total_cost: 0.13342563565867221
+    best_fixed_cost: 0.1650045044157737
+  - scenario: train
+    seed: 10166
+    m_c: 316.22776601683796
+    b_c: 5623413.251903491
+    total_cost: 13.906791826414496
+    best_fixed_cost: 25.254957638957563
   - scenario: train
     seed: 10167
-    m_c: 100.0
-    b_c: 3162277.660168379
-    total_cost: 2.2127910945115175
-    best_fixed_cost: 2.41627524755394
+    m_c: 1000.0
+    b_c: 1778279.410038923
+    total_cost: 2.9647688356224977
+    best_fixed_cost: 3.2089153999930815
   - scenario: train
     seed: 10168
     m_c: 100.0
-    b_c: 1000000.0
-    total_cost: 2.0091567662009298
-    best_fixed_cost: 2.3344393515160062
+    b_c: 562341.3251903491
+    total_cost: 2.377955307497854
+    best_fixed_cost: 2.54053107196989
   - scenario: train
     seed: 10169
-    m_c: 3162.2776601683795
-    b_c: 10000000.0
-    total_cost: 4.350284008823484
-    best_fixed_cost: 4.37511396976868
+    m_c: 1000.0
+    b_c: 1778279.410038923
+    total_cost: 8.934161635376242
+    best_fixed_cost: 9.368497393688353
   - scenario: train
     seed: 10170
-    m_c: 10000.0
-    b_c: 17782794.100389227
-    total_cost: 7.536873105334248
-    best_fixed_cost: 7.5573863220342306
+    m_c: 10.0
+    b_c: 177827.94100389228
+    total_cost: 12.268979961248965
+    best_fixed_cost: 26.66835740466034
   - scenario: train
     seed: 10171
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 0.05234926299220571
-    best_fixed_cost: 0.05249102169161748
-  - scenario: train
-    seed: 10172
     m_c: 31622.776601683792
     b_c: 100000000.0
-    total_cost: 6.4563148559734564
-    best_fixed_cost: 6.462300479058831
+    total_cost: 0.05535804110733344
+    best_fixed_cost: 0.05797207859089578
+  - scenario: train
+    seed: 10172
+    m_c: 3162.2776601683795
+    b_c: 17782794.100389227
+    total_cost: 15.89842192181933
+    best_fixed_cost: 25.053680573580547
   - scenario: train
     seed: 10173
-    m_c: 100000.0
-    b_c: 56234132.51903491
-    total_cost: 1.914154279425658
-    best_fixed_cost: 1.9141588591437095
+    m_c: 1.0
+    b_c: 5623413.251903491
+    total_cost: 5.921033657668328
+    best_fixed_cost: 10.03532883621184
   - scenario: train
     seed: 10174
-    m_c: 316.2277660168379
-    b_c: 17782794.100389227
-    total_cost: 4.552324125674774
-    best_fixed_cost: 4.613249541047663
+    m_c: 1000.0
+    b_c: 3162277.6601683795
+    total_cost: 7.66033633532126
+    best_fixed_cost: 10.812218676668687
   - scenario: train
     seed: 10175
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 6.856781080978484
-    best_fixed_cost: 6.864440052598726
+    m_c: 1.0
+    b_c: 17782794.100389227
+    total_cost: 20.84104065900346
+    best_fixed_cost: 26.93536095980697
   - scenario: train
     seed: 10176
-    m_c: 316.2277660168379
+    m_c: 316.22776601683796
     b_c: 1000000.0
-    total_cost: 0.14862262309274174
-    best_fixed_cost: 0.17273765855479753
+    total_cost: 0.16303333339183218
+    best_fixed_cost: 0.16314202075983725
   - scenario: train
     seed: 10177
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.022213180540467944
-    best_fixed_cost: 0.02222158331860997
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.02226057415233976
+    best_fixed_cost: 0.02226057415233976
   - scenario: train
     seed: 10178
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 5.230131089321494
-    best_fixed_cost: 5.243582207530505
+    m_c: 31.622776601683793
+    b_c: 316227.7660168379
+    total_cost: 27.71536613971308
+    best_fixed_cost: 38.65751057319821
   - scenario: train
     seed: 10179
     m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 6.87750374179569
-    best_fixed_cost: 6.915365964920591
+    b_c: 56234132.51903491
+    total_cost: 25.27012715349747
+    best_fixed_cost: 178.1910420999503
   - scenario: train
     seed: 10180
-    m_c: 100000.0
-    b_c: 17782794.100389227
-    total_cost: 4.904834307619194
-    best_fixed_cost: 4.92483403808012
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 17.562847622188983
+    best_fixed_cost: 20.73582177746449
   - scenario: train
     seed: 10181
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.02689544395473919
-    best_fixed_cost: 0.026903846732881216
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.026962754569182793
+    best_fixed_cost: 0.026962754569182793
   - scenario: train
     seed: 10182
     m_c: 31622.776601683792
     b_c: 100000000.0
-    total_cost: 6.2479308694553
-    best_fixed_cost: 6.417110447688014
+    total_cost: 19.562945375112466
+    best_fixed_cost: 348.46497632596123
   - scenario: train
     seed: 10183
     m_c: 31622.776601683792
     b_c: 100000000.0
-    total_cost: 0.2770885131102995
-    best_fixed_cost: 0.27969976416064074
+    total_cost: 0.2894122877316887
+    best_fixed_cost: 0.7311264175485455
   - scenario: train
     seed: 10184
     m_c: 100.0
     b_c: 562341.3251903491
-    total_cost: 0.18340743003239746
-    best_fixed_cost: 0.2523325743742211
+    total_cost: 0.19243334298890777
+    best_fixed_cost: 0.21074201257375905
   - scenario: train
     seed: 10185
     m_c: 100.0
     b_c: 177827.94100389228
-    total_cost: 0.048491082024231545
-    best_fixed_cost: 0.04934631555101315
+    total_cost: 0.05232363031445011
+    best_fixed_cost: 0.052858461311771715
   - scenario: train
     seed: 10186
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.18418851202118913
-    best_fixed_cost: 0.18419691479933117
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.20531424939604406
+    best_fixed_cost: 0.20531424939604406
   - scenario: train
     seed: 10187
-    m_c: 31622.776601683792
-    b_c: 17782794.100389227
-    total_cost: 6.223163966108212
-    best_fixed_cost: 6.270226315486366
+    m_c: 1000.0
+    b_c: 3162277.6601683795
+    total_cost: 14.089494250864856
+    best_fixed_cost: 17.17155404918823
   - scenario: train
     seed: 10188
     m_c: 3162.2776601683795
     b_c: 17782794.100389227
-    total_cost: 0.3103319245957364
-    best_fixed_cost: 0.31225910140597585
+    total_cost: 0.34258551156135475
+    best_fixed_cost: 0.5652440115823786
   - scenario: train
     seed: 10189
-    m_c: 316.2277660168379
-    b_c: 31622776.60168379
-    total_cost: 6.934118063327229
-    best_fixed_cost: 6.935434085930999
+    m_c: 316.22776601683796
+    b_c: 316227.7660168379
+    total_cost: 20.033265256185445
+    best_fixed_cost: 31.154697850912676
   - scenario: train
     seed: 10190
-    m_c: 316.2277660168379
-    b_c: 56234132.51903491
-    total_cost: 5.581394447011484
-    best_fixed_cost: 5.581394447011484
+    m_c: 1.0
+    b_c: 1778279.410038923
+    total_cost: 70.89109891588488
+    best_fixed_cost: 76.69929721481938
   - scenario: train
     seed: 10191
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 4.522727381269774
-    best_fixed_cost: 4.5325063401930725
+    m_c: 31.622776601683793
+    b_c: 177827.94100389228
+    total_cost: 16.04582933092487
+    best_fixed_cost: 33.26370949163284
   - scenario: train
     seed: 10192
-    m_c: 31.622776601683793
+    m_c: 1.0
     b_c: 562341.3251903491
-    total_cost: 3.3404173266190926
-    best_fixed_cost: 4.8937155200671345
+    total_cost: 4.2165389559486695
+    best_fixed_cost: 4.517645415158968
   - scenario: train
     seed: 10193
-    m_c: 100.0
-    b_c: 1778279.410038923
-    total_cost: 2.366778683071475
-    best_fixed_cost: 2.7004211624609322
+    m_c: 316.22776601683796
+    b_c: 1000000.0
+    total_cost: 3.176588337604871
+    best_fixed_cost: 3.1766179868388784
   - scenario: train
     seed: 10194
-    m_c: 3162.2776601683795
-    b_c: 10000000.0
-    total_cost: 0.9154422127050081
-    best_fixed_cost: 0.9194152579726687
+    m_c: 31.622776601683793
+    b_c: 316227.7660168379
+    total_cost: 2.109703773269012
+    best_fixed_cost: 3.8837752029085886
   - scenario: train
     seed: 10195
-    m_c: 316.2277660168379
-    b_c: 10000000.0
-    total_cost: 0.0827641812458967
-    best_fixed_cost: 0.0828649911907493
+    m_c: 10000.0
+    b_c: 5623413.251903491
+    total_cost: 0.0841575471894271
+    best_fixed_cost: 0.08877539304477884
   - scenario: train
     seed: 10196
-    m_c: 316.2277660168379
-    b_c: 1778279.410038923
-    total_cost: 0.11555391830468148
-    best_fixed_cost: 0.13099588788843397
+    m_c: 316.22776601683796
+    b_c: 1000000.0
+    total_cost: 0.1350623943269787
+    best_fixed_cost: 0.13508680981011834
   - scenario: train
     seed: 10197
-    m_c: 100.0
-    b_c: 3162277.660168379
-    total_cost: 1.0491524659543732
-    best_fixed_cost: 1.0892004658585277
+    m_c: 31.622776601683793
+    b_c: 562341.3251903491
+    total_cost: 1.5584755680348317
+    best_fixed_cost: 1.837923807127631
   - scenario: train
     seed: 10198
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.03980000242171338
-    best_fixed_cost: 0.03980840519985541
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.04219688514668755
+    best_fixed_cost: 0.04219688514668755
   - scenario: train
     seed: 10199
-    m_c: 316.2277660168379
-    b_c: 17782.794100389227
-    total_cost: 1.4389560075452235
-    best_fixed_cost: 1.9200039547904992
+    m_c: 100.0
+    b_c: 1000000.0
+    total_cost: 13.39571927661559
+    best_fixed_cost: 13.39572598616758
   - scenario: train
     seed: 10200
     m_c: 100.0
     b_c: 1778279.410038923
-    total_cost: 0.12332012822737137
-    best_fixed_cost: 0.13857713901906998
+    total_cost: 0.13823508803628282
+    best_fixed_cost: 0.1421260129926921
   - scenario: train
     seed: 10201
-    m_c: 316.2277660168379
-    b_c: 1000000.0
-    total_cost: 0.5009566194782039
-    best_fixed_cost: 0.525652812706879
+    m_c: 100.0
+    b_c: 562341.3251903491
+    total_cost: 0.5417244883523318
+    best_fixed_cost: 0.5424366209653144
   - scenario: train
     seed: 10202
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 4.464989457307333
-    best_fixed_cost: 4.465743324589746
+    m_c: 1.0
+    b_c: 316227.7660168379
+    total_cost: 13.248669335407612
+    best_fixed_cost: 16.699375569236174
   - scenario: train
     seed: 10203
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.1541958843715171
-    best_fixed_cost: 0.15420428714965914
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.16052944442791936
+    best_fixed_cost: 0.16052944442791936
   - scenario: train
     seed: 10204
-    m_c: 1000.0
-    b_c: 1778279.410038923
-    total_cost: 2.3646338494805037
-    best_fixed_cost: 2.6999514851849904
+    m_c: 100.0
+    b_c: 562341.3251903491
+    total_cost: 2.94618289745525
+    best_fixed_cost: 2.946347791601768
   - scenario: train
     seed: 10205
-    m_c: 100000.0
-    b_c: 56234132.51903491
-    total_cost: 6.460907132507848
-    best_fixed_cost: 6.460926636026913
+    m_c: 10.0
+    b_c: 100000.0
+    total_cost: 29.636126675910965
+    best_fixed_cost: 121.63661668833204
   - scenario: train
     seed: 10206
-    m_c: 3162.2776601683795
-    b_c: 17782794.100389227
-    total_cost: 5.516902130529629
-    best_fixed_cost: 5.546024282127712
+    m_c: 1000.0
+    b_c: 5623413.251903491
+    total_cost: 10.693549978949047
+    best_fixed_cost: 13.094272528300401
   - scenario: train
     seed: 10207
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 6.785119067516237
-    best_fixed_cost: 6.792410823900565
+    m_c: 1.0
+    b_c: 10000000.0
+    total_cost: 18.154949077068416
+    best_fixed_cost: 46.78900515904828
   - scenario: train
     seed: 10208
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 8.94929697858005
-    best_fixed_cost: 8.958648302985381
+    m_c: 31.622776601683793
+    b_c: 316227.7660168379
+    total_cost: 19.06331030146048
+    best_fixed_cost: 25.527129140255404
   - scenario: train
     seed: 10209
     m_c: 31622.776601683792
     b_c: 100000000.0
-    total_cost: 6.471260008779937
-    best_fixed_cost: 6.494966952039257
+    total_cost: 40.880909136026325
+    best_fixed_cost: 45.41065174533028
   - scenario: train
     seed: 10210
     m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 7.225345372216473
-    best_fixed_cost: 7.316688039106091
+    b_c: 56234132.51903491
+    total_cost: 26.353348812441315
+    best_fixed_cost: 213.79778986391045
   - scenario: train
     seed: 10211
-    m_c: 31622.776601683792
-    b_c: 17782794.100389227
-    total_cost: 3.8400813925480826
-    best_fixed_cost: 3.8575277048452326
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 9.814321364549365
+    best_fixed_cost: 11.689759485599856
   - scenario: train
     seed: 10212
-    m_c: 316.2277660168379
-    b_c: 56234132.51903491
-    total_cost: 5.5515539931678335
-    best_fixed_cost: 5.5515539931678335
+    m_c: 3162.2776601683795
+    b_c: 10000000.0
+    total_cost: 15.551694101406355
+    best_fixed_cost: 41.850162126985275
   - scenario: train
     seed: 10213
     m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 0.5765996916164551
-    best_fixed_cost: 0.7405224049843019
+    b_c: 316227.7660168379
+    total_cost: 2.974946301014158
+    best_fixed_cost: 4.433937908384756
   - scenario: train
     seed: 10214
     m_c: 100.0
     b_c: 562341.3251903491
-    total_cost: 0.4016854836465093
-    best_fixed_cost: 0.6811694396572577
+    total_cost: 0.4184157246293361
+    best_fixed_cost: 0.4689164745528302
   - scenario: train
     seed: 10215
     m_c: 100.0
     b_c: 1000000.0
-    total_cost: 0.22659932246001813
-    best_fixed_cost: 0.35485117426368346
+    total_cost: 0.24140916085331843
+    best_fixed_cost: 0.2414114121659332
   - scenario: train
     seed: 10216
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 10.301072224267777
-    best_fixed_cost: 10.301688339332191
+    m_c: 1.0
+    b_c: 100000.0
+    total_cost: 30.89053301352478
+    best_fixed_cost: 93.01725510549348
   - scenario: train
     seed: 10217
     m_c: 100.0
     b_c: 1000000.0
-    total_cost: 0.38916526552149716
-    best_fixed_cost: 0.4604143019945194
+    total_cost: 0.40905465938755126
+    best_fixed_cost: 0.40905466653068323
   - scenario: train
     seed: 10218
-    m_c: 316.2277660168379
+    m_c: 316.22776601683796
     b_c: 1778279.410038923
-    total_cost: 0.35603569610302344
-    best_fixed_cost: 0.42105379829387235
+    total_cost: 0.3771012244730817
+    best_fixed_cost: 0.37930954293192237
   - scenario: train
     seed: 10219
     m_c: 100.0
     b_c: 562341.3251903491
-    total_cost: 2.6366232966775702
-    best_fixed_cost: 4.1896136973441545
+    total_cost: 2.865189071505901
+    best_fixed_cost: 3.029209443996798
   - scenario: train
     seed: 10220
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 7.093492982162231
-    best_fixed_cost: 7.097757928195207
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 16.119673676865794
+    best_fixed_cost: 26.89673097141852
   - scenario: train
     seed: 10221
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 2.495028548540198
-    best_fixed_cost: 2.500349565438913
+    m_c: 3.1622776601683795
+    b_c: 56234.13251903491
+    total_cost: 8.846608991617039
+    best_fixed_cost: 51.36733337932691
   - scenario: train
     seed: 10222
-    m_c: 316.2277660168379
-    b_c: 5623413.251903491
-    total_cost: 5.90689935553093
-    best_fixed_cost: 6.0282264040244735
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 8.698930232380084
+    best_fixed_cost: 10.734672071772522
   - scenario: train
     seed: 10223
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.01489489350016784
-    best_fixed_cost: 0.014903296278309868
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.01501526637487262
+    best_fixed_cost: 0.01501526637487262
   - scenario: train
     seed: 10224
     m_c: 31.622776601683793
-    b_c: 316227.7660168379
-    total_cost: 3.5433357812130013
-    best_fixed_cost: 3.9332332097043006
+    b_c: 177827.94100389228
+    total_cost: 4.356781620555704
+    best_fixed_cost: 6.708475624427837
   - scenario: train
     seed: 10225
-    m_c: 10000.0
-    b_c: 56234132.51903491
-    total_cost: 6.529952264448029
-    best_fixed_cost: 6.5302840541541345
+    m_c: 3162.2776601683795
+    b_c: 10000000.0
+    total_cost: 17.988125189410958
+    best_fixed_cost: 37.43373214647539
   - scenario: train
     seed: 10226
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.02897364364228684
-    best_fixed_cost: 0.028982046420428866
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.029270544932854664
+    best_fixed_cost: 0.029270544932854664
   - scenario: train
     seed: 10227
-    m_c: 10000.0
-    b_c: 56234132.51903491
-    total_cost: 5.334031965100631
-    best_fixed_cost: 5.334033620242845
+    m_c: 31.622776601683793
+    b_c: 177827.94100389228
+    total_cost: 18.137673430519563
+    best_fixed_cost: 32.70808688169373
   - scenario: train
     seed: 10228
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 6.713137158146449
-    best_fixed_cost: 6.733056122685498
+    m_c: 10000.0
+    b_c: 17782794.100389227
+    total_cost: 21.571134242207194
+    best_fixed_cost: 84.17205504102022
   - scenario: train
     seed: 10229
     m_c: 31622.776601683792
     b_c: 17782794.100389227
-    total_cost: 0.16679056549494142
-    best_fixed_cost: 0.1676498016224166
+    total_cost: 0.16909006786496672
+    best_fixed_cost: 0.24102924461343586
   - scenario: train
     seed: 10230
     m_c: 100000.0
     b_c: 17782794.100389227
-    total_cost: 0.032359482147716716
-    best_fixed_cost: 0.03252905604668077
+    total_cost: 0.0324340610408241
+    best_fixed_cost: 0.06489349691047752
   - scenario: train
     seed: 10231
-    m_c: 1000.0
-    b_c: 1778279.410038923
-    total_cost: 1.2982917886625134
-    best_fixed_cost: 1.5306269497812122
+    m_c: 100.0
+    b_c: 1000000.0
+    total_cost: 1.5173164025322883
+    best_fixed_cost: 1.5173182659077398
   - scenario: train
     seed: 10232
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 5.2400312887317675
-    best_fixed_cost: 5.2412092572833915
+    m_c: 1.0
+    b_c: 17782794.100389227
+    total_cost: 15.189853745785063
+    best_fixed_cost: 47.94538957801666
   - scenario: train
     seed: 10233
-    m_c: 316.2277660168379
+    m_c: 1.0
     b_c: 56234132.51903491
-    total_cost: 0.7563773455041706
-    best_fixed_cost: 0.7563773455041706
+    total_cost: 1.232292653202268
+    best_fixed_cost: 24.309002963475745
   - scenario: train
     seed: 10234
-    m_c: 316.2277660168379
-    b_c: 17782794.100389227
-    total_cost: 1.8271444922328144
-    best_fixed_cost: 1.8357338827711862
+    m_c: 100.0
+    b_c: 562341.3251903491
+    total_cost: 3.9099590114036604
+    best_fixed_cost: 4.280457743160371
   - scenario: train
     seed: 10235
-    m_c: 10000.0
-    b_c: 5623413.251903491
-    total_cost: 2.6176129357828177
-    best_fixed_cost: 2.65231512824424
+    m_c: 1000.0
+    b_c: 3162277.6601683795
+    total_cost: 3.430299443476314
+    best_fixed_cost: 4.000857861649624
   - scenario: train
     seed: 10236
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 2.820012118156035
-    best_fixed_cost: 2.837371826979472
+    m_c: 1.0
+    b_c: 31622776.60168379
+    total_cost: 7.723458044166598
+    best_fixed_cost: 40.08525286896571
   - scenario: train
     seed: 10237
-    m_c: 10000.0
-    b_c: 31622776.60168379
-    total_cost: 5.459441184037888
-    best_fixed_cost: 5.463532495978632
+    m_c: 100.0
+    b_c: 3162277.6601683795
+    total_cost: 13.46249699758838
+    best_fixed_cost: 15.491628064450811
   - scenario: train
     seed: 10238
     m_c: 100.0
     b_c: 316227.7660168379
-    total_cost: 0.037911136320206734
-    best_fixed_cost: 0.03950782601239746
+    total_cost: 0.038132256959767165
+    best_fixed_cost: 0.03883213117661856
   - scenario: train
     seed: 10239
     m_c: 3162.2776601683795
     b_c: 17782794.100389227
-    total_cost: 0.23065732512395548
-    best_fixed_cost: 0.23179759847254608
+    total_cost: 0.23417947119832855
+    best_fixed_cost: 0.5750228012554134
   - scenario: train
     seed: 10240
-    m_c: 316.2277660168379
-    b_c: 1778279.410038923
-    total_cost: 0.2372541881342357
-    best_fixed_cost: 0.2509634243811784
+    m_c: 31.622776601683793
+    b_c: 1000000.0
+    total_cost: 0.32495686894503795
+    best_fixed_cost: 0.3249568689450384
   - scenario: train
     seed: 10241
-    m_c: 1000.0
-    b_c: 1778279.410038923
-    total_cost: 1.8282426836481664
-    best_fixed_cost: 2.0619099292163257
+    m_c: 316.22776601683796
+    b_c: 1000000.0
+    total_cost: 2.935218035331209
+    best_fixed_cost: 2.9352249108415673
   - scenario: train
     seed: 10242
     m_c: 100000.0
     b_c: 10000000.0
-    total_cost: 0.022239417276928835
-    best_fixed_cost: 0.022279433247352654
+    total_cost: 0.022374331436302082
+    best_fixed_cost: 0.022859972201576102
   - scenario: train
     seed: 10243
-    m_c: 316.2277660168379
+    m_c: 3162.2776601683795
     b_c: 31622776.60168379
-    total_cost: 0.1546536921962599
-    best_fixed_cost: 0.15522869087828153
+    total_cost: 0.15660774882224798
+    best_fixed_cost: 0.5145550314130205
   - scenario: train
     seed: 10244
     m_c: 1000.0
-    b_c: 316227.7660168379
-    total_cost: 0.02385800437314104
-    best_fixed_cost: 0.0239112188722468
+    b_c: 3162277.6601683795
+    total_cost: 0.02467254566266836
+    best_fixed_cost: 0.02469783481543679
   - scenario: train
     seed: 10245
     m_c: 31622.776601683792
     b_c: 17782794.100389227
-    total_cost: 0.0377883025191343
-    best_fixed_cost: 0.037856907083112304
+    total_cost: 0.03978446632835065
+    best_fixed_cost: 0.04029922021010739
   - scenario: train
     seed: 10246
-    m_c: 1000.0
-    b_c: 1000000.0
-    total_cost: 1.155199385811121
-    best_fixed_cost: 1.3106830065313344
+    m_c: 316.22776601683796
+    b_c: 316227.7660168379
+    total_cost: 1.6378492129033946
+    best_fixed_cost: 1.9427293490379745
   - scenario: train
     seed: 10247
     m_c: 1000.0
     b_c: 562341.3251903491
-    total_cost: 1.0112685309278835
-    best_fixed_cost: 1.1713657174697631
+    total_cost: 1.0838788680621643
+    best_fixed_cost: 1.122544203342003
   - scenario: train
     seed: 10248
     m_c: 100.0
     b_c: 1000000.0
-    total_cost: 0.36552389189382994
-    best_fixed_cost: 0.6411928284559775
+    total_cost: 0.37692208344774647
+    best_fixed_cost: 0.3769913310151167
   - scenario: train
     seed: 10249
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.028905408701871763
-    best_fixed_cost: 0.02891381148001379
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.0294093072434543
+    best_fixed_cost: 0.0294093072434543
   - scenario: train
     seed: 10250
-    m_c: 316.2277660168379
-    b_c: 10000000.0
-    total_cost: 0.7923054458561883
-    best_fixed_cost: 0.8083678169222902
+    m_c: 1000.0
+    b_c: 5623413.251903491
+    total_cost: 1.3464483464908832
+    best_fixed_cost: 2.0841506081552126
   - scenario: train
     seed: 10251
-    m_c: 316.2277660168379
-    b_c: 5623413.251903491
-    total_cost: 4.40281483931188
-    best_fixed_cost: 4.497818180817744
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 7.377863354228472
+    best_fixed_cost: 8.255572614695366
   - scenario: train
     seed: 10252
     m_c: 100.0
     b_c: 56234.13251903491
-    total_cost: 0.24277966163384684
-    best_fixed_cost: 0.38069850571031083
+    total_cost: 0.2484925033127607
+    best_fixed_cost: 0.339577798072583
   - scenario: train
     seed: 10253
-    m_c: 316.2277660168379
-    b_c: 17782.794100389227
-    total_cost: 0.4671398394490979
-    best_fixed_cost: 1.185632483779574
+    m_c: 1.0
+    b_c: 1778279.410038923
+    total_cost: 2.594627356610842
+    best_fixed_cost: 2.7870876375430678
   - scenario: train
     seed: 10254
     m_c: 3162.2776601683795
-    b_c: 3162277.660168379
-    total_cost: 3.353500017250587
-    best_fixed_cost: 3.5124491653310597
+    b_c: 1000000.0
+    total_cost: 5.079065347225942
+    best_fixed_cost: 5.089913789662028
   - scenario: train
     seed: 10255
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.10094904934065967
-    best_fixed_cost: 0.1009574521188017
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.10206390215752481
+    best_fixed_cost: 0.10206390215752481
   - scenario: train
     seed: 10256
-    m_c: 10000.0
-    b_c: 31622776.60168379
-    total_cost: 3.2491153506039065
-    best_fixed_cost: 3.249812308022071
+    m_c: 316.22776601683796
+    b_c: 5623413.251903491
+    total_cost: 7.159759144681477
+    best_fixed_cost: 9.871733444715119
   - scenario: train
     seed: 10257
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 7.172800647299005
-    best_fixed_cost: 7.179184708644436
+    m_c: 316.22776601683796
+    b_c: 562341.3251903491
+    total_cost: 32.99248086173684
+    best_fixed_cost: 35.069189345433756
   - scenario: train
     seed: 10258
-    m_c: 3162.2776601683795
-    b_c: 5623413.251903491
-    total_cost: 1.3123512593690947
-    best_fixed_cost: 1.4083394345580051
+    m_c: 1000.0
+    b_c: 3162277.6601683795
+    total_cost: 1.735517709231847
+    best_fixed_cost: 2.0839911597927028
   - scenario: train
     seed: 10259
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 9.752792236529862
-    best_fixed_cost: 9.756742139343595
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 28.44656204563219
+    best_fixed_cost: 77.91246737571453
   - scenario: train
     seed: 10260
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 7.625642468688469
-    best_fixed_cost: 7.631246055682586
+    m_c: 100000.0
+    b_c: 10000000.0
+    total_cost: 23.391992450636337
+    best_fixed_cost: 68.25456064965597
   - scenario: train
     seed: 10261
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 2.827107832772959
-    best_fixed_cost: 2.827211452537664
+    m_c: 1.0
+    b_c: 1778279.410038923
+    total_cost: 6.066834728207142
+    best_fixed_cost: 6.41343817615717
   - scenario: train
     seed: 10262
     m_c: 100.0
     b_c: 562341.3251903491
-    total_cost: 0.4662454411405717
-    best_fixed_cost: 0.5907520012731997
+    total_cost: 0.4888355202673098
+    best_fixed_cost: 0.5094029521757417
   - scenario: train
     seed: 10263
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.013051285740173198
-    best_fixed_cost: 0.013059688518315226
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.013079416399541088
+    best_fixed_cost: 0.013079416399541088
   - scenario: train
     seed: 10264
-    m_c: 1000.0
-    b_c: 5623413.251903491
-    total_cost: 5.762066049678287
-    best_fixed_cost: 5.853874690649648
+    m_c: 1.0
+    b_c: 1778279.410038923
+    total_cost: 10.644044366095022
+    best_fixed_cost: 10.70032801631705
   - scenario: train
     seed: 10265
-    m_c: 316.2277660168379
+    m_c: 10000.0
     b_c: 31622776.60168379
-    total_cost: 0.01894185906102597
-    best_fixed_cost: 0.01901790159403028
+    total_cost: 0.019098965919193717
+    best_fixed_cost: 0.01916622934077535
   - scenario: train
     seed: 10266
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 2.7309020455508537
-    best_fixed_cost: 2.752500066665852
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 12.933544755847763
+    best_fixed_cost: 19.30903625593217
   - scenario: train
     seed: 10267
     m_c: 100.0
     b_c: 100000.0
-    total_cost: 0.14204523332703137
-    best_fixed_cost: 0.14268698964729146
+    total_cost: 0.14476358310430848
+    best_fixed_cost: 0.14553293503298037
   - scenario: train
     seed: 10268
     m_c: 100000.0
-    b_c: 56234132.51903491
-    total_cost: 6.534018271471364
-    best_fixed_cost: 6.5340862186955615
+    b_c: 17782794.100389227
+    total_cost: 19.762356043902013
+    best_fixed_cost: 67.61410655555056
   - scenario: train
     seed: 10269
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 9.081679430537607
-    best_fixed_cost: 9.146652506062514
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 135.39535130747893
+    best_fixed_cost: 151.52429713302143
   - scenario: train
     seed: 10270
     m_c: 31622.776601683792
     b_c: 5623413.251903491
-    total_cost: 0.2601239774372193
-    best_fixed_cost: 0.2671045087291425
+    total_cost: 0.2710421073147811
+    best_fixed_cost: 0.4981116198619915
   - scenario: train
     seed: 10271
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 6.966345692434544
-    best_fixed_cost: 6.998642148866073
+    m_c: 3162.2776601683795
+    b_c: 31622776.60168379
+    total_cost: 23.332833807121197
+    best_fixed_cost: 104.0761047510213
   - scenario: train
     seed: 10272
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 0.8911504315473647
-    best_fixed_cost: 0.8934828632817573
+    m_c: 10000.0
+    b_c: 31622776.60168379
+    total_cost: 1.8408784467666184
+    best_fixed_cost: 4.183004342376956
   - scenario: train
     seed: 10273
-    m_c: 316.2277660168379
-    b_c: 17782794.100389227
-    total_cost: 4.925576469393694
-    best_fixed_cost: 4.93351188899305
+    m_c: 31.622776601683793
+    b_c: 1000000.0
+    total_cost: 10.003040140246654
+    best_fixed_cost: 10.00304014024666
   - scenario: train
     seed: 10274
-    m_c: 316.2277660168379
-    b_c: 31622776.60168379
-    total_cost: 0.012269646758427387
-    best_fixed_cost: 0.012269927424817785
+    m_c: 100000.0
+    b_c: 17782794.100389227
+    total_cost: 0.01227132560366647
+    best_fixed_cost: 0.012407714288483874
   - scenario: train
     seed: 10275
-    m_c: 316.2277660168379
+    m_c: 316.22776601683796
     b_c: 1778279.410038923
-    total_cost: 0.024070844961489427
-    best_fixed_cost: 0.024934390536770785
+    total_cost: 0.02412497715316899
+    best_fixed_cost: 0.024486351795127908
   - scenario: train
     seed: 10276
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 3.5742226203628373
-    best_fixed_cost: 3.585303459317755
+    m_c: 3162.2776601683795
+    b_c: 17782794.100389227
+    total_cost: 10.729674515107536
+    best_fixed_cost: 36.351589288380396
   - scenario: train
     seed: 10277
     m_c: 31622.776601683792
     b_c: 10000000.0
-    total_cost: 0.6796400801201012
-    best_fixed_cost: 0.6878301978569018
+    total_cost: 0.7656231845854133
+    best_fixed_cost: 1.3954511337060285
   - scenario: train
     seed: 10278
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.052018517684727636
-    best_fixed_cost: 0.052026920462869664
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.05225946405149283
+    best_fixed_cost: 0.05225946405149283
   - scenario: train
     seed: 10279
-    m_c: 316.2277660168379
-    b_c: 5623413.251903491
-    total_cost: 0.4900125183753251
-    best_fixed_cost: 0.5165616938289849
+    m_c: 100.0
+    b_c: 3162277.6601683795
+    total_cost: 0.6271917601911365
+    best_fixed_cost: 0.9103690240266834
   - scenario: train
     seed: 10280
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 10.241012208535938
-    best_fixed_cost: 10.264332100480768
+    m_c: 10.0
+    b_c: 177827.94100389228
+    total_cost: 31.885166285763113
+    best_fixed_cost: 63.07504230679406
   - scenario: train
     seed: 10281
-    m_c: 316.2277660168379
-    b_c: 31622776.60168379
-    total_cost: 1.279093270163356
-    best_fixed_cost: 1.2865883482560938
+    m_c: 1000.0
+    b_c: 5623413.251903491
+    total_cost: 3.1230788135766874
+    best_fixed_cost: 6.858892993386744
   - scenario: train
     seed: 10282
     m_c: 10000.0
-    b_c: 3162277.660168379
-    total_cost: 0.15674421268410876
-    best_fixed_cost: 0.19794812909155898
+    b_c: 3162277.6601683795
+    total_cost: 0.22012712580094235
+    best_fixed_cost: 0.2578641335339362
   - scenario: train
     seed: 10283
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.05556848262468113
-    best_fixed_cost: 0.055576885402823156
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.05979206700981642
+    best_fixed_cost: 0.05979206700981642
   - scenario: train
     seed: 10284
     m_c: 10000.0
     b_c: 17782794.100389227
-    total_cost: 0.1482862765508155
-    best_fixed_cost: 0.14854898225712945
+    total_cost: 0.1580123713371683
+    best_fixed_cost: 0.1709006825130118
   - scenario: train
     seed: 10285
     m_c: 100.0
     b_c: 1778279.410038923
-    total_cost: 0.5789289900586849
-    best_fixed_cost: 0.8769265893270648
+    total_cost: 0.5916749304719415
+    best_fixed_cost: 0.6443082356136056
   - scenario: train
     seed: 10286
-    m_c: 316.2277660168379
-    b_c: 3162277.660168379
-    total_cost: 1.3495867634839451
-    best_fixed_cost: 1.3958400063679077
+    m_c: 316.22776601683796
+    b_c: 1000000.0
+    total_cost: 2.0375958787455195
+    best_fixed_cost: 2.037620032762335
   - scenario: train
     seed: 10287
-    m_c: 316.2277660168379
-    b_c: 3162277.660168379
-    total_cost: 1.940796751475412
-    best_fixed_cost: 2.145461892362307
-  - scenario: train
-    seed: 10288
-    m_c: 316.2277660168379
-    b_c: 3162277.660168379
-    total_cost: 0.04222295996876771
-    best_fixed_cost: 0.04225311303177383
-  - scenario: train
-    seed: 10289
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.020523455532961844
-    best_fixed_cost: 0.020531858311103872
-  - scenario: train
-    seed: 10290
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.14652864651960376
-    best_fixed_cost: 0.1465370492977458
-  - scenario: train
-    seed: 10291
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 6.373427490098973
-    best_fixed_cost: 6.376538561771745
-  - scenario: train
-    seed: 10292
     m_c: 100.0
     b_c: 1778279.410038923
-    total_cost: 0.8169197195966118
-    best_fixed_cost: 0.9500609742539048
+    total_cost: 2.3769319545476515
+    best_fixed_cost: 2.529187186584352
+  - scenario: train
+    seed: 10288
+    m_c: 100000.0
+    b_c: 5623413.251903491
+    total_cost: 0.04282358680734781
+    best_fixed_cost: 0.04288054829788533
+  - scenario: train
+    seed: 10289
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.020612301727051575
+    best_fixed_cost: 0.020612301727051575
+  - scenario: train
+    seed: 10290
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.16611942707536306
+    best_fixed_cost: 0.16611942707536306
+  - scenario: train
+    seed: 10291
+    m_c: 31.622776601683793
+    b_c: 177827.94100389228
+    total_cost: 23.97585626652937
+    best_fixed_cost: 44.62617403302582
+  - scenario: train
+    seed: 10292
+    m_c: 31.622776601683793
+    b_c: 1000000.0
+    total_cost: 1.0885534829449621
+    best_fixed_cost: 1.0885534829449626
   - scenario: train
     seed: 10293
-    m_c: 3162.2776601683795
-    b_c: 17782794.100389227
-    total_cost: 4.857568232290893
-    best_fixed_cost: 4.883817552078498
+    m_c: 316.22776601683796
+    b_c: 1000000.0
+    total_cost: 11.437057391519858
+    best_fixed_cost: 11.43726311174631
   - scenario: train
     seed: 10294
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 8.579415977203585
-    best_fixed_cost: 8.596232963088303
+    m_c: 10.0
+    b_c: 177827.94100389228
+    total_cost: 30.915338903064924
+    best_fixed_cost: 59.477173281067635
   - scenario: train
     seed: 10295
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 7.054939538085704
-    best_fixed_cost: 7.300644210118895
+    m_c: 100.0
+    b_c: 1000000.0
+    total_cost: 404.6120759349504
+    best_fixed_cost: 404.61208595997266
   - scenario: train
     seed: 10296
-    m_c: 316.2277660168379
+    m_c: 316.22776601683796
     b_c: 562341.3251903491
-    total_cost: 0.049082663581066305
-    best_fixed_cost: 0.060534931533655176
+    total_cost: 0.05027700467728263
+    best_fixed_cost: 0.052157645502375824
   - scenario: train
     seed: 10297
     m_c: 1000.0
-    b_c: 3162277.660168379
-    total_cost: 2.0526649598265094
-    best_fixed_cost: 2.127381081670461
+    b_c: 1000000.0
+    total_cost: 2.876225377695847
+    best_fixed_cost: 2.8763363958952737
   - scenario: train
     seed: 10298
-    m_c: 31622.776601683792
-    b_c: 56234132.51903491
-    total_cost: 6.3817280256291875
-    best_fixed_cost: 6.381767629154523
+    m_c: 3.1622776601683795
+    b_c: 100000.0
+    total_cost: 21.057895743487332
+    best_fixed_cost: 65.19676288118887
   - scenario: train
     seed: 10299
     m_c: 31622.776601683792
     b_c: 10000000.0
-    total_cost: 0.8943416061669024
-    best_fixed_cost: 0.8978400797047031
+    total_cost: 1.0268003756550577
+    best_fixed_cost: 1.3658896613156521
   - scenario: train
     seed: 10300
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 7.115708930310097
-    best_fixed_cost: 7.128385751008767
+    m_c: 10.0
+    b_c: 316227.7660168379
+    total_cost: 34.53680854795792
+    best_fixed_cost: 41.86218890725628
   - scenario: train
     seed: 10301
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 4.84354945522777
-    best_fixed_cost: 4.871849745375561
+    m_c: 3.1622776601683795
+    b_c: 100000.0
+    total_cost: 30.548312939139393
+    best_fixed_cost: 134.80516744446408
   - scenario: train
     seed: 10302
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 5.21237729538331
-    best_fixed_cost: 5.263049457433849
+    m_c: 100000.0
+    b_c: 31622776.60168379
+    total_cost: 16.719464547398662
+    best_fixed_cost: 123.52480452976073
   - scenario: train
     seed: 10303
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 4.538801470911703
-    best_fixed_cost: 4.570577117020347
+    m_c: 100.0
+    b_c: 316227.7660168379
+    total_cost: 38.9705924360642
+    best_fixed_cost: 47.37200621000544
   - scenario: train
     seed: 10304
-    m_c: 31.622776601683793
+    m_c: 1.0
     b_c: 562341.3251903491
-    total_cost: 3.488743363474112
-    best_fixed_cost: 4.770625313684708
+    total_cost: 4.123135621729521
+    best_fixed_cost: 4.974973419874565
   - scenario: train
     seed: 10305
-    m_c: 316.2277660168379
-    b_c: 3162277.660168379
-    total_cost: 0.34870658898400353
-    best_fixed_cost: 0.356750649505344
+    m_c: 316.22776601683796
+    b_c: 3162277.6601683795
+    total_cost: 0.3663315917035017
+    best_fixed_cost: 0.3899692571315721
   - scenario: train
     seed: 10306
-    m_c: 316.2277660168379
-    b_c: 31622776.60168379
-    total_cost: 2.277035692073432
-    best_fixed_cost: 2.2804612411403067
+    m_c: 31.622776601683793
+    b_c: 316227.7660168379
+    total_cost: 4.403305298275505
+    best_fixed_cost: 5.578652812395794
   - scenario: train
     seed: 10307
-    m_c: 100.0
-    b_c: 1000000.0
-    total_cost: 0.10365621520248083
-    best_fixed_cost: 0.1133788217953715
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 0.12064897434373908
+    best_fixed_cost: 0.12328788650632576
   - scenario: train
     seed: 10308
     m_c: 31622.776601683792
     b_c: 17782794.100389227
-    total_cost: 0.052336972593341274
-    best_fixed_cost: 0.05238394287477673
+    total_cost: 0.058729465491175914
+    best_fixed_cost: 0.05908150225256397
   - scenario: train
     seed: 10309
-    m_c: 100.0
-    b_c: 1000000.0
-    total_cost: 5.524943488545462
-    best_fixed_cost: 6.046467665067807
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 7.130952195757721
+    best_fixed_cost: 7.877540805701894
   - scenario: train
     seed: 10310
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 7.862311204852225
-    best_fixed_cost: 7.885279623629669
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 27.28714559831306
+    best_fixed_cost: 63.36352157950502
   - scenario: train
     seed: 10311
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.014078986000965289
-    best_fixed_cost: 0.014087388779107316
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.014104594084265305
+    best_fixed_cost: 0.014104594084265305
   - scenario: train
     seed: 10312
-    m_c: 316.2277660168379
-    b_c: 3162277.660168379
-    total_cost: 0.05816464962059101
-    best_fixed_cost: 0.062337162401627344
+    m_c: 316.22776601683796
+    b_c: 3162277.6601683795
+    total_cost: 0.05887280333790468
+    best_fixed_cost: 0.07766747351509455
   - scenario: train
     seed: 10313
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.1184903674889542
-    best_fixed_cost: 0.11849877026709622
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.17807242787944022
+    best_fixed_cost: 0.17807242787944022
   - scenario: train
     seed: 10314
-    m_c: 31.622776601683793
+    m_c: 1.0
     b_c: 316227.7660168379
-    total_cost: 2.9913953612818056
-    best_fixed_cost: 4.389139937434572
+    total_cost: 3.5984137368537032
+    best_fixed_cost: 5.6182135350962445
   - scenario: train
     seed: 10315
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 6.294122099514511
-    best_fixed_cost: 6.319068706460234
+    m_c: 100.0
+    b_c: 562341.3251903491
+    total_cost: 38.14143331554892
+    best_fixed_cost: 39.54536578848678
   - scenario: train
     seed: 10316
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 8.835374908942955
-    best_fixed_cost: 8.851923470438452
+    m_c: 1.0
+    b_c: 100000.0
+    total_cost: 37.467274123559065
+    best_fixed_cost: 114.33621274485284
   - scenario: train
     seed: 10317
-    m_c: 100.0
-    b_c: 1778279.410038923
-    total_cost: 0.18980244897194007
-    best_fixed_cost: 0.2065963366746131
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 0.3764884861823573
+    best_fixed_cost: 0.4268781247141306
   - scenario: train
     seed: 10318
-    m_c: 3162.2776601683795
-    b_c: 1778279.410038923
-    total_cost: 5.500932836195696
-    best_fixed_cost: 5.85700446374095
+    m_c: 1000.0
+    b_c: 316227.7660168379
+    total_cost: 7.6331605531790245
+    best_fixed_cost: 9.832063923185347
   - scenario: train
     seed: 10319
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 8.358585846851206
-    best_fixed_cost: 8.380248784171838
+    m_c: 100.0
+    b_c: 177827.94100389228
+    total_cost: 40.88688546174475
+    best_fixed_cost: 117.79633634984474
   - scenario: train
     seed: 10320
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 1.3290269501393441
-    best_fixed_cost: 1.3364071058167755
+    m_c: 1.0
+    b_c: 56234132.51903491
+    total_cost: 2.187778953552032
+    best_fixed_cost: 34.54344300005137
   - scenario: train
     seed: 10321
     m_c: 31622.776601683792
     b_c: 100000000.0
-    total_cost: 6.304080694537611
-    best_fixed_cost: 6.500180526580527
+    total_cost: 23.389283336087903
+    best_fixed_cost: 488.95281965862756
   - scenario: train
     seed: 10322
     m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 7.5734084158450194
-    best_fixed_cost: 7.573630853374955
+    b_c: 10000000.0
+    total_cost: 25.89200480598907
+    best_fixed_cost: 43.96186660810011
   - scenario: train
     seed: 10323
     m_c: 100000.0
     b_c: 100000000.0
-    total_cost: 0.08168222120147269
-    best_fixed_cost: 0.0818982321606338
+    total_cost: 0.0824442577281337
+    best_fixed_cost: 0.09109158606780962
   - scenario: train
     seed: 10324
     m_c: 100000.0
     b_c: 100000000.0
-    total_cost: 0.08627222440659557
-    best_fixed_cost: 0.08669884008189624
+    total_cost: 0.08698022080393979
+    best_fixed_cost: 0.14345789300230122
   - scenario: train
     seed: 10325
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.05486649815715984
-    best_fixed_cost: 0.05487490093530187
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.055104504322110184
+    best_fixed_cost: 0.055104504322110184
   - scenario: train
     seed: 10326
-    m_c: 316.2277660168379
-    b_c: 31622776.60168379
-    total_cost: 4.811170201726117
-    best_fixed_cost: 4.8395559241317425
+    m_c: 316.22776601683796
+    b_c: 5623413.251903491
+    total_cost: 8.609298030710022
+    best_fixed_cost: 17.268675908298196
   - scenario: train
     seed: 10327
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 5.546025123251715
-    best_fixed_cost: 5.56227122685075
+    m_c: 3162.2776601683795
+    b_c: 17782794.100389227
+    total_cost: 15.314006025954582
+    best_fixed_cost: 51.11637782696217
   - scenario: train
     seed: 10328
-    m_c: 1000.0
-    b_c: 10000000.0
-    total_cost: 6.291910219789551
-    best_fixed_cost: 6.356668103375251
+    m_c: 1.0
+    b_c: 1778279.410038923
+    total_cost: 14.508973577757086
+    best_fixed_cost: 15.664383824978719
   - scenario: train
     seed: 10329
-    m_c: 10000.0
-    b_c: 5623413.251903491
-    total_cost: 1.1979734397849127
-    best_fixed_cost: 1.2364231680224915
+    m_c: 100.0
+    b_c: 1778279.410038923
+    total_cost: 1.589790047530092
+    best_fixed_cost: 1.7454273273723637
   - scenario: train
     seed: 10330
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 4.470733258735467
-    best_fixed_cost: 4.478403579926941
+    m_c: 1000.0
+    b_c: 17782794.100389227
+    total_cost: 13.93018264421843
+    best_fixed_cost: 64.3110203974885
   - scenario: train
     seed: 10331
-    m_c: 316.2277660168379
+    m_c: 316.22776601683796
     b_c: 1000000.0
-    total_cost: 0.08762655263369235
-    best_fixed_cost: 0.08943979525660044
+    total_cost: 0.08822703892757054
+    best_fixed_cost: 0.0883064578341078
   - scenario: train
     seed: 10332
-    m_c: 316.2277660168379
+    m_c: 1.0
     b_c: 100000000.0
-    total_cost: 0.07891250343811053
-    best_fixed_cost: 0.0789127207348953
+    total_cost: 0.09633245955724773
+    best_fixed_cost: 0.0972135133539212
   - scenario: train
     seed: 10333
     m_c: 10000.0
     b_c: 1000000.0
-    total_cost: 0.12170557574067073
-    best_fixed_cost: 0.12238002249215578
+    total_cost: 0.13306814922560578
+    best_fixed_cost: 0.13327967213929312
   - scenario: train
     seed: 10334
-    m_c: 3162.2776601683795
-    b_c: 3162277.660168379
-    total_cost: 1.9834474683080183
-    best_fixed_cost: 2.1687192515766776
+    m_c: 1000.0
+    b_c: 1778279.410038923
+    total_cost: 2.6112717453880547
+    best_fixed_cost: 2.7680877084462514
   - scenario: train
     seed: 10335
-    m_c: 10000.0
-    b_c: 56234132.51903491
-    total_cost: 7.521980476673981
-    best_fixed_cost: 7.522027504689957
+    m_c: 1.0
+    b_c: 10000000.0
+    total_cost: 21.471608295130395
+    best_fixed_cost: 34.92910025545257
   - scenario: train
     seed: 10336
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 8.17392958316777
-    best_fixed_cost: 8.196515539455675
+    m_c: 10.0
+    b_c: 100000.0
+    total_cost: 54.47216792943954
+    best_fixed_cost: 247.81466840632214
   - scenario: train
     seed: 10337
     m_c: 100000.0
-    b_c: 17782794.100389227
-    total_cost: 3.443513169085145
-    best_fixed_cost: 3.5139139089190587
+    b_c: 5623413.251903491
+    total_cost: 7.58008709123358
+    best_fixed_cost: 28.262244634697648
   - scenario: train
     seed: 10338
     m_c: 1000.0
     b_c: 1778279.410038923
-    total_cost: 0.41384946657197025
-    best_fixed_cost: 0.5843896585940258
+    total_cost: 0.4313852347421836
+    best_fixed_cost: 0.43262070352274706
   - scenario: train
     seed: 10339
-    m_c: 316.2277660168379
-    b_c: 1778279.410038923
-    total_cost: 0.700312693527888
-    best_fixed_cost: 0.7483785519207428
+    m_c: 316.22776601683796
+    b_c: 1000000.0
+    total_cost: 0.8269825782367646
+    best_fixed_cost: 0.8270098868272091
   - scenario: train
     seed: 10340
     m_c: 10000.0
-    b_c: 100000000.0
-    total_cost: 7.811800261574721
-    best_fixed_cost: 7.840337716129486
+    b_c: 17782794.100389227
+    total_cost: 25.77397618116907
+    best_fixed_cost: 110.7487318673395
   - scenario: train
     seed: 10341
     m_c: 31622.776601683792
     b_c: 5623413.251903491
-    total_cost: 0.42772697379448116
-    best_fixed_cost: 0.4293938325089579
+    total_cost: 0.4417928894626816
+    best_fixed_cost: 0.4649522177056178
   - scenario: train
     seed: 10342
     m_c: 10000.0
     b_c: 1778279.410038923
-    total_cost: 0.02253146989460399
-    best_fixed_cost: 0.02276276843772431
+    total_cost: 0.023002620326728444
+    best_fixed_cost: 0.023044178674373993
   - scenario: train
     seed: 10343
-    m_c: 316.2277660168379
-    b_c: 31622776.60168379
-    total_cost: 4.064321563667428
-    best_fixed_cost: 4.065825959894561
+    m_c: 10.0
+    b_c: 316227.7660168379
+    total_cost: 9.65722046800753
+    best_fixed_cost: 19.581200422116595
   - scenario: train
     seed: 10344
-    m_c: 31.622776601683793
+    m_c: 100.0
     b_c: 316227.7660168379
-    total_cost: 4.770772291436855
-    best_fixed_cost: 6.088138924796195
+    total_cost: 5.703369254660629
+    best_fixed_cost: 7.195724217403386
   - scenario: train
     seed: 10345
-    m_c: 10000.0
-    b_c: 5623413.251903491
-    total_cost: 3.2534989356207236
-    best_fixed_cost: 3.3399701950759244
+    m_c: 316.22776601683796
+    b_c: 1778279.410038923
+    total_cost: 5.854756983958156
+    best_fixed_cost: 6.355188262803267
   - scenario: train
     seed: 10346
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 7.408841908631111
-    best_fixed_cost: 7.445293922047228
+    m_c: 1.0
+    b_c: 17782794.100389227
+    total_cost: 22.944494896572806
+    best_fixed_cost: 89.55071897962804
   - scenario: train
     seed: 10347
-    m_c: 3162.2776601683795
-    b_c: 31622776.60168379
-    total_cost: 6.381232913296437
-    best_fixed_cost: 6.388466540299221
+    m_c: 316.22776601683796
+    b_c: 3162277.6601683795
+    total_cost: 14.734921471076607
+    best_fixed_cost: 20.276989090041607
   - scenario: train
     seed: 10348
-    m_c: 3162.2776601683795
-    b_c: 17782794.100389227
-    total_cost: 5.2438122116799475
-    best_fixed_cost: 5.270480335963664
+    m_c: 100.0
+    b_c: 1000000.0
+    total_cost: 10.111713113573437
+    best_fixed_cost: 10.111728803393968
   - scenario: train
     seed: 10349
-    m_c: 316.2277660168379
+    m_c: 3162.2776601683795
     b_c: 56234132.51903491
-    total_cost: 0.38242185761221126
-    best_fixed_cost: 0.38242185761221126
+    total_cost: 0.5848314281464503
+    best_fixed_cost: 0.6634043823249847
   - scenario: train
     seed: 10350
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 9.704497685521789
-    best_fixed_cost: 9.742229866802248
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 76.53992677715156
+    best_fixed_cost: 85.55887414670269
   - scenario: train
     seed: 10351
     m_c: 100.0
     b_c: 100000.0
-    total_cost: 0.025767102716889572
-    best_fixed_cost: 0.028601923612306374
+    total_cost: 0.025868537137217214
+    best_fixed_cost: 0.02770773747667212
   - scenario: train
     seed: 10352
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.08738791219053835
-    best_fixed_cost: 0.08739631496868037
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.09271852078312212
+    best_fixed_cost: 0.09271852078312212
   - scenario: train
     seed: 10353
-    m_c: 316.2277660168379
+    m_c: 316.22776601683796
     b_c: 1000000.0
-    total_cost: 0.10792825263277508
-    best_fixed_cost: 0.140087775757548
+    total_cost: 0.11134707992792067
+    best_fixed_cost: 0.11134755940804822
   - scenario: train
     seed: 10354
-    m_c: 316.2277660168379
-    b_c: 31622776.60168379
-    total_cost: 4.928608300246231
-    best_fixed_cost: 4.945123982997274
+    m_c: 1.0
+    b_c: 5623413.251903491
+    total_cost: 9.588983892670642
+    best_fixed_cost: 16.528608257937087
   - scenario: train
     seed: 10355
-    m_c: 316.2277660168379
-    b_c: 5623413.251903491
-    total_cost: 3.1125620381895676
-    best_fixed_cost: 3.216338252774371
+    m_c: 316.22776601683796
+    b_c: 3162277.6601683795
+    total_cost: 4.762000321890952
+    best_fixed_cost: 5.674106501857494
   - scenario: train
     seed: 10356
-    m_c: 31.622776601683793
-    b_c: 562341.3251903491
-    total_cost: 2.745316762214968
-    best_fixed_cost: 3.621844393972266
+    m_c: 100.0
+    b_c: 316227.7660168379
+    total_cost: 3.2481868144132977
+    best_fixed_cost: 4.329917013937384
   - scenario: train
     seed: 10357
-    m_c: 100000.0
-    b_c: 31622776.60168379
-    total_cost: 7.317825890789865
-    best_fixed_cost: 7.328497309723789
+    m_c: 31.622776601683793
+    b_c: 316227.7660168379
+    total_cost: 20.62302957835312
+    best_fixed_cost: 30.256930803254136
   - scenario: train
     seed: 10358
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 4.718272947066081
-    best_fixed_cost: 4.718443290087885
+    m_c: 316.22776601683796
+    b_c: 1000000.0
+    total_cost: 17.47571494787259
+    best_fixed_cost: 17.475797709335023
   - scenario: train
     seed: 10359
-    m_c: 316.2277660168379
-    b_c: 5623413.251903491
-    total_cost: 1.0171309488851692
-    best_fixed_cost: 1.0558706405046523
+    m_c: 3162.2776601683795
+    b_c: 3162277.6601683795
+    total_cost: 1.2126731043880683
+    best_fixed_cost: 1.4815037779832805
   - scenario: train
     seed: 10360
-    m_c: 316.2277660168379
-    b_c: 10000000.0
-    total_cost: 0.7343219866604919
-    best_fixed_cost: 0.7515276862070241
+    m_c: 316.22776601683796
+    b_c: 3162277.6601683795
+    total_cost: 1.1248052447750225
+    best_fixed_cost: 1.612991479583616
   - scenario: train
     seed: 10361
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 7.626628115386716
-    best_fixed_cost: 7.630556305365948
+    m_c: 10.0
+    b_c: 100000.0
+    total_cost: 35.277479257438
+    best_fixed_cost: 138.2990540121865
   - scenario: train
     seed: 10362
-    m_c: 316.2277660168379
-    b_c: 5623413.251903491
-    total_cost: 3.33104289457079
-    best_fixed_cost: 3.4200837911094033
+    m_c: 1000.0
+    b_c: 1778279.410038923
+    total_cost: 6.667755213015837
+    best_fixed_cost: 6.932372912846664
   - scenario: train
     seed: 10363
-    m_c: 316.2277660168379
-    b_c: 10000000.0
-    total_cost: 1.7257208539757742
-    best_fixed_cost: 1.8092925555768118
-  - scenario: train
-    seed: 10364
-    m_c: 100000.0
-    b_c: 56234132.51903491
-    total_cost: 0.3715519048515182
-    best_fixed_cost: 0.3715687398519602
-  - scenario: train
-    seed: 10365
-    m_c: 316.2277660168379
-    b_c: 10000000.0
-    total_cost: 0.36417544310020267
-    best_fixed_cost: 0.36691936008157805
-  - scenario: train
-    seed: 10366
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.012432733532387406
-    best_fixed_cost: 0.012441136310529434
-  - scenario: train
-    seed: 10367
-    m_c: 10000.0
-    b_c: 56234132.51903491
-    total_cost: 0.22667721166711444
-    best_fixed_cost: 0.22670764974863675
-  - scenario: train
-    seed: 10368
     m_c: 1000.0
     b_c: 5623413.251903491
-    total_cost: 5.591181746098099
-    best_fixed_cost: 5.837128754678764
+    total_cost: 2.313547181048934
+    best_fixed_cost: 3.73121498825682
+  - scenario: train
+    seed: 10364
+    m_c: 10000.0
+    b_c: 17782794.100389227
+    total_cost: 0.5651516657876646
+    best_fixed_cost: 0.5795348912348908
+  - scenario: train
+    seed: 10365
+    m_c: 1000.0
+    b_c: 10000000.0
+    total_cost: 0.4319237592773908
+    best_fixed_cost: 0.5881162656116017
+  - scenario: train
+    seed: 10366
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.012445406048311302
+    best_fixed_cost: 0.012445406048311302
+  - scenario: train
+    seed: 10367
+    m_c: 100000.0
+    b_c: 31622776.60168379
+    total_cost: 0.25663119974321513
+    best_fixed_cost: 0.29242056389277216
+  - scenario: train
+    seed: 10368
+    m_c: 316.22776601683796
+    b_c: 1778279.410038923
+    total_cost: 8.308078362188748
+    best_fixed_cost: 9.234746520347644
   - scenario: train
     seed: 10369
-    m_c: 31622.776601683792
-    b_c: 17782794.100389227
-    total_cost: 4.801717306706668
-    best_fixed_cost: 4.8468745265761095
+    m_c: 3162.2776601683795
+    b_c: 1000000.0
+    total_cost: 11.62242094438555
+    best_fixed_cost: 11.631605823722818
   - scenario: train
     seed: 10370
-    m_c: 100.0
-    b_c: 3162277.660168379
-    total_cost: 4.247413971576573
-    best_fixed_cost: 4.392975689252603
+    m_c: 10.0
+    b_c: 316227.7660168379
+    total_cost: 7.129402301449901
+    best_fixed_cost: 8.900247709471515
   - scenario: train
     seed: 10371
-    m_c: 316.2277660168379
-    b_c: 3162277.660168379
-    total_cost: 0.8549702811554952
-    best_fixed_cost: 0.8680576169147637
+    m_c: 316.22776601683796
+    b_c: 3162277.6601683795
+    total_cost: 1.0024647819588344
+    best_fixed_cost: 1.0684932210919968
   - scenario: train
     seed: 10372
-    m_c: 316.2277660168379
-    b_c: 562341.3251903491
-    total_cost: 3.715512988740484
-    best_fixed_cost: 4.6527315394796815
+    m_c: 1.0
+    b_c: 316227.7660168379
+    total_cost: 4.4985322454382715
+    best_fixed_cost: 5.318772918800154
   - scenario: train
     seed: 10373
     m_c: 1000.0
     b_c: 1000000.0
-    total_cost: 0.10722486891573281
-    best_fixed_cost: 0.10866417926579919
+    total_cost: 0.11036784035582627
+    best_fixed_cost: 0.11045791394049116
   - scenario: train
     seed: 10374
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 8.558406922739852
-    best_fixed_cost: 8.57165243088212
+    m_c: 31622.776601683792
+    b_c: 17782794.100389227
+    total_cost: 29.584649469117203
+    best_fixed_cost: 78.7550373522945
   - scenario: train
     seed: 10375
     m_c: 100000.0
     b_c: 31622776.60168379
-    total_cost: 0.054050883464256634
-    best_fixed_cost: 0.054233830678038275
+    total_cost: 0.055668732260082524
+    best_fixed_cost: 0.060938948099570185
   - scenario: train
     seed: 10376
-    m_c: 316.2277660168379
+    m_c: 1.0
     b_c: 17782794.100389227
-    total_cost: 0.04679871303425858
-    best_fixed_cost: 0.04693581651600239
+    total_cost: 0.048802472544296115
+    best_fixed_cost: 0.049092518457490616
   - scenario: train
     seed: 10377
-    m_c: 100000.0
-    b_c: 5623413.251903491
-    total_cost: 4.977381952202785
-    best_fixed_cost: 5.056479185183583
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 8.988672948332333
+    best_fixed_cost: 18.829600665171487
   - scenario: train
     seed: 10378
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.16877583741193064
-    best_fixed_cost: 0.16878424019007268
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.31362511251119646
+    best_fixed_cost: 0.31362511251119646
   - scenario: train
     seed: 10379
     m_c: 31.622776601683793
     b_c: 177827.94100389228
-    total_cost: 0.05742500745586751
-    best_fixed_cost: 0.058002809947371545
+    total_cost: 0.05769139880745559
+    best_fixed_cost: 0.05841741836284633
   - scenario: train
     seed: 10380
-    m_c: 1000.0
-    b_c: 1778279.410038923
-    total_cost: 2.675913488268526
-    best_fixed_cost: 2.870255899694397
+    m_c: 3162.2776601683795
+    b_c: 1000000.0
+    total_cost: 3.338918458579813
+    best_fixed_cost: 3.3466398540501636
   - scenario: train
     seed: 10381
-    m_c: 1000.0
-    b_c: 1778279.410038923
-    total_cost: 3.0338885638177584
-    best_fixed_cost: 3.2456984890769927
+    m_c: 1.0
+    b_c: 316227.7660168379
+    total_cost: 4.2279445052558815
+    best_fixed_cost: 5.523931395218521
   - scenario: train
     seed: 10382
     m_c: 10000.0
     b_c: 31622776.60168379
-    total_cost: 0.13630030885621003
-    best_fixed_cost: 0.13664499217915352
+    total_cost: 0.15177862126559383
+    best_fixed_cost: 0.3412672296055276
   - scenario: train
     seed: 10383
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 6.02603569250722
-    best_fixed_cost: 6.063118447562057
+    m_c: 31622.776601683792
+    b_c: 31622776.60168379
+    total_cost: 21.854589901311954
+    best_fixed_cost: 154.2116166280245
   - scenario: train
     seed: 10384
-    m_c: 316.2277660168379
-    b_c: 17782794.100389227
-    total_cost: 1.422025658339772
-    best_fixed_cost: 1.429375314320279
-  - scenario: train
-    seed: 10385
-    m_c: 1000.0
-    b_c: 3162277.660168379
-    total_cost: 0.3683504530799102
-    best_fixed_cost: 0.4059280538010456
-  - scenario: train
-    seed: 10386
-    m_c: 100000.0
-    b_c: 56234132.51903491
-    total_cost: 0.22687146874636147
-    best_fixed_cost: 0.22698076876785153
-  - scenario: train
-    seed: 10387
     m_c: 3162.2776601683795
     b_c: 5623413.251903491
-    total_cost: 1.513199557578861
-    best_fixed_cost: 1.5649630126523688
+    total_cost: 2.388852841621426
+    best_fixed_cost: 4.523882919612859
+  - scenario: train
+    seed: 10385
+    m_c: 1.0
+    b_c: 316227.7660168379
+    total_cost: 1.3156849301148836
+    best_fixed_cost: 1.9312562891617053
+  - scenario: train
+    seed: 10386
+    m_c: 31622.776601683792
+    b_c: 10000000.0
+    total_cost: 0.27235575291915526
+    best_fixed_cost: 0.33181263834961794
+  - scenario: train
+    seed: 10387
+    m_c: 316.22776601683796
+    b_c: 3162277.6601683795
+    total_cost: 2.149397181100303
+    best_fixed_cost: 2.718878198913551
   - scenario: train
     seed: 10388
     m_c: 100000.0
     b_c: 31622776.60168379
-    total_cost: 0.11207586379244129
-    best_fixed_cost: 0.11248075331957992
+    total_cost: 0.11477385891522567
+    best_fixed_cost: 0.20325816559584
   - scenario: train
     seed: 10389
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 7.176279490793276
-    best_fixed_cost: 7.185908701680647
+    m_c: 3.1622776601683795
+    b_c: 56234.13251903491
+    total_cost: 25.72675937208149
+    best_fixed_cost: 104.6537208778717
   - scenario: train
     seed: 10390
     m_c: 31.622776601683793
     b_c: 562341.3251903491
-    total_cost: 1.7021808495696171
-    best_fixed_cost: 2.3626831809893702
+    total_cost: 1.9197153738898505
+    best_fixed_cost: 2.159704251009878
   - scenario: train
     seed: 10391
-    m_c: 31622.776601683792
-    b_c: 17782794.100389227
-    total_cost: 3.179659498177726
-    best_fixed_cost: 3.196524059793667
+    m_c: 316.22776601683796
+    b_c: 562341.3251903491
+    total_cost: 7.445587033694894
+    best_fixed_cost: 7.667699325936591
   - scenario: train
     seed: 10392
-    m_c: 3.1622776601683795
-    b_c: 562.341325190349
-    total_cost: 9.240039456192715
-    best_fixed_cost: 9.701691825932778
+    m_c: 31.622776601683793
+    b_c: 316227.7660168379
+    total_cost: 19.052772656469536
+    best_fixed_cost: 25.727214770695618
   - scenario: train
     seed: 10393
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 7.370094097756933
-    best_fixed_cost: 7.412235431383147
+    m_c: 10000.0
+    b_c: 31622776.60168379
+    total_cost: 25.2775991002842
+    best_fixed_cost: 120.30069096073326
   - scenario: train
     seed: 10394
-    m_c: 316.2277660168379
-    b_c: 56234132.51903491
-    total_cost: 3.353643231694741
-    best_fixed_cost: 3.353643231694741
+    m_c: 1000.0
+    b_c: 5623413.251903491
+    total_cost: 8.70164356220459
+    best_fixed_cost: 17.402611409761636
   - scenario: train
     seed: 10395
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.07249180405124965
-    best_fixed_cost: 0.07250020682939168
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.08732243892037013
+    best_fixed_cost: 0.08732243892037013
   - scenario: train
     seed: 10396
     m_c: 1000.0
     b_c: 562341.3251903491
-    total_cost: 0.1420664311155568
-    best_fixed_cost: 0.22600822782074825
+    total_cost: 0.14273492542197908
+    best_fixed_cost: 0.1482454878045279
   - scenario: train
     seed: 10397
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.011032589214553573
-    best_fixed_cost: 0.011040991992695601
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.011042158245159726
+    best_fixed_cost: 0.011042158245159726
   - scenario: train
     seed: 10398
     m_c: 31.622776601683793
-    b_c: 562341.3251903491
-    total_cost: 3.364036115950007
-    best_fixed_cost: 4.201723078638596
+    b_c: 316227.7660168379
+    total_cost: 4.010853717226401
+    best_fixed_cost: 4.867517078423713
   - scenario: train
     seed: 10399
-    m_c: 10000.0
-    b_c: 5623413.251903491
-    total_cost: 2.371495745112754
-    best_fixed_cost: 2.4539360157782255
+    m_c: 3162.2776601683795
+    b_c: 1778279.410038923
+    total_cost: 3.549039829497596
+    best_fixed_cost: 3.619070638328825
   - scenario: train
     seed: 10400
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 2.5569489338957148
-    best_fixed_cost: 2.5684683383709657
+    m_c: 1.0
+    b_c: 100000.0
+    total_cost: 13.520504066643115
+    best_fixed_cost: 61.465587628482325
   - scenario: train
     seed: 10401
     m_c: 31622.776601683792
     b_c: 10000000.0
-    total_cost: 0.10978254522600557
-    best_fixed_cost: 0.11044603239520608
+    total_cost: 0.11073782037235172
+    best_fixed_cost: 0.11968207002625952
   - scenario: train
     seed: 10402
-    m_c: 316.2277660168379
-    b_c: 3162277.660168379
-    total_cost: 0.3271553075476835
-    best_fixed_cost: 0.3656101296078455
+    m_c: 1000.0
+    b_c: 1778279.410038923
+    total_cost: 0.4369096874981664
+    best_fixed_cost: 0.4808131281311852
   - scenario: train
     seed: 10403
-    m_c: 3162.2776601683795
-    b_c: 10000000.0
-    total_cost: 4.348408306872107
-    best_fixed_cost: 4.393889815855037
+    m_c: 1000.0
+    b_c: 3162277.6601683795
+    total_cost: 7.159375203440532
+    best_fixed_cost: 9.860658483732895
   - scenario: train
     seed: 10404
-    m_c: 100000.0
-    b_c: 31622776.60168379
-    total_cost: 4.286856507656429
-    best_fixed_cost: 4.290991002111016
+    m_c: 31.622776601683793
+    b_c: 177827.94100389228
+    total_cost: 12.37607092435736
+    best_fixed_cost: 27.70286749824156
   - scenario: train
     seed: 10405
     m_c: 1000.0
-    b_c: 3162277.660168379
-    total_cost: 0.07402925771118041
-    best_fixed_cost: 0.08350006143803482
+    b_c: 3162277.6601683795
+    total_cost: 0.07623748005347675
+    best_fixed_cost: 0.07901200809124845
   - scenario: train
     seed: 10406
-    m_c: 3162.2776601683795
-    b_c: 10000000.0
-    total_cost: 3.2947424675170063
-    best_fixed_cost: 3.504474509164281
+    m_c: 1.0
+    b_c: 3162277.6601683795
+    total_cost: 4.301037033037503
+    best_fixed_cost: 6.457574655654813
   - scenario: train
     seed: 10407
-    m_c: 316.2277660168379
-    b_c: 31622776.60168379
-    total_cost: 2.3399991771371926
-    best_fixed_cost: 2.3556349849342806
+    m_c: 1.0
+    b_c: 5623413.251903491
+    total_cost: 3.4661769703960834
+    best_fixed_cost: 6.831395639397873
   - scenario: train
     seed: 10408
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 3.9049752785175134
-    best_fixed_cost: 3.946598448923371
+    m_c: 1.0
+    b_c: 100000.0
+    total_cost: 36.744257501194966
+    best_fixed_cost: 92.84011081070918
   - scenario: train
     seed: 10409
     m_c: 31.622776601683793
     b_c: 316227.7660168379
-    total_cost: 4.337461083971769
-    best_fixed_cost: 5.400300102121874
+    total_cost: 5.112700784188422
+    best_fixed_cost: 7.513318680049213
   - scenario: train
     seed: 10410
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 8.749588747432743
-    best_fixed_cost: 8.783695372936105
+    m_c: 1.0
+    b_c: 56234.13251903491
+    total_cost: 48.95733087071762
+    best_fixed_cost: 247.77330188456116
   - scenario: train
     seed: 10411
-    m_c: 316.2277660168379
+    m_c: 316.22776601683796
     b_c: 1000000.0
-    total_cost: 0.15659951080651163
-    best_fixed_cost: 0.17345663610876416
+    total_cost: 0.18492692516444956
+    best_fixed_cost: 0.1849379934382454
   - scenario: train
     seed: 10412
     m_c: 3162.2776601683795
     b_c: 1000000.0
-    total_cost: 0.02330364740202964
-    best_fixed_cost: 0.023354469109607798
+    total_cost: 0.023478934509219188
+    best_fixed_cost: 0.02349791406967109
   - scenario: train
     seed: 10413
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.04792819943233853
-    best_fixed_cost: 0.04793660221048056
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.049799848765013456
+    best_fixed_cost: 0.049799848765013456
   - scenario: train
     seed: 10414
-    m_c: 3162.2776601683795
-    b_c: 3162277.660168379
-    total_cost: 1.3247394662176528
-    best_fixed_cost: 1.495008625261599
+    m_c: 316.22776601683796
+    b_c: 1778279.410038923
+    total_cost: 1.5182488051768157
+    best_fixed_cost: 1.7031739810571005
   - scenario: train
     seed: 10415
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.08311680338362114
-    best_fixed_cost: 0.08312520616176317
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.08470001621444745
+    best_fixed_cost: 0.08470001621444745
   - scenario: train
     seed: 10416
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 10.35875549717779
-    best_fixed_cost: 10.408428798031819
+    m_c: 1.0
+    b_c: 316227.7660168379
+    total_cost: 67.25172623862564
+    best_fixed_cost: 101.17230601793699
   - scenario: train
     seed: 10417
-    m_c: 10000.0
-    b_c: 10000000.0
-    total_cost: 6.959890843863571
-    best_fixed_cost: 7.022155522920249
+    m_c: 1.0
+    b_c: 316227.7660168379
+    total_cost: 14.614298819095456
+    best_fixed_cost: 18.665490988227937
   - scenario: train
     seed: 10418
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 7.289536808329404
-    best_fixed_cost: 7.291989984911138
+    m_c: 100.0
+    b_c: 316227.7660168379
+    total_cost: 21.71236350297765
+    best_fixed_cost: 30.66757418580649
   - scenario: train
     seed: 10419
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 3.797038201690059
-    best_fixed_cost: 3.81388041685427
+    m_c: 1000.0
+    b_c: 562341.3251903491
+    total_cost: 17.931467448783838
+    best_fixed_cost: 20.11651491122594
   - scenario: train
     seed: 10420
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.03235514235223244
-    best_fixed_cost: 0.03236354513037447
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.03345377342996231
+    best_fixed_cost: 0.03345377342996231
   - scenario: train
     seed: 10421
-    m_c: 316.2277660168379
+    m_c: 1.0
     b_c: 31622776.60168379
-    total_cost: 0.048454455016021365
-    best_fixed_cost: 0.04846606992892461
+    total_cost: 0.05995473122628919
+    best_fixed_cost: 0.06032431567946304
   - scenario: train
     seed: 10422
-    m_c: 316.2277660168379
-    b_c: 17782794.100389227
-    total_cost: 1.89316179803632
-    best_fixed_cost: 1.9376294427247274
+    m_c: 316.22776601683796
+    b_c: 3162277.6601683795
+    total_cost: 8.297312224873544
+    best_fixed_cost: 13.646661021182842
   - scenario: train
     seed: 10423
-    m_c: 316.2277660168379
-    b_c: 3162277.660168379
-    total_cost: 0.11109284162153232
-    best_fixed_cost: 0.11664579688926864
+    m_c: 316.22776601683796
+    b_c: 3162277.6601683795
+    total_cost: 0.11899770747746899
+    best_fixed_cost: 0.1503883866338518
   - scenario: train
     seed: 10424
-    m_c: 31622.776601683792
-    b_c: 56234132.51903491
-    total_cost: 6.413840813382591
-    best_fixed_cost: 6.413933257256462
+    m_c: 316.22776601683796
+    b_c: 177827.94100389228
+    total_cost: 17.880986359196203
+    best_fixed_cost: 32.96826586100773
   - scenario: train
     seed: 10425
-    m_c: 3162.2776601683795
-    b_c: 3162277.660168379
-    total_cost: 1.955452430849067
-    best_fixed_cost: 2.022498441982994
+    m_c: 100.0
+    b_c: 1778279.410038923
+    total_cost: 2.4069527032429927
+    best_fixed_cost: 2.586641983964782
   - scenario: train
     seed: 10426
-    m_c: 3162.2776601683795
-    b_c: 10000000.0
-    total_cost: 3.2097332562013987
-    best_fixed_cost: 3.2410788218276942
+    m_c: 1000.0
+    b_c: 5623413.251903491
+    total_cost: 5.057378540116162
+    best_fixed_cost: 8.138633966854503
   - scenario: train
     seed: 10427
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 2.6556350044811783
-    best_fixed_cost: 2.6613861641068843
+    m_c: 1.0
+    b_c: 56234.13251903491
+    total_cost: 8.250459173013837
+    best_fixed_cost: 34.72727007168621
   - scenario: train
     seed: 10428
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.11766859282215945
-    best_fixed_cost: 0.11767699560030148
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.11868050447048181
+    best_fixed_cost: 0.11868050447048181
   - scenario: train
     seed: 10429
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 3.8889487107893155
-    best_fixed_cost: 3.8944462453894086
+    m_c: 31.622776601683793
+    b_c: 177827.94100389228
+    total_cost: 13.251345044590837
+    best_fixed_cost: 28.734931643491862
   - scenario: train
     seed: 10430
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 2.159994038840773
-    best_fixed_cost: 2.1664819552613395
+    m_c: 10.0
+    b_c: 316227.7660168379
+    total_cost: 9.437683937499076
+    best_fixed_cost: 11.28753718942632
   - scenario: train
     seed: 10431
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 3.6941405077975356
-    best_fixed_cost: 3.6965030719325083
+    m_c: 316.22776601683796
+    b_c: 316227.7660168379
+    total_cost: 18.890781980852893
+    best_fixed_cost: 24.601101025178373
   - scenario: train
     seed: 10432
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 7.351690073785676
-    best_fixed_cost: 7.366239626872887
+    m_c: 3162.2776601683795
+    b_c: 17782794.100389227
+    total_cost: 19.575605781889013
+    best_fixed_cost: 62.76499562659823
   - scenario: train
     seed: 10433
-    m_c: 316.2277660168379
-    b_c: 31622776.60168379
-    total_cost: 2.3907421207999895
-    best_fixed_cost: 2.400987558375788
+    m_c: 316.22776601683796
+    b_c: 5623413.251903491
+    total_cost: 4.720622770146778
+    best_fixed_cost: 10.031311447418092
   - scenario: train
     seed: 10434
-    m_c: 316.2277660168379
+    m_c: 10000.0
     b_c: 56234132.51903491
-    total_cost: 0.0822452560878553
-    best_fixed_cost: 0.0822452560878553
+    total_cost: 0.08353029096785056
+    best_fixed_cost: 0.08820215093837505
   - scenario: train
     seed: 10435
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.029516562488229637
-    best_fixed_cost: 0.029524965266371665
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.0295896447753395
+    best_fixed_cost: 0.0295896447753395
   - scenario: train
     seed: 10436
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 4.208222194252542
-    best_fixed_cost: 4.228401272060306
+    m_c: 1.0
+    b_c: 31622.776601683792
+    total_cost: 24.74044940028255
+    best_fixed_cost: 145.52553245456986
   - scenario: train
     seed: 10437
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 6.645570662187643
-    best_fixed_cost: 6.6513184514915205
+    m_c: 10000.0
+    b_c: 17782794.100389227
+    total_cost: 22.17638688278612
+    best_fixed_cost: 66.77052367544172
   - scenario: train
     seed: 10438
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 5.679650275915195
-    best_fixed_cost: 5.686768817532993
+    m_c: 316.22776601683796
+    b_c: 1778279.410038923
+    total_cost: 54.11178787807068
+    best_fixed_cost: 60.28085055912561
   - scenario: train
     seed: 10439
-    m_c: 316.2277660168379
+    m_c: 316.22776601683796
     b_c: 177827.94100389228
-    total_cost: 2.037226590647376
-    best_fixed_cost: 3.400540363285375
+    total_cost: 2.199387198641033
+    best_fixed_cost: 3.215938193036199
   - scenario: train
     seed: 10440
-    m_c: 3.1622776601683795
-    b_c: 562.341325190349
-    total_cost: 7.3624830996396735
-    best_fixed_cost: 7.634048223203771
+    m_c: 1.0
+    b_c: 316227.7660168379
+    total_cost: 16.239342907469947
+    best_fixed_cost: 19.397953145674954
   - scenario: train
     seed: 10441
-    m_c: 31622.776601683792
-    b_c: 10000000.0
-    total_cost: 6.287184205599887
-    best_fixed_cost: 6.32881831088826
+    m_c: 31.622776601683793
+    b_c: 316227.7660168379
+    total_cost: 15.352423822585601
+    best_fixed_cost: 23.433310050640724
   - scenario: train
     seed: 10442
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 6.900251272207956
-    best_fixed_cost: 6.964539719157568
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 139.45362091457986
+    best_fixed_cost: 157.20489991264503
   - scenario: train
     seed: 10443
-    m_c: 3162.2776601683795
-    b_c: 10000000.0
-    total_cost: 5.9734830653772395
-    best_fixed_cost: 6.043550780319109
+    m_c: 316.22776601683796
+    b_c: 1778279.410038923
+    total_cost: 11.862019989135238
+    best_fixed_cost: 12.511128888667896
   - scenario: train
     seed: 10444
-    m_c: 316.2277660168379
-    b_c: 17782794.100389227
-    total_cost: 4.3819733337359965
-    best_fixed_cost: 4.403380879329043
+    m_c: 3162.2776601683795
+    b_c: 1778279.410038923
+    total_cost: 13.334760089402266
+    best_fixed_cost: 14.507848050916229
   - scenario: train
     seed: 10445
     m_c: 31622.776601683792
     b_c: 56234132.51903491
-    total_cost: 0.11587503333083939
-    best_fixed_cost: 0.11594045978748753
+    total_cost: 0.1430144732943369
+    best_fixed_cost: 0.14573124930166106
   - scenario: train
     seed: 10446
-    m_c: 10000.0
-    b_c: 31622776.60168379
-    total_cost: 6.900402161151749
-    best_fixed_cost: 6.910733502440226
+    m_c: 316.22776601683796
+    b_c: 1778279.410038923
+    total_cost: 17.446830922651458
+    best_fixed_cost: 18.214960223854206
   - scenario: train
     seed: 10447
     m_c: 10000.0
     b_c: 100000000.0
-    total_cost: 8.709685112663408
-    best_fixed_cost: 8.847401297017917
+    total_cost: 32.60194298458231
+    best_fixed_cost: 337.601591339761
   - scenario: train
     seed: 10448
-    m_c: 316.2277660168379
-    b_c: 31622776.60168379
-    total_cost: 5.465548296759367
-    best_fixed_cost: 5.474487874391316
+    m_c: 1.0
+    b_c: 3162277.6601683795
+    total_cost: 13.489461095739337
+    best_fixed_cost: 18.106995347991578
   - scenario: train
     seed: 10449
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 2.003242457448519
-    best_fixed_cost: 2.006200867760323
+    m_c: 3.1622776601683795
+    b_c: 100000.0
+    total_cost: 9.278781392925358
+    best_fixed_cost: 27.098547210393324
   - scenario: train
     seed: 10450
     m_c: 1000.0
-    b_c: 1000000.0
-    total_cost: 0.6506156916683423
-    best_fixed_cost: 0.7492679874093178
+    b_c: 562341.3251903491
+    total_cost: 0.6961522859242799
+    best_fixed_cost: 0.7068415208272394
   - scenario: train
     seed: 10451
-    m_c: 316.2277660168379
-    b_c: 3162277.660168379
-    total_cost: 2.2087229042186256
-    best_fixed_cost: 2.394095039288989
+    m_c: 100.0
+    b_c: 562341.3251903491
+    total_cost: 3.71099677007241
+    best_fixed_cost: 4.214250333432959
   - scenario: train
     seed: 10452
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 7.877950023933346
-    best_fixed_cost: 7.927346242779485
+    m_c: 1000.0
+    b_c: 31622776.60168379
+    total_cost: 27.57144081217577
+    best_fixed_cost: 129.8431524291317
   - scenario: train
     seed: 10453
     m_c: 100.0
-    b_c: 1778279.410038923
-    total_cost: 0.5885768858094163
-    best_fixed_cost: 0.6392782121904361
+    b_c: 1000000.0
+    total_cost: 0.6324513550148614
+    best_fixed_cost: 0.6324513710088007
   - scenario: train
     seed: 10454
-    m_c: 10000.0
-    b_c: 31622776.60168379
-    total_cost: 4.638563052588107
-    best_fixed_cost: 4.657458003300581
+    m_c: 100.0
+    b_c: 562341.3251903491
+    total_cost: 21.09077326137812
+    best_fixed_cost: 26.007503804207126
   - scenario: train
     seed: 10455
-    m_c: 316.2277660168379
-    b_c: 10000000.0
-    total_cost: 2.275883080157352
-    best_fixed_cost: 2.295336203862522
+    m_c: 3162.2776601683795
+    b_c: 5623413.251903491
+    total_cost: 2.7973294740184307
+    best_fixed_cost: 3.73330122141258
   - scenario: train
     seed: 10456
-    m_c: 316.2277660168379
+    m_c: 316.22776601683796
     b_c: 562341.3251903491
-    total_cost: 0.9052630552696459
-    best_fixed_cost: 1.2163522415034498
+    total_cost: 0.9755220190336282
+    best_fixed_cost: 1.0503243959953148
   - scenario: train
     seed: 10457
-    m_c: 3162.2776601683795
-    b_c: 17782794.100389227
-    total_cost: 0.47309719829494423
-    best_fixed_cost: 0.47571519600112583
+    m_c: 1.0
+    b_c: 3162277.6601683795
+    total_cost: 0.895318602872061
+    best_fixed_cost: 1.0905138389194313
   - scenario: train
     seed: 10458
     m_c: 31622.776601683792
     b_c: 56234132.51903491
-    total_cost: 0.02966399510621629
-    best_fixed_cost: 0.029697154564261065
+    total_cost: 0.03104668783880636
+    best_fixed_cost: 0.03398407691932635
   - scenario: train
     seed: 10459
-    m_c: 100.0
+    m_c: 1.0
     b_c: 1778279.410038923
-    total_cost: 1.2711365869478712
-    best_fixed_cost: 1.7127417097916557
+    total_cost: 1.3826273311305863
+    best_fixed_cost: 1.4387338588435963
   - scenario: train
     seed: 10460
     m_c: 3162.2776601683795
-    b_c: 1778279.410038923
-    total_cost: 1.0132022000659406
-    best_fixed_cost: 1.1347863327079841
+    b_c: 1000000.0
+    total_cost: 1.267472305196567
+    best_fixed_cost: 1.2692619333720372
   - scenario: train
     seed: 10461
-    m_c: 10.0
-    b_c: 177827.94100389228
-    total_cost: 2.1373100015750897
-    best_fixed_cost: 3.916790629577091
+    m_c: 31.622776601683793
+    b_c: 316227.7660168379
+    total_cost: 2.7712875028246335
+    best_fixed_cost: 4.12456543776517
   - scenario: train
     seed: 10462
-    m_c: 100000.0
-    b_c: 31622776.60168379
-    total_cost: 5.346388784434274
-    best_fixed_cost: 5.353781969052243
+    m_c: 1.0
+    b_c: 316227.7660168379
+    total_cost: 16.382495560922102
+    best_fixed_cost: 21.33755757355415
   - scenario: train
     seed: 10463
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.0312533448813643
-    best_fixed_cost: 0.03126174765950633
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.03224873336441943
+    best_fixed_cost: 0.03224873336441943
   - scenario: train
     seed: 10464
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 6.459527657800037
-    best_fixed_cost: 6.468447673263978
+    m_c: 3.1622776601683795
+    b_c: 100000.0
+    total_cost: 15.350925031943977
+    best_fixed_cost: 39.928518626730174
   - scenario: train
     seed: 10465
     m_c: 10.0
     b_c: 31622.776601683792
-    total_cost: 0.15360894862685553
-    best_fixed_cost: 0.16133310591710429
+    total_cost: 0.16797888808607453
+    best_fixed_cost: 0.18179725753231143
   - scenario: train
     seed: 10466
-    m_c: 3162.2776601683795
-    b_c: 5623413.251903491
-    total_cost: 2.033905574984659
-    best_fixed_cost: 2.0860068266782306
+    m_c: 1.0
+    b_c: 316227.7660168379
+    total_cost: 2.7242721193883193
+    best_fixed_cost: 4.88143203823582
   - scenario: train
     seed: 10467
-    m_c: 316.2277660168379
+    m_c: 1.0
     b_c: 56234132.51903491
-    total_cost: 0.19658247109937974
-    best_fixed_cost: 0.19658247109937974
+    total_cost: 0.22688653489530133
+    best_fixed_cost: 0.24260477626417912
   - scenario: train
     seed: 10468
-    m_c: 100.0
-    b_c: 1778279.410038923
-    total_cost: 1.810033266711811
-    best_fixed_cost: 2.0671698549071214
+    m_c: 316.22776601683796
+    b_c: 1000000.0
+    total_cost: 2.1810228128257227
+    best_fixed_cost: 2.1810456701000893
   - scenario: train
     seed: 10469
-    m_c: 3162.2776601683795
-    b_c: 10000000.0
-    total_cost: 2.4133018372259722
-    best_fixed_cost: 2.4648643848050327
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 4.016724990833041
+    best_fixed_cost: 4.6793110908845374
   - scenario: train
     seed: 10470
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 7.161097175560513
-    best_fixed_cost: 7.161574478700266
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 28.520266855445165
+    best_fixed_cost: 51.3136769374425
   - scenario: train
     seed: 10471
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 5.022890255420738
-    best_fixed_cost: 5.052340517094042
+    m_c: 3162.2776601683795
+    b_c: 31622776.60168379
+    total_cost: 17.455439345174593
+    best_fixed_cost: 118.9788011966175
   - scenario: train
     seed: 10472
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.013097865119267572
-    best_fixed_cost: 0.0131062678974096
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.01311680426991507
+    best_fixed_cost: 0.01311680426991507
   - scenario: train
     seed: 10473
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.022091944462739183
-    best_fixed_cost: 0.02210034724088121
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.022169459006510583
+    best_fixed_cost: 0.022169459006510583
   - scenario: train
     seed: 10474
-    m_c: 100000.0
-    b_c: 5623413.251903491
-    total_cost: 1.2009252655066647
-    best_fixed_cost: 1.2876072197673316
+    m_c: 100.0
+    b_c: 1778279.410038923
+    total_cost: 2.3123877665527455
+    best_fixed_cost: 2.495315080643678
   - scenario: train
     seed: 10475
-    m_c: 316.2277660168379
-    b_c: 5623413.251903491
-    total_cost: 2.2190211224282335
-    best_fixed_cost: 2.257360257259748
+    m_c: 100.0
+    b_c: 562341.3251903491
+    total_cost: 3.691986141766048
+    best_fixed_cost: 3.81060683675871
   - scenario: train
     seed: 10476
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 7.466471227519854
-    best_fixed_cost: 7.471232415391875
+    m_c: 100000.0
+    b_c: 31622776.60168379
+    total_cost: 23.880096153896986
+    best_fixed_cost: 109.55307987113832
   - scenario: train
     seed: 10477
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.0176625476217944
-    best_fixed_cost: 0.01767095039993643
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.017757904283714883
+    best_fixed_cost: 0.017757904283714883
   - scenario: train
     seed: 10478
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.03957208668824594
-    best_fixed_cost: 0.039580489466387966
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.0397794521949822
+    best_fixed_cost: 0.0397794521949822
   - scenario: train
     seed: 10479
-    m_c: 316.2277660168379
-    b_c: 1000000.0
-    total_cost: 1.999987164558416
-    best_fixed_cost: 2.186548637187819
+    m_c: 100.0
+    b_c: 562341.3251903491
+    total_cost: 2.6669916923866483
+    best_fixed_cost: 2.8038252995886683
   - scenario: train
     seed: 10480
-    m_c: 3162.2776601683795
-    b_c: 3162277.660168379
-    total_cost: 0.1132058611818706
-    best_fixed_cost: 0.11752166520089814
+    m_c: 316.22776601683796
+    b_c: 1778279.410038923
+    total_cost: 0.1297501957833146
+    best_fixed_cost: 0.13403637857459322
   - scenario: train
     seed: 10481
-    m_c: 1000.0
-    b_c: 5623413.251903491
-    total_cost: 2.7884303977806812
-    best_fixed_cost: 2.8678962703097906
+    m_c: 100.0
+    b_c: 316227.7660168379
+    total_cost: 4.484802548686202
+    best_fixed_cost: 5.444422260576829
   - scenario: train
     seed: 10482
     m_c: 10.0
     b_c: 100000.0
-    total_cost: 0.1062478614576198
-    best_fixed_cost: 0.10640689071434307
+    total_cost: 0.10713016110116608
+    best_fixed_cost: 0.10724731200167206
   - scenario: train
     seed: 10483
-    m_c: 316.2277660168379
+    m_c: 316.22776601683796
     b_c: 5623413.251903491
-    total_cost: 0.1713924445521258
-    best_fixed_cost: 0.1806838336015502
+    total_cost: 0.1731563603126462
+    best_fixed_cost: 0.24027264751404048
   - scenario: train
     seed: 10484
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.023942825160876362
-    best_fixed_cost: 0.02395122793901839
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.024202248043561712
+    best_fixed_cost: 0.024202248043561712
   - scenario: train
     seed: 10485
     m_c: 100.0
-    b_c: 177827.94100389228
-    total_cost: 2.544734122988496
-    best_fixed_cost: 4.138732747760863
+    b_c: 100000.0
+    total_cost: 2.7980218508960233
+    best_fixed_cost: 4.7757108940339625
   - scenario: train
     seed: 10486
     m_c: 31622.776601683792
     b_c: 100000000.0
-    total_cost: 0.4109641441246695
-    best_fixed_cost: 0.4135638061351123
+    total_cost: 0.5943523660523551
+    best_fixed_cost: 2.440404051630824
   - scenario: train
     seed: 10487
-    m_c: 31.622776601683793
+    m_c: 1.0
     b_c: 562341.3251903491
-    total_cost: 1.8788522399830394
-    best_fixed_cost: 2.667023113928705
+    total_cost: 2.067331099807666
+    best_fixed_cost: 2.2542054822040076
   - scenario: train
     seed: 10488
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.07128620293804545
-    best_fixed_cost: 0.07129460571618748
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.07550274795503613
+    best_fixed_cost: 0.07550274795503613
   - scenario: train
     seed: 10489
-    m_c: 316.2277660168379
+    m_c: 316.22776601683796
     b_c: 1778279.410038923
-    total_cost: 0.07729948205003002
-    best_fixed_cost: 0.08720391507132792
+    total_cost: 0.0821665613660005
+    best_fixed_cost: 0.08288397766197113
   - scenario: train
     seed: 10490
-    m_c: 100.0
-    b_c: 1778279.410038923
-    total_cost: 0.0724094219908615
-    best_fixed_cost: 0.07805350960602421
+    m_c: 316.22776601683796
+    b_c: 1000000.0
+    total_cost: 0.08442705127145805
+    best_fixed_cost: 0.08443046951603553
   - scenario: train
     seed: 10491
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 6.840956500800114
-    best_fixed_cost: 6.8500835719236175
+    m_c: 1.0
+    b_c: 10000000.0
+    total_cost: 22.627495337490814
+    best_fixed_cost: 49.859617577912196
   - scenario: train
     seed: 10492
-    m_c: 10000.0
-    b_c: 31622776.60168379
-    total_cost: 3.4903956472176016
-    best_fixed_cost: 3.4959276851267256
+    m_c: 1.0
+    b_c: 5623413.251903491
+    total_cost: 8.142895391029567
+    best_fixed_cost: 12.086669610322662
   - scenario: train
     seed: 10493
     m_c: 100.0
     b_c: 1778279.410038923
-    total_cost: 0.16881227175493554
-    best_fixed_cost: 0.20902780669796742
+    total_cost: 0.1714324572055146
+    best_fixed_cost: 0.1994150619430273
   - scenario: train
     seed: 10494
-    m_c: 100.0
-    b_c: 1000000.0
-    total_cost: 1.071896613373588
-    best_fixed_cost: 1.4156586827569644
+    m_c: 31.622776601683793
+    b_c: 562341.3251903491
+    total_cost: 1.14764619813229
+    best_fixed_cost: 1.2002493352135393
   - scenario: train
     seed: 10495
-    m_c: 3162.2776601683795
-    b_c: 1778279.410038923
-    total_cost: 2.645199083952947
-    best_fixed_cost: 3.2156372487335343
+    m_c: 1000.0
+    b_c: 1000000.0
+    total_cost: 3.3305841030748806
+    best_fixed_cost: 3.33103394944762
   - scenario: train
     seed: 10496
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.09168715364811059
-    best_fixed_cost: 0.09169555642625261
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.10235652981787899
+    best_fixed_cost: 0.10235652981787899
   - scenario: train
     seed: 10497
-    m_c: 31622.776601683792
-    b_c: 31622776.60168379
-    total_cost: 5.5614590416767875
-    best_fixed_cost: 5.563701384428984
+    m_c: 1000.0
+    b_c: 3162277.6601683795
+    total_cost: 15.646773982410721
+    best_fixed_cost: 18.704453493354514
   - scenario: train
     seed: 10498
-    m_c: 316.2277660168379
-    b_c: 1000000.0
-    total_cost: 1.1511459579860799
-    best_fixed_cost: 1.5813737155571757
+    m_c: 31.622776601683793
+    b_c: 562341.3251903491
+    total_cost: 1.3089569531463185
+    best_fixed_cost: 1.3498997935558044
   - scenario: train
     seed: 10499
-    m_c: 316.2277660168379
-    b_c: 56234132.51903491
-    total_cost: 5.047286521041474
-    best_fixed_cost: 5.047286521041474
-  open: false
+    m_c: 1.0
+    b_c: 10000000.0
+    total_cost: 11.8292761427461
+    best_fixed_cost: 19.60226235877391
+  open: true
 - preference: 0.5
-  oracle_const: 3.7563008246794602
-  best_fixed: 5.153735838181769
-  ratio: 0.7288500890656201
+  oracle_const: 10.94030303261898
+  best_fixed: 25.953285641640132
+  ratio: 0.421538266240405
   episodes:
   - scenario: paper_fig7
     seed: 100
     m_c: 3162.2776601683795
     b_c: 1000000.0
-    total_cost: 0.04340216543809486
-    best_fixed_cost: 0.07139424620487951
+    total_cost: 0.04378013899188605
+    best_fixed_cost: 0.045526668458068596
   - scenario: paper_fig7
     seed: 101
-    m_c: 316.2277660168379
+    m_c: 316.22776601683796
     b_c: 1778279.410038923
-    total_cost: 0.04082071968606965
-    best_fixed_cost: 0.08900168498254935
+    total_cost: 0.04104502882669471
+    best_fixed_cost: 0.04669311910548696
   - scenario: paper_fig7
     seed: 102
     m_c: 3162.2776601683795
     b_c: 1000000.0
-    total_cost: 0.05523324550022848
-    best_fixed_cost: 0.12748750616232657
+    total_cost: 0.05633082976768293
+    best_fixed_cost: 0.06342220261581111
   - scenario: paper_fig7
     seed: 103
     m_c: 100000.0
     b_c: 1000000.0
-    total_cost: 0.049037447379922015
-    best_fixed_cost: 0.11773647414875431
+    total_cost: 0.04932455991549985
+    best_fixed_cost: 0.05588418261452825
   - scenario: paper_fig11
     seed: 100
-    m_c: 3.1622776601683795
-    b_c: 562.341325190349
-    total_cost: 1.3914877898914353
-    best_fixed_cost: 1.7429587864816323
+    m_c: 1.0
+    b_c: 316227.7660168379
+    total_cost: 2.1053148755247433
+    best_fixed_cost: 2.265203257269576
   - scenario: paper_fig11
-    seed: 101
-    m_c: 3.1622776601683795
-    b_c: 562.341325190349
-    total_cost: 1.4966292740399068
-    best_fixed_cost: 1.867727427226528
-  - scenario: paper_fig11
-    seed: 102
-    m_c: 3.1622776601683795
-    b_c: 562.341325190349
-    total_cost: 1.5071274716640775
-    best_fixed_cost: 1.8890437281474362
-  - scenario: paper_fig11
-    seed: 103
-    m_c: 3.1622776601683795
-    b_c: 562.341325190349
-    total_cost: 1.3922003573616268
-    best_fixed_cost: 1.7250663600542653
-  - scenario: paper_fig12
-    seed: 100
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 4.5325072494078515
-    best_fixed_cost: 6.26751922723025
-  - scenario: paper_fig12
-    seed: 101
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 4.390366932897148
-    best_fixed_cost: 6.2241839932638685
-  - scenario: paper_fig12
-    seed: 102
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 4.522239240385674
-    best_fixed_cost: 6.230128867294216
-  - scenario: paper_fig12
-    seed: 103
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 4.699790262234195
-    best_fixed_cost: 6.278564489567902
-  - scenario: paper_fig13
-    seed: 100
-    m_c: 100.0
-    b_c: 562341.3251903491
-    total_cost: 1.701958374222017
-    best_fixed_cost: 2.1428501887346902
-  - scenario: paper_fig13
     seed: 101
     m_c: 31.622776601683793
+    b_c: 316227.7660168379
+    total_cost: 2.112341518160933
+    best_fixed_cost: 2.13074973799558
+  - scenario: paper_fig11
+    seed: 102
+    m_c: 100.0
+    b_c: 316227.7660168379
+    total_cost: 2.1293594996645413
+    best_fixed_cost: 2.1388332851404477
+  - scenario: paper_fig11
+    seed: 103
+    m_c: 31.622776601683793
+    b_c: 177827.94100389228
+    total_cost: 2.091471961488806
+    best_fixed_cost: 2.3006949665139427
+  - scenario: paper_fig12
+    seed: 100
+    m_c: 1.0
+    b_c: 1778279.410038923
+    total_cost: 10.42262023278572
+    best_fixed_cost: 12.409405052837084
+  - scenario: paper_fig12
+    seed: 101
+    m_c: 100.0
+    b_c: 1000000.0
+    total_cost: 10.47639932994683
+    best_fixed_cost: 11.858856461856883
+  - scenario: paper_fig12
+    seed: 102
+    m_c: 1.0
+    b_c: 1000000.0
+    total_cost: 10.477055939264389
+    best_fixed_cost: 11.829808447909485
+  - scenario: paper_fig12
+    seed: 103
+    m_c: 316.22776601683796
+    b_c: 1778279.410038923
+    total_cost: 10.395099703441051
+    best_fixed_cost: 12.536522241759364
+  - scenario: paper_fig13
+    seed: 100
+    m_c: 1.0
     b_c: 562341.3251903491
-    total_cost: 1.715792456733432
-    best_fixed_cost: 1.9785680998780986
+    total_cost: 1.9152489767725398
+    best_fixed_cost: 1.9152489767725398
+  - scenario: paper_fig13
+    seed: 101
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 1.918655000331282
+    best_fixed_cost: 1.918655000331282
   - scenario: paper_fig13
     seed: 102
-    m_c: 31.622776601683793
+    m_c: 1.0
     b_c: 562341.3251903491
-    total_cost: 1.716682396114443
-    best_fixed_cost: 1.9672021723982078
+    total_cost: 1.9192988532129522
+    best_fixed_cost: 1.9192988532129522
   - scenario: paper_fig13
     seed: 103
     m_c: 100.0
     b_c: 562341.3251903491
-    total_cost: 1.6969074127801809
-    best_fixed_cost: 2.180173662861607
+    total_cost: 1.9150756996707305
+    best_fixed_cost: 1.915077068724925
   - scenario: paper_fig14
     seed: 100
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 2.376809316653029
-    best_fixed_cost: 2.622585587941907
-  - scenario: paper_fig14
-    seed: 101
-    m_c: 10.0
+    m_c: 31.622776601683793
     b_c: 56234.13251903491
-    total_cost: 2.5330251567681508
-    best_fixed_cost: 2.533423316267903
+    total_cost: 3.3783623746454756
+    best_fixed_cost: 9.534290669928966
+  - scenario: paper_fig14
+    seed: 101
+    m_c: 3.1622776601683795
+    b_c: 100000.0
+    total_cost: 3.373683459647711
+    best_fixed_cost: 8.053935868841927
   - scenario: paper_fig14
     seed: 102
     m_c: 10.0
     b_c: 100000.0
-    total_cost: 2.541046529371047
-    best_fixed_cost: 2.551924667706613
+    total_cost: 3.3859187668793127
+    best_fixed_cost: 7.98460783771967
   - scenario: paper_fig14
     seed: 103
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 2.379152777588359
-    best_fixed_cost: 2.695350892863618
+    m_c: 100.0
+    b_c: 31622.776601683792
+    total_cost: 3.366839840900445
+    best_fixed_cost: 9.912829299505814
   - scenario: train
     seed: 10000
     m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 4.526045972426653
-    best_fixed_cost: 5.4672251474144
+    b_c: 100000.0
+    total_cost: 10.134954751997606
+    best_fixed_cost: 19.789010037274675
   - scenario: train
     seed: 10001
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 6.727332548148765
-    best_fixed_cost: 7.684739822819468
+    m_c: 100.0
+    b_c: 562341.3251903491
+    total_cost: 24.987962891487413
+    best_fixed_cost: 24.987983133262972
   - scenario: train
     seed: 10002
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 4.327753299723926
-    best_fixed_cost: 4.747836752428897
+    m_c: 100.0
+    b_c: 177827.94100389228
+    total_cost: 6.6397266365694305
+    best_fixed_cost: 8.758553607491132
   - scenario: train
     seed: 10003
-    m_c: 31.622776601683793
-    b_c: 177827.94100389228
-    total_cost: 2.6784832739661817
-    best_fixed_cost: 2.8629767046310723
+    m_c: 10.0
+    b_c: 316227.7660168379
+    total_cost: 3.035892963548533
+    best_fixed_cost: 3.3120968657813874
   - scenario: train
     seed: 10004
-    m_c: 316.2277660168379
-    b_c: 3162277.660168379
-    total_cost: 0.21986981448057624
-    best_fixed_cost: 0.508070952000572
+    m_c: 1.0
+    b_c: 3162277.6601683795
+    total_cost: 0.23986945794173853
+    best_fixed_cost: 0.39493844784533955
   - scenario: train
     seed: 10005
     m_c: 31.622776601683793
     b_c: 316227.7660168379
-    total_cost: 0.026620713083342504
-    best_fixed_cost: 0.02935749976799466
+    total_cost: 0.02722448304418148
+    best_fixed_cost: 0.029367646187596276
   - scenario: train
     seed: 10006
-    m_c: 3.1622776601683795
-    b_c: 1000.0
-    total_cost: 10.310655656413077
-    best_fixed_cost: 14.648988440325812
+    m_c: 10.0
+    b_c: 56234.13251903491
+    total_cost: 41.12512259939709
+    best_fixed_cost: 96.8343112397861
   - scenario: train
     seed: 10007
     m_c: 1000.0
     b_c: 5623413.251903491
-    total_cost: 5.401852464979577
-    best_fixed_cost: 14.521965829485325
+    total_cost: 7.631038228666901
+    best_fixed_cost: 13.804672807812288
   - scenario: train
     seed: 10008
     m_c: 10.0
-    b_c: 1000.0
-    total_cost: 3.837606010301708
-    best_fixed_cost: 4.575680695211821
+    b_c: 56234.13251903491
+    total_cost: 6.8177927475518185
+    best_fixed_cost: 20.94307333121003
   - scenario: train
     seed: 10009
     m_c: 100.0
     b_c: 100000.0
-    total_cost: 1.7281170915723785
-    best_fixed_cost: 1.7669904020472023
+    total_cost: 1.8625731190962387
+    best_fixed_cost: 2.708980712432208
   - scenario: train
     seed: 10010
-    m_c: 3162.2776601683795
-    b_c: 17782794.100389227
-    total_cost: 10.09982495633208
-    best_fixed_cost: 13.983052944803665
+    m_c: 316.22776601683796
+    b_c: 1778279.410038923
+    total_cost: 25.765607433253024
+    best_fixed_cost: 35.803147832965244
   - scenario: train
     seed: 10011
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 5.798459374442094
-    best_fixed_cost: 7.69173819046264
+    m_c: 1000.0
+    b_c: 10000000.0
+    total_cost: 19.66599384530408
+    best_fixed_cost: 58.42912572938451
   - scenario: train
     seed: 10012
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 4.975812833739077
-    best_fixed_cost: 5.216132986512237
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 8.368839925382407
+    best_fixed_cost: 10.083187858264848
   - scenario: train
     seed: 10013
     m_c: 3162.2776601683795
     b_c: 17782794.100389227
-    total_cost: 0.025196495305490018
-    best_fixed_cost: 0.1529176752453378
+    total_cost: 0.02538343295846932
+    best_fixed_cost: 0.03907886967960944
   - scenario: train
     seed: 10014
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.008354076295445396
-    best_fixed_cost: 0.0083545457399059
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.008362556182342612
+    best_fixed_cost: 0.008362556182342612
   - scenario: train
     seed: 10015
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 7.674146850232382
-    best_fixed_cost: 9.253063269199272
+    m_c: 316.22776601683796
+    b_c: 177827.94100389228
+    total_cost: 16.8346624119971
+    best_fixed_cost: 24.1559000391918
   - scenario: train
     seed: 10016
-    m_c: 316.2277660168379
+    m_c: 316.22776601683796
     b_c: 1000000.0
-    total_cost: 0.10065489028286509
-    best_fixed_cost: 0.1218103492146101
+    total_cost: 0.11026807497431329
+    best_fixed_cost: 0.11571719049356381
   - scenario: train
     seed: 10017
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 6.409143679929138
-    best_fixed_cost: 7.5103431815535
+    m_c: 31.622776601683793
+    b_c: 177827.94100389228
+    total_cost: 12.10525237905002
+    best_fixed_cost: 19.232191945112845
   - scenario: train
     seed: 10018
     m_c: 31.622776601683793
     b_c: 316227.7660168379
-    total_cost: 0.6080566395801732
-    best_fixed_cost: 0.7099289591330381
+    total_cost: 0.7110705112795923
+    best_fixed_cost: 0.8114284210067821
   - scenario: train
     seed: 10019
     m_c: 31.622776601683793
     b_c: 177827.94100389228
-    total_cost: 0.0794412953134412
-    best_fixed_cost: 0.09991144689548018
+    total_cost: 0.08305834117559142
+    best_fixed_cost: 0.09475114430005184
   - scenario: train
     seed: 10020
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.015579395955812418
-    best_fixed_cost: 0.015579865400272922
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.015826854262481965
+    best_fixed_cost: 0.015826854262481965
   - scenario: train
     seed: 10021
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.039779971243747075
-    best_fixed_cost: 0.03978044068820758
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.040733374282293164
+    best_fixed_cost: 0.040733374282293164
   - scenario: train
     seed: 10022
-    m_c: 31.622776601683793
-    b_c: 3162.2776601683795
-    total_cost: 1.3131759888389996
-    best_fixed_cost: 1.3681035980829372
+    m_c: 3.1622776601683795
+    b_c: 56234.13251903491
+    total_cost: 2.3735039564682
+    best_fixed_cost: 6.512343065430014
   - scenario: train
     seed: 10023
     m_c: 3.1622776601683795
-    b_c: 562.341325190349
-    total_cost: 4.812772238520924
-    best_fixed_cost: 7.937931814817282
+    b_c: 100000.0
+    total_cost: 15.833604764609074
+    best_fixed_cost: 20.32287756784055
   - scenario: train
     seed: 10024
     m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 6.12090763430132
-    best_fixed_cost: 6.9125571267529695
+    b_c: 316227.7660168379
+    total_cost: 13.726305287103065
+    best_fixed_cost: 13.780452392745286
   - scenario: train
     seed: 10025
     m_c: 31.622776601683793
     b_c: 562341.3251903491
-    total_cost: 0.03672810891050272
-    best_fixed_cost: 0.06464726584609198
+    total_cost: 0.037311129691871
+    best_fixed_cost: 0.03731112969333664
   - scenario: train
     seed: 10026
     m_c: 31.622776601683793
     b_c: 316227.7660168379
-    total_cost: 1.9824745706206661
-    best_fixed_cost: 2.3284641893938187
+    total_cost: 2.268337641880539
+    best_fixed_cost: 2.4761513992913944
   - scenario: train
     seed: 10027
     m_c: 31622.776601683792
     b_c: 56234132.51903491
-    total_cost: 0.2998060476477373
-    best_fixed_cost: 2.4045246809705336
+    total_cost: 0.3124173794603084
+    best_fixed_cost: 0.6037352251178173
   - scenario: train
     seed: 10028
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.015331047594745115
-    best_fixed_cost: 0.015331517039205619
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.015425816900735462
+    best_fixed_cost: 0.015425816900735462
   - scenario: train
     seed: 10029
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.008205399384798976
-    best_fixed_cost: 0.00820586882925948
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.008217694202188016
+    best_fixed_cost: 0.008217694202188016
   - scenario: train
     seed: 10030
-    m_c: 316.2277660168379
-    b_c: 31622776.60168379
-    total_cost: 3.0922101013336594
-    best_fixed_cost: 4.302956445016171
+    m_c: 316.22776601683796
+    b_c: 3162277.6601683795
+    total_cost: 8.587571153444252
+    best_fixed_cost: 16.18808450682848
   - scenario: train
     seed: 10031
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.025553640698046578
-    best_fixed_cost: 0.025554110142507084
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.02568155681666931
+    best_fixed_cost: 0.02568155681666931
   - scenario: train
     seed: 10032
     m_c: 31622.776601683792
     b_c: 5623413.251903491
-    total_cost: 0.9329366379242249
-    best_fixed_cost: 9.406165037941074
+    total_cost: 1.0054547688640725
+    best_fixed_cost: 2.333444286263585
   - scenario: train
     seed: 10033
     m_c: 31.622776601683793
     b_c: 56234.13251903491
-    total_cost: 0.01063524562838558
-    best_fixed_cost: 0.010655966387528793
+    total_cost: 0.010647884619046363
+    best_fixed_cost: 0.011241452875914163
   - scenario: train
     seed: 10034
-    m_c: 10.0
+    m_c: 100.0
     b_c: 100000.0
-    total_cost: 3.792503254629392
-    best_fixed_cost: 3.794801576347202
+    total_cost: 4.832886972371901
+    best_fixed_cost: 7.716362586350414
   - scenario: train
     seed: 10035
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 6.339818061342767
-    best_fixed_cost: 9.84957402359781
+    m_c: 1.0
+    b_c: 31622.776601683792
+    total_cost: 34.50193742537281
+    best_fixed_cost: 122.46446452325691
   - scenario: train
     seed: 10036
-    m_c: 316.2277660168379
-    b_c: 177827.94100389228
-    total_cost: 5.484883662216834
-    best_fixed_cost: 6.386489818164566
+    m_c: 316.22776601683796
+    b_c: 316227.7660168379
+    total_cost: 7.593287654534612
+    best_fixed_cost: 8.776438788003627
   - scenario: train
     seed: 10037
-    m_c: 31622.776601683792
-    b_c: 17782794.100389227
-    total_cost: 9.245675996002099
-    best_fixed_cost: 14.754852352163056
+    m_c: 1000.0
+    b_c: 3162277.6601683795
+    total_cost: 26.91325575026691
+    best_fixed_cost: 34.39565302719555
   - scenario: train
     seed: 10038
-    m_c: 10.0
+    m_c: 1.0
     b_c: 177827.94100389228
-    total_cost: 1.3147275679212227
-    best_fixed_cost: 1.864279665540421
+    total_cost: 1.4304954302712136
+    best_fixed_cost: 2.5598663434081415
   - scenario: train
     seed: 10039
     m_c: 31622.776601683792
     b_c: 10000000.0
-    total_cost: 0.08041003335027548
-    best_fixed_cost: 0.29648321777753833
+    total_cost: 0.08240203406075594
+    best_fixed_cost: 0.09924384250528508
   - scenario: train
     seed: 10040
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 10.70651608956726
-    best_fixed_cost: 17.776843936710886
+    m_c: 31.622776601683793
+    b_c: 17782.794100389227
+    total_cost: 47.55116843697094
+    best_fixed_cost: 190.556191339872
   - scenario: train
     seed: 10041
-    m_c: 10.0
-    b_c: 100000.0
-    total_cost: 5.232265276143048
-    best_fixed_cost: 5.508134931959851
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 7.210477021944668
+    best_fixed_cost: 14.593851720665214
   - scenario: train
     seed: 10042
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 2.0966047661928355
-    best_fixed_cost: 3.0578214952609954
+    m_c: 3162.2776601683795
+    b_c: 17782794.100389227
+    total_cost: 4.49711959089682
+    best_fixed_cost: 21.278169832182193
   - scenario: train
     seed: 10043
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 16.450159778050644
-    best_fixed_cost: 22.307117775191962
+    m_c: 31622.776601683792
+    b_c: 17782794.100389227
+    total_cost: 55.784149264961954
+    best_fixed_cost: 310.774496021604
   - scenario: train
     seed: 10044
-    m_c: 31.622776601683793
-    b_c: 100000.0
-    total_cost: 5.052960240055156
-    best_fixed_cost: 5.406331761919777
+    m_c: 10.0
+    b_c: 177827.94100389228
+    total_cost: 6.473584545283179
+    best_fixed_cost: 14.283991929781006
   - scenario: train
     seed: 10045
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 5.7983086143696845
-    best_fixed_cost: 9.085797619542102
+    m_c: 31.622776601683793
+    b_c: 17782.794100389227
+    total_cost: 27.122937393504706
+    best_fixed_cost: 137.10467582006012
   - scenario: train
     seed: 10046
-    m_c: 100.0
+    m_c: 1.0
     b_c: 1778279.410038923
-    total_cost: 0.582511530895963
-    best_fixed_cost: 1.067723943855903
+    total_cost: 0.7729772537970205
+    best_fixed_cost: 0.9615702811546725
   - scenario: train
     seed: 10047
     m_c: 100.0
     b_c: 1778279.410038923
-    total_cost: 2.4909404057983284
-    best_fixed_cost: 9.171489804283194
+    total_cost: 2.7268470949375283
+    best_fixed_cost: 3.4482566279489593
   - scenario: train
     seed: 10048
-    m_c: 3162.2776601683795
-    b_c: 1000000.0
-    total_cost: 4.5156635463250785
-    best_fixed_cost: 7.052908131361049
+    m_c: 1000.0
+    b_c: 562341.3251903491
+    total_cost: 5.925183727561281
+    best_fixed_cost: 5.9351558330439715
   - scenario: train
     seed: 10049
     m_c: 31.622776601683793
     b_c: 316227.7660168379
-    total_cost: 1.15281116379318
-    best_fixed_cost: 1.3457975127644324
+    total_cost: 1.3090379310872522
+    best_fixed_cost: 1.3437470517434071
   - scenario: train
     seed: 10050
     m_c: 100000.0
-    b_c: 17782794.100389227
-    total_cost: 12.086241584899701
-    best_fixed_cost: 15.276157514657838
+    b_c: 3162277.6601683795
+    total_cost: 35.3637264673754
+    best_fixed_cost: 70.19093553377176
   - scenario: train
     seed: 10051
-    m_c: 316.2277660168379
+    m_c: 316.22776601683796
     b_c: 562341.3251903491
-    total_cost: 0.06488269061269702
-    best_fixed_cost: 0.11451024518684383
+    total_cost: 0.06991655519711303
+    best_fixed_cost: 0.0699235524769443
   - scenario: train
     seed: 10052
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.8004044775407286
-    best_fixed_cost: 0.8251797162064821
+    m_c: 316.22776601683796
+    b_c: 177827.94100389228
+    total_cost: 0.8445517370332449
+    best_fixed_cost: 1.0548149450021793
   - scenario: train
     seed: 10053
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 7.771789655361785
-    best_fixed_cost: 11.379893750531986
+    m_c: 100.0
+    b_c: 17782.794100389227
+    total_cost: 15.466482526908475
+    best_fixed_cost: 59.05349224873477
   - scenario: train
     seed: 10054
     m_c: 31.622776601683793
     b_c: 316227.7660168379
-    total_cost: 4.249454007831983
-    best_fixed_cost: 4.998368494916801
+    total_cost: 4.873663128385847
+    best_fixed_cost: 4.976793060328448
   - scenario: train
     seed: 10055
     m_c: 3162.2776601683795
     b_c: 17782794.100389227
-    total_cost: 0.057604845392085324
-    best_fixed_cost: 1.4911957256940758
+    total_cost: 0.05823228685819075
+    best_fixed_cost: 0.18446701441718805
   - scenario: train
     seed: 10056
-    m_c: 316.2277660168379
+    m_c: 316.22776601683796
     b_c: 1000000.0
-    total_cost: 0.30247611294754534
-    best_fixed_cost: 0.6337082989018783
+    total_cost: 0.334080902845092
+    best_fixed_cost: 0.3356686160090385
   - scenario: train
     seed: 10057
     m_c: 31.622776601683793
     b_c: 562341.3251903491
-    total_cost: 1.6738601314696218
-    best_fixed_cost: 2.6937672860139736
+    total_cost: 1.8844557779150026
+    best_fixed_cost: 1.884455777915118
   - scenario: train
     seed: 10058
-    m_c: 3.1622776601683795
-    b_c: 316.2277660168379
-    total_cost: 2.9194149377210894
-    best_fixed_cost: 3.435894179274691
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 4.100111204780348
+    best_fixed_cost: 4.100111204780348
   - scenario: train
     seed: 10059
-    m_c: 10.0
-    b_c: 100000.0
-    total_cost: 2.5678824289411257
-    best_fixed_cost: 2.613701639719646
+    m_c: 31.622776601683793
+    b_c: 177827.94100389228
+    total_cost: 3.0612748957284417
+    best_fixed_cost: 4.238692804848959
   - scenario: train
     seed: 10060
     m_c: 100.0
     b_c: 31622.776601683792
-    total_cost: 0.11290446515188468
-    best_fixed_cost: 0.1141758038241038
+    total_cost: 0.11503527637901227
+    best_fixed_cost: 0.17482760349985746
   - scenario: train
     seed: 10061
     m_c: 1000.0
-    b_c: 562341.3251903491
-    total_cost: 1.192070713659537
-    best_fixed_cost: 1.6658692908029462
+    b_c: 316227.7660168379
+    total_cost: 1.2854851074765035
+    best_fixed_cost: 1.3058510469311586
   - scenario: train
     seed: 10062
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 8.51111777038526
-    best_fixed_cost: 10.06012127672909
+    m_c: 100.0
+    b_c: 562341.3251903491
+    total_cost: 16.044295734675885
+    best_fixed_cost: 16.044310514666748
   - scenario: train
     seed: 10063
     m_c: 31622.776601683792
     b_c: 56234132.51903491
-    total_cost: 0.08944452707006542
-    best_fixed_cost: 0.2825472030468242
+    total_cost: 0.09318923108105306
+    best_fixed_cost: 0.11773117081029966
   - scenario: train
     seed: 10064
     m_c: 100.0
-    b_c: 31622.776601683792
-    total_cost: 0.6054652009837663
-    best_fixed_cost: 0.6059144115250099
+    b_c: 56234.13251903491
+    total_cost: 0.6343874785862947
+    best_fixed_cost: 1.1807825031366979
   - scenario: train
     seed: 10065
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.06766041067604504
-    best_fixed_cost: 0.06766088012050554
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.06842269336723687
+    best_fixed_cost: 0.06842269336723687
   - scenario: train
     seed: 10066
-    m_c: 10000.0
-    b_c: 31622776.60168379
-    total_cost: 4.674771984902572
-    best_fixed_cost: 6.2163905949303935
+    m_c: 1000.0
+    b_c: 3162277.6601683795
+    total_cost: 13.767927951423584
+    best_fixed_cost: 21.17993634299733
   - scenario: train
     seed: 10067
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 6.921930536128471
-    best_fixed_cost: 8.12868021067028
+    m_c: 100.0
+    b_c: 56234.13251903491
+    total_cost: 23.324169476412177
+    best_fixed_cost: 85.76029196453449
   - scenario: train
     seed: 10068
     m_c: 31.622776601683793
     b_c: 562341.3251903491
-    total_cost: 0.7538765845013112
-    best_fixed_cost: 1.4284494682464297
+    total_cost: 0.808819826501906
+    best_fixed_cost: 0.8088198265065389
   - scenario: train
     seed: 10069
-    m_c: 31622.776601683792
-    b_c: 56234132.51903491
-    total_cost: 14.453494733143483
-    best_fixed_cost: 18.028682818025775
+    m_c: 100000.0
+    b_c: 10000000.0
+    total_cost: 47.60368946629887
+    best_fixed_cost: 246.27224817050939
   - scenario: train
     seed: 10070
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.011343090119047088
-    best_fixed_cost: 0.011343559563507593
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.011381834501633322
+    best_fixed_cost: 0.011381834501633322
   - scenario: train
     seed: 10071
     m_c: 100.0
     b_c: 56234.13251903491
-    total_cost: 0.39975380311157843
-    best_fixed_cost: 0.39975380311157843
+    total_cost: 0.4220092229467249
+    best_fixed_cost: 0.673875308582107
   - scenario: train
     seed: 10072
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 1.1249884367393017
-    best_fixed_cost: 1.290986388084932
+    m_c: 3.1622776601683795
+    b_c: 100000.0
+    total_cost: 2.3819308117185103
+    best_fixed_cost: 7.071634208942408
   - scenario: train
     seed: 10073
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 15.066714343584499
-    best_fixed_cost: 18.921726629555145
+    m_c: 1000.0
+    b_c: 10000000.0
+    total_cost: 50.10549605569189
+    best_fixed_cost: 199.40862300805557
   - scenario: train
     seed: 10074
     m_c: 10.0
     b_c: 100000.0
-    total_cost: 2.1010427650930605
-    best_fixed_cost: 2.1517629296808645
+    total_cost: 2.6446931792612682
+    best_fixed_cost: 5.449653260693986
   - scenario: train
     seed: 10075
-    m_c: 100.0
+    m_c: 1.0
     b_c: 1000000.0
-    total_cost: 0.041501612176080976
-    best_fixed_cost: 0.08498652914283669
+    total_cost: 0.04227527210434433
+    best_fixed_cost: 0.04577763621728956
   - scenario: train
     seed: 10076
     m_c: 100.0
     b_c: 1000000.0
-    total_cost: 2.702256908598768
-    best_fixed_cost: 3.7869226968627414
+    total_cost: 3.0741698935173085
+    best_fixed_cost: 3.3062358848649898
   - scenario: train
     seed: 10077
-    m_c: 100000.0
-    b_c: 56234132.51903491
-    total_cost: 11.460268549073595
-    best_fixed_cost: 17.980957978543636
+    m_c: 1000.0
+    b_c: 3162277.6601683795
+    total_cost: 41.78798599040238
+    best_fixed_cost: 60.509095341987575
   - scenario: train
     seed: 10078
-    m_c: 10.0
-    b_c: 3162.2776601683795
-    total_cost: 12.7159941151215
-    best_fixed_cost: 13.730713357512307
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 66.79517242389298
+    best_fixed_cost: 66.79517242389298
   - scenario: train
     seed: 10079
     m_c: 31.622776601683793
     b_c: 562341.3251903491
-    total_cost: 0.01138964115939284
-    best_fixed_cost: 0.011445412381144904
+    total_cost: 0.011403683269690958
+    best_fixed_cost: 0.011403683270284862
   - scenario: train
     seed: 10080
     m_c: 10.0
     b_c: 31622.776601683792
-    total_cost: 0.039148346552300185
-    best_fixed_cost: 0.044114377621521525
+    total_cost: 0.04008586130334187
+    best_fixed_cost: 0.05454782769469992
   - scenario: train
     seed: 10081
-    m_c: 316.2277660168379
-    b_c: 10000000.0
-    total_cost: 2.790389976172334
-    best_fixed_cost: 4.498788167291041
+    m_c: 1.0
+    b_c: 5623413.251903491
+    total_cost: 4.875211873182046
+    best_fixed_cost: 11.357836244904192
   - scenario: train
     seed: 10082
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 10.596159872063229
-    best_fixed_cost: 13.57863646660185
+    m_c: 100.0
+    b_c: 562341.3251903491
+    total_cost: 22.98314314112647
+    best_fixed_cost: 22.98314749950533
   - scenario: train
     seed: 10083
     m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 2.8182489120428906
-    best_fixed_cost: 3.2054881061828198
+    b_c: 100000.0
+    total_cost: 5.876474433158303
+    best_fixed_cost: 13.02382334212774
   - scenario: train
     seed: 10084
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.008560133709989764
-    best_fixed_cost: 0.008560603154450269
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.008570448775352226
+    best_fixed_cost: 0.008570448775352226
   - scenario: train
     seed: 10085
-    m_c: 316.2277660168379
+    m_c: 100000.0
     b_c: 100000000.0
-    total_cost: 0.027470867276363577
-    best_fixed_cost: 0.08127945768774127
+    total_cost: 0.02766754811052068
+    best_fixed_cost: 0.03926617809213483
   - scenario: train
     seed: 10086
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 2.6818463432149384
-    best_fixed_cost: 3.2336417687611383
+    m_c: 100.0
+    b_c: 100000.0
+    total_cost: 6.149288295581156
+    best_fixed_cost: 14.595056088027382
   - scenario: train
     seed: 10087
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.0451323175488199
-    best_fixed_cost: 0.045132786993280403
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.04659571322927991
+    best_fixed_cost: 0.04659571322927991
   - scenario: train
     seed: 10088
-    m_c: 316.2277660168379
+    m_c: 316.22776601683796
     b_c: 562341.3251903491
-    total_cost: 8.237736802496208
-    best_fixed_cost: 10.06105365476795
+    total_cost: 10.70358498940386
+    best_fixed_cost: 10.703666040565297
   - scenario: train
     seed: 10089
     m_c: 31622.776601683792
     b_c: 31622776.60168379
-    total_cost: 0.01981544709569801
-    best_fixed_cost: 0.16209495171188845
+    total_cost: 0.02003880195124826
+    best_fixed_cost: 0.03352041340975319
   - scenario: train
     seed: 10090
     m_c: 3162.2776601683795
-    b_c: 1778279.410038923
-    total_cost: 2.941657806263605
-    best_fixed_cost: 7.912625638606102
+    b_c: 1000000.0
+    total_cost: 3.382313069357057
+    best_fixed_cost: 4.3175980477085805
   - scenario: train
     seed: 10091
     m_c: 1000.0
     b_c: 5623413.251903491
-    total_cost: 0.11548928936054295
-    best_fixed_cost: 0.1968727865253439
+    total_cost: 0.1248311947596421
+    best_fixed_cost: 0.1508981712662538
   - scenario: train
     seed: 10092
     m_c: 10000.0
     b_c: 5623413.251903491
-    total_cost: 0.3108583284585877
-    best_fixed_cost: 5.070175710552723
+    total_cost: 0.38896624886082853
+    best_fixed_cost: 0.7188730227026943
   - scenario: train
     seed: 10093
-    m_c: 10000.0
-    b_c: 56234132.51903491
-    total_cost: 10.897782970657088
-    best_fixed_cost: 13.672554137886156
+    m_c: 1.0
+    b_c: 3162277.6601683795
+    total_cost: 37.15154086592484
+    best_fixed_cost: 64.16115555264534
   - scenario: train
     seed: 10094
-    m_c: 316.2277660168379
+    m_c: 10000.0
     b_c: 100000000.0
-    total_cost: 0.08250721340906088
-    best_fixed_cost: 0.3222610342613627
+    total_cost: 0.10669703741215787
+    best_fixed_cost: 0.1663232713654713
   - scenario: train
     seed: 10095
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 6.590225226559873
-    best_fixed_cost: 8.901663255006458
+    m_c: 1000.0
+    b_c: 5623413.251903491
+    total_cost: 20.536493398567817
+    best_fixed_cost: 55.20351229303175
   - scenario: train
     seed: 10096
-    m_c: 31.622776601683793
+    m_c: 1.0
     b_c: 562341.3251903491
-    total_cost: 7.103811732614615
-    best_fixed_cost: 14.543672531985615
+    total_cost: 12.17763968980165
+    best_fixed_cost: 12.17763968980165
   - scenario: train
     seed: 10097
-    m_c: 316.2277660168379
+    m_c: 1000.0
     b_c: 10000000.0
-    total_cost: 0.2045573516358357
-    best_fixed_cost: 6.706517870875193
+    total_cost: 0.20672073290017853
+    best_fixed_cost: 0.8242653808368494
   - scenario: train
     seed: 10098
     m_c: 1000.0
     b_c: 1000000.0
-    total_cost: 6.355890939019788
-    best_fixed_cost: 9.869601824804722
+    total_cost: 7.895742976865241
+    best_fixed_cost: 8.043256678641718
   - scenario: train
     seed: 10099
-    m_c: 316.2277660168379
-    b_c: 31622776.60168379
-    total_cost: 6.325522747834732
-    best_fixed_cost: 9.785204327996981
+    m_c: 316.22776601683796
+    b_c: 316227.7660168379
+    total_cost: 12.727199842206623
+    best_fixed_cost: 13.622252665237102
   - scenario: train
     seed: 10100
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 14.79021218265283
-    best_fixed_cost: 20.891843719357773
+    m_c: 1.0
+    b_c: 10000000.0
+    total_cost: 50.263854414067204
+    best_fixed_cost: 186.44320470700896
   - scenario: train
     seed: 10101
     m_c: 100000.0
     b_c: 17782794.100389227
-    total_cost: 0.044064761107900155
-    best_fixed_cost: 0.146884384763941
+    total_cost: 0.045096842850423126
+    best_fixed_cost: 0.06771379015067276
   - scenario: train
     seed: 10102
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 4.734819332640135
-    best_fixed_cost: 4.754747641123347
+    m_c: 100.0
+    b_c: 100000.0
+    total_cost: 7.458166461118166
+    best_fixed_cost: 15.225847514062714
   - scenario: train
     seed: 10103
-    m_c: 10.0
-    b_c: 5623.413251903491
-    total_cost: 0.615078442489336
-    best_fixed_cost: 0.7113229570715655
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 3.303303386586843
+    best_fixed_cost: 3.303303386586843
   - scenario: train
     seed: 10104
-    m_c: 316.2277660168379
-    b_c: 31622776.60168379
-    total_cost: 6.823254405317261
-    best_fixed_cost: 8.784568295448432
+    m_c: 1.0
+    b_c: 3162277.6601683795
+    total_cost: 14.894671734111984
+    best_fixed_cost: 23.949342096902097
   - scenario: train
     seed: 10105
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.11665537985486019
-    best_fixed_cost: 0.11665584929932069
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.11771959910657057
+    best_fixed_cost: 0.11771959910657057
   - scenario: train
     seed: 10106
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 5.09668247154197
-    best_fixed_cost: 6.177568770207436
+    m_c: 3.1622776601683795
+    b_c: 100000.0
+    total_cost: 9.219116691458863
+    best_fixed_cost: 14.362045577828319
   - scenario: train
     seed: 10107
-    m_c: 316.2277660168379
-    b_c: 31622776.60168379
-    total_cost: 10.48472719998859
-    best_fixed_cost: 13.88035128429908
+    m_c: 3162.2776601683795
+    b_c: 5623413.251903491
+    total_cost: 32.89925601954263
+    best_fixed_cost: 76.94771715664496
   - scenario: train
     seed: 10108
     m_c: 31.622776601683793
-    b_c: 3162.2776601683795
-    total_cost: 1.7995810136011186
-    best_fixed_cost: 2.0800213343097673
+    b_c: 17782.794100389227
+    total_cost: 3.7156340103381624
+    best_fixed_cost: 14.46708804808826
   - scenario: train
     seed: 10109
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 2.2873413474675837
-    best_fixed_cost: 3.0440274728261505
+    m_c: 1.0
+    b_c: 56234.13251903491
+    total_cost: 14.291667120974441
+    best_fixed_cost: 35.94989075061075
   - scenario: train
     seed: 10110
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.030159298406918188
-    best_fixed_cost: 0.030159767851378694
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.031232357333824505
+    best_fixed_cost: 0.031232357333824505
   - scenario: train
     seed: 10111
-    m_c: 100.0
+    m_c: 1.0
     b_c: 1778279.410038923
-    total_cost: 0.08926041510885653
-    best_fixed_cost: 0.12650121998190006
+    total_cost: 0.0914428549513572
+    best_fixed_cost: 0.10423750904082106
   - scenario: train
     seed: 10112
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 13.062015550910921
-    best_fixed_cost: 17.813481583189215
+    m_c: 3162.2776601683795
+    b_c: 17782794.100389227
+    total_cost: 44.086494982386526
+    best_fixed_cost: 243.9900297579461
   - scenario: train
     seed: 10113
-    m_c: 316.2277660168379
-    b_c: 10000000.0
-    total_cost: 5.321131677929337
-    best_fixed_cost: 13.234608415645699
+    m_c: 316.22776601683796
+    b_c: 3162277.6601683795
+    total_cost: 7.747412957350956
+    best_fixed_cost: 13.223688902229549
   - scenario: train
     seed: 10114
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.021006579095306448
-    best_fixed_cost: 0.021007048539766954
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.02110210658698683
+    best_fixed_cost: 0.02110210658698683
   - scenario: train
     seed: 10115
-    m_c: 100000.0
-    b_c: 31622776.60168379
-    total_cost: 5.211060948743831
-    best_fixed_cost: 6.938760257200884
+    m_c: 316.22776601683796
+    b_c: 10000000.0
+    total_cost: 17.24446054620234
+    best_fixed_cost: 51.46471081728658
   - scenario: train
     seed: 10116
-    m_c: 316.2277660168379
-    b_c: 17782.794100389227
-    total_cost: 4.794498148281611
-    best_fixed_cost: 5.01533248391857
+    m_c: 1.0
+    b_c: 56234.13251903491
+    total_cost: 7.436788049630141
+    best_fixed_cost: 29.01902897637583
   - scenario: train
     seed: 10117
-    m_c: 31.622776601683793
-    b_c: 1778.2794100389228
-    total_cost: 0.5081862034607675
-    best_fixed_cost: 0.6345112056101111
+    m_c: 1.0
+    b_c: 17782794.100389227
+    total_cost: 0.8612032067507738
+    best_fixed_cost: 3.280303350673882
   - scenario: train
     seed: 10118
     m_c: 100.0
-    b_c: 3162.2776601683795
-    total_cost: 4.655828547969624
-    best_fixed_cost: 5.781932381366739
+    b_c: 3162277.6601683795
+    total_cost: 10.973007328383238
+    best_fixed_cost: 18.54462426639122
   - scenario: train
     seed: 10119
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 3.853725659501119
-    best_fixed_cost: 5.184080665981631
+    m_c: 31.622776601683793
+    b_c: 31622.776601683792
+    total_cost: 8.084885685816008
+    best_fixed_cost: 27.465448072401063
   - scenario: train
     seed: 10120
     m_c: 31.622776601683793
-    b_c: 3162.2776601683795
-    total_cost: 0.40290099026693277
-    best_fixed_cost: 0.4662488648611911
+    b_c: 316227.7660168379
+    total_cost: 2.6354860539334064
+    best_fixed_cost: 3.4614352540106355
   - scenario: train
     seed: 10121
-    m_c: 100.0
+    m_c: 1.0
     b_c: 1778279.410038923
-    total_cost: 0.31895564992012854
-    best_fixed_cost: 0.4921395584613799
+    total_cost: 0.3740377697629912
+    best_fixed_cost: 0.6219664578571314
   - scenario: train
     seed: 10122
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 8.983210106836331
-    best_fixed_cost: 11.506973434918484
+    m_c: 31.622776601683793
+    b_c: 316227.7660168379
+    total_cost: 23.117533063377692
+    best_fixed_cost: 26.479155517568405
   - scenario: train
     seed: 10123
     m_c: 1000.0
     b_c: 1000000.0
-    total_cost: 0.2634782598411433
-    best_fixed_cost: 0.6932410731478632
+    total_cost: 0.32221710873795906
+    best_fixed_cost: 0.3299472516488131
   - scenario: train
     seed: 10124
-    m_c: 1.0
-    b_c: 1000.0
-    total_cost: 9.216134045870403
-    best_fixed_cost: 11.683036133794399
+    m_c: 3.1622776601683795
+    b_c: 100000.0
+    total_cost: 114.78736086588434
+    best_fixed_cost: 191.86499699899284
   - scenario: train
     seed: 10125
     m_c: 100.0
     b_c: 316227.7660168379
-    total_cost: 0.20106421723762538
-    best_fixed_cost: 0.3790378666645852
+    total_cost: 0.205987165758028
+    best_fixed_cost: 0.2659133365826408
   - scenario: train
     seed: 10126
-    m_c: 316.2277660168379
-    b_c: 10000000.0
-    total_cost: 0.33795873827435774
-    best_fixed_cost: 0.5248671055094639
+    m_c: 1000.0
+    b_c: 5623413.251903491
+    total_cost: 0.44466084051937516
+    best_fixed_cost: 1.180254108387548
   - scenario: train
     seed: 10127
     m_c: 1000.0
     b_c: 562341.3251903491
-    total_cost: 0.10702232657348362
-    best_fixed_cost: 0.18116541747549325
+    total_cost: 0.10830522148804608
+    best_fixed_cost: 0.10851182649844028
   - scenario: train
     seed: 10128
-    m_c: 100000.0
-    b_c: 31622776.60168379
-    total_cost: 10.62696089894
-    best_fixed_cost: 13.953062587598632
+    m_c: 3162.2776601683795
+    b_c: 5623413.251903491
+    total_cost: 27.14509942704366
+    best_fixed_cost: 57.414492789027044
   - scenario: train
     seed: 10129
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 4.1159165363048
-    best_fixed_cost: 4.291116315059215
+    m_c: 316.22776601683796
+    b_c: 316227.7660168379
+    total_cost: 8.704909824526696
+    best_fixed_cost: 10.85213674207953
   - scenario: train
     seed: 10130
-    m_c: 316.2277660168379
+    m_c: 316.22776601683796
     b_c: 316227.7660168379
-    total_cost: 5.7935179198841436
-    best_fixed_cost: 7.153909880680999
+    total_cost: 8.029118174686314
+    best_fixed_cost: 8.54741098200247
   - scenario: train
     seed: 10131
     m_c: 100000.0
     b_c: 316227.7660168379
-    total_cost: 0.36998357900106593
-    best_fixed_cost: 0.4747601795881977
+    total_cost: 0.37526839045035054
+    best_fixed_cost: 0.3815734060898115
   - scenario: train
     seed: 10132
-    m_c: 316.2277660168379
+    m_c: 316.22776601683796
     b_c: 562341.3251903491
-    total_cost: 0.06317289136682722
-    best_fixed_cost: 0.07264522628761814
+    total_cost: 0.06905291490854835
+    best_fixed_cost: 0.06905709336456356
   - scenario: train
     seed: 10133
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 4.145742982275337
-    best_fixed_cost: 4.656325979699221
+    m_c: 1.0
+    b_c: 56234.13251903491
+    total_cost: 12.018195657115381
+    best_fixed_cost: 64.47874247578241
   - scenario: train
     seed: 10134
     m_c: 100.0
     b_c: 56234.13251903491
-    total_cost: 0.019004308498784542
-    best_fixed_cost: 0.019004308498784542
+    total_cost: 0.019056793507090882
+    best_fixed_cost: 0.019101097478604136
   - scenario: train
     seed: 10135
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 9.121453299082116
-    best_fixed_cost: 11.849526985827286
+    m_c: 1.0
+    b_c: 1778279.410038923
+    total_cost: 24.817756518014697
+    best_fixed_cost: 30.937995744001647
   - scenario: train
     seed: 10136
     m_c: 10000.0
     b_c: 10000000.0
-    total_cost: 0.05084852853494386
-    best_fixed_cost: 0.5069428489164441
+    total_cost: 0.05177629995639209
+    best_fixed_cost: 0.07778715613400941
   - scenario: train
     seed: 10137
     m_c: 31622.776601683792
     b_c: 100.0
-    total_cost: 0.4117578840971843
-    best_fixed_cost: 0.7298934995275923
+    total_cost: 0.4194750638462098
+    best_fixed_cost: 1.1414353120426821
   - scenario: train
     seed: 10138
-    m_c: 316.2277660168379
+    m_c: 316.22776601683796
     b_c: 5623413.251903491
-    total_cost: 0.04194683788047899
-    best_fixed_cost: 0.40130994715957896
+    total_cost: 0.04237352642606996
+    best_fixed_cost: 0.06317508589093739
   - scenario: train
     seed: 10139
-    m_c: 316.2277660168379
-    b_c: 562341.3251903491
-    total_cost: 1.0223157013430058
-    best_fixed_cost: 1.1816344528341778
+    m_c: 316.22776601683796
+    b_c: 1000000.0
+    total_cost: 1.1053503288629083
+    best_fixed_cost: 1.1061918492540161
   - scenario: train
     seed: 10140
-    m_c: 10000.0
-    b_c: 5623413.251903491
-    total_cost: 2.7180997480416274
-    best_fixed_cost: 5.348889916132372
+    m_c: 3162.2776601683795
+    b_c: 1778279.410038923
+    total_cost: 4.2790055956035795
+    best_fixed_cost: 5.318546760518026
   - scenario: train
     seed: 10141
     m_c: 10.0
-    b_c: 1000.0
-    total_cost: 4.787178945882384
-    best_fixed_cost: 5.846566713883082
+    b_c: 56234.13251903491
+    total_cost: 10.326169273426547
+    best_fixed_cost: 41.33143260057305
   - scenario: train
     seed: 10142
-    m_c: 10000.0
-    b_c: 31622776.60168379
-    total_cost: 7.311205648787988
-    best_fixed_cost: 16.245024291381164
+    m_c: 316.22776601683796
+    b_c: 10000000.0
+    total_cost: 12.886585037612372
+    best_fixed_cost: 33.17613148420485
   - scenario: train
     seed: 10143
     m_c: 10000.0
     b_c: 10000000.0
-    total_cost: 0.16793496504335415
-    best_fixed_cost: 5.0574472242078965
+    total_cost: 0.16969722045502403
+    best_fixed_cost: 0.7778294238294402
   - scenario: train
     seed: 10144
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.016167104984501232
-    best_fixed_cost: 0.016167574428961738
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.016214986487692158
+    best_fixed_cost: 0.016214986487692158
   - scenario: train
     seed: 10145
-    m_c: 3.1622776601683795
-    b_c: 562.341325190349
-    total_cost: 7.916265113093285
-    best_fixed_cost: 10.43674280276525
+    m_c: 31.622776601683793
+    b_c: 316227.7660168379
+    total_cost: 16.786382344759108
+    best_fixed_cost: 17.155521711709426
   - scenario: train
     seed: 10146
-    m_c: 316.2277660168379
-    b_c: 5623413.251903491
-    total_cost: 7.4454617323907355
-    best_fixed_cost: 9.850222853738519
+    m_c: 316.22776601683796
+    b_c: 1000000.0
+    total_cost: 15.03227197864321
+    best_fixed_cost: 16.403444727430127
   - scenario: train
     seed: 10147
-    m_c: 316.2277660168379
-    b_c: 17782794.100389227
-    total_cost: 7.7487533628962755
-    best_fixed_cost: 10.271191771339623
+    m_c: 31.622776601683793
+    b_c: 1000000.0
+    total_cost: 21.03031449642751
+    best_fixed_cost: 23.322787915428357
   - scenario: train
     seed: 10148
-    m_c: 31.622776601683793
-    b_c: 3162.2776601683795
-    total_cost: 5.182670917426057
-    best_fixed_cost: 5.636891580209167
+    m_c: 100.0
+    b_c: 56234.13251903491
+    total_cost: 17.08568271173452
+    best_fixed_cost: 31.09310317867969
   - scenario: train
     seed: 10149
-    m_c: 316.2277660168379
-    b_c: 10000000.0
-    total_cost: 3.9292273778124507
-    best_fixed_cost: 11.207968051793086
+    m_c: 1000.0
+    b_c: 5623413.251903491
+    total_cost: 5.237472481875827
+    best_fixed_cost: 10.520065117685691
   - scenario: train
     seed: 10150
-    m_c: 3162.2776601683795
-    b_c: 10000000.0
-    total_cost: 1.1288543293129585
-    best_fixed_cost: 1.5799183647155308
+    m_c: 316.22776601683796
+    b_c: 1778279.410038923
+    total_cost: 2.7035474348023123
+    best_fixed_cost: 3.6686267932829995
   - scenario: train
     seed: 10151
     m_c: 1000.0
     b_c: 100.0
-    total_cost: 0.06627275613277915
-    best_fixed_cost: 0.09269501310482531
+    total_cost: 0.06650998321635519
+    best_fixed_cost: 0.09552415374468867
   - scenario: train
     seed: 10152
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.02662768806576736
-    best_fixed_cost: 0.026628157510227866
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.027116485624370718
+    best_fixed_cost: 0.027116485624370718
   - scenario: train
     seed: 10153
-    m_c: 316.2277660168379
+    m_c: 316.22776601683796
     b_c: 1000000.0
-    total_cost: 5.7486579131776505
-    best_fixed_cost: 8.807649248059578
+    total_cost: 7.635709694387042
+    best_fixed_cost: 7.761428832322878
   - scenario: train
     seed: 10154
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 8.220386145686131
-    best_fixed_cost: 11.226180967397918
+    m_c: 31.622776601683793
+    b_c: 56234.13251903491
+    total_cost: 32.94022410319925
+    best_fixed_cost: 100.63990036490863
   - scenario: train
     seed: 10155
-    m_c: 3.1622776601683795
-    b_c: 1778.2794100389228
-    total_cost: 11.109987167044993
-    best_fixed_cost: 13.873011583898606
+    m_c: 1.0
+    b_c: 100000.0
+    total_cost: 42.29884634161838
+    best_fixed_cost: 97.72862842051123
   - scenario: train
     seed: 10156
     m_c: 1000.0
     b_c: 1000000.0
-    total_cost: 0.012521316064271763
-    best_fixed_cost: 0.013461349670883572
+    total_cost: 0.012587730892982764
+    best_fixed_cost: 0.012714227549238025
   - scenario: train
     seed: 10157
     m_c: 10.0
     b_c: 177827.94100389228
-    total_cost: 7.9581189625839475
-    best_fixed_cost: 9.161535052766636
+    total_cost: 13.935646407517222
+    best_fixed_cost: 21.283272038897636
   - scenario: train
     seed: 10158
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 5.927657432282513
-    best_fixed_cost: 6.683032419287749
-  - scenario: train
-    seed: 10159
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.017504932844142236
-    best_fixed_cost: 0.017505402288602742
-  - scenario: train
-    seed: 10160
     m_c: 100.0
     b_c: 562341.3251903491
-    total_cost: 3.459855172276559
-    best_fixed_cost: 4.3569562247375275
+    total_cost: 8.278837820939128
+    best_fixed_cost: 8.278843787061128
+  - scenario: train
+    seed: 10159
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.017855986438354263
+    best_fixed_cost: 0.017855986438354263
+  - scenario: train
+    seed: 10160
+    m_c: 316.22776601683796
+    b_c: 1000000.0
+    total_cost: 4.079370389043528
+    best_fixed_cost: 4.165304302370563
   - scenario: train
     seed: 10161
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 13.804304124966153
-    best_fixed_cost: 19.029206858339514
+    m_c: 1.0
+    b_c: 17782794.100389227
+    total_cost: 51.61993451227327
+    best_fixed_cost: 231.2645489488176
   - scenario: train
     seed: 10162
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 4.657424462067115
-    best_fixed_cost: 5.303972012367643
+    m_c: 1.0
+    b_c: 316227.7660168379
+    total_cost: 6.207349785145822
+    best_fixed_cost: 6.294912288104159
   - scenario: train
     seed: 10163
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 7.988212127554099
-    best_fixed_cost: 11.653757223984433
+    m_c: 31.622776601683793
+    b_c: 177827.94100389228
+    total_cost: 29.961142117366073
+    best_fixed_cost: 42.49375776251097
   - scenario: train
     seed: 10164
-    m_c: 316.2277660168379
+    m_c: 10000.0
     b_c: 100000000.0
-    total_cost: 0.04544058333696011
-    best_fixed_cost: 0.45514063489832673
+    total_cost: 0.05093563856695165
+    best_fixed_cost: 0.09942165627667957
   - scenario: train
     seed: 10165
-    m_c: 316.2277660168379
+    m_c: 3162.2776601683795
     b_c: 31622776.60168379
-    total_cost: 0.08676420850042599
-    best_fixed_cost: 0.5350170777429707
+    total_cost: 0.09374402838608505
+    best_fixed_cost: 0.14252623159433925
   - scenario: train
     seed: 10166
-    m_c: 10000.0
-    b_c: 10000000.0
-    total_cost: 10.500113463626374
-    best_fixed_cost: 12.428523424717103
+    m_c: 316.22776601683796
+    b_c: 1778279.410038923
+    total_cost: 24.3065113219876
+    best_fixed_cost: 32.45273228655656
   - scenario: train
     seed: 10167
     m_c: 100.0
     b_c: 562341.3251903491
-    total_cost: 3.071617776467571
-    best_fixed_cost: 3.701501750088021
+    total_cost: 3.6453407176612465
+    best_fixed_cost: 3.645354330242313
   - scenario: train
     seed: 10168
-    m_c: 10.0
+    m_c: 100.0
     b_c: 100000.0
-    total_cost: 2.4777986387565987
-    best_fixed_cost: 2.5396176051690786
+    total_cost: 2.7775355530735917
+    best_fixed_cost: 3.803143534048209
   - scenario: train
     seed: 10169
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 8.229080472645844
-    best_fixed_cost: 10.522211793392826
+    m_c: 100.0
+    b_c: 562341.3251903491
+    total_cost: 14.577703504781988
+    best_fixed_cost: 14.577785001696736
   - scenario: train
     seed: 10170
     m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 5.200258838254577
-    best_fixed_cost: 6.0342738075598215
+    b_c: 100000.0
+    total_cost: 9.226718732250662
+    best_fixed_cost: 26.996408066832142
   - scenario: train
     seed: 10171
-    m_c: 316.2277660168379
+    m_c: 31622.776601683792
     b_c: 100000000.0
-    total_cost: 0.03490699294343688
-    best_fixed_cost: 0.058044337394059946
+    total_cost: 0.036909512127894076
+    best_fixed_cost: 0.040565179996387875
   - scenario: train
     seed: 10172
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 8.761452099596756
-    best_fixed_cost: 11.754285328453355
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 21.543322974859315
+    best_fixed_cost: 21.543322974859315
   - scenario: train
     seed: 10173
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 3.549635903875115
-    best_fixed_cost: 4.286658052572159
+    m_c: 1.0
+    b_c: 1778279.410038923
+    total_cost: 10.774631714514982
+    best_fixed_cost: 14.561621192399066
   - scenario: train
     seed: 10174
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 7.394390356262903
-    best_fixed_cost: 9.175281403672592
+    m_c: 316.22776601683796
+    b_c: 1000000.0
+    total_cost: 10.622102502287976
+    best_fixed_cost: 11.480369323072283
   - scenario: train
     seed: 10175
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 10.624908829890304
-    best_fixed_cost: 12.451922835590057
+    m_c: 31.622776601683793
+    b_c: 1000000.0
+    total_cost: 29.12228314311944
+    best_fixed_cost: 29.570137273731625
   - scenario: train
     seed: 10176
-    m_c: 31.622776601683793
-    b_c: 562341.3251903491
-    total_cost: 0.1779426494539222
-    best_fixed_cost: 0.27213461231557246
+    m_c: 1.0
+    b_c: 316227.7660168379
+    total_cost: 0.19326748755325465
+    best_fixed_cost: 0.19640740627148395
   - scenario: train
     seed: 10177
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.01480878702697863
-    best_fixed_cost: 0.014809256471439134
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.014840382768226508
+    best_fixed_cost: 0.014840382768226508
   - scenario: train
     seed: 10178
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 6.194535015346476
-    best_fixed_cost: 7.839705127405393
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 21.267057851828667
+    best_fixed_cost: 32.2795645920722
   - scenario: train
     seed: 10179
-    m_c: 100000.0
-    b_c: 100000000.0
-    total_cost: 13.35975529652117
-    best_fixed_cost: 16.98433067965852
+    m_c: 10000.0
+    b_c: 17782794.100389227
+    total_cost: 49.3628067579931
+    best_fixed_cost: 225.02334041042744
   - scenario: train
     seed: 10180
-    m_c: 3.1622776601683795
-    b_c: 562.341325190349
-    total_cost: 5.657447922698895
-    best_fixed_cost: 7.461751631201195
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 15.873950768571921
+    best_fixed_cost: 20.7411875451199
   - scenario: train
     seed: 10181
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.017930295969826125
-    best_fixed_cost: 0.01793076541428663
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.01797516971278853
+    best_fixed_cost: 0.01797516971278853
   - scenario: train
     seed: 10182
     m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 12.043066405433448
-    best_fixed_cost: 17.20583652202374
+    b_c: 31622776.60168379
+    total_cost: 38.076070087898714
+    best_fixed_cost: 383.63603405804474
   - scenario: train
     seed: 10183
     m_c: 31622.776601683792
     b_c: 100000000.0
-    total_cost: 0.2106094889831925
-    best_fixed_cost: 12.701032095232918
+    total_cost: 0.2193493262296894
+    best_fixed_cost: 1.0145196136699044
   - scenario: train
     seed: 10184
-    m_c: 100.0
-    b_c: 100000.0
-    total_cost: 0.20517420345896784
-    best_fixed_cost: 0.22190099884820533
+    m_c: 31.622776601683793
+    b_c: 177827.94100389228
+    total_cost: 0.2109972023287682
+    best_fixed_cost: 0.30348092504869517
   - scenario: train
     seed: 10185
     m_c: 31.622776601683793
     b_c: 100000.0
-    total_cost: 0.033536031585536134
-    best_fixed_cost: 0.033614644061177465
+    total_cost: 0.03609573453020173
+    best_fixed_cost: 0.036984848027400076
   - scenario: train
     seed: 10186
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.12279234134745942
-    best_fixed_cost: 0.12279281079191992
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.13687616626402938
+    best_fixed_cost: 0.13687616626402938
   - scenario: train
     seed: 10187
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 9.742227549524165
-    best_fixed_cost: 12.044884530858338
+    m_c: 100.0
+    b_c: 1000000.0
+    total_cost: 21.933315461229235
+    best_fixed_cost: 24.407085336271443
   - scenario: train
     seed: 10188
     m_c: 1000.0
     b_c: 5623413.251903491
-    total_cost: 0.34872475885594695
-    best_fixed_cost: 1.461054047925568
+    total_cost: 0.4047172238656534
+    best_fixed_cost: 0.724491149778099
   - scenario: train
     seed: 10189
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 7.517953092479886
-    best_fixed_cost: 9.099801661129137
+    m_c: 316.22776601683796
+    b_c: 100000.0
+    total_cost: 17.07407161413906
+    best_fixed_cost: 32.876851879954614
   - scenario: train
     seed: 10190
-    m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 9.115548011159989
-    best_fixed_cost: 10.594946348892469
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 87.78352699742697
+    best_fixed_cost: 87.78352699742697
   - scenario: train
     seed: 10191
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 3.6001688395522975
-    best_fixed_cost: 5.481135461868359
+    m_c: 3.1622776601683795
+    b_c: 56234.13251903491
+    total_cost: 11.516006228046985
+    best_fixed_cost: 29.71403416749272
   - scenario: train
     seed: 10192
-    m_c: 10.0
-    b_c: 177827.94100389228
-    total_cost: 2.4364076173453366
-    best_fixed_cost: 2.507373871696139
+    m_c: 1.0
+    b_c: 316227.7660168379
+    total_cost: 3.3118716027510535
+    best_fixed_cost: 3.8369617118841095
   - scenario: train
     seed: 10193
-    m_c: 31.622776601683793
-    b_c: 177827.94100389228
-    total_cost: 3.32824352721034
-    best_fixed_cost: 3.6316799517514533
+    m_c: 1.0
+    b_c: 316227.7660168379
+    total_cost: 4.02901266060447
+    best_fixed_cost: 4.360241125509529
   - scenario: train
     seed: 10194
-    m_c: 10.0
+    m_c: 1.0
     b_c: 177827.94100389228
-    total_cost: 1.4678551471292007
-    best_fixed_cost: 2.2044568492649628
+    total_cost: 1.9462277179678114
+    best_fixed_cost: 4.42369877020993
   - scenario: train
     seed: 10195
     m_c: 3162.2776601683795
-    b_c: 3162277.660168379
-    total_cost: 0.07996407524003689
-    best_fixed_cost: 0.13778364758649822
+    b_c: 3162277.6601683795
+    total_cost: 0.0814796674459095
+    best_fixed_cost: 0.08763646757959942
   - scenario: train
     seed: 10196
     m_c: 10.0
     b_c: 316227.7660168379
-    total_cost: 0.1302964236332385
-    best_fixed_cost: 0.14809373693877675
+    total_cost: 0.14609892198892582
+    best_fixed_cost: 0.15777213675156976
   - scenario: train
     seed: 10197
-    m_c: 31.622776601683793
+    m_c: 10.0
     b_c: 177827.94100389228
-    total_cost: 1.0650558296705286
-    best_fixed_cost: 1.150723599249483
+    total_cost: 1.419241028435623
+    best_fixed_cost: 2.0525145057325878
   - scenario: train
     seed: 10198
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.02653333494780892
-    best_fixed_cost: 0.026533804392269426
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.028131256764458365
+    best_fixed_cost: 0.028131256764458365
   - scenario: train
     seed: 10199
-    m_c: 3.1622776601683795
-    b_c: 31622.776601683792
-    total_cost: 0.967011452910026
-    best_fixed_cost: 1.0064614256101767
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 15.376117670055134
+    best_fixed_cost: 15.376117670055134
   - scenario: train
     seed: 10200
     m_c: 100.0
     b_c: 1000000.0
-    total_cost: 0.09305736364961563
-    best_fixed_cost: 0.11792538840806105
+    total_cost: 0.10307686007486173
+    best_fixed_cost: 0.10518736025593763
   - scenario: train
     seed: 10201
     m_c: 31.622776601683793
     b_c: 177827.94100389228
-    total_cost: 0.8070352126968355
-    best_fixed_cost: 0.8361289929042023
+    total_cost: 0.8463143092188904
+    best_fixed_cost: 0.8793105435473962
   - scenario: train
     seed: 10202
-    m_c: 31.622776601683793
-    b_c: 3162.2776601683795
-    total_cost: 5.919566890960286
-    best_fixed_cost: 6.194379528206312
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 11.005070815829317
+    best_fixed_cost: 16.516728679853706
   - scenario: train
     seed: 10203
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.10279725624767806
-    best_fixed_cost: 0.10279772569213856
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.1070196296186129
+    best_fixed_cost: 0.1070196296186129
   - scenario: train
     seed: 10204
     m_c: 10.0
-    b_c: 177827.94100389228
-    total_cost: 2.8228829638328725
-    best_fixed_cost: 3.405461974406636
+    b_c: 316227.7660168379
+    total_cost: 3.256116713872662
+    best_fixed_cost: 3.831490411392459
   - scenario: train
     seed: 10205
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 5.8451793251715465
-    best_fixed_cost: 8.415074328281744
+    m_c: 1.0
+    b_c: 56234.13251903491
+    total_cost: 20.76822968407934
+    best_fixed_cost: 108.41765800925249
   - scenario: train
     seed: 10206
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 9.013841744601075
-    best_fixed_cost: 9.267796425310909
+    m_c: 100.0
+    b_c: 1000000.0
+    total_cost: 19.430794700486466
+    best_fixed_cost: 19.9285995873389
   - scenario: train
     seed: 10207
-    m_c: 316.2277660168379
-    b_c: 31622776.60168379
-    total_cost: 13.398685719406576
-    best_fixed_cost: 17.265292857194847
+    m_c: 1.0
+    b_c: 3162277.6601683795
+    total_cost: 31.53054968527948
+    best_fixed_cost: 50.19447820345847
   - scenario: train
     seed: 10208
     m_c: 3.1622776601683795
-    b_c: 562.341325190349
-    total_cost: 6.041728469122996
-    best_fixed_cost: 8.157738209305965
+    b_c: 100000.0
+    total_cost: 13.956256783965419
+    best_fixed_cost: 21.77305614946672
   - scenario: train
     seed: 10209
-    m_c: 3.1622776601683795
-    b_c: 316.2277660168379
-    total_cost: 6.466324730187532
-    best_fixed_cost: 11.676964134416048
+    m_c: 10.0
+    b_c: 316227.7660168379
+    total_cost: 35.877997617519505
+    best_fixed_cost: 36.42618366459716
   - scenario: train
     seed: 10210
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 13.891662336402918
-    best_fixed_cost: 17.75510958172898
-  - scenario: train
-    seed: 10211
-    m_c: 100.0
-    b_c: 100000.0
-    total_cost: 4.985295271936791
-    best_fixed_cost: 5.226646375955133
-  - scenario: train
-    seed: 10212
     m_c: 3162.2776601683795
     b_c: 17782794.100389227
-    total_cost: 10.721570622350624
-    best_fixed_cost: 12.60919640290836
+    total_cost: 51.59228563137811
+    best_fixed_cost: 266.1315731117438
+  - scenario: train
+    seed: 10211
+    m_c: 10.0
+    b_c: 177827.94100389228
+    total_cost: 8.729258787274311
+    best_fixed_cost: 11.678279812846569
+  - scenario: train
+    seed: 10212
+    m_c: 1000.0
+    b_c: 3162277.6601683795
+    total_cost: 28.912782864089277
+    best_fixed_cost: 54.841904486583076
   - scenario: train
     seed: 10213
     m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 0.38590331157754126
-    best_fixed_cost: 0.4759422376417869
+    b_c: 100000.0
+    total_cost: 2.878505219677372
+    best_fixed_cost: 5.789931586427336
   - scenario: train
     seed: 10214
     m_c: 100.0
     b_c: 177827.94100389228
-    total_cost: 0.35061289642677584
-    best_fixed_cost: 0.400529690790565
+    total_cost: 0.364985640982561
+    best_fixed_cost: 0.49936921868673034
   - scenario: train
     seed: 10215
     m_c: 100.0
     b_c: 562341.3251903491
-    total_cost: 0.26525453888056244
-    best_fixed_cost: 0.7168562232686296
+    total_cost: 0.28805411453218976
+    best_fixed_cost: 0.28806306160868034
   - scenario: train
     seed: 10216
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 8.716989934881827
-    best_fixed_cost: 13.858136200307522
+    m_c: 100.0
+    b_c: 17782.794100389227
+    total_cost: 23.041030879150775
+    best_fixed_cost: 101.49449576689831
   - scenario: train
     seed: 10217
-    m_c: 316.2277660168379
+    m_c: 316.22776601683796
     b_c: 316227.7660168379
-    total_cost: 0.4606557316055736
-    best_fixed_cost: 0.6635569740792571
+    total_cost: 0.47918694743261714
+    best_fixed_cost: 0.4900591605377646
   - scenario: train
     seed: 10218
     m_c: 31.622776601683793
     b_c: 562341.3251903491
-    total_cost: 0.5229445830640654
-    best_fixed_cost: 0.9021076067084273
+    total_cost: 0.5464450009579025
+    best_fixed_cost: 0.5464450009654098
   - scenario: train
     seed: 10219
     m_c: 31.622776601683793
     b_c: 177827.94100389228
-    total_cost: 2.544662167643199
-    best_fixed_cost: 2.7275137035070873
+    total_cost: 2.8568573807033237
+    best_fixed_cost: 3.5222099019271815
   - scenario: train
     seed: 10220
-    m_c: 3.1622776601683795
-    b_c: 562.341325190349
-    total_cost: 5.334890085707848
-    best_fixed_cost: 6.8588718527019505
+    m_c: 1.0
+    b_c: 100000.0
+    total_cost: 11.852632847064093
+    best_fixed_cost: 24.827628654669184
   - scenario: train
     seed: 10221
-    m_c: 31.622776601683793
-    b_c: 3162.2776601683795
-    total_cost: 3.018683617866674
-    best_fixed_cost: 3.658315057818297
+    m_c: 100.0
+    b_c: 17782.794100389227
+    total_cost: 6.2541525346340165
+    best_fixed_cost: 45.27632610953405
   - scenario: train
     seed: 10222
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 5.387913525935623
-    best_fixed_cost: 5.990985515693951
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 7.6115319043786185
+    best_fixed_cost: 11.102038416665245
   - scenario: train
     seed: 10223
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.009929929000111894
-    best_fixed_cost: 0.009930398444572398
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.010010177583248413
+    best_fixed_cost: 0.010010177583248413
   - scenario: train
     seed: 10224
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 2.5702817635493873
-    best_fixed_cost: 2.7223462806287704
+    m_c: 31.622776601683793
+    b_c: 56234.13251903491
+    total_cost: 3.423701157020236
+    best_fixed_cost: 7.095210120702034
   - scenario: train
     seed: 10225
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 12.601594568590533
-    best_fixed_cost: 16.215708603194507
+    m_c: 3162.2776601683795
+    b_c: 3162277.6601683795
+    total_cost: 32.4544588253555
+    best_fixed_cost: 52.46606701392955
   - scenario: train
     seed: 10226
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.019315762428191226
-    best_fixed_cost: 0.019316231872651732
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.01951369662190311
+    best_fixed_cost: 0.01951369662190311
   - scenario: train
     seed: 10227
     m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 4.922351546763191
-    best_fixed_cost: 5.872090504568876
+    b_c: 100000.0
+    total_cost: 13.306576179253678
+    best_fixed_cost: 29.764222325016632
   - scenario: train
     seed: 10228
-    m_c: 316.2277660168379
-    b_c: 56234132.51903491
-    total_cost: 13.215472369902946
-    best_fixed_cost: 17.470523659232676
+    m_c: 1.0
+    b_c: 5623413.251903491
+    total_cost: 40.71628446046392
+    best_fixed_cost: 98.54342427519876
   - scenario: train
     seed: 10229
     m_c: 31622.776601683792
     b_c: 17782794.100389227
-    total_cost: 0.11119771866335786
-    best_fixed_cost: 1.8871555774956605
+    total_cost: 0.11272671190997782
+    best_fixed_cost: 0.24620603450533377
   - scenario: train
     seed: 10230
     m_c: 100000.0
     b_c: 17782794.100389227
-    total_cost: 0.021578229031937984
-    best_fixed_cost: 1.0115133981778985
+    total_cost: 0.0216227399607655
+    best_fixed_cost: 0.08303662978227067
   - scenario: train
     seed: 10231
     m_c: 100.0
     b_c: 316227.7660168379
-    total_cost: 1.7995329456256006
-    best_fixed_cost: 3.1054238483599415
+    total_cost: 1.9735869111184425
+    best_fixed_cost: 2.0058622185039345
   - scenario: train
     seed: 10232
-    m_c: 316.2277660168379
-    b_c: 17782794.100389227
-    total_cost: 9.95126203322259
-    best_fixed_cost: 12.189647004238386
+    m_c: 1.0
+    b_c: 5623413.251903491
+    total_cost: 27.92894874622192
+    best_fixed_cost: 57.05892104793122
   - scenario: train
     seed: 10233
     m_c: 1000.0
-    b_c: 31622.776601683792
-    total_cost: 1.1262859359212116
-    best_fixed_cost: 1.136640753665182
+    b_c: 31622776.60168379
+    total_cost: 1.9441186298329873
+    best_fixed_cost: 31.230423798547683
   - scenario: train
     seed: 10234
-    m_c: 3.1622776601683795
-    b_c: 1000.0
-    total_cost: 1.9741126634944175
-    best_fixed_cost: 2.297548133960804
+    m_c: 10.0
+    b_c: 177827.94100389228
+    total_cost: 3.627122733663529
+    best_fixed_cost: 4.77569247483153
   - scenario: train
     seed: 10235
     m_c: 100.0
-    b_c: 1778279.410038923
-    total_cost: 4.895393802133682
-    best_fixed_cost: 9.335575048710796
+    b_c: 1000000.0
+    total_cost: 6.233765793938183
+    best_fixed_cost: 6.613422530232356
   - scenario: train
     seed: 10236
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 5.047471367016869
-    best_fixed_cost: 7.076247014436849
+    m_c: 1.0
+    b_c: 10000000.0
+    total_cost: 14.232519681618909
+    best_fixed_cost: 53.17378903520937
   - scenario: train
     seed: 10237
-    m_c: 316.2277660168379
-    b_c: 10000000.0
-    total_cost: 10.76588680604316
-    best_fixed_cost: 13.525051909667111
+    m_c: 100.0
+    b_c: 1000000.0
+    total_cost: 23.638458576604883
+    best_fixed_cost: 24.00493617199104
   - scenario: train
     seed: 10238
     m_c: 31.622776601683793
     b_c: 177827.94100389228
-    total_cost: 0.028349066421787437
-    best_fixed_cost: 0.030295452937625394
+    total_cost: 0.028512812368977593
+    best_fixed_cost: 0.029537502625862883
   - scenario: train
     seed: 10239
     m_c: 3162.2776601683795
     b_c: 10000000.0
-    total_cost: 0.2732631020417563
-    best_fixed_cost: 6.663406918746428
+    total_cost: 0.27750316484262877
+    best_fixed_cost: 0.8807125738620105
   - scenario: train
     seed: 10240
-    m_c: 31.622776601683793
+    m_c: 1.0
     b_c: 316227.7660168379
-    total_cost: 0.3409899247645781
-    best_fixed_cost: 0.39701839876563355
+    total_cost: 0.4138993031655988
+    best_fixed_cost: 0.4421339559779912
   - scenario: train
     seed: 10241
-    m_c: 31.622776601683793
-    b_c: 562341.3251903491
-    total_cost: 3.1127376463417504
-    best_fixed_cost: 3.6068323508176015
+    m_c: 10.0
+    b_c: 316227.7660168379
+    total_cost: 4.329059708875437
+    best_fixed_cost: 4.736090032050075
   - scenario: train
     seed: 10242
     m_c: 100000.0
     b_c: 10000000.0
-    total_cost: 0.01483109299952234
-    best_fixed_cost: 0.017605956354492962
+    total_cost: 0.01491622095753472
+    best_fixed_cost: 0.015513014620051953
   - scenario: train
     seed: 10243
-    m_c: 316.2277660168379
+    m_c: 3162.2776601683795
     b_c: 31622776.60168379
-    total_cost: 0.10310551636565506
-    best_fixed_cost: 8.05893845063399
+    total_cost: 0.1044059059775712
+    best_fixed_cost: 0.775021759453995
   - scenario: train
     seed: 10244
     m_c: 1000.0
-    b_c: 316227.7660168379
-    total_cost: 0.015905562174696113
-    best_fixed_cost: 0.01595328275778922
+    b_c: 3162277.6601683795
+    total_cost: 0.01644836377511224
+    best_fixed_cost: 0.01649292563246981
   - scenario: train
     seed: 10245
     m_c: 31622.776601683792
     b_c: 17782794.100389227
-    total_cost: 0.02519621001281978
-    best_fixed_cost: 0.028686948176844806
+    total_cost: 0.026522977552233765
+    best_fixed_cost: 0.027119583072478734
   - scenario: train
     seed: 10246
     m_c: 100.0
-    b_c: 56234.13251903491
-    total_cost: 1.298254981027142
-    best_fixed_cost: 1.298254981027142
+    b_c: 100000.0
+    total_cost: 1.6894562538976343
+    best_fixed_cost: 2.5629850591295065
   - scenario: train
     seed: 10247
-    m_c: 316.2277660168379
+    m_c: 316.22776601683796
     b_c: 100000.0
-    total_cost: 1.4393995081076372
-    best_fixed_cost: 1.4482141315935297
+    total_cost: 1.497335803284289
+    best_fixed_cost: 1.8550133597289804
   - scenario: train
     seed: 10248
-    m_c: 31.622776601683793
-    b_c: 316227.7660168379
-    total_cost: 0.37455711730085217
-    best_fixed_cost: 0.5363969820284838
+    m_c: 100.0
+    b_c: 562341.3251903491
+    total_cost: 0.3851997961051609
+    best_fixed_cost: 0.38524196426713425
   - scenario: train
     seed: 10249
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.019270272467914507
-    best_fixed_cost: 0.019270741912375013
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.019606204828969534
+    best_fixed_cost: 0.019606204828969534
   - scenario: train
     seed: 10250
-    m_c: 1000.0
-    b_c: 5623413.251903491
-    total_cost: 1.3318768431657102
-    best_fixed_cost: 2.1508747675885314
+    m_c: 1.0
+    b_c: 1778279.410038923
+    total_cost: 2.2756249812480505
+    best_fixed_cost: 3.0946258047649517
   - scenario: train
     seed: 10251
-    m_c: 3.1622776601683795
-    b_c: 562.341325190349
-    total_cost: 3.587802619640613
-    best_fixed_cost: 4.517042915394652
+    m_c: 31.622776601683793
+    b_c: 177827.94100389228
+    total_cost: 6.668212620705118
+    best_fixed_cost: 9.138356295421907
   - scenario: train
     seed: 10252
     m_c: 31622.776601683792
     b_c: 3162.2776601683795
-    total_cost: 0.3152246020471349
-    best_fixed_cost: 0.36716661145361185
+    total_cost: 0.32181147636038887
+    best_fixed_cost: 0.5830919417598546
   - scenario: train
     seed: 10253
-    m_c: 316.2277660168379
-    b_c: 17782.794100389227
-    total_cost: 0.3176289566851266
-    best_fixed_cost: 0.39269567354977664
+    m_c: 31.622776601683793
+    b_c: 1000000.0
+    total_cost: 3.108801791649916
+    best_fixed_cost: 3.1280253363246264
   - scenario: train
     seed: 10254
     m_c: 1000.0
     b_c: 316227.7660168379
-    total_cost: 5.31062468673344
-    best_fixed_cost: 5.652142201899558
+    total_cost: 6.628770077646138
+    best_fixed_cost: 6.974737596538856
   - scenario: train
     seed: 10255
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.06729936622710644
-    best_fixed_cost: 0.06729983567156694
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.06804260143834988
+    best_fixed_cost: 0.06804260143834988
   - scenario: train
     seed: 10256
-    m_c: 10000.0
-    b_c: 10000000.0
-    total_cost: 6.344191833110998
-    best_fixed_cost: 10.314878789792761
+    m_c: 1.0
+    b_c: 1778279.410038923
+    total_cost: 13.39860408546769
+    best_fixed_cost: 15.717289641739065
   - scenario: train
     seed: 10257
-    m_c: 3.1622776601683795
-    b_c: 1778.2794100389228
-    total_cost: 9.63677063501428
-    best_fixed_cost: 11.798142646310966
+    m_c: 316.22776601683796
+    b_c: 316227.7660168379
+    total_cost: 28.72595367136298
+    best_fixed_cost: 32.94088632178442
   - scenario: train
     seed: 10258
-    m_c: 31.622776601683793
-    b_c: 562341.3251903491
-    total_cost: 1.8632184315251439
-    best_fixed_cost: 2.2339706161031843
+    m_c: 316.22776601683796
+    b_c: 1000000.0
+    total_cost: 2.220302055761414
+    best_fixed_cost: 2.2600786902490055
   - scenario: train
     seed: 10259
-    m_c: 1.0
-    b_c: 562.341325190349
-    total_cost: 7.63333528461664
-    best_fixed_cost: 10.587943488853002
+    m_c: 10.0
+    b_c: 56234.13251903491
+    total_cost: 20.50981899981852
+    best_fixed_cost: 74.21187759986499
   - scenario: train
     seed: 10260
-    m_c: 31622.776601683792
-    b_c: 31622776.60168379
-    total_cost: 15.075453603782469
-    best_fixed_cost: 19.46785373972224
+    m_c: 10000.0
+    b_c: 3162277.6601683795
+    total_cost: 43.8752510645449
+    best_fixed_cost: 88.59983516269219
   - scenario: train
     seed: 10261
-    m_c: 3.1622776601683795
-    b_c: 562.341325190349
-    total_cost: 3.340350159869314
-    best_fixed_cost: 3.7659620508734606
+    m_c: 100.0
+    b_c: 562341.3251903491
+    total_cost: 5.308385726936328
+    best_fixed_cost: 5.3085506133353855
   - scenario: train
     seed: 10262
     m_c: 100.0
     b_c: 316227.7660168379
-    total_cost: 0.39704193886426165
-    best_fixed_cost: 0.5584030139932077
+    total_cost: 0.42266971263619757
+    best_fixed_cost: 0.4311365485082878
   - scenario: train
     seed: 10263
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.008700857160115465
-    best_fixed_cost: 0.00870132660457597
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.008719610933027392
+    best_fixed_cost: 0.008719610933027392
   - scenario: train
     seed: 10264
     m_c: 10.0
-    b_c: 1000.0
-    total_cost: 10.060055512593593
-    best_fixed_cost: 11.558815207970877
+    b_c: 316227.7660168379
+    total_cost: 15.293912324738775
+    best_fixed_cost: 15.537296439046958
   - scenario: train
     seed: 10265
-    m_c: 316.2277660168379
+    m_c: 10000.0
     b_c: 31622776.60168379
-    total_cost: 0.012630220855388416
-    best_fixed_cost: 0.01285210682049935
+    total_cost: 0.012732643946129146
+    best_fixed_cost: 0.012762783547864072
   - scenario: train
     seed: 10266
     m_c: 1.0
-    b_c: 1778.2794100389228
-    total_cost: 2.551172128699829
-    best_fixed_cost: 3.611048672088854
+    b_c: 100000.0
+    total_cost: 9.111817596106196
+    best_fixed_cost: 15.829113395297687
   - scenario: train
     seed: 10267
     m_c: 100.0
     b_c: 100000.0
-    total_cost: 0.09469695555135821
-    best_fixed_cost: 0.095262819682614
+    total_cost: 0.09650905540287233
+    best_fixed_cost: 0.09722964817844724
   - scenario: train
     seed: 10268
-    m_c: 100000.0
-    b_c: 31622776.60168379
-    total_cost: 12.731746449908739
-    best_fixed_cost: 17.368557534282736
+    m_c: 1000.0
+    b_c: 5623413.251903491
+    total_cost: 36.776312824625506
+    best_fixed_cost: 81.14870348274717
   - scenario: train
     seed: 10269
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 11.840910927365927
-    best_fixed_cost: 15.697989174672175
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 105.00982980639573
+    best_fixed_cost: 132.87967565675424
   - scenario: train
     seed: 10270
     m_c: 10000.0
-    b_c: 3162277.660168379
-    total_cost: 0.3591856962469614
-    best_fixed_cost: 5.963586065472714
+    b_c: 3162277.6601683795
+    total_cost: 0.37007736381822576
+    best_fixed_cost: 0.6883598769132195
   - scenario: train
     seed: 10271
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 13.336941446698706
-    best_fixed_cost: 16.490178656609295
+    m_c: 1.0
+    b_c: 10000000.0
+    total_cost: 44.65857147030924
+    best_fixed_cost: 129.74248781004812
   - scenario: train
     seed: 10272
-    m_c: 316.2277660168379
-    b_c: 17782794.100389227
-    total_cost: 1.2780380964919213
-    best_fixed_cost: 1.4231736752197572
+    m_c: 1.0
+    b_c: 3162277.6601683795
+    total_cost: 2.9779496892198978
+    best_fixed_cost: 5.394450716074579
   - scenario: train
     seed: 10273
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 5.2689275643564155
-    best_fixed_cost: 6.155838970675732
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 11.729308348898675
+    best_fixed_cost: 11.729308348898675
   - scenario: train
     seed: 10274
-    m_c: 316.2277660168379
-    b_c: 31622776.60168379
-    total_cost: 0.008182079320322694
-    best_fixed_cost: 0.008870630288867849
+    m_c: 100000.0
+    b_c: 17782794.100389227
+    total_cost: 0.008180883735777647
+    best_fixed_cost: 0.0083979721773363
   - scenario: train
     seed: 10275
-    m_c: 316.2277660168379
+    m_c: 316.22776601683796
     b_c: 1778279.410038923
-    total_cost: 0.01605580047495819
-    best_fixed_cost: 0.03137221847182471
+    total_cost: 0.0160913101893886
+    best_fixed_cost: 0.017333519130259253
   - scenario: train
     seed: 10276
-    m_c: 316.2277660168379
-    b_c: 56234132.51903491
-    total_cost: 6.64998877165527
-    best_fixed_cost: 8.623105956441037
+    m_c: 1.0
+    b_c: 5623413.251903491
+    total_cost: 19.63006537493107
+    best_fixed_cost: 42.04902001274727
   - scenario: train
     seed: 10277
     m_c: 10000.0
-    b_c: 3162277.660168379
-    total_cost: 0.9105072571519176
-    best_fixed_cost: 8.95138245077848
+    b_c: 3162277.6601683795
+    total_cost: 0.9831799940012859
+    best_fixed_cost: 1.8720276724891205
   - scenario: train
     seed: 10278
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.03467901178981842
-    best_fixed_cost: 0.03467948123427893
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.03483964270099522
+    best_fixed_cost: 0.03483964270099522
   - scenario: train
     seed: 10279
-    m_c: 316.2277660168379
-    b_c: 3162277.660168379
-    total_cost: 0.5285667907536384
-    best_fixed_cost: 0.789139728401262
+    m_c: 100.0
+    b_c: 3162277.6601683795
+    total_cost: 0.773962116708196
+    best_fixed_cost: 1.282066530005076
   - scenario: train
     seed: 10280
-    m_c: 3.1622776601683795
-    b_c: 562.341325190349
-    total_cost: 7.830184248986072
-    best_fixed_cost: 11.438981656057036
+    m_c: 31.622776601683793
+    b_c: 56234.13251903491
+    total_cost: 23.006612424597094
+    best_fixed_cost: 55.9893487687438
   - scenario: train
     seed: 10281
-    m_c: 10.0
-    b_c: 3162.2776601683795
-    total_cost: 0.8907029083365796
-    best_fixed_cost: 1.0253724731540312
+    m_c: 1.0
+    b_c: 1778279.410038923
+    total_cost: 4.538108972905994
+    best_fixed_cost: 8.101572031278103
   - scenario: train
     seed: 10282
     m_c: 3162.2776601683795
     b_c: 1778279.410038923
-    total_cost: 0.11557316028149917
-    best_fixed_cost: 0.2418130874566537
+    total_cost: 0.15791594721354707
+    best_fixed_cost: 0.20076607182658218
   - scenario: train
     seed: 10283
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.03704565508312075
-    best_fixed_cost: 0.037046124527581256
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.03986137800654428
+    best_fixed_cost: 0.03986137800654428
   - scenario: train
     seed: 10284
-    m_c: 1000.0
-    b_c: 3162277.660168379
-    total_cost: 0.11118881443142485
-    best_fixed_cost: 0.3167732506276728
+    m_c: 10000.0
+    b_c: 3162277.6601683795
+    total_cost: 0.11793158062048484
+    best_fixed_cost: 0.13625151195661248
   - scenario: train
     seed: 10285
     m_c: 1000.0
     b_c: 562341.3251903491
-    total_cost: 0.6135347520161417
-    best_fixed_cost: 0.8669327298143095
+    total_cost: 0.6261570036520192
+    best_fixed_cost: 0.6261658618934284
   - scenario: train
     seed: 10286
-    m_c: 10.0
-    b_c: 177827.94100389228
-    total_cost: 1.9810583964573714
-    best_fixed_cost: 2.135650682540071
+    m_c: 31.622776601683793
+    b_c: 316227.7660168379
+    total_cost: 2.48192360462862
+    best_fixed_cost: 2.7397138385150686
   - scenario: train
     seed: 10287
     m_c: 100.0
     b_c: 562341.3251903491
-    total_cost: 2.963551355641445
-    best_fixed_cost: 6.028394688803594
+    total_cost: 3.3091338635072303
+    best_fixed_cost: 3.3091477744154165
   - scenario: train
     seed: 10288
-    m_c: 316.2277660168379
-    b_c: 3162277.660168379
-    total_cost: 0.02820583833500809
-    best_fixed_cost: 0.030533589523754182
+    m_c: 100000.0
+    b_c: 5623413.251903491
+    total_cost: 0.028607142508507776
+    best_fixed_cost: 0.028640185250691393
   - scenario: train
     seed: 10289
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.013682303688641229
-    best_fixed_cost: 0.013682773133101733
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.01374153448470105
+    best_fixed_cost: 0.01374153448470105
   - scenario: train
     seed: 10290
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.09768576434640251
-    best_fixed_cost: 0.09768623379086301
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.11074628471690871
+    best_fixed_cost: 0.11074628471690871
   - scenario: train
     seed: 10291
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 7.317906982072581
-    best_fixed_cost: 8.708575060612525
+    m_c: 3.1622776601683795
+    b_c: 100000.0
+    total_cost: 18.45204246833195
+    best_fixed_cost: 41.240956300711446
   - scenario: train
     seed: 10292
-    m_c: 100.0
+    m_c: 10.0
     b_c: 316227.7660168379
-    total_cost: 1.1325969372300702
-    best_fixed_cost: 1.227307116049198
+    total_cost: 1.3621329349654734
+    best_fixed_cost: 1.4272609186346517
   - scenario: train
     seed: 10293
-    m_c: 316.2277660168379
-    b_c: 177827.94100389228
-    total_cost: 7.403408607750064
-    best_fixed_cost: 8.584065681093856
+    m_c: 100.0
+    b_c: 562341.3251903491
+    total_cost: 12.067521586327281
+    best_fixed_cost: 12.06763743594485
   - scenario: train
     seed: 10294
-    m_c: 10.0
-    b_c: 3162.2776601683795
-    total_cost: 8.817468446300692
-    best_fixed_cost: 11.353477771941524
+    m_c: 1.0
+    b_c: 100000.0
+    total_cost: 24.236059694241803
+    best_fixed_cost: 55.748490168011344
   - scenario: train
     seed: 10295
-    m_c: 10.0
-    b_c: 3162.2776601683795
-    total_cost: 12.677135040258728
-    best_fixed_cost: 15.913999212715643
+    m_c: 1.0
+    b_c: 316227.7660168379
+    total_cost: 319.3435228582612
+    best_fixed_cost: 321.6385967841382
   - scenario: train
     seed: 10296
-    m_c: 31.622776601683793
+    m_c: 1.0
     b_c: 316227.7660168379
-    total_cost: 0.04302178463332318
-    best_fixed_cost: 0.07196909891803033
+    total_cost: 0.04399102723035072
+    best_fixed_cost: 0.047064722514979195
   - scenario: train
     seed: 10297
     m_c: 100.0
-    b_c: 562341.3251903491
-    total_cost: 3.6789866174307075
-    best_fixed_cost: 4.828932141590133
+    b_c: 316227.7660168379
+    total_cost: 4.623881627540859
+    best_fixed_cost: 4.687987684657363
   - scenario: train
     seed: 10298
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 5.725695871997399
-    best_fixed_cost: 6.694951635252263
+    m_c: 3.1622776601683795
+    b_c: 56234.13251903491
+    total_cost: 15.054644479856552
+    best_fixed_cost: 60.8951288563656
   - scenario: train
     seed: 10299
-    m_c: 3162.2776601683795
-    b_c: 3162277.660168379
-    total_cost: 1.525564573045811
-    best_fixed_cost: 6.039991043919041
+    m_c: 1000.0
+    b_c: 1778279.410038923
+    total_cost: 1.7238057642739508
+    best_fixed_cost: 2.141579768087947
   - scenario: train
     seed: 10300
-    m_c: 3.1622776601683795
-    b_c: 316.2277660168379
-    total_cost: 6.178792680167579
-    best_fixed_cost: 10.043168697353504
+    m_c: 1.0
+    b_c: 100000.0
+    total_cost: 24.595596123179092
+    best_fixed_cost: 32.96981140629974
   - scenario: train
     seed: 10301
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 5.252641761232511
-    best_fixed_cost: 7.602407985498353
+    m_c: 3.1622776601683795
+    b_c: 31622.776601683792
+    total_cost: 21.28332441641166
+    best_fixed_cost: 115.54604425293766
   - scenario: train
     seed: 10302
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 9.95501033172011
-    best_fixed_cost: 13.39165125747708
+    m_c: 100000.0
+    b_c: 10000000.0
+    total_cost: 31.642687445391665
+    best_fixed_cost: 126.38142951914573
   - scenario: train
     seed: 10303
     m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 6.537924334909103
-    best_fixed_cost: 8.150492637058512
+    b_c: 177827.94100389228
+    total_cost: 31.009758961888558
+    best_fixed_cost: 44.6002138714636
   - scenario: train
     seed: 10304
-    m_c: 10.0
+    m_c: 31.622776601683793
     b_c: 177827.94100389228
-    total_cost: 3.10323665703522
-    best_fixed_cost: 3.6274270942264426
+    total_cost: 3.6399716318393875
+    best_fixed_cost: 5.594459516908241
   - scenario: train
     seed: 10305
-    m_c: 316.2277660168379
-    b_c: 3162277.660168379
-    total_cost: 0.26235531959124664
-    best_fixed_cost: 2.8802846482664055
+    m_c: 316.22776601683796
+    b_c: 1778279.410038923
+    total_cost: 0.2776720882800985
+    best_fixed_cost: 0.34120892554153437
   - scenario: train
     seed: 10306
     m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 1.9501371648919232
-    best_fixed_cost: 2.2077485670404795
+    b_c: 100000.0
+    total_cost: 3.575885853005624
+    best_fixed_cost: 5.677428753148572
   - scenario: train
     seed: 10307
-    m_c: 31.622776601683793
+    m_c: 1.0
     b_c: 316227.7660168379
-    total_cost: 0.11791248506641952
-    best_fixed_cost: 0.1658089967777167
+    total_cost: 0.132228441194224
+    best_fixed_cost: 0.14927310002689145
   - scenario: train
     seed: 10308
-    m_c: 316.2277660168379
-    b_c: 31622776.60168379
-    total_cost: 0.0348949737776556
-    best_fixed_cost: 0.03829989968380691
+    m_c: 31622.776601683792
+    b_c: 17782794.100389227
+    total_cost: 0.039152976994117274
+    best_fixed_cost: 0.0396162324832052
   - scenario: train
     seed: 10309
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 5.460892921794145
-    best_fixed_cost: 6.31307979886729
+    m_c: 1.0
+    b_c: 316227.7660168379
+    total_cost: 7.624664715904279
+    best_fixed_cost: 8.89917635682854
   - scenario: train
     seed: 10310
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 6.515294079775328
-    best_fixed_cost: 8.67928208968126
+    m_c: 1.0
+    b_c: 56234.13251903491
+    total_cost: 19.356590360730074
+    best_fixed_cost: 53.88833003631757
   - scenario: train
     seed: 10311
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.009385990667310192
-    best_fixed_cost: 0.009386460111770696
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.009403062722843537
+    best_fixed_cost: 0.009403062722843537
   - scenario: train
     seed: 10312
-    m_c: 316.2277660168379
+    m_c: 316.22776601683796
     b_c: 1778279.410038923
-    total_cost: 0.05411990882345968
-    best_fixed_cost: 0.5817302679724672
+    total_cost: 0.05462874021753704
+    best_fixed_cost: 0.08411500212879995
   - scenario: train
     seed: 10313
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.07899357832596947
-    best_fixed_cost: 0.07899404777042997
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.11871495191962682
+    best_fixed_cost: 0.11871495191962682
   - scenario: train
     seed: 10314
-    m_c: 10.0
-    b_c: 56234.13251903491
-    total_cost: 2.5317055964395485
-    best_fixed_cost: 2.5330253988094817
+    m_c: 3.1622776601683795
+    b_c: 100000.0
+    total_cost: 3.0678895209138926
+    best_fixed_cost: 6.7290581400635805
   - scenario: train
     seed: 10315
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 7.378361786290264
-    best_fixed_cost: 9.117718518896192
+    m_c: 31.622776601683793
+    b_c: 177827.94100389228
+    total_cost: 29.484441608491117
+    best_fixed_cost: 33.254708596161045
   - scenario: train
     seed: 10316
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 7.454311367058872
-    best_fixed_cost: 10.1747798159587
+    m_c: 1.0
+    b_c: 56234.13251903491
+    total_cost: 25.983469782795698
+    best_fixed_cost: 94.85391270075954
   - scenario: train
     seed: 10317
-    m_c: 100.0
-    b_c: 562341.3251903491
-    total_cost: 0.3051035724570793
-    best_fixed_cost: 0.5055244968311589
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 0.4320719007028414
+    best_fixed_cost: 0.587716557787876
   - scenario: train
     seed: 10318
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 5.136802090562756
-    best_fixed_cost: 5.573769618074556
+    m_c: 316.22776601683796
+    b_c: 177827.94100389228
+    total_cost: 6.7410639695715995
+    best_fixed_cost: 11.122707015783142
   - scenario: train
     seed: 10319
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 9.397270014480709
-    best_fixed_cost: 10.809399294563908
+    m_c: 100.0
+    b_c: 100000.0
+    total_cost: 29.973251014945156
+    best_fixed_cost: 103.65069503527192
   - scenario: train
     seed: 10320
-    m_c: 1000.0
-    b_c: 31622.776601683792
-    total_cost: 1.8971276562092159
-    best_fixed_cost: 1.962194715523639
+    m_c: 1.0
+    b_c: 17782794.100389227
+    total_cost: 3.6932349941885994
+    best_fixed_cost: 44.396410300023035
   - scenario: train
     seed: 10321
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 11.682530282085864
-    best_fixed_cost: 15.377405260538826
+    m_c: 3162.2776601683795
+    b_c: 56234132.51903491
+    total_cost: 45.265241009257416
+    best_fixed_cost: 616.9153225190175
   - scenario: train
     seed: 10322
-    m_c: 31622.776601683792
-    b_c: 31622776.60168379
-    total_cost: 14.897783684879364
-    best_fixed_cost: 20.95446388851134
+    m_c: 100000.0
+    b_c: 3162277.6601683795
+    total_cost: 50.06976723854014
+    best_fixed_cost: 72.40376138023703
   - scenario: train
     seed: 10323
     m_c: 100000.0
     b_c: 100000000.0
-    total_cost: 0.06388025268899108
-    best_fixed_cost: 0.15052805460379987
+    total_cost: 0.06440181025870062
+    best_fixed_cost: 0.077465979142397
   - scenario: train
     seed: 10324
     m_c: 100000.0
     b_c: 100000000.0
-    total_cost: 0.057529556865530816
-    best_fixed_cost: 1.1198645585752685
+    total_cost: 0.05799488797447671
+    best_fixed_cost: 0.15609989850811157
   - scenario: train
     seed: 10325
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.03657766543810656
-    best_fixed_cost: 0.036578134882567066
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.03673633621474012
+    best_fixed_cost: 0.03673633621474012
   - scenario: train
     seed: 10326
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 7.970358166262545
-    best_fixed_cost: 10.781391660628854
+    m_c: 316.22776601683796
+    b_c: 1778279.410038923
+    total_cost: 12.550715808612217
+    best_fixed_cost: 16.450594697611827
   - scenario: train
     seed: 10327
-    m_c: 10000.0
-    b_c: 31622776.60168379
-    total_cost: 10.822696816764704
-    best_fixed_cost: 13.973362469382762
+    m_c: 1000.0
+    b_c: 5623413.251903491
+    total_cost: 27.578769498474855
+    best_fixed_cost: 55.29469585080296
   - scenario: train
     seed: 10328
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 7.468282539271515
-    best_fixed_cost: 10.647023809300283
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 19.424893765834717
+    best_fixed_cost: 19.424893765834717
   - scenario: train
     seed: 10329
-    m_c: 316.2277660168379
-    b_c: 1000000.0
-    total_cost: 2.0505024058264385
-    best_fixed_cost: 3.229301452025093
+    m_c: 100.0
+    b_c: 562341.3251903491
+    total_cost: 2.484050541084396
+    best_fixed_cost: 2.48407876679126
   - scenario: train
     seed: 10330
-    m_c: 316.2277660168379
-    b_c: 56234132.51903491
-    total_cost: 8.536038179151902
-    best_fixed_cost: 11.567477035077538
+    m_c: 1000.0
+    b_c: 5623413.251903491
+    total_cost: 26.41830609052456
+    best_fixed_cost: 72.60408561054051
   - scenario: train
     seed: 10331
-    m_c: 316.2277660168379
+    m_c: 316.22776601683796
     b_c: 562341.3251903491
-    total_cost: 0.06645927322167502
-    best_fixed_cost: 0.08064025833357179
+    total_cost: 0.06692102461260167
+    best_fixed_cost: 0.06702042530925485
   - scenario: train
     seed: 10332
-    m_c: 316.2277660168379
-    b_c: 56234132.51903491
-    total_cost: 0.05398645650100603
-    best_fixed_cost: 0.059043762197606285
+    m_c: 1.0
+    b_c: 100000000.0
+    total_cost: 0.06562113658506417
+    best_fixed_cost: 0.06648267140400314
   - scenario: train
     seed: 10333
     m_c: 10000.0
     b_c: 1000000.0
-    total_cost: 0.0811386208642683
-    best_fixed_cost: 0.08122259988217159
+    total_cost: 0.08871209948373718
+    best_fixed_cost: 0.0891070209236594
   - scenario: train
     seed: 10334
-    m_c: 316.2277660168379
+    m_c: 316.22776601683796
     b_c: 1000000.0
-    total_cost: 3.307694956482314
-    best_fixed_cost: 5.966868382362019
+    total_cost: 4.351514561513905
+    best_fixed_cost: 4.364301676448772
   - scenario: train
     seed: 10335
-    m_c: 316.2277660168379
-    b_c: 17782794.100389227
-    total_cost: 14.741819850381574
-    best_fixed_cost: 21.52296382934874
+    m_c: 100.0
+    b_c: 1778279.410038923
+    total_cost: 40.72619987866273
+    best_fixed_cost: 54.237251471909175
   - scenario: train
     seed: 10336
     m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 7.948298262492958
-    best_fixed_cost: 12.114008932930322
+    b_c: 31622.776601683792
+    total_cost: 37.42633567771147
+    best_fixed_cost: 201.27772501197754
   - scenario: train
     seed: 10337
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 4.433007673273997
-    best_fixed_cost: 4.470955032638548
+    m_c: 100000.0
+    b_c: 3162277.6601683795
+    total_cost: 12.085875354327364
+    best_fixed_cost: 36.21987646847104
   - scenario: train
     seed: 10338
     m_c: 1000.0
     b_c: 562341.3251903491
-    total_cost: 0.47247580397355066
-    best_fixed_cost: 0.7046270052930491
+    total_cost: 0.4862951710134098
+    best_fixed_cost: 0.48700654493944495
   - scenario: train
     seed: 10339
     m_c: 31.622776601683793
     b_c: 316227.7660168379
-    total_cost: 1.0601659928576104
-    best_fixed_cost: 1.418913564937374
+    total_cost: 1.1604044795768633
+    best_fixed_cost: 1.213890209292975
   - scenario: train
     seed: 10340
-    m_c: 10000.0
-    b_c: 56234132.51903491
-    total_cost: 15.434329153681606
-    best_fixed_cost: 20.754188037543823
+    m_c: 1000.0
+    b_c: 5623413.251903491
+    total_cost: 49.279983783483544
+    best_fixed_cost: 129.04869667260675
   - scenario: train
     seed: 10341
     m_c: 3162.2776601683795
-    b_c: 3162277.660168379
-    total_cost: 0.6781947374564223
-    best_fixed_cost: 1.0781894728232808
+    b_c: 3162277.6601683795
+    total_cost: 0.7011185560332133
+    best_fixed_cost: 0.7310645276046093
   - scenario: train
     seed: 10342
     m_c: 3162.2776601683795
     b_c: 1000000.0
-    total_cost: 0.015157073810780793
-    best_fixed_cost: 0.01824372021650992
+    total_cost: 0.015472186630386695
+    best_fixed_cost: 0.015492232961598093
   - scenario: train
     seed: 10343
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 5.107878301694146
-    best_fixed_cost: 5.868452015105904
+    m_c: 3.1622776601683795
+    b_c: 100000.0
+    total_cost: 8.488708015561564
+    best_fixed_cost: 19.996287173435018
   - scenario: train
     seed: 10344
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 3.5692513217804565
-    best_fixed_cost: 3.8895358758051186
+    m_c: 31.622776601683793
+    b_c: 177827.94100389228
+    total_cost: 4.436490815024891
+    best_fixed_cost: 6.6927968622992395
   - scenario: train
     seed: 10345
-    m_c: 100.0
-    b_c: 1778279.410038923
-    total_cost: 6.000719441088187
-    best_fixed_cost: 6.5731106171178055
+    m_c: 31.622776601683793
+    b_c: 562341.3251903491
+    total_cost: 8.954282357183413
+    best_fixed_cost: 8.954282357185313
   - scenario: train
     seed: 10346
-    m_c: 316.2277660168379
-    b_c: 56234132.51903491
-    total_cost: 14.448895013790102
-    best_fixed_cost: 18.7618356150251
+    m_c: 1000.0
+    b_c: 5623413.251903491
+    total_cost: 42.83134735109114
+    best_fixed_cost: 102.13661428872304
   - scenario: train
     seed: 10347
-    m_c: 316.2277660168379
-    b_c: 10000000.0
-    total_cost: 12.496054641942159
-    best_fixed_cost: 15.816891296395797
+    m_c: 100.0
+    b_c: 1000000.0
+    total_cost: 24.3642237734126
+    best_fixed_cost: 27.529284801554464
   - scenario: train
     seed: 10348
-    m_c: 3.1622776601683795
-    b_c: 562.341325190349
-    total_cost: 7.626431121867607
-    best_fixed_cost: 9.808278797395417
+    m_c: 31.622776601683793
+    b_c: 562341.3251903491
+    total_cost: 12.09677971835191
+    best_fixed_cost: 12.09677971836748
   - scenario: train
     seed: 10349
-    m_c: 316.2277660168379
+    m_c: 3162.2776601683795
     b_c: 56234132.51903491
-    total_cost: 0.25631146472337174
-    best_fixed_cost: 0.8774912303911756
+    total_cost: 0.39126044182935277
+    best_fixed_cost: 0.5087656605933804
   - scenario: train
     seed: 10350
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 11.665304428969277
-    best_fixed_cost: 16.092475955241877
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 64.76845329057855
+    best_fixed_cost: 82.68068933334973
   - scenario: train
     seed: 10351
     m_c: 100.0
     b_c: 100000.0
-    total_cost: 0.01717820181126369
-    best_fixed_cost: 0.017381958496596524
+    total_cost: 0.017245691424811475
+    best_fixed_cost: 0.018081735615544606
   - scenario: train
     seed: 10352
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.05825860812702557
-    best_fixed_cost: 0.05825907757148607
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.06181234718874808
+    best_fixed_cost: 0.06181234718874808
   - scenario: train
     seed: 10353
-    m_c: 100.0
+    m_c: 31.622776601683793
     b_c: 316227.7660168379
-    total_cost: 0.09751938930408573
-    best_fixed_cost: 0.1643045181455334
+    total_cost: 0.10031620081140952
+    best_fixed_cost: 0.10307356546333923
   - scenario: train
     seed: 10354
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 6.980693215879856
-    best_fixed_cost: 9.373903326996764
+    m_c: 316.22776601683796
+    b_c: 1778279.410038923
+    total_cost: 13.199553442566542
+    best_fixed_cost: 15.538618334522479
   - scenario: train
     seed: 10355
-    m_c: 10000.0
-    b_c: 316227.7660168379
-    total_cost: 4.29748630719631
-    best_fixed_cost: 4.693435961546916
+    m_c: 31.622776601683793
+    b_c: 1000000.0
+    total_cost: 6.290955884280374
+    best_fixed_cost: 6.399458905499703
   - scenario: train
     seed: 10356
     m_c: 10.0
     b_c: 177827.94100389228
-    total_cost: 2.4668241022683275
-    best_fixed_cost: 2.906980618051363
+    total_cost: 2.879102826685561
+    best_fixed_cost: 4.853461231092321
   - scenario: train
     seed: 10357
     m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 6.436074534481252
-    best_fixed_cost: 8.195964315547842
+    b_c: 177827.94100389228
+    total_cost: 18.641268803463603
+    best_fixed_cost: 29.60502089071475
   - scenario: train
     seed: 10358
-    m_c: 3.1622776601683795
-    b_c: 1000.0
-    total_cost: 5.647457305948291
-    best_fixed_cost: 7.136460183710816
+    m_c: 100.0
+    b_c: 316227.7660168379
+    total_cost: 15.431220858794005
+    best_fixed_cost: 16.93466563520163
   - scenario: train
     seed: 10359
     m_c: 1000.0
     b_c: 1000000.0
-    total_cost: 1.491066945246382
-    best_fixed_cost: 3.4620666392931727
+    total_cost: 1.673400705698856
+    best_fixed_cost: 1.8294087929472664
   - scenario: train
     seed: 10360
-    m_c: 3.1622776601683795
-    b_c: 316.2277660168379
-    total_cost: 1.1659030913762083
-    best_fixed_cost: 1.6608479196266992
+    m_c: 1.0
+    b_c: 1000000.0
+    total_cost: 1.6085166541014098
+    best_fixed_cost: 1.7792702928722974
   - scenario: train
     seed: 10361
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 6.908239241876272
-    best_fixed_cost: 10.202158923558533
+    m_c: 31.622776601683793
+    b_c: 17782.794100389227
+    total_cost: 24.905775085778973
+    best_fixed_cost: 120.87911473007753
   - scenario: train
     seed: 10362
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 5.431299308151207
-    best_fixed_cost: 6.7819810521224735
+    m_c: 100.0
+    b_c: 562341.3251903491
+    total_cost: 10.254194160967893
+    best_fixed_cost: 10.254200342857967
   - scenario: train
     seed: 10363
-    m_c: 316.2277660168379
-    b_c: 1000000.0
-    total_cost: 2.551929280007693
-    best_fixed_cost: 3.1434895901907938
+    m_c: 1.0
+    b_c: 1778279.410038923
+    total_cost: 3.0708055313717395
+    best_fixed_cost: 3.5054416730034403
   - scenario: train
     seed: 10364
     m_c: 10000.0
     b_c: 17782794.100389227
-    total_cost: 0.2591389057167032
-    best_fixed_cost: 0.40522749062448515
+    total_cost: 0.3884916916125059
+    best_fixed_cost: 0.40538061616904836
   - scenario: train
     seed: 10365
     m_c: 1000.0
-    b_c: 5623413.251903491
-    total_cost: 0.37795411797450557
-    best_fixed_cost: 2.7569622802282128
+    b_c: 3162277.6601683795
+    total_cost: 0.4862980661068653
+    best_fixed_cost: 0.7375723370039939
   - scenario: train
     seed: 10366
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.008288489021591605
-    best_fixed_cost: 0.00828895846605211
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.008296937365540867
+    best_fixed_cost: 0.008296937365540867
   - scenario: train
     seed: 10367
     m_c: 31622.776601683792
     b_c: 5623413.251903491
-    total_cost: 0.2863662314364774
-    best_fixed_cost: 0.6743613555464887
+    total_cost: 0.3107121049003558
+    best_fixed_cost: 0.35640057919838863
   - scenario: train
     seed: 10368
-    m_c: 3.1622776601683795
-    b_c: 316.2277660168379
-    total_cost: 6.3036151499820665
-    best_fixed_cost: 7.65741244167657
+    m_c: 31.622776601683793
+    b_c: 562341.3251903491
+    total_cost: 9.719060874307726
+    best_fixed_cost: 9.719060874313115
   - scenario: train
     seed: 10369
-    m_c: 316.2277660168379
-    b_c: 177827.94100389228
-    total_cost: 7.593348147392108
-    best_fixed_cost: 8.39592262749525
+    m_c: 1000.0
+    b_c: 316227.7660168379
+    total_cost: 12.526845589554608
+    best_fixed_cost: 12.677496350911557
   - scenario: train
     seed: 10370
     m_c: 100.0
-    b_c: 56234.13251903491
-    total_cost: 5.432415093068036
-    best_fixed_cost: 5.432415093068036
+    b_c: 100000.0
+    total_cost: 7.331888248375297
+    best_fixed_cost: 12.033802879392129
   - scenario: train
     seed: 10371
-    m_c: 316.2277660168379
+    m_c: 316.22776601683796
     b_c: 1000000.0
-    total_cost: 1.410624244427824
-    best_fixed_cost: 3.0702279008236855
+    total_cost: 1.576050518313789
+    best_fixed_cost: 1.6061938758028154
   - scenario: train
     seed: 10372
     m_c: 10.0
-    b_c: 100000.0
-    total_cost: 3.8217810042061497
-    best_fixed_cost: 4.068217352055717
+    b_c: 177827.94100389228
+    total_cost: 4.406136117041262
+    best_fixed_cost: 6.845538947320543
   - scenario: train
     seed: 10373
     m_c: 1000.0
     b_c: 1000000.0
-    total_cost: 0.07149810281803283
-    best_fixed_cost: 0.10349272432153057
+    total_cost: 0.07359291755792703
+    best_fixed_cost: 0.07405389547776124
   - scenario: train
     seed: 10374
-    m_c: 100000.0
-    b_c: 56234132.51903491
-    total_cost: 16.911377013031466
-    best_fixed_cost: 23.392955919051435
+    m_c: 1.0
+    b_c: 5623413.251903491
+    total_cost: 57.497105210579385
+    best_fixed_cost: 113.4220925999239
   - scenario: train
     seed: 10375
     m_c: 100000.0
     b_c: 31622776.60168379
-    total_cost: 0.03605313045469756
-    best_fixed_cost: 0.07674212657524794
+    total_cost: 0.03712605308511305
+    best_fixed_cost: 0.04429153338976961
   - scenario: train
     seed: 10376
-    m_c: 316.2277660168379
+    m_c: 1.0
     b_c: 17782794.100389227
-    total_cost: 0.03120159788130909
-    best_fixed_cost: 0.03280548172332409
+    total_cost: 0.03253556257321482
+    best_fixed_cost: 0.03279796198023081
   - scenario: train
     seed: 10377
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 3.917482744908751
-    best_fixed_cost: 4.7692353278875546
+    m_c: 100.0
+    b_c: 31622.776601683792
+    total_cost: 7.185245875111436
+    best_fixed_cost: 21.96100927680452
   - scenario: train
     seed: 10378
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.11251722494128709
-    best_fixed_cost: 0.11251769438574759
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.20908340834079764
+    best_fixed_cost: 0.20908340834079764
   - scenario: train
     seed: 10379
     m_c: 31.622776601683793
     b_c: 177827.94100389228
-    total_cost: 0.03828389478541043
-    best_fixed_cost: 0.03862863626247829
+    total_cost: 0.03846093253830373
+    best_fixed_cost: 0.03893389147581934
   - scenario: train
     seed: 10380
     m_c: 1000.0
     b_c: 316227.7660168379
-    total_cost: 4.008782758180131
-    best_fixed_cost: 4.476873266235442
+    total_cost: 4.512022350729502
+    best_fixed_cost: 4.679434746647968
   - scenario: train
     seed: 10381
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 2.9246062064085625
-    best_fixed_cost: 3.0692471810603554
+    m_c: 100.0
+    b_c: 100000.0
+    total_cost: 4.026054391157794
+    best_fixed_cost: 7.072070990774462
   - scenario: train
     seed: 10382
     m_c: 10000.0
     b_c: 31622776.60168379
-    total_cost: 0.09105206797782918
-    best_fixed_cost: 6.554934072843947
+    total_cost: 0.10136779504268667
+    best_fixed_cost: 0.4531570760520007
   - scenario: train
     seed: 10383
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 11.72389357177362
-    best_fixed_cost: 15.533943100062881
+    m_c: 1.0
+    b_c: 17782794.100389227
+    total_cost: 42.62552157233472
+    best_fixed_cost: 188.08530807560777
   - scenario: train
     seed: 10384
-    m_c: 3162.2776601683795
-    b_c: 5623413.251903491
-    total_cost: 2.5659601794085174
-    best_fixed_cost: 3.857563925884843
+    m_c: 100.0
+    b_c: 1778279.410038923
+    total_cost: 3.8743787674032086
+    best_fixed_cost: 5.400088500823175
   - scenario: train
     seed: 10385
-    m_c: 1000.0
-    b_c: 56234.13251903491
-    total_cost: 0.32729801338877723
-    best_fixed_cost: 0.3460246042917406
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 1.1876278994320764
+    best_fixed_cost: 2.4116939749103485
   - scenario: train
     seed: 10386
-    m_c: 100000.0
-    b_c: 56234132.51903491
-    total_cost: 0.19502464346008902
-    best_fixed_cost: 1.6356456638258208
+    m_c: 31622.776601683792
+    b_c: 10000000.0
+    total_cost: 0.22667786750805935
+    best_fixed_cost: 0.3325693712048363
   - scenario: train
     seed: 10387
-    m_c: 3162.2776601683795
-    b_c: 1778279.410038923
-    total_cost: 2.3991912211670026
-    best_fixed_cost: 5.193604236723436
+    m_c: 1000.0
+    b_c: 1000000.0
+    total_cost: 2.985289498249308
+    best_fixed_cost: 3.3361179249521937
   - scenario: train
     seed: 10388
     m_c: 100000.0
     b_c: 31622776.60168379
-    total_cost: 0.07473521685660131
-    best_fixed_cost: 1.5661996688402724
+    total_cost: 0.07652823500263277
+    best_fixed_cost: 0.22792867663758085
   - scenario: train
     seed: 10389
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 6.43623848014057
-    best_fixed_cost: 9.929332843411734
+    m_c: 100.0
+    b_c: 17782.794100389227
+    total_cost: 18.19042458091728
+    best_fixed_cost: 103.0457653560337
   - scenario: train
     seed: 10390
     m_c: 31.622776601683793
     b_c: 177827.94100389228
-    total_cost: 1.9745426607285503
-    best_fixed_cost: 2.182520100559071
+    total_cost: 2.1634358067984314
+    best_fixed_cost: 2.938303082361294
   - scenario: train
     seed: 10391
-    m_c: 316.2277660168379
+    m_c: 316.22776601683796
     b_c: 316227.7660168379
-    total_cost: 5.62728641173227
-    best_fixed_cost: 6.868541267429611
+    total_cost: 8.062172549309677
+    best_fixed_cost: 9.16917748892989
   - scenario: train
     seed: 10392
-    m_c: 3.1622776601683795
-    b_c: 562.341325190349
-    total_cost: 6.178462920989591
-    best_fixed_cost: 8.439107515102885
+    m_c: 31.622776601683793
+    b_c: 177827.94100389228
+    total_cost: 14.44451701701686
+    best_fixed_cost: 22.798374604444163
   - scenario: train
     seed: 10393
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 14.461733599186031
-    best_fixed_cost: 18.531350572518058
+    m_c: 3162.2776601683795
+    b_c: 10000000.0
+    total_cost: 48.825255502941964
+    best_fixed_cost: 142.53100191454664
   - scenario: train
     seed: 10394
-    m_c: 316.2277660168379
-    b_c: 17782794.100389227
-    total_cost: 6.541057925092507
-    best_fixed_cost: 8.350332160366335
+    m_c: 316.22776601683796
+    b_c: 1778279.410038923
+    total_cost: 15.199534598777802
+    best_fixed_cost: 20.75268830857266
   - scenario: train
     seed: 10395
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.04832786936749977
-    best_fixed_cost: 0.048328338811960275
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.05821495928024675
+    best_fixed_cost: 0.05821495928024675
   - scenario: train
     seed: 10396
-    m_c: 316.2277660168379
+    m_c: 316.22776601683796
     b_c: 316227.7660168379
-    total_cost: 0.14647455861560008
-    best_fixed_cost: 0.24924890965710936
+    total_cost: 0.14715043336092493
+    best_fixed_cost: 0.1762799533994211
   - scenario: train
     seed: 10397
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.007355059476369049
-    best_fixed_cost: 0.007355528920829553
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.007361438830106483
+    best_fixed_cost: 0.007361438830106483
   - scenario: train
     seed: 10398
     m_c: 10.0
     b_c: 100000.0
-    total_cost: 3.1463606531665333
-    best_fixed_cost: 3.1623063550262835
+    total_cost: 3.738622750628493
+    best_fixed_cost: 5.877300894794782
   - scenario: train
     seed: 10399
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 3.8440066472397763
-    best_fixed_cost: 4.332514743414528
+    m_c: 31.622776601683793
+    b_c: 316227.7660168379
+    total_cost: 4.982080637994841
+    best_fixed_cost: 5.039075398226926
   - scenario: train
     seed: 10400
-    m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 2.761233218715333
-    best_fixed_cost: 3.641838328468241
+    m_c: 1.0
+    b_c: 31622.776601683792
+    total_cost: 9.389600983087568
+    best_fixed_cost: 53.673116026588
   - scenario: train
     seed: 10401
     m_c: 31622.776601683792
     b_c: 10000000.0
-    total_cost: 0.07319197829897041
-    best_fixed_cost: 0.3470728818144647
+    total_cost: 0.07382521358156781
+    best_fixed_cost: 0.09167475483025603
   - scenario: train
     seed: 10402
-    m_c: 316.2277660168379
-    b_c: 1778279.410038923
-    total_cost: 0.3855844477548403
-    best_fixed_cost: 0.5714742925353854
+    m_c: 316.22776601683796
+    b_c: 1000000.0
+    total_cost: 0.5423586839729406
+    best_fixed_cost: 0.6083267543428308
   - scenario: train
     seed: 10403
-    m_c: 1000.0
-    b_c: 3162277.660168379
-    total_cost: 8.212758935226258
-    best_fixed_cost: 12.920839408993487
+    m_c: 1.0
+    b_c: 1778279.410038923
+    total_cost: 12.476123871471492
+    best_fixed_cost: 14.288739485150634
   - scenario: train
     seed: 10404
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 4.100362258973919
-    best_fixed_cost: 4.5702775840586485
+    m_c: 1.0
+    b_c: 100000.0
+    total_cost: 9.30098702020503
+    best_fixed_cost: 25.968349797128624
   - scenario: train
     seed: 10405
-    m_c: 316.2277660168379
+    m_c: 316.22776601683796
     b_c: 1000000.0
-    total_cost: 0.05489382264040265
-    best_fixed_cost: 0.05700921205788671
+    total_cost: 0.05639313225781173
+    best_fixed_cost: 0.05650150018240131
   - scenario: train
     seed: 10406
-    m_c: 100.0
+    m_c: 31.622776601683793
     b_c: 1000000.0
-    total_cost: 4.8772632816440025
-    best_fixed_cost: 6.492401222827156
+    total_cost: 5.6386915146455205
+    best_fixed_cost: 6.3399919681607155
   - scenario: train
     seed: 10407
-    m_c: 3.1622776601683795
-    b_c: 562.341325190349
-    total_cost: 3.5287471719389085
-    best_fixed_cost: 4.391819833241264
+    m_c: 1.0
+    b_c: 1778279.410038923
+    total_cost: 4.657192622828481
+    best_fixed_cost: 6.077779830169021
   - scenario: train
     seed: 10408
-    m_c: 10.0
-    b_c: 3162.2776601683795
-    total_cost: 5.007937751625272
-    best_fixed_cost: 7.286500156689646
+    m_c: 31.622776601683793
+    b_c: 56234.13251903491
+    total_cost: 26.129992112279325
+    best_fixed_cost: 79.8556548032767
   - scenario: train
     seed: 10409
     m_c: 31.622776601683793
     b_c: 100000.0
-    total_cost: 3.5566997956005664
-    best_fixed_cost: 3.6006165703659856
+    total_cost: 4.3431086658914
+    best_fixed_cost: 8.485416177458642
   - scenario: train
     seed: 10410
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 8.119341110671597
-    best_fixed_cost: 12.242498270246204
+    m_c: 3.1622776601683795
+    b_c: 31622.776601683792
+    total_cost: 33.39596383732162
+    best_fixed_cost: 200.44300111905596
   - scenario: train
     seed: 10411
-    m_c: 31.622776601683793
+    m_c: 1.0
     b_c: 562341.3251903491
-    total_cost: 0.15125322378133163
-    best_fixed_cost: 0.24217810084783423
+    total_cost: 0.17359428924143133
+    best_fixed_cost: 0.17359428924143133
   - scenario: train
     seed: 10412
     m_c: 3162.2776601683795
     b_c: 1000000.0
-    total_cost: 0.0155366686384281
-    best_fixed_cost: 0.015636801224219465
+    total_cost: 0.015652623006146126
+    best_fixed_cost: 0.015728585212537456
   - scenario: train
     seed: 10413
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.031952132954892354
-    best_fixed_cost: 0.03195260239935286
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.03319989917667564
+    best_fixed_cost: 0.03319989917667564
   - scenario: train
     seed: 10414
-    m_c: 100.0
+    m_c: 31.622776601683793
     b_c: 562341.3251903491
-    total_cost: 1.930529522502062
-    best_fixed_cost: 3.0955513006937165
+    total_cost: 2.097812912010019
+    best_fixed_cost: 2.097812912013881
   - scenario: train
     seed: 10415
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.05541120225574742
-    best_fixed_cost: 0.05541167170020793
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.0564666774762983
+    best_fixed_cost: 0.0564666774762983
   - scenario: train
     seed: 10416
-    m_c: 3.1622776601683795
-    b_c: 1778.2794100389228
-    total_cost: 11.928694915278196
-    best_fixed_cost: 14.306488979573448
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 51.90980806145588
+    best_fixed_cost: 88.45848070749983
   - scenario: train
     seed: 10417
     m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 6.748802915922503
-    best_fixed_cost: 8.160969659262726
+    b_c: 100000.0
+    total_cost: 13.31075960991829
+    best_fixed_cost: 21.69982906895402
   - scenario: train
     seed: 10418
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 6.0363534669946155
-    best_fixed_cost: 8.810394690865712
+    m_c: 3.1622776601683795
+    b_c: 100000.0
+    total_cost: 17.268321413812775
+    best_fixed_cost: 30.400583835523975
   - scenario: train
     seed: 10419
-    m_c: 10.0
-    b_c: 3162.2776601683795
-    total_cost: 5.692120282041087
-    best_fixed_cost: 6.5331061848633825
+    m_c: 316.22776601683796
+    b_c: 177827.94100389228
+    total_cost: 15.063348761730126
+    best_fixed_cost: 19.430223207416386
   - scenario: train
     seed: 10420
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.021570094901488295
-    best_fixed_cost: 0.0215705643459488
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.022302515619974872
+    best_fixed_cost: 0.022302515619974872
   - scenario: train
     seed: 10421
-    m_c: 316.2277660168379
-    b_c: 10000000.0
-    total_cost: 0.03230928015163207
-    best_fixed_cost: 0.03614536458748653
+    m_c: 1.0
+    b_c: 31622776.60168379
+    total_cost: 0.039974205359329676
+    best_fixed_cost: 0.04045164290632728
   - scenario: train
     seed: 10422
-    m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 2.7422347805080216
-    best_fixed_cost: 3.10479599369974
+    m_c: 1.0
+    b_c: 1778279.410038923
+    total_cost: 12.737743353638646
+    best_fixed_cost: 17.341714387256236
   - scenario: train
     seed: 10423
-    m_c: 316.2277660168379
+    m_c: 316.22776601683796
     b_c: 1778279.410038923
-    total_cost: 0.12029869592154291
-    best_fixed_cost: 0.9119219277216074
+    total_cost: 0.13180289953377325
+    best_fixed_cost: 0.18037094181414215
   - scenario: train
     seed: 10424
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 5.817388901892325
-    best_fixed_cost: 8.062581513775688
+    m_c: 100.0
+    b_c: 31622.776601683792
+    total_cost: 14.028038667628422
+    best_fixed_cost: 35.38322300010516
   - scenario: train
     seed: 10425
-    m_c: 316.2277660168379
-    b_c: 1000000.0
-    total_cost: 3.47275979605351
-    best_fixed_cost: 6.758387632537528
+    m_c: 316.22776601683796
+    b_c: 562341.3251903491
+    total_cost: 4.069543449244332
+    best_fixed_cost: 4.069626808088771
   - scenario: train
     seed: 10426
-    m_c: 316.2277660168379
-    b_c: 3162277.660168379
-    total_cost: 5.656341829566126
-    best_fixed_cost: 12.336207250935406
+    m_c: 316.22776601683796
+    b_c: 1778279.410038923
+    total_cost: 8.286915358794774
+    best_fixed_cost: 11.148734013772206
   - scenario: train
     seed: 10427
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 2.211393045681945
-    best_fixed_cost: 3.2008071272151906
+    m_c: 1.0
+    b_c: 31622.776601683792
+    total_cost: 5.717566755843297
+    best_fixed_cost: 30.67240600383858
   - scenario: train
     seed: 10428
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.0784457285481063
-    best_fixed_cost: 0.0784461979925668
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.07912033631365455
+    best_fixed_cost: 0.07912033631365455
   - scenario: train
     seed: 10429
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 3.8309104537109064
-    best_fixed_cost: 4.749655253857362
+    m_c: 100.0
+    b_c: 56234.13251903491
+    total_cost: 9.67801076820969
+    best_fixed_cost: 26.19106595595047
   - scenario: train
     seed: 10430
     m_c: 1.0
-    b_c: 1778.2794100389228
-    total_cost: 1.8806805394021808
-    best_fixed_cost: 2.7965288434417066
+    b_c: 177827.94100389228
+    total_cost: 6.79536794640665
+    best_fixed_cost: 9.083331457772045
   - scenario: train
     seed: 10431
-    m_c: 10.0
-    b_c: 3162.2776601683795
-    total_cost: 5.641014085225992
-    best_fixed_cost: 6.154619758198762
+    m_c: 316.22776601683796
+    b_c: 100000.0
+    total_cost: 15.983503654737037
+    best_fixed_cost: 24.095283696798575
   - scenario: train
     seed: 10432
-    m_c: 10000.0
-    b_c: 31622776.60168379
-    total_cost: 14.497136397694915
-    best_fixed_cost: 18.83317080852736
+    m_c: 1000.0
+    b_c: 3162277.6601683795
+    total_cost: 34.002430361644926
+    best_fixed_cost: 62.11869313673826
   - scenario: train
     seed: 10433
-    m_c: 1000.0
-    b_c: 10000000.0
-    total_cost: 4.475768268423899
-    best_fixed_cost: 5.8445912105339
+    m_c: 316.22776601683796
+    b_c: 1778279.410038923
+    total_cost: 7.203114838509858
+    best_fixed_cost: 9.89543231596417
   - scenario: train
     seed: 10434
-    m_c: 316.2277660168379
+    m_c: 10000.0
     b_c: 56234132.51903491
-    total_cost: 0.05483297165128421
-    best_fixed_cost: 0.0925135589237955
+    total_cost: 0.055686860645233704
+    best_fixed_cost: 0.06291293604665155
   - scenario: train
     seed: 10435
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.019677708325486425
-    best_fixed_cost: 0.01967817776994693
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.019726429850226334
+    best_fixed_cost: 0.019726429850226334
   - scenario: train
     seed: 10436
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 3.845606241540842
-    best_fixed_cost: 6.714921577001123
+    m_c: 31.622776601683793
+    b_c: 10000.0
+    total_cost: 16.89013622926162
+    best_fixed_cost: 122.23670844414781
   - scenario: train
     seed: 10437
-    m_c: 31622.776601683792
-    b_c: 56234132.51903491
-    total_cost: 13.048449491852189
-    best_fixed_cost: 17.612429700943302
+    m_c: 3162.2776601683795
+    b_c: 5623413.251903491
+    total_cost: 42.43091694311905
+    best_fixed_cost: 87.87424524921443
   - scenario: train
     seed: 10438
-    m_c: 100000.0
-    b_c: 56234132.51903491
-    total_cost: 10.673136056229069
-    best_fixed_cost: 13.184852477281881
+    m_c: 31.622776601683793
+    b_c: 562341.3251903491
+    total_cost: 68.42765071620636
+    best_fixed_cost: 68.42765071620899
   - scenario: train
     seed: 10439
     m_c: 100.0
     b_c: 17782.794100389227
-    total_cost: 1.979822647604717
-    best_fixed_cost: 2.088016042676385
+    total_cost: 2.1307203929810963
+    best_fixed_cost: 4.61807937600963
   - scenario: train
     seed: 10440
-    m_c: 3.1622776601683795
-    b_c: 562.341325190349
-    total_cost: 4.908565655247906
-    best_fixed_cost: 6.727578021826271
+    m_c: 10.0
+    b_c: 177827.94100389228
+    total_cost: 11.901463883087775
+    best_fixed_cost: 16.128273441775477
   - scenario: train
     seed: 10441
     m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 6.041212558969352
-    best_fixed_cost: 7.30946772262946
+    b_c: 100000.0
+    total_cost: 13.135415086126349
+    best_fixed_cost: 26.97967381809719
   - scenario: train
     seed: 10442
-    m_c: 10.0
-    b_c: 3162.2776601683795
-    total_cost: 10.95960024196133
-    best_fixed_cost: 14.442211721483375
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 117.4771169949781
+    best_fixed_cost: 149.47547056248442
   - scenario: train
     seed: 10443
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 8.71635750945085
-    best_fixed_cost: 9.740470169219963
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 16.047427444148102
+    best_fixed_cost: 16.047427444148102
   - scenario: train
     seed: 10444
-    m_c: 31622.776601683792
-    b_c: 5623413.251903491
-    total_cost: 8.101280742821265
-    best_fixed_cost: 12.219710381180699
+    m_c: 1000.0
+    b_c: 562341.3251903491
+    total_cost: 18.876078010977658
+    best_fixed_cost: 18.907889286117857
   - scenario: train
     seed: 10445
     m_c: 31622.776601683792
     b_c: 56234132.51903491
-    total_cost: 0.07750658111518852
-    best_fixed_cost: 0.09571441494193211
+    total_cost: 0.09559569020200771
+    best_fixed_cost: 0.09901164219851519
   - scenario: train
     seed: 10446
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 9.983642381358102
-    best_fixed_cost: 12.951279427532347
+    m_c: 31.622776601683793
+    b_c: 562341.3251903491
+    total_cost: 23.68500721461107
+    best_fixed_cost: 23.68500721461944
   - scenario: train
     seed: 10447
-    m_c: 10000.0
-    b_c: 100000000.0
-    total_cost: 16.807273752746116
-    best_fixed_cost: 21.979309057867336
+    m_c: 1.0
+    b_c: 31622776.60168379
+    total_cost: 64.09907566765033
+    best_fixed_cost: 415.5809350636815
   - scenario: train
     seed: 10448
-    m_c: 1000.0
-    b_c: 10000000.0
-    total_cost: 10.733902447128042
-    best_fixed_cost: 13.41790599467359
+    m_c: 1.0
+    b_c: 1000000.0
+    total_cost: 22.608829373777564
+    best_fixed_cost: 24.644606107686762
   - scenario: train
     seed: 10449
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 2.0813005125758077
-    best_fixed_cost: 2.8381710213515636
+    m_c: 1.0
+    b_c: 56234.13251903491
+    total_cost: 6.65458911431733
+    best_fixed_cost: 25.3856486873846
   - scenario: train
     seed: 10450
-    m_c: 316.2277660168379
+    m_c: 316.22776601683796
     b_c: 177827.94100389228
-    total_cost: 0.9185565536354837
-    best_fixed_cost: 1.0293077887305495
+    total_cost: 0.9545463086395793
+    best_fixed_cost: 1.1171337895684126
   - scenario: train
     seed: 10451
-    m_c: 3.1622776601683795
-    b_c: 56234.13251903491
-    total_cost: 2.431679502857061
-    best_fixed_cost: 2.4358626575264166
+    m_c: 1.0
+    b_c: 316227.7660168379
+    total_cost: 4.052807051941279
+    best_fixed_cost: 4.994111682512127
   - scenario: train
     seed: 10452
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 15.43586798582414
-    best_fixed_cost: 19.833903597658157
+    m_c: 1.0
+    b_c: 10000000.0
+    total_cost: 53.55926030021935
+    best_fixed_cost: 161.5895343169597
   - scenario: train
     seed: 10453
-    m_c: 316.2277660168379
+    m_c: 316.22776601683796
     b_c: 316227.7660168379
-    total_cost: 0.9288922038216895
-    best_fixed_cost: 1.277451752594398
+    total_cost: 0.972648478796641
+    best_fixed_cost: 0.9873021915851308
   - scenario: train
     seed: 10454
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 5.680720844616152
-    best_fixed_cost: 6.327496319156155
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 17.292912321706762
+    best_fixed_cost: 25.169008732801522
   - scenario: train
     seed: 10455
-    m_c: 316.2277660168379
-    b_c: 3162277.660168379
-    total_cost: 4.206839253537901
-    best_fixed_cost: 11.855769054595559
+    m_c: 1000.0
+    b_c: 1778279.410038923
+    total_cost: 5.056093972454075
+    best_fixed_cost: 6.018718635508779
   - scenario: train
     seed: 10456
     m_c: 100.0
     b_c: 100000.0
-    total_cost: 1.0037204139035527
-    best_fixed_cost: 1.0226702292861611
+    total_cost: 1.0617463058158942
+    best_fixed_cost: 1.4875877969417046
   - scenario: train
     seed: 10457
-    m_c: 316.2277660168379
-    b_c: 3162277.660168379
-    total_cost: 0.7242941909960549
-    best_fixed_cost: 0.814465404097428
+    m_c: 1.0
+    b_c: 1000000.0
+    total_cost: 1.1969391400575764
+    best_fixed_cost: 1.3079023351444636
   - scenario: train
     seed: 10458
     m_c: 31622.776601683792
     b_c: 56234132.51903491
-    total_cost: 0.01981724609663416
-    best_fixed_cost: 0.04862840835606599
+    total_cost: 0.020734141659621327
+    best_fixed_cost: 0.024927104863480348
   - scenario: train
     seed: 10459
-    m_c: 31.622776601683793
-    b_c: 316227.7660168379
-    total_cost: 1.4229952967386874
-    best_fixed_cost: 1.6401300179094405
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 1.5170316217134192
+    best_fixed_cost: 1.5170316217134192
   - scenario: train
     seed: 10460
     m_c: 1000.0
     b_c: 562341.3251903491
-    total_cost: 1.3788031094649529
-    best_fixed_cost: 2.966069246873215
+    total_cost: 1.5487220916686701
+    best_fixed_cost: 1.5509908276684485
   - scenario: train
     seed: 10461
-    m_c: 3.1622776601683795
-    b_c: 56234.13251903491
-    total_cost: 1.5738096427541224
-    best_fixed_cost: 1.5743275110364419
+    m_c: 10.0
+    b_c: 100000.0
+    total_cost: 2.2877356193480574
+    best_fixed_cost: 4.736197463279024
   - scenario: train
     seed: 10462
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 6.337874972639494
-    best_fixed_cost: 8.144352734454204
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 14.130252713523408
+    best_fixed_cost: 21.141213558322445
   - scenario: train
     seed: 10463
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.020835563254242868
-    best_fixed_cost: 0.020836032698703374
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.02149915557627962
+    best_fixed_cost: 0.02149915557627962
   - scenario: train
     seed: 10464
-    m_c: 10.0
-    b_c: 3162.2776601683795
-    total_cost: 4.7201706984372045
-    best_fixed_cost: 5.86076466202987
+    m_c: 1.0
+    b_c: 31622.776601683792
+    total_cost: 10.92916164496893
+    best_fixed_cost: 36.31975385615541
   - scenario: train
     seed: 10465
     m_c: 10.0
     b_c: 31622.776601683792
-    total_cost: 0.10251048797120223
-    best_fixed_cost: 0.10377942967254808
+    total_cost: 0.1120892624647391
+    best_fixed_cost: 0.12099904019829205
   - scenario: train
     seed: 10466
     m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 1.512939750028346
-    best_fixed_cost: 1.571564039328363
+    b_c: 100000.0
+    total_cost: 2.1437323850632777
+    best_fixed_cost: 5.04269141548531
   - scenario: train
     seed: 10467
-    m_c: 316.2277660168379
+    m_c: 1.0
     b_c: 1778279.410038923
-    total_cost: 0.16663625199285928
-    best_fixed_cost: 0.29931683433382544
+    total_cost: 0.1907026540113758
+    best_fixed_cost: 0.20437464063021604
   - scenario: train
     seed: 10468
-    m_c: 10.0
-    b_c: 177827.94100389228
-    total_cost: 2.345656537984258
-    best_fixed_cost: 2.558763282942967
+    m_c: 31.622776601683793
+    b_c: 316227.7660168379
+    total_cost: 2.6352395199900758
+    best_fixed_cost: 2.9863013197307846
   - scenario: train
     seed: 10469
-    m_c: 10.0
-    b_c: 100000.0
-    total_cost: 2.1757936502170803
-    best_fixed_cost: 2.191628911631803
+    m_c: 31.622776601683793
+    b_c: 177827.94100389228
+    total_cost: 3.2332011485180954
+    best_fixed_cost: 4.477977426428387
   - scenario: train
     seed: 10470
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 6.436607538918374
-    best_fixed_cost: 8.486845309934674
+    m_c: 1.0
+    b_c: 100000.0
+    total_cost: 20.310742061345962
+    best_fixed_cost: 41.808243154568274
   - scenario: train
     seed: 10471
-    m_c: 316.2277660168379
-    b_c: 100000000.0
-    total_cost: 9.629173096077816
-    best_fixed_cost: 12.734867184969678
+    m_c: 1000.0
+    b_c: 10000000.0
+    total_cost: 33.69789804067725
+    best_fixed_cost: 143.08914309285265
   - scenario: train
     seed: 10472
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.008731910079511714
-    best_fixed_cost: 0.008732379523972218
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.00874453617994338
+    best_fixed_cost: 0.00874453617994338
   - scenario: train
     seed: 10473
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.014727962975159454
-    best_fixed_cost: 0.014728432419619958
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.014779639337673721
+    best_fixed_cost: 0.014779639337673721
   - scenario: train
     seed: 10474
     m_c: 100.0
-    b_c: 1778279.410038923
-    total_cost: 2.0898929280307716
-    best_fixed_cost: 2.4943833759934915
+    b_c: 562341.3251903491
+    total_cost: 3.360620600478991
+    best_fixed_cost: 3.3606375458277467
   - scenario: train
     seed: 10475
-    m_c: 31.622776601683793
-    b_c: 177827.94100389228
-    total_cost: 2.730436110638388
-    best_fixed_cost: 2.9109183825099145
+    m_c: 10.0
+    b_c: 316227.7660168379
+    total_cost: 3.7613703530696765
+    best_fixed_cost: 4.3501824127773965
   - scenario: train
     seed: 10476
     m_c: 100000.0
-    b_c: 56234132.51903491
-    total_cost: 14.179708335838754
-    best_fixed_cost: 18.171702772314237
+    b_c: 10000000.0
+    total_cost: 45.520252298944435
+    best_fixed_cost: 141.82571980666026
   - scenario: train
     seed: 10477
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.011775031747862933
-    best_fixed_cost: 0.011775501192323437
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.011838602855809923
+    best_fixed_cost: 0.011838602855809923
   - scenario: train
     seed: 10478
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.026381391125497294
-    best_fixed_cost: 0.0263818605699578
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.026519634796654798
+    best_fixed_cost: 0.026519634796654798
   - scenario: train
     seed: 10479
-    m_c: 10.0
-    b_c: 100000.0
-    total_cost: 2.8870390198066804
-    best_fixed_cost: 2.957985053495079
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 3.4043145621301205
+    best_fixed_cost: 4.433725109362532
   - scenario: train
     seed: 10480
-    m_c: 100.0
-    b_c: 1000000.0
-    total_cost: 0.14699200325409398
-    best_fixed_cost: 0.22173837497773793
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 0.17095865541074706
+    best_fixed_cost: 0.17095865541074706
   - scenario: train
     seed: 10481
     m_c: 100.0
-    b_c: 56234.13251903491
-    total_cost: 3.0580396947642687
-    best_fixed_cost: 3.0580396947642687
+    b_c: 100000.0
+    total_cost: 4.151323159535961
+    best_fixed_cost: 6.430181701303722
   - scenario: train
     seed: 10482
     m_c: 10.0
     b_c: 100000.0
-    total_cost: 0.07083310763850857
-    best_fixed_cost: 0.07119782658131975
+    total_cost: 0.07142010740077738
+    best_fixed_cost: 0.07149970839069103
   - scenario: train
     seed: 10483
     m_c: 3162.2776601683795
     b_c: 1778279.410038923
-    total_cost: 0.17599334065330818
-    best_fixed_cost: 0.7567661029921628
+    total_cost: 0.17770071225338202
+    best_fixed_cost: 0.24719566560192263
   - scenario: train
     seed: 10484
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.015961883440584242
-    best_fixed_cost: 0.01596235288504475
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.016134832029041143
+    best_fixed_cost: 0.016134832029041143
   - scenario: train
     seed: 10485
     m_c: 100.0
-    b_c: 10000.0
-    total_cost: 2.2321400001167793
-    best_fixed_cost: 2.394283377605517
+    b_c: 17782.794100389227
+    total_cost: 2.4621800006718786
+    best_fixed_cost: 6.750426600438836
   - scenario: train
     seed: 10486
-    m_c: 31622.776601683792
-    b_c: 100000000.0
-    total_cost: 0.5606404820622586
-    best_fixed_cost: 0.7098464187461314
+    m_c: 1.0
+    b_c: 17782794.100389227
+    total_cost: 0.9116327522478607
+    best_fixed_cost: 3.139110102571514
   - scenario: train
     seed: 10487
-    m_c: 10.0
+    m_c: 1.0
     b_c: 177827.94100389228
-    total_cost: 1.7507981473938525
-    best_fixed_cost: 1.8856773176362416
+    total_cost: 1.9595785204674174
+    best_fixed_cost: 2.4875506626627706
   - scenario: train
     seed: 10488
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.047524135292030305
-    best_fixed_cost: 0.04752460473649081
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.05033516530335742
+    best_fixed_cost: 0.05033516530335742
   - scenario: train
     seed: 10489
     m_c: 100.0
     b_c: 562341.3251903491
-    total_cost: 0.08584812841326503
-    best_fixed_cost: 0.18404461535245867
+    total_cost: 0.09042594625837996
+    best_fixed_cost: 0.09057131952780832
   - scenario: train
     seed: 10490
-    m_c: 31.622776601683793
+    m_c: 1.0
     b_c: 562341.3251903491
-    total_cost: 0.10830086492190807
-    best_fixed_cost: 0.3746401693744803
+    total_cost: 0.12445058700425693
+    best_fixed_cost: 0.12445058700425693
   - scenario: train
     seed: 10491
-    m_c: 316.2277660168379
-    b_c: 56234132.51903491
-    total_cost: 13.53660335232944
-    best_fixed_cost: 17.07283752238349
+    m_c: 1.0
+    b_c: 3162277.6601683795
+    total_cost: 42.278321566297755
+    best_fixed_cost: 64.08941548227835
   - scenario: train
     seed: 10492
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 6.449757178489442
-    best_fixed_cost: 8.484860047885274
+    m_c: 100.0
+    b_c: 1000000.0
+    total_cost: 13.389080928169331
+    best_fixed_cost: 15.091023679741841
   - scenario: train
     seed: 10493
     m_c: 100.0
     b_c: 1000000.0
-    total_cost: 0.2050527082792022
-    best_fixed_cost: 1.4971855658764317
+    total_cost: 0.2074728921481077
+    best_fixed_cost: 0.23506901741078093
   - scenario: train
     seed: 10494
     m_c: 31.622776601683793
     b_c: 316227.7660168379
-    total_cost: 1.4082379106537544
-    best_fixed_cost: 1.8563078948858178
+    total_cost: 1.4832618775473336
+    best_fixed_cost: 1.7318856855420406
   - scenario: train
     seed: 10495
     m_c: 1000.0
     b_c: 562341.3251903491
-    total_cost: 3.8159621890318656
-    best_fixed_cost: 5.991236605832479
+    total_cost: 4.706940007815739
+    best_fixed_cost: 4.7074519191807305
   - scenario: train
     seed: 10496
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.06112476909874039
-    best_fixed_cost: 0.0611252385432009
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.06823768654525265
+    best_fixed_cost: 0.06823768654525265
   - scenario: train
     seed: 10497
-    m_c: 3162.2776601683795
-    b_c: 10000000.0
-    total_cost: 10.990497047867914
-    best_fixed_cost: 14.160570724335335
+    m_c: 100.0
+    b_c: 1000000.0
+    total_cost: 27.631245678757455
+    best_fixed_cost: 28.878293411700522
   - scenario: train
     seed: 10498
     m_c: 31.622776601683793
     b_c: 316227.7660168379
-    total_cost: 1.3320763715637556
-    best_fixed_cost: 1.8315551588915373
+    total_cost: 1.446554439154624
+    best_fixed_cost: 1.6974047801183867
   - scenario: train
     seed: 10499
-    m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 7.4488543144686
-    best_fixed_cost: 7.767648780770581
+    m_c: 1.0
+    b_c: 1778279.410038923
+    total_cost: 20.615357807048447
+    best_fixed_cost: 23.449643766917475
   open: true
 - preference: 0.75
-  oracle_const: 2.139772527331705
-  best_fixed: 2.6683784298439006
-  ratio: 0.8018999491975661
+  oracle_const: 9.514704830911977
+  best_fixed: 18.510339944941496
+  ratio: 0.5140210746649283
   episodes:
   - scenario: paper_fig7
     seed: 100
     m_c: 100000.0
     b_c: 316227.7660168379
-    total_cost: 0.032791423634992996
-    best_fixed_cost: 0.06492374646612696
+    total_cost: 0.03303272945782977
+    best_fixed_cost: 0.037374212890805315
   - scenario: paper_fig7
     seed: 101
     m_c: 100.0
     b_c: 1000000.0
-    total_cost: 0.03307022018240098
-    best_fixed_cost: 0.10096705303984871
+    total_cost: 0.033249008460372396
+    best_fixed_cost: 0.04367934996871728
   - scenario: paper_fig7
     seed: 102
     m_c: 3162.2776601683795
     b_c: 1000000.0
-    total_cost: 0.050093341908622094
-    best_fixed_cost: 0.13991919533533625
+    total_cost: 0.050818086998926475
+    best_fixed_cost: 0.0674326223821376
   - scenario: paper_fig7
     seed: 103
     m_c: 100000.0
     b_c: 562341.3251903491
-    total_cost: 0.04467647519537395
-    best_fixed_cost: 0.12793901993876527
+    total_cost: 0.044968072737663345
+    best_fixed_cost: 0.06023966297677085
   - scenario: paper_fig11
     seed: 100
-    m_c: 3.1622776601683795
-    b_c: 562.341325190349
-    total_cost: 0.6988134361267959
-    best_fixed_cost: 0.9195898749836744
+    m_c: 100.0
+    b_c: 56234.13251903491
+    total_cost: 1.1323514299826163
+    best_fixed_cost: 1.1964827191971046
   - scenario: paper_fig11
     seed: 101
-    m_c: 3.1622776601683795
-    b_c: 562.341325190349
-    total_cost: 0.7483186453533504
-    best_fixed_cost: 0.975077971762036
-  - scenario: paper_fig11
-    seed: 102
-    m_c: 3.1622776601683795
-    b_c: 562.341325190349
-    total_cost: 0.7535677441654357
-    best_fixed_cost: 0.9846150947353023
-  - scenario: paper_fig11
-    seed: 103
-    m_c: 3.1622776601683795
-    b_c: 562.341325190349
-    total_cost: 0.704278040352064
-    best_fixed_cost: 0.9214914161996511
-  - scenario: paper_fig12
-    seed: 100
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 2.266612410018134
-    best_fixed_cost: 3.0794136788863735
-  - scenario: paper_fig12
-    seed: 101
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 2.2059135750113295
-    best_fixed_cost: 3.017365923963109
-  - scenario: paper_fig12
-    seed: 102
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 2.2738429396455793
-    best_fixed_cost: 3.0599537349474497
-  - scenario: paper_fig12
-    seed: 103
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 2.350119605681339
-    best_fixed_cost: 3.0850057461981826
-  - scenario: paper_fig13
-    seed: 100
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 1.021988001195309
-    best_fixed_cost: 1.15820859569377
-  - scenario: paper_fig13
-    seed: 101
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 0.9574318254164785
-    best_fixed_cost: 1.080366734623965
-  - scenario: paper_fig13
-    seed: 102
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 0.9566436664829457
-    best_fixed_cost: 1.0749133648755602
-  - scenario: paper_fig13
-    seed: 103
-    m_c: 10.0
+    m_c: 31.622776601683793
     b_c: 177827.94100389228
-    total_cost: 1.0357539247798644
-    best_fixed_cost: 1.173909884002667
-  - scenario: paper_fig14
+    total_cost: 1.1316417375030565
+    best_fixed_cost: 1.1316560410872134
+  - scenario: paper_fig11
+    seed: 102
+    m_c: 31.622776601683793
+    b_c: 177827.94100389228
+    total_cost: 1.1393903530024176
+    best_fixed_cost: 1.139402555010899
+  - scenario: paper_fig11
+    seed: 103
+    m_c: 100.0
+    b_c: 31622.776601683792
+    total_cost: 1.1311039337338449
+    best_fixed_cost: 1.2284329380273793
+  - scenario: paper_fig12
     seed: 100
     m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 1.248416089288241
-    best_fixed_cost: 1.3419904379421377
+    b_c: 316227.7660168379
+    total_cost: 9.315342665181392
+    best_fixed_cost: 10.198059756995667
+  - scenario: paper_fig12
+    seed: 101
+    m_c: 31.622776601683793
+    b_c: 316227.7660168379
+    total_cost: 9.210886861801214
+    best_fixed_cost: 9.721798172701295
+  - scenario: paper_fig12
+    seed: 102
+    m_c: 10.0
+    b_c: 316227.7660168379
+    total_cost: 9.21222811352871
+    best_fixed_cost: 9.695790169773353
+  - scenario: paper_fig12
+    seed: 103
+    m_c: 31.622776601683793
+    b_c: 316227.7660168379
+    total_cost: 9.349385473783778
+    best_fixed_cost: 10.317886001210336
+  - scenario: paper_fig13
+    seed: 100
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 1.2926161595466101
+    best_fixed_cost: 1.2926161595466101
+  - scenario: paper_fig13
+    seed: 101
+    m_c: 10.0
+    b_c: 100000.0
+    total_cost: 1.2967043038570725
+    best_fixed_cost: 1.2968746578915866
+  - scenario: paper_fig13
+    seed: 102
+    m_c: 3.1622776601683795
+    b_c: 100000.0
+    total_cost: 1.2943048174317688
+    best_fixed_cost: 1.2994389437647962
+  - scenario: paper_fig13
+    seed: 103
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 1.2979105270628866
+    best_fixed_cost: 1.2979105270628866
+  - scenario: paper_fig14
+    seed: 100
+    m_c: 100.0
+    b_c: 10000.0
+    total_cost: 1.8647399677310061
+    best_fixed_cost: 4.494795777976531
   - scenario: paper_fig14
     seed: 101
     m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 1.2706905668811384
-    best_fixed_cost: 1.3922530685928467
+    b_c: 56234.13251903491
+    total_cost: 1.840967461645944
+    best_fixed_cost: 3.0122839340481313
   - scenario: paper_fig14
     seed: 102
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 1.295172476700619
-    best_fixed_cost: 1.415954943802287
+    m_c: 3.1622776601683795
+    b_c: 56234.13251903491
+    total_cost: 1.8493405565812082
+    best_fixed_cost: 2.935266518752396
   - scenario: paper_fig14
     seed: 103
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 1.3073131883429316
-    best_fixed_cost: 1.4287599349843154
+    m_c: 100.0
+    b_c: 10000.0
+    total_cost: 1.9229509716298618
+    best_fixed_cost: 4.904419782615135
   - scenario: train
     seed: 10000
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 2.3758816268604313
-    best_fixed_cost: 2.8040578302381225
+    m_c: 100.0
+    b_c: 17782.794100389227
+    total_cost: 5.78273290954095
+    best_fixed_cost: 9.12305191175492
   - scenario: train
     seed: 10001
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 3.4703751885386613
-    best_fixed_cost: 4.128868779703861
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 14.71858930190907
+    best_fixed_cost: 14.71858930190907
   - scenario: train
     seed: 10002
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 2.2850929582823998
-    best_fixed_cost: 2.6114941488629677
+    m_c: 100.0
+    b_c: 31622.776601683792
+    total_cost: 4.179011338014021
+    best_fixed_cost: 5.192321309182493
   - scenario: train
     seed: 10003
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 1.475469845895907
-    best_fixed_cost: 1.6458231540316144
+    m_c: 100.0
+    b_c: 56234.13251903491
+    total_cost: 2.0345667767032545
+    best_fixed_cost: 2.314466443731965
   - scenario: train
     seed: 10004
-    m_c: 100.0
+    m_c: 1.0
     b_c: 1000000.0
-    total_cost: 0.21010274728603404
-    best_fixed_cost: 0.26884010389232055
+    total_cost: 0.23174043138324882
+    best_fixed_cost: 0.39999786812990423
   - scenario: train
     seed: 10005
     m_c: 10.0
-    b_c: 56234.13251903491
-    total_cost: 0.014722771886172128
-    best_fixed_cost: 0.019747752621491844
+    b_c: 100000.0
+    total_cost: 0.01525218738955096
+    best_fixed_cost: 0.016562147115376732
   - scenario: train
     seed: 10006
-    m_c: 3.1622776601683795
-    b_c: 1000.0
-    total_cost: 5.161910189941528
-    best_fixed_cost: 6.897936092408449
+    m_c: 1.0
+    b_c: 31622.776601683792
+    total_cost: 21.202490233939386
+    best_fixed_cost: 32.37693969092618
   - scenario: train
     seed: 10007
-    m_c: 10.0
-    b_c: 3162.2776601683795
-    total_cost: 6.0273703882447585
-    best_fixed_cost: 7.519444565594379
+    m_c: 3162.2776601683795
+    b_c: 1778279.410038923
+    total_cost: 10.658569938841886
+    best_fixed_cost: 23.746700130030547
   - scenario: train
     seed: 10008
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 1.925256004208856
-    best_fixed_cost: 2.283054595597699
+    m_c: 31.622776601683793
+    b_c: 31622.776601683792
+    total_cost: 3.6277292011725715
+    best_fixed_cost: 7.770108616812969
   - scenario: train
     seed: 10009
     m_c: 100.0
-    b_c: 10000.0
-    total_cost: 1.1316417739141118
-    best_fixed_cost: 1.2017801424889036
+    b_c: 17782.794100389227
+    total_cost: 1.2623391411675118
+    best_fixed_cost: 1.9572351840303268
   - scenario: train
     seed: 10010
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 6.087818409367833
-    best_fixed_cost: 6.089466575930784
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 29.09418013698133
+    best_fixed_cost: 36.192059868988885
   - scenario: train
     seed: 10011
-    m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 3.346093706706868
-    best_fixed_cost: 3.346093706706868
+    m_c: 316.22776601683796
+    b_c: 1778279.410038923
+    total_cost: 26.430110148753638
+    best_fixed_cost: 53.86062953478339
   - scenario: train
     seed: 10012
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 2.5173457058196647
-    best_fixed_cost: 2.8091064190369606
+    m_c: 1.0
+    b_c: 56234.13251903491
+    total_cost: 5.992180995920018
+    best_fixed_cost: 7.5932357279844975
   - scenario: train
     seed: 10013
     m_c: 3162.2776601683795
     b_c: 10000000.0
-    total_cost: 0.015275921527662929
-    best_fixed_cost: 0.1783371199152021
+    total_cost: 0.015383256843842057
+    best_fixed_cost: 0.04501583977180347
   - scenario: train
     seed: 10014
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.004177038147722698
-    best_fixed_cost: 0.004180374258798709
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.004181278091171306
+    best_fixed_cost: 0.004181278091171306
   - scenario: train
     seed: 10015
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 3.9208161401356727
-    best_fixed_cost: 4.791409073655745
+    m_c: 100.0
+    b_c: 100000.0
+    total_cost: 9.32387106141514
+    best_fixed_cost: 9.950999106947886
   - scenario: train
     seed: 10016
-    m_c: 316.2277660168379
+    m_c: 316.22776601683796
     b_c: 562341.3251903491
-    total_cost: 0.056696264213298056
-    best_fixed_cost: 0.0786496900461383
+    total_cost: 0.06159349854467401
+    best_fixed_cost: 0.06605761046733859
   - scenario: train
     seed: 10017
     m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 3.282428130612298
-    best_fixed_cost: 3.8952139695366266
+    b_c: 56234.13251903491
+    total_cost: 7.084342649654503
+    best_fixed_cost: 8.925873770909622
   - scenario: train
     seed: 10018
-    m_c: 100.0
-    b_c: 56234.13251903491
-    total_cost: 0.4202674687554642
-    best_fixed_cost: 0.46625543559842164
+    m_c: 31.622776601683793
+    b_c: 100000.0
+    total_cost: 0.5336293313431459
+    best_fixed_cost: 0.5888261787934408
   - scenario: train
     seed: 10019
     m_c: 10.0
     b_c: 100000.0
-    total_cost: 0.0516332370922477
-    best_fixed_cost: 0.07113537947713926
+    total_cost: 0.05485569126522279
+    best_fixed_cost: 0.0626170028637123
   - scenario: train
     seed: 10020
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.007789697977906209
-    best_fixed_cost: 0.00779303408898222
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.007913427131240982
+    best_fixed_cost: 0.007913427131240982
   - scenario: train
     seed: 10021
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.019889985621873538
-    best_fixed_cost: 0.019893321732949547
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.020366687141146582
+    best_fixed_cost: 0.020366687141146582
   - scenario: train
     seed: 10022
-    m_c: 31.622776601683793
-    b_c: 3162.2776601683795
-    total_cost: 0.6773303963773151
-    best_fixed_cost: 0.6842949742405153
+    m_c: 100.0
+    b_c: 31622.776601683792
+    total_cost: 1.2964884345509524
+    best_fixed_cost: 2.5296988921836125
   - scenario: train
     seed: 10023
-    m_c: 3.1622776601683795
-    b_c: 562.341325190349
-    total_cost: 2.4157739761567596
-    best_fixed_cost: 3.601563390940179
+    m_c: 10.0
+    b_c: 31622.776601683792
+    total_cost: 8.193673270227086
+    best_fixed_cost: 9.238368546117218
   - scenario: train
     seed: 10024
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 3.0632199404115066
-    best_fixed_cost: 3.600402858761102
+    m_c: 3.1622776601683795
+    b_c: 100000.0
+    total_cost: 9.613601538949492
+    best_fixed_cost: 10.558719972285143
   - scenario: train
     seed: 10025
     m_c: 100.0
     b_c: 177827.94100389228
-    total_cost: 0.03027220814289904
-    best_fixed_cost: 0.0684838045771824
+    total_cost: 0.03072009305636051
+    best_fixed_cost: 0.030734651139004514
   - scenario: train
     seed: 10026
-    m_c: 3.1622776601683795
-    b_c: 56234.13251903491
-    total_cost: 1.2628310398643714
-    best_fixed_cost: 1.425904731833925
+    m_c: 10.0
+    b_c: 100000.0
+    total_cost: 1.6355293576789018
+    best_fixed_cost: 1.8192990064381571
   - scenario: train
     seed: 10027
     m_c: 31622.776601683792
     b_c: 5623413.251903491
-    total_cost: 0.3295664796828263
-    best_fixed_cost: 2.0986397567064796
+    total_cost: 0.34347553869614567
+    best_fixed_cost: 0.9432937079493706
   - scenario: train
     seed: 10028
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.007665523797372557
-    best_fixed_cost: 0.007668859908448568
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.007712908450367731
+    best_fixed_cost: 0.007712908450367731
   - scenario: train
     seed: 10029
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.004102699692399488
-    best_fixed_cost: 0.004106035803475499
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.004108847101094008
+    best_fixed_cost: 0.004108847101094008
   - scenario: train
     seed: 10030
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 1.8149182289542736
-    best_fixed_cost: 2.1543437690475358
+    m_c: 31.622776601683793
+    b_c: 1000000.0
+    total_cost: 10.013773393183987
+    best_fixed_cost: 15.030524546249023
   - scenario: train
     seed: 10031
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.012776820349023289
-    best_fixed_cost: 0.0127801564600993
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.012840778408334655
+    best_fixed_cost: 0.012840778408334655
   - scenario: train
     seed: 10032
-    m_c: 3162.2776601683795
-    b_c: 3162277.660168379
-    total_cost: 1.2003950663180087
-    best_fixed_cost: 5.551234202885349
+    m_c: 10000.0
+    b_c: 1778279.410038923
+    total_cost: 1.2755144403577579
+    best_fixed_cost: 4.920109857154761
   - scenario: train
     seed: 10033
     m_c: 31.622776601683793
     b_c: 56234.13251903491
-    total_cost: 0.005318457536440923
-    best_fixed_cost: 0.006465560617665063
+    total_cost: 0.005323942309523181
+    best_fixed_cost: 0.005402988398579469
   - scenario: train
     seed: 10034
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 2.0094083371077303
-    best_fixed_cost: 2.0897398949658976
+    m_c: 100.0
+    b_c: 31622.776601683792
+    total_cost: 2.9160101809454155
+    best_fixed_cost: 4.283896959863836
   - scenario: train
     seed: 10035
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 3.2837226571612588
-    best_fixed_cost: 3.9238223489714357
+    m_c: 31.622776601683793
+    b_c: 17782.794100389227
+    total_cost: 17.726913099889646
+    best_fixed_cost: 36.20682227409795
   - scenario: train
     seed: 10036
-    m_c: 316.2277660168379
+    m_c: 100.0
     b_c: 100000.0
-    total_cost: 3.2094081561795496
-    best_fixed_cost: 3.786745060470905
+    total_cost: 5.202250773188311
+    best_fixed_cost: 5.213407154734833
   - scenario: train
     seed: 10037
-    m_c: 10.0
-    b_c: 3162.2776601683795
-    total_cost: 5.550304738254084
-    best_fixed_cost: 6.759798906002796
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 36.88891596345359
+    best_fixed_cost: 48.57977175685976
   - scenario: train
     seed: 10038
     m_c: 10.0
     b_c: 100000.0
-    total_cost: 0.794248376763577
-    best_fixed_cost: 1.5305209348884945
+    total_cost: 0.8847002972077707
+    best_fixed_cost: 0.9054382475580105
   - scenario: train
     seed: 10039
-    m_c: 31622.776601683792
-    b_c: 10000000.0
-    total_cost: 0.040214466648706954
-    best_fixed_cost: 0.37225906850426627
+    m_c: 1000.0
+    b_c: 3162277.6601683795
+    total_cost: 0.04120490668465065
+    best_fixed_cost: 0.08514810269533979
   - scenario: train
     seed: 10040
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 5.639593237416572
-    best_fixed_cost: 7.258723272449867
+    m_c: 31.622776601683793
+    b_c: 10000.0
+    total_cost: 24.422222976472863
+    best_fixed_cost: 55.3330498503083
   - scenario: train
     seed: 10041
-    m_c: 3.1622776601683795
-    b_c: 56234.13251903491
-    total_cost: 2.7583493980532663
-    best_fixed_cost: 3.154150339868903
+    m_c: 1.0
+    b_c: 100000.0
+    total_cost: 3.889077056065421
+    best_fixed_cost: 4.873439748171874
   - scenario: train
     seed: 10042
-    m_c: 100.0
-    b_c: 3162.2776601683795
-    total_cost: 1.275708537579035
-    best_fixed_cost: 1.4065130171968971
+    m_c: 1.0
+    b_c: 3162277.6601683795
+    total_cost: 5.78208608321867
+    best_fixed_cost: 19.096715870054616
   - scenario: train
     seed: 10043
-    m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 10.703248463550702
-    best_fixed_cost: 10.703248463550702
+    m_c: 100000.0
+    b_c: 5623413.251903491
+    total_cost: 80.88993242945477
+    best_fixed_cost: 297.46395468720124
   - scenario: train
     seed: 10044
     m_c: 10.0
     b_c: 100000.0
-    total_cost: 2.669158038357143
-    best_fixed_cost: 3.0367352741612437
+    total_cost: 3.4073663346038128
+    best_fixed_cost: 4.490907428485936
   - scenario: train
     seed: 10045
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 2.969719818470581
-    best_fixed_cost: 3.5408961365033473
+    m_c: 100.0
+    b_c: 10000.0
+    total_cost: 13.754307148550325
+    best_fixed_cost: 34.68362913451355
   - scenario: train
     seed: 10046
-    m_c: 100.0
-    b_c: 56234.13251903491
-    total_cost: 0.5729667191788375
-    best_fixed_cost: 0.6158322557135896
+    m_c: 1.0
+    b_c: 1000000.0
+    total_cost: 0.8369596412042264
+    best_fixed_cost: 1.3589945329488644
   - scenario: train
     seed: 10047
     m_c: 100.0
     b_c: 562341.3251903491
-    total_cost: 2.5734970275695828
-    best_fixed_cost: 5.7440304558849755
+    total_cost: 2.783697496016777
+    best_fixed_cost: 4.230746306500539
   - scenario: train
     seed: 10048
     m_c: 1000.0
-    b_c: 177827.94100389228
-    total_cost: 3.931424283954392
-    best_fixed_cost: 4.525252636826767
+    b_c: 316227.7660168379
+    total_cost: 5.254802669633664
+    best_fixed_cost: 5.280157599893923
   - scenario: train
     seed: 10049
     m_c: 10.0
-    b_c: 1000.0
-    total_cost: 0.642528933168257
-    best_fixed_cost: 0.741173571882751
+    b_c: 100000.0
+    total_cost: 0.8879067028739397
+    best_fixed_cost: 0.9109537155093232
   - scenario: train
     seed: 10050
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 6.508035176165095
-    best_fixed_cost: 6.98890806827859
+    m_c: 31.622776601683793
+    b_c: 1000000.0
+    total_cost: 44.79371161524258
+    best_fixed_cost: 75.30788484451158
   - scenario: train
     seed: 10051
-    m_c: 31.622776601683793
-    b_c: 177827.94100389228
-    total_cost: 0.06508055841476809
-    best_fixed_cost: 0.14067972571860127
+    m_c: 10.0
+    b_c: 100000.0
+    total_cost: 0.0682290885939241
+    best_fixed_cost: 0.06831251966810976
   - scenario: train
     seed: 10052
     m_c: 100.0
-    b_c: 10000.0
-    total_cost: 0.6239753543799541
-    best_fixed_cost: 0.6552764717536395
+    b_c: 17782.794100389227
+    total_cost: 0.6773424224343215
+    best_fixed_cost: 0.9067481988035635
   - scenario: train
     seed: 10053
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 4.535855840071226
-    best_fixed_cost: 5.794450612519714
+    m_c: 100.0
+    b_c: 10000.0
+    total_cost: 9.016953123342816
+    best_fixed_cost: 27.3609619529171
   - scenario: train
     seed: 10054
     m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 2.779134889397775
-    best_fixed_cost: 3.0084612381790916
+    b_c: 100000.0
+    total_cost: 3.6628401468290277
+    best_fixed_cost: 3.747254167377821
   - scenario: train
     seed: 10055
     m_c: 3162.2776601683795
     b_c: 17782794.100389227
-    total_cost: 0.028806035196066504
-    best_fixed_cost: 1.557390108406108
+    total_cost: 0.029116143429095374
+    best_fixed_cost: 0.3434863484576195
   - scenario: train
     seed: 10056
     m_c: 31.622776601683793
     b_c: 177827.94100389228
-    total_cost: 0.30330045396643196
-    best_fixed_cost: 0.5266290378751117
+    total_cost: 0.3239908453237946
+    best_fixed_cost: 0.32403190183518604
   - scenario: train
     seed: 10057
     m_c: 10.0
-    b_c: 100000.0
-    total_cost: 1.2498271395921232
-    best_fixed_cost: 1.612520467942935
+    b_c: 177827.94100389228
+    total_cost: 1.5072089208264945
+    best_fixed_cost: 1.5072089208296782
   - scenario: train
     seed: 10058
-    m_c: 3.1622776601683795
-    b_c: 316.2277660168379
-    total_cost: 1.4597141463036911
-    best_fixed_cost: 1.7721930384701026
+    m_c: 31.622776601683793
+    b_c: 316227.7660168379
+    total_cost: 2.37828902481869
+    best_fixed_cost: 2.5825998243540633
   - scenario: train
     seed: 10059
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 1.3097286069002398
-    best_fixed_cost: 1.4252088636872564
+    m_c: 100.0
+    b_c: 56234.13251903491
+    total_cost: 1.647914613485231
+    best_fixed_cost: 1.898962111395572
   - scenario: train
     seed: 10060
     m_c: 31622.776601683792
     b_c: 5623.413251903491
-    total_cost: 0.08265257326521369
-    best_fixed_cost: 0.09946685047865055
+    total_cost: 0.08461138183501624
+    best_fixed_cost: 0.13246551609235743
   - scenario: train
     seed: 10061
-    m_c: 316.2277660168379
+    m_c: 316.22776601683796
     b_c: 100000.0
-    total_cost: 1.3027275932557825
-    best_fixed_cost: 1.5540442795754326
+    total_cost: 1.3863507250628655
+    best_fixed_cost: 1.4162954067869382
   - scenario: train
     seed: 10062
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 4.3030909323373505
-    best_fixed_cost: 4.852652189736667
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 13.909157602471002
+    best_fixed_cost: 13.909157602471002
   - scenario: train
     seed: 10063
     m_c: 31622.776601683792
     b_c: 56234132.51903491
-    total_cost: 0.04476965269840584
-    best_fixed_cost: 0.3155811701881299
+    total_cost: 0.046634625506867575
+    best_fixed_cost: 0.09471055793865943
   - scenario: train
     seed: 10064
     m_c: 100.0
     b_c: 10000.0
-    total_cost: 0.39810190495930303
-    best_fixed_cost: 0.4256537296563101
+    total_cost: 0.4211892283414152
+    best_fixed_cost: 0.7882521012812723
   - scenario: train
     seed: 10065
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.03383020533802252
-    best_fixed_cost: 0.03383354144909853
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.034211346683618436
+    best_fixed_cost: 0.034211346683618436
   - scenario: train
     seed: 10066
-    m_c: 31.622776601683793
-    b_c: 1778.2794100389228
-    total_cost: 2.6017345125976554
-    best_fixed_cost: 2.9430839969865557
+    m_c: 100.0
+    b_c: 562341.3251903491
+    total_cost: 16.19718673981443
+    best_fixed_cost: 21.29289732774135
   - scenario: train
     seed: 10067
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 3.4732975648317694
-    best_fixed_cost: 4.121784272327582
+    m_c: 100.0
+    b_c: 31622.776601683792
+    total_cost: 12.024581511296187
+    best_fixed_cost: 22.541575636854304
   - scenario: train
     seed: 10068
     m_c: 31.622776601683793
     b_c: 177827.94100389228
-    total_cost: 0.6133642548050097
-    best_fixed_cost: 1.0123169767927356
+    total_cost: 0.665671907297438
+    best_fixed_cost: 0.6657090932141758
   - scenario: train
     seed: 10069
-    m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 8.321076672173664
-    best_fixed_cost: 8.321076672173664
+    m_c: 100000.0
+    b_c: 3162277.6601683795
+    total_cost: 66.06355850047865
+    best_fixed_cost: 220.39139856744353
   - scenario: train
     seed: 10070
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.005671545059523544
-    best_fixed_cost: 0.005674881170599555
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.005690917250816661
+    best_fixed_cost: 0.005690917250816661
   - scenario: train
     seed: 10071
     m_c: 100.0
-    b_c: 5623.413251903491
-    total_cost: 0.2624144193129099
-    best_fixed_cost: 0.2899928969139732
+    b_c: 10000.0
+    total_cost: 0.28253520908793395
+    best_fixed_cost: 0.5244232330804082
   - scenario: train
     seed: 10072
     m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 0.5636134446684882
-    best_fixed_cost: 0.5926669816448465
+    b_c: 56234.13251903491
+    total_cost: 1.238370686956139
+    best_fixed_cost: 2.184440991924757
   - scenario: train
     seed: 10073
-    m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 8.578633942710411
-    best_fixed_cost: 8.578633942710411
+    m_c: 1.0
+    b_c: 3162277.6601683795
+    total_cost: 69.79490271973627
+    best_fixed_cost: 184.0550548900929
   - scenario: train
     seed: 10074
-    m_c: 3.1622776601683795
-    b_c: 562.341325190349
-    total_cost: 1.0590771073361545
-    best_fixed_cost: 1.199673837931266
+    m_c: 31.622776601683793
+    b_c: 56234.13251903491
+    total_cost: 1.4146223733271726
+    best_fixed_cost: 1.9338811645296081
   - scenario: train
     seed: 10075
-    m_c: 31.622776601683793
-    b_c: 316227.7660168379
-    total_cost: 0.03201796440121656
-    best_fixed_cost: 0.05430741916354295
+    m_c: 100.0
+    b_c: 562341.3251903491
+    total_cost: 0.03296150262847966
+    best_fixed_cost: 0.037667333109010326
   - scenario: train
     seed: 10076
     m_c: 10.0
-    b_c: 1000.0
-    total_cost: 1.5864904119649392
-    best_fixed_cost: 1.9775334773687319
+    b_c: 316227.7660168379
+    total_cost: 2.247371269277439
+    best_fixed_cost: 2.398107243060264
   - scenario: train
     seed: 10077
-    m_c: 1.0
-    b_c: 1000.0
-    total_cost: 6.616385460559708
-    best_fixed_cost: 8.284302933510514
+    m_c: 100.0
+    b_c: 1000000.0
+    total_cost: 59.072056599113154
+    best_fixed_cost: 87.79573911727257
   - scenario: train
     seed: 10078
-    m_c: 10.0
-    b_c: 3162.2776601683795
-    total_cost: 6.435273928199875
-    best_fixed_cost: 6.6382157246899
+    m_c: 1.0
+    b_c: 316227.7660168379
+    total_cost: 50.637474415734616
+    best_fixed_cost: 58.07981690172937
   - scenario: train
     seed: 10079
-    m_c: 1000.0
+    m_c: 31.622776601683793
     b_c: 562341.3251903491
-    total_cost: 0.0056953640549491594
-    best_fixed_cost: 0.006536552820105945
+    total_cost: 0.005701841634845479
+    best_fixed_cost: 0.005723366198667321
   - scenario: train
     seed: 10080
     m_c: 10.0
     b_c: 31622.776601683792
-    total_cost: 0.01957611216519031
-    best_fixed_cost: 0.029995217229583523
+    total_cost: 0.020042930651670936
+    best_fixed_cost: 0.025154351803018362
   - scenario: train
     seed: 10081
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 1.9307591029808098
-    best_fixed_cost: 2.264848649592666
+    m_c: 1.0
+    b_c: 1778279.410038923
+    total_cost: 6.210455152458399
+    best_fixed_cost: 12.428374978484229
   - scenario: train
     seed: 10082
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 5.375223374183468
-    best_fixed_cost: 6.108660840778773
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 20.383078311273632
+    best_fixed_cost: 20.383078311273632
   - scenario: train
     seed: 10083
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 1.4135335922880126
-    best_fixed_cost: 1.616861831716967
+    m_c: 100.0
+    b_c: 56234.13251903491
+    total_cost: 3.2397389182382126
+    best_fixed_cost: 5.112080028756209
   - scenario: train
     seed: 10084
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.004280066854994882
-    best_fixed_cost: 0.004283402966070893
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.004285224387676113
+    best_fixed_cost: 0.004285224387676113
   - scenario: train
     seed: 10085
-    m_c: 316.2277660168379
+    m_c: 1.0
     b_c: 17782794.100389227
-    total_cost: 0.014968558651531962
-    best_fixed_cost: 0.0419601021272002
+    total_cost: 0.015072543056679549
+    best_fixed_cost: 0.0325065211954032
   - scenario: train
     seed: 10086
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 1.4803498983438634
-    best_fixed_cost: 1.5707328306472348
+    m_c: 100.0
+    b_c: 56234.13251903491
+    total_cost: 3.3931854748674595
+    best_fixed_cost: 5.16088855084482
   - scenario: train
     seed: 10087
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.02256615877440995
-    best_fixed_cost: 0.022569494885485958
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.023297856614639956
+    best_fixed_cost: 0.023297856614639956
   - scenario: train
     seed: 10088
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 4.611201569919443
-    best_fixed_cost: 5.425525266006756
+    m_c: 31.622776601683793
+    b_c: 177827.94100389228
+    total_cost: 8.07516026685886
+    best_fixed_cost: 8.075177509806593
   - scenario: train
     seed: 10089
-    m_c: 316.2277660168379
+    m_c: 100000.0
     b_c: 100000000.0
-    total_cost: 0.01835355533553978
-    best_fixed_cost: 0.22819566871675995
+    total_cost: 0.018636243800870263
+    best_fixed_cost: 0.04992404780336946
   - scenario: train
     seed: 10090
     m_c: 3162.2776601683795
     b_c: 562341.3251903491
-    total_cost: 2.263549275842306
-    best_fixed_cost: 4.828167250073676
+    total_cost: 2.6673572772967518
+    best_fixed_cost: 4.514214938593141
   - scenario: train
     seed: 10091
     m_c: 3162.2776601683795
-    b_c: 3162277.660168379
-    total_cost: 0.058383555705993226
-    best_fixed_cost: 0.16521384033702327
+    b_c: 3162277.6601683795
+    total_cost: 0.06308649135825688
+    best_fixed_cost: 0.09165408368899916
   - scenario: train
     seed: 10092
     m_c: 3162.2776601683795
-    b_c: 3162277.660168379
-    total_cost: 0.2906304725343795
-    best_fixed_cost: 5.612632309427251
+    b_c: 3162277.6601683795
+    total_cost: 0.37642171149177167
+    best_fixed_cost: 1.3506535356560156
   - scenario: train
     seed: 10093
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 5.7966094480080725
-    best_fixed_cost: 6.301788534192298
+    m_c: 31.622776601683793
+    b_c: 1000000.0
+    total_cost: 40.335012212386054
+    best_fixed_cost: 51.2072709133639
   - scenario: train
     seed: 10094
-    m_c: 316.2277660168379
+    m_c: 10000.0
     b_c: 100000000.0
-    total_cost: 0.042028727745886715
-    best_fixed_cost: 0.29217295281732225
+    total_cost: 0.05412316700918092
+    best_fixed_cost: 0.14346627368106812
   - scenario: train
     seed: 10095
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 3.964582291007861
-    best_fixed_cost: 3.996777198162577
+    m_c: 316.22776601683796
+    b_c: 1778279.410038923
+    total_cost: 26.222448906052147
+    best_fixed_cost: 48.911073192735024
   - scenario: train
     seed: 10096
-    m_c: 3162.2776601683795
-    b_c: 177827.94100389228
-    total_cost: 4.52721179620163
-    best_fixed_cost: 11.693034921911377
+    m_c: 1.0
+    b_c: 316227.7660168379
+    total_cost: 8.300766784113446
+    best_fixed_cost: 9.923361296709585
   - scenario: train
     seed: 10097
     m_c: 1000.0
-    b_c: 3162277.660168379
-    total_cost: 0.18852479852572093
-    best_fixed_cost: 4.72688556568495
+    b_c: 3162277.6601683795
+    total_cost: 0.19028031090399822
+    best_fixed_cost: 1.8732157177946391
   - scenario: train
     seed: 10098
-    m_c: 100.0
-    b_c: 177827.94100389228
-    total_cost: 4.533310687298322
-    best_fixed_cost: 5.361459482191928
+    m_c: 316.22776601683796
+    b_c: 316227.7660168379
+    total_cost: 6.3207945197232505
+    best_fixed_cost: 7.015457478188619
   - scenario: train
     seed: 10099
     m_c: 100.0
-    b_c: 100000.0
-    total_cost: 4.739143738573343
-    best_fixed_cost: 5.949968297043625
+    b_c: 177827.94100389228
+    total_cost: 8.446182429007315
+    best_fixed_cost: 8.446353486028293
   - scenario: train
     seed: 10100
-    m_c: 10.0
-    b_c: 3162.2776601683795
-    total_cost: 8.827219200675918
-    best_fixed_cost: 9.506405315174721
+    m_c: 3162.2776601683795
+    b_c: 3162277.6601683795
+    total_cost: 72.19334581606036
+    best_fixed_cost: 248.3544459229268
   - scenario: train
     seed: 10101
     m_c: 100000.0
     b_c: 17782794.100389227
-    total_cost: 0.022040193053950077
-    best_fixed_cost: 0.16638620898811374
+    total_cost: 0.022548421425211563
+    best_fixed_cost: 0.05687447194302543
   - scenario: train
     seed: 10102
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 2.3707478588983246
-    best_fixed_cost: 2.6433336928026
+    m_c: 100.0
+    b_c: 56234.13251903491
+    total_cost: 4.172042422017765
+    best_fixed_cost: 6.082719173904641
   - scenario: train
     seed: 10103
-    m_c: 10.0
-    b_c: 5623.413251903491
-    total_cost: 0.3076154819668252
-    best_fixed_cost: 0.33330481520936495
+    m_c: 31.622776601683793
+    b_c: 316227.7660168379
+    total_cost: 2.4429312134982455
+    best_fixed_cost: 2.606945018720864
   - scenario: train
     seed: 10104
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 3.7429288990069023
-    best_fixed_cost: 3.769720752499668
+    m_c: 31.622776601683793
+    b_c: 1000000.0
+    total_cost: 14.410498816289712
+    best_fixed_cost: 17.984660377964563
   - scenario: train
     seed: 10105
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.05832768992743009
-    best_fixed_cost: 0.0583310260385061
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.05885979955328528
+    best_fixed_cost: 0.05885979955328528
   - scenario: train
     seed: 10106
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 2.5936043212860107
-    best_fixed_cost: 3.2727830823555792
+    m_c: 1.0
+    b_c: 31622.776601683792
+    total_cost: 5.238550402987012
+    best_fixed_cost: 7.065001678012828
   - scenario: train
     seed: 10107
-    m_c: 100.0
-    b_c: 1778.2794100389228
-    total_cost: 6.06294530115205
-    best_fixed_cost: 6.128694916310175
+    m_c: 316.22776601683796
+    b_c: 1778279.410038923
+    total_cost: 42.32743049924647
+    best_fixed_cost: 76.46739822952976
   - scenario: train
     seed: 10108
     m_c: 31.622776601683793
-    b_c: 3162.2776601683795
-    total_cost: 1.4756004972163264
-    best_fixed_cost: 1.5376684849309394
+    b_c: 10000.0
+    total_cost: 2.5580169469520317
+    best_fixed_cost: 5.860871841776651
   - scenario: train
     seed: 10109
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 1.158559490950794
-    best_fixed_cost: 1.2077345216937598
+    m_c: 3.1622776601683795
+    b_c: 31622.776601683792
+    total_cost: 7.389820606417215
+    best_fixed_cost: 11.948160230781717
   - scenario: train
     seed: 10110
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.015079649203459094
-    best_fixed_cost: 0.015082985314535105
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.015616178666912253
+    best_fixed_cost: 0.015616178666912253
   - scenario: train
     seed: 10111
     m_c: 100.0
     b_c: 562341.3251903491
-    total_cost: 0.05574284000683279
-    best_fixed_cost: 0.08097186463320968
+    total_cost: 0.05738719680784007
+    best_fixed_cost: 0.061655559018016816
   - scenario: train
     seed: 10112
-    m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 8.136098021521503
-    best_fixed_cost: 8.136098021521503
+    m_c: 1000.0
+    b_c: 5623413.251903491
+    total_cost: 61.83292530403574
+    best_fixed_cost: 202.05831957470525
   - scenario: train
     seed: 10113
-    m_c: 10.0
-    b_c: 3162.2776601683795
-    total_cost: 5.347237815805624
-    best_fixed_cost: 6.864806530661471
+    m_c: 316.22776601683796
+    b_c: 1000000.0
+    total_cost: 10.60518818904274
+    best_fixed_cost: 20.68597855578837
   - scenario: train
     seed: 10114
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.010503289547653224
-    best_fixed_cost: 0.010506625658729235
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.010551053293493415
+    best_fixed_cost: 0.010551053293493415
   - scenario: train
     seed: 10115
-    m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 3.12036554212523
-    best_fixed_cost: 3.12036554212523
+    m_c: 100.0
+    b_c: 1778279.410038923
+    total_cost: 23.154747987813842
+    best_fixed_cost: 48.51647047435064
   - scenario: train
     seed: 10116
-    m_c: 31.622776601683793
-    b_c: 3162.2776601683795
-    total_cost: 2.519311047772941
-    best_fixed_cost: 2.5336103383777
+    m_c: 1.0
+    b_c: 17782.794100389227
+    total_cost: 4.022883883802122
+    best_fixed_cost: 11.226209675870718
   - scenario: train
     seed: 10117
-    m_c: 31.622776601683793
-    b_c: 1778.2794100389228
-    total_cost: 0.25616205447959883
-    best_fixed_cost: 0.31873410527381113
+    m_c: 1.0
+    b_c: 3162277.6601683795
+    total_cost: 1.0875758658771493
+    best_fixed_cost: 3.5685122038247283
   - scenario: train
     seed: 10118
-    m_c: 100.0
-    b_c: 3162.2776601683795
-    total_cost: 2.334363237747908
-    best_fixed_cost: 2.8099890373505985
+    m_c: 1.0
+    b_c: 1000000.0
+    total_cost: 10.80209513076817
+    best_fixed_cost: 13.81917784600568
   - scenario: train
     seed: 10119
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 1.960122183425378
-    best_fixed_cost: 2.398722835081679
+    m_c: 100.0
+    b_c: 10000.0
+    total_cost: 4.182229471053899
+    best_fixed_cost: 8.914346468023476
   - scenario: train
     seed: 10120
-    m_c: 31.622776601683793
-    b_c: 3162.2776601683795
-    total_cost: 0.21789940798748705
-    best_fixed_cost: 0.23786113382037652
+    m_c: 1.0
+    b_c: 100000.0
+    total_cost: 1.5331873411876167
+    best_fixed_cost: 1.5484845404396186
   - scenario: train
     seed: 10121
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 0.19641121288773017
-    best_fixed_cost: 0.22948969832125832
+    m_c: 31.622776601683793
+    b_c: 1000000.0
+    total_cost: 0.34569410695373026
+    best_fixed_cost: 0.70159382253681
   - scenario: train
     seed: 10122
     m_c: 10.0
-    b_c: 1000.0
-    total_cost: 4.5082864043607715
-    best_fixed_cost: 5.744150035291084
+    b_c: 100000.0
+    total_cost: 15.872418873478594
+    best_fixed_cost: 16.33270589238612
   - scenario: train
     seed: 10123
     m_c: 100.0
     b_c: 562341.3251903491
-    total_cost: 0.25509362978594485
-    best_fixed_cost: 0.6038212294351816
+    total_cost: 0.3200430655680673
+    best_fixed_cost: 0.4017599292887243
   - scenario: train
     seed: 10124
     m_c: 1.0
-    b_c: 1000.0
-    total_cost: 4.743353714453078
-    best_fixed_cost: 5.104111644137863
+    b_c: 56234.13251903491
+    total_cost: 59.352319586063416
+    best_fixed_cost: 71.84758725196102
   - scenario: train
     seed: 10125
     m_c: 100.0
     b_c: 177827.94100389228
-    total_cost: 0.12094756999362566
-    best_fixed_cost: 0.3021620054479665
+    total_cost: 0.12433191573069609
+    best_fixed_cost: 0.12433832453650945
   - scenario: train
     seed: 10126
-    m_c: 1000.0
-    b_c: 10000.0
-    total_cost: 0.2502497549233977
-    best_fixed_cost: 0.27955053340697356
+    m_c: 316.22776601683796
+    b_c: 1778279.410038923
+    total_cost: 0.5117190151620727
+    best_fixed_cost: 1.1121003005320294
   - scenario: train
     seed: 10127
     m_c: 1000.0
     b_c: 562341.3251903491
-    total_cost: 0.061350182295137425
-    best_fixed_cost: 0.14863566895452054
+    total_cost: 0.06200723754025017
+    best_fixed_cost: 0.07672896473034747
   - scenario: train
     seed: 10128
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 6.022562069608934
-    best_fixed_cost: 7.075007892493043
+    m_c: 316.22776601683796
+    b_c: 1778279.410038923
+    total_cost: 36.93272979755292
+    best_fixed_cost: 67.31953710426616
   - scenario: train
     seed: 10129
-    m_c: 316.2277660168379
+    m_c: 316.22776601683796
     b_c: 100000.0
-    total_cost: 2.1859632870615986
-    best_fixed_cost: 2.4926381380602645
+    total_cost: 5.054019707615978
+    best_fixed_cost: 5.0628893113727
   - scenario: train
     seed: 10130
     m_c: 100.0
-    b_c: 100000.0
-    total_cost: 3.4532662980405266
-    best_fixed_cost: 4.391934391731491
+    b_c: 177827.94100389228
+    total_cost: 5.513639438169463
+    best_fixed_cost: 5.5137455646208595
   - scenario: train
     seed: 10131
-    m_c: 100000.0
-    b_c: 31622.776601683792
-    total_cost: 0.3822590173880236
-    best_fixed_cost: 0.4874818386992387
+    m_c: 100.0
+    b_c: 56234.13251903491
+    total_cost: 0.3880074057263185
+    best_fixed_cost: 0.40710652314709206
   - scenario: train
     seed: 10132
-    m_c: 10.0
-    b_c: 56234.13251903491
-    total_cost: 0.03933915900714224
-    best_fixed_cost: 0.05302045769808673
+    m_c: 3.1622776601683795
+    b_c: 100000.0
+    total_cost: 0.042564966072546624
+    best_fixed_cost: 0.042810823295811574
   - scenario: train
     seed: 10133
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 2.1257814752749615
-    best_fixed_cost: 2.2667285438985583
+    m_c: 3.1622776601683795
+    b_c: 31622.776601683792
+    total_cost: 6.144218793365289
+    best_fixed_cost: 15.12476973894794
   - scenario: train
     seed: 10134
     m_c: 100.0
     b_c: 56234.13251903491
-    total_cost: 0.009502388971622523
-    best_fixed_cost: 0.00972013173660868
+    total_cost: 0.009528396753545441
+    best_fixed_cost: 0.009543201235113744
   - scenario: train
     seed: 10135
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 4.563306100585844
-    best_fixed_cost: 5.27041210224499
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 20.29463900526715
+    best_fixed_cost: 25.54067057330806
   - scenario: train
     seed: 10136
     m_c: 10000.0
     b_c: 10000000.0
-    total_cost: 0.025428286489969656
-    best_fixed_cost: 0.6979379817793092
+    total_cost: 0.025888149978196044
+    best_fixed_cost: 0.10258513932153444
   - scenario: train
     seed: 10137
     m_c: 10000.0
     b_c: 562.341325190349
-    total_cost: 0.31682649464443235
-    best_fixed_cost: 0.8992378540848767
+    total_cost: 0.3264721812500347
+    best_fixed_cost: 1.2707103027763018
   - scenario: train
     seed: 10138
     m_c: 31622.776601683792
     b_c: 31622776.60168379
-    total_cost: 0.036431186204101164
-    best_fixed_cost: 0.5116265957295303
+    total_cost: 0.036731417924401995
+    best_fixed_cost: 0.11074407951664124
   - scenario: train
     seed: 10139
     m_c: 100.0
-    b_c: 177827.94100389228
-    total_cost: 0.5721293846429826
-    best_fixed_cost: 0.6754691120469715
+    b_c: 316227.7660168379
+    total_cost: 0.6280789184753914
+    best_fixed_cost: 0.634924376861832
   - scenario: train
     seed: 10140
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 2.4694721863004125
-    best_fixed_cost: 2.8636978472493198
+    m_c: 1000.0
+    b_c: 562341.3251903491
+    total_cost: 5.323105160501723
+    best_fixed_cost: 7.054311636009773
   - scenario: train
     seed: 10141
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 2.419436304137773
-    best_fixed_cost: 3.015363159198875
+    m_c: 31.622776601683793
+    b_c: 31622.776601683792
+    total_cost: 5.384598873565176
+    best_fixed_cost: 12.080132919995679
   - scenario: train
     seed: 10142
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 7.955739911896799
-    best_fixed_cost: 8.749835904940632
+    m_c: 1000.0
+    b_c: 1778279.410038923
+    total_cost: 18.011657891772803
+    best_fixed_cost: 44.04470436909143
   - scenario: train
     seed: 10143
     m_c: 1000.0
-    b_c: 3162277.660168379
-    total_cost: 0.14736694449899515
-    best_fixed_cost: 3.623739841143997
+    b_c: 3162277.6601683795
+    total_cost: 0.14863505366894056
+    best_fixed_cost: 1.5295396917200061
   - scenario: train
     seed: 10144
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.008083552492250616
-    best_fixed_cost: 0.008086888603326627
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.008107493243846079
+    best_fixed_cost: 0.008107493243846079
   - scenario: train
     seed: 10145
-    m_c: 3.1622776601683795
-    b_c: 562.341325190349
-    total_cost: 4.050548829091364
-    best_fixed_cost: 5.225132935940376
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 12.059524400457885
+    best_fixed_cost: 12.059524400457885
   - scenario: train
     seed: 10146
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 4.272636319417375
-    best_fixed_cost: 5.002072832656425
+    m_c: 316.22776601683796
+    b_c: 316227.7660168379
+    total_cost: 15.325808185101515
+    best_fixed_cost: 16.628128804626886
   - scenario: train
     seed: 10147
-    m_c: 31.622776601683793
-    b_c: 1778.2794100389228
-    total_cost: 4.269508473036674
-    best_fixed_cost: 4.374581657239286
+    m_c: 10.0
+    b_c: 316227.7660168379
+    total_cost: 21.965386420111205
+    best_fixed_cost: 23.082581150977433
   - scenario: train
     seed: 10148
-    m_c: 31.622776601683793
-    b_c: 3162.2776601683795
-    total_cost: 3.019136410519605
-    best_fixed_cost: 3.155839040760395
+    m_c: 100.0
+    b_c: 17782.794100389227
+    total_cost: 9.319883376458778
+    best_fixed_cost: 13.2453936019133
   - scenario: train
     seed: 10149
-    m_c: 10.0
-    b_c: 3162.2776601683795
-    total_cost: 4.5215176638249
-    best_fixed_cost: 5.759970202305853
+    m_c: 1.0
+    b_c: 1000000.0
+    total_cost: 7.034234724709242
+    best_fixed_cost: 15.733688298861637
   - scenario: train
     seed: 10150
-    m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 0.6434169963064176
-    best_fixed_cost: 0.6434169963064176
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 2.900987095805501
+    best_fixed_cost: 3.5377097640253883
   - scenario: train
     seed: 10151
-    m_c: 316.2277660168379
+    m_c: 316.22776601683796
     b_c: 100.0
-    total_cost: 0.07667089966422998
-    best_fixed_cost: 0.11424639951678527
+    total_cost: 0.0768894018003154
+    best_fixed_cost: 0.1233364702327767
   - scenario: train
     seed: 10152
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.01331384403288368
-    best_fixed_cost: 0.013317180143959691
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.013558242812185359
+    best_fixed_cost: 0.013558242812185359
   - scenario: train
     seed: 10153
     m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 4.073476781575299
-    best_fixed_cost: 4.900200934417037
+    b_c: 316227.7660168379
+    total_cost: 7.922001736542219
+    best_fixed_cost: 8.735389234122053
   - scenario: train
     seed: 10154
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 4.224360747542136
-    best_fixed_cost: 5.23028590979601
+    m_c: 31.622776601683793
+    b_c: 17782.794100389227
+    total_cost: 17.123605554835187
+    best_fixed_cost: 32.0249189421563
   - scenario: train
     seed: 10155
-    m_c: 3.1622776601683795
-    b_c: 1778.2794100389228
-    total_cost: 5.56970156961322
-    best_fixed_cost: 6.6519278519153815
+    m_c: 31.622776601683793
+    b_c: 31622.776601683792
+    total_cost: 22.18930328444796
+    best_fixed_cost: 31.87371216498081
   - scenario: train
     seed: 10156
     m_c: 1000.0
     b_c: 1000000.0
-    total_cost: 0.0062614135877305105
-    best_fixed_cost: 0.011737468939302954
+    total_cost: 0.006293865446491382
+    best_fixed_cost: 0.006485855314262446
   - scenario: train
     seed: 10157
-    m_c: 3.1622776601683795
+    m_c: 10.0
     b_c: 100000.0
-    total_cost: 4.543248303238313
-    best_fixed_cost: 5.47474519719208
+    total_cost: 8.366980765071244
+    best_fixed_cost: 8.924389315116706
   - scenario: train
     seed: 10158
     m_c: 10.0
-    b_c: 1000.0
-    total_cost: 2.9800493552997023
-    best_fixed_cost: 3.236456775165129
+    b_c: 177827.94100389228
+    total_cost: 6.2031302777669
+    best_fixed_cost: 6.203130277767267
   - scenario: train
     seed: 10159
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.008752466422071118
-    best_fixed_cost: 0.008755802533147129
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.008927993219177132
+    best_fixed_cost: 0.008927993219177132
   - scenario: train
     seed: 10160
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 1.9304292265465441
-    best_fixed_cost: 2.252879835188812
+    m_c: 100.0
+    b_c: 316227.7660168379
+    total_cost: 2.8075011486549735
+    best_fixed_cost: 2.8967789025931916
   - scenario: train
     seed: 10161
-    m_c: 1.0
-    b_c: 1000.0
-    total_cost: 7.466229229509499
-    best_fixed_cost: 8.884004483878046
+    m_c: 3162.2776601683795
+    b_c: 5623413.251903491
+    total_cost: 74.77796985752187
+    best_fixed_cost: 283.6958084045411
   - scenario: train
     seed: 10162
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 2.3297540745946743
-    best_fixed_cost: 2.7911232677956663
+    m_c: 3.1622776601683795
+    b_c: 100000.0
+    total_cost: 4.125112515420721
+    best_fixed_cost: 4.157574558748362
   - scenario: train
     seed: 10163
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 4.075446251997569
-    best_fixed_cost: 5.436386574006487
+    m_c: 3.1622776601683795
+    b_c: 56234.13251903491
+    total_cost: 17.695132738214827
+    best_fixed_cost: 21.60977127866246
   - scenario: train
     seed: 10164
-    m_c: 316.2277660168379
+    m_c: 10000.0
     b_c: 100000000.0
-    total_cost: 0.02308648324511764
-    best_fixed_cost: 0.5018217927997889
+    total_cost: 0.02583037377899572
+    best_fixed_cost: 0.12899672846023733
   - scenario: train
     seed: 10165
     m_c: 31622.776601683792
     b_c: 5623413.251903491
-    total_cost: 0.05030097245438636
-    best_fixed_cost: 0.5533386957193156
+    total_cost: 0.053749313002953575
+    best_fixed_cost: 0.15915271970323278
   - scenario: train
     seed: 10166
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 5.528850492133656
-    best_fixed_cost: 5.819200756732475
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 24.77865496748515
+    best_fixed_cost: 29.306659810822463
   - scenario: train
     seed: 10167
     m_c: 100.0
-    b_c: 100000.0
-    total_cost: 1.8092578945243656
-    best_fixed_cost: 1.9613931904045718
+    b_c: 177827.94100389228
+    total_cost: 2.4953942583935795
+    best_fixed_cost: 2.4954029636073005
   - scenario: train
     seed: 10168
     m_c: 100.0
-    b_c: 10000.0
-    total_cost: 1.4854836039796215
-    best_fixed_cost: 1.5530128888986323
+    b_c: 17782.794100389227
+    total_cost: 1.782687088898683
+    best_fixed_cost: 2.6808657454522793
   - scenario: train
     seed: 10169
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 4.220049615400481
-    best_fixed_cost: 5.494882756692935
+    m_c: 100.0
+    b_c: 100000.0
+    total_cost: 13.104167327999937
+    best_fixed_cost: 13.245726574509568
   - scenario: train
     seed: 10170
     m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 2.6001416017139154
-    best_fixed_cost: 3.0877802373022156
+    b_c: 56234.13251903491
+    total_cost: 4.838611610883928
+    best_fixed_cost: 8.391096407995322
   - scenario: train
     seed: 10171
-    m_c: 316.2277660168379
+    m_c: 31622.776601683792
     b_c: 100000000.0
-    total_cost: 0.01746472289466806
-    best_fixed_cost: 0.059298830916424544
+    total_cost: 0.018460983148454714
+    best_fixed_cost: 0.02498245528126401
   - scenario: train
     seed: 10172
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 4.382338665625906
-    best_fixed_cost: 5.90630836636313
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 12.767380610003471
+    best_fixed_cost: 12.767380610003471
   - scenario: train
     seed: 10173
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 1.7872268381052978
-    best_fixed_cost: 2.079720369660277
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 12.570953840036655
+    best_fixed_cost: 15.538099081195956
   - scenario: train
     seed: 10174
     m_c: 10.0
-    b_c: 1000.0
-    total_cost: 3.7060310936647936
-    best_fixed_cost: 4.279078769168128
+    b_c: 316227.7660168379
+    total_cost: 7.8796976835968735
+    best_fixed_cost: 8.087650218724471
   - scenario: train
     seed: 10175
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 5.319796075533711
-    best_fixed_cost: 5.691016389112849
+    m_c: 1.0
+    b_c: 316227.7660168379
+    total_cost: 21.811129475244975
+    best_fixed_cost: 23.127822600536287
   - scenario: train
     seed: 10176
-    m_c: 100.0
-    b_c: 100000.0
-    total_cost: 0.13561866438288558
-    best_fixed_cost: 0.18831021332187114
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 0.15797174817110682
+    best_fixed_cost: 0.15797174817110682
   - scenario: train
     seed: 10177
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.007404393513489315
-    best_fixed_cost: 0.007407729624565326
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.007420191384113254
+    best_fixed_cost: 0.007420191384113254
   - scenario: train
     seed: 10178
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 3.1063509854201654
-    best_fixed_cost: 3.3742095317047194
+    m_c: 1.0
+    b_c: 56234.13251903491
+    total_cost: 11.473760446856984
+    best_fixed_cost: 13.349558848636166
   - scenario: train
     seed: 10179
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 7.563985602769385
-    best_fixed_cost: 8.016863571379657
+    m_c: 1.0
+    b_c: 5623413.251903491
+    total_cost: 70.97508030682381
+    best_fixed_cost: 212.94867863926157
   - scenario: train
     seed: 10180
     m_c: 3.1622776601683795
-    b_c: 562.341325190349
-    total_cost: 2.8325875431158005
-    best_fixed_cost: 3.73110448900089
+    b_c: 100000.0
+    total_cost: 9.453730567665007
+    best_fixed_cost: 10.38691514243067
   - scenario: train
     seed: 10181
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.008965147984913062
-    best_fixed_cost: 0.008968484095989073
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.008987584856394264
+    best_fixed_cost: 0.008987584856394264
   - scenario: train
     seed: 10182
-    m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 7.7605466223391515
-    best_fixed_cost: 7.7605466223391515
+    m_c: 1000.0
+    b_c: 10000000.0
+    total_cost: 54.6519701091847
+    best_fixed_cost: 321.75326182538885
   - scenario: train
     seed: 10183
-    m_c: 10000.0
+    m_c: 31622.776601683792
     b_c: 10000000.0
-    total_cost: 0.1421488727413569
-    best_fixed_cost: 11.175954036309028
+    total_cost: 0.1472279378157963
+    best_fixed_cost: 2.866896115838361
   - scenario: train
     seed: 10184
-    m_c: 100.0
-    b_c: 31622.776601683792
-    total_cost: 0.12786749759170393
-    best_fixed_cost: 0.16559087865657846
+    m_c: 31.622776601683793
+    b_c: 56234.13251903491
+    total_cost: 0.1341636874303311
+    best_fixed_cost: 0.19912210653517157
   - scenario: train
     seed: 10185
     m_c: 100.0
     b_c: 5623.413251903491
-    total_cost: 0.01764477538154625
-    best_fixed_cost: 0.01809917880312289
+    total_cost: 0.01894520529322296
+    best_fixed_cost: 0.020333544529150954
   - scenario: train
     seed: 10186
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.06139617067372971
-    best_fixed_cost: 0.06139950678480572
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.06843808313201469
+    best_fixed_cost: 0.06843808313201469
   - scenario: train
     seed: 10187
     m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 4.947286007357259
-    best_fixed_cost: 6.0759432590955855
+    b_c: 316227.7660168379
+    total_cost: 22.74356398631538
+    best_fixed_cost: 26.77029471021506
   - scenario: train
     seed: 10188
-    m_c: 316.2277660168379
-    b_c: 3162277.660168379
-    total_cost: 0.378058583173863
-    best_fixed_cost: 1.0346469661960815
+    m_c: 100.0
+    b_c: 1778279.410038923
+    total_cost: 0.4502194716394068
+    best_fixed_cost: 0.9901937701060834
   - scenario: train
     seed: 10189
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 3.8772875746743107
-    best_fixed_cost: 4.574082217258708
+    m_c: 100.0
+    b_c: 31622.776601683792
+    total_cost: 9.839275226090756
+    best_fixed_cost: 14.769406244141383
   - scenario: train
     seed: 10190
-    m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 4.585982205886369
-    best_fixed_cost: 4.585982205886369
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 59.55346183206569
+    best_fixed_cost: 59.55346183206569
   - scenario: train
     seed: 10191
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 1.80960376025263
-    best_fixed_cost: 2.484826451897259
+    m_c: 100.0
+    b_c: 17782.794100389227
+    total_cost: 5.927271299296158
+    best_fixed_cost: 9.86923628801754
   - scenario: train
     seed: 10192
-    m_c: 31.622776601683793
+    m_c: 3.1622776601683795
     b_c: 100000.0
-    total_cost: 1.2543788868643007
-    best_fixed_cost: 1.3327351835701111
+    total_cost: 1.7627613178952473
+    best_fixed_cost: 1.7919465771996244
   - scenario: train
     seed: 10193
     m_c: 10.0
-    b_c: 1000.0
-    total_cost: 1.7905507039466044
-    best_fixed_cost: 2.062508147175183
+    b_c: 100000.0
+    total_cost: 2.852050324156765
+    best_fixed_cost: 3.000879135646175
   - scenario: train
     seed: 10194
-    m_c: 10.0
+    m_c: 1.0
     b_c: 100000.0
-    total_cost: 1.0084558630686613
-    best_fixed_cost: 8.918848331014711
+    total_cost: 1.2788900437143331
+    best_fixed_cost: 1.663520003877831
   - scenario: train
     seed: 10195
     m_c: 1000.0
     b_c: 1000000.0
-    total_cost: 0.07646109795082183
-    best_fixed_cost: 0.15770614714926615
+    total_cost: 0.07802089268982668
+    best_fixed_cost: 0.08586410832616581
   - scenario: train
     seed: 10196
-    m_c: 3.1622776601683795
-    b_c: 56234.13251903491
-    total_cost: 0.0744338946050709
-    best_fixed_cost: 0.08570361560646415
+    m_c: 10.0
+    b_c: 100000.0
+    total_cost: 0.0942204337220465
+    best_fixed_cost: 0.09770923098712139
   - scenario: train
     seed: 10197
     m_c: 3.1622776601683795
     b_c: 100000.0
-    total_cost: 0.5727986058651017
-    best_fixed_cost: 0.6574066055721995
+    total_cost: 0.8269985209659878
+    best_fixed_cost: 0.9228137601703953
   - scenario: train
     seed: 10198
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.01326666747390446
-    best_fixed_cost: 0.013270003584980471
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.014065628382229182
+    best_fixed_cost: 0.014065628382229182
   - scenario: train
     seed: 10199
-    m_c: 31.622776601683793
-    b_c: 17782.794100389227
-    total_cost: 0.4906309919233669
-    best_fixed_cost: 0.6407056116846138
+    m_c: 10.0
+    b_c: 316227.7660168379
+    total_cost: 11.612316730479275
+    best_fixed_cost: 12.773151673852734
   - scenario: train
     seed: 10200
     m_c: 100.0
     b_c: 562341.3251903491
-    total_cost: 0.05301602783630967
-    best_fixed_cost: 0.08911068730343667
+    total_cost: 0.05809161053818947
+    best_fixed_cost: 0.0629838211241864
   - scenario: train
     seed: 10201
     m_c: 31.622776601683793
     b_c: 31622.776601683792
-    total_cost: 0.9629109419072873
-    best_fixed_cost: 1.0254184020163597
+    total_cost: 1.0000184051548224
+    best_fixed_cost: 1.099778856809613
   - scenario: train
     seed: 10202
-    m_c: 31.622776601683793
-    b_c: 3162.2776601683795
-    total_cost: 2.9896620543978787
-    best_fixed_cost: 3.03880814356955
+    m_c: 10.0
+    b_c: 56234.13251903491
+    total_cost: 6.209711088661656
+    best_fixed_cost: 7.489082168828505
   - scenario: train
     seed: 10203
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.05139862812383903
-    best_fixed_cost: 0.05140196423491504
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.05350981480930645
+    best_fixed_cost: 0.05350981480930645
   - scenario: train
     seed: 10204
-    m_c: 10.0
+    m_c: 3.1622776601683795
     b_c: 100000.0
-    total_cost: 1.634216320666866
-    best_fixed_cost: 1.9728703723447891
+    total_cost: 2.067694394141566
+    best_fixed_cost: 2.173329546196567
   - scenario: train
     seed: 10205
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 2.9259370551053734
-    best_fixed_cost: 3.6305932703579638
+    m_c: 3.1622776601683795
+    b_c: 31622.776601683792
+    total_cost: 10.557429380997707
+    best_fixed_cost: 27.805856854395937
   - scenario: train
     seed: 10206
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 4.521970924915341
-    best_fixed_cost: 4.9397988565813655
+    m_c: 1.0
+    b_c: 56234.13251903491
+    total_cost: 14.768819296086004
+    best_fixed_cost: 16.69257451535354
   - scenario: train
     seed: 10207
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 7.517666057122668
-    best_fixed_cost: 7.794687863891531
+    m_c: 31.622776601683793
+    b_c: 562341.3251903491
+    total_cost: 31.23064991789215
+    best_fixed_cost: 38.2129300936094
   - scenario: train
     seed: 10208
-    m_c: 3.1622776601683795
-    b_c: 562.341325190349
-    total_cost: 3.028893057425434
-    best_fixed_cost: 3.9921681871499213
+    m_c: 31.622776601683793
+    b_c: 31622.776601683792
+    total_cost: 7.233146374662546
+    best_fixed_cost: 8.814764288510094
   - scenario: train
     seed: 10209
     m_c: 3.1622776601683795
-    b_c: 316.2277660168379
-    total_cost: 3.239200361060222
-    best_fixed_cost: 5.783256834250632
+    b_c: 100000.0
+    total_cost: 19.45158843989644
+    best_fixed_cost: 19.50376502864831
   - scenario: train
     seed: 10210
-    m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 8.340343290824345
-    best_fixed_cost: 8.340343290824345
+    m_c: 1000.0
+    b_c: 5623413.251903491
+    total_cost: 74.48163435755937
+    best_fixed_cost: 249.12660844115837
   - scenario: train
     seed: 10211
     m_c: 100.0
-    b_c: 56234.13251903491
-    total_cost: 2.638180498344814
-    best_fixed_cost: 2.909608631773897
+    b_c: 100000.0
+    total_cost: 5.090581269837304
+    best_fixed_cost: 5.371563360585215
   - scenario: train
     seed: 10212
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 5.44782319707345
-    best_fixed_cost: 6.2030833767432005
+    m_c: 100.0
+    b_c: 1000000.0
+    total_cost: 35.387683639843644
+    best_fixed_cost: 53.76565238157502
   - scenario: train
     seed: 10213
-    m_c: 10.0
-    b_c: 3162.2776601683795
-    total_cost: 0.19475378542439664
-    best_fixed_cost: 0.21188402081697089
+    m_c: 1.0
+    b_c: 56234.13251903491
+    total_cost: 1.6457821202745575
+    best_fixed_cost: 2.630324154889747
   - scenario: train
     seed: 10214
     m_c: 100.0
     b_c: 100000.0
-    total_cost: 0.19769587415419596
-    best_fixed_cost: 0.26896093639985075
+    total_cost: 0.20812256503533955
+    best_fixed_cost: 0.23661420253130183
   - scenario: train
     seed: 10215
     m_c: 31.622776601683793
     b_c: 316227.7660168379
-    total_cost: 0.22501400045800526
-    best_fixed_cost: 0.6430500111997405
+    total_cost: 0.24807993839888315
+    best_fixed_cost: 0.2848270009108925
   - scenario: train
     seed: 10216
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 4.801126268777115
-    best_fixed_cost: 6.420556552726271
+    m_c: 100.0
+    b_c: 10000.0
+    total_cost: 12.49497269814309
+    best_fixed_cost: 39.01383602954161
   - scenario: train
     seed: 10217
     m_c: 100.0
-    b_c: 100000.0
-    total_cost: 0.3132739478074131
-    best_fixed_cost: 0.4513467487842937
+    b_c: 177827.94100389228
+    total_cost: 0.3328597458120438
+    best_fixed_cost: 0.3328641025072566
   - scenario: train
     seed: 10218
     m_c: 100.0
     b_c: 177827.94100389228
-    total_cost: 0.5671196683481988
-    best_fixed_cost: 0.7846654226072783
+    total_cost: 0.5887677345919681
+    best_fixed_cost: 0.5887927478210934
   - scenario: train
     seed: 10219
     m_c: 10.0
     b_c: 56234.13251903491
-    total_cost: 1.4575665314647899
-    best_fixed_cost: 1.5903369387137847
+    total_cost: 1.7437810787622126
+    best_fixed_cost: 1.964018760685308
   - scenario: train
     seed: 10220
-    m_c: 3.1622776601683795
-    b_c: 562.341325190349
-    total_cost: 2.710873230470838
-    best_fixed_cost: 3.2391727240575423
+    m_c: 100.0
+    b_c: 31622.776601683792
+    total_cost: 6.151668177671316
+    best_fixed_cost: 9.14437625027849
   - scenario: train
     seed: 10221
-    m_c: 31.622776601683793
-    b_c: 3162.2776601683795
-    total_cost: 1.607952551744457
-    best_fixed_cost: 1.6874740995564206
+    m_c: 100.0
+    b_c: 10000.0
+    total_cost: 3.3209798233674506
+    best_fixed_cost: 12.430337213034171
   - scenario: train
     seed: 10222
     m_c: 10.0
-    b_c: 1000.0
-    total_cost: 2.7199690218960004
-    best_fixed_cost: 3.2118352697530517
+    b_c: 100000.0
+    total_cost: 4.496003977399144
+    best_fixed_cost: 5.155351047918747
   - scenario: train
     seed: 10223
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.004964964500055947
-    best_fixed_cost: 0.004968300611131958
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.005005088791624207
+    best_fixed_cost: 0.005005088791624207
   - scenario: train
     seed: 10224
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 1.3197650721543444
-    best_fixed_cost: 1.485120419491392
+    m_c: 100.0
+    b_c: 10000.0
+    total_cost: 1.888470298473647
+    best_fixed_cost: 3.1775623345513844
   - scenario: train
     seed: 10225
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 6.304607353000007
-    best_fixed_cost: 7.820767675247308
+    m_c: 316.22776601683796
+    b_c: 1000000.0
+    total_cost: 37.67433470791125
+    best_fixed_cost: 64.19589617629715
   - scenario: train
     seed: 10226
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.009657881214095613
-    best_fixed_cost: 0.009661217325171624
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.009756848310951555
+    best_fixed_cost: 0.009756848310951555
   - scenario: train
     seed: 10227
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 2.482386565349842
-    best_fixed_cost: 2.976217777476999
+    m_c: 1.0
+    b_c: 31622.776601683792
+    total_cost: 6.985589271976889
+    best_fixed_cost: 10.16858156159512
   - scenario: train
     seed: 10228
-    m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 7.6916603667011865
-    best_fixed_cost: 7.6916603667011865
+    m_c: 316.22776601683796
+    b_c: 1778279.410038923
+    total_cost: 50.5719833630861
+    best_fixed_cost: 86.21447211233664
   - scenario: train
     seed: 10229
     m_c: 31622.776601683792
     b_c: 17782794.100389227
-    total_cost: 0.055604871831774295
-    best_fixed_cost: 1.8594350074624857
+    total_cost: 0.05636335595498891
+    best_fixed_cost: 0.4196173982533918
   - scenario: train
     seed: 10230
     m_c: 100000.0
     b_c: 17782794.100389227
-    total_cost: 0.010796975916159256
-    best_fixed_cost: 1.232858017958559
+    total_cost: 0.0108114188807069
+    best_fixed_cost: 0.20605324335429911
   - scenario: train
     seed: 10231
     m_c: 31.622776601683793
     b_c: 177827.94100389228
-    total_cost: 1.3483103907438228
-    best_fixed_cost: 2.2888873023325633
+    total_cost: 1.5159770912324328
+    best_fixed_cost: 1.5159913440561539
   - scenario: train
     seed: 10232
-    m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 5.229926909748656
-    best_fixed_cost: 5.229926909748656
+    m_c: 1.0
+    b_c: 1000000.0
+    total_cost: 33.4798120393675
+    best_fixed_cost: 49.761959141261684
   - scenario: train
     seed: 10233
-    m_c: 100.0
-    b_c: 31622.776601683792
-    total_cost: 0.57662892348887
-    best_fixed_cost: 0.7490455131604591
+    m_c: 1.0
+    b_c: 10000000.0
+    total_cost: 2.530501974485615
+    best_fixed_cost: 40.068581939708736
   - scenario: train
     seed: 10234
-    m_c: 3.1622776601683795
-    b_c: 1000.0
-    total_cost: 1.0236709334301117
-    best_fixed_cost: 1.193744960981379
+    m_c: 31.622776601683793
+    b_c: 31622.776601683792
+    total_cost: 2.145148741111564
+    best_fixed_cost: 2.632531283963354
   - scenario: train
     seed: 10235
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 4.656203845981316
-    best_fixed_cost: 5.550552261365319
+    m_c: 31.622776601683793
+    b_c: 316227.7660168379
+    total_cost: 7.512331565145221
+    best_fixed_cost: 7.838125089231229
   - scenario: train
     seed: 10236
-    m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 3.094858647669253
-    best_fixed_cost: 3.094858647669253
+    m_c: 316.22776601683796
+    b_c: 3162277.6601683795
+    total_cost: 19.481785248354523
+    best_fixed_cost: 57.47453415949663
   - scenario: train
     seed: 10237
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 6.032283999679448
-    best_fixed_cost: 6.623089708549115
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 22.93641605760506
+    best_fixed_cost: 22.93641605760506
   - scenario: train
     seed: 10238
     m_c: 3.1622776601683795
     b_c: 56234.13251903491
-    total_cost: 0.017367411829810598
-    best_fixed_cost: 0.024891789594133167
+    total_cost: 0.017462711006290255
+    best_fixed_cost: 0.018497321150506854
   - scenario: train
     seed: 10239
-    m_c: 1000.0
-    b_c: 3162277.660168379
-    total_cost: 0.3076777697432544
-    best_fixed_cost: 4.621124383964575
+    m_c: 316.22776601683796
+    b_c: 3162277.6601683795
+    total_cost: 0.31230757240259666
+    best_fixed_cost: 2.0267170804302044
   - scenario: train
     seed: 10240
-    m_c: 3.1622776601683795
-    b_c: 56234.13251903491
-    total_cost: 0.21696160549289517
-    best_fixed_cost: 0.27412474911352064
+    m_c: 1.0
+    b_c: 100000.0
+    total_cost: 0.30791184102305874
+    best_fixed_cost: 0.3246826263212509
   - scenario: train
     seed: 10241
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 1.749959297078421
-    best_fixed_cost: 2.1380480644247815
+    m_c: 100.0
+    b_c: 31622.776601683792
+    total_cost: 3.4767526279875716
+    best_fixed_cost: 4.266138702042257
   - scenario: train
     seed: 10242
-    m_c: 316.2277660168379
+    m_c: 100000.0
     b_c: 10000000.0
-    total_cost: 0.007421639361509957
-    best_fixed_cost: 0.011040887974499793
+    total_cost: 0.00745811047876736
+    best_fixed_cost: 0.008193235001418019
   - scenario: train
     seed: 10243
-    m_c: 316.2277660168379
+    m_c: 3162.2776601683795
     b_c: 31622776.60168379
-    total_cost: 0.05155734053505021
-    best_fixed_cost: 6.299422466558652
+    total_cost: 0.0522040631328944
+    best_fixed_cost: 2.037966590523715
   - scenario: train
     seed: 10244
     m_c: 1000.0
-    b_c: 316227.7660168379
-    total_cost: 0.007953119976251186
-    best_fixed_cost: 0.008108938066827954
+    b_c: 3162277.6601683795
+    total_cost: 0.00822418188755612
+    best_fixed_cost: 0.008249752865900007
   - scenario: train
     seed: 10245
-    m_c: 316.2277660168379
+    m_c: 31622.776601683792
     b_c: 17782794.100389227
-    total_cost: 0.012601270290088225
-    best_fixed_cost: 0.021264414020417056
+    total_cost: 0.013261488776116883
+    best_fixed_cost: 0.013995278674650459
   - scenario: train
     seed: 10246
     m_c: 31.622776601683793
-    b_c: 3162.2776601683795
-    total_cost: 0.8463591330913058
-    best_fixed_cost: 0.8536696084172023
+    b_c: 17782.794100389227
+    total_cost: 1.1669967570609343
+    best_fixed_cost: 1.6836820291467904
   - scenario: train
     seed: 10247
     m_c: 100.0
     b_c: 10000.0
-    total_cost: 1.290620447810359
-    best_fixed_cost: 1.3593989846141203
+    total_cost: 1.344905485836029
+    best_fixed_cost: 1.8915172393716193
   - scenario: train
     seed: 10248
     m_c: 100.0
     b_c: 177827.94100389228
-    total_cost: 0.2548524551634549
-    best_fixed_cost: 0.37708100543982936
+    total_cost: 0.264619205059635
+    best_fixed_cost: 0.26464209165238134
   - scenario: train
     seed: 10249
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.009635136233957254
-    best_fixed_cost: 0.009638472345033264
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.009803102414484767
+    best_fixed_cost: 0.009803102414484767
   - scenario: train
     seed: 10250
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 0.9305887098313836
-    best_fixed_cost: 1.1095713794169362
+    m_c: 100.0
+    b_c: 562341.3251903491
+    total_cost: 2.704047195744053
+    best_fixed_cost: 3.7331469109497752
   - scenario: train
     seed: 10251
-    m_c: 3.1622776601683795
-    b_c: 562.341325190349
-    total_cost: 1.811743179528637
-    best_fixed_cost: 2.291402495415899
+    m_c: 100.0
+    b_c: 31622.776601683792
+    total_cost: 3.8485156966996583
+    best_fixed_cost: 4.76408577098915
   - scenario: train
     seed: 10252
     m_c: 10000.0
     b_c: 1778.2794100389228
-    total_cost: 0.255588076281925
-    best_fixed_cost: 0.43031674469571696
+    total_cost: 0.26137041654370585
+    best_fixed_cost: 0.6405270331582598
   - scenario: train
     seed: 10253
-    m_c: 316.2277660168379
-    b_c: 17782.794100389227
-    total_cost: 0.1681180739211552
-    best_fixed_cost: 0.1950429672654146
+    m_c: 10.0
+    b_c: 316227.7660168379
+    total_cost: 2.3657933336032984
+    best_fixed_cost: 2.740068475451616
   - scenario: train
     seed: 10254
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 3.3678543256213587
-    best_fixed_cost: 3.6205260427532573
+    m_c: 316.22776601683796
+    b_c: 56234.13251903491
+    total_cost: 5.3438168177164
+    best_fixed_cost: 5.728775460501865
   - scenario: train
     seed: 10255
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.03364968311355322
-    best_fixed_cost: 0.03365301922462923
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.03402130071917494
+    best_fixed_cost: 0.03402130071917494
   - scenario: train
     seed: 10256
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 4.732140204758566
-    best_fixed_cost: 5.629322098491083
+    m_c: 31.622776601683793
+    b_c: 316227.7660168379
+    total_cost: 16.38210823220715
+    best_fixed_cost: 17.888279848107395
   - scenario: train
     seed: 10257
-    m_c: 3.1622776601683795
-    b_c: 1778.2794100389228
-    total_cost: 4.84492543055043
-    best_fixed_cost: 5.951159232468885
+    m_c: 100.0
+    b_c: 100000.0
+    total_cost: 17.214000643899656
+    best_fixed_cost: 17.27841111272217
   - scenario: train
     seed: 10258
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 1.039306831550961
-    best_fixed_cost: 1.1729437980506954
+    m_c: 31.622776601683793
+    b_c: 177827.94100389228
+    total_cost: 1.600822296049295
+    best_fixed_cost: 1.6008336744387714
   - scenario: train
     seed: 10259
-    m_c: 1.0
-    b_c: 562.341325190349
-    total_cost: 3.927805171613664
-    best_fixed_cost: 5.135291935050693
+    m_c: 31.622776601683793
+    b_c: 31622.776601683792
+    total_cost: 10.580090661447949
+    best_fixed_cost: 21.69197231354771
   - scenario: train
     seed: 10260
     m_c: 100.0
-    b_c: 1778.2794100389228
-    total_cost: 8.811459359872497
-    best_fixed_cost: 8.891004195970305
+    b_c: 1000000.0
+    total_cost: 53.457028615146825
+    best_fixed_cost: 87.012660294911
   - scenario: train
     seed: 10261
-    m_c: 3.1622776601683795
-    b_c: 562.341325190349
-    total_cost: 1.6706737922653754
-    best_fixed_cost: 1.8999039957869046
+    m_c: 31.622776601683793
+    b_c: 177827.94100389228
+    total_cost: 2.9773173521092597
+    best_fixed_cost: 2.977333070607018
   - scenario: train
     seed: 10262
     m_c: 100.0
     b_c: 177827.94100389228
-    total_cost: 0.2735027996319933
-    best_fixed_cost: 0.36636056699021585
+    total_cost: 0.30185960447750687
+    best_fixed_cost: 0.30201212757049567
   - scenario: train
     seed: 10263
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.004350428580057733
-    best_fixed_cost: 0.0043537646911337435
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.004359805466513696
+    best_fixed_cost: 0.004359805466513696
   - scenario: train
     seed: 10264
     m_c: 10.0
-    b_c: 1000.0
-    total_cost: 5.079662055813384
-    best_fixed_cost: 5.605112942604281
+    b_c: 100000.0
+    total_cost: 11.569565700307589
+    best_fixed_cost: 11.994438671414652
   - scenario: train
     seed: 10265
-    m_c: 316.2277660168379
+    m_c: 10000.0
     b_c: 31622776.60168379
-    total_cost: 0.006318582649750862
-    best_fixed_cost: 0.007688438016836351
+    total_cost: 0.006366321973064573
+    best_fixed_cost: 0.006408322685796291
   - scenario: train
     seed: 10266
     m_c: 1.0
-    b_c: 1778.2794100389228
-    total_cost: 1.2830660797896503
-    best_fixed_cost: 1.5279004485888315
+    b_c: 31622.776601683792
+    total_cost: 4.653938123487352
+    best_fixed_cost: 5.9503887963499835
   - scenario: train
     seed: 10267
     m_c: 100.0
     b_c: 100000.0
-    total_cost: 0.047348677775685064
-    best_fixed_cost: 0.05154614372590575
+    total_cost: 0.048254527701436165
+    best_fixed_cost: 0.04848658906492717
   - scenario: train
     seed: 10268
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 7.310865987306574
-    best_fixed_cost: 8.25189457043424
+    m_c: 100.0
+    b_c: 1000000.0
+    total_cost: 44.414679151689924
+    best_fixed_cost: 77.12931178915315
   - scenario: train
     seed: 10269
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 6.271359644656704
-    best_fixed_cost: 7.617518383227879
+    m_c: 31.622776601683793
+    b_c: 56234.13251903491
+    total_cost: 56.60259233794401
+    best_fixed_cost: 63.28293194956706
   - scenario: train
     seed: 10270
     m_c: 3162.2776601683795
     b_c: 1000000.0
-    total_cost: 0.37348932749188574
-    best_fixed_cost: 6.127867475797716
+    total_cost: 0.3810308950625264
+    best_fixed_cost: 1.3035457211392527
   - scenario: train
     seed: 10271
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 7.336910959903221
-    best_fixed_cost: 7.897645066284756
+    m_c: 100.0
+    b_c: 1778279.410038923
+    total_cost: 59.18082859115394
+    best_fixed_cost: 124.19453670843275
   - scenario: train
     seed: 10272
-    m_c: 31.622776601683793
-    b_c: 31622.776601683792
-    total_cost: 0.7525277938708441
-    best_fixed_cost: 0.804989331799072
+    m_c: 1.0
+    b_c: 1000000.0
+    total_cost: 3.443919747312494
+    best_fixed_cost: 6.164980660467834
   - scenario: train
     seed: 10273
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 2.6863071716879934
-    best_fixed_cost: 3.115140399234292
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 8.743068517319214
+    best_fixed_cost: 8.743068517319214
   - scenario: train
     seed: 10274
-    m_c: 316.2277660168379
-    b_c: 31622776.60168379
-    total_cost: 0.004094511882218001
-    best_fixed_cost: 0.006617006611973737
+    m_c: 100000.0
+    b_c: 17782794.100389227
+    total_cost: 0.0040904418678888235
+    best_fixed_cost: 0.004323984332514839
   - scenario: train
     seed: 10275
-    m_c: 316.2277660168379
+    m_c: 316.22776601683796
     b_c: 1778279.410038923
-    total_cost: 0.008040755988426955
-    best_fixed_cost: 0.029876585239738976
+    total_cost: 0.008057643225608209
+    best_fixed_cost: 0.01163120808145475
   - scenario: train
     seed: 10276
-    m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 3.6338810219434463
-    best_fixed_cost: 3.6338810219434463
+    m_c: 100.0
+    b_c: 1000000.0
+    total_cost: 23.168795152644698
+    best_fixed_cost: 35.51137115998721
   - scenario: train
     seed: 10277
-    m_c: 1000.0
+    m_c: 3162.2776601683795
     b_c: 1000000.0
-    total_cost: 1.0306956990125837
-    best_fixed_cost: 7.678892929919522
+    total_cost: 1.085266041634217
+    best_fixed_cost: 3.048594588186236
   - scenario: train
     seed: 10278
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.01733950589490921
-    best_fixed_cost: 0.01734284200598522
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.01741982135049761
+    best_fixed_cost: 0.01741982135049761
   - scenario: train
     seed: 10279
-    m_c: 100.0
-    b_c: 31622.776601683792
-    total_cost: 0.40684377009125955
-    best_fixed_cost: 0.4479328937552929
+    m_c: 1.0
+    b_c: 1000000.0
+    total_cost: 0.8688537780169868
+    best_fixed_cost: 2.0534367156417312
   - scenario: train
     seed: 10280
-    m_c: 3.1622776601683795
-    b_c: 562.341325190349
-    total_cost: 3.9211991587331125
-    best_fixed_cost: 5.488855884414152
+    m_c: 100.0
+    b_c: 31622.776601683792
+    total_cost: 11.8272822228638
+    best_fixed_cost: 18.588667923004266
   - scenario: train
     seed: 10281
-    m_c: 10.0
-    b_c: 3162.2776601683795
-    total_cost: 0.44538784561342903
-    best_fixed_cost: 0.5087803028660954
+    m_c: 100.0
+    b_c: 1000000.0
+    total_cost: 4.2254423104754375
+    best_fixed_cost: 8.620008613872665
   - scenario: train
     seed: 10282
-    m_c: 316.2277660168379
+    m_c: 316.22776601683796
     b_c: 1000000.0
-    total_cost: 0.06574278216880518
-    best_fixed_cost: 0.1789515663738754
+    total_cost: 0.08705060792701409
+    best_fixed_cost: 0.1285468097077629
   - scenario: train
     seed: 10283
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.018522827541560375
-    best_fixed_cost: 0.018526163652636384
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.01993068900327214
+    best_fixed_cost: 0.01993068900327214
   - scenario: train
     seed: 10284
     m_c: 1000.0
     b_c: 1000000.0
-    total_cost: 0.07218766189654008
-    best_fixed_cost: 0.2659712275165705
+    total_cost: 0.07593536495529891
+    best_fixed_cost: 0.11613602132375409
   - scenario: train
     seed: 10285
-    m_c: 316.2277660168379
+    m_c: 316.22776601683796
     b_c: 316227.7660168379
-    total_cost: 0.37982125191110633
-    best_fixed_cost: 0.5589931766325085
+    total_cost: 0.38988683430178633
+    best_fixed_cost: 0.3957927589270365
   - scenario: train
     seed: 10286
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 1.038110753020164
-    best_fixed_cost: 1.1060391890366994
+    m_c: 1.0
+    b_c: 100000.0
+    total_cost: 1.6493773440045956
+    best_fixed_cost: 1.7821096512077943
   - scenario: train
     seed: 10287
-    m_c: 31.622776601683793
-    b_c: 177827.94100389228
-    total_cost: 2.3883817498082536
-    best_fixed_cost: 3.773388564856391
+    m_c: 100.0
+    b_c: 316227.7660168379
+    total_cost: 2.796876032843183
+    best_fixed_cost: 2.9648464230635083
   - scenario: train
     seed: 10288
     m_c: 100.0
     b_c: 562341.3251903491
-    total_cost: 0.01418536778469961
-    best_fixed_cost: 0.02644667955564047
+    total_cost: 0.014387104106823704
+    best_fixed_cost: 0.014544124246272641
   - scenario: train
     seed: 10289
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.0068411518443206145
-    best_fixed_cost: 0.006844487955396625
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.006870767242350525
+    best_fixed_cost: 0.006870767242350525
   - scenario: train
     seed: 10290
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.048842882173201256
-    best_fixed_cost: 0.048846218284277265
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.05537314235845436
+    best_fixed_cost: 0.05537314235845436
   - scenario: train
     seed: 10291
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 3.713808811826216
-    best_fixed_cost: 4.5060827075193615
+    m_c: 1.0
+    b_c: 56234.13251903491
+    total_cost: 10.182018671199325
+    best_fixed_cost: 14.693570581638816
   - scenario: train
     seed: 10292
-    m_c: 100.0
-    b_c: 31622.776601683792
-    total_cost: 0.6977422388303863
-    best_fixed_cost: 0.717935714610187
+    m_c: 10.0
+    b_c: 100000.0
+    total_cost: 0.9814836824503446
+    best_fixed_cost: 1.0350851842009612
   - scenario: train
     seed: 10293
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 4.127880594365373
-    best_fixed_cost: 5.223421628397041
+    m_c: 316.22776601683796
+    b_c: 177827.94100389228
+    total_cost: 8.239984300281833
+    best_fixed_cost: 8.243005904720382
   - scenario: train
     seed: 10294
-    m_c: 10.0
-    b_c: 3162.2776601683795
-    total_cost: 4.586338395538161
-    best_fixed_cost: 5.2494346421640765
+    m_c: 31.622776601683793
+    b_c: 17782.794100389227
+    total_cost: 13.343023788201998
+    best_fixed_cost: 21.49691747407429
   - scenario: train
     seed: 10295
-    m_c: 10.0
-    b_c: 3162.2776601683795
-    total_cost: 6.526119121102818
-    best_fixed_cost: 7.517824668897644
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 174.8705849654724
+    best_fixed_cost: 174.8705849654724
   - scenario: train
     seed: 10296
-    m_c: 10.0
+    m_c: 1.0
     b_c: 177827.94100389228
-    total_cost: 0.028135151916414566
-    best_fixed_cost: 0.054275048445476266
+    total_cost: 0.02886740056903725
+    best_fixed_cost: 0.02886740056903725
   - scenario: train
     seed: 10297
     m_c: 10.0
-    b_c: 1000.0
-    total_cost: 2.3620931552905207
-    best_fixed_cost: 2.792837651930299
+    b_c: 100000.0
+    total_cost: 4.17789234975454
+    best_fixed_cost: 4.402551401483521
   - scenario: train
     seed: 10298
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 2.8714495837231
-    best_fixed_cost: 3.0572536965734356
+    m_c: 100.0
+    b_c: 17782.794100389227
+    total_cost: 7.781207443055162
+    best_fixed_cost: 17.97917139618024
   - scenario: train
     seed: 10299
     m_c: 1000.0
     b_c: 562341.3251903491
-    total_cost: 2.011530692027129
-    best_fixed_cost: 3.6394119428615244
+    total_cost: 2.207154746610674
+    best_fixed_cost: 3.1030520913818567
   - scenario: train
     seed: 10300
     m_c: 3.1622776601683795
-    b_c: 316.2277660168379
-    total_cost: 3.0934991197139676
-    best_fixed_cost: 4.903650502622018
+    b_c: 31622.776601683792
+    total_cost: 12.603433676243846
+    best_fixed_cost: 14.191106091278137
   - scenario: train
     seed: 10301
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 2.690282856157189
-    best_fixed_cost: 2.9473211156856
+    m_c: 31.622776601683793
+    b_c: 17782.794100389227
+    total_cost: 10.813753412082743
+    best_fixed_cost: 29.24374946184554
   - scenario: train
     seed: 10302
-    m_c: 10.0
-    b_c: 562.341325190349
-    total_cost: 5.123305416604204
-    best_fixed_cost: 6.265634802689323
+    m_c: 1.0
+    b_c: 3162277.6601683795
+    total_cost: 40.93023631662083
+    best_fixed_cost: 95.99221236453747
   - scenario: train
     seed: 10303
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 3.306242398123323
-    best_fixed_cost: 3.9740162155075636
+    m_c: 31.622776601683793
+    b_c: 56234.13251903491
+    total_cost: 16.959897319428478
+    best_fixed_cost: 20.124366952687616
   - scenario: train
     seed: 10304
-    m_c: 10.0
+    m_c: 31.622776601683793
     b_c: 100000.0
-    total_cost: 1.7097726026242812
-    best_fixed_cost: 2.1569857276364046
+    total_cost: 2.0973732952051316
+    best_fixed_cost: 2.3498882673475325
   - scenario: train
     seed: 10305
-    m_c: 316.2277660168379
+    m_c: 316.22776601683796
     b_c: 1778279.410038923
-    total_cost: 0.17414709883121096
-    best_fixed_cost: 3.6413450880573923
+    total_cost: 0.1870394497997041
+    best_fixed_cost: 0.5054506376761607
   - scenario: train
     seed: 10306
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 0.9892803281768082
-    best_fixed_cost: 1.0843755316702992
+    m_c: 3.1622776601683795
+    b_c: 31622.776601683792
+    total_cost: 1.9571238756887812
+    best_fixed_cost: 2.598215027774663
   - scenario: train
     seed: 10307
-    m_c: 10.0
+    m_c: 3.1622776601683795
     b_c: 100000.0
-    total_cost: 0.08101364045657264
-    best_fixed_cost: 0.16290721540253816
+    total_cost: 0.09206535414382666
+    best_fixed_cost: 0.10036926487376971
   - scenario: train
     seed: 10308
-    m_c: 316.2277660168379
-    b_c: 31622776.60168379
-    total_cost: 0.017450959110884453
-    best_fixed_cost: 0.02692327032207601
+    m_c: 31622.776601683792
+    b_c: 17782794.100389227
+    total_cost: 0.019576488497058637
+    best_fixed_cost: 0.020231117460849418
   - scenario: train
     seed: 10309
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 2.9397189238367787
-    best_fixed_cost: 3.536082567613466
+    m_c: 3.1622776601683795
+    b_c: 100000.0
+    total_cost: 5.5716000833165555
+    best_fixed_cost: 5.8945624464164865
   - scenario: train
     seed: 10310
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 3.2660942665944144
-    best_fixed_cost: 3.8805113884371836
+    m_c: 1.0
+    b_c: 31622.776601683792
+    total_cost: 9.932122559286446
+    best_fixed_cost: 16.594465142068834
   - scenario: train
     seed: 10311
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.004692995333655096
-    best_fixed_cost: 0.004696331444731107
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.0047015313614217685
+    best_fixed_cost: 0.0047015313614217685
   - scenario: train
     seed: 10312
     m_c: 100.0
     b_c: 1000000.0
-    total_cost: 0.03905958545432693
-    best_fixed_cost: 0.5730588709455214
+    total_cost: 0.039339333278609834
+    best_fixed_cost: 0.1341534451321141
   - scenario: train
     seed: 10313
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.039496789162984734
-    best_fixed_cost: 0.03950012527406074
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.05935747595981341
+    best_fixed_cost: 0.05935747595981341
   - scenario: train
     seed: 10314
-    m_c: 10.0
+    m_c: 1.0
     b_c: 31622.776601683792
-    total_cost: 1.367543136617081
-    best_fixed_cost: 1.4788952505074382
+    total_cost: 1.7319871281077377
+    best_fixed_cost: 3.039797013379636
   - scenario: train
     seed: 10315
     m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 3.812760692700375
-    best_fixed_cost: 4.764079351438169
+    b_c: 100000.0
+    total_cost: 15.711139511857295
+    best_fixed_cost: 16.317970418543844
   - scenario: train
     seed: 10316
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 3.728968447271804
-    best_fixed_cost: 4.6199372041277735
+    m_c: 1.0
+    b_c: 31622.776601683792
+    total_cost: 13.214148295975946
+    best_fixed_cost: 25.743404172463613
   - scenario: train
     seed: 10317
-    m_c: 10.0
-    b_c: 177827.94100389228
-    total_cost: 0.2720991482131606
-    best_fixed_cost: 0.662820013454591
+    m_c: 3.1622776601683795
+    b_c: 100000.0
+    total_cost: 0.3498924421585871
+    best_fixed_cost: 0.35130364172254935
   - scenario: train
     seed: 10318
-    m_c: 316.2277660168379
+    m_c: 316.22776601683796
     b_c: 100000.0
-    total_cost: 2.751528335582948
-    best_fixed_cost: 3.1143460647512606
+    total_cost: 3.885566715382848
+    best_fixed_cost: 4.559124305522598
   - scenario: train
     seed: 10319
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 4.858606851627843
-    best_fixed_cost: 5.561316104071032
+    m_c: 100.0
+    b_c: 56234.13251903491
+    total_cost: 15.648484854085547
+    best_fixed_cost: 28.345402626778647
   - scenario: train
     seed: 10320
-    m_c: 1000.0
-    b_c: 31622.776601683792
-    total_cost: 0.9985021165329027
-    best_fixed_cost: 1.2416654193486059
+    m_c: 316.22776601683796
+    b_c: 10000000.0
+    total_cost: 4.916025972760736
+    best_fixed_cost: 58.40750869674074
   - scenario: train
     seed: 10321
-    m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 7.143737709405307
-    best_fixed_cost: 7.143737709405307
+    m_c: 1000.0
+    b_c: 17782794.100389227
+    total_cost: 66.79621023929919
+    best_fixed_cost: 608.9475398802105
   - scenario: train
     seed: 10322
-    m_c: 10.0
-    b_c: 3162.2776601683795
-    total_cost: 8.1383512650295
-    best_fixed_cost: 9.643954648837141
+    m_c: 31622.776601683792
+    b_c: 1000000.0
+    total_cost: 67.79696486299112
+    best_fixed_cost: 96.21530669962182
   - scenario: train
     seed: 10323
     m_c: 100000.0
     b_c: 100000000.0
-    total_cost: 0.04607828417650948
-    best_fixed_cost: 0.16566303291524437
+    total_cost: 0.04635936278926753
+    best_fixed_cost: 0.07053981032750511
   - scenario: train
     seed: 10324
     m_c: 100000.0
     b_c: 100000000.0
-    total_cost: 0.02878688932446606
-    best_fixed_cost: 1.146458002492735
+    total_cost: 0.029009555145013643
+    best_fixed_cost: 0.26779049428764684
   - scenario: train
     seed: 10325
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.01828883271905328
-    best_fixed_cost: 0.01829216883012929
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.01836816810737006
+    best_fixed_cost: 0.01836816810737006
   - scenario: train
     seed: 10326
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 3.9856995268923856
-    best_fixed_cost: 4.940792589199099
+    m_c: 100.0
+    b_c: 562341.3251903491
+    total_cost: 9.790693134165213
+    best_fixed_cost: 11.085576406409489
   - scenario: train
     seed: 10327
     m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 5.9186520929340904
-    best_fixed_cost: 5.9186520929340904
+    b_c: 1000000.0
+    total_cost: 29.772330040856154
+    best_fixed_cost: 43.72163438013668
   - scenario: train
     seed: 10328
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 3.7481365439855994
-    best_fixed_cost: 4.789156432107303
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 14.187547598388582
+    best_fixed_cost: 14.187547598388582
   - scenario: train
     seed: 10329
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 1.440714099392152
-    best_fixed_cost: 1.7426505892688817
+    m_c: 31.622776601683793
+    b_c: 177827.94100389228
+    total_cost: 2.2181536093837697
+    best_fixed_cost: 2.218160186816713
   - scenario: train
     seed: 10330
-    m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 5.088361271239816
-    best_fixed_cost: 5.088361271239816
+    m_c: 1.0
+    b_c: 1778279.410038923
+    total_cost: 33.49348478352157
+    best_fixed_cost: 60.141154029718386
   - scenario: train
     seed: 10331
-    m_c: 316.2277660168379
+    m_c: 316.22776601683796
     b_c: 177827.94100389228
-    total_cost: 0.04031927187981202
-    best_fixed_cost: 0.07226972116553004
+    total_cost: 0.04065793428757942
+    best_fixed_cost: 0.040792873867281025
   - scenario: train
     seed: 10332
     m_c: 1.0
     b_c: 10000.0
-    total_cost: 0.028020038795893595
-    best_fixed_cost: 0.035921884382366195
+    total_cost: 0.03368972750377786
+    best_fixed_cost: 0.03546238155107684
   - scenario: train
     seed: 10333
     m_c: 10000.0
     b_c: 1000000.0
-    total_cost: 0.04057166598786587
-    best_fixed_cost: 0.04419664415655076
+    total_cost: 0.04435604974186859
+    best_fixed_cost: 0.04449175086717108
   - scenario: train
     seed: 10334
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 2.9044337181443662
-    best_fixed_cost: 3.4074970037664065
+    m_c: 316.22776601683796
+    b_c: 316227.7660168379
+    total_cost: 4.869262928376263
+    best_fixed_cost: 5.035101796153189
   - scenario: train
     seed: 10335
-    m_c: 10.0
-    b_c: 3162.2776601683795
-    total_cost: 8.294281971259043
-    best_fixed_cost: 10.269954362058963
+    m_c: 31.622776601683793
+    b_c: 562341.3251903491
+    total_cost: 50.55289278480073
+    best_fixed_cost: 63.066497919157705
   - scenario: train
     seed: 10336
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 3.991191205240341
-    best_fixed_cost: 4.8892750515528824
+    m_c: 31.622776601683793
+    b_c: 17782.794100389227
+    total_cost: 18.95019206767686
+    best_fixed_cost: 49.44580917048491
   - scenario: train
     seed: 10337
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 2.2203711627398888
-    best_fixed_cost: 2.332742363426115
+    m_c: 100000.0
+    b_c: 1778279.410038923
+    total_cost: 13.60656625430776
+    best_fixed_cost: 37.37859479564551
   - scenario: train
     seed: 10338
-    m_c: 316.2277660168379
+    m_c: 316.22776601683796
     b_c: 316227.7660168379
-    total_cost: 0.40514193383162256
-    best_fixed_cost: 0.5325190824001468
+    total_cost: 0.4184169168488901
+    best_fixed_cost: 0.43506783003657024
   - scenario: train
     seed: 10339
     m_c: 3.1622776601683795
-    b_c: 56234.13251903491
-    total_cost: 0.7752479135538394
-    best_fixed_cost: 0.8696715723346262
+    b_c: 100000.0
+    total_cost: 0.9161843604756972
+    best_fixed_cost: 0.9742195914044847
   - scenario: train
     seed: 10340
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 8.741365278301805
-    best_fixed_cost: 9.529136603228695
+    m_c: 1.0
+    b_c: 1778279.410038923
+    total_cost: 62.57260140838649
+    best_fixed_cost: 110.77728509718112
   - scenario: train
     seed: 10341
     m_c: 1000.0
     b_c: 562341.3251903491
-    total_cost: 0.9198845285573204
-    best_fixed_cost: 1.3042796465961315
+    total_cost: 0.9498929611357335
+    best_fixed_cost: 0.9924275399653157
   - scenario: train
     seed: 10342
-    m_c: 316.2277660168379
+    m_c: 316.22776601683796
     b_c: 562341.3251903491
-    total_cost: 0.007648190964309856
-    best_fixed_cost: 0.01079322888066766
+    total_cost: 0.007806678151716361
+    best_fixed_cost: 0.008301303509034878
   - scenario: train
     seed: 10343
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 2.6136192162587726
-    best_fixed_cost: 3.167691912191724
+    m_c: 1.0
+    b_c: 56234.13251903491
+    total_cost: 5.144145463088162
+    best_fixed_cost: 8.150903509852522
   - scenario: train
     seed: 10344
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 1.784629683112726
-    best_fixed_cost: 2.1073300606886844
+    m_c: 100.0
+    b_c: 100000.0
+    total_cost: 2.3918651673975173
+    best_fixed_cost: 2.5256306491960547
   - scenario: train
     seed: 10345
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 3.034795193041373
-    best_fixed_cost: 3.3539491807823234
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 7.342955966506907
+    best_fixed_cost: 7.342955966506907
   - scenario: train
     seed: 10346
-    m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 8.387037748504591
-    best_fixed_cost: 8.387037748504591
+    m_c: 1.0
+    b_c: 1778279.410038923
+    total_cost: 52.0326999624396
+    best_fixed_cost: 86.66325972973719
   - scenario: train
     seed: 10347
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 6.605907025576657
-    best_fixed_cost: 7.634810474119704
+    m_c: 31.622776601683793
+    b_c: 316227.7660168379
+    total_cost: 23.736235702920695
+    best_fixed_cost: 25.81109141936565
   - scenario: train
     seed: 10348
-    m_c: 3.1622776601683795
-    b_c: 562.341325190349
-    total_cost: 3.855976358348153
-    best_fixed_cost: 5.06286502365326
+    m_c: 10.0
+    b_c: 177827.94100389228
+    total_cost: 10.11371349822911
+    best_fixed_cost: 10.113713498255196
   - scenario: train
     seed: 10349
-    m_c: 316.2277660168379
+    m_c: 3162.2776601683795
     b_c: 56234132.51903491
-    total_cost: 0.13020107183453228
-    best_fixed_cost: 0.7886150421397046
+    total_cost: 0.19768945551225522
+    best_fixed_cost: 0.4183448201782183
   - scenario: train
     seed: 10350
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 5.843577540901715
-    best_fixed_cost: 7.638403928207284
+    m_c: 1.0
+    b_c: 100000.0
+    total_cost: 36.41258409544407
+    best_fixed_cost: 39.88875172969517
   - scenario: train
     seed: 10351
     m_c: 100.0
     b_c: 100000.0
-    total_cost: 0.008589300905637804
-    best_fixed_cost: 0.017168675607908124
+    total_cost: 0.008622845712405737
+    best_fixed_cost: 0.008736320422560784
   - scenario: train
     seed: 10352
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.029129304063512784
-    best_fixed_cost: 0.029132640174588793
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.03090617359437404
+    best_fixed_cost: 0.03090617359437404
   - scenario: train
     seed: 10353
     m_c: 10.0
     b_c: 177827.94100389228
-    total_cost: 0.05838265022206319
-    best_fixed_cost: 0.11984236940761604
+    total_cost: 0.06053132519038181
+    best_fixed_cost: 0.060531325191637286
   - scenario: train
     seed: 10354
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 3.4922387079910076
-    best_fixed_cost: 4.2713576771014665
+    m_c: 100.0
+    b_c: 562341.3251903491
+    total_cost: 9.60732228921732
+    best_fixed_cost: 10.496757896556277
   - scenario: train
     seed: 10355
-    m_c: 31.622776601683793
-    b_c: 3162.2776601683795
-    total_cost: 2.2792930907568705
-    best_fixed_cost: 2.3883833010539726
+    m_c: 10.0
+    b_c: 316227.7660168379
+    total_cost: 4.570935137209699
+    best_fixed_cost: 4.685987708839088
   - scenario: train
     seed: 10356
     m_c: 31.622776601683793
     b_c: 100000.0
-    total_cost: 1.4113606100900211
-    best_fixed_cost: 1.8596761949272365
+    total_cost: 1.721145773756816
+    best_fixed_cost: 1.9621860758621412
   - scenario: train
     seed: 10357
     m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 3.4636255516533994
-    best_fixed_cost: 4.213698917690809
+    b_c: 56234.13251903491
+    total_cost: 11.649516582482214
+    best_fixed_cost: 14.085866183727006
   - scenario: train
     seed: 10358
-    m_c: 3.1622776601683795
-    b_c: 1000.0
-    total_cost: 2.8337115494000504
-    best_fixed_cost: 3.4719656107216794
+    m_c: 31.622776601683793
+    b_c: 100000.0
+    total_cost: 9.148411218904956
+    best_fixed_cost: 9.390755836246548
   - scenario: train
     seed: 10359
-    m_c: 316.2277660168379
+    m_c: 316.22776601683796
     b_c: 316227.7660168379
-    total_cost: 1.363960080101356
-    best_fixed_cost: 2.1535332949250505
+    total_cost: 1.5700146073032308
+    best_fixed_cost: 1.8004649610962513
   - scenario: train
     seed: 10360
-    m_c: 3.1622776601683795
-    b_c: 316.2277660168379
-    total_cost: 0.58314261272025
-    best_fixed_cost: 0.8120171913715521
+    m_c: 1.0
+    b_c: 316227.7660168379
+    total_cost: 1.2522708847015491
+    best_fixed_cost: 1.3190686917412584
   - scenario: train
     seed: 10361
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 3.787895455720001
-    best_fixed_cost: 4.591779830885762
+    m_c: 31.622776601683793
+    b_c: 10000.0
+    total_cost: 13.168895891599705
+    best_fixed_cost: 36.73110546723039
   - scenario: train
     seed: 10362
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 2.7407157422828794
-    best_fixed_cost: 3.340602177746258
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 8.532919371859313
+    best_fixed_cost: 8.532919371859313
   - scenario: train
     seed: 10363
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 1.4322599963341656
-    best_fixed_cost: 1.6328308415897181
+    m_c: 31.622776601683793
+    b_c: 316227.7660168379
+    total_cost: 2.1726225024538377
+    best_fixed_cost: 2.281636091902173
   - scenario: train
     seed: 10364
-    m_c: 316.2277660168379
+    m_c: 1.0
     b_c: 1778279.410038923
-    total_cost: 0.14565617181377105
-    best_fixed_cost: 0.23134980617793985
+    total_cost: 0.21048327317508753
+    best_fixed_cost: 0.23850189174369857
   - scenario: train
     seed: 10365
-    m_c: 316.2277660168379
+    m_c: 316.22776601683796
     b_c: 1778279.410038923
-    total_cost: 0.38179689416187534
-    best_fixed_cost: 2.8107046662359942
+    total_cost: 0.5204983684073302
+    best_fixed_cost: 1.1364895442648473
   - scenario: train
     seed: 10366
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.004144244510795802
-    best_fixed_cost: 0.004147580621871813
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.004148468682770434
+    best_fixed_cost: 0.004148468682770434
   - scenario: train
     seed: 10367
     m_c: 10000.0
     b_c: 1778279.410038923
-    total_cost: 0.34190794370817146
-    best_fixed_cost: 0.7035507734924622
+    total_cost: 0.3604762880082832
+    best_fixed_cost: 0.4391938508212788
   - scenario: train
     seed: 10368
-    m_c: 3.1622776601683795
-    b_c: 316.2277660168379
-    total_cost: 3.1548505668222355
-    best_fixed_cost: 3.929918971465854
+    m_c: 31.622776601683793
+    b_c: 316227.7660168379
+    total_cost: 6.649079051981191
+    best_fixed_cost: 6.674974677345767
   - scenario: train
     seed: 10369
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 4.207905636054479
-    best_fixed_cost: 4.710744647493969
+    m_c: 1000.0
+    b_c: 177827.94100389228
+    total_cost: 8.157636969782526
+    best_fixed_cost: 8.179279740066825
   - scenario: train
     seed: 10370
-    m_c: 31.622776601683793
-    b_c: 3162.2776601683795
-    total_cost: 3.3850197117492997
-    best_fixed_cost: 3.4723929861084515
+    m_c: 100.0
+    b_c: 17782.794100389227
+    total_cost: 4.939363366629427
+    best_fixed_cost: 7.717598033323182
   - scenario: train
     seed: 10371
-    m_c: 31.622776601683793
-    b_c: 177827.94100389228
-    total_cost: 1.7087613378603368
-    best_fixed_cost: 2.20162350553723
+    m_c: 100.0
+    b_c: 316227.7660168379
+    total_cost: 1.8481318310672445
+    best_fixed_cost: 1.855915595807601
   - scenario: train
     seed: 10372
-    m_c: 31.622776601683793
+    m_c: 100.0
     b_c: 56234.13251903491
-    total_cost: 2.15241385553662
-    best_fixed_cost: 2.4315279223053707
+    total_cost: 2.720761848270009
+    best_fixed_cost: 3.549571924214497
   - scenario: train
     seed: 10373
     m_c: 1000.0
     b_c: 1000000.0
-    total_cost: 0.035771336720332836
-    best_fixed_cost: 0.15989797220061763
+    total_cost: 0.0368179947600278
+    best_fixed_cost: 0.03967712433990134
   - scenario: train
     seed: 10374
-    m_c: 10.0
-    b_c: 3162.2776601683795
-    total_cost: 9.261032119516239
-    best_fixed_cost: 10.556604408937956
+    m_c: 1.0
+    b_c: 1000000.0
+    total_cost: 78.29101060749738
+    best_fixed_cost: 126.5787871626511
   - scenario: train
     seed: 10375
     m_c: 100000.0
     b_c: 31622776.60168379
-    total_cost: 0.018055377445138486
-    best_fixed_cost: 0.06805224817157508
+    total_cost: 0.01858337391014357
+    best_fixed_cost: 0.030650414852369707
   - scenario: train
     seed: 10376
-    m_c: 316.2277660168379
+    m_c: 1.0
     b_c: 17782794.100389227
-    total_cost: 0.015604482728359601
-    best_fixed_cost: 0.01952141942375225
+    total_cost: 0.016268652602133518
+    best_fixed_cost: 0.016568730393157458
   - scenario: train
     seed: 10377
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 2.169624547382174
-    best_fixed_cost: 2.4963766694410983
+    m_c: 100.0
+    b_c: 10000.0
+    total_cost: 4.039898036020064
+    best_fixed_cost: 9.832882646102714
   - scenario: train
     seed: 10378
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.056258612470643544
-    best_fixed_cost: 0.056261948581719554
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.10454170417039882
+    best_fixed_cost: 0.10454170417039882
   - scenario: train
     seed: 10379
     m_c: 31.622776601683793
     b_c: 177827.94100389228
-    total_cost: 0.01914278211495335
-    best_fixed_cost: 0.02454591350548542
+    total_cost: 0.019230466269151866
+    best_fixed_cost: 0.019233830112437435
   - scenario: train
     seed: 10380
-    m_c: 31.622776601683793
-    b_c: 3162.2776601683795
-    total_cost: 2.8555170809040806
-    best_fixed_cost: 2.9394152197554124
+    m_c: 100.0
+    b_c: 31622.776601683792
+    total_cost: 3.5111837125301903
+    best_fixed_cost: 3.953497391752796
   - scenario: train
     seed: 10381
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 1.498490099572025
-    best_fixed_cost: 1.6308046518617354
+    m_c: 100.0
+    b_c: 31622.776601683792
+    total_cost: 2.405555162679767
+    best_fixed_cost: 3.8289439635349436
   - scenario: train
     seed: 10382
     m_c: 10000.0
     b_c: 31622776.60168379
-    total_cost: 0.04580382709944835
-    best_fixed_cost: 7.461010292084439
+    total_cost: 0.05095696881977952
+    best_fixed_cost: 1.1722642779842747
   - scenario: train
     seed: 10383
-    m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 7.167961646489576
-    best_fixed_cost: 7.167961646489576
+    m_c: 1000.0
+    b_c: 3162277.6601683795
+    total_cost: 60.462062860726654
+    best_fixed_cost: 173.8082200652097
   - scenario: train
     seed: 10384
-    m_c: 3162.2776601683795
-    b_c: 31622.776601683792
-    total_cost: 1.8345879979440225
-    best_fixed_cost: 2.0157397648977136
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 3.7618556169414057
+    best_fixed_cost: 4.752056839150801
   - scenario: train
     seed: 10385
-    m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 0.17926076498107701
-    best_fixed_cost: 0.17926076498107701
+    m_c: 3.1622776601683795
+    b_c: 100000.0
+    total_cost: 0.6639597671013038
+    best_fixed_cost: 0.9329565644197431
   - scenario: train
     seed: 10386
-    m_c: 100000.0
-    b_c: 56234132.51903491
-    total_cost: 0.1631778181738166
-    best_fixed_cost: 1.7894975110057527
+    m_c: 31622.776601683792
+    b_c: 10000000.0
+    total_cost: 0.18099998209696339
+    best_fixed_cost: 0.4807927261094948
   - scenario: train
     seed: 10387
-    m_c: 316.2277660168379
-    b_c: 316227.7660168379
-    total_cost: 2.0848562492459584
-    best_fixed_cost: 3.147617829981071
+    m_c: 316.22776601683796
+    b_c: 562341.3251903491
+    total_cost: 2.738098408384131
+    best_fixed_cost: 3.3023179286819255
   - scenario: train
     seed: 10388
     m_c: 100000.0
     b_c: 31622776.60168379
-    total_cost: 0.037394569920761345
-    best_fixed_cost: 1.6038165635411472
+    total_cost: 0.03828261109003986
+    best_fixed_cost: 0.39609459362948485
   - scenario: train
     seed: 10389
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 3.3913773071546567
-    best_fixed_cost: 3.9500027388154106
+    m_c: 100.0
+    b_c: 10000.0
+    total_cost: 9.465869541199599
+    best_fixed_cost: 32.653247780265204
   - scenario: train
     seed: 10390
-    m_c: 100.0
-    b_c: 31622.776601683792
-    total_cost: 1.2659697334013733
-    best_fixed_cost: 1.3919826938373054
+    m_c: 31.622776601683793
+    b_c: 56234.13251903491
+    total_cost: 1.5126851184418522
+    best_fixed_cost: 1.8851263477615197
   - scenario: train
     seed: 10391
-    m_c: 31.622776601683793
-    b_c: 3162.2776601683795
-    total_cost: 4.087215889557564
-    best_fixed_cost: 4.116712214262378
+    m_c: 316.22776601683796
+    b_c: 100000.0
+    total_cost: 5.994759471082466
+    best_fixed_cost: 6.18345954383392
   - scenario: train
     seed: 10392
-    m_c: 3.1622776601683795
-    b_c: 562.341325190349
-    total_cost: 3.116886385786466
-    best_fixed_cost: 4.332646682051546
+    m_c: 10.0
+    b_c: 100000.0
+    total_cost: 7.698816674885387
+    best_fixed_cost: 8.77618787211088
   - scenario: train
     seed: 10393
-    m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 8.392601631954793
-    best_fixed_cost: 8.392601631954793
+    m_c: 100.0
+    b_c: 1778279.410038923
+    total_cost: 64.454936765782
+    best_fixed_cost: 121.84053030477914
   - scenario: train
     seed: 10394
-    m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 3.5238952171858786
-    best_fixed_cost: 3.5238952171858786
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 14.720984305158526
+    best_fixed_cost: 17.25670001495758
   - scenario: train
     seed: 10395
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.024163934683749885
-    best_fixed_cost: 0.024167270794825894
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.029107479640123377
+    best_fixed_cost: 0.029107479640123377
   - scenario: train
     seed: 10396
-    m_c: 316.2277660168379
+    m_c: 316.22776601683796
     b_c: 177827.94100389228
-    total_cost: 0.09187622426803443
-    best_fixed_cost: 0.2227668627016461
+    total_cost: 0.09248279098541856
+    best_fixed_cost: 0.09258269259146353
   - scenario: train
     seed: 10397
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.0036775297381845245
-    best_fixed_cost: 0.003680865849260535
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.0036807194150532416
+    best_fixed_cost: 0.0036807194150532416
   - scenario: train
     seed: 10398
     m_c: 31.622776601683793
-    b_c: 10000.0
-    total_cost: 1.7686820186469336
-    best_fixed_cost: 1.7899649162607127
+    b_c: 31622.776601683792
+    total_cost: 2.216711110873457
+    best_fixed_cost: 3.1740635983749987
   - scenario: train
     seed: 10399
-    m_c: 3.1622776601683795
-    b_c: 562.341325190349
-    total_cost: 2.024182890236696
-    best_fixed_cost: 2.4856592777086806
+    m_c: 100.0
+    b_c: 56234.13251903491
+    total_cost: 3.7620648230741245
+    best_fixed_cost: 4.022491078742919
   - scenario: train
     seed: 10400
-    m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 1.3837591563760816
-    best_fixed_cost: 1.3837591563760816
+    m_c: 1.0
+    b_c: 31622.776601683792
+    total_cost: 4.760657231089669
+    best_fixed_cost: 13.307200820437334
   - scenario: train
     seed: 10401
     m_c: 31622.776601683792
     b_c: 10000000.0
-    total_cost: 0.036601411371935254
-    best_fixed_cost: 0.4685748734936147
+    total_cost: 0.036912606790783904
+    best_fixed_cost: 0.08645674747525854
   - scenario: train
     seed: 10402
-    m_c: 100.0
-    b_c: 31622.776601683792
-    total_cost: 0.30738101232831416
-    best_fixed_cost: 0.334980336325811
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 0.5683196816916734
+    best_fixed_cost: 0.7204234650135983
   - scenario: train
     seed: 10403
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 5.456111732586802
-    best_fixed_cost: 6.202287318139242
+    m_c: 31.622776601683793
+    b_c: 316227.7660168379
+    total_cost: 13.349273138825646
+    best_fixed_cost: 14.931054049361265
   - scenario: train
     seed: 10404
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 2.0826517699742104
-    best_fixed_cost: 2.287745879913625
+    m_c: 31.622776601683793
+    b_c: 31622.776601683792
+    total_cost: 4.9467462083128915
+    best_fixed_cost: 8.333011550515636
   - scenario: train
     seed: 10405
     m_c: 100.0
     b_c: 100000.0
-    total_cost: 0.02933207016836115
-    best_fixed_cost: 0.03629963564700813
+    total_cost: 0.030128397899348347
+    best_fixed_cost: 0.03020114663688482
   - scenario: train
     seed: 10406
-    m_c: 3.1622776601683795
-    b_c: 316.2277660168379
-    total_cost: 2.540133975641245
-    best_fixed_cost: 3.2875490922640798
+    m_c: 10.0
+    b_c: 316227.7660168379
+    total_cost: 4.037711409197641
+    best_fixed_cost: 4.337155863298528
   - scenario: train
     seed: 10407
-    m_c: 3.1622776601683795
-    b_c: 562.341325190349
-    total_cost: 1.764686910856697
-    best_fixed_cost: 2.222383343116216
+    m_c: 100.0
+    b_c: 562341.3251903491
+    total_cost: 3.437745333436892
+    best_fixed_cost: 3.814511214962035
   - scenario: train
     seed: 10408
-    m_c: 10.0
-    b_c: 3162.2776601683795
-    total_cost: 2.6414487942067315
-    best_fixed_cost: 2.8358145237508565
+    m_c: 31.622776601683793
+    b_c: 17782.794100389227
+    total_cost: 13.520143497401971
+    best_fixed_cost: 25.65433938605095
   - scenario: train
     seed: 10409
-    m_c: 10.0
-    b_c: 31622.776601683792
-    total_cost: 1.9073256867860315
-    best_fixed_cost: 2.0402444326384432
+    m_c: 3.1622776601683795
+    b_c: 56234.13251903491
+    total_cost: 2.4207745924187027
+    best_fixed_cost: 3.5873793312839157
   - scenario: train
     seed: 10410
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 4.067935321843158
-    best_fixed_cost: 5.310637612710941
+    m_c: 31.622776601683793
+    b_c: 17782.794100389227
+    total_cost: 16.864146084106647
+    best_fixed_cost: 48.04079944341936
   - scenario: train
     seed: 10411
-    m_c: 10.0
+    m_c: 1.0
     b_c: 177827.94100389228
-    total_cost: 0.11393734658968586
-    best_fixed_cost: 0.17159556098233275
+    total_cost: 0.12795453286725358
+    best_fixed_cost: 0.12795453286725358
   - scenario: train
     seed: 10412
     m_c: 3162.2776601683795
     b_c: 1000000.0
-    total_cost: 0.007769689874826561
-    best_fixed_cost: 0.008099381101439117
+    total_cost: 0.007826311503073063
+    best_fixed_cost: 0.007860537608211149
   - scenario: train
     seed: 10413
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.015976066477446177
-    best_fixed_cost: 0.015979402588522186
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.01659994958833782
+    best_fixed_cost: 0.01659994958833782
   - scenario: train
     seed: 10414
-    m_c: 10.0
-    b_c: 177827.94100389228
-    total_cost: 1.3753616085545697
-    best_fixed_cost: 1.8022629254971687
+    m_c: 31.622776601683793
+    b_c: 316227.7660168379
+    total_cost: 1.6213035349860094
+    best_fixed_cost: 1.6442229138857405
   - scenario: train
     seed: 10415
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.02770560112787371
-    best_fixed_cost: 0.02770893723894972
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.02823333873814915
+    best_fixed_cost: 0.02823333873814915
   - scenario: train
     seed: 10416
-    m_c: 3.1622776601683795
-    b_c: 1778.2794100389228
-    total_cost: 6.027362867954861
-    best_fixed_cost: 7.317175847557044
+    m_c: 31.622776601683793
+    b_c: 56234.13251903491
+    total_cost: 27.86710060586102
+    best_fixed_cost: 33.46753408422363
   - scenario: train
     seed: 10417
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 3.5841988686477975
-    best_fixed_cost: 4.2833091398839915
+    m_c: 100.0
+    b_c: 31622.776601683792
+    total_cost: 7.867419013495298
+    best_fixed_cost: 11.325484623042318
   - scenario: train
     seed: 10418
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 3.0825708525062723
-    best_fixed_cost: 4.140519414713157
+    m_c: 100.0
+    b_c: 31622.776601683792
+    total_cost: 9.367377063790409
+    best_fixed_cost: 13.135552413245286
   - scenario: train
     seed: 10419
-    m_c: 10.0
-    b_c: 3162.2776601683795
-    total_cost: 3.3299021910985536
-    best_fixed_cost: 3.387826285005798
+    m_c: 100.0
+    b_c: 31622.776601683792
+    total_cost: 8.816383445464815
+    best_fixed_cost: 10.245887209276736
   - scenario: train
     seed: 10420
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.010785047450744148
-    best_fixed_cost: 0.010788383561820158
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.011151257809987436
+    best_fixed_cost: 0.011151257809987436
   - scenario: train
     seed: 10421
-    m_c: 316.2277660168379
-    b_c: 10000000.0
-    total_cost: 0.016163201489261623
-    best_fixed_cost: 0.026971574821439342
+    m_c: 1.0
+    b_c: 31622776.60168379
+    total_cost: 0.01999367949237016
+    best_fixed_cost: 0.020670167990294887
   - scenario: train
     seed: 10422
-    m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 1.3725776264955531
-    best_fixed_cost: 1.3725776264955531
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 12.136084733659196
+    best_fixed_cost: 17.040861957177786
   - scenario: train
     seed: 10423
-    m_c: 316.2277660168379
+    m_c: 316.22776601683796
     b_c: 1000000.0
-    total_cost: 0.11706904791421976
-    best_fixed_cost: 0.8918120758234498
+    total_cost: 0.12852177683083932
+    best_fixed_cost: 0.25907095918621403
   - scenario: train
     seed: 10424
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 3.3591336511871352
-    best_fixed_cost: 4.186323004820039
+    m_c: 100.0
+    b_c: 10000.0
+    total_cost: 7.883931190422777
+    best_fixed_cost: 15.748356112947716
   - scenario: train
     seed: 10425
     m_c: 31.622776601683793
-    b_c: 100000.0
-    total_cost: 3.374106237820075
-    best_fixed_cost: 4.031697690006614
+    b_c: 177827.94100389228
+    total_cost: 4.120742953879526
+    best_fixed_cost: 4.12077156839935
   - scenario: train
     seed: 10426
-    m_c: 100.0
-    b_c: 177827.94100389228
-    total_cost: 5.881344028974833
-    best_fixed_cost: 7.086561399191255
+    m_c: 31.622776601683793
+    b_c: 562341.3251903491
+    total_cost: 8.885056529978687
+    best_fixed_cost: 12.918791212167575
   - scenario: train
     seed: 10427
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 1.124307010943253
-    best_fixed_cost: 1.3343679465816798
+    m_c: 100.0
+    b_c: 10000.0
+    total_cost: 2.9241534321370852
+    best_fixed_cost: 8.517739858537901
   - scenario: train
     seed: 10428
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.03922286427405315
-    best_fixed_cost: 0.03922620038512916
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.03956016815682727
+    best_fixed_cost: 0.03956016815682727
   - scenario: train
     seed: 10429
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 1.9382603549537656
-    best_fixed_cost: 2.2559274090164796
+    m_c: 100.0
+    b_c: 17782.794100389227
+    total_cost: 5.046283883561105
+    best_fixed_cost: 8.935859355510832
   - scenario: train
     seed: 10430
     m_c: 1.0
-    b_c: 1778.2794100389228
-    total_cost: 0.9446691386674564
-    best_fixed_cost: 1.178917245358027
+    b_c: 56234.13251903491
+    total_cost: 3.484589703177349
+    best_fixed_cost: 3.8551510063935766
   - scenario: train
     seed: 10431
-    m_c: 10.0
-    b_c: 3162.2776601683795
-    total_cost: 3.615609634591727
-    best_fixed_cost: 3.771186863373671
+    m_c: 100.0
+    b_c: 31622.776601683792
+    total_cost: 9.756584118411737
+    best_fixed_cost: 12.084228215550755
   - scenario: train
     seed: 10432
-    m_c: 31.622776601683793
-    b_c: 1778.2794100389228
-    total_cost: 7.944395239773979
-    best_fixed_cost: 8.530690192071477
+    m_c: 100.0
+    b_c: 1000000.0
+    total_cost: 33.089467507313046
+    best_fixed_cost: 44.239018797705945
   - scenario: train
     seed: 10433
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 2.2674834904824
-    best_fixed_cost: 2.510449776491341
+    m_c: 100.0
+    b_c: 562341.3251903491
+    total_cost: 5.929944996520886
+    best_fixed_cost: 6.917668547905316
   - scenario: train
     seed: 10434
-    m_c: 316.2277660168379
+    m_c: 10000.0
     b_c: 56234132.51903491
-    total_cost: 0.027420687214713118
-    best_fixed_cost: 0.10002114541916923
+    total_cost: 0.027843430322616852
+    best_fixed_cost: 0.039984562395878866
   - scenario: train
     seed: 10435
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.009838854162743212
-    best_fixed_cost: 0.009842190273819223
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.009863214925113167
+    best_fixed_cost: 0.009863214925113167
   - scenario: train
     seed: 10436
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 2.047081037139138
-    best_fixed_cost: 2.6116436564349574
+    m_c: 31.622776601683793
+    b_c: 10000.0
+    total_cost: 8.701688535295384
+    best_fixed_cost: 31.77045617652501
   - scenario: train
     seed: 10437
-    m_c: 10.0
-    b_c: 3162.2776601683795
-    total_cost: 7.311371293813708
-    best_fixed_cost: 8.3043559918186
+    m_c: 31.622776601683793
+    b_c: 1000000.0
+    total_cost: 54.23236382986765
+    best_fixed_cost: 85.99495407932298
   - scenario: train
     seed: 10438
-    m_c: 10.0
-    b_c: 3162.2776601683795
-    total_cost: 6.968798032357935
-    best_fixed_cost: 7.969878924621875
+    m_c: 1.0
+    b_c: 316227.7660168379
+    total_cost: 50.725001550239426
+    best_fixed_cost: 53.099995656589144
   - scenario: train
     seed: 10439
     m_c: 31622.776601683792
     b_c: 100.0
-    total_cost: 1.4245043197000498
-    best_fixed_cost: 1.6860691749799506
+    total_cost: 1.6215711520663922
+    best_fixed_cost: 3.3819456319605985
   - scenario: train
     seed: 10440
-    m_c: 3.1622776601683795
-    b_c: 562.341325190349
-    total_cost: 2.4546482108561376
-    best_fixed_cost: 3.3572284448757657
+    m_c: 10.0
+    b_c: 56234.13251903491
+    total_cost: 6.195704510267983
+    best_fixed_cost: 6.797988465064295
   - scenario: train
     seed: 10441
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 3.045273529524783
-    best_fixed_cost: 3.6716671737456097
+    m_c: 31.622776601683793
+    b_c: 31622.776601683792
+    total_cost: 7.438309173210267
+    best_fixed_cost: 12.052117565578953
   - scenario: train
     seed: 10442
-    m_c: 10.0
-    b_c: 3162.2776601683795
-    total_cost: 5.747684035730276
-    best_fixed_cost: 6.966233408528681
+    m_c: 31.622776601683793
+    b_c: 56234.13251903491
+    total_cost: 66.91798839728418
+    best_fixed_cost: 73.66415218104916
   - scenario: train
     seed: 10443
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 4.461160168459217
-    best_fixed_cost: 4.62349420531645
+    m_c: 1.0
+    b_c: 100000.0
+    total_cost: 11.066628652062125
+    best_fixed_cost: 11.427931556965682
   - scenario: train
     seed: 10444
-    m_c: 10.0
-    b_c: 3162.2776601683795
-    total_cost: 6.596172998704104
-    best_fixed_cost: 7.414162105346514
+    m_c: 316.22776601683796
+    b_c: 177827.94100389228
+    total_cost: 16.531363305252874
+    best_fixed_cost: 16.58876904702228
   - scenario: train
     seed: 10445
     m_c: 31622.776601683792
     b_c: 56234132.51903491
-    total_cost: 0.03913812889953765
-    best_fixed_cost: 0.05845428636273956
+    total_cost: 0.048176907109678535
+    best_fixed_cost: 0.05251471736676532
   - scenario: train
     seed: 10446
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 5.0241848474487805
-    best_fixed_cost: 6.1669580007556375
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 19.598507987064608
+    best_fixed_cost: 19.598507987064608
   - scenario: train
     seed: 10447
-    m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 10.209710785428774
-    best_fixed_cost: 10.209710785428774
+    m_c: 1000.0
+    b_c: 10000000.0
+    total_cost: 93.83925102352019
+    best_fixed_cost: 380.8265675367218
   - scenario: train
     seed: 10448
-    m_c: 31.622776601683793
-    b_c: 1778.2794100389228
-    total_cost: 5.474519784194378
-    best_fixed_cost: 5.856241836787202
+    m_c: 10.0
+    b_c: 316227.7660168379
+    total_cost: 20.964631232531783
+    best_fixed_cost: 21.95168782981233
   - scenario: train
     seed: 10449
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 1.0644570053036193
-    best_fixed_cost: 1.1720084433969336
+    m_c: 31.622776601683793
+    b_c: 17782.794100389227
+    total_cost: 3.4495263429866982
+    best_fixed_cost: 7.6572206195062975
   - scenario: train
     seed: 10450
     m_c: 100.0
-    b_c: 17782.794100389227
-    total_cost: 0.7163388058582364
-    best_fixed_cost: 0.7767527342373124
+    b_c: 31622.776601683792
+    total_cost: 0.7623498388508934
+    best_fixed_cost: 0.98825011407607
   - scenario: train
     seed: 10451
-    m_c: 31.622776601683793
-    b_c: 17782.794100389227
-    total_cost: 1.3661467793702209
-    best_fixed_cost: 1.3958466917818344
+    m_c: 1.0
+    b_c: 100000.0
+    total_cost: 2.760497042591248
+    best_fixed_cost: 3.0066452395013923
   - scenario: train
     seed: 10452
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 8.74300997443243
-    best_fixed_cost: 9.374523345457535
+    m_c: 100.0
+    b_c: 1778279.410038923
+    total_cost: 73.05168653330124
+    best_fixed_cost: 154.9931507370108
   - scenario: train
     seed: 10453
     m_c: 100.0
-    b_c: 56234.13251903491
-    total_cost: 0.8848925835594853
-    best_fixed_cost: 1.0045463285327891
+    b_c: 100000.0
+    total_cost: 0.9418010746044724
+    best_fixed_cost: 0.9883337460533582
   - scenario: train
     seed: 10454
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 2.9485057122088945
-    best_fixed_cost: 3.440939682589857
+    m_c: 31.622776601683793
+    b_c: 100000.0
+    total_cost: 9.779787431647467
+    best_fixed_cost: 10.921525318663823
   - scenario: train
     seed: 10455
     m_c: 31.622776601683793
     b_c: 562341.3251903491
-    total_cost: 5.487873603659436
-    best_fixed_cost: 6.654785297095269
+    total_cost: 6.316396069186749
+    best_fixed_cost: 7.777018694930185
   - scenario: train
     seed: 10456
     m_c: 100.0
-    b_c: 10000.0
-    total_cost: 0.6176039116873427
-    best_fixed_cost: 0.6862541129926885
+    b_c: 17782.794100389227
+    total_cost: 0.670012075923713
+    best_fixed_cost: 1.0148577365904816
   - scenario: train
     seed: 10457
-    m_c: 10.0
-    b_c: 3162.2776601683795
-    total_cost: 0.36715090214679846
-    best_fixed_cost: 0.42197768838195976
+    m_c: 31.622776601683793
+    b_c: 316227.7660168379
+    total_cost: 1.0480704572182495
+    best_fixed_cost: 1.2034188960820589
   - scenario: train
     seed: 10458
     m_c: 31622.776601683792
     b_c: 56234132.51903491
-    total_cost: 0.009970497087052027
-    best_fixed_cost: 0.049685324567764706
+    total_cost: 0.010421595480436288
+    best_fixed_cost: 0.01795237400422995
   - scenario: train
     seed: 10459
-    m_c: 10.0
+    m_c: 1.0
     b_c: 100000.0
-    total_cost: 0.8498101566363809
-    best_fixed_cost: 0.9687535451358114
+    total_cost: 0.9681609326452589
+    best_fixed_cost: 0.9715818341608898
   - scenario: train
     seed: 10460
-    m_c: 316.2277660168379
-    b_c: 177827.94100389228
-    total_cost: 1.0048002115955315
-    best_fixed_cost: 2.524514975014815
+    m_c: 1000.0
+    b_c: 316227.7660168379
+    total_cost: 1.19449057858919
+    best_fixed_cost: 1.2460598417615474
   - scenario: train
     seed: 10461
-    m_c: 31.622776601683793
-    b_c: 17782.794100389227
-    total_cost: 0.8400246679866721
-    best_fixed_cost: 0.8842546318837784
+    m_c: 3.1622776601683795
+    b_c: 31622.776601683792
+    total_cost: 1.2710222502325408
+    best_fixed_cost: 2.110058498030322
   - scenario: train
     seed: 10462
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 3.205506680647526
-    best_fixed_cost: 4.111976179270881
+    m_c: 1.0
+    b_c: 56234.13251903491
+    total_cost: 8.31290752984566
+    best_fixed_cost: 9.997457541679587
   - scenario: train
     seed: 10463
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.010417781627121434
-    best_fixed_cost: 0.010421117738197445
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.01074957778813981
+    best_fixed_cost: 0.01074957778813981
   - scenario: train
     seed: 10464
-    m_c: 10.0
-    b_c: 3162.2776601683795
-    total_cost: 2.5506569826161476
-    best_fixed_cost: 2.705264146347772
+    m_c: 1.0
+    b_c: 10000.0
+    total_cost: 5.810038031109375
+    best_fixed_cost: 12.38051892784663
   - scenario: train
     seed: 10465
     m_c: 10.0
     b_c: 31622.776601683792
-    total_cost: 0.051412027315548954
-    best_fixed_cost: 0.06699908757636323
+    total_cost: 0.0561996368434037
+    best_fixed_cost: 0.05964606333943273
   - scenario: train
     seed: 10466
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 0.7705325388777472
-    best_fixed_cost: 0.8689553590252326
+    m_c: 1.0
+    b_c: 56234.13251903491
+    total_cost: 1.1733748051071693
+    best_fixed_cost: 1.798101688382089
   - scenario: train
     seed: 10467
-    m_c: 100.0
-    b_c: 316227.7660168379
-    total_cost: 0.12262770304941305
-    best_fixed_cost: 0.18105816059754282
+    m_c: 316.22776601683796
+    b_c: 562341.3251903491
+    total_cost: 0.1381676143865012
+    best_fixed_cost: 0.15824557166737346
   - scenario: train
     seed: 10468
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 1.413960099541814
-    best_fixed_cost: 1.5197382758344464
+    m_c: 31.622776601683793
+    b_c: 56234.13251903491
+    total_cost: 1.7286431707466363
+    best_fixed_cost: 2.019212805050397
   - scenario: train
     seed: 10469
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 1.1040279823276395
-    best_fixed_cost: 1.2185442310082
+    m_c: 3.1622776601683795
+    b_c: 56234.13251903491
+    total_cost: 1.797888262801235
+    best_fixed_cost: 2.0670124815707314
   - scenario: train
     seed: 10470
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 3.2276473498550047
-    best_fixed_cost: 4.290011104079344
+    m_c: 3.1622776601683795
+    b_c: 31622.776601683792
+    total_cost: 10.420995913297523
+    best_fixed_cost: 14.302768744588912
   - scenario: train
     seed: 10471
-    m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 5.768195664244829
-    best_fixed_cost: 5.768195664244829
+    m_c: 100.0
+    b_c: 3162277.6601683795
+    total_cost: 46.73121366959493
+    best_fixed_cost: 130.52800216756083
   - scenario: train
     seed: 10472
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.004365955039755857
-    best_fixed_cost: 0.004369291150831868
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.00437226808997169
+    best_fixed_cost: 0.00437226808997169
   - scenario: train
     seed: 10473
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.007363981487579727
-    best_fixed_cost: 0.007367317598655738
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.007389819668836861
+    best_fixed_cost: 0.007389819668836861
   - scenario: train
     seed: 10474
-    m_c: 100.0
-    b_c: 56234.13251903491
-    total_cost: 1.280908559855907
-    best_fixed_cost: 1.353425861872105
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 2.621256714637747
+    best_fixed_cost: 2.621256714637747
   - scenario: train
     seed: 10475
     m_c: 31.622776601683793
-    b_c: 56234.13251903491
-    total_cost: 1.5743902375370191
-    best_fixed_cost: 1.6724152504343417
+    b_c: 100000.0
+    total_cost: 2.4849874562635
+    best_fixed_cost: 2.5777944424699406
   - scenario: train
     seed: 10476
-    m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 8.119968036082158
-    best_fixed_cost: 8.119968036082158
+    m_c: 100000.0
+    b_c: 3162277.6601683795
+    total_cost: 63.3538476083897
+    best_fixed_cost: 141.69296244540084
   - scenario: train
     seed: 10477
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.0058875158739314665
-    best_fixed_cost: 0.005890851985007477
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.0059193014279049615
+    best_fixed_cost: 0.0059193014279049615
   - scenario: train
     seed: 10478
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.013190695562748647
-    best_fixed_cost: 0.013194031673824658
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.013259817398327399
+    best_fixed_cost: 0.013259817398327399
   - scenario: train
     seed: 10479
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 1.6091168419499113
-    best_fixed_cost: 1.7628434427075514
+    m_c: 1.0
+    b_c: 31622.776601683792
+    total_cost: 2.371497271911835
+    best_fixed_cost: 3.416078446178537
   - scenario: train
     seed: 10480
-    m_c: 100.0
-    b_c: 56234.13251903491
-    total_cost: 0.1226675560357215
-    best_fixed_cost: 0.13163072100473888
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 0.161352518934211
+    best_fixed_cost: 0.161352518934211
   - scenario: train
     seed: 10481
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 1.9227053754894243
-    best_fixed_cost: 1.9678406872385283
+    m_c: 100.0
+    b_c: 17782.794100389227
+    total_cost: 2.6649026134324014
+    best_fixed_cost: 3.7448664078516547
   - scenario: train
     seed: 10482
     m_c: 10.0
     b_c: 100000.0
-    total_cost: 0.03541835381939734
-    best_fixed_cost: 0.036794993043605964
+    total_cost: 0.03571005370038869
+    best_fixed_cost: 0.03582007396252874
   - scenario: train
     seed: 10483
     m_c: 1000.0
     b_c: 562341.3251903491
-    total_cost: 0.1318858642097041
-    best_fixed_cost: 0.5348304078554922
+    total_cost: 0.13471652664030648
+    best_fixed_cost: 0.2687502026507213
   - scenario: train
     seed: 10484
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.007980941720292121
-    best_fixed_cost: 0.007984277831368132
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.008067416014520571
+    best_fixed_cost: 0.008067416014520571
   - scenario: train
     seed: 10485
     m_c: 10000.0
-    b_c: 100.0
-    total_cost: 1.3093029262151736
-    best_fixed_cost: 1.6014348602195183
+    b_c: 177.82794100389228
+    total_cost: 1.5006549282404325
+    best_fixed_cost: 4.2776337447046195
   - scenario: train
     seed: 10486
-    m_c: 10.0
-    b_c: 3162.2776601683795
-    total_cost: 0.35705692227886837
-    best_fixed_cost: 0.3837155453627269
+    m_c: 1.0
+    b_c: 3162277.6601683795
+    total_cost: 1.146387360878819
+    best_fixed_cost: 3.790014880962599
   - scenario: train
     seed: 10487
     m_c: 10.0
     b_c: 56234.13251903491
-    total_cost: 0.9856050259001692
-    best_fixed_cost: 1.1222255162023922
+    total_cost: 1.15838862691827
+    best_fixed_cost: 1.3043308029719096
   - scenario: train
     seed: 10488
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.023762067646015152
-    best_fixed_cost: 0.02376540375709116
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.02516758265167871
+    best_fixed_cost: 0.02516758265167871
   - scenario: train
     seed: 10489
-    m_c: 100.0
-    b_c: 177827.94100389228
-    total_cost: 0.06832055417155275
-    best_fixed_cost: 0.12639421158299124
+    m_c: 31.622776601683793
+    b_c: 316227.7660168379
+    total_cost: 0.07354490400082424
+    best_fixed_cost: 0.07700521253175138
   - scenario: train
     seed: 10490
     m_c: 31.622776601683793
     b_c: 316227.7660168379
-    total_cost: 0.12289898003904186
-    best_fixed_cost: 0.5457172031074922
+    total_cost: 0.13806111586379335
+    best_fixed_cost: 0.1431722957875015
   - scenario: train
     seed: 10491
     m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 7.491798792243599
-    best_fixed_cost: 7.491798792243599
+    b_c: 562341.3251903491
+    total_cost: 48.03249772677103
+    best_fixed_cost: 57.86005990499884
   - scenario: train
     seed: 10492
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 3.23444309924121
-    best_fixed_cost: 3.5500564683350353
+    m_c: 31.622776601683793
+    b_c: 316227.7660168379
+    total_cost: 11.801245155469111
+    best_fixed_cost: 12.491501663560976
   - scenario: train
     seed: 10493
-    m_c: 316.2277660168379
+    m_c: 316.22776601683796
     b_c: 562341.3251903491
-    total_cost: 0.15630436331243036
-    best_fixed_cost: 1.7054653981122638
+    total_cost: 0.15806313062354396
+    best_fixed_cost: 0.3471245631690524
   - scenario: train
     seed: 10494
-    m_c: 10.0
-    b_c: 56234.13251903491
-    total_cost: 1.015682212159858
-    best_fixed_cost: 1.3193412887656564
+    m_c: 3.1622776601683795
+    b_c: 100000.0
+    total_cost: 1.0964460290815436
+    best_fixed_cost: 1.2445521956540453
   - scenario: train
     seed: 10495
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 2.98969293543518
-    best_fixed_cost: 3.4508845474378163
+    m_c: 316.22776601683796
+    b_c: 316227.7660168379
+    total_cost: 4.846035056807596
+    best_fixed_cost: 4.873325419533049
   - scenario: train
     seed: 10496
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.030562384549370197
-    best_fixed_cost: 0.030565720660446206
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.03411884327262633
+    best_fixed_cost: 0.03411884327262633
   - scenario: train
     seed: 10497
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 5.870833146613229
-    best_fixed_cost: 6.665015334508267
+    m_c: 31.622776601683793
+    b_c: 316227.7660168379
+    total_cost: 28.165017875787875
+    best_fixed_cost: 28.448239293853533
   - scenario: train
     seed: 10498
-    m_c: 10.0
+    m_c: 1.0
     b_c: 100000.0
-    total_cost: 0.8541413446337969
-    best_fixed_cost: 1.229981595352421
+    total_cost: 0.9957196286526799
+    best_fixed_cost: 1.0074474452803766
   - scenario: train
     seed: 10499
-    m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 3.7318874206106174
-    best_fixed_cost: 3.7318874206106174
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 17.921103625599454
+    best_fixed_cost: 17.921103625599454
   open: true
 - preference: 0.9
-  oracle_const: 0.9260983921341086
-  best_fixed: 1.152612200510113
-  ratio: 0.803477866817863
+  oracle_const: 6.241782111632658
+  best_fixed: 8.887710678407602
+  ratio: 0.7022935756444976
   episodes:
   - scenario: paper_fig7
     seed: 100
     m_c: 100000.0
     b_c: 56234.13251903491
-    total_cost: 0.020000934259079412
-    best_fixed_cost: 0.03451259501284685
+    total_cost: 0.020141647958192947
+    best_fixed_cost: 0.025385604005886346
   - scenario: paper_fig7
     seed: 101
     m_c: 100.0
     b_c: 562341.3251903491
-    total_cost: 0.027124629194680602
-    best_fixed_cost: 0.06293559878151966
+    total_cost: 0.02726897163958586
+    best_fixed_cost: 0.0345083574327814
   - scenario: paper_fig7
     seed: 102
     m_c: 3162.2776601683795
     b_c: 562341.3251903491
-    total_cost: 0.043761400502117485
-    best_fixed_cost: 0.09565700500019039
+    total_cost: 0.04423058051475384
+    best_fixed_cost: 0.059202840620754336
   - scenario: paper_fig7
     seed: 103
     m_c: 100000.0
     b_c: 177827.94100389228
-    total_cost: 0.03610514738257868
-    best_fixed_cost: 0.08554105845365154
+    total_cost: 0.036317242305834566
+    best_fixed_cost: 0.0516837372697761
   - scenario: paper_fig11
     seed: 100
-    m_c: 3.1622776601683795
-    b_c: 562.341325190349
-    total_cost: 0.2832088238680122
-    best_fixed_cost: 0.3829256745552595
+    m_c: 100.0
+    b_c: 17782.794100389227
+    total_cost: 0.47723437933396406
+    best_fixed_cost: 0.5399466781431677
   - scenario: paper_fig11
     seed: 101
-    m_c: 3.1622776601683795
-    b_c: 562.341325190349
-    total_cost: 0.2993322681414164
-    best_fixed_cost: 0.3900325231492447
+    m_c: 10.0
+    b_c: 100000.0
+    total_cost: 0.4669568937333987
+    best_fixed_cost: 0.46695758428913076
   - scenario: paper_fig11
     seed: 102
-    m_c: 3.1622776601683795
-    b_c: 562.341325190349
-    total_cost: 0.3014319076662505
-    best_fixed_cost: 0.3938473723385512
+    m_c: 100.0
+    b_c: 100000.0
+    total_cost: 0.4720442817069841
+    best_fixed_cost: 0.47205521361710895
   - scenario: paper_fig11
     seed: 103
+    m_c: 100.0
+    b_c: 17782.794100389227
+    total_cost: 0.4948263738228789
+    best_fixed_cost: 0.5809415646903221
+  - scenario: paper_fig12
+    seed: 100
     m_c: 3.1622776601683795
-    b_c: 562.341325190349
-    total_cost: 0.2915246501463261
-    best_fixed_cost: 0.40095998923353365
-  - scenario: paper_fig12
-    seed: 100
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 0.9070755063843036
-    best_fixed_cost: 1.2317793771751868
+    b_c: 100000.0
+    total_cost: 4.74605830827455
+    best_fixed_cost: 4.746058308274557
   - scenario: paper_fig12
     seed: 101
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 0.8952415602798384
-    best_fixed_cost: 1.2436684698067304
+    m_c: 1.0
+    b_c: 100000.0
+    total_cost: 4.707002697715459
+    best_fixed_cost: 4.707002697715459
   - scenario: paper_fig12
     seed: 102
     m_c: 10.0
-    b_c: 1000.0
-    total_cost: 0.9248051592015223
-    best_fixed_cost: 1.268716131077896
+    b_c: 100000.0
+    total_cost: 4.713912311025837
+    best_fixed_cost: 4.713914134301749
   - scenario: paper_fig12
     seed: 103
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 0.9403172117496255
-    best_fixed_cost: 1.2340047383958834
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 4.7304980736194135
+    best_fixed_cost: 4.776633663843443
   - scenario: paper_fig13
     seed: 100
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 0.40886196050588236
-    best_fixed_cost: 0.463287730121046
+    m_c: 1.0
+    b_c: 100000.0
+    total_cost: 0.5787273922004001
+    best_fixed_cost: 0.5787273922004001
   - scenario: paper_fig13
     seed: 101
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 0.387182615788075
-    best_fixed_cost: 0.44553676235995654
+    m_c: 100.0
+    b_c: 17782.794100389227
+    total_cost: 0.5788592779218604
+    best_fixed_cost: 0.6318301297272965
   - scenario: paper_fig13
     seed: 102
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 0.3876389731260059
-    best_fixed_cost: 0.44648242445196845
+    m_c: 100.0
+    b_c: 17782.794100389227
+    total_cost: 0.578588147433523
+    best_fixed_cost: 0.6388438839757553
   - scenario: paper_fig13
     seed: 103
     m_c: 10.0
-    b_c: 1000.0
-    total_cost: 0.4156710292562727
-    best_fixed_cost: 0.46956532703092285
+    b_c: 100000.0
+    total_cost: 0.5762041314149344
+    best_fixed_cost: 0.5762042646029027
   - scenario: paper_fig14
     seed: 100
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 0.5713801528693684
-    best_fixed_cost: 0.6460429058807212
+    m_c: 100.0
+    b_c: 5623.413251903491
+    total_cost: 0.8696660295457017
+    best_fixed_cost: 2.4967128159235124
   - scenario: paper_fig14
     seed: 101
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 0.5084315528253417
-    best_fixed_cost: 0.556902561881569
+    m_c: 100.0
+    b_c: 31622.776601683792
+    total_cost: 0.7763314249567889
+    best_fixed_cost: 1.2011458254330307
   - scenario: paper_fig14
     seed: 102
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 0.5183635635842786
-    best_fixed_cost: 0.5664590173943003
+    m_c: 3.1622776601683795
+    b_c: 56234.13251903491
+    total_cost: 0.7786304086940411
+    best_fixed_cost: 1.1419804078660714
   - scenario: paper_fig14
     seed: 103
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 0.6642094347956755
-    best_fixed_cost: 0.7825578509902136
+    m_c: 100.0
+    b_c: 5623.413251903491
+    total_cost: 0.9843530697218416
+    best_fixed_cost: 2.8949424614669885
   - scenario: train
     seed: 10000
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 1.085783019520698
-    best_fixed_cost: 1.3193106166785806
+    m_c: 100.0
+    b_c: 10000.0
+    total_cost: 2.585677059620871
+    best_fixed_cost: 4.808976772082141
   - scenario: train
     seed: 10001
-    m_c: 10.0
-    b_c: 3162.2776601683795
-    total_cost: 1.5068379389758746
-    best_fixed_cost: 1.722661070445483
+    m_c: 3.1622776601683795
+    b_c: 100000.0
+    total_cost: 6.429691128518073
+    best_fixed_cost: 6.42969112851808
   - scenario: train
     seed: 10002
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 1.0594967534174833
-    best_fixed_cost: 1.2591963506253745
+    m_c: 100.0
+    b_c: 10000.0
+    total_cost: 1.9790235814637915
+    best_fixed_cost: 2.9564094359814703
   - scenario: train
     seed: 10003
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 0.6272150343150377
-    best_fixed_cost: 0.7527561097649216
+    m_c: 100.0
+    b_c: 10000.0
+    total_cost: 0.9486039063837658
+    best_fixed_cost: 1.3333541430402396
   - scenario: train
     seed: 10004
-    m_c: 3.1622776601683795
-    b_c: 562.341325190349
-    total_cost: 0.08612700580915361
-    best_fixed_cost: 0.10755374306907894
+    m_c: 1.0
+    b_c: 316227.7660168379
+    total_cost: 0.16392389383923767
+    best_fixed_cost: 0.19510142087507454
   - scenario: train
     seed: 10005
     m_c: 10.0
     b_c: 56234.13251903491
-    total_cost: 0.006073627912620701
-    best_fixed_cost: 0.007901579147348363
+    total_cost: 0.006314017882455741
+    best_fixed_cost: 0.007040465775826718
   - scenario: train
     seed: 10006
-    m_c: 3.1622776601683795
-    b_c: 1000.0
-    total_cost: 2.072662910058597
-    best_fixed_cost: 2.7687568910311544
+    m_c: 31.622776601683793
+    b_c: 10000.0
+    total_cost: 8.614899526451607
+    best_fixed_cost: 13.709948325844614
   - scenario: train
     seed: 10007
-    m_c: 10.0
-    b_c: 3162.2776601683795
-    total_cost: 2.4118093060922177
-    best_fixed_cost: 3.0077798279043964
+    m_c: 100.0
+    b_c: 316227.7660168379
+    total_cost: 10.459746737537863
+    best_fixed_cost: 15.173020872202576
   - scenario: train
     seed: 10008
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 0.7778460005531447
-    best_fixed_cost: 0.9164486897472953
+    m_c: 100.0
+    b_c: 10000.0
+    total_cost: 1.48983952059844
+    best_fixed_cost: 3.5287222842671504
   - scenario: train
     seed: 10009
-    m_c: 31.622776601683793
-    b_c: 1778.2794100389228
-    total_cost: 0.6019940773356791
-    best_fixed_cost: 0.6349995790038223
+    m_c: 100.0
+    b_c: 10000.0
+    total_cost: 0.6904950969704182
+    best_fixed_cost: 1.336324274300786
   - scenario: train
     seed: 10010
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 2.4776631293402374
-    best_fixed_cost: 2.4949174960515674
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 18.10023045927658
+    best_fixed_cost: 18.392761109921935
   - scenario: train
     seed: 10011
-    m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 1.3488452231560495
-    best_fixed_cost: 1.3488452231560495
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 20.687721605502617
+    best_fixed_cost: 25.137580284871806
   - scenario: train
     seed: 10012
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 1.042265429068017
-    best_fixed_cost: 1.1461410030542805
+    m_c: 3.1622776601683795
+    b_c: 17782.794100389227
+    total_cost: 2.647969938583998
+    best_fixed_cost: 4.505834540094778
   - scenario: train
     seed: 10013
     m_c: 1000.0
-    b_c: 3162277.660168379
-    total_cost: 0.009259207150192506
-    best_fixed_cost: 0.08297421298977813
+    b_c: 3162277.6601683795
+    total_cost: 0.009322642145806085
+    best_fixed_cost: 0.029166938211060346
   - scenario: train
     seed: 10014
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.0016708152590890787
-    best_fixed_cost: 0.0016741513701650894
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.0016725112364685219
+    best_fixed_cost: 0.0016725112364685219
   - scenario: train
     seed: 10015
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 1.6688177140776468
-    best_fixed_cost: 1.92402357561676
+    m_c: 100.0
+    b_c: 100000.0
+    total_cost: 3.9775522924661475
+    best_fixed_cost: 3.9780834116863493
   - scenario: train
     seed: 10016
-    m_c: 316.2277660168379
+    m_c: 10.0
     b_c: 316227.7660168379
-    total_cost: 0.026972330345569534
-    best_fixed_cost: 0.033459392749458
+    total_cost: 0.028964403026461256
+    best_fixed_cost: 0.02963847376410844
   - scenario: train
     seed: 10017
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 1.406398801022194
-    best_fixed_cost: 1.7111936017796774
+    m_c: 100.0
+    b_c: 17782.794100389227
+    total_cost: 3.1610226290993877
+    best_fixed_cost: 4.491041502235138
   - scenario: train
     seed: 10018
     m_c: 100.0
     b_c: 17782.794100389227
-    total_cost: 0.20396592994186152
-    best_fixed_cost: 0.20533357270663843
+    total_cost: 0.27698968819293457
+    best_fixed_cost: 0.3614861415495817
   - scenario: train
     seed: 10019
-    m_c: 3.1622776601683795
-    b_c: 31622.776601683792
-    total_cost: 0.024651082289884076
-    best_fixed_cost: 0.028793082911294184
+    m_c: 10.0
+    b_c: 56234.13251903491
+    total_cost: 0.02714963348519866
+    best_fixed_cost: 0.03199577753964451
   - scenario: train
     seed: 10020
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.0031158791911624828
-    best_fixed_cost: 0.003119215302238493
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.0031653708524963923
+    best_fixed_cost: 0.0031653708524963923
   - scenario: train
     seed: 10021
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.007955994248749413
-    best_fixed_cost: 0.007959330359825424
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.008146674856458631
+    best_fixed_cost: 0.008146674856458631
   - scenario: train
     seed: 10022
-    m_c: 31.622776601683793
-    b_c: 3162.2776601683795
-    total_cost: 0.29582304090030437
-    best_fixed_cost: 0.3058171147158708
+    m_c: 100.0
+    b_c: 17782.794100389227
+    total_cost: 0.5694501620855802
+    best_fixed_cost: 1.1940218376575467
   - scenario: train
     seed: 10023
-    m_c: 3.1622776601683795
-    b_c: 562.341325190349
-    total_cost: 0.9775750187382615
-    best_fixed_cost: 1.4854819297619075
+    m_c: 100.0
+    b_c: 10000.0
+    total_cost: 3.3552386602432245
+    best_fixed_cost: 4.009821682728865
   - scenario: train
     seed: 10024
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 1.228607324077618
-    best_fixed_cost: 1.4418756918429683
+    m_c: 1.0
+    b_c: 31622.776601683792
+    total_cost: 4.241910822404629
+    best_fixed_cost: 5.331821057675404
   - scenario: train
     seed: 10025
     m_c: 100.0
     b_c: 56234.13251903491
-    total_cost: 0.019519071895213708
-    best_fixed_cost: 0.029879554332050553
+    total_cost: 0.019883250182874738
+    best_fixed_cost: 0.020634255899156066
   - scenario: train
     seed: 10026
-    m_c: 31.622776601683793
-    b_c: 17782.794100389227
-    total_cost: 0.5438165660966742
-    best_fixed_cost: 0.5719906031770109
+    m_c: 3.1622776601683795
+    b_c: 31622.776601683792
+    total_cost: 0.7541515415009578
+    best_fixed_cost: 0.9872440401041018
   - scenario: train
     seed: 10027
     m_c: 3162.2776601683795
     b_c: 1778279.410038923
-    total_cost: 0.34289560109224
-    best_fixed_cost: 1.2640315042219195
+    total_cost: 0.3569357148313732
+    best_fixed_cost: 0.8028614455822826
   - scenario: train
     seed: 10028
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.003066209518949022
-    best_fixed_cost: 0.0030695456300250325
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.003085163380147092
+    best_fixed_cost: 0.003085163380147092
   - scenario: train
     seed: 10029
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.0016410798769597949
-    best_fixed_cost: 0.0016444159880358055
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.0016435388404376027
+    best_fixed_cost: 0.0016435388404376027
   - scenario: train
     seed: 10030
     m_c: 10.0
-    b_c: 1000.0
-    total_cost: 0.7259743671583198
-    best_fixed_cost: 0.8617453493581829
+    b_c: 316227.7660168379
+    total_cost: 6.400589994305967
+    best_fixed_cost: 7.086242049743861
   - scenario: train
     seed: 10031
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.005110728139609315
-    best_fixed_cost: 0.0051140642506853256
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.005136311363333861
+    best_fixed_cost: 0.005136311363333861
   - scenario: train
     seed: 10032
-    m_c: 1000.0
-    b_c: 562341.3251903491
-    total_cost: 1.2492859395347657
-    best_fixed_cost: 2.2263765083411053
+    m_c: 3162.2776601683795
+    b_c: 1000000.0
+    total_cost: 1.3235555334937044
+    best_fixed_cost: 3.5251839058727086
   - scenario: train
     seed: 10033
     m_c: 31.622776601683793
     b_c: 56234.13251903491
-    total_cost: 0.002128384681274129
-    best_fixed_cost: 0.0025882259137116306
+    total_cost: 0.002129576923809272
+    best_fixed_cost: 0.002146691384504043
   - scenario: train
     seed: 10034
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 0.841731747134016
-    best_fixed_cost: 0.8884850143202332
+    m_c: 100.0
+    b_c: 10000.0
+    total_cost: 1.2856196135652167
+    best_fixed_cost: 2.3378336803605553
   - scenario: train
     seed: 10035
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 1.4500654146523535
-    best_fixed_cost: 1.7905503152273508
+    m_c: 31.622776601683793
+    b_c: 10000.0
+    total_cost: 7.352930334808805
+    best_fixed_cost: 15.960458198713244
   - scenario: train
     seed: 10036
     m_c: 100.0
     b_c: 56234.13251903491
-    total_cost: 1.3465266452379916
-    best_fixed_cost: 1.51785767263299
+    total_cost: 2.398183479413564
+    best_fixed_cost: 2.446649748609594
   - scenario: train
     seed: 10037
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 2.4595945962861903
-    best_fixed_cost: 3.0106528219761652
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 31.13175596898835
+    best_fixed_cost: 31.513065535890313
   - scenario: train
     seed: 10038
     m_c: 10.0
     b_c: 100000.0
-    total_cost: 0.3475277755417491
-    best_fixed_cost: 0.7601070690172493
+    total_cost: 0.3841395017172675
+    best_fixed_cost: 0.3841395680229496
   - scenario: train
     seed: 10039
     m_c: 1000.0
-    b_c: 3162277.660168379
-    total_cost: 0.016093707337348124
-    best_fixed_cost: 0.15534078911215313
+    b_c: 3162277.6601683795
+    total_cost: 0.016486071772901345
+    best_fixed_cost: 0.04647556346943876
   - scenario: train
     seed: 10040
-    m_c: 1.0
-    b_c: 562.341325190349
-    total_cost: 2.5834515233024287
-    best_fixed_cost: 3.4880971874647844
+    m_c: 31.622776601683793
+    b_c: 10000.0
+    total_cost: 10.519692262814
+    best_fixed_cost: 25.04339192399052
   - scenario: train
     seed: 10041
     m_c: 3.1622776601683795
     b_c: 56234.13251903491
-    total_cost: 1.1084958025575775
-    best_fixed_cost: 1.3077289828653675
+    total_cost: 1.6270486612899018
+    best_fixed_cost: 1.7961722512384393
   - scenario: train
     seed: 10042
-    m_c: 100.0
-    b_c: 3162.2776601683795
-    total_cost: 0.511748246328232
-    best_fixed_cost: 0.5643042477627935
+    m_c: 31.622776601683793
+    b_c: 1000000.0
+    total_cost: 4.824824482049392
+    best_fixed_cost: 8.956015601970783
   - scenario: train
     seed: 10043
-    m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 4.369883398294888
-    best_fixed_cost: 4.369883398294888
+    m_c: 100000.0
+    b_c: 1778279.410038923
+    total_cost: 85.69709115233631
+    best_fixed_cost: 139.9390868363887
   - scenario: train
     seed: 10044
-    m_c: 31.622776601683793
+    m_c: 100.0
     b_c: 56234.13251903491
-    total_cost: 1.0812924880017352
-    best_fixed_cost: 1.214696111331143
+    total_cost: 1.4485240360233984
+    best_fixed_cost: 1.5353900505297213
   - scenario: train
     seed: 10045
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 1.272566540931119
-    best_fixed_cost: 1.5447288957837644
+    m_c: 31.622776601683793
+    b_c: 10000.0
+    total_cost: 5.66020480924819
+    best_fixed_cost: 14.602898213522394
   - scenario: train
     seed: 10046
-    m_c: 31.622776601683793
-    b_c: 17782.794100389227
-    total_cost: 0.25464297579935635
-    best_fixed_cost: 0.259520704634251
+    m_c: 1.0
+    b_c: 316227.7660168379
+    total_cost: 0.7029542585728304
+    best_fixed_cost: 0.8653160891843583
   - scenario: train
     seed: 10047
-    m_c: 31.622776601683793
-    b_c: 177827.94100389228
-    total_cost: 1.5173230126742583
-    best_fixed_cost: 2.3329281467018053
+    m_c: 100.0
+    b_c: 316227.7660168379
+    total_cost: 1.9126079770989672
+    best_fixed_cost: 2.441142673830281
   - scenario: train
     seed: 10048
-    m_c: 10.0
-    b_c: 3162.2776601683795
-    total_cost: 2.292392011368478
-    best_fixed_cost: 2.4010331485783416
+    m_c: 316.22776601683796
+    b_c: 100000.0
+    total_cost: 3.3881704298897204
+    best_fixed_cost: 3.407662939009502
   - scenario: train
     seed: 10049
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 0.2581642583542035
-    best_fixed_cost: 0.2989163790234711
+    m_c: 100.0
+    b_c: 31622.776601683792
+    total_cost: 0.4006677157603178
+    best_fixed_cost: 0.45293236006129606
   - scenario: train
     seed: 10050
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 2.6057659330373624
-    best_fixed_cost: 2.801908549528232
+    m_c: 1.0
+    b_c: 316227.7660168379
+    total_cost: 32.839819608169016
+    best_fixed_cost: 37.423460208120424
   - scenario: train
     seed: 10051
-    m_c: 31.622776601683793
+    m_c: 3.1622776601683795
     b_c: 56234.13251903491
-    total_cost: 0.047476458247402674
-    best_fixed_cost: 0.08584045838941083
+    total_cost: 0.04869207424171254
+    best_fixed_cost: 0.05133169142398164
   - scenario: train
     seed: 10052
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 0.408068673957919
-    best_fixed_cost: 0.44809255906842693
+    m_c: 100.0
+    b_c: 5623.413251903491
+    total_cost: 0.453196810855708
+    best_fixed_cost: 0.7261882888365786
   - scenario: train
     seed: 10053
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 2.5942955508968906
-    best_fixed_cost: 3.5354021777045834
+    m_c: 100.0
+    b_c: 5623.413251903491
+    total_cost: 4.938813667350291
+    best_fixed_cost: 16.149779861220587
   - scenario: train
     seed: 10054
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 1.3789844137576235
-    best_fixed_cost: 1.5345690929052758
+    m_c: 31.622776601683793
+    b_c: 17782.794100389227
+    total_cost: 2.0010153576320193
+    best_fixed_cost: 2.3210372679887574
   - scenario: train
     seed: 10055
     m_c: 3162.2776601683795
     b_c: 17782794.100389227
-    total_cost: 0.011526749078455209
-    best_fixed_cost: 0.8232877835976442
+    total_cost: 0.011646457371638148
+    best_fixed_cost: 0.27977952844389375
   - scenario: train
     seed: 10056
     m_c: 31.622776601683793
-    b_c: 31622.776601683792
-    total_cost: 0.19587785724587178
-    best_fixed_cost: 0.22713439992084997
+    b_c: 56234.13251903491
+    total_cost: 0.21473458722378708
+    best_fixed_cost: 0.22333159162996646
   - scenario: train
     seed: 10057
-    m_c: 31.622776601683793
-    b_c: 56234.13251903491
-    total_cost: 0.5493142457896826
-    best_fixed_cost: 0.6450101888438196
+    m_c: 10.0
+    b_c: 100000.0
+    total_cost: 0.7542443077178431
+    best_fixed_cost: 0.7542443131106189
   - scenario: train
     seed: 10058
-    m_c: 3.1622776601683795
-    b_c: 316.2277660168379
-    total_cost: 0.583893671453252
-    best_fixed_cost: 0.7088808822141274
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 1.0811018705220252
+    best_fixed_cost: 1.158161055697236
   - scenario: train
     seed: 10059
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 0.5252367104741835
-    best_fixed_cost: 0.5704999270955685
+    m_c: 100.0
+    b_c: 31622.776601683792
+    total_cost: 0.677909750122688
+    best_fixed_cost: 0.8158180230902999
   - scenario: train
     seed: 10060
     m_c: 31622.776601683792
     b_c: 3162.2776601683795
-    total_cost: 0.0471900914769833
-    best_fixed_cost: 0.0693707132314164
+    total_cost: 0.04834040541268187
+    best_fixed_cost: 0.10350680966624984
   - scenario: train
     seed: 10061
     m_c: 31622.776601683792
-    b_c: 1000.0
-    total_cost: 0.9016230614900331
-    best_fixed_cost: 1.1227689228833295
+    b_c: 1778.2794100389228
+    total_cost: 0.9961664005625933
+    best_fixed_cost: 1.2734674815790674
   - scenario: train
     seed: 10062
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 1.7782748295086042
-    best_fixed_cost: 1.9536347893780865
+    m_c: 3.1622776601683795
+    b_c: 56234.13251903491
+    total_cost: 7.0459753532488865
+    best_fixed_cost: 7.374169617599177
   - scenario: train
     seed: 10063
-    m_c: 10000.0
-    b_c: 31622776.60168379
-    total_cost: 0.017963971156006082
-    best_fixed_cost: 0.13166223774999017
+    m_c: 31622.776601683792
+    b_c: 56234132.51903491
+    total_cost: 0.018701862162356274
+    best_fixed_cost: 0.04983886004219098
   - scenario: train
     seed: 10064
     m_c: 100.0
     b_c: 5623.413251903491
-    total_cost: 0.2408436189715167
-    best_fixed_cost: 0.2595118921460596
+    total_cost: 0.2556426145406696
+    best_fixed_cost: 0.5494018170936728
   - scenario: train
     seed: 10065
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.013532082135209006
-    best_fixed_cost: 0.013535418246285017
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.013684538673447372
+    best_fixed_cost: 0.013684538673447372
   - scenario: train
     seed: 10066
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 1.0698736622261174
-    best_fixed_cost: 1.178353938161503
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 10.088066913245624
+    best_fixed_cost: 10.537572519197196
   - scenario: train
     seed: 10067
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 1.404117782053748
-    best_fixed_cost: 1.6491422662226067
+    m_c: 100.0
+    b_c: 31622.776601683792
+    total_cost: 4.848887867162803
+    best_fixed_cost: 8.417483641757096
   - scenario: train
     seed: 10068
     m_c: 100.0
     b_c: 100000.0
-    total_cost: 0.325911661100968
-    best_fixed_cost: 0.42888901435780813
+    total_cost: 0.36513192395580374
+    best_fixed_cost: 0.3651668842149084
   - scenario: train
     seed: 10069
-    m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 3.338310323525853
-    best_fixed_cost: 3.338310323525853
+    m_c: 1.0
+    b_c: 1000000.0
+    total_cost: 61.23050545816898
+    best_fixed_cost: 100.9771494595733
   - scenario: train
     seed: 10070
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.002268618023809417
-    best_fixed_cost: 0.0022719541348854276
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.002276366900326664
+    best_fixed_cost: 0.002276366900326664
   - scenario: train
     seed: 10071
-    m_c: 31.622776601683793
-    b_c: 1778.2794100389228
-    total_cost: 0.14177439057857108
-    best_fixed_cost: 0.1739966365959535
+    m_c: 100.0
+    b_c: 3162.2776601683795
+    total_cost: 0.17072057362464518
+    best_fixed_cost: 0.38328378215601966
   - scenario: train
     seed: 10072
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 0.22678844942599996
-    best_fixed_cost: 0.23706879432458414
+    m_c: 31.622776601683793
+    b_c: 31622.776601683792
+    total_cost: 0.501650468835459
+    best_fixed_cost: 0.8308709007089905
   - scenario: train
     seed: 10073
     m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 3.4361849662747685
-    best_fixed_cost: 3.4361849662747685
+    b_c: 562341.3251903491
+    total_cost: 62.98041060401795
+    best_fixed_cost: 85.62697722906613
   - scenario: train
     seed: 10074
-    m_c: 3.1622776601683795
-    b_c: 562.341325190349
-    total_cost: 0.42898460585683357
-    best_fixed_cost: 0.47987153683915185
+    m_c: 10.0
+    b_c: 56234.13251903491
+    total_cost: 0.5816039335331669
+    best_fixed_cost: 0.7432172281106731
   - scenario: train
     seed: 10075
-    m_c: 10.0
-    b_c: 100000.0
-    total_cost: 0.015942754529041675
-    best_fixed_cost: 0.02172496933206278
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 0.01752788929962852
+    best_fixed_cost: 0.017905256958347236
   - scenario: train
     seed: 10076
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 0.6567039984012288
-    best_fixed_cost: 0.8131183995623942
+    m_c: 31.622776601683793
+    b_c: 177827.94100389228
+    total_cost: 1.0671759804408676
+    best_fixed_cost: 1.0859178496579893
   - scenario: train
     seed: 10077
-    m_c: 1.0
-    b_c: 1000.0
-    total_cost: 3.1173441060766334
-    best_fixed_cost: 3.9907841504166925
+    m_c: 10.0
+    b_c: 177827.94100389228
+    total_cost: 52.88153666497582
+    best_fixed_cost: 55.28028183357934
   - scenario: train
     seed: 10078
-    m_c: 10.0
-    b_c: 3162.2776601683795
-    total_cost: 2.6668418160468987
-    best_fixed_cost: 2.721943851969448
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 27.49690417406299
+    best_fixed_cost: 28.751657534115665
   - scenario: train
     seed: 10079
-    m_c: 316.2277660168379
+    m_c: 31.622776601683793
     b_c: 562341.3251903491
-    total_cost: 0.0022787326834945365
-    best_fixed_cost: 0.0026166227946879837
+    total_cost: 0.002280736653938191
+    best_fixed_cost: 0.0022913241262335435
   - scenario: train
     seed: 10080
     m_c: 10.0
     b_c: 31622.776601683792
-    total_cost: 0.007832771532924384
-    best_fixed_cost: 0.012032276408018934
+    total_cost: 0.008017172260668374
+    best_fixed_cost: 0.009219608778468644
   - scenario: train
     seed: 10081
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 0.7878602995428144
-    best_fixed_cost: 0.9264933103568902
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 5.139617424315595
+    best_fixed_cost: 6.399423084214515
   - scenario: train
     seed: 10082
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 2.2426614754556113
-    best_fixed_cost: 2.5914218304031587
+    m_c: 3.1622776601683795
+    b_c: 56234.13251903491
+    total_cost: 10.457562395775053
+    best_fixed_cost: 11.110018896051205
   - scenario: train
     seed: 10083
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 0.5707044004350856
-    best_fixed_cost: 0.649192552541246
+    m_c: 100.0
+    b_c: 31622.776601683792
+    total_cost: 1.3496951872479688
+    best_fixed_cost: 2.1653020888576746
   - scenario: train
     seed: 10084
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.0017120267419979524
-    best_fixed_cost: 0.001715362853073963
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.001714089755070445
+    best_fixed_cost: 0.001714089755070445
   - scenario: train
     seed: 10085
-    m_c: 316.2277660168379
-    b_c: 3162277.660168379
-    total_cost: 0.007229399380618862
-    best_fixed_cost: 0.016786042517525683
+    m_c: 3162.2776601683795
+    b_c: 3162277.6601683795
+    total_cost: 0.00727593480852918
+    best_fixed_cost: 0.016574773569509135
   - scenario: train
     seed: 10086
     m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 0.720718101586802
-    best_fixed_cost: 0.720718101586802
+    b_c: 31622.776601683792
+    total_cost: 1.503248576477249
+    best_fixed_cost: 2.158373185455898
   - scenario: train
     seed: 10087
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.009026463509763978
-    best_fixed_cost: 0.009029799620839989
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.00931914264585598
+    best_fixed_cost: 0.00931914264585598
   - scenario: train
     seed: 10088
     m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 1.8449885130506305
-    best_fixed_cost: 2.170212108069347
+    b_c: 100000.0
+    total_cost: 3.9039152355450644
+    best_fixed_cost: 3.903915248488666
   - scenario: train
     seed: 10089
-    m_c: 316.2277660168379
+    m_c: 31622.776601683792
     b_c: 100000000.0
-    total_cost: 0.017464533748917353
-    best_fixed_cost: 0.15939648613178017
+    total_cost: 0.01778596081467229
+    best_fixed_cost: 0.049036742441199176
   - scenario: train
     seed: 10090
     m_c: 1000.0
     b_c: 316227.7660168379
-    total_cost: 1.097455108201396
-    best_fixed_cost: 2.251254836274286
+    total_cost: 1.4326087660942393
+    best_fixed_cost: 2.4371756095354855
   - scenario: train
     seed: 10091
     m_c: 3162.2776601683795
-    b_c: 3162277.660168379
-    total_cost: 0.023667686845083098
-    best_fixed_cost: 0.0660875378014549
+    b_c: 3162277.6601683795
+    total_cost: 0.02554659638603173
+    best_fixed_cost: 0.03906254796511216
   - scenario: train
     seed: 10092
     m_c: 1000.0
-    b_c: 1778279.410038923
-    total_cost: 0.27145257003610257
-    best_fixed_cost: 2.5807971167263117
+    b_c: 1000000.0
+    total_cost: 0.348344479672424
+    best_fixed_cost: 1.0892991600582178
   - scenario: train
     seed: 10093
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 2.318929306428777
-    best_fixed_cost: 2.5240104622425013
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 22.213422757512195
+    best_fixed_cost: 23.147269884201883
   - scenario: train
     seed: 10094
-    m_c: 316.2277660168379
+    m_c: 100000.0
     b_c: 100000000.0
-    total_cost: 0.017741636347982214
-    best_fixed_cost: 0.17023270804701976
+    total_cost: 0.022578793168624857
+    best_fixed_cost: 0.09133631890302739
   - scenario: train
     seed: 10095
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 1.587230085656513
-    best_fixed_cost: 1.6002837050083778
+    m_c: 31.622776601683793
+    b_c: 316227.7660168379
+    total_cost: 19.045284447884104
+    best_fixed_cost: 22.56289722464239
   - scenario: train
     seed: 10096
-    m_c: 316.2277660168379
+    m_c: 31.622776601683793
     b_c: 177827.94100389228
-    total_cost: 2.1191182775124324
-    best_fixed_cost: 5.147763442366342
+    total_cost: 4.284927572608424
+    best_fixed_cost: 5.569677614460039
   - scenario: train
     seed: 10097
     m_c: 1000.0
     b_c: 1778279.410038923
-    total_cost: 0.16416297627163937
-    best_fixed_cost: 1.9746362075695951
+    total_cost: 0.1655184809378165
+    best_fixed_cost: 1.3497120928649182
   - scenario: train
     seed: 10098
-    m_c: 10.0
-    b_c: 3162.2776601683795
-    total_cost: 1.8853247136656726
-    best_fixed_cost: 2.149422816296577
+    m_c: 100.0
+    b_c: 177827.94100389228
+    total_cost: 3.4489778820846952
+    best_fixed_cost: 3.561271446244933
   - scenario: train
     seed: 10099
-    m_c: 10.0
-    b_c: 3162.2776601683795
-    total_cost: 2.173074061649404
-    best_fixed_cost: 2.4276541861525054
+    m_c: 100.0
+    b_c: 100000.0
+    total_cost: 4.344874119083022
+    best_fixed_cost: 4.3457606974318885
   - scenario: train
     seed: 10100
-    m_c: 10.0
-    b_c: 3162.2776601683795
-    total_cost: 3.5815453200447154
-    best_fixed_cost: 3.8339828317693128
+    m_c: 1.0
+    b_c: 1000000.0
+    total_cost: 74.59319003613331
+    best_fixed_cost: 130.56206889432667
   - scenario: train
     seed: 10101
     m_c: 100000.0
     b_c: 17782794.100389227
-    total_cost: 0.00882545222158003
-    best_fixed_cost: 0.08010936679928303
+    total_cost: 0.009019368570084623
+    best_fixed_cost: 0.030023455889817637
   - scenario: train
     seed: 10102
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 0.9523049746532378
-    best_fixed_cost: 1.0579963231044098
+    m_c: 100.0
+    b_c: 31622.776601683792
+    total_cost: 1.7719185500125965
+    best_fixed_cost: 2.6020279316679007
   - scenario: train
     seed: 10103
-    m_c: 10.0
-    b_c: 5623.413251903491
-    total_cost: 0.12313770565331879
-    best_fixed_cost: 0.13345532363322482
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 1.2678370204011304
+    best_fixed_cost: 1.2796096133823982
   - scenario: train
     seed: 10104
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 1.4973604921999117
-    best_fixed_cost: 1.5094859629245416
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 7.661698127799841
+    best_fixed_cost: 7.990296858464965
   - scenario: train
     seed: 10105
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.02333107597097203
-    best_fixed_cost: 0.02333441208204804
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.023543919821314107
+    best_fixed_cost: 0.023543919821314107
   - scenario: train
     seed: 10106
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 1.091757431132435
-    best_fixed_cost: 1.4516171162204243
+    m_c: 31.622776601683793
+    b_c: 10000.0
+    total_cost: 2.3121169516938003
+    best_fixed_cost: 3.6549326870087473
   - scenario: train
     seed: 10107
     m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 2.4634645309321805
-    best_fixed_cost: 2.4634645309321805
+    b_c: 316227.7660168379
+    total_cost: 31.142286654670038
+    best_fixed_cost: 36.8031784511107
   - scenario: train
     seed: 10108
-    m_c: 31.622776601683793
-    b_c: 3162.2776601683795
-    total_cost: 1.281212187385451
-    best_fixed_cost: 1.3613209252300849
+    m_c: 100.0
+    b_c: 5623.413251903491
+    total_cost: 1.8158382542860938
+    best_fixed_cost: 3.62576527116138
   - scenario: train
     seed: 10109
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 0.4812903770407201
-    best_fixed_cost: 0.49334937117755795
+    m_c: 31.622776601683793
+    b_c: 17782.794100389227
+    total_cost: 3.002802202821238
+    best_fixed_cost: 5.023903476457242
   - scenario: train
     seed: 10110
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.006031859681383636
-    best_fixed_cost: 0.006035195792459647
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.006246471466764899
+    best_fixed_cost: 0.006246471466764899
   - scenario: train
     seed: 10111
-    m_c: 31.622776601683793
+    m_c: 1.0
     b_c: 177827.94100389228
-    total_cost: 0.02436849328154885
-    best_fixed_cost: 0.03239136266763835
+    total_cost: 0.025302641552035928
+    best_fixed_cost: 0.025788218709796088
   - scenario: train
     seed: 10112
     m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 3.260426715058171
-    best_fixed_cost: 3.260426715058171
+    b_c: 1000000.0
+    total_cost: 56.899851032924715
+    best_fixed_cost: 90.75556916367746
   - scenario: train
     seed: 10113
-    m_c: 10.0
-    b_c: 3162.2776601683795
-    total_cost: 2.1392139154531074
-    best_fixed_cost: 2.745924613931233
+    m_c: 100.0
+    b_c: 316227.7660168379
+    total_cost: 9.572503942858143
+    best_fixed_cost: 12.46592798689989
   - scenario: train
     seed: 10114
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.004201315819061289
-    best_fixed_cost: 0.0042046519301373
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.004220421317397365
+    best_fixed_cost: 0.004220421317397365
   - scenario: train
     seed: 10115
-    m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 1.2552635328247363
-    best_fixed_cost: 1.2552635328247363
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 18.386971179275164
+    best_fixed_cost: 22.77066039996224
   - scenario: train
     seed: 10116
     m_c: 31.622776601683793
-    b_c: 3162.2776601683795
-    total_cost: 1.078029275378015
-    best_fixed_cost: 1.1006944009351918
+    b_c: 10000.0
+    total_cost: 1.7432759806240596
+    best_fixed_cost: 5.667455408126395
   - scenario: train
     seed: 10117
-    m_c: 31.622776601683793
-    b_c: 1778.2794100389228
-    total_cost: 0.10494756509089752
-    best_fixed_cost: 0.12804281587205915
+    m_c: 1.0
+    b_c: 1000000.0
+    total_cost: 0.9894913157920813
+    best_fixed_cost: 1.726494563216652
   - scenario: train
     seed: 10118
-    m_c: 100.0
-    b_c: 3162.2776601683795
-    total_cost: 0.941484051614878
-    best_fixed_cost: 1.1321919184445004
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 5.932487011762843
+    best_fixed_cost: 6.153888465098494
   - scenario: train
     seed: 10119
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 0.8239600977799334
-    best_fixed_cost: 1.0255637359538523
+    m_c: 100.0
+    b_c: 10000.0
+    total_cost: 1.761758629960082
+    best_fixed_cost: 4.078801233986731
   - scenario: train
     seed: 10120
-    m_c: 10.0
-    b_c: 5623.413251903491
-    total_cost: 0.0972813810231892
-    best_fixed_cost: 0.1011216667642645
+    m_c: 1.0
+    b_c: 100000.0
+    total_cost: 0.6546518874526238
+    best_fixed_cost: 0.6546518874526238
   - scenario: train
     seed: 10121
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 0.07857630358716926
-    best_fixed_cost: 0.09181657244242526
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 0.24225233721173087
+    best_fixed_cost: 0.3729348128035611
   - scenario: train
     seed: 10122
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 1.8233321828754343
-    best_fixed_cost: 2.354233476659259
+    m_c: 1.0
+    b_c: 56234.13251903491
+    total_cost: 7.397714625249114
+    best_fixed_cost: 8.212298239159743
   - scenario: train
     seed: 10123
     m_c: 100.0
-    b_c: 56234.13251903491
-    total_cost: 0.16972588849291173
-    best_fixed_cost: 0.2503254347196297
+    b_c: 177827.94100389228
+    total_cost: 0.25286088187473876
+    best_fixed_cost: 0.27883273503678313
   - scenario: train
     seed: 10124
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 2.0109639273730244
-    best_fixed_cost: 2.1461223863540777
+    m_c: 31.622776601683793
+    b_c: 17782.794100389227
+    total_cost: 24.120110393865414
+    best_fixed_cost: 29.656048361240458
   - scenario: train
     seed: 10125
     m_c: 31.622776601683793
     b_c: 177827.94100389228
-    total_cost: 0.05087079081678091
-    best_fixed_cost: 0.12139560654633116
+    total_cost: 0.052230421393349664
+    best_fixed_cost: 0.06464529081570293
   - scenario: train
     seed: 10126
-    m_c: 1000.0
-    b_c: 17782.794100389227
-    total_cost: 0.10241833416145121
-    best_fixed_cost: 0.11182221502943501
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 0.3995596117342915
+    best_fixed_cost: 0.5052001723342345
   - scenario: train
     seed: 10127
-    m_c: 316.2277660168379
+    m_c: 316.22776601683796
     b_c: 316227.7660168379
-    total_cost: 0.02522186501562119
-    best_fixed_cost: 0.05945626924845381
+    total_cost: 0.025653349331505638
+    best_fixed_cost: 0.03462691373117046
   - scenario: train
     seed: 10128
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 2.4153623898171643
-    best_fixed_cost: 2.8300257860008253
+    m_c: 1.0
+    b_c: 316227.7660168379
+    total_cost: 30.19686210482953
+    best_fixed_cost: 34.74325391304633
   - scenario: train
     seed: 10129
-    m_c: 100.0
-    b_c: 56234.13251903491
-    total_cost: 0.9603373913386464
-    best_fixed_cost: 1.1558045321145822
+    m_c: 316.22776601683796
+    b_c: 100000.0
+    total_cost: 2.176725442601674
+    best_fixed_cost: 2.1827397969410693
   - scenario: train
     seed: 10130
     m_c: 100.0
-    b_c: 56234.13251903491
-    total_cost: 1.4830533525669816
-    best_fixed_cost: 1.804953217905262
+    b_c: 100000.0
+    total_cost: 2.639572110734457
+    best_fixed_cost: 2.6399560210425217
   - scenario: train
     seed: 10131
     m_c: 31622.776601683792
     b_c: 100.0
-    total_cost: 0.2494645577765293
-    best_fixed_cost: 0.31402861053208125
+    total_cost: 0.25628058972865564
+    best_fixed_cost: 0.3636307890348777
   - scenario: train
     seed: 10132
     m_c: 3.1622776601683795
     b_c: 17782.794100389227
-    total_cost: 0.018692471128634824
-    best_fixed_cost: 0.025469483555389014
+    total_cost: 0.020225404815690972
+    best_fixed_cost: 0.02322680905352556
   - scenario: train
     seed: 10133
     m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 0.9066936038964705
-    best_fixed_cost: 0.9066936038964705
+    b_c: 17782.794100389227
+    total_cost: 2.5023902980566137
+    best_fixed_cost: 5.539205343716155
   - scenario: train
     seed: 10134
     m_c: 100.0
     b_c: 56234.13251903491
-    total_cost: 0.003801237255325311
-    best_fixed_cost: 0.003890054361289077
+    total_cost: 0.0038113587014181756
+    best_fixed_cost: 0.0038127346752940415
   - scenario: train
     seed: 10135
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 1.8284177814880807
-    best_fixed_cost: 2.1091266708963192
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 11.427321158779234
+    best_fixed_cost: 12.850960609198454
   - scenario: train
     seed: 10136
     m_c: 10000.0
     b_c: 10000000.0
-    total_cost: 0.010176141262985133
-    best_fixed_cost: 0.3291813743828925
+    total_cost: 0.010355259991278416
+    best_fixed_cost: 0.07655601132035406
   - scenario: train
     seed: 10137
     m_c: 10000.0
     b_c: 562.341325190349
-    total_cost: 0.17315384620214344
-    best_fixed_cost: 1.0137636085546942
+    total_cost: 0.17888437631396664
+    best_fixed_cost: 1.3379759092407009
   - scenario: train
     seed: 10138
-    m_c: 316.2277660168379
+    m_c: 1.0
     b_c: 100000000.0
-    total_cost: 0.03290414504830925
-    best_fixed_cost: 0.3192058265353815
+    total_cost: 0.03313217521501699
+    best_fixed_cost: 0.11450578568017068
   - scenario: train
     seed: 10139
     m_c: 100.0
     b_c: 100000.0
-    total_cost: 0.2383628126458625
-    best_fixed_cost: 0.2704965983211356
+    total_cost: 0.26576459917860723
+    best_fixed_cost: 0.26584537762752947
   - scenario: train
     seed: 10140
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 1.0157483028941654
-    best_fixed_cost: 1.1498443180394127
+    m_c: 316.22776601683796
+    b_c: 177827.94100389228
+    total_cost: 3.870413166765826
+    best_fixed_cost: 4.147732404612832
   - scenario: train
     seed: 10141
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 0.9987907190910063
-    best_fixed_cost: 1.2234546531924246
+    m_c: 31.622776601683793
+    b_c: 31622.776601683792
+    total_cost: 2.1840274119729837
+    best_fixed_cost: 4.594002972590012
   - scenario: train
     seed: 10142
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 3.7132073222417294
-    best_fixed_cost: 4.14234877218198
+    m_c: 316.22776601683796
+    b_c: 562341.3251903491
+    total_cost: 17.84395214121114
+    best_fixed_cost: 25.26030740332353
   - scenario: train
     seed: 10143
     m_c: 1000.0
     b_c: 1000000.0
-    total_cost: 0.11066040432738708
-    best_fixed_cost: 1.6579254131241332
+    total_cost: 0.1126225643289313
+    best_fixed_cost: 1.002443278854588
   - scenario: train
     seed: 10144
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.003233420996900246
-    best_fixed_cost: 0.0032367571079762562
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.003242997297538431
+    best_fixed_cost: 0.003242997297538431
   - scenario: train
     seed: 10145
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 1.724872272434379
-    best_fixed_cost: 2.225419078071566
+    m_c: 1.0
+    b_c: 56234.13251903491
+    total_cost: 5.814777958232479
+    best_fixed_cost: 6.0596887080018185
   - scenario: train
     seed: 10146
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 1.7385934163165153
-    best_fixed_cost: 2.004416199733178
+    m_c: 100.0
+    b_c: 100000.0
+    total_cost: 8.841008062808417
+    best_fixed_cost: 8.841433572316266
   - scenario: train
     seed: 10147
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 1.7723357055570688
-    best_fixed_cost: 1.8705575776513033
+    m_c: 1.0
+    b_c: 56234.13251903491
+    total_cost: 12.465314178624853
+    best_fixed_cost: 12.496799782050445
   - scenario: train
     seed: 10148
     m_c: 31.622776601683793
-    b_c: 3162.2776601683795
-    total_cost: 1.7210157063757345
-    best_fixed_cost: 1.8453798839448723
+    b_c: 10000.0
+    total_cost: 4.405093622638211
+    best_fixed_cost: 6.719196975008519
   - scenario: train
     seed: 10149
-    m_c: 10.0
-    b_c: 3162.2776601683795
-    total_cost: 1.826394191186095
-    best_fixed_cost: 2.3039926667730497
+    m_c: 31.622776601683793
+    b_c: 316227.7660168379
+    total_cost: 6.178225646840998
+    best_fixed_cost: 8.9934996939714
   - scenario: train
     seed: 10150
-    m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 0.25946594210984153
-    best_fixed_cost: 0.25946594210984153
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 1.7201601743211348
+    best_fixed_cost: 1.7511251370138974
   - scenario: train
     seed: 10151
-    m_c: 316.2277660168379
+    m_c: 316.22776601683796
     b_c: 100.0
-    total_cost: 0.08239881443440424
-    best_fixed_cost: 0.12890115509799444
+    total_cost: 0.08260272872871219
+    best_fixed_cost: 0.13934034845020962
   - scenario: train
     seed: 10152
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.005325537613153471
-    best_fixed_cost: 0.0053288737242294815
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.005423297124874142
+    best_fixed_cost: 0.005423297124874142
   - scenario: train
     seed: 10153
     m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 1.7208811795995935
-    best_fixed_cost: 2.0803332978412246
+    b_c: 100000.0
+    total_cost: 5.2761448109124505
+    best_fixed_cost: 5.276145318034201
   - scenario: train
     seed: 10154
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 1.8267455086557371
-    best_fixed_cost: 2.3145390435769397
+    m_c: 31.622776601683793
+    b_c: 10000.0
+    total_cost: 7.170036486468394
+    best_fixed_cost: 14.561314935123164
   - scenario: train
     seed: 10155
-    m_c: 3.1622776601683795
-    b_c: 1778.2794100389228
-    total_cost: 2.2455302111541537
-    best_fixed_cost: 2.6618831396638765
+    m_c: 31.622776601683793
+    b_c: 17782.794100389227
+    total_cost: 9.052082872206382
+    best_fixed_cost: 13.275482741094809
   - scenario: train
     seed: 10156
     m_c: 1000.0
     b_c: 1000000.0
-    total_cost: 0.002505472101805759
-    best_fixed_cost: 0.004696989242366787
+    total_cost: 0.0025175461785965523
+    best_fixed_cost: 0.002693852812357488
   - scenario: train
     seed: 10157
     m_c: 31.622776601683793
     b_c: 56234.13251903491
-    total_cost: 1.9180547706949904
-    best_fixed_cost: 2.3238947471008684
+    total_cost: 3.8256563026128054
+    best_fixed_cost: 3.8508983614901036
   - scenario: train
     seed: 10158
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 1.2114845091100162
-    best_fixed_cost: 1.3478027656949598
+    m_c: 100.0
+    b_c: 31622.776601683792
+    total_cost: 2.943424398478511
+    best_fixed_cost: 3.0590471577599905
   - scenario: train
     seed: 10159
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.0035009865688284464
-    best_fixed_cost: 0.0035043226799044568
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.003571197287670852
+    best_fixed_cost: 0.003571197287670852
   - scenario: train
     seed: 10160
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 0.7721765172856148
-    best_fixed_cost: 0.9011539393686911
+    m_c: 31.622776601683793
+    b_c: 100000.0
+    total_cost: 1.2802172000668264
+    best_fixed_cost: 1.2802184108488839
   - scenario: train
     seed: 10161
-    m_c: 1.0
-    b_c: 1000.0
-    total_cost: 3.0845785617125845
-    best_fixed_cost: 3.7033045036034205
+    m_c: 316.22776601683796
+    b_c: 1000000.0
+    total_cost: 77.67229467418508
+    best_fixed_cost: 144.52860470111702
   - scenario: train
     seed: 10162
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 0.9331518421112099
-    best_fixed_cost: 1.1181909870493236
+    m_c: 3.1622776601683795
+    b_c: 56234.13251903491
+    total_cost: 1.8155609426895372
+    best_fixed_cost: 1.9418018471191532
   - scenario: train
     seed: 10163
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 1.7277867266636504
-    best_fixed_cost: 2.330936740915111
+    m_c: 100.0
+    b_c: 17782.794100389227
+    total_cost: 7.677839711131451
+    best_fixed_cost: 10.749149195279783
   - scenario: train
     seed: 10164
-    m_c: 316.2277660168379
+    m_c: 10000.0
     b_c: 100000000.0
-    total_cost: 0.009674023190012157
-    best_fixed_cost: 0.29038696576350137
+    total_cost: 0.01076721490622216
+    best_fixed_cost: 0.10042908988409383
   - scenario: train
     seed: 10165
     m_c: 3162.2776601683795
     b_c: 1778279.410038923
-    total_cost: 0.02741296035409238
-    best_fixed_cost: 0.25544376169752575
+    total_cost: 0.028889026725373204
+    best_fixed_cost: 0.10400601824500214
   - scenario: train
     seed: 10166
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 2.212708421704168
-    best_fixed_cost: 2.331943071982234
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 13.86803752077805
+    best_fixed_cost: 14.07121194759747
   - scenario: train
     seed: 10167
     m_c: 100.0
-    b_c: 56234.13251903491
-    total_cost: 0.7543020049669735
-    best_fixed_cost: 0.7845592778284742
+    b_c: 100000.0
+    total_cost: 1.1276096960298887
+    best_fixed_cost: 1.1276455444399947
   - scenario: train
     seed: 10168
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 0.6510529616629839
-    best_fixed_cost: 0.7228659941808184
+    m_c: 100.0
+    b_c: 5623.413251903491
+    total_cost: 0.8396126102865815
+    best_fixed_cost: 1.6769876519788192
   - scenario: train
     seed: 10169
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 1.8146311010532625
-    best_fixed_cost: 2.502737902503524
+    m_c: 100.0
+    b_c: 17782.794100389227
+    total_cost: 6.689647889270074
+    best_fixed_cost: 8.102843612281593
   - scenario: train
     seed: 10170
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 1.040071259789518
-    best_fixed_cost: 1.2351140965875318
+    m_c: 100.0
+    b_c: 31622.776601683792
+    total_cost: 2.000724118646076
+    best_fixed_cost: 3.119459354506437
   - scenario: train
     seed: 10171
-    m_c: 316.2277660168379
+    m_c: 31622.776601683792
     b_c: 100000000.0
-    total_cost: 0.0069993608654067676
-    best_fixed_cost: 0.027043250318723573
+    total_cost: 0.007391865760791093
+    best_fixed_cost: 0.011657763206372749
   - scenario: train
     seed: 10172
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 1.7548706052433947
-    best_fixed_cost: 2.3636041800871084
+    m_c: 1.0
+    b_c: 100000.0
+    total_cost: 5.492907804142651
+    best_fixed_cost: 5.492907804142651
   - scenario: train
     seed: 10173
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 0.7297813986434074
-    best_fixed_cost: 0.8466477576717529
+    m_c: 3.1622776601683795
+    b_c: 100000.0
+    total_cost: 8.216854716042475
+    best_fixed_cost: 8.216854716042478
   - scenario: train
     seed: 10174
     m_c: 10.0
-    b_c: 1000.0
-    total_cost: 1.4930155361059279
-    best_fixed_cost: 1.7407567838326627
+    b_c: 56234.13251903491
+    total_cost: 3.689842363659416
+    best_fixed_cost: 3.6970665801522995
   - scenario: train
     seed: 10175
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 2.136728422919754
-    best_fixed_cost: 2.288060941759144
+    m_c: 1.0
+    b_c: 100000.0
+    total_cost: 10.988772765994828
+    best_fixed_cost: 10.988772765994828
   - scenario: train
     seed: 10176
     m_c: 100.0
     b_c: 56234.13251903491
-    total_cost: 0.06469310270930152
-    best_fixed_cost: 0.07645031467961916
+    total_cost: 0.08269259232715685
+    best_fixed_cost: 0.08799603481910054
   - scenario: train
     seed: 10177
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.0029617574053957254
-    best_fixed_cost: 0.002965093516471736
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.0029680765536453007
+    best_fixed_cost: 0.0029680765536453007
   - scenario: train
     seed: 10178
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 1.2534405674643785
-    best_fixed_cost: 1.3660715993591224
+    m_c: 31.622776601683793
+    b_c: 17782.794100389227
+    total_cost: 4.7612463943388965
+    best_fixed_cost: 5.827809590303353
   - scenario: train
     seed: 10179
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 3.2794410837037935
-    best_fixed_cost: 3.3038151794933457
+    m_c: 100.0
+    b_c: 1000000.0
+    total_cost: 68.2438660947578
+    best_fixed_cost: 99.39266848070632
   - scenario: train
     seed: 10180
-    m_c: 3.1622776601683795
-    b_c: 562.341325190349
-    total_cost: 1.1376713153659435
-    best_fixed_cost: 1.5002612405797278
+    m_c: 1.0
+    b_c: 31622.776601683792
+    total_cost: 4.09892281846273
+    best_fixed_cost: 4.888816620127791
   - scenario: train
     seed: 10181
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.003586059193965224
-    best_fixed_cost: 0.0035893953050412345
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.003595033942557705
+    best_fixed_cost: 0.003595033942557705
   - scenario: train
     seed: 10182
-    m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 3.105857696854446
-    best_fixed_cost: 3.105857696854446
+    m_c: 316.22776601683796
+    b_c: 3162277.6601683795
+    total_cost: 57.2929967221831
+    best_fixed_cost: 145.07859474982644
   - scenario: train
     seed: 10183
     m_c: 10000.0
-    b_c: 3162277.660168379
-    total_cost: 0.09557106323229995
-    best_fixed_cost: 4.810867060446487
+    b_c: 3162277.6601683795
+    total_cost: 0.09826952816820522
+    best_fixed_cost: 2.6435761598299514
   - scenario: train
     seed: 10184
     m_c: 100.0
     b_c: 17782.794100389227
-    total_cost: 0.05580846503557396
-    best_fixed_cost: 0.06730330348511925
+    total_cost: 0.059387849263838687
+    best_fixed_cost: 0.1123141361555031
   - scenario: train
     seed: 10185
     m_c: 100.0
     b_c: 5623.413251903491
-    total_cost: 0.007712183303884782
-    best_fixed_cost: 0.007908372840000587
+    total_cost: 0.008232384308979393
+    best_fixed_cost: 0.009934812175961582
   - scenario: train
     seed: 10186
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.02455846826949188
-    best_fixed_cost: 0.02456180438056789
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.02737523325280587
+    best_fixed_cost: 0.02737523325280587
   - scenario: train
     seed: 10187
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 2.070321082057114
-    best_fixed_cost: 2.5497853646359654
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 14.325810002814803
+    best_fixed_cost: 14.764197544600822
   - scenario: train
     seed: 10188
-    m_c: 316.2277660168379
-    b_c: 316227.7660168379
-    total_cost: 0.3517091083546468
-    best_fixed_cost: 0.5105264421663261
+    m_c: 316.22776601683796
+    b_c: 562341.3251903491
+    total_cost: 0.4248887097335656
+    best_fixed_cost: 0.6310835264215024
   - scenario: train
     seed: 10189
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 1.692888263990965
-    best_fixed_cost: 2.04363394529603
+    m_c: 100.0
+    b_c: 10000.0
+    total_cost: 4.298461912406109
+    best_fixed_cost: 7.627082870714707
   - scenario: train
     seed: 10190
-    m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 1.8682427227221967
-    best_fixed_cost: 1.8682427227221967
+    m_c: 10.0
+    b_c: 100000.0
+    total_cost: 27.031019194305863
+    best_fixed_cost: 27.03102248240015
   - scenario: train
     seed: 10191
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 0.7352647126728294
-    best_fixed_cost: 1.005023007681925
+    m_c: 100.0
+    b_c: 10000.0
+    total_cost: 2.403093473242966
+    best_fixed_cost: 4.224226898380206
   - scenario: train
     seed: 10192
-    m_c: 10.0
+    m_c: 1.0
     b_c: 56234.13251903491
-    total_cost: 0.5161043043089155
-    best_fixed_cost: 0.5416203432213605
+    total_cost: 0.7355922183663908
+    best_fixed_cost: 0.7392143306326951
   - scenario: train
     seed: 10193
     m_c: 10.0
-    b_c: 1000.0
-    total_cost: 0.7337529694253264
-    best_fixed_cost: 0.864856995686097
+    b_c: 56234.13251903491
+    total_cost: 1.3528335214672291
+    best_fixed_cost: 1.5349354632335441
   - scenario: train
     seed: 10194
-    m_c: 3.1622776601683795
+    m_c: 1.0
     b_c: 56234.13251903491
-    total_cost: 0.5740572522827675
-    best_fixed_cost: 3.8958208412231383
+    total_cost: 0.7240553541863856
+    best_fixed_cost: 0.7708301807576949
   - scenario: train
     seed: 10195
-    m_c: 316.2277660168379
-    b_c: 177827.94100389228
-    total_cost: 0.07008860003752852
-    best_fixed_cost: 0.09098644141864619
+    m_c: 316.22776601683796
+    b_c: 100000.0
+    total_cost: 0.07136205641791171
+    best_fixed_cost: 0.07210603126031087
   - scenario: train
     seed: 10196
-    m_c: 10.0
+    m_c: 1.0
     b_c: 56234.13251903491
-    total_cost: 0.03075704538777858
-    best_fixed_cost: 0.034304619748654244
+    total_cost: 0.04033116573552138
+    best_fixed_cost: 0.043384827363187786
   - scenario: train
     seed: 10197
     m_c: 31.622776601683793
     b_c: 56234.13251903491
-    total_cost: 0.23065840795054918
-    best_fixed_cost: 0.2631946228437731
+    total_cost: 0.3616370803826498
+    best_fixed_cost: 0.3773769269604392
   - scenario: train
     seed: 10198
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.005306666989561783
-    best_fixed_cost: 0.005310003100637794
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.005626251352891672
+    best_fixed_cost: 0.005626251352891672
   - scenario: train
     seed: 10199
-    m_c: 31.622776601683793
-    b_c: 17782.794100389227
-    total_cost: 0.19943404012920754
-    best_fixed_cost: 0.2579308076776795
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 6.143073748715429
+    best_fixed_cost: 6.265283642753719
   - scenario: train
     seed: 10200
     m_c: 100.0
     b_c: 316227.7660168379
-    total_cost: 0.026314098013686345
-    best_fixed_cost: 0.03767957076338451
+    total_cost: 0.028379825780264267
+    best_fixed_cost: 0.02918904809714685
   - scenario: train
     seed: 10201
     m_c: 3162.2776601683795
     b_c: 1778.2794100389228
-    total_cost: 0.9004725915663363
-    best_fixed_cost: 0.9995557855625553
+    total_cost: 0.9362187599687626
+    best_fixed_cost: 1.1704063282905142
   - scenario: train
     seed: 10202
-    m_c: 31.622776601683793
-    b_c: 3162.2776601683795
-    total_cost: 1.2317191524604347
-    best_fixed_cost: 1.2598227976980898
+    m_c: 100.0
+    b_c: 17782.794100389227
+    total_cost: 2.659382471763293
+    best_fixed_cost: 3.45456798200786
   - scenario: train
     seed: 10203
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.020559451249535607
-    best_fixed_cost: 0.020562787360611616
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.021403925923722575
+    best_fixed_cost: 0.021403925923722575
   - scenario: train
     seed: 10204
     m_c: 10.0
-    b_c: 1000.0
-    total_cost: 0.7047823515380786
-    best_fixed_cost: 0.7928841896792505
+    b_c: 56234.13251903491
+    total_cost: 0.9464712649873931
+    best_fixed_cost: 0.955426362976761
   - scenario: train
     seed: 10205
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 1.1743916930656688
-    best_fixed_cost: 1.4523894248558813
+    m_c: 1.0
+    b_c: 17782.794100389227
+    total_cost: 4.255146410859724
+    best_fixed_cost: 10.66174375049384
   - scenario: train
     seed: 10206
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 1.8268484331038997
-    best_fixed_cost: 1.986088995952983
+    m_c: 1.0
+    b_c: 17782.794100389227
+    total_cost: 6.453747744930296
+    best_fixed_cost: 8.991677022632562
   - scenario: train
     seed: 10207
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 3.0811652089211568
-    best_fixed_cost: 3.202789650508784
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 16.618151268609672
+    best_fixed_cost: 17.24648386832483
   - scenario: train
     seed: 10208
-    m_c: 3.1622776601683795
-    b_c: 562.341325190349
-    total_cost: 1.2211918104068962
-    best_fixed_cost: 1.6078509831635897
+    m_c: 31.622776601683793
+    b_c: 17782.794100389227
+    total_cost: 2.944561724552631
+    best_fixed_cost: 3.756791210781376
   - scenario: train
     seed: 10209
-    m_c: 3.1622776601683795
-    b_c: 316.2277660168379
-    total_cost: 1.3029257395838352
-    best_fixed_cost: 2.3543587738755876
+    m_c: 1.0
+    b_c: 31622.776601683792
+    total_cost: 8.047235359503034
+    best_fixed_cost: 8.296831671854173
   - scenario: train
     seed: 10210
     m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 3.4489678581913408
-    best_fixed_cost: 3.4489678581913408
+    b_c: 1000000.0
+    total_cost: 74.12149185980384
+    best_fixed_cost: 115.50704244045451
   - scenario: train
     seed: 10211
     m_c: 100.0
     b_c: 56234.13251903491
-    total_cost: 1.0851009717786215
-    best_fixed_cost: 1.1994804015252942
+    total_cost: 2.2314648134586412
+    best_fixed_cost: 2.3156959823583447
   - scenario: train
     seed: 10212
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 2.204220043280948
-    best_fixed_cost: 2.5367375905551444
+    m_c: 1.0
+    b_c: 316227.7660168379
+    total_cost: 24.55717769719761
+    best_fixed_cost: 26.218550846345057
   - scenario: train
     seed: 10213
-    m_c: 10.0
-    b_c: 3162.2776601683795
-    total_cost: 0.07812889156262981
-    best_fixed_cost: 0.08543231239190682
+    m_c: 1.0
+    b_c: 31622.776601683792
+    total_cost: 0.7028292120140754
+    best_fixed_cost: 1.1301087303718387
   - scenario: train
     seed: 10214
     m_c: 100.0
     b_c: 56234.13251903491
-    total_cost: 0.08252672605324081
-    best_fixed_cost: 0.10758642156174264
+    total_cost: 0.08790841724757287
+    best_fixed_cost: 0.0992187910326085
   - scenario: train
     seed: 10215
-    m_c: 10.0
+    m_c: 1.0
     b_c: 177827.94100389228
-    total_cost: 0.16622698721050766
-    best_fixed_cost: 0.3477064317079752
+    total_cost: 0.18118700974511115
+    best_fixed_cost: 0.18935359540713737
   - scenario: train
     seed: 10216
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 2.451608069114287
-    best_fixed_cost: 3.389631928489318
+    m_c: 100.0
+    b_c: 5623.413251903491
+    total_cost: 5.903559476697422
+    best_fixed_cost: 20.62568829533239
   - scenario: train
     seed: 10217
     m_c: 100.0
     b_c: 56234.13251903491
-    total_cost: 0.13914142741615482
-    best_fixed_cost: 0.18054269896722028
+    total_cost: 0.15191968500510794
+    best_fixed_cost: 0.15894907538900535
   - scenario: train
     seed: 10218
     m_c: 100.0
-    b_c: 17782.794100389227
-    total_cost: 0.4490659537170019
-    best_fixed_cost: 0.47727614057307244
+    b_c: 31622.776601683792
+    total_cost: 0.4668702447963759
+    best_fixed_cost: 0.4919126912962183
   - scenario: train
     seed: 10219
-    m_c: 100.0
-    b_c: 17782.794100389227
-    total_cost: 0.638254448118787
-    best_fixed_cost: 0.6642313430881625
+    m_c: 31.622776601683793
+    b_c: 31622.776601683792
+    total_cost: 0.7788676008095584
+    best_fixed_cost: 0.9638819278482186
   - scenario: train
     seed: 10220
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 1.1302130165646742
-    best_fixed_cost: 1.312803999128979
+    m_c: 100.0
+    b_c: 10000.0
+    total_cost: 2.5027270056138704
+    best_fixed_cost: 3.995336428221534
   - scenario: train
     seed: 10221
-    m_c: 31.622776601683793
-    b_c: 3162.2776601683795
-    total_cost: 0.761513912071127
-    best_fixed_cost: 0.8505643531337271
+    m_c: 100.0
+    b_c: 10000.0
+    total_cost: 1.5346035331972188
+    best_fixed_cost: 5.809149621186547
   - scenario: train
     seed: 10222
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 1.1192023194722263
-    best_fixed_cost: 1.3238739988461217
+    m_c: 31.622776601683793
+    b_c: 31622.776601683792
+    total_cost: 1.9698170371071868
+    best_fixed_cost: 2.3821358576713445
   - scenario: train
     seed: 10223
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.001985985800022378
-    best_fixed_cost: 0.0019893219110983886
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.0020020355166496823
+    best_fixed_cost: 0.0020020355166496823
   - scenario: train
     seed: 10224
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 0.5694550573173184
-    best_fixed_cost: 0.7143545628915607
+    m_c: 100.0
+    b_c: 5623.413251903491
+    total_cost: 0.8947319568895763
+    best_fixed_cost: 1.706315592284236
   - scenario: train
     seed: 10225
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 2.52641502364569
-    best_fixed_cost: 3.128577559538432
+    m_c: 100.0
+    b_c: 316227.7660168379
+    total_cost: 27.795439378437216
+    best_fixed_cost: 34.76012893884512
   - scenario: train
     seed: 10226
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.0038631524856382444
-    best_fixed_cost: 0.003866488596714255
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.003902739324380621
+    best_fixed_cost: 0.003902739324380621
   - scenario: train
     seed: 10227
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 1.0184075765018326
-    best_fixed_cost: 1.2151140023351636
+    m_c: 31.622776601683793
+    b_c: 17782.794100389227
+    total_cost: 2.8712437461554203
+    best_fixed_cost: 4.18337653058863
   - scenario: train
     seed: 10228
     m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 3.082563998739709
-    best_fixed_cost: 3.082563998739709
+    b_c: 316227.7660168379
+    total_cost: 34.42968845770043
+    best_fixed_cost: 39.81671433176308
   - scenario: train
     seed: 10229
     m_c: 31622.776601683792
     b_c: 17782794.100389227
-    total_cost: 0.022249163732824154
-    best_fixed_cost: 0.8296669466418529
+    total_cost: 0.02254534238199556
+    best_fixed_cost: 0.3077014764226645
   - scenario: train
     seed: 10230
-    m_c: 316.2277660168379
-    b_c: 31622776.60168379
-    total_cost: 0.004324353493665362
-    best_fixed_cost: 0.7554118058832899
+    m_c: 100000.0
+    b_c: 17782794.100389227
+    total_cost: 0.0043246262326717385
+    best_fixed_cost: 0.21359645462861576
   - scenario: train
     seed: 10231
-    m_c: 31.622776601683793
-    b_c: 56234.13251903491
-    total_cost: 0.6540545266329938
-    best_fixed_cost: 0.9257290065931585
+    m_c: 10.0
+    b_c: 100000.0
+    total_cost: 0.7988965239099545
+    best_fixed_cost: 0.7989068861317314
   - scenario: train
     seed: 10232
-    m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 2.107016956466997
-    best_fixed_cost: 2.107016956466997
+    m_c: 10.0
+    b_c: 316227.7660168379
+    total_cost: 21.594626474397064
+    best_fixed_cost: 23.087858639477776
   - scenario: train
     seed: 10233
-    m_c: 100.0
-    b_c: 31622.776601683792
-    total_cost: 0.23364196782910343
-    best_fixed_cost: 0.2996436113199388
+    m_c: 1.0
+    b_c: 3162277.6601683795
+    total_cost: 2.6343475827979814
+    best_fixed_cost: 20.794706769727032
   - scenario: train
     seed: 10234
-    m_c: 3.1622776601683795
-    b_c: 1000.0
-    total_cost: 0.4534058953915283
-    best_fixed_cost: 0.5515721302477277
+    m_c: 31.622776601683793
+    b_c: 10000.0
+    total_cost: 0.9719068270004529
+    best_fixed_cost: 1.3955181552863842
   - scenario: train
     seed: 10235
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 2.2491983979544425
-    best_fixed_cost: 2.847915111996098
+    m_c: 100.0
+    b_c: 56234.13251903491
+    total_cost: 5.41360063795373
+    best_fixed_cost: 5.577992466283469
   - scenario: train
     seed: 10236
-    m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 1.255131582925954
-    best_fixed_cost: 1.255131582925954
+    m_c: 1.0
+    b_c: 1000000.0
+    total_cost: 18.33298549209812
+    best_fixed_cost: 28.138434538626335
   - scenario: train
     seed: 10237
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 2.618106923711501
-    best_fixed_cost: 2.943109443145978
+    m_c: 1.0
+    b_c: 31622.776601683792
+    total_cost: 12.08649680619144
+    best_fixed_cost: 13.430461332989712
   - scenario: train
     seed: 10238
     m_c: 31.622776601683793
     b_c: 17782.794100389227
-    total_cost: 0.009054782670390617
-    best_fixed_cost: 0.01116773416092872
+    total_cost: 0.009116232051802925
+    best_fixed_cost: 0.01092165660744331
   - scenario: train
     seed: 10239
     m_c: 100.0
     b_c: 1000000.0
-    total_cost: 0.3002282332476729
-    best_fixed_cost: 1.9633204582830432
+    total_cost: 0.30499220009486544
+    best_fixed_cost: 1.504300462078542
   - scenario: train
     seed: 10240
-    m_c: 10.0
-    b_c: 31622.776601683792
-    total_cost: 0.10824169488986853
-    best_fixed_cost: 0.12965312159708292
+    m_c: 1.0
+    b_c: 56234.13251903491
+    total_cost: 0.15559919666422115
+    best_fixed_cost: 0.17357396657270224
   - scenario: train
     seed: 10241
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 0.827915871804936
-    best_fixed_cost: 1.1597303778845405
+    m_c: 100.0
+    b_c: 5623.413251903491
+    total_cost: 1.809364803224184
+    best_fixed_cost: 3.0655894620830653
   - scenario: train
     seed: 10242
-    m_c: 316.2277660168379
+    m_c: 100000.0
     b_c: 10000000.0
-    total_cost: 0.002971322411429595
-    best_fixed_cost: 0.004418356856445522
+    total_cost: 0.0029832441915069435
+    best_fixed_cost: 0.003376754494107665
   - scenario: train
     seed: 10243
-    m_c: 316.2277660168379
+    m_c: 3162.2776601683795
     b_c: 31622776.60168379
-    total_cost: 0.0206284350366873
-    best_fixed_cost: 3.060132546130917
+    total_cost: 0.02088295742608832
+    best_fixed_cost: 1.6633828069098002
   - scenario: train
     seed: 10244
     m_c: 1000.0
-    b_c: 316227.7660168379
-    total_cost: 0.0031816546571842266
-    best_fixed_cost: 0.003245576893376787
+    b_c: 3162277.6601683795
+    total_cost: 0.003289672755022447
+    best_fixed_cost: 0.003305351763198925
   - scenario: train
     seed: 10245
-    m_c: 316.2277660168379
+    m_c: 31622.776601683792
     b_c: 17782794.100389227
-    total_cost: 0.00504388311603529
-    best_fixed_cost: 0.009362346962564229
+    total_cost: 0.005304595510446752
+    best_fixed_cost: 0.005775648143950731
   - scenario: train
     seed: 10246
     m_c: 31.622776601683793
-    b_c: 3162.2776601683795
-    total_cost: 0.5320753024160487
-    best_fixed_cost: 0.5544705619423645
+    b_c: 10000.0
+    total_cost: 0.7005779137552334
+    best_fixed_cost: 1.1460519144400172
   - scenario: train
     seed: 10247
     m_c: 10000.0
-    b_c: 316.2277660168379
-    total_cost: 0.674955011875741
-    best_fixed_cost: 1.1337179265788773
+    b_c: 316.22776601683796
+    total_cost: 0.7463265801201971
+    best_fixed_cost: 1.7199397362574362
   - scenario: train
     seed: 10248
     m_c: 100.0
     b_c: 100000.0
-    total_cost: 0.14693262541664295
-    best_fixed_cost: 0.17627919796516786
+    total_cost: 0.1523552403847964
+    best_fixed_cost: 0.15239190319562573
   - scenario: train
     seed: 10249
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.0038540544935829007
-    best_fixed_cost: 0.003857390604658911
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.003921240965793906
+    best_fixed_cost: 0.003921240965793906
   - scenario: train
     seed: 10250
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 0.3741572798165078
-    best_fixed_cost: 0.446007368390935
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 1.9541498895873595
+    best_fixed_cost: 2.0737125417705844
   - scenario: train
     seed: 10251
-    m_c: 3.1622776601683795
-    b_c: 562.341325190349
-    total_cost: 0.746107515461451
-    best_fixed_cost: 0.9752594726761736
+    m_c: 100.0
+    b_c: 17782.794100389227
+    total_cost: 1.6663904057985075
+    best_fixed_cost: 2.385183724427016
   - scenario: train
     seed: 10252
     m_c: 10000.0
     b_c: 1000.0
-    total_cost: 0.15343881273825594
-    best_fixed_cost: 0.4651453005105325
+    total_cost: 0.15956232195562717
+    best_fixed_cost: 0.654031844611858
   - scenario: train
     seed: 10253
-    m_c: 316.2277660168379
-    b_c: 31622.776601683792
-    total_cost: 0.07347373112982372
-    best_fixed_cost: 0.078894257550772
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 1.2536080126539753
+    best_fixed_cost: 1.3282583185834904
   - scenario: train
     seed: 10254
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 2.0280187690155964
-    best_fixed_cost: 2.2419696376109743
+    m_c: 100.0
+    b_c: 17782.794100389227
+    total_cost: 3.152631627912365
+    best_fixed_cost: 3.9841864138264524
   - scenario: train
     seed: 10255
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.013459873245421286
-    best_fixed_cost: 0.013463209356497297
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.013608520287669972
+    best_fixed_cost: 0.013608520287669972
   - scenario: train
     seed: 10256
     m_c: 10.0
-    b_c: 1000.0
-    total_cost: 1.9860877915200126
-    best_fixed_cost: 2.4302456639158754
+    b_c: 56234.13251903491
+    total_cost: 10.793581312844251
+    best_fixed_cost: 10.794939058440809
   - scenario: train
     seed: 10257
-    m_c: 3.1622776601683795
-    b_c: 1778.2794100389228
-    total_cost: 1.9698183078721183
-    best_fixed_cost: 2.3848489666383044
+    m_c: 100.0
+    b_c: 56234.13251903491
+    total_cost: 7.524687592336743
+    best_fixed_cost: 7.744208185277999
   - scenario: train
     seed: 10258
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 0.41807204007402554
-    best_fixed_cost: 0.4750913881520305
+    m_c: 100.0
+    b_c: 56234.13251903491
+    total_cost: 0.7387562534114028
+    best_fixed_cost: 0.7483443108611623
   - scenario: train
     seed: 10259
     m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 1.5825560834675518
-    best_fixed_cost: 2.054118775686922
+    b_c: 31622.776601683792
+    total_cost: 4.2953909734003615
+    best_fixed_cost: 8.438991225726197
   - scenario: train
     seed: 10260
-    m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 3.633476321352535
-    best_fixed_cost: 3.633476321352535
+    m_c: 10.0
+    b_c: 316227.7660168379
+    total_cost: 36.91692976954128
+    best_fixed_cost: 42.08889578465405
   - scenario: train
     seed: 10261
-    m_c: 3.1622776601683795
-    b_c: 562.341325190349
-    total_cost: 0.6688679717030117
-    best_fixed_cost: 0.761973617804786
+    m_c: 100.0
+    b_c: 56234.13251903491
+    total_cost: 1.2434524001904426
+    best_fixed_cost: 1.2482156002169646
   - scenario: train
     seed: 10262
     m_c: 100.0
-    b_c: 56234.13251903491
-    total_cost: 0.12997453408244883
-    best_fixed_cost: 0.1504312143771357
+    b_c: 100000.0
+    total_cost: 0.16704657300062115
+    best_fixed_cost: 0.1671756906262761
   - scenario: train
     seed: 10263
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.0017401714320230926
-    best_fixed_cost: 0.0017435075430991033
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.001743922186605478
+    best_fixed_cost: 0.001743922186605478
   - scenario: train
     seed: 10264
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 2.091425981745258
-    best_fixed_cost: 2.2881155263053414
+    m_c: 100.0
+    b_c: 31622.776601683792
+    total_cost: 5.45669907162978
+    best_fixed_cost: 6.462101895172866
   - scenario: train
     seed: 10265
-    m_c: 316.2277660168379
-    b_c: 1000000.0
-    total_cost: 0.0025298859724908183
-    best_fixed_cost: 0.0030773768733801457
+    m_c: 10000.0
+    b_c: 31622776.60168379
+    total_cost: 0.0025465287892258285
+    best_fixed_cost: 0.0025673171208465003
   - scenario: train
     seed: 10266
-    m_c: 1.0
-    b_c: 1778.2794100389228
-    total_cost: 0.522202450443543
-    best_fixed_cost: 0.6198534907769974
+    m_c: 31.622776601683793
+    b_c: 17782.794100389227
+    total_cost: 1.885768807564174
+    best_fixed_cost: 2.491988487061703
   - scenario: train
     seed: 10267
     m_c: 100.0
     b_c: 100000.0
-    total_cost: 0.018939711110281175
-    best_fixed_cost: 0.0206204591570079
+    total_cost: 0.019301811080574462
+    best_fixed_cost: 0.01936744971947385
   - scenario: train
     seed: 10268
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 3.0973422354495708
-    best_fixed_cost: 3.3973554456887447
+    m_c: 31.622776601683793
+    b_c: 316227.7660168379
+    total_cost: 29.7123075924342
+    best_fixed_cost: 34.83772138600225
   - scenario: train
     seed: 10269
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 2.929628875031169
-    best_fixed_cost: 3.551907749041583
+    m_c: 31.622776601683793
+    b_c: 10000.0
+    total_cost: 23.604256048781348
+    best_fixed_cost: 28.541714998590056
   - scenario: train
     seed: 10270
     m_c: 100000.0
     b_c: 562341.3251903491
-    total_cost: 0.2718337050525768
-    best_fixed_cost: 2.6530555582248603
+    total_cost: 0.2775916474117328
+    best_fixed_cost: 0.9673048267584922
   - scenario: train
     seed: 10271
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 3.0746679121437905
-    best_fixed_cost: 3.2480238505245307
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 46.52498557904312
+    best_fixed_cost: 56.98535580912717
   - scenario: train
     seed: 10272
-    m_c: 31.622776601683793
-    b_c: 17782.794100389227
-    total_cost: 0.327931100827207
-    best_fixed_cost: 0.33781249432976657
+    m_c: 1.0
+    b_c: 316227.7660168379
+    total_cost: 2.582241356705099
+    best_fixed_cost: 3.1727358555566783
   - scenario: train
     seed: 10273
     m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 1.1367349360869397
-    best_fixed_cost: 1.3276560655643144
+    b_c: 56234.13251903491
+    total_cost: 4.425880670695885
+    best_fixed_cost: 4.667382723020627
   - scenario: train
     seed: 10274
-    m_c: 316.2277660168379
-    b_c: 31622776.60168379
-    total_cost: 0.0016419714193551846
-    best_fixed_cost: 0.0026488043114351
+    m_c: 100000.0
+    b_c: 17782794.100389227
+    total_cost: 0.001636176747155529
+    best_fixed_cost: 0.0017550885438089275
   - scenario: train
     seed: 10275
-    m_c: 316.2277660168379
+    m_c: 316.22776601683796
     b_c: 1778279.410038923
-    total_cost: 0.0032317292965082112
-    best_fixed_cost: 0.011967078827981774
+    total_cost: 0.0032374430473399744
+    best_fixed_cost: 0.005529134436821888
   - scenario: train
     seed: 10276
     m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 1.4586647890528153
-    best_fixed_cost: 1.4586647890528153
+    b_c: 316227.7660168379
+    total_cost: 14.583588943123875
+    best_fixed_cost: 16.222786707795404
   - scenario: train
     seed: 10277
     m_c: 1000.0
     b_c: 562341.3251903491
-    total_cost: 0.8550627192663612
-    best_fixed_cost: 3.106885047126659
+    total_cost: 0.8967849311014489
+    best_fixed_cost: 2.0152393807462228
   - scenario: train
     seed: 10278
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.006935802357963683
-    best_fixed_cost: 0.0069391384690396934
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.006967928540199042
+    best_fixed_cost: 0.006967928540199042
   - scenario: train
     seed: 10279
     m_c: 100.0
-    b_c: 31622.776601683792
-    total_cost: 0.16549632281166266
-    best_fixed_cost: 0.1808816600532261
+    b_c: 562341.3251903491
+    total_cost: 0.7977450065757288
+    best_fixed_cost: 1.293190016761249
   - scenario: train
     seed: 10280
-    m_c: 3.1622776601683795
-    b_c: 562.341325190349
-    total_cost: 1.5758081045813368
-    best_fixed_cost: 2.197303343318864
+    m_c: 100.0
+    b_c: 17782.794100389227
+    total_cost: 4.790914819422853
+    best_fixed_cost: 7.7590130151935615
   - scenario: train
     seed: 10281
-    m_c: 10.0
-    b_c: 3162.2776601683795
-    total_cost: 0.1781988079795386
-    best_fixed_cost: 0.20362521233264427
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 2.8224873183894488
+    best_fixed_cost: 4.185987966626282
   - scenario: train
     seed: 10282
-    m_c: 316.2277660168379
+    m_c: 3162.2776601683795
     b_c: 1000000.0
-    total_cost: 0.027300445338277347
-    best_fixed_cost: 0.07579023290205492
+    total_cost: 0.03582273184251269
+    best_fixed_cost: 0.05644554253480042
   - scenario: train
     seed: 10283
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.0074091310166241485
-    best_fixed_cost: 0.007412467127700159
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.007972275601308854
+    best_fixed_cost: 0.007972275601308854
   - scenario: train
     seed: 10284
     m_c: 1000.0
     b_c: 562341.3251903491
-    total_cost: 0.043972728654201404
-    best_fixed_cost: 0.12030288166217878
+    total_cost: 0.0457501764541856
+    best_fixed_cost: 0.06983409144816587
   - scenario: train
     seed: 10285
-    m_c: 100.0
-    b_c: 100000.0
-    total_cost: 0.16399287462728274
-    best_fixed_cost: 0.2235992723196489
+    m_c: 316.22776601683796
+    b_c: 177827.94100389228
+    total_cost: 0.17037692648827465
+    best_fixed_cost: 0.17089897684583435
   - scenario: train
     seed: 10286
     m_c: 10.0
-    b_c: 1000.0
-    total_cost: 0.41767327865249215
-    best_fixed_cost: 0.4426779115981213
+    b_c: 56234.13251903491
+    total_cost: 0.7404213937774321
+    best_fixed_cost: 0.8608904911764835
   - scenario: train
     seed: 10287
-    m_c: 31.622776601683793
+    m_c: 10.0
     b_c: 100000.0
-    total_cost: 1.1604480190576634
-    best_fixed_cost: 1.5123834991979337
+    total_cost: 1.5706850637296907
+    best_fixed_cost: 1.570687998074625
   - scenario: train
     seed: 10288
     m_c: 100.0
     b_c: 562341.3251903491
-    total_cost: 0.005757000230761523
-    best_fixed_cost: 0.010588881869102429
+    total_cost: 0.005837107535400395
+    best_fixed_cost: 0.005973134269846264
   - scenario: train
     seed: 10289
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.0027364607377282453
-    best_fixed_cost: 0.0027397968488042557
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.0027483068969402094
+    best_fixed_cost: 0.0027483068969402094
   - scenario: train
     seed: 10290
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.019537152869280497
-    best_fixed_cost: 0.019540488980356506
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.022149256943381736
+    best_fixed_cost: 0.022149256943381736
   - scenario: train
     seed: 10291
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 1.5513499096783958
-    best_fixed_cost: 1.8885332799884518
+    m_c: 31.622776601683793
+    b_c: 17782.794100389227
+    total_cost: 4.374703221930356
+    best_fixed_cost: 6.523590408630622
   - scenario: train
     seed: 10292
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 0.3217582533666615
-    best_fixed_cost: 0.3302911475333221
+    m_c: 100.0
+    b_c: 17782.794100389227
+    total_cost: 0.49079750749711193
+    best_fixed_cost: 0.5855709825903247
   - scenario: train
     seed: 10293
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 1.8635757605663916
-    best_fixed_cost: 2.4327096947822375
+    m_c: 100.0
+    b_c: 177827.94100389228
+    total_cost: 4.009115427129659
+    best_fixed_cost: 4.031829277095383
   - scenario: train
     seed: 10294
-    m_c: 10.0
-    b_c: 3162.2776601683795
-    total_cost: 2.047660365080642
-    best_fixed_cost: 2.345794376191988
+    m_c: 100.0
+    b_c: 10000.0
+    total_cost: 5.7099808362144024
+    best_fixed_cost: 10.542179434526783
   - scenario: train
     seed: 10295
-    m_c: 10.0
-    b_c: 3162.2776601683795
-    total_cost: 2.8355095696092723
-    best_fixed_cost: 3.2499820586591066
+    m_c: 1.0
+    b_c: 56234.13251903491
+    total_cost: 73.86136753251195
+    best_fixed_cost: 74.51122981930332
   - scenario: train
     seed: 10296
-    m_c: 10.0
+    m_c: 1.0
     b_c: 100000.0
-    total_cost: 0.012738110502295974
-    best_fixed_cost: 0.02171202104483611
+    total_cost: 0.013361117267190817
+    best_fixed_cost: 0.013361117267190817
   - scenario: train
     seed: 10297
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 0.9956435478560035
-    best_fixed_cost: 1.2386321351639407
+    m_c: 100.0
+    b_c: 17782.794100389227
+    total_cost: 2.225790920071593
+    best_fixed_cost: 2.9253378422959146
   - scenario: train
     seed: 10298
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 1.1589018107585203
-    best_fixed_cost: 1.2296360739369552
+    m_c: 100.0
+    b_c: 10000.0
+    total_cost: 3.152831485703224
+    best_fixed_cost: 7.47145221842271
   - scenario: train
     seed: 10299
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 1.19766428866518
-    best_fixed_cost: 1.4565941346137226
+    m_c: 316.22776601683796
+    b_c: 177827.94100389228
+    total_cost: 1.9065793173490562
+    best_fixed_cost: 2.096316841459877
   - scenario: train
     seed: 10300
-    m_c: 3.1622776601683795
-    b_c: 316.2277660168379
-    total_cost: 1.2423229834418004
-    best_fixed_cost: 1.9782761862097809
+    m_c: 100.0
+    b_c: 10000.0
+    total_cost: 5.1054087672551445
+    best_fixed_cost: 5.957719204820243
   - scenario: train
     seed: 10301
-    m_c: 10.0
-    b_c: 3162.2776601683795
-    total_cost: 1.1427234103750432
-    best_fixed_cost: 1.1864894504748256
+    m_c: 31.622776601683793
+    b_c: 17782.794100389227
+    total_cost: 4.350524335356404
+    best_fixed_cost: 11.53461144082286
   - scenario: train
     seed: 10302
-    m_c: 10.0
-    b_c: 562.341325190349
-    total_cost: 2.049545317338909
-    best_fixed_cost: 2.5062897569727545
+    m_c: 31.622776601683793
+    b_c: 1000000.0
+    total_cost: 31.213656245008742
+    best_fixed_cost: 42.26225970276546
   - scenario: train
     seed: 10303
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 1.3672332360518535
-    best_fixed_cost: 1.6485990963489752
+    m_c: 100.0
+    b_c: 17782.794100389227
+    total_cost: 7.074049891086634
+    best_fixed_cost: 9.130314675217438
   - scenario: train
     seed: 10304
-    m_c: 10.0
+    m_c: 31.622776601683793
     b_c: 56234.13251903491
-    total_cost: 0.7303915450222953
-    best_fixed_cost: 0.8628456275363757
+    total_cost: 0.9297350950228263
+    best_fixed_cost: 0.933066187404008
   - scenario: train
     seed: 10305
     m_c: 100.0
     b_c: 1000000.0
-    total_cost: 0.1186158092809305
-    best_fixed_cost: 1.4867059979199464
+    total_cost: 0.12900427016462307
+    best_fixed_cost: 0.42473093448588956
   - scenario: train
     seed: 10306
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 0.41276622614773917
-    best_fixed_cost: 0.4579360568251686
+    m_c: 1.0
+    b_c: 17782.794100389227
+    total_cost: 0.8352920236861027
+    best_fixed_cost: 1.205926744425722
   - scenario: train
     seed: 10307
-    m_c: 10.0
+    m_c: 1.0
     b_c: 56234.13251903491
-    total_cost: 0.04101442545195538
-    best_fixed_cost: 0.07769979354334995
+    total_cost: 0.04801420516985852
+    best_fixed_cost: 0.05204609591957527
   - scenario: train
     seed: 10308
-    m_c: 316.2277660168379
-    b_c: 10000000.0
-    total_cost: 0.006984328414028895
-    best_fixed_cost: 0.01077130979547601
+    m_c: 31622.776601683792
+    b_c: 17782794.100389227
+    total_cost: 0.007830595398823453
+    best_fixed_cost: 0.008262538056064743
   - scenario: train
     seed: 10309
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 1.4270145250623585
-    best_fixed_cost: 1.7517887625946393
+    m_c: 31.622776601683793
+    b_c: 10000.0
+    total_cost: 2.800077440768935
+    best_fixed_cost: 3.667001071022586
   - scenario: train
     seed: 10310
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 1.316574378685866
-    best_fixed_cost: 1.5672234238968363
+    m_c: 31.622776601683793
+    b_c: 17782.794100389227
+    total_cost: 4.026140975562547
+    best_fixed_cost: 6.832421289665057
   - scenario: train
     seed: 10311
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.001877198133462038
-    best_fixed_cost: 0.0018805342445380486
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.001880612544568707
+    best_fixed_cost: 0.001880612544568707
   - scenario: train
     seed: 10312
     m_c: 31.622776601683793
     b_c: 562341.3251903491
-    total_cost: 0.020127824765073115
-    best_fixed_cost: 0.23415968251207434
+    total_cost: 0.020281393101440448
+    best_fixed_cost: 0.0853515768344489
   - scenario: train
     seed: 10313
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.01579871566519389
-    best_fixed_cost: 0.0158020517762699
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.02374299038392536
+    best_fixed_cost: 0.02374299038392536
   - scenario: train
     seed: 10314
-    m_c: 100.0
-    b_c: 10000.0
-    total_cost: 0.5736927684580476
-    best_fixed_cost: 0.6004664722587659
+    m_c: 31.622776601683793
+    b_c: 17782.794100389227
+    total_cost: 0.7388317189799981
+    best_fixed_cost: 1.4683166658752729
   - scenario: train
     seed: 10315
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 1.6734000365464414
-    best_fixed_cost: 2.0570062889670018
+    m_c: 100.0
+    b_c: 31622.776601683792
+    total_cost: 6.610835719342357
+    best_fixed_cost: 6.964401243967908
   - scenario: train
     seed: 10316
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 1.4937626953995629
-    best_fixed_cost: 1.8494740241328227
+    m_c: 31.622776601683793
+    b_c: 17782.794100389227
+    total_cost: 5.31292341583014
+    best_fixed_cost: 10.152383092140337
   - scenario: train
     seed: 10317
-    m_c: 10.0
+    m_c: 3.1622776601683795
     b_c: 100000.0
-    total_cost: 0.20637336427911532
-    best_fixed_cost: 0.507900840764639
+    total_cost: 0.23897835411788915
+    best_fixed_cost: 0.23897835411788976
   - scenario: train
     seed: 10318
-    m_c: 316.2277660168379
+    m_c: 100.0
     b_c: 56234.13251903491
-    total_cost: 1.1164780825558882
-    best_fixed_cost: 1.2520077380250714
+    total_cost: 1.7154299386929641
+    best_fixed_cost: 1.7788500073709628
   - scenario: train
     seed: 10319
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 2.135408953916123
-    best_fixed_cost: 2.2649717273149323
+    m_c: 100.0
+    b_c: 31622.776601683792
+    total_cost: 6.359328210632454
+    best_fixed_cost: 10.741934309670057
   - scenario: train
     seed: 10320
-    m_c: 100.0
-    b_c: 17782.794100389227
-    total_cost: 0.43192634348342396
-    best_fixed_cost: 0.49813711189064636
+    m_c: 1.0
+    b_c: 3162277.6601683795
+    total_cost: 4.959361466834246
+    best_fixed_cost: 30.08442552651912
   - scenario: train
     seed: 10321
-    m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 2.878693352774712
-    best_fixed_cost: 2.878693352774712
+    m_c: 1000.0
+    b_c: 5623413.251903491
+    total_cost: 77.8580374851209
+    best_fixed_cost: 284.70544794167097
   - scenario: train
     seed: 10322
     m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 3.4470631317570994
-    best_fixed_cost: 4.065729589458604
+    b_c: 177827.94100389228
+    total_cost: 53.94901274201662
+    best_fixed_cost: 56.40929178526428
   - scenario: train
     seed: 10323
     m_c: 100000.0
     b_c: 100000000.0
-    total_cost: 0.035397103069020504
-    best_fixed_cost: 0.08628413264013494
+    total_cost: 0.03553389430760767
+    best_fixed_cost: 0.051604416744763494
   - scenario: train
     seed: 10324
     m_c: 100000.0
     b_c: 100000000.0
-    total_cost: 0.011541288799827205
-    best_fixed_cost: 0.5494892165246742
+    total_cost: 0.0116183554473358
+    best_fixed_cost: 0.19394242555798583
   - scenario: train
     seed: 10325
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.00731553308762131
-    best_fixed_cost: 0.007318869198697321
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.007347267242948023
+    best_fixed_cost: 0.007347267242948023
   - scenario: train
     seed: 10326
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 1.5949043432702896
-    best_fixed_cost: 1.9771049078903906
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 4.698341942526857
+    best_fixed_cost: 4.7969233932559066
   - scenario: train
     seed: 10327
     m_c: 31.622776601683793
-    b_c: 1778.2794100389228
-    total_cost: 2.3775077865411967
-    best_fixed_cost: 2.3862340283922463
+    b_c: 316227.7660168379
+    total_cost: 17.913835461751482
+    best_fixed_cost: 19.68563043170786
   - scenario: train
     seed: 10328
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 1.5160489468140501
-    best_fixed_cost: 1.951232414491117
+    m_c: 1.0
+    b_c: 56234.13251903491
+    total_cost: 6.692274729287991
+    best_fixed_cost: 6.923690579493254
   - scenario: train
     seed: 10329
     m_c: 10.0
-    b_c: 1000.0
-    total_cost: 0.5783787389114425
-    best_fixed_cost: 0.6970783659596279
+    b_c: 100000.0
+    total_cost: 1.1671977628700005
+    best_fixed_cost: 1.1672005268563272
   - scenario: train
     seed: 10330
-    m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 2.048032637488217
-    best_fixed_cost: 2.048032637488217
+    m_c: 1.0
+    b_c: 316227.7660168379
+    total_cost: 23.719928294671163
+    best_fixed_cost: 27.27407854970891
   - scenario: train
     seed: 10331
     m_c: 100.0
     b_c: 56234.13251903491
-    total_cost: 0.019431284848789986
-    best_fixed_cost: 0.029512848496406924
+    total_cost: 0.019653317436792626
+    best_fixed_cost: 0.02051212069343785
   - scenario: train
     seed: 10332
     m_c: 1.0
     b_c: 10000.0
-    total_cost: 0.011481840902043627
-    best_fixed_cost: 0.014759493698015665
+    total_cost: 0.013744199300591509
+    best_fixed_cost: 0.01566794149582959
   - scenario: train
     seed: 10333
     m_c: 10000.0
     b_c: 1000000.0
-    total_cost: 0.01623149306202441
-    best_fixed_cost: 0.017680659329265904
+    total_cost: 0.017742419896747432
+    best_fixed_cost: 0.01779433410361747
   - scenario: train
     seed: 10334
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 1.3056040684188879
-    best_fixed_cost: 1.5643022729446372
+    m_c: 100.0
+    b_c: 56234.13251903491
+    total_cost: 3.4826990527300756
+    best_fixed_cost: 3.579674728931055
   - scenario: train
     seed: 10335
     m_c: 10.0
-    b_c: 3162.2776601683795
-    total_cost: 3.448018025789233
-    best_fixed_cost: 4.2086924776650445
+    b_c: 100000.0
+    total_cost: 35.12454523861226
+    best_fixed_cost: 35.124545311024654
   - scenario: train
     seed: 10336
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 1.6169269708887701
-    best_fixed_cost: 1.9737819710330313
+    m_c: 31.622776601683793
+    b_c: 10000.0
+    total_cost: 7.6357449398860755
+    best_fixed_cost: 19.531828844805403
   - scenario: train
     seed: 10337
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 0.8927892564194235
-    best_fixed_cost: 0.9496655051605098
+    m_c: 31.622776601683793
+    b_c: 562341.3251903491
+    total_cost: 11.1909369388774
+    best_fixed_cost: 17.963959520630873
   - scenario: train
     seed: 10338
     m_c: 100.0
     b_c: 31622.776601683792
-    total_cost: 0.2899421149889903
-    best_fixed_cost: 0.3104689612445053
+    total_cost: 0.3021639563790476
+    best_fixed_cost: 0.30997719190402423
   - scenario: train
     seed: 10339
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 0.33985392650689417
-    best_fixed_cost: 0.3510556350391925
+    m_c: 100.0
+    b_c: 31622.776601683792
+    total_cost: 0.44862010466788704
+    best_fixed_cost: 0.5598108877561498
   - scenario: train
     seed: 10340
     m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 3.524950476786817
-    best_fixed_cost: 3.849884715461056
+    b_c: 316227.7660168379
+    total_cost: 44.15543977139119
+    best_fixed_cost: 50.811159573412105
   - scenario: train
     seed: 10341
-    m_c: 316.2277660168379
+    m_c: 316.22776601683796
     b_c: 100000.0
-    total_cost: 1.0226445471977879
-    best_fixed_cost: 1.0847049278954208
+    total_cost: 1.0545209864462333
+    best_fixed_cost: 1.0625136067141017
   - scenario: train
     seed: 10342
     m_c: 100.0
     b_c: 316227.7660168379
-    total_cost: 0.0031038297695373134
-    best_fixed_cost: 0.004319293218912669
+    total_cost: 0.0031673298472616757
+    best_fixed_cost: 0.003534589702470509
   - scenario: train
     seed: 10343
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 1.1170637649975483
-    best_fixed_cost: 1.3904748420706508
+    m_c: 3.1622776601683795
+    b_c: 17782.794100389227
+    total_cost: 2.3834437324784403
+    best_fixed_cost: 4.100804555927219
   - scenario: train
     seed: 10344
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 0.7138566999120876
-    best_fixed_cost: 0.8429340259421193
+    m_c: 100.0
+    b_c: 100000.0
+    total_cost: 0.9779359832672179
+    best_fixed_cost: 0.9779695248425815
   - scenario: train
     seed: 10345
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 1.2313988425404185
-    best_fixed_cost: 1.3596067638939258
+    m_c: 3.1622776601683795
+    b_c: 56234.13251903491
+    total_cost: 3.6385079924643686
+    best_fixed_cost: 3.686763914539882
   - scenario: train
     seed: 10346
-    m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 3.4429617491729676
-    best_fixed_cost: 3.4429617491729676
+    m_c: 10.0
+    b_c: 316227.7660168379
+    total_cost: 34.26070792946449
+    best_fixed_cost: 40.62512973303541
   - scenario: train
     seed: 10347
     m_c: 10.0
-    b_c: 1000.0
-    total_cost: 2.677999687597345
-    best_fixed_cost: 3.1234683226561564
+    b_c: 100000.0
+    total_cost: 13.285710949059986
+    best_fixed_cost: 13.285711083745785
   - scenario: train
     seed: 10348
     m_c: 3.1622776601683795
-    b_c: 562.341325190349
-    total_cost: 1.5937035002364808
-    best_fixed_cost: 2.146538206010869
+    b_c: 56234.13251903491
+    total_cost: 5.761621154862937
+    best_fixed_cost: 5.777614453362107
   - scenario: train
     seed: 10349
-    m_c: 316.2277660168379
+    m_c: 3162.2776601683795
     b_c: 56234132.51903491
-    total_cost: 0.05453483610122854
-    best_fixed_cost: 0.3546541497758917
+    total_cost: 0.08154686372199667
+    best_fixed_cost: 0.232289120564331
   - scenario: train
     seed: 10350
     m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 2.350541408061177
-    best_fixed_cost: 3.062281547824409
+    b_c: 31622.776601683792
+    total_cost: 15.186669264257528
+    best_fixed_cost: 17.68938579482747
   - scenario: train
     seed: 10351
     m_c: 100.0
     b_c: 100000.0
-    total_cost: 0.003435960362262273
-    best_fixed_cost: 0.006869471909808855
+    total_cost: 0.0034491382849622942
+    best_fixed_cost: 0.003504409501729503
   - scenario: train
     seed: 10352
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.011651721625405112
-    best_fixed_cost: 0.011655057736481123
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.012362469437749614
+    best_fixed_cost: 0.012362469437749614
   - scenario: train
     seed: 10353
     m_c: 10.0
     b_c: 177827.94100389228
-    total_cost: 0.0239908849877343
-    best_fixed_cost: 0.047938949429692006
+    total_cost: 0.024848640036550556
+    best_fixed_cost: 0.029767308459720383
   - scenario: train
     seed: 10354
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 1.3991660032576982
-    best_fixed_cost: 1.7124448947255682
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 4.559365547984188
+    best_fixed_cost: 4.697125244928708
   - scenario: train
     seed: 10355
-    m_c: 31.622776601683793
-    b_c: 3162.2776601683795
-    total_cost: 0.912168403492356
-    best_fixed_cost: 0.9557444979020628
+    m_c: 1.0
+    b_c: 100000.0
+    total_cost: 2.1384752395664868
+    best_fixed_cost: 2.1384752395664868
   - scenario: train
     seed: 10356
     m_c: 3.1622776601683795
-    b_c: 56234.13251903491
-    total_cost: 0.6820468059899025
-    best_fixed_cost: 0.84139211516258
+    b_c: 100000.0
+    total_cost: 0.8355403607331479
+    best_fixed_cost: 0.8355403607331482
   - scenario: train
     seed: 10357
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 1.6801561619566876
-    best_fixed_cost: 2.0948747523045657
+    m_c: 1.0
+    b_c: 17782.794100389227
+    total_cost: 5.458427147053947
+    best_fixed_cost: 7.481030472348422
   - scenario: train
     seed: 10358
-    m_c: 3.1622776601683795
-    b_c: 1000.0
-    total_cost: 1.1454640954711062
-    best_fixed_cost: 1.4126035693922774
+    m_c: 100.0
+    b_c: 31622.776601683792
+    total_cost: 3.9753891521213336
+    best_fixed_cost: 4.317391699002304
   - scenario: train
     seed: 10359
-    m_c: 10.0
-    b_c: 100000.0
-    total_cost: 0.7318613334926448
-    best_fixed_cost: 0.8621302099018885
+    m_c: 100.0
+    b_c: 177827.94100389228
+    total_cost: 0.9598127699944647
+    best_fixed_cost: 0.9889425493589094
   - scenario: train
     seed: 10360
-    m_c: 3.1622776601683795
-    b_c: 316.2277660168379
-    total_cost: 0.23348632552667503
-    best_fixed_cost: 0.32528067365447944
+    m_c: 1.0
+    b_c: 100000.0
+    total_cost: 0.6022429235318776
+    best_fixed_cost: 0.6022429235318776
   - scenario: train
     seed: 10361
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 1.9156891840262378
-    best_fixed_cost: 2.465987947992788
+    m_c: 31.622776601683793
+    b_c: 10000.0
+    total_cost: 6.057460684201228
+    best_fixed_cost: 17.77138976881588
   - scenario: train
     seed: 10362
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 1.1263656027618825
-    best_fixed_cost: 1.3603160189061045
+    m_c: 3.1622776601683795
+    b_c: 56234.13251903491
+    total_cost: 4.201490710903782
+    best_fixed_cost: 4.55587825987736
   - scenario: train
     seed: 10363
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 0.5730983553700895
-    best_fixed_cost: 0.6533978366890192
+    m_c: 100.0
+    b_c: 100000.0
+    total_cost: 0.9827542705560118
+    best_fixed_cost: 0.9827930243688785
   - scenario: train
     seed: 10364
     m_c: 100.0
     b_c: 316227.7660168379
-    total_cost: 0.07180054515202372
-    best_fixed_cost: 0.09276353989624733
+    total_cost: 0.09811695821244615
+    best_fixed_cost: 0.10797850312616522
   - scenario: train
     seed: 10365
-    m_c: 316.2277660168379
+    m_c: 1.0
     b_c: 562341.3251903491
-    total_cost: 0.35236807866666087
-    best_fixed_cost: 1.2539275612931693
+    total_cost: 0.4748532942576298
+    best_fixed_cost: 0.8105524857323918
   - scenario: train
     seed: 10366
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.0016576978043183206
-    best_fixed_cost: 0.0016610339153943312
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.001659387473108173
+    best_fixed_cost: 0.001659387473108173
   - scenario: train
     seed: 10367
     m_c: 1000.0
-    b_c: 562341.3251903491
-    total_cost: 0.3648100814437044
-    best_fixed_cost: 0.49805678989795305
+    b_c: 316227.7660168379
+    total_cost: 0.3790486472898737
+    best_fixed_cost: 0.41939032660261577
   - scenario: train
     seed: 10368
-    m_c: 3.1622776601683795
-    b_c: 316.2277660168379
-    total_cost: 1.2655918169263363
-    best_fixed_cost: 1.5960244797531093
+    m_c: 1.0
+    b_c: 100000.0
+    total_cost: 3.0372143811590977
+    best_fixed_cost: 3.0372143811590977
   - scenario: train
     seed: 10369
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 1.7253685074649774
-    best_fixed_cost: 1.9004896986555784
+    m_c: 316.22776601683796
+    b_c: 100000.0
+    total_cost: 3.820625919559661
+    best_fixed_cost: 3.840831532706246
   - scenario: train
     seed: 10370
-    m_c: 31.622776601683793
-    b_c: 3162.2776601683795
-    total_cost: 2.087895341847118
-    best_fixed_cost: 2.1836143460253097
+    m_c: 100.0
+    b_c: 10000.0
+    total_cost: 2.8882255009517777
+    best_fixed_cost: 5.167392011388344
   - scenario: train
     seed: 10371
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 0.9709410321531207
-    best_fixed_cost: 1.096593883894832
-  - scenario: train
-    seed: 10372
     m_c: 31.622776601683793
     b_c: 31622.776601683792
-    total_cost: 0.8969325605498675
-    best_fixed_cost: 0.9726131705887938
+    total_cost: 1.364202921042772
+    best_fixed_cost: 1.448652094425334
+  - scenario: train
+    seed: 10372
+    m_c: 100.0
+    b_c: 31622.776601683792
+    total_cost: 1.1802600331778523
+    best_fixed_cost: 1.6779431115046806
   - scenario: train
     seed: 10373
     m_c: 1000.0
     b_c: 1000000.0
-    total_cost: 0.014335277061712837
-    best_fixed_cost: 0.06508549044404437
+    total_cost: 0.014753041081288247
+    best_fixed_cost: 0.017870247003235473
   - scenario: train
     seed: 10374
-    m_c: 10.0
-    b_c: 3162.2776601683795
-    total_cost: 3.8096062195219083
-    best_fixed_cost: 4.31814267103074
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 61.324142594708675
+    best_fixed_cost: 65.39534482743262
   - scenario: train
     seed: 10375
     m_c: 100000.0
     b_c: 31622776.60168379
-    total_cost: 0.0072567256394030395
-    best_fixed_cost: 0.030068933685416667
+    total_cost: 0.00745776640516188
+    best_fixed_cost: 0.016357379420192407
   - scenario: train
     seed: 10376
-    m_c: 316.2277660168379
+    m_c: 1.0
     b_c: 17782794.100389227
-    total_cost: 0.006246213636589907
-    best_fixed_cost: 0.007856350488845889
+    total_cost: 0.006508506619484736
+    best_fixed_cost: 0.006698907910041439
   - scenario: train
     seed: 10377
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 1.1209096288662275
-    best_fixed_cost: 1.3635546389692856
+    m_c: 100.0
+    b_c: 5623.413251903491
+    total_cost: 2.0242635583635766
+    best_fixed_cost: 5.535028360547438
   - scenario: train
     seed: 10378
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.022503444988257414
-    best_fixed_cost: 0.022506781099333423
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.041816681668159515
+    best_fixed_cost: 0.041816681668159515
   - scenario: train
     seed: 10379
     m_c: 31.622776601683793
     b_c: 177827.94100389228
-    total_cost: 0.007658114512679098
-    best_fixed_cost: 0.009820367068839772
+    total_cost: 0.007692186507660744
+    best_fixed_cost: 0.007766128390675811
   - scenario: train
     seed: 10380
     m_c: 31622.776601683792
     b_c: 100.0
-    total_cost: 1.560756934840636
-    best_fixed_cost: 1.7776059439442462
+    total_cost: 1.9886563922669382
+    best_fixed_cost: 2.804852872624256
   - scenario: train
     seed: 10381
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 0.6428204354701023
-    best_fixed_cost: 0.7142344921103192
+    m_c: 100.0
+    b_c: 10000.0
+    total_cost: 1.0668197229123655
+    best_fixed_cost: 2.1211941302653177
   - scenario: train
     seed: 10382
     m_c: 10000.0
     b_c: 31622776.60168379
-    total_cost: 0.018654882572419852
-    best_fixed_cost: 3.2888348877921185
+    total_cost: 0.020710473086035224
+    best_fixed_cost: 1.0544525722667335
   - scenario: train
     seed: 10383
-    m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 2.9428340511309026
-    best_fixed_cost: 2.9428340511309026
+    m_c: 100.0
+    b_c: 1000000.0
+    total_cost: 55.69934217945129
+    best_fixed_cost: 79.88364458837155
   - scenario: train
     seed: 10384
-    m_c: 3162.2776601683795
-    b_c: 31622.776601683792
-    total_cost: 0.8393807353573012
-    best_fixed_cost: 0.9000067815267918
+    m_c: 31.622776601683793
+    b_c: 177827.94100389228
+    total_cost: 2.168738731544812
+    best_fixed_cost: 2.303482528241032
   - scenario: train
     seed: 10385
-    m_c: 3.1622776601683795
-    b_c: 31622.776601683792
-    total_cost: 0.08237169658425386
-    best_fixed_cost: 0.08308963684581185
+    m_c: 1.0
+    b_c: 56234.13251903491
+    total_cost: 0.28424828350382847
+    best_fixed_cost: 0.3486632133149075
   - scenario: train
     seed: 10386
     m_c: 31622.776601683792
-    b_c: 10000000.0
-    total_cost: 0.14399829623740987
-    best_fixed_cost: 1.0050114428947479
+    b_c: 5623413.251903491
+    total_cost: 0.15355585307369135
+    best_fixed_cost: 0.4299281593022263
   - scenario: train
     seed: 10387
-    m_c: 100.0
-    b_c: 100000.0
-    total_cost: 1.0552081045381614
-    best_fixed_cost: 1.25974814717266
+    m_c: 316.22776601683796
+    b_c: 177827.94100389228
+    total_cost: 1.626776750872308
+    best_fixed_cost: 1.7920551044440602
   - scenario: train
     seed: 10388
-    m_c: 316.2277660168379
+    m_c: 100000.0
     b_c: 31622776.60168379
-    total_cost: 0.014986898173372547
-    best_fixed_cost: 0.8835184883799696
+    total_cost: 0.01533523674248411
+    best_fixed_cost: 0.326355532290815
   - scenario: train
     seed: 10389
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 1.5644606033631077
-    best_fixed_cost: 1.8943577123429598
+    m_c: 100.0
+    b_c: 5623.413251903491
+    total_cost: 4.1446044474718615
+    best_fixed_cost: 15.513094304087156
   - scenario: train
     seed: 10390
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 0.5726043758996939
-    best_fixed_cost: 0.6048363875999845
+    m_c: 100.0
+    b_c: 17782.794100389227
+    total_cost: 0.7439177841609851
+    best_fixed_cost: 1.089134417736631
   - scenario: train
     seed: 10391
-    m_c: 31.622776601683793
-    b_c: 3162.2776601683795
-    total_cost: 2.0744687528800205
-    best_fixed_cost: 2.1249580111629767
+    m_c: 100.0
+    b_c: 31622.776601683792
+    total_cost: 3.3722957732208405
+    best_fixed_cost: 3.761817246503102
   - scenario: train
     seed: 10392
-    m_c: 3.1622776601683795
-    b_c: 562.341325190349
-    total_cost: 1.2799404646645909
-    best_fixed_cost: 1.7646401073798588
+    m_c: 1.0
+    b_c: 56234.13251903491
+    total_cost: 3.1961610887974228
+    best_fixed_cost: 3.537162669209805
   - scenario: train
     seed: 10393
-    m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 3.4457218201684325
-    best_fixed_cost: 3.4457218201684325
+    m_c: 10.0
+    b_c: 316227.7660168379
+    total_cost: 48.09806404447889
+    best_fixed_cost: 55.57348226940175
   - scenario: train
     seed: 10394
-    m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 1.4131763344618111
-    best_fixed_cost: 1.4131763344618111
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 7.840412601536169
+    best_fixed_cost: 7.999707220609377
   - scenario: train
     seed: 10395
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.009665573873499951
-    best_fixed_cost: 0.009668909984575962
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.011642991856049348
+    best_fixed_cost: 0.011642991856049348
   - scenario: train
     seed: 10396
     m_c: 100.0
     b_c: 100000.0
-    total_cost: 0.04084750231855674
-    best_fixed_cost: 0.08910874674730404
+    total_cost: 0.04127761106222041
+    best_fixed_cost: 0.041338411581068886
   - scenario: train
     seed: 10397
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.0014710118952738094
-    best_fixed_cost: 0.00147434800634982
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.0014722877660212964
+    best_fixed_cost: 0.0014722877660212964
   - scenario: train
     seed: 10398
     m_c: 31.622776601683793
-    b_c: 3162.2776601683795
-    total_cost: 0.7844794101235896
-    best_fixed_cost: 0.8085447140699195
+    b_c: 10000.0
+    total_cost: 1.0317572874365866
+    best_fixed_cost: 1.758118026831456
   - scenario: train
     seed: 10399
-    m_c: 3.1622776601683795
-    b_c: 562.341325190349
-    total_cost: 0.921377362393966
-    best_fixed_cost: 1.281548901730864
+    m_c: 100.0
+    b_c: 10000.0
+    total_cost: 1.9155284502528231
+    best_fixed_cost: 2.496428062932044
   - scenario: train
     seed: 10400
     m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 0.5572747189725306
-    best_fixed_cost: 0.5572747189725306
+    b_c: 17782.794100389227
+    total_cost: 1.9106454181759274
+    best_fixed_cost: 5.07049538414974
   - scenario: train
     seed: 10401
     m_c: 31622.776601683792
     b_c: 10000000.0
-    total_cost: 0.01464707121571415
-    best_fixed_cost: 0.19529580747079478
+    total_cost: 0.014765042716313558
+    best_fixed_cost: 0.051314221589608015
   - scenario: train
     seed: 10402
-    m_c: 100.0
-    b_c: 17782.794100389227
-    total_cost: 0.13325143602483386
-    best_fixed_cost: 0.13672888186009932
+    m_c: 31.622776601683793
+    b_c: 177827.94100389228
+    total_cost: 0.4276000043588115
+    best_fixed_cost: 0.4376284155818031
   - scenario: train
     seed: 10403
     m_c: 10.0
-    b_c: 1000.0
-    total_cost: 2.2480338058619735
-    best_fixed_cost: 2.5522423881048057
+    b_c: 100000.0
+    total_cost: 8.212702662770845
+    best_fixed_cost: 8.212703062357384
   - scenario: train
     seed: 10404
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 0.8720254765743848
-    best_fixed_cost: 0.9657812736777027
+    m_c: 100.0
+    b_c: 17782.794100389227
+    total_cost: 2.085549140012002
+    best_fixed_cost: 3.480402528079689
   - scenario: train
     seed: 10405
     m_c: 100.0
     b_c: 31622.776601683792
-    total_cost: 0.01269185599148016
-    best_fixed_cost: 0.015224187105909224
+    total_cost: 0.013015234462568614
+    best_fixed_cost: 0.013253007632555169
   - scenario: train
     seed: 10406
-    m_c: 3.1622776601683795
-    b_c: 316.2277660168379
-    total_cost: 1.0160615969230802
-    best_fixed_cost: 1.3150216385722773
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 1.843923279237478
+    best_fixed_cost: 1.8867760728642826
   - scenario: train
     seed: 10407
-    m_c: 3.1622776601683795
-    b_c: 562.341325190349
-    total_cost: 0.70625075420737
-    best_fixed_cost: 0.889846475468681
+    m_c: 31.622776601683793
+    b_c: 177827.94100389228
+    total_cost: 1.579527235826651
+    best_fixed_cost: 1.6076843695660383
   - scenario: train
     seed: 10408
-    m_c: 10.0
-    b_c: 3162.2776601683795
-    total_cost: 1.2215554197556062
-    best_fixed_cost: 1.3256795525119205
+    m_c: 31.622776601683793
+    b_c: 10000.0
+    total_cost: 5.653213379534593
+    best_fixed_cost: 11.640426289467342
   - scenario: train
     seed: 10409
     m_c: 31.622776601683793
-    b_c: 17782.794100389227
-    total_cost: 0.8002527275167742
-    best_fixed_cost: 0.8289442723307152
+    b_c: 31622.776601683792
+    total_cost: 1.0309946084238992
+    best_fixed_cost: 1.6119711206063674
   - scenario: train
     seed: 10410
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 1.6370918485460937
-    best_fixed_cost: 2.1248852993997636
+    m_c: 31.622776601683793
+    b_c: 10000.0
+    total_cost: 6.777828564587139
+    best_fixed_cost: 18.989316993870368
   - scenario: train
     seed: 10411
     m_c: 10.0
     b_c: 56234.13251903491
-    total_cost: 0.05754486029511117
-    best_fixed_cost: 0.07013578971383042
+    total_cost: 0.06813870645607206
+    best_fixed_cost: 0.07028587513056703
   - scenario: train
     seed: 10412
     m_c: 3162.2776601683795
     b_c: 1000000.0
-    total_cost: 0.003109502616665637
-    best_fixed_cost: 0.003241754107221252
+    total_cost: 0.0031305246012292244
+    best_fixed_cost: 0.0031434078790574917
   - scenario: train
     seed: 10413
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.0063904265909784696
-    best_fixed_cost: 0.00639376270205448
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.0066399798353351264
+    best_fixed_cost: 0.0066399798353351264
   - scenario: train
     seed: 10414
     m_c: 10.0
     b_c: 100000.0
-    total_cost: 0.6179183669460909
-    best_fixed_cost: 0.720907171865513
+    total_cost: 0.7773965485960189
+    best_fixed_cost: 0.7773965587240363
   - scenario: train
     seed: 10415
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.011082240451149483
-    best_fixed_cost: 0.011085576562225493
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.011293335495259658
+    best_fixed_cost: 0.011293335495259658
   - scenario: train
     seed: 10416
-    m_c: 3.1622776601683795
-    b_c: 1778.2794100389228
-    total_cost: 2.486563639560857
-    best_fixed_cost: 2.9598786191781556
+    m_c: 31.622776601683793
+    b_c: 31622.776601683792
+    total_cost: 11.5793287896603
+    best_fixed_cost: 13.932576149828137
   - scenario: train
     seed: 10417
-    m_c: 3.1622776601683795
-    b_c: 1000.0
-    total_cost: 1.6814032524090246
-    best_fixed_cost: 2.072541587117509
+    m_c: 100.0
+    b_c: 10000.0
+    total_cost: 3.612935593879688
+    best_fixed_cost: 6.258306375229736
   - scenario: train
     seed: 10418
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 1.3103012838132655
-    best_fixed_cost: 1.7853219435125776
+    m_c: 100.0
+    b_c: 10000.0
+    total_cost: 3.9547055323930973
+    best_fixed_cost: 6.299825009521603
   - scenario: train
     seed: 10419
-    m_c: 31.622776601683793
-    b_c: 3162.2776601683795
-    total_cost: 1.875297747313523
-    best_fixed_cost: 1.9362302014203603
+    m_c: 100.0
+    b_c: 17782.794100389227
+    total_cost: 4.246702677124173
+    best_fixed_cost: 5.455696896222817
   - scenario: train
     seed: 10420
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.004314018980297658
-    best_fixed_cost: 0.004317355091373669
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.004460503123994973
+    best_fixed_cost: 0.004460503123994973
   - scenario: train
     seed: 10421
-    m_c: 316.2277660168379
+    m_c: 1.0
     b_c: 10000000.0
-    total_cost: 0.006475554291839349
-    best_fixed_cost: 0.010790631595221341
+    total_cost: 0.008005115240191804
+    best_fixed_cost: 0.008438179740766296
   - scenario: train
     seed: 10422
     m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 0.5507833340880719
-    best_fixed_cost: 0.5507833340880719
+    b_c: 316227.7660168379
+    total_cost: 7.380801165556342
+    best_fixed_cost: 8.24837194369311
   - scenario: train
     seed: 10423
     m_c: 31.622776601683793
     b_c: 316227.7660168379
-    total_cost: 0.08792924496392862
-    best_fixed_cost: 0.4664379672115687
+    total_cost: 0.0932722249421213
+    best_fixed_cost: 0.18354275574325132
   - scenario: train
     seed: 10424
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 1.8841805007640218
-    best_fixed_cost: 2.4304801207536237
+    m_c: 100.0
+    b_c: 5623.413251903491
+    total_cost: 4.0385295045775615
+    best_fixed_cost: 8.889078448492317
   - scenario: train
     seed: 10425
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 1.3875703737937795
-    best_fixed_cost: 1.613076659491869
+    m_c: 31.622776601683793
+    b_c: 100000.0
+    total_cost: 2.3968137327419305
+    best_fixed_cost: 2.3968176848163294
   - scenario: train
     seed: 10426
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 2.3949775794814085
-    best_fixed_cost: 2.838524470370403
+    m_c: 31.622776601683793
+    b_c: 177827.94100389228
+    total_cost: 6.1718212788351
+    best_fixed_cost: 7.114769502026899
   - scenario: train
     seed: 10427
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 0.47205539010003766
-    best_fixed_cost: 0.5684744643036544
+    m_c: 31.622776601683793
+    b_c: 10000.0
+    total_cost: 1.2126636998065237
+    best_fixed_cost: 3.7238132091315466
   - scenario: train
     seed: 10428
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.015689145709621256
-    best_fixed_cost: 0.015692481820697265
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.015824067262730907
+    best_fixed_cost: 0.015824067262730907
   - scenario: train
     seed: 10429
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 0.8026702956994811
-    best_fixed_cost: 0.9462974813450746
+    m_c: 100.0
+    b_c: 10000.0
+    total_cost: 2.0911740390785583
+    best_fixed_cost: 4.0346089367318925
   - scenario: train
     seed: 10430
     m_c: 1.0
-    b_c: 1778.2794100389228
-    total_cost: 0.3830622982266216
-    best_fixed_cost: 0.47217163427768877
+    b_c: 31622.776601683792
+    total_cost: 1.4090204771633494
+    best_fixed_cost: 1.575781591533987
   - scenario: train
     seed: 10431
-    m_c: 10.0
-    b_c: 3162.2776601683795
-    total_cost: 2.400366964211168
-    best_fixed_cost: 2.503325531522376
+    m_c: 100.0
+    b_c: 10000.0
+    total_cost: 5.104574097726818
+    best_fixed_cost: 6.8976696387834195
   - scenario: train
     seed: 10432
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 3.1784539246671595
-    best_fixed_cost: 3.4131396203802855
+    m_c: 31.622776601683793
+    b_c: 316227.7660168379
+    total_cost: 17.887497294247957
+    best_fixed_cost: 19.26755974643262
   - scenario: train
     seed: 10433
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 0.9072486854582609
-    best_fixed_cost: 1.0044323564299589
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 2.927247326491643
+    best_fixed_cost: 3.0160192605901117
   - scenario: train
     seed: 10434
-    m_c: 316.2277660168379
-    b_c: 17782794.100389227
-    total_cost: 0.010971996802693642
-    best_fixed_cost: 0.04039712770478721
+    m_c: 10000.0
+    b_c: 56234132.51903491
+    total_cost: 0.011137372129046738
+    best_fixed_cost: 0.019052349579644162
   - scenario: train
     seed: 10435
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.003935541665097284
-    best_fixed_cost: 0.003938877776173295
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.003945285970045266
+    best_fixed_cost: 0.003945285970045266
   - scenario: train
     seed: 10436
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 0.9679659144981153
-    best_fixed_cost: 1.2563573005460382
+    m_c: 1.0
+    b_c: 5623.413251903491
+    total_cost: 3.7528722148157145
+    best_fixed_cost: 14.18872119359894
   - scenario: train
     seed: 10437
     m_c: 10.0
-    b_c: 3162.2776601683795
-    total_cost: 2.9768747350931215
-    best_fixed_cost: 3.362884975957934
+    b_c: 316227.7660168379
+    total_cost: 37.96546668558949
+    best_fixed_cost: 41.54342631239501
   - scenario: train
     seed: 10438
-    m_c: 10.0
-    b_c: 3162.2776601683795
-    total_cost: 2.806171570844394
-    best_fixed_cost: 3.2018091310585257
+    m_c: 31.622776601683793
+    b_c: 100000.0
+    total_cost: 25.770623267155997
+    best_fixed_cost: 25.770867774485097
   - scenario: train
     seed: 10439
     m_c: 31622.776601683792
     b_c: 100.0
-    total_cost: 0.8671498397697767
-    best_fixed_cost: 1.4318511076430054
+    total_cost: 0.9838017030980913
+    best_fixed_cost: 2.7097656218540447
   - scenario: train
     seed: 10440
-    m_c: 3.1622776601683795
-    b_c: 562.341325190349
-    total_cost: 0.9822977442210767
-    best_fixed_cost: 1.3429032911111407
+    m_c: 31.622776601683793
+    b_c: 31622.776601683792
+    total_cost: 2.51392726027863
+    best_fixed_cost: 2.7585301985173425
   - scenario: train
     seed: 10441
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 1.247710111858041
-    best_fixed_cost: 1.5005656083146028
+    m_c: 100.0
+    b_c: 10000.0
+    total_cost: 3.144750473804484
+    best_fixed_cost: 5.923727331950715
   - scenario: train
     seed: 10442
-    m_c: 10.0
-    b_c: 3162.2776601683795
-    total_cost: 2.6205343119916438
-    best_fixed_cost: 3.1344706642662805
+    m_c: 31.622776601683793
+    b_c: 17782.794100389227
+    total_cost: 28.510321864141922
+    best_fixed_cost: 34.11969955738757
   - scenario: train
     seed: 10443
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 1.9080417638642362
-    best_fixed_cost: 2.0316018401931006
+    m_c: 3.1622776601683795
+    b_c: 17782.794100389227
+    total_cost: 4.988809289837131
+    best_fixed_cost: 5.916308957783743
   - scenario: train
     seed: 10444
-    m_c: 10.0
-    b_c: 3162.2776601683795
-    total_cost: 3.534410901894887
-    best_fixed_cost: 3.8805489320764055
+    m_c: 100.0
+    b_c: 56234.13251903491
+    total_cost: 9.785036630191847
+    best_fixed_cost: 9.843215712397832
   - scenario: train
     seed: 10445
     m_c: 31622.776601683792
     b_c: 56234132.51903491
-    total_cost: 0.01611705757014713
-    best_fixed_cost: 0.024945888563173865
+    total_cost: 0.01972563725428102
+    best_fixed_cost: 0.022235247699578624
   - scenario: train
     seed: 10446
     m_c: 10.0
-    b_c: 1000.0
-    total_cost: 2.048510327103186
-    best_fixed_cost: 2.5071725356584884
+    b_c: 56234.13251903491
+    total_cost: 9.835441442280832
+    best_fixed_cost: 10.077741057167637
   - scenario: train
     seed: 10447
-    m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 4.2171114916832355
-    best_fixed_cost: 4.2171114916832355
+    m_c: 1.0
+    b_c: 1778279.410038923
+    total_cost: 99.59438914693392
+    best_fixed_cost: 175.3119238181546
   - scenario: train
     seed: 10448
     m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 2.2164050967747406
-    best_fixed_cost: 2.3848490377475966
+    b_c: 100000.0
+    total_cost: 11.078635965704757
+    best_fixed_cost: 11.078636854744595
   - scenario: train
     seed: 10449
-    m_c: 10.0
-    b_c: 3162.2776601683795
-    total_cost: 0.4480069023901637
-    best_fixed_cost: 0.47725136897564946
+    m_c: 31.622776601683793
+    b_c: 10000.0
+    total_cost: 1.4018395013806193
+    best_fixed_cost: 3.2333563512593
   - scenario: train
     seed: 10450
     m_c: 100.0
-    b_c: 5623.413251903491
-    total_cost: 0.414127934763472
-    best_fixed_cost: 0.42596089339829796
+    b_c: 10000.0
+    total_cost: 0.44762789441891315
+    best_fixed_cost: 0.7434182902584933
   - scenario: train
     seed: 10451
-    m_c: 31.622776601683793
-    b_c: 3162.2776601683795
-    total_cost: 0.6216559403777743
-    best_fixed_cost: 0.6470768879447208
+    m_c: 1.0
+    b_c: 31622.776601683792
+    total_cost: 1.333985676982608
+    best_fixed_cost: 1.659825528995316
   - scenario: train
     seed: 10452
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 3.810765631839218
-    best_fixed_cost: 3.883223413421094
+    m_c: 1.0
+    b_c: 562341.3251903491
+    total_cost: 58.61000878649522
+    best_fixed_cost: 73.59140327614854
   - scenario: train
     seed: 10453
     m_c: 100.0
-    b_c: 5623.413251903491
-    total_cost: 0.5457676716376327
-    best_fixed_cost: 0.5622919459450628
+    b_c: 10000.0
+    total_cost: 0.5956623847258458
+    best_fixed_cost: 0.780922435229325
   - scenario: train
     seed: 10454
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 1.3091766327645398
-    best_fixed_cost: 1.4810910929082637
+    m_c: 31.622776601683793
+    b_c: 56234.13251903491
+    total_cost: 4.233052354901015
+    best_fixed_cost: 4.710232033234682
   - scenario: train
     seed: 10455
     m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 2.216442050344419
-    best_fixed_cost: 2.6806195879181303
+    b_c: 177827.94100389228
+    total_cost: 4.862020872780797
+    best_fixed_cost: 4.892410965331635
   - scenario: train
     seed: 10456
     m_c: 100.0
     b_c: 5623.413251903491
-    total_cost: 0.32026841139097806
-    best_fixed_cost: 0.34630169986940784
+    total_cost: 0.34853378600512996
+    best_fixed_cost: 0.6523092616089998
   - scenario: train
     seed: 10457
-    m_c: 10.0
-    b_c: 3162.2776601683795
-    total_cost: 0.1496541674898957
-    best_fixed_cost: 0.17611725469707626
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 0.5836828144188004
+    best_fixed_cost: 0.5970392942172057
   - scenario: train
     seed: 10458
     m_c: 31622.776601683792
     b_c: 17782794.100389227
-    total_cost: 0.004059819707370014
-    best_fixed_cost: 0.023036427717466265
+    total_cost: 0.0042330663598308576
+    best_fixed_cost: 0.009253931173230652
   - scenario: train
     seed: 10459
-    m_c: 100.0
-    b_c: 17782.794100389227
-    total_cost: 0.36478135533892997
-    best_fixed_cost: 0.3986739655058151
+    m_c: 31.622776601683793
+    b_c: 31622.776601683792
+    total_cost: 0.42686423927496797
+    best_fixed_cost: 0.46192350881142097
   - scenario: train
     seed: 10460
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.5086447620802371
-    best_fixed_cost: 1.124312823381995
+    m_c: 316.22776601683796
+    b_c: 177827.94100389228
+    total_cost: 0.6135473825047936
+    best_fixed_cost: 0.6743897955160614
   - scenario: train
     seed: 10461
-    m_c: 31.622776601683793
-    b_c: 10000.0
-    total_cost: 0.37551320992534565
-    best_fixed_cost: 0.3838922132666131
+    m_c: 1.0
+    b_c: 17782.794100389227
+    total_cost: 0.5652138796246047
+    best_fixed_cost: 1.0101609560130786
   - scenario: train
     seed: 10462
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 1.3260857054523454
-    best_fixed_cost: 1.762010199396386
+    m_c: 3.1622776601683795
+    b_c: 17782.794100389227
+    total_cost: 3.6461666003945856
+    best_fixed_cost: 4.898561509971989
   - scenario: train
     seed: 10463
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.004167112650848573
-    best_fixed_cost: 0.0041704487619245835
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.004299831115255923
+    best_fixed_cost: 0.004299831115255923
   - scenario: train
     seed: 10464
-    m_c: 10.0
-    b_c: 3162.2776601683795
-    total_cost: 1.2489487531235133
-    best_fixed_cost: 1.3502217511593202
+    m_c: 1.0
+    b_c: 10000.0
+    total_cost: 2.6475064148122125
+    best_fixed_cost: 6.027673213246979
   - scenario: train
     seed: 10465
     m_c: 10.0
     b_c: 31622.776601683792
-    total_cost: 0.02075295092215698
-    best_fixed_cost: 0.026878231070564557
+    total_cost: 0.02266586147060245
+    best_fixed_cost: 0.023663559365088408
   - scenario: train
     seed: 10466
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 0.3250882121873879
-    best_fixed_cost: 0.36014749921180533
+    m_c: 1.0
+    b_c: 31622.776601683792
+    total_cost: 0.4996183529277003
+    best_fixed_cost: 0.7447771206898186
   - scenario: train
     seed: 10467
-    m_c: 10.0
-    b_c: 100000.0
-    total_cost: 0.060806829407804436
-    best_fixed_cost: 0.07256271852879179
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 0.07818314475054554
+    best_fixed_cost: 0.08123605212704138
   - scenario: train
     seed: 10468
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 0.5797832481707299
-    best_fixed_cost: 0.6489737790387478
+    m_c: 100.0
+    b_c: 10000.0
+    total_cost: 0.7793423638918081
+    best_fixed_cost: 1.1248579720111438
   - scenario: train
     seed: 10469
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 0.4598697675353503
-    best_fixed_cost: 0.5377636944191801
+    m_c: 100.0
+    b_c: 17782.794100389227
+    total_cost: 0.7987168333252056
+    best_fixed_cost: 0.9567799451829861
   - scenario: train
     seed: 10470
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 1.3022712364169826
-    best_fixed_cost: 1.7297286479386258
+    m_c: 31.622776601683793
+    b_c: 17782.794100389227
+    total_cost: 4.230348564629465
+    best_fixed_cost: 5.9327891978315614
   - scenario: train
     seed: 10471
-    m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 2.3209826222136765
-    best_fixed_cost: 2.3209826222136765
+    m_c: 1.0
+    b_c: 1000000.0
+    total_cost: 41.99312991386742
+    best_fixed_cost: 60.31675100979598
   - scenario: train
     seed: 10472
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.0017463820159023425
-    best_fixed_cost: 0.0017497181269783531
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.0017489072359886757
+    best_fixed_cost: 0.0017489072359886757
   - scenario: train
     seed: 10473
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.00294559259503189
-    best_fixed_cost: 0.0029489287061079004
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.0029559278675347434
+    best_fixed_cost: 0.0029559278675347434
   - scenario: train
     seed: 10474
-    m_c: 100.0
-    b_c: 31622.776601683792
-    total_cost: 0.5161391873207286
-    best_fixed_cost: 0.5413723464154875
+    m_c: 31.622776601683793
+    b_c: 56234.13251903491
+    total_cost: 1.2575929871954725
+    best_fixed_cost: 1.284477147924219
   - scenario: train
     seed: 10475
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 0.7008285816821136
-    best_fixed_cost: 0.7398337527517156
+    m_c: 31.622776601683793
+    b_c: 56234.13251903491
+    total_cost: 1.2003988790350257
+    best_fixed_cost: 1.3023835176541143
   - scenario: train
     seed: 10476
-    m_c: 31.622776601683793
-    b_c: 1778.2794100389228
-    total_cost: 3.3828257495470826
-    best_fixed_cost: 3.4538456322516953
+    m_c: 100000.0
+    b_c: 562341.3251903491
+    total_cost: 57.43003148314446
+    best_fixed_cost: 69.15229547111632
   - scenario: train
     seed: 10477
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.002355006349572586
-    best_fixed_cost: 0.0023583424606485963
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.0023677205711619843
+    best_fixed_cost: 0.0023677205711619843
   - scenario: train
     seed: 10478
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.005276278225099458
-    best_fixed_cost: 0.005279614336175469
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.005303926959330958
+    best_fixed_cost: 0.005303926959330958
   - scenario: train
     seed: 10479
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 0.7036523157490784
-    best_fixed_cost: 0.8322638576027861
+    m_c: 31.622776601683793
+    b_c: 10000.0
+    total_cost: 1.1586076578947013
+    best_fixed_cost: 2.2096566544910434
   - scenario: train
     seed: 10480
-    m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 0.05390287844383179
-    best_fixed_cost: 0.05402462882357583
+    m_c: 31.622776601683793
+    b_c: 31622.776601683792
+    total_cost: 0.08660965972042164
+    best_fixed_cost: 0.09814926445290081
   - scenario: train
     seed: 10481
-    m_c: 31.622776601683793
-    b_c: 1778.2794100389228
-    total_cost: 1.0879726659743396
-    best_fixed_cost: 1.2461749627626488
+    m_c: 100.0
+    b_c: 10000.0
+    total_cost: 1.5715851924329323
+    best_fixed_cost: 2.395544806971037
   - scenario: train
     seed: 10482
     m_c: 10.0
     b_c: 100000.0
-    total_cost: 0.014169501527930594
-    best_fixed_cost: 0.01471999888408799
+    total_cost: 0.014284021480155474
+    best_fixed_cost: 0.014284022520482319
   - scenario: train
     seed: 10483
-    m_c: 316.2277660168379
+    m_c: 1000.0
     b_c: 562341.3251903491
-    total_cost: 0.06614188031951908
-    best_fixed_cost: 0.2139341648088424
+    total_cost: 0.06729275902667323
+    best_fixed_cost: 0.13885510044100732
   - scenario: train
     seed: 10484
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.0031923766881168476
-    best_fixed_cost: 0.003195712799192858
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.0032269664058082277
+    best_fixed_cost: 0.0032269664058082277
   - scenario: train
     seed: 10485
     m_c: 10000.0
     b_c: 100.0
-    total_cost: 0.6189210929814721
-    best_fixed_cost: 1.1240093909242543
+    total_cost: 0.7064154504719241
+    best_fixed_cost: 3.0135488451019876
   - scenario: train
     seed: 10486
-    m_c: 31.622776601683793
-    b_c: 31622.776601683792
-    total_cost: 0.14404471497069607
-    best_fixed_cost: 0.1536577203927906
+    m_c: 316.22776601683796
+    b_c: 1000000.0
+    total_cost: 1.082703672822646
+    best_fixed_cost: 1.9345383595642773
   - scenario: train
     seed: 10487
-    m_c: 31.622776601683793
-    b_c: 17782.794100389227
-    total_cost: 0.41160623411927966
-    best_fixed_cost: 0.4516201095489434
+    m_c: 3.1622776601683795
+    b_c: 31622.776601683792
+    total_cost: 0.4942219144139506
+    best_fixed_cost: 0.6118167062488067
   - scenario: train
     seed: 10488
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.009504827058406058
-    best_fixed_cost: 0.009508163169482069
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.010067033060671481
+    best_fixed_cost: 0.010067033060671481
   - scenario: train
     seed: 10489
     m_c: 100.0
     b_c: 100000.0
-    total_cost: 0.031743992126679416
-    best_fixed_cost: 0.050559686299842095
+    total_cost: 0.039179488716162475
+    best_fixed_cost: 0.0394483710228944
   - scenario: train
     seed: 10490
-    m_c: 31.622776601683793
+    m_c: 1.0
     b_c: 177827.94100389228
-    total_cost: 0.11599909657884586
-    best_fixed_cost: 0.396991055037387
+    total_cost: 0.12530223401214027
+    best_fixed_cost: 0.14225777093764627
   - scenario: train
     seed: 10491
-    m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 3.12221923602536
-    best_fixed_cost: 3.12221923602536
+    m_c: 1.0
+    b_c: 177827.94100389228
+    total_cost: 27.71823353967688
+    best_fixed_cost: 27.806778908309653
   - scenario: train
     seed: 10492
     m_c: 10.0
-    b_c: 1000.0
-    total_cost: 1.305254651692271
-    best_fixed_cost: 1.445314514415507
+    b_c: 100000.0
+    total_cost: 6.0208644776644284
+    best_fixed_cost: 6.020864737370678
   - scenario: train
     seed: 10493
-    m_c: 316.2277660168379
+    m_c: 316.22776601683796
     b_c: 316227.7660168379
-    total_cost: 0.08113650806984647
-    best_fixed_cost: 0.820314539864643
+    total_cost: 0.08298816971008686
+    best_fixed_cost: 0.24464714393998113
   - scenario: train
     seed: 10494
     m_c: 31.622776601683793
     b_c: 31622.776601683792
-    total_cost: 0.4694507407411658
-    best_fixed_cost: 0.5347677334761013
+    total_cost: 0.5380113549356731
+    best_fixed_cost: 0.7115229285349898
   - scenario: train
     seed: 10495
-    m_c: 10.0
-    b_c: 1000.0
-    total_cost: 1.311000043736746
-    best_fixed_cost: 1.5921408557972803
+    m_c: 100.0
+    b_c: 56234.13251903491
+    total_cost: 3.3007803320840905
+    best_fixed_cost: 3.416969236943304
   - scenario: train
     seed: 10496
-    m_c: 316.2277660168379
-    b_c: 100000.0
-    total_cost: 0.012224953819748075
-    best_fixed_cost: 0.012228289930824086
+    m_c: 1.0
+    b_c: 100.0
+    total_cost: 0.013647537309050528
+    best_fixed_cost: 0.013647537309050528
   - scenario: train
     seed: 10497
     m_c: 10.0
-    b_c: 1778.2794100389228
-    total_cost: 2.352115953870565
-    best_fixed_cost: 2.668919603811045
+    b_c: 100000.0
+    total_cost: 15.376369078916001
+    best_fixed_cost: 15.376369640965098
   - scenario: train
     seed: 10498
     m_c: 10.0
     b_c: 56234.13251903491
-    total_cost: 0.38236407202740846
-    best_fixed_cost: 0.4933121109771791
+    total_cost: 0.4663130828634481
+    best_fixed_cost: 0.47362976359620346
   - scenario: train
     seed: 10499
-    m_c: 31.622776601683793
-    b_c: 5623.413251903491
-    total_cost: 1.5017072842958281
-    best_fixed_cost: 1.5017072842958281
+    m_c: 1.0
+    b_c: 56234.13251903491
+    total_cost: 8.045507758677914
+    best_fixed_cost: 8.340449703393006
   open: true

@@ -28,13 +28,12 @@ import numpy as np
 from hydro_env.metrics import OBJECTIVE_NAMES
 from hydro_env.tools.protocol import PREFERENCES
 
-#: The hypervolume's reference point, (velocity RMSE mm/s, force-violation RMS kN). It is
-#: worse on both axes than every point of the 11 x 25 constant grid's fronts on ``test``
-#: (nadir 14.8 mm/s, 10.0 kN) and ``shift`` (15.2 mm/s, 9.0 kN), so that every sensible
-#: scheduler's point counts, and round: 20 mm/s is twice the velocity error of the
-#: compliant best constants, 12 kN more than plain EDOBC leaves on the load-step figures.
-#: Points beyond it (oscillating constants) add nothing.
-HYPERVOLUME_REFERENCE = (20.0, 12.0)
+#: The hypervolume's reference point, (velocity_nrms, force_nrms): in multiples of v_ref and
+#: delta. It is worse on both axes than every point of the 11 x 25 constant grid's fronts
+#: on ``test`` (nadir 7.6, 12.1) and ``shift`` (15.3, 10.9), so that every sensible
+#: scheduler's point counts, and round. Points beyond it (oscillating constants, hundreds
+#: of v_ref) add nothing. v1's was (20 mm/s, 12 kN), in its RMS objectives.
+HYPERVOLUME_REFERENCE = (20.0, 15.0)
 #: The objectives, in axis order.
 OBJECTIVES = OBJECTIVE_NAMES
 
