@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import contextlib
 import warnings
+from pathlib import Path
 from collections.abc import Iterator
 
 import gymnasium as gym
@@ -302,3 +303,22 @@ def test_the_stored_switching_rule_of_each_preference_reproduces_its_cost(lam: f
     assert np.mean([m["total_cost"] for m in ms]) == pytest.approx(data["total_cost"], rel=1e-9)
     bf = next(r for r in _stored("tuning")["best_fixed"] if r["preference"] == lam)
     assert data["total_cost"] <= bf["total_cost"] + 1e-12
+
+
+def test_the_documented_headroom_is_the_stored_tables() -> None:
+    """docs/benchmark.md's headroom table: each preference's oracle_const, best_fixed and
+    their ratio on test and shift, as configs/preferences_<suite>.yaml store them."""
+    from hydro_env.yaml_files import config_dir, read_yaml
+
+    doc = (Path(__file__).resolve().parents[1] / "docs" / "benchmark.md").read_text()
+    start = doc.index("<!-- headroom-v2")
+    rows = [line for line in doc[start:].splitlines()[2:9] if line.startswith("| 0")]
+    stored = {s: read_yaml(config_dir() / f"preferences_{s}.yaml")["per_preference"]
+              for s in ("test", "shift")}
+    assert len(rows) == len(stored["test"]) == 5
+    for line, a, b in zip(rows, stored["test"], stored["shift"], strict=True):
+        cells = [c.strip() for c in line.strip("|").split("|")]
+        want = [f"{a['preference']:g}", *(f"{a[k]:.3f}" for k in ("oracle_const", "best_fixed", "ratio")),
+                *(f"{b[k]:.3f}" for k in ("oracle_const", "best_fixed", "ratio"))]
+        assert cells == want
+        assert a["open"] and b["open"]  # every preference is open on v2
