@@ -26,6 +26,7 @@ import math
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
+from types import MappingProxyType
 from typing import TYPE_CHECKING, Any, TypeAlias, Union
 
 import numpy as np
@@ -55,7 +56,7 @@ PREFERENCE_DRAW = (0.05, 0.95)
 #: The fields in which ``HydroImpedance-v1`` differs from the defaults (v2): the saturated
 #: per-tick cost and its action-change weight. ``EnvConfig.make(V1_DEFAULTS)`` is v1's
 #: config, and its registration holds it (the Version History: HydroImpedanceEnv's docstring).
-V1_DEFAULTS: Mapping[str, Any] = {"reward": "bounded", "w_a": 0.01}
+V1_DEFAULTS: Mapping[str, Any] = MappingProxyType({"reward": "bounded", "w_a": 0.01})
 
 
 def is_preference(value: Any) -> bool:

@@ -1,4 +1,5 @@
-"""The Gymnasium environment ``HydroImpedance-v2 (and v1)`` and its native vector version."""
+"""The Gymnasium environment ``HydroImpedance-v2`` (v1 stays registered) and its native vector
+version."""
 
 from __future__ import annotations
 

@@ -687,3 +687,33 @@ def test_the_renamed_metric_cost_still_reads_with_a_deprecation_warning() -> Non
             break
     with pytest.warns(DeprecationWarning):
         np.testing.assert_array_equal(infos["metrics"]["cost"], infos["metrics"]["total_cost"])
+
+
+def test_v1_stays_registered_with_its_own_cost() -> None:
+    """HydroImpedance-v1 (and its MO version) keep v1's defaults, the saturated cost with
+    w_a = 0.01, beside v2's; the same seed and actions give the same episode and metrics
+    other than the cost."""
+    import warnings
+
+    from hydro_env import ENV_ID_V1, MO_ENV_ID_V1, V1_DEFAULTS, EnvConfig
+
+    for env_id in (ENV_ID_V1, MO_ENV_ID_V1):
+        assert gym.spec(env_id).kwargs == {"config": EnvConfig.make(V1_DEFAULTS).plain()}
+    assert (EnvConfig().reward, EnvConfig().w_a) == ("quadratic", 0.0)
+    metrics = {}
+    for env_id in (hydro_env.ENV_ID, ENV_ID_V1):
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", DeprecationWarning)
+            env = gym.make(env_id, scenario="paper_fig11")
+        env.reset(seed=3)
+        a = np.array([0.3, -0.2], np.float32)
+        while True:
+            *_, term, trunc, info = env.step(a)
+            if term or trunc:
+                break
+        metrics[env_id] = info["metrics"]
+    v2, v1 = metrics[hydro_env.ENV_ID], metrics[ENV_ID_V1]
+    assert v1["velocity_rmse_mm_s"] == v2["velocity_rmse_mm_s"]
+    assert v1["force_violation_rms_kN"] == v2["force_violation_rms_kN"]
+    assert v2["total_cost"] == pytest.approx(v2["velocity_term"] + v2["force_term"], rel=1e-12)
+    assert v1["velocity_term"] < v2["velocity_term"]  # rho(q) < q for q > 0
