@@ -1,6 +1,6 @@
 algo: ppo
 command: hydro-train sweep --algo ppo --config configs/agents/ppo_preference_residual.yaml
-  --residual best_fixed_per_preference --seeds 0,1,2 --jobs 2 --out runs/pref_residual
+  --residual best_fixed_per_preference --seeds 0,1,2 --jobs 2 --out runs/pref_residual_v2
   --overwrite
 config_file: configs/agents/ppo_preference_residual.yaml
 config:
@@ -29,7 +29,7 @@ config:
   ent_coef: 0.0
   eval_freq: 500000
 scenario: train
-seed: 1
+seed: 2
 n_envs: 32
 residual: best_fixed_per_preference
 env_kwargs:
@@ -44,73 +44,71 @@ validation:
   - paper_fig14
   train_seeds: 5000..5499
 fuzzy_validation:
-  total_cost: 6.657511487200549
+  total_cost: 65.53601900782657
   velocity_rmse_mm_s: 3.6383950656134583
   force_violation_rms_kN: 7.009604194918781
 best_fixed_validation:
-  total_cost: 2.7850616998429416
-  velocity_rmse_mm_s: 7.93077237229901
-  force_violation_rms_kN: 4.339407462998274
+  total_cost: 22.441394214077427
+  velocity_rmse_mm_s: 7.30903740702496
+  force_violation_rms_kN: 3.6685254730577244
 residual_table:
 - preference: 0.1
-  m_c: 31622.776601683792
-  b_c: 100000000.0
+  m_c: 316.22776601683796
+  b_c: 1778279.410038923
 - preference: 0.25
-  m_c: 316.2277660168379
-  b_c: 56234132.51903491
+  m_c: 1.0
+  b_c: 1000000.0
 - preference: 0.5
-  m_c: 100.0
-  b_c: 56234.13251903491
+  m_c: 1.0
+  b_c: 562341.3251903491
 - preference: 0.75
-  m_c: 31.622776601683793
-  b_c: 5623.413251903491
+  m_c: 1.0
+  b_c: 177827.94100389228
 - preference: 0.9
-  m_c: 31.622776601683793
-  b_c: 5623.413251903491
-steps: 3000000
-wall_time_s: 741.7
-checkpoint: true
-selected_on: 'hydro-train select over runs/pref_residual/seed0-2 (this recipe) and two seeds of
-  configs/agents/ppo_preference.yaml without the residual: none is at 0.85 x best_fixed''s
-  validation cost, so the lowest mean validation cost over the preference set (seed 1 at 3M steps,
-  0.971 x best_fixed of each preference)'
+  m_c: 1.0
+  b_c: 100000.0
+steps: 500000
+wall_time_s: 77.5
 validation_result:
-  total_cost: 2.704318065644461
-  velocity_rmse_mm_s: 8.283703814405413
-  force_violation_rms_kN: 4.731797526590058
-  figures_dominated:
-  - paper_fig11
-  - paper_fig13
+  total_cost: 10.880817894784629
+  velocity_rmse_mm_s: 4.980660737585353
+  force_violation_rms_kN: 4.83061734399542
+  figures_dominated: []
+selected_on: 'hydro-train select over runs/pref_residual_v2/seed0-2 (this command''s
+  three seeds): the lowest mean validation cost over the preference set of their 24
+  checkpoints, then the fewest paper figures a constant dominates (seed 2 at 500k
+  steps, 10.881, 0.485 x the mean of best_fixed of each preference; the best of seeds
+  0 and 1: 12.289 and 11.400)'
 normalization:
   obs_mean:
-  - 0.5985883727866474
-  - -0.010160650747978821
-  - 0.08039530508505326
-  - -0.1532936652770646
-  - -0.03477210989006484
-  - -0.02623002116439437
-  - -0.07680773984614954
-  - 0.2332596647718702
-  - 0.1293303705901911
-  - 0.028441212990151402
-  - 0.09784310149102922
-  - 0.49832518196419834
-  - -6.628788494080008e-05
-  - 0.49484704755830866
+  - 0.5981739785140817
+  - -0.0371399357456471
+  - 0.06411951385107155
+  - 0.2491776449539834
+  - 0.033136357873802945
+  - -0.5810197416433849
+  - 0.17134453948765704
+  - 0.22666469347751195
+  - 0.1162704673668238
+  - -0.7024536043118461
+  - 0.19749148845403092
+  - 0.49194463182993303
+  - 0.00028413450061416277
+  - 0.4782713825593314
   obs_var:
-  - 0.05795396656230588
-  - 0.021862620975120196
-  - 0.035959370429185726
-  - 9.96517772989315
-  - 5.796789846572199
-  - 9.46481359534573
-  - 8.350302015982159
-  - 0.0852625713208684
-  - 0.01668633530441402
-  - 0.4233873532786467
-  - 0.5557344545714334
-  - 0.08310129153500731
-  - 0.010748369261947811
-  - 0.0687832849646863
+  - 0.05810764598620202
+  - 0.018948344731493875
+  - 0.020568417988185223
+  - 8.582738026558678
+  - 4.378536169148797
+  - 7.0715826796689925
+  - 6.486637981829521
+  - 0.08389112578030573
+  - 0.008912128918530637
+  - 0.17786517228568982
+  - 0.10493379124401911
+  - 0.0826068901863563
+  - 0.012001355447227425
+  - 0.0691311651668779
   clip_obs: 10.0
   epsilon: 1.0e-08
