@@ -1,19 +1,23 @@
 # switching: b_c = b_over while F_L > F_Ld, b_under otherwise, m_c constant.
 # Produced by: python -m hydro_env.tools.switching --masses 1,3,10,30,100,300,1000,3000,10000 --grid-b 13 --seeds 200 --sweeps 3 --preference 0.25 --out configs/switching_preference_0.25.yaml
-# Tuned on train draws only, HydroImpedance-v1 defaults at preference 0.25 (83 s wall).
+# Tuned on train draws only, HydroImpedance-v2 defaults at preference 0.25 (433 s wall).
 command: python -m hydro_env.tools.switching --masses 1,3,10,30,100,300,1000,3000,10000 --grid-b 13 --seeds 200 --sweeps 3 --preference 0.25 --out configs/switching_preference_0.25.yaml
 preference: 0.25
-m_c: 316.2277660168379
-b_over: 56234132.51903491
-b_under: 100000000.0
-total_cost: 2.9282636688261943
+m_c: 1.0
+b_over: 316227.7660168379
+b_under: 10000000.0
+total_cost: 10.727583618563447
 seeds: 1000..1199
 path:
-- m_c: 316.2277660168379
-  b_over: 56234132.51903491
-  b_under: 56234132.51903491
-  total_cost: 2.92874055923717
-- m_c: 316.2277660168379
-  b_over: 56234132.51903491
-  b_under: 100000000.0
-  total_cost: 2.9282636688261943
+- m_c: 1.0
+  b_over: 1000000.0
+  b_under: 1000000.0
+  total_cost: 21.766351910957564
+- m_c: 1.0
+  b_over: 316227.7660168379
+  b_under: 1000000.0
+  total_cost: 16.800256308980472
+- m_c: 1.0
+  b_over: 316227.7660168379
+  b_under: 10000000.0
+  total_cost: 10.727583618563447
