@@ -1,16 +1,13 @@
 # best_fixed_paper: the best constant (m_c, b_c) on the train scenario.
 # Produced by: python -m hydro_env.tools.best_fixed --range paper --grid-m 8 --grid-b 8 --seeds 200 --out configs/best_fixed_paper.yaml
-# Grid 8 x 8 over the paper range, mean episode cost over train seeds 1000..1199, sensor noise on, HydroImpedance-v1 defaults (113 s wall).
-command: python -m hydro_env.tools.best_fixed --range paper --grid-m 8 --grid-b 8 --seeds
-  200 --out configs/best_fixed_paper.yaml
-m_c: 485.7142857142858
-b_c: 4000000.0
-total_cost: 5.946090052059139
+# Grid 8 x 8 over the paper range, mean episode cost over train seeds 1000..1199, sensor noise on, HydroImpedance-v2 defaults (55 s wall).
+command: python -m hydro_env.tools.best_fixed --range paper --grid-m 8 --grid-b 8 --seeds 200 --out configs/best_fixed_paper.yaml
+m_c: 100.0
+b_c: 800000.0
+total_cost: 26.173700782184934
 action_range: paper
 scenario: train
-grid:
-- 8
-- 8
+grid: [8, 8]
 seeds: 1000..1199
 points:
 - m_c: 100.0
@@ -21,7 +18,13 @@ points:
   force_violation_peak_kN: 8.846137748427486
   time_out_of_band_frac: 0.471417
   valve_rms_V: 1.209291916596203
-  total_cost: 6.507787548208183
+  total_cost: 26.173700782184934
+  constraint_cost: 17405.69264800158
+  constraint_rate: 17405.69264800158
+  velocity_term: 8.768008134183356
+  force_term: 17.405692648001576
+  action_term: 0.00013061906810364407
+  penalty_term: 0.0
 - m_c: 100.0
   b_c: 1257142.8571428573
   velocity_rmse_mm_s: 4.277164067213057
@@ -30,7 +33,13 @@ points:
   force_violation_peak_kN: 10.58336337417508
   time_out_of_band_frac: 0.47139650000000005
   valve_rms_V: 1.1890322453593276
-  total_cost: 6.466000122253256
+  total_cost: 34.98017108029471
+  constraint_cost: 29669.573606315247
+  constraint_rate: 29669.573606315247
+  velocity_term: 5.310597473979471
+  force_term: 29.669573606315243
+  action_term: 0.00017429406532368865
+  penalty_term: 0.0
 - m_c: 100.0
   b_c: 1714285.7142857143
   velocity_rmse_mm_s: 3.5836703806086176
@@ -39,7 +48,13 @@ points:
   force_violation_peak_kN: 11.747396014482831
   time_out_of_band_frac: 0.4745675
   valve_rms_V: 1.1790810810516588
-  total_cost: 6.354722221699586
+  total_cost: 45.053710773836556
+  constraint_cost: 41440.71435942249
+  constraint_rate: 41440.71435942249
+  velocity_term: 3.6129964144140696
+  force_term: 41.44071435942248
+  action_term: 0.0002092179298589969
+  penalty_term: 0.0
 - m_c: 100.0
   b_c: 2171428.5714285714
   velocity_rmse_mm_s: 3.1070321673291117
@@ -48,7 +63,13 @@ points:
   force_violation_peak_kN: 12.606623806431887
   time_out_of_band_frac: 0.477126
   valve_rms_V: 1.1736514200785506
-  total_cost: 6.242953718811353
+  total_cost: 55.12542134706698
+  constraint_cost: 52480.60975984551
+  constraint_rate: 52480.60975984551
+  velocity_term: 2.644811587221503
+  force_term: 52.480609759845514
+  action_term: 0.00023854318926232868
+  penalty_term: 0.0
 - m_c: 100.0
   b_c: 2628571.4285714286
   velocity_rmse_mm_s: 2.759132013889042
@@ -57,7 +78,13 @@ points:
   force_violation_peak_kN: 13.282634968117796
   time_out_of_band_frac: 0.47926749999999996
   valve_rms_V: 1.1705471895161126
-  total_cost: 6.146443074829198
+  total_cost: 64.7834601585275
+  constraint_cost: 62746.640752050465
+  constraint_rate: 62746.640752050465
+  velocity_term: 2.0368194064770413
+  force_term: 62.74664075205045
+  action_term: 0.00026395603110359933
+  penalty_term: 0.0
 - m_c: 100.0
   b_c: 3085714.285714286
   velocity_rmse_mm_s: 2.4937030668703977
@@ -66,7 +93,13 @@ points:
   force_violation_peak_kN: 13.828847261359465
   time_out_of_band_frac: 0.4809865
   valve_rms_V: 1.1687685257073588
-  total_cost: 6.06615781187166
+  total_cost: 73.89149148152265
+  constraint_cost: 72263.50304403024
+  constraint_rate: 72263.50304403024
+  velocity_term: 1.6279884374924045
+  force_term: 72.26350304403024
+  action_term: 0.0002864645044146085
+  penalty_term: 0.0
 - m_c: 100.0
   b_c: 3542857.1428571427
   velocity_rmse_mm_s: 2.284551515833823
@@ -75,7 +108,13 @@ points:
   force_violation_peak_kN: 14.282039606152312
   time_out_of_band_frac: 0.482423
   valve_rms_V: 1.1678008474521957
-  total_cost: 6.000206969692693
+  total_cost: 82.42016137938226
+  constraint_cost: 81081.28851446713
+  constraint_rate: 81081.28851446713
+  velocity_term: 1.3388728649151325
+  force_term: 81.08128851446712
+  action_term: 0.0003067218840618813
+  penalty_term: 0.0
 - m_c: 100.0
   b_c: 4000000.0
   velocity_rmse_mm_s: 2.115504430566932
@@ -84,7 +123,13 @@ points:
   force_violation_peak_kN: 14.665439179750246
   time_out_of_band_frac: 0.48365700000000006
   valve_rms_V: 1.1673561746929255
-  total_cost: 5.946092303025975
+  total_cost: 90.3837231723684
+  constraint_cost: 89257.46372711245
+  constraint_rate: 89257.46372711245
+  velocity_term: 1.1262594452559755
+  force_term: 89.25746372711245
+  action_term: 0.00032517736870165797
+  penalty_term: 0.0
 - m_c: 228.57142857142858
   b_c: 800000.0
   velocity_rmse_mm_s: 5.388015971292468
@@ -93,7 +138,13 @@ points:
   force_violation_peak_kN: 8.846386497081411
   time_out_of_band_frac: 0.4714
   valve_rms_V: 1.2092923987324427
-  total_cost: 6.507779357238508
+  total_cost: 26.173831404952043
+  constraint_cost: 17405.83401161802
+  constraint_rate: 17405.834011618022
+  velocity_term: 8.767997393334026
+  force_term: 17.405834011618023
+  action_term: 9.379903708566783e-05
+  penalty_term: 0.0
 - m_c: 228.57142857142858
   b_c: 1257142.8571428573
   velocity_rmse_mm_s: 4.277178264101508
@@ -102,7 +153,13 @@ points:
   force_violation_peak_kN: 10.583394177960809
   time_out_of_band_frac: 0.47139300000000006
   valve_rms_V: 1.1890323659867452
-  total_cost: 6.466001393072681
+  total_cost: 34.980201602527586
+  constraint_cost: 29669.603715181696
+  constraint_rate: 29669.603715181696
+  velocity_term: 5.310597887345893
+  force_term: 29.669603715181697
+  action_term: 0.0001374740343057124
+  penalty_term: 0.0
 - m_c: 228.57142857142858
   b_c: 1714285.7142857143
   velocity_rmse_mm_s: 3.5836710455309015
@@ -111,7 +168,13 @@ points:
   force_violation_peak_kN: 11.747402593238737
   time_out_of_band_frac: 0.4745654999999999
   valve_rms_V: 1.1790811025530263
-  total_cost: 6.354722606203245
+  total_cost: 45.05371911578923
+  constraint_cost: 41440.71904093796
+  constraint_rate: 41440.71904093796
+  velocity_term: 3.613000074851268
+  force_term: 41.440719040937964
+  action_term: 0.0001723978988410206
+  penalty_term: 0.0
 - m_c: 228.57142857142858
   b_c: 2171428.5714285714
   velocity_rmse_mm_s: 3.10703130993809
@@ -120,7 +183,13 @@ points:
   force_violation_peak_kN: 12.606634835860813
   time_out_of_band_frac: 0.4771255
   valve_rms_V: 1.1736514293534626
-  total_cost: 6.242951568906835
+  total_cost: 55.12541979084417
+  constraint_cost: 52480.6095278961
+  constraint_rate: 52480.6095278961
+  velocity_term: 2.644810262948072
+  force_term: 52.48060952789611
+  action_term: 0.0002017231582443524
+  penalty_term: 0.0
 - m_c: 228.57142857142858
   b_c: 2628571.4285714286
   velocity_rmse_mm_s: 2.7591336984949133
@@ -129,7 +198,13 @@ points:
   force_violation_peak_kN: 13.282634371502395
   time_out_of_band_frac: 0.47926700000000005
   valve_rms_V: 1.170547185928598
-  total_cost: 6.146443416838135
+  total_cost: 64.78346021593406
+  constraint_cost: 62746.640226783624
+  constraint_rate: 62746.640226783624
+  velocity_term: 2.036819989150463
+  force_term: 62.74664022678362
+  action_term: 0.00022713600008562304
+  penalty_term: 0.0
 - m_c: 228.57142857142858
   b_c: 3085714.285714286
   velocity_rmse_mm_s: 2.4937022531294373
@@ -138,7 +213,13 @@ points:
   force_violation_peak_kN: 13.828847454791472
   time_out_of_band_frac: 0.480985
   valve_rms_V: 1.1687685203734306
-  total_cost: 6.06615682604016
+  total_cost: 73.89148985695536
+  constraint_cost: 72263.50215405093
+  constraint_rate: 72263.50215405093
+  velocity_term: 1.6279877029044107
+  force_term: 72.26350215405093
+  action_term: 0.00024964447339663237
+  penalty_term: 0.0
 - m_c: 228.57142857142858
   b_c: 3542857.1428571427
   velocity_rmse_mm_s: 2.2845515156559846
@@ -147,7 +228,13 @@ points:
   force_violation_peak_kN: 14.282039606569377
   time_out_of_band_frac: 0.482423
   valve_rms_V: 1.1678008474511719
-  total_cost: 6.000206601438818
+  total_cost: 82.42016138453276
+  constraint_cost: 81081.288519817
+  constraint_rate: 81081.288519817
+  velocity_term: 1.3388728647157688
+  force_term: 81.08128851981701
+  action_term: 0.000269901853043905
+  penalty_term: 0.0
 - m_c: 228.57142857142858
   b_c: 4000000.0
   velocity_rmse_mm_s: 2.1155044305443536
@@ -156,7 +243,13 @@ points:
   force_violation_peak_kN: 14.665439179804851
   time_out_of_band_frac: 0.48365700000000006
   valve_rms_V: 1.1673561746928316
-  total_cost: 5.946091934818862
+  total_cost: 90.38372317312682
+  constraint_cost: 89257.46372789417
+  constraint_rate: 89257.46372789417
+  velocity_term: 1.1262594452326733
+  force_term: 89.25746372789413
+  action_term: 0.0002883573376836817
+  penalty_term: 0.0
 - m_c: 357.14285714285717
   b_c: 800000.0
   velocity_rmse_mm_s: 5.388024066451412
@@ -165,7 +258,13 @@ points:
   force_violation_peak_kN: 8.847040338676885
   time_out_of_band_frac: 0.471359
   valve_rms_V: 1.2092938244390883
-  total_cost: 6.507764012490839
+  total_cost: 26.174280527813497
+  constraint_cost: 17406.25884511649
+  constraint_rate: 17406.25884511649
+  velocity_term: 8.768021682697013
+  force_term: 17.40625884511649
+  action_term: 9.106583066730227e-05
+  penalty_term: 0.0
 - m_c: 357.14285714285717
   b_c: 1257142.8571428573
   velocity_rmse_mm_s: 4.2771625494132275
@@ -174,7 +273,13 @@ points:
   force_violation_peak_kN: 10.583516891104322
   time_out_of_band_frac: 0.4713940000000001
   valve_rms_V: 1.1890325987456236
-  total_cost: 6.465993006976252
+  total_cost: 34.98036958459587
+  constraint_cost: 29669.785188056558
+  constraint_rate: 29669.785188056558
+  velocity_term: 5.310584396539305
+  force_term: 29.669785188056554
+  action_term: 0.00013474082788734676
+  penalty_term: 0.0
 - m_c: 357.14285714285717
   b_c: 1714285.7142857143
   velocity_rmse_mm_s: 3.5836726782903408
@@ -183,7 +288,13 @@ points:
   force_violation_peak_kN: 11.74743897774375
   time_out_of_band_frac: 0.4745614999999999
   valve_rms_V: 1.1790812362330514
-  total_cost: 6.354725716811076
+  total_cost: 45.05378610337658
+  constraint_cost: 41440.786394875875
+  constraint_rate: 41440.786394875875
+  velocity_term: 3.612999708500713
+  force_term: 41.440786394875865
+  action_term: 0.00016966469242265497
+  penalty_term: 0.0
 - m_c: 357.14285714285717
   b_c: 2171428.5714285714
   velocity_rmse_mm_s: 3.107024327803507
@@ -192,7 +303,13 @@ points:
   force_violation_peak_kN: 12.606647431405543
   time_out_of_band_frac: 0.47712299999999996
   valve_rms_V: 1.1736514309381034
-  total_cost: 6.24294904661118
+  total_cost: 55.12543853170521
+  constraint_cost: 52480.63241254125
+  constraint_rate: 52480.63241254125
+  velocity_term: 2.644806119163959
+  force_term: 52.48063241254125
+  action_term: 0.00019898995182598674
+  penalty_term: 0.0
 - m_c: 357.14285714285717
   b_c: 2628571.4285714286
   velocity_rmse_mm_s: 2.759128906910275
@@ -201,7 +318,13 @@ points:
   force_violation_peak_kN: 13.282640569412557
   time_out_of_band_frac: 0.47926699999999994
   valve_rms_V: 1.1705471561886518
-  total_cost: 6.146440086535056
+  total_cost: 64.783462458966
+  constraint_cost: 62746.64756715963
+  constraint_rate: 62746.64756715963
+  velocity_term: 2.03681489180638
+  force_term: 62.74664756715963
+  action_term: 0.00022440279366725747
+  penalty_term: 0.0
 - m_c: 357.14285714285717
   b_c: 3085714.285714286
   velocity_rmse_mm_s: 2.493708025804176
@@ -210,7 +333,13 @@ points:
   force_violation_peak_kN: 13.828840715639103
   time_out_of_band_frac: 0.481004
   valve_rms_V: 1.168768563761256
-  total_cost: 6.066158109986466
+  total_cost: 73.89149411669186
+  constraint_cost: 72263.5050307754
+  constraint_rate: 72263.5050307754
+  velocity_term: 1.627989085916447
+  force_term: 72.26350503077539
+  action_term: 0.00024691126697826664
+  penalty_term: 0.0
 - m_c: 357.14285714285717
   b_c: 3542857.1428571427
   velocity_rmse_mm_s: 2.2845524609134116
@@ -219,7 +348,13 @@ points:
   force_violation_peak_kN: 14.282029865935142
   time_out_of_band_frac: 0.4824235
   valve_rms_V: 1.167800828105545
-  total_cost: 6.000206195008694
+  total_cost: 82.42015964910838
+  constraint_cost: 81081.28611870986
+  constraint_rate: 81081.28611870986
+  velocity_term: 1.3388735303985624
+  force_term: 81.08128611870984
+  action_term: 0.00026716864662553944
+  penalty_term: 0.0
 - m_c: 357.14285714285717
   b_c: 4000000.0
   velocity_rmse_mm_s: 2.1155054950748218
@@ -228,7 +363,13 @@ points:
   force_violation_peak_kN: 14.665437692610922
   time_out_of_band_frac: 0.48365700000000006
   valve_rms_V: 1.1673561682583646
-  total_cost: 5.946092207589045
+  total_cost: 90.38372154174652
+  constraint_cost: 89257.46247910311
+  constraint_rate: 89257.46247910311
+  velocity_term: 1.1262590626434366
+  force_term: 89.25746247910313
+  action_term: 0.0002856241312653161
+  penalty_term: 0.0
 - m_c: 485.7142857142858
   b_c: 800000.0
   velocity_rmse_mm_s: 5.3880297085625966
@@ -237,7 +378,13 @@ points:
   force_violation_peak_kN: 8.847976479640272
   time_out_of_band_frac: 0.47132099999999993
   valve_rms_V: 1.209296166310946
-  total_cost: 6.50774310887873
+  total_cost: 26.174882635023486
+  constraint_cost: 17406.832657735376
+  constraint_rate: 17406.832657735376
+  velocity_term: 8.768049977288102
+  force_term: 17.406832657735375
+  action_term: 9.617711976423499e-05
+  penalty_term: 0.0
 - m_c: 485.7142857142858
   b_c: 1257142.8571428573
   velocity_rmse_mm_s: 4.277141609131057
@@ -246,7 +393,13 @@ points:
   force_violation_peak_kN: 10.583773616351682
   time_out_of_band_frac: 0.471391
   valve_rms_V: 1.1890331650884334
-  total_cost: 6.465997648931225
+  total_cost: 34.980720917006565
+  constraint_cost: 29670.144269582168
+  constraint_rate: 29670.144269582168
+  velocity_term: 5.310576647424406
+  force_term: 29.67014426958216
+  action_term: 0.00013985211698427948
+  penalty_term: 0.0
 - m_c: 485.7142857142858
   b_c: 1714285.7142857143
   velocity_rmse_mm_s: 3.5836668989363223
@@ -255,7 +408,13 @@ points:
   force_violation_peak_kN: 11.747455213788282
   time_out_of_band_frac: 0.4745625
   valve_rms_V: 1.1790815243769928
-  total_cost: 6.35472935040987
+  total_cost: 45.05396581628383
+  constraint_cost: 41440.96152699304
+  constraint_rate: 41440.96152699304
+  velocity_term: 3.613004289290789
+  force_term: 41.440961526993036
+  action_term: 0.00017477598151958775
+  penalty_term: 0.0
 - m_c: 485.7142857142858
   b_c: 2171428.5714285714
   velocity_rmse_mm_s: 3.107038590243038
@@ -264,7 +423,13 @@ points:
   force_violation_peak_kN: 12.60669513651631
   time_out_of_band_frac: 0.47712299999999996
   valve_rms_V: 1.173651533158577
-  total_cost: 6.242960337685973
+  total_cost: 55.12554464553672
+  constraint_cost: 52480.72118994966
+  constraint_rate: 52480.72118994966
+  velocity_term: 2.6448234555870784
+  force_term: 52.48072118994967
+  action_term: 0.00020410124092291954
+  penalty_term: 0.0
 - m_c: 485.7142857142858
   b_c: 2628571.4285714286
   velocity_rmse_mm_s: 2.759131362239963
@@ -273,7 +438,13 @@ points:
   force_violation_peak_kN: 13.28266108587457
   time_out_of_band_frac: 0.479271
   valve_rms_V: 1.170547235774558
-  total_cost: 6.146445686029865
+  total_cost: 64.78350053227092
+  constraint_cost: 62746.68748488137
+  constraint_rate: 62746.68748488137
+  velocity_term: 2.0368130473895656
+  force_term: 62.74668748488137
+  action_term: 0.0002295140827641902
+  penalty_term: 0.0
 - m_c: 485.7142857142858
   b_c: 3085714.285714286
   velocity_rmse_mm_s: 2.4937124892004445
@@ -282,7 +453,13 @@ points:
   force_violation_peak_kN: 13.828871297569192
   time_out_of_band_frac: 0.48100449999999995
   valve_rms_V: 1.1687685354197435
-  total_cost: 6.066162190713403
+  total_cost: 73.89152094914544
+  constraint_cost: 72263.5276159718
+  constraint_rate: 72263.5276159718
+  velocity_term: 1.6279933331736274
+  force_term: 72.26352761597181
+  action_term: 0.0002520225560751995
+  penalty_term: 0.0
 - m_c: 485.7142857142858
   b_c: 3542857.1428571427
   velocity_rmse_mm_s: 2.284541549601622
@@ -291,7 +468,13 @@ points:
   force_violation_peak_kN: 14.28203866373282
   time_out_of_band_frac: 0.482423
   valve_rms_V: 1.1678008324225388
-  total_cost: 6.000197173286532
+  total_cost: 82.42016703311447
+  constraint_cost: 81081.29741915019
+  constraint_rate: 81081.29741915019
+  velocity_term: 1.3388696139643428
+  force_term: 81.08129741915018
+  action_term: 0.0002722799357224721
+  penalty_term: 0.0
 - m_c: 485.7142857142858
   b_c: 4000000.0
   velocity_rmse_mm_s: 2.1155023136350635
@@ -300,7 +483,13 @@ points:
   force_violation_peak_kN: 14.66543938510427
   time_out_of_band_frac: 0.48365499999999995
   valve_rms_V: 1.1673561879427021
-  total_cost: 5.946090052059139
+  total_cost: 90.38372497213389
+  constraint_cost: 89257.46688002849
+  constraint_rate: 89257.46688002849
+  velocity_term: 1.126258092105433
+  force_term: 89.25746688002847
+  action_term: 0.00029073542036224884
+  penalty_term: 0.0
 - m_c: 614.2857142857143
   b_c: 800000.0
   velocity_rmse_mm_s: 5.388076257100546
@@ -309,7 +498,13 @@ points:
   force_violation_peak_kN: 8.849051073615643
   time_out_of_band_frac: 0.471284
   valve_rms_V: 1.2092987821072503
-  total_cost: 6.507751392789987
+  total_cost: 26.175599485409645
+  constraint_cost: 17407.469847072785
+  constraint_rate: 17407.469847072785
+  velocity_term: 8.768129638336859
+  force_term: 17.40746984707278
+  action_term: 0.00010392426670732573
+  penalty_term: 0.0
 - m_c: 614.2857142857143
   b_c: 1257142.8571428573
   velocity_rmse_mm_s: 4.277156491169611
@@ -318,7 +513,13 @@ points:
   force_violation_peak_kN: 10.584138858271713
   time_out_of_band_frac: 0.4713805
   valve_rms_V: 1.18903394881215
-  total_cost: 6.4659959426821
+  total_cost: 34.981160250964145
+  constraint_cost: 29670.595584982824
+  constraint_rate: 29670.595584982824
+  velocity_term: 5.310564665981317
+  force_term: 29.67059558498282
+  action_term: 0.00014759926392737024
+  penalty_term: 0.0
 - m_c: 614.2857142857143
   b_c: 1714285.7142857143
   velocity_rmse_mm_s: 3.5836652524796055
@@ -327,7 +528,13 @@ points:
   force_violation_peak_kN: 11.747659361579235
   time_out_of_band_frac: 0.4745695
   valve_rms_V: 1.1790818921366049
-  total_cost: 6.354732729333232
+  total_cost: 45.05427216411437
+  constraint_cost: 41441.27662994983
+  constraint_rate: 41441.27662994983
+  velocity_term: 3.6129955341645426
+  force_term: 41.44127662994983
+  action_term: 0.00018252312846267854
+  penalty_term: 0.0
 - m_c: 614.2857142857143
   b_c: 2171428.5714285714
   velocity_rmse_mm_s: 3.10702820732732
@@ -336,7 +543,13 @@ points:
   force_violation_peak_kN: 12.60672706297884
   time_out_of_band_frac: 0.4771145
   valve_rms_V: 1.173651716743777
-  total_cost: 6.242956711535808
+  total_cost: 55.12571570836135
+  constraint_cost: 52480.90772662981
+  constraint_rate: 52480.90772662981
+  velocity_term: 2.6448079817315424
+  force_term: 52.48090772662981
+  action_term: 0.00021184838786601033
+  penalty_term: 0.0
 - m_c: 614.2857142857143
   b_c: 2628571.4285714286
   velocity_rmse_mm_s: 2.7591350475455654
@@ -345,7 +558,13 @@ points:
   force_violation_peak_kN: 13.282654991800134
   time_out_of_band_frac: 0.4792735
   valve_rms_V: 1.170547335147618
-  total_cost: 6.14644277393219
+  total_cost: 64.78361180178482
+  constraint_cost: 62746.7987205656
+  constraint_rate: 62746.7987205656
+  velocity_term: 2.0368130812192056
+  force_term: 62.7467987205656
+  action_term: 0.0002372612297072809
+  penalty_term: 0.0
 - m_c: 614.2857142857143
   b_c: 3085714.285714286
   velocity_rmse_mm_s: 2.4937157059630475
@@ -354,7 +573,13 @@ points:
   force_violation_peak_kN: 13.828874903279441
   time_out_of_band_frac: 0.4809895
   valve_rms_V: 1.168768587141453
-  total_cost: 6.066162265968195
+  total_cost: 73.8915844751913
+  constraint_cost: 72263.59221639433
+  constraint_rate: 72263.59221639433
+  velocity_term: 1.627992258796959
+  force_term: 72.26359221639433
+  action_term: 0.0002597697030182902
+  penalty_term: 0.0
 - m_c: 614.2857142857143
   b_c: 3542857.1428571427
   velocity_rmse_mm_s: 2.2845457250336567
@@ -363,7 +588,13 @@ points:
   force_violation_peak_kN: 14.282049426272003
   time_out_of_band_frac: 0.482419
   valve_rms_V: 1.1678008377304407
-  total_cost: 6.0002025978601194
+  total_cost: 82.42019610646996
+  constraint_cost: 81081.32056815298
+  constraint_rate: 81081.32056815298
+  velocity_term: 1.3388755383169784
+  force_term: 81.08132056815298
+  action_term: 0.000280027082665563
+  penalty_term: 0.0
 - m_c: 614.2857142857143
   b_c: 4000000.0
   velocity_rmse_mm_s: 2.115511974202523
@@ -372,7 +603,13 @@ points:
   force_violation_peak_kN: 14.665442182116971
   time_out_of_band_frac: 0.483661
   valve_rms_V: 1.1673561985570557
-  total_cost: 5.946093455030889
+  total_cost: 90.38374431744879
+  constraint_cost: 89257.4834351425
+  constraint_rate: 89257.4834351425
+  velocity_term: 1.1262608823062652
+  force_term: 89.25748343514249
+  action_term: 0.00029848256730533957
+  penalty_term: 0.0
 - m_c: 742.8571428571429
   b_c: 800000.0
   velocity_rmse_mm_s: 5.388165468076441
@@ -381,7 +618,13 @@ points:
   force_violation_peak_kN: 8.850185669098789
   time_out_of_band_frac: 0.4712755
   valve_rms_V: 1.2093017510672743
-  total_cost: 6.507779566674751
+  total_cost: 26.176399630567147
+  constraint_cost: 17408.15460373902
+  constraint_rate: 17408.15460373902
+  velocity_term: 8.76824502682813
+  force_term: 17.40815460373902
+  action_term: 0.00011263038408639688
+  penalty_term: 0.0
 - m_c: 742.8571428571429
   b_c: 1257142.8571428573
   velocity_rmse_mm_s: 4.277155940044906
@@ -390,7 +633,13 @@ points:
   force_violation_peak_kN: 10.584607054801635
   time_out_of_band_frac: 0.471383
   valve_rms_V: 1.1890349855138769
-  total_cost: 6.4660068270159465
+  total_cost: 34.98170459609364
+  constraint_cost: 29671.133576838914
+  constraint_rate: 29671.133576838914
+  velocity_term: 5.310571019254724
+  force_term: 29.671133576838912
+  action_term: 0.00015630538130644147
+  penalty_term: 0.0
 - m_c: 742.8571428571429
   b_c: 1714285.7142857143
   velocity_rmse_mm_s: 3.583659849675089
@@ -399,7 +648,13 @@ points:
   force_violation_peak_kN: 11.747807937752336
   time_out_of_band_frac: 0.47455749999999997
   valve_rms_V: 1.1790821313986148
-  total_cost: 6.35473134944654
+  total_cost: 45.05465615734718
+  constraint_cost: 41441.66335143417
+  constraint_rate: 41441.66335143417
+  velocity_term: 3.6129928059130183
+  force_term: 41.441663351434165
+  action_term: 0.00019122924584174972
+  penalty_term: 0.0
 - m_c: 742.8571428571429
   b_c: 2171428.5714285714
   velocity_rmse_mm_s: 3.1070251401972415
@@ -408,7 +663,13 @@ points:
   force_violation_peak_kN: 12.60681783255141
   time_out_of_band_frac: 0.47712249999999995
   valve_rms_V: 1.1736519535345211
-  total_cost: 6.242959503663567
+  total_cost: 55.12598145432534
+  constraint_cost: 52481.17297695557
+  constraint_rate: 52481.17297695557
+  velocity_term: 2.644808477369775
+  force_term: 52.48117297695557
+  action_term: 0.00022055450524508145
+  penalty_term: 0.0
 - m_c: 742.8571428571429
   b_c: 2628571.4285714286
   velocity_rmse_mm_s: 2.7591253785849488
@@ -417,7 +678,13 @@ points:
   force_violation_peak_kN: 13.28269976145264
   time_out_of_band_frac: 0.47926949999999996
   valve_rms_V: 1.1705473048657715
-  total_cost: 6.146440591482681
+  total_cost: 64.78379437336943
+  constraint_cost: 62746.98768535859
+  constraint_rate: 62746.98768535859
+  velocity_term: 2.0368066880108255
+  force_term: 62.74698768535859
+  action_term: 0.0002459673470863521
+  penalty_term: 0.0
 - m_c: 742.8571428571429
   b_c: 3085714.285714286
   velocity_rmse_mm_s: 2.4937027705064585
@@ -426,7 +693,13 @@ points:
   force_violation_peak_kN: 13.828915673883298
   time_out_of_band_frac: 0.4810025
   valve_rms_V: 1.1687686809548732
-  total_cost: 6.066160586338936
+  total_cost: 73.89169749090965
+  constraint_cost: 72263.70973844954
+  constraint_rate: 72263.70973844954
+  velocity_term: 1.6279877524600914
+  force_term: 72.26370973844953
+  action_term: 0.0002684758203973614
+  penalty_term: 0.0
 - m_c: 742.8571428571429
   b_c: 3542857.1428571427
   velocity_rmse_mm_s: 2.2845518527822803
@@ -435,7 +708,13 @@ points:
   force_violation_peak_kN: 14.282043598468695
   time_out_of_band_frac: 0.48242099999999993
   valve_rms_V: 1.167800860706094
-  total_cost: 6.00020920160765
+  total_cost: 82.42027482218712
+  constraint_cost: 81081.39525472767
+  constraint_rate: 81081.39525472767
+  velocity_term: 1.3388795674594314
+  force_term: 81.08139525472768
+  action_term: 0.000288733200044634
+  penalty_term: 0.0
 - m_c: 742.8571428571429
   b_c: 4000000.0
   velocity_rmse_mm_s: 2.115512719393542
@@ -444,7 +723,13 @@ points:
   force_violation_peak_kN: 14.665455144920983
   time_out_of_band_frac: 0.48365449999999993
   valve_rms_V: 1.167356191050148
-  total_cost: 5.946095729701501
+  total_cost: 90.38379456390244
+  constraint_cost: 89257.5281960659
+  constraint_rate: 89257.5281960659
+  velocity_term: 1.126266367836544
+  force_term: 89.25752819606586
+  action_term: 0.0003071886846844107
+  penalty_term: 0.0
 - m_c: 871.4285714285716
   b_c: 800000.0
   velocity_rmse_mm_s: 5.388233006870922
@@ -453,7 +738,13 @@ points:
   force_violation_peak_kN: 8.85140170422617
   time_out_of_band_frac: 0.47122050000000004
   valve_rms_V: 1.2093046507130603
-  total_cost: 6.507800679386955
+  total_cost: 26.177215861614005
+  constraint_cost: 17408.86481469052
+  constraint_rate: 17408.86481469052
+  velocity_term: 8.768351046923481
+  force_term: 17.40886481469052
+  action_term: 0.00012162771086053861
+  penalty_term: 0.0
 - m_c: 871.4285714285716
   b_c: 1257142.8571428573
   velocity_rmse_mm_s: 4.277175050633815
@@ -462,7 +753,13 @@ points:
   force_violation_peak_kN: 10.585110328262054
   time_out_of_band_frac: 0.47137100000000004
   valve_rms_V: 1.1890361301109378
-  total_cost: 6.466009650548217
+  total_cost: 34.98229616143307
+  constraint_cost: 29671.718776767706
+  constraint_rate: 29671.718776767702
+  velocity_term: 5.3105773846653666
+  force_term: 29.6717187767677
+  action_term: 0.00016530270808058314
+  penalty_term: 0.0
 - m_c: 871.4285714285716
   b_c: 1714285.7142857143
   velocity_rmse_mm_s: 3.5836567148671548
@@ -471,7 +768,13 @@ points:
   force_violation_peak_kN: 11.748077536974384
   time_out_of_band_frac: 0.47455249999999993
   valve_rms_V: 1.179082689270482
-  total_cost: 6.354739937743131
+  total_cost: 45.05511181371536
+  constraint_cost: 41442.12492743691
+  constraint_rate: 41442.12492743691
+  velocity_term: 3.6129868862784393
+  force_term: 41.44212492743691
+  action_term: 0.00020022657261589133
+  penalty_term: 0.0
 - m_c: 871.4285714285716
   b_c: 2171428.5714285714
   velocity_rmse_mm_s: 3.107017948860733
@@ -480,7 +783,13 @@ points:
   force_violation_peak_kN: 12.606921454083512
   time_out_of_band_frac: 0.47712450000000006
   valve_rms_V: 1.1736522266863711
-  total_cost: 6.242960020630694
+  total_cost: 55.12630807599285
+  constraint_cost: 52481.50626693999
+  constraint_rate: 52481.50626693999
+  velocity_term: 2.6448018090528467
+  force_term: 52.481506266939995
+  action_term: 0.00022955183201922317
+  penalty_term: 0.0
 - m_c: 871.4285714285716
   b_c: 2628571.4285714286
   velocity_rmse_mm_s: 2.759118916483833
@@ -489,7 +798,13 @@ points:
   force_violation_peak_kN: 13.282722912002452
   time_out_of_band_frac: 0.479262
   valve_rms_V: 1.1705474172059882
-  total_cost: 6.146448093074114
+  total_cost: 64.7840306834142
+  constraint_cost: 62747.219978933776
+  constraint_rate: 62747.219978933776
+  velocity_term: 2.0368107044804047
+  force_term: 62.74721997893377
+  action_term: 0.0002549646738604938
+  penalty_term: 0.0
 - m_c: 871.4285714285716
   b_c: 3085714.285714286
   velocity_rmse_mm_s: 2.4937178790251573
@@ -498,7 +813,13 @@ points:
   force_violation_peak_kN: 13.828968986145679
   time_out_of_band_frac: 0.48099050000000004
   valve_rms_V: 1.1687688925213422
-  total_cost: 6.066169272516727
+  total_cost: 73.89186883594869
+  constraint_cost: 72263.87390147432
+  constraint_rate: 72263.87390147432
+  velocity_term: 1.6279949344743423
+  force_term: 72.26387390147433
+  action_term: 0.00027747314717150315
+  penalty_term: 0.0
 - m_c: 871.4285714285716
   b_c: 3542857.1428571427
   velocity_rmse_mm_s: 2.284559519164798
@@ -507,7 +828,13 @@ points:
   force_violation_peak_kN: 14.282119876921616
   time_out_of_band_frac: 0.4824285
   valve_rms_V: 1.1678010044749942
-  total_cost: 6.0002139496285505
+  total_cost: 82.42039258828454
+  constraint_cost: 81081.50413958321
+  constraint_rate: 81081.50413958321
+  velocity_term: 1.3388884487013057
+  force_term: 81.0815041395832
+  action_term: 0.00029773052681877573
+  penalty_term: 0.0
 - m_c: 871.4285714285716
   b_c: 4000000.0
   velocity_rmse_mm_s: 2.115508327552306
@@ -516,7 +843,13 @@ points:
   force_violation_peak_kN: 14.665466149818593
   time_out_of_band_frac: 0.4836615
   valve_rms_V: 1.1673562428173858
-  total_cost: 5.946095090502501
+  total_cost: 90.38384890640927
+  constraint_cost: 89257.5879685443
+  constraint_rate: 89257.5879685443
+  velocity_term: 1.126260937864928
+  force_term: 89.25758796854433
+  action_term: 0.0003161860114585524
+  penalty_term: 0.0
 - m_c: 1000.0
   b_c: 800000.0
   velocity_rmse_mm_s: 5.388288370191515
@@ -525,7 +858,13 @@ points:
   force_violation_peak_kN: 8.852538265736653
   time_out_of_band_frac: 0.47118849999999995
   valve_rms_V: 1.209307624283266
-  total_cost: 6.507817677347496
+  total_cost: 26.17803434907424
+  constraint_cost: 17409.5868683342
+  constraint_rate: 17409.5868683342
+  velocity_term: 8.768447480740042
+  force_term: 17.409586868334202
+  action_term: 0.00013061906810364407
+  penalty_term: 0.0
 - m_c: 1000.0
   b_c: 1257142.8571428573
   velocity_rmse_mm_s: 4.277181124818265
@@ -534,7 +873,13 @@ points:
   force_violation_peak_kN: 10.585553691820898
   time_out_of_band_frac: 0.47134600000000004
   valve_rms_V: 1.1890371649292695
-  total_cost: 6.466029602284068
+  total_cost: 34.98290618950932
+  constraint_cost: 29672.316706176825
+  constraint_rate: 29672.316706176825
+  velocity_term: 5.310589483332492
+  force_term: 29.672316706176826
+  action_term: 0.00017429406532368865
+  penalty_term: 0.0
 - m_c: 1000.0
   b_c: 1714285.7142857143
   velocity_rmse_mm_s: 3.5836482406336745
@@ -543,7 +888,13 @@ points:
   force_violation_peak_kN: 11.748278020022918
   time_out_of_band_frac: 0.474549
   valve_rms_V: 1.179083190515091
-  total_cost: 6.354731112792308
+  total_cost: 45.055595798724774
+  constraint_cost: 41442.623218137494
+  constraint_rate: 41442.623218137494
+  velocity_term: 3.6129725805872828
+  force_term: 41.442623218137484
+  action_term: 0.0002092179298589969
+  penalty_term: 0.0
 - m_c: 1000.0
   b_c: 2171428.5714285714
   velocity_rmse_mm_s: 3.107020828761707
@@ -552,7 +903,13 @@ points:
   force_violation_peak_kN: 12.607071154719204
   time_out_of_band_frac: 0.477115
   valve_rms_V: 1.1736526502517073
-  total_cost: 6.242970442553949
+  total_cost: 55.12670889779834
+  constraint_cost: 52481.90588389847
+  constraint_rate: 52481.90588389847
+  velocity_term: 2.6448030138998284
+  force_term: 52.48190588389849
+  action_term: 0.00023854318926232868
+  penalty_term: 0.0
 - m_c: 1000.0
   b_c: 2628571.4285714286
   velocity_rmse_mm_s: 2.759112690569524
@@ -561,7 +918,13 @@ points:
   force_violation_peak_kN: 13.282816895477009
   time_out_of_band_frac: 0.47926749999999996
   valve_rms_V: 1.1705477465221492
-  total_cost: 6.14644686318557
+  total_cost: 64.7843068868766
+  constraint_cost: 62747.503925535166
+  constraint_rate: 62747.503925535166
+  velocity_term: 2.0368029613414644
+  force_term: 62.74750392553516
+  action_term: 0.00026395603110359933
+  penalty_term: 0.0
 - m_c: 1000.0
   b_c: 3085714.285714286
   velocity_rmse_mm_s: 2.4937029820655723
@@ -570,7 +933,13 @@ points:
   force_violation_peak_kN: 13.828983321396558
   time_out_of_band_frac: 0.480989
   valve_rms_V: 1.1687689449393888
-  total_cost: 6.066164416829284
+  total_cost: 73.89207918135709
+  constraint_cost: 72264.097011315
+  constraint_rate: 72264.097011315
+  velocity_term: 1.627982170042103
+  force_term: 72.26409701131499
+  action_term: 0.0002864645044146085
+  penalty_term: 0.0
 - m_c: 1000.0
   b_c: 3542857.1428571427
   velocity_rmse_mm_s: 2.284541616281868
@@ -579,7 +948,13 @@ points:
   force_violation_peak_kN: 14.282112264904626
   time_out_of_band_frac: 0.48242850000000004
   valve_rms_V: 1.1678010693669856
-  total_cost: 6.000209523525383
+  total_cost: 82.42054630650759
+  constraint_cost: 81081.6723867627
+  constraint_rate: 81081.6723867627
+  velocity_term: 1.3388739197448871
+  force_term: 81.08167238676269
+  action_term: 0.0003067218840618813
+  penalty_term: 0.0
 - m_c: 1000.0
   b_c: 4000000.0
   velocity_rmse_mm_s: 2.1155138197895633
@@ -588,4 +963,10 @@ points:
   force_violation_peak_kN: 14.665455736413136
   time_out_of_band_frac: 0.4836575000000001
   valve_rms_V: 1.1673563036358443
-  total_cost: 5.946098717120212
+  total_cost: 90.38396049117156
+  constraint_cost: 89257.6999547936
+  constraint_rate: 89257.6999547936
+  velocity_term: 1.1262605363779195
+  force_term: 89.25769995479362
+  action_term: 0.00032517736870165797
+  penalty_term: 0.0

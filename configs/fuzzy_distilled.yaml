@@ -1,25 +1,25 @@
 # Distilled Mamdani table (hydro_env.baselines.fuzzy_learn), same format as fuzzy.yaml
 # plus peaks and a scaling block.
-# Produced by: hydro-fuzzy distill --no-progress (107 s wall)
+# Produced by: hydro-fuzzy distill --no-progress (97 s wall)
 # teacher ppo_scheduler.zip, seed 0, 3 DAgger rounds x 60 CMA-ES generations on 64 train draws;
-# round 0: 12800 states, imitation loss 0.1285, validation cost 4.6647
-# round 1: 25600 states, imitation loss 0.1079, validation cost 4.4172
-# round 2: 38400 states, imitation loss 0.1005, validation cost 4.4075
+# round 0: 12800 states, imitation loss 0.5647, validation cost 18.5221
+# round 1: 25600 states, imitation loss 0.4198, validation cost 17.7975
+# round 2: 38400 states, imitation loss 0.3583, validation cost 17.7184
 inputs:
   V_c:
     universe: [0.0, 1.0]
     sets: [LS, CS, S, M, B, CB, LB]
-    peaks: [0.0, 0.23247097561019006, 0.4522308228783975, 0.6837370548577494, 0.7993025241749937, 0.8250780046449913,
+    peaks: [0.0, 0.25686967393069643, 0.2707076378109374, 0.44686077053682594, 0.713894381852071, 0.8479585343070607,
       1.0]
   dF_c:
     universe: [-1.0, 1.0]
     sets: [NB, NM, NS, ZO, PS, PM, PB]
-    peaks: [-1.0, -0.5388277192067267, -0.08781171986538983, 0.22054735616955679, 0.5341608748906606,
-      0.6780158722816592, 1.0]
+    peaks: [-1.0, -0.5673048390318993, -0.23162409678462248, 0.06706878871116073, 0.24920950759193405,
+      0.5726251747650002, 1.0]
   abs_dF_c_dt:
     universe: [0.0, 1.0]
     sets: [LS, CS, S, M, B, CB, LB]
-    peaks: [0.0, 0.2079760983253766, 0.24948700644511476, 0.5194589134530123, 0.535686751278866, 0.688150568731891,
+    peaks: [0.0, 0.07965920169536858, 0.22939497193028394, 0.47538648977619136, 0.9109212202744466, 0.9322413437021563,
       1.0]
 outputs:
   M:
@@ -36,8 +36,8 @@ outputs:
       B59, B60]
 scaling:
   v_cmd: [0.0, 0.05]
-  force_rate: [0.0, 89892.3545535775]
-  dF_Lmax: 2969.0638643591483
+  force_rate: [0.0, 37939.64359471426]
+  dF_Lmax: 2704.274355360297
   m_c: [1.0, 100000.0]
   b_c: [100.0, 100000000.0]
   output_map: log
@@ -46,22 +46,22 @@ rules:
     rows: abs_dF_c_dt
     columns: V_c
     table:
-      LS: [M37, M56, M46, M29, M15, M07, M01]
-      CS: [M37, M50, M50, M32, M28, M26, M13]
-      S: [M56, M50, M48, M48, M35, M13, M07]
-      M: [M51, M40, M49, M26, M30, M34, M16]
-      B: [M44, M45, M52, M28, M47, M25, M15]
-      CB: [M40, M36, M44, M51, M10, M25, M11]
-      LB: [M40, M56, M25, M14, M41, M19, M39]
+      LS: [M30, M57, M17, M45, M48, M57, M55]
+      CS: [M60, M56, M27, M48, M47, M60, M56]
+      S: [M00, M60, M34, M43, M40, M48, M60]
+      M: [M43, M60, M43, M56, M56, M43, M59]
+      B: [M02, M53, M45, M56, M34, M44, M53]
+      CB: [M24, M60, M22, M47, M60, M40, M57]
+      LB: [M03, M59, M43, M53, M43, M53, M48]
   B:
     rows: dF_c
     columns: V_c
     table:
-      NB: [B60, B60, B60, B59, B60, B56, B49]
-      NM: [B59, B60, B60, B60, B55, B32, B01]
-      NS: [B60, B60, B59, B57, B44, B12, B02]
-      ZO: [B60, B58, B59, B44, B10, B02, B26]
-      PS: [B45, B30, B25, B22, B22, B04, B11]
-      PM: [B12, B30, B22, B32, B08, B25, B29]
-      PB: [B04, B09, B15, B25, B21, B34, B00]
+      NB: [B44, B49, B60, B59, B60, B55, B52]
+      NM: [B60, B60, B59, B60, B46, B40, B00]
+      NS: [B00, B60, B58, B60, B58, B27, B05]
+      ZO: [B08, B59, B60, B50, B55, B34, B00]
+      PS: [B60, B52, B59, B54, B60, B00, B02]
+      PM: [B60, B60, B60, B26, B23, B05, B10]
+      PB: [B60, B00, B33, B26, B23, B00, B31]
 reference_points: 1201
