@@ -1,23 +1,23 @@
 # Tuned Mamdani table (hydro_env.baselines.fuzzy_learn), same format as fuzzy.yaml
 # plus peaks and a scaling block.
-# Produced by: hydro-fuzzy tune --checkpoint runs/fuzzy_tune/state.pkl --overwrite (886 s wall)
-# seed 0, 100 generations x 16, 64 train draws per evaluation;
-# validation cost of the selected table: 4.3011; last generation's best train cost: 3.6578
+# Produced by: hydro-fuzzy tune --generations 50 --checkpoint runs/fuzzy_tune/state.pkl --overwrite --no-progress (417 s wall)
+# seed 0, 50 generations x 16, 64 train draws per evaluation, the environment's cost;
+# validation cost of the selected table: 12.8784; last generation's best train cost: 10.4914
 inputs:
   V_c:
     universe: [0.0, 1.0]
     sets: [LS, CS, S, M, B, CB, LB]
-    peaks: [0.0, 0.28294312704714464, 0.3526168895274773, 0.7578084958426448, 0.8995222006196821, 0.9434398686154646,
+    peaks: [0.0, 0.16666666666666669, 0.33333333333333337, 0.5000000000000001, 0.6666666666666667, 0.8333333333333334,
       1.0]
   dF_c:
     universe: [-1.0, 1.0]
     sets: [NB, NM, NS, ZO, PS, PM, PB]
-    peaks: [-1.0, -0.4245434134538604, -0.037887315959440726, 0.4563584189815657, 0.5249948616149791,
-      0.9598148370555797, 1.0]
+    peaks: [-1.0, -0.6666666666666666, -0.33333333333333326, 2.220446049250313e-16, 0.3333333333333335,
+      0.6666666666666667, 1.0]
   abs_dF_c_dt:
     universe: [0.0, 1.0]
     sets: [LS, CS, S, M, B, CB, LB]
-    peaks: [0.0, 0.26637137065340877, 0.5451851300632377, 0.7964934712106232, 0.905767903508033, 0.9320076627845605,
+    peaks: [0.0, 0.16666666666666669, 0.33333333333333337, 0.5000000000000001, 0.6666666666666667, 0.8333333333333334,
       1.0]
 outputs:
   M:
@@ -34,32 +34,32 @@ outputs:
       B59, B60]
 scaling:
   v_cmd: [0.0, 0.05]
-  force_rate: [0.0, 12222.606668855396]
-  dF_Lmax: 2752.408526758821
-  m_c: [5.520852464064183, 2885.8530177281045]
-  b_c: [842.4040800931522, 21283612.367572233]
+  force_rate: [0.0, 100000.0]
+  dF_Lmax: 4999.999999999999
+  m_c: [1.0, 100000.0]
+  b_c: [100.0, 100000000.0]
   output_map: log
 rules:
   M:
     rows: abs_dF_c_dt
     columns: V_c
     table:
-      LS: [M23, M44, M52, M56, M59, M58, M21]
-      CS: [M22, M51, M36, M46, M21, M04, M59]
-      S: [M43, M40, M60, M56, M42, M29, M24]
-      M: [M27, M46, M20, M40, M16, M52, M27]
-      B: [M50, M00, M58, M01, M53, M60, M24]
-      CB: [M34, M07, M27, M58, M43, M36, M33]
-      LB: [M18, M47, M58, M38, M59, M58, M58]
+      LS: [M18, M18, M18, M18, M18, M18, M18]
+      CS: [M18, M18, M18, M18, M18, M18, M18]
+      S: [M18, M18, M18, M18, M18, M18, M18]
+      M: [M18, M18, M18, M18, M18, M18, M18]
+      B: [M18, M18, M18, M18, M18, M18, M18]
+      CB: [M18, M18, M18, M18, M18, M18, M18]
+      LB: [M18, M18, M18, M18, M18, M18, M18]
   B:
     rows: dF_c
     columns: V_c
     table:
-      NB: [B43, B60, B59, B58, B57, B42, B59]
-      NM: [B54, B33, B39, B37, B48, B59, B58]
-      NS: [B26, B50, B24, B55, B31, B37, B58]
-      ZO: [B45, B60, B42, B36, B57, B26, B59]
-      PS: [B44, B10, B12, B18, B28, B51, B02]
-      PM: [B45, B10, B09, B12, B02, B31, B32]
-      PB: [B28, B01, B26, B05, B23, B05, B21]
+      NB: [B45, B45, B45, B45, B45, B45, B45]
+      NM: [B45, B45, B45, B45, B45, B45, B45]
+      NS: [B45, B45, B45, B45, B45, B45, B45]
+      ZO: [B38, B38, B38, B38, B38, B38, B38]
+      PS: [B30, B30, B30, B30, B30, B30, B30]
+      PM: [B30, B30, B30, B30, B30, B30, B30]
+      PB: [B30, B30, B30, B30, B30, B30, B30]
 reference_points: 1201
