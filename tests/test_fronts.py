@@ -111,7 +111,7 @@ def test_the_front_figure_joins_no_points_and_its_labels_do_not_collide(
     boxes = [t.get_window_extent() for t in ax.texts if t.get_text().startswith("λ")]
     assert boxes
     assert not any(a.overlaps(b) for i, a in enumerate(boxes) for b in boxes[i + 1:])
-    assert ax.get_xlim()[1] < 100  # the grid reaches ~700 mm/s
+    assert ax.get_xlim()[1] < 40  # the grid reaches ~260 v_ref, the reference point 20
     assert any("beyond the axes" in t.get_text() for t in ax.texts)
     assert any("better" in t.get_text() for t in ax.texts)
     with Image.open(path) as im:
