@@ -376,10 +376,14 @@ def _cell(r: dict[str, Any], m: str, fmt: str = ".4g") -> str:
 def policy_points(rows: list[dict[str, Any]], policies: list[str], label: str | None = None
                   ) -> dict[str, tuple[float, float]]:
     """Each policy's two objectives (``hydro_env.metrics.objective_point``: the normalized
-    RMS velocity error and band violation) over the run's episodes, or over one scenario's."""
-    return {p: objective_point([r for r in rows if r["policy"] == p
-                                and (label is None or r["scenario"] == label)])
-            for p in policies}
+    RMS velocity error and band violation) over the run's episodes, or over one scenario's;
+    a policy without episodes there (one that runs only at the preferences) is left out."""
+    out = {}
+    for p in policies:
+        mine = [r for r in rows if r["policy"] == p and (label is None or r["scenario"] == label)]
+        if mine:
+            out[p] = objective_point(mine)
+    return out
 
 
 def tradeoff_markdown(summary: list[dict[str, Any]], rows: list[dict[str, Any]]) -> str:

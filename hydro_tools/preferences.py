@@ -86,7 +86,10 @@ def evaluate(policy_name: str, suite_name: str) -> int:
         oracle = np.array([ref[k]["total_cost"] for k in keys])
         c, bf, orc = bootstrap_ci(mine), bootstrap_ci(fixed), bootstrap_ci(oracle)
         # the gap is the measure where there is one to close (open); elsewhere the ratio
-        gap = f"{100 * (bf[0] - c[0]) / (bf[0] - orc[0]):.0f} %" if row["open"] else "-"
+        # "-0 %" where the policy is that preference's best_fixed: the table's cost and the
+        # run's differ in the last bits (a sum of the weighted terms against the mean cost)
+        gap = (f"{100 * (bf[0] - c[0]) / (bf[0] - orc[0]):.0f} %".replace("-0 %", "0 %")
+               if row["open"] else "-")
         vn, fn = objective_point(ms)
         v = np.mean([m["velocity_rmse_mm_s"] for m in ms])
         f = np.mean([m["force_violation_rms_kN"] for m in ms])

@@ -190,7 +190,9 @@ def test_the_stored_best_fixed_per_preference_reproduces_on_its_draws(lam: float
             row["force_violation_rms_kN"], rel=1e-9)
     half = next(r for r in table["best_fixed"] if r["preference"] == 0.5)
     bf = read_yaml(config_dir() / "best_fixed.yaml")
-    assert (half["m_c"], half["b_c"], half["total_cost"]) == (bf["m_c"], bf["b_c"], bf["total_cost"])
+    assert (half["m_c"], half["b_c"]) == (bf["m_c"], bf["b_c"])
+    # the same episodes' cost: a sum of the weighted terms against the mean of the totals
+    assert half["total_cost"] == pytest.approx(bf["total_cost"], rel=1e-12)
 
 
 def test_the_preference_table_plays_each_preferences_constant() -> None:
@@ -260,6 +262,15 @@ def test_evaluate_prints_each_preference_beside_its_baselines(
 
     full = tool.suite
     monkeypatch.setattr(tool, "suite", lambda name: [e for e in full(name) if e[0] != "train"])
+    stored = tool.read_yaml
+
+    def closed_at_01(path: object) -> dict:  # every preference is open on v2: close one
+        data = stored(path)
+        for row in data["per_preference"]:
+            row["open"] = row["open"] and row["preference"] != 0.1
+        return data
+
+    monkeypatch.setattr(tool, "read_yaml", closed_at_01)
 
     tuned = next(r for r in _stored("tuning")["best_fixed"] if r["preference"] == 0.9)
     policy = f"fixed:{tuned['m_c']!r},{tuned['b_c']!r}"
@@ -269,7 +280,8 @@ def test_evaluate_prints_each_preference_beside_its_baselines(
             if line.startswith("| 0.") or line.startswith("| 1 ")}
     assert sorted(rows) == [0.1, 0.25, 0.5, 0.75, 0.9]
     assert rows[0.9][4] == "1.000x" and rows[0.9][5] == "0 %"
-    assert rows[0.1][8] == "no" and rows[0.1][5] == "-"
+    assert rows[0.1][-1] == "no" and rows[0.1][5] == "-"
+    assert rows[0.9][-1] == "yes"
 
 
 @pytest.mark.parametrize("argv,match", [
