@@ -66,8 +66,8 @@ def dominated_figures(metrics: Sequence[dict[str, float]], paper: Sequence[str],
     stored front of the ``paper`` suite, ``configs/oracle_const_paper.yaml``). None when
     that front does not hold for the run's interface (another step or action range).
     """
-    from hydro_env.baselines.oracle import ENV, load_front
-    from hydro_env.metrics import OBJECTIVE_TERMS, objective_point
+    from hydro_env.baselines.oracle import ENV, front_objectives, load_front
+    from hydro_env.metrics import objective_point
     from hydro_env.tools.protocol import DOMINANCE_MARGIN, dominance_margins
 
     interface = interface or {}
@@ -82,7 +82,7 @@ def dominated_figures(metrics: Sequence[dict[str, float]], paper: Sequence[str],
         grid = front["scenarios"].get(fig)
         if grid is None:
             return None
-        others = np.sqrt(np.column_stack([grid[t] for t in OBJECTIVE_TERMS]))
+        others = front_objectives(grid)
         point = objective_point([m])
         if np.any(dominance_margins(point, others) > DOMINANCE_MARGIN):
             out.append(fig)

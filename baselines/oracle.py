@@ -24,6 +24,7 @@ suites (or settings) are computed on demand by ``hydro-bench``.
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
@@ -31,6 +32,7 @@ import numpy as np
 
 from hydro_env.action import ActionMap
 from hydro_env.config import EnvConfig
+from hydro_env.metrics import OBJECTIVE_TERMS
 from hydro_env.tools.executor import Executor
 from hydro_env.tools.protocol import Suite, scenario_label
 from hydro_env.yaml_files import config_dir, read_yaml
@@ -112,6 +114,12 @@ def front_means(grid: dict[str, Any], labels: list[str] | None = None) -> dict[s
     n = np.array([scen[lab]["episodes"] for lab in labels], dtype=float)
     return {m: np.average(np.array([scen[lab][m] for lab in labels]), axis=0, weights=n)
             for m in FRONT_METRICS}
+
+
+def front_objectives(grid: Mapping[str, Any]) -> np.ndarray:
+    """Each grid point's two objectives, (velocity_nrms, force_nrms), shape (points, 2), from
+    a front's per-point means of the terms (one scenario's part, or :func:`front_means`)."""
+    return np.sqrt(np.column_stack([np.asarray(grid[t], dtype=float) for t in OBJECTIVE_TERMS]))
 
 
 def oracle_path(suite_name: str) -> Path:

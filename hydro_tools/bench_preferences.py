@@ -196,16 +196,16 @@ def fronts_data(rows: list[dict[str, Any]], policies: list[str], conditioned: se
     conditioned policy and the references at every preference, a preference-free policy
     once) with CIs and its hypervolume [CI]; the constant grid's mean points; and the
     same, without CIs, per paper figure of the suite."""
-    from hydro_env.baselines.oracle import front_means
-    from hydro_env.metrics import OBJECTIVE_TERMS
+    from hydro_env.baselines.oracle import front_means, front_objectives
 
     lams = [float(x) for x in PREFERENCES]
     runs = _by_episode(rows)
 
     def part(label: str | None) -> dict[str, Any]:
         grid = front_means(front, None if label is None else [label])
-        body: dict[str, Any] = {"grid": {m: [float(x) for x in np.sqrt(grid[t])]
-                                         for m, t in zip(OBJECTIVES, OBJECTIVE_TERMS, strict=True)},
+        body: dict[str, Any] = {"grid": {m: [float(x) for x in col]
+                                         for m, col in zip(OBJECTIVES, front_objectives(grid).T,
+                                                           strict=True)},
                                 "policies": {}}
         if label is None:  # the grid's (m_c, b_c), once: the same for every scenario
             body["grid"] = {"points": [list(map(float, p)) for p in front["points"]],

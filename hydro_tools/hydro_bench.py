@@ -421,12 +421,13 @@ def dominance_rows(rows: list[dict[str, Any]], policies: list[str], front: dict[
     """Per scenario and policy: the constant of the grid that dominates it by the most
     (lower by more than ``DOMINANCE_MARGIN`` on both objectives, the normalized RMS of the
     means over the scenario's episodes), or none."""
+    from hydro_env.baselines.oracle import front_objectives
     from hydro_env.tools.protocol import DOMINANCE_MARGIN, dominance_margins
 
     out = []
     pts = np.array(front["points"])
     for label, grid in front["scenarios"].items():
-        others = np.sqrt(np.column_stack([grid[t] for t in OBJECTIVE_TERMS]))
+        others = front_objectives(grid)
         for p, point in policy_points(rows, policies, label).items():
             margins = dominance_margins(point, others)
             j = int(np.argmax(margins))
@@ -524,7 +525,7 @@ def _pareto(rows: list[dict[str, Any]], specs: list[PolicySpec], front: dict[str
     """The two objectives over the whole suite (velocity_nrms against force_nrms): every
     constant of the grid (the stored or just computed front), the grid's Pareto front, and
     each policy with 95 % CI whiskers (``plotting.pareto_figure``)."""
-    from hydro_env.baselines.oracle import front_means
+    from hydro_env.baselines.oracle import front_means, front_objectives
     from hydro_env.tools.fronts import grid_front
     from hydro_env.tools.plotting import pareto_figure, save_png
     from hydro_env.tools.stats import nrms_ci
@@ -536,7 +537,7 @@ def _pareto(rows: list[dict[str, Any]], specs: list[PolicySpec], front: dict[str
         points[spec.name] = (nrms_ci([r["velocity_term"] for r in mine]),
                              nrms_ci([r["force_term"] for r in mine]))
     n = len({(r["scenario"], r["seed"]) for r in rows})
-    gv, gf = (np.sqrt(np.asarray(grid[t])) for t in OBJECTIVE_TERMS)
+    gv, gf = front_objectives(grid).T
     fig = pareto_figure(gv, gf, grid_front(gv, gf), points,
                         f"suite {Path(suite).name}: means over {n} episodes, 95 % CI whiskers")
     return save_png(fig, out / "pareto.png")
