@@ -108,6 +108,10 @@ def build_policy(spec: PolicySpec) -> tuple[Policy | None, dict[str, Any]]:
         from hydro_env.baselines import load_fuzzy
 
         return load_fuzzy(spec.kind), {}
+    if spec.kind in ("mpc", "mpc_privileged"):
+        from hydro_env.baselines import load_mpc
+
+        return load_mpc(privileged=spec.kind == "mpc_privileged"), {}
     if spec.kind == "fixed":
         from hydro_env.baselines import FixedImpedance
 

@@ -14,6 +14,8 @@
   overload, another otherwise (``configs/switching.yaml``).
 - :func:`oracle_costs`: the best constant per episode in hindsight
   (``oracle_const``), the ceiling of every constant policy (not deployable).
+- :class:`MpcScheduler` and :func:`load_mpc`: receding-horizon scheduling on the batched
+  simulator (``mpc``, deployable; ``mpc_privileged``, the true plant: not deployable).
 - Plain EDOBC is the environment with ``impedance=False`` (the action is ignored).
 
 Every policy has SB3's ``predict(observation, state, episode_start, deterministic)``
@@ -23,8 +25,10 @@ shape, so ``hydro_env.evaluation.episode_metrics_batch`` serves them all.
 from .best_fixed import load_best_fixed
 from .fixed import FixedImpedance
 from .fuzzy import FuzzyScheduler, load_fuzzy, load_fuzzy_config
+from .mpc import MpcScheduler, MpcSettings, load_mpc
 from .oracle import load_oracle, oracle_costs
 from .switching import SwitchingImpedance, load_switching
 
-__all__ = ["FixedImpedance", "FuzzyScheduler", "SwitchingImpedance", "load_best_fixed",
-           "load_fuzzy", "load_fuzzy_config", "load_oracle", "load_switching", "oracle_costs"]
+__all__ = ["FixedImpedance", "FuzzyScheduler", "MpcScheduler", "MpcSettings",
+           "SwitchingImpedance", "load_best_fixed", "load_fuzzy", "load_fuzzy_config",
+           "load_mpc", "load_oracle", "load_switching", "oracle_costs"]

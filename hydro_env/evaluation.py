@@ -45,6 +45,9 @@ def episode_metrics_batch(policy: Policy | None,
     if len(seeds) == 0:
         raise ValueError("no seeds given")
     venv = HydroImpedanceVectorEnv(num_envs=len(seeds), scenario=scenario, **env_kwargs)
+    bind = getattr(policy, "bind", None)
+    if callable(bind):  # a scheduler that reads the simulator (baselines.mpc) gets its core
+        bind(venv.core)
     obs, _ = venv.reset(seed=[int(s) for s in seeds])
     n = len(seeds)
     results: list[dict[str, float] | None] = [None] * n

@@ -77,7 +77,7 @@ from hydro_env.tools.executor import (
 )
 from hydro_env.tools.outdir import OneLineParser, path_is
 from hydro_env.tools.protocol import NAMED_POLICIES as NAMED
-from hydro_env.tools.protocol import SUITES, episode_keys, scenario_label
+from hydro_env.tools.protocol import NOT_DEPLOYABLE, SUITES, episode_keys, scenario_label
 
 if TYPE_CHECKING:
     from hydro_env.agents.policies import PolicySpec
@@ -350,7 +350,7 @@ def report_markdown(summary: list[dict[str, Any]], title: str,
              "the best deployable policy of each column in **bold**.", "",
              "| policy | episodes | " + " | ".join(SUMMARY_COLUMNS) + " |",
              "|---|---|" + "---|" * len(SUMMARY_COLUMNS)]
-    deployable = [r for r in summary if r["policy"] != "oracle_const"] or summary
+    deployable = [r for r in summary if r["policy"] not in NOT_DEPLOYABLE] or summary
     best = {m: (max if m in HIGHER_IS_BETTER else min)(r[m] for r in deployable)
             for m in SUMMARY_COLUMNS}
     for r in summary:
@@ -395,7 +395,7 @@ def tradeoff_markdown(summary: list[dict[str, Any]], rows: list[dict[str, Any]])
 
     policies = [r["policy"] for r in summary]
     points = policy_points(rows, policies)
-    deployable = [p for p in policies if p != "oracle_const"]
+    deployable = [p for p in policies if p not in NOT_DEPLOYABLE]
     budgets = [budget_column(b) for b in CONSTRAINT_BUDGETS]
     lines = ["| policy | total_cost | velocity_nrms | force_nrms | velocity_rmse_mm_s | "
              "force_violation_rms_kN | force_violation_peak_kN | constraint_rate | "

@@ -1,0 +1,357 @@
+"""``python -m hydro_env.tools.mpc``: choose, evaluate and time the receding-horizon scheduler.
+
+    python -m hydro_env.tools.mpc tune                      # on validation: configs/mpc.yaml
+    python -m hydro_env.tools.mpc evaluate --suite test     # configs/mpc_test.yaml
+    python -m hydro_env.tools.mpc timing                    # compute per decision, one core
+
+``tune`` evaluates each candidate search (``--settings``, ``H:D:G:R`` for horizon,
+interval, grid points per axis and refinement rounds) as ``mpc`` on the validation
+suite's four figures and its first ``--draws`` train draws, and stores the cheapest.
+``evaluate`` runs ``mpc`` and ``mpc_privileged`` with the stored search on ``test`` or
+``shift`` at each ``--preferences`` lambda, and stores every episode's objectives beside
+that lambda's ``best_fixed`` (``configs/preferences_<suite>.yaml``), so the headroom
+``mpc / best_fixed`` is read from the file (docs/benchmark.md, "Causal headroom").
+"""
+
+from __future__ import annotations
+
+import sys
+import time
+from dataclasses import asdict
+from datetime import date
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from tqdm import tqdm
+
+from hydro_env.agents.policies import build_policy, parse_policy
+from hydro_env.baselines.grid import write_yaml
+from hydro_env.baselines.mpc import MpcScheduler, MpcSettings, read_settings
+from hydro_env.baselines.oracle import load_front
+from hydro_env.baselines.preferences import best_fixed_rows
+from hydro_env.baselines.switching import load_switching
+from hydro_env.evaluation import episode_metrics_batch
+from hydro_env.metrics import OBJECTIVE_TERMS, cost_at
+from hydro_env.tools.hydro_bench import dominance_markdown, dominance_rows
+from hydro_env.tools.outdir import OneLineParser
+from hydro_env.tools.protocol import PAPER_LOAD_FIGS, VALIDATION_SEEDS, scenario_label, suite
+from hydro_env.tools.stats import bootstrap_ci
+from hydro_env.yaml_files import config_dir, read_yaml
+
+#: the searches ``tune`` compares by default (horizon:interval:grid:refine:low:tie)
+DEFAULT_SWEEP = ("100:10:5:1:-1:0.001,100:10:5:1:-0.5:0.01,100:10:5:1:-0.25:0.01,"
+                 "50:10:5:1:-0.5:0.01")
+#: the metrics an evaluation stores per episode
+STORED = ("total_cost", *OBJECTIVE_TERMS, "action_term", "penalty_term", "velocity_rmse_mm_s",
+          "force_violation_rms_kN", "constraint_rate")
+VARIANTS = ("mpc", "mpc_privileged")
+#: the deployable baselines a scheduler is compared with at every preference (their episodes
+#: do not depend on lambda: one run gives their cost at each, ``hydro_env.metrics.cost_at``),
+#: and the switching rules tuned at one lambda (``configs/switching_preference_<lambda>.yaml``)
+BASELINES = ("edobc", "fuzzy", "best_fixed_paper", "best_fixed", "switching", "fuzzy_tuned",
+             "fuzzy_distilled", "switching_preference_0.75", "switching_preference_0.9")
+
+
+def parse_settings(text: str) -> list[MpcSettings]:
+    """``H:D:G:R:L:T`` entries, comma separated, as searches: horizon, interval, grid points
+    per axis, refinement rounds (integers), the damping axis' lower corner ``low`` and the
+    tie fraction (``ValueError`` naming a bad entry)."""
+    out = []
+    for tok in (t.strip() for t in text.split(",") if t.strip()):
+        try:
+            parts = tok.split(":")
+            if len(parts) != 6:
+                raise ValueError("six fields")
+            h, d, g, r = (int(v) for v in parts[:4])
+            out.append(MpcSettings(horizon=h, interval=d, grid=(g, g), refine=r,
+                                   low=(-1.0, float(parts[4])), tie=float(parts[5])))
+        except ValueError as exc:
+            raise ValueError(f"--settings entry {tok!r}: expected H:D:G:R:L:T ({exc})") from None
+    if not out:
+        raise ValueError("--settings: no entries")
+    return out
+
+
+def named_policy(name: str) -> tuple[Any, dict[str, Any]]:
+    """A policy by its registry name (``hydro_env.agents.policies``) or a
+    ``switching_preference_<lambda>`` of ``configs/``, with the env arguments it needs."""
+    if name.startswith("switching_preference_"):
+        return load_switching(config_dir() / f"{name}.yaml"), {}
+    policy, kwargs = build_policy(parse_policy(name))
+    if kwargs.get("preference") == "random":  # a conditioned network runs at the given lambda
+        kwargs.pop("preference")
+    return policy, kwargs
+
+
+def run_entries(policy: Any, entries: list[tuple[str, list[int]]],
+                preference: float | None = None, desc: str = "",
+                env_kwargs: dict[str, Any] | None = None) -> list[dict[str, Any]]:
+    """One row per episode of ``entries`` (scenario, seed, the :data:`STORED` metrics)."""
+    rows: list[dict[str, Any]] = []
+    kw = dict(env_kwargs or {})
+    if preference is not None:
+        kw["preference"] = preference
+    # a torch network's float32 kernels depend on the batch: it runs every episode to the end
+    elementwise = not hasattr(policy, "model")
+    for scenario, seeds in tqdm(entries, desc=desc, unit="scenario", leave=False):
+        for k in range(0, len(seeds), 100):  # at most 100 environments side by side
+            chunk = seeds[k:k + 100]
+            ms = episode_metrics_batch(policy, scenario, chunk, elementwise=elementwise, **kw)
+            rows += [{"scenario": scenario_label(scenario), "seed": int(s),
+                      **{m: float(r[m]) for m in STORED}} for s, r in zip(chunk, ms, strict=True)]
+    return rows
+
+
+def summary_of(rows: list[dict[str, Any]]) -> dict[str, float]:
+    """Suite means of the cost and the objectives (sqrt of the terms' means)."""
+    out = {"total_cost": float(np.mean([r["total_cost"] for r in rows]))}
+    for name, term in zip(("velocity_nrms", "force_nrms"), OBJECTIVE_TERMS, strict=True):
+        out[name] = float(np.sqrt(np.mean([r[term] for r in rows])))
+    return out
+
+
+def tune(settings: list[MpcSettings], draws: int) -> dict[str, Any]:
+    """Every search on the validation figures and first ``draws`` draws; the cheapest wins."""
+    entries = [(f, [0]) for f in PAPER_LOAD_FIGS] + [("train", list(VALIDATION_SEEDS[:draws]))]
+    table = []
+    for st in tqdm(settings, desc="mpc tune", unit="search"):
+        pol = MpcScheduler(st)
+        t0 = time.perf_counter()
+        rows = run_entries(pol, entries, desc=f"search {len(table) + 1} of {len(settings)}")
+        table.append({**{k: v for k, v in asdict(st).items() if k != "privileged"},
+                      **summary_of(rows), "wall_s": round(time.perf_counter() - t0, 1)})
+        print(f"mpc tune: {table[-1]}", file=sys.stderr, flush=True)
+    best = min(table, key=lambda r: r["total_cost"])
+    keep = {k: (list(best[k]) if k in ("grid", "low") else best[k])
+            for k in ("horizon", "interval", "grid", "low", "refine", "tie")}
+    seeds = f"{VALIDATION_SEEDS[0]}..{VALIDATION_SEEDS[draws - 1]}"
+    return {"settings": keep, "validation": {"figures": list(PAPER_LOAD_FIGS), "train_seeds": seeds},
+            "sweep": [{**r, "grid": list(r["grid"]), "low": list(r["low"])} for r in table]}
+
+
+def best_fixed_costs(suite_name: str, lam: float) -> dict[tuple[str, int], float]:
+    """Each episode's cost of that lambda's best_fixed (``configs/preferences_<suite>.yaml``)."""
+    data = read_yaml(config_dir() / f"preferences_{suite_name}.yaml")
+    for block in data["per_preference"]:
+        if float(block["preference"]) == lam:
+            return {(e["scenario"], int(e["seed"])): float(e["best_fixed_cost"])
+                    for e in block["episodes"]}
+    raise ValueError(f"preference {lam:g} is not in preferences_{suite_name}.yaml")
+
+
+def evaluate(suite_name: str, preferences: list[float], variants: list[str],
+             previous: dict[str, Any] | None = None) -> dict[str, Any]:
+    """``variants`` (``mpc``, ``mpc_privileged``) at each preference on a suite, stored per
+    episode; the runs of ``previous`` (the file's earlier content) that these do not
+    replace are kept, so one file gathers runs made at different times."""
+    entries = suite(suite_name)
+    settings = asdict(read_settings())
+    settings.pop("privileged")
+    out: dict[str, Any] = {"suite": suite_name, "settings": settings, "runs": []}
+    if previous is not None:
+        if previous.get("settings") != settings or previous.get("suite") != suite_name:
+            raise ValueError("the output file holds runs of another search or suite; give "
+                             "another --out")
+        done = {(v, lam) for v in variants for lam in preferences}
+        out["runs"] = [r for r in previous["runs"] if (r["policy"], r["preference"]) not in done]
+    for lam in preferences:
+        fixed = best_fixed_costs(suite_name, lam)
+        for name in variants:
+            policy, kwargs = named_policy(name)
+            t0 = time.perf_counter()
+            rows = run_entries(policy, entries, lam, desc=f"{name} at {lam:g}", env_kwargs=kwargs)
+            s = summary_of(rows)
+            bf = float(np.mean([fixed[(r["scenario"], r["seed"])] for r in rows]))
+            run = {"policy": name, "preference": lam, **s, "best_fixed": bf,
+                   "ratio": s["total_cost"] / bf, "wall_s": round(time.perf_counter() - t0, 1),
+                   "episodes": rows}
+            print(f"mpc evaluate: {suite_name} {name} lambda={lam:g}: cost {s['total_cost']:.3f}"
+                  f" best_fixed {bf:.3f} ratio {run['ratio']:.3f}", file=sys.stderr, flush=True)
+            out["runs"].append(run)
+    out["runs"].sort(key=lambda r: (r["preference"], r["policy"]))
+    return out
+
+
+def constant_point(front: dict[str, Any], m_c: float, b_c: float) -> dict[str, float]:
+    """A grid constant's suite means (the objectives and the physical RMS) from a stored
+    constant front: its scenarios' means weighted by their episodes."""
+    pts = np.asarray(front["points"], dtype=float)
+    j = int(np.argmin(np.abs(np.log(pts[:, 0] / m_c)) + np.abs(np.log(pts[:, 1] / b_c))))
+    if not np.allclose(pts[j], (m_c, b_c), rtol=1e-9):
+        raise ValueError(f"({m_c:g}, {b_c:g}) is not a point of the stored grid")
+    sc = front["scenarios"].values()
+    n = np.array([g["episodes"] for g in sc], dtype=float)
+
+    def mean(key: str) -> float:
+        return float(np.dot(n, [g[key][j] for g in sc]) / n.sum())
+
+    out = {name: float(np.sqrt(mean(term)))
+           for name, term in zip(("velocity_nrms", "force_nrms"), OBJECTIVE_TERMS, strict=True)}
+    out.update({k: mean(k) for k in ("velocity_rmse_mm_s", "force_violation_rms_kN")})
+    return out
+
+
+def points_of(rows: list[dict[str, Any]]) -> dict[str, float]:
+    """Suite means of a run's episodes: the objectives and the physical RMS."""
+    out = summary_of(rows)
+    out.pop("total_cost")
+    out.update({k: float(np.mean([r[k] for r in rows]))
+                for k in ("velocity_rmse_mm_s", "force_violation_rms_kN")})
+    return out
+
+
+def dominating(point: dict[str, float], others: dict[str, dict[str, float]],
+               axes: tuple[str, str]) -> list[str]:
+    """The names of ``others`` lower than ``point`` on both ``axes``."""
+    return [n for n, o in others.items() if all(o[a] < point[a] for a in axes)]
+
+
+PHYSICAL = ("velocity_rmse_mm_s", "force_violation_rms_kN")
+OBJECTIVES = ("velocity_nrms", "force_nrms")
+
+
+def headroom_rows(data: dict[str, Any], lam: float) -> list[dict[str, Any]]:
+    """At ``lam``: each stored scheduler's cost with its CI, its ratio to that lambda's
+    best_fixed, its points, and the deployable baselines that dominate it."""
+    suite_name = data["suite"]
+    front = load_front(suite_name)
+    if front is None:
+        raise ValueError(f"no stored constant front of {suite_name}")
+    bf_row = next(r for r in best_fixed_rows() if r["preference"] == lam)
+    fixed = best_fixed_costs(suite_name, lam)
+    runs = {(r["policy"], r["preference"]): r["episodes"] for r in data["runs"]}
+    baselines = {name: points_of(runs[(name, 0.5)]) for name in BASELINES if (name, 0.5) in runs}
+    baselines["best_fixed at lambda"] = constant_point(front, bf_row["m_c"], bf_row["b_c"])
+    bf = bootstrap_ci(list(fixed.values()))
+    out = [{"policy": "best_fixed at lambda", "cost": bf, "ratio": 1.0,
+            **baselines["best_fixed at lambda"], "by_objectives": [], "by_physical": []}]
+    for name in (*BASELINES, "mpc", "mpc_privileged", "mpc_imitation"):
+        if (name, lam) in runs:
+            rows = runs[(name, lam)]
+            costs = [r["total_cost"] for r in rows]
+        elif name in BASELINES and (name, 0.5) in runs:
+            rows = runs[(name, 0.5)]
+            costs = [float(cost_at(r, lam)) for r in rows]
+        else:
+            continue
+        pt = points_of(rows)
+        ci = bootstrap_ci(costs)
+        others = {k: v for k, v in baselines.items() if k != name}
+        out.append({"policy": name, "cost": ci, "ratio": ci[0] / bf[0], **pt,
+                    "by_objectives": dominating(pt, others, OBJECTIVES),
+                    "by_physical": dominating(pt, others, PHYSICAL)})
+    return out
+
+
+def report(suite_name: str, preferences: tuple[float, ...] = (0.5, 0.75, 0.9)) -> str:
+    """Markdown: the causal headroom on a suite at each preference, from the stored files."""
+    data = read_yaml(config_dir() / f"mpc_{suite_name}.yaml")
+    lines = ["| lambda | policy | cost [95 % CI] | x best_fixed | velocity_nrms | force_nrms | "
+             "velocity_rmse_mm_s | force_violation_rms_kN | dominated by |",
+             "|---|---|---|---|---|---|---|---|---|"]
+    for lam in preferences:
+        for r in headroom_rows(data, lam):
+            if r["policy"] in BASELINES and r["policy"] not in ("switching", "fuzzy_tuned") \
+                    and not r["policy"].endswith(f"{lam:g}"):
+                continue  # the table keeps the strongest baselines; the check uses all
+            m, lo, hi = r["cost"]
+            dom = sorted(set(r["by_objectives"]) | set(r["by_physical"]))
+            lines.append(f"| {lam:g} | {r['policy']} | {m:.4g} [{lo:.4g}, {hi:.4g}] | "
+                         f"{r['ratio']:.3f} | {r['velocity_nrms']:.3g} | {r['force_nrms']:.3g} | "
+                         f"{r['velocity_rmse_mm_s']:.3g} | {r['force_violation_rms_kN']:.3g} | "
+                         f"{', '.join(dom) or 'none'} |")
+    return "\n".join(lines)
+
+
+def figure_dominance(suite_name: str = "test") -> str:
+    """Markdown: per paper figure, the grid constants that dominate the stored schedulers
+    at lambda = 0.5 by more than 2 % on both objectives (hydro-bench's dominance rows)."""
+    data = read_yaml(config_dir() / f"mpc_{suite_name}.yaml")
+    rows = [{**e, "policy": r["policy"]} for r in data["runs"] if r["preference"] == 0.5
+            and r["policy"] in ("mpc", "mpc_privileged", "mpc_imitation") for e in r["episodes"]]
+    front = load_front(suite_name)
+    names = list(dict.fromkeys(r["policy"] for r in rows))
+    dom = [d for d in dominance_rows(rows, names, front) if d["scenario"] in PAPER_LOAD_FIGS]
+    return dominance_markdown(dom)
+
+
+def timing(scenario: str, seed: int, threads: int) -> dict[str, float]:
+    """Compute per decision of ``mpc`` on one episode decided alone (``threads`` threads)."""
+    import numba
+
+    numba.set_num_threads(threads)
+    pol = MpcScheduler(read_settings())
+    episode_metrics_batch(pol, scenario, [seed], elementwise=True)
+    t = np.array(pol.decision_times) * 1e3
+    return {"decisions": int(t.size), "median_ms": float(np.median(t)),
+            "p99_ms": float(np.percentile(t, 99)), "threads": threads}
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Command line (see the module docstring)."""
+    p = OneLineParser(prog="python -m hydro_env.tools.mpc",
+                      description="Choose, evaluate and time the receding-horizon scheduler.")
+    sub = p.add_subparsers(dest="cmd", required=True)
+    t = sub.add_parser("tune", help="choose the search on validation; writes configs/mpc.yaml")
+    t.add_argument("--settings", default=DEFAULT_SWEEP, help="comma list of H:D:G:R:L:T "
+                   "searches (horizon, interval, grid points, refinement rounds, the damping "
+                   "axis' lower corner in action units, tie fraction)")
+    t.add_argument("--draws", type=int, default=128, help="validation train draws (1..500)")
+    t.add_argument("--out", type=Path, default=Path("configs/mpc.yaml"))
+    e = sub.add_parser("evaluate", help="mpc and mpc_privileged on a suite at preferences")
+    e.add_argument("--suite", choices=("test", "shift"), required=True)
+    e.add_argument("--preferences", default="0.5,0.75,0.9", help="comma list of lambdas")
+    e.add_argument("--variants", default=",".join(VARIANTS), help="comma list of policies "
+                   f"(default {','.join(VARIANTS)}; the baselines: {','.join(BASELINES)})")
+    e.add_argument("--out", type=Path, default=None, help="default configs/mpc_<suite>.yaml; "
+                   "its other runs are kept")
+    r = sub.add_parser("report", help="the stored evaluations as markdown tables")
+    r.add_argument("--suite", choices=("test", "shift"), required=True)
+    r.add_argument("--figures", action="store_true",
+                   help="the per-figure dominance by the grid's constants instead")
+    m = sub.add_parser("timing", help="compute per decision on one episode")
+    m.add_argument("--scenario", default="paper_fig11")
+    m.add_argument("--threads", type=int, default=1)
+    a = p.parse_args(argv)
+    cmd = "python -m hydro_env.tools.mpc " + " ".join(sys.argv[1:] if argv is None else argv)
+    t0 = time.perf_counter()
+    if a.cmd == "report":
+        print(figure_dominance(a.suite) if a.figures else report(a.suite))
+        return 0
+    if a.cmd == "timing":
+        print(timing(a.scenario, 0, a.threads))
+        return 0
+    if a.cmd == "tune":
+        if not 1 <= a.draws <= len(VALIDATION_SEEDS):
+            p.error(f"--draws must be in 1..{len(VALIDATION_SEEDS)}, got {a.draws}")
+        try:
+            sweep = parse_settings(a.settings)
+        except ValueError as exc:
+            p.error(str(exc))
+        body, out = tune(sweep, a.draws), a.out
+        what = "the receding-horizon search of mpc and mpc_privileged, chosen on validation"
+    else:
+        try:
+            prefs = [float(v) for v in a.preferences.split(",") if v.strip()]
+        except ValueError:
+            p.error(f"--preferences: expected numbers, got {a.preferences!r}")
+        variants = [v.strip() for v in a.variants.split(",") if v.strip()]
+        if not variants:
+            p.error("--variants: no policies given")
+        out = a.out or Path("configs") / f"mpc_{a.suite}.yaml"
+        previous = read_yaml(out) if out.is_file() else None
+        try:
+            body = evaluate(a.suite, prefs, variants, previous)
+        except ValueError as exc:
+            p.error(str(exc))
+        what = f"mpc and mpc_privileged on the {a.suite} suite, every episode"
+    wall = time.perf_counter() - t0
+    header = (f"# {what}.\n# Produced by: {cmd} ({wall:.0f} s wall, {date.today().isoformat()}).\n")
+    write_yaml(out, header, {"command": cmd, **body})
+    print(f"wrote {out} ({wall:.0f} s)")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
