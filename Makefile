@@ -88,7 +88,7 @@ demo: $(STAMP)
 ## then rendered as docs/speed.md (the only place the docs quote speed figures): the first
 ## use (the README's quickstart cold and warm), the compiled closed loop, the environments against Pendulum-v1, the lane kernel against the scalar one,
 ## the grid engine on each backend (local processes, Ray), the fuzzy scheduler's three tables,
-## PPO's training throughput and the exported scheduler's latency.
+## PPO's training throughput, the exported scheduler's latency and mpc's compute per decision.
 SPEED := docs/speed.json
 bench: $(STAMP)
 	$(PY) -m hydro_env.tools.bench_first_use --results $(SPEED)
@@ -101,6 +101,7 @@ bench: $(STAMP)
 	$(PY) -m hydro_env.tools.bench_fuzzy --table fuzzy_distilled --results $(SPEED)
 	$(PY) -m hydro_env.tools.bench_train --results $(SPEED)
 	$(PY) -m hydro_env.tools.bench_export --results $(SPEED)
+	$(PY) -m hydro_env.tools.mpc timing --results $(SPEED)
 	$(PY) -m hydro_env.tools.speed --results $(SPEED) --out docs/speed.md
 
 ## The default test run's wall time, three runs each beside two CPU-bound jobs (a load of about 4),

@@ -125,7 +125,7 @@ def collect(network: Any, mpc: MpcScheduler, seeds: list[int], observation: str
                                    observation=observation, preference="random")
     mpc.bind(venv.core)
     core = venv.core
-    obs, _ = venv.reset(seed=seeds)
+    obs, _ = venv.reset(seed=[int(s) for s in seeds])
     running = np.ones(len(seeds), dtype=bool)
     xs, ys = [], []
     step, interval = 0, mpc.settings.interval

@@ -50,7 +50,8 @@ def main(argv: list[str] | None = None) -> int:
                       description="Train networks that act as mpc does, and select one.")
     sub = p.add_subparsers(dest="cmd", required=True)
     t = sub.add_parser("train", help="the recipe once per seed")
-    t.add_argument("--config", type=Path, default=config_dir() / "imitation.yaml")
+    t.add_argument("--config", type=Path, default=config_dir() / "imitation.yaml",
+                   help="the recipe (default configs/imitation.yaml)")
     t.add_argument("--seeds", default="0,1,2,3,4", help="comma list (0..4)")
     t.add_argument("--out", type=Path, required=True, help="run folder (seed<k>/ inside)")
     s = sub.add_parser("select", help="the seed of lowest mean validation cost, shipped")

@@ -2,21 +2,27 @@
 
     python -m hydro_env.tools.mpc tune                      # on validation: configs/mpc.yaml
     python -m hydro_env.tools.mpc evaluate --suite test     # configs/mpc_test.yaml
-    python -m hydro_env.tools.mpc timing                    # compute per decision, one core
+    python -m hydro_env.tools.mpc timing --results docs/speed.json   # per decision, one core
+    python -m hydro_env.tools.mpc report --suite test       # the stored runs as tables
 
-``tune`` evaluates each candidate search (``--settings``, ``H:D:G:R`` for horizon,
-interval, grid points per axis and refinement rounds) as ``mpc`` on the validation
-suite's four figures and its first ``--draws`` train draws, and stores the cheapest.
-``evaluate`` runs ``mpc`` and ``mpc_privileged`` with the stored search on ``test`` or
-``shift`` at each ``--preferences`` lambda, and stores every episode's objectives beside
-that lambda's ``best_fixed`` (``configs/preferences_<suite>.yaml``), so the headroom
-``mpc / best_fixed`` is read from the file (docs/benchmark.md, "Causal headroom").
+``tune`` evaluates each candidate search (``--settings``, ``H:D:G:R:L:T`` for horizon,
+interval, grid points per axis, refinement rounds, the damping axis' lower corner and
+the tie fraction) as ``mpc`` on the validation suite's four figures and its first
+``--draws`` train draws, and stores the cheapest. ``evaluate`` runs policies (default
+``mpc`` and ``mpc_privileged`` with the stored search; :data:`BASELINES` for the
+comparison) on ``test`` or ``shift`` at each ``--preferences`` lambda, and stores every
+episode's metrics in ``configs/mpc_<suite>.yaml`` beside that lambda's ``best_fixed``
+(``configs/preferences_<suite>.yaml``); ``report`` reads them back as the tables of
+docs/benchmark.md, "Causal headroom", and ``timing`` measures the compute per decision.
 """
 
 from __future__ import annotations
 
+import csv
+import io
 import sys
 import time
+from collections.abc import Callable
 from dataclasses import asdict
 from datetime import date
 from pathlib import Path
@@ -36,6 +42,7 @@ from hydro_env.metrics import OBJECTIVE_TERMS, cost_at
 from hydro_env.tools.hydro_bench import dominance_markdown, dominance_rows
 from hydro_env.tools.outdir import OneLineParser
 from hydro_env.tools.protocol import PAPER_LOAD_FIGS, VALIDATION_SEEDS, scenario_label, suite
+from hydro_env.tools.speed import Table, add_results_flag, command_line, record
 from hydro_env.tools.stats import bootstrap_ci
 from hydro_env.yaml_files import config_dir, read_yaml
 
@@ -114,7 +121,7 @@ def summary_of(rows: list[dict[str, Any]]) -> dict[str, float]:
 def tune(settings: list[MpcSettings], draws: int) -> dict[str, Any]:
     """Every search on the validation figures and first ``draws`` draws; the cheapest wins."""
     entries = [(f, [0]) for f in PAPER_LOAD_FIGS] + [("train", list(VALIDATION_SEEDS[:draws]))]
-    table = []
+    table: list[dict[str, Any]] = []
     for st in tqdm(settings, desc="mpc tune", unit="search"):
         pol = MpcScheduler(st)
         t0 = time.perf_counter()
@@ -130,6 +137,53 @@ def tune(settings: list[MpcSettings], draws: int) -> dict[str, Any]:
             "sweep": [{**r, "grid": list(r["grid"]), "low": list(r["low"])} for r in table]}
 
 
+def csv_path(yaml_path: Path) -> Path:
+    """The episodes' file beside a stored evaluation: ``mpc_<suite>.yaml`` -> ``.csv``."""
+    return yaml_path.with_suffix(".csv")
+
+
+def write_runs(path: Path, header: str, body: dict[str, Any]) -> None:
+    """A stored evaluation: the runs' summaries in ``path`` (YAML) and every episode in the
+    CSV beside it (policy, preference, scenario, seed, the :data:`STORED` metrics), both
+    written atomically, the CSV first."""
+    cols = ["policy", "preference", "scenario", "seed", *STORED]
+    buf = io.StringIO()
+    w = csv.writer(buf, lineterminator="\n")
+    w.writerow(cols)
+    for run in body["runs"]:
+        for e in run["episodes"]:
+            w.writerow([run["policy"], run["preference"], e["scenario"], e["seed"],
+                        *(repr(float(e[m])) for m in STORED)])
+    out = csv_path(path)
+    tmp = out.with_suffix(".csv.tmp")
+    tmp.write_text(buf.getvalue())
+    tmp.replace(out)
+    runs = [{k: v for k, v in r.items() if k != "episodes"} | {"episodes": len(r["episodes"])}
+            for r in body["runs"]]
+    write_yaml(path, header, {**body, "runs": runs})
+
+
+def read_runs(path: Path) -> dict[str, Any]:
+    """A stored evaluation with each run's episodes read back from its CSV (a file whose
+    runs still hold their episodes inline is read as it is)."""
+    data = read_yaml(path)
+    if all(isinstance(r.get("episodes"), list) for r in data["runs"]):
+        return data
+    eps: dict[tuple[str, float], list[dict[str, Any]]] = {}
+    with open(csv_path(path), newline="") as f:
+        for row in csv.DictReader(f):
+            key = (row["policy"], float(row["preference"]))
+            eps.setdefault(key, []).append({"scenario": row["scenario"], "seed": int(row["seed"]),
+                                            **{m: float(row[m]) for m in STORED}})
+    for r in data["runs"]:
+        got = eps.get((r["policy"], float(r["preference"])), [])
+        if len(got) != r["episodes"]:
+            raise ValueError(f"{csv_path(path)}: {len(got)} episodes of {r['policy']} at "
+                             f"{r['preference']}, the summary says {r['episodes']}")
+        r["episodes"] = got
+    return data
+
+
 def best_fixed_costs(suite_name: str, lam: float) -> dict[tuple[str, int], float]:
     """Each episode's cost of that lambda's best_fixed (``configs/preferences_<suite>.yaml``)."""
     data = read_yaml(config_dir() / f"preferences_{suite_name}.yaml")
@@ -141,13 +195,16 @@ def best_fixed_costs(suite_name: str, lam: float) -> dict[tuple[str, int], float
 
 
 def evaluate(suite_name: str, preferences: list[float], variants: list[str],
-             previous: dict[str, Any] | None = None) -> dict[str, Any]:
+             previous: dict[str, Any] | None = None,
+             save: Callable[[dict[str, Any]], None] | None = None, command: str = ""
+             ) -> dict[str, Any]:
     """``variants`` (``mpc``, ``mpc_privileged``) at each preference on a suite, stored per
     episode; the runs of ``previous`` (the file's earlier content) that these do not
-    replace are kept, so one file gathers runs made at different times."""
+    replace are kept, so one file gathers runs made at different times. ``save`` is given
+    the content after every run, so an interrupted command keeps the runs it finished."""
     entries = suite(suite_name)
-    settings = asdict(read_settings())
-    settings.pop("privileged")
+    settings = {k: (list(v) if isinstance(v, tuple) else v)  # as the YAML holds them
+                for k, v in asdict(read_settings()).items() if k != "privileged"}
     out: dict[str, Any] = {"suite": suite_name, "settings": settings, "runs": []}
     if previous is not None:
         if previous.get("settings") != settings or previous.get("suite") != suite_name:
@@ -163,13 +220,16 @@ def evaluate(suite_name: str, preferences: list[float], variants: list[str],
             rows = run_entries(policy, entries, lam, desc=f"{name} at {lam:g}", env_kwargs=kwargs)
             s = summary_of(rows)
             bf = float(np.mean([fixed[(r["scenario"], r["seed"])] for r in rows]))
-            run = {"policy": name, "preference": lam, **s, "best_fixed": bf,
+            run = {"policy": name, "preference": lam, "command": command,
+                   "date": date.today().isoformat(), **s, "best_fixed": bf,
                    "ratio": s["total_cost"] / bf, "wall_s": round(time.perf_counter() - t0, 1),
                    "episodes": rows}
             print(f"mpc evaluate: {suite_name} {name} lambda={lam:g}: cost {s['total_cost']:.3f}"
                   f" best_fixed {bf:.3f} ratio {run['ratio']:.3f}", file=sys.stderr, flush=True)
             out["runs"].append(run)
-    out["runs"].sort(key=lambda r: (r["preference"], r["policy"]))
+            out["runs"].sort(key=lambda r: (r["preference"], r["policy"]))
+            if save is not None:
+                save(out)
     return out
 
 
@@ -246,7 +306,7 @@ def headroom_rows(data: dict[str, Any], lam: float) -> list[dict[str, Any]]:
 
 def report(suite_name: str, preferences: tuple[float, ...] = (0.5, 0.75, 0.9)) -> str:
     """Markdown: the causal headroom on a suite at each preference, from the stored files."""
-    data = read_yaml(config_dir() / f"mpc_{suite_name}.yaml")
+    data = read_runs(config_dir() / f"mpc_{suite_name}.yaml")
     lines = ["| lambda | policy | cost [95 % CI] | x best_fixed | velocity_nrms | force_nrms | "
              "velocity_rmse_mm_s | force_violation_rms_kN | dominated by |",
              "|---|---|---|---|---|---|---|---|---|"]
@@ -264,28 +324,59 @@ def report(suite_name: str, preferences: tuple[float, ...] = (0.5, 0.75, 0.9)) -
     return "\n".join(lines)
 
 
+def readme_table(lam: float = 0.5) -> str:
+    """Markdown: the causal reference beside the strongest baselines on both suites at one
+    preference (the README's table), from the stored files."""
+    lines = ["| suite | policy | cost [95 % CI] | x best_fixed | velocity_nrms | force_nrms |",
+             "|---|---|---|---|---|---|"]
+    for suite_name in ("test", "shift"):
+        rows = headroom_rows(read_runs(config_dir() / f"mpc_{suite_name}.yaml"), lam)
+        for r in rows:
+            if r["policy"] not in ("best_fixed at lambda", "switching", "fuzzy_tuned", "mpc",
+                                   "mpc_privileged"):
+                continue
+            name = {"best_fixed at lambda": "best_fixed",
+                    "mpc_privileged": "mpc_privileged (not deployable)"}.get(r["policy"], r["policy"])
+            m, lo, hi = r["cost"]
+            lines.append(f"| {suite_name} | {name} | {m:.4g} [{lo:.4g}, {hi:.4g}] | {r['ratio']:.3f} | "
+                         f"{r['velocity_nrms']:.3g} | {r['force_nrms']:.3g} |")
+    return "\n".join(lines)
+
+
 def figure_dominance(suite_name: str = "test") -> str:
     """Markdown: per paper figure, the grid constants that dominate the stored schedulers
     at lambda = 0.5 by more than 2 % on both objectives (hydro-bench's dominance rows)."""
-    data = read_yaml(config_dir() / f"mpc_{suite_name}.yaml")
+    data = read_runs(config_dir() / f"mpc_{suite_name}.yaml")
     rows = [{**e, "policy": r["policy"]} for r in data["runs"] if r["preference"] == 0.5
             and r["policy"] in ("mpc", "mpc_privileged", "mpc_imitation") for e in r["episodes"]]
     front = load_front(suite_name)
+    if front is None:
+        raise ValueError(f"no stored constant front of {suite_name}")
     names = list(dict.fromkeys(r["policy"] for r in rows))
     dom = [d for d in dominance_rows(rows, names, front) if d["scenario"] in PAPER_LOAD_FIGS]
     return dominance_markdown(dom)
 
 
-def timing(scenario: str, seed: int, threads: int) -> dict[str, float]:
-    """Compute per decision of ``mpc`` on one episode decided alone (``threads`` threads)."""
+def timing(scenario: str, threads: int) -> Table:
+    """Compute per decision of ``mpc`` and ``mpc_privileged`` on one episode each (noise
+    seed 0), every decision made for that environment alone, on ``threads`` numba threads."""
     import numba
 
     numba.set_num_threads(threads)
-    pol = MpcScheduler(read_settings())
-    episode_metrics_batch(pol, scenario, [seed], elementwise=True)
-    t = np.array(pol.decision_times) * 1e3
-    return {"decisions": int(t.size), "median_ms": float(np.median(t)),
-            "p99_ms": float(np.percentile(t, 99)), "threads": threads}
+    rows = []
+    for privileged in (False, True):
+        pol = MpcScheduler(read_settings(privileged=privileged))
+        episode_metrics_batch(pol, scenario, [0], elementwise=True)
+        t = np.array(pol.decision_times) * 1e3
+        rows.append((pol.settings.name, str(t.size), f"{np.median(t):.2f}", f"{np.percentile(t, 99):.2f}",
+                     f"{np.max(t):.2f}"))
+    st = read_settings()
+    return Table(f"Receding-horizon scheduling: compute per decision (mpc timing, {scenario}, "
+                 f"{threads} thread{'s' if threads > 1 else ''})",
+                 ("policy", "decisions", "median, ms", "p99, ms", "max, ms"), tuple(rows),
+                 (f"Each decision rolls out {st.grid[0] * st.grid[1]} + 8 candidates over "
+                  f"{st.horizon} agent steps ({st.horizon * 10} control ticks); one decision "
+                  f"every {st.interval} steps ({st.interval * 10} ms of the episode).",))
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -298,29 +389,39 @@ def main(argv: list[str] | None = None) -> int:
                    "searches (horizon, interval, grid points, refinement rounds, the damping "
                    "axis' lower corner in action units, tie fraction)")
     t.add_argument("--draws", type=int, default=128, help="validation train draws (1..500)")
-    t.add_argument("--out", type=Path, default=Path("configs/mpc.yaml"))
+    t.add_argument("--out", type=Path, default=Path("configs/mpc.yaml"),
+                   help="the stored search (default configs/mpc.yaml)")
     e = sub.add_parser("evaluate", help="mpc and mpc_privileged on a suite at preferences")
-    e.add_argument("--suite", choices=("test", "shift"), required=True)
+    e.add_argument("--suite", choices=("test", "shift"), required=True,
+                   help="the suite to run every episode of")
     e.add_argument("--preferences", default="0.5,0.75,0.9", help="comma list of lambdas")
     e.add_argument("--variants", default=",".join(VARIANTS), help="comma list of policies "
                    f"(default {','.join(VARIANTS)}; the baselines: {','.join(BASELINES)})")
     e.add_argument("--out", type=Path, default=None, help="default configs/mpc_<suite>.yaml; "
                    "its other runs are kept")
     r = sub.add_parser("report", help="the stored evaluations as markdown tables")
-    r.add_argument("--suite", choices=("test", "shift"), required=True)
+    r.add_argument("--suite", choices=("test", "shift"), default="test",
+                   help="the suite whose stored runs to show (default test)")
     r.add_argument("--figures", action="store_true",
                    help="the per-figure dominance by the grid's constants instead")
-    m = sub.add_parser("timing", help="compute per decision on one episode")
-    m.add_argument("--scenario", default="paper_fig11")
-    m.add_argument("--threads", type=int, default=1)
+    r.add_argument("--readme", action="store_true",
+                   help="the README's table (both suites at lambda = 0.5) instead")
+    m = sub.add_parser("timing", help="compute per decision on one episode (a speed table)")
+    m.add_argument("--scenario", default="paper_fig11", help="the episode to time (noise seed 0)")
+    m.add_argument("--threads", type=int, default=1, help="numba threads (default one core)")
+    add_results_flag(m)
     a = p.parse_args(argv)
     cmd = "python -m hydro_env.tools.mpc " + " ".join(sys.argv[1:] if argv is None else argv)
     t0 = time.perf_counter()
     if a.cmd == "report":
-        print(figure_dominance(a.suite) if a.figures else report(a.suite))
+        print(readme_table() if a.readme else figure_dominance(a.suite) if a.figures
+              else report(a.suite))
         return 0
     if a.cmd == "timing":
-        print(timing(a.scenario, 0, a.threads))
+        if a.threads < 1:
+            p.error(f"--threads must be >= 1, got {a.threads}")
+        record(a.results, "bench_mpc", command_line("python -m hydro_env.tools.mpc", argv),
+               timing(a.scenario, a.threads))
         return 0
     if a.cmd == "tune":
         if not 1 <= a.draws <= len(VALIDATION_SEEDS):
@@ -340,12 +441,19 @@ def main(argv: list[str] | None = None) -> int:
         if not variants:
             p.error("--variants: no policies given")
         out = a.out or Path("configs") / f"mpc_{a.suite}.yaml"
-        previous = read_yaml(out) if out.is_file() else None
+        previous = read_runs(out) if out.is_file() else None
+        header = (f"# Schedulers on the {a.suite} suite, every episode, at each preference; each "
+                  "run records its command and wall time.\n")
+
+        def save(body: dict[str, Any]) -> None:
+            write_runs(out, header, body)
+
         try:
-            body = evaluate(a.suite, prefs, variants, previous)
+            evaluate(a.suite, prefs, variants, previous, save, cmd)
         except ValueError as exc:
             p.error(str(exc))
-        what = f"mpc and mpc_privileged on the {a.suite} suite, every episode"
+        print(f"wrote {out} ({time.perf_counter() - t0:.0f} s)")
+        return 0
     wall = time.perf_counter() - t0
     header = (f"# {what}.\n# Produced by: {cmd} ({wall:.0f} s wall, {date.today().isoformat()}).\n")
     write_yaml(out, header, {"command": cmd, **body})

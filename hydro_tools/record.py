@@ -45,6 +45,9 @@ def record(policy_name: str, scenario: str, out: str | Path, seed: int = 0) -> t
                                    **env_kwargs),
                           str(Path(tmp) / "video"), episode_trigger=lambda _: True,
                           disable_logger=True)
+        bind = getattr(policy, "bind", None)
+        if callable(bind):  # a scheduler that reads the simulator (mpc) gets its core
+            bind(env.unwrapped.core)  # type: ignore[attr-defined]
         obs, _ = env.reset(seed=seed)
         frames = 1
         while True:

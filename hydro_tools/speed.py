@@ -34,7 +34,8 @@ __all__ = ["Table", "add_results_flag", "command_line", "machine", "record", "re
 SECTION_KEYS = ("title", "command", "measured_utc", "machine", "header", "rows", "notes")
 #: the sections in the order the page shows them
 ORDER = ("bench_first_use", "bench_sim", "bench_env", "bench_env_compare", "bench_executor", "bench_fuzzy",
-         "bench_fuzzy_tuned", "bench_fuzzy_distilled", "bench_train", "bench_export", "make_test",
+         "bench_fuzzy_tuned", "bench_fuzzy_distilled", "bench_mpc", "bench_train", "bench_export",
+         "make_test",
          "make_demo")
 
 

@@ -175,3 +175,53 @@ def test_registered_names() -> None:
     pol, kwargs = build_policy(specs[1])
     assert isinstance(pol, MpcScheduler) and pol.settings.privileged and kwargs == {}
     assert "mpc_privileged" in NOT_DEPLOYABLE and "mpc" not in NOT_DEPLOYABLE
+
+
+# --------------------------------------------------------------------------- stored results
+
+
+def stored(suite: str) -> dict:
+    from hydro_env.tools.mpc import read_runs
+    from hydro_env.yaml_files import config_dir
+
+    return read_runs(config_dir() / f"mpc_{suite}.yaml")
+
+
+@pytest.mark.parametrize("suite", ["test", "shift"])
+def test_stored_runs_agree_with_the_stored_tables(suite: str) -> None:
+    """The stored evaluation of a suite holds every episode of it once per run; its
+    best_fixed runs agree with the stored constant front (the same episodes), and each
+    run's recorded ratio is its cost over that lambda's best_fixed of the preference table."""
+    from hydro_env.baselines.oracle import load_front
+    from hydro_env.tools.mpc import best_fixed_costs, constant_point, points_of
+    from hydro_env.tools.protocol import episode_keys
+    from hydro_env.tools.protocol import suite as suite_entries
+
+    data = stored(suite)
+    keys = episode_keys(suite_entries(suite))
+    runs = {(r["policy"], r["preference"]): r for r in data["runs"]}
+    assert ("mpc", 0.5) in runs and ("mpc_privileged", 0.5) in runs
+    for r in data["runs"]:
+        assert {(e["scenario"], e["seed"]) for e in r["episodes"]} == keys
+        assert len(r["episodes"]) == len(keys)
+        fixed = best_fixed_costs(suite, r["preference"])
+        assert r["best_fixed"] == pytest.approx(np.mean([fixed[k] for k in keys]), rel=1e-12)
+        assert r["ratio"] == pytest.approx(r["total_cost"] / r["best_fixed"], rel=1e-12)
+    front = load_front(suite)
+    bf = load_best_fixed()
+    point = constant_point(front, bf.m_c, bf.b_c)
+    mine = points_of(runs[("best_fixed", 0.5)]["episodes"])
+    for k, v in point.items():
+        assert mine[k] == pytest.approx(v, rel=1e-12)
+
+
+def test_docs_show_the_report() -> None:
+    """docs/benchmark.md's causal-headroom tables and the README's are what `mpc report`
+    prints from the stored files."""
+    from hydro_env.tools.mpc import figure_dominance, readme_table, report
+
+    root = Path(__file__).resolve().parent.parent
+    text = (root / "docs" / "benchmark.md").read_text()
+    for table in (report("test"), report("shift"), figure_dominance("test")):
+        assert table in text
+    assert readme_table() in (root / "README.md").read_text()
