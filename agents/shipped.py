@@ -12,9 +12,14 @@ __all__ = ["SHIPPED_MODELS", "model_file", "models_dir"]
 
 #: The shipped schedulers: alias -> model file in :func:`models_dir` (each with its ``.yaml``
 #: sidecar; the model normalizes its own input), e.g. ``hydro-bench --policies ppo``.
-#: ``ppo`` trades at the default weights; ``ppo_preference`` is conditioned on the preference
-#: lambda (its observation ends in it; ``load_shipped("ppo_preference", preference=...)``).
-SHIPPED_MODELS = {"ppo": "ppo_scheduler.zip", "ppo_preference": "ppo_preference_scheduler.zip"}
+#: ``mpc_imitation`` is a network that acts as the receding-horizon ``mpc`` does (behaviour
+#: cloning, then DAgger: ``hydro_env.agents.imitate``), conditioned on the preference lambda
+#: (its observation ends in it; ``load_shipped("mpc_imitation", preference=...)``); it is
+#: shipped for comparison, below the strongest baselines at lambda = 0.5 (docs/tools.md).
+#: ``ppo`` (the default everywhere) trades at the default weights; ``ppo_preference`` is
+#: PPO conditioned on lambda.
+SHIPPED_MODELS = {"mpc_imitation": "mpc_imitation_scheduler.zip", "ppo": "ppo_scheduler.zip",
+                  "ppo_preference": "ppo_preference_scheduler.zip"}
 
 
 def models_dir() -> Path:

@@ -98,7 +98,9 @@ def zoo_layout(folder: str | Path, name: str = "ppo", exp_id: int = 1) -> Path:
     stats = run / ENV_ID
     stats.mkdir(parents=True)
     shutil.copyfile(model, run / f"{ENV_ID}.zip")
-    config = dict(meta["config"])
+    # a trained model's sidecar holds its agent config; an imitated one (mpc_imitation) has
+    # none: its run folder then holds the interface alone
+    config = dict(meta.get("config") or {})
     config.pop("eval_freq", None)
     config["normalize"] = False  # the policy does it (a VecNormalize would do it twice)
     # the interface the model was trained with (rl_zoo3.enjoy passes it to the env)

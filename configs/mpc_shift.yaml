@@ -85,6 +85,17 @@ runs:
   ratio: 0.36827407631651815
   wall_s: 452.5
   episodes: 320
+- policy: mpc_imitation
+  preference: 0.5
+  command: python -m hydro_env.tools.mpc evaluate --suite shift --variants mpc_imitation
+  date: '2026-12-24'
+  total_cost: 15.595783154355251
+  velocity_nrms: 2.935520188058437
+  force_nrms: 2.641685897274052
+  best_fixed: 32.330433104827264
+  ratio: 0.482387077951846
+  wall_s: 9.5
+  episodes: 320
 - policy: mpc_privileged
   preference: 0.5
   command: python -m hydro_env.tools.mpc evaluate --suite shift --preferences 0.5
@@ -140,6 +151,17 @@ runs:
   ratio: 0.41247016005158343
   wall_s: 433.8
   episodes: 320
+- policy: mpc_imitation
+  preference: 0.75
+  command: python -m hydro_env.tools.mpc evaluate --suite shift --variants mpc_imitation
+  date: '2026-12-24'
+  total_cost: 13.886024348235116
+  velocity_nrms: 3.920416940284218
+  force_nrms: 2.033255166049649
+  best_fixed: 26.249314099867824
+  ratio: 0.5290052263996124
+  wall_s: 8.8
+  episodes: 320
 - policy: mpc
   preference: 0.9
   command: python -m hydro_env.tools.mpc evaluate --suite shift --preferences 0.75,0.9 --variants mpc
@@ -150,4 +172,15 @@ runs:
   best_fixed: 12.706503752312159
   ratio: 0.5886054124647475
   wall_s: 398.0
+  episodes: 320
+- policy: mpc_imitation
+  preference: 0.9
+  command: python -m hydro_env.tools.mpc evaluate --suite shift --variants mpc_imitation
+  date: '2026-12-24'
+  total_cost: 10.294856096232813
+  velocity_nrms: 5.2121376059402245
+  force_nrms: 1.6433984170462672
+  best_fixed: 12.706503752312159
+  ratio: 0.8102036796990276
+  wall_s: 8.8
   episodes: 320

@@ -85,6 +85,17 @@ runs:
   ratio: 0.43412328200800193
   wall_s: 646.9
   episodes: 520
+- policy: mpc_imitation
+  preference: 0.5
+  command: python -m hydro_env.tools.mpc evaluate --suite test --variants mpc_imitation
+  date: '2026-12-24'
+  total_cost: 12.994947116390922
+  velocity_nrms: 2.670076966412239
+  force_nrms: 2.421907535358387
+  best_fixed: 25.953285641640132
+  ratio: 0.5007052785463698
+  wall_s: 201.2
+  episodes: 520
 - policy: mpc_privileged
   preference: 0.5
   command: python -m hydro_env.tools.mpc evaluate --suite test --preferences 0.5
@@ -140,6 +151,17 @@ runs:
   ratio: 0.5200896145969812
   wall_s: 643.1
   episodes: 520
+- policy: mpc_imitation
+  preference: 0.75
+  command: python -m hydro_env.tools.mpc evaluate --suite test --variants mpc_imitation
+  date: '2026-12-24'
+  total_cost: 11.175799585550948
+  velocity_nrms: 3.3173116983632807
+  force_nrms: 1.9448258077099536
+  best_fixed: 18.510339944941496
+  ratio: 0.603759823903454
+  wall_s: 12.4
+  episodes: 520
 - policy: mpc
   preference: 0.9
   command: python -m hydro_env.tools.mpc evaluate --suite test --preferences 0.75,0.9 --variants mpc
@@ -150,4 +172,15 @@ runs:
   best_fixed: 8.887710678407602
   ratio: 0.7090669413482616
   wall_s: 1244.3
+  episodes: 520
+- policy: mpc_imitation
+  preference: 0.9
+  command: python -m hydro_env.tools.mpc evaluate --suite test --variants mpc_imitation
+  date: '2026-12-24'
+  total_cost: 8.502713565827099
+  velocity_nrms: 4.120024794068818
+  force_nrms: 1.684536320158349
+  best_fixed: 8.887710678407602
+  ratio: 0.9566820831020253
+  wall_s: 11.2
   episodes: 520

@@ -1,7 +1,7 @@
 """Per-decision latency of an exported scheduler: ``python -m hydro_env.tools.bench_export``.
 
-Exports a scheduler (default: the shipped one) with ``hydro-export``'s code to a
-temporary file, then times one decision (one observation in, one action out) with
+Exports each scheduler of ``--models`` (default: every shipped one) with ``hydro-export``'s
+code to a temporary file, then times one decision (one observation in, one action out) with
 onnxruntime on one CPU thread, as a rig's controller would call it every 10 ms, and,
 for comparison, the SB3 scheduler's ``predict`` (torch on one thread). Prints the
 median, the 99th percentile and the worst of ``--calls`` timed calls after a warm-up.
@@ -37,36 +37,55 @@ def main(argv: list[str] | None = None) -> None:
     import onnxruntime as ort
     import torch
 
-    from hydro_env.agents.export import export_onnx, onnx_session
-    from hydro_env.agents.scheduler import load_scheduler
-    from hydro_env.agents.shipped import model_file
+    from hydro_env.agents.shipped import SHIPPED_MODELS, model_file
 
     prog = "python -m hydro_env.tools.bench_export"
-    p = OneLineParser(prog=prog, description="Latency of an exported scheduler.")
-    p.add_argument("--model", default="ppo", help="a shipped alias or a .zip model")
+    p = OneLineParser(prog=prog, description="Latency of exported schedulers.")
+    p.add_argument("--models", default=",".join(SHIPPED_MODELS),
+                   help="comma list of shipped aliases or .zip models (default: every shipped one)")
     p.add_argument("--calls", type=int, default=20_000, help="timed calls of each (default 20000)")
     add_results_flag(p)
     a = p.parse_args(argv)
     if a.calls < 1:
         p.error("--calls must be >= 1")
-    model = model_file(a.model)
+    names = [m.strip() for m in a.models.split(",") if m.strip()]
+    if not names:
+        p.error("--models: no models given")
     torch.set_num_threads(1)  # as a rig's controller would run it
+    rows: list[tuple[str, ...]] = []
+    for name in names:
+        model = model_file(name)
+        if not model.is_file():
+            p.error(f"--models: no model file {model}")
+        onnx_us, sb3_us = _model_latencies(model, a.calls)
+        rows += [(f"{model.stem}: {what}", f"{np.median(us):.1f}", f"{np.percentile(us, 99):.1f}",
+                  f"{us.max():.0f}")
+                 for what, us in (("onnxruntime, exported graph", onnx_us),
+                                  ("SB3 scheduler predict (torch)", sb3_us))]
+    record(a.results, "bench_export", command_line(prog, argv), Table(
+        "One decision of an exported scheduler (bench_export)",
+        ("model: one decision (1 observation -> 1 action), 1 thread", "median µs", "p99 µs",
+         "max µs"),
+        tuple(rows), (f"The agent period is 10 ms = 10000 µs; {a.calls} timed calls each, after "
+                      f"a warm-up; onnxruntime {ort.__version__}, torch {torch.__version__}.",)))
+
+
+def _model_latencies(model: Path, calls: int) -> tuple[np.ndarray, np.ndarray]:
+    """Per-call latencies (µs) of the exported graph and of SB3's predict on one model."""
+    from hydro_env.agents.export import export_onnx, onnx_session
+    from hydro_env.agents.scheduler import load_scheduler
+
     sched = load_scheduler(model)
-    obs = np.random.default_rng(0).uniform(-1, 1, size=(1000, 1, 13)).astype(np.float32)
+    n_obs = int(sched.model.observation_space.shape[0])
+    # the observation the model takes (a conditioned one ends in the preference, in [0, 1])
+    obs = np.random.default_rng(0).uniform(-1, 1, size=(1000, 1, n_obs)).astype(np.float32)
+    if str((sched.env_kwargs or {}).get("observation", "")).endswith("+preference"):
+        obs[..., -1] = np.abs(obs[..., -1])
     with tempfile.TemporaryDirectory() as tmp:
         path = export_onnx(model, Path(tmp) / "scheduler.onnx")
         session = onnx_session(path, threads=1)
-        onnx_us = _latencies(lambda o: session.run(["action"], {"obs": o}), obs, a.calls)
-    sb3_us = _latencies(lambda o: sched.predict(o[0]), obs, a.calls)
-    rows = tuple((name, f"{np.median(us):.1f}", f"{np.percentile(us, 99):.1f}", f"{us.max():.0f}")
-                 for name, us in (("onnxruntime, exported graph", onnx_us),
-                                  ("SB3 scheduler predict (torch)", sb3_us)))
-    record(a.results, "bench_export", command_line(prog, argv), Table(
-        "One decision of an exported scheduler (bench_export)",
-        ("one decision (1 observation -> 1 action), 1 thread", "median µs", "p99 µs", "max µs"),
-        rows, (f"Model {model.name}; the agent period is 10 ms = 10000 µs; {a.calls} timed calls "
-               f"each, after a warm-up; onnxruntime {ort.__version__}, torch {torch.__version__}.",)))
-
+        onnx_us = _latencies(lambda o: session.run(["action"], {"obs": o}), obs, calls)
+    return onnx_us, _latencies(lambda o: sched.predict(o[0]), obs, calls)
 
 if __name__ == "__main__":
     main()

@@ -216,7 +216,7 @@ def _tune(a: argparse.Namespace, command: str) -> int:
 
 def _distill(a: argparse.Namespace, command: str) -> int:
     from hydro_env.agents.policies import PolicyError, model_path
-    from hydro_env.agents.scheduler import load_scheduler
+    from hydro_env.agents.scheduler import AtPreference, load_scheduler
     from hydro_env.baselines.fuzzy_learn import distill
 
     try:
@@ -227,7 +227,12 @@ def _distill(a: argparse.Namespace, command: str) -> int:
                         ("--draws", a.draws)):
         if value < 1:
             raise CliError(f"{name} must be >= 1, got {value}")
-    teacher = load_scheduler(model)
+    if not 0.0 <= a.preference <= 1.0:
+        raise CliError(f"--preference must be in [0, 1], got {a.preference:g}")
+    teacher: Any = load_scheduler(model)
+    kind = str((teacher.env_kwargs or {}).get("observation", "instant"))
+    if kind.endswith("+preference"):  # a conditioned teacher acts at one lambda on the table's input
+        teacher = AtPreference(teacher, a.preference)
     t0 = time.time()
     cfg, hist = distill(teacher, rounds=a.rounds, draws=a.draws, iterations=a.iterations,
                         seed=a.seed, progress=not a.no_progress)
@@ -299,6 +304,9 @@ def _parser() -> argparse.ArgumentParser:
     d = sub.add_parser("distill", help="fit a table to a learned scheduler (DAgger)")
     d.add_argument("--model", default="ppo",
                    help="the teacher: a shipped scheduler's alias (ppo) or a .zip model path")
+    d.add_argument("--preference", type=float, default=0.5,
+                   help="the lambda a teacher conditioned on the preference (mpc_imitation, "
+                        "ppo_preference) acts at (default 0.5, the environment's default)")
     d.add_argument("--out", default=str(table_path("fuzzy_distilled")),
                    help="the table's YAML (default: the shipped fuzzy_distilled)")
     d.add_argument("--rounds", type=int, default=3, help="DAgger rounds (default 3)")

@@ -286,7 +286,9 @@ def headroom_rows(data: dict[str, Any], lam: float) -> list[dict[str, Any]]:
     bf = bootstrap_ci(list(fixed.values()))
     out = [{"policy": "best_fixed at lambda", "cost": bf, "ratio": 1.0,
             **baselines["best_fixed at lambda"], "by_objectives": [], "by_physical": []}]
-    for name in (*BASELINES, "mpc", "mpc_privileged", "mpc_imitation"):
+    named = (*BASELINES, "mpc", "mpc_privileged", "mpc_imitation")
+    others_stored = [r["policy"] for r in data["runs"] if r["policy"] not in named]
+    for name in (*named, *dict.fromkeys(others_stored)):  # e.g. model files, in stored order
         if (name, lam) in runs:
             rows = runs[(name, lam)]
             costs = [r["total_cost"] for r in rows]
@@ -333,7 +335,7 @@ def readme_table(lam: float = 0.5) -> str:
         rows = headroom_rows(read_runs(config_dir() / f"mpc_{suite_name}.yaml"), lam)
         for r in rows:
             if r["policy"] not in ("best_fixed at lambda", "switching", "fuzzy_tuned", "mpc",
-                                   "mpc_privileged"):
+                                   "mpc_privileged", "mpc_imitation"):
                 continue
             name = {"best_fixed at lambda": "best_fixed",
                     "mpc_privileged": "mpc_privileged (not deployable)"}.get(r["policy"], r["policy"])

@@ -18,7 +18,7 @@ import numpy as np
 import pytest
 
 import hydro_env  # noqa: F401
-from hydro_env.agents import load_shipped
+from hydro_env.agents import load_shipped, shipped_model_path
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -46,18 +46,24 @@ def test_zoo_files_are_the_agent_configs_in_rl_zoo3_format() -> None:
     assert main(["--check"]) == 0
 
 
-def test_rl_zoo3_enjoy_replays_the_shipped_scheduler_exactly(tmp_path: Path) -> None:
-    """The zoo's replay of the shipped model earns what load_shipped earns on the same seed."""
+@pytest.mark.parametrize("alias", ["ppo", "mpc_imitation"])
+def test_rl_zoo3_enjoy_replays_the_shipped_scheduler_exactly(tmp_path: Path, alias: str) -> None:
+    """The zoo's replay of a shipped model earns what load_shipped earns on the same seed, in
+    the interface it was trained with (mpc_imitation: the preference drawn per episode)."""
     pytest.importorskip("rl_zoo3", reason="the zoo extra: pip install -e '.[zoo]'")
-    _run(["-m", "hydro_env.tools.zoo", "--layout", "ship"], tmp_path)
+    from hydro_env.agents.scheduler import sidecar_path, trained_env_kwargs
+    from hydro_env.yaml_files import read_yaml
+
+    _run(["-m", "hydro_env.tools.zoo", "--layout", "ship", "--model", alias], tmp_path)
     out = _run(["-m", "rl_zoo3.enjoy", "--algo", "ppo", "--env", "HydroImpedance-v2",
                 "--gym-packages", "hydro_env", "-f", "ship", "--exp-id", "1", "-n", "1000",
                 "--no-render", "--deterministic", "--seed", "7"], tmp_path)
     assert "Loading running average" not in out  # the policy normalizes, not a VecNormalize
     zoo_return = float(re.search(r"Episode Reward: (-?[\d.]+)", out).group(1))
-    env = gym.make("HydroImpedance-v2")
+    kwargs = trained_env_kwargs(read_yaml(sidecar_path(shipped_model_path(alias))))
+    env = gym.make("HydroImpedance-v2", **kwargs)
     obs, _ = env.reset(seed=7)
-    policy, total = load_shipped("ppo"), 0.0
+    policy, total = load_shipped(alias), 0.0
     for _ in range(1000):
         obs, reward, terminated, truncated, _ = env.step(policy.predict(obs)[0])
         total += float(reward)
@@ -104,16 +110,17 @@ def test_onnx_export_equals_sb3_to_1e5_over_ten_thousand_observations(tmp_path: 
     assert not (tmp_path / "x.onnx").exists()
 
 
-def test_onnx_export_of_the_conditioned_scheduler(tmp_path: Path) -> None:
-    """The shipped conditioned scheduler exports too: the graph takes the 14-entry
+def test_onnx_export_of_the_conditioned_schedulers(tmp_path: Path) -> None:
+    """The shipped conditioned schedulers export too: the graph takes the 14-entry
     observation, the preference last, and acts as the scheduler to 1e-5."""
     pytest.importorskip("onnxruntime", reason="the export extra: pip install -e '.[export]'")
     pytest.importorskip("onnx", reason="the export extra: pip install -e '.[export]'")
     from hydro_env.agents.export import main, max_action_difference
 
-    out = tmp_path / "ppo_preference.onnx"
-    assert main(["ppo_preference", "--out", str(out)]) == 0
-    assert max_action_difference(out, "ppo_preference", n=4000) <= 1e-5
+    for alias in ("ppo_preference", "mpc_imitation"):
+        out = tmp_path / f"{alias}.onnx"
+        assert main([alias, "--out", str(out)]) == 0
+        assert max_action_difference(out, alias, n=4000) <= 1e-5
 
 
 def test_onnx_export_refuses_a_residual_scheduler() -> None:
@@ -174,7 +181,6 @@ def test_hydro_export_checks_every_input_before_writing(tmp_path: Path,
     import shutil
     import zipfile
 
-    from hydro_env.agents import shipped_model_path
     from hydro_env.agents.export import main
     from hydro_env.agents.scheduler import sidecar_path
 
