@@ -225,3 +225,21 @@ def test_the_docs_quote_speed_only_from_the_speed_page() -> None:
         for k, line in enumerate(path.read_text().splitlines(), 1):
             found += [f"{path.relative_to(ROOT)}:{k}: {m.group(0)}" for m in SPEED_FIGURE.finditer(line)]
     assert found == [], "speed figures outside docs/speed.md:\n" + "\n".join(found)
+
+
+def test_bench_export_times_every_shipped_model_on_its_own_observation(tmp_path: Path) -> None:
+    """One table, two rows per shipped model (the conditioned ones take 14 entries), every
+    latency a positive number of microseconds; a bad model is one line and exit 2."""
+    pytest.importorskip("onnxruntime", reason="the export extra: pip install -e '.[export]'")
+    from hydro_env.agents.shipped import SHIPPED_MODELS
+    from hydro_env.tools import bench_export
+
+    results = tmp_path / "speed.json"
+    bench_export.main(["--calls", "5", "--results", str(results)])
+    rows = _section(results, "bench_export")["rows"]
+    assert [r[0].split(":")[0] for r in rows] == [
+        Path(f).stem for f in SHIPPED_MODELS.values() for _ in range(2)]
+    assert all(_value(cell) > 0 for r in rows for cell in r[1:])
+    with pytest.raises(SystemExit) as info:
+        bench_export.main(["--models", str(tmp_path / "none.zip"), "--calls", "5"])
+    assert info.value.code == 2

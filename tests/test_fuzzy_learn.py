@@ -203,11 +203,28 @@ def test_cli_refuses_bad_arguments(tmp_path: Path, capsys: pytest.CaptureFixture
     assert "--start" in capsys.readouterr().err
     assert fuzzy_main(["distill", "--model", str(tmp_path / "none.zip")]) == 2
     assert "no model" in capsys.readouterr().err
+    assert fuzzy_main(["distill", "--model", "mpc_imitation", "--preference", "1.5"]) == 2
+    assert "--preference must be in [0, 1], got 1.5" in capsys.readouterr().err
     assert fuzzy_main(["show", "--tables", str(tmp_path / "none.yaml")]) == 2
     if importlib.util.find_spec("ray") is None:
         assert fuzzy_main(["tune", "--checkpoint", str(tmp_path / "r.pkl"),
                            "--backend", "ray"]) == 2
         assert "needs Ray" in capsys.readouterr().err
+
+
+def test_distill_takes_a_conditioned_teacher_at_one_preference(tmp_path: Path) -> None:
+    """A teacher whose observation ends in lambda is held at --preference on the table's
+    13-entry input: the table's states are labelled with that lambda's actions."""
+    from hydro_env.agents import load_shipped
+
+    out = tmp_path / "d.yaml"
+    assert fuzzy_main(["distill", "--model", "mpc_imitation", "--preference", "0.9", "--out",
+                       str(out), "--rounds", "1", "--iterations", "1", "--draws", "1",
+                       "--no-progress"]) == 0
+    assert "teacher mpc_imitation_scheduler.zip" in out.read_text()
+    obs = np.zeros((3, 13), dtype=np.float32)
+    at = [load_shipped("mpc_imitation", preference=lam).predict(obs)[0] for lam in (0.1, 0.9)]
+    assert not np.allclose(at[0], at[1])  # the preference it is held at matters
 
 
 def test_show_prints_the_tables_and_draws_the_heat_maps(tmp_path: Path,
