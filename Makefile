@@ -39,14 +39,15 @@ venv: $(STAMP)
 test: typecheck
 	$(PY) -m pytest -n 2 --dist loadfile --durations=15
 
-## mypy over the four packages under their installed names (pyproject.toml's package-dir):
-## a tree of links in build/typecheck, so that hydro_env.agents, .baselines and .tools resolve.
+## mypy over the five packages under their installed names (pyproject.toml's package-dir):
+## a tree of links in build/typecheck, so that hydro_env.agents, .baselines, .benchmark and .tools resolve.
 TYPECHECK := build/typecheck
 typecheck: $(STAMP)
 	rm -rf $(TYPECHECK)/hydro_env && mkdir -p $(TYPECHECK)/hydro_env
 	ln -s $(CURDIR)/hydro_env/*.py $(TYPECHECK)/hydro_env/
 	ln -s $(CURDIR)/agents $(TYPECHECK)/hydro_env/agents
 	ln -s $(CURDIR)/baselines $(TYPECHECK)/hydro_env/baselines
+	ln -s $(CURDIR)/benchmark $(TYPECHECK)/hydro_env/benchmark
 	ln -s $(CURDIR)/hydro_tools $(TYPECHECK)/hydro_env/tools
 	cd $(TYPECHECK) && $(CURDIR)/$(PY) -m mypy --config-file $(CURDIR)/pyproject.toml hydro_env
 
@@ -101,7 +102,7 @@ bench: $(STAMP)
 	$(PY) -m hydro_env.tools.bench_fuzzy --table fuzzy_distilled --results $(SPEED)
 	$(PY) -m hydro_env.tools.bench_train --results $(SPEED)
 	$(PY) -m hydro_env.tools.bench_export --results $(SPEED)
-	$(PY) -m hydro_env.tools.mpc timing --results $(SPEED)
+	$(PY) -m hydro_env.tools.mpc_runs timing --results $(SPEED)
 	$(PY) -m hydro_env.tools.speed --results $(SPEED) --out docs/speed.md
 
 ## The default test run's wall time, three runs each beside two CPU-bound jobs (a load of about 4),

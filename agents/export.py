@@ -32,7 +32,7 @@ from typing import Any
 import gymnasium as gym
 import numpy as np
 
-from hydro_env.tools.outdir import report_interrupt, run_cli
+from hydro_env.benchmark.outdir import report_interrupt, run_cli
 
 from .policies import model_path
 from .scheduler import LearnedScheduler, load_scheduler
@@ -197,7 +197,7 @@ OPSETS = (9, 20)
 def main(argv: list[str] | None = None) -> int:
     """Entry point of ``hydro-export``: every input is checked (the model loaded with its
     sidecar) before anything is written; a bad one is one line and exit 2."""
-    from hydro_env.tools.outdir import OneLineParser
+    from hydro_env.benchmark.outdir import OneLineParser
 
     p = OneLineParser(prog="hydro-export", description="Export a learned scheduler to ONNX.")
     p.add_argument("model", help="a shipped scheduler's alias (ppo) or a .zip model path")

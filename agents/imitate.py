@@ -40,7 +40,7 @@ from .normalizing import saved_with
 from .scheduler import write_sidecar
 
 #: Train draws of each seed's recipe: seed k draws from k * SEED_BLOCK on (below 1000, as
-#: every trainer's draws are: hydro_env.tools.protocol)
+#: every trainer's draws are: hydro_env.benchmark.protocol)
 SEED_BLOCK = 190
 
 

@@ -15,12 +15,16 @@ from pathlib import Path
 from typing import Any
 
 from hydro_env.agents.shipped import SHIPPED_MODELS, model_file
+from hydro_env.benchmark.outdir import path_is
 from hydro_env.policy import Policy
-from hydro_env.tools.outdir import path_is
-from hydro_env.tools.protocol import NAMED_POLICIES
 
-#: Named policies (besides fixed:<m_c>,<b_c> and model files), in ladder order.
-NAMED = NAMED_POLICIES
+#: The named policies of the benchmark, in ladder order (besides the constants
+#: ``fixed:<m_c>,<b_c>``, the shipped aliases and model files).
+NAMED = ("edobc", "fuzzy", "best_fixed_paper", "best_fixed", "switching", "fuzzy_tuned",
+         "fuzzy_distilled", "mpc", "mpc_privileged", "oracle_const")
+#: The references no rig can run: the true plant (``mpc_privileged``) or hindsight
+#: (``oracle_const``). Tables bold, and dominance checks compare with, the others only.
+NOT_DEPLOYABLE = ("mpc_privileged", "oracle_const")
 
 
 class PolicyError(ValueError):

@@ -37,10 +37,10 @@ from hydro_env.agents.normalizing import (
 )
 from hydro_env.agents.shipped import SHIPPED_MODELS, model_file
 from hydro_env.baselines import FuzzyScheduler
+from hydro_env.benchmark.protocol import PAPER_LOAD_FIGS, VALIDATION_SEEDS, validation_suite
 from hydro_env.config import EnvConfig
 from hydro_env.evaluation import suite_metrics
 from hydro_env.policy import Policy
-from hydro_env.tools.protocol import PAPER_LOAD_FIGS, VALIDATION_SEEDS, validation_suite
 from hydro_env.yaml_files import read_yaml
 
 ALGOS = ("ppo", "sac", "td3", "tqc")
@@ -50,7 +50,7 @@ def validation_metrics(policy: Policy | None, train_seeds: Sequence[int] = VALID
                        paper: Sequence[str] = PAPER_LOAD_FIGS,
                        **env_kwargs: Any) -> list[dict[str, float]]:
     """Episode metrics of ``policy`` on every episode of the ``validation`` suite
-    (``hydro_env.tools.protocol.validation_suite``; paper figures first)."""
+    (``hydro_env.benchmark.protocol.validation_suite``; paper figures first)."""
     return suite_metrics(policy, validation_suite(train_seeds, paper), **env_kwargs)
 
 
@@ -62,13 +62,13 @@ def dominated_figures(metrics: Sequence[dict[str, float]], paper: Sequence[str],
     at noise seed 0: the ``paper`` suite's episodes), ``paper`` the figures' names. A
     figure counts when a constant of the 11 x 25 grid is lower on both objectives (the
     normalized RMS velocity error and band violation) by more than
-    ``hydro_env.tools.protocol.DOMINANCE_MARGIN`` (the
+    ``hydro_env.benchmark.protocol.DOMINANCE_MARGIN`` (the
     stored front of the ``paper`` suite, ``configs/oracle_const_paper.yaml``). None when
     that front does not hold for the run's interface (another step or action range).
     """
     from hydro_env.baselines.oracle import ENV, front_objectives, load_front
+    from hydro_env.benchmark.protocol import DOMINANCE_MARGIN, dominance_margins
     from hydro_env.metrics import objective_point
-    from hydro_env.tools.protocol import DOMINANCE_MARGIN, dominance_margins
 
     interface = interface or {}
     if (float(interface.get("agent_dt", ENV["agent_dt"])) != ENV["agent_dt"]
@@ -491,10 +491,10 @@ def save_model(model: Any, target: Path, meta: dict[str, Any], vecnorm: Any | No
     SB3 ``load`` acts right on raw observations); beside it the sidecar
     (:func:`write_sidecar`, ``meta`` and the same statistics) and, with a ``VecNormalize``,
     its JSON state (what ``--resume`` continues from). Ctrl-C and SIGTERM are held until
-    all of them are in place (:func:`hydro_env.tools.outdir.held_signals`), and the zip is
+    all of them are in place (:func:`hydro_env.benchmark.outdir.held_signals`), and the zip is
     moved into place last.
     """
-    from hydro_env.tools.outdir import held_signals
+    from hydro_env.benchmark.outdir import held_signals
 
     with held_signals():
         tmp = target.with_name(f".{target.name}.tmp.zip")

@@ -37,9 +37,9 @@ import numpy as np
 from hydro_env._startup import deferred_sigint
 from hydro_env.config import EnvConfig
 from hydro_env.policy import Policy
-from hydro_env.tools.executor import Executor, TaskFailed, add_backend_arguments, executor_for
-from hydro_env.tools.outdir import OneLineParser, OutputError
-from hydro_env.tools.protocol import PAPER_LOAD_FIGS, PREFERENCES, VALIDATION_SEEDS
+from hydro_env.benchmark.executor import Executor, TaskFailed, add_backend_arguments, executor_for
+from hydro_env.benchmark.outdir import OneLineParser, OutputError
+from hydro_env.benchmark.protocol import PAPER_LOAD_FIGS, PREFERENCES, VALIDATION_SEEDS
 from hydro_env.yaml_files import config_dir, read_yaml
 
 from .scheduler import (
@@ -488,12 +488,12 @@ def train(algo: str = "ppo", config: str | Path | None = None, scenario: str = "
 
     ``out`` defaults to ``runs/<algo>_s<seed>``, or with ``resume`` to the run being
     resumed. Everything is checked before anything is built; the run is written into a
-    private folder and swapped into place at the end (:mod:`hydro_env.tools.outdir`), also on
+    private folder and swapped into place at the end (:mod:`hydro_env.benchmark.outdir`), also on
     Ctrl-C (with ``interrupted.zip``). ``validation_train_seeds`` and ``validation_paper``
     shrink the validation set (for smoke tests); the defaults are the ``validation`` suite
-    of :mod:`hydro_env.tools.protocol`. ``trust_model`` lets ``resume`` unpickle what it needs.
+    of :mod:`hydro_env.benchmark.protocol`. ``trust_model`` lets ``resume`` unpickle what it needs.
     """
-    from hydro_env.tools.outdir import OutputFolder, describe_leftovers
+    from hydro_env.benchmark.outdir import OutputFolder, describe_leftovers
 
     if algo not in ALGOS:
         raise ValueError(f"unknown algorithm {algo!r}; choose one of {list(ALGOS)}")
@@ -844,7 +844,7 @@ def _train_into(work: Path, folder: Any, spec: TrainSpec) -> dict[str, Any]:
         model.learn(total_timesteps=spec.timesteps, callback=CallbackList([validation]),
                     progress_bar=spec.progress_bar, reset_num_timesteps=spec.resume is None,
                     tb_log_name="run")
-    except KeyboardInterrupt as exc:  # Ctrl-C or SIGTERM (hydro_env.tools.outdir.Terminated)
+    except KeyboardInterrupt as exc:  # Ctrl-C or SIGTERM (hydro_env.benchmark.outdir.Terminated)
         interrupted_by = exc
     wall = time.perf_counter() - t0
     steps = model.num_timesteps - start_steps
@@ -953,14 +953,14 @@ def sweep(algo: str, seeds: Sequence[int], out: str | Path, jobs: int = 2, backe
           overwrite: bool = False, address: str | None = None, **train_kwargs: Any
           ) -> list[dict[str, Any]]:
     """Train one scheduler per seed, in a local process pool or on Ray
-    (:mod:`hydro_env.tools.executor`; ``address``: a running cluster); one result table.
+    (:mod:`hydro_env.benchmark.executor`; ``address``: a running cluster); one result table.
     On a multi-node cluster ``out`` must be a folder every node sees at that path.
 
     The sweep's folder is built aside and swapped into place at the end, like a run's
-    (:mod:`hydro_env.tools.outdir`); an existing one needs ``overwrite``, and a seed given twice
+    (:mod:`hydro_env.benchmark.outdir`); an existing one needs ``overwrite``, and a seed given twice
     is refused.
     """
-    from hydro_env.tools.outdir import OutputFolder
+    from hydro_env.benchmark.outdir import OutputFolder
 
     seeds = [int(s) for s in seeds]
     if not seeds:
@@ -1115,7 +1115,7 @@ def main(argv: list[str] | None = None) -> int:
               trust_model=a.trust_model)
         return 0
     except KeyboardInterrupt as exc:
-        from hydro_env.tools.outdir import report_interrupt
+        from hydro_env.benchmark.outdir import report_interrupt
 
         return report_interrupt("hydro-train", exc, getattr(
             exc, "hydro_note", "the output folder is as it was before this run"))
@@ -1126,7 +1126,7 @@ def main(argv: list[str] | None = None) -> int:
         print(f"hydro-train: {str(exc).splitlines()[0]}", file=sys.stderr)
         return 1
     except OSError as exc:  # a full disk, a folder that vanished ...
-        from hydro_env.tools.outdir import os_error_line
+        from hydro_env.benchmark.outdir import os_error_line
 
         print(f"hydro-train: {os_error_line(exc)}", file=sys.stderr)
         return 2
@@ -1134,7 +1134,7 @@ def main(argv: list[str] | None = None) -> int:
 
 def cli() -> None:
     """Console entry point: :func:`main`, exiting at once after Ctrl-C or SIGTERM."""
-    from hydro_env.tools.outdir import run_cli
+    from hydro_env.benchmark.outdir import run_cli
 
     run_cli(main, "hydro-train")
 

@@ -4,16 +4,16 @@
 ``configs/zoo/<algo>.yml`` are rl-zoo3's format of the same values (the env id as the
 top key, rl-zoo3's keys), written by this module and held equal to it by a test::
 
-    python -m hydro_env.tools.zoo --write      # regenerate configs/zoo/*.yml
-    python -m hydro_env.tools.zoo --check      # exit 1 if a file differs
+    python -m hydro_env.tools.zoo_files --write      # regenerate configs/zoo/*.yml
+    python -m hydro_env.tools.zoo_files --check      # exit 1 if a file differs
 
     python -m rl_zoo3.train --algo ppo --env HydroImpedance-v2 --gym-packages hydro_env \\
-        -conf "$(python -m hydro_env.tools.zoo --path ppo)"
+        -conf "$(python -m hydro_env.tools.zoo_files --path ppo)"
 
 A shipped scheduler can be laid out the way rl-zoo3 saves its runs, so that
 ``rl_zoo3.enjoy`` replays it::
 
-    python -m hydro_env.tools.zoo --layout logs            # logs/ppo/HydroImpedance-v2_1/
+    python -m hydro_env.tools.zoo_files --layout logs            # logs/ppo/HydroImpedance-v2_1/
     python -m rl_zoo3.enjoy --algo ppo --env HydroImpedance-v2 --gym-packages hydro_env \\
         -f logs --exp-id 1 --no-render -n 1000
 
@@ -70,7 +70,7 @@ def zoo_text(algo: str) -> str:
     """The file :func:`zoo_path` should hold."""
     head = (f"# rl-zoo3 hyperparameters of {ENV_ID} for {algo.upper()}, generated from\n"
             f"# configs/agents/{algo}.yaml (the source; edit that file, then run\n"
-            "# `python -m hydro_env.tools.zoo --write`). eval_freq is rl-zoo3's --eval-freq flag.\n")
+            "# `python -m hydro_env.tools.zoo_files --write`). eval_freq is rl-zoo3's --eval-freq flag.\n")
     return head + yaml.safe_dump(zoo_hyperparams(algo), sort_keys=False)
 
 
@@ -112,4 +112,4 @@ def zoo_layout(folder: str | Path, name: str = "ppo", exp_id: int = 1) -> Path:
 if __name__ == "__main__":  # the command moved (docs/changes.md)
     from hydro_env._startup import moved_command
 
-    moved_command("hydro_env.agents.zoo", "hydro_env.tools.zoo")
+    moved_command("hydro_env.agents.zoo", "hydro_env.tools.zoo_files")

@@ -1,7 +1,7 @@
 """``best_fixed``: the best constant (m_c, b_c) on ``train`` draws, by grid search.
 
 Two searches ship, both over the ``train`` draws of the tuning seeds
-(``hydro_env.tools.protocol.TUNING_SEEDS``, sensor noise on), minimizing the mean
+(``hydro_env.benchmark.protocol.TUNING_SEEDS``, sensor noise on), minimizing the mean
 episode ``cost``:
 
 - ``best_fixed`` (``configs/best_fixed.yaml``): a log grid over the wide action
@@ -9,8 +9,8 @@ episode ``cost``:
 - ``best_fixed_paper`` (``configs/best_fixed_paper.yaml``): an even grid over the
   paper's Table 5 box (``--range paper``).
 
-    python -m hydro_env.tools.best_fixed --range wide --grid-m 11 --grid-b 25 --seeds 200
-    python -m hydro_env.tools.best_fixed --range paper --grid-m 8 --grid-b 8 --seeds 200
+    python -m hydro_env.tools.search_best_fixed --range wide --grid-m 11 --grid-b 25 --seeds 200
+    python -m hydro_env.tools.search_best_fixed --range paper --grid-m 8 --grid-b 8 --seeds 200
 
 Each file records the winner, its cost, every grid point's mean metrics (the
 Pareto front of ``hydro-bench``) and the command. The same seeds give the same
@@ -27,8 +27,8 @@ from typing import Any
 import numpy as np
 
 from hydro_env.action import ActionMap
-from hydro_env.tools.executor import Executor
-from hydro_env.tools.protocol import TUNING_SEEDS
+from hydro_env.benchmark.executor import Executor
+from hydro_env.benchmark.protocol import TUNING_SEEDS
 from hydro_env.yaml_files import config_dir, read_yaml
 
 from .fixed import FixedImpedance
@@ -84,7 +84,7 @@ def load_best_fixed(path: str | Path | None = None, name: str = "best_fixed",
         path = config_dir() / FILES[name]
     path = Path(path)
     if not path.is_file():
-        raise FileNotFoundError(f"{path} not found; run `python -m hydro_env.tools.best_fixed`")
+        raise FileNotFoundError(f"{path} not found; run `python -m hydro_env.tools.search_best_fixed`")
     data = read_yaml(path)
     return FixedImpedance(float(data["m_c"]), float(data["b_c"]), action_range=action_range)
 
@@ -92,4 +92,4 @@ def load_best_fixed(path: str | Path | None = None, name: str = "best_fixed",
 if __name__ == "__main__":  # the command moved (docs/changes.md)
     from hydro_env._startup import moved_command
 
-    moved_command("hydro_env.baselines.best_fixed", "hydro_env.tools.best_fixed")
+    moved_command("hydro_env.baselines.best_fixed", "hydro_env.tools.search_best_fixed")

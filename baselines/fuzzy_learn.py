@@ -37,9 +37,9 @@ from typing import Any
 import numpy as np
 
 from hydro_env.action import ActionMap
+from hydro_env.benchmark.protocol import PAPER_LOAD_FIGS, TUNING_SEEDS, VALIDATION_SEEDS, validation_suite
 from hydro_env.params import ImpedanceParams
 from hydro_env.policy import Policy
-from hydro_env.tools.protocol import PAPER_LOAD_FIGS, TUNING_SEEDS, VALIDATION_SEEDS, validation_suite
 
 from .fuzzy import FuzzyConfig, FuzzyScaling, FuzzyScheduler, load_fuzzy_config
 
@@ -194,10 +194,10 @@ def _train_cost(args: tuple[np.ndarray, tuple[int, ...], float | None]) -> float
 
 class Evaluator:
     """Train costs of many points in parallel, on an executor (local processes or Ray,
-    :mod:`hydro_env.tools.executor`) that keeps its workers across generations."""
+    :mod:`hydro_env.benchmark.executor`) that keeps its workers across generations."""
 
     def __init__(self, jobs: int = 2, backend: str = "local", address: str | None = None) -> None:
-        from hydro_env.tools.executor import executor_for
+        from hydro_env.benchmark.executor import executor_for
 
         self.executor = executor_for(backend, jobs, address)
 
@@ -313,7 +313,7 @@ def tune(out: str | Path, generations: int = 60, popsize: int = 16, sigma0: floa
         seed: CMA-ES seed; the same seed gives the same table.
         train_draws: ``train`` draws per evaluation, the first of the tuning seeds.
         jobs: parallel evaluations.
-        backend: ``local`` (a process pool) or ``ray`` (:mod:`hydro_env.tools.executor`).
+        backend: ``local`` (a process pool) or ``ray`` (:mod:`hydro_env.benchmark.executor`).
         address: with ``ray``, a running cluster to use (default: Ray starts here).
         select_every: generations between validation runs of the search's mean point
             and of its best evaluated point; the best of these on validation is kept.

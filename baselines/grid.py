@@ -19,9 +19,9 @@ import yaml
 from tqdm import tqdm
 
 from hydro_env.action import ActionMap
+from hydro_env.benchmark.executor import Executor, LocalExecutor
 from hydro_env.evaluation import episode_metrics_batch
 from hydro_env.metrics import METRIC_NAMES
-from hydro_env.tools.executor import Executor, LocalExecutor
 
 #: Environments advanced together in one vector run, the grid engine's unit of work
 #: (memory: ~ 40 kB each). 256 keeps both threads of a local run busy (32 lane groups) and
@@ -140,7 +140,7 @@ def grid_metrics(scenario: str | Path, seeds: Sequence[int], actions: np.ndarray
         policy_of: optional ``f(rows) -> policy`` building a batched policy whose env i
             plays grid row ``rows[i]`` (for state-dependent rules such as ``switching``); a
             module-level class or function, so that it reaches worker processes.
-        executor: where the units run (:mod:`hydro_env.tools.executor`).
+        executor: where the units run (:mod:`hydro_env.benchmark.executor`).
         **env_kwargs: arguments of the environment (``action_range`` ...).
     """
     return grid_metrics_many([(scenario, seeds)], actions, policy_of, progress, desc, executor,

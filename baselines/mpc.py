@@ -53,7 +53,7 @@ from .best_fixed import load_best_fixed
 
 _A, _C, _E, _P, _X, _TR = ACCUM.ix, CONTROLLER.ix, ENV.ix, PLANT.ix, STATE.ix, TRACE.ix
 _B0, _B1 = BLOCK.start, BLOCK.stop
-#: the stored search, chosen on validation (``python -m hydro_env.tools.mpc tune``)
+#: the stored search, chosen on validation (``python -m hydro_env.tools.mpc_runs tune``)
 DEFAULT_PATH = "mpc.yaml"
 #: the 8 neighbours of a point on a unit grid
 _NEIGHBOURS = np.array([(i, j) for i in (-1, 0, 1) for j in (-1, 0, 1) if (i, j) != (0, 0)],
@@ -64,7 +64,7 @@ _NO_END = 1e18
 
 @dataclass(frozen=True)
 class MpcSettings:
-    """The receding-horizon search (chosen on ``validation``: ``python -m hydro_env.tools.mpc``).
+    """The receding-horizon search (chosen on ``validation``: ``python -m hydro_env.tools.mpc_runs``).
 
     Args:
         horizon: agent steps each candidate is simulated for (>= 1).
@@ -321,7 +321,7 @@ def read_settings(path: str | Path | None = None, privileged: bool = False) -> M
     :class:`MpcSettings` but ``privileged``; another key is a ``ValueError`` naming it."""
     path = Path(path) if path is not None else config_dir() / DEFAULT_PATH
     if not path.is_file():
-        raise FileNotFoundError(f"{path} not found; run `python -m hydro_env.tools.mpc tune`")
+        raise FileNotFoundError(f"{path} not found; run `python -m hydro_env.tools.mpc_runs tune`")
     data = read_yaml(path)
     raw = data.get("settings") if isinstance(data, dict) else None
     if not isinstance(raw, dict):

@@ -4,7 +4,7 @@ For every episode of a suite, every constant (m_c, b_c) of a log grid over the
 wide action range is run on that very episode (same draw, same noise), and the
 cheapest is kept. No deployable constant policy can do better on average: it is
 the ceiling of the constant schedulers and the 100 of the normalized score
-(``hydro_env.tools.protocol``). It is a reference row, not a policy.
+(``hydro_env.benchmark.protocol``). It is a reference row, not a policy.
 
 The same run measures every constant of the grid on every episode, so it also yields
 the **constant front**: each grid point's mean velocity RMSE, force-violation RMS and
@@ -15,8 +15,8 @@ axes) without running the grid again.
 The named suites' tables are expensive (episodes x grid points), so they are
 stored in ``configs/oracle_const_<suite>.yaml``:
 
-    python -m hydro_env.tools.oracle --suite test
-    python -m hydro_env.tools.oracle --suite shift
+    python -m hydro_env.tools.oracle_tables --suite test
+    python -m hydro_env.tools.oracle_tables --suite shift
 
 Each table records the grid and the environment settings it holds for; other
 suites (or settings) are computed on demand by ``hydro-bench``.
@@ -31,10 +31,10 @@ from typing import Any
 import numpy as np
 
 from hydro_env.action import ActionMap
+from hydro_env.benchmark.executor import Executor
+from hydro_env.benchmark.protocol import Suite, scenario_label
 from hydro_env.config import EnvConfig
 from hydro_env.metrics import OBJECTIVE_TERMS
-from hydro_env.tools.executor import Executor
-from hydro_env.tools.protocol import Suite, scenario_label
 from hydro_env.yaml_files import config_dir, read_yaml
 
 from .grid import constant_actions, grid_metrics_many, wide_pairs
@@ -155,4 +155,4 @@ def load_front(suite_name: str) -> dict[str, Any] | None:
 if __name__ == "__main__":  # the command moved (docs/changes.md)
     from hydro_env._startup import moved_command
 
-    moved_command("hydro_env.baselines.oracle", "hydro_env.tools.oracle")
+    moved_command("hydro_env.baselines.oracle", "hydro_env.tools.oracle_tables")

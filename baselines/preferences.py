@@ -8,8 +8,8 @@ preference (:func:`hydro_env.metrics.cost_at`). From the ``train`` tuning draws 
 ``oracle_const`` per preference (the best constant of each episode, in hindsight) and
 what each preference's ``best_fixed`` costs there.
 
-    python -m hydro_env.tools.preferences --suite tuning   # configs/preferences_tuning.yaml
-    python -m hydro_env.tools.preferences --suite test     # configs/preferences_test.yaml
+    python -m hydro_env.tools.preference_tables --suite tuning   # configs/preferences_tuning.yaml
+    python -m hydro_env.tools.preference_tables --suite test     # configs/preferences_test.yaml
 """
 
 from __future__ import annotations
@@ -21,9 +21,9 @@ from typing import Any
 import numpy as np
 
 from hydro_env.action import ActionMap
+from hydro_env.benchmark.executor import Executor
+from hydro_env.benchmark.protocol import PREFERENCES, Suite, scenario_label
 from hydro_env.metrics import cost_at
-from hydro_env.tools.executor import Executor
-from hydro_env.tools.protocol import PREFERENCES, Suite, scenario_label
 from hydro_env.yaml_files import config_dir, read_yaml
 
 from .grid import constant_actions, grid_metrics_many, wide_pairs
@@ -47,7 +47,7 @@ def best_fixed_rows(path: str | Path | None = None) -> list[dict[str, Any]]:
     p = Path(path) if path is not None else table_path("tuning")
     if not p.is_file():
         raise FileNotFoundError(f"{p}: no per-preference table; run python -m "
-                                "hydro_env.tools.preferences --suite tuning")
+                                "hydro_env.tools.preference_tables --suite tuning")
     return list(read_yaml(p)["best_fixed"])
 
 
@@ -153,5 +153,5 @@ class PreferenceTable:
 
 def load_preference_table(path: str | Path | None = None,
                           action_range: str | ActionMap = "wide") -> PreferenceTable:
-    """``best_fixed`` per preference, stored by ``python -m hydro_env.tools.preferences``."""
+    """``best_fixed`` per preference, stored by ``python -m hydro_env.tools.preference_tables``."""
     return PreferenceTable(best_fixed_rows(path), action_range)

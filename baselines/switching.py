@@ -8,9 +8,9 @@ The rule reads the sign of the measured load-force error (observation entry
     m_c = m_c      throughout
 
 Its three constants are grid-tuned on ``train`` draws of the tuning seeds
-(``hydro_env.tools.protocol.TUNING_SEEDS``) and stored in ``configs/switching.yaml``:
+(``hydro_env.benchmark.protocol.TUNING_SEEDS``) and stored in ``configs/switching.yaml``:
 
-    python -m hydro_env.tools.switching --seeds 200
+    python -m hydro_env.tools.tune_switching --seeds 200
 
 The search is a coordinate search from the stored ``best_fixed`` constant (so it
 never does worse than it on the tuning draws): each of b_over, b_under and m_c in
@@ -26,10 +26,10 @@ from typing import Any
 import numpy as np
 
 from hydro_env.action import ActionMap
+from hydro_env.benchmark.executor import Executor
+from hydro_env.benchmark.protocol import TUNING_SEEDS
 from hydro_env.env import OBS_NAMES
 from hydro_env.params import ImpedanceParams
-from hydro_env.tools.executor import Executor
-from hydro_env.tools.protocol import TUNING_SEEDS
 from hydro_env.yaml_files import config_dir, read_yaml
 
 from .grid import grid_metrics, log_grid
@@ -149,7 +149,7 @@ def load_switching(path: str | Path | None = None,
     """The tuned rule stored in ``configs/switching.yaml`` as a policy."""
     path = Path(path) if path is not None else config_dir() / DEFAULT_PATH
     if not path.is_file():
-        raise FileNotFoundError(f"{path} not found; run `python -m hydro_env.tools.switching`")
+        raise FileNotFoundError(f"{path} not found; run `python -m hydro_env.tools.tune_switching`")
     d = read_yaml(path)
     return SwitchingImpedance(float(d["m_c"]), float(d["b_over"]), float(d["b_under"]),
                               action_range=action_range)
@@ -158,4 +158,4 @@ def load_switching(path: str | Path | None = None,
 if __name__ == "__main__":  # the command moved (docs/changes.md)
     from hydro_env._startup import moved_command
 
-    moved_command("hydro_env.baselines.switching", "hydro_env.tools.switching")
+    moved_command("hydro_env.baselines.switching", "hydro_env.tools.tune_switching")

@@ -1,7 +1,7 @@
 # best_fixed: the best constant (m_c, b_c) on the train scenario.
-# Produced by: python -m hydro_env.tools.best_fixed --range wide --grid-m 11 --grid-b 25 --seeds 200 --out configs/best_fixed.yaml
+# Produced by: python -m hydro_env.tools.search_best_fixed --range wide --grid-m 11 --grid-b 25 --seeds 200 --out configs/best_fixed.yaml
 # Grid 11 x 25 over the wide range, mean episode cost over train seeds 1000..1199, sensor noise on, HydroImpedance-v2 defaults (247 s wall).
-command: python -m hydro_env.tools.best_fixed --range wide --grid-m 11 --grid-b 25 --seeds 200 --out configs/best_fixed.yaml
+command: python -m hydro_env.tools.search_best_fixed --range wide --grid-m 11 --grid-b 25 --seeds 200 --out configs/best_fixed.yaml
 m_c: 1.0
 b_c: 562341.3251903491
 total_cost: 23.33240578694611

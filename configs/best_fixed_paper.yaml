@@ -1,7 +1,7 @@
 # best_fixed_paper: the best constant (m_c, b_c) on the train scenario.
-# Produced by: python -m hydro_env.tools.best_fixed --range paper --grid-m 8 --grid-b 8 --seeds 200 --out configs/best_fixed_paper.yaml
+# Produced by: python -m hydro_env.tools.search_best_fixed --range paper --grid-m 8 --grid-b 8 --seeds 200 --out configs/best_fixed_paper.yaml
 # Grid 8 x 8 over the paper range, mean episode cost over train seeds 1000..1199, sensor noise on, HydroImpedance-v2 defaults (55 s wall).
-command: python -m hydro_env.tools.best_fixed --range paper --grid-m 8 --grid-b 8 --seeds 200 --out configs/best_fixed_paper.yaml
+command: python -m hydro_env.tools.search_best_fixed --range paper --grid-m 8 --grid-b 8 --seeds 200 --out configs/best_fixed_paper.yaml
 m_c: 100.0
 b_c: 800000.0
 total_cost: 26.173700782184934

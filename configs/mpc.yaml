@@ -1,6 +1,6 @@
 # the receding-horizon search of mpc and mpc_privileged, chosen on validation.
-# Produced by: python -m hydro_env.tools.mpc tune (575 s wall, 2026-12-23).
-command: python -m hydro_env.tools.mpc tune
+# Produced by: python -m hydro_env.tools.mpc_runs tune (575 s wall, 2026-12-23).
+command: python -m hydro_env.tools.mpc_runs tune
 settings:
   horizon: 100
   interval: 10

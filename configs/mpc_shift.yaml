@@ -10,7 +10,7 @@ settings:
 runs:
 - policy: best_fixed
   preference: 0.5
-  command: python -m hydro_env.tools.mpc evaluate --suite shift --preferences 0.5 --variants edobc,fuzzy,best_fixed_paper,best_fixed,switching,fuzzy_tuned,fuzzy_distilled,switching_preference_0.75,switching_preference_0.9
+  command: python -m hydro_env.tools.mpc_runs evaluate --suite shift --preferences 0.5 --variants edobc,fuzzy,best_fixed_paper,best_fixed,switching,fuzzy_tuned,fuzzy_distilled,switching_preference_0.75,switching_preference_0.9
   date: '2026-12-23'
   total_cost: 32.33043310482725
   velocity_nrms: 4.79966469352142
@@ -21,7 +21,7 @@ runs:
   episodes: 320
 - policy: best_fixed_paper
   preference: 0.5
-  command: python -m hydro_env.tools.mpc evaluate --suite shift --preferences 0.5 --variants edobc,fuzzy,best_fixed_paper,best_fixed,switching,fuzzy_tuned,fuzzy_distilled,switching_preference_0.75,switching_preference_0.9
+  command: python -m hydro_env.tools.mpc_runs evaluate --suite shift --preferences 0.5 --variants edobc,fuzzy,best_fixed_paper,best_fixed,switching,fuzzy_tuned,fuzzy_distilled,switching_preference_0.75,switching_preference_0.9
   date: '2026-12-23'
   total_cost: 30.151950701960885
   velocity_nrms: 4.002704168808684
@@ -32,7 +32,7 @@ runs:
   episodes: 320
 - policy: edobc
   preference: 0.5
-  command: python -m hydro_env.tools.mpc evaluate --suite shift --preferences 0.5 --variants edobc,fuzzy,best_fixed_paper,best_fixed,switching,fuzzy_tuned,fuzzy_distilled,switching_preference_0.75,switching_preference_0.9
+  command: python -m hydro_env.tools.mpc_runs evaluate --suite shift --preferences 0.5 --variants edobc,fuzzy,best_fixed_paper,best_fixed,switching,fuzzy_tuned,fuzzy_distilled,switching_preference_0.75,switching_preference_0.9
   date: '2026-12-23'
   total_cost: 123.371749089115
   velocity_nrms: 0.7154021324152499
@@ -43,7 +43,7 @@ runs:
   episodes: 320
 - policy: fuzzy
   preference: 0.5
-  command: python -m hydro_env.tools.mpc evaluate --suite shift --preferences 0.5 --variants edobc,fuzzy,best_fixed_paper,best_fixed,switching,fuzzy_tuned,fuzzy_distilled,switching_preference_0.75,switching_preference_0.9
+  command: python -m hydro_env.tools.mpc_runs evaluate --suite shift --preferences 0.5 --variants edobc,fuzzy,best_fixed_paper,best_fixed,switching,fuzzy_tuned,fuzzy_distilled,switching_preference_0.75,switching_preference_0.9
   date: '2026-12-23'
   total_cost: 43.520724025432145
   velocity_nrms: 2.1539531887920353
@@ -54,7 +54,7 @@ runs:
   episodes: 320
 - policy: fuzzy_distilled
   preference: 0.5
-  command: python -m hydro_env.tools.mpc evaluate --suite shift --preferences 0.5 --variants edobc,fuzzy,best_fixed_paper,best_fixed,switching,fuzzy_tuned,fuzzy_distilled,switching_preference_0.75,switching_preference_0.9
+  command: python -m hydro_env.tools.mpc_runs evaluate --suite shift --preferences 0.5 --variants edobc,fuzzy,best_fixed_paper,best_fixed,switching,fuzzy_tuned,fuzzy_distilled,switching_preference_0.75,switching_preference_0.9
   date: '2026-12-23'
   total_cost: 18.47146995764485
   velocity_nrms: 3.089376673583569
@@ -65,7 +65,7 @@ runs:
   episodes: 320
 - policy: fuzzy_tuned
   preference: 0.5
-  command: python -m hydro_env.tools.mpc evaluate --suite shift --preferences 0.5 --variants edobc,fuzzy,best_fixed_paper,best_fixed,switching,fuzzy_tuned,fuzzy_distilled,switching_preference_0.75,switching_preference_0.9
+  command: python -m hydro_env.tools.mpc_runs evaluate --suite shift --preferences 0.5 --variants edobc,fuzzy,best_fixed_paper,best_fixed,switching,fuzzy_tuned,fuzzy_distilled,switching_preference_0.75,switching_preference_0.9
   date: '2026-12-23'
   total_cost: 13.589147783926952
   velocity_nrms: 2.6054951856236275
@@ -76,7 +76,7 @@ runs:
   episodes: 320
 - policy: mpc
   preference: 0.5
-  command: python -m hydro_env.tools.mpc evaluate --suite shift --preferences 0.5
+  command: python -m hydro_env.tools.mpc_runs evaluate --suite shift --preferences 0.5
   date: '2026-12-23'
   total_cost: 11.90646038859324
   velocity_nrms: 2.1999725842320337
@@ -87,7 +87,7 @@ runs:
   episodes: 320
 - policy: mpc_imitation
   preference: 0.5
-  command: python -m hydro_env.tools.mpc evaluate --suite shift --variants mpc_imitation
+  command: python -m hydro_env.tools.mpc_runs evaluate --suite shift --variants mpc_imitation
   date: '2026-12-24'
   total_cost: 15.595783154355251
   velocity_nrms: 2.935520188058437
@@ -98,7 +98,7 @@ runs:
   episodes: 320
 - policy: mpc_privileged
   preference: 0.5
-  command: python -m hydro_env.tools.mpc evaluate --suite shift --preferences 0.5
+  command: python -m hydro_env.tools.mpc_runs evaluate --suite shift --preferences 0.5
   date: '2026-12-23'
   total_cost: 11.369637938950447
   velocity_nrms: 2.068375628758976
@@ -109,7 +109,7 @@ runs:
   episodes: 320
 - policy: switching
   preference: 0.5
-  command: python -m hydro_env.tools.mpc evaluate --suite shift --preferences 0.5 --variants edobc,fuzzy,best_fixed_paper,best_fixed,switching,fuzzy_tuned,fuzzy_distilled,switching_preference_0.75,switching_preference_0.9
+  command: python -m hydro_env.tools.mpc_runs evaluate --suite shift --preferences 0.5 --variants edobc,fuzzy,best_fixed_paper,best_fixed,switching,fuzzy_tuned,fuzzy_distilled,switching_preference_0.75,switching_preference_0.9
   date: '2026-12-23'
   total_cost: 14.324780207945329
   velocity_nrms: 2.7547479566119586
@@ -120,7 +120,7 @@ runs:
   episodes: 320
 - policy: switching_preference_0.75
   preference: 0.5
-  command: python -m hydro_env.tools.mpc evaluate --suite shift --preferences 0.5 --variants edobc,fuzzy,best_fixed_paper,best_fixed,switching,fuzzy_tuned,fuzzy_distilled,switching_preference_0.75,switching_preference_0.9
+  command: python -m hydro_env.tools.mpc_runs evaluate --suite shift --preferences 0.5 --variants edobc,fuzzy,best_fixed_paper,best_fixed,switching,fuzzy_tuned,fuzzy_distilled,switching_preference_0.75,switching_preference_0.9
   date: '2026-12-23'
   total_cost: 20.771061734222542
   velocity_nrms: 4.026483317578639
@@ -131,7 +131,7 @@ runs:
   episodes: 320
 - policy: switching_preference_0.9
   preference: 0.5
-  command: python -m hydro_env.tools.mpc evaluate --suite shift --preferences 0.5 --variants edobc,fuzzy,best_fixed_paper,best_fixed,switching,fuzzy_tuned,fuzzy_distilled,switching_preference_0.75,switching_preference_0.9
+  command: python -m hydro_env.tools.mpc_runs evaluate --suite shift --preferences 0.5 --variants edobc,fuzzy,best_fixed_paper,best_fixed,switching,fuzzy_tuned,fuzzy_distilled,switching_preference_0.75,switching_preference_0.9
   date: '2026-12-23'
   total_cost: 43.660860492645426
   velocity_nrms: 6.48152347034341
@@ -142,7 +142,7 @@ runs:
   episodes: 320
 - policy: mpc
   preference: 0.75
-  command: python -m hydro_env.tools.mpc evaluate --suite shift --preferences 0.75,0.9 --variants mpc
+  command: python -m hydro_env.tools.mpc_runs evaluate --suite shift --preferences 0.75,0.9 --variants mpc
   date: '2026-12-23'
   total_cost: 10.827058788016767
   velocity_nrms: 3.0276193638191127
@@ -153,7 +153,7 @@ runs:
   episodes: 320
 - policy: mpc_imitation
   preference: 0.75
-  command: python -m hydro_env.tools.mpc evaluate --suite shift --variants mpc_imitation
+  command: python -m hydro_env.tools.mpc_runs evaluate --suite shift --variants mpc_imitation
   date: '2026-12-24'
   total_cost: 13.886024348235116
   velocity_nrms: 3.920416940284218
@@ -164,7 +164,7 @@ runs:
   episodes: 320
 - policy: mpc
   preference: 0.9
-  command: python -m hydro_env.tools.mpc evaluate --suite shift --preferences 0.75,0.9 --variants mpc
+  command: python -m hydro_env.tools.mpc_runs evaluate --suite shift --preferences 0.75,0.9 --variants mpc
   date: '2026-12-24'
   total_cost: 7.47911688211456
   velocity_nrms: 4.287458242310979
@@ -175,7 +175,7 @@ runs:
   episodes: 320
 - policy: mpc_imitation
   preference: 0.9
-  command: python -m hydro_env.tools.mpc evaluate --suite shift --variants mpc_imitation
+  command: python -m hydro_env.tools.mpc_runs evaluate --suite shift --variants mpc_imitation
   date: '2026-12-24'
   total_cost: 10.294856096232813
   velocity_nrms: 5.2121376059402245

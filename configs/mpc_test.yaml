@@ -10,7 +10,7 @@ settings:
 runs:
 - policy: best_fixed
   preference: 0.5
-  command: python -m hydro_env.tools.mpc evaluate --suite test --preferences 0.5 --variants edobc,fuzzy,best_fixed_paper,best_fixed,switching,fuzzy_tuned,fuzzy_distilled,switching_preference_0.75,switching_preference_0.9
+  command: python -m hydro_env.tools.mpc_runs evaluate --suite test --preferences 0.5 --variants edobc,fuzzy,best_fixed_paper,best_fixed,switching,fuzzy_tuned,fuzzy_distilled,switching_preference_0.75,switching_preference_0.9
   date: '2026-12-23'
   total_cost: 25.953285641640132
   velocity_nrms: 3.9694118912243934
@@ -21,7 +21,7 @@ runs:
   episodes: 520
 - policy: best_fixed_paper
   preference: 0.5
-  command: python -m hydro_env.tools.mpc evaluate --suite test --preferences 0.5 --variants edobc,fuzzy,best_fixed_paper,best_fixed,switching,fuzzy_tuned,fuzzy_distilled,switching_preference_0.75,switching_preference_0.9
+  command: python -m hydro_env.tools.mpc_runs evaluate --suite test --preferences 0.5 --variants edobc,fuzzy,best_fixed_paper,best_fixed,switching,fuzzy_tuned,fuzzy_distilled,switching_preference_0.75,switching_preference_0.9
   date: '2026-12-23'
   total_cost: 27.558997826337784
   velocity_nrms: 3.381461236873163
@@ -32,7 +32,7 @@ runs:
   episodes: 520
 - policy: edobc
   preference: 0.5
-  command: python -m hydro_env.tools.mpc evaluate --suite test --preferences 0.5 --variants edobc,fuzzy,best_fixed_paper,best_fixed,switching,fuzzy_tuned,fuzzy_distilled,switching_preference_0.75,switching_preference_0.9
+  command: python -m hydro_env.tools.mpc_runs evaluate --suite test --preferences 0.5 --variants edobc,fuzzy,best_fixed_paper,best_fixed,switching,fuzzy_tuned,fuzzy_distilled,switching_preference_0.75,switching_preference_0.9
   date: '2026-12-23'
   total_cost: 150.96918172045244
   velocity_nrms: 0.30937330537365176
@@ -43,7 +43,7 @@ runs:
   episodes: 520
 - policy: fuzzy
   preference: 0.5
-  command: python -m hydro_env.tools.mpc evaluate --suite test --preferences 0.5 --variants edobc,fuzzy,best_fixed_paper,best_fixed,switching,fuzzy_tuned,fuzzy_distilled,switching_preference_0.75,switching_preference_0.9
+  command: python -m hydro_env.tools.mpc_runs evaluate --suite test --preferences 0.5 --variants edobc,fuzzy,best_fixed_paper,best_fixed,switching,fuzzy_tuned,fuzzy_distilled,switching_preference_0.75,switching_preference_0.9
   date: '2026-12-23'
   total_cost: 51.28696490553786
   velocity_nrms: 2.0504941465935858
@@ -54,7 +54,7 @@ runs:
   episodes: 520
 - policy: fuzzy_distilled
   preference: 0.5
-  command: python -m hydro_env.tools.mpc evaluate --suite test --preferences 0.5 --variants edobc,fuzzy,best_fixed_paper,best_fixed,switching,fuzzy_tuned,fuzzy_distilled,switching_preference_0.75,switching_preference_0.9
+  command: python -m hydro_env.tools.mpc_runs evaluate --suite test --preferences 0.5 --variants edobc,fuzzy,best_fixed_paper,best_fixed,switching,fuzzy_tuned,fuzzy_distilled,switching_preference_0.75,switching_preference_0.9
   date: '2026-12-23'
   total_cost: 15.99127981569698
   velocity_nrms: 2.8980130499340304
@@ -65,7 +65,7 @@ runs:
   episodes: 520
 - policy: fuzzy_tuned
   preference: 0.5
-  command: python -m hydro_env.tools.mpc evaluate --suite test --preferences 0.5 --variants edobc,fuzzy,best_fixed_paper,best_fixed,switching,fuzzy_tuned,fuzzy_distilled,switching_preference_0.75,switching_preference_0.9
+  command: python -m hydro_env.tools.mpc_runs evaluate --suite test --preferences 0.5 --variants edobc,fuzzy,best_fixed_paper,best_fixed,switching,fuzzy_tuned,fuzzy_distilled,switching_preference_0.75,switching_preference_0.9
   date: '2026-12-23'
   total_cost: 12.050173900759717
   velocity_nrms: 2.546567582547894
@@ -76,7 +76,7 @@ runs:
   episodes: 520
 - policy: mpc
   preference: 0.5
-  command: python -m hydro_env.tools.mpc evaluate --suite test --preferences 0.5
+  command: python -m hydro_env.tools.mpc_runs evaluate --suite test --preferences 0.5
   date: '2026-12-23'
   total_cost: 11.266925541639967
   velocity_nrms: 2.2001880065908344
@@ -87,7 +87,7 @@ runs:
   episodes: 520
 - policy: mpc_imitation
   preference: 0.5
-  command: python -m hydro_env.tools.mpc evaluate --suite test --variants mpc_imitation
+  command: python -m hydro_env.tools.mpc_runs evaluate --suite test --variants mpc_imitation
   date: '2026-12-24'
   total_cost: 12.994947116390922
   velocity_nrms: 2.670076966412239
@@ -98,7 +98,7 @@ runs:
   episodes: 520
 - policy: mpc_privileged
   preference: 0.5
-  command: python -m hydro_env.tools.mpc evaluate --suite test --preferences 0.5
+  command: python -m hydro_env.tools.mpc_runs evaluate --suite test --preferences 0.5
   date: '2026-12-23'
   total_cost: 11.120323264057138
   velocity_nrms: 2.1678801709287985
@@ -109,7 +109,7 @@ runs:
   episodes: 520
 - policy: switching
   preference: 0.5
-  command: python -m hydro_env.tools.mpc evaluate --suite test --preferences 0.5 --variants edobc,fuzzy,best_fixed_paper,best_fixed,switching,fuzzy_tuned,fuzzy_distilled,switching_preference_0.75,switching_preference_0.9
+  command: python -m hydro_env.tools.mpc_runs evaluate --suite test --preferences 0.5 --variants edobc,fuzzy,best_fixed_paper,best_fixed,switching,fuzzy_tuned,fuzzy_distilled,switching_preference_0.75,switching_preference_0.9
   date: '2026-12-23'
   total_cost: 12.241392299008455
   velocity_nrms: 2.595275109612279
@@ -120,7 +120,7 @@ runs:
   episodes: 520
 - policy: switching_preference_0.75
   preference: 0.5
-  command: python -m hydro_env.tools.mpc evaluate --suite test --preferences 0.5 --variants edobc,fuzzy,best_fixed_paper,best_fixed,switching,fuzzy_tuned,fuzzy_distilled,switching_preference_0.75,switching_preference_0.9
+  command: python -m hydro_env.tools.mpc_runs evaluate --suite test --preferences 0.5 --variants edobc,fuzzy,best_fixed_paper,best_fixed,switching,fuzzy_tuned,fuzzy_distilled,switching_preference_0.75,switching_preference_0.9
   date: '2026-12-23'
   total_cost: 16.017490728412987
   velocity_nrms: 3.509354190883438
@@ -131,7 +131,7 @@ runs:
   episodes: 520
 - policy: switching_preference_0.9
   preference: 0.5
-  command: python -m hydro_env.tools.mpc evaluate --suite test --preferences 0.5 --variants edobc,fuzzy,best_fixed_paper,best_fixed,switching,fuzzy_tuned,fuzzy_distilled,switching_preference_0.75,switching_preference_0.9
+  command: python -m hydro_env.tools.mpc_runs evaluate --suite test --preferences 0.5 --variants edobc,fuzzy,best_fixed_paper,best_fixed,switching,fuzzy_tuned,fuzzy_distilled,switching_preference_0.75,switching_preference_0.9
   date: '2026-12-23'
   total_cost: 27.568171450219634
   velocity_nrms: 5.122238403050022
@@ -142,7 +142,7 @@ runs:
   episodes: 520
 - policy: mpc
   preference: 0.75
-  command: python -m hydro_env.tools.mpc evaluate --suite test --preferences 0.75,0.9 --variants mpc
+  command: python -m hydro_env.tools.mpc_runs evaluate --suite test --preferences 0.75,0.9 --variants mpc
   date: '2026-12-23'
   total_cost: 9.627035568023729
   velocity_nrms: 2.934329281685838
@@ -153,7 +153,7 @@ runs:
   episodes: 520
 - policy: mpc_imitation
   preference: 0.75
-  command: python -m hydro_env.tools.mpc evaluate --suite test --variants mpc_imitation
+  command: python -m hydro_env.tools.mpc_runs evaluate --suite test --variants mpc_imitation
   date: '2026-12-24'
   total_cost: 11.175799585550948
   velocity_nrms: 3.3173116983632807
@@ -164,7 +164,7 @@ runs:
   episodes: 520
 - policy: mpc
   preference: 0.9
-  command: python -m hydro_env.tools.mpc evaluate --suite test --preferences 0.75,0.9 --variants mpc
+  command: python -m hydro_env.tools.mpc_runs evaluate --suite test --preferences 0.75,0.9 --variants mpc
   date: '2026-12-23'
   total_cost: 6.301981826326762
   velocity_nrms: 4.227297093163672
@@ -175,7 +175,7 @@ runs:
   episodes: 520
 - policy: mpc_imitation
   preference: 0.9
-  command: python -m hydro_env.tools.mpc evaluate --suite test --variants mpc_imitation
+  command: python -m hydro_env.tools.mpc_runs evaluate --suite test --variants mpc_imitation
   date: '2026-12-24'
   total_cost: 8.502713565827099
   velocity_nrms: 4.120024794068818

@@ -1,7 +1,7 @@
 # oracle_const on the paper suite: the best constant of a 11 x 25 log grid over the wide range, per episode, in hindsight.
-# Produced by: python -m hydro_env.tools.oracle --suite paper --out configs/oracle_const_paper.yaml (99 s wall). Not a policy: the 100 of the score.
+# Produced by: python -m hydro_env.tools.oracle_tables --suite paper --out configs/oracle_const_paper.yaml (99 s wall). Not a policy: the 100 of the score.
 # front: every grid point's mean metrics per scenario (the constant front).
-command: python -m hydro_env.tools.oracle --suite paper --out configs/oracle_const_paper.yaml
+command: python -m hydro_env.tools.oracle_tables --suite paper --out configs/oracle_const_paper.yaml
 suite: paper
 grid: [11, 25]
 env:

@@ -1,7 +1,7 @@
 # oracle_const on the shift suite: the best constant of a 11 x 25 log grid over the wide range, per episode, in hindsight.
-# Produced by: python -m hydro_env.tools.oracle --suite shift --out configs/oracle_const_shift.yaml (551 s wall). Not a policy: the 100 of the score.
+# Produced by: python -m hydro_env.tools.oracle_tables --suite shift --out configs/oracle_const_shift.yaml (551 s wall). Not a policy: the 100 of the score.
 # front: every grid point's mean metrics per scenario (the constant front).
-command: python -m hydro_env.tools.oracle --suite shift --out configs/oracle_const_shift.yaml
+command: python -m hydro_env.tools.oracle_tables --suite shift --out configs/oracle_const_shift.yaml
 suite: shift
 grid: [11, 25]
 env:

@@ -1,7 +1,7 @@
 # oracle_const on the test suite: the best constant of a 11 x 25 log grid over the wide range, per episode, in hindsight.
-# Produced by: python -m hydro_env.tools.oracle --suite test --out configs/oracle_const_test.yaml (1456 s wall). Not a policy: the 100 of the score.
+# Produced by: python -m hydro_env.tools.oracle_tables --suite test --out configs/oracle_const_test.yaml (1456 s wall). Not a policy: the 100 of the score.
 # front: every grid point's mean metrics per scenario (the constant front).
-command: python -m hydro_env.tools.oracle --suite test --out configs/oracle_const_test.yaml
+command: python -m hydro_env.tools.oracle_tables --suite test --out configs/oracle_const_test.yaml
 suite: test
 grid: [11, 25]
 env:

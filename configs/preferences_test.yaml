@@ -1,7 +1,7 @@
 # oracle_const and best_fixed per preference on the test suite; open: oracle_const <= 0.85 x best_fixed.
 # One run of the 11 x 25 constant grid serves every preference (the weights do not change an episode).
-# Produced by: python -m hydro_env.tools.oracle --suite test --out configs/oracle_const_test.yaml (the same grid run) (1456 s wall).
-command: python -m hydro_env.tools.oracle --suite test --out configs/oracle_const_test.yaml (the same grid run)
+# Produced by: python -m hydro_env.tools.oracle_tables --suite test --out configs/oracle_const_test.yaml (the same grid run) (1456 s wall).
+command: python -m hydro_env.tools.oracle_tables --suite test --out configs/oracle_const_test.yaml (the same grid run)
 suite: test
 grid: [11, 25]
 env:

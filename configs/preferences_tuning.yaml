@@ -1,7 +1,7 @@
 # best_fixed per preference, on the train tuning draws (seeds 1000..1199).
 # One run of the 11 x 25 constant grid serves every preference (the weights do not change an episode).
-# Produced by: python -m hydro_env.tools.preferences --suite tuning --out configs/preferences_tuning.yaml (1035 s wall).
-command: python -m hydro_env.tools.preferences --suite tuning --out configs/preferences_tuning.yaml
+# Produced by: python -m hydro_env.tools.preference_tables --suite tuning --out configs/preferences_tuning.yaml (1035 s wall).
+command: python -m hydro_env.tools.preference_tables --suite tuning --out configs/preferences_tuning.yaml
 suite: tuning
 grid: [11, 25]
 env:

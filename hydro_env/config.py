@@ -50,7 +50,7 @@ MAX_AGENT_DT = 1.0
 #: the largest termination penalty (ours: a step's reward stays finite)
 MAX_PENALTY = 1e6
 #: the range ``preference="random"`` draws each episode's preference from, uniformly (ours:
-#: it covers the benchmark's preference set, hydro_env.tools.protocol.PREFERENCES, and
+#: it covers the benchmark's preference set, hydro_env.benchmark.protocol.PREFERENCES, and
 #: leaves out the ends, where one of the two objectives is not weighed at all)
 PREFERENCE_DRAW = (0.05, 0.95)
 #: The fields in which ``HydroImpedance-v1`` differs from the defaults (v2): the saturated

@@ -222,7 +222,7 @@ class HydroImpedanceEnv(gym.Env[np.ndarray, np.ndarray]):
       legend, the scenario and the time); ``"human"`` shows
       the same frame in a matplotlib window. ``metadata["render_fps"]`` is the agent
       rate, so a recorded video plays in real time. ``traces()`` returns the 1 kHz
-      traces of the episode for a paper-style figure (``hydro_env.tools.plotting``).
+      traces of the episode for a paper-style figure (``hydro_env.benchmark.plotting``).
 
     Unknown keyword arguments raise ``TypeError`` naming them.
 

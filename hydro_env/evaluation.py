@@ -86,7 +86,7 @@ def episode_metrics_batch(policy: Policy | None,
 
 def suite_metrics(policy: Policy | None, entries: Sequence[tuple[str, Sequence[int]]],
                   **env_kwargs: Any) -> list[dict[str, float]]:
-    """Episode metrics over the entries of a suite (``hydro_env.tools.protocol``), in order."""
+    """Episode metrics over the entries of a suite (``hydro_env.benchmark.protocol``), in order."""
     out: list[dict[str, float]] = []
     for scenario, seeds in entries:
         out += episode_metrics_batch(policy, scenario, seeds, **env_kwargs)

@@ -25,9 +25,9 @@ import numpy as np
 
 from hydro_env.action import ActionMap
 from hydro_env.baselines.grid import constant_actions, grid_metrics_many, log_grid
-from hydro_env.tools.executor import add_backend_arguments, executor_from_args
-from hydro_env.tools.outdir import OneLineParser
-from hydro_env.tools.protocol import PAPER_FIGS, TUNING_SEEDS
+from hydro_env.benchmark.executor import add_backend_arguments, executor_from_args
+from hydro_env.benchmark.outdir import OneLineParser
+from hydro_env.benchmark.protocol import PAPER_FIGS, TUNING_SEEDS
 
 
 def main(argv: list[str] | None = None) -> int:

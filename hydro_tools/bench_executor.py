@@ -24,9 +24,9 @@ from collections.abc import Callable
 
 import numpy as np
 
+from hydro_env.benchmark.executor import Executor, LocalExecutor, RayExecutor
+from hydro_env.benchmark.outdir import OneLineParser
 from hydro_env.tools import bench_env
-from hydro_env.tools.executor import Executor, LocalExecutor, RayExecutor
-from hydro_env.tools.outdir import OneLineParser
 from hydro_env.tools.speed import Table, add_results_flag, command_line, record
 
 #: The workload: bench_env --compare's, the wide grid over these train draws.

@@ -16,7 +16,7 @@ from pathlib import Path
 
 import numpy as np
 
-from hydro_env.tools.outdir import OneLineParser
+from hydro_env.benchmark.outdir import OneLineParser
 from hydro_env.tools.speed import Table, add_results_flag, command_line, record
 
 

@@ -22,7 +22,7 @@ import time
 from pathlib import Path
 
 from hydro_env._startup import COMPILE_NOTICE
-from hydro_env.tools.outdir import OneLineParser
+from hydro_env.benchmark.outdir import OneLineParser
 from hydro_env.tools.speed import Table, add_results_flag, command_line, record
 
 #: the README's blocks, in the order they run

@@ -18,10 +18,10 @@ import numpy as np
 from hydro_env import _fuzzy, _kernel
 from hydro_env._layout import N_TR, TR
 from hydro_env.baselines.fuzzy import TABLES, FuzzyScheduler, load_fuzzy
+from hydro_env.benchmark.outdir import OneLineParser
 from hydro_env.episode import make_episode, pack_episode
 from hydro_env.scenario import parse_scenario
 from hydro_env.tools.bench_sim import BENCH_SCENARIO
-from hydro_env.tools.outdir import OneLineParser
 from hydro_env.tools.speed import Table, add_results_flag, command_line, record
 
 

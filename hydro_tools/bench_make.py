@@ -23,7 +23,7 @@ import time
 from collections.abc import Iterator
 from pathlib import Path
 
-from hydro_env.tools.outdir import OneLineParser
+from hydro_env.benchmark.outdir import OneLineParser
 from hydro_env.tools.speed import Table, add_results_flag, command_line, record
 
 #: the targets whose time the docs quote

@@ -2,7 +2,7 @@
 
 The preference lambda weighs an episode's two cost terms (w_v = 2(1 - lambda),
 w_F = 2 lambda; ``hydro_env.metrics.weights_of``). At each lambda of
-:data:`~hydro_env.tools.protocol.PREFERENCES` the section compares:
+:data:`~hydro_env.benchmark.protocol.PREFERENCES` the section compares:
 
 - each *conditioned* policy (a model trained with a ``"+preference"`` observation): run
   again with the episodes' preference set to lambda, which its observation shows;
@@ -29,9 +29,9 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from hydro_env.benchmark.protocol import OPEN_RATIO, PREFERENCES
 from hydro_env.metrics import cost_at
 from hydro_env.tools.fronts import HYPERVOLUME_REFERENCE, OBJECTIVES, hypervolume_ci
-from hydro_env.tools.protocol import OPEN_RATIO, PREFERENCES
 
 if TYPE_CHECKING:
     from hydro_env.agents.policies import PolicySpec
@@ -117,9 +117,9 @@ def summarize_preferences(rows: list[dict[str, Any]], policies: list[str],
     """One row per preference and policy (the references first): the mean cost, the score,
     the two objectives (each with a 95 % CI), the ratio to best_fixed_per_preference, the
     gap recovered where the preference is open, and the impedance-off count."""
+    from hydro_env.benchmark.protocol import impedance_off, normalized_score
+    from hydro_env.benchmark.stats import bootstrap_ci, nrms_ci
     from hydro_env.metrics import OBJECTIVE_TERMS
-    from hydro_env.tools.protocol import impedance_off, normalized_score
-    from hydro_env.tools.stats import bootstrap_ci, nrms_ci
 
     opened = open_preferences(table)
     runs = _by_episode(rows)
@@ -177,7 +177,7 @@ def _objective_matrix(runs: dict[tuple[str, float], list[dict[str, Any]]], polic
 def _points(v: np.ndarray, f: np.ndarray, lams: Sequence[float | None], with_ci: bool
             ) -> list[dict[str, Any]]:
     """The objectives' points (normalized RMS) of per-episode terms, with their CIs."""
-    from hydro_env.tools.stats import nrms_ci
+    from hydro_env.benchmark.stats import nrms_ci
 
     pts = []
     for k, lam in enumerate(lams):

@@ -16,11 +16,11 @@ import numpy as np
 
 from hydro_env import _kernel
 from hydro_env._layout import N_TR
+from hydro_env.benchmark.outdir import OneLineParser
 from hydro_env.episode import make_episode, pack_episode, pack_plant
 from hydro_env.params import ActuatorParams, SimParams
 from hydro_env.plant import equilibrium
 from hydro_env.scenario import parse_scenario
-from hydro_env.tools.outdir import OneLineParser
 from hydro_env.tools.speed import Table, add_results_flag, command_line, record
 
 #: 10 s at constant speed with two load steps (as the paper's Figs. 11-14).

@@ -19,8 +19,8 @@ from stable_baselines3.common.env_util import make_vec_env
 from stable_baselines3.common.vec_env import VecEnvWrapper, VecNormalize
 
 from hydro_env.agents.train import OWN_KEYS, load_agent_config
+from hydro_env.benchmark.outdir import OneLineParser
 from hydro_env.sb3_vec import make_sb3_vec_env
-from hydro_env.tools.outdir import OneLineParser
 from hydro_env.tools.speed import Table, add_results_flag, command_line, record
 
 

@@ -25,8 +25,8 @@ from typing import Any
 
 import numpy as np
 
+from hydro_env.benchmark.protocol import PREFERENCES
 from hydro_env.metrics import OBJECTIVE_NAMES
-from hydro_env.tools.protocol import PREFERENCES
 
 #: The hypervolume's reference point, (velocity_nrms, force_nrms): in multiples of v_ref and
 #: delta. It is worse on both axes than every point of the 11 x 25 constant grid's fronts
@@ -122,7 +122,7 @@ def front_figure(fronts: Mapping[str, Any], path: str | Path, label: str | None 
     the labels do not collide, 95 % CI whiskers on the suite's figure), ``best_fixed`` and
     ``oracle_const`` at each preference, and the preference-free policies as points; the
     axes on the region of interest, with an arrow to "better"."""
-    from hydro_env.tools.plotting import (
+    from hydro_env.benchmark.plotting import (
         FORCE_AXIS,
         VELOCITY_AXIS,
         mark_better,
@@ -229,7 +229,7 @@ def hypervolume_markdown(fronts: Mapping[str, Any]) -> str:
 
 def main(argv: list[str] | None = None) -> int:
     """Command line: draw stored fronts and print their hypervolumes."""
-    from hydro_env.tools.outdir import OneLineParser
+    from hydro_env.benchmark.outdir import OneLineParser
     from hydro_env.yaml_files import read_yaml
 
     p = OneLineParser(prog="python -m hydro_env.tools.fronts",

@@ -31,8 +31,8 @@ from hydro_env.baselines.fuzzy import (
     table_path,
     write_fuzzy_config,
 )
-from hydro_env.tools.executor import add_backend_arguments
-from hydro_env.tools.outdir import OneLineParser
+from hydro_env.benchmark.executor import add_backend_arguments
+from hydro_env.benchmark.outdir import OneLineParser
 
 # --------------------------------------------------------------------------- show
 
@@ -80,7 +80,7 @@ def heatmap_figure(tables: dict[str, FuzzyConfig], path: str | Path,
     """:func:`heatmaps`, written to ``path`` (PNG)."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    from hydro_env.tools.plotting import save_png
+    from hydro_env.benchmark.plotting import save_png
 
     save_png(heatmaps(tables, rate_levels, n), path, dpi=110)
     return path
@@ -95,7 +95,7 @@ def heatmaps(tables: dict[str, FuzzyConfig], rate_levels: Sequence[float] = (0.0
     M's rules read (|dF_c/dt|, V_c) and B's (dF_c, V_c), as in the paper's Tables 1 and
     2, so m_c changes with the level and b_c does not: one b_c panel per table.
     """
-    from hydro_env.tools.plotting import new_figure
+    from hydro_env.benchmark.plotting import new_figure
 
     v = np.linspace(0.0, 1.0, n)
     f = np.linspace(-0.25, 0.25, n)
@@ -188,7 +188,7 @@ def _tune(a: argparse.Namespace, command: str) -> int:
             load_switching(a.start)  # before anything is created
         except (OSError, KeyError, ValueError) as exc:
             raise CliError(f"--start: {a.start} is not a switching rule's YAML ({exc})") from None
-    from hydro_env.tools.executor import executor_for
+    from hydro_env.benchmark.executor import executor_for
 
     try:
         executor_for(a.backend, a.jobs, a.address)  # Ray installed, an address only with it
@@ -328,7 +328,7 @@ def _parser() -> argparse.ArgumentParser:
 def main(argv: list[str] | None = None) -> int:
     """Entry point of ``hydro-fuzzy``: one line and exit 2 on a bad argument, 130 after
     Ctrl-C and 143 after SIGTERM."""
-    from hydro_env.tools.outdir import os_error_line, report_interrupt
+    from hydro_env.benchmark.outdir import os_error_line, report_interrupt
 
     argv = list(sys.argv[1:] if argv is None else argv)
     a = _parser().parse_args(argv)
@@ -352,7 +352,7 @@ def main(argv: list[str] | None = None) -> int:
 
 def cli() -> None:
     """Console entry point: :func:`main`, exiting at once after Ctrl-C or SIGTERM."""
-    from hydro_env.tools.outdir import run_cli
+    from hydro_env.benchmark.outdir import run_cli
 
     run_cli(main, "hydro-fuzzy")
 

@@ -29,8 +29,8 @@ from pathlib import Path
 
 import numpy as np
 
-from hydro_env.tools.outdir import OneLineParser
-from hydro_env.tools.protocol import iqm
+from hydro_env.benchmark.outdir import OneLineParser
+from hydro_env.benchmark.protocol import iqm
 from hydro_env.tools.seed_report import episode_costs
 
 #: The share of an episode set, costliest first, whose removal the tail check measures.

@@ -44,13 +44,13 @@ from hydro_env.action import ActionMap
 from hydro_env.baselines.grid import constant_actions, grid_metrics, log_grid, pair_metrics_many, wide_pairs
 from hydro_env.baselines.oracle import GRID_B, GRID_M
 from hydro_env.baselines.switching import SwitchingTable
+from hydro_env.benchmark.executor import Executor, add_backend_arguments, executor_from_args
+from hydro_env.benchmark.outdir import OneLineParser
+from hydro_env.benchmark.protocol import TUNING_SEEDS, score
+from hydro_env.benchmark.stats import bootstrap_ci
 from hydro_env.env import OBS_NAMES
 from hydro_env.evaluation import episode_metrics_batch
 from hydro_env.policy import Policy
-from hydro_env.tools.executor import Executor, add_backend_arguments, executor_from_args
-from hydro_env.tools.outdir import OneLineParser
-from hydro_env.tools.protocol import TUNING_SEEDS, score
-from hydro_env.tools.stats import bootstrap_ci
 
 _TIME = OBS_NAMES.index("time")
 #: Masses of the default ``oracle_switching`` grid, N*s^2/m (decades over the wide range).

@@ -14,7 +14,7 @@ alias; ``hydro_env.agents.shipped.SHIPPED_MODELS``), or a path to an SB3 model `
 and 100 of the normalized score, and lists them.
 
 Suites (``--suite``): ``paper``, ``validation``, ``test`` and ``shift`` of
-:mod:`hydro_env.tools.protocol`, a directory of scenario YAMLs, or one YAML (each file
+:mod:`hydro_env.benchmark.protocol`, a directory of scenario YAMLs, or one YAML (each file
 runs with noise seeds 0 .. ``--seeds`` - 1). ``validation`` is for tuning and
 model selection; report on ``test``.
 
@@ -55,7 +55,17 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 from tqdm import tqdm
 
+from hydro_env.agents.policies import NAMED, NOT_DEPLOYABLE
 from hydro_env.agents.shipped import SHIPPED_MODELS as SHIPPED
+from hydro_env.benchmark.executor import (
+    BackendUnavailable,
+    Executor,
+    TaskFailed,
+    add_backend_arguments,
+    executor_for,
+)
+from hydro_env.benchmark.outdir import OneLineParser, path_is
+from hydro_env.benchmark.protocol import SUITES, episode_keys, scenario_label
 from hydro_env.metrics import (
     CONSTRAINT_BUDGETS,
     METRIC_NAMES,
@@ -68,16 +78,6 @@ from hydro_env.metrics import (
 )
 from hydro_env.policy import Policy
 from hydro_env.scenario import builtin_scenarios
-from hydro_env.tools.executor import (
-    BackendUnavailable,
-    Executor,
-    TaskFailed,
-    add_backend_arguments,
-    executor_for,
-)
-from hydro_env.tools.outdir import OneLineParser, path_is
-from hydro_env.tools.protocol import NAMED_POLICIES as NAMED
-from hydro_env.tools.protocol import NOT_DEPLOYABLE, SUITES, episode_keys, scenario_label
 
 if TYPE_CHECKING:
     from hydro_env.agents.policies import PolicySpec
@@ -125,7 +125,7 @@ def parse_policies(text: str, trust: bool = False) -> list[PolicySpec]:
 
 def parse_suite(suite: str, seeds: int) -> list[tuple[str, list[int]]]:
     """(scenario, seeds) pairs of a suite; unknown names and missing paths raise BenchError."""
-    from hydro_env.tools.protocol import suite as named_suite
+    from hydro_env.benchmark.protocol import suite as named_suite
 
     noise_seeds = list(range(seeds))
     if suite in SUITES:
@@ -272,8 +272,8 @@ def summarize(rows: list[dict[str, Any]], policies: list[str], progress: bool = 
     """Per-policy means with 95 % bootstrap CIs of every metric, the IQM of the cost and
     the normalized score (0 = fuzzy, 100 = oracle_const, paired over episodes); a bar
     over the policies with ``progress``."""
-    from hydro_env.tools.protocol import bootstrap_iqm, normalized_score
-    from hydro_env.tools.stats import bootstrap_ci, nrms_ci
+    from hydro_env.benchmark.protocol import bootstrap_iqm, normalized_score
+    from hydro_env.benchmark.stats import bootstrap_ci, nrms_ci
 
     def costs(p: str) -> np.ndarray:
         mine = sorted((r for r in rows if r["policy"] == p), key=lambda r: (r["scenario"], r["seed"]))
@@ -306,8 +306,8 @@ def summarize(rows: list[dict[str, Any]], policies: list[str], progress: bool = 
 
 
 def _off_count(rows: list[dict[str, Any]], policy: str) -> tuple[int, int]:
-    """:func:`hydro_env.tools.protocol.impedance_off` of a policy against the run's edobc rows."""
-    from hydro_env.tools.protocol import impedance_off
+    """:func:`hydro_env.benchmark.protocol.impedance_off` of a policy against the run's edobc rows."""
+    from hydro_env.benchmark.protocol import impedance_off
 
     edobc = {(r["scenario"], r["seed"]): r["force_violation_rms_kN"] for r in rows
              if r["policy"] == "edobc"}
@@ -391,7 +391,7 @@ def tradeoff_markdown(summary: list[dict[str, Any]], rows: list[dict[str, Any]])
     mean constraint cost per 1000 steps and the fraction of episodes within each budget),
     how often it held the impedance off, and which deployable policies are lower on both
     suite means."""
-    from hydro_env.tools.protocol import dominance_margins
+    from hydro_env.benchmark.protocol import dominance_margins
 
     policies = [r["policy"] for r in summary]
     points = policy_points(rows, policies)
@@ -422,7 +422,7 @@ def dominance_rows(rows: list[dict[str, Any]], policies: list[str], front: dict[
     (lower by more than ``DOMINANCE_MARGIN`` on both objectives, the normalized RMS of the
     means over the scenario's episodes), or none."""
     from hydro_env.baselines.oracle import front_objectives
-    from hydro_env.tools.protocol import DOMINANCE_MARGIN, dominance_margins
+    from hydro_env.benchmark.protocol import DOMINANCE_MARGIN, dominance_margins
 
     out = []
     pts = np.array(front["points"])
@@ -443,7 +443,7 @@ def dominance_rows(rows: list[dict[str, Any]], policies: list[str], front: dict[
 
 def dominance_markdown(dom: list[dict[str, Any]]) -> str:
     """:func:`dominance_rows` as a table: a cell per scenario and policy."""
-    from hydro_env.tools.protocol import DOMINANCE_MARGIN
+    from hydro_env.benchmark.protocol import DOMINANCE_MARGIN
 
     labels = list(dict.fromkeys(d["scenario"] for d in dom))
     policies = [p for p in dict.fromkeys(d["policy"] for d in dom) if p != "oracle_const"]
@@ -490,8 +490,8 @@ def _trace_figures(specs: list[PolicySpec], entries: list[tuple[str, list[int]]]
     ``plotting.trace_pages``) and, when the run has more, ``traces_<scenario>_all.png``
     with every policy."""
     from hydro_env import HydroImpedanceEnv
+    from hydro_env.benchmark.plotting import save_trace_figure, scenario_title, trace_pages
     from hydro_env.randomize import ScenarioDistribution, load_scenario_source
-    from hydro_env.tools.plotting import save_trace_figure, scenario_title, trace_pages
 
     paths = []
     for scenario, seeds in entries:
@@ -526,9 +526,9 @@ def _pareto(rows: list[dict[str, Any]], specs: list[PolicySpec], front: dict[str
     constant of the grid (the stored or just computed front), the grid's Pareto front, and
     each policy with 95 % CI whiskers (``plotting.pareto_figure``)."""
     from hydro_env.baselines.oracle import front_means, front_objectives
+    from hydro_env.benchmark.plotting import pareto_figure, save_png
+    from hydro_env.benchmark.stats import nrms_ci
     from hydro_env.tools.fronts import grid_front
-    from hydro_env.tools.plotting import pareto_figure, save_png
-    from hydro_env.tools.stats import nrms_ci
 
     grid = front_means(front)
     points = {}
@@ -634,7 +634,7 @@ def check_preferences(specs: list[PolicySpec], suite: str, entries: list[tuple[s
     table = stored_table(suite)
     if table is None:
         raise BenchError(f"{why} needs a suite with stored per-preference baselines (test or "
-                         f"shift; python -m hydro_env.tools.preferences --suite <suite>), not "
+                         f"shift; python -m hydro_env.tools.preference_tables --suite <suite>), not "
                          f"{suite!r}")
     if rate != 100:
         raise BenchError(f"{why}: the stored per-preference baselines are at --rate 100")
@@ -646,7 +646,7 @@ def check_preferences(specs: list[PolicySpec], suite: str, entries: list[tuple[s
               for e in row["episodes"]}
     if not episode_keys(entries) <= stored:
         raise BenchError(f"the stored per-preference table of {suite!r} lacks episodes of the "
-                         "suite: recompute it (python -m hydro_env.tools.preferences)")
+                         "suite: recompute it (python -m hydro_env.tools.preference_tables)")
     return table
 
 
@@ -656,7 +656,7 @@ def validate(policies: str, suite: str, seeds: int, rate: int, jobs: int, out: P
              ) -> tuple[list[PolicySpec], list[tuple[str, list[int]]]]:
     """Every argument, scenario, model and the output path, before anything is computed or
     created; the first problem raises :class:`BenchError`."""
-    from hydro_env.tools.outdir import OutputError, check_output
+    from hydro_env.benchmark.outdir import OutputError, check_output
 
     if not 1 <= seeds <= 10_000:
         raise BenchError(f"--seeds must be in 1..10000, got {seeds}")
@@ -731,7 +731,7 @@ def run(policies: str, suite: str, seeds: int = 1, rate: int = 100, jobs: int = 
         backend: str = "local", address: str | None = None, episodes: int | None = None
         ) -> list[dict[str, Any]]:
     """Run the benchmark; returns the summary rows. Raises BenchError on bad input, and
-    :class:`hydro_env.tools.executor.TaskFailed` for a job that failed twice on Ray.
+    :class:`hydro_env.benchmark.executor.TaskFailed` for a job that failed twice on Ray.
 
     ``trust``: load model files the plain SB3 way (``--trust-model``); by default nothing
     in a model file is executed (``hydro_env.agents.scheduler.load_model``).
@@ -739,15 +739,15 @@ def run(policies: str, suite: str, seeds: int = 1, rate: int = 100, jobs: int = 
     (default: all of them). ``preferences``: also compare every policy at every
     preference of the set (:mod:`hydro_env.tools.bench_preferences`; on by itself when a
     policy is conditioned on the preference). ``backend``, ``jobs``, ``address``: where the
-    jobs and the grid run (:mod:`hydro_env.tools.executor`; the numbers do not depend on
+    jobs and the grid run (:mod:`hydro_env.benchmark.executor`; the numbers do not depend on
     it). ``episodes``: only the suite's first so many episodes, in its order (a quick look;
     not the protocol's score).
 
     Everything is checked first (:func:`validate`); the results are built in a private
-    folder beside ``out`` and swapped into place at the end (:mod:`hydro_env.tools.outdir`), so
+    folder beside ``out`` and swapped into place at the end (:mod:`hydro_env.benchmark.outdir`), so
     ``out`` is always entirely the old run or entirely the new one.
     """
-    from hydro_env.tools.outdir import OutputError, OutputFolder, describe_leftovers, interrupt_code
+    from hydro_env.benchmark.outdir import OutputError, OutputFolder, describe_leftovers, interrupt_code
 
     out = Path(out)
     specs, entries = validate(policies, suite, seeds, rate, jobs, out, overwrite, trust, progress,
@@ -824,7 +824,7 @@ def _run_into(work: Path, specs: list[PolicySpec], entries: list[tuple[str, list
     """Compute the benchmark and write every result file into ``work`` (with ``table``, the
     suite's stored per-preference baselines, also the per-preference section)."""
     _clear_status()
-    from hydro_env.tools.protocol import DOMINANCE_MARGIN, OFF_EDOBC_MIN_KN, OFF_RATIO
+    from hydro_env.benchmark.protocol import DOMINANCE_MARGIN, OFF_EDOBC_MIN_KN, OFF_RATIO
 
     specs, front = _with_oracle(specs, suite, entries, rate, progress, executor)
     t0 = time.perf_counter()
@@ -890,8 +890,8 @@ def _preference_section(work: Path, specs: list[PolicySpec], entries: list[tuple
     ``preferences.csv``, ``preferences_metrics.csv`` and ``fronts.yaml``; return the fronts
     and the report's section."""
     from hydro_env.baselines.grid import write_yaml
+    from hydro_env.benchmark.protocol import PREFERENCES
     from hydro_env.tools import bench_preferences as bp
-    from hydro_env.tools.protocol import PREFERENCES
 
     conditioned = conditioned_specs(specs)
     refs = bp.reference_specs(table)
@@ -971,7 +971,7 @@ def main(argv: list[str] | None = None) -> int:
               file=sys.stderr)
         return 1
     except KeyboardInterrupt as exc:
-        from hydro_env.tools.outdir import report_interrupt
+        from hydro_env.benchmark.outdir import report_interrupt
 
         _clear_status()
         done = finished or (isinstance(exc, Interrupted) and exc.committed)
@@ -983,7 +983,7 @@ def main(argv: list[str] | None = None) -> int:
 
 def cli() -> None:
     """Console entry point: :func:`main`, exiting at once after Ctrl-C or SIGTERM."""
-    from hydro_env.tools.outdir import run_cli
+    from hydro_env.benchmark.outdir import run_cli
 
     run_cli(main, "hydro-bench")
 

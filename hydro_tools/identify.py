@@ -19,9 +19,9 @@ from __future__ import annotations
 
 import numpy as np
 
+from hydro_env.benchmark.outdir import OneLineParser
 from hydro_env.params import ActuatorParams
 from hydro_env.sim import simulate_open_loop
-from hydro_env.tools.outdir import OneLineParser
 
 
 def identify_friction(params: ActuatorParams | None = None, u_load: float = -1.0,

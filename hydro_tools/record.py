@@ -22,7 +22,7 @@ from pathlib import Path
 
 import numpy as np
 
-from hydro_env.tools.outdir import OneLineParser
+from hydro_env.benchmark.outdir import OneLineParser
 
 
 def record(policy_name: str, scenario: str, out: str | Path, seed: int = 0) -> tuple[int, float]:

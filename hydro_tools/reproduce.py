@@ -24,10 +24,10 @@ from tqdm import tqdm
 
 from hydro_env import run_scenario
 from hydro_env.baselines.fuzzy import FuzzyScheduler
+from hydro_env.benchmark.outdir import OneLineParser
+from hydro_env.benchmark.plotting import format_table, save_trace_figure
 from hydro_env.metrics import METRIC_NAMES
 from hydro_env.sim import ScenarioResult
-from hydro_env.tools.outdir import OneLineParser
-from hydro_env.tools.plotting import format_table, save_trace_figure
 
 FIGURES = ("paper_fig7", "paper_fig11", "paper_fig12", "paper_fig13", "paper_fig14")
 

@@ -20,9 +20,9 @@ from pathlib import Path
 
 import numpy as np
 
-from hydro_env.tools.outdir import OneLineParser
-from hydro_env.tools.protocol import bootstrap_iqm, score
-from hydro_env.tools.stats import bootstrap_ci
+from hydro_env.benchmark.outdir import OneLineParser
+from hydro_env.benchmark.protocol import bootstrap_iqm, score
+from hydro_env.benchmark.stats import bootstrap_ci
 
 
 def episode_costs(path: Path) -> dict[str, np.ndarray]:

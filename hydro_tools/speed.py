@@ -25,7 +25,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from hydro_env.tools.outdir import OneLineParser
+from hydro_env.benchmark.outdir import OneLineParser
 
 __all__ = ["Table", "add_results_flag", "command_line", "machine", "record", "render",
            "table_text"]

@@ -27,10 +27,10 @@ from typing import Any
 import numpy as np
 from tqdm import tqdm
 
+from hydro_env.benchmark.executor import add_backend_arguments, executor_from_args
+from hydro_env.benchmark.outdir import OneLineParser
 from hydro_env.episode import make_episode, run_fast
 from hydro_env.params import ActuatorParams, EdobcParams, SensorParams
-from hydro_env.tools.executor import add_backend_arguments, executor_from_args
-from hydro_env.tools.outdir import OneLineParser
 
 #: Search box (log-uniform) of stage 1.
 SPACE = {"c1": (10, 150), "c2": (30, 400), "lam": (2, 60), "pressure_cutoff": (20, 400),

@@ -1,5 +1,5 @@
 algo: ppo
-command: python -m hydro_env.tools.imitate train --seeds 0,1,2,3,4 --out runs/imitate
+command: python -m hydro_env.tools.imitation_runs train --seeds 0,1,2,3,4 --out runs/imitate
 recipe: mpc_imitation
 imitation:
   observation: instant+preference
@@ -89,7 +89,7 @@ normalization:
   - 0.06659956276416779
   clip_obs: 10.0
   epsilon: 1.0e-08
-selected_on: 'python -m hydro_env.tools.imitate select runs/imitate --out models/mpc_imitation_scheduler.zip:
+selected_on: 'python -m hydro_env.tools.imitation_runs select runs/imitate --out models/mpc_imitation_scheduler.zip:
   the lowest mean validation cost at lambda = 0.5, 0.75, 0.9 of 5 seeds (seed3, 11.146)'
 validation_by_seed:
   seed0:

@@ -1,4 +1,4 @@
-"""Ray's API as :class:`hydro_env.tools.executor.RayExecutor` uses it, run in this process
+"""Ray's API as :class:`hydro_env.benchmark.executor.RayExecutor` uses it, run in this process
 (the tests of the executor and of the commands that use it)."""
 
 from __future__ import annotations

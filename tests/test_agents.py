@@ -467,7 +467,7 @@ def test_sweeps_refuse_duplicate_seeds_and_existing_folders(tmp_path: Path) -> N
     with pytest.raises(ValueError, match=r"seed\(s\) \[0\] given twice"):
         sweep("ppo", [0, 0], tmp_path / "s", jobs=1, config=str(tiny_config(tmp_path, "ppo")))
     (tmp_path / "s").mkdir()
-    from hydro_env.tools.outdir import OutputError
+    from hydro_env.benchmark.outdir import OutputError
 
     with pytest.raises(OutputError, match="--overwrite"):
         sweep("ppo", [0], tmp_path / "s", jobs=1, config=str(tiny_config(tmp_path, "ppo")))
@@ -786,7 +786,7 @@ def test_a_conditioned_run_validates_over_the_preferences_and_reads_its_own(
         tmp_path: Path) -> None:
     """A "+preference" run: validation at every preference of the set against best_fixed
     of each; the trained policy's action depends on the preference it is shown."""
-    from hydro_env.tools.protocol import PREFERENCES
+    from hydro_env.benchmark.protocol import PREFERENCES
 
     cfg = tiny_config(tmp_path, "ppo", env_kwargs={"observation": "instant+preference",
                                                    "preference": "random"})

@@ -18,10 +18,10 @@ from hydro_env.baselines import (
 )
 from hydro_env.baselines.best_fixed import grid_search
 from hydro_env.baselines.grid import constant_actions, grid_metrics, wide_pairs
+from hydro_env.benchmark.protocol import TUNING_SEEDS
 from hydro_env.evaluation import episode_metrics_batch
 from hydro_env.tools import reproduce
 from hydro_env.tools.headroom import SegmentSchedule, segment_search, switching_costs
-from hydro_env.tools.protocol import TUNING_SEEDS
 from hydro_env.yaml_files import config_dir, read_yaml
 
 STEP_FIGS = ("paper_fig11", "paper_fig12", "paper_fig13", "paper_fig14")
@@ -74,7 +74,7 @@ def test_best_fixed_is_reproducible() -> None:
 def test_stored_best_fixed(name: str) -> None:
     """The stored winner is what its command gives now, on a subset of its seeds."""
     data = read_yaml(config_dir() / f"{name}.yaml")
-    assert data["command"].startswith("python -m hydro_env.tools.best_fixed --range ")
+    assert data["command"].startswith("python -m hydro_env.tools.search_best_fixed --range ")
     n_m, n_b = data["grid"]
     assert n_m * n_b == len(data["points"]) >= 64
     pol = load_best_fixed(name=name)

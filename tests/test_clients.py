@@ -35,7 +35,7 @@ def test_zoo_files_are_the_agent_configs_in_rl_zoo3_format() -> None:
     import yaml
 
     from hydro_env.agents.zoo import ENV_ID, ZOO_ALGOS, zoo_path, zoo_text
-    from hydro_env.tools.zoo import main
+    from hydro_env.tools.zoo_files import main
 
     for algo in ZOO_ALGOS:
         assert zoo_path(algo).read_text() == zoo_text(algo), f"{algo}: run --write"
@@ -54,7 +54,7 @@ def test_rl_zoo3_enjoy_replays_the_shipped_scheduler_exactly(tmp_path: Path, ali
     from hydro_env.agents.scheduler import sidecar_path, trained_env_kwargs
     from hydro_env.yaml_files import read_yaml
 
-    _run(["-m", "hydro_env.tools.zoo", "--layout", "ship", "--model", alias], tmp_path)
+    _run(["-m", "hydro_env.tools.zoo_files", "--layout", "ship", "--model", alias], tmp_path)
     out = _run(["-m", "rl_zoo3.enjoy", "--algo", "ppo", "--env", "HydroImpedance-v2",
                 "--gym-packages", "hydro_env", "-f", "ship", "--exp-id", "1", "-n", "1000",
                 "--no-render", "--deterministic", "--seed", "7"], tmp_path)

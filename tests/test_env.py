@@ -378,7 +378,7 @@ def test_a_frame_is_drawn_the_same_from_the_last_steps_or_all_of_them() -> None:
 
 def test_importing_the_package_leaves_the_matplotlib_backend_alone() -> None:
     code = ("import matplotlib; matplotlib.use('svg')\n"
-            "import hydro_env, hydro_env.tools.plotting, hydro_env.env, hydro_env.frame\n"
+            "import hydro_env, hydro_env.benchmark.plotting, hydro_env.env, hydro_env.frame\n"
             "import hydro_env.baselines, hydro_env.agents.export, hydro_env.tools.record\n"
             "print(matplotlib.get_backend())\n")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)

@@ -22,8 +22,8 @@ import proc_work
 import pytest
 from fake_ray import FakeRay
 
-from hydro_env.tools import executor as ex
-from hydro_env.tools.executor import (
+from hydro_env.benchmark import executor as ex
+from hydro_env.benchmark.executor import (
     LocalExecutor,
     RayExecutor,
     TaskFailed,
@@ -159,7 +159,14 @@ def test_without_ray_every_command_exits_2_with_the_install_command(
     """Ray not installed: ``--backend ray`` ends every command with exit code 2 and the
     install command, before any work."""
     from hydro_env.agents.train import main as train_main
-    from hydro_env.tools import action_range, best_fixed, headroom, oracle, preferences, switching
+    from hydro_env.tools import (
+        action_range,
+        headroom,
+        oracle_tables,
+        preference_tables,
+        search_best_fixed,
+        tune_switching,
+    )
     from hydro_env.tools.fuzzy_cli import main as fuzzy_main
     from hydro_env.tools.hydro_bench import main as bench_main
 
@@ -175,10 +182,10 @@ def test_without_ray_every_command_exits_2_with_the_install_command(
     assert "pip install 'hydro-impedance[ray]'" in capsys.readouterr().err
     assert train_main(["sweep", "--seeds", "0", "--out", str(tmp_path / "s"), *ray]) == 2
     assert "pip install 'hydro-impedance[ray]'" in capsys.readouterr().err
-    for module in (best_fixed, switching, oracle, action_range, headroom, preferences):
+    writers = (search_best_fixed, tune_switching, oracle_tables, preference_tables)
+    for module in (*writers, action_range, headroom):
         with pytest.raises(SystemExit) as info:
-            module.main([*ray, "--out", str(tmp_path / "x.yaml")] if module in
-                        (best_fixed, switching, oracle, preferences) else ray)
+            module.main([*ray, "--out", str(tmp_path / "x.yaml")] if module in writers else ray)
         assert info.value.code == 2
         assert "pip install 'hydro-impedance[ray]'" in capsys.readouterr().err, module
     assert bench_main(["--policies", "edobc", "--out", str(tmp_path / "b"),
@@ -278,7 +285,7 @@ def test_a_ray_cluster_gives_the_local_numbers(tmp_path: Path) -> None:
     cluster stops."""
     pytest.importorskip("ray")
     from hydro_env.baselines.oracle import grid_survey
-    from hydro_env.tools.protocol import suite
+    from hydro_env.benchmark.protocol import suite
 
     env = {**os.environ, "RAY_USAGE_STATS_ENABLED": "0"}
     start = subprocess.run([str(BIN / "ray"), "start", "--head", "--port=0", "--num-cpus=2",

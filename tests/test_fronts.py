@@ -90,9 +90,9 @@ def test_the_front_figure_joins_no_points_and_its_labels_do_not_collide(
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from PIL import Image
 
-    import hydro_env.tools.plotting as plotting
+    import hydro_env.benchmark.plotting as plotting
+    from hydro_env.benchmark.plotting import STAMP_KEY, drawing_digest
     from hydro_env.tools import fronts as fr
-    from hydro_env.tools.plotting import STAMP_KEY, drawing_digest
 
     captured = {}
     original = plotting.save_png

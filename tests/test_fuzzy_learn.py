@@ -25,9 +25,9 @@ from hydro_env.baselines.fuzzy_learn import (
     tune,
     validation_cost,
 )
+from hydro_env.benchmark.protocol import TUNING_SEEDS, validation_suite
 from hydro_env.params import ImpedanceParams
 from hydro_env.tools.fuzzy_cli import main as fuzzy_main
-from hydro_env.tools.protocol import TUNING_SEEDS, validation_suite
 
 #: A tiny selection set for smoke runs: two train draws, no paper figure.
 TINY_VALIDATION = ((5000, 5001), ())

@@ -71,10 +71,10 @@ def test_every_option_has_help_and_the_usage_names_the_command(
 
 
 @pytest.mark.parametrize(("old", "new"), [
-    ("hydro_env.baselines.best_fixed", "hydro_env.tools.best_fixed"),
-    ("hydro_env.baselines.switching", "hydro_env.tools.switching"),
-    ("hydro_env.baselines.oracle", "hydro_env.tools.oracle"),
-    ("hydro_env.agents.zoo", "hydro_env.tools.zoo"),
+    ("hydro_env.baselines.best_fixed", "hydro_env.tools.search_best_fixed"),
+    ("hydro_env.baselines.switching", "hydro_env.tools.tune_switching"),
+    ("hydro_env.baselines.oracle", "hydro_env.tools.oracle_tables"),
+    ("hydro_env.agents.zoo", "hydro_env.tools.zoo_files"),
 ])
 def test_an_old_command_name_says_where_it_went(old: str, new: str) -> None:
     """The library modules that were commands in an earlier checkout (docs/changes.md) exit 2

@@ -17,10 +17,10 @@ import pytest
 import yaml
 
 from hydro_env.agents.policies import build_policy
+from hydro_env.benchmark.stats import bootstrap_ci
 from hydro_env.metrics import METRIC_NAMES
 from hydro_env.tools import hydro_bench
 from hydro_env.tools.hydro_bench import main, parse_policies
-from hydro_env.tools.stats import bootstrap_ci
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -330,7 +330,7 @@ def test_tradeoff_off_counts_and_dominance_hold_their_definitions(
     from hydro_env.action import ActionMap
     from hydro_env.baselines.grid import constant_actions, grid_metrics, wide_pairs
     from hydro_env.baselines.oracle import GRID_B, GRID_M
-    from hydro_env.tools.protocol import DOMINANCE_MARGIN, impedance_off
+    from hydro_env.benchmark.protocol import DOMINANCE_MARGIN, impedance_off
 
     out = tmp_path / "out"
     assert main(["--policies", "fuzzy,fixed:3000,1e8,best_fixed", "--suite", str(tiny_suite),
@@ -490,7 +490,7 @@ def test_trace_figures_have_stable_colours_and_one_legend_outside() -> None:
     from matplotlib.backends.backend_agg import FigureCanvasAgg
 
     from hydro_env import run_scenario
-    from hydro_env.tools.plotting import policy_color, trace_figure
+    from hydro_env.benchmark.plotting import policy_color, trace_figure
 
     tr = run_scenario("paper_fig11", schedule=(550.0, 2.4e6)).traces
     runs = {"ppo": tr, "oracle_const": tr, "fuzzy": tr}
@@ -522,7 +522,7 @@ def test_trace_policies_choose_a_subset_of_the_run(tiny_suite: Path, tmp_path: P
 def small_test_suite(monkeypatch: pytest.MonkeyPatch) -> None:
     """The ``test`` suite cut to two episodes each of Fig. 11 and of the train draws (its
     stored per-preference tables hold them)."""
-    from hydro_env.tools import protocol
+    from hydro_env.benchmark import protocol
 
     full = protocol.suite
     monkeypatch.setattr(protocol, "suite", lambda name: [
@@ -534,9 +534,9 @@ def test_preferences_section_replays_the_stored_baselines(small_test_suite: None
     """--preferences: at each preference, best_fixed_per_preference and oracle_const cost
     per episode what the stored tables say, a preference-free policy costs its terms at
     that preference, and the fronts file holds every policy's points and hypervolume."""
+    from hydro_env.benchmark.protocol import PREFERENCES
     from hydro_env.metrics import cost_at
     from hydro_env.tools.bench_preferences import BEST_FIXED, ORACLE
-    from hydro_env.tools.protocol import PREFERENCES
     from hydro_env.yaml_files import read_yaml
 
     out = tmp_path / "out"
@@ -617,7 +617,7 @@ def test_a_conditioned_policy_turns_the_preferences_on_and_runs_at_each(
 def test_trace_pages_show_four_policies_then_all() -> None:
     """The first page holds the paper's table, best_fixed, the shipped agent and EDOBC, in
     that order, where the run has them; the second every policy; four or fewer: one page."""
-    from hydro_env.tools.plotting import trace_pages
+    from hydro_env.benchmark.plotting import trace_pages
 
     run = ["edobc", "fuzzy", "best_fixed_paper", "best_fixed", "switching", "ppo", "oracle_const"]
     assert trace_pages(run) == [["fuzzy", "best_fixed", "ppo", "edobc"], run]
@@ -630,7 +630,7 @@ def test_trace_figure_flags_the_valve_limit_and_titles_plainly() -> None:
     """Panel (e) draws the ±u_max lines and says how long each run sat at the limit; the
     title of a paper figure is plain ("Fig. 11: load step ... V, 20 mm/s")."""
     from hydro_env import run_scenario
-    from hydro_env.tools.plotting import scenario_title, trace_figure
+    from hydro_env.benchmark.plotting import scenario_title, trace_figure
 
     tr = dict(run_scenario("paper_fig11", schedule=(550.0, 2.4e6)).traces)
     assert scenario_title("paper_fig11") == "Fig. 11: load step -1 → -0.7 → -1 V, 20 mm/s"
@@ -648,8 +648,8 @@ def test_the_pareto_figure_keeps_to_the_region_of_interest_and_zooms_on_a_crowd(
     """Grid points far right are counted in a note, not drawn into the axes' range; two
     policies whose means nearly coincide get a zoom panel; every policy has its own marker;
     the arrow says which way is better; oracle_const is explained."""
+    from hydro_env.benchmark.plotting import ORACLE_NOTE, pareto_figure, policy_marker
     from hydro_env.tools.fronts import grid_front
-    from hydro_env.tools.plotting import ORACLE_NOTE, pareto_figure, policy_marker
 
     gv = np.array([0.8, 2.0, 5.0, 10.0, 300.0, 600.0])
     gf = np.array([10.0, 6.0, 3.0, 0.3, 5.0, 6.0])

@@ -1,11 +1,10 @@
-"""The packages' import graph: the runtime, the baselines, the agents and the tools are layers.
+"""The packages' import graph: each source folder is one layer, and imports go down only.
 
 Every import counts, those inside functions included: a lazy import is a cycle all the
 same (it only fails later). The runtime (``hydro_env``: what ``gym.make`` needs) imports
-none of the others. The tools' shared modules (output folders, protocol and suites,
-statistics, plotting, the executor: :data:`TOOL_BASE`) import only the runtime, so that
-the baselines and agents commands can use them; the baselines import those two, the
-agents those three, and the tool commands any.
+none of the others; the shared benchmark library (``benchmark/``: suites, output folders,
+statistics, plots, the executor) the runtime only; the baselines those two; the agents
+those three; the commands (``hydro_tools/``) any. The folder alone says a module's layer.
 """
 
 from __future__ import annotations
@@ -15,11 +14,10 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 #: source folder -> its package layer, lowest first
-LAYERS = {"hydro_env": 0, "tool_base": 1, "baselines": 2, "agents": 3, "hydro_tools": 4}
-#: the modules of the tools' folder that form the layer below the baselines
-TOOL_BASE = ("executor", "outdir", "plotting", "protocol", "stats")
+LAYERS = {"hydro_env": 0, "benchmark": 1, "baselines": 2, "agents": 3, "hydro_tools": 4}
 #: the installed name of each satellite folder (pyproject.toml's package-dir)
-INSTALLED = {"baselines": "baselines", "agents": "agents", "tools": "hydro_tools"}
+INSTALLED = {"benchmark": "benchmark", "baselines": "baselines", "agents": "agents",
+             "tools": "hydro_tools"}
 
 
 def layer_of(module: str) -> str | None:
@@ -27,19 +25,14 @@ def layer_of(module: str) -> str | None:
     parts = module.split(".")
     if parts[0] != "hydro_env":
         return None
-    if len(parts) > 2 and parts[1] == "tools" and parts[2] in TOOL_BASE:
-        return "tool_base"
     if len(parts) > 1 and parts[1] in INSTALLED:
         return INSTALLED[parts[1]]
     return "hydro_env"
 
 
 def layer_of_file(path: Path) -> str:
-    """The layer of a source file of the project."""
-    folder = path.relative_to(ROOT).parts[0]
-    if folder == "hydro_tools" and path.stem in TOOL_BASE:
-        return "tool_base"
-    return folder
+    """The layer of a source file of the project: its folder."""
+    return path.relative_to(ROOT).parts[0]
 
 
 def imports(path: Path) -> list[tuple[int, str]]:
@@ -57,7 +50,7 @@ def imports(path: Path) -> list[tuple[int, str]]:
 
 def test_every_import_goes_down_the_layers() -> None:
     upward = []
-    for folder in ("hydro_env", "baselines", "agents", "hydro_tools"):
+    for folder in LAYERS:
         for path in sorted((ROOT / folder).rglob("*.py")):
             layer = layer_of_file(path)
             for line, module in imports(path):
@@ -72,12 +65,16 @@ def test_the_walk_sees_lazy_and_package_imports(tmp_path: Path) -> None:
     f = tmp_path / "m.py"
     f.write_text("def f():\n    from hydro_env.agents import load_shipped\n"
                  "from hydro_env import tools\nimport hydro_env.baselines.grid\n"
-                 "from hydro_env.tools.outdir import OneLineParser\n")
+                 "from hydro_env.benchmark.outdir import OneLineParser\n")
     found = {layer_of(m) for _, m in imports(f)}
-    assert found == {"agents", "hydro_tools", "baselines", "hydro_env", "tool_base"}
+    assert found == {"agents", "hydro_tools", "baselines", "hydro_env", "benchmark"}
 
 
-def test_the_runtime_holds_no_tool_module() -> None:
-    """The tools' shared modules live in the tools' folder only (no copy left behind)."""
-    assert [m for m in TOOL_BASE if (ROOT / "hydro_env" / f"{m}.py").exists()] == []
-    assert all((ROOT / "hydro_tools" / f"{m}.py").exists() for m in TOOL_BASE)
+def test_no_module_name_is_in_two_folders() -> None:
+    """One file per name: a module's name says which it is, whatever its folder."""
+    seen: dict[str, list[str]] = {}
+    for folder in LAYERS:
+        for path in (ROOT / folder).glob("*.py"):
+            if path.stem != "__init__":
+                seen.setdefault(path.stem, []).append(folder)
+    assert {k: v for k, v in seen.items() if len(v) > 1} == {}

@@ -9,12 +9,11 @@ import numpy as np
 import pytest
 
 from hydro_env._layout import BLOCK, SENSORS
-from hydro_env.agents.policies import build_policy, parse_policies
+from hydro_env.agents.policies import NOT_DEPLOYABLE, build_policy, parse_policies
 from hydro_env.baselines import MpcScheduler, MpcSettings, load_best_fixed, load_mpc
 from hydro_env.baselines.mpc import read_settings, rollout_blocks, rollout_costs
 from hydro_env.env import HydroImpedanceVectorEnv
 from hydro_env.evaluation import episode_metrics_batch
-from hydro_env.tools.protocol import NOT_DEPLOYABLE
 
 B0, B1 = BLOCK.start, BLOCK.stop
 _NOISE_SLOT = SENSORS.ix.noise
@@ -181,7 +180,7 @@ def test_registered_names() -> None:
 
 
 def stored(suite: str) -> dict:
-    from hydro_env.tools.mpc import read_runs
+    from hydro_env.tools.mpc_runs import read_runs
     from hydro_env.yaml_files import config_dir
 
     return read_runs(config_dir() / f"mpc_{suite}.yaml")
@@ -193,9 +192,9 @@ def test_stored_runs_agree_with_the_stored_tables(suite: str) -> None:
     best_fixed runs agree with the stored constant front (the same episodes), and each
     run's recorded ratio is its cost over that lambda's best_fixed of the preference table."""
     from hydro_env.baselines.oracle import load_front
-    from hydro_env.tools.mpc import best_fixed_costs, constant_point, points_of
-    from hydro_env.tools.protocol import episode_keys
-    from hydro_env.tools.protocol import suite as suite_entries
+    from hydro_env.benchmark.protocol import episode_keys
+    from hydro_env.benchmark.protocol import suite as suite_entries
+    from hydro_env.tools.mpc_runs import best_fixed_costs, constant_point, points_of
 
     data = stored(suite)
     keys = episode_keys(suite_entries(suite))
@@ -218,7 +217,7 @@ def test_stored_runs_agree_with_the_stored_tables(suite: str) -> None:
 def test_docs_show_the_report() -> None:
     """docs/benchmark.md's causal-headroom tables and the README's are what `mpc report`
     prints from the stored files."""
-    from hydro_env.tools.mpc import figure_dominance, readme_table, report
+    from hydro_env.tools.mpc_runs import figure_dominance, readme_table, report
 
     root = Path(__file__).resolve().parent.parent
     text = (root / "docs" / "benchmark.md").read_text()

@@ -13,7 +13,7 @@ from pathlib import Path
 
 import pytest
 
-from hydro_env.tools.outdir import MANIFEST, OutputError, OutputFolder
+from hydro_env.benchmark.outdir import MANIFEST, OutputError, OutputFolder
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -146,7 +146,7 @@ def test_sigterm_is_held_like_ctrl_c_during_a_commit(tmp_path: Path,
                                                     monkeypatch: pytest.MonkeyPatch) -> None:
     """Under handle_sigterm, SIGTERM mid-swap waits for the swap, then raises Terminated
     (a KeyboardInterrupt: the tools' clean-up path), and the handler is restored."""
-    from hydro_env.tools.outdir import Terminated, handle_sigterm
+    from hydro_env.benchmark.outdir import Terminated, handle_sigterm
 
     previous = signal.getsignal(signal.SIGTERM)
     handle_sigterm()
@@ -173,7 +173,7 @@ def test_the_next_run_names_what_a_killed_run_left(tmp_path: Path) -> None:
     (tmp_path / f".other.tmp-{dead}").mkdir()
     folder = OutputFolder(tmp_path / "run")
     assert [p.name for p in folder.leftovers] == [f".run.old-{dead}", f".run.tmp-{dead}"]
-    from hydro_env.tools.outdir import describe_leftovers
+    from hydro_env.benchmark.outdir import describe_leftovers
 
     lines = describe_leftovers(folder.leftovers)
     assert len(lines) == 2 and all("rm -r" in line for line in lines)
@@ -209,7 +209,7 @@ def test_of_four_writers_started_together_exactly_one_commits(tmp_path: Path,
     import sys
     import time
 
-    import hydro_env.tools.outdir as outdir
+    import hydro_env.benchmark.outdir as outdir
 
     source = outdir.__file__
     for trial in range(trials):
@@ -252,7 +252,7 @@ def test_ctrl_c_while_a_finished_tool_exits_says_its_results_are_complete() -> N
     hook) ends the process at once with 130 and one line saying the results are in place."""
     done = _python("""
         import atexit, os, signal, time
-        from hydro_env.tools.outdir import exit_with
+        from hydro_env.benchmark.outdir import exit_with
         atexit.register(lambda: (os.kill(os.getpid(), signal.SIGINT), time.sleep(5)))
         exit_with(0, "tool")
     """)
@@ -267,7 +267,7 @@ def test_run_cli_turns_a_stray_ctrl_c_into_one_line() -> None:
     for raised, code, word in (("KeyboardInterrupt", 130, "interrupted"),
                                ("Terminated", 143, "terminated")):
         done = _python(f"""
-            from hydro_env.tools.outdir import Terminated, run_cli
+            from hydro_env.benchmark.outdir import Terminated, run_cli
             def main():
                 raise {raised}
             run_cli(main, "tool")

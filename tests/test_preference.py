@@ -177,7 +177,7 @@ def test_the_stored_best_fixed_per_preference_reproduces_on_its_draws(lam: float
     """A preference's stored constant, run at that preference on the 200 tuning draws,
     costs what the table says; at 0.5 it is configs/best_fixed.yaml's constant."""
     from hydro_env.baselines import FixedImpedance
-    from hydro_env.tools.protocol import PREFERENCES, TUNING_SEEDS
+    from hydro_env.benchmark.protocol import PREFERENCES, TUNING_SEEDS
     from hydro_env.yaml_files import config_dir, read_yaml
 
     table = _stored("tuning")
@@ -211,7 +211,7 @@ def test_the_preference_table_plays_each_preferences_constant() -> None:
 @pytest.mark.slow
 def test_the_per_preference_tables_are_reproduced_by_their_command(tmp_path) -> None:  # noqa: ANN001
     """The full grid over the tuning draws (about 5 min on 2 cores): the same table."""
-    from hydro_env.tools.preferences import main
+    from hydro_env.tools.preference_tables import main
 
     assert main(["--suite", "tuning", "--out", str(tmp_path / "t.yaml")]) == 0
     from hydro_env.yaml_files import read_yaml
@@ -230,7 +230,7 @@ def test_the_stored_test_table_replays_episode_by_episode(lam: float) -> None:
     from hydro_env.action import ActionMap
     from hydro_env.baselines import FixedImpedance
     from hydro_env.baselines.grid import TablePolicy
-    from hydro_env.tools.protocol import OPEN_RATIO, scenario_label, suite
+    from hydro_env.benchmark.protocol import OPEN_RATIO, scenario_label, suite
 
     table = _stored("test")
     row = next(r for r in table["per_preference"] if r["preference"] == lam)
@@ -257,8 +257,8 @@ def test_evaluate_prints_each_preference_beside_its_baselines(
     best_fixed at its own (the table's numbers come back), and no gap column where the
     preference is not open. On the suite's paper figures, to keep it short: each
     episode is looked up in the table by its scenario and seed."""
-    import hydro_env.tools.preferences as tool
-    from hydro_env.tools.preferences import main
+    import hydro_env.tools.preference_tables as tool
+    from hydro_env.tools.preference_tables import main
 
     full = tool.suite
     monkeypatch.setattr(tool, "suite", lambda name: [e for e in full(name) if e[0] != "train"])
@@ -290,7 +290,7 @@ def test_evaluate_prints_each_preference_beside_its_baselines(
 ])
 def test_evaluate_refuses_bad_input_in_one_line(argv: list[str], match: str,
                                                 capsys: pytest.CaptureFixture[str]) -> None:
-    from hydro_env.tools.preferences import main
+    from hydro_env.tools.preference_tables import main
 
     with pytest.raises(SystemExit) if argv[-1] == "tuning" else _no_raise():
         assert main(argv) == 2
@@ -305,7 +305,7 @@ def test_the_stored_switching_rule_of_each_preference_reproduces_its_cost(lam: f
     tuning draws it was tuned on, costs what the file says, and no more than that
     preference's best_fixed."""
     from hydro_env.baselines import load_switching
-    from hydro_env.tools.protocol import TUNING_SEEDS
+    from hydro_env.benchmark.protocol import TUNING_SEEDS
     from hydro_env.yaml_files import config_dir, read_yaml
 
     path = config_dir() / f"switching_preference_{lam:g}.yaml"

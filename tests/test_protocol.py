@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from hydro_env.tools import protocol
+from hydro_env.benchmark import protocol
 
 
 def test_suites_are_disjoint() -> None:
@@ -66,7 +66,7 @@ def test_the_shift_suite_is_apart_from_everything_tuned_or_selected() -> None:
     readers = {"hydro_tools/hydro_bench.py", "baselines/oracle.py"}
     for path in sorted(repo.glob("*/*.py")):
         rel = path.relative_to(repo).as_posix()
-        if rel.startswith(("tests/", ".venv/")) or rel == "hydro_tools/protocol.py":
+        if rel.startswith(("tests/", ".venv/")) or rel == "benchmark/protocol.py":
             continue
         text = path.read_text()
         assert "configs/shift" not in text and "SHIFT_SEEDS" not in text, rel

@@ -229,8 +229,8 @@ def test_every_shift_draw_resets_and_runs(draws: int | None) -> None:
     """Each family of the shift suite: its episodes start (a steady state exists) and run
     under plain EDOBC to finite metrics; the first ``draws`` of each family in the default
     run, every one (32 a family) in the slow run."""
+    from hydro_env.benchmark import protocol
     from hydro_env.evaluation import episode_metrics_batch
-    from hydro_env.tools import protocol
 
     for scenario, all_seeds in protocol.suite("shift"):
         seeds = all_seeds[:draws]

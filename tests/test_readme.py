@@ -55,7 +55,7 @@ def test_every_readme_image_comes_from_todays_drawing_code() -> None:
     images it writes into docs/."""
     from PIL import Image
 
-    from hydro_env.tools.plotting import STAMP_KEY, drawing_digest
+    from hydro_env.benchmark.plotting import STAMP_KEY, drawing_digest
 
     today = drawing_digest()
     stale = []

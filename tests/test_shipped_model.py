@@ -121,7 +121,7 @@ def test_the_conditioned_scheduler_reads_the_preference_in_its_observation() -> 
     preference=lambda)`` is it held at lambda on the plain observation."""
     from hydro_env import HydroImpedanceEnv
     from hydro_env.agents import load_shipped
-    from hydro_env.tools.protocol import PREFERENCES
+    from hydro_env.benchmark.protocol import PREFERENCES
 
     sched = load_shipped("ppo_preference")
     assert sched.env_kwargs["observation"] == "instant+preference"

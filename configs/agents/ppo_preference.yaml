@@ -2,7 +2,7 @@
 # velocity and the force term (docs/env.md "The trade-off as an input"). Each training
 # episode draws its lambda from [0.05, 0.95]; the observation shows it (instant+preference);
 # validation averages the validation suite over the benchmark's preference set
-# (hydro_env.tools.protocol.PREFERENCES), against best_fixed of each preference.
+# (hydro_env.benchmark.protocol.PREFERENCES), against best_fixed of each preference.
 # Otherwise configs/agents/ppo.yaml's recipe.
 #     hydro-train --algo ppo --config configs/agents/ppo_preference.yaml --seed 0
 policy: MlpPolicy

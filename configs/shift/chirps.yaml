@@ -3,7 +3,7 @@
 # at most in the 15 s episodes) under a constant or stepped load, or the load command
 # sweeps (0.05-0.5 Hz, inside train's -4 .. -0.5 V): the start and end frequencies are
 # each drawn from the interval.
-# Reporting only (the shift suite, hydro_env.tools.protocol): nothing is tuned or selected on it.
+# Reporting only (the shift suite, hydro_env.benchmark.protocol): nothing is tuned or selected on it.
 name: chirps
 duration: 15.0
 randomize:

@@ -3,7 +3,7 @@
 # or a fast sine: period 0.5-2 s (train: 2-20 s), amplitude 1-3 kN, bias within ±2 kN
 # (train: a slow sine in half of the episodes, amplitude up to 2 kN, bias within ±1 kN).
 # Commands and plant as train; 10 s episodes.
-# Reporting only (the shift suite, hydro_env.tools.protocol): nothing is tuned or selected on it.
+# Reporting only (the shift suite, hydro_env.benchmark.protocol): nothing is tuned or selected on it.
 name: disturbances
 duration: 10.0
 randomize:

@@ -3,7 +3,7 @@
 # commands -4.5 .. -1.5 V (train: -4 .. -0.5 V), so that F_Ld = b2*v^2 stays below the
 # relief force (76.97 kN) in most draws. Plant as train; 8 s episodes (0.52 m of travel
 # at most, inside the 0.9 m free stroke with room for the impedance to speed up).
-# Reporting only (the shift suite, hydro_env.tools.protocol): nothing is tuned or selected on it.
+# Reporting only (the shift suite, hydro_env.benchmark.protocol): nothing is tuned or selected on it.
 name: fast
 duration: 8.0
 randomize:

@@ -3,7 +3,7 @@
 # (one ramp length per episode). Velocity commands 0.01-0.04 m/s (0.6 m of travel at
 # most in the 15 s episodes, inside the 0.9 m free stroke with room for the impedance
 # to speed up), plant as train.
-# Reporting only (the shift suite, hydro_env.tools.protocol): nothing is tuned or selected on it.
+# Reporting only (the shift suite, hydro_env.benchmark.protocol): nothing is tuned or selected on it.
 name: load_ramps
 duration: 15.0
 randomize:

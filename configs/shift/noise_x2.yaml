@@ -2,7 +2,7 @@
 # The white noise of the position and pressure sensors doubled (configs/sensors.yaml:
 # 0.5e-6 m and 2e4 Pa), the pressure offsets and the filters unchanged. Commands, plant
 # and disturbance as train; 10 s episodes.
-# Reporting only (the shift suite, hydro_env.tools.protocol): nothing is tuned or selected on it.
+# Reporting only (the shift suite, hydro_env.benchmark.protocol): nothing is tuned or selected on it.
 name: noise_x2
 duration: 10.0
 sensors: {pos_noise_std: 1.0e-6, pressure_noise_std: 4.0e4}

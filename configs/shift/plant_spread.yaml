@@ -4,7 +4,7 @@
 # hydro_env.randomize.SPREAD_LIMITS are these limits. The controller keeps its nominal
 # model, so a load-valve gain off its nominal moves the load force off F_Ld.
 # Commands as train; 10 s episodes.
-# Reporting only (the shift suite, hydro_env.tools.protocol): nothing is tuned or selected on it.
+# Reporting only (the shift suite, hydro_env.benchmark.protocol): nothing is tuned or selected on it.
 name: plant_spread
 duration: 10.0
 randomize:

@@ -2,7 +2,7 @@
 # load valve. Velocity commands 0.005-0.012 m/s (train: from 0.01), load commands
 # -0.5 .. -0.3 V (train: up to -0.5 V): F_Ld of about 4-60 kN at a crawl.
 # Plant as train; 10 s episodes.
-# Reporting only (the shift suite, hydro_env.tools.protocol): nothing is tuned or selected on it.
+# Reporting only (the shift suite, hydro_env.benchmark.protocol): nothing is tuned or selected on it.
 name: slow_heavy
 duration: 10.0
 randomize:

@@ -3,7 +3,7 @@
 # (train: down to -4 V): F_Ld of tens to hundreds of newtons, a band narrower than the
 # force sensor's static error (770 N), where holding the impedance back pays.
 # Plant as train; 10 s episodes.
-# Reporting only (the shift suite, hydro_env.tools.protocol): nothing is tuned or selected on it.
+# Reporting only (the shift suite, hydro_env.benchmark.protocol): nothing is tuned or selected on it.
 name: slow_light
 duration: 10.0
 randomize:

@@ -3,7 +3,7 @@
 # 1-3 velocity steps in 10 s); loads from train's range, velocities 0.01-0.035 m/s
 # (0.56 m of travel at most, inside the 0.9 m free stroke with room for the impedance
 # to speed up).
-# Reporting only (the shift suite, hydro_env.tools.protocol): nothing is tuned or selected on it.
+# Reporting only (the shift suite, hydro_env.benchmark.protocol): nothing is tuned or selected on it.
 name: step_sequences
 duration: 16.0
 randomize:

@@ -2,7 +2,7 @@
 # Velocity changes ramp over 1-4 s (train: 0.2 s), or a sine has a 1.5-4 s period
 # (train: 4-20 s), within 0.01-0.04 m/s (0.6 m of travel at most in the 15 s episodes).
 # Load and plant as train.
-# Reporting only (the shift suite, hydro_env.tools.protocol): nothing is tuned or selected on it.
+# Reporting only (the shift suite, hydro_env.benchmark.protocol): nothing is tuned or selected on it.
 name: velocity_shapes
 duration: 15.0
 randomize:

@@ -1,6 +1,6 @@
 # rl-zoo3 hyperparameters of HydroImpedance-v2 for SAC, generated from
 # configs/agents/sac.yaml (the source; edit that file, then run
-# `python -m hydro_env.tools.zoo --write`). eval_freq is rl-zoo3's --eval-freq flag.
+# `python -m hydro_env.tools.zoo_files --write`). eval_freq is rl-zoo3's --eval-freq flag.
 HydroImpedance-v2:
   policy: MlpPolicy
   n_envs: 8

@@ -1,8 +1,8 @@
-"""``python -m hydro_env.tools.best_fixed``: the grid search of :mod:`hydro_env.baselines.best_fixed`,
+"""``python -m hydro_env.tools.search_best_fixed``: the grid search of :mod:`hydro_env.baselines.best_fixed`,
 written to its YAML.
 
-    python -m hydro_env.tools.best_fixed --range wide --grid-m 11 --grid-b 25 --seeds 200
-    python -m hydro_env.tools.best_fixed --range paper --grid-m 8 --grid-b 8 --seeds 200
+    python -m hydro_env.tools.search_best_fixed --range wide --grid-m 11 --grid-b 25 --seeds 200
+    python -m hydro_env.tools.search_best_fixed --range paper --grid-m 8 --grid-b 8 --seeds 200
 """
 
 from __future__ import annotations
@@ -13,14 +13,14 @@ from pathlib import Path
 
 from hydro_env.baselines.best_fixed import FILES, grid_search
 from hydro_env.baselines.grid import write_yaml
-from hydro_env.tools.executor import add_backend_arguments, executor_from_args
-from hydro_env.tools.outdir import OneLineParser
-from hydro_env.tools.protocol import TUNING_SEEDS
+from hydro_env.benchmark.executor import add_backend_arguments, executor_from_args
+from hydro_env.benchmark.outdir import OneLineParser
+from hydro_env.benchmark.protocol import TUNING_SEEDS
 
 
 def main(argv: list[str] | None = None) -> int:
     """Command line: run the grid search and write the YAML."""
-    parser = OneLineParser(prog="python -m hydro_env.tools.best_fixed",
+    parser = OneLineParser(prog="python -m hydro_env.tools.search_best_fixed",
                            description="Grid search of the best constant impedance.")
     parser.add_argument("--range", dest="action_range", choices=("wide", "paper"), default="wide",
                         help="wide: log grid over the wide action range; paper: Table 5 box")
@@ -43,8 +43,8 @@ def main(argv: list[str] | None = None) -> int:
         result = grid_search(args.action_range, args.grid_m, args.grid_b, seeds,
                              executor=executor)
     wall = time.perf_counter() - t0
-    command = (f"python -m hydro_env.tools.best_fixed --range {args.action_range} --grid-m {args.grid_m} "
-               f"--grid-b {args.grid_b} --seeds {args.seeds} --out {out}")
+    command = (f"python -m hydro_env.tools.search_best_fixed --range {args.action_range} "
+               f"--grid-m {args.grid_m} --grid-b {args.grid_b} --seeds {args.seeds} --out {out}")
     header = (f"# {name}: the best constant (m_c, b_c) on the train scenario.\n"
               f"# Produced by: {command}\n"
               f"# Grid {args.grid_m} x {args.grid_b} over the {args.action_range} range, mean "

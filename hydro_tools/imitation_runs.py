@@ -1,7 +1,7 @@
-"""``python -m hydro_env.tools.imitate``: train networks that act as ``mpc`` does, and pick one.
+"""``python -m hydro_env.tools.imitation_runs``: train networks that act as ``mpc`` does, and pick one.
 
-    python -m hydro_env.tools.imitate train --seeds 0,1,2,3,4 --out runs/imitate
-    python -m hydro_env.tools.imitate select runs/imitate --out models/mpc_imitation_scheduler.zip
+    python -m hydro_env.tools.imitation_runs train --seeds 0,1,2,3,4 --out runs/imitate
+    python -m hydro_env.tools.imitation_runs select runs/imitate --out models/mpc_imitation_scheduler.zip
 
 ``train`` runs the recipe of ``--config`` (default ``configs/imitation.yaml``:
 behaviour cloning on ``mpc``'s decisions, then DAgger; :mod:`hydro_env.agents.imitate`)
@@ -23,9 +23,9 @@ from tqdm import tqdm
 
 from hydro_env.agents.imitate import ImitationSpec, imitate, save, sidecar_meta
 from hydro_env.agents.scheduler import load_scheduler, sidecar_path, write_sidecar
+from hydro_env.benchmark.outdir import OneLineParser
+from hydro_env.benchmark.protocol import validation_suite
 from hydro_env.evaluation import suite_metrics
-from hydro_env.tools.outdir import OneLineParser
-from hydro_env.tools.protocol import validation_suite
 from hydro_env.yaml_files import config_dir, read_yaml
 
 #: the preferences a model is selected at: the targets of docs/benchmark.md, "Causal headroom"
@@ -46,7 +46,7 @@ def validation_cost(path: Path, preferences: tuple[float, ...]) -> dict[str, flo
 
 def main(argv: list[str] | None = None) -> int:
     """Command line (see the module docstring)."""
-    p = OneLineParser(prog="python -m hydro_env.tools.imitate",
+    p = OneLineParser(prog="python -m hydro_env.tools.imitation_runs",
                       description="Train networks that act as mpc does, and select one.")
     sub = p.add_subparsers(dest="cmd", required=True)
     t = sub.add_parser("train", help="the recipe once per seed")
@@ -58,7 +58,7 @@ def main(argv: list[str] | None = None) -> int:
     s.add_argument("runs", type=Path, help="a train --out folder")
     s.add_argument("--out", type=Path, required=True, help="the shipped model's path (.zip)")
     a = p.parse_args(argv)
-    cmd = "python -m hydro_env.tools.imitate " + " ".join(sys.argv[1:] if argv is None else argv)
+    cmd = "python -m hydro_env.tools.imitation_runs " + " ".join(sys.argv[1:] if argv is None else argv)
     if a.cmd == "train":
         try:
             seeds = [int(v) for v in a.seeds.split(",") if v.strip()]

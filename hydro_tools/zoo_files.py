@@ -1,10 +1,10 @@
-"""``python -m hydro_env.tools.zoo``: write, check or lay out the rl-zoo3 files of
+"""``python -m hydro_env.tools.zoo_files``: write, check or lay out the rl-zoo3 files of
 :mod:`hydro_env.agents.zoo`.
 
-    python -m hydro_env.tools.zoo --write      # regenerate configs/zoo/*.yml
-    python -m hydro_env.tools.zoo --check      # exit 1 if a file differs
-    python -m hydro_env.tools.zoo --path ppo   # the installed file, for rl_zoo3.train -conf
-    python -m hydro_env.tools.zoo --layout logs  # the shipped scheduler as an rl-zoo3 run
+    python -m hydro_env.tools.zoo_files --write      # regenerate configs/zoo/*.yml
+    python -m hydro_env.tools.zoo_files --check      # exit 1 if a file differs
+    python -m hydro_env.tools.zoo_files --path ppo   # the installed file, for rl_zoo3.train -conf
+    python -m hydro_env.tools.zoo_files --layout logs  # the shipped scheduler as an rl-zoo3 run
 """
 
 from __future__ import annotations
@@ -12,12 +12,12 @@ from __future__ import annotations
 import sys
 
 from hydro_env.agents.zoo import ZOO_ALGOS, zoo_layout, zoo_path, zoo_text
-from hydro_env.tools.outdir import OneLineParser
+from hydro_env.benchmark.outdir import OneLineParser
 
 
 def main(argv: list[str] | None = None) -> int:
     """Write or check the zoo files."""
-    p = OneLineParser(prog="python -m hydro_env.tools.zoo",
+    p = OneLineParser(prog="python -m hydro_env.tools.zoo_files",
                                 description="rl-zoo3 files from configs/agents/.")
     group = p.add_mutually_exclusive_group(required=True)
     group.add_argument("--write", action="store_true", help="regenerate configs/zoo/*.yml")
@@ -48,7 +48,7 @@ def main(argv: list[str] | None = None) -> int:
         elif not path.is_file() or path.read_text() != text:
             stale.append(str(path))
     if stale:
-        print("out of date (run python -m hydro_env.tools.zoo --write): " + ", ".join(stale),
+        print("out of date (run python -m hydro_env.tools.zoo_files --write): " + ", ".join(stale),
               file=sys.stderr)
         return 1
     return 0

@@ -1,8 +1,8 @@
-"""``python -m hydro_env.tools.preferences``: the baselines at every preference of the set.
+"""``python -m hydro_env.tools.preference_tables``: the baselines at every preference of the set.
 
-    python -m hydro_env.tools.preferences --suite tuning   # best_fixed per preference
-    python -m hydro_env.tools.preferences --suite test     # oracle_const per preference
-    python -m hydro_env.tools.preferences --suite shift
+    python -m hydro_env.tools.preference_tables --suite tuning   # best_fixed per preference
+    python -m hydro_env.tools.preference_tables --suite test     # oracle_const per preference
+    python -m hydro_env.tools.preference_tables --suite shift
 
 One run of the 11 x 25 constant grid over the suite's episodes serves every preference
 (:mod:`hydro_env.baselines.preferences`). ``tuning`` (the ``train`` tuning draws,
@@ -12,7 +12,7 @@ preference, every episode's ``oracle_const`` and the suite's cost of that prefer
 ``best_fixed`` to ``configs/preferences_<suite>.yaml``, with which preferences are *open*
 (``oracle_const`` at most 0.85 x ``best_fixed``).
 
-    python -m hydro_env.tools.preferences --evaluate runs/ppo_pref_s0/best_model.zip --suite test
+    python -m hydro_env.tools.preference_tables --evaluate runs/ppo_pref_s0/best_model.zip --suite test
 
 runs one scheduler at every preference of the stored table of the suite (the episodes'
 weights set to that preference; a conditioned scheduler is shown it) and prints, per
@@ -20,7 +20,7 @@ preference, its mean cost beside that preference's ``best_fixed`` and ``oracle_c
 with 95 % bootstrap intervals, the share of the gap from ``best_fixed`` to
 ``oracle_const`` it recovers, and its two objectives.
 
-    python -m hydro_env.tools.preferences --figures ppo_preference
+    python -m hydro_env.tools.preference_tables --figures ppo_preference
 
 runs a conditioned scheduler at the preferences 0.05, 0.10, ..., 0.95 on each load-step
 figure (Figs. 11-14 at the test noise seeds 100-103) and prints, per figure, the fuzzy
@@ -44,10 +44,10 @@ from hydro_env.baselines.preferences import (
     suite_per_preference,
     table_path,
 )
+from hydro_env.benchmark.executor import add_backend_arguments, executor_from_args
+from hydro_env.benchmark.outdir import OneLineParser
+from hydro_env.benchmark.protocol import OPEN_RATIO, PREFERENCES, TUNING_SEEDS, suite
 from hydro_env.metrics import objective_point
-from hydro_env.tools.executor import add_backend_arguments, executor_from_args
-from hydro_env.tools.outdir import OneLineParser
-from hydro_env.tools.protocol import OPEN_RATIO, PREFERENCES, TUNING_SEEDS, suite
 from hydro_env.yaml_files import read_yaml
 
 CHOICES = ("tuning", "test", "shift")
@@ -58,9 +58,9 @@ def evaluate(policy_name: str, suite_name: str) -> int:
     import numpy as np
 
     from hydro_env.agents.policies import PolicyError, build_policy, parse_policy
+    from hydro_env.benchmark.protocol import scenario_label
+    from hydro_env.benchmark.stats import bootstrap_ci
     from hydro_env.evaluation import suite_metrics
-    from hydro_env.tools.protocol import scenario_label
-    from hydro_env.tools.stats import bootstrap_ci
 
     source = table_path(suite_name)
     if not source.is_file():
@@ -112,8 +112,8 @@ def figures(policy_name: str, sweep: tuple[float, ...] = FIGURE_SWEEP) -> int:
 
     from hydro_env.agents.policies import PolicyError, build_policy, parse_policy
     from hydro_env.baselines import FuzzyScheduler
+    from hydro_env.benchmark.protocol import PAPER_LOAD_FIGS, TEST_NOISE_SEEDS, dominance_margins
     from hydro_env.evaluation import episode_metrics_batch
-    from hydro_env.tools.protocol import PAPER_LOAD_FIGS, TEST_NOISE_SEEDS, dominance_margins
 
     try:
         policy, env_kwargs = build_policy(parse_policy(policy_name))
@@ -152,7 +152,7 @@ def figures(policy_name: str, sweep: tuple[float, ...] = FIGURE_SWEEP) -> int:
 
 def main(argv: list[str] | None = None) -> int:
     """Command line: compute and store one suite's table."""
-    p = OneLineParser(prog="python -m hydro_env.tools.preferences",
+    p = OneLineParser(prog="python -m hydro_env.tools.preference_tables",
                       description="best_fixed and oracle_const at every preference of the set, "
                                   "from one run of the constant grid.")
     p.add_argument("--suite", choices=CHOICES, default="tuning",
@@ -179,7 +179,7 @@ def main(argv: list[str] | None = None) -> int:
             p.error("--evaluate needs a reporting suite: --suite test or shift")
         return evaluate(a.evaluate, a.suite)
     out = a.out or Path("configs") / f"preferences_{a.suite}.yaml"
-    command = f"python -m hydro_env.tools.preferences --suite {a.suite} --out {out}"
+    command = f"python -m hydro_env.tools.preference_tables --suite {a.suite} --out {out}"
     tuned = None
     if a.suite != "tuning":
         try:

@@ -41,7 +41,7 @@ import sys
 from collections.abc import Callable, Sequence
 from typing import Any, TypeVar
 
-from hydro_env.tools.outdir import held_signals
+from hydro_env.benchmark.outdir import held_signals
 
 __all__ = ["BACKENDS", "BackendUnavailable", "Executor", "LocalExecutor", "RayExecutor",
            "TaskFailed", "add_backend_arguments", "executor_for", "executor_from_args",

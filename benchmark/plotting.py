@@ -60,7 +60,7 @@ def new_figure(figsize: tuple[float, float], **subplots: Any) -> tuple[Figure, A
 
 #: the modules whose code draws the figures: a PNG written by :func:`save_png` carries their
 #: digest, and ``tests/test_readme.py`` fails when a README image's digest is not today's
-DRAWING_MODULES = ("plotting.py", "fronts.py", "fuzzy_cli.py")
+DRAWING_MODULES = ("benchmark/plotting.py", "tools/fronts.py", "tools/fuzzy_cli.py")
 #: the PNG text key of that digest
 STAMP_KEY = "hydro-impedance drawing code"
 
@@ -69,9 +69,17 @@ def drawing_digest() -> str:
     """sha256 (16 hex digits) of the figure-drawing modules' sources (:data:`DRAWING_MODULES`)."""
     import hashlib
 
-    here = Path(__file__).resolve().parent
-    return hashlib.sha256(b"".join((here / name).read_bytes()
-                                   for name in DRAWING_MODULES)).hexdigest()[:16]
+    # this module is ``benchmark/`` of the checkout or ``hydro_env/benchmark`` installed; the
+    # commands are ``hydro_tools/`` or ``hydro_env/tools``
+    root = Path(__file__).resolve().parent.parent
+    folders = {"benchmark": "benchmark",
+               "tools": "hydro_tools" if (root / "hydro_tools").is_dir() else "tools"}
+
+    def source(name: str) -> bytes:
+        folder, file = name.split("/")
+        return (root / folders[folder] / file).read_bytes()
+
+    return hashlib.sha256(b"".join(source(n) for n in DRAWING_MODULES)).hexdigest()[:16]
 
 
 def save_png(fig: Figure, path: str | Path, dpi: int = 100) -> Path:

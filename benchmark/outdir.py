@@ -165,7 +165,7 @@ def held_signals() -> Iterator[list[int]]:
     otherwise). Off the main thread it does nothing.
 
     It yields the list of the signals held so far, for a block that polls it between
-    calls and winds its work down first (:class:`hydro_env.tools.executor.RayExecutor`
+    calls and winds its work down first (:class:`hydro_env.benchmark.executor.RayExecutor`
     cancels its tasks). An ignored signal stays ignored and is never listed.
     """
     pending: list[int] = []

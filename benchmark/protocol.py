@@ -91,13 +91,6 @@ def suite(name: str) -> Suite:
 
 #: The named suites.
 SUITES = ("paper", "validation", "test", "shift")
-#: The named policies of the benchmark, in ladder order (``hydro_env.agents.policies``
-#: resolves them, beside constants ``fixed:<m_c>,<b_c>`` and model files).
-NAMED_POLICIES = ("edobc", "fuzzy", "best_fixed_paper", "best_fixed", "switching", "fuzzy_tuned",
-                  "fuzzy_distilled", "mpc", "mpc_privileged", "oracle_const")
-#: The references no rig can run: the true plant (``mpc_privileged``) or hindsight
-#: (``oracle_const``). Tables bold, and dominance checks compare with, the others only.
-NOT_DEPLOYABLE = ("mpc_privileged", "oracle_const")
 
 
 def scenario_label(scenario: str) -> str:

@@ -1,9 +1,9 @@
-"""``python -m hydro_env.tools.mpc``: choose, evaluate and time the receding-horizon scheduler.
+"""``python -m hydro_env.tools.mpc_runs``: choose, evaluate and time the receding-horizon scheduler.
 
-    python -m hydro_env.tools.mpc tune                      # on validation: configs/mpc.yaml
-    python -m hydro_env.tools.mpc evaluate --suite test     # configs/mpc_test.yaml
-    python -m hydro_env.tools.mpc timing --results docs/speed.json   # per decision, one core
-    python -m hydro_env.tools.mpc report --suite test       # the stored runs as tables
+    python -m hydro_env.tools.mpc_runs tune                      # on validation: configs/mpc.yaml
+    python -m hydro_env.tools.mpc_runs evaluate --suite test     # configs/mpc_test.yaml
+    python -m hydro_env.tools.mpc_runs timing --results docs/speed.json   # per decision, one core
+    python -m hydro_env.tools.mpc_runs report --suite test       # the stored runs as tables
 
 ``tune`` evaluates each candidate search (``--settings``, ``H:D:G:R:L:T`` for horizon,
 interval, grid points per axis, refinement rounds, the damping axis' lower corner and
@@ -37,13 +37,13 @@ from hydro_env.baselines.mpc import MpcScheduler, MpcSettings, read_settings
 from hydro_env.baselines.oracle import load_front
 from hydro_env.baselines.preferences import best_fixed_rows
 from hydro_env.baselines.switching import load_switching
+from hydro_env.benchmark.outdir import OneLineParser
+from hydro_env.benchmark.protocol import PAPER_LOAD_FIGS, VALIDATION_SEEDS, scenario_label, suite
+from hydro_env.benchmark.stats import bootstrap_ci
 from hydro_env.evaluation import episode_metrics_batch
 from hydro_env.metrics import OBJECTIVE_TERMS, cost_at
 from hydro_env.tools.hydro_bench import dominance_markdown, dominance_rows
-from hydro_env.tools.outdir import OneLineParser
-from hydro_env.tools.protocol import PAPER_LOAD_FIGS, VALIDATION_SEEDS, scenario_label, suite
 from hydro_env.tools.speed import Table, add_results_flag, command_line, record
-from hydro_env.tools.stats import bootstrap_ci
 from hydro_env.yaml_files import config_dir, read_yaml
 
 #: the searches ``tune`` compares by default (horizon:interval:grid:refine:low:tie)
@@ -383,7 +383,7 @@ def timing(scenario: str, threads: int) -> Table:
 
 def main(argv: list[str] | None = None) -> int:
     """Command line (see the module docstring)."""
-    p = OneLineParser(prog="python -m hydro_env.tools.mpc",
+    p = OneLineParser(prog="python -m hydro_env.tools.mpc_runs",
                       description="Choose, evaluate and time the receding-horizon scheduler.")
     sub = p.add_subparsers(dest="cmd", required=True)
     t = sub.add_parser("tune", help="choose the search on validation; writes configs/mpc.yaml")
@@ -413,7 +413,7 @@ def main(argv: list[str] | None = None) -> int:
     m.add_argument("--threads", type=int, default=1, help="numba threads (default one core)")
     add_results_flag(m)
     a = p.parse_args(argv)
-    cmd = "python -m hydro_env.tools.mpc " + " ".join(sys.argv[1:] if argv is None else argv)
+    cmd = "python -m hydro_env.tools.mpc_runs " + " ".join(sys.argv[1:] if argv is None else argv)
     t0 = time.perf_counter()
     if a.cmd == "report":
         print(readme_table() if a.readme else figure_dominance(a.suite) if a.figures
@@ -422,7 +422,7 @@ def main(argv: list[str] | None = None) -> int:
     if a.cmd == "timing":
         if a.threads < 1:
             p.error(f"--threads must be >= 1, got {a.threads}")
-        record(a.results, "bench_mpc", command_line("python -m hydro_env.tools.mpc", argv),
+        record(a.results, "bench_mpc", command_line("python -m hydro_env.tools.mpc_runs", argv),
                timing(a.scenario, a.threads))
         return 0
     if a.cmd == "tune":

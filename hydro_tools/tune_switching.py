@@ -1,7 +1,7 @@
-"""``python -m hydro_env.tools.switching``: tune the switching impedance of
+"""``python -m hydro_env.tools.tune_switching``: tune the switching impedance of
 :mod:`hydro_env.baselines.switching` and write ``configs/switching.yaml``.
 
-    python -m hydro_env.tools.switching --seeds 200
+    python -m hydro_env.tools.tune_switching --seeds 200
 """
 
 from __future__ import annotations
@@ -12,14 +12,14 @@ from pathlib import Path
 
 from hydro_env.baselines.grid import write_yaml
 from hydro_env.baselines.switching import DEFAULT_PATH, tune
-from hydro_env.tools.executor import add_backend_arguments, executor_from_args
-from hydro_env.tools.outdir import OneLineParser
-from hydro_env.tools.protocol import TUNING_SEEDS
+from hydro_env.benchmark.executor import add_backend_arguments, executor_from_args
+from hydro_env.benchmark.outdir import OneLineParser
+from hydro_env.benchmark.protocol import TUNING_SEEDS
 
 
 def main(argv: list[str] | None = None) -> int:
     """Command line: tune the rule and write the YAML."""
-    p = OneLineParser(prog="python -m hydro_env.tools.switching",
+    p = OneLineParser(prog="python -m hydro_env.tools.tune_switching",
                       description="Grid-tune the two-constant switching impedance.")
     p.add_argument("--masses", default="1,3,10,30,100,300,1000,3000,10000",
                    help="comma list of m_c values, N*s^2/m")
@@ -65,7 +65,7 @@ def main(argv: list[str] | None = None) -> int:
         result = tune(masses, a.grid_b, a.seeds, a.sweeps, start=start, preference=a.preference,
                       executor=executor)
     wall = time.perf_counter() - t0
-    command = (f"python -m hydro_env.tools.switching --masses {a.masses} --grid-b {a.grid_b} "
+    command = (f"python -m hydro_env.tools.tune_switching --masses {a.masses} --grid-b {a.grid_b} "
                f"--seeds {a.seeds} --sweeps {a.sweeps}"
                + (f" --preference {a.preference:g}" if a.preference is not None else "")
                + f" --out {a.out}")

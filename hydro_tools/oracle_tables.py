@@ -1,11 +1,11 @@
-"""``python -m hydro_env.tools.oracle``: compute and store the ``oracle_const`` table of a named suite.
+"""``python -m hydro_env.tools.oracle_tables``: compute and store the ``oracle_const`` table of a named suite.
 
-    python -m hydro_env.tools.oracle --suite test
-    python -m hydro_env.tools.oracle --suite shift
+    python -m hydro_env.tools.oracle_tables --suite test
+    python -m hydro_env.tools.oracle_tables --suite shift
 
 The table (:mod:`hydro_env.baselines.oracle`) goes to ``configs/oracle_const_<suite>.yaml``.
 For ``test`` and ``shift`` the same run of the grid also gives the suite's per-preference
-table (``configs/preferences_<suite>.yaml``, as ``python -m hydro_env.tools.preferences
+table (``configs/preferences_<suite>.yaml``, as ``python -m hydro_env.tools.preference_tables
 --suite <suite>`` writes it), unless ``--no-preferences``: it needs the stored
 ``configs/preferences_tuning.yaml``.
 """
@@ -21,14 +21,14 @@ import numpy as np
 from hydro_env.baselines.grid import write_yaml
 from hydro_env.baselines.oracle import ENV, GRID_B, GRID_M, grid_results, survey_of
 from hydro_env.baselines.preferences import best_fixed_rows, kept_of
-from hydro_env.tools.executor import add_backend_arguments, executor_from_args
-from hydro_env.tools.outdir import OneLineParser
-from hydro_env.tools.protocol import SUITES, suite
+from hydro_env.benchmark.executor import add_backend_arguments, executor_from_args
+from hydro_env.benchmark.outdir import OneLineParser
+from hydro_env.benchmark.protocol import SUITES, suite
 
 
 def main(argv: list[str] | None = None) -> int:
     """Command line: compute and store the table of a named suite."""
-    p = OneLineParser(prog="python -m hydro_env.tools.oracle",
+    p = OneLineParser(prog="python -m hydro_env.tools.oracle_tables",
                       description="Best constant impedance per episode, in hindsight.")
     p.add_argument("--suite", choices=SUITES, default="test", help="the named suite (default test)")
     p.add_argument("--out", type=Path, default=None,
@@ -51,7 +51,7 @@ def main(argv: list[str] | None = None) -> int:
         pairs, results = grid_results(entries, executor=executor)
     rows, front = survey_of(entries, pairs, results)
     wall = time.perf_counter() - t0
-    command = f"python -m hydro_env.tools.oracle --suite {a.suite} --out {out}"
+    command = f"python -m hydro_env.tools.oracle_tables --suite {a.suite} --out {out}"
     header = (f"# oracle_const on the {a.suite} suite: the best constant of a {GRID_M} x {GRID_B} "
               "log grid over the wide range, per episode, in hindsight.\n"
               f"# Produced by: {command} ({wall:.0f} s wall). Not a policy: the 100 of the score.\n"
@@ -63,7 +63,7 @@ def main(argv: list[str] | None = None) -> int:
     print(f"oracle_const on {a.suite}: mean cost {body['mean_total_cost']:.4g} over {len(rows)} episodes "
           f"({wall:.0f} s); wrote {out}")
     if tuned is not None:
-        from hydro_env.tools.preferences import write_table
+        from hydro_env.tools.preference_tables import write_table
 
         pref_out = Path("configs") / f"preferences_{a.suite}.yaml"
         episodes, res = kept_of(entries, results)
