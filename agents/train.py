@@ -35,11 +35,11 @@ from typing import Any, NoReturn
 import numpy as np
 
 from hydro_env._startup import deferred_sigint
-from hydro_env.config import EnvConfig
-from hydro_env.policy import Policy
 from hydro_env.benchmark.executor import Executor, TaskFailed, add_backend_arguments, executor_for
 from hydro_env.benchmark.outdir import OneLineParser, OutputError
 from hydro_env.benchmark.protocol import PAPER_LOAD_FIGS, PREFERENCES, VALIDATION_SEEDS
+from hydro_env.config import EnvConfig
+from hydro_env.policy import Policy
 from hydro_env.yaml_files import config_dir, read_yaml
 
 from .scheduler import (
@@ -879,12 +879,15 @@ def _train_into(work: Path, folder: Any, spec: TrainSpec) -> dict[str, Any]:
 # --------------------------------------------------------------------------- selection
 
 
+#: Summary keys of sidecars written before a metric was renamed, old -> new
+#: (docs/changes.md: ``cost`` became ``total_cost``)
+RENAMED_METRICS = {"cost": "total_cost"}
+
+
 def renamed_summaries(meta: dict[str, Any]) -> dict[str, Any]:
     """A sidecar with its validation summaries in today's names: a sidecar written before
-    the metric ``cost`` was named ``total_cost`` (hydro_env.metrics.RENAMED_METRICS) reads
-    as one written now."""
-    from hydro_env.metrics import RENAMED_METRICS
-
+    the metric ``cost`` was named ``total_cost`` (:data:`RENAMED_METRICS`) reads as one
+    written now."""
     for key in ("validation_result", "fuzzy_validation", "best_fixed_validation"):
         summary = meta.get(key)
         if isinstance(summary, dict):

@@ -18,7 +18,7 @@ from .batch import INFO_COLUMNS, BatchCore
 from .config import ConfigLike, EnvConfig
 from .features import OBSERVATIONS, obs_bounds, obs_names
 from .formulas import floored_half_width
-from .metrics import METRIC_NAMES, EpisodeMetrics
+from .metrics import METRIC_NAMES
 from .scenario import Scenario
 
 _FLAG, _TRUNCATED = R.flag, R.truncated  # plain ints on the hot path
@@ -557,8 +557,7 @@ class HydroImpedanceVectorEnv(VectorEnv):
             infos[key] = values[:, col]
             infos["_" + key] = mask
         if done.any():
-            # one array per metric; the renamed keys still answer (EpisodeMetrics)
-            metrics = EpisodeMetrics({name: np.zeros(self.num_envs) for name in METRIC_NAMES})
+            metrics = {name: np.zeros(self.num_envs) for name in METRIC_NAMES}  # one array per metric
             for i in np.flatnonzero(done):
                 for name, value in core.metrics(int(i)).items():
                     metrics[name][i] = value

@@ -16,7 +16,6 @@ from typing import Any
 import numpy as np
 
 from .env import HydroImpedanceVectorEnv
-from .metrics import EpisodeMetrics
 from .policy import Policy
 from .randomize import ScenarioDistribution
 from .scenario import Scenario
@@ -66,7 +65,7 @@ def episode_metrics_batch(policy: Policy | None,
             core.step(core.check_actions(np.asarray(actions, dtype=np.float32), running), running)
             starts = running & (core.terminated() | core.truncated())
             for i in np.flatnonzero(starts):
-                results[i] = EpisodeMetrics(core.metrics(int(i)))
+                results[i] = dict(core.metrics(int(i)))
             running &= ~starts
             obs = core.observe()
         return results  # type: ignore[return-value]
@@ -80,7 +79,7 @@ def episode_metrics_batch(policy: Policy | None,
         starts = term | trunc
         for i in np.flatnonzero(starts):
             if results[i] is None:
-                results[i] = EpisodeMetrics({k: float(v[i]) for k, v in infos["metrics"].items()})
+                results[i] = {k: float(v[i]) for k, v in infos["metrics"].items()}
     return results  # type: ignore[return-value]
 
 

@@ -30,7 +30,6 @@ from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
-import yaml
 
 from .formulas import band_half_width, band_violation, floored_half_width
 
@@ -70,48 +69,6 @@ def budget_column(budget: float) -> str:
 def within_budget(metrics: Mapping[str, float], budget: float) -> bool:
     """Whether an episode's constraint cost is within ``budget`` per 1000 steps."""
     return bool(metrics["constraint_rate"] <= budget)
-
-
-#: Metric keys renamed, old -> new, still readable (with a ``DeprecationWarning``) in 0.1.x
-#: and gone in 0.2.0. ``cost`` was the episode's weighted total: the name belongs to the
-#: per-step constraint signal ``info["cost"]`` (the force term only).
-RENAMED_METRICS = {"cost": "total_cost"}
-
-
-class EpisodeMetrics(dict[str, Any]):
-    """One episode's metrics (:data:`METRIC_NAMES` -> float), a plain ``dict`` that still
-    answers the renamed keys of :data:`RENAMED_METRICS` (``m["cost"]``, ``m.get("cost")``)
-    with a ``DeprecationWarning``; they are not among its keys."""
-
-    def __missing__(self, key: str) -> Any:
-        if key in RENAMED_METRICS:
-            _warn_renamed(key)
-            return self[RENAMED_METRICS[key]]
-        raise KeyError(key)
-
-    def get(self, key: str, default: object = None) -> object:
-        if key not in self and key in RENAMED_METRICS:
-            _warn_renamed(key)
-            return super().get(RENAMED_METRICS[key], default)
-        return super().get(key, default)
-
-    def __reduce__(self) -> tuple[object, ...]:  # pickles (vector env workers) as itself
-        return (EpisodeMetrics, (dict(self),))
-
-
-def _warn_renamed(key: str) -> None:
-    import warnings
-
-    warnings.warn(f"the episode metric {key!r} is now {RENAMED_METRICS[key]!r} (the episode's "
-                  "weighted total cost; info['cost'] is the per-step constraint cost); "
-                  f"{key!r} goes in hydro-impedance 0.2.0", DeprecationWarning, stacklevel=3)
-
-
-def _represent_metrics(dumper: yaml.SafeDumper, data: EpisodeMetrics) -> yaml.Node:
-    return dumper.represent_dict(dict(data))
-
-
-yaml.SafeDumper.add_representer(EpisodeMetrics, _represent_metrics)  # yaml.safe_dump writes it
 
 
 @dataclass(frozen=True)
@@ -189,7 +146,7 @@ def reference_velocity(nominal_command: float, weights: RewardWeights) -> float:
 def episode_metrics(traces: Mapping[str, np.ndarray], delta_frac: float, v_ref: float,
                     weights: RewardWeights | None = None,
                     action_change_sq: np.ndarray | float = 0.0,
-                    t_start: float = 0.0, ticks_per_step: int = 1) -> EpisodeMetrics:
+                    t_start: float = 0.0, ticks_per_step: int = 1) -> dict[str, float]:
     """Episode metrics over the ticks with ``t >= t_start`` (default: the whole episode).
 
     ``ticks_per_step``: 1 kHz ticks per scheduler decision (1 for a scheduler acting at
@@ -220,7 +177,7 @@ def episode_metrics(traces: Mapping[str, np.ndarray], delta_frac: float, v_ref: 
     return metrics_from_sums(sums, float(np.mean(cost)))
 
 
-def metrics_from_sums(sums: Mapping[str, float], cost: float) -> EpisodeMetrics:
+def metrics_from_sums(sums: Mapping[str, float], cost: float) -> dict[str, float]:
     """The episode metrics from per-tick sums: the one definition of the metrics.
 
     ``sums`` holds ``n`` (ticks), ``ev2``, ``eadj2`` and ``viol2`` (sums of the squared
@@ -240,7 +197,7 @@ def metrics_from_sums(sums: Mapping[str, float], cost: float) -> EpisodeMetrics:
     """
     n = max(sums["n"], 1.0)
     steps = max(sums["steps"], 1.0)
-    return EpisodeMetrics({
+    return {
         "velocity_rmse_mm_s": 1e3 * math.sqrt(sums["ev2"] / n),
         "velocity_rmse_adjusted_mm_s": 1e3 * math.sqrt(sums["eadj2"] / n),
         "force_violation_rms_kN": 1e-3 * math.sqrt(sums["viol2"] / n),
@@ -254,7 +211,7 @@ def metrics_from_sums(sums: Mapping[str, float], cost: float) -> EpisodeMetrics:
         "force_term": sums["constraint"] / steps,
         "action_term": sums["action_term"] / steps,
         "penalty_term": sums["penalty"] / steps,
-    })
+    }
 
 
 def objective_point(rows: Sequence[Mapping[str, Any]]) -> tuple[float, float]:

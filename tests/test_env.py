@@ -649,11 +649,12 @@ def test_the_first_observation_comes_from_the_episodes_first_row(scenario: str, 
     assert np.array_equal(core.FEAT[0], feat)
 
 
-def test_the_renamed_metric_cost_still_reads_with_a_deprecation_warning() -> None:
-    """``info["metrics"]["cost"]`` was the episode's total cost: it reads ``total_cost``
-    with a DeprecationWarning (until 0.2.0), and is no key of its own."""
+def test_the_episode_metrics_are_a_plain_mapping_without_the_old_cost_key() -> None:
+    """``info["metrics"]`` is a plain ``dict`` (it writes as YAML with the safe dumper and
+    pickles as itself); the episode's weighted total is ``total_cost``, and the old name
+    ``cost`` (renamed in 0.1.0, docs/changes.md) is no key: ``info["cost"]`` is the step's
+    constraint signal only."""
     import pickle
-    import warnings
 
     import yaml
 
@@ -664,29 +665,11 @@ def test_the_renamed_metric_cost_still_reads_with_a_deprecation_warning() -> Non
         if term or trunc:
             break
     m = info["metrics"]
-    assert "cost" not in m and "cost" not in list(m) and "total_cost" in m
-    with pytest.warns(DeprecationWarning, match="'cost' is now 'total_cost'"):
-        assert m["cost"] == m["total_cost"]
-    with pytest.warns(DeprecationWarning):
-        assert m.get("cost") == m["total_cost"]
-    with warnings.catch_warnings():
-        warnings.simplefilter("error")  # today's names warn nothing
-        assert m.get("total_cost") == m["total_cost"] and m.get("nothing", 1.0) == 1.0
-        with pytest.raises(KeyError):
-            m["nothing"]
-        assert yaml.safe_load(yaml.safe_dump(m)) == dict(m)  # writes as a plain mapping
-        again = pickle.loads(pickle.dumps(m))
-    with pytest.warns(DeprecationWarning):
-        assert again["cost"] == m["total_cost"]
-    venv = gym.make_vec("HydroImpedance-v2", num_envs=2, vectorization_mode="vector_entry_point",
-                        scenario="paper_fig11")
-    venv.reset(seed=0)
-    while True:
-        *_, term, trunc, infos = venv.step(np.zeros((2, 2), dtype=np.float32))
-        if np.any(term | trunc):
-            break
-    with pytest.warns(DeprecationWarning):
-        np.testing.assert_array_equal(infos["metrics"]["cost"], infos["metrics"]["total_cost"])
+    assert type(m) is dict and "total_cost" in m and "cost" not in m
+    with pytest.raises(KeyError):
+        m["cost"]
+    assert yaml.safe_load(yaml.safe_dump(m)) == m
+    assert pickle.loads(pickle.dumps(m)) == m
 
 
 def test_v1_stays_registered_with_its_own_cost() -> None:
