@@ -10,6 +10,7 @@ in for a baseline or a reference (``fuzzy.zip`` is not ``fuzzy``).
 
 from __future__ import annotations
 
+import importlib.util
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -27,8 +28,26 @@ NAMED = ("edobc", "fuzzy", "best_fixed_paper", "best_fixed", "switching", "fuzzy
 NOT_DEPLOYABLE = ("mpc_privileged", "oracle_const")
 
 
+#: what a learned scheduler needs beyond the base install, and the extra that brings it
+LEARNER_MODULES = ("torch", "stable_baselines3")
+LEARNERS_INSTALL = "pip install 'hydro-impedance[agents]'"
+
+
 class PolicyError(ValueError):
     """A name that is no policy, or a policy where another kind is needed."""
+
+
+def missing_learners() -> list[str]:
+    """The modules of :data:`LEARNER_MODULES` that are not installed (the base install)."""
+    return [m for m in LEARNER_MODULES if importlib.util.find_spec(m) is None]
+
+
+def require_learners(what: str) -> None:
+    """A :class:`PolicyError` naming the extra to install when the learners are missing."""
+    missing = missing_learners()
+    if missing:
+        raise PolicyError(f"{what} needs {', '.join(missing)} (the agents extra): "
+                          f"{LEARNERS_INSTALL}")
 
 
 @dataclass(frozen=True)
@@ -120,6 +139,7 @@ def build_policy(spec: PolicySpec) -> tuple[Policy | None, dict[str, Any]]:
         from hydro_env.baselines import FixedImpedance
 
         return FixedImpedance(*spec.arg), {}
+    require_learners(f"the learned scheduler {spec.name!r}")
     from .scheduler import load_scheduler
 
     policy = load_scheduler(spec.arg, trust=spec.kind == "trusted_model")
@@ -141,4 +161,5 @@ def model_path(text: str) -> Path:
     if spec.kind not in ("model", "trusted_model"):
         raise PolicyError(f"{text!r} is not a learned scheduler: give a shipped alias "
                           f"({', '.join(SHIPPED_MODELS)}) or the path of a model .zip")
+    require_learners(f"the learned scheduler {spec.name!r}")
     return Path(spec.arg)

@@ -576,6 +576,12 @@ def _check_models(specs: list[PolicySpec], rate: int, progress: bool = False) ->
     models = [spec for spec in specs if spec.kind in ("model", "trusted_model")]
     if not models:
         return
+    from hydro_env.agents.policies import PolicyError, require_learners
+
+    try:
+        require_learners(f"policy {models[0].name}")
+    except PolicyError as exc:
+        raise BenchError(str(exc)) from None
     _status(progress, "importing torch and stable-baselines3 for the learned models")
     import stable_baselines3  # noqa: F401 - imported here so that the line above tells the wait
 

@@ -1,5 +1,5 @@
 """A non-editable install, used from outside the repository: configs, models, CLIs, namespace,
-and the README's "Use with" blocks, with exactly the distributions ``pip install
+and docs/integrations.md's "Use with" blocks, with exactly the distributions ``pip install
 hydro-impedance[clients]`` brings (no ``[dev]``)."""
 
 from __future__ import annotations
@@ -72,7 +72,7 @@ sys.exit(ep.load()())
 """
 
 
-#: the extras a user installs (the README's "Use with" section)
+#: the extras a user installs (docs/integrations.md)
 USER_EXTRAS = frozenset({"clients"})
 
 
@@ -154,11 +154,9 @@ def source_tree(dst: Path) -> Path:
     return dst
 
 
-@pytest.fixture(scope="module")
-def installed(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, Path, dict[str, str]]:
-    """A venv holding the wheel and exactly the distributions its ``[clients]`` install
-    brings (this environment's files, linked), and a work folder outside the repository."""
-    tmp = tmp_path_factory.mktemp("install")
+def install_wheel(tmp: Path, extras: frozenset[str]) -> tuple[Path, Path, dict[str, str]]:
+    """A venv in ``tmp`` holding the wheel and exactly the distributions ``extras`` bring
+    (this environment's files, linked), and a work folder outside the repository."""
     wheels = tmp / "wheels"
     subprocess.run([sys.executable, "-m", "pip", "wheel", "--no-deps", "--no-build-isolation",
                     "-q", "-w", str(wheels), str(source_tree(tmp / "src"))], check=True,
@@ -171,7 +169,7 @@ def installed(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, Path, dic
                           capture_output=True, text=True, check=True).stdout.strip()
     subprocess.run([sys.executable, "-m", "pip", "install", "--no-deps", "--no-index", "-q",
                     "--target", site, str(wheel)], check=True, timeout=600)
-    deps = requirement_closure(wheel_requirements(wheel), USER_EXTRAS)
+    deps = requirement_closure(wheel_requirements(wheel), extras)
     assert "ray" not in deps and "pytest" not in deps, sorted(deps)  # nothing of [dev]
     link_distributions(sorted(deps), Path(site))
     installed_tops = {p.name for p in Path(site).iterdir()}
@@ -181,6 +179,52 @@ def installed(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, Path, dic
     work = tmp / "work"
     work.mkdir()
     return py, work, env
+
+
+@pytest.fixture(scope="module")
+def installed(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, Path, dict[str, str]]:
+    """The wheel with its ``[clients]`` install (:func:`install_wheel`)."""
+    return install_wheel(tmp_path_factory.mktemp("install"), USER_EXTRAS)
+
+
+BASE_CHECK = """
+import importlib.util, sys
+import numpy as np
+import gymnasium as gym
+import hydro_env
+for name in ("torch", "stable_baselines3", "skfuzzy", "scipy"):
+    assert importlib.util.find_spec(name) is None, name  # not in the base install
+gym.make("HydroImpedance-v2").reset(seed=0)
+gym.make("HydroImpedance-v1").reset(seed=0)
+from hydro_env.baselines import FuzzyScheduler, load_best_fixed
+from hydro_env.evaluation import episode_metrics_batch
+for policy in (FuzzyScheduler(), load_best_fixed()):
+    (m,) = episode_metrics_batch(policy, "paper_fig11", [0])
+    assert np.isfinite(m["total_cost"])
+print("ok")
+"""
+
+
+def test_the_base_install_runs_the_env_and_the_baselines_without_torch(
+        tmp_path_factory: pytest.TempPathFactory) -> None:
+    """``pip install hydro-impedance`` (no extra): gym.make and the fuzzy and stored
+    baselines work, and torch, SB3, scikit-fuzzy and scipy are not installed; a
+    learner's command says which extra to install, in one line."""
+    py, work, env = install_wheel(tmp_path_factory.mktemp("base"), frozenset())
+    out = subprocess.run([str(py), "-c", BASE_CHECK], cwd=work, env=env, capture_output=True,
+                         text=True, timeout=900)
+    assert out.returncode == 0, out.stderr[-3000:]
+    assert out.stdout.strip().endswith("ok")
+    for name in ("hydro-train", "hydro-export"):
+        out = subprocess.run([str(py), "-c", SCRIPT, name, "--help"], cwd=work, env=env,
+                             capture_output=True, text=True, timeout=300)
+        assert out.returncode == 2, (name, out.stdout[-500:], out.stderr[-2000:])
+        assert "pip install 'hydro-impedance[agents]'" in out.stderr and "Traceback" not in out.stderr
+    out = subprocess.run([str(py), "-c", SCRIPT, "hydro-bench", "--policies", "fuzzy,ppo", "--out",
+                          str(work / "b")], cwd=work, env=env, capture_output=True, text=True,
+                         timeout=300)
+    assert out.returncode == 2 and "Traceback" not in out.stderr, out.stderr[-2000:]
+    assert "pip install 'hydro-impedance[agents]'" in out.stderr and not (work / "b").exists()
 
 
 def test_the_closure_follows_extras_and_markers() -> None:
@@ -240,7 +284,7 @@ def test_installed_hydro_export_writes_the_shipped_scheduler(
     assert (work / "ppo.onnx").stat().st_size > 10_000
 
 
-#: what each README "Use with" block must leave behind, run after it in the same process
+#: what each "Use with" block (docs/integrations.md) must leave behind, run after it in the same process
 USE_WITH_CHECKS = {
     "sb3": "import numpy as np\nassert model.num_timesteps >= 2000 and np.isfinite(mean)\n",
     "torchrl": "assert tuple(rollout.batch_size) == (8, 1000)\n",
@@ -254,7 +298,7 @@ USE_WITH_CHECKS = {
 @pytest.mark.parametrize("name", ["sb3", "zoo", "torchrl", "cleanrl", "mo", "morl"])
 def test_readme_use_with_block_runs_in_the_clients_install(
         installed: tuple[Path, Path, dict[str, str]], name: str, tmp_path: Path) -> None:
-    """Every "Use with" block of the README, as written, in the venv of the wheel and
+    """Every "Use with" block of docs/integrations.md, as written, in the venv of the wheel and
     exactly ``[clients]``: a dependency that only ``[dev]`` brings fails here."""
     from test_readme import use_with_blocks
 
