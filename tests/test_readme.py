@@ -1,5 +1,6 @@
-"""The README's quickstart runs as written; its "Use with" blocks are complete and short
-(``tests/test_install.py`` runs them in an install of the wheel with exactly ``[clients]``)."""
+"""The README's quickstart runs as written and the README stays short; docs/integrations.md's
+"Use with" blocks are complete and short (``tests/test_install.py`` runs them in an install of
+the wheel with exactly ``[clients]``); every result image is today's ``make demo``'s."""
 
 from __future__ import annotations
 
@@ -9,12 +10,26 @@ from pathlib import Path
 import pytest
 
 README = Path(__file__).resolve().parent.parent / "README.md"
+#: the clients' blocks, each executed by tests/test_install.py
+INTEGRATIONS = README.parent / "docs" / "integrations.md"
+#: the pages that show result images (``make demo`` draws them)
+IMAGE_PAGES = (README, README.parent / "docs" / "results.md")
 
 
 def quickstart(name: str = "quickstart") -> str:
     from hydro_env.tools.bench_first_use import readme_block
 
     return readme_block(README, name)
+
+
+def test_the_readme_is_short() -> None:
+    """What it is, install, the quickstart, one results table with its figure, and links:
+    at most 120 lines, one table of results and one image."""
+    text = README.read_text()
+    assert len(text.splitlines()) <= 120
+    assert [ln for ln in text.splitlines() if ln.startswith("## ")] == [
+        "## Install", "## Quickstart", "## Results", "## Documentation"]
+    assert len(re.findall(r"!\[[^]]*\]\(", text)) == 1
 
 
 def test_quickstart_is_short() -> None:
@@ -36,7 +51,8 @@ def test_quickstart_runs(capsys: pytest.CaptureFixture[str]) -> None:
 
 
 def _readme_images() -> list[Path]:
-    return [README.parent / m for m in re.findall(r"!\[[^]]*\]\(([^)]+\.png)\)", README.read_text())]
+    return [(page.parent / m).resolve() for page in IMAGE_PAGES
+            for m in re.findall(r"!\[[^]]*\]\(([^)]+\.png)\)", page.read_text())]
 
 
 def test_every_readme_image_is_drawn_by_make_demo() -> None:
@@ -68,9 +84,9 @@ def test_every_readme_image_comes_from_todays_drawing_code() -> None:
 
 
 def use_with_blocks() -> dict[str, tuple[str, str]]:
-    """The README's "Use with" blocks: name -> (language, code)."""
+    """docs/integrations.md's "Use with" blocks: name -> (language, code)."""
     blocks = re.findall(r"<!-- use-with: (\w+) -->\s*```(\w+)\n(.*?)```\s*<!-- /use-with -->",
-                        README.read_text(), re.S)
+                        INTEGRATIONS.read_text(), re.S)
     return {name: (lang, code) for name, lang, code in blocks}
 
 
