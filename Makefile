@@ -45,6 +45,7 @@ TYPECHECK := build/typecheck
 typecheck: $(STAMP)
 	rm -rf $(TYPECHECK)/hydro_env && mkdir -p $(TYPECHECK)/hydro_env
 	ln -s $(CURDIR)/hydro_env/*.py $(TYPECHECK)/hydro_env/
+	ln -s $(CURDIR)/hydro_env/reference $(TYPECHECK)/hydro_env/reference
 	ln -s $(CURDIR)/agents $(TYPECHECK)/hydro_env/agents
 	ln -s $(CURDIR)/baselines $(TYPECHECK)/hydro_env/baselines
 	ln -s $(CURDIR)/benchmark $(TYPECHECK)/hydro_env/benchmark

@@ -306,7 +306,7 @@ def _load_term(c, g, y):  # noqa: ANN001, ANN201
 
 @_inline
 def virtual_control(c, g, mp, y, e, xs_ddot):  # noqa: ANN001, ANN201
-    """Step 1 of :meth:`hydro_env.edobc.Edobc.step`: alpha3 (Eq. 37), its filtered rate in ``c``.
+    """Step 1 of :meth:`hydro_env.reference.edobc.Edobc.step`: alpha3 (Eq. 37), its filtered rate in ``c``.
 
     ``e`` = (x2_tilde, s, load, tanh(eta*x2), x3bar) of :func:`edobc`. Returns z3 = x3bar - alpha3.
     """
@@ -324,7 +324,7 @@ def virtual_control(c, g, mp, y, e, xs_ddot):  # noqa: ANN001, ANN201
 
 @_inline
 def valve_command(c, g, mp, y, z3, s):  # noqa: ANN001, ANN201
-    """Step 2 of :meth:`hydro_env.edobc.Edobc.step` (Eqs. 48-49): the unsaturated command.
+    """Step 2 of :meth:`hydro_env.reference.edobc.Edobc.step` (Eqs. 48-49): the unsaturated command.
 
     f3 is evaluated with the sign of u_b (Remark 2).
     """
@@ -353,7 +353,7 @@ def valve_command(c, g, mp, y, z3, s):  # noqa: ANN001, ANN201
 def adapt(c, g, mp, y, e, u_free):  # noqa: ANN001, ANN201
     """Observer (Eq. 27), adaptation (Eqs. 29-32, 41-44) and the anti-windup integral.
 
-    The last part of :meth:`hydro_env.edobc.Edobc.step`, forward Euler over one tick;
+    The last part of :meth:`hydro_env.reference.edobc.Edobc.step`, forward Euler over one tick;
     ``e`` as in :func:`virtual_control`.
     """
     x2_tilde, s, load, tanh_x2, x3bar = e
@@ -381,7 +381,7 @@ def adapt(c, g, mp, y, e, u_free):  # noqa: ANN001, ANN201
 
 @_inline
 def edobc(c, g, mp, y, xs_dot, xs_ddot):  # noqa: ANN001, ANN201
-    """Mirror of :meth:`hydro_env.edobc.Edobc.step`: the saturated valve command, V.
+    """Mirror of :meth:`hydro_env.reference.edobc.Edobc.step`: the saturated valve command, V.
 
     ``y`` is the measurement tuple of :func:`measure`.
     """

@@ -216,7 +216,7 @@ def initial_controller_state(g: EdobcParams, b2_nominal: float, v0: float = 0.0,
 
     ``v0`` is the velocity of a steady start: the velocity filter (of ``sensors``,
     sampled every ``dt``) starts settled there, and so does the observer, exactly as
-    :class:`hydro_env.sensors.Sensors` and :class:`hydro_env.edobc.Edobc` with ``v0``.
+    :class:`hydro_env.sensors.Sensors` and :class:`hydro_env.reference.edobc.Edobc` with ``v0``.
     """
     values = dict.fromkeys(CONTROLLER.names, 0.0)
     if v0 != 0.0:

@@ -78,3 +78,18 @@ def test_no_module_name_is_in_two_folders() -> None:
             if path.stem != "__init__":
                 seen.setdefault(path.stem, []).append(folder)
     assert {k: v for k, v in seen.items() if len(v) > 1} == {}
+
+
+def test_gym_make_imports_no_reference_twin() -> None:
+    """The plain-Python twins (``hydro_env.reference``) are for the tests: making, resetting
+    and stepping the environment, and the vector env, import none of them."""
+    import subprocess
+    import sys
+
+    code = ("import sys, gymnasium as gym, hydro_env\n"
+            "env = gym.make('HydroImpedance-v2'); env.reset(seed=0); env.step(env.action_space.sample())\n"
+            "v = hydro_env.HydroImpedanceVectorEnv(num_envs=2); v.reset(seed=0)\n"
+            "print(sorted(m for m in sys.modules if m.startswith('hydro_env.reference')))\n")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=600,
+                         check=True)
+    assert out.stdout.strip() == "[]", out.stdout

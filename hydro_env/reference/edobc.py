@@ -5,7 +5,7 @@ it. Notation follows the paper: x3bar = P1 - alpha*P2 with alpha = A2/A1,
 s = x2_tilde + lam*int(x2_tilde) (Eq. 35), alpha3 the virtual pressure (Eq. 37),
 z3 = x3bar - alpha3, and u = u_b/(kqx*f3) (Eqs. 48-49).
 
-Departures from the paper, all documented in README.md:
+Departures from the paper, all documented in docs/model.md ("Departures from the paper"):
 
 - Parameter projection: every estimate is clamped to a bounded set after each
   update (standard adaptive-robust-control practice; prevents drift under noise).
@@ -22,8 +22,8 @@ from __future__ import annotations
 
 import math
 
-from .params import ActuatorParams, EdobcParams
-from .sensors import Measurement, lowpass_coef
+from ..params import ActuatorParams, EdobcParams
+from ..sensors import Measurement, lowpass_coef
 
 
 class Edobc:

@@ -5,7 +5,7 @@ This is the specification the compiled kernel is tested against
 
 1. the sensors sample the true plant state (:class:`hydro_env.sensors.Sensors`);
 2. the impedance rule bends the velocity command (:mod:`hydro_env.impedance`);
-3. EDOBC computes the valve command (:class:`hydro_env.edobc.Edobc`);
+3. EDOBC computes the valve command (:class:`hydro_env.reference.edobc.Edobc`);
 4. the tick is recorded (true plant values at its start);
 5. the plant advances by ``ep.n_substeps`` RK4 steps with the inputs held
    (:func:`hydro_env.plant.rk4_step`).
@@ -17,11 +17,11 @@ import math
 
 import numpy as np
 
-from ._fuzzy import SCRATCH_LEN
-from ._fuzzy import decide as fuzzy_decide
-from ._layout import FLAG_NONPHYSICAL, FLAG_OK, FLAG_STOP, N_TR, TR
+from .._fuzzy import SCRATCH_LEN
+from .._fuzzy import decide as fuzzy_decide
+from .._layout import FLAG_NONPHYSICAL, FLAG_OK, FLAG_STOP, N_TR, TR
 from .edobc import Edobc
-from .episode import (
+from ..episode import (
     Episode,
     Schedule,
     check_schedule_value,
@@ -29,9 +29,9 @@ from .episode import (
     in_loop_schedule,
     signals_of,
 )
-from .impedance import nominal_load_force, soft_deadband, zoh_step
-from .plant import load_force, relief_force, rk4_step
-from .sensors import Sensors
+from ..impedance import nominal_load_force, soft_deadband, zoh_step
+from ..plant import load_force, relief_force, rk4_step
+from ..sensors import Sensors
 
 
 def run_reference(ep: Episode, schedule: Schedule, impedance: bool = True,
