@@ -9,9 +9,9 @@ import numpy as np
 import pytest
 
 from hydro_env import EdobcParams, parse_scenario, run_scenario
-from hydro_env.reference.edobc import Edobc
 from hydro_env.episode import make_episode, run_fast
 from hydro_env.params import ActuatorParams
+from hydro_env.reference.edobc import Edobc
 from hydro_env.sensors import Measurement
 from hydro_env.sim import ScenarioResult
 from hydro_env.tools.identify import identify_friction
@@ -185,8 +185,8 @@ def test_tracking_with_the_optional_spool_model() -> None:
 def test_one_step_against_the_paper_laws_by_hand() -> None:
     """One controller step at chosen signals, against Eqs. 27, 37 and 49 worked out here
     term by term (the first step: no alpha3 rate yet; the u_b >= 0 branch of f3)."""
-    from hydro_env.reference.edobc import Edobc
     from hydro_env.params import ActuatorParams
+    from hydro_env.reference.edobc import Edobc
     from hydro_env.sensors import Measurement
 
     p, g, dt = ActuatorParams.default(), EdobcParams.default(), 1e-3

@@ -20,7 +20,6 @@ import numpy as np
 from .._fuzzy import SCRATCH_LEN
 from .._fuzzy import decide as fuzzy_decide
 from .._layout import FLAG_NONPHYSICAL, FLAG_OK, FLAG_STOP, N_TR, TR
-from .edobc import Edobc
 from ..episode import (
     Episode,
     Schedule,
@@ -32,6 +31,7 @@ from ..episode import (
 from ..impedance import nominal_load_force, soft_deadband, zoh_step
 from ..plant import load_force, relief_force, rk4_step
 from ..sensors import Sensors
+from .edobc import Edobc
 
 
 def run_reference(ep: Episode, schedule: Schedule, impedance: bool = True,
