@@ -27,10 +27,9 @@ states the table itself visits), without any closed-loop cost in the fit.
 from __future__ import annotations
 
 import functools
-import pickle
 import time
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -221,77 +220,104 @@ class Evaluator:
 
 @dataclass
 class TuneState:
-    """Everything a resumed search needs: CMA-ES, numpy's RNG, history and the best point."""
+    """Everything a resumed search needs, as plain data: how the CMA-ES started, each
+    generation's costs in the order of its candidates, the history and the best point.
 
-    es: Any
-    rng_state: Any
-    generation: int
+    The checkpoint (:func:`save_state`) is this, as JSON. On resume the CMA-ES is rebuilt
+    by replaying the recorded generations (the same seed asks the same candidates, which
+    are told the recorded costs), so nothing in the file is ever executed.
+    """
+
+    start: dict[str, Any]  # x0 (coded table), sigma0, seed, popsize: the CMA-ES's start
+    costs: list[list[float]]  # per generation, the candidates' costs in ask order
     history: list[dict[str, float]]
     best_x: np.ndarray
     best_validation: float
     preference: float | None = None
+    es: Any = field(default=None, repr=False, compare=False)  # the live CMA-ES, not saved
+
+    @property
+    def generation(self) -> int:
+        """Generations done."""
+        return len(self.costs)
 
 
-#: The first line of a checkpoint; the second is its HMAC-SHA256, then the pickle.
-CHECKPOINT_MAGIC = b"hydro-fuzzy tune checkpoint 1\n"
+#: The checkpoint's format tag (its ``format`` field)
+CHECKPOINT_FORMAT = "hydro-fuzzy tune checkpoint 2"
+#: A checkpoint larger than this is refused unread (a real one is a few hundred KB)
+CHECKPOINT_MAX_BYTES = 16 * 2**20
 
 
-def checkpoint_key() -> bytes:
-    """This user's key for checkpoint MACs (``$XDG_CONFIG_HOME/hydro-impedance``, made on
-    first use, readable by the user only): a checkpoint from elsewhere carries no valid
-    MAC and is not unpickled without ``trust``."""
-    import os
-    import secrets
+def _new_es(start: dict[str, Any]) -> Any:
+    """The CMA-ES of ``start``, before its first generation (cma samples from numpy's global
+    RNG, seeded here)."""
+    import cma
 
-    home = Path(os.environ.get("XDG_CONFIG_HOME") or Path.home() / ".config")
-    path = home / "hydro-impedance" / "checkpoint.key"
-    if not path.is_file():
-        path.parent.mkdir(parents=True, exist_ok=True)
-        tmp = path.with_name(f".checkpoint.key.{os.getpid()}")
-        fd = os.open(tmp, os.O_CREAT | os.O_WRONLY | os.O_TRUNC, 0o600)
-        with os.fdopen(fd, "wb") as fh:
-            fh.write(secrets.token_bytes(32))
-        os.replace(tmp, path)
-    return path.read_bytes()
+    opts = {"seed": int(start["seed"]) + 1, "popsize": int(start["popsize"]),
+            "bounds": [0.0, 1.0], "verbose": -9, "CMA_diagonal": False}
+    np.random.seed(int(start["seed"]) + 1)  # noqa: NPY002 - cma samples from numpy's global RNG
+    return cma.CMAEvolutionStrategy(np.asarray(start["x0"], dtype=float), float(start["sigma0"]),
+                                    opts)
 
 
-def _mac(data: bytes) -> bytes:
-    import hashlib
-    import hmac
+def save_state(state: TuneState, path: Path) -> None:
+    """Write a checkpoint: :class:`TuneState` as JSON (atomically)."""
+    import json
 
-    return hmac.new(checkpoint_key(), data, hashlib.sha256).hexdigest().encode()
-
-
-def _save(state: TuneState, path: Path) -> None:
-    """Write a checkpoint: the magic line, the MAC of the pickle, the pickle (atomically)."""
-    data = pickle.dumps(state)
+    body = {"format": CHECKPOINT_FORMAT, "start": state.start,
+            "costs": [[float(c) for c in g] for g in state.costs],
+            "history": [{k: float(v) for k, v in row.items()} for row in state.history],
+            "best_x": [float(v) for v in state.best_x],
+            "best_validation": float(state.best_validation), "preference": state.preference}
     tmp = path.with_name(path.name + ".tmp")
-    tmp.write_bytes(CHECKPOINT_MAGIC + _mac(data) + b"\n" + data)
+    tmp.write_text(json.dumps(body))
     tmp.replace(path)
 
 
-def load_state(path: Path, trust: bool = False) -> TuneState:
-    """A checkpoint of :func:`tune`, unpickled only when its MAC is this user's (or
-    ``trust``): a planted pickle could run any code."""
-    import hmac
+def _number(value: object, where: str) -> float:
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not np.isfinite(value):
+        raise ValueError(f"{where} must be a finite number, got {str(value)[:40]!r}")
+    return float(value)
 
+
+def load_state(path: Path) -> TuneState:
+    """A checkpoint of :func:`tune`, read as data (JSON; nothing in it runs) and checked
+    field by field, with its CMA-ES rebuilt by replaying the recorded generations."""
+    import json
+
+    if path.stat().st_size > CHECKPOINT_MAX_BYTES:
+        raise ValueError(f"{path}: {path.stat().st_size} bytes, more than a checkpoint holds")
     raw = path.read_bytes()
-    data = None
-    if raw.startswith(CHECKPOINT_MAGIC):
-        mac, _, rest = raw[len(CHECKPOINT_MAGIC):].partition(b"\n")
-        if hmac.compare_digest(mac, _mac(rest)):
-            data = rest
-        elif trust:
-            data = rest
-    elif trust:
-        data = raw  # a plain pickle (a checkpoint of an older version)
-    if data is None:
-        raise ValueError(f"{path} is not a checkpoint this user's hydro-fuzzy wrote (no valid "
-                         "MAC); unpickling it could run code from the file. Pass "
-                         "--trust-checkpoint only for a file you trust")
-    state = pickle.loads(data)  # noqa: S301 - authenticated, or trusted by the caller
-    if not isinstance(state, TuneState):
-        raise ValueError(f"{path}: not a hydro-fuzzy tune checkpoint")
+    try:
+        body = json.loads(raw)
+    except (ValueError, UnicodeDecodeError):
+        body = None
+    if not isinstance(body, dict) or body.get("format") != CHECKPOINT_FORMAT:
+        raise ValueError(f"{path} is not a hydro-fuzzy tune checkpoint (format "
+                         f"{CHECKPOINT_FORMAT!r}; the pickles of earlier versions are not "
+                         "read: start again with --overwrite)")
+    try:
+        start = body["start"]
+        if not isinstance(start, dict) or set(start) != {"x0", "sigma0", "seed", "popsize"}:
+            raise ValueError("start must hold x0, sigma0, seed and popsize")
+        x0 = [_number(v, "start.x0") for v in start["x0"]]
+        popsize = int(_number(start["popsize"], "start.popsize"))
+        costs = [[_number(c, "costs") for c in g] for g in body["costs"]]
+        if any(len(g) != popsize for g in costs):
+            raise ValueError(f"every generation must hold {popsize} costs")
+        history = [{str(k): _number(v, "history") for k, v in row.items()} for row in body["history"]]
+        best_x = np.array([_number(v, "best_x") for v in body["best_x"]])
+        pref = body["preference"]
+        state = TuneState({"x0": x0, "sigma0": _number(start["sigma0"], "start.sigma0"),
+                           "seed": int(_number(start["seed"], "start.seed")), "popsize": popsize},
+                          costs, history, best_x, _number(body["best_validation"], "best_validation"),
+                          None if pref is None else _number(pref, "preference"))
+    except (KeyError, TypeError, AttributeError, ValueError) as exc:
+        raise ValueError(f"{path}: not a valid hydro-fuzzy tune checkpoint ({exc})") from None
+    es = _new_es(state.start)
+    for generation in state.costs:  # the same seed asks the same candidates
+        es.tell(es.ask(), generation)
+    state.es = es
     return state
 
 
@@ -301,12 +327,11 @@ def tune(out: str | Path, generations: int = 60, popsize: int = 16, sigma0: floa
          x0: np.ndarray | None = None, start: str | Path | None = None,
          validation: tuple[Sequence[int], Sequence[str]] = (VALIDATION_SEEDS, PAPER_LOAD_FIGS),
          log: Callable[[str], None] = print,
-         trust_checkpoint: bool = False,
          preference: float | None = None) -> tuple[FuzzyConfig, TuneState]:
     """CMA-ES over :class:`TableCoder` points; returns the selected table and the final state.
 
     Args:
-        out: checkpoint file (``.pkl``), written after every generation.
+        out: checkpoint file (JSON, :func:`save_state`), written after every generation.
         generations: CMA-ES generations (each ``popsize`` closed-loop evaluations).
         popsize: candidates per generation.
         sigma0: initial step size, in unit-cube coordinates.
@@ -324,13 +349,10 @@ def tune(out: str | Path, generations: int = 60, popsize: int = 16, sigma0: floa
             ``configs/switching.yaml``.
         validation: the selection episodes, (train seeds, paper scenarios); the
             ``validation`` suite unless a test shrinks it.
-        trust_checkpoint: resume from a checkpoint without a valid MAC (:func:`load_state`).
         preference: the lambda whose cost (:func:`hydro_env.metrics.cost_at`) is minimized
             and selected on; default the environment's own cost. A resumed search keeps
             the preference it started with.
     """
-    import cma
-
     from .switching import load_switching
 
     if train_draws < 1 or train_draws > len(TUNING_SEEDS):
@@ -341,9 +363,8 @@ def tune(out: str | Path, generations: int = 60, popsize: int = 16, sigma0: floa
     seeds = list(TUNING_SEEDS)[:train_draws]
     coder = TableCoder(ImpedanceParams.default())
     if resume:
-        state = load_state(out, trust_checkpoint)
-        np.random.set_state(state.rng_state)  # noqa: NPY002 - cma samples from numpy's global RNG
-        started = getattr(state, "preference", None)  # checkpoints older than the field
+        state = load_state(out)
+        started = state.preference
         if started != preference:
             raise ValueError(f"{out} was started with preference {started}, not {preference}: "
                              "resume it with the same preference")
@@ -352,13 +373,11 @@ def tune(out: str | Path, generations: int = 60, popsize: int = 16, sigma0: floa
         if x0 is None:
             sw = load_switching(start)
             x0 = switching_start(coder, sw.m_c, sw.b_over, sw.b_under)
-        opts = {"seed": seed + 1, "popsize": popsize, "bounds": [0.0, 1.0], "verbose": -9,
-                "CMA_diagonal": False}
-        np.random.seed(seed + 1)  # noqa: NPY002 - cma samples from numpy's global RNG
-        es = cma.CMAEvolutionStrategy(np.asarray(x0, dtype=float), sigma0, opts)
+        origin = {"x0": [float(v) for v in np.asarray(x0, dtype=float)], "sigma0": float(sigma0),
+                  "seed": int(seed), "popsize": int(popsize)}
+        es = _new_es(origin)
         v0 = validation_cost(es.mean, *validation, preference=preference)
-        state = TuneState(es, np.random.get_state(), 0, [], np.array(es.mean), v0,  # noqa: NPY002
-                          preference)
+        state = TuneState(origin, [], [], np.array(es.mean), v0, preference, es)
         log(f"start: validation cost {v0:.4f}")
     bar = None
     if progress:
@@ -372,7 +391,7 @@ def tune(out: str | Path, generations: int = 60, popsize: int = 16, sigma0: floa
             points = es.ask()
             costs = ev.map(points, seeds, preference)
             es.tell(points, costs)
-            state.generation += 1
+            state.costs.append([float(c) for c in costs])
             row = {"generation": state.generation, "best": float(np.min(costs)),
                    "median": float(np.median(costs)), "sigma": float(es.sigma),
                    "seconds": time.time() - t0}
@@ -384,8 +403,7 @@ def tune(out: str | Path, generations: int = 60, popsize: int = 16, sigma0: floa
                     if v < state.best_validation:
                         state.best_validation, state.best_x = v, x
             state.history.append(row)
-            state.rng_state = np.random.get_state()  # noqa: NPY002
-            _save(state, out)
+            save_state(state, out)
             if bar is not None:
                 bar.set_postfix(best=f"{row['best']:.3f}", val=f"{state.best_validation:.3f}")
                 bar.update(1)

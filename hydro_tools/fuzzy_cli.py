@@ -3,7 +3,7 @@
     hydro-fuzzy tune                          # CMA-ES -> configs/fuzzy_tuned.yaml
     hydro-fuzzy tune --resume                 # continue from the checkpoint
     hydro-fuzzy tune --preference 0.9 --start configs/switching_preference_0.9.yaml \
-        --out T.yaml --checkpoint T.pkl       # a table minimizing the cost at one lambda
+        --out T.yaml --checkpoint T.json       # a table minimizing the cost at one lambda
     hydro-fuzzy distill                       # the shipped agent -> configs/fuzzy_distilled.yaml
     hydro-fuzzy show                          # rule tables in the paper's form + heat maps
 
@@ -152,6 +152,9 @@ def _tune(a: argparse.Namespace, command: str) -> int:
     from hydro_env.baselines.fuzzy_learn import tune
 
     ckpt = Path(a.checkpoint)
+    if ckpt.resolve() == Path(a.out).resolve():
+        raise CliError(f"--checkpoint and --out are one file ({ckpt}): the table would "
+                       "overwrite the search's state")
     if a.resume and not ckpt.is_file():
         raise CliError(f"--resume: no checkpoint at {ckpt}")
     if not a.resume and ckpt.exists() and not a.overwrite:
@@ -166,12 +169,10 @@ def _tune(a: argparse.Namespace, command: str) -> int:
         from hydro_env.baselines.fuzzy_learn import load_state
 
         try:
-            started = load_state(ckpt, a.trust_checkpoint)  # before anything is created
+            started = load_state(ckpt)  # before anything is created
         except (ValueError, OSError) as exc:
             raise CliError(str(exc)) from None
-        except Exception as exc:  # noqa: BLE001 - a trusted but broken pickle
-            raise CliError(f"{ckpt}: cannot read it as a checkpoint ({type(exc).__name__})") from None
-        began = getattr(started, "preference", None)  # checkpoints older than the field: None
+        began = started.preference
         if began != a.preference:
             label = "no --preference" if began is None else f"--preference {began:g}"
             raise CliError(f"{ckpt} was started with {label}: resume it with the same")
@@ -199,8 +200,7 @@ def _tune(a: argparse.Namespace, command: str) -> int:
     cfg, state = tune(ckpt, generations=a.generations, popsize=a.popsize, sigma0=a.sigma0,
                       seed=a.seed, train_draws=a.train_draws, jobs=a.jobs, backend=a.backend,
                       address=a.address, select_every=a.select_every, resume=a.resume,
-                      progress=not a.no_progress, trust_checkpoint=a.trust_checkpoint,
-                      preference=a.preference, start=a.start)
+                      progress=not a.no_progress, preference=a.preference, start=a.start)
     seconds = time.time() - t0
     last = state.history[-1] if state.history else {}
     cost = ("the environment's cost" if a.preference is None
@@ -276,8 +276,9 @@ def _parser() -> argparse.ArgumentParser:
     t = sub.add_parser("tune", help="CMA-ES on the closed-loop cost (train draws)")
     t.add_argument("--out", default=str(table_path("fuzzy_tuned")),
                    help="the table's YAML (default: the shipped fuzzy_tuned)")
-    t.add_argument("--checkpoint", default="runs/fuzzy_tune/state.pkl",
-                   help="written after every generation; --resume continues it")
+    t.add_argument("--checkpoint", default="runs/fuzzy_tune/state.json",
+                   help="the search's state (JSON), written after every generation; --resume "
+                        "continues it")
     t.add_argument("--generations", type=int, default=100, help="CMA-ES generations (default 100)")
     t.add_argument("--popsize", type=int, default=16, help="CMA-ES population (default 16)")
     t.add_argument("--sigma0", type=float, default=0.15,
@@ -295,10 +296,6 @@ def _parser() -> argparse.ArgumentParser:
     t.add_argument("--select-every", type=int, default=5,
                    help="generations between validation runs of the search's mean")
     t.add_argument("--resume", action="store_true", help="continue from --checkpoint")
-    t.add_argument("--trust-checkpoint", action="store_true",
-                   help="resume from a checkpoint this user's hydro-fuzzy did not write (no "
-                        "valid MAC): it is a pickle, which can run code; only for files you "
-                        "trust")
     t.add_argument("--overwrite", action="store_true", help="restart over an old checkpoint")
     t.add_argument("--no-progress", action="store_true", help="no progress bar")
     d = sub.add_parser("distill", help="fit a table to a learned scheduler (DAgger)")

@@ -16,7 +16,7 @@ import pytest  # noqa: E402
 
 @pytest.fixture(autouse=True, scope="session")
 def _private_config_home(tmp_path_factory: pytest.TempPathFactory) -> None:
-    """Per-user files the tools create (hydro-fuzzy's checkpoint key) go to a temporary
+    """Per-user files a tool may create go to a temporary
     folder, never to the real ~/.config; subprocesses inherit it."""
     os.environ["XDG_CONFIG_HOME"] = str(Path(tmp_path_factory.mktemp("config")))
 

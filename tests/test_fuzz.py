@@ -338,7 +338,7 @@ def _cli_vocabulary(folder: Path) -> dict[str, tuple[Callable[[list[str]], int],
             [str(folder / "c.pkl"), str(folder / "file.txt"), str(folder)],
             ["--generations", "--popsize", "--jobs", "--select-every", "--train-draws",
              "--sigma0", "--seed"], numbers,
-            ["--resume", "--overwrite", "--trust-checkpoint", "--no-progress", "--bogus"]]),
+            ["--resume", "--overwrite", "--no-progress", "--bogus"]]),
     }
 
 

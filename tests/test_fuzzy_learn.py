@@ -12,7 +12,7 @@ import pytest
 from hydro_env.action import ActionMap
 from hydro_env.baselines import FixedImpedance, FuzzyScheduler, load_switching
 from hydro_env.baselines.fuzzy_learn import (
-    CHECKPOINT_MAGIC,
+    CHECKPOINT_FORMAT,
     N_SETS,
     TableCoder,
     collect_states,
@@ -72,15 +72,15 @@ def test_decode_keeps_the_paper_structure(coder: TableCoder) -> None:
 def test_tune_is_seeded_and_resumes_to_the_same_table(tmp_path: Path) -> None:
     kw = dict(popsize=4, train_draws=2, jobs=1, select_every=1, progress=False,
               validation=TINY_VALIDATION, log=lambda _: None)
-    a, sa = tune(tmp_path / "a.pkl", generations=2, seed=3, **kw)
-    b, sb = tune(tmp_path / "b.pkl", generations=1, seed=3, **kw)
-    b, sb = tune(tmp_path / "b.pkl", generations=2, seed=3, resume=True, **kw)
+    a, sa = tune(tmp_path / "a.json", generations=2, seed=3, **kw)
+    b, sb = tune(tmp_path / "b.json", generations=1, seed=3, **kw)
+    b, sb = tune(tmp_path / "b.json", generations=2, seed=3, resume=True, **kw)
     assert sa.generation == sb.generation == 2
     assert np.array_equal(sa.best_x, sb.best_x)
     assert [h["best"] for h in sa.history] == [h["best"] for h in sb.history]
     assert np.array_equal(FuzzyScheduler(a).fuzzy_table(), FuzzyScheduler(b).fuzzy_table())
     # selection keeps the best validated point: never worse than the start
-    state = load_state(tmp_path / "a.pkl")
+    state = load_state(tmp_path / "a.json")
     assert state.best_validation <= min(h.get("validation", np.inf) for h in state.history)
 
 
@@ -102,20 +102,20 @@ def test_tune_at_a_preference_minimizes_that_preferences_cost(tmp_path: Path,
     assert abs(at_09 - table_cost(x, [1000, 1001])) > 0.05  # the weighting changes the objective
     kw = dict(popsize=4, train_draws=2, jobs=1, select_every=1, progress=False,
               validation=TINY_VALIDATION, log=lambda _: None)
-    _, state = tune(tmp_path / "p.pkl", generations=1, seed=3, preference=0.9, x0=x, **kw)
+    _, state = tune(tmp_path / "p.json", generations=1, seed=3, preference=0.9, x0=x, **kw)
     assert state.preference == 0.9
     # the selection was made on the validation cost at the same preference
     assert state.best_validation == pytest.approx(
         validation_cost(state.best_x, *TINY_VALIDATION, preference=0.9), rel=1e-12)
     with pytest.raises(ValueError, match="preference 0.9"):
-        tune(tmp_path / "p.pkl", generations=2, seed=3, resume=True, **kw)
-    assert fuzzy_main(["tune", "--checkpoint", str(tmp_path / "p.pkl"), "--resume"]) == 2
+        tune(tmp_path / "p.json", generations=2, seed=3, resume=True, **kw)
+    assert fuzzy_main(["tune", "--checkpoint", str(tmp_path / "p.json"), "--resume"]) == 2
     assert "started with --preference 0.9: resume it with the same" in capsys.readouterr().err
-    assert fuzzy_main(["tune", "--checkpoint", str(tmp_path / "p.pkl"), "--resume",
+    assert fuzzy_main(["tune", "--checkpoint", str(tmp_path / "p.json"), "--resume",
                        "--preference", "0.9", "--start", "configs/switching.yaml"]) == 2
     assert "--start begins a new search" in capsys.readouterr().err
     with pytest.raises(ValueError, match="preference must be"):
-        tune(tmp_path / "q.pkl", generations=1, preference=1.5, **kw)
+        tune(tmp_path / "q.json", generations=1, preference=1.5, **kw)
 
 
 class _Payload:
@@ -131,28 +131,46 @@ class _Payload:
 
 
 def test_a_planted_checkpoint_never_runs(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
-    """hydro-fuzzy tune --resume unpickles only a checkpoint with this user's MAC: a planted
-    pickle is refused (exit 2, nothing run, nothing created); --trust-checkpoint opts in."""
+    """A checkpoint is data (JSON): a planted pickle, an old checkpoint's signed pickle or a
+    file of the wrong shape is refused in one line (exit 2), nothing in it runs and
+    nothing is created; there is no key to trust."""
+    import json
+
     from hydro_env.tools.fuzzy_cli import main
 
     marker = tmp_path / "ran"
-    planted = tmp_path / "ckpt" / "planted.pkl"
+    planted = tmp_path / "ckpt" / "planted.json"
     planted.parent.mkdir()
     planted.write_bytes(pickle.dumps(_Payload(marker)))
+    old = tmp_path / "ckpt" / "old.pkl"
+    old.write_bytes(b"hydro-fuzzy tune checkpoint 1\n" + b"0" * 64 + b"\n" + pickle.dumps(_Payload(marker)))
     before = sorted(tmp_path.rglob("*"))
-    assert main(["tune", "--resume", "--checkpoint", str(planted)]) == 2
-    err = capsys.readouterr().err
-    assert "--trust-checkpoint" in err and len(err.strip().splitlines()) == 1
+    for path in (planted, old):
+        assert main(["tune", "--resume", "--checkpoint", str(path)]) == 2
+        err = capsys.readouterr().err
+        assert "not a hydro-fuzzy tune checkpoint" in err and len(err.strip().splitlines()) == 1
+        with pytest.raises(ValueError, match="not a hydro-fuzzy tune checkpoint"):
+            load_state(path)
     assert not marker.exists() and sorted(tmp_path.rglob("*")) == before
-    # a forged MAC line is refused too
-    forged = tmp_path / "ckpt" / "forged.pkl"
-    forged.write_bytes(CHECKPOINT_MAGIC + b"0" * 64 + b"\n" + pickle.dumps(_Payload(marker)))
-    with pytest.raises(ValueError, match="no valid MAC"):
-        load_state(forged)
-    assert not marker.exists()
-    with pytest.raises(ValueError, match="not a hydro-fuzzy tune checkpoint"):
-        load_state(planted, trust=True)  # trusted: it runs, and is then refused by type
-    assert marker.exists()
+    body = {"format": CHECKPOINT_FORMAT, "start": {"x0": [0.5], "sigma0": 0.1, "seed": 0,
+                                                   "popsize": 4},
+            "costs": [[1.0, 2.0, 3.0, 4.0]], "history": [], "best_x": [0.5], "best_validation": 1.0,
+            "preference": None}
+    bad = tmp_path / "bad.json"
+    for field, value, message in (("costs", [[1.0, 2.0]], "4 costs"),
+                                  ("best_validation", "nan", "finite number"),
+                                  ("start", {"x0": [0.5]}, "start must hold")):
+        bad.write_text(json.dumps({**body, field: value}))
+        with pytest.raises(ValueError, match=message):
+            load_state(bad)
+
+
+def test_tune_refuses_one_file_for_checkpoint_and_table(tmp_path: Path,
+                                                        capsys: pytest.CaptureFixture[str]) -> None:
+    """--out and --checkpoint naming one file would let the table overwrite the state."""
+    same = tmp_path / "x.yaml"
+    assert fuzzy_main(["tune", "--out", str(same), "--checkpoint", str(same)]) == 2
+    assert "one file" in capsys.readouterr().err and not same.exists()
 
 
 def test_distill_fits_a_constant_teacher(coder: TableCoder) -> None:
