@@ -283,25 +283,11 @@ def _check_policy_kwargs(where: str, algo: str, kwargs: Any) -> None:
                          1 if kind == "int" else None, None, False)
 
 
-def check_config(algo: str, cfg: dict[str, Any], where: str) -> None:
-    """Every key and value of an agent config, before anything is built (``ValueError``):
-    the train command's own keys, each hyperparameter's kind and range (:data:`HYPER_RULES`;
-    only the algorithm's own), ``policy_kwargs``, ``normalize``, ``action_noise``, and the
-    environment ``env_kwargs`` describe (built once, so its own checks run)."""
-    from stable_baselines3.common.vec_env import VecNormalize
-
+def _checked_env_kwargs(env_kwargs: Any, where: str) -> dict[str, Any]:
+    """A config's ``env_kwargs``: known arguments only, none of those a YAML may not set,
+    and the environment they describe built once (its own checks run)."""
     from hydro_env.env import HydroImpedanceEnv
 
-    if not isinstance(cfg, dict):
-        raise ValueError(f"{where}: an agent config must be a mapping")
-    bad_keys = sorted(repr(k) for k in cfg if not isinstance(k, str))
-    if bad_keys:
-        raise ValueError(f"{where}: keys must be names, got {', '.join(bad_keys)}")
-    policy = cfg.get("policy", "MlpPolicy")
-    if policy != "MlpPolicy":
-        raise ValueError(f"{where}: policy must be MlpPolicy (the observation is a flat "
-                         f"vector), got {policy!r}")
-    env_kwargs = cfg.get("env_kwargs") or {}
     if not isinstance(env_kwargs, dict):
         raise ValueError(f"{where}: env_kwargs must be a mapping")
     for key in env_kwargs:
@@ -314,7 +300,13 @@ def check_config(algo: str, cfg: dict[str, Any], where: str) -> None:
         HydroImpedanceEnv(**env_kwargs).close()  # its own checks: types, ranges, choices
     except (ValueError, TypeError) as exc:
         raise ValueError(f"{where}: env_kwargs: {' '.join(str(exc).split())}") from None
-    norm = cfg.get("normalize")
+    return env_kwargs
+
+
+def _check_normalize(norm: Any, where: str) -> None:
+    """A config's ``normalize``: true, false, or VecNormalize's own arguments in range."""
+    from stable_baselines3.common.vec_env import VecNormalize
+
     if norm is not None and not isinstance(norm, (bool, dict)):
         raise ValueError(f"{where}: normalize must be true, false or a mapping, got {norm!r}")
     if isinstance(norm, dict):
@@ -332,6 +324,24 @@ def check_config(algo: str, cfg: dict[str, Any], where: str) -> None:
                 _check_value(where, f"normalize.{key}", norm[key], "float", low, high, open_low)
         if "norm_obs_keys" in norm:
             raise ValueError(f"{where}: normalize.norm_obs_keys is for dict observations")
+
+
+def check_config(algo: str, cfg: dict[str, Any], where: str) -> None:
+    """Every key and value of an agent config, before anything is built (``ValueError``):
+    the train command's own keys, each hyperparameter's kind and range (:data:`HYPER_RULES`;
+    only the algorithm's own), ``policy_kwargs``, ``normalize``, ``action_noise``, and the
+    environment ``env_kwargs`` describe (built once, so its own checks run)."""
+    if not isinstance(cfg, dict):
+        raise ValueError(f"{where}: an agent config must be a mapping")
+    bad_keys = sorted(repr(k) for k in cfg if not isinstance(k, str))
+    if bad_keys:
+        raise ValueError(f"{where}: keys must be names, got {', '.join(bad_keys)}")
+    policy = cfg.get("policy", "MlpPolicy")
+    if policy != "MlpPolicy":
+        raise ValueError(f"{where}: policy must be MlpPolicy (the observation is a flat "
+                         f"vector), got {policy!r}")
+    env_kwargs = _checked_env_kwargs(cfg.get("env_kwargs") or {}, where)
+    _check_normalize(cfg.get("normalize"), where)
     if "action_noise" in cfg:
         noise = cfg["action_noise"]
         if (not isinstance(noise, dict) or set(noise) != {"sigma"}

@@ -321,6 +321,28 @@ def load_state(path: Path) -> TuneState:
     return state
 
 
+def _generation(state: TuneState, ev: Evaluator, seeds: list[int],
+                validation: tuple[Sequence[int], Sequence[str]] | None) -> None:
+    """One CMA-ES generation of a search, recorded in ``state``: its candidates' costs on
+    ``seeds``, and with ``validation``, the selection among the search's mean and its best
+    evaluated point (the best on validation is kept)."""
+    t0 = time.time()
+    es = state.es
+    points = es.ask()
+    costs = ev.map(points, seeds, state.preference)
+    es.tell(points, costs)
+    state.costs.append([float(c) for c in costs])
+    row = {"generation": state.generation, "best": float(np.min(costs)),
+           "median": float(np.median(costs)), "sigma": float(es.sigma), "seconds": time.time() - t0}
+    if validation is not None:
+        for x in (np.array(es.mean), np.array(es.result.xbest)):
+            v = validation_cost(x, *validation, preference=state.preference)
+            row["validation"] = min(v, row.get("validation", np.inf))
+            if v < state.best_validation:
+                state.best_validation, state.best_x = v, x
+    state.history.append(row)
+
+
 def tune(out: str | Path, generations: int = 60, popsize: int = 16, sigma0: float = 0.15,
          seed: int = 0, train_draws: int = 96, jobs: int = 2, backend: str = "local",
          address: str | None = None, select_every: int = 5, resume: bool = False, progress: bool = True,
@@ -386,26 +408,12 @@ def tune(out: str | Path, generations: int = 60, popsize: int = 16, sigma0: floa
         bar = tqdm(total=generations, initial=state.generation, desc="CMA-ES", unit="gen")
     with Evaluator(jobs, backend, address) as ev:
         while state.generation < generations:
-            t0 = time.time()
-            es = state.es
-            points = es.ask()
-            costs = ev.map(points, seeds, preference)
-            es.tell(points, costs)
-            state.costs.append([float(c) for c in costs])
-            row = {"generation": state.generation, "best": float(np.min(costs)),
-                   "median": float(np.median(costs)), "sigma": float(es.sigma),
-                   "seconds": time.time() - t0}
-            if state.generation % select_every == 0 or state.generation == generations:
-                # candidates: the search's mean and its best evaluated point so far
-                for x in (np.array(es.mean), np.array(es.result.xbest)):
-                    v = validation_cost(x, *validation, preference=preference)
-                    row["validation"] = min(v, row.get("validation", np.inf))
-                    if v < state.best_validation:
-                        state.best_validation, state.best_x = v, x
-            state.history.append(row)
+            n = state.generation + 1  # the generation about to run
+            select = n % select_every == 0 or n == generations
+            _generation(state, ev, seeds, validation if select else None)
             save_state(state, out)
             if bar is not None:
-                bar.set_postfix(best=f"{row['best']:.3f}", val=f"{state.best_validation:.3f}")
+                bar.set_postfix(best=f"{state.history[-1]['best']:.3f}", val=f"{state.best_validation:.3f}")
                 bar.update(1)
     if bar is not None:
         bar.close()

@@ -312,18 +312,8 @@ def _steps(where: str, raw: Any, lo: float, hi: float, ramp: float,
     return tuple(out)
 
 
-def parse_scenario(data: Mapping[str, Any], source: str = "<dict>") -> Scenario:
-    """Validate a scenario mapping (docs/env.md "Scenarios") and build a :class:`Scenario`."""
-    _check_keys(source, data, _TOP_KEYS)
-    for key in ("name", "duration", "velocity", "load"):
-        if key not in data:
-            raise ValueError(f"{source}: missing required key {key!r}")
-    name = data["name"]
-    if not isinstance(name, str) or not name:
-        raise ValueError(f"{source}: name must be a non-empty string")
-    duration = _num(f"{source}: duration", data["duration"], 0.0, 3600.0, lo_open=True)
-
-    vel = data["velocity"]
+def _parse_velocity(source: str, vel: Any, duration: float) -> Profile:
+    """The scenario's ``velocity`` block as a :class:`Profile` (docs/env.md "Scenarios")."""
     kind = vel.get("kind") if isinstance(vel, Mapping) else None
     if not isinstance(kind, str) or kind not in _VEL_KEYS:
         raise ValueError(f"{source}: velocity.kind must be one of {sorted(_VEL_KEYS)}")
@@ -350,8 +340,11 @@ def parse_scenario(data: Mapping[str, Any], source: str = "<dict>") -> Scenario:
         ramp = _num(f"{source}: velocity.ramp", vel.get("ramp", 0.05), 0.0, 10.0, lo_open=True)
         velocity = Profile("steps", steps=_steps(f"{source}: velocity.steps", vel.get("steps"),
                                                   vlo, vhi, ramp, duration), ramp=ramp)
+    return velocity
 
-    load = data["load"]
+
+def _parse_load(source: str, load: Any, duration: float) -> tuple[Profile, float]:
+    """The scenario's ``load`` block: the load valve's command and its nominal value."""
     if not isinstance(load, Mapping):
         raise ValueError(f"{source}: load must be a mapping")
     _check_keys(f"{source}: load", load, _LOAD_KEYS)
@@ -376,17 +369,11 @@ def parse_scenario(data: Mapping[str, Any], source: str = "<dict>") -> Scenario:
     if load_profile.values()[1] >= 0.0 or nominal >= 0.0:
         raise ValueError(f"{source}: load commands must be negative volts (the paper's "
                          "convention), e.g. -1.0")
+    return load_profile, nominal
 
-    plant = data.get("plant") or {}
-    if not isinstance(plant, Mapping):
-        raise ValueError(f"{source}: plant must be a mapping of ActuatorParams overrides")
-    try:
-        ActuatorParams.default().replace(**dict(plant))
-    except ValueError as exc:
-        raise ValueError(f"{source}: plant: {exc}") from None
-    sensors = check_sensors(source, data.get("sensors") or {})
 
-    dist = data.get("disturbance") or {}
+def _parse_disturbance(source: str, dist: Any, duration: float) -> Disturbance:
+    """The scenario's ``disturbance`` block (steps, or a bias and a sine)."""
     if not isinstance(dist, Mapping):
         raise ValueError(f"{source}: disturbance must be a mapping")
     _check_keys(f"{source}: disturbance", dist, _DIST_KEYS)
@@ -409,6 +396,32 @@ def parse_scenario(data: Mapping[str, Any], source: str = "<dict>") -> Scenario:
             omega=_num(f"{source}: disturbance.omega", dist.get("omega", 0.0), 0.0, 100.0),
             phase=_num(f"{source}: disturbance.phase", dist.get("phase", 0.0)),
         )
+    return disturbance
+
+
+def parse_scenario(data: Mapping[str, Any], source: str = "<dict>") -> Scenario:
+    """Validate a scenario mapping (docs/env.md "Scenarios") and build a :class:`Scenario`."""
+    _check_keys(source, data, _TOP_KEYS)
+    for key in ("name", "duration", "velocity", "load"):
+        if key not in data:
+            raise ValueError(f"{source}: missing required key {key!r}")
+    name = data["name"]
+    if not isinstance(name, str) or not name:
+        raise ValueError(f"{source}: name must be a non-empty string")
+    duration = _num(f"{source}: duration", data["duration"], 0.0, 3600.0, lo_open=True)
+
+    velocity = _parse_velocity(source, data["velocity"], duration)
+    load_profile, nominal = _parse_load(source, data["load"], duration)
+    plant = data.get("plant") or {}
+    if not isinstance(plant, Mapping):
+        raise ValueError(f"{source}: plant must be a mapping of ActuatorParams overrides")
+    try:
+        ActuatorParams.default().replace(**dict(plant))
+    except ValueError as exc:
+        raise ValueError(f"{source}: plant: {exc}") from None
+    sensors = check_sensors(source, data.get("sensors") or {})
+
+    disturbance = _parse_disturbance(source, data.get("disturbance") or {}, duration)
     return Scenario(name=name, duration=duration, velocity=velocity, load=load_profile,
                     load_nominal=nominal, plant=dict(plant), sensors=dict(sensors),
                     disturbance=disturbance, source=source, start=parse_start(source, data))

@@ -114,6 +114,22 @@ _REFERENCE_STYLE = {"oracle_const": {"marker": "D", "ls": ":"},
                     "best_fixed_per_preference": {"marker": "s", "ls": "--"}}
 
 
+def _label_preferences(ax: Any, pending: list[tuple[float, float, float, str]],
+                       xlim: tuple[float, float], ylim: tuple[float, float]) -> None:
+    """The lambda labels of conditioned policies' points ``(lambda, velocity, force,
+    colour)``: one per point, skipped where it would overlap one already placed (in axes
+    fractions, the velocity axis logarithmic)."""
+    labelled: list[tuple[float, float]] = []
+    lx = np.log10(xlim)
+    for lam, vm, fm, color in pending:
+        at = ((np.log10(vm) - lx[0]) / (lx[1] - lx[0]), (fm - ylim[0]) / (ylim[1] - ylim[0]))
+        if any(abs(at[0] - a) < 0.06 and abs(at[1] - b) < 0.04 for a, b in labelled):
+            continue
+        labelled.append(at)
+        ax.annotate(f"λ {lam:g}", (vm, fm), textcoords="offset points", xytext=(6, 5),
+                    fontsize=7, color=color)
+
+
 def front_figure(fronts: Mapping[str, Any], path: str | Path, label: str | None = None) -> Path:
     """One suite's fronts (``label`` None) or one scenario's, from a ``fronts.yaml``
     mapping (:func:`hydro_env.tools.hydro_bench` writes it): the constant grid's points
@@ -141,7 +157,6 @@ def front_figure(fronts: Mapping[str, Any], path: str | Path, label: str | None 
     fv, ff = grid_front(gv, gf)
     ax.plot(fv, ff, color="0.5", lw=1.0, label="front of the constants")
     px, py = list(fv), list(ff)
-    labelled: list[tuple[float, float]] = []  # where lambda labels are, in axes fractions
     pending = []
     for name, pol in part["policies"].items():
         pts = pol["points"]
@@ -174,15 +189,7 @@ def front_figure(fronts: Mapping[str, Any], path: str | Path, label: str | None 
     ax.set_xscale("log")
     ax.set_xlim(*xlim)
     ax.set_ylim(*ylim)
-    # lambda labels: one per point, skipped where it would overlap one already placed
-    lx = np.log10(xlim)
-    for lam, vm, fm, color in pending:
-        at = ((np.log10(vm) - lx[0]) / (lx[1] - lx[0]), (fm - ylim[0]) / (ylim[1] - ylim[0]))
-        if any(abs(at[0] - a) < 0.06 and abs(at[1] - b) < 0.04 for a, b in labelled):
-            continue
-        labelled.append(at)
-        ax.annotate(f"λ {lam:g}", (vm, fm), textcoords="offset points", xytext=(6, 5),
-                    fontsize=7, color=color)
+    _label_preferences(ax, pending, xlim, ylim)
     if label is None:
         ax.plot([rx], [ry], marker="x", color="k", ls="none", ms=8,
                 label=f"hypervolume reference ({rx:g}, {ry:g})")
