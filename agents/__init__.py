@@ -20,7 +20,10 @@ __all__ = ["SHIPPED", "LearnedScheduler", "ResidualVecEnv", "load_scheduler", "l
 
 def __getattr__(name: str) -> Any:
     if name in __all__:
-        from . import scheduler
-
+        try:
+            from . import scheduler
+        except ModuleNotFoundError as exc:  # the base install: no torch or stable-baselines3
+            raise ImportError(f"hydro_env.agents.{name} needs {exc.name} (the agents extra): "
+                              "pip install 'hydro-impedance[agents]'") from exc
         return getattr(scheduler, name)
     raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

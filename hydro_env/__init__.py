@@ -77,7 +77,10 @@ __version__ = "0.1.0"
 
 def __getattr__(name: str):  # noqa: ANN202 - lazy, so that `import hydro_env` does not load torch
     if name in ("make_sb3_vec_env", "HydroImpedanceSB3VecEnv"):
-        from . import sb3_vec
-
+        try:
+            from . import sb3_vec
+        except ModuleNotFoundError as exc:  # the base install: no stable-baselines3
+            raise ImportError(f"hydro_env.{name} needs {exc.name} (the agents extra): "
+                              "pip install 'hydro-impedance[agents]'") from exc
         return getattr(sb3_vec, name)
     raise AttributeError(f"module 'hydro_env' has no attribute {name!r}")

@@ -201,6 +201,13 @@ from hydro_env.evaluation import episode_metrics_batch
 for policy in (FuzzyScheduler(), load_best_fixed()):
     (m,) = episode_metrics_batch(policy, "paper_fig11", [0])
     assert np.isfinite(m["total_cost"])
+# the learners' Python names say which extra to install
+for get in (lambda: hydro_env.make_sb3_vec_env, lambda: __import__("hydro_env.agents").agents.load_shipped):
+    try:
+        get()
+        raise AssertionError("a learner's name resolved without the agents extra")
+    except ImportError as exc:
+        assert "pip install 'hydro-impedance[agents]'" in str(exc), exc
 print("ok")
 """
 
