@@ -37,6 +37,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping
+from typing import Any
 
 import numpy as np
 
@@ -71,6 +72,12 @@ OBSERVATIONS: dict[str, tuple[str, ...]] = {
     "instant+preference": _INSTANT + ("preference",),
     "history+preference": _HISTORY + ("preference",),
 }
+
+
+def is_conditioned(env_kwargs: Mapping[str, Any]) -> bool:
+    """Whether a policy's environment arguments show it the preference (a ``"+preference"``
+    observation kind; the default kind, ``instant``, does not)."""
+    return str(env_kwargs.get("observation", "instant")).endswith("+preference")
 
 
 def check_observation(kind: object) -> str:

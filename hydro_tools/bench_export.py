@@ -17,6 +17,7 @@ from pathlib import Path
 import numpy as np
 
 from hydro_env.benchmark.outdir import OneLineParser
+from hydro_env.features import is_conditioned
 from hydro_env.tools.speed import Table, add_results_flag, command_line, record
 
 
@@ -79,7 +80,7 @@ def _model_latencies(model: Path, calls: int) -> tuple[np.ndarray, np.ndarray]:
     n_obs = int(sched.model.observation_space.shape[0])
     # the observation the model takes (a conditioned one ends in the preference, in [0, 1])
     obs = np.random.default_rng(0).uniform(-1, 1, size=(1000, 1, n_obs)).astype(np.float32)
-    if str((sched.env_kwargs or {}).get("observation", "")).endswith("+preference"):
+    if is_conditioned(sched.env_kwargs or {}):
         obs[..., -1] = np.abs(obs[..., -1])
     with tempfile.TemporaryDirectory() as tmp:
         path = export_onnx(model, Path(tmp) / "scheduler.onnx")

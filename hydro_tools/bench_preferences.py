@@ -44,11 +44,6 @@ ORACLE = "oracle_const"
 NOT_DERIVED = ("oracle_const",)
 
 
-def is_conditioned(env_kwargs: dict[str, Any]) -> bool:
-    """Whether a policy's environment shows it the preference (a ``"+preference"`` kind)."""
-    return str(env_kwargs.get("observation", "instant")).endswith("+preference")
-
-
 def stored_table(suite: str) -> dict[str, Any] | None:
     """The suite's stored per-preference table (``configs/preferences_<suite>.yaml``), or
     None when the suite has none."""

@@ -218,6 +218,7 @@ def _distill(a: argparse.Namespace, command: str) -> int:
     from hydro_env.agents.policies import PolicyError, model_path
     from hydro_env.agents.scheduler import AtPreference, load_scheduler
     from hydro_env.baselines.fuzzy_learn import distill
+    from hydro_env.features import is_conditioned
 
     try:
         model = model_path(a.model)  # a shipped alias or a model file (the policy registry)
@@ -230,8 +231,7 @@ def _distill(a: argparse.Namespace, command: str) -> int:
     if not 0.0 <= a.preference <= 1.0:
         raise CliError(f"--preference must be in [0, 1], got {a.preference:g}")
     teacher: Any = load_scheduler(model)
-    kind = str((teacher.env_kwargs or {}).get("observation", "instant"))
-    if kind.endswith("+preference"):  # a conditioned teacher acts at one lambda on the table's input
+    if is_conditioned(teacher.env_kwargs or {}):  # held at one lambda on the table's input
         teacher = AtPreference(teacher, a.preference)
     t0 = time.time()
     cfg, hist = distill(teacher, rounds=a.rounds, draws=a.draws, iterations=a.iterations,

@@ -620,7 +620,7 @@ def _check_durations(entries: list[tuple[str, list[int]]], agent_dt: float) -> N
 def conditioned_specs(specs: list[PolicySpec]) -> list[PolicySpec]:
     """The policies conditioned on the preference (models with a ``"+preference"``
     observation; their sidecars say so)."""
-    from hydro_env.tools.bench_preferences import is_conditioned
+    from hydro_env.features import is_conditioned
 
     return [sp for sp in specs if sp.kind in ("model", "trusted_model")
             and is_conditioned(built_policy(sp)[1])]

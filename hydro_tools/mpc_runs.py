@@ -34,14 +34,14 @@ from tqdm import tqdm
 from hydro_env.agents.policies import build_policy, parse_policy
 from hydro_env.baselines.grid import write_yaml
 from hydro_env.baselines.mpc import MpcScheduler, MpcSettings, read_settings
-from hydro_env.baselines.oracle import load_front
+from hydro_env.baselines.oracle import front_means, front_objectives, load_front
 from hydro_env.baselines.preferences import best_fixed_rows
 from hydro_env.baselines.switching import load_switching
 from hydro_env.benchmark.outdir import OneLineParser
 from hydro_env.benchmark.protocol import PAPER_LOAD_FIGS, VALIDATION_SEEDS, scenario_label, suite
 from hydro_env.benchmark.stats import bootstrap_ci
 from hydro_env.evaluation import episode_metrics_batch
-from hydro_env.metrics import OBJECTIVE_TERMS, cost_at
+from hydro_env.metrics import OBJECTIVE_NAMES, OBJECTIVE_TERMS, cost_at, objective_point
 from hydro_env.tools.hydro_bench import dominance_markdown, dominance_rows
 from hydro_env.tools.speed import Table, add_results_flag, command_line, record
 from hydro_env.yaml_files import config_dir, read_yaml
@@ -111,11 +111,9 @@ def run_entries(policy: Any, entries: list[tuple[str, list[int]]],
 
 
 def summary_of(rows: list[dict[str, Any]]) -> dict[str, float]:
-    """Suite means of the cost and the objectives (sqrt of the terms' means)."""
-    out = {"total_cost": float(np.mean([r["total_cost"] for r in rows]))}
-    for name, term in zip(("velocity_nrms", "force_nrms"), OBJECTIVE_TERMS, strict=True):
-        out[name] = float(np.sqrt(np.mean([r[term] for r in rows])))
-    return out
+    """Suite means of the cost and the objectives (:func:`hydro_env.metrics.objective_point`)."""
+    return {"total_cost": float(np.mean([r["total_cost"] for r in rows])),
+            **dict(zip(OBJECTIVE_NAMES, objective_point(rows), strict=True))}
 
 
 def tune(settings: list[MpcSettings], draws: int) -> dict[str, Any]:
@@ -233,6 +231,11 @@ def evaluate(suite_name: str, preferences: list[float], variants: list[str],
     return out
 
 
+#: the dominance axes: the physical suite means, and the objectives
+PHYSICAL = ("velocity_rmse_mm_s", "force_violation_rms_kN")
+OBJECTIVES = OBJECTIVE_NAMES
+
+
 def constant_point(front: dict[str, Any], m_c: float, b_c: float) -> dict[str, float]:
     """A grid constant's suite means (the objectives and the physical RMS) from a stored
     constant front: its scenarios' means weighted by their episodes."""
@@ -240,15 +243,9 @@ def constant_point(front: dict[str, Any], m_c: float, b_c: float) -> dict[str, f
     j = int(np.argmin(np.abs(np.log(pts[:, 0] / m_c)) + np.abs(np.log(pts[:, 1] / b_c))))
     if not np.allclose(pts[j], (m_c, b_c), rtol=1e-9):
         raise ValueError(f"({m_c:g}, {b_c:g}) is not a point of the stored grid")
-    sc = front["scenarios"].values()
-    n = np.array([g["episodes"] for g in sc], dtype=float)
-
-    def mean(key: str) -> float:
-        return float(np.dot(n, [g[key][j] for g in sc]) / n.sum())
-
-    out = {name: float(np.sqrt(mean(term)))
-           for name, term in zip(("velocity_nrms", "force_nrms"), OBJECTIVE_TERMS, strict=True)}
-    out.update({k: mean(k) for k in ("velocity_rmse_mm_s", "force_violation_rms_kN")})
+    means = front_means(front)  # every grid point's suite means, weighted by episodes
+    out = dict(zip(OBJECTIVE_NAMES, map(float, front_objectives(means)[j]), strict=True))
+    out.update({k: float(means[k][j]) for k in PHYSICAL})
     return out
 
 
@@ -256,8 +253,7 @@ def points_of(rows: list[dict[str, Any]]) -> dict[str, float]:
     """Suite means of a run's episodes: the objectives and the physical RMS."""
     out = summary_of(rows)
     out.pop("total_cost")
-    out.update({k: float(np.mean([r[k] for r in rows]))
-                for k in ("velocity_rmse_mm_s", "force_violation_rms_kN")})
+    out.update({k: float(np.mean([r[k] for r in rows])) for k in PHYSICAL})
     return out
 
 
@@ -265,10 +261,6 @@ def dominating(point: dict[str, float], others: dict[str, dict[str, float]],
                axes: tuple[str, str]) -> list[str]:
     """The names of ``others`` lower than ``point`` on both ``axes``."""
     return [n for n, o in others.items() if all(o[a] < point[a] for a in axes)]
-
-
-PHYSICAL = ("velocity_rmse_mm_s", "force_violation_rms_kN")
-OBJECTIVES = ("velocity_nrms", "force_nrms")
 
 
 def headroom_rows(data: dict[str, Any], lam: float) -> list[dict[str, Any]]:
