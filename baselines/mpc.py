@@ -46,7 +46,7 @@ import numpy as np
 
 from hydro_env import _kernel
 from hydro_env._layout import ACCUM, BLOCK, CONTROLLER, ENV, PLANT, STATE, TRACE
-from hydro_env.scenario import KIND_SINE, PROFILE_LEN
+from hydro_env.scenario import KIND_SINE, PH, PROFILE_LEN
 from hydro_env.yaml_files import config_dir, read_yaml
 
 from .best_fixed import load_best_fixed
@@ -132,8 +132,8 @@ class MpcSettings:
 def _held(value: np.ndarray) -> np.ndarray:
     """Packed constant profiles (sines of zero amplitude) at ``value``, shape (n, PROFILE_LEN)."""
     out = np.zeros((value.shape[0], PROFILE_LEN))
-    out[:, 0] = KIND_SINE
-    out[:, 2] = value
+    out[:, PH.kind] = KIND_SINE
+    out[:, PH.offset] = value
     return out
 
 

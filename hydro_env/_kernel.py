@@ -32,7 +32,10 @@ from ._layout import (
     FLAG_NONPHYSICAL,
     FLAG_OK,
     FLAG_STOP,
+    LANE_ROWS,
     N_X,
+    NZ,
+    OF,
     SIGNATURE,
     TR,
     A,
@@ -40,13 +43,21 @@ from ._layout import (
     E,
     F,
     G,
+    M,
     O,
     P,
     R,
     S,
     X,
 )
-from .formulas import band_half_width, band_violation, floored_half_width, load_force
+from .formulas import (
+    band_half_width,
+    band_violation,
+    chamber_rates,
+    floored_half_width,
+    load_force,
+)
+from .scenario import PH, STEPS_START
 
 _jit = nb.njit(cache=True, fastmath=False, error_model="numpy")
 # The closed loop's entry points take a trailing ``fuzzy`` argument: True for blocks with an
@@ -120,18 +131,12 @@ def rhs(z, u, u_load, d, p):  # noqa: ANN001, ANN201
     q1, q2 = valve_flows(xv, P1, P2, p)
     qL = p[P.kqxL] * abs(u_load) * sroot(PL - p[P.Pt], p[P.dp_lin])  # plant.load_flow
     F_L = load_force(p[P.A_L], PL, p[P.Pt])
-    V1 = p[P.V01] + p[P.A1] * x1
-    V2 = p[P.V02] - p[P.A2] * x1
-    VL = p[P.VL0] - p[P.A_L] * x1
-    leak = p[P.Ct] * (P1 - P2)
     m = p[P.m]
-    beta = p[P.beta_e]
     d0 = x2  # Eq. 7: position
     d1 = (p[P.A1] * P1 - p[P.A2] * P2 - p[P.b1] * x2 - F_L + m * p[P.g]
           - p[P.b3] * fast_tanh(p[P.eta] * x2) - d) / m  # Eq. 1: Newton
-    d2 = beta / V1 * (q1 - p[P.A1] * x2 - leak)  # Eq. 2: cap-side continuity
-    d3 = beta / V2 * (-q2 + p[P.A2] * x2 + leak)  # Eq. 3: rod-side continuity
-    d4 = beta / VL * (p[P.A_L] * x2 - qL)  # load chamber
+    d2, d3, d4 = chamber_rates(x1, x2, P1, P2, (q1, q2, qL), (  # Eqs. 2, 3, load chamber
+        p[P.A1], p[P.A2], p[P.A_L], p[P.V01], p[P.V02], p[P.VL0], p[P.Ct], p[P.beta_e]))
     d5 = 0.0
     d6 = 0.0
     if valve:
@@ -207,23 +212,25 @@ def open_loop(x, u_valve, u_load, h, n_sub, p, out):  # noqa: ANN001, ANN201
 
 @_inline
 def profile_eval(prof, t):  # noqa: ANN001, ANN201
-    """Mirror of :meth:`hydro_env.scenario.Profile.evaluate` on a packed profile."""
-    if prof[0] < 0.5:  # sine (constant: zero amplitude)
-        arg = prof[4] * t + prof[5]
-        return (prof[2] + prof[3] * math.sin(arg), prof[3] * prof[4] * math.cos(arg),
-                -prof[3] * prof[4] ** 2 * math.sin(arg))
-    if prof[0] > 1.5:  # chirp: the angular frequency rises by prof[7] rad/s per s
-        arg = prof[5] + prof[4] * t + 0.5 * prof[7] * t * t
-        w = prof[4] + prof[7] * t
-        return (prof[2] + prof[3] * math.sin(arg), prof[3] * w * math.cos(arg),
-                prof[3] * (prof[7] * math.cos(arg) - w * w * math.sin(arg)))
-    ramp = prof[1]
-    n = int(prof[6])
-    value = prof[9]
+    """Mirror of :meth:`hydro_env.scenario.Profile.evaluate` on a packed profile (head PH)."""
+    amp, omega = prof[PH.amplitude], prof[PH.omega]
+    if prof[PH.kind] < 0.5:  # sine (constant: zero amplitude)
+        arg = omega * t + prof[PH.phase]
+        return (prof[PH.offset] + amp * math.sin(arg), amp * omega * math.cos(arg),
+                -amp * omega ** 2 * math.sin(arg))
+    if prof[PH.kind] > 1.5:  # chirp: the angular frequency rises by `sweep` rad/s per s
+        sweep = prof[PH.sweep]
+        arg = prof[PH.phase] + omega * t + 0.5 * sweep * t * t
+        w = omega + sweep * t
+        return (prof[PH.offset] + amp * math.sin(arg), amp * w * math.cos(arg),
+                amp * (sweep * math.cos(arg) - w * w * math.sin(arg)))
+    ramp = prof[PH.ramp]
+    n = int(prof[PH.n])
+    value = prof[STEPS_START + 1]
     rate = 0.0
-    for i in range(1, n):  # breakpoint i at prof[8 + 2i] (time), prof[9 + 2i] (value)
-        t_i = prof[8 + 2 * i]
-        jump = prof[9 + 2 * i] - prof[9 + 2 * (i - 1)]
+    for i in range(1, n):  # breakpoint i: time at STEPS_START + 2i, value at STEPS_START + 2i + 1
+        t_i = prof[STEPS_START + 2 * i]
+        jump = prof[STEPS_START + 1 + 2 * i] - prof[STEPS_START + 1 + 2 * (i - 1)]
         if t >= t_i + ramp:
             value += jump
         elif t >= t_i:
@@ -252,12 +259,12 @@ def measure(x, c, sp, off, nz, mp, dt):  # noqa: ANN001, ANN201
     states in ``c``; returns (x1, x2, P1, P2, F_L, F_L_rate) as measured.
     """
     if sp[S.noise] > 0.5:
-        y = x[X.x1] + sp[S.pos_noise_std] * nz[0]
+        y = x[X.x1] + sp[S.pos_noise_std] * nz[NZ.x1]
         if sp[S.pos_resolution] > 0.0:
             y = sp[S.pos_resolution] * np.rint(y / sp[S.pos_resolution])
-        P1m = x[X.P1] + off[0] + sp[S.pressure_noise_std] * nz[1]
-        P2m = x[X.P2] + off[1] + sp[S.pressure_noise_std] * nz[2]
-        PLm = x[X.PL] + off[2] + sp[S.pressure_noise_std] * nz[3]
+        P1m = x[X.P1] + off[OF.P1] + sp[S.pressure_noise_std] * nz[NZ.P1]
+        P2m = x[X.P2] + off[OF.P2] + sp[S.pressure_noise_std] * nz[NZ.P2]
+        PLm = x[X.PL] + off[OF.PL] + sp[S.pressure_noise_std] * nz[NZ.PL]
     else:
         y, P1m, P2m, PLm = x[X.x1], x[X.P1], x[X.P2], x[X.PL]
     Fm = load_force(mp[P.A_L], PLm, mp[P.Pt])
@@ -299,8 +306,8 @@ def impedance_rule(c, err, delta, m_c, b_c, dt):  # noqa: ANN001, ANN201
 def _load_term(c, g, y):  # noqa: ANN001, ANN201
     """EDOBC's load term: the measured force, or b2_hat*s_g(x2)*x2^2 (``load_model: b2``)."""
     if g[G.load_model] < 0.5:
-        return y[4]
-    x2 = y[1]
+        return y[M.F_L]
+    x2 = y[M.x2]
     return c[C.b2_hat] * x2 * x2 if x2 >= 0.0 else 0.0
 
 
@@ -312,7 +319,7 @@ def virtual_control(c, g, mp, y, e, xs_ddot):  # noqa: ANN001, ANN201
     """
     x2_tilde, s, load, tanh_x2, x3bar = e
     m = mp[P.m]
-    alpha3 = (c[C.b1_hat] * y[1] + load - m * mp[P.g] + c[C.b3_hat] * tanh_x2 + c[C.d_hat]
+    alpha3 = (c[C.b1_hat] * y[M.x2] + load - m * mp[P.g] + c[C.b3_hat] * tanh_x2 + c[C.d_hat]
               + m * (xs_ddot - g[G.lam] * x2_tilde - g[G.c1] * s)) / mp[P.A1]
     if math.isnan(c[C.alpha3_prev]):
         c[C.alpha3_prev] = alpha3
@@ -330,13 +337,13 @@ def valve_command(c, g, mp, y, z3, s):  # noqa: ANN001, ANN201
     """
     A1, A2 = mp[P.A1], mp[P.A2]
     alpha = A2 / A1
-    P1, P2 = y[2], y[3]
-    x1 = min(max(y[0], mp[P.x_min]), mp[P.x_max])
+    P1, P2 = y[M.P1], y[M.P2]
+    x1 = min(max(y[M.x1], mp[P.x_min]), mp[P.x_max])
     h1 = mp[P.beta_e] / (mp[P.V01] + A1 * x1)  # Eq. 11
     h2 = mp[P.beta_e] / (mp[P.V02] - A2 * x1)  # Eq. 12
     f1 = h1 * A1 + alpha * h2 * A2  # Eq. 18
     f2 = h1 + alpha * h2  # Eq. 19
-    u_b = (f1 * y[1] + f2 * mp[P.Ct] * (P1 - P2) + c[C.alpha3_dot] - g[G.c2] * z3
+    u_b = (f1 * y[M.x2] + f2 * mp[P.Ct] * (P1 - P2) + c[C.alpha3_dot] - g[G.c2] * z3
            - g[G.k3] / g[G.k2] * A1 / mp[P.m] * s)
     dp_min = g[G.dp_min]
     if u_b >= 0.0:
@@ -357,7 +364,7 @@ def adapt(c, g, mp, y, e, u_free):  # noqa: ANN001, ANN201
     ``e`` as in :func:`virtual_control`.
     """
     x2_tilde, s, load, tanh_x2, x3bar = e
-    m, dt, x2 = mp[P.m], g[G.dt], y[1]
+    m, dt, x2 = mp[P.m], g[G.dt], y[M.x2]
     x2p_tilde = x2 - c[C.x2p_hat]
     c[C.x2p_hat] += dt * (mp[P.A1] * x3bar - c[C.b1_hat] * x2 - load + m * mp[P.g]
                           - c[C.b3_hat] * tanh_x2 - c[C.d_hat] + g[G.w1] * x2p_tilde) / m
@@ -385,10 +392,10 @@ def edobc(c, g, mp, y, xs_dot, xs_ddot):  # noqa: ANN001, ANN201
 
     ``y`` is the measurement tuple of :func:`measure`.
     """
-    x2_tilde = y[1] - xs_dot
+    x2_tilde = y[M.x2] - xs_dot
     s = x2_tilde + g[G.lam] * c[C.integral]  # Eq. 35
-    x3bar = y[2] - mp[P.A2] / mp[P.A1] * y[3]
-    e = (x2_tilde, s, _load_term(c, g, y), math.tanh(mp[P.eta] * y[1]), x3bar)
+    x3bar = y[M.P1] - mp[P.A2] / mp[P.A1] * y[M.P2]
+    e = (x2_tilde, s, _load_term(c, g, y), math.tanh(mp[P.eta] * y[M.x2]), x3bar)
     z3 = virtual_control(c, g, mp, y, e, xs_ddot)
     u_free = valve_command(c, g, mp, y, z3, s)
     adapt(c, g, mp, y, e, u_free)
@@ -413,9 +420,9 @@ def record(row, t, x, p, y, cmd):  # noqa: ANN001, ANN201
     row[TR.p1] = x[X.P1]
     row[TR.p2] = x[X.P2]
     row[TR.p_load] = x[X.PL]
-    row[TR.load_force_measured] = y[4]
-    row[TR.load_force_rate_measured] = y[5]
-    row[TR.velocity_measured] = y[1]
+    row[TR.load_force_measured] = y[M.F_L]
+    row[TR.load_force_rate_measured] = y[M.F_rate]
+    row[TR.velocity_measured] = y[M.x2]
     row[TR.velocity_adjustment] = ebar
     row[TR.load_command] = u_load
     row[TR.acceleration_command] = a_cmd
@@ -461,10 +468,10 @@ def closed_loop(s, noise, n_ticks, m_c, b_c, trace, fuzzy=None):  # noqa: ANN001
         if use_fz:
             if fuzzy is None:
                 raise ValueError("a block with an in-loop fuzzy table needs fuzzy=True")
-            m_c, b_c = _fuzzy.decide(fz, v_cmd, y[4] - F_Ld, y[5], scratch)
+            m_c, b_c = _fuzzy.decide(fz, v_cmd, y[M.F_L] - F_Ld, y[M.F_rate], scratch)
         ebar, ebar_dot = c[C.ebar], 0.0
         if impedance:  # 2. the impedance rule
-            ebar, ebar_dot = impedance_rule(c, y[4] - F_Ld, g[G.delta_frac] * F_Ld, m_c, b_c, dt)
+            ebar, ebar_dot = impedance_rule(c, y[M.F_L] - F_Ld, g[G.delta_frac] * F_Ld, m_c, b_c, dt)
         v_adj = v_cmd - ebar
         u = edobc(c, g, mp, y, v_adj, a_cmd - ebar_dot)  # 3. EDOBC
         record(trace[i], t, x, p, y, (v_cmd, v_adj, F_Ld, u, ebar, u_load, a_cmd))  # 4.
@@ -738,39 +745,16 @@ N_S = len(S)
 # The lane work buffer ``W``: one flat float64 array of rows of LANES values, lane l of
 # row r at W[r*LANES + l]. Flat, with constant offsets, so that LLVM sees that the rows
 # do not overlap (row views of a 2-D array would hide it, and the loops stay scalar).
-W_P = 0  # the true plant of each lane (layout P), one row per slot
-W_X = W_P + len(P)  # the plant state (layout X)
-W_Z = W_X + N_X  # an RK4 stage's state
-W_K = W_Z + N_X  # a stage's derivative
-W_KSUM = W_K + N_X  # k1 + 2 k2 + 2 k3 so far
-W_U = W_KSUM + N_X  # drive-valve command, held over the tick
-W_UL = W_U + 1  # load-valve command
-W_D = W_UL + 1  # disturbance force, N
-W_H = W_D + 1  # RK4 step, s
-W_NSUB = W_H + 1  # RK4 substeps per tick
-W_STOP = W_NSUB + 1  # 1 where a substep of this tick touched an end stop
-W_TH = W_STOP + 1  # tanh(eta*x2) of the stage
-W_SQRT_DP_LIN = W_TH + 1  # sqrt(dp_lin), Pa^0.5, once per call rather than per flow and stage
-# the controllers: their states and settings for the call, then one tick's signals
-W_C = W_SQRT_DP_LIN + 1  # controller and sensor states (layout C)
-W_G = W_C + len(C)  # EDOBC gains (layout G)
-W_S = W_G + len(G)  # sensor settings (layout S, N_S slots)
-W_MP = W_S + N_S  # the controller's model of the plant (layout P)
-W_OFF = W_MP + len(P)  # pressure-sensor offsets of P1, P2, PL
-W_IMP = W_OFF + 3  # 1: the impedance rule runs, 0: plain EDOBC
-W_NZ = W_IMP + 1  # this tick's 4 standard normals
-W_Y = W_NZ + 4  # the measurements (x1, x2, P1, P2, F_L, dF_L/dt) of measure
-W_VCMD = W_Y + 6  # velocity command and its rate
-W_ACMD = W_VCMD + 1
-W_FLD = W_ACMD + 1  # F_Ld (Eq. 21)
-W_MC = W_FLD + 1  # the impedance (m_c, b_c) of the tick
-W_BC = W_MC + 1
-W_DECAY = W_BC + 1  # exp(-dt b_c/m_c) of the impedance rule
-W_EBAR = W_DECAY + 1  # ebar and its rate after the impedance rule
-W_EBAR_DOT = W_EBAR + 1
-W_TANH = W_EBAR_DOT + 1  # EDOBC's tanh(eta*x2) of the measured velocity
-W_UOUT = W_TANH + 1  # EDOBC's saturated command (the plant's is W_U)
-W_ROWS = W_UOUT + 1
+# The rows are the parts of the layout LANE_ROWS (hydro_env._layout), where each is
+# described; a part of several rows is read through its own layout (P, X, C, G, S, OF, NZ, M).
+_R = LANE_ROWS.start
+W_P, W_X, W_Z, W_K, W_KSUM = _R.p, _R.x, _R.z, _R.k, _R.ksum
+W_U, W_UL, W_D, W_H, W_N_SUB, W_STOP, W_TH = _R.u, _R.ul, _R.d, _R.h, _R.n_sub, _R.stop, _R.th
+W_SQRT_DP_LIN = _R.sqrt_dp_lin
+W_C, W_G, W_S, W_MP, W_OFF, W_IMP, W_NZ, W_Y = _R.c, _R.g, _R.s, _R.mp, _R.off, _R.imp, _R.nz, _R.y
+W_VCMD, W_ACMD, W_FLD, W_MC, W_BC = _R.vcmd, _R.acmd, _R.fld, _R.mc, _R.bc
+W_DECAY, W_EBAR, W_EBAR_DOT, W_TANH, W_UOUT = _R.decay, _R.ebar, _R.ebar_dot, _R.tanh, _R.uout
+W_ROWS = LANE_ROWS.size
 W_LEN = W_ROWS * LANES
 
 
@@ -818,29 +802,24 @@ def rhs_lanes(W):  # noqa: ANN001, ANN201
         qL = W[P.kqxL * LANES + l] * abs(W[W_UL * LANES + l]) * sroot_select(PL - Pt, dp_lin, sq)
         A1, A2, A_L = W[P.A1 * LANES + l], W[P.A2 * LANES + l], W[P.A_L * LANES + l]
         F_L = load_force(A_L, PL, Pt)
-        V1 = W[P.V01 * LANES + l] + A1 * x1
-        V2 = W[P.V02 * LANES + l] - A2 * x1
-        VL = W[P.VL0 * LANES + l] - A_L * x1
-        leak = W[P.Ct * LANES + l] * (P1 - P2)
         m = W[P.m * LANES + l]
-        beta = W[P.beta_e * LANES + l]
         d1 = (A1 * P1 - A2 * P2 - W[P.b1 * LANES + l] * x2 - F_L + m * W[P.g * LANES + l]
               - W[P.b3 * LANES + l] * W[W_TH * LANES + l]
               - W[W_D * LANES + l]) / m
-        d2 = beta / V1 * (q1 - A1 * x2 - leak)
-        d3 = beta / V2 * (-q2 + A2 * x2 + leak)
-        d4 = beta / VL * (A_L * x2 - qL)
+        d2, d3, d4 = chamber_rates(x1, x2, P1, P2, (q1, q2, qL), (
+            A1, A2, A_L, W[P.V01 * LANES + l], W[P.V02 * LANES + l], W[P.VL0 * LANES + l],
+            W[P.Ct * LANES + l], W[P.beta_e * LANES + l]))
         wv = W[P.wv * LANES + l]
         d5 = vv if valve else 0.0
         d6 = (wv * wv * (u_sat - xv) - 2.0 * W[P.valve_damping * LANES + l] * wv * vv
               if valve else 0.0)
-        W[(W_K + 0) * LANES + l] = x2
-        W[(W_K + 1) * LANES + l] = d1
-        W[(W_K + 2) * LANES + l] = _held(P1, d2, Pt, Ps)
-        W[(W_K + 3) * LANES + l] = _held(P2, d3, Pt, Ps)
-        W[(W_K + 4) * LANES + l] = _held(PL, d4, Pt, W[P.PL_max * LANES + l])
-        W[(W_K + 5) * LANES + l] = d5
-        W[(W_K + 6) * LANES + l] = d6
+        W[(W_K + X.x1) * LANES + l] = x2
+        W[(W_K + X.x2) * LANES + l] = d1
+        W[(W_K + X.P1) * LANES + l] = _held(P1, d2, Pt, Ps)
+        W[(W_K + X.P2) * LANES + l] = _held(P2, d3, Pt, Ps)
+        W[(W_K + X.PL) * LANES + l] = _held(PL, d4, Pt, W[P.PL_max * LANES + l])
+        W[(W_K + X.xv) * LANES + l] = d5
+        W[(W_K + X.vv) * LANES + l] = d6
 
 
 @_jit
@@ -864,15 +843,15 @@ def _stage_last(W, i):  # noqa: ANN001, ANN201
             h6 = W[W_H * LANES + l] / 6.0
             x = W[(W_X + j) * LANES + l]
             new = x + h6 * (W[(W_KSUM + j) * LANES + l] + W[(W_K + j) * LANES + l])
-            W[(W_X + j) * LANES + l] = new if i < W[W_NSUB * LANES + l] else x
+            W[(W_X + j) * LANES + l] = new if i < W[W_N_SUB * LANES + l] else x
 
 
 @_jit
 def project_lanes(W, i):  # noqa: ANN001, ANN201
-    """:func:`project` on the lanes whose substep ``i`` this is (i < their W_NSUB); where
+    """:func:`project` on the lanes whose substep ``i`` this is (i < their W_N_SUB); where
     it is at an end stop, W_STOP becomes 1."""
     for l in range(LANES):
-        live = i < W[W_NSUB * LANES + l]
+        live = i < W[W_N_SUB * LANES + l]
         x1, x2 = W[(W_X + X.x1) * LANES + l], W[(W_X + X.x2) * LANES + l]
         x_min, x_max = W[P.x_min * LANES + l], W[P.x_max * LANES + l]
         lo = x1 <= x_min
@@ -892,7 +871,7 @@ def project_lanes(W, i):  # noqa: ANN001, ANN201
 
 @_jit
 def rk4_lanes(W, n_max):  # noqa: ANN001, ANN201
-    """:func:`rk4_substeps` on every lane: lane l takes W_NSUB[l] steps of W_H[l] (the
+    """:func:`rk4_substeps` on every lane: lane l takes W_N_SUB[l] steps of W_H[l] (the
     lanes with fewer keep their state over the rest of the ``n_max``)."""
     for i in range(n_max):
         for j in range(N_X * LANES):  # the first stage's state is the state
@@ -917,15 +896,15 @@ def measure_lanes(W):  # noqa: ANN001, ANN201
         x1 = W[(W_X + X.x1) * LANES + l]
         noise = W[sp + S.noise * LANES] > 0.5
         res = W[sp + S.pos_resolution * LANES]
-        yn = x1 + W[sp + S.pos_noise_std * LANES] * W[W_NZ * LANES + l]
+        yn = x1 + W[sp + S.pos_noise_std * LANES] * W[(W_NZ + NZ.x1) * LANES + l]
         yn = res * np.rint(yn / res) if res > 0.0 else yn
         p_std = W[sp + S.pressure_noise_std * LANES]
         P1m = W[(W_X + X.P1) * LANES + l]
         P2m = W[(W_X + X.P2) * LANES + l]
         PLm = W[(W_X + X.PL) * LANES + l]
-        P1n = P1m + W[W_OFF * LANES + l] + p_std * W[(W_NZ + 1) * LANES + l]
-        P2n = P2m + W[(W_OFF + 1) * LANES + l] + p_std * W[(W_NZ + 2) * LANES + l]
-        PLn = PLm + W[(W_OFF + 2) * LANES + l] + p_std * W[(W_NZ + 3) * LANES + l]
+        P1n = P1m + W[(W_OFF + OF.P1) * LANES + l] + p_std * W[(W_NZ + NZ.P1) * LANES + l]
+        P2n = P2m + W[(W_OFF + OF.P2) * LANES + l] + p_std * W[(W_NZ + NZ.P2) * LANES + l]
+        PLn = PLm + W[(W_OFF + OF.PL) * LANES + l] + p_std * W[(W_NZ + NZ.PL) * LANES + l]
         y = yn if noise else x1
         P1m = P1n if noise else P1m
         P2m = P2n if noise else P2m
@@ -953,9 +932,9 @@ def measure_lanes(W):  # noqa: ANN001, ANN201
         F_rate = F_rate + (1.0 - W[sp + S.a_r * LANES]) * (rate - F_rate)
         W[c + C.P1f * LANES], W[c + C.P2f * LANES] = P1f, P2f
         W[c + C.F_f * LANES], W[c + C.F_prev * LANES], W[c + C.F_rate * LANES] = F_f, F_f, F_rate
-        W[W_Y * LANES + l], W[(W_Y + 1) * LANES + l] = y, v_m
-        W[(W_Y + 2) * LANES + l], W[(W_Y + 3) * LANES + l] = P1f, P2f
-        W[(W_Y + 4) * LANES + l], W[(W_Y + 5) * LANES + l] = F_f, F_rate
+        W[(W_Y + M.x1) * LANES + l], W[(W_Y + M.x2) * LANES + l] = y, v_m
+        W[(W_Y + M.P1) * LANES + l], W[(W_Y + M.P2) * LANES + l] = P1f, P2f
+        W[(W_Y + M.F_L) * LANES + l], W[(W_Y + M.F_rate) * LANES + l] = F_f, F_rate
 
 
 @_jit
@@ -967,7 +946,7 @@ def impedance_lanes(W):  # noqa: ANN001, ANN201
         c = W_C * LANES + l
         ebar = W[c + C.ebar * LANES]
         F_Ld = W[W_FLD * LANES + l]
-        err = W[(W_Y + 4) * LANES + l] - F_Ld
+        err = W[(W_Y + M.F_L) * LANES + l] - F_Ld
         delta = W[(W_G + G.delta_frac) * LANES + l] * F_Ld
         e_F = err - min(max(err, -delta), delta)
         target = e_F / W[W_BC * LANES + l]
@@ -987,8 +966,8 @@ def edobc_lanes(W):  # noqa: ANN001, ANN201
     tanh(eta*x2) of the measured velocity, computed before (libm's, a call per lane)."""
     for l in range(LANES):
         c, g, mp = W_C * LANES + l, W_G * LANES + l, W_MP * LANES + l
-        y0, y1, y2, y3 = (W[W_Y * LANES + l], W[(W_Y + 1) * LANES + l], W[(W_Y + 2) * LANES + l],
-                          W[(W_Y + 3) * LANES + l])
+        y0, y1, y2, y3 = (W[(W_Y + M.x1) * LANES + l], W[(W_Y + M.x2) * LANES + l], W[(W_Y + M.P1) * LANES + l],
+                          W[(W_Y + M.P2) * LANES + l])
         ebar = W[W_EBAR * LANES + l]
         xs_dot = W[W_VCMD * LANES + l] - ebar
         xs_ddot = W[W_ACMD * LANES + l] - W[W_EBAR_DOT * LANES + l]
@@ -998,7 +977,7 @@ def edobc_lanes(W):  # noqa: ANN001, ANN201
         x3bar = y2 - A2 / A1 * y3
         b2_model = W[g + G.load_model * LANES] > 0.5  # _load_term
         load = (W[c + C.b2_hat * LANES] * y1 * y1 if y1 >= 0.0 else 0.0) if b2_model else \
-            W[(W_Y + 4) * LANES + l]
+            W[(W_Y + M.F_L) * LANES + l]
         tanh_x2 = W[W_TANH * LANES + l]
         # virtual_control (Eq. 37)
         alpha3 = (W[c + C.b1_hat * LANES] * y1 + load - m * W[mp + P.g * LANES]
@@ -1098,12 +1077,12 @@ def closed_loop_lanes(S, rows, NOISE, NIDX, n_ticks, MB, TRACE, W, flags, done, 
         _lane_slots(W, b, W_G, B0.g, len(G), l)
         _lane_slots(W, b, W_S, B0.s, N_S, l)
         _lane_slots(W, b, W_MP, B0.mp, len(P), l)
-        _lane_slots(W, b, W_OFF, B0.off, 3, l)
+        _lane_slots(W, b, W_OFF, B0.off, len(OF), l)
         W[W_IMP * LANES + l] = b[B0.impedance]
         W[W_MC * LANES + l], W[W_BC * LANES + l] = MB[l, 0], MB[l, 1]
         W[W_SQRT_DP_LIN * LANES + l] = math.sqrt(b[B0.p + P.dp_lin])
         n_sub = int(b[B0.n_sub])
-        W[W_NSUB * LANES + l] = n_sub
+        W[W_N_SUB * LANES + l] = n_sub
         W[W_H * LANES + l] = b[B0.g + G.dt] / n_sub
         n_max = max(n_max, n_sub)
         flags[l] = FLAG_OK
@@ -1113,7 +1092,7 @@ def closed_loop_lanes(S, rows, NOISE, NIDX, n_ticks, MB, TRACE, W, flags, done, 
             k = rows[l] if rows[l] >= 0 else first
             b = S[k]
             j = NIDX[k] + i
-            for q in range(4):
+            for q in range(len(NZ)):
                 W[(W_NZ + q) * LANES + l] = NOISE[k, j, q]
             t = W[(W_C + C.tick) * LANES + l] * W[(W_G + G.dt) * LANES + l]
             v_cmd, a_cmd, _ = profile_eval(b[B0.vel:B1.vel], t)
@@ -1131,12 +1110,12 @@ def closed_loop_lanes(S, rows, NOISE, NIDX, n_ticks, MB, TRACE, W, flags, done, 
                     raise ValueError("a block with an in-loop fuzzy table needs fuzzy=True")
                 W[W_MC * LANES + l], W[W_BC * LANES + l] = _fuzzy.decide(
                     b[B0.fz:B1.fz], W[W_VCMD * LANES + l],
-                    W[(W_Y + 4) * LANES + l] - W[W_FLD * LANES + l], W[(W_Y + 5) * LANES + l],
+                    W[(W_Y + M.F_L) * LANES + l] - W[W_FLD * LANES + l], W[(W_Y + M.F_rate) * LANES + l],
                     b[B0.scratch:B1.scratch])
             W[W_DECAY * LANES + l] = math.exp(-W[(W_G + G.dt) * LANES + l] * W[W_BC * LANES + l]
                                               / W[W_MC * LANES + l])
             W[W_TANH * LANES + l] = math.tanh(W[(W_MP + P.eta) * LANES + l]
-                                              * W[(W_Y + 1) * LANES + l])
+                                              * W[(W_Y + M.x2) * LANES + l])
         impedance_lanes(W)  # 2. the impedance rule
         edobc_lanes(W)  # 3. EDOBC
         for l in range(LANES):  # 4. the trace rows
@@ -1184,9 +1163,9 @@ def _record_lane(row, W, l):  # noqa: ANN001, ANN201
     row[TR.p1] = W[(W_X + X.P1) * LANES + l]
     row[TR.p2] = W[(W_X + X.P2) * LANES + l]
     row[TR.p_load] = W[(W_X + X.PL) * LANES + l]
-    row[TR.load_force_measured] = W[(W_Y + 4) * LANES + l]
-    row[TR.load_force_rate_measured] = W[(W_Y + 5) * LANES + l]
-    row[TR.velocity_measured] = W[(W_Y + 1) * LANES + l]
+    row[TR.load_force_measured] = W[(W_Y + M.F_L) * LANES + l]
+    row[TR.load_force_rate_measured] = W[(W_Y + M.F_rate) * LANES + l]
+    row[TR.velocity_measured] = W[(W_Y + M.x2) * LANES + l]
     row[TR.velocity_adjustment] = W[W_EBAR * LANES + l]
     row[TR.load_command] = W[W_UL * LANES + l]
     row[TR.acceleration_command] = W[W_ACMD * LANES + l]

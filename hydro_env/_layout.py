@@ -33,7 +33,7 @@ import numpy as np
 from ._fuzzy import FZ_LEN, SCRATCH_LEN  # the packed fuzzy scheduler's layout has one owner
 from .config import EnvConfig
 from .params import ActuatorParams, EdobcParams, SensorParams
-from .scenario import PROFILE_LEN
+from .scenario import PROFILE_HEAD, PROFILE_LEN
 from .sensors import N_OFFSETS
 
 
@@ -213,9 +213,58 @@ BLOCK = Block((
     ("scratch", SCRATCH_LEN),  # its work space
 ))
 
+#: one tick's measurements, as ``measure`` returns them: position, velocity, the filtered
+#: chamber pressures, the filtered load force and its rate
+MEAS = Layout("Meas", ("x1", "x2", "P1", "P2", "F_L", "F_rate"))
+#: one tick's standard normals: the position sensor's, then the three pressure sensors'
+NORMALS = Layout("Normals", ("x1", "P1", "P2", "PL"))
+#: the pressure-sensor offsets, in this order (the block's ``off`` part)
+OFFSETS = Layout("Offsets", ("P1", "P2", "PL"))
+if OFFSETS.size != N_OFFSETS:
+    raise RuntimeError("hydro_env.sensors.N_OFFSETS and the OFFSETS layout disagree")
+
+#: the rows of the lanes kernel's work buffer (``hydro_env._kernel``, lane l of row r at
+#: ``W[r*LANES + l]``), one part per quantity; a part of several rows is read through its
+#: layout, so ``(W_Y + M.F_L)`` is the row of the filtered load force
+LANE_ROWS = Block((
+    ("p", PLANT.size),  # the true plant of each lane (layout P)
+    ("x", STATE.size),  # the plant state (layout X)
+    ("z", STATE.size),  # an RK4 stage's state
+    ("k", STATE.size),  # a stage's derivative
+    ("ksum", STATE.size),  # k1 + 2 k2 + 2 k3 so far
+    ("u", 1),  # drive-valve command, held over the tick
+    ("ul", 1),  # load-valve command
+    ("d", 1),  # disturbance force, N
+    ("h", 1),  # RK4 step, s
+    ("n_sub", 1),  # RK4 substeps per tick
+    ("stop", 1),  # 1 where a substep of this tick touched an end stop
+    ("th", 1),  # tanh(eta*x2) of the stage
+    ("sqrt_dp_lin", 1),  # sqrt(dp_lin), Pa^0.5, once per call rather than per flow and stage
+    # the controllers: their states and settings for the call, then one tick's signals
+    ("c", CONTROLLER.size),  # controller and sensor states (layout C)
+    ("g", GAINS.size),  # EDOBC gains (layout G)
+    ("s", SENSORS.size),  # sensor settings (layout S)
+    ("mp", PLANT.size),  # the controller's model of the plant (layout P)
+    ("off", OFFSETS.size),  # pressure-sensor offsets (layout OF)
+    ("imp", 1),  # 1: the impedance rule runs, 0: plain EDOBC
+    ("nz", NORMALS.size),  # this tick's standard normals (layout NZ)
+    ("y", MEAS.size),  # the measurements of measure (layout M)
+    ("vcmd", 1),  # velocity command
+    ("acmd", 1),  # and its rate
+    ("fld", 1),  # F_Ld (Eq. 21)
+    ("mc", 1),  # the impedance (m_c, b_c) of the tick
+    ("bc", 1),
+    ("decay", 1),  # exp(-dt b_c/m_c) of the impedance rule
+    ("ebar", 1),  # ebar after the impedance rule
+    ("ebar_dot", 1),  # and its rate
+    ("tanh", 1),  # EDOBC's tanh(eta*x2) of the measured velocity
+    ("uout", 1),  # EDOBC's saturated command (the plant's is row u)
+))
+
 # the index namedtuples the kernel reads
 P, G, S, X, C, TR, E, A, R, O, F = (PLANT.ix, GAINS.ix, SENSORS.ix, STATE.ix, CONTROLLER.ix,
                                     TRACE.ix, ENV.ix, ACCUM.ix, RESULT.ix, OBS.ix, FEAT.ix)
+M, NZ, OF = MEAS.ix, NORMALS.ix, OFFSETS.ix
 B0, B1 = BLOCK.start, BLOCK.stop
 N_X, N_TR, N_OBS, N_BLOCK = STATE.size, TRACE.size, OBS.size, BLOCK.size
 
@@ -223,7 +272,8 @@ N_X, N_TR, N_OBS, N_BLOCK = STATE.size, TRACE.size, OBS.size, BLOCK.size
 #: cache on the kernel's source only, and these indices are compiled in as constants)
 SIGNATURE = hashlib.sha256(repr([
     (lay.typename, lay.names) for lay in (PLANT, GAINS, SENSORS, STATE, CONTROLLER, TRACE, ENV,
-                                          ACCUM, RESULT, OBS, FEAT)] + [tuple(BLOCK.start), BLOCK.size]
+                                          ACCUM, RESULT, OBS, FEAT, MEAS, NORMALS, OFFSETS)]
+    + [PROFILE_HEAD, tuple(BLOCK.start), BLOCK.size, tuple(LANE_ROWS.start), LANE_ROWS.size]
 ).encode()).hexdigest()[:16]
 
 # --- kernel status flags ---------------------------------------------------------------

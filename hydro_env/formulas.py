@@ -16,6 +16,9 @@ import numba as nb
 import numpy as np
 
 _jit = nb.njit(cache=True, fastmath=False, error_model="numpy")
+# inlined into the kernel's loops at numba's level, so that the lanes' stage stays one
+# vectorizable loop body (tests/test_kernel.py checks its vector instructions)
+_inline = nb.njit(cache=True, fastmath=False, error_model="numpy", inline="always")
 
 
 @_jit
@@ -23,6 +26,35 @@ def load_force(A_L, PL, Pt):  # noqa: ANN001, ANN201
     """F_L = A_L*(PL - Pt), N: the load cylinder's force on the drive, the load piston's
     other side vented to tank (docs/model.md, the plant); at PL = Pt there is none."""
     return A_L * (PL - Pt)
+
+
+@_inline
+def chamber_rates(x1, x2, P1, P2, flows, chambers):  # noqa: ANN001, ANN201
+    """(dP1/dt, dP2/dt, dPL/dt), Pa/s: the pressure-build-up (continuity) equations of the
+    drive's cap chamber (Eq. 2), its rod chamber (Eq. 3) and the load chamber, compressed as
+    x1 grows (docs/model.md, the plant).
+
+    Args:
+        x1, x2: piston position, m, and velocity, m/s.
+        P1, P2: cap- and rod-side pressures, Pa (their difference drives the leakage).
+        flows: (Q1, Q2, QL), m^3/s: into the cap side, out of the rod side, and out of the
+            load chamber through the load valve.
+        chambers: (A1, A2, A_L, V01, V02, VL0, Ct, beta_e): the piston areas, m^2, the dead
+            volumes at x1 = 0, m^3, the leakage coefficient, m^3/(s Pa), and the bulk
+            modulus, Pa.
+
+    The relief and anti-cavitation limits are the caller's (they differ in form between
+    the plant's branches and the lanes' selects).
+    """
+    q1, q2, qL = flows
+    A1, A2, A_L, V01, V02, VL0, Ct, beta = chambers
+    V1 = V01 + A1 * x1
+    V2 = V02 - A2 * x1
+    VL = VL0 - A_L * x1
+    leak = Ct * (P1 - P2)
+    return (beta / V1 * (q1 - A1 * x2 - leak),  # Eq. 2
+            beta / V2 * (-q2 + A2 * x2 + leak),  # Eq. 3
+            beta / VL * (A_L * x2 - qL))
 
 
 @_jit

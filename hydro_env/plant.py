@@ -94,18 +94,14 @@ def rhs(x: np.ndarray, u: float, u_load: float, d: float, p: ActuatorParams) -> 
     q1, q2 = valve_flows(xv, P1, P2, p)
     qL = load_flow(u_load, PL, p)
     F_L = load_force(PL, p)
-    V1 = p.V01 + p.A1 * x1
-    V2 = p.V02 - p.A2 * x1
-    VL = p.VL0 - p.A_L * x1
-    leak = p.Ct * (P1 - P2)
 
     dx = np.zeros(N_STATE)
     dx[0] = x2  # Eq. 7: position
     dx[1] = (p.A1 * P1 - p.A2 * P2 - p.b1 * x2 - F_L + p.m * p.g
              - p.b3 * math.tanh(p.eta * x2) - d) / p.m  # Eq. 1: Newton
-    dx[2] = p.beta_e / V1 * (q1 - p.A1 * x2 - leak)  # Eq. 2: cap-side continuity
-    dx[3] = p.beta_e / V2 * (-q2 + p.A2 * x2 + leak)  # Eq. 3: rod-side continuity
-    dx[4] = p.beta_e / VL * (p.A_L * x2 - qL)  # load chamber, compressed as x1 grows (docs/model.md)
+    # Eqs. 2, 3 and the load chamber's continuity (one home: hydro_env.formulas)
+    dx[2], dx[3], dx[4] = _formulas.chamber_rates(
+        x1, x2, P1, P2, (q1, q2, qL), (p.A1, p.A2, p.A_L, p.V01, p.V02, p.VL0, p.Ct, p.beta_e))
     if p.valve_dynamics:
         wv = 2.0 * math.pi * p.valve_freq
         dx[5] = vv  # spool position

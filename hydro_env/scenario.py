@@ -11,6 +11,7 @@ compiled kernel, from the flat array of :meth:`Profile.to_array`.
 from __future__ import annotations
 
 import math
+from collections import namedtuple
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -23,11 +24,14 @@ from .yaml_files import config_dir, read_yaml
 
 #: Maximum number of breakpoints of a ``steps`` profile (size of the packed array).
 MAX_STEPS = 16
-#: Packed profile layout:
-#: [kind, ramp, offset, amplitude, omega, phase, n, sweep, t_0, v_0, ..., t_15, v_15].
-PROFILE_LEN = 8 + 2 * MAX_STEPS
+#: Packed profile layout: a head of the slots below, in this order, then the breakpoints
+#: [t_0, v_0, ..., t_15, v_15] (``n`` of them used).
+PROFILE_HEAD = ("kind", "ramp", "offset", "amplitude", "omega", "phase", "n", "sweep")
+#: the head's indices by name (``PH.omega``; numba folds them to constants)
+PH: Any = namedtuple("ProfileHead", PROFILE_HEAD)._make(range(len(PROFILE_HEAD)))  # type: ignore[attr-defined]
 #: Index of the first breakpoint time in a packed profile.
-STEPS_START = 8
+STEPS_START = len(PROFILE_HEAD)
+PROFILE_LEN = STEPS_START + 2 * MAX_STEPS
 KIND_SINE = 0.0  # constant profiles are sines of zero amplitude
 KIND_STEPS = 1.0
 KIND_CHIRP = 2.0
@@ -94,11 +98,12 @@ class Profile:
     def to_array(self) -> np.ndarray:
         """Flat float64 array read by the compiled kernel (layout: :data:`PROFILE_LEN`)."""
         out = np.zeros(PROFILE_LEN)
-        out[0] = PROFILE_KINDS[self.kind]
-        out[1] = self.ramp
-        out[2:6] = (self.offset, self.amplitude, self.omega, self.phase)
-        out[6] = len(self.steps)
-        out[7] = self.sweep
+        out[PH.kind] = PROFILE_KINDS[self.kind]
+        out[PH.ramp] = self.ramp
+        out[PH.offset], out[PH.amplitude] = self.offset, self.amplitude
+        out[PH.omega], out[PH.phase] = self.omega, self.phase
+        out[PH.n] = len(self.steps)
+        out[PH.sweep] = self.sweep
         for i, (t_i, v_i) in enumerate(self.steps):
             out[STEPS_START + 2 * i] = t_i
             out[STEPS_START + 1 + 2 * i] = v_i

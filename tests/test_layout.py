@@ -5,6 +5,7 @@ from __future__ import annotations
 import dataclasses
 import math
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -70,6 +71,23 @@ def test_block_parts_tile_the_block_and_views_name_them() -> None:
     assert np.array_equal(v.x, ep.x0)
     assert np.array_equal(v.p, pack_plant(ep.plant))
     assert v.n_sub[0] == ep.n_substeps and v.impedance[0] == 1.0 and v.use_fz[0] == 0.0
+
+
+def test_the_lanes_work_rows_are_the_parts_of_their_layout() -> None:
+    """The lanes kernel's work buffer is LANE_ROWS: its W_* rows are the parts' starts, the
+    buffer holds every part, and the kernel reads a row inside a part through the part's
+    layout (``W_Y + M.F_L``), never by a number (``W_Y + 4``)."""
+    from hydro_env import _kernel as K
+
+    rows = L.LANE_ROWS
+    assert list(rows.start)[1:] == list(rows.stop)[:-1] and rows.start[0] == 0
+    assert K.W_LEN == rows.size * K.LANES
+    for name in rows.names:
+        assert getattr(K, f"W_{name.upper()}") == getattr(rows.start, name), name
+    assert (rows.stop.y - rows.start.y, rows.stop.nz - rows.start.nz) == (L.MEAS.size, L.NORMALS.size)
+    src = (ROOT / "hydro_env" / "_kernel.py").read_text()
+    hand = re.findall(r"\bW_[A-Z_]+ \+ \d", src) + re.findall(r"\b(?:y|nz|off|prof)\[\d+\]", src)
+    assert hand == [], f"hand offsets in the kernel: {hand}"
 
 
 # the two-file change of docs/model.md, "Adding a plant parameter": a field in the
