@@ -966,8 +966,8 @@ def edobc_lanes(W):  # noqa: ANN001, ANN201
     tanh(eta*x2) of the measured velocity, computed before (libm's, a call per lane)."""
     for l in range(LANES):
         c, g, mp = W_C * LANES + l, W_G * LANES + l, W_MP * LANES + l
-        y0, y1, y2, y3 = (W[(W_Y + M.x1) * LANES + l], W[(W_Y + M.x2) * LANES + l], W[(W_Y + M.P1) * LANES + l],
-                          W[(W_Y + M.P2) * LANES + l])
+        y0, y1 = W[(W_Y + M.x1) * LANES + l], W[(W_Y + M.x2) * LANES + l]
+        y2, y3 = W[(W_Y + M.P1) * LANES + l], W[(W_Y + M.P2) * LANES + l]
         ebar = W[W_EBAR * LANES + l]
         xs_dot = W[W_VCMD * LANES + l] - ebar
         xs_ddot = W[W_ACMD * LANES + l] - W[W_EBAR_DOT * LANES + l]
