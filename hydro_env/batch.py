@@ -49,10 +49,11 @@ PARALLEL_MIN = 8
 
 #: The compiled batch steps: ``"lanes"`` (the default) steps the environments in groups of
 #: ``_kernel.LANES`` in lock-step, one group per thread at a time; ``"scalar"``, the kernel
-#: before lanes, one environment per thread at a time (kept for ``bench_env --compare``).
-#: Both give the same results bit for bit. Each: (serial step, parallel step, the batch size
-#: from which the parallel one is used).
-KERNELS: dict[str, tuple[Any, Any, int]] = {  # keyed as config.KERNEL_NAMES
+#: before lanes, one environment per thread at a time (kept for ``bench_env --compare`` and
+#: the tests that hold the two equal, which select it with :meth:`BatchCore.use_kernel`; it
+#: is not an environment argument). Both give the same results bit for bit. Each: (serial
+#: step, parallel step, the batch size from which the parallel one is used).
+KERNELS: dict[str, tuple[Any, Any, int]] = {
     "lanes": (_kernel.env_step_blocks_lanes_serial, _kernel.env_step_blocks_lanes,
               _kernel.LANES + 1),
     "scalar": (_kernel.env_step_blocks_serial, _kernel.env_step_blocks, PARALLEL_MIN),
@@ -112,6 +113,9 @@ class BatchCore:
     (m_c, b_c) at every 1 ms tick inside the compiled loop and the action is ignored.
     """
 
+    #: the compiled batch step, a key of :data:`KERNELS` (:meth:`use_kernel` selects another)
+    kernel: str = "lanes"
+
     def __init__(self, num_envs: int, *, config: ConfigLike = None, **overrides: Any) -> None:
         cfg = EnvConfig.make(config, **overrides)
         self.config = cfg
@@ -126,8 +130,6 @@ class BatchCore:
             raise ValueError(f"agent_dt = {cfg.agent_dt} s must be a whole multiple of the "
                              f"control period {dt} s")
         self.num_envs = int(num_envs)
-        #: the compiled batch step, a key of :data:`KERNELS` (``EnvConfig.kernel``)
-        self.kernel = cfg.kernel
         self.n_ticks = int(round(ticks))
         self.agent_dt = self.n_ticks * dt
         self.source = load_scenario_source(cfg.scenario)
@@ -329,6 +331,13 @@ class BatchCore:
         self._noise_memo[key] = (out.copy(), rng.bit_generator.state)
         if len(self._noise_memo) > NOISE_MEMO:
             self._noise_memo.popitem(last=False)
+
+    def use_kernel(self, name: str) -> None:
+        """Step with the compiled batch step ``name``, a key of :data:`KERNELS` (the
+        benchmark and the tests compare them; the results are equal bit for bit)."""
+        if name not in KERNELS:
+            raise ValueError(f"kernel must be one of {list(KERNELS)}, got {name!r}")
+        self.kernel = name
 
     def step(self, actions: np.ndarray, active: np.ndarray) -> None:
         """Advance the ``active`` environments by one agent step (results in OBS, RES, ...)."""

@@ -74,10 +74,6 @@ def _real(value: Any) -> bool:
     return not isinstance(value, bool) and isinstance(value, (int, float, np.integer, np.floating))
 
 
-#: The compiled batch steps (``hydro_env.batch.KERNELS``): equal results, different speed.
-KERNEL_NAMES = ("lanes", "scalar")
-
-
 @dataclass(frozen=True)
 class EnvConfig:
     """Arguments of the environment, checked when made (a ``ValueError`` or ``TypeError``
@@ -117,9 +113,6 @@ class EnvConfig:
     # None: w_v and w_F as given. "random": each episode draws its own from PREFERENCE_DRAW
     # (or takes reset's options["preference"]); the "+preference" observation kinds show it
     preference: float | str | None = None
-    # the compiled batch step: "lanes" (8 environments per thread in lock-step, vectorized)
-    # or "scalar" (one at a time, the kernel before lanes); the same results bit for bit
-    kernel: str = "lanes"
 
     def __post_init__(self) -> None:
         if not isinstance(self.impedance, (bool, np.bool_)):
@@ -134,8 +127,6 @@ class EnvConfig:
         if not _real(pen) or not math.isfinite(pen) or not 0.0 <= pen <= MAX_PENALTY:
             raise ValueError(f"termination_penalty must be a number in [0, {MAX_PENALTY:g}], got "
                              f"{pen!r}")
-        if self.kernel not in KERNEL_NAMES:
-            raise ValueError(f"kernel must be one of {list(KERNEL_NAMES)}, got {self.kernel!r}")
         if self.reward not in REWARD_FORMS:
             raise ValueError(f"reward must be one of {list(REWARD_FORMS)}, got {self.reward!r}")
         pref = self.preference

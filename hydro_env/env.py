@@ -212,10 +212,6 @@ class HydroImpedanceEnv(gym.Env[np.ndarray, np.ndarray]):
       term: w_v = 2(1 - lambda), w_F = 2 lambda (0.5: the default weights); ``"random"``
       draws it per episode from [0.05, 0.95] (or takes ``reset(options={"preference":
       lambda})``). docs/env.md "The trade-off as an input".
-    - ``kernel``: the compiled step of a batch, ``"lanes"`` (the default: eight
-      environments per thread in lock-step, their plants' arithmetic vectorized) or
-      ``"scalar"`` (one at a time, as before lanes). Both give the same results bit for
-      bit; only the speed differs (``python -m hydro_env.tools.bench_env --compare``).
     - ``render_mode``: ``"rgb_array"`` returns a 288 x 464 frame of the last 400 steps,
       drawn with numpy in about 1 ms (``hydro_env.frame``: the force deviation over
       its allowed band and the velocity error, with their scale, a time axis, a
@@ -249,7 +245,6 @@ class HydroImpedanceEnv(gym.Env[np.ndarray, np.ndarray]):
       ``constraint_cost`` and ``constraint_rate``, and the cost's unweighted terms
       (``velocity_term``, ``force_term``, ``action_term``, ``penalty_term``); no value
       changed. The optional ``preference`` and the ``"+preference"`` observation kinds.
-      The ``kernel`` argument (lanes by default; no result changed).
     - v1 (as first released): episodes start in steady motion (``start: steady``); the default action
       range is wide and log-scaled (``action_range="wide"``); the per-tick cost
       terms saturate (``reward="bounded"``). The old behaviour is

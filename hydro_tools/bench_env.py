@@ -193,7 +193,7 @@ def grid_run(previous: bool, seeds: tuple[int, ...] = GRID_SEEDS,
 
     def restarting(policy: Any, scenario: Any, batch_seeds: Any, **kwargs: Any) -> Any:
         kwargs.pop("elementwise", None)
-        return episode_metrics_batch(policy, scenario, batch_seeds, kernel="scalar", **kwargs)
+        return episode_metrics_batch(policy, scenario, batch_seeds, **kwargs)
 
     def drawn(core: BatchCore, i: int, rng: np.random.Generator) -> None:
         rng.standard_normal(out=core.NOISE[i])
@@ -201,6 +201,7 @@ def grid_run(previous: bool, seeds: tuple[int, ...] = GRID_SEEDS,
     with mock.patch.object(episode, "_steady_start", unremembered), \
             mock.patch.object(grid, "episode_metrics_batch", restarting), \
             mock.patch.object(grid, "BATCH", 512), \
+            mock.patch.object(BatchCore, "kernel", "scalar"), \
             mock.patch.object(BatchCore, "draw_noise", drawn):
         return grid.grid_metrics("train", list(seeds), actions, progress=False)
 
@@ -215,7 +216,9 @@ def compare(num_envs: int, steps: int, rounds: int, grid: bool) -> Table:
     ratios: dict[str, list[float]] = {"env": [], "grid": []}
     kernels = ("scalar", "lanes")
     venvs = {k: gym.make_vec("HydroImpedance-v2", num_envs=num_envs,
-                             vectorization_mode="vector_entry_point", kernel=k) for k in kernels}
+                             vectorization_mode="vector_entry_point") for k in kernels}
+    for k in kernels:
+        venvs[k].unwrapped.core.use_kernel(k)
     actions = np.random.default_rng(0).uniform(-1, 1, (steps, num_envs, 2)).astype(np.float32)
     for k in kernels:  # warm-up: compile both
         _vector_pass(venvs[k], actions, 0)

@@ -366,7 +366,8 @@ def test_batch_steps_in_lanes_equal_the_scalar_kernel(num_envs: int) -> None:
 
     cores = {}
     for kernel in KERNELS:
-        core = BatchCore(num_envs, scenario="train", kernel=kernel)
+        core = BatchCore(num_envs, scenario="train")
+        core.use_kernel(kernel)
         for i in range(num_envs):
             core.reset_env(i, np.random.default_rng(100 + i))
         cores[kernel] = core
@@ -380,10 +381,9 @@ def test_batch_steps_in_lanes_equal_the_scalar_kernel(num_envs: int) -> None:
     a, b = cores["lanes"], cores["scalar"]
     assert np.array_equal(a.S, b.S, equal_nan=True) and np.array_equal(a.observe(), b.observe())
     with pytest.raises(ValueError, match="kernel must be one of"):
-        BatchCore(2, kernel="simd")
-    from hydro_env.config import KERNEL_NAMES
-
-    assert tuple(KERNELS) == KERNEL_NAMES
+        a.use_kernel("simd")
+    with pytest.raises(TypeError, match="kernel"):  # an internal choice, not an env argument
+        BatchCore(2, kernel="scalar")
 
 
 def test_the_lane_loops_are_vectorized() -> None:
