@@ -218,7 +218,7 @@ def compare(num_envs: int, steps: int, rounds: int, grid: bool) -> Table:
     venvs = {k: gym.make_vec("HydroImpedance-v2", num_envs=num_envs,
                              vectorization_mode="vector_entry_point") for k in kernels}
     for k in kernels:
-        venvs[k].unwrapped.core.use_kernel(k)
+        venvs[k].unwrapped.core.use_kernel(k)  # type: ignore[attr-defined]
     actions = np.random.default_rng(0).uniform(-1, 1, (steps, num_envs, 2)).astype(np.float32)
     for k in kernels:  # warm-up: compile both
         _vector_pass(venvs[k], actions, 0)
