@@ -18,21 +18,30 @@ from .config import ConfigLike, EnvConfig
 from .env import HydroImpedanceEnv
 from .metrics import RewardWeights
 
-#: The discount the project's agents train with (configs/agents/ppo.yaml's gamma), the one
-#: MORL results on this environment should use to be comparable.
-GAMMA = 0.99
 #: A step's term at the hypervolume reference: 100, an error of 10 references (v_ref,
 #: delta) RMS over the whole step (ours). v1's terms were at most 25 (the saturation).
 REFERENCE_TERM = 100.0
-#: A hypervolume reference point in the space of this env's vector returns discounted with
-#: :data:`GAMMA` (what MORL-Baselines' ``ref_point`` is): -REFERENCE_TERM/(1 - GAMMA) per
-#: objective, the discounted return of steps that all sit at :data:`REFERENCE_TERM`. The
-#: quadratic terms of v2 have no lower bound, so a policy that errs by more than 10
-#: references RMS for a whole horizon falls outside it. The benchmark's own fronts are in its two
-#: objectives, the suite means of the same terms, with their own point,
-#: ``hydro_env.tools.fronts.HYPERVOLUME_REFERENCE``, and the reference front is stored per
-#: suite (``configs/fronts_<suite>.yaml``; docs/env.md "Multi-objective use").
-REFERENCE_POINT = (-REFERENCE_TERM / (1.0 - GAMMA), -REFERENCE_TERM / (1.0 - GAMMA))
+
+
+def reference_point(gamma: float) -> tuple[float, float]:
+    """A hypervolume reference point in the space of this env's vector returns discounted
+    with ``gamma`` (what MORL-Baselines' ``ref_point`` is): -REFERENCE_TERM/(1 - gamma) per
+    objective, the discounted return of steps that all sit at :data:`REFERENCE_TERM`.
+
+    The discount is the MORL algorithm's; a result states it beside its hypervolume. The
+    quadratic terms of v2 have no lower bound, so a policy that errs by more than 10
+    references RMS for a whole horizon falls outside the point. The benchmark's own fronts
+    are in its two objectives, the suite means of the same terms, with their own point
+    (``hydro_env.tools.fronts.HYPERVOLUME_REFERENCE``; docs/env.md "Multi-objective use").
+
+    Raises:
+        ValueError: ``gamma`` is not a number in [0, 1).
+    """
+    if isinstance(gamma, bool) or not isinstance(gamma, (int, float, np.integer, np.floating)) \
+            or not 0.0 <= float(gamma) < 1.0:
+        raise ValueError(f"gamma must be a discount in [0, 1), got {gamma!r}")
+    point = -REFERENCE_TERM / (1.0 - float(gamma))
+    return point, point
 
 
 class HydroImpedanceMOEnv(HydroImpedanceEnv):
@@ -60,7 +69,7 @@ class HydroImpedanceMOEnv(HydroImpedanceEnv):
     ## Version History
 
     - v2: on ``HydroImpedance-v2``: the terms are quadratic, unbounded below; the
-      hypervolume reference point moved from -25/(1 - GAMMA) to -100/(1 - GAMMA).
+      hypervolume reference point moved from -25/(1 - gamma) to -100/(1 - gamma).
     - v1: first version, on ``HydroImpedance-v1`` (saturated terms in [-25, 0]).
     """
 

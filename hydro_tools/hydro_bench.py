@@ -31,7 +31,7 @@ a front, on the same episodes).
 With ``--preferences`` (on by itself when a policy is conditioned on the preference, a
 model trained with a ``"+preference"`` observation; suites ``test`` and ``shift``, whose
 per-preference baselines are stored), the run also compares the policies at every
-preference lambda of the set (:mod:`hydro_env.tools.bench_preferences`) and writes
+preference lambda of the set (:mod:`hydro_env.tools.hydro_bench_preferences`) and writes
 ``preferences.csv`` (per preference and policy: cost, score, both objectives, ratio to
 that preference's best_fixed, gap recovered, with CIs), ``preferences_metrics.csv`` (the
 episodes), ``fronts.yaml`` (the points, hypervolumes and the constant grid's front) and
@@ -631,7 +631,7 @@ def check_preferences(specs: list[PolicySpec], suite: str, entries: list[tuple[s
     """The suite's stored per-preference table when the per-preference section runs
     (``wanted``, or a conditioned policy among ``specs``), else None; BenchError when it
     cannot run."""
-    from hydro_env.tools.bench_preferences import reference_specs, stored_table
+    from hydro_env.tools.hydro_bench_preferences import reference_specs, stored_table
 
     conditioned = conditioned_specs(specs)
     if not (wanted or conditioned):
@@ -743,7 +743,7 @@ def run(policies: str, suite: str, seeds: int = 1, rate: int = 100, jobs: int = 
     in a model file is executed (``hydro_env.agents.scheduler.load_model``).
     ``trace_policies``: a comma list of the run's policies that the trace figures show
     (default: all of them). ``preferences``: also compare every policy at every
-    preference of the set (:mod:`hydro_env.tools.bench_preferences`; on by itself when a
+    preference of the set (:mod:`hydro_env.tools.hydro_bench_preferences`; on by itself when a
     policy is conditioned on the preference). ``backend``, ``jobs``, ``address``: where the
     jobs and the grid run (:mod:`hydro_env.benchmark.executor`; the numbers do not depend on
     it). ``episodes``: only the suite's first so many episodes, in its order (a quick look;
@@ -897,7 +897,7 @@ def _preference_section(work: Path, specs: list[PolicySpec], entries: list[tuple
     and the report's section."""
     from hydro_env.baselines.grid import write_yaml
     from hydro_env.benchmark.protocol import PREFERENCES
-    from hydro_env.tools import bench_preferences as bp
+    from hydro_env.tools import hydro_bench_preferences as bp
 
     conditioned = conditioned_specs(specs)
     refs = bp.reference_specs(table)

@@ -536,7 +536,7 @@ def test_preferences_section_replays_the_stored_baselines(small_test_suite: None
     that preference, and the fronts file holds every policy's points and hypervolume."""
     from hydro_env.benchmark.protocol import PREFERENCES
     from hydro_env.metrics import cost_at
-    from hydro_env.tools.bench_preferences import BEST_FIXED, ORACLE
+    from hydro_env.tools.hydro_bench_preferences import BEST_FIXED, ORACLE
     from hydro_env.yaml_files import read_yaml
 
     out = tmp_path / "out"

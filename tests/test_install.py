@@ -298,7 +298,7 @@ USE_WITH_CHECKS = {
     "cleanrl": "import numpy as np\nassert len(returns) >= 8 and np.all(np.isfinite(returns))\n",
     "mo": "assert vector_reward.shape == (2,) and np.isfinite(reward)\n",
     "morl": "assert agent.global_step == 300 and vec_return.shape == (2,)\n"
-            "assert np.all(disc_return <= 0) and np.all(disc_return >= REFERENCE_POINT)\n",
+            "assert np.all(disc_return <= 0) and np.all(disc_return >= reference_point(gamma))\n",
 }
 
 

@@ -334,3 +334,16 @@ def test_the_documented_headroom_is_the_stored_tables() -> None:
                 *(f"{b[k]:.3f}" for k in ("oracle_const", "best_fixed", "ratio"))]
         assert cells == want
         assert a["open"] and b["open"]  # every preference is open on v2
+
+
+def test_the_mo_reference_point_follows_the_discount() -> None:
+    """-100/(1 - gamma) per objective: the discounted return of steps all at 100 (10
+    references RMS); a discount outside [0, 1) is refused."""
+    from hydro_env.mo_env import REFERENCE_TERM, reference_point
+
+    assert reference_point(0.99) == pytest.approx((-10000.0, -10000.0), rel=1e-12)
+    gamma = 0.9
+    assert reference_point(gamma)[0] == pytest.approx(-sum(REFERENCE_TERM * gamma ** t for t in range(2000)))
+    for bad in (1.0, -0.1, float("nan"), True, "0.99"):
+        with pytest.raises(ValueError, match="gamma must be a discount"):
+            reference_point(bad)  # type: ignore[arg-type]
