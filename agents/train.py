@@ -199,7 +199,7 @@ POLICY_KWARGS = {"net_arch": "net_arch", "ortho_init": "bool", "log_std_init": "
 _ENV_KWARGS_NOT_FROM_YAML = {"scenario": "give the scenario with --scenario",
                              "render_mode": "training does not render",
                              "impedance_params": "an object, not data",
-                             "inner_scheduler": "an object, not data",
+                             "in_loop_table": "an object, not data",
                              "config": "an object, not data: give its fields"}
 
 

@@ -2,7 +2,7 @@
 
 - :class:`FuzzyScheduler`: the paper's Mamdani fuzzy table, exact and fast.
   As a policy (``predict``) it decides every agent step; passed as
-  ``inner_scheduler=`` to the env (or as ``schedule=`` to ``run_scenario``) it runs
+  ``in_loop_table=`` to the env (or as ``schedule=`` to ``run_scenario``) it runs
   at every 1 ms tick inside the compiled loop, as in the paper (FICEDOB).
 - :func:`load_fuzzy`: that class with a shipped table, the paper's or a learned one
   (``fuzzy_tuned``: CMA-ES on the closed-loop cost; ``fuzzy_distilled``: the

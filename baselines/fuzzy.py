@@ -277,14 +277,14 @@ class FuzzyScheduler:
         self._obs_scaling = FuzzyScaling.from_impedance(self.impedance)
         self._rescale = self.config.scaling is not None and (
             self.scaling.table_slots()[:5] != self._obs_scaling.table_slots()[:5])
-        self._packed = self.fuzzy_table()
+        self._packed = self.in_loop_table()
         self._obs_packed = np.array(self._obs_scaling.table_slots())
         self._scratch = np.zeros(_fuzzy.SCRATCH_LEN)
         am = self.action_map
         #: the single-observation path's settings (:func:`_act_one`)
         self._one = np.array([float(self._rescale), float(am.log), *am.m_c, *am.b_c])
 
-    def fuzzy_table(self) -> np.ndarray:
+    def in_loop_table(self) -> np.ndarray:
         """Flat float64 array for the compiled path (layout in :mod:`hydro_env._fuzzy`)."""
         c = self.config
         head = [len(c.sets["V_c"]), len(c.sets["dF_c"]), len(c.sets["abs_dF_c_dt"]),

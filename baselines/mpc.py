@@ -244,9 +244,9 @@ class MpcScheduler:
     def bind(self, core: Any) -> None:
         """Read the environments of ``core`` (a ``hydro_env.batch.BatchCore``) from now on;
         the rollouts' sensor noise starts again from ``seed``."""
-        if core.inner_scheduler is not None or not core.impedance:
+        if core.in_loop_table is not None or not core.impedance:
             raise ValueError("mpc schedules the impedance: the environment needs impedance=True "
-                             "and no inner_scheduler")
+                             "and no in_loop_table")
         self.core = core
         self.rng = np.random.default_rng(self.seed)
         self._action = np.zeros((core.num_envs, 2), dtype=np.float32)

@@ -23,7 +23,7 @@ with _deferred_sigint():
         SensorParams,
         SimParams,
     )
-    from .policy import InLoopFuzzyTable, Policy
+    from .policy import InLoopTable, Policy
     from .randomize import ScenarioDistribution, load_scenario_source  # noqa: E402
     from .scenario import Scenario, builtin_scenarios, load_scenario, parse_scenario
     from .sim import ScenarioResult, run_scenario, simulate_open_loop
@@ -64,7 +64,7 @@ __all__ = [
     "OBS_NAMES",
     "HydroImpedanceEnv",
     "HydroImpedanceVectorEnv",
-    "InLoopFuzzyTable", "Policy",
+    "InLoopTable", "Policy",
     "ScenarioDistribution",
     "load_scenario_source",
     "METRIC_NAMES", "ActuatorParams", "EdobcParams", "ImpedanceParams", "RewardWeights",

@@ -15,7 +15,7 @@ computation is the reference it is tested against (``tests/test_fuzzy.py``);
 this module is what runs inside the compiled loop, and it owns the packed layout.
 
 Array layout of a fuzzy table (``fz``, built by
-``hydro_env.baselines.fuzzy.FuzzyScheduler.fuzzy_table``)::
+``hydro_env.baselines.fuzzy.FuzzyScheduler.in_loop_table``)::
 
     0..4      number of sets of V_c, dF_c, |dF_c/dt|, M, B
     5..10     universes (low, high) of V_c, dF_c, |dF_c/dt|
@@ -66,7 +66,7 @@ def check_table(fz: np.ndarray) -> None:
     import math
 
     if len(fz) < FZ_TABLES or not all(math.isfinite(v) for v in fz):
-        raise ValueError("an in-loop fuzzy table's fuzzy_table() must return finite values in the "
+        raise ValueError("an in-loop table's in_loop_table() must return finite values in the "
                          "layout of hydro_env._fuzzy")
     n = [int(v) for v in fz[:5]]
     if any(v != int(v) for v in fz[:5]) or not (all(2 <= k <= MAX_IN_SETS for k in n[:3])

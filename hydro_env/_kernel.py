@@ -61,7 +61,7 @@ from .scenario import PH, STEPS_START
 
 _jit = nb.njit(cache=True, fastmath=False, error_model="numpy")
 # The closed loop's entry points take a trailing ``fuzzy`` argument: True for blocks with an
-# in-loop fuzzy table, left out otherwise. Left out, its type is numba's "omitted None", on
+# in-loop table, left out otherwise. Left out, its type is numba's "omitted None", on
 # which numba prunes ``if fuzzy is None`` branches before type inference, so the table's code
 # (a quarter of the closed loop's compile time) is compiled only by the envs that use it.
 # Each function passes it on by branching, never as a variable, so that every call without a
@@ -440,11 +440,11 @@ def closed_loop(s, noise, n_ticks, m_c, b_c, trace, fuzzy=None):  # noqa: ANN001
         noise: standard normals, one row of 4 per tick (rows 0 .. n_ticks-1 are used).
         n_ticks: control ticks to run.
         m_c, b_c: impedance parameters held over the call; ignored when the block's
-            ``use_fz`` is set (its packed fuzzy scheduler decides at every tick).
+            ``in_loop_table`` is set (its packed fuzzy scheduler decides at every tick).
         trace: output, one row of ``_layout.TRACE`` channels per tick.
-        fuzzy: True for a block with an in-loop fuzzy table (``use_fz``); left out
+        fuzzy: True for a block with an in-loop table (``in_loop_table``); left out
             otherwise. Left out, numba prunes the table's code before it compiles
-            (the note at the top of this module), and a block with ``use_fz`` set is an error.
+            (the note at the top of this module), and a block with ``in_loop_table`` set is an error.
 
     Returns:
         FLAG_OK, FLAG_STOP (an end stop was touched) or FLAG_NONPHYSICAL.
@@ -452,7 +452,7 @@ def closed_loop(s, noise, n_ticks, m_c, b_c, trace, fuzzy=None):  # noqa: ANN001
     x, c, p, mp = s[B0.x:B1.x], s[B0.c:B1.c], s[B0.p:B1.p], s[B0.mp:B1.mp]
     g, sp, off = s[B0.g:B1.g], s[B0.s:B1.s], s[B0.off:B1.off]
     vel, load, dist = s[B0.vel:B1.vel], s[B0.load:B1.load], s[B0.dist:B1.dist]
-    impedance, use_fz, fz = s[B0.impedance] > 0.5, s[B0.use_fz] > 0.5, s[B0.fz:B1.fz]
+    impedance, in_loop, fz = s[B0.impedance] > 0.5, s[B0.in_loop_table] > 0.5, s[B0.fz:B1.fz]
     dt = g[G.dt]
     n_sub = int(s[B0.n_sub])
     h = dt / n_sub
@@ -465,9 +465,9 @@ def closed_loop(s, noise, n_ticks, m_c, b_c, trace, fuzzy=None):  # noqa: ANN001
         u_load = profile_eval(load, t)[0]
         d = profile_eval(dist, t)[0]
         F_Ld = nominal_load_force(v_cmd, g[G.b2_nominal], g[G.f_ld_max])
-        if use_fz:
+        if in_loop:
             if fuzzy is None:
-                raise ValueError("a block with an in-loop fuzzy table needs fuzzy=True")
+                raise ValueError("a block with an in-loop table needs fuzzy=True")
             m_c, b_c = _fuzzy.decide(fz, v_cmd, y[M.F_L] - F_Ld, y[M.F_rate], scratch)
         ebar, ebar_dot = c[C.ebar], 0.0
         if impedance:  # 2. the impedance rule
@@ -1060,7 +1060,7 @@ def closed_loop_lanes(S, rows, NOISE, NIDX, n_ticks, MB, TRACE, W, flags, done, 
 
     The sensors, the impedance rule, EDOBC (:func:`measure_lanes`, :func:`impedance_lanes`,
     :func:`edobc_lanes`) and the plants (:func:`rk4_lanes`) run as loops over the lanes;
-    the commands' profiles, libm's exp and tanh, an in-loop fuzzy table and the trace rows
+    the commands' profiles, libm's exp and tanh, an in-loop table and the trace rows
     lane by lane. ``MB[l]`` holds lane l's (m_c, b_c); lane l reads noise rows
     ``NIDX[rows[l]]``... of ``NOISE[rows[l]]`` and writes ``TRACE[rows[l]]``. On return
     ``flags[l]`` is the lane's flag and ``done[l]`` its ticks run: a lane that turns
@@ -1102,12 +1102,12 @@ def closed_loop_lanes(S, rows, NOISE, NIDX, n_ticks, MB, TRACE, W, flags, done, 
             W[W_FLD * LANES + l] = nominal_load_force(v_cmd, b[B0.g + G.b2_nominal],
                                                       b[B0.g + G.f_ld_max])
         measure_lanes(W)  # 1. sensors
-        for l in range(LANES):  # an in-loop fuzzy table, libm's exp and tanh: lane by lane
+        for l in range(LANES):  # an in-loop table, libm's exp and tanh: lane by lane
             k = rows[l] if rows[l] >= 0 else first
             b = S[k]
-            if b[B0.use_fz] > 0.5:
+            if b[B0.in_loop_table] > 0.5:
                 if fuzzy is None:
-                    raise ValueError("a block with an in-loop fuzzy table needs fuzzy=True")
+                    raise ValueError("a block with an in-loop table needs fuzzy=True")
                 W[W_MC * LANES + l], W[W_BC * LANES + l] = _fuzzy.decide(
                     b[B0.fz:B1.fz], W[W_VCMD * LANES + l],
                     W[(W_Y + M.F_L) * LANES + l] - W[W_FLD * LANES + l], W[(W_Y + M.F_rate) * LANES + l],

@@ -208,7 +208,7 @@ BLOCK = Block((
     ("feat", FEAT.size),  # the history features' filter states
     ("n_sub", 1),  # RK4 substeps per tick
     ("impedance", 1),  # 0: plain EDOBC
-    ("use_fz", 1),  # 1: the packed fuzzy scheduler below sets (m_c, b_c) at every tick
+    ("in_loop_table", 1),  # 1: the packed fuzzy scheduler below sets (m_c, b_c) at every tick
     ("fz", FZ_LEN),  # the packed fuzzy scheduler (hydro_env._fuzzy)
     ("scratch", SCRATCH_LEN),  # its work space
 ))

@@ -29,10 +29,10 @@ from .episode import (
     draw_sensor_errors,
     episode_sensors,
     first_row,
-    in_loop_schedule,
+    pack_in_loop_table,
     pack_loop,
     pack_plant,
-    set_in_loop,
+    set_in_loop_table,
     start_state,
 )
 from .features import TAU_FAST, TAU_SLOW, check_observation, obs_index, pole
@@ -108,8 +108,8 @@ class BatchCore:
     The config's ``scenario`` is loaded here (a built-in name, a YAML path, a
     :class:`Scenario` or a :class:`ScenarioDistribution`), its ``action_range`` resolved
     to an :class:`~hydro_env.action.ActionMap`, and its ``observation`` kind to the
-    entries :meth:`observe` gives (``hydro_env.features``). With an ``inner_scheduler``
-    (an object with ``fuzzy_table()``, e.g. ``hydro_env.baselines.FuzzyScheduler()``), it sets
+    entries :meth:`observe` gives (``hydro_env.features``). With an ``in_loop_table``
+    (an object with ``in_loop_table()``, e.g. ``hydro_env.baselines.FuzzyScheduler()``), it sets
     (m_c, b_c) at every 1 ms tick inside the compiled loop and the action is ignored.
     """
 
@@ -150,14 +150,14 @@ class BatchCore:
         self.TRACE = np.zeros((n, self.n_ticks, N_TR))
         self._make_views()
         self.MP[:] = pack_plant(self.model)
-        self.inner_scheduler = inner_scheduler = cfg.inner_scheduler
+        self.in_loop_table = in_loop_table = cfg.in_loop_table
         fz = None
-        if inner_scheduler is not None:
-            fz = in_loop_schedule(inner_scheduler)
+        if in_loop_table is not None:
+            fz = pack_in_loop_table(in_loop_table)
             if fz is None:
-                raise ValueError("inner_scheduler must have a fuzzy_table() method (e.g. "
+                raise ValueError("in_loop_table must have a in_loop_table() method (e.g. "
                                  "hydro_env.baselines.FuzzyScheduler())")
-        set_in_loop(self.S, self.impedance, fz)
+        set_in_loop_table(self.S, self.impedance, fz)
         self.noisy = np.zeros(n, dtype=bool)
         self.max_steps = np.zeros(n, dtype=np.int64)
         self.scenarios: list[Scenario | None] = [None] * n
@@ -345,7 +345,7 @@ class BatchCore:
         serial, parallel, parallel_min = KERNELS[self.kernel]
         # small batches do not pay for waking the thread pool
         step = parallel if self.num_envs >= parallel_min else serial
-        if self.inner_scheduler is None:  # the in-loop table's code is not compiled in
+        if self.in_loop_table is None:  # the in-loop table's code is not compiled in
             step(self.S, self.NOISE, self.NIDX, self.n_ticks, actions, self.TRACE, active)
         else:
             step(self.S, self.NOISE, self.NIDX, self.n_ticks, actions, self.TRACE, active, True)
@@ -364,7 +364,7 @@ class BatchCore:
             if self.noisy[0]:
                 self.draw_noise(0, self.rng(0))
             j = 0
-        if self.inner_scheduler is None:  # the in-loop table's code is not compiled in
+        if self.in_loop_table is None:  # the in-loop table's code is not compiled in
             _env_step(self._s0, self._noise0, j, n, a0, a1, self._trace0)
         else:
             _env_step(self._s0, self._noise0, j, n, a0, a1, self._trace0, True)

@@ -39,7 +39,7 @@ __all__ = ["ConfigLike", "EnvConfig", "PREFERENCE_DRAW", "V1_DEFAULTS", "is_pref
 if TYPE_CHECKING:
     from .action import ActionMap
     from .params import ImpedanceParams
-    from .policy import InLoopFuzzyTable
+    from .policy import InLoopTable
     from .randomize import ScenarioDistribution
     from .scenario import Scenario
 
@@ -107,7 +107,7 @@ class EnvConfig:
     impedance_params: ImpedanceParams | None = None
     # a scheduler that sets (m_c, b_c) inside the 1 kHz loop (the paper's fuzzy table);
     # the action is then ignored
-    inner_scheduler: InLoopFuzzyTable | None = None
+    in_loop_table: InLoopTable | None = None
     # -, the trade-off lambda in [0, 1] between the velocity term and the force term of the
     # cost: w_v = 2(1 - lambda), w_F = 2 lambda (weights_of; 0.5 is the default weighting).
     # None: w_v and w_F as given. "random": each episode draws its own from PREFERENCE_DRAW

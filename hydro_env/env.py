@@ -201,7 +201,7 @@ class HydroImpedanceEnv(gym.Env[np.ndarray, np.ndarray]):
     - ``agent_dt``: scheduler period in s, a whole multiple of 1 ms, at most 1 s.
     - ``w_v``, ``w_F``, ``w_a``: reward weights; ``termination_penalty``.
     - ``impedance_params``: an ``ImpedanceParams`` with other Table 5 ranges.
-    - ``inner_scheduler``: an in-loop scheduler such as ``hydro_env.baselines.FuzzyScheduler()``
+    - ``in_loop_table``: an in-loop table such as ``hydro_env.baselines.FuzzyScheduler()``
       that sets (m_c, b_c) at every 1 ms tick inside the compiled loop (the paper's
       1 kHz fuzzy impedance); the action is then ignored.
     - ``action_range``: ``"wide"`` (log-scaled), ``"paper"`` (Table 5) or a

@@ -38,14 +38,14 @@ from .formulas import load_force
 from .impedance import nominal_load_force
 from .params import ActuatorParams, EdobcParams, ImpedanceParams, SensorParams, SimParams
 from .plant import equilibrium, relief_force, steady_state
-from .policy import InLoopFuzzyTable
+from .policy import InLoopTable
 from .scenario import Scenario, load_scenario
 from .sensors import N_NOISE, N_OFFSETS, butter2_coefs, butter2_settled, lowpass_coef
 
 #: A schedule: constant (m_c, b_c), a callable (t, signals) -> (m_c, b_c), or an in-loop
-#: scheduler (:class:`hydro_env.policy.InLoopFuzzyTable`).
+#: scheduler (:class:`hydro_env.policy.InLoopTable`).
 Schedule = (tuple[float, float] | Callable[[float, Mapping[str, float]], tuple[float, float]]
-            | InLoopFuzzyTable)
+            | InLoopTable)
 
 
 @dataclass(frozen=True)
@@ -238,7 +238,7 @@ def pack_loop(block: np.ndarray, *, scenario: Scenario, plant: ActuatorParams,
     """Write one closed loop's parameters and initial states into an environment block.
 
     The one packer of the compiled loop, used by :func:`pack_episode` and by the batched
-    environment core. The environment settings, accumulators and the in-loop scheduler
+    environment core. The environment settings, accumulators and the in-loop table
     parts of the block are left alone.
     """
     v = BLOCK.views(block)
@@ -261,22 +261,22 @@ def pack_episode(ep: Episode, impedance: bool = True, fz: np.ndarray | None = No
                  ) -> np.ndarray:
     """An episode as one block for :func:`hydro_env._kernel.closed_loop`.
 
-    ``fz``: a packed in-loop scheduler (:func:`in_loop_schedule`), which then decides
+    ``fz``: a packed in-loop table (:func:`pack_in_loop_table`), which then decides
     (m_c, b_c) at every tick.
     """
     block = np.zeros(N_BLOCK)
     pack_loop(block, scenario=ep.scenario, plant=ep.plant, model=ep.model, gains=ep.gains,
               sensors=ep.sensors, impedance=ep.impedance, sim=ep.sim, x0=ep.x0, v0=ep.v0,
               offsets=ep.offsets)
-    set_in_loop(block, impedance, fz)
+    set_in_loop_table(block, impedance, fz)
     return block
 
 
-def set_in_loop(block: np.ndarray, impedance: bool, fz: np.ndarray | None) -> None:
-    """Set a block's impedance switch and its in-loop scheduler (None: the action decides)."""
+def set_in_loop_table(block: np.ndarray, impedance: bool, fz: np.ndarray | None) -> None:
+    """Set a block's impedance switch and its in-loop table (None: the action decides)."""
     v = BLOCK.views(block)
     v.impedance[...] = float(impedance)
-    v.use_fz[...] = 0.0 if fz is None else 1.0
+    v.in_loop_table[...] = 0.0 if fz is None else 1.0
     v.fz[...] = 0.0
     if fz is not None:
         v.fz[..., :fz.size] = fz
@@ -296,7 +296,7 @@ def constant_schedule(schedule: object) -> tuple[float, float]:
     """A constant schedule's validated (m_c, b_c); anything but a pair raises ``TypeError``."""
     if not isinstance(schedule, (tuple, list)) or len(schedule) != 2:
         raise TypeError("a schedule is an (m_c, b_c) pair, a callable (t, signals) -> (m_c, b_c) "
-                        f"or an in-loop fuzzy table (fuzzy_table()); got {schedule!r}")
+                        f"or an in-loop table (in_loop_table()); got {schedule!r}")
     return check_schedule_value(*schedule)
 
 
@@ -305,14 +305,14 @@ def signals_of(row: np.ndarray) -> dict[str, float]:
     return {name: float(row[i]) for i, name in enumerate(TRACE_NAMES)}
 
 
-def in_loop_schedule(schedule: object) -> np.ndarray | None:
-    """The packed scheduler of an in-loop schedule (an object with ``fuzzy_table()``), else None."""
-    table = getattr(schedule, "fuzzy_table", None)
+def pack_in_loop_table(schedule: object) -> np.ndarray | None:
+    """The packed scheduler of an in-loop table (an object with ``in_loop_table()``), else None."""
+    table = getattr(schedule, "in_loop_table", None)
     if table is None or isinstance(schedule, tuple):
         return None
     fz = np.asarray(table(), dtype=float)
     if fz.ndim != 1 or fz.size > FZ_LEN:
-        raise ValueError("an in-loop schedule's fuzzy_table() must return the flat layout of "
+        raise ValueError("an in-loop table's in_loop_table() must return the flat layout of "
                          "hydro_env._fuzzy")
     _fuzzy.check_table(fz)
     return fz
@@ -322,13 +322,13 @@ def run_fast(ep: Episode, schedule: Schedule, impedance: bool = True) -> tuple[n
     """Run the episode through the compiled kernel; return (trace, flag).
 
     A constant schedule runs in compiled calls of about 10 ms each (:data:`CHUNK_SUBSTEPS`,
-    so that Ctrl-C is handled between them); so does an in-loop scheduler (an object with
-    ``fuzzy_table()``, such as ``hydro_env.baselines.FuzzyScheduler``), which decides at every tick inside
+    so that Ctrl-C is handled between them); so does an in-loop table (an object with
+    ``in_loop_table()``, such as ``hydro_env.baselines.FuzzyScheduler``), which decides at every tick inside
     the kernel. A callable schedule is asked before
     every tick with the previous tick's signals (the initial row before the first)
     and then advances the kernel by one tick.
     """
-    fz = in_loop_schedule(schedule)
+    fz = pack_in_loop_table(schedule)
     block = pack_episode(ep, impedance, fz)
     n = ep.n_ticks
     trace = np.zeros((n, N_TR))

@@ -31,7 +31,7 @@ def episode_metrics_batch(policy: Policy | None,
 
     Args:
         policy: the scheduler; None sends zero actions (for ``impedance=False`` or an
-            ``inner_scheduler``, where the action is ignored).
+            ``in_loop_table``, where the action is ignored).
         scenario: scenario name, path or object.
         seeds: one episode per seed, exactly as a single env reset with that seed.
         elementwise: the policy's action for environment i depends on environment i's

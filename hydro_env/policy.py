@@ -3,9 +3,9 @@
 - :class:`Policy`: stable-baselines3's ``predict`` shape, on a batch of observations.
   SB3 models, ``hydro_env.agents.LearnedScheduler`` and every ``baselines`` class have it, so one
   evaluation loop (:func:`hydro_env.evaluation.episode_metrics_batch`) serves them all.
-- :class:`InLoopFuzzyTable`: an object whose ``fuzzy_table()`` returns its Mamdani table as a flat array
+- :class:`InLoopTable`: an object whose ``in_loop_table()`` returns its Mamdani table as a flat array
   (the layout of :mod:`hydro_env._fuzzy`), which the compiled loop evaluates at every
-  1 ms tick (``inner_scheduler=`` of the environments, or a schedule of
+  1 ms tick (``in_loop_table=`` of the environments, or a schedule of
   :func:`hydro_env.run_scenario`). ``hydro_env.baselines.FuzzyScheduler`` has both.
 
 Both are ``runtime_checkable``: ``isinstance(x, Policy)`` tests for the method.
@@ -29,9 +29,9 @@ class Policy(Protocol):
 
 
 @runtime_checkable
-class InLoopFuzzyTable(Protocol):
+class InLoopTable(Protocol):
     """A fuzzy table the compiled loop evaluates at every control tick."""
 
-    def fuzzy_table(self) -> np.ndarray:
+    def in_loop_table(self) -> np.ndarray:
         """The table as a flat float64 array (layout of :mod:`hydro_env._fuzzy`)."""
         ...

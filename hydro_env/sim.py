@@ -108,13 +108,13 @@ class ScenarioResult:
 def _schedule_or_default(schedule: Schedule | None, imp: ImpedanceParams) -> Schedule:
     if schedule is None:
         return (imp.m_c_default, imp.b_c_default)
-    if callable(schedule) or hasattr(schedule, "fuzzy_table"):
+    if callable(schedule) or hasattr(schedule, "in_loop_table"):
         return schedule
     try:
         m_c, b_c = schedule
     except (TypeError, ValueError):
         raise ValueError("schedule must be None, a pair (m_c, b_c), a callable "
-                         "(t, signals) -> (m_c, b_c), or an in-loop fuzzy table (fuzzy_table())") from None
+                         "(t, signals) -> (m_c, b_c), or an in-loop table (in_loop_table())") from None
     return (float(m_c), float(b_c))
 
 
@@ -128,7 +128,7 @@ def run_scenario(scenario: str | Path | Scenario, schedule: Schedule | None = No
         scenario: built-in name (see :func:`hydro_env.builtin_scenarios`) or YAML path.
         schedule: constant ``(m_c, b_c)``; or a callable ``(t, signals) -> (m_c, b_c)``
             asked before every 1 ms tick with the previous tick's signals (the keys
-            of ``traces``); or an in-loop fuzzy table (an object with ``fuzzy_table()``, e.g.
+            of ``traces``); or an in-loop table (an object with ``in_loop_table()``, e.g.
             ``hydro_env.baselines.FuzzyScheduler()``) that decides at every tick, from that
             tick's measurements, inside the compiled loop; ``None`` uses the constant default of
             ``configs/impedance.yaml`` (m_c = 550 N*s^2/m, b_c = 2.4e6 N*s/m, i.e. M = B = 0.5).

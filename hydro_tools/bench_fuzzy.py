@@ -68,7 +68,7 @@ def main(argv: list[str] | None = None) -> None:
     t_batch = _best(lambda: fs.infer(big[:, 0], big[:, 1], big[:, 2]), args.repeat) / len(big)
     phys = np.column_stack([big[:, 0] * 0.05, big[:, 1] * 76970.0, big[:, 2] * 1e5])
     out = np.zeros(1)
-    fz = fs.fuzzy_table()
+    fz = fs.in_loop_table()
     t_loop = _best(lambda: _decide_loop(fz, phys, out), args.repeat) / len(phys)
     ep = make_episode(parse_scenario(BENCH_SCENARIO), seed=0)
     trace = np.zeros((ep.n_ticks, N_TR))

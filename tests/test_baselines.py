@@ -175,7 +175,7 @@ def test_rate_consistency(fuzzy: FuzzyScheduler, name: str) -> None:
     """The fuzzy scheduler at 100 Hz (env policy) and at 1 kHz (in the loop): every metric
     within 0.1 % (0.087 % measured, on velocity_rmse_adjusted_mm_s of Fig. 11-14)."""
     m100, _ = env_episode(name, fuzzy)
-    m1k, _ = env_episode(name, fuzzy, inner_scheduler=fuzzy)
+    m1k, _ = env_episode(name, fuzzy, in_loop_table=fuzzy)
     for key, v100 in m100.items():
         print(f"{name} {key}: 100 Hz {v100:.5g}, 1 kHz {m1k[key]:.5g}")
         assert v100 == pytest.approx(m1k[key], rel=1e-3, abs=1e-12), key
@@ -191,9 +191,9 @@ def test_reproduce_command(tmp_path: Path) -> None:
 
 
 def test_every_baseline_has_the_policy_interface() -> None:
-    from hydro_env import InLoopFuzzyTable, Policy
+    from hydro_env import InLoopTable, Policy
 
     for pol in (FuzzyScheduler(), FixedImpedance(500.0, 1e6), load_best_fixed(), load_switching()):
         assert isinstance(pol, Policy), type(pol).__name__
-    assert isinstance(FuzzyScheduler(), InLoopFuzzyTable)  # it also runs inside the 1 kHz loop
-    assert not isinstance(FixedImpedance(500.0, 1e6), InLoopFuzzyTable)
+    assert isinstance(FuzzyScheduler(), InLoopTable)  # it also runs inside the 1 kHz loop
+    assert not isinstance(FixedImpedance(500.0, 1e6), InLoopTable)

@@ -248,7 +248,7 @@ def test_table_yaml_round_trip(learned_like: FuzzyScheduler, tmp_path: Path) -> 
     path = write_fuzzy_config(learned_like.config, tmp_path / "t.yaml", "a header\nline two")
     assert path.read_text().startswith("# a header\n# line two\n")
     again = FuzzyScheduler(path)
-    assert np.array_equal(again.fuzzy_table(), learned_like.fuzzy_table())
+    assert np.array_equal(again.in_loop_table(), learned_like.in_loop_table())
 
 
 def test_rescaled_predict_is_the_compiled_decision(learned_like: FuzzyScheduler) -> None:
@@ -266,7 +266,7 @@ def test_rescaled_predict_is_the_compiled_decision(learned_like: FuzzyScheduler)
     obs[:, 2] = (rate - imp.dFdt_min) / (imp.dFdt_max - imp.dFdt_min)
     a, _ = learned_like.predict(obs)
     got = np.array([learned_like.action_map.to_impedance(row) for row in a])
-    fz, s = learned_like.fuzzy_table(), np.zeros(_fuzzy.SCRATCH_LEN)
+    fz, s = learned_like.in_loop_table(), np.zeros(_fuzzy.SCRATCH_LEN)
     want = np.array([_fuzzy.decide(fz, v[i], d_force[i], rate[i], s) for i in range(200)])
     # actions are float32 (2^-24 relative), and 6 decades of b_c span the action's [-1, 1]
     assert np.allclose(got, want, rtol=2e-6, atol=0.0)
@@ -286,11 +286,11 @@ def test_output_ranges_must_fit_the_action_range(learned_like: FuzzyScheduler) -
 
 @pytest.mark.parametrize("bad", ["zeros", "nan", "counts", "peaks", "consequent"])
 def test_a_malformed_packed_scheduler_is_refused(bad: str) -> None:
-    """An in-loop scheduler whose fuzzy_table() is not a well-formed table is refused up front
+    """An in-loop table whose in_loop_table() is not a well-formed table is refused up front
     (the compiled loop trusts the layout: zeros or NaN would end every episode at once)."""
     from hydro_env import _fuzzy
 
-    fz = FuzzyScheduler().fuzzy_table().copy()
+    fz = FuzzyScheduler().in_loop_table().copy()
     if bad == "zeros":
         fz[:] = 0.0
     elif bad == "nan":
@@ -303,11 +303,11 @@ def test_a_malformed_packed_scheduler_is_refused(bad: str) -> None:
         fz[_fuzzy.FZ_TABLES] = 12.0
 
     class Bad:
-        def fuzzy_table(self) -> np.ndarray:
+        def in_loop_table(self) -> np.ndarray:
             return fz
 
-    with pytest.raises(ValueError, match="fuzzy_table|fuzzy table"):
-        HydroImpedanceEnv(scenario="paper_fig11", inner_scheduler=Bad())
+    with pytest.raises(ValueError, match="in_loop_table|fuzzy table"):
+        HydroImpedanceEnv(scenario="paper_fig11", in_loop_table=Bad())
 
 
 @pytest.mark.parametrize("which", ["paper_wide", "paper_paper", "learned"])

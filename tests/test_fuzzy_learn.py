@@ -78,7 +78,7 @@ def test_tune_is_seeded_and_resumes_to_the_same_table(tmp_path: Path) -> None:
     assert sa.generation == sb.generation == 2
     assert np.array_equal(sa.best_x, sb.best_x)
     assert [h["best"] for h in sa.history] == [h["best"] for h in sb.history]
-    assert np.array_equal(FuzzyScheduler(a).fuzzy_table(), FuzzyScheduler(b).fuzzy_table())
+    assert np.array_equal(FuzzyScheduler(a).in_loop_table(), FuzzyScheduler(b).in_loop_table())
     # selection keeps the best validated point: never worse than the start
     state = load_state(tmp_path / "a.json")
     assert state.best_validation <= min(h.get("validation", np.inf) for h in state.history)

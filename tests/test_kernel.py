@@ -237,10 +237,10 @@ def _lanes_setup(episodes: list, n_ticks: int) -> tuple[np.ndarray, ...]:
     beyond the episodes holds a copy of the first and is left out of the lanes."""
     from hydro_env import _kernel
     from hydro_env._layout import N_TR
-    from hydro_env.episode import in_loop_schedule, pack_episode
+    from hydro_env.episode import pack_episode, pack_in_loop_table
 
     n = len(episodes) + 1
-    S = np.stack([pack_episode(ep, imp, in_loop_schedule(sch)) for ep, sch, imp in episodes]
+    S = np.stack([pack_episode(ep, imp, pack_in_loop_table(sch)) for ep, sch, imp in episodes]
                  + [pack_episode(episodes[0][0])])
     NOISE = np.stack([ep.noise[:n_ticks] for ep, _, _ in episodes] + [episodes[0][0].noise[:n_ticks]])
     MB = np.ones((_kernel.LANES, 2))
@@ -314,12 +314,12 @@ def test_a_block_with_an_in_loop_table_needs_the_fuzzy_variant() -> None:
     that has one, in the scalar kernel and in lanes, rather than run it without its
     scheduler."""
     from hydro_env import _kernel
-    from hydro_env.episode import in_loop_schedule
+    from hydro_env.episode import pack_in_loop_table
 
     episodes = _lane_episodes()
     n = 5
     S, NOISE, MB, TRACE = _lanes_setup(episodes, n)
-    with_table = [k for k, (_, sch, _) in enumerate(episodes) if in_loop_schedule(sch) is not None]
+    with_table = [k for k, (_, sch, _) in enumerate(episodes) if pack_in_loop_table(sch) is not None]
     assert with_table
     with pytest.raises(ValueError, match="needs fuzzy=True"):
         _kernel.closed_loop(S[with_table[0]].copy(), NOISE[0], n, 1.0, 1.0, TRACE[0].copy())
@@ -347,7 +347,7 @@ def test_a_default_env_calls_the_variant_without_the_in_loop_table() -> None:
             "v = hydro_env.HydroImpedanceVectorEnv(12); v.reset(seed=0); v.step(np.zeros((12, 2)))\n"
             "print(last())\n"
             "from hydro_env.baselines import FuzzyScheduler\n"
-            "env = gym.make('HydroImpedance-v2', inner_scheduler=FuzzyScheduler())\n"
+            "env = gym.make('HydroImpedance-v2', in_loop_table=FuzzyScheduler())\n"
             "env.reset(seed=0); env.step(np.zeros(2))\n"
             "print(last())\n")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True,

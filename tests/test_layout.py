@@ -70,7 +70,7 @@ def test_block_parts_tile_the_block_and_views_name_them() -> None:
     v = L.BLOCK.views(block)
     assert np.array_equal(v.x, ep.x0)
     assert np.array_equal(v.p, pack_plant(ep.plant))
-    assert v.n_sub[0] == ep.n_substeps and v.impedance[0] == 1.0 and v.use_fz[0] == 0.0
+    assert v.n_sub[0] == ep.n_substeps and v.impedance[0] == 1.0 and v.in_loop_table[0] == 0.0
 
 
 def test_the_lanes_work_rows_are_the_parts_of_their_layout() -> None:

@@ -25,7 +25,7 @@ from ..episode import (
     Schedule,
     check_schedule_value,
     constant_schedule,
-    in_loop_schedule,
+    pack_in_loop_table,
     signals_of,
 )
 from ..impedance import nominal_load_force, soft_deadband, zoh_step
@@ -55,7 +55,7 @@ def run_reference(ep: Episode, schedule: Schedule, impedance: bool = True,
     trace = np.zeros((n, N_TR))
     flag = FLAG_OK
     prev = np.zeros(N_TR)
-    fz = in_loop_schedule(schedule)
+    fz = pack_in_loop_table(schedule)
     scratch = np.zeros(SCRATCH_LEN)
     for k in range(n):
         t = k * dt
