@@ -240,8 +240,7 @@ class HydroImpedanceEnv(gym.Env[np.ndarray, np.ndarray]):
       elapsed fraction plus six history entries; rewards and metrics are identical for
       the same seed and actions); chirp profiles, stepped disturbances and sensor
       overrides in scenario files. The episode metrics' ``cost`` is named
-      ``total_cost`` (``info["metrics"]["cost"]`` still reads it, with a
-      ``DeprecationWarning``, until 0.2.0), and the metrics gained
+      ``total_cost`` (``info["cost"]`` is the step's constraint cost), and the metrics gained
       ``constraint_cost`` and ``constraint_rate``, and the cost's unweighted terms
       (``velocity_term``, ``force_term``, ``action_term``, ``penalty_term``); no value
       changed. The optional ``preference`` and the ``"+preference"`` observation kinds.

@@ -362,7 +362,7 @@ def report_markdown(summary: list[dict[str, Any]], title: str,
     if rows:
         policies = [r["policy"] for r in summary]
         labels, table = per_scenario(rows, policies)
-        lines += ["", "Mean cost per scenario:", "",
+        lines += ["", "Mean total_cost per scenario:", "",
                   "| policy | " + " | ".join(labels) + " |", "|---|" + "---|" * len(labels)]
         for p in policies:
             lines.append(f"| {p} | " + " | ".join(f"{table[p][lab]:.4g}" for lab in labels) + " |")

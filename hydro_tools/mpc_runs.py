@@ -276,7 +276,7 @@ def headroom_rows(data: dict[str, Any], lam: float) -> list[dict[str, Any]]:
     baselines = {name: points_of(runs[(name, 0.5)]) for name in BASELINES if (name, 0.5) in runs}
     baselines["best_fixed at lambda"] = constant_point(front, bf_row["m_c"], bf_row["b_c"])
     bf = bootstrap_ci(list(fixed.values()))
-    out = [{"policy": "best_fixed at lambda", "cost": bf, "ratio": 1.0,
+    out = [{"policy": "best_fixed at lambda", "total_cost": bf, "ratio": 1.0,
             **baselines["best_fixed at lambda"], "by_objectives": [], "by_physical": []}]
     named = (*BASELINES, "mpc", "mpc_privileged", "mpc_imitation")
     others_stored = [r["policy"] for r in data["runs"] if r["policy"] not in named]
@@ -292,7 +292,7 @@ def headroom_rows(data: dict[str, Any], lam: float) -> list[dict[str, Any]]:
         pt = points_of(rows)
         ci = bootstrap_ci(costs)
         others = {k: v for k, v in baselines.items() if k != name}
-        out.append({"policy": name, "cost": ci, "ratio": ci[0] / bf[0], **pt,
+        out.append({"policy": name, "total_cost": ci, "ratio": ci[0] / bf[0], **pt,
                     "by_objectives": dominating(pt, others, OBJECTIVES),
                     "by_physical": dominating(pt, others, PHYSICAL)})
     return out
@@ -301,7 +301,7 @@ def headroom_rows(data: dict[str, Any], lam: float) -> list[dict[str, Any]]:
 def report(suite_name: str, preferences: tuple[float, ...] = (0.5, 0.75, 0.9)) -> str:
     """Markdown: the causal headroom on a suite at each preference, from the stored files."""
     data = read_runs(config_dir() / f"mpc_{suite_name}.yaml")
-    lines = ["| lambda | policy | cost [95 % CI] | x best_fixed | velocity_nrms | force_nrms | "
+    lines = ["| lambda | policy | total_cost [95 % CI] | x best_fixed | velocity_nrms | force_nrms | "
              "velocity_rmse_mm_s | force_violation_rms_kN | dominated by |",
              "|---|---|---|---|---|---|---|---|---|"]
     for lam in preferences:
@@ -309,7 +309,7 @@ def report(suite_name: str, preferences: tuple[float, ...] = (0.5, 0.75, 0.9)) -
             if r["policy"] in BASELINES and r["policy"] not in ("switching", "fuzzy_tuned") \
                     and not r["policy"].endswith(f"{lam:g}"):
                 continue  # the table keeps the strongest baselines; the check uses all
-            m, lo, hi = r["cost"]
+            m, lo, hi = r["total_cost"]
             dom = sorted(set(r["by_objectives"]) | set(r["by_physical"]))
             lines.append(f"| {lam:g} | {r['policy']} | {m:.4g} [{lo:.4g}, {hi:.4g}] | "
                          f"{r['ratio']:.3f} | {r['velocity_nrms']:.3g} | {r['force_nrms']:.3g} | "
@@ -321,7 +321,7 @@ def report(suite_name: str, preferences: tuple[float, ...] = (0.5, 0.75, 0.9)) -
 def readme_table(lam: float = 0.5) -> str:
     """Markdown: the causal reference beside the strongest baselines on both suites at one
     preference (the README's table), from the stored files."""
-    lines = ["| suite | policy | cost [95 % CI] | x best_fixed | velocity_nrms | force_nrms |",
+    lines = ["| suite | policy | total_cost [95 % CI] | x best_fixed | velocity_nrms | force_nrms |",
              "|---|---|---|---|---|---|"]
     for suite_name in ("test", "shift"):
         rows = headroom_rows(read_runs(config_dir() / f"mpc_{suite_name}.yaml"), lam)
@@ -331,7 +331,7 @@ def readme_table(lam: float = 0.5) -> str:
                 continue
             name = {"best_fixed at lambda": "best_fixed",
                     "mpc_privileged": "mpc_privileged (not deployable)"}.get(r["policy"], r["policy"])
-            m, lo, hi = r["cost"]
+            m, lo, hi = r["total_cost"]
             lines.append(f"| {suite_name} | {name} | {m:.4g} [{lo:.4g}, {hi:.4g}] | {r['ratio']:.3f} | "
                          f"{r['velocity_nrms']:.3g} | {r['force_nrms']:.3g} |")
     return "\n".join(lines)

@@ -50,7 +50,7 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     baselines = [q for q in costs if q in ("edobc", "fuzzy", "best_fixed_paper", "best_fixed",
                                            "switching")]
-    print("| group | seeds | mean cost [95 % CI] | IQM cost [95 % CI] | worst seed | mean score "
+    print("| group | seeds | mean total_cost [95 % CI] | IQM total_cost [95 % CI] | worst seed | mean score "
           "[95 % CI] | worst score | " + " | ".join(f"seeds below {b}" for b in baselines) + " |")
     print("|---|---|---|---|---|---|---|" + "---|" * len(baselines))
     for spec in a.group:
@@ -70,7 +70,7 @@ def main(argv: list[str] | None = None) -> int:
               f"{iq[0]:.4g} [{iq[1]:.4g}, {iq[2]:.4g}] | {per_seed.max():.4g} | "
               f"{sm[0]:.4g} [{sm[1]:.4g}, {sm[2]:.4g}] | {scores.min():.4g} | " + " | ".join(beats) + " |")
     for b in baselines:
-        print(f"{b}: mean cost {costs[b].mean():.4g}")
+        print(f"{b}: mean total_cost {costs[b].mean():.4g}")
     return 0
 
 
