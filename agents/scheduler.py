@@ -693,8 +693,8 @@ class AtPreference:
         """The scheduler's action at this preference, on one observation or a batch."""
         obs = np.asarray(observation, dtype=np.float32)
         if obs.shape[-1] == self.n_obs - 1:
-            lam = np.full(obs.shape[:-1] + (1,), self.preference, dtype=np.float32)
-            obs = np.concatenate([obs, lam], axis=-1)
+            preference = np.full(obs.shape[:-1] + (1,), self.preference, dtype=np.float32)
+            obs = np.concatenate([obs, preference], axis=-1)
         elif obs.shape[-1] == self.n_obs:
             if not np.allclose(obs[..., -1], self.preference, atol=1e-6):
                 raise ValueError(f"the observation shows the preference {obs[..., -1].ravel()[0]:g}"

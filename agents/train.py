@@ -727,9 +727,9 @@ class TrainSpec:
         if not self.preferences:
             return validation_metrics(policy, self.validation_train_seeds, self.validation_paper,
                                       **kwargs)
-        return [m for lam in self.preferences
+        return [m for preference in self.preferences
                 for m in validation_metrics(policy, self.validation_train_seeds,
-                                            self.validation_paper, preference=lam, **kwargs)]
+                                            self.validation_paper, preference=preference, **kwargs)]
 
     def checked(self, policy: Policy) -> dict[str, Any]:
         """The validation summary of ``policy``, with the figures a constant dominates (a

@@ -484,8 +484,8 @@ def fit_consequents(x: np.ndarray, obs: np.ndarray, target: np.ndarray, coder: T
         w = _rule_weights(table.locate(name, val), col)
         y = (np.asarray(target[:, k], dtype=float) + 1.0) / 2.0
         c0 = x[k * N_RULES:(k + 1) * N_RULES]
-        lam = ridge * obs.shape[0] / N_RULES
-        sol = np.linalg.solve(w.T @ w + lam * np.eye(N_RULES), w.T @ y + lam * c0)
+        alpha = ridge * obs.shape[0] / N_RULES
+        sol = np.linalg.solve(w.T @ w + alpha * np.eye(N_RULES), w.T @ y + alpha * c0)
         x[k * N_RULES:(k + 1) * N_RULES] = np.clip(sol, 0.0, 1.0)
     return x
 

@@ -87,10 +87,10 @@ def best_fixed_per_preference(pairs: Sequence[tuple[float, float]], res: dict[st
     in grid order on ties), with that cost, its two objectives (normalized RMS) and their
     physical view (mean RMS in mm/s and kN)."""
     out = []
-    for lam in preferences:
-        mean = cost_at(res, lam).mean(axis=0)
+    for preference in preferences:
+        mean = cost_at(res, preference).mean(axis=0)
         j = int(np.argmin(mean))
-        out.append({"preference": float(lam), "m_c": pairs[j][0], "b_c": pairs[j][1],
+        out.append({"preference": float(preference), "m_c": pairs[j][0], "b_c": pairs[j][1],
                     "total_cost": float(mean[j]),
                     "velocity_nrms": float(np.sqrt(res["velocity_term"][:, j].mean())),
                     "force_nrms": float(np.sqrt(res["force_term"][:, j].mean())),
@@ -108,8 +108,8 @@ def suite_per_preference(pairs: Sequence[tuple[float, float]], episodes: Sequenc
     index = {(float(m), float(b)): j for j, (m, b) in enumerate(pairs)}
     out = []
     for bf in best_fixed:
-        lam = bf["preference"]
-        cost = cost_at(res, lam)
+        preference = bf["preference"]
+        cost = cost_at(res, preference)
         best = np.argmin(cost, axis=1)
         j = index[(float(bf["m_c"]), float(bf["b_c"]))]
         rows = [{"scenario": sc, "seed": seed, "m_c": pairs[int(k)][0], "b_c": pairs[int(k)][1],
@@ -117,7 +117,7 @@ def suite_per_preference(pairs: Sequence[tuple[float, float]], episodes: Sequenc
                 for i, ((sc, seed), k) in enumerate(zip(episodes, best, strict=True))]
         oracle = float(np.mean(cost[np.arange(len(rows)), best]))
         fixed = float(np.mean(cost[:, j]))
-        out.append({"preference": lam, "oracle_const": oracle, "best_fixed": fixed,
+        out.append({"preference": preference, "oracle_const": oracle, "best_fixed": fixed,
                     "ratio": oracle / fixed, "episodes": rows})
     return out
 
@@ -146,8 +146,8 @@ class PreferenceTable:
                 deterministic: bool = True) -> tuple[np.ndarray, Any]:
         """The action of the constant of the preference nearest the observation's last entry."""
         obs = np.asarray(observation, dtype=np.float64)
-        lam = obs[..., -1]
-        k = np.argmin(np.abs(lam[..., None] - self.preferences), axis=-1)
+        preference = obs[..., -1]
+        k = np.argmin(np.abs(preference[..., None] - self.preferences), axis=-1)
         return self.actions[k].copy(), state
 
 

@@ -186,11 +186,11 @@ class SimParams:
             return int(self.n_substeps)
         from .plant import stiffest_rate
 
-        lam = stiffest_rate(plant)
-        need = self.dt_control * lam * self.stability_margin / self.RK4_LIMIT
+        rate = stiffest_rate(plant)
+        need = self.dt_control * rate * self.stability_margin / self.RK4_LIMIT
         if not need <= self.max_substeps:  # also catches inf and nan
             raise ValueError(f"this plant needs {need:.3g} RK4 substeps per control tick (stiffest "
-                             f"rate {lam:.3g} 1/s); the limit is SimParams.max_substeps = "
+                             f"rate {rate:.3g} 1/s); the limit is SimParams.max_substeps = "
                              f"{self.max_substeps}. A stiff plant comes from a large beta_e, "
                              "kqx or u_max, or a small V_d, dp_lin or m")
         return max(1, math.ceil(need - 1e-12))

@@ -121,12 +121,12 @@ def _label_preferences(ax: Any, pending: list[tuple[float, float, float, str]],
     fractions, the velocity axis logarithmic)."""
     labelled: list[tuple[float, float]] = []
     lx = np.log10(xlim)
-    for lam, vm, fm, color in pending:
+    for preference, vm, fm, color in pending:
         at = ((np.log10(vm) - lx[0]) / (lx[1] - lx[0]), (fm - ylim[0]) / (ylim[1] - ylim[0]))
         if any(abs(at[0] - a) < 0.06 and abs(at[1] - b) < 0.04 for a, b in labelled):
             continue
         labelled.append(at)
-        ax.annotate(f"λ {lam:g}", (vm, fm), textcoords="offset points", xytext=(6, 5),
+        ax.annotate(f"λ {preference:g}", (vm, fm), textcoords="offset points", xytext=(6, 5),
                     fontsize=7, color=color)
 
 
@@ -167,9 +167,9 @@ def front_figure(fronts: Mapping[str, Any], path: str | Path, label: str | None 
         color = policy_color(name)
         style = _REFERENCE_STYLE.get(name, {"marker": policy_marker(name), "ls": "-"})
         if pol["conditioned"]:
-            lams = ", ".join(f"{p['preference']:g}" for p in pts)
+            preferences = ", ".join(f"{p['preference']:g}" for p in pts)
             ax.plot(v, f, color=color, ls="none", marker=style["marker"], ms=6,
-                    mec="white", mew=0.5, label=f"{name}, at lambda = {lams}", zorder=3)
+                    mec="white", mew=0.5, label=f"{name}, at lambda = {preferences}", zorder=3)
             if name not in _REFERENCE_STYLE:
                 pending += [(p["preference"], p["velocity_nrms"],
                              p["force_nrms"], color) for p in pts]

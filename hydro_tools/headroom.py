@@ -144,7 +144,8 @@ def policy_costs(scenario: str, seeds: Sequence[int]) -> dict[str, np.ndarray]:
 def report(costs: dict[str, np.ndarray], fuzzy: str, oracle: str) -> str:
     """A Markdown table: mean cost [95 % CI], score, and gain over ``oracle``, per row."""
     f, o = costs[fuzzy].mean(), costs[oracle].mean()
-    lines = ["| schedule | mean total_cost [95 % CI] | score | vs oracle_const | episodes below oracle_const |",
+    lines = ["| schedule | mean total_cost [95 % CI] | score | vs oracle_const "
+             "| episodes below oracle_const |",
              "|---|---|---|---|---|"]
     for name, c in costs.items():
         _, lo, hi = bootstrap_ci(c)

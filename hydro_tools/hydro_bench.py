@@ -50,7 +50,7 @@ import time
 from collections.abc import Sequence
 from dataclasses import replace
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, NamedTuple
 
 import numpy as np
 from tqdm import tqdm
@@ -219,9 +219,14 @@ def policy_for(spec: PolicySpec, scenario: str, seeds: list[int]
 JOB_EPISODES = 100
 
 
-#: One job: a policy, a scenario, its seeds, the agent rate's step, and the preference
-#: lambda the episodes run at (``--preferences``; None: the default weights).
-Job = tuple["PolicySpec", str, list[int], float, float | None]
+class Job(NamedTuple):
+    """One job of a run: a policy on one scenario's seeds, side by side."""
+
+    spec: PolicySpec
+    scenario: str  # a built-in name or a YAML path
+    seeds: list[int]
+    agent_dt: float  # s, the agent step the episodes run at
+    preference: float | None  # the lambda the episodes run at (--preferences); None: default weights
 
 
 def jobs_of(specs: Sequence[PolicySpec], entries: list[tuple[str, list[int]]], agent_dt: float,
@@ -229,7 +234,7 @@ def jobs_of(specs: Sequence[PolicySpec], entries: list[tuple[str, list[int]]], a
     """Every policy on every scenario, at most :data:`JOB_EPISODES` episodes a job (the bar
     moves every few seconds, and --jobs shares the work evenly; each episode is its own
     seed, so the rows do not depend on the split)."""
-    return [(spec, scenario, s[k:k + JOB_EPISODES], agent_dt, preference) for spec in specs
+    return [Job(spec, scenario, s[k:k + JOB_EPISODES], agent_dt, preference) for spec in specs
             for scenario, s in entries for k in range(0, len(s), JOB_EPISODES)]
 
 
@@ -244,18 +249,17 @@ def run_job(job: Job) -> list[dict[str, Any]]:
     """
     from hydro_env.evaluation import episode_metrics_batch
 
-    spec, scenario, seeds, agent_dt, lam = job
-    policy, kwargs = policy_for(spec, scenario, seeds)
+    policy, kwargs = policy_for(job.spec, job.scenario, job.seeds)
     # a model runs in the environment it was trained for (validate() checked its rate)
-    env_kwargs = {**kwargs, "agent_dt": agent_dt}
-    if lam is not None:
-        env_kwargs["preference"] = lam
+    env_kwargs = {**kwargs, "agent_dt": job.agent_dt}
+    if job.preference is not None:
+        env_kwargs["preference"] = job.preference
     elif env_kwargs.get("preference") == "random":
         env_kwargs.pop("preference")
-    metrics = episode_metrics_batch(policy, scenario, seeds, **env_kwargs)
-    extra = {} if lam is None else {"preference": lam}
-    return [{"policy": spec.name, "scenario": scenario_label(scenario), "seed": s, **m, **extra}
-            for s, m in zip(seeds, metrics, strict=True)]
+    metrics = episode_metrics_batch(policy, job.scenario, job.seeds, **env_kwargs)
+    extra = {} if job.preference is None else {"preference": job.preference}
+    return [{"policy": job.spec.name, "scenario": scenario_label(job.scenario), "seed": s, **m,
+             **extra} for s, m in zip(job.seeds, metrics, strict=True)]
 
 
 def _csv(rows: list[dict[str, Any]], cols: list[str]) -> str:
@@ -702,21 +706,19 @@ def run_inputs(specs: list[PolicySpec], entries: list[tuple[str, list[int]]]) ->
 
 def job_name(job: Job) -> str:
     """A job in a message: its policy, scenario, seeds (and preference)."""
-    spec, scenario, seeds, _, lam = job
-    at = "" if lam is None else f" at preference {lam:g}"
-    return f"{spec.name} on {scenario_label(scenario)}, seeds {seeds[0]}..{seeds[-1]}{at}"
+    at = "" if job.preference is None else f" at preference {job.preference:g}"
+    return f"{job.spec.name} on {scenario_label(job.scenario)}, seeds {job.seeds[0]}..{job.seeds[-1]}{at}"
 
 
 def _portable(job: Job) -> Job:
     """The job with its scenario file and model file as absolute paths: a Ray worker's
     working directory is not this process's."""
-    spec, scenario, seeds, agent_dt, lam = job
-    path = Path(scenario)
-    if path.suffix in (".yaml", ".yml") and path.is_file():
-        scenario = str(path.resolve())
+    path, spec = Path(job.scenario), job.spec
+    scenario = str(path.resolve()) if path.suffix in (".yaml", ".yml") and path.is_file() \
+        else job.scenario
     if spec.kind in ("model", "trusted_model"):
         spec = replace(spec, arg=str(Path(spec.arg).resolve()))
-    return spec, scenario, seeds, agent_dt, lam
+    return job._replace(spec=spec, scenario=scenario)
 
 
 def _run_jobs(job_list: Sequence[Job], executor: Executor, progress: bool,
@@ -903,8 +905,8 @@ def _preference_section(work: Path, specs: list[PolicySpec], entries: list[tuple
     refs = bp.reference_specs(table)
     _stage(progress, f"running {', '.join(sp.name for sp in conditioned) or 'the references'} "
                      f"at each of the {len(refs)} preferences")
-    job_list = [job for lam in PREFERENCES
-                for job in jobs_of([*conditioned, *refs[lam]], entries, agent_dt, float(lam))]
+    job_list = [job for preference in PREFERENCES
+                for job in jobs_of([*conditioned, *refs[preference]], entries, agent_dt, float(preference))]
     pref_rows = _run_jobs(job_list, executor, progress, desc="hydro-bench: preferences")
     free = [sp.name for sp in specs if sp not in conditioned and sp.name not in bp.NOT_DERIVED]
     pref_rows += bp.derived_rows(rows, free)

@@ -70,14 +70,14 @@ def reference_specs(table: dict[str, Any]) -> dict[float, list[PolicySpec]]:
 
     fixed = {float(r["preference"]): (float(r["m_c"]), float(r["b_c"])) for r in best_fixed_rows()}
     stored = {float(r["preference"]) for r in table["per_preference"]}
-    missing = [lam for lam in PREFERENCES if float(lam) not in stored or float(lam) not in fixed]
+    missing = [p for p in PREFERENCES if float(p) not in stored or float(p) not in fixed]
     if missing:
         raise ValueError(f"the stored per-preference tables lack the preferences {missing}")
     out = {}
     for row in table["per_preference"]:
-        lam = float(row["preference"])
+        preference = float(row["preference"])
         episodes = {(r["scenario"], int(r["seed"])): r for r in row["episodes"]}
-        out[lam] = [PolicySpec(BEST_FIXED, "fixed", fixed[lam]),
+        out[preference] = [PolicySpec(BEST_FIXED, "fixed", fixed[preference]),
                     PolicySpec(ORACLE, "oracle_const", episodes)]
     return out
 
@@ -86,10 +86,11 @@ def derived_rows(rows: list[dict[str, Any]], names: list[str]) -> list[dict[str,
     """The main run's rows of preference-free policies, at every preference: the same
     episodes, with ``total_cost`` at that preference."""
     out = []
-    for lam in PREFERENCES:
+    for preference in PREFERENCES:
         for r in rows:
             if r["policy"] in names:
-                out.append({**r, "preference": float(lam), "total_cost": float(cost_at(r, lam))})
+                out.append({**r, "preference": float(preference),
+                            "total_cost": float(cost_at(r, preference))})
     return out
 
 
@@ -119,16 +120,16 @@ def summarize_preferences(rows: list[dict[str, Any]], policies: list[str],
     opened = open_preferences(table)
     runs = _by_episode(rows)
     out = []
-    for lam in map(float, PREFERENCES):
-        fuzzy = np.array([r["total_cost"] for r in runs[("fuzzy", lam)]])
-        oracle = np.array([r["total_cost"] for r in runs[(ORACLE, lam)]])
-        fixed = np.array([r["total_cost"] for r in runs[(BEST_FIXED, lam)]])
-        edobc = [r["force_violation_rms_kN"] for r in runs[("edobc", lam)]]
+    for preference in map(float, PREFERENCES):
+        fuzzy = np.array([r["total_cost"] for r in runs[("fuzzy", preference)]])
+        oracle = np.array([r["total_cost"] for r in runs[(ORACLE, preference)]])
+        fixed = np.array([r["total_cost"] for r in runs[(BEST_FIXED, preference)]])
+        edobc = [r["force_violation_rms_kN"] for r in runs[("edobc", preference)]]
         for p in _in_table_order(policies):
-            mine = runs[(p, lam)]
+            mine = runs[(p, preference)]
             cost = np.array([r["total_cost"] for r in mine])
-            row: dict[str, Any] = {"preference": lam, "policy": p, "episodes": len(mine),
-                                   "open": opened[lam]}
+            row: dict[str, Any] = {"preference": preference, "policy": p, "episodes": len(mine),
+                                   "open": opened[preference]}
             row["total_cost"], row["total_cost_ci_low"], row["total_cost_ci_high"] = bootstrap_ci(cost)
             row["score"], row["score_ci_low"], row["score_ci_high"] = normalized_score(
                 cost, fuzzy, oracle)
@@ -141,7 +142,7 @@ def summarize_preferences(rows: list[dict[str, Any]], policies: list[str],
             row["vs_best_fixed"] = float(cost.mean() / fixed.mean())
             gap = fixed.mean() - oracle.mean()
             row["gap_recovered"] = (float((fixed.mean() - cost.mean()) / gap)
-                                    if opened[lam] and gap > 0 else float("nan"))
+                                    if opened[preference] and gap > 0 else float("nan"))
             row["impedance_off"], row["off_eligible"] = impedance_off(
                 [r["force_violation_rms_kN"] for r in mine], edobc)
             out.append(row)
@@ -159,24 +160,24 @@ SUMMARY_COLUMNS = ["preference", "open", "policy", "episodes", "total_cost", "to
 
 
 def _objective_matrix(runs: dict[tuple[str, float], list[dict[str, Any]]], policy: str,
-                      lams: list[float], label: str | None = None) -> tuple[np.ndarray, np.ndarray]:
+                      preferences: list[float], label: str | None = None) -> tuple[np.ndarray, np.ndarray]:
     """Per-episode terms of the objectives of a policy (velocity_term, force_term), shape
     (episodes, preferences)."""
-    cols = [[r for r in runs[(policy, lam)] if label is None or r["scenario"] == label]
-            for lam in lams]
+    cols = [[r for r in runs[(policy, preference)] if label is None or r["scenario"] == label]
+            for preference in preferences]
     v = np.array([[r["velocity_term"] for r in c] for c in cols]).T
     f = np.array([[r["force_term"] for r in c] for c in cols]).T
     return v, f
 
 
-def _points(v: np.ndarray, f: np.ndarray, lams: Sequence[float | None], with_ci: bool
+def _points(v: np.ndarray, f: np.ndarray, preferences: Sequence[float | None], with_ci: bool
             ) -> list[dict[str, Any]]:
     """The objectives' points (normalized RMS) of per-episode terms, with their CIs."""
     from hydro_env.benchmark.stats import nrms_ci
 
     pts = []
-    for k, lam in enumerate(lams):
-        p: dict[str, Any] = {"preference": lam, "velocity_nrms": float(np.sqrt(v[:, k].mean())),
+    for k, preference in enumerate(preferences):
+        p: dict[str, Any] = {"preference": preference, "velocity_nrms": float(np.sqrt(v[:, k].mean())),
                              "force_nrms": float(np.sqrt(f[:, k].mean()))}
         if with_ci:
             p["velocity_ci"] = list(nrms_ci(v[:, k])[1:])
@@ -193,7 +194,7 @@ def fronts_data(rows: list[dict[str, Any]], policies: list[str], conditioned: se
     same, without CIs, per paper figure of the suite."""
     from hydro_env.baselines.oracle import front_means, front_objectives
 
-    lams = [float(x) for x in PREFERENCES]
+    preferences = [float(x) for x in PREFERENCES]
     runs = _by_episode(rows)
 
     def part(label: str | None) -> dict[str, Any]:
@@ -207,10 +208,10 @@ def fronts_data(rows: list[dict[str, Any]], policies: list[str], conditioned: se
                             **body["grid"]}
         for p in _in_table_order(policies):
             multi = p in conditioned or p in (BEST_FIXED, ORACLE)
-            v, f = _objective_matrix(runs, p, lams if multi else lams[:1], label)
+            v, f = _objective_matrix(runs, p, preferences if multi else preferences[:1], label)
             body["episodes"] = int(v.shape[0])
             entry: dict[str, Any] = {"conditioned": multi,
-                                     "points": _points(v, f, lams if multi else [None], label is None)}
+                                     "points": _points(v, f, preferences if multi else [None], label is None)}
             if label is None:
                 entry["hypervolume"] = list(hypervolume_ci(v, f))
             body["policies"][p] = entry
@@ -219,7 +220,7 @@ def fronts_data(rows: list[dict[str, Any]], policies: list[str], conditioned: se
     labels = list(dict.fromkeys(r["scenario"] for r in rows))
     figures = [lab for lab in labels if lab.startswith("paper_fig")]
     return {"suite": suite, "reference_point": list(HYPERVOLUME_REFERENCE),
-            "preferences": lams, **part(None),
+            "preferences": preferences, **part(None),
             "scenarios": {lab: part(lab) for lab in figures}}
 
 
@@ -235,9 +236,9 @@ def preferences_markdown(summary: list[dict[str, Any]], fronts: dict[str, Any]) 
              f"{BEST_FIXED} on the test suite; open: {', '.join(opened) or 'none'}. "
              "Costs and scores are at the preference's weights; preference-free policies "
              "run once and are weighed at each preference.", ""]
-    for lam in dict.fromkeys(r["preference"] for r in summary):
-        mine = [r for r in summary if r["preference"] == lam]
-        lines += [f"### lambda = {lam:g}{' (open)' if mine[0]['open'] else ''}", "",
+    for preference in dict.fromkeys(r["preference"] for r in summary):
+        mine = [r for r in summary if r["preference"] == preference]
+        lines += [f"### lambda = {preference:g}{' (open)' if mine[0]['open'] else ''}", "",
                   "| policy | total_cost | vs best_fixed | gap recovered | score | "
                   "velocity_nrms | force_nrms | velocity_rmse_mm_s | force_violation_rms_kN | "
                   "force_violation_peak_kN | impedance off |",

@@ -37,10 +37,10 @@ def validation_cost(path: Path, preferences: tuple[float, ...]) -> dict[str, flo
     sched = load_scheduler(path)
     kind = {"observation": sched.env_kwargs["observation"]} if sched.env_kwargs else {}
     out = {}
-    for lam in preferences:
-        rows = suite_metrics(sched, validation_suite(), **kind, preference=lam)
-        out[f"{lam:g}"] = float(np.mean([r["total_cost"] for r in rows]))
-    out["mean"] = float(np.mean([out[f"{lam:g}"] for lam in preferences]))
+    for preference in preferences:
+        rows = suite_metrics(sched, validation_suite(), **kind, preference=preference)
+        out[f"{preference:g}"] = float(np.mean([r["total_cost"] for r in rows]))
+    out["mean"] = float(np.mean([out[f"{preference:g}"] for preference in preferences]))
     return out
 
 

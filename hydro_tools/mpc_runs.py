@@ -182,14 +182,14 @@ def read_runs(path: Path) -> dict[str, Any]:
     return data
 
 
-def best_fixed_costs(suite_name: str, lam: float) -> dict[tuple[str, int], float]:
+def best_fixed_costs(suite_name: str, preference: float) -> dict[tuple[str, int], float]:
     """Each episode's cost of that lambda's best_fixed (``configs/preferences_<suite>.yaml``)."""
     data = read_yaml(config_dir() / f"preferences_{suite_name}.yaml")
     for block in data["per_preference"]:
-        if float(block["preference"]) == lam:
+        if float(block["preference"]) == preference:
             return {(e["scenario"], int(e["seed"])): float(e["best_fixed_cost"])
                     for e in block["episodes"]}
-    raise ValueError(f"preference {lam:g} is not in preferences_{suite_name}.yaml")
+    raise ValueError(f"preference {preference:g} is not in preferences_{suite_name}.yaml")
 
 
 def evaluate(suite_name: str, preferences: list[float], variants: list[str],
@@ -208,21 +208,22 @@ def evaluate(suite_name: str, preferences: list[float], variants: list[str],
         if previous.get("settings") != settings or previous.get("suite") != suite_name:
             raise ValueError("the output file holds runs of another search or suite; give "
                              "another --out")
-        done = {(v, lam) for v in variants for lam in preferences}
+        done = {(v, preference) for v in variants for preference in preferences}
         out["runs"] = [r for r in previous["runs"] if (r["policy"], r["preference"]) not in done]
-    for lam in preferences:
-        fixed = best_fixed_costs(suite_name, lam)
+    for preference in preferences:
+        fixed = best_fixed_costs(suite_name, preference)
         for name in variants:
             policy, kwargs = named_policy(name)
             t0 = time.perf_counter()
-            rows = run_entries(policy, entries, lam, desc=f"{name} at {lam:g}", env_kwargs=kwargs)
+            rows = run_entries(policy, entries, preference, desc=f"{name} at {preference:g}",
+                               env_kwargs=kwargs)
             s = summary_of(rows)
             bf = float(np.mean([fixed[(r["scenario"], r["seed"])] for r in rows]))
-            run = {"policy": name, "preference": lam, "command": command,
+            run = {"policy": name, "preference": preference, "command": command,
                    "date": date.today().isoformat(), **s, "best_fixed": bf,
                    "ratio": s["total_cost"] / bf, "wall_s": round(time.perf_counter() - t0, 1),
                    "episodes": rows}
-            print(f"mpc evaluate: {suite_name} {name} lambda={lam:g}: cost {s['total_cost']:.3f}"
+            print(f"mpc evaluate: {suite_name} {name} lambda={preference:g}: cost {s['total_cost']:.3f}"
                   f" best_fixed {bf:.3f} ratio {run['ratio']:.3f}", file=sys.stderr, flush=True)
             out["runs"].append(run)
             out["runs"].sort(key=lambda r: (r["preference"], r["policy"]))
@@ -263,15 +264,15 @@ def dominating(point: dict[str, float], others: dict[str, dict[str, float]],
     return [n for n, o in others.items() if all(o[a] < point[a] for a in axes)]
 
 
-def headroom_rows(data: dict[str, Any], lam: float) -> list[dict[str, Any]]:
-    """At ``lam``: each stored scheduler's cost with its CI, its ratio to that lambda's
+def headroom_rows(data: dict[str, Any], preference: float) -> list[dict[str, Any]]:
+    """At ``preference``: each stored scheduler's cost with its CI, its ratio to that lambda's
     best_fixed, its points, and the deployable baselines that dominate it."""
     suite_name = data["suite"]
     front = load_front(suite_name)
     if front is None:
         raise ValueError(f"no stored constant front of {suite_name}")
-    bf_row = next(r for r in best_fixed_rows() if r["preference"] == lam)
-    fixed = best_fixed_costs(suite_name, lam)
+    bf_row = next(r for r in best_fixed_rows() if r["preference"] == preference)
+    fixed = best_fixed_costs(suite_name, preference)
     runs = {(r["policy"], r["preference"]): r["episodes"] for r in data["runs"]}
     baselines = {name: points_of(runs[(name, 0.5)]) for name in BASELINES if (name, 0.5) in runs}
     baselines["best_fixed at lambda"] = constant_point(front, bf_row["m_c"], bf_row["b_c"])
@@ -281,12 +282,12 @@ def headroom_rows(data: dict[str, Any], lam: float) -> list[dict[str, Any]]:
     named = (*BASELINES, "mpc", "mpc_privileged", "mpc_imitation")
     others_stored = [r["policy"] for r in data["runs"] if r["policy"] not in named]
     for name in (*named, *dict.fromkeys(others_stored)):  # e.g. model files, in stored order
-        if (name, lam) in runs:
-            rows = runs[(name, lam)]
+        if (name, preference) in runs:
+            rows = runs[(name, preference)]
             costs = [r["total_cost"] for r in rows]
         elif name in BASELINES and (name, 0.5) in runs:
             rows = runs[(name, 0.5)]
-            costs = [float(cost_at(r, lam)) for r in rows]
+            costs = [float(cost_at(r, preference)) for r in rows]
         else:
             continue
         pt = points_of(rows)
@@ -304,27 +305,27 @@ def report(suite_name: str, preferences: tuple[float, ...] = (0.5, 0.75, 0.9)) -
     lines = ["| lambda | policy | total_cost [95 % CI] | x best_fixed | velocity_nrms | force_nrms | "
              "velocity_rmse_mm_s | force_violation_rms_kN | dominated by |",
              "|---|---|---|---|---|---|---|---|---|"]
-    for lam in preferences:
-        for r in headroom_rows(data, lam):
+    for preference in preferences:
+        for r in headroom_rows(data, preference):
             if r["policy"] in BASELINES and r["policy"] not in ("switching", "fuzzy_tuned") \
-                    and not r["policy"].endswith(f"{lam:g}"):
+                    and not r["policy"].endswith(f"{preference:g}"):
                 continue  # the table keeps the strongest baselines; the check uses all
             m, lo, hi = r["total_cost"]
             dom = sorted(set(r["by_objectives"]) | set(r["by_physical"]))
-            lines.append(f"| {lam:g} | {r['policy']} | {m:.4g} [{lo:.4g}, {hi:.4g}] | "
+            lines.append(f"| {preference:g} | {r['policy']} | {m:.4g} [{lo:.4g}, {hi:.4g}] | "
                          f"{r['ratio']:.3f} | {r['velocity_nrms']:.3g} | {r['force_nrms']:.3g} | "
                          f"{r['velocity_rmse_mm_s']:.3g} | {r['force_violation_rms_kN']:.3g} | "
                          f"{', '.join(dom) or 'none'} |")
     return "\n".join(lines)
 
 
-def readme_table(lam: float = 0.5) -> str:
+def readme_table(preference: float = 0.5) -> str:
     """Markdown: the causal reference beside the strongest baselines on both suites at one
     preference (the README's table), from the stored files."""
     lines = ["| suite | policy | total_cost [95 % CI] | x best_fixed | velocity_nrms | force_nrms |",
              "|---|---|---|---|---|---|"]
     for suite_name in ("test", "shift"):
-        rows = headroom_rows(read_runs(config_dir() / f"mpc_{suite_name}.yaml"), lam)
+        rows = headroom_rows(read_runs(config_dir() / f"mpc_{suite_name}.yaml"), preference)
         for r in rows:
             if r["policy"] not in ("best_fixed at lambda", "switching", "fuzzy_tuned", "mpc",
                                    "mpc_privileged", "mpc_imitation"):

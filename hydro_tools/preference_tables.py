@@ -77,8 +77,8 @@ def evaluate(policy_name: str, suite_name: str) -> int:
           "force_violation_rms_kN | open |")
     print("|---|---|---|---|---|---|---|---|---|---|---|")
     for row in read_yaml(source)["per_preference"]:
-        lam = float(row["preference"])
-        ms = suite_metrics(policy, entries, **{**env_kwargs, "preference": lam})
+        preference = float(row["preference"])
+        ms = suite_metrics(policy, entries, **{**env_kwargs, "preference": preference})
         keys = [(scenario_label(sc), int(s)) for sc, seeds in entries for s in seeds]
         ref = {(r["scenario"], int(r["seed"])): r for r in row["episodes"]}
         mine = np.array([m["total_cost"] for m in ms])
@@ -93,7 +93,7 @@ def evaluate(policy_name: str, suite_name: str) -> int:
         vn, fn = objective_point(ms)
         v = np.mean([m["velocity_rmse_mm_s"] for m in ms])
         f = np.mean([m["force_violation_rms_kN"] for m in ms])
-        print(f"| {lam:g} | {c[0]:.4g} [{c[1]:.4g}, {c[2]:.4g}] | {bf[0]:.4g} [{bf[1]:.4g}, "
+        print(f"| {preference:g} | {c[0]:.4g} [{c[1]:.4g}, {c[2]:.4g}] | {bf[0]:.4g} [{bf[1]:.4g}, "
               f"{bf[2]:.4g}] | {orc[0]:.4g} | {c[0] / bf[0]:.3f}x | {gap} | {vn:.3g} | "
               f"{fn:.3g} | {v:.3g} | {f:.3g} | "
               f"{'yes' if row['open'] else 'no'} |", flush=True)
@@ -133,16 +133,16 @@ def figures(policy_name: str, sweep: tuple[float, ...] = FIGURE_SWEEP) -> int:
     met = 0
     for fig in PAPER_LOAD_FIGS:
         fz = point(episode_metrics_batch(FuzzyScheduler(), fig, seeds))
-        pts = {lam: point(episode_metrics_batch(policy, fig, seeds,
-                                                **{**env_kwargs, "preference": lam}))
-               for lam in sweep}
+        pts = {preference: point(episode_metrics_batch(policy, fig, seeds,
+                                                **{**env_kwargs, "preference": preference}))
+               for preference in sweep}
         margins = dominance_margins(fz, np.array(list(pts.values())))
-        lams = list(pts)
-        wins = [lams[k] for k in np.flatnonzero(margins > 0)]
+        preferences = list(pts)
+        wins = [preferences[k] for k in np.flatnonzero(margins > 0)]
         k = int(np.argmax(margins))
         met += bool(wins)
         print(f"| {fig} | ({fz[0]:.3g}, {fz[1]:.3g}) | {', '.join(f'{x:g}' for x in wins) or 'none'} "
-              f"| {lams[k]:g}: ({pts[lams[k]][0]:.3g}, {pts[lams[k]][1]:.3g}); "
+              f"| {preferences[k]:g}: ({pts[preferences[k]][0]:.3g}, {pts[preferences[k]][1]:.3g}); "
               f"{100 * margins[k]:+.1f} % |", flush=True)
     print(f"{met} of {len(PAPER_LOAD_FIGS)} figures: some preference is lower than fuzzy on both "
           f"axes (means over noise seeds {seeds[0]}-{seeds[-1]}; margin: the smaller relative "

@@ -211,7 +211,7 @@ def test_the_preference_reward_scale_divides_each_episode_by_its_own_preference(
     assert np.isclose(scaled.scale_of(np.array([0.3]))[0],
                       rows[0.25] + (rows[0.5] - rows[0.25]) * 0.2)
     obs_r, obs_s = raw.reset(), scaled.reset()
-    lam = obs_r[:, -1].copy()
+    preference = obs_r[:, -1].copy()
     ends = 0
     rng = np.random.default_rng(0)
     for _ in range(45):
@@ -219,9 +219,9 @@ def test_the_preference_reward_scale_divides_each_episode_by_its_own_preference(
         obs_r, rew_r, done, _ = raw.step(act)
         obs_s, rew_s, done_s, _ = scaled.step(act)
         assert np.array_equal(obs_r, obs_s) and np.array_equal(done, done_s)
-        assert np.allclose(rew_s, rew_r / scaled.scale_of(lam), rtol=1e-12)
+        assert np.allclose(rew_s, rew_r / scaled.scale_of(preference), rtol=1e-12)
         ends += int(done.sum())
-        lam = np.where(done, obs_r[:, -1], lam)
+        preference = np.where(done, obs_r[:, -1], preference)
     assert ends == 6
     with pytest.raises(ValueError, match="positive total_cost"):
         PreferenceRewardScale(raw, [{"preference": 0.5, "total_cost": 0.0}])
@@ -799,8 +799,8 @@ def test_a_conditioned_run_validates_over_the_preferences_and_reads_its_own(
     obs, _ = env.reset(seed=0)
     for _ in range(30):
         obs, *_ = env.step(sched.predict(obs)[0])
-    shown = {lam: sched.predict(np.concatenate([obs[:-1], [lam]]).astype(np.float32))[0]
-             for lam in PREFERENCES}
+    shown = {preference: sched.predict(np.concatenate([obs[:-1], [preference]]).astype(np.float32))[0]
+             for preference in PREFERENCES}
     assert len({tuple(a) for a in shown.values()}) == len(PREFERENCES)  # it reads it
     # the bar: each preference's best_fixed, chosen by the preference the observation shows
     from hydro_env.agents.train import TrainSpec, load_agent_config

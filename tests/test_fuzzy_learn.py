@@ -241,7 +241,7 @@ def test_distill_takes_a_conditioned_teacher_at_one_preference(tmp_path: Path) -
                        "--no-progress"]) == 0
     assert "teacher mpc_imitation_scheduler.zip" in out.read_text()
     obs = np.zeros((3, 13), dtype=np.float32)
-    at = [load_shipped("mpc_imitation", preference=lam).predict(obs)[0] for lam in (0.1, 0.9)]
+    at = [load_shipped("mpc_imitation", preference=preference).predict(obs)[0] for preference in (0.1, 0.9)]
     assert not np.allclose(at[0], at[1])  # the preference it is held at matters
 
 

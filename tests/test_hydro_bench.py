@@ -550,9 +550,9 @@ def test_preferences_section_replays_the_stored_baselines(small_test_suite: None
         main_rows = {(r["policy"], r["scenario"], r["seed"]): r for r in csv.DictReader(fh)}
     table = read_yaml(ROOT / "configs" / "preferences_test.yaml")
     for block in table["per_preference"]:
-        lam = float(block["preference"])
+        preference = float(block["preference"])
         stored = {(e["scenario"], str(e["seed"])): e for e in block["episodes"]}
-        mine = [r for r in rows if float(r["preference"]) == lam]
+        mine = [r for r in rows if float(r["preference"]) == preference]
         # fuzzy and edobc (a reference of every run), best_fixed_per_preference, oracle_const
         assert len(mine) == 4 * 4
         for r in mine:
@@ -565,7 +565,7 @@ def test_preferences_section_replays_the_stored_baselines(small_test_suite: None
             else:
                 terms = {k: float(v) for k, v in main_rows[(r["policy"], r["scenario"], r["seed"])].items()
                          if k not in ("policy", "scenario", "seed")}
-                assert cost == pytest.approx(cost_at(terms, lam), rel=1e-9)
+                assert cost == pytest.approx(cost_at(terms, preference), rel=1e-9)
     fronts = read_yaml(out / "fronts.yaml")
     assert [p["preference"] for p in fronts["policies"][BEST_FIXED]["points"]] == list(PREFERENCES)
     assert len(fronts["policies"]["fuzzy"]["points"]) == 1
@@ -607,8 +607,8 @@ def test_a_conditioned_policy_turns_the_preferences_on_and_runs_at_each(
         rows = [r for r in csv.DictReader(fh) if r["policy"] == "ppo_preference"]
     with (out / "metrics.csv").open() as fh:
         main_rows = [r for r in csv.DictReader(fh) if r["policy"] == "ppo_preference"]
-    at = {lam: sorted((r["scenario"], r["seed"], r["force_violation_rms_kN"]) for r in rows
-                      if float(r["preference"]) == lam) for lam in (0.1, 0.5, 0.9)}
+    at = {preference: sorted((r["scenario"], r["seed"], r["force_violation_rms_kN"]) for r in rows
+                      if float(r["preference"]) == preference) for preference in (0.1, 0.5, 0.9)}
     assert at[0.1] != at[0.9]  # another preference, another episode
     default = sorted((r["scenario"], r["seed"], r["force_violation_rms_kN"]) for r in main_rows)
     assert default == at[0.5]  # the main rows: lambda = 0.5, the default weights

@@ -127,15 +127,15 @@ def max_eigenvalue_modulus(n_samples: int = 4000, seed: int = 0) -> float:
 
 def test_rk4_substep_has_stability_margin() -> None:
     """RK4 is stable for h*|lambda| < 2.785 on the negative real axis; demand a margin of 2."""
-    lam = max_eigenvalue_modulus()
+    rate = max_eigenvalue_modulus()
     bound = plant.stiffest_rate(P)
     sim = SimParams.default()
     h = sim.dt_control / sim.substeps_for(P)
-    print(f"sampled max |lambda| = {lam:.4g} 1/s, analytic bound {bound:.4g} 1/s, h = {h:.3g} s, "
-          f"h*|lambda| = {h * lam:.3f}")
-    assert lam <= bound  # the analytic bound that picks the step is an upper bound
-    assert bound < 1.02 * lam  # ... and a tight one
-    assert h * lam < 2.785 / 2
+    print(f"sampled max |lambda| = {rate:.4g} 1/s, analytic bound {bound:.4g} 1/s, h = {h:.3g} s, "
+          f"h*|lambda| = {h * rate:.3f}")
+    assert rate <= bound  # the analytic bound that picks the step is an upper bound
+    assert bound < 1.02 * rate  # ... and a tight one
+    assert h * rate < 2.785 / 2
 
 
 @pytest.mark.parametrize("overrides", [{"beta_e": 2.0e9}, {"V_d": 2.0e-5}, {"dp_lin": 1.0e4}])

@@ -105,10 +105,10 @@ def test_one_run_gives_the_cost_at_every_preference() -> None:
     seeds = list(range(1000, 1012))
     base = episode_metrics_batch(FuzzyScheduler(), "train", seeds)
     assert set(TERM_NAMES) <= set(METRIC_NAMES)
-    for lam in (0.0, 0.1, 0.5, 0.9, 1.0):
-        at = episode_metrics_batch(FuzzyScheduler(), "train", seeds, preference=lam)
+    for preference in (0.0, 0.1, 0.5, 0.9, 1.0):
+        at = episode_metrics_batch(FuzzyScheduler(), "train", seeds, preference=preference)
         for b, m in zip(base, at, strict=True):
-            assert cost_at(b, lam) == pytest.approx(m["total_cost"], rel=1e-12)
+            assert cost_at(b, preference) == pytest.approx(m["total_cost"], rel=1e-12)
             assert b["velocity_rmse_mm_s"] == m["velocity_rmse_mm_s"]
     # the termination penalty is outside the preference: the same at every one
     sums = {"n": 10.0, "ev2": 0.0, "eadj2": 0.0, "viol2": 0.0, "viol_max": 0.0, "n_out": 0.0,
@@ -170,10 +170,10 @@ def _stored(name: str) -> dict:
     return read_yaml(config_dir() / f"preferences_{name}.yaml")
 
 
-@pytest.mark.parametrize("lam", [0.1, 0.9, pytest.param(0.25, marks=pytest.mark.slow),
+@pytest.mark.parametrize("preference", [0.1, 0.9, pytest.param(0.25, marks=pytest.mark.slow),
                                  pytest.param(0.5, marks=pytest.mark.slow),
                                  pytest.param(0.75, marks=pytest.mark.slow)])
-def test_the_stored_best_fixed_per_preference_reproduces_on_its_draws(lam: float) -> None:
+def test_the_stored_best_fixed_per_preference_reproduces_on_its_draws(preference: float) -> None:
     """A preference's stored constant, run at that preference on the 200 tuning draws,
     costs what the table says; at 0.5 it is configs/best_fixed.yaml's constant."""
     from hydro_env.baselines import FixedImpedance
@@ -182,7 +182,7 @@ def test_the_stored_best_fixed_per_preference_reproduces_on_its_draws(lam: float
 
     table = _stored("tuning")
     assert table["preferences"] == list(PREFERENCES)
-    for row in [r for r in table["best_fixed"] if r["preference"] == lam]:
+    for row in [r for r in table["best_fixed"] if r["preference"] == preference]:
         ms = episode_metrics_batch(FixedImpedance(row["m_c"], row["b_c"]), "train",
                                    list(TUNING_SEEDS), preference=row["preference"])
         assert np.mean([m["total_cost"] for m in ms]) == pytest.approx(row["total_cost"], rel=1e-9)
@@ -219,11 +219,11 @@ def test_the_per_preference_tables_are_reproduced_by_their_command(tmp_path) -> 
     assert read_yaml(tmp_path / "t.yaml")["best_fixed"] == _stored("tuning")["best_fixed"]
 
 
-@pytest.mark.parametrize("lam", [0.9, pytest.param(0.1, marks=pytest.mark.slow),
+@pytest.mark.parametrize("preference", [0.9, pytest.param(0.1, marks=pytest.mark.slow),
                                  pytest.param(0.25, marks=pytest.mark.slow),
                                  pytest.param(0.5, marks=pytest.mark.slow),
                                  pytest.param(0.75, marks=pytest.mark.slow)])
-def test_the_stored_test_table_replays_episode_by_episode(lam: float) -> None:
+def test_the_stored_test_table_replays_episode_by_episode(preference: float) -> None:
     """configs/preferences_test.yaml at one preference: each episode's best_fixed cost and
     its oracle_const constant's cost come back when run at that preference (the figures
     and 100 train draws; all 520 episodes in the slow run's other preferences)."""
@@ -233,17 +233,17 @@ def test_the_stored_test_table_replays_episode_by_episode(lam: float) -> None:
     from hydro_env.benchmark.protocol import OPEN_RATIO, scenario_label, suite
 
     table = _stored("test")
-    row = next(r for r in table["per_preference"] if r["preference"] == lam)
-    tuned = next(r for r in _stored("tuning")["best_fixed"] if r["preference"] == lam)
+    row = next(r for r in table["per_preference"] if r["preference"] == preference)
+    tuned = next(r for r in _stored("tuning")["best_fixed"] if r["preference"] == preference)
     ref = {(r["scenario"], int(r["seed"])): r for r in row["episodes"]}
     amap = ActionMap.named("wide")
     for scenario, seeds in suite("test"):
-        seeds = seeds[:100] if lam == 0.9 else seeds
+        seeds = seeds[:100] if preference == 0.9 else seeds
         mine = [ref[(scenario_label(scenario), s)] for s in seeds]
         fixed = episode_metrics_batch(FixedImpedance(tuned["m_c"], tuned["b_c"]), scenario,
-                                      seeds, preference=lam)
+                                      seeds, preference=preference)
         oracle = episode_metrics_batch(TablePolicy(np.array(
-            [amap.to_action(r["m_c"], r["b_c"]) for r in mine])), scenario, seeds, preference=lam)
+            [amap.to_action(r["m_c"], r["b_c"]) for r in mine])), scenario, seeds, preference=preference)
         for r, f, o in zip(mine, fixed, oracle, strict=True):
             assert f["total_cost"] == pytest.approx(r["best_fixed_cost"], rel=1e-9)
             assert o["total_cost"] == pytest.approx(r["total_cost"], rel=1e-9)
@@ -298,9 +298,9 @@ def test_evaluate_refuses_bad_input_in_one_line(argv: list[str], match: str,
     assert match in err and "\n" not in err
 
 
-@pytest.mark.parametrize("lam", [0.1, 0.9, pytest.param(0.25, marks=pytest.mark.slow),
+@pytest.mark.parametrize("preference", [0.1, 0.9, pytest.param(0.25, marks=pytest.mark.slow),
                                  pytest.param(0.75, marks=pytest.mark.slow)])
-def test_the_stored_switching_rule_of_each_preference_reproduces_its_cost(lam: float) -> None:
+def test_the_stored_switching_rule_of_each_preference_reproduces_its_cost(preference: float) -> None:
     """configs/switching_preference_<lambda>.yaml: the rule, run at that preference on the
     tuning draws it was tuned on, costs what the file says, and no more than that
     preference's best_fixed."""
@@ -308,12 +308,12 @@ def test_the_stored_switching_rule_of_each_preference_reproduces_its_cost(lam: f
     from hydro_env.benchmark.protocol import TUNING_SEEDS
     from hydro_env.yaml_files import config_dir, read_yaml
 
-    path = config_dir() / f"switching_preference_{lam:g}.yaml"
+    path = config_dir() / f"switching_preference_{preference:g}.yaml"
     data = read_yaml(path)
-    assert data["preference"] == lam and data["seeds"] == "1000..1199"
-    ms = episode_metrics_batch(load_switching(path), "train", list(TUNING_SEEDS), preference=lam)
+    assert data["preference"] == preference and data["seeds"] == "1000..1199"
+    ms = episode_metrics_batch(load_switching(path), "train", list(TUNING_SEEDS), preference=preference)
     assert np.mean([m["total_cost"] for m in ms]) == pytest.approx(data["total_cost"], rel=1e-9)
-    bf = next(r for r in _stored("tuning")["best_fixed"] if r["preference"] == lam)
+    bf = next(r for r in _stored("tuning")["best_fixed"] if r["preference"] == preference)
     assert data["total_cost"] <= bf["total_cost"] + 1e-12
 
 

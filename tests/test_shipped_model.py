@@ -131,9 +131,9 @@ def test_the_conditioned_scheduler_reads_the_preference_in_its_observation() -> 
     for _ in range(150):  # into the first load step
         obs = env.step(sched.predict(obs)[0])[0]
     actions = []
-    for lam in PREFERENCES:
+    for preference in PREFERENCES:
         shown = obs.copy()
-        shown[-1] = lam
+        shown[-1] = preference
         actions.append(sched.predict(shown)[0])
     assert len({tuple(np.round(a, 6)) for a in actions}) == len(PREFERENCES)
     held = load_shipped("ppo_preference", preference=0.9)
