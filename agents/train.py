@@ -20,6 +20,7 @@ seeded draws of ``train`` and logs the fuzzy baseline's score beside the agent's
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import json
 import math
 import os
@@ -486,24 +487,50 @@ def _copy_run(run: Path, work: Path) -> None:
     shutil.copytree(run, work, symlinks=True, dirs_exist_ok=True)
 
 
+@dataclass(frozen=True)
+class RunOptions:
+    """How a training run is validated, kept and reported (:func:`train`'s ``options``).
+
+    ``eval_freq``: environment steps between validations (default: the agent config's
+    ``eval_freq``, else 200,000). ``overwrite``: replace an existing run folder.
+    ``progress_bar``, ``verbose``: SB3's bar and the log lines. ``command``: the command
+    line the sidecar records. ``trust_model``: let ``resume`` unpickle what it needs.
+    ``validation_train_seeds`` and ``validation_paper`` shrink the validation set (for
+    smoke tests); the defaults are the ``validation`` suite of
+    :mod:`hydro_env.benchmark.protocol`.
+    """
+
+    eval_freq: int | None = None
+    overwrite: bool = False
+    progress_bar: bool = True
+    verbose: bool = True
+    command: str | None = None
+    trust_model: bool = False
+    validation_train_seeds: Sequence[int] = VALIDATION_SEEDS
+    validation_paper: Sequence[str] = PAPER_LOAD_FIGS
+
+
+#: the keyword names of :class:`RunOptions` (a sweep's keywords are split by them)
+RUN_OPTIONS = tuple(f.name for f in dataclasses.fields(RunOptions))
+
+
 def train(algo: str = "ppo", config: str | Path | None = None, scenario: str = "train",
           timesteps: int | None = None, seed: int = 0, n_envs: int | None = None,
           out: str | Path | None = None, residual: bool | str = False,
-          resume: str | Path | None = None, overwrite: bool = False, progress_bar: bool = True,
-          eval_freq: int | None = None, command: str | None = None, verbose: bool = True,
-          validation_train_seeds: Sequence[int] = VALIDATION_SEEDS,
-          validation_paper: Sequence[str] = PAPER_LOAD_FIGS,
-          trust_model: bool = False) -> dict[str, Any]:
+          resume: str | Path | None = None, options: RunOptions | None = None
+          ) -> dict[str, Any]:
     """Train one scheduler; returns the sidecar metadata (with the final validation).
 
     ``out`` defaults to ``runs/<algo>_s<seed>``, or with ``resume`` to the run being
     resumed. Everything is checked before anything is built; the run is written into a
     private folder and swapped into place at the end (:mod:`hydro_env.benchmark.outdir`), also on
-    Ctrl-C (with ``interrupted.zip``). ``validation_train_seeds`` and ``validation_paper``
-    shrink the validation set (for smoke tests); the defaults are the ``validation`` suite
-    of :mod:`hydro_env.benchmark.protocol`. ``trust_model`` lets ``resume`` unpickle what it needs.
+    Ctrl-C (with ``interrupted.zip``). ``options``: validation, output and logging
+    (:class:`RunOptions`; default ``RunOptions()``).
     """
     from hydro_env.benchmark.outdir import OutputFolder, describe_leftovers
+
+    opt = RunOptions() if options is None else options
+    eval_freq, trust_model = opt.eval_freq, opt.trust_model
 
     if algo not in ALGOS:
         raise ValueError(f"unknown algorithm {algo!r}; choose one of {list(ALGOS)}")
@@ -533,9 +560,9 @@ def train(algo: str = "ppo", config: str | Path | None = None, scenario: str = "
         eval_freq=int(eval_freq if eval_freq is not None else cfg.get("eval_freq", 200_000)),
         residual=residual, resume=resume, trust_model=trust_model,
         vecnormalize=_vecnormalize_of(resume, trust_model) if resume is not None else None,
-        command=command, verbose=verbose, progress_bar=progress_bar,
-        validation_train_seeds=tuple(int(x) for x in validation_train_seeds),
-        validation_paper=tuple(validation_paper))
+        command=opt.command, verbose=opt.verbose, progress_bar=opt.progress_bar,
+        validation_train_seeds=tuple(int(x) for x in opt.validation_train_seeds),
+        validation_paper=tuple(opt.validation_paper))
     _check_scenario(scenario, seed, spec.n_envs)
     _check_residual(spec)
     if same_run and out.is_dir():
@@ -545,7 +572,7 @@ def train(algo: str = "ppo", config: str | Path | None = None, scenario: str = "
         inputs.append(Path(scenario))
     if resume is not None:
         inputs += [resume, resume.with_suffix(".yaml")]
-    folder = OutputFolder(out, overwrite or same_run, inputs=inputs, own=same_run,
+    folder = OutputFolder(out, opt.overwrite or same_run, inputs=inputs, own=same_run,
                           tool="hydro-train")
     for line in describe_leftovers(folder.leftovers):
         print(f"hydro-train: note: {line}", file=sys.stderr)
@@ -957,7 +984,10 @@ def select(runs: Sequence[str | Path]) -> list[dict[str, Any]]:
 
 
 def _sweep_job(job: dict[str, Any]) -> dict[str, Any]:
-    meta = train(**job, progress_bar=False, verbose=False)
+    kwargs = {k: v for k, v in job.items() if k not in RUN_OPTIONS}
+    options = RunOptions(**{k: v for k, v in job.items() if k in RUN_OPTIONS},
+                         progress_bar=False, verbose=False)
+    meta = train(**kwargs, options=options)
     return {"seed": job["seed"], "out": str(job["out"]), **meta["validation_result"],
             "steps_per_s": meta["steps_per_s"], "wall_time_s": meta["wall_time_s"]}
 
@@ -1122,10 +1152,12 @@ def main(argv: list[str] | None = None) -> int:
         if not 0 <= a.validation_draws <= len(VALIDATION_SEEDS):
             raise ValueError(f"--validation-draws must be in 0..{len(VALIDATION_SEEDS)}, "
                              f"got {a.validation_draws}")
+        options = RunOptions(eval_freq=a.eval_freq, overwrite=a.overwrite,
+                             progress_bar=not a.no_progress, command=command,
+                             trust_model=a.trust_model,
+                             validation_train_seeds=list(VALIDATION_SEEDS)[:a.validation_draws])
         train(a.algo, a.config, a.scenario, a.timesteps, a.seed, a.n_envs, a.out, a.residual,
-              a.resume, a.overwrite, not a.no_progress, a.eval_freq, command,
-              validation_train_seeds=list(VALIDATION_SEEDS)[:a.validation_draws],
-              trust_model=a.trust_model)
+              a.resume, options)
         return 0
     except KeyboardInterrupt as exc:
         from hydro_env.benchmark.outdir import report_interrupt

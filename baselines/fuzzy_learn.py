@@ -343,40 +343,64 @@ def _generation(state: TuneState, ev: Evaluator, seeds: list[int],
     state.history.append(row)
 
 
-def tune(out: str | Path, generations: int = 60, popsize: int = 16, sigma0: float = 0.15,
-         seed: int = 0, train_draws: int = 96, jobs: int = 2, backend: str = "local",
-         address: str | None = None, select_every: int = 5, resume: bool = False, progress: bool = True,
-         x0: np.ndarray | None = None, start: str | Path | None = None,
-         validation: tuple[Sequence[int], Sequence[str]] = (VALIDATION_SEEDS, PAPER_LOAD_FIGS),
-         log: Callable[[str], None] = print,
-         preference: float | None = None) -> tuple[FuzzyConfig, TuneState]:
-    """CMA-ES over :class:`TableCoder` points; returns the selected table and the final state.
+@dataclass(frozen=True)
+class TuneSettings:
+    """What a CMA-ES search over :class:`TableCoder` points does (``hydro-fuzzy tune``'s
+    arguments; :func:`tune`).
 
     Args:
-        out: checkpoint file (JSON, :func:`save_state`), written after every generation.
         generations: CMA-ES generations (each ``popsize`` closed-loop evaluations).
         popsize: candidates per generation.
         sigma0: initial step size, in unit-cube coordinates.
         seed: CMA-ES seed; the same seed gives the same table.
         train_draws: ``train`` draws per evaluation, the first of the tuning seeds.
-        jobs: parallel evaluations.
-        backend: ``local`` (a process pool) or ``ray`` (:mod:`hydro_env.benchmark.executor`).
-        address: with ``ray``, a running cluster to use (default: Ray starts here).
         select_every: generations between validation runs of the search's mean point
             and of its best evaluated point; the best of these on validation is kept.
-        resume: continue from ``out`` instead of starting afresh.
-        progress: show a progress bar.
+        preference: the lambda whose cost (:func:`hydro_env.metrics.cost_at`) is minimized
+            and selected on; default the environment's own cost. A resumed search keeps
+            the preference it started with.
         x0: start point; default the switching rule of ``start`` as a table.
         start: a switching rule's YAML (:func:`~.switching.load_switching`); default
             ``configs/switching.yaml``.
         validation: the selection episodes, (train seeds, paper scenarios); the
             ``validation`` suite unless a test shrinks it.
-        preference: the lambda whose cost (:func:`hydro_env.metrics.cost_at`) is minimized
-            and selected on; default the environment's own cost. A resumed search keeps
-            the preference it started with.
+        jobs: parallel evaluations.
+        backend: ``local`` (a process pool) or ``ray`` (:mod:`hydro_env.benchmark.executor`).
+        address: with ``ray``, a running cluster to use (default: Ray starts here).
+    """
+
+    generations: int = 60
+    popsize: int = 16
+    sigma0: float = 0.15
+    seed: int = 0
+    train_draws: int = 96
+    select_every: int = 5
+    preference: float | None = None
+    x0: np.ndarray | None = None
+    start: str | Path | None = None
+    validation: tuple[Sequence[int], Sequence[str]] = (VALIDATION_SEEDS, PAPER_LOAD_FIGS)
+    jobs: int = 2
+    backend: str = "local"
+    address: str | None = None
+
+
+def tune(out: str | Path, settings: TuneSettings | None = None, *, resume: bool = False,
+         progress: bool = True, log: Callable[[str], None] = print
+         ) -> tuple[FuzzyConfig, TuneState]:
+    """CMA-ES over :class:`TableCoder` points; returns the selected table and the final state.
+
+    Args:
+        out: checkpoint file (JSON, :func:`save_state`), written after every generation.
+        settings: the search (default ``TuneSettings()``).
+        resume: continue from ``out`` instead of starting afresh.
+        progress: show a progress bar.
+        log: where the start and resume lines go.
     """
     from .switching import load_switching
 
+    st = TuneSettings() if settings is None else settings
+    generations, train_draws, preference, x0 = st.generations, st.train_draws, st.preference, st.x0
+    validation = st.validation
     if train_draws < 1 or train_draws > len(TUNING_SEEDS):
         raise ValueError(f"train_draws must be 1-{len(TUNING_SEEDS)}, got {train_draws}")
     if preference is not None and not 0.0 <= preference <= 1.0:
@@ -393,10 +417,10 @@ def tune(out: str | Path, generations: int = 60, popsize: int = 16, sigma0: floa
         log(f"resumed {out} at generation {state.generation}")
     else:
         if x0 is None:
-            sw = load_switching(start)
+            sw = load_switching(st.start)
             x0 = switching_start(coder, sw.m_c, sw.b_over, sw.b_under)
-        origin = {"x0": [float(v) for v in np.asarray(x0, dtype=float)], "sigma0": float(sigma0),
-                  "seed": int(seed), "popsize": int(popsize)}
+        origin = {"x0": [float(v) for v in np.asarray(x0, dtype=float)],
+                  "sigma0": float(st.sigma0), "seed": int(st.seed), "popsize": int(st.popsize)}
         es = _new_es(origin)
         v0 = validation_cost(es.mean, *validation, preference=preference)
         state = TuneState(origin, [], [], np.array(es.mean), v0, preference, es)
@@ -406,10 +430,10 @@ def tune(out: str | Path, generations: int = 60, popsize: int = 16, sigma0: floa
         from tqdm import tqdm
 
         bar = tqdm(total=generations, initial=state.generation, desc="CMA-ES", unit="gen")
-    with Evaluator(jobs, backend, address) as ev:
+    with Evaluator(st.jobs, st.backend, st.address) as ev:
         while state.generation < generations:
             n = state.generation + 1  # the generation about to run
-            select = n % select_every == 0 or n == generations
+            select = n % st.select_every == 0 or n == generations
             _generation(state, ev, seeds, validation if select else None)
             save_state(state, out)
             if bar is not None:
@@ -490,12 +514,36 @@ def fit_consequents(x: np.ndarray, obs: np.ndarray, target: np.ndarray, coder: T
     return x
 
 
-def distill(teacher: Any, rounds: int = 3, draws: int = 64,
-            iterations: int = 60, popsize: int = 12, sigma0: float = 0.2, seed: int = 0,
-            stride: int = 5, x0: np.ndarray | None = None, progress: bool = True,
-            validation: tuple[Sequence[int], Sequence[str]] = (VALIDATION_SEEDS, PAPER_LOAD_FIGS),
+@dataclass(frozen=True)
+class DistillSettings:
+    """What :func:`distill` does (``hydro-fuzzy distill``'s arguments).
+
+    Args:
+        rounds: DAgger rounds (round 0 fits the teacher's own states).
+        draws: ``train`` draws whose states are collected, the first of the tuning seeds.
+        iterations: CMA-ES generations per round.
+        popsize: CMA-ES candidates per generation.
+        sigma0: the first round's step size, in unit-cube coordinates (halved after).
+        seed: CMA-ES seed.
+        stride: every ``stride``-th step's state is collected.
+        x0: start point; default the stored switching rule as a table.
+        validation: the report's episodes, (train seeds, paper scenarios).
+    """
+
+    rounds: int = 3
+    draws: int = 64
+    iterations: int = 60
+    popsize: int = 12
+    sigma0: float = 0.2
+    seed: int = 0
+    stride: int = 5
+    x0: np.ndarray | None = None
+    validation: tuple[Sequence[int], Sequence[str]] = (VALIDATION_SEEDS, PAPER_LOAD_FIGS)
+
+
+def distill(teacher: Any, settings: DistillSettings | None = None, *, progress: bool = True,
             log: Callable[[str], None] = print) -> tuple[FuzzyConfig, list[dict[str, float]]]:
-    """Fit a table to ``teacher``'s actions, with DAgger aggregation over ``rounds``.
+    """Fit a table to ``teacher``'s actions, with DAgger aggregation over ``settings.rounds``.
 
     The fit is nested: CMA-ES searches the input peaks and scalings, and for each
     candidate the 98 consequents follow by least squares, clipped to their range
@@ -511,10 +559,13 @@ def distill(teacher: Any, rounds: int = 3, draws: int = 64,
 
     from .switching import load_switching
 
+    st = DistillSettings() if settings is None else settings
+    rounds, iterations, sigma0, seed, stride = st.rounds, st.iterations, st.sigma0, st.seed, st.stride
     coder = TableCoder(ImpedanceParams.default())
-    seeds = list(TUNING_SEEDS)[:draws]
+    seeds = list(TUNING_SEEDS)[:st.draws]
     obs = collect_states(teacher, seeds, stride)
     target = teacher.predict(obs, deterministic=True)[0]
+    x0 = st.x0
     if x0 is None:
         sw = load_switching()
         x0 = switching_start(coder, sw.m_c, sw.b_over, sw.b_under)
@@ -542,7 +593,7 @@ def distill(teacher: Any, rounds: int = 3, draws: int = 64,
         best_loss = imitation_loss(x, obs, target, coder)
         np.random.seed(seed + 1 + r)  # noqa: NPY002 - cma samples from numpy's global RNG
         es = cma.CMAEvolutionStrategy(x[PARTITION], sigma0 if r == 0 else sigma0 / 2,
-                                      {"seed": seed + 1 + r, "popsize": popsize,
+                                      {"seed": seed + 1 + r, "popsize": st.popsize,
                                        "bounds": [0.0, 1.0], "verbose": -9})
         for _ in range(iterations):
             pts = es.ask()
@@ -555,7 +606,7 @@ def distill(teacher: Any, rounds: int = 3, draws: int = 64,
             if bar is not None:
                 bar.update(1)
         x = best_x
-        v = validation_cost(x, *validation)
+        v = validation_cost(x, *st.validation)
         history.append({"round": r, "states": int(obs.shape[0]), "loss": best_loss,
                         "validation": v})
         log(f"round {r}: {obs.shape[0]} states, imitation loss {best_loss:.4f}, "

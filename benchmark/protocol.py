@@ -31,6 +31,18 @@ from pathlib import Path
 
 import numpy as np
 
+from hydro_env.config import EnvConfig
+
+#: The agent step, s, at which the stored tables (``configs/oracle_*``, ``fronts_*``,
+#: ``preferences_*``, ``mpc_*``) were computed: the environment's default, 100 Hz.
+STORED_AGENT_DT: float = EnvConfig.agent_dt
+
+
+def is_stored_rate(agent_dt: float) -> bool:
+    """Whether runs at ``agent_dt`` (s) can use the stored tables."""
+    return abs(agent_dt - STORED_AGENT_DT) <= 1e-12
+
+
 #: Paper figures with a load sequence (the impedance experiments, Figs. 11-14).
 PAPER_LOAD_FIGS = ("paper_fig11", "paper_fig12", "paper_fig13", "paper_fig14")
 #: All the paper's figures (Fig. 7 is the EDOBC tracking experiment).

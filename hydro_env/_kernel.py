@@ -1054,7 +1054,7 @@ def _block_slots(W, block, first_row, part, n, l):  # noqa: ANN001, ANN201
 
 
 @_jit
-def closed_loop_lanes(S, rows, NOISE, NIDX, n_ticks, MB, TRACE, W, flags, done, fuzzy=None):  # noqa: ANN001, ANN201
+def closed_loop_lanes(S, rows, NOISE, NIDX, n_ticks, MB, TRACE, W, lane_out, fuzzy=None):  # noqa: ANN001, ANN201
     """:func:`closed_loop` on up to LANES blocks in lock-step: ``S[rows[l]]`` is lane l
     (``rows[l]`` < 0: an empty lane, which computes a copy of lane 0 and is never written).
 
@@ -1062,10 +1062,12 @@ def closed_loop_lanes(S, rows, NOISE, NIDX, n_ticks, MB, TRACE, W, flags, done, 
     :func:`edobc_lanes`) and the plants (:func:`rk4_lanes`) run as loops over the lanes;
     the commands' profiles, libm's exp and tanh, an in-loop table and the trace rows
     lane by lane. ``MB[l]`` holds lane l's (m_c, b_c); lane l reads noise rows
-    ``NIDX[rows[l]]``... of ``NOISE[rows[l]]`` and writes ``TRACE[rows[l]]``. On return
-    ``flags[l]`` is the lane's flag and ``done[l]`` its ticks run: a lane that turns
+    ``NIDX[rows[l]]``... of ``NOISE[rows[l]]`` and writes ``TRACE[rows[l]]``. ``W`` is the
+    work buffer (:data:`W_LEN`), ``lane_out`` the pair of int64 arrays ``(flags, done)``: on
+    return ``flags[l]`` is the lane's flag and ``done[l]`` its ticks run: a lane that turns
     non-physical stops there (its block as :func:`closed_loop` leaves it), the others go on.
     """
+    flags, done = lane_out
     first = rows[0]
     n_max = 0
     for l in range(LANES):
@@ -1185,9 +1187,9 @@ def env_step_lanes(S, rows, NOISE, NIDX, n_ticks, ACT, TRACE, fuzzy=None):  # no
         if k >= 0:
             MB[l, 0], MB[l, 1], da2[l] = begin_step(S[k], ACT[k, 0], ACT[k, 1])
     if fuzzy is None:
-        closed_loop_lanes(S, rows, NOISE, NIDX, n_ticks, MB, TRACE, W, flags, done)
+        closed_loop_lanes(S, rows, NOISE, NIDX, n_ticks, MB, TRACE, W, (flags, done))
     else:
-        closed_loop_lanes(S, rows, NOISE, NIDX, n_ticks, MB, TRACE, W, flags, done, True)
+        closed_loop_lanes(S, rows, NOISE, NIDX, n_ticks, MB, TRACE, W, (flags, done), True)
     for l in range(LANES):
         k = rows[l]
         if k >= 0:

@@ -26,6 +26,7 @@ from ._layout import ACCUM, BLOCK, ENV, INFO_START, N_BLOCK, N_TR, RESULT, R
 from .action import ActionMap
 from .config import PREFERENCE_DRAW, ConfigLike, EnvConfig, is_preference, preference_of, weights_of
 from .episode import (
+    LoopSetup,
     draw_sensor_errors,
     episode_sensors,
     first_row,
@@ -227,9 +228,8 @@ class BatchCore:
             self.draw_noise(i, rng)
         else:
             self.NOISE[i] = 0.0
-        pack_loop(self.S[i], scenario=sc, plant=plant, model=self.model, gains=self.gains,
-                  sensors=sensors, impedance=self.imp, sim=self.sim, x0=x0, v0=v0,
-                  offsets=offsets)
+        pack_loop(self.S[i], LoopSetup(sc, plant, self.model, self.gains, sensors, self.imp,
+                                       self.sim, x0, v0, offsets))
         self.NIDX[i] = 0
         self.APREV[i] = 0.0
         self.ACC[i] = 0.0

@@ -15,7 +15,7 @@ import math
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import Any, NamedTuple
 
 import numpy as np
 
@@ -231,10 +231,23 @@ def initial_controller_state(g: EdobcParams, b2_nominal: float, v0: float = 0.0,
     return CONTROLLER.pack(values)
 
 
-def pack_loop(block: np.ndarray, *, scenario: Scenario, plant: ActuatorParams,
-              model: ActuatorParams, gains: EdobcParams, sensors: SensorParams,
-              impedance: ImpedanceParams, sim: SimParams, x0: np.ndarray, v0: float,
-              offsets: np.ndarray) -> None:
+class LoopSetup(NamedTuple):
+    """What one closed loop's block holds of its run: the parts of an :class:`Episode`
+    that :func:`pack_loop` writes (the batched core has them without an Episode)."""
+
+    scenario: Scenario
+    plant: ActuatorParams  # the true plant
+    model: ActuatorParams  # the controller's nominal model
+    gains: EdobcParams
+    sensors: SensorParams
+    impedance: ImpedanceParams
+    sim: SimParams
+    x0: np.ndarray  # (7,) initial plant state
+    v0: float  # m/s, velocity of the start
+    offsets: np.ndarray  # (3,) Pa, pressure-sensor offsets of P1, P2, PL
+
+
+def pack_loop(block: np.ndarray, setup: LoopSetup) -> None:
     """Write one closed loop's parameters and initial states into an environment block.
 
     The one packer of the compiled loop, used by :func:`pack_episode` and by the batched
@@ -242,19 +255,20 @@ def pack_loop(block: np.ndarray, *, scenario: Scenario, plant: ActuatorParams,
     parts of the block are left alone.
     """
     v = BLOCK.views(block)
-    dt = sim.dt_control
-    b2_nominal = model.b2(scenario.load_nominal)
-    v.x[:] = x0
-    v.c[:] = initial_controller_state(gains, b2_nominal, v0, sensors, dt)
-    v.p[:] = pack_plant(plant)
+    sc, model, gains, sensors = setup.scenario, setup.model, setup.gains, setup.sensors
+    dt = setup.sim.dt_control
+    b2_nominal = model.b2(sc.load_nominal)
+    v.x[:] = setup.x0
+    v.c[:] = initial_controller_state(gains, b2_nominal, setup.v0, sensors, dt)
+    v.p[:] = pack_plant(setup.plant)
     v.mp[:] = pack_plant(model)
-    v.g[:] = pack_gains(gains, dt, b2_nominal, impedance.delta_frac, relief_force(model))
+    v.g[:] = pack_gains(gains, dt, b2_nominal, setup.impedance.delta_frac, relief_force(model))
     v.s[:] = pack_sensors(sensors, dt)
-    v.vel[:] = scenario.velocity.to_array()
-    v.load[:] = scenario.load.to_array()
-    v.dist[:] = scenario.disturbance.profile().to_array()
-    v.off[:] = offsets
-    v.n_sub[:] = sim.substeps_for(plant)
+    v.vel[:] = sc.velocity.to_array()
+    v.load[:] = sc.load.to_array()
+    v.dist[:] = sc.disturbance.profile().to_array()
+    v.off[:] = setup.offsets
+    v.n_sub[:] = setup.sim.substeps_for(setup.plant)
 
 
 def pack_episode(ep: Episode, impedance: bool = True, fz: np.ndarray | None = None
@@ -265,9 +279,8 @@ def pack_episode(ep: Episode, impedance: bool = True, fz: np.ndarray | None = No
     (m_c, b_c) at every tick.
     """
     block = np.zeros(N_BLOCK)
-    pack_loop(block, scenario=ep.scenario, plant=ep.plant, model=ep.model, gains=ep.gains,
-              sensors=ep.sensors, impedance=ep.impedance, sim=ep.sim, x0=ep.x0, v0=ep.v0,
-              offsets=ep.offsets)
+    pack_loop(block, LoopSetup(ep.scenario, ep.plant, ep.model, ep.gains, ep.sensors,
+                               ep.impedance, ep.sim, ep.x0, ep.v0, ep.offsets))
     set_in_loop_table(block, impedance, fz)
     return block
 

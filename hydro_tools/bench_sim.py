@@ -59,7 +59,7 @@ def time_lanes(repeat: int, n_ticks: int = 2000) -> tuple[float, float, float]:
     def group(rows: np.ndarray) -> float:
         blocks = S.copy()
         t0 = time.perf_counter()
-        _kernel.closed_loop_lanes(blocks, rows, NOISE, nidx, n_ticks, MB, TRACE, W, flags, done)
+        _kernel.closed_loop_lanes(blocks, rows, NOISE, nidx, n_ticks, MB, TRACE, W, (flags, done))
         return time.perf_counter() - t0
 
     def scalar() -> float:

@@ -149,7 +149,7 @@ def _header(kind: str, command: str, seconds: float, extra: Sequence[str]) -> st
 
 
 def _tune(a: argparse.Namespace, command: str) -> int:
-    from hydro_env.baselines.fuzzy_learn import tune
+    from hydro_env.baselines.fuzzy_learn import TuneSettings, tune
 
     ckpt = Path(a.checkpoint)
     if ckpt.resolve() == Path(a.out).resolve():
@@ -197,10 +197,11 @@ def _tune(a: argparse.Namespace, command: str) -> int:
         raise CliError(str(exc)) from None
     ckpt.parent.mkdir(parents=True, exist_ok=True)
     t0 = time.time()
-    cfg, state = tune(ckpt, generations=a.generations, popsize=a.popsize, sigma0=a.sigma0,
-                      seed=a.seed, train_draws=a.train_draws, jobs=a.jobs, backend=a.backend,
-                      address=a.address, select_every=a.select_every, resume=a.resume,
-                      progress=not a.no_progress, preference=a.preference, start=a.start)
+    settings = TuneSettings(generations=a.generations, popsize=a.popsize, sigma0=a.sigma0,
+                            seed=a.seed, train_draws=a.train_draws, select_every=a.select_every,
+                            preference=a.preference, start=a.start, jobs=a.jobs,
+                            backend=a.backend, address=a.address)
+    cfg, state = tune(ckpt, settings, resume=a.resume, progress=not a.no_progress)
     seconds = time.time() - t0
     last = state.history[-1] if state.history else {}
     cost = ("the environment's cost" if a.preference is None
@@ -217,7 +218,7 @@ def _tune(a: argparse.Namespace, command: str) -> int:
 def _distill(a: argparse.Namespace, command: str) -> int:
     from hydro_env.agents.policies import PolicyError, model_path
     from hydro_env.agents.scheduler import AtPreference, load_scheduler
-    from hydro_env.baselines.fuzzy_learn import distill
+    from hydro_env.baselines.fuzzy_learn import DistillSettings, distill
     from hydro_env.features import is_conditioned
 
     try:
@@ -234,8 +235,9 @@ def _distill(a: argparse.Namespace, command: str) -> int:
     if is_conditioned(teacher.env_kwargs or {}):  # held at one lambda on the table's input
         teacher = AtPreference(teacher, a.preference)
     t0 = time.time()
-    cfg, hist = distill(teacher, rounds=a.rounds, draws=a.draws, iterations=a.iterations,
-                        seed=a.seed, progress=not a.no_progress)
+    cfg, hist = distill(teacher, DistillSettings(rounds=a.rounds, draws=a.draws,
+                                                 iterations=a.iterations, seed=a.seed),
+                        progress=not a.no_progress)
     seconds = time.time() - t0
     extra = [f"teacher {model.name}, seed {a.seed}, {a.rounds} DAgger rounds x {a.iterations} "
              f"CMA-ES generations on {a.draws} train draws;"]

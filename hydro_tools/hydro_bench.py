@@ -48,7 +48,7 @@ import platform
 import sys
 import time
 from collections.abc import Sequence
-from dataclasses import replace
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, NamedTuple
 
@@ -65,7 +65,13 @@ from hydro_env.benchmark.executor import (
     executor_for,
 )
 from hydro_env.benchmark.outdir import OneLineParser, path_is
-from hydro_env.benchmark.protocol import SUITES, episode_keys, scenario_label
+from hydro_env.benchmark.protocol import (
+    STORED_AGENT_DT,
+    SUITES,
+    episode_keys,
+    is_stored_rate,
+    scenario_label,
+)
 from hydro_env.metrics import (
     CONSTRAINT_BUDGETS,
     METRIC_NAMES,
@@ -548,7 +554,7 @@ def _pareto(rows: list[dict[str, Any]], specs: list[PolicySpec], front: dict[str
 
 
 def _with_oracle(specs: list[PolicySpec], suite: str, entries: list[tuple[str, list[int]]],
-                 rate: int, progress: bool, executor: Executor | None = None
+                 agent_dt: float, progress: bool, executor: Executor | None = None
                  ) -> tuple[list[PolicySpec], dict[str, Any]]:
     """Attach the per-episode best constants to the ``oracle_const`` spec; also return the
     constant front (:func:`hydro_env.baselines.oracle.grid_survey`).
@@ -558,21 +564,22 @@ def _with_oracle(specs: list[PolicySpec], suite: str, entries: list[tuple[str, l
     """
     from hydro_env.baselines.oracle import grid_survey, load_front, load_oracle
 
-    table = load_oracle(suite) if rate == 100 else None
-    front = load_front(suite) if rate == 100 else None
+    stored = is_stored_rate(agent_dt)
+    table = load_oracle(suite) if stored else None
+    front = load_front(suite) if stored else None
     needed = episode_keys(entries)
     if table is None or front is None or not needed <= set(table):
         if progress:
             print(f"hydro-bench: running the {len(needed)} episodes under every constant of the "
                   "grid (oracle_const and the constant front)", file=sys.stderr, flush=True)
-        rows, front = grid_survey(entries, progress=progress, agent_dt=1.0 / rate,
+        rows, front = grid_survey(entries, progress=progress, agent_dt=agent_dt,
                                   executor=executor)
         table = {(r["scenario"], r["seed"]): r for r in rows}
     return ([replace(sp, arg=table) if sp.kind == "oracle_const" else sp for sp in specs],
             front)
 
 
-def _check_models(specs: list[PolicySpec], rate: int, progress: bool = False) -> None:
+def _check_models(specs: list[PolicySpec], agent_dt: float, progress: bool = False) -> None:
     """Every model loads (with its sidecar), has the spaces of the environment it was
     trained in, and can run at the suite's rate (its own ``agent_dt``)."""
     from hydro_env.env import action_space, observation_space
@@ -605,10 +612,11 @@ def _check_models(specs: list[PolicySpec], rate: int, progress: bool = False) ->
             raise BenchError(f"policy {spec.arg}: a model for observations {obs} and actions "
                              f"{act}; its sidecar's environment ({kind!r} observation) has "
                              f"{want[0]} and {want[1]}")
-        trained_dt = float(env_kwargs.get("agent_dt", 0.01))
-        if abs(trained_dt - 1.0 / rate) > 1e-12:
+        trained_dt = float(env_kwargs.get("agent_dt", STORED_AGENT_DT))
+        if abs(trained_dt - agent_dt) > 1e-12:
             raise BenchError(f"policy {spec.arg}: trained at agent_dt = {trained_dt} s, so it "
-                             f"runs at --rate {round(1.0 / trained_dt)}, not {rate}")
+                             f"runs at --rate {round(1.0 / trained_dt)}, not "
+                             f"{round(1.0 / agent_dt)}")
 
 
 def _check_durations(entries: list[tuple[str, list[int]]], agent_dt: float) -> None:
@@ -631,7 +639,7 @@ def conditioned_specs(specs: list[PolicySpec]) -> list[PolicySpec]:
 
 
 def check_preferences(specs: list[PolicySpec], suite: str, entries: list[tuple[str, list[int]]],
-                      rate: int, wanted: bool) -> dict[str, Any] | None:
+                      agent_dt: float, wanted: bool) -> dict[str, Any] | None:
     """The suite's stored per-preference table when the per-preference section runs
     (``wanted``, or a conditioned policy among ``specs``), else None; BenchError when it
     cannot run."""
@@ -646,8 +654,9 @@ def check_preferences(specs: list[PolicySpec], suite: str, entries: list[tuple[s
         raise BenchError(f"{why} needs a suite with stored per-preference baselines (test or "
                          f"shift; python -m hydro_env.tools.preference_tables --suite <suite>), not "
                          f"{suite!r}")
-    if rate != 100:
-        raise BenchError(f"{why}: the stored per-preference baselines are at --rate 100")
+    if not is_stored_rate(agent_dt):
+        raise BenchError(f"{why}: the stored per-preference baselines are at --rate "
+                         f"{round(1.0 / STORED_AGENT_DT)}")
     try:
         reference_specs(table)  # every preference of the set, with its best_fixed
     except (ValueError, FileNotFoundError) as exc:
@@ -660,32 +669,68 @@ def check_preferences(specs: list[PolicySpec], suite: str, entries: list[tuple[s
     return table
 
 
-def validate(policies: str, suite: str, seeds: int, rate: int, jobs: int, out: Path,
-             overwrite: bool, trust: bool = False, progress: bool = False,
-             episodes: int | None = None
-             ) -> tuple[list[PolicySpec], list[tuple[str, list[int]]]]:
+@dataclass(frozen=True)
+class BenchRun:
+    """The settings of one benchmark run (``hydro-bench``'s arguments; :func:`run`).
+
+    ``policies``, ``suite``: as ``--policies`` and ``--suite``; ``seeds``: noise seeds per
+    paper figure; ``rate``: the scheduler's rate, Hz (100 or 1000; the stored tables are at
+    100); ``jobs``, ``backend``, ``address``: where the jobs and the grid run
+    (:mod:`hydro_env.benchmark.executor`; the numbers do not depend on it); ``out``,
+    ``overwrite``: the results folder; ``figures``, ``progress``: draw figures, show bars;
+    ``trust``: load model files the plain SB3 way (``--trust-model``; by default nothing in a
+    model file is executed); ``trace_policies``: a comma list of the policies the trace
+    figures show (default all); ``preferences``: also compare every policy at every
+    preference of the set (:mod:`hydro_env.tools.hydro_bench_preferences`; on by itself
+    when a policy is conditioned on the preference); ``episodes``: only the suite's first so
+    many episodes, in its order (a quick look; not the protocol's score).
+    """
+
+    policies: str
+    suite: str
+    seeds: int = 1
+    rate: int = 100  # Hz
+    jobs: int = 1
+    out: str | Path = "results/bench"
+    overwrite: bool = False
+    figures: bool = True
+    progress: bool = True
+    trust: bool = False
+    trace_policies: str | None = None
+    preferences: bool = False
+    backend: str = "local"
+    address: str | None = None
+    episodes: int | None = None
+
+    @property
+    def agent_dt(self) -> float:
+        """The scheduler's step, s (``--rate`` is its inverse, in Hz)."""
+        return 1.0 / self.rate
+
+
+def validate(bench: BenchRun) -> tuple[list[PolicySpec], list[tuple[str, list[int]]]]:
     """Every argument, scenario, model and the output path, before anything is computed or
     created; the first problem raises :class:`BenchError`."""
     from hydro_env.benchmark.outdir import OutputError, check_output
 
-    if not 1 <= seeds <= 10_000:
-        raise BenchError(f"--seeds must be in 1..10000, got {seeds}")
-    if not 1 <= jobs <= 64:
-        raise BenchError(f"--jobs must be in 1..64, got {jobs}")
-    if rate not in (100, 1000):
-        raise BenchError(f"--rate must be 100 or 1000, got {rate}")
-    specs = parse_policies(policies, trust)
-    entries = first_episodes(parse_suite(suite, seeds), episodes)
+    if not 1 <= bench.seeds <= 10_000:
+        raise BenchError(f"--seeds must be in 1..10000, got {bench.seeds}")
+    if not 1 <= bench.jobs <= 64:
+        raise BenchError(f"--jobs must be in 1..64, got {bench.jobs}")
+    if bench.rate not in (100, 1000):
+        raise BenchError(f"--rate must be 100 or 1000, got {bench.rate}")
+    specs = parse_policies(bench.policies, bench.trust)
+    entries = first_episodes(parse_suite(bench.suite, bench.seeds), bench.episodes)
     try:
-        check_output(out, overwrite, run_inputs(specs, entries))
+        check_output(Path(bench.out), bench.overwrite, run_inputs(specs, entries))
     except OutputError as exc:
         raise BenchError(str(exc)) from None
     _check_scenarios(entries)
     labels = [scenario_label(sc) for sc, _ in entries]
     if len(set(labels)) != len(labels):
-        raise BenchError(f"suite {suite!r}: two scenarios share a name in {labels}")
-    _check_durations(entries, 1.0 / rate)
-    _check_models(specs, rate, progress)
+        raise BenchError(f"suite {bench.suite!r}: two scenarios share a name in {labels}")
+    _check_durations(entries, bench.agent_dt)
+    _check_models(specs, bench.agent_dt, bench.progress)
     return specs, entries
 
 
@@ -732,24 +777,9 @@ def _run_jobs(job_list: Sequence[Job], executor: Executor, progress: bool,
     return [row for rows in results for row in rows]
 
 
-def run(policies: str, suite: str, seeds: int = 1, rate: int = 100, jobs: int = 1,
-        out: str | Path = "results/bench", overwrite: bool = False,
-        figures: bool = True, progress: bool = True, trust: bool = False,
-        trace_policies: str | None = None, preferences: bool = False,
-        backend: str = "local", address: str | None = None, episodes: int | None = None
-        ) -> list[dict[str, Any]]:
+def run(bench: BenchRun) -> list[dict[str, Any]]:
     """Run the benchmark; returns the summary rows. Raises BenchError on bad input, and
     :class:`hydro_env.benchmark.executor.TaskFailed` for a job that failed twice on Ray.
-
-    ``trust``: load model files the plain SB3 way (``--trust-model``); by default nothing
-    in a model file is executed (``hydro_env.agents.scheduler.load_model``).
-    ``trace_policies``: a comma list of the run's policies that the trace figures show
-    (default: all of them). ``preferences``: also compare every policy at every
-    preference of the set (:mod:`hydro_env.tools.hydro_bench_preferences`; on by itself when a
-    policy is conditioned on the preference). ``backend``, ``jobs``, ``address``: where the
-    jobs and the grid run (:mod:`hydro_env.benchmark.executor`; the numbers do not depend on
-    it). ``episodes``: only the suite's first so many episodes, in its order (a quick look;
-    not the protocol's score).
 
     Everything is checked first (:func:`validate`); the results are built in a private
     folder beside ``out`` and swapped into place at the end (:mod:`hydro_env.benchmark.outdir`), so
@@ -757,19 +787,17 @@ def run(policies: str, suite: str, seeds: int = 1, rate: int = 100, jobs: int = 
     """
     from hydro_env.benchmark.outdir import OutputError, OutputFolder, describe_leftovers, interrupt_code
 
-    out = Path(out)
-    specs, entries = validate(policies, suite, seeds, rate, jobs, out, overwrite, trust, progress,
-                              episodes)
+    specs, entries = validate(bench)
+    progress, address = bench.progress, bench.address
     try:
-        executor = executor_for(backend, jobs, address)
+        executor = executor_for(bench.backend, bench.jobs, address)
     except ValueError as exc:
         raise BenchError(str(exc)) from None
-    table = check_preferences(specs, suite, entries, rate, preferences)
-    traced = _traced(specs, trace_policies)
-    agent_dt = 1.0 / rate
+    table = check_preferences(specs, bench.suite, entries, bench.agent_dt, bench.preferences)
+    traced = _traced(specs, bench.trace_policies)
     folder: OutputFolder | None = None
     try:
-        folder = OutputFolder(out, overwrite, inputs=run_inputs(specs, entries),
+        folder = OutputFolder(Path(bench.out), bench.overwrite, inputs=run_inputs(specs, entries),
                               tool="hydro-bench")
         for line in describe_leftovers(folder.leftovers):
             print(f"hydro-bench: note: {line}", file=sys.stderr)
@@ -780,8 +808,8 @@ def run(policies: str, suite: str, seeds: int = 1, rate: int = 100, jobs: int = 
                 with executor:
                     _clear_status()
                     _stage(progress, f"running on {executor.describe()}")
-                    summary = _run_into(work, specs, entries, suite, rate, executor, figures,
-                                        progress, traced, agent_dt, table)
+                    summary = _run_into(work, bench, _Plan(specs, entries, executor, traced,
+                                                           table))
             except BackendUnavailable as exc:
                 raise BenchError(str(exc)) from None
             folder.commit()
@@ -825,16 +853,28 @@ def _stage(progress: bool, text: str) -> None:
         print(f"hydro-bench: {text}", file=sys.stderr, flush=True)
 
 
-def _run_into(work: Path, specs: list[PolicySpec], entries: list[tuple[str, list[int]]],
-              suite: str, rate: int, executor: Executor, figures: bool, progress: bool,
-              traced: set[str], agent_dt: float, table: dict[str, Any] | None = None
-              ) -> list[dict[str, Any]]:
-    """Compute the benchmark and write every result file into ``work`` (with ``table``, the
-    suite's stored per-preference baselines, also the per-preference section)."""
+class _Plan(NamedTuple):
+    """What :func:`run` validated and built for the computation: the policies, the
+    suite's entries, the executor, the traced policies' names and, when the
+    per-preference section runs, the suite's stored per-preference table."""
+
+    specs: list[PolicySpec]
+    entries: list[tuple[str, list[int]]]
+    executor: Executor
+    traced: set[str]
+    table: dict[str, Any] | None
+
+
+def _run_into(work: Path, bench: BenchRun, plan: _Plan) -> list[dict[str, Any]]:
+    """Compute the benchmark and write every result file into ``work`` (with the plan's
+    ``table``, the suite's stored per-preference baselines, also the per-preference
+    section)."""
     _clear_status()
     from hydro_env.benchmark.protocol import DOMINANCE_MARGIN, OFF_EDOBC_MIN_KN, OFF_RATIO
 
-    specs, front = _with_oracle(specs, suite, entries, rate, progress, executor)
+    entries, executor, traced, table = plan.entries, plan.executor, plan.traced, plan.table
+    suite, progress, agent_dt = bench.suite, bench.progress, bench.agent_dt
+    specs, front = _with_oracle(plan.specs, suite, entries, agent_dt, progress, executor)
     t0 = time.perf_counter()
     rows = _run_jobs(jobs_of(specs, entries, agent_dt), executor, progress)
     cols = ["policy", "scenario", "seed", *METRIC_NAMES]
@@ -851,7 +891,7 @@ def _run_into(work: Path, specs: list[PolicySpec], entries: list[tuple[str, list
     (work / "dominance.csv").write_text(_csv([{c: d.get(c, "") for c in dcols} for d in dom],
                                              dcols))
     title = (f"hydro-bench: suite {suite}, {len(rows) // len(specs)} episodes per policy, "
-             f"{rate} Hz, {time.strftime('%Y-%m-%d')}, {platform.machine()} "
+             f"{bench.rate} Hz, {time.strftime('%Y-%m-%d')}, {platform.machine()} "
              f"{os.cpu_count()} cores")
     text = report_markdown(summary, title, rows)
     budgets = ", ".join(f"{b:g}" for b in CONSTRAINT_BUDGETS)
@@ -876,7 +916,7 @@ def _run_into(work: Path, specs: list[PolicySpec], entries: list[tuple[str, list
         text += f"\n{PREFERENCES_HEADING}\n\n" + section
     text += (f"\n{DOMINANCE_HEADING}\n\n" + dominance_markdown(dom)
              + f"\n(margin {100 * DOMINANCE_MARGIN:g} %; dominance.csv has every cell)\n")
-    if figures:
+    if bench.figures:
         _stage(progress, "drawing the trace figures and the Pareto plot")
         pics = _trace_figures([s for s in specs if s.name in traced], entries, work, agent_dt)
         pics.append(_pareto(rows, specs, front, work, suite))
@@ -957,10 +997,10 @@ def main(argv: list[str] | None = None) -> int:
     a = p.parse_args(argv)
     finished = False  # the results are in place (a Ctrl-C while printing them loses nothing)
     try:
-        summary = run(a.policies, a.suite, a.seeds, a.rate, a.jobs, a.out, a.overwrite,
-                      not a.no_figures, trust=a.trust_model, trace_policies=a.trace_policies,
-                      preferences=a.preferences, backend=a.backend, address=a.address,
-                      episodes=a.episodes)
+        summary = run(BenchRun(a.policies, a.suite, a.seeds, a.rate, a.jobs, a.out, a.overwrite,
+                               not a.no_figures, trust=a.trust_model,
+                               trace_policies=a.trace_policies, preferences=a.preferences,
+                               backend=a.backend, address=a.address, episodes=a.episodes))
         finished = True
         report = (Path(a.out) / "report.md").read_text().split("\n\n![")[0]
         if not a.dominance:

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import importlib.util
 import re
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -13,7 +14,7 @@ import yaml
 
 from hydro_env import HydroImpedanceEnv
 from hydro_env.agents import load_scheduler
-from hydro_env.agents.train import main, sweep, train
+from hydro_env.agents.train import RunOptions, main, sweep, train
 from hydro_env.baselines import FuzzyScheduler
 from hydro_env.yaml_files import read_yaml
 
@@ -25,8 +26,8 @@ TINY = {
             "normalize": False, "learning_starts": 64, "batch_size": 32, "buffer_size": 2000,
             "train_freq": 4, "gradient_steps": 1, "eval_freq": 256},
 }
-FAST = {"validation_train_seeds": (5000,), "validation_paper": (), "progress_bar": False,
-        "verbose": False}
+FAST = RunOptions(validation_train_seeds=(5000,), validation_paper=(), progress_bar=False,
+                  verbose=False)
 
 
 def tiny_config(tmp_path: Path, algo: str, **extra: object) -> Path:
@@ -39,7 +40,7 @@ def tiny_config(tmp_path: Path, algo: str, **extra: object) -> Path:
 def test_train_save_load_predict(tmp_path: Path, algo: str) -> None:
     out = tmp_path / "run"
     meta = train(algo, tiny_config(tmp_path, algo), timesteps=384, seed=1, out=out,
-                 command="test", **FAST)
+                 options=replace(FAST, command="test"))
     assert (out / "model.zip").is_file() and (out / "model.yaml").is_file()
     side = read_yaml(out / "model.yaml")
     for key in ("command", "config", "seed", "steps", "wall_time_s", "steps_per_s",
@@ -71,7 +72,7 @@ def _raw_observations(n: int = 512) -> np.ndarray:
 
 def test_normalization_is_applied(tmp_path: Path) -> None:
     out = tmp_path / "run"
-    train("ppo", tiny_config(tmp_path, "ppo"), timesteps=256, out=out, **FAST)
+    train("ppo", tiny_config(tmp_path, "ppo"), timesteps=256, out=out, options=FAST)
     sched = load_scheduler(out / "model.zip")
     obs = np.linspace(-1, 1, 13).astype(np.float32)
     z = (obs - sched.obs_mean) / np.sqrt(sched.obs_var + sched.epsilon)
@@ -92,7 +93,7 @@ def test_a_plain_sb3_load_acts_right_on_raw_observations(tmp_path: Path) -> None
     from hydro_env.agents.scheduler import load_vecnormalize
 
     out = tmp_path / "run"
-    train("ppo", tiny_config(tmp_path, "ppo"), timesteps=256, out=out, **FAST)
+    train("ppo", tiny_config(tmp_path, "ppo"), timesteps=256, out=out, options=FAST)
     obs = _raw_observations()
     sched = load_scheduler(out / "model.zip")
     plain = PPO.load(str(out / "model.zip"), device="cpu")  # SB3's own loading (our file)
@@ -115,7 +116,7 @@ def test_a_resumed_run_normalizes_once(tmp_path: Path) -> None:
     from hydro_env.agents.train import TrainSpec, _vecnormalize_of, build_model, load_agent_config
 
     out = tmp_path / "run"
-    train("ppo", tiny_config(tmp_path, "ppo"), timesteps=256, out=out, **FAST)
+    train("ppo", tiny_config(tmp_path, "ppo"), timesteps=256, out=out, options=FAST)
     ckpt = next((out / "checkpoints").glob("rl_model_*_steps.zip"))
     cfg, cfg_path = load_agent_config("ppo", tiny_config(tmp_path, "ppo"))
     spec = TrainSpec(algo="ppo", config=cfg, config_file=cfg_path, scenario="train", seed=0,
@@ -133,7 +134,7 @@ def test_a_resumed_run_normalizes_once(tmp_path: Path) -> None:
 def test_a_model_whose_normalization_disagrees_with_its_sidecar_is_refused(
         tmp_path: Path) -> None:
     out = tmp_path / "run"
-    train("ppo", tiny_config(tmp_path, "ppo"), timesteps=256, out=out, **FAST)
+    train("ppo", tiny_config(tmp_path, "ppo"), timesteps=256, out=out, options=FAST)
     side = read_yaml(out / "model.yaml")
     side["normalization"]["obs_mean"][0] += 1.0
     (out / "model.yaml").write_text(yaml.safe_dump(side))
@@ -143,7 +144,7 @@ def test_a_model_whose_normalization_disagrees_with_its_sidecar_is_refused(
 
 def test_residual_mode(tmp_path: Path) -> None:
     out = tmp_path / "run"
-    train("ppo", tiny_config(tmp_path, "ppo"), timesteps=256, out=out, residual=True, **FAST)
+    train("ppo", tiny_config(tmp_path, "ppo"), timesteps=256, out=out, residual=True, options=FAST)
     sched = load_scheduler(out / "model.zip")
     assert sched.residual
     obs = HydroImpedanceEnv(scenario="paper_fig11").reset(seed=0)[0]
@@ -165,7 +166,7 @@ def test_residual_on_best_fixed_per_preference(tmp_path: Path) -> None:
     out = tmp_path / "run"
     cfg = tiny_config(tmp_path, "ppo", env_kwargs={"observation": "instant+preference",
                                                    "preference": "random"})
-    train("ppo", cfg, timesteps=256, out=out, residual="best_fixed_per_preference", **FAST)
+    train("ppo", cfg, timesteps=256, out=out, residual="best_fixed_per_preference", options=FAST)
     side = read_yaml(out / "model.yaml")
     rows = best_fixed_rows()
     assert side["residual"] == "best_fixed_per_preference"
@@ -185,7 +186,7 @@ def test_residual_on_best_fixed_per_preference(tmp_path: Path) -> None:
         assert max_action_difference(onnx, out / "model.zip", n=2000) <= 1e-5
     with pytest.raises(ValueError, match="needs a '\\+preference' observation"):
         train("ppo", tiny_config(tmp_path, "ppo"), timesteps=256, out=tmp_path / "no",
-              residual="best_fixed_per_preference", **FAST)
+              residual="best_fixed_per_preference", options=FAST)
     side["residual_table"] = [{"preference": 0.5, "m_c": 1e9, "b_c": 1e5}]
     (out / "model.yaml").write_text(yaml.safe_dump(side))
     with pytest.raises(ValueError, match="bad residual_table row"):
@@ -241,10 +242,10 @@ def test_a_bad_reward_scale_is_refused(tmp_path: Path, extra: dict, needle: str)
 
 def test_resume_from_checkpoint(tmp_path: Path) -> None:
     out = tmp_path / "run"
-    train("ppo", tiny_config(tmp_path, "ppo"), timesteps=512, out=out, **FAST)
+    train("ppo", tiny_config(tmp_path, "ppo"), timesteps=512, out=out, options=FAST)
     ckpt = sorted((out / "checkpoints").glob("rl_model_*_steps.zip"))[0]
     steps0 = int(ckpt.stem.split("_")[2])
-    meta = train("ppo", tiny_config(tmp_path, "ppo"), timesteps=256, out=out, resume=ckpt, **FAST)
+    meta = train("ppo", tiny_config(tmp_path, "ppo"), timesteps=256, out=out, resume=ckpt, options=FAST)
     assert meta["steps"] >= steps0 + 256 and meta["resumed_from"] == str(ckpt)
 
 
@@ -252,10 +253,10 @@ def test_a_resumed_run_validates_once_per_eval_freq(tmp_path: Path) -> None:
     """Resuming a model far past eval_freq validates at the next multiples of eval_freq only
     (it used to validate at every step until its counter caught up with the model's)."""
     old = tmp_path / "old"
-    train("ppo", tiny_config(tmp_path, "ppo", eval_freq=100_000), timesteps=1024, out=old, **FAST)
+    train("ppo", tiny_config(tmp_path, "ppo", eval_freq=100_000), timesteps=1024, out=old, options=FAST)
     new = tmp_path / "new"
     meta = train("ppo", tiny_config(tmp_path, "ppo", eval_freq=256), timesteps=512, out=new,
-                 resume=old / "model.zip", **FAST)
+                 resume=old / "model.zip", options=FAST)
     steps = sorted(int(p.stem.split("_")[2]) for p in (new / "checkpoints").glob("rl_model_*.zip"))
     assert meta["steps"] >= 1024 + 512
     assert len(steps) == len({s // 256 for s in steps}) <= 3, steps  # one per crossing
@@ -271,7 +272,7 @@ def test_the_checkpoint_and_final_costs_are_named_apart(tmp_path: Path,
 
     out = tmp_path / "run"
     meta = train("ppo", tiny_config(tmp_path, "ppo", eval_freq=256), timesteps=256, out=out,
-                 **{**FAST, "verbose": True})
+                 options=replace(FAST, verbose=True))
     text = capsys.readouterr().out
     ckpt = next((out / "checkpoints").glob("rl_model_*_steps.zip"))
     side = read_yaml(ckpt.with_suffix(".yaml"))
@@ -319,7 +320,7 @@ def test_ctrl_c_saves(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     monkeypatch.setattr(stable_baselines3.PPO, "learn", interrupted_learn)
     out = tmp_path / "run"
     with pytest.raises(KeyboardInterrupt):
-        train("ppo", tiny_config(tmp_path, "ppo"), timesteps=10_000, out=out, **FAST)
+        train("ppo", tiny_config(tmp_path, "ppo"), timesteps=10_000, out=out, options=FAST)
     assert (out / "interrupted.zip").is_file()
     assert read_yaml(out / "interrupted.yaml")["interrupted"] is True
     load_scheduler(out / "interrupted.zip").predict(np.zeros(13, np.float32))
@@ -407,10 +408,10 @@ def test_a_model_trained_with_linear_schedules_loads_and_resumes_safely(tmp_path
 
     cfg = tiny_config(tmp_path, "ppo", learning_rate="lin_3e-4", clip_range="lin_0.2")
     run = tmp_path / "run"
-    train("ppo", cfg, timesteps=256, out=run, **FAST)
+    train("ppo", cfg, timesteps=256, out=run, options=FAST)
     assert {"learning_rate", "clip_range"} <= set(pickled_entries(run / "model.zip"))
     load_scheduler(run / "model.zip").predict(np.zeros(13, np.float32))
-    meta = train("ppo", cfg, timesteps=128, resume=run / "model.zip", **FAST)
+    meta = train("ppo", cfg, timesteps=128, resume=run / "model.zip", options=FAST)
     assert meta["resumed_from"] == str(run / "model.zip")
 
 
@@ -439,7 +440,7 @@ def test_bad_configs_exit_2_before_anything_is_written(tmp_path: Path, extra: di
 def test_resume_checks_and_writes_into_its_own_run(tmp_path: Path,
                                                    capsys: pytest.CaptureFixture[str]) -> None:
     run = tmp_path / "run"
-    train("ppo", tiny_config(tmp_path, "ppo"), timesteps=512, out=run, **FAST)
+    train("ppo", tiny_config(tmp_path, "ppo"), timesteps=512, out=run, options=FAST)
     ckpt = sorted((run / "checkpoints").glob("rl_model_*_steps.zip"))[0]
     assert ckpt.with_suffix(".vecnormalize.json").is_file()  # plain JSON, not a pickle
     assert ckpt.with_suffix(".yaml").is_file()  # every saved model has its sidecar
@@ -457,7 +458,7 @@ def test_resume_checks_and_writes_into_its_own_run(tmp_path: Path,
     assert (other / "keep.txt").read_text() == "mine"
     # without --out: into the run it resumes, keeping what was there
     before = set(p.name for p in (run / "checkpoints").iterdir())
-    meta = train("ppo", tiny_config(tmp_path, "ppo"), timesteps=256, resume=ckpt, **FAST)
+    meta = train("ppo", tiny_config(tmp_path, "ppo"), timesteps=256, resume=ckpt, options=FAST)
     assert meta["resumed_from"] == str(ckpt)
     assert before <= set(p.name for p in (run / "checkpoints").iterdir())
     assert read_yaml(run / "model.yaml")["resumed_from"] == str(ckpt)
@@ -527,7 +528,7 @@ def test_a_planted_payload_never_runs(tmp_path: Path) -> None:
     assert main(["--resume", str(extra), "--out", str(tmp_path / "r"), "--timesteps", "64",
                  "--no-progress"]) == 2
     train("ppo", tiny_config(tmp_path, "ppo"), timesteps=64, resume=replaced,
-          out=tmp_path / "r2", **FAST)  # resumes safely, with the project's policy class
+          out=tmp_path / "r2", options=FAST)  # resumes safely, with the project's policy class
     assert not marker.exists()
 
 
@@ -791,7 +792,7 @@ def test_a_conditioned_run_validates_over_the_preferences_and_reads_its_own(
     cfg = tiny_config(tmp_path, "ppo", env_kwargs={"observation": "instant+preference",
                                                    "preference": "random"})
     out = tmp_path / "run"
-    train("ppo", cfg, timesteps=512, out=out, **FAST)
+    train("ppo", cfg, timesteps=512, out=out, options=FAST)
     side = read_yaml(out / "model.yaml")
     assert side["env_kwargs"]["observation"] == "instant+preference"
     sched = load_scheduler(out / "model.zip")
@@ -822,7 +823,7 @@ def test_select_reads_the_sidecars_of_earlier_versions(tmp_path: Path) -> None:
     from hydro_env.agents.train import select
 
     out = tmp_path / "run"
-    train("ppo", tiny_config(tmp_path, "ppo"), timesteps=512, out=out, **FAST)
+    train("ppo", tiny_config(tmp_path, "ppo"), timesteps=512, out=out, options=FAST)
     now = select([out])
     for path in [*(out / "checkpoints").glob("*.zip"), out / "model.zip"]:
         side = sidecar_path(path)
@@ -880,8 +881,8 @@ def test_a_model_is_evaluated_with_the_interface_it_was_trained_with(
     cfg = tiny_config(tmp_path, "ppo", env_kwargs={"action_range": "paper", "agent_dt": 0.001,
                                                    "w_a": 0.5})
     out = tmp_path / "run"
-    meta = train("ppo", cfg, timesteps=128, seed=0, out=out, command="test",
-                 **{**FAST, "validation_train_seeds": (5000, 5001)})
+    meta = train("ppo", cfg, timesteps=128, seed=0, out=out,
+                 options=replace(FAST, command="test", validation_train_seeds=(5000, 5001)))
     sched = load_scheduler(out / "model.zip")
     assert sched.env_kwargs == {"observation": "instant", "action_range": "paper",
                                 "agent_dt": 0.001}  # the interface, not the reward weight
@@ -990,7 +991,7 @@ def test_a_resume_without_its_statistics_file_takes_the_sidecars(tmp_path: Path)
     from hydro_env.agents.train import _vecnormalize_of
 
     out = tmp_path / "run"
-    train("ppo", tiny_config(tmp_path, "ppo"), timesteps=512, seed=0, out=out, **FAST)
+    train("ppo", tiny_config(tmp_path, "ppo"), timesteps=512, seed=0, out=out, options=FAST)
     ckpt = next((out / "checkpoints").glob("rl_model_*_steps.zip"))
     for p in ckpt.parent.glob(ckpt.stem + ".vecnormalize.*"):
         p.unlink()
@@ -998,5 +999,5 @@ def test_a_resume_without_its_statistics_file_takes_the_sidecars(tmp_path: Path)
     side = read_yaml(sidecar_path(ckpt))["normalization"]
     assert state["obs_rms"]["mean"] == side["obs_mean"] and state["obs_rms"]["var"] == side["obs_var"]
     meta = train("ppo", tiny_config(tmp_path, "ppo"), timesteps=640, resume=ckpt,
-                 out=tmp_path / "cont", **FAST)
+                 out=tmp_path / "cont", options=FAST)
     assert meta["steps"] >= 640

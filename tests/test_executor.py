@@ -247,10 +247,10 @@ def test_ctrl_c_during_a_ray_run_exits_130_and_leaves_no_ray_process(tmp_path: P
     """A real local Ray cluster (2 workers): SIGINT while its jobs run ends hydro-bench
     with 130 within seconds of its own work; the previous results stay, and no Ray process is left."""
     pytest.importorskip("ray")
-    from hydro_env.tools.hydro_bench import run
+    from hydro_env.tools.hydro_bench import BenchRun, run
 
     out = tmp_path / "bench"
-    run("edobc", "paper", out=out, figures=False, progress=False)  # the previous results
+    run(BenchRun("edobc", "paper", out=out, figures=False, progress=False))  # the previous results
     before = {p.name: p.read_bytes() for p in out.iterdir()}
     already = _ray_processes()
     err = tmp_path / "err.txt"

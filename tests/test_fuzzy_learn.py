@@ -14,7 +14,9 @@ from hydro_env.baselines import FixedImpedance, FuzzyScheduler, load_switching
 from hydro_env.baselines.fuzzy_learn import (
     CHECKPOINT_FORMAT,
     N_SETS,
+    DistillSettings,
     TableCoder,
+    TuneSettings,
     collect_states,
     distill,
     fit_consequents,
@@ -70,11 +72,11 @@ def test_decode_keeps_the_paper_structure(coder: TableCoder) -> None:
 
 
 def test_tune_is_seeded_and_resumes_to_the_same_table(tmp_path: Path) -> None:
-    kw = dict(popsize=4, train_draws=2, jobs=1, select_every=1, progress=False,
-              validation=TINY_VALIDATION, log=lambda _: None)
-    a, sa = tune(tmp_path / "a.json", generations=2, seed=3, **kw)
-    b, sb = tune(tmp_path / "b.json", generations=1, seed=3, **kw)
-    b, sb = tune(tmp_path / "b.json", generations=2, seed=3, resume=True, **kw)
+    kw = dict(popsize=4, train_draws=2, jobs=1, select_every=1, validation=TINY_VALIDATION)
+    quiet = dict(progress=False, log=lambda _: None)
+    a, sa = tune(tmp_path / "a.json", TuneSettings(generations=2, seed=3, **kw), **quiet)
+    b, sb = tune(tmp_path / "b.json", TuneSettings(generations=1, seed=3, **kw), **quiet)
+    b, sb = tune(tmp_path / "b.json", TuneSettings(generations=2, seed=3, **kw), resume=True, **quiet)
     assert sa.generation == sb.generation == 2
     assert np.array_equal(sa.best_x, sb.best_x)
     assert [h["best"] for h in sa.history] == [h["best"] for h in sb.history]
@@ -100,22 +102,23 @@ def test_tune_at_a_preference_minimizes_that_preferences_cost(tmp_path: Path,
     assert table_cost(x, [1000, 1001], preference=0.9) == pytest.approx(at_09, rel=1e-12)
     assert table_cost(x, [1000, 1001]) == pytest.approx(np.mean([m["total_cost"] for m in rows]))
     assert abs(at_09 - table_cost(x, [1000, 1001])) > 0.05  # the weighting changes the objective
-    kw = dict(popsize=4, train_draws=2, jobs=1, select_every=1, progress=False,
-              validation=TINY_VALIDATION, log=lambda _: None)
-    _, state = tune(tmp_path / "p.json", generations=1, seed=3, preference=0.9, x0=x, **kw)
+    kw = dict(popsize=4, train_draws=2, jobs=1, select_every=1, validation=TINY_VALIDATION)
+    quiet = dict(progress=False, log=lambda _: None)
+    _, state = tune(tmp_path / "p.json", TuneSettings(generations=1, seed=3, preference=0.9, x0=x,
+                                                      **kw), **quiet)
     assert state.preference == 0.9
     # the selection was made on the validation cost at the same preference
     assert state.best_validation == pytest.approx(
         validation_cost(state.best_x, *TINY_VALIDATION, preference=0.9), rel=1e-12)
     with pytest.raises(ValueError, match="preference 0.9"):
-        tune(tmp_path / "p.json", generations=2, seed=3, resume=True, **kw)
+        tune(tmp_path / "p.json", TuneSettings(generations=2, seed=3, **kw), resume=True, **quiet)
     assert fuzzy_main(["tune", "--checkpoint", str(tmp_path / "p.json"), "--resume"]) == 2
     assert "started with --preference 0.9: resume it with the same" in capsys.readouterr().err
     assert fuzzy_main(["tune", "--checkpoint", str(tmp_path / "p.json"), "--resume",
                        "--preference", "0.9", "--start", "configs/switching.yaml"]) == 2
     assert "--start begins a new search" in capsys.readouterr().err
     with pytest.raises(ValueError, match="preference must be"):
-        tune(tmp_path / "q.json", generations=1, preference=1.5, **kw)
+        tune(tmp_path / "q.json", TuneSettings(generations=1, preference=1.5, **kw), **quiet)
 
 
 class _Payload:
@@ -179,8 +182,9 @@ def test_distill_fits_a_constant_teacher(coder: TableCoder) -> None:
     teacher = FixedImpedance(300.0, 2e5)
     sw = load_switching()
     x0 = switching_start(coder, sw.m_c, sw.b_over, sw.b_under)
-    cfg, hist = distill(teacher, rounds=2, draws=2, iterations=4, popsize=6, stride=20, x0=x0,
-                        progress=False, validation=TINY_VALIDATION, log=lambda _: None)
+    cfg, hist = distill(teacher, DistillSettings(rounds=2, draws=2, iterations=4, popsize=6,
+                                                 stride=20, x0=x0, validation=TINY_VALIDATION),
+                        progress=False, log=lambda _: None)
     assert [h["round"] for h in hist] == [0, 1]
     assert hist[1]["states"] > hist[0]["states"]  # DAgger added the table's own states
     obs = collect_states(teacher, TUNING_SEEDS[:2], stride=20)
@@ -301,12 +305,12 @@ def test_shipped_tables_load_and_are_on_the_ladder(name: str) -> None:
 def _ladder_on_test() -> tuple[dict, float]:
     import tempfile
 
-    from hydro_env.tools.hydro_bench import run
+    from hydro_env.tools.hydro_bench import BenchRun, run
 
     model = Path(__file__).resolve().parent.parent / "models" / "ppo_scheduler.zip"
     out = Path(tempfile.mkdtemp()) / "bench"
-    summary = run(f"best_fixed,fuzzy_tuned,fuzzy_distilled,{model}", "test", jobs=2, out=out,
-                  figures=False, progress=False)
+    summary = run(BenchRun(f"best_fixed,fuzzy_tuned,fuzzy_distilled,{model}", "test", jobs=2,
+                           out=out, figures=False, progress=False))
     s = {r["policy"]: r for r in summary}
     print({p: (round(r["total_cost"], 3), round(r["score"], 1)) for p, r in s.items()})
     return s, s[model.stem]["total_cost"]

@@ -93,3 +93,33 @@ def test_gym_make_imports_no_reference_twin() -> None:
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=600,
                          check=True)
     assert out.stdout.strip() == "[]", out.stdout
+
+
+def _functions() -> list[tuple[Path, ast.FunctionDef | ast.AsyncFunctionDef]]:
+    out = []
+    for folder in LAYERS:
+        for path in sorted((ROOT / folder).rglob("*.py")):
+            for node in ast.walk(ast.parse(path.read_text())):
+                if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)):
+                    out.append((path, node))
+    return out
+
+
+def test_functions_stay_short_and_signatures_narrow() -> None:
+    """No function over 80 lines outside the compiled kernel (``hydro_env/_kernel.py``, whose
+    loops numba wants whole), and no signature over 10 parameters anywhere (``self`` and
+    ``cls`` not counted): a run with many settings takes a settings dataclass."""
+    long, wide = [], []
+    for path, fn in _functions():
+        where = f"{path.relative_to(ROOT)}:{fn.lineno} {fn.name}"
+        a = fn.args
+        params = [*a.posonlyargs, *a.args, *a.kwonlyargs, *filter(None, (a.vararg, a.kwarg))]
+        if params and params[0].arg in ("self", "cls"):
+            params = params[1:]
+        if len(params) > 10:
+            wide.append(f"{where} ({len(params)} parameters)")
+        if path.name != "_kernel.py" and fn.end_lineno is not None \
+                and fn.end_lineno - fn.lineno + 1 > 80:
+            long.append(f"{where} ({fn.end_lineno - fn.lineno + 1} lines)")
+    assert not wide, wide
+    assert not long, long

@@ -268,7 +268,7 @@ def test_lanes_match_the_reference_lane_by_lane() -> None:
     done = np.zeros(_kernel.LANES, dtype=np.int64)
     untouched = S[-1].copy()
     _kernel.closed_loop_lanes(S, rows, NOISE, np.zeros(len(S), dtype=np.int64), n, MB, TRACE,
-                              np.zeros(_kernel.W_LEN), flags, done, True)  # in-loop tables
+                              np.zeros(_kernel.W_LEN), (flags, done), True)  # in-loop tables
     assert np.array_equal(S[-1], untouched, equal_nan=True)
     for k, (ep, sch, imp) in enumerate(episodes):
         ref, flag_r = run_reference(ep, sch, impedance=imp, n_ticks=n)
@@ -298,7 +298,7 @@ def test_a_lane_that_stops_or_turns_nonphysical_leaves_the_others_alone() -> Non
     flags = np.zeros(_kernel.LANES, dtype=np.int64)
     done = np.zeros(_kernel.LANES, dtype=np.int64)
     _kernel.closed_loop_lanes(S, rows, NOISE, np.zeros(len(S), dtype=np.int64), n, MB, TRACE,
-                              np.zeros(_kernel.W_LEN), flags, done)
+                              np.zeros(_kernel.W_LEN), (flags, done))
     assert flags[2] == _kernel.FLAG_STOP and done[2] == n
     assert flags[5] == _kernel.FLAG_NONPHYSICAL and done[5] == 1
     assert all(flags[k] == _kernel.FLAG_OK and done[k] == n for k in (0, 1, 3, 4, 6, 7))
@@ -328,8 +328,8 @@ def test_a_block_with_an_in_loop_table_needs_the_fuzzy_variant() -> None:
     with pytest.raises(ValueError, match="needs fuzzy=True"):
         _kernel.closed_loop_lanes(S.copy(), rows, NOISE, np.zeros(len(S), dtype=np.int64), n, MB,
                                   TRACE.copy(), np.zeros(_kernel.W_LEN),
-                                  np.zeros(_kernel.LANES, dtype=np.int64),
-                                  np.zeros(_kernel.LANES, dtype=np.int64))
+                                  (np.zeros(_kernel.LANES, dtype=np.int64),
+                                   np.zeros(_kernel.LANES, dtype=np.int64)))
 
 
 def test_a_default_env_calls_the_variant_without_the_in_loop_table() -> None:

@@ -81,11 +81,11 @@ def _test_suite_run() -> tuple[dict, dict]:
     import csv
     import tempfile
 
-    from hydro_env.tools.hydro_bench import per_scenario, run
+    from hydro_env.tools.hydro_bench import BenchRun, per_scenario, run
 
     out = Path(tempfile.mkdtemp()) / "bench"
-    summary = run(f"best_fixed,switching,{MODEL}", "test", jobs=2, out=out, figures=False,
-                  progress=False)
+    summary = run(BenchRun(f"best_fixed,switching,{MODEL}", "test", jobs=2, out=out,
+                           figures=False, progress=False))
     rows = [{**r, "total_cost": float(r["total_cost"])} for r in csv.DictReader((out / "metrics.csv").open())]
     s = {r["policy"]: r for r in summary}
     print({p: (round(r["total_cost"], 3), round(r["score"], 1)) for p, r in s.items()})
