@@ -344,26 +344,40 @@ def _generation(state: TuneState, ev: Evaluator, seeds: list[int],
 
 
 @dataclass(frozen=True)
-class TuneSettings:
+class CmaSettings:
+    """What the two CMA-ES searches over tables share (:class:`TuneSettings`,
+    :class:`DistillSettings`).
+
+    Args:
+        seed: CMA-ES seed; the same seed gives the same table.
+        x0: start point; default the switching rule (for ``tune``, that of ``start``) as
+            a table.
+        validation: the selection (``tune``) or report (``distill``) episodes, (train
+            seeds, paper scenarios); the ``validation`` suite unless a test shrinks it.
+    """
+
+    seed: int = 0
+    x0: np.ndarray | None = None
+    validation: tuple[Sequence[int], Sequence[str]] = (VALIDATION_SEEDS, PAPER_LOAD_FIGS)
+
+
+@dataclass(frozen=True)
+class TuneSettings(CmaSettings):
     """What a CMA-ES search over :class:`TableCoder` points does (``hydro-fuzzy tune``'s
-    arguments; :func:`tune`).
+    arguments; :func:`tune`), beside :class:`CmaSettings`.
 
     Args:
         generations: CMA-ES generations (each ``popsize`` closed-loop evaluations).
         popsize: candidates per generation.
         sigma0: initial step size, in unit-cube coordinates.
-        seed: CMA-ES seed; the same seed gives the same table.
         train_draws: ``train`` draws per evaluation, the first of the tuning seeds.
         select_every: generations between validation runs of the search's mean point
             and of its best evaluated point; the best of these on validation is kept.
         preference: the lambda whose cost (:func:`hydro_env.metrics.cost_at`) is minimized
             and selected on; default the environment's own cost. A resumed search keeps
             the preference it started with.
-        x0: start point; default the switching rule of ``start`` as a table.
         start: a switching rule's YAML (:func:`~.switching.load_switching`); default
             ``configs/switching.yaml``.
-        validation: the selection episodes, (train seeds, paper scenarios); the
-            ``validation`` suite unless a test shrinks it.
         jobs: parallel evaluations.
         backend: ``local`` (a process pool) or ``ray`` (:mod:`hydro_env.benchmark.executor`).
         address: with ``ray``, a running cluster to use (default: Ray starts here).
@@ -372,13 +386,10 @@ class TuneSettings:
     generations: int = 60
     popsize: int = 16
     sigma0: float = 0.15
-    seed: int = 0
     train_draws: int = 96
     select_every: int = 5
     preference: float | None = None
-    x0: np.ndarray | None = None
     start: str | Path | None = None
-    validation: tuple[Sequence[int], Sequence[str]] = (VALIDATION_SEEDS, PAPER_LOAD_FIGS)
     jobs: int = 2
     backend: str = "local"
     address: str | None = None
@@ -515,8 +526,9 @@ def fit_consequents(x: np.ndarray, obs: np.ndarray, target: np.ndarray, coder: T
 
 
 @dataclass(frozen=True)
-class DistillSettings:
-    """What :func:`distill` does (``hydro-fuzzy distill``'s arguments).
+class DistillSettings(CmaSettings):
+    """What :func:`distill` does (``hydro-fuzzy distill``'s arguments), beside
+    :class:`CmaSettings`.
 
     Args:
         rounds: DAgger rounds (round 0 fits the teacher's own states).
@@ -524,10 +536,7 @@ class DistillSettings:
         iterations: CMA-ES generations per round.
         popsize: CMA-ES candidates per generation.
         sigma0: the first round's step size, in unit-cube coordinates (halved after).
-        seed: CMA-ES seed.
         stride: every ``stride``-th step's state is collected.
-        x0: start point; default the stored switching rule as a table.
-        validation: the report's episodes, (train seeds, paper scenarios).
     """
 
     rounds: int = 3
@@ -535,10 +544,7 @@ class DistillSettings:
     iterations: int = 60
     popsize: int = 12
     sigma0: float = 0.2
-    seed: int = 0
     stride: int = 5
-    x0: np.ndarray | None = None
-    validation: tuple[Sequence[int], Sequence[str]] = (VALIDATION_SEEDS, PAPER_LOAD_FIGS)
 
 
 def distill(teacher: Any, settings: DistillSettings | None = None, *, progress: bool = True,
