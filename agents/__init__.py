@@ -12,7 +12,8 @@ Installed as ``hydro_env.agents`` (the repository's ``agents/`` folder).
 
 from typing import Any
 
-#: the package's names, loaded from :mod:`hydro_env.agents.scheduler` when first asked for,
+#: the package's names, loaded from :mod:`hydro_env.agents.scheduler` (``ResidualVecEnv`` from
+#: :mod:`hydro_env.agents.wrappers`) when first asked for,
 #: so that ``hydro_env.agents.policies`` (the policy registry) comes without torch
 __all__ = ["SHIPPED", "LearnedScheduler", "ResidualVecEnv", "load_scheduler", "load_shipped",
            "shipped_model_path", "validation_metrics"]
@@ -21,9 +22,12 @@ __all__ = ["SHIPPED", "LearnedScheduler", "ResidualVecEnv", "load_scheduler", "l
 def __getattr__(name: str) -> Any:
     if name in __all__:
         try:
-            from . import scheduler
+            import importlib
+
+            home = importlib.import_module(
+                f"{__name__}.{'wrappers' if name == 'ResidualVecEnv' else 'scheduler'}")
         except ModuleNotFoundError as exc:  # the base install: no torch or stable-baselines3
             raise ImportError(f"hydro_env.agents.{name} needs {exc.name} (the agents extra): "
                               "pip install 'hydro-impedance[agents]'") from exc
-        return getattr(scheduler, name)
+        return getattr(home, name)
     raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

@@ -52,7 +52,7 @@ def _torch_module(sched: LearnedScheduler) -> Any:
     import torch
     from torch import nn
 
-    from .scheduler import residual_name
+    from .wrappers import residual_name
 
     base = residual_name(sched.residual)
     if base == "fuzzy":

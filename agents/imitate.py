@@ -36,8 +36,8 @@ with deferred_sigint():  # torch's import must not be cut by a Ctrl-C (hydro_env
     import torch
     from stable_baselines3 import PPO
 
+from .model_files import write_sidecar
 from .normalizing import saved_with
-from .scheduler import write_sidecar
 
 #: Train draws of each seed's recipe: seed k draws from k * SEED_BLOCK on (below 1000, as
 #: every trainer's draws are: hydro_env.benchmark.protocol)

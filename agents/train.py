@@ -43,22 +43,9 @@ from hydro_env.config import EnvConfig
 from hydro_env.policy import Policy
 from hydro_env.yaml_files import config_dir, read_yaml
 
-from .scheduler import (
-    ALGOS,
-    RESIDUAL_BASES,
-    REWARD_SCALES,
-    LearnedScheduler,
-    algorithm_class,
-    dominated_figures,
-    interface_kwargs,
-    obs_statistics,
-    residual_base,
-    residual_name,
-    save_model,
-    validation_metrics,
-    write_sidecar,
-    zip_algorithm,
-)
+from .model_files import ALGOS, algorithm_class, interface_kwargs, save_model, write_sidecar, zip_algorithm
+from .scheduler import LearnedScheduler, dominated_figures, validation_metrics
+from .wrappers import RESIDUAL_BASES, REWARD_SCALES, obs_statistics, residual_base, residual_name
 
 # after .scheduler, which imports SB3 (and torch) with Ctrl-C deferred: kept under the
 # same guard so that no import order makes this the first one (hydro_env._startup)
@@ -146,7 +133,8 @@ def make_training_env(n_envs: int, seed: int, scenario: str, residual: bool | st
 
     from hydro_env.sb3_vec import make_sb3_vec_env
 
-    from .scheduler import PreferenceRewardScale, ResidualVecEnv, load_vecnormalize
+    from .model_files import load_vecnormalize
+    from .wrappers import PreferenceRewardScale, ResidualVecEnv
 
     venv: Any = make_sb3_vec_env(n_envs, seed=seed, scenario=scenario, **env_kwargs)
     base = residual_base(residual, action_range=str(env_kwargs.get("action_range", "wide")))
@@ -412,7 +400,7 @@ def _vecnormalize_of(checkpoint: Path, trust: bool = False) -> Any:
                                  "which could run code; pass --trust-model for a file you trust")
             from stable_baselines3.common.vec_env import VecNormalize
 
-            from .scheduler import save_vecnormalize
+            from .model_files import save_vecnormalize
 
             with open(pkl, "rb") as fh:
                 import pickle
@@ -428,7 +416,7 @@ def _normalization_of_sidecar(checkpoint: Path) -> Any:
     """Without a statistics file, the observation statistics the checkpoint's sidecar
     records (its reward statistics start afresh, as a sidecar keeps none), as the state
     :func:`hydro_env.agents.scheduler.load_vecnormalize` reads; None without them."""
-    from .scheduler import checked_normalization, sidecar_path, trained_env_kwargs
+    from .model_files import checked_normalization, sidecar_path, trained_env_kwargs
 
     side = sidecar_path(checkpoint)
     meta = read_yaml(side) if side.is_file() else None
@@ -824,7 +812,7 @@ def _residual_record(residual: bool | str) -> dict[str, Any]:
 
 def build_model(spec: TrainSpec, work: Path) -> tuple[Any, Any]:
     """The SB3 model of a run (new, or the resumed checkpoint) and its training VecEnv."""
-    from .scheduler import load_model
+    from .model_files import load_model
 
     hyper, policy_kwargs = model_arguments(spec.config, spec.config_file)
     venv = make_training_env(spec.n_envs, spec.seed, spec.scenario, spec.residual,
@@ -937,7 +925,7 @@ def renamed_summaries(meta: dict[str, Any]) -> dict[str, Any]:
 def run_checkpoints(run: str | Path) -> list[tuple[Path, dict[str, Any]]]:
     """The checkpoints of a hydro-train run with their sidecars (validated ones only), in
     step order; sidecars of earlier versions read in today's names (:func:`renamed_summaries`)."""
-    from .scheduler import sidecar_path
+    from .model_files import sidecar_path
 
     run = Path(run)
     if not (run / "checkpoints").is_dir():

@@ -87,7 +87,8 @@ def zoo_layout(folder: str | Path, name: str = "ppo", exp_id: int = 1) -> Path:
 
     from hydro_env.yaml_files import read_yaml
 
-    from .scheduler import shipped_model_path, sidecar_path, trained_env_kwargs
+    from .model_files import sidecar_path, trained_env_kwargs
+    from .scheduler import shipped_model_path
 
     model = shipped_model_path(name)
     meta = read_yaml(sidecar_path(model))

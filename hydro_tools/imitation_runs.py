@@ -22,7 +22,8 @@ import numpy as np
 from tqdm import tqdm
 
 from hydro_env.agents.imitate import ImitationSpec, imitate, save, sidecar_meta
-from hydro_env.agents.scheduler import load_scheduler, sidecar_path, write_sidecar
+from hydro_env.agents.model_files import sidecar_path, write_sidecar
+from hydro_env.agents.scheduler import load_scheduler
 from hydro_env.benchmark.outdir import OneLineParser
 from hydro_env.benchmark.protocol import validation_suite
 from hydro_env.evaluation import suite_metrics

@@ -89,8 +89,8 @@ def test_a_plain_sb3_load_acts_right_on_raw_observations(tmp_path: Path) -> None
     from stable_baselines3 import PPO
     from stable_baselines3.common.vec_env import DummyVecEnv
 
+    from hydro_env.agents.model_files import load_vecnormalize
     from hydro_env.agents.normalizing import NormalizedObs, set_normalizing
-    from hydro_env.agents.scheduler import load_vecnormalize
 
     out = tmp_path / "run"
     train("ppo", tiny_config(tmp_path, "ppo"), timesteps=256, out=out, options=FAST)
@@ -158,8 +158,8 @@ def test_residual_on_best_fixed_per_preference(tmp_path: Path) -> None:
     table, the scheduler adds the constant of the observation's preference, and the ONNX
     graph does the same."""
     from hydro_env.action import ActionMap
-    from hydro_env.agents.scheduler import RESIDUAL_BASES
     from hydro_env.agents.train import RESIDUAL_CHOICES
+    from hydro_env.agents.wrappers import RESIDUAL_BASES
     from hydro_env.baselines.preferences import best_fixed_rows
 
     assert RESIDUAL_CHOICES == RESIDUAL_BASES  # the parser's copy
@@ -197,7 +197,7 @@ def test_the_preference_reward_scale_divides_each_episode_by_its_own_preference(
     """reward_scale best_fixed_per_preference: every reward is the environment's, divided by
     best_fixed's tuning cost at that episode's lambda, also on the step that ends an
     episode (whose next observation already shows the new episode's lambda)."""
-    from hydro_env.agents.scheduler import PreferenceRewardScale
+    from hydro_env.agents.wrappers import PreferenceRewardScale
     from hydro_env.baselines.preferences import best_fixed_rows
     from hydro_env.sb3_vec import make_sb3_vec_env
 
@@ -404,7 +404,7 @@ def test_linear_schedules() -> None:
 def test_a_model_trained_with_linear_schedules_loads_and_resumes_safely(tmp_path: Path) -> None:
     """lin_ schedules are pickled into the zip; the safe loader replaces them (by a constant
     for inference, by the config's own schedule on resume) and unpickles nothing."""
-    from hydro_env.agents.scheduler import pickled_entries
+    from hydro_env.agents.model_files import pickled_entries
 
     cfg = tiny_config(tmp_path, "ppo", learning_rate="lin_3e-4", clip_range="lin_0.2")
     run = tmp_path / "run"
@@ -819,7 +819,7 @@ def test_a_conditioned_run_validates_over_the_preferences_and_reads_its_own(
 
 def test_select_reads_the_sidecars_of_earlier_versions(tmp_path: Path) -> None:
     """Sidecars written when the metric was named ``cost`` rank as they did."""
-    from hydro_env.agents.scheduler import sidecar_path
+    from hydro_env.agents.model_files import sidecar_path
     from hydro_env.agents.train import select
 
     out = tmp_path / "run"
@@ -949,7 +949,7 @@ def test_a_broken_sidecar_is_refused_before_the_model_loads(tmp_path: Path, chan
     import shutil
 
     from hydro_env.agents import shipped_model_path
-    from hydro_env.agents.scheduler import sidecar_path
+    from hydro_env.agents.model_files import sidecar_path
 
     src = shipped_model_path("ppo")
     target = tmp_path / "m.zip"
@@ -974,7 +974,7 @@ def test_a_model_zip_that_unpacks_to_too_much_is_refused_unread(tmp_path: Path) 
     its directory (it loaded for 8 s with 0.9 GB before)."""
     import zipfile
 
-    from hydro_env.agents.scheduler import ZIP_LIMITS, load_model
+    from hydro_env.agents.model_files import ZIP_LIMITS, load_model
 
     bomb = tmp_path / "bomb.zip"
     with zipfile.ZipFile(bomb, "w", compression=zipfile.ZIP_DEFLATED) as z:
@@ -987,7 +987,7 @@ def test_a_model_zip_that_unpacks_to_too_much_is_refused_unread(tmp_path: Path) 
 def test_a_resume_without_its_statistics_file_takes_the_sidecars(tmp_path: Path) -> None:
     """A checkpoint whose .vecnormalize.json is gone resumes with the observation
     statistics its sidecar records, not with fresh ones."""
-    from hydro_env.agents.scheduler import sidecar_path
+    from hydro_env.agents.model_files import sidecar_path
     from hydro_env.agents.train import _vecnormalize_of
 
     out = tmp_path / "run"

@@ -51,7 +51,7 @@ def test_rl_zoo3_enjoy_replays_the_shipped_scheduler_exactly(tmp_path: Path, ali
     """The zoo's replay of a shipped model earns what load_shipped earns on the same seed, in
     the interface it was trained with (mpc_imitation: the preference drawn per episode)."""
     pytest.importorskip("rl_zoo3", reason="the zoo extra: pip install -e '.[zoo]'")
-    from hydro_env.agents.scheduler import sidecar_path, trained_env_kwargs
+    from hydro_env.agents.model_files import sidecar_path, trained_env_kwargs
     from hydro_env.yaml_files import read_yaml
 
     _run(["-m", "hydro_env.tools.zoo_files", "--layout", "ship", "--model", alias], tmp_path)
@@ -182,7 +182,7 @@ def test_hydro_export_checks_every_input_before_writing(tmp_path: Path,
     import zipfile
 
     from hydro_env.agents.export import main
-    from hydro_env.agents.scheduler import sidecar_path
+    from hydro_env.agents.model_files import sidecar_path
 
     src = shipped_model_path("ppo")
     lonely = tmp_path / "lonely.zip"

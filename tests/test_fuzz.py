@@ -161,7 +161,7 @@ def _config_keys() -> list[str]:
 def _check_config(data: Any, algo: str) -> None:  # counted as "agent configs"
     """A config is refused with ValueError by check_config, or SB3 builds the model from it
     exactly as hydro-train does."""
-    from hydro_env.agents.scheduler import algorithm_class
+    from hydro_env.agents.model_files import algorithm_class
     from hydro_env.agents.train import check_config, make_training_env, model_arguments
 
     try:
@@ -208,7 +208,7 @@ def _check_sidecar(meta: Any) -> None:
     """A sidecar is refused with ValueError (or FileNotFoundError), or its model loads and
     gives a finite action in the box on an observation of its kind."""
     from hydro_env.agents import load_scheduler, shipped_model_path
-    from hydro_env.agents.scheduler import sidecar_path
+    from hydro_env.agents.model_files import sidecar_path
     from hydro_env.env import observation_space
 
     with _sandbox() as folder:
@@ -229,7 +229,7 @@ def _check_sidecar(meta: Any) -> None:
 
 def _shipped_sidecar() -> Any:
     from hydro_env.agents import shipped_model_path
-    from hydro_env.agents.scheduler import sidecar_path
+    from hydro_env.agents.model_files import sidecar_path
 
     return read_yaml(sidecar_path(shipped_model_path("ppo")))
 

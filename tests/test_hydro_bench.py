@@ -377,7 +377,7 @@ def test_a_model_file_never_takes_a_reference_name(tmp_path: Path) -> None:
     import shutil
 
     from hydro_env.agents import shipped_model_path
-    from hydro_env.agents.scheduler import sidecar_path
+    from hydro_env.agents.model_files import sidecar_path
 
     src = shipped_model_path("ppo")
     for name in ("fuzzy", "oracle_const", "edobc", "ppo"):
@@ -401,7 +401,7 @@ def test_overwrite_never_replaces_an_input_or_a_folder_no_tool_wrote(
     import shutil
 
     from hydro_env.agents import shipped_model_path
-    from hydro_env.agents.scheduler import sidecar_path
+    from hydro_env.agents.model_files import sidecar_path
 
     runs = tmp_path / "runs" / "x"
     runs.mkdir(parents=True)
