@@ -8,7 +8,6 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-import yaml
 
 from hydro_env.agents.normalizing import (
     CLASS_TEXT,
@@ -19,6 +18,7 @@ from hydro_env.agents.normalizing import (
     vecnormalize_statistics,
 )
 from hydro_env.config import EnvConfig
+from hydro_env.yaml_files import dump_yaml
 
 ALGOS = ("ppo", "sac", "td3", "tqc")
 
@@ -56,7 +56,7 @@ def write_sidecar(model_path: str | Path, meta: dict[str, Any], vecnorm: Any | N
         data["normalization"] = stats
     path = sidecar_path(model_path)
     tmp = path.with_suffix(".yaml.tmp")
-    tmp.write_text(yaml.safe_dump(data, sort_keys=False))
+    tmp.write_text(dump_yaml(data, sort_keys=False))
     tmp.replace(path)
     return path
 

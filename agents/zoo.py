@@ -32,10 +32,8 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
-import yaml
-
 from hydro_env import ENV_ID
-from hydro_env.yaml_files import config_dir
+from hydro_env.yaml_files import config_dir, dump_yaml
 
 #: The algorithms with a zoo file.
 ZOO_ALGOS = ("ppo", "sac", "td3")
@@ -71,7 +69,7 @@ def zoo_text(algo: str) -> str:
     head = (f"# rl-zoo3 hyperparameters of {ENV_ID} for {algo.upper()}, generated from\n"
             f"# configs/agents/{algo}.yaml (the source; edit that file, then run\n"
             "# `python -m hydro_env.tools.zoo_files --write`). eval_freq is rl-zoo3's --eval-freq flag.\n")
-    return head + yaml.safe_dump(zoo_hyperparams(algo), sort_keys=False)
+    return head + dump_yaml(zoo_hyperparams(algo), sort_keys=False)
 
 
 def zoo_layout(folder: str | Path, name: str = "ppo", exp_id: int = 1) -> Path:
@@ -106,7 +104,7 @@ def zoo_layout(folder: str | Path, name: str = "ppo", exp_id: int = 1) -> Path:
     config["normalize"] = False  # the policy does it (a VecNormalize would do it twice)
     # the interface the model was trained with (rl_zoo3.enjoy passes it to the env)
     config["env_kwargs"] = trained_env_kwargs(meta)
-    (stats / "config.yml").write_text(yaml.safe_dump(config, sort_keys=True))
+    (stats / "config.yml").write_text(dump_yaml(config, sort_keys=True))
     return run
 
 

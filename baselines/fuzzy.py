@@ -21,7 +21,7 @@ from hydro_env import _fuzzy
 from hydro_env.action import ActionMap
 from hydro_env.config import EnvConfig
 from hydro_env.params import ImpedanceParams
-from hydro_env.yaml_files import config_dir, read_yaml
+from hydro_env.yaml_files import config_dir, dump_yaml, read_yaml
 
 _INPUTS = ("V_c", "dF_c", "abs_dF_c_dt")
 _OUTPUTS = ("M", "B")
@@ -227,11 +227,10 @@ def fuzzy_config_dict(cfg: FuzzyConfig) -> dict[str, Any]:
 
 def write_fuzzy_config(cfg: FuzzyConfig, path: str | Path, header: str = "") -> Path:
     """Write ``cfg`` as a fuzzy YAML (atomically), with ``header`` as leading comments."""
-    import yaml
 
     path = Path(path)
     text = "".join(f"# {line}\n" if line else "#\n" for line in header.splitlines())
-    text += yaml.safe_dump(fuzzy_config_dict(cfg), sort_keys=False, default_flow_style=None,
+    text += dump_yaml(fuzzy_config_dict(cfg), sort_keys=False, default_flow_style=None,
                            width=100)
     tmp = path.with_name(path.name + ".tmp")
     tmp.write_text(text)

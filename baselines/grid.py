@@ -22,6 +22,7 @@ from hydro_env.action import ActionMap
 from hydro_env.benchmark.executor import Executor, LocalExecutor
 from hydro_env.evaluation import episode_metrics_batch
 from hydro_env.metrics import METRIC_NAMES
+from hydro_env.yaml_files import NoAliasDumper
 
 #: Environments advanced together in one vector run, the grid engine's unit of work
 #: (memory: ~ 40 kB each). 256 keeps both threads of a local run busy (32 lane groups) and
@@ -159,8 +160,9 @@ def wide_pairs(action_map: ActionMap, n_m: int, n_b: int) -> list[tuple[float, f
     return [(float(m), float(b)) for m in ms for b in bs]
 
 
-class _Dumper(yaml.SafeDumper):
-    """Flat lists of numbers on one line (a grid's hundreds of values stay readable)."""
+class _Dumper(NoAliasDumper):
+    """Flat lists of numbers on one line (a grid's hundreds of values stay readable); no
+    aliases, as every file the project writes (:func:`hydro_env.yaml_files.dump_yaml`)."""
 
 
 def _represent_list(dumper: yaml.SafeDumper, data: list[Any]) -> yaml.Node:

@@ -1,8 +1,12 @@
 """The project's YAML files: a strict safe loader, and the folder of the shipped configs.
 
-Every config, scenario, fuzzy table and sidecar is read with :func:`read_yaml`: PyYAML's
-safe loader that also parses ``21.0e6`` as a float (YAML 1.2), refuses a key given twice
-and names the file in every error.
+Every config, scenario, fuzzy table, stored table and sidecar is read with
+:func:`read_yaml`, and every one the project writes is written with :func:`dump_yaml`.
+The loader is PyYAML's safe loader that also parses ``21.0e6`` as a float (YAML 1.2) and
+refuses, before anything is expanded: aliases and anchors (no file of the project needs
+them, and nested aliases expand a few hundred bytes into gigabytes), a key given twice,
+a key that is not a name, and a whole number beyond 64 bits; a file larger than
+:data:`MAX_YAML_BYTES` is not read. Every error is one ``ValueError`` naming the file.
 """
 
 from __future__ import annotations
@@ -13,28 +17,69 @@ from typing import Any
 
 import yaml
 
-__all__ = ["MAX_YAML_BYTES", "config_dir", "read_yaml"]
+__all__ = ["MAX_INT", "MAX_YAML_BYTES", "NoAliasDumper", "config_dir", "dump_yaml", "read_yaml"]
+
+
+#: The largest whole number a file may hold (a signed 64-bit integer's range): a larger one
+#: overflows every float conversion downstream.
+MAX_INT = 2**63 - 1
 
 
 class _Loader(yaml.SafeLoader):
     """Safe YAML loader that also reads ``1e6``-style floats (YAML 1.2), which
-    PyYAML's YAML 1.1 resolver would otherwise return as strings, and refuses a key
-    given twice in one mapping (PyYAML would keep the last silently)."""
+    PyYAML's YAML 1.1 resolver would otherwise return as strings, and refuses aliases
+    and anchors, a key given twice in one mapping (PyYAML would keep the last silently),
+    a key that is not a string, and a whole number beyond :data:`MAX_INT`."""
+
+    def compose_node(self, parent: yaml.Node | None, index: Any) -> yaml.Node | None:
+        event = self.peek_event()
+        if isinstance(event, yaml.AliasEvent) or getattr(event, "anchor", None) is not None:
+            what = "an alias (*name)" if isinstance(event, yaml.AliasEvent) else "an anchor (&name)"
+            raise yaml.composer.ComposerError(
+                None, None, f"{what}: this project's files use neither aliases nor anchors",
+                event.start_mark)
+        return super().compose_node(parent, index)
+
+    def construct_yaml_int(self, node: yaml.ScalarNode) -> int:
+        digits = len(str(node.value))
+        value = super().construct_yaml_int(node) if digits <= 64 else MAX_INT + 1
+        if abs(value) > MAX_INT:
+            raise yaml.constructor.ConstructorError(
+                None, None, f"a whole number beyond 64 bits ({digits} characters)",
+                node.start_mark)
+        return value
 
     def construct_mapping(self, node: yaml.MappingNode, deep: bool = False) -> dict[Any, Any]:
         seen: set[Any] = set()
         for key_node, _ in node.value:
             key = self.construct_object(key_node, deep=deep)
-            try:
-                if key in seen:
-                    raise yaml.constructor.ConstructorError(
-                        None, None, f"duplicate key {key!r}", key_node.start_mark)
-                seen.add(key)
-            except TypeError:  # a list or mapping as a key
+            if not isinstance(key, str):
+                shown = key_node.value if isinstance(key_node, yaml.ScalarNode) else key_node.tag
                 raise yaml.constructor.ConstructorError(
-                    None, None, f"a key must be a name or a number, got {key!r}",
-                    key_node.start_mark) from None
+                    None, None, f"a key must be a name, got {str(shown)[:40]!r}",
+                    key_node.start_mark)
+            if key in seen:
+                raise yaml.constructor.ConstructorError(
+                    None, None, f"duplicate key {key[:40]!r}", key_node.start_mark)
+            seen.add(key)
         return super().construct_mapping(node, deep=deep)
+
+
+_Loader.add_constructor("tag:yaml.org,2002:int", _Loader.construct_yaml_int)
+
+
+class NoAliasDumper(yaml.SafeDumper):
+    """The safe dumper, writing no aliases: an object that appears twice is written twice,
+    so that every file the project writes can be read back by :func:`read_yaml`."""
+
+    def ignore_aliases(self, data: Any) -> bool:
+        return True
+
+
+def dump_yaml(data: Any, **kwargs: Any) -> str:
+    """``yaml.dump`` of ``data`` with :class:`NoAliasDumper` (no aliases); ``kwargs`` as
+    ``yaml.dump``'s (``sort_keys``, ``width``, ...)."""
+    return yaml.dump(data, Dumper=kwargs.pop("Dumper", NoAliasDumper), **kwargs)
 
 
 _Loader.add_implicit_resolver(
@@ -55,8 +100,10 @@ MAX_YAML_BYTES = 16 * 1024 * 1024
 def read_yaml(path: str | Path) -> Any:
     """Read a YAML file with :class:`_Loader` (floats such as ``21.0e6`` parse as floats).
 
-    A file that is not UTF-8, not valid YAML, nested too deeply, keyed by lists or larger
-    than :data:`MAX_YAML_BYTES` is a ``ValueError`` naming the file.
+    A file that is not UTF-8, not valid YAML, nested too deeply, larger than
+    :data:`MAX_YAML_BYTES`, or that holds what :class:`_Loader` refuses (aliases, anchors,
+    duplicate or non-string keys, whole numbers beyond 64 bits) is a ``ValueError`` naming
+    the file.
     """
     path = Path(path)
     if path.is_file() and path.stat().st_size > MAX_YAML_BYTES:

@@ -1,0 +1,94 @@
+"""The one YAML loader every file kind goes through, and the one dumper every writer uses."""
+
+from __future__ import annotations
+
+import resource
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from hydro_env.yaml_files import MAX_INT, dump_yaml, read_yaml
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def laughs(levels: int) -> str:
+    """The "billion laughs" of nested aliases: ``levels`` levels of nine, about 500 bytes at
+    nine levels, 9**levels strings once expanded."""
+    lines = ['a: &a ["lol", "lol", "lol", "lol", "lol", "lol", "lol", "lol", "lol"]']
+    names = [chr(ord("a") + i) for i in range(levels + 1)]
+    for prev, name in zip(names, names[1:], strict=False):
+        lines.append(f"{name}: &{name} [" + ", ".join([f"*{prev}"] * 9) + "]")
+    return "\n".join(lines) + "\n"
+
+
+@pytest.mark.parametrize(("text", "says"), [
+    (laughs(9), "an anchor (&name)"),
+    ("a: [1]\nb: *a\n", "an alias (*name)"),
+    ("x: " + "9" * 400 + "\n", "a whole number beyond 64 bits"),
+    ("x: " + "9" * 5000 + "\n", "a whole number beyond 64 bits"),  # past Python's int-str limit
+    (f"x: {MAX_INT + 1}\n", "a whole number beyond 64 bits"),
+    ("plant: {1: 2}\n", "a key must be a name, got '1'"),
+    ("yes: 1\n", "a key must be a name"),
+    ("a: 1\na: 2\n", "duplicate key 'a'"),
+    ("a: " + "[" * 3000 + "]" * 3000 + "\n", "nested too deeply"),
+])
+def test_the_loader_refuses_before_expanding(tmp_path: Path, text: str, says: str) -> None:
+    """Aliases and anchors are refused at the first one, before anything is expanded; so are
+    integers beyond 64 bits, non-string keys and duplicate keys: one ValueError naming the
+    file, never another exception, and a message of bounded length."""
+    path = tmp_path / "bad.yaml"
+    path.write_text(text)
+    with pytest.raises(ValueError, match="bad.yaml") as info:
+        read_yaml(path)
+    assert says in str(info.value) and len(str(info.value)) < 600
+
+
+def test_what_the_project_writes_it_reads_back(tmp_path: Path) -> None:
+    """dump_yaml writes an object that appears twice twice (PyYAML's dumper would write an
+    anchor and an alias, which the loader refuses)."""
+    shared = [1.5e6, 2]
+    data = {"a": shared, "b": {"c": shared}, "big": MAX_INT}
+    assert "&" not in dump_yaml(data) and "*" not in dump_yaml(data)
+    path = tmp_path / "ok.yaml"
+    path.write_text(dump_yaml(data))
+    assert read_yaml(path) == data
+
+
+def _run_bounded(cmd: list[str], cwd: Path) -> tuple[subprocess.CompletedProcess[str], float]:
+    """``cmd`` with at most 10 s of CPU time (the kernel stops it past that), and the largest
+    resident set, in GB, of the children run so far (this one the largest when it fails)."""
+    def limit() -> None:
+        resource.setrlimit(resource.RLIMIT_CPU, (10, 10))
+
+    out = subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, preexec_fn=limit,
+                         check=False)
+    return out, resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 2**20
+
+
+def test_an_alias_bomb_is_refused_by_every_command_that_reads_yaml(tmp_path: Path) -> None:
+    """A 64 KB-class scenario and a sidecar of nested aliases: hydro-bench and hydro-export
+    refuse them in one line with exit 2, within 10 s of CPU time and under 1 GB (they reached
+    2.8 GB and 24 GB before the loader refused aliases)."""
+    bomb = laughs(9)
+    assert len(bomb) < 64 * 1024
+    scenario = tmp_path / "bomb.yaml"
+    scenario.write_text(bomb)
+    out, gb = _run_bounded([sys.executable, "-m", "hydro_env.tools.hydro_bench", "--policies",
+                            "fuzzy", "--suite", str(scenario), "--out", str(tmp_path / "r"),
+                            "--no-figures"], tmp_path)
+    assert out.returncode == 2, out.stderr[-2000:]
+    assert "an anchor (&name)" in out.stderr and len(out.stderr.strip().splitlines()) == 1
+    assert gb < 1.0
+    pytest.importorskip("onnx")
+    model = tmp_path / "m.zip"
+    shutil.copy(ROOT / "models" / "ppo_scheduler.zip", model)
+    (tmp_path / "m.yaml").write_text(bomb)
+    out, gb = _run_bounded([sys.executable, "-m", "hydro_env.agents.export", str(model),
+                            "--out", str(tmp_path / "m.onnx")], tmp_path)
+    assert out.returncode == 2, out.stderr[-2000:]
+    assert "an anchor (&name)" in out.stderr and len(out.stderr.strip().splitlines()) == 1
+    assert gb < 1.0
