@@ -133,6 +133,70 @@ def _recorded_shape(path: str | Path, key: str) -> tuple[int, ...] | None:
     return tuple(int(v) for v in shape) if isinstance(shape, list) else None
 
 
+#: What a network's ``policy_kwargs`` may set, in an agent config and in a model file alike
+#: (one table): each key's kind and, for numbers, its closed range. ``net_arch`` is a list
+#: of layer widths (or a mapping ``pi``/``vf``/``qf`` of such lists) within
+#: :data:`NET_LIMITS`.
+POLICY_KWARGS: dict[str, tuple[str, float | None, float | None]] = {
+    "net_arch": ("net_arch", None, None), "ortho_init": ("bool", None, None),
+    "log_std_init": ("float", -20.0, 5.0), "full_std": ("bool", None, None),
+    "use_expln": ("bool", None, None), "squash_output": ("bool", None, None),
+    "share_features_extractor": ("bool", None, None), "n_critics": ("int", 1, 10),
+    "clip_mean": ("float", 0.0, 100.0), "use_sde": ("bool", None, None),
+}
+#: The widest network a config or a model file may ask for: layer widths, hidden layers
+#: per network, and weights of one network's hidden layers (the sum of width products):
+#: 2**24 weights are 64 MB of float32, so that a crafted file cannot make a load take
+#: gigabytes (a [20000, 20000] network did, 8 GB).
+NET_LIMITS = {"width": 4096, "layers": 8, "weights": 2**24}
+
+
+def _layers_error(v: Any) -> str | None:
+    """Why ``v`` is not a list of hidden-layer widths within :data:`NET_LIMITS` (None: it is)."""
+    if not isinstance(v, list) or not all(isinstance(n, int) and not isinstance(n, bool)
+                                          for n in v):
+        return "a list of whole layer widths"
+    if not all(1 <= n <= NET_LIMITS["width"] for n in v):
+        return f"layer widths in 1..{NET_LIMITS['width']}"
+    if len(v) > NET_LIMITS["layers"]:
+        return f"at most {NET_LIMITS['layers']} hidden layers"
+    if sum(a * b for a, b in zip(v, v[1:], strict=False)) > NET_LIMITS["weights"]:
+        return f"at most {NET_LIMITS['weights']:,} weights between its hidden layers"
+    return None
+
+
+def check_policy_kwargs(where: str, kwargs: Any, heads: frozenset[str] | None = None) -> None:
+    """``policy_kwargs`` against :data:`POLICY_KWARGS`, in an agent config or a model file:
+    a ``ValueError`` naming the first key that is unknown, of the wrong kind or out of range.
+    ``heads``: the keys a ``net_arch`` mapping may have (default any of pi, vf, qf)."""
+    if not isinstance(kwargs, dict):
+        raise ValueError(f"{where}: policy_kwargs must be a mapping, got {str(kwargs)[:80]}")
+    heads = heads or frozenset({"pi", "vf", "qf"})
+    for key, value in kwargs.items():
+        if key not in POLICY_KWARGS:
+            raise ValueError(f"{where}: policy_kwargs.{str(key)[:40]} cannot be set; the keys "
+                             f"are {sorted(POLICY_KWARGS)}")
+        kind, lo, hi = POLICY_KWARGS[key]
+        shown = str(value)[:80]
+        if kind == "net_arch":
+            lists = list(value.values()) if isinstance(value, dict) and value \
+                and set(value) <= heads else [value]
+            why = next((w for w in map(_layers_error, lists) if w), None)
+            if why:
+                raise ValueError(f"{where}: policy_kwargs.net_arch must be {why} (or a mapping "
+                                 f"{sorted(heads)} of such lists), got {shown}")
+        elif kind == "bool":
+            if not isinstance(value, bool):
+                raise ValueError(f"{where}: policy_kwargs.{key} must be true or false, got {shown}")
+        else:
+            whole = kind == "int"
+            ok = not isinstance(value, bool) and isinstance(value, int if whole else (int, float))
+            if not ok or not (lo is None or value >= lo) or not (hi is None or value <= hi):
+                raise ValueError(f"{where}: policy_kwargs.{key} must be a "
+                                 f"{'whole number' if whole else 'number'} in [{lo:g}, {hi:g}], "
+                                 f"got {shown}")
+
+
 def safe_policy_kwargs(path: str | Path, observation: str) -> dict[str, Any]:
     """A saved model's ``policy_kwargs`` rebuilt from the plain JSON SB3 writes beside the
     pickle: the config's plain values and, where the file names it, the project's
@@ -158,6 +222,7 @@ def safe_policy_kwargs(path: str | Path, observation: str) -> dict[str, Any]:
         raise ValueError(f"{path}: its policy_kwargs hold objects ({odd}) the project never "
                          "writes; loading them could run code from the file. Pass "
                          "--trust-model (trust=True) only for a file you trust")
+    check_policy_kwargs(str(path), out)  # the bounds an agent config has, before anything is built
     return out
 
 

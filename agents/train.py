@@ -43,7 +43,15 @@ from hydro_env.config import EnvConfig
 from hydro_env.policy import Policy
 from hydro_env.yaml_files import config_dir, read_yaml
 
-from .model_files import ALGOS, algorithm_class, interface_kwargs, save_model, write_sidecar, zip_algorithm
+from .model_files import (
+    ALGOS,
+    algorithm_class,
+    check_policy_kwargs,
+    interface_kwargs,
+    save_model,
+    write_sidecar,
+    zip_algorithm,
+)
 from .scheduler import LearnedScheduler, dominated_figures, validation_metrics
 from .wrappers import RESIDUAL_BASES, REWARD_SCALES, obs_statistics, residual_base, residual_name
 
@@ -179,11 +187,6 @@ HYPER_RULES: dict[str, tuple[str, float | None, float | None, bool]] = {
     "use_sde_at_warmup": ("bool", None, None, False), "policy_delay": ("int", 1, None, False),
     "target_policy_noise": ("float", 0.0, None, False), "target_noise_clip": ("float", 0.0, None, False),
 }
-#: policy_kwargs a config may set (plain data), with their kind.
-POLICY_KWARGS = {"net_arch": "net_arch", "ortho_init": "bool", "log_std_init": "float",
-                 "full_std": "bool", "use_expln": "bool", "squash_output": "bool",
-                 "share_features_extractor": "bool", "n_critics": "int", "clip_mean": "float",
-                 "use_sde": "bool"}
 #: HydroImpedanceEnv arguments that a YAML config cannot hold or that hydro-train sets.
 _ENV_KWARGS_NOT_FROM_YAML = {"scenario": "give the scenario with --scenario",
                              "render_mode": "training does not render",
@@ -247,29 +250,6 @@ def _is_float_text(text: str) -> bool:
         return math.isfinite(float(text))
     except ValueError:
         return False
-
-
-def _check_policy_kwargs(where: str, algo: str, kwargs: Any) -> None:
-    if not isinstance(kwargs, dict):
-        raise ValueError(f"{where}: policy_kwargs must be a mapping, got {kwargs!r}")
-    for key, value in kwargs.items():
-        kind = POLICY_KWARGS.get(key)
-        if kind is None:
-            raise ValueError(f"{where}: policy_kwargs.{key} cannot be set from a config; "
-                             f"the keys are {sorted(POLICY_KWARGS)}")
-        if kind == "net_arch":
-            def layers(v: Any) -> bool:
-                return isinstance(v, list) and all(
-                    isinstance(n, int) and not isinstance(n, bool) and 1 <= n <= 4096 for n in v)
-            ok = layers(value) or (isinstance(value, dict) and value and set(value) <= (
-                {"pi", "vf"} if algo == "ppo" else {"pi", "qf"}) and all(
-                layers(v) for v in value.values()))
-            if not ok:
-                raise ValueError(f"{where}: policy_kwargs.net_arch must be a list of layer "
-                                 f"sizes (1-4096) or a mapping of such lists, got {value!r}")
-        else:
-            _check_value(where, f"policy_kwargs.{key}", value, kind,
-                         1 if kind == "int" else None, None, False)
 
 
 def _checked_env_kwargs(env_kwargs: Any, where: str) -> dict[str, Any]:
@@ -348,7 +328,8 @@ def check_config(algo: str, cfg: dict[str, Any], where: str) -> None:
                              f"preference; it needs a '+preference' observation, got "
                              f"{observation!r}")
     if "policy_kwargs" in cfg and cfg["policy_kwargs"] is not None:
-        _check_policy_kwargs(where, algo, cfg["policy_kwargs"])
+        heads = frozenset({"pi", "vf"} if algo == "ppo" else {"pi", "qf"})
+        check_policy_kwargs(where, cfg["policy_kwargs"], heads)
     hyper = {k: v for k, v in cfg.items() if k not in OWN_KEYS}
     allowed = _signature_keys(algorithm_class(algo).__init__, ("self", "policy", "env"))
     bad = sorted(set(hyper) - allowed)

@@ -1001,3 +1001,59 @@ def test_a_resume_without_its_statistics_file_takes_the_sidecars(tmp_path: Path)
     meta = train("ppo", tiny_config(tmp_path, "ppo"), timesteps=640, resume=ckpt,
                  out=tmp_path / "cont", options=FAST)
     assert meta["steps"] >= 640
+
+
+def _with_policy_kwargs(tmp_path: Path, name: str, **changes: object) -> Path:
+    """A copy of the shipped model (with its sidecar) whose data JSON's policy_kwargs
+    carry ``changes``."""
+    import json
+    import shutil
+    import zipfile
+
+    src = Path(__file__).resolve().parents[1] / "models" / "ppo_scheduler.zip"
+    dst = tmp_path / f"{name}.zip"
+    with zipfile.ZipFile(src) as zin, zipfile.ZipFile(dst, "w", zipfile.ZIP_DEFLATED) as zout:
+        for info in zin.infolist():
+            body = zin.read(info.filename)
+            if info.filename == "data":
+                data = json.loads(body)
+                data["policy_kwargs"].update(changes)
+                body = json.dumps(data).encode()
+            zout.writestr(info, body)
+    shutil.copy(src.with_suffix(".yaml"), dst.with_suffix(".yaml"))
+    return dst
+
+
+@pytest.mark.parametrize(("changes", "says"), [
+    ({"net_arch": [20000, 20000]}, "layer widths in 1..4096"),
+    ({"net_arch": [4096] * 4}, "at most 16,777,216 weights"),
+    ({"net_arch": [8] * 9}, "at most 8 hidden layers"),
+    ({"net_arch": {"pi": [64], "vf": "x"}}, "a list of whole layer widths"),
+    ({"n_critics": 10**6}, "n_critics must be a whole number in [1, 10]"),
+    ({"log_std_init": 1e300}, "log_std_init must be a number"),
+    ({"optimizer_kwargs": {"eps": 1}}, "policy_kwargs.optimizer_kwargs cannot be set"),
+])
+def test_a_model_files_policy_kwargs_keep_the_agent_configs_bounds(
+        tmp_path: Path, changes: dict[str, object], says: str) -> None:
+    """A model file sets its network's policy_kwargs through the agent configs' bounds table
+    (hydro_env.agents.model_files.POLICY_KWARGS): a 426 KB zip asking for [20000, 20000] took
+    hydro-bench to 8 GB before. Refused with one line, exit 2, before anything is built."""
+    from hydro_env.agents.model_files import load_model
+    from hydro_env.tools.hydro_bench import main as bench
+
+    path = _with_policy_kwargs(tmp_path, "crafted", **changes)
+    with pytest.raises(ValueError, match=re.escape(says)):
+        load_model(path, "ppo")
+    assert bench(["--policies", str(path), "--suite", "paper", "--out", str(tmp_path / "r"),
+                  "--no-figures"]) == 2
+    assert not (tmp_path / "r").exists()
+
+
+def test_an_agent_config_and_a_model_file_share_one_bounds_table(tmp_path: Path) -> None:
+    """The same net_arch is refused in both, with the same reason."""
+    from hydro_env.agents.train import check_config, load_agent_config
+
+    cfg, where = load_agent_config("ppo", tiny_config(tmp_path, "ppo"))
+    cfg["policy_kwargs"] = {"net_arch": [20000, 20000]}
+    with pytest.raises(ValueError, match=re.escape("layer widths in 1..4096")):
+        check_config("ppo", cfg, where)

@@ -153,7 +153,8 @@ _CONFIG_BASES = [read_yaml(config_dir() / "agents" / f"{a}.yaml") for a in ("ppo
 
 
 def _config_keys() -> list[str]:
-    from hydro_env.agents.train import HYPER_RULES, OWN_KEYS, POLICY_KWARGS
+    from hydro_env.agents.model_files import POLICY_KWARGS
+    from hydro_env.agents.train import HYPER_RULES, OWN_KEYS
 
     return sorted(set(HYPER_RULES) | OWN_KEYS | set(POLICY_KWARGS) | {"device", "verbose"})
 
