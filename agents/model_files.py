@@ -222,7 +222,9 @@ def safe_policy_kwargs(path: str | Path, observation: str) -> dict[str, Any]:
         raise ValueError(f"{path}: its policy_kwargs hold objects ({odd}) the project never "
                          "writes; loading them could run code from the file. Pass "
                          "--trust-model (trust=True) only for a file you trust")
-    check_policy_kwargs(str(path), out)  # the bounds an agent config has, before anything is built
+    # the bounds an agent config has, before anything is built (the extractor is checked above)
+    check_policy_kwargs(str(path), {k: v for k, v in out.items()
+                                    if k not in ("features_extractor_class", "features_extractor_kwargs")})
     return out
 
 
