@@ -40,6 +40,7 @@ from hydro_env.benchmark.executor import Executor, TaskFailed, add_backend_argum
 from hydro_env.benchmark.outdir import OneLineParser, OutputError
 from hydro_env.benchmark.protocol import PAPER_LOAD_FIGS, PREFERENCES, VALIDATION_SEEDS
 from hydro_env.config import EnvConfig
+from hydro_env.params import is_finite_number
 from hydro_env.policy import Policy
 from hydro_env.yaml_files import config_dir, read_yaml
 
@@ -87,6 +88,9 @@ def selection_key(result: dict[str, Any]) -> tuple[float, float]:
 
 #: The most environments one training steps side by side.
 MAX_ENVS = 4096
+#: Steps a PPO rollout buffer may hold (n_steps x n_envs): 2**22 steps of this environment's
+#: observations and values are about a third of a GB.
+MAX_ROLLOUT = 2**22
 
 #: Keys of an agent config that the train command consumes itself.
 OWN_KEYS = {"policy", "n_envs", "n_timesteps", "normalize", "policy_kwargs", "env_kwargs",
@@ -172,15 +176,15 @@ def _signature_keys(fn: Any, drop: tuple[str, ...] = ("self",)) -> set[str]:
 #: ``entropy`` (a number or "auto"), ``train_freq`` (an int or [n, step|episode]).
 #: Each range is (low, high, low_open); None is unbounded.
 HYPER_RULES: dict[str, tuple[str, float | None, float | None, bool]] = {
-    "learning_rate": ("rate", 0.0, None, True), "n_steps": ("int", 1, None, False),
-    "batch_size": ("int", 1, None, False), "n_epochs": ("int", 1, None, False),
+    "learning_rate": ("rate", 0.0, None, True), "n_steps": ("int", 1, 2**20, False),
+    "batch_size": ("int", 1, 2**22, False), "n_epochs": ("int", 1, 10**4, False),
     "gamma": ("float", 0.0, 1.0, True), "gae_lambda": ("float", 0.0, 1.0, False),
     "clip_range": ("rate", 0.0, None, True), "clip_range_vf": ("opt_float", 0.0, None, True),
     "normalize_advantage": ("bool", None, None, False), "ent_coef": ("ent_coef", 0.0, None, False),
     "vf_coef": ("float", 0.0, None, False), "max_grad_norm": ("float", 0.0, None, True),
     "use_sde": ("bool", None, None, False), "sde_sample_freq": ("int", -1, None, False),
     "target_kl": ("opt_float", 0.0, None, True), "stats_window_size": ("int", 1, None, False),
-    "buffer_size": ("int", 1, None, False), "learning_starts": ("int", 0, None, False),
+    "buffer_size": ("int", 1, 10**7, False), "learning_starts": ("int", 0, 10**10, False),
     "tau": ("float", 0.0, 1.0, True), "train_freq": ("train_freq", 1, None, False),
     "gradient_steps": ("int", -1, None, False), "optimize_memory_usage": ("bool", None, None, False),
     "target_update_interval": ("int", 1, None, False), "target_entropy": ("entropy", None, None, False),
@@ -196,7 +200,7 @@ _ENV_KWARGS_NOT_FROM_YAML = {"scenario": "give the scenario with --scenario",
 
 
 def _is_number(v: Any) -> bool:
-    return isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v)
+    return is_finite_number(v)
 
 
 def _check_value(where: str, key: str, value: Any, kind: str, lo: float | None,
@@ -347,6 +351,10 @@ def check_config(algo: str, cfg: dict[str, Any], where: str) -> None:
         if v is not None and (isinstance(v, bool) or not isinstance(v, int) or not 1 <= v <= hi):
             raise ValueError(f"{where}: {key} must be a whole number in 1..{hi}, got {v!r}")
     n_envs, n_steps, batch = cfg.get("n_envs", 16), hyper.get("n_steps"), hyper.get("batch_size")
+    if algo == "ppo" and isinstance(n_steps, int) and isinstance(n_envs, int) \
+            and n_steps * n_envs > MAX_ROLLOUT:
+        raise ValueError(f"{where}: n_steps x n_envs = {n_steps * n_envs} exceeds {MAX_ROLLOUT:,} "
+                         "(the rollout buffer holds that many steps in memory)")
     if algo == "ppo" and isinstance(n_steps, int) and isinstance(batch, int) and isinstance(
             n_envs, int) and batch > n_steps * n_envs:
         raise ValueError(f"{where}: batch_size {batch} exceeds n_steps x n_envs = "

@@ -22,7 +22,6 @@ The registration holds :meth:`EnvConfig.plain` of the defaults, plain values onl
 from __future__ import annotations
 
 import dataclasses
-import math
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -32,13 +31,13 @@ from typing import TYPE_CHECKING, Any, TypeAlias, Union
 import numpy as np
 
 from .metrics import REWARD_FORMS, RewardWeights, preference_of, weights_of
+from .params import ImpedanceParams, is_finite_number, quoted
 
 __all__ = ["ConfigLike", "EnvConfig", "PREFERENCE_DRAW", "V1_DEFAULTS", "is_preference",
            "preference_of", "weights_of"]
 
 if TYPE_CHECKING:
     from .action import ActionMap
-    from .params import ImpedanceParams
     from .policy import InLoopTable
     from .randomize import ScenarioDistribution
     from .scenario import Scenario
@@ -70,8 +69,8 @@ def _slot(default: float) -> Any:
     return field(default=default, metadata={"slot": True})
 
 
-def _real(value: Any) -> bool:
-    return not isinstance(value, bool) and isinstance(value, (int, float, np.integer, np.floating))
+def _real(value: Any) -> bool:  # a finite real number (params.is_finite_number)
+    return is_finite_number(value)
 
 
 @dataclass(frozen=True)
@@ -120,28 +119,36 @@ class EnvConfig:
         if self.sensor_noise is not None and not isinstance(self.sensor_noise, (bool, np.bool_)):
             raise TypeError(f"sensor_noise must be True, False or None, got {self.sensor_noise!r}")
         dt = self.agent_dt
-        if not _real(dt) or not math.isfinite(dt) or not 0 < dt <= MAX_AGENT_DT:
+        if not _real(dt) or not 0 < dt <= MAX_AGENT_DT:
             raise ValueError(f"agent_dt must be a number of seconds in (0, {MAX_AGENT_DT:g}], "
-                             f"got {dt!r}")
+                             f"got {quoted(dt)}")
         pen = self.termination_penalty
-        if not _real(pen) or not math.isfinite(pen) or not 0.0 <= pen <= MAX_PENALTY:
+        if not _real(pen) or not 0.0 <= pen <= MAX_PENALTY:
             raise ValueError(f"termination_penalty must be a number in [0, {MAX_PENALTY:g}], got "
-                             f"{pen!r}")
+                             f"{quoted(pen)}")
+        for name in ("w_v", "w_F", "w_a"):
+            if not _real(getattr(self, name)):
+                raise ValueError(f"RewardWeights.{name} ({name}) must be a finite number, got "
+                                 f"{quoted(getattr(self, name))}")
+        imp = self.impedance_params
+        if imp is not None and not isinstance(imp, ImpedanceParams):
+            raise TypeError(f"impedance_params must be a hydro_env.params.ImpedanceParams, a "
+                            f"mapping of its fields or None, got {str(imp)[:80]!r}")
         if self.reward not in REWARD_FORMS:
             raise ValueError(f"reward must be one of {list(REWARD_FORMS)}, got {self.reward!r}")
         pref = self.preference
         if pref is not None:
             if (self.w_v, self.w_F) != (RewardWeights.w_v, RewardWeights.w_F):
                 raise ValueError(f"preference sets w_v and w_F (w_v = 2(1 - preference), w_F = "
-                                 f"2 preference); give one or the other, got preference={pref!r} "
+                                 f"2 preference); give one or the other, got preference={quoted(pref)} "
                                  f"with w_v={self.w_v!r}, w_F={self.w_F!r}")
             if isinstance(pref, str):
                 if pref != "random":
                     raise ValueError(f"preference must be a number in [0, 1], 'random' or None, "
-                                     f"got {pref!r}")
+                                     f"got {quoted(pref)}")
             elif not is_preference(pref):
                 raise ValueError(f"preference must be a number in [0, 1], 'random' or None, got "
-                                 f"{pref!r}")
+                                 f"{quoted(pref)}")
         self.weights()  # the weights' own checks (types, bounds)
 
     @classmethod
@@ -160,6 +167,12 @@ class EnvConfig:
             raise TypeError(f"config must be an EnvConfig, a mapping of its fields or None, got "
                             f"{type(config).__name__}")
         cls._check_names(overrides, "keyword argument(s)")
+        cls._check_weighting(overrides, "keyword arguments")
+        if "preference" in overrides and overrides["preference"] is not None \
+                and not {"w_v", "w_F"} & set(overrides):
+            # a preference given here replaces the config's weights (the registration holds
+            # the default ones)
+            overrides = {**overrides, "w_v": RewardWeights.w_v, "w_F": RewardWeights.w_F}
         return dataclasses.replace(base, **overrides) if overrides else base
 
     @classmethod
@@ -179,10 +192,19 @@ class EnvConfig:
         fields = dict(values)
         imp = fields.get("impedance_params")
         if isinstance(imp, Mapping):
-            from .params import ImpedanceParams
-
             fields["impedance_params"] = ImpedanceParams.default().replace(**imp)
+        cls._check_weighting(values, "config")
         return cls(**fields)
+
+    @staticmethod
+    def _check_weighting(given: Mapping[str, Any], what: str) -> None:
+        """A preference and the weights it sets given together (even at their defaults) is
+        a ``ValueError``: one of them would be ignored."""
+        weights = sorted({"w_v", "w_F"} & set(given))
+        if given.get("preference") is not None and weights:
+            raise ValueError(f"preference sets w_v and w_F (w_v = 2(1 - preference), w_F = 2 "
+                             f"preference); give one or the other, got preference="
+                             f"{given['preference']!r} with {', '.join(weights)} in the {what}")
 
     def plain(self) -> dict[str, Any]:
         """The fields as plain values (strings, numbers, booleans, None, and a mapping for

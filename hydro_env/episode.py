@@ -36,7 +36,15 @@ from ._layout import (
 )
 from .formulas import load_force
 from .impedance import nominal_load_force
-from .params import ActuatorParams, EdobcParams, ImpedanceParams, SensorParams, SimParams
+from .params import (
+    ActuatorParams,
+    EdobcParams,
+    ImpedanceParams,
+    SensorParams,
+    SimParams,
+    is_finite_number,
+    quoted,
+)
 from .plant import equilibrium, relief_force, steady_state
 from .policy import InLoopTable
 from .scenario import Scenario, load_scenario
@@ -297,11 +305,11 @@ def set_in_loop_table(block: np.ndarray, impedance: bool, fz: np.ndarray | None)
 
 def check_schedule_value(m_c: float, b_c: float) -> tuple[float, float]:
     """Validate one (m_c, b_c) pair: both finite and positive, else ``ValueError``."""
+    if not (is_finite_number(m_c) and m_c > 0.0):
+        raise ValueError(f"impedance mass m_c must be finite and > 0 N*s^2/m, got {quoted(m_c)}")
+    if not (is_finite_number(b_c) and b_c > 0.0):
+        raise ValueError(f"impedance damping b_c must be finite and > 0 N*s/m, got {quoted(b_c)}")
     m_c, b_c = float(m_c), float(b_c)
-    if not (math.isfinite(m_c) and m_c > 0.0):
-        raise ValueError(f"impedance mass m_c must be finite and > 0 N*s^2/m, got {m_c}")
-    if not (math.isfinite(b_c) and b_c > 0.0):
-        raise ValueError(f"impedance damping b_c must be finite and > 0 N*s/m, got {b_c}")
     return m_c, b_c
 
 

@@ -18,6 +18,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, TypeVar
 
+import numpy as np
+
 from .yaml_files import config_dir, read_yaml
 
 T = TypeVar("T")
@@ -307,41 +309,62 @@ def validate_fields(obj: Any) -> None:
         where = f"{name}.{f.name}"
         if meta.get("type") is bool:
             if not isinstance(value, bool):
-                raise ValueError(f"{where} must be true or false, got {value!r}")
+                raise ValueError(f"{where} must be true or false, got {quoted(value)}")
             continue
         if meta.get("type") == "substeps":
             if value != "auto" and (isinstance(value, bool) or not isinstance(value, int) or value < 1):
-                raise ValueError(f"{where} must be 'auto' or an integer >= 1, got {value!r}")
+                raise ValueError(f"{where} must be 'auto' or an integer >= 1, got {quoted(value)}")
             continue
         if "choices" in meta:
             if value not in meta["choices"]:
-                raise ValueError(f"{where} must be one of {meta['choices']}, got {value!r}")
+                raise ValueError(f"{where} must be one of {meta['choices']}, got {quoted(value)}")
             continue
         if meta.get("interval"):
             if (not isinstance(value, (tuple, list)) or len(value) != 2
                     or not all(_is_real(v) for v in value) or not value[0] < value[1]):
                 raise ValueError(f"{where} must be an interval [low, high] with low < high, "
-                                 f"got {value!r}")
+                                 f"got {quoted(value)}")
             object.__setattr__(obj, f.name, (float(value[0]), float(value[1])))
             continue
         if not _is_real(value):
-            raise ValueError(f"{where} must be a finite number, got {value!r}")
+            raise ValueError(f"{where} must be a finite number, got {quoted(value)}")
         if meta.get("type") is int and not isinstance(value, int):
-            raise ValueError(f"{where} must be an integer, got {value!r}")
+            raise ValueError(f"{where} must be an integer, got {quoted(value)}")
         if "gt" in meta and not value > meta["gt"]:
-            raise ValueError(f"{where} must be > {meta['gt']}, got {value!r}")
+            raise ValueError(f"{where} must be > {meta['gt']}, got {quoted(value)}")
         if "ge" in meta and "le" in meta and not meta["ge"] <= value <= meta["le"]:
             raise ValueError(f"{where} = {value!r} is outside its plausible range "
                              f"[{meta['ge']:g}, {meta['le']:g}]")
         if "ge" in meta and not value >= meta["ge"]:
-            raise ValueError(f"{where} must be >= {meta['ge']}, got {value!r}")
+            raise ValueError(f"{where} must be >= {meta['ge']}, got {quoted(value)}")
         if meta.get("type") is not int:
             object.__setattr__(obj, f.name, float(value))
 
 
+def is_finite_number(value: Any) -> bool:
+    """Whether ``value`` is a real number (not a bool) that is finite as a float.
+
+    The one test of a number the project reads, from a file, a keyword or the command line:
+    an integer too large for a float (``10**400``) is not one, where ``math.isfinite`` would
+    raise ``OverflowError``.
+    """
+    if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)):
+        return False
+    try:
+        return math.isfinite(float(value))
+    except OverflowError:
+        return False
+
+
+def quoted(value: Any, limit: int = 60) -> str:
+    """``repr(value)`` cut to ``limit`` characters, for an error message: a message quotes
+    a bounded part of what it refuses (a 400-digit number, a mapping of megabytes)."""
+    text = repr(value)
+    return text if len(text) <= limit else f"{text[:limit]}... ({len(text)} characters)"
+
+
 def _is_real(value: Any) -> bool:
-    return (isinstance(value, (int, float)) and not isinstance(value, bool)
-            and math.isfinite(value))
+    return is_finite_number(value)
 
 
 def _replace(obj: T, overrides: Mapping[str, Any]) -> T:

@@ -19,7 +19,7 @@ from typing import Any
 
 import numpy as np
 
-from .params import ActuatorParams, SensorParams
+from .params import ActuatorParams, SensorParams, is_finite_number, quoted
 from .yaml_files import config_dir, read_yaml
 
 #: Maximum number of breakpoints of a ``steps`` profile (size of the packed array).
@@ -287,8 +287,8 @@ def _check_keys(where: str, got: Mapping[str, Any], allowed: set[str]) -> None:
 
 def _num(where: str, value: Any, lo: float = -math.inf, hi: float = math.inf,
          lo_open: bool = False) -> float:
-    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
-        raise ValueError(f"{where}: expected a finite number, got {value!r}")
+    if not is_finite_number(value):
+        raise ValueError(f"{where}: expected a finite number, got {quoted(value)}")
     value = float(value)
     if value < lo or value > hi or (lo_open and value == lo):
         bracket = "(" if lo_open else "["

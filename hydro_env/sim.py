@@ -16,7 +16,7 @@ from .action import ActionMap
 from .config import EnvConfig
 from .episode import CHUNK_SUBSTEPS, Episode, Schedule, make_episode, pack_plant, run_fast
 from .metrics import RewardWeights, episode_metrics, reference_velocity
-from .params import ActuatorParams, ImpedanceParams, SimParams
+from .params import ActuatorParams, ImpedanceParams, SimParams, is_finite_number
 from .plant import N_STATE, equilibrium, load_force
 from .scenario import Scenario
 
@@ -55,13 +55,13 @@ def simulate_open_loop(u_valve: Any, u_load: Any, dt: float = 1e-3,
         raise ValueError("u_valve is empty")
     if not (np.all(np.isfinite(u)) and np.all(np.isfinite(ul))):
         raise ValueError("u_valve and u_load must be finite")
-    if not (math.isfinite(dt) and dt > 0.0):
+    if not (is_finite_number(dt) and dt > 0.0):
         raise ValueError(f"dt must be a positive number of seconds, got {dt}")
     if max_substep is None:
         sim = SimParams.default()
         max_substep = sim.dt_control / sim.substeps_for(p)
     h_max = max_substep
-    if not (isinstance(h_max, (int, float)) and math.isfinite(h_max) and h_max > 0.0):
+    if not (is_finite_number(h_max) and h_max > 0.0):
         raise ValueError(f"max_substep must be a positive number of seconds, got {h_max!r}")
     if dt / h_max > 1e6:
         raise ValueError(f"dt/max_substep = {dt / h_max:.3g} substeps per sample; the limit is 1e6")

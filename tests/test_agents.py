@@ -1057,3 +1057,15 @@ def test_an_agent_config_and_a_model_file_share_one_bounds_table(tmp_path: Path)
     cfg["policy_kwargs"] = {"net_arch": [20000, 20000]}
     with pytest.raises(ValueError, match=re.escape("layer widths in 1..4096")):
         check_config("ppo", cfg, where)
+
+
+def test_a_config_cannot_ask_for_more_memory_than_a_machine_has(tmp_path: Path) -> None:
+    """n_steps: 1000000000000 passed the checks and failed with MemoryError inside training;
+    now the hyperparameter's range and the rollout buffer's size (n_steps x n_envs) refuse it."""
+    from hydro_env.agents.train import MAX_ROLLOUT, check_config, load_agent_config
+
+    cfg, where = load_agent_config("ppo", tiny_config(tmp_path, "ppo"))
+    with pytest.raises(ValueError, match=re.escape("n_steps must be a whole number in [1, 1048576]")):
+        check_config("ppo", {**cfg, "n_steps": 10**12}, where)
+    with pytest.raises(ValueError, match=f"exceeds {MAX_ROLLOUT:,}"):
+        check_config("ppo", {**cfg, "n_steps": 2**20, "n_envs": 64}, where)

@@ -275,3 +275,49 @@ def test_the_documented_ranges_are_the_code_ranges() -> None:
             if "ge" in m and "le" in m:
                 cell = f"`{cls.__name__}.{f.name}` | [{m['ge']:g}, {m['le']:g}]"
                 assert cell in text, cell
+
+
+HUGE = 10**400  # an integer beyond every float: math.isfinite(HUGE) raises OverflowError
+
+
+@pytest.mark.parametrize("value", [HUGE, -HUGE, math.inf, math.nan, True, "1", None, np.float64("nan")])
+def test_one_number_test_refuses_what_no_float_holds(value: object) -> None:
+    from hydro_env.params import is_finite_number
+
+    assert not is_finite_number(value)
+
+
+def test_numbers_beyond_a_float_are_refused_in_one_line_everywhere(tmp_path) -> None:  # noqa: ANN001
+    """Huge integers as environment arguments, parameter overrides and scenario values: a
+    ValueError whose message quotes a bounded part of the value (OverflowError before)."""
+    from hydro_env import HydroImpedanceEnv
+    from hydro_env.scenario import load_scenario
+
+    for kw in ({"agent_dt": HUGE}, {"w_v": HUGE}, {"w_F": -HUGE}, {"w_a": HUGE},
+               {"termination_penalty": HUGE}, {"preference": HUGE}):
+        with pytest.raises(ValueError, match=next(iter(kw))) as info:
+            HydroImpedanceEnv(**kw)
+        assert len(str(info.value)) < 200 and "characters)" in str(info.value)
+    with pytest.raises(ValueError, match="ActuatorParams.m"):
+        ActuatorParams.default().replace(m=HUGE)
+    path = tmp_path / "s.yaml"
+    path.write_text("name: s\nduration: 2.0\nvelocity: {kind: constant, value: 1.0e400}\n"
+                    "load: {nominal: -1.0, steps: [[0.0, -1.0]], ramp: 0.05}\n")
+    with pytest.raises(ValueError, match="expected a finite number"):
+        load_scenario(str(path))
+
+
+def test_the_environments_weighting_and_impedance_arguments_are_checked() -> None:
+    """A preference beside the weights it sets is refused even when they are the defaults
+    (one of them would be ignored); impedance_params of another type is a TypeError that
+    names it (an AttributeError before)."""
+    from hydro_env import HydroImpedanceEnv
+
+    for kw in ({"w_v": 1.0, "preference": 0.5}, {"w_F": 1.0, "preference": "random"},
+               {"config": {"w_v": 1.0, "preference": 0.5}}):
+        with pytest.raises(ValueError, match="give one or the other"):
+            HydroImpedanceEnv(**kw)
+    with pytest.raises(TypeError, match="impedance_params must be"):
+        HydroImpedanceEnv(impedance_params="junk")
+    env = HydroImpedanceEnv(preference=0.9)  # alone it sets the weights
+    assert env.core.weights.w_F == pytest.approx(1.8)
