@@ -14,19 +14,31 @@ the whole target with ``overwrite``. What it guarantees (docs/tools.md "Reliabil
 - Ctrl-C and SIGTERM (:func:`handle_sigterm`) during a swap or a save are held until it
   is done (:func:`held_signals`); an interrupted run removes its temporary folder and
   leaves the target as it was.
-- What a *killed* run left (a ``.<name>.tmp-<pid>`` or ``.<name>.old-<pid>`` folder of
-  a process that no longer exists) is named by the next run (:attr:`OutputFolder.leftovers`).
+- The commit cannot clobber: at the moment of the swap the target is checked again, and
+  the swap is one ``renameat2`` (``RENAME_NOREPLACE`` where the target is new,
+  ``RENAME_EXCHANGE`` where it is replaced) where the system has it. A folder that
+  appeared at the target while the run computed, or that lost its marker, is left alone;
+  the results are kept beside it (``<name>.new-<token>``) and the error says where.
+- Inputs are compared with the target after resolving symbolic links, on both sides.
+- A run's private folders are named ``.<name>.tmp-<pid>-<token>`` and
+  ``.<name>.old-<pid>-<token>``, with a random token, so no later run (a new process that
+  gets the same pid, as in a fresh container) takes one for its own. Only the run that made
+  one removes it; what a *killed* run left is named by the next run
+  (:attr:`OutputFolder.leftovers`), with a shell-quoted command to remove it.
 """
 
 from __future__ import annotations
 
 import argparse
 import contextlib
+import ctypes
 import errno
 import fcntl
 import json
 import os
 import re
+import secrets
+import shlex
 import shutil
 import signal
 import sys
@@ -76,17 +88,43 @@ def _probe_writable(folder: Path, out: Path) -> None:
     os.rmdir(probe)
 
 
-def leftovers(out: str | Path) -> list[Path]:
-    """What killed runs left beside ``out``: ``.<name>.tmp-<pid>`` (a run's partial
-    results, for hydro-train its checkpoints) and ``.<name>.old-<pid>`` (the previous
-    run, moved aside by a run killed mid-swap), of processes that no longer exist."""
+def _lock_is_free(lock: Path) -> bool:
+    """Whether no process holds the advisory lock of a target (probed, not kept)."""
+    try:
+        fd = os.open(lock, os.O_RDONLY)
+    except OSError:
+        return True  # no lock file: no writer
+    try:
+        fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+    except OSError:
+        return False
+    finally:
+        os.close(fd)  # closing releases a lock taken here
+    return True
+
+
+def leftovers(out: str | Path, own: Iterable[Path] = ()) -> list[Path]:
+    """What killed runs left beside ``out``: ``.<name>.tmp-<pid>[-<token>]`` (a run's partial
+    results, for hydro-train its checkpoints) and ``.<name>.old-<pid>[-<token>]`` (the
+    previous run, moved aside by a run killed mid-swap). A writer holds the target's lock
+    for as long as its folders exist, so while no process holds it every such folder but
+    ``own`` is a leftover; while one does, none is named (that run may be using them).
+    Names without a token (of an earlier version) count where their pid is this process's
+    or not running."""
     out = Path(out)
-    pattern = re.compile(rf"^\.{re.escape(out.name)}\.(tmp|old)-(\d+)$")
+    if not _lock_is_free(out.parent / f".{out.name}.lock"):
+        return []
+    pattern = re.compile(rf"^\.{re.escape(out.name)}\.(tmp|old)-(\d+)(-[0-9a-f]+)?$")
+    mine = {Path(p).name for p in own}
     found = []
     with contextlib.suppress(OSError):
         for p in out.parent.iterdir():
             m = pattern.match(p.name)
-            if m and int(m.group(2)) != os.getpid() and not _pid_alive(int(m.group(2))):
+            if not m or p.name in mine:
+                continue
+            pid = int(m.group(2))
+            # a name without a token is never this run's (its own have one)
+            if m.group(3) or pid == os.getpid() or not _pid_alive(pid):
                 found.append(p)
     return sorted(found)
 
@@ -99,7 +137,7 @@ def describe_leftovers(found: Iterable[Path]) -> list[str]:
                 if ".tmp-" in p.name else
                 "the run that was in place when a run was killed while swapping; move it "
                 "back if the target is missing")
-        lines.append(f"{p}: {what}; nothing of it is used: remove it with rm -r '{p}'")
+        lines.append(f"{p}: {what}; nothing of it is used: remove it with rm -r {shlex.quote(str(p))}")
     return lines
 
 
@@ -131,11 +169,14 @@ def _check_output(out: Path, overwrite: bool, inputs: Iterable[str | Path]) -> N
     if target == here or target in here.parents:
         raise OutputError(f"output {out} is the working directory or holds it; give a "
                           "folder inside it")
+    targets = {target, target.resolve()}
     for item in inputs:
-        p = _resolved(Path(item))
-        if p == target or target in p.parents:
-            raise OutputError(f"output {out} is or holds {item}, an input of this run; "
-                              "give another --out")
+        # the input as named and where its links lead, against the target as named and
+        # resolved: a link to a file inside the target is inside it
+        for p in {_resolved(Path(item)), Path(item).resolve()}:
+            if any(p == t or t in p.parents for t in targets):
+                raise OutputError(f"output {out} is or holds {item}, an input of this run; "
+                                  "give another --out")
     if out.exists() and not out.is_dir():
         raise OutputError(f"output {out} exists and is not a directory")
     if out.exists():
@@ -233,6 +274,35 @@ def os_error_line(exc: OSError) -> str:
     return f"{exc.strerror or exc}{where}"
 
 
+RENAME_NOREPLACE, RENAME_EXCHANGE = 1, 2  # linux/fs.h
+
+
+def _renameat2(src: Path, dst: Path, flags: int) -> bool:
+    """``renameat2(src, dst, flags)``; False where the system or the file system lacks it
+    (the caller then checks and renames in two steps). Raises the OSError of a refusal
+    (``EEXIST``: ``dst`` exists under RENAME_NOREPLACE)."""
+    try:
+        fn = ctypes.CDLL(None, use_errno=True).renameat2
+    except (AttributeError, OSError):
+        return False
+    at_fdcwd = -100
+    if fn(at_fdcwd, os.fsencode(src), at_fdcwd, os.fsencode(dst), flags) == 0:
+        return True
+    err = ctypes.get_errno()
+    if err in (errno.ENOSYS, errno.EINVAL, errno.ENOTSUP):
+        return False
+    raise OSError(err, os.strerror(err), str(dst))
+
+
+def _replaceable(out: Path) -> bool:
+    """Whether ``out`` is a folder a tool wrote (it holds :data:`MANIFEST`) or an empty one."""
+    try:
+        return not out.is_symlink() and out.is_dir() and (
+            (out / MANIFEST).is_file() or not any(out.iterdir()))
+    except OSError:
+        return False
+
+
 class OutputFolder:
     """A run's output folder, built aside and swapped into place by :meth:`commit`.
 
@@ -259,11 +329,15 @@ class OutputFolder:
         self.tool = tool
         self._check()
         name = self.out.name
+        token = f"{os.getpid()}-{secrets.token_hex(6)}"  # never the name of another run's
         self.lock = self.out.parent / f".{name}.lock"
-        self.work = self.out.parent / f".{name}.tmp-{os.getpid()}"
-        self._old = self.out.parent / f".{name}.old-{os.getpid()}"
+        self.work = self.out.parent / f".{name}.tmp-{token}"
+        self._old = self.out.parent / f".{name}.old-{token}"
+        #: where the results are kept when the target cannot be replaced at the commit
+        self.kept = self.out.parent / f"{name}.new-{token}"
         self._fd: int | None = None
         self.committed = False
+        self._keep = False
         #: what killed runs left beside the target (:func:`leftovers`)
         self.leftovers = leftovers(self.out)
 
@@ -318,8 +392,7 @@ class OutputFolder:
         try:
             # the target may have appeared since the check (another run finished)
             self._check()
-            shutil.rmtree(self.work, ignore_errors=True)
-            self.work.mkdir()
+            self.work.mkdir()  # a name no other run has (the token): nothing to clear
         except BaseException:
             self._release()
             raise
@@ -332,15 +405,48 @@ class OutputFolder:
             (self.work / MANIFEST).write_text(json.dumps(
                 {"tool": self.tool, "pid": os.getpid(),
                  "written": time.strftime("%Y-%m-%dT%H:%M:%S%z")}) + "\n")
-            if self.out.exists():
-                self.out.rename(self._old)
-            self.work.rename(self.out)
+            if self.out.exists() or self.out.is_symlink():
+                self._replace()
+            else:
+                self._place()
             self.committed = True
             shutil.rmtree(self._old, ignore_errors=True)
 
+    def _refuse(self, why: str) -> NoReturn:
+        """Keep the results beside the target, leave the target alone, and say so."""
+        self.work.rename(self.kept)
+        self._keep = True
+        raise OutputError(f"output {self.out} {why}; it was left as it is, and this run's "
+                          f"results are in {self.kept}")
+
+    def _place(self) -> None:
+        """The work folder becomes the target, which must still not exist."""
+        try:
+            if _renameat2(self.work, self.out, RENAME_NOREPLACE):
+                return
+        except FileExistsError:
+            self._refuse("appeared while the run was computing")
+        if self.out.exists() or self.out.is_symlink():  # the two-step fallback
+            self._refuse("appeared while the run was computing")
+        self.work.rename(self.out)
+
+    def _replace(self) -> None:
+        """The work folder takes the target's place; the target, checked again now, moves
+        to the old folder's name and is removed after."""
+        if not self.overwrite and not self.own:
+            self._refuse("appeared while the run was computing (without --overwrite)")
+        if not self.own and not _replaceable(self.out):
+            self._refuse(f"changed while the run was computing: it is no folder with {MANIFEST} "
+                         "or empty")
+        if _renameat2(self.work, self.out, RENAME_EXCHANGE):
+            self.work.rename(self._old)  # the work folder's name now holds the old target
+            return
+        self.out.rename(self._old)
+        self.work.rename(self.out)
+
     def __exit__(self, exc_type: type[BaseException] | None, exc: BaseException | None,
                  tb: TracebackType | None) -> None:
-        if not self.committed:
+        if not self.committed and not self._keep:
             shutil.rmtree(self.work, ignore_errors=True)
         self._release()
 

@@ -52,13 +52,20 @@ def _commit_signalled_mid_swap(out: Path, monkeypatch: pytest.MonkeyPatch,
     return folder, calls
 
 
+@pytest.mark.parametrize("exchange", [True, False], ids=["renameat2", "two-renames"])
 def test_ctrl_c_taken_by_another_thread_during_commit_waits_for_the_swap(
-        tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+        tmp_path: Path, monkeypatch: pytest.MonkeyPatch, exchange: bool) -> None:
     """SIGINT arriving mid-swap, handled by a worker thread (as numba's or torch's would):
     the swap completes, then KeyboardInterrupt is raised with ``committed`` true, the new
-    run is in place, nothing is left beside it, and the SIGINT handler is restored."""
+    run is in place, nothing is left beside it, and the SIGINT handler is restored. With
+    renameat2 the swap is one exchange and one rename of the old run aside; without it
+    (another system), two renames."""
+    from hydro_env.benchmark import outdir
+
     out = tmp_path / "run"
     _commit(out, {"old.txt": "old"})
+    if not exchange:
+        monkeypatch.setattr(outdir, "_renameat2", lambda *a: False)
     handler = signal.getsignal(signal.SIGINT)
 
     def from_a_worker() -> None:
@@ -68,7 +75,7 @@ def test_ctrl_c_taken_by_another_thread_during_commit_waits_for_the_swap(
 
     folder, calls = _commit_signalled_mid_swap(out, monkeypatch, from_a_worker,
                                                KeyboardInterrupt)
-    assert len(calls) == 2 and folder.committed
+    assert len(calls) == (1 if exchange else 2) and folder.committed
     assert sorted(p.name for p in out.iterdir()) == [MANIFEST, "new.txt"]
     assert sorted(p.name for p in tmp_path.iterdir()) == ["run"]  # no .old, .tmp or lock
     assert signal.getsignal(signal.SIGINT) is handler
@@ -273,3 +280,89 @@ def test_run_cli_turns_a_stray_ctrl_c_into_one_line() -> None:
             run_cli(main, "tool")
         """)
         assert (done.returncode, done.stderr.splitlines()) == (code, [f"tool: {word}"])
+
+
+@pytest.mark.parametrize("exchange", [True, False], ids=["renameat2", "two-renames"])
+def test_a_folder_that_appears_at_the_target_during_the_run_is_left_alone(
+        tmp_path: Path, monkeypatch: pytest.MonkeyPatch, exchange: bool) -> None:
+    """The target is checked again at the swap: a folder made there while the run computed
+    (not written by a tool) keeps its files, the commit is refused, and the results are kept
+    beside it under a name the error gives. Also with --overwrite, and when the target was
+    a tool's folder whose marker went away meanwhile."""
+    from hydro_env.benchmark import outdir
+    from hydro_env.benchmark.outdir import OutputError
+
+    if not exchange:
+        monkeypatch.setattr(outdir, "_renameat2", lambda *a: False)
+    for overwrite in (False, True):
+        out = tmp_path / f"res{overwrite}"
+        folder = OutputFolder(out, overwrite)
+        with folder as work:
+            (work / "metrics.csv").write_text("new")
+            out.mkdir()
+            (out / "notes.txt").write_text("notes")
+            with pytest.raises(OutputError, match="appeared while the run was computing|changed") as info:
+                folder.commit()
+        assert (out / "notes.txt").read_text() == "notes" and not folder.committed
+        assert str(folder.kept) in str(info.value)
+        assert (folder.kept / "metrics.csv").read_text() == "new"
+    out = tmp_path / "tool"
+    _commit(out, {"old.txt": "old"})
+    folder = OutputFolder(out, overwrite=True)
+    with folder as work:
+        (work / "new.txt").write_text("new")
+        (out / MANIFEST).unlink()  # someone made it their own
+        with pytest.raises(OutputError, match="changed while the run was computing"):
+            folder.commit()
+    assert (out / "old.txt").read_text() == "old"
+
+
+def test_an_input_reached_through_a_link_is_never_overwritten(tmp_path: Path) -> None:
+    """--suite a link to a file inside --out: the input check resolves links on both sides,
+    so --overwrite refuses it as it refuses the direct path (the linked one was deleted)."""
+    from hydro_env.benchmark.outdir import OutputError, check_output
+
+    out = tmp_path / "res"
+    _commit(out, {"scenario.yaml": "name: x\n"})
+    link = tmp_path / "suite.yaml"
+    link.symlink_to(out / "scenario.yaml")
+    for given in (out / "scenario.yaml", link):
+        with pytest.raises(OutputError, match="an input of this run"):
+            check_output(out, True, [given])
+    linked_out = tmp_path / "alias"
+    linked_out.symlink_to(out)
+    with pytest.raises(OutputError, match="symbolic link"):
+        check_output(linked_out, True, [])
+    assert (out / "scenario.yaml").exists()
+
+
+def test_a_leftover_of_a_process_with_the_same_pid_is_named_not_removed(tmp_path: Path) -> None:
+    """In a fresh PID namespace every run may get the same pid: a leftover named with this
+    process's pid (the older form) or with another run's token is not this run's, so it is
+    named and kept, checkpoints included; this run's own folders carry a token of their own."""
+    pid = os.getpid()
+    old_style = tmp_path / f".run.tmp-{pid}"
+    other = tmp_path / f".run.tmp-{pid}-0123456789ab"
+    for leftover in (old_style, other):
+        (leftover / "checkpoints").mkdir(parents=True)
+        (leftover / "checkpoints" / "rl_model_1_steps.zip").write_text("ckpt")
+    folder = OutputFolder(tmp_path / "run")
+    assert folder.leftovers == sorted([old_style, other])
+    assert folder.work not in (old_style, other) and folder.work.name.startswith(f".run.tmp-{pid}-")
+    with folder as work:
+        (work / "x").write_text("x")
+        folder.commit()
+    for leftover in (old_style, other):
+        assert (leftover / "checkpoints" / "rl_model_1_steps.zip").read_text() == "ckpt"
+
+
+def test_the_suggested_removal_is_shell_quoted(tmp_path: Path) -> None:
+    """A quote in the target's name cannot turn the pasted rm -r into another command."""
+    import shlex
+
+    from hydro_env.benchmark.outdir import describe_leftovers
+
+    odd = tmp_path / ".it's; touch pwned.tmp-1-abcdef"
+    line = describe_leftovers([odd])[0]
+    command = line.split("remove it with ", 1)[1]
+    assert shlex.split(command) == ["rm", "-r", str(odd)]
