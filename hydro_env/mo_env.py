@@ -61,7 +61,8 @@ class HydroImpedanceMOEnv(HydroImpedanceEnv):
     ``-w_a*|a - a_prev|^2`` (0 with v2's default w_a = 0) and, on a terminating step,
     ``-termination_penalty``. Their sum is ``info["reward_outside"]`` on every step, so
     ``LinearReward``'s reward plus it is the scalar env's. The weights ``w_v``, ``w_F`` and
-    ``preference`` are the MO algorithm's: passing them is a ``TypeError``.
+    ``preference`` are the MO algorithm's: passing them is a ``TypeError``, and a
+    ``reset(options={"preference": ...})`` a ``ValueError``.
 
     Everything else (observation, action, dynamics, starting state, episode end, the
     other arguments, ``info``) is ``HydroImpedance-v2``'s.
@@ -89,6 +90,17 @@ class HydroImpedanceMOEnv(HydroImpedanceEnv):
         self.reward_space = spaces.Box(low=np.array([low, low], dtype=np.float32),
                                        high=np.zeros(2, dtype=np.float32), dtype=np.float32)
         self.reward_dim = 2
+
+    def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None
+              ) -> tuple[np.ndarray, dict[str, Any]]:
+        """``HydroImpedanceEnv.reset``; ``options["preference"]`` is refused: the vector
+        reward is the unweighted terms for every episode, and a preference is the MO
+        algorithm's weight vector (``LinearReward``), not the environment's."""
+        if options is not None and "preference" in options:
+            raise ValueError("mo-hydro-impedance-v2 takes no preference in reset's options: its "
+                             "vector reward is unweighted, and the weights are the MO "
+                             "algorithm's (mo_gymnasium's LinearReward)")
+        return super().reset(seed=seed, options=options)
 
     def step(self, action: np.ndarray) -> tuple[np.ndarray, np.ndarray, bool, bool,
                                                  dict[str, Any]]:

@@ -347,3 +347,24 @@ def test_the_mo_reference_point_follows_the_discount() -> None:
     for bad in (1.0, -0.1, float("nan"), True, "0.99"):
         with pytest.raises(ValueError, match="gamma must be a discount"):
             reference_point(bad)  # type: ignore[arg-type]
+
+
+def test_the_mo_env_vector_reward_takes_no_preference() -> None:
+    """reset(options={"preference": 0.9}) weighted the vector reward (the velocity return went
+    from -37.1 to -7.4); the options are refused, so the vector reward of an episode is its
+    unweighted terms whatever else the options say, and only LinearReward weights it."""
+    from hydro_env.mo_env import HydroImpedanceMOEnv
+
+    env = HydroImpedanceMOEnv(scenario="paper_fig12")
+    for value in (0.9, 0.0, [0.5]):
+        with pytest.raises(ValueError, match="takes no preference"):
+            env.reset(seed=0, options={"preference": value})
+    returns = []
+    for options in (None, {}):
+        env.reset(seed=0, options=options)
+        total = np.zeros(2)
+        for _ in range(50):
+            _, r, *_ = env.step(np.zeros(2, np.float32))
+            total += r
+        returns.append(total)
+    assert np.array_equal(returns[0], returns[1])
