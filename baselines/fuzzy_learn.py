@@ -37,7 +37,7 @@ import numpy as np
 
 from hydro_env.action import ActionMap
 from hydro_env.benchmark.protocol import PAPER_LOAD_FIGS, TUNING_SEEDS, VALIDATION_SEEDS, validation_suite
-from hydro_env.params import ImpedanceParams
+from hydro_env.params import ImpedanceParams, is_finite_number
 from hydro_env.policy import Policy
 
 from .fuzzy import FuzzyConfig, FuzzyScaling, FuzzyScheduler, load_fuzzy_config
@@ -228,7 +228,7 @@ class TuneState:
     are told the recorded costs), so nothing in the file is ever executed.
     """
 
-    start: dict[str, Any]  # x0 (coded table), sigma0, seed, popsize: the CMA-ES's start
+    start: dict[str, Any]  # x0 (coded table), sigma0, seed, popsize, train_draws: the search's start
     costs: list[list[float]]  # per generation, the candidates' costs in ask order
     history: list[dict[str, float]]
     best_x: np.ndarray
@@ -243,7 +243,11 @@ class TuneState:
 
 
 #: The checkpoint's format tag (its ``format`` field)
-CHECKPOINT_FORMAT = "hydro-fuzzy tune checkpoint 2"
+CHECKPOINT_FORMAT = "hydro-fuzzy tune checkpoint 3"
+#: What a checkpoint's ``start`` records of the search, which a resume must keep
+#: (:data:`RESUMED_SETTINGS`: a resume with another value would change the objective)
+START_FIELDS = ("x0", "sigma0", "seed", "popsize", "train_draws")
+RESUMED_SETTINGS = ("sigma0", "seed", "popsize", "train_draws")
 #: A checkpoint larger than this is refused unread (a real one is a few hundred KB)
 CHECKPOINT_MAX_BYTES = 16 * 2**20
 
@@ -275,9 +279,9 @@ def save_state(state: TuneState, path: Path) -> None:
 
 
 def _number(value: object, where: str) -> float:
-    if isinstance(value, bool) or not isinstance(value, (int, float)) or not np.isfinite(value):
+    if not is_finite_number(value):
         raise ValueError(f"{where} must be a finite number, got {str(value)[:40]!r}")
-    return float(value)
+    return float(value)  # type: ignore[arg-type]  # a finite number, checked above
 
 
 def load_state(path: Path) -> TuneState:
@@ -298,8 +302,8 @@ def load_state(path: Path) -> TuneState:
                          "read: start again with --overwrite)")
     try:
         start = body["start"]
-        if not isinstance(start, dict) or set(start) != {"x0", "sigma0", "seed", "popsize"}:
-            raise ValueError("start must hold x0, sigma0, seed and popsize")
+        if not isinstance(start, dict) or set(start) != set(START_FIELDS):
+            raise ValueError(f"start must hold {', '.join(START_FIELDS)}")
         x0 = [_number(v, "start.x0") for v in start["x0"]]
         popsize = int(_number(start["popsize"], "start.popsize"))
         costs = [[_number(c, "costs") for c in g] for g in body["costs"]]
@@ -309,7 +313,8 @@ def load_state(path: Path) -> TuneState:
         best_x = np.array([_number(v, "best_x") for v in body["best_x"]])
         pref = body["preference"]
         state = TuneState({"x0": x0, "sigma0": _number(start["sigma0"], "start.sigma0"),
-                           "seed": int(_number(start["seed"], "start.seed")), "popsize": popsize},
+                           "seed": int(_number(start["seed"], "start.seed")), "popsize": popsize,
+                           "train_draws": int(_number(start["train_draws"], "start.train_draws"))},
                           costs, history, best_x, _number(body["best_validation"], "best_validation"),
                           None if pref is None else _number(pref, "preference"))
     except (KeyError, TypeError, AttributeError, ValueError) as exc:
@@ -425,13 +430,18 @@ def tune(out: str | Path, settings: TuneSettings | None = None, *, resume: bool 
         if started != preference:
             raise ValueError(f"{out} was started with preference {started}, not {preference}: "
                              "resume it with the same preference")
+        for name in RESUMED_SETTINGS:
+            if state.start[name] != getattr(st, name):
+                raise ValueError(f"{out} was started with {name} {state.start[name]}, not "
+                                 f"{getattr(st, name)}: a resume keeps the search's settings")
         log(f"resumed {out} at generation {state.generation}")
     else:
         if x0 is None:
             sw = load_switching(st.start)
             x0 = switching_start(coder, sw.m_c, sw.b_over, sw.b_under)
         origin = {"x0": [float(v) for v in np.asarray(x0, dtype=float)],
-                  "sigma0": float(st.sigma0), "seed": int(st.seed), "popsize": int(st.popsize)}
+                  "sigma0": float(st.sigma0), "seed": int(st.seed), "popsize": int(st.popsize),
+                  "train_draws": int(train_draws)}
         es = _new_es(origin)
         v0 = validation_cost(es.mean, *validation, preference=preference)
         state = TuneState(origin, [], [], np.array(es.mean), v0, preference, es)

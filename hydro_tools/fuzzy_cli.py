@@ -15,6 +15,7 @@ and one line.
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 import time
 from collections.abc import Sequence
@@ -148,6 +149,47 @@ def _header(kind: str, command: str, seconds: float, extra: Sequence[str]) -> st
                       f"Produced by: {command} ({seconds:.0f} s wall)", *extra])
 
 
+#: hydro-fuzzy tune's search settings a checkpoint records, with their defaults for a new search
+SEARCH_DEFAULTS = {"popsize": 16, "sigma0": 0.15, "seed": 0, "train_draws": 64}
+
+
+def _search_settings(a: argparse.Namespace, ckpt: Path) -> None:
+    """Fill ``a``'s search settings: on --resume the checkpoint's, refusing one given with
+    another value (it would change the objective mid-search); else the defaults."""
+    if not (a.resume and ckpt.is_file()):
+        for name, default in SEARCH_DEFAULTS.items():
+            if getattr(a, name) is None:
+                setattr(a, name, default)
+        return
+    from hydro_env.baselines.fuzzy_learn import load_state
+
+    try:
+        started = load_state(ckpt).start
+    except (ValueError, OSError) as exc:
+        raise CliError(str(exc)) from None
+    for name in SEARCH_DEFAULTS:
+        given, kept = getattr(a, name), started[name]
+        if given is not None and given != kept:
+            flag = "--" + name.replace("_", "-")
+            raise CliError(f"{ckpt} was started with {flag} {kept:g}, not {given:g}: a resume "
+                           "keeps the search's settings (or start again with --overwrite)")
+        setattr(a, name, kept)
+
+
+def _check_writable_file(path: Path, flag: str) -> None:
+    """A file ``path`` can be written: not a folder, and its nearest existing folder is one
+    this user can write in (checked before the work, not after it)."""
+    if path.is_dir():
+        raise CliError(f"{flag} {path} is a folder; give a file")
+    parent = path.parent
+    while not parent.exists():
+        parent = parent.parent
+    if not parent.is_dir():
+        raise CliError(f"{flag} {path}: {parent} is not a folder")
+    if not os.access(parent, os.W_OK | os.X_OK):
+        raise CliError(f"{flag} {path}: cannot write in {parent}")
+
+
 def _tune(a: argparse.Namespace, command: str) -> int:
     from hydro_env.baselines.fuzzy_learn import TuneSettings, tune
 
@@ -155,10 +197,13 @@ def _tune(a: argparse.Namespace, command: str) -> int:
     if ckpt.resolve() == Path(a.out).resolve():
         raise CliError(f"--checkpoint and --out are one file ({ckpt}): the table would "
                        "overwrite the search's state")
+    _check_writable_file(Path(a.out), "--out")  # before the search, not after its hours
+    _check_writable_file(ckpt, "--checkpoint")
     if a.resume and not ckpt.is_file():
         raise CliError(f"--resume: no checkpoint at {ckpt}")
     if not a.resume and ckpt.exists() and not a.overwrite:
         raise CliError(f"{ckpt} exists: pass --resume to continue it or --overwrite to restart")
+    _search_settings(a, ckpt)
     for name, value, lo, hi in (("--generations", a.generations, 1, 100_000),
                                 ("--popsize", a.popsize, 4, 1024), ("--jobs", a.jobs, 1, 64),
                                 ("--select-every", a.select_every, 1, 100_000),
@@ -231,6 +276,7 @@ def _distill(a: argparse.Namespace, command: str) -> int:
             raise CliError(f"{name} must be >= 1, got {value}")
     if not 0.0 <= a.preference <= 1.0:
         raise CliError(f"--preference must be in [0, 1], got {a.preference:g}")
+    _check_writable_file(Path(a.out), "--out")
     teacher: Any = load_scheduler(model)
     if is_conditioned(teacher.env_kwargs or {}):  # held at one lambda on the table's input
         teacher = AtPreference(teacher, a.preference)
@@ -282,18 +328,22 @@ def _parser() -> argparse.ArgumentParser:
                    help="the search's state (JSON), written after every generation; --resume "
                         "continues it")
     t.add_argument("--generations", type=int, default=100, help="CMA-ES generations (default 100)")
-    t.add_argument("--popsize", type=int, default=16, help="CMA-ES population (default 16)")
-    t.add_argument("--sigma0", type=float, default=0.15,
-                   help="CMA-ES initial step, in the table's coded space (default 0.15)")
-    t.add_argument("--seed", type=int, default=0, help="seed of the search (default 0)")
+    t.add_argument("--popsize", type=int, default=None,
+                   help="CMA-ES population (default 16; a resume keeps the checkpoint's)")
+    t.add_argument("--sigma0", type=float, default=None,
+                   help="CMA-ES initial step, in the table's coded space (default 0.15; a "
+                        "resume keeps the checkpoint's)")
+    t.add_argument("--seed", type=int, default=None,
+                   help="seed of the search (default 0; a resume keeps the checkpoint's)")
     t.add_argument("--preference", type=float, default=None,
                    help="minimize the cost at this lambda in [0, 1] (w_v = 2(1 - lambda), "
                         "w_F = 2 lambda); default the environment's own cost")
     t.add_argument("--start", default=None,
                    help="a switching rule's YAML to start from, as a table (default "
                         "configs/switching.yaml; e.g. configs/switching_preference_0.9.yaml)")
-    t.add_argument("--train-draws", type=int, default=64,
-                   help="train draws (the first N tuning seeds) per evaluation (default 64)")
+    t.add_argument("--train-draws", type=int, default=None,
+                   help="train draws (the first N tuning seeds) per evaluation (default 64; a "
+                        "resume keeps the checkpoint's)")
     add_backend_arguments(t, jobs_default=2, jobs_help="parallel evaluations")
     t.add_argument("--select-every", type=int, default=5,
                    help="generations between validation runs of the search's mean")

@@ -156,12 +156,13 @@ def test_a_planted_checkpoint_never_runs(tmp_path: Path, capsys: pytest.CaptureF
             load_state(path)
     assert not marker.exists() and sorted(tmp_path.rglob("*")) == before
     body = {"format": CHECKPOINT_FORMAT, "start": {"x0": [0.5], "sigma0": 0.1, "seed": 0,
-                                                   "popsize": 4},
+                                                   "popsize": 4, "train_draws": 2},
             "costs": [[1.0, 2.0, 3.0, 4.0]], "history": [], "best_x": [0.5], "best_validation": 1.0,
             "preference": None}
     bad = tmp_path / "bad.json"
     for field, value, message in (("costs", [[1.0, 2.0]], "4 costs"),
                                   ("best_validation", "nan", "finite number"),
+                                  ("best_validation", 10**400, "finite number"),
                                   ("start", {"x0": [0.5]}, "start must hold")):
         bad.write_text(json.dumps({**body, field: value}))
         with pytest.raises(ValueError, match=message):
@@ -325,3 +326,37 @@ def test_learned_tables_on_the_test_suite() -> None:
     assert tuned["total_cost"] <= 0.85 * bf["total_cost"]
     assert tuned["total_cost_ci_high"] < bf["total_cost_ci_low"]
     assert bf["total_cost"] - dist["total_cost"] >= 0.8 * (bf["total_cost"] - agent)
+
+
+def test_a_resume_keeps_the_searchs_settings(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """--resume with another --popsize, --train-draws, --seed or --sigma0 changed the
+    objective mid-search, silently; now the checkpoint records them, a resume takes them,
+    and one given with another value is refused in one line (tune() refuses it too)."""
+    kw = dict(popsize=4, train_draws=2, jobs=1, select_every=1, validation=TINY_VALIDATION)
+    quiet = dict(progress=False, log=lambda _: None)
+    ckpt = tmp_path / "s.json"
+    tune(ckpt, TuneSettings(generations=1, seed=3, **kw), **quiet)
+    assert load_state(ckpt).start["train_draws"] == 2
+    for flag, value in (("--popsize", "8"), ("--train-draws", "3"), ("--seed", "4"),
+                        ("--sigma0", "0.2")):
+        assert fuzzy_main(["tune", "--checkpoint", str(ckpt), "--resume", "--out",
+                           str(tmp_path / "t.yaml"), flag, value]) == 2
+        err = capsys.readouterr().err
+        assert f"was started with {flag}" in err and len(err.strip().splitlines()) == 1
+    for name, value in (("popsize", 8), ("train_draws", 3), ("seed", 4), ("sigma0", 0.2)):
+        changed = {**kw, "seed": 3, name: value}
+        with pytest.raises(ValueError, match=f"started with {name}"):
+            tune(ckpt, TuneSettings(generations=2, **changed), resume=True, **quiet)
+
+
+def test_tune_checks_its_out_before_the_search(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """--out under a file (/etc/hostname/t.yaml) failed after the whole search; now it is
+    refused first, in one line, with nothing created."""
+    a_file = tmp_path / "hostname"
+    a_file.write_text("x")
+    for out in (a_file / "t.yaml", tmp_path):
+        assert fuzzy_main(["tune", "--out", str(out), "--checkpoint",
+                           str(tmp_path / "c" / "s.json")]) == 2
+        err = capsys.readouterr().err
+        assert "--out" in err and len(err.strip().splitlines()) == 1
+    assert not (tmp_path / "c").exists()
