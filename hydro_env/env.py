@@ -15,10 +15,11 @@ from gymnasium.vector.utils import batch_space
 
 from ._layout import N_OBS, TRACE_NAMES, C, E, R
 from .batch import INFO_COLUMNS, BatchCore
-from .config import ConfigLike, EnvConfig
+from .config import ConfigLike, EnvConfig, is_preference
 from .features import OBSERVATIONS, obs_bounds, obs_names
 from .formulas import floored_half_width
 from .metrics import METRIC_NAMES
+from .params import quoted
 from .scenario import Scenario
 
 _FLAG, _TRUNCATED = R.flag, R.truncated  # plain ints on the hot path
@@ -315,9 +316,9 @@ class HydroImpedanceEnv(gym.Env[np.ndarray, np.ndarray]):
     def step(self, action: np.ndarray) -> tuple[np.ndarray, SupportsFloat, bool, bool, dict[str, Any]]:
         if self._needs_reset:
             raise RuntimeError("call reset() before step() (and after an episode ends)")
-        if type(action) is np.ndarray and action.shape == (2,) and action.dtype.kind in "fiu":
-            a0, a1 = action.tolist()  # the common case, fast
-        else:
+        if type(action) is np.ndarray and action.shape == (2,) and action.dtype in _FAST_DTYPES:
+            a0, a1 = action.tolist()  # the common case, fast: Python floats
+        else:  # as the vector env converts a batch (BatchCore.check_actions): to float64
             a = np.asarray(action)
             if a.shape != (2,) or a.dtype.kind not in "fiub":
                 raise ValueError(f"expected a real-valued action of shape (2,), got {action!r}")
@@ -411,6 +412,11 @@ class HydroImpedanceEnv(gym.Env[np.ndarray, np.ndarray]):
             self._figure = None
 
 
+#: action dtypes whose ``tolist()`` gives Python floats (every other real dtype, the integers
+#: and ``longdouble`` included, is converted to float64 first, as the vector env does)
+_FAST_DTYPES = (np.dtype(np.float32), np.dtype(np.float64))
+
+
 def _preference_option(options: dict[str, Any] | None, n: int | None = None) -> Any:
     """The preference of ``reset``'s ``options`` (its only key): None without one; one
     number, or with ``n`` environments also one per environment."""
@@ -425,10 +431,36 @@ def _preference_option(options: dict[str, Any] | None, n: int | None = None) -> 
         if np.shape(value) != (n,):
             raise ValueError(f"options['preference'] must be one number or {n}, one per "
                              f"environment, got shape {np.shape(value)}")
-        return [float(v) for v in value]
+        values = list(value)
+        bad = [i for i, v in enumerate(values) if not is_preference(v)]
+        if bad:  # every one checked before any environment is reset
+            raise ValueError(f"options['preference'][{bad[0]}] must be a number in [0, 1], got "
+                             f"{quoted(values[bad[0]])}")
+        return [float(v) for v in values]
     if np.ndim(value) != 0:
-        raise ValueError(f"options['preference'] must be a number in [0, 1], got {value!r}")
+        raise ValueError(f"options['preference'] must be a number in [0, 1], got {quoted(value)}")
+    if not is_preference(value):
+        raise ValueError(f"options['preference'] must be a number in [0, 1], got {quoted(value)}")
     return value
+
+
+def _vector_seeds(seed: Any, n: int) -> list[int | None]:
+    """The seed of each of ``n`` environments: None for all, one integer s (s + i for the
+    i-th), or a sequence of ``n`` integers or None; anything else is refused first, with the
+    form it should take (a float seed gave "object of type 'float' has no len()")."""
+    def whole(s: Any) -> bool:
+        return bool(isinstance(s, (int, np.integer)) and not isinstance(s, (bool, np.bool_))
+                    and s >= 0)
+
+    if seed is None:
+        return [None] * n
+    if whole(seed):
+        return [int(seed) + i for i in range(n)]
+    if isinstance(seed, (list, tuple, np.ndarray)) and len(seed) == n \
+            and all(s is None or whole(s) for s in seed):
+        return [None if s is None else int(s) for s in seed]
+    raise TypeError(f"seed must be None, a whole number >= 0, or a list of {n} of them (or "
+                    f"None), one per environment; got {quoted(seed)}")
 
 
 class HydroImpedanceVectorEnv(VectorEnv):
@@ -493,15 +525,9 @@ class HydroImpedanceVectorEnv(VectorEnv):
         n = self.num_envs
         pref = _preference_option(options, n)  # for this reset's episodes (not the autoresets)
         prefs = pref if isinstance(pref, list) else [pref] * n
-        if seed is None:
-            seeds: list[int | None] = [None] * n
-        elif isinstance(seed, (int, np.integer)):
-            seeds = [int(seed) + i for i in range(n)]
+        seeds = _vector_seeds(seed, n)
+        if isinstance(seed, (int, np.integer)):
             self._np_random, self._np_random_seed = seeding.np_random(int(seed))
-        else:
-            if len(seed) != n:
-                raise ValueError(f"expected {n} seeds, got {len(seed)}")
-            seeds = list(seed)
         for i, s in enumerate(seeds):
             rng, _ = seeding.np_random(s)
             self.core.reset_env(i, rng, preference=prefs[i])

@@ -264,3 +264,39 @@ def test_environments_of_one_seed_share_noise_and_still_equal_single_envs() -> N
     for k, env in enumerate(singles):
         assert (venv.core.rng(k).bit_generator.state
                 == env.unwrapped.core.rng(0).bit_generator.state)
+
+
+@pytest.mark.parametrize("dtype", [np.uint64, np.int8, np.longdouble, np.float16, np.bool_])
+def test_the_single_and_the_vector_env_take_the_same_action_dtypes(dtype: type) -> None:
+    """Any real dtype is converted to float64 the same way by both (the single env raised
+    OverflowError on the largest uint64 and numba's TypingError on longdouble), and the same
+    action gives the same step."""
+    env = HydroImpedanceEnv(scenario="paper_fig11")
+    venv = HydroImpedanceVectorEnv(num_envs=1, scenario="paper_fig11")
+    env.reset(seed=3)
+    venv.reset(seed=3)
+    value = np.iinfo(dtype).max if np.issubdtype(dtype, np.integer) else 0.25
+    action = np.array([value, 0], dtype=dtype)
+    obs, reward, *_ = env.step(action)
+    vobs, vreward, *_ = venv.step(action[None])
+    assert np.array_equal(obs, vobs[0]) and reward == vreward[0]
+
+
+def test_a_vector_reset_checks_every_option_and_seed_first() -> None:
+    """A bad preference for env 1 of 3 left env 0 reset and the others not; a float seed
+    gave "object of type 'float' has no len()". Now both are refused before any environment
+    is reset, with the form they should take."""
+    venv = HydroImpedanceVectorEnv(num_envs=3, scenario="train", preference="random")
+    obs0, _ = venv.reset(seed=5)
+    before = venv.core.S.copy()
+    for options in ({"preference": [0.1, 7, 0.3]}, {"preference": [0.1, 10**400, 0.3]},
+                    {"preference": [0.1, "x", 0.3]}, {"preference": 2.0}):
+        with pytest.raises(ValueError, match=r"options\['preference'\]"):
+            venv.reset(seed=6, options=options)
+        assert np.array_equal(venv.core.S, before, equal_nan=True)
+    for seed in (1.5, [1, 2], True, [1, 2, -3], "0"):
+        with pytest.raises(TypeError, match="seed must be None, a whole number"):
+            venv.reset(seed=seed)  # type: ignore[arg-type]
+        assert np.array_equal(venv.core.S, before, equal_nan=True)
+    obs, _ = venv.reset(seed=[5, 6, None])
+    assert np.array_equal(obs[:2], obs0[:2])
