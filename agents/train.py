@@ -1150,8 +1150,20 @@ def main(argv: list[str] | None = None) -> int:
     except OSError as exc:  # a full disk, a folder that vanished ...
         from hydro_env.benchmark.outdir import os_error_line
 
-        print(f"hydro-train: {os_error_line(exc)}", file=sys.stderr)
+        # a write that failed names no file (ENOSPC, EFBIG): name the run's folder
+        where = "" if getattr(exc, "filename", None) else f" (writing into {_out_of(argv)})"
+        print(f"hydro-train: {os_error_line(exc)}{where}", file=sys.stderr)
         return 2
+
+
+def _out_of(argv: list[str]) -> str:
+    """The output folder a command line names (its --out, else the default's form)."""
+    for i, word in enumerate(argv):
+        if word == "--out" and i + 1 < len(argv):
+            return argv[i + 1]
+        if word.startswith("--out="):
+            return word.split("=", 1)[1]
+    return "the run's folder (runs/<algo>_s<seed> by default)"
 
 
 def cli() -> None:

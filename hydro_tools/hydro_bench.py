@@ -1013,6 +1013,14 @@ def main(argv: list[str] | None = None) -> int:
         _clear_status()
         print(f"hydro-bench: {' '.join(str(exc).split())}", file=sys.stderr)  # one line
         return 2
+    except OSError as exc:  # a full disk, a file too large for a quota, a folder that vanished
+        from hydro_env.benchmark.outdir import os_error_line
+
+        _clear_status()
+        where = "" if getattr(exc, "filename", None) else f" (writing the results for {a.out})"
+        print(f"hydro-bench: {os_error_line(exc)}{where}; {a.out} is as it was before this run",
+              file=sys.stderr)
+        return 2
     except TaskFailed as exc:
         _clear_status()
         print(f"hydro-bench: {' '.join(str(exc).split())}; {a.out} is as it was before this run",

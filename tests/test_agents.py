@@ -1069,3 +1069,19 @@ def test_a_config_cannot_ask_for_more_memory_than_a_machine_has(tmp_path: Path) 
         check_config("ppo", {**cfg, "n_steps": 10**12}, where)
     with pytest.raises(ValueError, match=f"exceeds {MAX_ROLLOUT:,}"):
         check_config("ppo", {**cfg, "n_steps": 2**20, "n_envs": 64}, where)
+
+
+def test_hydro_train_names_where_a_write_without_a_file_name_failed(
+        monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
+    """ENOSPC from a write names no file; hydro-train's one line names the run's folder."""
+    import errno
+
+    from hydro_env.agents import train as train_module
+
+    def full(*args: object, **kwargs: object) -> None:
+        raise OSError(errno.ENOSPC, "No space left on device")
+
+    monkeypatch.setattr(train_module, "train", full)
+    assert main(["--algo", "ppo", "--out", str(tmp_path / "run")]) == 2
+    err = capsys.readouterr().err.strip()
+    assert err == f"hydro-train: No space left on device (writing into {tmp_path / 'run'})"

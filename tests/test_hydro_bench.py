@@ -670,3 +670,22 @@ def test_the_pareto_figure_keeps_to_the_region_of_interest_and_zooms_on_a_crowd(
     assert len({policy_marker(n) for n in points}) == len(points)
     single = pareto_figure(gv, gf, front, {"fuzzy": points["fuzzy"]}, "t")
     assert len(single.axes) == 1
+
+
+def test_a_full_disk_is_one_line_and_leaves_the_target_as_it_was(tmp_path: Path) -> None:
+    """A write that fails for want of space (here a file-size limit: ulimit -f) gave a
+    traceback and exit 1; now one line that says where the run was writing, exit 2, and
+    nothing left beside the target."""
+    import resource
+
+    def small_files() -> None:
+        resource.setrlimit(resource.RLIMIT_FSIZE, (2048, 2048))
+
+    out = subprocess.run([sys.executable, "-m", "hydro_env.tools.hydro_bench", "--policies",
+                          "edobc", "--suite", "paper", "--out", str(tmp_path / "r"),
+                          "--no-figures"], capture_output=True, text=True,
+                         preexec_fn=small_files, check=False)
+    assert out.returncode == 2, out.stderr[-2000:]
+    last = out.stderr.strip().splitlines()[-1]
+    assert "File too large" in last and f"writing the results for {tmp_path / 'r'}" in last
+    assert "Traceback" not in out.stderr and sorted(tmp_path.iterdir()) == []
