@@ -35,9 +35,13 @@ from __future__ import annotations
 
 import argparse
 import importlib.util
+import logging
 import os
 import signal
+import socket
 import sys
+import threading
+import time
 from collections.abc import Callable, Sequence
 from typing import Any, TypeVar
 
@@ -247,6 +251,8 @@ class RayExecutor(Executor):
         return f"{where}, {self.workers} workers"
 
     def __enter__(self) -> RayExecutor:
+        if self.address is not None:
+            probe_address(self.address)  # bounded, and Ctrl-C works (ray.init's may not)
         import ray
 
         self._ray = ray
@@ -255,26 +261,66 @@ class RayExecutor(Executor):
         kwargs: dict[str, Any] = {"include_dashboard": False, "log_to_driver": False,
                                   "logging_level": "WARNING",
                                   "runtime_env": {"env_vars": dict(RAY_ENV_VARS)}}
-        # Ctrl-C and SIGTERM are held around Ray's calls (a KeyboardInterrupt raised inside
-        # them can leave its client half-way, and a shutdown after that can hang); the
-        # handlers are put back at the block's end, the tools' SIGTERM one too, which
-        # ray.init replaces. A signal while Ray starts stops it once it has started.
+        if self.address is not None:
+            self._connect(ray, kwargs)
+            return self
+        # Starting a cluster here, Ctrl-C and SIGTERM are held around Ray's calls (a
+        # KeyboardInterrupt raised inside them can leave its client half-way, and a shutdown
+        # after that can hang); the handlers are put back at the block's end, the tools'
+        # SIGTERM one too, which ray.init replaces. A signal while Ray starts stops it once
+        # it has started.
         with held_signals() as caught:
             try:
-                if self.address is None:
-                    # "local": a new cluster here, even where `ray start` runs one already
-                    ray.init(address="local", num_cpus=self.jobs, **kwargs)
-                else:
-                    ray.init(address=self.address, **kwargs)
+                # "local": a new cluster here, even where `ray start` runs one already
+                ray.init(address="local", num_cpus=self.jobs, **kwargs)
             except (ConnectionError, RuntimeError, ValueError) as exc:
                 first = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
-                where = ("cannot start Ray here" if self.address is None
-                         else f"cannot reach the Ray cluster at {self.address}")
-                raise BackendUnavailable(f"{where}: {first}") from None
+                raise BackendUnavailable(f"cannot start Ray here: {first}") from None
             self._started = True
             if caught:
                 self.__exit__(KeyboardInterrupt)
         return self
+
+    def _connect(self, ray: Any, kwargs: dict[str, Any]) -> None:
+        """Join the cluster at ``address``. Ctrl-C is not held here: nothing of this run is
+        started yet, so an interrupt ends the connection attempt at once (an address that
+        answers but is no Ray cluster kept ray.init waiting); the signal handlers, which
+        ray.init replaces, are put back either way."""
+        handlers = {s: signal.getsignal(s) for s in (signal.SIGINT, signal.SIGTERM)}
+        outcome: list[BaseException | None] = []
+
+        def connect() -> None:
+            try:
+                ray.init(address=self.address, **kwargs)
+                outcome.append(None)
+            except BaseException as exc:  # noqa: BLE001 - handed to the main thread
+                outcome.append(exc)
+
+        # ray.init blocks in C++ for as long as the cluster takes to answer (half a minute
+        # where none does), where no Python signal handler runs: it runs in a daemon thread,
+        # and the main thread waits for it in short, interruptible steps
+        logging.getLogger("ray._private.worker").addFilter(_NO_THREAD_NOTE)
+        thread = threading.Thread(target=connect, name="ray-connect", daemon=True)
+        try:
+            thread.start()
+            deadline = time.monotonic() + RAY_INIT_TIMEOUT
+            while thread.is_alive() and time.monotonic() < deadline:
+                thread.join(0.1)
+        finally:
+            for sig, handler in handlers.items():
+                if handler is not None and threading.current_thread() is threading.main_thread():
+                    signal.signal(sig, handler)
+        if not outcome:
+            raise BackendUnavailable(f"cannot reach the Ray cluster at {self.address}: no "
+                                     f"answer within {RAY_INIT_TIMEOUT:g} s")
+        exc = outcome[0]
+        if isinstance(exc, (ConnectionError, RuntimeError, ValueError)):
+            first = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
+            raise BackendUnavailable(f"cannot reach the Ray cluster at {self.address}: "
+                                     f"{first}") from None
+        if exc is not None:
+            raise exc
+        self._started = True
 
     def __exit__(self, *exc: object) -> None:
         if self._ray is not None and self._started:
@@ -345,6 +391,42 @@ class RayExecutor(Executor):
         if self._started:
             ray.shutdown()
             self._started = False
+
+
+class _NoThreadNote(logging.Filter):
+    """Drops Ray's note that a driver joined from another thread sets no SIGTERM handler
+    (the tools handle SIGTERM themselves: hydro_env.benchmark.outdir.handle_sigterm)."""
+
+    def filter(self, record: logging.LogRecord) -> bool:
+        return "SIGTERM handler is not set" not in record.getMessage()
+
+
+_NO_THREAD_NOTE = _NoThreadNote()
+
+#: Seconds a TCP connection to a Ray cluster's address may take before it is given up
+RAY_CONNECT_TIMEOUT = 5.0
+#: Seconds ray.init may take to join a cluster at an address that answers
+RAY_INIT_TIMEOUT = 120.0
+
+
+def probe_address(address: str, timeout: float = RAY_CONNECT_TIMEOUT) -> None:
+    """Open and close a TCP connection to a Ray cluster's ``host:port`` (``ray://`` too),
+    within ``timeout`` s and outside Ray: ray.init retries an address where nothing listens
+    for ever, with Ctrl-C held (it retried 127.0.0.1:1 for more than 90 s). ``auto`` and an
+    address that is not ``host:port`` are left to Ray. Raises :class:`BackendUnavailable`
+    in one line; a Ctrl-C meanwhile raises KeyboardInterrupt at once."""
+    host, _, port = address.removeprefix("ray://").rpartition(":")
+    if not host or not port.isdigit():
+        return
+    try:
+        with socket.create_connection((host.strip("[]"), int(port)), timeout=timeout):
+            pass
+    except TimeoutError:
+        raise BackendUnavailable(f"cannot reach the Ray cluster at {address}: no answer within "
+                                 f"{timeout:g} s") from None
+    except OSError as exc:
+        raise BackendUnavailable(f"cannot reach the Ray cluster at {address}: "
+                                 f"{exc.strerror or exc}") from None
 
 
 def executor_for(backend: str = "local", jobs: int = 1, address: str | None = None) -> Executor:

@@ -85,8 +85,11 @@ def test_executor_for_refuses_bad_settings() -> None:
 
 @pytest.fixture
 def fake_ray(monkeypatch: pytest.MonkeyPatch) -> FakeRay:
+    from hydro_env.benchmark import executor
+
     fake = FakeRay()
     monkeypatch.setitem(sys.modules, "ray", fake)
+    monkeypatch.setattr(executor, "probe_address", lambda *a, **k: None)  # no real cluster
     return fake
 
 
@@ -313,3 +316,71 @@ def test_a_ray_cluster_gives_the_local_numbers(tmp_path: Path) -> None:
         assert grid_survey(entries, progress=False) == remote_survey
     finally:
         subprocess.run([str(BIN / "ray"), "stop", "--force"], capture_output=True, timeout=120)
+
+
+def test_an_address_where_nothing_listens_is_one_line_at_once(
+        capsys: pytest.CaptureFixture[str]) -> None:
+    """--address 127.0.0.1:1 (a local port with no server) made ray.init retry for ever with
+    Ctrl-C held; a bounded TCP probe refuses it first, in one line and exit 2."""
+    from hydro_env.benchmark.executor import BackendUnavailable, probe_address
+    from hydro_env.tools.hydro_bench import main as bench_main
+
+    with pytest.raises(BackendUnavailable, match="cannot reach the Ray cluster at 127.0.0.1:1"):
+        probe_address("127.0.0.1:1")
+    probe_address("auto")  # left to Ray
+    pytest.importorskip("ray")
+    assert bench_main(["--policies", "edobc", "--suite", "paper", "--out", "/tmp/never-made",
+                       "--backend", "ray", "--address", "127.0.0.1:1"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert "cannot reach the Ray cluster at 127.0.0.1:1" in err[-1]
+
+
+_SILENT_SERVER = """
+import socket, sys, time
+s = socket.socket()
+s.bind(("127.0.0.1", 0))
+s.listen(8)
+print(s.getsockname()[1], flush=True)
+held = []
+while True:
+    c, _ = s.accept()
+    held.append(c)  # never answers
+    print("accepted", flush=True)
+"""
+
+
+def test_ctrl_c_ends_a_connection_to_an_address_that_never_answers(tmp_path: Path) -> None:
+    """A port that accepts and never speaks Ray: while ray.init waits for a cluster there
+    (it gives up after half a minute or more), SIGINT ends hydro-bench with 130 and no
+    traceback (ray.init held Ctrl-C for more than 90 s before)."""
+    import time
+
+    pytest.importorskip("ray")
+    server = subprocess.Popen([sys.executable, "-c", _SILENT_SERVER], stdout=subprocess.PIPE,
+                              text=True)
+    try:
+        assert server.stdout is not None
+        port = int(server.stdout.readline())
+        bench = subprocess.Popen(
+            [sys.executable, "-m", "hydro_env.tools.hydro_bench", "--policies", "edobc",
+             "--suite", "paper", "--out", str(tmp_path / "r"), "--no-figures",
+             "--backend", "ray", "--address", f"127.0.0.1:{port}"],
+            stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+        assert server.stdout.readline().strip() == "accepted"  # the probe passed
+        assert bench.stderr is not None
+        seen = b""
+        while b"connecting to" not in seen:  # the status line ray.init runs under
+            chunk = bench.stderr.read1(256)
+            assert chunk, seen.decode(errors="replace")
+            seen += chunk
+        time.sleep(3.0)  # inside ray.init, which waits seconds for the cluster
+        bench.send_signal(signal.SIGINT)
+        _, rest = bench.communicate(timeout=60)  # a guard against a hang, not a speed claim
+        err = (seen + rest).decode(errors="replace")
+        assert bench.returncode == 130, err[-2000:]
+        assert "Traceback" not in err and "interrupted" in err
+        # it ended inside the wait, not when Ray gave up on the cluster half a minute later
+        assert "Failed to get cluster ID" not in err
+    finally:
+        server.kill()
+        server.wait()
