@@ -123,7 +123,10 @@ def _json_entry(path: str | Path, key: str) -> Any:
     import zipfile
 
     with zipfile.ZipFile(path) as z:
-        return json.loads(z.read("data")).get(key)
+        data = json.loads(z.read("data"))
+    if not isinstance(data, dict):
+        raise ValueError(f"{path}: its data entry is not a JSON object; not an SB3 model file")
+    return data.get(key)
 
 
 def _recorded_shape(path: str | Path, key: str) -> tuple[int, ...] | None:
@@ -281,11 +284,19 @@ def load_model(path: str | Path, algo: str, device: str = "cpu", trust: bool = F
                  # SB3 would unpickle it
                  "train_freq": TrainFreq(1, TrainFrequencyUnit.STEP),
                  "target_policy_noise": 0.2, "target_noise_clip": 0.5})
-    if "policy_kwargs" in entries:  # a pickle where it holds the extractor NormalizedObs
-        safe["policy_kwargs"] = safe_policy_kwargs(path, observation)
     safe.update(schedules or {})  # a resume's own config values
     safe = {k: v for k, v in safe.items() if k in entries}
-    model = model_cls.load(str(path), device=device, custom_objects=safe, **load_kwargs)
+    if _json_entry(path, "policy_kwargs") is not None:
+        # pickled (it holds the extractor NormalizedObs) or plain JSON, the file's network is
+        # built from the checked copy only: the bounds an agent config has
+        safe["policy_kwargs"] = safe_policy_kwargs(path, observation)
+    try:
+        model = model_cls.load(str(path), device=device, custom_objects=safe, **load_kwargs)
+    except (RuntimeError, TypeError, KeyError, AttributeError, IndexError) as exc:
+        # a network its policy_kwargs cannot build, or weights of another shape
+        first = str(exc).splitlines()[0][:200] if str(exc) else type(exc).__name__
+        raise ValueError(f"{path}: cannot build its network from its policy_kwargs and "
+                         f"weights: {first}") from None
     set_normalizing(model.policy, normalizing)
     return model
 

@@ -34,13 +34,17 @@ OUTCOMES: dict[str, dict[str, int]] = {}
 _words = st.sampled_from(["nan", "inf", "-1", "0", "1e9", "lin_3e-4", "auto", "step", "sine",
                           "chirp", "steps", "constant", "train", "paper", "ppo", "fuzzy", "true",
                           "MlpPolicy", "instant", "history", "wide", "paper_fig11", "ü€𝔘", ""])
+#: integers beyond a float or 64 bits (10**400 was an OverflowError in several places)
+_huge = st.one_of(st.sampled_from([10**400, -10**400, 2**63, 2**64, 2**1100]),
+                  st.integers(min_value=2**53, max_value=10**30))
 _scalars = st.one_of(st.none(), st.booleans(), st.integers(-10**6, 10**6),
                      st.floats(allow_nan=True, allow_infinity=True), st.text(max_size=10), _words,
-                     st.sampled_from([0.02, -1.0, 0.5, 1e-3, 10.0, 3, 256]))
+                     st.sampled_from([0.02, -1.0, 0.5, 1e-3, 10.0, 3, 256]), _huge)
+#: mapping keys that are not names, beside names (plant: {1: 2} was a TypeError)
+_keys = st.one_of(st.text(max_size=8), st.integers(0, 9), st.booleans(),
+                  st.floats(allow_nan=False), _huge)
 _junk = st.recursive(_scalars, lambda inner: st.one_of(
-    st.lists(inner, max_size=4),
-    st.dictionaries(st.one_of(st.text(max_size=8), st.integers(0, 9)), inner, max_size=4)),
-    max_leaves=10)
+    st.lists(inner, max_size=4), st.dictionaries(_keys, inner, max_size=4)), max_leaves=10)
 
 
 @st.composite
@@ -147,6 +151,58 @@ def test_fuzzed_scenario_files_many() -> None:
           _check_scenario, MANY)
 
 
+# --------------------------------------------------------------------------- YAML texts
+
+
+def _laughs(levels: int, width: int) -> str:
+    lines = ["a: &a [" + ", ".join(['"lol"'] * width) + "]"]
+    names = [f"n{i}" for i in range(levels)]
+    for prev, name in zip(["a", *names], names, strict=False):
+        lines.append(f"{name}: &{name} [" + ", ".join([f"*{prev}"] * width) + "]")
+    return "\n".join(lines) + "\n"
+
+
+@st.composite
+def _aliased_texts(draw: Callable[..., Any]) -> str:
+    """YAML with anchors and aliases: a value PyYAML writes once and refers to (an object
+    that appears twice), or a nested-alias bomb of up to 12 levels."""
+    if draw(st.booleans()):
+        return _laughs(draw(st.integers(1, 12)), draw(st.integers(2, 12)))
+    shared = draw(st.one_of(st.lists(_scalars, min_size=1, max_size=3),
+                            st.dictionaries(st.text(min_size=1, max_size=5), _scalars,
+                                            min_size=1, max_size=3)))
+    return yaml.safe_dump({"a": shared, "b": {"c": shared}, "d": [shared]}, allow_unicode=True)
+
+
+def _check_yaml_text(text: str) -> None:
+    """The one loader every file kind reads through refuses anchors and aliases, keys that
+    are not names and numbers beyond 64 bits with a ValueError of bounded length, before it
+    expands anything; what it accepts holds none of them."""
+    with _sandbox() as folder:
+        path = folder / "x.yaml"
+        path.write_text(text)
+        try:
+            read_yaml(path)
+        except ValueError as exc:
+            assert str(exc).strip() and len(str(exc)) < 1000
+            _count("YAML texts", False)
+            return
+        assert "&" not in text or "*" not in text
+        _count("YAML texts", True)
+
+
+_texts = st.one_of(_aliased_texts(), _junk.map(lambda d: yaml.safe_dump(d, allow_unicode=True)))
+
+
+def test_fuzzed_yaml_texts_are_read_or_refused_before_expanding() -> None:
+    _fuzz("YAML texts", _texts, _check_yaml_text, FEW)
+
+
+@pytest.mark.slow
+def test_fuzzed_yaml_texts_many() -> None:
+    _fuzz("YAML texts", _texts, _check_yaml_text, MANY)
+
+
 # --------------------------------------------------------------------------- agent configs
 
 _CONFIG_BASES = [read_yaml(config_dir() / "agents" / f"{a}.yaml") for a in ("ppo", "sac", "td3")]
@@ -247,6 +303,114 @@ def test_fuzzed_sidecars_load_or_are_clearly_refused() -> None:
 def test_fuzzed_sidecars_many() -> None:
     _fuzz("sidecars", st.one_of(mutated([_shipped_sidecar()], _SIDECAR_KEYS), _junk),
           _check_sidecar, MANY)
+
+
+# --------------------------------------------------------------------------- model files
+
+
+def _shipped_policy_kwargs() -> dict[str, Any]:
+    import json
+    import zipfile
+
+    from hydro_env.agents import shipped_model_path
+
+    with zipfile.ZipFile(shipped_model_path("ppo")) as z:
+        kwargs = json.loads(z.read("data"))["policy_kwargs"]
+    return {k: v for k, v in kwargs.items() if not k.startswith(":")}
+
+
+_NET_KEYS = ["net_arch", "n_critics", "log_std_init", "ortho_init", "pi", "vf", "qf",
+             "optimizer_kwargs", "activation_fn", "features_extractor_kwargs"]
+
+
+def _check_model_file(policy_kwargs: Any) -> None:
+    """A model file whose JSON policy_kwargs were changed is refused with ValueError before
+    anything is built (the bounds table), or loads and gives a finite action in the box."""
+    import json
+    import zipfile
+
+    from hydro_env.agents import load_scheduler, shipped_model_path
+    from hydro_env.agents.model_files import sidecar_path
+    from hydro_env.env import observation_space
+
+    src = shipped_model_path("ppo")
+    with _sandbox() as folder:
+        target = folder / "m.zip"
+        with zipfile.ZipFile(src) as zin, zipfile.ZipFile(target, "w") as zout:
+            for info in zin.infolist():
+                body = zin.read(info.filename)
+                if info.filename == "data":
+                    data = json.loads(body)
+                    data["policy_kwargs"] = policy_kwargs
+                    body = json.dumps(data).encode()
+                zout.writestr(info, body)
+        shutil.copyfile(sidecar_path(src), sidecar_path(target))
+        try:
+            sched = load_scheduler(target)
+        except ValueError as exc:
+            assert str(exc).strip()
+            _count("model files", False)
+            return
+        action, _ = sched.predict(observation_space("instant").sample())
+        assert np.all(np.isfinite(action)) and np.all(np.abs(action) <= 1.0)
+        _count("model files", True)
+
+
+_JSON_SAFE = _junk.filter(lambda v: not isinstance(v, float) or np.isfinite(v))
+
+
+def test_fuzzed_model_files_load_or_are_clearly_refused() -> None:
+    _fuzz("model files", mutated([_shipped_policy_kwargs()], _NET_KEYS), _check_model_file, FEW // 3)
+
+
+@pytest.mark.slow
+def test_fuzzed_model_files_many() -> None:
+    _fuzz("model files", st.one_of(mutated([_shipped_policy_kwargs()], _NET_KEYS), _junk),
+          _check_model_file, MANY)
+
+
+# --------------------------------------------------------------------------- MO reset options
+
+
+def _check_mo_options(options: Any) -> None:
+    """reset's options on mo-hydro-impedance-v2: refused with ValueError or TypeError, or
+    accepted, and then the vector reward is the unweighted terms (those of no options)."""
+    from hydro_env.mo_env import HydroImpedanceMOEnv
+
+    env = _MO_ENV[0]
+    try:
+        env.reset(seed=0, options=options)
+    except (ValueError, TypeError) as exc:
+        assert str(exc).strip()
+        _count("MO reset options", False)
+        return
+    _, r, *_ = env.step(np.zeros(2, np.float32))
+    plain = HydroImpedanceMOEnv(scenario="paper_fig12")
+    plain.reset(seed=0)
+    _, r0, *_ = plain.step(np.zeros(2, np.float32))
+    assert np.array_equal(r, r0)
+    _count("MO reset options", True)
+
+
+_MO_ENV: list[Any] = []
+_options = st.one_of(st.none(), st.dictionaries(st.sampled_from(["preference", "seed", "x"]),
+                                                _junk, max_size=2), _junk)
+
+
+def _with_mo_env(n: int) -> None:
+    from hydro_env.mo_env import HydroImpedanceMOEnv
+
+    _MO_ENV[:] = [HydroImpedanceMOEnv(scenario="paper_fig12")]
+    _fuzz("MO reset options", _options, _check_mo_options, n)
+
+
+def test_fuzzed_mo_reset_options_never_weight_the_vector_reward() -> None:
+    _with_mo_env(FEW)
+
+
+@pytest.mark.slow
+def test_fuzzed_mo_reset_options_many() -> None:
+    _with_mo_env(MANY)
 
 
 # --------------------------------------------------------------------------- command lines
