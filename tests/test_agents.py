@@ -11,6 +11,7 @@ import numpy as np
 import proc_work
 import pytest
 import yaml
+from crafted import with_policy_kwargs
 
 from hydro_env import HydroImpedanceEnv
 from hydro_env.agents import load_scheduler
@@ -1003,27 +1004,6 @@ def test_a_resume_without_its_statistics_file_takes_the_sidecars(tmp_path: Path)
     assert meta["steps"] >= 640
 
 
-def _with_policy_kwargs(tmp_path: Path, name: str, **changes: object) -> Path:
-    """A copy of the shipped model (with its sidecar) whose data JSON's policy_kwargs
-    carry ``changes``."""
-    import json
-    import shutil
-    import zipfile
-
-    src = Path(__file__).resolve().parents[1] / "models" / "ppo_scheduler.zip"
-    dst = tmp_path / f"{name}.zip"
-    with zipfile.ZipFile(src) as zin, zipfile.ZipFile(dst, "w", zipfile.ZIP_DEFLATED) as zout:
-        for info in zin.infolist():
-            body = zin.read(info.filename)
-            if info.filename == "data":
-                data = json.loads(body)
-                data["policy_kwargs"].update(changes)
-                body = json.dumps(data).encode()
-            zout.writestr(info, body)
-    shutil.copy(src.with_suffix(".yaml"), dst.with_suffix(".yaml"))
-    return dst
-
-
 @pytest.mark.parametrize(("changes", "says"), [
     ({"net_arch": [20000, 20000]}, "layer widths in 1..4096"),
     ({"net_arch": [4096] * 4}, "at most 16,777,216 weights"),
@@ -1041,7 +1021,7 @@ def test_a_model_files_policy_kwargs_keep_the_agent_configs_bounds(
     from hydro_env.agents.model_files import load_model
     from hydro_env.tools.hydro_bench import main as bench
 
-    path = _with_policy_kwargs(tmp_path, "crafted", **changes)
+    path = with_policy_kwargs(tmp_path, "crafted", **changes)
     with pytest.raises(ValueError, match=re.escape(says)):
         load_model(path, "ppo")
     assert bench(["--policies", str(path), "--suite", "paper", "--out", str(tmp_path / "r"),

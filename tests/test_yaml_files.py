@@ -9,6 +9,7 @@ import sys
 from pathlib import Path
 
 import pytest
+from crafted import with_policy_kwargs
 
 from hydro_env.yaml_files import MAX_INT, dump_yaml, read_yaml
 
@@ -92,3 +93,16 @@ def test_an_alias_bomb_is_refused_by_every_command_that_reads_yaml(tmp_path: Pat
     assert out.returncode == 2, out.stderr[-2000:]
     assert "an anchor (&name)" in out.stderr and len(out.stderr.strip().splitlines()) == 1
     assert gb < 1.0
+
+
+def test_a_model_file_asking_for_a_huge_network_is_refused_within_bounds(tmp_path: Path) -> None:
+    """The 426 KB model zip whose policy_kwargs ask for [20000, 20000] (8 GB and a frozen
+    hydro-bench before): one line, exit 2, under 10 s of CPU time and 1 GB."""
+    path = with_policy_kwargs(tmp_path, "huge", net_arch=[20000, 20000])
+    assert path.stat().st_size < 64 * 1024 * 16  # the shipped model's size class
+    out, gb = _run_bounded([sys.executable, "-m", "hydro_env.tools.hydro_bench", "--policies",
+                            str(path), "--suite", "paper", "--out", str(tmp_path / "r"),
+                            "--no-figures"], tmp_path)
+    assert out.returncode == 2, out.stderr[-2000:]
+    assert "layer widths in 1..4096" in out.stderr.strip().splitlines()[-1]
+    assert gb < 1.0 and not (tmp_path / "r").exists()
