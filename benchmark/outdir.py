@@ -154,6 +154,8 @@ def check_output(out: Path, overwrite: bool, inputs: Iterable[str | Path] = ()) 
         _check_output(Path(out), overwrite, inputs)
     except OSError as exc:  # a name too long, a path through a file ...
         raise OutputError(f"output {out}: {exc.strerror or exc}") from None
+    except ValueError as exc:  # a NUL byte in a path, which no system call takes
+        raise OutputError(f"output {str(out)!r}: not a usable path ({exc})") from None
 
 
 def _check_output(out: Path, overwrite: bool, inputs: Iterable[str | Path]) -> None:

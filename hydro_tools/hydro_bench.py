@@ -832,8 +832,10 @@ _STATUS = [0]
 
 def _status(progress: bool, text: str) -> None:
     """A transient status line on stderr, as a progress bar is: the next line (a bar, a
-    stage or an error) replaces it, so bad input found behind it is still one line."""
-    if progress:
+    stage or an error) replaces it, so bad input found behind it is still one line. Only
+    on a terminal: in a log or a pipe a carriage return does not erase, and the error's one
+    line would come after the status lines."""
+    if progress and sys.stderr.isatty():
         line = f"hydro-bench: {text}"
         print(f"\r{line:<{_STATUS[0]}}", end="", file=sys.stderr, flush=True)
         _STATUS[0] = len(line)

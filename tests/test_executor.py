@@ -353,7 +353,6 @@ def test_ctrl_c_ends_a_connection_to_an_address_that_never_answers(tmp_path: Pat
     """A port that accepts and never speaks Ray: while ray.init waits for a cluster there
     (it gives up after half a minute or more), SIGINT ends hydro-bench with 130 and no
     traceback (ray.init held Ctrl-C for more than 90 s before)."""
-    import time
 
     pytest.importorskip("ray")
     server = subprocess.Popen([sys.executable, "-c", _SILENT_SERVER], stdout=subprocess.PIPE,
@@ -369,11 +368,10 @@ def test_ctrl_c_ends_a_connection_to_an_address_that_never_answers(tmp_path: Pat
         assert server.stdout.readline().strip() == "accepted"  # the probe passed
         assert bench.stderr is not None
         seen = b""
-        while b"connecting to" not in seen:  # the status line ray.init runs under
+        while b"Failed to connect to GCS" not in seen:  # Ray's own note, 5 s into ray.init
             chunk = bench.stderr.read1(256)
             assert chunk, seen.decode(errors="replace")
             seen += chunk
-        time.sleep(3.0)  # inside ray.init, which waits seconds for the cluster
         bench.send_signal(signal.SIGINT)
         _, rest = bench.communicate(timeout=60)  # a guard against a hang, not a speed claim
         err = (seen + rest).decode(errors="replace")

@@ -366,3 +366,13 @@ def test_the_suggested_removal_is_shell_quoted(tmp_path: Path) -> None:
     line = describe_leftovers([odd])[0]
     command = line.split("remove it with ", 1)[1]
     assert shlex.split(command) == ["rm", "-r", str(odd)]
+
+
+def test_a_nul_byte_in_the_output_path_is_one_clear_refusal(tmp_path: Path) -> None:
+    """--out '\\x00' raised ValueError (embedded null byte) from a link resolution; it is an
+    OutputError, which the tools print in one line."""
+    from hydro_env.benchmark.outdir import OutputError, check_output
+
+    for out, inputs in ((Path("\x00"), []), (tmp_path / "r", ["a\x00b"])):
+        with pytest.raises(OutputError, match="not a usable path"):
+            check_output(out, False, inputs)
