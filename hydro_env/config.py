@@ -168,11 +168,6 @@ class EnvConfig:
                             f"{type(config).__name__}")
         cls._check_names(overrides, "keyword argument(s)")
         cls._check_weighting(overrides, "keyword arguments")
-        if "preference" in overrides and overrides["preference"] is not None \
-                and not {"w_v", "w_F"} & set(overrides):
-            # a preference given here replaces the config's weights (the registration holds
-            # the default ones)
-            overrides = {**overrides, "w_v": RewardWeights.w_v, "w_F": RewardWeights.w_F}
         return dataclasses.replace(base, **overrides) if overrides else base
 
     @classmethod

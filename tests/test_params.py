@@ -313,8 +313,11 @@ def test_the_environments_weighting_and_impedance_arguments_are_checked() -> Non
     names it (an AttributeError before)."""
     from hydro_env import HydroImpedanceEnv
 
+    from hydro_env import EnvConfig
+
     for kw in ({"w_v": 1.0, "preference": 0.5}, {"w_F": 1.0, "preference": "random"},
-               {"config": {"w_v": 1.0, "preference": 0.5}}):
+               {"config": {"w_v": 1.0, "preference": 0.5}},
+               {"config": EnvConfig(w_v=3.0), "preference": 0.5}):
         with pytest.raises(ValueError, match="give one or the other"):
             HydroImpedanceEnv(**kw)
     with pytest.raises(TypeError, match="impedance_params must be"):
