@@ -137,9 +137,9 @@ def make_training_env(n_envs: int, seed: int, scenario: str, residual: bool | st
     The core records Monitor's episode statistics itself (``infos[i]["episode"]``, the
     environment's own return), so no ``VecMonitor``.
 
-    ``vecnorm_path``: a normalization file of :func:`hydro_env.agents.scheduler.save_vecnormalize`
+    ``vecnorm_path``: a normalization file of :func:`hydro_env.agents.model_files.save_vecnormalize`
     (JSON) to continue from. ``reward_scale``: one of
-    :data:`~hydro_env.agents.scheduler.REWARD_SCALES` (a config's ``reward_scale``).
+    :data:`~hydro_env.agents.wrappers.REWARD_SCALES` (a config's ``reward_scale``).
     """
     from stable_baselines3.common.vec_env import VecNormalize
 
@@ -404,7 +404,7 @@ def _vecnormalize_of(checkpoint: Path, trust: bool = False) -> Any:
 def _normalization_of_sidecar(checkpoint: Path) -> Any:
     """Without a statistics file, the observation statistics the checkpoint's sidecar
     records (its reward statistics start afresh, as a sidecar keeps none), as the state
-    :func:`hydro_env.agents.scheduler.load_vecnormalize` reads; None without them."""
+    :func:`hydro_env.agents.model_files.load_vecnormalize` reads; None without them."""
     from .model_files import checked_normalization, sidecar_path, trained_env_kwargs
 
     side = sidecar_path(checkpoint)
@@ -563,7 +563,7 @@ def train(algo: str = "ppo", config: str | Path | None = None, scenario: str = "
     return meta
 
 
-#: ``--residual``'s bases (hydro_env.agents.scheduler.RESIDUAL_BASES)
+#: ``--residual``'s bases (hydro_env.agents.wrappers.RESIDUAL_BASES)
 RESIDUAL_CHOICES = RESIDUAL_BASES
 
 
