@@ -356,17 +356,19 @@ def _check_model_file(policy_kwargs: Any) -> None:
         _count("model files", True)
 
 
-_JSON_SAFE = _junk.filter(lambda v: not isinstance(v, float) or np.isfinite(v))
+def _model_kwargs(junk: bool) -> st.SearchStrategy:
+    """The shipped model's policy_kwargs mutated, and with ``junk`` random structures too."""
+    near = mutated([_shipped_policy_kwargs()], _NET_KEYS)
+    return st.one_of(near, _junk) if junk else near
 
 
 def test_fuzzed_model_files_load_or_are_clearly_refused() -> None:
-    _fuzz("model files", mutated([_shipped_policy_kwargs()], _NET_KEYS), _check_model_file, FEW // 3)
+    _fuzz("model files", _model_kwargs(junk=False), _check_model_file, FEW // 3)
 
 
 @pytest.mark.slow
 def test_fuzzed_model_files_many() -> None:
-    _fuzz("model files", st.one_of(mutated([_shipped_policy_kwargs()], _NET_KEYS), _junk),
-          _check_model_file, MANY)
+    _fuzz("model files", _model_kwargs(junk=True), _check_model_file, MANY)
 
 
 # --------------------------------------------------------------------------- MO reset options

@@ -311,9 +311,7 @@ def test_the_environments_weighting_and_impedance_arguments_are_checked() -> Non
     """A preference beside the weights it sets is refused even when they are the defaults
     (one of them would be ignored); impedance_params of another type is a TypeError that
     names it (an AttributeError before)."""
-    from hydro_env import HydroImpedanceEnv
-
-    from hydro_env import EnvConfig
+    from hydro_env import EnvConfig, HydroImpedanceEnv
 
     for kw in ({"w_v": 1.0, "preference": 0.5}, {"w_F": 1.0, "preference": "random"},
                {"config": {"w_v": 1.0, "preference": 0.5}},
