@@ -153,20 +153,22 @@ def _header(kind: str, command: str, seconds: float, extra: Sequence[str]) -> st
 SEARCH_DEFAULTS = {"popsize": 16, "sigma0": 0.15, "seed": 0, "train_draws": 64}
 
 
-def _search_settings(a: argparse.Namespace, ckpt: Path) -> None:
+def _search_settings(a: argparse.Namespace, ckpt: Path) -> Any:
     """Fill ``a``'s search settings: on --resume the checkpoint's, refusing one given with
-    another value (it would change the objective mid-search); else the defaults."""
+    another value (it would change the objective mid-search); else the defaults. Returns
+    the checkpoint's state on --resume (read once, before anything is created), else None."""
     if not (a.resume and ckpt.is_file()):
         for name, default in SEARCH_DEFAULTS.items():
             if getattr(a, name) is None:
                 setattr(a, name, default)
-        return
+        return None
     from hydro_env.baselines.fuzzy_learn import load_state
 
     try:
-        started = load_state(ckpt).start
+        state = load_state(ckpt)
     except (ValueError, OSError) as exc:
         raise CliError(str(exc)) from None
+    started = state.start
     for name in SEARCH_DEFAULTS:
         given, kept = getattr(a, name), started[name]
         if given is not None and given != kept:
@@ -174,6 +176,7 @@ def _search_settings(a: argparse.Namespace, ckpt: Path) -> None:
             raise CliError(f"{ckpt} was started with {flag} {kept:g}, not {given:g}: a resume "
                            "keeps the search's settings (or start again with --overwrite)")
         setattr(a, name, kept)
+    return state
 
 
 def _check_writable_file(path: Path, flag: str) -> None:
@@ -203,21 +206,15 @@ def _tune(a: argparse.Namespace, command: str) -> int:
         raise CliError(f"--resume: no checkpoint at {ckpt}")
     if not a.resume and ckpt.exists() and not a.overwrite:
         raise CliError(f"{ckpt} exists: pass --resume to continue it or --overwrite to restart")
-    _search_settings(a, ckpt)
+    resumed = _search_settings(a, ckpt)
     for name, value, lo, hi in (("--generations", a.generations, 1, 100_000),
                                 ("--popsize", a.popsize, 4, 1024), ("--jobs", a.jobs, 1, 64),
                                 ("--select-every", a.select_every, 1, 100_000),
                                 ("--train-draws", a.train_draws, 1, 200)):  # the tuning seeds
         if not lo <= value <= hi:
             raise CliError(f"{name} must be in {lo}..{hi}, got {value}")
-    if a.resume:
-        from hydro_env.baselines.fuzzy_learn import load_state
-
-        try:
-            started = load_state(ckpt)  # before anything is created
-        except (ValueError, OSError) as exc:
-            raise CliError(str(exc)) from None
-        began = started.preference
+    if resumed is not None:
+        began = resumed.preference
         if began != a.preference:
             label = "no --preference" if began is None else f"--preference {began:g}"
             raise CliError(f"{ckpt} was started with {label}: resume it with the same")
