@@ -20,12 +20,22 @@ from hydro_env.agents.normalizing import (
 from hydro_env.config import EnvConfig
 from hydro_env.yaml_files import dump_yaml
 
-ALGOS = ("ppo", "sac", "td3", "tqc")
+ALGOS = ("ppo", "sac", "td3", "tqc", "recurrent_ppo", "ppo_lagrangian")
+
+#: The on-policy algorithms (PPO's rollout-buffer rules apply to them): ``recurrent_ppo`` is
+#: sb3-contrib's RecurrentPPO (an LSTM policy), ``ppo_lagrangian`` SB3's PPO trained on the
+#: reward minus a multiplier times ``info["cost"]`` (:mod:`hydro_env.agents.lagrangian`).
+ON_POLICY = ("ppo", "recurrent_ppo", "ppo_lagrangian")
+
+#: The policy alias of each algorithm's agent configs (a flat vector observation)
+POLICY_ALIASES = {"recurrent_ppo": "MlpLstmPolicy"}
 
 
 #: The module of each algorithm's policy class, as recorded in an SB3 zip's JSON.
 _POLICY_MODULES = {"ppo": "stable_baselines3.common.policies", "sac": "stable_baselines3.sac.policies",
-                   "td3": "stable_baselines3.td3.policies", "tqc": "sb3_contrib.tqc.policies"}
+                   "td3": "stable_baselines3.td3.policies", "tqc": "sb3_contrib.tqc.policies",
+                   "recurrent_ppo": "sb3_contrib.common.recurrent.policies",
+                   "ppo_lagrangian": "stable_baselines3.common.policies"}
 
 
 def zip_algorithm(path: Path) -> str | None:
@@ -67,7 +77,9 @@ _SAFE_ENTRIES = ("policy_class", "policy_kwargs", "observation_space", "action_s
                  "_last_episode_starts", "_last_original_obs", "ep_info_buffer",
                  "ep_success_buffer", "rollout_buffer_class", "replay_buffer_class",
                  "clip_range", "lr_schedule", "learning_rate", "train_freq",
-                 "target_policy_noise", "target_noise_clip", "action_noise")
+                 "target_policy_noise", "target_noise_clip", "action_noise",
+                 # TQC pickles its entropy target (a numpy float): only its training uses it
+                 "target_entropy")
 
 
 #: Bytes a model file may unpack to: its ``data`` JSON, each entry, and all of them (the
@@ -146,6 +158,9 @@ POLICY_KWARGS: dict[str, tuple[str, float | None, float | None]] = {
     "use_expln": ("bool", None, None), "squash_output": ("bool", None, None),
     "share_features_extractor": ("bool", None, None), "n_critics": ("int", 1, 10),
     "clip_mean": ("float", 0.0, 100.0), "use_sde": ("bool", None, None),
+    # RecurrentPPO's LSTM
+    "lstm_hidden_size": ("int", 1, 1024), "n_lstm_layers": ("int", 1, 4),
+    "enable_critic_lstm": ("bool", None, None), "shared_lstm": ("bool", None, None),
 }
 #: The widest network a config or a model file may ask for: layer widths, hidden layers
 #: per network, and weights of one network's hidden layers (the sum of width products):
@@ -276,14 +291,16 @@ def load_model(path: str | Path, algo: str, device: str = "cpu", trust: bool = F
                          "loading them could run code from the file. Pass --trust-model "
                          "(trust=True) only for a file you trust")
     safe: dict[str, Any] = dict.fromkeys(entries)
-    safe.update({"policy_class": model_cls.policy_aliases["MlpPolicy"],
+    safe.update({"policy_class": model_cls.policy_aliases[POLICY_ALIASES.get(algo, "MlpPolicy")],
                  "observation_space": obs_space, "action_space": action_space(),
                  "clip_range": ConstantSchedule(0.2), "lr_schedule": ConstantSchedule(3e-4),
                  "learning_rate": 3e-4,
                  # SAC and TD3 pickle train_freq: every pickled entry must be replaced, or
                  # SB3 would unpickle it
                  "train_freq": TrainFreq(1, TrainFrequencyUnit.STEP),
-                 "target_policy_noise": 0.2, "target_noise_clip": 0.5})
+                 "target_policy_noise": 0.2, "target_noise_clip": 0.5,
+                 # "auto": minus the action's dimension
+                 "target_entropy": -float(action_space().shape[0])})
     safe.update(schedules or {})  # a resume's own config values
     safe = {k: v for k, v in safe.items() if k in entries}
     if _json_entry(path, "policy_kwargs") is not None:
@@ -443,15 +460,15 @@ def trained_env_kwargs(meta: dict[str, Any], where: str | Path = "sidecar") -> d
 def algorithm_class(algo: str) -> Any:
     """The SB3 (or sb3-contrib) class of ``algo``."""
     algo = algo.lower()
-    if algo == "tqc":
+    if algo in ("tqc", "recurrent_ppo"):
         try:
-            from sb3_contrib import TQC
+            from sb3_contrib import TQC, RecurrentPPO
         except ImportError as exc:
-            raise ValueError("--algo tqc needs sb3-contrib: pip install sb3-contrib") from exc
-        return TQC
+            raise ValueError(f"--algo {algo} needs sb3-contrib: pip install sb3-contrib") from exc
+        return TQC if algo == "tqc" else RecurrentPPO
     import stable_baselines3 as sb3
 
-    classes = {"ppo": sb3.PPO, "sac": sb3.SAC, "td3": sb3.TD3}
+    classes = {"ppo": sb3.PPO, "sac": sb3.SAC, "td3": sb3.TD3, "ppo_lagrangian": sb3.PPO}
     if algo not in classes:
         raise ValueError(f"unknown algorithm {algo!r}; choose one of {list(ALGOS)}")
     return classes[algo]

@@ -22,6 +22,7 @@ import numpy as np
 
 from hydro_env.agents.model_files import (
     ALGOS,
+    algorithm_class,
     checked_normalization,
     checked_residual_table,
     load_model,
@@ -150,7 +151,7 @@ def load_scheduler(path: str | Path, device: str = "cpu", trust: bool = False
     if not isinstance(algo, str) or algo.lower() not in ALGOS:
         raise ValueError(f"{side}: algo must be one of {list(ALGOS)}, got {algo!r}")
     saved_by = zip_algorithm(path)
-    if saved_by is not None and saved_by != algo.lower():
+    if saved_by is not None and algorithm_class(saved_by) is not algorithm_class(algo.lower()):
         raise ValueError(f"{side}: says algo {algo}, but {path.name} was saved by {saved_by}")
     env_kwargs = trained_env_kwargs(meta, side)
     residual = meta.get("residual", False)

@@ -40,12 +40,16 @@ from hydro_env.benchmark.executor import Executor, TaskFailed, add_backend_argum
 from hydro_env.benchmark.outdir import OneLineParser, OutputError
 from hydro_env.benchmark.protocol import PAPER_LOAD_FIGS, PREFERENCES, VALIDATION_SEEDS
 from hydro_env.config import EnvConfig
+from hydro_env.metrics import METRIC_NAMES
 from hydro_env.params import is_finite_number
 from hydro_env.policy import Policy
 from hydro_env.yaml_files import config_dir, read_yaml
 
+from .lagrangian import LAGRANGIAN_KEYS, settings_of
 from .model_files import (
     ALGOS,
+    ON_POLICY,
+    POLICY_ALIASES,
     algorithm_class,
     check_policy_kwargs,
     interface_kwargs,
@@ -94,7 +98,7 @@ MAX_ROLLOUT = 2**22
 
 #: Keys of an agent config that the train command consumes itself.
 OWN_KEYS = {"policy", "n_envs", "n_timesteps", "normalize", "policy_kwargs", "env_kwargs",
-            "eval_freq", "action_noise", "reward_scale"}
+            "eval_freq", "action_noise", "reward_scale", *LAGRANGIAN_KEYS}
 
 
 def load_agent_config(algo: str, path: str | Path | None = None) -> tuple[dict[str, Any], str]:
@@ -125,21 +129,36 @@ def schedule_of(key: str, value: Any, where: str = "config") -> Any:
     return float(value)
 
 
+#: The means a validation summary holds (:func:`_summary`), beside the fractions of its
+#: episodes within each constraint budget (``within_budget_25``, ``within_budget_250``)
+SUMMARY_KEYS = ("total_cost", "velocity_rmse_mm_s", "force_violation_rms_kN", "velocity_term",
+                "force_term", "constraint_rate")
+
+
 def _summary(metrics: list[dict[str, float]]) -> dict[str, float]:
-    keys = ("total_cost", "velocity_rmse_mm_s", "force_violation_rms_kN")
-    return {k: float(np.mean([m[k] for m in metrics])) for k in keys}
+    from hydro_env.metrics import CONSTRAINT_BUDGETS, budget_column, within_budget
+
+    out = {k: float(np.mean([m[k] for m in metrics])) for k in SUMMARY_KEYS}
+    for b in CONSTRAINT_BUDGETS:
+        out[budget_column(b)] = float(np.mean([within_budget(m, b) for m in metrics]))
+    return out
 
 
 def make_training_env(n_envs: int, seed: int, scenario: str, residual: bool | str,
                       env_kwargs: dict[str, Any], normalize: dict[str, Any] | bool | None,
-                      vecnorm_path: Any = None, reward_scale: str = "none") -> Any:
-    """The SB3 training VecEnv: batched core [+ residual] [+ reward scale] [+ VecNormalize].
+                      vecnorm_path: Any = None, reward_scale: str = "none",
+                      penalty: tuple[float, float | None] | None = None) -> Any:
+    """The SB3 training VecEnv: batched core [+ residual] [+ reward scale] [+ Lagrangian
+    penalty] [+ VecNormalize].
     The core records Monitor's episode statistics itself (``infos[i]["episode"]``, the
     environment's own return), so no ``VecMonitor``.
 
     ``vecnorm_path``: a normalization file of :func:`hydro_env.agents.model_files.save_vecnormalize`
     (JSON) to continue from. ``reward_scale``: one of
     :data:`~hydro_env.agents.wrappers.REWARD_SCALES` (a config's ``reward_scale``).
+    ``penalty``: for ``ppo_lagrangian``, the multiplier the
+    :class:`~hydro_env.agents.lagrangian.LagrangianPenalty` starts at and its cost clip
+    (None: no penalty).
     """
     from stable_baselines3.common.vec_env import VecNormalize
 
@@ -156,6 +175,10 @@ def make_training_env(n_envs: int, seed: int, scenario: str, residual: bool | st
         from hydro_env.baselines.preferences import best_fixed_rows
 
         venv = PreferenceRewardScale(venv, best_fixed_rows())
+    if penalty is not None:
+        from .lagrangian import LagrangianPenalty
+
+        venv = LagrangianPenalty(venv, *penalty)
     if vecnorm_path is not None:
         venv = load_vecnormalize(vecnorm_path, venv)
         venv.training = True
@@ -309,10 +332,15 @@ def check_config(algo: str, cfg: dict[str, Any], where: str) -> None:
     bad_keys = sorted(repr(k) for k in cfg if not isinstance(k, str))
     if bad_keys:
         raise ValueError(f"{where}: keys must be names, got {', '.join(bad_keys)}")
-    policy = cfg.get("policy", "MlpPolicy")
-    if policy != "MlpPolicy":
-        raise ValueError(f"{where}: policy must be MlpPolicy (the observation is a flat "
+    policy, want = cfg.get("policy", "MlpPolicy"), POLICY_ALIASES.get(algo, "MlpPolicy")
+    if policy != want:
+        raise ValueError(f"{where}: policy must be {want} (the observation is a flat "
                          f"vector), got {policy!r}")
+    own = sorted(k for k in LAGRANGIAN_KEYS if k in cfg)
+    if algo == "ppo_lagrangian":
+        settings_of(cfg, where)
+    elif own:
+        raise ValueError(f"{where}: {', '.join(own)} belong to --algo ppo_lagrangian, not {algo}")
     env_kwargs = _checked_env_kwargs(cfg.get("env_kwargs") or {}, where)
     _check_normalize(cfg.get("normalize"), where)
     if "action_noise" in cfg:
@@ -332,7 +360,7 @@ def check_config(algo: str, cfg: dict[str, Any], where: str) -> None:
                              f"preference; it needs a '+preference' observation, got "
                              f"{observation!r}")
     if "policy_kwargs" in cfg and cfg["policy_kwargs"] is not None:
-        heads = frozenset({"pi", "vf"} if algo == "ppo" else {"pi", "qf"})
+        heads = frozenset({"pi", "vf"} if algo in ON_POLICY else {"pi", "qf"})
         check_policy_kwargs(where, cfg["policy_kwargs"], heads)
     hyper = {k: v for k, v in cfg.items() if k not in OWN_KEYS}
     allowed = _signature_keys(algorithm_class(algo).__init__, ("self", "policy", "env"))
@@ -343,7 +371,7 @@ def check_config(algo: str, cfg: dict[str, Any], where: str) -> None:
         if key not in HYPER_RULES:
             raise ValueError(f"{where}: {key} is set by hydro-train, not by a config")
         kind, lo, hi, lo_open = HYPER_RULES[key]
-        if kind == "ent_coef" and algo == "ppo":
+        if kind == "ent_coef" and algo in ON_POLICY:
             kind = "float"
         _check_value(where, key, value, kind, lo, hi, lo_open)
     for key, hi in (("n_envs", MAX_ENVS), ("n_timesteps", 10**10), ("eval_freq", 10**10)):
@@ -351,11 +379,11 @@ def check_config(algo: str, cfg: dict[str, Any], where: str) -> None:
         if v is not None and (isinstance(v, bool) or not isinstance(v, int) or not 1 <= v <= hi):
             raise ValueError(f"{where}: {key} must be a whole number in 1..{hi}, got {v!r}")
     n_envs, n_steps, batch = cfg.get("n_envs", 16), hyper.get("n_steps"), hyper.get("batch_size")
-    if algo == "ppo" and isinstance(n_steps, int) and isinstance(n_envs, int) \
+    if algo in ON_POLICY and isinstance(n_steps, int) and isinstance(n_envs, int) \
             and n_steps * n_envs > MAX_ROLLOUT:
         raise ValueError(f"{where}: n_steps x n_envs = {n_steps * n_envs} exceeds {MAX_ROLLOUT:,} "
                          "(the rollout buffer holds that many steps in memory)")
-    if algo == "ppo" and isinstance(n_steps, int) and isinstance(batch, int) and isinstance(
+    if algo in ON_POLICY and isinstance(n_steps, int) and isinstance(batch, int) and isinstance(
             n_envs, int) and batch > n_steps * n_envs:
         raise ValueError(f"{where}: batch_size {batch} exceeds n_steps x n_envs = "
                          f"{n_steps * n_envs}")
@@ -474,7 +502,9 @@ class RunOptions:
     line the sidecar records. ``trust_model``: let ``resume`` unpickle what it needs.
     ``validation_train_seeds`` and ``validation_paper`` shrink the validation set (for
     smoke tests); the defaults are the ``validation`` suite of
-    :mod:`hydro_env.benchmark.protocol`.
+    :mod:`hydro_env.benchmark.protocol`. ``evaluate``: suites of the protocol (``test``,
+    ``shift``, ...) on which the final model is run, episode by episode, into
+    ``evaluation.csv`` (:data:`EVALUATION_COLUMNS`).
     """
 
     eval_freq: int | None = None
@@ -485,6 +515,7 @@ class RunOptions:
     trust_model: bool = False
     validation_train_seeds: Sequence[int] = VALIDATION_SEEDS
     validation_paper: Sequence[str] = PAPER_LOAD_FIGS
+    evaluate: Sequence[str] = ()
 
 
 #: the keyword names of :class:`RunOptions` (a sweep's keywords are split by them)
@@ -519,7 +550,7 @@ def train(algo: str = "ppo", config: str | Path | None = None, scenario: str = "
         if not resume.is_file():
             raise FileNotFoundError(f"--resume {resume}: no such file")
         saved_by = zip_algorithm(resume)
-        if saved_by is not None and saved_by != algo:
+        if saved_by is not None and algorithm_class(saved_by) is not algorithm_class(algo):
             raise ValueError(f"--resume {resume} was trained with {saved_by}, not --algo {algo}")
         out = out if out is not None else run_dir_of(resume)
         same_run = Path(out).resolve() == run_dir_of(resume)
@@ -530,6 +561,11 @@ def train(algo: str = "ppo", config: str | Path | None = None, scenario: str = "
             raise ValueError(f"{name} must be in 1..{hi}, got {value}")
     if not 0 <= seed < 2**32:
         raise ValueError(f"--seed must be in 0..{2**32 - 1}, got {seed}")
+    from hydro_env.benchmark.protocol import SUITES
+
+    unknown = [str(n)[:40] for n in opt.evaluate if n not in SUITES]
+    if unknown:
+        raise ValueError(f"--evaluate: unknown suite {unknown[0]!r}; the suites are {list(SUITES)}")
     spec = TrainSpec(
         algo=algo, config=cfg, config_file=cfg_path, scenario=scenario, seed=seed,
         n_envs=int(n_envs if n_envs is not None else cfg.get("n_envs", 16)),
@@ -539,7 +575,7 @@ def train(algo: str = "ppo", config: str | Path | None = None, scenario: str = "
         vecnormalize=_vecnormalize_of(resume, trust_model) if resume is not None else None,
         command=opt.command, verbose=opt.verbose, progress_bar=opt.progress_bar,
         validation_train_seeds=tuple(int(x) for x in opt.validation_train_seeds),
-        validation_paper=tuple(opt.validation_paper))
+        validation_paper=tuple(opt.validation_paper), evaluate=tuple(opt.evaluate))
     _check_scenario(scenario, seed, spec.n_envs)
     _check_residual(spec)
     if same_run and out.is_dir():
@@ -612,6 +648,58 @@ def scheduler_of(model: Any, residual: bool | str) -> LearnedScheduler:
                             epsilon=1e-8 if vn is None else vn.epsilon, residual=residual)
 
 
+#: The columns of a run's ``curve.csv``, one row per validation: the step count, the wall
+#: time since training started (``wall_time_s``, validations included;
+#: ``training_time_s`` without them), whether the row is the final model's (``final``: 1,
+#: else a checkpoint's, 0), the Lagrangian multiplier (``ppo_lagrangian``; empty
+#: otherwise), then the validation summary (:data:`SUMMARY_KEYS` and the within-budget
+#: fractions). docs/benchmark.md "Reference results" documents the format.
+CURVE_COLUMNS = ("steps", "wall_time_s", "training_time_s", "final", "multiplier",
+                 *SUMMARY_KEYS, "within_budget_25", "within_budget_250")
+
+#: The columns of a run's ``evaluation.csv``: the suite, the episode (scenario label and
+#: noise seed, as in hydro-bench's metrics.csv), then its metrics (hydro_env.METRIC_NAMES).
+EVALUATION_COLUMNS = ("suite", "scenario", "seed", *METRIC_NAMES)
+
+
+def _csv_row(path: Path, columns: Sequence[str], row: dict[str, Any]) -> None:
+    """Append ``row`` to the CSV at ``path``, with the header when the file is new."""
+    import csv
+
+    new = not path.exists()
+    with path.open("a", newline="") as fh:
+        w = csv.DictWriter(fh, fieldnames=list(columns))
+        if new:
+            w.writeheader()
+        w.writerow({k: row.get(k, "") for k in columns})
+
+
+def append_curve(path: Path, record: dict[str, Any], result: dict[str, Any],
+                 final: bool = False) -> None:
+    """One validation's row of ``curve.csv`` (:data:`CURVE_COLUMNS`)."""
+    lag = record.get("lagrangian") or {}
+    _csv_row(path, CURVE_COLUMNS, {"steps": record["steps"], "wall_time_s": record["wall_time_s"],
+                                   "training_time_s": record["training_time_s"],
+                                   "final": int(final), "multiplier": lag.get("multiplier", ""),
+                                   **{k: result[k] for k in CURVE_COLUMNS[5:]}})
+
+
+def write_evaluation(path: Path, spec: TrainSpec, policy: Policy) -> None:
+    """The final model's episodes on each suite of ``spec.evaluate`` (:data:`EVALUATION_COLUMNS`),
+    with the run's interface and the protocol's cost."""
+    from hydro_env.benchmark.protocol import scenario_label, suite
+    from hydro_env.evaluation import suite_metrics
+
+    kwargs = interface_kwargs(spec.env_kwargs)
+    for name in spec.evaluate:
+        entries = suite(name)
+        rows = suite_metrics(policy, entries, **kwargs)
+        keys = [(scenario_label(sc), seed) for sc, seeds in entries for seed in seeds]
+        for (label, seed), m in zip(keys, rows, strict=True):
+            _csv_row(path, EVALUATION_COLUMNS, {"suite": name, "scenario": label, "seed": seed,
+                                                **{k: repr(float(m[k])) for k in METRIC_NAMES}})
+
+
 class ValidationCallback(BaseCallback):
     """Every ``every`` steps: a checkpoint, a validation run, and ``best_model.zip`` kept.
 
@@ -642,6 +730,8 @@ class ValidationCallback(BaseCallback):
         self.next_at = 0
         #: the selection key of best_model.zip so far
         self.best_key: tuple[float, float] = (np.inf, np.inf)
+        #: seconds spent in this callback (checkpoints and validations) so far
+        self.validation_s = 0.0
 
     def _init_callback(self) -> None:
         # a resumed model starts at its own step count
@@ -655,12 +745,14 @@ class ValidationCallback(BaseCallback):
         if self.num_timesteps < self.next_at:
             return True
         self.next_at = self.after(self.num_timesteps)  # once per crossing
+        entered = time.perf_counter()
         steps = self.num_timesteps
         vn = self.model.get_vec_normalize_env()
         ckpt = self.work / "checkpoints"
         ckpt.mkdir(exist_ok=True)
         record = {**self.meta, "steps": steps,
-                  "wall_time_s": round(time.perf_counter() - self.t0, 1)}
+                  "wall_time_s": round(entered - self.t0, 1),
+                  "training_time_s": round(entered - self.t0 - self.validation_s, 1)}
         save_model(self.model, ckpt / f"rl_model_{steps}_steps.zip",
                    {**record, "checkpoint": True}, vn)
         res = self.validate(scheduler_of(self.model, self.residual))
@@ -678,6 +770,8 @@ class ValidationCallback(BaseCallback):
             self.best_key = key
             save_model(self.model, self.work / "best_model.zip",
                        {**record, "validation_result": res, "selected_on": SELECTED_ON}, vn)
+        append_curve(self.work / "curve.csv", record, res)
+        self.validation_s += time.perf_counter() - entered
         if self.print_lines:
             dom = "" if figs is None else (
                 f", figures a constant dominates: {', '.join(figs) or 'none'}")
@@ -708,6 +802,7 @@ class TrainSpec:
     progress_bar: bool = True  # SB3's progress bar
     validation_train_seeds: tuple[int, ...] = VALIDATION_SEEDS  # the validation's draws
     validation_paper: tuple[str, ...] = PAPER_LOAD_FIGS  # and its paper figures
+    evaluate: tuple[str, ...] = ()  # suites the final model is run on (evaluation.csv)
 
     @property
     def env_kwargs(self) -> dict[str, Any]:
@@ -806,7 +901,7 @@ def build_model(spec: TrainSpec, work: Path) -> tuple[Any, Any]:
     hyper, policy_kwargs = model_arguments(spec.config, spec.config_file)
     venv = make_training_env(spec.n_envs, spec.seed, spec.scenario, spec.residual,
                              spec.env_kwargs, spec.config.get("normalize"), spec.vecnormalize,
-                             spec.config.get("reward_scale", "none"))
+                             spec.config.get("reward_scale", "none"), _penalty_of(spec))
     if spec.resume is not None:
         schedules: dict[str, Any] = {k: hyper[k] for k in ("learning_rate", "clip_range",
                                                            "train_freq") if k in hyper}
@@ -822,6 +917,55 @@ def build_model(spec: TrainSpec, work: Path) -> tuple[Any, Any]:
     except TypeError as exc:
         raise ValueError(f"{spec.config_file}: {exc}") from None
     return model, venv
+
+
+def _penalty_of(spec: TrainSpec) -> tuple[float, float | None] | None:
+    """The Lagrangian multiplier a ``ppo_lagrangian`` run starts at (the config's
+    ``lagrangian_init``, or a resumed checkpoint's last one, from its sidecar) and its
+    ``cost_clip``; None for the other algorithms."""
+    if spec.algo != "ppo_lagrangian":
+        return None
+    clip = settings_of(spec.config, spec.config_file).cost_clip
+    start = settings_of(spec.config, spec.config_file).lagrangian_init
+    if spec.resume is not None:
+        side = spec.resume.with_suffix(".yaml")
+        meta = read_yaml(side) if side.is_file() else None
+        lag = meta.get("lagrangian") if isinstance(meta, dict) else None
+        if isinstance(lag, dict) and is_finite_number(lag.get("multiplier")):
+            start = min(max(float(lag["multiplier"]), 0.0),
+                        settings_of(spec.config, spec.config_file).lagrangian_max)
+    return start, clip
+
+
+def _extra_callbacks(spec: TrainSpec, venv: Any, meta: dict[str, Any]) -> list[Any]:
+    """The callbacks of the algorithm besides the validation: ``ppo_lagrangian``'s dual
+    ascent (:class:`~hydro_env.agents.lagrangian.DualAscent`)."""
+    if spec.algo != "ppo_lagrangian":
+        return []
+    from .lagrangian import DualAscent, LagrangianPenalty
+
+    penalty = venv
+    while not isinstance(penalty, LagrangianPenalty):
+        penalty = penalty.venv
+    return [DualAscent(penalty, settings_of(spec.config, spec.config_file), meta)]
+
+
+#: The baselines' validation summaries of this process, by interface and validation set
+#: (they are deterministic: a sweep's runs in one worker compute them once)
+_BASELINE_VALIDATION: dict[str, tuple[dict[str, float], dict[str, float]]] = {}
+
+
+def _baseline_validation(spec: TrainSpec) -> tuple[dict[str, float], dict[str, float]]:
+    """The fuzzy scheduler's and the run's ``best_fixed``'s validation summaries."""
+    from hydro_env.baselines import FuzzyScheduler
+
+    key = json.dumps([spec.env_kwargs, spec.validation_train_seeds, spec.validation_paper],
+                     sort_keys=True, default=str)
+    if key not in _BASELINE_VALIDATION:
+        _BASELINE_VALIDATION[key] = (_summary(spec.validate(FuzzyScheduler())),
+                                     _summary(spec.validate(spec.best_fixed())))
+    fuzzy, best = _BASELINE_VALIDATION[key]
+    return dict(fuzzy), dict(best)
 
 
 def _stop(folder: Any, venv: Any, exc: KeyboardInterrupt, note: str) -> NoReturn:
@@ -841,21 +985,19 @@ def _train_into(work: Path, folder: Any, spec: TrainSpec) -> dict[str, Any]:
     from stable_baselines3.common.callbacks import CallbackList
     from stable_baselines3.common.vec_env import VecNormalize
 
-    from hydro_env.baselines import FuzzyScheduler
-
     torch.set_num_threads(max(1, int(os.environ.get("HYDRO_TORCH_THREADS", "1"))))
     model, venv = build_model(spec, work)
     vn = venv if isinstance(venv, VecNormalize) else None
-    fuzzy_val = _summary(spec.validate(FuzzyScheduler()))
-    best_fixed_val = _summary(spec.validate(spec.best_fixed()))  # the selection's bar
+    fuzzy_val, best_fixed_val = _baseline_validation(spec)  # best_fixed: the selection's bar
     meta = sidecar_record(spec, fuzzy_val, best_fixed_val)
+    extra = _extra_callbacks(spec, venv, meta)
     t0 = time.perf_counter()
     validation = ValidationCallback(work, meta, spec.eval_freq, spec.checked, spec.residual,
                                     spec.verbose, t0)
     start_steps = model.num_timesteps
     interrupted_by: KeyboardInterrupt | None = None
     try:
-        model.learn(total_timesteps=spec.timesteps, callback=CallbackList([validation]),
+        model.learn(total_timesteps=spec.timesteps, callback=CallbackList([*extra, validation]),
                     progress_bar=spec.progress_bar, reset_num_timesteps=spec.resume is None,
                     tb_log_name="run")
     except KeyboardInterrupt as exc:  # Ctrl-C or SIGTERM (hydro_env.benchmark.outdir.Terminated)
@@ -865,7 +1007,9 @@ def _train_into(work: Path, folder: Any, spec: TrainSpec) -> dict[str, Any]:
     interrupted = interrupted_by is not None
     target = work / ("interrupted.zip" if interrupted else "model.zip")
     meta.update({"steps": int(model.num_timesteps), "steps_this_run": int(steps),
-                 "wall_time_s": round(wall, 1), "steps_per_s": round(steps / max(wall, 1e-9), 1),
+                 "wall_time_s": round(wall, 1),
+                 "training_time_s": round(wall - validation.validation_s, 1),
+                 "steps_per_s": round(steps / max(wall, 1e-9), 1),
                  "interrupted": interrupted, "torch": str(torch.__version__)})
     save_model(model, target, meta, vn)  # saved with its sidecar before anything else
     if interrupted_by is not None:
@@ -873,11 +1017,14 @@ def _train_into(work: Path, folder: Any, spec: TrainSpec) -> dict[str, Any]:
               f"stopped at {model.num_timesteps} steps)")
     try:
         final = spec.checked(scheduler_of(model, spec.residual))
+        if spec.evaluate:
+            write_evaluation(work / "evaluation.csv", spec, scheduler_of(model, spec.residual))
     except KeyboardInterrupt as exc:  # the training is done: keep it
         _stop(folder, venv, exc, f"stopped during the final validation; the trained run is in "
               f"place with {target.name} (its sidecar lacks the final validation result)")
     meta["validation_result"] = final
     write_sidecar(target, meta, vn)
+    append_curve(work / "curve.csv", meta, final, final=True)
     if spec.verbose:
         print(f"saved {target.name} (+ sidecar)")
         print(f"trained {steps} steps in {wall:.1f} s: {steps / max(wall, 1e-9):,.0f} steps/s")
@@ -1053,6 +1200,9 @@ def _train_parser() -> argparse.ArgumentParser:
                    help="train draws of the validation suite (its first N seeds, with Figs. "
                         f"11-14); fewer only for quick trials (default {len(VALIDATION_SEEDS)})")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    p.add_argument("--evaluate", default="", metavar="SUITE,...",
+                   help="run the final model on these suites of the protocol (test, shift, "
+                        "...) into OUT/evaluation.csv, episode by episode")
     p.add_argument("--trust-model", action="store_true",
                    help="let --resume unpickle what the file holds (only for files you trust: "
                         "a pickle can run code)")
@@ -1132,7 +1282,8 @@ def main(argv: list[str] | None = None) -> int:
         options = RunOptions(eval_freq=a.eval_freq, overwrite=a.overwrite,
                              progress_bar=not a.no_progress, command=command,
                              trust_model=a.trust_model,
-                             validation_train_seeds=list(VALIDATION_SEEDS)[:a.validation_draws])
+                             validation_train_seeds=list(VALIDATION_SEEDS)[:a.validation_draws],
+                             evaluate=tuple(n for n in a.evaluate.split(",") if n))
         train(a.algo, a.config, a.scenario, a.timesteps, a.seed, a.n_envs, a.out, a.residual,
               a.resume, options)
         return 0

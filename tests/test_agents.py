@@ -766,20 +766,30 @@ def test_a_second_concurrent_training_is_refused(tmp_path: Path) -> None:
     assert code == 0 and (tmp_path / "run" / "model.zip").is_file() and not lock.exists()
 
 
-SHIPPED_CONFIGS = ["ppo", "sac", "td3", "ppo_preference", "ppo_preference_residual",
-                   "ppo_preference_history"]
+#: Each config of configs/agents/ and the algorithm it is for
+SHIPPED_CONFIGS = {"ppo": "ppo", "sac": "sac", "td3": "td3", "tqc": "tqc",
+                   "recurrent_ppo": "recurrent_ppo", "ppo_lagrangian": "ppo_lagrangian",
+                   "ppo_lagrangian_25": "ppo_lagrangian",
+                   "ppo_lagrangian_clipped": "ppo_lagrangian", "ppo_preference": "ppo",
+                   "ppo_preference_residual": "ppo", "ppo_preference_history": "ppo",
+                   "capql": "capql"}
 
 
 @pytest.mark.parametrize("name", SHIPPED_CONFIGS)
 def test_every_shipped_agent_config_passes_its_own_check(name: str) -> None:
-    """Each config of configs/agents/ (named <algo> or <algo>_<variant>) is accepted as it
-    ships."""
+    """Each config of configs/agents/ is accepted as it ships by its algorithm's check
+    (CAPQL's: the MORL-Baselines constructor's keys)."""
     from hydro_env.agents.train import check_config, load_agent_config
     from hydro_env.yaml_files import config_dir
 
     assert sorted(p.stem for p in (config_dir() / "agents").glob("*.yaml")) == sorted(
         SHIPPED_CONFIGS)
-    algo = name.split("_")[0]
+    algo = SHIPPED_CONFIGS[name]
+    if algo == "capql":
+        from hydro_env.agents.morl import capql_arguments
+
+        assert capql_arguments(config_dir() / "agents" / "capql.yaml")["gamma"] == 0.99
+        return
     cfg, where = load_agent_config(algo, config_dir() / "agents" / f"{name}.yaml")
     check_config(algo, cfg, where)
 
