@@ -85,6 +85,14 @@ demo: $(STAMP)
 	cp results/demo/fronts/fronts_test.png docs/results_fronts_test.png
 	cp results/demo/fronts/fronts_shift.png docs/results_fronts_shift.png
 	cp results/demo/fuzzy_tables.png docs/fuzzy_tables.png
+	@echo "==> the reference runs' table and figures, from their stored results files (no training)"
+	$(PY) -m hydro_env.tools.reference_runs report results/reference --out results/demo/reference
+	mkdir -p docs/reference
+	cp results/demo/reference/table.md docs/reference/table.md
+	cp results/demo/reference/readme_table.md docs/reference/readme_table.md
+	cp results/demo/reference/curves_validation.png docs/reference/curves_validation.png
+	cp results/demo/reference/profile_test.png docs/reference/profile_test.png
+	cp results/demo/reference/profile_shift.png docs/reference/profile_shift.png
 
 ## Speed benchmarks, each recorded in the results file $(SPEED) with its date and machine,
 ## then rendered as docs/speed.md (the only place the docs quote speed figures): the first

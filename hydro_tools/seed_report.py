@@ -1,14 +1,17 @@
-"""Aggregate training seeds from a ``hydro-bench`` run, in the manner of rliable.
+"""Aggregate training seeds from a ``hydro-bench`` run with rliable, as the reference table
+does.
 
     python -m hydro_env.tools.seed_report results/seeds/metrics.csv --group ppo=ppo_s --group sac=sac_s
 
-Each ``--group NAME=PREFIX`` collects the policies whose names start with PREFIX
-(one per training seed). For each seed it takes the suite's mean episode cost and
-its normalized score (against the ``fuzzy`` and ``oracle_const`` rows of the same
-file); across seeds it prints the mean and the interquartile mean with 95 %
-percentile-bootstrap intervals over the seeds (Agarwal et al., 2021, stratified
-here by resampling whole runs), the worst seed, and how many seeds beat each
-baseline row of the file.
+Each ``--group NAME=PREFIX`` collects the policies whose names start with PREFIX (one per
+training seed). The file needs the ``fuzzy`` and ``oracle_const`` rows of the same
+episodes (``fuzzy`` is a baseline and sets the scenarios, ``oracle_const`` the oracle
+ratio's 1); ``best_fixed`` rows, when present, are the second baseline. The table is the reference table's
+(:func:`hydro_env.benchmark.reference_results.table_text`), computed by the same code
+(:func:`hydro_env.benchmark.reference_results.suite_stats`): per seed and scenario the
+oracle ratio of its mean cost; over seeds x scenarios rliable's IQM, mean and optimality gap with
+stratified bootstrap intervals; the mean cost over seeds; the probability of improvement
+over each baseline. It needs the ``[stats]`` extra (rliable).
 """
 
 from __future__ import annotations
@@ -21,56 +24,63 @@ from pathlib import Path
 import numpy as np
 
 from hydro_env.benchmark.outdir import OneLineParser
-from hydro_env.benchmark.protocol import bootstrap_iqm, score
-from hydro_env.benchmark.stats import bootstrap_ci
+from hydro_env.metrics import METRIC_NAMES
+
+#: The suite name the rows of one metrics.csv are filed under
+SUITE = "metrics"
+
+
+def read_metrics(path: Path) -> dict[str, dict[tuple[str, int], dict[str, float]]]:
+    """Per-policy episodes of a hydro-bench metrics.csv: {policy: {(scenario, seed): metrics}}."""
+    out: dict[str, dict[tuple[str, int], dict[str, float]]] = defaultdict(dict)
+    with path.open(newline="") as fh:
+        for i, r in enumerate(csv.DictReader(fh)):
+            try:
+                out[r["policy"]][(r["scenario"], int(r["seed"]))] = {
+                    k: float(r[k]) for k in METRIC_NAMES if k in r}
+            except (KeyError, ValueError) as exc:
+                raise ValueError(f"{path}: row {i + 2}: not a hydro-bench metrics row ({exc})") from None
+    return dict(out)
 
 
 def episode_costs(path: Path) -> dict[str, np.ndarray]:
     """Per-policy episode costs of a metrics.csv, in (scenario, seed) order."""
-    rows: dict[str, list[tuple[str, int, float]]] = defaultdict(list)
-    with path.open() as fh:
-        for r in csv.DictReader(fh):
-            rows[r["policy"]].append((r["scenario"], int(r["seed"]), float(r["total_cost"])))
-    return {p: np.array([c for *_, c in sorted(v)]) for p, v in rows.items()}
+    return {p: np.array([m["total_cost"] for _, m in sorted(eps.items())])
+            for p, eps in read_metrics(path).items()}
 
 
 def main(argv: list[str] | None = None) -> int:
-    """Command line: print one table per group."""
+    """Command line: print the table of the groups."""
     p = OneLineParser(prog="python -m hydro_env.tools.seed_report",
-                      description="Aggregate training seeds (mean, IQM, bootstrap CIs).")
+                      description="Aggregate training seeds with rliable (IQM, mean, optimality "
+                                  "gap, probability of improvement).")
     p.add_argument("metrics", type=Path, help="a hydro-bench metrics.csv")
     p.add_argument("--group", action="append", required=True, help="NAME=PREFIX of the seeds' policies")
     a = p.parse_args(argv)
     if not a.metrics.is_file():
         print(f"seed_report: {a.metrics} not found", file=sys.stderr)
         return 2
-    costs = episode_costs(a.metrics)
-    if "fuzzy" not in costs or "oracle_const" not in costs:
-        print("seed_report: the file needs fuzzy and oracle_const rows", file=sys.stderr)
+    try:
+        from hydro_env.benchmark.reference_results import Algorithm, Run, suite_stats, table_text
+
+        policies = read_metrics(a.metrics)
+        if "fuzzy" not in policies or "oracle_const" not in policies:
+            raise ValueError("the file needs fuzzy and oracle_const rows")
+        groups: dict[str, Algorithm] = {}
+        for spec in a.group:
+            name, _, prefix = spec.partition("=")
+            members = sorted(q for q in policies if q.startswith(prefix))
+            if not name or not members:
+                raise ValueError(f"--group {spec!r}: no policy starts with {prefix!r}")
+            groups[name] = Algorithm(name, [Run(q, [], {SUITE: policies[q]}) for q in members])
+        bases: dict[str, Algorithm] = {b: Algorithm(b, [Run(b, [], {SUITE: policies[b]})])
+                 for b in ("best_fixed", "fuzzy") if b in policies}
+        st = suite_stats(groups, bases, SUITE, Run("oracle_const", [], {
+            SUITE: policies["oracle_const"]}))
+        print(table_text(groups, {a.metrics.name: st}))
+    except (ValueError, ImportError) as exc:
+        print(f"seed_report: {str(exc).splitlines()[0]}", file=sys.stderr)
         return 2
-    baselines = [q for q in costs if q in ("edobc", "fuzzy", "best_fixed_paper", "best_fixed",
-                                           "switching")]
-    print("| group | seeds | mean total_cost [95 % CI] | IQM total_cost [95 % CI] | worst seed | mean score "
-          "[95 % CI] | worst score | " + " | ".join(f"seeds below {b}" for b in baselines) + " |")
-    print("|---|---|---|---|---|---|---|" + "---|" * len(baselines))
-    for spec in a.group:
-        name, _, prefix = spec.partition("=")
-        members = sorted(q for q in costs if q.startswith(prefix))
-        if not members:
-            print(f"seed_report: no policy starts with {prefix!r}", file=sys.stderr)
-            return 2
-        per_seed = np.array([costs[q].mean() for q in members])
-        scores = np.array([score(costs[q].mean(), costs["fuzzy"].mean(),
-                                 costs["oracle_const"].mean()) for q in members])
-        m = bootstrap_ci(per_seed)
-        iq = bootstrap_iqm(per_seed)
-        sm = bootstrap_ci(scores)
-        beats = [f"{int(np.sum(per_seed < costs[b].mean()))} of {len(members)}" for b in baselines]
-        print(f"| {name} | {len(members)} | {m[0]:.4g} [{m[1]:.4g}, {m[2]:.4g}] | "
-              f"{iq[0]:.4g} [{iq[1]:.4g}, {iq[2]:.4g}] | {per_seed.max():.4g} | "
-              f"{sm[0]:.4g} [{sm[1]:.4g}, {sm[2]:.4g}] | {scores.min():.4g} | " + " | ".join(beats) + " |")
-    for b in baselines:
-        print(f"{b}: mean total_cost {costs[b].mean():.4g}")
     return 0
 
 

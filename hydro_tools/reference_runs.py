@@ -1,0 +1,308 @@
+"""The reference results: train every algorithm of ``configs/reference.yaml`` over its seeds,
+then turn the stored results into the reference table and figures.
+
+    python -m hydro_env.tools.reference_runs run --out results/reference --jobs 2
+    python -m hydro_env.tools.reference_runs report results/reference
+
+``run`` trains each (algorithm, seed) with ``hydro-train``'s code (its recipe, the family's
+budget, a validation every ``eval_freq`` steps) into ``OUT/<label>/seed_<n>/``, and the
+final model is run on ``test`` and ``shift``; runs already complete are kept, so that a run
+stopped half-way continues. It also evaluates the baselines (``best_fixed``, ``fuzzy``) on
+the same suites into ``OUT/baselines/``. The jobs run on this machine's processes or on a
+Ray cluster (``--backend ray``), one training per worker.
+
+``report`` reads only the results files (docs/benchmark.md "Reference results" documents
+them) and writes ``table.md``, ``curves_validation.png`` and one ``profile_<suite>.png``
+per suite; it trains nothing. An outside group adds its algorithm by adding its folder
+of the same files.
+"""
+
+from __future__ import annotations
+
+import csv
+import datetime as _dt
+import sys
+from collections.abc import Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from hydro_env.benchmark.outdir import OneLineParser
+from hydro_env.yaml_files import config_dir, dump_yaml, read_yaml
+
+#: The suites the final models are run on
+REFERENCE_SUITES = ("test", "shift")
+#: The baselines the reference runs are compared with (one deterministic run each)
+REFERENCE_BASELINES = ("best_fixed", "fuzzy")
+_FAMILY_KEYS = {"timesteps", "eval_freq"}
+_ALGO_KEYS = {"algo", "config", "family", "seeds"}
+
+
+@dataclass(frozen=True)
+class RefAlgorithm:
+    """One algorithm of ``configs/reference.yaml``: its label and what it trains with."""
+
+    label: str  # the results folder's name and the table's row
+    algo: str  # hydro-train's --algo, or "capql"
+    config: Path  # its recipe
+    family: str  # the budget's family
+    seeds: int  # seeds 0 .. seeds - 1
+    timesteps: int  # environment steps per seed
+    eval_freq: int  # steps between validations
+
+
+def _whole(where: str, key: str, value: Any, hi: int) -> int:
+    if isinstance(value, bool) or not isinstance(value, int) or not 1 <= value <= hi:
+        raise ValueError(f"{where}: {key} must be a whole number in 1..{hi}, got {str(value)[:40]!r}")
+    return value
+
+
+def load_reference_config(path: str | Path | None = None) -> list[RefAlgorithm]:
+    """The algorithms of a reference config (default ``configs/reference.yaml``), every key
+    checked (``ValueError`` naming the bad one)."""
+    from hydro_env.agents.model_files import ALGOS
+
+    p = Path(path) if path is not None else config_dir() / "reference.yaml"
+    raw = read_yaml(p)
+    if not isinstance(raw, dict) or set(raw) != {"families", "algorithms"}:
+        raise ValueError(f"{p}: expected the keys families and algorithms")
+    families: dict[str, dict[str, int]] = {}
+    for name, fam in dict(raw["families"]).items():
+        where = f"{p}: families.{name}"
+        if not isinstance(fam, dict) or set(fam) != _FAMILY_KEYS:
+            raise ValueError(f"{where}: expected the keys {sorted(_FAMILY_KEYS)}")
+        families[name] = {k: _whole(where, k, fam[k], 10**10) for k in _FAMILY_KEYS}
+    out = []
+    for label, spec in dict(raw["algorithms"]).items():
+        where = f"{p}: algorithms.{label}"
+        if not isinstance(spec, dict) or set(spec) != _ALGO_KEYS:
+            raise ValueError(f"{where}: expected the keys {sorted(_ALGO_KEYS)}")
+        if spec["algo"] not in (*ALGOS, "capql"):
+            raise ValueError(f"{where}: algo must be one of {[*ALGOS, 'capql']}, got {spec['algo']!r}")
+        if spec["family"] not in families:
+            raise ValueError(f"{where}: family must be one of {sorted(families)}")
+        cfg = config_dir() / "agents" / str(spec["config"])
+        if not cfg.is_file():
+            raise ValueError(f"{where}: no recipe {cfg}")
+        fam = families[spec["family"]]
+        out.append(RefAlgorithm(str(label), str(spec["algo"]), cfg, str(spec["family"]),
+                                _whole(where, "seeds", spec["seeds"], 1000), fam["timesteps"],
+                                fam["eval_freq"]))
+    return out
+
+
+def expected_episodes() -> int:
+    """Episodes of ``evaluation.csv`` in a complete run: every episode of each suite."""
+    from hydro_env.benchmark.protocol import suite
+
+    return sum(len(seeds) for name in REFERENCE_SUITES for _, seeds in suite(name))
+
+
+def is_complete(run: Path) -> bool:
+    """Whether a run's folder holds a final curve row and its whole evaluation."""
+    ev, curve = run / "evaluation.csv", run / "curve.csv"
+    if not ev.is_file() or not curve.is_file():
+        return False
+    with curve.open() as fh:
+        rows = list(csv.DictReader(fh))
+    if not rows or rows[-1].get("final") != "1":
+        return False
+    with ev.open() as fh:
+        return sum(1 for _ in csv.DictReader(fh)) == expected_episodes()
+
+
+@dataclass(frozen=True)
+class RefJob:
+    """One training of the reference runs (picklable, for a worker)."""
+
+    algorithm: RefAlgorithm
+    seed: int
+    out: Path
+    command: str
+
+
+def _train_job(job: RefJob) -> str:
+    """Train one (algorithm, seed) into its folder; returns the folder."""
+    from hydro_env.benchmark.executor import single_threaded_worker
+
+    single_threaded_worker()
+    a, run = job.algorithm, job.out / job.algorithm.label / f"seed_{job.seed}"
+    if a.algo == "capql":
+        from hydro_env.agents.morl import train_capql
+
+        train_capql(a.config, a.timesteps, a.eval_freq, job.seed, run, REFERENCE_SUITES)
+        return str(run)
+    from hydro_env.agents.train import RunOptions, train
+
+    train(a.algo, a.config, timesteps=a.timesteps, seed=job.seed, out=run,
+          options=RunOptions(eval_freq=a.eval_freq, overwrite=True, progress_bar=False,
+                             verbose=False, command=job.command, evaluate=REFERENCE_SUITES))
+    return str(run)
+
+
+def _baselines_job(out: Path) -> str:
+    """Evaluate the baselines on the reference suites into ``OUT/<name>/seed_0/`` (the
+    validation suite too, for the curves' horizontal lines)."""
+    from hydro_env.agents.train import EVALUATION_COLUMNS, _csv_row
+    from hydro_env.baselines import FuzzyScheduler, load_best_fixed
+    from hydro_env.benchmark.executor import single_threaded_worker
+    from hydro_env.benchmark.protocol import scenario_label, suite
+    from hydro_env.evaluation import suite_metrics
+    from hydro_env.metrics import METRIC_NAMES
+
+    single_threaded_worker()
+    for name, policy in (("best_fixed", load_best_fixed()), ("fuzzy", FuzzyScheduler())):
+        folder = out / "baselines" / name
+        folder.mkdir(parents=True, exist_ok=True)
+        path = folder / "evaluation.csv"
+        if path.is_file():  # written whole (renamed into place), and deterministic
+            continue
+        tmp = path.with_suffix(".csv.part")
+        tmp.unlink(missing_ok=True)
+        for suite_name in ("validation", *REFERENCE_SUITES):
+            entries = suite(suite_name)
+            rows = suite_metrics(policy, entries)
+            keys = [(scenario_label(sc), seed) for sc, seeds in entries for seed in seeds]
+            for (label, seed), m in zip(keys, rows, strict=True):
+                _csv_row(tmp, EVALUATION_COLUMNS, {"suite": suite_name, "scenario": label,
+                                                   "seed": seed,
+                                                   **{k: repr(float(m[k])) for k in METRIC_NAMES}})
+        tmp.replace(path)
+    return str(out / "baselines")
+
+
+#: The columns the stored results keep of an evaluation file (the report reads these),
+#: at :data:`STORED_DIGITS` significant digits
+STORED_COLUMNS = ("suite", "scenario", "seed", "total_cost", "velocity_term", "force_term",
+                  "action_term", "penalty_term", "velocity_rmse_mm_s", "force_violation_rms_kN",
+                  "constraint_rate")
+STORED_DIGITS = 6
+
+
+def compact(path: Path) -> None:
+    """Rewrite an evaluation file with :data:`STORED_COLUMNS` (and ``preference`` where it
+    has one) at :data:`STORED_DIGITS` significant digits: what the repository stores."""
+    with path.open(newline="") as fh:
+        reader = csv.DictReader(fh)
+        rows = list(reader)
+        fields = list(reader.fieldnames or [])
+    keep = [k for k in ("preference", *STORED_COLUMNS) if k in fields]
+    text = {"suite", "scenario", "seed", "preference"}
+    tmp = path.with_suffix(".csv.part")
+    with tmp.open("w", newline="") as fh:
+        w = csv.DictWriter(fh, fieldnames=keep)
+        w.writeheader()
+        for r in rows:
+            w.writerow({k: r[k] if k in text else f"{float(r[k]):.{STORED_DIGITS}g}" for k in keep})
+    tmp.replace(path)
+
+
+def plan(algorithms: Sequence[RefAlgorithm], out: Path, command: str) -> list[RefJob]:
+    """The runs not yet complete, seed by seed across the algorithms (every algorithm's
+    seed 0 first), so that a session cut short leaves every algorithm with as many seeds."""
+    most = max((a.seeds for a in algorithms), default=0)
+    return [RefJob(a, k, out, command) for k in range(most) for a in algorithms
+            if k < a.seeds and not is_complete(out / a.label / f"seed_{k}")]
+
+
+def _about(a: RefAlgorithm, out: Path, command: str) -> None:
+    """``OUT/<label>/about.yaml``: what the runs were and where and when they ran."""
+    from importlib.metadata import version
+
+    from hydro_env.tools.speed import machine
+
+    host = {k: (str(v) if isinstance(v, str) else v) for k, v in machine().items()}
+    for dist in ("torch", "stable_baselines3", "sb3_contrib", "morl_baselines"):
+        host[dist] = version(dist)
+    folder = out / a.label
+    folder.mkdir(parents=True, exist_ok=True)
+    (folder / "about.yaml").write_text(dump_yaml({
+        "label": a.label, "algo": a.algo, "recipe": f"configs/agents/{a.config.name}",
+        "family": a.family, "timesteps": a.timesteps, "eval_freq": a.eval_freq,
+        "seeds": list(range(a.seeds)), "command": command,
+        "date": _dt.datetime.now(_dt.timezone.utc).strftime("%Y-%m-%d"), "machine": host}))
+
+
+def run(out: Path, labels: Sequence[str] | None, jobs: int, backend: str, address: str | None,
+        command: str) -> int:
+    """``run``: every incomplete run of the config, then the baselines; returns the exit code."""
+    from tqdm import tqdm
+
+    from hydro_env.benchmark.executor import executor_for
+
+    algorithms = load_reference_config()
+    if labels:
+        unknown = sorted(set(labels) - {a.label for a in algorithms})
+        if unknown:
+            raise ValueError(f"--algos: unknown {unknown[0]!r}; configs/reference.yaml has "
+                             f"{[a.label for a in algorithms]}")
+        algorithms = [a for a in algorithms if a.label in labels]
+    for a in algorithms:
+        _about(a, out, command)
+    todo = plan(algorithms, out, command)
+    print(f"reference: {len(todo)} runs to train into {out} ({jobs} at a time)", file=sys.stderr)
+    with executor_for(backend, jobs, address) as ex, \
+            tqdm(total=len(todo) + 1, desc="reference runs", unit="run") as bar:
+        ex.map(_train_job, todo, names=[f"{j.algorithm.label} seed {j.seed}" for j in todo],
+               on_result=lambda _: bar.update(1))
+        _baselines_job(out)
+        bar.update(1)
+    for path in sorted(out.glob("*/*/evaluation*.csv")):
+        compact(path)
+    return 0
+
+
+def stored_oracles() -> dict[str, Any]:
+    """oracle_const's stored episodes of each reference suite, as the report reads them
+    (a :class:`hydro_env.benchmark.reference_results.Run` of their ``total_cost``)."""
+    from hydro_env.baselines.oracle import load_oracle
+    from hydro_env.benchmark.reference_results import SUITES, Run
+
+    out = {}
+    for name in SUITES:
+        table = load_oracle(name)
+        if table is None:
+            raise FileNotFoundError(f"no stored oracle_const table of {name} "
+                                    f"(configs/oracle_const_{name}.yaml)")
+        out[name] = Run("oracle_const", [], {name: {
+            k: {"total_cost": float(r["total_cost"])} for k, r in table.items()}})
+    return out
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Command line: ``run`` or ``report``."""
+    import shlex
+
+    from hydro_env.benchmark.executor import add_backend_arguments
+
+    argv = list(sys.argv[1:] if argv is None else argv)
+    p = OneLineParser(prog="python -m hydro_env.tools.reference_runs",
+                      description="Train the reference runs, or report them from their files.")
+    sub = p.add_subparsers(dest="command", required=True)
+    r = sub.add_parser("run", help="train every algorithm of configs/reference.yaml over its seeds")
+    r.add_argument("--out", type=Path, default=Path("results/reference"),
+                   help="the results folder (default results/reference)")
+    r.add_argument("--algos", default="", help="comma list of labels (default: all)")
+    add_backend_arguments(r, jobs_default=2, jobs_help="trainings at a time")
+    rep = sub.add_parser("report", help="the reference table and figures from the results files")
+    rep.add_argument("dir", type=Path, help="a results folder (run's --out)")
+    rep.add_argument("--out", type=Path, default=None,
+                     help="where the table and figures go (default: DIR)")
+    rep.add_argument("--no-figures", action="store_true", help="only table.md")
+    a = p.parse_args(argv)
+    line = "python -m hydro_env.tools.reference_runs " + " ".join(shlex.quote(x) for x in argv)
+    try:
+        if a.command == "run":
+            return run(a.out, [x for x in a.algos.split(",") if x], a.jobs, a.backend,
+                       a.address, line)
+        from hydro_env.benchmark.reference_results import write_report
+
+        write_report(a.dir, a.out or a.dir, stored_oracles(), figures=not a.no_figures)
+        return 0
+    except (ValueError, FileNotFoundError) as exc:
+        print(f"reference: {str(exc).splitlines()[0]}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main())
