@@ -1,0 +1,219 @@
+"""The reference results: the stored table regenerated from the stored files, rliable's
+aggregates against hand computations, the results format's checks, the run plan, and
+seed_report on the same code."""
+
+from __future__ import annotations
+
+import csv
+import shutil
+from pathlib import Path
+
+import numpy as np
+import pytest
+from PIL import Image
+
+from hydro_env.benchmark import reference_results as reference
+from hydro_env.benchmark import stats
+from hydro_env.tools import reference_runs as tool
+from hydro_env.tools import seed_report
+
+ROOT = Path(__file__).resolve().parents[1]
+RESULTS = ROOT / "results" / "reference"
+STORED = ROOT / "docs" / "reference"
+
+
+def test_the_command_reproduces_the_stored_table_and_the_readme_shows_it(tmp_path: Path) -> None:
+    """``reference_runs report results/reference`` writes, from the stored files alone, the
+    tables docs/reference/ holds, and the README's reference table is its short one."""
+    code = tool.main(["report", str(RESULTS), "--out", str(tmp_path), "--no-figures"])
+    assert code == 0
+    for name in ("table.md", "readme_table.md"):
+        assert (tmp_path / name).read_text() == (STORED / name).read_text(), name
+    readme = (ROOT / "README.md").read_text()
+    block = readme.split("<!-- reference-table -->\n")[1].split("<!-- /reference-table -->")[0]
+    assert block == (tmp_path / "readme_table.md").read_text()
+    algos, _ = reference.load_results(RESULTS)
+    assert all(len(a.runs) >= 5 for a in algos.values())  # PPO: 6 of configs' 10 are stored
+
+
+SMALL = np.array([[0.1, 0.9, 0.5], [0.3, 0.7, 0.2], [0.8, 0.4, 0.6], [0.0, 1.2, 0.35]])
+
+
+def test_the_aggregates_equal_hand_computations() -> None:
+    """IQM: the mean of the middle half of the 12 sorted values; mean: of the task means;
+    optimality gap: 1 minus the mean of the scores clipped at 1."""
+    values = sorted(SMALL.ravel().tolist())
+    iqm = sum(values[3:9]) / 6
+    mean = sum(sum(SMALL[:, j]) / 4 for j in range(3)) / 3
+    gap = 1 - sum(min(v, 1.0) for v in values) / 12
+    got = stats.aggregates({"x": SMALL}, reps=500)["x"]
+    assert got["iqm"][0] == pytest.approx(iqm, rel=1e-12)
+    assert got["mean"][0] == pytest.approx(mean, rel=1e-12)
+    assert got["optimality_gap"][0] == pytest.approx(gap, rel=1e-12)
+    for point, low, high in got.values():
+        assert low <= point <= high and low < high
+    assert stats.aggregates({"x": SMALL}, reps=500) == {"x": got}  # seeded: the same again
+    assert stats.mean_over_runs({"x": SMALL[:, 0]}, reps=500)["x"][0] == pytest.approx(0.3)
+
+
+def test_the_vectorized_improvement_equals_rliables() -> None:
+    from rliable import metrics
+
+    rng = np.random.default_rng(0)
+    for _ in range(300):
+        x = rng.integers(0, 4, size=(rng.integers(1, 7), 4)).astype(float)
+        y = rng.integers(0, 4, size=(rng.integers(1, 7), 4)).astype(float)
+        assert stats.improvement(x, y) == pytest.approx(
+            metrics.probability_of_improvement(x, y), abs=1e-12)
+    # by hand: 3 of the 4 pairs of task 0 and both pairs of task 1, one a tie
+    x, y = np.array([[2.0, 1.0], [3.0, 1.0]]), np.array([[1.0, 1.0], [2.5, 0.0]])
+    assert stats.improvement(x, y) == pytest.approx((3 / 4 + (0.5 + 1) / 2 * 1) / 2)
+
+
+def test_a_matrix_of_the_wrong_shape_or_with_nan_is_refused() -> None:
+    with pytest.raises(ValueError, match="expected a \\(runs, tasks\\) matrix"):
+        stats.aggregates({"x": np.ones(3)})
+    with pytest.raises(ValueError, match="finite"):
+        stats.aggregates({"x": np.array([[1.0, np.nan]])})
+    with pytest.raises(ValueError, match="X has 2 tasks and Y 3"):
+        stats.probability_of_improvement({"p": (np.ones((2, 2)), np.ones((1, 3)))})
+
+
+def _small_results(tmp_path: Path, labels: tuple[str, ...] = ("ppo", "td3"),
+                   seeds: int = 2) -> Path:
+    """A copy of part of the stored results."""
+    out = tmp_path / "results"
+    shutil.copytree(RESULTS / "baselines", out / "baselines")
+    for label in labels:
+        for k in range(seeds):
+            shutil.copytree(RESULTS / label / f"seed_{k}", out / label / f"seed_{k}")
+    return out
+
+
+def test_the_report_draws_the_curves_and_the_profiles(tmp_path: Path) -> None:
+    folder = _small_results(tmp_path)
+    text = reference.write_report(folder, tmp_path / "out", tool.stored_oracles(), reps=50)
+    assert "| ppo | 2 |" in text and "| td3 | 2 |" in text
+    for name in ("curves_validation.png", "profile_test.png", "profile_shift.png"):
+        image = np.asarray(Image.open(tmp_path / "out" / name).convert("L"), dtype=float)
+        assert image.shape[0] > 300 and image.std() > 10  # drawn, not blank
+
+
+def _rewrite(path: Path, edit) -> None:
+    with path.open(newline="") as fh:
+        reader = csv.DictReader(fh)
+        rows, fields = list(reader), list(reader.fieldnames or [])
+    rows, fields = edit(rows, fields)
+    with path.open("w", newline="") as fh:
+        w = csv.DictWriter(fh, fieldnames=fields)
+        w.writeheader()
+        w.writerows(rows)
+
+
+def test_bad_results_files_are_refused_with_the_file_named(tmp_path: Path) -> None:
+    folder = _small_results(tmp_path, ("ppo",), 1)
+    ev = folder / "ppo" / "seed_0" / "evaluation.csv"
+    _rewrite(ev, lambda rows, f: (rows[:-1], f))  # one episode short
+    with pytest.raises(ValueError, match=r"ppo/seed_0: its test|ppo/seed_0: its shift"):
+        reference.write_report(folder, tmp_path / "out", tool.stored_oracles(), figures=False,
+                               reps=20)
+    _rewrite(ev, lambda rows, f: ([{k: v for k, v in r.items() if k != "force_term"}
+                                   for r in rows], [k for k in f if k != "force_term"]))
+    with pytest.raises(ValueError, match="evaluation.csv: lacks the column"):
+        reference.load_results(folder)
+    _rewrite(folder / "ppo" / "seed_0" / "curve.csv",
+             lambda rows, f: ([{**r, "total_cost": "x"} for r in rows], f))
+    with pytest.raises(ValueError, match="curve.csv: row 2: total_cost is not a number"):
+        reference.load_results(folder)
+    shutil.rmtree(folder / "ppo" / "seed_0")
+    shutil.copytree(RESULTS / "ppo" / "seed_0", folder / "ppo" / "seed_0")
+    (folder / "ppo" / "seed_1").mkdir()
+    (folder / "ppo" / "seed_1" / "curve.csv").write_text("steps\n")
+    with pytest.raises(ValueError, match="seed_1: lacks evaluation.csv"):
+        reference.load_results(folder)
+    shutil.rmtree(folder / "ppo" / "seed_1")
+    shutil.rmtree(folder / "baselines" / "fuzzy")
+    with pytest.raises(FileNotFoundError, match="the baselines are missing"):
+        reference.load_results(folder)
+
+
+def test_stored_evaluations_keep_the_reports_columns_at_six_digits(tmp_path: Path) -> None:
+    path = tmp_path / "evaluation.csv"
+    shutil.copy(RESULTS / "ppo" / "seed_0" / "evaluation.csv", path)
+    before = reference.read_evaluation(path)
+    tool.compact(path)
+    with path.open() as fh:
+        assert next(csv.reader(fh)) == list(tool.STORED_COLUMNS)
+    after = reference.read_evaluation(path)
+    assert after.keys() == before.keys()
+    for suite in after:
+        for key, m in after[suite].items():
+            for k, v in m.items():
+                assert v == pytest.approx(before[suite][key][k], rel=5e-6)  # half the 6th digit
+
+
+def test_the_run_plan_takes_every_algorithms_seed_in_turn_and_skips_finished_runs(
+        tmp_path: Path) -> None:
+    algos = tool.load_reference_config()
+    assert {a.label for a in algos} >= {"ppo", "sac", "td3", "tqc", "recurrent_ppo",
+                                        "ppo_lagrangian_25", "ppo_lagrangian_250", "capql"}
+    assert {a.label: a.seeds for a in algos}["ppo"] == 10
+    assert all(a.seeds >= 5 for a in algos)
+    jobs = tool.plan(algos, tmp_path, "cmd")
+    assert len(jobs) == sum(a.seeds for a in algos)
+    first = [(j.algorithm.label, j.seed) for j in jobs[:len(algos)]]
+    assert first == [(a.label, 0) for a in algos]
+    shutil.copytree(RESULTS / "ppo" / "seed_0", tmp_path / "ppo" / "seed_0")
+    assert tool.is_complete(tmp_path / "ppo" / "seed_0")
+    assert ("ppo", 0) not in [(j.algorithm.label, j.seed) for j in tool.plan(algos, tmp_path, "c")]
+    for family in {a.family for a in algos}:  # one budget per family
+        assert len({(a.timesteps, a.eval_freq) for a in algos if a.family == family}) == 1
+
+
+@pytest.mark.parametrize("text, needle", [
+    ("families: {}\n", "expected the keys families and algorithms"),
+    ("families: {f: {timesteps: 10}}\nalgorithms: {}\n", "families.f: expected the keys"),
+    ("families: {f: {timesteps: 0, eval_freq: 1}}\nalgorithms: {}\n", "timesteps must be"),
+    ("families: {f: {timesteps: 10, eval_freq: 1}}\nalgorithms: {a: {algo: dqn, config: "
+     "ppo.yaml, family: f, seeds: 1}}\n", "algo must be one of"),
+    ("families: {f: {timesteps: 10, eval_freq: 1}}\nalgorithms: {a: {algo: ppo, config: "
+     "nope.yaml, family: f, seeds: 1}}\n", "no recipe"),
+    ("families: {f: {timesteps: 10, eval_freq: 1}}\nalgorithms: {a: {algo: ppo, config: "
+     "ppo.yaml, family: g, seeds: 1}}\n", "family must be one of"),
+])
+def test_a_bad_reference_config_names_its_field(tmp_path: Path, text: str, needle: str) -> None:
+    path = tmp_path / "reference.yaml"
+    path.write_text(text)
+    with pytest.raises(ValueError, match=needle):
+        tool.load_reference_config(path)
+
+
+def test_seed_report_aggregates_a_metrics_file_with_the_same_code(
+        tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """Two PPO seeds, fuzzy and oracle_const as hydro-bench rows of the test suite: the
+    group's mean total_cost is the mean of the two seeds' means."""
+    from hydro_env.baselines.oracle import load_oracle
+
+    path = tmp_path / "metrics.csv"
+    seeds = [reference.read_evaluation(RESULTS / "ppo" / f"seed_{k}" / "evaluation.csv")["test"]
+             for k in (0, 1)]
+    fuzzy = reference.read_evaluation(RESULTS / "baselines" / "fuzzy" / "evaluation.csv")["test"]
+    oracle = load_oracle("test")
+    assert oracle is not None
+    cols = ["policy", "scenario", "seed", *tool.STORED_COLUMNS[3:]]
+    with path.open("w", newline="") as fh:
+        w = csv.DictWriter(fh, fieldnames=cols)
+        w.writeheader()
+        for name, eps in (("ppo_s0", seeds[0]), ("ppo_s1", seeds[1]), ("fuzzy", fuzzy),
+                          ("oracle_const", {k: {**m, "total_cost": float(
+                              oracle[k]["total_cost"])} for k, m in fuzzy.items()})):
+            for (scenario, seed), m in eps.items():
+                w.writerow({"policy": name, "scenario": scenario, "seed": seed,
+                            **{k: m[k] for k in cols[3:]}})
+    assert seed_report.main([str(path), "--group", "ppo=ppo_s"]) == 0
+    out = capsys.readouterr().out
+    row = next(line for line in out.splitlines() if line.startswith("| ppo | 2 |"))
+    cells = [c.strip() for c in row.strip("|").split("|")]
+    mean = np.mean([np.mean([m["total_cost"] for m in s.values()]) for s in seeds])
+    assert cells[8].startswith(f"{mean:.4g} [")
+    assert seed_report.main([str(path), "--group", "x=nope"]) == 2
