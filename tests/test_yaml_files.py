@@ -2,10 +2,12 @@
 
 from __future__ import annotations
 
+import os
 import resource
 import shutil
 import subprocess
 import sys
+import tempfile
 from pathlib import Path
 
 import pytest
@@ -61,13 +63,20 @@ def test_what_the_project_writes_it_reads_back(tmp_path: Path) -> None:
 
 def _run_bounded(cmd: list[str], cwd: Path) -> tuple[subprocess.CompletedProcess[str], float]:
     """``cmd`` with at most 10 s of CPU time (the kernel stops it past that), and the largest
-    resident set, in GB, of the children run so far (this one the largest when it fails)."""
+    resident set, in GB, of that one process (``os.wait4``'s own usage of the child: the
+    worker's RUSAGE_CHILDREN would be the largest of every child this pytest worker ran)."""
     def limit() -> None:
         resource.setrlimit(resource.RLIMIT_CPU, (10, 10))
 
-    out = subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, preexec_fn=limit,
-                         check=False)
-    return out, resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 2**20
+    with tempfile.TemporaryFile("w+") as stdout, tempfile.TemporaryFile("w+") as stderr:
+        proc = subprocess.Popen(cmd, cwd=cwd, stdout=stdout, stderr=stderr, text=True,
+                                preexec_fn=limit)
+        _, status, usage = os.wait4(proc.pid, 0)
+        proc.returncode = os.waitstatus_to_exitcode(status)
+        stdout.seek(0)
+        stderr.seek(0)
+        out = subprocess.CompletedProcess(cmd, proc.returncode, stdout.read(), stderr.read())
+    return out, usage.ru_maxrss / 2**20
 
 
 def test_an_alias_bomb_is_refused_by_every_command_that_reads_yaml(tmp_path: Path) -> None:
