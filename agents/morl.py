@@ -67,21 +67,14 @@ def capql_arguments(config: Path) -> dict[str, Any]:
 def _write_runs(out: Path, agent: Any, suites: Sequence[str]) -> None:
     """The final network's episodes: at lambda = 0.5 into evaluation.csv, at every
     preference of the set into evaluation_preferences.csv."""
-    from hydro_env.benchmark.protocol import PREFERENCES, scenario_label, suite
-    from hydro_env.evaluation import suite_metrics
-    from hydro_env.metrics import METRIC_NAMES
+    from hydro_env.benchmark.protocol import PREFERENCES
 
-    from .train import EVALUATION_COLUMNS, _csv_row
+    from .train import EVALUATION_COLUMNS, _csv_row, evaluation_rows
 
     for name in suites:
-        entries = suite(name)
-        keys = [(scenario_label(sc), seed) for sc, seeds in entries for seed in seeds]
         for preference in sorted({0.5, *PREFERENCES}):
-            rows = suite_metrics(CapqlAtPreference(agent, preference), entries,
-                                 preference=preference)
-            for (label, seed), m in zip(keys, rows, strict=True):
-                row = {"suite": name, "scenario": label, "seed": seed,
-                       **{k: repr(float(m[k])) for k in METRIC_NAMES}}
+            for row in evaluation_rows(CapqlAtPreference(agent, preference), name,
+                                       preference=preference):
                 if preference == 0.5:
                     _csv_row(out / "evaluation.csv", EVALUATION_COLUMNS, row)
                 if preference in PREFERENCES:

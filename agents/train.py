@@ -684,20 +684,29 @@ def append_curve(path: Path, record: dict[str, Any], result: dict[str, Any],
                                    **{k: result[k] for k in CURVE_COLUMNS[5:]}})
 
 
-def write_evaluation(path: Path, spec: TrainSpec, policy: Policy) -> None:
-    """The final model's episodes on each suite of ``spec.evaluate`` (:data:`EVALUATION_COLUMNS`),
-    with the run's interface and the protocol's cost."""
+def evaluation_rows(policy: Policy, suite_name: str, **kwargs: Any) -> list[dict[str, Any]]:
+    """``policy``'s episodes on the protocol suite ``suite_name`` as rows of
+    :data:`EVALUATION_COLUMNS` (metrics as ``repr`` of floats: written back, they read as the
+    same numbers); ``kwargs`` go to :func:`hydro_env.evaluation.suite_metrics` (the interface,
+    the preference)."""
     from hydro_env.benchmark.protocol import scenario_label, suite
     from hydro_env.evaluation import suite_metrics
 
+    entries = suite(suite_name)
+    rows = suite_metrics(policy, entries, **kwargs)
+    keys = [(scenario_label(sc), seed) for sc, seeds in entries for seed in seeds]
+    return [{"suite": suite_name, "scenario": label, "seed": seed,
+             **{k: repr(float(m[k])) for k in METRIC_NAMES}}
+            for (label, seed), m in zip(keys, rows, strict=True)]
+
+
+def write_evaluation(path: Path, spec: TrainSpec, policy: Policy) -> None:
+    """The final model's episodes on each suite of ``spec.evaluate`` (:data:`EVALUATION_COLUMNS`),
+    with the run's interface and the protocol's cost."""
     kwargs = interface_kwargs(spec.env_kwargs)
     for name in spec.evaluate:
-        entries = suite(name)
-        rows = suite_metrics(policy, entries, **kwargs)
-        keys = [(scenario_label(sc), seed) for sc, seeds in entries for seed in seeds]
-        for (label, seed), m in zip(keys, rows, strict=True):
-            _csv_row(path, EVALUATION_COLUMNS, {"suite": name, "scenario": label, "seed": seed,
-                                                **{k: repr(float(m[k])) for k in METRIC_NAMES}})
+        for row in evaluation_rows(policy, name, **kwargs):
+            _csv_row(path, EVALUATION_COLUMNS, row)
 
 
 class ValidationCallback(BaseCallback):

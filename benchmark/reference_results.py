@@ -100,23 +100,33 @@ def read_curve(path: Path) -> list[dict[str, float]]:
     return sorted(rows, key=lambda r: r["steps"])
 
 
-def read_evaluation(path: Path) -> dict[str, dict[tuple[str, int], dict[str, float]]]:
-    """An evaluation.csv by suite and episode (scenario, seed); every metric a finite
-    number, no episode twice."""
+def read_episodes(path: Path, by: str = "suite",
+                  metrics: tuple[str, ...] = EVALUATION_REQUIRED[3:]
+                  ) -> dict[str, dict[tuple[str, int], dict[str, float]]]:
+    """A file of episodes (an evaluation.csv, ``by="suite"``; hydro-bench's metrics.csv,
+    ``by="policy"``) grouped by column ``by`` and episode (scenario, seed): every column of
+    ``metrics`` present and a finite number (the other metrics as the file has them), no
+    episode twice in a group. A bad file is a ValueError naming it and the row."""
+    required = (by, "scenario", "seed", *metrics)
     out: dict[str, dict[tuple[str, int], dict[str, float]]] = defaultdict(dict)
-    for i, r in enumerate(_read(path, EVALUATION_REQUIRED)):
+    for i, r in enumerate(_read(path, required)):
         try:
             key = (r["scenario"], int(r["seed"]))
         except ValueError:
             raise ValueError(f"{path}: row {i + 2}: seed must be a whole number") from None
-        if key in out[r["suite"]]:
-            raise ValueError(f"{path}: row {i + 2}: episode {key} of {r['suite']} appears twice")
+        if key in out[r[by]]:
+            raise ValueError(f"{path}: row {i + 2}: episode {key} of {r[by]} appears twice")
         m = {k: _number(path, i + 2, k, r.get(k)) for k in METRIC_NAMES if k in r}
-        bad = [k for k in EVALUATION_REQUIRED[3:] if not math.isfinite(m[k])]
+        bad = [k for k in required[3:] if not math.isfinite(m[k])]
         if bad:
             raise ValueError(f"{path}: row {i + 2}: {bad[0]} must be a finite number")
-        out[r["suite"]][key] = m
+        out[r[by]][key] = m
     return dict(out)
+
+
+def read_evaluation(path: Path) -> dict[str, dict[tuple[str, int], dict[str, float]]]:
+    """An evaluation.csv by suite and episode (:func:`read_episodes`)."""
+    return read_episodes(path, "suite")
 
 
 def load_results(folder: Path) -> tuple[dict[str, Algorithm], dict[str, Algorithm]]:

@@ -143,12 +143,9 @@ def _train_job(job: RefJob) -> str:
 def _baselines_job(out: Path) -> str:
     """Evaluate the baselines on the reference suites into ``OUT/<name>/seed_0/`` (the
     validation suite too, for the curves' horizontal lines)."""
-    from hydro_env.agents.train import EVALUATION_COLUMNS, _csv_row
+    from hydro_env.agents.train import EVALUATION_COLUMNS, _csv_row, evaluation_rows
     from hydro_env.baselines import FuzzyScheduler, load_best_fixed
     from hydro_env.benchmark.executor import single_threaded_worker
-    from hydro_env.benchmark.protocol import scenario_label, suite
-    from hydro_env.evaluation import suite_metrics
-    from hydro_env.metrics import METRIC_NAMES
 
     single_threaded_worker()
     for name, policy in (("best_fixed", load_best_fixed()), ("fuzzy", FuzzyScheduler())):
@@ -160,13 +157,8 @@ def _baselines_job(out: Path) -> str:
         tmp = path.with_suffix(".csv.part")
         tmp.unlink(missing_ok=True)
         for suite_name in ("validation", *REFERENCE_SUITES):
-            entries = suite(suite_name)
-            rows = suite_metrics(policy, entries)
-            keys = [(scenario_label(sc), seed) for sc, seeds in entries for seed in seeds]
-            for (label, seed), m in zip(keys, rows, strict=True):
-                _csv_row(tmp, EVALUATION_COLUMNS, {"suite": suite_name, "scenario": label,
-                                                   "seed": seed,
-                                                   **{k: repr(float(m[k])) for k in METRIC_NAMES}})
+            for row in evaluation_rows(policy, suite_name):
+                _csv_row(tmp, EVALUATION_COLUMNS, row)
         tmp.replace(path)
     return str(out / "baselines")
 

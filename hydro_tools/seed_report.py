@@ -16,37 +16,32 @@ over each baseline. It needs the ``[stats]`` extra (rliable).
 
 from __future__ import annotations
 
-import csv
 import sys
-from collections import defaultdict
 from pathlib import Path
 
 import numpy as np
 
 from hydro_env.benchmark.outdir import OneLineParser
-from hydro_env.metrics import METRIC_NAMES
 
 #: The suite name the rows of one metrics.csv are filed under
 SUITE = "metrics"
 
 
-def read_metrics(path: Path) -> dict[str, dict[tuple[str, int], dict[str, float]]]:
-    """Per-policy episodes of a hydro-bench metrics.csv: {policy: {(scenario, seed): metrics}}."""
-    out: dict[str, dict[tuple[str, int], dict[str, float]]] = defaultdict(dict)
-    with path.open(newline="") as fh:
-        for i, r in enumerate(csv.DictReader(fh)):
-            try:
-                out[r["policy"]][(r["scenario"], int(r["seed"]))] = {
-                    k: float(r[k]) for k in METRIC_NAMES if k in r}
-            except (KeyError, ValueError) as exc:
-                raise ValueError(f"{path}: row {i + 2}: not a hydro-bench metrics row ({exc})") from None
-    return dict(out)
+def read_metrics(path: Path, metrics: tuple[str, ...] | None = None
+                 ) -> dict[str, dict[tuple[str, int], dict[str, float]]]:
+    """Per-policy episodes of a hydro-bench metrics.csv: {policy: {(scenario, seed): metrics}}
+    (the reference results' reader,
+    :func:`hydro_env.benchmark.reference_results.read_episodes`), ``metrics`` the columns it
+    must have (default: those of an evaluation.csv)."""
+    from hydro_env.benchmark.reference_results import EVALUATION_REQUIRED, read_episodes
+
+    return read_episodes(path, "policy", EVALUATION_REQUIRED[3:] if metrics is None else metrics)
 
 
 def episode_costs(path: Path) -> dict[str, np.ndarray]:
     """Per-policy episode costs of a metrics.csv, in (scenario, seed) order."""
     return {p: np.array([m["total_cost"] for _, m in sorted(eps.items())])
-            for p, eps in read_metrics(path).items()}
+            for p, eps in read_metrics(path, ("total_cost",)).items()}
 
 
 def main(argv: list[str] | None = None) -> int:
