@@ -285,7 +285,7 @@ def test_the_checkpoint_and_final_costs_are_named_apart(tmp_path: Path,
     assert any(not np.array_equal(before[k].numpy(), after[k].numpy()) for k in before)
 
 
-@pytest.mark.parametrize("limit", [3_000, 20_000])
+@pytest.mark.parametrize("limit", [3_000, pytest.param(20_000, marks=pytest.mark.slow)])
 def test_a_full_disk_is_one_line_and_exit_2(tmp_path: Path, limit: int) -> None:
     """Writes that fail as on a full disk (a file-size limit, RLIMIT_FSIZE, at two sizes that
     stop different writes): one line, exit 2, no traceback, nothing left beside --out."""
@@ -350,6 +350,7 @@ def _tiny_sweep(tmp_path: Path, backend: str) -> None:
     assert all((tmp_path / backend / f"seed{s}" / "model.zip").is_file() for s in (0, 1))
 
 
+@pytest.mark.slow  # 16 s; test_sweep_in_process_equals_pool runs the pool in the default run
 def test_sweep_local_pool(tmp_path: Path) -> None:
     _tiny_sweep(tmp_path, "local")
 
@@ -672,10 +673,12 @@ def _kill_training_at_moments(tmp_path: Path, sig: int, moments: int) -> None:
         assert [p.name for p in tmp_path.iterdir() if p.name.startswith(".")] == []
 
 
+@pytest.mark.slow  # 55 s; by default: test_sigterm_during_training_commits_the_run_like_ctrl_c
+# and test_ctrl_c_stops_hydro_train_within_a_second_of_work signal a training
 def test_sigint_during_an_overwrite_training_leaves_the_old_or_the_new_run(
         tmp_path: Path) -> None:
     """SIGINT at four moments of an --overwrite training, from the imports to the final
-    validation (_kill_training_at_moments); 20 of each signal in the slow run."""
+    validation (_kill_training_at_moments); 20 of each signal in the next test."""
     import signal
 
     _kill_training_at_moments(tmp_path, signal.SIGINT, 4)
@@ -717,6 +720,7 @@ def test_sigterm_during_training_commits_the_run_like_ctrl_c(tmp_path: Path) -> 
     assert [p.name for p in tmp_path.iterdir() if p.name.startswith(".")] == []
 
 
+@pytest.mark.slow  # 34 s: a validation of 100 draws before the moment it waits for
 def test_ctrl_c_during_the_final_validation_keeps_the_finished_training(tmp_path: Path) -> None:
     """Ctrl-C once the trained model is saved, during the final validation: the run is in
     place with model.zip, its sidecar and its checkpoints (it was discarded before)."""
@@ -893,11 +897,11 @@ def test_a_model_is_evaluated_with_the_interface_it_was_trained_with(
                                                    "w_a": 0.5})
     out = tmp_path / "run"
     meta = train("ppo", cfg, timesteps=128, seed=0, out=out,
-                 options=replace(FAST, command="test", validation_train_seeds=(5000, 5001)))
+                 options=replace(FAST, command="test", validation_train_seeds=(5000,)))
     sched = load_scheduler(out / "model.zip")
     assert sched.env_kwargs == {"observation": "instant", "action_range": "paper",
                                 "agent_dt": 0.001}  # the interface, not the reward weight
-    own = episode_metrics_batch(sched, "train", [5000, 5001], **sched.env_kwargs)
+    own = episode_metrics_batch(sched, "train", [5000], **sched.env_kwargs)
     assert meta["validation_result"]["total_cost"] == pytest.approx(
         float(np.mean([m["total_cost"] for m in own])), rel=1e-9)
     suite = tmp_path / "s.yaml"

@@ -46,7 +46,7 @@ def test_zoo_files_are_the_agent_configs_in_rl_zoo3_format() -> None:
     assert main(["--check"]) == 0
 
 
-@pytest.mark.parametrize("alias", ["ppo", "mpc_imitation"])
+@pytest.mark.parametrize("alias", ["ppo", pytest.param("mpc_imitation", marks=pytest.mark.slow)])
 def test_rl_zoo3_enjoy_replays_the_shipped_scheduler_exactly(tmp_path: Path, alias: str) -> None:
     """The zoo's replay of a shipped model earns what load_shipped earns on the same seed, in
     the interface it was trained with (mpc_imitation: the preference drawn per episode)."""

@@ -246,6 +246,7 @@ def _bench(out: Path, *args: str) -> subprocess.CompletedProcess[str]:
                            "--no-figures", *args], capture_output=True, text=True, timeout=900)
 
 
+@pytest.mark.slow  # 19 s (a Ray cluster starts and stops); the in-process Ray Ctrl-C runs by default
 def test_ctrl_c_during_a_ray_run_exits_130_and_leaves_no_ray_process(tmp_path: Path) -> None:
     """A real local Ray cluster (2 workers): SIGINT while its jobs run ends hydro-bench
     with 130 within seconds of its own work; the previous results stay, and no Ray process is left."""

@@ -203,6 +203,7 @@ def test_sigint_at_any_moment_leaves_the_old_or_the_new_run(tiny_suite: Path,
     _kill_at_moments(tiny_suite, tmp_path, signal.SIGINT, 5)
 
 
+@pytest.mark.slow  # 11 s; the SIGINT twin above runs in the default run
 def test_sigterm_at_any_moment_leaves_the_old_or_the_new_run(tiny_suite: Path,
                                                              tmp_path: Path) -> None:
     """SIGTERM (kill, timeout, docker stop) at three moments: handled as Ctrl-C, exit 143."""

@@ -250,6 +250,7 @@ def test_wheel_install_outside_the_repo(installed: tuple[Path, Path, dict[str, s
     assert out.stdout.startswith("ok 6")
 
 
+@pytest.mark.slow  # 42 s; the repository's own hydro-train tests run in the default run
 def test_installed_hydro_train_runs_its_default_config(
         installed: tuple[Path, Path, dict[str, str]]) -> None:
     """No --config: the agent config ships with the package."""
@@ -302,7 +303,12 @@ USE_WITH_CHECKS = {
 }
 
 
-@pytest.mark.parametrize("name", ["sb3", "zoo", "torchrl", "cleanrl", "mo", "morl"])
+#: the blocks of the clients that take longest (rl-zoo3 trains and replays, MORL-Baselines and
+#: torchrl import their stacks) in the slow run only; test_clients runs each client in the
+#: repository's environment in the default run
+@pytest.mark.parametrize("name", ["sb3", pytest.param("zoo", marks=pytest.mark.slow),
+                                  pytest.param("torchrl", marks=pytest.mark.slow), "cleanrl", "mo",
+                                  pytest.param("morl", marks=pytest.mark.slow)])
 def test_readme_use_with_block_runs_in_the_clients_install(
         installed: tuple[Path, Path, dict[str, str]], name: str, tmp_path: Path) -> None:
     """Every "Use with" block of docs/integrations.md, as written, in the venv of the wheel and
