@@ -92,6 +92,7 @@ def test_bench_env_compare_records_both_kernels_and_their_ratio(tmp_path: Path) 
         bench_env.main(["--no-grid"])  # only with --compare
 
 
+@pytest.mark.slow  # 17 s; test_bench_fuzzy_records_figures_that_agree measures by default
 def test_bench_executor_times_each_setup_on_the_same_numbers(
         tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     """On a small grid: a row per setup with one time per round, each run's metrics checked

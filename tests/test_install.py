@@ -267,6 +267,7 @@ def test_installed_hydro_train_runs_its_default_config(
     assert "train_seeds:\n  - 5000" in side  # the first 8 validation draws
 
 
+@pytest.mark.slow  # 37 s; test_wheel_install_outside_the_repo runs the installed package by default
 def test_installed_hydro_bench_runs_the_shipped_scheduler_by_alias(
         installed: tuple[Path, Path, dict[str, str]]) -> None:
     py, work, env = installed

@@ -186,7 +186,8 @@ def stored(suite: str) -> dict:
     return read_runs(config_dir() / f"mpc_{suite}.yaml")
 
 
-@pytest.mark.parametrize("suite", [pytest.param("test", marks=pytest.mark.slow), "shift"])
+@pytest.mark.slow  # 30 s and 24 s; test_docs_show_the_report reads the same stored files by default
+@pytest.mark.parametrize("suite", ["test", "shift"])
 def test_stored_runs_agree_with_the_stored_tables(suite: str) -> None:
     """The stored evaluation of a suite holds every episode of it once per run; its
     best_fixed runs agree with the stored constant front (the same episodes), and each
