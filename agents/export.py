@@ -15,9 +15,9 @@ graph holds no state: a scheduler's memory is in the observation.
     hydro-export runs/ppo_s0/best_model.zip --out s0.onnx --check 10000
 
 PPO (the Gaussian's mean), SAC (tanh of the mean) and TD3 (the actor) export; so do
-schedulers residual on ``best_fixed_per_preference`` (the graph adds the constant of the
-preference nearest the observation's last entry, then clips), but not those residual on the
-fuzzy table (not a network). Needs the ``export``
+schedulers residual on ``best_fixed`` (the graph adds its constant, then clips) and on
+``best_fixed_per_preference`` (the constant of the preference nearest the observation's
+last entry), but not those residual on the fuzzy table (not a network). Needs the ``export``
 extra: ``pip install "hydro-impedance[export]"`` (onnx, onnxruntime).
 """
 
@@ -58,9 +58,16 @@ def _torch_module(sched: LearnedScheduler) -> Any:
     if base == "fuzzy":
         raise ValueError("a residual scheduler adds the fuzzy table's action, which is not a "
                          "network: it cannot be exported to ONNX")
+    from hydro_env.baselines import FixedImpedance
     from hydro_env.baselines.preferences import PreferenceTable
 
-    table = sched._base if isinstance(sched._base, PreferenceTable) else None
+    # the base's constants and the preferences they belong to (best_fixed: one, at every
+    # preference), or None (not residual)
+    table: tuple[np.ndarray, np.ndarray] | None = None
+    if isinstance(sched._base, PreferenceTable):
+        table = (sched._base.preferences, sched._base.actions)
+    elif isinstance(sched._base, FixedImpedance):
+        table = (np.zeros(1), sched._base.action.reshape(1, ACT_DIM))
     policy = sched.model.policy
     algo = type(sched.model).__name__
 
@@ -102,11 +109,10 @@ def _torch_module(sched: LearnedScheduler) -> Any:
             self.clip = clip
             self.policy = policy
             self.residual = table is not None
-            # a residual on best_fixed_per_preference: its constants and their preferences
+            # a residual on best_fixed(_per_preference): its constants and their preferences
             self.preferences: torch.Tensor
             self.base_actions: torch.Tensor
-            prefs, acts = ((table.preferences, table.actions) if table is not None
-                           else (np.zeros(1), np.zeros((1, ACT_DIM))))
+            prefs, acts = table if table is not None else (np.zeros(1), np.zeros((1, ACT_DIM)))
             self.register_buffer("preferences", torch.as_tensor(prefs, dtype=torch.float32))
             self.register_buffer("base_actions", torch.as_tensor(acts, dtype=torch.float32))
 
@@ -117,7 +123,8 @@ def _torch_module(sched: LearnedScheduler) -> Any:
             action = torch.clamp(head(z), -1.0, 1.0)  # SB3's predict clips to the action space
             if not self.residual:
                 return action
-            # the constant of the preference nearest the observation's (its last entry)
+            # the constant of the preference nearest the observation's (its last entry; the
+            # one constant of best_fixed whatever the observation)
             k = torch.argmin(torch.abs(obs[:, -1:] - self.preferences[None, :]), dim=1)
             return torch.clamp(action + self.base_actions[k], -1.0, 1.0)
 

@@ -383,14 +383,26 @@ def load_vecnormalize(path: str | Path | dict[str, Any], venv: Any) -> Any:
     return vn
 
 
-def checked_residual_table(rows: Any, env_kwargs: dict[str, Any], where: str | Path
-                           ) -> list[dict[str, Any]]:
+def checked_residual_table(rows: Any, env_kwargs: dict[str, Any], where: str | Path,
+                           base: str = "best_fixed_per_preference") -> list[dict[str, Any]]:
     """The sidecar's ``residual_table`` of a model residual on ``best_fixed_per_preference``:
     ``{"preference", "m_c", "b_c"}`` rows, preferences in [0, 1], constants in the model's
-    action range; the observation must show the preference."""
+    action range, and an observation that shows the preference; of one residual on
+    ``best_fixed`` (``base``): a single ``{"m_c", "b_c"}`` row."""
     from hydro_env.action import ActionMap
     from hydro_env.config import is_preference
 
+    if base == "best_fixed":
+        amap = ActionMap.named(str(env_kwargs.get("action_range", "wide")))
+        if not (isinstance(rows, list) and len(rows) == 1 and isinstance(rows[0], dict)
+                and set(rows[0]) == {"m_c", "b_c"}
+                and all(isinstance(rows[0][k], (int, float)) and not isinstance(rows[0][k], bool)
+                        for k in ("m_c", "b_c"))
+                and amap.m_c[0] <= rows[0]["m_c"] <= amap.m_c[1]
+                and amap.b_c[0] <= rows[0]["b_c"] <= amap.b_c[1]):
+            raise ValueError(f"{where}: a residual on best_fixed needs residual_table: one "
+                             "{m_c, b_c} mapping inside the action range")
+        return [{k: float(rows[0][k]) for k in ("m_c", "b_c")}]
     if not str(env_kwargs.get("observation", "")).endswith("+preference"):
         raise ValueError(f"{where}: a residual on best_fixed_per_preference needs a "
                          "'+preference' observation")

@@ -92,8 +92,8 @@ class LearnedScheduler:
     every model this version saves) with ``obs_mean``/``obs_var``, so ``predict`` hands it
     the raw observation; otherwise (models saved before) ``predict`` normalizes first.
     ``residual``: False, or the base scheduler whose action the model's is added to
-    (:data:`RESIDUAL_BASES`; True is ``"fuzzy"``), with ``residual_table`` the rows of
-    ``best_fixed_per_preference`` (the sidecar's record).
+    (:data:`RESIDUAL_BASES`; True is ``"fuzzy"``), with ``residual_table`` the constant of
+    ``best_fixed`` or the rows of ``best_fixed_per_preference`` (the sidecar's record).
     """
 
     model: Any
@@ -108,7 +108,8 @@ class LearnedScheduler:
     residual_table: list[dict[str, Any]] | None = None
 
     def __post_init__(self) -> None:
-        self._base = residual_base(self.residual, self.residual_table)
+        self._base = residual_base(self.residual, self.residual_table,
+                                   str((self.env_kwargs or {}).get("action_range", "wide")))
 
     def normalize(self, obs: np.ndarray) -> np.ndarray:
         """The observation as the network's layers saw it in training (VecNormalize's)."""
@@ -156,9 +157,10 @@ def load_scheduler(path: str | Path, device: str = "cpu", trust: bool = False
     env_kwargs = trained_env_kwargs(meta, side)
     residual = meta.get("residual", False)
     kwargs: dict[str, Any] = {"residual": residual, "meta": meta, "env_kwargs": env_kwargs}
-    if residual_name(residual, side) == "best_fixed_per_preference":
+    base = residual_name(residual, side)
+    if base in ("best_fixed", "best_fixed_per_preference"):
         kwargs["residual_table"] = checked_residual_table(meta.get("residual_table"), env_kwargs,
-                                                          side)
+                                                          side, base)
     norm = meta.get("normalization")
     if norm:
         kwargs.update(checked_normalization(norm, env_kwargs["observation"], side))

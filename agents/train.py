@@ -3,6 +3,7 @@
     hydro-train --algo ppo --config configs/agents/ppo.yaml --scenario train \\
         --timesteps 3000000 --seed 0 --n-envs 32 --out runs/ppo_s0
     hydro-train --algo ppo --residual ...          # act on top of the fuzzy scheduler
+    hydro-train --algo ppo_lagrangian --residual best_fixed ...  # on top of best_fixed
     hydro-train --config configs/agents/ppo_preference.yaml \
         --residual best_fixed_per_preference        # conditioned, on top of best_fixed(lambda)
     hydro-train --resume runs/ppo_s0/checkpoints/rl_model_800000_steps.zip --out runs/ppo_s0
@@ -604,9 +605,12 @@ RESIDUAL_CHOICES = RESIDUAL_BASES
 
 
 def _check_residual(spec: TrainSpec) -> None:
-    """The residual base fits the run: ``best_fixed_per_preference`` reads the preference
-    from the observation, so it needs a conditioned run over the wide range."""
+    """The residual base fits the run: ``best_fixed`` is a constant of the wide range;
+    ``best_fixed_per_preference`` reads the preference from the observation, so it needs a
+    conditioned run over the wide range."""
     name = residual_name(spec.residual, "--residual")
+    if name == "best_fixed" and spec.env_kwargs.get("action_range", "wide") != "wide":
+        raise ValueError("--residual best_fixed: its constant is of the wide action range")
     if name == "best_fixed_per_preference" and not spec.preferences:
         raise ValueError(f"--residual best_fixed_per_preference needs a '+preference' "
                          f"observation (env_kwargs of {spec.config_file})")
@@ -893,8 +897,13 @@ def sidecar_record(spec: TrainSpec, fuzzy_val: dict[str, float],
 
 
 def _residual_record(residual: bool | str) -> dict[str, Any]:
-    """The sidecar's record of a residual base that is a table: its rows, so that the model
-    acts the same whatever the stored table becomes."""
+    """The sidecar's record of a residual base that is a constant or a table of them: its
+    rows, so that the model acts the same whatever the stored tuning results become."""
+    if residual == "best_fixed":
+        from hydro_env.baselines import load_best_fixed
+
+        const = load_best_fixed()
+        return {"residual_table": [{"m_c": const.m_c, "b_c": const.b_c}]}
     if residual != "best_fixed_per_preference":
         return {}
     from hydro_env.baselines.preferences import best_fixed_rows
@@ -1200,7 +1209,8 @@ def _train_parser() -> argparse.ArgumentParser:
     p.add_argument("--residual", nargs="?", const="fuzzy", default=False,
                    choices=RESIDUAL_CHOICES, metavar="BASE",
                    help="add the policy's action to a base scheduler's: fuzzy (the default "
-                        "base) or best_fixed_per_preference (a conditioned run)")
+                        "base), best_fixed (the stored constant) or best_fixed_per_preference "
+                        "(a conditioned run)")
     p.add_argument("--resume", help="checkpoint .zip to continue from")
     p.add_argument("--overwrite", action="store_true",
                    help="replace an existing --out folder (as a whole, at the end)")
@@ -1230,7 +1240,8 @@ def _sweep_parser() -> argparse.ArgumentParser:
     p.add_argument("--residual", nargs="?", const="fuzzy", default=False,
                    choices=RESIDUAL_CHOICES, metavar="BASE",
                    help="add the policy's action to a base scheduler's: fuzzy (the default "
-                        "base) or best_fixed_per_preference (a conditioned run)")
+                        "base), best_fixed (the stored constant) or best_fixed_per_preference "
+                        "(a conditioned run)")
     p.add_argument("--eval-freq", type=int, help="env steps between validation runs")
     p.add_argument("--out", default="runs/sweep",
                    help="output folder: a run per seed and sweep.csv (default runs/sweep)")

@@ -34,7 +34,7 @@ def obs_statistics(vecnorm: Any) -> RunningMeanStd:
 #: the paper's fuzzy table, or for a conditioned policy (a ``"+preference"`` observation)
 #: ``best_fixed`` of the preference its observation shows (the nearest of the set;
 #: :class:`hydro_env.baselines.preferences.PreferenceTable`).
-RESIDUAL_BASES = ("fuzzy", "best_fixed_per_preference")
+RESIDUAL_BASES = ("fuzzy", "best_fixed", "best_fixed_per_preference")
 
 
 def residual_name(residual: Any, where: str | Path = "residual") -> str | None:
@@ -53,13 +53,21 @@ def residual_name(residual: Any, where: str | Path = "residual") -> str | None:
 def residual_base(residual: Any, table: Sequence[dict[str, Any]] | None = None,
                   action_range: str = "wide") -> Policy | None:
     """The scheduler a residual policy acts on top of, or None. ``table``: the
-    ``{"preference", "m_c", "b_c"}`` rows of ``best_fixed_per_preference`` (a sidecar records
-    them; default the stored tuning table)."""
+    ``{"preference", "m_c", "b_c"}`` rows of ``best_fixed_per_preference``, or the one
+    ``{"m_c", "b_c"}`` row of ``best_fixed`` (a sidecar records them; default the stored
+    tuning results)."""
     name = residual_name(residual)
     if name is None:
         return None
     if name == "fuzzy":
         return FuzzyScheduler()
+    if name == "best_fixed":
+        from hydro_env.baselines import FixedImpedance, load_best_fixed
+
+        if table is None:
+            return load_best_fixed(action_range=action_range)
+        (row,) = table
+        return FixedImpedance(row["m_c"], row["b_c"], action_range=action_range)
     from hydro_env.baselines.preferences import PreferenceTable, best_fixed_rows
 
     return PreferenceTable(list(table) if table is not None else best_fixed_rows(), action_range)

@@ -194,6 +194,47 @@ def test_residual_on_best_fixed_per_preference(tmp_path: Path) -> None:
         load_scheduler(out / "model.zip")
 
 
+def test_residual_on_best_fixed(tmp_path: Path) -> None:
+    """A run residual on best_fixed: the sidecar records its constant, the scheduler adds
+    that constant's action (the record's, not the stored file's), the ONNX graph does the
+    same, and a bad record or another action range is refused."""
+    from hydro_env.action import ActionMap
+    from hydro_env.baselines import load_best_fixed
+
+    out = tmp_path / "run"
+    train("ppo", tiny_config(tmp_path, "ppo"), timesteps=256, out=out, residual="best_fixed",
+          options=FAST)
+    side = read_yaml(out / "model.yaml")
+    const = load_best_fixed()
+    assert side["residual"] == "best_fixed"
+    assert side["residual_table"] == [{"m_c": const.m_c, "b_c": const.b_c}]
+    env = HydroImpedanceEnv()
+    obs = np.stack([env.reset(seed=s)[0] for s in range(8)])
+    sched = load_scheduler(out / "model.zip")
+    raw, _ = sched.model.predict(obs, deterministic=True)
+    amap = ActionMap.named("wide")
+    base = amap.to_action(const.m_c, const.b_c)
+    assert np.allclose(sched.predict(obs)[0], np.clip(raw + base, -1, 1), atol=1e-6)
+    side["residual_table"] = [{"m_c": const.m_c * 10, "b_c": const.b_c}]  # the record rules
+    (out / "model.yaml").write_text(yaml.safe_dump(side))
+    moved = amap.to_action(const.m_c * 10, const.b_c)
+    assert not np.allclose(moved, base)
+    assert np.allclose(load_scheduler(out / "model.zip").predict(obs)[0],
+                       np.clip(raw + moved, -1, 1), atol=1e-6)
+    if importlib.util.find_spec("onnxruntime") and importlib.util.find_spec("onnx"):
+        from hydro_env.agents.export import export_onnx, max_action_difference
+
+        onnx = export_onnx(out / "model.zip", tmp_path / "model.onnx")
+        assert max_action_difference(onnx, out / "model.zip", n=2000) <= 1e-5
+    side["residual_table"] = [{"m_c": 1e9, "b_c": const.b_c}]
+    (out / "model.yaml").write_text(yaml.safe_dump(side))
+    with pytest.raises(ValueError, match="a residual on best_fixed needs residual_table"):
+        load_scheduler(out / "model.zip")
+    with pytest.raises(ValueError, match="its constant is of the wide action range"):
+        train("ppo", tiny_config(tmp_path, "ppo", env_kwargs={"action_range": "paper"}),
+              timesteps=256, out=tmp_path / "no", residual="best_fixed", options=FAST)
+
+
 def test_the_preference_reward_scale_divides_each_episode_by_its_own_preference() -> None:
     """reward_scale best_fixed_per_preference: every reward is the environment's, divided by
     best_fixed's tuning cost at that episode's lambda, also on the step that ends an
