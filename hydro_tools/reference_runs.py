@@ -36,6 +36,9 @@ REFERENCE_SUITES = ("test", "shift")
 REFERENCE_BASELINES = ("best_fixed", "fuzzy")
 _FAMILY_KEYS = {"timesteps", "eval_freq"}
 _ALGO_KEYS = {"algo", "config", "family", "seeds"}
+#: an algorithm's optional keys: ``residual``, the base its policy acts on top of
+#: (hydro-train's --residual; hydro_env.agents.wrappers.RESIDUAL_BASES)
+_ALGO_OPTIONAL = {"residual"}
 
 
 @dataclass(frozen=True)
@@ -49,6 +52,7 @@ class RefAlgorithm:
     seeds: int  # seeds 0 .. seeds - 1
     timesteps: int  # environment steps per seed
     eval_freq: int  # steps between validations
+    residual: str | bool = False  # the base scheduler its policy acts on top of, or False
 
 
 def _whole(where: str, key: str, value: Any, hi: int) -> int:
@@ -75,8 +79,9 @@ def load_reference_config(path: str | Path | None = None) -> list[RefAlgorithm]:
     out = []
     for label, spec in dict(raw["algorithms"]).items():
         where = f"{p}: algorithms.{label}"
-        if not isinstance(spec, dict) or set(spec) != _ALGO_KEYS:
-            raise ValueError(f"{where}: expected the keys {sorted(_ALGO_KEYS)}")
+        if not isinstance(spec, dict) or not _ALGO_KEYS <= set(spec) <= _ALGO_KEYS | _ALGO_OPTIONAL:
+            raise ValueError(f"{where}: expected the keys {sorted(_ALGO_KEYS)} "
+                             f"(and optionally {sorted(_ALGO_OPTIONAL)})")
         if spec["algo"] not in (*ALGOS, "capql"):
             raise ValueError(f"{where}: algo must be one of {[*ALGOS, 'capql']}, got {spec['algo']!r}")
         if spec["family"] not in families:
@@ -84,10 +89,17 @@ def load_reference_config(path: str | Path | None = None) -> list[RefAlgorithm]:
         cfg = config_dir() / "agents" / str(spec["config"])
         if not cfg.is_file():
             raise ValueError(f"{where}: no recipe {cfg}")
+        residual = spec.get("residual", False)
+        if residual is not False:
+            from hydro_env.agents.wrappers import RESIDUAL_BASES
+
+            if residual not in RESIDUAL_BASES or spec["algo"] == "capql":
+                raise ValueError(f"{where}: residual must be one of {list(RESIDUAL_BASES)} "
+                                 f"(a hydro-train algorithm's), got {str(residual)[:40]!r}")
         fam = families[spec["family"]]
         out.append(RefAlgorithm(str(label), str(spec["algo"]), cfg, str(spec["family"]),
                                 _whole(where, "seeds", spec["seeds"], 1000), fam["timesteps"],
-                                fam["eval_freq"]))
+                                fam["eval_freq"], residual))
     return out
 
 
@@ -134,7 +146,7 @@ def _train_job(job: RefJob) -> str:
         return str(run)
     from hydro_env.agents.train import RunOptions, train
 
-    train(a.algo, a.config, timesteps=a.timesteps, seed=job.seed, out=run,
+    train(a.algo, a.config, timesteps=a.timesteps, seed=job.seed, out=run, residual=a.residual,
           options=RunOptions(eval_freq=a.eval_freq, overwrite=True, progress_bar=False,
                              verbose=False, command=job.command, evaluate=REFERENCE_SUITES))
     return str(run)
@@ -211,6 +223,7 @@ def _about(a: RefAlgorithm, out: Path, command: str) -> None:
     (folder / "about.yaml").write_text(dump_yaml({
         "label": a.label, "algo": a.algo, "recipe": f"configs/agents/{a.config.name}",
         "family": a.family, "timesteps": a.timesteps, "eval_freq": a.eval_freq,
+        **({"residual": a.residual} if a.residual is not False else {}),
         "seeds": list(range(a.seeds)), "command": command,
         "date": _dt.datetime.now(_dt.timezone.utc).strftime("%Y-%m-%d"), "machine": host}))
 

@@ -33,7 +33,9 @@ def test_the_command_reproduces_the_stored_table_and_the_readme_shows_it(tmp_pat
     block = readme.split("<!-- reference-table -->\n")[1].split("<!-- /reference-table -->")[0]
     assert block == (tmp_path / "readme_table.md").read_text()
     algos, _ = reference.load_results(RESULTS)
-    assert all(len(a.runs) >= 5 for a in algos.values())  # PPO: 6 of configs' 10 are stored
+    # every seed configs/reference.yaml asks for is stored
+    assert {k: len(a.runs) for k, a in algos.items()} == {
+        a.label: a.seeds for a in tool.load_reference_config()}
 
 
 SMALL = np.array([[0.1, 0.9, 0.5], [0.3, 0.7, 0.2], [0.8, 0.4, 0.6], [0.0, 1.2, 0.35]])
@@ -159,6 +161,8 @@ def test_the_run_plan_takes_every_algorithms_seed_in_turn_and_skips_finished_run
                                         "ppo_lagrangian_25", "ppo_lagrangian_250", "capql"}
     assert {a.label: a.seeds for a in algos}["ppo"] == 10
     assert all(a.seeds >= 5 for a in algos)
+    assert {a.label: a.residual for a in algos}["ppo_lagrangian_residual"] == "best_fixed"
+    assert {a.label: a.residual for a in algos}["ppo"] is False
     jobs = tool.plan(algos, tmp_path, "cmd")
     assert len(jobs) == sum(a.seeds for a in algos)
     first = [(j.algorithm.label, j.seed) for j in jobs[:len(algos)]]
@@ -180,6 +184,12 @@ def test_the_run_plan_takes_every_algorithms_seed_in_turn_and_skips_finished_run
      "nope.yaml, family: f, seeds: 1}}\n", "no recipe"),
     ("families: {f: {timesteps: 10, eval_freq: 1}}\nalgorithms: {a: {algo: ppo, config: "
      "ppo.yaml, family: g, seeds: 1}}\n", "family must be one of"),
+    ("families: {f: {timesteps: 10, eval_freq: 1}}\nalgorithms: {a: {algo: ppo, config: "
+     "ppo.yaml, family: f, seeds: 1, residual: switching}}\n", "a: residual must be one of"),
+    ("families: {f: {timesteps: 10, eval_freq: 1}}\nalgorithms: {a: {algo: capql, config: "
+     "capql.yaml, family: f, seeds: 1, residual: fuzzy}}\n", "a: residual must be one of"),
+    ("families: {f: {timesteps: 10, eval_freq: 1}}\nalgorithms: {a: {algo: ppo, config: "
+     "ppo.yaml, family: f, seeds: 1, base: fuzzy}}\n", "optionally \\['residual'\\]"),
 ])
 def test_a_bad_reference_config_names_its_field(tmp_path: Path, text: str, needle: str) -> None:
     path = tmp_path / "reference.yaml"

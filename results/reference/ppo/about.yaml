@@ -1,5 +1,6 @@
 algo: ppo
-command: python -m hydro_env.tools.reference_runs run --out results/reference --jobs 2
+command: python -m hydro_env.tools.reference_runs run --out results/reference --jobs
+  2 --algos ppo_lagrangian_residual,ppo
 date: '2026-12-24'
 eval_freq: 100000
 family: on_policy
@@ -8,7 +9,7 @@ machine:
   cores: 2
   cpu: AMD EPYC
   gymnasium: 1.4.0
-  load_1min: 0.29
+  load_1min: 0.99
   morl_baselines: 1.3.0
   numba: 0.68.1
   numpy: 2.4.6
