@@ -47,27 +47,31 @@ def obs_dim(sched: LearnedScheduler) -> int:
     return len(OBSERVATIONS[(sched.env_kwargs or {}).get("observation", "instant")])
 
 
+def _base_constants(sched: LearnedScheduler) -> tuple[np.ndarray, np.ndarray] | None:
+    """The constant actions a residual ``sched`` adds and the preferences they belong to
+    (``best_fixed``: one, at every preference), or None (not residual); ``ValueError`` for
+    a base that is not a constant (the fuzzy table)."""
+    from hydro_env.baselines import FixedImpedance
+    from hydro_env.baselines.preferences import PreferenceTable
+
+    from .wrappers import residual_name
+
+    if residual_name(sched.residual) == "fuzzy":
+        raise ValueError("a residual scheduler adds the fuzzy table's action, which is not a "
+                         "network: it cannot be exported to ONNX")
+    if isinstance(sched._base, PreferenceTable):
+        return sched._base.preferences, sched._base.actions
+    if isinstance(sched._base, FixedImpedance):
+        return np.zeros(1), sched._base.action.reshape(1, ACT_DIM)
+    return None
+
+
 def _torch_module(sched: LearnedScheduler) -> Any:
     """The deterministic, normalized policy of ``sched`` as a plain ``torch.nn.Module``."""
     import torch
     from torch import nn
 
-    from .wrappers import residual_name
-
-    base = residual_name(sched.residual)
-    if base == "fuzzy":
-        raise ValueError("a residual scheduler adds the fuzzy table's action, which is not a "
-                         "network: it cannot be exported to ONNX")
-    from hydro_env.baselines import FixedImpedance
-    from hydro_env.baselines.preferences import PreferenceTable
-
-    # the base's constants and the preferences they belong to (best_fixed: one, at every
-    # preference), or None (not residual)
-    table: tuple[np.ndarray, np.ndarray] | None = None
-    if isinstance(sched._base, PreferenceTable):
-        table = (sched._base.preferences, sched._base.actions)
-    elif isinstance(sched._base, FixedImpedance):
-        table = (np.zeros(1), sched._base.action.reshape(1, ACT_DIM))
+    table = _base_constants(sched)
     policy = sched.model.policy
     algo = type(sched.model).__name__
 

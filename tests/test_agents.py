@@ -815,7 +815,8 @@ def test_a_second_concurrent_training_is_refused(tmp_path: Path) -> None:
 SHIPPED_CONFIGS = {"ppo": "ppo", "sac": "sac", "td3": "td3", "tqc": "tqc",
                    "recurrent_ppo": "recurrent_ppo", "ppo_lagrangian": "ppo_lagrangian",
                    "ppo_lagrangian_25": "ppo_lagrangian",
-                   "ppo_lagrangian_clipped": "ppo_lagrangian", "ppo_preference": "ppo",
+                   "ppo_lagrangian_clipped": "ppo_lagrangian",
+                   "ppo_lagrangian_residual": "ppo_lagrangian", "ppo_preference": "ppo",
                    "ppo_preference_residual": "ppo", "ppo_preference_history": "ppo",
                    "capql": "capql"}
 
