@@ -11,7 +11,10 @@ a key that is not a name, and a whole number beyond 64 bits; a file larger than
 
 from __future__ import annotations
 
+import hashlib
+import pickle
 import re
+from collections import OrderedDict
 from pathlib import Path
 from typing import Any
 
@@ -97,27 +100,50 @@ _Loader.add_implicit_resolver(
 MAX_YAML_BYTES = 16 * 1024 * 1024
 
 
+#: Texts parsed in this process, by digest of their bytes: the parsed data, pickled, at most
+#: :data:`_PARSED_MAX` of them. PyYAML's pure-Python scanner takes 0.75 s for a 235 kB
+#: stored table and unpickling its result 0.7 ms; the stored tables are read many times
+#: over (the MPC report reads 6 files 30 times).
+_PARSED: OrderedDict[bytes, bytes] = OrderedDict()
+_PARSED_MAX = 64
+
+
+def _parse(path: Path, raw: bytes) -> Any:
+    """The data of ``raw`` (the bytes of ``path``), parsed once per process."""
+    key = hashlib.blake2b(raw, digest_size=20).digest()
+    if key in _PARSED:
+        _PARSED.move_to_end(key)
+        return pickle.loads(_PARSED[key])  # noqa: S301 - our own pickle of parsed YAML data
+    try:
+        text = raw.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        raise ValueError(f"{path}: not UTF-8 text (byte {exc.start})") from None
+    try:
+        data = yaml.load(text, Loader=_Loader)  # noqa: S506 - _Loader is a SafeLoader
+    except yaml.YAMLError as exc:
+        raise ValueError(f"{path}: not valid YAML: {' '.join(str(exc).split())}") from None
+    except RecursionError:
+        raise ValueError(f"{path}: nested too deeply to be a config") from None
+    _PARSED[key] = pickle.dumps(data, protocol=pickle.HIGHEST_PROTOCOL)
+    while len(_PARSED) > _PARSED_MAX:
+        _PARSED.popitem(last=False)
+    return data
+
+
 def read_yaml(path: str | Path) -> Any:
     """Read a YAML file with :class:`_Loader` (floats such as ``21.0e6`` parse as floats).
 
     A file that is not UTF-8, not valid YAML, nested too deeply, larger than
     :data:`MAX_YAML_BYTES`, or that holds what :class:`_Loader` refuses (aliases, anchors,
     duplicate or non-string keys, whole numbers beyond 64 bits) is a ``ValueError`` naming
-    the file.
+    the file. A text read before in this process is not parsed again: the data come back
+    as a fresh copy of the first parse (the same bytes give the same data; changing what
+    is returned changes nothing of a later read).
     """
     path = Path(path)
     if path.is_file() and path.stat().st_size > MAX_YAML_BYTES:
         raise ValueError(f"{path}: larger than {MAX_YAML_BYTES // 2**20} MB; not a config")
-    try:
-        text = path.read_text(encoding="utf-8")
-    except UnicodeDecodeError as exc:
-        raise ValueError(f"{path}: not UTF-8 text (byte {exc.start})") from None
-    try:
-        return yaml.load(text, Loader=_Loader)  # noqa: S506 - _Loader is a SafeLoader
-    except yaml.YAMLError as exc:
-        raise ValueError(f"{path}: not valid YAML: {' '.join(str(exc).split())}") from None
-    except RecursionError:
-        raise ValueError(f"{path}: nested too deeply to be a config") from None
+    return _parse(path, path.read_bytes())
 
 
 def config_dir() -> Path:

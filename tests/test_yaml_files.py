@@ -115,3 +115,30 @@ def test_a_model_file_asking_for_a_huge_network_is_refused_within_bounds(tmp_pat
     assert out.returncode == 2, out.stderr[-2000:]
     assert "layer widths in 1..4096" in out.stderr.strip().splitlines()[-1]
     assert gb < 1.0 and not (tmp_path / "r").exists()
+
+
+def test_a_text_read_again_is_parsed_once_and_comes_back_as_a_copy(
+        tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    """The same bytes are parsed once per process (counted), each read gets data of its own,
+    and a file rewritten with other bytes of the same length reads as its new text."""
+    import yaml
+
+    from hydro_env import yaml_files
+
+    calls = []
+    real = yaml.load
+    monkeypatch.setattr(yaml_files.yaml, "load",
+                        lambda *a, **k: calls.append(1) or real(*a, **k))  # noqa: S506
+    path = tmp_path / "t.yaml"
+    path.write_text("a: [1.0, 2.0]\nb: {c: x}\n")
+    first = read_yaml(path)
+    first["a"].append(3.0)
+    first["b"]["c"] = "changed"
+    again = read_yaml(tmp_path / ".." / tmp_path.name / "t.yaml")
+    assert again == {"a": [1.0, 2.0], "b": {"c": "x"}} and len(calls) == 1
+    path.write_text("a: [1.0, 5.0]\nb: {c: y}\n")  # same length, same second
+    assert read_yaml(path) == {"a": [1.0, 5.0], "b": {"c": "y"}} and len(calls) == 2
+    path.write_text("a: [1]\nb: *a\n")
+    for _ in range(2):  # a refused text is refused every time
+        with pytest.raises(ValueError, match="an alias"):
+            read_yaml(path)
