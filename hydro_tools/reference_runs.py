@@ -53,6 +53,7 @@ class RefAlgorithm:
     timesteps: int  # environment steps per seed
     eval_freq: int  # steps between validations
     residual: str | bool = False  # the base scheduler its policy acts on top of, or False
+    sbx: bool = False  # trained with SB3-JAX's twin (label <label>_sbx; --sbx)
 
 
 def _whole(where: str, key: str, value: Any, hi: int) -> int:
@@ -144,6 +145,11 @@ def _train_job(job: RefJob) -> str:
 
         train_capql(a.config, a.timesteps, a.eval_freq, job.seed, run, REFERENCE_SUITES)
         return str(run)
+    if a.sbx:
+        from hydro_env.agents.sbx_runs import train_sbx
+
+        train_sbx(a.algo, a.config, a.timesteps, a.eval_freq, job.seed, run, REFERENCE_SUITES)
+        return str(run)
     from hydro_env.agents.train import RunOptions, train
 
     train(a.algo, a.config, timesteps=a.timesteps, seed=job.seed, out=run, residual=a.residual,
@@ -224,13 +230,30 @@ def _about(a: RefAlgorithm, out: Path, command: str) -> None:
         "label": a.label, "algo": a.algo, "recipe": f"configs/agents/{a.config.name}",
         "family": a.family, "timesteps": a.timesteps, "eval_freq": a.eval_freq,
         **({"residual": a.residual} if a.residual is not False else {}),
+        **({"framework": "sbx-rl (SB3-JAX)"} if a.sbx else {}),
         "seeds": list(range(a.seeds)), "command": command,
         "date": _dt.datetime.now(_dt.timezone.utc).strftime("%Y-%m-%d"), "machine": host}))
 
 
+def sbx_twins(algorithms: Sequence[RefAlgorithm]) -> list[RefAlgorithm]:
+    """The algorithms with an SB3-JAX twin, as that twin: label ``<label>_sbx``, the same
+    recipe, budget and seeds (``run --sbx``; hydro_env.agents.sbx_runs)."""
+    import dataclasses
+
+    from hydro_env.agents.sbx_runs import SBX_ALGOS, sbx_class
+
+    twins = [dataclasses.replace(a, label=f"{a.label}_sbx", sbx=True) for a in algorithms
+             if a.algo in SBX_ALGOS and a.residual is False]
+    if not twins:
+        raise ValueError(f"--sbx: none of these algorithms has an SB3-JAX twin ({list(SBX_ALGOS)})")
+    sbx_class(twins[0].algo)  # an ImportError naming the extra, before anything runs
+    return twins
+
+
 def run(out: Path, labels: Sequence[str] | None, jobs: int, backend: str, address: str | None,
-        command: str) -> int:
-    """``run``: every incomplete run of the config, then the baselines; returns the exit code."""
+        command: str, sbx: bool = False) -> int:
+    """``run``: every incomplete run of the config (with ``sbx``, the SB3-JAX twins of its
+    off-policy algorithms instead), then the baselines; returns the exit code."""
     from tqdm import tqdm
 
     from hydro_env.benchmark.executor import executor_for
@@ -242,6 +265,8 @@ def run(out: Path, labels: Sequence[str] | None, jobs: int, backend: str, addres
             raise ValueError(f"--algos: unknown {unknown[0]!r}; configs/reference.yaml has "
                              f"{[a.label for a in algorithms]}")
         algorithms = [a for a in algorithms if a.label in labels]
+    if sbx:
+        algorithms = sbx_twins(algorithms)
     for a in algorithms:
         _about(a, out, command)
     todo = plan(algorithms, out, command)
@@ -288,6 +313,9 @@ def main(argv: list[str] | None = None) -> int:
     r.add_argument("--out", type=Path, default=Path("results/reference"),
                    help="the results folder (default results/reference)")
     r.add_argument("--algos", default="", help="comma list of labels (default: all)")
+    r.add_argument("--sbx", action="store_true",
+                   help="train the SB3-JAX twins of the off-policy algorithms (sac, td3, tqc) "
+                        "into <label>_sbx/ (pip install 'hydro-impedance[sbx]')")
     add_backend_arguments(r, jobs_default=2, jobs_help="trainings at a time")
     rep = sub.add_parser("report", help="the reference table and figures from the results files")
     rep.add_argument("dir", type=Path, help="a results folder (run's --out)")
@@ -299,12 +327,12 @@ def main(argv: list[str] | None = None) -> int:
     try:
         if a.command == "run":
             return run(a.out, [x for x in a.algos.split(",") if x], a.jobs, a.backend,
-                       a.address, line)
+                       a.address, line, sbx=a.sbx)
         from hydro_env.benchmark.reference_results import write_report
 
         write_report(a.dir, a.out or a.dir, stored_oracles(), figures=not a.no_figures)
         return 0
-    except (ValueError, FileNotFoundError) as exc:
+    except (ValueError, FileNotFoundError, ImportError) as exc:
         print(f"reference: {str(exc).splitlines()[0]}", file=sys.stderr)
         return 2
 

@@ -5,6 +5,7 @@ seed_report on the same code."""
 from __future__ import annotations
 
 import csv
+import importlib.util
 import shutil
 from pathlib import Path
 
@@ -14,6 +15,7 @@ from PIL import Image
 
 from hydro_env.benchmark import reference_results as reference
 from hydro_env.benchmark import stats
+from hydro_env.benchmark.protocol import suite as protocol_suite
 from hydro_env.tools import reference_runs as tool
 from hydro_env.tools import seed_report
 
@@ -227,3 +229,30 @@ def test_seed_report_aggregates_a_metrics_file_with_the_same_code(
     mean = np.mean([np.mean([m["total_cost"] for m in s.values()]) for s in seeds])
     assert cells[8].startswith(f"{mean:.4g} [")
     assert seed_report.main([str(path), "--group", "x=nope"]) == 2
+
+
+def test_sbx_twins_train_and_write_the_results_files(tmp_path: Path) -> None:
+    """SB3-JAX's SAC trained as a reference run (the [sbx] extra): the curve has a row per
+    validation and a final one, the evaluation every episode of the suite, and the report
+    reads the folder as an algorithm of its own."""
+    pytest.importorskip("sbx", reason="the sbx extra: pip install -e '.[sbx]'")
+    from hydro_env.agents.sbx_runs import train_sbx
+    from hydro_env.yaml_files import config_dir
+
+    out = tmp_path / "sac_sbx" / "seed_0"
+    train_sbx("sac", config_dir() / "agents" / "sac.yaml", 600, 300, 0, out, ("paper",),
+              validation_train_seeds=(5000, 5001))
+    curve = reference.read_curve(out / "curve.csv")
+    assert [(r["steps"], r["final"]) for r in curve] == [(304, 0), (600, 0), (640, 1)]
+    episodes = reference.read_evaluation(out / "evaluation.csv")["paper"]
+    assert len(episodes) == len(protocol_suite("paper"))
+    assert all(np.isfinite(m["total_cost"]) for m in episodes.values())
+
+
+def test_run_sbx_without_the_extra_names_it(tmp_path: Path) -> None:
+    """``run --sbx`` without sbx-rl installed: one line naming the extra, exit 2, nothing
+    trained."""
+    if importlib.util.find_spec("sbx") is not None:
+        pytest.skip("sbx-rl is installed here")
+    code = tool.main(["run", "--sbx", "--algos", "sac", "--out", str(tmp_path / "r")])
+    assert code == 2 and not (tmp_path / "r").exists()
