@@ -217,13 +217,17 @@ def plan(algorithms: Sequence[RefAlgorithm], out: Path, command: str) -> list[Re
 
 def _about(a: RefAlgorithm, out: Path, command: str) -> None:
     """``OUT/<label>/about.yaml``: what the runs were and where and when they ran."""
-    from importlib.metadata import version
+    from importlib.metadata import PackageNotFoundError, version
 
     from hydro_env.tools.speed import machine
 
     host = {k: (str(v) if isinstance(v, str) else v) for k, v in machine().items()}
-    for dist in ("torch", "stable_baselines3", "sb3_contrib", "morl_baselines"):
-        host[dist] = version(dist)
+    for dist in ("torch", "stable_baselines3", "sb3_contrib", "morl_baselines",
+                 *(("sbx-rl", "jax") if a.sbx else ())):
+        try:
+            host[dist] = version(dist)
+        except PackageNotFoundError:
+            host[dist] = "not installed"
     folder = out / a.label
     folder.mkdir(parents=True, exist_ok=True)
     (folder / "about.yaml").write_text(dump_yaml({
