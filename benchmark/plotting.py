@@ -60,7 +60,8 @@ def new_figure(figsize: tuple[float, float], **subplots: Any) -> tuple[Figure, A
 
 #: the modules whose code draws the figures: a PNG written by :func:`save_png` carries their
 #: digest, and ``tests/test_readme.py`` fails when a README image's digest is not today's
-DRAWING_MODULES = ("benchmark/plotting.py", "tools/fronts.py", "tools/fuzzy_cli.py")
+DRAWING_MODULES = ("benchmark/plotting.py", "benchmark/reference_plots.py", "tools/fronts.py",
+                   "tools/fuzzy_cli.py")
 #: the PNG text key of that digest
 STAMP_KEY = "hydro-impedance drawing code"
 
