@@ -1,6 +1,7 @@
 """The reference runs' off-policy learners on SB3-JAX (``sbx-rl``, the ``[sbx]`` extra).
 
-    python -m hydro_env.tools.reference_runs run --sbx --out results/reference
+    python -m hydro_env.tools.reference_runs run --sbx --out runs/reference_sbx
+    python -m hydro_env.tools.reference_runs report runs/reference_sbx
 
 SB3-JAX has a JAX twin of SAC, TD3 and TQC with SB3's interface; on this benchmark's
 batched VecEnv it trained 4.9-12.7 times faster than the torch classes in the same run
@@ -26,6 +27,7 @@ from typing import Any
 import numpy as np
 
 from hydro_env.benchmark.protocol import PAPER_LOAD_FIGS, VALIDATION_SEEDS
+from hydro_env.config import EnvConfig
 
 #: The algorithms with an SB3-JAX twin that the reference runs train with it
 SBX_ALGOS = ("sac", "td3", "tqc")
@@ -94,7 +96,7 @@ def train_sbx(algo: str, config: Path, timesteps: int, eval_freq: int, seed: int
     cfg, where = load_agent_config(algo, config)
     check_config(algo, cfg, where)
     hyper, policy_kwargs = model_arguments(cfg, where)
-    env_kwargs = {"observation": "instant", **dict(cfg.get("env_kwargs") or {})}
+    env_kwargs = {"observation": EnvConfig.observation, **dict(cfg.get("env_kwargs") or {})}
     venv = make_training_env(int(cfg.get("n_envs", 1)), seed, "train", False, env_kwargs,
                              cfg.get("normalize"))
     vecnorm = venv if isinstance(venv, VecNormalize) else None

@@ -9,7 +9,9 @@ budget, a validation every ``eval_freq`` steps) into ``OUT/<label>/seed_<n>/``, 
 final model is run on ``test`` and ``shift``; runs already complete are kept, so that a run
 stopped half-way continues. It also evaluates the baselines (``best_fixed``, ``fuzzy``) on
 the same suites into ``OUT/baselines/``. The jobs run on this machine's processes or on a
-Ray cluster (``--backend ray``), one training per worker.
+Ray cluster (``--backend ray``), one training per worker. ``run --sbx`` trains the SB3-JAX
+twins of the off-policy algorithms instead, into ``OUT/<label>_sbx/`` (the ``[sbx]`` extra;
+:mod:`hydro_env.agents.sbx_runs`).
 
 ``report`` reads only the results files (docs/benchmark.md "Reference results" documents
 them) and writes ``table.md``, ``curves_validation.png`` and one ``profile_<suite>.png``
