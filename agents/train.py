@@ -1206,11 +1206,7 @@ def _train_parser() -> argparse.ArgumentParser:
                    help="seed of the model and of the training envs (env i gets seed + i)")
     p.add_argument("--n-envs", type=int, help="parallel actuators (default: the config's)")
     p.add_argument("--out", default=None, help="output folder (default runs/<algo>_s<seed>)")
-    p.add_argument("--residual", nargs="?", const="fuzzy", default=False,
-                   choices=RESIDUAL_CHOICES, metavar="BASE",
-                   help="add the policy's action to a base scheduler's: fuzzy (the default "
-                        "base), best_fixed (the stored constant) or best_fixed_per_preference "
-                        "(a conditioned run)")
+    _add_residual_argument(p)
     p.add_argument("--resume", help="checkpoint .zip to continue from")
     p.add_argument("--overwrite", action="store_true",
                    help="replace an existing --out folder (as a whole, at the end)")
@@ -1228,6 +1224,15 @@ def _train_parser() -> argparse.ArgumentParser:
     return p
 
 
+def _add_residual_argument(p: argparse.ArgumentParser) -> None:
+    """``--residual [BASE]`` of a training and of a sweep."""
+    p.add_argument("--residual", nargs="?", const="fuzzy", default=False,
+                   choices=RESIDUAL_CHOICES, metavar="BASE",
+                   help="add the policy's action to a base scheduler's: fuzzy (the default "
+                        "base), best_fixed (the stored constant) or best_fixed_per_preference "
+                        "(a conditioned run)")
+
+
 def _sweep_parser() -> argparse.ArgumentParser:
     p = OneLineParser(prog="hydro-train sweep", description="Multi-seed sweep.")
     p.add_argument("--algo", choices=ALGOS, default="ppo", help="the SB3 algorithm (default ppo)")
@@ -1237,11 +1242,7 @@ def _sweep_parser() -> argparse.ArgumentParser:
     p.add_argument("--n-envs", type=int, help="parallel actuators per run (default: the config's)")
     p.add_argument("--seeds", default="0,1,2", help="comma list of seeds")
     add_backend_arguments(p, jobs_default=2, jobs_help="parallel trainings")
-    p.add_argument("--residual", nargs="?", const="fuzzy", default=False,
-                   choices=RESIDUAL_CHOICES, metavar="BASE",
-                   help="add the policy's action to a base scheduler's: fuzzy (the default "
-                        "base), best_fixed (the stored constant) or best_fixed_per_preference "
-                        "(a conditioned run)")
+    _add_residual_argument(p)
     p.add_argument("--eval-freq", type=int, help="env steps between validation runs")
     p.add_argument("--out", default="runs/sweep",
                    help="output folder: a run per seed and sweep.csv (default runs/sweep)")
