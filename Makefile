@@ -33,7 +33,7 @@ $(STAMP): pyproject.toml constraints.txt requirements-dev.txt
 
 venv: $(STAMP)
 
-## Default test run (its measured time beside one and two CPU-bound jobs: docs/speed.md): the type
+## Default test run (its measured time beside two CPU-bound jobs, in a fresh clone: docs/speed.md): the type
 ## check of every package, then the tests in two pytest-xdist workers (a test file per
 ## worker at a time: module fixtures are built once); slow tests are marked and excluded.
 test: typecheck
