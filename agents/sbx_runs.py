@@ -29,24 +29,31 @@ import numpy as np
 from hydro_env.benchmark.protocol import PAPER_LOAD_FIGS, VALIDATION_SEEDS
 from hydro_env.config import EnvConfig
 
-#: The algorithms with an SB3-JAX twin that the reference runs train with it
+#: The algorithms SB3-JAX has a twin of (bench_train --sbx measures them all)
+SBX_TWINS = ("ppo", "sac", "td3", "tqc")
+#: The ones the reference runs train with it (its PPO was slower than torch's)
 SBX_ALGOS = ("sac", "td3", "tqc")
 
 
-def sbx_class(algo: str) -> Any:
-    """SB3-JAX's class of ``algo``; an ImportError naming the extra without it. XLA runs on
-    one CPU thread, as torch does in a reference run (set before jax is imported)."""
+def one_xla_thread() -> None:
+    """XLA on one CPU thread, as torch here (takes effect when set before jax is imported)."""
     flags = os.environ.get("XLA_FLAGS", "")
     if "xla_cpu_multi_thread_eigen" not in flags:
         os.environ["XLA_FLAGS"] = (flags + " --xla_cpu_multi_thread_eigen=false "
                                    "intra_op_parallelism_threads=1").strip()
+
+
+def sbx_class(algo: str) -> Any:
+    """SB3-JAX's class of ``algo`` (one of :data:`SBX_TWINS`), XLA on one thread
+    (:func:`one_xla_thread`); an ImportError naming the extra without sbx-rl."""
+    one_xla_thread()
     try:
         import sbx
     except ImportError as exc:
         raise ImportError("SB3-JAX runs need sbx-rl: pip install 'hydro-impedance[sbx]'") from exc
-    if algo not in SBX_ALGOS:
-        raise ValueError(f"SB3-JAX runs: algo must be one of {list(SBX_ALGOS)}, got {algo!r}")
-    return {"sac": sbx.SAC, "td3": sbx.TD3, "tqc": sbx.TQC}[algo]
+    if algo not in SBX_TWINS:
+        raise ValueError(f"SB3-JAX: algo must be one of {list(SBX_TWINS)}, got {algo!r}")
+    return {"ppo": sbx.PPO, "sac": sbx.SAC, "td3": sbx.TD3, "tqc": sbx.TQC}[algo]
 
 
 class JaxScheduler:

@@ -25,6 +25,7 @@ from stable_baselines3.common.env_util import make_vec_env
 from stable_baselines3.common.vec_env import VecEnvWrapper, VecNormalize
 
 from hydro_env.agents.model_files import ON_POLICY, algorithm_class
+from hydro_env.agents.sbx_runs import SBX_TWINS, one_xla_thread, sbx_class
 from hydro_env.agents.train import load_agent_config, model_arguments
 from hydro_env.benchmark.outdir import OneLineParser
 from hydro_env.sb3_vec import make_sb3_vec_env
@@ -32,8 +33,6 @@ from hydro_env.tools.speed import Table, add_results_flag, command_line, record
 
 #: The algorithms measured by default
 ALGOS = ("ppo", "recurrent_ppo", "sac", "td3", "tqc")
-#: The ones SB3-JAX (sbx-rl) has a twin of
-SBX_ALGOS = ("ppo", "sac", "td3", "tqc")
 #: Default steps per measurement: on-policy (16 updates of ppo.yaml's 4096-step rollouts),
 #: RecurrentPPO (2 updates: an update whose minibatch holds an episode start runs
 #: sb3-contrib's LSTM step by step, about 100 s here, and Pendulum's 200-step episodes put
@@ -90,23 +89,6 @@ def measure(venv: Any, timesteps: int, cfg: dict[str, Any], path: str,
     return model.num_timesteps / wall, timed.seconds / wall
 
 
-def _one_xla_thread() -> None:
-    """XLA on one CPU thread, as torch here (set before jax is first imported)."""
-    import os
-
-    flags = os.environ.get("XLA_FLAGS", "")
-    if "xla_cpu_multi_thread_eigen" not in flags:
-        os.environ["XLA_FLAGS"] = (flags + " --xla_cpu_multi_thread_eigen=false "
-                                   "intra_op_parallelism_threads=1").strip()
-
-
-def sbx_class(algo: str) -> Any:
-    """SB3-JAX's class of ``algo`` (ImportError without sbx-rl)."""
-    import sbx  # XLA's threads: one, as torch's (_one_xla_thread, before jax is imported)
-
-    return {"ppo": sbx.PPO, "sac": sbx.SAC, "td3": sbx.TD3, "tqc": sbx.TQC}[algo]
-
-
 def _row(name: str, result: tuple[float, float] | str) -> tuple[str, str, str]:
     if isinstance(result, str):
         return name, result, ""
@@ -136,7 +118,7 @@ def main(argv: list[str] | None = None) -> None:
     if args.timesteps is not None and args.timesteps < 1:
         parser.error("--timesteps must be >= 1")
     torch.set_num_threads(1)
-    _one_xla_thread()
+    one_xla_thread()
     rows, notes = [], []
     for algo in algos:
         cfg, path = load_agent_config(algo)
@@ -144,7 +126,7 @@ def main(argv: list[str] | None = None) -> None:
         steps = args.timesteps or STEPS.get(algo, STEPS["on" if algo in ON_POLICY else "off"])
         hydro = measure(make_sb3_vec_env(n, seed=0), steps, cfg, path, cls)
         rows.append(_row(f"{algo}: HydroImpedance-v2 (batched SB3 VecEnv)", hydro))
-        if args.sbx and algo in SBX_ALGOS:  # right after its torch twin: the same load
+        if args.sbx and algo in SBX_TWINS:  # right after its torch twin: the same load
             try:
                 jax = measure(make_sb3_vec_env(n, seed=0), steps, cfg, path, sbx_class(algo))
                 rows.append(_row(f"{algo}: HydroImpedance-v2, sbx-rl (JAX)", jax))
