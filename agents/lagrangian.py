@@ -44,6 +44,7 @@ from typing import Any
 import numpy as np
 
 from hydro_env._startup import deferred_sigint
+from hydro_env.params import is_finite_number
 
 with deferred_sigint():
     from stable_baselines3.common.callbacks import BaseCallback
@@ -63,16 +64,13 @@ class LagrangianSettings:
     def __post_init__(self) -> None:
         for name, lo in (("cost_budget", 0.0), ("lagrangian_lr", 0.0), ("lagrangian_max", 0.0)):
             v = getattr(self, name)
-            if isinstance(v, bool) or not isinstance(v, (int, float)) or not np.isfinite(v) \
-                    or not v > lo:
+            if not is_finite_number(v) or not v > lo:
                 raise ValueError(f"{name} must be a finite number above {lo:g}, got {v!r}")
         c = self.cost_clip
-        if c is not None and (isinstance(c, bool) or not isinstance(c, (int, float))
-                              or not np.isfinite(c) or not c > 0):
+        if c is not None and not (is_finite_number(c) and c > 0):
             raise ValueError(f"cost_clip must be a finite number above 0 or null, got {c!r}")
         v = self.lagrangian_init
-        if isinstance(v, bool) or not isinstance(v, (int, float)) or not np.isfinite(v) \
-                or not 0.0 <= v <= self.lagrangian_max:
+        if not is_finite_number(v) or not 0.0 <= v <= self.lagrangian_max:
             raise ValueError(f"lagrangian_init must be in [0, lagrangian_max], got {v!r}")
 
 
