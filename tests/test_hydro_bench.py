@@ -225,8 +225,14 @@ def test_a_second_concurrent_run_is_refused(tiny_suite: Path, tmp_path: Path) ->
     deadline = time.perf_counter() + 60
     while not lock.exists() and first.poll() is None and time.perf_counter() < deadline:
         time.sleep(0.05)
-    second = subprocess.run(_bench_cmd(tiny_suite, out, "--overwrite"), env=env,
-                            capture_output=True, text=True, timeout=300)
+    # the first run holds its lock, stopped, while the second starts: on a quiet machine the
+    # tiny suite's run could otherwise end before the second's imports do
+    first.send_signal(signal.SIGSTOP)
+    try:
+        second = subprocess.run(_bench_cmd(tiny_suite, out, "--overwrite"), env=env,
+                                capture_output=True, text=True, timeout=300)
+    finally:
+        first.send_signal(signal.SIGCONT)
     assert first.wait(timeout=300) == 0
     assert second.returncode == 2 and "being written by process" in second.stderr
     assert {"metrics.csv", "summary.csv", "report.md"} <= set(_folder_state(out))
