@@ -585,6 +585,44 @@ def fill_obs(row, a_prev, t_frac, e, feat, d_hat, obs):  # noqa: ANN001, ANN201
 
 
 @_jit
+def _unit(v, lo, hi):  # noqa: ANN001, ANN201
+    """``v`` of the interval [lo, hi] mapped onto [-1, 1] (0 for an empty interval)."""
+    if hi > lo:
+        return _clip(2.0 * (v - lo) / (hi - lo) - 1.0, -1.0, 1.0)
+    return 0.0
+
+
+@_jit
+def fill_controller_obs(meas, c, mp, g, e, obs):  # noqa: ANN001, ANN201
+    """The controller kinds' entries (``hydro_env.features.CONTROLLER_ENTRIES``): what the
+    rig's controller holds at the step's last tick, never the true plant.
+
+    ``meas`` = (x1, x2, P1, P2, F_L, u_l): the measured position, m, and velocity, m/s, the
+    filtered chamber pressures, Pa, the filtered load force, N, and the load valve's command,
+    V; ``c``: the controller's state, ``mp`` its nominal plant, ``g`` the EDOBC gains, ``e``
+    the environment settings. Mirror of :func:`hydro_env.features.controller_entries`.
+    """
+    x1, x2, P1, P2, F_L, u_l = meas
+    v_s = e[E.v_max]  # the velocity scale, 0.05 m/s (Table 5's V_c range)
+    obs[O.position] = _unit(x1, mp[P.x_min], mp[P.x_max])
+    obs[O.velocity_measured] = _clip(x2 / v_s, -10.0, 10.0)
+    obs[O.pressure_1] = _clip(P1 / mp[P.Ps], -0.5, 1.5)
+    obs[O.pressure_2] = _clip(P2 / mp[P.Ps], -0.5, 1.5)
+    obs[O.load_force] = _clip(F_L / e[E.dF_Lmax], -2.0, 2.0)
+    obs[O.load_command] = _clip(u_l / e[E.u_max], -1.0, 1.0)
+    obs[O.observer_velocity] = _clip(c[C.x2p_hat] / v_s, -10.0, 10.0)
+    obs[O.b1_estimate] = _unit(c[C.b1_hat], g[G.b1_bounds_lo], g[G.b1_bounds_hi])
+    obs[O.b2_estimate] = _unit(c[C.b2_hat], g[G.b2_bounds_lo], g[G.b2_bounds_hi])
+    obs[O.b3_estimate] = _unit(c[C.b3_hat], g[G.b3_bounds_lo], g[G.b3_bounds_hi])
+    obs[O.integral_state] = _clip(c[C.integral] / g[G.integral_limit], -1.0, 1.0)
+    a3 = c[C.alpha3_prev]
+    obs[O.alpha3] = 0.0 if math.isnan(a3) else _clip(a3 / mp[P.Ps], -2.0, 2.0)
+    obs[O.alpha3_rate] = _clip(c[C.alpha3_dot] / (10.0 * mp[P.Ps]), -1.0, 1.0)
+    obs[O.velocity_filter_1] = _clip(c[C.z1] / v_s, -10.0, 10.0)
+    obs[O.velocity_filter_2] = _clip(c[C.z2] / v_s, -10.0, 10.0)
+
+
+@_jit
 def saturate(z2, bound):  # noqa: ANN001, ANN201
     """Mirror of :func:`hydro_env.metrics.saturate`: z^2/(1 + z^2/K), or z^2 when K = 0."""
     if bound > 0.0:
@@ -686,8 +724,12 @@ def finish_step(s, trace, done, flag, da2):  # noqa: ANN001, ANN201
     feat = s[B0.feat:B1.feat]
     if e[E.history] > 0.5:  # only the history observation shows them
         update_features(trace, done, e, feat)
-    fill_obs(last, a_prev, c[C.tick] * s[B0.g + G.dt] / e[E.duration], e, feat, c[C.d_hat],
-             s[B0.obs:B1.obs])
+    obs = s[B0.obs:B1.obs]
+    fill_obs(last, a_prev, c[C.tick] * s[B0.g + G.dt] / e[E.duration], e, feat, c[C.d_hat], obs)
+    if e[E.controller] > 0.5:  # only the controller kinds show them
+        fill_controller_obs((c[C.y_prev], last[TR.velocity_measured], c[C.P1f], c[C.P2f],
+                             c[C.F_f], last[TR.load_command]), c, s[B0.mp:B1.mp],
+                            s[B0.g:B1.g], e, obs)
 
 
 @_jit

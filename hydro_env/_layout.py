@@ -139,11 +139,12 @@ TRACE_NAMES = TRACE.names
 #: ``log_action`` is 1, hydro_env.action), the bound of each saturated cost term
 #: (``saturation``; 0: the unbounded quadratic), the episode's length (``duration``, s, and
 #: the same in control ticks, ``max_ticks``), the history features' switch and poles, and
-#: the episode's preference lambda = w_F/(w_v + w_F) (hydro_env.config.preference_of)
+#: the episode's preference lambda = w_F/(w_v + w_F) (hydro_env.config.preference_of), and the
+#: controller entries' switch (``controller``: 1 for the controller observation kinds)
 ENV_DERIVED = (
     "v_ref", "delta_floor", "delta_frac", "v_min", "v_max", "dFdt_min", "dFdt_max", "dF_Lmax",
     "m_c_min", "m_c_max", "b_c_min", "b_c_max", "u_max", "duration", "max_ticks", "a_max",
-    "log_action", "saturation", "history", "a_fast", "a_slow", "preference")
+    "log_action", "saturation", "history", "a_fast", "a_slow", "preference", "controller")
 #: environment settings, as the plant's slots are generated from its parameters
 ENV = Layout("Env", EnvConfig.slots() + ENV_DERIVED)
 #: the observation's history features (``hydro_env.features``): 1 kHz low-passes of measured
@@ -174,6 +175,11 @@ OBS = Layout("Obs", (
     "adjustment", "nominal_force", "valve", "prev_action_M", "prev_action_B", "time",
     "acceleration_command", "band_ratio_lp", "band_excess_lp", "velocity_error_lp",
     "adjustment_lp", "force_rate", "disturbance_estimate", "preference",
+    # the controller kinds' entries (hydro_env.features.CONTROLLER_ENTRIES): what the rig's
+    # controller holds, scaled (_kernel.fill_controller_obs)
+    "position", "velocity_measured", "pressure_1", "pressure_2", "load_force", "load_command",
+    "observer_velocity", "b1_estimate", "b2_estimate", "b3_estimate", "integral_state",
+    "alpha3", "alpha3_rate", "velocity_filter_1", "velocity_filter_2",
 ))
 
 

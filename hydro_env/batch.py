@@ -22,7 +22,7 @@ from typing import Any
 import numpy as np
 
 from . import _kernel
-from ._layout import ACCUM, BLOCK, ENV, INFO_START, N_BLOCK, N_TR, RESULT, R
+from ._layout import ACCUM, BLOCK, ENV, INFO_START, N_BLOCK, N_TR, RESULT, TR, R
 from .action import ActionMap
 from .config import PREFERENCE_DRAW, ConfigLike, EnvConfig, is_preference, preference_of, weights_of
 from .episode import (
@@ -247,6 +247,13 @@ class BatchCore:
         _kernel.reset_features(row, self.E[i], self.FEAT[i])
         _kernel.fill_obs(row, self.APREV[i], 0.0, self.E[i], self.FEAT[i], self.gains.d_hat0,
                          self.OBS[i])
+        if self.E[i, ENV.ix.controller] > 0.5:
+            # before the first tick the controller has measured nothing: its entries read the
+            # start (the first observation's row, the pressures with their offsets)
+            _kernel.fill_controller_obs(
+                (x0[0], v0, x0[2] + self.OFF[i, 0], x0[3] + self.OFF[i, 1],
+                 row[TR.load_force_measured], sc.load.evaluate(0.0)[0]),
+                self.C[i], self.MP[i], self.parts.g[i], self.E[i], self.OBS[i])
         return self.OBS[i, self.obs_index]
 
     def observe(self) -> np.ndarray:
@@ -273,6 +280,8 @@ class BatchCore:
             # run the history features (the history kinds)
             "history": float(self.observation.startswith("history")),
             "preference": preference_of(*self.config.velocity_force_weights()),
+            # fill the controller entries (the controller kinds)
+            "controller": float(self.observation.startswith("controller")),
             "a_fast": pole(TAU_FAST, self.sim.dt_control),  # the history features' poles
             "a_slow": pole(TAU_SLOW, self.sim.dt_control),
         })

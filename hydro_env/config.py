@@ -100,7 +100,8 @@ class EnvConfig:
     # "quadratic" (v2: the cost is the weighted sum of the two objectives) or "bounded"
     # (v1: saturated cost terms)
     reward: str = "quadratic"
-    # "instant" (13 entries) or "history" (18; hydro_env.features)
+    # "instant" (13 entries), "history" (18) or "controller" (29; hydro_env.features), each
+    # also "+preference" (one more)
     observation: str = "instant"
     # other Table 5 ranges and band; None: ImpedanceParams.default()
     impedance_params: ImpedanceParams | None = None

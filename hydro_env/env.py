@@ -83,8 +83,9 @@ class HydroImpedanceEnv(gym.Env[np.ndarray, np.ndarray]):
     ## Observation Space
 
     One flat ``Box`` of float32, of the kind chosen by ``observation``: ``Box(13,)`` for
-    ``"instant"`` (the default), ``Box(18,)`` for ``"history"``; ``"instant+preference"``
-    and ``"history+preference"`` append the episode's preference lambda in [0, 1] (see
+    ``"instant"`` (the default), ``Box(18,)`` for ``"history"``, ``Box(29,)`` for
+    ``"controller"``; ``"instant+preference"``, ``"history+preference"`` and
+    ``"controller+preference"`` append the episode's preference lambda in [0, 1] (see
     ``preference``). Signals are what the
     controller measures; each entry is clipped to its bounds. The instant entries are
     read at the step's last 1 ms tick:
@@ -117,7 +118,16 @@ class HydroImpedanceEnv(gym.Env[np.ndarray, np.ndarray]):
     | 14 | velocity_error_lp | velocity_error, low-passed, tau = 0.5 s | as velocity_error | [-10, 10] |
     | 15 | adjustment_lp | adjustment, low-passed, tau = 0.5 s | as adjustment | [-10, 10] |
     | 16 | force_rate | the signed filtered rate of measured F_L | / 1e5 N/s | [-1, 1] |
-    | 17 | disturbance_estimate | EDOBC's lumped-disturbance estimate d_hat (Eq. 31) | / dF_Lmax | [-1, 1] |
+    | 17 | disturbance_estimate | EDOBC's lumped-disturbance estimate d_hat (Eq. 32) | / dF_Lmax | [-1, 1] |
+
+    The controller kind (``observation="controller"``) is the history kind's first twelve
+    entries, then ``force_rate`` and ``disturbance_estimate`` (entries 12, 13), then fifteen
+    entries of what the rig's controller holds (entries 14-28): the measured position and
+    velocity, the filtered pressures and load force, the load valve's command, EDOBC's
+    observer, adaptive estimates, integral and virtual control, and the velocity filter's
+    states; every input from which the ``mpc`` scheduler rebuilds its rollouts, never the
+    true plant state, its parameters or the sensor offsets. ``hydro_env.features`` has the
+    table of their scalings and bounds, and the reference code.
 
     v_ref = max(10 % of the scenario's nominal velocity command, 1 mm/s). Entries
     0-2 are exactly the fuzzy scheduler's inputs (Eqs. 22-24) in both kinds, so the
@@ -208,7 +218,8 @@ class HydroImpedanceEnv(gym.Env[np.ndarray, np.ndarray]):
     - ``action_range``: ``"wide"`` (log-scaled), ``"paper"`` (Table 5) or a
       ``hydro_env.ActionMap``.
     - ``reward``: ``"quadratic"`` (the default) or ``"bounded"`` (v1's saturated terms).
-    - ``observation``: ``"instant"`` or ``"history"``, each also ``"+preference"``; see above.
+    - ``observation``: ``"instant"``, ``"history"`` or ``"controller"``, each also
+      ``"+preference"``; see above.
     - ``preference``: the trade-off lambda in [0, 1] between the velocity and the force
       term: w_v = 2(1 - lambda), w_F = 2 lambda (0.5: the default weights); ``"random"``
       draws it per episode from [0.05, 0.95] (or takes ``reset(options={"preference":
@@ -231,7 +242,9 @@ class HydroImpedanceEnv(gym.Env[np.ndarray, np.ndarray]):
       error cheap, and schedules that were worse on both objectives cost less.
       Everything else is v1's. ``gym.make("HydroImpedance-v1")`` still makes v1
       (``EnvConfig.make(hydro_env.V1_DEFAULTS)``, with a deprecation warning); its results
-      are in docs/benchmark.md's version history.
+      are in docs/benchmark.md's version history. A later addition that changes no
+      episode of the defaults: the optional ``"controller"`` observation kinds (rewards and
+      metrics are identical for the same seed and actions).
     - v1: episodes start in steady motion (``start: steady``); the default action
       range is wide and log-scaled (``action_range="wide"``); the per-tick cost
       terms saturate (``reward="bounded"``). The old behaviour is

@@ -1,6 +1,6 @@
 """The observation kinds of the environment, and the reference of the history features.
 
-Two observation kinds exist; both are selections from one superset that the compiled
+Three observation kinds exist (each also with ``+preference``); all are selections from one superset that the compiled
 kernel fills at every step (``hydro_env._layout.OBS``):
 
 - ``instant`` (the default of ``HydroImpedance-v2``): 13 entries, all read at the step's
@@ -19,11 +19,40 @@ kernel fills at every step (``hydro_env._layout.OBS``):
   | ``velocity_error_lp`` | the measured velocity error (xd_dot - x2_meas)/v_ref, tau = 0.5 s | [-10, 10] |
   | ``adjustment_lp`` | the adjustment ebar/v_ref, tau = 0.5 s | [-10, 10] |
   | ``force_rate`` | the signed rate of the measured load force / 1e5 N/s (Eq. 23's, signed) | [-1, 1] |
-  | ``disturbance_estimate`` | EDOBC's lumped-disturbance estimate (Eq. 31) / dF_Lmax | [-1, 1] |
+  | ``disturbance_estimate`` | EDOBC's lumped-disturbance estimate (Eq. 32) / dF_Lmax | [-1, 1] |
 
   With the shipped PPO recipe this observation trained *worse* than the instant one
   (docs/benchmark.md "Reporting learned schedulers"), so it is an option, not the
   default: a starting point for schedulers that identify the episode online.
+
+- ``controller`` (``observation="controller"``): the instant entries without the elapsed
+  fraction, the signed ``force_rate`` and ``disturbance_estimate`` of the history kind, and
+  fifteen entries of what the rig's controller holds at the step's last tick: every input
+  the ``mpc`` scheduler rebuilds its rollouts from (the measured position and velocity,
+  the filtered pressures, the load force, the last spool command, which is ``valve``, the
+  controller's own states, EDOBC's ``d_hat`` and the impedance rule's adjustment, which is
+  ``adjustment``). Never the true plant state, its parameters or the sensor offsets.
+  Scales: v_s = Table 5's v_max (0.05 m/s), Ps = 21 MPa and the stroke of the controller's
+  nominal model, the EDOBC projection sets of ``configs/edobc.yaml``:
+
+  | entry | meaning | scaling | bounds |
+  |---|---|---|---|
+  | ``position`` | measured position x1 | the nominal stroke [x_min, x_max] onto [-1, 1] | [-1, 1] |
+  | ``velocity_measured`` | the filtered velocity estimate x2_measured | / v_s | [-10, 10] |
+  | ``pressure_1``, ``pressure_2`` | the low-passed measured chamber pressures | / Ps | [-0.5, 1.5] |
+  | ``load_force`` | the low-passed measured load force F_L | / dF_Lmax | [-2, 2] |
+  | ``load_command`` | the load valve's command u_l | / 10 V | [-1, 1] |
+  | ``observer_velocity`` | EDOBC's observer state x2p_hat (Eq. 27) | / v_s | [-10, 10] |
+  | ``b1_estimate``, ``b2_estimate``, ``b3_estimate`` | EDOBC's adaptive estimates (Eqs. 29-31) | their projection set onto [-1, 1] | [-1, 1] |
+  | ``integral_state`` | the integral of the velocity error (Eq. 35) | / its anti-windup bound | [-1, 1] |
+  | ``alpha3`` | the virtual control alpha3 (Eq. 37), a pressure | / Ps (0 before the first tick) | [-2, 2] |
+  | ``alpha3_rate`` | its filtered rate | / (10 Ps per s) | [-1, 1] |
+  | ``velocity_filter_1``, ``_2`` | the velocity Butterworth filter's two states | / v_s | [-10, 10] |
+
+  Before the first tick the controller has measured nothing: the first observation reads
+  the start (its position and velocity, the pressures with their offsets).
+  :func:`controller_entries` is the plain reference of the compiled
+  ``hydro_env._kernel.fill_controller_obs``.
 
 Every low-pass is first order, updated at every 1 ms control tick from what the
 controller measures (never the true plant state), y += (1 - a)*(x - y) with
@@ -58,12 +87,28 @@ _BOUNDS = {"V_c": (0, 1), "dF_c": (-1, 1), "abs_dF_c_dt": (0, 1), "velocity_erro
            "prev_action_B": (-1, 1), "time": (0, 1), "acceleration_command": (-1, 1),
            "band_ratio_lp": (-10, 10), "band_excess_lp": (0, 9),
            "velocity_error_lp": (-10, 10), "adjustment_lp": (-10, 10), "force_rate": (-1, 1),
-           "disturbance_estimate": (-1, 1), "preference": (0, 1)}
+           "disturbance_estimate": (-1, 1), "preference": (0, 1),
+           "position": (-1, 1), "velocity_measured": (-10, 10), "pressure_1": (-0.5, 1.5),
+           "pressure_2": (-0.5, 1.5), "load_force": (-2, 2), "load_command": (-1, 1),
+           "observer_velocity": (-10, 10), "b1_estimate": (-1, 1), "b2_estimate": (-1, 1),
+           "b3_estimate": (-1, 1), "integral_state": (-1, 1), "alpha3": (-2, 2),
+           "alpha3_rate": (-1, 1), "velocity_filter_1": (-10, 10),
+           "velocity_filter_2": (-10, 10)}
 assert set(_BOUNDS) == set(OBS.names)
+
+#: Entries the controller kind adds to the instant ones (without the elapsed fraction): the
+#: signed force rate and EDOBC's disturbance estimate of the history kind, then what the rig's
+#: controller holds (:func:`controller_entries`)
+CONTROLLER_ENTRIES = ("position", "velocity_measured", "pressure_1", "pressure_2", "load_force",
+                      "load_command", "observer_velocity", "b1_estimate", "b2_estimate",
+                      "b3_estimate", "integral_state", "alpha3", "alpha3_rate",
+                      "velocity_filter_1", "velocity_filter_2")
 
 _INSTANT = OBS.names[:OBS.names.index("acceleration_command") + 1]
 #: The slots of each observation kind, in order.
 _HISTORY = tuple(n for n in _INSTANT if n != "time") + HISTORY_ENTRIES
+_CONTROLLER = (tuple(n for n in _INSTANT if n != "time") + ("force_rate", "disturbance_estimate")
+               + CONTROLLER_ENTRIES)
 OBSERVATIONS: dict[str, tuple[str, ...]] = {
     "instant": _INSTANT,
     "history": _HISTORY,
@@ -71,6 +116,8 @@ OBSERVATIONS: dict[str, tuple[str, ...]] = {
     # (EnvConfig.preference; "random" draws it per episode)
     "instant+preference": _INSTANT + ("preference",),
     "history+preference": _HISTORY + ("preference",),
+    "controller": _CONTROLLER,
+    "controller+preference": _CONTROLLER + ("preference",),
 }
 
 
@@ -152,3 +199,51 @@ def history_features(start: Mapping[str, float], traces: Mapping[str, np.ndarray
             ys[k] = y
         out[name] = ys
     return out
+
+
+def _unit(v: float, lo: float, hi: float) -> float:
+    """``v`` of [lo, hi] mapped onto [-1, 1], clipped (0 for an empty interval)."""
+    return float(_clip(2.0 * (v - lo) / (hi - lo) - 1.0, -1.0, 1.0)) if hi > lo else 0.0
+
+
+def controller_entries(measured: Mapping[str, float], state: Mapping[str, float],
+                       model: Any, gains: Any, v_max: float, dF_Lmax: float, u_max: float
+                       ) -> dict[str, float]:
+    """The controller kinds' entries of one step (the reference of the compiled
+    ``hydro_env._kernel.fill_controller_obs``).
+
+    Args:
+        measured: ``x1`` (m) and ``x2`` (m/s), the measured position and velocity; ``P1``,
+            ``P2`` (Pa), the filtered chamber pressures; ``F_L`` (N), the filtered load force;
+            ``u_l`` (V), the load valve's command.
+        state: the controller's state by name (``hydro_env._layout.CONTROLLER``).
+        model: the controller's nominal plant (``ActuatorParams``, with ``x_min``, ``x_max``).
+        gains: the EDOBC gains (``EdobcParams``: the projection sets and the integral's bound).
+        v_max: the velocity scale, m/s (Table 5's 0.05); dF_Lmax: the force scale, N
+            (Table 5's 76970); u_max: the valve command's bound, V.
+
+    Returns:
+        Every name of :data:`CONTROLLER_ENTRIES`, scaled and clipped to its bounds.
+    """
+    def clip(name: str, v: float) -> float:
+        lo, hi = _BOUNDS[name]
+        return float(_clip(v, lo, hi))
+
+    a3 = float(state["alpha3_prev"])
+    return {
+        "position": _unit(measured["x1"], model.x_min, model.x_max),
+        "velocity_measured": clip("velocity_measured", measured["x2"] / v_max),
+        "pressure_1": clip("pressure_1", measured["P1"] / model.Ps),
+        "pressure_2": clip("pressure_2", measured["P2"] / model.Ps),
+        "load_force": clip("load_force", measured["F_L"] / dF_Lmax),
+        "load_command": clip("load_command", measured["u_l"] / u_max),
+        "observer_velocity": clip("observer_velocity", state["x2p_hat"] / v_max),
+        "b1_estimate": _unit(state["b1_hat"], *gains.b1_bounds),
+        "b2_estimate": _unit(state["b2_hat"], *gains.b2_bounds),
+        "b3_estimate": _unit(state["b3_hat"], *gains.b3_bounds),
+        "integral_state": clip("integral_state", state["integral"] / gains.integral_limit),
+        "alpha3": 0.0 if math.isnan(a3) else clip("alpha3", a3 / model.Ps),
+        "alpha3_rate": clip("alpha3_rate", state["alpha3_dot"] / (10.0 * model.Ps)),
+        "velocity_filter_1": clip("velocity_filter_1", state["z1"] / v_max),
+        "velocity_filter_2": clip("velocity_filter_2", state["z2"] / v_max),
+    }

@@ -112,3 +112,85 @@ def test_history_filters_have_their_time_constants() -> None:
 def test_unknown_observation_kind_is_refused() -> None:
     with pytest.raises(ValueError, match="observation must be one of"):
         HydroImpedanceEnv(observation="full")
+
+
+def _controller_reference(env: HydroImpedanceEnv) -> dict[str, float]:
+    """The controller entries of the last full step, recomputed by the plain reference from
+    the core's controller state and the step's last trace row."""
+    from hydro_env._layout import CONTROLLER, TRACE
+    from hydro_env.features import controller_entries
+    from hydro_env.params import ActuatorParams, EdobcParams
+
+    c = CONTROLLER.unpack(env.core.C[0])
+    last = env.core.TRACE[0, -1]
+    measured = {"x1": c["y_prev"], "x2": last[TRACE.ix.velocity_measured], "P1": c["P1f"],
+                "P2": c["P2f"], "F_L": c["F_f"], "u_l": last[TRACE.ix.load_command]}
+    imp, model = ImpedanceParams.default(), ActuatorParams.default()
+    return controller_entries(measured, c, model, EdobcParams.default(), imp.v_max,
+                              imp.dF_Lmax, model.u_max)
+
+
+@pytest.mark.parametrize("scenario", ["train", "paper_fig13"])
+def test_controller_entries_match_the_reference(scenario: str) -> None:
+    """Every controller entry the kernel fills equals the plain reference computed from the
+    controller's state after the step, at float32 resolution, at every step."""
+    from hydro_env.features import CONTROLLER_ENTRIES
+
+    env = HydroImpedanceEnv(scenario=scenario, observation="controller")
+    names = obs_names("controller")
+    obs, _ = env.reset(seed=5)
+    rng = np.random.default_rng(5)
+    moved = set()
+    for _ in range(150):
+        obs, _, term, trunc, _ = env.step(rng.uniform(-1, 1, 2).astype(np.float32))
+        ref = _controller_reference(env)
+        for entry in CONTROLLER_ENTRIES:
+            got = float(obs[names.index(entry)])
+            assert got == pytest.approx(np.float32(ref[entry]), rel=1e-6, abs=1e-7), entry
+            if abs(got) > 1e-6:
+                moved.add(entry)
+        if term or trunc:
+            break
+    # every entry carries a signal on these episodes (none is a constant zero)
+    assert moved == set(CONTROLLER_ENTRIES)
+
+
+def test_the_controller_kind_shares_the_dynamics_and_holds_what_mpc_reads() -> None:
+    """The controller kind changes no episode (the same rewards and common entries as the
+    instant kind), and the deployable ``mpc``'s rollout start is rebuilt from its entries:
+    the measured position and velocity, the filtered pressures, the load pressure from the
+    load force, the spool at the last command and EDOBC's d_hat."""
+    from hydro_env._layout import BLOCK, STATE
+    from hydro_env.baselines.mpc import rollout_blocks
+    from hydro_env.params import ActuatorParams, EdobcParams
+
+    runs = {k: _rollout(k, seed=11, n=120) for k in ("instant", "controller")}
+    assert runs["instant"][2] == runs["controller"][2]
+    names = obs_names("controller")
+    assert len(names) == 29 and "time" not in names
+    for name in obs_names("instant"):
+        if name in names:
+            assert np.array_equal(np.array(runs["instant"][1])[:, obs_names("instant").index(name)],
+                                  np.array(runs["controller"][1])[:, names.index(name)]), name
+    env, _, _, obs = runs["controller"]
+    core = env.core
+    start = rollout_blocks(core.S[:1], core.TRACE[:1, -1], privileged=False, nominal_substeps=4)[0]
+    x = start[BLOCK.start.x:BLOCK.stop.x]
+    model, gains, imp = ActuatorParams.default(), EdobcParams.default(), ImpedanceParams.default()
+    o = dict(zip(names, obs.astype(float), strict=True))
+    rebuilt = {
+        "x1": model.x_min + (o["position"] + 1.0) / 2.0 * (model.x_max - model.x_min),
+        "x2": o["velocity_measured"] * imp.v_max,
+        "P1": o["pressure_1"] * model.Ps, "P2": o["pressure_2"] * model.Ps,
+        "PL": o["load_force"] * imp.dF_Lmax / model.A_L + model.Pt,
+        "xv": o["valve"] * model.u_max,
+    }
+    for key, value in rebuilt.items():
+        want = x[STATE.names.index(key)]
+        assert value == pytest.approx(want, rel=1e-6, abs=1e-9 * max(1.0, abs(want)) + 1e-7), key
+    from hydro_env.scenario import PH
+
+    d_hat = start[BLOCK.start.dist + PH.offset]  # the held disturbance: EDOBC's d_hat
+    assert o["disturbance_estimate"] * imp.dF_Lmax == pytest.approx(d_hat, rel=1e-6, abs=1e-3)
+    assert gym.make("HydroImpedance-v2", observation="controller+preference"
+                    ).observation_space.shape == (30,)
