@@ -1,7 +1,7 @@
 """The observation kinds of the environment, and the reference of the history features.
 
-Three observation kinds exist (each also with ``+preference``); all are selections from one superset that the compiled
-kernel fills at every step (``hydro_env._layout.OBS``):
+Three observation kinds exist (each also with ``+preference``); all are selections from one
+superset that the compiled kernel fills at every step (``hydro_env._layout.OBS``):
 
 - ``instant`` (the default of ``HydroImpedance-v2``): 13 entries, all read at the step's
   last 1 ms tick: the fuzzy inputs of Eqs. 22-24, the errors, the band ratio, the
@@ -43,7 +43,7 @@ kernel fills at every step (``hydro_env._layout.OBS``):
   | ``load_force`` | the low-passed measured load force F_L | / dF_Lmax | [-2, 2] |
   | ``load_command`` | the load valve's command u_l | / 10 V | [-1, 1] |
   | ``observer_velocity`` | EDOBC's observer state x2p_hat (Eq. 27) | / v_s | [-10, 10] |
-  | ``b1_estimate``, ``b2_estimate``, ``b3_estimate`` | EDOBC's adaptive estimates (Eqs. 29-31) | their projection set onto [-1, 1] | [-1, 1] |
+  | ``b1_estimate``, ``b2_``, ``b3_`` | the estimates (Eqs. 29-31) | projection set onto [-1, 1] | [-1, 1] |
   | ``integral_state`` | the integral of the velocity error (Eq. 35) | / its anti-windup bound | [-1, 1] |
   | ``alpha3`` | the virtual control alpha3 (Eq. 37), a pressure | / Ps (0 before the first tick) | [-2, 2] |
   | ``alpha3_rate`` | its filtered rate | / (10 Ps per s) | [-1, 1] |

@@ -162,7 +162,7 @@ def test_the_controller_kind_shares_the_dynamics_and_holds_what_mpc_reads() -> N
     load force, the spool at the last command and EDOBC's d_hat."""
     from hydro_env._layout import BLOCK, STATE
     from hydro_env.baselines.mpc import rollout_blocks
-    from hydro_env.params import ActuatorParams, EdobcParams
+    from hydro_env.params import ActuatorParams
 
     runs = {k: _rollout(k, seed=11, n=120) for k in ("instant", "controller")}
     assert runs["instant"][2] == runs["controller"][2]
@@ -176,7 +176,7 @@ def test_the_controller_kind_shares_the_dynamics_and_holds_what_mpc_reads() -> N
     core = env.core
     start = rollout_blocks(core.S[:1], core.TRACE[:1, -1], privileged=False, nominal_substeps=4)[0]
     x = start[BLOCK.start.x:BLOCK.stop.x]
-    model, gains, imp = ActuatorParams.default(), EdobcParams.default(), ImpedanceParams.default()
+    model, imp = ActuatorParams.default(), ImpedanceParams.default()
     o = dict(zip(names, obs.astype(float), strict=True))
     rebuilt = {
         "x1": model.x_min + (o["position"] + 1.0) / 2.0 * (model.x_max - model.x_min),
