@@ -27,8 +27,8 @@ import numpy as np
 from tqdm import tqdm
 
 from hydro_env._startup import deferred_sigint
-from hydro_env.baselines.mpc import MpcScheduler, load_mpc, rollout_blocks
-from hydro_env.env import HydroImpedanceEnv, HydroImpedanceVectorEnv
+from hydro_env.baselines.mpc import MpcScheduler, load_mpc
+from hydro_env.env import HydroImpedanceEnv
 from hydro_env.features import check_observation
 from hydro_env.yaml_files import config_dir, read_yaml
 
@@ -38,6 +38,7 @@ with deferred_sigint():  # torch's import must not be cut by a Ctrl-C (hydro_env
 
 from .model_files import write_sidecar
 from .normalizing import saved_with
+from .teacher import label
 
 #: Train draws of each seed's recipe: seed k draws from k * SEED_BLOCK on (below 1000, as
 #: every trainer's draws are: hydro_env.benchmark.protocol)
@@ -120,36 +121,10 @@ class ImitationSpec:
 def collect(network: Any, mpc: MpcScheduler, seeds: list[int], observation: str
             ) -> tuple[np.ndarray, np.ndarray]:
     """Observations and ``mpc``'s decisions at them, one per decision time of ``mpc``, over
-    one episode per seed; ``network`` (``obs -> action``) drives, or ``mpc`` with None."""
-    venv = HydroImpedanceVectorEnv(num_envs=len(seeds), scenario="train",
-                                   observation=observation, preference="random")
-    mpc.bind(venv.core)
-    core = venv.core
-    obs, _ = venv.reset(seed=[int(s) for s in seeds])
-    running = np.ones(len(seeds), dtype=bool)
-    xs, ys = [], []
-    step, interval = 0, mpc.settings.interval
-    while running.any():
-        rows = np.flatnonzero(running)
-        due = step >= 1 and (step - 1) % interval == 0
-        if network is None:
-            action, _ = mpc.predict(obs)  # decides at the same steps
-            label = action[rows] if due else None
-        else:
-            action = network(obs)
-            label = None
-            if due:
-                start = rollout_blocks(core.S[rows], core.TRACE[rows, -1], privileged=False,
-                                       nominal_substeps=mpc.substeps)
-                label = mpc.search(start, core.n_ticks)
-        if label is not None:
-            xs.append(obs[rows].copy())
-            ys.append(np.asarray(label, dtype=np.float32))
-        core.step(core.check_actions(action, running), running)
-        running &= ~(core.terminated() | core.truncated())
-        obs = core.observe()
-        step += 1
-    return np.concatenate(xs), np.concatenate(ys)
+    one episode per seed; ``network`` (``obs -> action``) drives, or ``mpc`` with None
+    (the decisions of :func:`hydro_env.agents.teacher.label`, without the grid's costs)."""
+    labels = label(network, mpc, seeds, observation)
+    return labels.obs, labels.action
 
 
 def statistics(x: np.ndarray) -> dict[str, Any]:

@@ -255,6 +255,12 @@ class MpcScheduler:
         self._first = load_best_fixed(action_range=core.action_map).action
         self._distance = np.linalg.norm(self.candidates - self._first, axis=1)
 
+    @property
+    def first_action(self) -> np.ndarray:
+        """The action of each episode's step 0, before any measurement (the stored best
+        constant); set by :meth:`bind`."""
+        return self._first
+
     def choose(self, costs: np.ndarray) -> np.ndarray:
         """The index of each row's chosen candidate: the cheapest, where several are within
         ``settings.tie`` of the cheapest (inside the band every candidate costs the same) the
@@ -264,9 +270,11 @@ class MpcScheduler:
         dist = np.where(near, self._distance[None, :], np.inf)
         return np.argmin(dist, axis=1)
 
-    def search(self, start: np.ndarray, n_ticks: int) -> np.ndarray:
+    def search(self, start: np.ndarray, n_ticks: int, grid_costs: bool = False) -> Any:
         """The chosen action of each rollout start: the grid, then ``refine`` local rounds,
-        every round on the same sensor-noise path of each start."""
+        every round on the same sensor-noise path of each start. With ``grid_costs``, the
+        pair (actions, the (n, K) rollout costs of the grid's candidates), the teacher data
+        of ``hydro_env.agents.teacher``."""
         st = self.settings
         noise = self.rng.standard_normal((start.shape[0], st.horizon * n_ticks, 4))
         costs = rollout_costs(start, self.candidates, st.horizon, n_ticks, noise)
@@ -283,6 +291,8 @@ class MpcScheduler:
             better = c_j < best_cost * (1.0 - st.tie)  # move only for a real improvement
             best = np.where(better[:, None], local[np.arange(len(j)), j], best)
             best_cost = np.where(better, c_j, best_cost)
+        if grid_costs:
+            return best.astype(np.float32), costs
         return best.astype(np.float32)
 
     def predict(self, observation: np.ndarray, state: Any = None, episode_start: Any = None,
