@@ -212,14 +212,34 @@ def read_labels(path: str | Path) -> Labels:
         raise ValueError(f"{path}: {exc}") from None
 
 
+def load_driver(path: str | Path) -> Any:
+    """The network that drives a DAgger round: a cost-to-go network's ``.pt``
+    (:mod:`hydro_env.agents.amortized`) or an SB3 scheduler's ``.zip``; either has
+    ``predict`` and ``env_kwargs`` (torch's modules, loaded only here)."""
+    if Path(path).suffix == ".pt":
+        from .amortized import load
+
+        return load(path)
+    from .scheduler import load_scheduler
+
+    return load_scheduler(path)
+
+
+def driver_observation(driver: Any) -> str:
+    """The observation kind a driver acts on (its environment's, default ``instant``)."""
+    return str((getattr(driver, "env_kwargs", None) or {}).get("observation", "instant"))
+
+
 def _label_chunk(job: tuple[list[int], str, str | None]) -> Labels:
-    """One executor task: label ``seeds`` (``mpc`` driving, or the model at ``driver``)."""
+    """One executor task: label ``seeds`` (``mpc`` driving, or the model at ``driver``: an
+    SB3 scheduler's ``.zip`` or a cost-to-go network's ``.pt``)."""
     seeds, observation, driver = job
     network = None
     if driver is not None:
-        from hydro_env.agents.scheduler import load_scheduler
-
-        sched = load_scheduler(driver)
+        sched = load_driver(driver)
+        if driver_observation(sched) != observation:
+            raise ValueError(f"{driver} acts on the {driver_observation(sched)!r} observation, "
+                             f"the labels record {observation!r}")
         network = lambda o: sched.predict(o, deterministic=True)[0]  # noqa: E731
     return label(network, load_mpc(), seeds, observation)
 

@@ -21,7 +21,16 @@ from pathlib import Path
 
 from tqdm import tqdm
 
-from hydro_env.agents.teacher import MINARI_ID, Labels, generate, read_labels, to_minari, write_labels
+from hydro_env.agents.teacher import (
+    MINARI_ID,
+    Labels,
+    driver_observation,
+    generate,
+    load_driver,
+    read_labels,
+    to_minari,
+    write_labels,
+)
 from hydro_env.benchmark.executor import add_backend_arguments, executor_from_args
 from hydro_env.benchmark.outdir import OneLineParser
 from hydro_env.features import OBSERVATIONS
@@ -77,8 +86,13 @@ def main(argv: list[str] | None = None) -> int:
             p.error(f"--chunk must be a positive integer, got {a.chunk}")
         if a.out.suffix != ".npz":
             p.error(f"--out must name a .npz file, got {a.out}")
-        if a.driver is not None and not a.driver.is_file():
-            p.error(f"--driver: no model at {a.driver}")
+        if a.driver is not None:
+            try:
+                kind = driver_observation(load_driver(a.driver))
+            except (ValueError, FileNotFoundError) as exc:
+                p.error(f"--driver: {exc}")
+            if kind != a.observation:
+                p.error(f"--driver acts on the {kind!r} observation; give --observation {kind}")
         executor = executor_from_args(a, p)
         t0 = time.perf_counter()
         tasks = -(-len(seeds) // a.chunk)

@@ -1,0 +1,101 @@
+"""``python -m hydro_env.tools.amortized_runs``: fit cost-to-go networks to teacher data, and
+measure them on ``validation``.
+
+    python -m hydro_env.tools.amortized_runs fit runs/teacher/bc.npz --seed 0 --out runs/ctg/r0.pt
+    python -m hydro_env.tools.amortized_runs validate runs/ctg/r0.pt --preferences 0.5,0.75,0.9
+
+``fit`` fits the recipe of ``--config`` (default ``configs/amortized.yaml``;
+:mod:`hydro_env.agents.amortized`) to the joined label files of
+``python -m hydro_env.tools.teacher_data generate``. A DAgger round is ``teacher_data
+generate --driver r0.pt`` (the network drives, ``mpc`` labels what it visits) followed by a
+``fit`` on every file so far. ``validate`` prints the network's mean and median cost on the
+``validation`` suite at each preference, beside ``best_fixed``'s on the same episodes, and
+the fraction of episodes where it costs less (nothing but ``validation`` is looked at).
+"""
+
+from __future__ import annotations
+
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+from tqdm import tqdm
+
+from hydro_env.agents.amortized import CostToGoSpec, fit, load, save
+from hydro_env.agents.teacher import Labels, read_labels
+from hydro_env.baselines.best_fixed import load_best_fixed
+from hydro_env.benchmark.outdir import OneLineParser
+from hydro_env.benchmark.protocol import VALIDATION_SEEDS, validation_suite
+from hydro_env.evaluation import suite_metrics
+from hydro_env.yaml_files import config_dir
+
+
+def validation_table(path: Path, preferences: list[float], draws: int) -> str:
+    """The network's validation costs at each preference, beside ``best_fixed``'s."""
+    sched = load(path)
+    suite = validation_suite(train_seeds=VALIDATION_SEEDS[:draws])
+    lines = ["| lambda | mean | median | best_fixed mean | best_fixed median | "
+             "P(cost < best_fixed) |", "|---|---|---|---|---|---|"]
+    for lam in preferences:
+        mine = np.array([r["total_cost"] for r in suite_metrics(
+            sched, suite, observation=sched.spec.observation, preference=lam)])
+        base = np.array([r["total_cost"] for r in suite_metrics(
+            load_best_fixed(), suite, preference=lam)])
+        lines.append(f"| {lam:g} | {mine.mean():.4g} | {np.median(mine):.4g} | {base.mean():.4g} | "
+                     f"{np.median(base):.4g} | {np.mean(mine < base):.3f} |")
+    return "\n".join(lines)
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Command line (see the module docstring)."""
+    p = OneLineParser(prog="python -m hydro_env.tools.amortized_runs",
+                      description="Fit cost-to-go networks to mpc's teacher data; validate them.")
+    sub = p.add_subparsers(dest="cmd", required=True)
+    f = sub.add_parser("fit", help="fit the recipe to label files")
+    f.add_argument("labels", type=Path, nargs="+", help="files of teacher_data generate")
+    f.add_argument("--config", type=Path, default=config_dir() / "amortized.yaml",
+                   help="the recipe (default configs/amortized.yaml)")
+    f.add_argument("--seed", type=int, default=0, help="the network's seed (default 0)")
+    f.add_argument("--out", type=Path, required=True, help="the network's file (.pt)")
+    v = sub.add_parser("validate", help="validation costs at each preference")
+    v.add_argument("model", type=Path, help="a file of fit")
+    v.add_argument("--preferences", default="0.5,0.75,0.9", help="comma list in [0, 1]")
+    v.add_argument("--draws", type=int, default=len(VALIDATION_SEEDS),
+                   help=f"validation's train draws used, the first N (default {len(VALIDATION_SEEDS)})")
+    a = p.parse_args(argv)
+    cmd = "python -m hydro_env.tools.amortized_runs " + " ".join(sys.argv[1:] if argv is None else argv)
+    if a.cmd == "fit":
+        if a.out.suffix != ".pt":
+            p.error(f"--out must name a .pt file, got {a.out}")
+        try:
+            spec = CostToGoSpec.stored(a.seed, a.config)
+            labels = Labels.concatenate([read_labels(x) for x in a.labels])
+        except (ValueError, FileNotFoundError) as exc:
+            p.error(str(exc))
+        t0 = time.perf_counter()
+        with tqdm(total=spec.epochs, desc=f"fit seed {spec.seed}", unit="epoch") as bar:
+            sched, log = fit(labels, spec, progress=lambda loss: (bar.update(),
+                                                                  bar.set_postfix(loss=f"{loss:.4f}")))
+        log["wall_s"] = round(time.perf_counter() - t0, 1)
+        save(sched, a.out, {"command": cmd, "labels": [str(x) for x in a.labels], "log": log})
+        print(f"amortized: {log['labels']} labels, loss {log['loss']:.4f} (held out "
+              f"{log['held_out_loss']:.4f}), {log['wall_s']} s -> {a.out}")
+        return 0
+    try:
+        prefs = [float(x) for x in a.preferences.split(",") if x.strip()]
+    except ValueError:
+        p.error(f"--preferences: expected numbers, got {a.preferences!r}")
+    if not prefs or not all(0.0 <= x <= 1.0 for x in prefs):
+        p.error(f"--preferences: numbers in [0, 1], got {a.preferences!r}")
+    if not 1 <= a.draws <= len(VALIDATION_SEEDS):
+        p.error(f"--draws must be in 1..{len(VALIDATION_SEEDS)}, got {a.draws}")
+    try:
+        print(validation_table(a.model, prefs, a.draws))
+    except (ValueError, FileNotFoundError) as exc:
+        p.error(str(exc))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

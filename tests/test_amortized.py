@@ -1,0 +1,104 @@
+"""The cost-to-go network (hydro_env.agents.amortized): its targets, its decision rule
+against mpc's, fitting, and its file."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from hydro_env import HydroImpedanceVectorEnv
+from hydro_env.agents.amortized import CostToGoSpec, fit, load, save, targets
+from hydro_env.agents.teacher import Labels, label, write_labels
+from hydro_env.baselines.mpc import load_mpc
+from hydro_env.features import obs_names
+
+SPEC = CostToGoSpec(epochs=3, net_arch=(32, 32))
+
+
+@pytest.fixture(scope="module")
+def labels() -> Labels:
+    return label(None, load_mpc(), [7], "controller+preference")
+
+
+def test_targets_are_zero_at_the_cheapest_and_log2_at_the_tie() -> None:
+    c = np.array([[10.0, 10.1, 20.0], [5.0, 5.0, 5.0]])
+    y = targets(c, tie=0.01)
+    assert y[0, 0] == 0.0 and y[0, 1] == pytest.approx(np.log(2.0))
+    assert y[0, 2] == pytest.approx(np.log1p(1.0 / 0.01)) and np.all(y[1] == 0.0)
+    with pytest.raises(ValueError, match="positive"):
+        targets(np.array([[0.0, 1.0]]), 0.01)
+
+
+def test_its_rule_on_the_true_costs_is_mpcs_choice(labels: Labels) -> None:
+    """Given the teacher's own costs, the network's decision rule picks exactly the
+    candidate mpc's grid picks (the cheapest, ties to the one nearest the best constant)."""
+    sched, _ = fit(labels, SPEC)
+    mpc = load_mpc()
+    mpc.bind(HydroImpedanceVectorEnv(num_envs=1, observation="controller+preference").core)
+    c = labels.costs.astype(np.float64)
+    sched.predicted = lambda obs: c / c.min(axis=1, keepdims=True) - 1.0  # type: ignore[method-assign]
+    assert np.array_equal(sched.act(labels.obs), labels.candidates[mpc.choose(c)])
+
+
+def test_fit_save_and_load_give_the_same_actions(labels: Labels, tmp_path: Path) -> None:
+    sched, log = fit(labels, SPEC)
+    assert log["labels"] == len(labels) and np.isfinite(log["loss"])
+    path = save(sched, tmp_path / "n.pt", {"command": "test"})
+    back = load(path)
+    assert np.array_equal(back.predict(labels.obs)[0], sched.predict(labels.obs)[0])
+    one, _ = back.predict(labels.obs[0])
+    assert one.shape == (2,) and np.all(np.isin(one, labels.candidates))
+    with pytest.raises(ValueError, match=r"shape \(30,\)"):
+        back.predict(np.zeros((2, 13), dtype=np.float32))
+    bad = labels.obs[:2].copy()
+    bad[0, 0] = np.nan
+    with pytest.raises(ValueError, match="NaN"):
+        back.predict(bad)
+    # the same seed fits the same network
+    again, _ = fit(labels, SPEC)
+    assert np.array_equal(again.predict(labels.obs)[0], sched.predict(labels.obs)[0])
+
+
+def test_a_file_that_does_not_fit_its_sidecar_is_refused(labels: Labels, tmp_path: Path) -> None:
+    sched, _ = fit(labels, SPEC)
+    path = save(sched, tmp_path / "n.pt", {})
+    other, _ = fit(labels, CostToGoSpec(epochs=1, net_arch=(16,)))
+    save(other, tmp_path / "o.pt", {})
+    (tmp_path / "o.pt").replace(path)  # weights of another shape beside the first sidecar
+    with pytest.raises(ValueError, match="cannot load the cost-to-go network"):
+        load(path)
+    with pytest.raises(ValueError, match="controller kind"):
+        CostToGoSpec(observation="instant+preference")
+    with pytest.raises(ValueError, match="net_arch"):
+        CostToGoSpec(net_arch=(0,))
+
+
+def test_the_stored_recipe_reads_and_the_commands_run(labels: Labels, tmp_path: Path) -> None:
+    spec = CostToGoSpec.stored(seed=2)
+    assert spec.seed == 2 and spec.observation == "controller+preference"
+    assert len(obs_names(spec.observation)) == 30
+    cfg = tmp_path / "recipe.yaml"
+    cfg.write_text("observation: controller+preference\nnet_arch: [16]\nepochs: 1\n"
+                   "batch_size: 256\nlearning_rate: 0.001\ntie: 0.01\n")
+    data = write_labels(tmp_path / "l.npz", labels)
+    out = tmp_path / "n.pt"
+    r = subprocess.run([sys.executable, "-m", "hydro_env.tools.amortized_runs", "fit", str(data),
+                        "--config", str(cfg), "--out", str(out)],
+                       capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, r.stderr
+    assert out.is_file() and "labels" in r.stdout
+    r = subprocess.run([sys.executable, "-m", "hydro_env.tools.amortized_runs", "validate",
+                        str(out), "--preferences", "0.5", "--draws", "2"],
+                       capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, r.stderr
+    row = [ln for ln in r.stdout.splitlines() if ln.startswith("| 0.5 |")]
+    assert len(row) == 1
+    cfg.write_text(cfg.read_text() + "typo: 1\n")
+    r = subprocess.run([sys.executable, "-m", "hydro_env.tools.amortized_runs", "fit", str(data),
+                        "--config", str(cfg), "--out", str(out)],
+                       capture_output=True, text=True, timeout=300)
+    assert r.returncode == 2 and "unknown fields ['typo']" in r.stderr
