@@ -129,6 +129,40 @@ def _mlp(n_in: int, arch: tuple[int, ...], n_out: int) -> nn.Sequential:
     return nn.Sequential(*layers)
 
 
+class Decide(nn.Module):
+    """The whole decision as one torch module, from raw observations (n, d) to actions
+    (n, 2): the normalization, the network, and ``mpc``'s rule on its predictions (the
+    arg-min, ties within ``tie`` going to the candidate nearest ``anchor``). ``predict``
+    and the ONNX graph of ``hydro-export`` are both this module, in float32."""
+
+    def __init__(self, net: nn.Module, candidates: np.ndarray, obs_mean: np.ndarray,
+                 obs_std: np.ndarray, tie: float, anchor: np.ndarray) -> None:
+        super().__init__()
+        self.net = net
+        self.tie = float(tie)
+        self.mean: torch.Tensor
+        self.std: torch.Tensor
+        self.candidates: torch.Tensor
+        self.distance: torch.Tensor
+        dist = np.linalg.norm(np.asarray(candidates, dtype=np.float64)
+                              - np.asarray(anchor, dtype=np.float64), axis=1)
+        for name, value in (("mean", obs_mean), ("std", obs_std), ("candidates", candidates),
+                            ("distance", dist)):
+            self.register_buffer(name, torch.as_tensor(np.asarray(value), dtype=torch.float32))
+
+    def excess(self, obs: torch.Tensor) -> torch.Tensor:
+        """Each candidate's predicted relative excess cost (0 for the cheapest)."""
+        y = self.net((obs - self.mean) / self.std)
+        return (torch.exp(y) - 1.0) * self.tie
+
+    def forward(self, obs: torch.Tensor) -> torch.Tensor:
+        r = self.excess(obs)
+        near = (r <= self.tie) | (r <= torch.min(r, dim=1, keepdim=True).values)
+        far = torch.full_like(r, float("inf"))
+        pick = torch.argmin(torch.where(near, self.distance[None, :].expand_as(r), far), dim=1)
+        return self.candidates[pick]
+
+
 class CostToGoScheduler:
     """The fitted network as a policy with SB3's ``predict`` shape (see the module docstring).
 
@@ -149,7 +183,8 @@ class CostToGoScheduler:
         self.obs_std = np.asarray(obs_std, dtype=np.float64)
         self.tie = float(tie)
         self.anchor = np.asarray(anchor, dtype=np.float64)
-        self.distance = np.linalg.norm(self.candidates - self.anchor, axis=1)
+        self.decide = Decide(self.net, self.candidates, self.obs_mean, self.obs_std, self.tie,
+                             self.anchor).eval()
         self.spec = spec
         self.meta = meta or {}
         #: the environment arguments it acts in (as a learned scheduler's)
@@ -157,17 +192,13 @@ class CostToGoScheduler:
 
     def predicted(self, obs: np.ndarray) -> np.ndarray:
         """Each candidate's predicted relative excess cost, (n, K) (0 for the cheapest)."""
-        z = (np.asarray(obs, dtype=np.float64) - self.obs_mean) / self.obs_std
         with torch.no_grad():
-            y = self.net(torch.as_tensor(z, dtype=torch.float32)).numpy().astype(np.float64)
-        return np.expm1(y) * self.tie
+            return self.decide.excess(torch.as_tensor(np.asarray(obs, dtype=np.float32))).numpy()
 
     def act(self, obs: np.ndarray) -> np.ndarray:
         """The actions of a batch of observations (n, d): ``mpc``'s rule on the predictions."""
-        r = self.predicted(obs)
-        near = (r <= self.tie) | (r <= r.min(axis=1, keepdims=True))
-        pick = np.argmin(np.where(near, self.distance[None, :], np.inf), axis=1)
-        return self.candidates[pick]
+        with torch.no_grad():
+            return self.decide(torch.as_tensor(np.asarray(obs, dtype=np.float32))).numpy()
 
     def predict(self, observation: np.ndarray, state: Any = None, episode_start: Any = None,
                 deterministic: bool = True) -> tuple[np.ndarray, Any]:

@@ -35,12 +35,12 @@ import numpy as np
 from hydro_env.benchmark.outdir import report_interrupt, run_cli
 
 from .policies import model_path
-from .scheduler import LearnedScheduler, load_scheduler
+from .scheduler import LearnedScheduler, load_learned
 
 ACT_DIM = 2
 
 
-def obs_dim(sched: LearnedScheduler) -> int:
+def obs_dim(sched: Any) -> int:
     """The number of observation entries of the environment ``sched`` was trained in."""
     from hydro_env.features import OBSERVATIONS
 
@@ -66,10 +66,15 @@ def _base_constants(sched: LearnedScheduler) -> tuple[np.ndarray, np.ndarray] | 
     return None
 
 
-def _torch_module(sched: LearnedScheduler) -> Any:
+def _torch_module(sched: Any) -> Any:
     """The deterministic, normalized policy of ``sched`` as a plain ``torch.nn.Module``."""
     import torch
     from torch import nn
+
+    from .amortized import CostToGoScheduler
+
+    if isinstance(sched, CostToGoScheduler):  # the decision is a torch module already
+        return sched.decide.eval()
 
     table = _base_constants(sched)
     policy = sched.model.policy
@@ -141,7 +146,7 @@ def export_onnx(model: str | Path, out: str | Path, opset: int = 17) -> Path:
     """Write the scheduler at ``model`` (a path or a shipped alias) to ``out`` as ONNX."""
     import torch
 
-    sched = load_scheduler(model_path(str(model)))
+    sched = load_learned(model_path(str(model)))
     module = _torch_module(sched)
     out = Path(out)
     tmp = out.with_name(f".{out.name}.tmp-{os.getpid()}")  # renamed into place when whole
@@ -179,7 +184,7 @@ def max_action_difference(onnx_path: str | Path, model: str | Path, n: int = 10_
     """
     from hydro_env.env import HydroImpedanceEnv
 
-    sched = load_scheduler(model_path(str(model)))
+    sched = load_learned(model_path(str(model)))
     env = HydroImpedanceEnv(**(sched.env_kwargs or {}))  # the environment it was trained in
     obs, _ = env.reset(seed=seed)
     rows = []
@@ -211,7 +216,8 @@ def main(argv: list[str] | None = None) -> int:
     from hydro_env.benchmark.outdir import OneLineParser
 
     p = OneLineParser(prog="hydro-export", description="Export a learned scheduler to ONNX.")
-    p.add_argument("model", help="a shipped scheduler's alias (ppo) or a .zip model path")
+    p.add_argument("model", help="a shipped scheduler's alias (ppo), a .zip model path or a "
+                                 ".pt cost-to-go network")
     p.add_argument("--out", required=True, help="the .onnx file to write")
     p.add_argument("--opset", type=int, default=17,
                    help=f"ONNX opset of the graph, {OPSETS[0]}-{OPSETS[1]} (default 17)")
@@ -236,7 +242,7 @@ def main(argv: list[str] | None = None) -> int:
         for module in ("onnx", "onnxruntime") if a.check else ("onnx",):
             __import__(module)
         try:
-            _torch_module(load_scheduler(model_path(a.model)))  # loads, and is exportable
+            _torch_module(load_learned(model_path(a.model)))  # loads, and is exportable
         except (ValueError, FileNotFoundError):
             raise
         except Exception as exc:  # noqa: BLE001 - a file that does not load is a bad input

@@ -55,7 +55,7 @@ class PolicySpec:
     """A parsed policy name."""
 
     name: str  # as shown in the tables
-    kind: str  # fuzzy | edobc | best_fixed | fixed | model
+    kind: str  # fuzzy | edobc | best_fixed | fixed | model | cost_to_go
     arg: Any = None
 
 
@@ -89,6 +89,13 @@ def parse_policies(text: str, trust: bool = False) -> list[PolicySpec]:
             i += 1
         elif tok in SHIPPED_MODELS:  # a shipped scheduler by alias
             specs.append(PolicySpec(tok, "model", str(model_file(tok))))
+        elif tok.endswith(".pt"):  # a cost-to-go network (hydro_env.agents.amortized)
+            if not path_is(Path(tok), "is_file"):
+                raise PolicyError(f"policy {tok!r}: no cost-to-go network at that path")
+            name = Path(tok).stem
+            if name in NAMED or name in SHIPPED_MODELS:
+                name = tok
+            specs.append(PolicySpec(name, "cost_to_go", str(Path(tok).resolve())))
         elif tok.endswith(".zip") or path_is(Path(tok), "exists"):
             if not path_is(Path(tok), "is_file"):
                 raise PolicyError(f"policy {tok!r}: no model file at that path")
@@ -101,7 +108,7 @@ def parse_policies(text: str, trust: bool = False) -> list[PolicySpec]:
                                     str(Path(tok).resolve())))
         else:
             raise PolicyError(f"unknown policy {tok!r} ({', '.join(NAMED + tuple(SHIPPED_MODELS))}, "
-                             "fixed:<m_c>,<b_c>, or a path to a .zip model)")
+                             "fixed:<m_c>,<b_c>, a path to a .zip model or to a .pt cost-to-go network)")
         i += 1
     if not specs:
         raise PolicyError("no policies given")
@@ -140,6 +147,14 @@ def build_policy(spec: PolicySpec) -> tuple[Policy | None, dict[str, Any]]:
 
         return FixedImpedance(*spec.arg), {}
     require_learners(f"the learned scheduler {spec.name!r}")
+    if spec.kind == "cost_to_go":
+        from .amortized import load
+
+        try:
+            net = load(spec.arg)
+        except (ValueError, FileNotFoundError) as exc:
+            raise PolicyError(str(exc)) from None
+        return net, dict(net.env_kwargs)
     from .scheduler import load_scheduler
 
     policy = load_scheduler(spec.arg, trust=spec.kind == "trusted_model")
@@ -158,8 +173,9 @@ def model_path(text: str) -> Path:
     """The file of a learned scheduler given by alias or path (what ``hydro-export`` and
     ``hydro-fuzzy distill`` take); another kind of policy is a :class:`PolicyError`."""
     spec = parse_policy(text)
-    if spec.kind not in ("model", "trusted_model"):
+    if spec.kind not in ("model", "trusted_model", "cost_to_go"):
         raise PolicyError(f"{text!r} is not a learned scheduler: give a shipped alias "
-                          f"({', '.join(SHIPPED_MODELS)}) or the path of a model .zip")
+                          f"({', '.join(SHIPPED_MODELS)}), the path of a model .zip or of a "
+                          ".pt cost-to-go network")
     require_learners(f"the learned scheduler {spec.name!r}")
     return Path(spec.arg)

@@ -180,6 +180,17 @@ def load_scheduler(path: str | Path, device: str = "cpu", trust: bool = False
 SHIPPED = SHIPPED_MODELS
 
 
+def load_learned(path: str | Path) -> Any:
+    """The learned scheduler of a file: an SB3 ``.zip`` with its sidecar
+    (:func:`load_scheduler`), or a cost-to-go network's ``.pt``
+    (:func:`hydro_env.agents.amortized.load`); both have ``predict`` and ``env_kwargs``."""
+    if Path(path).suffix == ".pt":
+        from .amortized import load  # torch's modules: loaded where a network is
+
+        return load(path)
+    return load_scheduler(path)
+
+
 def shipped_model_path(name: str = "ppo") -> Path:
     """The file of a shipped scheduler, by alias (:data:`SHIPPED`), installed or in a checkout."""
     if name not in SHIPPED:

@@ -213,16 +213,11 @@ def read_labels(path: str | Path) -> Labels:
 
 
 def load_driver(path: str | Path) -> Any:
-    """The network that drives a DAgger round: a cost-to-go network's ``.pt``
-    (:mod:`hydro_env.agents.amortized`) or an SB3 scheduler's ``.zip``; either has
-    ``predict`` and ``env_kwargs`` (torch's modules, loaded only here)."""
-    if Path(path).suffix == ".pt":
-        from .amortized import load
+    """The network that drives a DAgger round (an SB3 ``.zip`` or a cost-to-go ``.pt``:
+    :func:`hydro_env.agents.scheduler.load_learned`, torch's modules loaded only here)."""
+    from .scheduler import load_learned
 
-        return load(path)
-    from .scheduler import load_scheduler
-
-    return load_scheduler(path)
+    return load_learned(path)
 
 
 def driver_observation(driver: Any) -> str:

@@ -43,7 +43,8 @@ def main(argv: list[str] | None = None) -> None:
     prog = "python -m hydro_env.tools.bench_export"
     p = OneLineParser(prog=prog, description="Latency of exported schedulers.")
     p.add_argument("--models", default=",".join(SHIPPED_MODELS),
-                   help="comma list of shipped aliases or .zip models (default: every shipped one)")
+                   help="comma list of shipped aliases, .zip models or .pt cost-to-go networks "
+                        "(default: every shipped one)")
     p.add_argument("--calls", type=int, default=20_000, help="timed calls of each (default 20000)")
     add_results_flag(p)
     a = p.parse_args(argv)
@@ -74,10 +75,11 @@ def main(argv: list[str] | None = None) -> None:
 def _model_latencies(model: Path, calls: int) -> tuple[np.ndarray, np.ndarray]:
     """Per-call latencies (µs) of the exported graph and of SB3's predict on one model."""
     from hydro_env.agents.export import export_onnx, onnx_session
-    from hydro_env.agents.scheduler import load_scheduler
+    from hydro_env.agents.export import obs_dim
+    from hydro_env.agents.scheduler import load_learned
 
-    sched = load_scheduler(model)
-    n_obs = int(sched.model.observation_space.shape[0])
+    sched = load_learned(model)
+    n_obs = obs_dim(sched)
     # the observation the model takes (a conditioned one ends in the preference, in [0, 1])
     obs = np.random.default_rng(0).uniform(-1, 1, size=(1000, 1, n_obs)).astype(np.float32)
     if is_conditioned(sched.env_kwargs or {}):

@@ -9,6 +9,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+import torch
 
 from hydro_env import HydroImpedanceVectorEnv
 from hydro_env.agents.amortized import CostToGoSpec, fit, load, save, targets
@@ -40,7 +41,8 @@ def test_its_rule_on_the_true_costs_is_mpcs_choice(labels: Labels) -> None:
     mpc = load_mpc()
     mpc.bind(HydroImpedanceVectorEnv(num_envs=1, observation="controller+preference").core)
     c = labels.costs.astype(np.float64)
-    sched.predicted = lambda obs: c / c.min(axis=1, keepdims=True) - 1.0  # type: ignore[method-assign]
+    true = torch.as_tensor(c / c.min(axis=1, keepdims=True) - 1.0, dtype=torch.float32)
+    sched.decide.excess = lambda obs: true  # type: ignore[method-assign]
     assert np.array_equal(sched.act(labels.obs), labels.candidates[mpc.choose(c)])
 
 
@@ -102,3 +104,25 @@ def test_the_stored_recipe_reads_and_the_commands_run(labels: Labels, tmp_path: 
                         "--config", str(cfg), "--out", str(out)],
                        capture_output=True, text=True, timeout=300)
     assert r.returncode == 2 and "unknown fields ['typo']" in r.stderr
+
+
+def test_the_exported_graph_decides_as_predict(labels: Labels, tmp_path: Path) -> None:
+    """hydro-export writes the whole decision (normalization, network, mpc's rule) as one
+    ONNX graph that gives predict's action on the labels' observations and uniform draws;
+    hydro-bench's registry takes the .pt by path."""
+    pytest.importorskip("onnxruntime")
+    from hydro_env.agents.export import export_onnx, onnx_session
+    from hydro_env.agents.policies import build_policy, parse_policy
+
+    sched, _ = fit(labels, SPEC)
+    path = save(sched, tmp_path / "ctg.pt", {})
+    out = export_onnx(path, tmp_path / "ctg.onnx")
+    rng = np.random.default_rng(0)
+    batch = np.concatenate([labels.obs, rng.uniform(-1, 1, (500, 30)).astype(np.float32)])
+    got = onnx_session(out).run(["action"], {"obs": batch})[0]
+    assert np.array_equal(got, sched.predict(batch)[0])
+    spec = parse_policy(str(path))
+    assert spec.kind == "cost_to_go" and spec.name == "ctg"
+    policy, kwargs = build_policy(spec)
+    assert kwargs == {"observation": "controller+preference", "preference": "random"}
+    assert np.array_equal(policy.predict(batch[:5])[0], sched.predict(batch[:5])[0])
