@@ -58,6 +58,11 @@ class CostToGoSpec:
         learning_rate: Adam's step size.
         tie: the relative cost within which two candidates tie (``mpc``'s), also the scale
             of the targets.
+        bc_episodes: ``mpc``-driven ``train`` episodes of the first fit (seeds 0 on).
+        dagger_rounds: DAgger rounds after it: the network drives, ``mpc`` labels, the
+            network is fitted again on every label so far.
+        dagger_episodes: episodes per round (seeds ``bc_episodes`` on, one block per round;
+            the same draws for every seed of the recipe, driven by its own network).
         seed: the network's initialization and minibatch order.
     """
 
@@ -67,16 +72,33 @@ class CostToGoSpec:
     batch_size: int = 512
     learning_rate: float = 1e-3
     tie: float = 0.01
+    bc_episodes: int = 480
+    dagger_rounds: int = 2
+    dagger_episodes: int = 200
     seed: int = 0
+
+    def draws(self) -> list[list[int]]:
+        """The train seeds of the first fit and of each DAgger round (disjoint, below 1000)."""
+        out = [list(range(self.bc_episodes))]
+        for r in range(self.dagger_rounds):
+            a = self.bc_episodes + r * self.dagger_episodes
+            out.append(list(range(a, a + self.dagger_episodes)))
+        return out
 
     def __post_init__(self) -> None:
         if not check_observation(self.observation).startswith("controller"):
             raise ValueError(f"CostToGoSpec.observation must be a controller kind, got "
                              f"{self.observation!r}")
-        for name in ("epochs", "batch_size"):
+        for name in ("epochs", "batch_size", "bc_episodes", "dagger_episodes"):
             v = getattr(self, name)
             if isinstance(v, bool) or not isinstance(v, int) or v < 1:
                 raise ValueError(f"CostToGoSpec.{name} must be a positive integer, got {v!r}")
+        r = self.dagger_rounds
+        if isinstance(r, bool) or not isinstance(r, int) or r < 0:
+            raise ValueError(f"CostToGoSpec.dagger_rounds must be >= 0, got {r!r}")
+        if self.bc_episodes + r * self.dagger_episodes > 1000:
+            raise ValueError("CostToGoSpec: the recipe's episodes leave the train draws (seeds "
+                             "0..999, as every trainer's)")
         if (not isinstance(self.net_arch, tuple) or not self.net_arch
                 or any(isinstance(w, bool) or not isinstance(w, int) or not 1 <= w <= 4096
                        for w in self.net_arch)):

@@ -469,10 +469,14 @@ def tune(out: str | Path, settings: TuneSettings | None = None, *, resume: bool 
 
 
 def collect_states(policy: Policy, seeds: Sequence[int], stride: int = 5) -> np.ndarray:
-    """Observations that ``policy`` visits on ``train`` draws (every ``stride``-th step)."""
+    """Observations that ``policy`` visits on ``train`` draws (every ``stride``-th step), of
+    the observation kind (and preference) of its ``env_kwargs``, if it has any: a table
+    reads only the first three entries, which are the fuzzy inputs in every kind."""
     from hydro_env.env import HydroImpedanceVectorEnv
 
-    venv = HydroImpedanceVectorEnv(num_envs=len(seeds), scenario="train")
+    own = getattr(policy, "env_kwargs", None) or {}
+    kwargs = {k: own[k] for k in ("observation", "preference") if k in own}
+    venv = HydroImpedanceVectorEnv(num_envs=len(seeds), scenario="train", **kwargs)
     obs, _ = venv.reset(seed=[int(s) for s in seeds])
     done = np.zeros(len(seeds), dtype=bool)
     out, step = [], 0

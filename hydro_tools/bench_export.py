@@ -74,8 +74,7 @@ def main(argv: list[str] | None = None) -> None:
 
 def _model_latencies(model: Path, calls: int) -> tuple[np.ndarray, np.ndarray]:
     """Per-call latencies (µs) of the exported graph and of SB3's predict on one model."""
-    from hydro_env.agents.export import export_onnx, onnx_session
-    from hydro_env.agents.export import obs_dim
+    from hydro_env.agents.export import export_onnx, obs_dim, onnx_session
     from hydro_env.agents.scheduler import load_learned
 
     sched = load_learned(model)

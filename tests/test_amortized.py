@@ -85,7 +85,8 @@ def test_the_stored_recipe_reads_and_the_commands_run(labels: Labels, tmp_path: 
     assert len(obs_names(spec.observation)) == 30
     cfg = tmp_path / "recipe.yaml"
     cfg.write_text("observation: controller+preference\nnet_arch: [16]\nepochs: 1\n"
-                   "batch_size: 256\nlearning_rate: 0.001\ntie: 0.01\n")
+                   "batch_size: 256\nlearning_rate: 0.001\ntie: 0.01\nbc_episodes: 1\n"
+                   "dagger_rounds: 1\ndagger_episodes: 1\n")
     data = write_labels(tmp_path / "l.npz", labels)
     out = tmp_path / "n.pt"
     r = subprocess.run([sys.executable, "-m", "hydro_env.tools.amortized_runs", "fit", str(data),
@@ -126,3 +127,44 @@ def test_the_exported_graph_decides_as_predict(labels: Labels, tmp_path: Path) -
     policy, kwargs = build_policy(spec)
     assert kwargs == {"observation": "controller+preference", "preference": "random"}
     assert np.array_equal(policy.predict(batch[:5])[0], sched.predict(batch[:5])[0])
+
+
+def test_the_recipe_runs_its_dagger_round(tmp_path: Path) -> None:
+    """recipe: the first fit on mpc's labels of the bc draws, then a round in which the
+    network drives a fresh draw and mpc labels it, then the fit on both."""
+    cfg = tmp_path / "recipe.yaml"
+    cfg.write_text("observation: controller+preference\nnet_arch: [16]\nepochs: 1\n"
+                   "batch_size: 256\nlearning_rate: 0.001\ntie: 0.01\nbc_episodes: 1\n"
+                   "dagger_rounds: 1\ndagger_episodes: 1\n")
+    spec = CostToGoSpec.stored(0, cfg)
+    assert spec.draws() == [[0], [1]]
+    out = tmp_path / "run"
+    r = subprocess.run([sys.executable, "-m", "hydro_env.tools.amortized_runs", "recipe",
+                        "--config", str(cfg), "--out", str(out)],
+                       capture_output=True, text=True, timeout=600)
+    assert r.returncode == 0, r.stderr
+    from hydro_env.agents.teacher import read_labels
+
+    assert read_labels(out / "dagger0.npz").episode.tolist() == [0] * 100
+    assert read_labels(out / "dagger1.npz").episode.tolist() == [1] * 100
+    final = load(out / "model.pt")
+    assert final.meta["log"]["labels"] == 200 and final.meta["log"]["round"] == 1
+    with pytest.raises(ValueError, match="train draws"):
+        CostToGoSpec(bc_episodes=900, dagger_rounds=1, dagger_episodes=200)
+
+
+def test_a_table_can_be_distilled_from_it(labels: Labels) -> None:
+    """hydro-fuzzy distill's states come from the teacher's own observation kind, held at
+    one preference: the network acts on them, and a table reads their first three entries
+    (the fuzzy inputs in every kind)."""
+    from hydro_env.agents.scheduler import AtPreference
+    from hydro_env.baselines import load_fuzzy
+    from hydro_env.baselines.fuzzy_learn import collect_states
+
+    sched, _ = fit(labels, SPEC)
+    teacher = AtPreference(sched, 0.5)  # type: ignore[arg-type]
+    obs = collect_states(teacher, [1], stride=50)
+    assert obs.shape == (20, 30) and np.all(obs[:, -1] == np.float32(0.5))
+    assert teacher.predict(obs)[0].shape == (20, 2)
+    table, _ = load_fuzzy("fuzzy_tuned"), None
+    assert np.array_equal(table.predict(obs)[0], table.predict(obs[:, :13])[0])
