@@ -259,7 +259,7 @@ def _tune(a: argparse.Namespace, command: str) -> int:
 
 def _distill(a: argparse.Namespace, command: str) -> int:
     from hydro_env.agents.policies import PolicyError, model_path
-    from hydro_env.agents.scheduler import AtPreference, load_learned
+    from hydro_env.agents.scheduler import AtPreference, load_scheduler
     from hydro_env.baselines.fuzzy_learn import DistillSettings, distill
     from hydro_env.features import is_conditioned
 
@@ -274,7 +274,7 @@ def _distill(a: argparse.Namespace, command: str) -> int:
     if not 0.0 <= a.preference <= 1.0:
         raise CliError(f"--preference must be in [0, 1], got {a.preference:g}")
     _check_writable_file(Path(a.out), "--out")
-    teacher: Any = load_learned(model)
+    teacher: Any = load_scheduler(model)
     if is_conditioned(teacher.env_kwargs or {}):  # held at one lambda on the table's input
         teacher = AtPreference(teacher, a.preference)
     t0 = time.time()

@@ -38,7 +38,7 @@ from hydro_env.baselines.oracle import front_means, front_objectives, load_front
 from hydro_env.baselines.preferences import best_fixed_rows
 from hydro_env.baselines.switching import load_switching
 from hydro_env.benchmark.outdir import OneLineParser
-from hydro_env.benchmark.protocol import PAPER_LOAD_FIGS, VALIDATION_SEEDS, scenario_label, suite
+from hydro_env.benchmark.protocol import PAPER_LOAD_FIGS, VALIDATION_SEEDS, iqm, scenario_label, suite
 from hydro_env.benchmark.stats import bootstrap_ci
 from hydro_env.evaluation import episode_metrics_batch
 from hydro_env.metrics import OBJECTIVE_NAMES, OBJECTIVE_TERMS, cost_at, objective_point
@@ -190,6 +190,41 @@ def best_fixed_costs(suite_name: str, preference: float) -> dict[tuple[str, int]
             return {(e["scenario"], int(e["seed"])): float(e["best_fixed_cost"])
                     for e in block["episodes"]}
     raise ValueError(f"preference {preference:g} is not in preferences_{suite_name}.yaml")
+
+
+def hindsight_costs(suite_name: str, preference: float) -> dict[tuple[str, int], float]:
+    """Each episode's cost of that lambda's ``oracle_const`` (``configs/preferences_<suite>.yaml``)."""
+    data = read_yaml(config_dir() / f"preferences_{suite_name}.yaml")
+    for block in data["per_preference"]:
+        if float(block["preference"]) == preference:
+            return {(e["scenario"], int(e["seed"])): float(e["total_cost"]) for e in block["episodes"]}
+    raise ValueError(f"preference {preference:g} is not in preferences_{suite_name}.yaml")
+
+
+def typical(suite_name: str, extra: Path | None = None) -> str:
+    """The typical episode of every stored run (and of the runs in ``extra``, a file of
+    ``evaluate --out``): per episode against that lambda's ``oracle_const`` and
+    ``best_fixed`` and the stored ``mpc``, the mean cost, the IQM over episodes of the
+    oracle ratio (``oracle_const``'s cost over the run's), P(cost < ``best_fixed``) and the
+    median cost over ``oracle_const``'s."""
+    runs = list(read_runs(config_dir() / f"mpc_{suite_name}.yaml")["runs"])
+    if extra is not None:
+        runs += [r for r in read_runs(extra)["runs"] if r["policy"] != "mpc"]
+    mpc_mean = {float(r["preference"]): float(np.mean([e["total_cost"] for e in r["episodes"]]))
+                for r in runs if r["policy"] == "mpc"}
+    lines = [f"**{suite_name}**", "",
+             "| lambda | policy | mean cost | x mpc's mean | IQM oracle ratio | "
+             "P(cost < best_fixed) | median cost / oracle_const |", "|---|---|---|---|---|---|---|"]
+    for r in sorted(runs, key=lambda r: (float(r["preference"]), r["policy"] != "mpc")):
+        lam = float(r["preference"])
+        orc, base = hindsight_costs(suite_name, lam), best_fixed_costs(suite_name, lam)
+        c = np.array([e["total_cost"] for e in r["episodes"]])
+        o = np.array([orc[(e["scenario"], e["seed"])] for e in r["episodes"]])
+        b = np.array([base[(e["scenario"], e["seed"])] for e in r["episodes"]])
+        ratio = f"{c.mean() / mpc_mean[lam]:.3f}" if lam in mpc_mean else "—"
+        lines.append(f"| {lam:g} | {r['policy']} | {c.mean():.4g} | {ratio} | {iqm(o / c):.3f} | "
+                     f"{np.mean(c < b):.3f} | {np.median(c / o):.3f} |")
+    return "\n".join(lines)
 
 
 def evaluate(suite_name: str, preferences: list[float], variants: list[str],
@@ -374,6 +409,17 @@ def timing(scenario: str, threads: int) -> Table:
                   f"every {st.interval} steps ({st.interval * 10} ms of the episode).",))
 
 
+def _typical_command(a: Any, p: OneLineParser) -> int:
+    """``typical``: the table of :func:`typical`, a bad ``--runs`` one line and exit 2."""
+    if a.runs is not None and not a.runs.is_file():
+        p.error(f"--runs: no file at {a.runs}")
+    try:
+        print(typical(a.suite, a.runs))
+    except (ValueError, KeyError) as exc:
+        p.error(f"{a.runs or 'the stored runs'}: {exc}")
+    return 0
+
+
 def main(argv: list[str] | None = None) -> int:
     """Command line (see the module docstring)."""
     p = OneLineParser(prog="python -m hydro_env.tools.mpc_runs",
@@ -401,6 +447,12 @@ def main(argv: list[str] | None = None) -> int:
                    help="the per-figure dominance by the grid's constants instead")
     r.add_argument("--readme", action="store_true",
                    help="the README's table (both suites at lambda = 0.5) instead")
+    y = sub.add_parser("typical", help="the typical episode of the stored runs: the IQM oracle "
+                                       "ratio, P(cost < best_fixed), the median")
+    y.add_argument("--suite", choices=("test", "shift"), default="test",
+                   help="the suite whose stored runs to show (default test)")
+    y.add_argument("--runs", type=Path, default=None,
+                   help="also the runs of this evaluate --out file")
     m = sub.add_parser("timing", help="compute per decision on one episode (a speed table)")
     m.add_argument("--scenario", default="paper_fig11", help="the episode to time (noise seed 0)")
     m.add_argument("--threads", type=int, default=1, help="numba threads (default one core)")
@@ -412,6 +464,8 @@ def main(argv: list[str] | None = None) -> int:
         print(readme_table() if a.readme else figure_dominance(a.suite) if a.figures
               else report(a.suite))
         return 0
+    if a.cmd == "typical":
+        return _typical_command(a, p)
     if a.cmd == "timing":
         if a.threads < 1:
             p.error(f"--threads must be >= 1, got {a.threads}")

@@ -371,7 +371,16 @@ def test_ctrl_c_ends_a_connection_to_an_address_that_never_answers(tmp_path: Pat
         seen = b""
         while b"Failed to connect to GCS" not in seen:  # Ray's own note, 5 s into ray.init
             chunk = bench.stderr.read1(256)
-            assert chunk, seen.decode(errors="replace")
+            if not chunk:
+                # Ray 2.61 may refuse such an address at once (its token-authentication
+                # check fails on a peer that never speaks): then there is no wait to cut,
+                # and the refusal must be hydro-bench's one line and exit 2, no traceback
+                err = seen.decode(errors="replace")
+                assert bench.wait(timeout=60) == 2, err[-2000:]
+                lines = err.strip().splitlines()
+                assert "Traceback" not in err and len(lines) == 1, err[-2000:]
+                assert f"cannot reach the Ray cluster at 127.0.0.1:{port}" in lines[0]
+                return
             seen += chunk
         bench.send_signal(signal.SIGINT)
         _, rest = bench.communicate(timeout=60)  # a guard against a hang, not a speed claim
