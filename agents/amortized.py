@@ -23,7 +23,7 @@ the observation, the candidates and the tie-break constant (:func:`save`, :func:
 from __future__ import annotations
 
 import time
-from dataclasses import asdict, dataclass, fields
+from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Any
 
@@ -34,7 +34,7 @@ from hydro_env.action import ActionMap
 from hydro_env.baselines.best_fixed import load_best_fixed
 from hydro_env.features import check_observation, obs_names
 from hydro_env.params import is_finite_number
-from hydro_env.yaml_files import config_dir, dump_yaml, read_yaml
+from hydro_env.yaml_files import config_dir, dump_yaml, read_recipe, read_yaml
 
 with deferred_sigint():  # torch's import must not be cut by a Ctrl-C (hydro_env._startup)
     import torch
@@ -116,18 +116,9 @@ class CostToGoSpec:
         """The recipe of ``configs/amortized.yaml`` (or ``path``) at ``seed``; an unknown or
         missing key is a ``ValueError`` naming it."""
         path = Path(path) if path is not None else config_dir() / "amortized.yaml"
-        data = read_yaml(path)
-        if not isinstance(data, dict):
-            raise ValueError(f"{path}: expected a mapping of CostToGoSpec fields")
-        known = {f.name for f in fields(cls)} - {"seed"}
-        unknown, missing = sorted(set(map(str, data)) - known), sorted(known - set(data))
-        if unknown or missing:
-            raise ValueError(f"{path}: unknown fields {unknown}, missing {missing}")
-        arch = data["net_arch"]
-        if not isinstance(arch, list):
-            raise ValueError(f"{path}: net_arch must be a list of widths")
+        data = read_recipe(path, cls)
         try:
-            return cls(**{**data, "net_arch": tuple(arch)}, seed=seed)
+            return cls(**data, seed=seed)
         except (TypeError, ValueError) as exc:
             raise ValueError(f"{path}: {exc}") from None
 

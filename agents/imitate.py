@@ -19,7 +19,7 @@ whose policy normalizes its own input, and a sidecar), so every shipped-model pa
 from __future__ import annotations
 
 import time
-from dataclasses import asdict, dataclass, fields
+from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Any
 
@@ -30,7 +30,7 @@ from hydro_env._startup import deferred_sigint
 from hydro_env.baselines.mpc import MpcScheduler, load_mpc
 from hydro_env.env import HydroImpedanceEnv
 from hydro_env.features import check_observation
-from hydro_env.yaml_files import config_dir, read_yaml
+from hydro_env.yaml_files import config_dir, read_recipe
 
 with deferred_sigint():  # torch's import must not be cut by a Ctrl-C (hydro_env._startup)
     import torch
@@ -96,15 +96,9 @@ class ImitationSpec:
         """The recipe of ``configs/imitation.yaml`` (or ``path``) at ``seed``: every field
         but ``seed``, an unknown key a ``ValueError`` naming it."""
         path = Path(path) if path is not None else config_dir() / "imitation.yaml"
-        data = read_yaml(path)
-        if not isinstance(data, dict):
-            raise ValueError(f"{path}: expected a mapping of ImitationSpec fields")
-        known = {f.name for f in fields(cls)} - {"seed"}
-        unknown, missing = sorted(set(map(str, data)) - known), sorted(known - set(data))
-        if unknown or missing:
-            raise ValueError(f"{path}: unknown fields {unknown}, missing {missing}")
+        data = read_recipe(path, cls)
         try:
-            return cls(**{**data, "net_arch": tuple(data["net_arch"])}, seed=seed)
+            return cls(**data, seed=seed)
         except (TypeError, ValueError) as exc:
             raise ValueError(f"{path}: {exc}") from None
 

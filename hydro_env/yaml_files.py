@@ -11,6 +11,7 @@ a key that is not a name, and a whole number beyond 64 bits; a file larger than
 
 from __future__ import annotations
 
+import dataclasses
 import hashlib
 import pickle
 import re
@@ -144,6 +145,25 @@ def read_yaml(path: str | Path) -> Any:
     if path.is_file() and path.stat().st_size > MAX_YAML_BYTES:
         raise ValueError(f"{path}: larger than {MAX_YAML_BYTES // 2**20} MB; not a config")
     return _parse(path, path.read_bytes())
+
+
+def read_recipe(path: str | Path, cls: type, but: tuple[str, ...] = ("seed",)
+                ) -> dict[str, Any]:
+    """The mapping of a recipe file: exactly the fields of the dataclass ``cls`` but those
+    of ``but`` (which the caller gives), a list of ``net_arch`` widths as a tuple; another
+    shape, an unknown or a missing key is a ``ValueError`` naming the file and the keys."""
+    data = read_yaml(path)
+    if not isinstance(data, dict):
+        raise ValueError(f"{path}: expected a mapping of {cls.__name__} fields")
+    known = {f.name for f in dataclasses.fields(cls)} - set(but)
+    unknown, missing = sorted(set(map(str, data)) - known), sorted(known - set(data))
+    if unknown or missing:
+        raise ValueError(f"{path}: unknown fields {unknown}, missing {missing}")
+    if "net_arch" in data:
+        if not isinstance(data["net_arch"], list):
+            raise ValueError(f"{path}: net_arch must be a list of widths")
+        data["net_arch"] = tuple(data["net_arch"])
+    return data
 
 
 def config_dir() -> Path:

@@ -409,6 +409,23 @@ def timing(scenario: str, threads: int) -> Table:
                   f"every {st.interval} steps ({st.interval * 10} ms of the episode).",))
 
 
+def _add_report_commands(sub: Any) -> None:
+    """The subcommands that read the stored runs: ``report`` and ``typical``."""
+    r = sub.add_parser("report", help="the stored evaluations as markdown tables")
+    r.add_argument("--suite", choices=("test", "shift"), default="test",
+                   help="the suite whose stored runs to show (default test)")
+    r.add_argument("--figures", action="store_true",
+                   help="the per-figure dominance by the grid's constants instead")
+    r.add_argument("--readme", action="store_true",
+                   help="the README's table (both suites at lambda = 0.5) instead")
+    y = sub.add_parser("typical", help="the typical episode of the stored runs: the IQM oracle "
+                                       "ratio, P(cost < best_fixed), the median")
+    y.add_argument("--suite", choices=("test", "shift"), default="test",
+                   help="the suite whose stored runs to show (default test)")
+    y.add_argument("--runs", type=Path, default=None,
+                   help="also the runs of this evaluate --out file")
+
+
 def _typical_command(a: Any, p: OneLineParser) -> int:
     """``typical``: the table of :func:`typical`, a bad ``--runs`` one line and exit 2."""
     if a.runs is not None and not a.runs.is_file():
@@ -440,19 +457,7 @@ def main(argv: list[str] | None = None) -> int:
                    f"(default {','.join(VARIANTS)}; the baselines: {','.join(BASELINES)})")
     e.add_argument("--out", type=Path, default=None, help="default configs/mpc_<suite>.yaml; "
                    "its other runs are kept")
-    r = sub.add_parser("report", help="the stored evaluations as markdown tables")
-    r.add_argument("--suite", choices=("test", "shift"), default="test",
-                   help="the suite whose stored runs to show (default test)")
-    r.add_argument("--figures", action="store_true",
-                   help="the per-figure dominance by the grid's constants instead")
-    r.add_argument("--readme", action="store_true",
-                   help="the README's table (both suites at lambda = 0.5) instead")
-    y = sub.add_parser("typical", help="the typical episode of the stored runs: the IQM oracle "
-                                       "ratio, P(cost < best_fixed), the median")
-    y.add_argument("--suite", choices=("test", "shift"), default="test",
-                   help="the suite whose stored runs to show (default test)")
-    y.add_argument("--runs", type=Path, default=None,
-                   help="also the runs of this evaluate --out file")
+    _add_report_commands(sub)
     m = sub.add_parser("timing", help="compute per decision on one episode (a speed table)")
     m.add_argument("--scenario", default="paper_fig11", help="the episode to time (noise seed 0)")
     m.add_argument("--threads", type=int, default=1, help="numba threads (default one core)")

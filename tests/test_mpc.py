@@ -225,3 +225,16 @@ def test_docs_show_the_report() -> None:
     for table in (report("test"), report("shift"), figure_dominance("test")):
         assert table in text
     assert readme_table() in (root / "README.md").read_text()
+
+
+def test_typical_shows_the_stored_runs_typical_episode() -> None:
+    """``mpc_runs typical``: the IQM oracle ratio and P(cost < best_fixed) of the stored
+    runs, as docs/benchmark.md quotes them for mpc and its learners' baselines."""
+    from hydro_env.tools.mpc_runs import typical
+
+    rows = {tuple(c.strip() for c in line.strip("|").split("|")[:2]): line
+            for line in typical("test").splitlines() if line.startswith("| 0.")}
+    mpc = [c.strip() for c in rows[("0.5", "mpc")].strip("|").split("|")]
+    assert mpc[2:7] == ["11.27", "1.000", "0.979", "0.654", "1.012"]
+    imitation = [c.strip() for c in rows[("0.5", "mpc_imitation")].strip("|").split("|")]
+    assert imitation[4:6] == ["0.844", "0.473"]
