@@ -32,6 +32,7 @@ import numpy as np
 from hydro_env._startup import deferred_sigint
 from hydro_env.action import ActionMap
 from hydro_env.baselines.best_fixed import load_best_fixed
+from hydro_env.benchmark.protocol import TRAIN_SEED_END
 from hydro_env.features import check_observation, obs_names
 from hydro_env.params import is_finite_number
 from hydro_env.yaml_files import config_dir, dump_yaml, read_recipe, read_yaml
@@ -96,7 +97,7 @@ class CostToGoSpec:
         r = self.dagger_rounds
         if isinstance(r, bool) or not isinstance(r, int) or r < 0:
             raise ValueError(f"CostToGoSpec.dagger_rounds must be >= 0, got {r!r}")
-        if self.bc_episodes + r * self.dagger_episodes > 1000:
+        if self.bc_episodes + r * self.dagger_episodes > TRAIN_SEED_END:
             raise ValueError("CostToGoSpec: the recipe's episodes leave the train draws (seeds "
                              "0..999, as every trainer's)")
         if (not isinstance(self.net_arch, tuple) or not self.net_arch

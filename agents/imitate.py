@@ -28,6 +28,7 @@ from tqdm import tqdm
 
 from hydro_env._startup import deferred_sigint
 from hydro_env.baselines.mpc import MpcScheduler, load_mpc
+from hydro_env.benchmark.protocol import TRAIN_SEED_END
 from hydro_env.env import HydroImpedanceEnv
 from hydro_env.features import check_observation
 from hydro_env.yaml_files import config_dir, read_recipe
@@ -84,7 +85,7 @@ class ImitationSpec:
                 or self.dagger_rounds < 0:
             raise ValueError(f"ImitationSpec.dagger_rounds must be >= 0, got {self.dagger_rounds!r}")
         total = self.bc_episodes + self.dagger_rounds * self.dagger_episodes
-        if not 0 <= self.seed or (self.seed + 1) * SEED_BLOCK > 1000 or total > SEED_BLOCK:
+        if not 0 <= self.seed or (self.seed + 1) * SEED_BLOCK > TRAIN_SEED_END or total > SEED_BLOCK:
             raise ValueError(f"ImitationSpec: seed {self.seed} with {total} episodes leaves the "
                              f"train draws below 1000 ({SEED_BLOCK} per seed, seeds 0..4)")
         if not np.isfinite(self.learning_rate) or self.learning_rate <= 0:

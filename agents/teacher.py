@@ -126,7 +126,7 @@ def label(network: Callable[[np.ndarray], np.ndarray] | None, mpc: MpcScheduler,
     held = np.zeros((n, 2), dtype=np.float32)
     held[:] = mpc.first_action  # step 0 has no measurement: the stored best constant, as mpc
     out: dict[str, list[np.ndarray]] = {k: [] for k in ("obs", "costs", "action", "pref",
-                                                        "episode", "step", "row")}
+                                                        "episode", "step")}
     reward_sum = np.zeros(n)
     open_label = np.full(n, -1, dtype=np.int64)  # the index of each env's open decision
     rewards: list[float] = []

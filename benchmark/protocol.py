@@ -47,6 +47,8 @@ def is_stored_rate(agent_dt: float) -> bool:
 PAPER_LOAD_FIGS = ("paper_fig11", "paper_fig12", "paper_fig13", "paper_fig14")
 #: All the paper's figures (Fig. 7 is the EDOBC tracking experiment).
 PAPER_FIGS = ("paper_fig7", *PAPER_LOAD_FIGS)
+#: Train draws a trainer or a labeller may seed: below the first tuning seed.
+TRAIN_SEED_END = 1000
 #: Seeds of the train draws used to tune baselines (best_fixed, switching).
 TUNING_SEEDS = tuple(range(1000, 1200))
 #: Seeds of the train draws in the validation suite.

@@ -33,10 +33,8 @@ from hydro_env.agents.teacher import (
 )
 from hydro_env.benchmark.executor import add_backend_arguments, executor_from_args
 from hydro_env.benchmark.outdir import OneLineParser
+from hydro_env.benchmark.protocol import TRAIN_SEED_END
 from hydro_env.features import OBSERVATIONS
-
-#: train draws end below this seed (the tuning, validation and test draws start at 1000)
-TRAIN_SEED_END = 1000
 
 
 def parse_seeds(text: str) -> list[int]:
