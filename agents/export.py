@@ -32,7 +32,8 @@ from typing import Any
 import gymnasium as gym
 import numpy as np
 
-from hydro_env.benchmark.outdir import report_interrupt, run_cli
+from hydro_env.benchmark.command import run_command
+from hydro_env.benchmark.outdir import report_interrupt
 
 from .policies import model_path
 from .scheduler import LearnedScheduler, load_learned
@@ -272,7 +273,7 @@ def main(argv: list[str] | None = None) -> int:
 
 def cli() -> None:
     """Console entry point: :func:`main`, exiting at once after Ctrl-C or SIGTERM."""
-    run_cli(main, "hydro-export")
+    run_command(main, "hydro-export")
 
 
 if __name__ == "__main__":

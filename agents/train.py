@@ -1340,9 +1340,9 @@ def _out_of(argv: list[str]) -> str:
 
 def cli() -> None:
     """Console entry point: :func:`main`, exiting at once after Ctrl-C or SIGTERM."""
-    from hydro_env.benchmark.outdir import run_cli
+    from hydro_env.benchmark.command import run_command
 
-    run_cli(main, "hydro-train")
+    run_command(main, "hydro-train")
 
 
 if __name__ == "__main__":

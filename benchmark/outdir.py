@@ -45,7 +45,7 @@ import sys
 import tempfile
 import threading
 import time
-from collections.abc import Callable, Iterable, Iterator
+from collections.abc import Iterable, Iterator
 from pathlib import Path
 from types import TracebackType
 from typing import Any, NoReturn
@@ -60,6 +60,10 @@ class OutputError(Exception):
 
 class Terminated(KeyboardInterrupt):
     """SIGTERM, raised where Ctrl-C would be (:func:`handle_sigterm`): the same clean-up."""
+
+    #: the signal it stands for (a swallowed one is sent again as this one:
+    #: :func:`hydro_env._startup.deliver_swallowed_interrupts`)
+    signum = signal.SIGTERM
 
 
 def _pid_alive(pid: int) -> bool:
@@ -484,17 +488,3 @@ def exit_with(code: int, tool: str = "hydro-env") -> NoReturn:
         signal.signal(signal.SIGINT, late)
         signal.signal(signal.SIGTERM, late)
     sys.exit(code)
-
-
-def run_cli(main: Callable[[], int], tool: str) -> NoReturn:
-    """A tool's console entry point: SIGTERM handled like Ctrl-C (:func:`handle_sigterm`),
-    ``main()`` run, and its code passed to :func:`exit_with`. A Ctrl-C outside ``main``'s
-    own handling (while its arguments are parsed) ends it with one line and 130."""
-    handle_sigterm()
-    try:
-        code = main()
-    except KeyboardInterrupt as exc:
-        code = interrupt_code(exc)
-        word = "terminated" if code == 143 else "interrupted"
-        print(f"{tool}: {word}", file=sys.stderr, flush=True)
-    exit_with(code, tool)

@@ -7,6 +7,8 @@ EDOBC inner loop and impedance rule. See README.md and docs/ (docs/env.md for th
 
 from ._startup import announce_compilation as _announce_compilation
 from ._startup import deferred_sigint as _deferred_sigint
+from ._startup import deliver_swallowed_interrupts as _deliver_swallowed_interrupts
+from ._startup import early_interrupts as _early_interrupts
 
 # a Ctrl-C while the compiled dependencies load is acted on after them (hydro_env._startup)
 with _deferred_sigint():
@@ -30,6 +32,8 @@ with _deferred_sigint():
     from .yaml_files import config_dir
 
 _announce_compilation()  # a cold first use says that it compiles, once (hydro_env._startup)
+_deliver_swallowed_interrupts()  # a Ctrl-C while numba compiles is not lost (the same)
+_early_interrupts()  # a command's process: Ctrl-C while it starts is one line (the same)
 
 #: The environment's id (its Version History: HydroImpedanceEnv's docstring).
 ENV_ID = "HydroImpedance-v2"

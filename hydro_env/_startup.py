@@ -10,11 +10,13 @@ library is imported here, so that the deferral starts before anything heavy.
 
 from __future__ import annotations
 
+import _thread
 import contextlib
 import os
 import signal
 import sys
 import threading
+import time
 from collections.abc import Iterator
 
 
@@ -44,6 +46,79 @@ def deferred_sigint() -> Iterator[None]:
             raise KeyboardInterrupt
         print("hydro-impedance: interrupted while starting", file=sys.stderr, flush=True)
         os._exit(130)
+
+
+
+def deliver_swallowed_interrupts() -> None:
+    """Deliver a Ctrl-C that a compiled library's callback swallowed.
+
+    CPython runs a Python signal handler at the next bytecode of the main thread. When that
+    thread is inside a C library that calls back into Python (llvmlite while numba
+    compiles, ctypes callbacks generally), the KeyboardInterrupt is raised inside the
+    callback, where it cannot propagate: CPython prints "Exception ignored on calling
+    ctypes callback function" and goes on, and the compilation runs to its end. This hook
+    (``sys.unraisablehook``, installed once, at import) takes such an interrupt instead and
+    has a helper thread signal the main thread again a few milliseconds later, once the
+    hook has returned, so that it is raised where it can propagate: at the next bytecode
+    outside a callback (inside another one, the same happens again). Every other
+    unraisable exception goes to the hook that was there before.
+    """
+    previous = sys.unraisablehook
+    if getattr(previous, "_hydro_redelivers", False):
+        return
+
+    def hook(unraisable: sys.UnraisableHookArgs) -> None:
+        exc_type = unraisable.exc_type
+        if isinstance(exc_type, type) and issubclass(exc_type, KeyboardInterrupt):
+            # _thread's own start, which does not wait for the thread (threading's waits,
+            # and the signal would then land in this hook, where it is lost again)
+            _thread.start_new_thread(_interrupt_main_soon,
+                                     (int(getattr(exc_type, "signum", signal.SIGINT)),))
+            return
+        previous(unraisable)
+
+    hook._hydro_redelivers = True  # type: ignore[attr-defined]
+    sys.unraisablehook = hook
+
+
+#: how long the helper thread of :func:`deliver_swallowed_interrupts` waits (s)
+REDELIVERY_DELAY = 0.005
+
+
+def _interrupt_main_soon(signum: int) -> None:
+    time.sleep(REDELIVERY_DELAY)
+    _thread.interrupt_main(signum)
+
+
+#: the console scripts, whose processes :func:`early_interrupts` serves
+CONSOLE_SCRIPTS = ("hydro-bench", "hydro-train", "hydro-fuzzy", "hydro-export")
+
+
+def running_a_command() -> bool:
+    """Whether this process is one of the package's commands, still importing it: a console
+    script, or ``python -m hydro_env...`` (while ``-m`` imports the parent packages of its
+    module, ``sys.argv[0]`` is still ``-m``)."""
+    argv0 = sys.argv[0] if sys.argv else ""
+    return argv0 == "-m" or os.path.basename(argv0) in CONSOLE_SCRIPTS
+
+
+def early_interrupts() -> None:
+    """In a command's process, from the package's import until its ``main`` starts: Ctrl-C
+    or SIGTERM prints one line and exits 130 or 143 at once. Nothing has been written yet,
+    and a KeyboardInterrupt raised inside an import (torch's, SB3's) would be a traceback
+    or an abort. :func:`hydro_env.benchmark.command.run_command` puts the usual handlers
+    back before ``main``. Does nothing in any other process (a notebook, a test)."""
+    if not running_a_command() or threading.current_thread() is not threading.main_thread():
+        return
+
+    def starting(signum: int, frame: object) -> None:
+        word = "terminated" if signum == signal.SIGTERM else "interrupted"
+        print(f"hydro-impedance: {word} while starting", file=sys.stderr, flush=True)
+        os._exit(128 + signum)
+
+    for sig in (signal.SIGINT, signal.SIGTERM):
+        if signal.getsignal(sig) in (signal.default_int_handler, signal.SIG_DFL):
+            signal.signal(sig, starting)
 
 
 #: what the first compilation of each part costs, as measured cold on a quiet 2-core

@@ -18,13 +18,13 @@ The wide range must hold every best constant and reach below the boundary.
 
 from __future__ import annotations
 
-import sys
 import time
 
 import numpy as np
 
 from hydro_env.action import ActionMap
 from hydro_env.baselines.grid import constant_actions, grid_metrics_many, log_grid
+from hydro_env.benchmark.command import run_command
 from hydro_env.benchmark.executor import add_backend_arguments, executor_from_args
 from hydro_env.benchmark.outdir import OneLineParser
 from hydro_env.benchmark.protocol import PAPER_FIGS, TUNING_SEEDS
@@ -99,4 +99,4 @@ def main(argv: list[str] | None = None) -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    run_command(main, "action_range")

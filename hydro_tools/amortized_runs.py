@@ -30,6 +30,7 @@ from tqdm import tqdm
 from hydro_env.agents.amortized import CostToGoSpec, fit, load, save
 from hydro_env.agents.teacher import Labels, generate, read_labels, write_labels
 from hydro_env.baselines.best_fixed import load_best_fixed
+from hydro_env.benchmark.command import run_command
 from hydro_env.benchmark.executor import add_backend_arguments, executor_from_args
 from hydro_env.benchmark.outdir import OneLineParser
 from hydro_env.benchmark.protocol import VALIDATION_SEEDS, validation_suite
@@ -163,4 +164,4 @@ def main(argv: list[str] | None = None) -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    run_command(main, "amortized_runs")

@@ -32,6 +32,7 @@ import numpy as np
 import hydro_env  # noqa: F401  (registers HydroImpedance-v2)
 from hydro_env._kernel import LANES
 from hydro_env.batch import BatchCore
+from hydro_env.benchmark.command import run_command
 from hydro_env.benchmark.outdir import OneLineParser
 from hydro_env.env import HydroImpedanceVectorEnv
 from hydro_env.tools.speed import Table, add_results_flag, command_line, record
@@ -317,4 +318,4 @@ def main(argv: list[str] | None = None) -> None:
 
 
 if __name__ == "__main__":
-    main()
+    run_command(main, "bench_env")

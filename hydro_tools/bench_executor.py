@@ -24,6 +24,7 @@ from collections.abc import Callable
 
 import numpy as np
 
+from hydro_env.benchmark.command import run_command
 from hydro_env.benchmark.executor import Executor, LocalExecutor, RayExecutor
 from hydro_env.benchmark.outdir import OneLineParser
 from hydro_env.tools import bench_env
@@ -135,4 +136,4 @@ def main(argv: list[str] | None = None) -> None:
 
 
 if __name__ == "__main__":
-    main()
+    run_command(main, "bench_executor")

@@ -16,6 +16,7 @@ from pathlib import Path
 
 import numpy as np
 
+from hydro_env.benchmark.command import run_command
 from hydro_env.benchmark.outdir import OneLineParser
 from hydro_env.features import is_conditioned
 from hydro_env.tools.speed import Table, add_results_flag, command_line, record
@@ -90,4 +91,4 @@ def _model_latencies(model: Path, calls: int) -> tuple[np.ndarray, np.ndarray]:
     return onnx_us, _latencies(lambda o: sched.predict(o[0]), obs, calls)
 
 if __name__ == "__main__":
-    main()
+    run_command(main, "bench_export")

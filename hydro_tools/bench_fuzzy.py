@@ -18,6 +18,7 @@ import numpy as np
 from hydro_env import _fuzzy, _kernel
 from hydro_env._layout import N_TR, TR
 from hydro_env.baselines.fuzzy import TABLES, FuzzyScheduler, load_fuzzy
+from hydro_env.benchmark.command import run_command
 from hydro_env.benchmark.outdir import OneLineParser
 from hydro_env.episode import make_episode, pack_episode
 from hydro_env.scenario import parse_scenario
@@ -107,4 +108,4 @@ def main(argv: list[str] | None = None) -> None:
 
 
 if __name__ == "__main__":
-    main()
+    run_command(main, "bench_fuzzy")

@@ -16,6 +16,7 @@ import numpy as np
 
 from hydro_env import _kernel
 from hydro_env._layout import N_TR
+from hydro_env.benchmark.command import run_command
 from hydro_env.benchmark.outdir import OneLineParser
 from hydro_env.episode import make_episode, pack_episode, pack_plant
 from hydro_env.params import ActuatorParams, SimParams
@@ -137,4 +138,4 @@ def main(argv: list[str] | None = None) -> None:
 
 
 if __name__ == "__main__":
-    main()
+    run_command(main, "bench_sim")

@@ -27,6 +27,7 @@ from stable_baselines3.common.vec_env import VecEnvWrapper, VecNormalize
 from hydro_env.agents.model_files import ON_POLICY, algorithm_class
 from hydro_env.agents.sbx_runs import SBX_TWINS, one_xla_thread, sbx_class
 from hydro_env.agents.train import load_agent_config, model_arguments
+from hydro_env.benchmark.command import run_command
 from hydro_env.benchmark.outdir import OneLineParser
 from hydro_env.sb3_vec import make_sb3_vec_env
 from hydro_env.tools.speed import Table, add_results_flag, command_line, record
@@ -146,4 +147,4 @@ def main(argv: list[str] | None = None) -> None:
 
 
 if __name__ == "__main__":
-    main()
+    run_command(main, "bench_train")

@@ -25,6 +25,7 @@ from typing import Any
 
 import numpy as np
 
+from hydro_env.benchmark.command import run_command
 from hydro_env.benchmark.protocol import PREFERENCES
 from hydro_env.metrics import OBJECTIVE_NAMES
 
@@ -264,4 +265,4 @@ def main(argv: list[str] | None = None) -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    run_command(main, "fronts")

@@ -398,9 +398,9 @@ def main(argv: list[str] | None = None) -> int:
 
 def cli() -> None:
     """Console entry point: :func:`main`, exiting at once after Ctrl-C or SIGTERM."""
-    from hydro_env.benchmark.outdir import run_cli
+    from hydro_env.benchmark.command import run_command
 
-    run_cli(main, "hydro-fuzzy")
+    run_command(main, "hydro-fuzzy")
 
 
 if __name__ == "__main__":

@@ -29,6 +29,7 @@ from pathlib import Path
 
 import numpy as np
 
+from hydro_env.benchmark.command import run_command
 from hydro_env.benchmark.outdir import OneLineParser
 from hydro_env.benchmark.protocol import iqm
 from hydro_env.tools.seed_report import episode_costs
@@ -116,4 +117,4 @@ def main(argv: list[str] | None = None) -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    run_command(main, "headline")

@@ -32,7 +32,6 @@ host and 54 on a busy one.
 
 from __future__ import annotations
 
-import sys
 import time
 from collections.abc import Sequence
 from typing import Any
@@ -44,6 +43,7 @@ from hydro_env.action import ActionMap
 from hydro_env.baselines.grid import constant_actions, grid_metrics, log_grid, pair_metrics_many, wide_pairs
 from hydro_env.baselines.oracle import GRID_B, GRID_M
 from hydro_env.baselines.switching import SwitchingTable
+from hydro_env.benchmark.command import run_command
 from hydro_env.benchmark.executor import Executor, add_backend_arguments, executor_from_args
 from hydro_env.benchmark.outdir import OneLineParser
 from hydro_env.benchmark.protocol import TUNING_SEEDS, score
@@ -206,4 +206,4 @@ def main(argv: list[str] | None = None) -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    run_command(main, "headroom")

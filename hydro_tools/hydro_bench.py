@@ -1041,9 +1041,9 @@ def main(argv: list[str] | None = None) -> int:
 
 def cli() -> None:
     """Console entry point: :func:`main`, exiting at once after Ctrl-C or SIGTERM."""
-    from hydro_env.benchmark.outdir import run_cli
+    from hydro_env.benchmark.command import run_command
 
-    run_cli(main, "hydro-bench")
+    run_command(main, "hydro-bench")
 
 
 if __name__ == "__main__":

@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from hydro_env.benchmark.command import run_command
 from hydro_env.benchmark.outdir import OneLineParser
 from hydro_env.params import ActuatorParams
 from hydro_env.sim import simulate_open_loop
@@ -70,4 +71,4 @@ def main() -> None:
 
 
 if __name__ == "__main__":
-    main()
+    run_command(main, "identify")

@@ -24,6 +24,7 @@ from tqdm import tqdm
 from hydro_env.agents.imitate import ImitationSpec, imitate, save, sidecar_meta
 from hydro_env.agents.model_files import sidecar_path, write_sidecar
 from hydro_env.agents.scheduler import load_scheduler
+from hydro_env.benchmark.command import run_command
 from hydro_env.benchmark.outdir import OneLineParser
 from hydro_env.benchmark.protocol import validation_suite
 from hydro_env.evaluation import suite_metrics
@@ -99,4 +100,4 @@ def main(argv: list[str] | None = None) -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    run_command(main, "imitation_runs")

@@ -37,6 +37,7 @@ from hydro_env.baselines.mpc import MpcScheduler, MpcSettings, read_settings
 from hydro_env.baselines.oracle import front_means, front_objectives, load_front
 from hydro_env.baselines.preferences import best_fixed_rows
 from hydro_env.baselines.switching import load_switching
+from hydro_env.benchmark.command import run_command
 from hydro_env.benchmark.outdir import OneLineParser
 from hydro_env.benchmark.protocol import PAPER_LOAD_FIGS, VALIDATION_SEEDS, iqm, scenario_label, suite
 from hydro_env.benchmark.stats import bootstrap_ci
@@ -516,4 +517,4 @@ def main(argv: list[str] | None = None) -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    run_command(main, "mpc_runs")

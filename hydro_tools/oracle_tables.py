@@ -12,7 +12,6 @@ table (``configs/preferences_<suite>.yaml``, as ``python -m hydro_env.tools.pref
 
 from __future__ import annotations
 
-import sys
 import time
 from pathlib import Path
 
@@ -21,6 +20,7 @@ import numpy as np
 from hydro_env.baselines.grid import write_yaml
 from hydro_env.baselines.oracle import ENV, GRID_B, GRID_M, grid_results, survey_of
 from hydro_env.baselines.preferences import best_fixed_rows, kept_of
+from hydro_env.benchmark.command import run_command
 from hydro_env.benchmark.executor import add_backend_arguments, executor_from_args
 from hydro_env.benchmark.outdir import OneLineParser
 from hydro_env.benchmark.protocol import SUITES, suite
@@ -73,4 +73,4 @@ def main(argv: list[str] | None = None) -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    run_command(main, "oracle_tables")

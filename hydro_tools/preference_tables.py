@@ -44,6 +44,7 @@ from hydro_env.baselines.preferences import (
     suite_per_preference,
     table_path,
 )
+from hydro_env.benchmark.command import run_command
 from hydro_env.benchmark.executor import add_backend_arguments, executor_from_args
 from hydro_env.benchmark.outdir import OneLineParser
 from hydro_env.benchmark.protocol import OPEN_RATIO, PREFERENCES, TUNING_SEEDS, suite
@@ -227,4 +228,4 @@ def write_table(suite_name: str, out: Path, command: str, pairs: list[tuple[floa
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    run_command(main, "preference_tables")

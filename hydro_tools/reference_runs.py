@@ -29,6 +29,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from hydro_env.benchmark.command import run_command
 from hydro_env.benchmark.outdir import OneLineParser
 from hydro_env.yaml_files import config_dir, dump_yaml, read_yaml
 
@@ -344,4 +345,4 @@ def main(argv: list[str] | None = None) -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    run_command(main, "reference_runs")

@@ -16,7 +16,6 @@ and prints the table.
 
 from __future__ import annotations
 
-import sys
 from pathlib import Path
 
 import numpy as np
@@ -24,6 +23,7 @@ from tqdm import tqdm
 
 from hydro_env import run_scenario
 from hydro_env.baselines.fuzzy import FuzzyScheduler
+from hydro_env.benchmark.command import run_command
 from hydro_env.benchmark.outdir import OneLineParser
 from hydro_env.benchmark.plotting import format_table, save_trace_figure
 from hydro_env.metrics import METRIC_NAMES
@@ -101,4 +101,4 @@ def main(argv: list[str] | None = None) -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    run_command(main, "reproduce")

@@ -7,12 +7,12 @@ written to its YAML.
 
 from __future__ import annotations
 
-import sys
 import time
 from pathlib import Path
 
 from hydro_env.baselines.best_fixed import FILES, grid_search
 from hydro_env.baselines.grid import write_yaml
+from hydro_env.benchmark.command import run_command
 from hydro_env.benchmark.executor import add_backend_arguments, executor_from_args
 from hydro_env.benchmark.outdir import OneLineParser
 from hydro_env.benchmark.protocol import TUNING_SEEDS
@@ -57,4 +57,4 @@ def main(argv: list[str] | None = None) -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    run_command(main, "search_best_fixed")

@@ -21,6 +21,7 @@ from pathlib import Path
 
 import numpy as np
 
+from hydro_env.benchmark.command import run_command
 from hydro_env.benchmark.outdir import OneLineParser
 
 #: The suite name the rows of one metrics.csv are filed under
@@ -80,4 +81,4 @@ def main(argv: list[str] | None = None) -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    run_command(main, "seed_report")

@@ -15,7 +15,6 @@ dataset (the ``[minari]`` extra) that ``minari.load_dataset`` loads.
 
 from __future__ import annotations
 
-import sys
 import time
 from pathlib import Path
 
@@ -31,6 +30,7 @@ from hydro_env.agents.teacher import (
     to_minari,
     write_labels,
 )
+from hydro_env.benchmark.command import run_command
 from hydro_env.benchmark.executor import add_backend_arguments, executor_from_args
 from hydro_env.benchmark.outdir import OneLineParser
 from hydro_env.benchmark.protocol import TRAIN_SEED_END
@@ -118,4 +118,4 @@ def main(argv: list[str] | None = None) -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    run_command(main, "teacher_data")

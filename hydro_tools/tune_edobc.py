@@ -27,6 +27,7 @@ from typing import Any
 import numpy as np
 from tqdm import tqdm
 
+from hydro_env.benchmark.command import run_command
 from hydro_env.benchmark.executor import add_backend_arguments, executor_from_args
 from hydro_env.benchmark.outdir import OneLineParser
 from hydro_env.episode import make_episode, run_fast
@@ -124,4 +125,4 @@ def main() -> None:
 
 
 if __name__ == "__main__":
-    main()
+    run_command(main, "tune_edobc")

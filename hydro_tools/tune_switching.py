@@ -6,12 +6,12 @@
 
 from __future__ import annotations
 
-import sys
 import time
 from pathlib import Path
 
 from hydro_env.baselines.grid import write_yaml
 from hydro_env.baselines.switching import DEFAULT_PATH, tune
+from hydro_env.benchmark.command import run_command
 from hydro_env.benchmark.executor import add_backend_arguments, executor_from_args
 from hydro_env.benchmark.outdir import OneLineParser
 from hydro_env.benchmark.protocol import TUNING_SEEDS
@@ -84,4 +84,4 @@ def main(argv: list[str] | None = None) -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    run_command(main, "tune_switching")

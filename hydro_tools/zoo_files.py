@@ -12,6 +12,7 @@ from __future__ import annotations
 import sys
 
 from hydro_env.agents.zoo import ZOO_ALGOS, zoo_layout, zoo_path, zoo_text
+from hydro_env.benchmark.command import run_command
 from hydro_env.benchmark.outdir import OneLineParser
 
 
@@ -55,4 +56,4 @@ def main(argv: list[str] | None = None) -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    run_command(main, "zoo_files")

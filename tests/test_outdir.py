@@ -268,16 +268,17 @@ def test_ctrl_c_while_a_finished_tool_exits_says_its_results_are_complete() -> N
         "tool: interrupted while exiting; the run had finished, its complete results are in place"]
 
 
-def test_run_cli_turns_a_stray_ctrl_c_into_one_line() -> None:
+def test_run_command_turns_a_stray_ctrl_c_into_one_line() -> None:
     """A KeyboardInterrupt that escapes a tool's ``main`` (while its arguments are parsed):
     exit 130 and one line; a Terminated one exits 143."""
     for raised, code, word in (("KeyboardInterrupt", 130, "interrupted"),
                                ("Terminated", 143, "terminated")):
         done = _python(f"""
-            from hydro_env.benchmark.outdir import Terminated, run_cli
+            from hydro_env.benchmark.command import run_command
+            from hydro_env.benchmark.outdir import Terminated
             def main():
                 raise {raised}
-            run_cli(main, "tool")
+            run_command(main, "tool")
         """)
         assert (done.returncode, done.stderr.splitlines()) == (code, [f"tool: {word}"])
 
