@@ -284,16 +284,101 @@ def _number(value: object, where: str) -> float:
     return float(value)  # type: ignore[arg-type]  # a finite number, checked above
 
 
+#: The most closed-loop evaluations (generations x popsize) a checkpoint may record: a resume
+#: replays every recorded generation (about 13 ms of CPU each at popsize 16, docs/tools.md),
+#: so this bounds the replay to seconds; ``hydro-fuzzy tune`` refuses a longer search
+CHECKPOINT_MAX_EVALUATIONS = 8192
+#: ``popsize``'s range (``hydro-fuzzy tune --popsize``)
+POPSIZE_RANGE = (4, 1024)
+#: where a checkpoint's ``best_x`` may lie: the CMA-ES mean (one of the points selected on
+#: validation) can leave the unit cube a little, which :meth:`TableCoder.decode` clips; a point
+#: a whole unit outside it never came from a search
+BEST_X_RANGE = (-1.0, 2.0)
+#: ``sigma0``'s range, in unit-cube coordinates (``hydro-fuzzy tune --sigma0``)
+SIGMA0_MAX = 0.5
+
+
+def _numbers(value: object, where: str, length: int, low: float = -np.inf,
+             high: float = np.inf) -> list[float]:
+    """``length`` finite numbers in [low, high], the list's length checked before its items."""
+    if not isinstance(value, list) or len(value) != length:
+        got = f"{len(value)} entries" if isinstance(value, list) else type(value).__name__
+        raise ValueError(f"{where} must be a list of {length} numbers, got {got}")
+    out = [_number(v, where) for v in value]
+    bad = [v for v in out if not low <= v <= high]
+    if bad:
+        raise ValueError(f"{where} must lie in [{low:g}, {high:g}], got {bad[0]!r}")
+    return out
+
+
+def _integer(value: object, where: str, low: int, high: int) -> int:
+    number = _number(value, where)
+    if number != int(number) or not low <= number <= high:
+        raise ValueError(f"{where} must be a whole number in {low}..{high}, got {number!r}")
+    return int(number)
+
+
+def _start(start: object) -> dict[str, Any]:
+    """A checkpoint's ``start``, every field checked for type and range (lengths first)."""
+    if not isinstance(start, dict) or set(start) != set(START_FIELDS):
+        raise ValueError(f"start must hold exactly {', '.join(START_FIELDS)}")
+    sigma0 = _number(start["sigma0"], "start.sigma0")
+    if not 0.0 < sigma0 <= SIGMA0_MAX:
+        raise ValueError(f"start.sigma0 must be in (0, {SIGMA0_MAX}], got {sigma0!r}")
+    return {"x0": _numbers(start["x0"], "start.x0", TableCoder(ImpedanceParams.default()).size,
+                           0.0, 1.0),
+            "sigma0": sigma0, "seed": _integer(start["seed"], "start.seed", 0, 2**31 - 2),
+            "popsize": _integer(start["popsize"], "start.popsize", *POPSIZE_RANGE),
+            "train_draws": _integer(start["train_draws"], "start.train_draws", 1,
+                                    len(TUNING_SEEDS))}
+
+
+def _state(body: dict[str, Any]) -> TuneState:
+    """The fields of a checkpoint's JSON, each checked; the sizes before anything is built."""
+    start = _start(body["start"])
+    popsize, costs = start["popsize"], body["costs"]
+    if not isinstance(costs, list):
+        raise ValueError("costs must be a list of generations")
+    if len(costs) * popsize > CHECKPOINT_MAX_EVALUATIONS:
+        raise ValueError(f"{len(costs)} generations x popsize {popsize} = "
+                         f"{len(costs) * popsize} evaluations, more than a checkpoint may "
+                         f"record ({CHECKPOINT_MAX_EVALUATIONS}, its replay's bound)")
+    costs = [_numbers(g, f"costs[{k}]", popsize, 0.0) for k, g in enumerate(costs)]
+    history = body["history"]
+    if not isinstance(history, list) or len(history) > len(costs):
+        raise ValueError("history must be a list of at most one row per generation")
+    if any(not isinstance(row, dict) or len(row) > 8 for row in history):
+        raise ValueError("history's rows must be mappings of a few numbers")
+    rows = [{str(k): _number(v, "history") for k, v in row.items()} for row in history]
+    best_x = np.array(_numbers(body["best_x"], "best_x", len(start["x0"]), *BEST_X_RANGE))
+    pref = body["preference"]
+    if pref is not None and not 0.0 <= _number(pref, "preference") <= 1.0:
+        raise ValueError(f"preference must be in [0, 1], got {pref!r}")
+    best = _number(body["best_validation"], "best_validation")
+    return TuneState(start, costs, rows, best_x, best,
+                     None if pref is None else float(pref))
+
+
 def load_state(path: Path) -> TuneState:
     """A checkpoint of :func:`tune`, read as data (JSON; nothing in it runs) and checked
-    field by field, with its CMA-ES rebuilt by replaying the recorded generations."""
+    field by field, with its CMA-ES rebuilt by replaying the recorded generations.
+
+    The work is bounded before it is done: the file's size (:data:`CHECKPOINT_MAX_BYTES`)
+    before it is read, its nesting before it is expanded, every list's length before its
+    items, the table's length and range, ``popsize`` and ``sigma0`` before any array is
+    made, and the recorded evaluations (:data:`CHECKPOINT_MAX_EVALUATIONS`) before the
+    replay.
+    """
     import json
 
     if path.stat().st_size > CHECKPOINT_MAX_BYTES:
-        raise ValueError(f"{path}: {path.stat().st_size} bytes, more than a checkpoint holds")
+        raise ValueError(f"{path}: {path.stat().st_size} bytes, more than a checkpoint holds "
+                         f"({CHECKPOINT_MAX_BYTES})")
     raw = path.read_bytes()
     try:
         body = json.loads(raw)
+    except RecursionError:
+        raise ValueError(f"{path}: nested deeper than a checkpoint is") from None
     except (ValueError, UnicodeDecodeError):
         body = None
     if not isinstance(body, dict) or body.get("format") != CHECKPOINT_FORMAT:
@@ -301,23 +386,8 @@ def load_state(path: Path) -> TuneState:
                          f"{CHECKPOINT_FORMAT!r}; the pickles of earlier versions are not "
                          "read: start again with --overwrite)")
     try:
-        start = body["start"]
-        if not isinstance(start, dict) or set(start) != set(START_FIELDS):
-            raise ValueError(f"start must hold {', '.join(START_FIELDS)}")
-        x0 = [_number(v, "start.x0") for v in start["x0"]]
-        popsize = int(_number(start["popsize"], "start.popsize"))
-        costs = [[_number(c, "costs") for c in g] for g in body["costs"]]
-        if any(len(g) != popsize for g in costs):
-            raise ValueError(f"every generation must hold {popsize} costs")
-        history = [{str(k): _number(v, "history") for k, v in row.items()} for row in body["history"]]
-        best_x = np.array([_number(v, "best_x") for v in body["best_x"]])
-        pref = body["preference"]
-        state = TuneState({"x0": x0, "sigma0": _number(start["sigma0"], "start.sigma0"),
-                           "seed": int(_number(start["seed"], "start.seed")), "popsize": popsize,
-                           "train_draws": int(_number(start["train_draws"], "start.train_draws"))},
-                          costs, history, best_x, _number(body["best_validation"], "best_validation"),
-                          None if pref is None else _number(pref, "preference"))
-    except (KeyError, TypeError, AttributeError, ValueError) as exc:
+        state = _state(body)
+    except (KeyError, TypeError, AttributeError, ValueError, OverflowError) as exc:
         raise ValueError(f"{path}: not a valid hydro-fuzzy tune checkpoint ({exc})") from None
     es = _new_es(state.start)
     for generation in state.costs:  # the same seed asks the same candidates
@@ -421,6 +491,10 @@ def tune(out: str | Path, settings: TuneSettings | None = None, *, resume: bool 
         raise ValueError(f"train_draws must be 1-{len(TUNING_SEEDS)}, got {train_draws}")
     if preference is not None and not 0.0 <= preference <= 1.0:
         raise ValueError(f"preference must be in [0, 1], got {preference}")
+    if generations * st.popsize > CHECKPOINT_MAX_EVALUATIONS:  # its checkpoint could not be read
+        raise ValueError(f"{generations} generations x popsize {st.popsize} = "
+                         f"{generations * st.popsize} evaluations, more than a search records "
+                         f"({CHECKPOINT_MAX_EVALUATIONS}: a resume replays them)")
     out = Path(out)
     seeds = list(TUNING_SEEDS)[:train_draws]
     coder = TableCoder(ImpedanceParams.default())

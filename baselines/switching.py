@@ -29,7 +29,7 @@ from hydro_env.action import ActionMap
 from hydro_env.benchmark.executor import Executor
 from hydro_env.benchmark.protocol import TUNING_SEEDS
 from hydro_env.env import OBS_NAMES
-from hydro_env.params import ImpedanceParams
+from hydro_env.params import ImpedanceParams, is_finite_number, quoted
 from hydro_env.yaml_files import config_dir, read_yaml
 
 from .grid import grid_metrics, log_grid
@@ -144,6 +144,10 @@ def tune(masses: list[float], n_b: int = 13, seeds: int = 200, sweeps: int = 3,
             "seeds": f"{seed_list[0]}..{seed_list[-1]}", "path": history}
 
 
+#: the fields a switching rule's file must hold (the rest is its provenance)
+SWITCHING_FIELDS = ("m_c", "b_over", "b_under")
+
+
 def load_switching(path: str | Path | None = None,
                    action_range: str | ActionMap = "wide") -> SwitchingImpedance:
     """The tuned rule stored in ``configs/switching.yaml`` as a policy."""
@@ -151,8 +155,22 @@ def load_switching(path: str | Path | None = None,
     if not path.is_file():
         raise FileNotFoundError(f"{path} not found; run `python -m hydro_env.tools.tune_switching`")
     d = read_yaml(path)
-    return SwitchingImpedance(float(d["m_c"]), float(d["b_over"]), float(d["b_under"]),
-                              action_range=action_range)
+    if not isinstance(d, dict):
+        raise ValueError(f"{path}: expected a mapping with {', '.join(SWITCHING_FIELDS)} (a "
+                         f"switching rule, python -m hydro_env.tools.tune_switching), got "
+                         f"{type(d).__name__}")
+    missing = [k for k in SWITCHING_FIELDS if k not in d]
+    if missing:
+        raise ValueError(f"{path}: missing {', '.join(missing)} (a switching rule holds "
+                         f"{', '.join(SWITCHING_FIELDS)})")
+    for key in SWITCHING_FIELDS:
+        if not is_finite_number(d[key]) or d[key] <= 0:
+            raise ValueError(f"{path}: {key} must be a positive number, got {quoted(d[key])}")
+    try:
+        return SwitchingImpedance(float(d["m_c"]), float(d["b_over"]), float(d["b_under"]),
+                                  action_range=action_range)
+    except ValueError as exc:
+        raise ValueError(f"{path}: {exc}") from None
 
 
 if __name__ == "__main__":  # the command moved (docs/changes.md)

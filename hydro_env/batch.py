@@ -37,7 +37,7 @@ from .episode import (
     start_state,
 )
 from .features import TAU_FAST, TAU_SLOW, check_observation, obs_index, pole
-from .metrics import metrics_from_sums, reference_velocity
+from .metrics import RewardWeights, metrics_from_sums, reference_velocity
 from .params import ActuatorParams, EdobcParams, ImpedanceParams, SensorParams, SimParams
 from .randomize import ScenarioDistribution, load_scenario_source, sample_scenario
 from .scenario import Scenario
@@ -215,6 +215,13 @@ class BatchCore:
         """
         if preference is not None and not is_preference(preference):
             raise ValueError(f"preference must be a number in [0, 1], got {preference!r}")
+        cfg = self.config
+        if preference is not None and cfg.preference is None and (
+                (cfg.w_v, cfg.w_F) != (RewardWeights.w_v, RewardWeights.w_F)):
+            # the same refusal as EnvConfig(preference=..., w_v=...): one or the other
+            raise ValueError(f"options['preference'] sets w_v and w_F (w_v = 2(1 - preference), "
+                             f"w_F = 2 preference), and this environment was made with "
+                             f"w_v={cfg.w_v!r}, w_F={cfg.w_F!r}; give one or the other")
         sc = sample_scenario(self.source, rng)
         plant = sc.actuator()
         sensors = episode_sensors(self.sensors_base, sc, self.sensor_noise)

@@ -10,10 +10,10 @@ import os
 import subprocess
 import sys
 import textwrap
-import tomllib
 from pathlib import Path
 
 import pytest
+import tomllib
 
 ROOT = Path(__file__).resolve().parents[1]
 #: the folders whose modules may be commands (``if __name__ == "__main__":``)

@@ -155,18 +155,61 @@ def test_a_planted_checkpoint_never_runs(tmp_path: Path, capsys: pytest.CaptureF
         with pytest.raises(ValueError, match="not a hydro-fuzzy tune checkpoint"):
             load_state(path)
     assert not marker.exists() and sorted(tmp_path.rglob("*")) == before
-    body = {"format": CHECKPOINT_FORMAT, "start": {"x0": [0.5], "sigma0": 0.1, "seed": 0,
+    n = TableCoder(ImpedanceParams.default()).size
+    body = {"format": CHECKPOINT_FORMAT, "start": {"x0": [0.5] * n, "sigma0": 0.1, "seed": 0,
                                                    "popsize": 4, "train_draws": 2},
-            "costs": [[1.0, 2.0, 3.0, 4.0]], "history": [], "best_x": [0.5], "best_validation": 1.0,
-            "preference": None}
+            "costs": [[1.0, 2.0, 3.0, 4.0]], "history": [], "best_x": [0.5] * n,
+            "best_validation": 1.0, "preference": None}
     bad = tmp_path / "bad.json"
-    for field, value, message in (("costs", [[1.0, 2.0]], "4 costs"),
+    bad.write_text(json.dumps(body))
+    assert load_state(bad).generation == 1  # the base is a valid checkpoint
+    for field, value, message in (("costs", [[1.0, 2.0]], "costs.0. must be a list of 4"),
                                   ("best_validation", "nan", "finite number"),
                                   ("best_validation", 10**400, "finite number"),
                                   ("start", {"x0": [0.5]}, "start must hold")):
         bad.write_text(json.dumps({**body, field: value}))
         with pytest.raises(ValueError, match=message):
             load_state(bad)
+
+
+@pytest.mark.parametrize("case", ["best_x_huge", "best_x_short", "x0_long", "x0_empty",
+                                  "sigma0_zero", "popsize_huge", "generations", "nested",
+                                  "seed_fraction", "costs_negative"])
+def test_a_checkpoint_is_checked_before_any_work(case: str, tmp_path: Path,
+                                                  monkeypatch: pytest.MonkeyPatch) -> None:
+    """Every field's shape and range is checked before an array is made or a generation is
+    replayed: a best_x far outside the unit cube (it would decode to another table than the
+    search found), an x0 of 20,000 entries (a 3 GB covariance) or none, sigma0 = 0, popsize
+    1e15, more generations than the replay's bound, a file nested a million deep. Each is
+    one ValueError naming the file, within a fraction of a second (counted: no CMA-ES is
+    built, so none is replayed)."""
+    import json
+
+    from hydro_env.baselines import fuzzy_learn
+
+    n = TableCoder(ImpedanceParams.default()).size
+    start = {"x0": [0.5] * n, "sigma0": 0.1, "seed": 0, "popsize": 4, "train_draws": 2}
+    body = {"format": CHECKPOINT_FORMAT, "start": start, "costs": [], "history": [],
+            "best_x": [0.5] * n, "best_validation": 1.0, "preference": None}
+    generations = fuzzy_learn.CHECKPOINT_MAX_EVALUATIONS // 4 + 1
+    edits = {"best_x_huge": {"best_x": [1e308] * n}, "best_x_short": {"best_x": [0.5]},
+             "x0_long": {"start": {**start, "x0": [0.5] * 20_000}},
+             "x0_empty": {"start": {**start, "x0": []}},
+             "sigma0_zero": {"start": {**start, "sigma0": 0}},
+             "popsize_huge": {"start": {**start, "popsize": 1e15}},
+             "generations": {"costs": [[1.0] * 4] * generations},
+             "seed_fraction": {"start": {**start, "seed": 0.5}},
+             "costs_negative": {"costs": [[1.0, -50.0, 1.0, 1.0]]}}
+    path = tmp_path / "c.json"
+    if case == "nested":
+        path.write_text("[" * 1_000_000)
+    else:
+        path.write_text(json.dumps({**body, **edits[case]}))
+    built: list[object] = []
+    monkeypatch.setattr(fuzzy_learn, "_new_es", built.append)
+    with pytest.raises(ValueError, match="c.json"):
+        load_state(path)
+    assert built == []
 
 
 def test_tune_refuses_one_file_for_checkpoint_and_table(tmp_path: Path,
@@ -360,3 +403,19 @@ def test_tune_checks_its_out_before_the_search(tmp_path: Path, capsys: pytest.Ca
         err = capsys.readouterr().err
         assert "--out" in err and len(err.strip().splitlines()) == 1
     assert not (tmp_path / "c").exists()
+
+
+@pytest.mark.parametrize("text", ["[1, 2]\n", "", "m_c: [1]\nb_over: 1.0e5\nb_under: 1.0e6\n",
+                                  "m_c: 30.0\n", "m_c: 30.0\nb_over: -1\nb_under: 1.0e6\n"],
+                         ids=["list", "empty", "list_field", "missing", "negative"])
+def test_tune_start_that_is_not_a_switching_rule_is_one_line(
+        text: str, tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """--start of a file that holds a list, nothing, a field of the wrong type, too few fields
+    or a non-positive impedance: exit 2 with one line naming the file, nothing created."""
+    start = tmp_path / "s.yaml"
+    start.write_text(text)
+    assert fuzzy_main(["tune", "--start", str(start), "--generations", "1", "--checkpoint",
+                       str(tmp_path / "c.json"), "--out", str(tmp_path / "t.yaml")]) == 2
+    err = capsys.readouterr().err
+    assert len(err.strip().splitlines()) == 1 and "s.yaml" in err, err
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["s.yaml"]

@@ -368,3 +368,19 @@ def test_the_mo_env_vector_reward_takes_no_preference() -> None:
             total += r
         returns.append(total)
     assert np.array_equal(returns[0], returns[1])
+
+
+@pytest.mark.parametrize("vector", [False, True])
+def test_a_reset_preference_does_not_override_explicit_weights(vector: bool) -> None:
+    """An env made with its own w_v and w_F, reset with options["preference"]: refused, as
+    EnvConfig refuses preference with weights, instead of silently weighting 1 and 1. With
+    the default weights (or preference="random") the option still sets them."""
+    env: gym.Env | HydroImpedanceVectorEnv = (
+        HydroImpedanceVectorEnv(num_envs=2, scenario="paper_fig11", w_v=3.0, w_F=0.1) if vector
+        else HydroImpedanceEnv(scenario="paper_fig11", w_v=3.0, w_F=0.1))
+    with pytest.raises(ValueError, match="w_v=3.0, w_F=0.1; give one or the other"):
+        env.reset(seed=0, options={"preference": 0.5})
+    plain = HydroImpedanceEnv(scenario="paper_fig11")
+    plain.reset(seed=0, options={"preference": 0.25})
+    _, reward, *_ = plain.step(np.zeros(2, np.float32))
+    assert np.isfinite(reward)
