@@ -154,7 +154,8 @@ class HydroImpedanceEnv(gym.Env[np.ndarray, np.ndarray]):
     ``info`` carries the terms
     ``reward_velocity``, ``reward_force``, ``reward_action``, the constraint cost
     ``cost`` = mean (viol/delta)^2 over the step (the force term without its
-    weight, for constrained RL: Safety-Gymnasium's ``info["cost"]``), and the raw
+    weight, for constrained RL: Safety-Gymnasium's ``info["cost"]``; under
+    ``reward="bounded"`` the mean of the saturated rho((viol/delta)^2), at most 25), and the raw
     signals at the step's last tick: ``velocity_command``, ``velocity_adjusted``,
     ``velocity``, ``load_force``, ``load_force_nominal`` (N, m/s) and ``valve`` (V).
     On the last step of an episode, ``info["metrics"]`` holds the episode metrics:

@@ -128,3 +128,36 @@ def test_a_short_huge_error_is_cheap_in_v1_and_dear_in_v2() -> None:
     # the per-tick terms are the squared normalized errors themselves
     terms = cost_terms(traces_of(steady), 0.1, v_ref, RewardWeights())
     assert np.allclose(terms["velocity"], 0.81) and not np.any(terms["force"])
+
+
+def test_info_cost_under_the_bounded_reward_is_the_saturated_term_as_documented() -> None:
+    """reward="bounded" (v1): each step's info["cost"] is the mean over its ticks of
+    rho((viol/delta)^2), so at most 25, at most the quadratic's on the same trajectory (the
+    reward form does not change the dynamics) and, rho being concave, at most rho of it
+    (Jensen); the env's docstring and docs/env.md say so."""
+    from pathlib import Path
+
+    from hydro_env import HydroImpedanceEnv
+    from hydro_env.metrics import saturate
+
+    quad = HydroImpedanceEnv(scenario="paper_fig11")
+    bounded = HydroImpedanceEnv(scenario="paper_fig11", reward="bounded")
+    quad.reset(seed=0)
+    bounded.reset(seed=0)
+    action = np.ones(2, np.float32)  # the stiffest impedance: large violations
+    cq, cb, done = [], [], False
+    while not done:
+        *_, term, trunc, info_q = quad.step(action)
+        *_, info_b = bounded.step(action)
+        cq.append(info_q["cost"])
+        cb.append(info_b["cost"])
+        done = term or trunc
+    cq, cb = np.array(cq), np.array(cb)
+    assert cq.max() > 25.0  # the quadratic term leaves the saturation's range here
+    assert cb.max() < 25.0 and np.all(cb <= cq + 1e-12)
+    assert np.all(cb <= saturate(cq, 25.0) + 1e-9)
+    assert cb.sum() < 0.5 * cq.sum()
+    for text in (HydroImpedanceEnv.__doc__ or "",
+                 (Path(__file__).resolve().parents[1] / "docs" / "env.md").read_text()):
+        flat = " ".join(text.replace("``", "`").split())
+        assert 'under `reward="bounded"` the mean of the saturated' in flat
