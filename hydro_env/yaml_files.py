@@ -6,7 +6,9 @@ The loader is PyYAML's safe loader that also parses ``21.0e6`` as a float (YAML 
 refuses, before anything is expanded: aliases and anchors (no file of the project needs
 them, and nested aliases expand a few hundred bytes into gigabytes), a key given twice,
 a key that is not a name, and a whole number beyond 64 bits; a file larger than
-:data:`MAX_YAML_BYTES` is not read. Every error is one ``ValueError`` naming the file.
+:data:`MAX_YAML_BYTES`, or that may hold more than :data:`MAX_YAML_NODES` values (counted
+on its bytes, before any parse), is not read. Every error is one ``ValueError`` naming the
+file.
 """
 
 from __future__ import annotations
@@ -21,7 +23,8 @@ from typing import Any
 
 import yaml
 
-__all__ = ["MAX_INT", "MAX_YAML_BYTES", "NoAliasDumper", "config_dir", "dump_yaml", "read_yaml"]
+__all__ = ["MAX_INT", "MAX_YAML_BYTES", "MAX_YAML_NODES", "NoAliasDumper", "config_dir",
+           "dump_yaml", "node_bound", "read_yaml"]
 
 
 #: The largest whole number a file may hold (a signed 64-bit integer's range): a larger one
@@ -97,8 +100,13 @@ _Loader.add_implicit_resolver(
 )
 
 
-#: Bytes of a YAML file read at most (the largest shipped one is under 300 kB).
-MAX_YAML_BYTES = 16 * 1024 * 1024
+#: Bytes of a YAML file read at most (the largest shipped one is under 400 kB).
+MAX_YAML_BYTES = 4 * 1024 * 1024
+#: The most values (scalars, sequences, mappings) a YAML file may hold, bounded before it
+#: is parsed by counting the characters that can start or separate one (:func:`node_bound`).
+#: PyYAML's pure-Python parser takes about 40 us per value, so this bounds a read to a few
+#: seconds and its memory to tens of MB; the largest shipped file's bound is under 34,000.
+MAX_YAML_NODES = 100_000
 
 
 #: Texts parsed in this process, by digest of their bytes: the parsed data, pickled, at most
@@ -109,12 +117,22 @@ _PARSED: OrderedDict[bytes, bytes] = OrderedDict()
 _PARSED_MAX = 64
 
 
+def node_bound(raw: bytes) -> int:
+    """An upper bound on the number of values a YAML text holds, without parsing it: every
+    value but the first follows a separator or opener (``,`` ``:`` ``-`` ``[`` ``{`` or a
+    line break)."""
+    return 1 + sum(raw.count(c) for c in (b",", b"\n", b":", b"[", b"{", b"-"))
+
+
 def _parse(path: Path, raw: bytes) -> Any:
     """The data of ``raw`` (the bytes of ``path``), parsed once per process."""
     key = hashlib.blake2b(raw, digest_size=20).digest()
     if key in _PARSED:
         _PARSED.move_to_end(key)
         return pickle.loads(_PARSED[key])  # noqa: S301 - our own pickle of parsed YAML data
+    if node_bound(raw) > MAX_YAML_NODES:
+        raise ValueError(f"{path}: may hold {node_bound(raw)} values, more than a config "
+                         f"({MAX_YAML_NODES}); not read")
     try:
         text = raw.decode("utf-8")
     except UnicodeDecodeError as exc:

@@ -104,6 +104,33 @@ def test_an_alias_bomb_is_refused_by_every_command_that_reads_yaml(tmp_path: Pat
     assert gb < 1.0
 
 
+@pytest.mark.parametrize("size_mb", [0.4, 3.0, 8.0, 15.6, 64.0])
+def test_a_scenario_of_many_values_is_refused_by_hydro_bench_within_bounds(
+        tmp_path: Path, size_mb: float) -> None:
+    """A scenario whose ``description`` is a list of zeros, from 0.4 MB (200,000 values) to
+    64 MB: one line and exit 2 within 10 s of CPU time and 1 GB, refused on its size or on
+    the number of values it may hold before it is parsed (before, 8 MB took 209 s and
+    2.83 GB, and 15.6 MB exhausted 4 GB and exited 1 with no message)."""
+    from hydro_env.yaml_files import MAX_YAML_BYTES, MAX_YAML_NODES
+
+    base = (ROOT / "configs" / "scenarios" / "paper_fig11.yaml").read_text()
+    zeros = max(1, int(size_mb * 2**20) // 2)
+    path = tmp_path / "big.yaml"
+    with path.open("w") as f:
+        f.write(base.replace("description:", "old_description:", 1) if "description:" in base
+                else base)
+        f.write("description: [" + "0," * (zeros - 1) + "0]\n")
+    out, gb = _run_bounded([sys.executable, "-m", "hydro_env.tools.hydro_bench", "--policies",
+                            "edobc", "--suite", str(path), "--out", str(tmp_path / "r"),
+                            "--no-figures"], tmp_path)
+    assert out.returncode == 2, out.stderr[-2000:]
+    lines = out.stderr.strip().splitlines()
+    assert len(lines) == 1 and "big.yaml" in lines[0], lines
+    said = f"{MAX_YAML_NODES}" if path.stat().st_size <= MAX_YAML_BYTES else "larger than"
+    assert said in lines[0], lines
+    assert gb < 1.0 and not (tmp_path / "r").exists()
+
+
 def test_a_model_file_asking_for_a_huge_network_is_refused_within_bounds(tmp_path: Path) -> None:
     """The 426 KB model zip whose policy_kwargs ask for [20000, 20000] (8 GB and a frozen
     hydro-bench before): one line, exit 2, under 10 s of CPU time and 1 GB."""
