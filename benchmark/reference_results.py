@@ -28,7 +28,6 @@ the performance profiles, all with stratified bootstrap intervals
 
 from __future__ import annotations
 
-import csv
 import math
 from collections import defaultdict
 from dataclasses import dataclass, field
@@ -40,6 +39,7 @@ import numpy as np
 from hydro_env.metrics import CONSTRAINT_BUDGETS, METRIC_NAMES, within_budget
 
 from . import stats
+from .results_files import SCHEMAS, read_about, read_rows
 
 #: The suites of the reference table, in its order
 SUITES = ("test", "shift")
@@ -71,33 +71,12 @@ class Algorithm:
     about: dict[str, Any] = field(default_factory=dict)
 
 
-def _number(path: Path, row: int, key: str, text: str | None) -> float:
-    try:
-        value = float(text) if text not in (None, "") else math.nan
-    except ValueError:
-        raise ValueError(f"{path}: row {row}: {key} is not a number: {str(text)[:40]!r}") from None
-    return value
-
-
-def _read(path: Path, required: tuple[str, ...]) -> list[dict[str, str]]:
-    with path.open(newline="") as fh:
-        reader = csv.DictReader(fh)
-        missing = [k for k in required if k not in (reader.fieldnames or [])]
-        if missing:
-            raise ValueError(f"{path}: lacks the column(s) {missing}")
-        return list(reader)
-
-
 def read_curve(path: Path) -> list[dict[str, float]]:
-    """A curve.csv as numbers (an empty cell is NaN), rows by steps; a bad file is a
-    ValueError naming it."""
-    rows = [{k: _number(path, i + 2, k, v) for k, v in r.items() if k is not None}
-            for i, r in enumerate(_read(path, CURVE_REQUIRED))]
-    for i, r in enumerate(rows):
-        for k in CURVE_REQUIRED:
-            if not math.isfinite(r[k]):
-                raise ValueError(f"{path}: row {i + 2}: {k} must be a finite number")
-    return sorted(rows, key=lambda r: r["steps"])
+    """A curve.csv as numbers (an empty cell of an optional column is NaN), rows by steps,
+    read by the results files' one reader (:func:`~.results_files.read_rows`); a bad file
+    is a ValueError naming it and the line."""
+    rows = read_rows(path, SCHEMAS["curve.csv"], required=CURVE_REQUIRED)
+    return sorted(({k: float(v) for k, v in r.items()} for r in rows), key=lambda r: r["steps"])
 
 
 def read_episodes(path: Path, by: str = "suite",
@@ -105,22 +84,17 @@ def read_episodes(path: Path, by: str = "suite",
                   ) -> dict[str, dict[tuple[str, int], dict[str, float]]]:
     """A file of episodes (an evaluation.csv, ``by="suite"``; hydro-bench's metrics.csv,
     ``by="policy"``) grouped by column ``by`` and episode (scenario, seed): every column of
-    ``metrics`` present and a finite number (the other metrics as the file has them), no
-    episode twice in a group. A bad file is a ValueError naming it and the row."""
-    required = (by, "scenario", "seed", *metrics)
+    ``metrics`` present and a finite, non-negative number (the other metrics as the file
+    has them, checked alike where given), no episode twice in a group. Read by the
+    results files' one reader (:func:`~.results_files.read_rows`); a bad file is a
+    ValueError naming it and the line."""
+    schema = SCHEMAS["evaluation.csv" if by == "suite" else "metrics.csv"]
     out: dict[str, dict[tuple[str, int], dict[str, float]]] = defaultdict(dict)
-    for i, r in enumerate(_read(path, required)):
-        try:
-            key = (r["scenario"], int(r["seed"]))
-        except ValueError:
-            raise ValueError(f"{path}: row {i + 2}: seed must be a whole number") from None
+    for i, r in enumerate(read_rows(path, schema, required=(by, "scenario", "seed", *metrics))):
+        key = (r["scenario"], r["seed"])
         if key in out[r[by]]:
-            raise ValueError(f"{path}: row {i + 2}: episode {key} of {r[by]} appears twice")
-        m = {k: _number(path, i + 2, k, r.get(k)) for k in METRIC_NAMES if k in r}
-        bad = [k for k in required[3:] if not math.isfinite(m[k])]
-        if bad:
-            raise ValueError(f"{path}: row {i + 2}: {bad[0]} must be a finite number")
-        out[r[by]][key] = m
+            raise ValueError(f"{path}: line {i + 2}: episode {key} of {r[by]} appears twice")
+        out[r[by]][key] = {k: float(r[k]) for k in METRIC_NAMES if k in r}
     return dict(out)
 
 
@@ -132,8 +106,6 @@ def read_evaluation(path: Path) -> dict[str, dict[tuple[str, int], dict[str, flo
 def load_results(folder: Path) -> tuple[dict[str, Algorithm], dict[str, Algorithm]]:
     """The algorithms and the baselines of a results folder (folders without runs are
     skipped; a run without both files is a ValueError naming it)."""
-    from hydro_env.yaml_files import read_yaml
-
     folder = Path(folder)
     if not folder.is_dir():
         raise FileNotFoundError(f"{folder}: no such results folder")
@@ -151,8 +123,8 @@ def load_results(folder: Path) -> tuple[dict[str, Algorithm], dict[str, Algorith
                                  "finish it or move it out of the folder)")
             runs.append(Run(s.name, read_curve(files[0]), read_evaluation(files[1])))
         if runs:
-            about = read_yaml(d / "about.yaml") if (d / "about.yaml").is_file() else {}
-            algos[d.name] = Algorithm(d.name, runs, about if isinstance(about, dict) else {})
+            about = read_about(d / "about.yaml") if (d / "about.yaml").is_file() else {}
+            algos[d.name] = Algorithm(d.name, runs, about)
     bases: dict[str, Algorithm] = {}
     for name in BASELINES:
         path = folder / "baselines" / name / "evaluation.csv"
@@ -336,11 +308,9 @@ def preference_table(folder: Path, bases: dict[str, Algorithm]) -> str:
             continue
         per: dict[tuple[str, float], list[float]] = defaultdict(list)
         for f in files:
-            rows = _read(f, ("preference", *EVALUATION_REQUIRED))
             sums: dict[tuple[str, float], list[float]] = defaultdict(list)
-            for i, r in enumerate(rows):
-                sums[(r["suite"], _number(f, i + 2, "preference", r["preference"]))].append(
-                    _number(f, i + 2, "total_cost", r["total_cost"]))
+            for r in read_rows(f, SCHEMAS["evaluation_preferences.csv"]):
+                sums[(r["suite"], r["preference"])].append(r["total_cost"])
             for k, v in sums.items():
                 per[k].append(float(np.mean(v)))
         lines += [f"**{d.name} at each preference** (mean total_cost over {len(files)} seeds; "

@@ -40,6 +40,7 @@ from hydro_env.baselines.switching import load_switching
 from hydro_env.benchmark.command import run_command
 from hydro_env.benchmark.outdir import OneLineParser
 from hydro_env.benchmark.protocol import PAPER_LOAD_FIGS, VALIDATION_SEEDS, iqm, scenario_label, suite
+from hydro_env.benchmark.results_files import SCHEMAS, read_rows
 from hydro_env.benchmark.stats import bootstrap_ci
 from hydro_env.evaluation import episode_metrics_batch
 from hydro_env.metrics import OBJECTIVE_NAMES, OBJECTIVE_TERMS, cost_at, objective_point
@@ -169,11 +170,10 @@ def read_runs(path: Path) -> dict[str, Any]:
     if all(isinstance(r.get("episodes"), list) for r in data["runs"]):
         return data
     eps: dict[tuple[str, float], list[dict[str, Any]]] = {}
-    with open(csv_path(path), newline="") as f:
-        for row in csv.DictReader(f):
-            key = (row["policy"], float(row["preference"]))
-            eps.setdefault(key, []).append({"scenario": row["scenario"], "seed": int(row["seed"]),
-                                            **{m: float(row[m]) for m in STORED}})
+    for row in read_rows(csv_path(path), SCHEMAS["runs.csv"], required=STORED):
+        key = (row["policy"], row["preference"])
+        eps.setdefault(key, []).append({"scenario": row["scenario"], "seed": row["seed"],
+                                        **{m: row[m] for m in STORED}})
     for r in data["runs"]:
         got = eps.get((r["policy"], float(r["preference"])), [])
         if len(got) != r["episodes"]:

@@ -31,6 +31,7 @@ from typing import Any
 
 from hydro_env.benchmark.command import run_command
 from hydro_env.benchmark.outdir import OneLineParser
+from hydro_env.benchmark.results_files import read_rows
 from hydro_env.yaml_files import config_dir, dump_yaml, read_yaml
 
 #: The suites the final models are run on
@@ -119,12 +120,13 @@ def is_complete(run: Path) -> bool:
     ev, curve = run / "evaluation.csv", run / "curve.csv"
     if not ev.is_file() or not curve.is_file():
         return False
-    with curve.open() as fh:
-        rows = list(csv.DictReader(fh))
-    if not rows or rows[-1].get("final") != "1":
+    try:  # a file cut short by a killed run is not complete: the run is redone
+        rows = read_rows(curve)
+        if not rows or rows[-1].get("final") != 1:
+            return False
+        return len(read_rows(ev)) == expected_episodes()
+    except ValueError:
         return False
-    with ev.open() as fh:
-        return sum(1 for _ in csv.DictReader(fh)) == expected_episodes()
 
 
 @dataclass(frozen=True)
@@ -195,10 +197,8 @@ STORED_DIGITS = 6
 def compact(path: Path) -> None:
     """Rewrite an evaluation file with :data:`STORED_COLUMNS` (and ``preference`` where it
     has one) at :data:`STORED_DIGITS` significant digits: what the repository stores."""
-    with path.open(newline="") as fh:
-        reader = csv.DictReader(fh)
-        rows = list(reader)
-        fields = list(reader.fieldnames or [])
+    rows = read_rows(path)
+    fields = list(rows[0]) if rows else []
     keep = [k for k in ("preference", *STORED_COLUMNS) if k in fields]
     text = {"suite", "scenario", "seed", "preference"}
     tmp = path.with_suffix(".csv.part")
@@ -206,7 +206,8 @@ def compact(path: Path) -> None:
         w = csv.DictWriter(fh, fieldnames=keep)
         w.writeheader()
         for r in rows:
-            w.writerow({k: r[k] if k in text else f"{float(r[k]):.{STORED_DIGITS}g}" for k in keep})
+            w.writerow({k: str(r[k]) if k in text else f"{float(r[k]):.{STORED_DIGITS}g}"
+                        for k in keep})
     tmp.replace(path)
 
 

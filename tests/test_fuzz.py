@@ -258,6 +258,122 @@ def test_fuzzed_agent_configs_many() -> None:
     _fuzz("agent configs", _configs(junk=True), _check_config_pair, MANY)
 
 
+# --------------------------------------------------------------------------- results files
+
+_RESULTS = Path(__file__).resolve().parents[1] / "results" / "reference"
+_RESULT_FILES = {name: (_RESULTS / "ppo" / "seed_0" / name).read_bytes()[:3000]
+                 for name in ("curve.csv", "evaluation.csv")}
+_RESULT_FILES["evaluation_preferences.csv"] = (
+    _RESULTS / "capql" / "seed_0" / "evaluation_preferences.csv").read_bytes()[:3000]
+_CSV_JUNK = st.sampled_from([b"-50", b"nan", b"inf", b"-1", b"1e400", b"", b"x", b",", b'"',
+                             b"\n", b"\r\n", b"\xef\xbb\xbf", b"\xff", b"0.5", b"\x00",
+                             b"x" * 5000])
+
+
+@st.composite
+def _result_file(draw: Callable[..., Any]) -> tuple[str, bytes]:
+    """A stored results file (its first lines, cut at a line end) with up to four byte
+    runs replaced by junk: a negative or non-finite number, a quote, a field separator, a
+    line break, a byte-order mark or a byte that is not UTF-8, a huge field."""
+    name = draw(st.sampled_from(sorted(_RESULT_FILES)))
+    data = _RESULT_FILES[name]
+    data = data[:data.rfind(b"\n") + 1]
+    for _ in range(draw(st.integers(0, 4))):
+        at = draw(st.integers(0, len(data)))
+        cut = draw(st.integers(0, 12))
+        data = data[:at] + draw(_CSV_JUNK) + data[at + cut:]
+    return name, data
+
+
+def _check_result_file(example: tuple[str, bytes]) -> None:
+    """Read or refused with one ValueError naming the file: every number read is finite,
+    every cost and term non-negative, every preference in [0, 1]."""
+    import math
+
+    from hydro_env.benchmark.results_files import NONNEGATIVE, UNIT, read_rows
+
+    name, data = example
+    with _sandbox() as folder:
+        path = folder / name
+        path.write_bytes(data)
+        try:
+            rows = read_rows(path)
+        except ValueError as exc:
+            assert str(exc).startswith(str(path)) and "\n" not in str(exc), str(exc)
+            _count("results files", False)
+            return
+    for row in rows:
+        for key, value in row.items():
+            if isinstance(value, float) and not math.isnan(value):
+                assert math.isfinite(value)
+                assert value >= 0 or key not in NONNEGATIVE
+                assert 0 <= value <= 1 or key not in UNIT
+    _count("results files", True)
+
+
+def test_fuzzed_results_files_are_read_or_refused_naming_the_file() -> None:
+    _fuzz("results files", _result_file(), _check_result_file, FEW)
+
+
+@pytest.mark.slow
+def test_fuzzed_results_files_many() -> None:
+    _fuzz("results files", _result_file(), _check_result_file, MANY)
+
+
+# --------------------------------------------------------------------------- checkpoints
+
+
+def _checkpoint_base() -> dict[str, Any]:
+    from hydro_env.baselines.fuzzy_learn import CHECKPOINT_FORMAT, TableCoder
+    from hydro_env.params import ImpedanceParams
+
+    n = TableCoder(ImpedanceParams.default()).size
+    return {"format": CHECKPOINT_FORMAT,
+            "start": {"x0": [0.5] * n, "sigma0": 0.1, "seed": 0, "popsize": 4,
+                      "train_draws": 2},
+            "costs": [[1.0, 2.0, 3.0, 4.0]], "history": [{"generation": 1.0, "best": 1.0}],
+            "best_x": [0.5] * n, "best_validation": 1.0, "preference": None}
+
+
+_CHECKPOINT_KEYS = ["format", "start", "costs", "history", "best_x", "best_validation",
+                    "preference", "x0", "sigma0", "seed", "popsize", "train_draws"]
+
+
+def _check_checkpoint(body: Any) -> None:
+    """A hydro-fuzzy tune checkpoint is refused with one ValueError naming the file, or it
+    loads and its table decodes; no exception of another kind."""
+    import json
+
+    from hydro_env.baselines.fuzzy_learn import TableCoder, load_state
+    from hydro_env.params import ImpedanceParams
+
+    with _sandbox() as folder:
+        path = folder / "c.json"
+        try:
+            path.write_text(json.dumps(body))
+        except (TypeError, ValueError):  # not JSON at all (a key that is not a name)
+            return
+        try:
+            state = load_state(path)
+        except ValueError as exc:
+            assert str(path) in str(exc) and "\n" not in str(exc), str(exc)
+            _count("checkpoints", False)
+            return
+    TableCoder(ImpedanceParams.default()).decode(state.best_x)
+    _count("checkpoints", True)
+
+
+def test_fuzzed_checkpoints_load_or_are_clearly_refused() -> None:
+    _fuzz("checkpoints", mutated([_checkpoint_base()], _CHECKPOINT_KEYS), _check_checkpoint,
+          FEW // 3)
+
+
+@pytest.mark.slow
+def test_fuzzed_checkpoints_many() -> None:
+    _fuzz("checkpoints", mutated([_checkpoint_base()], _CHECKPOINT_KEYS), _check_checkpoint,
+          MANY)
+
+
 # --------------------------------------------------------------------------- sidecars
 
 

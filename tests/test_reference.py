@@ -127,7 +127,7 @@ def test_bad_results_files_are_refused_with_the_file_named(tmp_path: Path) -> No
         reference.load_results(folder)
     _rewrite(folder / "ppo" / "seed_0" / "curve.csv",
              lambda rows, f: ([{**r, "total_cost": "x"} for r in rows], f))
-    with pytest.raises(ValueError, match="curve.csv: row 2: total_cost is not a number"):
+    with pytest.raises(ValueError, match="curve.csv: line 2: total_cost is not a number"):
         reference.load_results(folder)
     shutil.rmtree(folder / "ppo" / "seed_0")
     shutil.copytree(RESULTS / "ppo" / "seed_0", folder / "ppo" / "seed_0")
@@ -139,6 +139,73 @@ def test_bad_results_files_are_refused_with_the_file_named(tmp_path: Path) -> No
     shutil.rmtree(folder / "baselines" / "fuzzy")
     with pytest.raises(FileNotFoundError, match="the baselines are missing"):
         reference.load_results(folder)
+
+
+def _first_row_edit(path: Path, key: str, value: str) -> None:
+    _rewrite(path, lambda rows, f: ([{**rows[0], key: value}, *rows[1:]], f))
+
+
+@pytest.mark.parametrize("case", ["negative_cost", "negative_term", "nan_preference_cost",
+                                  "inf_preference_cost", "long_field", "not_utf8",
+                                  "short_row", "seed_fraction", "preference_range"])
+def test_impossible_results_are_refused_by_the_report_naming_file_and_line(
+        case: str, tmp_path: Path) -> None:
+    """What a hand-edited or damaged results file holds is refused by the one reader, with
+    the file and the line, before anything is written: a negative total_cost (it moved the
+    IQM oracle ratio from 0.631 to 0.582 before) or velocity_term (a "math domain error"
+    before), nan or inf in evaluation_preferences.csv (written into table.md before), a
+    200 kB field (a _csv.Error traceback before), a byte that is not UTF-8, a row short
+    of fields, a fractional seed, a preference outside [0, 1]."""
+    folder = _small_results(tmp_path, ("ppo",), 1)
+    seed = folder / "ppo" / "seed_0"
+    ev = seed / "evaluation.csv"
+    prefs = seed / "evaluation_preferences.csv"
+    if case in ("nan_preference_cost", "inf_preference_cost", "preference_range"):
+        shutil.copy(RESULTS / "capql" / "seed_0" / "evaluation_preferences.csv", prefs)
+    target, needle = ev, "line 2"
+    if case == "negative_cost":
+        _first_row_edit(ev, "total_cost", "-50")
+        needle = "line 2: total_cost must not be negative"
+    elif case == "negative_term":
+        _first_row_edit(ev, "velocity_term", "-1")
+        needle = "line 2: velocity_term must not be negative"
+    elif case in ("nan_preference_cost", "inf_preference_cost"):
+        target = prefs
+        _first_row_edit(prefs, "total_cost", "nan" if case.startswith("nan") else "inf")
+        needle = "line 2: total_cost must be a finite number"
+    elif case == "preference_range":
+        target = prefs
+        _first_row_edit(prefs, "preference", "1.5")
+        needle = "line 2: preference must be in [0, 1]"
+    elif case == "long_field":
+        _first_row_edit(ev, "scenario", "x" * 200_000)
+        needle = "line 2: field larger than field limit"
+    elif case == "not_utf8":
+        ev.write_bytes(ev.read_bytes().replace(b"test", b"t\xffst", 1))
+        needle = "not UTF-8 text"
+    elif case == "short_row":
+        lines = ev.read_text().splitlines()
+        ev.write_text("\n".join([lines[0], lines[1].rsplit(",", 1)[0], *lines[2:]]) + "\n")
+        needle = "line 2: 10 fields, the header has 11"
+    elif case == "seed_fraction":
+        _first_row_edit(ev, "seed", "0.5")
+        needle = "line 2: seed must be a whole number"
+    out = tmp_path / "out"
+    with pytest.raises(ValueError) as caught:
+        reference.write_report(folder, out, tool.stored_oracles(), figures=False, reps=20)
+    message = str(caught.value)
+    assert message.startswith(str(target)) and needle in message, message
+    assert not out.exists()
+
+
+def test_a_byte_order_mark_is_read_as_the_spreadsheet_meant_it(tmp_path: Path) -> None:
+    """curve.csv saved by a spreadsheet with a UTF-8 byte-order mark: read as without it
+    (before: "lacks column ['steps']")."""
+    folder = _small_results(tmp_path, ("ppo",), 1)
+    curve = folder / "ppo" / "seed_0" / "curve.csv"
+    plain = reference.read_curve(curve)
+    curve.write_bytes(b"\xef\xbb\xbf" + curve.read_bytes())
+    assert reference.read_curve(curve) == plain
 
 
 def test_stored_evaluations_keep_the_reports_columns_at_six_digits(tmp_path: Path) -> None:
