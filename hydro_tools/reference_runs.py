@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import csv
 import datetime as _dt
+import shutil
 import sys
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -30,7 +31,7 @@ from pathlib import Path
 from typing import Any
 
 from hydro_env.benchmark.command import run_command
-from hydro_env.benchmark.outdir import OneLineParser
+from hydro_env.benchmark.outdir import OneLineParser, held_signals, report_interrupt
 from hydro_env.benchmark.results_files import read_rows
 from hydro_env.yaml_files import config_dir, dump_yaml, read_yaml
 
@@ -279,15 +280,44 @@ def run(out: Path, labels: Sequence[str] | None, jobs: int, backend: str, addres
         _about(a, out, command)
     todo = plan(algorithms, out, command)
     print(f"reference: {len(todo)} runs to train into {out} ({jobs} at a time)", file=sys.stderr)
-    with executor_for(backend, jobs, address) as ex, \
-            tqdm(total=len(todo) + 1, desc="reference runs", unit="run") as bar:
-        ex.map(_train_job, todo, names=[f"{j.algorithm.label} seed {j.seed}" for j in todo],
-               on_result=lambda _: bar.update(1))
-        _baselines_job(out)
-        bar.update(1)
+    try:
+        with executor_for(backend, jobs, address) as ex, \
+                tqdm(total=len(todo) + 1, desc="reference runs", unit="run") as bar:
+            ex.map(_train_job, todo, names=[f"{j.algorithm.label} seed {j.seed}" for j in todo],
+                   on_result=lambda _: bar.update(1))
+            _baselines_job(out)
+            bar.update(1)
+    except KeyboardInterrupt as exc:
+        with held_signals():  # a second Ctrl-C waits for the moves
+            moved = set_aside_unfinished(todo)
+        state = (f"the complete runs are in {out}; " + (
+            f"the unfinished runs' partial models are in {moved} (run again to redo them)"
+            if moved else "no unfinished run had a model to keep"))
+        return report_interrupt("reference_runs", exc, state)
     for path in sorted(out.glob("*/*/evaluation*.csv")):
         compact(path)
     return 0
+
+
+def set_aside_unfinished(todo: Sequence[RefJob]) -> Path | None:
+    """Move the seed folders of ``todo`` that an interrupt left unfinished (an
+    ``interrupted.zip`` of hydro-train, no evaluation) out of the results, to
+    ``<out>.interrupted/<label>/seed_<k>`` beside them, so that the results folder holds only
+    complete runs (which the report reads) and the partial models are kept; returns that
+    folder, or None when no run had started."""
+    moved = None
+    for job in todo:
+        run = job.out / job.algorithm.label / f"seed_{job.seed}"
+        if not run.is_dir() or is_complete(run):
+            continue
+        aside = job.out.parent / f"{job.out.name}.interrupted"
+        target = aside / job.algorithm.label / f"seed_{job.seed}"
+        if target.exists():
+            shutil.rmtree(target)
+        target.parent.mkdir(parents=True, exist_ok=True)
+        run.rename(target)
+        moved = aside
+    return moved
 
 
 def stored_oracles() -> dict[str, Any]:

@@ -323,3 +323,53 @@ def test_run_sbx_without_the_extra_names_it(tmp_path: Path) -> None:
         pytest.skip("sbx-rl is installed here")
     code = tool.main(["run", "--sbx", "--algos", "sac", "--out", str(tmp_path / "r")])
     assert code == 2 and not (tmp_path / "r").exists()
+
+
+@pytest.mark.skipif(not Path("/proc/self/stat").exists(), reason="reads the CPU time in /proc")
+def test_ctrl_c_during_a_reference_run_ends_it_and_sets_the_partial_model_aside(
+        tmp_path: Path) -> None:
+    """``reference_runs run`` started with SIGINT ignored (as a script's background job is),
+    in its own process group; SIGINT to the group once the first training has begun: exit
+    130 with one line that says where the partial model is, no traceback, within 2 s of the
+    command's CPU time (proc_work); the results folder holds no unfinished run (before,
+    the run went on with no line, or gave a traceback and left seed_0/interrupted.zip among
+    the results)."""
+    import os
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    import proc_work
+
+    out = tmp_path / "R"
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "hydro_env.tools.reference_runs", "run", "--out", str(out),
+         "--algos", "ppo", "--jobs", "1"], cwd=tmp_path, stdout=subprocess.DEVNULL,
+        stderr=subprocess.PIPE, text=True, start_new_session=True,
+        env={**os.environ, "PYTHONPATH": str(ROOT)},
+        preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_IGN))
+    deadline = time.monotonic() + 600
+    folder = out / "ppo"  # hydro-train works in .seed_0.tmp-<pid>-<token> until it commits
+
+    def training() -> bool:
+        return folder.is_dir() and any(p.name.startswith(".seed_0.tmp-") and (p / "tb").is_dir()
+                                       for p in folder.iterdir())  # SB3's learn has begun
+
+    while not training() and proc.poll() is None and time.monotonic() < deadline:
+        time.sleep(0.2)
+    assert proc.poll() is None and training()
+    time.sleep(1.0)
+    code, after, err = proc_work.signal_and_reap(proc, signal.SIGINT)
+    print(f"CPU time from SIGINT to exit: {after:.3f} s")
+    lines = [x for x in err.replace("\r", "\n").splitlines() if x.strip()
+             and not x.startswith(("reference runs:", "reference: "))]
+    assert code == 130, err[-2000:]
+    assert "Traceback" not in err and len(lines) == 1, lines
+    aside = tmp_path / "R.interrupted" / "ppo" / "seed_0"
+    assert lines[0] == (f"reference_runs: interrupted; the complete runs are in {out}; the "
+                        f"unfinished runs' partial models are in {aside.parent.parent} (run "
+                        "again to redo them)")
+    assert (aside / "interrupted.zip").is_file()
+    assert not (out / "ppo" / "seed_0").exists()
+    assert after < 2.0, err[-2000:]
