@@ -457,6 +457,49 @@ class OutputFolder:
         self._release()
 
 
+class StagedFiles:
+    """Files written into a folder as one commit: all of them or none.
+
+    ``path(name)`` gives the temporary path to write ``name`` to (``.<stem>.tmp-<token>
+    <suffix>`` in the folder, so that a writer that goes by the suffix still does);
+    leaving the ``with`` block normally renames every one into place, which needs no disk
+    space and so cannot fail half way for a full disk; leaving it by an exception (a full
+    disk, Ctrl-C) removes them, and the folder's files stay as they were. The renames run
+    with Ctrl-C held (:func:`held_signals`).
+    """
+
+    def __init__(self, folder: str | Path) -> None:
+        self.folder = Path(folder)
+        self._token = secrets.token_hex(4)
+        self._staged: dict[Path, Path] = {}
+
+    def path(self, name: str) -> Path:
+        """Where to write the file ``name`` of the folder."""
+        final = self.folder / name
+        tmp = self.folder / f".{final.stem}.tmp-{self._token}{final.suffix}"
+        self._staged[final] = tmp
+        return tmp
+
+    def __enter__(self) -> StagedFiles:
+        self._made = not self.folder.exists()
+        self.folder.mkdir(parents=True, exist_ok=True)
+        return self
+
+    def __exit__(self, exc_type: type[BaseException] | None, exc: BaseException | None,
+                 tb: TracebackType | None) -> None:
+        if exc_type is None:
+            with held_signals():
+                for final, tmp in self._staged.items():
+                    os.replace(tmp, final)
+            return
+        for tmp in self._staged.values():
+            with contextlib.suppress(OSError):
+                tmp.unlink()
+        if self._made:  # a folder made for these files goes with them
+            with contextlib.suppress(OSError):
+                self.folder.rmdir()
+
+
 class OneLineParser(argparse.ArgumentParser):
     """An ``ArgumentParser`` whose errors are one line and exit 2, like every other bad
     input of the tools (argparse prints the whole usage first)."""

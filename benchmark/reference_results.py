@@ -39,6 +39,7 @@ import numpy as np
 from hydro_env.metrics import CONSTRAINT_BUDGETS, METRIC_NAMES, within_budget
 
 from . import stats
+from .outdir import StagedFiles
 from .results_files import SCHEMAS, read_about, read_rows
 
 #: The suites of the reference table, in its order
@@ -326,19 +327,19 @@ def preference_table(folder: Path, bases: dict[str, Algorithm]) -> str:
 def write_report(folder: Path, out: Path, oracles: dict[str, Run], figures: bool = True,
                  reps: int = stats.RLIABLE_REPS) -> str:
     """``table.md`` and ``readme_table.md`` (and, with ``figures``, the learning curves and
-    the performance profiles) from the results files of ``folder`` into ``out``; returns
+    the performance profiles) from the results files of ``folder`` into ``out``, as one
+    commit (:class:`~hydro_env.benchmark.outdir.StagedFiles`: all or none); returns
     the table. ``oracles``: oracle_const's episodes of each suite of :data:`SUITES`."""
     algos, bases = load_results(folder)
     per_suite = {s: suite_stats(algos, bases, s, oracles[s], reps) for s in SUITES}
     text = table_text(algos, per_suite) + preference_table(Path(folder), bases)
-    out = Path(out)
-    out.mkdir(parents=True, exist_ok=True)
-    (out / "table.md").write_text(text)
-    (out / "readme_table.md").write_text(readme_table(algos, per_suite))
-    if figures:
-        from .reference_plots import plot_curves, plot_profiles
+    with StagedFiles(out) as files:  # every file of the report, or none (a full disk)
+        files.path("table.md").write_text(text)
+        files.path("readme_table.md").write_text(readme_table(algos, per_suite))
+        if figures:
+            from .reference_plots import plot_curves, plot_profiles
 
-        plot_curves(algos, bases, out / "curves_validation.png", reps)
-        for s, st in per_suite.items():
-            plot_profiles(st.scores, s, out / f"profile_{s}.png", reps)
+            plot_curves(algos, bases, files.path("curves_validation.png"), reps)
+            for s, st in per_suite.items():
+                plot_profiles(st.scores, s, files.path(f"profile_{s}.png"), reps)
     return text

@@ -31,7 +31,12 @@ from pathlib import Path
 from typing import Any
 
 from hydro_env.benchmark.command import run_command
-from hydro_env.benchmark.outdir import OneLineParser, held_signals, report_interrupt
+from hydro_env.benchmark.outdir import (
+    OneLineParser,
+    held_signals,
+    os_error_line,
+    report_interrupt,
+)
 from hydro_env.benchmark.results_files import read_rows
 from hydro_env.yaml_files import config_dir, dump_yaml, read_yaml
 
@@ -368,7 +373,14 @@ def main(argv: list[str] | None = None) -> int:
                        a.address, line, sbx=a.sbx)
         from hydro_env.benchmark.reference_results import write_report
 
-        write_report(a.dir, a.out or a.dir, stored_oracles(), figures=not a.no_figures)
+        try:
+            write_report(a.dir, a.out or a.dir, stored_oracles(), figures=not a.no_figures)
+        except OSError as exc:
+            if isinstance(exc, FileNotFoundError) and not exc.strerror:
+                raise
+            print(f"reference: cannot write the report: {os_error_line(exc)}; "
+                  f"{a.out or a.dir} is as it was", file=sys.stderr)
+            return 2
         return 0
     except (ValueError, FileNotFoundError, ImportError) as exc:
         print(f"reference: {str(exc).splitlines()[0]}", file=sys.stderr)

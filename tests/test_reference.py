@@ -373,3 +373,77 @@ def test_ctrl_c_during_a_reference_run_ends_it_and_sets_the_partial_model_aside(
     assert (aside / "interrupted.zip").is_file()
     assert not (out / "ppo" / "seed_0").exists()
     assert after < 2.0, err[-2000:]
+
+
+def test_a_second_reference_run_on_one_folder_is_one_line(tmp_path: Path) -> None:
+    """Two ``reference_runs run`` on one --out: the second finds the first's lock on the run
+    it would train and ends with exit 2 and one line naming the other process (before: an
+    OutputError traceback); the first goes on, untouched (then it is stopped here)."""
+    import os
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    out = tmp_path / "R"
+    cmd = [sys.executable, "-m", "hydro_env.tools.reference_runs", "run", "--out", str(out),
+           "--algos", "ppo", "--jobs", "1"]
+    env = {**os.environ, "PYTHONPATH": str(ROOT)}
+    first = subprocess.Popen(cmd, cwd=tmp_path, stdout=subprocess.DEVNULL,
+                             stderr=subprocess.DEVNULL, env=env)
+    try:
+        deadline = time.monotonic() + 600
+        while not list(out.glob("ppo/.seed_0.lock*")) and first.poll() is None \
+                and time.monotonic() < deadline:
+            time.sleep(0.2)
+        assert first.poll() is None, "the first run ended before the second started"
+        second = subprocess.run(cmd, cwd=tmp_path, capture_output=True, text=True, timeout=600,
+                                env=env)
+        lines = [x for x in second.stderr.replace("\r", "\n").splitlines() if x.strip()
+                 and not x.startswith(("reference runs:", "reference: "))]
+        assert second.returncode == 2, second.stderr[-2000:]
+        assert "Traceback" not in second.stderr and len(lines) == 1, lines
+        assert "being written by process" in lines[0] and str(first.pid) in lines[0], lines
+        assert first.poll() is None
+    finally:
+        first.send_signal(signal.SIGINT)
+        first.wait(timeout=300)
+
+
+@pytest.mark.parametrize("fails", ["table", "figure"])
+def test_a_report_that_cannot_be_written_leaves_the_folder_as_it_was(
+        fails: str, tmp_path: Path, monkeypatch: pytest.MonkeyPatch,
+        capsys: pytest.CaptureFixture[str]) -> None:
+    """A full disk while the report writes (its second file, or its last figure): no
+    partial table.md, the folder's earlier files as they were and no temporary file left;
+    the command says so in one line, exit 2 (before: an OSError traceback with table.md
+    already written)."""
+    import errno
+    import functools
+
+    from hydro_env.benchmark import reference_plots
+
+    folder = _small_results(tmp_path, ("ppo",), 1)
+    out = tmp_path / "report"
+    out.mkdir()
+    (out / "table.md").write_text("the earlier table\n")
+    before = sorted(p.name for p in out.iterdir())
+
+    def full(path: Path, *args: object) -> None:
+        raise OSError(errno.ENOSPC, "No space left on device", str(path))
+
+    if fails == "table":
+        real = Path.write_text
+        monkeypatch.setattr(Path, "write_text", lambda self, text, *a, **k: full(self) if
+                            "readme_table" in self.name else real(self, text, *a, **k))
+    else:
+        monkeypatch.setattr(reference_plots, "plot_profiles", lambda s, su, path, reps: full(path))
+    monkeypatch.setattr(reference, "write_report",  # few bootstrap draws: the files matter
+                        functools.partial(reference.write_report, reps=20))
+    code = tool.main(["report", str(folder), "--out", str(out)] +
+                     (["--no-figures"] if fails == "table" else []))
+    err = capsys.readouterr().err.strip().splitlines()
+    assert code == 2 and len(err) == 1, err
+    assert "No space left on device" in err[0] and err[0].endswith(f"{out} is as it was")
+    assert sorted(p.name for p in out.iterdir()) == before
+    assert (out / "table.md").read_text() == "the earlier table\n"
