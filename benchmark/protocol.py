@@ -17,11 +17,18 @@ the scenario).
   71000-71031): 320 episodes. For reporting only: nothing is tuned or selected on it
   (``tests/test_protocol.py`` holds its seeds and files apart).
 
-The **normalized score** of a policy on a suite is
-``100 * (C_fuzzy - C) / (C_fuzzy - C_oracle)`` with C the mean episode cost over
-the suite: 0 is the paper's fuzzy scheduler, 100 the best constant impedance
-chosen per episode in hindsight (``oracle_const``), and above 100 beats every
-constant impedance. Its confidence interval is a paired bootstrap over episodes.
+The **headline** of a policy on a suite is its **oracle ratio** (:func:`oracle_ratio`):
+per episode, ``oracle_const``'s cost (the best constant impedance of that episode in
+hindsight) divided by the policy's, and the IQM of that over the suite's episodes, with a
+bootstrap interval. It is 1 at ``oracle_const``, 0.5 at twice its cost, above 1 only
+for a schedule that beats every constant, never below 0, and defined on every suite.
+
+The **normalized score**, ``100 * (C_fuzzy - C) / (C_fuzzy - C_oracle)`` with C the
+mean episode cost over the suite (0 is the paper's fuzzy scheduler, 100
+``oracle_const``), is reported beside it where it is defined: its denominator vanishes
+on a suite where ``fuzzy`` is about as cheap as ``oracle_const`` (``paper``), so it is
+NaN ("undefined") unless ``fuzzy`` costs at least :data:`SCORE_MIN_GAP` more. Its
+confidence interval is a paired bootstrap over episodes.
 """
 
 from __future__ import annotations
@@ -146,10 +153,57 @@ def bootstrap_iqm(x: np.ndarray | Sequence[float], n_resamples: int = 2000, seed
     return iqm(a), float(q[0]), float(q[1])
 
 
+def oracle_ratios(cost: np.ndarray | Sequence[float], oracle: np.ndarray | Sequence[float]
+                  ) -> np.ndarray:
+    """Per episode, ``oracle_const``'s cost divided by the policy's: 1 at the best constant
+    of the episode in hindsight, 0.5 at twice its cost, above 1 only for a schedule that
+    beats every constant there, never below 0. An episode both price at 0 is 1; a
+    negative or non-finite cost, or lists of other lengths, is a ValueError."""
+    c, o = (np.asarray(v, dtype=float).ravel() for v in (cost, oracle))
+    if c.size != o.size or c.size == 0:
+        raise ValueError(f"cost and oracle need the same, non-zero number of episodes, got "
+                         f"{c.size} and {o.size}")
+    if not (np.all(np.isfinite(c)) and np.all(np.isfinite(o)) and c.min() >= 0 and o.min() >= 0):
+        raise ValueError("episode costs must be finite and non-negative")
+    out = np.ones_like(c)
+    priced = c > 0
+    out[priced] = o[priced] / c[priced]
+    out[~priced & (o > 0)] = np.inf  # cheaper than free: cannot happen for a cost >= 0 oracle
+    return out
+
+
+def oracle_ratio(cost: np.ndarray | Sequence[float], oracle: np.ndarray | Sequence[float],
+                 n_resamples: int = 2000, seed: int = 0) -> tuple[float, float, float]:
+    """**The headline**: the IQM over episodes of :func:`oracle_ratios`, with its 95 %
+    percentile-bootstrap interval, ``(iqm, low, high)``. Bounded and defined on every
+    suite (no denominator that two baselines can make vanish), and, being an IQM of
+    per-episode ratios, the statistic of the typical episode rather than of the few
+    heaviest ones."""
+    return bootstrap_iqm(oracle_ratios(cost, oracle), n_resamples, seed)
+
+
+#: The normalized score is defined only on suites where ``fuzzy``'s mean cost exceeds
+#: ``oracle_const``'s by at least this fraction of ``fuzzy``'s (on ``paper``, ``fuzzy``
+#: costs 0.05847 and ``oracle_const`` 0.0586: the score's denominator is about zero there)
+SCORE_MIN_GAP = 0.05
+
+
+def score_defined(fuzzy: float, oracle: float) -> bool:
+    """Whether the normalized score of a suite whose mean costs are these is defined."""
+    return bool(np.isfinite(fuzzy) and np.isfinite(oracle)
+                and fuzzy - oracle >= SCORE_MIN_GAP * abs(fuzzy) and fuzzy > oracle)
+
+
 def score(cost: float | np.ndarray, fuzzy: float | np.ndarray,
           oracle: float | np.ndarray) -> float | np.ndarray:
-    """The normalized score of mean costs: 100*(fuzzy - cost)/(fuzzy - oracle)."""
-    return 100.0 * (fuzzy - cost) / (fuzzy - oracle)
+    """The normalized score of mean costs: 100*(fuzzy - cost)/(fuzzy - oracle); NaN where
+    it is undefined (:data:`SCORE_MIN_GAP`), without a warning."""
+    c, f, o = np.broadcast_arrays(*(np.asarray(v, dtype=float) for v in (cost, fuzzy, oracle)))
+    span = f - o
+    ok = np.isfinite(span) & (span >= SCORE_MIN_GAP * np.abs(f)) & (span > 0)
+    out = np.full(c.shape, np.nan)
+    out[ok] = 100.0 * (f[ok] - c[ok]) / span[ok]
+    return float(out) if out.ndim == 0 else out
 
 
 def normalized_score(cost: np.ndarray, fuzzy: np.ndarray, oracle: np.ndarray,
@@ -162,12 +216,15 @@ def normalized_score(cost: np.ndarray, fuzzy: np.ndarray, oracle: np.ndarray,
             ``oracle_const`` on the same episodes, in the same order.
 
     Returns:
-        ``(score, low, high)``; 0 = fuzzy, 100 = oracle_const.
+        ``(score, low, high)``; 0 = fuzzy, 100 = oracle_const; all NaN on a suite where the
+        score is undefined (:func:`score_defined`), the interval over the resamples where
+        it is defined.
     """
     c, f, o = (np.asarray(v, dtype=float).ravel() for v in (cost, fuzzy, oracle))
     if not (c.size == f.size == o.size) or c.size == 0:
         raise ValueError("cost, fuzzy and oracle need the same, non-zero number of episodes")
-
+    if not score_defined(float(f.mean()), float(o.mean())):
+        return (np.nan,) * 3
     point = float(score(c.mean(), f.mean(), o.mean()))
     if c.size == 1:
         return point, point, point
@@ -175,7 +232,7 @@ def normalized_score(cost: np.ndarray, fuzzy: np.ndarray, oracle: np.ndarray,
     idx = rng.integers(0, c.size, size=(n_resamples, c.size))
     vals = score(c[idx].mean(axis=1), f[idx].mean(axis=1), o[idx].mean(axis=1))
     alpha = (1.0 - confidence) / 2.0
-    q = np.quantile(vals, [alpha, 1.0 - alpha])
+    q = np.nanquantile(vals, [alpha, 1.0 - alpha])
     return point, float(q[0]), float(q[1])
 
 

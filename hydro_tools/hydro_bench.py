@@ -279,10 +279,12 @@ def _csv(rows: list[dict[str, Any]], cols: list[str]) -> str:
 
 def summarize(rows: list[dict[str, Any]], policies: list[str], progress: bool = False
               ) -> list[dict[str, Any]]:
-    """Per-policy means with 95 % bootstrap CIs of every metric, the IQM of the cost and
-    the normalized score (0 = fuzzy, 100 = oracle_const, paired over episodes); a bar
+    """Per-policy means with 95 % bootstrap CIs of every metric, the IQM of the cost, the
+    headline oracle ratio (the IQM over episodes of oracle_const's cost / the policy's,
+    :func:`hydro_env.benchmark.protocol.oracle_ratio`) and the normalized score (0 =
+    fuzzy, 100 = oracle_const, paired over episodes; NaN where it is undefined); a bar
     over the policies with ``progress``."""
-    from hydro_env.benchmark.protocol import bootstrap_iqm, normalized_score
+    from hydro_env.benchmark.protocol import bootstrap_iqm, normalized_score, oracle_ratio
     from hydro_env.benchmark.stats import bootstrap_ci, nrms_ci
 
     def costs(p: str) -> np.ndarray:
@@ -307,9 +309,11 @@ def summarize(rows: list[dict[str, Any]], policies: list[str], progress: bool = 
             c = budget_column(b)
             row[c], row[f"{c}_ci_low"], row[f"{c}_ci_high"] = bootstrap_ci(
                 [float(within_budget(r, b)) for r in mine])
-        score = (normalized_score(costs(p), fuzzy, oracle)
-                 if fuzzy.size == oracle.size == len(mine) > 0 else (np.nan,) * 3)
+        paired = fuzzy.size == oracle.size == len(mine) > 0
+        score = normalized_score(costs(p), fuzzy, oracle) if paired else (np.nan,) * 3
         row["score"], row["score_ci_low"], row["score_ci_high"] = score
+        ratio = oracle_ratio(costs(p), oracle) if paired else (np.nan,) * 3
+        row["oracle_ratio"], row["oracle_ratio_ci_low"], row["oracle_ratio_ci_high"] = ratio
         row["impedance_off"], row["off_eligible"] = _off_count(rows, p)
         out.append(row)
     return out
@@ -333,11 +337,15 @@ def _off_count(rows: list[dict[str, Any]], policy: str) -> tuple[int, int]:
 #: The metrics the summary has a mean and CI of (the cost's unweighted terms stay in
 #: metrics.csv, where hydro_env.metrics.cost_at turns them into any preference's cost).
 SUMMARY_METRICS = tuple(m for m in METRIC_NAMES if m not in TERM_NAMES)
-SUMMARY_COLUMNS = ("score", "total_cost", "total_cost_iqm", *OBJECTIVE_NAMES,
+SUMMARY_COLUMNS = ("oracle_ratio", "total_cost", "total_cost_iqm", "score", *OBJECTIVE_NAMES,
                    *[m for m in SUMMARY_METRICS if m != "total_cost"],
                    *[budget_column(b) for b in CONSTRAINT_BUDGETS])
+#: What the headline is, in one sentence (the report's and the terminal's first words)
+HEADLINE_TEXT = ("The headline is the *oracle ratio*: per episode, oracle_const's cost (the best "
+                 "constant of that episode in hindsight) divided by the policy's, its IQM over "
+                 "the episodes (1 = oracle_const, higher is better).")
 #: The summary columns where higher is better (lower is, in every other one).
-HIGHER_IS_BETTER = ("score", *[budget_column(b) for b in CONSTRAINT_BUDGETS])
+HIGHER_IS_BETTER = ("oracle_ratio", "score", *[budget_column(b) for b in CONSTRAINT_BUDGETS])
 
 
 def per_scenario(rows: list[dict[str, Any]], policies: list[str]
@@ -353,19 +361,26 @@ def per_scenario(rows: list[dict[str, Any]], policies: list[str]
 def report_markdown(summary: list[dict[str, Any]], title: str,
                     rows: list[dict[str, Any]] | None = None) -> str:
     """Markdown tables of the summary (and per-scenario costs); the best of each column in bold."""
-    lines = [f"# {title}", "", "Mean (or IQM) [95 % bootstrap CI] over all episodes; lower is "
-             "better except the score (0 = fuzzy, 100 = oracle_const, higher is better) and "
-             "the fractions of episodes within a constraint budget (within_budget_<b>: "
-             "constraint_rate, the episode's sum of info['cost'] per 1000 steps, at most b); "
-             "the best deployable policy of each column in **bold**.", "",
+    lines = [f"# {title}", "", f"{HEADLINE_TEXT} Mean (or IQM) [95 % bootstrap CI] over all "
+             "episodes; lower is better except the oracle ratio, the score (0 = fuzzy, 100 = "
+             "oracle_const, higher is better; *undefined* on a suite where fuzzy costs less "
+             "than 5 % more than oracle_const) and the fractions of episodes within a "
+             "constraint budget (within_budget_<b>: constraint_rate, the episode's sum of "
+             "info['cost'] per 1000 steps, at most b); the best deployable policy of each "
+             "column in **bold**.", "",
              "| policy | episodes | " + " | ".join(SUMMARY_COLUMNS) + " |",
              "|---|---|" + "---|" * len(SUMMARY_COLUMNS)]
     deployable = [r for r in summary if r["policy"] not in NOT_DEPLOYABLE] or summary
-    best = {m: (max if m in HIGHER_IS_BETTER else min)(r[m] for r in deployable)
-            for m in SUMMARY_COLUMNS}
+    best = {}
+    for m in SUMMARY_COLUMNS:
+        values = [r[m] for r in deployable if np.isfinite(r[m])]
+        best[m] = (max if m in HIGHER_IS_BETTER else min)(values) if values else np.nan
     for r in summary:
         cells = []
         for m in SUMMARY_COLUMNS:
+            if not np.isfinite(r[m]):
+                cells.append("undefined")
+                continue
             cell = f"{r[m]:.4g} [{r[f'{m}_ci_low']:.4g}, {r[f'{m}_ci_high']:.4g}]"
             cells.append(f"**{cell}**" if r[m] == best[m] and r in deployable else cell)
         lines.append(f"| {r['policy']} | {r['episodes']} | " + " | ".join(cells) + " |")

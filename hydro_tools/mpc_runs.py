@@ -39,7 +39,14 @@ from hydro_env.baselines.preferences import best_fixed_rows
 from hydro_env.baselines.switching import load_switching
 from hydro_env.benchmark.command import run_command
 from hydro_env.benchmark.outdir import OneLineParser
-from hydro_env.benchmark.protocol import PAPER_LOAD_FIGS, VALIDATION_SEEDS, iqm, scenario_label, suite
+from hydro_env.benchmark.protocol import (
+    PAPER_LOAD_FIGS,
+    VALIDATION_SEEDS,
+    iqm,
+    oracle_ratio,
+    scenario_label,
+    suite,
+)
 from hydro_env.benchmark.results_files import SCHEMAS, read_rows
 from hydro_env.benchmark.stats import bootstrap_ci
 from hydro_env.evaluation import episode_metrics_batch
@@ -313,7 +320,10 @@ def headroom_rows(data: dict[str, Any], preference: float) -> list[dict[str, Any
     baselines = {name: points_of(runs[(name, 0.5)]) for name in BASELINES if (name, 0.5) in runs}
     baselines["best_fixed at lambda"] = constant_point(front, bf_row["m_c"], bf_row["b_c"])
     bf = bootstrap_ci(list(fixed.values()))
+    orc = hindsight_costs(suite_name, preference)
+    keys = list(fixed)
     out = [{"policy": "best_fixed at lambda", "total_cost": bf, "ratio": 1.0,
+            "oracle_ratio": oracle_ratio([fixed[k] for k in keys], [orc[k] for k in keys]),
             **baselines["best_fixed at lambda"], "by_objectives": [], "by_physical": []}]
     named = (*BASELINES, "mpc", "mpc_privileged", "mpc_imitation")
     others_stored = [r["policy"] for r in data["runs"] if r["policy"] not in named]
@@ -329,7 +339,9 @@ def headroom_rows(data: dict[str, Any], preference: float) -> list[dict[str, Any
         pt = points_of(rows)
         ci = bootstrap_ci(costs)
         others = {k: v for k, v in baselines.items() if k != name}
-        out.append({"policy": name, "total_cost": ci, "ratio": ci[0] / bf[0], **pt,
+        ratio = oracle_ratio(costs, [orc[(r["scenario"], r["seed"])] for r in rows])
+        out.append({"policy": name, "total_cost": ci, "ratio": ci[0] / bf[0],
+                    "oracle_ratio": ratio, **pt,
                     "by_objectives": dominating(pt, others, OBJECTIVES),
                     "by_physical": dominating(pt, others, PHYSICAL)})
     return out
@@ -358,18 +370,20 @@ def report(suite_name: str, preferences: tuple[float, ...] = (0.5, 0.75, 0.9)) -
 def readme_table(preference: float = 0.5) -> str:
     """Markdown: the causal reference beside the strongest baselines on both suites at one
     preference (the README's table), from the stored files."""
-    lines = ["| suite | policy | total_cost [95 % CI] | x best_fixed | velocity_nrms | force_nrms |",
-             "|---|---|---|---|---|---|"]
+    lines = ["| suite | policy | oracle ratio, IQM [95 % CI] | total_cost [95 % CI] | "
+             "x best_fixed | velocity_nrms | force_nrms |", "|---|---|---|---|---|---|---|"]
+    shown = ("fuzzy", "best_fixed at lambda", "switching", "fuzzy_tuned", "mpc",
+             "mpc_privileged", "mpc_imitation")
     for suite_name in ("test", "shift"):
         rows = headroom_rows(read_runs(config_dir() / f"mpc_{suite_name}.yaml"), preference)
-        for r in rows:
-            if r["policy"] not in ("best_fixed at lambda", "switching", "fuzzy_tuned", "mpc",
-                                   "mpc_privileged", "mpc_imitation"):
-                continue
-            name = {"best_fixed at lambda": "best_fixed",
+        for r in sorted((r for r in rows if r["policy"] in shown),
+                        key=lambda r: shown.index(r["policy"])):
+            name = {"best_fixed at lambda": "best_fixed", "fuzzy": "fuzzy (the paper's table)",
                     "mpc_privileged": "mpc_privileged (not deployable)"}.get(r["policy"], r["policy"])
             m, lo, hi = r["total_cost"]
-            lines.append(f"| {suite_name} | {name} | {m:.4g} [{lo:.4g}, {hi:.4g}] | {r['ratio']:.3f} | "
+            q, q_lo, q_hi = r["oracle_ratio"]
+            lines.append(f"| {suite_name} | {name} | {q:.3f} [{q_lo:.3f}, {q_hi:.3f}] | "
+                         f"{m:.4g} [{lo:.4g}, {hi:.4g}] | {r['ratio']:.3f} | "
                          f"{r['velocity_nrms']:.3g} | {r['force_nrms']:.3g} |")
     return "\n".join(lines)
 

@@ -696,3 +696,34 @@ def test_a_full_disk_is_one_line_and_leaves_the_target_as_it_was(tmp_path: Path)
     last = out.stderr.strip().splitlines()[-1]
     assert "File too large" in last and f"writing the results for {tmp_path / 'r'}" in last
     assert "Traceback" not in out.stderr and sorted(tmp_path.iterdir()) == []
+
+
+def test_the_headline_is_defined_where_the_scores_denominator_vanishes(
+        tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """On ``paper`` fuzzy (0.05847) costs less than oracle_const (0.0586): the normalized
+    score's denominator is about zero, and best_fixed's score was 2.184e+04, in bold. Now
+    the score is *undefined* there (NaN in summary.csv, no numpy warning) and the headline,
+    the oracle ratio, is defined for every policy: in (0, 1.5], 1 for oracle_const."""
+    import warnings
+
+    from hydro_env.benchmark.protocol import oracle_ratio, score
+
+    out = tmp_path / "x"
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        assert main(["--policies", "best_fixed", "--suite", "paper", "--episodes", "1",
+                     "--no-figures", "--out", str(out)]) == 0
+    printed = capsys.readouterr().out
+    assert "e+04" not in printed and "| undefined |" in printed
+    summary = {r["policy"]: r for r in csv.DictReader((out / "summary.csv").open())}
+    assert set(summary) == {"best_fixed", "edobc", "fuzzy", "oracle_const"}
+    for p, r in summary.items():
+        assert np.isnan(float(r["score"])), p
+        assert 0.0 < float(r["oracle_ratio"]) <= 1.5, p
+    assert float(summary["oracle_const"]["oracle_ratio"]) == 1.0
+    assert list(summary["fuzzy"])[2] == "oracle_ratio"  # the first statistic of the table
+    assert np.isnan(score(0.06, 0.05847, 0.0586)) and score(1.0, 2.0, 0.5) == pytest.approx(
+        200.0 / 3)
+    assert oracle_ratio([2.0, 2.0, 4.0, 1.0], [1.0, 1.0, 1.0, 1.0])[0] == pytest.approx(0.5)
+    with pytest.raises(ValueError, match="non-negative"):
+        oracle_ratio([-50.0, 1.0], [1.0, 1.0])
