@@ -285,7 +285,7 @@ def _number(value: object, where: str) -> float:
 
 
 #: The most closed-loop evaluations (generations x popsize) a checkpoint may record: a resume
-#: replays every recorded generation (about 13 ms of CPU each at popsize 16, docs/tools.md),
+#: replays every recorded generation (measured: about 13 ms of CPU each at popsize 16),
 #: so this bounds the replay to seconds; ``hydro-fuzzy tune`` refuses a longer search
 CHECKPOINT_MAX_EVALUATIONS = 8192
 #: ``popsize``'s range (``hydro-fuzzy tune --popsize``)

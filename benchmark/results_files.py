@@ -162,7 +162,7 @@ def _rows(path: Path, schema: Schema, required: tuple[str, ...]) -> list[dict[st
         if missing or len(set(header)) != len(header):
             why = f"lacks the column(s) {missing}" if missing else "names a column twice"
             raise ValueError(f"{path}: {why} ({schema.kind} has {', '.join(schema.required)})")
-        rows = []
+        rows: list[dict[str, Any]] = []
         for fields in reader:
             line = reader.line_num
             if not fields:

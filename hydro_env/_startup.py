@@ -87,7 +87,7 @@ REDELIVERY_DELAY = 0.005
 
 def _interrupt_main_soon(signum: int) -> None:
     time.sleep(REDELIVERY_DELAY)
-    _thread.interrupt_main(signum)
+    _thread.interrupt_main(signal.Signals(signum))
 
 
 #: the console scripts, whose processes :func:`early_interrupts` serves
