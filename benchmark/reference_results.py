@@ -325,21 +325,36 @@ def preference_table(folder: Path, bases: dict[str, Algorithm]) -> str:
 
 
 def write_report(folder: Path, out: Path, oracles: dict[str, Run], figures: bool = True,
-                 reps: int = stats.RLIABLE_REPS) -> str:
+                 reps: int = stats.RLIABLE_REPS, progress: bool = False) -> str:
     """``table.md`` and ``readme_table.md`` (and, with ``figures``, the learning curves and
     the performance profiles) from the results files of ``folder`` into ``out``, as one
     commit (:class:`~hydro_env.benchmark.outdir.StagedFiles`: all or none); returns
-    the table. ``oracles``: oracle_const's episodes of each suite of :data:`SUITES`."""
-    algos, bases = load_results(folder)
-    per_suite = {s: suite_stats(algos, bases, s, oracles[s], reps) for s in SUITES}
-    text = table_text(algos, per_suite) + preference_table(Path(folder), bases)
-    with StagedFiles(out) as files:  # every file of the report, or none (a full disk)
-        files.path("table.md").write_text(text)
-        files.path("readme_table.md").write_text(readme_table(algos, per_suite))
-        if figures:
-            from .reference_plots import plot_curves, plot_profiles
+    the table. ``oracles``: oracle_const's episodes of each suite of :data:`SUITES`;
+    ``progress``: a bar over the report's stages (rliable's bootstrap takes minutes)."""
+    from tqdm import tqdm
 
-            plot_curves(algos, bases, files.path("curves_validation.png"), reps)
-            for s, st in per_suite.items():
-                plot_profiles(st.scores, s, files.path(f"profile_{s}.png"), reps)
+    stages = ["results files", *(f"statistics of {s}" for s in SUITES),
+              *(["figures"] if figures else [])]
+    bar = tqdm(total=len(stages), desc="reference report", unit="stage", disable=not progress)
+    with bar:
+        bar.set_postfix_str(stages[0])
+        algos, bases = load_results(folder)
+        bar.update(1)
+        per_suite = {}
+        for s in SUITES:
+            bar.set_postfix_str(f"statistics of {s}")
+            per_suite[s] = suite_stats(algos, bases, s, oracles[s], reps)
+            bar.update(1)
+        text = table_text(algos, per_suite) + preference_table(Path(folder), bases)
+        with StagedFiles(out) as files:  # every file of the report, or none (a full disk)
+            files.path("table.md").write_text(text)
+            files.path("readme_table.md").write_text(readme_table(algos, per_suite))
+            if figures:
+                from .reference_plots import plot_curves, plot_profiles
+
+                bar.set_postfix_str("figures")
+                plot_curves(algos, bases, files.path("curves_validation.png"), reps)
+                for s, st in per_suite.items():
+                    plot_profiles(st.scores, s, files.path(f"profile_{s}.png"), reps)
+                bar.update(1)
     return text

@@ -37,9 +37,9 @@ __all__ = ["MAX_BYTES", "MAX_FIELD", "MAX_ROWS", "SCHEMAS", "Schema", "read_abou
 #: The largest results file read (hydro-bench's metrics.csv of the whole ladder on every
 #: suite is under 5 MB)
 MAX_BYTES = 64 * 2**20
-#: The most rows read from one file (the reference runs' largest, a seed's evaluation of
+#: The most rows read from one file (the largest stored, a seed's evaluation of
 #: every preference, has a few thousand)
-MAX_ROWS = 500_000
+MAX_ROWS = 100_000
 #: The longest field (a scenario or policy name, a number, a path)
 MAX_FIELD = 4096
 

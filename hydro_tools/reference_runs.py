@@ -374,7 +374,8 @@ def main(argv: list[str] | None = None) -> int:
         from hydro_env.benchmark.reference_results import write_report
 
         try:
-            write_report(a.dir, a.out or a.dir, stored_oracles(), figures=not a.no_figures)
+            write_report(a.dir, a.out or a.dir, stored_oracles(), figures=not a.no_figures,
+                         progress=True)
         except OSError as exc:
             if isinstance(exc, FileNotFoundError) and not exc.strerror:
                 raise

@@ -442,7 +442,8 @@ def test_a_report_that_cannot_be_written_leaves_the_folder_as_it_was(
                         functools.partial(reference.write_report, reps=20))
     code = tool.main(["report", str(folder), "--out", str(out)] +
                      (["--no-figures"] if fails == "table" else []))
-    err = capsys.readouterr().err.strip().splitlines()
+    err = [x for x in capsys.readouterr().err.replace("\r", "\n").splitlines()
+           if x.strip() and not x.startswith("reference report")]  # the progress bar
     assert code == 2 and len(err) == 1, err
     assert "No space left on device" in err[0] and err[0].endswith(f"{out} is as it was")
     assert sorted(p.name for p in out.iterdir()) == before
