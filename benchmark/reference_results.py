@@ -270,6 +270,17 @@ def table_text(algos: dict[str, Algorithm], per_suite: dict[str, SuiteStats]) ->
     return "\n".join(lines)
 
 
+def reference_name(a: Algorithm) -> str:
+    """An algorithm's name in the README's reference table, ``ppo (reference, 500k)``: its
+    label and budget, so that a reference run never reads as the shipped model of the same
+    algorithm (``ppo``, 4M steps)."""
+    budget = a.about.get("timesteps")
+    if isinstance(budget, int) and budget > 0:
+        size = f"{budget / 1e6:g}M" if budget >= 1_000_000 else f"{budget / 1e3:g}k"
+        return f"{a.label} (reference, {size})"
+    return f"{a.label} (reference)"
+
+
 def readme_table(algos: dict[str, Algorithm], per_suite: dict[str, SuiteStats]) -> str:
     """The README's reference table (Markdown): one row per algorithm, then the baselines,
     with both suites side by side (``test`` and ``shift``, in that order)."""
@@ -281,7 +292,8 @@ def readme_table(algos: dict[str, Algorithm], per_suite: dict[str, SuiteStats]) 
     for name in [*algos, *(b for b in BASELINES if b in t.aggregates)]:
         if name in algos:
             steps, minutes = _training(algos[name])
-            head = f"| {name} | {len(algos[name].runs)} | {steps:,} | {minutes:.1f} |"
+            head = (f"| {reference_name(algos[name])} | {len(algos[name].runs)} | {steps:,} | "
+                    f"{minutes:.1f} |")
             pis = f"{t.improvement['best_fixed'][name][0]:.2f} / " \
                   f"{sh.improvement['best_fixed'][name][0]:.2f}"
         else:
