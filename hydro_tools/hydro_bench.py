@@ -348,6 +348,49 @@ HEADLINE_TEXT = ("The headline is the *oracle ratio*: per episode, oracle_const'
 HIGHER_IS_BETTER = ("oracle_ratio", "score", *[budget_column(b) for b in CONSTRAINT_BUDGETS])
 
 
+#: Why each reference joins every run (hydro-bench says so when it adds one)
+REFERENCE_REASONS = {"edobc": "plain EDOBC, against which 'impedance off' is counted",
+                     "fuzzy": "the paper's table, the normalized score's 0",
+                     "oracle_const": "each episode's best constant in hindsight, the oracle "
+                                     "ratio's 1 and the score's 100"}
+#: The widest line hydro-bench prints to the terminal
+TERMINAL_WIDTH = 100
+
+
+def terminal_summary(summary: list[dict[str, Any]], title: str, added: Sequence[str]) -> str:
+    """What hydro-bench prints: the run, the references it added and why, and per policy the
+    headline (the oracle ratio), the mean cost, each with its 95 % CI, and the two
+    objectives, in lines of at most :data:`TERMINAL_WIDTH` characters (a policy's name is
+    cut to fit); the best deployable oracle ratio in bold. The full table is report.md's."""
+    import textwrap
+
+    lines = textwrap.wrap(title, TERMINAL_WIDTH, break_long_words=True)
+    if added:
+        why = "; ".join(f"{r} ({REFERENCE_REASONS[r]})" for r in added)
+        lines += textwrap.wrap(f"Added to every run: {why}.", TERMINAL_WIDTH)
+    lines += textwrap.wrap(HEADLINE_TEXT, TERMINAL_WIDTH)
+    lines += ["", "| policy | oracle ratio [95 % CI] | mean cost [95 % CI] | velocity_nrms | "
+              "force_nrms |", "|---|---|---|---|---|"]
+    deployable = [r for r in summary if r["policy"] not in NOT_DEPLOYABLE] or summary
+    finite = [r["oracle_ratio"] for r in deployable if np.isfinite(r["oracle_ratio"])]
+    best = max(finite) if finite else np.nan
+    for r in summary:
+        ratio = (f"{r['oracle_ratio']:.3f} [{r['oracle_ratio_ci_low']:.3f}, "
+                 f"{r['oracle_ratio_ci_high']:.3f}]" if np.isfinite(r["oracle_ratio"])
+                 else "undefined")
+        if r["oracle_ratio"] == best and r in deployable:
+            ratio = f"**{ratio}**"
+        rest = (f" | {ratio} | {r['total_cost']:.3g} [{r['total_cost_ci_low']:.3g}, "
+                f"{r['total_cost_ci_high']:.3g}] | {r['velocity_nrms']:.3g} | "
+                f"{r['force_nrms']:.3g} |")
+        name = r["policy"]
+        room = TERMINAL_WIDTH - len(rest) - 2
+        if len(name) > room:
+            name = "…" + name[-(room - 1):]
+        lines.append(f"| {name}{rest}")
+    return "\n".join(lines)
+
+
 def per_scenario(rows: list[dict[str, Any]], policies: list[str]
                  ) -> tuple[list[str], dict[str, dict[str, float]]]:
     """Mean cost of each policy on each scenario label: (labels, {policy: {label: cost}})."""
@@ -1020,11 +1063,19 @@ def main(argv: list[str] | None = None) -> int:
                                backend=a.backend, address=a.address, episodes=a.episodes))
         finished = True
         report = (Path(a.out) / "report.md").read_text().split("\n\n![")[0]
-        if not a.dominance:
-            report = report.split(f"\n{DOMINANCE_HEADING}")[0]
-        print(report)
-        print(f"wrote {a.out}/metrics.csv, summary.csv, report.md" +
-              ("" if a.no_figures else " and figures"))
+        given = {x.strip() for x in a.policies.split(",")}
+        print(terminal_summary(summary, report.split("\n", 1)[0].lstrip("# "),
+                               [r for r in REFERENCES if r not in given]))
+        for heading, asked in ((DOMINANCE_HEADING, a.dominance),
+                               (PREFERENCES_HEADING, PREFERENCES_HEADING in report)):
+            if asked and heading in report:  # the sections asked for, as report.md has them
+                print("\n" + heading + report.split(heading, 1)[1].split("\n## ", 1)[0])
+        import textwrap
+
+        print("\n".join(textwrap.wrap(
+            f"wrote {a.out}/metrics.csv, summary.csv, report.md" +
+            ("" if a.no_figures else " and figures") + " (every metric, the trade-offs, the "
+            "costs per scenario)", TERMINAL_WIDTH, break_long_words=False)))
         del summary
     except BenchError as exc:
         _clear_status()

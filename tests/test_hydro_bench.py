@@ -55,6 +55,13 @@ def test_end_to_end(tiny_suite: Path, tmp_path: Path, capsys: pytest.CaptureFixt
     assert code == 0
     printed = capsys.readouterr().out
     assert "| fuzzy |" in printed and "**" in printed
+    # the terminal gets the headline, the mean and the objectives in at most 100 columns, and
+    # is told which references were added and why; every metric is in the files
+    assert max(len(line) for line in printed.splitlines()) <= hydro_bench.TERMINAL_WIDTH, [
+        line for line in printed.splitlines() if len(line) > hydro_bench.TERMINAL_WIDTH]
+    assert "Added to every run: oracle_const (each episode's best constant" in printed
+    assert "fuzzy (the paper" not in printed  # asked for, not added
+    assert "velocity_rmse_mm_s" in (out / "report.md").read_text()
     with (out / "metrics.csv").open() as fh:
         reader = csv.DictReader(fh)
         assert reader.fieldnames == ["policy", "scenario", "seed", *METRIC_NAMES]
@@ -343,7 +350,8 @@ def test_tradeoff_off_counts_and_dominance_hold_their_definitions(
     assert main(["--policies", "fuzzy,fixed:3000,1e8,best_fixed", "--suite", str(tiny_suite),
                  "--seeds", "2", "--out", str(out), "--no-figures", "--dominance"]) == 0
     printed = capsys.readouterr().out
-    assert hydro_bench.TRADEOFF_HEADING in printed and hydro_bench.DOMINANCE_HEADING in printed
+    assert hydro_bench.DOMINANCE_HEADING in printed  # asked for; the trade-offs: report.md
+    assert hydro_bench.TRADEOFF_HEADING in (out / "report.md").read_text()
     rows = list(csv.DictReader((out / "metrics.csv").open()))
     assert {r["policy"] for r in rows} >= {"edobc", "fuzzy", "oracle_const"}  # references
     summary = {r["policy"]: r for r in csv.DictReader((out / "summary.csv").open())}
@@ -714,7 +722,7 @@ def test_the_headline_is_defined_where_the_scores_denominator_vanishes(
         assert main(["--policies", "best_fixed", "--suite", "paper", "--episodes", "1",
                      "--no-figures", "--out", str(out)]) == 0
     printed = capsys.readouterr().out
-    assert "e+04" not in printed and "| undefined |" in printed
+    assert "e+04" not in printed and "| undefined |" in (out / "report.md").read_text()
     summary = {r["policy"]: r for r in csv.DictReader((out / "summary.csv").open())}
     assert set(summary) == {"best_fixed", "edobc", "fuzzy", "oracle_const"}
     for p, r in summary.items():
