@@ -40,6 +40,7 @@ episodes), ``fronts.yaml`` (the points, hypervolumes and the constant grid's fro
 
 from __future__ import annotations
 
+import argparse
 import contextlib
 import csv
 import io
@@ -1021,6 +1022,25 @@ def _preference_section(work: Path, specs: list[PolicySpec], entries: list[tuple
     return fronts, bp.preferences_markdown(summary, fronts)
 
 
+def _print_results(a: argparse.Namespace, summary: list[dict[str, Any]]) -> None:
+    """What a finished run prints: :func:`terminal_summary`, the sections asked for
+    (``--dominance``, the per-preference one), as report.md has them, and where the files are."""
+    import textwrap
+
+    report = (Path(a.out) / "report.md").read_text().split("\n\n![")[0]
+    given = {x.strip() for x in a.policies.split(",")}
+    print(terminal_summary(summary, report.split("\n", 1)[0].lstrip("# "),
+                           [r for r in REFERENCES if r not in given]))
+    for heading, asked in ((DOMINANCE_HEADING, a.dominance),
+                           (PREFERENCES_HEADING, PREFERENCES_HEADING in report)):
+        if asked and heading in report:
+            print("\n" + heading + report.split(heading, 1)[1].split("\n## ", 1)[0])
+    print("\n".join(textwrap.wrap(
+        f"wrote {a.out}/metrics.csv, summary.csv, report.md" +
+        ("" if a.no_figures else " and figures") + " (every metric, the trade-offs, the costs "
+        "per scenario)", TERMINAL_WIDTH, break_long_words=False)))
+
+
 def main(argv: list[str] | None = None) -> int:
     """Entry point of ``hydro-bench``."""
     p = OneLineParser(prog="hydro-bench", description="Compare impedance schedulers.")
@@ -1062,20 +1082,7 @@ def main(argv: list[str] | None = None) -> int:
                                trace_policies=a.trace_policies, preferences=a.preferences,
                                backend=a.backend, address=a.address, episodes=a.episodes))
         finished = True
-        report = (Path(a.out) / "report.md").read_text().split("\n\n![")[0]
-        given = {x.strip() for x in a.policies.split(",")}
-        print(terminal_summary(summary, report.split("\n", 1)[0].lstrip("# "),
-                               [r for r in REFERENCES if r not in given]))
-        for heading, asked in ((DOMINANCE_HEADING, a.dominance),
-                               (PREFERENCES_HEADING, PREFERENCES_HEADING in report)):
-            if asked and heading in report:  # the sections asked for, as report.md has them
-                print("\n" + heading + report.split(heading, 1)[1].split("\n## ", 1)[0])
-        import textwrap
-
-        print("\n".join(textwrap.wrap(
-            f"wrote {a.out}/metrics.csv, summary.csv, report.md" +
-            ("" if a.no_figures else " and figures") + " (every metric, the trade-offs, the "
-            "costs per scenario)", TERMINAL_WIDTH, break_long_words=False)))
+        _print_results(a, summary)
         del summary
     except BenchError as exc:
         _clear_status()
