@@ -232,7 +232,7 @@ def mark_better(ax: Any, grid_v: np.ndarray, grid_f: np.ndarray) -> None:
     grid's constants (``grid_v``, ``grid_f``) lie beyond the axes' limits, set before."""
     (x0, x1), (_, y1) = ax.get_xlim(), ax.get_ylim()
     grid_outside = int(np.sum((grid_v < x0) | (grid_v > x1) | (grid_f > y1)))
-    ax.annotate("better: lower on both", xy=(0.04, 0.05), xytext=(0.2, 0.2),
+    ax.annotate("better: lower on both", xy=(0.015, 0.02), xytext=(0.07, 0.13),
                 xycoords="axes fraction", textcoords="axes fraction", fontsize=8,
                 arrowprops={"arrowstyle": "->", "color": "0.2"}, color="0.2")
     if grid_outside:

@@ -271,7 +271,7 @@ def table_text(algos: dict[str, Algorithm], per_suite: dict[str, SuiteStats]) ->
 
 
 def reference_name(a: Algorithm) -> str:
-    """An algorithm's name in the README's reference table, ``ppo (reference, 500k)``: its
+    """An algorithm's name in docs/results.md's reference table, ``ppo (reference, 500k)``: its
     label and budget, so that a reference run never reads as the shipped model of the same
     algorithm (``ppo``, 4M steps)."""
     budget = a.about.get("timesteps")
@@ -282,7 +282,7 @@ def reference_name(a: Algorithm) -> str:
 
 
 def readme_table(algos: dict[str, Algorithm], per_suite: dict[str, SuiteStats]) -> str:
-    """The README's reference table (Markdown): one row per algorithm, then the baselines,
+    """docs/results.md's reference table (Markdown): one row per algorithm, then the baselines,
     with both suites side by side (``test`` and ``shift``, in that order)."""
     t, sh = per_suite["test"], per_suite["shift"]
     lines = ["| algorithm | seeds | steps | min per seed | test: IQM oracle ratio | test: "

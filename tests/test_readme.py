@@ -24,13 +24,13 @@ def quickstart(name: str = "quickstart") -> str:
 
 def test_the_readme_is_short() -> None:
     """What it is, install, the quickstart, the results (the causal reference's table with
-    its figure, and the reference runs' table with their learning curves and performance
-    profile), and links: at most 150 lines and three images."""
+    its figure; the reference runs' table, curves and profiles are in docs/results.md), and
+    links: at most 120 lines and one image."""
     text = README.read_text()
-    assert len(text.splitlines()) <= 150
+    assert len(text.splitlines()) <= 120
     assert [ln for ln in text.splitlines() if ln.startswith("## ")] == [
         "## Install", "## Quickstart", "## Results", "## Documentation"]
-    assert len(re.findall(r"!\[[^]]*\]\(", text)) == 3
+    assert len(re.findall(r"!\[[^]]*\]\(", text)) == 1
 
 
 def test_quickstart_is_short() -> None:

@@ -26,12 +26,12 @@ STORED = ROOT / "docs" / "reference"
 
 def test_the_command_reproduces_the_stored_table_and_the_readme_shows_it(tmp_path: Path) -> None:
     """``reference_runs report results/reference`` writes, from the stored files alone, the
-    tables docs/reference/ holds, and the README's reference table is its short one."""
+    tables docs/reference/ holds, and docs/results.md's reference table is its short one."""
     code = tool.main(["report", str(RESULTS), "--out", str(tmp_path), "--no-figures"])
     assert code == 0
     for name in ("table.md", "readme_table.md"):
         assert (tmp_path / name).read_text() == (STORED / name).read_text(), name
-    readme = (ROOT / "README.md").read_text()
+    readme = (ROOT / "docs" / "results.md").read_text()
     block = readme.split("<!-- reference-table -->\n")[1].split("<!-- /reference-table -->")[0]
     assert block == (tmp_path / "readme_table.md").read_text()
     algos, _ = reference.load_results(RESULTS)
