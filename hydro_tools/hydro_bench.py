@@ -47,6 +47,7 @@ import io
 import os
 import platform
 import sys
+import textwrap
 import time
 from collections.abc import Sequence
 from dataclasses import dataclass, replace
@@ -363,8 +364,6 @@ def terminal_summary(summary: list[dict[str, Any]], title: str, added: Sequence[
     headline (the oracle ratio), the mean cost, each with its 95 % CI, and the two
     objectives, in lines of at most :data:`TERMINAL_WIDTH` characters (a policy's name is
     cut to fit); the best deployable oracle ratio in bold. The full table is report.md's."""
-    import textwrap
-
     lines = textwrap.wrap(title, TERMINAL_WIDTH, break_long_words=True)
     if added:
         why = "; ".join(f"{r} ({REFERENCE_REASONS[r]})" for r in added)
@@ -1025,8 +1024,6 @@ def _preference_section(work: Path, specs: list[PolicySpec], entries: list[tuple
 def _print_results(a: argparse.Namespace, summary: list[dict[str, Any]]) -> None:
     """What a finished run prints: :func:`terminal_summary`, the sections asked for
     (``--dominance``, the per-preference one), as report.md has them, and where the files are."""
-    import textwrap
-
     report = (Path(a.out) / "report.md").read_text().split("\n\n![")[0]
     given = {x.strip() for x in a.policies.split(",")}
     print(terminal_summary(summary, report.split("\n", 1)[0].lstrip("# "),
